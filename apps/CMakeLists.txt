@@ -1,0 +1,3 @@
+# Each tool is a thin program over the libraries: declared options (CLI11), library calls,
+# printed results, documented exit codes (README.md, "Exit codes").
+add_subdirectory(qmcrad-seq)

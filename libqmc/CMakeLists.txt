@@ -1,0 +1,10 @@
+# libqmc: low-discrepancy sequences, randomisations, pseudo-random baselines, discrepancy.
+# Knows nothing else of qmcrad. Boost is used privately, for the Joe-Kuo Sobol table.
+qmcrad_library(qmc
+  SOURCES
+    src/radical_inverse.cpp
+    src/generators.cpp
+    src/scramble.cpp
+    src/sequence.cpp
+    src/discrepancy.cpp
+  PRIVATE_LINKS Boost::headers)

@@ -1,0 +1,376 @@
+#include "qmcrad/qmc/sequence.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <limits>
+#include <string>
+
+#include <boost/random/detail/sobol_table.hpp>
+
+#include "qmcrad/qmc/error.hpp"
+#include "qmcrad/qmc/generators.hpp"
+#include "qmcrad/qmc/scramble.hpp"
+
+namespace qmcrad::qmc {
+
+namespace {
+
+constexpr std::uint32_t kUnlimited = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kFaureMaxDims = 100000;
+static_assert(kSobolMaxDims == boost::random::detail::qrng_tables::sobol::max_dimension);
+
+constexpr std::array<SequenceInfo, 13> kCatalogue{{
+    {SequenceKind::Halton, "halton", "Halton: radical inverses in the first primes", false, true, kMaxPrimes},
+    {SequenceKind::HaltonPerm, "halton-perm", "Halton, random digit permutation per (dimension, digit)", true, true,
+     kMaxPrimes},
+    {SequenceKind::HaltonOwen, "halton-owen", "Halton, nested uniform (Owen) scrambling by hashing", true, true,
+     kMaxPrimes},
+    {SequenceKind::Hammersley, "hammersley", "Hammersley point set (i/N, Halton): needs N, not extensible", false,
+     false, kMaxPrimes + 1},
+    {SequenceKind::Faure, "faure", "Faure: base = smallest prime >= dims, Pascal generator matrices", false, true,
+     kFaureMaxDims},
+    {SequenceKind::FaurePerm, "faure-perm", "Faure, random permutation per (dimension, output digit)", true, true,
+     kFaureMaxDims},
+    {SequenceKind::FaureOwen, "faure-owen", "Faure, nested uniform (Owen) scrambling by hashing", true, true,
+     kFaureMaxDims},
+    {SequenceKind::Sobol, "sobol", "Sobol, Joe-Kuo directions, natural order", false, true, kSobolMaxDims},
+    {SequenceKind::SobolOwen, "sobol-owen", "Sobol, nested uniform (Owen) scrambling, base-2 hash", true, true,
+     kSobolMaxDims},
+    {SequenceKind::SobolShift, "sobol-shift", "Sobol, random digital shift per dimension", true, true,
+     kSobolMaxDims},
+    {SequenceKind::Lcg, "lcg", "Park-Miller linear congruential stream (16807, 2^31-1)", false, true, kUnlimited},
+    {SequenceKind::Icg, "icg", "inversive congruential stream (p = 2^31-1, a = b = 1)", false, true, kUnlimited},
+    {SequenceKind::Random, "random", "Philox4x32-10 counter-based pseudo-random (independent)", true, true,
+     kUnlimited},
+}};
+
+std::string catalogue_names() {
+  std::string names;
+  for (const auto& s : kCatalogue) names += (names.empty() ? "" : ", ") + std::string(s.name);
+  return names;
+}
+
+bool is_halton(SequenceKind k) {
+  return k == SequenceKind::Halton || k == SequenceKind::HaltonPerm || k == SequenceKind::HaltonOwen;
+}
+bool is_faure(SequenceKind k) {
+  return k == SequenceKind::Faure || k == SequenceKind::FaurePerm || k == SequenceKind::FaureOwen;
+}
+bool is_sobol(SequenceKind k) {
+  return k == SequenceKind::Sobol || k == SequenceKind::SobolOwen || k == SequenceKind::SobolShift;
+}
+bool is_perm(SequenceKind k) { return k == SequenceKind::HaltonPerm || k == SequenceKind::FaurePerm; }
+bool is_owen(SequenceKind k) { return k == SequenceKind::HaltonOwen || k == SequenceKind::FaureOwen; }
+
+// Salts keep the randomisations of different purposes independent for one seed.
+constexpr std::uint64_t kSaltDimension = 0x51d1;
+constexpr std::uint64_t kSaltPadShuffle = 0x5af1e;
+constexpr std::uint64_t kSaltPadScramble = 0x5c4a;
+constexpr std::uint64_t kSaltDigit = 0xd161;
+
+// Enough room for the digits of any base: K + 1 <= 65.
+constexpr std::size_t kDigitCapacity = 66;
+
+const std::array<std::vector<std::uint64_t>, 2>& sobol_pair_columns() {
+  static const std::array<std::vector<std::uint64_t>, 2> columns{sobol_columns(0), sobol_columns(1)};
+  return columns;
+}
+
+std::uint64_t xor_columns(const std::uint64_t* columns, std::uint64_t i) {
+  std::uint64_t x = 0;
+  while (i != 0) {
+    x ^= columns[std::countr_zero(i)];
+    i &= i - 1;
+  }
+  return x;
+}
+
+}  // namespace
+
+std::span<const SequenceInfo> sequence_catalogue() { return kCatalogue; }
+
+const SequenceInfo& sequence_info(SequenceKind kind) {
+  for (const auto& s : kCatalogue)
+    if (s.kind == kind) return s;
+  throw QmcError("unknown sequence kind");
+}
+
+SequenceKind parse_sequence(std::string_view name) {
+  for (const auto& s : kCatalogue)
+    if (s.name == name) return s.kind;
+  throw QmcError("unknown sequence '" + std::string(name) + "' (known: " + catalogue_names() + ")");
+}
+
+Padding parse_padding(std::string_view name) {
+  if (name == "none") return Padding::None;
+  if (name == "scrambled-sobol") return Padding::ScrambledSobol;
+  throw QmcError("unknown padding '" + std::string(name) + "' (known: none, scrambled-sobol)");
+}
+
+std::vector<std::uint64_t> sobol_columns(std::uint32_t j) {
+  using Table = boost::random::detail::qrng_tables::sobol;
+  if (j >= kSobolMaxDims)
+    throw QmcError("sobol: dimension " + std::to_string(j) + " is past the " + std::to_string(kSobolMaxDims) +
+                   " of the Joe-Kuo table");
+  // m_k: odd integers below 2^(k+1); column k is the fraction m_k / 2^(k+1).
+  std::array<std::uint64_t, 64> m{};
+  if (j == 0) {
+    m.fill(1);  // the van der Corput sequence: the identity matrix
+  } else {
+    const std::uint64_t poly = Table::polynomial(j - 1);
+    const unsigned degree = static_cast<unsigned>(std::bit_width(poly)) - 1;
+    for (unsigned k = 0; k < degree; ++k) m[k] = Table::minit(j - 1, k);
+    // Bratley & Fox's recurrence: m_k = m_{k-d} xor sum_l c_l 2^(d-l) m_{k-d+l}, where c_l
+    // is bit l of the polynomial (bit 0 always set).
+    for (unsigned k = degree; k < 64; ++k) {
+      std::uint64_t v = m[k - degree];
+      for (unsigned l = 0; l < degree; ++l)
+        if ((poly >> l) & 1) v ^= m[k - degree + l] << (degree - l);
+      m[k] = v;
+    }
+  }
+  std::vector<std::uint64_t> columns(64);
+  for (unsigned k = 0; k < 64; ++k) columns[k] = m[k] << (63 - k);
+  return columns;
+}
+
+Sequence::Sequence(const SequenceOptions& options) : options_(options) {
+  const SequenceInfo& si = sequence_info(options.kind);
+  if (options.dims == 0) throw QmcError(std::string(si.name) + ": dims must be at least 1");
+  if (options.dims > si.max_dims && options.padding == Padding::None)
+    throw QmcError(std::string(si.name) + ": " + std::to_string(options.dims) + " dimensions requested, at most " +
+                   std::to_string(si.max_dims) + " are supported (use padding 'scrambled-sobol' for more)");
+  native_dims_ = std::min(options.dims, si.max_dims);
+
+  const SequenceKind kind = options.kind;
+  if (kind == SequenceKind::Hammersley && options.points == 0)
+    throw QmcError("hammersley: the number of points N must be given (it is a point set, not a sequence)");
+  if (is_halton(kind) || kind == SequenceKind::Hammersley) {
+    const std::uint32_t radical_dims = kind == SequenceKind::Hammersley ? native_dims_ - 1 : native_dims_;
+    for (std::uint32_t p : first_primes(radical_dims)) radix_.emplace_back(p);
+  } else if (is_faure(kind)) {
+    const Radix& r = radix_.emplace_back(next_prime(std::max<std::uint32_t>(native_dims_, 2)));
+    // Dimension j uses the j-th power of the Pascal matrix: entry (row, col) is
+    // binom(col, row) * j^(col - row) mod b for col >= row.
+    const unsigned n = r.max_digits + 1;
+    const std::uint64_t b = r.base;
+    std::vector<std::uint64_t> binom(std::size_t{n} * n, 0);
+    for (unsigned c = 0; c < n; ++c) {
+      binom[c * n + 0] = 1;
+      for (unsigned row = 1; row <= c; ++row)
+        binom[c * n + row] = (binom[(c - 1) * n + row - 1] + (row <= c - 1 ? binom[(c - 1) * n + row] : 0)) % b;
+    }
+    faure_.assign(std::size_t{native_dims_} * n * n, 0);
+    for (std::uint32_t j = 0; j < native_dims_; ++j) {
+      std::uint32_t* mat = faure_.data() + std::size_t{j} * n * n;
+      for (unsigned row = 0; row < n; ++row) {
+        std::uint64_t power = 1;  // j^(col - row), and 0^0 = 1
+        for (unsigned col = row; col < n; ++col) {
+          mat[row * n + col] = static_cast<std::uint32_t>(binom[col * n + row] * power % b);
+          power = power * j % b;
+        }
+      }
+    }
+  } else if (is_sobol(kind)) {
+    sobol_.reserve(std::size_t{native_dims_} * 64);
+    for (std::uint32_t j = 0; j < native_dims_; ++j) {
+      const auto columns = sobol_columns(j);
+      sobol_.insert(sobol_.end(), columns.begin(), columns.end());
+    }
+  }
+}
+
+std::uint64_t Sequence::dim_key(std::uint32_t j) const { return hash_words(options_.seed, j, kSaltDimension); }
+
+std::uint32_t Sequence::base(std::uint32_t j) const {
+  const SequenceKind k = options_.kind;
+  if (j >= native_dims_) return 2;
+  if (is_halton(k)) return radix_[j].base;
+  if (k == SequenceKind::Hammersley && j > 0) return radix_[j - 1].base;
+  if (is_faure(k)) return radix_[0].base;
+  if (is_sobol(k)) return 2;
+  throw QmcError(std::string(info().name) + ": coordinate " + std::to_string(j) + " has no digit base");
+}
+
+std::uint64_t Sequence::sobol_bits(std::uint64_t i, std::uint32_t j) const {
+  return xor_columns(sobol_.data() + std::size_t{j} * 64, i);
+}
+
+unsigned Sequence::output_digits(std::uint64_t i, std::uint32_t j, std::span<std::uint32_t> y) const {
+  const SequenceKind kind = options_.kind;
+  const bool faure = is_faure(kind);
+  const Radix& r = faure ? radix_[0] : radix_[kind == SequenceKind::Hammersley ? j - 1 : j];
+  unsigned n = index_digits(r, i, y);
+  if (faure) {
+    // y_row = sum_{col >= row} C[row][col] a_col mod b: products < b^2 < 2^41 and at most
+    // 65 of them, so the sum fits in 64 bits before the one reduction.
+    const unsigned size = r.max_digits + 1;
+    const std::uint32_t* mat = faure_.data() + std::size_t{j} * size * size;
+    std::array<std::uint32_t, kDigitCapacity> a{};
+    std::copy_n(y.begin(), n, a.begin());
+    for (unsigned row = 0; row < n; ++row) {
+      std::uint64_t sum = 0;
+      for (unsigned col = row; col < n; ++col) sum += std::uint64_t{mat[row * size + col]} * a[col];
+      y[row] = static_cast<std::uint32_t>(sum - r.div.quotient(sum) * r.base);
+    }
+  }
+  if (!is_perm(kind) && !is_owen(kind)) return n;
+  // Scrambles permute every digit down to the precision limit b^-K, the zeros past the
+  // index's own digits included (else a scrambled point would carry an infinite tail).
+  for (unsigned k = n; k < r.max_digits; ++k) y[k] = 0;
+  n = r.max_digits;
+  const std::uint64_t key = dim_key(j);
+  if (is_perm(kind)) {
+    for (unsigned k = 0; k < n; ++k)
+      y[k] = permutation_element(y[k], r.base, static_cast<std::uint32_t>(hash_words(key, k, kSaltDigit)));
+  } else {
+    // Nested: the permutation of digit k is keyed by the digits before it (a hash chain).
+    std::uint64_t node = key;
+    for (unsigned k = 0; k < n; ++k) {
+      const std::uint32_t digit = y[k];
+      y[k] = permutation_element(digit, r.base, static_cast<std::uint32_t>(node));
+      node = mix64(node ^ ((digit + 1) * 0x9e3779b97f4a7c15ULL));
+    }
+  }
+  return n;
+}
+
+double Sequence::sample_native(std::uint64_t i, std::uint32_t j) const {
+  switch (options_.kind) {
+    case SequenceKind::Halton:
+      return radical_inverse(radix_[j], i);
+    case SequenceKind::HaltonPerm:
+      // Base 2: a permutation of {0, 1} per digit is a flip or not: an XOR mask.
+      if (j == 0) return fixed_to_double(reverse_bits(i) ^ dim_key(0));
+      break;
+    case SequenceKind::HaltonOwen:
+      if (j == 0) return fixed_to_double(owen_scramble_base2(reverse_bits(i), dim_key(0)));
+      break;
+    case SequenceKind::Hammersley:
+      if (i >= options_.points)
+        throw QmcError("hammersley: point " + std::to_string(i) + " is past the set of N = " +
+                       std::to_string(options_.points));
+      if (j == 0) return std::min(static_cast<double>(i) / static_cast<double>(options_.points), kOneMinusEpsilon);
+      return radical_inverse(radix_[j - 1], i);
+    case SequenceKind::Faure:
+    case SequenceKind::FaurePerm:
+    case SequenceKind::FaureOwen:
+      break;
+    case SequenceKind::Sobol:
+      return fixed_to_double(sobol_bits(i, j));
+    case SequenceKind::SobolOwen:
+      return fixed_to_double(owen_scramble_base2(sobol_bits(i, j), dim_key(j)));
+    case SequenceKind::SobolShift:
+      return fixed_to_double(sobol_bits(i, j) ^ dim_key(j));
+    case SequenceKind::Lcg:
+      return static_cast<double>(lcg_state(stream_position(i, j, kLcgPeriod) + 1)) / static_cast<double>(kMersenne31);
+    case SequenceKind::Icg:
+      return static_cast<double>(icg_state(stream_position(i, j, kIcgPeriod) + 1)) / static_cast<double>(kMersenne31);
+    case SequenceKind::Random: {
+      const auto w = philox4x32_10(
+          {j >> 1, 0, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i >> 32)},
+          {static_cast<std::uint32_t>(options_.seed), static_cast<std::uint32_t>(options_.seed >> 32)});
+      const unsigned h = (j & 1) * 2;
+      return fixed_to_double((std::uint64_t{w[h]} << 32) | w[h + 1]);
+    }
+  }
+  std::array<std::uint32_t, kDigitCapacity> y{};
+  const unsigned n = output_digits(i, j, y);
+  return fold_digits(is_faure(options_.kind) ? radix_[0] : radix_[j], std::span(y.data(), n));
+}
+
+double Sequence::sample_padded(std::uint64_t i, std::uint32_t j) const {
+  const std::uint32_t offset = j - native_dims_;
+  const std::uint64_t pair = offset / 2;
+  const std::uint32_t coordinate = offset & 1;
+  const std::uint64_t shuffled = owen_scramble_base2(i, hash_words(options_.seed, pair, kSaltPadShuffle));
+  const std::uint64_t bits = xor_columns(sobol_pair_columns()[coordinate].data(), shuffled);
+  return fixed_to_double(owen_scramble_base2(bits, hash_words(options_.seed, offset, kSaltPadScramble)));
+}
+
+std::uint64_t Sequence::stream_position(std::uint64_t i, std::uint32_t j, std::uint64_t period) const {
+  const u128 n = static_cast<u128>(i) * options_.dims + j;
+  if (n >= period)
+    throw QmcError(std::string(info().name) + ": point " + std::to_string(i) + " with " +
+                   std::to_string(options_.dims) + " dimensions needs stream element " +
+                   (n >> 64 ? std::string("> 2^64") : std::to_string(static_cast<std::uint64_t>(n))) +
+                   ", past the generator's period " + std::to_string(period));
+  return static_cast<std::uint64_t>((n + options_.seed % period) % period);
+}
+
+double Sequence::sample(std::uint64_t i, std::uint32_t j) const {
+  if (j >= options_.dims)
+    throw QmcError(std::string(info().name) + ": dimension " + std::to_string(j) + " is past the " +
+                   std::to_string(options_.dims) + " configured");
+  return j < native_dims_ ? sample_native(i, j) : sample_padded(i, j);
+}
+
+float Sequence::sample_float(std::uint64_t i, std::uint32_t j) const { return double_to_float(sample(i, j)); }
+
+void Sequence::point(std::uint64_t i, std::span<double> out) const {
+  if (out.size() > options_.dims)
+    throw QmcError(std::string(info().name) + ": " + std::to_string(out.size()) + " coordinates requested, " +
+                   std::to_string(options_.dims) + " configured");
+  if (out.empty()) return;
+  const auto count = static_cast<std::uint32_t>(out.size());
+  switch (options_.kind) {
+    case SequenceKind::Lcg:
+    case SequenceKind::Icg: {
+      // One jump to the point's first element, then plain steps (the streams are periodic,
+      // so stepping across the seed offset's wrap is exact).
+      const bool lcg = options_.kind == SequenceKind::Lcg;
+      const std::uint64_t period = lcg ? kLcgPeriod : kIcgPeriod;
+      stream_position(i, count - 1, period);  // the last element must be inside the period
+      std::uint64_t x = lcg ? lcg_state(stream_position(i, 0, period) + 1) : icg_state(stream_position(i, 0, period) + 1);
+      for (std::uint32_t j = 0; j < count; ++j) {
+        out[j] = static_cast<double>(x) / static_cast<double>(kMersenne31);
+        x = lcg ? lcg_next(x) : icg_next(x);
+      }
+      return;
+    }
+    case SequenceKind::Random: {
+      const std::array<std::uint32_t, 2> key{static_cast<std::uint32_t>(options_.seed),
+                                             static_cast<std::uint32_t>(options_.seed >> 32)};
+      for (std::uint32_t j = 0; j < count; j += 2) {
+        const auto w = philox4x32_10({j >> 1, 0, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i >> 32)}, key);
+        out[j] = fixed_to_double((std::uint64_t{w[0]} << 32) | w[1]);
+        if (j + 1 < count) out[j + 1] = fixed_to_double((std::uint64_t{w[2]} << 32) | w[3]);
+      }
+      return;
+    }
+    default:
+      for (std::uint32_t j = 0; j < count; ++j) out[j] = j < native_dims_ ? sample_native(i, j) : sample_padded(i, j);
+  }
+}
+
+void Sequence::digits(std::uint64_t i, std::uint32_t j, std::span<std::uint32_t> out) const {
+  const SequenceKind kind = options_.kind;
+  if (j >= options_.dims) sample(i, j);  // throws the dimension error
+  std::uint64_t bits = 0;
+  bool binary = j >= native_dims_ || is_sobol(kind);
+  if (j < native_dims_ && (kind == SequenceKind::HaltonPerm || kind == SequenceKind::HaltonOwen) && j == 0) {
+    binary = true;
+    bits = kind == SequenceKind::HaltonPerm ? reverse_bits(i) ^ dim_key(0)
+                                            : owen_scramble_base2(reverse_bits(i), dim_key(0));
+  } else if (j >= native_dims_) {
+    const double v = sample_padded(i, j);
+    bits = static_cast<std::uint64_t>(v * 0x1p64);
+  } else if (is_sobol(kind)) {
+    bits = sobol_bits(i, j);
+    if (kind == SequenceKind::SobolOwen) bits = owen_scramble_base2(bits, dim_key(j));
+    if (kind == SequenceKind::SobolShift) bits ^= dim_key(j);
+  }
+  if (binary) {
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = k < 64 ? static_cast<std::uint32_t>((bits >> (63 - k)) & 1) : 0;
+    return;
+  }
+  if (!(is_halton(kind) || is_faure(kind) || (kind == SequenceKind::Hammersley && j > 0)))
+    throw QmcError(std::string(info().name) + ": coordinate " + std::to_string(j) + " is not digit-based");
+  if (kind == SequenceKind::Hammersley && i >= options_.points) sample(i, j);  // throws
+  std::array<std::uint32_t, kDigitCapacity> y{};
+  const unsigned n = output_digits(i, j, y);
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = k < n ? y[k] : 0;
+}
+
+}  // namespace qmcrad::qmc
