@@ -14,11 +14,11 @@ Radix::Radix(std::uint32_t b) : base(b), div(b), max_digits(0) {
   if (b < 2) throw QmcError("radical inverse: base " + std::to_string(b) + " is below 2");
   // K = the largest exponent with b^K <= 2^64 - 1.
   std::uint64_t p = 1;
-  power.push_back(1.0);
+  power.push_back(1.0L);
   while (p <= std::numeric_limits<std::uint64_t>::max() / b) {
     p *= b;
     ++max_digits;
-    power.push_back(static_cast<double>(p));
+    power.push_back(static_cast<long double>(p));
   }
 }
 
@@ -37,9 +37,9 @@ double fold_digits(const Radix& radix, std::span<const std::uint32_t> digits) {
   std::uint64_t numerator = 0;  // < b^k <= 2^64 - 1: exact
   for (unsigned r = 0; r < k; ++r) numerator = numerator * radix.base + digits[r];
   // A 64-bit index has at most one digit past the K that fit: it adds y_K / b units of b^-K.
-  const double tail = digits.size() > k ? static_cast<double>(digits[k]) / radix.base : 0.0;
-  const double v = (static_cast<double>(numerator) + tail) / radix.power[k];
-  return std::min(v, kOneMinusEpsilon);
+  const long double tail = digits.size() > k ? static_cast<long double>(digits[k]) / radix.base : 0.0L;
+  return std::min(static_cast<double>((static_cast<long double>(numerator) + tail) / radix.power[k]),
+                  kOneMinusEpsilon);
 }
 
 double radical_inverse(const Radix& radix, std::uint64_t i) {
@@ -55,8 +55,9 @@ double radical_inverse(const Radix& radix, std::uint64_t i) {
     ++d;
   }
   // i < b now (b^(K+1) > 2^64 > index): the last digit adds i / b units of b^-K.
-  const double tail = i != 0 ? static_cast<double>(i) / radix.base : 0.0;
-  return std::min((static_cast<double>(reversed) + tail) / radix.power[d], kOneMinusEpsilon);
+  const long double tail = i != 0 ? static_cast<long double>(i) / radix.base : 0.0L;
+  return std::min(static_cast<double>((static_cast<long double>(reversed) + tail) / radix.power[d]),
+                  kOneMinusEpsilon);
 }
 
 double radical_inverse(std::uint32_t base, std::uint64_t i) { return radical_inverse(Radix(base), i); }

@@ -15,16 +15,22 @@ __extension__ typedef unsigned __int128 u128;
 inline constexpr double kOneMinusEpsilon = 0x1.fffffffffffffp-1;
 inline constexpr float kOneMinusEpsilonF = 0x1.fffffep-1f;
 
-/// A 64-bit binary fraction x / 2^64 as a double, truncated to 53 bits. Truncation (not
-/// rounding) keeps every point inside the same dyadic interval of size >= 2^-53 it lies
-/// in exactly, so net properties survive the conversion, and the result is never 1.0.
+/// A 64-bit binary fraction x / 2^64 as a double, rounded toward zero to 53 significant
+/// bits: exact for small values (2^-64 stays 2^-64), within 1 ulp below the exact value
+/// otherwise, and never 1.0. Rounding toward zero (not to nearest) keeps every point
+/// inside the dyadic interval it lies in exactly, since the interval ends are doubles, so
+/// net properties survive the conversion.
 inline double fixed_to_double(std::uint64_t x) {
-  return static_cast<double>(x >> 11) * 0x1p-53;
+  const int drop = 11 - std::countl_zero(x);  // bits past the 53 significant ones
+  if (drop > 0) x &= ~((std::uint64_t{1} << drop) - 1);
+  return static_cast<double>(x) * 0x1p-64;
 }
 
-/// The same binary fraction as a float, truncated to 24 bits (never 1.0f).
+/// The same binary fraction as a float, rounded toward zero to 24 significant bits.
 inline float fixed_to_float(std::uint64_t x) {
-  return static_cast<float>(static_cast<std::uint32_t>(x >> 40)) * 0x1p-24f;
+  const int drop = 40 - std::countl_zero(x);
+  if (drop > 0) x &= ~((std::uint64_t{1} << drop) - 1);
+  return static_cast<float>(x) * 0x1p-64f;
 }
 
 /// A double in [0, 1) as a float, rounded down so that it stays below 1 and on the same

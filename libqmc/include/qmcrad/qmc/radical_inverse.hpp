@@ -3,11 +3,12 @@
 // the digits of a 64-bit index, primes, and the folding of digits into a value in [0, 1).
 //
 // Exactness: every digit of a 64-bit index is used (no overflow, no truncation of the
-// index). Base 2 is an exact bit reversal truncated to 53 bits. Other bases sum the first
-// K digits (the most with b^K < 2^64) as an exact integer N, add the one digit a 64-bit
-// index can have past them, and divide once: (N + a_K / b) / b^K, which is within 2 ulp
-// of the exact rational (tests/qmc/radical_inverse_test.cpp measures it against exact
-// 128-bit long division).
+// index). Base 2 is an exact bit reversal, rounded toward zero to 53 significant bits.
+// Other bases sum the first d <= K digits (K: the most with b^K < 2^64) as an exact
+// integer N, add the one digit a 64-bit index can have past them, and divide once in
+// x87 extended precision, where N and b^d are exact: (N + a_K / b) / b^d. The result is
+// the exact rational rounded to nearest but for the rare double rounding, within
+// 0.5 + 2^-10 ulp (tests/qmc/radical_inverse_test.cpp measures it).
 
 #include <cstdint>
 #include <span>
@@ -25,8 +26,8 @@ struct Radix {
   FastDiv div;
   /// K: the most digits whose integer b^K fits in 64 bits; a 64-bit index has at most K+1.
   unsigned max_digits;
-  /// b^d as doubles, d = 0..K.
-  std::vector<double> power;
+  /// b^d, d = 0..K, exact in the 64-bit significand of long double.
+  std::vector<long double> power;
 };
 
 /// Phi_b(i) in [0, 1) for any base b >= 2.
