@@ -18,3 +18,9 @@ qmcrad_test(qmc_tests
   LINKS qmcrad::qmc Boost::headers)
 
 add_subdirectory(apps)
+
+qmcrad_test(image_tests SOURCES image/image_test.cpp LINKS qmcrad::image)
+qmcrad_test(scene_tests SOURCES scene/geometry_test.cpp LINKS qmcrad::scene)
+qmcrad_test(solver_tests SOURCES solver/walk_test.cpp LINKS qmcrad::solver)
+
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)

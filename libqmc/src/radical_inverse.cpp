@@ -10,7 +10,7 @@
 
 namespace qmcrad::qmc {
 
-Radix::Radix(std::uint32_t b) : base(b), div(b), max_digits(0) {
+Radix::Radix(std::uint32_t b) : base(b), div(b), max_digits(0), precision_digits(0) {
   if (b < 2) throw QmcError("radical inverse: base " + std::to_string(b) + " is below 2");
   // K = the largest exponent with b^K <= 2^64 - 1.
   std::uint64_t p = 1;
@@ -19,6 +19,11 @@ Radix::Radix(std::uint32_t b) : base(b), div(b), max_digits(0) {
     p *= b;
     ++max_digits;
     power.push_back(static_cast<long double>(p));
+  }
+  long double q = 1;
+  while (q < 0x1p53L && precision_digits < max_digits + 1) {
+    q *= b;
+    ++precision_digits;
   }
 }
 

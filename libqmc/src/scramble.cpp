@@ -33,7 +33,10 @@ std::uint32_t permutation_element(std::uint32_t i, std::uint32_t n, std::uint32_
     i &= w;
     i ^= i >> 5;
   } while (i >= n);
-  return static_cast<std::uint32_t>((std::uint64_t{i} + p) % n);
+  // A rotation by an offset in [0, n) (Lemire's multiply-shift instead of a division).
+  const auto offset = static_cast<std::uint32_t>((std::uint64_t{p} * n) >> 32);
+  i += offset;
+  return i >= n ? i - n : i;
 }
 
 namespace {

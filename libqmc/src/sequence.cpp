@@ -67,7 +67,6 @@ bool is_owen(SequenceKind k) { return k == SequenceKind::HaltonOwen || k == Sequ
 constexpr std::uint64_t kSaltDimension = 0x51d1;
 constexpr std::uint64_t kSaltPadShuffle = 0x5af1e;
 constexpr std::uint64_t kSaltPadScramble = 0x5c4a;
-constexpr std::uint64_t kSaltDigit = 0xd161;
 
 // Enough room for the digits of any base: K + 1 <= 65.
 constexpr std::size_t kDigitCapacity = 66;
@@ -84,6 +83,11 @@ std::uint64_t xor_columns(const std::uint64_t* columns, std::uint64_t i) {
     i &= i - 1;
   }
   return x;
+}
+
+// The key of digit position k of a dimension whose key is key (per-digit permutations).
+std::uint32_t digit_key(std::uint64_t key, unsigned k) {
+  return static_cast<std::uint32_t>(mix64(key ^ ((k + 1) * 0x9e3779b97f4a7c15ULL)));
 }
 
 }  // namespace
@@ -179,9 +183,23 @@ Sequence::Sequence(const SequenceOptions& options) : options_(options) {
       sobol_.insert(sobol_.end(), columns.begin(), columns.end());
     }
   }
+  if (si.randomised)
+    for (std::uint32_t j = 0; j < native_dims_; ++j) keys_.push_back(hash_words(options.seed, j, kSaltDimension));
+  if (is_perm(kind)) {
+    // Past an index's own digits every input digit is 0, and a per-digit permutation maps
+    // it to a constant: tabulate those once per dimension.
+    for (const Radix& r : radix_) zeros_stride_ = std::max(zeros_stride_, r.precision_digits);
+    zeros_.assign(std::size_t{native_dims_} * zeros_stride_, 0);
+    for (std::uint32_t j = 0; j < native_dims_; ++j) {
+      const Radix& r = is_faure(kind) ? radix_[0] : radix_[j];
+      for (unsigned k = 0; k < r.precision_digits; ++k)
+        zeros_[std::size_t{j} * zeros_stride_ + k] = permutation_element(0, r.base, digit_key(keys_[j], k));
+    }
+  }
 }
 
-std::uint64_t Sequence::dim_key(std::uint32_t j) const { return hash_words(options_.seed, j, kSaltDimension); }
+std::uint64_t Sequence::dim_key(std::uint32_t j) const { return keys_[j]; }
+
 
 std::uint32_t Sequence::base(std::uint32_t j) const {
   const SequenceKind k = options_.kind;
@@ -216,23 +234,24 @@ unsigned Sequence::output_digits(std::uint64_t i, std::uint32_t j, std::span<std
     }
   }
   if (!is_perm(kind) && !is_owen(kind)) return n;
-  // Scrambles permute every digit down to the precision limit b^-K, the zeros past the
-  // index's own digits included (else a scrambled point would carry an infinite tail).
-  for (unsigned k = n; k < r.max_digits; ++k) y[k] = 0;
-  n = r.max_digits;
+  // Scrambles set every digit down to the resolution 2^-53 (P digits), the zeros past the
+  // index's own digits included, or a scrambled point would end in an unscrambled tail.
+  const unsigned total = std::max(n, r.precision_digits);
   const std::uint64_t key = dim_key(j);
   if (is_perm(kind)) {
-    for (unsigned k = 0; k < n; ++k)
-      y[k] = permutation_element(y[k], r.base, static_cast<std::uint32_t>(hash_words(key, k, kSaltDigit)));
+    for (unsigned k = 0; k < n; ++k) y[k] = permutation_element(y[k], r.base, digit_key(key, k));
+    const std::uint32_t* zeros = zeros_.data() + std::size_t{j} * zeros_stride_;
+    for (unsigned k = n; k < total; ++k) y[k] = zeros[k];
   } else {
     // Nested: the permutation of digit k is keyed by the digits before it (a hash chain).
     std::uint64_t node = key;
-    for (unsigned k = 0; k < n; ++k) {
-      const std::uint32_t digit = y[k];
+    for (unsigned k = 0; k < total; ++k) {
+      const std::uint32_t digit = k < n ? y[k] : 0;
       y[k] = permutation_element(digit, r.base, static_cast<std::uint32_t>(node));
       node = mix64(node ^ ((digit + 1) * 0x9e3779b97f4a7c15ULL));
     }
   }
+  n = total;
   return n;
 }
 

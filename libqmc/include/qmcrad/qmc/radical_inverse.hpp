@@ -26,6 +26,9 @@ struct Radix {
   FastDiv div;
   /// K: the most digits whose integer b^K fits in 64 bits; a 64-bit index has at most K+1.
   unsigned max_digits;
+  /// Digits a scramble must set so that the value resolves 2^-53: the smallest P with
+  /// b^P >= 2^53, at most K + 1.
+  unsigned precision_digits;
   /// b^d, d = 0..K, exact in the 64-bit significand of long double.
   std::vector<long double> power;
 };

@@ -110,6 +110,9 @@ class Sequence {
   std::vector<Radix> radix_;              // Halton kinds: one per dimension; Faure: one
   std::vector<std::uint64_t> sobol_;      // 64 columns per native dimension
   std::vector<std::uint32_t> faure_;      // (K+1)^2 Pascal-power entries per dimension
+  std::vector<std::uint64_t> keys_;       // randomised kinds: one key per native dimension
+  std::vector<std::uint32_t> zeros_;      // *-perm: the image of digit 0, P per dimension
+  unsigned zeros_stride_ = 0;
 };
 
 /// The 64 generator-matrix columns of Sobol dimension j (j < 3667): column k is the 64-bit

@@ -1,0 +1,46 @@
+# Shared by scripts/test.sh and scripts/demo.sh: install the Debian packages the build
+# needs (only when some are missing), then configure and build. Source it; do not run it.
+set -euo pipefail
+
+QMCRAD_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+QMCRAD_BUILD_DIR=${QMCRAD_BUILD_DIR:-$QMCRAD_ROOT/build}
+
+# Every package the build uses (docs/DEPENDENCIES in shared/ lists the rest of the plan).
+QMCRAD_PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libboost-dev libcli11-dev
+  libgtest-dev libbenchmark-dev
+)
+
+qmcrad_log() { printf '==> %s\n' "$*" >&2; }
+
+qmcrad_install_deps() {
+  local missing=() p
+  for p in "${QMCRAD_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    qmcrad_log "all ${#QMCRAD_PACKAGES[@]} build packages present"
+    return
+  fi
+  qmcrad_log "installing: ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "qmcrad: error: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+qmcrad_build() {
+  local args=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo)
+  # CI builds with warnings as errors; QMCRAD_CMAKE_ARGS adds anything else (e.g. -DQMCRAD_SANITIZE=ON).
+  if [ "${CI:-}" = "true" ]; then args+=(-DQMCRAD_WERROR=ON); fi
+  # shellcheck disable=SC2206
+  args+=(${QMCRAD_CMAKE_ARGS:-})
+  qmcrad_log "configuring in $QMCRAD_BUILD_DIR"
+  cmake -S "$QMCRAD_ROOT" -B "$QMCRAD_BUILD_DIR" "${args[@]}" >/dev/null
+  qmcrad_log "building"
+  cmake --build "$QMCRAD_BUILD_DIR" -j "$(nproc)"
+}
