@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "qmcrad/qmc/error.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 
 namespace qmc = qmcrad::qmc;
@@ -19,7 +20,8 @@ namespace {
 
 struct Result {
   std::string name;
-  double points_per_second;
+  double points_per_second;  // 0 when the sequence refused the range
+  std::string note;
 };
 
 double measure(const qmc::Sequence& seq, std::uint64_t start, double seconds, int repeats, double& sink) {
@@ -60,16 +62,24 @@ int main(int argc, char** argv) {
   std::vector<Result> results;
   double baseline = 0;
   for (const auto& info : qmc::sequence_catalogue()) {
-    const qmc::Sequence seq({.kind = info.kind, .dims = dims, .seed = 1, .points = start + (1ULL << 40)});
-    const double pps = measure(seq, start, seconds, repeats, sink);
-    if (info.kind == qmc::SequenceKind::Random) baseline = pps;
-    results.push_back({std::string(info.name), pps});
+    try {
+      const qmc::Sequence seq({.kind = info.kind, .dims = dims, .seed = 1, .points = start + (1ULL << 40)});
+      const double pps = measure(seq, start, seconds, repeats, sink);
+      if (info.kind == qmc::SequenceKind::Random) baseline = pps;
+      results.push_back({std::string(info.name), pps, ""});
+    } catch (const qmc::QmcError& e) {  // e.g. lcg/icg past their period at a large --start
+      results.push_back({std::string(info.name), 0, e.what()});
+    }
     std::fprintf(stderr, "%s done\n", std::string(info.name).c_str());
   }
   std::printf("| sequence | points/s (%u dims) | ns/point | ratio to random |\n|---|---:|---:|---:|\n", dims);
-  for (const auto& r : results)
-    std::printf("| %s | %.3g | %.0f | %.2f |\n", r.name.c_str(), r.points_per_second, 1e9 / r.points_per_second,
-                r.points_per_second / baseline);
+  for (const auto& r : results) {
+    if (r.points_per_second == 0)
+      std::printf("| %s | refused: %s | | |\n", r.name.c_str(), r.note.c_str());
+    else
+      std::printf("| %s | %.3g | %.0f | %.2f |\n", r.name.c_str(), r.points_per_second, 1e9 / r.points_per_second,
+                  r.points_per_second / baseline);
+  }
   std::fprintf(stderr, "(checksum %g)\n", sink);
   return 0;
 }
