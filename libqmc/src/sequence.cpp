@@ -182,6 +182,9 @@ Sequence::Sequence(const SequenceOptions& options) : options_(options) {
       const auto columns = sobol_columns(j);
       sobol_.insert(sobol_.end(), columns.begin(), columns.end());
     }
+    sobol_rows_.resize(sobol_.size());
+    for (std::uint32_t j = 0; j < native_dims_; ++j)
+      for (unsigned k = 0; k < 64; ++k) sobol_rows_[std::size_t{k} * native_dims_ + j] = sobol_[std::size_t{j} * 64 + k];
   }
   if (si.randomised)
     for (std::uint32_t j = 0; j < native_dims_; ++j) keys_.push_back(hash_words(options.seed, j, kSaltDimension));
@@ -334,17 +337,47 @@ void Sequence::point(std::uint64_t i, std::span<double> out) const {
   if (out.empty()) return;
   const auto count = static_cast<std::uint32_t>(out.size());
   switch (options_.kind) {
-    case SequenceKind::Lcg:
-    case SequenceKind::Icg: {
-      // One jump to the point's first element, then plain steps (the streams are periodic,
-      // so stepping across the seed offset's wrap is exact).
-      const bool lcg = options_.kind == SequenceKind::Lcg;
-      const std::uint64_t period = lcg ? kLcgPeriod : kIcgPeriod;
-      stream_position(i, count - 1, period);  // the last element must be inside the period
-      std::uint64_t x = lcg ? lcg_state(stream_position(i, 0, period) + 1) : icg_state(stream_position(i, 0, period) + 1);
+    case SequenceKind::Lcg: {
+      // One jump to the point's first element, then plain steps (the stream is periodic, so
+      // stepping across the seed offset's wrap is exact).
+      stream_position(i, count - 1, kLcgPeriod);  // the last element must be inside the period
+      std::uint64_t x = lcg_state(stream_position(i, 0, kLcgPeriod) + 1);
       for (std::uint32_t j = 0; j < count; ++j) {
         out[j] = static_cast<double>(x) / static_cast<double>(kMersenne31);
-        x = lcg ? lcg_next(x) : icg_next(x);
+        x = lcg_next(x);
+      }
+      return;
+    }
+    case SequenceKind::Icg: {
+      // Step the Moebius map projectively, x = X/Z -> (X + Z)/X, with no inverse per step
+      // (x = 0 goes to 1, skipping infinity as the ICG does), then invert all Z at once with
+      // one modular inverse (Montgomery's batch inversion).
+      stream_position(i, count - 1, kIcgPeriod);
+      constexpr std::uint64_t p = kMersenne31;
+      constexpr std::uint32_t kChunk = 64;  // coordinates per batch inversion (stack buffers)
+      std::array<std::uint64_t, kChunk> xs{}, zs{}, prefix{};
+      std::uint64_t x = icg_state(stream_position(i, 0, kIcgPeriod) + 1), z = 1;
+      for (std::uint32_t first = 0; first < count; first += kChunk) {
+        const std::uint32_t n = std::min(kChunk, count - first);
+        for (std::uint32_t k = 0; k < n; ++k) {
+          xs[k] = x;
+          zs[k] = z;
+          prefix[k] = k == 0 ? z : prefix[k - 1] * z % p;
+          if (x == 0) {
+            x = 1;
+            z = 1;
+          } else {
+            const std::uint64_t next_x = (x + z) % p;
+            z = x;
+            x = next_x;
+          }
+        }
+        std::uint64_t inv = inverse_mod(prefix[n - 1], p);  // 1 / (Z_0 ... Z_(n-1))
+        for (std::uint32_t k = n; k-- > 0;) {
+          const std::uint64_t inv_z = k == 0 ? inv : inv * prefix[k - 1] % p;
+          inv = inv * zs[k] % p;
+          out[first + k] = static_cast<double>(xs[k] * inv_z % p) / static_cast<double>(p);
+        }
       }
       return;
     }
@@ -356,6 +389,31 @@ void Sequence::point(std::uint64_t i, std::span<double> out) const {
         out[j] = fixed_to_double((std::uint64_t{w[0]} << 32) | w[1]);
         if (j + 1 < count) out[j + 1] = fixed_to_double((std::uint64_t{w[2]} << 32) | w[3]);
       }
+      return;
+    }
+    case SequenceKind::Sobol:
+    case SequenceKind::SobolOwen:
+    case SequenceKind::SobolShift: {
+      // Walk the index's bits once and XOR whole rows (contiguous, vectorisable), in chunks
+      // of stack-sized buffers.
+      constexpr std::uint32_t kChunk = 256;
+      std::array<std::uint64_t, kChunk> bits{};
+      const std::uint32_t native = std::min(count, native_dims_);
+      for (std::uint32_t first = 0; first < native; first += kChunk) {
+        const std::uint32_t n = std::min(kChunk, native - first);
+        std::fill_n(bits.begin(), n, 0);
+        for (std::uint64_t rest = i; rest != 0; rest &= rest - 1) {
+          const std::uint64_t* row = sobol_rows_.data() + std::size_t(std::countr_zero(rest)) * native_dims_ + first;
+          for (std::uint32_t k = 0; k < n; ++k) bits[k] ^= row[k];
+        }
+        for (std::uint32_t k = 0; k < n; ++k) {
+          std::uint64_t v = bits[k];
+          if (options_.kind == SequenceKind::SobolOwen) v = owen_scramble_base2(v, keys_[first + k]);
+          if (options_.kind == SequenceKind::SobolShift) v ^= keys_[first + k];
+          out[first + k] = fixed_to_double(v);
+        }
+      }
+      for (std::uint32_t j = native; j < count; ++j) out[j] = sample_padded(i, j);
       return;
     }
     default:

@@ -53,6 +53,10 @@ TEST(L2StarDiscrepancy, KnownValues) {
   // The reference values are given to 8 digits; 5e-9 is half a unit of the last one.
   EXPECT_NEAR(qmc::l2_star_discrepancy(points(qmc::SequenceKind::Sobol, 2, 8), 2), 0.10465381, 5e-9);
   EXPECT_NEAR(qmc::l2_star_discrepancy(points(qmc::SequenceKind::Sobol, 2, 16), 2), 0.04776623, 5e-9);
+  // scipy.stats.qmc.discrepancy(Halton(d=5, scramble=False).random(300), method="L2-star")
+  // (scipy 1.10, an independent implementation) gives 0.006369416490445...; 1e-15 allows
+  // for the order of summation.
+  EXPECT_NEAR(qmc::l2_star_discrepancy(points(qmc::SequenceKind::Halton, 5, 300), 5), 0.0063694164904453, 1e-15);
   // One point x in 1-D: T^2 = 1/3 - x + x^2 (Warnock's formula by hand); 1e-15 is a few ulp.
   for (double x : {0.0, 0.25, 0.5, 0.9})
     EXPECT_NEAR(qmc::l2_star_discrepancy(std::vector<double>{x}, 1), std::sqrt(1.0 / 3.0 - x + x * x), 1e-15);

@@ -108,3 +108,18 @@ TEST(ModularArithmetic, InverseAndPower) {
   }
   EXPECT_EQ(qmc::inverse_mod(0, qmc::kMersenne31), 0u);
 }
+
+TEST(InversiveCongruential, BatchedPointsMatchSingleSamplesAcrossChunksAndZeros) {
+  // point() steps projectively in chunks of 64 with one batch inversion each; 150
+  // dimensions cross two chunk boundaries. Seed 2147483645 puts the stream's x = 0
+  // (element p - 1) inside point 0 at dimension 1, where the map skips infinity.
+  const qmc::Sequence seq({.kind = qmc::SequenceKind::Icg, .dims = 150, .seed = qmc::kIcgPeriod - 2});
+  std::vector<double> p(150);
+  for (std::uint64_t i : {0ULL, 1ULL, 977ULL}) {
+    seq.point(i, p);
+    for (std::uint32_t j = 0; j < 150; ++j) ASSERT_EQ(p[j], seq.sample(i, j)) << i << " " << j;
+  }
+  seq.point(0, p);
+  EXPECT_EQ(p[1], 0.0);
+  EXPECT_EQ(p[2], 1.0 / static_cast<double>(qmc::kMersenne31));
+}

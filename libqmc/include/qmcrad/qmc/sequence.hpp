@@ -109,6 +109,7 @@ class Sequence {
   std::uint32_t native_dims_ = 0;
   std::vector<Radix> radix_;              // Halton kinds: one per dimension; Faure: one
   std::vector<std::uint64_t> sobol_;      // 64 columns per native dimension
+  std::vector<std::uint64_t> sobol_rows_; // the same, bit-major: [bit][dimension], for point()
   std::vector<std::uint32_t> faure_;      // (K+1)^2 Pascal-power entries per dimension
   std::vector<std::uint64_t> keys_;       // randomised kinds: one key per native dimension
   std::vector<std::uint32_t> zeros_;      // *-perm: the image of digit 0, P per dimension
