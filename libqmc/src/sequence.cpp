@@ -203,7 +203,6 @@ Sequence::Sequence(const SequenceOptions& options) : options_(options) {
 
 std::uint64_t Sequence::dim_key(std::uint32_t j) const { return keys_[j]; }
 
-
 std::uint32_t Sequence::base(std::uint32_t j) const {
   const SequenceKind k = options_.kind;
   if (j >= native_dims_) return 2;
@@ -254,37 +253,47 @@ unsigned Sequence::output_digits(std::uint64_t i, std::uint32_t j, std::span<std
       node = mix64(node ^ ((digit + 1) * 0x9e3779b97f4a7c15ULL));
     }
   }
-  n = total;
-  return n;
+  return total;
+}
+
+bool Sequence::binary_value(std::uint64_t i, std::uint32_t j, std::uint64_t& v) const {
+  if (j >= native_dims_) {
+    v = padded_bits(i, j);
+    return true;
+  }
+  switch (options_.kind) {
+    case SequenceKind::Sobol:
+      v = sobol_bits(i, j);
+      return true;
+    case SequenceKind::SobolOwen:
+      v = owen_scramble_base2(sobol_bits(i, j), dim_key(j));
+      return true;
+    case SequenceKind::SobolShift:
+      v = sobol_bits(i, j) ^ dim_key(j);
+      return true;
+    case SequenceKind::HaltonPerm:
+      if (j != 0) return false;
+      // Base 2: a permutation of {0, 1} per digit is a flip or not: an XOR mask.
+      v = reverse_bits(i) ^ dim_key(0);
+      return true;
+    case SequenceKind::HaltonOwen:
+      if (j != 0) return false;
+      v = owen_scramble_base2(reverse_bits(i), dim_key(0));
+      return true;
+    default:
+      return false;
+  }
 }
 
 double Sequence::sample_native(std::uint64_t i, std::uint32_t j) const {
+  if (std::uint64_t v; binary_value(i, j, v)) return fixed_to_double(v);
   switch (options_.kind) {
     case SequenceKind::Halton:
       return radical_inverse(radix_[j], i);
-    case SequenceKind::HaltonPerm:
-      // Base 2: a permutation of {0, 1} per digit is a flip or not: an XOR mask.
-      if (j == 0) return fixed_to_double(reverse_bits(i) ^ dim_key(0));
-      break;
-    case SequenceKind::HaltonOwen:
-      if (j == 0) return fixed_to_double(owen_scramble_base2(reverse_bits(i), dim_key(0)));
-      break;
     case SequenceKind::Hammersley:
-      if (i >= options_.points)
-        throw QmcError("hammersley: point " + std::to_string(i) + " is past the set of N = " +
-                       std::to_string(options_.points));
+      check_hammersley_index(i);
       if (j == 0) return std::min(static_cast<double>(i) / static_cast<double>(options_.points), kOneMinusEpsilon);
       return radical_inverse(radix_[j - 1], i);
-    case SequenceKind::Faure:
-    case SequenceKind::FaurePerm:
-    case SequenceKind::FaureOwen:
-      break;
-    case SequenceKind::Sobol:
-      return fixed_to_double(sobol_bits(i, j));
-    case SequenceKind::SobolOwen:
-      return fixed_to_double(owen_scramble_base2(sobol_bits(i, j), dim_key(j)));
-    case SequenceKind::SobolShift:
-      return fixed_to_double(sobol_bits(i, j) ^ dim_key(j));
     case SequenceKind::Lcg:
       return static_cast<double>(lcg_state(stream_position(i, j, kLcgPeriod) + 1)) / static_cast<double>(kMersenne31);
     case SequenceKind::Icg:
@@ -296,19 +305,21 @@ double Sequence::sample_native(std::uint64_t i, std::uint32_t j) const {
       const unsigned h = (j & 1) * 2;
       return fixed_to_double((std::uint64_t{w[h]} << 32) | w[h + 1]);
     }
+    default:  // the digit-scrambled Halton kinds and the Faure kinds
+      break;
   }
   std::array<std::uint32_t, kDigitCapacity> y{};
   const unsigned n = output_digits(i, j, y);
   return fold_digits(is_faure(options_.kind) ? radix_[0] : radix_[j], std::span(y.data(), n));
 }
 
-double Sequence::sample_padded(std::uint64_t i, std::uint32_t j) const {
+std::uint64_t Sequence::padded_bits(std::uint64_t i, std::uint32_t j) const {
   const std::uint32_t offset = j - native_dims_;
   const std::uint64_t pair = offset / 2;
   const std::uint32_t coordinate = offset & 1;
   const std::uint64_t shuffled = owen_scramble_base2(i, hash_words(options_.seed, pair, kSaltPadShuffle));
   const std::uint64_t bits = xor_columns(sobol_pair_columns()[coordinate].data(), shuffled);
-  return fixed_to_double(owen_scramble_base2(bits, hash_words(options_.seed, offset, kSaltPadScramble)));
+  return owen_scramble_base2(bits, hash_words(options_.seed, offset, kSaltPadScramble));
 }
 
 std::uint64_t Sequence::stream_position(std::uint64_t i, std::uint32_t j, std::uint64_t period) const {
@@ -321,11 +332,21 @@ std::uint64_t Sequence::stream_position(std::uint64_t i, std::uint32_t j, std::u
   return static_cast<std::uint64_t>((n + options_.seed % period) % period);
 }
 
-double Sequence::sample(std::uint64_t i, std::uint32_t j) const {
+void Sequence::check_dimension(std::uint32_t j) const {
   if (j >= options_.dims)
     throw QmcError(std::string(info().name) + ": dimension " + std::to_string(j) + " is past the " +
                    std::to_string(options_.dims) + " configured");
-  return j < native_dims_ ? sample_native(i, j) : sample_padded(i, j);
+}
+
+void Sequence::check_hammersley_index(std::uint64_t i) const {
+  if (i >= options_.points)
+    throw QmcError("hammersley: point " + std::to_string(i) + " is past the set of N = " +
+                   std::to_string(options_.points));
+}
+
+double Sequence::sample(std::uint64_t i, std::uint32_t j) const {
+  check_dimension(j);
+  return j < native_dims_ ? sample_native(i, j) : fixed_to_double(padded_bits(i, j));
 }
 
 float Sequence::sample_float(std::uint64_t i, std::uint32_t j) const { return double_to_float(sample(i, j)); }
@@ -413,38 +434,25 @@ void Sequence::point(std::uint64_t i, std::span<double> out) const {
           out[first + k] = fixed_to_double(v);
         }
       }
-      for (std::uint32_t j = native; j < count; ++j) out[j] = sample_padded(i, j);
+      for (std::uint32_t j = native; j < count; ++j) out[j] = fixed_to_double(padded_bits(i, j));
       return;
     }
     default:
-      for (std::uint32_t j = 0; j < count; ++j) out[j] = j < native_dims_ ? sample_native(i, j) : sample_padded(i, j);
+      for (std::uint32_t j = 0; j < count; ++j)
+        out[j] = j < native_dims_ ? sample_native(i, j) : fixed_to_double(padded_bits(i, j));
   }
 }
 
 void Sequence::digits(std::uint64_t i, std::uint32_t j, std::span<std::uint32_t> out) const {
   const SequenceKind kind = options_.kind;
-  if (j >= options_.dims) sample(i, j);  // throws the dimension error
-  std::uint64_t bits = 0;
-  bool binary = j >= native_dims_ || is_sobol(kind);
-  if (j < native_dims_ && (kind == SequenceKind::HaltonPerm || kind == SequenceKind::HaltonOwen) && j == 0) {
-    binary = true;
-    bits = kind == SequenceKind::HaltonPerm ? reverse_bits(i) ^ dim_key(0)
-                                            : owen_scramble_base2(reverse_bits(i), dim_key(0));
-  } else if (j >= native_dims_) {
-    const double v = sample_padded(i, j);
-    bits = static_cast<std::uint64_t>(v * 0x1p64);
-  } else if (is_sobol(kind)) {
-    bits = sobol_bits(i, j);
-    if (kind == SequenceKind::SobolOwen) bits = owen_scramble_base2(bits, dim_key(j));
-    if (kind == SequenceKind::SobolShift) bits ^= dim_key(j);
-  }
-  if (binary) {
+  check_dimension(j);
+  if (std::uint64_t bits; binary_value(i, j, bits)) {
     for (std::size_t k = 0; k < out.size(); ++k) out[k] = k < 64 ? static_cast<std::uint32_t>((bits >> (63 - k)) & 1) : 0;
     return;
   }
   if (!(is_halton(kind) || is_faure(kind) || (kind == SequenceKind::Hammersley && j > 0)))
     throw QmcError(std::string(info().name) + ": coordinate " + std::to_string(j) + " is not digit-based");
-  if (kind == SequenceKind::Hammersley && i >= options_.points) sample(i, j);  // throws
+  if (kind == SequenceKind::Hammersley) check_hammersley_index(i);
   std::array<std::uint32_t, kDigitCapacity> y{};
   const unsigned n = output_digits(i, j, y);
   for (std::size_t k = 0; k < out.size(); ++k) out[k] = k < n ? y[k] : 0;

@@ -99,11 +99,16 @@ class Sequence {
 
  private:
   double sample_native(std::uint64_t i, std::uint32_t j) const;
-  double sample_padded(std::uint64_t i, std::uint32_t j) const;
+  /// Coordinates computed in base 2 (Sobol kinds, scrambled Halton dimension 0, padding):
+  /// sets v to the 64-bit binary fraction and returns true; false for any other.
+  bool binary_value(std::uint64_t i, std::uint32_t j, std::uint64_t& v) const;
+  std::uint64_t padded_bits(std::uint64_t i, std::uint32_t j) const;
   std::uint64_t sobol_bits(std::uint64_t i, std::uint32_t j) const;
   unsigned output_digits(std::uint64_t i, std::uint32_t j, std::span<std::uint32_t> y) const;
   std::uint64_t stream_position(std::uint64_t i, std::uint32_t j, std::uint64_t period) const;
   std::uint64_t dim_key(std::uint32_t j) const;
+  void check_dimension(std::uint32_t j) const;
+  void check_hammersley_index(std::uint64_t i) const;
 
   SequenceOptions options_;
   std::uint32_t native_dims_ = 0;
