@@ -8,7 +8,8 @@ QMCRAD_BUILD_DIR=${QMCRAD_BUILD_DIR:-$QMCRAD_ROOT/build}
 # Every package the build uses (docs/DEPENDENCIES in shared/ lists the rest of the plan).
 QMCRAD_PACKAGES=(
   build-essential cmake ninja-build pkg-config
-  libboost-dev libcli11-dev
+  libboost-dev libcli11-dev libtomlplusplus-dev
+  libopenmesh-dev
   libgtest-dev libbenchmark-dev
 )
 

@@ -1,0 +1,56 @@
+#pragma once
+// Reading scenes: Wavefront OBJ + MTL (our own reader, which keeps Ke and illum), PLY, OFF
+// and STL (through OpenMesh, with their headers checked first), and the TOML scene file.
+// A bare mesh file is a scene too, with a camera framed automatically.
+//
+// Unusable input throws SceneError naming file and line; usable input with problems
+// returns warnings. Nothing is dropped silently: a skipped face is a warning.
+
+#include <string>
+
+#include "qmcrad/scene/scene.hpp"
+
+namespace qmcrad::scene {
+
+/// One mesh file as read: polygons already triangulated (ear clipping, so concave
+/// polygons too), each triangle with an index into materials. Material 0 has an empty name:
+/// "no material named". A material the file names but does not define (material_defined 0)
+/// is resolved by the scene: a scene-file definition, else the mesh's default.
+struct MeshData {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint32_t> triangle_material;
+  std::vector<Material> materials;
+  std::vector<std::uint8_t> material_defined;
+  std::size_t polygons = 0;               ///< faces read (before triangulation)
+  std::size_t polygons_triangulated = 0;  ///< faces with more than 3 vertices
+  Diagnostics warnings;
+};
+
+/// OBJ + MTL. Materials: Kd -> reflectance (default 0.5 grey; channels >= 1 are clamped
+/// to 0.999 with a warning), Ke -> emission, and a mirror when illum is 3 or 5 or when
+/// Ns >= 1000 with a non-zero Ks; a mirror's reflectance is Ks (or 1 when Ks is absent or
+/// zero). An emitting mirror is taken as a diffuse emitter, with a warning.
+MeshData read_obj(const std::string& path);
+
+/// PLY (ascii and binary), OFF and STL through OpenMesh. With colors, face colours (or
+/// else the mean of the vertex colours) become diffuse reflectances, one material per
+/// distinct colour; without, every face has the default material.
+MeshData read_openmesh(const std::string& path, bool colors);
+
+/// By extension (.obj, .ply, .off, .stl, case-insensitive).
+MeshData read_mesh(const std::string& path, bool colors = false);
+
+struct LoadedScene {
+  Scene scene;
+  Diagnostics warnings;
+};
+
+/// A scene file (.toml) or a bare mesh file. The result is finalized. See README.md for
+/// the scene file's keys.
+LoadedScene load_scene(const std::string& path);
+
+/// The built-in material for faces that name none: diffuse grey 0.5.
+Material default_material();
+
+}  // namespace qmcrad::scene

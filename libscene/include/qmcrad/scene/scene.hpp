@@ -1,0 +1,100 @@
+#pragma once
+// The scene model: only what the radiosity setting needs. Triangles in metres, a material
+// per triangle (diffuse reflectance, emitted radiance, or a perfect mirror), lights with
+// their power, cameras, and a fingerprint that ties a solution to its scene.
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "qmcrad/scene/error.hpp"
+#include "qmcrad/scene/geometry.hpp"
+
+namespace qmcrad::scene {
+
+struct Color {
+  double r = 0, g = 0, b = 0;
+  double max() const { return r > g ? (r > b ? r : b) : (g > b ? g : b); }
+  double sum() const { return r + g + b; }
+  friend bool operator==(const Color&, const Color&) = default;
+};
+
+struct Material {
+  std::string name;
+  /// Diffuse: the reflectance rho per channel, each in [0, 1). Mirror: its specular
+  /// reflectance per channel, in [0, 1] (a perfect mirror is 1).
+  Color reflectance{0.5, 0.5, 0.5};
+  /// Emitted radiance L0 (W / (sr m^2), or any consistent unit), >= 0, diffuse emitters only.
+  Color emission{};
+  bool mirror = false;
+  bool emits() const { return emission.r > 0 || emission.g > 0 || emission.b > 0; }
+  friend bool operator==(const Material&, const Material&) = default;
+};
+
+/// A pinhole camera. Image right = normalize(cross(forward, up)); row 0 is the top row.
+struct Camera {
+  std::string name = "default";
+  Vec3 eye{0, 0, 0};
+  Vec3 look_at{0, 0, 1};
+  Vec3 up{0, 1, 0};
+  double fov_y = 45;  ///< vertical field of view, degrees, in (0, 180)
+  std::uint32_t width = 256, height = 256;
+};
+
+/// Throws SceneError (Invalid, naming where) for a camera that cannot form an image: a
+/// field of view outside (0, 180), eye = look_at, up parallel to the view direction, a zero
+/// or too large image, non-finite values.
+void validate_camera(const Camera& camera, const Location& where);
+
+struct Bounds {
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+  Vec3 centre() const { return 0.5 * (lo + hi); }
+  double diagonal() const { return length(hi - lo); }
+};
+
+class Scene {
+ public:
+  // Geometry, as imported (after scale). Triangle k has vertices vertices[triangles[k][0..2]].
+  std::vector<Vec3> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint32_t> triangle_material;  ///< index into materials
+  std::vector<std::uint8_t> two_sided;            ///< 1: reflects and emits on both sides
+  std::vector<Material> materials;
+  std::vector<Camera> cameras;
+  /// [solver] and [render] tables of a scene file, as key -> value text, for the tools.
+  std::map<std::string, std::string> solver_defaults, render_defaults;
+  std::string source;  ///< the file it was read from
+
+  // Derived by finalize().
+  std::vector<double> area;         ///< per triangle, m^2
+  std::vector<Vec3> normal;         ///< per triangle, unit, counter-clockwise side
+  std::vector<std::uint32_t> lights;  ///< triangles whose material emits
+  std::vector<Color> light_power;     ///< per light: pi * L0 * area (one side)
+  Color total_power;                  ///< sum of light_power
+  Bounds bounds;
+  double total_area = 0;
+
+  /// Computes the derived data and checks the invariants (indices in range, finite
+  /// vertices, material values in range). Throws SceneError (Invalid). Call after changing
+  /// the geometry or the materials.
+  void finalize();
+
+  std::size_t triangle_count() const { return triangles.size(); }
+  Vec3 vertex(std::size_t t, int k) const { return vertices[triangles[t][static_cast<std::size_t>(k)]]; }
+  const Material& material_of(std::size_t t) const { return materials[triangle_material[t]]; }
+
+  /// A stable 64-bit hash of what a solution depends on: vertex coordinates, triangles,
+  /// sidedness and each triangle's material values (not names, not cameras). The same
+  /// scene gives the same fingerprint on every run and machine.
+  std::uint64_t fingerprint() const;
+};
+
+/// A camera that frames the scene when its file names none: if the surfaces face inward
+/// (a room: the area-weighted normals point to the centre), the eye sits inside near the
+/// -z wall looking at the centre; otherwise outside on the -z side, far enough for the
+/// bounding sphere to fit the vertical field of view.
+Camera frame_camera(const Scene& scene);
+
+}  // namespace qmcrad::scene

@@ -1,0 +1,171 @@
+#include "qmcrad/scene/scene.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+namespace qmcrad::scene {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool finite(const Color& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
+
+std::string str(const Color& c) {
+  return "[" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + "]";
+}
+
+SceneError invalid(const std::string& file, const std::string& what) {
+  return {SceneError::Kind::Invalid, {file, 0}, what};
+}
+
+void check_material(const Material& m, const std::string& file) {
+  const std::string who = "material '" + m.name + "'";
+  if (!finite(m.reflectance) || !finite(m.emission)) throw invalid(file, who + " has a non-finite value");
+  const double lo = std::min({m.reflectance.r, m.reflectance.g, m.reflectance.b});
+  if (lo < 0) throw invalid(file, who + ": reflectance " + str(m.reflectance) + " is negative");
+  if (m.mirror) {
+    if (m.reflectance.max() > 1) throw invalid(file, who + ": mirror reflectance " + str(m.reflectance) + " exceeds 1");
+    if (m.emits()) throw invalid(file, who + ": a mirror cannot emit (emission " + str(m.emission) + ")");
+  } else if (m.reflectance.max() >= 1) {
+    throw invalid(file, who + ": diffuse reflectance " + str(m.reflectance) +
+                            " must be below 1 in every channel (the radiance series diverges at 1)");
+  }
+  if (std::min({m.emission.r, m.emission.g, m.emission.b}) < 0)
+    throw invalid(file, who + ": emission " + str(m.emission) + " is negative");
+}
+
+// A streaming 64-bit hash of words: stable across runs and machines (no std::hash).
+class Hasher {
+ public:
+  void add(std::uint64_t w) { h_ = mix(h_ ^ (w + 0x9e3779b97f4a7c15ULL + (h_ << 6) + (h_ >> 2))); }
+  void add(double d) { add(std::bit_cast<std::uint64_t>(d == 0.0 ? 0.0 : d)); }  // -0 == +0
+  void add(const Color& c) {
+    add(c.r);
+    add(c.g);
+    add(c.b);
+  }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  static std::uint64_t mix(std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  std::uint64_t h_ = 0x71c0de5ca1ab1e5ULL;
+};
+
+}  // namespace
+
+void validate_camera(const Camera& c, const Location& where) {
+  auto fail = [&](const std::string& what) {
+    return SceneError(SceneError::Kind::Invalid, where, "camera '" + c.name + "': " + what);
+  };
+  if (!is_finite(c.eye) || !is_finite(c.look_at) || !is_finite(c.up)) throw fail("non-finite eye, look_at or up");
+  if (!(c.fov_y > 0 && c.fov_y < 180)) throw fail("fov_y " + std::to_string(c.fov_y) + " is outside (0, 180) degrees");
+  const Vec3 forward = c.look_at - c.eye;
+  if (length(forward) == 0) throw fail("eye and look_at are the same point");
+  if (length(c.up) == 0) throw fail("up is the zero vector");
+  // Parallel when the sine of the angle between them is below 1e-9: no image plane.
+  if (length(cross(forward, c.up)) <= 1e-9 * length(forward) * length(c.up))
+    throw fail("up is parallel to the view direction");
+  if (c.width == 0 || c.height == 0) throw fail("image size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " has no pixels");
+  if (std::uint64_t{c.width} * c.height > (std::uint64_t{1} << 28))
+    throw fail("image size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " exceeds 2^28 pixels");
+}
+
+void Scene::finalize() {
+  const std::size_t n = triangles.size();
+  if (triangle_material.size() != n) throw invalid(source, "internal: one material index per triangle is needed");
+  if (two_sided.empty()) two_sided.assign(n, 0);
+  if (two_sided.size() != n) throw invalid(source, "internal: one sidedness flag per triangle is needed");
+  if (n == 0) throw invalid(source, "the scene has no triangles");
+  for (const Material& m : materials) check_material(m, source);
+  for (std::size_t v = 0; v < vertices.size(); ++v)
+    if (!is_finite(vertices[v])) throw invalid(source, "vertex " + std::to_string(v + 1) + " is not finite");
+
+  bounds.lo = bounds.hi = vertices[triangles[0][0]];
+  for (std::size_t t = 0; t < n; ++t) {
+    for (std::uint32_t v : triangles[t]) {
+      if (v >= vertices.size())
+        throw invalid(source, "triangle " + std::to_string(t) + " uses vertex " + std::to_string(v) + " of " +
+                                  std::to_string(vertices.size()));
+      const Vec3 p = vertices[v];
+      bounds.lo = {std::min(bounds.lo.x, p.x), std::min(bounds.lo.y, p.y), std::min(bounds.lo.z, p.z)};
+      bounds.hi = {std::max(bounds.hi.x, p.x), std::max(bounds.hi.y, p.y), std::max(bounds.hi.z, p.z)};
+    }
+    if (triangle_material[t] >= materials.size())
+      throw invalid(source, "triangle " + std::to_string(t) + " uses material " + std::to_string(triangle_material[t]) +
+                                " of " + std::to_string(materials.size()));
+  }
+
+  // Frames from coordinates relative to the centre: a scene far from the origin keeps the
+  // precision of one at the origin.
+  const Vec3 c = bounds.centre();
+  area.assign(n, 0);
+  normal.assign(n, {});
+  lights.clear();
+  light_power.clear();
+  total_power = {};
+  total_area = 0;
+  for (std::size_t t = 0; t < n; ++t) {
+    const TriangleFrame f = triangle_frame(vertex(t, 0) - c, vertex(t, 1) - c, vertex(t, 2) - c);
+    area[t] = f.area;
+    normal[t] = f.normal;
+    total_area += f.area;
+    const Material& m = material_of(t);
+    if (m.emits() && f.area > 0) {
+      const double k = kPi * f.area;
+      const Color p{k * m.emission.r, k * m.emission.g, k * m.emission.b};
+      lights.push_back(static_cast<std::uint32_t>(t));
+      light_power.push_back(p);
+      total_power = {total_power.r + p.r, total_power.g + p.g, total_power.b + p.b};
+    }
+  }
+}
+
+std::uint64_t Scene::fingerprint() const {
+  Hasher h;
+  h.add(std::uint64_t{vertices.size()});
+  for (const Vec3& v : vertices) {
+    h.add(v.x);
+    h.add(v.y);
+    h.add(v.z);
+  }
+  h.add(std::uint64_t{triangles.size()});
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    for (std::uint32_t v : triangles[t]) h.add(std::uint64_t{v});
+    const Material& m = material_of(t);
+    h.add(m.reflectance);
+    h.add(m.emission);
+    h.add(std::uint64_t{m.mirror} | (std::uint64_t{two_sided.empty() ? 0u : two_sided[t]} << 1));
+  }
+  return h.value();
+}
+
+Camera frame_camera(const Scene& s) {
+  const Vec3 c = s.bounds.centre();
+  const Vec3 extent = s.bounds.hi - s.bounds.lo;
+  double inward = 0;
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    const Vec3 centroid = (1.0 / 3.0) * (s.vertex(t, 0) + s.vertex(t, 1) + s.vertex(t, 2));
+    inward += s.area[t] * dot(s.normal[t], c - centroid);
+  }
+  Camera cam;
+  cam.name = "auto";
+  cam.look_at = c;
+  if (inward > 0 && extent.z > 0) {
+    cam.fov_y = 60;
+    cam.eye = c - Vec3{0, 0, 0.45 * extent.z};
+  } else {
+    cam.fov_y = 40;
+    const double radius = std::max(0.5 * s.bounds.diagonal(), 1e-9);
+    cam.eye = c - Vec3{0, 0, radius / std::sin(cam.fov_y * kPi / 360.0)};
+  }
+  return cam;
+}
+
+}  // namespace qmcrad::scene

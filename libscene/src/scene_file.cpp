@@ -1,0 +1,303 @@
+// The TOML scene file and the assembly of meshes into one Scene. The keys are a contract
+// (README.md, "Scene files"); unknown keys are reported as warnings, which catches typos.
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "qmcrad/scene/import.hpp"
+#include "text.hpp"
+
+namespace qmcrad::scene {
+
+using detail::invalid;
+using detail::unreadable;
+
+namespace {
+
+struct MeshSpec {
+  std::string file;
+  std::string material;  // default for faces naming none ("" = built-in default)
+  double scale = 1.0;
+  bool two_sided = false;
+  bool colors = false;
+  Location where;
+};
+
+struct Override {
+  Material material;
+  Location where;
+  bool used = false;
+};
+
+Location at(const std::string& path, const toml::node& node) {
+  return {path, static_cast<std::size_t>(node.source().begin.line)};
+}
+
+void warn_unknown(const toml::table& t, std::initializer_list<std::string_view> known, const std::string& path,
+                  const std::string& context, Diagnostics& warnings) {
+  for (auto&& [key, value] : t) {
+    if (std::find(known.begin(), known.end(), key.str()) == known.end())
+      warnings.push_back({at(path, value), "unknown key '" + std::string(key.str()) + "' in " + context + " (ignored)"});
+  }
+}
+
+double number(const toml::node& n, const std::string& path, const std::string& what) {
+  if (auto v = n.value<double>(); v && n.is_number()) {
+    if (!std::isfinite(*v)) throw invalid(at(path, n), what + " is not finite");
+    return *v;
+  }
+  throw invalid(at(path, n), what + " must be a number");
+}
+
+Vec3 vec3(const toml::node& n, const std::string& path, const std::string& what) {
+  const toml::array* a = n.as_array();
+  if (!a || a->size() != 3) throw invalid(at(path, n), what + " must be an array of 3 numbers");
+  return {number(*a->get(0), path, what), number(*a->get(1), path, what), number(*a->get(2), path, what)};
+}
+
+Color color(const toml::node& n, const std::string& path, const std::string& what) {
+  if (n.is_number()) {
+    const double v = number(n, path, what);
+    return {v, v, v};
+  }
+  const Vec3 v = vec3(n, path, what);
+  return {v.x, v.y, v.z};
+}
+
+std::string text(const toml::node& n, const std::string& path, const std::string& what) {
+  if (auto v = n.value<std::string>(); v && n.is_string()) return *v;
+  throw invalid(at(path, n), what + " must be a string");
+}
+
+bool boolean(const toml::node& n, const std::string& path, const std::string& what) {
+  if (auto v = n.value<bool>(); v && n.is_boolean()) return *v;
+  throw invalid(at(path, n), what + " must be true or false");
+}
+
+std::uint32_t pixels(const toml::node& n, const std::string& path, const std::string& what) {
+  const auto v = n.value<std::int64_t>();
+  if (!n.is_integer() || !v || *v < 1 || *v > 65536) throw invalid(at(path, n), what + " must be an integer in 1..65536");
+  return static_cast<std::uint32_t>(*v);
+}
+
+const toml::table& table(const toml::node& n, const std::string& path, const std::string& what) {
+  if (const toml::table* t = n.as_table()) return *t;
+  throw invalid(at(path, n), what + " must be a table");
+}
+
+std::map<std::string, std::string> raw_table(const toml::node& n, const std::string& path, const std::string& what) {
+  std::map<std::string, std::string> out;
+  for (auto&& [key, value] : table(n, path, what)) {
+    if (auto s = value.value<std::string>(); s && value.is_string()) {
+      out[std::string(key.str())] = *s;
+    } else {
+      std::ostringstream os;
+      value.visit([&os](auto&& v) { os << v; });
+      out[std::string(key.str())] = os.str();
+    }
+  }
+  return out;
+}
+
+// Merges the meshes into one scene, resolving each face's material: a scene-file
+// definition of its name, else the mesh file's, else the mesh's default.
+Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, MeshData>>& meshes,
+               std::map<std::string, Override>& overrides) {
+  Scene scene;
+  scene.source = source;
+  std::map<std::pair<std::string, std::string>, std::uint32_t> index;  // (name, values) -> material
+  auto add = [&](const Material& m) {
+    std::ostringstream key;
+    key.precision(17);
+    key << m.reflectance.r << ' ' << m.reflectance.g << ' ' << m.reflectance.b << ' ' << m.emission.r << ' '
+        << m.emission.g << ' ' << m.emission.b << ' ' << m.mirror;
+    auto [it, inserted] = index.try_emplace({m.name, key.str()}, static_cast<std::uint32_t>(scene.materials.size()));
+    if (inserted) scene.materials.push_back(m);
+    return it->second;
+  };
+  for (const auto& [spec, mesh] : meshes) {
+    Material fallback = default_material();
+    if (!spec.material.empty()) {
+      auto o = overrides.find(spec.material);
+      if (o != overrides.end()) {
+        fallback = o->second.material;
+        o->second.used = true;
+      } else {
+        bool found = false;
+        for (std::size_t k = 0; k < mesh.materials.size(); ++k)
+          if (mesh.material_defined[k] && mesh.materials[k].name == spec.material) {
+            fallback = mesh.materials[k];
+            found = true;
+          }
+        if (!found)
+          throw invalid(spec.where, "material '" + spec.material + "' is defined neither in the scene file nor in '" +
+                                        spec.file + "'");
+      }
+    }
+    // Only the materials some triangle uses enter the scene.
+    std::vector<std::uint8_t> used(mesh.materials.size(), 0);
+    for (std::uint32_t m : mesh.triangle_material) used[m] = 1;
+    std::vector<std::uint32_t> resolved(mesh.materials.size(), 0);
+    for (std::size_t k = 0; k < mesh.materials.size(); ++k) {
+      if (!used[k]) continue;
+      const Material& m = mesh.materials[k];
+      auto o = m.name.empty() ? overrides.end() : overrides.find(m.name);
+      if (o != overrides.end()) {
+        resolved[k] = add(o->second.material);
+        o->second.used = true;
+      } else if (mesh.material_defined[k]) {
+        resolved[k] = add(m);
+      } else {
+        resolved[k] = add(fallback);
+      }
+    }
+    const auto base = static_cast<std::uint32_t>(scene.vertices.size());
+    for (const Vec3& v : mesh.vertices) scene.vertices.push_back(spec.scale * v);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const auto& tri = mesh.triangles[t];
+      scene.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+      scene.triangle_material.push_back(resolved[mesh.triangle_material[t]]);
+      scene.two_sided.push_back(spec.two_sided ? 1 : 0);
+    }
+  }
+  scene.finalize();
+  return scene;
+}
+
+MeshData read_for_scene(const MeshSpec& spec) {
+  try {
+    return read_mesh(spec.file, spec.colors);
+  } catch (const SceneError& e) {
+    // A mesh file that cannot be opened is named with the scene-file line that lists it.
+    if (e.kind() == SceneError::Kind::Unreadable && e.where().line == 0 && e.where().file == spec.file &&
+        std::string(e.what()).find("cannot open") != std::string::npos)
+      throw unreadable(spec.where, "mesh file '" + spec.file + "': " + std::string(e.what()).substr(spec.file.size() + 2));
+    throw;
+  }
+}
+
+LoadedScene load_scene_file(const std::string& path) {
+  const std::string content = detail::read_file(path);
+  const std::string_view body = detail::require_text(content, path, "TOML");
+  toml::table root;
+  try {
+    root = toml::parse(body, std::string_view{path});
+  } catch (const toml::parse_error& e) {
+    throw invalid({path, static_cast<std::size_t>(e.source().begin.line)}, std::string(e.description()));
+  }
+  LoadedScene out;
+  Diagnostics& warnings = out.warnings;
+  warn_unknown(root, {"meshes", "materials", "cameras", "solver", "render"}, path, "the scene file", warnings);
+  const std::string dir = detail::directory_of(path);
+
+  std::map<std::string, Override> overrides;
+  if (const toml::node* mats = root.get("materials")) {
+    for (auto&& [key, node] : table(*mats, path, "[materials]")) {
+      const std::string name(key.str());
+      const toml::table& t = table(node, path, "material '" + name + "'");
+      warn_unknown(t, {"reflectance", "emission", "mirror"}, path, "material '" + name + "'", warnings);
+      Override o;
+      o.where = at(path, node);
+      o.material.name = name;
+      if (const toml::node* n = t.get("mirror")) o.material.mirror = boolean(*n, path, "mirror");
+      if (o.material.mirror) o.material.reflectance = {1, 1, 1};
+      if (const toml::node* n = t.get("reflectance")) o.material.reflectance = color(*n, path, "reflectance");
+      if (const toml::node* n = t.get("emission")) o.material.emission = color(*n, path, "emission");
+      // Check values here, where the line is known.
+      Scene probe;
+      probe.source = o.where.str();
+      try {
+        probe.materials = {o.material};
+        probe.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+        probe.triangles = {{0, 1, 2}};
+        probe.triangle_material = {0};
+        probe.finalize();
+      } catch (const SceneError& e) {
+        throw invalid(o.where, std::string(e.what()).substr(probe.source.size() + 2));
+      }
+      overrides[name] = o;
+    }
+  }
+
+  std::vector<std::pair<MeshSpec, MeshData>> meshes;
+  const toml::node* mesh_list = root.get("meshes");
+  if (!mesh_list) throw invalid({path, 0}, "no [[meshes]]: a scene needs at least one mesh file");
+  const toml::array* arr = mesh_list->as_array();
+  if (!arr || arr->empty()) throw invalid(at(path, *mesh_list), "meshes must be an array of tables ([[meshes]])");
+  for (const toml::node& node : *arr) {
+    const toml::table& t = table(node, path, "[[meshes]]");
+    warn_unknown(t, {"file", "material", "scale", "two_sided", "colors"}, path, "[[meshes]]", warnings);
+    MeshSpec spec;
+    spec.where = at(path, node);
+    const toml::node* file = t.get("file");
+    if (!file) throw invalid(spec.where, "[[meshes]] needs a file");
+    spec.file = detail::join_path(dir, text(*file, path, "file"));
+    if (const toml::node* n = t.get("material")) spec.material = text(*n, path, "material");
+    if (const toml::node* n = t.get("scale")) {
+      spec.scale = number(*n, path, "scale");
+      if (!(spec.scale > 0)) throw invalid(at(path, *n), "scale " + std::to_string(spec.scale) + " must be positive");
+    }
+    if (const toml::node* n = t.get("two_sided")) spec.two_sided = boolean(*n, path, "two_sided");
+    if (const toml::node* n = t.get("colors")) spec.colors = boolean(*n, path, "colors");
+    MeshData data = read_for_scene(spec);
+    for (auto& w : data.warnings) warnings.push_back(std::move(w));
+    data.warnings.clear();
+    meshes.emplace_back(std::move(spec), std::move(data));
+  }
+  out.scene = assemble(path, meshes, overrides);
+  for (const auto& [name, o] : overrides)
+    if (!o.used) warnings.push_back({o.where, "material '" + name + "' is defined but no face uses it"});
+
+  if (const toml::node* cams = root.get("cameras")) {
+    const toml::array* list = cams->as_array();
+    if (!list) throw invalid(at(path, *cams), "cameras must be an array of tables ([[cameras]])");
+    std::set<std::string> names;
+    for (const toml::node& node : *list) {
+      const toml::table& t = table(node, path, "[[cameras]]");
+      warn_unknown(t, {"name", "eye", "look_at", "up", "fov_y", "width", "height"}, path, "[[cameras]]", warnings);
+      Camera c;
+      const Location where = at(path, node);
+      c.name = "camera" + std::to_string(out.scene.cameras.size());
+      if (const toml::node* n = t.get("name")) c.name = text(*n, path, "name");
+      const toml::node* eye = t.get("eye");
+      const toml::node* look = t.get("look_at");
+      if (!eye || !look) throw invalid(where, "camera '" + c.name + "' needs eye and look_at");
+      c.eye = vec3(*eye, path, "eye");
+      c.look_at = vec3(*look, path, "look_at");
+      if (const toml::node* n = t.get("up")) c.up = vec3(*n, path, "up");
+      if (const toml::node* n = t.get("fov_y")) c.fov_y = number(*n, path, "fov_y");
+      if (const toml::node* n = t.get("width")) c.width = pixels(*n, path, "width");
+      if (const toml::node* n = t.get("height")) c.height = pixels(*n, path, "height");
+      validate_camera(c, where);
+      if (!names.insert(c.name).second) throw invalid(where, "a second camera named '" + c.name + "'");
+      out.scene.cameras.push_back(c);
+    }
+  }
+  if (out.scene.cameras.empty()) out.scene.cameras.push_back(frame_camera(out.scene));
+  if (const toml::node* n = root.get("solver")) out.scene.solver_defaults = raw_table(*n, path, "[solver]");
+  if (const toml::node* n = root.get("render")) out.scene.render_defaults = raw_table(*n, path, "[render]");
+  return out;
+}
+
+}  // namespace
+
+LoadedScene load_scene(const std::string& path) {
+  if (detail::extension(path) == ".toml") return load_scene_file(path);
+  MeshSpec spec;
+  spec.file = path;
+  spec.where = {path, 0};
+  std::map<std::string, Override> none;
+  LoadedScene out;
+  std::vector<std::pair<MeshSpec, MeshData>> meshes;
+  meshes.emplace_back(spec, read_mesh(path));
+  out.warnings = std::move(meshes.back().second.warnings);
+  out.scene = assemble(path, meshes, none);
+  out.scene.cameras.push_back(frame_camera(out.scene));
+  return out;
+}
+
+}  // namespace qmcrad::scene

@@ -1,0 +1,238 @@
+// Every import path and every broken fixture (tests/scene/fixtures/). An unusable file
+// must throw SceneError naming file, line and value; a usable one with problems warns.
+
+#include "qmcrad/scene/import.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sc = qmcrad::scene;
+using Kind = sc::SceneError::Kind;
+
+namespace {
+
+std::string fixture(const std::string& name) { return std::string(QMCRAD_FIXTURES) + name; }
+
+// Loads and expects an error of the kind whose message contains each part.
+void expect_error(const std::string& name, Kind kind, std::initializer_list<std::string> parts) {
+  try {
+    sc::load_scene(fixture(name));
+    ADD_FAILURE() << name << ": no error";
+  } catch (const sc::SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.kind(), kind) << name << ": " << what;
+    for (const auto& p : parts) EXPECT_NE(what.find(p), std::string::npos) << name << ": '" << p << "' not in: " << what;
+  }
+}
+
+bool has_warning(const sc::Diagnostics& w, const std::string& part) {
+  for (const auto& d : w)
+    if (d.str().find(part) != std::string::npos) return true;
+  return false;
+}
+
+std::string all(const sc::Diagnostics& w) {
+  std::string s;
+  for (const auto& d : w) s += d.str() + "\n";
+  return s;
+}
+
+}  // namespace
+
+TEST(ImportObj, CubeWithMaterialsQuadsAndNegativeIndices) {
+  const auto loaded = sc::load_scene(fixture("cube.obj"));
+  const sc::Scene& s = loaded.scene;
+  EXPECT_TRUE(loaded.warnings.empty()) << all(loaded.warnings);
+  EXPECT_EQ(s.vertices.size(), 8u);
+  EXPECT_EQ(s.triangle_count(), 12u);
+  EXPECT_NEAR(s.total_area, 6.0, 1e-12);
+  ASSERT_EQ(s.materials.size(), 2u);
+  // The last face uses negative indices -7 -3 -2 -6 = 2 6 7 3 (1-based): the x = 1 wall.
+  const std::size_t last = 11;
+  EXPECT_EQ(s.material_of(last).name, "red");
+  EXPECT_DOUBLE_EQ(s.vertex(last, 0).x, 1.0);
+  EXPECT_EQ(s.material_of(0).reflectance, (sc::Color{0.7, 0.7, 0.7}));
+  // Inward: the floor (z = 0 face "1 2 3 4") has normal +z.
+  EXPECT_DOUBLE_EQ(s.normal[0].z, 1.0);
+  ASSERT_EQ(s.cameras.size(), 1u);  // framed automatically, inside (the normals face inward)
+  EXPECT_GT(s.cameras[0].eye.z, 0.0);
+  EXPECT_LT(s.cameras[0].eye.z, 1.0);
+  EXPECT_TRUE(s.lights.empty());
+}
+
+TEST(ImportObj, MtlRulesForLightsAndMirrors) {
+  const auto loaded = sc::load_scene(fixture("materials.obj"));
+  const sc::Scene& s = loaded.scene;
+  ASSERT_EQ(s.triangle_count(), 6u);
+  EXPECT_EQ(s.material_of(0).emission, (sc::Color{10, 9, 8}));
+  EXPECT_TRUE(s.material_of(1).mirror);  // illum 3
+  EXPECT_EQ(s.material_of(1).reflectance, (sc::Color{1, 1, 1}));  // no Ks: a perfect mirror
+  EXPECT_TRUE(s.material_of(2).mirror);  // Ns >= 1000 with Ks
+  EXPECT_EQ(s.material_of(2).reflectance, (sc::Color{0.9, 0.8, 0.7}));
+  EXPECT_EQ(s.material_of(3).reflectance, (sc::Color{0.999, 0.999, 0.999}));  // Kd 1 clamped
+  EXPECT_TRUE(has_warning(loaded.warnings, "materials.mtl:10: material 'bright': Kd")) << all(loaded.warnings);
+  EXPECT_FALSE(s.material_of(4).mirror);  // an emitting mirror is an emitter
+  EXPECT_TRUE(has_warning(loaded.warnings, "both a mirror and an emitter")) << all(loaded.warnings);
+  // Lights: the lamp and both glowing faces, with power pi * L0 * area.
+  ASSERT_EQ(s.lights.size(), 3u);
+  EXPECT_NEAR(s.light_power[0].r, M_PI * 10 * 0.5, 1e-12);
+  EXPECT_NEAR(s.total_power.g, M_PI * (9 * 0.5 + 2 * s.area[4]), 1e-12);
+}
+
+TEST(ImportObj, ConcavePolygonIsEarClipped) {
+  const auto loaded = sc::load_scene(fixture("concave.obj"));
+  const sc::Scene& s = loaded.scene;
+  ASSERT_EQ(s.triangle_count(), 4u);
+  EXPECT_NEAR(s.total_area, 3.0, 1e-12);  // a fan from vertex 1 would cover 3.5 or overlap
+  for (std::size_t t = 0; t < 4; ++t) {
+    EXPECT_GT(s.area[t], 0.0);
+    EXPECT_DOUBLE_EQ(s.normal[t].z, 1.0);  // winding kept
+  }
+  EXPECT_TRUE(loaded.warnings.empty()) << all(loaded.warnings);
+}
+
+TEST(ImportObj, TextVariantsReadTheSame) {
+  for (const char* name : {"forward_ref.obj", "continuation.obj", "crlf.obj", "utf8_bom.obj"}) {
+    const auto loaded = sc::load_scene(fixture(name));
+    EXPECT_EQ(loaded.scene.triangle_count(), 1u) << name;
+    EXPECT_NEAR(loaded.scene.total_area, 0.5, 1e-15) << name;
+  }
+}
+
+TEST(ImportObj, BrokenFilesNameFileLineAndValue) {
+  expect_error("bad_index.obj", Kind::Invalid, {"bad_index.obj:4:", "vertex index 4 out of range (3 vertices)"});
+  expect_error("zero_index.obj", Kind::Invalid, {"zero_index.obj:4:", "vertex index 0"});
+  expect_error("negative_index.obj", Kind::Invalid, {"negative_index.obj:3:", "-3", "before the first vertex"});
+  expect_error("huge_index.obj", Kind::Invalid, {"huge_index.obj:4:", "99999999999999999999", "out of range"});
+  expect_error("nan.obj", Kind::Invalid, {"nan.obj:2:", "'nan'", "not finite"});
+  expect_error("inf.obj", Kind::Invalid, {"inf.obj:3:", "1e999"});
+  expect_error("bad_number.obj", Kind::Invalid, {"bad_number.obj:2:", "'abc' is not a number"});
+  expect_error("truncated.obj", Kind::Invalid, {"truncated.obj:3:", "vertex needs 3 coordinates, got 2"});
+  expect_error("empty.obj", Kind::Invalid, {"empty.obj", "no vertices and no faces"});
+  expect_error("no_faces.obj", Kind::Invalid, {"no_faces.obj", "no faces (3 vertices)"});
+  expect_error("utf16.obj", Kind::Unreadable, {"utf16.obj", "UTF-16"});
+  expect_error("garbage.obj", Kind::Unreadable, {"garbage.obj", "NUL byte"});
+  expect_error("negative_kd.obj", Kind::Invalid, {"neg.mtl:1:", "Kd is negative"});
+  expect_error("nowhere.obj", Kind::Unreadable, {"nowhere.obj", "cannot open"});
+  expect_error("cube.xyz", Kind::Unreadable, {"unknown mesh file type '.xyz'"});
+}
+
+TEST(ImportObj, UsableProblemsAreWarnings) {
+  const auto short_face = sc::load_scene(fixture("short_face.obj"));
+  EXPECT_EQ(short_face.scene.triangle_count(), 1u);
+  EXPECT_TRUE(has_warning(short_face.warnings, "short_face.obj:4: 1 face(s) with fewer than 3 vertices skipped"))
+      << all(short_face.warnings);
+  const auto missing_mtl = sc::load_scene(fixture("missing_mtl.obj"));
+  EXPECT_TRUE(has_warning(missing_mtl.warnings, "missing_mtl.obj:1: material library 'nowhere.mtl' cannot be read"))
+      << all(missing_mtl.warnings);
+  EXPECT_EQ(missing_mtl.scene.material_of(0).reflectance, sc::default_material().reflectance);
+  const auto missing_material = sc::load_scene(fixture("missing_material.obj"));
+  EXPECT_TRUE(has_warning(missing_material.warnings, "missing_material.obj:5: material 'nosuch' is not defined"))
+      << all(missing_material.warnings);
+  const auto unknown = sc::load_scene(fixture("unknown_keyword.obj"));
+  EXPECT_TRUE(has_warning(unknown.warnings, "unknown keywords ignored: 'frobnicate'")) << all(unknown.warnings);
+  EXPECT_TRUE(has_warning(unknown.warnings, "1 line/point element(s) ignored")) << all(unknown.warnings);
+}
+
+TEST(ImportOpenMesh, PlyAsciiWithFaceColoursAndBinaryWithVertexColours) {
+  const sc::MeshData ascii = sc::read_mesh(fixture("colored_ascii.ply"), true);
+  EXPECT_EQ(ascii.polygons, 2u);
+  EXPECT_EQ(ascii.polygons_triangulated, 1u);
+  ASSERT_EQ(ascii.triangles.size(), 3u);
+  EXPECT_EQ(ascii.materials[ascii.triangle_material[0]].reflectance, (sc::Color{0.999, 0, 0}));
+  EXPECT_NEAR(ascii.materials[ascii.triangle_material[2]].reflectance.b, 1.0 / 255 * 255 * 0.999, 1e-3);
+  const sc::MeshData plain = sc::read_mesh(fixture("colored_ascii.ply"), false);
+  EXPECT_EQ(plain.materials.size(), 1u);  // colours not asked for: the default material only
+  const sc::MeshData binary = sc::read_mesh(fixture("tetra_binary.ply"), true);
+  ASSERT_EQ(binary.triangles.size(), 4u);
+  EXPECT_NEAR(binary.materials[binary.triangle_material[0]].reflectance.g, 150.0 / 255, 1e-12);
+}
+
+TEST(ImportOpenMesh, OffAndStl) {
+  for (const char* name : {"tetra.off", "tetra_ascii.stl", "tetra_binary.stl", "tetra_binary.ply"}) {
+    const auto loaded = sc::load_scene(fixture(name));
+    EXPECT_EQ(loaded.scene.triangle_count(), 4u) << name;
+    EXPECT_NEAR(loaded.scene.total_area, 1.5 + std::sqrt(3.0) / 2, 1e-6) << name;  // float files: 1e-6
+    // Outward tetrahedron: the camera is framed outside.
+    EXPECT_LT(loaded.scene.cameras[0].eye.z, 0.0) << name;
+  }
+}
+
+TEST(ImportOpenMesh, BrokenFiles) {
+  expect_error("huge_header.ply", Kind::Invalid, {"huge_header.ply:3:", "1000000000000"});
+  expect_error("huge_header2.ply", Kind::Unreadable, {"huge_header2.ply", "100000000 vertices", "truncated"});
+  expect_error("truncated_binary.ply", Kind::Unreadable, {"truncated_binary.ply", "only"});
+  expect_error("no_end_header.ply", Kind::Unreadable, {"no_end_header.ply", "no end_header"});
+  expect_error("garbage.ply", Kind::Unreadable, {"garbage.ply"});
+  expect_error("utf16.ply", Kind::Unreadable, {"utf16.ply", "not a PLY file"});
+  expect_error("truncated.off", Kind::Unreadable, {"truncated.off:2:", "4 vertices and 4 faces"});
+  expect_error("huge_header.off", Kind::Invalid, {"huge_header.off:2:", "1000000000000"});
+  expect_error("bad_index.off", Kind::Invalid, {"bad_index.off", "promises 2 faces but 1 were read"});
+  expect_error("not_off.off", Kind::Unreadable, {"not_off.off:1:", "not an OFF file"});
+  expect_error("truncated_binary.stl", Kind::Unreadable, {"truncated_binary.stl", "promises 4 triangles"});
+  expect_error("huge_count.stl", Kind::Unreadable, {"huge_count.stl", "promises 4000000000 triangles"});
+}
+
+TEST(ImportSceneFile, EveryContractKey) {
+  const auto loaded = sc::load_scene(fixture("scene.toml"));
+  const sc::Scene& s = loaded.scene;
+  EXPECT_TRUE(has_warning(loaded.warnings, "material 'chrome' is defined but no face uses it")) << all(loaded.warnings);
+  EXPECT_EQ(s.triangle_count(), 16u);
+  EXPECT_NEAR(s.total_area, 6.0 * 4 + 1.5 + std::sqrt(3.0) / 2, 1e-9);  // the cube scaled by 2
+  // cube.mtl's "white" is overridden by the scene file; its "red" is kept.
+  EXPECT_EQ(s.material_of(0).reflectance, (sc::Color{0.75, 0.75, 0.75}));
+  EXPECT_EQ(s.material_of(8).name, "red");
+  // tetra.off names no material: the mesh default "lamp" applies, two-sided.
+  EXPECT_EQ(s.material_of(12).emission, (sc::Color{5, 5, 5}));
+  EXPECT_EQ(s.two_sided[12], 1);
+  EXPECT_EQ(s.two_sided[0], 0);
+  EXPECT_EQ(s.lights.size(), 4u);
+  ASSERT_EQ(s.cameras.size(), 2u);
+  EXPECT_EQ(s.cameras[0].name, "main");
+  EXPECT_EQ(s.cameras[0].width, 64u);
+  EXPECT_EQ(s.cameras[0].fov_y, 40.0);
+  EXPECT_EQ(s.cameras[1].up, (sc::Vec3{0, 1, 0}));  // default up
+  EXPECT_EQ(s.solver_defaults.at("paths"), "100000");
+  EXPECT_EQ(s.solver_defaults.at("sequence"), "sobol");
+  EXPECT_EQ(s.render_defaults.at("spp"), "4");
+}
+
+TEST(ImportSceneFile, BrokenFiles) {
+  expect_error("bad_syntax.toml", Kind::Invalid, {"bad_syntax.toml:4:"});
+  expect_error("no_file.toml", Kind::Invalid, {"no_file.toml:1:", "needs a file"});
+  expect_error("missing_mesh.toml", Kind::Unreadable, {"missing_mesh.toml:1:", "nowhere.obj", "cannot open"});
+  expect_error("missing_default.toml", Kind::Invalid, {"missing_default.toml:1:", "'nosuch'"});
+  expect_error("up_parallel.toml", Kind::Invalid, {"up_parallel.toml:3:", "parallel"});
+  expect_error("zero_fov.toml", Kind::Invalid, {"zero_fov.toml:3:", "fov_y 0"});
+  expect_error("rho_one.toml", Kind::Invalid, {"rho_one.toml:3:", "below 1"});
+  expect_error("negative_scale.toml", Kind::Invalid, {"negative_scale.toml:3:", "scale -1"});
+  expect_error("no_meshes.toml", Kind::Invalid, {"no_meshes.toml", "no [[meshes]]"});
+  expect_error("zero_width.toml", Kind::Invalid, {"zero_width.toml:6:", "width"});
+  expect_error("bad_type.toml", Kind::Invalid, {"bad_type.toml:4:", "reflectance"});
+  expect_error("utf16.toml", Kind::Unreadable, {"utf16.toml", "UTF-16"});
+}
+
+TEST(ImportSceneFile, UnknownKeysAreWarnings) {
+  const auto loaded = sc::load_scene(fixture("unknown_keys.toml"));
+  EXPECT_TRUE(has_warning(loaded.warnings, "unknown_keys.toml:3: unknown key 'scael' in [[meshes]]")) << all(loaded.warnings);
+  EXPECT_TRUE(has_warning(loaded.warnings, "unknown key 'camera' in the scene file")) << all(loaded.warnings);
+}
+
+TEST(Scene, FingerprintIsStableAndSensitive) {
+  const auto a = sc::load_scene(fixture("cube.obj")).scene;
+  const auto b = sc::load_scene(fixture("cube.obj")).scene;
+  EXPECT_EQ(a.fingerprint(), b.fingerprint());
+  auto moved = a;
+  moved.vertices[3].x += 1e-12;
+  EXPECT_NE(moved.fingerprint(), a.fingerprint());
+  auto recoloured = a;
+  recoloured.materials[0].reflectance.r = 0.71;
+  EXPECT_NE(recoloured.fingerprint(), a.fingerprint());
+  auto renamed = a;
+  renamed.materials[0].name = "other";
+  EXPECT_EQ(renamed.fingerprint(), a.fingerprint());  // names do not change a solution
+  auto viewed = a;
+  viewed.cameras[0].fov_y = 10;
+  EXPECT_EQ(viewed.fingerprint(), a.fingerprint());  // nor do cameras
+}
