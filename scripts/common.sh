@@ -9,7 +9,7 @@ QMCRAD_BUILD_DIR=${QMCRAD_BUILD_DIR:-$QMCRAD_ROOT/build}
 QMCRAD_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libboost-dev libcli11-dev libtomlplusplus-dev
-  libopenmesh-dev
+  libopenmesh-dev libembree-dev libtbb-dev
   libgtest-dev libbenchmark-dev
 )
 

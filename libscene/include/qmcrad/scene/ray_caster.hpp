@@ -1,0 +1,78 @@
+#pragma once
+// Ray casting on a Scene with Embree 3: closest hit and occlusion, single rays and
+// batches. The BVH holds float coordinates relative to the scene's centre, and rays are
+// translated likewise, so a scene far from the origin (10^5 m) is cast as precisely as one
+// at it. Hit points are recomputed in double and projected onto the triangle's plane.
+//
+// Self-intersection: a ray that leaves a surface starts epsilon() = 1e-6 x the scene's
+// bounding-box diagonal off the surface, on the side it leaves towards (spawn()). That is
+// about 30 float ulps of the largest centred coordinate, above Embree's float error, and
+// below the size of any feature a radiosity mesh resolves. Rays are validated before
+// Embree sees them (its Debian build aborts on a NaN ray): a bad ray throws SceneError.
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <span>
+
+#include "qmcrad/scene/scene.hpp"
+
+namespace qmcrad::scene {
+
+struct Ray {
+  Vec3 origin;
+  Vec3 direction;  ///< need not be unit; t is in units of its length
+  double tmin = 0;
+  double tmax = std::numeric_limits<double>::infinity();
+};
+
+inline constexpr std::uint32_t kNoHit = std::numeric_limits<std::uint32_t>::max();
+
+struct Hit {
+  std::uint32_t triangle = kNoHit;
+  double t = std::numeric_limits<double>::infinity();  ///< point = origin + t direction
+  Vec3 point;           ///< on the triangle's plane
+  Vec3 normal;          ///< the triangle's unit normal (its counter-clockwise side)
+  bool back_face = false;  ///< the ray arrived from the side opposite the normal
+  bool hit() const { return triangle != kNoHit; }
+};
+
+struct RayCasterOptions {
+  unsigned threads = 0;  ///< Embree's build threads; 0: all cores
+};
+
+class RayCaster {
+ public:
+  /// Builds the BVH (robust mode, high quality). The scene must be finalized and must
+  /// outlive the caster. Throws SceneError when Embree fails.
+  explicit RayCaster(const Scene& scene, const RayCasterOptions& options = {});
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  Hit intersect(const Ray& ray) const;
+  bool occluded(const Ray& ray) const;
+  void intersect(std::span<const Ray> rays, std::span<Hit> hits) const;
+  void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
+
+  double epsilon() const { return epsilon_; }
+  /// A ray leaving point (on a surface of unit normal n) in direction d, its origin moved
+  /// epsilon() off the surface on d's side.
+  Ray spawn(Vec3 point, Vec3 n, Vec3 d, double tmax = std::numeric_limits<double>::infinity()) const;
+  /// A ray from point to target (for shadow rays): it stops epsilon() short of target.
+  Ray spawn_to(Vec3 point, Vec3 n, Vec3 target) const;
+
+  double build_seconds() const { return build_seconds_; }
+  const Scene& scene() const { return scene_; }
+
+  struct Embree;  ///< Embree's device and scene (implementation detail)
+
+ private:
+  const Scene& scene_;
+  std::unique_ptr<Embree> embree_;
+  Vec3 centre_;
+  double epsilon_ = 0;
+  double build_seconds_ = 0;
+};
+
+}  // namespace qmcrad::scene

@@ -1,0 +1,161 @@
+#include "qmcrad/scene/ray_caster.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <string>
+
+#include "text.hpp"
+
+namespace qmcrad::scene {
+
+struct RayCaster::Embree {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::mutex error_mutex;
+  std::string error;  // the first error Embree reported
+  ~Embree() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+namespace {
+
+void on_embree_error(void* user, RTCError, const char* message) {
+  auto* e = static_cast<RayCaster::Embree*>(user);
+  std::lock_guard lock(e->error_mutex);
+  if (e->error.empty()) e->error = message ? message : "unknown Embree error";
+}
+
+void validate(const Ray& r) {
+  const bool finite = is_finite(r.origin) && is_finite(r.direction);
+  if (!finite || length(r.direction) == 0 || !(r.tmin >= 0) || !(r.tmin <= r.tmax) || std::isnan(r.tmax))
+    throw detail::invalid({"ray", 0}, "invalid ray: origin (" + std::to_string(r.origin.x) + ", " +
+                                          std::to_string(r.origin.y) + ", " + std::to_string(r.origin.z) +
+                                          "), direction (" + std::to_string(r.direction.x) + ", " +
+                                          std::to_string(r.direction.y) + ", " + std::to_string(r.direction.z) +
+                                          "), t in [" + std::to_string(r.tmin) + ", " + std::to_string(r.tmax) +
+                                          "]: needs finite values, a non-zero direction and 0 <= tmin <= tmax");
+}
+
+float f(double v) { return static_cast<float>(v); }
+
+}  // namespace
+
+RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options)
+    : scene_(scene), embree_(std::make_unique<Embree>()) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (scene.area.size() != scene.triangle_count())
+    throw detail::invalid({scene.source, 0}, "internal: the scene must be finalized before ray casting");
+  centre_ = scene.bounds.centre();
+  epsilon_ = 1e-6 * std::max(scene.bounds.diagonal(), 1e-300);
+  const std::string config = options.threads ? "threads=" + std::to_string(options.threads) : "";
+  embree_->device = rtcNewDevice(config.c_str());
+  if (!embree_->device) throw detail::invalid({scene.source, 0}, "Embree: cannot create a device");
+  rtcSetDeviceErrorFunction(embree_->device, on_embree_error, embree_.get());
+
+  RTCGeometry geometry = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                         3 * sizeof(float), scene.vertices.size()));
+  auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(std::uint32_t), scene.triangle_count()));
+  if (!v || !idx) {
+    rtcReleaseGeometry(geometry);
+    throw detail::invalid({scene.source, 0}, "Embree: cannot allocate geometry buffers: " + embree_->error);
+  }
+  for (std::size_t k = 0; k < scene.vertices.size(); ++k) {
+    const Vec3 p = scene.vertices[k] - centre_;
+    v[3 * k] = f(p.x);
+    v[3 * k + 1] = f(p.y);
+    v[3 * k + 2] = f(p.z);
+  }
+  for (std::size_t t = 0; t < scene.triangle_count(); ++t)
+    for (std::size_t c = 0; c < 3; ++c) idx[3 * t + c] = scene.triangles[t][c];
+  rtcCommitGeometry(geometry);
+  embree_->scene = rtcNewScene(embree_->device);
+  rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_HIGH);
+  rtcAttachGeometry(embree_->scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(embree_->scene);
+  if (!embree_->error.empty()) throw detail::invalid({scene.source, 0}, "Embree: " + embree_->error);
+  build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+RayCaster::~RayCaster() = default;
+
+Hit RayCaster::intersect(const Ray& ray) const {
+  validate(ray);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh{};
+  const Vec3 o = ray.origin - centre_;
+  rh.ray.org_x = f(o.x);
+  rh.ray.org_y = f(o.y);
+  rh.ray.org_z = f(o.z);
+  rh.ray.dir_x = f(ray.direction.x);
+  rh.ray.dir_y = f(ray.direction.y);
+  rh.ray.dir_z = f(ray.direction.z);
+  rh.ray.tnear = f(ray.tmin);
+  rh.ray.tfar = std::isinf(ray.tmax) ? std::numeric_limits<float>::infinity() : f(ray.tmax);
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(embree_->scene, &context, &rh);
+  Hit hit;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  hit.triangle = rh.hit.primID;
+  hit.t = static_cast<double>(rh.ray.tfar);
+  hit.normal = scene_.normal[hit.triangle];
+  // Recompute the point in double and put it back on the plane: Embree's t is a float.
+  const Vec3 p = ray.origin + hit.t * ray.direction;
+  hit.point = p - dot(p - scene_.vertex(hit.triangle, 0), hit.normal) * hit.normal;
+  hit.back_face = dot(ray.direction, hit.normal) > 0;
+  return hit;
+}
+
+bool RayCaster::occluded(const Ray& ray) const {
+  validate(ray);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay r{};
+  const Vec3 o = ray.origin - centre_;
+  r.org_x = f(o.x);
+  r.org_y = f(o.y);
+  r.org_z = f(o.z);
+  r.dir_x = f(ray.direction.x);
+  r.dir_y = f(ray.direction.y);
+  r.dir_z = f(ray.direction.z);
+  r.tnear = f(ray.tmin);
+  r.tfar = std::isinf(ray.tmax) ? std::numeric_limits<float>::infinity() : f(ray.tmax);
+  r.mask = 0xFFFFFFFFu;
+  rtcOccluded1(embree_->scene, &context, &r);
+  return r.tfar == -std::numeric_limits<float>::infinity();
+}
+
+void RayCaster::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
+  if (hits.size() < rays.size()) throw detail::invalid({"ray", 0}, "fewer hit slots than rays");
+  for (std::size_t k = 0; k < rays.size(); ++k) hits[k] = intersect(rays[k]);
+}
+
+void RayCaster::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {
+  if (blocked.size() < rays.size()) throw detail::invalid({"ray", 0}, "fewer result slots than rays");
+  for (std::size_t k = 0; k < rays.size(); ++k) blocked[k] = occluded(rays[k]) ? 1 : 0;
+}
+
+Ray RayCaster::spawn(Vec3 point, Vec3 n, Vec3 d, double tmax) const {
+  const double side = dot(d, n) >= 0 ? 1.0 : -1.0;
+  return {point + (side * epsilon_) * n, d, 0, tmax};
+}
+
+Ray RayCaster::spawn_to(Vec3 point, Vec3 n, Vec3 target) const {
+  Ray r = spawn(point, n, target - point);
+  const double len = length(target - r.origin);
+  r.direction = target - r.origin;
+  r.tmax = len > 2 * epsilon_ ? 1.0 - epsilon_ / len : 0.0;
+  return r;
+}
+
+}  // namespace qmcrad::scene
