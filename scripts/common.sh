@@ -9,7 +9,8 @@ QMCRAD_BUILD_DIR=${QMCRAD_BUILD_DIR:-$QMCRAD_ROOT/build}
 QMCRAD_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libboost-dev libcli11-dev libtomlplusplus-dev
-  libopenmesh-dev libembree-dev libtbb-dev
+  libopenmesh-dev libembree-dev libtbb-dev libcgal-dev libgmp-dev libmpfr-dev
+  nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
 )
 

@@ -24,5 +24,5 @@ qmcrad_test(scene_tests SOURCES scene/geometry_test.cpp LINKS qmcrad::scene)
 qmcrad_test(solver_tests SOURCES solver/walk_test.cpp LINKS qmcrad::solver)
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
-target_sources(scene_tests PRIVATE scene/import_test.cpp scene/triangulate_test.cpp scene/ray_caster_test.cpp)
+target_sources(scene_tests PRIVATE scene/import_test.cpp scene/triangulate_test.cpp scene/ray_caster_test.cpp scene/validate_test.cpp)
 target_compile_definitions(scene_tests PRIVATE QMCRAD_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/scene/fixtures/")

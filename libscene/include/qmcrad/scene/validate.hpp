@@ -1,0 +1,70 @@
+#pragma once
+// Mesh validation and clean-up: a report of what a scene's mesh contains (returned, never
+// printed), and the clean-up that welds, drops, and orients while keeping every face's
+// material. Topology (edges, closedness, orientation) is judged on vertices welded within
+// the tolerance, as light sees them.
+
+#include <cstdint>
+#include <string>
+
+#include "qmcrad/scene/scene.hpp"
+
+namespace qmcrad::scene {
+
+inline constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
+
+struct ValidationOptions {
+  /// Vertices closer than this are one (metres); 0: the default, 1e-6 x the bounding-box
+  /// diagonal.
+  double weld_tolerance = 0;
+  /// Look for intersecting face pairs (CGAL; O(n log n) but the slowest check).
+  bool self_intersections = true;
+};
+
+struct ValidationReport {
+  std::size_t vertices = 0, triangles = 0, materials = 0, lights = 0;
+  double total_area = 0;
+  double weld_tolerance = 0;               ///< the tolerance used, metres
+  std::size_t degenerate_faces = 0;        ///< zero area, needles and caps: area <= 1e-12 x longest edge^2
+  std::size_t duplicate_vertices = 0;      ///< vertices that welding would merge into another
+  std::size_t duplicate_faces = 0;         ///< a second face on the same three (welded) vertices, same winding
+  std::size_t coincident_faces = 0;        ///< faces overlapping another in its plane (both of each pair; back to back too)
+  std::size_t non_manifold_edges = 0;      ///< edges shared by more than two faces
+  std::size_t boundary_edges = 0;          ///< edges of one face: the scene is open, light leaks
+  std::size_t inconsistent_edges = 0;      ///< edges whose two faces run the same way: mixed orientation
+  std::size_t self_intersections = 0;      ///< pairs of faces crossing other than at shared edges/vertices
+  std::size_t tiny_triangles = 0;          ///< area < 1e-9 of the total
+  bool self_intersections_checked = false;
+  bool closed = false;                     ///< no boundary and no non-manifold edges
+  bool unusable = false;                   ///< nothing to solve: no face with area, or no light
+  std::string unusable_reason;
+
+  /// Anything worth a warning (the exit code 1 of qmcrad-mesh check).
+  bool has_warnings() const;
+};
+
+ValidationReport validate(const Scene& scene, const ValidationOptions& options = {});
+
+struct CleanOptions {
+  double weld_tolerance = 0;  ///< as in ValidationOptions
+};
+
+struct CleanResult {
+  Scene scene;  ///< finalized; cameras and defaults carried over
+  std::size_t welded_vertices = 0, dropped_degenerate = 0, dropped_duplicates = 0, flipped_faces = 0;
+  std::size_t unused_vertices_removed = 0;
+};
+
+/// Welds vertices within the tolerance, drops degenerate and duplicate faces, orients each
+/// connected part consistently (CGAL's orient_polygon_soup), keeping in each part the
+/// winding of the larger area so a room stays inward and an object outward, and keeps
+/// every face's material and sidedness.
+CleanResult clean(const Scene& scene, const CleanOptions& options = {});
+
+/// Writes a scene as OBJ + MTL (path.obj and, beside it, path.mtl; every material, with
+/// mirrors as illum 3 and Ks, emission as Ke) or as ascii PLY (face colours from the
+/// reflectances; PLY cannot carry emission or mirrors, so those throw SceneError). Atomic:
+/// written to a temporary file and renamed.
+void write_mesh(const Scene& scene, const std::string& path);
+
+}  // namespace qmcrad::scene

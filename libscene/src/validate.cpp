@@ -1,0 +1,352 @@
+#include "qmcrad/scene/validate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <set>
+#include <unordered_map>
+
+#include "cgal_soup.hpp"
+#include "text.hpp"
+
+namespace qmcrad::scene {
+
+namespace {
+
+// Area below this fraction of the longest edge squared: a degenerate face (zero area,
+// needle or cap). An equilateral triangle has 0.43; 1e-12 is a face whose height is a
+// millionth of a millionth of its length, invisible to any ray.
+constexpr double kDegenerate = 1e-12;
+// Below this fraction of the total area a triangle is "tiny": hit by almost no path.
+constexpr double kTiny = 1e-9;
+
+double tolerance_for(const Scene& s, double requested) {
+  return requested > 0 ? requested : 1e-6 * s.bounds.diagonal();
+}
+
+// Union of vertices within tol (Euclidean), by a grid of cells of size tol: neighbours lie
+// in the 27 cells around. Returns the representative (smallest index) of each vertex.
+std::vector<std::uint32_t> weld_map(const std::vector<Vec3>& v, double tol) {
+  std::vector<std::uint32_t> parent(v.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  const double cell = tol > 0 ? tol : 1.0;
+  struct Key {
+    long long x, y, z;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+    }
+  };
+  std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> grid;
+  auto key_of = [&](const Vec3& p) {
+    return Key{static_cast<long long>(std::floor(p.x / cell)), static_cast<long long>(std::floor(p.y / cell)),
+               static_cast<long long>(std::floor(p.z / cell))};
+  };
+  const Vec3 origin = v.empty() ? Vec3{} : v[0];
+  for (std::uint32_t i = 0; i < v.size(); ++i) {
+    const Vec3 p = v[i] - origin;
+    const Key k = key_of(p);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          auto it = grid.find({k.x + dx, k.y + dy, k.z + dz});
+          if (it == grid.end()) continue;
+          for (std::uint32_t j : it->second) {
+            const bool near = tol > 0 ? length(v[j] - v[i]) <= tol : v[j] == v[i];
+            if (!near) continue;
+            const std::uint32_t a = find(i), b = find(j);
+            if (a != b) parent[std::max(a, b)] = std::min(a, b);
+          }
+        }
+    grid[k].push_back(i);
+  }
+  for (std::uint32_t i = 0; i < v.size(); ++i) parent[i] = find(i);
+  return parent;
+}
+
+bool degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double longest = std::max({dot(b - a, b - a), dot(c - b, c - b), dot(a - c, a - c)});
+  const double area = triangle_frame(a, b, c).area;
+  return !(area > kDegenerate * longest) || longest == 0;
+}
+
+std::array<std::uint32_t, 3> sorted(std::array<std::uint32_t, 3> t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+// Canonical rotation (smallest index first), which keeps the winding.
+std::array<std::uint32_t, 3> rotated(std::array<std::uint32_t, 3> t) {
+  while (t[0] > t[1] || t[0] > t[2]) t = {t[1], t[2], t[0]};
+  return t;
+}
+
+struct EdgeCounts {
+  std::size_t boundary = 0, non_manifold = 0, inconsistent = 0;
+};
+
+EdgeCounts count_edges(const detail::Triangles& tris) {
+  // For each undirected edge: how many faces, and how many run from its smaller vertex.
+  std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> edges;
+  edges.reserve(tris.size() * 2);
+  for (const auto& t : tris)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const std::uint32_t a = t[c], b = t[(c + 1) % 3];
+      const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+      auto& e = edges[key];
+      ++e.first;
+      if (a < b) ++e.second;
+    }
+  EdgeCounts n;
+  for (const auto& [key, e] : edges) {
+    if (e.first == 1) ++n.boundary;
+    else if (e.first > 2) ++n.non_manifold;
+    else if (e.second != 1) ++n.inconsistent;
+  }
+  return n;
+}
+
+}  // namespace
+
+bool ValidationReport::has_warnings() const {
+  return degenerate_faces || duplicate_vertices || duplicate_faces || coincident_faces || non_manifold_edges ||
+         boundary_edges || inconsistent_edges || self_intersections || tiny_triangles;
+}
+
+ValidationReport validate(const Scene& s, const ValidationOptions& options) {
+  ValidationReport r;
+  r.vertices = s.vertices.size();
+  r.triangles = s.triangle_count();
+  r.materials = s.materials.size();
+  r.lights = s.lights.size();
+  r.total_area = s.total_area;
+  r.weld_tolerance = tolerance_for(s, options.weld_tolerance);
+
+  const auto rep = weld_map(s.vertices, r.weld_tolerance);
+  for (std::uint32_t i = 0; i < rep.size(); ++i) r.duplicate_vertices += rep[i] != i;
+
+  detail::Triangles welded;  // the non-degenerate faces, on welded vertices
+  std::vector<std::uint32_t> origin;  // index of each in the scene
+  std::map<std::array<std::uint32_t, 3>, std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>>> by_set;
+  std::set<std::uint32_t> coincident;  // scene faces overlapping another in its plane
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    const auto& tri = s.triangles[t];
+    const std::array<std::uint32_t, 3> w{rep[tri[0]], rep[tri[1]], rep[tri[2]]};
+    if (s.area[t] < kTiny * s.total_area) ++r.tiny_triangles;
+    if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0] || degenerate(s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2))) {
+      ++r.degenerate_faces;
+      continue;
+    }
+    auto& same = by_set[sorted(w)];
+    const auto rot = rotated(w);
+    if (std::any_of(same.begin(), same.end(), [&](const auto& e) { return e.first == rot; })) {
+      ++r.duplicate_faces;
+      continue;  // a copy adds nothing to the topology
+    }
+    for (const auto& e : same) {  // the same three vertices wound the other way: back to back
+      coincident.insert(e.second);
+      coincident.insert(static_cast<std::uint32_t>(t));
+    }
+    same.emplace_back(rot, static_cast<std::uint32_t>(t));
+    welded.push_back(w);
+    origin.push_back(static_cast<std::uint32_t>(t));
+  }
+  const EdgeCounts edges = count_edges(welded);
+  r.boundary_edges = edges.boundary;
+  r.non_manifold_edges = edges.non_manifold;
+  r.inconsistent_edges = edges.inconsistent;
+  r.closed = !welded.empty() && edges.boundary == 0 && edges.non_manifold == 0;
+
+  if (options.self_intersections && !welded.empty()) {
+    r.self_intersections_checked = true;
+    for (const auto& [a, b] : detail::self_intersecting_pairs(s.vertices, welded)) {
+      // Coplanar overlapping faces are coincident rather than crossing.
+      const Vec3 na = s.normal[origin[a]], nb = s.normal[origin[b]];
+      const double offset = std::abs(dot(s.vertex(origin[b], 0) - s.vertex(origin[a], 0), na));
+      if (std::abs(std::abs(dot(na, nb)) - 1) < 1e-12 && offset <= r.weld_tolerance) {
+        coincident.insert(origin[a]);
+        coincident.insert(origin[b]);
+      } else {
+        ++r.self_intersections;
+      }
+    }
+  }
+  r.coincident_faces = coincident.size();
+  if (welded.empty()) {
+    r.unusable = true;
+    r.unusable_reason = "no face has a positive area";
+  } else if (s.lights.empty()) {
+    r.unusable = true;
+    r.unusable_reason = "no light: no material emits";
+  }
+  return r;
+}
+
+CleanResult clean(const Scene& s, const CleanOptions& options) {
+  CleanResult out;
+  const double tol = tolerance_for(s, options.weld_tolerance);
+  const auto rep = weld_map(s.vertices, tol);
+  for (std::uint32_t i = 0; i < rep.size(); ++i) out.welded_vertices += rep[i] != i;
+
+  detail::Triangles tris;
+  std::vector<std::uint32_t> origin;
+  std::map<std::array<std::uint32_t, 3>, std::vector<std::array<std::uint32_t, 3>>> by_set;
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    const auto& tri = s.triangles[t];
+    const std::array<std::uint32_t, 3> w{rep[tri[0]], rep[tri[1]], rep[tri[2]]};
+    if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0] ||
+        degenerate(s.vertices[w[0]], s.vertices[w[1]], s.vertices[w[2]])) {
+      ++out.dropped_degenerate;
+      continue;
+    }
+    auto& same = by_set[sorted(w)];
+    const auto rot = rotated(w);
+    if (std::find(same.begin(), same.end(), rot) != same.end()) {
+      ++out.dropped_duplicates;
+      continue;
+    }
+    same.push_back(rot);
+    tris.push_back(w);
+    origin.push_back(static_cast<std::uint32_t>(t));
+  }
+  if (tris.empty()) throw detail::invalid({s.source, 0}, "nothing left after clean-up: every face is degenerate");
+
+  // Orient each connected part; keep the winding of the larger area of the input.
+  const auto flipped = detail::orient_soup(s.vertices, tris);
+  std::vector<std::uint32_t> part(tris.size());
+  {
+    // Parts: faces joined through shared (welded) edges, by union-find.
+    std::vector<std::uint32_t> parent(tris.size());
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto find = [&](std::uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    std::unordered_map<std::uint64_t, std::uint32_t> edge_face;
+    for (std::uint32_t f = 0; f < tris.size(); ++f)
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::uint32_t a = tris[f][c], b = tris[f][(c + 1) % 3];
+        const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+        auto [it, inserted] = edge_face.try_emplace(key, f);
+        if (!inserted) parent[find(f)] = find(it->second);
+      }
+    for (std::uint32_t f = 0; f < tris.size(); ++f) part[f] = find(f);
+  }
+  std::unordered_map<std::uint32_t, double> flipped_area, kept_area;
+  for (std::uint32_t f = 0; f < tris.size(); ++f) (flipped[f] ? flipped_area : kept_area)[part[f]] += s.area[origin[f]];
+  for (std::uint32_t f = 0; f < tris.size(); ++f) {
+    const bool reverse_part = flipped_area[part[f]] > kept_area[part[f]];
+    const bool flip = flipped[f] != (reverse_part ? 1 : 0);
+    if (flip) {
+      std::swap(tris[f][1], tris[f][2]);
+      ++out.flipped_faces;
+    }
+  }
+
+  // Compact the vertices; carry materials, sidedness, cameras and defaults.
+  Scene& c = out.scene;
+  c.source = s.source;
+  c.materials = s.materials;
+  c.cameras = s.cameras;
+  c.solver_defaults = s.solver_defaults;
+  c.render_defaults = s.render_defaults;
+  std::vector<std::uint32_t> remap(s.vertices.size(), kNoVertex);
+  for (std::uint32_t f = 0; f < tris.size(); ++f) {
+    std::array<std::uint32_t, 3> t{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::uint32_t& m = remap[tris[f][k]];
+      if (m == kNoVertex) {
+        m = static_cast<std::uint32_t>(c.vertices.size());
+        c.vertices.push_back(s.vertices[tris[f][k]]);
+      }
+      t[k] = m;
+    }
+    c.triangles.push_back(t);
+    c.triangle_material.push_back(s.triangle_material[origin[f]]);
+    c.two_sided.push_back(s.two_sided.empty() ? 0 : s.two_sided[origin[f]]);
+  }
+  out.unused_vertices_removed = s.vertices.size() - out.welded_vertices - c.vertices.size();
+  c.finalize();
+  return out;
+}
+
+void write_mesh(const Scene& s, const std::string& path) {
+  const std::string ext = detail::extension(path);
+  if (ext != ".obj" && ext != ".ply")
+    throw detail::unreadable({path, 0}, "cannot write '" + ext + "' files (known: .obj, .ply)");
+  auto write_atomic = [](const std::string& target, const std::string& text) {
+    const std::string tmp = target + ".tmp";
+    {
+      std::ofstream o(tmp, std::ios::binary);
+      o << text;
+      o.close();
+      if (!o) throw detail::unreadable({target, 0}, "cannot write the file");
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, target, ec);
+    if (ec) throw detail::unreadable({target, 0}, "cannot rename the temporary file: " + ec.message());
+  };
+  char buf[128];
+  auto g = [&buf](double v) {
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  if (ext == ".obj") {
+    const std::string mtl_path = path.substr(0, path.size() - 4) + ".mtl";
+    const std::string mtl_name = mtl_path.substr(mtl_path.find_last_of('/') + 1);
+    std::string mtl = "# qmcrad materials\n";
+    for (const Material& m : s.materials) {
+      mtl += "newmtl " + m.name + "\n";
+      if (m.mirror) {
+        mtl += "Kd 0 0 0\nKs " + g(m.reflectance.r) + " " + g(m.reflectance.g) + " " + g(m.reflectance.b) + "\nillum 3\n";
+      } else {
+        mtl += "Kd " + g(m.reflectance.r) + " " + g(m.reflectance.g) + " " + g(m.reflectance.b) + "\n";
+        if (m.emits()) mtl += "Ke " + g(m.emission.r) + " " + g(m.emission.g) + " " + g(m.emission.b) + "\n";
+      }
+    }
+    std::string obj = "# qmcrad mesh: " + std::to_string(s.vertices.size()) + " vertices, " +
+                      std::to_string(s.triangle_count()) + " triangles\nmtllib " + mtl_name + "\n";
+    for (const Vec3& v : s.vertices) obj += "v " + g(v.x) + " " + g(v.y) + " " + g(v.z) + "\n";
+    std::uint32_t current = kNoVertex;
+    for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+      if (s.triangle_material[t] != current) {
+        current = s.triangle_material[t];
+        obj += "usemtl " + s.materials[current].name + "\n";
+      }
+      const auto& tri = s.triangles[t];
+      obj += "f " + std::to_string(tri[0] + 1) + " " + std::to_string(tri[1] + 1) + " " + std::to_string(tri[2] + 1) + "\n";
+    }
+    write_atomic(mtl_path, mtl);
+    write_atomic(path, obj);
+    return;
+  }
+  for (const Material& m : s.materials)
+    if (m.mirror || m.emits())
+      throw detail::invalid({path, 0}, "material '" + m.name + "' is a " + (m.mirror ? "mirror" : "light") +
+                                           ", which PLY cannot carry: write .obj instead");
+  std::string ply = "ply\nformat ascii 1.0\ncomment qmcrad mesh\nelement vertex " + std::to_string(s.vertices.size()) +
+                    "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
+                    std::to_string(s.triangle_count()) +
+                    "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  for (const Vec3& v : s.vertices) ply += g(v.x) + " " + g(v.y) + " " + g(v.z) + "\n";
+  auto byte = [](double c) { return std::to_string(static_cast<int>(std::lround(std::clamp(c, 0.0, 1.0) * 255))); };
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    const auto& tri = s.triangles[t];
+    const Color& c = s.material_of(t).reflectance;
+    ply += "3 " + std::to_string(tri[0]) + " " + std::to_string(tri[1]) + " " + std::to_string(tri[2]) + " " + byte(c.r) +
+           " " + byte(c.g) + " " + byte(c.b) + "\n";
+  }
+  write_atomic(path, ply);
+}
+
+}  // namespace qmcrad::scene

@@ -1,0 +1,124 @@
+#include "qmcrad/scene/validate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "qmcrad/scene/import.hpp"
+
+namespace sc = qmcrad::scene;
+
+namespace {
+
+sc::Scene load(const std::string& name) { return sc::load_scene(std::string(QMCRAD_FIXTURES) + name).scene; }
+
+sc::ValidationReport check(const std::string& name) { return sc::validate(load(name)); }
+
+}  // namespace
+
+TEST(Validate, ClosedLitCubeIsClean) {
+  const auto r = check("lit_cube.obj");
+  EXPECT_EQ(r.triangles, 12u);
+  EXPECT_EQ(r.vertices, 8u);
+  EXPECT_EQ(r.lights, 2u);
+  EXPECT_EQ(r.materials, 2u);
+  EXPECT_TRUE(r.closed);
+  EXPECT_TRUE(r.self_intersections_checked);
+  EXPECT_FALSE(r.has_warnings());
+  EXPECT_FALSE(r.unusable);
+  EXPECT_NEAR(r.weld_tolerance, 1e-6 * std::sqrt(3.0), 1e-18);
+}
+
+TEST(Validate, EachDefectIsCounted) {
+  const auto open = check("open_box.obj");
+  EXPECT_FALSE(open.closed);
+  EXPECT_EQ(open.boundary_edges, 4u);
+  const auto soup = check("soup_cube.obj");
+  EXPECT_EQ(soup.duplicate_vertices, 16u);  // 24 corners, 8 distinct
+  EXPECT_TRUE(soup.closed);                  // judged on welded vertices
+  const auto flipped = check("flipped_face.obj");
+  EXPECT_EQ(flipped.inconsistent_edges, 4u);  // the floor's outline
+  EXPECT_TRUE(flipped.closed);
+  const auto degenerate = check("degenerate.obj");
+  EXPECT_EQ(degenerate.degenerate_faces, 2u);
+  const auto duplicate = check("duplicate_face.obj");
+  EXPECT_EQ(duplicate.duplicate_faces, 2u);
+  EXPECT_TRUE(duplicate.closed);
+  const auto back = check("back_to_back.obj");
+  EXPECT_EQ(back.coincident_faces, 4u);  // the wall's two triangles and their reversed copies
+  EXPECT_FALSE(back.closed);  // the reversed copy makes its edges shared by 3 faces
+  EXPECT_GT(back.non_manifold_edges, 0u);
+  const auto nm = check("non_manifold.obj");
+  EXPECT_EQ(nm.non_manifold_edges, 1u);
+  EXPECT_EQ(nm.boundary_edges, 2u);
+  const auto cross = check("self_intersecting.obj");
+  EXPECT_GE(cross.self_intersections, 2u);  // it pierces floor and ceiling
+  const auto tiny = check("tiny.obj");
+  EXPECT_EQ(tiny.tiny_triangles, 1u);
+  EXPECT_EQ(tiny.degenerate_faces, 0u);
+  for (const auto* r : {&open, &soup, &flipped, &degenerate, &duplicate, &back, &nm, &cross, &tiny})
+    EXPECT_TRUE(r->has_warnings());
+}
+
+TEST(Validate, NoLightIsUnusable) {
+  const auto r = check("no_light.obj");
+  EXPECT_TRUE(r.unusable);
+  EXPECT_NE(r.unusable_reason.find("no light"), std::string::npos);
+}
+
+TEST(Clean, WeldsDropsOrientsAndKeepsMaterials) {
+  for (const char* name : {"soup_cube.obj", "flipped_face.obj", "degenerate.obj", "duplicate_face.obj"}) {
+    const sc::Scene in = load(name);
+    const sc::CleanResult c = sc::clean(in);
+    const auto r = sc::validate(c.scene);
+    EXPECT_TRUE(r.closed) << name;
+    EXPECT_FALSE(r.has_warnings()) << name;
+    EXPECT_EQ(r.triangles, 12u) << name;
+    EXPECT_EQ(r.vertices, 8u) << name;
+    EXPECT_NEAR(c.scene.total_area, 6.0, 1e-12) << name;
+    // The ceiling is still the light, and still faces inward (down).
+    EXPECT_EQ(c.scene.lights.size(), 2u) << name;
+    for (std::uint32_t t : c.scene.lights) EXPECT_DOUBLE_EQ(c.scene.normal[t].z, -1.0) << name;
+    // Every face faces inward: the normal points to the centre.
+    for (std::size_t t = 0; t < c.scene.triangle_count(); ++t) {
+      const sc::Vec3 centroid = (1.0 / 3) * (c.scene.vertex(t, 0) + c.scene.vertex(t, 1) + c.scene.vertex(t, 2));
+      EXPECT_GT(sc::dot(c.scene.normal[t], sc::Vec3{0.5, 0.5, 0.5} - centroid), 0) << name << " face " << t;
+    }
+  }
+  const auto soup = sc::clean(load("soup_cube.obj"));
+  EXPECT_EQ(soup.welded_vertices, 16u);
+  const auto flipped = sc::clean(load("flipped_face.obj"));
+  EXPECT_EQ(flipped.flipped_faces, 2u);  // the floor's two triangles, not the other ten
+  const auto degenerate = sc::clean(load("degenerate.obj"));
+  EXPECT_EQ(degenerate.dropped_degenerate, 2u);
+  const auto duplicate = sc::clean(load("duplicate_face.obj"));
+  EXPECT_EQ(duplicate.dropped_duplicates, 2u);
+}
+
+TEST(Clean, OutwardObjectStaysOutward) {
+  const sc::Scene tetra = load("tetra.off");
+  const sc::CleanResult c = sc::clean(tetra);
+  EXPECT_EQ(c.flipped_faces, 0u);
+  for (std::size_t t = 0; t < 4; ++t) EXPECT_EQ(c.scene.normal[t], tetra.normal[t]);
+}
+
+TEST(WriteMesh, ObjRoundTripKeepsGeometryAndMaterials) {
+  const sc::Scene in = load("materials.obj");
+  const auto dir = std::filesystem::temp_directory_path() / "qmcrad_write_test";
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "out.obj").string();
+  sc::write_mesh(in, out);
+  const sc::Scene back = sc::load_scene(out).scene;
+  EXPECT_EQ(back.fingerprint(), in.fingerprint());  // %.17g round-trips every double
+  EXPECT_TRUE(std::filesystem::exists(dir / "out.mtl"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.obj.tmp"));
+  // PLY carries colours only: a scene with lights is refused.
+  EXPECT_THROW(sc::write_mesh(in, (dir / "out.ply").string()), sc::SceneError);
+  const sc::Scene plain = load("cube.obj");
+  sc::write_mesh(plain, (dir / "cube.ply").string());
+  const sc::MeshData ply = sc::read_mesh((dir / "cube.ply").string(), true);
+  EXPECT_EQ(ply.triangles.size(), 12u);
+  EXPECT_NEAR(ply.materials[ply.triangle_material[0]].reflectance.r, 179.0 / 255, 1e-12);  // 0.7 -> 179
+  std::filesystem::remove_all(dir);
+}
