@@ -1,3 +1,4 @@
 # Each tool is a thin program over the libraries: declared options (CLI11), library calls,
 # printed results, documented exit codes (README.md, "Exit codes").
 add_subdirectory(qmcrad-seq)
+add_subdirectory(qmcrad-mesh)

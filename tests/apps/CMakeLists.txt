@@ -1,10 +1,13 @@
 # Command-line contract tests: run a tool, compare its exit code, its stdout with a golden
 # file (or a line count), and its stderr with a pattern. See check_cli.cmake.
 function(qmcrad_cli_test name)
-  cmake_parse_arguments(ARG "" "EXIT;GOLDEN;STDERR;LINES" "ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TOOL;EXIT;GOLDEN;STDERR;STDOUT;LINES" "ARGS" ${ARGN})
+  if(NOT ARG_TOOL)
+    set(ARG_TOOL qmcrad-seq)
+  endif()
   add_test(NAME cli.${name}
-    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-seq> "-DARGS=${ARG_ARGS}" -DEXIT=${ARG_EXIT}
-            -DGOLDEN=${ARG_GOLDEN} -DSTDERR=${ARG_STDERR} -DLINES=${ARG_LINES}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${ARG_TOOL}> "-DARGS=${ARG_ARGS}" -DEXIT=${ARG_EXIT}
+            -DGOLDEN=${ARG_GOLDEN} -DSTDERR=${ARG_STDERR} -DSTDOUT=${ARG_STDOUT} -DLINES=${ARG_LINES}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 endfunction()
 
@@ -27,3 +30,21 @@ qmcrad_cli_test(seq_unknown_option EXIT 3 STDERR "qmcrad-seq: error:" ARGS --fro
 qmcrad_cli_test(seq_bad_discrepancy EXIT 3 STDERR "qmcrad-seq: error:" ARGS --discrepancy linf)
 qmcrad_cli_test(seq_star_too_big EXIT 3 STDERR "budget" ARGS --dims 5 --count 2000 --discrepancy star)
 qmcrad_cli_test(seq_lcg_period EXIT 3 STDERR "period" ARGS --sequence lcg --dims 62 --count 1 --start 100000000)
+
+# qmcrad-mesh: the exit-code contract (0 clean, 1 warnings, 2 unusable, 3 command line,
+# 4 unreadable) and the JSON keys.
+set(F ${PROJECT_SOURCE_DIR}/tests/scene/fixtures)
+qmcrad_cli_test(mesh_clean_scene TOOL qmcrad-mesh EXIT 0 STDOUT "closed +yes" ARGS check ${F}/lit_cube.obj)
+qmcrad_cli_test(mesh_json TOOL qmcrad-mesh EXIT 1 STDOUT "\"closed\": false,.*\"triangles\": 10," ARGS check ${F}/open_box.obj --json)
+qmcrad_cli_test(mesh_warnings TOOL qmcrad-mesh EXIT 1 STDOUT "duplicate vertices +16" ARGS check ${F}/soup_cube.obj)
+qmcrad_cli_test(mesh_no_light TOOL qmcrad-mesh EXIT 2 STDOUT "unusable: no light" ARGS check ${F}/no_light.obj)
+qmcrad_cli_test(mesh_invalid TOOL qmcrad-mesh EXIT 2 STDERR "qmcrad-mesh: error: .*bad_index.obj:4: vertex index 4" ARGS check ${F}/bad_index.obj)
+qmcrad_cli_test(mesh_unreadable TOOL qmcrad-mesh EXIT 4 STDERR "qmcrad-mesh: error: .*utf16.obj: the file is UTF-16" ARGS check ${F}/utf16.obj)
+qmcrad_cli_test(mesh_missing TOOL qmcrad-mesh EXIT 4 STDERR "cannot open" ARGS check ${F}/nowhere.obj)
+qmcrad_cli_test(mesh_truncated TOOL qmcrad-mesh EXIT 4 STDERR "truncated" ARGS check ${F}/truncated_binary.ply)
+qmcrad_cli_test(mesh_scene_file TOOL qmcrad-mesh EXIT 1 STDERR "defined but no face uses it" ARGS check ${F}/scene.toml)
+qmcrad_cli_test(mesh_no_command TOOL qmcrad-mesh EXIT 3 STDERR "qmcrad-mesh: error:" ARGS)
+qmcrad_cli_test(mesh_bad_tolerance TOOL qmcrad-mesh EXIT 3 STDERR "qmcrad-mesh: error:" ARGS check ${F}/lit_cube.obj --weld-tolerance -1)
+qmcrad_cli_test(mesh_clean TOOL qmcrad-mesh EXIT 0 STDOUT "welded 16 vertices.*wrote" ARGS clean ${F}/soup_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/cleaned_cube.obj)
+qmcrad_cli_test(mesh_clean_json TOOL qmcrad-mesh EXIT 0 STDOUT "\"flipped_faces\": 2" ARGS clean ${F}/flipped_face.obj ${CMAKE_CURRENT_BINARY_DIR}/cleaned_flip.obj --json)
+qmcrad_cli_test(mesh_clean_ply_light TOOL qmcrad-mesh EXIT 2 STDERR "PLY cannot carry" ARGS clean ${F}/lit_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/lit.ply)

@@ -1,5 +1,6 @@
 # Runs EXE with ARGS (a ;-list) and checks: the exit code equals EXIT; stdout equals the
-# file GOLDEN (when given) or has LINES lines (when given); stderr matches the regex STDERR.
+# file GOLDEN (when given) or has LINES lines (when given) and matches the regex STDOUT;
+# stderr matches the regex STDERR.
 execute_process(COMMAND ${EXE} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc STREQUAL EXIT)
   message(FATAL_ERROR "exit code ${rc}, expected ${EXIT}\nstdout:\n${out}\nstderr:\n${err}")
@@ -16,6 +17,9 @@ if(LINES)
   if(NOT n EQUAL LINES)
     message(FATAL_ERROR "${n} lines, expected ${LINES}:\n${out}")
   endif()
+endif()
+if(STDOUT AND NOT out MATCHES "${STDOUT}")
+  message(FATAL_ERROR "stdout does not match '${STDOUT}':\n${out}")
 endif()
 if(STDERR AND NOT err MATCHES "${STDERR}")
   message(FATAL_ERROR "stderr does not match '${STDERR}':\n${err}")

@@ -1,0 +1,194 @@
+// qmcrad-mesh: what a scene's mesh contains, and its clean-up.
+//
+//   qmcrad-mesh check SCENE [--json] [--weld-tolerance T] [--no-self-intersections] [--verbose]
+//   qmcrad-mesh clean IN OUT [--weld-tolerance T] [--json]
+//
+// Exit codes: 0 clean, 1 warnings, 2 unusable (invalid contents, or nothing to solve),
+// 3 bad command line, 4 unreadable (missing, not text, truncated).
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/validate.hpp"
+
+namespace sc = qmcrad::scene;
+using nlohmann::json;
+
+namespace {
+
+constexpr int kClean = 0, kWarnings = 1, kUnusable = 2, kBadCommandLine = 3, kUnreadable = 4;
+
+json to_json(const sc::ValidationReport& r) {
+  json j;
+  j["vertices"] = r.vertices;
+  j["triangles"] = r.triangles;
+  j["materials"] = r.materials;
+  j["lights"] = r.lights;
+  j["total_area"] = r.total_area;
+  j["weld_tolerance"] = r.weld_tolerance;
+  j["degenerate_faces"] = r.degenerate_faces;
+  j["duplicate_vertices"] = r.duplicate_vertices;
+  j["duplicate_faces"] = r.duplicate_faces;
+  j["coincident_faces"] = r.coincident_faces;
+  j["non_manifold_edges"] = r.non_manifold_edges;
+  j["boundary_edges"] = r.boundary_edges;
+  j["inconsistent_edges"] = r.inconsistent_edges;
+  j["self_intersections"] = r.self_intersections_checked ? json(r.self_intersections) : json(nullptr);
+  j["tiny_triangles"] = r.tiny_triangles;
+  j["closed"] = r.closed;
+  j["unusable"] = r.unusable;
+  if (r.unusable) j["unusable_reason"] = r.unusable_reason;
+  return j;
+}
+
+void print_report(const sc::ValidationReport& r, const std::string& title) {
+  std::printf("%s\n", title.c_str());
+  auto row = [](const char* name, std::size_t v, const char* meaning) {
+    std::printf("  %-20s %10zu  %s\n", name, v, v ? meaning : "");
+  };
+  std::printf("  %-20s %10zu\n  %-20s %10zu\n  %-20s %10zu\n  %-20s %10zu\n", "vertices", r.vertices, "triangles",
+              r.triangles, "materials", r.materials, "lights", r.lights);
+  std::printf("  %-20s %10.4g m^2\n  %-20s %10.3g m\n", "total area", r.total_area, "weld tolerance", r.weld_tolerance);
+  row("degenerate faces", r.degenerate_faces, "zero area or needles: run clean");
+  row("duplicate vertices", r.duplicate_vertices, "within the weld tolerance: run clean");
+  row("duplicate faces", r.duplicate_faces, "copies: run clean");
+  row("coincident faces", r.coincident_faces, "overlap in one plane: light flickers between them");
+  row("non-manifold edges", r.non_manifold_edges, "shared by 3+ faces");
+  row("boundary edges", r.boundary_edges, "the scene is open: light leaks");
+  row("inconsistent edges", r.inconsistent_edges, "mixed orientation: run clean");
+  if (r.self_intersections_checked) row("self-intersections", r.self_intersections, "face pairs crossing");
+  else std::printf("  %-20s %10s\n", "self-intersections", "unchecked");
+  row("tiny triangles", r.tiny_triangles, "area < 1e-9 of the total: few paths hit them");
+  std::printf("  %-20s %10s\n", "closed", r.closed ? "yes" : "no");
+}
+
+int exit_for(const sc::SceneError& e) {
+  return e.kind() == sc::SceneError::Kind::Unreadable ? kUnreadable : kUnusable;
+}
+
+int verdict(const sc::ValidationReport& r, bool import_warnings) {
+  if (r.unusable) return kUnusable;
+  return r.has_warnings() || import_warnings ? kWarnings : kClean;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+json warnings_json(const sc::Diagnostics& w) {
+  json a = json::array();
+  for (const auto& d : w) a.push_back(d.str());
+  return a;
+}
+
+void print_warnings(const sc::Diagnostics& w) {
+  for (const auto& d : w) std::fprintf(stderr, "qmcrad-mesh: warning: %s\n", d.str().c_str());
+}
+
+int check(const std::string& path, const sc::ValidationOptions& options, bool as_json, bool verbose) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const sc::LoadedScene loaded = sc::load_scene(path);
+  const double import_s = seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  const sc::ValidationReport r = sc::validate(loaded.scene, options);
+  const double validate_s = seconds_since(t1);
+  double bvh_s = -1;
+  if (verbose) bvh_s = sc::RayCaster(loaded.scene).build_seconds();
+  const int code = verdict(r, !loaded.warnings.empty());
+  if (as_json) {
+    json j = to_json(r);
+    j["scene"] = path;
+    char hex[20];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(loaded.scene.fingerprint()));
+    j["fingerprint"] = hex;  // a string: JSON numbers lose 64-bit integers
+    j["warnings"] = warnings_json(loaded.warnings);
+    j["verdict"] = code == kClean ? "clean" : code == kWarnings ? "warnings" : "unusable";
+    j["seconds"] = {{"import", import_s}, {"validate", validate_s}};
+    if (verbose) j["seconds"]["bvh_build"] = bvh_s;
+    std::printf("%s\n", j.dump(2).c_str());
+    return code;
+  }
+  print_warnings(loaded.warnings);
+  print_report(r, path);
+  if (r.unusable) std::printf("unusable: %s\n", r.unusable_reason.c_str());
+  else std::printf("%s\n", code == kClean ? "clean" : "usable, with warnings");
+  if (verbose)
+    std::fprintf(stderr, "qmcrad-mesh: import %.3f s, validation %.3f s, BVH build %.3f s\n", import_s, validate_s, bvh_s);
+  return code;
+}
+
+int clean(const std::string& in, const std::string& out, double tolerance, bool as_json) {
+  const sc::LoadedScene loaded = sc::load_scene(in);
+  const sc::ValidationReport before = sc::validate(loaded.scene, {tolerance, true});
+  const sc::CleanResult c = sc::clean(loaded.scene, {tolerance});
+  const sc::ValidationReport after = sc::validate(c.scene, {tolerance, true});
+  sc::write_mesh(c.scene, out);
+  const int code = verdict(after, false);
+  if (as_json) {
+    json j;
+    j["input"] = in;
+    j["output"] = out;
+    j["before"] = to_json(before);
+    j["after"] = to_json(after);
+    j["welded_vertices"] = c.welded_vertices;
+    j["dropped_degenerate"] = c.dropped_degenerate;
+    j["dropped_duplicates"] = c.dropped_duplicates;
+    j["flipped_faces"] = c.flipped_faces;
+    j["warnings"] = warnings_json(loaded.warnings);
+    std::printf("%s\n", j.dump(2).c_str());
+    return code;
+  }
+  print_warnings(loaded.warnings);
+  print_report(before, "before: " + in);
+  print_report(after, "after: " + out);
+  std::printf("welded %zu vertices, dropped %zu degenerate and %zu duplicate faces, flipped %zu faces\nwrote %s\n",
+              c.welded_vertices, c.dropped_degenerate, c.dropped_duplicates, c.flipped_faces, out.c_str());
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"qmcrad-mesh: check and clean the mesh of a scene (a scene file or a bare .obj/.ply/.off/.stl)"};
+  app.require_subcommand(1);
+  std::string scene, in, out;
+  double tolerance = 0;
+  bool as_json = false, no_self = false, verbose = false;
+  CLI::App* check_cmd = app.add_subcommand("check", "Report what the mesh contains (exit 0 clean, 1 warnings, 2 unusable, 4 unreadable)");
+  check_cmd->add_option("SCENE", scene, "Scene file or mesh file")->required();
+  check_cmd->add_option("--weld-tolerance", tolerance, "Vertices closer than this are one (metres; default 1e-6 x diagonal)")
+      ->check(CLI::NonNegativeNumber);
+  check_cmd->add_flag("--json", as_json, "Print the report as one JSON object");
+  check_cmd->add_flag("--no-self-intersections", no_self, "Skip the self-intersection test (the slowest)");
+  check_cmd->add_flag("--verbose", verbose, "Also build the ray-casting BVH and print the times");
+  CLI::App* clean_cmd = app.add_subcommand("clean", "Weld, drop degenerate and duplicate faces, orient; write .obj(+.mtl) or .ply");
+  clean_cmd->add_option("IN", in, "Scene file or mesh file")->required();
+  clean_cmd->add_option("OUT", out, "Output mesh (.obj or .ply)")->required();
+  clean_cmd->add_option("--weld-tolerance", tolerance, "Vertices closer than this are one (metres; default 1e-6 x diagonal)")
+      ->check(CLI::NonNegativeNumber);
+  clean_cmd->add_flag("--json", as_json, "Print the before/after counts as one JSON object");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "qmcrad-mesh: error: %s\n", e.what());
+    return kBadCommandLine;
+  }
+  try {
+    if (check_cmd->parsed()) return check(scene, {tolerance, !no_self}, as_json, verbose);
+    return clean(in, out, tolerance, as_json);
+  } catch (const sc::SceneError& e) {
+    std::fprintf(stderr, "qmcrad-mesh: error: %s\n", e.what());
+    return exit_for(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "qmcrad-mesh: error: %s\n", e.what());
+    return kUnusable;
+  }
+}
