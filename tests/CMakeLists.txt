@@ -24,5 +24,14 @@ qmcrad_test(scene_tests SOURCES scene/geometry_test.cpp LINKS qmcrad::scene)
 qmcrad_test(solver_tests SOURCES solver/walk_test.cpp LINKS qmcrad::solver)
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
-target_sources(scene_tests PRIVATE scene/import_test.cpp scene/triangulate_test.cpp scene/ray_caster_test.cpp scene/validate_test.cpp)
-target_compile_definitions(scene_tests PRIVATE QMCRAD_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/scene/fixtures/")
+target_sources(scene_tests PRIVATE scene/import_test.cpp scene/triangulate_test.cpp scene/ray_caster_test.cpp scene/validate_test.cpp scene/scenes_test.cpp)
+target_compile_definitions(scene_tests PRIVATE QMCRAD_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/scene/fixtures/"
+                                               QMCRAD_DATA="${PROJECT_SOURCE_DIR}/data/")
+
+# The committed scenes are what scripts/make_scenes.py makes: regenerate and compare.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME scenes_are_generated
+    COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenes
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/scenes_are_generated.cmake)
+endif()

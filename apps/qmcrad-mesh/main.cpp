@@ -62,7 +62,7 @@ void print_report(const sc::ValidationReport& r, const std::string& title) {
   row("non-manifold edges", r.non_manifold_edges, "shared by 3+ faces");
   row("boundary edges", r.boundary_edges, "the scene is open: light leaks");
   row("inconsistent edges", r.inconsistent_edges, "mixed orientation: run clean");
-  if (r.self_intersections_checked) row("self-intersections", r.self_intersections, "face pairs crossing");
+  if (r.self_intersections_checked) row("self-intersections", r.self_intersections, "face pairs crossing or touching");
   else std::printf("  %-20s %10s\n", "self-intersections", "unchecked");
   row("tiny triangles", r.tiny_triangles, "area < 1e-9 of the total: few paths hit them");
   std::printf("  %-20s %10s\n", "closed", r.closed ? "yes" : "no");

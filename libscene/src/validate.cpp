@@ -165,7 +165,13 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
   r.boundary_edges = edges.boundary;
   r.non_manifold_edges = edges.non_manifold;
   r.inconsistent_edges = edges.inconsistent;
-  r.closed = !welded.empty() && edges.boundary == 0 && edges.non_manifold == 0;
+  // Closed, for light: the one-sided faces enclose (a two-sided sheet inside may have
+  // edges of its own); a scene of two-sided faces only must enclose by itself.
+  detail::Triangles one_sided;
+  for (std::size_t k = 0; k < welded.size(); ++k)
+    if (s.two_sided.empty() || !s.two_sided[origin[k]]) one_sided.push_back(welded[k]);
+  const EdgeCounts enclosure = one_sided.empty() ? edges : count_edges(one_sided);
+  r.closed = !welded.empty() && enclosure.boundary == 0 && enclosure.non_manifold == 0;
 
   if (options.self_intersections && !welded.empty()) {
     r.self_intersections_checked = true;

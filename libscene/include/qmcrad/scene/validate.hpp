@@ -32,10 +32,13 @@ struct ValidationReport {
   std::size_t non_manifold_edges = 0;      ///< edges shared by more than two faces
   std::size_t boundary_edges = 0;          ///< edges of one face: the scene is open, light leaks
   std::size_t inconsistent_edges = 0;      ///< edges whose two faces run the same way: mixed orientation
-  std::size_t self_intersections = 0;      ///< pairs of faces crossing other than at shared edges/vertices
+  std::size_t self_intersections = 0;      ///< pairs of faces crossing or touching other than at shared edges/vertices
   std::size_t tiny_triangles = 0;          ///< area < 1e-9 of the total
   bool self_intersections_checked = false;
-  bool closed = false;                     ///< no boundary and no non-manifold edges
+  /// No light leaks: the one-sided faces have no boundary and no non-manifold edge (two-
+  /// sided sheets, which reflect on both sides, may have open edges inside such an
+  /// enclosure); when every face is two-sided, they must enclose by themselves.
+  bool closed = false;
   bool unusable = false;                   ///< nothing to solve: no face with area, or no light
   std::string unusable_reason;
 
