@@ -2,3 +2,7 @@
 # same run; they are built with the project but never run by the tests.
 add_executable(qmcrad-bench-qmc bench_qmc.cpp)
 target_link_libraries(qmcrad-bench-qmc PRIVATE qmcrad::qmc CLI11::CLI11 qmcrad::warnings)
+
+add_executable(qmcrad-bench-rays bench_rays.cpp)
+target_link_libraries(qmcrad-bench-rays PRIVATE qmcrad::scene CLI11::CLI11 qmcrad::warnings)
+target_compile_definitions(qmcrad-bench-rays PRIVATE QMCRAD_DEFAULT_DATA="${PROJECT_SOURCE_DIR}/data")

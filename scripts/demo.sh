@@ -1,15 +1,22 @@
 #!/usr/bin/env bash
-# The same set-up as scripts/test.sh, then the newest tool that works end to end.
-# Until the solver lands (issues 3-5) that is qmcrad-seq: it prints points of a scrambled
-# Sobol sequence, then measures how the L2-star discrepancy of each sequence falls with N,
-# writes the table to out/demo/discrepancy.txt and prints its path.
+# The same set-up as scripts/test.sh, then the newest tools that work end to end. Until
+# the solver lands (issues 4-5): qmcrad-mesh checks the Cornell box and the office, and
+# qmcrad-seq prints points of a scrambled Sobol sequence and measures how the L2-star
+# discrepancy of each sequence falls with N; the table goes to out/demo/discrepancy.txt.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 qmcrad_install_deps
 qmcrad_build
 
 seq_tool="$QMCRAD_BUILD_DIR/apps/qmcrad-seq/qmcrad-seq"
+mesh_tool="$QMCRAD_BUILD_DIR/apps/qmcrad-mesh/qmcrad-mesh"
 out_dir="$QMCRAD_ROOT/out/demo"
 mkdir -p "$out_dir"
+
+echo
+# Exit 1 (warnings) is expected for the Cornell box: it is open at the front, as published.
+"$mesh_tool" check "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" --verbose || [ $? -eq 1 ]
+echo
+"$mesh_tool" check "$QMCRAD_ROOT/data/scenes/office/scene.toml"
 
 echo
 echo "First 8 points of Owen-scrambled Sobol in 4 dimensions (seed 1):"

@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 #include "qmcrad/scene/import.hpp"
@@ -26,6 +27,24 @@ struct Traits : OpenMesh::DefaultTraits {
 using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<Traits>;
 
 constexpr std::uint64_t kMaxElements = std::uint64_t{1} << 31;
+
+// OpenMesh reports on its omerr() stream, which goes to std::cerr; library code must not
+// print. Its stream disconnect() leaks the target it erases, so the capture is connected
+// once for the process, and reads share it under a mutex.
+struct OpenMeshMessages {
+  std::mutex mutex;
+  std::ostringstream text;
+  OpenMeshMessages() {
+    omerr().disconnect(std::cerr);
+    omerr().connect(text);
+    omlog().disable();
+    omout().disable();
+  }
+  static OpenMeshMessages& get() {
+    static OpenMeshMessages instance;
+    return instance;
+  }
+};
 
 // What a header promises, for the check after reading.
 struct Promise {
@@ -187,11 +206,9 @@ MeshData read_openmesh(const std::string& path, bool colors) {
     options += OpenMesh::IO::Options::FaceColor;
     options += OpenMesh::IO::Options::VertexColor;
   }
-  std::ostringstream messages;
-  omerr().disconnect(std::cerr);
-  omerr().connect(messages);
-  omlog().disable();
-  omout().disable();
+  OpenMeshMessages& messages = OpenMeshMessages::get();
+  std::lock_guard lock(messages.mutex);
+  messages.text.str("");
   bool ok = false;
   if (ext == ".off" && content.find('#') != std::string::npos && content.find('\0') == std::string::npos) {
     // OpenMesh's OFF reader takes '#' comments for data (it returns true with nothing
@@ -203,9 +220,8 @@ MeshData read_openmesh(const std::string& path, bool colors) {
   } else {
     ok = OpenMesh::IO::read_mesh(om, path, options);
   }
-  omerr().disconnect(messages);
-  omerr().connect(std::cerr);
-  std::string said = messages.str();
+  omerr().flush();
+  std::string said = messages.text.str();
   while (!said.empty() && (said.back() == '\n' || said.back() == ' ')) said.pop_back();
   for (char& c : said)
     if (c == '\n') c = ' ';

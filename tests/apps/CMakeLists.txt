@@ -9,6 +9,9 @@ function(qmcrad_cli_test name)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${ARG_TOOL}> "-DARGS=${ARG_ARGS}" -DEXIT=${ARG_EXIT}
             -DGOLDEN=${ARG_GOLDEN} -DSTDERR=${ARG_STDERR} -DSTDOUT=${ARG_STDOUT} -DLINES=${ARG_LINES}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+  if(QMCRAD_SANITIZE)
+    set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
+  endif()
 endfunction()
 
 set(G ${CMAKE_CURRENT_SOURCE_DIR}/golden)
