@@ -3,11 +3,13 @@ find_package(OpenMesh REQUIRED)  # no version: the Debian package ships no versi
 find_package(tomlplusplus 3 REQUIRED)
 find_package(embree 3.13 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
+find_package(TBB REQUIRED)
+include(CGAL_TBB_support)  # CGAL::TBB_support: parallel self-intersection tests
 # The one CGAL translation unit, compiled apart: CGAL's headers are slow, and its flags
 # (-frounding-math) must not reach the ray caster. libscene takes only its link needs.
 add_library(qmcrad_scene_cgal OBJECT src/cgal_soup.cpp)
 target_include_directories(qmcrad_scene_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(qmcrad_scene_cgal PRIVATE CGAL::CGAL qmcrad::warnings)
+target_link_libraries(qmcrad_scene_cgal PRIVATE CGAL::CGAL CGAL::TBB_support qmcrad::warnings)
 set_target_properties(qmcrad_scene_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 qmcrad_library(scene
@@ -21,7 +23,7 @@ qmcrad_library(scene
     src/scene_file.cpp
     src/ray_caster.cpp
     src/validate.cpp
-  PRIVATE_LINKS OpenMeshCore tomlplusplus::tomlplusplus embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL>)
+  PRIVATE_LINKS OpenMeshCore tomlplusplus::tomlplusplus embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)
 # OpenMesh's PropertyT::push_back() pushes an uninitialised VectorT (the "garbage colours"
 # fault of DEPENDENCIES.md); g++ warns inside OpenMesh's headers. Our code initialises
 # what it reads, so the warning is silenced for this one file.

@@ -6,6 +6,8 @@
 // Exit codes: 0 clean, 1 warnings, 2 unusable (invalid contents, or nothing to solve),
 // 3 bad command line, 4 unreadable (missing, not text, truncated).
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -77,6 +79,12 @@ int verdict(const sc::ValidationReport& r, bool import_warnings) {
   return r.has_warnings() || import_warnings ? kWarnings : kClean;
 }
 
+// Long steps announce themselves on stderr when it is a terminal (never in pipes or logs).
+void progress(const char* what, const std::string& path) {
+  static const bool tty = isatty(STDERR_FILENO) != 0;
+  if (tty) std::fprintf(stderr, "qmcrad-mesh: %s %s ...\n", what, path.c_str());
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -93,13 +101,18 @@ void print_warnings(const sc::Diagnostics& w) {
 
 int check(const std::string& path, const sc::ValidationOptions& options, bool as_json, bool verbose) {
   const auto t0 = std::chrono::steady_clock::now();
+  progress("reading", path);
   const sc::LoadedScene loaded = sc::load_scene(path);
   const double import_s = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
+  progress("validating", path);
   const sc::ValidationReport r = sc::validate(loaded.scene, options);
   const double validate_s = seconds_since(t1);
   double bvh_s = -1;
-  if (verbose) bvh_s = sc::RayCaster(loaded.scene).build_seconds();
+  if (verbose) {
+    progress("building the BVH of", path);
+    bvh_s = sc::RayCaster(loaded.scene).build_seconds();
+  }
   const int code = verdict(r, !loaded.warnings.empty());
   if (as_json) {
     json j = to_json(r);
@@ -124,10 +137,15 @@ int check(const std::string& path, const sc::ValidationOptions& options, bool as
 }
 
 int clean(const std::string& in, const std::string& out, double tolerance, bool as_json) {
+  progress("reading", in);
   const sc::LoadedScene loaded = sc::load_scene(in);
+  progress("validating", in);
   const sc::ValidationReport before = sc::validate(loaded.scene, {tolerance, true});
+  progress("cleaning", in);
   const sc::CleanResult c = sc::clean(loaded.scene, {tolerance});
+  progress("validating the result of", in);
   const sc::ValidationReport after = sc::validate(c.scene, {tolerance, true});
+  progress("writing", out);
   sc::write_mesh(c.scene, out);
   const int code = verdict(after, false);
   if (as_json) {

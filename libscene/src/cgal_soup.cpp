@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <map>
 
 namespace qmcrad::scene::detail {
@@ -67,8 +68,13 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersecting_pairs(con
   if (mesh.number_of_faces() != triangles.size()) return out;  // cannot map faces back
   using Face = CGAL::Surface_mesh<Point>::Face_index;
   std::vector<std::pair<Face, Face>> pairs;
-  PMP::self_intersections(mesh, std::back_inserter(pairs));
-  for (const auto& [a, b] : pairs) out.emplace_back(static_cast<std::uint32_t>(a.idx()), static_cast<std::uint32_t>(b.idx()));
+  // The pairs found do not depend on the thread count; their order may, so they are sorted.
+  PMP::self_intersections<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(pairs));
+  for (const auto& [a, b] : pairs) {
+    const auto i = static_cast<std::uint32_t>(a.idx()), j = static_cast<std::uint32_t>(b.idx());
+    out.emplace_back(std::min(i, j), std::max(i, j));
+  }
+  std::sort(out.begin(), out.end());
   return out;
 }
 
