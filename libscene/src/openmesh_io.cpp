@@ -231,7 +231,7 @@ MeshData read_openmesh(const std::string& path, bool colors) {
   if (!said.empty()) mesh.warnings.push_back({{path, 0}, "OpenMesh: " + said});
   if (promise.known && promise.faces != 0 && om.n_faces() < promise.faces)
     throw invalid({path, 0}, "the header promises " + std::to_string(promise.faces) + " faces but " +
-                                 std::to_string(om.n_faces()) + " were read (dropped faces: bad indices or a truncated file)" +
+                                 std::to_string(om.n_faces()) + " were read (dropped faces: bad indices, unparsable numbers or a truncated file)" +
                                  (said.empty() ? "" : "; OpenMesh: " + said));
   if (ext != ".stl" && promise.vertices != 0 && om.n_vertices() < promise.vertices)
     throw invalid({path, 0}, "the header promises " + std::to_string(promise.vertices) + " vertices but " +

@@ -172,6 +172,11 @@ TEST(ImportOpenMesh, BrokenFiles) {
   expect_error("not_off.off", Kind::Unreadable, {"not_off.off:1:", "not an OFF file"});
   expect_error("truncated_binary.stl", Kind::Unreadable, {"truncated_binary.stl", "promises 4 triangles"});
   expect_error("huge_count.stl", Kind::Unreadable, {"huge_count.stl", "promises 4000000000 triangles"});
+  // OpenMesh stops parsing at "nan" and drops the faces: refused by the count check.
+  expect_error("nan.ply", Kind::Invalid, {"nan.ply", "promises 1 faces but 0 were read", "unparsable numbers"});
+  expect_error("empty.ply", Kind::Unreadable, {"empty.ply", "empty file"});
+  expect_error("empty.off", Kind::Unreadable, {"empty.off", "empty file"});
+  expect_error("empty.stl", Kind::Unreadable, {"empty.stl", "empty file"});
 }
 
 TEST(ImportSceneFile, EveryContractKey) {
@@ -211,6 +216,7 @@ TEST(ImportSceneFile, BrokenFiles) {
   expect_error("zero_width.toml", Kind::Invalid, {"zero_width.toml:6:", "width"});
   expect_error("bad_type.toml", Kind::Invalid, {"bad_type.toml:4:", "reflectance"});
   expect_error("utf16.toml", Kind::Unreadable, {"utf16.toml", "UTF-16"});
+  expect_error("empty.toml", Kind::Invalid, {"empty.toml", "no [[meshes]]"});
 }
 
 TEST(ImportSceneFile, UnknownKeysAreWarnings) {
