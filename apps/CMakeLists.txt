@@ -2,3 +2,4 @@
 # printed results, documented exit codes (README.md, "Exit codes").
 add_subdirectory(qmcrad-seq)
 add_subdirectory(qmcrad-mesh)
+add_subdirectory(qmcrad-preprocess)

@@ -1,0 +1,301 @@
+// qmcrad-preprocess: the particle pass. Solves the radiance equation per triangle with one
+// low-discrepancy point per random walk from the lights and writes the solution file.
+//
+// Exit codes: 0 ok, 1 other failure, 3 bad command line, 4 unreadable or invalid input.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "qmcrad/qmc/error.hpp"
+#include "qmcrad/qmc/sequence.hpp"
+#include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/solver/particle.hpp"
+#include "qmcrad/solver/solution.hpp"
+#include "qmcrad/solver/walk.hpp"
+
+namespace sc = qmcrad::scene;
+namespace sv = qmcrad::solver;
+namespace qmc = qmcrad::qmc;
+using nlohmann::json;
+
+namespace {
+
+constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
+
+struct BadCommandLine : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Args {
+  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, termination = "truncated";
+  std::uint64_t seed = 0, paths = 0, delta_n = 1000;
+  std::optional<std::uint32_t> bounces;
+  double tolerance = 1e-3, epsilon = 0;
+  std::uint32_t window = 2;
+  unsigned threads = 0;
+  bool analytic = false, as_json = false;
+  std::string analytic_reflectance = "0.5", analytic_emission = "0.5";
+};
+
+sc::Color parse_rgb(const std::string& text, const char* option) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  for (std::string part; std::getline(ss, part, ',');) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(part, &used));
+      if (used != part.size()) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      throw BadCommandLine(std::string(option) + ": '" + text + "' is not R or R,G,B");
+    }
+  }
+  if (v.size() == 1) return {v[0], v[0], v[0]};
+  if (v.size() == 3) return {v[0], v[1], v[2]};
+  throw BadCommandLine(std::string(option) + ": '" + text + "' is not R or R,G,B");
+}
+
+// Area-weighted distance between two estimates of the reflected radiance, over the
+// lights' emitted radiance (ALGORITHM.md section 4).
+double delta_e(const sc::Scene& s, const std::vector<sc::Color>& a, const std::vector<sc::Color>& b) {
+  double num = 0, den = 0;
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    const double dr = a[t].r - b[t].r, dg = a[t].g - b[t].g, db = a[t].b - b[t].b;
+    num += std::sqrt(dr * dr + dg * dg + db * db) * s.area[t];
+    const sc::Color& e = s.material_of(t).emission;
+    den += std::sqrt(e.r * e.r + e.g * e.g + e.b * e.b) * s.area[t];
+  }
+  return den > 0 ? num / den : 0;
+}
+
+bool stderr_is_terminal() {
+  static const bool tty = isatty(STDERR_FILENO) != 0;
+  return tty;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot write");
+}
+
+int run(const Args& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  sc::LoadedScene loaded = sc::load_scene(a.scene);
+  for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
+  sc::Scene& scene = loaded.scene;
+  sv::SolverSettings settings;
+  settings.sequence = a.sequence;
+  settings.seed = a.seed;
+  settings.termination = a.termination == "roulette" ? sv::Termination::Roulette : sv::Termination::Truncated;
+  settings.analytic = a.analytic;
+  const std::uint64_t fingerprint = scene.fingerprint();
+  if (a.analytic) {
+    settings.analytic_reflectance = parse_rgb(a.analytic_reflectance, "--analytic-reflectance");
+    settings.analytic_emission = parse_rgb(a.analytic_emission, "--analytic-emission");
+    sv::make_analytic(scene, settings.analytic_reflectance, settings.analytic_emission);
+  }
+  double rho_max = 0;
+  for (const auto& m : scene.materials)
+    if (!m.mirror) rho_max = std::max(rho_max, m.reflectance.max());
+  settings.bounces = a.bounces ? *a.bounces : sv::default_bounces(rho_max, a.tolerance);
+
+  // Resume: the saved run must be this scene's, with the same settings.
+  sv::Solution solution;
+  if (!a.resume.empty()) {
+    solution = sv::read_solution(a.resume);
+    sv::check_matches(solution, loaded.scene.triangle_count() ? scene : scene, a.resume);
+    if (!(solution.settings == settings))
+      throw BadCommandLine("--resume: " + a.resume + " was made with other settings (sequence " + solution.settings.sequence +
+                           ", seed " + std::to_string(solution.settings.seed) + ", " +
+                           std::to_string(solution.settings.bounces) + " bounces)");
+  }
+  solution.fingerprint = fingerprint;
+  solution.settings = settings;
+
+  const sc::RayCaster caster(scene);
+  const sv::LightTable lights(scene);
+  solution.total_power = lights.total_power();
+  const std::uint32_t dims = sv::walk_dimensions(settings.bounces);
+  qmc::SequenceOptions so;
+  so.kind = qmc::parse_sequence(a.sequence);
+  so.dims = dims;
+  so.seed = a.seed;
+  const auto& info = qmc::sequence_info(so.kind);
+  if (dims > info.max_dims) {
+    so.padding = qmc::Padding::ScrambledSobol;
+    std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
+                 dims, std::string(info.name).c_str(), info.max_dims);
+  }
+  const bool adaptive = a.epsilon > 0;
+  if ((adaptive || !a.resume.empty()) && !info.extensible)
+    throw BadCommandLine(std::string(info.name) + " is a point set, not extensible: it cannot run adaptively or resume");
+  std::uint64_t target = a.paths ? a.paths : (adaptive ? std::uint64_t{1} << 40 : 100000);
+  if (!a.paths && scene.solver_defaults.count("paths") && !adaptive) target = std::stoull(scene.solver_defaults.at("paths"));
+  so.points = target;
+  const qmc::Sequence seq(so);
+  const unsigned threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
+  if (solution.tallies.paths > target)
+    throw BadCommandLine("--paths " + std::to_string(target) + " is fewer than the " + std::to_string(solution.tallies.paths) +
+                         " paths already in " + a.resume);
+
+  sv::WalkOptions walk{settings.bounces, settings.termination};
+  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t1 = std::chrono::steady_clock::now();
+  const double previous_seconds = solution.seconds;
+  std::vector<double> history;
+  std::optional<std::uint64_t> terminated_at;
+  std::vector<sc::Color> last;
+  std::uint32_t below = 0;
+  const std::uint64_t chunk = adaptive ? a.delta_n : std::max<std::uint64_t>(4096, target / 100);
+  while (solution.tallies.paths < target) {
+    const std::uint64_t n = std::min(chunk, target - solution.tallies.paths);
+    sv::trace_paths(scene, caster, lights, seq, walk, solution.tallies.paths, n, threads, solution.tallies);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    if (adaptive) {
+      solution.compute_radiance(scene);
+      if (!last.empty()) {
+        const double d = delta_e(scene, last, solution.reflected);
+        history.push_back(d);
+        below = d < a.epsilon ? below + 1 : 0;
+      }
+      last = solution.reflected;
+      if (below >= a.window) {
+        terminated_at = solution.tallies.paths;
+        break;
+      }
+    }
+    if (stderr_is_terminal()) {
+      const double rate = static_cast<double>(solution.tallies.paths) / std::max(elapsed, 1e-9);
+      if (adaptive)
+        std::fprintf(stderr, "\r%llu paths  %.3g paths/s  dE %.3g   ", static_cast<unsigned long long>(solution.tallies.paths), rate,
+                     history.empty() ? 0.0 : history.back());
+      else
+        std::fprintf(stderr, "\r%llu / %llu paths  %.3g paths/s  ETA %.0f s   ", static_cast<unsigned long long>(solution.tallies.paths),
+                     static_cast<unsigned long long>(target), rate, static_cast<double>(target - solution.tallies.paths) / rate);
+    }
+  }
+  if (stderr_is_terminal()) std::fprintf(stderr, "\n");
+  const double traced = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  solution.seconds = previous_seconds + traced;
+  solution.compute_radiance(scene);
+  sv::write_solution(solution, a.output);
+  if (!a.export_csv.empty()) write_text(a.export_csv, sv::solution_csv(solution, scene));
+  if (!a.export_ply.empty()) write_text(a.export_ply, sv::solution_ply(solution, scene));
+
+  const auto& T = solution.tallies;
+  auto fraction = [&](const std::array<sv::u128, 3>& x) {
+    double num = 0, den = 0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      num += static_cast<double>(x[c]);
+      den += static_cast<double>(T.emitted[c]);
+    }
+    return den > 0 ? num / den : 0;
+  };
+  if (a.as_json) {
+    json j;
+    j["scene"] = a.scene;
+    j["solution"] = a.output;
+    j["paths"] = T.paths;
+    j["rays"] = T.rays;
+    j["seconds"] = solution.seconds;
+    j["setup_seconds"] = setup;
+    j["rays_per_second"] = static_cast<double>(T.rays) / std::max(solution.seconds, 1e-12);
+    j["paths_per_second"] = static_cast<double>(T.paths) / std::max(solution.seconds, 1e-12);
+    j["bounces"] = settings.bounces;
+    j["dimensions"] = dims;
+    j["sequence"] = settings.sequence;
+    j["seed"] = settings.seed;
+    j["termination"] = a.termination;
+    j["threads"] = threads;
+    j["triangles"] = scene.triangle_count();
+    j["escaped_fraction"] = fraction(T.escaped);
+    j["truncated_fraction"] = fraction(T.truncated);
+    j["back_face_hits"] = T.back_face_hits;
+    j["delta_e"] = history;
+    j["terminated_at"] = terminated_at ? json(*terminated_at) : json(nullptr);
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%llu paths, %llu rays in %.3f s (%.3g rays/s), %u bounces, %s; escaped %.4g%%, back-face hits %llu%s\nwrote %s\n",
+                static_cast<unsigned long long>(T.paths), static_cast<unsigned long long>(T.rays), solution.seconds,
+                static_cast<double>(T.rays) / std::max(solution.seconds, 1e-12), settings.bounces, settings.sequence.c_str(),
+                100 * fraction(T.escaped), static_cast<unsigned long long>(T.back_face_hits),
+                terminated_at ? (", terminated at " + std::to_string(*terminated_at) + " paths").c_str() : "",
+                a.output.c_str());
+  }
+  if (T.back_face_hits)
+    std::fprintf(stderr, "qmcrad-preprocess: warning: %llu particles hit the back of one-sided faces (flipped normals?)\n",
+                 static_cast<unsigned long long>(T.back_face_hits));
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"qmcrad-preprocess: the particle pass of quasi-Monte Carlo radiosity; writes a solution file"};
+  Args a;
+  app.add_option("SCENE", a.scene, "Scene file or mesh file")->required();
+  app.add_option("-o,--output", a.output, "Solution file to write")->required();
+  app.add_option("--sequence", a.sequence, "Sequence (qmcrad-seq --list)")->capture_default_str();
+  app.add_option("--seed", a.seed, "Randomisation seed")->capture_default_str();
+  app.add_option("--paths", a.paths, "Paths in total (default: the scene's [solver] paths, else 100000)");
+  app.add_option("--epsilon", a.epsilon, "Adaptive termination: stop when dE < E for --window windows")->check(CLI::PositiveNumber);
+  app.add_option("--delta-n", a.delta_n, "Adaptive termination: paths per window")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--window", a.window, "Adaptive termination: windows in a row below epsilon")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--bounces", a.bounces, "M: M + 1 segments per path (default: from the truncation tolerance)");
+  app.add_option("--tolerance", a.tolerance, "Truncation tolerance: the smallest M with rho_max^(M+2) below it")
+      ->capture_default_str()->check(CLI::Range(1e-300, 0.999999));
+  app.add_option("--termination", a.termination, "truncated (the paper's) or roulette (Russian roulette, unbiased)")
+      ->capture_default_str()->check(CLI::IsMember({"truncated", "roulette"}));
+  app.add_option("--threads", a.threads, "Threads (default: all cores); results do not depend on it");
+  app.add_option("--resume", a.resume, "Continue this solution up to --paths in total");
+  app.add_flag("--analytic", a.analytic, "Every diffuse material becomes rho = 1/2, L0 = 1/2 (exact L = 1 when closed)");
+  app.add_option("--analytic-reflectance", a.analytic_reflectance, "With --analytic: rho, as R or R,G,B")->capture_default_str();
+  app.add_option("--analytic-emission", a.analytic_emission, "With --analytic: L0, as E or E,G,B")->capture_default_str();
+  app.add_option("--export-ply", a.export_ply, "Also write the mesh with per-face radiance (PLY)");
+  app.add_option("--export-csv", a.export_csv, "Also write one CSV row per triangle");
+  app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
+    return kBadCommandLine;
+  }
+  try {
+    return run(a);
+  } catch (const BadCommandLine& e) {
+    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
+    return kBadCommandLine;
+  } catch (const qmc::QmcError& e) {
+    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
+    return kBadCommandLine;
+  } catch (const sc::SceneError& e) {
+    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const sv::SolutionError& e) {
+    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {  // e.g. a scene with no light, rho = 1
+    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
+    return kFailure;
+  }
+}

@@ -1,0 +1,85 @@
+#pragma once
+// The particle pass (ALGORITHM.md section 4, eq. 15): one (2M+4)-dimensional point u(i, .)
+// drives random walk i from the lights; every hit deposits the particle's power into the
+// incoming-power tally of the triangle (side) it hits.
+//
+// Exactness. Lights are chosen by power normalised per channel (each channel's total
+// counts once), so a particle carries at most 3 units of S_c / N in channel c, S_c the
+// channel's total emitted power: a channel 10^-20 of another keeps its precision. Power
+// along a path is an integer number of 2^-60 units and tallies are 128-bit integers: sums
+// do not depend on the order of paths, so results are bitwise identical for any thread
+// count and a run resumed with more paths equals one run with all of them. Power taken
+// out at a hit is P - round(rho P): emitted = absorbed + escaped + truncated exactly.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "qmcrad/qmc/sequence.hpp"
+#include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/scene.hpp"
+
+namespace qmcrad::solver {
+
+__extension__ typedef unsigned __int128 u128;
+
+/// Power units per unit of S_c / N: 2^60 (a path's power < 3 * 2^60 fits 64 bits).
+inline constexpr double kPowerScale = 0x1p60;
+
+enum class Termination {
+  Truncated,  ///< the paper's: exactly M + 1 segments (biased by the truncation, < tolerance)
+  Roulette,   ///< Russian roulette on rho after the first segment: unbiased
+};
+
+struct WalkOptions {
+  std::uint32_t bounces = 29;  ///< M: M + 1 segments, 2M + 4 dimensions
+  Termination termination = Termination::Truncated;
+};
+
+/// Per surface (a triangle's front; a two-sided triangle's back has a surface of its own)
+/// and channel: incoming power in 2^-60 units of S_c / N, N the paths traced.
+struct Tallies {
+  std::vector<std::array<u128, 3>> incoming;
+  std::uint64_t paths = 0, rays = 0, back_face_hits = 0;
+  std::array<u128, 3> emitted{}, absorbed{}, escaped{}, truncated{};
+  void resize(std::size_t surfaces) { incoming.assign(surfaces, {}); }
+  Tallies& operator+=(const Tallies& o);
+  friend bool operator==(const Tallies&, const Tallies&) = default;
+};
+
+/// Light selection and the mapping from triangles to tally surfaces of a scene.
+class LightTable {
+ public:
+  explicit LightTable(const scene::Scene& scene);
+  std::size_t surfaces() const { return surfaces_; }
+  /// Surface of triangle t's back side (two-sided triangles), or its front (t) otherwise.
+  std::uint32_t back_surface(std::uint32_t t) const { return back_[t]; }
+  /// Total emitted power per channel, S_c (both sides of two-sided lights).
+  const scene::Color& total_power() const { return total_; }
+
+  struct Start {
+    std::uint32_t triangle;
+    bool back;                      ///< leaves from the back of a two-sided light
+    double r;                       ///< the selection coordinate's remainder, in [0, 1)
+    std::array<std::uint64_t, 3> power;  ///< in 2^-60 units of S_c / N
+  };
+  Start pick(double u) const;
+
+ private:
+  std::size_t surfaces_;
+  std::vector<std::uint32_t> back_;
+  std::vector<std::uint32_t> light_;
+  std::vector<std::uint8_t> both_sides_;
+  std::vector<double> cdf_, weight_;
+  std::vector<std::array<std::uint64_t, 3>> power_;
+  scene::Color total_;
+};
+
+/// Traces paths [first, first + count) into tallies (added to what they hold), on
+/// threads threads. Deterministic: the same tallies for any threads and any split of the
+/// index range. The sequence must have at least 2M + 4 dimensions.
+void trace_paths(const scene::Scene& scene, const scene::RayCaster& caster, const LightTable& lights,
+                 const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                 unsigned threads, Tallies& tallies);
+
+}  // namespace qmcrad::solver

@@ -1,0 +1,64 @@
+#pragma once
+// A solution of the particle pass: its settings, its exact tallies, and per triangle the
+// radiance L = L0 + L_A with L_A = rho / (pi |A|) (L, Psi_A) (eq. 8). Saved as a versioned
+// binary file with a checksum, written atomically; a file that is corrupt, of another
+// version, or of another scene is refused with a SolutionError.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "qmcrad/scene/scene.hpp"
+#include "qmcrad/solver/particle.hpp"
+
+namespace qmcrad::solver {
+
+class SolutionError : public std::runtime_error {
+ public:
+  explicit SolutionError(const std::string& what) : std::runtime_error(what) {}
+};
+
+struct SolverSettings {
+  std::string sequence = "sobol";
+  std::uint64_t seed = 0;
+  std::uint32_t bounces = 0;
+  Termination termination = Termination::Truncated;
+  bool analytic = false;
+  scene::Color analytic_reflectance{0.5, 0.5, 0.5}, analytic_emission{0.5, 0.5, 0.5};
+  friend bool operator==(const SolverSettings&, const SolverSettings&) = default;
+};
+
+struct Solution {
+  std::uint64_t fingerprint = 0;  ///< of the scene as loaded (before any --analytic change)
+  SolverSettings settings;
+  scene::Color total_power;       ///< S_c, the tallies' unit is S_c / paths / 2^60
+  Tallies tallies;
+  double seconds = 0;
+  /// Per triangle: L0 (the emitted radiance) and L_A (reflected), front side; for
+  /// two-sided triangles the back side's reflected radiance too (0 for one-sided ones).
+  std::vector<scene::Color> emitted, reflected, reflected_back;
+
+  /// Recomputes the radiance from the tallies and the scene's materials.
+  void compute_radiance(const scene::Scene& scene);
+};
+
+/// Incoming power of a surface and channel in units of S_c (power per path).
+double incoming_power(const Solution& s, std::size_t surface, std::size_t channel);
+
+void write_solution(const Solution& solution, const std::string& path);
+/// Reads and checks a solution file; with a scene, also checks that it is that scene's.
+Solution read_solution(const std::string& path);
+void check_matches(const Solution& solution, const scene::Scene& scene, const std::string& path);
+
+/// One row per triangle: triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b
+std::string solution_csv(const Solution& solution, const scene::Scene& scene);
+/// The mesh with per-face radiance (float properties) and a display colour (the radiance
+/// over the largest one, gamma 1/2.2), ascii PLY.
+std::string solution_ply(const Solution& solution, const scene::Scene& scene);
+
+/// The paper's test: every diffuse material becomes reflectance rho and emission L0 (per
+/// channel); mirrors stay mirrors with reflectance 1. Exact L = L0 / (1 - rho) when closed.
+void make_analytic(scene::Scene& scene, const scene::Color& rho, const scene::Color& emission);
+
+}  // namespace qmcrad::solver

@@ -1,0 +1,244 @@
+#include "qmcrad/solver/particle.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "qmcrad/solver/walk.hpp"
+
+namespace qmcrad::solver {
+
+using scene::Vec3;
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+// Paths per work block handed to a thread: large enough that the atomic fetch is noise,
+// small enough that two threads finish together. Blocks do not change any result.
+constexpr std::uint64_t kBlock = 256;
+
+void add(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& p) {
+  for (std::size_t c = 0; c < 3; ++c) into[c] += p[c];
+}
+
+bool zero(const std::array<std::uint64_t, 3>& p) { return (p[0] | p[1] | p[2]) == 0; }
+
+// An orthonormal frame about unit n (Duff et al. 2017, "Building an orthonormal basis, revisited").
+void frame(Vec3 n, Vec3& t, Vec3& b) {
+  const double sign = std::copysign(1.0, n.z);
+  const double a = -1.0 / (sign + n.z);
+  const double c = n.x * n.y * a;
+  t = {1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x};
+  b = {c, sign + n.y * n.y * a, -n.y};
+}
+
+// A cosine-distributed direction about n: theta = arcsin(sqrt(u1)), phi = 2 pi u2.
+Vec3 cosine_direction(Vec3 n, double u1, double u2) {
+  Vec3 t, b;
+  frame(n, t, b);
+  const double sin_theta = std::sqrt(u1), cos_theta = std::sqrt(std::max(0.0, 1.0 - u1));
+  const double phi = kTwoPi * u2;
+  return (sin_theta * std::cos(phi)) * t + (sin_theta * std::sin(phi)) * b + cos_theta * n;
+}
+
+// P' = round(rho P) per channel, never above P (rho <= 1).
+std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p, const scene::Color& rho, double divide = 1.0) {
+  const double f[3] = {rho.r / divide, rho.g / divide, rho.b / divide};
+  std::array<std::uint64_t, 3> out{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    const double v = std::nearbyint(f[c] * static_cast<double>(p[c]));
+    out[c] = std::min(p[c], static_cast<std::uint64_t>(std::max(0.0, v)));
+  }
+  return out;
+}
+
+void add_diff(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& before, const std::array<std::uint64_t, 3>& after) {
+  for (std::size_t c = 0; c < 3; ++c) into[c] += before[c] - after[c];
+}
+
+}  // namespace
+
+Tallies& Tallies::operator+=(const Tallies& o) {
+  if (incoming.size() != o.incoming.size()) throw std::invalid_argument("tallies of different scenes");
+  for (std::size_t s = 0; s < incoming.size(); ++s)
+    for (std::size_t c = 0; c < 3; ++c) incoming[s][c] += o.incoming[s][c];
+  paths += o.paths;
+  rays += o.rays;
+  back_face_hits += o.back_face_hits;
+  for (std::size_t c = 0; c < 3; ++c) {
+    emitted[c] += o.emitted[c];
+    absorbed[c] += o.absorbed[c];
+    escaped[c] += o.escaped[c];
+    truncated[c] += o.truncated[c];
+  }
+  return *this;
+}
+
+LightTable::LightTable(const scene::Scene& s) {
+  const std::size_t n = s.triangle_count();
+  back_.resize(n);
+  std::size_t next = n;
+  for (std::size_t t = 0; t < n; ++t)
+    back_[t] = !s.two_sided.empty() && s.two_sided[t] ? static_cast<std::uint32_t>(next++) : static_cast<std::uint32_t>(t);
+  surfaces_ = next;
+  // Light powers, both sides of two-sided lights.
+  std::vector<scene::Color> power;
+  for (std::size_t k = 0; k < s.lights.size(); ++k) {
+    const std::uint32_t t = s.lights[k];
+    const double sides = (!s.two_sided.empty() && s.two_sided[t]) ? 2.0 : 1.0;
+    const scene::Color p{sides * s.light_power[k].r, sides * s.light_power[k].g, sides * s.light_power[k].b};
+    power.push_back(p);
+    light_.push_back(t);
+    both_sides_.push_back(sides == 2.0);
+    total_ = {total_.r + p.r, total_.g + p.g, total_.b + p.b};
+  }
+  if (light_.empty()) throw std::invalid_argument("the scene has no light: no material emits");
+  const double totals[3] = {total_.r, total_.g, total_.b};
+  double sum = 0;
+  for (const auto& p : power) {
+    const double v[3] = {p.r, p.g, p.b};
+    double w = 0;
+    for (std::size_t c = 0; c < 3; ++c)
+      if (totals[c] > 0) w += v[c] / totals[c];
+    weight_.push_back(w);
+    cdf_.push_back(sum += w);
+  }
+  // The start power of a path from light k, channel c: (Phi_kc / S_c) (W / w_k), in 2^-60
+  // units of S_c / N (W = sum of the weights, w_k = light k's weight).
+  for (std::size_t k = 0; k < power.size(); ++k) {
+    const double v[3] = {power[k].r, power[k].g, power[k].b};
+    std::array<std::uint64_t, 3> p{};
+    for (std::size_t c = 0; c < 3; ++c)
+      if (totals[c] > 0 && weight_[k] > 0)
+        p[c] = static_cast<std::uint64_t>(std::nearbyint(v[c] / totals[c] * (sum / weight_[k]) * kPowerScale));
+    power_.push_back(p);
+  }
+}
+
+LightTable::Start LightTable::pick(double u) const {
+  const double x = u * cdf_.back();
+  auto k = static_cast<std::size_t>(std::upper_bound(cdf_.begin(), cdf_.end(), x) - cdf_.begin());
+  k = std::min(k, cdf_.size() - 1);
+  while (weight_[k] == 0 && k + 1 < cdf_.size()) ++k;
+  const double lo = k == 0 ? 0.0 : cdf_[k - 1];
+  double r = std::clamp((x - lo) / weight_[k], 0.0, std::nextafter(1.0, 0.0));
+  bool back = false;
+  if (both_sides_[k]) {  // one bit of the remainder picks the side
+    back = r >= 0.5;
+    r = back ? 2 * r - 1 : 2 * r;
+  }
+  return {light_[k], back, r, power_[k]};
+}
+
+void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const LightTable& lights,
+                 const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                 unsigned threads, Tallies& tallies) {
+  const std::uint32_t dims = walk_dimensions(walk.bounces);
+  if (sequence.dims() < dims)
+    throw std::invalid_argument("the sequence has " + std::to_string(sequence.dims()) + " dimensions; " +
+                                std::to_string(walk.bounces) + " bounces need " + std::to_string(dims));
+  if (tallies.incoming.size() != lights.surfaces()) tallies.resize(lights.surfaces());
+  threads = std::max(1u, threads);
+  std::atomic<std::uint64_t> next_block{0};
+  const std::uint64_t blocks = (count + kBlock - 1) / kBlock;
+  std::vector<Tallies> partial(threads);
+  std::vector<std::exception_ptr> errors(threads);
+
+  auto worker = [&](unsigned id) {
+    try {
+      Tallies& out = partial[id];
+      out.resize(lights.surfaces());
+      std::vector<double> u(dims);
+      for (std::uint64_t b; (b = next_block.fetch_add(1)) < blocks;) {
+        const std::uint64_t begin = first + b * kBlock, end = std::min(first + count, begin + kBlock);
+        for (std::uint64_t i = begin; i < end; ++i) {
+          sequence.point(i, u);
+          const LightTable::Start start = lights.pick(u[0]);
+          // A uniform point on the light triangle from (remainder, u1).
+          const double sr = std::sqrt(start.r);
+          const std::uint32_t lt = start.triangle;
+          Vec3 p = (1 - sr) * s.vertex(lt, 0) + (sr * (1 - u[1])) * s.vertex(lt, 2) + (sr * u[1]) * s.vertex(lt, 1);
+          // A point on the light's boundary (u = 0 gives a corner) lies on the planes of
+          // the faces meeting there, where a ray may start behind them: move it 2 epsilon
+          // into the triangle (a band of 2e-6 of the scene's size is not sampled).
+          const Vec3 centroid = (1.0 / 3.0) * (s.vertex(lt, 0) + s.vertex(lt, 1) + s.vertex(lt, 2));
+          const double to_centre = scene::length(centroid - p);
+          if (to_centre > 0) p = p + (std::min(2 * caster.epsilon(), 0.25 * to_centre) / to_centre) * (centroid - p);
+          Vec3 n = start.back ? -1.0 * s.normal[lt] : s.normal[lt];
+          Vec3 d = cosine_direction(n, u[2], u[3]);
+          std::array<std::uint64_t, 3> power = start.power;
+          add(out.emitted, power);
+          ++out.paths;
+          bool alive = true;
+          for (std::uint32_t segment = 0; segment <= walk.bounces && alive; ++segment) {
+            const scene::Hit hit = caster.intersect(caster.spawn(p, n, d));
+            ++out.rays;
+            if (!hit.hit()) {
+              add(out.escaped, power);
+              alive = false;
+              break;
+            }
+            const std::uint32_t t = hit.triangle;
+            const bool two_sided = !s.two_sided.empty() && s.two_sided[t];
+            if (hit.back_face && !two_sided) {  // flipped normals, usually: absorbed, counted
+              ++out.back_face_hits;
+              add(out.absorbed, power);
+              alive = false;
+              break;
+            }
+            const scene::Material& m = s.material_of(t);
+            p = hit.point;
+            n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
+            const std::size_t du = 2 * static_cast<std::size_t>(segment) + 2;  // the next segment's coordinates
+            if (m.mirror) {
+              const auto after = scaled(power, m.reflectance);
+              add_diff(out.absorbed, power, after);
+              power = after;
+              d = d - (2 * scene::dot(d, hit.normal)) * hit.normal;
+            } else {
+              add(out.incoming[hit.back_face ? lights.back_surface(t) : t], power);
+              if (segment == walk.bounces) break;
+              double u1 = u[du], u2 = u[du + 1];
+              std::array<std::uint64_t, 3> after{};
+              if (walk.termination == Termination::Roulette) {
+                // Survive with q = max rho; the first coordinate's remainder stays uniform.
+                const double q = m.reflectance.max();
+                if (!(u1 < q)) {
+                  add(out.absorbed, power);
+                  alive = false;
+                  break;
+                }
+                u1 = std::min(u1 / q, std::nextafter(1.0, 0.0));
+                after = scaled(power, m.reflectance, q);
+              } else {
+                after = scaled(power, m.reflectance);
+              }
+              add_diff(out.absorbed, power, after);
+              power = after;
+              d = cosine_direction(n, u1, u2);
+            }
+            if (zero(power)) {
+              alive = false;
+              break;
+            }
+          }
+          if (alive) add(out.truncated, power);
+        }
+      }
+    } catch (...) {
+      errors[id] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(worker, k);
+  worker(0);
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (const Tallies& t : partial) tallies += t;
+}
+
+}  // namespace qmcrad::solver

@@ -1,0 +1,284 @@
+#include "qmcrad/solver/solution.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace qmcrad::solver {
+
+namespace {
+
+constexpr char kMagic[8] = {'Q', 'M', 'C', 'R', 'A', 'D', 'S', 'L'};
+constexpr std::uint32_t kVersion = 1;
+constexpr double kPi = 3.14159265358979323846;
+
+std::uint64_t fnv1a(const std::string& bytes, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (std::size_t k = 0; k < n; ++k) h = (h ^ static_cast<unsigned char>(bytes[k])) * 0x100000001b3ULL;
+  return h;
+}
+
+// Little-endian fields (the machines this runs on are little-endian; memcpy keeps it exact).
+class Writer {
+ public:
+  template <class T>
+  void put(const T& v) {
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    out_.append(b, sizeof(T));
+  }
+  void put_string(const std::string& s) {
+    put(static_cast<std::uint32_t>(s.size()));
+    out_ += s;
+  }
+  void put_color(const scene::Color& c) {
+    put(c.r);
+    put(c.g);
+    put(c.b);
+  }
+  std::string& bytes() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+class Reader {
+ public:
+  Reader(const std::string& b, std::size_t end, std::string path) : b_(b), end_(end), path_(std::move(path)) {}
+  template <class T>
+  T get() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, b_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return v;
+  }
+  std::string get_string() {
+    const auto n = get<std::uint32_t>();
+    need(n);
+    std::string s = b_.substr(at_, n);
+    at_ += n;
+    return s;
+  }
+  scene::Color get_color() {
+    const double r = get<double>(), g = get<double>(), b = get<double>();
+    return {r, g, b};
+  }
+  void need(std::size_t n) const {
+    if (n > end_ - at_) throw SolutionError(path_ + ": truncated solution file");
+  }
+  std::size_t left() const { return end_ - at_; }
+
+ private:
+  const std::string& b_;
+  std::size_t end_, at_ = 0;
+  std::string path_;
+};
+
+void put_tally(Writer& w, const std::array<u128, 3>& t) {
+  for (const u128 v : t) {
+    w.put(static_cast<std::uint64_t>(v));
+    w.put(static_cast<std::uint64_t>(v >> 64));
+  }
+}
+
+std::array<u128, 3> get_tally(Reader& r) {
+  std::array<u128, 3> t{};
+  for (u128& v : t) {
+    const auto lo = r.get<std::uint64_t>(), hi = r.get<std::uint64_t>();
+    v = (static_cast<u128>(hi) << 64) | lo;
+  }
+  return t;
+}
+
+double channel(const scene::Color& c, std::size_t k) { return k == 0 ? c.r : k == 1 ? c.g : c.b; }
+
+}  // namespace
+
+double incoming_power(const Solution& s, std::size_t surface, std::size_t c) {
+  if (s.tallies.paths == 0) return 0;
+  // Exact integer to double (one rounding), then the units: S_c / (N 2^60).
+  return static_cast<double>(s.tallies.incoming[surface][c]) / kPowerScale * channel(s.total_power, c) /
+         static_cast<double>(s.tallies.paths);
+}
+
+void Solution::compute_radiance(const scene::Scene& scene) {
+  const std::size_t n = scene.triangle_count();
+  emitted.assign(n, {});
+  reflected.assign(n, {});
+  reflected_back.assign(n, {});
+  const LightTable table(scene);
+  for (std::size_t t = 0; t < n; ++t) {
+    const scene::Material& m = scene.material_of(t);
+    emitted[t] = m.emission;
+    if (m.mirror || !(scene.area[t] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
+    const double k = 1.0 / (kPi * scene.area[t]);
+    auto radiance = [&](std::size_t surface) {
+      return scene::Color{m.reflectance.r * k * incoming_power(*this, surface, 0),
+                          m.reflectance.g * k * incoming_power(*this, surface, 1),
+                          m.reflectance.b * k * incoming_power(*this, surface, 2)};
+    };
+    reflected[t] = radiance(t);
+    if (table.back_surface(static_cast<std::uint32_t>(t)) != t) reflected_back[t] = radiance(table.back_surface(static_cast<std::uint32_t>(t)));
+  }
+}
+
+void write_solution(const Solution& s, const std::string& path) {
+  Writer w;
+  w.bytes().append(kMagic, 8);
+  w.put(kVersion);
+  w.put(std::uint32_t{0});
+  w.put(s.fingerprint);
+  w.put_string(s.settings.sequence);
+  w.put(s.settings.seed);
+  w.put(s.settings.bounces);
+  w.put(static_cast<std::uint32_t>(s.settings.termination));
+  w.put(static_cast<std::uint8_t>(s.settings.analytic));
+  w.put_color(s.settings.analytic_reflectance);
+  w.put_color(s.settings.analytic_emission);
+  w.put_color(s.total_power);
+  w.put(s.seconds);
+  w.put(s.tallies.paths);
+  w.put(s.tallies.rays);
+  w.put(s.tallies.back_face_hits);
+  for (const auto* t : {&s.tallies.emitted, &s.tallies.absorbed, &s.tallies.escaped, &s.tallies.truncated}) put_tally(w, *t);
+  w.put(static_cast<std::uint64_t>(s.emitted.size()));
+  w.put(static_cast<std::uint64_t>(s.tallies.incoming.size()));
+  for (const auto& t : s.tallies.incoming) put_tally(w, t);
+  for (std::size_t t = 0; t < s.emitted.size(); ++t) {
+    w.put_color(s.emitted[t]);
+    w.put_color(s.reflected[t]);
+    w.put_color(s.reflected_back[t]);
+  }
+  w.put(fnv1a(w.bytes(), w.bytes().size()));
+  // Atomic: a crash leaves the old file or none, never half of the new one.
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(w.bytes().data(), static_cast<std::streamsize>(w.bytes().size()));
+    out.close();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw SolutionError(path + ": cannot write the solution file");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw SolutionError(path + ": cannot move the solution file into place: " + ec.message());
+  }
+}
+
+Solution read_solution(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SolutionError(path + ": cannot open the solution file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string b = std::move(ss).str();
+  if (b.size() < 8 + 8 || std::memcmp(b.data(), kMagic, 8) != 0) throw SolutionError(path + ": not a qmcrad solution file");
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, b.data() + b.size() - 8, 8);
+  Reader r(b, b.size() - 8, path);
+  r.get<std::uint64_t>();  // magic
+  const auto version = r.get<std::uint32_t>();
+  if (version != kVersion)
+    throw SolutionError(path + ": solution file version " + std::to_string(version) + ", this build reads " +
+                        std::to_string(kVersion));
+  if (fnv1a(b, b.size() - 8) != stored) throw SolutionError(path + ": checksum mismatch: the solution file is corrupt");
+  r.get<std::uint32_t>();
+  Solution s;
+  s.fingerprint = r.get<std::uint64_t>();
+  s.settings.sequence = r.get_string();
+  s.settings.seed = r.get<std::uint64_t>();
+  s.settings.bounces = r.get<std::uint32_t>();
+  s.settings.termination = static_cast<Termination>(r.get<std::uint32_t>());
+  s.settings.analytic = r.get<std::uint8_t>() != 0;
+  s.settings.analytic_reflectance = r.get_color();
+  s.settings.analytic_emission = r.get_color();
+  s.total_power = r.get_color();
+  s.seconds = r.get<double>();
+  s.tallies.paths = r.get<std::uint64_t>();
+  s.tallies.rays = r.get<std::uint64_t>();
+  s.tallies.back_face_hits = r.get<std::uint64_t>();
+  for (auto* t : {&s.tallies.emitted, &s.tallies.absorbed, &s.tallies.escaped, &s.tallies.truncated}) *t = get_tally(r);
+  const auto triangles = r.get<std::uint64_t>(), surfaces = r.get<std::uint64_t>();
+  // Sizes are checked against what is left before anything is allocated.
+  if (surfaces > r.left() / 48 || triangles > r.left() / 72 || surfaces * 48 + triangles * 72 != r.left())
+    throw SolutionError(path + ": inconsistent sizes in the solution file");
+  s.tallies.incoming.resize(surfaces);
+  for (auto& t : s.tallies.incoming) t = get_tally(r);
+  s.emitted.resize(triangles);
+  s.reflected.resize(triangles);
+  s.reflected_back.resize(triangles);
+  for (std::size_t t = 0; t < triangles; ++t) {
+    s.emitted[t] = r.get_color();
+    s.reflected[t] = r.get_color();
+    s.reflected_back[t] = r.get_color();
+  }
+  return s;
+}
+
+void check_matches(const Solution& s, const scene::Scene& scene, const std::string& path) {
+  if (s.fingerprint != scene.fingerprint() || s.emitted.size() != scene.triangle_count()) {
+    char a[20], b[20];
+    std::snprintf(a, sizeof a, "%016llx", static_cast<unsigned long long>(s.fingerprint));
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(scene.fingerprint()));
+    throw SolutionError(path + ": the solution is of another scene (fingerprint " + a + ", the scene's is " + b + ")");
+  }
+}
+
+std::string solution_csv(const Solution& s, const scene::Scene& scene) {
+  std::string out = "triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b\n";
+  char buf[512];
+  for (std::size_t t = 0; t < s.emitted.size(); ++t) {
+    std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, scene.area[t], s.emitted[t].r,
+                  s.emitted[t].g, s.emitted[t].b, s.reflected[t].r, s.reflected[t].g, s.reflected[t].b);
+    out += buf;
+  }
+  return out;
+}
+
+std::string solution_ply(const Solution& s, const scene::Scene& scene) {
+  double peak = 0;
+  for (std::size_t t = 0; t < s.emitted.size(); ++t)
+    peak = std::max(peak, (s.emitted[t].max() + s.reflected[t].max()));
+  std::string out = "ply\nformat ascii 1.0\ncomment qmcrad solution: radiance per face (emitted + reflected)\nelement vertex " +
+                    std::to_string(scene.vertices.size()) + "\nproperty double x\nproperty double y\nproperty double z\n" +
+                    "element face " + std::to_string(scene.triangle_count()) +
+                    "\nproperty list uchar int vertex_indices\nproperty float radiance_r\nproperty float radiance_g\n"
+                    "property float radiance_b\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  char buf[256];
+  for (const auto& v : scene.vertices) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", v.x, v.y, v.z);
+    out += buf;
+  }
+  auto display = [peak](double v) { return peak > 0 ? static_cast<int>(std::lround(255 * std::pow(std::clamp(v / peak, 0.0, 1.0), 1 / 2.2))) : 0; };
+  for (std::size_t t = 0; t < scene.triangle_count(); ++t) {
+    const scene::Color L{s.emitted[t].r + s.reflected[t].r, s.emitted[t].g + s.reflected[t].g, s.emitted[t].b + s.reflected[t].b};
+    const auto& tri = scene.triangles[t];
+    std::snprintf(buf, sizeof buf, "3 %u %u %u %.9g %.9g %.9g %d %d %d\n", tri[0], tri[1], tri[2], L.r, L.g, L.b,
+                  display(L.r), display(L.g), display(L.b));
+    out += buf;
+  }
+  return out;
+}
+
+void make_analytic(scene::Scene& scene, const scene::Color& rho, const scene::Color& emission) {
+  for (scene::Material& m : scene.materials) {
+    if (m.mirror) {
+      m.reflectance = {1, 1, 1};
+      m.emission = {};
+    } else {
+      m.reflectance = rho;
+      m.emission = emission;
+    }
+  }
+  scene.finalize();
+}
+
+}  // namespace qmcrad::solver
