@@ -192,7 +192,8 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
             const scene::Material& m = s.material_of(t);
             p = hit.point;
             n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
-            const std::size_t du = 2 * static_cast<std::size_t>(segment) + 2;  // the next segment's coordinates
+            // Segment s used u(2s+2), u(2s+3) for its direction; segment s+1 uses the next two.
+            const std::size_t du = 2 * static_cast<std::size_t>(segment) + 4;
             if (m.mirror) {
               const auto after = scaled(power, m.reflectance);
               add_diff(out.absorbed, power, after);

@@ -1,0 +1,255 @@
+// The particle pass against what is known exactly: the truncated series in a closed
+// furnace, per channel; energy bookkeeping; a one-bounce form factor; determinism.
+
+#include "qmcrad/solver/particle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "qmcrad/scene/import.hpp"
+#include "qmcrad/solver/solution.hpp"
+#include "qmcrad/solver/walk.hpp"
+
+namespace sc = qmcrad::scene;
+namespace sv = qmcrad::solver;
+namespace qmc = qmcrad::qmc;
+
+namespace {
+
+sc::Scene data_scene(const std::string& name) {
+  return sc::load_scene(std::string(QMCRAD_DATA) + "scenes/" + name + "/scene.toml").scene;
+}
+
+sv::Solution solve(const sc::Scene& s, qmc::SequenceKind kind, std::uint64_t paths, std::uint32_t bounces,
+                   unsigned threads = 2, sv::Termination termination = sv::Termination::Truncated, std::uint64_t seed = 0) {
+  const sc::RayCaster caster(s);
+  const sv::LightTable lights(s);
+  const qmc::Sequence seq({.kind = kind, .dims = sv::walk_dimensions(bounces), .seed = seed, .points = paths,
+                           .padding = qmc::Padding::ScrambledSobol});
+  sv::Solution sol;
+  sol.fingerprint = s.fingerprint();
+  sol.total_power = lights.total_power();
+  sv::trace_paths(s, caster, lights, seq, {bounces, termination}, 0, paths, threads, sol.tallies);
+  sol.compute_radiance(s);
+  return sol;
+}
+
+// Area-weighted mean radiance of the non-mirror triangles, per channel.
+sc::Color mean_radiance(const sc::Scene& s, const sv::Solution& sol) {
+  double a = 0;
+  sc::Color m{};
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    if (s.material_of(t).mirror) continue;
+    a += s.area[t];
+    m.r += s.area[t] * (sol.emitted[t].r + sol.reflected[t].r);
+    m.g += s.area[t] * (sol.emitted[t].g + sol.reflected[t].g);
+    m.b += s.area[t] * (sol.emitted[t].b + sol.reflected[t].b);
+  }
+  return {m.r / a, m.g / a, m.b / a};
+}
+
+double truncated_series(double rho, double l0, std::uint32_t m) {
+  double sum = 0, p = 1;
+  for (std::uint32_t j = 0; j <= m + 1; ++j, p *= rho) sum += p;
+  return l0 * sum;
+}
+
+// Quantisation: every deposit is rounded to 2^-60 of a path's power, so a mean over
+// 10^5 paths x 100 deposits is off by less than 10^7 x 2^-61 ~ 5e-12 relative.
+constexpr double kQuantisation = 1e-11;
+
+}  // namespace
+
+TEST(Particle, TruncatedFurnaceIsExactOnAverage) {
+  // In a closed furnace each path deposits sum_{j<=M} rho^j of its power, wherever it
+  // goes: the area-weighted mean radiance is L0 sum_{j<=M+1} rho^j exactly, for any
+  // sequence. (M = 2, rho = L0 = 1/2: 0.9375.)
+  sc::Scene cube = data_scene("cube");
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::Lcg, qmc::SequenceKind::Random})
+    for (std::uint32_t m : {0u, 2u, 9u}) {
+      const auto sol = solve(cube, kind, 20000, m);
+      const sc::Color mean = mean_radiance(cube, sol);
+      EXPECT_NEAR(mean.r, truncated_series(0.5, 0.5, m), kQuantisation) << qmc::sequence_info(kind).name << " M=" << m;
+      EXPECT_EQ(sol.tallies.back_face_hits, 0u);
+    }
+  EXPECT_NEAR(truncated_series(0.5, 0.5, 2), 0.9375, 1e-15);
+}
+
+TEST(Particle, RgbFurnacePerChannel) {
+  sc::Scene office = data_scene("office");
+  const sc::Color rho{0.2, 0.5, 0.8}, l0{0.5, 0.5, 0.5};
+  sv::make_analytic(office, rho, l0);
+  const std::uint32_t m = sv::default_bounces(0.8, 1e-9);  // truncation bias below 1e-9
+  const auto sol = solve(office, qmc::SequenceKind::SobolOwen, 20000, m, 2, sv::Termination::Truncated, 3);
+  const sc::Color mean = mean_radiance(office, sol);
+  EXPECT_NEAR(mean.r, truncated_series(0.2, 0.5, m), kQuantisation);
+  EXPECT_NEAR(mean.g, truncated_series(0.5, 0.5, m), kQuantisation);
+  EXPECT_NEAR(mean.b, truncated_series(0.8, 0.5, m), 1e-9);
+  EXPECT_NEAR(mean.r, 0.5 / 0.8, 1e-9);
+  EXPECT_NEAR(mean.b, 0.5 / 0.2, 1e-8);  // 2.5 (1 - 0.8^(M+2)) with 0.8^(M+2) < 1e-9
+}
+
+TEST(Particle, FurnaceConvergesPerTriangleForEverySequence) {
+  // Delta sigma (the paper's error over the K triangles) falls as N grows. The
+  // teapot-box (two-sided teapot in a closed box) and the office, at 10^3 and 10^5.
+  for (const char* name : {"teapot-box", "office"}) {
+    sc::Scene s = data_scene(name);
+    sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::Faure,
+                            qmc::SequenceKind::Lcg, qmc::SequenceKind::Random}) {
+      double err[2];
+      int k = 0;
+      for (std::uint64_t n : {1000u, 100000u}) {
+        const auto sol = solve(s, kind, n, 29);
+        double sum = 0;
+        for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+          const double l = sol.emitted[t].r + sol.reflected[t].r;
+          sum += (l - 1) * (l - 1);
+        }
+        err[k++] = sum / static_cast<double>(s.triangle_count());
+      }
+      EXPECT_LT(err[1], err[0] / 20) << name << " " << qmc::sequence_info(kind).name;  // ~1/N: 100x fewer paths
+    }
+  }
+}
+
+TEST(Particle, RouletteIsUnbiasedAndMirrorsKeepTheFurnace) {
+  sc::Scene cube = data_scene("cube");
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const auto sol = solve(cube, qmc::SequenceKind::SobolOwen, 100000, 60, 2, sv::Termination::Roulette, 1);
+  // Roulette's estimate of the mean is not exact per run: 100000 paths of about 2 deposits,
+  // relative spread ~3e-3; 1e-2 is over three standard deviations.
+  EXPECT_NEAR(mean_radiance(cube, sol).r, 1.0, 1e-2);
+  // A perfect mirror wall: the diffuse walls still see L = 1 everywhere.
+  sc::Scene mirrored = data_scene("cube");
+  for (std::size_t t = 0; t < mirrored.triangle_count(); ++t)
+    if (mirrored.normal[t].x > 0.5) {  // the x = 0 wall
+      mirrored.materials.push_back({"mirror", {1, 1, 1}, {}, true});
+      mirrored.triangle_material[t] = static_cast<std::uint32_t>(mirrored.materials.size() - 1);
+    }
+  mirrored.finalize();
+  sv::make_analytic(mirrored, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const auto m = solve(mirrored, qmc::SequenceKind::Sobol, 100000, 40);
+  EXPECT_NEAR(mean_radiance(mirrored, m).r, 1.0, 1e-3);  // the truncation bias is 0.5^40; 1e-3 allows the noise of mirror paths
+  for (std::size_t t = 0; t < mirrored.triangle_count(); ++t) {
+    if (mirrored.material_of(t).mirror) {
+      EXPECT_EQ(m.reflected[t].r, 0.0);
+      continue;
+    }
+    EXPECT_NEAR(m.emitted[t].r + m.reflected[t].r, 1.0, 0.03) << t;  // per triangle: QMC noise at 10^5
+  }
+}
+
+TEST(Particle, EnergyIsConservedExactly) {
+  for (const char* name : {"cube", "cornell-box", "living-room"}) {
+    const sc::Scene s = data_scene(name);
+    const auto sol = solve(s, qmc::SequenceKind::Sobol, 5000, 6);
+    const sv::Tallies& t = sol.tallies;
+    for (std::size_t c = 0; c < 3; ++c)
+      EXPECT_TRUE(t.emitted[c] == t.absorbed[c] + t.escaped[c] + t.truncated[c]) << name << " channel " << c;
+    if (std::string(name) == "cornell-box") {
+      EXPECT_GT(t.escaped[0], 0u);  // open at the front
+    } else {
+      EXPECT_EQ(t.escaped[0], 0u) << name;
+    }
+  }
+}
+
+TEST(Particle, ParallelSquaresGiveTheFormFactor) {
+  // An emitting unit square (L0 = 1, rho = 0) facing a receiving one (rho = 0.5) at
+  // distance 1: the receiver's reflected radiance is rho L0 F with F the form factor of
+  // directly opposed squares (X = Y = 1, Howell C-11): open scene, one bounce.
+  sc::Scene s;
+  s.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  s.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
+  s.materials = {{"lamp", {0, 0, 0}, {1, 1, 1}, false}, {"wall", {0.5, 0.5, 0.5}, {}, false}};
+  s.triangle_material = {0, 0, 1, 1};
+  s.finalize();
+  const double x = 1, y = 1;
+  const double f = 2 / (M_PI * x * y) *
+                   (std::log(std::sqrt((1 + x * x) * (1 + y * y) / (1 + x * x + y * y))) +
+                    x * std::sqrt(1 + y * y) * std::atan(x / std::sqrt(1 + y * y)) +
+                    y * std::sqrt(1 + x * x) * std::atan(y / std::sqrt(1 + x * x)) - x * std::atan(x) - y * std::atan(y));
+  EXPECT_NEAR(f, 0.19982, 1e-5);
+  const auto sol = solve(s, qmc::SequenceKind::Sobol, 1u << 20, 1);
+  // 2^20 Sobol paths: the hit indicator's integration error is about 1e-4 here; each
+  // receiving triangle gets the same F by symmetry. 2e-3 absolute on 0.1.
+  for (std::size_t t : {2u, 3u}) EXPECT_NEAR(sol.reflected[t].r, 0.5 * f, 2e-3) << t;
+  EXPECT_EQ(sol.reflected[0].r, 0.0);  // the lamp reflects nothing
+}
+
+TEST(Particle, BitwiseIdenticalForAnyThreadCountAndResume) {
+  const sc::Scene s = data_scene("cornell-box-mirror");
+  const auto one = solve(s, qmc::SequenceKind::HaltonOwen, 3000, 6, 1);
+  const auto two = solve(s, qmc::SequenceKind::HaltonOwen, 3000, 6, 2);
+  const auto four = solve(s, qmc::SequenceKind::HaltonOwen, 3000, 6, 4);
+  EXPECT_TRUE(one.tallies == two.tallies);
+  EXPECT_TRUE(one.tallies == four.tallies);
+  // Resume: 1000 paths, then 2000 more, equals 3000 at once.
+  const sc::RayCaster caster(s);
+  const sv::LightTable lights(s);
+  const qmc::Sequence seq({.kind = qmc::SequenceKind::HaltonOwen, .dims = sv::walk_dimensions(6)});
+  sv::Tallies t;
+  sv::trace_paths(s, caster, lights, seq, {6}, 0, 1000, 3, t);
+  sv::trace_paths(s, caster, lights, seq, {6}, 1000, 2000, 1, t);
+  EXPECT_TRUE(t == one.tallies);
+}
+
+TEST(Solution, FileRoundTripAndRefusals) {
+  const sc::Scene s = data_scene("office");
+  auto sol = solve(s, qmc::SequenceKind::Sobol, 2000, 4);
+  sol.settings.sequence = "sobol";
+  sol.settings.bounces = 4;
+  sol.seconds = 1.5;
+  const auto dir = std::filesystem::temp_directory_path() / "qmcrad_solution_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "office.sol").string();
+  sv::write_solution(sol, path);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  const sv::Solution back = sv::read_solution(path);
+  EXPECT_TRUE(back.tallies == sol.tallies);
+  EXPECT_TRUE(back.settings == sol.settings);
+  EXPECT_EQ(back.reflected[17], sol.reflected[17]);
+  EXPECT_EQ(back.seconds, 1.5);
+  EXPECT_NO_THROW(sv::check_matches(back, s, path));
+  EXPECT_THROW(sv::check_matches(back, data_scene("cube"), path), sv::SolutionError);
+  // A flipped byte, a truncated file, a file of something else.
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  auto write = [&](const std::string& b) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << b;
+  };
+  std::string corrupt = bytes;
+  corrupt[corrupt.size() / 2] ^= 0x10;
+  write(corrupt);
+  try {
+    sv::read_solution(path);
+    FAIL();
+  } catch (const sv::SolutionError& e) {
+    EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
+  }
+  write(bytes.substr(0, bytes.size() / 3));
+  EXPECT_THROW(sv::read_solution(path), sv::SolutionError);
+  write("hello");
+  EXPECT_THROW(sv::read_solution(path), sv::SolutionError);
+  EXPECT_THROW(sv::read_solution((dir / "missing.sol").string()), sv::SolutionError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Solution, CsvHasOneRowPerTriangle) {
+  const sc::Scene s = data_scene("cube");
+  const auto sol = solve(s, qmc::SequenceKind::Sobol, 1000, 3);
+  const std::string csv = sv::solution_csv(sol, s);
+  EXPECT_EQ(csv.rfind("triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b\n", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
+  const std::string ply = sv::solution_ply(sol, s);
+  EXPECT_NE(ply.find("property float radiance_r"), std::string::npos);
+}
