@@ -51,3 +51,29 @@ qmcrad_cli_test(mesh_bad_tolerance TOOL qmcrad-mesh EXIT 3 STDERR "qmcrad-mesh: 
 qmcrad_cli_test(mesh_clean TOOL qmcrad-mesh EXIT 0 STDOUT "welded 16 vertices.*wrote" ARGS clean ${F}/soup_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/cleaned_cube.obj)
 qmcrad_cli_test(mesh_clean_json TOOL qmcrad-mesh EXIT 0 STDOUT "\"flipped_faces\": 2" ARGS clean ${F}/flipped_face.obj ${CMAKE_CURRENT_BINARY_DIR}/cleaned_flip.obj --json)
 qmcrad_cli_test(mesh_clean_ply_light TOOL qmcrad-mesh EXIT 2 STDERR "PLY cannot carry" ARGS clean ${F}/lit_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/lit.ply)
+
+# qmcrad-preprocess: exit codes 0 ok, 3 bad command line, 4 unreadable or invalid input;
+# the JSON keys; resume gives the same file as one run (compared by check_same.cmake).
+set(S ${PROJECT_SOURCE_DIR}/data/scenes)
+set(O ${CMAKE_CURRENT_BINARY_DIR})
+qmcrad_cli_test(pre_json TOOL qmcrad-preprocess EXIT 0
+  STDOUT "\"bounces\": 5,.*\"delta_e\": \\[\\],.*\"paths\": 2000,.*\"rays\": [0-9]+,.*\"rays_per_second\".*\"sequence\": \"halton\""
+  ARGS ${S}/office/scene.toml -o ${O}/office.sol --paths 2000 --bounces 5 --sequence halton --json --threads 2)
+qmcrad_cli_test(pre_adaptive TOOL qmcrad-preprocess EXIT 0 STDOUT "\"terminated_at\": [0-9]+"
+  ARGS ${S}/cube/scene.toml -o ${O}/cube_adaptive.sol --epsilon 0.01 --delta-n 1000 --window 2 --bounces 6 --json)
+qmcrad_cli_test(pre_exports TOOL qmcrad-preprocess EXIT 0 STDOUT "wrote"
+  ARGS ${S}/cube/scene.toml -o ${O}/cube.sol --paths 1000 --analytic --export-csv ${O}/cube.csv --export-ply ${O}/cube.ply)
+qmcrad_cli_test(pre_bad_sequence TOOL qmcrad-preprocess EXIT 3 STDERR "unknown sequence 'nope'" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --sequence nope)
+qmcrad_cli_test(pre_no_output TOOL qmcrad-preprocess EXIT 3 STDERR "qmcrad-preprocess: error:" ARGS ${S}/cube/scene.toml)
+qmcrad_cli_test(pre_bad_rgb TOOL qmcrad-preprocess EXIT 3 STDERR "--analytic-reflectance" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --analytic --analytic-reflectance 0.1,0.2)
+qmcrad_cli_test(pre_hammersley_adaptive TOOL qmcrad-preprocess EXIT 3 STDERR "not extensible" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --sequence hammersley --epsilon 0.01)
+qmcrad_cli_test(pre_missing_scene TOOL qmcrad-preprocess EXIT 4 STDERR "cannot open" ARGS ${S}/nowhere.toml -o ${O}/x.sol)
+qmcrad_cli_test(pre_no_light TOOL qmcrad-preprocess EXIT 4 STDERR "no light" ARGS ${PROJECT_SOURCE_DIR}/tests/scene/fixtures/no_light.obj -o ${O}/x.sol)
+qmcrad_cli_test(pre_rho_one TOOL qmcrad-preprocess EXIT 4 STDERR "below 1" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --analytic --analytic-reflectance 1)
+qmcrad_cli_test(pre_resume_other_scene TOOL qmcrad-preprocess EXIT 4 STDERR "another scene"
+  ARGS ${S}/office/scene.toml -o ${O}/x.sol --resume ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol --paths 2000)
+qmcrad_cli_test(pre_resume_corrupt TOOL qmcrad-preprocess EXIT 4 STDERR "not a qmcrad solution file"
+  ARGS ${S}/cube/scene.toml -o ${O}/x.sol --resume ${PROJECT_SOURCE_DIR}/tests/apps/golden/seq_sobol.txt --paths 2000)
+add_test(NAME cli.pre_resume_is_one_run
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> -DSCENE=${S}/cornell-box/scene.toml -DOUT=${O}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.cmake)
