@@ -6,3 +6,7 @@ target_link_libraries(qmcrad-bench-qmc PRIVATE qmcrad::qmc CLI11::CLI11 qmcrad::
 add_executable(qmcrad-bench-rays bench_rays.cpp)
 target_link_libraries(qmcrad-bench-rays PRIVATE qmcrad::scene CLI11::CLI11 qmcrad::warnings)
 target_compile_definitions(qmcrad-bench-rays PRIVATE QMCRAD_DEFAULT_DATA="${PROJECT_SOURCE_DIR}/data")
+
+add_executable(qmcrad-bench-particle bench_particle.cpp)
+target_link_libraries(qmcrad-bench-particle PRIVATE qmcrad::solver qmcrad::scene qmcrad::qmc CLI11::CLI11 qmcrad::warnings)
+target_compile_definitions(qmcrad-bench-particle PRIVATE QMCRAD_DEFAULT_DATA="${PROJECT_SOURCE_DIR}/data")

@@ -351,20 +351,23 @@ double Sequence::sample(std::uint64_t i, std::uint32_t j) const {
 
 float Sequence::sample_float(std::uint64_t i, std::uint32_t j) const { return double_to_float(sample(i, j)); }
 
-void Sequence::point(std::uint64_t i, std::span<double> out) const {
-  if (out.size() > options_.dims)
-    throw QmcError(std::string(info().name) + ": " + std::to_string(out.size()) + " coordinates requested, " +
-                   std::to_string(options_.dims) + " configured");
+void Sequence::point(std::uint64_t i, std::span<double> out) const { coordinates(i, 0, out); }
+
+void Sequence::coordinates(std::uint64_t i, std::uint32_t first, std::span<double> out) const {
+  if (first > options_.dims || out.size() > options_.dims - first)
+    throw QmcError(std::string(info().name) + ": coordinates " + std::to_string(first) + " .. " +
+                   std::to_string(first + out.size()) + " requested, " + std::to_string(options_.dims) + " configured");
   if (out.empty()) return;
   const auto count = static_cast<std::uint32_t>(out.size());
+  const std::uint32_t end = first + count;
   switch (options_.kind) {
     case SequenceKind::Lcg: {
-      // One jump to the point's first element, then plain steps (the stream is periodic, so
+      // One jump to the first element, then plain steps (the stream is periodic, so
       // stepping across the seed offset's wrap is exact).
-      stream_position(i, count - 1, kLcgPeriod);  // the last element must be inside the period
-      std::uint64_t x = lcg_state(stream_position(i, 0, kLcgPeriod) + 1);
-      for (std::uint32_t j = 0; j < count; ++j) {
-        out[j] = static_cast<double>(x) / static_cast<double>(kMersenne31);
+      stream_position(i, end - 1, kLcgPeriod);  // the last element must be inside the period
+      std::uint64_t x = lcg_state(stream_position(i, first, kLcgPeriod) + 1);
+      for (std::uint32_t k = 0; k < count; ++k) {
+        out[k] = static_cast<double>(x) / static_cast<double>(kMersenne31);
         x = lcg_next(x);
       }
       return;
@@ -373,13 +376,13 @@ void Sequence::point(std::uint64_t i, std::span<double> out) const {
       // Step the Moebius map projectively, x = X/Z -> (X + Z)/X, with no inverse per step
       // (x = 0 goes to 1, skipping infinity as the ICG does), then invert all Z at once with
       // one modular inverse (Montgomery's batch inversion).
-      stream_position(i, count - 1, kIcgPeriod);
+      stream_position(i, end - 1, kIcgPeriod);
       constexpr std::uint64_t p = kMersenne31;
       constexpr std::uint32_t kChunk = 64;  // coordinates per batch inversion (stack buffers)
       std::array<std::uint64_t, kChunk> xs{}, zs{}, prefix{};
-      std::uint64_t x = icg_state(stream_position(i, 0, kIcgPeriod) + 1), z = 1;
-      for (std::uint32_t first = 0; first < count; first += kChunk) {
-        const std::uint32_t n = std::min(kChunk, count - first);
+      std::uint64_t x = icg_state(stream_position(i, first, kIcgPeriod) + 1), z = 1;
+      for (std::uint32_t at = 0; at < count; at += kChunk) {
+        const std::uint32_t n = std::min(kChunk, count - at);
         for (std::uint32_t k = 0; k < n; ++k) {
           xs[k] = x;
           zs[k] = z;
@@ -397,18 +400,19 @@ void Sequence::point(std::uint64_t i, std::span<double> out) const {
         for (std::uint32_t k = n; k-- > 0;) {
           const std::uint64_t inv_z = k == 0 ? inv : inv * prefix[k - 1] % p;
           inv = inv * zs[k] % p;
-          out[first + k] = static_cast<double>(xs[k] * inv_z % p) / static_cast<double>(p);
+          out[at + k] = static_cast<double>(xs[k] * inv_z % p) / static_cast<double>(p);
         }
       }
       return;
     }
     case SequenceKind::Random: {
+      // Philox gives dimensions 2k and 2k+1 from one counter.
       const std::array<std::uint32_t, 2> key{static_cast<std::uint32_t>(options_.seed),
                                              static_cast<std::uint32_t>(options_.seed >> 32)};
-      for (std::uint32_t j = 0; j < count; j += 2) {
+      for (std::uint32_t j = first; j < end;) {
         const auto w = philox4x32_10({j >> 1, 0, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i >> 32)}, key);
-        out[j] = fixed_to_double((std::uint64_t{w[0]} << 32) | w[1]);
-        if (j + 1 < count) out[j + 1] = fixed_to_double((std::uint64_t{w[2]} << 32) | w[3]);
+        if ((j & 1) == 0) out[j++ - first] = fixed_to_double((std::uint64_t{w[0]} << 32) | w[1]);
+        if (j < end) out[j++ - first] = fixed_to_double((std::uint64_t{w[2]} << 32) | w[3]);
       }
       return;
     }
@@ -419,27 +423,27 @@ void Sequence::point(std::uint64_t i, std::span<double> out) const {
       // of stack-sized buffers.
       constexpr std::uint32_t kChunk = 256;
       std::array<std::uint64_t, kChunk> bits{};
-      const std::uint32_t native = std::min(count, native_dims_);
-      for (std::uint32_t first = 0; first < native; first += kChunk) {
-        const std::uint32_t n = std::min(kChunk, native - first);
+      const std::uint32_t native_end = std::min(end, native_dims_);
+      for (std::uint32_t at = first; at < native_end; at += kChunk) {
+        const std::uint32_t n = std::min(kChunk, native_end - at);
         std::fill_n(bits.begin(), n, 0);
         for (std::uint64_t rest = i; rest != 0; rest &= rest - 1) {
-          const std::uint64_t* row = sobol_rows_.data() + std::size_t(std::countr_zero(rest)) * native_dims_ + first;
+          const std::uint64_t* row = sobol_rows_.data() + std::size_t(std::countr_zero(rest)) * native_dims_ + at;
           for (std::uint32_t k = 0; k < n; ++k) bits[k] ^= row[k];
         }
         for (std::uint32_t k = 0; k < n; ++k) {
           std::uint64_t v = bits[k];
-          if (options_.kind == SequenceKind::SobolOwen) v = owen_scramble_base2(v, keys_[first + k]);
-          if (options_.kind == SequenceKind::SobolShift) v ^= keys_[first + k];
-          out[first + k] = fixed_to_double(v);
+          if (options_.kind == SequenceKind::SobolOwen) v = owen_scramble_base2(v, keys_[at + k]);
+          if (options_.kind == SequenceKind::SobolShift) v ^= keys_[at + k];
+          out[at - first + k] = fixed_to_double(v);
         }
       }
-      for (std::uint32_t j = native; j < count; ++j) out[j] = fixed_to_double(padded_bits(i, j));
+      for (std::uint32_t j = std::max(first, native_dims_); j < end; ++j) out[j - first] = fixed_to_double(padded_bits(i, j));
       return;
     }
     default:
-      for (std::uint32_t j = 0; j < count; ++j)
-        out[j] = j < native_dims_ ? sample_native(i, j) : fixed_to_double(padded_bits(i, j));
+      for (std::uint32_t j = first; j < end; ++j)
+        out[j - first] = j < native_dims_ ? sample_native(i, j) : fixed_to_double(padded_bits(i, j));
   }
 }
 

@@ -32,7 +32,7 @@ void on_embree_error(void* user, RTCError, const char* message) {
 
 void validate(const Ray& r) {
   const bool finite = is_finite(r.origin) && is_finite(r.direction);
-  if (!finite || length(r.direction) == 0 || !(r.tmin >= 0) || !(r.tmin <= r.tmax) || std::isnan(r.tmax))
+  if (!finite || !(dot(r.direction, r.direction) > 0) || !(r.tmin >= 0) || !(r.tmin <= r.tmax) || std::isnan(r.tmax))
     throw detail::invalid({"ray", 0}, "invalid ray: origin (" + std::to_string(r.origin.x) + ", " +
                                           std::to_string(r.origin.y) + ", " + std::to_string(r.origin.z) +
                                           "), direction (" + std::to_string(r.direction.x) + ", " +

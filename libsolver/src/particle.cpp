@@ -19,6 +19,8 @@ constexpr double kTwoPi = 6.283185307179586;
 // Paths per work block handed to a thread: large enough that the atomic fetch is noise,
 // small enough that two threads finish together. Blocks do not change any result.
 constexpr std::uint64_t kBlock = 256;
+// Coordinates fetched at a time: 8 segments' worth.
+constexpr std::uint32_t kFetch = 16;
 
 void add(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& p) {
   for (std::size_t c = 0; c < 3; ++c) into[c] += p[c];
@@ -44,14 +46,13 @@ Vec3 cosine_direction(Vec3 n, double u1, double u2) {
   return (sin_theta * std::cos(phi)) * t + (sin_theta * std::sin(phi)) * b + cos_theta * n;
 }
 
-// P' = round(rho P) per channel, never above P (rho <= 1).
-std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p, const scene::Color& rho, double divide = 1.0) {
-  const double f[3] = {rho.r / divide, rho.g / divide, rho.b / divide};
+// P' = round(rho P) per channel (half up: the values are non-negative, and a plain
+// conversion is faster than nearbyint, a libm call on baseline x86-64), never above P.
+std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p, const scene::Color& rho) {
+  const double f[3] = {rho.r, rho.g, rho.b};
   std::array<std::uint64_t, 3> out{};
-  for (std::size_t c = 0; c < 3; ++c) {
-    const double v = std::nearbyint(f[c] * static_cast<double>(p[c]));
-    out[c] = std::min(p[c], static_cast<std::uint64_t>(std::max(0.0, v)));
-  }
+  for (std::size_t c = 0; c < 3; ++c)
+    out[c] = std::min(p[c], static_cast<std::uint64_t>(f[c] * static_cast<double>(p[c]) + 0.5));
   return out;
 }
 
@@ -113,7 +114,7 @@ LightTable::LightTable(const scene::Scene& s) {
     std::array<std::uint64_t, 3> p{};
     for (std::size_t c = 0; c < 3; ++c)
       if (totals[c] > 0 && weight_[k] > 0)
-        p[c] = static_cast<std::uint64_t>(std::nearbyint(v[c] / totals[c] * (sum / weight_[k]) * kPowerScale));
+        p[c] = static_cast<std::uint64_t>(v[c] / totals[c] * (sum / weight_[k]) * kPowerScale + 0.5);
     power_.push_back(p);
   }
 }
@@ -155,7 +156,16 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
       for (std::uint64_t b; (b = next_block.fetch_add(1)) < blocks;) {
         const std::uint64_t begin = first + b * kBlock, end = std::min(first + count, begin + kBlock);
         for (std::uint64_t i = begin; i < end; ++i) {
-          sequence.point(i, u);
+          // Coordinates are fetched as the walk needs them: most walks end (escape,
+          // roulette) long before 2M + 4.
+          std::uint32_t fetched = 0;
+          auto need = [&](std::uint32_t upto) {
+            if (upto <= fetched) return;
+            const std::uint32_t to = std::min(dims, std::max(upto, fetched + kFetch));
+            sequence.coordinates(i, fetched, std::span(u.data() + fetched, to - fetched));
+            fetched = to;
+          };
+          need(4);
           const LightTable::Start start = lights.pick(u[0]);
           // A uniform point on the light triangle from (remainder, u1).
           const double sr = std::sqrt(start.r);
@@ -202,6 +212,7 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
             } else {
               add(out.incoming[hit.back_face ? lights.back_surface(t) : t], power);
               if (segment == walk.bounces) break;
+              need(static_cast<std::uint32_t>(du + 2));
               double u1 = u[du], u2 = u[du + 1];
               std::array<std::uint64_t, 3> after{};
               if (walk.termination == Termination::Roulette) {
@@ -213,7 +224,7 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
                   break;
                 }
                 u1 = std::min(u1 / q, std::nextafter(1.0, 0.0));
-                after = scaled(power, m.reflectance, q);
+                after = scaled(power, {m.reflectance.r / q, m.reflectance.g / q, m.reflectance.b / q});
               } else {
                 after = scaled(power, m.reflectance);
               }

@@ -121,6 +121,20 @@ TEST(Sequence, SampleAndPointAgreeInAnyOrderAndFromAnyThread) {
   }
 }
 
+TEST(Sequence, CoordinateRangesEqualSamples) {
+  for (SequenceKind kind : all_kinds()) {
+    const qmc::Sequence seq({.kind = kind, .dims = 300, .seed = 5, .points = 1000, .padding = qmc::Padding::ScrambledSobol});
+    std::vector<double> out(150);
+    for (std::uint64_t i : {0u, 1u, 99u}) {
+      for (std::uint32_t first : {0u, 1u, 7u, 150u}) {
+        seq.coordinates(i, first, out);
+        for (std::uint32_t k = 0; k < 150; ++k) ASSERT_EQ(out[k], seq.sample(i, first + k)) << name(kind) << " " << first + k;
+      }
+    }
+    EXPECT_THROW(seq.coordinates(0, 151, out), qmc::QmcError);
+  }
+}
+
 TEST(Sequence, CoordinateDoesNotDependOnTotalDimension) {
   // Everything but the kinds whose construction depends on the dimension count: Faure
   // (base = next prime >= dims) and the lcg/icg streams (point i starts at i*dims).

@@ -89,6 +89,9 @@ class Sequence {
   float sample_float(std::uint64_t i, std::uint32_t j) const;
   /// Coordinates 0 .. out.size()-1 of point i; out.size() <= dims(). Equal to sample().
   void point(std::uint64_t i, std::span<double> out) const;
+  /// Coordinates first .. first + out.size() - 1 of point i (a walk that ends early needs
+  /// only its first ones). Equal to sample().
+  void coordinates(std::uint64_t i, std::uint32_t first, std::span<double> out) const;
 
   /// The b-adic digits y_0, y_1, ... (y_0 most significant) of coordinate j of point i, for
   /// the base-b kinds (Halton, Hammersley j >= 1, Faure, and their scrambles): exact
