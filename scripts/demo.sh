@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# The same set-up as scripts/test.sh, then the newest tools that work end to end. Until
-# the solver lands (issues 4-5): qmcrad-mesh checks the Cornell box and the office, and
-# qmcrad-seq prints points of a scrambled Sobol sequence and measures how the L2-star
-# discrepancy of each sequence falls with N; the table goes to out/demo/discrepancy.txt.
+# The same set-up as scripts/test.sh, then the main job as far as it exists: qmcrad-mesh
+# checks the Cornell box, qmcrad-preprocess solves it (the particle pass: radiance per
+# triangle) and writes the solution, a PLY with the radiance per face (open it in MeshLab
+# or Blender) and a CSV; then the analytic furnace test; then qmcrad-seq's discrepancy
+# table. The image (qmcrad-render) arrives with issue 5.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 qmcrad_install_deps
 qmcrad_build
 
 seq_tool="$QMCRAD_BUILD_DIR/apps/qmcrad-seq/qmcrad-seq"
 mesh_tool="$QMCRAD_BUILD_DIR/apps/qmcrad-mesh/qmcrad-mesh"
+pre_tool="$QMCRAD_BUILD_DIR/apps/qmcrad-preprocess/qmcrad-preprocess"
 out_dir="$QMCRAD_ROOT/out/demo"
 mkdir -p "$out_dir"
 
@@ -16,7 +18,15 @@ echo
 # Exit 1 (warnings) is expected for the Cornell box: it is open at the front, as published.
 "$mesh_tool" check "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" --verbose || [ $? -eq 1 ]
 echo
-"$mesh_tool" check "$QMCRAD_ROOT/data/scenes/office/scene.toml"
+echo "Solving the Cornell box (10^6 paths):"
+"$pre_tool" "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" -o "$out_dir/cornell-box.sol" --paths 1000000 \
+  --export-ply "$out_dir/cornell-box-radiance.ply" --export-csv "$out_dir/cornell-box-radiance.csv"
+echo
+echo "The analytic test (every surface rho = L0 = 1/2, exact L = 1) on the teapot in a box:"
+"$pre_tool" "$QMCRAD_ROOT/data/scenes/teapot-box/scene.toml" -o "$out_dir/teapot-analytic.sol" --analytic \
+  --paths 200000 --bounces 29 --export-csv "$out_dir/teapot-analytic.csv"
+awk -F, 'NR > 1 { a += $2; e += $2 * ($3 + $6 - 1) ^ 2; k++ } END { printf "  area-weighted RMS error of L: %.3g over %d triangles\n", sqrt(e / a), k }' \
+  "$out_dir/teapot-analytic.csv"
 
 echo
 echo "First 8 points of Owen-scrambled Sobol in 4 dimensions (seed 1):"
@@ -37,4 +47,6 @@ table="$out_dir/discrepancy.txt"
 echo
 cat "$table"
 echo
-echo "qmcrad demo: wrote $table"
+echo "qmcrad demo: wrote $out_dir/cornell-box.sol (the solution),"
+echo "  $out_dir/cornell-box-radiance.ply (radiance per face: open it in MeshLab or Blender),"
+echo "  $out_dir/cornell-box-radiance.csv and $table"

@@ -134,8 +134,11 @@ CORNELL = {
     'back': [(549.6, 0, 559.2), (0, 0, 559.2), (0, 548.8, 559.2), (556.0, 548.8, 559.2)],
     'right': [(0, 0, 559.2), (0, 0, 0), (0, 548.8, 0), (0, 548.8, 559.2)],
     'left': [(552.8, 0, 0), (549.6, 0, 559.2), (556.0, 548.8, 559.2), (556.0, 548.8, 0)],
-    'light': [(343.0, 548.7, 227.0), (343.0, 548.7, 332.0), (213.0, 548.7, 332.0), (213.0, 548.7, 227.0)],
 }
+# The light, 130 x 105 mm, published 0.1 mm below the ceiling; here it is cut into the
+# ceiling's plane (a floating one-sided quad leaves a slit above it where particles hit
+# its unlit back).
+LIGHT_X, LIGHT_Z = (213.0, 343.0), (227.0, 332.0)
 SHORT_BLOCK = [[(130, 165, 65), (82, 165, 225), (240, 165, 272), (290, 165, 114)],
                [(290, 0, 114), (290, 165, 114), (240, 165, 272), (240, 0, 272)],
                [(130, 0, 65), (130, 165, 65), (290, 165, 114), (290, 0, 114)],
@@ -159,11 +162,19 @@ def cornell(out, mirror):
     m = Mesh()
     mm = lambda q: [scale(0.001, p) for p in q]
     inside = (278.0, 274.4, 279.6)
-    colours = {'floor': 'white', 'ceiling': 'white', 'back': 'white', 'right': 'green', 'left': 'red', 'light': 'light'}
+    colours = {'floor': 'white', 'back': 'white', 'right': 'green', 'left': 'red'}
     for name, quad in CORNELL.items():
-        q = oriented(quad, (278.0, 0.0, 279.6), 1) if name == 'light' else oriented(quad, inside, 1)
-        cells = 2 if name == 'light' else 8
-        m.grid(*mm(q), cells, cells, colours[name])
+        if name != 'ceiling':
+            m.grid(*mm(oriented(quad, inside, 1)), 8, 8, colours[name])
+    # The ceiling: a grid whose lines pass through the light's edges; the middle cell emits.
+    xs, zs, y = (0.0,) + LIGHT_X + (556.0,), (0.0,) + LIGHT_Z + (559.2,), 548.8
+    for a in range(3):
+        for b in range(3):
+            x0, x1, z0, z1 = xs[a], xs[a + 1], zs[b], zs[b + 1]
+            quad = oriented([(x0, y, z0), (x1, y, z0), (x1, y, z1), (x0, y, z1)], inside, 1)
+            light = (a, b) == (1, 1)
+            m.grid(*mm(quad), 2 if light else max(1, round((x1 - x0) / 70)), 2 if light else max(1, round((z1 - z0) / 70)),
+                   'light' if light else 'white')
     for block, material in ((SHORT_BLOCK, 'white'), (TALL_BLOCK, 'mirror' if mirror else 'white')):
         centre = scale(1 / 20, tuple(map(sum, zip(*[p for q in block for p in q]))))
         for quad in block:
