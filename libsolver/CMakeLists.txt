@@ -5,4 +5,5 @@ qmcrad_library(solver
     src/walk.cpp
     src/particle.cpp
     src/solution.cpp
+    src/replicates.cpp
   PUBLIC_LINKS qmcrad::qmc qmcrad::scene)

@@ -23,6 +23,7 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/solver/particle.hpp"
+#include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/walk.hpp"
 
@@ -43,7 +44,8 @@ struct Args {
   std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, termination = "truncated";
   std::uint64_t seed = 0, paths = 0, delta_n = 1000;
   std::optional<std::uint32_t> bounces;
-  double tolerance = 1e-3, epsilon = 0;
+  double tolerance = 1e-3, epsilon = 0, target_error = 0;
+  std::uint32_t replicates = 1;
   std::uint32_t window = 2;
   unsigned threads = 0;
   bool analytic = false, as_json = false;
@@ -103,6 +105,7 @@ int run(const Args& a) {
   settings.seed = a.seed;
   settings.termination = a.termination == "roulette" ? sv::Termination::Roulette : sv::Termination::Truncated;
   settings.analytic = a.analytic;
+  settings.replicates = a.replicates;
   const std::uint64_t fingerprint = scene.fingerprint();
   if (a.analytic) {
     settings.analytic_reflectance = parse_rgb(a.analytic_reflectance, "--analytic-reflectance");
@@ -142,12 +145,25 @@ int run(const Args& a) {
                  dims, std::string(info.name).c_str(), info.max_dims);
   }
   const bool adaptive = a.epsilon > 0;
+  const bool replicated = a.replicates > 1;
+  if (replicated && !info.randomised)
+    throw BadCommandLine("--replicates needs a randomised sequence (e.g. sobol-owen); " + std::string(info.name) + " is not");
+  if (replicated && adaptive) throw BadCommandLine("--replicates and --epsilon are two stopping rules: choose one");
+  if (replicated && !a.resume.empty()) throw BadCommandLine("--resume of a replicated run is not supported");
+  if (a.target_error > 0 && !replicated) throw BadCommandLine("--target-error needs --replicates R (R >= 2)");
   if ((adaptive || !a.resume.empty()) && !info.extensible)
     throw BadCommandLine(std::string(info.name) + " is a point set, not extensible: it cannot run adaptively or resume");
-  std::uint64_t target = a.paths ? a.paths : (adaptive ? std::uint64_t{1} << 40 : 100000);
+  std::uint64_t target = a.paths ? a.paths : (adaptive || a.target_error > 0 ? std::uint64_t{1} << 40 : 100000);
   if (!a.paths && scene.solver_defaults.count("paths") && !adaptive) target = std::stoull(scene.solver_defaults.at("paths"));
   so.points = target;
-  const qmc::Sequence seq(so);
+  // Replicate r runs with seed + r; one replicate is the plain run.
+  std::vector<qmc::Sequence> sequences;
+  for (std::uint32_t r = 0; r < a.replicates; ++r) {
+    qmc::SequenceOptions ro = so;
+    ro.seed = a.seed + r;
+    sequences.emplace_back(ro);
+  }
+  const qmc::Sequence& seq = sequences[0];
   const unsigned threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   if (solution.tallies.paths > target)
     throw BadCommandLine("--paths " + std::to_string(target) + " is fewer than the " + std::to_string(solution.tallies.paths) +
@@ -161,6 +177,37 @@ int run(const Args& a) {
   std::optional<std::uint64_t> terminated_at;
   std::vector<sc::Color> last;
   std::uint32_t below = 0;
+  std::vector<double> error_history;
+  if (replicated) {
+    // Every delta-n paths per replicate: the replicates' spread gives the error of their
+    // mean; stop when its area-weighted 95% half-width is below --target-error (relative).
+    std::vector<sv::Tallies> rep(a.replicates);
+    std::uint64_t per = 0;
+    while (per < target) {
+      const std::uint64_t n = std::min(a.delta_n, target - per);
+      std::vector<std::vector<sc::Color>> radiance;
+      for (std::uint32_t r = 0; r < a.replicates; ++r) {
+        sv::trace_paths(scene, caster, lights, sequences[r], walk, per, n, threads, rep[r]);
+        sv::Solution one;
+        one.total_power = solution.total_power;
+        one.tallies = rep[r];
+        one.compute_radiance(scene);
+        radiance.push_back(std::move(one.reflected));
+      }
+      per += n;
+      const sv::ReplicateEstimate e = sv::estimate_from_replicates(scene, radiance);
+      error_history.push_back(e.relative_half_width);
+      if (stderr_is_terminal())
+        std::fprintf(stderr, "\r%llu paths x %u replicates  error +-%.3g   ", static_cast<unsigned long long>(per),
+                     a.replicates, e.relative_half_width);
+      if (a.target_error > 0 && e.relative_half_width < a.target_error) {
+        terminated_at = per;
+        break;
+      }
+    }
+    for (const auto& t : rep) solution.tallies += t;
+    target = solution.tallies.paths;  // done: the loop below traces nothing
+  }
   const std::uint64_t chunk = adaptive ? a.delta_n : std::max<std::uint64_t>(4096, target / 100);
   while (solution.tallies.paths < target) {
     const std::uint64_t n = std::min(chunk, target - solution.tallies.paths);
@@ -227,6 +274,8 @@ int run(const Args& a) {
     j["truncated_fraction"] = fraction(T.truncated);
     j["back_face_hits"] = T.back_face_hits;
     j["delta_e"] = history;
+    j["replicates"] = a.replicates;
+    j["error_estimate"] = error_history;
     j["terminated_at"] = terminated_at ? json(*terminated_at) : json(nullptr);
     std::printf("%s\n", j.dump(2).c_str());
   } else {
@@ -256,6 +305,10 @@ int main(int argc, char** argv) {
   app.add_option("--epsilon", a.epsilon, "Adaptive termination: stop when dE < E for --window windows")->check(CLI::PositiveNumber);
   app.add_option("--delta-n", a.delta_n, "Adaptive termination: paths per window")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--window", a.window, "Adaptive termination: windows in a row below epsilon")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--replicates", a.replicates, "R independently randomised replicates (seeds S .. S+R-1), summed; "
+                 "their spread estimates the error")->capture_default_str()->check(CLI::Range(1u, 1000u));
+  app.add_option("--target-error", a.target_error, "With --replicates: stop when the area-weighted 95% half-width, "
+                 "relative, is below this (checked every --delta-n paths)")->check(CLI::PositiveNumber);
   app.add_option("--bounces", a.bounces, "M: M + 1 segments per path (default: from the truncation tolerance)");
   app.add_option("--tolerance", a.tolerance, "Truncation tolerance: the smallest M with rho_max^(M+2) below it")
       ->capture_default_str()->check(CLI::Range(1e-300, 0.999999));

@@ -63,6 +63,7 @@ void add_diff(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& bef
 }  // namespace
 
 Tallies& Tallies::operator+=(const Tallies& o) {
+  if (incoming.empty() && paths == 0) incoming.assign(o.incoming.size(), {});  // an empty start takes the shape
   if (incoming.size() != o.incoming.size()) throw std::invalid_argument("tallies of different scenes");
   for (std::size_t s = 0; s < incoming.size(); ++s)
     for (std::size_t c = 0; c < 3; ++c) incoming[s][c] += o.incoming[s][c];

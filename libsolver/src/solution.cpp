@@ -13,7 +13,7 @@ namespace qmcrad::solver {
 namespace {
 
 constexpr char kMagic[8] = {'Q', 'M', 'C', 'R', 'A', 'D', 'S', 'L'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the replicate count
 constexpr double kPi = 3.14159265358979323846;
 
 std::uint64_t fnv1a(const std::string& bytes, std::size_t n) {
@@ -137,6 +137,7 @@ void write_solution(const Solution& s, const std::string& path) {
   w.put(s.settings.seed);
   w.put(s.settings.bounces);
   w.put(static_cast<std::uint32_t>(s.settings.termination));
+  w.put(s.settings.replicates);
   w.put(static_cast<std::uint8_t>(s.settings.analytic));
   w.put_color(s.settings.analytic_reflectance);
   w.put_color(s.settings.analytic_emission);
@@ -197,6 +198,7 @@ Solution read_solution(const std::string& path) {
   s.settings.seed = r.get<std::uint64_t>();
   s.settings.bounces = r.get<std::uint32_t>();
   s.settings.termination = static_cast<Termination>(r.get<std::uint32_t>());
+  s.settings.replicates = r.get<std::uint32_t>();
   s.settings.analytic = r.get<std::uint8_t>() != 0;
   s.settings.analytic_reflectance = r.get_color();
   s.settings.analytic_emission = r.get_color();

@@ -77,3 +77,8 @@ qmcrad_cli_test(pre_resume_corrupt TOOL qmcrad-preprocess EXIT 4 STDERR "not a q
 add_test(NAME cli.pre_resume_is_one_run
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> -DSCENE=${S}/cornell-box/scene.toml -DOUT=${O}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.cmake)
+qmcrad_cli_test(pre_replicates TOOL qmcrad-preprocess EXIT 0
+  STDOUT "\"error_estimate\": .*\"replicates\": 4,.*\"terminated_at\": [0-9]+"
+  ARGS ${S}/cube/scene.toml -o ${O}/cube_rep.sol --sequence sobol-owen --replicates 4 --target-error 0.02 --delta-n 2000 --json)
+qmcrad_cli_test(pre_replicates_fixed TOOL qmcrad-preprocess EXIT 3 STDERR "randomised sequence" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --replicates 4)
+qmcrad_cli_test(pre_target_alone TOOL qmcrad-preprocess EXIT 3 STDERR "needs --replicates" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --target-error 0.1)

@@ -236,6 +236,15 @@ TEST(Solution, FileRoundTripAndRefusals) {
   } catch (const sv::SolutionError& e) {
     EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
   }
+  std::string old = bytes;
+  old[8] = 1;  // the version field: a file of format 1
+  write(old);
+  try {
+    sv::read_solution(path);
+    FAIL();
+  } catch (const sv::SolutionError& e) {
+    EXPECT_NE(std::string(e.what()).find("version 1"), std::string::npos) << e.what();
+  }
   write(bytes.substr(0, bytes.size() / 3));
   EXPECT_THROW(sv::read_solution(path), sv::SolutionError);
   write("hello");
