@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -109,9 +110,19 @@ Hit RayCaster::intersect(const Ray& ray) const {
   hit.triangle = rh.hit.primID;
   hit.t = static_cast<double>(rh.ray.tfar);
   hit.normal = scene_.normal[hit.triangle];
-  // Recompute the point in double and put it back on the plane: Embree's t is a float.
-  const Vec3 p = ray.origin + hit.t * ray.direction;
-  hit.point = p - dot(p - scene_.vertex(hit.triangle, 0), hit.normal) * hit.normal;
+  // The point from the hit's barycentric coordinates, clamped into the triangle, in
+  // double: origin + t direction with Embree's float t can land 1e-7 outside the
+  // triangle, beyond a neighbouring wall's plane, where the next ray would start outside
+  // the room. Then it is put back on the plane exactly.
+  double bu = std::clamp(static_cast<double>(rh.hit.u), 0.0, 1.0), bv = std::clamp(static_cast<double>(rh.hit.v), 0.0, 1.0);
+  if (bu + bv > 1) {
+    const double sum = bu + bv;
+    bu /= sum;
+    bv /= sum;
+  }
+  const Vec3 a = scene_.vertex(hit.triangle, 0);
+  const Vec3 p = a + bu * (scene_.vertex(hit.triangle, 1) - a) + bv * (scene_.vertex(hit.triangle, 2) - a);
+  hit.point = p - dot(p - a, hit.normal) * hit.normal;
   hit.back_face = dot(ray.direction, hit.normal) > 0;
   return hit;
 }

@@ -56,6 +56,17 @@ std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p, const
   return out;
 }
 
+// Moves p (on triangle t) 2 epsilon towards the triangle's centroid (at most a quarter of
+// the way). A point near an edge lies within float rounding of the neighbouring faces'
+// planes, where a ray handed to Embree (in float) may start behind them and leave the
+// room; 2 epsilon (2e-6 of the scene's size) is 30 times that rounding. The band not
+// sampled is 2e-6 of the scene's size wide: a bias far below any estimate's noise.
+Vec3 inset(const scene::Scene& s, std::uint32_t t, Vec3 p, double epsilon) {
+  const Vec3 centroid = (1.0 / 3.0) * (s.vertex(t, 0) + s.vertex(t, 1) + s.vertex(t, 2));
+  const double to_centre = scene::length(centroid - p);
+  return to_centre > 0 ? p + (std::min(2 * epsilon, 0.25 * to_centre) / to_centre) * (centroid - p) : p;
+}
+
 void add_diff(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& before, const std::array<std::uint64_t, 3>& after) {
   for (std::size_t c = 0; c < 3; ++c) into[c] += before[c] - after[c];
 }
@@ -171,13 +182,9 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
           // A uniform point on the light triangle from (remainder, u1).
           const double sr = std::sqrt(start.r);
           const std::uint32_t lt = start.triangle;
-          Vec3 p = (1 - sr) * s.vertex(lt, 0) + (sr * (1 - u[1])) * s.vertex(lt, 2) + (sr * u[1]) * s.vertex(lt, 1);
-          // A point on the light's boundary (u = 0 gives a corner) lies on the planes of
-          // the faces meeting there, where a ray may start behind them: move it 2 epsilon
-          // into the triangle (a band of 2e-6 of the scene's size is not sampled).
-          const Vec3 centroid = (1.0 / 3.0) * (s.vertex(lt, 0) + s.vertex(lt, 1) + s.vertex(lt, 2));
-          const double to_centre = scene::length(centroid - p);
-          if (to_centre > 0) p = p + (std::min(2 * caster.epsilon(), 0.25 * to_centre) / to_centre) * (centroid - p);
+          // (u = 0 gives a corner, on the planes of the faces meeting there: inset.)
+          Vec3 p = inset(s, lt, (1 - sr) * s.vertex(lt, 0) + (sr * (1 - u[1])) * s.vertex(lt, 2) + (sr * u[1]) * s.vertex(lt, 1),
+                         caster.epsilon());
           Vec3 n = start.back ? -1.0 * s.normal[lt] : s.normal[lt];
           Vec3 d = cosine_direction(n, u[2], u[3]);
           std::array<std::uint64_t, 3> power = start.power;
@@ -201,7 +208,7 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
               break;
             }
             const scene::Material& m = s.material_of(t);
-            p = hit.point;
+            p = inset(s, t, hit.point, caster.epsilon());
             n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
             // Segment s used u(2s+2), u(2s+3) for its direction; segment s+1 uses the next two.
             const std::size_t du = 2 * static_cast<std::size_t>(segment) + 4;

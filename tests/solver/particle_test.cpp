@@ -79,6 +79,24 @@ TEST(Particle, TruncatedFurnaceIsExactOnAverage) {
   EXPECT_NEAR(truncated_series(0.5, 0.5, 2), 0.9375, 1e-15);
 }
 
+TEST(Particle, AnalyticCubeAtAMillionPathsIsWithinTheStatedBound) {
+  // The paper's test at N = 10^6 (M = 29): Sobol gives Delta sigma = 1.7e-7 here (Halton
+  // 9e-8, LCG 1.6e-6); the bound 1e-6 leaves a factor of 6. (The paper reports 3.5e-3 at
+  // 10^5.) Not one of the 3e7 rays may be lost at an edge or corner: every path runs its
+  // M + 1 segments and no particle ends on a back face.
+  sc::Scene cube = data_scene("cube");
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const auto sol = solve(cube, qmc::SequenceKind::Sobol, 1000000, 29);
+  double dsigma = 0;
+  for (std::size_t t = 0; t < cube.triangle_count(); ++t) {
+    const double d = sol.emitted[t].r + sol.reflected[t].r - 1;
+    dsigma += d * d / static_cast<double>(cube.triangle_count());
+  }
+  EXPECT_LT(dsigma, 1e-6);
+  EXPECT_EQ(sol.tallies.rays, 30000000u);
+  EXPECT_EQ(sol.tallies.back_face_hits, 0u);
+}
+
 TEST(Particle, RgbFurnacePerChannel) {
   sc::Scene office = data_scene("office");
   const sc::Color rho{0.2, 0.5, 0.8}, l0{0.5, 0.5, 0.5};
