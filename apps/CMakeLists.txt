@@ -3,3 +3,4 @@
 add_subdirectory(qmcrad-seq)
 add_subdirectory(qmcrad-mesh)
 add_subdirectory(qmcrad-preprocess)
+add_subdirectory(qmcrad-render)

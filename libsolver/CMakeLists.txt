@@ -6,4 +6,5 @@ qmcrad_library(solver
     src/particle.cpp
     src/solution.cpp
     src/replicates.cpp
+    src/render.cpp
   PUBLIC_LINKS qmcrad::qmc qmcrad::scene)

@@ -10,7 +10,7 @@ QMCRAD_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libboost-dev libcli11-dev libtomlplusplus-dev
   libopenmesh-dev libembree-dev libtbb-dev libcgal-dev libgmp-dev libmpfr-dev
-  nlohmann-json3-dev
+  nlohmann-json3-dev libopenimageio-dev libopencolorio-dev
   libgtest-dev libbenchmark-dev
 )
 

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "qmcrad/solver/walk.hpp"
+#include "sampling.hpp"
 
 namespace qmcrad::solver {
 
@@ -15,7 +16,8 @@ using scene::Vec3;
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
+using detail::cosine_direction;
+using detail::inset;
 // Paths per work block handed to a thread: large enough that the atomic fetch is noise,
 // small enough that two threads finish together. Blocks do not change any result.
 constexpr std::uint64_t kBlock = 256;
@@ -28,24 +30,6 @@ void add(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& p) {
 
 bool zero(const std::array<std::uint64_t, 3>& p) { return (p[0] | p[1] | p[2]) == 0; }
 
-// An orthonormal frame about unit n (Duff et al. 2017, "Building an orthonormal basis, revisited").
-void frame(Vec3 n, Vec3& t, Vec3& b) {
-  const double sign = std::copysign(1.0, n.z);
-  const double a = -1.0 / (sign + n.z);
-  const double c = n.x * n.y * a;
-  t = {1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x};
-  b = {c, sign + n.y * n.y * a, -n.y};
-}
-
-// A cosine-distributed direction about n: theta = arcsin(sqrt(u1)), phi = 2 pi u2.
-Vec3 cosine_direction(Vec3 n, double u1, double u2) {
-  Vec3 t, b;
-  frame(n, t, b);
-  const double sin_theta = std::sqrt(u1), cos_theta = std::sqrt(std::max(0.0, 1.0 - u1));
-  const double phi = kTwoPi * u2;
-  return (sin_theta * std::cos(phi)) * t + (sin_theta * std::sin(phi)) * b + cos_theta * n;
-}
-
 // P' = round(rho P) per channel (half up: the values are non-negative, and a plain
 // conversion is faster than nearbyint, a libm call on baseline x86-64), never above P.
 std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p, const scene::Color& rho) {
@@ -54,17 +38,6 @@ std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p, const
   for (std::size_t c = 0; c < 3; ++c)
     out[c] = std::min(p[c], static_cast<std::uint64_t>(f[c] * static_cast<double>(p[c]) + 0.5));
   return out;
-}
-
-// Moves p (on triangle t) 2 epsilon towards the triangle's centroid (at most a quarter of
-// the way). A point near an edge lies within float rounding of the neighbouring faces'
-// planes, where a ray handed to Embree (in float) may start behind them and leave the
-// room; 2 epsilon (2e-6 of the scene's size) is 30 times that rounding. The band not
-// sampled is 2e-6 of the scene's size wide: a bias far below any estimate's noise.
-Vec3 inset(const scene::Scene& s, std::uint32_t t, Vec3 p, double epsilon) {
-  const Vec3 centroid = (1.0 / 3.0) * (s.vertex(t, 0) + s.vertex(t, 1) + s.vertex(t, 2));
-  const double to_centre = scene::length(centroid - p);
-  return to_centre > 0 ? p + (std::min(2 * epsilon, 0.25 * to_centre) / to_centre) * (centroid - p) : p;
 }
 
 void add_diff(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& before, const std::array<std::uint64_t, 3>& after) {
@@ -216,7 +189,7 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
               const auto after = scaled(power, m.reflectance);
               add_diff(out.absorbed, power, after);
               power = after;
-              d = d - (2 * scene::dot(d, hit.normal)) * hit.normal;
+              d = detail::reflect(d, hit.normal);
             } else {
               add(out.incoming[hit.back_face ? lights.back_surface(t) : t], power);
               if (segment == walk.bounces) break;

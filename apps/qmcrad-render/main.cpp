@@ -1,0 +1,178 @@
+// qmcrad-render: the gather pass. Renders an image of a scene from its saved solution.
+//
+// Exit codes: 0 ok, 1 other failure, 3 bad command line, 4 unreadable or invalid input
+// (scene, solution of another scene, corrupt solution).
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "qmcrad/image/io.hpp"
+#include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/solver/render.hpp"
+#include "qmcrad/solver/solution.hpp"
+
+namespace sc = qmcrad::scene;
+namespace sv = qmcrad::solver;
+namespace im = qmcrad::image;
+
+namespace {
+
+constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
+
+struct BadCommandLine : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Args {
+  std::string scene, solution, output, camera, display, view, background = "0";
+  std::uint32_t width = 0, height = 0, spp = 4, gather = 16;
+  unsigned threads = 0;
+  std::uint64_t seed = 0;
+  double exposure = 0;
+  bool no_neighbours = false, as_json = false;
+};
+
+sc::Color parse_rgb(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  for (std::string part; std::getline(ss, part, ',');) {
+    try {
+      v.push_back(std::stod(part));
+    } catch (const std::exception&) {
+      throw BadCommandLine("--background: '" + text + "' is not R or R,G,B");
+    }
+  }
+  if (v.size() == 1) return {v[0], v[0], v[0]};
+  if (v.size() == 3) return {v[0], v[1], v[2]};
+  throw BadCommandLine("--background: '" + text + "' is not R or R,G,B");
+}
+
+int run(const Args& a) {
+  sc::LoadedScene loaded = sc::load_scene(a.scene);
+  for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-render: warning: %s\n", w.str().c_str());
+  sc::Scene& scene = loaded.scene;
+  const sv::Solution solution = sv::read_solution(a.solution);
+  sv::check_matches(solution, scene, a.solution);
+  // An analytic solution was computed with the analytic materials: render with them too.
+  if (solution.settings.analytic)
+    sv::make_analytic(scene, solution.settings.analytic_reflectance, solution.settings.analytic_emission);
+  const sc::Camera* camera = &scene.cameras.front();
+  if (!a.camera.empty()) {
+    camera = nullptr;
+    std::string names;
+    for (const auto& c : scene.cameras) {
+      if (c.name == a.camera) camera = &c;
+      names += (names.empty() ? "" : ", ") + c.name;
+    }
+    if (!camera) throw BadCommandLine("no camera '" + a.camera + "' in " + a.scene + " (cameras: " + names + ")");
+  }
+  if (im::is_display_referred(a.output)) {
+    im::WriteOptions probe;
+    probe.display = a.display;
+    probe.view = a.view;
+    im::to_display(im::Image(1, 1), probe);  // an unknown display or view fails before the render
+  }
+  sv::RenderOptions o;
+  o.width = a.width;
+  o.height = a.height;
+  o.spp = a.spp;
+  o.gather = a.gather;
+  o.neighbours = !a.no_neighbours;
+  o.threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
+  o.seed = a.seed;
+  o.background = parse_rgb(a.background);
+  const sc::RayCaster caster(scene);
+  const sv::RenderedImage r = sv::render(scene, caster, solution, *camera, o);
+
+  im::Image image(r.width, r.height);
+  for (std::uint32_t y = 0; y < r.height; ++y)
+    for (std::uint32_t x = 0; x < r.width; ++x) {
+      const float* p = r.rgb.data() + (std::size_t{y} * r.width + x) * 3;
+      image.at(x, y) = {p[0], p[1], p[2]};
+    }
+  im::WriteOptions w;
+  w.exposure = a.exposure;
+  w.display = a.display;
+  w.view = a.view;
+  w.metadata = {{"scene", a.scene},
+                {"solution", a.solution},
+                {"camera", camera->name},
+                {"settings", "spp=" + std::to_string(o.spp) + " gather=" + std::to_string(o.gather) +
+                                 " neighbours=" + (o.neighbours ? "on" : "off") + " seed=" + std::to_string(o.seed)},
+                {"seconds", std::to_string(r.stats.seconds)}};
+  im::write_image(image, a.output, w);
+  const auto rays = r.stats.eye_rays + r.stats.shadow_rays + r.stats.gather_rays;
+  if (a.as_json) {
+    nlohmann::json j;
+    j["image"] = a.output;
+    j["width"] = r.width;
+    j["height"] = r.height;
+    j["pixels"] = r.stats.pixels;
+    j["eye_rays"] = r.stats.eye_rays;
+    j["shadow_rays"] = r.stats.shadow_rays;
+    j["gather_rays"] = r.stats.gather_rays;
+    j["seconds"] = r.stats.seconds;
+    j["rays_per_second"] = static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12);
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%ux%u, %u eye rays per pixel, %u gather rays each: %.3g rays in %.2f s (%.3g rays/s)\nwrote %s\n", r.width,
+                r.height, o.spp, o.gather, static_cast<double>(rays), r.stats.seconds,
+                static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12), a.output.c_str());
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"qmcrad-render: the gather pass; renders an image from a scene's solution"};
+  Args a;
+  app.add_option("SCENE", a.scene, "Scene file or mesh file")->required();
+  app.add_option("SOLUTION", a.solution, "Solution file from qmcrad-preprocess")->required();
+  app.add_option("-o,--output", a.output, "Image to write (.exr, .hdr, .png, .jpg, .tif)")->required();
+  app.add_option("--camera", a.camera, "Camera name (default: the scene's first)");
+  app.add_option("--width", a.width, "Width in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
+  app.add_option("--height", a.height, "Height in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
+  app.add_option("--spp", a.spp, "OS: eye rays per pixel")->capture_default_str()->check(CLI::Range(1u, 4096u));
+  app.add_option("--gather", a.gather, "SR: gather rays per eye ray")->capture_default_str()->check(CLI::Range(0u, 65536u));
+  app.add_flag("--no-neighbours", a.no_neighbours, "Do not reuse the neighbouring pixels' gather rays");
+  app.add_option("--threads", a.threads, "Threads (default: all cores); the image does not depend on it");
+  app.add_option("--seed", a.seed, "Seed of the light permutations and gather directions")->capture_default_str();
+  app.add_option("--display", a.display, "OpenColorIO display (default: the config's)");
+  app.add_option("--view", a.view, "OpenColorIO view (default: the display's)");
+  app.add_option("--exposure", a.exposure, "Exposure in EV for display-referred outputs")->capture_default_str();
+  app.add_option("--background", a.background, "Radiance of escaping rays, R or R,G,B")->capture_default_str();
+  app.add_flag("--json", a.as_json, "Print the render's figures as one JSON object");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
+    return kBadCommandLine;
+  }
+  try {
+    return run(a);
+  } catch (const BadCommandLine& e) {
+    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
+    return kBadCommandLine;
+  } catch (const sc::SceneError& e) {
+    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const sv::SolutionError& e) {
+    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const im::ImageError& e) {
+    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
+    return kBadCommandLine;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
+    return kFailure;
+  }
+}

@@ -1,0 +1,45 @@
+#pragma once
+// Image files through OpenImageIO, colour-managed through OpenColorIO.
+//
+// EXR (and HDR) are written scene-referred: the linear radiance, half or float, with the
+// metadata given (scene, solution, settings, seconds). PNG, JPEG and TIFF are
+// display-referred: exposure (x 2^EV), then an OpenColorIO display/view transform. With
+// $OCIO unset, a built-in config made in code: the scene_linear role (linear Rec.709) and the
+// display "sRGB" with the view "Standard" (the sRGB curve: gamma 2.4, offset 0.055, so
+// 0.18 -> 0.4614). With $OCIO set, that config, its default display and view unless
+// named. (The built-in linear colour space is "lin_rec709", the scene_linear role.) Writes are atomic (a temporary file renamed).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "qmcrad/image/image.hpp"
+
+namespace qmcrad::image {
+
+struct WriteOptions {
+  double exposure = 0;   ///< EV: display-referred outputs are multiplied by 2^exposure
+  std::string display;   ///< "": the config's default
+  std::string view;      ///< "": the display's default
+  bool half = true;      ///< EXR: half floats (else 32-bit float)
+  std::map<std::string, std::string> metadata;  ///< "qmcrad:<key>" attributes where the format has them
+};
+
+/// True for the extensions written display-referred (.png, .jpg, .jpeg, .tif, .tiff).
+bool is_display_referred(const std::string& path);
+
+/// The display-encoded image (exposure, then the display/view transform), values in [0, 1].
+Image to_display(const Image& linear, const WriteOptions& options);
+
+/// Displays and views of the config in use (the built-in one when $OCIO is unset).
+std::vector<std::string> displays();
+std::vector<std::string> views(const std::string& display);
+
+/// Writes the image; the format follows the extension. Throws ImageError.
+void write_image(const Image& linear, const std::string& path, const WriteOptions& options = {});
+
+/// Reads any format OpenImageIO reads, as float RGB (channels past 3 dropped; grey
+/// repeated). Throws ImageError naming the file.
+Image read_image(const std::string& path, std::map<std::string, std::string>* metadata = nullptr);
+
+}  // namespace qmcrad::image

@@ -1,0 +1,168 @@
+#include "qmcrad/image/io.hpp"
+
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+namespace OCIO = OCIO_NAMESPACE;
+
+namespace qmcrad::image {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// The built-in config: linear Rec.709 as the reference, the sRGB encoding as a display.
+OCIO::ConstConfigRcPtr builtin_config() {
+  static const OCIO::ConstConfigRcPtr config = [] {
+    OCIO::ConfigRcPtr c = OCIO::Config::Create();
+    c->setMajorVersion(2);
+    OCIO::ColorSpaceRcPtr linear = OCIO::ColorSpace::Create();
+    linear->setName("lin_rec709");
+    linear->setFamily("linear");
+    linear->setDescription("Scene-linear Rec.709 (the reference)");
+    c->addColorSpace(linear);
+    OCIO::ColorSpaceRcPtr srgb = OCIO::ColorSpace::Create();
+    srgb->setName("sRGB");
+    srgb->setDescription("sRGB: the piecewise curve of IEC 61966-2-1 over Rec.709 primaries");
+    OCIO::ExponentWithLinearTransformRcPtr curve = OCIO::ExponentWithLinearTransform::Create();
+    curve->setGamma({2.4, 2.4, 2.4, 1.0});
+    curve->setOffset({0.055, 0.055, 0.055, 0.0});
+    srgb->setTransform(curve, OCIO::COLORSPACE_DIR_TO_REFERENCE);  // encoded -> linear
+    c->addColorSpace(srgb);
+    c->setRole(OCIO::ROLE_SCENE_LINEAR, "lin_rec709");
+    c->setRole(OCIO::ROLE_DEFAULT, "lin_rec709");
+    c->addDisplayView("sRGB", "Standard", "sRGB", "");
+    c->setActiveDisplays("sRGB");
+    c->setActiveViews("Standard");
+    c->validate();
+    return OCIO::ConstConfigRcPtr(c);
+  }();
+  return config;
+}
+
+OCIO::ConstConfigRcPtr config() {
+  try {
+    const char* env = std::getenv("OCIO");
+    return env && *env ? OCIO::Config::CreateFromEnv() : builtin_config();
+  } catch (const OCIO::Exception& e) {
+    throw ImageError(std::string("OpenColorIO config ($OCIO): ") + e.what());
+  }
+}
+
+}  // namespace
+
+bool is_display_referred(const std::string& path) {
+  const std::string e = lower_extension(path);
+  return e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".tif" || e == ".tiff";
+}
+
+std::vector<std::string> displays() {
+  const auto c = config();
+  std::vector<std::string> out;
+  for (int k = 0; k < c->getNumDisplays(); ++k) out.emplace_back(c->getDisplay(k));
+  return out;
+}
+
+std::vector<std::string> views(const std::string& display) {
+  const auto c = config();
+  std::vector<std::string> out;
+  for (int k = 0; k < c->getNumViews(display.c_str()); ++k) out.emplace_back(c->getView(display.c_str(), k));
+  return out;
+}
+
+Image to_display(const Image& linear, const WriteOptions& o) {
+  const auto c = config();
+  const std::string display = o.display.empty() ? c->getDefaultDisplay() : o.display;
+  const auto known = displays();
+  if (std::find(known.begin(), known.end(), display) == known.end())
+    throw ImageError("unknown display '" + display + "' in the OpenColorIO config");
+  const std::string view = o.view.empty() ? c->getDefaultView(display.c_str()) : o.view;
+  const auto vs = views(display);
+  if (std::find(vs.begin(), vs.end(), view) == vs.end())
+    throw ImageError("unknown view '" + view + "' of display '" + display + "'");
+  Image out = linear;
+  const float gain = static_cast<float>(std::exp2(o.exposure));
+  std::vector<float> px(out.data(), out.data() + std::size_t{out.width()} * out.height() * 3);
+  for (float& v : px) v *= gain;
+  try {
+    OCIO::DisplayViewTransformRcPtr t = OCIO::DisplayViewTransform::Create();
+    t->setSrc(OCIO::ROLE_SCENE_LINEAR);
+    t->setDisplay(display.c_str());
+    t->setView(view.c_str());
+    OCIO::PackedImageDesc desc(px.data(), out.width(), out.height(), 3);
+    c->getProcessor(t)->getDefaultCPUProcessor()->apply(desc);
+  } catch (const OCIO::Exception& e) {
+    throw ImageError(std::string("OpenColorIO: ") + e.what());
+  }
+  for (std::uint32_t y = 0; y < out.height(); ++y)
+    for (std::uint32_t x = 0; x < out.width(); ++x) {
+      const float* p = px.data() + (std::size_t{y} * out.width() + x) * 3;
+      auto clamp01 = [](float v) { return std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f; };
+      out.at(x, y) = {clamp01(p[0]), clamp01(p[1]), clamp01(p[2])};
+    }
+  return out;
+}
+
+void write_image(const Image& linear, const std::string& path, const WriteOptions& o) {
+  if (linear.empty()) throw ImageError(path + ": empty image");
+  const std::string ext = lower_extension(path);
+  const bool display = is_display_referred(path);
+  if (!display && ext != ".exr" && ext != ".hdr")
+    throw ImageError(path + ": unknown image type '" + ext + "' (known: .exr, .hdr, .png, .jpg, .tif)");
+  const Image pixels = display ? to_display(linear, o) : linear;
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw ImageError(path + ": OpenImageIO cannot write this type: " + OIIO::geterror());
+  OIIO::TypeDesc type = display ? (ext == ".tif" || ext == ".tiff" ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8)
+                                : (o.half && ext == ".exr" ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+  OIIO::ImageSpec spec(static_cast<int>(pixels.width()), static_cast<int>(pixels.height()), 3, type);
+  if (ext == ".exr") spec.attribute("compression", "zip");
+  for (const auto& [k, v] : o.metadata) spec.attribute("qmcrad:" + k, v);
+  if (display) spec.attribute("oiio:ColorSpace", "sRGB");
+  // Atomic: write beside the target, then rename.
+  const std::string tmp = path + ".tmp" + ext;
+  if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close()) {
+    std::remove(tmp.c_str());
+    throw ImageError(path + ": " + out->geterror());
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw ImageError(path + ": cannot move the image into place: " + ec.message());
+  }
+}
+
+Image read_image(const std::string& path, std::map<std::string, std::string>* metadata) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw ImageError(path + ": cannot read the image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw ImageError(path + ": no pixels");
+  std::vector<float> px(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
+                        static_cast<std::size_t>(spec.nchannels));
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
+    throw ImageError(path + ": " + in->geterror());
+  Image img(static_cast<std::uint32_t>(spec.width), static_cast<std::uint32_t>(spec.height));
+  const auto nc = static_cast<std::size_t>(spec.nchannels);
+  for (std::uint32_t y = 0; y < img.height(); ++y)
+    for (std::uint32_t x = 0; x < img.width(); ++x) {
+      const float* p = px.data() + (std::size_t{y} * img.width() + x) * nc;
+      img.at(x, y) = nc >= 3 ? Rgb{p[0], p[1], p[2]} : Rgb{p[0], p[0], p[0]};
+    }
+  if (metadata)
+    for (const auto& a : spec.extra_attribs) {
+      const std::string name = a.name().string();
+      if (name.rfind("qmcrad:", 0) == 0) (*metadata)[name.substr(7)] = a.get_string();
+    }
+  return img;
+}
+
+}  // namespace qmcrad::image

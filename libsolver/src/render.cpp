@@ -1,0 +1,291 @@
+#include "qmcrad/solver/render.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <thread>
+
+#include "qmcrad/qmc/bits.hpp"
+#include "qmcrad/qmc/radical_inverse.hpp"
+#include "qmcrad/qmc/scramble.hpp"
+#include "qmcrad/qmc/sequence.hpp"
+#include "sampling.hpp"
+
+namespace qmcrad::solver {
+
+using scene::Color;
+using scene::Vec3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+// Up to this many lights per eye sample, the per-pixel permutation scheme (every light
+// once per pixel); beyond it, power-proportional choice.
+constexpr std::uint32_t kPermutationFactor = 4;
+
+Color operator*(const Color& a, const Color& b) { return {a.r * b.r, a.g * b.g, a.b * b.b}; }
+Color operator+(const Color& a, const Color& b) { return {a.r + b.r, a.g + b.g, a.b + b.b}; }
+Color scale(double s, const Color& c) { return {s * c.r, s * c.g, s * c.b}; }
+
+double unit(std::uint64_t h) { return static_cast<double>(h >> 11) * 0x1p-53; }
+
+// One eye sample's first diffuse hit, kept for neighbour reuse.
+struct Sample {
+  std::uint32_t surface = kNone;
+  Color weight{1, 1, 1};  // mirror attenuation on the way
+  Color rho;
+  Color base;             // emission + direct, before weight
+  Color gather;           // sum of the gather rays' radiance
+  std::uint32_t count = 0;
+  Color escaped;          // weight x background when no diffuse hit
+};
+
+struct Counters {
+  std::uint64_t eye = 0, shadow = 0, gather = 0;
+};
+
+class Renderer {
+ public:
+  Renderer(const scene::Scene& s, const scene::RayCaster& c, const Solution& sol, const RenderOptions& o)
+      : s_(s), caster_(c), o_(o), table_(s) {
+    if (sol.reflected.size() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
+    surface_radiance_.assign(table_.surfaces(), {});
+    for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
+      surface_radiance_[t] = sol.reflected[t];
+      if (table_.back_surface(t) != t) surface_radiance_[table_.back_surface(t)] = sol.reflected_back[t];
+    }
+    double sum = 0;
+    for (std::size_t k = 0; k < s.lights.size(); ++k) {
+      const std::uint32_t t = s.lights[k];
+      const double sides = two_sided(t) ? 2.0 : 1.0;
+      light_cdf_.push_back(sum += sides * s.light_power[k].sum());
+    }
+    columns_[0] = qmc::sobol_columns(0);
+    columns_[1] = qmc::sobol_columns(1);
+  }
+
+  bool two_sided(std::uint32_t t) const { return !s_.two_sided.empty() && s_.two_sided[t]; }
+
+  // The radiance of light k's triangle at y as seen from x on the side facing it.
+  Color light_sample(std::size_t k, Vec3 x, Vec3 n, const Color& rho, std::uint64_t key, Counters& c) const {
+    const std::uint32_t l = s_.lights[k];
+    double a = unit(qmc::mix64(key)), b = unit(qmc::mix64(key ^ 0x9e3779b97f4a7c15ULL));
+    const double sa = std::sqrt(a);
+    const Vec3 y = (1 - sa) * s_.vertex(l, 0) + (sa * (1 - b)) * s_.vertex(l, 1) + (sa * b) * s_.vertex(l, 2);
+    const Vec3 d = y - x;
+    const double r2 = scene::dot(d, d);
+    if (!(r2 > 0)) return {};
+    const Vec3 dn = (1 / std::sqrt(r2)) * d;
+    const double cos_x = scene::dot(n, dn);
+    double cos_l = -scene::dot(s_.normal[l], dn);
+    if (two_sided(l)) cos_l = std::abs(cos_l);
+    if (cos_x <= 0 || cos_l <= 0) return {};
+    ++c.shadow;
+    if (caster_.occluded(caster_.spawn_to(x, n, y))) return {};
+    const double g = cos_x * cos_l / r2 * s_.area[l] / kPi;
+    return scale(g, rho * s_.material_of(l).emission);
+  }
+
+  Color direct(Vec3 x, Vec3 n, const Color& rho, std::uint64_t pixel, std::uint32_t j, const std::vector<std::uint32_t>& perm,
+               Counters& c) const {
+    const auto ls = static_cast<std::uint32_t>(s_.lights.size());
+    Color sum{};
+    const std::uint64_t key = qmc::hash_words(o_.seed, pixel * o_.spp + j, 0x11647);
+    if (ls <= kPermutationFactor * o_.spp) {
+      for (std::uint32_t k = j; k < ls; k += o_.spp)
+        sum = sum + light_sample(perm[k], x, n, rho, key + k, c);
+      return scale(static_cast<double>(o_.spp), sum);
+    }
+    const double u = unit(qmc::mix64(key)) * light_cdf_.back();
+    auto k = static_cast<std::size_t>(std::upper_bound(light_cdf_.begin(), light_cdf_.end(), u) - light_cdf_.begin());
+    k = std::min(k, light_cdf_.size() - 1);
+    const double p = (light_cdf_[k] - (k ? light_cdf_[k - 1] : 0.0)) / light_cdf_.back();
+    return scale(1 / p, light_sample(k, x, n, rho, key + 1, c));
+  }
+
+  // The reflected radiance a gather ray from x in direction d brings back.
+  Color gather_ray(Vec3 x, Vec3 n, Vec3 d, Counters& c) const {
+    Color w{1, 1, 1};
+    scene::Ray ray = caster_.spawn(x, n, d);
+    for (std::uint32_t depth = 0;; ++depth) {
+      ++c.gather;
+      const scene::Hit h = caster_.intersect(ray);
+      if (!h.hit()) return w * o_.background;
+      const scene::Material& m = s_.material_of(h.triangle);
+      if (h.back_face && !two_sided(h.triangle)) return {};
+      if (m.mirror && depth < o_.mirror_depth) {
+        w = w * m.reflectance;
+        ray = caster_.spawn(detail::inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, detail::reflect(ray.direction, h.normal));
+        continue;
+      }
+      if (m.mirror) return {};
+      return w * surface_radiance_[h.back_face ? table_.back_surface(h.triangle) : h.triangle];
+    }
+  }
+
+  Sample eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::uint32_t j, const std::vector<std::uint32_t>& perm,
+                    Counters& c) const {
+    Sample smp;
+    scene::Ray ray{origin, dir};
+    for (std::uint32_t depth = 0;; ++depth) {
+      ++c.eye;
+      const scene::Hit h = caster_.intersect(ray);
+      if (!h.hit()) {
+        smp.escaped = smp.weight * o_.background;
+        return smp;
+      }
+      const std::uint32_t t = h.triangle;
+      const scene::Material& m = s_.material_of(t);
+      if (h.back_face && !two_sided(t)) return smp;  // the unlit back of a one-sided face: black
+      const Vec3 x = detail::inset(s_, t, h.point, caster_.epsilon());
+      if (m.mirror) {
+        if (depth >= o_.mirror_depth) return smp;
+        smp.weight = smp.weight * m.reflectance;
+        ray = caster_.spawn(x, h.normal, detail::reflect(ray.direction, h.normal));
+        continue;
+      }
+      const Vec3 n = h.back_face ? -1.0 * h.normal : h.normal;
+      smp.surface = h.back_face ? table_.back_surface(t) : t;
+      smp.rho = m.reflectance;
+      smp.base = m.emission;
+      if (o_.direct) smp.base = smp.base + direct(x, n, m.reflectance, pixel, j, perm, c);
+      if (o_.indirect) {
+        const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * o_.spp + j, 0x6a7e), k1 = qmc::mix64(k0 + 1);
+        for (std::uint32_t g = 0; g < o_.gather; ++g) {
+          std::uint64_t b0 = 0, b1 = 0;
+          for (std::uint64_t rest = g; rest; rest &= rest - 1) {
+            const int bit = std::countr_zero(rest);
+            b0 ^= columns_[0][static_cast<std::size_t>(bit)];
+            b1 ^= columns_[1][static_cast<std::size_t>(bit)];
+          }
+          const double u1 = qmc::fixed_to_double(qmc::owen_scramble_base2(b0, k0));
+          const double u2 = qmc::fixed_to_double(qmc::owen_scramble_base2(b1, k1));
+          smp.gather = smp.gather + gather_ray(x, n, detail::cosine_direction(n, u1, u2), c);
+        }
+        smp.count = o_.gather;
+      }
+      return smp;
+    }
+  }
+
+  const scene::Scene& s_;
+  const scene::RayCaster& caster_;
+  const RenderOptions& o_;
+  LightTable table_;
+  std::vector<Color> surface_radiance_;
+  std::vector<double> light_cdf_;
+  std::array<std::vector<std::uint64_t>, 2> columns_;
+};
+
+}  // namespace
+
+RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
+                     const scene::Camera& camera, const RenderOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RenderOptions o = options;
+  if (!o.width) o.width = camera.width;
+  if (!o.height) o.height = camera.height;
+  if (o.spp == 0) throw std::invalid_argument("--spp must be at least 1");
+  if (!o.width || !o.height || std::uint64_t{o.width} * o.height > (std::uint64_t{1} << 28))
+    throw std::invalid_argument("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                                " must have 1 to 2^28 pixels");
+  scene::validate_camera(camera, {"camera", 0});
+  const Renderer r(s, caster, solution, o);
+
+  // The pinhole: right = normalize(cross(forward, up)), row 0 at the top.
+  const Vec3 forward = (1 / scene::length(camera.look_at - camera.eye)) * (camera.look_at - camera.eye);
+  const Vec3 cr = scene::cross(forward, camera.up);
+  const Vec3 right = (1 / scene::length(cr)) * cr;
+  const Vec3 up = scene::cross(right, forward);
+  const double tan_half = std::tan(camera.fov_y * kPi / 360.0);
+  const double aspect = static_cast<double>(o.width) / static_cast<double>(o.height);
+  std::vector<std::array<double, 2>> offsets(o.spp);
+  for (std::uint32_t j = 0; j < o.spp; ++j) offsets[j] = {qmc::radical_inverse(2, j), qmc::radical_inverse(3, j)};
+
+  const std::uint32_t w = o.width, h = o.height;
+  std::vector<Sample> samples(std::size_t{w} * h * o.spp);
+  std::atomic<std::uint32_t> next_row{0};
+  const unsigned threads = std::max(1u, o.threads);
+  std::vector<Counters> counters(threads);
+  std::vector<std::exception_ptr> errors(threads);
+  auto work = [&](unsigned id) {
+    try {
+      std::vector<std::uint32_t> perm(s.lights.size());
+      for (std::uint32_t y; (y = next_row.fetch_add(1)) < h;)
+        for (std::uint32_t x = 0; x < w; ++x) {
+          const std::uint64_t pixel = std::uint64_t{y} * w + x;
+          // A permutation of the lights per pixel (Fisher-Yates, keyed by the pixel).
+          std::iota(perm.begin(), perm.end(), 0u);
+          for (std::size_t k = perm.size(); k > 1; --k)
+            std::swap(perm[k - 1], perm[qmc::mix64(qmc::hash_words(o.seed, pixel, k)) % k]);
+          for (std::uint32_t j = 0; j < o.spp; ++j) {
+            const double px = (2 * (x + offsets[j][0]) / w - 1) * tan_half * aspect;
+            const double py = (1 - 2 * (y + offsets[j][1]) / h) * tan_half;
+            const Vec3 dir = forward + px * right + py * up;
+            samples[pixel * o.spp + j] = r.eye_sample(camera.eye, dir, pixel, j, perm, counters[id]);
+          }
+        }
+    } catch (...) {
+      errors[id] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
+  work(0);
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+
+  // Resolve: emission + direct + rho x indirect, the indirect averaged over the gather
+  // rays of this pixel's and (with reuse) its 8 neighbours' samples on the same surface.
+  RenderedImage out;
+  out.width = w;
+  out.height = h;
+  out.rgb.assign(std::size_t{w} * h * 3, 0.0f);
+  for (std::uint32_t y = 0; y < h; ++y)
+    for (std::uint32_t x = 0; x < w; ++x) {
+      const std::size_t pixel = std::size_t{y} * w + x;
+      Color sum{};
+      for (std::uint32_t j = 0; j < o.spp; ++j) {
+        const Sample& smp = samples[pixel * o.spp + j];
+        sum = sum + smp.escaped;
+        if (smp.surface == kNone) continue;
+        Color g = smp.gather;
+        std::uint64_t count = smp.count;
+        if (o.neighbours && o.indirect) {
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const long nx = static_cast<long>(x) + dx, ny = static_cast<long>(y) + dy;
+              if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= static_cast<long>(w) || ny >= static_cast<long>(h)) continue;
+              const std::size_t q = static_cast<std::size_t>(ny) * w + static_cast<std::size_t>(nx);
+              for (std::uint32_t k = 0; k < o.spp; ++k) {
+                const Sample& other = samples[q * o.spp + k];
+                if (other.surface != smp.surface) continue;
+                g = g + other.gather;
+                count += other.count;
+              }
+            }
+        }
+        const Color indirect = count ? scale(1.0 / static_cast<double>(count), g) : Color{};
+        sum = sum + smp.weight * (smp.base + smp.rho * indirect);
+      }
+      const double inv = 1.0 / o.spp;
+      out.rgb[3 * pixel] = static_cast<float>(sum.r * inv);
+      out.rgb[3 * pixel + 1] = static_cast<float>(sum.g * inv);
+      out.rgb[3 * pixel + 2] = static_cast<float>(sum.b * inv);
+    }
+  for (const Counters& c : counters) {
+    out.stats.eye_rays += c.eye;
+    out.stats.shadow_rays += c.shadow;
+    out.stats.gather_rays += c.gather;
+  }
+  out.stats.pixels = std::uint64_t{w} * h;
+  out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace qmcrad::solver
