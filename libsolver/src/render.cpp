@@ -70,24 +70,85 @@ class Renderer {
 
   bool two_sided(std::uint32_t t) const { return !s_.two_sided.empty() && s_.two_sided[t]; }
 
-  // The radiance of light k's triangle at y as seen from x on the side facing it.
+  // The light that light k sends to x (surface normal n) reflected by rho, one sample.
+  // By solid angle (Arvo 1995, "Stratified sampling of spherical triangles"): the
+  // estimate rho/pi L0 cos(theta) Omega is bounded by 2 rho L0, where area sampling's
+  // 1/r^2 is not (a shading point next to a light). Tiny or degenerate spherical
+  // triangles (Omega < 1e-7: far lights) fall back to area sampling.
+  // N samples of light k (eq. 6's N), from an Owen-scrambled Sobol (0,2)-net: stratified.
   Color light_sample(std::size_t k, Vec3 x, Vec3 n, const Color& rho, std::uint64_t key, Counters& c) const {
+    Color sum{};
+    const std::uint64_t k0 = qmc::mix64(key), k1 = qmc::mix64(key ^ 0x9e3779b97f4a7c15ULL);
+    for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
+      const auto [b0, b1] = sobol_pair(i);
+      sum = sum + light_point(k, x, n, rho, qmc::fixed_to_double(qmc::owen_scramble_base2(b0, k0)),
+                              qmc::fixed_to_double(qmc::owen_scramble_base2(b1, k1)), c);
+    }
+    return scale(1.0 / o_.light_samples, sum);
+  }
+
+  std::pair<std::uint64_t, std::uint64_t> sobol_pair(std::uint64_t i) const {
+    std::uint64_t b0 = 0, b1 = 0;
+    for (std::uint64_t rest = i; rest; rest &= rest - 1) {
+      const int bit = std::countr_zero(rest);
+      b0 ^= columns_[0][static_cast<std::size_t>(bit)];
+      b1 ^= columns_[1][static_cast<std::size_t>(bit)];
+    }
+    return {b0, b1};
+  }
+
+  Color light_point(std::size_t k, Vec3 x, Vec3 n, const Color& rho, double u1, double u2, Counters& c) const {
     const std::uint32_t l = s_.lights[k];
-    double a = unit(qmc::mix64(key)), b = unit(qmc::mix64(key ^ 0x9e3779b97f4a7c15ULL));
-    const double sa = std::sqrt(a);
-    const Vec3 y = (1 - sa) * s_.vertex(l, 0) + (sa * (1 - b)) * s_.vertex(l, 1) + (sa * b) * s_.vertex(l, 2);
+    const Vec3 A = s_.vertex(l, 0), B = s_.vertex(l, 1), C = s_.vertex(l, 2);
+    const double facing = scene::dot(s_.normal[l], x - A);
+    if (!(facing > 0) && !(two_sided(l) && facing < 0)) return {};  // x sees the light's unlit side (or its plane)
+    const Color emitted = rho * s_.material_of(l).emission;
+    const Vec3 a = normalized(A - x), b = normalized(B - x), cc = normalized(C - x);
+    const Vec3 nab = normalized(scene::cross(a, b)), nac = normalized(scene::cross(a, cc)), nbc = normalized(scene::cross(b, cc));
+    const double alpha = std::acos(std::clamp(scene::dot(nab, nac), -1.0, 1.0));
+    const double beta = std::acos(std::clamp(-scene::dot(nab, nbc), -1.0, 1.0));
+    const double gamma = std::acos(std::clamp(scene::dot(nac, nbc), -1.0, 1.0));
+    const double omega = alpha + beta + gamma - kPi;
+    Vec3 dir;
+    if (std::isfinite(omega) && omega > 1e-7) {
+      const double omega_hat = u1 * omega;
+      const double sn = std::sin(omega_hat - alpha), cs = std::cos(omega_hat - alpha);
+      const double uu = cs - std::cos(alpha), vv = sn + std::sin(alpha) * scene::dot(a, b);
+      const double q = std::clamp(((vv * cs - uu * sn) * std::cos(alpha) - vv) / ((vv * sn + uu * cs) * std::sin(alpha)), -1.0, 1.0);
+      const Vec3 c_hat = q * a + std::sqrt(std::max(0.0, 1 - q * q)) * normalized(cc - scene::dot(cc, a) * a);
+      const double z = 1 - u2 * (1 - scene::dot(c_hat, b));
+      dir = z * b + std::sqrt(std::max(0.0, 1 - z * z)) * normalized(c_hat - scene::dot(c_hat, b) * b);
+      const double cos_x = scene::dot(n, dir);
+      if (!(cos_x > 0) || !scene::is_finite(dir)) return {};
+      const double tl = scene::dot(A - x, s_.normal[l]) / scene::dot(dir, s_.normal[l]);
+      if (!(tl > 0) || !std::isfinite(tl)) return {};
+      ++c.shadow;
+      if (caster_.occluded(caster_.spawn_to(x, n, off_light(l, x + tl * dir, x)))) return {};
+      return scale(cos_x * omega / kPi, emitted);
+    }
+    // Area sampling: a uniform point y on the triangle, pdf 1/|A|.
+    const double sa = std::sqrt(u1);
+    const Vec3 y = (1 - sa) * A + (sa * (1 - u2)) * B + (sa * u2) * C;
     const Vec3 d = y - x;
     const double r2 = scene::dot(d, d);
     if (!(r2 > 0)) return {};
     const Vec3 dn = (1 / std::sqrt(r2)) * d;
-    const double cos_x = scene::dot(n, dn);
-    double cos_l = -scene::dot(s_.normal[l], dn);
-    if (two_sided(l)) cos_l = std::abs(cos_l);
-    if (cos_x <= 0 || cos_l <= 0) return {};
+    const double cos_x = scene::dot(n, dn), cos_l = std::abs(scene::dot(s_.normal[l], dn));
+    if (cos_x <= 0) return {};
     ++c.shadow;
-    if (caster_.occluded(caster_.spawn_to(x, n, y))) return {};
-    const double g = cos_x * cos_l / r2 * s_.area[l] / kPi;
-    return scale(g, rho * s_.material_of(l).emission);
+    if (caster_.occluded(caster_.spawn_to(x, n, off_light(l, y, x)))) return {};
+    return scale(cos_x * cos_l / r2 * s_.area[l] / kPi, emitted);
+  }
+
+  static Vec3 normalized(Vec3 v) { return (1 / scene::length(v)) * v; }
+
+  // A shadow ray's end: epsilon off the light's surface towards x, along the light's
+  // normal. (Stopping epsilon short along the ray instead leaves a grazing ray, from a
+  // point near an edge to a perpendicular light, within float error of the light's own
+  // plane, where Embree reports it occluded by the light itself.)
+  Vec3 off_light(std::uint32_t l, Vec3 y, Vec3 x) const {
+    const double side = scene::dot(s_.normal[l], x - y) >= 0 ? 1.0 : -1.0;
+    return y + (side * caster_.epsilon()) * s_.normal[l];
   }
 
   Color direct(Vec3 x, Vec3 n, const Color& rho, std::uint64_t pixel, std::uint32_t j, const std::vector<std::uint32_t>& perm,
@@ -95,9 +156,15 @@ class Renderer {
     const auto ls = static_cast<std::uint32_t>(s_.lights.size());
     Color sum{};
     const std::uint64_t key = qmc::hash_words(o_.seed, pixel * o_.spp + j, 0x11647);
-    if (ls <= kPermutationFactor * o_.spp) {
-      for (std::uint32_t k = j; k < ls; k += o_.spp)
-        sum = sum + light_sample(perm[k], x, n, rho, key + k, c);
+    if (o_.all_lights) {
+      for (std::uint32_t k = 0; k < ls; ++k) sum = sum + light_sample(k, x, n, rho, key + k, c);
+      return sum;
+    }
+    if (ls <= o_.spp) {  // each sample one light, pi_p(j mod LS): every light OS/LS times per pixel
+      return scale(static_cast<double>(ls), light_sample(perm[j % ls], x, n, rho, key, c));
+    }
+    if (ls <= kPermutationFactor * o_.spp) {  // lights pi_p(j), pi_p(j + OS), ...: every light once per pixel
+      for (std::uint32_t k = j; k < ls; k += o_.spp) sum = sum + light_sample(perm[k], x, n, rho, key + k, c);
       return scale(static_cast<double>(o_.spp), sum);
     }
     const double u = unit(qmc::mix64(key)) * light_cdf_.back();
@@ -156,12 +223,7 @@ class Renderer {
       if (o_.indirect) {
         const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * o_.spp + j, 0x6a7e), k1 = qmc::mix64(k0 + 1);
         for (std::uint32_t g = 0; g < o_.gather; ++g) {
-          std::uint64_t b0 = 0, b1 = 0;
-          for (std::uint64_t rest = g; rest; rest &= rest - 1) {
-            const int bit = std::countr_zero(rest);
-            b0 ^= columns_[0][static_cast<std::size_t>(bit)];
-            b1 ^= columns_[1][static_cast<std::size_t>(bit)];
-          }
+          const auto [b0, b1] = sobol_pair(g);
           const double u1 = qmc::fixed_to_double(qmc::owen_scramble_base2(b0, k0));
           const double u2 = qmc::fixed_to_double(qmc::owen_scramble_base2(b1, k1));
           smp.gather = smp.gather + gather_ray(x, n, detail::cosine_direction(n, u1, u2), c);

@@ -5,11 +5,17 @@
 // diffuse hit x (after up to mirror_depth mirror reflections, each scaled by the mirror's
 // reflectance):
 //  - emission L0(x) when the eye sees an emitting side;
-//  - direct light T L0 (eq. 6), by area sampling of the light triangles with the geometry
-//    term and a shadow ray. With LS lights and OS samples, when LS <= 4 OS each sample of
-//    a pixel evaluates the lights pi_p(j), pi_p(j + OS), ... of a random permutation pi_p
-//    that changes from pixel to pixel, weighted by OS: over a pixel every light is used
-//    once. With more lights, each sample picks one light in proportion to its power;
+//  - direct light T L0 (eq. 6), by solid-angle sampling of the light triangles (Arvo's
+//    spherical-triangle sampling; area sampling with the geometry term for tiny solid
+//    angles) and a shadow ray. With LS lights, OS samples and a random permutation pi_p of
+//    the lights that changes from pixel to pixel: when LS <= OS, sample j evaluates light
+//    pi_p(j mod LS), weighted by LS; when LS <= 4 OS, sample j evaluates pi_p(j),
+//    pi_p(j + OS), ..., weighted by OS, so that over a pixel every light is used once.
+//    With more lights, each sample picks one light in proportion to its power. Each
+//    sample's estimate is unbiased (pi_p is uniform), but a light is evaluated at one
+//    point of the pixel: where its contribution changes fast across a pixel (near edges)
+//    single pixels scatter (10-18% in the furnace cube's worst 1%, 0.7% median), while
+//    all_lights evaluates every light at every sample;
 //  - indirect light T T L (eq. 9): SR cosine-distributed gather rays (Owen-scrambled
 //    Sobol pairs per eye sample), each adding the reflected radiance L_A of the triangle
 //    side it hits (never L0: that is in the direct part), times rho(x). With neighbour
@@ -31,6 +37,10 @@ struct RenderOptions {
   std::uint32_t width = 0, height = 0;  ///< 0: the camera's
   std::uint32_t spp = 4;                 ///< OS: eye rays per pixel
   std::uint32_t gather = 16;             ///< SR: gather rays per eye ray
+  std::uint32_t light_samples = 1;       ///< N of eq. 6: stratified samples per light evaluated
+  /// Every light at every eye sample (LS x N shadow rays each) instead of the per-pixel
+  /// permutation: exact per point rather than on average over the pixel's samples.
+  bool all_lights = false;
   bool neighbours = true;
   bool direct = true, indirect = true;   ///< for tests and studies
   std::uint32_t mirror_depth = 8;

@@ -1,0 +1,75 @@
+#include "qmcrad/image/io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace im = qmcrad::image;
+
+namespace {
+
+std::filesystem::path temp_dir() {
+  const auto d = std::filesystem::temp_directory_path() / "qmcrad_image_test";
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+im::Image grey(float v, std::uint32_t w = 4, std::uint32_t h = 3) {
+  im::Image img(w, h);
+  for (std::uint32_t y = 0; y < h; ++y)
+    for (std::uint32_t x = 0; x < w; ++x) img.at(x, y) = {v, v, v};
+  return img;
+}
+
+}  // namespace
+
+TEST(ImageIo, BuiltInSrgbDisplayTransform) {
+  // The sRGB curve: 0.18 linear -> 0.461356 (DEPENDENCIES.md); 1e-5 is float rounding.
+  const im::Image d = im::to_display(grey(0.18f), {});
+  EXPECT_NEAR(d.at(0, 0).r, 0.461356f, 1e-5f);
+  EXPECT_EQ(im::displays(), std::vector<std::string>{"sRGB"});
+  EXPECT_EQ(im::views("sRGB"), std::vector<std::string>{"Standard"});
+  // +1 EV doubles the linear value first: 0.36 -> 1.055 x 0.36^(1/2.4) - 0.055.
+  const float expected = static_cast<float>(1.055 * std::pow(0.36, 1 / 2.4) - 0.055);
+  EXPECT_NEAR(im::to_display(grey(0.18f), {.exposure = 1}).at(0, 0).g, expected, 1e-5f);
+  EXPECT_THROW(im::to_display(grey(0.18f), {.display = "Cinema"}), im::ImageError);
+  EXPECT_THROW(im::to_display(grey(0.18f), {.view = "Filmic"}), im::ImageError);
+}
+
+TEST(ImageIo, PngIsDisplayReferredExrKeepsRadianceAndMetadata) {
+  const auto dir = temp_dir();
+  const std::string png = (dir / "grey.png").string(), exr = (dir / "grey.exr").string();
+  im::write_image(grey(0.18f), png);
+  EXPECT_NEAR(im::read_image(png).at(2, 1).r, 118.0f / 255.0f, 1e-6f);  // round(0.461356 x 255) = 118
+  im::write_image(grey(3.25f), exr, {.half = false, .metadata = {{"scene", "cube.toml"}, {"seconds", "1.5"}}});
+  std::map<std::string, std::string> meta;
+  const im::Image back = im::read_image(exr, &meta);
+  EXPECT_EQ(back.at(3, 2).b, 3.25f);  // scene-referred: values above 1 are kept
+  EXPECT_EQ(meta["scene"], "cube.toml");
+  EXPECT_EQ(meta["seconds"], "1.5");
+  EXPECT_FALSE(std::filesystem::exists(exr + ".tmp.exr"));
+  EXPECT_THROW(im::write_image(grey(0.5f), (dir / "grey.xyz").string()), im::ImageError);
+  EXPECT_THROW(im::read_image((dir / "missing.png").string()), im::ImageError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ImageIo, UsesTheConfigInOcio) {
+  const auto dir = temp_dir();
+  const std::string path = (dir / "config.ocio").string();
+  std::ofstream(path) << "ocio_profile_version: 2\n"
+                         "roles:\n  default: raw\n  scene_linear: raw\n"
+                         "displays:\n  Test:\n    - !<View> {name: Raw, colorspace: raw}\n"
+                         "active_displays: [Test]\nactive_views: [Raw]\n"
+                         "colorspaces:\n  - !<ColorSpace>\n    name: raw\n    family: raw\n    isdata: false\n";
+  setenv("OCIO", path.c_str(), 1);
+  EXPECT_EQ(im::displays(), std::vector<std::string>{"Test"});
+  EXPECT_NEAR(im::to_display(grey(0.18f), {}).at(0, 0).r, 0.18f, 1e-6f);  // the raw view
+  setenv("OCIO", (dir / "missing.ocio").string().c_str(), 1);
+  EXPECT_THROW(im::displays(), im::ImageError);
+  unsetenv("OCIO");
+  EXPECT_EQ(im::displays(), std::vector<std::string>{"sRGB"});
+  std::filesystem::remove_all(dir);
+}

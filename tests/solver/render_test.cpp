@@ -1,0 +1,166 @@
+// The gather pass against what is known: the furnace, an analytic irradiance, mirrors,
+// neighbour reuse, determinism.
+
+#include "qmcrad/solver/render.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "qmcrad/scene/import.hpp"
+#include "qmcrad/solver/walk.hpp"
+
+namespace sc = qmcrad::scene;
+namespace sv = qmcrad::solver;
+namespace qmc = qmcrad::qmc;
+
+namespace {
+
+sv::Solution solve(const sc::Scene& s, std::uint64_t paths, std::uint32_t bounces) {
+  const sc::RayCaster caster(s);
+  const sv::LightTable lights(s);
+  const qmc::Sequence seq({.kind = qmc::SequenceKind::Sobol, .dims = sv::walk_dimensions(bounces)});
+  sv::Solution sol;
+  sol.total_power = lights.total_power();
+  sv::trace_paths(s, caster, lights, seq, {bounces}, 0, paths, 2, sol.tallies);
+  sol.compute_radiance(s);
+  return sol;
+}
+
+double mean(const std::vector<float>& rgb, int channel) {
+  double m = 0;
+  for (std::size_t k = static_cast<std::size_t>(channel); k < rgb.size(); k += 3) m += static_cast<double>(rgb[k]);
+  return m / static_cast<double>(rgb.size() / 3);
+}
+
+sc::Camera camera(sc::Vec3 eye, sc::Vec3 at, double fov, std::uint32_t size, sc::Vec3 up = {0, 1, 0}) {
+  sc::Camera c;
+  c.eye = eye;
+  c.look_at = at;
+  c.up = up;
+  c.fov_y = fov;
+  c.width = c.height = size;
+  return c;
+}
+
+}  // namespace
+
+TEST(Render, FurnaceIsOneInEveryPixel) {
+  sc::Scene cube = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cube/scene.toml").scene;
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const auto sol = solve(cube, 1000000, 29);
+  const sc::RayCaster caster(cube);
+  // Every light (all 12 wall triangles emit) at every eye sample, 16 stratified
+  // solid-angle samples each: L0 = 0.5 exactly; direct = 0.25 to ~1e-3 (a smooth
+  // integral over a (0,2)-net of 16); indirect = rho x L_A ~ 0.25 (the solution's
+  // per-triangle error at 10^6 paths is ~1e-3; 16 x 4 x 9 gather rays average it).
+  const auto img = sv::render(cube, caster, sol, cube.cameras[0],
+                              {.width = 32, .height = 32, .spp = 4, .gather = 16, .light_samples = 16, .all_lights = true, .threads = 2});
+  double worst = 0;
+  for (float v : img.rgb) worst = std::max(worst, std::abs(static_cast<double>(v) - 1.0));
+  EXPECT_LT(worst, 0.03);
+  EXPECT_NEAR(mean(img.rgb, 0), 1.0, 3e-3);
+  EXPECT_EQ(img.stats.pixels, 1024u);
+  EXPECT_EQ(img.stats.eye_rays, 1024u * 4);
+  RecordProperty("worst_pixel_error", std::to_string(worst));
+  // The paper's per-pixel light permutation: exact on average (the mean over 1024 pixels
+  // to 3e-3) and in the median pixel (to 2%), with a tail where lights change fast.
+  const auto perm = sv::render(cube, caster, sol, cube.cameras[0], {.width = 32, .height = 32, .spp = 12, .gather = 16, .light_samples = 4, .threads = 2});
+  EXPECT_NEAR(mean(perm.rgb, 0), 1.0, 3e-3);
+  std::vector<double> err;
+  for (std::size_t k = 0; k < perm.rgb.size(); k += 3) err.push_back(std::abs(static_cast<double>(perm.rgb[k]) - 1.0));
+  std::sort(err.begin(), err.end());
+  EXPECT_LT(err[err.size() / 2], 0.02);
+}
+
+TEST(Render, DirectLightMatchesTheFormFactor) {
+  // A unit-size square light (L0 = 1, facing down) 1 above a large floor (rho = 0.5); a
+  // camera between them looks straight down at the point under the light's centre. The
+  // floor's radiance there is rho L0 F with F the point-to-square form factor (four
+  // corner rectangles of X = Y = 1/2). A 2-degree view keeps F constant to 1e-4.
+  sc::Scene s;
+  s.vertices = {{-50, 0, -50}, {50, 0, -50}, {50, 0, 50}, {-50, 0, 50}, {-0.5, 1, -0.5}, {0.5, 1, -0.5}, {0.5, 1, 0.5}, {-0.5, 1, 0.5}};
+  s.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}};
+  s.materials = {{"floor", {0.5, 0.5, 0.5}, {}, false}, {"lamp", {0, 0, 0}, {1, 1, 1}, false}};
+  s.triangle_material = {0, 0, 1, 1};
+  s.finalize();
+  ASSERT_GT(s.normal[0].y, 0);
+  ASSERT_LT(s.normal[2].y, 0);
+  sv::Solution zero;
+  zero.emitted.assign(4, {});
+  zero.reflected.assign(4, {});
+  zero.reflected_back.assign(4, {});
+  const sc::RayCaster caster(s);
+  const auto img = sv::render(s, caster, zero, camera({0, 0.5, 0}, {0, 0, 0}, 2, 32, {0, 0, 1}),
+                              {.spp = 16, .gather = 0, .indirect = false, .threads = 2});
+  const double x = 0.5, f = 4 / (2 * M_PI) * 2 * (x / std::sqrt(1 + x * x) * std::atan(x / std::sqrt(1 + x * x)));
+  // 32 x 32 pixels x 16 samples of the light: relative noise ~1e-2 / sqrt(1024); 1e-3.
+  EXPECT_NEAR(mean(img.rgb, 1), 0.5 * f, 1e-3);
+}
+
+TEST(Render, MirrorShowsTheWallItFaces) {
+  // A closed box: the x = 0 wall a mirror (reflectance 0.9), the x = 1 wall emits red,
+  // everything black. Looking at the mirror shows 0.9 x the red wall.
+  sc::Scene s = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cube/scene.toml").scene;
+  s.materials = {{"black", {0, 0, 0}, {}, false}, {"red", {0, 0, 0}, {1, 0, 0}, false}, {"mirror", {0.9, 0.9, 0.9}, {}, true}};
+  for (std::size_t t = 0; t < s.triangle_count(); ++t)
+    s.triangle_material[t] = s.normal[t].x > 0.5 ? 2u : s.normal[t].x < -0.5 ? 1u : 0u;
+  s.finalize();
+  const auto sol = solve(s, 10000, 4);
+  const sc::RayCaster caster(s);
+  const auto img = sv::render(s, caster, sol, camera({0.8, 0.5, 0.5}, {0, 0.5, 0.5}, 20, 16), {.spp = 4, .gather = 4});
+  EXPECT_NEAR(mean(img.rgb, 0), 0.9, 1e-6);
+  EXPECT_NEAR(mean(img.rgb, 1), 0.0, 1e-9);
+}
+
+TEST(Render, NeighbourReuseLowersVarianceKeepsMeanAndEdges) {
+  // The office wall, indirect light only: reuse averages 9 pixels' gather rays.
+  const sc::Scene s = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/office/scene.toml").scene;
+  const auto sol = solve(s, 200000, 8);
+  const sc::RayCaster caster(s);
+  const auto cam = camera({2.5, 1.5, 2.0}, {2.5, 1.5, 4.0}, 20, 32);  // the back wall, head on
+  sv::RenderOptions o{.spp = 4, .gather = 8, .direct = false, .threads = 2};
+  const auto with = sv::render(s, caster, sol, cam, o);
+  o.neighbours = false;
+  const auto without = sv::render(s, caster, sol, cam, o);
+  auto variance = [](const std::vector<float>& v) {
+    const double m = mean(v, 1);
+    double var = 0;
+    for (std::size_t k = 1; k < v.size(); k += 3) var += (static_cast<double>(v[k]) - m) * (static_cast<double>(v[k]) - m);
+    return var / static_cast<double>(v.size() / 3);
+  };
+  EXPECT_LT(variance(with.rgb), variance(without.rgb) / 3);  // ~9x more gather rays
+  EXPECT_NEAR(mean(with.rgb, 1), mean(without.rgb, 1), 0.02 * mean(without.rgb, 1));
+  // No blur across an edge: a wall of two triangles, rho 0.8 and 0.1. A pixel's indirect
+  // light is its own triangle's rho times gathered radiance, so the dark side's pixels
+  // never rise towards the bright side's.
+  sc::Scene two = s;
+  two.materials.push_back({"bright", {0.8, 0.8, 0.8}, {}, false});
+  two.materials.push_back({"dark", {0.1, 0.1, 0.1}, {}, false});
+  const auto hit = caster.intersect({cam.eye, cam.look_at - cam.eye});
+  ASSERT_TRUE(hit.hit());
+  two.triangle_material[hit.triangle] = static_cast<std::uint32_t>(two.materials.size() - 2);
+  two.triangle_material[hit.triangle ^ 1] = static_cast<std::uint32_t>(two.materials.size() - 1);  // its quad partner
+  two.finalize();
+  const sc::RayCaster caster2(two);
+  const auto edge = sv::render(two, caster2, sol, cam, {.spp = 4, .gather = 8, .direct = false, .threads = 2});
+  double lo = 1e9, hi = 0;
+  for (std::size_t k = 1; k < edge.rgb.size(); k += 3) {
+    lo = std::min(lo, static_cast<double>(edge.rgb[k]));
+    hi = std::max(hi, static_cast<double>(edge.rgb[k]));
+  }
+  int between = 0;  // pixels neither near the dark level nor near the bright one
+  for (std::size_t k = 1; k < edge.rgb.size(); k += 3)
+    if (static_cast<double>(edge.rgb[k]) > 2.5 * lo && static_cast<double>(edge.rgb[k]) < 0.5 * hi) ++between;
+  EXPECT_LT(between, 32);  // at most the pixels straddling the edge (samples on both sides)
+}
+
+TEST(Render, SameImageForAnyThreadCount) {
+  const sc::Scene s = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cornell-box-mirror/scene.toml").scene;
+  const auto sol = solve(s, 20000, 6);
+  const sc::RayCaster caster(s);
+  const auto one = sv::render(s, caster, sol, s.cameras[0], {.width = 24, .height = 24, .spp = 2, .gather = 4, .threads = 1});
+  const auto three = sv::render(s, caster, sol, s.cameras[0], {.width = 24, .height = 24, .spp = 2, .gather = 4, .threads = 3});
+  EXPECT_EQ(one.rgb, three.rgb);
+}
