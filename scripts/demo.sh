@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The same set-up as scripts/test.sh, then the main job as far as it exists: qmcrad-mesh
-# checks the Cornell box, qmcrad-preprocess solves it (the particle pass: radiance per
-# triangle) and writes the solution, a PLY with the radiance per face (open it in MeshLab
-# or Blender) and a CSV; then the analytic furnace test; then qmcrad-seq's discrepancy
-# table. The image (qmcrad-render) arrives with issue 5.
+# The same set-up as scripts/test.sh, then the main job: qmcrad-mesh checks the Cornell
+# box, qmcrad-preprocess solves it (the particle pass: radiance per triangle, the solution
+# file, a PLY with the radiance per face for MeshLab or Blender, a CSV), and qmcrad-render
+# renders it (the gather pass) to out/cornell-box.png and out/cornell-box.exr. Then the
+# analytic furnace test and qmcrad-seq's discrepancy table. About a minute on 2 cores.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 qmcrad_install_deps
 qmcrad_build
@@ -18,9 +18,15 @@ echo
 # Exit 1 (warnings) is expected for the Cornell box: it is open at the front, as published.
 "$mesh_tool" check "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" --verbose || [ $? -eq 1 ]
 echo
-echo "Solving the Cornell box (10^6 paths):"
-"$pre_tool" "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" -o "$out_dir/cornell-box.sol" --paths 1000000 \
+echo "Solving the Cornell box (2 x 10^6 paths):"
+"$pre_tool" "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" -o "$out_dir/cornell-box.sol" --paths 2000000 \
   --export-ply "$out_dir/cornell-box-radiance.ply" --export-csv "$out_dir/cornell-box-radiance.csv"
+echo
+echo "Rendering it (512 x 512, 16 eye rays per pixel, 16 gather rays each):"
+render_tool="$QMCRAD_BUILD_DIR/apps/qmcrad-render/qmcrad-render"
+"$render_tool" "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" "$out_dir/cornell-box.sol" \
+  -o "$QMCRAD_ROOT/out/cornell-box.png" -o "$QMCRAD_ROOT/out/cornell-box.exr" \
+  --width 512 --height 512 --spp 16 --gather 16 --light-samples 2
 echo
 echo "The analytic test (every surface rho = L0 = 1/2, exact L = 1) on the teapot in a box:"
 "$pre_tool" "$QMCRAD_ROOT/data/scenes/teapot-box/scene.toml" -o "$out_dir/teapot-analytic.sol" --analytic \
@@ -47,6 +53,7 @@ table="$out_dir/discrepancy.txt"
 echo
 cat "$table"
 echo
-echo "qmcrad demo: wrote $out_dir/cornell-box.sol (the solution),"
+echo "qmcrad demo: rendered $QMCRAD_ROOT/out/cornell-box.png (and .exr, scene-referred)"
+echo "  from $out_dir/cornell-box.sol (the solution);"
 echo "  $out_dir/cornell-box-radiance.ply (radiance per face: open it in MeshLab or Blender),"
 echo "  $out_dir/cornell-box-radiance.csv and $table"

@@ -30,12 +30,13 @@ struct BadCommandLine : std::runtime_error {
 };
 
 struct Args {
-  std::string scene, solution, output, camera, display, view, background = "0";
-  std::uint32_t width = 0, height = 0, spp = 4, gather = 16;
+  std::string scene, solution, camera, display, view, background = "0";
+  std::vector<std::string> outputs;
+  std::uint32_t width = 0, height = 0, spp = 4, gather = 16, light_samples = 1;
   unsigned threads = 0;
   std::uint64_t seed = 0;
   double exposure = 0;
-  bool no_neighbours = false, as_json = false;
+  bool no_neighbours = false, all_lights = false, as_json = false;
 };
 
 sc::Color parse_rgb(const std::string& text) {
@@ -72,7 +73,8 @@ int run(const Args& a) {
     }
     if (!camera) throw BadCommandLine("no camera '" + a.camera + "' in " + a.scene + " (cameras: " + names + ")");
   }
-  if (im::is_display_referred(a.output)) {
+  for (const std::string& output : a.outputs) {
+    if (!im::is_display_referred(output)) continue;
     im::WriteOptions probe;
     probe.display = a.display;
     probe.view = a.view;
@@ -84,6 +86,8 @@ int run(const Args& a) {
   o.spp = a.spp;
   o.gather = a.gather;
   o.neighbours = !a.no_neighbours;
+  o.light_samples = a.light_samples;
+  o.all_lights = a.all_lights;
   o.threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   o.seed = a.seed;
   o.background = parse_rgb(a.background);
@@ -104,13 +108,14 @@ int run(const Args& a) {
                 {"solution", a.solution},
                 {"camera", camera->name},
                 {"settings", "spp=" + std::to_string(o.spp) + " gather=" + std::to_string(o.gather) +
+                                 " light_samples=" + std::to_string(o.light_samples) + (o.all_lights ? " all_lights" : "") +
                                  " neighbours=" + (o.neighbours ? "on" : "off") + " seed=" + std::to_string(o.seed)},
                 {"seconds", std::to_string(r.stats.seconds)}};
-  im::write_image(image, a.output, w);
+  for (const std::string& output : a.outputs) im::write_image(image, output, w);
   const auto rays = r.stats.eye_rays + r.stats.shadow_rays + r.stats.gather_rays;
   if (a.as_json) {
     nlohmann::json j;
-    j["image"] = a.output;
+    j["images"] = a.outputs;
     j["width"] = r.width;
     j["height"] = r.height;
     j["pixels"] = r.stats.pixels;
@@ -121,9 +126,10 @@ int run(const Args& a) {
     j["rays_per_second"] = static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12);
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("%ux%u, %u eye rays per pixel, %u gather rays each: %.3g rays in %.2f s (%.3g rays/s)\nwrote %s\n", r.width,
-                r.height, o.spp, o.gather, static_cast<double>(rays), r.stats.seconds,
-                static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12), a.output.c_str());
+    std::printf("%ux%u, %u eye rays per pixel, %u gather rays each: %.3g rays in %.2f s (%.3g rays/s)\n", r.width, r.height,
+                o.spp, o.gather, static_cast<double>(rays), r.stats.seconds,
+                static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12));
+    for (const std::string& output : a.outputs) std::printf("wrote %s\n", output.c_str());
   }
   return kOk;
 }
@@ -135,13 +141,17 @@ int main(int argc, char** argv) {
   Args a;
   app.add_option("SCENE", a.scene, "Scene file or mesh file")->required();
   app.add_option("SOLUTION", a.solution, "Solution file from qmcrad-preprocess")->required();
-  app.add_option("-o,--output", a.output, "Image to write (.exr, .hdr, .png, .jpg, .tif)")->required();
+  app.add_option("-o,--output", a.outputs, "Image(s) to write (.exr, .hdr, .png, .jpg, .tif); repeat for several")
+      ->required();
   app.add_option("--camera", a.camera, "Camera name (default: the scene's first)");
   app.add_option("--width", a.width, "Width in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
   app.add_option("--height", a.height, "Height in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
   app.add_option("--spp", a.spp, "OS: eye rays per pixel")->capture_default_str()->check(CLI::Range(1u, 4096u));
   app.add_option("--gather", a.gather, "SR: gather rays per eye ray")->capture_default_str()->check(CLI::Range(0u, 65536u));
   app.add_flag("--no-neighbours", a.no_neighbours, "Do not reuse the neighbouring pixels' gather rays");
+  app.add_option("--light-samples", a.light_samples, "N: stratified solid-angle samples per light evaluated")
+      ->capture_default_str()->check(CLI::Range(1u, 4096u));
+  app.add_flag("--all-lights", a.all_lights, "Every light at every eye ray (instead of the per-pixel permutation)");
   app.add_option("--threads", a.threads, "Threads (default: all cores); the image does not depend on it");
   app.add_option("--seed", a.seed, "Seed of the light permutations and gather directions")->capture_default_str();
   app.add_option("--display", a.display, "OpenColorIO display (default: the config's)");

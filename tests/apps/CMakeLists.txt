@@ -82,3 +82,21 @@ qmcrad_cli_test(pre_replicates TOOL qmcrad-preprocess EXIT 0
   ARGS ${S}/cube/scene.toml -o ${O}/cube_rep.sol --sequence sobol-owen --replicates 4 --target-error 0.02 --delta-n 2000 --json)
 qmcrad_cli_test(pre_replicates_fixed TOOL qmcrad-preprocess EXIT 3 STDERR "randomised sequence" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --replicates 4)
 qmcrad_cli_test(pre_target_alone TOOL qmcrad-preprocess EXIT 3 STDERR "needs --replicates" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --target-error 0.1)
+
+# qmcrad-render: exit codes 0 ok, 3 bad command line, 4 unreadable or invalid input.
+qmcrad_cli_test(render_json TOOL qmcrad-render EXIT 0 STDOUT "\"eye_rays\": 256,.*\"gather_rays\": [0-9]+,.*\"images\".*\"pixels\": 64,"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/cube.png --width 8 --height 8 --json)
+qmcrad_cli_test(render_exr TOOL qmcrad-render EXIT 0 STDOUT "wrote"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/cube.exr --width 8 --height 8 --all-lights --light-samples 4)
+qmcrad_cli_test(render_other_scene TOOL qmcrad-render EXIT 4 STDERR "another scene"
+  ARGS ${S}/office/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.png)
+qmcrad_cli_test(render_bad_camera TOOL qmcrad-render EXIT 3 STDERR "no camera 'top'"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.png --camera top)
+qmcrad_cli_test(render_bad_display TOOL qmcrad-render EXIT 3 STDERR "unknown display 'Cinema'"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.png --display Cinema)
+qmcrad_cli_test(render_bad_type TOOL qmcrad-render EXIT 3 STDERR "unknown image type"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.bmpx --width 4 --height 4)
+qmcrad_cli_test(render_corrupt TOOL qmcrad-render EXIT 4 STDERR "not a qmcrad solution"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/seq_sobol.txt -o ${O}/x.png)
+qmcrad_cli_test(render_zero_spp TOOL qmcrad-render EXIT 3 STDERR "qmcrad-render: error:"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.png --spp 0)
