@@ -10,3 +10,7 @@ target_compile_definitions(qmcrad-bench-rays PRIVATE QMCRAD_DEFAULT_DATA="${PROJ
 add_executable(qmcrad-bench-particle bench_particle.cpp)
 target_link_libraries(qmcrad-bench-particle PRIVATE qmcrad::solver qmcrad::scene qmcrad::qmc CLI11::CLI11 qmcrad::warnings)
 target_compile_definitions(qmcrad-bench-particle PRIVATE QMCRAD_DEFAULT_DATA="${PROJECT_SOURCE_DIR}/data")
+
+add_executable(qmcrad-bench-render bench_render.cpp)
+target_link_libraries(qmcrad-bench-render PRIVATE qmcrad::solver qmcrad::scene qmcrad::qmc CLI11::CLI11 qmcrad::warnings)
+target_compile_definitions(qmcrad-bench-render PRIVATE QMCRAD_DEFAULT_DATA="${PROJECT_SOURCE_DIR}/data")

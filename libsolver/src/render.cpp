@@ -44,6 +44,22 @@ struct Sample {
   Color escaped;          // weight x background when no diffuse hit
 };
 
+// A pixel's eye samples that first hit the same surface, summed: what neighbour reuse needs.
+struct Group {
+  std::uint32_t surface;
+  std::uint32_t count;  // gather rays
+  Color gather;         // their radiance, summed
+  Color weight_rho;     // sum over the samples of weight x rho
+};
+
+// One image row: per pixel its constant part (escaped + weight x (emission + direct)) and
+// its groups, flat with offsets (most pixels have one or two).
+struct Row {
+  std::vector<Color> constant;
+  std::vector<std::uint32_t> begin;  // groups of pixel x: [begin[x], begin[x + 1])
+  std::vector<Group> groups;
+};
+
 struct Counters {
   std::uint64_t eye = 0, shadow = 0, gather = 0;
 };
@@ -269,77 +285,99 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
   for (std::uint32_t j = 0; j < o.spp; ++j) offsets[j] = {qmc::radical_inverse(2, j), qmc::radical_inverse(3, j)};
 
   const std::uint32_t w = o.width, h = o.height;
-  std::vector<Sample> samples(std::size_t{w} * h * o.spp);
-  std::atomic<std::uint32_t> next_row{0};
+  std::vector<Row> rows(h);
   const unsigned threads = std::max(1u, o.threads);
   std::vector<Counters> counters(threads);
   std::vector<std::exception_ptr> errors(threads);
-  auto work = [&](unsigned id) {
-    try {
-      std::vector<std::uint32_t> perm(s.lights.size());
-      for (std::uint32_t y; (y = next_row.fetch_add(1)) < h;)
-        for (std::uint32_t x = 0; x < w; ++x) {
-          const std::uint64_t pixel = std::uint64_t{y} * w + x;
-          // A permutation of the lights per pixel (Fisher-Yates, keyed by the pixel).
-          std::iota(perm.begin(), perm.end(), 0u);
-          for (std::size_t k = perm.size(); k > 1; --k)
-            std::swap(perm[k - 1], perm[qmc::mix64(qmc::hash_words(o.seed, pixel, k)) % k]);
-          for (std::uint32_t j = 0; j < o.spp; ++j) {
-            const double px = (2 * (x + offsets[j][0]) / w - 1) * tan_half * aspect;
-            const double py = (1 - 2 * (y + offsets[j][1]) / h) * tan_half;
-            const Vec3 dir = forward + px * right + py * up;
-            samples[pixel * o.spp + j] = r.eye_sample(camera.eye, dir, pixel, j, perm, counters[id]);
-          }
-        }
-    } catch (...) {
-      errors[id] = std::current_exception();
-    }
+  auto parallel_rows = [&](auto&& body) {
+    std::atomic<std::uint32_t> next_row{0};
+    auto work = [&](unsigned id) {
+      try {
+        for (std::uint32_t y; (y = next_row.fetch_add(1)) < h;) body(id, y);
+      } catch (...) {
+        errors[id] = std::current_exception();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
+    work(0);
+    for (auto& t : pool) t.join();
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
   };
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
-  work(0);
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
 
-  // Resolve: emission + direct + rho x indirect, the indirect averaged over the gather
-  // rays of this pixel's and (with reuse) its 8 neighbours' samples on the same surface.
+  // Trace: every pixel's eye samples, kept as its constant part and its groups.
+  std::vector<std::vector<std::uint32_t>> perms(threads, std::vector<std::uint32_t>(s.lights.size()));
+  parallel_rows([&](unsigned id, std::uint32_t y) {
+    Row& row = rows[y];
+    row.constant.assign(w, {});
+    row.begin.assign(w + 1, 0);
+    std::vector<std::uint32_t>& perm = perms[id];
+    for (std::uint32_t x = 0; x < w; ++x) {
+      const std::uint64_t pixel = std::uint64_t{y} * w + x;
+      // A permutation of the lights per pixel (Fisher-Yates, keyed by the pixel).
+      std::iota(perm.begin(), perm.end(), 0u);
+      for (std::size_t k = perm.size(); k > 1; --k)
+        std::swap(perm[k - 1], perm[qmc::mix64(qmc::hash_words(o.seed, pixel, k)) % k]);
+      row.begin[x] = static_cast<std::uint32_t>(row.groups.size());
+      for (std::uint32_t j = 0; j < o.spp; ++j) {
+        const double px = (2 * (x + offsets[j][0]) / w - 1) * tan_half * aspect;
+        const double py = (1 - 2 * (y + offsets[j][1]) / h) * tan_half;
+        const Sample smp = r.eye_sample(camera.eye, forward + px * right + py * up, pixel, j, perm, counters[id]);
+        row.constant[x] = row.constant[x] + smp.escaped;
+        if (smp.surface == kNone) continue;
+        row.constant[x] = row.constant[x] + smp.weight * smp.base;
+        auto g = std::find_if(row.groups.begin() + row.begin[x], row.groups.end(),
+                              [&](const Group& e) { return e.surface == smp.surface; });
+        if (g == row.groups.end()) {
+          row.groups.push_back({smp.surface, 0, {}, {}});
+          g = row.groups.end() - 1;
+        }
+        g->count += smp.count;
+        g->gather = g->gather + smp.gather;
+        g->weight_rho = g->weight_rho + smp.weight * smp.rho;
+      }
+    }
+    row.begin[w] = static_cast<std::uint32_t>(row.groups.size());
+  });
+
+  // Resolve: constant + sum over groups of (weight x rho) x indirect, the indirect being
+  // the mean of the group's gather rays and (with reuse) those of the same surface in the
+  // 8 neighbouring pixels.
   RenderedImage out;
   out.width = w;
   out.height = h;
   out.rgb.assign(std::size_t{w} * h * 3, 0.0f);
-  for (std::uint32_t y = 0; y < h; ++y)
+  parallel_rows([&](unsigned, std::uint32_t y) {
+    const Row& row = rows[y];
     for (std::uint32_t x = 0; x < w; ++x) {
-      const std::size_t pixel = std::size_t{y} * w + x;
-      Color sum{};
-      for (std::uint32_t j = 0; j < o.spp; ++j) {
-        const Sample& smp = samples[pixel * o.spp + j];
-        sum = sum + smp.escaped;
-        if (smp.surface == kNone) continue;
-        Color g = smp.gather;
-        std::uint64_t count = smp.count;
-        if (o.neighbours && o.indirect) {
+      Color sum = row.constant[x];
+      for (std::uint32_t k = row.begin[x]; k < row.begin[x + 1]; ++k) {
+        const Group& g = row.groups[k];
+        Color gather = g.gather;
+        std::uint64_t count = g.count;
+        if (o.neighbours && o.indirect)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
               const long nx = static_cast<long>(x) + dx, ny = static_cast<long>(y) + dy;
               if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= static_cast<long>(w) || ny >= static_cast<long>(h)) continue;
-              const std::size_t q = static_cast<std::size_t>(ny) * w + static_cast<std::size_t>(nx);
-              for (std::uint32_t k = 0; k < o.spp; ++k) {
-                const Sample& other = samples[q * o.spp + k];
-                if (other.surface != smp.surface) continue;
-                g = g + other.gather;
-                count += other.count;
-              }
+              const Row& other = rows[static_cast<std::size_t>(ny)];
+              for (std::uint32_t q = other.begin[static_cast<std::size_t>(nx)]; q < other.begin[static_cast<std::size_t>(nx) + 1]; ++q)
+                if (other.groups[q].surface == g.surface) {
+                  gather = gather + other.groups[q].gather;
+                  count += other.groups[q].count;
+                }
             }
-        }
-        const Color indirect = count ? scale(1.0 / static_cast<double>(count), g) : Color{};
-        sum = sum + smp.weight * (smp.base + smp.rho * indirect);
+        const Color indirect = count ? scale(1.0 / static_cast<double>(count), gather) : Color{};
+        sum = sum + g.weight_rho * indirect;
       }
       const double inv = 1.0 / o.spp;
+      const std::size_t pixel = std::size_t{y} * w + x;
       out.rgb[3 * pixel] = static_cast<float>(sum.r * inv);
       out.rgb[3 * pixel + 1] = static_cast<float>(sum.g * inv);
       out.rgb[3 * pixel + 2] = static_cast<float>(sum.b * inv);
     }
+  });
   for (const Counters& c : counters) {
     out.stats.eye_rays += c.eye;
     out.stats.shadow_rays += c.shadow;
