@@ -44,6 +44,22 @@ void validate(const Ray& r) {
 
 float f(double v) { return static_cast<float>(v); }
 
+// The Embree ray for r, its origin relative to the BVH's centre.
+void to_embree(const Ray& r, Vec3 centre, RTCRay& e) {
+  const Vec3 o = r.origin - centre;
+  e.org_x = f(o.x);
+  e.org_y = f(o.y);
+  e.org_z = f(o.z);
+  e.dir_x = f(r.direction.x);
+  e.dir_y = f(r.direction.y);
+  e.dir_z = f(r.direction.z);
+  e.tnear = f(r.tmin);
+  e.tfar = std::isinf(r.tmax) ? std::numeric_limits<float>::infinity() : f(r.tmax);
+  e.mask = 0xFFFFFFFFu;
+  e.time = 0;
+  e.flags = 0;
+}
+
 }  // namespace
 
 RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options)
@@ -93,16 +109,7 @@ Hit RayCaster::intersect(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh{};
-  const Vec3 o = ray.origin - centre_;
-  rh.ray.org_x = f(o.x);
-  rh.ray.org_y = f(o.y);
-  rh.ray.org_z = f(o.z);
-  rh.ray.dir_x = f(ray.direction.x);
-  rh.ray.dir_y = f(ray.direction.y);
-  rh.ray.dir_z = f(ray.direction.z);
-  rh.ray.tnear = f(ray.tmin);
-  rh.ray.tfar = std::isinf(ray.tmax) ? std::numeric_limits<float>::infinity() : f(ray.tmax);
-  rh.ray.mask = 0xFFFFFFFFu;
+  to_embree(ray, centre_, rh.ray);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(embree_->scene, &context, &rh);
   Hit hit;
@@ -132,16 +139,7 @@ bool RayCaster::occluded(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay r{};
-  const Vec3 o = ray.origin - centre_;
-  r.org_x = f(o.x);
-  r.org_y = f(o.y);
-  r.org_z = f(o.z);
-  r.dir_x = f(ray.direction.x);
-  r.dir_y = f(ray.direction.y);
-  r.dir_z = f(ray.direction.z);
-  r.tnear = f(ray.tmin);
-  r.tfar = std::isinf(ray.tmax) ? std::numeric_limits<float>::infinity() : f(ray.tmax);
-  r.mask = 0xFFFFFFFFu;
+  to_embree(ray, centre_, r);
   rtcOccluded1(embree_->scene, &context, &r);
   return r.tfar == -std::numeric_limits<float>::infinity();
 }

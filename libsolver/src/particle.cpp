@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "qmcrad/solver/walk.hpp"
+#include "parallel.hpp"
 #include "sampling.hpp"
 
 namespace qmcrad::solver {
@@ -131,10 +132,8 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
   std::atomic<std::uint64_t> next_block{0};
   const std::uint64_t blocks = (count + kBlock - 1) / kBlock;
   std::vector<Tallies> partial(threads);
-  std::vector<std::exception_ptr> errors(threads);
-
-  auto worker = [&](unsigned id) {
-    try {
+  detail::run_threads(threads, [&](unsigned id) {
+    {
       Tallies& out = partial[id];
       out.resize(lights.surfaces());
       std::vector<double> u(dims);
@@ -221,16 +220,8 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
           if (alive) add(out.truncated, power);
         }
       }
-    } catch (...) {
-      errors[id] = std::current_exception();
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(worker, k);
-  worker(0);
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  });
   for (const Tallies& t : partial) tallies += t;
 }
 

@@ -12,6 +12,7 @@
 #include "qmcrad/qmc/radical_inverse.hpp"
 #include "qmcrad/qmc/scramble.hpp"
 #include "qmcrad/qmc/sequence.hpp"
+#include "parallel.hpp"
 #include "sampling.hpp"
 
 namespace qmcrad::solver {
@@ -288,22 +289,11 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
   std::vector<Row> rows(h);
   const unsigned threads = std::max(1u, o.threads);
   std::vector<Counters> counters(threads);
-  std::vector<std::exception_ptr> errors(threads);
   auto parallel_rows = [&](auto&& body) {
     std::atomic<std::uint32_t> next_row{0};
-    auto work = [&](unsigned id) {
-      try {
-        for (std::uint32_t y; (y = next_row.fetch_add(1)) < h;) body(id, y);
-      } catch (...) {
-        errors[id] = std::current_exception();
-      }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
-    work(0);
-    for (auto& t : pool) t.join();
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
+    detail::run_threads(threads, [&](unsigned id) {
+      for (std::uint32_t y; (y = next_row.fetch_add(1)) < h;) body(id, y);
+    });
   };
 
   // Trace: every pixel's eye samples, kept as its constant part and its groups.
