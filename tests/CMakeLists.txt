@@ -23,7 +23,7 @@ qmcrad_test(qmc_tests
 
 add_subdirectory(apps)
 
-qmcrad_test(image_tests SOURCES image/image_test.cpp image/io_test.cpp LINKS qmcrad::image)
+qmcrad_test(image_tests SOURCES image/image_test.cpp image/io_test.cpp image/compare_test.cpp LINKS qmcrad::image)
 qmcrad_test(scene_tests SOURCES scene/geometry_test.cpp LINKS qmcrad::scene)
 qmcrad_test(solver_tests SOURCES solver/walk_test.cpp solver/particle_test.cpp solver/replicates_test.cpp solver/render_test.cpp LINKS qmcrad::solver)
 target_compile_definitions(solver_tests PRIVATE QMCRAD_DATA="${PROJECT_SOURCE_DIR}/data/")

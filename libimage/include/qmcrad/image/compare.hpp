@@ -1,0 +1,27 @@
+#pragma once
+// Image comparison metrics (for qmcrad-compare), over the three channels of every pixel.
+//   MSE = mean (a - b)^2; RMSE = sqrt(MSE); PSNR = 10 log10(peak^2 / MSE) with peak the
+//   reference's largest value (1 for display-referred images; infinite when MSE = 0);
+//   mean and max absolute error (with the pixel and channel of the max);
+//   relative MSE = mean (a - b)^2 / (b^2 + 1e-2) (Rousselle et al.'s relMSE, the 1e-2
+//   keeping dark pixels from dominating);
+//   SSIM (Wang et al. 2004) on luminance (Rec.709 weights), an 11 x 11 Gaussian window of
+//   sigma 1.5, C1 = (0.01 peak)^2, C2 = (0.03 peak)^2, averaged over the image.
+// MSE, RMSE, PSNR, mean and max error come from OpenImageIO's ImageBufAlgo::compare.
+// Images of different sizes, and non-finite pixels (NaN, Inf), throw ImageError naming them.
+
+#include <cstdint>
+
+#include "qmcrad/image/image.hpp"
+
+namespace qmcrad::image {
+
+struct CompareResult {
+  double mse = 0, rmse = 0, psnr = 0, mean_abs = 0, max_abs = 0, relative_mse = 0, ssim = 1;
+  std::uint32_t max_x = 0, max_y = 0, max_channel = 0;
+  double peak = 1;
+};
+
+CompareResult compare(const Image& image, const Image& reference);
+
+}  // namespace qmcrad::image
