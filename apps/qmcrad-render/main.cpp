@@ -3,6 +3,10 @@
 // Exit codes: 0 ok, 1 other failure, 3 bad command line, 4 unreadable or invalid input
 // (scene, solution of another scene, corrupt solution).
 
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -92,7 +96,31 @@ int run(const Args& a) {
   o.seed = a.seed;
   o.background = parse_rgb(a.background);
   const sc::RayCaster caster(scene);
-  const sv::RenderedImage r = sv::render(scene, caster, solution, *camera, o);
+  // Progress on stderr when it is a terminal: the render counts rows, a watcher prints.
+  std::atomic<std::uint32_t> rows{0};
+  std::atomic<bool> finished{false};
+  std::thread watcher;
+  if (isatty(STDERR_FILENO)) {
+    o.rows_done = &rows;
+    const std::uint32_t total = o.height ? o.height : camera->height;
+    watcher = std::thread([&] {
+      while (!finished.load()) {
+        std::fprintf(stderr, "\rrendering: %u / %u rows   ", rows.load(), total);
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      }
+      std::fprintf(stderr, "\r%40s\r", "");
+    });
+  }
+  sv::RenderedImage r;
+  try {
+    r = sv::render(scene, caster, solution, *camera, o);
+  } catch (...) {
+    finished = true;
+    if (watcher.joinable()) watcher.join();
+    throw;
+  }
+  finished = true;
+  if (watcher.joinable()) watcher.join();
 
   im::Image image(r.width, r.height);
   for (std::uint32_t y = 0; y < r.height; ++y)

@@ -329,6 +329,7 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
       }
     }
     row.begin[w] = static_cast<std::uint32_t>(row.groups.size());
+    if (o.rows_done) o.rows_done->fetch_add(1, std::memory_order_relaxed);
   });
 
   // Resolve: constant + sum over groups of (weight x rho) x indirect, the indirect being

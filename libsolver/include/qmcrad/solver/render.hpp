@@ -24,6 +24,7 @@
 // Rays that escape see the background. Deterministic for any thread count: every pixel
 // depends on (seed, pixel) only.
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -47,6 +48,8 @@ struct RenderOptions {
   unsigned threads = 1;
   std::uint64_t seed = 0;
   scene::Color background{};
+  /// When set, the rows traced so far are counted here (a tool may poll it for progress).
+  std::atomic<std::uint32_t>* rows_done = nullptr;
 };
 
 struct RenderStats {
