@@ -13,7 +13,7 @@ namespace qmcrad::solver {
 namespace {
 
 constexpr char kMagic[8] = {'Q', 'M', 'C', 'R', 'A', 'D', 'S', 'L'};
-constexpr std::uint32_t kVersion = 2;  // 2: the replicate count
+constexpr std::uint32_t kVersion = 3;  // 2: the replicate count; 3: areas and mirror flags
 constexpr double kPi = 3.14159265358979323846;
 
 std::uint64_t fnv1a(const std::string& bytes, std::size_t n) {
@@ -111,6 +111,9 @@ void Solution::compute_radiance(const scene::Scene& scene) {
   emitted.assign(n, {});
   reflected.assign(n, {});
   reflected_back.assign(n, {});
+  area = scene.area;
+  mirror.assign(n, 0);
+  for (std::size_t t = 0; t < n; ++t) mirror[t] = scene.material_of(t).mirror ? 1 : 0;
   const LightTable table(scene);
   for (std::size_t t = 0; t < n; ++t) {
     const scene::Material& m = scene.material_of(t);
@@ -154,6 +157,8 @@ void write_solution(const Solution& s, const std::string& path) {
     w.put_color(s.emitted[t]);
     w.put_color(s.reflected[t]);
     w.put_color(s.reflected_back[t]);
+    w.put(t < s.area.size() ? s.area[t] : 0.0);
+    w.put(static_cast<std::uint8_t>(t < s.mirror.size() ? s.mirror[t] : 0));
   }
   w.put(fnv1a(w.bytes(), w.bytes().size()));
   // Atomic: a crash leaves the old file or none, never half of the new one.
@@ -210,17 +215,21 @@ Solution read_solution(const std::string& path) {
   for (auto* t : {&s.tallies.emitted, &s.tallies.absorbed, &s.tallies.escaped, &s.tallies.truncated}) *t = get_tally(r);
   const auto triangles = r.get<std::uint64_t>(), surfaces = r.get<std::uint64_t>();
   // Sizes are checked against what is left before anything is allocated.
-  if (surfaces > r.left() / 48 || triangles > r.left() / 72 || surfaces * 48 + triangles * 72 != r.left())
+  if (surfaces > r.left() / 48 || triangles > r.left() / 81 || surfaces * 48 + triangles * 81 != r.left())
     throw SolutionError(path + ": inconsistent sizes in the solution file");
   s.tallies.incoming.resize(surfaces);
   for (auto& t : s.tallies.incoming) t = get_tally(r);
   s.emitted.resize(triangles);
   s.reflected.resize(triangles);
   s.reflected_back.resize(triangles);
+  s.area.resize(triangles);
+  s.mirror.resize(triangles);
   for (std::size_t t = 0; t < triangles; ++t) {
     s.emitted[t] = r.get_color();
     s.reflected[t] = r.get_color();
     s.reflected_back[t] = r.get_color();
+    s.area[t] = r.get<double>();
+    s.mirror[t] = r.get<std::uint8_t>();
   }
   return s;
 }
@@ -268,6 +277,42 @@ std::string solution_ply(const Solution& s, const scene::Scene& scene) {
     out += buf;
   }
   return out;
+}
+
+SolutionErrors solution_errors(const Solution& s, const Solution* ref) {
+  if (!ref && !s.settings.analytic)
+    throw SolutionError("the solution is not an analytic one (qmcrad-preprocess --analytic): give a reference solution");
+  if (ref && (ref->fingerprint != s.fingerprint || ref->emitted.size() != s.emitted.size()))
+    throw SolutionError("the two solutions are of different scenes");
+  const double exact[3] = {s.settings.analytic_emission.r / (1 - s.settings.analytic_reflectance.r),
+                           s.settings.analytic_emission.g / (1 - s.settings.analytic_reflectance.g),
+                           s.settings.analytic_emission.b / (1 - s.settings.analytic_reflectance.b)};
+  SolutionErrors e;
+  double sq = 0, sq_area = 0, total_area = 0;
+  for (std::size_t t = 0; t < s.emitted.size(); ++t) {
+    if (t < s.mirror.size() && s.mirror[t]) continue;
+    const scene::Color L{s.emitted[t].r + s.reflected[t].r, s.emitted[t].g + s.reflected[t].g, s.emitted[t].b + s.reflected[t].b};
+    scene::Color R{exact[0], exact[1], exact[2]};
+    if (ref) R = {ref->emitted[t].r + ref->reflected[t].r, ref->emitted[t].g + ref->reflected[t].g, ref->emitted[t].b + ref->reflected[t].b};
+    const double d[3] = {L.r - R.r, L.g - R.g, L.b - R.b};
+    const double d2 = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / 3;
+    const double a = t < s.area.size() ? s.area[t] : 0;
+    sq += d2;
+    sq_area += d2 * a;
+    total_area += a;
+    for (const double x : d)
+      if (std::abs(x) > e.max_error) {
+        e.max_error = std::abs(x);
+        e.max_triangle = t;
+      }
+    ++e.triangles;
+  }
+  if (e.triangles == 0) return e;
+  const double k = static_cast<double>(e.triangles);
+  e.delta_sigma = sq / k;
+  e.delta_sigma_w = total_area > 0 ? sq_area / (k * total_area) : 0;
+  e.rmse_area = total_area > 0 ? std::sqrt(sq_area / total_area) : 0;
+  return e;
 }
 
 void make_analytic(scene::Scene& scene, const scene::Color& rho, const scene::Color& emission) {

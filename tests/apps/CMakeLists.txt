@@ -100,3 +100,21 @@ qmcrad_cli_test(render_corrupt TOOL qmcrad-render EXIT 4 STDERR "not a qmcrad so
   ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/seq_sobol.txt -o ${O}/x.png)
 qmcrad_cli_test(render_zero_spp TOOL qmcrad-render EXIT 3 STDERR "qmcrad-render: error:"
   ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.png --spp 0)
+
+# qmcrad-compare: idiff's exit codes (0 pass, 1 warning, 2 failure, 4 file error), 3 bad command line.
+set(G ${PROJECT_SOURCE_DIR}/tests/apps/golden)
+qmcrad_cli_test(compare_same TOOL qmcrad-compare EXIT 0 STDOUT "PASS" ARGS ${G}/cube_a.exr ${G}/cube_a.exr)
+qmcrad_cli_test(compare_fail TOOL qmcrad-compare EXIT 2 STDOUT "FAILURE" ARGS ${G}/cube_a.exr ${G}/cube_b.exr)
+qmcrad_cli_test(compare_warn TOOL qmcrad-compare EXIT 1 STDOUT "WARNING" ARGS ${G}/cube_a.exr ${G}/cube_b.exr --fail 10)
+qmcrad_cli_test(compare_percent TOOL qmcrad-compare EXIT 0 STDOUT "PASS" ARGS ${G}/cube_a.exr ${G}/cube_b.exr --failpercent 100 --warnpercent 100)
+qmcrad_cli_test(compare_size TOOL qmcrad-compare EXIT 2 STDERR "differ in size" ARGS ${G}/cube_a.exr ${G}/cube_small.exr)
+qmcrad_cli_test(compare_missing TOOL qmcrad-compare EXIT 4 STDERR "cannot read" ARGS ${G}/cube_a.exr ${G}/nowhere.exr)
+qmcrad_cli_test(compare_json TOOL qmcrad-compare EXIT 2 STDOUT "\"mse\":.*\"rmse\":.*\"ssim\":" ARGS ${G}/cube_a.exr ${G}/cube_b.exr --json)
+qmcrad_cli_test(compare_metric TOOL qmcrad-compare EXIT 2 LINES 1 ARGS ${G}/cube_a.exr ${G}/cube_b.exr --metric rmse)
+qmcrad_cli_test(compare_bad_metric TOOL qmcrad-compare EXIT 3 STDERR "qmcrad-compare: error:" ARGS ${G}/cube_a.exr ${G}/cube_b.exr --metric bogus)
+qmcrad_cli_test(compare_diff TOOL qmcrad-compare EXIT 0 ARGS ${G}/cube_a.exr ${G}/cube_b.exr -o ${O}/diff.png --failpercent 100 --warnpercent 100)
+qmcrad_cli_test(compare_analytic TOOL qmcrad-compare EXIT 0 STDOUT "\"delta_sigma\":.*\"delta_sigma_w\":.*\"rmse_area\":.*\"triangles\": 12"
+  ARGS ${G}/cube_analytic.sol --analytic --json)
+qmcrad_cli_test(compare_solutions TOOL qmcrad-compare EXIT 0 STDOUT "delta sigma 0," ARGS ${G}/cube_analytic.sol ${G}/cube_analytic.sol)
+qmcrad_cli_test(compare_not_analytic TOOL qmcrad-compare EXIT 3 STDERR "not an analytic one" ARGS ${G}/cube_1000.sol --analytic)
+qmcrad_cli_test(compare_other_scene TOOL qmcrad-compare EXIT 3 STDERR "different scenes" ARGS ${G}/office_500.sol ${G}/cube_1000.sol)

@@ -280,3 +280,27 @@ TEST(Solution, CsvHasOneRowPerTriangle) {
   const std::string ply = sv::solution_ply(sol, s);
   EXPECT_NE(ply.find("property float radiance_r"), std::string::npos);
 }
+
+TEST(Solution, ErrorsAgainstTheAnalyticAndAReference) {
+  sc::Scene cube = data_scene("cube");
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  auto small = solve(cube, qmc::SequenceKind::Sobol, 1000, 29), large = solve(cube, qmc::SequenceKind::Sobol, 100000, 29);
+  for (auto* s : {&small, &large}) {
+    s->settings.analytic = true;
+    s->settings.analytic_reflectance = s->settings.analytic_emission = {0.5, 0.5, 0.5};
+  }
+  const auto e1 = sv::solution_errors(small, nullptr), e2 = sv::solution_errors(large, nullptr);
+  EXPECT_EQ(e1.triangles, 12u);
+  EXPECT_LT(e2.delta_sigma, e1.delta_sigma / 20);
+  // Delta sigma_w = sum d^2 |A| / (K sum|A|) (the paper's): with 12 triangles of area 1/2
+  // (sum 6) that is (sum d^2 / 12) x 0.5 / 6 = delta sigma x 0.5 / 6.
+  EXPECT_NEAR(e1.delta_sigma_w, e1.delta_sigma * 0.5 / 6.0, 1e-15);
+  EXPECT_NEAR(e1.rmse_area, std::sqrt(e1.delta_sigma), 1e-15);  // equal areas
+  EXPECT_EQ(sv::solution_errors(small, &small).delta_sigma, 0.0);
+  sv::Solution plain = small;
+  plain.settings.analytic = false;
+  EXPECT_THROW(sv::solution_errors(plain, nullptr), sv::SolutionError);
+  sv::Solution other = small;
+  other.fingerprint ^= 1;
+  EXPECT_THROW(sv::solution_errors(small, &other), sv::SolutionError);
+}

@@ -39,10 +39,27 @@ struct Solution {
   /// Per triangle: L0 (the emitted radiance) and L_A (reflected), front side; for
   /// two-sided triangles the back side's reflected radiance too (0 for one-sided ones).
   std::vector<scene::Color> emitted, reflected, reflected_back;
+  std::vector<double> area;            ///< per triangle, so that a solution can be judged alone
+  std::vector<std::uint8_t> mirror;    ///< per triangle: 1 for mirrors (no diffuse radiance)
 
   /// Recomputes the radiance from the tallies and the scene's materials.
   void compute_radiance(const scene::Scene& scene);
 };
+
+/// The paper's errors over the K non-mirror triangles (ALGORITHM.md section 6), RGB as
+/// the mean over the channels: delta_sigma = sum_k |L_k - L*_k|^2 / (3K), delta_sigma_w =
+/// sum_k |L_k - L*_k|^2 |A_k| / (3K sum|A|), the area-weighted RMSE, and the largest
+/// per-channel error with its triangle.
+struct SolutionErrors {
+  std::size_t triangles = 0;
+  double delta_sigma = 0, delta_sigma_w = 0, rmse_area = 0, max_error = 0;
+  std::size_t max_triangle = 0;
+};
+
+/// Against the exact L = L0 / (1 - rho) per channel of an analytic solution (reference
+/// null), or against a reference solution of the same scene. Throws SolutionError when
+/// the solution is not analytic, or the two are of different scenes.
+SolutionErrors solution_errors(const Solution& solution, const Solution* reference);
 
 /// Incoming power of a surface and channel in units of S_c (power per path).
 double incoming_power(const Solution& s, std::size_t surface, std::size_t channel);
