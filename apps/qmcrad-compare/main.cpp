@@ -16,6 +16,8 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "common/cli.hpp"
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/image/compare.hpp"
@@ -192,14 +194,7 @@ int main(int argc, char** argv) {
   app.add_option("--metric", a.metric, "Print only this metric")
       ->check(CLI::IsMember({"mse", "rmse", "psnr", "mean_abs", "max_abs", "relative_mse", "ssim"}));
   app.add_flag("--json", a.as_json, "Print the figures as one JSON object");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "qmcrad-compare: error: %s\n", e.what());
-    return kBadCommandLine;
-  }
+  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-compare")) return *exit;
   try {
     if (is_solution(a.first)) {
       if (a.analytic == !a.second.empty()) {

@@ -13,6 +13,8 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "common/cli.hpp"
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/scene/import.hpp"
@@ -191,14 +193,7 @@ int main(int argc, char** argv) {
   clean_cmd->add_option("--weld-tolerance", tolerance, "Vertices closer than this are one (metres; default 1e-6 x diagonal)")
       ->check(CLI::NonNegativeNumber);
   clean_cmd->add_flag("--json", as_json, "Print the before/after counts as one JSON object");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "qmcrad-mesh: error: %s\n", e.what());
-    return kBadCommandLine;
-  }
+  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-mesh")) return *exit;
   try {
     if (check_cmd->parsed()) return check(scene, {tolerance, !no_self}, as_json, verbose);
     return clean(in, out, tolerance, as_json);

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "common/cli.hpp"
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/qmc/error.hpp"
@@ -53,20 +55,12 @@ struct Args {
 };
 
 sc::Color parse_rgb(const std::string& text, const char* option) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  for (std::string part; std::getline(ss, part, ',');) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw BadCommandLine(std::string(option) + ": '" + text + "' is not R or R,G,B");
-    }
+  try {
+    const auto v = qmcrad::apps::parse_rgb(text, option);
+    return {v[0], v[1], v[2]};
+  } catch (const std::invalid_argument& e) {
+    throw BadCommandLine(e.what());
   }
-  if (v.size() == 1) return {v[0], v[0], v[0]};
-  if (v.size() == 3) return {v[0], v[1], v[2]};
-  throw BadCommandLine(std::string(option) + ": '" + text + "' is not R or R,G,B");
 }
 
 // Area-weighted distance between two estimates of the reflected radiance, over the
@@ -322,14 +316,7 @@ int main(int argc, char** argv) {
   app.add_option("--export-ply", a.export_ply, "Also write the mesh with per-face radiance (PLY)");
   app.add_option("--export-csv", a.export_csv, "Also write one CSV row per triangle");
   app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
-    return kBadCommandLine;
-  }
+  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-preprocess")) return *exit;
   try {
     return run(a);
   } catch (const BadCommandLine& e) {

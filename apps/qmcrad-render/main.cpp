@@ -13,6 +13,8 @@
 #include <thread>
 
 #include <CLI/CLI.hpp>
+
+#include "common/cli.hpp"
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/image/io.hpp"
@@ -44,18 +46,12 @@ struct Args {
 };
 
 sc::Color parse_rgb(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  for (std::string part; std::getline(ss, part, ',');) {
-    try {
-      v.push_back(std::stod(part));
-    } catch (const std::exception&) {
-      throw BadCommandLine("--background: '" + text + "' is not R or R,G,B");
-    }
+  try {
+    const auto v = qmcrad::apps::parse_rgb(text, "--background");
+    return {v[0], v[1], v[2]};
+  } catch (const std::invalid_argument& e) {
+    throw BadCommandLine(e.what());
   }
-  if (v.size() == 1) return {v[0], v[0], v[0]};
-  if (v.size() == 3) return {v[0], v[1], v[2]};
-  throw BadCommandLine("--background: '" + text + "' is not R or R,G,B");
 }
 
 int run(const Args& a) {
@@ -187,14 +183,7 @@ int main(int argc, char** argv) {
   app.add_option("--exposure", a.exposure, "Exposure in EV for display-referred outputs")->capture_default_str();
   app.add_option("--background", a.background, "Radiance of escaping rays, R or R,G,B")->capture_default_str();
   app.add_flag("--json", a.as_json, "Print the render's figures as one JSON object");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
-    return kBadCommandLine;
-  }
+  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-render")) return *exit;
   try {
     return run(a);
   } catch (const BadCommandLine& e) {

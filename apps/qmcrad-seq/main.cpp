@@ -11,6 +11,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/cli.hpp"
+
 #include "qmcrad/qmc/discrepancy.hpp"
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/qmc/sequence.hpp"
@@ -103,14 +105,7 @@ int main(int argc, char** argv) {
   app.add_option("--discrepancy", a.discrepancy, "Print the discrepancy of the points instead: l2star or star")
       ->check(CLI::IsMember({"l2star", "star"}));
   app.add_flag("--float", a.as_float, "Print single-precision values (%.9g)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "qmcrad-seq: error: %s\n", e.what());
-    return kExitBadCommandLine;
-  }
+  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-seq")) return *exit;
   if (a.list) {
     list_sequences();
     return 0;
