@@ -101,6 +101,13 @@ int run(const Args& a) {
   settings.analytic = a.analytic;
   settings.replicates = a.replicates;
   const std::uint64_t fingerprint = scene.fingerprint();
+  // A solution to resume is checked against the scene as loaded, before --analytic
+  // changes its materials (the fingerprint it carries is of that scene).
+  sv::Solution solution;
+  if (!a.resume.empty()) {
+    solution = sv::read_solution(a.resume);
+    sv::check_matches(solution, scene, a.resume);
+  }
   if (a.analytic) {
     settings.analytic_reflectance = parse_rgb(a.analytic_reflectance, "--analytic-reflectance");
     settings.analytic_emission = parse_rgb(a.analytic_emission, "--analytic-emission");
@@ -111,11 +118,8 @@ int run(const Args& a) {
     if (!m.mirror) rho_max = std::max(rho_max, m.reflectance.max());
   settings.bounces = a.bounces ? *a.bounces : sv::default_bounces(rho_max, a.tolerance);
 
-  // Resume: the saved run must be this scene's, with the same settings.
-  sv::Solution solution;
+  // Resume: the saved run must be this scene's (checked above), with the same settings.
   if (!a.resume.empty()) {
-    solution = sv::read_solution(a.resume);
-    sv::check_matches(solution, loaded.scene.triangle_count() ? scene : scene, a.resume);
     if (!(solution.settings == settings))
       throw BadCommandLine("--resume: " + a.resume + " was made with other settings (sequence " + solution.settings.sequence +
                            ", seed " + std::to_string(solution.settings.seed) + ", " +

@@ -297,7 +297,8 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
   };
 
   // Trace: every pixel's eye samples, kept as its constant part and its groups.
-  std::vector<std::vector<std::uint32_t>> perms(threads, std::vector<std::uint32_t>(s.lights.size()));
+  const bool uses_permutation = !o.all_lights && s.lights.size() <= kPermutationFactor * std::size_t{o.spp};
+  std::vector<std::vector<std::uint32_t>> perms(threads, std::vector<std::uint32_t>(uses_permutation ? s.lights.size() : 0));
   parallel_rows([&](unsigned id, std::uint32_t y) {
     Row& row = rows[y];
     row.constant.assign(w, {});
@@ -305,10 +306,13 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
     std::vector<std::uint32_t>& perm = perms[id];
     for (std::uint32_t x = 0; x < w; ++x) {
       const std::uint64_t pixel = std::uint64_t{y} * w + x;
-      // A permutation of the lights per pixel (Fisher-Yates, keyed by the pixel).
-      std::iota(perm.begin(), perm.end(), 0u);
-      for (std::size_t k = perm.size(); k > 1; --k)
-        std::swap(perm[k - 1], perm[qmc::mix64(qmc::hash_words(o.seed, pixel, k)) % k]);
+      // A permutation of the lights per pixel (Fisher-Yates, keyed by the pixel), built only
+      // where direct() uses it: O(LS) per pixel is too much when every triangle emits.
+      if (uses_permutation) {
+        std::iota(perm.begin(), perm.end(), 0u);
+        for (std::size_t k = perm.size(); k > 1; --k)
+          std::swap(perm[k - 1], perm[qmc::mix64(qmc::hash_words(o.seed, pixel, k)) % k]);
+      }
       row.begin[x] = static_cast<std::uint32_t>(row.groups.size());
       for (std::uint32_t j = 0; j < o.spp; ++j) {
         const double px = (2 * (x + offsets[j][0]) / w - 1) * tan_half * aspect;

@@ -74,6 +74,9 @@ qmcrad_cli_test(pre_resume_other_scene TOOL qmcrad-preprocess EXIT 4 STDERR "ano
   ARGS ${S}/office/scene.toml -o ${O}/x.sol --resume ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol --paths 2000)
 qmcrad_cli_test(pre_resume_corrupt TOOL qmcrad-preprocess EXIT 4 STDERR "not a qmcrad solution file"
   ARGS ${S}/cube/scene.toml -o ${O}/x.sol --resume ${PROJECT_SOURCE_DIR}/tests/apps/golden/seq_sobol.txt --paths 2000)
+add_test(NAME cli.pre_resume_analytic
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> "-DSCENE=${S}/cube/scene.toml;--analytic" -DOUT=${O}/analytic
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.cmake)
 add_test(NAME cli.pre_resume_is_one_run
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> -DSCENE=${S}/cornell-box/scene.toml -DOUT=${O}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.cmake)

@@ -1,5 +1,7 @@
 # One run of 3000 paths against 1000 then --resume to 3000 on another thread count: the
-# solutions' radiance (CSV, %.17g) must be identical, bit for bit.
+# solutions' radiance (CSV, %.17g) must be identical, bit for bit. SCENE may carry options
+# after the scene (e.g. "scene.toml;--analytic").
+file(MAKE_DIRECTORY ${OUT})
 function(run)
   execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
