@@ -24,6 +24,7 @@
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/solver/adaptive.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/solution.hpp"
@@ -61,19 +62,6 @@ sc::Color parse_rgb(const std::string& text, const char* option) {
   } catch (const std::invalid_argument& e) {
     throw BadCommandLine(e.what());
   }
-}
-
-// Area-weighted distance between two estimates of the reflected radiance, over the
-// lights' emitted radiance (ALGORITHM.md section 4).
-double delta_e(const sc::Scene& s, const std::vector<sc::Color>& a, const std::vector<sc::Color>& b) {
-  double num = 0, den = 0;
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    const double dr = a[t].r - b[t].r, dg = a[t].g - b[t].g, db = a[t].b - b[t].b;
-    num += std::sqrt(dr * dr + dg * dg + db * db) * s.area[t];
-    const sc::Color& e = s.material_of(t).emission;
-    den += std::sqrt(e.r * e.r + e.g * e.g + e.b * e.b) * s.area[t];
-  }
-  return den > 0 ? num / den : 0;
 }
 
 bool stderr_is_terminal() {
@@ -171,10 +159,9 @@ int run(const Args& a) {
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto t1 = std::chrono::steady_clock::now();
   const double previous_seconds = solution.seconds;
-  std::vector<double> history;
+  sv::AdaptiveStop stop(a.epsilon, a.window);
+  const std::vector<double>& history = stop.history();
   std::optional<std::uint64_t> terminated_at;
-  std::vector<sc::Color> last;
-  std::uint32_t below = 0;
   std::vector<double> error_history;
   if (replicated) {
     // Every delta-n paths per replicate: the replicates' spread gives the error of their
@@ -213,13 +200,7 @@ int run(const Args& a) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     if (adaptive) {
       solution.compute_radiance(scene);
-      if (!last.empty()) {
-        const double d = delta_e(scene, last, solution.reflected);
-        history.push_back(d);
-        below = d < a.epsilon ? below + 1 : 0;
-      }
-      last = solution.reflected;
-      if (below >= a.window) {
+      if (stop.add(scene, solution.reflected)) {
         terminated_at = solution.tallies.paths;
         break;
       }

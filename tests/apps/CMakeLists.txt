@@ -121,3 +121,21 @@ qmcrad_cli_test(compare_analytic TOOL qmcrad-compare EXIT 0 STDOUT "\"delta_sigm
 qmcrad_cli_test(compare_solutions TOOL qmcrad-compare EXIT 0 STDOUT "delta sigma 0," ARGS ${G}/cube_analytic.sol ${G}/cube_analytic.sol)
 qmcrad_cli_test(compare_not_analytic TOOL qmcrad-compare EXIT 3 STDERR "not an analytic one" ARGS ${G}/cube_1000.sol --analytic)
 qmcrad_cli_test(compare_other_scene TOOL qmcrad-compare EXIT 3 STDERR "different scenes" ARGS ${G}/office_500.sol ${G}/cube_1000.sol)
+
+# qmcrad-study: each mode end to end, cross-checked against preprocess/compare (check_study.cmake).
+add_test(NAME cli.study_end_to_end
+  COMMAND ${CMAKE_COMMAND} -DSTUDY=$<TARGET_FILE:qmcrad-study> -DPRE=$<TARGET_FILE:qmcrad-preprocess>
+          -DCMP=$<TARGET_FILE:qmcrad-compare> -DS=${S} -DOUT=${O}/study -P ${CMAKE_CURRENT_SOURCE_DIR}/check_study.cmake)
+qmcrad_cli_test(study_bad_mode TOOL qmcrad-study EXIT 3 STDERR "qmcrad-study: error:.*MODE" ARGS bogus -o ${O}/x)
+qmcrad_cli_test(study_bad_sequence TOOL qmcrad-study EXIT 3 STDERR "unknown sequence 'nope'"
+  ARGS analytic --scenes ${S}/cube/scene.toml --sequences nope -o ${O}/x)
+qmcrad_cli_test(study_bad_bounces TOOL qmcrad-study EXIT 3 STDERR "--bounces: 'x6'"
+  ARGS analytic --scenes ${S}/cube/scene.toml --bounces x6 -o ${O}/x)
+qmcrad_cli_test(study_zero_paths TOOL qmcrad-study EXIT 3 STDERR "--paths: 0"
+  ARGS analytic --scenes ${S}/cube/scene.toml --paths 0,100 -o ${O}/x)
+qmcrad_cli_test(study_missing_scene TOOL qmcrad-study EXIT 4 STDERR "cannot open"
+  ARGS analytic --scenes ${S}/nowhere.toml --paths 100 -o ${O}/x)
+qmcrad_cli_test(study_point_set_termination TOOL qmcrad-study EXIT 3 STDERR "hammersley is a point set"
+  ARGS termination --scenes ${S}/cube/scene.toml --sequences hammersley -o ${O}/x)
+qmcrad_cli_test(study_hammersley_analytic TOOL qmcrad-study EXIT 0 STDOUT "analytic.csv"
+  ARGS analytic --scenes ${S}/cube/scene.toml --sequences hammersley --terminations truncated --paths 64,256 -o ${O}/study_h)

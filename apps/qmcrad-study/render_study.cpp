@@ -1,0 +1,247 @@
+// qmcrad-study render: image error against a high-sample reference rendered by qmcrad
+// itself, over paths x OS x SR, with the seconds each costs (particle pass + gather pass):
+// the speed/accuracy frontier a user picks from.
+//
+// The reference is the mean of two independent renders (Owen-scrambled Sobol particle
+// passes of --reference-paths paths with different seeds, gathered with --reference-spp
+// and --reference-gather, every light at every eye sample, no neighbour reuse). Their
+// RMSE over 2 estimates the error of the mean (two independent estimates A, B with the
+// same variance: RMSE(A, B) = sqrt(2) sigma, the mean's error is sigma / sqrt(2)), which
+// bounds how small a measured error can be trusted.
+//
+// Both are estimates of the same model (piecewise-constant L_A per triangle): the error
+// measured is the estimator's, not the model's distance to the true radiance.
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <cmath>
+#include <thread>
+
+#include "qmcrad/image/compare.hpp"
+#include "qmcrad/image/io.hpp"
+#include "qmcrad/solver/render.hpp"
+#include "qmcrad/solver/walk.hpp"
+#include "study.hpp"
+
+namespace qmcrad::study {
+namespace {
+
+image::Image to_image(const solver::RenderedImage& r) {
+  image::Image im(r.width, r.height);
+  for (std::uint32_t y = 0; y < r.height; ++y)
+    for (std::uint32_t x = 0; x < r.width; ++x) {
+      const float* p = r.rgb.data() + (std::size_t{y} * r.width + x) * 3;
+      im.at(x, y) = {p[0], p[1], p[2]};
+    }
+  return im;
+}
+
+// Every channel clipped to [0, 1]: what a display shows at exposure 0. The lights' own
+// pixels (radiance well above 1) dominate the linear RMSE through their edges; clipped,
+// the error of the lit surfaces shows.
+image::Image clipped(const image::Image& im) {
+  image::Image c(im.width(), im.height());
+  for (std::uint32_t y = 0; y < im.height(); ++y)
+    for (std::uint32_t x = 0; x < im.width(); ++x) {
+      const auto& p = im.at(x, y);
+      c.at(x, y) = {std::clamp(p.r, 0.0f, 1.0f), std::clamp(p.g, 0.0f, 1.0f), std::clamp(p.b, 0.0f, 1.0f)};
+    }
+  return c;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Point {
+  std::string scene, sequence;
+  std::uint64_t paths = 0;
+  std::uint32_t spp = 0, gather = 0;
+  double preprocess_seconds = 0, render_seconds = 0, rmse = 0, rmse_clipped = 0, relative_mse = 0, ssim = 0;
+  bool frontier = false;
+};
+
+}  // namespace
+
+void run_render(const Options& o, Output& out) {
+  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::uint64_t> ns = o.paths;
+  std::sort(ns.begin(), ns.end());
+  ns.erase(std::unique(ns.begin(), ns.end()), ns.end());
+  for (const auto& s : o.sequences)
+    if (!qmc::sequence_info(qmc::parse_sequence(s)).extensible)
+      throw BadCommandLine("render: " + s + " is a point set; give extensible sequences");
+  Progress progress(o.scenes.size() * (2 + o.sequences.size() * ns.size() * (1 + o.spp.size() * o.gather.size())));
+
+  std::vector<Point> points;
+  std::string md = "# qmcrad-study render\n\n`" + o.command_line + "`\n\nMachine: " + machine_description() + "; " +
+                   std::to_string(threads) +
+                   " threads. RMSE of linear radiance against the reference (the mean of two independent qmcrad renders "
+                   "of " + std::to_string(o.reference_paths) + " paths, OS " + std::to_string(o.reference_spp) + ", SR " +
+                   std::to_string(o.reference_gather) +
+                   ", all lights at every sample, no neighbour reuse). Seconds: particle pass to N plus the gather pass. "
+                   "RMSE clipped: every channel clipped to [0, 1] first (a display at exposure 0; the light's own "
+                   "pixels dominate the linear RMSE through their edges). ★: on the frontier by clipped RMSE "
+                   "(no other setting is both faster and more accurate).\n";
+  std::vector<Plot> plots;
+  for (const std::string& path : o.scenes) {
+    const auto p = prepare(path, Setting::Realistic);
+    const scene::Camera& camera = p->scene.cameras.front();
+    const std::uint32_t width = o.width;
+    const std::uint32_t height =
+        o.height ? o.height
+                 : std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(static_cast<double>(width) * camera.height /
+                                                                                  std::max<std::uint32_t>(1, camera.width))));
+    double rho_max = 0;
+    for (const auto& m : p->scene.materials)
+      if (!m.mirror) rho_max = std::max(rho_max, m.reflectance.max());
+    const std::uint32_t bounces = solver::default_bounces(rho_max);
+    const std::uint32_t dims = solver::walk_dimensions(bounces);
+    const solver::WalkOptions walk{bounces, solver::Termination::Truncated};
+
+    // The reference: two independent halves.
+    std::vector<image::Image> halves;
+    double reference_seconds = 0;
+    for (std::uint64_t h = 0; h < 2; ++h) {
+      progress.step(p->label + " reference " + std::to_string(h + 1) + "/2");
+      const auto t0 = std::chrono::steady_clock::now();
+      const qmc::Sequence seq = make_sequence("sobol-owen", dims, 1000003 + h, o.reference_paths);
+      solver::Tallies t;
+      t.resize(p->lights->surfaces());
+      solver::trace_paths(p->scene, *p->caster, *p->lights, seq, walk, 0, o.reference_paths, threads, t);
+      const solver::Solution s = solution_of(*p, t);
+      solver::RenderOptions ro;
+      ro.width = width;
+      ro.height = height;
+      ro.spp = o.reference_spp;
+      ro.gather = o.reference_gather;
+      ro.all_lights = true;
+      ro.neighbours = false;
+      ro.threads = threads;
+      ro.seed = 1000003 + h;
+      halves.push_back(to_image(solver::render(p->scene, *p->caster, s, camera, ro)));
+      reference_seconds += seconds_since(t0);
+    }
+    image::Image reference(width, height);
+    for (std::uint32_t y = 0; y < height; ++y)
+      for (std::uint32_t x = 0; x < width; ++x) {
+        const auto& a = halves[0].at(x, y);
+        const auto& b = halves[1].at(x, y);
+        reference.at(x, y) = {(a.r + b.r) / 2, (a.g + b.g) / 2, (a.b + b.b) / 2};
+      }
+    const double reference_error = image::compare(halves[0], halves[1]).rmse / 2;
+    const double reference_error_clipped = image::compare(clipped(halves[0]), clipped(halves[1])).rmse / 2;
+    const image::Image reference_clipped = clipped(reference);
+    const std::string ref_file = "render-" + p->label + "-reference.exr";
+    image::write_image(reference, (std::filesystem::path(out.dir()) / ref_file).string());
+
+    const std::size_t first = points.size();
+    for (const std::string& sq : o.sequences) {
+      const qmc::Sequence seq = make_sequence(sq, dims, o.seed, ns.back());
+      solver::Tallies t;
+      t.resize(p->lights->surfaces());
+      double pre = 0;
+      for (const std::uint64_t n : ns) {
+        progress.step(p->label + " " + sq + " particle pass to N = " + std::to_string(n));
+        const auto t0 = std::chrono::steady_clock::now();
+        solver::trace_paths(p->scene, *p->caster, *p->lights, seq, walk, t.paths, n - t.paths, threads, t);
+        pre += seconds_since(t0);
+        const solver::Solution s = solution_of(*p, t);
+        for (const std::uint32_t spp : o.spp)
+          for (const std::uint32_t gather : o.gather) {
+            progress.step(p->label + " " + sq + " N = " + std::to_string(n) + " OS " + std::to_string(spp) + " SR " +
+                          std::to_string(gather));
+            solver::RenderOptions ro;
+            ro.width = width;
+            ro.height = height;
+            ro.spp = spp;
+            ro.gather = gather;
+            ro.threads = threads;
+            ro.seed = o.seed;
+            const auto t1 = std::chrono::steady_clock::now();
+            const image::Image im = to_image(solver::render(p->scene, *p->caster, s, camera, ro));
+            Point pt;
+            pt.scene = p->label;
+            pt.sequence = sq;
+            pt.paths = n;
+            pt.spp = spp;
+            pt.gather = gather;
+            pt.preprocess_seconds = pre;
+            pt.render_seconds = seconds_since(t1);
+            const image::CompareResult c = image::compare(im, reference);
+            pt.rmse = c.rmse;
+            pt.relative_mse = c.relative_mse;
+            pt.ssim = c.ssim;
+            pt.rmse_clipped = image::compare(clipped(im), reference_clipped).rmse;
+            points.push_back(pt);
+          }
+      }
+    }
+    // The frontier, by the clipped RMSE: no other point is at most as slow and strictly
+    // more accurate (or strictly faster and at most as inaccurate).
+    for (std::size_t i = first; i < points.size(); ++i) {
+      const double ti = points[i].preprocess_seconds + points[i].render_seconds;
+      bool dominated = false;
+      for (std::size_t j = first; j < points.size() && !dominated; ++j) {
+        const double tj = points[j].preprocess_seconds + points[j].render_seconds;
+        const double ei = points[i].rmse_clipped, ej = points[j].rmse_clipped;
+        dominated = j != i && tj <= ti && ej <= ei && (tj < ti || ej < ei);
+      }
+      points[i].frontier = !dominated;
+    }
+    std::vector<std::size_t> order;
+    for (std::size_t i = first; i < points.size(); ++i) order.push_back(i);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return points[a].preprocess_seconds + points[a].render_seconds < points[b].preprocess_seconds + points[b].render_seconds;
+    });
+    std::vector<std::vector<std::string>> rows;
+    for (const std::size_t i : order) {
+      const Point& q = points[i];
+      rows.push_back({q.sequence, power_of_ten(q.paths), std::to_string(q.spp), std::to_string(q.gather), num(q.rmse),
+                      num(q.rmse_clipped), num(q.relative_mse), num(q.ssim, 4), num(q.preprocess_seconds), num(q.render_seconds),
+                      num(q.preprocess_seconds + q.render_seconds), q.frontier ? "★" : ""});
+    }
+    md += "\n## " + p->label + " (" + std::to_string(width) + " × " + std::to_string(height) + ", M = " +
+          std::to_string(bounces) + ")\n\nReference: " + num(reference_seconds) + " s; its own RMSE is about " +
+          num(reference_error) + " (clipped " + num(reference_error_clipped) + "; errors near it are not resolved). Written to " + ref_file + ".\n\n" +
+          markdown_table({"sequence", "N", "OS", "SR", "RMSE", "RMSE clipped", "relMSE", "SSIM", "particle s", "gather s", "total s", ""},
+                         rows);
+    Plot plot{"render-" + p->label + ".png", p->label + ": image RMSE over seconds (particle + gather pass)", "seconds",
+              "RMSE, clipped at 1", true, true, {}};
+    for (const std::uint32_t spp : o.spp) {
+      for (const std::uint32_t gather : o.gather) {
+        Series s{"OS " + std::to_string(spp) + " SR " + std::to_string(gather) + " (N rising)", {}, {}, false, false};
+        for (std::size_t i = first; i < points.size(); ++i)
+          if (points[i].spp == spp && points[i].gather == gather && points[i].sequence == o.sequences.front()) {
+            s.x.push_back(points[i].preprocess_seconds + points[i].render_seconds);
+            s.y.push_back(points[i].rmse_clipped);
+          }
+        plot.series.push_back(s);
+      }
+    }
+    Series frontier{"frontier", {}, {}, true, false};
+    for (const std::size_t i : order)
+      if (points[i].frontier) {
+        frontier.x.push_back(points[i].preprocess_seconds + points[i].render_seconds);
+        frontier.y.push_back(points[i].rmse_clipped);
+      }
+    plot.series.push_back(frontier);
+    plots.push_back(plot);
+  }
+  std::string csv = "scene,sequence,paths,spp,gather,rmse,rmse_clipped,relative_mse,ssim,preprocess_seconds,render_seconds,total_seconds,frontier\n";
+  for (const Point& q : points)
+    csv += q.scene + "," + q.sequence + "," + std::to_string(q.paths) + "," + std::to_string(q.spp) + "," +
+           std::to_string(q.gather) + "," + num(q.rmse, 6) + "," + num(q.rmse_clipped, 6) + "," + num(q.relative_mse, 6) + "," + num(q.ssim, 6) + "," +
+           num(q.preprocess_seconds, 5) + "," + num(q.render_seconds, 5) + "," +
+           num(q.preprocess_seconds + q.render_seconds, 5) + "," + (q.frontier ? "1" : "0") + "\n";
+  out.write("render.csv", csv);
+  const auto drawn = out.draw("render", plots);
+  if (!drawn.empty()) {
+    md += "\n## Plots\n\n";
+    for (const auto& png : drawn) md += "![" + png + "](" + png + ")\n";
+  }
+  out.write("render.md", md);
+}
+
+}  // namespace qmcrad::study

@@ -1,0 +1,39 @@
+#include "qmcrad/solver/adaptive.hpp"
+
+#include <cmath>
+
+namespace qmcrad::solver {
+
+double delta_e(const scene::Scene& s, const std::vector<scene::Color>& a, const std::vector<scene::Color>& b) {
+  double num = 0, den = 0;
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    const double dr = a[t].r - b[t].r, dg = a[t].g - b[t].g, db = a[t].b - b[t].b;
+    num += std::sqrt(dr * dr + dg * dg + db * db) * s.area[t];
+    const scene::Color& e = s.material_of(t).emission;
+    den += std::sqrt(e.r * e.r + e.g * e.g + e.b * e.b) * s.area[t];
+  }
+  return den > 0 ? num / den : 0;
+}
+
+bool AdaptiveStop::add(const scene::Scene& scene, const std::vector<scene::Color>& reflected) {
+  if (!last_.empty()) {
+    const double d = delta_e(scene, last_, reflected);
+    history_.push_back(d);
+    below_ = d < epsilon_ ? below_ + 1 : 0;
+  }
+  last_ = reflected;
+  return below_ >= window_;
+}
+
+std::optional<std::size_t> AdaptiveStop::windows_to_stop(const std::vector<double>& history, double epsilon,
+                                                         std::uint32_t window) {
+  std::uint32_t below = 0;
+  for (std::size_t w = 0; w < history.size(); ++w) {
+    below = history[w] < epsilon ? below + 1 : 0;
+    // history[w] compares the estimates after windows w + 1 and w + 2.
+    if (below >= window) return w + 2;
+  }
+  return std::nullopt;
+}
+
+}  // namespace qmcrad::solver
