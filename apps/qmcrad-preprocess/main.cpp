@@ -224,6 +224,7 @@ int run(const Args& a) {
   if (!a.export_ply.empty()) write_text(a.export_ply, sv::solution_ply(solution, scene));
 
   const auto& T = solution.tallies;
+  const std::size_t unhit = solution.unhit_triangles(scene);
   auto fraction = [&](const std::array<sv::u128, 3>& x) {
     double num = 0, den = 0;
     for (std::size_t c = 0; c < 3; ++c) {
@@ -252,6 +253,7 @@ int run(const Args& a) {
     j["escaped_fraction"] = fraction(T.escaped);
     j["truncated_fraction"] = fraction(T.truncated);
     j["back_face_hits"] = T.back_face_hits;
+    j["unhit_triangles"] = unhit;
     j["delta_e"] = history;
     j["replicates"] = a.replicates;
     j["error_estimate"] = error_history;
@@ -265,6 +267,11 @@ int run(const Args& a) {
                 terminated_at ? (", terminated at " + std::to_string(*terminated_at) + " paths").c_str() : "",
                 a.output.c_str());
   }
+  if (unhit)
+    std::fprintf(stderr,
+                 "qmcrad-preprocess: note: %zu of %zu triangles received no particle: their reflected radiance is 0 "
+                 "(more paths, or they see no light)\n",
+                 unhit, scene.triangle_count());
   if (T.back_face_hits)
     std::fprintf(stderr, "qmcrad-preprocess: warning: %llu particles hit the back of one-sided faces (flipped normals?)\n",
                  static_cast<unsigned long long>(T.back_face_hits));

@@ -31,6 +31,7 @@ struct Aggregate {
   MeanCi ds, dsw, seconds;
   double rays_per_path = 0, escaped = 0;
   std::size_t unhit = 0;  ///< the largest over the replicates
+  double unhit_mean = 0;
 };
 
 // The paper's printed values (ALGORITHM.md section 6), by our scene labels.
@@ -151,7 +152,7 @@ void run_analytic(const Options& o, Output& out) {
             run.delta_sigma_w = e.delta_sigma_w;
             run.rmse_area = e.rmse_area;
             run.max_error = e.max_error;
-            run.unhit = unhit_triangles(*p, t);
+            run.unhit = s.unhit_triangles(p->scene);
             run.escaped = escaped_fraction(t);
             runs.push_back(run);
           }
@@ -187,6 +188,7 @@ void run_analytic(const Options& o, Output& out) {
         rays += static_cast<double>(r->rays) / static_cast<double>(r->paths);
         a.escaped += r->escaped / static_cast<double>(g.size());
         a.unhit = std::max(a.unhit, r->unhit);
+        a.unhit_mean += static_cast<double>(r->unhit) / static_cast<double>(g.size());
       }
       a.ds = mean_ci(ds);
       a.dsw = mean_ci(dsw);
@@ -220,15 +222,31 @@ void run_analytic(const Options& o, Output& out) {
   std::vector<Plot> plots;
   for (const auto& [label, k] : scene_sizes) {
     md += "\n## " + label + " (K = " + std::to_string(k) + ")\n";
-    std::size_t unhit = 0;
     double escaped = 0;
+    bool any_unhit = false;
     for (const auto& [key, a] : agg)
       if (std::get<0>(key) == label) {
-        unhit = std::max(unhit, a.unhit);
         escaped = std::max(escaped, a.escaped);
+        any_unhit = any_unhit || a.unhit > 0;
       }
-    if (unhit) md += "\n" + std::to_string(unhit) + " triangles received no particle in some run: their L_A is 0, an error of 1/2 each.\n";
     if (escaped > 0) md += "\nThe scene is open: up to " + num(100 * escaped) + "% of the power escapes, so L = 1 is not its exact solution.\n";
+    if (any_unhit) {
+      // Triangles no particle reached have L_A = 0: an error of 1/2 each, which dominates
+      // delta sigma (unweighted) until N is large enough to reach the smallest triangle.
+      std::vector<std::string> header{"N"};
+      for (const auto& s : o.sequences) header.push_back(s);
+      std::vector<std::vector<std::string>> rows;
+      for (const std::uint64_t n : ns) {
+        std::vector<std::string> row{power_of_ten(n)};
+        for (const auto& s : o.sequences) {
+          const auto it = agg.find({label, s, o.terminations.front(), n});
+          row.push_back(it == agg.end() ? "-" : num(it->second.unhit_mean));
+        }
+        rows.push_back(row);
+      }
+      md += "\n### Triangles no particle reached (mean over replicates), " + o.terminations.front() +
+            " walks\n\nEach has L_A = 0, an error of 1/2.\n\n" + markdown_table(header, rows);
+    }
     for (const std::string& term : o.terminations) {
       std::vector<std::string> header{"N"};
       for (const auto& s : o.sequences) header.push_back(s);

@@ -54,16 +54,6 @@ solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies) 
   return s;
 }
 
-std::size_t unhit_triangles(const Prepared& p, const solver::Tallies& tallies) {
-  std::size_t n = 0;
-  for (std::size_t t = 0; t < p.scene.triangle_count(); ++t) {
-    if (p.scene.material_of(t).mirror) continue;
-    const auto& in = tallies.incoming[t];
-    if (in[0] == 0 && in[1] == 0 && in[2] == 0) ++n;
-  }
-  return n;
-}
-
 double escaped_fraction(const solver::Tallies& t) {
   double e = 0, x = 0;
   for (std::size_t c = 0; c < 3; ++c) {

@@ -62,8 +62,6 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting);
 
 /// A solution of p from tallies (radiance computed; analytic settings when p is).
 solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies);
-/// Non-mirror triangles whose front received no particle (their L_A estimate is 0).
-std::size_t unhit_triangles(const Prepared& p, const solver::Tallies& tallies);
 /// Fraction of the emitted power that escaped the scene.
 double escaped_fraction(const solver::Tallies& tallies);
 

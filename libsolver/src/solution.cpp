@@ -279,6 +279,19 @@ std::string solution_ply(const Solution& s, const scene::Scene& scene) {
   return out;
 }
 
+std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
+  const LightTable table(scene);
+  auto empty = [&](std::size_t surface) {
+    if (surface >= tallies.incoming.size()) return true;
+    const auto& in = tallies.incoming[surface];
+    return in[0] == 0 && in[1] == 0 && in[2] == 0;
+  };
+  std::size_t n = 0;
+  for (std::size_t t = 0; t < scene.triangle_count(); ++t)
+    if (!scene.material_of(t).mirror && empty(t) && empty(table.back_surface(static_cast<std::uint32_t>(t)))) ++n;
+  return n;
+}
+
 SolutionErrors solution_errors(const Solution& s, const Solution* ref) {
   if (!ref && !s.settings.analytic)
     throw SolutionError("the solution is not an analytic one (qmcrad-preprocess --analytic): give a reference solution");

@@ -63,6 +63,13 @@ qmcrad_cli_test(pre_adaptive TOOL qmcrad-preprocess EXIT 0 STDOUT "\"terminated_
   ARGS ${S}/cube/scene.toml -o ${O}/cube_adaptive.sol --epsilon 0.01 --delta-n 1000 --window 2 --bounces 6 --json)
 qmcrad_cli_test(pre_exports TOOL qmcrad-preprocess EXIT 0 STDOUT "wrote"
   ARGS ${S}/cube/scene.toml -o ${O}/cube.sol --paths 1000 --analytic --export-csv ${O}/cube.csv --export-ply ${O}/cube.ply)
+# rho = 0.999: the automatic M is 6903 bounces, 13810 dimensions, past Sobol's 3667: the
+# padding is used and said so.
+qmcrad_cli_test(pre_rho_near_one TOOL qmcrad-preprocess EXIT 0 STDOUT "\"bounces\": 6903,.*\"dimensions\": 13810,"
+  STDERR "13810 dimensions exceed sobol's 3667; the rest are padded"
+  ARGS ${S}/cube/scene.toml -o ${O}/cube_999.sol --analytic --analytic-reflectance 0.999 --paths 256 --json)
+qmcrad_cli_test(pre_unhit_note TOOL qmcrad-preprocess EXIT 0 STDOUT "\"unhit_triangles\": [1-9]" STDERR "triangles received no particle"
+  ARGS ${S}/living-room/scene.toml -o ${O}/lr_10.sol --paths 10 --json)
 qmcrad_cli_test(pre_bad_sequence TOOL qmcrad-preprocess EXIT 3 STDERR "unknown sequence 'nope'" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --sequence nope)
 qmcrad_cli_test(pre_no_output TOOL qmcrad-preprocess EXIT 3 STDERR "qmcrad-preprocess: error:" ARGS ${S}/cube/scene.toml)
 qmcrad_cli_test(pre_bad_rgb TOOL qmcrad-preprocess EXIT 3 STDERR "--analytic-reflectance" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --analytic --analytic-reflectance 0.1,0.2)
@@ -112,6 +119,12 @@ qmcrad_cli_test(compare_warn TOOL qmcrad-compare EXIT 1 STDOUT "WARNING" ARGS ${
 qmcrad_cli_test(compare_percent TOOL qmcrad-compare EXIT 0 STDOUT "PASS" ARGS ${G}/cube_a.exr ${G}/cube_b.exr --failpercent 100 --warnpercent 100)
 qmcrad_cli_test(compare_size TOOL qmcrad-compare EXIT 2 STDERR "differ in size" ARGS ${G}/cube_a.exr ${G}/cube_small.exr)
 qmcrad_cli_test(compare_missing TOOL qmcrad-compare EXIT 4 STDERR "cannot read" ARGS ${G}/cube_a.exr ${G}/nowhere.exr)
+# A NaN in either image is a failure naming the pixel, not a NaN metric (cube_nan.exr is
+# cube_a.exr with pixel (3, 2) green set to NaN).
+qmcrad_cli_test(compare_nan_reference TOOL qmcrad-compare EXIT 2 STDERR "reference has a non-finite value at pixel \\(3, 2\\)"
+  ARGS ${G}/cube_a.exr ${G}/cube_nan.exr)
+qmcrad_cli_test(compare_nan_image TOOL qmcrad-compare EXIT 2 STDERR "image has a non-finite value at pixel \\(3, 2\\)"
+  ARGS ${G}/cube_nan.exr ${G}/cube_a.exr)
 qmcrad_cli_test(compare_json TOOL qmcrad-compare EXIT 2 STDOUT "\"mse\":.*\"rmse\":.*\"ssim\":" ARGS ${G}/cube_a.exr ${G}/cube_b.exr --json)
 qmcrad_cli_test(compare_metric TOOL qmcrad-compare EXIT 2 LINES 1 ARGS ${G}/cube_a.exr ${G}/cube_b.exr --metric rmse)
 qmcrad_cli_test(compare_bad_metric TOOL qmcrad-compare EXIT 3 STDERR "qmcrad-compare: error:" ARGS ${G}/cube_a.exr ${G}/cube_b.exr --metric bogus)

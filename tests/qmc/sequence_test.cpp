@@ -254,6 +254,20 @@ TEST(Sequence, PaddingServesDimensionsPastTheLimit) {
   }
   // Pairs are independently randomised: two pairs differ.
   EXPECT_NE(padded.sample(5, 3667), padded.sample(5, 3669));
+  // Not a wrap: at 13810 dimensions (the walk of rho = 0.999, M = 6903) no padded column
+  // repeats the native column 3667 before it, and each padded column's first 256 points
+  // put one point in each interval of 1/256 (each pair is a (0,2)-sequence).
+  const qmc::Sequence walk({.kind = SequenceKind::Sobol, .dims = 13810, .padding = qmc::Padding::ScrambledSobol});
+  for (std::uint32_t j = 3667; j < 13810; j += 331) {
+    bool same = true;
+    std::vector<int> strata(256, 0);
+    for (std::uint64_t i = 0; i < 256; ++i) {
+      same = same && walk.sample(i, j) == walk.sample(i, j - 3667);
+      ++strata[static_cast<std::size_t>(walk.sample(i, j) * 256)];
+    }
+    EXPECT_FALSE(same) << j;
+    EXPECT_EQ(*std::max_element(strata.begin(), strata.end()), 1) << j;
+  }
   // A very high dimension (roulette-free walks of thousands of bounces) works for any kind.
   const qmc::Sequence faure({.kind = SequenceKind::FaureOwen, .dims = 200001, .seed = 4,
                              .padding = qmc::Padding::ScrambledSobol});

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <limits>
 #include <random>
 
 #include "qmcrad/scene/import.hpp"
@@ -122,5 +124,87 @@ TEST(RayCaster, ClosedCubeNeitherLeaksNorSelfIntersectsAtAnyScaleOrPlace) {
     }
     EXPECT_EQ(leaks, 0) << "scale " << c.scale << " offset " << c.offset.x;
     EXPECT_EQ(self, 0) << "scale " << c.scale << " offset " << c.offset.x;
+  }
+}
+
+namespace {
+
+// The double-precision reference: the closest hit of a ray over every triangle
+// (Moller-Trumbore in double), and the hit's distance to the triangle's nearest edge in
+// barycentric terms (the smallest barycentric coordinate).
+struct ReferenceHit {
+  std::uint32_t triangle = sc::kNoHit;
+  double t = std::numeric_limits<double>::infinity();
+  double edge = 0;
+};
+
+ReferenceHit reference_hit(const sc::Scene& s, const sc::Ray& r) {
+  ReferenceHit best;
+  for (std::uint32_t k = 0; k < s.triangle_count(); ++k) {
+    const sc::Vec3 a = s.vertex(k, 0), e1 = s.vertex(k, 1) - a, e2 = s.vertex(k, 2) - a;
+    const sc::Vec3 p = sc::cross(r.direction, e2);
+    const double det = sc::dot(e1, p);
+    if (std::abs(det) < 1e-300) continue;
+    const sc::Vec3 o = r.origin - a;
+    const double u = sc::dot(o, p) / det;
+    const sc::Vec3 q = sc::cross(o, e1);
+    const double v = sc::dot(r.direction, q) / det;
+    const double t = sc::dot(e2, q) / det;
+    if (u < 0 || v < 0 || u + v > 1 || !(t > r.tmin) || t >= best.t) continue;
+    best = {k, t, std::min({u, v, 1 - u - v})};
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(RayCaster, FloatBvhAgainstADoublePrecisionReference) {
+  // Embree intersects in single precision (coordinates relative to the scene's centre);
+  // qmcrad recomputes the hit point in double on the triangle's plane. Against a
+  // brute-force double-precision intersection, over 20,000 rays from the Cornell box's
+  // surfaces, and the same rays 10^5 m from the origin: the triangle differs only where
+  // the reference hit is within 1e-5 (barycentric) of an edge, where either answer is
+  // right to float precision. The hit point's error times the cosine of incidence stays
+  // near float's rounding of the centred coordinates; at grazing incidence the point
+  // slides along the ray by that over the cosine.
+  for (const double shift : {0.0, 1e5}) {
+    sc::Scene s = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cornell-box/scene.toml").scene;
+    for (auto& v : s.vertices) v = v + sc::Vec3{shift, shift, -shift};
+    s.finalize();
+    const sc::RayCaster caster(s);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u01(0, 1);
+    std::size_t different = 0;
+    double worst_t = 0, worst_point = 0, worst_scaled = 0;
+    const double diag = s.bounds.diagonal();
+    for (int i = 0; i < 20000; ++i) {
+      const auto k = static_cast<std::uint32_t>(rng() % s.triangle_count());
+      double a = u01(rng), b = u01(rng);
+      if (a + b > 1) a = 1 - a, b = 1 - b;
+      const sc::Vec3 p = s.vertex(k, 0) + a * (s.vertex(k, 1) - s.vertex(k, 0)) + b * (s.vertex(k, 2) - s.vertex(k, 0));
+      const sc::Ray r = caster.spawn(p, s.normal[k], cosine_direction(s.normal[k], u01(rng), u01(rng)));
+      const sc::Hit h = caster.intersect(r);
+      const ReferenceHit ref = reference_hit(s, r);
+      ASSERT_EQ(h.hit(), ref.triangle != sc::kNoHit);
+      if (!h.hit()) continue;
+      if (h.triangle != ref.triangle) {
+        ++different;
+        EXPECT_LT(ref.edge, 1e-5) << "ray " << i << ": triangle " << h.triangle << " against " << ref.triangle;
+        continue;
+      }
+      worst_t = std::max(worst_t, std::abs(h.t * sc::length(r.direction) - ref.t * sc::length(r.direction)) / diag);
+      const double point_error = sc::length(h.point - (r.origin + ref.t * r.direction)) / diag;
+      const double cosine = std::abs(sc::dot(h.normal, r.direction)) / sc::length(r.direction);
+      worst_point = std::max(worst_point, point_error);
+      worst_scaled = std::max(worst_scaled, point_error * cosine);
+    }
+    EXPECT_LT(worst_t, 2.5e-6) << "shift " << shift;
+    EXPECT_LE(different, 20u) << "shift " << shift;
+    // Measured, at both places: 0 different triangles; t and point errors up to 7.6e-7 of
+    // the diagonal, on grazing rays: the float error of the distance to the plane, about
+    // 1e-7 of the diagonal (2 float ulps of the centred coordinates), grows as 1/cos of
+    // the incidence along the ray. Bounds: 3x those.
+    EXPECT_LT(worst_point, 2.5e-6) << "shift " << shift;
+    EXPECT_LT(worst_scaled, 3e-7) << "shift " << shift;
   }
 }

@@ -44,6 +44,9 @@ struct Solution {
 
   /// Recomputes the radiance from the tallies and the scene's materials.
   void compute_radiance(const scene::Scene& scene);
+  /// Non-mirror triangles on which no particle landed (on either side): their reflected
+  /// radiance is 0, the known weakness of per-triangle estimates (docs/NUMERICS.md).
+  std::size_t unhit_triangles(const scene::Scene& scene) const;
 };
 
 /// The paper's errors over the K non-mirror triangles (ALGORITHM.md section 6), RGB as
