@@ -240,7 +240,7 @@ void run_analytic(const Options& o, Output& out) {
         std::vector<std::string> row{power_of_ten(n)};
         for (const auto& s : o.sequences) {
           const auto it = agg.find({label, s, o.terminations.front(), n});
-          row.push_back(it == agg.end() ? "-" : num(it->second.unhit_mean));
+          row.push_back(it == agg.end() ? "-" : num(it->second.unhit_mean, 4));
         }
         rows.push_back(row);
       }

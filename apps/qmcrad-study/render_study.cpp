@@ -50,6 +50,17 @@ image::Image clipped(const image::Image& im) {
   return c;
 }
 
+image::Image mean_of(const image::Image& a, const image::Image& b) {
+  image::Image m(a.width(), a.height());
+  for (std::uint32_t y = 0; y < a.height(); ++y)
+    for (std::uint32_t x = 0; x < a.width(); ++x) {
+      const auto& p = a.at(x, y);
+      const auto& q = b.at(x, y);
+      m.at(x, y) = {(p.r + q.r) / 2, (p.g + q.g) / 2, (p.b + q.b) / 2};
+    }
+  return m;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -58,7 +69,7 @@ struct Point {
   std::string scene, sequence;
   std::uint64_t paths = 0;
   std::uint32_t spp = 0, gather = 0;
-  double preprocess_seconds = 0, render_seconds = 0, rmse = 0, rmse_clipped = 0, relative_mse = 0, ssim = 0;
+  double preprocess_seconds = 0, render_seconds = 0, rmse = 0, rmse_clipped = 0, rmse_indirect = 0, relative_mse = 0, ssim = 0;
   bool frontier = false;
 };
 
@@ -82,7 +93,9 @@ void run_render(const Options& o, Output& out) {
                    std::to_string(o.reference_gather) +
                    ", all lights at every sample, no neighbour reuse). Seconds: particle pass to N plus the gather pass. "
                    "RMSE clipped: every channel clipped to [0, 1] first (a display at exposure 0; the light's own "
-                   "pixels dominate the linear RMSE through their edges). ★: on the frontier by clipped RMSE "
+                   "pixels dominate the linear RMSE through their edges). RMSE indirect: the same settings rendering "
+                   "reflected light only (no emission, no direct light; the render time column is the full render's), against a "
+                   "reference of the same. ★: on the frontier by clipped RMSE "
                    "(no other setting is both faster and more accurate).\n";
   std::vector<Plot> plots;
   for (const std::string& path : o.scenes) {
@@ -101,7 +114,7 @@ void run_render(const Options& o, Output& out) {
     const solver::WalkOptions walk{bounces, solver::Termination::Truncated};
 
     // The reference: two independent halves.
-    std::vector<image::Image> halves;
+    std::vector<image::Image> halves, indirect_halves;
     double reference_seconds = 0;
     for (std::uint64_t h = 0; h < 2; ++h) {
       progress.step(p->label + " reference " + std::to_string(h + 1) + "/2");
@@ -121,16 +134,14 @@ void run_render(const Options& o, Output& out) {
       ro.threads = threads;
       ro.seed = 1000003 + h;
       halves.push_back(to_image(solver::render(p->scene, *p->caster, s, camera, ro)));
+      ro.direct = ro.emission = false;
+      indirect_halves.push_back(to_image(solver::render(p->scene, *p->caster, s, camera, ro)));
       reference_seconds += seconds_since(t0);
     }
-    image::Image reference(width, height);
-    for (std::uint32_t y = 0; y < height; ++y)
-      for (std::uint32_t x = 0; x < width; ++x) {
-        const auto& a = halves[0].at(x, y);
-        const auto& b = halves[1].at(x, y);
-        reference.at(x, y) = {(a.r + b.r) / 2, (a.g + b.g) / 2, (a.b + b.b) / 2};
-      }
+    const image::Image reference = mean_of(halves[0], halves[1]);
+    const image::Image reference_indirect = mean_of(indirect_halves[0], indirect_halves[1]);
     const double reference_error = image::compare(halves[0], halves[1]).rmse / 2;
+    const double reference_error_indirect = image::compare(indirect_halves[0], indirect_halves[1]).rmse / 2;
     const double reference_error_clipped = image::compare(clipped(halves[0]), clipped(halves[1])).rmse / 2;
     const image::Image reference_clipped = clipped(reference);
     const std::string ref_file = "render-" + p->label + "-reference.exr";
@@ -174,6 +185,10 @@ void run_render(const Options& o, Output& out) {
             pt.relative_mse = c.relative_mse;
             pt.ssim = c.ssim;
             pt.rmse_clipped = image::compare(clipped(im), reference_clipped).rmse;
+            // The same settings on reflected light alone (no emission, no direct light):
+            // where the particle pass's N and the gather's SR show.
+            ro.direct = ro.emission = false;
+            pt.rmse_indirect = image::compare(to_image(solver::render(p->scene, *p->caster, s, camera, ro)), reference_indirect).rmse;
             points.push_back(pt);
           }
       }
@@ -199,13 +214,14 @@ void run_render(const Options& o, Output& out) {
     for (const std::size_t i : order) {
       const Point& q = points[i];
       rows.push_back({q.sequence, power_of_ten(q.paths), std::to_string(q.spp), std::to_string(q.gather), num(q.rmse),
-                      num(q.rmse_clipped), num(q.relative_mse), num(q.ssim, 4), num(q.preprocess_seconds), num(q.render_seconds),
+                      num(q.rmse_clipped), num(q.rmse_indirect), num(q.relative_mse), num(q.ssim, 4), num(q.preprocess_seconds), num(q.render_seconds),
                       num(q.preprocess_seconds + q.render_seconds), q.frontier ? "★" : ""});
     }
     md += "\n## " + p->label + " (" + std::to_string(width) + " × " + std::to_string(height) + ", M = " +
           std::to_string(bounces) + ")\n\nReference: " + num(reference_seconds) + " s; its own RMSE is about " +
-          num(reference_error) + " (clipped " + num(reference_error_clipped) + "; errors near it are not resolved). Written to " + ref_file + ".\n\n" +
-          markdown_table({"sequence", "N", "OS", "SR", "RMSE", "RMSE clipped", "relMSE", "SSIM", "particle s", "gather s", "total s", ""},
+          num(reference_error) + " (clipped " + num(reference_error_clipped) + ", indirect " + num(reference_error_indirect) +
+          "; errors near it are not resolved). Written to " + ref_file + ".\n\n" +
+          markdown_table({"sequence", "N", "OS", "SR", "RMSE", "RMSE clipped", "RMSE indirect", "relMSE", "SSIM", "particle s", "gather s", "total s", ""},
                          rows);
     Plot plot{"render-" + p->label + ".png", p->label + ": image RMSE over seconds (particle + gather pass)", "seconds",
               "RMSE, clipped at 1", true, true, {}};
@@ -228,11 +244,24 @@ void run_render(const Options& o, Output& out) {
       }
     plot.series.push_back(frontier);
     plots.push_back(plot);
+    Plot ind{"render-" + p->label + "-indirect.png", p->label + ": RMSE of the reflected light alone over seconds", "seconds",
+             "RMSE, indirect", true, true, {}};
+    for (const std::uint32_t spp : o.spp)
+      for (const std::uint32_t gather : o.gather) {
+        Series s{"OS " + std::to_string(spp) + " SR " + std::to_string(gather) + " (N rising)", {}, {}, false, false};
+        for (std::size_t i = first; i < points.size(); ++i)
+          if (points[i].spp == spp && points[i].gather == gather && points[i].sequence == o.sequences.front()) {
+            s.x.push_back(points[i].preprocess_seconds + points[i].render_seconds);
+            s.y.push_back(points[i].rmse_indirect);
+          }
+        ind.series.push_back(s);
+      }
+    plots.push_back(ind);
   }
-  std::string csv = "scene,sequence,paths,spp,gather,rmse,rmse_clipped,relative_mse,ssim,preprocess_seconds,render_seconds,total_seconds,frontier\n";
+  std::string csv = "scene,sequence,paths,spp,gather,rmse,rmse_clipped,rmse_indirect,relative_mse,ssim,preprocess_seconds,render_seconds,total_seconds,frontier\n";
   for (const Point& q : points)
     csv += q.scene + "," + q.sequence + "," + std::to_string(q.paths) + "," + std::to_string(q.spp) + "," +
-           std::to_string(q.gather) + "," + num(q.rmse, 6) + "," + num(q.rmse_clipped, 6) + "," + num(q.relative_mse, 6) + "," + num(q.ssim, 6) + "," +
+           std::to_string(q.gather) + "," + num(q.rmse, 6) + "," + num(q.rmse_clipped, 6) + "," + num(q.rmse_indirect, 6) + "," + num(q.relative_mse, 6) + "," + num(q.ssim, 6) + "," +
            num(q.preprocess_seconds, 5) + "," + num(q.render_seconds, 5) + "," +
            num(q.preprocess_seconds + q.render_seconds, 5) + "," + (q.frontier ? "1" : "0") + "\n";
   out.write("render.csv", csv);

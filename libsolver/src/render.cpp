@@ -235,7 +235,7 @@ class Renderer {
       const Vec3 n = h.back_face ? -1.0 * h.normal : h.normal;
       smp.surface = h.back_face ? table_.back_surface(t) : t;
       smp.rho = m.reflectance;
-      smp.base = m.emission;
+      smp.base = o_.emission ? m.emission : scene::Color{};
       if (o_.direct) smp.base = smp.base + direct(x, n, m.reflectance, pixel, j, perm, c);
       if (o_.indirect) {
         const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * o_.spp + j, 0x6a7e), k1 = qmc::mix64(k0 + 1);

@@ -44,6 +44,7 @@ struct RenderOptions {
   bool all_lights = false;
   bool neighbours = true;
   bool direct = true, indirect = true;   ///< for tests and studies
+  bool emission = true;                  ///< the emitted L0 the eye sees (off: reflected light only)
   std::uint32_t mirror_depth = 8;
   unsigned threads = 1;
   std::uint64_t seed = 0;
