@@ -304,3 +304,33 @@ TEST(Solution, ErrorsAgainstTheAnalyticAndAReference) {
   other.fingerprint ^= 1;
   EXPECT_THROW(sv::solution_errors(small, &other), sv::SolutionError);
 }
+
+TEST(Solution, ErrorsOfAConstructedSolutionAreTheFormulas) {
+  // Four triangles of areas 1, 1, 2, 4 (and a mirror, left out), exact L = 0.5 / (1 - 0.5)
+  // = 1; radiance per channel 1 + d with d = 0.1, -0.2, 0, 0.3 (same in R, G, B).
+  // delta sigma = sum d^2 / K = 0.14 / 4 = 0.035; delta sigma_w = sum d^2 |A| / (K sum|A|)
+  // = (0.01 + 0.04 + 0 + 0.36) / (4 x 8) = 0.0128125; area RMSE = sqrt(0.41 / 8); the max
+  // error 0.3 on triangle 3.
+  sv::Solution s;
+  s.settings.analytic = true;
+  const double d[] = {0.1, -0.2, 0, 0.3, 5};
+  const double a[] = {1, 1, 2, 4, 1};
+  for (int k = 0; k < 5; ++k) {
+    s.emitted.push_back({0.5, 0.5, 0.5});
+    s.reflected.push_back({0.5 + d[k], 0.5 + d[k], 0.5 + d[k]});
+    s.area.push_back(a[k]);
+    s.mirror.push_back(k == 4 ? 1 : 0);
+  }
+  const sv::SolutionErrors e = sv::solution_errors(s, nullptr);
+  EXPECT_EQ(e.triangles, 4u);
+  EXPECT_NEAR(e.delta_sigma, 0.035, 1e-15);
+  EXPECT_NEAR(e.delta_sigma_w, 0.0128125, 1e-15);
+  EXPECT_NEAR(e.rmse_area, std::sqrt(0.41 / 8), 1e-15);
+  EXPECT_NEAR(e.max_error, 0.3, 1e-15);
+  EXPECT_EQ(e.max_triangle, 3u);
+  // Against a reference: the differences only.
+  sv::Solution ref = s;
+  ref.settings.analytic = false;
+  for (auto& c : ref.reflected) c = {c.r - 0.1, c.g - 0.1, c.b - 0.1};
+  EXPECT_NEAR(sv::solution_errors(s, &ref).delta_sigma, 0.01, 1e-15);
+}
