@@ -14,12 +14,24 @@ option(QMCRAD_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(QMCRAD_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(QMCRAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QMCRAD_BUILD_BENCH "Build the benchmarks" ON)
+option(QMCRAD_MPI "Distributed particle pass with MPI (qmcrad-preprocess under mpirun)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(QmcradWarnings)
 
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
+# MPI for the distributed particle pass (apps/qmcrad-preprocess/distributed.hpp).
+set(QMCRAD_HAVE_MPI OFF)
+if(QMCRAD_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(QMCRAD_HAVE_MPI ON)
+  else()
+    message(WARNING "QMCRAD_MPI is on but no MPI was found: qmcrad-preprocess runs as one process "
+                    "(apt-get install libopenmpi-dev openmpi-bin)")
+  endif()
+endif()
 
 add_subdirectory(libqmc)
 add_subdirectory(libscene)

@@ -12,6 +12,7 @@ QMCRAD_PACKAGES=(
   libopenmesh-dev libembree-dev libtbb-dev libcgal-dev libgmp-dev libmpfr-dev
   nlohmann-json3-dev libopenimageio-dev libopencolorio-dev
   libgtest-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
 )
 
 qmcrad_log() { printf '==> %s\n' "$*" >&2; }

@@ -2,11 +2,16 @@
 // low-discrepancy point per random walk from the lights and writes the solution file.
 //
 // Exit codes: 0 ok, 1 other failure, 3 bad command line, 4 unreadable or invalid input.
+//
+// Under mpirun every rank traces a share of each window of paths and the exact tallies
+// are summed (distributed.hpp): the solution, written by rank 0 alone, is bitwise that of
+// one process. A failure on any rank ends the whole job with its exit code.
 
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -18,6 +23,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "distributed.hpp"
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/qmc/error.hpp"
@@ -77,10 +83,17 @@ void write_text(const std::string& path, const std::string& text) {
   if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot write");
 }
 
-int run(const Args& a) {
+int run(const Args& a, const qmcrad::apps::Group& group) {
+  const bool root = group.root();
+  auto progress = [&] { return root && stderr_is_terminal(); };
+  // For the tests of a failing rank: QMCRAD_TEST_FAIL_RANK=r makes rank r fail after its
+  // first share of paths.
+  const char* fail_env = std::getenv("QMCRAD_TEST_FAIL_RANK");
+  const int fail_rank = fail_env ? std::atoi(fail_env) : -1;
   const auto t0 = std::chrono::steady_clock::now();
   sc::LoadedScene loaded = sc::load_scene(a.scene);
-  for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
+  if (root)
+    for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
   sc::Scene& scene = loaded.scene;
   sv::SolverSettings settings;
   settings.sequence = a.sequence;
@@ -127,7 +140,8 @@ int run(const Args& a) {
   const auto& info = qmc::sequence_info(so.kind);
   if (dims > info.max_dims) {
     so.padding = qmc::Padding::ScrambledSobol;
-    std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
+    if (root)
+      std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
                  dims, std::string(info.name).c_str(), info.max_dims);
   }
   const bool adaptive = a.epsilon > 0;
@@ -150,12 +164,36 @@ int run(const Args& a) {
     sequences.emplace_back(ro);
   }
   const qmc::Sequence& seq = sequences[0];
-  const unsigned threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
+  // Default: the cores of this machine shared by the ranks on it.
+  const unsigned threads =
+      a.threads ? a.threads
+                : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(std::max(1, group.local_size())));
   if (solution.tallies.paths > target)
     throw BadCommandLine("--paths " + std::to_string(target) + " is fewer than the " + std::to_string(solution.tallies.paths) +
                          " paths already in " + a.resume);
 
   sv::WalkOptions walk{settings.bounces, settings.termination};
+  // Paths [first, first + n) into tallies: this rank traces its contiguous share and the
+  // ranks' integer tallies are summed, so every rank holds the same total.
+  bool traced_once = false;
+  auto trace = [&](const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& into) {
+    if (group.size() == 1) {
+      sv::trace_paths(scene, caster, lights, sq, walk, first, n, threads, into);
+    } else {
+      const auto p = static_cast<sv::u128>(group.size());
+      const auto lo = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group.rank()) / p);
+      const auto hi = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group.rank() + 1) / p);
+      sv::Tallies part;
+      part.resize(lights.surfaces());
+      sv::trace_paths(scene, caster, lights, sq, walk, first + lo, hi - lo, threads, part);
+      if (traced_once && group.rank() == fail_rank)
+        throw std::runtime_error("failure injected by QMCRAD_TEST_FAIL_RANK");
+      group.sum(part);
+      if (into.incoming.empty()) into.resize(lights.surfaces());
+      into += part;
+    }
+    traced_once = true;
+  };
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto t1 = std::chrono::steady_clock::now();
   const double previous_seconds = solution.seconds;
@@ -172,7 +210,7 @@ int run(const Args& a) {
       const std::uint64_t n = std::min(a.delta_n, target - per);
       std::vector<std::vector<sc::Color>> radiance;
       for (std::uint32_t r = 0; r < a.replicates; ++r) {
-        sv::trace_paths(scene, caster, lights, sequences[r], walk, per, n, threads, rep[r]);
+        trace(sequences[r], per, n, rep[r]);
         sv::Solution one;
         one.total_power = solution.total_power;
         one.tallies = rep[r];
@@ -182,7 +220,7 @@ int run(const Args& a) {
       per += n;
       const sv::ReplicateEstimate e = sv::estimate_from_replicates(scene, radiance);
       error_history.push_back(e.relative_half_width);
-      if (stderr_is_terminal())
+      if (progress())
         std::fprintf(stderr, "\r%llu paths x %u replicates  error +-%.3g   ", static_cast<unsigned long long>(per),
                      a.replicates, e.relative_half_width);
       if (a.target_error > 0 && e.relative_half_width < a.target_error) {
@@ -196,7 +234,7 @@ int run(const Args& a) {
   const std::uint64_t chunk = adaptive ? a.delta_n : std::max<std::uint64_t>(4096, target / 100);
   while (solution.tallies.paths < target) {
     const std::uint64_t n = std::min(chunk, target - solution.tallies.paths);
-    sv::trace_paths(scene, caster, lights, seq, walk, solution.tallies.paths, n, threads, solution.tallies);
+    trace(seq, solution.tallies.paths, n, solution.tallies);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     if (adaptive) {
       solution.compute_radiance(scene);
@@ -205,7 +243,7 @@ int run(const Args& a) {
         break;
       }
     }
-    if (stderr_is_terminal()) {
+    if (progress()) {
       const double rate = static_cast<double>(solution.tallies.paths) / std::max(elapsed, 1e-9);
       if (adaptive)
         std::fprintf(stderr, "\r%llu paths  %.3g paths/s  dE %.3g   ", static_cast<unsigned long long>(solution.tallies.paths), rate,
@@ -215,10 +253,11 @@ int run(const Args& a) {
                      static_cast<unsigned long long>(target), rate, static_cast<double>(target - solution.tallies.paths) / rate);
     }
   }
-  if (stderr_is_terminal()) std::fprintf(stderr, "\n");
+  if (progress()) std::fprintf(stderr, "\n");
   const double traced = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   solution.seconds = previous_seconds + traced;
   solution.compute_radiance(scene);
+  if (!root) return kOk;  // rank 0 writes and reports
   sv::write_solution(solution, a.output);
   if (!a.export_csv.empty()) write_text(a.export_csv, sv::solution_csv(solution, scene));
   if (!a.export_ply.empty()) write_text(a.export_ply, sv::solution_ply(solution, scene));
@@ -249,6 +288,7 @@ int run(const Args& a) {
     j["seed"] = settings.seed;
     j["termination"] = a.termination;
     j["threads"] = threads;
+    j["ranks"] = group.size();
     j["triangles"] = scene.triangle_count();
     j["escaped_fraction"] = fraction(T.escaped);
     j["truncated_fraction"] = fraction(T.truncated);
@@ -281,6 +321,13 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::optional<qmcrad::apps::Group> group;
+  try {
+    group.emplace(qmcrad::apps::Group::join(argc, argv));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
+    return kFailure;
+  }
   CLI::App app{"qmcrad-preprocess: the particle pass of quasi-Monte Carlo radiosity; writes a solution file"};
   Args a;
   app.add_option("SCENE", a.scene, "Scene file or mesh file")->required();
@@ -309,25 +356,29 @@ int main(int argc, char** argv) {
   app.add_option("--export-csv", a.export_csv, "Also write one CSV row per triangle");
   app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-preprocess")) return *exit;
+  int code = kFailure;
+  std::string message;
   try {
-    return run(a);
+    return run(a, *group);
   } catch (const BadCommandLine& e) {
-    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
-    return kBadCommandLine;
+    code = kBadCommandLine, message = e.what();
   } catch (const qmc::QmcError& e) {
-    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
-    return kBadCommandLine;
+    code = kBadCommandLine, message = e.what();
   } catch (const sc::SceneError& e) {
-    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
-    return kBadInput;
+    code = kBadInput, message = e.what();
   } catch (const sv::SolutionError& e) {
-    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
-    return kBadInput;
+    code = kBadInput, message = e.what();
   } catch (const std::invalid_argument& e) {  // e.g. a scene with no light, rho = 1
-    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
-    return kBadInput;
+    code = kBadInput, message = e.what();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", e.what());
-    return kFailure;
+    code = kFailure, message = e.what();
   }
+  // Under MPI every failing rank says which it is; then the whole job ends with the code
+  // (before rank 0 writes anything, or instead of its reporting).
+  if (group->size() > 1)
+    std::fprintf(stderr, "qmcrad-preprocess: error: rank %d of %d: %s\n", group->rank(), group->size(), message.c_str());
+  else
+    std::fprintf(stderr, "qmcrad-preprocess: error: %s\n", message.c_str());
+  group->abort(code);
+  return code;
 }

@@ -152,3 +152,13 @@ qmcrad_cli_test(study_point_set_termination TOOL qmcrad-study EXIT 3 STDERR "ham
   ARGS termination --scenes ${S}/cube/scene.toml --sequences hammersley -o ${O}/x)
 qmcrad_cli_test(study_hammersley_analytic TOOL qmcrad-study EXIT 0 STDOUT "analytic.csv"
   ARGS analytic --scenes ${S}/cube/scene.toml --sequences hammersley --terminations truncated --paths 64,256 -o ${O}/study_h)
+
+# qmcrad-preprocess under mpirun: bitwise the one-process solution (check_mpi.cmake).
+if(QMCRAD_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli.pre_mpi_is_one_process
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+            -DSCENE=${S}/office/scene.toml -DOUT=${O}/mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.cmake)
+  if(QMCRAD_SANITIZE)  # Open MPI's own allocations outlive MPI_Finalize
+    set_tests_properties(cli.pre_mpi_is_one_process PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+endif()
