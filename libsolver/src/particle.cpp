@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -24,8 +26,20 @@ using detail::inset;
 constexpr std::uint64_t kBlock = 256;
 // Coordinates fetched at a time: 8 segments' worth.
 constexpr std::uint32_t kFetch = 16;
+// Deposits a thread buffers before adding them to the shared tallies (under a lock):
+// 2 MB per thread, whatever the scene's size. Integer sums do not depend on the order.
+constexpr std::size_t kFlush = std::size_t{1} << 16;
+
+struct Deposit {
+  std::uint32_t surface;
+  std::array<std::uint64_t, 3> power;
+};
 
 void add(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& p) {
+  for (std::size_t c = 0; c < 3; ++c) into[c] += p[c];
+}
+
+void add128(std::array<u128, 3>& into, const std::array<u128, 3>& p) {
   for (std::size_t c = 0; c < 3; ++c) into[c] += p[c];
 }
 
@@ -131,11 +145,40 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
   threads = std::max(1u, threads);
   std::atomic<std::uint64_t> next_block{0};
   const std::uint64_t blocks = (count + kBlock - 1) / kBlock;
+  // Per thread at most 2 MB besides the caller's tallies: a small scene's threads keep
+  // their own per-surface tallies (48 bytes a surface, in cache), summed at the end; a
+  // large scene's threads buffer deposits and add them to the caller's tallies under a
+  // lock when the buffer fills. Either way the sums are the same integers.
+  const bool dense = lights.surfaces() * sizeof(std::array<u128, 3>) <= kFlush * sizeof(Deposit);
   std::vector<Tallies> partial(threads);
+  std::mutex merge;
   detail::run_threads(threads, [&](unsigned id) {
     {
       Tallies& out = partial[id];
-      out.resize(lights.surfaces());
+      std::vector<Deposit> buffer;
+      if (dense)
+        out.resize(lights.surfaces());
+      else
+        buffer.reserve(kFlush);
+      auto deposit = [&](std::uint32_t surface, const std::array<std::uint64_t, 3>& power) {
+        if (dense) {
+          add(out.incoming[surface], power);
+          return;
+        }
+        buffer.push_back({surface, power});
+        if (buffer.size() == kFlush) {
+          const std::lock_guard<std::mutex> lock(merge);
+          for (const Deposit& d : buffer) add(tallies.incoming[d.surface], d.power);
+          buffer.clear();
+        }
+      };
+      auto flush = [&] {
+        const std::lock_guard<std::mutex> lock(merge);
+        for (const Deposit& d : buffer) add(tallies.incoming[d.surface], d.power);
+        buffer.clear();
+        if (dense)
+          for (std::size_t k = 0; k < out.incoming.size(); ++k) add128(tallies.incoming[k], out.incoming[k]);
+      };
       std::vector<double> u(dims);
       for (std::uint64_t b; (b = next_block.fetch_add(1)) < blocks;) {
         const std::uint64_t begin = first + b * kBlock, end = std::min(first + count, begin + kBlock);
@@ -190,7 +233,7 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
               power = after;
               d = detail::reflect(d, hit.normal);
             } else {
-              add(out.incoming[hit.back_face ? lights.back_surface(t) : t], power);
+              deposit(hit.back_face ? lights.back_surface(t) : t, power);
               if (segment == walk.bounces) break;
               need(static_cast<std::uint32_t>(du + 2));
               double u1 = u[du], u2 = u[du + 1];
@@ -220,9 +263,20 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
           if (alive) add(out.truncated, power);
         }
       }
+      flush();
     }
   });
-  for (const Tallies& t : partial) tallies += t;
+  for (const Tallies& t : partial) {
+    tallies.paths += t.paths;
+    tallies.rays += t.rays;
+    tallies.back_face_hits += t.back_face_hits;
+    for (std::size_t c = 0; c < 3; ++c) {
+      tallies.emitted[c] += t.emitted[c];
+      tallies.absorbed[c] += t.absorbed[c];
+      tallies.escaped[c] += t.escaped[c];
+      tallies.truncated[c] += t.truncated[c];
+    }
+  }
 }
 
 }  // namespace qmcrad::solver

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -214,6 +215,70 @@ TEST(Particle, BitwiseIdenticalForAnyThreadCountAndResume) {
   sv::Tallies t;
   sv::trace_paths(s, caster, lights, seq, {6}, 0, 1000, 3, t);
   sv::trace_paths(s, caster, lights, seq, {6}, 1000, 2000, 1, t);
+  EXPECT_TRUE(t == one.tallies);
+}
+
+TEST(Particle, LargeScenesBufferDepositsWithTheSameResult) {
+  // Past 43690 surfaces a thread buffers its deposits instead of holding its own tallies
+  // (particle.hpp): the cube with every face a 70 x 70 grid (58800 triangles). The result is
+  // the same integers for 1 and 3 threads and split runs, and the furnace stays exact on
+  // average (every path deposits sum rho^j wherever it goes).
+  sc::Scene s = data_scene("cube");
+  const sc::Scene coarse = s;
+  s.vertices.clear();
+  s.triangles.clear();
+  s.triangle_material.clear();
+  s.two_sided.clear();
+  constexpr std::uint32_t g = 70;
+  for (std::size_t t = 0; t < coarse.triangle_count(); t += 2) {  // the cube's faces are triangle pairs
+    // The face's quad: the first triangle's corners a, b, c and the fourth corner.
+    const sc::Vec3 a = coarse.vertex(t, 0), b = coarse.vertex(t, 1), c = coarse.vertex(t, 2);
+    sc::Vec3 d{};
+    for (int k = 0; k < 3; ++k) {
+      const sc::Vec3 v = coarse.vertex(t + 1, k);
+      if (sc::length(v - a) > 1e-9 && sc::length(v - b) > 1e-9 && sc::length(v - c) > 1e-9) d = v;
+    }
+    // a-b-c-d is not necessarily a cycle; order the quad around its centre, keeping the
+    // face's winding (its normal).
+    const sc::Vec3 n = coarse.normal[t];
+    std::array<sc::Vec3, 4> q{a, b, c, d};
+    const sc::Vec3 centre = 0.25 * (a + b + c + d);
+    const sc::Vec3 e0 = q[0] - centre, e1 = sc::cross(n, e0);
+    std::sort(q.begin(), q.end(), [&](const sc::Vec3& x, const sc::Vec3& y) {
+      return std::atan2(sc::dot(x - centre, e1), sc::dot(x - centre, e0)) < std::atan2(sc::dot(y - centre, e1), sc::dot(y - centre, e0));
+    });
+    const auto base = static_cast<std::uint32_t>(s.vertices.size());
+    for (std::uint32_t i = 0; i <= g; ++i)
+      for (std::uint32_t j = 0; j <= g; ++j) {
+        const double x = double(i) / g, y = double(j) / g;
+        s.vertices.push_back((1 - x) * (1 - y) * q[0] + x * (1 - y) * q[1] + x * y * q[2] + (1 - x) * y * q[3]);
+      }
+    for (std::uint32_t i = 0; i < g; ++i)
+      for (std::uint32_t j = 0; j < g; ++j) {
+        const std::uint32_t v00 = base + i * (g + 1) + j, v10 = v00 + g + 1, v11 = v10 + 1, v01 = v00 + 1;
+        s.triangles.push_back({v00, v10, v11});
+        s.triangles.push_back({v00, v11, v01});
+        for (int k = 0; k < 2; ++k) {
+          s.triangle_material.push_back(coarse.triangle_material[t]);
+          s.two_sided.push_back(0);
+        }
+      }
+  }
+  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  s.finalize();
+  ASSERT_EQ(s.triangle_count(), 6u * 2 * g * g);
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) ASSERT_NEAR(sc::dot(s.normal[t], coarse.normal[2 * (t / (2 * g * g))]), 1, 1e-9);
+  const auto one = solve(s, qmc::SequenceKind::Sobol, 20000, 6, 1);
+  const auto three = solve(s, qmc::SequenceKind::Sobol, 20000, 6, 3);
+  EXPECT_TRUE(one.tallies == three.tallies);
+  EXPECT_EQ(one.tallies.back_face_hits, 0u);
+  EXPECT_NEAR(mean_radiance(s, one).r, truncated_series(0.5, 0.5, 6), kQuantisation);
+  const sc::RayCaster caster(s);
+  const sv::LightTable lights(s);
+  const qmc::Sequence seq({.kind = qmc::SequenceKind::Sobol, .dims = sv::walk_dimensions(6)});
+  sv::Tallies t;
+  sv::trace_paths(s, caster, lights, seq, {6}, 0, 7000, 2, t);
+  sv::trace_paths(s, caster, lights, seq, {6}, 7000, 13000, 2, t);
   EXPECT_TRUE(t == one.tallies);
 }
 

@@ -77,7 +77,9 @@ class LightTable {
 
 /// Traces paths [first, first + count) into tallies (added to what they hold), on
 /// threads threads. Deterministic: the same tallies for any threads and any split of the
-/// index range. The sequence must have at least 2M + 4 dimensions.
+/// index range. The sequence must have at least 2M + 4 dimensions. Memory: the caller's
+/// tallies are the only per-surface set (48 bytes a surface); each thread adds a 2 MB
+/// buffer of deposits, whatever the scene's size.
 void trace_paths(const scene::Scene& scene, const scene::RayCaster& caster, const LightTable& lights,
                  const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
                  unsigned threads, Tallies& tallies);
