@@ -10,7 +10,7 @@ of the ceiling emits (for the realistic setting). Each box and the hall share ve
 along their edges (a closed, watertight mesh).
 
 Writes OUT_DIR/scene.toml, OUT_DIR/hall.obj and OUT_DIR/hall.mtl; prints the triangle
-count. Standard library only; deterministic. 4 x 10^6 triangles take about 30 s and 300 MB
+count. Standard library only; deterministic. 4 x 10^6 triangles take about 8 s and 140 MB
 of OBJ.
 """
 import argparse

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -75,6 +76,17 @@ bool stderr_is_terminal() {
   return tty;
 }
 
+// This process's resident memory now and at its peak, MB (Linux /proc; 0 elsewhere).
+std::pair<double, double> memory_mb() {
+  std::ifstream status("/proc/self/status");
+  double rss = 0, peak = 0;
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) rss = std::stod(line.substr(6)) / 1024;
+    if (line.rfind("VmHWM:", 0) == 0) peak = std::stod(line.substr(6)) / 1024;
+  }
+  return {rss, peak};
+}
+
 void write_text(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -91,7 +103,11 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
   const char* fail_env = std::getenv("QMCRAD_TEST_FAIL_RANK");
   const int fail_rank = fail_env ? std::atoi(fail_env) : -1;
   const auto t0 = std::chrono::steady_clock::now();
+  const double base_mb = memory_mb().first;
+  if (progress()) std::fprintf(stderr, "qmcrad-preprocess: loading %s\r", a.scene.c_str());
   sc::LoadedScene loaded = sc::load_scene(a.scene);
+  const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double scene_mb = memory_mb().first - base_mb, load_peak_mb = memory_mb().second;
   if (root)
     for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
   sc::Scene& scene = loaded.scene;
@@ -129,7 +145,13 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
   solution.fingerprint = fingerprint;
   solution.settings = settings;
 
+  if (progress()) std::fprintf(stderr, "\033[Kqmcrad-preprocess: building the BVH of %zu triangles\r", scene.triangle_count());
+  const auto t_bvh = std::chrono::steady_clock::now();
+  const double before_bvh_mb = memory_mb().first;
   const sc::RayCaster caster(scene);
+  const double bvh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_bvh).count();
+  const double bvh_mb = memory_mb().first - before_bvh_mb, bvh_peak_mb = memory_mb().second;
+  if (progress()) std::fprintf(stderr, "\033[K");
   const sv::LightTable lights(scene);
   solution.total_power = lights.total_power();
   const std::uint32_t dims = sv::walk_dimensions(settings.bounces);
@@ -173,26 +195,29 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
                          " paths already in " + a.resume);
 
   sv::WalkOptions walk{settings.bounces, settings.termination};
-  // Paths [first, first + n) into tallies: this rank traces its contiguous share and the
-  // ranks' integer tallies are summed, so every rank holds the same total.
   bool traced_once = false;
+  // This rank's contiguous share of paths [first, first + n), added into part.
+  auto trace_share = [&](const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& part) {
+    const auto p = static_cast<sv::u128>(group.size());
+    const auto lo = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group.rank()) / p);
+    const auto hi = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group.rank() + 1) / p);
+    if (part.incoming.empty()) part.resize(lights.surfaces());
+    sv::trace_paths(scene, caster, lights, sq, walk, first + lo, hi - lo, threads, part);
+    if (traced_once && group.rank() == fail_rank) throw std::runtime_error("failure injected by QMCRAD_TEST_FAIL_RANK");
+    traced_once = true;
+  };
+  // Paths [first, first + n) into tallies: every rank traces its share and the ranks'
+  // integer tallies are summed, so every rank holds the same total.
   auto trace = [&](const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& into) {
     if (group.size() == 1) {
       sv::trace_paths(scene, caster, lights, sq, walk, first, n, threads, into);
-    } else {
-      const auto p = static_cast<sv::u128>(group.size());
-      const auto lo = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group.rank()) / p);
-      const auto hi = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group.rank() + 1) / p);
-      sv::Tallies part;
-      part.resize(lights.surfaces());
-      sv::trace_paths(scene, caster, lights, sq, walk, first + lo, hi - lo, threads, part);
-      if (traced_once && group.rank() == fail_rank)
-        throw std::runtime_error("failure injected by QMCRAD_TEST_FAIL_RANK");
-      group.sum(part);
-      if (into.incoming.empty()) into.resize(lights.surfaces());
-      into += part;
+      return;
     }
-    traced_once = true;
+    sv::Tallies part;
+    trace_share(sq, first, n, part);
+    group.sum(part);
+    if (into.incoming.empty()) into.resize(lights.surfaces());
+    into += part;
   };
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto t1 = std::chrono::steady_clock::now();
@@ -232,9 +257,20 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
     target = solution.tallies.paths;  // done: the loop below traces nothing
   }
   const std::uint64_t chunk = adaptive ? a.delta_n : std::max<std::uint64_t>(4096, target / 100);
-  while (solution.tallies.paths < target) {
-    const std::uint64_t n = std::min(chunk, target - solution.tallies.paths);
-    trace(seq, solution.tallies.paths, n, solution.tallies);
+  // A fixed N under MPI: each rank keeps its shares and the ranks sum once at the end (a
+  // sum per chunk would move the whole tally set every chunk); adaptive runs sum every
+  // window, since every rank needs the total to decide.
+  const bool sum_at_end = !adaptive && group.size() > 1;
+  sv::Tallies mine;
+  const std::uint64_t resumed_paths = solution.tallies.paths;
+  std::uint64_t done = resumed_paths;
+  while (done < target) {
+    const std::uint64_t n = std::min(chunk, target - done);
+    if (sum_at_end)
+      trace_share(seq, done, n, mine);
+    else
+      trace(seq, done, n, solution.tallies);
+    done += n;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     if (adaptive) {
       solution.compute_radiance(scene);
@@ -244,14 +280,19 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
       }
     }
     if (progress()) {
-      const double rate = static_cast<double>(solution.tallies.paths) / std::max(elapsed, 1e-9);
+      const double rate = static_cast<double>(done - resumed_paths) / std::max(elapsed, 1e-9);
       if (adaptive)
-        std::fprintf(stderr, "\r%llu paths  %.3g paths/s  dE %.3g   ", static_cast<unsigned long long>(solution.tallies.paths), rate,
+        std::fprintf(stderr, "\r%llu paths  %.3g paths/s  dE %.3g   ", static_cast<unsigned long long>(done), rate,
                      history.empty() ? 0.0 : history.back());
       else
-        std::fprintf(stderr, "\r%llu / %llu paths  %.3g paths/s  ETA %.0f s   ", static_cast<unsigned long long>(solution.tallies.paths),
-                     static_cast<unsigned long long>(target), rate, static_cast<double>(target - solution.tallies.paths) / rate);
+        std::fprintf(stderr, "\r%llu / %llu paths  %.3g paths/s  ETA %.0f s   ", static_cast<unsigned long long>(done),
+                     static_cast<unsigned long long>(target), rate, static_cast<double>(target - done) / rate);
     }
+  }
+  if (sum_at_end) {
+    if (mine.incoming.empty()) mine.resize(lights.surfaces());
+    group.sum(mine);
+    solution.tallies += mine;
   }
   if (progress()) std::fprintf(stderr, "\n");
   const double traced = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -280,6 +321,12 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
     j["rays"] = T.rays;
     j["seconds"] = solution.seconds;
     j["setup_seconds"] = setup;
+    j["load_seconds"] = load_seconds;
+    j["bvh_seconds"] = bvh_seconds;
+    // Resident memory (MB) the scene added when loaded, the BVH when built, and the
+    // process's peak: scene + BVH + one set of tallies + 2 MB per thread + the solution.
+    const auto [rss, peak] = memory_mb();
+    j["memory_mb"] = {{"scene", scene_mb}, {"bvh", bvh_mb}, {"peak_while_loading", load_peak_mb}, {"peak_after_bvh", bvh_peak_mb}, {"now", rss}, {"peak", peak}};
     j["rays_per_second"] = static_cast<double>(T.rays) / std::max(solution.seconds, 1e-12);
     j["paths_per_second"] = static_cast<double>(T.paths) / std::max(solution.seconds, 1e-12);
     j["bounces"] = settings.bounces;

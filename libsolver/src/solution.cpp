@@ -132,6 +132,9 @@ void Solution::compute_radiance(const scene::Scene& scene) {
 
 void write_solution(const Solution& s, const std::string& path) {
   Writer w;
+  // The whole file is built in memory: reserve it, so that a large scene's buffer does not
+  // grow by doubling (up to twice its size) while it is written.
+  w.bytes().reserve(512 + s.settings.sequence.size() + 48 * s.tallies.incoming.size() + 81 * s.emitted.size());
   w.bytes().append(kMagic, 8);
   w.put(kVersion);
   w.put(std::uint32_t{0});
