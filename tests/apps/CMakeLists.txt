@@ -70,6 +70,9 @@ qmcrad_cli_test(pre_rho_near_one TOOL qmcrad-preprocess EXIT 0 STDOUT "\"bounces
   ARGS ${S}/cube/scene.toml -o ${O}/cube_999.sol --analytic --analytic-reflectance 0.999 --paths 256 --json)
 qmcrad_cli_test(pre_unhit_note TOOL qmcrad-preprocess EXIT 0 STDOUT "\"unhit_triangles\": [1-9]" STDERR "triangles received no particle"
   ARGS ${S}/living-room/scene.toml -o ${O}/lr_10.sol --paths 10 --json)
+qmcrad_cli_test(pre_json_costs TOOL qmcrad-preprocess EXIT 0
+  STDOUT "\"bvh_seconds\": [0-9.e-]+,.*\"load_seconds\": [0-9.e-]+,.*\"memory_mb\": {.*\"bvh\":.*\"peak\": [0-9.]+,.*\"ranks\": 1,"
+  ARGS ${S}/cube/scene.toml -o ${O}/cube_costs.sol --paths 1000 --json)
 qmcrad_cli_test(pre_bad_sequence TOOL qmcrad-preprocess EXIT 3 STDERR "unknown sequence 'nope'" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --sequence nope)
 qmcrad_cli_test(pre_no_output TOOL qmcrad-preprocess EXIT 3 STDERR "qmcrad-preprocess: error:" ARGS ${S}/cube/scene.toml)
 qmcrad_cli_test(pre_bad_rgb TOOL qmcrad-preprocess EXIT 3 STDERR "--analytic-reflectance" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --analytic --analytic-reflectance 0.1,0.2)
