@@ -165,3 +165,11 @@ if(QMCRAD_HAVE_MPI AND MPIEXEC_EXECUTABLE)
     set_tests_properties(cli.pre_mpi_is_one_process PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
 endif()
+
+# The large-scene generator makes a closed hall the furnace is exact on (check_large_scene.cmake).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME cli.large_scene_generator
+    COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DROOT=${PROJECT_SOURCE_DIR} -DMESH=$<TARGET_FILE:qmcrad-mesh>
+            -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DOUT=${O}/large_scene -P ${CMAKE_CURRENT_SOURCE_DIR}/check_large_scene.cmake)
+endif()
