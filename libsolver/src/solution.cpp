@@ -23,27 +23,44 @@ std::uint64_t fnv1a(const std::string& bytes, std::size_t n) {
 }
 
 // Little-endian fields (the machines this runs on are little-endian; memcpy keeps it exact).
+// Streams to a file in 1 MB pieces, keeping the FNV-1a hash of everything written, so a
+// large scene's solution is never held twice in memory.
 class Writer {
  public:
+  explicit Writer(std::ostream& sink) : sink_(sink) {}
   template <class T>
   void put(const T& v) {
     char b[sizeof(T)];
     std::memcpy(b, &v, sizeof(T));
     out_.append(b, sizeof(T));
+    if (out_.size() >= kPiece) drain();
+  }
+  void put_bytes(const char* p, std::size_t n) {
+    out_.append(p, n);
+    if (out_.size() >= kPiece) drain();
   }
   void put_string(const std::string& s) {
     put(static_cast<std::uint32_t>(s.size()));
-    out_ += s;
+    put_bytes(s.data(), s.size());
   }
   void put_color(const scene::Color& c) {
     put(c.r);
     put(c.g);
     put(c.b);
   }
-  std::string& bytes() { return out_; }
+  /// Writes what is pending; returns the hash of every byte written so far.
+  std::uint64_t drain() {
+    for (const char c : out_) hash_ = (hash_ ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+    sink_.write(out_.data(), static_cast<std::streamsize>(out_.size()));
+    out_.clear();
+    return hash_;
+  }
 
  private:
+  static constexpr std::size_t kPiece = std::size_t{1} << 20;
+  std::ostream& sink_;
   std::string out_;
+  std::uint64_t hash_ = 0xcbf29ce484222325ULL;  // FNV-1a's offset basis, as fnv1a()
 };
 
 class Reader {
@@ -131,11 +148,12 @@ void Solution::compute_radiance(const scene::Scene& scene) {
 }
 
 void write_solution(const Solution& s, const std::string& path) {
-  Writer w;
-  // The whole file is built in memory: reserve it, so that a large scene's buffer does not
-  // grow by doubling (up to twice its size) while it is written.
-  w.bytes().reserve(512 + s.settings.sequence.size() + 48 * s.tallies.incoming.size() + 81 * s.emitted.size());
-  w.bytes().append(kMagic, 8);
+  // Atomic: a crash leaves the old file or none, never half of the new one.
+  const std::string tmp = path + ".tmp";
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  if (!out) throw SolutionError(path + ": cannot write the solution file (" + tmp + ")");
+  Writer w(out);
+  w.put_bytes(kMagic, 8);
   w.put(kVersion);
   w.put(std::uint32_t{0});
   w.put(s.fingerprint);
@@ -163,17 +181,14 @@ void write_solution(const Solution& s, const std::string& path) {
     w.put(t < s.area.size() ? s.area[t] : 0.0);
     w.put(static_cast<std::uint8_t>(t < s.mirror.size() ? s.mirror[t] : 0));
   }
-  w.put(fnv1a(w.bytes(), w.bytes().size()));
-  // Atomic: a crash leaves the old file or none, never half of the new one.
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(w.bytes().data(), static_cast<std::streamsize>(w.bytes().size()));
-    out.close();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw SolutionError(path + ": cannot write the solution file");
-    }
+  const std::uint64_t checksum = w.drain();
+  char b[sizeof checksum];
+  std::memcpy(b, &checksum, sizeof checksum);
+  out.write(b, sizeof b);
+  out.close();
+  if (!out) {
+    std::remove(tmp.c_str());
+    throw SolutionError(path + ": cannot write the solution file");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
