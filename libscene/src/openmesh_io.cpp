@@ -5,6 +5,7 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -64,6 +65,19 @@ void check_size(std::uint64_t needed, std::uint64_t available, const Location& w
                                 " bytes, but only " + std::to_string(available) + " follow: truncated or a bad header");
 }
 
+// The body of an ascii PLY or OFF: every token a finite number. OpenMesh's ascii readers
+// leave a stream in its failed state on "nan" or a stray word and go on with whatever
+// count they then hold: nondeterministic garbage, once a 16 GB allocation. So such a body
+// is refused here, naming the line and the token, before OpenMesh sees it.
+void require_numbers(const std::string& content, std::size_t offset, std::size_t first_line, const std::string& path,
+                     std::string_view format) {
+  if (offset >= content.size()) return;
+  for (const auto& line : detail::split_lines(std::string_view(content).substr(offset))) {
+    const Location where{path, first_line + line.number - 1};
+    for (const auto token : detail::tokens(line.text)) (void)detail::parse_double(token, where, std::string(format) + " value");
+  }
+}
+
 Promise check_off(const std::string& content, const std::string& path) {
   // Header: [ST][C][N][4][n]OFF [BINARY], then "nv nf ne" (possibly on the same line).
   std::istringstream in(content);
@@ -90,6 +104,7 @@ Promise check_off(const std::string& content, const std::string& path) {
   if (p.vertices > kMaxElements || p.faces > kMaxElements)
     throw invalid(where, "the header promises " + words[1] + " vertices and " + words[2] + " faces; at most 2^31 of each are read");
   if (!binary) detail::require_text(content, path, "OFF");
+  if (!binary) require_numbers(content, consumed, number + 1, path, "OFF");
   const std::uint64_t left = content.size() > consumed ? content.size() - consumed : 0;
   // Smallest encodings: ascii "0 0 0\n" per vertex and "3 0 0 0\n" per face; binary 12
   // bytes per vertex and 16 per triangle.
@@ -157,6 +172,10 @@ Promise check_ply(const std::string& content, const std::string& path) {
   close_element(per_item);
   check_size(needed, left, {path, number},
              std::to_string(p.vertices) + " vertices and " + std::to_string(p.faces) + " faces");
+  if (ascii)
+    require_numbers(content, header_end,
+                    static_cast<std::size_t>(std::count(content.begin(), content.begin() + static_cast<std::ptrdiff_t>(header_end), '\n')) + 1,
+                    path, "PLY");
   return p;
 }
 

@@ -172,8 +172,11 @@ TEST(ImportOpenMesh, BrokenFiles) {
   expect_error("not_off.off", Kind::Unreadable, {"not_off.off:1:", "not an OFF file"});
   expect_error("truncated_binary.stl", Kind::Unreadable, {"truncated_binary.stl", "promises 4 triangles"});
   expect_error("huge_count.stl", Kind::Unreadable, {"huge_count.stl", "promises 4000000000 triangles"});
-  // OpenMesh stops parsing at "nan" and drops the faces: refused by the count check.
-  expect_error("nan.ply", Kind::Invalid, {"nan.ply", "promises 1 faces but 0 were read", "unparsable numbers"});
+  // OpenMesh's ascii reader goes on after "nan" with a garbage count (once a 16 GB
+  // allocation): the body is checked first, naming line and token.
+  expect_error("nan.ply", Kind::Invalid, {"nan.ply:11:", "'nan' is not finite"});
+  expect_error("word.ply", Kind::Invalid, {"word.ply:10:", "'zero' is not a number"});
+  expect_error("nan.off", Kind::Invalid, {"nan.off:3:", "'nan' is not finite"});
   expect_error("empty.ply", Kind::Unreadable, {"empty.ply", "empty file"});
   expect_error("empty.off", Kind::Unreadable, {"empty.off", "empty file"});
   expect_error("empty.stl", Kind::Unreadable, {"empty.stl", "empty file"});
