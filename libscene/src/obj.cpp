@@ -147,10 +147,11 @@ MeshData read_obj(const std::string& path) {
     return k;
   };
 
-  for (const auto& line : detail::split_lines(text)) {
-    const auto tok = detail::tokens(line.text);
-    if (tok.empty()) continue;
-    const Location where{path, line.number};
+  std::vector<std::string_view> tok;
+  detail::for_each_line(text, [&](std::size_t line_number, std::string_view line_text) {
+    detail::tokens(line_text, tok);
+    if (tok.empty()) return;
+    const Location where{path, line_number};
     const std::string_view key = tok[0];
     if (key == "v") {
       if (tok.size() < 4) throw invalid(where, "vertex needs 3 coordinates, got " + std::to_string(tok.size() - 1));
@@ -158,7 +159,7 @@ MeshData read_obj(const std::string& path) {
                                detail::parse_double(tok[2], where, "coordinate"),
                                detail::parse_double(tok[3], where, "coordinate")});
     } else if (key == "f" || key == "fo") {
-      RawFace face{line.number, {}, current};
+      RawFace face{line_number, {}, current};
       for (std::size_t k = 1; k < tok.size(); ++k) {
         const std::string_view ref = tok[k].substr(0, tok[k].find('/'));
         long long idx = detail::parse_integer(ref, where, "vertex index");
@@ -176,15 +177,15 @@ MeshData read_obj(const std::string& path) {
       ++mesh.polygons;
       if (face.index.size() < 3) {
         if (short_faces++ == 0) first_short = where;
-        continue;
+        return;
       }
       faces.push_back(std::move(face));
     } else if (key == "usemtl") {
       if (tok.size() < 2) {
         current = 0;
-        continue;
+        return;
       }
-      std::string name(line.text.substr(line.text.find(tok[1])));
+      std::string name(line_text.substr(line_text.find(tok[1])));
       const std::size_t hash = name.find('#');
       if (hash != std::string::npos) name.resize(hash);
       while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.pop_back();
@@ -210,7 +211,7 @@ MeshData read_obj(const std::string& path) {
     } else {
       ++unknown[std::string(key)];
     }
-  }
+  });
 
   if (short_faces)
     mesh.warnings.push_back({first_short, std::to_string(short_faces) +

@@ -34,33 +34,18 @@ std::string_view require_text(const std::string& content, const std::string& pat
 
 std::vector<Line> split_lines(std::string_view text) {
   std::vector<Line> lines;
-  std::size_t number = 1, start = 0;
-  std::string pending;
-  std::size_t pending_number = 0;
-  while (start <= text.size()) {
-    std::size_t end = text.find_first_of("\r\n", start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view piece = text.substr(start, end - start);
-    std::size_t next = end;
-    if (next < text.size()) next += (text[next] == '\r' && next + 1 < text.size() && text[next + 1] == '\n') ? 2u : 1u;
-    else next = text.size() + 1;
-    if (pending.empty()) pending_number = number;
-    if (!piece.empty() && piece.back() == '\\') {
-      pending.append(piece.substr(0, piece.size() - 1)).push_back(' ');
-    } else {
-      pending.append(piece);
-      lines.push_back({pending_number, std::move(pending)});
-      pending.clear();
-    }
-    ++number;
-    start = next;
-  }
-  if (!pending.empty()) lines.push_back({pending_number, std::move(pending)});
+  for_each_line(text, [&](std::size_t number, std::string_view line) { lines.push_back({number, std::string(line)}); });
   return lines;
 }
 
 std::vector<std::string_view> tokens(std::string_view line) {
   std::vector<std::string_view> out;
+  tokens(line, out);
+  return out;
+}
+
+void tokens(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
   const std::size_t hash = line.find('#');
   if (hash != std::string_view::npos) line = line.substr(0, hash);
   std::size_t k = 0;
@@ -70,7 +55,6 @@ std::vector<std::string_view> tokens(std::string_view line) {
     while (k < line.size() && !(line[k] == ' ' || line[k] == '\t' || line[k] == '\f' || line[k] == '\v')) ++k;
     if (k > b) out.push_back(line.substr(b, k - b));
   }
-  return out;
 }
 
 double parse_double(std::string_view token, const Location& where, std::string_view what) {

@@ -26,8 +26,44 @@ struct Line {
 };
 std::vector<Line> split_lines(std::string_view text);
 
+/// The same lines, one at a time, without copying them (a line joined by a trailing
+/// backslash is copied once): f(number, text). For files of millions of lines.
+template <class F>
+void for_each_line(std::string_view text, F&& f) {
+  std::size_t number = 1, start = 0, pending_number = 0;
+  std::string pending;
+  bool joining = false;
+  while (start <= text.size()) {
+    std::size_t end = text.find_first_of("\r\n", start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view piece = text.substr(start, end - start);
+    std::size_t next = end;
+    if (next < text.size())
+      next += (text[next] == '\r' && next + 1 < text.size() && text[next + 1] == '\n') ? 2u : 1u;
+    else
+      next = text.size() + 1;
+    if (!joining) pending_number = number;
+    if (!piece.empty() && piece.back() == '\\') {
+      pending.append(piece.substr(0, piece.size() - 1)).push_back(' ');
+      joining = true;
+    } else if (joining) {
+      pending.append(piece);
+      f(pending_number, std::string_view(pending));
+      pending.clear();
+      joining = false;
+    } else {
+      f(pending_number, piece);
+    }
+    ++number;
+    start = next;
+  }
+  if (joining) f(pending_number, std::string_view(pending));
+}
+
 /// Whitespace-separated tokens of a line, up to a '#' comment.
 std::vector<std::string_view> tokens(std::string_view line);
+/// The same into out (cleared first), reusing its storage line after line.
+void tokens(std::string_view line, std::vector<std::string_view>& out);
 
 /// Parses a finite double; throws SceneError(Invalid) naming the token otherwise.
 double parse_double(std::string_view token, const Location& where, std::string_view what);
