@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <string>
 
@@ -60,6 +61,31 @@ void to_embree(const Ray& r, Vec3 centre, RTCRay& e) {
   e.flags = 0;
 }
 
+// An intersect context that rejects one triangle: to look past a hit (below).
+struct SkipContext {
+  RTCIntersectContext context;  // first: Embree passes a pointer to it
+  unsigned skip;
+};
+
+void skip_one(const RTCFilterFunctionNArguments* args) {
+  const auto* c = reinterpret_cast<const SkipContext*>(args->context);
+  for (unsigned k = 0; k < args->N; ++k)
+    if (args->valid[k] != 0 && RTCHitN_primID(args->hit, args->N, k) == c->skip) args->valid[k] = 0;
+}
+
+// Distance from p (on the triangle's plane) to the nearest edge of triangle t.
+double edge_distance(const Scene& s, std::uint32_t t, Vec3 p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 a = s.vertex(t, k), b = s.vertex(t, (k + 1) % 3);
+    const Vec3 e = b - a;
+    const double l2 = dot(e, e);
+    const double u = l2 > 0 ? std::clamp(dot(p - a, e) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, length(p - (a + u * e)));
+  }
+  return best;
+}
+
 }  // namespace
 
 RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options)
@@ -93,7 +119,7 @@ RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options)
     for (std::size_t c = 0; c < 3; ++c) idx[3 * t + c] = scene.triangles[t][c];
   rtcCommitGeometry(geometry);
   embree_->scene = rtcNewScene(embree_->device);
-  rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneFlags(embree_->scene, static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
   rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_HIGH);
   rtcAttachGeometry(embree_->scene, geometry);
   rtcReleaseGeometry(geometry);
@@ -106,12 +132,32 @@ RayCaster::~RayCaster() = default;
 
 Hit RayCaster::intersect(const Ray& ray) const {
   validate(ray);
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  Hit hit = closest(ray, kNoHit);
+  // A ray that passes exactly through a box's convex edge touches both faces there at the
+  // same distance, and Embree may return the one that turns its back to the ray (then a
+  // particle would be absorbed on it: docs/NUMERICS.md). In a scene with consistent
+  // normals a one-sided face is only ever reached from behind that way, so a back-face hit
+  // within a few offsets of the face's edge is looked past: the answer is the next hit
+  // (the face the ray sees at the same distance, or what lies beyond the edge when the
+  // ray only grazes it). A face with flipped normals is still hit from behind away from
+  // its edges, and counted.
+  if (hit.hit() && hit.back_face && !(scene_.two_sided.size() > hit.triangle && scene_.two_sided[hit.triangle]) &&
+      edge_distance(scene_, hit.triangle, hit.point) <= 8 * epsilon_)
+    return closest(ray, hit.triangle);
+  return hit;
+}
+
+Hit RayCaster::closest(const Ray& ray, std::uint32_t skip) const {
+  SkipContext sc{};
+  rtcInitIntersectContext(&sc.context);
+  if (skip != kNoHit) {
+    sc.context.filter = skip_one;
+    sc.skip = skip;
+  }
   RTCRayHit rh{};
   to_embree(ray, centre_, rh.ray);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(embree_->scene, &context, &rh);
+  rtcIntersect1(embree_->scene, &sc.context, &rh);
   Hit hit;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
   hit.triangle = rh.hit.primID;

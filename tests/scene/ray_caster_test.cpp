@@ -208,3 +208,39 @@ TEST(RayCaster, FloatBvhAgainstADoublePrecisionReference) {
     EXPECT_LT(worst_scaled, 3e-7) << "shift " << shift;
   }
 }
+
+TEST(RayCaster, ARayThroughABoxEdgeHitsTheFaceItSees) {
+  // A box seen from outside (the fixture cube with its faces turned outward). Rays that
+  // pass exactly through its bottom-back edge (y = 0, z = 0), coming from below and in
+  // front: the bottom face (normal -y) faces them, the back face (normal -z) turns its back,
+  // and both are reached at the same distance. The hit must be the face the ray sees, not
+  // the back of the other (which would absorb a particle: docs/NUMERICS.md).
+  sc::Scene s = sc::load_scene(std::string(QMCRAD_FIXTURES) + "cube.obj").scene;
+  for (auto& t : s.triangles) std::swap(t[1], t[2]);
+  s.finalize();
+  const sc::RayCaster caster(s);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u01(0, 1);
+  // Without the look-past, 3882 of these 20000 rays returned the back face; the others hit
+  // the bottom face at the edge, or graze past it (a miss): both right to float precision.
+  int back = 0, hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = 0.02 + 0.96 * u01(rng), a = 0.2 + 1.2 * u01(rng);  // along the edge; the slope
+    const sc::Vec3 edge{x, 0, 0}, d{0.3 * (u01(rng) - 0.5), 1, -a};
+    const sc::Hit h = caster.intersect({edge - 1.0 * d, d});
+    if (!h.hit()) continue;
+    ++hits;
+    if (h.back_face) ++back;
+    EXPECT_LT(std::abs(h.t - 1), 1e-5) << i;
+    EXPECT_LT(std::abs(h.point.y), 1e-6) << i;  // on the bottom face, at the edge
+  }
+  EXPECT_EQ(back, 0) << "of " << hits;
+  EXPECT_GT(hits, 10000);
+  // A box with its faces turned inward (flipped, seen from outside) is still hit from
+  // behind away from its edges, and said so.
+  const sc::Scene inward = sc::load_scene(std::string(QMCRAD_FIXTURES) + "cube.obj").scene;
+  const sc::RayCaster inward_caster(inward);
+  const sc::Hit flipped = inward_caster.intersect({{0.5, 0.4, -1}, {0, 0, 1}});
+  ASSERT_TRUE(flipped.hit());
+  EXPECT_TRUE(flipped.back_face);
+}

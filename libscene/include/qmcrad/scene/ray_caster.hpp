@@ -68,6 +68,8 @@ class RayCaster {
   struct Embree;  ///< Embree's device and scene (implementation detail)
 
  private:
+  /// The closest hit, skipping triangle skip (kNoHit: none).
+  Hit closest(const Ray& ray, std::uint32_t skip) const;
   const Scene& scene_;
   std::unique_ptr<Embree> embree_;
   Vec3 centre_;
