@@ -24,6 +24,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/files.hpp"
 #include "distributed.hpp"
 #include <nlohmann/json.hpp>
 
@@ -87,14 +88,6 @@ std::pair<double, double> memory_mb() {
   return {rss, peak};
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot write");
-}
-
 int run(const Args& a, const qmcrad::apps::Group& group) {
   const bool root = group.root();
   auto progress = [&] { return root && stderr_is_terminal(); };
@@ -130,10 +123,7 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
     settings.analytic_emission = parse_rgb(a.analytic_emission, "--analytic-emission");
     sv::make_analytic(scene, settings.analytic_reflectance, settings.analytic_emission);
   }
-  double rho_max = 0;
-  for (const auto& m : scene.materials)
-    if (!m.mirror) rho_max = std::max(rho_max, m.reflectance.max());
-  settings.bounces = a.bounces ? *a.bounces : sv::default_bounces(rho_max, a.tolerance);
+  settings.bounces = a.bounces ? *a.bounces : sv::default_bounces(scene.max_diffuse_reflectance(), a.tolerance);
 
   // Resume: the saved run must be this scene's (checked above), with the same settings.
   if (!a.resume.empty()) {
@@ -300,19 +290,11 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
   solution.compute_radiance(scene);
   if (!root) return kOk;  // rank 0 writes and reports
   sv::write_solution(solution, a.output);
-  if (!a.export_csv.empty()) write_text(a.export_csv, sv::solution_csv(solution, scene));
-  if (!a.export_ply.empty()) write_text(a.export_ply, sv::solution_ply(solution, scene));
+  if (!a.export_csv.empty()) qmcrad::apps::write_text(a.export_csv, sv::solution_csv(solution, scene));
+  if (!a.export_ply.empty()) qmcrad::apps::write_text(a.export_ply, sv::solution_ply(solution, scene));
 
   const auto& T = solution.tallies;
   const std::size_t unhit = solution.unhit_triangles(scene);
-  auto fraction = [&](const std::array<sv::u128, 3>& x) {
-    double num = 0, den = 0;
-    for (std::size_t c = 0; c < 3; ++c) {
-      num += static_cast<double>(x[c]);
-      den += static_cast<double>(T.emitted[c]);
-    }
-    return den > 0 ? num / den : 0;
-  };
   if (a.as_json) {
     json j;
     j["scene"] = a.scene;
@@ -337,8 +319,8 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
     j["threads"] = threads;
     j["ranks"] = group.size();
     j["triangles"] = scene.triangle_count();
-    j["escaped_fraction"] = fraction(T.escaped);
-    j["truncated_fraction"] = fraction(T.truncated);
+    j["escaped_fraction"] = T.fraction_of_emitted(T.escaped);
+    j["truncated_fraction"] = T.fraction_of_emitted(T.truncated);
     j["back_face_hits"] = T.back_face_hits;
     j["unhit_triangles"] = unhit;
     j["delta_e"] = history;
@@ -350,7 +332,7 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
     std::printf("%llu paths, %llu rays in %.3f s (%.3g rays/s), %u bounces, %s; escaped %.4g%%, back-face hits %llu%s\nwrote %s\n",
                 static_cast<unsigned long long>(T.paths), static_cast<unsigned long long>(T.rays), solution.seconds,
                 static_cast<double>(T.rays) / std::max(solution.seconds, 1e-12), settings.bounces, settings.sequence.c_str(),
-                100 * fraction(T.escaped), static_cast<unsigned long long>(T.back_face_hits),
+                100 * T.fraction_of_emitted(T.escaped), static_cast<unsigned long long>(T.back_face_hits),
                 terminated_at ? (", terminated at " + std::to_string(*terminated_at) + " paths").c_str() : "",
                 a.output.c_str());
   }

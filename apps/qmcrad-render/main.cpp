@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/rendered_image.hpp"
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/image/io.hpp"
@@ -118,12 +119,7 @@ int run(const Args& a) {
   finished = true;
   if (watcher.joinable()) watcher.join();
 
-  im::Image image(r.width, r.height);
-  for (std::uint32_t y = 0; y < r.height; ++y)
-    for (std::uint32_t x = 0; x < r.width; ++x) {
-      const float* p = r.rgb.data() + (std::size_t{y} * r.width + x) * 3;
-      image.at(x, y) = {p[0], p[1], p[2]};
-    }
+  const im::Image image = qmcrad::apps::to_image(r);
   im::WriteOptions w;
   w.exposure = a.exposure;
   w.display = a.display;

@@ -153,7 +153,7 @@ void run_analytic(const Options& o, Output& out) {
             run.rmse_area = e.rmse_area;
             run.max_error = e.max_error;
             run.unhit = s.unhit_triangles(p->scene);
-            run.escaped = escaped_fraction(t);
+            run.escaped = t.fraction_of_emitted(t.escaped);
             runs.push_back(run);
           }
         }
@@ -350,12 +350,7 @@ void run_analytic(const Options& o, Output& out) {
     plots.push_back(by_n);
     plots.push_back(by_t);
   }
-  const auto drawn = out.draw("analytic", plots);
-  if (!drawn.empty()) {
-    md += "\n## Plots\n\n";
-    for (const auto& png : drawn) md += "![" + png + "](" + png + ")\n";
-  }
-  out.write("analytic.md", md);
+  out.report("analytic", plots, std::move(md));
 }
 
 }  // namespace qmcrad::study

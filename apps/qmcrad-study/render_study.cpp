@@ -22,20 +22,11 @@
 #include "qmcrad/image/io.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/walk.hpp"
+#include "common/rendered_image.hpp"
 #include "study.hpp"
 
 namespace qmcrad::study {
 namespace {
-
-image::Image to_image(const solver::RenderedImage& r) {
-  image::Image im(r.width, r.height);
-  for (std::uint32_t y = 0; y < r.height; ++y)
-    for (std::uint32_t x = 0; x < r.width; ++x) {
-      const float* p = r.rgb.data() + (std::size_t{y} * r.width + x) * 3;
-      im.at(x, y) = {p[0], p[1], p[2]};
-    }
-  return im;
-}
 
 // Every channel clipped to [0, 1]: what a display shows at exposure 0. The lights' own
 // pixels (radiance well above 1) dominate the linear RMSE through their edges; clipped,
@@ -71,6 +62,7 @@ struct Point {
   std::uint32_t spp = 0, gather = 0;
   double preprocess_seconds = 0, render_seconds = 0, rmse = 0, rmse_clipped = 0, rmse_indirect = 0, relative_mse = 0, ssim = 0;
   bool frontier = false;
+  double total_seconds() const { return preprocess_seconds + render_seconds; }
 };
 
 }  // namespace
@@ -106,10 +98,7 @@ void run_render(const Options& o, Output& out) {
         o.height ? o.height
                  : std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(static_cast<double>(width) * camera.height /
                                                                                   std::max<std::uint32_t>(1, camera.width))));
-    double rho_max = 0;
-    for (const auto& m : p->scene.materials)
-      if (!m.mirror) rho_max = std::max(rho_max, m.reflectance.max());
-    const std::uint32_t bounces = solver::default_bounces(rho_max);
+    const std::uint32_t bounces = solver::default_bounces(p->scene.max_diffuse_reflectance());
     const std::uint32_t dims = solver::walk_dimensions(bounces);
     const solver::WalkOptions walk{bounces, solver::Termination::Truncated};
 
@@ -133,9 +122,9 @@ void run_render(const Options& o, Output& out) {
       ro.neighbours = false;
       ro.threads = threads;
       ro.seed = 1000003 + h;
-      halves.push_back(to_image(solver::render(p->scene, *p->caster, s, camera, ro)));
+      halves.push_back(apps::to_image(solver::render(p->scene, *p->caster, s, camera, ro)));
       ro.direct = ro.emission = false;
-      indirect_halves.push_back(to_image(solver::render(p->scene, *p->caster, s, camera, ro)));
+      indirect_halves.push_back(apps::to_image(solver::render(p->scene, *p->caster, s, camera, ro)));
       reference_seconds += seconds_since(t0);
     }
     const image::Image reference = mean_of(halves[0], halves[1]);
@@ -171,7 +160,7 @@ void run_render(const Options& o, Output& out) {
             ro.threads = threads;
             ro.seed = o.seed;
             const auto t1 = std::chrono::steady_clock::now();
-            const image::Image im = to_image(solver::render(p->scene, *p->caster, s, camera, ro));
+            const image::Image im = apps::to_image(solver::render(p->scene, *p->caster, s, camera, ro));
             Point pt;
             pt.scene = p->label;
             pt.sequence = sq;
@@ -188,7 +177,7 @@ void run_render(const Options& o, Output& out) {
             // The same settings on reflected light alone (no emission, no direct light):
             // where the particle pass's N and the gather's SR show.
             ro.direct = ro.emission = false;
-            pt.rmse_indirect = image::compare(to_image(solver::render(p->scene, *p->caster, s, camera, ro)), reference_indirect).rmse;
+            pt.rmse_indirect = image::compare(apps::to_image(solver::render(p->scene, *p->caster, s, camera, ro)), reference_indirect).rmse;
             points.push_back(pt);
           }
       }
@@ -196,10 +185,10 @@ void run_render(const Options& o, Output& out) {
     // The frontier, by the clipped RMSE: no other point is at most as slow and strictly
     // more accurate (or strictly faster and at most as inaccurate).
     for (std::size_t i = first; i < points.size(); ++i) {
-      const double ti = points[i].preprocess_seconds + points[i].render_seconds;
+      const double ti = points[i].total_seconds();
       bool dominated = false;
       for (std::size_t j = first; j < points.size() && !dominated; ++j) {
-        const double tj = points[j].preprocess_seconds + points[j].render_seconds;
+        const double tj = points[j].total_seconds();
         const double ei = points[i].rmse_clipped, ej = points[j].rmse_clipped;
         dominated = j != i && tj <= ti && ej <= ei && (tj < ti || ej < ei);
       }
@@ -208,14 +197,14 @@ void run_render(const Options& o, Output& out) {
     std::vector<std::size_t> order;
     for (std::size_t i = first; i < points.size(); ++i) order.push_back(i);
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return points[a].preprocess_seconds + points[a].render_seconds < points[b].preprocess_seconds + points[b].render_seconds;
+      return points[a].total_seconds() < points[b].total_seconds();
     });
     std::vector<std::vector<std::string>> rows;
     for (const std::size_t i : order) {
       const Point& q = points[i];
       rows.push_back({q.sequence, power_of_ten(q.paths), std::to_string(q.spp), std::to_string(q.gather), num(q.rmse),
                       num(q.rmse_clipped), num(q.rmse_indirect), num(q.relative_mse), num(q.ssim, 4), num(q.preprocess_seconds), num(q.render_seconds),
-                      num(q.preprocess_seconds + q.render_seconds), q.frontier ? "★" : ""});
+                      num(q.total_seconds()), q.frontier ? "★" : ""});
     }
     md += "\n## " + p->label + " (" + std::to_string(width) + " × " + std::to_string(height) + ", M = " +
           std::to_string(bounces) + ")\n\nReference: " + num(reference_seconds) + " s; its own RMSE is about " +
@@ -223,54 +212,44 @@ void run_render(const Options& o, Output& out) {
           "; errors near it are not resolved). Written to " + ref_file + ".\n\n" +
           markdown_table({"sequence", "N", "OS", "SR", "RMSE", "RMSE clipped", "RMSE indirect", "relMSE", "SSIM", "particle s", "gather s", "total s", ""},
                          rows);
-    Plot plot{"render-" + p->label + ".png", p->label + ": image RMSE over seconds (particle + gather pass)", "seconds",
-              "RMSE, clipped at 1", true, true, {}};
-    for (const std::uint32_t spp : o.spp) {
-      for (const std::uint32_t gather : o.gather) {
-        Series s{"OS " + std::to_string(spp) + " SR " + std::to_string(gather) + " (N rising)", {}, {}, false, false};
-        for (std::size_t i = first; i < points.size(); ++i)
-          if (points[i].spp == spp && points[i].gather == gather && points[i].sequence == o.sequences.front()) {
-            s.x.push_back(points[i].preprocess_seconds + points[i].render_seconds);
-            s.y.push_back(points[i].rmse_clipped);
-          }
-        plot.series.push_back(s);
-      }
-    }
+    // One line per (OS, SR) of the first sequence, N rising along it: error over seconds.
+    auto by_setting = [&](const std::string& png, const std::string& title, const std::string& ylabel,
+                          double Point::*error) {
+      Plot plot{png, title, "seconds", ylabel, true, true, {}};
+      for (const std::uint32_t spp : o.spp)
+        for (const std::uint32_t gather : o.gather) {
+          Series s{"OS " + std::to_string(spp) + " SR " + std::to_string(gather) + " (N rising)", {}, {}, false, false};
+          for (std::size_t i = first; i < points.size(); ++i)
+            if (points[i].spp == spp && points[i].gather == gather && points[i].sequence == o.sequences.front()) {
+              s.x.push_back(points[i].total_seconds());
+              s.y.push_back(points[i].*error);
+            }
+          plot.series.push_back(s);
+        }
+      return plot;
+    };
+    Plot plot = by_setting("render-" + p->label + ".png", p->label + ": image RMSE over seconds (particle + gather pass)",
+                           "RMSE, clipped at 1", &Point::rmse_clipped);
     Series frontier{"frontier", {}, {}, true, false};
     for (const std::size_t i : order)
       if (points[i].frontier) {
-        frontier.x.push_back(points[i].preprocess_seconds + points[i].render_seconds);
+        frontier.x.push_back(points[i].total_seconds());
         frontier.y.push_back(points[i].rmse_clipped);
       }
     plot.series.push_back(frontier);
     plots.push_back(plot);
-    Plot ind{"render-" + p->label + "-indirect.png", p->label + ": RMSE of the reflected light alone over seconds", "seconds",
-             "RMSE, indirect", true, true, {}};
-    for (const std::uint32_t spp : o.spp)
-      for (const std::uint32_t gather : o.gather) {
-        Series s{"OS " + std::to_string(spp) + " SR " + std::to_string(gather) + " (N rising)", {}, {}, false, false};
-        for (std::size_t i = first; i < points.size(); ++i)
-          if (points[i].spp == spp && points[i].gather == gather && points[i].sequence == o.sequences.front()) {
-            s.x.push_back(points[i].preprocess_seconds + points[i].render_seconds);
-            s.y.push_back(points[i].rmse_indirect);
-          }
-        ind.series.push_back(s);
-      }
-    plots.push_back(ind);
+    plots.push_back(by_setting("render-" + p->label + "-indirect.png",
+                               p->label + ": RMSE of the reflected light alone over seconds", "RMSE, indirect",
+                               &Point::rmse_indirect));
   }
   std::string csv = "scene,sequence,paths,spp,gather,rmse,rmse_clipped,rmse_indirect,relative_mse,ssim,preprocess_seconds,render_seconds,total_seconds,frontier\n";
   for (const Point& q : points)
     csv += q.scene + "," + q.sequence + "," + std::to_string(q.paths) + "," + std::to_string(q.spp) + "," +
            std::to_string(q.gather) + "," + num(q.rmse, 6) + "," + num(q.rmse_clipped, 6) + "," + num(q.rmse_indirect, 6) + "," + num(q.relative_mse, 6) + "," + num(q.ssim, 6) + "," +
            num(q.preprocess_seconds, 5) + "," + num(q.render_seconds, 5) + "," +
-           num(q.preprocess_seconds + q.render_seconds, 5) + "," + (q.frontier ? "1" : "0") + "\n";
+           num(q.total_seconds(), 5) + "," + (q.frontier ? "1" : "0") + "\n";
   out.write("render.csv", csv);
-  const auto drawn = out.draw("render", plots);
-  if (!drawn.empty()) {
-    md += "\n## Plots\n\n";
-    for (const auto& png : drawn) md += "![" + png + "](" + png + ")\n";
-  }
-  out.write("render.md", md);
+  out.report("render", plots, std::move(md));
 }
 
 }  // namespace qmcrad::study

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/files.hpp"
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/solution.hpp"
 
@@ -39,6 +40,7 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting) {
   }
   if (analytic) solver::make_analytic(p->scene, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   p->analytic = analytic;
+  p->fingerprint = p->scene.fingerprint();
   p->caster = std::make_unique<scene::RayCaster>(p->scene);
   p->lights = std::make_unique<solver::LightTable>(p->scene);
   return p;
@@ -46,21 +48,12 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting) {
 
 solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies) {
   solver::Solution s;
-  s.fingerprint = p.scene.fingerprint();
+  s.fingerprint = p.fingerprint;
   s.settings.analytic = p.analytic;
   s.total_power = p.lights->total_power();
   s.tallies = tallies;
   s.compute_radiance(p.scene);
   return s;
-}
-
-double escaped_fraction(const solver::Tallies& t) {
-  double e = 0, x = 0;
-  for (std::size_t c = 0; c < 3; ++c) {
-    e += static_cast<double>(t.emitted[c]);
-    x += static_cast<double>(t.escaped[c]);
-  }
-  return e > 0 ? x / e : 0;
 }
 
 qmc::Sequence make_sequence(const std::string& name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points) {
@@ -188,18 +181,9 @@ Output::Output(const std::string& dir) : dir_(dir) {
 }
 
 void Output::write(const std::string& name, const std::string& text) {
-  const fs::path path = fs::path(dir_) / name;
-  const std::string tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.close();
-    if (!f) throw std::runtime_error(tmp + ": cannot write");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path.string() + ": cannot write: " + ec.message());
-  written_.push_back(path.string());
+  const std::string path = (fs::path(dir_) / name).string();
+  apps::write_text(path, text);
+  written_.push_back(path);
 }
 
 namespace {
@@ -286,6 +270,15 @@ std::vector<std::string> Output::draw(const std::string& mode, const std::vector
     written_.push_back((fs::path(dir_) / plot.png).string());
   }
   return drawn;
+}
+
+void Output::report(const std::string& mode, const std::vector<Plot>& plots, std::string md) {
+  const auto drawn = draw(mode, plots);
+  if (!drawn.empty()) {
+    md += "\n## Plots\n\n";
+    for (const auto& png : drawn) md += "![" + png + "](" + png + ")\n";
+  }
+  write(mode + ".md", md);
 }
 
 std::string machine_description() {

@@ -51,6 +51,7 @@ struct Prepared {
   std::unique_ptr<scene::RayCaster> caster;
   std::unique_ptr<solver::LightTable> lights;
   bool analytic = false;
+  std::uint64_t fingerprint = 0;  ///< of the scene as traced (hashing it is O(K): once)
 };
 enum class Setting {
   Realistic,          ///< the scene's materials
@@ -62,8 +63,6 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting);
 
 /// A solution of p from tallies (radiance computed; analytic settings when p is).
 solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies);
-/// Fraction of the emitted power that escaped the scene.
-double escaped_fraction(const solver::Tallies& tallies);
 
 /// Sequence name with dims dimensions, padded with scrambled Sobol pairs past its limit.
 qmc::Sequence make_sequence(const std::string& name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points);
@@ -133,6 +132,9 @@ class Output {
   /// Writes DIR/plots/<mode>.gp and its data, runs gnuplot if found. Returns the PNG
   /// names drawn (none without gnuplot).
   std::vector<std::string> draw(const std::string& mode, const std::vector<Plot>& plots);
+  /// Draws the plots, appends a "Plots" section with those drawn to the report md, and
+  /// writes it as DIR/<mode>.md.
+  void report(const std::string& mode, const std::vector<Plot>& plots, std::string md);
   const std::string& dir() const { return dir_; }
   const std::vector<std::string>& written() const { return written_; }
   std::optional<std::string> note;  ///< e.g. "gnuplot not found"

@@ -78,12 +78,9 @@ void run_termination(const Options& o, Output& out) {
     const auto p = prepare(path, analytic ? Setting::Analytic : Setting::AnalyticIfNoLight);
     labels.push_back(p->label);
     analytic_scene[p->label] = p->analytic;
-    double rho_max = 0;
-    for (const auto& m : p->scene.materials)
-      if (!m.mirror) rho_max = std::max(rho_max, m.reflectance.max());
     for (const std::string& bl : bounce_labels) {
-      const std::uint32_t bounces =
-          bl == "auto" ? solver::default_bounces(rho_max) : static_cast<std::uint32_t>(std::stoul(bl));
+      const std::uint32_t bounces = bl == "auto" ? solver::default_bounces(p->scene.max_diffuse_reflectance())
+                                                 : static_cast<std::uint32_t>(std::stoul(bl));
       const std::uint32_t dims = solver::walk_dimensions(bounces);
       const solver::WalkOptions walk{bounces, solver::Termination::Truncated};
       for (const std::string& seq : o.sequences) {
@@ -229,12 +226,7 @@ void run_termination(const Options& o, Output& out) {
       }
     plots.push_back(plot);
   }
-  const auto drawn = out.draw("termination", plots);
-  if (!drawn.empty()) {
-    md += "\n## Plots\n\n";
-    for (const auto& png : drawn) md += "![" + png + "](" + png + ")\n";
-  }
-  out.write("termination.md", md);
+  out.report("termination", plots, std::move(md));
 }
 
 }  // namespace qmcrad::study

@@ -127,6 +127,13 @@ void Scene::finalize() {
   }
 }
 
+double Scene::max_diffuse_reflectance() const {
+  double rho = 0;
+  for (const Material& m : materials)
+    if (!m.mirror) rho = std::max(rho, m.reflectance.max());
+  return rho;
+}
+
 std::uint64_t Scene::fingerprint() const {
   Hasher h;
   h.add(std::uint64_t{vertices.size()});

@@ -39,10 +39,6 @@ void add(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& p) {
   for (std::size_t c = 0; c < 3; ++c) into[c] += p[c];
 }
 
-void add128(std::array<u128, 3>& into, const std::array<u128, 3>& p) {
-  for (std::size_t c = 0; c < 3; ++c) into[c] += p[c];
-}
-
 bool zero(const std::array<std::uint64_t, 3>& p) { return (p[0] | p[1] | p[2]) == 0; }
 
 // P' = round(rho P) per channel (half up: the values are non-negative, and a plain
@@ -62,10 +58,12 @@ void add_diff(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& bef
 }  // namespace
 
 Tallies& Tallies::operator+=(const Tallies& o) {
-  if (incoming.empty() && paths == 0) incoming.assign(o.incoming.size(), {});  // an empty start takes the shape
-  if (incoming.size() != o.incoming.size()) throw std::invalid_argument("tallies of different scenes");
-  for (std::size_t s = 0; s < incoming.size(); ++s)
-    for (std::size_t c = 0; c < 3; ++c) incoming[s][c] += o.incoming[s][c];
+  if (!o.incoming.empty()) {  // o without per-surface tallies adds its counts and totals only
+    if (incoming.empty() && paths == 0) incoming.assign(o.incoming.size(), {});  // an empty start takes the shape
+    if (incoming.size() != o.incoming.size()) throw std::invalid_argument("tallies of different scenes");
+    for (std::size_t s = 0; s < incoming.size(); ++s)
+      for (std::size_t c = 0; c < 3; ++c) incoming[s][c] += o.incoming[s][c];
+  }
   paths += o.paths;
   rays += o.rays;
   back_face_hits += o.back_face_hits;
@@ -76,6 +74,15 @@ Tallies& Tallies::operator+=(const Tallies& o) {
     truncated[c] += o.truncated[c];
   }
   return *this;
+}
+
+double Tallies::fraction_of_emitted(const std::array<u128, 3>& part) const {
+  double num = 0, den = 0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    num += static_cast<double>(part[c]);
+    den += static_cast<double>(emitted[c]);
+  }
+  return den > 0 ? num / den : 0;
 }
 
 LightTable::LightTable(const scene::Scene& s) {
@@ -148,7 +155,8 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
   // Per thread at most 2 MB besides the caller's tallies: a small scene's threads keep
   // their own per-surface tallies (48 bytes a surface, in cache), summed at the end; a
   // large scene's threads buffer deposits and add them to the caller's tallies under a
-  // lock when the buffer fills. Either way the sums are the same integers.
+  // lock when the buffer fills, and keep only counts and totals. Either way the sums are
+  // the same integers.
   const bool dense = lights.surfaces() * sizeof(std::array<u128, 3>) <= kFlush * sizeof(Deposit);
   std::vector<Tallies> partial(threads);
   std::mutex merge;
@@ -160,24 +168,18 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
         out.resize(lights.surfaces());
       else
         buffer.reserve(kFlush);
+      auto flush = [&] {
+        const std::lock_guard<std::mutex> lock(merge);
+        for (const Deposit& d : buffer) add(tallies.incoming[d.surface], d.power);
+        buffer.clear();
+      };
       auto deposit = [&](std::uint32_t surface, const std::array<std::uint64_t, 3>& power) {
         if (dense) {
           add(out.incoming[surface], power);
           return;
         }
         buffer.push_back({surface, power});
-        if (buffer.size() == kFlush) {
-          const std::lock_guard<std::mutex> lock(merge);
-          for (const Deposit& d : buffer) add(tallies.incoming[d.surface], d.power);
-          buffer.clear();
-        }
-      };
-      auto flush = [&] {
-        const std::lock_guard<std::mutex> lock(merge);
-        for (const Deposit& d : buffer) add(tallies.incoming[d.surface], d.power);
-        buffer.clear();
-        if (dense)
-          for (std::size_t k = 0; k < out.incoming.size(); ++k) add128(tallies.incoming[k], out.incoming[k]);
+        if (buffer.size() == kFlush) flush();
       };
       std::vector<double> u(dims);
       for (std::uint64_t b; (b = next_block.fetch_add(1)) < blocks;) {
@@ -266,17 +268,7 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
       flush();
     }
   });
-  for (const Tallies& t : partial) {
-    tallies.paths += t.paths;
-    tallies.rays += t.rays;
-    tallies.back_face_hits += t.back_face_hits;
-    for (std::size_t c = 0; c < 3; ++c) {
-      tallies.emitted[c] += t.emitted[c];
-      tallies.absorbed[c] += t.absorbed[c];
-      tallies.escaped[c] += t.escaped[c];
-      tallies.truncated[c] += t.truncated[c];
-    }
-  }
+  for (const Tallies& t : partial) tallies += t;
 }
 
 }  // namespace qmcrad::solver

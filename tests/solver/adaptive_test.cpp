@@ -4,14 +4,14 @@
 
 #include <gtest/gtest.h>
 
-#include "qmcrad/scene/import.hpp"
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;
 
 namespace {
 
-sc::Scene cube() { return sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cube/scene.toml").scene; }
+sc::Scene cube() { return qmcrad::test::data_scene("cube"); }
 
 }  // namespace
 

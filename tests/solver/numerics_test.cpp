@@ -13,47 +13,20 @@
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/walk.hpp"
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;
 namespace qmc = qmcrad::qmc;
+using qmcrad::test::data_scene;
+using qmcrad::test::mean_radiance;
+using qmcrad::test::solve;
+using qmcrad::test::solve_range;
+using qmcrad::test::truncated_series;
 
 namespace {
 
-sc::Scene data_scene(const std::string& name) {
-  return sc::load_scene(std::string(QMCRAD_DATA) + "scenes/" + name + "/scene.toml").scene;
-}
-
-sv::Solution solve(const sc::Scene& s, qmc::SequenceKind kind, std::uint64_t first, std::uint64_t paths, std::uint32_t bounces,
-                   sv::Termination termination = sv::Termination::Truncated, std::uint64_t seed = 0) {
-  const sc::RayCaster caster(s);
-  const sv::LightTable lights(s);
-  const qmc::Sequence seq({.kind = kind, .dims = sv::walk_dimensions(bounces), .seed = seed, .points = first + paths,
-                           .padding = qmc::Padding::ScrambledSobol});
-  sv::Solution sol;
-  sol.fingerprint = s.fingerprint();
-  sol.total_power = lights.total_power();
-  sv::trace_paths(s, caster, lights, seq, {bounces, termination}, first, paths, 2, sol.tallies);
-  sol.compute_radiance(s);
-  return sol;
-}
-
 double radiance(const sv::Solution& sol, std::size_t t) { return sol.emitted[t].r + sol.reflected[t].r; }
-
-double area_mean(const sc::Scene& s, const sv::Solution& sol) {
-  double a = 0, m = 0;
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    a += s.area[t];
-    m += s.area[t] * radiance(sol, t);
-  }
-  return m / a;
-}
-
-double truncated_series(double rho, double l0, std::uint32_t m) {
-  double sum = 0, p = 1;
-  for (std::uint32_t j = 0; j <= m + 1; ++j, p *= rho) sum += p;
-  return l0 * sum;
-}
 
 bool all_finite(const sv::Solution& sol) {
   for (std::size_t t = 0; t < sol.reflected.size(); ++t)
@@ -84,10 +57,10 @@ TEST(Numerics, ReflectanceNearOneGrowsMAndStaysExactOnAverage) {
     sv::make_analytic(cube, {c.rho, c.rho, c.rho}, {0.5, 0.5, 0.5});
     const std::uint32_t m = sv::default_bounces(c.rho);
     EXPECT_EQ(m, c.m) << c.rho;
-    const auto sol = solve(cube, qmc::SequenceKind::Sobol, 0, 2048, m);
+    const auto sol = solve(cube, qmc::SequenceKind::Sobol, 2048, m);
     ASSERT_TRUE(all_finite(sol));
     const double series = truncated_series(c.rho, 0.5, m), exact = 0.5 / (1 - c.rho);
-    EXPECT_NEAR(area_mean(cube, sol) / series, 1, 1e-12) << c.rho;
+    EXPECT_NEAR(mean_radiance(cube, sol).r / series, 1, 1e-12) << c.rho;
     EXPECT_GT(series / exact, 1 - 1e-3) << c.rho;
     double worst = 0;
     for (std::size_t t = 0; t < cube.triangle_count(); ++t) worst = std::max(worst, std::abs(radiance(sol, t) / series - 1));
@@ -108,9 +81,9 @@ TEST(Numerics, RouletteNearOneIsUnbiasedWithinItsSpread) {
     sc::Scene cube = data_scene("cube");
     sv::make_analytic(cube, {rho, rho, rho}, {0.5, 0.5, 0.5});
     const std::uint32_t m = sv::default_bounces(rho);
-    const auto sol = solve(cube, qmc::SequenceKind::SobolOwen, 0, 8192, m, sv::Termination::Roulette, 5);
+    const auto sol = solve(cube, qmc::SequenceKind::SobolOwen, 8192, m, 2, sv::Termination::Roulette, 5);
     ASSERT_TRUE(all_finite(sol));
-    EXPECT_NEAR(area_mean(cube, sol) / (0.5 / (1 - rho)), 1, 0.03) << rho;
+    EXPECT_NEAR(mean_radiance(cube, sol).r / (0.5 / (1 - rho)), 1, 0.03) << rho;
     // The mean walk is about 1/(1 - rho) segments long, not M + 1 (0.4% and 1.1% off
     // measured, the same spread as the mean).
     const double segments = static_cast<double>(sol.tallies.rays) / 8192;
@@ -134,7 +107,7 @@ TEST(Numerics, ReflectanceZeroIsEmissionOnly) {
   sv::make_analytic(cube, {0, 0, 0}, {0.5, 0.5, 0.5});
   const std::uint32_t m = sv::default_bounces(0);
   EXPECT_EQ(m, 0u);
-  auto sol = solve(cube, qmc::SequenceKind::Sobol, 0, 4096, m);
+  auto sol = solve(cube, qmc::SequenceKind::Sobol, 4096, m);
   ASSERT_TRUE(all_finite(sol));
   for (std::size_t t = 0; t < cube.triangle_count(); ++t) {
     EXPECT_EQ(sol.reflected[t], (sc::Color{0, 0, 0}));
@@ -158,7 +131,7 @@ TEST(Numerics, SameSolutionAtAnyScaleAndPlace) {
   const auto reference = [] {
     sc::Scene cube = data_scene("cube");
     sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
-    return solve(cube, qmc::SequenceKind::Sobol, 0, 32768, 9);
+    return solve(cube, qmc::SequenceKind::Sobol, 32768, 9);
   }();
   const struct {
     double scale;
@@ -169,7 +142,7 @@ TEST(Numerics, SameSolutionAtAnyScaleAndPlace) {
     for (auto& v : cube.vertices) v = c.scale * v + sc::Vec3{c.shift, -c.shift, c.shift};
     sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     cube.finalize();
-    const auto sol = solve(cube, qmc::SequenceKind::Sobol, 0, 32768, 9);
+    const auto sol = solve(cube, qmc::SequenceKind::Sobol, 32768, 9);
     ASSERT_TRUE(all_finite(sol));
     double worst = 0;
     for (std::size_t t = 0; t < cube.triangle_count(); ++t)
@@ -210,7 +183,7 @@ TEST(Numerics, TinyAndSliverTrianglesGiveFiniteRadianceAndUnhitOnesAreCounted) {
   ASSERT_GT(cube.normal[sliver].y, 0.99);
   EXPECT_NEAR(cube.area[tiny] / 0.5, 1e-9, 1e-12);
   for (const std::uint64_t n : {16u, 4096u, 65536u}) {
-    const auto sol = solve(cube, qmc::SequenceKind::Sobol, 0, n, 9);
+    const auto sol = solve(cube, qmc::SequenceKind::Sobol, n, 9);
     ASSERT_TRUE(all_finite(sol)) << n;
     const std::size_t unhit = sol.unhit_triangles(cube);
     EXPECT_GE(unhit, 1u) << n;  // the tiny one, at these N
@@ -232,7 +205,7 @@ TEST(Numerics, EmissionFrom1e20To1e20ScalesLinearly) {
   const auto solve_emission = [](const sc::Color& e) {
     sc::Scene cube = data_scene("cube");
     sv::make_analytic(cube, {0.5, 0.5, 0.5}, e);
-    return solve(cube, qmc::SequenceKind::Halton, 0, 8192, 9);
+    return solve(cube, qmc::SequenceKind::Halton, 8192, 9);
   };
   const auto one = solve_emission({1, 1, 1});
   for (const double scale : {1e-20, 1e20}) {
@@ -261,12 +234,12 @@ TEST(Numerics, PathIndicesCross2To32WithoutWrapping) {
   for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::SobolOwen,
                           qmc::SequenceKind::Random}) {
     const std::string name(qmc::sequence_info(kind).name);
-    const auto whole = solve(cube, kind, start, 20, 5);
-    auto low = solve(cube, kind, start, 10, 5);
-    const auto high = solve(cube, kind, start + 10, 10, 5);
+    const auto whole = solve_range(cube, kind, start, 20, 5);
+    auto low = solve_range(cube, kind, start, 10, 5);
+    const auto high = solve_range(cube, kind, start + 10, 10, 5);
     low.tallies += high.tallies;
     EXPECT_EQ(whole.tallies, low.tallies) << name;
-    EXPECT_NE(whole.tallies.incoming, solve(cube, kind, 0, 20, 5).tallies.incoming) << name;
+    EXPECT_NE(whole.tallies.incoming, solve(cube, kind, 20, 5).tallies.incoming) << name;
     const qmc::Sequence seq({.kind = kind, .dims = sv::walk_dimensions(5)});
     for (std::uint64_t i = start; i < start + 20; ++i)
       for (std::uint32_t j = 0; j < seq.dims(); ++j) {
@@ -309,7 +282,7 @@ TEST(Numerics, DegenerateCamerasAreRefusedAndExtremeImageSizesRender) {
   sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   cube.finalize();
   const sc::RayCaster caster(cube);
-  const auto sol = solve(cube, qmc::SequenceKind::Sobol, 0, 4096, 9);
+  const auto sol = solve(cube, qmc::SequenceKind::Sobol, 4096, 9);
   sv::RenderOptions o;
   o.spp = 1;
   o.gather = 1;

@@ -13,50 +13,17 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/walk.hpp"
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;
 namespace qmc = qmcrad::qmc;
+using qmcrad::test::data_scene;
+using qmcrad::test::mean_radiance;
+using qmcrad::test::solve;
+using qmcrad::test::truncated_series;
 
 namespace {
-
-sc::Scene data_scene(const std::string& name) {
-  return sc::load_scene(std::string(QMCRAD_DATA) + "scenes/" + name + "/scene.toml").scene;
-}
-
-sv::Solution solve(const sc::Scene& s, qmc::SequenceKind kind, std::uint64_t paths, std::uint32_t bounces,
-                   unsigned threads = 2, sv::Termination termination = sv::Termination::Truncated, std::uint64_t seed = 0) {
-  const sc::RayCaster caster(s);
-  const sv::LightTable lights(s);
-  const qmc::Sequence seq({.kind = kind, .dims = sv::walk_dimensions(bounces), .seed = seed, .points = paths,
-                           .padding = qmc::Padding::ScrambledSobol});
-  sv::Solution sol;
-  sol.fingerprint = s.fingerprint();
-  sol.total_power = lights.total_power();
-  sv::trace_paths(s, caster, lights, seq, {bounces, termination}, 0, paths, threads, sol.tallies);
-  sol.compute_radiance(s);
-  return sol;
-}
-
-// Area-weighted mean radiance of the non-mirror triangles, per channel.
-sc::Color mean_radiance(const sc::Scene& s, const sv::Solution& sol) {
-  double a = 0;
-  sc::Color m{};
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    if (s.material_of(t).mirror) continue;
-    a += s.area[t];
-    m.r += s.area[t] * (sol.emitted[t].r + sol.reflected[t].r);
-    m.g += s.area[t] * (sol.emitted[t].g + sol.reflected[t].g);
-    m.b += s.area[t] * (sol.emitted[t].b + sol.reflected[t].b);
-  }
-  return {m.r / a, m.g / a, m.b / a};
-}
-
-double truncated_series(double rho, double l0, std::uint32_t m) {
-  double sum = 0, p = 1;
-  for (std::uint32_t j = 0; j <= m + 1; ++j, p *= rho) sum += p;
-  return l0 * sum;
-}
 
 // Quantisation: every deposit is rounded to 2^-60 of a path's power, so a mean over
 // 10^5 paths x 100 deposits is off by less than 10^7 x 2^-61 ~ 5e-12 relative.
@@ -209,12 +176,8 @@ TEST(Particle, BitwiseIdenticalForAnyThreadCountAndResume) {
   EXPECT_TRUE(one.tallies == two.tallies);
   EXPECT_TRUE(one.tallies == four.tallies);
   // Resume: 1000 paths, then 2000 more, equals 3000 at once.
-  const sc::RayCaster caster(s);
-  const sv::LightTable lights(s);
-  const qmc::Sequence seq({.kind = qmc::SequenceKind::HaltonOwen, .dims = sv::walk_dimensions(6)});
-  sv::Tallies t;
-  sv::trace_paths(s, caster, lights, seq, {6}, 0, 1000, 3, t);
-  sv::trace_paths(s, caster, lights, seq, {6}, 1000, 2000, 1, t);
+  sv::Tallies t = qmcrad::test::solve_range(s, qmc::SequenceKind::HaltonOwen, 0, 1000, 6, 3).tallies;
+  t += qmcrad::test::solve_range(s, qmc::SequenceKind::HaltonOwen, 1000, 2000, 6, 1).tallies;
   EXPECT_TRUE(t == one.tallies);
 }
 
@@ -273,12 +236,8 @@ TEST(Particle, LargeScenesBufferDepositsWithTheSameResult) {
   EXPECT_TRUE(one.tallies == three.tallies);
   EXPECT_EQ(one.tallies.back_face_hits, 0u);
   EXPECT_NEAR(mean_radiance(s, one).r, truncated_series(0.5, 0.5, 6), kQuantisation);
-  const sc::RayCaster caster(s);
-  const sv::LightTable lights(s);
-  const qmc::Sequence seq({.kind = qmc::SequenceKind::Sobol, .dims = sv::walk_dimensions(6)});
-  sv::Tallies t;
-  sv::trace_paths(s, caster, lights, seq, {6}, 0, 7000, 2, t);
-  sv::trace_paths(s, caster, lights, seq, {6}, 7000, 13000, 2, t);
+  sv::Tallies t = qmcrad::test::solve_range(s, qmc::SequenceKind::Sobol, 0, 7000, 6).tallies;
+  t += qmcrad::test::solve_range(s, qmc::SequenceKind::Sobol, 7000, 13000, 6).tallies;
   EXPECT_TRUE(t == one.tallies);
 }
 

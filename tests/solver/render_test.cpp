@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "helpers.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/solver/walk.hpp"
 
@@ -17,15 +18,9 @@ namespace qmc = qmcrad::qmc;
 
 namespace {
 
+// The render tests' particle passes: Sobol.
 sv::Solution solve(const sc::Scene& s, std::uint64_t paths, std::uint32_t bounces) {
-  const sc::RayCaster caster(s);
-  const sv::LightTable lights(s);
-  const qmc::Sequence seq({.kind = qmc::SequenceKind::Sobol, .dims = sv::walk_dimensions(bounces)});
-  sv::Solution sol;
-  sol.total_power = lights.total_power();
-  sv::trace_paths(s, caster, lights, seq, {bounces}, 0, paths, 2, sol.tallies);
-  sol.compute_radiance(s);
-  return sol;
+  return qmcrad::test::solve(s, qmc::SequenceKind::Sobol, paths, bounces);
 }
 
 double mean(const std::vector<float>& rgb, int channel) {
@@ -47,7 +42,7 @@ sc::Camera camera(sc::Vec3 eye, sc::Vec3 at, double fov, std::uint32_t size, sc:
 }  // namespace
 
 TEST(Render, FurnaceIsOneInEveryPixel) {
-  sc::Scene cube = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cube/scene.toml").scene;
+  sc::Scene cube = qmcrad::test::data_scene("cube");
   sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const auto sol = solve(cube, 1000000, 29);
   const sc::RayCaster caster(cube);
@@ -102,7 +97,7 @@ TEST(Render, DirectLightMatchesTheFormFactor) {
 TEST(Render, MirrorShowsTheWallItFaces) {
   // A closed box: the x = 0 wall a mirror (reflectance 0.9), the x = 1 wall emits red,
   // everything black. Looking at the mirror shows 0.9 x the red wall.
-  sc::Scene s = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cube/scene.toml").scene;
+  sc::Scene s = qmcrad::test::data_scene("cube");
   s.materials = {{"black", {0, 0, 0}, {}, false}, {"red", {0, 0, 0}, {1, 0, 0}, false}, {"mirror", {0.9, 0.9, 0.9}, {}, true}};
   for (std::size_t t = 0; t < s.triangle_count(); ++t)
     s.triangle_material[t] = s.normal[t].x > 0.5 ? 2u : s.normal[t].x < -0.5 ? 1u : 0u;
@@ -116,7 +111,7 @@ TEST(Render, MirrorShowsTheWallItFaces) {
 
 TEST(Render, NeighbourReuseLowersVarianceKeepsMeanAndEdges) {
   // The office wall, indirect light only: reuse averages 9 pixels' gather rays.
-  const sc::Scene s = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/office/scene.toml").scene;
+  const sc::Scene s = qmcrad::test::data_scene("office");
   const auto sol = solve(s, 200000, 8);
   const sc::RayCaster caster(s);
   const auto cam = camera({2.5, 1.5, 2.0}, {2.5, 1.5, 4.0}, 20, 32);  // the back wall, head on
@@ -157,7 +152,7 @@ TEST(Render, NeighbourReuseLowersVarianceKeepsMeanAndEdges) {
 }
 
 TEST(Render, SameImageForAnyThreadCount) {
-  const sc::Scene s = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cornell-box-mirror/scene.toml").scene;
+  const sc::Scene s = qmcrad::test::data_scene("cornell-box-mirror");
   const auto sol = solve(s, 20000, 6);
   const sc::RayCaster caster(s);
   const auto one = sv::render(s, caster, sol, s.cameras[0], {.width = 24, .height = 24, .spp = 2, .gather = 4, .threads = 1});

@@ -84,6 +84,9 @@ class Scene {
   std::size_t triangle_count() const { return triangles.size(); }
   Vec3 vertex(std::size_t t, int k) const { return vertices[triangles[t][static_cast<std::size_t>(k)]]; }
   const Material& material_of(std::size_t t) const { return materials[triangle_material[t]]; }
+  /// The largest reflectance channel of the diffuse (non-mirror) materials: the rho_max
+  /// that sets the truncation of the radiance series.
+  double max_diffuse_reflectance() const;
 
   /// A stable 64-bit hash of what a solution depends on: vertex coordinates, triangles,
   /// sidedness and each triangle's material values (not names, not cameras). The same

@@ -43,6 +43,10 @@ struct Tallies {
   std::uint64_t paths = 0, rays = 0, back_face_hits = 0;
   std::array<u128, 3> emitted{}, absorbed{}, escaped{}, truncated{};
   void resize(std::size_t surfaces) { incoming.assign(surfaces, {}); }
+  /// part (escaped, truncated, absorbed) over the emitted power, summed over the channels
+  /// (each channel's unit is its own S_c / N); 0 before any path.
+  double fraction_of_emitted(const std::array<u128, 3>& part) const;
+  /// Adds o; an o without per-surface tallies (empty incoming) adds its counts and totals.
   Tallies& operator+=(const Tallies& o);
   friend bool operator==(const Tallies&, const Tallies&) = default;
 };
