@@ -11,8 +11,12 @@ QMCRAD_PACKAGES=(
   libboost-dev libcli11-dev libtomlplusplus-dev
   libopenmesh-dev libembree-dev libtbb-dev libcgal-dev libgmp-dev libmpfr-dev
   nlohmann-json3-dev libopenimageio-dev libopencolorio-dev
+  # libopenimageio-dev's CMake config imports iconvert, idiff, ... and fails when they are absent.
+  openimageio-tools
   libgtest-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
+  # scripts/make_scenes.py and make_large_scene.py, and the tests that run them.
+  python3
 )
 
 qmcrad_log() { printf '==> %s\n' "$*" >&2; }
