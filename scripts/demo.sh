@@ -46,7 +46,9 @@ table="$out_dir/discrepancy.txt"
   echo
   for s in random lcg icg halton halton-owen faure sobol sobol-owen; do
     printf '%-12s' "$s"
-    for n in 256 1024 4096; do printf ' %14.6e' "$("$seq_tool" --sequence "$s" --seed 1 --dims 4 --count "$n" --discrepancy l2star)"; done
+    # A seed only for the sequences it changes (qmcrad-seq refuses it elsewhere).
+    case $s in halton|faure|sobol) seed=() ;; *) seed=(--seed 1) ;; esac
+    for n in 256 1024 4096; do printf ' %14.6e' "$("$seq_tool" --sequence "$s" "${seed[@]}" --dims 4 --count "$n" --discrepancy l2star)"; done
     echo
   done
 } > "$table"

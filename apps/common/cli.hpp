@@ -1,9 +1,13 @@
 #pragma once
 // What every qmcrad tool shares on its command line: parsing with the documented exit
-// code 3 for a bad command line, and "R" or "R,G,B" triples.
+// code 3 for a bad command line, the rules between options (an option that means
+// something only with another is refused without it, never silently ignored), and "R" or
+// "R,G,B" triples.
 
 #include <array>
 #include <cstdio>
+#include <functional>
+#include <initializer_list>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -16,14 +20,41 @@ namespace qmcrad::apps {
 
 inline constexpr int kExitBadCommandLine = 3;
 
-/// Parses; returns the exit code to leave with (help: 0; a bad command line: 3, with
-/// "tool: error: ..." on stderr), or nothing to go on.
-inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* tool) {
+/// A command line that parses but asks for something inconsistent or impossible: exit 3.
+struct BadCommandLine : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Whether OPTION was given on the command line (its default does not count).
+inline bool given(const CLI::App& app, const std::string& option) { return app.count(option) > 0; }
+
+/// OPTION means something only when CONDITION holds: refused otherwise, the message
+/// "OPTION needs WHAT" naming the option (or mode) it depends on.
+inline void only_with(const CLI::App& app, const std::string& option, bool condition, const std::string& what) {
+  if (given(app, option) && !condition) throw BadCommandLine(option + " needs " + what);
+}
+
+/// The options of a mode: each of OPTIONS given on the command line with another MODE is
+/// refused, "OPTION needs MODE mode (the mode is M)".
+inline void mode_options(const CLI::App& app, const std::string& mode, const std::string& wanted,
+                         std::initializer_list<const char*> options) {
+  for (const char* o : options) only_with(app, o, mode == wanted, wanted + " mode (the mode is " + mode + ")");
+}
+
+/// Parses, then runs CHECK (the rules between options; it throws BadCommandLine). Returns
+/// the exit code to leave with (help: 0; a bad command line: 3, with "tool: error: ..." on
+/// stderr), or nothing to go on.
+inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* tool,
+                                             const std::function<void()>& check = {}) {
   try {
     app.parse(argc, argv);
+    if (check) check();
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", tool, e.what());
+    return kExitBadCommandLine;
+  } catch (const BadCommandLine& e) {
     std::fprintf(stderr, "%s: error: %s\n", tool, e.what());
     return kExitBadCommandLine;
   }

@@ -184,17 +184,25 @@ int main(int argc, char** argv) {
   app.add_option("FIRST", a.first, "Image or solution")->required();
   app.add_option("SECOND", a.second, "Reference image or reference solution");
   app.add_flag("--analytic", a.analytic, "Compare the solution with the exact L = L0 / (1 - rho)");
-  app.add_option("--fail", a.fail, "Failure threshold on a channel's absolute difference")->capture_default_str();
-  app.add_option("--failrelative", a.fail_relative, "Also relative to the mean of the two values")->capture_default_str();
-  app.add_option("--failpercent", a.fail_percent, "Percent of pixels allowed to fail")->capture_default_str();
-  app.add_option("--warn", a.warn, "Warning threshold")->capture_default_str();
-  app.add_option("--warnrelative", a.warn_relative, "Warning threshold, relative")->capture_default_str();
-  app.add_option("--warnpercent", a.warn_percent, "Percent of pixels allowed over the warning threshold")->capture_default_str();
-  app.add_option("-o", a.diff, "Write a false-colour difference image with a colour bar");
-  app.add_option("--metric", a.metric, "Print only this metric")
-      ->check(CLI::IsMember({"mse", "rmse", "psnr", "mean_abs", "max_abs", "relative_mse", "ssim"}));
-  app.add_flag("--json", a.as_json, "Print the figures as one JSON object");
-  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-compare")) return *exit;
+  // Thresholds, the difference image and --metric are about images; solutions are
+  // compared by their own figures.
+  app.add_option("--fail", a.fail, "Images: failure threshold on a channel's absolute difference")->capture_default_str();
+  app.add_option("--failrelative", a.fail_relative, "Images: also relative to the mean of the two values")->capture_default_str();
+  app.add_option("--failpercent", a.fail_percent, "Images: percent of pixels allowed to fail")->capture_default_str();
+  app.add_option("--warn", a.warn, "Images: warning threshold")->capture_default_str();
+  app.add_option("--warnrelative", a.warn_relative, "Images: warning threshold, relative")->capture_default_str();
+  app.add_option("--warnpercent", a.warn_percent, "Images: percent of pixels allowed over the warning threshold")
+      ->capture_default_str();
+  app.add_option("-o", a.diff, "Images: write a false-colour difference image with a colour bar");
+  auto* as_json = app.add_flag("--json", a.as_json, "Print the figures as one JSON object");
+  app.add_option("--metric", a.metric, "Images: print only this metric")
+      ->check(CLI::IsMember({"mse", "rmse", "psnr", "mean_abs", "max_abs", "relative_mse", "ssim"}))->excludes(as_json);
+  const auto rules = [&] {
+    if (!is_solution(a.first)) return;
+    for (const char* o : {"--fail", "--failrelative", "--failpercent", "--warn", "--warnrelative", "--warnpercent", "-o", "--metric"})
+      qmcrad::apps::only_with(app, o, false, "images to compare (" + a.first + " is a solution)");
+  };
+  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-compare", rules)) return *exit;
   try {
     if (is_solution(a.first)) {
       if (a.analytic == !a.second.empty()) {

@@ -47,9 +47,7 @@ namespace {
 
 constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
 
-struct BadCommandLine : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using qmcrad::apps::BadCommandLine;
 
 struct Args {
   std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, termination = "truncated";
@@ -59,7 +57,7 @@ struct Args {
   std::uint32_t replicates = 1;
   std::uint32_t window = 2;
   unsigned threads = 0;
-  bool analytic = false, as_json = false;
+  bool analytic = false, as_json = false, seed_given = false;
   std::string analytic_reflectance = "0.5", analytic_emission = "0.5";
 };
 
@@ -156,13 +154,13 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
       std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
                  dims, std::string(info.name).c_str(), info.max_dims);
   }
+  if (a.seed_given && !qmc::seed_changes_points(so))
+    throw BadCommandLine("--seed needs a randomised sequence (" + std::string(info.name) +
+                         " is not, and needs no padding here: the seed would change nothing; e.g. sobol-owen)");
   const bool adaptive = a.epsilon > 0;
   const bool replicated = a.replicates > 1;
   if (replicated && !info.randomised)
     throw BadCommandLine("--replicates needs a randomised sequence (e.g. sobol-owen); " + std::string(info.name) + " is not");
-  if (replicated && adaptive) throw BadCommandLine("--replicates and --epsilon are two stopping rules: choose one");
-  if (replicated && !a.resume.empty()) throw BadCommandLine("--resume of a replicated run is not supported");
-  if (a.target_error > 0 && !replicated) throw BadCommandLine("--target-error needs --replicates R (R >= 2)");
   if ((adaptive || !a.resume.empty()) && !info.extensible)
     throw BadCommandLine(std::string(info.name) + " is a point set, not extensible: it cannot run adaptively or resume");
   std::uint64_t target = a.paths ? a.paths : (adaptive || a.target_error > 0 ? std::uint64_t{1} << 40 : 100000);
@@ -315,6 +313,7 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
     j["dimensions"] = dims;
     j["sequence"] = settings.sequence;
     j["seed"] = settings.seed;
+    j["analytic"] = settings.analytic;
     j["termination"] = a.termination;
     j["threads"] = threads;
     j["ranks"] = group.size();
@@ -362,29 +361,45 @@ int main(int argc, char** argv) {
   app.add_option("SCENE", a.scene, "Scene file or mesh file")->required();
   app.add_option("-o,--output", a.output, "Solution file to write")->required();
   app.add_option("--sequence", a.sequence, "Sequence (qmcrad-seq --list)")->capture_default_str();
-  app.add_option("--seed", a.seed, "Randomisation seed")->capture_default_str();
-  app.add_option("--paths", a.paths, "Paths in total (default: the scene's [solver] paths, else 100000)");
-  app.add_option("--epsilon", a.epsilon, "Adaptive termination: stop when dE < E for --window windows")->check(CLI::PositiveNumber);
-  app.add_option("--delta-n", a.delta_n, "Adaptive termination: paths per window")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--window", a.window, "Adaptive termination: windows in a row below epsilon")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--replicates", a.replicates, "R independently randomised replicates (seeds S .. S+R-1), summed; "
-                 "their spread estimates the error")->capture_default_str()->check(CLI::Range(1u, 1000u));
-  app.add_option("--target-error", a.target_error, "With --replicates: stop when the area-weighted 95% half-width, "
-                 "relative, is below this (checked every --delta-n paths)")->check(CLI::PositiveNumber);
-  app.add_option("--bounces", a.bounces, "M: M + 1 segments per path (default: from the truncation tolerance)");
+  app.add_option("--seed", a.seed, "Randomisation seed (a randomised sequence, lcg/icg, or padding only)")->capture_default_str();
+  app.add_option("--paths", a.paths, "Paths in total (default: the scene's [solver] paths, else 100000; "
+                 "with --epsilon or --target-error: the most to trace)");
+  auto* epsilon = app.add_option("--epsilon", a.epsilon, "Adaptive termination: stop when dE < E for --window windows")
+                      ->check(CLI::PositiveNumber);
+  app.add_option("--delta-n", a.delta_n, "Paths per window (needs --epsilon, or --replicates R >= 2)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--window", a.window, "Adaptive termination: windows in a row below epsilon")
+      ->capture_default_str()->check(CLI::PositiveNumber)->needs(epsilon);
+  auto* replicates = app.add_option("--replicates", a.replicates, "R independently randomised replicates (seeds S .. S+R-1), "
+                                    "summed; their spread estimates the error")
+                         ->capture_default_str()->check(CLI::Range(1u, 1000u))->excludes(epsilon);
+  app.add_option("--target-error", a.target_error, "Stop when the area-weighted 95% half-width, relative, is below "
+                 "this (needs --replicates R >= 2; checked every --delta-n paths)")->check(CLI::PositiveNumber);
+  auto* bounces = app.add_option("--bounces", a.bounces, "M: M + 1 segments per path (default: from the truncation tolerance)");
   app.add_option("--tolerance", a.tolerance, "Truncation tolerance: the smallest M with rho_max^(M+2) below it")
-      ->capture_default_str()->check(CLI::Range(1e-300, 0.999999));
+      ->capture_default_str()->check(CLI::Range(1e-300, 0.999999))->excludes(bounces);
   app.add_option("--termination", a.termination, "truncated (the paper's) or roulette (Russian roulette, unbiased)")
       ->capture_default_str()->check(CLI::IsMember({"truncated", "roulette"}));
   app.add_option("--threads", a.threads, "Threads (default: all cores); results do not depend on it");
-  app.add_option("--resume", a.resume, "Continue this solution up to --paths in total");
+  app.add_option("--resume", a.resume, "Continue this solution up to --paths in total")->excludes(replicates);
   app.add_flag("--analytic", a.analytic, "Every diffuse material becomes rho = 1/2, L0 = 1/2 (exact L = 1 when closed)");
-  app.add_option("--analytic-reflectance", a.analytic_reflectance, "With --analytic: rho, as R or R,G,B")->capture_default_str();
-  app.add_option("--analytic-emission", a.analytic_emission, "With --analytic: L0, as E or E,G,B")->capture_default_str();
+  app.add_option("--analytic-reflectance", a.analytic_reflectance, "The analytic rho, as R or R,G,B (implies --analytic)")
+      ->capture_default_str();
+  app.add_option("--analytic-emission", a.analytic_emission, "The analytic L0, as E or E,G,B (implies --analytic)")
+      ->capture_default_str();
   app.add_option("--export-ply", a.export_ply, "Also write the mesh with per-face radiance (PLY)");
   app.add_option("--export-csv", a.export_csv, "Also write one CSV row per triangle");
   app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
-  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-preprocess")) return *exit;
+  // The rules between options that depend on values (the rest are CLI11's needs/excludes,
+  // listed by --help); --seed is checked once the sequence's dimensions are known.
+  const auto rules = [&] {
+    using qmcrad::apps::given, qmcrad::apps::only_with;
+    only_with(app, "--delta-n", given(app, "--epsilon") || a.replicates > 1, "--epsilon or --replicates R (R >= 2)");
+    only_with(app, "--target-error", a.replicates > 1, "--replicates R (R >= 2)");
+    if (given(app, "--analytic-reflectance") || given(app, "--analytic-emission")) a.analytic = true;
+    a.seed_given = given(app, "--seed");
+  };
+  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-preprocess", rules)) return *exit;
   int code = kFailure;
   std::string message;
   try {

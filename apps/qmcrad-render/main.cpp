@@ -32,9 +32,7 @@ namespace {
 
 constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
 
-struct BadCommandLine : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using qmcrad::apps::BadCommandLine;
 
 struct Args {
   std::string scene, solution, camera, display, view, background = "0";
@@ -168,18 +166,28 @@ int main(int argc, char** argv) {
   app.add_option("--height", a.height, "Height in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
   app.add_option("--spp", a.spp, "OS: eye rays per pixel")->capture_default_str()->check(CLI::Range(1u, 4096u));
   app.add_option("--gather", a.gather, "SR: gather rays per eye ray")->capture_default_str()->check(CLI::Range(0u, 65536u));
-  app.add_flag("--no-neighbours", a.no_neighbours, "Do not reuse the neighbouring pixels' gather rays");
+  app.add_flag("--no-neighbours", a.no_neighbours, "Do not reuse the neighbouring pixels' gather rays (needs --gather > 0)");
   app.add_option("--light-samples", a.light_samples, "N: stratified solid-angle samples per light evaluated")
       ->capture_default_str()->check(CLI::Range(1u, 4096u));
   app.add_flag("--all-lights", a.all_lights, "Every light at every eye ray (instead of the per-pixel permutation)");
   app.add_option("--threads", a.threads, "Threads (default: all cores); the image does not depend on it");
   app.add_option("--seed", a.seed, "Seed of the light permutations and gather directions")->capture_default_str();
-  app.add_option("--display", a.display, "OpenColorIO display (default: the config's)");
-  app.add_option("--view", a.view, "OpenColorIO view (default: the display's)");
-  app.add_option("--exposure", a.exposure, "Exposure in EV for display-referred outputs")->capture_default_str();
+  // The display transform applies to display-referred outputs only.
+  app.add_option("--display", a.display, "OpenColorIO display (default: the config's; needs a .png/.jpg/.tif output)");
+  app.add_option("--view", a.view, "OpenColorIO view (default: the display's; needs a .png/.jpg/.tif output)");
+  app.add_option("--exposure", a.exposure, "Exposure in EV (needs a .png/.jpg/.tif output: EXR and HDR stay scene-referred)")
+      ->capture_default_str();
   app.add_option("--background", a.background, "Radiance of escaping rays, R or R,G,B")->capture_default_str();
   app.add_flag("--json", a.as_json, "Print the render's figures as one JSON object");
-  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-render")) return *exit;
+  const auto rules = [&] {
+    using qmcrad::apps::only_with;
+    bool display_referred = false;
+    for (const auto& o : a.outputs) display_referred = display_referred || im::is_display_referred(o);
+    for (const char* o : {"--display", "--view", "--exposure"})
+      only_with(app, o, display_referred, "a display-referred output (.png, .jpg, .tif): every -o is scene-referred");
+    only_with(app, "--no-neighbours", a.gather > 0, "gather rays (--gather is 0)");
+  };
+  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-render", rules)) return *exit;
   try {
     return run(a);
   } catch (const BadCommandLine& e) {

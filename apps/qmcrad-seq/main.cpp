@@ -93,19 +93,44 @@ int run(const Args& a) {
 int main(int argc, char** argv) {
   CLI::App app{"qmcrad-seq: print points of a low-discrepancy or pseudo-random sequence, or their discrepancy"};
   Args a;
-  app.add_flag("--list", a.list, "List every sequence name and exit");
+  auto* list = app.add_flag("--list", a.list, "List every sequence name and exit (takes no other option)");
   app.add_option("--sequence", a.sequence, "Sequence name (see --list)")->capture_default_str();
   app.add_option("--dims", a.dims, "Dimensions per point")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--count", a.count, "Number of points")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--start", a.start, "Index of the first point")->capture_default_str();
-  app.add_option("--seed", a.seed, "Randomisation seed (lcg/icg: stream offset)")->capture_default_str();
-  app.add_option("--points", a.points, "Hammersley: the size N of the point set (default start + count)");
-  app.add_option("--padding", a.padding, "Past a sequence's dimension limit: none or scrambled-sobol")
+  app.add_option("--seed", a.seed, "Randomisation seed (lcg/icg: stream offset; refused where it changes nothing)")
       ->capture_default_str();
-  app.add_option("--discrepancy", a.discrepancy, "Print the discrepancy of the points instead: l2star or star")
-      ->check(CLI::IsMember({"l2star", "star"}));
-  app.add_flag("--float", a.as_float, "Print single-precision values (%.9g)");
-  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-seq")) return *exit;
+  app.add_option("--points", a.points, "Hammersley only: the size N of the point set (default start + count)");
+  app.add_option("--padding", a.padding, "Past a sequence's dimension limit: none or scrambled-sobol "
+                 "(scrambled-sobol needs --dims past the limit)")->capture_default_str();
+  auto* discrepancy = app.add_option("--discrepancy", a.discrepancy, "Print the discrepancy of the points instead: l2star or star")
+                          ->check(CLI::IsMember({"l2star", "star"}));
+  app.add_flag("--float", a.as_float, "Print single-precision values (%.9g)")->excludes(discrepancy);
+  // The rules that depend on values: --list alone; --points for Hammersley; --seed and
+  // --padding only where they change a point.
+  const auto rules = [&] {
+    using qmcrad::apps::BadCommandLine, qmcrad::apps::given, qmcrad::apps::only_with;
+    if (a.list)
+      for (const CLI::Option* o : app.get_options())
+        if (o != list && o->count() > 0 && o->get_name() != "--help")
+          throw BadCommandLine("--list takes no other option (" + o->get_name() + " given)");
+    qmc::SequenceOptions options;
+    try {
+      options.kind = qmc::parse_sequence(a.sequence);
+      options.padding = qmc::parse_padding(a.padding);
+    } catch (const qmc::QmcError& e) {
+      throw BadCommandLine(e.what());
+    }
+    options.dims = a.dims;
+    const auto& info = qmc::sequence_info(options.kind);
+    const std::string name(info.name);
+    only_with(app, "--points", options.kind == qmc::SequenceKind::Hammersley, "--sequence hammersley (a point set)");
+    only_with(app, "--padding", options.padding == qmc::Padding::None || a.dims > info.max_dims,
+              "--dims past " + name + "'s " + std::to_string(info.max_dims) + " dimensions");
+    only_with(app, "--seed", qmc::seed_changes_points(options),
+              "a randomised sequence, lcg or icg, or padding (" + name + " would not change)");
+  };
+  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-seq", rules)) return *exit;
   if (a.list) {
     list_sequences();
     return 0;

@@ -75,12 +75,12 @@ int main(int argc, char** argv) {
   app.add_option("--scenes", o.scenes, "Scene files, comma-separated (default: the paper's four, or cornell-box for render)")
       ->delimiter(',');
   app.add_option("--sequences", o.sequences, "Sequences, comma-separated (qmcrad-seq --list)")->delimiter(',');
-  app.add_option("--paths", o.paths, "Path counts N, comma-separated")->delimiter(',');
-  app.add_option("--replicates", o.replicates, "Replicates of randomised and pseudo-random sequences")
+  app.add_option("--paths", o.paths, "analytic, render: path counts N, comma-separated")->delimiter(',');
+  app.add_option("--replicates", o.replicates, "analytic, termination: replicates of randomised and pseudo-random sequences")
       ->capture_default_str()->check(CLI::Range(1u, 1000u));
   app.add_option("--threads", o.threads, "Threads (default: all cores)");
   app.add_option("--seed", o.seed, "Base seed")->capture_default_str();
-  app.add_option("--bounces", o.bounces, "M (analytic: one, default 29; termination: a list, default 6,auto)")->delimiter(',');
+  app.add_option("--bounces", o.bounces, "analytic: M, one (default 29); termination: a list (default 6,auto)")->delimiter(',');
   app.add_option("--terminations", o.terminations, "analytic: walk terminations (truncated,roulette)")
       ->delimiter(',')->check(CLI::IsMember({"truncated", "roulette"}));
   app.add_option("--epsilons", o.epsilons, "termination: epsilons (default 1e-3,3.3e-4,1e-4)")
@@ -97,7 +97,19 @@ int main(int argc, char** argv) {
   app.add_option("--reference-paths", o.reference_paths, "render: paths of each reference half")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--reference-spp", o.reference_spp, "render: OS of the reference")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--reference-gather", o.reference_gather, "render: SR of the reference")->capture_default_str()->check(CLI::PositiveNumber);
-  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-study")) return *exit;
+  // Each mode's own options are refused in the others (never silently ignored).
+  const auto rules = [&] {
+    using qmcrad::apps::mode_options, qmcrad::apps::only_with;
+    const std::string& m = o.mode;
+    only_with(app, "--paths", m != "termination", "analytic or render mode (termination runs to --max-paths)");
+    for (const char* opt : {"--replicates", "--bounces"})
+      only_with(app, opt, m != "render", "analytic or termination mode (the mode is render)");
+    mode_options(app, m, "analytic", {"--terminations"});
+    mode_options(app, m, "termination", {"--epsilons", "--analytic-scenes", "--delta-n", "--window", "--max-paths"});
+    mode_options(app, m, "render", {"--spp", "--gather", "--width", "--height", "--reference-paths", "--reference-spp",
+                                    "--reference-gather"});
+  };
+  if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-study", rules)) return *exit;
   for (int i = 0; i < argc; ++i) o.command_line += (i ? " " : "") + std::string(i ? argv[i] : "qmcrad-study");
   try {
     defaults(o);

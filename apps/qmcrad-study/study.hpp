@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/cli.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
@@ -17,9 +18,7 @@
 
 namespace qmcrad::study {
 
-struct BadCommandLine : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using apps::BadCommandLine;
 
 struct Options {
   std::string mode, output;

@@ -100,6 +100,12 @@ const SequenceInfo& sequence_info(SequenceKind kind) {
   throw QmcError("unknown sequence kind");
 }
 
+bool seed_changes_points(const SequenceOptions& o) {
+  const SequenceInfo& info = sequence_info(o.kind);
+  return info.randomised || o.kind == SequenceKind::Lcg || o.kind == SequenceKind::Icg ||
+         (o.padding != Padding::None && o.dims > info.max_dims);
+}
+
 SequenceKind parse_sequence(std::string_view name) {
   for (const auto& s : kCatalogue)
     if (s.name == name) return s.kind;

@@ -96,6 +96,55 @@ qmcrad_cli_test(pre_replicates TOOL qmcrad-preprocess EXIT 0
 qmcrad_cli_test(pre_replicates_fixed TOOL qmcrad-preprocess EXIT 3 STDERR "randomised sequence" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --replicates 4)
 qmcrad_cli_test(pre_target_alone TOOL qmcrad-preprocess EXIT 3 STDERR "needs --replicates" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --target-error 0.1)
 
+# The rules between options: an option that means something only with another implies it
+# or is refused (exit 3, naming both); one test per pair, for every tool.
+set(CUBE ${S}/cube/scene.toml)
+set(G ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+qmcrad_cli_test(rule_analytic_implied TOOL qmcrad-preprocess EXIT 0 STDOUT "\"analytic\": true"
+  ARGS ${CUBE} -o ${O}/rule_analytic.sol --analytic-reflectance 0.3 --analytic-emission 0.5 --paths 1000 --json)
+qmcrad_cli_test(rule_delta_n_alone TOOL qmcrad-preprocess EXIT 3 STDERR "--delta-n needs --epsilon or --replicates"
+  ARGS ${CUBE} -o ${O}/x.sol --delta-n 500)
+qmcrad_cli_test(rule_window_alone TOOL qmcrad-preprocess EXIT 3 STDERR "--window requires --epsilon" ARGS ${CUBE} -o ${O}/x.sol --window 3)
+qmcrad_cli_test(rule_target_one_replicate TOOL qmcrad-preprocess EXIT 3 STDERR "--target-error needs --replicates"
+  ARGS ${CUBE} -o ${O}/x.sol --sequence sobol-owen --replicates 1 --target-error 0.1)
+qmcrad_cli_test(rule_bounces_tolerance TOOL qmcrad-preprocess EXIT 3 STDERR "--bounces excludes --tolerance"
+  ARGS ${CUBE} -o ${O}/x.sol --bounces 4 --tolerance 1e-2)
+qmcrad_cli_test(rule_replicates_epsilon TOOL qmcrad-preprocess EXIT 3 STDERR "--epsilon excludes --replicates"
+  ARGS ${CUBE} -o ${O}/x.sol --sequence sobol-owen --replicates 2 --epsilon 1e-3)
+qmcrad_cli_test(rule_resume_replicates TOOL qmcrad-preprocess EXIT 3 STDERR "--replicates excludes --resume"
+  ARGS ${CUBE} -o ${O}/x.sol --sequence sobol-owen --replicates 2 --resume ${G}/cube_1000.sol)
+qmcrad_cli_test(rule_pre_seed_fixed TOOL qmcrad-preprocess EXIT 3 STDERR "--seed needs a randomised sequence \\(sobol is not"
+  ARGS ${CUBE} -o ${O}/x.sol --seed 3 --paths 100)
+qmcrad_cli_test(rule_pre_seed_lcg TOOL qmcrad-preprocess EXIT 0 STDOUT "\"seed\": 3" ARGS ${CUBE} -o ${O}/rule_lcg.sol --sequence lcg --seed 3 --paths 100 --json)
+qmcrad_cli_test(rule_seq_list_alone EXIT 3 STDERR "--list takes no other option \\(--dims given\\)" ARGS --list --dims 3)
+qmcrad_cli_test(rule_seq_points TOOL qmcrad-seq EXIT 3 STDERR "--points needs --sequence hammersley" ARGS --sequence halton --points 8)
+qmcrad_cli_test(rule_seq_padding_unneeded EXIT 3 STDERR "--padding needs --dims past sobol's 3667"
+  ARGS --dims 4 --padding scrambled-sobol)
+qmcrad_cli_test(rule_seq_seed_fixed EXIT 3 STDERR "--seed needs a randomised sequence" ARGS --sequence faure --seed 2)
+qmcrad_cli_test(rule_seq_seed_padding EXIT 0 LINES 1 ARGS --sequence sobol --seed 2 --dims 3700 --padding scrambled-sobol --count 1)
+qmcrad_cli_test(rule_seq_float_discrepancy EXIT 3 STDERR "--discrepancy excludes --float|--float excludes --discrepancy" ARGS --float --discrepancy l2star)
+qmcrad_cli_test(rule_compare_solution_threshold TOOL qmcrad-compare EXIT 3 STDERR "--fail needs images to compare"
+  ARGS ${G}/cube_analytic.sol --analytic --fail 0.1)
+qmcrad_cli_test(rule_compare_solution_diff TOOL qmcrad-compare EXIT 3 STDERR "-o needs images to compare"
+  ARGS ${G}/cube_analytic.sol --analytic -o ${O}/x.png)
+qmcrad_cli_test(rule_compare_metric_json TOOL qmcrad-compare EXIT 3 STDERR "--json excludes --metric|--metric excludes --json"
+  ARGS ${G}/cube_a.exr ${G}/cube_b.exr --metric rmse --json)
+qmcrad_cli_test(rule_render_exposure_exr TOOL qmcrad-render EXIT 3 STDERR "--exposure needs a display-referred output"
+  ARGS ${CUBE} ${G}/cube_1000.sol -o ${O}/x.exr --exposure 1)
+qmcrad_cli_test(rule_render_view_exr TOOL qmcrad-render EXIT 3 STDERR "--view needs a display-referred output"
+  ARGS ${CUBE} ${G}/cube_1000.sol -o ${O}/x.exr --view Standard)
+qmcrad_cli_test(rule_render_neighbours_no_gather TOOL qmcrad-render EXIT 3 STDERR "--no-neighbours needs gather rays"
+  ARGS ${CUBE} ${G}/cube_1000.sol -o ${O}/x.png --gather 0 --no-neighbours)
+qmcrad_cli_test(rule_study_epsilons TOOL qmcrad-study EXIT 3 STDERR "--epsilons needs termination mode \\(the mode is analytic\\)"
+  ARGS analytic --scenes ${CUBE} --epsilons 1e-3 -o ${O}/x)
+qmcrad_cli_test(rule_study_spp TOOL qmcrad-study EXIT 3 STDERR "--spp needs render mode" ARGS termination --scenes ${CUBE} --spp 4 -o ${O}/x)
+qmcrad_cli_test(rule_study_terminations TOOL qmcrad-study EXIT 3 STDERR "--terminations needs analytic mode"
+  ARGS render --terminations roulette -o ${O}/x)
+qmcrad_cli_test(rule_study_paths TOOL qmcrad-study EXIT 3 STDERR "--paths needs analytic or render mode"
+  ARGS termination --scenes ${CUBE} --paths 100 -o ${O}/x)
+qmcrad_cli_test(rule_study_replicates TOOL qmcrad-study EXIT 3 STDERR "--replicates needs analytic or termination mode"
+  ARGS render --replicates 2 -o ${O}/x)
+
 # qmcrad-render: exit codes 0 ok, 3 bad command line, 4 unreadable or invalid input.
 qmcrad_cli_test(render_json TOOL qmcrad-render EXIT 0 STDOUT "\"eye_rays\": 256,.*\"gather_rays\": [0-9]+,.*\"images\".*\"pixels\": 64,"
   ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/cube.png --width 8 --height 8 --json)

@@ -65,6 +65,12 @@ struct SequenceInfo {
   std::uint32_t max_dims;        ///< native dimension limit (before padding)
 };
 
+/// Whether the seed changes any point of the sequence these options make: a randomised
+/// kind, the stream offset of lcg/icg, or the scrambled-Sobol padding past the native
+/// dimensions (keyed by the seed). Plain Halton, Faure, Sobol and Hammersley within their
+/// dimensions ignore it.
+bool seed_changes_points(const SequenceOptions& options);
+
 /// Every sequence, in a fixed order.
 std::span<const SequenceInfo> sequence_catalogue();
 const SequenceInfo& sequence_info(SequenceKind kind);
