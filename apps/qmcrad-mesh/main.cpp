@@ -3,7 +3,8 @@
 //   qmcrad-mesh check SCENE [--json] [--weld-tolerance T] [--no-self-intersections] [--verbose]
 //   qmcrad-mesh clean IN OUT [--weld-tolerance T] [--json]
 //
-// Exit codes: 0 clean, 1 warnings, 2 unusable (invalid contents, or nothing to solve),
+// Exit codes: 0 clean, 1 warnings (no light among them), 2 unusable (invalid contents, or
+// no face with an area),
 // 3 bad command line, 4 unreadable (missing, not text, truncated).
 
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -56,8 +58,9 @@ void print_report(const sc::ValidationReport& r, const std::string& title) {
   auto row = [](const char* name, std::size_t v, const char* meaning) {
     std::printf("  %-20s %10zu  %s\n", name, v, v ? meaning : "");
   };
-  std::printf("  %-20s %10zu\n  %-20s %10zu\n  %-20s %10zu\n  %-20s %10zu\n", "vertices", r.vertices, "triangles",
-              r.triangles, "materials", r.materials, "lights", r.lights);
+  std::printf("  %-20s %10zu\n  %-20s %10zu\n  %-20s %10zu\n", "vertices", r.vertices, "triangles", r.triangles,
+              "materials", r.materials);
+  std::printf("  %-20s %10zu  %s\n", "lights", r.lights, r.lights ? "" : sc::kNoLightHint);
   std::printf("  %-20s %10.4g m^2\n  %-20s %10.3g m\n", "total area", r.total_area, "weld tolerance", r.weld_tolerance);
   row("degenerate faces", r.degenerate_faces, "zero area or needles: run clean");
   row("duplicate vertices", r.duplicate_vertices, "within the weld tolerance: run clean");
@@ -91,14 +94,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-json warnings_json(const sc::Diagnostics& w) {
-  json a = json::array();
-  for (const auto& d : w) a.push_back(d.str());
-  return a;
+// The import's warnings, then the report's own that are not counts (no light).
+std::vector<std::string> warnings_of(const sc::Diagnostics& w, const sc::ValidationReport& r) {
+  std::vector<std::string> all;
+  for (const auto& d : w) all.push_back(d.str());
+  if (r.lights == 0 && !r.unusable) all.emplace_back(sc::kNoLightHint);
+  return all;
 }
 
-void print_warnings(const sc::Diagnostics& w) {
-  for (const auto& d : w) std::fprintf(stderr, "qmcrad-mesh: warning: %s\n", d.str().c_str());
+void print_warnings(const std::vector<std::string>& w) {
+  for (const auto& d : w) std::fprintf(stderr, "qmcrad-mesh: warning: %s\n", d.c_str());
 }
 
 int check(const std::string& path, const sc::ValidationOptions& options, bool as_json, bool verbose) {
@@ -122,14 +127,14 @@ int check(const std::string& path, const sc::ValidationOptions& options, bool as
     char hex[20];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(loaded.scene.fingerprint()));
     j["fingerprint"] = hex;  // a string: JSON numbers lose 64-bit integers
-    j["warnings"] = warnings_json(loaded.warnings);
+    j["warnings"] = warnings_of(loaded.warnings, r);
     j["verdict"] = code == kClean ? "clean" : code == kWarnings ? "warnings" : "unusable";
     j["seconds"] = {{"import", import_s}, {"validate", validate_s}};
     if (verbose) j["seconds"]["bvh_build"] = bvh_s;
     std::printf("%s\n", j.dump(2).c_str());
     return code;
   }
-  print_warnings(loaded.warnings);
+  print_warnings(warnings_of(loaded.warnings, r));
   print_report(r, path);
   if (r.unusable) std::printf("unusable: %s\n", r.unusable_reason.c_str());
   else std::printf("%s\n", code == kClean ? "clean" : "usable, with warnings");
@@ -160,11 +165,11 @@ int clean(const std::string& in, const std::string& out, double tolerance, bool 
     j["dropped_degenerate"] = c.dropped_degenerate;
     j["dropped_duplicates"] = c.dropped_duplicates;
     j["flipped_faces"] = c.flipped_faces;
-    j["warnings"] = warnings_json(loaded.warnings);
+    j["warnings"] = warnings_of(loaded.warnings, after);
     std::printf("%s\n", j.dump(2).c_str());
     return code;
   }
-  print_warnings(loaded.warnings);
+  print_warnings(warnings_of(loaded.warnings, after));
   print_report(before, "before: " + in);
   print_report(after, "after: " + out);
   std::printf("welded %zu vertices, dropped %zu degenerate and %zu duplicate faces, flipped %zu faces\nwrote %s\n",

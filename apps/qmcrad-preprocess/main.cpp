@@ -32,6 +32,7 @@
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/validate.hpp"
 #include "qmcrad/solver/adaptive.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/replicates.hpp"
@@ -102,6 +103,8 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
   if (root)
     for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
   sc::Scene& scene = loaded.scene;
+  // A mesh without light is valid (qmcrad-mesh warns), but there is nothing to solve.
+  if (scene.lights.empty() && !a.analytic) throw sc::SceneError(sc::SceneError::Kind::Invalid, {a.scene}, sc::kNoLightHint);
   sv::SolverSettings settings;
   settings.sequence = a.sequence;
   settings.seed = a.seed;

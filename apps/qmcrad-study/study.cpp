@@ -1,5 +1,7 @@
 #include "study.hpp"
 
+#include "qmcrad/scene/validate.hpp"
+
 #include <sys/utsname.h>
 #include <unistd.h>
 
@@ -41,6 +43,7 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting) {
   if (analytic) solver::make_analytic(p->scene, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   p->analytic = analytic;
   p->fingerprint = p->scene.fingerprint();
+  if (p->scene.lights.empty()) throw scene::SceneError(scene::SceneError::Kind::Invalid, {path}, scene::kNoLightHint);
   p->caster = std::make_unique<scene::RayCaster>(p->scene);
   p->lights = std::make_unique<solver::LightTable>(p->scene);
   return p;

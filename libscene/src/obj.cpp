@@ -34,20 +34,37 @@ struct MtlEntry {
   int illum = -1;
 };
 
+// The material name of a newmtl/usemtl line: the rest of the line from the name's first
+// token (names may hold spaces), up to a '#' comment, without trailing blanks. The token
+// is a view into the line, so its offset is exact (a search for its text would find it
+// inside the keyword: "newmtl mtl").
+std::string material_name(std::string_view line, std::string_view first_token) {
+  std::string_view name = line.substr(static_cast<std::size_t>(first_token.data() - line.data()));
+  name = name.substr(0, name.find('#'));
+  while (!name.empty() && (name.back() == ' ' || name.back() == '\t' || name.back() == '\r')) name.remove_suffix(1);
+  return std::string(name);
+}
+
 // Reads the materials of an MTL file into entries (by name).
 void read_mtl(const std::string& path, std::map<std::string, MtlEntry>& entries, Diagnostics& warnings) {
   const std::string content = detail::read_file(path);
   const std::string_view text = detail::require_text(content, path, "MTL");
   MtlEntry* current = nullptr;
+  MtlEntry unnamed;  // the properties of a newmtl without a name go here, unused
   for (const auto& line : detail::split_lines(text)) {
     const auto tok = detail::tokens(line.text);
     if (tok.empty()) continue;
     const Location where{path, line.number};
     const std::string key = detail::lower(tok[0]);
     if (key == "newmtl") {
-      if (tok.size() < 2) throw invalid(where, "newmtl without a name");
-      std::string name(line.text.substr(line.text.find(tok[1])));
-      while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.pop_back();
+      if (tok.size() < 2) {
+        // Blender writes an unnamed material this way; no usemtl can name it.
+        warnings.push_back({where, "newmtl without a name: its properties are ignored"});
+        unnamed = MtlEntry{};
+        current = &unnamed;
+        continue;
+      }
+      const std::string name = material_name(line.text, tok[1]);
       if (entries.count(name)) warnings.push_back({where, "material '" + name + "' is defined again; the last definition is used"});
       current = &entries[name];
       *current = MtlEntry{};
@@ -124,7 +141,6 @@ MeshData read_obj(const std::string& path) {
   MeshData mesh;
   std::map<std::string, MtlEntry> mtl;
   std::map<std::string, std::uint32_t> material_index;  // name -> index into mesh.materials
-  std::set<std::string> missing_materials;
   std::vector<std::pair<std::string, Location>> used;   // usemtl names in order, for resolution
   std::vector<RawFace> faces;
   std::map<std::string, std::size_t> unknown;
@@ -185,11 +201,7 @@ MeshData read_obj(const std::string& path) {
         current = 0;
         return;
       }
-      std::string name(line_text.substr(line_text.find(tok[1])));
-      const std::size_t hash = name.find('#');
-      if (hash != std::string::npos) name.resize(hash);
-      while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.pop_back();
-      current = slot(name, where);
+      current = slot(material_name(line_text, tok[1]), where);
     } else if (key == "mtllib") {
       const std::string dir = detail::directory_of(path);
       for (std::size_t k = 1; k < tok.size(); ++k) {
@@ -232,23 +244,17 @@ MeshData read_obj(const std::string& path) {
     throw invalid({path, 0}, mesh.vertices.empty() ? "no vertices and no faces: empty or not an OBJ file"
                                                    : "no faces (" + std::to_string(mesh.vertices.size()) + " vertices)");
 
-  // Materials named by usemtl: from the MTL, or the default with a warning.
+  // Materials named by usemtl: from the MTL, or left undefined (material_defined 0) for
+  // the scene to resolve: a scene-file definition, else the default with a warning.
   mesh.material_defined.assign(mesh.materials.size(), 0);
+  mesh.material_used_at.assign(mesh.materials.size(), Location{path, 0});
   for (const auto& [name, where] : used) {
-    Material& m = mesh.materials[material_index[name]];
+    const std::uint32_t k = material_index[name];
+    mesh.material_used_at[k] = where;
     auto it = mtl.find(name);
-    if (it == mtl.end()) {
-      // Left undefined (material_defined 0): a scene file may define it, else the default.
-      missing_materials.insert(name);
-      continue;
-    }
-    m = to_material(name, it->second, mesh.warnings);
-    mesh.material_defined[material_index[name]] = 1;
-  }
-  for (const auto& name : missing_materials) {
-    const auto& [n, where] = *std::find_if(used.begin(), used.end(), [&](const auto& u) { return u.first == name; });
-    mesh.warnings.push_back({where, "material '" + n + "' is not defined in any material library; the default is used "
-                                    "unless the scene file defines it"});
+    if (it == mtl.end()) continue;
+    mesh.materials[k] = to_material(name, it->second, mesh.warnings);
+    mesh.material_defined[k] = 1;
   }
 
   // Indices in range (forward references allowed), then triangulation.

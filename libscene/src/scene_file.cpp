@@ -105,7 +105,7 @@ std::map<std::string, std::string> raw_table(const toml::node& n, const std::str
 
 // Merges the meshes into one scene, resolving each face's material: a scene-file
 // definition of its name, else the mesh file's, else the mesh's default.
-Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, MeshData>>& meshes,
+Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, MeshData>>& meshes, Diagnostics& warnings,
                std::map<std::string, Override>& overrides) {
   Scene scene;
   scene.source = source;
@@ -153,6 +153,12 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
         resolved[k] = add(m);
       } else {
         resolved[k] = add(fallback);
+        if (!m.name.empty()) {
+          const Location where = k < mesh.material_used_at.size() ? mesh.material_used_at[k] : Location{spec.file, 0};
+          warnings.push_back({where, "material '" + m.name + "' is defined neither in a material library nor in a scene "
+                                     "file; the " + (spec.material.empty() ? "default" : "mesh's material '" + spec.material + "'") +
+                                     " is used"});
+        }
       }
     }
     const auto base = static_cast<std::uint32_t>(scene.vertices.size());
@@ -248,7 +254,7 @@ LoadedScene load_scene_file(const std::string& path) {
     data.warnings.clear();
     meshes.emplace_back(std::move(spec), std::move(data));
   }
-  out.scene = assemble(path, meshes, overrides);
+  out.scene = assemble(path, meshes, warnings, overrides);
   for (const auto& [name, o] : overrides)
     if (!o.used) warnings.push_back({o.where, "material '" + name + "' is defined but no face uses it"});
 
@@ -295,7 +301,7 @@ LoadedScene load_scene(const std::string& path) {
   std::vector<std::pair<MeshSpec, MeshData>> meshes;
   meshes.emplace_back(spec, read_mesh(path));
   out.warnings = std::move(meshes.back().second.warnings);
-  out.scene = assemble(path, meshes, none);
+  out.scene = assemble(path, meshes, out.warnings, none);
   out.scene.cameras.push_back(frame_camera(out.scene));
   return out;
 }

@@ -120,7 +120,7 @@ EdgeCounts count_edges(const detail::Triangles& tris) {
 
 bool ValidationReport::has_warnings() const {
   return degenerate_faces || duplicate_vertices || duplicate_faces || coincident_faces || non_manifold_edges ||
-         boundary_edges || inconsistent_edges || self_intersections || tiny_triangles;
+         boundary_edges || inconsistent_edges || self_intersections || tiny_triangles || lights == 0;
 }
 
 ValidationReport validate(const Scene& s, const ValidationOptions& options) {
@@ -191,9 +191,6 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
   if (welded.empty()) {
     r.unusable = true;
     r.unusable_reason = "no face has a positive area";
-  } else if (s.lights.empty()) {
-    r.unusable = true;
-    r.unusable_reason = "no light: no material emits";
   }
   return r;
 }

@@ -40,7 +40,12 @@ set(F ${PROJECT_SOURCE_DIR}/tests/scene/fixtures)
 qmcrad_cli_test(mesh_clean_scene TOOL qmcrad-mesh EXIT 0 STDOUT "closed +yes" ARGS check ${F}/lit_cube.obj)
 qmcrad_cli_test(mesh_json TOOL qmcrad-mesh EXIT 1 STDOUT "\"closed\": false,.*\"triangles\": 10," ARGS check ${F}/open_box.obj --json)
 qmcrad_cli_test(mesh_warnings TOOL qmcrad-mesh EXIT 1 STDOUT "duplicate vertices +16" ARGS check ${F}/soup_cube.obj)
-qmcrad_cli_test(mesh_no_light TOOL qmcrad-mesh EXIT 2 STDOUT "unusable: no light" ARGS check ${F}/no_light.obj)
+# A mesh without a light is valid (scene files add lights by material): a warning, exit 1.
+qmcrad_cli_test(mesh_no_light TOOL qmcrad-mesh EXIT 1 STDOUT "lights +0  no light: nothing to solve until a scene file gives a material emission"
+  STDERR "qmcrad-mesh: warning: no light" ARGS check ${F}/no_light.obj)
+qmcrad_cli_test(mesh_no_light_json TOOL qmcrad-mesh EXIT 1 STDOUT "\"lights\": 0,.*\"verdict\": \"warnings\",.*no light: nothing to solve"
+  ARGS check ${F}/no_light.obj --json)
+qmcrad_cli_test(mesh_clean_no_light TOOL qmcrad-mesh EXIT 1 STDOUT "wrote" ARGS clean ${F}/no_light.obj ${CMAKE_CURRENT_BINARY_DIR}/cleaned_no_light.obj)
 qmcrad_cli_test(mesh_invalid TOOL qmcrad-mesh EXIT 2 STDERR "qmcrad-mesh: error: .*bad_index.obj:4: vertex index 4" ARGS check ${F}/bad_index.obj)
 qmcrad_cli_test(mesh_unreadable TOOL qmcrad-mesh EXIT 4 STDERR "qmcrad-mesh: error: .*utf16.obj: the file is UTF-16" ARGS check ${F}/utf16.obj)
 qmcrad_cli_test(mesh_missing TOOL qmcrad-mesh EXIT 4 STDERR "cannot open" ARGS check ${F}/nowhere.obj)
@@ -78,7 +83,7 @@ qmcrad_cli_test(pre_no_output TOOL qmcrad-preprocess EXIT 3 STDERR "qmcrad-prepr
 qmcrad_cli_test(pre_bad_rgb TOOL qmcrad-preprocess EXIT 3 STDERR "--analytic-reflectance" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --analytic --analytic-reflectance 0.1,0.2)
 qmcrad_cli_test(pre_hammersley_adaptive TOOL qmcrad-preprocess EXIT 3 STDERR "not extensible" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --sequence hammersley --epsilon 0.01)
 qmcrad_cli_test(pre_missing_scene TOOL qmcrad-preprocess EXIT 4 STDERR "cannot open" ARGS ${S}/nowhere.toml -o ${O}/x.sol)
-qmcrad_cli_test(pre_no_light TOOL qmcrad-preprocess EXIT 4 STDERR "no light" ARGS ${PROJECT_SOURCE_DIR}/tests/scene/fixtures/no_light.obj -o ${O}/x.sol)
+qmcrad_cli_test(pre_no_light TOOL qmcrad-preprocess EXIT 4 STDERR "no_light.obj: no light: nothing to solve until a scene file gives a material emission" ARGS ${PROJECT_SOURCE_DIR}/tests/scene/fixtures/no_light.obj -o ${O}/x.sol)
 qmcrad_cli_test(pre_rho_one TOOL qmcrad-preprocess EXIT 4 STDERR "below 1" ARGS ${S}/cube/scene.toml -o ${O}/x.sol --analytic --analytic-reflectance 1)
 qmcrad_cli_test(pre_resume_other_scene TOOL qmcrad-preprocess EXIT 4 STDERR "another scene"
   ARGS ${S}/office/scene.toml -o ${O}/x.sol --resume ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol --paths 2000)

@@ -7,38 +7,12 @@
 
 #include <cmath>
 
+#include "helpers.hpp"
+
 namespace sc = qmcrad::scene;
 using Kind = sc::SceneError::Kind;
 
-namespace {
-
-std::string fixture(const std::string& name) { return std::string(QMCRAD_FIXTURES) + name; }
-
-// Loads and expects an error of the kind whose message contains each part.
-void expect_error(const std::string& name, Kind kind, std::initializer_list<std::string> parts) {
-  try {
-    sc::load_scene(fixture(name));
-    ADD_FAILURE() << name << ": no error";
-  } catch (const sc::SceneError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(e.kind(), kind) << name << ": " << what;
-    for (const auto& p : parts) EXPECT_NE(what.find(p), std::string::npos) << name << ": '" << p << "' not in: " << what;
-  }
-}
-
-bool has_warning(const sc::Diagnostics& w, const std::string& part) {
-  for (const auto& d : w)
-    if (d.str().find(part) != std::string::npos) return true;
-  return false;
-}
-
-std::string all(const sc::Diagnostics& w) {
-  std::string s;
-  for (const auto& d : w) s += d.str() + "\n";
-  return s;
-}
-
-}  // namespace
+using namespace qmcrad::scene::testing;
 
 TEST(ImportObj, CubeWithMaterialsQuadsAndNegativeIndices) {
   const auto loaded = sc::load_scene(fixture("cube.obj"));
@@ -128,7 +102,7 @@ TEST(ImportObj, UsableProblemsAreWarnings) {
       << all(missing_mtl.warnings);
   EXPECT_EQ(missing_mtl.scene.material_of(0).reflectance, sc::default_material().reflectance);
   const auto missing_material = sc::load_scene(fixture("missing_material.obj"));
-  EXPECT_TRUE(has_warning(missing_material.warnings, "missing_material.obj:5: material 'nosuch' is not defined"))
+  EXPECT_TRUE(has_warning(missing_material.warnings, "missing_material.obj:5: material 'nosuch' is defined neither in a material library nor in a scene file"))
       << all(missing_material.warnings);
   const auto unknown = sc::load_scene(fixture("unknown_keyword.obj"));
   EXPECT_TRUE(has_warning(unknown.warnings, "unknown keywords ignored: 'frobnicate'")) << all(unknown.warnings);

@@ -61,10 +61,15 @@ TEST(Validate, EachDefectIsCounted) {
     EXPECT_TRUE(r->has_warnings());
 }
 
-TEST(Validate, NoLightIsUnusable) {
+// A clean, closed box without an emitter is a valid mesh (a scene file may light it by
+// material): usable, and its only warning is the missing light.
+TEST(Validate, NoLightIsAWarningNotUnusable) {
   const auto r = check("no_light.obj");
-  EXPECT_TRUE(r.unusable);
-  EXPECT_NE(r.unusable_reason.find("no light"), std::string::npos);
+  EXPECT_FALSE(r.unusable);
+  EXPECT_TRUE(r.closed);
+  EXPECT_EQ(r.lights, 0u);
+  EXPECT_TRUE(r.has_warnings());
+  EXPECT_EQ(r.boundary_edges + r.degenerate_faces + r.duplicate_vertices + r.duplicate_faces + r.inconsistent_edges, 0u);
 }
 
 TEST(Clean, WeldsDropsOrientsAndKeepsMaterials) {

@@ -22,6 +22,7 @@ struct MeshData {
   std::vector<std::uint32_t> triangle_material;
   std::vector<Material> materials;
   std::vector<std::uint8_t> material_defined;
+  std::vector<Location> material_used_at;  ///< where each material is first named (empty: nowhere in particular)
   std::size_t polygons = 0;               ///< faces read (before triangulation)
   std::size_t polygons_triangulated = 0;  ///< faces with more than 3 vertices
   Diagnostics warnings;

@@ -13,6 +13,12 @@ namespace qmcrad::scene {
 
 inline constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
 
+/// What a mesh without an emitting material lacks. Such a mesh is valid (bare meshes are
+/// the input of scene files, which add the lights by material), so validation calls it a
+/// warning; the particle pass refuses it with the same words.
+inline constexpr const char* kNoLightHint =
+    "no light: nothing to solve until a scene file gives a material emission ([materials.NAME] emission = ...)";
+
 struct ValidationOptions {
   /// Vertices closer than this are one (metres); 0: the default, 1e-6 x the bounding-box
   /// diagonal.
@@ -39,10 +45,10 @@ struct ValidationReport {
   /// sided sheets, which reflect on both sides, may have open edges inside such an
   /// enclosure); when every face is two-sided, they must enclose by themselves.
   bool closed = false;
-  bool unusable = false;                   ///< nothing to solve: no face with area, or no light
+  bool unusable = false;                   ///< nothing to solve: no face with area (no light is a warning)
   std::string unusable_reason;
 
-  /// Anything worth a warning (the exit code 1 of qmcrad-mesh check).
+  /// Anything worth a warning (the exit code 1 of qmcrad-mesh check), no light included.
   bool has_warnings() const;
 };
 
