@@ -9,7 +9,7 @@ QMCRAD_BUILD_DIR=${QMCRAD_BUILD_DIR:-$QMCRAD_ROOT/build}
 QMCRAD_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libboost-dev libcli11-dev libtomlplusplus-dev
-  libopenmesh-dev libembree-dev libtbb-dev libcgal-dev libgmp-dev libmpfr-dev
+  libembree-dev libtbb-dev libcgal-dev libgmp-dev libmpfr-dev
   nlohmann-json3-dev libopenimageio-dev libopencolorio-dev
   # libopenimageio-dev's CMake config imports iconvert, idiff, ... and fails when they are absent.
   openimageio-tools

@@ -109,7 +109,7 @@ TEST(ImportObj, UsableProblemsAreWarnings) {
   EXPECT_TRUE(has_warning(unknown.warnings, "1 line/point element(s) ignored")) << all(unknown.warnings);
 }
 
-TEST(ImportOpenMesh, PlyAsciiWithFaceColoursAndBinaryWithVertexColours) {
+TEST(ImportPlyOffStl, PlyAsciiWithFaceColoursAndBinaryWithVertexColours) {
   const sc::MeshData ascii = sc::read_mesh(fixture("colored_ascii.ply"), true);
   EXPECT_EQ(ascii.polygons, 2u);
   EXPECT_EQ(ascii.polygons_triangulated, 1u);
@@ -123,7 +123,7 @@ TEST(ImportOpenMesh, PlyAsciiWithFaceColoursAndBinaryWithVertexColours) {
   EXPECT_NEAR(binary.materials[binary.triangle_material[0]].reflectance.g, 150.0 / 255, 1e-12);
 }
 
-TEST(ImportOpenMesh, OffAndStl) {
+TEST(ImportPlyOffStl, OffAndStl) {
   for (const char* name : {"tetra.off", "tetra_ascii.stl", "tetra_binary.stl", "tetra_binary.ply"}) {
     const auto loaded = sc::load_scene(fixture(name));
     EXPECT_EQ(loaded.scene.triangle_count(), 4u) << name;
@@ -133,27 +133,28 @@ TEST(ImportOpenMesh, OffAndStl) {
   }
 }
 
-TEST(ImportOpenMesh, BrokenFiles) {
+TEST(ImportPlyOffStl, BrokenFiles) {
   expect_error("huge_header.ply", Kind::Invalid, {"huge_header.ply:3:", "1000000000000"});
   expect_error("huge_header2.ply", Kind::Unreadable, {"huge_header2.ply", "100000000 vertices", "truncated"});
-  expect_error("truncated_binary.ply", Kind::Unreadable, {"truncated_binary.ply", "only"});
+  expect_error("truncated_binary.ply", Kind::Unreadable, {"truncated_binary.ply", "truncated: the body ends inside element face 3"});
   expect_error("no_end_header.ply", Kind::Unreadable, {"no_end_header.ply", "no end_header"});
   expect_error("garbage.ply", Kind::Unreadable, {"garbage.ply"});
   expect_error("utf16.ply", Kind::Unreadable, {"utf16.ply", "not a PLY file"});
   expect_error("truncated.off", Kind::Unreadable, {"truncated.off:2:", "4 vertices and 4 faces"});
   expect_error("huge_header.off", Kind::Invalid, {"huge_header.off:2:", "1000000000000"});
-  expect_error("bad_index.off", Kind::Invalid, {"bad_index.off", "promises 2 faces but 1 were read"});
+  expect_error("bad_index.off", Kind::Invalid, {"bad_index.off:8:", "vertex index 7 out of range (4 vertices)"});
   expect_error("not_off.off", Kind::Unreadable, {"not_off.off:1:", "not an OFF file"});
   expect_error("truncated_binary.stl", Kind::Unreadable, {"truncated_binary.stl", "promises 4 triangles"});
   expect_error("huge_count.stl", Kind::Unreadable, {"huge_count.stl", "promises 4000000000 triangles"});
-  // OpenMesh's ascii reader goes on after "nan" with a garbage count (once a 16 GB
-  // allocation): the body is checked first, naming line and token.
+  // A word or NaN in an ascii body is an error naming line and token (OpenMesh's reader,
+  // used before, went on with a garbage count: once a 16 GB allocation).
   expect_error("nan.ply", Kind::Invalid, {"nan.ply:11:", "'nan' is not finite"});
   expect_error("word.ply", Kind::Invalid, {"word.ply:10:", "'zero' is not a number"});
   expect_error("nan.off", Kind::Invalid, {"nan.off:3:", "'nan' is not finite"});
-  expect_error("empty.ply", Kind::Unreadable, {"empty.ply", "empty file"});
-  expect_error("empty.off", Kind::Unreadable, {"empty.off", "empty file"});
-  expect_error("empty.stl", Kind::Unreadable, {"empty.stl", "empty file"});
+  // An empty file is read fine and holds nothing: invalid contents in every format (exit 2).
+  expect_error("empty.ply", Kind::Invalid, {"empty.ply", "empty file"});
+  expect_error("empty.off", Kind::Invalid, {"empty.off", "empty file"});
+  expect_error("empty.stl", Kind::Invalid, {"empty.stl", "empty file"});
 }
 
 TEST(ImportSceneFile, EveryContractKey) {

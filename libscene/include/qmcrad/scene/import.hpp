@@ -1,6 +1,6 @@
 #pragma once
-// Reading scenes: Wavefront OBJ + MTL (our own reader, which keeps Ke and illum), PLY, OFF
-// and STL (through OpenMesh, with their headers checked first), and the TOML scene file.
+// Reading scenes: Wavefront OBJ + MTL, PLY, OFF and STL (readers of our own: see
+// docs/DEPENDENCIES.md for why not OpenMesh's), and the TOML scene file.
 // A bare mesh file is a scene too, with a camera framed automatically.
 //
 // Unusable input throws SceneError naming file and line; usable input with problems
@@ -34,10 +34,14 @@ struct MeshData {
 /// zero). An emitting mirror is taken as a diffuse emitter, with a warning.
 MeshData read_obj(const std::string& path);
 
-/// PLY (ascii and binary), OFF and STL through OpenMesh. With colors, face colours (or
-/// else the mean of the vertex colours) become diffuse reflectances, one material per
-/// distinct colour; without, every face has the default material.
-MeshData read_openmesh(const std::string& path, bool colors);
+/// PLY (ascii and binary, either byte order; faces or triangle strips) and OFF (every
+/// prefix, ascii or binary). With colors, face colours (or else the mean of the face's
+/// vertex colours) become diffuse reflectances, one material per distinct 8-bit colour;
+/// without, every face has the default material.
+MeshData read_ply(const std::string& path, bool colors);
+MeshData read_off(const std::string& path, bool colors);
+/// STL, ascii or binary; equal coordinates become one vertex. STL has no colours.
+MeshData read_stl(const std::string& path, bool colors);
 
 /// By extension (.obj, .ply, .off, .stl, case-insensitive).
 MeshData read_mesh(const std::string& path, bool colors = false);

@@ -1,0 +1,66 @@
+#pragma once
+// What the PLY, OFF and STL readers share: vertices and polygons in, MeshData out. Every
+// polygon's indices are checked (the message names its file and line, or its face number
+// in a binary file), polygons are ear-clipped, faces of fewer than 3 vertices are counted
+// into one warning, and colours (per face, or else the mean of the face's vertex colours)
+// become diffuse materials, one per distinct 8-bit colour.
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "qmcrad/scene/import.hpp"
+
+namespace qmcrad::scene::detail {
+
+/// An 8-bit RGB colour, as PLY and OFF files carry them (floats in [0, 1] are scaled).
+using Rgb8 = std::array<int, 3>;
+
+/// A colour channel from a file: integers 0..255 as they are, floats in [0, 1] scaled.
+int color_channel(double value, bool is_float);
+
+class MeshBuilder {
+ public:
+  /// colors: whether the caller asked for the file's colours as materials.
+  MeshBuilder(std::string path, bool colors);
+
+  /// Reserves for about n vertices (the caller bounds n by the bytes the file holds).
+  void reserve_vertices(std::uint64_t n);
+  /// Appends a vertex; a non-finite coordinate is an error at where.
+  void add_vertex(const Vec3& p, const Location& where);
+  /// The vertex colour of the last vertex added.
+  void set_vertex_color(const Rgb8& c);
+  std::size_t vertex_count() const { return mesh_.vertices.size(); }
+
+  /// Adds a polygon (indices into the vertices, which must all be read by then), with its
+  /// face colour if the file gives one.
+  void add_polygon(std::span<const std::int64_t> polygon, const Location& where, const std::optional<Rgb8>& color = {});
+  /// Adds a triangle strip (PLY tristrips): -1 restarts; every other triangle is flipped
+  /// so that all keep the strip's winding; degenerate triangles of the strip are dropped.
+  void add_strip(std::span<const std::int64_t> strip, const Location& where);
+
+  /// A warning of the file's own (line 0: the file as a whole).
+  void warn(const Location& where, const std::string& message);
+
+  /// The mesh; throws SceneError(Invalid) when it has no face.
+  MeshData finish();
+
+ private:
+  std::uint32_t material_for(const std::optional<Rgb8>& face, std::span<const std::int64_t> polygon);
+  void check_indices(std::span<const std::int64_t> polygon, const Location& where) const;
+
+  std::string path_;
+  bool colors_;
+  MeshData mesh_;
+  std::vector<Rgb8> vertex_color_;
+  std::map<Rgb8, std::uint32_t> by_color_;
+  std::vector<std::uint32_t> scratch_;
+  std::size_t short_faces_ = 0, fell_back_ = 0, strip_degenerate_ = 0;
+  Location first_short_, first_fallback_;
+};
+
+}  // namespace qmcrad::scene::detail
