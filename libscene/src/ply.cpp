@@ -206,6 +206,11 @@ class Body {
     return at_ >= data_.size();
   }
   void set_context(std::string c) { context_ = std::move(c); }
+  /// Where the next value is (ascii: its line, past the blanks before it).
+  Location where_next() {
+    if (format_ == Format::Ascii) skip_blanks();
+    return where();
+  }
   Location where() const { return {path_, format_ == Format::Ascii ? line_ : 0}; }
 
  private:
@@ -287,7 +292,7 @@ MeshData read_ply(const std::string& path, bool colors) {
     std::array<double, 3> rgb{};
     for (std::uint64_t i = 0; i < e.count; ++i) {
       body.set_context(e.name + " " + std::to_string(i));
-      const Location where = body.where();
+      const Location where = body.where_next();
       Vec3 p{};
       const std::size_t first = pool.size();
       for (std::size_t k = 0; k < e.properties.size(); ++k) {

@@ -43,6 +43,9 @@ std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Ve
     else p[k] = {v.z, nrm.y >= 0 ? v.x : -v.x};
   }
 
+  const auto same = [&](std::size_t a, std::size_t b) {
+    return polygon[a] == polygon[b] || (p[a].x == p[b].x && p[a].y == p[b].y);
+  };
   std::vector<std::size_t> ring(n);
   for (std::size_t k = 0; k < n; ++k) ring[k] = k;
   std::size_t guard = 0;
@@ -55,6 +58,9 @@ std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Ve
       bool ear = true;
       for (std::size_t q : ring) {
         if (q == ia || q == ib || q == ic) continue;
+        // A vertex used twice (the two ends of a keyhole's bridge, by index or by
+        // position) is a corner of the ear, not a point inside it.
+        if (same(q, ia) || same(q, ib) || same(q, ic)) continue;
         if (inside_or_on(p[q], p[ia], p[ib], p[ic])) {
           ear = false;
           break;

@@ -46,6 +46,25 @@ qmcrad_cli_test(mesh_no_light TOOL qmcrad-mesh EXIT 1 STDOUT "lights +0  no ligh
 qmcrad_cli_test(mesh_no_light_json TOOL qmcrad-mesh EXIT 1 STDOUT "\"lights\": 0,.*\"verdict\": \"warnings\",.*no light: nothing to solve"
   ARGS check ${F}/no_light.obj --json)
 qmcrad_cli_test(mesh_clean_no_light TOOL qmcrad-mesh EXIT 1 STDOUT "wrote" ARGS clean ${F}/no_light.obj ${CMAKE_CURRENT_BINARY_DIR}/cleaned_no_light.obj)
+# Valid files without a light (bare meshes, lit later by a scene file): warnings, exit 1.
+# Broken ones: 2 for invalid contents (empty files too, in every format), 4 for unreadable.
+set(U ${F}/users)
+foreach(f concave.obj users/degenerate_duplicate_bare.obj short_face.obj missing_mtl.obj users/open_box_bare.obj users/negative_indices.obj
+          users/keyhole.obj users/comment_first.off users/counts_on_keyword_line.off users/face_colors.off
+          users/complex_edges.stl users/two_solids.stl users/format_no_version.ply users/tristrips.ply users/face_texcoords.ply)
+  string(MAKE_C_IDENTIFIER ${f} id)
+  qmcrad_cli_test(mesh_lightless_${id} TOOL qmcrad-mesh EXIT 1 STDERR "warning: no light" ARGS check ${F}/${f})
+endforeach()
+foreach(f empty.obj empty.ply empty.off empty.stl)
+  string(MAKE_C_IDENTIFIER ${f} id)
+  qmcrad_cli_test(mesh_${id} TOOL qmcrad-mesh EXIT 2 STDERR "qmcrad-mesh: error: .*${f}: .*no vertices and no faces" ARGS check ${F}/${f})
+endforeach()
+qmcrad_cli_test(mesh_ply_bad_index TOOL qmcrad-mesh EXIT 2 STDERR "no_version_bad_index.ply:13: vertex index 5 out of range"
+  ARGS check ${U}/no_version_bad_index.ply)
+qmcrad_cli_test(mesh_ply_bad_format TOOL qmcrad-mesh EXIT 4 STDERR "bad_format.ply:2: unknown PLY format" ARGS check ${U}/bad_format.ply)
+qmcrad_cli_test(mesh_ply_truncated_list TOOL qmcrad-mesh EXIT 4 STDERR "short_list.ply:14: truncated" ARGS check ${U}/short_list.ply)
+qmcrad_cli_test(mesh_stl_truncated_loop TOOL qmcrad-mesh EXIT 4 STDERR "truncated_loop.stl:3: truncated" ARGS check ${U}/truncated_loop.stl)
+qmcrad_cli_test(mesh_clean_complex_edges TOOL qmcrad-mesh EXIT 1 STDOUT "wrote" ARGS clean ${U}/complex_edges.stl ${CMAKE_CURRENT_BINARY_DIR}/cleaned_fin.ply)
 qmcrad_cli_test(mesh_invalid TOOL qmcrad-mesh EXIT 2 STDERR "qmcrad-mesh: error: .*bad_index.obj:4: vertex index 4" ARGS check ${F}/bad_index.obj)
 qmcrad_cli_test(mesh_unreadable TOOL qmcrad-mesh EXIT 4 STDERR "qmcrad-mesh: error: .*utf16.obj: the file is UTF-16" ARGS check ${F}/utf16.obj)
 qmcrad_cli_test(mesh_missing TOOL qmcrad-mesh EXIT 4 STDERR "cannot open" ARGS check ${F}/nowhere.obj)
