@@ -5,7 +5,7 @@ set -euo pipefail
 QMCRAD_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 QMCRAD_BUILD_DIR=${QMCRAD_BUILD_DIR:-$QMCRAD_ROOT/build}
 
-# Every package the build uses (docs/DEPENDENCIES in shared/ lists the rest of the plan).
+# Every package the build and the tests use (docs/DEPENDENCIES.md says what each is for).
 QMCRAD_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libboost-dev libcli11-dev libtomlplusplus-dev

@@ -12,6 +12,14 @@ function(qmcrad_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${env})
 endfunction()
 
+# qmcrad_skipped_test(NAME WHY): a test that cannot run on this machine is registered
+# anyway and reported as skipped with the package that would enable it, never dropped
+# without a word (scripts/common.sh installs all of them).
+function(qmcrad_skipped_test name why)
+  add_test(NAME ${name} COMMAND sh -c "echo 'skipped: ${why}'; exit 77")
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
 qmcrad_test(qmc_tests
   SOURCES
     qmc/radical_inverse_test.cpp
@@ -39,4 +47,6 @@ if(Python3_FOUND)
   add_test(NAME scenes_are_generated
     COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenes
             -P ${CMAKE_CURRENT_SOURCE_DIR}/scenes_are_generated.cmake)
+else()
+  qmcrad_skipped_test(scenes_are_generated "needs python3 (apt-get install python3)")
 endif()

@@ -1,4 +1,4 @@
-// qmcrad-study analytic: the paper's Tables 2 and 3 (ALGORITHM.md section 6). Every scene
+// qmcrad-study analytic: the paper's Tables 2 and 3 (docs/ALGORITHM.md section 6). Every scene
 // in the furnace setting (rho = L0 = 1/2, exact L = 1 on a closed scene); per sequence,
 // walk termination and N: delta sigma, delta sigma_w and seconds, with replicates for the
 // randomised and pseudo-random sequences, the slopes of log error over log N, and the
@@ -34,7 +34,7 @@ struct Aggregate {
   double unhit_mean = 0;
 };
 
-// The paper's printed values (ALGORITHM.md section 6), by our scene labels.
+// The paper's printed values (docs/ALGORITHM.md section 6), by our scene labels.
 struct PaperValue {
   const char* scene;
   const char* sequence;

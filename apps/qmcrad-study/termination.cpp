@@ -1,4 +1,4 @@
-// qmcrad-study termination: the paper's Table 1 (ALGORITHM.md section 6): paths needed for
+// qmcrad-study termination: the paper's Table 1 (docs/ALGORITHM.md section 6): paths needed for
 // adaptive termination (dE < epsilon for T windows of delta-N paths) in the realistic
 // setting, for M = 6 as the paper and the default M. The scenes named by --analytic-scenes
 // (default: cube, as in the paper) and any scene that emits nothing run in the analytic

@@ -111,8 +111,8 @@ Material to_material(const std::string& name, const MtlEntry& e, Diagnostics& wa
   }
   m.reflectance = e.kd;
   if (m.reflectance.max() >= 1) {
-    // Kd 1 1 1 is common in files; the radiance series needs rho < 1 (DEVELOPERS: a clamp
-    // with a warning, never a silent change).
+    // Kd 1 1 1 is common in files; the radiance series needs rho < 1 (a clamp with a
+    // warning, never a silent change: docs/ALGORITHM.md, where qmcrad departs).
     constexpr double kMax = 0.999;
     warnings.push_back({e.where, "material '" + name + "': Kd " + std::to_string(m.reflectance.max()) +
                                      " >= 1 is clamped to " + std::to_string(kMax)});

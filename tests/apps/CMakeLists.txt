@@ -77,7 +77,7 @@ qmcrad_cli_test(mesh_clean_json TOOL qmcrad-mesh EXIT 0 STDOUT "\"flipped_faces\
 qmcrad_cli_test(mesh_clean_ply_light TOOL qmcrad-mesh EXIT 2 STDERR "PLY cannot carry" ARGS clean ${F}/lit_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/lit.ply)
 
 # qmcrad-preprocess: exit codes 0 ok, 3 bad command line, 4 unreadable or invalid input;
-# the JSON keys; resume gives the same file as one run (compared by check_same.cmake).
+# the JSON keys; resume gives the same file as one run (compared by check_resume.cmake).
 set(S ${PROJECT_SOURCE_DIR}/data/scenes)
 set(O ${CMAKE_CURRENT_BINARY_DIR})
 qmcrad_cli_test(pre_json TOOL qmcrad-preprocess EXIT 0
@@ -237,6 +237,8 @@ if(QMCRAD_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   if(QMCRAD_SANITIZE)  # Open MPI's own allocations outlive MPI_Finalize
     set_tests_properties(cli.pre_mpi_is_one_process PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
+else()
+  qmcrad_skipped_test(cli.pre_mpi_is_one_process "needs MPI (apt-get install libopenmpi-dev openmpi-bin; QMCRAD_MPI on)")
 endif()
 
 # The large-scene generator makes a closed hall the furnace is exact on (check_large_scene.cmake).
@@ -245,4 +247,6 @@ if(Python3_FOUND)
   add_test(NAME cli.large_scene_generator
     COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DROOT=${PROJECT_SOURCE_DIR} -DMESH=$<TARGET_FILE:qmcrad-mesh>
             -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DOUT=${O}/large_scene -P ${CMAKE_CURRENT_SOURCE_DIR}/check_large_scene.cmake)
+else()
+  qmcrad_skipped_test(cli.large_scene_generator "needs python3 (apt-get install python3)")
 endif()

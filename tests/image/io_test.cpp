@@ -27,7 +27,7 @@ im::Image grey(float v, std::uint32_t w = 4, std::uint32_t h = 3) {
 }  // namespace
 
 TEST(ImageIo, BuiltInSrgbDisplayTransform) {
-  // The sRGB curve: 0.18 linear -> 0.461356 (DEPENDENCIES.md); 1e-5 is float rounding.
+  // The sRGB curve: 0.18 linear -> 0.461356 (docs/DEPENDENCIES.md); 1e-5 is float rounding.
   const im::Image d = im::to_display(grey(0.18f), {});
   EXPECT_NEAR(d.at(0, 0).r, 0.461356f, 1e-5f);
   EXPECT_EQ(im::displays(), std::vector<std::string>{"sRGB"});

@@ -1,5 +1,5 @@
 #pragma once
-// The radical inverse Phi_b (ALGORITHM.md eq. 14) and what the base-b sequences share:
+// The radical inverse Phi_b (docs/ALGORITHM.md eq. 14) and what the base-b sequences share:
 // the digits of a 64-bit index, primes, and the folding of digits into a value in [0, 1).
 //
 // Exactness: every digit of a 64-bit index is used (no overflow, no truncation of the

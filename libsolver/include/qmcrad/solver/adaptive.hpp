@@ -1,5 +1,5 @@
 #pragma once
-// Adaptive termination of the particle pass (ALGORITHM.md section 4): every delta-N paths
+// Adaptive termination of the particle pass (docs/ALGORITHM.md section 4): every delta-N paths
 // the estimate is compared with the previous one,
 //   dE(N1, N2) = sum_k d(L_Ak(N1), L_Ak(N2)) |A_k| / sum_k |L0_k| |A_k|,
 // d the Euclidean distance of the RGB vectors, and the pass stops when T windows in a row

@@ -1,5 +1,5 @@
 #pragma once
-// The particle pass (ALGORITHM.md section 4, eq. 15): one (2M+4)-dimensional point u(i, .)
+// The particle pass (docs/ALGORITHM.md section 4, eq. 15): one (2M+4)-dimensional point u(i, .)
 // drives random walk i from the lights; every hit deposits the particle's power into the
 // incoming-power tally of the triangle (side) it hits.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The gather pass (ALGORITHM.md sections 2 and 5): pixels from a saved solution.
+// The gather pass (docs/ALGORITHM.md sections 2 and 5): pixels from a saved solution.
 //
 // Per pixel, OS eye rays through Halton (2, 3) positions in the pixel (eq. 10). At the first
 // diffuse hit x (after up to mirror_depth mirror reflections, each scaled by the mirror's

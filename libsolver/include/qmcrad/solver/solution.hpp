@@ -49,7 +49,7 @@ struct Solution {
   std::size_t unhit_triangles(const scene::Scene& scene) const;
 };
 
-/// The paper's errors over the K non-mirror triangles (ALGORITHM.md section 6), RGB as
+/// The paper's errors over the K non-mirror triangles (docs/ALGORITHM.md section 6), RGB as
 /// the mean over the channels: delta_sigma = sum_k |L_k - L*_k|^2 / (3K), delta_sigma_w =
 /// sum_k |L_k - L*_k|^2 |A_k| / (3K sum|A|), the area-weighted RMSE, and the largest
 /// per-channel error with its triangle.

@@ -1,5 +1,5 @@
 #pragma once
-// The layout of one random walk of the particle pass (ALGORITHM.md section 4): path i uses
+// The layout of one random walk of the particle pass (docs/ALGORITHM.md section 4): path i uses
 // u(i, 0 .. 2M+3): two coordinates choose the start on a light, two the first direction,
 // and two more each of the M further segments.
 
