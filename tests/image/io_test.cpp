@@ -11,8 +11,11 @@ namespace im = qmcrad::image;
 
 namespace {
 
+// One directory per test: ctest runs the tests of this file in parallel processes, and each
+// removes its directory at the end.
 std::filesystem::path temp_dir() {
-  const auto d = std::filesystem::temp_directory_path() / "qmcrad_image_test";
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("qmcrad_image_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   std::filesystem::create_directories(d);
   return d;
 }
