@@ -98,6 +98,8 @@ Header parse_header(const std::string& content, const std::string& path, detail:
   h.body = body == std::string::npos ? content.size() : body + 1;
   const std::string_view text(content.data(), h.body);
   bool have_format = false;
+  std::size_t stray = 0;
+  std::pair<Location, std::string> first_stray;
   std::vector<std::string_view> tok;
   detail::for_each_line(text, [&](std::size_t number, std::string_view line) {
     detail::tokens(line, tok);
@@ -140,9 +142,13 @@ Header parse_header(const std::string& content, const std::string& path, detail:
       }
       h.elements.back().properties.push_back(std::move(p));
     } else {
-      throw unreadable(where, "unknown PLY header keyword '" + std::string(key) + "'");
+      // Some exporters write a bare line ("Created by Blender3D 247 ..."): not a keyword.
+      if (stray++ == 0) first_stray = {where, std::string(key)};
     }
   });
+  if (stray)
+    b.warn(first_stray.first, std::to_string(stray) + " header line(s) without a PLY keyword ignored (first here: '" +
+                                  first_stray.second + "')");
   if (!have_format) throw unreadable({path, 2}, "no format line in the PLY header");
   h.body_line = 1 + static_cast<std::size_t>(std::count(content.begin(), content.begin() + static_cast<std::ptrdiff_t>(h.body), '\n'));
   return h;
@@ -169,8 +175,9 @@ class Body {
   double value(Type t) {
     if (format_ == Format::Ascii) {
       const std::string_view tok = token();
-      const double v = detail::parse_double(tok, where(), "PLY value");
-      if (!is_float(t) && v != std::floor(v)) throw invalid(where(), "'" + std::string(tok) + "' is not an integer");
+      const double v = detail::parse_double(tok, where(), "PLY value (" + context_ + ")");
+      if (!is_float(t) && v != std::floor(v))
+        throw invalid(where(), "PLY value (" + context_ + ") '" + std::string(tok) + "' is not an integer, as its property's type says");
       return v;
     }
     const std::size_t n = size_of(t);

@@ -83,6 +83,7 @@ struct Valid {
 // Awkward but valid files of every format: each is read, whole, in well under a second.
 const Valid kValid[] = {
     {"format_no_version.ply", 1, 0.5, "format line has no version; read as PLY 1.0"},
+    {"stray_header_line.ply", 1, 0.5, "stray_header_line.ply:3: 1 header line(s) without a PLY keyword ignored"},
     {"binary_no_version.ply", 4, kTetraArea, "format line has no version"},
     {"big_endian_faces_first.ply", 4, kTetraArea, nullptr},
     {"face_texcoords.ply", 2, 1.0, nullptr},
@@ -153,11 +154,13 @@ TEST(UserFiles, BrokenVariantsAreRefusedByKind) {
   // Invalid contents (exit 2).
   expect_error(user("no_version_bad_index.ply"), Kind::Invalid, {"no_version_bad_index.ply:13:", "vertex index 5 out of range (3 vertices)"});
   expect_error(user("no_z.ply"), Kind::Invalid, {"no_z.ply:3:", "needs x, y and z"});
+  expect_error(user("list_count_not_integer.ply"), Kind::Invalid,
+               {"list_count_not_integer.ply:11:", "(vertex 0) '7.9' is not an integer"});
   expect_error(user("short_face_list.off"), Kind::Invalid, {"short_face_list.off:7:", "promises 4 vertices but lists 3"});
   expect_error(user("four_d.off"), Kind::Invalid, {"four_d.off:3:", "dimension 4"});
   expect_error(user("w_zero.off"), Kind::Invalid, {"w_zero.off:4:", "w = 0"});
   expect_error(user("vertex_outside_loop.stl"), Kind::Invalid, {"vertex_outside_loop.stl:2:", "vertex outside an 'outer loop'"});
   expect_error(user("unknown_keyword.stl"), Kind::Invalid, {"unknown_keyword.stl:9:", "unknown ascii STL keyword 'frobnicate'"});
   expect_error(user("no_facets.stl"), Kind::Invalid, {"no_facets.stl", "no vertices and no faces"});
-  EXPECT_LT(seconds_since(t0), 1.0);  // hang guard for all thirteen together
+  EXPECT_LT(seconds_since(t0), 1.0);  // hang guard for all of them together
 }
