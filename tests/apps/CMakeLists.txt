@@ -124,6 +124,9 @@ qmcrad_cli_test(pre_target_alone TOOL qmcrad-preprocess EXIT 3 STDERR "needs --r
 # or is refused (exit 3, naming both); one test per pair, for every tool.
 set(CUBE ${S}/cube/scene.toml)
 set(G ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+qmcrad_cli_test(rule_help_says TOOL qmcrad-preprocess EXIT 0
+  STDOUT "--epsilon [^\n]*Excludes: --replicates.*--delta-n[^\n]*\n[^\n]*needs --epsilon, or --replicates.*--window [^\n]*Needs: --epsilon.*implies --analytic"
+  ARGS --help)
 qmcrad_cli_test(rule_analytic_implied TOOL qmcrad-preprocess EXIT 0 STDOUT "\"analytic\": true"
   ARGS ${CUBE} -o ${O}/rule_analytic.sol --analytic-reflectance 0.3 --analytic-emission 0.5 --paths 1000 --json)
 qmcrad_cli_test(rule_delta_n_alone TOOL qmcrad-preprocess EXIT 3 STDERR "--delta-n needs --epsilon or --replicates"
