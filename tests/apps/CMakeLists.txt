@@ -253,3 +253,10 @@ if(Python3_FOUND)
 else()
   qmcrad_skipped_test(cli.large_scene_generator "needs python3 (apt-get install python3)")
 endif()
+
+# Behaviour unchanged: fixed runs of every sequence family, the exports and a render give
+# the recorded bytes and pixels (check_outputs.cmake; -DUPDATE=ON regenerates on purpose).
+add_test(NAME cli.outputs_unchanged
+  COMMAND ${CMAKE_COMMAND} -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DRENDER=$<TARGET_FILE:qmcrad-render>
+          -DCMP=$<TARGET_FILE:qmcrad-compare> -DS=${S} -DG=${CMAKE_CURRENT_SOURCE_DIR}/golden -DOUT=${O}/outputs
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.cmake)
