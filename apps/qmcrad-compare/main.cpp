@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/exit.hpp"
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/image/compare.hpp"
@@ -203,7 +204,7 @@ int main(int argc, char** argv) {
       qmcrad::apps::only_with(app, o, false, "images to compare (" + a.first + " is a solution)");
   };
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-compare", rules)) return *exit;
-  try {
+  return qmcrad::apps::run_guarded("qmcrad-compare", [&] {
     if (is_solution(a.first)) {
       if (a.analytic == !a.second.empty()) {
         std::fprintf(stderr, "qmcrad-compare: error: a solution is compared with --analytic or with a reference solution\n");
@@ -216,8 +217,5 @@ int main(int argc, char** argv) {
       return kBadCommandLine;
     }
     return compare_images(a);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "qmcrad-compare: error: %s\n", e.what());
-    return kFileError;
-  }
+  }, kFileError);
 }

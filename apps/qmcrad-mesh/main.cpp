@@ -11,12 +11,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/exit.hpp"
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/scene/import.hpp"
@@ -199,14 +201,14 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   clean_cmd->add_flag("--json", as_json, "Print the before/after counts as one JSON object");
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-mesh")) return *exit;
-  try {
-    if (check_cmd->parsed()) return check(scene, {tolerance, !no_self}, as_json, verbose);
-    return clean(in, out, tolerance, as_json);
-  } catch (const sc::SceneError& e) {
-    std::fprintf(stderr, "qmcrad-mesh: error: %s\n", e.what());
-    return exit_for(e);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "qmcrad-mesh: error: %s\n", e.what());
-    return kUnusable;
-  }
+  // A scene error is unreadable (4) or invalid contents (2); any other failure is 2 too:
+  // exit 1 means warnings here.
+  const auto scene_error = [](const std::exception& e) -> std::optional<int> {
+    if (const auto* se = dynamic_cast<const sc::SceneError*>(&e)) return exit_for(*se);
+    return std::nullopt;
+  };
+  return qmcrad::apps::run_guarded(
+      "qmcrad-mesh",
+      [&] { return check_cmd->parsed() ? check(scene, {tolerance, !no_self}, as_json, verbose) : clean(in, out, tolerance, as_json); },
+      kUnusable, scene_error);
 }

@@ -24,6 +24,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/exit.hpp"
 #include "common/files.hpp"
 #include "distributed.hpp"
 #include <nlohmann/json.hpp>
@@ -407,18 +408,12 @@ int main(int argc, char** argv) {
   std::string message;
   try {
     return run(a, *group);
-  } catch (const BadCommandLine& e) {
-    code = kBadCommandLine, message = e.what();
-  } catch (const qmc::QmcError& e) {
-    code = kBadCommandLine, message = e.what();
-  } catch (const sc::SceneError& e) {
-    code = kBadInput, message = e.what();
-  } catch (const sv::SolutionError& e) {
-    code = kBadInput, message = e.what();
-  } catch (const std::invalid_argument& e) {  // e.g. a scene with no light, rho = 1
-    code = kBadInput, message = e.what();
   } catch (const std::exception& e) {
-    code = kFailure, message = e.what();
+    using qmcrad::apps::on;
+    code = qmcrad::apps::exit_code(e, kFailure, on<qmc::QmcError>(kBadCommandLine), on<sc::SceneError>(kBadInput),
+                                   on<sv::SolutionError>(kBadInput),
+                                   on<std::invalid_argument>(kBadInput));  // e.g. rho = 1
+    message = e.what();
   }
   // Under MPI every failing rank says which it is; then the whole job ends with the code
   // (before rank 0 writes anything, or instead of its reporting).

@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/exit.hpp"
 #include "common/rendered_image.hpp"
 #include <nlohmann/json.hpp>
 
@@ -188,22 +189,7 @@ int main(int argc, char** argv) {
     only_with(app, "--no-neighbours", a.gather > 0, "gather rays (--gather is 0)");
   };
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-render", rules)) return *exit;
-  try {
-    return run(a);
-  } catch (const BadCommandLine& e) {
-    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
-    return kBadCommandLine;
-  } catch (const sc::SceneError& e) {
-    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
-    return kBadInput;
-  } catch (const sv::SolutionError& e) {
-    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
-    return kBadInput;
-  } catch (const im::ImageError& e) {
-    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
-    return kBadCommandLine;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "qmcrad-render: error: %s\n", e.what());
-    return kFailure;
-  }
+  using qmcrad::apps::on;
+  return qmcrad::apps::run_guarded("qmcrad-render", [&] { return run(a); }, kFailure, on<sc::SceneError>(kBadInput),
+                                   on<sv::SolutionError>(kBadInput), on<im::ImageError>(kBadCommandLine));
 }

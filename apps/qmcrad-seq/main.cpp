@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/exit.hpp"
 
 #include "qmcrad/qmc/discrepancy.hpp"
 #include "qmcrad/qmc/error.hpp"
@@ -135,13 +136,6 @@ int main(int argc, char** argv) {
     list_sequences();
     return 0;
   }
-  try {
-    return run(a);
-  } catch (const qmc::QmcError& e) {
-    std::fprintf(stderr, "qmcrad-seq: error: %s\n", e.what());
-    return kExitBadCommandLine;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "qmcrad-seq: error: %s\n", e.what());
-    return kExitFailure;
-  }
+  return qmcrad::apps::run_guarded("qmcrad-seq", [&] { return run(a); }, kExitFailure,
+                                   qmcrad::apps::on<qmc::QmcError>(kExitBadCommandLine));
 }

@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/exit.hpp"
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/scene/error.hpp"
 #include "study.hpp"
@@ -111,30 +112,20 @@ int main(int argc, char** argv) {
   };
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-study", rules)) return *exit;
   for (int i = 0; i < argc; ++i) o.command_line += (i ? " " : "") + std::string(i ? argv[i] : "qmcrad-study");
-  try {
-    defaults(o);
-    st::Output out(o.output);
-    if (o.mode == "analytic") st::run_analytic(o, out);
-    if (o.mode == "termination") st::run_termination(o, out);
-    if (o.mode == "render") st::run_render(o, out);
-    for (const auto& f : out.written())
-      if (f.find("/plots/") == std::string::npos) std::printf("wrote %s\n", f.c_str());
-    if (out.note) std::fprintf(stderr, "qmcrad-study: note: %s\n", out.note->c_str());
-    return kOk;
-  } catch (const st::BadCommandLine& e) {
-    std::fprintf(stderr, "qmcrad-study: error: %s\n", e.what());
-    return kBadCommandLine;
-  } catch (const qmcrad::qmc::QmcError& e) {
-    std::fprintf(stderr, "qmcrad-study: error: %s\n", e.what());
-    return kBadCommandLine;
-  } catch (const qmcrad::scene::SceneError& e) {
-    std::fprintf(stderr, "qmcrad-study: error: %s\n", e.what());
-    return kBadInput;
-  } catch (const std::invalid_argument& e) {  // e.g. a scene with no light in render mode
-    std::fprintf(stderr, "qmcrad-study: error: %s\n", e.what());
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "qmcrad-study: error: %s\n", e.what());
-    return kFailure;
-  }
+  using qmcrad::apps::on;
+  return qmcrad::apps::run_guarded(
+      "qmcrad-study",
+      [&] {
+        defaults(o);
+        st::Output out(o.output);
+        if (o.mode == "analytic") st::run_analytic(o, out);
+        if (o.mode == "termination") st::run_termination(o, out);
+        if (o.mode == "render") st::run_render(o, out);
+        for (const auto& f : out.written())
+          if (f.find("/plots/") == std::string::npos) std::printf("wrote %s\n", f.c_str());
+        if (out.note) std::fprintf(stderr, "qmcrad-study: note: %s\n", out.note->c_str());
+        return kOk;
+      },
+      kFailure, on<qmcrad::qmc::QmcError>(kBadCommandLine), on<qmcrad::scene::SceneError>(kBadInput),
+      on<std::invalid_argument>(kBadInput));  // e.g. a scene with no light in render mode
 }
