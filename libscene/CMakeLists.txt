@@ -26,4 +26,6 @@ qmcrad_library(scene
     src/scene_file.cpp
     src/ray_caster.cpp
     src/validate.cpp
+    src/files.cpp
+    src/export.cpp
   PRIVATE_LINKS tomlplusplus::tomlplusplus embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)

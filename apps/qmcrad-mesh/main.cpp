@@ -23,6 +23,7 @@
 
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/validate.hpp"
 
 namespace sc = qmcrad::scene;

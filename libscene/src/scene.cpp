@@ -122,7 +122,7 @@ void Scene::finalize() {
       const Color p{k * m.emission.r, k * m.emission.g, k * m.emission.b};
       lights.push_back(static_cast<std::uint32_t>(t));
       light_power.push_back(p);
-      total_power = {total_power.r + p.r, total_power.g + p.g, total_power.b + p.b};
+      total_power += p;
     }
   }
 }

@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <numeric>
 #include <set>
@@ -281,75 +278,6 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
   out.unused_vertices_removed = s.vertices.size() - out.welded_vertices - c.vertices.size();
   c.finalize();
   return out;
-}
-
-void write_mesh(const Scene& s, const std::string& path) {
-  const std::string ext = detail::extension(path);
-  if (ext != ".obj" && ext != ".ply")
-    throw detail::unreadable({path, 0}, "cannot write '" + ext + "' files (known: .obj, .ply)");
-  auto write_atomic = [](const std::string& target, const std::string& text) {
-    const std::string tmp = target + ".tmp";
-    {
-      std::ofstream o(tmp, std::ios::binary);
-      o << text;
-      o.close();
-      if (!o) throw detail::unreadable({target, 0}, "cannot write the file");
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, target, ec);
-    if (ec) throw detail::unreadable({target, 0}, "cannot rename the temporary file: " + ec.message());
-  };
-  char buf[128];
-  auto g = [&buf](double v) {
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return std::string(buf);
-  };
-  if (ext == ".obj") {
-    const std::string mtl_path = path.substr(0, path.size() - 4) + ".mtl";
-    const std::string mtl_name = mtl_path.substr(mtl_path.find_last_of('/') + 1);
-    std::string mtl = "# qmcrad materials\n";
-    for (const Material& m : s.materials) {
-      mtl += "newmtl " + m.name + "\n";
-      if (m.mirror) {
-        mtl += "Kd 0 0 0\nKs " + g(m.reflectance.r) + " " + g(m.reflectance.g) + " " + g(m.reflectance.b) + "\nillum 3\n";
-      } else {
-        mtl += "Kd " + g(m.reflectance.r) + " " + g(m.reflectance.g) + " " + g(m.reflectance.b) + "\n";
-        if (m.emits()) mtl += "Ke " + g(m.emission.r) + " " + g(m.emission.g) + " " + g(m.emission.b) + "\n";
-      }
-    }
-    std::string obj = "# qmcrad mesh: " + std::to_string(s.vertices.size()) + " vertices, " +
-                      std::to_string(s.triangle_count()) + " triangles\nmtllib " + mtl_name + "\n";
-    for (const Vec3& v : s.vertices) obj += "v " + g(v.x) + " " + g(v.y) + " " + g(v.z) + "\n";
-    std::uint32_t current = kNoVertex;
-    for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-      if (s.triangle_material[t] != current) {
-        current = s.triangle_material[t];
-        obj += "usemtl " + s.materials[current].name + "\n";
-      }
-      const auto& tri = s.triangles[t];
-      obj += "f " + std::to_string(tri[0] + 1) + " " + std::to_string(tri[1] + 1) + " " + std::to_string(tri[2] + 1) + "\n";
-    }
-    write_atomic(mtl_path, mtl);
-    write_atomic(path, obj);
-    return;
-  }
-  for (const Material& m : s.materials)
-    if (m.mirror || m.emits())
-      throw detail::invalid({path, 0}, "material '" + m.name + "' is a " + (m.mirror ? "mirror" : "light") +
-                                           ", which PLY cannot carry: write .obj instead");
-  std::string ply = "ply\nformat ascii 1.0\ncomment qmcrad mesh\nelement vertex " + std::to_string(s.vertices.size()) +
-                    "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
-                    std::to_string(s.triangle_count()) +
-                    "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-  for (const Vec3& v : s.vertices) ply += g(v.x) + " " + g(v.y) + " " + g(v.z) + "\n";
-  auto byte = [](double c) { return std::to_string(static_cast<int>(std::lround(std::clamp(c, 0.0, 1.0) * 255))); };
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    const auto& tri = s.triangles[t];
-    const Color& c = s.material_of(t).reflectance;
-    ply += "3 " + std::to_string(tri[0]) + " " + std::to_string(tri[1]) + " " + std::to_string(tri[2]) + " " + byte(c.r) +
-           " " + byte(c.g) + " " + byte(c.b) + "\n";
-  }
-  write_atomic(path, ply);
 }
 
 }  // namespace qmcrad::scene

@@ -7,10 +7,8 @@ namespace qmcrad::solver {
 double delta_e(const scene::Scene& s, const std::vector<scene::Color>& a, const std::vector<scene::Color>& b) {
   double num = 0, den = 0;
   for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    const double dr = a[t].r - b[t].r, dg = a[t].g - b[t].g, db = a[t].b - b[t].b;
-    num += std::sqrt(dr * dr + dg * dg + db * db) * s.area[t];
-    const scene::Color& e = s.material_of(t).emission;
-    den += std::sqrt(e.r * e.r + e.g * e.g + e.b * e.b) * s.area[t];
+    num += (a[t] - b[t]).norm() * s.area[t];
+    den += s.material_of(t).emission.norm() * s.area[t];
   }
   return den > 0 ? num / den : 0;
 }

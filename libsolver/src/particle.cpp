@@ -101,7 +101,7 @@ LightTable::LightTable(const scene::Scene& s) {
     power.push_back(p);
     light_.push_back(t);
     both_sides_.push_back(sides == 2.0);
-    total_ = {total_.r + p.r, total_.g + p.g, total_.b + p.b};
+    total_ += p;
   }
   if (light_.empty()) throw std::invalid_argument("the scene has no light: no material emits");
   const double totals[3] = {total_.r, total_.g, total_.b};
@@ -249,7 +249,7 @@ void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const Li
                   break;
                 }
                 u1 = std::min(u1 / q, std::nextafter(1.0, 0.0));
-                after = scaled(power, {m.reflectance.r / q, m.reflectance.g / q, m.reflectance.b / q});
+                after = scaled(power, m.reflectance / q);
               } else {
                 after = scaled(power, m.reflectance);
               }

@@ -28,9 +28,6 @@ constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 // once per pixel); beyond it, power-proportional choice.
 constexpr std::uint32_t kPermutationFactor = 4;
 
-Color operator*(const Color& a, const Color& b) { return {a.r * b.r, a.g * b.g, a.b * b.b}; }
-Color operator+(const Color& a, const Color& b) { return {a.r + b.r, a.g + b.g, a.b + b.b}; }
-Color scale(double s, const Color& c) { return {s * c.r, s * c.g, s * c.b}; }
 
 double unit(std::uint64_t h) { return static_cast<double>(h >> 11) * 0x1p-53; }
 
@@ -101,7 +98,7 @@ class Renderer {
       sum = sum + light_point(k, x, n, rho, qmc::fixed_to_double(qmc::owen_scramble_base2(b0, k0)),
                               qmc::fixed_to_double(qmc::owen_scramble_base2(b1, k1)), c);
     }
-    return scale(1.0 / o_.light_samples, sum);
+    return (1.0 / o_.light_samples) * sum;
   }
 
   std::pair<std::uint64_t, std::uint64_t> sobol_pair(std::uint64_t i) const {
@@ -141,7 +138,7 @@ class Renderer {
       if (!(tl > 0) || !std::isfinite(tl)) return {};
       ++c.shadow;
       if (caster_.occluded(caster_.spawn_to(x, n, off_light(l, x + tl * dir, x)))) return {};
-      return scale(cos_x * omega / kPi, emitted);
+      return (cos_x * omega / kPi) * emitted;
     }
     // Area sampling: a uniform point y on the triangle, pdf 1/|A|.
     const double sa = std::sqrt(u1);
@@ -154,7 +151,7 @@ class Renderer {
     if (cos_x <= 0) return {};
     ++c.shadow;
     if (caster_.occluded(caster_.spawn_to(x, n, off_light(l, y, x)))) return {};
-    return scale(cos_x * cos_l / r2 * s_.area[l] / kPi, emitted);
+    return (cos_x * cos_l / r2 * s_.area[l] / kPi) * emitted;
   }
 
   static Vec3 normalized(Vec3 v) { return (1 / scene::length(v)) * v; }
@@ -178,17 +175,17 @@ class Renderer {
       return sum;
     }
     if (ls <= o_.spp) {  // each sample one light, pi_p(j mod LS): every light OS/LS times per pixel
-      return scale(static_cast<double>(ls), light_sample(perm[j % ls], x, n, rho, key, c));
+      return static_cast<double>(ls) * light_sample(perm[j % ls], x, n, rho, key, c);
     }
     if (ls <= kPermutationFactor * o_.spp) {  // lights pi_p(j), pi_p(j + OS), ...: every light once per pixel
       for (std::uint32_t k = j; k < ls; k += o_.spp) sum = sum + light_sample(perm[k], x, n, rho, key + k, c);
-      return scale(static_cast<double>(o_.spp), sum);
+      return static_cast<double>(o_.spp) * sum;
     }
     const double u = unit(qmc::mix64(key)) * light_cdf_.back();
     auto k = static_cast<std::size_t>(std::upper_bound(light_cdf_.begin(), light_cdf_.end(), u) - light_cdf_.begin());
     k = std::min(k, light_cdf_.size() - 1);
     const double p = (light_cdf_[k] - (k ? light_cdf_[k - 1] : 0.0)) / light_cdf_.back();
-    return scale(1 / p, light_sample(k, x, n, rho, key + 1, c));
+    return (1 / p) * light_sample(k, x, n, rho, key + 1, c);
   }
 
   // The reflected radiance a gather ray from x in direction d brings back.
@@ -363,7 +360,7 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
                   count += other.groups[q].count;
                 }
             }
-        const Color indirect = count ? scale(1.0 / static_cast<double>(count), gather) : Color{};
+        const Color indirect = count ? (1.0 / static_cast<double>(count)) * gather : Color{};
         sum = sum + g.weight_rho * indirect;
       }
       const double inv = 1.0 / o.spp;

@@ -25,21 +25,17 @@ ReplicateEstimate estimate_from_replicates(const scene::Scene& s, const std::vec
   double num = 0, den = 0, area = 0;
   for (std::size_t k = 0; k < n; ++k) {
     scene::Color m{};
-    for (const auto& x : rep) {
-      m.r += x[k].r;
-      m.g += x[k].g;
-      m.b += x[k].b;
-    }
-    m = {m.r / static_cast<double>(r), m.g / static_cast<double>(r), m.b / static_cast<double>(r)};
+    for (const auto& x : rep) m += x[k];
+    m = m / static_cast<double>(r);
     double var = 0;
     for (const auto& x : rep) {
-      const double dr = x[k].r - m.r, dg = x[k].g - m.g, db = x[k].b - m.b;
-      var += dr * dr + dg * dg + db * db;
+      const scene::Color d = x[k] - m;
+      var += d.r * d.r + d.g * d.g + d.b * d.b;
     }
     var /= static_cast<double>(r - 1);
     e.mean[k] = m;
     num += s.area[k] * t * std::sqrt(var / static_cast<double>(r));
-    den += s.area[k] * std::sqrt(m.r * m.r + m.g * m.g + m.b * m.b);
+    den += s.area[k] * m.norm();
     area += s.area[k];
   }
   e.relative_half_width = den > 0 ? num / den : 0;

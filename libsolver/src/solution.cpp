@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "qmcrad/scene/export.hpp"
+#include "qmcrad/scene/files.hpp"
 
 namespace qmcrad::solver {
 
@@ -27,7 +29,7 @@ std::uint64_t fnv1a(const std::string& bytes, std::size_t n) {
 // large scene's solution is never held twice in memory.
 class Writer {
  public:
-  explicit Writer(std::ostream& sink) : sink_(sink) {}
+  explicit Writer(scene::AtomicFile& sink) : sink_(sink) {}
   template <class T>
   void put(const T& v) {
     char b[sizeof(T)];
@@ -51,14 +53,14 @@ class Writer {
   /// Writes what is pending; returns the hash of every byte written so far.
   std::uint64_t drain() {
     for (const char c : out_) hash_ = (hash_ ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
-    sink_.write(out_.data(), static_cast<std::streamsize>(out_.size()));
+    sink_.write(out_);
     out_.clear();
     return hash_;
   }
 
  private:
   static constexpr std::size_t kPiece = std::size_t{1} << 20;
-  std::ostream& sink_;
+  scene::AtomicFile& sink_;
   std::string out_;
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;  // FNV-1a's offset basis, as fnv1a()
 };
@@ -149,52 +151,44 @@ void Solution::compute_radiance(const scene::Scene& scene) {
 
 void write_solution(const Solution& s, const std::string& path) {
   // Atomic: a crash leaves the old file or none, never half of the new one.
-  const std::string tmp = path + ".tmp";
-  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-  if (!out) throw SolutionError(path + ": cannot write the solution file (" + tmp + ")");
-  Writer w(out);
-  w.put_bytes(kMagic, 8);
-  w.put(kVersion);
-  w.put(std::uint32_t{0});
-  w.put(s.fingerprint);
-  w.put_string(s.settings.sequence);
-  w.put(s.settings.seed);
-  w.put(s.settings.bounces);
-  w.put(static_cast<std::uint32_t>(s.settings.termination));
-  w.put(s.settings.replicates);
-  w.put(static_cast<std::uint8_t>(s.settings.analytic));
-  w.put_color(s.settings.analytic_reflectance);
-  w.put_color(s.settings.analytic_emission);
-  w.put_color(s.total_power);
-  w.put(s.seconds);
-  w.put(s.tallies.paths);
-  w.put(s.tallies.rays);
-  w.put(s.tallies.back_face_hits);
-  for (const auto* t : {&s.tallies.emitted, &s.tallies.absorbed, &s.tallies.escaped, &s.tallies.truncated}) put_tally(w, *t);
-  w.put(static_cast<std::uint64_t>(s.emitted.size()));
-  w.put(static_cast<std::uint64_t>(s.tallies.incoming.size()));
-  for (const auto& t : s.tallies.incoming) put_tally(w, t);
-  for (std::size_t t = 0; t < s.emitted.size(); ++t) {
-    w.put_color(s.emitted[t]);
-    w.put_color(s.reflected[t]);
-    w.put_color(s.reflected_back[t]);
-    w.put(t < s.area.size() ? s.area[t] : 0.0);
-    w.put(static_cast<std::uint8_t>(t < s.mirror.size() ? s.mirror[t] : 0));
-  }
-  const std::uint64_t checksum = w.drain();
-  char b[sizeof checksum];
-  std::memcpy(b, &checksum, sizeof checksum);
-  out.write(b, sizeof b);
-  out.close();
-  if (!out) {
-    std::remove(tmp.c_str());
-    throw SolutionError(path + ": cannot write the solution file");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw SolutionError(path + ": cannot move the solution file into place: " + ec.message());
+  try {
+    scene::AtomicFile out(path);
+    Writer w(out);
+    w.put_bytes(kMagic, 8);
+    w.put(kVersion);
+    w.put(std::uint32_t{0});
+    w.put(s.fingerprint);
+    w.put_string(s.settings.sequence);
+    w.put(s.settings.seed);
+    w.put(s.settings.bounces);
+    w.put(static_cast<std::uint32_t>(s.settings.termination));
+    w.put(s.settings.replicates);
+    w.put(static_cast<std::uint8_t>(s.settings.analytic));
+    w.put_color(s.settings.analytic_reflectance);
+    w.put_color(s.settings.analytic_emission);
+    w.put_color(s.total_power);
+    w.put(s.seconds);
+    w.put(s.tallies.paths);
+    w.put(s.tallies.rays);
+    w.put(s.tallies.back_face_hits);
+    for (const auto* t : {&s.tallies.emitted, &s.tallies.absorbed, &s.tallies.escaped, &s.tallies.truncated}) put_tally(w, *t);
+    w.put(static_cast<std::uint64_t>(s.emitted.size()));
+    w.put(static_cast<std::uint64_t>(s.tallies.incoming.size()));
+    for (const auto& t : s.tallies.incoming) put_tally(w, t);
+    for (std::size_t t = 0; t < s.emitted.size(); ++t) {
+      w.put_color(s.emitted[t]);
+      w.put_color(s.reflected[t]);
+      w.put_color(s.reflected_back[t]);
+      w.put(t < s.area.size() ? s.area[t] : 0.0);
+      w.put(static_cast<std::uint8_t>(t < s.mirror.size() ? s.mirror[t] : 0));
+    }
+    const std::uint64_t checksum = w.drain();
+    char b[sizeof checksum];
+    std::memcpy(b, &checksum, sizeof checksum);
+    out.write(std::string_view(b, sizeof b));
+    out.commit();
+  } catch (const scene::WriteError& e) {
+    throw SolutionError(std::string(e.what()) + " (the solution file)");
   }
 }
 
@@ -274,27 +268,18 @@ std::string solution_csv(const Solution& s, const scene::Scene& scene) {
 
 std::string solution_ply(const Solution& s, const scene::Scene& scene) {
   double peak = 0;
-  for (std::size_t t = 0; t < s.emitted.size(); ++t)
-    peak = std::max(peak, (s.emitted[t].max() + s.reflected[t].max()));
-  std::string out = "ply\nformat ascii 1.0\ncomment qmcrad solution: radiance per face (emitted + reflected)\nelement vertex " +
-                    std::to_string(scene.vertices.size()) + "\nproperty double x\nproperty double y\nproperty double z\n" +
-                    "element face " + std::to_string(scene.triangle_count()) +
-                    "\nproperty list uchar int vertex_indices\nproperty float radiance_r\nproperty float radiance_g\n"
-                    "property float radiance_b\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-  char buf[256];
-  for (const auto& v : scene.vertices) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", v.x, v.y, v.z);
-    out += buf;
-  }
+  for (std::size_t t = 0; t < s.emitted.size(); ++t) peak = std::max(peak, (s.emitted[t] + s.reflected[t]).max());
+  // Display colours: radiance over the brightest face's, through a 2.2 gamma.
   auto display = [peak](double v) { return peak > 0 ? static_cast<int>(std::lround(255 * std::pow(std::clamp(v / peak, 0.0, 1.0), 1 / 2.2))) : 0; };
+  scene::FaceValues f;
+  f.comment = "qmcrad solution: radiance per face (emitted + reflected)";
+  f.name = "radiance";
   for (std::size_t t = 0; t < scene.triangle_count(); ++t) {
-    const scene::Color L{s.emitted[t].r + s.reflected[t].r, s.emitted[t].g + s.reflected[t].g, s.emitted[t].b + s.reflected[t].b};
-    const auto& tri = scene.triangles[t];
-    std::snprintf(buf, sizeof buf, "3 %u %u %u %.9g %.9g %.9g %d %d %d\n", tri[0], tri[1], tri[2], L.r, L.g, L.b,
-                  display(L.r), display(L.g), display(L.b));
-    out += buf;
+    const scene::Color L = s.emitted[t] + s.reflected[t];
+    f.values.push_back(L);
+    f.colors.push_back({display(L.r), display(L.g), display(L.b)});
   }
-  return out;
+  return scene::ply_text(scene, f);
 }
 
 std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
@@ -322,10 +307,10 @@ SolutionErrors solution_errors(const Solution& s, const Solution* ref) {
   double sq = 0, sq_area = 0, total_area = 0;
   for (std::size_t t = 0; t < s.emitted.size(); ++t) {
     if (t < s.mirror.size() && s.mirror[t]) continue;
-    const scene::Color L{s.emitted[t].r + s.reflected[t].r, s.emitted[t].g + s.reflected[t].g, s.emitted[t].b + s.reflected[t].b};
-    scene::Color R{exact[0], exact[1], exact[2]};
-    if (ref) R = {ref->emitted[t].r + ref->reflected[t].r, ref->emitted[t].g + ref->reflected[t].g, ref->emitted[t].b + ref->reflected[t].b};
-    const double d[3] = {L.r - R.r, L.g - R.g, L.b - R.b};
+    const scene::Color L = s.emitted[t] + s.reflected[t];
+    const scene::Color R = ref ? ref->emitted[t] + ref->reflected[t] : scene::Color{exact[0], exact[1], exact[2]};
+    const scene::Color diff = L - R;
+    const double d[3] = {diff.r, diff.g, diff.b};
     const double d2 = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / 3;
     const double a = t < s.area.size() ? s.area[t] : 0;
     sq += d2;

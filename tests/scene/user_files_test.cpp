@@ -10,6 +10,7 @@
 
 #include "helpers.hpp"
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/validate.hpp"
 
 namespace sc = qmcrad::scene;

@@ -1,3 +1,4 @@
+#include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/validate.hpp"
 
 #include <gtest/gtest.h>

@@ -4,6 +4,7 @@
 // their power, cameras, and a fingerprint that ties a solution to its scene.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -14,10 +15,24 @@
 
 namespace qmcrad::scene {
 
+/// Linear RGB (radiance, power, reflectance), with the arithmetic of a vector of three:
+/// products are per channel.
 struct Color {
   double r = 0, g = 0, b = 0;
   double max() const { return r > g ? (r > b ? r : b) : (g > b ? g : b); }
   double sum() const { return r + g + b; }
+  /// The Euclidean length, sqrt(r^2 + g^2 + b^2) (the paper's distance between RGB values).
+  double norm() const { return std::sqrt(r * r + g * g + b * b); }
+  Color& operator+=(const Color& o) {
+    r += o.r, g += o.g, b += o.b;
+    return *this;
+  }
+  friend Color operator+(const Color& a, const Color& o) { return {a.r + o.r, a.g + o.g, a.b + o.b}; }
+  friend Color operator-(const Color& a, const Color& o) { return {a.r - o.r, a.g - o.g, a.b - o.b}; }
+  friend Color operator*(const Color& a, const Color& o) { return {a.r * o.r, a.g * o.g, a.b * o.b}; }
+  friend Color operator*(const Color& a, double s) { return {a.r * s, a.g * s, a.b * s}; }
+  friend Color operator*(double s, const Color& a) { return {s * a.r, s * a.g, s * a.b}; }
+  friend Color operator/(const Color& a, double s) { return {a.r / s, a.g / s, a.b / s}; }
   friend bool operator==(const Color&, const Color&) = default;
 };
 

@@ -70,10 +70,5 @@ struct CleanResult {
 /// every face's material and sidedness.
 CleanResult clean(const Scene& scene, const CleanOptions& options = {});
 
-/// Writes a scene as OBJ + MTL (path.obj and, beside it, path.mtl; every material, with
-/// mirrors as illum 3 and Ks, emission as Ke) or as ascii PLY (face colours from the
-/// reflectances; PLY cannot carry emission or mirrors, so those throw SceneError). Atomic:
-/// written to a temporary file and renamed.
-void write_mesh(const Scene& scene, const std::string& path);
 
 }  // namespace qmcrad::scene

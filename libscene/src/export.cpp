@@ -1,0 +1,113 @@
+#include "qmcrad/scene/export.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "qmcrad/scene/files.hpp"
+#include "qmcrad/scene/validate.hpp"
+#include "text.hpp"
+
+namespace qmcrad::scene {
+
+namespace {
+
+std::string g17(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string triple(const Color& c) { return g17(c.r) + " " + g17(c.g) + " " + g17(c.b); }
+
+// Writes with the mesh's error kind: a file that cannot be written is named as such.
+void write(const std::string& path, const std::string& text) {
+  try {
+    write_file_atomic(path, text);
+  } catch (const WriteError& e) {
+    throw detail::unreadable({path, 0}, "cannot write the file (" + std::string(e.what()) + ")");
+  }
+}
+
+void write_obj(const Scene& s, const std::string& path) {
+  const std::string mtl_path = path.substr(0, path.size() - 4) + ".mtl";
+  const std::string mtl_name = mtl_path.substr(mtl_path.find_last_of('/') + 1);
+  std::string mtl = "# qmcrad materials\n";
+  for (const Material& m : s.materials) {
+    mtl += "newmtl " + m.name + "\n";
+    if (m.mirror) {
+      mtl += "Kd 0 0 0\nKs " + triple(m.reflectance) + "\nillum 3\n";
+    } else {
+      mtl += "Kd " + triple(m.reflectance) + "\n";
+      if (m.emits()) mtl += "Ke " + triple(m.emission) + "\n";
+    }
+  }
+  std::string obj = "# qmcrad mesh: " + std::to_string(s.vertices.size()) + " vertices, " +
+                    std::to_string(s.triangle_count()) + " triangles\nmtllib " + mtl_name + "\n";
+  for (const Vec3& v : s.vertices) obj += "v " + g17(v.x) + " " + g17(v.y) + " " + g17(v.z) + "\n";
+  std::uint32_t current = kNoVertex;
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    if (s.triangle_material[t] != current) {
+      current = s.triangle_material[t];
+      obj += "usemtl " + s.materials[current].name + "\n";
+    }
+    const auto& tri = s.triangles[t];
+    obj += "f " + std::to_string(tri[0] + 1) + " " + std::to_string(tri[1] + 1) + " " + std::to_string(tri[2] + 1) + "\n";
+  }
+  write(mtl_path, mtl);
+  write(path, obj);
+}
+
+}  // namespace
+
+std::string ply_text(const Scene& s, const FaceValues& f) {
+  const std::size_t n = s.triangle_count();
+  if ((!f.name.empty() && f.values.size() != n) || (!f.colors.empty() && f.colors.size() != n))
+    throw std::invalid_argument("ply_text: " + std::to_string(n) + " triangles but " + std::to_string(f.values.size()) +
+                                " values and " + std::to_string(f.colors.size()) + " colours");
+  std::string out = "ply\nformat ascii 1.0\ncomment " + f.comment + "\nelement vertex " + std::to_string(s.vertices.size()) +
+                    "\nproperty double x\nproperty double y\nproperty double z\nelement face " + std::to_string(n) +
+                    "\nproperty list uchar int vertex_indices\n";
+  if (!f.name.empty())
+    for (const char* c : {"_r", "_g", "_b"}) out += "property float " + f.name + c + "\n";
+  if (!f.colors.empty()) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  out += "end_header\n";
+  for (const Vec3& v : s.vertices) out += g17(v.x) + " " + g17(v.y) + " " + g17(v.z) + "\n";
+  char buf[160];
+  for (std::size_t t = 0; t < n; ++t) {
+    const auto& tri = s.triangles[t];
+    out += "3 " + std::to_string(tri[0]) + " " + std::to_string(tri[1]) + " " + std::to_string(tri[2]);
+    if (!f.name.empty()) {
+      std::snprintf(buf, sizeof buf, " %.9g %.9g %.9g", f.values[t].r, f.values[t].g, f.values[t].b);
+      out += buf;
+    }
+    if (!f.colors.empty()) {
+      std::snprintf(buf, sizeof buf, " %d %d %d", f.colors[t][0], f.colors[t][1], f.colors[t][2]);
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void write_mesh(const Scene& s, const std::string& path) {
+  const std::string ext = detail::extension(path);
+  if (ext == ".obj") return write_obj(s, path);
+  if (ext != ".ply") throw detail::unreadable({path, 0}, "cannot write '" + ext + "' files (known: .obj, .ply)");
+  for (const Material& m : s.materials)
+    if (m.mirror || m.emits())
+      throw detail::invalid({path, 0}, "material '" + m.name + "' is a " + (m.mirror ? "mirror" : "light") +
+                                           ", which PLY cannot carry: write .obj instead");
+  FaceValues f;
+  f.comment = "qmcrad mesh";
+  f.colors.reserve(s.triangle_count());
+  auto byte = [](double c) { return static_cast<int>(std::lround(std::clamp(c, 0.0, 1.0) * 255)); };
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    const Color& c = s.material_of(t).reflectance;
+    f.colors.push_back({byte(c.r), byte(c.g), byte(c.b)});
+  }
+  write(path, ply_text(s, f));
+}
+
+}  // namespace qmcrad::scene
