@@ -25,15 +25,27 @@ double tolerance_for(const Scene& s, double requested) {
   return requested > 0 ? requested : 1e-6 * s.bounds.diagonal();
 }
 
+// Disjoint sets with path halving; a union keeps the smaller root.
+struct UnionFind {
+  std::vector<std::uint32_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+// An undirected edge (a, b) as one key.
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b); }
+
 // Union of vertices within tol (Euclidean), by a grid of cells of size tol: neighbours lie
 // in the 27 cells around. Returns the representative (smallest index) of each vertex.
 std::vector<std::uint32_t> weld_map(const std::vector<Vec3>& v, double tol) {
-  std::vector<std::uint32_t> parent(v.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  UnionFind sets(v.size());
   const double cell = tol > 0 ? tol : 1.0;
   struct Key {
     long long x, y, z;
@@ -60,15 +72,13 @@ std::vector<std::uint32_t> weld_map(const std::vector<Vec3>& v, double tol) {
           if (it == grid.end()) continue;
           for (std::uint32_t j : it->second) {
             const bool near = tol > 0 ? length(v[j] - v[i]) <= tol : v[j] == v[i];
-            if (!near) continue;
-            const std::uint32_t a = find(i), b = find(j);
-            if (a != b) parent[std::max(a, b)] = std::min(a, b);
+            if (near) sets.unite(i, j);
           }
         }
     grid[k].push_back(i);
   }
-  for (std::uint32_t i = 0; i < v.size(); ++i) parent[i] = find(i);
-  return parent;
+  for (std::uint32_t i = 0; i < v.size(); ++i) sets.parent[i] = sets.find(i);
+  return std::move(sets.parent);
 }
 
 bool degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -99,8 +109,7 @@ EdgeCounts count_edges(const detail::Triangles& tris) {
   for (const auto& t : tris)
     for (std::size_t c = 0; c < 3; ++c) {
       const std::uint32_t a = t[c], b = t[(c + 1) % 3];
-      const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-      auto& e = edges[key];
+      auto& e = edges[edge_key(a, b)];
       ++e.first;
       if (a < b) ++e.second;
     }
@@ -111,6 +120,49 @@ EdgeCounts count_edges(const detail::Triangles& tris) {
     else if (e.second != 1) ++n.inconsistent;
   }
   return n;
+}
+
+// The faces topology is judged on: on welded vertices, without the degenerate ones and
+// without copies (the same three vertices wound the same way). Faces on the same three
+// vertices wound the other way (back to back) are kept and named.
+struct Sifted {
+  detail::Triangles faces;
+  std::vector<std::uint32_t> origin;  // each face's index in the scene
+  std::size_t degenerate = 0, duplicates = 0;
+  std::set<std::uint32_t> back_to_back;
+};
+
+// Degeneracy is judged on the input's own positions (validate: what light sees) or on the
+// welded ones (clean: what it will write).
+enum class Positions { Input, Welded };
+
+Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions positions) {
+  Sifted out;
+  std::map<std::array<std::uint32_t, 3>, std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>>> by_set;
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    const auto& tri = s.triangles[t];
+    const std::array<std::uint32_t, 3> w{rep[tri[0]], rep[tri[1]], rep[tri[2]]};
+    const bool flat = positions == Positions::Input ? degenerate(s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2))
+                                                    : degenerate(s.vertices[w[0]], s.vertices[w[1]], s.vertices[w[2]]);
+    if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0] || flat) {
+      ++out.degenerate;
+      continue;
+    }
+    auto& same = by_set[sorted(w)];
+    const auto rot = rotated(w);
+    if (std::any_of(same.begin(), same.end(), [&](const auto& e) { return e.first == rot; })) {
+      ++out.duplicates;
+      continue;  // a copy adds nothing to the topology
+    }
+    for (const auto& e : same) {
+      out.back_to_back.insert(e.second);
+      out.back_to_back.insert(static_cast<std::uint32_t>(t));
+    }
+    same.emplace_back(rot, static_cast<std::uint32_t>(t));
+    out.faces.push_back(w);
+    out.origin.push_back(static_cast<std::uint32_t>(t));
+  }
+  return out;
 }
 
 }  // namespace
@@ -132,32 +184,14 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
   const auto rep = weld_map(s.vertices, r.weld_tolerance);
   for (std::uint32_t i = 0; i < rep.size(); ++i) r.duplicate_vertices += rep[i] != i;
 
-  detail::Triangles welded;  // the non-degenerate faces, on welded vertices
-  std::vector<std::uint32_t> origin;  // index of each in the scene
-  std::map<std::array<std::uint32_t, 3>, std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>>> by_set;
-  std::set<std::uint32_t> coincident;  // scene faces overlapping another in its plane
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    const auto& tri = s.triangles[t];
-    const std::array<std::uint32_t, 3> w{rep[tri[0]], rep[tri[1]], rep[tri[2]]};
+  for (std::size_t t = 0; t < s.triangle_count(); ++t)
     if (s.area[t] < kTiny * s.total_area) ++r.tiny_triangles;
-    if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0] || degenerate(s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2))) {
-      ++r.degenerate_faces;
-      continue;
-    }
-    auto& same = by_set[sorted(w)];
-    const auto rot = rotated(w);
-    if (std::any_of(same.begin(), same.end(), [&](const auto& e) { return e.first == rot; })) {
-      ++r.duplicate_faces;
-      continue;  // a copy adds nothing to the topology
-    }
-    for (const auto& e : same) {  // the same three vertices wound the other way: back to back
-      coincident.insert(e.second);
-      coincident.insert(static_cast<std::uint32_t>(t));
-    }
-    same.emplace_back(rot, static_cast<std::uint32_t>(t));
-    welded.push_back(w);
-    origin.push_back(static_cast<std::uint32_t>(t));
-  }
+  Sifted sifted = sift(s, rep, Positions::Input);
+  const detail::Triangles& welded = sifted.faces;
+  const std::vector<std::uint32_t>& origin = sifted.origin;
+  r.degenerate_faces = sifted.degenerate;
+  r.duplicate_faces = sifted.duplicates;
+  std::set<std::uint32_t>& coincident = sifted.back_to_back;  // and, below, faces overlapping in their plane
   const EdgeCounts edges = count_edges(welded);
   r.boundary_edges = edges.boundary;
   r.non_manifold_edges = edges.non_manifold;
@@ -198,49 +232,26 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
   const auto rep = weld_map(s.vertices, tol);
   for (std::uint32_t i = 0; i < rep.size(); ++i) out.welded_vertices += rep[i] != i;
 
-  detail::Triangles tris;
-  std::vector<std::uint32_t> origin;
-  std::map<std::array<std::uint32_t, 3>, std::vector<std::array<std::uint32_t, 3>>> by_set;
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    const auto& tri = s.triangles[t];
-    const std::array<std::uint32_t, 3> w{rep[tri[0]], rep[tri[1]], rep[tri[2]]};
-    if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0] ||
-        degenerate(s.vertices[w[0]], s.vertices[w[1]], s.vertices[w[2]])) {
-      ++out.dropped_degenerate;
-      continue;
-    }
-    auto& same = by_set[sorted(w)];
-    const auto rot = rotated(w);
-    if (std::find(same.begin(), same.end(), rot) != same.end()) {
-      ++out.dropped_duplicates;
-      continue;
-    }
-    same.push_back(rot);
-    tris.push_back(w);
-    origin.push_back(static_cast<std::uint32_t>(t));
-  }
+  Sifted sifted = sift(s, rep, Positions::Welded);
+  detail::Triangles& tris = sifted.faces;
+  const std::vector<std::uint32_t>& origin = sifted.origin;
+  out.dropped_degenerate = sifted.degenerate;
+  out.dropped_duplicates = sifted.duplicates;
   if (tris.empty()) throw detail::invalid({s.source, 0}, "nothing left after clean-up: every face is degenerate");
 
   // Orient each connected part; keep the winding of the larger area of the input.
   const auto flipped = detail::orient_soup(s.vertices, tris);
   std::vector<std::uint32_t> part(tris.size());
   {
-    // Parts: faces joined through shared (welded) edges, by union-find.
-    std::vector<std::uint32_t> parent(tris.size());
-    std::iota(parent.begin(), parent.end(), 0u);
-    auto find = [&](std::uint32_t x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    // Parts: faces joined through shared (welded) edges.
+    UnionFind parts(tris.size());
     std::unordered_map<std::uint64_t, std::uint32_t> edge_face;
     for (std::uint32_t f = 0; f < tris.size(); ++f)
       for (std::size_t c = 0; c < 3; ++c) {
-        const std::uint32_t a = tris[f][c], b = tris[f][(c + 1) % 3];
-        const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-        auto [it, inserted] = edge_face.try_emplace(key, f);
-        if (!inserted) parent[find(f)] = find(it->second);
+        auto [it, inserted] = edge_face.try_emplace(edge_key(tris[f][c], tris[f][(c + 1) % 3]), f);
+        if (!inserted) parts.unite(f, it->second);
       }
-    for (std::uint32_t f = 0; f < tris.size(); ++f) part[f] = find(f);
+    for (std::uint32_t f = 0; f < tris.size(); ++f) part[f] = parts.find(f);
   }
   std::unordered_map<std::uint32_t, double> flipped_area, kept_area;
   for (std::uint32_t f = 0; f < tris.size(); ++f) (flipped[f] ? flipped_area : kept_area)[part[f]] += s.area[origin[f]];
