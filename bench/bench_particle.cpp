@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   for (const char* name : {"cornell-box", "office", "living-room", "teapot-box"}) {
     const sc::Scene s = sc::load_scene(data + "/scenes/" + name + "/scene.toml").scene;
     const sc::RayCaster caster(s);
-    const sv::LightTable lights(s);
+    const sv::ParticlePass pass(s, caster);
     double rho = 0;
     for (const auto& m : s.materials)
       if (!m.mirror) rho = std::max(rho, m.reflectance.max());
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     for (unsigned threads : {1u, 2u}) {
       sv::Tallies t;
       const auto t0 = std::chrono::steady_clock::now();
-      sv::trace_paths(s, caster, lights, seq, {m}, 0, paths, threads, t);
+      pass.trace(seq, {m}, 0, paths, threads, t);
       const double secs = qmcrad::bench::seconds(t0);
       pass_rate[threads] = static_cast<double>(paths) / secs;
       rays = t.rays;

@@ -33,11 +33,11 @@ int main(int argc, char** argv) {
 
   const sc::Scene s = sc::load_scene(data + "/scenes/" + scene_name + "/scene.toml").scene;
   const sc::RayCaster caster(s);
-  const sv::LightTable lights(s);
+  const sv::ParticlePass pass(s, caster);
   const qmc::Sequence seq({.kind = qmc::SequenceKind::Sobol, .dims = sv::walk_dimensions(26)});
   sv::Solution sol;
-  sol.total_power = lights.total_power();
-  sv::trace_paths(s, caster, lights, seq, {26}, 0, 1000000, 2, sol.tallies);
+  sol.total_power = pass.lights().total_power();
+  pass.trace(seq, {26}, 0, 1000000, 2, sol.tallies);
   sol.compute_radiance(s);
   std::printf("| scene | size | OS | SR | threads | seconds | rays | rays/s | ceiling rays/s (1 thread) | ratio |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");

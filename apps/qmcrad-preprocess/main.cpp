@@ -109,7 +109,7 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
   sv::SolverSettings settings;
   settings.sequence = a.sequence;
   settings.seed = a.seed;
-  settings.termination = a.termination == "roulette" ? sv::Termination::Roulette : sv::Termination::Truncated;
+  settings.termination = sv::parse_termination(a.termination);
   settings.analytic = a.analytic;
   settings.replicates = a.replicates;
   const std::uint64_t fingerprint = scene.fingerprint();
@@ -144,21 +144,14 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
   const double bvh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_bvh).count();
   const double bvh_mb = memory_mb().first - before_bvh_mb, bvh_peak_mb = memory_mb().second;
   if (progress()) std::fprintf(stderr, "\033[K");
-  const sv::LightTable lights(scene);
-  solution.total_power = lights.total_power();
+  const sv::ParticlePass pass(scene, caster);
+  solution.total_power = pass.lights().total_power();
   const std::uint32_t dims = sv::walk_dimensions(settings.bounces);
-  qmc::SequenceOptions so;
-  so.kind = qmc::parse_sequence(a.sequence);
-  so.dims = dims;
-  so.seed = a.seed;
-  const auto& info = qmc::sequence_info(so.kind);
-  if (dims > info.max_dims) {
-    so.padding = qmc::Padding::ScrambledSobol;
-    if (root)
-      std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
+  const auto& info = qmc::sequence_info(qmc::parse_sequence(a.sequence));
+  if (dims > info.max_dims && root)
+    std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
                  dims, std::string(info.name).c_str(), info.max_dims);
-  }
-  if (a.seed_given && !qmc::seed_changes_points(so))
+  if (a.seed_given && !qmc::seed_changes_points(sv::walk_sequence(a.sequence, dims, a.seed, 1).options()))
     throw BadCommandLine("--seed needs a randomised sequence (" + std::string(info.name) +
                          " is not, and needs no padding here: the seed would change nothing; e.g. sobol-owen)");
   const bool adaptive = a.epsilon > 0;
@@ -169,14 +162,10 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
     throw BadCommandLine(std::string(info.name) + " is a point set, not extensible: it cannot run adaptively or resume");
   std::uint64_t target = a.paths ? a.paths : (adaptive || a.target_error > 0 ? std::uint64_t{1} << 40 : 100000);
   if (!a.paths && scene.solver_defaults.count("paths") && !adaptive) target = std::stoull(scene.solver_defaults.at("paths"));
-  so.points = target;
   // Replicate r runs with seed + r; one replicate is the plain run.
   std::vector<qmc::Sequence> sequences;
-  for (std::uint32_t r = 0; r < a.replicates; ++r) {
-    qmc::SequenceOptions ro = so;
-    ro.seed = a.seed + r;
-    sequences.emplace_back(ro);
-  }
+  for (std::uint32_t r = 0; r < a.replicates; ++r)
+    sequences.push_back(sv::walk_sequence(a.sequence, dims, sv::replicate_seed(a.sequence, a.seed, r, a.replicates, target, dims), target));
   const qmc::Sequence& seq = sequences[0];
   // Default: the cores of this machine shared by the ranks on it.
   const unsigned threads =
@@ -193,8 +182,7 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
     const auto p = static_cast<sv::u128>(group.size());
     const auto lo = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group.rank()) / p);
     const auto hi = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group.rank() + 1) / p);
-    if (part.incoming.empty()) part.resize(lights.surfaces());
-    sv::trace_paths(scene, caster, lights, sq, walk, first + lo, hi - lo, threads, part);
+    pass.trace(sq, walk, first + lo, hi - lo, threads, part);
     if (traced_once && group.rank() == fail_rank) throw std::runtime_error("failure injected by QMCRAD_TEST_FAIL_RANK");
     traced_once = true;
   };
@@ -202,13 +190,13 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
   // integer tallies are summed, so every rank holds the same total.
   auto trace = [&](const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& into) {
     if (group.size() == 1) {
-      sv::trace_paths(scene, caster, lights, sq, walk, first, n, threads, into);
+      pass.trace(sq, walk, first, n, threads, into);
       return;
     }
     sv::Tallies part;
     trace_share(sq, first, n, part);
     group.sum(part);
-    if (into.incoming.empty()) into.resize(lights.surfaces());
+    if (into.incoming.empty()) into = pass.new_tallies();
     into += part;
   };
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -282,7 +270,7 @@ int run(const Args& a, const qmcrad::apps::Group& group) {
     }
   }
   if (sum_at_end) {
-    if (mine.incoming.empty()) mine.resize(lights.surfaces());
+    if (mine.incoming.empty()) mine = pass.new_tallies();
     group.sum(mine);
     solution.tallies += mine;
   }

@@ -77,9 +77,6 @@ std::uint32_t bounces_of(const Options& o) {
   return static_cast<std::uint32_t>(std::stoul(o.bounces[0]));
 }
 
-solver::Termination termination_of(const std::string& t) {
-  return t == "roulette" ? solver::Termination::Roulette : solver::Termination::Truncated;
-}
 
 std::string csv_header() {
   return "scene,triangles,sequence,termination,bounces,paths,replicates,delta_sigma,delta_sigma_ci,delta_sigma_w,"
@@ -111,9 +108,9 @@ void run_analytic(const Options& o, Output& out) {
       const std::uint32_t R = replicable(seq) ? o.replicates : 1;
       const bool extensible = qmc::sequence_info(qmc::parse_sequence(seq)).extensible;
       for (const std::string& term : o.terminations) {
-        const solver::WalkOptions walk{bounces, termination_of(term)};
+        const solver::WalkOptions walk{bounces, solver::parse_termination(term)};
         for (std::uint32_t r = 0; r < R; ++r) {
-          const std::uint64_t seed = replicate_seed(seq, o.seed, r, R, n_max, dims);
+          const std::uint64_t seed = solver::replicate_seed(seq, o.seed, r, R, n_max, dims);
           solver::Tallies t;
           std::uint64_t done = 0;
           double seconds = 0;
@@ -125,14 +122,13 @@ void run_analytic(const Options& o, Output& out) {
             // on the split, so the time to reach N is a run of N paths); a point set
             // (Hammersley) is a new set of N points.
             if (!extensible || !sequence) {
-              sequence.emplace(make_sequence(seq, dims, seed, extensible ? n_max : n));
+              sequence.emplace(solver::walk_sequence(seq, dims, seed, extensible ? n_max : n));
               t = {};
-              t.resize(p->lights->surfaces());
               done = 0;
               seconds = 0;
             }
             const auto t0 = std::chrono::steady_clock::now();
-            solver::trace_paths(p->scene, *p->caster, *p->lights, *sequence, walk, done, n - done, threads, t);
+            p->pass->trace(*sequence, walk, done, n - done, threads, t);
             seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             done = n;
             const solver::Solution s = solution_of(*p, t);

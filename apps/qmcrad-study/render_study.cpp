@@ -108,10 +108,9 @@ void run_render(const Options& o, Output& out) {
     for (std::uint64_t h = 0; h < 2; ++h) {
       progress.step(p->label + " reference " + std::to_string(h + 1) + "/2");
       const auto t0 = std::chrono::steady_clock::now();
-      const qmc::Sequence seq = make_sequence("sobol-owen", dims, 1000003 + h, o.reference_paths);
+      const qmc::Sequence seq = solver::walk_sequence("sobol-owen", dims, 1000003 + h, o.reference_paths);
       solver::Tallies t;
-      t.resize(p->lights->surfaces());
-      solver::trace_paths(p->scene, *p->caster, *p->lights, seq, walk, 0, o.reference_paths, threads, t);
+      p->pass->trace(seq, walk, 0, o.reference_paths, threads, t);
       const solver::Solution s = solution_of(*p, t);
       solver::RenderOptions ro;
       ro.width = width;
@@ -138,14 +137,13 @@ void run_render(const Options& o, Output& out) {
 
     const std::size_t first = points.size();
     for (const std::string& sq : o.sequences) {
-      const qmc::Sequence seq = make_sequence(sq, dims, o.seed, ns.back());
+      const qmc::Sequence seq = solver::walk_sequence(sq, dims, o.seed, ns.back());
       solver::Tallies t;
-      t.resize(p->lights->surfaces());
       double pre = 0;
       for (const std::uint64_t n : ns) {
         progress.step(p->label + " " + sq + " particle pass to N = " + std::to_string(n));
         const auto t0 = std::chrono::steady_clock::now();
-        solver::trace_paths(p->scene, *p->caster, *p->lights, seq, walk, t.paths, n - t.paths, threads, t);
+        p->pass->trace(seq, walk, t.paths, n - t.paths, threads, t);
         pre += seconds_since(t0);
         const solver::Solution s = solution_of(*p, t);
         for (const std::uint32_t spp : o.spp)

@@ -45,7 +45,7 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting) {
   p->fingerprint = p->scene.fingerprint();
   if (p->scene.lights.empty()) throw scene::SceneError(scene::SceneError::Kind::Invalid, {path}, scene::kNoLightHint);
   p->caster = std::make_unique<scene::RayCaster>(p->scene);
-  p->lights = std::make_unique<solver::LightTable>(p->scene);
+  p->pass = std::make_unique<solver::ParticlePass>(p->scene, *p->caster);
   return p;
 }
 
@@ -53,39 +53,15 @@ solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies) 
   solver::Solution s;
   s.fingerprint = p.fingerprint;
   s.settings.analytic = p.analytic;
-  s.total_power = p.lights->total_power();
+  s.total_power = p.pass->lights().total_power();
   s.tallies = tallies;
   s.compute_radiance(p.scene);
   return s;
 }
 
-qmc::Sequence make_sequence(const std::string& name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points) {
-  qmc::SequenceOptions so;
-  so.kind = qmc::parse_sequence(name);
-  so.dims = dims;
-  so.seed = seed;
-  so.points = points;
-  if (dims > qmc::sequence_info(so.kind).max_dims) so.padding = qmc::Padding::ScrambledSobol;
-  return qmc::Sequence(so);
-}
-
 bool replicable(const std::string& name) {
   const auto kind = qmc::parse_sequence(name);
   return qmc::sequence_info(kind).randomised || kind == qmc::SequenceKind::Lcg || kind == qmc::SequenceKind::Icg;
-}
-
-std::uint64_t replicate_seed(const std::string& name, std::uint64_t base, std::uint32_t r, std::uint32_t replicates,
-                             std::uint64_t points, std::uint32_t dims) {
-  const auto kind = qmc::parse_sequence(name);
-  if (kind != qmc::SequenceKind::Lcg && kind != qmc::SequenceKind::Icg) return base + r;
-  // Both streams have period 2^31 - 2 (a multiplicative group mod the Mersenne prime
-  // 2^31 - 1); one replicate uses points * dims consecutive elements.
-  constexpr std::uint64_t kPeriod = 2147483646;
-  const std::uint64_t stride = points * dims;
-  if (points != 0 && (stride / points != dims || stride > kPeriod / replicates))
-    throw BadCommandLine(name + ": " + std::to_string(replicates) + " replicates of " + std::to_string(points) +
-                         " paths in " + std::to_string(dims) + " dimensions overlap in the generator's period 2^31 - 2");
-  return base + r * stride;
 }
 
 MeanCi mean_ci(const std::vector<double>& v) {

@@ -48,7 +48,7 @@ struct Prepared {
   std::string path, label;
   scene::Scene scene;
   std::unique_ptr<scene::RayCaster> caster;
-  std::unique_ptr<solver::LightTable> lights;
+  std::unique_ptr<solver::ParticlePass> pass;  ///< of scene and caster
   bool analytic = false;
   std::uint64_t fingerprint = 0;  ///< of the scene as traced (hashing it is O(K): once)
 };
@@ -63,16 +63,6 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting);
 /// A solution of p from tallies (radiance computed; analytic settings when p is).
 solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies);
 
-/// Sequence name with dims dimensions, padded with scrambled Sobol pairs past its limit.
-qmc::Sequence make_sequence(const std::string& name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points);
-/// Whether independent replicates of name exist: randomised QMC, and the pseudo-random
-/// streams (lcg and icg at disjoint offsets, Philox with other keys).
-bool replicable(const std::string& name);
-/// The seed of replicate r: base + r for randomised kinds; for lcg/icg an offset of r
-/// times the stream elements one replicate uses (points * dims), so that the replicates'
-/// streams do not overlap. Throws BadCommandLine when they would wrap the period.
-std::uint64_t replicate_seed(const std::string& name, std::uint64_t base, std::uint32_t r, std::uint32_t replicates,
-                             std::uint64_t points, std::uint32_t dims);
 
 struct MeanCi {
   double mean = 0, half_width = 0;  ///< half_width: 95% Student-t; 0 for one value
@@ -149,5 +139,10 @@ std::string machine_description();
 void run_analytic(const Options& options, Output& out);
 void run_termination(const Options& options, Output& out);
 void run_render(const Options& options, Output& out);
+
+/// Whether independent replicates of name exist: randomised QMC, and the pseudo-random
+/// streams (lcg and icg at disjoint offsets, Philox with other keys). Their seeds:
+/// solver::replicate_seed.
+bool replicable(const std::string& name);
 
 }  // namespace qmcrad::study

@@ -89,15 +89,14 @@ void run_termination(const Options& o, Output& out) {
           progress.step(p->label + " M = " + std::to_string(bounces) + " " + seq + " replicate " + std::to_string(r + 1) +
                         "/" + std::to_string(R));
           const qmc::Sequence sequence =
-              make_sequence(seq, dims, replicate_seed(seq, o.seed, r, R, o.max_paths, dims), o.max_paths);
+              solver::walk_sequence(seq, dims, solver::replicate_seed(seq, o.seed, r, R, o.max_paths, dims), o.max_paths);
           solver::Tallies t;
-          t.resize(p->lights->surfaces());
           solver::AdaptiveStop stop(smallest, o.window);
           std::vector<double> seconds, dsw;  // after each window
           const auto t0 = std::chrono::steady_clock::now();
           while (t.paths < o.max_paths) {
             const std::uint64_t n = std::min(o.delta_n, o.max_paths - t.paths);
-            solver::trace_paths(p->scene, *p->caster, *p->lights, sequence, walk, t.paths, n, threads, t);
+            p->pass->trace(sequence, walk, t.paths, n, threads, t);
             const solver::Solution s = solution_of(*p, t);
             const bool done = stop.add(p->scene, s.reflected);
             seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "qmcrad/qmc/error.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "parallel.hpp"
 #include "sampling.hpp"
@@ -141,14 +142,64 @@ LightTable::Start LightTable::pick(double u) const {
   return {light_[k], back, r, power_[k]};
 }
 
-void trace_paths(const scene::Scene& s, const scene::RayCaster& caster, const LightTable& lights,
-                 const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
-                 unsigned threads, Tallies& tallies) {
+Termination parse_termination(std::string_view name) {
+  if (name == "truncated") return Termination::Truncated;
+  if (name == "roulette") return Termination::Roulette;
+  throw std::invalid_argument("unknown walk termination '" + std::string(name) + "' (known: truncated, roulette)");
+}
+
+std::string_view termination_name(Termination t) { return t == Termination::Roulette ? "roulette" : "truncated"; }
+
+qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points) {
+  qmc::SequenceOptions so;
+  so.kind = qmc::parse_sequence(name);
+  so.dims = dims;
+  so.seed = seed;
+  so.points = points;
+  if (dims > qmc::sequence_info(so.kind).max_dims) so.padding = qmc::Padding::ScrambledSobol;
+  return qmc::Sequence(so);
+}
+
+std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uint32_t r, std::uint32_t replicates,
+                             std::uint64_t points, std::uint32_t dims) {
+  const auto kind = qmc::parse_sequence(name);
+  if (kind != qmc::SequenceKind::Lcg && kind != qmc::SequenceKind::Icg) {
+    if (!qmc::sequence_info(kind).randomised && r > 0)
+      throw qmc::QmcError(std::string(name) + " is not randomised: it has no replicates (e.g. sobol-owen has)");
+    return seed + r;
+  }
+  // Both streams have period 2^31 - 2 (a multiplicative group mod the Mersenne prime
+  // 2^31 - 1); one replicate uses points * dims consecutive elements.
+  constexpr std::uint64_t kPeriod = 2147483646;
+  const std::uint64_t stride = points * dims;
+  if (points != 0 && (stride / points != dims || stride > kPeriod / replicates))
+    throw qmc::QmcError(std::string(name) + ": " + std::to_string(replicates) + " replicates of " + std::to_string(points) +
+                        " paths in " + std::to_string(dims) + " dimensions overlap in the generator's period 2^31 - 2");
+  return seed + r * stride;
+}
+
+ParticlePass::ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster)
+    : scene_(scene), caster_(caster), lights_(scene) {}
+
+Tallies ParticlePass::new_tallies() const {
+  Tallies t;
+  t.resize(lights_.surfaces());
+  return t;
+}
+
+void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                         unsigned threads, Tallies& tallies) const {
+  const scene::Scene& s = scene_;
+  const scene::RayCaster& caster = caster_;
+  const LightTable& lights = lights_;
   const std::uint32_t dims = walk_dimensions(walk.bounces);
   if (sequence.dims() < dims)
     throw std::invalid_argument("the sequence has " + std::to_string(sequence.dims()) + " dimensions; " +
                                 std::to_string(walk.bounces) + " bounces need " + std::to_string(dims));
-  if (tallies.incoming.size() != lights.surfaces()) tallies.resize(lights.surfaces());
+  if (tallies.incoming.empty()) tallies.resize(lights.surfaces());
+  if (tallies.incoming.size() != lights.surfaces())
+    throw std::invalid_argument("tallies of " + std::to_string(tallies.incoming.size()) + " surfaces, the scene has " +
+                                std::to_string(lights.surfaces()));
   threads = std::max(1u, threads);
   std::atomic<std::uint64_t> next_block{0};
   const std::uint64_t blocks = (count + kBlock - 1) / kBlock;

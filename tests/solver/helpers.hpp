@@ -25,13 +25,13 @@ inline solver::Solution solve_range(const scene::Scene& s, qmc::SequenceKind kin
                                     solver::Termination termination = solver::Termination::Truncated,
                                     std::uint64_t seed = 0) {
   const scene::RayCaster caster(s);
-  const solver::LightTable lights(s);
+  const solver::ParticlePass pass(s, caster);
   const qmc::Sequence seq({.kind = kind, .dims = solver::walk_dimensions(bounces), .seed = seed,
                            .points = first + paths, .padding = qmc::Padding::ScrambledSobol});
   solver::Solution sol;
   sol.fingerprint = s.fingerprint();
-  sol.total_power = lights.total_power();
-  solver::trace_paths(s, caster, lights, seq, {bounces, termination}, first, paths, threads, sol.tallies);
+  sol.total_power = pass.lights().total_power();
+  pass.trace(seq, {bounces, termination}, first, paths, threads, sol.tallies);
   sol.compute_radiance(s);
   return sol;
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "qmcrad/qmc/error.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/walk.hpp"
@@ -357,4 +358,36 @@ TEST(Solution, ErrorsOfAConstructedSolutionAreTheFormulas) {
   ref.settings.analytic = false;
   for (auto& c : ref.reflected) c = {c.r - 0.1, c.g - 0.1, c.b - 0.1};
   EXPECT_NEAR(sv::solution_errors(s, &ref).delta_sigma, 0.01, 1e-15);
+}
+
+// The pass's contract with its callers: tallies of another scene throw (they used to be
+// zeroed silently), terminations and replicate seeds have one parser and one rule.
+TEST(ParticlePass, ContractWithItsCallers) {
+  const sc::Scene s = data_scene("cube");
+  const sc::RayCaster caster(s);
+  const sv::ParticlePass pass(s, caster);
+  const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(3), 0, 100);
+  sv::Tallies other;
+  other.resize(pass.lights().surfaces() + 1);
+  EXPECT_THROW(pass.trace(seq, {3}, 0, 10, 1, other), std::invalid_argument);
+  sv::Tallies fresh;  // empty tallies are sized
+  pass.trace(seq, {3}, 0, 10, 1, fresh);
+  EXPECT_EQ(fresh.incoming.size(), pass.lights().surfaces());
+  EXPECT_EQ(fresh.paths, 10u);
+  EXPECT_EQ(pass.new_tallies().incoming.size(), pass.lights().surfaces());
+
+  EXPECT_EQ(sv::parse_termination("roulette"), sv::Termination::Roulette);
+  EXPECT_EQ(sv::termination_name(sv::parse_termination("truncated")), "truncated");
+  EXPECT_THROW(sv::parse_termination("russian"), std::invalid_argument);
+
+  // Past Sobol's 3667 dimensions the walk's sequence is padded.
+  const qmc::Sequence padded = sv::walk_sequence("sobol", 4000, 0, 1);
+  EXPECT_EQ(padded.native_dims(), 3667u);
+  EXPECT_EQ(padded.dims(), 4000u);
+
+  EXPECT_EQ(sv::replicate_seed("sobol-owen", 7, 2, 3, 100, 8), 9u);
+  EXPECT_EQ(sv::replicate_seed("lcg", 7, 2, 3, 100, 8), 7u + 2 * 800);  // disjoint stretches of the stream
+  EXPECT_EQ(sv::replicate_seed("sobol", 7, 0, 1, 100, 8), 7u);          // a fixed kind's one run
+  EXPECT_THROW(sv::replicate_seed("sobol", 7, 1, 2, 100, 8), qmc::QmcError);
+  EXPECT_THROW(sv::replicate_seed("icg", 0, 1, 1000, 1000000, 100), qmc::QmcError);  // would wrap the period
 }

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "qmcrad/qmc/sequence.hpp"
@@ -79,13 +80,46 @@ class LightTable {
   scene::Color total_;
 };
 
-/// Traces paths [first, first + count) into tallies (added to what they hold), on
-/// threads threads. Deterministic: the same tallies for any threads and any split of the
-/// index range. The sequence must have at least 2M + 4 dimensions. Memory: the caller's
-/// tallies are the only per-surface set (48 bytes a surface); each thread adds a 2 MB
-/// buffer of deposits, whatever the scene's size.
-void trace_paths(const scene::Scene& scene, const scene::RayCaster& caster, const LightTable& lights,
-                 const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
-                 unsigned threads, Tallies& tallies);
+/// "truncated" or "roulette"; throws std::invalid_argument naming the word otherwise.
+Termination parse_termination(std::string_view name);
+std::string_view termination_name(Termination termination);
+
+/// The sequence a particle pass traces: the named kind in dims dimensions (2M + 4), padded
+/// with scrambled Sobol pairs past the kind's own limit (native_dims() < dims() then), with
+/// points its size (a point set's N). Throws qmc::QmcError for an unknown name.
+qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points);
+
+/// The seed of replicate r of R: seed + r for a randomised kind; for lcg and icg, whose
+/// seed is a stream offset, disjoint stretches of points x dims elements of their period
+/// (qmc::QmcError when R of them do not fit). A fixed kind has replicate 0 only (QmcError).
+std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uint32_t r, std::uint32_t replicates,
+                             std::uint64_t points, std::uint32_t dims);
+
+/// The particle pass over one scene: its ray caster and light table, built once, trace
+/// any range of paths of any sequence and walk.
+class ParticlePass {
+ public:
+  /// scene and caster must outlive the pass. Throws std::invalid_argument when nothing emits.
+  ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster);
+
+  const scene::Scene& scene() const { return scene_; }
+  const LightTable& lights() const { return lights_; }
+  /// Empty tallies of this scene's surfaces.
+  Tallies new_tallies() const;
+
+  /// Traces paths [first, first + count) into tallies (added to what they hold; empty
+  /// ones are sized first, tallies of another scene throw std::invalid_argument), on threads
+  /// threads. Deterministic: the same tallies for any threads and any split of the index
+  /// range. The sequence must have at least 2M + 4 dimensions. Memory: the caller's tallies
+  /// are the only per-surface set (48 bytes a surface); each thread adds a 2 MB buffer of
+  /// deposits, whatever the scene's size.
+  void trace(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+             unsigned threads, Tallies& tallies) const;
+
+ private:
+  const scene::Scene& scene_;
+  const scene::RayCaster& caster_;
+  LightTable lights_;
+};
 
 }  // namespace qmcrad::solver
