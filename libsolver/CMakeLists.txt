@@ -6,6 +6,6 @@ qmcrad_library(solver
     src/particle.cpp
     src/solution.cpp
     src/replicates.cpp
-    src/adaptive.cpp
+    src/stopping.cpp
     src/render.cpp
   PUBLIC_LINKS qmcrad::qmc qmcrad::scene)

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -34,7 +35,7 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/validate.hpp"
-#include "qmcrad/solver/adaptive.hpp"
+#include "qmcrad/solver/stopping.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/solution.hpp"
@@ -88,255 +89,324 @@ std::pair<double, double> memory_mb() {
   return {rss, peak};
 }
 
-int run(const Args& a, const qmcrad::apps::Group& group) {
-  const bool root = group.root();
-  auto progress = [&] { return root && stderr_is_terminal(); };
-  // For the tests of a failing rank: QMCRAD_TEST_FAIL_RANK=r makes rank r fail after its
-  // first share of paths.
-  const char* fail_env = std::getenv("QMCRAD_TEST_FAIL_RANK");
-  const int fail_rank = fail_env ? std::atoi(fail_env) : -1;
-  const auto t0 = std::chrono::steady_clock::now();
-  const double base_mb = memory_mb().first;
-  if (progress()) std::fprintf(stderr, "qmcrad-preprocess: loading %s\r", a.scene.c_str());
-  sc::LoadedScene loaded = sc::load_scene(a.scene);
-  const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double scene_mb = memory_mb().first - base_mb, load_peak_mb = memory_mb().second;
-  if (root)
-    for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
-  sc::Scene& scene = loaded.scene;
-  // A mesh without light is valid (qmcrad-mesh warns), but there is nothing to solve.
-  if (scene.lights.empty() && !a.analytic) throw sc::SceneError(sc::SceneError::Kind::Invalid, {a.scene}, sc::kNoLightHint);
-  sv::SolverSettings settings;
-  settings.sequence = a.sequence;
-  settings.seed = a.seed;
-  settings.termination = sv::parse_termination(a.termination);
-  settings.analytic = a.analytic;
-  settings.replicates = a.replicates;
-  const std::uint64_t fingerprint = scene.fingerprint();
-  // A solution to resume is checked against the scene as loaded, before --analytic
-  // changes its materials (the fingerprint it carries is of that scene).
-  sv::Solution solution;
-  if (!a.resume.empty()) {
-    solution = sv::read_solution(a.resume);
-    sv::check_matches(solution, scene, a.resume);
-  }
-  if (a.analytic) {
-    settings.analytic_reflectance = parse_rgb(a.analytic_reflectance, "--analytic-reflectance");
-    settings.analytic_emission = parse_rgb(a.analytic_emission, "--analytic-emission");
-    sv::make_analytic(scene, settings.analytic_reflectance, settings.analytic_emission);
-  }
-  settings.bounces = a.bounces ? *a.bounces : sv::default_bounces(scene.max_diffuse_reflectance(), a.tolerance);
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
-  // Resume: the saved run must be this scene's (checked above), with the same settings.
-  if (!a.resume.empty()) {
-    if (!(solution.settings == settings))
-      throw BadCommandLine("--resume: " + a.resume + " was made with other settings (sequence " + solution.settings.sequence +
-                           ", seed " + std::to_string(solution.settings.seed) + ", " +
-                           std::to_string(solution.settings.bounces) + " bounces)");
+// One run of the tool, in named steps: load, settle the settings (and a resume's), build
+// the ray caster and the pass, plan the sequences and the target, trace (replicates, then
+// to the target or the adaptive stop), write and report. Under MPI every rank runs every
+// step; rank 0 alone writes and reports.
+class Preprocess {
+ public:
+  Preprocess(const Args& a, const qmcrad::apps::Group& group) : a_(a), group_(group) {
+    // For the tests of a failing rank: QMCRAD_TEST_FAIL_RANK=r makes rank r fail after
+    // its first share of paths.
+    const char* fail_env = std::getenv("QMCRAD_TEST_FAIL_RANK");
+    fail_rank_ = fail_env ? std::atoi(fail_env) : -1;
   }
-  solution.fingerprint = fingerprint;
-  solution.settings = settings;
 
-  if (progress()) std::fprintf(stderr, "\033[Kqmcrad-preprocess: building the BVH of %zu triangles\r", scene.triangle_count());
-  const auto t_bvh = std::chrono::steady_clock::now();
-  const double before_bvh_mb = memory_mb().first;
-  const sc::RayCaster caster(scene);
-  const double bvh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_bvh).count();
-  const double bvh_mb = memory_mb().first - before_bvh_mb, bvh_peak_mb = memory_mb().second;
-  if (progress()) std::fprintf(stderr, "\033[K");
-  const sv::ParticlePass pass(scene, caster);
-  solution.total_power = pass.lights().total_power();
-  const std::uint32_t dims = sv::walk_dimensions(settings.bounces);
-  const auto& info = qmc::sequence_info(qmc::parse_sequence(a.sequence));
-  if (dims > info.max_dims && root)
-    std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
-                 dims, std::string(info.name).c_str(), info.max_dims);
-  if (a.seed_given && !qmc::seed_changes_points(sv::walk_sequence(a.sequence, dims, a.seed, 1).options()))
-    throw BadCommandLine("--seed needs a randomised sequence (" + std::string(info.name) +
-                         " is not, and needs no padding here: the seed would change nothing; e.g. sobol-owen)");
-  const bool adaptive = a.epsilon > 0;
-  const bool replicated = a.replicates > 1;
-  if (replicated && !info.randomised)
-    throw BadCommandLine("--replicates needs a randomised sequence (e.g. sobol-owen); " + std::string(info.name) + " is not");
-  if ((adaptive || !a.resume.empty()) && !info.extensible)
-    throw BadCommandLine(std::string(info.name) + " is a point set, not extensible: it cannot run adaptively or resume");
-  std::uint64_t target = a.paths ? a.paths : (adaptive || a.target_error > 0 ? std::uint64_t{1} << 40 : 100000);
-  if (!a.paths && scene.solver_defaults.count("paths") && !adaptive) target = std::stoull(scene.solver_defaults.at("paths"));
-  // Replicate r runs with seed + r; one replicate is the plain run.
-  std::vector<qmc::Sequence> sequences;
-  for (std::uint32_t r = 0; r < a.replicates; ++r)
-    sequences.push_back(sv::walk_sequence(a.sequence, dims, sv::replicate_seed(a.sequence, a.seed, r, a.replicates, target, dims), target));
-  const qmc::Sequence& seq = sequences[0];
-  // Default: the cores of this machine shared by the ranks on it.
-  const unsigned threads =
-      a.threads ? a.threads
-                : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(std::max(1, group.local_size())));
-  if (solution.tallies.paths > target)
-    throw BadCommandLine("--paths " + std::to_string(target) + " is fewer than the " + std::to_string(solution.tallies.paths) +
-                         " paths already in " + a.resume);
+  int run() {
+    t0_ = std::chrono::steady_clock::now();
+    load();
+    settle_settings();
+    build();
+    plan();
+    setup_seconds_ = seconds_since(t0_);
+    const auto t1 = std::chrono::steady_clock::now();
+    const double previous_seconds = solution_.seconds;
+    if (a_.replicates > 1) trace_replicates();
+    trace_to_target(t1);
+    if (progress()) std::fprintf(stderr, "\n");
+    solution_.seconds = previous_seconds + seconds_since(t1);
+    solution_.compute_radiance(scene());
+    if (!group_.root()) return kOk;  // rank 0 writes and reports
+    write();
+    report();
+    return kOk;
+  }
 
-  sv::WalkOptions walk{settings.bounces, settings.termination};
-  bool traced_once = false;
+ private:
+  bool progress() const { return group_.root() && stderr_is_terminal(); }
+  sc::Scene& scene() { return loaded_.scene; }
+
+  // The scene, its warnings, and what loading it cost.
+  void load() {
+    const double base_mb = memory_mb().first;
+    if (progress()) std::fprintf(stderr, "qmcrad-preprocess: loading %s\r", a_.scene.c_str());
+    loaded_ = sc::load_scene(a_.scene);
+    load_seconds_ = seconds_since(t0_);
+    scene_mb_ = memory_mb().first - base_mb, load_peak_mb_ = memory_mb().second;
+    if (group_.root())
+      for (const auto& w : loaded_.warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
+    // A mesh without light is valid (qmcrad-mesh warns), but there is nothing to solve.
+    if (scene().lights.empty() && !a_.analytic)
+      throw sc::SceneError(sc::SceneError::Kind::Invalid, {a_.scene}, sc::kNoLightHint);
+  }
+
+  // The settings from the options; the analytic materials; a resumed solution, which must
+  // be of this scene (its fingerprint is of the scene as loaded, before --analytic) and of
+  // the same settings.
+  void settle_settings() {
+    sv::SolverSettings settings;
+    settings.sequence = a_.sequence;
+    settings.seed = a_.seed;
+    settings.termination = sv::parse_termination(a_.termination);
+    settings.analytic = a_.analytic;
+    settings.replicates = a_.replicates;
+    const std::uint64_t fingerprint = scene().fingerprint();
+    if (!a_.resume.empty()) {
+      solution_ = sv::read_solution(a_.resume);
+      sv::check_matches(solution_, scene(), a_.resume);
+    }
+    if (a_.analytic) {
+      settings.analytic_reflectance = parse_rgb(a_.analytic_reflectance, "--analytic-reflectance");
+      settings.analytic_emission = parse_rgb(a_.analytic_emission, "--analytic-emission");
+      sv::make_analytic(scene(), settings.analytic_reflectance, settings.analytic_emission);
+    }
+    settings.bounces = a_.bounces ? *a_.bounces : sv::default_bounces(scene().max_diffuse_reflectance(), a_.tolerance);
+    if (!a_.resume.empty() && !(solution_.settings == settings))
+      throw BadCommandLine("--resume: " + a_.resume + " was made with other settings (sequence " + solution_.settings.sequence +
+                           ", seed " + std::to_string(solution_.settings.seed) + ", " +
+                           std::to_string(solution_.settings.bounces) + " bounces)");
+    solution_.fingerprint = fingerprint;
+    solution_.settings = settings;
+  }
+
+  // The BVH and the particle pass.
+  void build() {
+    if (progress())
+      std::fprintf(stderr, "\033[Kqmcrad-preprocess: building the BVH of %zu triangles\r", scene().triangle_count());
+    const auto t = std::chrono::steady_clock::now();
+    const double before_mb = memory_mb().first;
+    caster_ = std::make_unique<sc::RayCaster>(scene());
+    bvh_seconds_ = seconds_since(t);
+    bvh_mb_ = memory_mb().first - before_mb, bvh_peak_mb_ = memory_mb().second;
+    if (progress()) std::fprintf(stderr, "\033[K");
+    pass_ = std::make_unique<sv::ParticlePass>(scene(), *caster_);
+    solution_.total_power = pass_->lights().total_power();
+  }
+
+  // Dimensions, the target number of paths, one sequence per replicate, threads; and the
+  // options the sequence cannot serve.
+  void plan() {
+    const sv::SolverSettings& settings = solution_.settings;
+    dims_ = sv::walk_dimensions(settings.bounces);
+    const auto& info = qmc::sequence_info(qmc::parse_sequence(a_.sequence));
+    const std::string name(info.name);
+    if (dims_ > info.max_dims && group_.root())
+      std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
+                   dims_, name.c_str(), info.max_dims);
+    if (a_.seed_given && !qmc::seed_changes_points(sv::walk_sequence(a_.sequence, dims_, a_.seed, 1).options()))
+      throw BadCommandLine("--seed needs a randomised sequence (" + name +
+                           " is not, and needs no padding here: the seed would change nothing; e.g. sobol-owen)");
+    if (a_.replicates > 1 && !info.randomised)
+      throw BadCommandLine("--replicates needs a randomised sequence (e.g. sobol-owen); " + name + " is not");
+    if ((adaptive() || !a_.resume.empty()) && !info.extensible)
+      throw BadCommandLine(name + " is a point set, not extensible: it cannot run adaptively or resume");
+    target_ = a_.paths ? a_.paths : (adaptive() || a_.target_error > 0 ? std::uint64_t{1} << 40 : 100000);
+    if (!a_.paths && scene().solver_defaults.count("paths") && !adaptive())
+      target_ = std::stoull(scene().solver_defaults.at("paths"));
+    // Replicate r runs with its own seed; one replicate is the plain run.
+    for (std::uint32_t r = 0; r < a_.replicates; ++r)
+      sequences_.push_back(sv::walk_sequence(a_.sequence, dims_, sv::replicate_seed(a_.sequence, a_.seed, r, a_.replicates, target_, dims_),
+                                             target_));
+    // Default: the cores of this machine shared by the ranks on it.
+    threads_ = a_.threads ? a_.threads
+                          : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(std::max(1, group_.local_size())));
+    if (solution_.tallies.paths > target_)
+      throw BadCommandLine("--paths " + std::to_string(target_) + " is fewer than the " +
+                           std::to_string(solution_.tallies.paths) + " paths already in " + a_.resume);
+    walk_ = {settings.bounces, settings.termination};
+  }
+
+  bool adaptive() const { return a_.epsilon > 0; }
+
   // This rank's contiguous share of paths [first, first + n), added into part.
-  auto trace_share = [&](const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& part) {
-    const auto p = static_cast<sv::u128>(group.size());
-    const auto lo = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group.rank()) / p);
-    const auto hi = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group.rank() + 1) / p);
-    pass.trace(sq, walk, first + lo, hi - lo, threads, part);
-    if (traced_once && group.rank() == fail_rank) throw std::runtime_error("failure injected by QMCRAD_TEST_FAIL_RANK");
-    traced_once = true;
-  };
+  void trace_share(const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& part) {
+    const auto p = static_cast<sv::u128>(group_.size());
+    const auto lo = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group_.rank()) / p);
+    const auto hi = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group_.rank() + 1) / p);
+    pass_->trace(sq, walk_, first + lo, hi - lo, threads_, part);
+    if (traced_once_ && group_.rank() == fail_rank_) throw std::runtime_error("failure injected by QMCRAD_TEST_FAIL_RANK");
+    traced_once_ = true;
+  }
+
   // Paths [first, first + n) into tallies: every rank traces its share and the ranks'
   // integer tallies are summed, so every rank holds the same total.
-  auto trace = [&](const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& into) {
-    if (group.size() == 1) {
-      pass.trace(sq, walk, first, n, threads, into);
+  void trace(const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& into) {
+    if (group_.size() == 1) {
+      pass_->trace(sq, walk_, first, n, threads_, into);
       return;
     }
     sv::Tallies part;
     trace_share(sq, first, n, part);
-    group.sum(part);
-    if (into.incoming.empty()) into = pass.new_tallies();
+    group_.sum(part);
+    if (into.incoming.empty()) into = pass_->new_tallies();
     into += part;
-  };
-  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto t1 = std::chrono::steady_clock::now();
-  const double previous_seconds = solution.seconds;
-  sv::AdaptiveStop stop(a.epsilon, a.window);
-  const std::vector<double>& history = stop.history();
-  std::optional<std::uint64_t> terminated_at;
-  std::vector<double> error_history;
-  if (replicated) {
-    // Every delta-n paths per replicate: the replicates' spread gives the error of their
-    // mean; stop when its area-weighted 95% half-width is below --target-error (relative).
-    std::vector<sv::Tallies> rep(a.replicates);
+  }
+
+  // Every delta-n paths per replicate: the replicates' spread gives the error of their
+  // mean; stop when its area-weighted 95% half-width is below --target-error (relative).
+  void trace_replicates() {
+    std::vector<sv::Tallies> rep(a_.replicates);
     std::uint64_t per = 0;
-    while (per < target) {
-      const std::uint64_t n = std::min(a.delta_n, target - per);
+    while (per < target_) {
+      const std::uint64_t n = std::min(a_.delta_n, target_ - per);
       std::vector<std::vector<sc::Color>> radiance;
-      for (std::uint32_t r = 0; r < a.replicates; ++r) {
-        trace(sequences[r], per, n, rep[r]);
+      for (std::uint32_t r = 0; r < a_.replicates; ++r) {
+        trace(sequences_[r], per, n, rep[r]);
         sv::Solution one;
-        one.total_power = solution.total_power;
+        one.total_power = solution_.total_power;
         one.tallies = rep[r];
-        one.compute_radiance(scene);
+        one.compute_radiance(scene());
         radiance.push_back(std::move(one.reflected));
       }
       per += n;
-      const sv::ReplicateEstimate e = sv::estimate_from_replicates(scene, radiance);
-      error_history.push_back(e.relative_half_width);
+      const sv::ReplicateEstimate e = sv::estimate_from_replicates(scene(), radiance);
+      error_history_.push_back(e.relative_half_width);
       if (progress())
         std::fprintf(stderr, "\r%llu paths x %u replicates  error +-%.3g   ", static_cast<unsigned long long>(per),
-                     a.replicates, e.relative_half_width);
-      if (a.target_error > 0 && e.relative_half_width < a.target_error) {
-        terminated_at = per;
+                     a_.replicates, e.relative_half_width);
+      if (a_.target_error > 0 && e.relative_half_width < a_.target_error) {
+        terminated_at_ = per;
         break;
       }
     }
-    for (const auto& t : rep) solution.tallies += t;
-    target = solution.tallies.paths;  // done: the loop below traces nothing
+    for (const auto& t : rep) solution_.tallies += t;
+    target_ = solution_.tallies.paths;  // done: trace_to_target traces nothing
   }
-  const std::uint64_t chunk = adaptive ? a.delta_n : std::max<std::uint64_t>(4096, target / 100);
-  // A fixed N under MPI: each rank keeps its shares and the ranks sum once at the end (a
-  // sum per chunk would move the whole tally set every chunk); adaptive runs sum every
-  // window, since every rank needs the total to decide.
-  const bool sum_at_end = !adaptive && group.size() > 1;
-  sv::Tallies mine;
-  const std::uint64_t resumed_paths = solution.tallies.paths;
-  std::uint64_t done = resumed_paths;
-  while (done < target) {
-    const std::uint64_t n = std::min(chunk, target - done);
-    if (sum_at_end)
-      trace_share(seq, done, n, mine);
-    else
-      trace(seq, done, n, solution.tallies);
-    done += n;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    if (adaptive) {
-      solution.compute_radiance(scene);
-      if (stop.add(scene, solution.reflected)) {
-        terminated_at = solution.tallies.paths;
-        break;
-      }
-    }
-    if (progress()) {
-      const double rate = static_cast<double>(done - resumed_paths) / std::max(elapsed, 1e-9);
-      if (adaptive)
-        std::fprintf(stderr, "\r%llu paths  %.3g paths/s  dE %.3g   ", static_cast<unsigned long long>(done), rate,
-                     history.empty() ? 0.0 : history.back());
-      else
-        std::fprintf(stderr, "\r%llu / %llu paths  %.3g paths/s  ETA %.0f s   ", static_cast<unsigned long long>(done),
-                     static_cast<unsigned long long>(target), rate, static_cast<double>(target - done) / rate);
-    }
-  }
-  if (sum_at_end) {
-    if (mine.incoming.empty()) mine = pass.new_tallies();
-    group.sum(mine);
-    solution.tallies += mine;
-  }
-  if (progress()) std::fprintf(stderr, "\n");
-  const double traced = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  solution.seconds = previous_seconds + traced;
-  solution.compute_radiance(scene);
-  if (!root) return kOk;  // rank 0 writes and reports
-  sv::write_solution(solution, a.output);
-  if (!a.export_csv.empty()) qmcrad::apps::write_text(a.export_csv, sv::solution_csv(solution, scene));
-  if (!a.export_ply.empty()) qmcrad::apps::write_text(a.export_ply, sv::solution_ply(solution, scene));
 
-  const auto& T = solution.tallies;
-  const std::size_t unhit = solution.unhit_triangles(scene);
-  if (a.as_json) {
+  // Chunks of paths up to the target, or windows of delta-n until the adaptive stop.
+  void trace_to_target(std::chrono::steady_clock::time_point t1) {
+    const std::uint64_t chunk = adaptive() ? a_.delta_n : std::max<std::uint64_t>(4096, target_ / 100);
+    // A fixed N under MPI: each rank keeps its shares and the ranks sum once at the end (a
+    // sum per chunk would move the whole tally set every chunk); adaptive runs sum every
+    // window, since every rank needs the total to decide.
+    const bool sum_at_end = !adaptive() && group_.size() > 1;
+    sv::Tallies mine;
+    const std::uint64_t resumed_paths = solution_.tallies.paths;
+    std::uint64_t done = resumed_paths;
+    while (done < target_) {
+      const std::uint64_t n = std::min(chunk, target_ - done);
+      if (sum_at_end)
+        trace_share(sequences_[0], done, n, mine);
+      else
+        trace(sequences_[0], done, n, solution_.tallies);
+      done += n;
+      if (adaptive()) {
+        solution_.compute_radiance(scene());
+        if (stop_.add(scene(), solution_.reflected)) {
+          terminated_at_ = solution_.tallies.paths;
+          break;
+        }
+      }
+      if (progress()) {
+        const double rate = static_cast<double>(done - resumed_paths) / std::max(seconds_since(t1), 1e-9);
+        const auto& history = stop_.history();
+        if (adaptive())
+          std::fprintf(stderr, "\r%llu paths  %.3g paths/s  dE %.3g   ", static_cast<unsigned long long>(done), rate,
+                       history.empty() ? 0.0 : history.back());
+        else
+          std::fprintf(stderr, "\r%llu / %llu paths  %.3g paths/s  ETA %.0f s   ", static_cast<unsigned long long>(done),
+                       static_cast<unsigned long long>(target_), rate, static_cast<double>(target_ - done) / rate);
+      }
+    }
+    if (sum_at_end) {
+      if (mine.incoming.empty()) mine = pass_->new_tallies();
+      group_.sum(mine);
+      solution_.tallies += mine;
+    }
+  }
+
+  void write() {
+    sv::write_solution(solution_, a_.output);
+    if (!a_.export_csv.empty()) qmcrad::apps::write_text(a_.export_csv, sv::solution_csv(solution_, scene()));
+    if (!a_.export_ply.empty()) qmcrad::apps::write_text(a_.export_ply, sv::solution_ply(solution_, scene()));
+  }
+
+  json figures(std::size_t unhit) {
+    const auto& T = solution_.tallies;
+    const sv::SolverSettings& settings = solution_.settings;
     json j;
-    j["scene"] = a.scene;
-    j["solution"] = a.output;
+    j["scene"] = a_.scene;
+    j["solution"] = a_.output;
     j["paths"] = T.paths;
     j["rays"] = T.rays;
-    j["seconds"] = solution.seconds;
-    j["setup_seconds"] = setup;
-    j["load_seconds"] = load_seconds;
-    j["bvh_seconds"] = bvh_seconds;
+    j["seconds"] = solution_.seconds;
+    j["setup_seconds"] = setup_seconds_;
+    j["load_seconds"] = load_seconds_;
+    j["bvh_seconds"] = bvh_seconds_;
     // Resident memory (MB) the scene added when loaded, the BVH when built, and the
     // process's peak: scene + BVH + one set of tallies + 2 MB per thread + the solution.
     const auto [rss, peak] = memory_mb();
-    j["memory_mb"] = {{"scene", scene_mb}, {"bvh", bvh_mb}, {"peak_while_loading", load_peak_mb}, {"peak_after_bvh", bvh_peak_mb}, {"now", rss}, {"peak", peak}};
-    j["rays_per_second"] = static_cast<double>(T.rays) / std::max(solution.seconds, 1e-12);
-    j["paths_per_second"] = static_cast<double>(T.paths) / std::max(solution.seconds, 1e-12);
+    j["memory_mb"] = {{"scene", scene_mb_}, {"bvh", bvh_mb_}, {"peak_while_loading", load_peak_mb_},
+                      {"peak_after_bvh", bvh_peak_mb_}, {"now", rss}, {"peak", peak}};
+    j["rays_per_second"] = static_cast<double>(T.rays) / std::max(solution_.seconds, 1e-12);
+    j["paths_per_second"] = static_cast<double>(T.paths) / std::max(solution_.seconds, 1e-12);
     j["bounces"] = settings.bounces;
-    j["dimensions"] = dims;
+    j["dimensions"] = dims_;
     j["sequence"] = settings.sequence;
     j["seed"] = settings.seed;
     j["analytic"] = settings.analytic;
-    j["termination"] = a.termination;
-    j["threads"] = threads;
-    j["ranks"] = group.size();
-    j["triangles"] = scene.triangle_count();
+    j["termination"] = a_.termination;
+    j["threads"] = threads_;
+    j["ranks"] = group_.size();
+    j["triangles"] = scene().triangle_count();
     j["escaped_fraction"] = T.fraction_of_emitted(T.escaped);
     j["truncated_fraction"] = T.fraction_of_emitted(T.truncated);
     j["back_face_hits"] = T.back_face_hits;
     j["unhit_triangles"] = unhit;
-    j["delta_e"] = history;
-    j["replicates"] = a.replicates;
-    j["error_estimate"] = error_history;
-    j["terminated_at"] = terminated_at ? json(*terminated_at) : json(nullptr);
-    std::printf("%s\n", j.dump(2).c_str());
-  } else {
-    std::printf("%llu paths, %llu rays in %.3f s (%.3g rays/s), %u bounces, %s; escaped %.4g%%, back-face hits %llu%s\nwrote %s\n",
-                static_cast<unsigned long long>(T.paths), static_cast<unsigned long long>(T.rays), solution.seconds,
-                static_cast<double>(T.rays) / std::max(solution.seconds, 1e-12), settings.bounces, settings.sequence.c_str(),
-                100 * T.fraction_of_emitted(T.escaped), static_cast<unsigned long long>(T.back_face_hits),
-                terminated_at ? (", terminated at " + std::to_string(*terminated_at) + " paths").c_str() : "",
-                a.output.c_str());
+    j["delta_e"] = stop_.history();
+    j["replicates"] = a_.replicates;
+    j["error_estimate"] = error_history_;
+    j["terminated_at"] = terminated_at_ ? json(*terminated_at_) : json(nullptr);
+    return j;
   }
-  if (unhit)
-    std::fprintf(stderr,
-                 "qmcrad-preprocess: note: %zu of %zu triangles received no particle: their reflected radiance is 0 "
-                 "(more paths, or they see no light)\n",
-                 unhit, scene.triangle_count());
-  if (T.back_face_hits)
-    std::fprintf(stderr, "qmcrad-preprocess: warning: %llu particles hit the back of one-sided faces (flipped normals?)\n",
-                 static_cast<unsigned long long>(T.back_face_hits));
-  return kOk;
-}
+
+  void report() {
+    const auto& T = solution_.tallies;
+    const std::size_t unhit = solution_.unhit_triangles(scene());
+    if (a_.as_json) {
+      std::printf("%s\n", figures(unhit).dump(2).c_str());
+    } else {
+      std::printf("%llu paths, %llu rays in %.3f s (%.3g rays/s), %u bounces, %s; escaped %.4g%%, back-face hits %llu%s\nwrote %s\n",
+                  static_cast<unsigned long long>(T.paths), static_cast<unsigned long long>(T.rays), solution_.seconds,
+                  static_cast<double>(T.rays) / std::max(solution_.seconds, 1e-12), solution_.settings.bounces,
+                  solution_.settings.sequence.c_str(), 100 * T.fraction_of_emitted(T.escaped),
+                  static_cast<unsigned long long>(T.back_face_hits),
+                  terminated_at_ ? (", terminated at " + std::to_string(*terminated_at_) + " paths").c_str() : "",
+                  a_.output.c_str());
+    }
+    if (unhit)
+      std::fprintf(stderr,
+                   "qmcrad-preprocess: note: %zu of %zu triangles received no particle: their reflected radiance is 0 "
+                   "(more paths, or they see no light)\n",
+                   unhit, scene().triangle_count());
+    if (T.back_face_hits)
+      std::fprintf(stderr, "qmcrad-preprocess: warning: %llu particles hit the back of one-sided faces (flipped normals?)\n",
+                   static_cast<unsigned long long>(T.back_face_hits));
+  }
+
+  const Args& a_;
+  const qmcrad::apps::Group& group_;
+  int fail_rank_ = -1;
+  bool traced_once_ = false;
+  std::chrono::steady_clock::time_point t0_;
+  sc::LoadedScene loaded_;
+  sv::Solution solution_;
+  std::unique_ptr<sc::RayCaster> caster_;
+  std::unique_ptr<sv::ParticlePass> pass_;
+  std::uint32_t dims_ = 0;
+  std::uint64_t target_ = 0;
+  unsigned threads_ = 1;
+  std::vector<qmc::Sequence> sequences_;
+  sv::WalkOptions walk_;
+  sv::DeltaEStop stop_{a_.epsilon, a_.window};
+  std::optional<std::uint64_t> terminated_at_;
+  std::vector<double> error_history_;
+  double load_seconds_ = 0, scene_mb_ = 0, load_peak_mb_ = 0, bvh_seconds_ = 0, bvh_mb_ = 0, bvh_peak_mb_ = 0, setup_seconds_ = 0;
+};
 
 }  // namespace
 
@@ -395,7 +465,7 @@ int main(int argc, char** argv) {
   int code = kFailure;
   std::string message;
   try {
-    return run(a, *group);
+    return Preprocess(a, *group).run();
   } catch (const std::exception& e) {
     using qmcrad::apps::on;
     code = qmcrad::apps::exit_code(e, kFailure, on<qmc::QmcError>(kBadCommandLine), on<sc::SceneError>(kBadInput),

@@ -12,7 +12,7 @@
 #include <thread>
 #include <tuple>
 
-#include "qmcrad/solver/adaptive.hpp"
+#include "qmcrad/solver/stopping.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "study.hpp"
 
@@ -91,7 +91,7 @@ void run_termination(const Options& o, Output& out) {
           const qmc::Sequence sequence =
               solver::walk_sequence(seq, dims, solver::replicate_seed(seq, o.seed, r, R, o.max_paths, dims), o.max_paths);
           solver::Tallies t;
-          solver::AdaptiveStop stop(smallest, o.window);
+          solver::DeltaEStop stop(smallest, o.window);
           std::vector<double> seconds, dsw;  // after each window
           const auto t0 = std::chrono::steady_clock::now();
           while (t.paths < o.max_paths) {
@@ -111,7 +111,7 @@ void run_termination(const Options& o, Output& out) {
             run.bounces = bounces;
             run.replicate = r;
             run.epsilon = e;
-            if (const auto w = solver::AdaptiveStop::windows_to_stop(stop.history(), e, o.window)) {
+            if (const auto w = solver::DeltaEStop::windows_to_stop(stop.history(), e, o.window)) {
               run.paths = *w * o.delta_n;
               run.seconds = seconds[*w - 1];
               run.delta_sigma_w = dsw[*w - 1];

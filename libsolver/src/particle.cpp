@@ -22,6 +22,7 @@ namespace {
 
 using detail::cosine_direction;
 using detail::inset;
+using detail::uniform_triangle_point;
 // Paths per work block handed to a thread: large enough that the atomic fetch is noise,
 // small enough that two threads finish together. Blocks do not change any result.
 constexpr std::uint64_t kBlock = 256;
@@ -247,11 +248,10 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
           };
           need(4);
           const LightTable::Start start = lights.pick(u[0]);
-          // A uniform point on the light triangle from (remainder, u1).
-          const double sr = std::sqrt(start.r);
+          // A uniform point on the light triangle from (remainder, u1). (u = 0 gives a
+          // corner, on the planes of the faces meeting there: inset.)
           const std::uint32_t lt = start.triangle;
-          // (u = 0 gives a corner, on the planes of the faces meeting there: inset.)
-          Vec3 p = inset(s, lt, (1 - sr) * s.vertex(lt, 0) + (sr * (1 - u[1])) * s.vertex(lt, 2) + (sr * u[1]) * s.vertex(lt, 1),
+          Vec3 p = inset(s, lt, uniform_triangle_point(s.vertex(lt, 0), s.vertex(lt, 2), s.vertex(lt, 1), start.r, u[1]),
                          caster.epsilon());
           Vec3 n = start.back ? -1.0 * s.normal[lt] : s.normal[lt];
           Vec3 d = cosine_direction(n, u[2], u[3]);

@@ -12,6 +12,7 @@
 #include "qmcrad/qmc/radical_inverse.hpp"
 #include "qmcrad/qmc/scramble.hpp"
 #include "qmcrad/qmc/sequence.hpp"
+#include "light_selection.hpp"
 #include "parallel.hpp"
 #include "sampling.hpp"
 
@@ -24,12 +25,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-// Up to this many lights per eye sample, the per-pixel permutation scheme (every light
-// once per pixel); beyond it, power-proportional choice.
-constexpr std::uint32_t kPermutationFactor = 4;
-
-
-double unit(std::uint64_t h) { return static_cast<double>(h >> 11) * 0x1p-53; }
 
 // One eye sample's first diffuse hit, kept for neighbour reuse.
 struct Sample {
@@ -65,22 +60,16 @@ struct Counters {
 class Renderer {
  public:
   Renderer(const scene::Scene& s, const scene::RayCaster& c, const Solution& sol, const RenderOptions& o)
-      : s_(s), caster_(c), o_(o), table_(s) {
+      : s_(s), caster_(c), o_(o), table_(s), selection_(s, o) {
     if (sol.reflected.size() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
     surface_radiance_.assign(table_.surfaces(), {});
     for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
       surface_radiance_[t] = sol.reflected[t];
       if (table_.back_surface(t) != t) surface_radiance_[table_.back_surface(t)] = sol.reflected_back[t];
     }
-    double sum = 0;
-    for (std::size_t k = 0; k < s.lights.size(); ++k) {
-      const std::uint32_t t = s.lights[k];
-      const double sides = two_sided(t) ? 2.0 : 1.0;
-      light_cdf_.push_back(sum += sides * s.light_power[k].sum());
-    }
-    columns_[0] = qmc::sobol_columns(0);
-    columns_[1] = qmc::sobol_columns(1);
   }
+
+  const detail::LightSelection& selection() const { return selection_; }
 
   bool two_sided(std::uint32_t t) const { return !s_.two_sided.empty() && s_.two_sided[t]; }
 
@@ -94,21 +83,10 @@ class Renderer {
     Color sum{};
     const std::uint64_t k0 = qmc::mix64(key), k1 = qmc::mix64(key ^ 0x9e3779b97f4a7c15ULL);
     for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
-      const auto [b0, b1] = sobol_pair(i);
-      sum = sum + light_point(k, x, n, rho, qmc::fixed_to_double(qmc::owen_scramble_base2(b0, k0)),
-                              qmc::fixed_to_double(qmc::owen_scramble_base2(b1, k1)), c);
+      const auto [u1, u2] = pairs_(i, k0, k1);
+      sum = sum + light_point(k, x, n, rho, u1, u2, c);
     }
     return (1.0 / o_.light_samples) * sum;
-  }
-
-  std::pair<std::uint64_t, std::uint64_t> sobol_pair(std::uint64_t i) const {
-    std::uint64_t b0 = 0, b1 = 0;
-    for (std::uint64_t rest = i; rest; rest &= rest - 1) {
-      const int bit = std::countr_zero(rest);
-      b0 ^= columns_[0][static_cast<std::size_t>(bit)];
-      b1 ^= columns_[1][static_cast<std::size_t>(bit)];
-    }
-    return {b0, b1};
   }
 
   Color light_point(std::size_t k, Vec3 x, Vec3 n, const Color& rho, double u1, double u2, Counters& c) const {
@@ -117,21 +95,9 @@ class Renderer {
     const double facing = scene::dot(s_.normal[l], x - A);
     if (!(facing > 0) && !(two_sided(l) && facing < 0)) return {};  // x sees the light's unlit side (or its plane)
     const Color emitted = rho * s_.material_of(l).emission;
-    const Vec3 a = normalized(A - x), b = normalized(B - x), cc = normalized(C - x);
-    const Vec3 nab = normalized(scene::cross(a, b)), nac = normalized(scene::cross(a, cc)), nbc = normalized(scene::cross(b, cc));
-    const double alpha = std::acos(std::clamp(scene::dot(nab, nac), -1.0, 1.0));
-    const double beta = std::acos(std::clamp(-scene::dot(nab, nbc), -1.0, 1.0));
-    const double gamma = std::acos(std::clamp(scene::dot(nac, nbc), -1.0, 1.0));
-    const double omega = alpha + beta + gamma - kPi;
-    Vec3 dir;
-    if (std::isfinite(omega) && omega > 1e-7) {
-      const double omega_hat = u1 * omega;
-      const double sn = std::sin(omega_hat - alpha), cs = std::cos(omega_hat - alpha);
-      const double uu = cs - std::cos(alpha), vv = sn + std::sin(alpha) * scene::dot(a, b);
-      const double q = std::clamp(((vv * cs - uu * sn) * std::cos(alpha) - vv) / ((vv * sn + uu * cs) * std::sin(alpha)), -1.0, 1.0);
-      const Vec3 c_hat = q * a + std::sqrt(std::max(0.0, 1 - q * q)) * normalized(cc - scene::dot(cc, a) * a);
-      const double z = 1 - u2 * (1 - scene::dot(c_hat, b));
-      dir = z * b + std::sqrt(std::max(0.0, 1 - z * z)) * normalized(c_hat - scene::dot(c_hat, b) * b);
+    if (const detail::SphericalSample sph = detail::spherical_triangle_direction(x, A, B, C, u1, u2); sph.valid) {
+      const Vec3 dir = sph.direction;
+      const double omega = sph.omega;
       const double cos_x = scene::dot(n, dir);
       if (!(cos_x > 0) || !scene::is_finite(dir)) return {};
       const double tl = scene::dot(A - x, s_.normal[l]) / scene::dot(dir, s_.normal[l]);
@@ -141,8 +107,7 @@ class Renderer {
       return (cos_x * omega / kPi) * emitted;
     }
     // Area sampling: a uniform point y on the triangle, pdf 1/|A|.
-    const double sa = std::sqrt(u1);
-    const Vec3 y = (1 - sa) * A + (sa * (1 - u2)) * B + (sa * u2) * C;
+    const Vec3 y = detail::uniform_triangle_point(A, B, C, u1, u2);
     const Vec3 d = y - x;
     const double r2 = scene::dot(d, d);
     if (!(r2 > 0)) return {};
@@ -154,8 +119,6 @@ class Renderer {
     return (cos_x * cos_l / r2 * s_.area[l] / kPi) * emitted;
   }
 
-  static Vec3 normalized(Vec3 v) { return (1 / scene::length(v)) * v; }
-
   // A shadow ray's end: epsilon off the light's surface towards x, along the light's
   // normal. (Stopping epsilon short along the ray instead leaves a grazing ray, from a
   // point near an edge to a perpendicular light, within float error of the light's own
@@ -165,27 +128,16 @@ class Renderer {
     return y + (side * caster_.epsilon()) * s_.normal[l];
   }
 
+  // Direct light at x (eq. 6): the lights the selection rule picks for eye sample j of
+  // pixel, each by light_sample, their sum weighted as the rule says.
   Color direct(Vec3 x, Vec3 n, const Color& rho, std::uint64_t pixel, std::uint32_t j, const std::vector<std::uint32_t>& perm,
                Counters& c) const {
-    const auto ls = static_cast<std::uint32_t>(s_.lights.size());
-    Color sum{};
     const std::uint64_t key = qmc::hash_words(o_.seed, pixel * o_.spp + j, 0x11647);
-    if (o_.all_lights) {
-      for (std::uint32_t k = 0; k < ls; ++k) sum = sum + light_sample(k, x, n, rho, key + k, c);
-      return sum;
-    }
-    if (ls <= o_.spp) {  // each sample one light, pi_p(j mod LS): every light OS/LS times per pixel
-      return static_cast<double>(ls) * light_sample(perm[j % ls], x, n, rho, key, c);
-    }
-    if (ls <= kPermutationFactor * o_.spp) {  // lights pi_p(j), pi_p(j + OS), ...: every light once per pixel
-      for (std::uint32_t k = j; k < ls; k += o_.spp) sum = sum + light_sample(perm[k], x, n, rho, key + k, c);
-      return static_cast<double>(o_.spp) * sum;
-    }
-    const double u = unit(qmc::mix64(key)) * light_cdf_.back();
-    auto k = static_cast<std::size_t>(std::upper_bound(light_cdf_.begin(), light_cdf_.end(), u) - light_cdf_.begin());
-    k = std::min(k, light_cdf_.size() - 1);
-    const double p = (light_cdf_[k] - (k ? light_cdf_[k - 1] : 0.0)) / light_cdf_.back();
-    return (1 / p) * light_sample(k, x, n, rho, key + 1, c);
+    Color sum{};
+    const double weight = selection_.choose(key, j, perm, [&](std::uint32_t k, std::uint64_t light_key) {
+      sum = sum + light_sample(k, x, n, rho, light_key, c);
+    });
+    return weight * sum;
   }
 
   // The reflected radiance a gather ray from x in direction d brings back.
@@ -237,9 +189,7 @@ class Renderer {
       if (o_.indirect) {
         const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * o_.spp + j, 0x6a7e), k1 = qmc::mix64(k0 + 1);
         for (std::uint32_t g = 0; g < o_.gather; ++g) {
-          const auto [b0, b1] = sobol_pair(g);
-          const double u1 = qmc::fixed_to_double(qmc::owen_scramble_base2(b0, k0));
-          const double u2 = qmc::fixed_to_double(qmc::owen_scramble_base2(b1, k1));
+          const auto [u1, u2] = pairs_(g, k0, k1);
           smp.gather = smp.gather + gather_ray(x, n, detail::cosine_direction(n, u1, u2), c);
         }
         smp.count = o_.gather;
@@ -252,9 +202,9 @@ class Renderer {
   const scene::RayCaster& caster_;
   const RenderOptions& o_;
   LightTable table_;
+  detail::LightSelection selection_;
+  detail::ScrambledSobolPairs pairs_;
   std::vector<Color> surface_radiance_;
-  std::vector<double> light_cdf_;
-  std::array<std::vector<std::uint64_t>, 2> columns_;
 };
 
 }  // namespace
@@ -294,8 +244,8 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
   };
 
   // Trace: every pixel's eye samples, kept as its constant part and its groups.
-  const bool uses_permutation = !o.all_lights && s.lights.size() <= kPermutationFactor * std::size_t{o.spp};
-  std::vector<std::vector<std::uint32_t>> perms(threads, std::vector<std::uint32_t>(uses_permutation ? s.lights.size() : 0));
+  const bool uses_permutation = r.selection().uses_permutation();
+  std::vector<std::vector<std::uint32_t>> perms(threads);
   parallel_rows([&](unsigned id, std::uint32_t y) {
     Row& row = rows[y];
     row.constant.assign(w, {});
@@ -305,11 +255,7 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
       const std::uint64_t pixel = std::uint64_t{y} * w + x;
       // A permutation of the lights per pixel (Fisher-Yates, keyed by the pixel), built only
       // where direct() uses it: O(LS) per pixel is too much when every triangle emits.
-      if (uses_permutation) {
-        std::iota(perm.begin(), perm.end(), 0u);
-        for (std::size_t k = perm.size(); k > 1; --k)
-          std::swap(perm[k - 1], perm[qmc::mix64(qmc::hash_words(o.seed, pixel, k)) % k]);
-      }
+      if (uses_permutation) r.selection().permutation(pixel, perm);
       row.begin[x] = static_cast<std::uint32_t>(row.groups.size());
       for (std::uint32_t j = 0; j < o.spp; ++j) {
         const double px = (2 * (x + offsets[j][0]) / w - 1) * tan_half * aspect;

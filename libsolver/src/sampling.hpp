@@ -1,9 +1,17 @@
 #pragma once
-// Sampling helpers shared by the particle and gather passes (internal).
+// The samplers of the particle and gather passes, by name (internal): frames and cosine
+// directions, points on triangles, directions in a triangle's solid angle, stratified pairs.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
+#include "qmcrad/qmc/bits.hpp"
+#include "qmcrad/qmc/scramble.hpp"
+#include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/scene.hpp"
 
 namespace qmcrad::solver::detail {
@@ -40,5 +48,64 @@ inline Vec3 inset(const scene::Scene& s, std::uint32_t t, Vec3 p, double epsilon
 }
 
 inline Vec3 reflect(Vec3 d, Vec3 n) { return d - (2 * scene::dot(d, n)) * n; }
+
+inline Vec3 normalized(Vec3 v) { return (1 / scene::length(v)) * v; }
+
+// A uniform point on triangle (A, B, C) from (u1, u2) in [0, 1)^2: barycentric
+// (1 - sqrt(u1), sqrt(u1) (1 - u2), sqrt(u1) u2).
+inline Vec3 uniform_triangle_point(Vec3 A, Vec3 B, Vec3 C, double u1, double u2) {
+  const double s = std::sqrt(u1);
+  return (1 - s) * A + (s * (1 - u2)) * B + (s * u2) * C;
+}
+
+// A direction towards the triangle (A, B, C) seen from x, uniform in the solid angle it
+// subtends (Arvo 1995, "Stratified sampling of spherical triangles"), from (u1, u2):
+// u1 chooses the area of a sub-triangle, u2 the point along its far edge. omega is the
+// solid angle; valid is false for a degenerate or tiny spherical triangle (omega <= 1e-7,
+// a far light, where the formulas lose their digits): sample the area instead.
+struct SphericalSample {
+  Vec3 direction;
+  double omega;
+  bool valid;
+};
+
+inline SphericalSample spherical_triangle_direction(Vec3 x, Vec3 A, Vec3 B, Vec3 C, double u1, double u2) {
+  constexpr double kPi = 3.14159265358979323846;
+  const Vec3 a = normalized(A - x), b = normalized(B - x), cc = normalized(C - x);
+  const Vec3 nab = normalized(scene::cross(a, b)), nac = normalized(scene::cross(a, cc)), nbc = normalized(scene::cross(b, cc));
+  // The spherical triangle's angles at a, b and c; its area is their excess over pi.
+  const double alpha = std::acos(std::clamp(scene::dot(nab, nac), -1.0, 1.0));
+  const double beta = std::acos(std::clamp(-scene::dot(nab, nbc), -1.0, 1.0));
+  const double gamma = std::acos(std::clamp(scene::dot(nac, nbc), -1.0, 1.0));
+  const double omega = alpha + beta + gamma - kPi;
+  if (!(std::isfinite(omega) && omega > 1e-7)) return {{}, omega, false};
+  // The sub-triangle (a, b, c_hat) of area u1 omega, then a point between b and c_hat.
+  const double omega_hat = u1 * omega;
+  const double sn = std::sin(omega_hat - alpha), cs = std::cos(omega_hat - alpha);
+  const double uu = cs - std::cos(alpha), vv = sn + std::sin(alpha) * scene::dot(a, b);
+  const double q = std::clamp(((vv * cs - uu * sn) * std::cos(alpha) - vv) / ((vv * sn + uu * cs) * std::sin(alpha)), -1.0, 1.0);
+  const Vec3 c_hat = q * a + std::sqrt(std::max(0.0, 1 - q * q)) * normalized(cc - scene::dot(cc, a) * a);
+  const double z = 1 - u2 * (1 - scene::dot(c_hat, b));
+  return {z * b + std::sqrt(std::max(0.0, 1 - z * z)) * normalized(c_hat - scene::dot(c_hat, b) * b), omega, true};
+}
+
+// Points of the first two Sobol dimensions (a (0,2)-sequence), Owen-scrambled by a key
+// pair: the stratified 2-D samples of the gather pass (light samples, gather directions).
+class ScrambledSobolPairs {
+ public:
+  ScrambledSobolPairs() : c0_(qmc::sobol_columns(0)), c1_(qmc::sobol_columns(1)) {}
+  std::pair<double, double> operator()(std::uint64_t i, std::uint64_t k0, std::uint64_t k1) const {
+    std::uint64_t b0 = 0, b1 = 0;
+    for (std::uint64_t rest = i; rest; rest &= rest - 1) {
+      const int bit = std::countr_zero(rest);
+      b0 ^= c0_[static_cast<std::size_t>(bit)];
+      b1 ^= c1_[static_cast<std::size_t>(bit)];
+    }
+    return {qmc::fixed_to_double(qmc::owen_scramble_base2(b0, k0)), qmc::fixed_to_double(qmc::owen_scramble_base2(b1, k1))};
+  }
+
+ private:
+  std::vector<std::uint64_t> c0_, c1_;
+};
 
 }  // namespace qmcrad::solver::detail

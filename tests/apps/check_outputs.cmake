@@ -1,6 +1,6 @@
 # Outputs unchanged: the solutions' radiance (CSV, %.17g), the PLY export and a render of
 # fixed runs must be the bytes and pixels recorded in golden/outputs.sha256 and
-# golden/cornell_48.exr. A refactoring that keeps behaviour keeps them; a change that
+# golden/renders/. A refactoring that keeps behaviour keeps them; a change that
 # means to alter results regenerates them on purpose (-DUPDATE=ON, below) and says why.
 #   cmake -DPRE=... -DRENDER=... -DCMP=... -DS=data/scenes -DG=tests/apps/golden -DOUT=dir
 #         [-DUPDATE=ON] -P check_outputs.cmake
@@ -29,9 +29,20 @@ foreach(spec "office;halton-perm;--seed;3" "office;halton-owen;--seed;3" "office
       --export-csv ${OUT}/${name})
   list(APPEND names ${name})
 endforeach()
-# The gather pass of the first solution.
-run(${RENDER} ${S}/cornell-box/scene.toml ${OUT}/cornell.sol -o ${OUT}/cornell_48.exr --width 48 --height 48
-    --spp 4 --gather 8 --threads 2)
+# The gather pass, in each light-selection rule: the Cornell box's light by the pixel
+# permutation (LS <= OS), the office's 4 lights strided over a pixel's samples (LS <= 4 OS),
+# the living room's 44 by power, and every light at every sample.
+run(${PRE} ${S}/office/scene.toml -o ${OUT}/office.sol --paths 3000 --threads 2)
+run(${PRE} ${S}/living-room/scene.toml -o ${OUT}/living.sol --paths 3000 --threads 2)
+set(renders "")
+foreach(spec "cornell_48;cornell-box;cornell;--width;48;--height;48;--spp;4;--gather;8"
+             "office_strided;office;office;--width;32;--height;24;--spp;2;--gather;4"
+             "living_power;living-room;living;--width;32;--height;24;--spp;4;--gather;4"
+             "cornell_all_lights;cornell-box;cornell;--width;24;--height;24;--spp;2;--gather;2;--all-lights;--light-samples;3;--no-neighbours")
+  list(POP_FRONT spec name scene solution)
+  run(${RENDER} ${S}/${scene}/scene.toml ${OUT}/${solution}.sol -o ${OUT}/${name}.exr --threads 2 ${spec})
+  list(APPEND renders ${name})
+endforeach()
 
 set(lines "")
 foreach(n ${names})
@@ -40,8 +51,10 @@ foreach(n ${names})
 endforeach()
 if(UPDATE)
   file(WRITE ${G}/outputs.sha256 "${lines}")
-  file(COPY ${OUT}/cornell_48.exr DESTINATION ${G})
-  message(STATUS "wrote ${G}/outputs.sha256 and ${G}/cornell_48.exr")
+  foreach(r ${renders})
+    file(COPY ${OUT}/${r}.exr DESTINATION ${G}/renders)
+  endforeach()
+  message(STATUS "wrote ${G}/outputs.sha256 and ${G}/renders/")
   return()
 endif()
 file(READ ${G}/outputs.sha256 expected)
@@ -49,8 +62,10 @@ if(NOT lines STREQUAL expected)
   message(FATAL_ERROR "outputs changed:\nexpected\n${expected}\ngot\n${lines}")
 endif()
 # Pixels exactly equal (the EXR's metadata holds seconds, so not its bytes).
-execute_process(COMMAND ${CMP} ${OUT}/cornell_48.exr ${G}/cornell_48.exr --fail 0 --warn 0 --failpercent 0 --warnpercent 0
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the render changed:\n${out}")
-endif()
+foreach(r ${renders})
+  execute_process(COMMAND ${CMP} ${OUT}/${r}.exr ${G}/renders/${r}.exr --fail 0 --warn 0 --failpercent 0 --warnpercent 0
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the render ${r} changed:\n${out}")
+  endif()
+endforeach()

@@ -1,4 +1,4 @@
-#include "qmcrad/solver/adaptive.hpp"
+#include "qmcrad/solver/stopping.hpp"
 
 #include <cmath>
 
@@ -13,7 +13,7 @@ double delta_e(const scene::Scene& s, const std::vector<scene::Color>& a, const 
   return den > 0 ? num / den : 0;
 }
 
-bool AdaptiveStop::add(const scene::Scene& scene, const std::vector<scene::Color>& reflected) {
+bool DeltaEStop::add(const scene::Scene& scene, const std::vector<scene::Color>& reflected) {
   if (!last_.empty()) {
     const double d = delta_e(scene, last_, reflected);
     history_.push_back(d);
@@ -23,7 +23,7 @@ bool AdaptiveStop::add(const scene::Scene& scene, const std::vector<scene::Color
   return below_ >= window_;
 }
 
-std::optional<std::size_t> AdaptiveStop::windows_to_stop(const std::vector<double>& history, double epsilon,
+std::optional<std::size_t> DeltaEStop::windows_to_stop(const std::vector<double>& history, double epsilon,
                                                          std::uint32_t window) {
   std::uint32_t below = 0;
   for (std::size_t w = 0; w < history.size(); ++w) {

@@ -1,6 +1,6 @@
 // Adaptive termination: dE on constructed estimates, and the stopping rule's window.
 
-#include "qmcrad/solver/adaptive.hpp"
+#include "qmcrad/solver/stopping.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@ sc::Scene cube() { return qmcrad::test::data_scene("cube"); }
 
 }  // namespace
 
-TEST(Adaptive, DeltaEIsTheAreaWeightedDistanceOverTheLightsEmission) {
+TEST(DeltaEStop, DeltaEIsTheAreaWeightedDistanceOverTheLightsEmission) {
   const sc::Scene s = cube();
   const std::size_t k = s.triangle_count();
   std::vector<sc::Color> a(k), b(k);
@@ -34,22 +34,22 @@ TEST(Adaptive, DeltaEIsTheAreaWeightedDistanceOverTheLightsEmission) {
   EXPECT_DOUBLE_EQ(sv::delta_e(s, a, b), sv::delta_e(s, b, a));
 }
 
-TEST(Adaptive, StopsAfterTWindowsInARowBelowEpsilon) {
+TEST(DeltaEStop, StopsAfterTWindowsInARowBelowEpsilon) {
   using H = std::vector<double>;
   // history[w] compares windows w + 1 and w + 2: the first two in a row below 0.1 are
   // w = 3, 4 (w = 1 alone is broken by 0.2), so the rule stops after window 6.
-  EXPECT_EQ(sv::AdaptiveStop::windows_to_stop(H{0.5, 0.05, 0.2, 0.05, 0.01, 0.5}, 0.1, 2), std::size_t{6});
-  EXPECT_EQ(sv::AdaptiveStop::windows_to_stop(H{0.05}, 0.1, 1), std::size_t{2});
-  EXPECT_FALSE(sv::AdaptiveStop::windows_to_stop(H{0.05, 0.2, 0.05}, 0.1, 2));
-  EXPECT_FALSE(sv::AdaptiveStop::windows_to_stop(H{}, 0.1, 1));
+  EXPECT_EQ(sv::DeltaEStop::windows_to_stop(H{0.5, 0.05, 0.2, 0.05, 0.01, 0.5}, 0.1, 2), std::size_t{6});
+  EXPECT_EQ(sv::DeltaEStop::windows_to_stop(H{0.05}, 0.1, 1), std::size_t{2});
+  EXPECT_FALSE(sv::DeltaEStop::windows_to_stop(H{0.05, 0.2, 0.05}, 0.1, 2));
+  EXPECT_FALSE(sv::DeltaEStop::windows_to_stop(H{}, 0.1, 1));
   // Exactly epsilon is not below it.
-  EXPECT_FALSE(sv::AdaptiveStop::windows_to_stop(H{0.1, 0.1}, 0.1, 1));
+  EXPECT_FALSE(sv::DeltaEStop::windows_to_stop(H{0.1, 0.1}, 0.1, 1));
 }
 
-TEST(Adaptive, TheRuleFedOnlineAgreesWithTheHistory) {
+TEST(DeltaEStop, TheRuleFedOnlineAgreesWithTheHistory) {
   const sc::Scene s = cube();
   const std::size_t k = s.triangle_count();
-  sv::AdaptiveStop stop(0.01, 2);
+  sv::DeltaEStop stop(0.01, 2);
   // Estimates converging like 1/w: dE falls below 0.01 at some window.
   std::size_t stopped = 0;
   for (std::size_t w = 1; w < 1000 && !stopped; ++w) {
@@ -58,5 +58,5 @@ TEST(Adaptive, TheRuleFedOnlineAgreesWithTheHistory) {
   }
   ASSERT_GT(stopped, 0u);
   EXPECT_EQ(stop.history().size(), stopped - 1);
-  EXPECT_EQ(sv::AdaptiveStop::windows_to_stop(stop.history(), 0.01, 2), stopped);
+  EXPECT_EQ(sv::DeltaEStop::windows_to_stop(stop.history(), 0.01, 2), stopped);
 }

@@ -1,6 +1,7 @@
 #pragma once
-// Adaptive termination of the particle pass (docs/ALGORITHM.md section 4): every delta-N paths
-// the estimate is compared with the previous one,
+// When the particle pass stops: the paper's adaptive termination (docs/ALGORITHM.md
+// section 4), here DeltaEStop (the word "adaptive" is left to the element mesh). Every
+// delta-N paths the estimate is compared with the previous one,
 //   dE(N1, N2) = sum_k d(L_Ak(N1), L_Ak(N2)) |A_k| / sum_k |L0_k| |A_k|,
 // d the Euclidean distance of the RGB vectors, and the pass stops when T windows in a row
 // have dE < epsilon. Needs an extensible sequence.
@@ -18,9 +19,9 @@ namespace qmcrad::solver {
 double delta_e(const scene::Scene& scene, const std::vector<scene::Color>& a, const std::vector<scene::Color>& b);
 
 /// The stopping rule's state: feed it the estimate after every window.
-class AdaptiveStop {
+class DeltaEStop {
  public:
-  AdaptiveStop(double epsilon, std::uint32_t window) : epsilon_(epsilon), window_(window) {}
+  DeltaEStop(double epsilon, std::uint32_t window) : epsilon_(epsilon), window_(window) {}
   /// Adds the estimate at the end of a window; true when the rule says stop.
   bool add(const scene::Scene& scene, const std::vector<scene::Color>& reflected);
   /// dE of each window after the first.
