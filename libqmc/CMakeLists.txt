@@ -6,5 +6,8 @@ qmcrad_library(qmc
     src/generators.cpp
     src/scramble.cpp
     src/sequence.cpp
+    src/radical_inverse_source.cpp
+    src/sobol_source.cpp
+    src/stream_source.cpp
     src/discrepancy.cpp
   PRIVATE_LINKS Boost::headers)

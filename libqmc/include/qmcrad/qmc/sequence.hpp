@@ -13,6 +13,7 @@
 // block of b^m consecutive points, [t b^m, (t+1) b^m), is a net.
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -21,6 +22,10 @@
 #include "qmcrad/qmc/radical_inverse.hpp"
 
 namespace qmcrad::qmc {
+
+namespace detail {
+class Source;
+}
 
 enum class SequenceKind {
   Halton,      ///< (Phi_2(i), Phi_3(i), Phi_5(i), ...)
@@ -56,6 +61,26 @@ struct SequenceOptions {
   Padding padding = Padding::None;
 };
 
+/// What makes a sequence's points, and how its seed changes them: a catalogue entry is one
+/// of each (a generator of digits or binary fractions, a randomiser), as in pbrt.
+enum class Generator {
+  Halton,      ///< radical inverses in the first primes
+  Hammersley,  ///< i/N, then Halton
+  Faure,       ///< one prime base, Pascal-power generator matrices
+  Sobol,       ///< base 2, Joe–Kuo directions
+  Lcg,         ///< Park–Miller stream
+  Icg,         ///< inversive congruential stream
+  Philox,      ///< counter-based pseudo-random
+};
+enum class Randomisation {
+  None,
+  DigitPermutation,  ///< a random permutation per (dimension, digit position)
+  Owen,              ///< nested uniform scrambling by hashing
+  DigitalShift,      ///< a random XOR per dimension (base 2)
+  StreamOffset,      ///< lcg/icg: the seed shifts the start of the stream
+  CounterKey,        ///< Philox: the seed is the key
+};
+
 struct SequenceInfo {
   SequenceKind kind;
   std::string_view name;         ///< the command-line name, e.g. "sobol-owen"
@@ -63,6 +88,8 @@ struct SequenceInfo {
   bool randomised;               ///< the seed changes the points
   bool extensible;               ///< more points never change earlier ones
   std::uint32_t max_dims;        ///< native dimension limit (before padding)
+  Generator generator;
+  Randomisation randomisation;
 };
 
 /// Whether the seed changes any point of the sequence these options make: a randomised
@@ -107,27 +134,12 @@ class Sequence {
   std::uint32_t base(std::uint32_t j) const;
 
  private:
-  double sample_native(std::uint64_t i, std::uint32_t j) const;
-  /// Coordinates computed in base 2 (Sobol kinds, scrambled Halton dimension 0, padding):
-  /// sets v to the 64-bit binary fraction and returns true; false for any other.
-  bool binary_value(std::uint64_t i, std::uint32_t j, std::uint64_t& v) const;
   std::uint64_t padded_bits(std::uint64_t i, std::uint32_t j) const;
-  std::uint64_t sobol_bits(std::uint64_t i, std::uint32_t j) const;
-  unsigned output_digits(std::uint64_t i, std::uint32_t j, std::span<std::uint32_t> y) const;
-  std::uint64_t stream_position(std::uint64_t i, std::uint32_t j, std::uint64_t period) const;
-  std::uint64_t dim_key(std::uint32_t j) const;
   void check_dimension(std::uint32_t j) const;
-  void check_hammersley_index(std::uint64_t i) const;
 
   SequenceOptions options_;
   std::uint32_t native_dims_ = 0;
-  std::vector<Radix> radix_;              // Halton kinds: one per dimension; Faure: one
-  std::vector<std::uint64_t> sobol_;      // 64 columns per native dimension
-  std::vector<std::uint64_t> sobol_rows_; // the same, bit-major: [bit][dimension], for point()
-  std::vector<std::uint32_t> faure_;      // (K+1)^2 Pascal-power entries per dimension
-  std::vector<std::uint64_t> keys_;       // randomised kinds: one key per native dimension
-  std::vector<std::uint32_t> zeros_;      // *-perm: the image of digit 0, P per dimension
-  unsigned zeros_stride_ = 0;
+  std::shared_ptr<const detail::Source> source_;  // the generator and its randomiser (immutable, shared by copies)
 };
 
 /// The 64 generator-matrix columns of Sobol dimension j (j < 3667): column k is the 64-bit
