@@ -65,6 +65,183 @@ struct Point {
   double total_seconds() const { return preprocess_seconds + render_seconds; }
 };
 
+// A scene as the mode renders it: its image size and walk.
+struct Setup {
+  const Prepared& p;
+  const scene::Camera& camera;
+  std::uint32_t width, height, bounces, dims;
+  solver::WalkOptions walk;
+  unsigned threads;
+};
+
+Setup setup_of(const Options& o, const Prepared& p, unsigned threads) {
+  const scene::Camera& camera = p.scene.cameras.front();
+  const std::uint32_t width = o.width;
+  const std::uint32_t height =
+      o.height ? o.height
+               : std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(static_cast<double>(width) * camera.height /
+                                                                                std::max<std::uint32_t>(1, camera.width))));
+  const std::uint32_t bounces = solver::default_bounces(p.scene.max_diffuse_reflectance());
+  return {p, camera, width, height, bounces, solver::walk_dimensions(bounces), {bounces, solver::Termination::Truncated}, threads};
+}
+
+// The reference: the mean of two independent halves (their difference is its own error),
+// full and of the reflected light alone.
+struct Reference {
+  image::Image full, clipped, indirect;
+  double seconds = 0, error = 0, error_clipped = 0, error_indirect = 0;
+};
+
+Reference reference_of(const Options& o, const Setup& u, Progress& progress) {
+  std::vector<image::Image> halves, indirect_halves;
+  Reference ref;
+  for (std::uint64_t h = 0; h < 2; ++h) {
+    progress.step(u.p.label + " reference " + std::to_string(h + 1) + "/2");
+    const auto t0 = std::chrono::steady_clock::now();
+    const qmc::Sequence seq = solver::walk_sequence("sobol-owen", u.dims, 1000003 + h, o.reference_paths);
+    solver::Tallies t;
+    u.p.pass->trace(seq, u.walk, 0, o.reference_paths, u.threads, t);
+    const solver::Solution s = solution_of(u.p, t);
+    solver::RenderOptions ro;
+    ro.width = u.width;
+    ro.height = u.height;
+    ro.spp = o.reference_spp;
+    ro.gather = o.reference_gather;
+    ro.all_lights = true;
+    ro.neighbours = false;
+    ro.threads = u.threads;
+    ro.seed = 1000003 + h;
+    halves.push_back(apps::to_image(solver::render(u.p.scene, *u.p.caster, s, u.camera, ro)));
+    ro.direct = ro.emission = false;
+    indirect_halves.push_back(apps::to_image(solver::render(u.p.scene, *u.p.caster, s, u.camera, ro)));
+    ref.seconds += seconds_since(t0);
+  }
+  ref.full = mean_of(halves[0], halves[1]);
+  ref.indirect = mean_of(indirect_halves[0], indirect_halves[1]);
+  ref.error = image::compare(halves[0], halves[1]).rmse / 2;
+  ref.error_indirect = image::compare(indirect_halves[0], indirect_halves[1]).rmse / 2;
+  ref.error_clipped = image::compare(clipped(halves[0]), clipped(halves[1])).rmse / 2;
+  ref.clipped = clipped(ref.full);
+  return ref;
+}
+
+// One setting rendered from solution s and scored against the reference.
+Point measure_point(const Options& o, const Setup& u, const Reference& ref, const solver::Solution& s, const std::string& sq,
+                    std::uint64_t n, double pre, std::uint32_t spp, std::uint32_t gather) {
+  solver::RenderOptions ro;
+  ro.width = u.width;
+  ro.height = u.height;
+  ro.spp = spp;
+  ro.gather = gather;
+  ro.threads = u.threads;
+  ro.seed = o.seed;
+  const auto t1 = std::chrono::steady_clock::now();
+  const image::Image im = apps::to_image(solver::render(u.p.scene, *u.p.caster, s, u.camera, ro));
+  Point pt;
+  pt.scene = u.p.label;
+  pt.sequence = sq;
+  pt.paths = n;
+  pt.spp = spp;
+  pt.gather = gather;
+  pt.preprocess_seconds = pre;
+  pt.render_seconds = seconds_since(t1);
+  const image::CompareResult c = image::compare(im, ref.full);
+  pt.rmse = c.rmse;
+  pt.relative_mse = c.relative_mse;
+  pt.ssim = c.ssim;
+  pt.rmse_clipped = image::compare(clipped(im), ref.clipped).rmse;
+  // The same settings on reflected light alone (no emission, no direct light): where the
+  // particle pass's N and the gather's SR show.
+  ro.direct = ro.emission = false;
+  pt.rmse_indirect = image::compare(apps::to_image(solver::render(u.p.scene, *u.p.caster, s, u.camera, ro)), ref.indirect).rmse;
+  return pt;
+}
+
+// Every sequence x N x OS x SR of one scene, into points.
+void measure_scene(const Options& o, const Setup& u, const Reference& ref, const std::vector<std::uint64_t>& ns,
+                   Progress& progress, std::vector<Point>& points) {
+  for (const std::string& sq : o.sequences) {
+    const qmc::Sequence seq = solver::walk_sequence(sq, u.dims, o.seed, ns.back());
+    solver::Tallies t;
+    double pre = 0;
+    for (const std::uint64_t n : ns) {
+      progress.step(u.p.label + " " + sq + " particle pass to N = " + std::to_string(n));
+      const auto t0 = std::chrono::steady_clock::now();
+      u.p.pass->trace(seq, u.walk, t.paths, n - t.paths, u.threads, t);
+      pre += seconds_since(t0);
+      const solver::Solution s = solution_of(u.p, t);
+      for (const std::uint32_t spp : o.spp)
+        for (const std::uint32_t gather : o.gather) {
+          progress.step(u.p.label + " " + sq + " N = " + std::to_string(n) + " OS " + std::to_string(spp) + " SR " +
+                        std::to_string(gather));
+          points.push_back(measure_point(o, u, ref, s, sq, n, pre, spp, gather));
+        }
+    }
+  }
+}
+
+// The frontier, by the clipped RMSE: no other point is at most as slow and strictly more
+// accurate (or strictly faster and at most as inaccurate). Returns the points by time.
+std::vector<std::size_t> mark_frontier(std::vector<Point>& points, std::size_t first) {
+  for (std::size_t i = first; i < points.size(); ++i) {
+    const double ti = points[i].total_seconds();
+    bool dominated = false;
+    for (std::size_t j = first; j < points.size() && !dominated; ++j) {
+      const double tj = points[j].total_seconds();
+      const double ei = points[i].rmse_clipped, ej = points[j].rmse_clipped;
+      dominated = j != i && tj <= ti && ej <= ei && (tj < ti || ej < ei);
+    }
+    points[i].frontier = !dominated;
+  }
+  std::vector<std::size_t> order;
+  for (std::size_t i = first; i < points.size(); ++i) order.push_back(i);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return points[a].total_seconds() < points[b].total_seconds(); });
+  return order;
+}
+
+std::string scene_section(const Setup& u, const Reference& ref, const std::string& ref_file, const std::vector<Point>& points,
+                          const std::vector<std::size_t>& order) {
+  std::vector<std::vector<std::string>> rows;
+  for (const std::size_t i : order) {
+    const Point& q = points[i];
+    rows.push_back({q.sequence, power_of_ten(q.paths), std::to_string(q.spp), std::to_string(q.gather), num(q.rmse),
+                    num(q.rmse_clipped), num(q.rmse_indirect), num(q.relative_mse), num(q.ssim, 4), num(q.preprocess_seconds),
+                    num(q.render_seconds), num(q.total_seconds()), q.frontier ? "★" : ""});
+  }
+  return "\n## " + u.p.label + " (" + std::to_string(u.width) + " × " + std::to_string(u.height) + ", M = " +
+         std::to_string(u.bounces) + ")\n\nReference: " + num(ref.seconds) + " s; its own RMSE is about " + num(ref.error) +
+         " (clipped " + num(ref.error_clipped) + ", indirect " + num(ref.error_indirect) +
+         "; errors near it are not resolved). Written to " + ref_file + ".\n\n" +
+         markdown_table({"sequence", "N", "OS", "SR", "RMSE", "RMSE clipped", "RMSE indirect", "relMSE", "SSIM", "particle s",
+                         "gather s", "total s", ""},
+                        rows);
+}
+
+// One line per (OS, SR) of the first sequence, N rising along it: error over seconds.
+Plot plot_by_setting(const Options& o, const std::vector<Point>& points, std::size_t first, const std::string& png,
+                     const std::string& title, const std::string& ylabel, double Point::*error) {
+  Plot plot{png, title, "seconds", ylabel, true, true, {}};
+  for (const std::uint32_t spp : o.spp)
+    for (const std::uint32_t gather : o.gather) {
+      Series s{"OS " + std::to_string(spp) + " SR " + std::to_string(gather) + " (N rising)", {}, {}, false, false};
+      for (std::size_t i = first; i < points.size(); ++i)
+        if (points[i].spp == spp && points[i].gather == gather && points[i].sequence == o.sequences.front()) {
+          s.x.push_back(points[i].total_seconds());
+          s.y.push_back(points[i].*error);
+        }
+      plot.series.push_back(s);
+    }
+  return plot;
+}
+
+std::string point_row(const Point& q) {
+  return q.scene + "," + q.sequence + "," + std::to_string(q.paths) + "," + std::to_string(q.spp) + "," +
+         std::to_string(q.gather) + "," + num(q.rmse, 6) + "," + num(q.rmse_clipped, 6) + "," + num(q.rmse_indirect, 6) + "," +
+         num(q.relative_mse, 6) + "," + num(q.ssim, 6) + "," + num(q.preprocess_seconds, 5) + "," + num(q.render_seconds, 5) +
+         "," + num(q.total_seconds(), 5) + "," + (q.frontier ? "1" : "0") + "\n";
+}
+
 }  // namespace
 
 void run_render(const Options& o, Output& out) {
@@ -92,142 +269,17 @@ void run_render(const Options& o, Output& out) {
   std::vector<Plot> plots;
   for (const std::string& path : o.scenes) {
     const auto p = prepare(path, Setting::Realistic);
-    const scene::Camera& camera = p->scene.cameras.front();
-    const std::uint32_t width = o.width;
-    const std::uint32_t height =
-        o.height ? o.height
-                 : std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(static_cast<double>(width) * camera.height /
-                                                                                  std::max<std::uint32_t>(1, camera.width))));
-    const std::uint32_t bounces = solver::default_bounces(p->scene.max_diffuse_reflectance());
-    const std::uint32_t dims = solver::walk_dimensions(bounces);
-    const solver::WalkOptions walk{bounces, solver::Termination::Truncated};
-
-    // The reference: two independent halves.
-    std::vector<image::Image> halves, indirect_halves;
-    double reference_seconds = 0;
-    for (std::uint64_t h = 0; h < 2; ++h) {
-      progress.step(p->label + " reference " + std::to_string(h + 1) + "/2");
-      const auto t0 = std::chrono::steady_clock::now();
-      const qmc::Sequence seq = solver::walk_sequence("sobol-owen", dims, 1000003 + h, o.reference_paths);
-      solver::Tallies t;
-      p->pass->trace(seq, walk, 0, o.reference_paths, threads, t);
-      const solver::Solution s = solution_of(*p, t);
-      solver::RenderOptions ro;
-      ro.width = width;
-      ro.height = height;
-      ro.spp = o.reference_spp;
-      ro.gather = o.reference_gather;
-      ro.all_lights = true;
-      ro.neighbours = false;
-      ro.threads = threads;
-      ro.seed = 1000003 + h;
-      halves.push_back(apps::to_image(solver::render(p->scene, *p->caster, s, camera, ro)));
-      ro.direct = ro.emission = false;
-      indirect_halves.push_back(apps::to_image(solver::render(p->scene, *p->caster, s, camera, ro)));
-      reference_seconds += seconds_since(t0);
-    }
-    const image::Image reference = mean_of(halves[0], halves[1]);
-    const image::Image reference_indirect = mean_of(indirect_halves[0], indirect_halves[1]);
-    const double reference_error = image::compare(halves[0], halves[1]).rmse / 2;
-    const double reference_error_indirect = image::compare(indirect_halves[0], indirect_halves[1]).rmse / 2;
-    const double reference_error_clipped = image::compare(clipped(halves[0]), clipped(halves[1])).rmse / 2;
-    const image::Image reference_clipped = clipped(reference);
+    const Setup u = setup_of(o, *p, threads);
+    const Reference ref = reference_of(o, u, progress);
     const std::string ref_file = "render-" + p->label + "-reference.exr";
-    image::write_image(reference, (std::filesystem::path(out.dir()) / ref_file).string());
-
+    image::write_image(ref.full, (std::filesystem::path(out.dir()) / ref_file).string());
     const std::size_t first = points.size();
-    for (const std::string& sq : o.sequences) {
-      const qmc::Sequence seq = solver::walk_sequence(sq, dims, o.seed, ns.back());
-      solver::Tallies t;
-      double pre = 0;
-      for (const std::uint64_t n : ns) {
-        progress.step(p->label + " " + sq + " particle pass to N = " + std::to_string(n));
-        const auto t0 = std::chrono::steady_clock::now();
-        p->pass->trace(seq, walk, t.paths, n - t.paths, threads, t);
-        pre += seconds_since(t0);
-        const solver::Solution s = solution_of(*p, t);
-        for (const std::uint32_t spp : o.spp)
-          for (const std::uint32_t gather : o.gather) {
-            progress.step(p->label + " " + sq + " N = " + std::to_string(n) + " OS " + std::to_string(spp) + " SR " +
-                          std::to_string(gather));
-            solver::RenderOptions ro;
-            ro.width = width;
-            ro.height = height;
-            ro.spp = spp;
-            ro.gather = gather;
-            ro.threads = threads;
-            ro.seed = o.seed;
-            const auto t1 = std::chrono::steady_clock::now();
-            const image::Image im = apps::to_image(solver::render(p->scene, *p->caster, s, camera, ro));
-            Point pt;
-            pt.scene = p->label;
-            pt.sequence = sq;
-            pt.paths = n;
-            pt.spp = spp;
-            pt.gather = gather;
-            pt.preprocess_seconds = pre;
-            pt.render_seconds = seconds_since(t1);
-            const image::CompareResult c = image::compare(im, reference);
-            pt.rmse = c.rmse;
-            pt.relative_mse = c.relative_mse;
-            pt.ssim = c.ssim;
-            pt.rmse_clipped = image::compare(clipped(im), reference_clipped).rmse;
-            // The same settings on reflected light alone (no emission, no direct light):
-            // where the particle pass's N and the gather's SR show.
-            ro.direct = ro.emission = false;
-            pt.rmse_indirect = image::compare(apps::to_image(solver::render(p->scene, *p->caster, s, camera, ro)), reference_indirect).rmse;
-            points.push_back(pt);
-          }
-      }
-    }
-    // The frontier, by the clipped RMSE: no other point is at most as slow and strictly
-    // more accurate (or strictly faster and at most as inaccurate).
-    for (std::size_t i = first; i < points.size(); ++i) {
-      const double ti = points[i].total_seconds();
-      bool dominated = false;
-      for (std::size_t j = first; j < points.size() && !dominated; ++j) {
-        const double tj = points[j].total_seconds();
-        const double ei = points[i].rmse_clipped, ej = points[j].rmse_clipped;
-        dominated = j != i && tj <= ti && ej <= ei && (tj < ti || ej < ei);
-      }
-      points[i].frontier = !dominated;
-    }
-    std::vector<std::size_t> order;
-    for (std::size_t i = first; i < points.size(); ++i) order.push_back(i);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return points[a].total_seconds() < points[b].total_seconds();
-    });
-    std::vector<std::vector<std::string>> rows;
-    for (const std::size_t i : order) {
-      const Point& q = points[i];
-      rows.push_back({q.sequence, power_of_ten(q.paths), std::to_string(q.spp), std::to_string(q.gather), num(q.rmse),
-                      num(q.rmse_clipped), num(q.rmse_indirect), num(q.relative_mse), num(q.ssim, 4), num(q.preprocess_seconds), num(q.render_seconds),
-                      num(q.total_seconds()), q.frontier ? "★" : ""});
-    }
-    md += "\n## " + p->label + " (" + std::to_string(width) + " × " + std::to_string(height) + ", M = " +
-          std::to_string(bounces) + ")\n\nReference: " + num(reference_seconds) + " s; its own RMSE is about " +
-          num(reference_error) + " (clipped " + num(reference_error_clipped) + ", indirect " + num(reference_error_indirect) +
-          "; errors near it are not resolved). Written to " + ref_file + ".\n\n" +
-          markdown_table({"sequence", "N", "OS", "SR", "RMSE", "RMSE clipped", "RMSE indirect", "relMSE", "SSIM", "particle s", "gather s", "total s", ""},
-                         rows);
-    // One line per (OS, SR) of the first sequence, N rising along it: error over seconds.
-    auto by_setting = [&](const std::string& png, const std::string& title, const std::string& ylabel,
-                          double Point::*error) {
-      Plot plot{png, title, "seconds", ylabel, true, true, {}};
-      for (const std::uint32_t spp : o.spp)
-        for (const std::uint32_t gather : o.gather) {
-          Series s{"OS " + std::to_string(spp) + " SR " + std::to_string(gather) + " (N rising)", {}, {}, false, false};
-          for (std::size_t i = first; i < points.size(); ++i)
-            if (points[i].spp == spp && points[i].gather == gather && points[i].sequence == o.sequences.front()) {
-              s.x.push_back(points[i].total_seconds());
-              s.y.push_back(points[i].*error);
-            }
-          plot.series.push_back(s);
-        }
-      return plot;
-    };
-    Plot plot = by_setting("render-" + p->label + ".png", p->label + ": image RMSE over seconds (particle + gather pass)",
-                           "RMSE, clipped at 1", &Point::rmse_clipped);
+    measure_scene(o, u, ref, ns, progress, points);
+    const std::vector<std::size_t> order = mark_frontier(points, first);
+    md += scene_section(u, ref, ref_file, points, order);
+    Plot plot = plot_by_setting(o, points, first, "render-" + p->label + ".png",
+                                p->label + ": image RMSE over seconds (particle + gather pass)", "RMSE, clipped at 1",
+                                &Point::rmse_clipped);
     Series frontier{"frontier", {}, {}, true, false};
     for (const std::size_t i : order)
       if (points[i].frontier) {
@@ -236,16 +288,12 @@ void run_render(const Options& o, Output& out) {
       }
     plot.series.push_back(frontier);
     plots.push_back(plot);
-    plots.push_back(by_setting("render-" + p->label + "-indirect.png",
-                               p->label + ": RMSE of the reflected light alone over seconds", "RMSE, indirect",
-                               &Point::rmse_indirect));
+    plots.push_back(plot_by_setting(o, points, first, "render-" + p->label + "-indirect.png",
+                                    p->label + ": RMSE of the reflected light alone over seconds", "RMSE, indirect",
+                                    &Point::rmse_indirect));
   }
   std::string csv = "scene,sequence,paths,spp,gather,rmse,rmse_clipped,rmse_indirect,relative_mse,ssim,preprocess_seconds,render_seconds,total_seconds,frontier\n";
-  for (const Point& q : points)
-    csv += q.scene + "," + q.sequence + "," + std::to_string(q.paths) + "," + std::to_string(q.spp) + "," +
-           std::to_string(q.gather) + "," + num(q.rmse, 6) + "," + num(q.rmse_clipped, 6) + "," + num(q.rmse_indirect, 6) + "," + num(q.relative_mse, 6) + "," + num(q.ssim, 6) + "," +
-           num(q.preprocess_seconds, 5) + "," + num(q.render_seconds, 5) + "," +
-           num(q.total_seconds(), 5) + "," + (q.frontier ? "1" : "0") + "\n";
+  for (const Point& q : points) csv += point_row(q);
   out.write("render.csv", csv);
   out.report("render", plots, std::move(md));
 }
