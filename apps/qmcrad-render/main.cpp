@@ -54,15 +54,8 @@ sc::Color parse_rgb(const std::string& text) {
   }
 }
 
-int run(const Args& a) {
-  sc::LoadedScene loaded = sc::load_scene(a.scene);
-  for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-render: warning: %s\n", w.str().c_str());
-  sc::Scene& scene = loaded.scene;
-  const sv::Solution solution = sv::read_solution(a.solution);
-  sv::check_matches(solution, scene, a.solution);
-  // An analytic solution was computed with the analytic materials: render with them too.
-  if (solution.settings.analytic)
-    sv::make_analytic(scene, solution.settings.analytic_reflectance, solution.settings.analytic_emission);
+// The camera asked for, or the scene's first.
+const sc::Camera& camera_of(const Args& a, const sc::Scene& scene) {
   const sc::Camera* camera = &scene.cameras.front();
   if (!a.camera.empty()) {
     camera = nullptr;
@@ -73,6 +66,11 @@ int run(const Args& a) {
     }
     if (!camera) throw BadCommandLine("no camera '" + a.camera + "' in " + a.scene + " (cameras: " + names + ")");
   }
+  return *camera;
+}
+
+// An unknown display or view fails before the render, not after it.
+void check_display(const Args& a) {
   for (const std::string& output : a.outputs) {
     if (!im::is_display_referred(output)) continue;
     im::WriteOptions probe;
@@ -80,6 +78,9 @@ int run(const Args& a) {
     probe.view = a.view;
     im::to_display(im::Image(1, 1), probe);  // an unknown display or view fails before the render
   }
+}
+
+sv::RenderOptions render_options(const Args& a) {
   sv::RenderOptions o;
   o.width = a.width;
   o.height = a.height;
@@ -91,14 +92,19 @@ int run(const Args& a) {
   o.threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   o.seed = a.seed;
   o.background = parse_rgb(a.background);
-  const sc::RayCaster caster(scene);
+  return o;
+}
+
+// The gather pass, with progress (rows done) on stderr when it is a terminal.
+sv::RenderedImage render_with_progress(const sc::Scene& scene, const sc::RayCaster& caster, const sv::Solution& solution,
+                                       const sc::Camera& camera, sv::RenderOptions o) {
   // Progress on stderr when it is a terminal: the render counts rows, a watcher prints.
   std::atomic<std::uint32_t> rows{0};
   std::atomic<bool> finished{false};
   std::thread watcher;
   if (isatty(STDERR_FILENO)) {
     o.rows_done = &rows;
-    const std::uint32_t total = o.height ? o.height : camera->height;
+    const std::uint32_t total = o.height ? o.height : camera.height;
     watcher = std::thread([&] {
       while (!finished.load()) {
         std::fprintf(stderr, "\rrendering: %u / %u rows   ", rows.load(), total);
@@ -109,7 +115,7 @@ int run(const Args& a) {
   }
   sv::RenderedImage r;
   try {
-    r = sv::render(scene, caster, solution, *camera, o);
+    r = sv::render(scene, caster, solution, camera, o);
   } catch (...) {
     finished = true;
     if (watcher.joinable()) watcher.join();
@@ -117,7 +123,10 @@ int run(const Args& a) {
   }
   finished = true;
   if (watcher.joinable()) watcher.join();
+  return r;
+}
 
+void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& camera, const sv::RenderOptions& o) {
   const im::Image image = qmcrad::apps::to_image(r);
   im::WriteOptions w;
   w.exposure = a.exposure;
@@ -125,12 +134,15 @@ int run(const Args& a) {
   w.view = a.view;
   w.metadata = {{"scene", a.scene},
                 {"solution", a.solution},
-                {"camera", camera->name},
+                {"camera", camera.name},
                 {"settings", "spp=" + std::to_string(o.spp) + " gather=" + std::to_string(o.gather) +
                                  " light_samples=" + std::to_string(o.light_samples) + (o.all_lights ? " all_lights" : "") +
                                  " neighbours=" + (o.neighbours ? "on" : "off") + " seed=" + std::to_string(o.seed)},
                 {"seconds", std::to_string(r.stats.seconds)}};
   for (const std::string& output : a.outputs) im::write_image(image, output, w);
+}
+
+void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& o) {
   const auto rays = r.stats.eye_rays + r.stats.shadow_rays + r.stats.gather_rays;
   if (a.as_json) {
     nlohmann::json j;
@@ -150,6 +162,24 @@ int run(const Args& a) {
                 static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12));
     for (const std::string& output : a.outputs) std::printf("wrote %s\n", output.c_str());
   }
+}
+
+int run(const Args& a) {
+  sc::LoadedScene loaded = sc::load_scene(a.scene);
+  for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-render: warning: %s\n", w.str().c_str());
+  sc::Scene& scene = loaded.scene;
+  const sv::Solution solution = sv::read_solution(a.solution);
+  sv::check_matches(solution, scene, a.solution);
+  // An analytic solution was computed with the analytic materials: render with them too.
+  if (solution.settings.analytic)
+    sv::make_analytic(scene, solution.settings.analytic_reflectance, solution.settings.analytic_emission);
+  const sc::Camera& camera = camera_of(a, scene);
+  check_display(a);
+  const sv::RenderOptions o = render_options(a);
+  const sc::RayCaster caster(scene);
+  const sv::RenderedImage r = render_with_progress(scene, caster, solution, camera, o);
+  write_images(a, r, camera, o);
+  report(a, r, o);
   return kOk;
 }
 
