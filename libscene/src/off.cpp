@@ -124,94 +124,87 @@ MeshData read_binary(const std::string& path, std::string_view data, const Layou
   return b.finish();
 }
 
-}  // namespace
+// The keyword line (text even in a binary OFF): the first with a token.
+struct Keyword {
+  Layout layout;
+  std::vector<std::string_view> rest;  // the tokens after the keyword on its line
+  std::size_t end = 0, line = 1;        // the offset past its line, its number
+};
 
-MeshData read_off(const std::string& path, bool colors) {
-  const std::string content = detail::read_file(path);
-  if (content.empty()) throw invalid({path, 0}, "empty file: no vertices and no faces");
-  // The keyword line is text even in a binary OFF; find it first.
-  std::size_t keyword_end = 0, keyword_line = 1;
-  std::optional<Layout> layout;
-  std::vector<std::string_view> keyword_tokens;
-  {
-    std::size_t start = 0, number = 1;
-    while (start < content.size()) {
-      std::size_t end = content.find('\n', start);
-      if (end == std::string::npos) end = content.size();
-      const std::string_view line(content.data() + start, end - start);
-      const auto tok = detail::tokens(line);
-      if (!tok.empty()) {
-        layout = parse_keyword(tok[0]);
-        if (!layout) throw unreadable({path, number}, "not an OFF file (no OFF keyword: '" + std::string(tok[0]) + "')");
-        keyword_tokens.assign(tok.begin() + 1, tok.end());
-        keyword_end = end + 1;
-        keyword_line = number;
-        break;
-      }
-      start = end + 1;
-      ++number;
+Keyword find_keyword(const std::string& content, const std::string& path) {
+  std::size_t start = 0, number = 1;
+  while (start < content.size()) {
+    std::size_t end = content.find('\n', start);
+    if (end == std::string::npos) end = content.size();
+    const auto tok = detail::tokens(std::string_view(content.data() + start, end - start));
+    if (!tok.empty()) {
+      const auto layout = parse_keyword(tok[0]);
+      if (!layout) throw unreadable({path, number}, "not an OFF file (no OFF keyword: '" + std::string(tok[0]) + "')");
+      return {*layout, {tok.begin() + 1, tok.end()}, end + 1, number};
     }
+    start = end + 1;
+    ++number;
   }
-  if (!layout) throw invalid({path, 0}, "no OFF keyword: only comments and blank lines");
-  if (!keyword_tokens.empty() && keyword_tokens[0] == "BINARY") {
-    layout->binary = true;
-    return read_binary(path, std::string_view(content).substr(std::min(keyword_end, content.size())), *layout, colors, keyword_line);
-  }
-  const std::string_view text = detail::require_text(content, path, "OFF");
+  throw invalid({path, 0}, "no OFF keyword: only comments and blank lines");
+}
 
-  Lines lines;
-  detail::for_each_line(text, [&](std::size_t number, std::string_view line) {
-    if (number <= keyword_line) return;
-    auto tok = detail::tokens(line);
-    if (!tok.empty()) lines.items.emplace_back(number, std::move(tok));
-  });
-  // The tokens after the keyword: its own line's, then as many lines as the header needs.
-  std::vector<std::string_view> header = keyword_tokens;
-  std::size_t header_line = keyword_line;
-  while (header.size() < 2 + (layout->dimension ? 1u : 0u) && !lines.done()) {
+// The counts: on the keyword's line or the lines after it (after the dimension of nOFF).
+struct Counts {
+  std::uint64_t vertices = 0, faces = 0;
+  Location where;
+};
+
+Counts read_counts(const Keyword& k, Lines& lines, const std::string& path) {
+  const std::size_t needed = 2 + (k.layout.dimension ? 1u : 0u);
+  std::vector<std::string_view> header = k.rest;
+  std::size_t header_line = k.line;
+  while (header.size() < needed && !lines.done()) {
     header_line = lines.items[lines.next].first;
     for (auto t : lines.items[lines.next++].second) header.push_back(t);
   }
   const Location where{path, header_line};
-  if (header.size() < 2 + (layout->dimension ? 1u : 0u))
-    throw unreadable(where, "truncated OFF header: vertex and face counts missing");
+  if (header.size() < needed) throw unreadable(where, "truncated OFF header: vertex and face counts missing");
   std::size_t h = 0;
-  if (layout->dimension) {
+  if (k.layout.dimension) {
     const std::uint64_t dim = parse_count(header[h++], where, "dimension");
     if (dim != 3) throw invalid(where, "an OFF of dimension " + std::to_string(dim) + "; only 3-D meshes are read");
   }
-  const std::uint64_t nv = parse_count(header[h], where, "vertex count");
-  const std::uint64_t nf = parse_count(header[h + 1], where, "face count");
-  check_counts(nv, nf, where);
+  Counts c{parse_count(header[h], where, "vertex count"), parse_count(header[h + 1], where, "face count"), where};
+  check_counts(c.vertices, c.faces, where);
   const std::uint64_t available = lines.items.size() - lines.next;
-  if (nv + nf > available)
-    throw unreadable(where, "the header promises " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+  if (c.vertices + c.faces > available)
+    throw unreadable(where, "the header promises " + std::to_string(c.vertices) + " vertices and " + std::to_string(c.faces) +
                                 " faces, but only " + std::to_string(available) + " lines follow: truncated or a bad header");
+  return c;
+}
 
-  detail::MeshBuilder b(path, colors);
-  b.reserve_vertices(nv);
-  const std::size_t coords = layout->homogeneous ? 4u : 3u;
-  const std::size_t color_at = coords + (layout->normal ? 3u : 0u);
-  for (std::uint64_t k = 0; k < nv; ++k) {
+// A vertex line: x y z [w] [normal] [colour] [texture coordinates], as the layout says.
+void read_vertices(const Layout& layout, std::uint64_t count, Lines& lines, const std::string& path, detail::MeshBuilder& b) {
+  const std::size_t coords = layout.homogeneous ? 4u : 3u;
+  const std::size_t color_at = coords + (layout.normal ? 3u : 0u);
+  std::vector<double> v;
+  for (std::uint64_t k = 0; k < count; ++k) {
     const auto& [number, tok] = lines.items[lines.next++];
     const Location at{path, number};
-    std::vector<double> v;
+    v.clear();
     for (const auto t : tok) v.push_back(detail::parse_double(t, at, "OFF value"));
     if (v.size() < coords)
       throw invalid(at, "vertex " + std::to_string(k) + " needs " + std::to_string(coords) + " coordinates, got " + std::to_string(v.size()));
     Vec3 p{v[0], v[1], v[2]};
-    if (layout->homogeneous) {
+    if (layout.homogeneous) {
       if (v[3] == 0) throw invalid(at, "vertex " + std::to_string(k) + " has w = 0 (a point at infinity)");
       p = (1 / v[3]) * p;
     }
     b.add_vertex(p, at);
-    if (layout->color && tok.size() >= color_at + 3) {
-      const auto c = parse_color(std::span(tok).subspan(color_at), at);
-      if (c) b.set_vertex_color(*c);
-    }
+    if (layout.color && tok.size() >= color_at + 3)
+      if (const auto c = parse_color(std::span(tok).subspan(color_at), at)) b.set_vertex_color(*c);
   }
+}
+
+// A face line: n, n indices, then nothing, a colour-map index, or an RGB(A) colour.
+void read_faces(std::uint64_t count, Lines& lines, const std::string& path, detail::MeshBuilder& b) {
   std::vector<std::int64_t> polygon;
-  for (std::uint64_t f = 0; f < nf; ++f) {
+  for (std::uint64_t f = 0; f < count; ++f) {
     const auto& [number, tok] = lines.items[lines.next++];
     const Location at{path, number};
     const std::uint64_t n = parse_count(tok[0], at, "face vertex count");
@@ -220,11 +213,34 @@ MeshData read_off(const std::string& path, bool colors) {
                             std::to_string(tok.size() - 1));
     polygon.clear();
     for (std::size_t k = 1; k <= n; ++k) polygon.push_back(detail::parse_integer(tok[k], at, "vertex index"));
-    // After the indices: nothing, a colour-map index, or an RGB(A) colour.
     const auto rest = std::span(tok).subspan(n + 1);
     for (const auto t : rest) (void)detail::parse_double(t, at, "face colour");
     b.add_polygon(polygon, at, parse_color(rest, at));
   }
+}
+
+}  // namespace
+
+MeshData read_off(const std::string& path, bool colors) {
+  const std::string content = detail::read_file(path);
+  if (content.empty()) throw invalid({path, 0}, "empty file: no vertices and no faces");
+  Keyword k = find_keyword(content, path);
+  if (!k.rest.empty() && k.rest[0] == "BINARY") {
+    k.layout.binary = true;
+    return read_binary(path, std::string_view(content).substr(std::min(k.end, content.size())), k.layout, colors, k.line);
+  }
+  const std::string_view text = detail::require_text(content, path, "OFF");
+  Lines lines;  // the logical lines after the keyword's
+  detail::for_each_line(text, [&](std::size_t number, std::string_view line) {
+    if (number <= k.line) return;
+    auto tok = detail::tokens(line);
+    if (!tok.empty()) lines.items.emplace_back(number, std::move(tok));
+  });
+  const Counts counts = read_counts(k, lines, path);
+  detail::MeshBuilder b(path, colors);
+  b.reserve_vertices(counts.vertices);
+  read_vertices(k.layout, counts.vertices, lines, path, b);
+  read_faces(counts.faces, lines, path, b);
   if (!lines.done())
     b.warn({path, lines.items[lines.next].first},
            std::to_string(lines.items.size() - lines.next) + " line(s) after the last face ignored");
