@@ -9,6 +9,15 @@
 
 namespace qmcrad::scene::detail {
 
+Diagnostic fallback_warning(std::size_t polygons, const Location& where) {
+  return {where, std::to_string(polygons) +
+                     " polygon(s) are not simple (self-intersecting or degenerate); fanned instead of ear-clipped (first here)"};
+}
+
+Diagnostic short_faces_warning(std::size_t faces, const Location& where) {
+  return {where, std::to_string(faces) + " face(s) with fewer than 3 vertices skipped (first here)"};
+}
+
 int color_channel(double value, bool is_float) {
   const double v = is_float ? value * 255 : value;
   return static_cast<int>(std::clamp(std::lround(v), 0L, 255L));
@@ -117,12 +126,8 @@ void MeshBuilder::add_strip(std::span<const std::int64_t> strip, const Location&
 }
 
 MeshData MeshBuilder::finish() {
-  if (short_faces_)
-    mesh_.warnings.push_back({first_short_, std::to_string(short_faces_) + " face(s) with fewer than 3 vertices skipped (first here)"});
-  if (fell_back_)
-    mesh_.warnings.push_back({first_fallback_, std::to_string(fell_back_) +
-                                                   " polygon(s) are not simple (self-intersecting or degenerate); fanned "
-                                                   "instead of ear-clipped (first here)"});
+  if (short_faces_) mesh_.warnings.push_back(short_faces_warning(short_faces_, first_short_));
+  if (fell_back_) mesh_.warnings.push_back(fallback_warning(fell_back_, first_fallback_));
   if (colors_ && by_color_.empty())
     mesh_.warnings.push_back({{path_, 0}, "colours were asked for but the file has none; the default material is used"});
   if (mesh_.triangles.empty())

@@ -20,6 +20,11 @@ namespace qmcrad::scene::detail {
 /// An 8-bit RGB colour, as PLY and OFF files carry them (floats in [0, 1] are scaled).
 using Rgb8 = std::array<int, 3>;
 
+/// The warning for polygons that ear clipping could not cut (fanned instead), first at where.
+Diagnostic fallback_warning(std::size_t polygons, const Location& where);
+/// The warning for faces of fewer than 3 vertices, first at where.
+Diagnostic short_faces_warning(std::size_t faces, const Location& where);
+
 /// A colour channel from a file: integers 0..255 as they are, floats in [0, 1] scaled.
 int color_channel(double value, bool is_float);
 

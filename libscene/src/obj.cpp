@@ -7,6 +7,7 @@
 
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/triangulate.hpp"
+#include "mesh_builder.hpp"
 #include "text.hpp"
 
 namespace qmcrad::scene {
@@ -127,6 +128,181 @@ struct RawFace {
   std::uint32_t material;
 };
 
+// One OBJ file read line by line into faces and materials, then resolved: the materials
+// named by usemtl from the MTL files, the faces' indices checked (forward references are
+// allowed) and the polygons triangulated.
+class ObjReader {
+ public:
+  explicit ObjReader(std::string path) : path_(std::move(path)) {
+    // Material slot 0 is "none named".
+    mesh_.materials.push_back(Material{});
+    mesh_.materials[0].name.clear();
+  }
+
+  MeshData read() {
+    const std::string content = detail::read_file(path_);
+    const std::string_view text = detail::require_text(content, path_, "OBJ");
+    detail::for_each_line(text, [&](std::size_t number, std::string_view line) { read_line(number, line); });
+    warn_skipped();
+    if (faces_.empty())
+      throw invalid({path_, 0}, mesh_.vertices.empty() ? "no vertices and no faces: empty or not an OBJ file"
+                                                       : "no faces (" + std::to_string(mesh_.vertices.size()) + " vertices)");
+    resolve_materials();
+    triangulate();
+    return std::move(mesh_);
+  }
+
+ private:
+  void read_line(std::size_t number, std::string_view line) {
+    detail::tokens(line, tok_);
+    if (tok_.empty()) return;
+    const Location where{path_, number};
+    const std::string_view key = tok_[0];
+    if (key == "v") {
+      vertex(where);
+    } else if (key == "f" || key == "fo") {
+      face(where);
+    } else if (key == "usemtl") {
+      current_ = tok_.size() < 2 ? 0 : slot(material_name(line, tok_[1]), where);
+    } else if (key == "mtllib") {
+      mtllib(where);
+    } else if (key == "vt" || key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" || key == "mg" ||
+               key == "cstype" || key == "deg" || key == "curv" || key == "surf" || key == "parm" || key == "end" ||
+               key == "usemap" || key == "maplib") {
+      // Texture coordinates, normals, groups and smoothing: nothing the radiosity setting uses.
+    } else if (key == "l" || key == "p") {
+      ++skipped_elements_;
+    } else {
+      ++unknown_[std::string(key)];
+    }
+  }
+
+  void vertex(const Location& where) {
+    if (tok_.size() < 4) throw invalid(where, "vertex needs 3 coordinates, got " + std::to_string(tok_.size() - 1));
+    mesh_.vertices.push_back({detail::parse_double(tok_[1], where, "coordinate"), detail::parse_double(tok_[2], where, "coordinate"),
+                              detail::parse_double(tok_[3], where, "coordinate")});
+  }
+
+  void face(const Location& where) {
+    RawFace face{where.line, {}, current_};
+    for (std::size_t k = 1; k < tok_.size(); ++k) {
+      const std::string_view ref = tok_[k].substr(0, tok_[k].find('/'));
+      long long idx = detail::parse_integer(ref, where, "vertex index");
+      if (idx == 0) throw invalid(where, "vertex index 0 (OBJ indices start at 1)");
+      if (idx < 0) {
+        // Relative to the vertices read so far: -1 is the last one.
+        const long long absolute = static_cast<long long>(mesh_.vertices.size()) + idx + 1;
+        if (absolute < 1)
+          throw invalid(where, "vertex index " + std::to_string(idx) + " points before the first vertex (" +
+                                   std::to_string(mesh_.vertices.size()) + " read so far)");
+        idx = absolute;
+      }
+      face.index.push_back(idx);
+    }
+    ++mesh_.polygons;
+    if (face.index.size() < 3) {
+      if (short_faces_++ == 0) first_short_ = where;
+      return;
+    }
+    faces_.push_back(std::move(face));
+  }
+
+  void mtllib(const Location& where) {
+    const std::string dir = detail::directory_of(path_);
+    for (std::size_t k = 1; k < tok_.size(); ++k) {
+      const std::string file = detail::join_path(dir, std::string(tok_[k]));
+      try {
+        read_mtl(file, mtl_, mesh_.warnings);
+      } catch (const SceneError& e) {
+        if (e.kind() == SceneError::Kind::Invalid) throw;
+        mesh_.warnings.push_back({where, "material library '" + std::string(tok_[k]) + "' cannot be read (" + e.what() +
+                                             "); its materials get the default"});
+      }
+    }
+  }
+
+  // The material slot of a name, made at its first usemtl.
+  std::uint32_t slot(const std::string& name, const Location& where) {
+    auto it = material_index_.find(name);
+    if (it != material_index_.end()) return it->second;
+    const auto k = static_cast<std::uint32_t>(mesh_.materials.size());
+    material_index_[name] = k;
+    Material m;
+    m.name = name;
+    mesh_.materials.push_back(m);
+    used_.push_back({name, where});
+    return k;
+  }
+
+  void warn_skipped() {
+    if (short_faces_) mesh_.warnings.push_back(detail::short_faces_warning(short_faces_, first_short_));
+    if (skipped_elements_)
+      mesh_.warnings.push_back({{path_, 0}, std::to_string(skipped_elements_) + " line/point element(s) ignored: not surfaces"});
+    if (!unknown_.empty()) {
+      std::string list;
+      std::size_t listed = 0, total = 0;
+      for (const auto& [k, n] : unknown_) {
+        total += n;
+        if (listed++ < kListedUnknown) list += (list.empty() ? "'" : ", '") + k + "'";
+      }
+      mesh_.warnings.push_back({{path_, 0}, std::to_string(total) + " line(s) with unknown keywords ignored: " + list +
+                                                (unknown_.size() > kListedUnknown ? ", ..." : "")});
+    }
+  }
+
+  // Materials named by usemtl: from the MTL, or left undefined (material_defined 0) for
+  // the scene to resolve: a scene-file definition, else the default with a warning.
+  void resolve_materials() {
+    mesh_.material_defined.assign(mesh_.materials.size(), 0);
+    mesh_.material_used_at.assign(mesh_.materials.size(), Location{path_, 0});
+    for (const auto& [name, where] : used_) {
+      const std::uint32_t k = material_index_[name];
+      mesh_.material_used_at[k] = where;
+      auto it = mtl_.find(name);
+      if (it == mtl_.end()) continue;
+      mesh_.materials[k] = to_material(name, it->second, mesh_.warnings);
+      mesh_.material_defined[k] = 1;
+    }
+  }
+
+  // Indices in range (forward references allowed), then triangulation.
+  void triangulate() {
+    const auto nv = static_cast<long long>(mesh_.vertices.size());
+    std::size_t fell_back = 0;
+    Location first_fallback;
+    std::vector<std::uint32_t> polygon;
+    for (const RawFace& f : faces_) {
+      polygon.clear();
+      for (long long idx : f.index) {
+        if (idx > nv)
+          throw invalid({path_, f.line}, "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(nv) +
+                                             " vertices)");
+        polygon.push_back(static_cast<std::uint32_t>(idx - 1));
+      }
+      if (polygon.size() > 3) ++mesh_.polygons_triangulated;
+      bool fallback = false;
+      for (const auto& t : triangulate_polygon(mesh_.vertices, polygon, &fallback)) {
+        mesh_.triangles.push_back(t);
+        mesh_.triangle_material.push_back(f.material);
+      }
+      if (fallback && fell_back++ == 0) first_fallback = {path_, f.line};
+    }
+    if (fell_back) mesh_.warnings.push_back(detail::fallback_warning(fell_back, first_fallback));
+  }
+
+  std::string path_;
+  MeshData mesh_;
+  std::map<std::string, MtlEntry> mtl_;
+  std::map<std::string, std::uint32_t> material_index_;  // name -> index into mesh_.materials
+  std::vector<std::pair<std::string, Location>> used_;   // usemtl names in order, for resolution
+  std::vector<RawFace> faces_;
+  std::map<std::string, std::size_t> unknown_;
+  std::size_t skipped_elements_ = 0, short_faces_ = 0;
+  Location first_short_;
+  std::uint32_t current_ = 0;
+  std::vector<std::string_view> tok_;
+};
+
 }  // namespace
 
 Material default_material() {
@@ -135,154 +311,6 @@ Material default_material() {
   return m;
 }
 
-MeshData read_obj(const std::string& path) {
-  const std::string content = detail::read_file(path);
-  const std::string_view text = detail::require_text(content, path, "OBJ");
-  MeshData mesh;
-  std::map<std::string, MtlEntry> mtl;
-  std::map<std::string, std::uint32_t> material_index;  // name -> index into mesh.materials
-  std::vector<std::pair<std::string, Location>> used;   // usemtl names in order, for resolution
-  std::vector<RawFace> faces;
-  std::map<std::string, std::size_t> unknown;
-  std::size_t skipped_elements = 0, short_faces = 0;
-  Location first_short;
-
-  // Material slot 0 is "none named".
-  mesh.materials.push_back(Material{});
-  mesh.materials[0].name.clear();
-  std::uint32_t current = 0;
-  auto slot = [&](const std::string& name, const Location& where) {
-    auto it = material_index.find(name);
-    if (it != material_index.end()) return it->second;
-    const auto k = static_cast<std::uint32_t>(mesh.materials.size());
-    material_index[name] = k;
-    Material m;
-    m.name = name;
-    mesh.materials.push_back(m);
-    used.push_back({name, where});
-    return k;
-  };
-
-  std::vector<std::string_view> tok;
-  detail::for_each_line(text, [&](std::size_t line_number, std::string_view line_text) {
-    detail::tokens(line_text, tok);
-    if (tok.empty()) return;
-    const Location where{path, line_number};
-    const std::string_view key = tok[0];
-    if (key == "v") {
-      if (tok.size() < 4) throw invalid(where, "vertex needs 3 coordinates, got " + std::to_string(tok.size() - 1));
-      mesh.vertices.push_back({detail::parse_double(tok[1], where, "coordinate"),
-                               detail::parse_double(tok[2], where, "coordinate"),
-                               detail::parse_double(tok[3], where, "coordinate")});
-    } else if (key == "f" || key == "fo") {
-      RawFace face{line_number, {}, current};
-      for (std::size_t k = 1; k < tok.size(); ++k) {
-        const std::string_view ref = tok[k].substr(0, tok[k].find('/'));
-        long long idx = detail::parse_integer(ref, where, "vertex index");
-        if (idx == 0) throw invalid(where, "vertex index 0 (OBJ indices start at 1)");
-        if (idx < 0) {
-          // Relative to the vertices read so far: -1 is the last one.
-          const long long absolute = static_cast<long long>(mesh.vertices.size()) + idx + 1;
-          if (absolute < 1)
-            throw invalid(where, "vertex index " + std::to_string(idx) + " points before the first vertex (" +
-                                     std::to_string(mesh.vertices.size()) + " read so far)");
-          idx = absolute;
-        }
-        face.index.push_back(idx);
-      }
-      ++mesh.polygons;
-      if (face.index.size() < 3) {
-        if (short_faces++ == 0) first_short = where;
-        return;
-      }
-      faces.push_back(std::move(face));
-    } else if (key == "usemtl") {
-      if (tok.size() < 2) {
-        current = 0;
-        return;
-      }
-      current = slot(material_name(line_text, tok[1]), where);
-    } else if (key == "mtllib") {
-      const std::string dir = detail::directory_of(path);
-      for (std::size_t k = 1; k < tok.size(); ++k) {
-        const std::string file = detail::join_path(dir, std::string(tok[k]));
-        try {
-          read_mtl(file, mtl, mesh.warnings);
-        } catch (const SceneError& e) {
-          if (e.kind() == SceneError::Kind::Invalid) throw;
-          mesh.warnings.push_back({where, "material library '" + std::string(tok[k]) + "' cannot be read (" + e.what() +
-                                              "); its materials get the default"});
-        }
-      }
-    } else if (key == "vt" || key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" ||
-               key == "mg" || key == "cstype" || key == "deg" || key == "curv" || key == "surf" || key == "parm" ||
-               key == "end" || key == "usemap" || key == "maplib") {
-      // Texture coordinates, normals, groups and smoothing: nothing the radiosity setting uses.
-    } else if (key == "l" || key == "p") {
-      ++skipped_elements;
-    } else {
-      ++unknown[std::string(key)];
-    }
-  });
-
-  if (short_faces)
-    mesh.warnings.push_back({first_short, std::to_string(short_faces) +
-                                              " face(s) with fewer than 3 vertices skipped (first here)"});
-  if (skipped_elements)
-    mesh.warnings.push_back({{path, 0}, std::to_string(skipped_elements) + " line/point element(s) ignored: not surfaces"});
-  if (!unknown.empty()) {
-    std::string list;
-    std::size_t listed = 0, total = 0;
-    for (const auto& [k, n] : unknown) {
-      total += n;
-      if (listed++ < kListedUnknown) list += (list.empty() ? "'" : ", '") + k + "'";
-    }
-    mesh.warnings.push_back({{path, 0}, std::to_string(total) + " line(s) with unknown keywords ignored: " + list +
-                                            (unknown.size() > kListedUnknown ? ", ..." : "")});
-  }
-  if (faces.empty())
-    throw invalid({path, 0}, mesh.vertices.empty() ? "no vertices and no faces: empty or not an OBJ file"
-                                                   : "no faces (" + std::to_string(mesh.vertices.size()) + " vertices)");
-
-  // Materials named by usemtl: from the MTL, or left undefined (material_defined 0) for
-  // the scene to resolve: a scene-file definition, else the default with a warning.
-  mesh.material_defined.assign(mesh.materials.size(), 0);
-  mesh.material_used_at.assign(mesh.materials.size(), Location{path, 0});
-  for (const auto& [name, where] : used) {
-    const std::uint32_t k = material_index[name];
-    mesh.material_used_at[k] = where;
-    auto it = mtl.find(name);
-    if (it == mtl.end()) continue;
-    mesh.materials[k] = to_material(name, it->second, mesh.warnings);
-    mesh.material_defined[k] = 1;
-  }
-
-  // Indices in range (forward references allowed), then triangulation.
-  const auto nv = static_cast<long long>(mesh.vertices.size());
-  std::size_t fell_back = 0;
-  Location first_fallback;
-  std::vector<std::uint32_t> polygon;
-  for (const RawFace& f : faces) {
-    polygon.clear();
-    for (long long idx : f.index) {
-      if (idx > nv)
-        throw invalid({path, f.line}, "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(nv) +
-                                          " vertices)");
-      polygon.push_back(static_cast<std::uint32_t>(idx - 1));
-    }
-    if (polygon.size() > 3) ++mesh.polygons_triangulated;
-    bool fallback = false;
-    for (const auto& t : triangulate_polygon(mesh.vertices, polygon, &fallback)) {
-      mesh.triangles.push_back(t);
-      mesh.triangle_material.push_back(f.material);
-    }
-    if (fallback && fell_back++ == 0) first_fallback = {path, f.line};
-  }
-  if (fell_back)
-    mesh.warnings.push_back({first_fallback, std::to_string(fell_back) +
-                                                 " polygon(s) are not simple (self-intersecting or degenerate); fanned "
-                                                 "instead of ear-clipped (first here)"});
-  return mesh;
-}
+MeshData read_obj(const std::string& path) { return ObjReader(path).read(); }
 
 }  // namespace qmcrad::scene
