@@ -256,6 +256,63 @@ struct Polygon {
   bool strip;
 };
 
+// One element's items: vertices into the builder, faces and strips into the pool (their
+// vertices may come later), everything else read past as its types say.
+void read_element(const Element& e, Body& body, std::uint64_t left, const std::string& path, detail::MeshBuilder& b,
+                  std::vector<std::int64_t>& pool, std::vector<Polygon>& polygons) {
+  const bool is_vertex = e.name == "vertex", is_face = e.name == "face", is_strip = e.name == "tristrips";
+  std::size_t x = kNone, y = kNone, z = kNone, r = kNone, g = kNone, bl = kNone, indices = kNone;
+  if (is_vertex) {
+    x = e.find({"x"}), y = e.find({"y"}), z = e.find({"z"});
+    if (x == kNone || y == kNone || z == kNone) throw invalid({path, e.line}, "the vertex element needs x, y and z properties");
+    b.reserve_vertices(std::min<std::uint64_t>(e.count, left / 3));
+  }
+  if (is_vertex || is_face) {
+    r = e.find({"red", "diffuse_red", "r"}), g = e.find({"green", "diffuse_green", "g"}), bl = e.find({"blue", "diffuse_blue", "b"});
+    if (r == kNone || g == kNone || bl == kNone) r = g = bl = kNone;
+  }
+  if (is_face || is_strip) {
+    indices = e.find({"vertex_indices", "vertex_index"});
+    if (indices == kNone || !e.properties[indices].list)
+      throw invalid({path, e.line}, "the " + e.name + " element needs a vertex_indices list");
+    if (is_float(e.properties[indices].type)) throw invalid({path, e.line}, "vertex indices of a float type");
+  }
+  std::array<double, 3> rgb{};
+  for (std::uint64_t i = 0; i < e.count; ++i) {
+    body.set_context(e.name + " " + std::to_string(i));
+    const Location where = body.where_next();
+    Vec3 p{};
+    const std::size_t first = pool.size();
+    for (std::size_t k = 0; k < e.properties.size(); ++k) {
+      const Property& prop = e.properties[k];
+      if (prop.list) {
+        const double n = body.value(prop.count_type);
+        if (n < 0) throw invalid(body.where(), "a list of " + std::to_string(static_cast<long long>(n)) + " items in " + e.name + " " + std::to_string(i));
+        for (std::uint64_t j = 0; j < static_cast<std::uint64_t>(n); ++j) {
+          const double v = body.value(prop.type);
+          if (k == indices) pool.push_back(static_cast<std::int64_t>(v));
+        }
+        continue;
+      }
+      const double v = body.value(prop.type);
+      if (k == x) p.x = v;
+      else if (k == y) p.y = v;
+      else if (k == z) p.z = v;
+      else if (k == r) rgb[0] = detail::color_channel(v, is_float(prop.type));
+      else if (k == g) rgb[1] = detail::color_channel(v, is_float(prop.type));
+      else if (k == bl) rgb[2] = detail::color_channel(v, is_float(prop.type));
+    }
+    std::optional<detail::Rgb8> color;
+    if (r != kNone) color = detail::Rgb8{static_cast<int>(rgb[0]), static_cast<int>(rgb[1]), static_cast<int>(rgb[2])};
+    if (is_vertex) {
+      b.add_vertex(p, where);
+      if (color) b.set_vertex_color(*color);
+    } else if (is_face || is_strip) {
+      polygons.push_back({first, pool.size(), where, color, is_strip});
+    }
+  }
+}
+
 }  // namespace
 
 MeshData read_ply(const std::string& path, bool colors) {
@@ -278,59 +335,7 @@ MeshData read_ply(const std::string& path, bool colors) {
   Body body(content, h, path);
   std::vector<std::int64_t> pool;
   std::vector<Polygon> polygons;
-  for (const Element& e : h.elements) {
-    const bool is_vertex = e.name == "vertex", is_face = e.name == "face", is_strip = e.name == "tristrips";
-    std::size_t x = kNone, y = kNone, z = kNone, r = kNone, g = kNone, bl = kNone, indices = kNone;
-    if (is_vertex) {
-      x = e.find({"x"}), y = e.find({"y"}), z = e.find({"z"});
-      if (x == kNone || y == kNone || z == kNone) throw invalid({path, e.line}, "the vertex element needs x, y and z properties");
-      b.reserve_vertices(std::min<std::uint64_t>(e.count, left / 3));
-    }
-    if (is_vertex || is_face) {
-      r = e.find({"red", "diffuse_red", "r"}), g = e.find({"green", "diffuse_green", "g"}), bl = e.find({"blue", "diffuse_blue", "b"});
-      if (r == kNone || g == kNone || bl == kNone) r = g = bl = kNone;
-    }
-    if (is_face || is_strip) {
-      indices = e.find({"vertex_indices", "vertex_index"});
-      if (indices == kNone || !e.properties[indices].list)
-        throw invalid({path, e.line}, "the " + e.name + " element needs a vertex_indices list");
-      if (is_float(e.properties[indices].type)) throw invalid({path, e.line}, "vertex indices of a float type");
-    }
-    std::array<double, 3> rgb{};
-    for (std::uint64_t i = 0; i < e.count; ++i) {
-      body.set_context(e.name + " " + std::to_string(i));
-      const Location where = body.where_next();
-      Vec3 p{};
-      const std::size_t first = pool.size();
-      for (std::size_t k = 0; k < e.properties.size(); ++k) {
-        const Property& prop = e.properties[k];
-        if (prop.list) {
-          const double n = body.value(prop.count_type);
-          if (n < 0) throw invalid(body.where(), "a list of " + std::to_string(static_cast<long long>(n)) + " items in " + e.name + " " + std::to_string(i));
-          for (std::uint64_t j = 0; j < static_cast<std::uint64_t>(n); ++j) {
-            const double v = body.value(prop.type);
-            if (k == indices) pool.push_back(static_cast<std::int64_t>(v));
-          }
-          continue;
-        }
-        const double v = body.value(prop.type);
-        if (k == x) p.x = v;
-        else if (k == y) p.y = v;
-        else if (k == z) p.z = v;
-        else if (k == r) rgb[0] = detail::color_channel(v, is_float(prop.type));
-        else if (k == g) rgb[1] = detail::color_channel(v, is_float(prop.type));
-        else if (k == bl) rgb[2] = detail::color_channel(v, is_float(prop.type));
-      }
-      std::optional<detail::Rgb8> color;
-      if (r != kNone) color = detail::Rgb8{static_cast<int>(rgb[0]), static_cast<int>(rgb[1]), static_cast<int>(rgb[2])};
-      if (is_vertex) {
-        b.add_vertex(p, where);
-        if (color) b.set_vertex_color(*color);
-      } else if (is_face || is_strip) {
-        polygons.push_back({first, pool.size(), where, color, is_strip});
-      }
-    }
-  }
+  for (const Element& e : h.elements) read_element(e, body, left, path, b, pool, polygons);
   if (!body.rest_is_empty()) b.warn({path, 0}, "data after the last element ignored");
   for (const Polygon& f : polygons) {
     const std::span<const std::int64_t> idx(pool.data() + f.begin, f.end - f.begin);

@@ -186,20 +186,8 @@ MeshData read_for_scene(const MeshSpec& spec) {
   }
 }
 
-LoadedScene load_scene_file(const std::string& path) {
-  const std::string content = detail::read_file(path);
-  const std::string_view body = detail::require_text(content, path, "TOML");
-  toml::table root;
-  try {
-    root = toml::parse(body, std::string_view{path});
-  } catch (const toml::parse_error& e) {
-    throw invalid({path, static_cast<std::size_t>(e.source().begin.line)}, std::string(e.description()));
-  }
-  LoadedScene out;
-  Diagnostics& warnings = out.warnings;
-  warn_unknown(root, {"meshes", "materials", "cameras", "solver", "render"}, path, "the scene file", warnings);
-  const std::string dir = detail::directory_of(path);
-
+// [materials.NAME]: definitions and overrides by name, each checked where its line is known.
+std::map<std::string, Override> read_materials(const toml::table& root, const std::string& path, Diagnostics& warnings) {
   std::map<std::string, Override> overrides;
   if (const toml::node* mats = root.get("materials")) {
     for (auto&& [key, node] : table(*mats, path, "[materials]")) {
@@ -229,6 +217,12 @@ LoadedScene load_scene_file(const std::string& path) {
     }
   }
 
+  return overrides;
+}
+
+// [[meshes]]: each mesh file read, its warnings kept.
+std::vector<std::pair<MeshSpec, MeshData>> read_meshes(const toml::table& root, const std::string& path, Diagnostics& warnings) {
+  const std::string dir = detail::directory_of(path);
   std::vector<std::pair<MeshSpec, MeshData>> meshes;
   const toml::node* mesh_list = root.get("meshes");
   if (!mesh_list) throw invalid({path, 0}, "no [[meshes]]: a scene needs at least one mesh file");
@@ -254,10 +248,11 @@ LoadedScene load_scene_file(const std::string& path) {
     data.warnings.clear();
     meshes.emplace_back(std::move(spec), std::move(data));
   }
-  out.scene = assemble(path, meshes, warnings, overrides);
-  for (const auto& [name, o] : overrides)
-    if (!o.used) warnings.push_back({o.where, "material '" + name + "' is defined but no face uses it"});
+  return meshes;
+}
 
+// [[cameras]], each validated, names distinct.
+void read_cameras(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene) {
   if (const toml::node* cams = root.get("cameras")) {
     const toml::array* list = cams->as_array();
     if (!list) throw invalid(at(path, *cams), "cameras must be an array of tables ([[cameras]])");
@@ -267,7 +262,7 @@ LoadedScene load_scene_file(const std::string& path) {
       warn_unknown(t, {"name", "eye", "look_at", "up", "fov_y", "width", "height"}, path, "[[cameras]]", warnings);
       Camera c;
       const Location where = at(path, node);
-      c.name = "camera" + std::to_string(out.scene.cameras.size());
+      c.name = "camera" + std::to_string(scene.cameras.size());
       if (const toml::node* n = t.get("name")) c.name = text(*n, path, "name");
       const toml::node* eye = t.get("eye");
       const toml::node* look = t.get("look_at");
@@ -280,9 +275,30 @@ LoadedScene load_scene_file(const std::string& path) {
       if (const toml::node* n = t.get("height")) c.height = pixels(*n, path, "height");
       validate_camera(c, where);
       if (!names.insert(c.name).second) throw invalid(where, "a second camera named '" + c.name + "'");
-      out.scene.cameras.push_back(c);
+      scene.cameras.push_back(c);
     }
   }
+}
+
+LoadedScene load_scene_file(const std::string& path) {
+  const std::string content = detail::read_file(path);
+  const std::string_view body = detail::require_text(content, path, "TOML");
+  toml::table root;
+  try {
+    root = toml::parse(body, std::string_view{path});
+  } catch (const toml::parse_error& e) {
+    throw invalid({path, static_cast<std::size_t>(e.source().begin.line)}, std::string(e.description()));
+  }
+  LoadedScene out;
+  Diagnostics& warnings = out.warnings;
+  warn_unknown(root, {"meshes", "materials", "cameras", "solver", "render"}, path, "the scene file", warnings);
+
+  std::map<std::string, Override> overrides = read_materials(root, path, warnings);
+  const std::vector<std::pair<MeshSpec, MeshData>> meshes = read_meshes(root, path, warnings);
+  out.scene = assemble(path, meshes, warnings, overrides);
+  for (const auto& [name, o] : overrides)
+    if (!o.used) warnings.push_back({o.where, "material '" + name + "' is defined but no face uses it"});
+  read_cameras(root, path, warnings, out.scene);
   if (out.scene.cameras.empty()) out.scene.cameras.push_back(frame_camera(out.scene));
   if (const toml::node* n = root.get("solver")) out.scene.solver_defaults = raw_table(*n, path, "[solver]");
   if (const toml::node* n = root.get("render")) out.scene.render_defaults = raw_table(*n, path, "[render]");

@@ -212,6 +212,10 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
   const bool dense = lights.surfaces() * sizeof(std::array<u128, 3>) <= kFlush * sizeof(Deposit);
   std::vector<Tallies> partial(threads);
   std::mutex merge;
+  // One body on purpose: the walk is the pass's hot loop (docs/BENCHMARKS.md measures it
+  // against the ray-casting ceiling); its state (power, point, normal, direction, the
+  // fetched coordinates) stays in registers across segments, and the deposit path is
+  // chosen once per thread.
   detail::run_threads(threads, [&](unsigned id) {
     {
       Tallies& out = partial[id];
