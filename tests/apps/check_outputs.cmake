@@ -49,6 +49,16 @@ foreach(n ${names})
   file(SHA256 ${OUT}/${n} h)
   string(APPEND lines "${h}  ${n}\n")
 endforeach()
+# The solution file's bytes but its run time and the checksum over it: format 3 puts the
+# seconds (8 bytes) at offset 121 + the length of the sequence's name ("sobol": 126), and
+# the checksum in the last 8 bytes.
+file(READ ${OUT}/cornell.sol hex HEX)
+string(LENGTH "${hex}" size)
+math(EXPR tail "${size} - 268 - 16")
+string(SUBSTRING "${hex}" 0 252 before)
+string(SUBSTRING "${hex}" 268 ${tail} after)
+string(SHA256 h "${before}${after}")
+string(APPEND lines "${h}  cornell.sol (without its seconds and checksum)\n")
 if(UPDATE)
   file(WRITE ${G}/outputs.sha256 "${lines}")
   foreach(r ${renders})
