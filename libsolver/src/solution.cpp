@@ -16,6 +16,7 @@ namespace {
 
 constexpr char kMagic[8] = {'Q', 'M', 'C', 'R', 'A', 'D', 'S', 'L'};
 constexpr std::uint32_t kVersion = 3;  // 2: the replicate count; 3: areas and mirror flags
+constexpr std::uint32_t kVersionElements = 4;  // 3 plus the element table of an element mesh
 constexpr double kPi = 3.14159265358979323846;
 
 std::uint64_t fnv1a(const std::string& bytes, std::size_t n) {
@@ -126,6 +127,7 @@ double incoming_power(const Solution& s, std::size_t surface, std::size_t c) {
 }
 
 void Solution::compute_radiance(const scene::Scene& scene) {
+  if (!per_triangle()) throw SolutionError("compute_radiance: the tallies are per triangle, the solution holds an element mesh");
   const std::size_t n = scene.triangle_count();
   emitted.assign(n, {});
   reflected.assign(n, {});
@@ -155,7 +157,7 @@ void write_solution(const Solution& s, const std::string& path) {
     scene::AtomicFile out(path);
     Writer w(out);
     w.put_bytes(kMagic, 8);
-    w.put(kVersion);
+    w.put(s.per_triangle() ? kVersion : kVersionElements);
     w.put(std::uint32_t{0});
     w.put(s.fingerprint);
     w.put_string(s.settings.sequence);
@@ -172,8 +174,16 @@ void write_solution(const Solution& s, const std::string& path) {
     w.put(s.tallies.rays);
     w.put(s.tallies.back_face_hits);
     for (const auto* t : {&s.tallies.emitted, &s.tallies.absorbed, &s.tallies.escaped, &s.tallies.truncated}) put_tally(w, *t);
-    w.put(static_cast<std::uint64_t>(s.emitted.size()));
+    w.put(static_cast<std::uint64_t>(s.triangle_count()));
     w.put(static_cast<std::uint64_t>(s.tallies.incoming.size()));
+    if (!s.per_triangle()) {
+      w.put(static_cast<std::uint64_t>(s.elements.size()));
+      for (const Element& e : s.elements) {
+        w.put(e.triangle);
+        w.put(e.level);
+        w.put(e.path);
+      }
+    }
     for (const auto& t : s.tallies.incoming) put_tally(w, t);
     for (std::size_t t = 0; t < s.emitted.size(); ++t) {
       w.put_color(s.emitted[t]);
@@ -192,6 +202,42 @@ void write_solution(const Solution& s, const std::string& path) {
   }
 }
 
+namespace {
+
+// An element table must partition every triangle 0 .. triangles - 1: sorted by triangle,
+// and a triangle's elements in the order of their quadtree addresses, each starting where
+// the one before ends (in exact integers of 4^-31 of the triangle), the last ending at the
+// whole: no gap, no overlap.
+void check_elements(const std::vector<Element>& elements, std::uint64_t triangles, const std::string& path) {
+  const auto bad = [&](std::size_t k, const std::string& what) {
+    return SolutionError(path + ": element " + std::to_string(k) + " " + what + ": a damaged element table");
+  };
+  constexpr std::uint64_t kWhole = std::uint64_t{1} << (2 * kMaxElementLevel);
+  std::uint32_t triangle = 0;
+  std::uint64_t cursor = 0;  // how much of the triangle the elements so far cover
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    const Element& e = elements[k];
+    if (e.triangle != triangle) throw bad(k, "is on triangle " + std::to_string(e.triangle) + ", not " + std::to_string(triangle));
+    if (e.level > kMaxElementLevel) throw bad(k, "has level " + std::to_string(e.level));
+    const unsigned shift = 2u * (kMaxElementLevel - unsigned{e.level});
+    if ((e.path >> (2 * e.level)) != 0) throw bad(k, "has a path past its level");
+    if ((e.path << shift) != cursor) throw bad(k, "does not start where the one before ends (a gap or an overlap)");
+    cursor += std::uint64_t{1} << shift;
+    if (cursor == kWhole) ++triangle, cursor = 0;
+  }
+  if (cursor != 0 || triangle != triangles)
+    throw SolutionError(path + ": the element table does not cover the " + std::to_string(triangles) + " triangles");
+}
+
+// What reads one value per triangle refuses an element mesh, naming itself.
+void require_per_triangle(const Solution& s, const char* what) {
+  if (!s.per_triangle())
+    throw SolutionError(std::string(what) + ": the solution holds an element mesh (" + std::to_string(s.elements.size()) +
+                        " elements); this build reads one value per triangle");
+}
+
+}  // namespace
+
 Solution read_solution(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SolutionError(path + ": cannot open the solution file");
@@ -204,9 +250,9 @@ Solution read_solution(const std::string& path) {
   Reader r(b, b.size() - 8, path);
   r.get<std::uint64_t>();  // magic
   const auto version = r.get<std::uint32_t>();
-  if (version != kVersion)
+  if (version != kVersion && version != kVersionElements)
     throw SolutionError(path + ": solution file version " + std::to_string(version) + ", this build reads " +
-                        std::to_string(kVersion));
+                        std::to_string(kVersion) + " and " + std::to_string(kVersionElements));
   if (fnv1a(b, b.size() - 8) != stored) throw SolutionError(path + ": checksum mismatch: the solution file is corrupt");
   r.get<std::uint32_t>();
   Solution s;
@@ -226,17 +272,29 @@ Solution read_solution(const std::string& path) {
   s.tallies.back_face_hits = r.get<std::uint64_t>();
   for (auto* t : {&s.tallies.emitted, &s.tallies.absorbed, &s.tallies.escaped, &s.tallies.truncated}) *t = get_tally(r);
   const auto triangles = r.get<std::uint64_t>(), surfaces = r.get<std::uint64_t>();
+  std::uint64_t values = triangles;  // one per element
+  if (version == kVersionElements) {
+    values = r.get<std::uint64_t>();
+    if (values > r.left() / (13 + 81)) throw SolutionError(path + ": inconsistent sizes in the solution file");
+    s.elements.resize(values);
+    for (Element& e : s.elements) {
+      e.triangle = r.get<std::uint32_t>();
+      e.level = r.get<std::uint8_t>();
+      e.path = r.get<std::uint64_t>();
+    }
+    check_elements(s.elements, triangles, path);
+  }
   // Sizes are checked against what is left before anything is allocated.
-  if (surfaces > r.left() / 48 || triangles > r.left() / 81 || surfaces * 48 + triangles * 81 != r.left())
+  if (surfaces > r.left() / 48 || values > r.left() / 81 || surfaces * 48 + values * 81 != r.left())
     throw SolutionError(path + ": inconsistent sizes in the solution file");
   s.tallies.incoming.resize(surfaces);
   for (auto& t : s.tallies.incoming) t = get_tally(r);
-  s.emitted.resize(triangles);
-  s.reflected.resize(triangles);
-  s.reflected_back.resize(triangles);
-  s.area.resize(triangles);
-  s.mirror.resize(triangles);
-  for (std::size_t t = 0; t < triangles; ++t) {
+  s.emitted.resize(values);
+  s.reflected.resize(values);
+  s.reflected_back.resize(values);
+  s.area.resize(values);
+  s.mirror.resize(values);
+  for (std::size_t t = 0; t < values; ++t) {
     s.emitted[t] = r.get_color();
     s.reflected[t] = r.get_color();
     s.reflected_back[t] = r.get_color();
@@ -247,15 +305,19 @@ Solution read_solution(const std::string& path) {
 }
 
 void check_matches(const Solution& s, const scene::Scene& scene, const std::string& path) {
-  if (s.fingerprint != scene.fingerprint() || s.emitted.size() != scene.triangle_count()) {
+  if (s.fingerprint != scene.fingerprint() || s.triangle_count() != scene.triangle_count()) {
     char a[20], b[20];
     std::snprintf(a, sizeof a, "%016llx", static_cast<unsigned long long>(s.fingerprint));
     std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(scene.fingerprint()));
     throw SolutionError(path + ": the solution is of another scene (fingerprint " + a + ", the scene's is " + b + ")");
   }
+  if (!s.per_triangle())
+    throw SolutionError(path + ": the solution holds an element mesh (" + std::to_string(s.elements.size()) + " elements on " +
+                        std::to_string(s.triangle_count()) + " triangles); this build reads one value per triangle");
 }
 
 std::string solution_csv(const Solution& s, const scene::Scene& scene) {
+  require_per_triangle(s, "the CSV export");
   std::string out = "triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b\n";
   char buf[512];
   for (std::size_t t = 0; t < s.emitted.size(); ++t) {
@@ -267,6 +329,7 @@ std::string solution_csv(const Solution& s, const scene::Scene& scene) {
 }
 
 std::string solution_ply(const Solution& s, const scene::Scene& scene) {
+  require_per_triangle(s, "the PLY export");
   double peak = 0;
   for (std::size_t t = 0; t < s.emitted.size(); ++t) peak = std::max(peak, (s.emitted[t] + s.reflected[t]).max());
   // Display colours: radiance over the brightest face's, through a 2.2 gamma.
@@ -298,6 +361,8 @@ std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
 SolutionErrors solution_errors(const Solution& s, const Solution* ref) {
   if (!ref && !s.settings.analytic)
     throw SolutionError("the solution is not an analytic one (qmcrad-preprocess --analytic): give a reference solution");
+  if (!s.per_triangle() || (ref && !ref->per_triangle()))
+    throw SolutionError("a solution holds an element mesh; this build compares one value per triangle");
   if (ref && (ref->fingerprint != s.fingerprint || ref->emitted.size() != s.emitted.size()))
     throw SolutionError("the two solutions are of different scenes");
   const double exact[3] = {s.settings.analytic_emission.r / (1 - s.settings.analytic_reflectance.r),

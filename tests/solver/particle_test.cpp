@@ -391,3 +391,66 @@ TEST(ParticlePass, ContractWithItsCallers) {
   EXPECT_THROW(sv::replicate_seed("sobol", 7, 1, 2, 100, 8), qmc::QmcError);
   EXPECT_THROW(sv::replicate_seed("icg", 0, 1, 1000, 1000000, 100), qmc::QmcError);  // would wrap the period
 }
+
+// The solution file holds an element mesh (format 4) as well as the scene's triangles
+// (format 3, unchanged): a refined table round-trips; a damaged one, or one that leaves a
+// gap or overlaps, is refused; what reads one value per triangle refuses it by name.
+TEST(SolutionFile, HoldsAnElementMesh) {
+  const sc::Scene s = data_scene("cube");
+  sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1000, 4);
+  ASSERT_TRUE(sol.per_triangle());
+  // Triangle 0 in four (level 1), its child 3 in four again (level 2); the rest whole.
+  std::vector<sv::Element> elements{{0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 2, 0b1100}, {0, 2, 0b1101}, {0, 2, 0b1110}, {0, 2, 0b1111}};
+  for (std::uint32_t t = 1; t < s.triangle_count(); ++t) elements.push_back({t, 0, 0});
+  sv::Solution refined = sol;
+  refined.elements = elements;
+  auto per_element = [&](auto& v) {
+    auto copy = v;
+    v.clear();
+    for (const sv::Element& e : elements) v.push_back(copy[e.triangle]);
+  };
+  per_element(refined.emitted), per_element(refined.reflected), per_element(refined.reflected_back);
+  per_element(refined.area), per_element(refined.mirror);
+  const auto dir = std::filesystem::temp_directory_path() / "qmcrad_element_file_test";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "refined.sol").string();
+  sv::write_solution(refined, file);
+  const sv::Solution back = sv::read_solution(file);
+  EXPECT_EQ(back.elements, elements);
+  EXPECT_EQ(back.triangle_count(), s.triangle_count());
+  EXPECT_EQ(back.reflected, refined.reflected);
+  EXPECT_EQ(back.tallies, refined.tallies);
+  EXPECT_THROW(sv::check_matches(back, s, file), sv::SolutionError);
+  EXPECT_THROW(sv::solution_csv(back, s), sv::SolutionError);
+  EXPECT_THROW(sv::solution_errors(back, &sol), sv::SolutionError);
+
+  auto refused = [&](std::vector<sv::Element> table, const std::string& what) {
+    sv::Solution bad = refined;
+    bad.elements = std::move(table);
+    bad.emitted.resize(bad.elements.size()), bad.reflected.resize(bad.elements.size());
+    bad.reflected_back.resize(bad.elements.size()), bad.area.resize(bad.elements.size()), bad.mirror.resize(bad.elements.size());
+    sv::write_solution(bad, file);
+    try {
+      sv::read_solution(file);
+      ADD_FAILURE() << what << ": read";
+    } catch (const sv::SolutionError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  auto gap = elements;
+  gap.erase(gap.begin() + 1);  // triangle 0 loses a quarter
+  refused(gap, "does not start where the one before ends");
+  auto overlap = elements;
+  overlap[3] = {0, 1, 3};  // a level-1 element where its children are: they overlap it
+  refused(overlap, "element 4 is on triangle 0, not 1");
+  auto past = elements;
+  past[0].path = 4;  // a level-1 path has one base-4 digit
+  refused(past, "has a path past its level");
+  auto missing = elements;
+  missing.erase(missing.begin() + 7 + 4);  // triangle 5 has no element
+  refused(missing, "element 11 is on triangle 6, not 5");
+  auto unfinished = elements;
+  unfinished.back() = {11, 1, 0};  // a quarter of the last triangle
+  refused(unfinished, "does not cover the 12 triangles");
+  std::filesystem::remove_all(dir);
+}

@@ -30,17 +30,38 @@ struct SolverSettings {
   friend bool operator==(const SolverSettings&, const SolverSettings&) = default;
 };
 
+/// A piece of one scene triangle: the triangle split level times by 4-way midpoint
+/// subdivision in barycentric coordinates, path the base-4 digits (2 bits each, the first
+/// level most significant) of the sub-triangle taken at each level. Level 0 is the whole
+/// triangle.
+struct Element {
+  std::uint32_t triangle = 0;
+  std::uint8_t level = 0;
+  std::uint64_t path = 0;
+  friend bool operator==(const Element&, const Element&) = default;
+};
+inline constexpr std::uint8_t kMaxElementLevel = 31;  ///< 2 bits a level in a 64-bit path
+
 struct Solution {
   std::uint64_t fingerprint = 0;  ///< of the scene as loaded (before any --analytic change)
   SolverSettings settings;
   scene::Color total_power;       ///< S_c, the tallies' unit is S_c / paths / 2^60
   Tallies tallies;
   double seconds = 0;
-  /// Per triangle: L0 (the emitted radiance) and L_A (reflected), front side; for
-  /// two-sided triangles the back side's reflected radiance too (0 for one-sided ones).
+  /// The element mesh the values below live on, sorted by triangle, each triangle's
+  /// elements a partition of it. Empty: one element per triangle, the scene's own mesh
+  /// (what the particle pass writes today; the refinement of the element mesh comes next).
+  std::vector<Element> elements;
+  /// Per element (per triangle while elements is empty): L0 (the emitted radiance) and L_A
+  /// (reflected), front side; for two-sided triangles the back side's reflected radiance
+  /// too (0 for one-sided ones).
   std::vector<scene::Color> emitted, reflected, reflected_back;
-  std::vector<double> area;            ///< per triangle, so that a solution can be judged alone
-  std::vector<std::uint8_t> mirror;    ///< per triangle: 1 for mirrors (no diffuse radiance)
+  std::vector<double> area;            ///< per element, so that a solution can be judged alone
+  std::vector<std::uint8_t> mirror;    ///< per element: 1 for mirrors (no diffuse radiance)
+
+  bool per_triangle() const { return elements.empty(); }
+  /// The scene triangles the solution covers.
+  std::size_t triangle_count() const { return elements.empty() ? emitted.size() : elements.back().triangle + std::size_t{1}; }
 
   /// Recomputes the radiance from the tallies and the scene's materials.
   void compute_radiance(const scene::Scene& scene);
@@ -67,9 +88,14 @@ SolutionErrors solution_errors(const Solution& solution, const Solution* referen
 /// Incoming power of a surface and channel in units of S_c (power per path).
 double incoming_power(const Solution& s, std::size_t surface, std::size_t channel);
 
+/// Format 3 for a per-triangle solution; format 4 adds the element table of an element mesh.
 void write_solution(const Solution& solution, const std::string& path);
-/// Reads and checks a solution file; with a scene, also checks that it is that scene's.
+/// Reads and checks a solution file (format 3 or 4; an element table must partition every
+/// triangle).
 Solution read_solution(const std::string& path);
+/// Throws SolutionError unless the solution is of this scene, and per triangle: the
+/// renderer, the exports and the comparisons read one value per triangle until the
+/// element mesh is refined (the next step of the solver).
 void check_matches(const Solution& solution, const scene::Scene& scene, const std::string& path);
 
 /// One row per triangle: triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b
