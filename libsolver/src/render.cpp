@@ -230,7 +230,7 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
   const double tan_half = std::tan(camera.fov_y * kPi / 360.0);
   const double aspect = static_cast<double>(o.width) / static_cast<double>(o.height);
   std::vector<std::array<double, 2>> offsets(o.spp);
-  for (std::uint32_t j = 0; j < o.spp; ++j) offsets[j] = {qmc::radical_inverse(2, j), qmc::radical_inverse(3, j)};
+  for (std::uint32_t j = 0; j < o.spp; ++j) offsets[j] = detail::halton_pixel_offset(j);
 
   const std::uint32_t w = o.width, h = o.height;
   std::vector<Row> rows(h);

@@ -3,6 +3,7 @@
 // directions, points on triangles, directions in a triangle's solid angle, stratified pairs.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "qmcrad/qmc/bits.hpp"
+#include "qmcrad/qmc/radical_inverse.hpp"
 #include "qmcrad/qmc/scramble.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/scene.hpp"
@@ -87,6 +89,13 @@ inline SphericalSample spherical_triangle_direction(Vec3 x, Vec3 A, Vec3 B, Vec3
   const Vec3 c_hat = q * a + std::sqrt(std::max(0.0, 1 - q * q)) * normalized(cc - scene::dot(cc, a) * a);
   const double z = 1 - u2 * (1 - scene::dot(c_hat, b));
   return {z * b + std::sqrt(std::max(0.0, 1 - z * z)) * normalized(c_hat - scene::dot(c_hat, b) * b), omega, true};
+}
+
+// The position in the pixel square of eye sample j (eq. 10): the paper's Halton (2, 3)
+// points. Extensible: a pixel given more samples keeps its first ones, which is what an
+// adaptive pixel sampler needs. A pixel sampler of another kind is a function beside it.
+inline std::array<double, 2> halton_pixel_offset(std::uint32_t j) {
+  return {qmc::radical_inverse(2, j), qmc::radical_inverse(3, j)};
 }
 
 // Points of the first two Sobol dimensions (a (0,2)-sequence), Owen-scrambled by a key
