@@ -7,5 +7,6 @@ qmcrad_library(solver
     src/solution.cpp
     src/replicates.cpp
     src/stopping.cpp
+    src/elements.cpp
     src/render.cpp
   PUBLIC_LINKS qmcrad::qmc qmcrad::scene)

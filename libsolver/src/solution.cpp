@@ -204,29 +204,10 @@ void write_solution(const Solution& s, const std::string& path) {
 
 namespace {
 
-// An element table must partition every triangle 0 .. triangles - 1: sorted by triangle,
-// and a triangle's elements in the order of their quadtree addresses, each starting where
-// the one before ends (in exact integers of 4^-31 of the triangle), the last ending at the
-// whole: no gap, no overlap.
+// An element table must partition every triangle (elements.hpp says how it is checked).
 void check_elements(const std::vector<Element>& elements, std::uint64_t triangles, const std::string& path) {
-  const auto bad = [&](std::size_t k, const std::string& what) {
-    return SolutionError(path + ": element " + std::to_string(k) + " " + what + ": a damaged element table");
-  };
-  constexpr std::uint64_t kWhole = std::uint64_t{1} << (2 * kMaxElementLevel);
-  std::uint32_t triangle = 0;
-  std::uint64_t cursor = 0;  // how much of the triangle the elements so far cover
-  for (std::size_t k = 0; k < elements.size(); ++k) {
-    const Element& e = elements[k];
-    if (e.triangle != triangle) throw bad(k, "is on triangle " + std::to_string(e.triangle) + ", not " + std::to_string(triangle));
-    if (e.level > kMaxElementLevel) throw bad(k, "has level " + std::to_string(e.level));
-    const unsigned shift = 2u * (kMaxElementLevel - unsigned{e.level});
-    if ((e.path >> (2 * e.level)) != 0) throw bad(k, "has a path past its level");
-    if ((e.path << shift) != cursor) throw bad(k, "does not start where the one before ends (a gap or an overlap)");
-    cursor += std::uint64_t{1} << shift;
-    if (cursor == kWhole) ++triangle, cursor = 0;
-  }
-  if (cursor != 0 || triangle != triangles)
-    throw SolutionError(path + ": the element table does not cover the " + std::to_string(triangles) + " triangles");
+  if (const std::string why = partition_error(elements, triangles); !why.empty())
+    throw SolutionError(path + ": " + why + ": a damaged element table");
 }
 
 // What reads one value per triangle refuses an element mesh, naming itself.

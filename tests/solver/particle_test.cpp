@@ -451,6 +451,6 @@ TEST(SolutionFile, HoldsAnElementMesh) {
   refused(missing, "element 11 is on triangle 6, not 5");
   auto unfinished = elements;
   unfinished.back() = {11, 1, 0};  // a quarter of the last triangle
-  refused(unfinished, "does not cover the 12 triangles");
+  refused(unfinished, "the elements do not cover the 12 triangles");
   std::filesystem::remove_all(dir);
 }

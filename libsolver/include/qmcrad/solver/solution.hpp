@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "qmcrad/scene/scene.hpp"
+#include "qmcrad/solver/elements.hpp"
 #include "qmcrad/solver/particle.hpp"
 
 namespace qmcrad::solver {
@@ -29,18 +30,6 @@ struct SolverSettings {
   scene::Color analytic_reflectance{0.5, 0.5, 0.5}, analytic_emission{0.5, 0.5, 0.5};
   friend bool operator==(const SolverSettings&, const SolverSettings&) = default;
 };
-
-/// A piece of one scene triangle: the triangle split level times by 4-way midpoint
-/// subdivision in barycentric coordinates, path the base-4 digits (2 bits each, the first
-/// level most significant) of the sub-triangle taken at each level. Level 0 is the whole
-/// triangle.
-struct Element {
-  std::uint32_t triangle = 0;
-  std::uint8_t level = 0;
-  std::uint64_t path = 0;
-  friend bool operator==(const Element&, const Element&) = default;
-};
-inline constexpr std::uint8_t kMaxElementLevel = 31;  ///< 2 bits a level in a 64-bit path
 
 struct Solution {
   std::uint64_t fingerprint = 0;  ///< of the scene as loaded (before any --analytic change)
