@@ -176,6 +176,8 @@ Hit RayCaster::closest(const Ray& ray, std::uint32_t skip) const {
   const Vec3 a = scene_.vertex(hit.triangle, 0);
   const Vec3 p = a + bu * (scene_.vertex(hit.triangle, 1) - a) + bv * (scene_.vertex(hit.triangle, 2) - a);
   hit.point = p - dot(p - a, hit.normal) * hit.normal;
+  hit.u = bu;
+  hit.v = bv;
   hit.back_face = dot(ray.direction, hit.normal) > 0;
   return hit;
 }

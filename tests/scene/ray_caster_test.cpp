@@ -244,3 +244,24 @@ TEST(RayCaster, ARayThroughABoxEdgeHitsTheFaceItSees) {
   ASSERT_TRUE(flipped.hit());
   EXPECT_TRUE(flipped.back_face);
 }
+
+// A hit's barycentric weights (u, v) of vertices 1 and 2 give back its point: the element
+// of the solution that holds a hit is found from them.
+TEST(RayCaster, HitsCarryTheirBarycentricCoordinates) {
+  const sc::Scene s = cube();
+  const sc::RayCaster caster(s);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (int k = 0; k < 2000; ++k) {
+    const sc::Hit h = caster.intersect({{0.5, 0.5, 0.5}, cosine_direction({0, 0, 1}, u01(rng), u01(rng))});
+    ASSERT_TRUE(h.hit());
+    ASSERT_GE(h.u, 0.0);
+    ASSERT_GE(h.v, 0.0);
+    ASSERT_LE(h.u + h.v, 1.0);
+    const sc::Vec3 a = s.vertex(h.triangle, 0);
+    const sc::Vec3 p = a + h.u * (s.vertex(h.triangle, 1) - a) + h.v * (s.vertex(h.triangle, 2) - a);
+    // 1e-12 m: the point is this one put back on the plane in double (the cube's walls lie
+    // in coordinate planes, so the projection moves it by rounding only).
+    EXPECT_LT(sc::length(p - h.point), 1e-12) << k;
+  }
+}

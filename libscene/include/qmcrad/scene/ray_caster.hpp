@@ -34,6 +34,10 @@ struct Hit {
   Vec3 point;           ///< on the triangle's plane
   Vec3 normal;          ///< the triangle's unit normal (its counter-clockwise side)
   bool back_face = false;  ///< the ray arrived from the side opposite the normal
+  /// The point's barycentric weights of the triangle's vertices 1 and 2 (clamped into the
+  /// triangle; vertex 0's is 1 - u - v): where the hit lies on the triangle, for the
+  /// element that holds it.
+  double u = 0, v = 0;
   bool hit() const { return triangle != kNoHit; }
 };
 
