@@ -179,12 +179,31 @@ std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uin
   return seed + r * stride;
 }
 
-ParticlePass::ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster)
-    : scene_(scene), caster_(caster), lights_(scene) {}
+std::vector<std::uint32_t> element_back_surfaces(const scene::Scene& scene, const ElementMesh& mesh) {
+  std::vector<std::uint32_t> back(mesh.size(), 0xFFFFFFFFu);
+  auto next = static_cast<std::uint32_t>(mesh.size());
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    const std::uint32_t t = mesh.elements()[i].triangle;
+    if (!scene.two_sided.empty() && scene.two_sided[t]) back[i] = next++;
+  }
+  return back;
+}
+
+ParticlePass::ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster, const ElementMesh* elements)
+    : scene_(scene), caster_(caster), lights_(scene), elements_(elements), surfaces_(lights_.surfaces()) {
+  if (!elements_) return;
+  if (elements_->triangles() != scene.triangle_count())
+    throw std::invalid_argument("an element mesh of " + std::to_string(elements_->triangles()) + " triangles for a scene of " +
+                                std::to_string(scene.triangle_count()));
+  element_back_ = element_back_surfaces(scene, *elements_);
+  surfaces_ = elements_->size();
+  for (const std::uint32_t b : element_back_)
+    if (b != 0xFFFFFFFFu) ++surfaces_;
+}
 
 Tallies ParticlePass::new_tallies() const {
   Tallies t;
-  t.resize(lights_.surfaces());
+  t.resize(surfaces_);
   return t;
 }
 
@@ -197,10 +216,10 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
   if (sequence.dims() < dims)
     throw std::invalid_argument("the sequence has " + std::to_string(sequence.dims()) + " dimensions; " +
                                 std::to_string(walk.bounces) + " bounces need " + std::to_string(dims));
-  if (tallies.incoming.empty()) tallies.resize(lights.surfaces());
-  if (tallies.incoming.size() != lights.surfaces())
-    throw std::invalid_argument("tallies of " + std::to_string(tallies.incoming.size()) + " surfaces, the scene has " +
-                                std::to_string(lights.surfaces()));
+  if (tallies.incoming.empty()) tallies.resize(surfaces_);
+  if (tallies.incoming.size() != surfaces_)
+    throw std::invalid_argument("tallies of " + std::to_string(tallies.incoming.size()) + " surfaces, the pass has " +
+                                std::to_string(surfaces_));
   threads = std::max(1u, threads);
   std::atomic<std::uint64_t> next_block{0};
   const std::uint64_t blocks = (count + kBlock - 1) / kBlock;
@@ -209,7 +228,7 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
   // large scene's threads buffer deposits and add them to the caller's tallies under a
   // lock when the buffer fills, and keep only counts and totals. Either way the sums are
   // the same integers.
-  const bool dense = lights.surfaces() * sizeof(std::array<u128, 3>) <= kFlush * sizeof(Deposit);
+  const bool dense = surfaces_ * sizeof(std::array<u128, 3>) <= kFlush * sizeof(Deposit);
   std::vector<Tallies> partial(threads);
   std::mutex merge;
   // One body on purpose: the walk is the pass's hot loop (docs/BENCHMARKS.md measures it
@@ -221,7 +240,7 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
       Tallies& out = partial[id];
       std::vector<Deposit> buffer;
       if (dense)
-        out.resize(lights.surfaces());
+        out.resize(surfaces_);
       else
         buffer.reserve(kFlush);
       auto flush = [&] {
@@ -290,7 +309,7 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
               power = after;
               d = detail::reflect(d, hit.normal);
             } else {
-              deposit(hit.back_face ? lights.back_surface(t) : t, power);
+              deposit(surface_of(t, hit.back_face, hit.u, hit.v), power);
               if (segment == walk.bounces) break;
               need(static_cast<std::uint32_t>(du + 2));
               double u1 = u[du], u2 = u[du + 1];

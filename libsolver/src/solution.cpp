@@ -126,6 +126,17 @@ double incoming_power(const Solution& s, std::size_t surface, std::size_t c) {
          static_cast<double>(s.tallies.paths);
 }
 
+namespace {
+
+// L_A = rho / (pi |A|) (L, Psi_A) (eq. 8) of a surface of area |A| and its tally.
+scene::Color reflected_radiance(const Solution& s, const scene::Material& m, double area, std::size_t surface) {
+  const double k = 1.0 / (kPi * area);
+  return {m.reflectance.r * k * incoming_power(s, surface, 0), m.reflectance.g * k * incoming_power(s, surface, 1),
+          m.reflectance.b * k * incoming_power(s, surface, 2)};
+}
+
+}  // namespace
+
 void Solution::compute_radiance(const scene::Scene& scene) {
   if (!per_triangle()) throw SolutionError("compute_radiance: the tallies are per triangle, the solution holds an element mesh");
   const std::size_t n = scene.triangle_count();
@@ -140,14 +151,30 @@ void Solution::compute_radiance(const scene::Scene& scene) {
     const scene::Material& m = scene.material_of(t);
     emitted[t] = m.emission;
     if (m.mirror || !(scene.area[t] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
-    const double k = 1.0 / (kPi * scene.area[t]);
-    auto radiance = [&](std::size_t surface) {
-      return scene::Color{m.reflectance.r * k * incoming_power(*this, surface, 0),
-                          m.reflectance.g * k * incoming_power(*this, surface, 1),
-                          m.reflectance.b * k * incoming_power(*this, surface, 2)};
-    };
-    reflected[t] = radiance(t);
-    if (table.back_surface(static_cast<std::uint32_t>(t)) != t) reflected_back[t] = radiance(table.back_surface(static_cast<std::uint32_t>(t)));
+    reflected[t] = reflected_radiance(*this, m, scene.area[t], t);
+    const std::uint32_t b = table.back_surface(static_cast<std::uint32_t>(t));
+    if (b != t) reflected_back[t] = reflected_radiance(*this, m, scene.area[t], b);
+  }
+}
+
+void Solution::compute_radiance(const scene::Scene& scene, const ElementMesh& mesh) {
+  const std::size_t n = mesh.size();
+  const std::vector<std::uint32_t> back = element_back_surfaces(scene, mesh);
+  elements = mesh.elements();
+  emitted.assign(n, {});
+  reflected.assign(n, {});
+  reflected_back.assign(n, {});
+  area.assign(n, 0);
+  mirror.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t t = elements[i].triangle;
+    const scene::Material& m = scene.material_of(t);
+    area[i] = scene.area[t] * area_fraction(elements[i]);
+    mirror[i] = m.mirror ? 1 : 0;
+    emitted[i] = m.emission;
+    if (m.mirror || !(area[i] > 0)) continue;
+    reflected[i] = reflected_radiance(*this, m, area[i], i);
+    if (back[i] != 0xFFFFFFFFu) reflected_back[i] = reflected_radiance(*this, m, area[i], back[i]);
   }
 }
 

@@ -454,3 +454,77 @@ TEST(SolutionFile, HoldsAnElementMesh) {
   refused(unfinished, "the elements do not cover the 12 triangles");
   std::filesystem::remove_all(dir);
 }
+
+// The particle pass on an element mesh: each hit lands in the element that holds it, so a
+// triangle's elements share out exactly its tally (integers, bitwise), the result does not
+// depend on the thread count, and the furnace is exact on every element.
+TEST(ElementPass, ElementsShareOutTheirTriangleExactly) {
+  sc::Scene s = data_scene("cube");
+  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const sc::RayCaster caster(s);
+  const sv::ElementMesh mesh = sv::ElementMesh::uniform(s.triangle_count(), 2);
+  const sv::ParticlePass plain(s, caster), fine(s, caster, &mesh);
+  ASSERT_EQ(fine.surfaces(), mesh.size());
+  const std::uint32_t bounces = 12;
+  const std::uint64_t paths = 400000;
+  const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, paths);
+  sv::Tallies whole, one, two;
+  plain.trace(seq, {bounces}, 0, paths, 2, whole);
+  fine.trace(seq, {bounces}, 0, paths, 1, one);
+  fine.trace(seq, {bounces}, 0, paths, 2, two);
+  EXPECT_EQ(one, two);
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
+    std::array<sv::u128, 3> sum{};
+    for (std::uint32_t i = mesh.first(t); i < mesh.first(t + 1); ++i)
+      for (std::size_t c = 0; c < 3; ++c) sum[c] += one.incoming[i][c];
+    EXPECT_TRUE(sum == whole.incoming[t]) << "triangle " << t;
+  }
+  EXPECT_EQ(one.rays, whole.rays);
+
+  // The furnace: L = 1 on every element, up to the truncation (0.5^14) and the noise.
+  sv::Solution sol;
+  sol.total_power = fine.lights().total_power();
+  sol.tallies = one;
+  sol.compute_radiance(s, mesh);
+  ASSERT_EQ(sol.elements.size(), mesh.size());
+  double worst = 0, area = 0;
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    worst = std::max(worst, std::abs((sol.emitted[i] + sol.reflected[i]).max() - 1));
+    area += sol.area[i];
+  }
+  EXPECT_NEAR(area, s.total_area, 1e-12 * s.total_area);
+  // The worst of the 192 elements was 2.9% off at 10^5 paths and 1.5% at 4 x 10^5 (it
+  // halves as N quadruples, as noise does): 3% is twice what noise gives here, while a
+  // deposit in the wrong element (an element of the neighbouring quarter, a quarter of
+  // the area) would put it 100% off.
+  EXPECT_LT(worst, 0.03);
+}
+
+// Two-sided triangles: each element has a back surface of its own, and the backs share out
+// the triangle's back tally exactly.
+TEST(ElementPass, TwoSidedElementsHaveBacksOfTheirOwn) {
+  sc::Scene s = data_scene("teapot-box");
+  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const sc::RayCaster caster(s);
+  const sv::ElementMesh mesh = sv::ElementMesh::uniform(s.triangle_count(), 1);
+  const sv::ParticlePass plain(s, caster), fine(s, caster, &mesh);
+  const std::vector<std::uint32_t> back = sv::element_back_surfaces(s, mesh);
+  std::size_t two_sided = 0;
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) two_sided += s.two_sided[t] ? 1u : 0u;
+  ASSERT_GT(two_sided, 0u);
+  EXPECT_EQ(fine.surfaces(), mesh.size() + 4 * two_sided);
+  const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(6), 0, 20000);
+  sv::Tallies whole, parts;
+  plain.trace(seq, {6}, 0, 20000, 2, whole);
+  fine.trace(seq, {6}, 0, 20000, 2, parts);
+  std::size_t checked = 0;
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
+    if (!s.two_sided[t]) continue;
+    std::array<sv::u128, 3> sum{};
+    for (std::uint32_t i = mesh.first(t); i < mesh.first(t + 1); ++i)
+      for (std::size_t c = 0; c < 3; ++c) sum[c] += parts.incoming[back[i]][c];
+    EXPECT_TRUE(sum == whole.incoming[plain.lights().back_surface(t)]) << "triangle " << t;
+    ++checked;
+  }
+  EXPECT_EQ(checked, two_sided);
+}

@@ -19,6 +19,7 @@
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/scene.hpp"
+#include "qmcrad/solver/elements.hpp"
 
 namespace qmcrad::solver {
 
@@ -95,15 +96,30 @@ qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint
 std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uint32_t r, std::uint32_t replicates,
                              std::uint64_t points, std::uint32_t dims);
 
+/// The tally surfaces of an element mesh's backs: element i's front is surface i; the back
+/// of an element of a two-sided triangle is surface E + its rank among those (E elements),
+/// -1 (all ones) for the others.
+std::vector<std::uint32_t> element_back_surfaces(const scene::Scene& scene, const ElementMesh& mesh);
+
 /// The particle pass over one scene: its ray caster and light table, built once, trace
-/// any range of paths of any sequence and walk.
+/// any range of paths of any sequence and walk; with an element mesh, every hit deposits
+/// into the element that holds it (found from the hit's barycentric coordinates).
 class ParticlePass {
  public:
-  /// scene and caster must outlive the pass. Throws std::invalid_argument when nothing emits.
-  ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster);
+  /// scene, caster (and elements) must outlive the pass. Throws std::invalid_argument when
+  /// nothing emits, or when the element mesh is of another triangle count.
+  ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster, const ElementMesh* elements = nullptr);
 
   const scene::Scene& scene() const { return scene_; }
   const LightTable& lights() const { return lights_; }
+  /// Tally surfaces: the triangles' (lights().surfaces()), or the element mesh's.
+  std::size_t surfaces() const { return surfaces_; }
+  /// The surface a hit on triangle t (its back side or not) at barycentric (u, v) deposits into.
+  std::uint32_t surface_of(std::uint32_t t, bool back, double u, double v) const {
+    if (!elements_) return back ? lights_.back_surface(t) : t;
+    const std::uint32_t e = elements_->locate(t, {1 - u - v, u, v});
+    return back && element_back_[e] != 0xFFFFFFFFu ? element_back_[e] : e;
+  }
   /// Empty tallies of this scene's surfaces.
   Tallies new_tallies() const;
 
@@ -120,6 +136,9 @@ class ParticlePass {
   const scene::Scene& scene_;
   const scene::RayCaster& caster_;
   LightTable lights_;
+  const ElementMesh* elements_;
+  std::vector<std::uint32_t> element_back_;
+  std::size_t surfaces_;
 };
 
 }  // namespace qmcrad::solver

@@ -54,6 +54,9 @@ struct Solution {
 
   /// Recomputes the radiance from the tallies and the scene's materials.
   void compute_radiance(const scene::Scene& scene);
+  /// The same on an element mesh (tallies of a ParticlePass over it): per element, its
+  /// area the triangle's times 4^-level; the solution then holds the mesh's elements.
+  void compute_radiance(const scene::Scene& scene, const ElementMesh& mesh);
   /// Non-mirror triangles on which no particle landed (on either side): their reflected
   /// radiance is 0, the known weakness of per-triangle estimates (docs/NUMERICS.md).
   std::size_t unhit_triangles(const scene::Scene& scene) const;
