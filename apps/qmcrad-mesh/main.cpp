@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/timing.hpp"
 #include "common/exit.hpp"
 #include <nlohmann/json.hpp>
 
@@ -93,9 +94,7 @@ void progress(const char* what, const std::string& path) {
   if (tty) std::fprintf(stderr, "qmcrad-mesh: %s %s ...\n", what, path.c_str());
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using qmcrad::apps::seconds_since;
 
 // The import's warnings, then the report's own that are not counts (no light).
 std::vector<std::string> warnings_of(const sc::Diagnostics& w, const sc::ValidationReport& r) {

@@ -25,8 +25,9 @@
 #include <CLI/CLI.hpp>
 
 #include "common/cli.hpp"
+#include "common/timing.hpp"
 #include "common/exit.hpp"
-#include "common/files.hpp"
+#include "qmcrad/scene/files.hpp"
 #include "distributed.hpp"
 #include <nlohmann/json.hpp>
 
@@ -89,9 +90,7 @@ std::pair<double, double> memory_mb() {
   return {rss, peak};
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using qmcrad::apps::seconds_since;
 
 // One run of the tool, in named steps: load, settle the settings (and a resume's), build
 // the ray caster and the pass, plan the sequences and the target, trace (replicates, then
@@ -197,7 +196,7 @@ class Preprocess {
     if (dims_ > info.max_dims && group_.root())
       std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
                    dims_, name.c_str(), info.max_dims);
-    if (a_.seed_given && !qmc::seed_changes_points(sv::walk_sequence(a_.sequence, dims_, a_.seed, 1).options()))
+    if (a_.seed_given && !qmc::seed_changes_points(sv::walk_sequence_options(a_.sequence, dims_, a_.seed, 1)))
       throw BadCommandLine("--seed needs a randomised sequence (" + name +
                            " is not, and needs no padding here: the seed would change nothing; e.g. sobol-owen)");
     if (a_.replicates > 1 && !info.randomised)
@@ -321,8 +320,8 @@ class Preprocess {
 
   void write() {
     sv::write_solution(solution_, a_.output);
-    if (!a_.export_csv.empty()) qmcrad::apps::write_text(a_.export_csv, sv::solution_csv(solution_, scene()));
-    if (!a_.export_ply.empty()) qmcrad::apps::write_text(a_.export_ply, sv::solution_ply(solution_, scene()));
+    if (!a_.export_csv.empty()) sc::write_file_atomic(a_.export_csv, sv::solution_csv(solution_, scene()));
+    if (!a_.export_ply.empty()) sc::write_file_atomic(a_.export_ply, sv::solution_ply(solution_, scene()));
   }
 
   json figures(std::size_t unhit) {

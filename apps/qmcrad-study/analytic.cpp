@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "qmcrad/solver/walk.hpp"
+#include "common/timing.hpp"
 #include "study.hpp"
 
 namespace qmcrad::study {
@@ -130,7 +131,7 @@ void measure_replicate(const Plan& plan, const Prepared& p, const std::string& s
     }
     const auto t0 = std::chrono::steady_clock::now();
     p.pass->trace(*sequence, walk, done, n - done, plan.threads, t);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    seconds += apps::seconds_since(t0);
     done = n;
     const solver::Solution s = solution_of(p, t);
     const solver::SolutionErrors e = solver::solution_errors(s, nullptr);

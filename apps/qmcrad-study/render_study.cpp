@@ -25,6 +25,8 @@
 #include "common/rendered_image.hpp"
 #include "study.hpp"
 
+#include "common/timing.hpp"
+
 namespace qmcrad::study {
 namespace {
 
@@ -52,9 +54,7 @@ image::Image mean_of(const image::Image& a, const image::Image& b) {
   return m;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using apps::seconds_since;
 
 struct Point {
   std::string scene, sequence;

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <thread>
 
-#include "common/files.hpp"
+#include "qmcrad/scene/files.hpp"
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/solution.hpp"
 
@@ -161,7 +161,7 @@ Output::Output(const std::string& dir) : dir_(dir) {
 
 void Output::write(const std::string& name, const std::string& text) {
   const std::string path = (fs::path(dir_) / name).string();
-  apps::write_text(path, text);
+  scene::write_file_atomic(path, text);
   written_.push_back(path);
 }
 

@@ -14,6 +14,7 @@
 
 #include "qmcrad/solver/stopping.hpp"
 #include "qmcrad/solver/walk.hpp"
+#include "common/timing.hpp"
 #include "study.hpp"
 
 namespace qmcrad::study {
@@ -96,7 +97,7 @@ void measure_replicate(const Plan& plan, const Prepared& p, const std::string& b
     p.pass->trace(sequence, walk, t.paths, n, plan.threads, t);
     const solver::Solution s = solution_of(p, t);
     const bool done = stop.add(p.scene, s.reflected);
-    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    seconds.push_back(apps::seconds_since(t0));
     dsw.push_back(p.analytic ? solver::solution_errors(s, nullptr).delta_sigma_w : std::nan(""));
     if (done) break;
   }

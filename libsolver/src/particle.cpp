@@ -151,14 +151,18 @@ Termination parse_termination(std::string_view name) {
 
 std::string_view termination_name(Termination t) { return t == Termination::Roulette ? "roulette" : "truncated"; }
 
-qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points) {
+qmc::SequenceOptions walk_sequence_options(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points) {
   qmc::SequenceOptions so;
   so.kind = qmc::parse_sequence(name);
   so.dims = dims;
   so.seed = seed;
   so.points = points;
   if (dims > qmc::sequence_info(so.kind).max_dims) so.padding = qmc::Padding::ScrambledSobol;
-  return qmc::Sequence(so);
+  return so;
+}
+
+qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points) {
+  return qmc::Sequence(walk_sequence_options(name, dims, seed, points));
 }
 
 std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uint32_t r, std::uint32_t replicates,

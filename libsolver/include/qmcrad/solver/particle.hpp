@@ -89,6 +89,8 @@ std::string_view termination_name(Termination termination);
 /// with scrambled Sobol pairs past the kind's own limit (native_dims() < dims() then), with
 /// points its size (a point set's N). Throws qmc::QmcError for an unknown name.
 qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points);
+/// The options walk_sequence builds its sequence from (no sequence is made).
+qmc::SequenceOptions walk_sequence_options(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points);
 
 /// The seed of replicate r of R: seed + r for a randomised kind; for lcg and icg, whose
 /// seed is a stream offset, disjoint stretches of points x dims elements of their period

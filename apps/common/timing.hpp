@@ -1,0 +1,12 @@
+#pragma once
+// Wall-clock seconds for the tools' reports.
+
+#include <chrono>
+
+namespace qmcrad::apps {
+
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace qmcrad::apps
