@@ -8,5 +8,6 @@ qmcrad_library(solver
     src/replicates.cpp
     src/stopping.cpp
     src/elements.cpp
+    src/refine.cpp
     src/render.cpp
   PUBLIC_LINKS qmcrad::qmc qmcrad::scene)

@@ -158,14 +158,16 @@ def oriented(quad, toward, sign):
     return quad if sign * dot(n, sub(toward, centre)) > 0 else list(reversed(quad))
 
 
-def cornell(out, mirror):
+def cornell(out, mirror, split):
+    """The Cornell box; split: walls 8 x 8, ceiling cells about 70 mm, blocks 4 x 4 (else
+    every wall, block face and ceiling cell one quad, as published: 46 triangles)."""
     m = Mesh()
     mm = lambda q: [scale(0.001, p) for p in q]
     inside = (278.0, 274.4, 279.6)
     colours = {'floor': 'white', 'back': 'white', 'right': 'green', 'left': 'red'}
     for name, quad in CORNELL.items():
         if name != 'ceiling':
-            m.grid(*mm(oriented(quad, inside, 1)), 8, 8, colours[name])
+            m.grid(*mm(oriented(quad, inside, 1)), 8 if split else 1, 8 if split else 1, colours[name])
     # The ceiling: a grid whose lines pass through the light's edges; the middle cell emits.
     xs, zs, y = (0.0,) + LIGHT_X + (556.0,), (0.0,) + LIGHT_Z + (559.2,), 548.8
     for a in range(3):
@@ -173,12 +175,15 @@ def cornell(out, mirror):
             x0, x1, z0, z1 = xs[a], xs[a + 1], zs[b], zs[b + 1]
             quad = oriented([(x0, y, z0), (x1, y, z0), (x1, y, z1), (x0, y, z1)], inside, 1)
             light = (a, b) == (1, 1)
-            m.grid(*mm(quad), 2 if light else max(1, round((x1 - x0) / 70)), 2 if light else max(1, round((z1 - z0) / 70)),
-                   'light' if light else 'white')
+            if split:
+                m.grid(*mm(quad), 2 if light else max(1, round((x1 - x0) / 70)), 2 if light else max(1, round((z1 - z0) / 70)),
+                       'light' if light else 'white')
+            else:
+                m.grid(*mm(quad), 1, 1, 'light' if light else 'white')
     for block, material in ((SHORT_BLOCK, 'white'), (TALL_BLOCK, 'mirror' if mirror else 'white')):
         centre = scale(1 / 20, tuple(map(sum, zip(*[p for q in block for p in q]))))
         for quad in block:
-            m.grid(*mm(oriented(quad, centre, -1)), 4, 4, material)
+            m.grid(*mm(oriented(quad, centre, -1)), 4 if split else 1, 4 if split else 1, material)
     # Reflectances: the usual RGB reduction of the published spectra; the light's radiance
     # as in common renderer test scenes.
     mats = {'white': {'reflectance': (0.725, 0.71, 0.68)}, 'red': {'reflectance': (0.63, 0.065, 0.05)},
@@ -186,11 +191,12 @@ def cornell(out, mirror):
             'light': {'reflectance': (0.78, 0.78, 0.78), 'emission': (17.0, 12.0, 4.0)}}
     if mirror:
         mats['mirror'] = {'mirror': True, 'reflectance': (0.95, 0.95, 0.95)}
-    name = 'cornell-box-mirror' if mirror else 'cornell-box'
+    name = ('cornell-box-mirror' if mirror else 'cornell-box') + ('-8x8' if split and not mirror else '')
     folder = os.path.join(out, name)
-    n = m.write(folder, name, mats, 'The Cornell box from its published geometry' + (', tall block a mirror' if mirror else ''))
+    how = '' if mirror else ', walls split 8 x 8 by hand' if split else ', every face one quad as published'
+    n = m.write(folder, name, mats, 'The Cornell box from its published geometry' + (', tall block a mirror' if mirror else '') + how)
     scene_toml(folder, name + '.obj', ((0.278, 0.273, -0.8), (0.278, 0.273, 0.0), 39.3076, 256, 256),
-               'The Cornell box (published geometry, metres). Open at the front, as measured: not closed.')
+               'The Cornell box (published geometry, metres%s). Open at the front, as measured: not closed.' % how)
     return n
 
 
@@ -334,8 +340,9 @@ def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, '..', 'data', 'scenes')
     teapot_data = os.path.join(here, '..', 'data', 'scenes', 'teapot-box')
     print('cube', cube(out))
-    print('cornell-box', cornell(out, False))
-    print('cornell-box-mirror', cornell(out, True))
+    print('cornell-box', cornell(out, False, False))
+    print('cornell-box-8x8', cornell(out, False, True))
+    print('cornell-box-mirror', cornell(out, True, True))
     print('office', office(out))
     print('living-room', living_room(out))
     print('teapot-box', teapot_box(out, teapot_data))

@@ -35,6 +35,7 @@ constexpr int kPass = 0, kWarn = 1, kFail = 2, kBadCommandLine = 3, kFileError =
 
 struct Args {
   std::string first, second, diff, metric;
+  double exclude_above = std::numeric_limits<double>::infinity();
   double fail = 1e-6, fail_relative = 0, fail_percent = 0, warn = 1e-6, warn_relative = 0, warn_percent = 0;
   bool analytic = false, as_json = false;
 };
@@ -98,7 +99,7 @@ int compare_images(const Args& a) {
   }
   im::CompareResult r;
   try {
-    r = im::compare(img, ref);
+    r = im::compare(img, ref, a.exclude_above);
   } catch (const im::ImageError& e) {
     std::fprintf(stderr, "qmcrad-compare: error: %s\n", e.what());
     return kFail;
@@ -126,7 +127,7 @@ int compare_images(const Args& a) {
   if (!a.diff.empty()) write_diff(img, ref, r.max_abs, a.diff);
   const std::map<std::string, double> metrics{{"mse", r.mse},       {"rmse", r.rmse},         {"psnr", r.psnr},
                                               {"mean_abs", r.mean_abs}, {"max_abs", r.max_abs}, {"relative_mse", r.relative_mse},
-                                              {"ssim", r.ssim}};
+                                              {"ssim", r.ssim}, {"relative_rmse", r.relative_rmse}};
   if (!a.metric.empty()) {
     std::printf("%.17g\n", metrics.at(a.metric));
   } else if (a.as_json) {
@@ -134,6 +135,7 @@ int compare_images(const Args& a) {
     if (std::isinf(r.psnr)) j["psnr"] = nullptr;
     j["max_pixel"] = {r.max_x, r.max_y, r.max_channel};
     j["failed_pixels"] = fails;
+    j["excluded_pixels"] = r.excluded_pixels;
     j["warned_pixels"] = warns;
     j["result"] = code == kPass ? "pass" : code == kWarn ? "warning" : "failure";
     std::printf("%s\n", j.dump(2).c_str());
@@ -197,7 +199,9 @@ int main(int argc, char** argv) {
   app.add_option("-o", a.diff, "Images: write a false-colour difference image with a colour bar");
   auto* as_json = app.add_flag("--json", a.as_json, "Print the figures as one JSON object");
   app.add_option("--metric", a.metric, "Images: print only this metric")
-      ->check(CLI::IsMember({"mse", "rmse", "psnr", "mean_abs", "max_abs", "relative_mse", "ssim"}))->excludes(as_json);
+      ->check(CLI::IsMember({"mse", "rmse", "psnr", "mean_abs", "max_abs", "relative_mse", "ssim", "relative_rmse"}))->excludes(as_json);
+  app.add_option("--exclude-above", a.exclude_above, "Images: leave pixels whose reference exceeds this in a channel "
+                 "(the lights) out of relative_rmse");
   const auto rules = [&] {
     if (!is_solution(a.first)) return;
     for (const char* o : {"--fail", "--failrelative", "--failpercent", "--warn", "--warnrelative", "--warnpercent", "-o", "--metric"})

@@ -38,6 +38,7 @@
 #include "qmcrad/scene/validate.hpp"
 #include "qmcrad/solver/stopping.hpp"
 #include "qmcrad/solver/particle.hpp"
+#include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/walk.hpp"
@@ -63,6 +64,10 @@ struct Args {
   unsigned threads = 0;
   bool analytic = false, as_json = false, seed_given = false;
   std::string analytic_reflectance = "0.5", analytic_emission = "0.5";
+  std::string refine = "auto";
+  double refine_tolerance = sv::RefineOptions{}.tolerance;
+  std::uint64_t max_elements = 0, refine_paths = sv::RefineOptions{}.pilot_paths;
+  unsigned max_level = sv::RefineOptions{}.max_level;
 };
 
 sc::Color parse_rgb(const std::string& text, const char* option) {
@@ -115,10 +120,11 @@ class Preprocess {
     const auto t1 = std::chrono::steady_clock::now();
     const double previous_seconds = solution_.seconds;
     if (a_.replicates > 1) trace_replicates();
+    refine_mesh();
     trace_to_target(t1);
     if (progress()) std::fprintf(stderr, "\n");
     solution_.seconds = previous_seconds + seconds_since(t1);
-    solution_.compute_radiance(scene());
+    compute_radiance();
     if (!group_.root()) return kOk;  // rank 0 writes and reports
     write();
     report();
@@ -127,6 +133,12 @@ class Preprocess {
 
  private:
   bool progress() const { return group_.root() && stderr_is_terminal(); }
+  void compute_radiance() {
+    if (mesh_)
+      solution_.compute_radiance(scene(), *mesh_);
+    else
+      solution_.compute_radiance(scene());
+  }
   sc::Scene& scene() { return loaded_.scene; }
 
   // The scene, its warnings, and what loading it cost.
@@ -154,9 +166,16 @@ class Preprocess {
     settings.analytic = a_.analytic;
     settings.replicates = a_.replicates;
     const std::uint64_t fingerprint = scene().fingerprint();
+    refine_ = sv::parse_refine(a_.refine);
+    refine_.tolerance = a_.refine_tolerance;
+    refine_.max_elements = a_.max_elements;
+    refine_.pilot_paths = a_.refine_paths;
+    refine_.max_level = static_cast<std::uint8_t>(a_.max_level);
     if (!a_.resume.empty()) {
       solution_ = sv::read_solution(a_.resume);
       sv::check_matches(solution_, scene(), a_.resume);
+      // A resumed solution goes on on its own elements (its mesh was decided by its pilot).
+      if (!solution_.per_triangle()) mesh_.emplace(solution_.elements, scene().triangle_count());
     }
     if (a_.analytic) {
       settings.analytic_reflectance = parse_rgb(a_.analytic_reflectance, "--analytic-reflectance");
@@ -182,7 +201,9 @@ class Preprocess {
     bvh_seconds_ = seconds_since(t);
     bvh_mb_ = memory_mb().first - before_mb, bvh_peak_mb_ = memory_mb().second;
     if (progress()) std::fprintf(stderr, "\033[K");
-    pass_ = std::make_unique<sv::ParticlePass>(scene(), *caster_);
+    if (a_.resume.empty() && refine_.mode == sv::RefineMode::Uniform)
+      mesh_.emplace(sv::ElementMesh::uniform(scene().triangle_count(), refine_.level));
+    pass_ = std::make_unique<sv::ParticlePass>(scene(), *caster_, mesh_ ? &*mesh_ : nullptr);
     solution_.total_power = pass_->lights().total_power();
   }
 
@@ -220,6 +241,25 @@ class Preprocess {
   }
 
   bool adaptive() const { return a_.epsilon > 0; }
+
+  // Auto refinement (refine.hpp): the first pilot paths deposit into fine cells, the
+  // element mesh is decided from them, their cells go into the mesh's tallies, and the
+  // pass goes on over the mesh. Every rank traces the whole pilot (it is small), so all
+  // hold the same mesh and tallies without an exchange.
+  void refine_mesh() {
+    if (refine_.mode != sv::RefineMode::Auto || mesh_) return;
+    const std::uint64_t pilot_paths = std::min(refine_.pilot_paths, target_);
+    if (progress()) std::fprintf(stderr, "\033[Kqmcrad-preprocess: pilot of %llu paths\r", static_cast<unsigned long long>(pilot_paths));
+    sv::Pilot pilot{refine_.max_level, {}};
+    sv::Tallies counts;
+    pass_->trace_pilot(sequences_[0], walk_, 0, pilot_paths, threads_, counts, pilot);
+    mesh_.emplace(sv::refine_elements(scene(), pass_->lights(), pilot, refine_, &refine_report_));
+    refine_report_.pilot_paths = pilot_paths;
+    sv::add_pilot(scene(), pass_->lights(), *mesh_, pilot, counts);
+    pass_ = std::make_unique<sv::ParticlePass>(scene(), *caster_, &*mesh_);
+    solution_.tallies = std::move(counts);
+    refined_ = true;
+  }
 
   // This rank's contiguous share of paths [first, first + n), added into part.
   void trace_share(const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& part) {
@@ -294,8 +334,8 @@ class Preprocess {
         trace(sequences_[0], done, n, solution_.tallies);
       done += n;
       if (adaptive()) {
-        solution_.compute_radiance(scene());
-        if (stop_.add(scene(), solution_.reflected)) {
+        compute_radiance();
+        if (stop_.add(solution_.area, solution_.emitted, solution_.reflected)) {
           terminated_at_ = solution_.tallies.paths;
           break;
         }
@@ -352,6 +392,20 @@ class Preprocess {
     j["threads"] = threads_;
     j["ranks"] = group_.size();
     j["triangles"] = scene().triangle_count();
+    j["elements"] = mesh_ ? mesh_->size() : scene().triangle_count();
+    j["refine"] = {{"mode", a_.resume.empty() ? sv::refine_name(refine_) : (mesh_ ? "resumed elements" : "none")}};
+    if (refined_) {
+      const sv::RefineReport& r = refine_report_;
+      j["refine"]["tolerance"] = refine_.tolerance;
+      j["refine"]["max_level"] = refine_.max_level;
+      j["refine"]["max_elements"] = refine_.max_elements ? refine_.max_elements : sv::default_max_elements(scene().triangle_count());
+      j["refine"]["pilot_paths"] = r.pilot_paths;
+      j["refine"]["pilot_cells"] = r.cells;
+      j["refine"]["budget_price"] = r.lambda;
+      // One step today: the mesh is decided once, after the pilot.
+      j["refine"]["history"] = json::array({{{"paths", r.pilot_paths}, {"elements_before", scene().triangle_count()},
+                                            {"elements", r.elements}, {"splits", r.splits}, {"per_level", r.per_level}}});
+    }
     j["escaped_fraction"] = T.fraction_of_emitted(T.escaped);
     j["truncated_fraction"] = T.fraction_of_emitted(T.truncated);
     j["back_face_hits"] = T.back_face_hits;
@@ -379,9 +433,9 @@ class Preprocess {
     }
     if (unhit)
       std::fprintf(stderr,
-                   "qmcrad-preprocess: note: %zu of %zu triangles received no particle: their reflected radiance is 0 "
+                   "qmcrad-preprocess: note: %zu of %zu %s received no particle: their reflected radiance is 0 "
                    "(more paths, or they see no light)\n",
-                   unhit, scene().triangle_count());
+                   unhit, mesh_ ? mesh_->size() : scene().triangle_count(), mesh_ ? "elements" : "triangles");
     if (T.back_face_hits)
       std::fprintf(stderr, "qmcrad-preprocess: warning: %llu particles hit the back of one-sided faces (flipped normals?)\n",
                    static_cast<unsigned long long>(T.back_face_hits));
@@ -396,6 +450,10 @@ class Preprocess {
   sv::Solution solution_;
   std::unique_ptr<sc::RayCaster> caster_;
   std::unique_ptr<sv::ParticlePass> pass_;
+  sv::RefineOptions refine_;
+  std::optional<sv::ElementMesh> mesh_;
+  sv::RefineReport refine_report_;
+  bool refined_ = false;
   std::uint32_t dims_ = 0;
   std::uint64_t target_ = 0;
   unsigned threads_ = 1;
@@ -451,6 +509,15 @@ int main(int argc, char** argv) {
   app.add_option("--export-ply", a.export_ply, "Also write the mesh with per-face radiance (PLY)");
   app.add_option("--export-csv", a.export_csv, "Also write one CSV row per triangle");
   app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
+  app.add_option("--refine", a.refine, "The element mesh: auto (refined from a pilot of the paths), none (one element "
+                 "per triangle) or uniform:LEVEL (every triangle split into 4^LEVEL)")->capture_default_str();
+  app.add_option("--refine-tolerance", a.refine_tolerance, "--refine auto: relative variation not worth a split")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--max-elements", a.max_elements, "--refine auto: the element budget (default: triangles + 2^20)");
+  app.add_option("--refine-paths", a.refine_paths, "--refine auto: the pilot, the first paths the mesh is decided from")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--max-level", a.max_level, "--refine auto: the deepest element level")
+      ->capture_default_str()->check(CLI::Range(0u, 15u));
   // The rules between options that depend on values (the rest are CLI11's needs/excludes,
   // listed by --help); --seed is checked once the sequence's dimensions are known.
   const auto rules = [&] {
@@ -459,6 +526,19 @@ int main(int argc, char** argv) {
     only_with(app, "--target-error", a.replicates > 1, "--replicates R (R >= 2)");
     if (given(app, "--analytic-reflectance") || given(app, "--analytic-emission")) a.analytic = true;
     a.seed_given = given(app, "--seed");
+    // Replicates work on the scene's triangles: their default is --refine none.
+    if (a.replicates > 1 && !given(app, "--refine")) a.refine = "none";
+    try {
+      const sv::RefineOptions r = sv::parse_refine(a.refine);
+      if (a.replicates > 1 && r.mode != sv::RefineMode::None)
+        throw BadCommandLine("--replicates works on the scene's triangles: it needs --refine none");
+      for (const char* o : {"--refine-tolerance", "--max-elements", "--refine-paths", "--max-level"})
+        only_with(app, o, r.mode == sv::RefineMode::Auto && !given(app, "--resume"), "--refine auto (and no --resume)");
+      if (given(app, "--resume") && given(app, "--refine"))
+        throw BadCommandLine("--resume goes on on the solution's own elements: --refine cannot change them");
+    } catch (const std::invalid_argument& e) {
+      throw BadCommandLine(e.what());
+    }
   };
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-preprocess", rules)) return *exit;
   int code = kFailure;

@@ -75,14 +75,15 @@ double ssim(const Image& a, const Image& b, double peak) {
 
 }  // namespace
 
-CompareResult compare(const Image& image, const Image& reference) {
+CompareResult compare(const Image& image, const Image& reference, double exclude_above) {
   if (image.width() != reference.width() || image.height() != reference.height())
     throw ImageError("images of different sizes: " + std::to_string(image.width()) + "x" + std::to_string(image.height()) +
                      " and " + std::to_string(reference.width()) + "x" + std::to_string(reference.height()));
   check_finite(image, "the image");
   check_finite(reference, "the reference");
   CompareResult r;
-  double peak = 0, rel = 0;
+  double peak = 0, rel = 0, sq = 0, ref_sq = 0;
+  std::uint64_t excluded = 0;
   for (std::uint32_t y = 0; y < reference.height(); ++y)
     for (std::uint32_t x = 0; x < reference.width(); ++x) {
       const Rgb& p = reference.at(x, y);
@@ -91,7 +92,14 @@ CompareResult compare(const Image& image, const Image& reference) {
       const double ref[3] = {p.r, p.g, p.b};
       const double d[3] = {double(q.r) - ref[0], double(q.g) - ref[1], double(q.b) - ref[2]};
       for (int c = 0; c < 3; ++c) rel += d[c] * d[c] / (ref[c] * ref[c] + 1e-2);
+      if (std::max({ref[0], ref[1], ref[2]}) > exclude_above) {
+        ++excluded;
+        continue;
+      }
+      for (int c = 0; c < 3; ++c) sq += d[c] * d[c], ref_sq += ref[c] * ref[c];
     }
+  r.relative_rmse = ref_sq > 0 ? std::sqrt(sq / ref_sq) : 0;
+  r.excluded_pixels = excluded;
   r.peak = peak > 0 ? peak : 1;
   const OIIO::ImageBuf a = to_buf(image), b = to_buf(reference);
   // Thresholds no difference reaches: no pixel "fails", so error means a real error.

@@ -61,22 +61,36 @@ void write_obj(const Scene& s, const std::string& path) {
 
 }  // namespace
 
-std::string ply_text(const Scene& s, const FaceValues& f) {
-  const std::size_t n = s.triangle_count();
-  if ((!f.name.empty() && f.values.size() != n) || (!f.colors.empty() && f.colors.size() != n))
+std::string ply_text(const Scene& s, const FaceValues& f) { return ply_text(s.vertices, s.triangles, f); }
+
+std::string ply_text(const std::vector<Vec3>& vertices, const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                     const FaceValues& f, const std::string& vertex_name, const std::vector<Color>& vertex_values) {
+  const std::size_t n = triangles.size();
+  if ((!f.name.empty() && f.values.size() != n) || (!f.colors.empty() && f.colors.size() != n) ||
+      (!vertex_name.empty() && vertex_values.size() != vertices.size()))
     throw std::invalid_argument("ply_text: " + std::to_string(n) + " triangles but " + std::to_string(f.values.size()) +
                                 " values and " + std::to_string(f.colors.size()) + " colours");
-  std::string out = "ply\nformat ascii 1.0\ncomment " + f.comment + "\nelement vertex " + std::to_string(s.vertices.size()) +
-                    "\nproperty double x\nproperty double y\nproperty double z\nelement face " + std::to_string(n) +
-                    "\nproperty list uchar int vertex_indices\n";
+  std::string out = "ply\nformat ascii 1.0\ncomment " + f.comment + "\nelement vertex " + std::to_string(vertices.size()) +
+                    "\nproperty double x\nproperty double y\nproperty double z\n";
+  if (!vertex_name.empty())
+    for (const char* c : {"_r", "_g", "_b"}) out += "property float " + vertex_name + c + "\n";
+  out += "element face " + std::to_string(n) + "\nproperty list uchar int vertex_indices\n";
   if (!f.name.empty())
     for (const char* c : {"_r", "_g", "_b"}) out += "property float " + f.name + c + "\n";
   if (!f.colors.empty()) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   out += "end_header\n";
-  for (const Vec3& v : s.vertices) out += g17(v.x) + " " + g17(v.y) + " " + g17(v.z) + "\n";
   char buf[160];
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const Vec3& v = vertices[i];
+    out += g17(v.x) + " " + g17(v.y) + " " + g17(v.z);
+    if (!vertex_name.empty()) {
+      std::snprintf(buf, sizeof buf, " %.9g %.9g %.9g", vertex_values[i].r, vertex_values[i].g, vertex_values[i].b);
+      out += buf;
+    }
+    out += "\n";
+  }
   for (std::size_t t = 0; t < n; ++t) {
-    const auto& tri = s.triangles[t];
+    const auto& tri = triangles[t];
     out += "3 " + std::to_string(tri[0]) + " " + std::to_string(tri[1]) + " " + std::to_string(tri[2]);
     if (!f.name.empty()) {
       std::snprintf(buf, sizeof buf, " %.9g %.9g %.9g", f.values[t].r, f.values[t].g, f.values[t].b);

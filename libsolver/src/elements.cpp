@@ -111,7 +111,13 @@ std::uint32_t ElementMesh::locate(std::uint32_t t, Barycentric w) const {
   std::uint64_t path = 0;
   const unsigned depth = max_level_[t];
   for (unsigned l = 0; l < depth; ++l) path = (path << 2) | descend(w);
-  const std::uint64_t key = path << (2u * (kMaxElementLevel - depth));
+  return locate_path(t, depth, path);
+}
+
+std::uint32_t ElementMesh::locate_path(std::uint32_t t, unsigned level, std::uint64_t path) const {
+  const std::uint32_t lo = first_[t], hi = first_[t + 1];
+  if (hi - lo == 1) return lo;
+  const std::uint64_t key = path << (2u * (kMaxElementLevel - level));
   const auto it = std::upper_bound(elements_.begin() + lo, elements_.begin() + hi, key,
                                    [](std::uint64_t k, const Element& e) { return k < start_of(e); });
   return static_cast<std::uint32_t>((it - elements_.begin()) - 1);

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "qmcrad/qmc/error.hpp"
+#include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "parallel.hpp"
 #include "sampling.hpp"
@@ -213,6 +214,19 @@ Tallies ParticlePass::new_tallies() const {
 
 void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
                          unsigned threads, Tallies& tallies) const {
+  trace_into(sequence, walk, first, count, threads, tallies, nullptr);
+}
+
+void ParticlePass::trace_pilot(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                               unsigned threads, Tallies& counts, Pilot& pilot) const {
+  if (elements_) throw std::invalid_argument("a pilot is traced on the scene's triangles, not on an element mesh");
+  if (pilot.depth > 15) throw std::invalid_argument("a pilot deeper than 15 levels");
+  if (!counts.incoming.empty()) throw std::invalid_argument("a pilot's counts hold no per-surface tallies");
+  trace_into(sequence, walk, first, count, threads, counts, &pilot);
+}
+
+void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                              unsigned threads, Tallies& tallies, Pilot* pilot) const {
   const scene::Scene& s = scene_;
   const scene::RayCaster& caster = caster_;
   const LightTable& lights = lights_;
@@ -220,8 +234,8 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
   if (sequence.dims() < dims)
     throw std::invalid_argument("the sequence has " + std::to_string(sequence.dims()) + " dimensions; " +
                                 std::to_string(walk.bounces) + " bounces need " + std::to_string(dims));
-  if (tallies.incoming.empty()) tallies.resize(surfaces_);
-  if (tallies.incoming.size() != surfaces_)
+  if (tallies.incoming.empty() && !pilot) tallies.resize(surfaces_);
+  if (!pilot && tallies.incoming.size() != surfaces_)
     throw std::invalid_argument("tallies of " + std::to_string(tallies.incoming.size()) + " surfaces, the pass has " +
                                 std::to_string(surfaces_));
   threads = std::max(1u, threads);
@@ -232,7 +246,13 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
   // large scene's threads buffer deposits and add them to the caller's tallies under a
   // lock when the buffer fills, and keep only counts and totals. Either way the sums are
   // the same integers.
-  const bool dense = surfaces_ * sizeof(std::array<u128, 3>) <= kFlush * sizeof(Deposit);
+  const bool dense = !pilot && surfaces_ * sizeof(std::array<u128, 3>) <= kFlush * sizeof(Deposit);
+  // A pilot's scalar per hit: the reflected radiance it adds, summed over the channels,
+  // up to a constant (each channel's unit is its own S_c / N).
+  const scene::Color total = lights.total_power();
+  const double top = std::max(total.max(), 1e-300);
+  const double ratio[3] = {total.r / top, total.g / top, total.b / top};
+  const unsigned depth = pilot ? pilot->depth : 0;
   std::vector<Tallies> partial(threads);
   std::mutex merge;
   // One body on purpose: the walk is the pass's hot loop (docs/BENCHMARKS.md measures it
@@ -243,16 +263,47 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
     {
       Tallies& out = partial[id];
       std::vector<Deposit> buffer;
+      std::vector<PilotCell> raw, cells;  // a pilot's: deposits, and this thread's sorted cells
       if (dense)
         out.resize(surfaces_);
+      else if (pilot)
+        raw.reserve(kFlush);
       else
         buffer.reserve(kFlush);
+      auto fold = [&] {  // the raw deposits into this thread's sorted cells
+        combine_cells(raw);
+        Pilot mine{depth, std::move(cells)};
+        mine.merge(std::move(raw));
+        cells = std::move(mine.cells);
+        raw.clear();
+      };
       auto flush = [&] {
+        if (pilot) {
+          fold();
+          const std::lock_guard<std::mutex> lock(merge);
+          pilot->merge(std::move(cells));
+          cells.clear();
+          return;
+        }
         const std::lock_guard<std::mutex> lock(merge);
         for (const Deposit& d : buffer) add(tallies.incoming[d.surface], d.power);
         buffer.clear();
       };
-      auto deposit = [&](std::uint32_t surface, const std::array<std::uint64_t, 3>& power) {
+      auto deposit = [&](std::uint32_t t, bool back, double hu, double hv, const std::array<std::uint64_t, 3>& power) {
+        if (pilot) {
+          Barycentric w{1 - hu - hv, hu, hv};
+          std::uint64_t path = 0;
+          for (unsigned l = 0; l < depth; ++l) path = (path << 2) | descend(w);
+          const std::uint64_t side = back ? lights.back_surface(t) : t;
+          const scene::Color& rho = s.material_of(t).reflectance;
+          const double q = rho.r * ratio[0] * static_cast<double>(power[0]) + rho.g * ratio[1] * static_cast<double>(power[1]) +
+                           rho.b * ratio[2] * static_cast<double>(power[2]);
+          const auto scalar = static_cast<std::uint64_t>(q) >> 30;  // q < 3 * 2^60: the square fits 64 bits
+          raw.push_back({(side << (2 * depth)) | path, 1, {power[0], power[1], power[2]}, u128{scalar} * scalar});
+          if (raw.size() == kFlush) fold();
+          return;
+        }
+        const std::uint32_t surface = surface_of(t, back, hu, hv);
         if (dense) {
           add(out.incoming[surface], power);
           return;
@@ -313,7 +364,7 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
               power = after;
               d = detail::reflect(d, hit.normal);
             } else {
-              deposit(surface_of(t, hit.back_face, hit.u, hit.v), power);
+              deposit(t, hit.back_face, hit.u, hit.v, power);
               if (segment == walk.bounces) break;
               need(static_cast<std::uint32_t>(du + 2));
               double u1 = u[du], u2 = u[du + 1];

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -61,12 +62,47 @@ class Renderer {
  public:
   Renderer(const scene::Scene& s, const scene::RayCaster& c, const Solution& sol, const RenderOptions& o)
       : s_(s), caster_(c), o_(o), table_(s), selection_(s, o) {
-    if (sol.reflected.size() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
-    surface_radiance_.assign(table_.surfaces(), {});
-    for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
-      surface_radiance_[t] = sol.reflected[t];
-      if (table_.back_surface(t) != t) surface_radiance_[table_.back_surface(t)] = sol.reflected_back[t];
+    if (sol.triangle_count() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
+    if (sol.per_triangle()) {
+      surface_radiance_.assign(table_.surfaces(), {});
+      for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
+        surface_radiance_[t] = sol.reflected[t];
+        if (table_.back_surface(t) != t) surface_radiance_[table_.back_surface(t)] = sol.reflected_back[t];
+      }
+      return;
     }
+    // Per element: fronts are elements, backs follow (element_back_surfaces).
+    mesh_.emplace(sol.elements, s.triangle_count());
+    element_back_ = element_back_surfaces(s, *mesh_);
+    surface_radiance_ = sol.reflected;
+    for (std::size_t i = 0; i < element_back_.size(); ++i)
+      if (element_back_[i] != kNone) {
+        surface_radiance_.resize(std::max<std::size_t>(surface_radiance_.size(), element_back_[i] + std::size_t{1}));
+        surface_radiance_[element_back_[i]] = sol.reflected_back[i];
+      }
+    if (o.smooth) {
+      // The linear reconstruction of the reflected radiance (front sides): per vertex the
+      // area-weighted mean of the elements sharing it (smooth_radiance, on L_A alone).
+      Solution reflected_only = sol;
+      for (auto& e : reflected_only.emitted) e = {};
+      SmoothRadiance sm = smooth_radiance(reflected_only, s);
+      vertex_radiance_ = std::move(sm.values);
+      corners_ = std::move(sm.corners);
+    }
+  }
+
+  // The reflected radiance at a hit: its triangle side's, or its element's (piecewise
+  // constant, or linear across the element with smooth).
+  Color reflected_at(const scene::Hit& h) const {
+    if (!mesh_) return surface_radiance_[h.back_face ? table_.back_surface(h.triangle) : h.triangle];
+    Barycentric w{1 - h.u - h.v, h.u, h.v};
+    const std::uint32_t e = mesh_->locate(h.triangle, w);
+    if (h.back_face && element_back_[e] != kNone) return surface_radiance_[element_back_[e]];
+    if (corners_.empty()) return surface_radiance_[e];
+    // The hit's coordinates inside its element: the same descent locate made.
+    for (unsigned l = 0; l < mesh_->elements()[e].level; ++l) descend(w);
+    const auto& c = corners_[e];
+    return w[0] * vertex_radiance_[c[0]] + w[1] * vertex_radiance_[c[1]] + w[2] * vertex_radiance_[c[2]];
   }
 
   const detail::LightSelection& selection() const { return selection_; }
@@ -156,7 +192,7 @@ class Renderer {
         continue;
       }
       if (m.mirror) return {};
-      return w * surface_radiance_[h.back_face ? table_.back_surface(h.triangle) : h.triangle];
+      return w * reflected_at(h);
     }
   }
 
@@ -205,6 +241,10 @@ class Renderer {
   detail::LightSelection selection_;
   detail::ScrambledSobolPairs pairs_;
   std::vector<Color> surface_radiance_;
+  std::optional<ElementMesh> mesh_;
+  std::vector<std::uint32_t> element_back_;
+  std::vector<Color> vertex_radiance_;
+  std::vector<std::array<std::uint32_t, 3>> corners_;
 };
 
 }  // namespace

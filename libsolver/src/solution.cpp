@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "qmcrad/scene/export.hpp"
@@ -237,13 +238,6 @@ void check_elements(const std::vector<Element>& elements, std::uint64_t triangle
     throw SolutionError(path + ": " + why + ": a damaged element table");
 }
 
-// What reads one value per triangle refuses an element mesh, naming itself.
-void require_per_triangle(const Solution& s, const char* what) {
-  if (!s.per_triangle())
-    throw SolutionError(std::string(what) + ": the solution holds an element mesh (" + std::to_string(s.elements.size()) +
-                        " elements); this build reads one value per triangle");
-}
-
 }  // namespace
 
 Solution read_solution(const std::string& path) {
@@ -319,41 +313,134 @@ void check_matches(const Solution& s, const scene::Scene& scene, const std::stri
     std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(scene.fingerprint()));
     throw SolutionError(path + ": the solution is of another scene (fingerprint " + a + ", the scene's is " + b + ")");
   }
-  if (!s.per_triangle())
-    throw SolutionError(path + ": the solution holds an element mesh (" + std::to_string(s.elements.size()) + " elements on " +
-                        std::to_string(s.triangle_count()) + " triangles); this build reads one value per triangle");
+}
+
+std::vector<Element> elements_of(const Solution& s) {
+  return s.per_triangle() ? ElementMesh::whole(s.emitted.size()).elements() : s.elements;
 }
 
 std::string solution_csv(const Solution& s, const scene::Scene& scene) {
-  require_per_triangle(s, "the CSV export");
-  std::string out = "triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b\n";
-  char buf[512];
-  for (std::size_t t = 0; t < s.emitted.size(); ++t) {
-    std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, scene.area[t], s.emitted[t].r,
-                  s.emitted[t].g, s.emitted[t].b, s.reflected[t].r, s.reflected[t].g, s.reflected[t].b);
+  char buf[768];
+  if (s.per_triangle()) {
+    std::string out = "triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b\n";
+    for (std::size_t t = 0; t < s.emitted.size(); ++t) {
+      std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, scene.area[t], s.emitted[t].r,
+                    s.emitted[t].g, s.emitted[t].b, s.reflected[t].r, s.reflected[t].g, s.reflected[t].b);
+      out += buf;
+    }
+    return out;
+  }
+  // Per element: its triangle, level and corners in the triangle's barycentric coordinates
+  // (the weights of vertices 1 and 2; vertex 0's is 1 minus both), and both sides.
+  std::string out =
+      "element,triangle,level,area,corner0_w1,corner0_w2,corner1_w1,corner1_w2,corner2_w1,corner2_w2,"
+      "emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b,reflected_back_r,reflected_back_g,reflected_back_b\n";
+  for (std::size_t i = 0; i < s.elements.size(); ++i) {
+    const Element& e = s.elements[i];
+    const auto c = element_corners(e);
+    std::snprintf(buf, sizeof buf,
+                  "%zu,%u,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", i,
+                  e.triangle, unsigned{e.level}, s.area[i], c[0][1], c[0][2], c[1][1], c[1][2], c[2][1], c[2][2], s.emitted[i].r,
+                  s.emitted[i].g, s.emitted[i].b, s.reflected[i].r, s.reflected[i].g, s.reflected[i].b, s.reflected_back[i].r,
+                  s.reflected_back[i].g, s.reflected_back[i].b);
     out += buf;
   }
   return out;
 }
 
+namespace {
+
+// Display colours: radiance over the brightest face's, through a 2.2 gamma.
+std::array<int, 3> display(const scene::Color& L, double peak) {
+  auto d = [peak](double v) { return peak > 0 ? static_cast<int>(std::lround(255 * std::pow(std::clamp(v / peak, 0.0, 1.0), 1 / 2.2))) : 0; };
+  return {d(L.r), d(L.g), d(L.b)};
+}
+
+}  // namespace
+
 std::string solution_ply(const Solution& s, const scene::Scene& scene) {
-  require_per_triangle(s, "the PLY export");
   double peak = 0;
   for (std::size_t t = 0; t < s.emitted.size(); ++t) peak = std::max(peak, (s.emitted[t] + s.reflected[t]).max());
-  // Display colours: radiance over the brightest face's, through a 2.2 gamma.
-  auto display = [peak](double v) { return peak > 0 ? static_cast<int>(std::lround(255 * std::pow(std::clamp(v / peak, 0.0, 1.0), 1 / 2.2))) : 0; };
   scene::FaceValues f;
   f.comment = "qmcrad solution: radiance per face (emitted + reflected)";
   f.name = "radiance";
-  for (std::size_t t = 0; t < scene.triangle_count(); ++t) {
-    const scene::Color L = s.emitted[t] + s.reflected[t];
-    f.values.push_back(L);
-    f.colors.push_back({display(L.r), display(L.g), display(L.b)});
+  if (s.per_triangle()) {
+    for (std::size_t t = 0; t < scene.triangle_count(); ++t) {
+      const scene::Color L = s.emitted[t] + s.reflected[t];
+      f.values.push_back(L);
+      f.colors.push_back(display(L, peak));
+    }
+    return scene::ply_text(scene, f);
   }
-  return scene::ply_text(scene, f);
+  // The element mesh: per face its radiance; per vertex the smooth (linear) reconstruction.
+  const SmoothRadiance smooth = smooth_radiance(s, scene);
+  f.comment = "qmcrad solution on its element mesh: radiance per element (emitted + reflected), and per vertex the "
+              "area-weighted mean of the elements that share it (same material and plane)";
+  std::vector<std::array<std::uint32_t, 3>> faces;
+  for (std::size_t i = 0; i < s.elements.size(); ++i) {
+    const scene::Color L = s.emitted[i] + s.reflected[i];
+    f.values.push_back(L);
+    f.colors.push_back(display(L, peak));
+    faces.push_back(smooth.corners[i]);
+  }
+  return scene::ply_text(smooth.positions, faces, f, "vertex_radiance", smooth.values);
+}
+
+SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene) {
+  SmoothRadiance out;
+  const std::vector<Element> elements = elements_of(s);
+  // Vertices are one where position (to 1e-9 of the scene's size: midpoints computed from
+  // two triangles differ in the last bits), material and plane agree: material
+  // boundaries and creases keep their discontinuities.
+  scene::Vec3 lo = scene.vertices.empty() ? scene::Vec3{} : scene.vertices[0], hi = lo;
+  for (const scene::Vec3& v : scene.vertices) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
+  }
+  const double q = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-300}) * 1e-9;
+  std::map<std::array<long long, 7>, std::uint32_t> index;
+  std::vector<double> weight;
+  out.corners.resize(elements.size());
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const std::uint32_t t = elements[i].triangle;
+    const auto bary = element_corners(elements[i]);
+    const scene::Vec3 A = scene.vertex(t, 0), B = scene.vertex(t, 1), C = scene.vertex(t, 2), n = scene.normal[t];
+    for (unsigned k = 0; k < 3; ++k) {
+      const scene::Vec3 p = bary[k][0] * A + bary[k][1] * B + bary[k][2] * C;
+      const std::array<long long, 7> key = {std::llround((p.x - lo.x) / q), std::llround((p.y - lo.y) / q),
+                                            std::llround((p.z - lo.z) / q), static_cast<long long>(scene.triangle_material[t]),
+                                            std::llround(n.x * 1e6), std::llround(n.y * 1e6), std::llround(n.z * 1e6)};
+      const auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(out.positions.size()));
+      if (fresh) {
+        out.positions.push_back(p);
+        out.values.push_back({});
+        weight.push_back(0);
+      }
+      out.corners[i][k] = it->second;
+      const double a = s.area[i];
+      out.values[it->second] = out.values[it->second] + a * (s.emitted[i] + s.reflected[i]);
+      weight[it->second] += a;
+    }
+  }
+  for (std::size_t v = 0; v < out.values.size(); ++v)
+    if (weight[v] > 0) out.values[v] = (1 / weight[v]) * out.values[v];
+  return out;
 }
 
 std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
+  if (!per_triangle()) {  // the elements on which nothing landed
+    const ElementMesh mesh(elements, triangle_count());
+    const std::vector<std::uint32_t> back = element_back_surfaces(scene, mesh);
+    auto empty = [&](std::size_t surface) {
+      if (surface >= tallies.incoming.size()) return true;
+      const auto& in = tallies.incoming[surface];
+      return in[0] == 0 && in[1] == 0 && in[2] == 0;
+    };
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < elements.size(); ++i)
+      if (!scene.material_of(elements[i].triangle).mirror && empty(i) && (back[i] == 0xFFFFFFFFu || empty(back[i]))) ++n;
+    return n;
+  }
   const LightTable table(scene);
   auto empty = [&](std::size_t surface) {
     if (surface >= tallies.incoming.size()) return true;
@@ -369,23 +456,18 @@ std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
 SolutionErrors solution_errors(const Solution& s, const Solution* ref) {
   if (!ref && !s.settings.analytic)
     throw SolutionError("the solution is not an analytic one (qmcrad-preprocess --analytic): give a reference solution");
-  if (!s.per_triangle() || (ref && !ref->per_triangle()))
-    throw SolutionError("a solution holds an element mesh; this build compares one value per triangle");
-  if (ref && (ref->fingerprint != s.fingerprint || ref->emitted.size() != s.emitted.size()))
+  if (ref && (ref->fingerprint != s.fingerprint || ref->triangle_count() != s.triangle_count()))
     throw SolutionError("the two solutions are of different scenes");
   const double exact[3] = {s.settings.analytic_emission.r / (1 - s.settings.analytic_reflectance.r),
                            s.settings.analytic_emission.g / (1 - s.settings.analytic_reflectance.g),
                            s.settings.analytic_emission.b / (1 - s.settings.analytic_reflectance.b)};
   SolutionErrors e;
   double sq = 0, sq_area = 0, total_area = 0;
-  for (std::size_t t = 0; t < s.emitted.size(); ++t) {
-    if (t < s.mirror.size() && s.mirror[t]) continue;
-    const scene::Color L = s.emitted[t] + s.reflected[t];
-    const scene::Color R = ref ? ref->emitted[t] + ref->reflected[t] : scene::Color{exact[0], exact[1], exact[2]};
+  // One piece: value L of s against R over area a (of triangle t).
+  auto piece = [&](const scene::Color& L, const scene::Color& R, double a, std::size_t t) {
     const scene::Color diff = L - R;
     const double d[3] = {diff.r, diff.g, diff.b};
     const double d2 = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / 3;
-    const double a = t < s.area.size() ? s.area[t] : 0;
     sq += d2;
     sq_area += d2 * a;
     total_area += a;
@@ -395,6 +477,31 @@ SolutionErrors solution_errors(const Solution& s, const Solution* ref) {
         e.max_triangle = t;
       }
     ++e.triangles;
+  };
+  const std::vector<Element> mine = elements_of(s);
+  auto mirror = [](const Solution& x, std::size_t i) { return i < x.mirror.size() && x.mirror[i]; };
+  if (!ref) {
+    for (std::size_t i = 0; i < mine.size(); ++i)
+      if (!mirror(s, i)) piece(s.emitted[i] + s.reflected[i], {exact[0], exact[1], exact[2]}, i < s.area.size() ? s.area[i] : 0, mine[i].triangle);
+  } else {
+    // On the common refinement: quadtree cells either nest or are disjoint, so walking
+    // both element lists in order, each overlap is the smaller of the two cells.
+    const std::vector<Element> theirs = elements_of(*ref);
+    auto span = [](const Element& x) { return std::uint64_t{1} << (2u * (kMaxElementLevel - unsigned{x.level})); };
+    std::size_t i = 0, j = 0;
+    while (i < mine.size() && j < theirs.size()) {
+      const Element &a = mine[i], &b = theirs[j];
+      const bool a_finer = a.level >= b.level;
+      const Element& fine = a_finer ? a : b;
+      const double area = (a_finer ? s.area[i] : ref->area[j]);
+      if (!mirror(s, i)) piece(s.emitted[i] + s.reflected[i], ref->emitted[j] + ref->reflected[j], area, a.triangle);
+      // Advance whichever ends first (both when they end together).
+      const std::uint64_t end_a = (a.path << (2u * (kMaxElementLevel - unsigned{a.level}))) + span(a);
+      const std::uint64_t end_b = (b.path << (2u * (kMaxElementLevel - unsigned{b.level}))) + span(b);
+      (void)fine;
+      if (end_a <= end_b) ++i;
+      if (end_b <= end_a) ++j;
+    }
   }
   if (e.triangles == 0) return e;
   const double k = static_cast<double>(e.triangles);

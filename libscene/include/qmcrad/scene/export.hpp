@@ -23,6 +23,12 @@ struct FaceValues {
 /// std::invalid_argument when a value list does not have one entry per triangle.
 std::string ply_text(const Scene& scene, const FaceValues& faces);
 
+/// The same for any triangle mesh (vertices, faces), and optionally per-vertex values
+/// (float properties vertex_name_r, _g, _b).
+std::string ply_text(const std::vector<Vec3>& vertices, const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                     const FaceValues& faces, const std::string& vertex_name = "",
+                     const std::vector<Color>& vertex_values = {});
+
 /// Writes the mesh as .obj (+ .mtl beside it: materials by name, mirrors as illum 3,
 /// emission as Ke) or .ply (reflectances as face colours; a scene with lights or mirrors
 /// must be written as OBJ). Throws SceneError naming the file.

@@ -65,6 +65,11 @@ class ElementMesh {
   /// The index of the element of triangle t that holds the point with barycentric
   /// coordinates w (w[0] + w[1] + w[2] = 1). The same point always finds the same element.
   std::uint32_t locate(std::uint32_t t, Barycentric w) const;
+  /// The index of the element of triangle t that holds the sub-triangle at (level, path),
+  /// level at least the triangle's deepest element's (a refinement's pilot cells are).
+  std::uint32_t locate_path(std::uint32_t t, unsigned level, std::uint64_t path) const;
+  /// The deepest level of triangle t's elements.
+  unsigned max_level(std::uint32_t t) const { return max_level_[t]; }
 
  private:
   ElementMesh() = default;

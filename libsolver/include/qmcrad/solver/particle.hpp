@@ -98,6 +98,8 @@ qmc::SequenceOptions walk_sequence_options(std::string_view name, std::uint32_t 
 std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uint32_t r, std::uint32_t replicates,
                              std::uint64_t points, std::uint32_t dims);
 
+struct Pilot;  // refine.hpp
+
 /// The tally surfaces of an element mesh's backs: element i's front is surface i; the back
 /// of an element of a two-sided triangle is surface E + its rank among those (E elements),
 /// -1 (all ones) for the others.
@@ -134,7 +136,18 @@ class ParticlePass {
   void trace(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
              unsigned threads, Tallies& tallies) const;
 
+  /// The pilot of a refinement (refine.hpp), on a pass without an element mesh: paths
+  /// [first, first + count) deposit into pilot's cells at its depth (merged into what it
+  /// holds), and their counts and totals go into counts (whose per-surface tallies stay
+  /// empty). Deterministic like trace. Memory: each thread adds 5 MB of raw deposits and
+  /// its own sorted cells until they are merged at the end.
+  void trace_pilot(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                   unsigned threads, Tallies& counts, Pilot& pilot) const;
+
  private:
+  void trace_into(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                  unsigned threads, Tallies& tallies, Pilot* pilot) const;
+
   const scene::Scene& scene_;
   const scene::RayCaster& caster_;
   LightTable lights_;

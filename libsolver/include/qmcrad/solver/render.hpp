@@ -18,7 +18,7 @@
 //    all_lights evaluates every light at every sample;
 //  - indirect light T T L (eq. 9): SR cosine-distributed gather rays (Owen-scrambled
 //    Sobol pairs per eye sample), each adding the reflected radiance L_A of the triangle
-//    side it hits (never L0: that is in the direct part), times rho(x). With neighbour
+//    side (or element, found from the hit's barycentric coordinates) it hits (never L0: that is in the direct part), times rho(x). With neighbour
 //    reuse, the gather rays of the 8 neighbouring pixels whose first hit lies on the same
 //    triangle (and side) are averaged in: a low-pass filter on indirect light only.
 // Rays that escape see the background. Deterministic for any thread count: every pixel
@@ -46,6 +46,9 @@ struct RenderOptions {
   bool direct = true, indirect = true;   ///< for tests and studies
   bool emission = true;                  ///< the emitted L0 the eye sees (off: reflected light only)
   std::uint32_t mirror_depth = 8;
+  /// An element solution's L_A read linearly across each element from the per-vertex
+  /// reconstruction (solution.hpp, smooth_radiance) instead of constant per element.
+  bool smooth = false;
   unsigned threads = 1;
   std::uint64_t seed = 0;
   scene::Color background{};

@@ -62,7 +62,8 @@ struct Solution {
   std::size_t unhit_triangles(const scene::Scene& scene) const;
 };
 
-/// The paper's errors over the K non-mirror triangles (docs/ALGORITHM.md section 6), RGB as
+/// The paper's errors over the K non-mirror triangles (elements: on the common refinement
+/// of the two solutions' element meshes, K its pieces) (docs/ALGORITHM.md section 6), RGB as
 /// the mean over the channels: delta_sigma = sum_k |L_k - L*_k|^2 / (3K), delta_sigma_w =
 /// sum_k |L_k - L*_k|^2 |A_k| / (3K sum|A|), the area-weighted RMSE, and the largest
 /// per-channel error with its triangle.
@@ -85,16 +86,33 @@ void write_solution(const Solution& solution, const std::string& path);
 /// Reads and checks a solution file (format 3 or 4; an element table must partition every
 /// triangle).
 Solution read_solution(const std::string& path);
-/// Throws SolutionError unless the solution is of this scene, and per triangle: the
-/// renderer, the exports and the comparisons read one value per triangle until the
-/// element mesh is refined (the next step of the solver).
+/// Throws SolutionError unless the solution is of this scene.
 void check_matches(const Solution& solution, const scene::Scene& scene, const std::string& path);
 
-/// One row per triangle: triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b
+/// The elements a solution's values live on (one whole element per triangle for a
+/// per-triangle solution).
+std::vector<Element> elements_of(const Solution& solution);
+
+/// Per triangle: triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b.
+/// Per element: element,triangle,level,area, the corners' barycentric weights of vertices
+/// 1 and 2 (corner0_w1 .. corner2_w2), emitted, reflected and reflected_back (RGB each).
 std::string solution_csv(const Solution& solution, const scene::Scene& scene);
-/// The mesh with per-face radiance (float properties) and a display colour (the radiance
-/// over the largest one, gamma 1/2.2), ascii PLY.
+/// The mesh (the element mesh, for an element solution) with per-face radiance (float
+/// properties) and a display colour (the radiance over the largest one, gamma 1/2.2);
+/// an element mesh also gets per-vertex radiance (smooth_radiance), ascii PLY.
 std::string solution_ply(const Solution& solution, const scene::Scene& scene);
+
+/// The smooth (linear) reconstruction of a solution: per vertex of the element mesh, the
+/// area-weighted mean radiance (emitted + reflected, front side) of the elements having
+/// it as a corner, vertices shared only where position, material and plane agree (so
+/// material boundaries and creases stay discontinuous). corners: per element its three
+/// vertex indices.
+struct SmoothRadiance {
+  std::vector<scene::Vec3> positions;
+  std::vector<scene::Color> values;
+  std::vector<std::array<std::uint32_t, 3>> corners;
+};
+SmoothRadiance smooth_radiance(const Solution& solution, const scene::Scene& scene);
 
 /// The paper's test: every diffuse material becomes reflectance rho and emission L0 (per
 /// channel); mirrors stay mirrors with reflectance 1. Exact L = L0 / (1 - rho) when closed.

@@ -17,6 +17,9 @@ namespace qmcrad::solver {
 /// dE between two estimates of the reflected radiance (per triangle) of scene. 0 when the
 /// scene emits nothing.
 double delta_e(const scene::Scene& scene, const std::vector<scene::Color>& a, const std::vector<scene::Color>& b);
+/// The same over any elements, given their areas and emitted radiance.
+double delta_e(const std::vector<double>& area, const std::vector<scene::Color>& emitted, const std::vector<scene::Color>& a,
+               const std::vector<scene::Color>& b);
 
 /// The stopping rule's state: feed it the estimate after every window.
 class DeltaEStop {
@@ -24,6 +27,8 @@ class DeltaEStop {
   DeltaEStop(double epsilon, std::uint32_t window) : epsilon_(epsilon), window_(window) {}
   /// Adds the estimate at the end of a window; true when the rule says stop.
   bool add(const scene::Scene& scene, const std::vector<scene::Color>& reflected);
+  /// The same over elements (a solution's area, emitted and reflected).
+  bool add(const std::vector<double>& area, const std::vector<scene::Color>& emitted, const std::vector<scene::Color>& reflected);
   /// dE of each window after the first.
   const std::vector<double>& history() const { return history_; }
 

@@ -1,0 +1,104 @@
+#pragma once
+// Refinement of the element mesh from the solution itself (docs/ALGORITHM.md, "Elements").
+//
+// Schedule. The first P paths (the pilot) deposit into cells at the deepest level D of
+// every triangle side, held sparsely (only cells that were hit): per cell its hit count,
+// its exact power per channel and the sum of the squares of a scalar of each hit's power
+// (the reflected radiance it adds, summed over the channels). The element mesh is decided
+// from those cells alone; the pilot's cells are then added into the mesh's tallies, each
+// into the element that holds it (exact integers: no path is wasted), and the rest of the
+// paths deposit into the elements directly. Every step is a sum of integers or a function
+// of such sums, so the mesh and the tallies are bitwise the same for any thread and
+// process count, and a run resumed past the pilot equals one run.
+//
+// Decision. For a node v of a triangle's quadtree, the hits of its four children give
+// G(v) = sum_i S_i^2 / a_i - S_v^2 / a_v, the area-weighted spread of the children's
+// values (S a sum of the scalar, a an area); its expectation under "v is uniform" is
+// sum_i Q_i / a_i - Q_v / a_v (Q the sums of squares: compound Poisson hits), and its
+// spread then sqrt(6) Q_v / a_v (a scaled chi-square with 3 degrees of freedom). The
+// variation is real where G exceeds its expectation by kSignificance spreads; B(v), the
+// squared error (times area) of v left as one element, sums the real variation in v's
+// subtree. The mesh is the pruning of every quadtree that minimises
+//   sum over elements of B(element) + sum over splits of (tolerance^2 S_v^2 / a_v + lambda)
+// (a split is worth it when it removes more than tolerance^2 of v's own squared value),
+// lambda = 0 unless the element budget needs it, then the least lambda that keeps to it.
+// So flat, evenly lit walls stay whole, children that agree within their noise merge
+// back, and shadow boundaries and the floor around an occluder become fine.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "qmcrad/scene/scene.hpp"
+#include "qmcrad/solver/elements.hpp"
+#include "qmcrad/solver/particle.hpp"
+
+namespace qmcrad::solver {
+
+enum class RefineMode { None, Uniform, Auto };
+
+struct RefineOptions {
+  RefineMode mode = RefineMode::Auto;
+  std::uint8_t level = 0;           ///< Uniform: every triangle split level times
+  std::uint8_t max_level = 7;       ///< Auto: the deepest element (the pilot's cells), <= 15
+  double tolerance = 0.02;          ///< Auto: relative variation not worth a split
+  std::uint64_t max_elements = 0;   ///< Auto: the element budget (0: default_max_elements)
+  std::uint64_t pilot_paths = std::uint64_t{1} << 17;  ///< Auto: paths the mesh is decided from
+};
+
+/// "none", "auto" or "uniform:L" (L in 0..kMaxElementLevel); throws std::invalid_argument
+/// naming the text otherwise. Only mode and level are set.
+RefineOptions parse_refine(std::string_view text);
+std::string refine_name(const RefineOptions& options);
+
+/// The default element budget: the triangles plus 2^20 (a 10^6-triangle scene then holds
+/// at most 2.05 * 10^6 elements, about 150 bytes each in the preprocessor).
+std::uint64_t default_max_elements(std::size_t triangles);
+
+/// One pilot cell: a sub-triangle at the pilot's depth of one triangle side (key: the
+/// side's tally surface in LightTable numbering, then the path, 2 bits a level).
+struct PilotCell {
+  std::uint64_t key = 0;
+  std::uint64_t hits = 0;
+  std::array<u128, 3> power{};  ///< in the tallies' units, 2^-60 of S_c / N
+  u128 square = 0;              ///< sum over hits of (scalar >> 30)^2
+  friend bool operator==(const PilotCell&, const PilotCell&) = default;
+};
+
+/// The pilot's cells, sorted by key and unique. Memory: 80 bytes a cell hit, at most one
+/// per deposit (pilot paths x (M + 1)), in practice the cells of the lit area.
+struct Pilot {
+  unsigned depth = 7;
+  std::vector<PilotCell> cells;
+  /// Adds cells sorted by key (duplicates summed): the sum does not depend on the order.
+  void merge(std::vector<PilotCell> sorted);
+  friend bool operator==(const Pilot&, const Pilot&) = default;
+};
+
+/// Sorts raw deposits by key and sums those of one cell, in place.
+void combine_cells(std::vector<PilotCell>& cells);
+
+/// What a refinement did: for --json and the docs.
+struct RefineReport {
+  std::uint64_t pilot_paths = 0;
+  std::uint64_t cells = 0;         ///< pilot cells hit
+  std::uint64_t elements = 0;
+  std::uint64_t splits = 0;        ///< internal nodes of the quadtrees
+  double lambda = 0;               ///< the budget's price of a split (0: the budget did not bind)
+  std::vector<std::uint64_t> per_level;  ///< elements per level
+};
+
+/// The element mesh the pilot asks for (Auto). The scalar's weights: lights.total_power()
+/// per channel and each triangle's reflectance, as the pilot's deposits used them.
+ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights, const Pilot& pilot,
+                            const RefineOptions& options, RefineReport* report = nullptr);
+
+/// The pilot's cells added into the tallies of a pass over mesh (sized when empty): each
+/// cell into the element (side) that holds it. The mesh's levels must not exceed the
+/// pilot's depth (throws std::invalid_argument).
+void add_pilot(const scene::Scene& scene, const LightTable& lights, const ElementMesh& mesh, const Pilot& pilot,
+               Tallies& tallies);
+
+}  // namespace qmcrad::solver

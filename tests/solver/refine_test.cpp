@@ -1,0 +1,177 @@
+// The refinement of the element mesh (refine.hpp): the pilot's cells are exact and do not
+// depend on threads or on how the paths are split; added into a mesh they equal a pass
+// over that mesh; uniform light stays whole and a shadow gets fine; the budget holds.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "helpers.hpp"
+#include "qmcrad/solver/refine.hpp"
+
+namespace sc = qmcrad::scene;
+namespace sv = qmcrad::solver;
+namespace qmc = qmcrad::qmc;
+using qmcrad::test::data_scene;
+
+namespace {
+
+struct Piloted {
+  sv::Pilot pilot;
+  sv::Tallies counts;
+};
+
+Piloted pilot_of(const sv::ParticlePass& pass, const qmc::Sequence& seq, std::uint32_t bounces, std::uint64_t first,
+                 std::uint64_t paths, unsigned threads, unsigned depth) {
+  Piloted p;
+  p.pilot.depth = depth;
+  pass.trace_pilot(seq, {bounces}, first, paths, threads, p.counts, p.pilot);
+  return p;
+}
+
+}  // namespace
+
+TEST(Refine, ParsesItsModes) {
+  EXPECT_EQ(sv::parse_refine("auto").mode, sv::RefineMode::Auto);
+  EXPECT_EQ(sv::parse_refine("none").mode, sv::RefineMode::None);
+  const sv::RefineOptions u = sv::parse_refine("uniform:3");
+  EXPECT_EQ(u.mode, sv::RefineMode::Uniform);
+  EXPECT_EQ(u.level, 3);
+  EXPECT_EQ(sv::refine_name(u), "uniform:3");
+  for (const char* bad : {"", "uniform", "uniform:", "uniform:32", "uniform:-1", "uniform:3x", "Auto", "uniform:123"})
+    EXPECT_THROW(sv::parse_refine(bad), std::invalid_argument) << bad;
+}
+
+TEST(Refine, PilotCellsAreExactForAnyThreadsAndSplit) {
+  const sc::Scene s = data_scene("cornell-box");
+  const sc::RayCaster caster(s);
+  const sv::ParticlePass pass(s, caster);
+  const std::uint32_t bounces = 8;
+  const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, 30000);
+  const Piloted one = pilot_of(pass, seq, bounces, 0, 30000, 1, 6);
+  const Piloted two = pilot_of(pass, seq, bounces, 0, 30000, 2, 6);
+  EXPECT_EQ(one.pilot, two.pilot);
+  EXPECT_EQ(one.counts, two.counts);
+  // Two ranges merged equal one.
+  Piloted split = pilot_of(pass, seq, bounces, 0, 11111, 2, 6);
+  pass.trace_pilot(seq, {bounces}, 11111, 30000 - 11111, 2, split.counts, split.pilot);
+  EXPECT_EQ(split.pilot, one.pilot);
+  EXPECT_EQ(split.counts, one.counts);
+  EXPECT_TRUE(std::is_sorted(one.pilot.cells.begin(), one.pilot.cells.end(),
+                             [](const sv::PilotCell& a, const sv::PilotCell& b) { return a.key < b.key; }));
+}
+
+TEST(Refine, PilotAddedIntoAMeshEqualsAPassOverIt) {
+  // Exact integers: the pilot's cells, each added into the element that holds it, give
+  // the very tallies a pass over the mesh gives for the same paths (one-sided and
+  // two-sided scenes, elements coarser than the cells and as fine).
+  for (const char* name : {"cornell-box", "teapot-box", "cube"}) {
+    sc::Scene s = data_scene(name);
+    if (std::string(name) == "cube") sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    const sc::RayCaster caster(s);
+    const sv::ParticlePass plain(s, caster);
+    const std::uint32_t bounces = 6;
+    const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, 20000);
+    Piloted p = pilot_of(plain, seq, bounces, 0, 20000, 2, 6);
+    // Level 6, as fine as the cells, on the cube only (the others would be 10^5-10^6 elements).
+    std::vector<std::uint8_t> levels{0, 2, 3};
+    if (std::string(name) == "cube") levels.push_back(6);
+    for (const std::uint8_t level : levels) {
+      const sv::ElementMesh mesh = sv::ElementMesh::uniform(s.triangle_count(), level);
+      const sv::ParticlePass fine(s, caster, &mesh);
+      sv::Tallies direct, rebinned = p.counts;
+      fine.trace(seq, {bounces}, 0, 20000, 2, direct);
+      sv::add_pilot(s, plain.lights(), mesh, p.pilot, rebinned);
+      EXPECT_EQ(rebinned, direct) << name << " level " << int{level};
+    }
+    const sv::ElementMesh too_fine = sv::ElementMesh::uniform(s.triangle_count(), 7);
+    sv::Tallies t;
+    EXPECT_THROW(sv::add_pilot(s, plain.lights(), too_fine, p.pilot, t), std::invalid_argument);
+  }
+}
+
+TEST(Refine, UniformLightStaysWholeAndTheFurnaceIsExactPerElement) {
+  // The closed cube under --analytic: L = 1 everywhere (up to truncation), so no variation
+  // is real: children agree within their noise and merge back.
+  sc::Scene s = data_scene("cube");
+  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const sc::RayCaster caster(s);
+  const sv::ParticlePass plain(s, caster);
+  const std::uint32_t bounces = 14;
+  const std::uint64_t pilot_paths = 1 << 16, paths = 1 << 18;
+  const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, paths);
+  Piloted p = pilot_of(plain, seq, bounces, 0, pilot_paths, 2, 6);
+  sv::RefineOptions o;
+  o.max_level = 6;
+  sv::RefineReport report;
+  const sv::ElementMesh mesh = sv::refine_elements(s, plain.lights(), p.pilot, o, &report);
+  // A false split is possible (about once in 300 nodes); a few, not a refinement.
+  EXPECT_LE(mesh.size(), s.triangle_count() + 12) << report.splits << " splits";
+  sv::add_pilot(s, plain.lights(), mesh, p.pilot, p.counts);
+  const sv::ParticlePass fine(s, caster, &mesh);
+  fine.trace(seq, {bounces}, pilot_paths, paths - pilot_paths, 2, p.counts);
+  sv::Solution sol;
+  sol.total_power = fine.lights().total_power();
+  sol.tallies = p.counts;
+  sol.compute_radiance(s, mesh);
+  const double exact = qmcrad::test::truncated_series(0.5, 0.5, bounces);
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    const double L = sol.emitted[i].r + sol.reflected[i].r;
+    // 2^18 Sobol paths: per-element errors of a few 10^-3 (the furnace test of the
+    // whole triangles sees 1-3 * 10^-3 at this N); 0.02 is far outside that.
+    EXPECT_NEAR(L, exact, 0.02) << "element " << i;
+  }
+}
+
+TEST(Refine, AShadowGetsFineAndTheBudgetHolds) {
+  const sc::Scene s = data_scene("cornell-box");
+  const sc::RayCaster caster(s);
+  const sv::ParticlePass plain(s, caster);
+  const std::uint32_t bounces = 10;
+  const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, 1 << 17);
+  const Piloted p = pilot_of(plain, seq, bounces, 0, 1 << 17, 2, 7);
+  sv::RefineOptions o;
+  const sv::ElementMesh mesh = sv::refine_elements(s, plain.lights(), p.pilot, o);
+  // The floor (material white, normal +y, at y = 0) around the blocks is refined; the
+  // light (uniform: it receives little, and evenly) is not split deeply.
+  std::size_t floor = 0;
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
+    if (s.normal[t].y > 0.99 && s.vertex(t, 0).y < 1e-6) floor += mesh.first(t + 1) - mesh.first(t);
+  EXPECT_GT(floor, 50u);
+  EXPECT_GT(mesh.size(), 200u);
+  for (const std::uint64_t budget : {std::uint64_t{46}, std::uint64_t{100}, std::uint64_t{300}}) {
+    o.max_elements = budget;
+    sv::RefineReport report;
+    const sv::ElementMesh small = sv::refine_elements(s, plain.lights(), p.pilot, o, &report);
+    EXPECT_LE(small.size(), budget);
+    EXPECT_GT(report.lambda, 0);
+    // The budget is used, not left idle: within a few splits (3 elements each) of it.
+    EXPECT_GE(small.size() + 12, budget) << budget;
+  }
+  o.max_elements = 45;
+  EXPECT_THROW(sv::refine_elements(s, plain.lights(), p.pilot, o), std::invalid_argument);
+}
+
+TEST(Refine, ErrorsOnTheCommonRefinement) {
+  // Two solutions of one triangle on different meshes: the area-weighted RMSE over the
+  // pieces of their common refinement.
+  sv::Solution a, b;
+  a.settings.analytic = b.settings.analytic = false;
+  a.elements = {{0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 1, 3}};
+  b.elements = {{0, 0, 0}};
+  for (sv::Solution* s : {&a, &b}) {
+    const std::size_t n = s->elements.size();
+    s->emitted.assign(n, {});
+    s->reflected_back.assign(n, {});
+    s->mirror.assign(n, 0);
+    s->area.assign(n, 4.0 / static_cast<double>(n));
+  }
+  a.reflected = {{1, 1, 1}, {2, 2, 2}, {3, 3, 3}, {4, 4, 4}};
+  b.reflected = {{2, 2, 2}};
+  const sv::SolutionErrors e = sv::solution_errors(a, &b);
+  EXPECT_EQ(e.triangles, 4u);
+  // Differences -1, 0, 1, 2 on equal areas: mean square 6/4.
+  EXPECT_DOUBLE_EQ(e.rmse_area, std::sqrt(6.0 / 4));
+  const sv::SolutionErrors r = sv::solution_errors(b, &a);
+  EXPECT_DOUBLE_EQ(r.rmse_area, e.rmse_area);
+}
