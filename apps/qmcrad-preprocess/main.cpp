@@ -247,7 +247,7 @@ class Preprocess {
   // pass goes on over the mesh. Every rank traces the whole pilot (it is small), so all
   // hold the same mesh and tallies without an exchange.
   void refine_mesh() {
-    if (refine_.mode != sv::RefineMode::Auto || mesh_) return;
+    if (refine_.mode != sv::RefineMode::Auto || mesh_ || !a_.resume.empty()) return;  // a resume keeps its elements
     const std::uint64_t pilot_paths = std::min(refine_.pilot_paths, target_);
     if (progress()) std::fprintf(stderr, "\033[Kqmcrad-preprocess: pilot of %llu paths\r", static_cast<unsigned long long>(pilot_paths));
     sv::Pilot pilot{refine_.max_level, {}};

@@ -253,6 +253,11 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
   const double top = std::max(total.max(), 1e-300);
   const double ratio[3] = {total.r / top, total.g / top, total.b / top};
   const unsigned depth = pilot ? pilot->depth : 0;
+  // A small scene's pilot threads keep every cell densely (indexed by key: no sorting),
+  // at most 32 MB each; a large scene's buffer raw deposits, sorted and summed into
+  // sparse cells.
+  const std::size_t dense_cells = pilot && depth <= 12 ? lights.surfaces() << (2 * depth) : 0;
+  const bool dense_pilot = pilot && dense_cells != 0 && dense_cells <= (std::size_t{32} << 20) / sizeof(PilotCell);
   std::vector<Tallies> partial(threads);
   std::mutex merge;
   // One body on purpose: the walk is the pass's hot loop (docs/BENCHMARKS.md measures it
@@ -266,6 +271,8 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       std::vector<PilotCell> raw, cells;  // a pilot's: deposits, and this thread's sorted cells
       if (dense)
         out.resize(surfaces_);
+      else if (dense_pilot)
+        cells.resize(dense_cells);
       else if (pilot)
         raw.reserve(kFlush);
       else
@@ -278,6 +285,19 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         raw.clear();
       };
       auto flush = [&] {
+        if (dense_pilot) {  // the cells hit, in key order
+          std::size_t n = 0;
+          for (std::size_t k = 0; k < cells.size(); ++k)
+            if (cells[k].hits) {
+              cells[n] = cells[k];
+              cells[n++].key = k;
+            }
+          cells.resize(n);
+          const std::lock_guard<std::mutex> lock(merge);
+          pilot->merge(std::move(cells));
+          cells.clear();
+          return;
+        }
         if (pilot) {
           fold();
           const std::lock_guard<std::mutex> lock(merge);
@@ -299,7 +319,15 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           const double q = rho.r * ratio[0] * static_cast<double>(power[0]) + rho.g * ratio[1] * static_cast<double>(power[1]) +
                            rho.b * ratio[2] * static_cast<double>(power[2]);
           const auto scalar = static_cast<std::uint64_t>(q) >> 30;  // q < 3 * 2^60: the square fits 64 bits
-          raw.push_back({(side << (2 * depth)) | path, 1, {power[0], power[1], power[2]}, u128{scalar} * scalar});
+          const std::uint64_t key = (side << (2 * depth)) | path;
+          if (dense_pilot) {
+            PilotCell& c = cells[key];
+            ++c.hits;
+            for (std::size_t k = 0; k < 3; ++k) c.power[k] += power[k];
+            c.square += u128{scalar} * scalar;
+            return;
+          }
+          raw.push_back({key, 1, {power[0], power[1], power[2]}, u128{scalar} * scalar});
           if (raw.size() == kFlush) fold();
           return;
         }

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <cstdio>
-#include <cstdlib>
 
 namespace qmcrad::solver {
 
@@ -213,13 +211,6 @@ class Pruner {
         expected += c.side[k].q / child_area;
       }
       const double excess = spread - expected;
-      if (std::getenv("QMCRAD_DEBUG_REFINE") && excess > kSignificance * std::sqrt(6.0) * v.q / area && v.hits >= kMinHits)
-        std::fprintf(stderr, "t %u level %u side %u hits %llu spread %g expected %g threshold %g own %g\n", t, level, k,
-                     static_cast<unsigned long long>(v.hits), spread, expected, kSignificance * std::sqrt(6.0) * v.q / area, v.s * v.s / area),
-        std::fprintf(stderr, "   children %g %g %g %g hits %llu %llu %llu %llu\n", child[0].side[k].s / v.s, child[1].side[k].s / v.s,
-                     child[2].side[k].s / v.s, child[3].side[k].s / v.s, static_cast<unsigned long long>(child[0].side[k].hits),
-                     static_cast<unsigned long long>(child[1].side[k].hits), static_cast<unsigned long long>(child[2].side[k].hits),
-                     static_cast<unsigned long long>(child[3].side[k].hits));
       if (excess > kSignificance * std::sqrt(6.0) * v.q / area) real += excess;
       own += v.s * v.s / area;
     }
@@ -264,11 +255,11 @@ ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights,
   if (pruner.run(0, nullptr, nullptr) > budget) {
     // The least price of a split that keeps to the budget: the count falls as lambda
     // grows; bracket it by doubling from the scale of one cell's squared value, then
-    // bisect (60 halvings: to double precision).
+    // bisect (48 halvings: to 4 10^-15 of the bracket, past any change of the count).
     double lo = 0, hi = 1;
     for (const PilotCell& c : pilot.cells) hi = std::max(hi, std::pow(static_cast<double>(c.power[0] + c.power[1] + c.power[2]), 2));
     while (pruner.run(hi, nullptr, nullptr) > budget) hi *= 2;
-    for (int i = 0; i < 60; ++i) {
+    for (int i = 0; i < 48; ++i) {
       const double mid = (lo + hi) / 2;
       (pruner.run(mid, nullptr, nullptr) > budget ? lo : hi) = mid;
     }

@@ -92,7 +92,7 @@ qmcrad_cli_test(pre_exports TOOL qmcrad-preprocess EXIT 0 STDOUT "wrote"
 qmcrad_cli_test(pre_rho_near_one TOOL qmcrad-preprocess EXIT 0 STDOUT "\"bounces\": 6903,.*\"dimensions\": 13810,"
   STDERR "13810 dimensions exceed sobol's 3667; the rest are padded"
   ARGS ${S}/cube/scene.toml -o ${O}/cube_999.sol --analytic --analytic-reflectance 0.999 --paths 256 --json)
-qmcrad_cli_test(pre_unhit_note TOOL qmcrad-preprocess EXIT 0 STDOUT "\"unhit_triangles\": [1-9]" STDERR "triangles received no particle"
+qmcrad_cli_test(pre_unhit_note TOOL qmcrad-preprocess EXIT 0 STDOUT "\"unhit_triangles\": [1-9]" STDERR "(triangles|elements) received no particle"
   ARGS ${S}/living-room/scene.toml -o ${O}/lr_10.sol --paths 10 --json)
 qmcrad_cli_test(pre_json_costs TOOL qmcrad-preprocess EXIT 0
   STDOUT "\"bvh_seconds\": [0-9.e-]+,.*\"load_seconds\": [0-9.e-]+,.*\"memory_mb\": {.*\"bvh\":.*\"peak\": [0-9.]+,.*\"ranks\": 1,"
@@ -110,10 +110,10 @@ qmcrad_cli_test(pre_resume_corrupt TOOL qmcrad-preprocess EXIT 4 STDERR "not a q
   ARGS ${S}/cube/scene.toml -o ${O}/x.sol --resume ${PROJECT_SOURCE_DIR}/tests/apps/golden/seq_sobol.txt --paths 2000)
 add_test(NAME cli.pre_resume_analytic
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> "-DSCENE=${S}/cube/scene.toml;--analytic" -DOUT=${O}/analytic
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.cmake)
+          -DFIRST=--refine=none -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.cmake)
 add_test(NAME cli.pre_resume_is_one_run
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> -DSCENE=${S}/cornell-box/scene.toml -DOUT=${O}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.cmake)
+          "-DFIRST=--refine-paths;500" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.cmake)
 qmcrad_cli_test(pre_replicates TOOL qmcrad-preprocess EXIT 0
   STDOUT "\"error_estimate\": .*\"replicates\": 4,.*\"terminated_at\": [0-9]+"
   ARGS ${S}/cube/scene.toml -o ${O}/cube_rep.sol --sequence sobol-owen --replicates 4 --target-error 0.02 --delta-n 2000 --json)
@@ -140,6 +140,24 @@ qmcrad_cli_test(rule_replicates_epsilon TOOL qmcrad-preprocess EXIT 3 STDERR "--
   ARGS ${CUBE} -o ${O}/x.sol --sequence sobol-owen --replicates 2 --epsilon 1e-3)
 qmcrad_cli_test(rule_resume_replicates TOOL qmcrad-preprocess EXIT 3 STDERR "--replicates excludes --resume"
   ARGS ${CUBE} -o ${O}/x.sol --sequence sobol-owen --replicates 2 --resume ${G}/cube_1000.sol)
+# The element mesh's options: their words, the modes they belong to, what a resume keeps.
+qmcrad_cli_test(rule_refine_word TOOL qmcrad-preprocess EXIT 3 STDERR "--refine 'uniform:x': expected auto, none or uniform:LEVEL"
+  ARGS ${CUBE} -o ${O}/x.sol --refine uniform:x)
+qmcrad_cli_test(rule_refine_tolerance_auto TOOL qmcrad-preprocess EXIT 3 STDERR "--refine-tolerance needs --refine auto"
+  ARGS ${CUBE} -o ${O}/x.sol --refine none --refine-tolerance 0.1)
+qmcrad_cli_test(rule_max_elements_auto TOOL qmcrad-preprocess EXIT 3 STDERR "--max-elements needs --refine auto"
+  ARGS ${CUBE} -o ${O}/x.sol --refine uniform:2 --max-elements 100)
+qmcrad_cli_test(rule_refine_replicates TOOL qmcrad-preprocess EXIT 3 STDERR "--replicates works on the scene's triangles"
+  ARGS ${CUBE} -o ${O}/x.sol --sequence sobol-owen --replicates 2 --refine auto)
+qmcrad_cli_test(rule_refine_resume TOOL qmcrad-preprocess EXIT 3 STDERR "--resume goes on on the solution's own elements"
+  ARGS ${CUBE} -o ${O}/x.sol --resume ${G}/cube_1000.sol --refine uniform:1 --paths 2000)
+qmcrad_cli_test(pre_max_elements_few TOOL qmcrad-preprocess EXIT 4 STDERR "--max-elements 10 is fewer than the scene's 46 triangles"
+  ARGS ${S}/cornell-box/scene.toml -o ${O}/x.sol --max-elements 10 --paths 1000)
+qmcrad_cli_test(pre_refine_json TOOL qmcrad-preprocess EXIT 0
+  STDOUT "\"elements\": [0-9]+,.*\"refine\": {.*\"history\": .*\"pilot_paths\": 20000,"
+  ARGS ${S}/cornell-box/scene.toml -o ${O}/refine_json.sol --paths 40000 --refine-paths 20000 --json)
+qmcrad_cli_test(pre_refine_uniform TOOL qmcrad-preprocess EXIT 0 STDOUT "\"elements\": 736,"
+  ARGS ${S}/cornell-box/scene.toml -o ${O}/refine_uniform.sol --paths 4000 --refine uniform:2 --json)
 qmcrad_cli_test(rule_pre_seed_fixed TOOL qmcrad-preprocess EXIT 3 STDERR "--seed needs a randomised sequence \\(sobol is not"
   ARGS ${CUBE} -o ${O}/x.sol --seed 3 --paths 100)
 qmcrad_cli_test(rule_pre_seed_lcg TOOL qmcrad-preprocess EXIT 0 STDOUT "\"seed\": 3" ARGS ${CUBE} -o ${O}/rule_lcg.sol --sequence lcg --seed 3 --paths 100 --json)

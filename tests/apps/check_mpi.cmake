@@ -20,14 +20,19 @@ function(same a b what)
   endif()
 endfunction()
 
-# Fixed N.
-run(${EXE} ${SCENE} -o ${OUT}/one.sol --paths 30000 --threads 1 --export-csv ${OUT}/one.csv)
-run(${MPI} -np 2 ${EXE} ${SCENE} -o ${OUT}/two.sol --paths 30000 --threads 1 --export-csv ${OUT}/two.csv --json)
+# Fixed N, refined from a pilot of 5000 paths (every rank traces the pilot, then its share).
+set(P --refine-paths 5000)
+run(${EXE} ${SCENE} -o ${OUT}/one.sol --paths 30000 --threads 1 ${P} --export-csv ${OUT}/one.csv --json)
+string(JSON elements GET "${last_out}" elements)
+if(NOT elements GREATER 252)
+  message(FATAL_ERROR "the office was not refined (${elements} elements)")
+endif()
+run(${MPI} -np 2 ${EXE} ${SCENE} -o ${OUT}/two.sol --paths 30000 --threads 1 ${P} --export-csv ${OUT}/two.csv --json)
 string(JSON ranks GET "${last_out}" ranks)
 if(NOT ranks EQUAL 2)
   message(FATAL_ERROR "2 ranks reported as ${ranks}")
 endif()
-run(${MPI} -np 3 ${EXE} ${SCENE} -o ${OUT}/three.sol --paths 30000 --threads 2 --export-csv ${OUT}/three.csv)
+run(${MPI} -np 3 ${EXE} ${SCENE} -o ${OUT}/three.sol --paths 30000 --threads 2 ${P} --export-csv ${OUT}/three.csv)
 same(${OUT}/one.csv ${OUT}/two.csv "2 ranks")
 same(${OUT}/one.csv ${OUT}/three.csv "3 ranks x 2 threads")
 
@@ -49,13 +54,13 @@ run(${MPI} -np 2 ${EXE} ${SCENE} -o ${OUT}/rep2.sol --sequence sobol-owen --repl
 same(${OUT}/rep1.csv ${OUT}/rep2.csv "replicates, 2 ranks")
 
 # --resume: a one-process start continued by 2 ranks equals one run.
-run(${EXE} ${SCENE} -o ${OUT}/part.sol --paths 10000)
+run(${EXE} ${SCENE} -o ${OUT}/part.sol --paths 10000 ${P})
 run(${MPI} -np 2 ${EXE} ${SCENE} -o ${OUT}/resumed.sol --resume ${OUT}/part.sol --paths 30000 --threads 1
     --export-csv ${OUT}/resumed.csv)
 same(${OUT}/one.csv ${OUT}/resumed.csv "resume on 2 ranks")
 
 # A failing rank.
-execute_process(COMMAND ${MPI} -x QMCRAD_TEST_FAIL_RANK=1 -np 2 ${EXE} ${SCENE} -o ${OUT}/failed.sol --paths 200000
+execute_process(COMMAND ${MPI} -x QMCRAD_TEST_FAIL_RANK=1 -np 2 ${EXE} ${SCENE} -o ${OUT}/failed.sol --paths 200000 --refine none
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0 OR NOT err MATCHES "qmcrad-preprocess: error: rank 1 of 2: failure injected")
   message(FATAL_ERROR "a failing rank: exit ${rc}\n${err}")

@@ -13,10 +13,16 @@ function(run)
 endfunction()
 
 set(names "")
-# The demo's scene: default settings, then every export.
-run(${PRE} ${S}/cornell-box/scene.toml -o ${OUT}/cornell.sol --paths 20000 --threads 2
+# One value per triangle (--refine none), on the hand-split Cornell box: default settings
+# otherwise, then every export.
+run(${PRE} ${S}/cornell-box-8x8/scene.toml -o ${OUT}/cornell.sol --paths 20000 --threads 2 --refine none
     --export-csv ${OUT}/cornell.csv --export-ply ${OUT}/cornell.ply)
 list(APPEND names cornell.csv cornell.ply)
+# The demo's scene, the published box, refined by default (a pilot of 5000 paths, then
+# the rest on the elements), and its element exports.
+run(${PRE} ${S}/cornell-box/scene.toml -o ${OUT}/cornell-auto.sol --paths 20000 --threads 2 --refine-paths 5000
+    --export-csv ${OUT}/cornell-auto.csv --export-ply ${OUT}/cornell-auto.ply)
+list(APPEND names cornell-auto.csv cornell-auto.ply)
 # Every sequence family and randomisation, roulette, and padding (sobol past its 3667
 # dimensions), on small runs.
 foreach(spec "office;halton-perm;--seed;3" "office;halton-owen;--seed;3" "office;faure-perm;--seed;2"
@@ -25,20 +31,21 @@ foreach(spec "office;halton-perm;--seed;3" "office;halton-owen;--seed;3" "office
              "cube;sobol;--analytic;--bounces;2000" "teapot-box;sobol;--analytic;--bounces;29")
   list(POP_FRONT spec scene sequence)
   set(name ${scene}-${sequence}.csv)
-  run(${PRE} ${S}/${scene}/scene.toml -o ${OUT}/x.sol --paths 3000 --threads 2 --sequence ${sequence} ${spec}
+  run(${PRE} ${S}/${scene}/scene.toml -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --sequence ${sequence} ${spec}
       --export-csv ${OUT}/${name})
   list(APPEND names ${name})
 endforeach()
 # The gather pass, in each light-selection rule: the Cornell box's light by the pixel
 # permutation (LS <= OS), the office's 4 lights strided over a pixel's samples (LS <= 4 OS),
 # the living room's 44 by power, and every light at every sample.
-run(${PRE} ${S}/office/scene.toml -o ${OUT}/office.sol --paths 3000 --threads 2)
-run(${PRE} ${S}/living-room/scene.toml -o ${OUT}/living.sol --paths 3000 --threads 2)
+run(${PRE} ${S}/office/scene.toml -o ${OUT}/office.sol --paths 3000 --threads 2 --refine none)
+run(${PRE} ${S}/living-room/scene.toml -o ${OUT}/living.sol --paths 3000 --threads 2 --refine none)
 set(renders "")
-foreach(spec "cornell_48;cornell-box;cornell;--width;48;--height;48;--spp;4;--gather;8"
+foreach(spec "cornell_48;cornell-box-8x8;cornell;--width;48;--height;48;--spp;4;--gather;8"
              "office_strided;office;office;--width;32;--height;24;--spp;2;--gather;4"
              "living_power;living-room;living;--width;32;--height;24;--spp;4;--gather;4"
-             "cornell_all_lights;cornell-box;cornell;--width;24;--height;24;--spp;2;--gather;2;--all-lights;--light-samples;3;--no-neighbours")
+             "cornell_auto_48;cornell-box;cornell-auto;--width;48;--height;48;--spp;4;--gather;8"
+             "cornell_all_lights;cornell-box-8x8;cornell;--width;24;--height;24;--spp;2;--gather;2;--all-lights;--light-samples;3;--no-neighbours")
   list(POP_FRONT spec name scene solution)
   run(${RENDER} ${S}/${scene}/scene.toml ${OUT}/${solution}.sol -o ${OUT}/${name}.exr --threads 2 ${spec})
   list(APPEND renders ${name})

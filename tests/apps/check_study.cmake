@@ -73,8 +73,9 @@ foreach(line IN LISTS rows)
     set(study_n ${CMAKE_MATCH_1})
   endif()
 endforeach()
+# The study's termination mode is the paper's, on the scene's triangles: --refine none.
 run(o ${PRE} ${S}/cube/scene.toml --analytic --sequence sobol --bounces 6 --epsilon 0.003 --delta-n 1000 --window 2
-    -o ${OUT}/cube_adaptive.sol --json)
+    --refine none -o ${OUT}/cube_adaptive.sol --json)
 string(JSON tool_n GET "${o}" terminated_at)
 if(study_n STREQUAL "" OR NOT study_n EQUAL tool_n)
   message(FATAL_ERROR "study terminates at '${study_n}' paths, qmcrad-preprocess --epsilon at ${tool_n}:\n${rows}")

@@ -394,7 +394,7 @@ TEST(ParticlePass, ContractWithItsCallers) {
 
 // The solution file holds an element mesh (format 4) as well as the scene's triangles
 // (format 3, unchanged): a refined table round-trips; a damaged one, or one that leaves a
-// gap or overlaps, is refused; what reads one value per triangle refuses it by name.
+// gap or overlaps, is refused.
 TEST(SolutionFile, HoldsAnElementMesh) {
   const sc::Scene s = data_scene("cube");
   sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1000, 4);
@@ -420,9 +420,15 @@ TEST(SolutionFile, HoldsAnElementMesh) {
   EXPECT_EQ(back.triangle_count(), s.triangle_count());
   EXPECT_EQ(back.reflected, refined.reflected);
   EXPECT_EQ(back.tallies, refined.tallies);
-  EXPECT_THROW(sv::check_matches(back, s, file), sv::SolutionError);
-  EXPECT_THROW(sv::solution_csv(back, s), sv::SolutionError);
-  EXPECT_THROW(sv::solution_errors(back, &sol), sv::SolutionError);
+  // Every consumer reads it: the scene check, the CSV (a row per element), and errors on
+  // the common refinement (the same values as the per-triangle solution: no error).
+  EXPECT_NO_THROW(sv::check_matches(back, s, file));
+  const std::string csv = sv::solution_csv(back, s);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), elements.size() + 1);
+  EXPECT_EQ(csv.rfind("element,triangle,level,area,", 0), 0u);
+  const sv::SolutionErrors errors = sv::solution_errors(back, &sol);
+  EXPECT_EQ(errors.rmse_area, 0);
+  EXPECT_EQ(errors.triangles, elements.size());
 
   auto refused = [&](std::vector<sv::Element> table, const std::string& what) {
     sv::Solution bad = refined;

@@ -72,10 +72,11 @@ TEST(Refine, PilotAddedIntoAMeshEqualsAPassOverIt) {
     const sv::ParticlePass plain(s, caster);
     const std::uint32_t bounces = 6;
     const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, 20000);
-    Piloted p = pilot_of(plain, seq, bounces, 0, 20000, 2, 6);
+    const bool cube = std::string(name) == "cube";
+    Piloted p = pilot_of(plain, seq, bounces, 0, 20000, 2, cube ? 6 : 3);
     // Level 6, as fine as the cells, on the cube only (the others would be 10^5-10^6 elements).
     std::vector<std::uint8_t> levels{0, 2, 3};
-    if (std::string(name) == "cube") levels.push_back(6);
+    if (cube) levels.push_back(6);
     for (const std::uint8_t level : levels) {
       const sv::ElementMesh mesh = sv::ElementMesh::uniform(s.triangle_count(), level);
       const sv::ParticlePass fine(s, caster, &mesh);
@@ -84,7 +85,7 @@ TEST(Refine, PilotAddedIntoAMeshEqualsAPassOverIt) {
       sv::add_pilot(s, plain.lights(), mesh, p.pilot, rebinned);
       EXPECT_EQ(rebinned, direct) << name << " level " << int{level};
     }
-    const sv::ElementMesh too_fine = sv::ElementMesh::uniform(s.triangle_count(), 7);
+    const sv::ElementMesh too_fine = sv::ElementMesh::uniform(s.triangle_count(), cube ? 7 : 4);
     sv::Tallies t;
     EXPECT_THROW(sv::add_pilot(s, plain.lights(), too_fine, p.pilot, t), std::invalid_argument);
   }
@@ -129,7 +130,7 @@ TEST(Refine, AShadowGetsFineAndTheBudgetHolds) {
   const sv::ParticlePass plain(s, caster);
   const std::uint32_t bounces = 10;
   const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, 1 << 17);
-  const Piloted p = pilot_of(plain, seq, bounces, 0, 1 << 17, 2, 7);
+  const Piloted p = pilot_of(plain, seq, bounces, 0, 1 << 17, 2, 6);
   sv::RefineOptions o;
   const sv::ElementMesh mesh = sv::refine_elements(s, plain.lights(), p.pilot, o);
   // The floor (material white, normal +y, at y = 0) around the blocks is refined; the
