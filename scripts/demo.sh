@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The same set-up as scripts/test.sh, then the main job: qmcrad-mesh checks the Cornell
-# box, qmcrad-preprocess solves it (the particle pass: radiance per triangle, the solution
-# file, a PLY with the radiance per face for MeshLab or Blender, a CSV), and qmcrad-render
+# box (the published geometry, 46 triangles), qmcrad-preprocess solves it (the particle
+# pass: the element mesh refined from the solution itself, radiance per element, the
+# solution file, a PLY of the element mesh with radiance per face and per vertex for
+# MeshLab or Blender, a CSV), and qmcrad-render
 # renders it (the gather pass) to out/cornell-box.png and out/cornell-box.exr. Then the
 # analytic furnace test and qmcrad-seq's discrepancy table. About a minute on 2 cores.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -18,7 +20,7 @@ echo
 # Exit 1 (warnings) is expected for the Cornell box: it is open at the front, as published.
 "$mesh_tool" check "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" --verbose || [ $? -eq 1 ]
 echo
-echo "Solving the Cornell box (2 x 10^6 paths):"
+echo "Solving the Cornell box (2 x 10^6 paths; the elements refined from the first 2^18):"
 "$pre_tool" "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" -o "$out_dir/cornell-box.sol" --paths 2000000 \
   --export-ply "$out_dir/cornell-box-radiance.ply" --export-csv "$out_dir/cornell-box-radiance.csv"
 echo
@@ -31,8 +33,7 @@ echo
 echo "The analytic test (every surface rho = L0 = 1/2, exact L = 1) on the teapot in a box:"
 "$pre_tool" "$QMCRAD_ROOT/data/scenes/teapot-box/scene.toml" -o "$out_dir/teapot-analytic.sol" --analytic \
   --paths 200000 --bounces 29 --export-csv "$out_dir/teapot-analytic.csv"
-awk -F, 'NR > 1 { a += $2; e += $2 * ($3 + $6 - 1) ^ 2; k++ } END { printf "  area-weighted RMS error of L: %.3g over %d triangles\n", sqrt(e / a), k }' \
-  "$out_dir/teapot-analytic.csv"
+"$QMCRAD_BUILD_DIR/apps/qmcrad-compare/qmcrad-compare" "$out_dir/teapot-analytic.sol" --analytic
 
 echo
 echo "First 8 points of Owen-scrambled Sobol in 4 dimensions (seed 1):"
@@ -57,5 +58,5 @@ cat "$table"
 echo
 echo "qmcrad demo: rendered $QMCRAD_ROOT/out/cornell-box.png (and .exr, scene-referred)"
 echo "  from $out_dir/cornell-box.sol (the solution);"
-echo "  $out_dir/cornell-box-radiance.ply (radiance per face: open it in MeshLab or Blender),"
+echo "  $out_dir/cornell-box-radiance.ply (the element mesh, radiance per face and vertex: MeshLab or Blender),"
 echo "  $out_dir/cornell-box-radiance.csv and $table"

@@ -250,15 +250,21 @@ class Preprocess {
     if (refine_.mode != sv::RefineMode::Auto || mesh_ || !a_.resume.empty()) return;  // a resume keeps its elements
     const std::uint64_t pilot_paths = std::min(refine_.pilot_paths, target_);
     if (progress()) std::fprintf(stderr, "\033[Kqmcrad-preprocess: pilot of %llu paths\r", static_cast<unsigned long long>(pilot_paths));
-    sv::Pilot pilot{refine_.max_level, {}};
+    sv::Pilot pilot{refine_.max_level, sv::pilot_depths(scene(), refine_.max_level), {}};
     sv::Tallies counts;
     pass_->trace_pilot(sequences_[0], walk_, 0, pilot_paths, threads_, counts, pilot);
     mesh_.emplace(sv::refine_elements(scene(), pass_->lights(), pilot, refine_, &refine_report_));
     refine_report_.pilot_paths = pilot_paths;
     sv::add_pilot(scene(), pass_->lights(), *mesh_, pilot, counts);
-    pass_ = std::make_unique<sv::ParticlePass>(scene(), *caster_, &*mesh_);
     solution_.tallies = std::move(counts);
     refined_ = true;
+    // Nothing split: the scene's own triangles, a per-triangle solution (whole elements
+    // number their tally surfaces as the triangles do, so the tallies are the same).
+    if (mesh_->size() == scene().triangle_count()) {
+      mesh_.reset();
+      return;
+    }
+    pass_ = std::make_unique<sv::ParticlePass>(scene(), *caster_, &*mesh_);
   }
 
   // This rank's contiguous share of paths [first, first + n), added into part.

@@ -42,7 +42,7 @@ struct Args {
   unsigned threads = 0;
   std::uint64_t seed = 0;
   double exposure = 0;
-  bool no_neighbours = false, all_lights = false, as_json = false;
+  bool no_neighbours = false, all_lights = false, as_json = false, smooth = false;
 };
 
 sc::Color parse_rgb(const std::string& text) {
@@ -87,6 +87,7 @@ sv::RenderOptions render_options(const Args& a) {
   o.spp = a.spp;
   o.gather = a.gather;
   o.neighbours = !a.no_neighbours;
+  o.smooth = a.smooth;
   o.light_samples = a.light_samples;
   o.all_lights = a.all_lights;
   o.threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -137,7 +138,7 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
                 {"camera", camera.name},
                 {"settings", "spp=" + std::to_string(o.spp) + " gather=" + std::to_string(o.gather) +
                                  " light_samples=" + std::to_string(o.light_samples) + (o.all_lights ? " all_lights" : "") +
-                                 " neighbours=" + (o.neighbours ? "on" : "off") + " seed=" + std::to_string(o.seed)},
+                                 " neighbours=" + (o.neighbours ? "on" : "off") + (o.smooth ? " smooth" : "") + " seed=" + std::to_string(o.seed)},
                 {"seconds", std::to_string(r.stats.seconds)}};
   for (const std::string& output : a.outputs) im::write_image(image, output, w);
 }
@@ -197,6 +198,8 @@ int main(int argc, char** argv) {
   app.add_option("--height", a.height, "Height in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
   app.add_option("--spp", a.spp, "OS: eye rays per pixel")->capture_default_str()->check(CLI::Range(1u, 4096u));
   app.add_option("--gather", a.gather, "SR: gather rays per eye ray")->capture_default_str()->check(CLI::Range(0u, 65536u));
+  app.add_flag("--smooth", a.smooth, "Gather rays read L_A linearly across each element (per-vertex means) instead of "
+               "constant per element (needs --gather > 0)");
   app.add_flag("--no-neighbours", a.no_neighbours, "Do not reuse the neighbouring pixels' gather rays (needs --gather > 0)");
   app.add_option("--light-samples", a.light_samples, "N: stratified solid-angle samples per light evaluated")
       ->capture_default_str()->check(CLI::Range(1u, 4096u));
@@ -217,6 +220,7 @@ int main(int argc, char** argv) {
     for (const char* o : {"--display", "--view", "--exposure"})
       only_with(app, o, display_referred, "a display-referred output (.png, .jpg, .tif): every -o is scene-referred");
     only_with(app, "--no-neighbours", a.gather > 0, "gather rays (--gather is 0)");
+    only_with(app, "--smooth", a.gather > 0, "gather rays (--gather is 0)");
   };
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-render", rules)) return *exit;
   using qmcrad::apps::on;

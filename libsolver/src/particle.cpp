@@ -221,6 +221,10 @@ void ParticlePass::trace_pilot(const qmc::Sequence& sequence, const WalkOptions&
                                unsigned threads, Tallies& counts, Pilot& pilot) const {
   if (elements_) throw std::invalid_argument("a pilot is traced on the scene's triangles, not on an element mesh");
   if (pilot.depth > 15) throw std::invalid_argument("a pilot deeper than 15 levels");
+  if (!pilot.triangle_depth.empty() &&
+      (pilot.triangle_depth.size() != scene_.triangle_count() ||
+       *std::max_element(pilot.triangle_depth.begin(), pilot.triangle_depth.end()) > pilot.depth))
+    throw std::invalid_argument("a pilot's triangle depths of another scene, or past its depth");
   if (!counts.incoming.empty()) throw std::invalid_argument("a pilot's counts hold no per-surface tallies");
   trace_into(sequence, walk, first, count, threads, counts, &pilot);
 }
@@ -277,11 +281,10 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         raw.reserve(kFlush);
       else
         buffer.reserve(kFlush);
+      std::vector<PilotCell> scratch;
       auto fold = [&] {  // the raw deposits into this thread's sorted cells
         combine_cells(raw);
-        Pilot mine{depth, std::move(cells)};
-        mine.merge(std::move(raw));
-        cells = std::move(mine.cells);
+        merge_cells(cells, raw, scratch);
         raw.clear();
       };
       auto flush = [&] {
@@ -313,7 +316,9 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         if (pilot) {
           Barycentric w{1 - hu - hv, hu, hv};
           std::uint64_t path = 0;
-          for (unsigned l = 0; l < depth; ++l) path = (path << 2) | descend(w);
+          const unsigned own = pilot->depth_of(t);
+          for (unsigned l = 0; l < own; ++l) path = (path << 2) | descend(w);
+          path <<= 2 * (depth - own);  // keys laid out at the pilot's depth
           const std::uint64_t side = back ? lights.back_surface(t) : t;
           const scene::Color& rho = s.material_of(t).reflectance;
           const double q = rho.r * ratio[0] * static_cast<double>(power[0]) + rho.g * ratio[1] * static_cast<double>(power[1]) +
@@ -328,7 +333,9 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
             return;
           }
           raw.push_back({key, 1, {power[0], power[1], power[2]}, u128{scalar} * scalar});
-          if (raw.size() == kFlush) fold();
+          // Folded when as many as the cells: each merge's cost is paid by as many new
+          // deposits (n log n in all), and the buffer is at most the cells' size.
+          if (raw.size() >= std::max(kFlush, cells.size())) fold();
           return;
         }
         const std::uint32_t surface = surface_of(t, back, hu, hv);

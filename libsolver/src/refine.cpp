@@ -23,6 +23,18 @@ void add_cell(PilotCell& into, const PilotCell& c) {
 
 }  // namespace
 
+std::vector<std::uint8_t> pilot_depths(const scene::Scene& scene, unsigned max_level) {
+  const double smallest = scene.total_area * 0x1p-18;
+  std::vector<std::uint8_t> d(scene.triangle_count(), 0);
+  for (std::size_t t = 0; t < d.size(); ++t) {
+    unsigned level = 0;
+    double a = scene.area[t];
+    while (level < max_level && a / 4 >= smallest) a /= 4, ++level;
+    d[t] = static_cast<std::uint8_t>(level);
+  }
+  return d;
+}
+
 RefineOptions parse_refine(std::string_view text) {
   RefineOptions o;
   if (text == "none") {
@@ -71,25 +83,30 @@ void combine_cells(std::vector<PilotCell>& cells) {
   cells.resize(out);
 }
 
+void merge_cells(std::vector<PilotCell>& cells, const std::vector<PilotCell>& other, std::vector<PilotCell>& scratch) {
+  scratch.clear();
+  scratch.reserve(cells.size() + other.size());
+  std::size_t i = 0, j = 0;
+  while (i < cells.size() || j < other.size()) {
+    if (j == other.size() || (i < cells.size() && cells[i].key < other[j].key)) {
+      scratch.push_back(cells[i++]);
+    } else if (i == cells.size() || other[j].key < cells[i].key) {
+      scratch.push_back(other[j++]);
+    } else {
+      scratch.push_back(cells[i++]);
+      add_cell(scratch.back(), other[j++]);
+    }
+  }
+  cells.swap(scratch);
+}
+
 void Pilot::merge(std::vector<PilotCell> other) {
   if (cells.empty()) {
     cells = std::move(other);
     return;
   }
-  std::vector<PilotCell> out;
-  out.reserve(cells.size() + other.size());
-  std::size_t i = 0, j = 0;
-  while (i < cells.size() || j < other.size()) {
-    if (j == other.size() || (i < cells.size() && cells[i].key < other[j].key)) {
-      out.push_back(cells[i++]);
-    } else if (i == cells.size() || other[j].key < cells[i].key) {
-      out.push_back(other[j++]);
-    } else {
-      out.push_back(cells[i++]);
-      add_cell(out.back(), other[j++]);
-    }
-  }
-  cells = std::move(out);
+  std::vector<PilotCell> scratch;
+  merge_cells(cells, other, scratch);
 }
 
 namespace {
@@ -171,7 +188,7 @@ class Pruner {
     Node n;
     const double area = scene_.area[t] * std::ldexp(1.0, -2 * static_cast<int>(level));
     const std::uint64_t back_surface = lights_.back_surface(t);
-    if (level == depth_) {  // a cell: at most one per side
+    if (level == pilot_.depth_of(t)) {  // a cell: at most one per side
       if (front.hi > front.lo) n.side[0] = cell_side(t, pilot_.cells[front.lo]);
       if (back.hi > back.lo) n.side[1] = cell_side(t, pilot_.cells[back.lo]);
       return n;
@@ -216,7 +233,7 @@ class Pruner {
     }
     n.leaf = children_leaf + (counts ? real : 0);
     const double split_cost = children_error + o_.tolerance * o_.tolerance * own + lambda_;
-    if (counts && level < o_.max_level && split_cost < n.leaf) {
+    if (counts && level < o_.max_level && level < pilot_.depth_of(t) && split_cost < n.leaf) {
       n.error = split_cost;
       n.elements = children_elements;
       ++splits_;
@@ -295,7 +312,7 @@ void add_pilot(const scene::Scene& scene, const LightTable& lights, const Elemen
   if (tallies.incoming.empty()) tallies.resize(surfaces);
   if (tallies.incoming.size() != surfaces) throw std::invalid_argument("tallies of another element mesh");
   for (std::uint32_t t = 0; t < triangles; ++t)
-    if (mesh.max_level(t) > pilot.depth)
+    if (mesh.max_level(t) > pilot.depth_of(t))
       throw std::invalid_argument("an element mesh finer than the pilot's cells (triangle " + std::to_string(t) + ")");
   const std::uint64_t mask = (std::uint64_t{1} << (2 * pilot.depth)) - 1;
   for (const PilotCell& c : pilot.cells) {

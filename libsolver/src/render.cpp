@@ -63,7 +63,7 @@ class Renderer {
   Renderer(const scene::Scene& s, const scene::RayCaster& c, const Solution& sol, const RenderOptions& o)
       : s_(s), caster_(c), o_(o), table_(s), selection_(s, o) {
     if (sol.triangle_count() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
-    if (sol.per_triangle()) {
+    if (sol.per_triangle() && !o.smooth) {
       surface_radiance_.assign(table_.surfaces(), {});
       for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
         surface_radiance_[t] = sol.reflected[t];
@@ -71,8 +71,9 @@ class Renderer {
       }
       return;
     }
-    // Per element: fronts are elements, backs follow (element_back_surfaces).
-    mesh_.emplace(sol.elements, s.triangle_count());
+    // Per element (a per-triangle solution's triangles are whole elements): fronts are
+    // elements, backs follow (element_back_surfaces).
+    mesh_.emplace(elements_of(sol), s.triangle_count());
     element_back_ = element_back_surfaces(s, *mesh_);
     surface_radiance_ = sol.reflected;
     for (std::size_t i = 0; i < element_back_.size(); ++i)

@@ -22,9 +22,10 @@ struct Piloted {
 };
 
 Piloted pilot_of(const sv::ParticlePass& pass, const qmc::Sequence& seq, std::uint32_t bounces, std::uint64_t first,
-                 std::uint64_t paths, unsigned threads, unsigned depth) {
+                 std::uint64_t paths, unsigned threads, unsigned depth, bool by_area = true) {
   Piloted p;
   p.pilot.depth = depth;
+  if (by_area) p.pilot.triangle_depth = sv::pilot_depths(pass.scene(), depth);
   pass.trace_pilot(seq, {bounces}, first, paths, threads, p.counts, p.pilot);
   return p;
 }
@@ -73,7 +74,9 @@ TEST(Refine, PilotAddedIntoAMeshEqualsAPassOverIt) {
     const std::uint32_t bounces = 6;
     const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, 20000);
     const bool cube = std::string(name) == "cube";
-    Piloted p = pilot_of(plain, seq, bounces, 0, 20000, 2, cube ? 6 : 3);
+    // Every triangle's cells at the same depth (the teapot's small triangles would get
+    // shallower cells by area, and a mesh finer than those is refused, as below).
+    Piloted p = pilot_of(plain, seq, bounces, 0, 20000, 2, cube ? 6 : 3, false);
     // Level 6, as fine as the cells, on the cube only (the others would be 10^5-10^6 elements).
     std::vector<std::uint8_t> levels{0, 2, 3};
     if (cube) levels.push_back(6);

@@ -67,18 +67,29 @@ struct PilotCell {
   friend bool operator==(const PilotCell&, const PilotCell&) = default;
 };
 
-/// The pilot's cells, sorted by key and unique. Memory: 80 bytes a cell hit, at most one
-/// per deposit (pilot paths x (M + 1)), in practice the cells of the lit area.
+/// The pilot's cells, sorted by key and unique. Keys are laid out at depth, each triangle's
+/// cells at its own depth (triangle_depth, at most depth): no cell is smaller than 2^-18
+/// of the scene's area (pilot_depths), so the cells are at most about 2^19 however many
+/// triangles the scene has and however many paths the pilot traces. 80 bytes a cell hit.
 struct Pilot {
-  unsigned depth = 7;
+  unsigned depth = 6;
+  std::vector<std::uint8_t> triangle_depth;  ///< per triangle; empty: depth for all
   std::vector<PilotCell> cells;
+  unsigned depth_of(std::uint32_t t) const { return triangle_depth.empty() ? depth : triangle_depth[t]; }
   /// Adds cells sorted by key (duplicates summed): the sum does not depend on the order.
   void merge(std::vector<PilotCell> sorted);
   friend bool operator==(const Pilot&, const Pilot&) = default;
 };
 
+/// Per triangle, the depth of its pilot cells: max_level, or less for a triangle whose
+/// cells would be smaller than 2^-18 of the scene's area (floor(log4(area / that))).
+std::vector<std::uint8_t> pilot_depths(const scene::Scene& scene, unsigned max_level);
+
 /// Sorts raw deposits by key and sums those of one cell, in place.
 void combine_cells(std::vector<PilotCell>& cells);
+/// Merges sorted unique other into sorted unique cells (sums of one key), through scratch
+/// (whose capacity is kept for the next merge).
+void merge_cells(std::vector<PilotCell>& cells, const std::vector<PilotCell>& other, std::vector<PilotCell>& scratch);
 
 /// What a refinement did: for --json and the docs.
 struct RefineReport {
