@@ -17,7 +17,7 @@ for mode in "${modes[@]}"; do
     analytic) "$study" analytic --paths 1000,10000,100000,1000000 --replicates 5 -o "$out/analytic" ;;
     termination) "$study" termination --replicates 5 -o "$out/termination" ;;
     render) "$study" render -o "$out/render" ;;
-    open-box) "$study" analytic --scenes data/scenes/cornell-box/scene.toml --sequences lcg,sobol \
+    open-box) "$study" analytic --scenes data/scenes/cornell-box-8x8/scene.toml --sequences lcg,sobol \
                 --terminations truncated --replicates 3 -o "$out/open-box" ;;
     large) python3 bench/large_scenes.py --build "$QMCRAD_BUILD_DIR" ;;
     *) echo "study.sh: error: unknown study '$mode' (analytic, termination, render, open-box, large)" >&2; exit 3 ;;

@@ -42,7 +42,7 @@ void defaults(st::Options& o) {
   const bool render = o.mode == "render";
   if (o.scenes.empty()) {
     if (render)
-      o.scenes = {data_scene("cornell-box")};
+      o.scenes = {data_scene("cornell-box-8x8")};  // per triangle: the hand-split box
     else
       for (const char* s : {"cube", "living-room", "office", "teapot-box"}) o.scenes.push_back(data_scene(s));
   }
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   app.add_option("MODE", o.mode, "analytic, termination or render")->required()->check(
       CLI::IsMember({"analytic", "termination", "render"}));
   app.add_option("-o,--output", o.output, "Directory to write into (created)")->required();
-  app.add_option("--scenes", o.scenes, "Scene files, comma-separated (default: the paper's four, or cornell-box for render)")
+  app.add_option("--scenes", o.scenes, "Scene files, comma-separated (default: the paper's four, or cornell-box-8x8 for render)")
       ->delimiter(',');
   app.add_option("--sequences", o.sequences, "Sequences, comma-separated (qmcrad-seq --list)")->delimiter(',');
   app.add_option("--paths", o.paths, "analytic, render: path counts N, comma-separated")->delimiter(',');

@@ -5,6 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
+
+#include "qmcrad/scene/validate.hpp"
 
 #include "helpers.hpp"
 #include "qmcrad/solver/refine.hpp"
@@ -178,4 +182,126 @@ TEST(Refine, ErrorsOnTheCommonRefinement) {
   EXPECT_DOUBLE_EQ(e.rmse_area, std::sqrt(6.0 / 4));
   const sv::SolutionErrors r = sv::solution_errors(b, &a);
   EXPECT_DOUBLE_EQ(r.rmse_area, e.rmse_area);
+}
+
+namespace {
+
+// The refined pipeline of qmcrad-preprocess on a scene: pilot, mesh, the pilot's cells
+// into it, the rest of the paths over it.
+sv::Solution refined_solution(const sc::Scene& s, std::uint32_t bounces, std::uint64_t pilot_paths, std::uint64_t paths,
+                              sv::ElementMesh& mesh, const sv::ElementMesh* given = nullptr) {
+  const sc::RayCaster caster(s);
+  const sv::ParticlePass plain(s, caster);
+  const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, paths);
+  Piloted p = pilot_of(plain, seq, bounces, 0, pilot_paths, 2, 6);
+  mesh = given ? *given : sv::refine_elements(s, plain.lights(), p.pilot, sv::RefineOptions{});
+  sv::add_pilot(s, plain.lights(), mesh, p.pilot, p.counts);
+  const sv::ParticlePass fine(s, caster, &mesh);
+  fine.trace(seq, {bounces}, pilot_paths, paths - pilot_paths, 2, p.counts);
+  sv::Solution sol;
+  sol.total_power = fine.lights().total_power();
+  sol.tallies = p.counts;
+  sol.compute_radiance(s, mesh);
+  return sol;
+}
+
+// Triangle (a, b, c) wound so that its normal points to the side where inside() holds.
+void add_facing(sc::Scene& s, sc::Vec3 a, sc::Vec3 b, sc::Vec3 c, const std::function<bool(sc::Vec3)>& inside) {
+  const sc::Vec3 n = sc::cross(b - a, c - a);
+  const sc::Vec3 centre = (1.0 / 3) * (a + b + c);
+  const sc::Vec3 probe = centre + (1e-3 / sc::length(n)) * n;
+  auto index = [&](sc::Vec3 p) {  // shared vertices: the room must be closed by its edges
+    for (std::size_t i = 0; i < s.vertices.size(); ++i)
+      if (s.vertices[i] == p) return static_cast<std::uint32_t>(i);
+    s.vertices.push_back(p);
+    return static_cast<std::uint32_t>(s.vertices.size() - 1);
+  };
+  const std::uint32_t ia = index(a), ib = index(b), ic = index(c);
+  if (inside(probe))
+    s.triangles.push_back({ia, ib, ic});
+  else
+    s.triangles.push_back({ia, ic, ib});
+  s.triangle_material.push_back(0);
+  s.two_sided.push_back(0);
+}
+
+// An L-shaped room (non-convex), 1 m high, over three unit squares of the floor plane x-z
+// ((0..2, 0..1) and (0..1, 1..2)); every face a unit quad of two triangles (no T-junction),
+// facing in.
+sc::Scene l_shaped_room() {
+  sc::Scene s;
+  s.materials.push_back({});
+  s.materials[0].name = "white";
+  const double px[8] = {0, 1, 2, 2, 1, 1, 0, 0}, pz[8] = {0, 0, 0, 1, 1, 2, 2, 1};
+  auto inside = [](sc::Vec3 p) {
+    const bool plan = (p.x > 0 && p.x < 2 && p.z > 0 && p.z < 1) || (p.x > 0 && p.x < 1 && p.z > 0 && p.z < 2);
+    return plan && p.y > 0 && p.y < 1;
+  };
+  for (int k = 0; k < 8; ++k) {  // walls
+    const int j = (k + 1) % 8;
+    const sc::Vec3 a{px[k], 0, pz[k]}, b{px[j], 0, pz[j]}, c{px[j], 1, pz[j]}, d{px[k], 1, pz[k]};
+    add_facing(s, a, b, c, inside), add_facing(s, a, c, d, inside);
+  }
+  for (const double y : {0.0, 1.0}) {  // floor and ceiling: the three squares, two triangles each
+    const sc::Vec3 q[3][4] = {{{0, y, 0}, {1, y, 0}, {1, y, 1}, {0, y, 1}},
+                              {{1, y, 0}, {2, y, 0}, {2, y, 1}, {1, y, 1}},
+                              {{0, y, 1}, {1, y, 1}, {1, y, 2}, {0, y, 2}}};
+    for (const auto& r : q) add_facing(s, r[0], r[1], r[2], inside), add_facing(s, r[0], r[2], r[3], inside);
+  }
+  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  return s;
+}
+
+}  // namespace
+
+TEST(Refine, TheFurnaceIsExactPerElementInHardRooms) {
+  // Closed rooms under --analytic (exact L = 1 everywhere, up to the truncation): a
+  // non-convex L-shaped room, the cube with one wall a mirror, the cube 10^5 m from the
+  // origin. On a uniform level-2 mesh every element is within noise of 1; the auto mesh,
+  // where nothing varies, stays (nearly) whole and is exact too.
+  std::vector<std::pair<std::string, sc::Scene>> rooms;
+  rooms.emplace_back("l-shaped", l_shaped_room());
+  {
+    sc::Scene cube = data_scene("cube");
+    sc::Material mirror;
+    mirror.name = "mirror";
+    mirror.mirror = true;
+    mirror.reflectance = {1, 1, 1};
+    cube.materials.push_back(mirror);
+    for (std::size_t t = 0; t < cube.triangle_count(); ++t)
+      if (cube.normal[t].x > 0.99) cube.triangle_material[t] = static_cast<std::uint32_t>(cube.materials.size() - 1);
+    sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    rooms.emplace_back("mirror wall", std::move(cube));
+  }
+  {
+    sc::Scene cube = data_scene("cube");
+    for (auto& v : cube.vertices) v = v + sc::Vec3{1e5, -1e5, 1e5};
+    sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    rooms.emplace_back("far cube", std::move(cube));
+  }
+  const std::uint32_t bounces = 14;
+  const double exact = qmcrad::test::truncated_series(0.5, 0.5, bounces);
+  for (auto& [name, s] : rooms) {
+    ASSERT_TRUE(sc::validate(s).closed) << name;
+    sv::ElementMesh mesh = sv::ElementMesh::whole(s.triangle_count());
+    const sv::ElementMesh uniform = sv::ElementMesh::uniform(s.triangle_count(), 2);
+    for (const bool automatic : {false, true}) {
+      const sv::Solution sol = refined_solution(s, bounces, 1 << 16, 1 << 18, mesh, automatic ? nullptr : &uniform);
+      EXPECT_EQ(sol.tallies.back_face_hits, 0u) << name;
+      EXPECT_EQ(sol.tallies.escaped, (std::array<sv::u128, 3>{})) << name;
+      if (automatic) {
+        EXPECT_LE(mesh.size(), s.triangle_count() + 12) << name;
+      }
+      double worst = 0;
+      for (std::size_t i = 0; i < mesh.size(); ++i) {
+        if (sol.mirror[i]) continue;
+        worst = std::max(worst, std::abs(sol.emitted[i].r + sol.reflected[i].r - exact));
+      }
+      // 2^18 Sobol paths: the worst level-2 element is 1.4-1.6% off in the cubes and 3.1%
+      // in the L-room (448 elements over 2.3x the area: fewer hits each); the whole
+      // triangles of auto 0.1-0.4%. 4% is that noise with a margin, while a deposit in the
+      // wrong element (a quarter of the area) or a lost particle is off by tens of percent.
+      EXPECT_LT(worst, 0.04) << name << (automatic ? " auto" : " uniform:2");
+    }
+  }
 }
