@@ -248,22 +248,15 @@ class Preprocess {
   // hold the same mesh and tallies without an exchange.
   void refine_mesh() {
     if (refine_.mode != sv::RefineMode::Auto || mesh_ || !a_.resume.empty()) return;  // a resume keeps its elements
-    const std::uint64_t pilot_paths = std::min(refine_.pilot_paths, target_);
-    if (progress()) std::fprintf(stderr, "\033[Kqmcrad-preprocess: pilot of %llu paths\r", static_cast<unsigned long long>(pilot_paths));
-    sv::Pilot pilot{refine_.max_level, sv::pilot_depths(scene(), refine_.max_level), {}};
-    sv::Tallies counts;
-    pass_->trace_pilot(sequences_[0], walk_, 0, pilot_paths, threads_, counts, pilot);
-    mesh_.emplace(sv::refine_elements(scene(), pass_->lights(), pilot, refine_, &refine_report_));
-    refine_report_.pilot_paths = pilot_paths;
-    sv::add_pilot(scene(), pass_->lights(), *mesh_, pilot, counts);
-    solution_.tallies = std::move(counts);
+    if (progress())
+      std::fprintf(stderr, "\033[Kqmcrad-preprocess: pilot of %llu paths\r",
+                   static_cast<unsigned long long>(std::min(refine_.pilot_paths, target_)));
+    sv::Refined r = sv::pilot_and_refine(*pass_, sequences_[0], walk_, target_, threads_, refine_);
+    solution_.tallies = std::move(r.tallies);
+    refine_report_ = std::move(r.report);
     refined_ = true;
-    // Nothing split: the scene's own triangles, a per-triangle solution (whole elements
-    // number their tally surfaces as the triangles do, so the tallies are the same).
-    if (mesh_->size() == scene().triangle_count()) {
-      mesh_.reset();
-      return;
-    }
+    if (!r.mesh) return;  // nothing split: a per-triangle solution
+    mesh_ = std::move(r.mesh);
     pass_ = std::make_unique<sv::ParticlePass>(scene(), *caster_, &*mesh_);
   }
 

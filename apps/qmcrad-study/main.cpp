@@ -40,6 +40,15 @@ std::string data_scene(const std::string& name) {
 
 void defaults(st::Options& o) {
   const bool render = o.mode == "render";
+  if (o.mode == "refine") {
+    if (o.scenes.empty())
+      for (const char* s : {"cornell-box", "office", "living-room"}) o.scenes.push_back(data_scene(s));
+    if (o.sequences.empty()) o.sequences = {"sobol"};
+    if (o.paths.empty()) o.paths = {2000000};
+    if (o.spp.empty()) o.spp = {64};
+    if (o.gather.empty()) o.gather = {16};
+    if (o.refines.empty()) o.refines = {"none", "uniform:1", "uniform:2", "uniform:3", "uniform:4", "auto"};
+  }
   if (o.scenes.empty()) {
     if (render)
       o.scenes = {data_scene("cornell-box-8x8")};  // per triangle: the hand-split box
@@ -70,8 +79,8 @@ void defaults(st::Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"qmcrad-study: measures error against cost and reproduces the paper's tables (CSV, Markdown, plots)"};
   st::Options o;
-  app.add_option("MODE", o.mode, "analytic, termination or render")->required()->check(
-      CLI::IsMember({"analytic", "termination", "render"}));
+  app.add_option("MODE", o.mode, "analytic, termination, render or refine")->required()->check(
+      CLI::IsMember({"analytic", "termination", "render", "refine"}));
   app.add_option("-o,--output", o.output, "Directory to write into (created)")->required();
   app.add_option("--scenes", o.scenes, "Scene files, comma-separated (default: the paper's four, or cornell-box-8x8 for render)")
       ->delimiter(',');
@@ -98,17 +107,26 @@ int main(int argc, char** argv) {
   app.add_option("--reference-paths", o.reference_paths, "render: paths of each reference half")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--reference-spp", o.reference_spp, "render: OS of the reference")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--reference-gather", o.reference_gather, "render: SR of the reference")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--refines", o.refines, "refine: element meshes, comma-separated (default none,uniform:1,...,uniform:4,auto)")
+      ->delimiter(',');
+  app.add_option("--reference-level", o.reference_level, "refine: the reference's uniform level")
+      ->capture_default_str()->check(CLI::Range(0u, 8u));
   // Each mode's own options are refused in the others (never silently ignored).
   const auto rules = [&] {
     using qmcrad::apps::mode_options, qmcrad::apps::only_with;
     const std::string& m = o.mode;
     only_with(app, "--paths", m != "termination", "analytic or render mode (termination runs to --max-paths)");
     for (const char* opt : {"--replicates", "--bounces"})
-      only_with(app, opt, m != "render", "analytic or termination mode (the mode is render)");
+      only_with(app, opt, m != "render" && m != "refine", "analytic or termination mode (the mode is " + m + ")");
+    only_with(app, "--sequences", m != "refine", "analytic, termination or render mode (refine traces sobol)");
     mode_options(app, m, "analytic", {"--terminations"});
     mode_options(app, m, "termination", {"--epsilons", "--analytic-scenes", "--delta-n", "--window", "--max-paths"});
-    mode_options(app, m, "render", {"--spp", "--gather", "--width", "--height", "--reference-paths", "--reference-spp",
-                                    "--reference-gather"});
+    for (const char* opt : {"--spp", "--gather", "--width", "--height", "--reference-paths", "--reference-spp",
+                            "--reference-gather"})
+      only_with(app, opt, m == "render" || m == "refine", "render or refine mode (the mode is " + m + ")");
+    mode_options(app, m, "refine", {"--refines", "--reference-level"});
+    // refine renders at the camera's size unless told.
+    if (m == "refine" && !qmcrad::apps::given(app, "--width")) o.width = 0;
   };
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-study", rules)) return *exit;
   for (int i = 0; i < argc; ++i) o.command_line += (i ? " " : "") + std::string(i ? argv[i] : "qmcrad-study");
@@ -121,6 +139,7 @@ int main(int argc, char** argv) {
         if (o.mode == "analytic") st::run_analytic(o, out);
         if (o.mode == "termination") st::run_termination(o, out);
         if (o.mode == "render") st::run_render(o, out);
+        if (o.mode == "refine") st::run_refine(o, out);
         for (const auto& f : out.written())
           if (f.find("/plots/") == std::string::npos) std::printf("wrote %s\n", f.c_str());
         if (out.note) std::fprintf(stderr, "qmcrad-study: note: %s\n", out.note->c_str());

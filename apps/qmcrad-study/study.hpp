@@ -37,6 +37,9 @@ struct Options {
   std::vector<std::uint32_t> spp, gather;
   std::uint32_t width = 128, height = 0, reference_spp = 256, reference_gather = 64;
   std::uint64_t reference_paths = 10000000;
+  // refine
+  std::vector<std::string> refines;
+  std::uint32_t reference_level = 5;
   std::string command_line;  ///< as given, for the reports
 };
 
@@ -139,6 +142,7 @@ std::string machine_description();
 void run_analytic(const Options& options, Output& out);
 void run_termination(const Options& options, Output& out);
 void run_render(const Options& options, Output& out);
+void run_refine(const Options& options, Output& out);
 
 /// Whether independent replicates of name exist: randomised QMC, and the pseudo-random
 /// streams (lcg and icg at disjoint offsets, Philox with other keys). Their seeds:

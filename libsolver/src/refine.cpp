@@ -297,6 +297,20 @@ ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights,
   return mesh;
 }
 
+Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequence, const WalkOptions& walk,
+                         std::uint64_t paths, unsigned threads, const RefineOptions& options) {
+  const scene::Scene& scene = plain.scene();
+  Refined r;
+  Pilot pilot{options.max_level, pilot_depths(scene, options.max_level), {}};
+  const std::uint64_t pilot_paths = std::min(options.pilot_paths, paths);
+  plain.trace_pilot(sequence, walk, 0, pilot_paths, threads, r.tallies, pilot);
+  ElementMesh mesh = refine_elements(scene, plain.lights(), pilot, options, &r.report);
+  r.report.pilot_paths = pilot_paths;
+  add_pilot(scene, plain.lights(), mesh, pilot, r.tallies);
+  if (mesh.size() != scene.triangle_count()) r.mesh.emplace(std::move(mesh));
+  return r;
+}
+
 void add_pilot(const scene::Scene& scene, const LightTable& lights, const ElementMesh& mesh, const Pilot& pilot, Tallies& tallies) {
   const std::size_t triangles = scene.triangle_count();
   // Tally surfaces back to triangles (and sides).

@@ -92,3 +92,33 @@ endif()
 if(NOT EXISTS ${OUT}/render/render-cornell-box-reference.exr)
   message(FATAL_ERROR "no reference image")
 endif()
+
+# refine: three element meshes on the published box (open: no furnace) and the closed
+# office (furnace per element), tiny images; auto must refine the box.
+run(o ${STUDY} refine --scenes ${S}/cornell-box/scene.toml,${S}/office/scene.toml --refines none,uniform:1,auto
+    --paths 40000 --spp 1 --gather 2 --width 12 --reference-paths 20000 --reference-spp 2 --reference-gather 2
+    --reference-level 1 -o ${OUT}/refine)
+csv_lines(${OUT}/refine/refine.csv rows)
+list(LENGTH rows n)
+if(NOT n EQUAL 7)
+  message(FATAL_ERROR "refine.csv has ${n} lines, expected 1 + 6:\n${rows}")
+endif()
+# scene,refine,paths,elements,...,relative_rmse,furnace_rmse
+set(box_auto "")
+foreach(line IN LISTS rows)
+  if(line MATCHES "^cornell-box,auto,40000,([0-9]+),")
+    set(box_auto ${CMAKE_MATCH_1})
+  endif()
+  if(line MATCHES "^cornell-box,uniform:1,40000,([0-9]+),")
+    set(box_uniform ${CMAKE_MATCH_1})
+  endif()
+  if(line MATCHES "^office,none,40000,252,.*,([0-9.e-]+)$")
+    set(office_furnace ${CMAKE_MATCH_1})
+  endif()
+endforeach()
+if(NOT box_uniform EQUAL 184 OR box_auto STREQUAL "" OR NOT box_auto GREATER 46)
+  message(FATAL_ERROR "refine: the box's uniform:1 has '${box_uniform}' elements (184), auto '${box_auto}' (> 46):\n${rows}")
+endif()
+if(office_furnace STREQUAL "" OR office_furnace GREATER 0.05)
+  message(FATAL_ERROR "refine: the office's furnace RMSE is '${office_furnace}':\n${rows}")
+endif()

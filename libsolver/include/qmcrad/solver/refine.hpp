@@ -27,6 +27,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -105,6 +106,20 @@ struct RefineReport {
 /// per channel and each triangle's reflectance, as the pilot's deposits used them.
 ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights, const Pilot& pilot,
                             const RefineOptions& options, RefineReport* report = nullptr);
+
+/// Auto refinement's first step: paths [0, min(pilot_paths, paths)) of sequence traced by
+/// plain (a pass over the scene's own triangles) into pilot cells, the mesh decided from
+/// them, and the cells added into its tallies. A mesh that splits nothing is left out
+/// (mesh empty): whole elements number their tally surfaces as the triangles do, so the
+/// tallies are then the per-triangle ones. Go on with a ParticlePass over the mesh (or
+/// plain) from tallies.paths.
+struct Refined {
+  std::optional<ElementMesh> mesh;
+  Tallies tallies;
+  RefineReport report;
+};
+Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequence, const WalkOptions& walk,
+                         std::uint64_t paths, unsigned threads, const RefineOptions& options);
 
 /// The pilot's cells added into the tallies of a pass over mesh (sized when empty): each
 /// cell into the element (side) that holds it. The mesh's levels must not exceed the
