@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   const auto rules = [&] {
     using qmcrad::apps::mode_options, qmcrad::apps::only_with;
     const std::string& m = o.mode;
-    only_with(app, "--paths", m != "termination", "analytic or render mode (termination runs to --max-paths)");
+    only_with(app, "--paths", m != "termination", "analytic, render or refine mode (termination runs to --max-paths)");
     for (const char* opt : {"--replicates", "--bounces"})
       only_with(app, opt, m != "render" && m != "refine", "analytic or termination mode (the mode is " + m + ")");
     only_with(app, "--sequences", m != "refine", "analytic, termination or render mode (refine traces sobol)");

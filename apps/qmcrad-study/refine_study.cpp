@@ -111,16 +111,6 @@ double relative_rmse(const image::Image& a, const image::Image& b, const image::
   return ref > 0 ? std::sqrt(sq / ref) : 0;
 }
 
-image::Image mean_of(const image::Image& a, const image::Image& b) {
-  image::Image m(a.width(), a.height());
-  for (std::uint32_t y = 0; y < a.height(); ++y)
-    for (std::uint32_t x = 0; x < a.width(); ++x) {
-      const auto &p = a.at(x, y), &q = b.at(x, y);
-      m.at(x, y) = {(p.r + q.r) / 2, (p.g + q.g) / 2, (p.b + q.b) / 2};
-    }
-  return m;
-}
-
 std::string row_csv(const Row& r) {
   return r.scene + "," + r.refine + "," + std::to_string(r.paths) + "," + std::to_string(r.elements) + "," +
          std::to_string(r.spp) + "," + std::to_string(r.gather) + "," + num(r.preprocess_seconds, 5) + "," +

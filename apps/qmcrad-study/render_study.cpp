@@ -43,17 +43,6 @@ image::Image clipped(const image::Image& im) {
   return c;
 }
 
-image::Image mean_of(const image::Image& a, const image::Image& b) {
-  image::Image m(a.width(), a.height());
-  for (std::uint32_t y = 0; y < a.height(); ++y)
-    for (std::uint32_t x = 0; x < a.width(); ++x) {
-      const auto& p = a.at(x, y);
-      const auto& q = b.at(x, y);
-      m.at(x, y) = {(p.r + q.r) / 2, (p.g + q.g) / 2, (p.b + q.b) / 2};
-    }
-  return m;
-}
-
 using apps::seconds_since;
 
 struct Point {

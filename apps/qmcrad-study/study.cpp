@@ -49,6 +49,17 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting) {
   return p;
 }
 
+image::Image mean_of(const image::Image& a, const image::Image& b) {
+  image::Image m(a.width(), a.height());
+  for (std::uint32_t y = 0; y < a.height(); ++y)
+    for (std::uint32_t x = 0; x < a.width(); ++x) {
+      const auto& p = a.at(x, y);
+      const auto& q = b.at(x, y);
+      m.at(x, y) = {(p.r + q.r) / 2, (p.g + q.g) / 2, (p.b + q.b) / 2};
+    }
+  return m;
+}
+
 solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies) {
   solver::Solution s;
   s.fingerprint = p.fingerprint;

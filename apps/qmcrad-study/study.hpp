@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/cli.hpp"
+#include "qmcrad/image/image.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
@@ -62,6 +63,9 @@ enum class Setting {
 };
 /// Loads path in a setting.
 std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting);
+
+/// The pixel-wise mean of two images of one size (two independent halves of a reference).
+image::Image mean_of(const image::Image& a, const image::Image& b);
 
 /// A solution of p from tallies (radiance computed; analytic settings when p is).
 solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies);

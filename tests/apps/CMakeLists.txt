@@ -185,7 +185,7 @@ qmcrad_cli_test(rule_study_epsilons TOOL qmcrad-study EXIT 3 STDERR "--epsilons 
 qmcrad_cli_test(rule_study_spp TOOL qmcrad-study EXIT 3 STDERR "--spp needs render mode" ARGS termination --scenes ${CUBE} --spp 4 -o ${O}/x)
 qmcrad_cli_test(rule_study_terminations TOOL qmcrad-study EXIT 3 STDERR "--terminations needs analytic mode"
   ARGS render --terminations roulette -o ${O}/x)
-qmcrad_cli_test(rule_study_paths TOOL qmcrad-study EXIT 3 STDERR "--paths needs analytic or render mode"
+qmcrad_cli_test(rule_study_paths TOOL qmcrad-study EXIT 3 STDERR "--paths needs analytic, render or refine mode"
   ARGS termination --scenes ${CUBE} --paths 100 -o ${O}/x)
 qmcrad_cli_test(rule_study_replicates TOOL qmcrad-study EXIT 3 STDERR "--replicates needs analytic or termination mode"
   ARGS render --replicates 2 -o ${O}/x)

@@ -1,6 +1,7 @@
 // The refinement of the element mesh (refine.hpp): the pilot's cells are exact and do not
 // depend on threads or on how the paths are split; added into a mesh they equal a pass
-// over that mesh; uniform light stays whole and a shadow gets fine; the budget holds.
+// over that mesh; a shadow gets fine and the budget holds; uniform light stays whole and
+// the furnace is exact per element in hard rooms.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -95,39 +96,6 @@ TEST(Refine, PilotAddedIntoAMeshEqualsAPassOverIt) {
     const sv::ElementMesh too_fine = sv::ElementMesh::uniform(s.triangle_count(), cube ? 7 : 4);
     sv::Tallies t;
     EXPECT_THROW(sv::add_pilot(s, plain.lights(), too_fine, p.pilot, t), std::invalid_argument);
-  }
-}
-
-TEST(Refine, UniformLightStaysWholeAndTheFurnaceIsExactPerElement) {
-  // The closed cube under --analytic: L = 1 everywhere (up to truncation), so no variation
-  // is real: children agree within their noise and merge back.
-  sc::Scene s = data_scene("cube");
-  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
-  const sc::RayCaster caster(s);
-  const sv::ParticlePass plain(s, caster);
-  const std::uint32_t bounces = 14;
-  const std::uint64_t pilot_paths = 1 << 16, paths = 1 << 18;
-  const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, paths);
-  Piloted p = pilot_of(plain, seq, bounces, 0, pilot_paths, 2, 6);
-  sv::RefineOptions o;
-  o.max_level = 6;
-  sv::RefineReport report;
-  const sv::ElementMesh mesh = sv::refine_elements(s, plain.lights(), p.pilot, o, &report);
-  // A false split is possible (about once in 300 nodes); a few, not a refinement.
-  EXPECT_LE(mesh.size(), s.triangle_count() + 12) << report.splits << " splits";
-  sv::add_pilot(s, plain.lights(), mesh, p.pilot, p.counts);
-  const sv::ParticlePass fine(s, caster, &mesh);
-  fine.trace(seq, {bounces}, pilot_paths, paths - pilot_paths, 2, p.counts);
-  sv::Solution sol;
-  sol.total_power = fine.lights().total_power();
-  sol.tallies = p.counts;
-  sol.compute_radiance(s, mesh);
-  const double exact = qmcrad::test::truncated_series(0.5, 0.5, bounces);
-  for (std::size_t i = 0; i < mesh.size(); ++i) {
-    const double L = sol.emitted[i].r + sol.reflected[i].r;
-    // 2^18 Sobol paths: per-element errors of a few 10^-3 (the furnace test of the
-    // whole triangles sees 1-3 * 10^-3 at this N); 0.02 is far outside that.
-    EXPECT_NEAR(L, exact, 0.02) << "element " << i;
   }
 }
 
@@ -255,11 +223,17 @@ sc::Scene l_shaped_room() {
 }  // namespace
 
 TEST(Refine, TheFurnaceIsExactPerElementInHardRooms) {
-  // Closed rooms under --analytic (exact L = 1 everywhere, up to the truncation): a
+  // Closed rooms under --analytic (exact L = 1 everywhere, up to the truncation, so no
+  // variation is real: children agree within their noise and merge back): the cube, a
   // non-convex L-shaped room, the cube with one wall a mirror, the cube 10^5 m from the
   // origin. On a uniform level-2 mesh every element is within noise of 1; the auto mesh,
   // where nothing varies, stays (nearly) whole and is exact too.
   std::vector<std::pair<std::string, sc::Scene>> rooms;
+  {
+    sc::Scene cube = data_scene("cube");
+    sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    rooms.emplace_back("cube", std::move(cube));
+  }
   rooms.emplace_back("l-shaped", l_shaped_room());
   {
     sc::Scene cube = data_scene("cube");
