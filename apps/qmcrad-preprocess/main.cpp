@@ -238,6 +238,9 @@ class Preprocess {
       throw BadCommandLine("--paths " + std::to_string(target_) + " is fewer than the " +
                            std::to_string(solution_.tallies.paths) + " paths already in " + a_.resume);
     walk_ = {settings.bounces, settings.termination};
+    if (refine_.max_elements && refine_.max_elements < scene().triangle_count())
+      throw BadCommandLine("--max-elements " + std::to_string(refine_.max_elements) + " is fewer than the scene's " +
+                           std::to_string(scene().triangle_count()) + " triangles (every triangle is at least one element)");
   }
 
   bool adaptive() const { return a_.epsilon > 0; }
@@ -505,8 +508,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--analytic-emission", a.analytic_emission, "The analytic L0, as E or E,G,B (implies --analytic)")
       ->capture_default_str();
-  app.add_option("--export-ply", a.export_ply, "Also write the mesh with per-face radiance (PLY)");
-  app.add_option("--export-csv", a.export_csv, "Also write one CSV row per triangle");
+  app.add_option("--export-ply", a.export_ply, "Also write the mesh (the element mesh) with per-face radiance (PLY)");
+  app.add_option("--export-csv", a.export_csv, "Also write one CSV row per triangle (or element)");
   app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
   app.add_option("--refine", a.refine, "The element mesh: auto (refined from a pilot of the paths), none (one element "
                  "per triangle) or uniform:LEVEL (every triangle split into 4^LEVEL)")->capture_default_str();

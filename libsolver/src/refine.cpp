@@ -302,6 +302,12 @@ Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequenc
   const scene::Scene& scene = plain.scene();
   Refined r;
   Pilot pilot{options.max_level, pilot_depths(scene, options.max_level), {}};
+  // No triangle large enough to split (every cell would be a whole triangle): no pilot.
+  if (std::all_of(pilot.triangle_depth.begin(), pilot.triangle_depth.end(), [](std::uint8_t d) { return d == 0; })) {
+    r.report.elements = scene.triangle_count();
+    r.report.per_level = {scene.triangle_count()};
+    return r;
+  }
   const std::uint64_t pilot_paths = std::min(options.pilot_paths, paths);
   plain.trace_pilot(sequence, walk, 0, pilot_paths, threads, r.tallies, pilot);
   ElementMesh mesh = refine_elements(scene, plain.lights(), pilot, options, &r.report);

@@ -151,7 +151,7 @@ qmcrad_cli_test(rule_refine_replicates TOOL qmcrad-preprocess EXIT 3 STDERR "--r
   ARGS ${CUBE} -o ${O}/x.sol --sequence sobol-owen --replicates 2 --refine auto)
 qmcrad_cli_test(rule_refine_resume TOOL qmcrad-preprocess EXIT 3 STDERR "--resume goes on on the solution's own elements"
   ARGS ${CUBE} -o ${O}/x.sol --resume ${G}/cube_1000.sol --refine uniform:1 --paths 2000)
-qmcrad_cli_test(pre_max_elements_few TOOL qmcrad-preprocess EXIT 4 STDERR "--max-elements 10 is fewer than the scene's 46 triangles"
+qmcrad_cli_test(pre_max_elements_few TOOL qmcrad-preprocess EXIT 3 STDERR "--max-elements 10 is fewer than the scene's 46 triangles"
   ARGS ${S}/cornell-box/scene.toml -o ${O}/x.sol --max-elements 10 --paths 1000)
 qmcrad_cli_test(pre_refine_json TOOL qmcrad-preprocess EXIT 0
   STDOUT "\"elements\": [0-9]+,.*\"refine\": {.*\"history\": .*\"pilot_paths\": 20000,"
