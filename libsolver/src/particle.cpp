@@ -257,11 +257,21 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
   const double top = std::max(total.max(), 1e-300);
   const double ratio[3] = {total.r / top, total.g / top, total.b / top};
   const unsigned depth = pilot ? pilot->depth : 0;
-  // A small scene's pilot threads keep every cell densely (indexed by key: no sorting),
-  // at most 32 MB each; a large scene's buffer raw deposits, sorted and summed into
-  // sparse cells.
-  const std::size_t dense_cells = pilot && depth <= 12 ? lights.surfaces() << (2 * depth) : 0;
-  const bool dense_pilot = pilot && dense_cells != 0 && dense_cells <= (std::size_t{32} << 20) / sizeof(PilotCell);
+  // A pilot's threads keep every possible cell densely (no sorting) when they fit
+  // pilot->dense_bytes (64 MB) each: surface s's 4^depth_of cells from first_cell[s]. Cells are at least 2^-18 of
+  // the scene's area (pilot_depths), so that is every scene of up to about 5 10^5
+  // triangles; larger ones buffer raw deposits, sorted and summed into sparse cells.
+  std::vector<std::size_t> first_cell;
+  if (pilot) {
+    first_cell.assign(lights.surfaces() + 1, 0);
+    for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
+      const std::size_t n = std::size_t{1} << (2 * pilot->depth_of(t));
+      first_cell[t + 1] = n;
+      if (lights.back_surface(t) != t) first_cell[lights.back_surface(t) + 1] = n;
+    }
+    for (std::size_t k = 0; k + 1 < first_cell.size(); ++k) first_cell[k + 1] += first_cell[k];
+  }
+  const bool dense_pilot = pilot && first_cell.back() <= pilot->dense_bytes / sizeof(PilotCell);
   std::vector<Tallies> partial(threads);
   std::mutex merge;
   // One body on purpose: the walk is the pass's hot loop (docs/BENCHMARKS.md measures it
@@ -276,7 +286,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       if (dense)
         out.resize(surfaces_);
       else if (dense_pilot)
-        cells.resize(dense_cells);
+        cells.resize(first_cell.back());
       else if (pilot)
         raw.reserve(kFlush);
       else
@@ -288,13 +298,10 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         raw.clear();
       };
       auto flush = [&] {
-        if (dense_pilot) {  // the cells hit, in key order
+        if (dense_pilot) {  // the cells hit, in key order (surface, then path: the index order)
           std::size_t n = 0;
           for (std::size_t k = 0; k < cells.size(); ++k)
-            if (cells[k].hits) {
-              cells[n] = cells[k];
-              cells[n++].key = k;
-            }
+            if (cells[k].hits) cells[n++] = cells[k];
           cells.resize(n);
           const std::lock_guard<std::mutex> lock(merge);
           pilot->merge(std::move(cells));
@@ -326,7 +333,8 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           const auto scalar = static_cast<std::uint64_t>(q) >> 30;  // q < 3 * 2^60: the square fits 64 bits
           const std::uint64_t key = (side << (2 * depth)) | path;
           if (dense_pilot) {
-            PilotCell& c = cells[key];
+            PilotCell& c = cells[first_cell[side] + (path >> (2 * (depth - own)))];
+            c.key = key;
             ++c.hits;
             for (std::size_t k = 0; k < 3; ++k) c.power[k] += power[k];
             c.square += u128{scalar} * scalar;

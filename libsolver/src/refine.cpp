@@ -301,7 +301,9 @@ Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequenc
                          std::uint64_t paths, unsigned threads, const RefineOptions& options) {
   const scene::Scene& scene = plain.scene();
   Refined r;
-  Pilot pilot{options.max_level, pilot_depths(scene, options.max_level), {}};
+  Pilot pilot;
+  pilot.depth = options.max_level;
+  pilot.triangle_depth = pilot_depths(scene, options.max_level);
   // No triangle large enough to split (every cell would be a whole triangle): no pilot.
   if (std::all_of(pilot.triangle_depth.begin(), pilot.triangle_depth.end(), [](std::uint8_t d) { return d == 0; })) {
     r.report.elements = scene.triangle_count();

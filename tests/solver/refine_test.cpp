@@ -65,6 +65,14 @@ TEST(Refine, PilotCellsAreExactForAnyThreadsAndSplit) {
   EXPECT_EQ(split.counts, one.counts);
   EXPECT_TRUE(std::is_sorted(one.pilot.cells.begin(), one.pilot.cells.end(),
                              [](const sv::PilotCell& a, const sv::PilotCell& b) { return a.key < b.key; }));
+  // Sparse cells (sorted raw deposits, what scenes past the dense limit use) are the same.
+  Piloted sparse;
+  sparse.pilot.depth = 6;
+  sparse.pilot.triangle_depth = one.pilot.triangle_depth;
+  sparse.pilot.dense_bytes = 0;
+  pass.trace_pilot(seq, {bounces}, 0, 30000, 2, sparse.counts, sparse.pilot);
+  EXPECT_EQ(sparse.pilot, one.pilot);
+  EXPECT_EQ(sparse.counts, one.counts);
 }
 
 TEST(Refine, PilotAddedIntoAMeshEqualsAPassOverIt) {

@@ -76,10 +76,15 @@ struct Pilot {
   unsigned depth = 6;
   std::vector<std::uint8_t> triangle_depth;  ///< per triangle; empty: depth for all
   std::vector<PilotCell> cells;
+  /// A thread keeps every possible cell densely when they fit this (no sorting), else it
+  /// sorts raw deposits into sparse cells: the same cells either way.
+  std::size_t dense_bytes = std::size_t{64} << 20;
   unsigned depth_of(std::uint32_t t) const { return triangle_depth.empty() ? depth : triangle_depth[t]; }
   /// Adds cells sorted by key (duplicates summed): the sum does not depend on the order.
   void merge(std::vector<PilotCell> sorted);
-  friend bool operator==(const Pilot&, const Pilot&) = default;
+  friend bool operator==(const Pilot& a, const Pilot& b) {
+    return a.depth == b.depth && a.triangle_depth == b.triangle_depth && a.cells == b.cells;
+  }
 };
 
 /// Per triangle, the depth of its pilot cells: max_level, or less for a triangle whose
