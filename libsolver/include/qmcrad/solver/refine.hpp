@@ -46,7 +46,7 @@ struct RefineOptions {
   std::uint8_t max_level = 6;       ///< Auto: the deepest element (the pilot's cells), <= 15
   double tolerance = 0.02;          ///< Auto: relative variation not worth a split
   std::uint64_t max_elements = 0;   ///< Auto: the element budget (0: default_max_elements)
-  std::uint64_t pilot_paths = std::uint64_t{1} << 18;  ///< Auto: paths the mesh is decided from
+  std::uint64_t pilot_paths = std::uint64_t{1} << 19;  ///< Auto: paths the mesh is decided from
 };
 
 /// "none", "auto" or "uniform:L" (L in 0..kMaxElementLevel); throws std::invalid_argument
