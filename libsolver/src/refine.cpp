@@ -122,10 +122,9 @@ class Pruner {
   }
 
   // The elements for a price lambda of a split, appended to out; returns the count.
-  std::uint64_t run(double lambda, std::vector<Element>* out, std::uint64_t* splits) {
+  std::uint64_t run(double lambda, std::vector<Element>* out) {
     lambda_ = lambda;
     out_ = out;
-    splits_ = 0;
     std::uint64_t count = 0;
     for (std::uint32_t t = 0; t < scene_.triangle_count(); ++t) {
       const std::uint32_t back = lights_.back_surface(t);
@@ -135,7 +134,6 @@ class Pruner {
       if (out_ && out_->size() == mark) out_->push_back({t, 0, 0});
       count += n.elements;
     }
-    if (splits) *splits = splits_;
     return count;
   }
 
@@ -236,7 +234,6 @@ class Pruner {
     if (counts && level < o_.max_level && level < pilot_.depth_of(t) && split_cost < n.leaf) {
       n.error = split_cost;
       n.elements = children_elements;
-      ++splits_;
     } else {
       n.error = n.leaf;
       n.elements = 1;
@@ -253,7 +250,6 @@ class Pruner {
   std::array<double, 3> ratio_{};
   double lambda_ = 0;
   std::vector<Element>* out_ = nullptr;
-  std::uint64_t splits_ = 0;
 };
 
 }  // namespace
@@ -269,27 +265,26 @@ ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights,
                                 std::to_string(scene.triangle_count()) + " triangles");
   Pruner pruner(scene, lights, pilot, options);
   double lambda = 0;
-  if (pruner.run(0, nullptr, nullptr) > budget) {
+  if (pruner.run(0, nullptr) > budget) {
     // The least price of a split that keeps to the budget: the count falls as lambda
     // grows; bracket it by doubling from the scale of one cell's squared value, then
     // bisect (48 halvings: to 4 10^-15 of the bracket, past any change of the count).
     double lo = 0, hi = 1;
     for (const PilotCell& c : pilot.cells) hi = std::max(hi, std::pow(static_cast<double>(c.power[0] + c.power[1] + c.power[2]), 2));
-    while (pruner.run(hi, nullptr, nullptr) > budget) hi *= 2;
+    while (pruner.run(hi, nullptr) > budget) hi *= 2;
     for (int i = 0; i < 48; ++i) {
       const double mid = (lo + hi) / 2;
-      (pruner.run(mid, nullptr, nullptr) > budget ? lo : hi) = mid;
+      (pruner.run(mid, nullptr) > budget ? lo : hi) = mid;
     }
     lambda = hi;
   }
   std::vector<Element> elements;
-  std::uint64_t splits = 0;
-  pruner.run(lambda, &elements, &splits);
+  pruner.run(lambda, &elements);
   ElementMesh mesh(std::move(elements), scene.triangle_count());
   if (report) {
     report->cells = pilot.cells.size();
     report->elements = mesh.size();
-    report->splits = splits;
+    report->splits = (mesh.size() - scene.triangle_count()) / 3;  // each split adds 3 elements
     report->lambda = lambda;
     report->per_level.assign(options.max_level + 1u, 0);
     for (const Element& e : mesh.elements()) ++report->per_level[e.level];
