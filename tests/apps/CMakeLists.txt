@@ -182,7 +182,7 @@ qmcrad_cli_test(rule_render_neighbours_no_gather TOOL qmcrad-render EXIT 3 STDER
   ARGS ${CUBE} ${G}/cube_1000.sol -o ${O}/x.png --gather 0 --no-neighbours)
 qmcrad_cli_test(rule_study_epsilons TOOL qmcrad-study EXIT 3 STDERR "--epsilons needs termination mode \\(the mode is analytic\\)"
   ARGS analytic --scenes ${CUBE} --epsilons 1e-3 -o ${O}/x)
-qmcrad_cli_test(rule_study_spp TOOL qmcrad-study EXIT 3 STDERR "--spp needs render mode" ARGS termination --scenes ${CUBE} --spp 4 -o ${O}/x)
+qmcrad_cli_test(rule_study_spp TOOL qmcrad-study EXIT 3 STDERR "--spp needs render or refine mode" ARGS termination --scenes ${CUBE} --spp 4 -o ${O}/x)
 qmcrad_cli_test(rule_study_terminations TOOL qmcrad-study EXIT 3 STDERR "--terminations needs analytic mode"
   ARGS render --terminations roulette -o ${O}/x)
 qmcrad_cli_test(rule_study_paths TOOL qmcrad-study EXIT 3 STDERR "--paths needs analytic, render or refine mode"
