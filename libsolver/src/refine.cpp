@@ -265,7 +265,8 @@ ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights,
                                 std::to_string(scene.triangle_count()) + " triangles");
   Pruner pruner(scene, lights, pilot, options);
   double lambda = 0;
-  if (pruner.run(0, nullptr) > budget) {
+  std::vector<Element> elements;
+  if (pruner.run(0, &elements) > budget) {
     // The least price of a split that keeps to the budget: the count falls as lambda
     // grows; bracket it by doubling from the scale of one cell's squared value, then
     // bisect (48 halvings: to 4 10^-15 of the bracket, past any change of the count).
@@ -277,9 +278,9 @@ ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights,
       (pruner.run(mid, nullptr) > budget ? lo : hi) = mid;
     }
     lambda = hi;
+    elements.clear();
+    pruner.run(lambda, &elements);
   }
-  std::vector<Element> elements;
-  pruner.run(lambda, &elements);
   ElementMesh mesh(std::move(elements), scene.triangle_count());
   if (report) {
     report->cells = pilot.cells.size();

@@ -76,17 +76,15 @@ class Renderer {
     mesh_.emplace(elements_of(sol), s.triangle_count());
     element_back_ = element_back_surfaces(s, *mesh_);
     surface_radiance_ = sol.reflected;
+    surface_radiance_.resize(sol.reflected.size() +
+                             static_cast<std::size_t>(std::count_if(element_back_.begin(), element_back_.end(),
+                                                                    [](std::uint32_t b) { return b != kNone; })));
     for (std::size_t i = 0; i < element_back_.size(); ++i)
-      if (element_back_[i] != kNone) {
-        surface_radiance_.resize(std::max<std::size_t>(surface_radiance_.size(), element_back_[i] + std::size_t{1}));
-        surface_radiance_[element_back_[i]] = sol.reflected_back[i];
-      }
+      if (element_back_[i] != kNone) surface_radiance_[element_back_[i]] = sol.reflected_back[i];
     if (o.smooth) {
       // The linear reconstruction of the reflected radiance (front sides): per vertex the
       // area-weighted mean of the elements sharing it (smooth_radiance, on L_A alone).
-      Solution reflected_only = sol;
-      for (auto& e : reflected_only.emitted) e = {};
-      SmoothRadiance sm = smooth_radiance(reflected_only, s);
+      SmoothRadiance sm = smooth_radiance(sol, s, false);
       vertex_radiance_ = std::move(sm.values);
       corners_ = std::move(sm.corners);
     }

@@ -386,7 +386,7 @@ std::string solution_ply(const Solution& s, const scene::Scene& scene) {
   return scene::ply_text(smooth.positions, faces, f, "vertex_radiance", smooth.values);
 }
 
-SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene) {
+SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, bool with_emission) {
   SmoothRadiance out;
   const std::vector<Element> elements = elements_of(s);
   // Vertices are one where position (to 1e-9 of the scene's size: midpoints computed from
@@ -418,7 +418,7 @@ SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene) {
       }
       out.corners[i][k] = it->second;
       const double a = s.area[i];
-      out.values[it->second] = out.values[it->second] + a * (s.emitted[i] + s.reflected[i]);
+      out.values[it->second] = out.values[it->second] + a * (with_emission ? s.emitted[i] + s.reflected[i] : s.reflected[i]);
       weight[it->second] += a;
     }
   }
@@ -492,13 +492,11 @@ SolutionErrors solution_errors(const Solution& s, const Solution* ref) {
     while (i < mine.size() && j < theirs.size()) {
       const Element &a = mine[i], &b = theirs[j];
       const bool a_finer = a.level >= b.level;
-      const Element& fine = a_finer ? a : b;
       const double area = (a_finer ? s.area[i] : ref->area[j]);
       if (!mirror(s, i)) piece(s.emitted[i] + s.reflected[i], ref->emitted[j] + ref->reflected[j], area, a.triangle);
       // Advance whichever ends first (both when they end together).
       const std::uint64_t end_a = (a.path << (2u * (kMaxElementLevel - unsigned{a.level}))) + span(a);
       const std::uint64_t end_b = (b.path << (2u * (kMaxElementLevel - unsigned{b.level}))) + span(b);
-      (void)fine;
       if (end_a <= end_b) ++i;
       if (end_b <= end_a) ++j;
     }

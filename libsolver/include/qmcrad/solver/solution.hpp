@@ -112,7 +112,8 @@ struct SmoothRadiance {
   std::vector<scene::Color> values;
   std::vector<std::array<std::uint32_t, 3>> corners;
 };
-SmoothRadiance smooth_radiance(const Solution& solution, const scene::Scene& scene);
+/// with_emission false: of the reflected radiance alone (what the gather pass reads).
+SmoothRadiance smooth_radiance(const Solution& solution, const scene::Scene& scene, bool with_emission = true);
 
 /// The paper's test: every diffuse material becomes reflectance rho and emission L0 (per
 /// channel); mirrors stay mirrors with reflectance 1. Exact L = L0 / (1 - rho) when closed.
