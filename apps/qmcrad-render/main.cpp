@@ -38,10 +38,11 @@ using qmcrad::apps::BadCommandLine;
 struct Args {
   std::string scene, solution, camera, display, view, background = "0";
   std::vector<std::string> outputs;
-  std::uint32_t width = 0, height = 0, spp = 4, gather = 16, light_samples = 1;
+  std::string light_choice = "auto";
+  std::uint32_t width = 0, height = 0, spp = 4, gather = 16, light_samples = 1, max_spp = 0;
   unsigned threads = 0;
   std::uint64_t seed = 0;
-  double exposure = 0;
+  double exposure = 0, pixel_error = 0.02, seconds = 0;
   bool no_neighbours = false, all_lights = false, as_json = false, smooth = false;
 };
 
@@ -89,29 +90,41 @@ sv::RenderOptions render_options(const Args& a) {
   o.neighbours = !a.no_neighbours;
   o.smooth = a.smooth;
   o.light_samples = a.light_samples;
-  o.all_lights = a.all_lights;
+  o.light_choice = a.all_lights ? sv::LightChoice::All : *sv::parse_light_choice(a.light_choice);
+  o.max_spp = a.max_spp;
+  o.pixel_error = a.pixel_error;
+  o.seconds = a.seconds;
   o.threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   o.seed = a.seed;
   o.background = parse_rgb(a.background);
   return o;
 }
 
-// The gather pass, with progress (rows done) on stderr when it is a terminal.
+// The gather pass, with progress on stderr when it is a terminal: the first pass's rows
+// with an estimate of the time left, then each adaptive round's pixels and rows.
 sv::RenderedImage render_with_progress(const sc::Scene& scene, const sc::RayCaster& caster, const sv::Solution& solution,
                                        const sc::Camera& camera, sv::RenderOptions o) {
-  // Progress on stderr when it is a terminal: the render counts rows, a watcher prints.
-  std::atomic<std::uint32_t> rows{0};
+  sv::RenderProgress progress;
   std::atomic<bool> finished{false};
   std::thread watcher;
   if (isatty(STDERR_FILENO)) {
-    o.rows_done = &rows;
+    o.progress = &progress;
     const std::uint32_t total = o.height ? o.height : camera.height;
-    watcher = std::thread([&] {
+    watcher = std::thread([&, total] {
+      const auto start = std::chrono::steady_clock::now();
       while (!finished.load()) {
-        std::fprintf(stderr, "\rrendering: %u / %u rows   ", rows.load(), total);
+        const std::uint32_t rows = progress.rows.load(), round = progress.round.load();
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (round == 0 && rows > 0)
+          std::fprintf(stderr, "\rrendering: %u / %u rows, %.0f s left   ", rows, total, elapsed * (total - rows) / rows);
+        else if (round == 0)
+          std::fprintf(stderr, "\rrendering: %u / %u rows   ", rows, total);
+        else
+          std::fprintf(stderr, "\rrendering: adaptive round %u, %u pixels: %u / %u rows (%.0f s so far)   ", round,
+                       progress.pixels.load(), std::min(rows, total), total, elapsed);
         std::this_thread::sleep_for(std::chrono::milliseconds(250));
       }
-      std::fprintf(stderr, "\r%40s\r", "");
+      std::fprintf(stderr, "\r%90s\r", "");
     });
   }
   sv::RenderedImage r;
@@ -137,7 +150,10 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
                 {"solution", a.solution},
                 {"camera", camera.name},
                 {"settings", "spp=" + std::to_string(o.spp) + " gather=" + std::to_string(o.gather) +
-                                 " light_samples=" + std::to_string(o.light_samples) + (o.all_lights ? " all_lights" : "") +
+                                 " light_samples=" + std::to_string(o.light_samples) + " light_choice=" + sv::light_choice_name(o.light_choice) +
+                                 (o.max_spp > o.spp ? " max_spp=" + std::to_string(o.max_spp) + " pixel_error=" +
+                                                          std::to_string(o.pixel_error) : std::string()) +
+                                 (o.seconds > 0 ? " seconds=" + std::to_string(o.seconds) : std::string()) +
                                  " neighbours=" + (o.neighbours ? "on" : "off") + (o.smooth ? " smooth" : "") + " seed=" + std::to_string(o.seed)},
                 {"seconds", std::to_string(r.stats.seconds)}};
   for (const std::string& output : a.outputs) im::write_image(image, output, w);
@@ -154,13 +170,22 @@ void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& 
     j["eye_rays"] = r.stats.eye_rays;
     j["shadow_rays"] = r.stats.shadow_rays;
     j["gather_rays"] = r.stats.gather_rays;
+    j["samples"] = r.stats.samples;
+    j["mean_spp"] = static_cast<double>(r.stats.samples) / static_cast<double>(std::max<std::uint64_t>(r.stats.pixels, 1));
+    j["max_spp"] = r.stats.max_spp;
+    j["adaptive_rounds"] = r.stats.rounds;
+    if (o.max_spp > o.spp) j["pixel_error"] = r.stats.pixel_error;
+    j["light_choice"] = sv::light_choice_name(r.stats.light_choice);
+    j["estimated_relative_error"] = r.stats.estimated_error;
     j["seconds"] = r.stats.seconds;
     j["rays_per_second"] = static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12);
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("%ux%u, %u eye rays per pixel, %u gather rays each: %.3g rays in %.2f s (%.3g rays/s)\n", r.width, r.height,
-                o.spp, o.gather, static_cast<double>(rays), r.stats.seconds,
-                static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12));
+    std::printf("%ux%u, %.4g eye rays per pixel (%u to %u), %u gather rays each: %.3g rays in %.2f s (%.3g rays/s); "
+                "estimated relative error %.3g\n",
+                r.width, r.height, static_cast<double>(r.stats.samples) / static_cast<double>(std::max<std::uint64_t>(r.stats.pixels, 1)),
+                o.spp, r.stats.max_spp, o.gather, static_cast<double>(rays), r.stats.seconds,
+                static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12), r.stats.estimated_error);
     for (const std::string& output : a.outputs) std::printf("wrote %s\n", output.c_str());
   }
 }
@@ -203,7 +228,17 @@ int main(int argc, char** argv) {
   app.add_flag("--no-neighbours", a.no_neighbours, "Do not reuse the neighbouring pixels' gather rays (needs --gather > 0)");
   app.add_option("--light-samples", a.light_samples, "N: stratified solid-angle samples per light evaluated")
       ->capture_default_str()->check(CLI::Range(1u, 4096u));
-  app.add_flag("--all-lights", a.all_lights, "Every light at every eye ray (instead of the per-pixel permutation)");
+  app.add_option("--light-choice", a.light_choice, "Direct light: auto (all up to 16 lights, local up to 64, then "
+                 "stratified), all (every light at every sample), local (one light per sample by its contribution, "
+                 "stratified over the pixel), stratified (the same by power), permutation (the paper's)")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "all", "local", "stratified", "permutation"}));
+  app.add_flag("--all-lights", a.all_lights, "Every light at every eye ray: --light-choice all");
+  app.add_option("--max-spp", a.max_spp, "Adaptive oversampling: a pixel's eye rays double from --spp up to this many "
+                 "while its standard error is above --pixel-error")->check(CLI::Range(1u, 65536u));
+  app.add_option("--pixel-error", a.pixel_error, "Adaptive: a pixel's target standard error, relative to the larger of its "
+                 "luminance and the image's mean")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--seconds", a.seconds, "Adaptive with a time budget: rounds go on (the target halving) while they fit "
+                 "(default --max-spp 4096)")->check(CLI::PositiveNumber);
   app.add_option("--threads", a.threads, "Threads (default: all cores); the image does not depend on it");
   app.add_option("--seed", a.seed, "Seed of the light permutations and gather directions")->capture_default_str();
   // The display transform applies to display-referred outputs only.
@@ -214,6 +249,7 @@ int main(int argc, char** argv) {
   app.add_option("--background", a.background, "Radiance of escaping rays, R or R,G,B")->capture_default_str();
   app.add_flag("--json", a.as_json, "Print the render's figures as one JSON object");
   const auto rules = [&] {
+    using qmcrad::apps::given;
     using qmcrad::apps::only_with;
     bool display_referred = false;
     for (const auto& o : a.outputs) display_referred = display_referred || im::is_display_referred(o);
@@ -221,6 +257,12 @@ int main(int argc, char** argv) {
       only_with(app, o, display_referred, "a display-referred output (.png, .jpg, .tif): every -o is scene-referred");
     only_with(app, "--no-neighbours", a.gather > 0, "gather rays (--gather is 0)");
     only_with(app, "--smooth", a.gather > 0, "gather rays (--gather is 0)");
+    if (a.all_lights && given(app, "--light-choice") && a.light_choice != "all")
+      throw BadCommandLine("--all-lights is --light-choice all: not with --light-choice " + a.light_choice);
+    only_with(app, "--pixel-error", a.max_spp > a.spp || a.seconds > 0, "adaptive oversampling (--max-spp above --spp)");
+    if (a.seconds > 0 && !given(app, "--max-spp")) a.max_spp = 4096;
+    if (given(app, "--max-spp") && a.max_spp <= a.spp)
+      throw BadCommandLine("--max-spp " + std::to_string(a.max_spp) + " must be above --spp " + std::to_string(a.spp));
   };
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-render", rules)) return *exit;
   using qmcrad::apps::on;

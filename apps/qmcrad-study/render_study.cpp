@@ -96,7 +96,7 @@ Reference reference_of(const Options& o, const Setup& u, Progress& progress) {
     ro.height = u.height;
     ro.spp = o.reference_spp;
     ro.gather = o.reference_gather;
-    ro.all_lights = true;
+    ro.light_choice = solver::LightChoice::All;
     ro.neighbours = false;
     ro.threads = u.threads;
     ro.seed = 1000003 + h;

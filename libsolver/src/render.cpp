@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -54,14 +55,35 @@ struct Row {
   std::vector<Group> groups;
 };
 
+// A pixel's eye samples so far: their count and the sum and sum of squares of their
+// luminance (Rec. 709 weights of the linear RGB).
+struct PixelStats {
+  double sum = 0, sum_sq = 0;
+  std::uint32_t n = 0;
+  double mean() const { return n ? sum / n : 0.0; }
+  // The standard error of the mean, from the samples' spread (infinite below 2 samples).
+  double standard_error() const {
+    if (n < 2) return std::numeric_limits<double>::infinity();
+    return std::sqrt(std::max(0.0, (sum_sq - sum * sum / n) / (n - 1)) / n);
+  }
+};
+
+inline double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+
 struct Counters {
   std::uint64_t eye = 0, shadow = 0, gather = 0;
+};
+
+// A thread's working space: the pixel's light permutation, a local light table.
+struct Scratch {
+  std::vector<std::uint32_t> perm;
+  std::vector<double> cdf;
 };
 
 class Renderer {
  public:
   Renderer(const scene::Scene& s, const scene::RayCaster& c, const Solution& sol, const RenderOptions& o)
-      : s_(s), caster_(c), o_(o), table_(s), selection_(s, o) {
+      : s_(s), caster_(c), o_(o), table_(s), selection_(s, o), cap_(std::max(o.spp, o.max_spp)) {
     if (sol.triangle_count() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
     if (sol.per_triangle() && !o.smooth) {
       surface_radiance_.assign(table_.surfaces(), {});
@@ -163,13 +185,49 @@ class Renderer {
     return y + (side * caster_.epsilon()) * s_.normal[l];
   }
 
-  // Direct light at x (eq. 6): the lights the selection rule picks for eye sample j of
-  // pixel, each by light_sample, their sum weighted as the rule says.
-  Color direct(Vec3 x, Vec3 n, const Color& rho, std::uint64_t pixel, std::uint32_t j, const std::vector<std::uint32_t>& perm,
-               Counters& c) const {
-    const std::uint64_t key = qmc::hash_words(o_.seed, pixel * o_.spp + j, 0x11647);
+  // Direct light at x (eq. 6) for eye sample j of pixel. Local and Stratified: N light
+  // samples, each one light and one point on it from point j N + i of the pixel's
+  // Owen-scrambled Sobol (0,2)-sequence (the light from the first coordinate, rescaled
+  // into the light's interval for the point), weighted by 1 / the light's probability.
+  // All: every light, N points each. Permutation: the lights the rule picks, each by
+  // light_sample (N points of a net of the sample's own), their sum weighted as the rule
+  // says.
+  Color direct(Vec3 x, Vec3 n, const Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch, Counters& c) const {
+    if (s_.lights.empty()) return {};
+    if (selection_.picks()) {
+      const std::vector<double>* table = &selection_.power_table();
+      if (selection_.choice() == LightChoice::Local) {
+        selection_.local_table(x, n, scratch.cdf);
+        if (!(scratch.cdf.back() > 0)) return {};
+        table = &scratch.cdf;
+      }
+      const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel, 0x57a7), k1 = qmc::mix64(k0 ^ 0x9e3779b97f4a7c15ULL);
+      Color sum{};
+      for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
+        const auto [u1, u2] = pairs_(std::uint64_t{j} * o_.light_samples + i, k0, k1);
+        const detail::LightSelection::Pick p = detail::LightSelection::pick(*table, u1);
+        sum = sum + (1 / p.probability) * light_point(p.light, x, n, rho, p.u, u2, c);
+      }
+      return (1.0 / o_.light_samples) * sum;
+    }
+    if (selection_.choice() == LightChoice::All) {
+      // Every light, each from its own Owen-scrambled (0,2)-sequence over the pixel's
+      // samples (points j N .. j N + N - 1): stratified per light across the pixel.
+      Color sum{};
+      for (std::uint32_t k = 0; k < s_.lights.size(); ++k) {
+        const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel, 0xa11000000ULL + k), k1 = qmc::mix64(k0 ^ 0x9e3779b97f4a7c15ULL);
+        Color light{};
+        for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
+          const auto [u1, u2] = pairs_(std::uint64_t{j} * o_.light_samples + i, k0, k1);
+          light = light + light_point(k, x, n, rho, u1, u2, c);
+        }
+        sum = sum + light;
+      }
+      return (1.0 / o_.light_samples) * sum;
+    }
+    const std::uint64_t key = qmc::hash_words(o_.seed, pixel * cap_ + j, 0x11647);
     Color sum{};
-    const double weight = selection_.choose(key, j, perm, [&](std::uint32_t k, std::uint64_t light_key) {
+    const double weight = selection_.choose(key, j, scratch.perm, [&](std::uint32_t k, std::uint64_t light_key) {
       sum = sum + light_sample(k, x, n, rho, light_key, c);
     });
     return weight * sum;
@@ -195,8 +253,7 @@ class Renderer {
     }
   }
 
-  Sample eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::uint32_t j, const std::vector<std::uint32_t>& perm,
-                    Counters& c) const {
+  Sample eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::uint32_t j, Scratch& scratch, Counters& c) const {
     Sample smp;
     scene::Ray ray{origin, dir};
     for (std::uint32_t depth = 0;; ++depth) {
@@ -220,9 +277,9 @@ class Renderer {
       smp.surface = h.back_face ? table_.back_surface(t) : t;
       smp.rho = m.reflectance;
       smp.base = o_.emission ? m.emission : scene::Color{};
-      if (o_.direct) smp.base = smp.base + direct(x, n, m.reflectance, pixel, j, perm, c);
+      if (o_.direct) smp.base = smp.base + direct(x, n, m.reflectance, pixel, j, scratch, c);
       if (o_.indirect) {
-        const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * o_.spp + j, 0x6a7e), k1 = qmc::mix64(k0 + 1);
+        const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * cap_ + j, 0x6a7e), k1 = qmc::mix64(k0 + 1);
         for (std::uint32_t g = 0; g < o_.gather; ++g) {
           const auto [u1, u2] = pairs_(g, k0, k1);
           smp.gather = smp.gather + gather_ray(x, n, detail::cosine_direction(n, u1, u2), c);
@@ -239,6 +296,9 @@ class Renderer {
   LightTable table_;
   detail::LightSelection selection_;
   detail::ScrambledSobolPairs pairs_;
+  // Eye sample j of pixel p is sample p cap + j of the image for its keys: a pixel's
+  // samples never share keys with another's (and fixed OS keeps the keys it always had).
+  std::uint64_t cap_;
   std::vector<Color> surface_radiance_;
   std::optional<ElementMesh> mesh_;
   std::vector<std::uint32_t> element_back_;
@@ -255,6 +315,11 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
   if (!o.width) o.width = camera.width;
   if (!o.height) o.height = camera.height;
   if (o.spp == 0) throw std::invalid_argument("--spp must be at least 1");
+  if (o.max_spp > (1u << 16)) throw std::invalid_argument("--max-spp must be at most 65536");
+  if (!(o.seconds >= 0) || !std::isfinite(o.seconds)) throw std::invalid_argument("--seconds must be a finite number >= 0");
+  if (o.max_spp > o.spp && !(o.pixel_error > 0 && std::isfinite(o.pixel_error)))
+    throw std::invalid_argument("--pixel-error must be a positive number");
+  if (o.light_samples == 0) throw std::invalid_argument("--light-samples must be at least 1");
   if (!o.width || !o.height || std::uint64_t{o.width} * o.height > (std::uint64_t{1} << 28))
     throw std::invalid_argument("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                                 " must have 1 to 2^28 pixels");
@@ -268,41 +333,44 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
   const Vec3 up = scene::cross(right, forward);
   const double tan_half = std::tan(camera.fov_y * kPi / 360.0);
   const double aspect = static_cast<double>(o.width) / static_cast<double>(o.height);
-  std::vector<std::array<double, 2>> offsets(o.spp);
-  for (std::uint32_t j = 0; j < o.spp; ++j) offsets[j] = detail::halton_pixel_offset(j);
-
   const std::uint32_t w = o.width, h = o.height;
+  const std::uint32_t cap = std::max(o.spp, o.max_spp);
+  std::vector<std::array<double, 2>> offsets(cap);
+  for (std::uint32_t j = 0; j < cap; ++j) offsets[j] = detail::halton_pixel_offset(j);
   std::vector<Row> rows(h);
+  std::vector<PixelStats> stats(std::size_t{w} * h);
   const unsigned threads = std::max(1u, o.threads);
   std::vector<Counters> counters(threads);
+  std::vector<Scratch> scratch(threads);
   auto parallel_rows = [&](auto&& body) {
     std::atomic<std::uint32_t> next_row{0};
     detail::run_threads(threads, [&](unsigned id) {
-      for (std::uint32_t y; (y = next_row.fetch_add(1)) < h;) body(id, y);
+      for (std::uint32_t y; (y = next_row.fetch_add(1)) < h;) {
+        body(id, y);
+        if (o.progress) o.progress->rows.fetch_add(1, std::memory_order_relaxed);
+      }
     });
   };
 
-  // Trace: every pixel's eye samples, kept as its constant part and its groups.
+  // Eye samples [j0, j1) of pixel (x, y) into row, whose last groups are the pixel's: its
+  // constant part, its groups, and its samples' luminance statistics.
   const bool uses_permutation = r.selection().uses_permutation();
-  std::vector<std::vector<std::uint32_t>> perms(threads);
-  parallel_rows([&](unsigned id, std::uint32_t y) {
-    Row& row = rows[y];
-    row.constant.assign(w, {});
-    row.begin.assign(w + 1, 0);
-    std::vector<std::uint32_t>& perm = perms[id];
-    for (std::uint32_t x = 0; x < w; ++x) {
-      const std::uint64_t pixel = std::uint64_t{y} * w + x;
-      // A permutation of the lights per pixel (Fisher-Yates, keyed by the pixel), built only
-      // where direct() uses it: O(LS) per pixel is too much when every triangle emits.
-      if (uses_permutation) r.selection().permutation(pixel, perm);
-      row.begin[x] = static_cast<std::uint32_t>(row.groups.size());
-      for (std::uint32_t j = 0; j < o.spp; ++j) {
-        const double px = (2 * (x + offsets[j][0]) / w - 1) * tan_half * aspect;
-        const double py = (1 - 2 * (y + offsets[j][1]) / h) * tan_half;
-        const Sample smp = r.eye_sample(camera.eye, forward + px * right + py * up, pixel, j, perm, counters[id]);
-        row.constant[x] = row.constant[x] + smp.escaped;
-        if (smp.surface == kNone) continue;
+  auto sample_pixel = [&](Row& row, std::uint32_t x, std::uint32_t y, std::uint32_t j0, std::uint32_t j1, unsigned id) {
+    const std::uint64_t pixel = std::uint64_t{y} * w + x;
+    // A permutation of the lights per pixel (Fisher-Yates, keyed by the pixel), built only
+    // where direct() uses it: O(LS) per pixel is too much when every triangle emits.
+    if (uses_permutation) r.selection().permutation(pixel, scratch[id].perm);
+    PixelStats& st = stats[pixel];
+    for (std::uint32_t j = j0; j < j1; ++j) {
+      const double px = (2 * (x + offsets[j][0]) / w - 1) * tan_half * aspect;
+      const double py = (1 - 2 * (y + offsets[j][1]) / h) * tan_half;
+      const Sample smp = r.eye_sample(camera.eye, forward + px * right + py * up, pixel, j, scratch[id], counters[id]);
+      Color value = smp.escaped;
+      row.constant[x] = row.constant[x] + smp.escaped;
+      if (smp.surface != kNone) {
         row.constant[x] = row.constant[x] + smp.weight * smp.base;
+        value = value + smp.weight * smp.base;
+        if (smp.count) value = value + (1.0 / smp.count) * (smp.weight * smp.rho * smp.gather);
         auto g = std::find_if(row.groups.begin() + row.begin[x], row.groups.end(),
                               [&](const Group& e) { return e.surface == smp.surface; });
         if (g == row.groups.end()) {
@@ -313,15 +381,108 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
         g->gather = g->gather + smp.gather;
         g->weight_rho = g->weight_rho + smp.weight * smp.rho;
       }
+      const double v = luminance(value);
+      st.sum += v;
+      st.sum_sq += v * v;
+    }
+    st.n = j1;
+  };
+
+  // The first pass: every pixel's first OS eye samples.
+  parallel_rows([&](unsigned id, std::uint32_t y) {
+    Row& row = rows[y];
+    row.constant.assign(w, {});
+    row.begin.assign(w + 1, 0);
+    for (std::uint32_t x = 0; x < w; ++x) {
+      row.begin[x] = static_cast<std::uint32_t>(row.groups.size());
+      sample_pixel(row, x, y, 0, o.spp, id);
     }
     row.begin[w] = static_cast<std::uint32_t>(row.groups.size());
-    if (o.rows_done) o.rows_done->fetch_add(1, std::memory_order_relaxed);
   });
+
+  // Adaptive rounds: every pixel above the target doubles its samples (up to cap). A
+  // pixel's target is pixel_error x the larger of its mean luminance and the image's
+  // (the first pass's, summed in pixel order: the same for any thread count).
+  RenderedImage out;
+  double target = o.pixel_error;
+  if (cap > o.spp) {
+    double image_mean = 0;
+    for (const PixelStats& st : stats) image_mean += st.mean();
+    image_mean /= static_cast<double>(stats.size());
+    const auto needs = [&](const PixelStats& st) {
+      return st.n < cap && st.standard_error() > target * std::max(st.mean(), image_mean);
+    };
+    const auto sampling_start = t0;
+    std::vector<std::uint8_t> extend_mask(stats.size());
+    for (;;) {
+      // The pixels this round extends: those above the target, and in the first round
+      // also their 8 neighbours, so that an edge the first OS samples all missed (their
+      // spread zero) is still looked for where the next pixel sees it.
+      std::uint64_t extend = 0, added = 0, done = 0, open = 0;
+      for (std::size_t p = 0; p < stats.size(); ++p) extend_mask[p] = needs(stats[p]) ? 1 : 0;
+      if (out.stats.rounds == 0) {
+        std::vector<std::uint8_t> own = extend_mask;
+        for (std::uint32_t y = 0; y < h; ++y)
+          for (std::uint32_t x = 0; x < w; ++x) {
+            if (own[std::size_t{y} * w + x] || stats[std::size_t{y} * w + x].n >= cap) continue;
+            for (std::uint32_t ny = y ? y - 1 : 0; ny <= std::min(y + 1, h - 1) && !extend_mask[std::size_t{y} * w + x]; ++ny)
+              for (std::uint32_t nx = x ? x - 1 : 0; nx <= std::min(x + 1, w - 1); ++nx)
+                if (own[std::size_t{ny} * w + nx]) {
+                  extend_mask[std::size_t{y} * w + x] = 1;
+                  break;
+                }
+          }
+      }
+      for (std::size_t p = 0; p < stats.size(); ++p) {
+        done += stats[p].n;
+        if (stats[p].n < cap) ++open;
+        if (extend_mask[p]) {
+          ++extend;
+          added += std::min(stats[p].n, cap - stats[p].n);
+        }
+      }
+      if (o.seconds > 0) {
+        // A time budget: when no pixel is above the target, the target halves (down to
+        // 1e-6, far below any pixel's reachable error); a round starts only when it is
+        // expected, at the mean cost per sample so far, to end within the budget.
+        if (!extend && open && target > 1e-6) {
+          target /= 2;
+          continue;
+        }
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - sampling_start).count();
+        if (!extend || elapsed + elapsed * static_cast<double>(added) / static_cast<double>(done) > o.seconds) break;
+      } else if (!extend) {
+        break;
+      }
+      ++out.stats.rounds;
+      if (o.progress) {
+        o.progress->rows = 0;
+        o.progress->pixels = static_cast<std::uint32_t>(std::min<std::uint64_t>(extend, 0xFFFFFFFFu));
+        o.progress->round = out.stats.rounds;
+      }
+      parallel_rows([&](unsigned id, std::uint32_t y) {
+        const std::uint8_t* mask = &extend_mask[std::size_t{y} * w];
+        if (std::none_of(mask, mask + w, [](std::uint8_t m) { return m != 0; })) return;
+        const Row& old = rows[y];
+        Row row;
+        row.constant = old.constant;
+        row.begin.assign(w + 1, 0);
+        row.groups.reserve(old.groups.size());
+        for (std::uint32_t x = 0; x < w; ++x) {
+          row.begin[x] = static_cast<std::uint32_t>(row.groups.size());
+          row.groups.insert(row.groups.end(), old.groups.begin() + old.begin[x], old.groups.begin() + old.begin[x + 1]);
+          const std::uint32_t n = stats[std::size_t{y} * w + x].n;
+          if (mask[x]) sample_pixel(row, x, y, n, n + std::min(n, cap - n), id);
+        }
+        row.begin[w] = static_cast<std::uint32_t>(row.groups.size());
+        rows[y] = std::move(row);
+      });
+    }
+  }
 
   // Resolve: constant + sum over groups of (weight x rho) x indirect, the indirect being
   // the mean of the group's gather rays and (with reuse) those of the same surface in the
-  // 8 neighbouring pixels.
-  RenderedImage out;
+  // 8 neighbouring pixels, over the pixel's samples.
   out.width = w;
   out.height = h;
   out.rgb.assign(std::size_t{w} * h * 3, 0.0f);
@@ -348,8 +509,8 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
         const Color indirect = count ? (1.0 / static_cast<double>(count)) * gather : Color{};
         sum = sum + g.weight_rho * indirect;
       }
-      const double inv = 1.0 / o.spp;
       const std::size_t pixel = std::size_t{y} * w + x;
+      const double inv = 1.0 / stats[pixel].n;
       out.rgb[3 * pixel] = static_cast<float>(sum.r * inv);
       out.rgb[3 * pixel + 1] = static_cast<float>(sum.g * inv);
       out.rgb[3 * pixel + 2] = static_cast<float>(sum.b * inv);
@@ -360,9 +521,37 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
     out.stats.shadow_rays += c.shadow;
     out.stats.gather_rays += c.gather;
   }
+  double error_sq = 0, mean_sq = 0;
+  for (const PixelStats& st : stats) {
+    out.stats.samples += st.n;
+    out.stats.max_spp = std::max(out.stats.max_spp, st.n);
+    const double se = st.n > 1 ? st.standard_error() : 0.0;
+    error_sq += se * se;
+    mean_sq += st.mean() * st.mean();
+  }
+  out.stats.estimated_error = mean_sq > 0 ? std::sqrt(error_sq / mean_sq) : 0;
+  out.stats.pixel_error = cap > o.spp ? target : 0;
   out.stats.pixels = std::uint64_t{w} * h;
+  out.stats.light_choice = r.selection().choice();
   out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+std::optional<LightChoice> parse_light_choice(const std::string& name) {
+  for (const LightChoice c : {LightChoice::Auto, LightChoice::Local, LightChoice::Stratified, LightChoice::All, LightChoice::Permutation})
+    if (name == light_choice_name(c)) return c;
+  return std::nullopt;
+}
+
+const char* light_choice_name(LightChoice c) {
+  switch (c) {
+    case LightChoice::Auto: return "auto";
+    case LightChoice::Local: return "local";
+    case LightChoice::Stratified: return "stratified";
+    case LightChoice::All: return "all";
+    case LightChoice::Permutation: return "permutation";
+  }
+  return "?";
 }
 
 }  // namespace qmcrad::solver

@@ -207,6 +207,18 @@ qmcrad_cli_test(render_corrupt TOOL qmcrad-render EXIT 4 STDERR "not a qmcrad so
   ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/seq_sobol.txt -o ${O}/x.png)
 qmcrad_cli_test(render_zero_spp TOOL qmcrad-render EXIT 3 STDERR "qmcrad-render: error:"
   ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.png --spp 0)
+qmcrad_cli_test(render_adaptive_json TOOL qmcrad-render EXIT 0
+  STDOUT "\"adaptive_rounds\": [1-9].*\"light_choice\": \"all\".*\"max_spp\": 64,.*\"pixel_error\": 0.01"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.exr --width 8 --height 8
+       --spp 4 --max-spp 64 --pixel-error 0.01 --json)
+qmcrad_cli_test(rule_render_max_spp TOOL qmcrad-render EXIT 3 STDERR "--max-spp 4 must be above --spp 8"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.exr --spp 8 --max-spp 4)
+qmcrad_cli_test(rule_render_pixel_error TOOL qmcrad-render EXIT 3 STDERR "--pixel-error needs adaptive oversampling"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.exr --pixel-error 0.1)
+qmcrad_cli_test(rule_render_light_choice TOOL qmcrad-render EXIT 3 STDERR "--all-lights is --light-choice all"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.exr --all-lights --light-choice local)
+qmcrad_cli_test(render_bad_light_choice TOOL qmcrad-render EXIT 3 STDERR "--light-choice: sun not in"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.exr --light-choice sun)
 
 # qmcrad-compare: idiff's exit codes (0 pass, 1 warning, 2 failure, 4 file error), 3 bad command line.
 set(G ${PROJECT_SOURCE_DIR}/tests/apps/golden)

@@ -51,7 +51,7 @@ TEST(Render, FurnaceIsOneInEveryPixel) {
   // integral over a (0,2)-net of 16); indirect = rho x L_A ~ 0.25 (the solution's
   // per-triangle error at 10^6 paths is ~1e-3; 16 x 4 x 9 gather rays average it).
   const auto img = sv::render(cube, caster, sol, cube.cameras[0],
-                              {.width = 32, .height = 32, .spp = 4, .gather = 16, .light_samples = 16, .all_lights = true, .threads = 2});
+                              {.width = 32, .height = 32, .spp = 4, .gather = 16, .light_samples = 16, .light_choice = sv::LightChoice::All, .threads = 2});
   double worst = 0;
   for (float v : img.rgb) worst = std::max(worst, std::abs(static_cast<double>(v) - 1.0));
   EXPECT_LT(worst, 0.03);
@@ -61,7 +61,7 @@ TEST(Render, FurnaceIsOneInEveryPixel) {
   RecordProperty("worst_pixel_error", std::to_string(worst));
   // The paper's per-pixel light permutation: exact on average (the mean over 1024 pixels
   // to 3e-3) and in the median pixel (to 2%), with a tail where lights change fast.
-  const auto perm = sv::render(cube, caster, sol, cube.cameras[0], {.width = 32, .height = 32, .spp = 12, .gather = 16, .light_samples = 4, .threads = 2});
+  const auto perm = sv::render(cube, caster, sol, cube.cameras[0], {.width = 32, .height = 32, .spp = 12, .gather = 16, .light_samples = 4, .light_choice = sv::LightChoice::Permutation, .threads = 2});
   EXPECT_NEAR(mean(perm.rgb, 0), 1.0, 3e-3);
   std::vector<double> err;
   for (std::size_t k = 0; k < perm.rgb.size(); k += 3) err.push_back(std::abs(static_cast<double>(perm.rgb[k]) - 1.0));
@@ -158,4 +158,88 @@ TEST(Render, SameImageForAnyThreadCount) {
   const auto one = sv::render(s, caster, sol, s.cameras[0], {.width = 24, .height = 24, .spp = 2, .gather = 4, .threads = 1});
   const auto three = sv::render(s, caster, sol, s.cameras[0], {.width = 24, .height = 24, .spp = 2, .gather = 4, .threads = 3});
   EXPECT_EQ(one.rgb, three.rgb);
+}
+
+TEST(Render, EveryLightChoiceIsUnbiasedInTheFurnace) {
+  // The analytic furnace seen from inside: every pixel is 1, and every one of the 12 wall
+  // triangles is a light, so that every shading point has lights meeting its own plane at
+  // a corner (the local table's clipping to the tangent plane).
+  sc::Scene cube = qmcrad::test::data_scene("cube");
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const auto sol = solve(cube, 200000, 29);
+  const sc::RayCaster caster(cube);
+  for (const sv::LightChoice c : {sv::LightChoice::Auto, sv::LightChoice::All, sv::LightChoice::Local,
+                                  sv::LightChoice::Stratified, sv::LightChoice::Permutation}) {
+    const auto img = sv::render(cube, caster, sol, cube.cameras[0],
+                                {.width = 32, .height = 32, .spp = 8, .gather = 4, .light_choice = c, .threads = 2});
+    EXPECT_EQ(img.stats.light_choice, c == sv::LightChoice::Auto ? sv::LightChoice::All : c);
+    double sq = 0;
+    for (std::size_t k = 1; k < img.rgb.size(); k += 3) sq += (static_cast<double>(img.rgb[k]) - 1.0) * (static_cast<double>(img.rgb[k]) - 1.0);
+    const double rmse = std::sqrt(sq / 1024);
+    RecordProperty(std::string("rmse_") + sv::light_choice_name(c), std::to_string(rmse));
+    // The pixels' errors are independent (each pixel has its own scrambling): their mean
+    // is within 4 standard errors, rmse / sqrt(1024), plus the solution's 1e-3. A bias
+    // (a light the choice never picks where it shines) is 0.2 here.
+    EXPECT_NEAR(mean(img.rgb, 1), 1.0, 4 * rmse / 32 + 1e-3) << sv::light_choice_name(c);
+    // All (the default here) stratifies each light over the pixel: measured RMSE 0.008,
+    // against local 0.035, the permutation 0.061 and stratified 0.092.
+    if (c == sv::LightChoice::All) {
+      EXPECT_LT(std::sqrt(sq / 1024), 0.012);
+    }
+  }
+}
+
+TEST(Render, AdaptiveOversamplingSpendsItsSamplesOnEdgesAndConverges) {
+  const sc::Scene s = qmcrad::test::data_scene("cornell-box");
+  const auto sol = solve(s, 20000, 8);
+  const sc::RayCaster caster(s);
+  const sv::RenderOptions fixed{.width = 24, .height = 24, .spp = 8, .gather = 2, .threads = 2};
+  sv::RenderOptions adaptive = fixed;
+  adaptive.max_spp = 512;
+  adaptive.pixel_error = 0.03;
+  const auto a = sv::render(s, caster, sol, s.cameras[0], adaptive);
+  EXPECT_GT(a.stats.rounds, 0u);
+  EXPECT_EQ(a.stats.max_spp, 512u);  // the light's edges
+  const double mean_spp = static_cast<double>(a.stats.samples) / 576.0;
+  EXPECT_LT(mean_spp, 128.0);  // the flat walls stop early (512 if every pixel went on)
+  EXPECT_EQ(a.stats.eye_rays, a.stats.samples);  // no mirror: one eye ray a sample
+  // The same for any thread count.
+  adaptive.threads = 3;
+  EXPECT_EQ(sv::render(s, caster, sol, s.cameras[0], adaptive).rgb, a.rgb);
+  // Closer to a 2048-sample image than a fixed render with as many samples in all.
+  sv::RenderOptions converged = fixed;
+  converged.spp = 2048;
+  const auto ref = sv::render(s, caster, sol, s.cameras[0], converged);
+  sv::RenderOptions same = fixed;
+  same.spp = static_cast<std::uint32_t>(std::ceil(mean_spp));
+  const auto f = sv::render(s, caster, sol, s.cameras[0], same);
+  const auto err = [&](const std::vector<float>& img) {
+    double sq = 0;
+    for (std::size_t k = 0; k < img.size(); ++k) {
+      const double d = static_cast<double>(img[k]) - static_cast<double>(ref.rgb[k]);
+      sq += d * d;
+    }
+    return std::sqrt(sq);
+  };
+  EXPECT_LT(err(a.rgb), 0.5 * err(f.rgb));
+  RecordProperty("adaptive_over_fixed", std::to_string(err(a.rgb) / err(f.rgb)));
+  // A time budget the first pass already spends does no round: the first pass's image
+  // (that of a target no pixel is above).
+  sv::RenderOptions budget = fixed;
+  budget.max_spp = 512;
+  budget.seconds = 1e-9;
+  const auto b = sv::render(s, caster, sol, s.cameras[0], budget);
+  EXPECT_EQ(b.stats.rounds, 0u);
+  sv::RenderOptions lax = fixed;
+  lax.max_spp = 512;
+  lax.pixel_error = 1e9;
+  EXPECT_EQ(b.rgb, sv::render(s, caster, sol, s.cameras[0], lax).rgb);
+  // Bad settings.
+  budget.seconds = -1;
+  EXPECT_THROW(sv::render(s, caster, sol, s.cameras[0], budget), std::invalid_argument);
+  adaptive.pixel_error = 0;
+  EXPECT_THROW(sv::render(s, caster, sol, s.cameras[0], adaptive), std::invalid_argument);
+  adaptive.pixel_error = 0.03;
+  adaptive.max_spp = 70000;
+  EXPECT_THROW(sv::render(s, caster, sol, s.cameras[0], adaptive), std::invalid_argument);
 }

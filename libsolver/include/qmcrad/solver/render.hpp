@@ -1,31 +1,45 @@
 #pragma once
 // The gather pass (docs/ALGORITHM.md sections 2 and 5): pixels from a saved solution.
 //
-// Per pixel, OS eye rays through Halton (2, 3) positions in the pixel (eq. 10). At the first
-// diffuse hit x (after up to mirror_depth mirror reflections, each scaled by the mirror's
-// reflectance):
+// Per pixel, OS eye rays through Halton (2, 3) positions in the pixel (eq. 10); with
+// adaptive oversampling (max_spp > spp) a pixel whose samples disagree gets more of the
+// same extensible sequence, in rounds that double its count, until its standard error is
+// below pixel_error (relative to the larger of its own luminance and the image's mean) or
+// it has max_spp. At the first diffuse hit x (after up to mirror_depth mirror
+// reflections, each scaled by the mirror's reflectance):
 //  - emission L0(x) when the eye sees an emitting side;
 //  - direct light T L0 (eq. 6), by solid-angle sampling of the light triangles (Arvo's
 //    spherical-triangle sampling; area sampling with the geometry term for tiny solid
-//    angles) and a shadow ray. With LS lights, OS samples and a random permutation pi_p of
-//    the lights that changes from pixel to pixel: when LS <= OS, sample j evaluates light
-//    pi_p(j mod LS), weighted by LS; when LS <= 4 OS, sample j evaluates pi_p(j),
-//    pi_p(j + OS), ..., weighted by OS, so that over a pixel every light is used once.
-//    With more lights, each sample picks one light in proportion to its power. Each
-//    sample's estimate is unbiased (pi_p is uniform), but a light is evaluated at one
-//    point of the pixel: where its contribution changes fast across a pixel (near edges)
-//    single pixels scatter (10-18% in the furnace cube's worst 1%, 0.7% median), while
-//    all_lights evaluates every light at every sample;
+//    angles) and a shadow ray. Which lights a sample evaluates is the light choice:
+//      auto (the default): all up to 16 lights, local up to 64, stratified above (the
+//        lowest error x time measured, docs/RESULTS.md);
+//      all: every light at every sample (LS x N shadow rays), each light's points from
+//        its own Owen-scrambled Sobol (0,2)-sequence over the pixel's samples;
+//      local: one light per light sample, chosen in proportion to its unoccluded
+//        contribution at x (exact, Lambert's formula; mixed with its power, so that every
+//        light x may see can be chosen), the light and the point on it drawn jointly from
+//        one Owen-scrambled Sobol (0,2)-sequence over the pixel's samples: over a pixel
+//        the samples are stratified across the union of the lights (O(LS) per sample;
+//        above 64 lights it is stratified);
+//      stratified: the same, the lights in proportion to their power only;
+//      permutation: the paper's per-pixel random permutation pi_p of the lights: when
+//        LS <= OS, sample j evaluates light pi_p(j mod LS), weighted by LS; when
+//        LS <= 4 OS, sample j evaluates pi_p(j mod OS), pi_p(j mod OS + OS), ...,
+//        weighted by OS; with more lights one light in proportion to its power. A light
+//        is evaluated at one point of the pixel, so that pixels where its contribution
+//        changes fast scatter (10-18% in the furnace cube's worst 1%);
 //  - indirect light T T L (eq. 9): SR cosine-distributed gather rays (Owen-scrambled
 //    Sobol pairs per eye sample), each adding the reflected radiance L_A of the triangle
 //    side (or element, found from the hit's barycentric coordinates) it hits (never L0: that is in the direct part), times rho(x). With neighbour
 //    reuse, the gather rays of the 8 neighbouring pixels whose first hit lies on the same
 //    triangle (and side) are averaged in: a low-pass filter on indirect light only.
 // Rays that escape see the background. Deterministic for any thread count: every pixel
-// depends on (seed, pixel) only.
+// depends on (seed, pixel) only (and, with a time budget, on the number of rounds done).
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "qmcrad/scene/ray_caster.hpp"
@@ -34,14 +48,35 @@
 
 namespace qmcrad::solver {
 
+/// Which lights an eye sample's direct light evaluates (see the header comment).
+enum class LightChoice { Auto, Local, Stratified, All, Permutation };
+
+/// "auto", "local", "stratified", "all", "permutation"; nullopt for another name.
+std::optional<LightChoice> parse_light_choice(const std::string& name);
+const char* light_choice_name(LightChoice c);
+
+/// A render's progress, for a tool to poll: the pass (0 the first, then the adaptive
+/// rounds), the rows of it traced, and the pixels the round extends.
+struct RenderProgress {
+  std::atomic<std::uint32_t> round{0}, rows{0}, pixels{0};
+};
+
 struct RenderOptions {
   std::uint32_t width = 0, height = 0;  ///< 0: the camera's
   std::uint32_t spp = 4;                 ///< OS: eye rays per pixel
   std::uint32_t gather = 16;             ///< SR: gather rays per eye ray
-  std::uint32_t light_samples = 1;       ///< N of eq. 6: stratified samples per light evaluated
-  /// Every light at every eye sample (LS x N shadow rays each) instead of the per-pixel
-  /// permutation: exact per point rather than on average over the pixel's samples.
-  bool all_lights = false;
+  /// Adaptive oversampling: a pixel's eye rays double from spp up to this many while its
+  /// standard error exceeds pixel_error (0, or at most spp: every pixel gets spp).
+  std::uint32_t max_spp = 0;
+  /// The adaptive target: a pixel's standard error of luminance over the larger of its
+  /// luminance and the image's mean luminance.
+  double pixel_error = 0.02;
+  /// Adaptive with a time budget instead (> 0): rounds go on, the target halving when no
+  /// pixel is above it, while the next round is expected to end within this many seconds
+  /// of the start. The image then depends on the rounds done (RenderStats::rounds).
+  double seconds = 0;
+  std::uint32_t light_samples = 1;       ///< N of eq. 6: light samples per light evaluated
+  LightChoice light_choice = LightChoice::Auto;
   bool neighbours = true;
   bool direct = true, indirect = true;   ///< for tests and studies
   bool emission = true;                  ///< the emitted L0 the eye sees (off: reflected light only)
@@ -52,12 +87,21 @@ struct RenderOptions {
   unsigned threads = 1;
   std::uint64_t seed = 0;
   scene::Color background{};
-  /// When set, the rows traced so far are counted here (a tool may poll it for progress).
-  std::atomic<std::uint32_t>* rows_done = nullptr;
+  /// When set, the render counts its progress here (a tool may poll it).
+  RenderProgress* progress = nullptr;
 };
 
 struct RenderStats {
   std::uint64_t pixels = 0, eye_rays = 0, shadow_rays = 0, gather_rays = 0;
+  std::uint64_t samples = 0;        ///< eye samples (pixel samples) in all
+  std::uint32_t max_spp = 0;        ///< the most samples a pixel got
+  std::uint32_t rounds = 0;         ///< adaptive rounds after the first pass
+  LightChoice light_choice = LightChoice::Auto;  ///< the rule in effect (never Auto)
+  double pixel_error = 0;           ///< the adaptive target reached (with a time budget: the last one)
+  /// The image's estimated relative RMSE: the root of the pixels' summed squared standard
+  /// errors (of luminance, from their samples' spread; neighbour reuse not counted, so it
+  /// overstates the indirect part's) over the root of their summed squared luminances.
+  double estimated_error = 0;
   double seconds = 0;
 };
 
