@@ -28,4 +28,5 @@ qmcrad_library(scene
     src/validate.cpp
     src/files.cpp
     src/export.cpp
+    src/normals.cpp
   PRIVATE_LINKS tomlplusplus::tomlplusplus embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)

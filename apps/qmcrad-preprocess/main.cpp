@@ -27,6 +27,7 @@
 #include "common/cli.hpp"
 #include "common/timing.hpp"
 #include "common/exit.hpp"
+#include "common/quality.hpp"
 #include "qmcrad/scene/files.hpp"
 #include "distributed.hpp"
 #include <nlohmann/json.hpp>
@@ -63,7 +64,7 @@ struct Args {
   std::uint32_t window = 2;
   unsigned threads = 0;
   bool analytic = false, as_json = false, seed_given = false;
-  std::string analytic_reflectance = "0.5", analytic_emission = "0.5";
+  std::string analytic_reflectance = "0.5", analytic_emission = "0.5", quality;
   std::string refine = "auto";
   double refine_tolerance = sv::RefineOptions{}.tolerance;
   std::uint64_t max_elements = 0, refine_paths = sv::RefineOptions{}.pilot_paths;
@@ -502,6 +503,7 @@ int main(int argc, char** argv) {
   app.add_option("--termination", a.termination, "truncated (the paper's) or roulette (Russian roulette, unbiased)")
       ->capture_default_str()->check(CLI::IsMember({"truncated", "roulette"}));
   app.add_option("--threads", a.threads, "Threads (default: all cores); results do not depend on it");
+  app.add_option("--quality", a.quality, qmcrad::apps::kQualityHelp)->check(CLI::IsMember({"low", "medium", "high"}));
   app.add_option("--resume", a.resume, "Continue this solution up to --paths in total")->excludes(replicates);
   app.add_flag("--analytic", a.analytic, "Every diffuse material becomes rho = 1/2, L0 = 1/2 (exact L = 1 when closed)");
   app.add_option("--analytic-reflectance", a.analytic_reflectance, "The analytic rho, as R or R,G,B (implies --analytic)")
@@ -528,6 +530,11 @@ int main(int argc, char** argv) {
     only_with(app, "--target-error", a.replicates > 1, "--replicates R (R >= 2)");
     if (given(app, "--analytic-reflectance") || given(app, "--analytic-emission")) a.analytic = true;
     a.seed_given = given(app, "--seed");
+    if (!a.quality.empty()) {
+      if (given(app, "--epsilon") || a.replicates > 1)
+        throw BadCommandLine("--quality sets the paths: not with --epsilon or --replicates (give --paths instead)");
+      if (!given(app, "--paths")) a.paths = qmcrad::apps::quality_level(a.quality)->paths;
+    }
     // Replicates work on the scene's triangles: their default is --refine none.
     if (a.replicates > 1 && !given(app, "--refine")) a.refine = "none";
     try {

@@ -16,6 +16,7 @@
 
 #include "common/cli.hpp"
 #include "common/exit.hpp"
+#include "common/quality.hpp"
 #include "common/rendered_image.hpp"
 #include <nlohmann/json.hpp>
 
@@ -38,12 +39,12 @@ using qmcrad::apps::BadCommandLine;
 struct Args {
   std::string scene, solution, camera, display, view, background = "0";
   std::vector<std::string> outputs;
-  std::string light_choice = "auto";
+  std::string light_choice = "auto", quality;
   std::uint32_t width = 0, height = 0, spp = 4, gather = 16, light_samples = 1, max_spp = 0;
   unsigned threads = 0;
   std::uint64_t seed = 0;
-  double exposure = 0, pixel_error = 0.02, seconds = 0;
-  bool no_neighbours = false, all_lights = false, as_json = false, smooth = false;
+  double exposure = 0, pixel_error = 0.02, seconds = 0, crease_angle = 30;
+  bool no_neighbours = false, all_lights = false, as_json = false, smooth = false, flat = false;
 };
 
 sc::Color parse_rgb(const std::string& text) {
@@ -92,6 +93,7 @@ sv::RenderOptions render_options(const Args& a) {
   o.light_samples = a.light_samples;
   o.light_choice = a.all_lights ? sv::LightChoice::All : *sv::parse_light_choice(a.light_choice);
   o.max_spp = a.max_spp;
+  o.crease_angle = a.flat ? 0.0 : a.crease_angle;
   o.pixel_error = a.pixel_error;
   o.seconds = a.seconds;
   o.threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -154,7 +156,7 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
                                  (o.max_spp > o.spp ? " max_spp=" + std::to_string(o.max_spp) + " pixel_error=" +
                                                           std::to_string(o.pixel_error) : std::string()) +
                                  (o.seconds > 0 ? " seconds=" + std::to_string(o.seconds) : std::string()) +
-                                 " neighbours=" + (o.neighbours ? "on" : "off") + (o.smooth ? " smooth" : "") + " seed=" + std::to_string(o.seed)},
+                                 " neighbours=" + (o.neighbours ? "on" : "off") + (o.smooth ? " smooth" : "") + " crease_angle=" + std::to_string(o.crease_angle) + " seed=" + std::to_string(o.seed)},
                 {"seconds", std::to_string(r.stats.seconds)}};
   for (const std::string& output : a.outputs) im::write_image(image, output, w);
 }
@@ -225,9 +227,14 @@ int main(int argc, char** argv) {
   app.add_option("--gather", a.gather, "SR: gather rays per eye ray")->capture_default_str()->check(CLI::Range(0u, 65536u));
   app.add_flag("--smooth", a.smooth, "Gather rays read L_A linearly across each element (per-vertex means) instead of "
                "constant per element (needs --gather > 0)");
+  auto* crease = app.add_option("--crease-angle", a.crease_angle, "Shading normals at the eye hits: neighbouring triangles "
+                                "meeting at less than this many degrees shade smooth (0: flat)")
+                     ->capture_default_str()->check(CLI::Range(0.0, 180.0));
+  app.add_flag("--flat", a.flat, "Shade every triangle with its face normal (--crease-angle 0)")->excludes(crease);
   app.add_flag("--no-neighbours", a.no_neighbours, "Do not reuse the neighbouring pixels' gather rays (needs --gather > 0)");
   app.add_option("--light-samples", a.light_samples, "N: stratified solid-angle samples per light evaluated")
       ->capture_default_str()->check(CLI::Range(1u, 4096u));
+  app.add_option("--quality", a.quality, qmcrad::apps::kQualityHelp)->check(CLI::IsMember({"low", "medium", "high"}));
   app.add_option("--light-choice", a.light_choice, "Direct light: auto (all up to 16 lights, local up to 64, then "
                  "stratified), all (every light at every sample), local (one light per sample by its contribution, "
                  "stratified over the pixel), stratified (the same by power), permutation (the paper's)")
@@ -250,6 +257,14 @@ int main(int argc, char** argv) {
   app.add_flag("--json", a.as_json, "Print the render's figures as one JSON object");
   const auto rules = [&] {
     using qmcrad::apps::given;
+    if (!a.quality.empty()) {
+      const qmcrad::apps::Quality q = *qmcrad::apps::quality_level(a.quality);
+      if (!given(app, "--spp")) a.spp = q.spp;
+      if (!given(app, "--max-spp") && !given(app, "--seconds")) a.max_spp = q.max_spp > a.spp ? q.max_spp : 0;
+      if (!given(app, "--pixel-error")) a.pixel_error = q.pixel_error;
+      if (!given(app, "--gather")) a.gather = q.gather;
+      if (!given(app, "--light-samples")) a.light_samples = q.light_samples;
+    }
     using qmcrad::apps::only_with;
     bool display_referred = false;
     for (const auto& o : a.outputs) display_referred = display_referred || im::is_display_referred(o);
@@ -260,7 +275,7 @@ int main(int argc, char** argv) {
     if (a.all_lights && given(app, "--light-choice") && a.light_choice != "all")
       throw BadCommandLine("--all-lights is --light-choice all: not with --light-choice " + a.light_choice);
     only_with(app, "--pixel-error", a.max_spp > a.spp || a.seconds > 0, "adaptive oversampling (--max-spp above --spp)");
-    if (a.seconds > 0 && !given(app, "--max-spp")) a.max_spp = 4096;
+    if (a.seconds > 0 && !given(app, "--max-spp")) a.max_spp = std::max(4096u, a.spp + 1);
     if (given(app, "--max-spp") && a.max_spp <= a.spp)
       throw BadCommandLine("--max-spp " + std::to_string(a.max_spp) + " must be above --spp " + std::to_string(a.spp));
   };

@@ -14,6 +14,7 @@
 #include "qmcrad/qmc/radical_inverse.hpp"
 #include "qmcrad/qmc/scramble.hpp"
 #include "qmcrad/qmc/sequence.hpp"
+#include "qmcrad/scene/normals.hpp"
 #include "light_selection.hpp"
 #include "parallel.hpp"
 #include "sampling.hpp"
@@ -74,6 +75,20 @@ struct Counters {
   std::uint64_t eye = 0, shadow = 0, gather = 0;
 };
 
+// A shading point: the position, the geometric normal n (of the side seen) and the shading
+// normal ns (n itself where the triangle is shaded flat). Cosines are ns's; a direction
+// below the geometric surface (n . d <= 0) brings nothing, whatever ns says.
+struct Point {
+  Vec3 x, n, ns;
+  bool smooth = false;
+  // The cosine of direction d for the estimators: 0 when d is below either plane.
+  double cosine(Vec3 d) const {
+    const double c = scene::dot(ns, d);
+    if (smooth && !(scene::dot(n, d) > 0)) return 0;
+    return c;
+  }
+};
+
 // A thread's working space: the pixel's light permutation, a local light table.
 struct Scratch {
   std::vector<std::uint32_t> perm;
@@ -84,6 +99,7 @@ class Renderer {
  public:
   Renderer(const scene::Scene& s, const scene::RayCaster& c, const Solution& sol, const RenderOptions& o)
       : s_(s), caster_(c), o_(o), table_(s), selection_(s, o), cap_(std::max(o.spp, o.max_spp)) {
+    if (o.crease_angle > 0) shading_ = scene::crease_normals(s, o.crease_angle);
     if (sol.triangle_count() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
     if (sol.per_triangle() && !o.smooth) {
       surface_radiance_.assign(table_.surfaces(), {});
@@ -136,17 +152,18 @@ class Renderer {
   // 1/r^2 is not (a shading point next to a light). Tiny or degenerate spherical
   // triangles (Omega < 1e-7: far lights) fall back to area sampling.
   // N samples of light k (eq. 6's N), from an Owen-scrambled Sobol (0,2)-net: stratified.
-  Color light_sample(std::size_t k, Vec3 x, Vec3 n, const Color& rho, std::uint64_t key, Counters& c) const {
+  Color light_sample(std::size_t k, const Point& p, const Color& rho, std::uint64_t key, Counters& c) const {
     Color sum{};
     const std::uint64_t k0 = qmc::mix64(key), k1 = qmc::mix64(key ^ 0x9e3779b97f4a7c15ULL);
     for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
       const auto [u1, u2] = pairs_(i, k0, k1);
-      sum = sum + light_point(k, x, n, rho, u1, u2, c);
+      sum = sum + light_point(k, p, rho, u1, u2, c);
     }
     return (1.0 / o_.light_samples) * sum;
   }
 
-  Color light_point(std::size_t k, Vec3 x, Vec3 n, const Color& rho, double u1, double u2, Counters& c) const {
+  Color light_point(std::size_t k, const Point& p, const Color& rho, double u1, double u2, Counters& c) const {
+    const Vec3 x = p.x, n = p.n;
     const std::uint32_t l = s_.lights[k];
     const Vec3 A = s_.vertex(l, 0), B = s_.vertex(l, 1), C = s_.vertex(l, 2);
     const double facing = scene::dot(s_.normal[l], x - A);
@@ -155,7 +172,7 @@ class Renderer {
     if (const detail::SphericalSample sph = detail::spherical_triangle_direction(x, A, B, C, u1, u2); sph.valid) {
       const Vec3 dir = sph.direction;
       const double omega = sph.omega;
-      const double cos_x = scene::dot(n, dir);
+      const double cos_x = p.cosine(dir);
       if (!(cos_x > 0) || !scene::is_finite(dir)) return {};
       const double tl = scene::dot(A - x, s_.normal[l]) / scene::dot(dir, s_.normal[l]);
       if (!(tl > 0) || !std::isfinite(tl)) return {};
@@ -169,8 +186,8 @@ class Renderer {
     const double r2 = scene::dot(d, d);
     if (!(r2 > 0)) return {};
     const Vec3 dn = (1 / std::sqrt(r2)) * d;
-    const double cos_x = scene::dot(n, dn), cos_l = std::abs(scene::dot(s_.normal[l], dn));
-    if (cos_x <= 0) return {};
+    const double cos_x = p.cosine(dn), cos_l = std::abs(scene::dot(s_.normal[l], dn));
+    if (!(cos_x > 0)) return {};
     ++c.shadow;
     if (caster_.occluded(caster_.spawn_to(x, n, off_light(l, y, x)))) return {};
     return (cos_x * cos_l / r2 * s_.area[l] / kPi) * emitted;
@@ -192,12 +209,12 @@ class Renderer {
   // All: every light, N points each. Permutation: the lights the rule picks, each by
   // light_sample (N points of a net of the sample's own), their sum weighted as the rule
   // says.
-  Color direct(Vec3 x, Vec3 n, const Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch, Counters& c) const {
+  Color direct(const Point& pt, const Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch, Counters& c) const {
     if (s_.lights.empty()) return {};
     if (selection_.picks()) {
       const std::vector<double>* table = &selection_.power_table();
       if (selection_.choice() == LightChoice::Local) {
-        selection_.local_table(x, n, scratch.cdf);
+        selection_.local_table(pt.x, pt.ns, scratch.cdf);
         if (!(scratch.cdf.back() > 0)) return {};
         table = &scratch.cdf;
       }
@@ -206,7 +223,7 @@ class Renderer {
       for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
         const auto [u1, u2] = pairs_(std::uint64_t{j} * o_.light_samples + i, k0, k1);
         const detail::LightSelection::Pick p = detail::LightSelection::pick(*table, u1);
-        sum = sum + (1 / p.probability) * light_point(p.light, x, n, rho, p.u, u2, c);
+        sum = sum + (1 / p.probability) * light_point(p.light, pt, rho, p.u, u2, c);
       }
       return (1.0 / o_.light_samples) * sum;
     }
@@ -219,7 +236,7 @@ class Renderer {
         Color light{};
         for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
           const auto [u1, u2] = pairs_(std::uint64_t{j} * o_.light_samples + i, k0, k1);
-          light = light + light_point(k, x, n, rho, u1, u2, c);
+          light = light + light_point(k, pt, rho, u1, u2, c);
         }
         sum = sum + light;
       }
@@ -228,7 +245,7 @@ class Renderer {
     const std::uint64_t key = qmc::hash_words(o_.seed, pixel * cap_ + j, 0x11647);
     Color sum{};
     const double weight = selection_.choose(key, j, scratch.perm, [&](std::uint32_t k, std::uint64_t light_key) {
-      sum = sum + light_sample(k, x, n, rho, light_key, c);
+      sum = sum + light_sample(k, pt, rho, light_key, c);
     });
     return weight * sum;
   }
@@ -274,15 +291,23 @@ class Renderer {
         continue;
       }
       const Vec3 n = h.back_face ? -1.0 * h.normal : h.normal;
+      Point pt{x, n, n};
+      if (!shading_.smooth.empty() && shading_.smooth[t]) {
+        const Vec3 ns = scene::shading_normal(s_, shading_, t, 1 - h.u - h.v, h.u, h.v);
+        pt.ns = h.back_face ? -1.0 * ns : ns;
+        pt.smooth = true;
+      }
       smp.surface = h.back_face ? table_.back_surface(t) : t;
       smp.rho = m.reflectance;
       smp.base = o_.emission ? m.emission : scene::Color{};
-      if (o_.direct) smp.base = smp.base + direct(x, n, m.reflectance, pixel, j, scratch, c);
+      if (o_.direct) smp.base = smp.base + direct(pt, m.reflectance, pixel, j, scratch, c);
       if (o_.indirect) {
         const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * cap_ + j, 0x6a7e), k1 = qmc::mix64(k0 + 1);
         for (std::uint32_t g = 0; g < o_.gather; ++g) {
           const auto [u1, u2] = pairs_(g, k0, k1);
-          smp.gather = smp.gather + gather_ray(x, n, detail::cosine_direction(n, u1, u2), c);
+          const Vec3 d = detail::cosine_direction(pt.ns, u1, u2);
+          // A direction below the geometric surface (a shading normal tilted away) is lost.
+          if (!pt.smooth || scene::dot(n, d) > 0) smp.gather = smp.gather + gather_ray(x, n, d, c);
         }
         smp.count = o_.gather;
       }
@@ -304,6 +329,7 @@ class Renderer {
   std::vector<std::uint32_t> element_back_;
   std::vector<Color> vertex_radiance_;
   std::vector<std::array<std::uint32_t, 3>> corners_;
+  scene::ShadingNormals shading_;  // empty: flat shading
 };
 
 }  // namespace

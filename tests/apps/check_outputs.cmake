@@ -38,19 +38,22 @@ endforeach()
 # The gather pass, in each light-selection rule: the paper's permutation (the Cornell box's
 # light by the pixel permutation, LS <= OS; the office's 4 lights strided over a pixel's
 # samples, LS <= 4 OS; the living room's 44 by power), every light at every sample, the
-# default local choice, the stratified one, and adaptive oversampling.
+# default local choice, the stratified one, and adaptive oversampling (all shaded flat);
+# the teapot with its default shading normals.
 run(${PRE} ${S}/office/scene.toml -o ${OUT}/office.sol --paths 3000 --threads 2 --refine none)
 run(${PRE} ${S}/living-room/scene.toml -o ${OUT}/living.sol --paths 3000 --threads 2 --refine none)
+run(${PRE} ${S}/teapot-box/scene.toml -o ${OUT}/teapot.sol --paths 3000 --threads 2 --refine none)
 set(renders "")
-foreach(spec "cornell_48;cornell-box-8x8;cornell;--width;48;--height;48;--spp;4;--gather;8;--light-choice;permutation"
-             "office_strided;office;office;--width;32;--height;24;--spp;2;--gather;4;--light-choice;permutation"
-             "living_power;living-room;living;--width;32;--height;24;--spp;4;--gather;4;--light-choice;permutation"
-             "cornell_auto_48;cornell-box;cornell-auto;--width;48;--height;48;--spp;4;--gather;8;--light-choice;permutation"
-             "cornell_all_lights;cornell-box-8x8;cornell;--width;24;--height;24;--spp;2;--gather;2;--all-lights;--light-samples;3;--no-neighbours"
-             "cornell_local_48;cornell-box;cornell-auto;--width;48;--height;48;--spp;4;--gather;8"
-             "living_local;living-room;living;--width;32;--height;24;--spp;4;--gather;4;--light-samples;2"
-             "office_stratified;office;office;--width;32;--height;24;--spp;2;--gather;4;--light-choice;stratified"
-             "cornell_adaptive;cornell-box;cornell-auto;--width;32;--height;32;--spp;2;--max-spp;32;--gather;4;--pixel-error;0.05")
+foreach(spec "cornell_48;cornell-box-8x8;cornell;--width;48;--height;48;--spp;4;--gather;8;--light-choice;permutation;--flat"
+             "office_strided;office;office;--width;32;--height;24;--spp;2;--gather;4;--light-choice;permutation;--flat"
+             "living_power;living-room;living;--width;32;--height;24;--spp;4;--gather;4;--light-choice;permutation;--flat"
+             "cornell_auto_48;cornell-box;cornell-auto;--width;48;--height;48;--spp;4;--gather;8;--light-choice;permutation;--flat"
+             "cornell_all_lights;cornell-box-8x8;cornell;--width;24;--height;24;--spp;2;--gather;2;--all-lights;--light-samples;3;--no-neighbours;--flat"
+             "cornell_local_48;cornell-box;cornell-auto;--width;48;--height;48;--spp;4;--gather;8;--flat"
+             "living_local;living-room;living;--width;32;--height;24;--spp;4;--gather;4;--light-samples;2;--flat"
+             "office_stratified;office;office;--width;32;--height;24;--spp;2;--gather;4;--light-choice;stratified;--flat"
+             "cornell_adaptive;cornell-box;cornell-auto;--width;32;--height;32;--spp;2;--max-spp;32;--gather;4;--pixel-error;0.05;--flat"
+             "teapot_smooth;teapot-box;teapot;--width;32;--height;24;--spp;2;--gather;4")
   list(POP_FRONT spec name scene solution)
   run(${RENDER} ${S}/${scene}/scene.toml ${OUT}/${solution}.sol -o ${OUT}/${name}.exr --threads 2 ${spec})
   list(APPEND renders ${name})

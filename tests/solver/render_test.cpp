@@ -243,3 +243,58 @@ TEST(Render, AdaptiveOversamplingSpendsItsSamplesOnEdgesAndConverges) {
   adaptive.max_spp = 70000;
   EXPECT_THROW(sv::render(s, caster, sol, s.cameras[0], adaptive), std::invalid_argument);
 }
+
+TEST(Render, ShadingNormalsSmoothAFacetedSphere) {
+  // A UV sphere of 16 x 32 quads filling the view, lit by a square lamp over the camera,
+  // direct light only with 64 stratified light samples. Flat facets make the shading a
+  // staircase, whose second differences between neighbouring pixels are large at every
+  // facet edge; with shading normals (the default crease angle) it is a smooth ramp. The
+  // mean stays.
+  sc::Scene s;
+  const int stacks = 16, slices = 32;
+  for (int i = 0; i <= stacks; ++i)
+    for (int j = 0; j <= slices; ++j) {
+      const double theta = M_PI * i / stacks, phi = 2 * M_PI * (j % slices) / slices;
+      s.vertices.push_back(i == 0 || i == stacks ? sc::Vec3{0, i == 0 ? 1.0 : -1.0, 0}
+                                                 : sc::Vec3{std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)});
+    }
+  auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (slices + 1) + j); };
+  for (int i = 0; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      if (i > 0) s.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j)});
+      if (i < stacks - 1) s.triangles.push_back({at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+    }
+  const auto sphere = static_cast<std::uint32_t>(s.triangles.size());
+  const auto base = static_cast<std::uint32_t>(s.vertices.size());
+  s.vertices.insert(s.vertices.end(), {{-2, 4, -6}, {2, 4, -6}, {2, 4, -2}, {-2, 4, -2}});
+  s.triangles.push_back({base, base + 1, base + 2});
+  s.triangles.push_back({base, base + 2, base + 3});
+  s.materials = {{"white", {0.8, 0.8, 0.8}, {}, false}, {"lamp", {0, 0, 0}, {1, 1, 1}, false}};
+  s.triangle_material.assign(s.triangles.size(), 0);
+  s.triangle_material[sphere] = s.triangle_material[sphere + 1] = 1;
+  s.finalize();
+  ASSERT_LT(s.normal[sphere].y, 0);  // the lamp faces down
+  sv::Solution zero;
+  zero.emitted.assign(s.triangle_count(), {});
+  zero.reflected.assign(s.triangle_count(), {});
+  zero.reflected_back.assign(s.triangle_count(), {});
+  const sc::RayCaster caster(s);
+  sv::RenderOptions o{.spp = 4, .gather = 0, .light_samples = 64, .indirect = false, .threads = 2};
+  const sc::Camera cam = camera({0, 0, -3}, {0, 0, 0}, 24, 48);
+  const auto smooth = sv::render(s, caster, zero, cam, o);
+  o.crease_angle = 0;
+  const auto flat = sv::render(s, caster, zero, cam, o);
+  const auto variation = [](const sv::RenderedImage& img) {
+    double sum = 0;
+    for (std::uint32_t y = 8; y < 40; ++y)  // the middle of the sphere's disc
+      for (std::uint32_t x = 8; x + 2 < 40; ++x) {
+        const std::size_t p = 3 * (std::size_t{y} * img.width + x);
+        sum += std::abs(static_cast<double>(img.rgb[p + 1]) - 2 * static_cast<double>(img.rgb[p + 4]) +
+                        static_cast<double>(img.rgb[p + 7]));
+      }
+    return sum;
+  };
+  RecordProperty("variation_ratio", std::to_string(variation(smooth) / variation(flat)));
+  EXPECT_LT(variation(smooth), 0.5 * variation(flat));  // measured 0.13
+  EXPECT_NEAR(mean(smooth.rgb, 1), mean(flat.rgb, 1), 0.03 * mean(flat.rgb, 1));
+}

@@ -81,6 +81,11 @@ struct RenderOptions {
   bool direct = true, indirect = true;   ///< for tests and studies
   bool emission = true;                  ///< the emitted L0 the eye sees (off: reflected light only)
   std::uint32_t mirror_depth = 8;
+  /// Shading normals at the eye hits from this crease angle in degrees (scene/normals.hpp):
+  /// direct light's cosines and gather directions follow the interpolated normal where a
+  /// triangle's neighbours meet it at less than this angle. 0: flat, every triangle its
+  /// face normal. Triangles whose neighbours are coplanar shade flat either way.
+  double crease_angle = 30.0;
   /// An element solution's L_A read linearly across each element from the per-vertex
   /// reconstruction (solution.hpp, smooth_radiance) instead of constant per element.
   bool smooth = false;

@@ -1,0 +1,73 @@
+#include "qmcrad/scene/normals.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+
+namespace qmcrad::scene {
+
+namespace {
+
+// Positions as exact bit patterns: corners at the same coordinates are one vertex.
+struct PositionHash {
+  std::size_t operator()(const Vec3& p) const {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (double v : {p.x, p.y, p.z}) {
+      if (v == 0) v = 0;  // -0 is +0: the same position, so the same hash
+      std::uint64_t bits;
+      std::memcpy(&bits, &v, sizeof bits);
+      h = (h ^ bits) * 0x100000001b3ULL;
+    }
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+struct PositionEqual {
+  bool operator()(const Vec3& a, const Vec3& b) const { return a.x == b.x && a.y == b.y && a.z == b.z; }
+};
+
+// The angle of triangle t at its corner k.
+double corner_angle(const Scene& s, std::size_t t, int k) {
+  const Vec3 p = s.vertex(t, k), a = s.vertex(t, (k + 1) % 3) - p, b = s.vertex(t, (k + 2) % 3) - p;
+  const double la = length(a), lb = length(b);
+  if (!(la > 0) || !(lb > 0)) return 0;
+  return std::acos(std::clamp(dot(a, b) / (la * lb), -1.0, 1.0));
+}
+
+}  // namespace
+
+ShadingNormals crease_normals(const Scene& s, double crease_degrees) {
+  const std::size_t n = s.triangle_count();
+  ShadingNormals out;
+  out.corners.resize(n);
+  out.smooth.assign(n, 0);
+  for (std::size_t t = 0; t < n; ++t) out.corners[t] = {s.normal[t], s.normal[t], s.normal[t]};
+  if (!(crease_degrees > 0)) return out;
+  // The corners at each position: (triangle, corner).
+  std::unordered_map<Vec3, std::vector<std::uint32_t>, PositionHash, PositionEqual> at;
+  at.reserve(s.vertices.size());
+  for (std::size_t t = 0; t < n; ++t)
+    for (int k = 0; k < 3; ++k) at[s.vertex(t, k)].push_back(static_cast<std::uint32_t>(3 * t + static_cast<std::size_t>(k)));
+  const double cos_crease = std::cos(std::min(crease_degrees, 180.0) * 3.14159265358979323846 / 180.0);
+  for (const auto& [position, corners] : at) {
+    if (corners.size() < 2) continue;
+    for (const std::uint32_t c : corners) {
+      const std::size_t t = c / 3;
+      Vec3 sum{0, 0, 0};
+      bool other = false;
+      for (const std::uint32_t d : corners) {
+        const std::size_t u = d / 3;
+        if (dot(s.normal[u], s.normal[t]) < cos_crease) continue;
+        sum = sum + corner_angle(s, u, static_cast<int>(d % 3)) * s.normal[u];
+        other = other || !(s.normal[u].x == s.normal[t].x && s.normal[u].y == s.normal[t].y && s.normal[u].z == s.normal[t].z);
+      }
+      const double l = length(sum);
+      if (!other || !(l > 0)) continue;  // only coplanar neighbours: the face's own normal, exactly
+      out.corners[t][c % 3] = (1 / l) * sum;
+      out.smooth[t] = 1;
+    }
+  }
+  return out;
+}
+
+}  // namespace qmcrad::scene
