@@ -19,9 +19,12 @@ struct Quality {
 };
 
 inline std::optional<Quality> quality_level(const std::string& name) {
-  if (name == "low") return Quality{100000, 4, 64, 0.1, 4, 1};
-  if (name == "medium") return Quality{400000, 8, 256, 0.05, 4, 1};
-  if (name == "high") return Quality{1000000, 8, 1024, 0.02, 8, 2};
+  // Measured on the Cornell box (docs/RESULTS.md section 6): neighbour reuse makes gather
+  // rays cheap, so SR 8-16 beats fewer gather rays and more eye rays at equal rays; a
+  // first pass of 4 eye rays misses narrow light edges the adaptive rounds then never see.
+  if (name == "low") return Quality{100000, 4, 64, 0.1, 8, 1};
+  if (name == "medium") return Quality{300000, 8, 256, 0.07, 8, 1};
+  if (name == "high") return Quality{1000000, 8, 1024, 0.03, 16, 1};
   return std::nullopt;
 }
 

@@ -155,23 +155,39 @@ class Renderer {
   Color light_sample(std::size_t k, const Point& p, const Color& rho, std::uint64_t key, Counters& c) const {
     Color sum{};
     const std::uint64_t k0 = qmc::mix64(key), k1 = qmc::mix64(key ^ 0x9e3779b97f4a7c15ULL);
+    const LightView v = view(k, p);
     for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
       const auto [u1, u2] = pairs_(i, k0, k1);
-      sum = sum + light_point(k, p, rho, u1, u2, c);
+      sum = sum + light_point(v, p, rho, u1, u2, c);
     }
     return (1.0 / o_.light_samples) * sum;
   }
 
-  Color light_point(std::size_t k, const Point& p, const Color& rho, double u1, double u2, Counters& c) const {
+  // Light k as seen from p: whether p is on its lit side, and its spherical triangle (the
+  // set-up its samples from p share).
+  struct LightView {
+    std::uint32_t l;
+    bool lit;
+    detail::SphericalTriangle sph;
+  };
+  LightView view(std::size_t k, const Point& p) const {
+    LightView v{s_.lights[k], false, {}};
+    const Vec3 A = s_.vertex(v.l, 0);
+    const double facing = scene::dot(s_.normal[v.l], p.x - A);
+    v.lit = facing > 0 || (two_sided(v.l) && facing < 0);  // else p sees the light's unlit side (or its plane)
+    if (v.lit) v.sph = detail::spherical_triangle(p.x, A, s_.vertex(v.l, 1), s_.vertex(v.l, 2));
+    return v;
+  }
+
+  Color light_point(const LightView& v, const Point& p, const Color& rho, double u1, double u2, Counters& c) const {
+    if (!v.lit) return {};
     const Vec3 x = p.x, n = p.n;
-    const std::uint32_t l = s_.lights[k];
+    const std::uint32_t l = v.l;
     const Vec3 A = s_.vertex(l, 0), B = s_.vertex(l, 1), C = s_.vertex(l, 2);
-    const double facing = scene::dot(s_.normal[l], x - A);
-    if (!(facing > 0) && !(two_sided(l) && facing < 0)) return {};  // x sees the light's unlit side (or its plane)
     const Color emitted = rho * s_.material_of(l).emission;
-    if (const detail::SphericalSample sph = detail::spherical_triangle_direction(x, A, B, C, u1, u2); sph.valid) {
-      const Vec3 dir = sph.direction;
-      const double omega = sph.omega;
+    if (v.sph.valid) {
+      const Vec3 dir = detail::spherical_triangle_sample(v.sph, u1, u2);
+      const double omega = v.sph.omega;
       const double cos_x = p.cosine(dir);
       if (!(cos_x > 0) || !scene::is_finite(dir)) return {};
       const double tl = scene::dot(A - x, s_.normal[l]) / scene::dot(dir, s_.normal[l]);
@@ -223,7 +239,7 @@ class Renderer {
       for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
         const auto [u1, u2] = pairs_(std::uint64_t{j} * o_.light_samples + i, k0, k1);
         const detail::LightSelection::Pick p = detail::LightSelection::pick(*table, u1);
-        sum = sum + (1 / p.probability) * light_point(p.light, pt, rho, p.u, u2, c);
+        sum = sum + (1 / p.probability) * light_point(view(p.light, pt), pt, rho, p.u, u2, c);
       }
       return (1.0 / o_.light_samples) * sum;
     }
@@ -234,9 +250,11 @@ class Renderer {
       for (std::uint32_t k = 0; k < s_.lights.size(); ++k) {
         const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel, 0xa11000000ULL + k), k1 = qmc::mix64(k0 ^ 0x9e3779b97f4a7c15ULL);
         Color light{};
+        const LightView v = view(k, pt);
+        if (!v.lit) continue;
         for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
           const auto [u1, u2] = pairs_(std::uint64_t{j} * o_.light_samples + i, k0, k1);
-          light = light + light_point(k, pt, rho, u1, u2, c);
+          light = light + light_point(v, pt, rho, u1, u2, c);
         }
         sum = sum + light;
       }

@@ -60,35 +60,50 @@ inline Vec3 uniform_triangle_point(Vec3 A, Vec3 B, Vec3 C, double u1, double u2)
   return (1 - s) * A + (s * (1 - u2)) * B + (s * u2) * C;
 }
 
-// A direction towards the triangle (A, B, C) seen from x, uniform in the solid angle it
+// Directions towards the triangle (A, B, C) seen from x, uniform in the solid angle it
 // subtends (Arvo 1995, "Stratified sampling of spherical triangles"), from (u1, u2):
-// u1 chooses the area of a sub-triangle, u2 the point along its far edge. omega is the
-// solid angle; valid is false for a degenerate or tiny spherical triangle (omega <= 1e-7,
-// a far light, where the formulas lose their digits): sample the area instead.
-struct SphericalSample {
-  Vec3 direction;
-  double omega;
+// u1 chooses the area of a sub-triangle, u2 the point along its far edge. The set-up
+// (the spherical triangle's vertices and angles) depends on x only, so that the N samples
+// of a light from one point share it. omega is the solid angle; valid is false for a
+// degenerate or tiny spherical triangle (omega <= 1e-7, a far light, where the formulas
+// lose their digits): sample the area instead.
+struct SphericalTriangle {
+  Vec3 a, b, c_perp;  // unit vertices a, b; the unit part of c orthogonal to a
+  double alpha, cos_alpha, sin_alpha, dot_ab, omega;
   bool valid;
 };
 
-inline SphericalSample spherical_triangle_direction(Vec3 x, Vec3 A, Vec3 B, Vec3 C, double u1, double u2) {
+inline SphericalTriangle spherical_triangle(Vec3 x, Vec3 A, Vec3 B, Vec3 C) {
   constexpr double kPi = 3.14159265358979323846;
-  const Vec3 a = normalized(A - x), b = normalized(B - x), cc = normalized(C - x);
-  const Vec3 nab = normalized(scene::cross(a, b)), nac = normalized(scene::cross(a, cc)), nbc = normalized(scene::cross(b, cc));
+  SphericalTriangle t{};
+  t.a = normalized(A - x);
+  t.b = normalized(B - x);
+  const Vec3 cc = normalized(C - x);
+  const Vec3 nab = normalized(scene::cross(t.a, t.b)), nac = normalized(scene::cross(t.a, cc)), nbc = normalized(scene::cross(t.b, cc));
   // The spherical triangle's angles at a, b and c; its area is their excess over pi.
-  const double alpha = std::acos(std::clamp(scene::dot(nab, nac), -1.0, 1.0));
+  t.alpha = std::acos(std::clamp(scene::dot(nab, nac), -1.0, 1.0));
   const double beta = std::acos(std::clamp(-scene::dot(nab, nbc), -1.0, 1.0));
   const double gamma = std::acos(std::clamp(scene::dot(nac, nbc), -1.0, 1.0));
-  const double omega = alpha + beta + gamma - kPi;
-  if (!(std::isfinite(omega) && omega > 1e-7)) return {{}, omega, false};
-  // The sub-triangle (a, b, c_hat) of area u1 omega, then a point between b and c_hat.
-  const double omega_hat = u1 * omega;
-  const double sn = std::sin(omega_hat - alpha), cs = std::cos(omega_hat - alpha);
-  const double uu = cs - std::cos(alpha), vv = sn + std::sin(alpha) * scene::dot(a, b);
-  const double q = std::clamp(((vv * cs - uu * sn) * std::cos(alpha) - vv) / ((vv * sn + uu * cs) * std::sin(alpha)), -1.0, 1.0);
-  const Vec3 c_hat = q * a + std::sqrt(std::max(0.0, 1 - q * q)) * normalized(cc - scene::dot(cc, a) * a);
-  const double z = 1 - u2 * (1 - scene::dot(c_hat, b));
-  return {z * b + std::sqrt(std::max(0.0, 1 - z * z)) * normalized(c_hat - scene::dot(c_hat, b) * b), omega, true};
+  t.omega = t.alpha + beta + gamma - kPi;
+  t.valid = std::isfinite(t.omega) && t.omega > 1e-7;
+  if (!t.valid) return t;
+  t.cos_alpha = std::cos(t.alpha);
+  t.sin_alpha = std::sin(t.alpha);
+  t.dot_ab = scene::dot(t.a, t.b);
+  t.c_perp = normalized(cc - scene::dot(cc, t.a) * t.a);
+  return t;
+}
+
+// The direction for (u1, u2) of a valid spherical triangle: the sub-triangle (a, b, c_hat)
+// of area u1 omega, then a point between b and c_hat.
+inline Vec3 spherical_triangle_sample(const SphericalTriangle& t, double u1, double u2) {
+  const double omega_hat = u1 * t.omega;
+  const double sn = std::sin(omega_hat - t.alpha), cs = std::cos(omega_hat - t.alpha);
+  const double uu = cs - t.cos_alpha, vv = sn + t.sin_alpha * t.dot_ab;
+  const double q = std::clamp(((vv * cs - uu * sn) * t.cos_alpha - vv) / ((vv * sn + uu * cs) * t.sin_alpha), -1.0, 1.0);
+  const Vec3 c_hat = q * t.a + std::sqrt(std::max(0.0, 1 - q * q)) * t.c_perp;
+  const double z = 1 - u2 * (1 - scene::dot(c_hat, t.b));
+  return z * t.b + std::sqrt(std::max(0.0, 1 - z * z)) * normalized(c_hat - scene::dot(c_hat, t.b) * t.b);
 }
 
 // The position in the pixel square of eye sample j (eq. 10): the paper's Halton (2, 3)
