@@ -24,11 +24,11 @@ echo "Solving the Cornell box (2 x 10^6 paths; the elements refined from the fir
 "$pre_tool" "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" -o "$out_dir/cornell-box.sol" --paths 2000000 \
   --export-ply "$out_dir/cornell-box-radiance.ply" --export-csv "$out_dir/cornell-box-radiance.csv"
 echo
-echo "Rendering it (512 x 512, 16 eye rays per pixel, 16 gather rays each):"
+echo "Rendering it (512 x 512, --quality high: 8 to 1024 eye rays per pixel, adaptive, 16 gather rays each):"
 render_tool="$QMCRAD_BUILD_DIR/apps/qmcrad-render/qmcrad-render"
 "$render_tool" "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" "$out_dir/cornell-box.sol" \
   -o "$QMCRAD_ROOT/out/cornell-box.png" -o "$QMCRAD_ROOT/out/cornell-box.exr" \
-  --width 512 --height 512 --spp 16 --gather 16 --light-samples 2
+  --width 512 --height 512 --quality high
 echo
 echo "The analytic test (every surface rho = L0 = 1/2, exact L = 1) on the teapot in a box:"
 "$pre_tool" "$QMCRAD_ROOT/data/scenes/teapot-box/scene.toml" -o "$out_dir/teapot-analytic.sol" --analytic \

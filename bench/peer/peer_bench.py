@@ -17,8 +17,8 @@ qmcrad-mesh clean writes in world coordinates, Lambertian materials, one-sided f
 filter of 1 px, 30 bounces, no clamping or denoising) with a fixed thread count, at each
 of --cycles-spp samples per pixel; its seconds are those of bpy.ops.render.render (scene
 sync, BVH and render; Blender's start-up is not counted). qmcrad runs each --qmcrad setting
-(qmcrad-preprocess, then qmcrad-render; default: the three quality levels and two
-points beyond); its seconds are both processes' wall time, loading included.
+(qmcrad-preprocess, then qmcrad-render; default: the three quality levels and a point
+beyond); its seconds are both processes' wall time, loading included.
 
 The error is the relative RMSE, sqrt(sum (a - r)^2 / sum r^2) over the pixels and
 channels, with the pixels where the reference exceeds 1 in a channel (the lights and the
@@ -49,8 +49,7 @@ DEFAULT_QMCRAD = [
     "low:--quality low|--quality low",
     "medium:--quality medium|--quality medium",
     "high:--quality high|--quality high",
-    "beyond-1:--quality high --paths 2000000|--quality high --pixel-error 0.01",
-    "beyond-2:--quality high --paths 4000000|--quality high --pixel-error 0.005 --max-spp 4096",
+    "beyond:--quality high --paths 2000000|--quality high --pixel-error 0.015 --max-spp 2048",
 ]
 
 
@@ -154,7 +153,7 @@ def main():
 
         if blender:
             obj = os.path.join(work, "scene.obj")
-            run([mesh, "clean", scene_file, obj])
+            run([mesh, "clean", scene_file, obj], ok=(0, 1))  # 1: warnings (the open Cornell box)
             vec = lambda v: ",".join(repr(float(x)) for x in v)
             for spp in [int(v) for v in a.cycles_spp.split(",")]:
                 img, timing = os.path.join(work, f"cycles-{spp}.exr"), os.path.join(work, f"cycles-{spp}.json")

@@ -217,6 +217,12 @@ qmcrad_cli_test(rule_render_pixel_error TOOL qmcrad-render EXIT 3 STDERR "--pixe
   ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.exr --pixel-error 0.1)
 qmcrad_cli_test(rule_render_light_choice TOOL qmcrad-render EXIT 3 STDERR "--all-lights is --light-choice all"
   ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.exr --all-lights --light-choice local)
+qmcrad_cli_test(rule_preprocess_quality TOOL qmcrad-preprocess EXIT 3 STDERR "--quality sets the paths: not with --epsilon"
+  ARGS ${S}/cube/scene.toml -o ${O}/x.qsol --quality low --epsilon 1e-3)
+qmcrad_cli_test(render_quality_json TOOL qmcrad-render EXIT 0
+  STDOUT "\"gather_rays\".*\"max_spp\": (64|[1-5][0-9]|[4-9]),.*\"pixel_error\": 0.1"
+  ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.exr --width 8 --height 8
+       --quality low --json)
 qmcrad_cli_test(render_bad_light_choice TOOL qmcrad-render EXIT 3 STDERR "--light-choice: sun not in"
   ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.exr --light-choice sun)
 
