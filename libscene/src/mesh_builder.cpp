@@ -44,6 +44,12 @@ void MeshBuilder::set_vertex_color(const Rgb8& c) {
   vertex_color_.back() = c;
 }
 
+void MeshBuilder::set_vertex_normal(const Vec3& n, const Location& where) {
+  if (!is_finite(n)) throw invalid(where, "vertex " + std::to_string(mesh_.vertices.size() - 1) + " has a non-finite normal");
+  vertex_normal_.resize(mesh_.vertices.size(), Vec3{0, 0, 0});
+  vertex_normal_.back() = n;
+}
+
 void MeshBuilder::warn(const Location& where, const std::string& message) { mesh_.warnings.push_back({where, message}); }
 
 void MeshBuilder::check_indices(std::span<const std::int64_t> polygon, const Location& where) const {
@@ -132,6 +138,11 @@ MeshData MeshBuilder::finish() {
     mesh_.warnings.push_back({{path_, 0}, "colours were asked for but the file has none; the default material is used"});
   if (mesh_.triangles.empty())
     throw invalid({path_, 0}, mesh_.vertices.empty() ? "no vertices and no faces" : "no faces (" + std::to_string(mesh_.vertices.size()) + " vertices)");
+  if (!vertex_normal_.empty()) {
+    vertex_normal_.resize(mesh_.vertices.size(), Vec3{0, 0, 0});
+    mesh_.corner_normals.reserve(mesh_.triangles.size());
+    for (const auto& t : mesh_.triangles) mesh_.corner_normals.push_back({vertex_normal_[t[0]], vertex_normal_[t[1]], vertex_normal_[t[2]]});
+  }
   return std::move(mesh_);
 }
 

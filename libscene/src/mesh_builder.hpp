@@ -39,6 +39,9 @@ class MeshBuilder {
   void add_vertex(const Vec3& p, const Location& where);
   /// The vertex colour of the last vertex added.
   void set_vertex_color(const Rgb8& c);
+  /// The normal of the last vertex added (PLY nx, ny, nz): the triangles' corner normals
+  /// (MeshData::corner_normals); a non-finite one is an error at where.
+  void set_vertex_normal(const Vec3& n, const Location& where);
   std::size_t vertex_count() const { return mesh_.vertices.size(); }
 
   /// Adds a polygon (indices into the vertices, which must all be read by then), with its
@@ -55,6 +58,7 @@ class MeshBuilder {
   MeshData finish();
 
  private:
+  std::vector<Vec3> vertex_normal_;
   std::uint32_t material_for(const std::optional<Rgb8>& face, std::span<const std::int64_t> polygon);
   void check_indices(std::span<const std::int64_t> polygon, const Location& where) const;
 

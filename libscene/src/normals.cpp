@@ -43,6 +43,23 @@ ShadingNormals crease_normals(const Scene& s, double crease_degrees) {
   out.smooth.assign(n, 0);
   for (std::size_t t = 0; t < n; ++t) out.corners[t] = {s.normal[t], s.normal[t], s.normal[t]};
   if (!(crease_degrees > 0)) return out;
+  // The file's normals where it gives all three of a triangle's (each turned to the
+  // triangle's side: a file may wind its faces against its normals).
+  std::vector<std::uint8_t> from_file(n, 0);
+  if (s.corner_normals.size() == n)
+    for (std::size_t t = 0; t < n; ++t) {
+      std::array<Vec3, 3> c = s.corner_normals[t];
+      bool all = true;
+      for (Vec3& v : c) {
+        const double l = length(v);
+        all = all && l > 0 && std::isfinite(l);
+        if (all) v = (dot(v, s.normal[t]) < 0 ? -1.0 / l : 1.0 / l) * v;
+      }
+      if (!all) continue;
+      from_file[t] = 1;
+      out.corners[t] = c;
+      for (const Vec3& v : c) out.smooth[t] = out.smooth[t] || !(v.x == s.normal[t].x && v.y == s.normal[t].y && v.z == s.normal[t].z);
+    }
   // The corners at each position: (triangle, corner).
   std::unordered_map<Vec3, std::vector<std::uint32_t>, PositionHash, PositionEqual> at;
   at.reserve(s.vertices.size());
@@ -53,6 +70,7 @@ ShadingNormals crease_normals(const Scene& s, double crease_degrees) {
     if (corners.size() < 2) continue;
     for (const std::uint32_t c : corners) {
       const std::size_t t = c / 3;
+      if (from_file[t]) continue;
       Vec3 sum{0, 0, 0};
       bool other = false;
       for (const std::uint32_t d : corners) {

@@ -124,7 +124,8 @@ Material to_material(const std::string& name, const MtlEntry& e, Diagnostics& wa
 
 struct RawFace {
   std::size_t line;
-  std::vector<long long> index;  // 1-based, already made absolute
+  std::vector<long long> index;   // 1-based, already made absolute
+  std::vector<long long> normal;  // per corner, 1-based and absolute; 0: none
   std::uint32_t material;
 };
 
@@ -166,10 +167,12 @@ class ObjReader {
       current_ = tok_.size() < 2 ? 0 : slot(material_name(line, tok_[1]), where);
     } else if (key == "mtllib") {
       mtllib(where);
-    } else if (key == "vt" || key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" || key == "mg" ||
+    } else if (key == "vn") {
+      normal(where);
+    } else if (key == "vt" || key == "vp" || key == "g" || key == "o" || key == "s" || key == "mg" ||
                key == "cstype" || key == "deg" || key == "curv" || key == "surf" || key == "parm" || key == "end" ||
                key == "usemap" || key == "maplib") {
-      // Texture coordinates, normals, groups and smoothing: nothing the radiosity setting uses.
+      // Texture coordinates, groups and smoothing: nothing the radiosity setting uses.
     } else if (key == "l" || key == "p") {
       ++skipped_elements_;
     } else {
@@ -183,9 +186,36 @@ class ObjReader {
                               detail::parse_double(tok_[3], where, "coordinate")});
   }
 
+  void normal(const Location& where) {
+    if (tok_.size() < 4) throw invalid(where, "normal needs 3 coordinates, got " + std::to_string(tok_.size() - 1));
+    const Vec3 n{detail::parse_double(tok_[1], where, "normal coordinate"), detail::parse_double(tok_[2], where, "normal coordinate"),
+                 detail::parse_double(tok_[3], where, "normal coordinate")};
+    if (!is_finite(n)) throw invalid(where, "normal with a non-finite coordinate");
+    normals_.push_back(n);
+  }
+
+  // The normal index of a face corner "v/vt/vn" or "v//vn" (0: none), made absolute.
+  long long normal_index(std::string_view token, const Location& where) const {
+    const std::size_t first = token.find('/');
+    if (first == std::string_view::npos) return 0;
+    const std::size_t second = token.find('/', first + 1);
+    if (second == std::string_view::npos || second + 1 >= token.size()) return 0;
+    long long idx = detail::parse_integer(token.substr(second + 1), where, "normal index");
+    if (idx == 0) throw invalid(where, "normal index 0 (OBJ indices start at 1)");
+    if (idx < 0) {
+      const long long absolute = static_cast<long long>(normals_.size()) + idx + 1;
+      if (absolute < 1)
+        throw invalid(where, "normal index " + std::to_string(idx) + " points before the first normal (" +
+                                 std::to_string(normals_.size()) + " read so far)");
+      idx = absolute;
+    }
+    return idx;
+  }
+
   void face(const Location& where) {
-    RawFace face{where.line, {}, current_};
+    RawFace face{where.line, {}, {}, current_};
     for (std::size_t k = 1; k < tok_.size(); ++k) {
+      face.normal.push_back(normal_index(tok_[k], where));
       const std::string_view ref = tok_[k].substr(0, tok_[k].find('/'));
       long long idx = detail::parse_integer(ref, where, "vertex index");
       if (idx == 0) throw invalid(where, "vertex index 0 (OBJ indices start at 1)");
@@ -265,9 +295,11 @@ class ObjReader {
     }
   }
 
-  // Indices in range (forward references allowed), then triangulation.
+  // Indices in range (forward references allowed), then triangulation; a triangle's corner
+  // normals are those its face gave its vertices (none unless every corner has one).
   void triangulate() {
     const auto nv = static_cast<long long>(mesh_.vertices.size());
+    const auto nn = static_cast<long long>(normals_.size());
     std::size_t fell_back = 0;
     Location first_fallback;
     std::vector<std::uint32_t> polygon;
@@ -279,15 +311,34 @@ class ObjReader {
                                              " vertices)");
         polygon.push_back(static_cast<std::uint32_t>(idx - 1));
       }
+      bool normals = !normals_.empty();
+      for (long long idx : f.normal) {
+        if (idx > nn && bad_normals_++ == 0)
+          first_bad_normal_ = "normal index " + std::to_string(idx) + " out of range (" + std::to_string(nn) + " normals) at line " +
+                              std::to_string(f.line);
+        normals = normals && idx > 0 && idx <= nn;
+      }
       if (polygon.size() > 3) ++mesh_.polygons_triangulated;
       bool fallback = false;
       for (const auto& t : triangulate_polygon(mesh_.vertices, polygon, &fallback)) {
         mesh_.triangles.push_back(t);
         mesh_.triangle_material.push_back(f.material);
+        if (normals_.empty()) continue;
+        std::array<Vec3, 3> corner{};
+        for (std::size_t k = 0; k < 3 && normals; ++k)
+          for (std::size_t c = 0; c < polygon.size(); ++c)
+            if (polygon[c] == t[k]) {
+              corner[k] = normals_[static_cast<std::size_t>(f.normal[c] - 1)];
+              break;
+            }
+        mesh_.corner_normals.push_back(corner);
       }
       if (fallback && fell_back++ == 0) first_fallback = {path_, f.line};
     }
     if (fell_back) mesh_.warnings.push_back(detail::fallback_warning(fell_back, first_fallback));
+    if (bad_normals_)
+      mesh_.warnings.push_back({{path_, 0}, std::to_string(bad_normals_) + " face corner(s) name a normal the file does not have (first: " +
+                                                first_bad_normal_ + "); those faces get computed normals"});
   }
 
   std::string path_;
@@ -296,6 +347,9 @@ class ObjReader {
   std::map<std::string, std::uint32_t> material_index_;  // name -> index into mesh_.materials
   std::vector<std::pair<std::string, Location>> used_;   // usemtl names in order, for resolution
   std::vector<RawFace> faces_;
+  std::vector<Vec3> normals_;  // vn, in file order
+  std::size_t bad_normals_ = 0;
+  std::string first_bad_normal_;
   std::map<std::string, std::size_t> unknown_;
   std::size_t skipped_elements_ = 0, short_faces_ = 0;
   Location first_short_;

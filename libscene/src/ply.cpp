@@ -262,8 +262,11 @@ void read_element(const Element& e, Body& body, std::uint64_t left, const std::s
                   std::vector<std::int64_t>& pool, std::vector<Polygon>& polygons) {
   const bool is_vertex = e.name == "vertex", is_face = e.name == "face", is_strip = e.name == "tristrips";
   std::size_t x = kNone, y = kNone, z = kNone, r = kNone, g = kNone, bl = kNone, indices = kNone;
+  std::size_t nx = kNone, ny = kNone, nz = kNone;
   if (is_vertex) {
     x = e.find({"x"}), y = e.find({"y"}), z = e.find({"z"});
+    nx = e.find({"nx"}), ny = e.find({"ny"}), nz = e.find({"nz"});
+    if (nx == kNone || ny == kNone || nz == kNone) nx = ny = nz = kNone;
     if (x == kNone || y == kNone || z == kNone) throw invalid({path, e.line}, "the vertex element needs x, y and z properties");
     b.reserve_vertices(std::min<std::uint64_t>(e.count, left / 3));
   }
@@ -281,7 +284,7 @@ void read_element(const Element& e, Body& body, std::uint64_t left, const std::s
   for (std::uint64_t i = 0; i < e.count; ++i) {
     body.set_context(e.name + " " + std::to_string(i));
     const Location where = body.where_next();
-    Vec3 p{};
+    Vec3 p{}, normal{};
     const std::size_t first = pool.size();
     for (std::size_t k = 0; k < e.properties.size(); ++k) {
       const Property& prop = e.properties[k];
@@ -298,6 +301,9 @@ void read_element(const Element& e, Body& body, std::uint64_t left, const std::s
       if (k == x) p.x = v;
       else if (k == y) p.y = v;
       else if (k == z) p.z = v;
+      else if (k == nx) normal.x = v;
+      else if (k == ny) normal.y = v;
+      else if (k == nz) normal.z = v;
       else if (k == r) rgb[0] = detail::color_channel(v, is_float(prop.type));
       else if (k == g) rgb[1] = detail::color_channel(v, is_float(prop.type));
       else if (k == bl) rgb[2] = detail::color_channel(v, is_float(prop.type));
@@ -307,6 +313,7 @@ void read_element(const Element& e, Body& body, std::uint64_t left, const std::s
     if (is_vertex) {
       b.add_vertex(p, where);
       if (color) b.set_vertex_color(*color);
+      if (nx != kNone) b.set_vertex_normal(normal, where);
     } else if (is_face || is_strip) {
       polygons.push_back({first, pool.size(), where, color, is_strip});
     }

@@ -119,6 +119,7 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
     if (inserted) scene.materials.push_back(m);
     return it->second;
   };
+  const bool any_normals = std::any_of(meshes.begin(), meshes.end(), [](const auto& m) { return !m.second.corner_normals.empty(); });
   for (const auto& [spec, mesh] : meshes) {
     Material fallback = default_material();
     if (!spec.material.empty()) {
@@ -162,6 +163,11 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
       }
     }
     const auto base = static_cast<std::uint32_t>(scene.vertices.size());
+    // Corner normals for every triangle as soon as one mesh has them (zero: none).
+    if (any_normals) {
+      if (mesh.corner_normals.empty()) scene.corner_normals.resize(scene.triangles.size() + mesh.triangles.size());
+      else scene.corner_normals.insert(scene.corner_normals.end(), mesh.corner_normals.begin(), mesh.corner_normals.end());
+    }
     for (const Vec3& v : mesh.vertices) scene.vertices.push_back(spec.scale * v);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       const auto& tri = mesh.triangles[t];

@@ -63,7 +63,9 @@ TEST(ImportObj, ConcavePolygonIsEarClipped) {
     EXPECT_GT(s.area[t], 0.0);
     EXPECT_DOUBLE_EQ(s.normal[t].z, 1.0);  // winding kept
   }
-  EXPECT_TRUE(loaded.warnings.empty()) << all(loaded.warnings);
+  // Its face names normal 1 (f 1//1 ...), which the file does not have: that one warning.
+  ASSERT_EQ(loaded.warnings.size(), 1u) << all(loaded.warnings);
+  EXPECT_NE(loaded.warnings[0].str().find("6 face corner(s) name a normal the file does not have"), std::string::npos);
 }
 
 TEST(ImportObj, TextVariantsReadTheSame) {
@@ -83,6 +85,7 @@ TEST(ImportObj, BrokenFilesNameFileLineAndValue) {
   expect_error("inf.obj", Kind::Invalid, {"inf.obj:3:", "1e999"});
   expect_error("bad_number.obj", Kind::Invalid, {"bad_number.obj:2:", "'abc' is not a number"});
   expect_error("truncated.obj", Kind::Invalid, {"truncated.obj:3:", "vertex needs 3 coordinates, got 2"});
+  expect_error("truncated_normal.obj", Kind::Invalid, {"truncated_normal.obj:4:", "normal needs 3 coordinates, got 2"});
   expect_error("empty.obj", Kind::Invalid, {"empty.obj", "no vertices and no faces"});
   expect_error("no_faces.obj", Kind::Invalid, {"no_faces.obj", "no faces (3 vertices)"});
   expect_error("utf16.obj", Kind::Unreadable, {"utf16.obj", "UTF-16"});
@@ -90,6 +93,31 @@ TEST(ImportObj, BrokenFilesNameFileLineAndValue) {
   expect_error("negative_kd.obj", Kind::Invalid, {"neg.mtl:1:", "Kd is negative"});
   expect_error("nowhere.obj", Kind::Unreadable, {"nowhere.obj", "cannot open"});
   expect_error("cube.xyz", Kind::Unreadable, {"unknown mesh file type '.xyz'"});
+}
+
+TEST(ImportObj, VertexNormalsPerCorner) {
+  const auto loaded = sc::load_scene(fixture("normals.obj"));
+  const sc::Scene& s = loaded.scene;
+  ASSERT_EQ(s.triangle_count(), 4u);
+  ASSERT_EQ(s.corner_normals.size(), 4u);
+  // The quad's two triangles: each corner the normal its vertex was given (unnormalised,
+  // as in the file; negative indices count back from the last normal read).
+  const std::array<sc::Vec3, 4> given{{{-0.1, 0, 1}, {0.1, 0, 1}, {0, 0.1, 2}, {0, -0.1, 1}}};
+  for (std::size_t t = 0; t < 2; ++t)
+    for (std::size_t k = 0; k < 3; ++k) {
+      const sc::Vec3 n = s.corner_normals[t][k], want = given[s.triangles[t][k]];
+      EXPECT_EQ(n.x, want.x);
+      EXPECT_EQ(n.y, want.y);
+      EXPECT_EQ(n.z, want.z);
+    }
+  // A normal the file does not have: a warning, computed normals for the face.
+  const auto bad = sc::load_scene(fixture("bad_normal_index.obj"));
+  ASSERT_EQ(bad.warnings.size(), 1u);
+  EXPECT_NE(bad.warnings[0].str().find("normal index 2 out of range (1 normals) at line 5"), std::string::npos) << bad.warnings[0].str();
+  EXPECT_EQ(sc::length(bad.scene.corner_normals[0][0]), 0.0);
+  // A corner without a normal: none for that triangle.
+  EXPECT_EQ(sc::length(s.corner_normals[2][0]) + sc::length(s.corner_normals[2][1]) + sc::length(s.corner_normals[2][2]), 0.0);
+  EXPECT_GT(sc::length(s.corner_normals[3][0]), 0.0);
 }
 
 TEST(ImportObj, UsableProblemsAreWarnings) {
@@ -121,6 +149,19 @@ TEST(ImportPlyOffStl, PlyAsciiWithFaceColoursAndBinaryWithVertexColours) {
   const sc::MeshData binary = sc::read_mesh(fixture("tetra_binary.ply"), true);
   ASSERT_EQ(binary.triangles.size(), 4u);
   EXPECT_NEAR(binary.materials[binary.triangle_material[0]].reflectance.g, 150.0 / 255, 1e-12);
+}
+
+TEST(ImportPlyOffStl, PlyVertexNormals) {
+  const sc::Scene s = sc::load_scene(fixture("normals.ply")).scene;
+  ASSERT_EQ(s.triangle_count(), 2u);
+  ASSERT_EQ(s.corner_normals.size(), 2u);
+  const std::array<sc::Vec3, 4> given{{{-0.1, 0, 1}, {0.1, 0, 1}, {0, 0.1, 2}, {0, -0.1, 1}}};
+  for (std::size_t t = 0; t < 2; ++t)
+    for (std::size_t k = 0; k < 3; ++k) {
+      // Stored as the file's floats.
+      EXPECT_NEAR(s.corner_normals[t][k].x, given[s.triangles[t][k]].x, 1e-7);
+      EXPECT_NEAR(s.corner_normals[t][k].z, given[s.triangles[t][k]].z, 1e-7);
+    }
 }
 
 TEST(ImportPlyOffStl, OffAndStl) {

@@ -3,9 +3,13 @@
 
 #include "qmcrad/scene/normals.hpp"
 
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "qmcrad/scene/import.hpp"
 
 namespace sc = qmcrad::scene;
 
@@ -93,4 +97,23 @@ TEST(ShadingNormals, ACubeStaysFlatAtAnyCreaseBelowItsRightAngles) {
   for (std::size_t t = 0; t < 12; ++t) EXPECT_FALSE(n.smooth[t]) << t;
   const sc::ShadingNormals bent = sc::crease_normals(s, 91);
   for (std::size_t t = 0; t < 12; ++t) EXPECT_TRUE(bent.smooth[t]) << t;
+}
+
+TEST(ShadingNormals, TheFilesNormalsWinWhereItGivesThem) {
+  // normals.obj: a quad with a normal per corner, a triangle with one corner short of one
+  // (crease normals there), a triangle wound against its normals (they are turned).
+  const sc::Scene s = sc::load_scene(std::string(QMCRAD_FIXTURES) + "normals.obj").scene;
+  const sc::ShadingNormals n = sc::crease_normals(s, 30);
+  for (std::size_t t = 0; t < 2; ++t) {
+    EXPECT_TRUE(n.smooth[t]);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const sc::Vec3 want = s.corner_normals[t][k];
+      EXPECT_LT(sc::length(n.corners[t][k] - (1 / sc::length(want)) * want), 1e-15);
+    }
+  }
+  EXPECT_FALSE(n.smooth[2]);  // its neighbour (triangle 3) is coplanar but faces the other way
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_GT(sc::dot(n.corners[3][k], s.normal[3]), 0.9);
+  // --flat: every triangle its face normal, file normals or not.
+  const sc::ShadingNormals flat = sc::crease_normals(s, 0);
+  for (std::size_t t = 0; t < 4; ++t) EXPECT_FALSE(flat.smooth[t]);
 }

@@ -20,6 +20,9 @@ struct MeshData {
   std::vector<Vec3> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> triangle_material;
+  /// Per triangle, the file's normal at each corner (OBJ vn), or all zero where the file
+  /// gives none for the face; empty when the file has no normals at all.
+  std::vector<std::array<Vec3, 3>> corner_normals;
   std::vector<Material> materials;
   std::vector<std::uint8_t> material_defined;
   std::vector<Location> material_used_at;  ///< where each material is first named (empty: nowhere in particular)
@@ -31,13 +34,16 @@ struct MeshData {
 /// OBJ + MTL. Materials: Kd -> reflectance (default 0.5 grey; channels >= 1 are clamped
 /// to 0.999 with a warning), Ke -> emission, and a mirror when illum is 3 or 5 or when
 /// Ns >= 1000 with a non-zero Ks; a mirror's reflectance is Ks (or 1 when Ks is absent or
-/// zero). An emitting mirror is taken as a diffuse emitter, with a warning.
+/// zero). An emitting mirror is taken as a diffuse emitter, with a warning. Vertex
+/// normals (vn, named by f v//vn or v/vt/vn) become corner_normals; a face naming a
+/// normal the file does not have gets none, with one warning for the file.
 MeshData read_obj(const std::string& path);
 
 /// PLY (ascii and binary, either byte order; faces or triangle strips) and OFF (every
 /// prefix, ascii or binary). With colors, face colours (or else the mean of the face's
 /// vertex colours) become diffuse reflectances, one material per distinct 8-bit colour;
-/// without, every face has the default material.
+/// without, every face has the default material. PLY vertex normals (nx, ny, nz) become
+/// corner_normals.
 MeshData read_ply(const std::string& path, bool colors);
 MeshData read_off(const std::string& path, bool colors);
 /// STL, ascii or binary; equal coordinates become one vertex. STL has no colours.

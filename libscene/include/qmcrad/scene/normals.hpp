@@ -19,11 +19,13 @@ struct ShadingNormals {
   std::vector<std::uint8_t> smooth;
 };
 
-/// Normals from a crease angle: at each corner, the mean of the face normals of the
+/// The mesh file's normals (Scene::corner_normals) where it gives a triangle all three,
+/// turned to the triangle's side; elsewhere normals from a crease angle: at each corner,
+/// the mean of the face normals of the
 /// triangles meeting at the corner's position (the same coordinates: unwelded meshes
 /// too), weighted by their angles there, taken over those whose normal is within
 /// crease_degrees of this triangle's own (itself included; a facing-away neighbour never
-/// is). crease_degrees <= 0 gives flat shading everywhere.
+/// is). crease_degrees <= 0 gives flat shading everywhere, file normals or not.
 ShadingNormals crease_normals(const Scene& scene, double crease_degrees);
 
 /// The shading normal of triangle t at barycentric (w0, w1, w2): the corners' normals

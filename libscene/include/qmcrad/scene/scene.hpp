@@ -76,6 +76,10 @@ class Scene {
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> triangle_material;  ///< index into materials
   std::vector<std::uint8_t> two_sided;            ///< 1: reflects and emits on both sides
+  /// Per triangle, the mesh file's shading normal at each corner (all zero: none for this
+  /// triangle); empty when no file gave normals. Rendering only (scene/normals.hpp): not
+  /// part of the fingerprint.
+  std::vector<std::array<Vec3, 3>> corner_normals;
   std::vector<Material> materials;
   std::vector<Camera> cameras;
   /// [solver] and [render] tables of a scene file, as key -> value text, for the tools.
