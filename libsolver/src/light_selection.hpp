@@ -1,10 +1,9 @@
 #pragma once
 // Which lights an eye sample's direct light evaluates, apart from how each is evaluated
 // (internal). Two families:
-//  - choose(): a rule that calls each(light, key) for the lights it picks, in order, and
-//    returns the weight of their sum:
-//     - every light (LightChoice::All), weight 1;
-//     - the paper's per-pixel permutation pi_p (LightChoice::Permutation): with LS <= OS
+//  - choose(), the paper's rule (LightChoice::Permutation): it calls each(light, key) for
+//    the lights it picks, in order, and returns the weight of their sum:
+//     - a per-pixel permutation pi_p: with LS <= OS
 //       lights, sample j evaluates pi_p(j mod LS), weight LS; with LS <= 4 OS, it
 //       evaluates pi_p(j mod OS), pi_p(j mod OS + OS), ..., weight OS: over every OS
 //       samples of a pixel, every light once;
@@ -12,10 +11,11 @@
 //  - pick(): one light from a uniform u (Stratified, Local): the light whose interval of a
 //    cumulative table holds u, its probability, and u rescaled to [0, 1) inside that
 //    interval, so that a stratified u stratifies the light and the point on it together.
-//    The table is the lights' power (Stratified), or an estimate of each light's unoccluded
+//    The table is the lights' power (Stratified), or each light's exact unoccluded
 //    contribution at the shading point (local_table), mixed with the power of the lights
 //    that may contribute.
-// A new rule is a new branch here, not an edit of the estimator.
+// All needs no rule: the renderer evaluates every light. A new rule is a new branch here,
+// not an edit of the estimator.
 
 #include <algorithm>
 #include <cmath>
@@ -157,10 +157,6 @@ class LightSelection {
 
   template <class Each>
   double choose(std::uint64_t key, std::uint32_t j, const std::vector<std::uint32_t>& perm, Each&& each) const {
-    if (choice_ == LightChoice::All) {
-      for (std::uint32_t k = 0; k < lights_; ++k) each(k, key + k);
-      return 1;
-    }
     if (lights_ <= o_.spp) {
       each(perm[j % lights_], key);
       return static_cast<double>(lights_);
