@@ -25,6 +25,7 @@ struct PositionHash {
 struct PositionEqual {
   bool operator()(const Vec3& a, const Vec3& b) const { return a.x == b.x && a.y == b.y && a.z == b.z; }
 };
+constexpr PositionEqual same{};
 
 // The angle of triangle t at its corner k.
 double corner_angle(const Scene& s, std::size_t t, int k) {
@@ -58,13 +59,18 @@ ShadingNormals crease_normals(const Scene& s, double crease_degrees) {
       if (!all) continue;
       from_file[t] = 1;
       out.corners[t] = c;
-      for (const Vec3& v : c) out.smooth[t] = out.smooth[t] || !(v.x == s.normal[t].x && v.y == s.normal[t].y && v.z == s.normal[t].z);
+      for (const Vec3& v : c) out.smooth[t] = out.smooth[t] || !same(v, s.normal[t]);
     }
-  // The corners at each position: (triangle, corner).
+  // The corners at each position: (triangle, corner), 3 t + k; and each corner's angle.
   std::unordered_map<Vec3, std::vector<std::uint32_t>, PositionHash, PositionEqual> at;
   at.reserve(s.vertices.size());
+  std::vector<double> angle(3 * n);
   for (std::size_t t = 0; t < n; ++t)
-    for (int k = 0; k < 3; ++k) at[s.vertex(t, k)].push_back(static_cast<std::uint32_t>(3 * t + static_cast<std::size_t>(k)));
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t c = 3 * t + static_cast<std::size_t>(k);
+      at[s.vertex(t, k)].push_back(static_cast<std::uint32_t>(c));
+      angle[c] = corner_angle(s, t, k);
+    }
   const double cos_crease = std::cos(std::min(crease_degrees, 180.0) * 3.14159265358979323846 / 180.0);
   for (const auto& [position, corners] : at) {
     if (corners.size() < 2) continue;
@@ -76,8 +82,8 @@ ShadingNormals crease_normals(const Scene& s, double crease_degrees) {
       for (const std::uint32_t d : corners) {
         const std::size_t u = d / 3;
         if (dot(s.normal[u], s.normal[t]) < cos_crease) continue;
-        sum = sum + corner_angle(s, u, static_cast<int>(d % 3)) * s.normal[u];
-        other = other || !(s.normal[u].x == s.normal[t].x && s.normal[u].y == s.normal[t].y && s.normal[u].z == s.normal[t].z);
+        sum = sum + angle[d] * s.normal[u];
+        other = other || !same(s.normal[u], s.normal[t]);
       }
       const double l = length(sum);
       if (!other || !(l > 0)) continue;  // only coplanar neighbours: the face's own normal, exactly

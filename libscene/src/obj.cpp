@@ -200,16 +200,20 @@ class ObjReader {
     if (first == std::string_view::npos) return 0;
     const std::size_t second = token.find('/', first + 1);
     if (second == std::string_view::npos || second + 1 >= token.size()) return 0;
-    long long idx = detail::parse_integer(token.substr(second + 1), where, "normal index");
-    if (idx == 0) throw invalid(where, "normal index 0 (OBJ indices start at 1)");
-    if (idx < 0) {
-      const long long absolute = static_cast<long long>(normals_.size()) + idx + 1;
-      if (absolute < 1)
-        throw invalid(where, "normal index " + std::to_string(idx) + " points before the first normal (" +
-                                 std::to_string(normals_.size()) + " read so far)");
-      idx = absolute;
-    }
-    return idx;
+    return absolute_index(detail::parse_integer(token.substr(second + 1), where, "normal index"), normals_.size(), "normal",
+                          where);
+  }
+
+  // A 1-based OBJ index made absolute: negative ones count back from the count of that
+  // kind read so far (-1 the last one); 0 and indices before the first are errors.
+  static long long absolute_index(long long idx, std::size_t read, const std::string& kind, const Location& where) {
+    if (idx == 0) throw invalid(where, kind + " index 0 (OBJ indices start at 1)");
+    if (idx > 0) return idx;
+    const long long absolute = static_cast<long long>(read) + idx + 1;
+    if (absolute < 1)
+      throw invalid(where, kind + " index " + std::to_string(idx) + " points before the first " + kind + " (" +
+                               std::to_string(read) + " read so far)");
+    return absolute;
   }
 
   void face(const Location& where) {
@@ -217,17 +221,7 @@ class ObjReader {
     for (std::size_t k = 1; k < tok_.size(); ++k) {
       face.normal.push_back(normal_index(tok_[k], where));
       const std::string_view ref = tok_[k].substr(0, tok_[k].find('/'));
-      long long idx = detail::parse_integer(ref, where, "vertex index");
-      if (idx == 0) throw invalid(where, "vertex index 0 (OBJ indices start at 1)");
-      if (idx < 0) {
-        // Relative to the vertices read so far: -1 is the last one.
-        const long long absolute = static_cast<long long>(mesh_.vertices.size()) + idx + 1;
-        if (absolute < 1)
-          throw invalid(where, "vertex index " + std::to_string(idx) + " points before the first vertex (" +
-                                   std::to_string(mesh_.vertices.size()) + " read so far)");
-        idx = absolute;
-      }
-      face.index.push_back(idx);
+      face.index.push_back(absolute_index(detail::parse_integer(ref, where, "vertex index"), mesh_.vertices.size(), "vertex", where));
     }
     ++mesh_.polygons;
     if (face.index.size() < 3) {

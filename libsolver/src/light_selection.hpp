@@ -69,6 +69,13 @@ class LightSelection {
   /// Whether the rule needs a pixel's light permutation.
   bool uses_permutation() const { return choice_ == LightChoice::Permutation && lights_ <= kPermutationFactor * o_.spp; }
 
+  /// Whether x is on a lit side of light triangle t (not in its plane): where else the
+  /// light adds nothing.
+  bool lit_from(std::uint32_t t, scene::Vec3 x) const {
+    const double facing = scene::dot(s_.normal[t], x - s_.vertex(t, 0));
+    return facing > 0 || (two_sided(t) && facing < 0);
+  }
+
   /// The power table (cumulative, both sides of two-sided lights).
   const std::vector<double>& power_table() const { return cdf_; }
 
@@ -82,11 +89,9 @@ class LightSelection {
     double contribution = 0, power = 0;
     for (std::uint32_t k = 0; k < lights_; ++k) {
       const std::uint32_t t = s_.lights[k];
-      const scene::Vec3 A = s_.vertex(t, 0);
-      const double facing = scene::dot(s_.normal[t], x - A);
       cdf[k] = -1;  // x sees the light's unlit side (or its plane): it adds nothing
-      if (!(facing > 0) && !(two_sided(t) && facing < 0)) continue;
-      cdf[k] = radiance_[k] * projected_solid_angle(x, n, A, s_.vertex(t, 1), s_.vertex(t, 2));
+      if (!lit_from(t, x)) continue;
+      cdf[k] = radiance_[k] * projected_solid_angle(x, n, s_.vertex(t, 0), s_.vertex(t, 1), s_.vertex(t, 2));
       contribution += cdf[k];
       power += power_[k];
     }

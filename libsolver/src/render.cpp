@@ -171,11 +171,8 @@ class Renderer {
     detail::SphericalTriangle sph;
   };
   LightView view(std::size_t k, const Point& p) const {
-    LightView v{s_.lights[k], false, {}};
-    const Vec3 A = s_.vertex(v.l, 0);
-    const double facing = scene::dot(s_.normal[v.l], p.x - A);
-    v.lit = facing > 0 || (two_sided(v.l) && facing < 0);  // else p sees the light's unlit side (or its plane)
-    if (v.lit) v.sph = detail::spherical_triangle(p.x, A, s_.vertex(v.l, 1), s_.vertex(v.l, 2));
+    LightView v{s_.lights[k], selection_.lit_from(s_.lights[k], p.x), {}};
+    if (v.lit) v.sph = detail::spherical_triangle(p.x, s_.vertex(v.l, 0), s_.vertex(v.l, 1), s_.vertex(v.l, 2));
     return v;
   }
 
@@ -248,10 +245,10 @@ class Renderer {
       // samples (points j N .. j N + N - 1): stratified per light across the pixel.
       Color sum{};
       for (std::uint32_t k = 0; k < s_.lights.size(); ++k) {
-        const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel, 0xa11000000ULL + k), k1 = qmc::mix64(k0 ^ 0x9e3779b97f4a7c15ULL);
-        Color light{};
         const LightView v = view(k, pt);
         if (!v.lit) continue;
+        const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel, 0xa11000000ULL + k), k1 = qmc::mix64(k0 ^ 0x9e3779b97f4a7c15ULL);
+        Color light{};
         for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
           const auto [u1, u2] = pairs_(std::uint64_t{j} * o_.light_samples + i, k0, k1);
           light = light + light_point(v, pt, rho, u1, u2, c);
