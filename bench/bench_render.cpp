@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   sol.compute_radiance(s);
   std::printf("| scene | size | OS | SR | threads | seconds | rays | rays/s | ceiling rays/s (1 thread) | ratio |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  const double ceiling = qmcrad::bench::ceiling_rays_per_second(s, caster, 2000000);
+  const double ceiling = qmcrad::bench::ceiling_rays_per_second(caster, qmcrad::bench::ceiling_rays(s, caster, 2000000));
   for (unsigned threads : {1u, 2u}) {
     const auto img = sv::render(s, caster, sol, s.cameras[0],
                                 {.width = size, .height = size, .spp = spp, .gather = gather, .threads = threads});

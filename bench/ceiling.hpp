@@ -1,12 +1,16 @@
 #pragma once
-// The ray-casting ceiling the benchmarks compare against: Embree closest hits (through
-// RayCaster::intersect) for incoherent rays, cosine-distributed from area-sampled surface
-// points, generated beforehand so that only the casts are timed.
+// The ray-casting ceiling the benchmarks compare against: plain Embree closest hits
+// (rtcIntersect1 on the RayCaster's own BVH, nothing else per ray) for incoherent rays,
+// cosine-distributed from area-sampled surface points, generated beforehand so that only
+// the casts are timed; on any number of threads, each casting its share.
+
+#include <embree3/rtcore.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "qmcrad/scene/ray_caster.hpp"
@@ -19,13 +23,16 @@ inline double seconds(const std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-inline double ceiling_rays_per_second(const sc::Scene& s, const sc::RayCaster& caster, std::size_t n) {
+/// n rays as the particle pass casts them in a closed furnace (start points uniform by
+/// area, cosine-distributed directions, moved off the surface by spawn()).
+inline std::vector<sc::Ray> ceiling_rays(const sc::Scene& s, const sc::RayCaster& caster, std::size_t n) {
   std::vector<double> cdf;
   double sum = 0;
   for (double a : s.area) cdf.push_back(sum += a);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<sc::Ray> rays;
+  rays.reserve(n);
   while (rays.size() < n) {
     const auto t = static_cast<std::size_t>(std::lower_bound(cdf.begin(), cdf.end(), u(rng) * sum) - cdf.begin());
     if (t >= s.triangle_count() || s.area[t] == 0) continue;
@@ -39,11 +46,56 @@ inline double ceiling_rays_per_second(const sc::Scene& s, const sc::RayCaster& c
     const sc::Vec3 d = (std::sqrt(u1) * std::cos(phi)) * tt + (std::sqrt(u1) * std::sin(phi)) * bb + std::sqrt(1 - u1) * nrm;
     rays.push_back(caster.spawn(p, nrm, d));
   }
-  std::vector<sc::Hit> hits(n);
-  const auto t0 = std::chrono::steady_clock::now();
-  caster.intersect(rays, hits);
-  return static_cast<double>(n) / seconds(t0);
+  return rays;
 }
 
+/// Plain Embree's closest-hit rate for rays on threads threads: rtcIntersect1 per ray,
+/// the rays converted to Embree's form beforehand.
+inline double ceiling_rays_per_second(const sc::RayCaster& caster, const std::vector<sc::Ray>& rays, unsigned threads = 1) {
+  const sc::Vec3 c = caster.centre();
+  std::vector<RTCRayHit> work(rays.size());
+  for (std::size_t k = 0; k < rays.size(); ++k) {
+    RTCRayHit& e = work[k];
+    e = RTCRayHit{};
+    const sc::Vec3 o = rays[k].origin - c;
+    e.ray.org_x = static_cast<float>(o.x);
+    e.ray.org_y = static_cast<float>(o.y);
+    e.ray.org_z = static_cast<float>(o.z);
+    e.ray.dir_x = static_cast<float>(rays[k].direction.x);
+    e.ray.dir_y = static_cast<float>(rays[k].direction.y);
+    e.ray.dir_z = static_cast<float>(rays[k].direction.z);
+    e.ray.tnear = 0;
+    e.ray.tfar = std::numeric_limits<float>::infinity();
+    e.ray.mask = 0xFFFFFFFFu;
+    e.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  }
+  auto* scene = static_cast<RTCScene>(caster.embree_scene());
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (unsigned id = 0; id < threads; ++id)
+    pool.emplace_back([&, id] {
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      for (std::size_t k = id; k < work.size(); k += threads) rtcIntersect1(scene, &context, &work[k]);
+    });
+  for (auto& t : pool) t.join();
+  return static_cast<double>(rays.size()) / seconds(t0);
+}
+
+/// The same rays through RayCaster::intersect (validation, the double-precision hit, the
+/// edge rule): what any caller of the library pays per ray.
+inline double caster_rays_per_second(const sc::RayCaster& caster, const std::vector<sc::Ray>& rays, unsigned threads = 1) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (unsigned id = 0; id < threads; ++id)
+    pool.emplace_back([&, id] {
+      for (std::size_t k = id; k < rays.size(); k += threads) {
+        const sc::Hit h = caster.intersect(rays[k]);
+        if (h.triangle == 0xFFFFFFFEu) std::abort();  // keeps the call
+      }
+    });
+  for (auto& t : pool) t.join();
+  return static_cast<double>(rays.size()) / seconds(t0);
+}
 
 }  // namespace qmcrad::bench

@@ -26,6 +26,7 @@
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/validate.hpp"
+#include "common/ray_casting.hpp"
 
 namespace sc = qmcrad::scene;
 using nlohmann::json;
@@ -120,7 +121,7 @@ int check(const std::string& path, const sc::ValidationOptions& options, bool as
   double bvh_s = -1;
   if (verbose) {
     progress("building the BVH of", path);
-    bvh_s = sc::RayCaster(loaded.scene).build_seconds();
+    bvh_s = sc::RayCaster(loaded.scene, qmcrad::apps::ray_caster_options()).build_seconds();
   }
   const int code = verdict(r, !loaded.warnings.empty());
   if (as_json) {

@@ -43,6 +43,7 @@
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/walk.hpp"
+#include "common/ray_casting.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;
@@ -56,10 +57,10 @@ constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
 using qmcrad::apps::BadCommandLine;
 
 struct Args {
-  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, termination = "truncated";
+  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, termination = "roulette";
   std::uint64_t seed = 0, paths = 0, delta_n = 1000;
   std::optional<std::uint32_t> bounces;
-  double tolerance = 1e-3, epsilon = 0, target_error = 0;
+  double tolerance = 1e-3, epsilon = 0, target_error = 0, weight_window = sv::WalkOptions{}.weight_window;
   std::uint32_t replicates = 1;
   std::uint32_t window = 2;
   unsigned threads = 0;
@@ -198,7 +199,7 @@ class Preprocess {
       std::fprintf(stderr, "\033[Kqmcrad-preprocess: building the BVH of %zu triangles\r", scene().triangle_count());
     const auto t = std::chrono::steady_clock::now();
     const double before_mb = memory_mb().first;
-    caster_ = std::make_unique<sc::RayCaster>(scene());
+    caster_ = std::make_unique<sc::RayCaster>(scene(), qmcrad::apps::ray_caster_options());
     bvh_seconds_ = seconds_since(t);
     bvh_mb_ = memory_mb().first - before_mb, bvh_peak_mb_ = memory_mb().second;
     if (progress()) std::fprintf(stderr, "\033[K");
@@ -212,7 +213,7 @@ class Preprocess {
   // options the sequence cannot serve.
   void plan() {
     const sv::SolverSettings& settings = solution_.settings;
-    dims_ = sv::walk_dimensions(settings.bounces);
+    dims_ = sv::walk_dimensions(settings.bounces, settings.termination == sv::Termination::Discrete);
     const auto& info = qmc::sequence_info(qmc::parse_sequence(a_.sequence));
     const std::string name(info.name);
     if (dims_ > info.max_dims && group_.root())
@@ -238,7 +239,7 @@ class Preprocess {
     if (solution_.tallies.paths > target_)
       throw BadCommandLine("--paths " + std::to_string(target_) + " is fewer than the " +
                            std::to_string(solution_.tallies.paths) + " paths already in " + a_.resume);
-    walk_ = {settings.bounces, settings.termination};
+    walk_ = {settings.bounces, settings.termination, a_.weight_window};
     if (refine_.max_elements && refine_.max_elements < scene().triangle_count())
       throw BadCommandLine("--max-elements " + std::to_string(refine_.max_elements) + " is fewer than the scene's " +
                            std::to_string(scene().triangle_count()) + " triangles (every triangle is at least one element)");
@@ -500,8 +501,10 @@ int main(int argc, char** argv) {
   auto* bounces = app.add_option("--bounces", a.bounces, "M: M + 1 segments per path (default: from the truncation tolerance)");
   app.add_option("--tolerance", a.tolerance, "Truncation tolerance: the smallest M with rho_max^(M+2) below it")
       ->capture_default_str()->check(CLI::Range(1e-300, 0.999999))->excludes(bounces);
-  app.add_option("--termination", a.termination, "truncated (the paper's) or roulette (Russian roulette, unbiased)")
-      ->capture_default_str()->check(CLI::IsMember({"truncated", "roulette"}));
+  app.add_option("--termination", a.termination, "The walk: roulette (Russian roulette on rho: unbiased, the fastest to a given error, docs/RESULTS.md section 7), truncated (the paper's: M + 1 attenuated segments), hybrid (attenuated, then roulette below --weight-window) or discrete (RenderPark's: each bounce restarts on the element hit; solves the element-wise system)")
+      ->capture_default_str()->check(CLI::IsMember({"truncated", "roulette", "hybrid", "discrete"}));
+  app.add_option("--weight-window", a.weight_window, "--termination hybrid: the path weight below which roulette "
+                 "takes over (any value is unbiased; not kept in the solution)")->capture_default_str()->check(CLI::Range(1e-6, 1.0));
   app.add_option("--threads", a.threads, "Threads (default: all cores); results do not depend on it");
   app.add_option("--quality", a.quality, qmcrad::apps::kQualityHelp)->check(CLI::IsMember({"low", "medium", "high"}));
   app.add_option("--resume", a.resume, "Continue this solution up to --paths in total")->excludes(replicates);
@@ -528,6 +531,7 @@ int main(int argc, char** argv) {
     using qmcrad::apps::given, qmcrad::apps::only_with;
     only_with(app, "--delta-n", given(app, "--epsilon") || a.replicates > 1, "--epsilon or --replicates R (R >= 2)");
     only_with(app, "--target-error", a.replicates > 1, "--replicates R (R >= 2)");
+    only_with(app, "--weight-window", a.termination == "hybrid", "--termination hybrid");
     if (given(app, "--analytic-reflectance") || given(app, "--analytic-emission")) a.analytic = true;
     a.seed_given = given(app, "--seed");
     if (!a.quality.empty()) {

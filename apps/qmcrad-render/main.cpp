@@ -25,6 +25,7 @@
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution.hpp"
+#include "common/ray_casting.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;
@@ -204,7 +205,7 @@ int run(const Args& a) {
   const sc::Camera& camera = camera_of(a, scene);
   check_display(a);
   const sv::RenderOptions o = render_options(a);
-  const sc::RayCaster caster(scene);
+  const sc::RayCaster caster(scene, qmcrad::apps::ray_caster_options());
   const sv::RenderedImage r = render_with_progress(scene, caster, solution, camera, o);
   write_images(a, r, camera, o);
   report(a, r, o);

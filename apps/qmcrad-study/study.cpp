@@ -16,6 +16,7 @@
 #include "qmcrad/scene/files.hpp"
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/solution.hpp"
+#include "common/ray_casting.hpp"
 
 namespace fs = std::filesystem;
 
@@ -44,7 +45,7 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting) {
   p->analytic = analytic;
   p->fingerprint = p->scene.fingerprint();
   if (p->scene.lights.empty()) throw scene::SceneError(scene::SceneError::Kind::Invalid, {path}, scene::kNoLightHint);
-  p->caster = std::make_unique<scene::RayCaster>(p->scene);
+  p->caster = std::make_unique<scene::RayCaster>(p->scene, apps::ray_caster_options());
   p->pass = std::make_unique<solver::ParticlePass>(p->scene, *p->caster);
   return p;
 }

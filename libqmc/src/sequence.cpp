@@ -196,3 +196,38 @@ void Sequence::digits(std::uint64_t i, std::uint32_t j, std::span<std::uint32_t>
 }
 
 }  // namespace qmcrad::qmc
+
+namespace qmcrad::qmc {
+
+SequenceCursor::SequenceCursor(const Sequence& sequence) : sequence_(sequence) {
+  if (sequence.source_->steps()) {
+    stepping_ = sequence.source_.get();
+    bits_.resize(sequence.native_dims());
+  }
+}
+
+void SequenceCursor::seek(std::uint64_t i) {
+  if (stepping_ && valid_ && index_ != std::numeric_limits<std::uint64_t>::max() && i == index_ + 1) {
+    const std::uint64_t* row = stepping_->step_row(static_cast<unsigned>(std::countr_one(index_)));
+    for (std::size_t k = 0; k < bits_.size(); ++k) bits_[k] ^= row[k];
+  } else if (stepping_ && (!valid_ || i != index_)) {
+    stepping_->raw_bits(i, bits_);
+  }
+  index_ = i;
+  valid_ = true;
+}
+
+void SequenceCursor::coordinates(std::uint32_t first, std::span<double> out) const {
+  if (!valid_) throw QmcError("a sequence cursor read before it was placed at a point");
+  if (!stepping_) return sequence_.coordinates(index_, first, out);
+  const std::uint32_t dims = sequence_.dims();
+  if (first > dims || out.size() > dims - first)
+    throw QmcError(std::string(sequence_.info().name) + ": coordinates " + std::to_string(first) + " .. " +
+                   std::to_string(first + out.size()) + " requested, " + std::to_string(dims) + " configured");
+  const auto end = first + static_cast<std::uint32_t>(out.size());
+  const auto native = static_cast<std::uint32_t>(bits_.size());
+  if (first < native) stepping_->finish(bits_.data() + first, first, out.first(std::min(end, native) - first));
+  for (std::uint32_t j = std::max(first, native); j < end; ++j) out[j - first] = fixed_to_double(sequence_.padded_bits(index_, j));
+}
+
+}  // namespace qmcrad::qmc

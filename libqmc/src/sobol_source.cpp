@@ -1,6 +1,7 @@
 // The base-2 family: Sobol's sequence (Joe–Kuo directions, natural order), unrandomised,
 // with nested uniform (Owen) scrambling (a base-2 hash), or with a random digital shift.
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <vector>
@@ -27,6 +28,26 @@ class SobolSource final : public Source {
       for (unsigned k = 0; k < 64; ++k) rows_[std::size_t{k} * native + j] = columns_[std::size_t{j} * 64 + k];
     if (randomisation_ != Randomisation::None)
       for (std::uint32_t j = 0; j < native; ++j) keys_.push_back(hash_words(o.seed, j, kSaltDimension));
+    // steps_[t][j]: the XOR of dimension j's columns 0 .. t.
+    steps_.resize(rows_.size());
+    for (unsigned t = 0; t < 64; ++t)
+      for (std::uint32_t j = 0; j < native; ++j)
+        steps_[std::size_t{t} * native + j] =
+            rows_[std::size_t{t} * native + j] ^ (t > 0 ? steps_[std::size_t{t - 1} * native + j] : 0);
+  }
+
+  bool steps() const override { return true; }
+  void raw_bits(std::uint64_t i, std::span<std::uint64_t> bits) const override {
+    std::fill(bits.begin(), bits.end(), 0);
+    for (std::uint64_t rest = i; rest != 0; rest &= rest - 1) {
+      const std::uint64_t* row = rows_.data() + std::size_t(std::countr_zero(rest)) * native_;
+      for (std::size_t k = 0; k < bits.size(); ++k) bits[k] ^= row[k];
+    }
+  }
+  const std::uint64_t* step_row(unsigned t) const override { return steps_.data() + std::size_t{t} * native_; }
+  void finish(const std::uint64_t* bits, std::uint32_t first, std::span<double> out) const override {
+    for (std::size_t k = 0; k < out.size(); ++k)
+      out[k] = fixed_to_double(randomise(bits[k], first + static_cast<std::uint32_t>(k)));
   }
 
   double sample(std::uint64_t i, std::uint32_t j) const override { return fixed_to_double(*binary_value(i, j)); }
@@ -68,6 +89,7 @@ class SobolSource final : public Source {
   std::vector<std::uint64_t> columns_;  // 64 columns per dimension
   std::vector<std::uint64_t> rows_;     // the same, bit-major: [bit][dimension]
   std::vector<std::uint64_t> keys_;     // randomised: one key per dimension
+  std::vector<std::uint64_t> steps_;    // [trailing ones][dimension]: see Source::step_row
 };
 
 }  // namespace

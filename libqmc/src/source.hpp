@@ -36,6 +36,20 @@ class Source {
   virtual std::optional<unsigned> digits(std::uint64_t, std::uint32_t, std::span<std::uint32_t>) const { return std::nullopt; }
   /// The digit base of coordinate j, or nothing.
   virtual std::optional<std::uint32_t> base(std::uint32_t) const { return std::nullopt; }
+
+  // Stepping (SequenceCursor): a base-2 digital sequence in natural order takes point i's
+  // unrandomised bits to point i + 1's by one XOR per dimension, with the XOR of generator
+  // columns 0 .. t, t the number of trailing ones of i (i ^ (i + 1) = 2^(t+1) - 1).
+  /// Whether this source steps (then the three below are defined).
+  virtual bool steps() const { return false; }
+  /// The unrandomised bits of native coordinates 0 .. bits.size() - 1 of point i.
+  virtual void raw_bits(std::uint64_t, std::span<std::uint64_t>) const {}
+  /// The XOR taking a point whose index has t trailing ones to the next: one word per
+  /// native dimension, native_dims words.
+  virtual const std::uint64_t* step_row(unsigned) const { return nullptr; }
+  /// Coordinates first .. first + out.size() - 1 from their unrandomised bits (bits[0] is
+  /// coordinate first's): randomised and converted, equal to sample().
+  virtual void finish(const std::uint64_t*, std::uint32_t, std::span<double>) const {}
 };
 
 /// The source of a catalogue entry for these options, serving native_dims dimensions.

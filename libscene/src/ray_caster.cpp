@@ -33,7 +33,10 @@ void on_embree_error(void* user, RTCError, const char* message) {
 }
 
 void validate(const Ray& r) {
-  const bool finite = is_finite(r.origin) && is_finite(r.direction);
+  // One test for the six coordinates: a finite sum means each is finite (an infinity or a
+  // NaN makes it infinite or NaN); only a sum that overflows tests them one by one.
+  const double sum = r.origin.x + r.origin.y + r.origin.z + r.direction.x + r.direction.y + r.direction.z;
+  const bool finite = std::isfinite(sum) || (is_finite(r.origin) && is_finite(r.direction));
   if (!finite || !(dot(r.direction, r.direction) > 0) || !(r.tmin >= 0) || !(r.tmin <= r.tmax) || std::isnan(r.tmax))
     throw detail::invalid({"ray", 0}, "invalid ray: origin (" + std::to_string(r.origin.x) + ", " +
                                           std::to_string(r.origin.y) + ", " + std::to_string(r.origin.z) +
@@ -95,7 +98,13 @@ RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options)
     throw detail::invalid({scene.source, 0}, "internal: the scene must be finalized before ray casting");
   centre_ = scene.bounds.centre();
   epsilon_ = 1e-6 * std::max(scene.bounds.diagonal(), 1e-300);
-  const std::string config = options.threads ? "threads=" + std::to_string(options.threads) : "";
+  std::string config = options.threads ? "threads=" + std::to_string(options.threads) : "";
+  if (!options.isa.empty()) {
+    if (options.isa != "sse4.2" && options.isa != "avx" && options.isa != "avx2" && options.isa != "avx512")
+      throw detail::invalid({scene.source, 0}, "unknown Embree instruction set '" + options.isa +
+                                                   "' (known: sse4.2, avx, avx2, avx512)");
+    config += (config.empty() ? "" : ",") + std::string("max_isa=") + options.isa;
+  }
   embree_->device = rtcNewDevice(config.c_str());
   if (!embree_->device) throw detail::invalid({scene.source, 0}, "Embree: cannot create a device");
   rtcSetDeviceErrorFunction(embree_->device, on_embree_error, embree_.get());
@@ -129,6 +138,8 @@ RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options)
 }
 
 RayCaster::~RayCaster() = default;
+
+void* RayCaster::embree_scene() const { return embree_->scene; }
 
 Hit RayCaster::intersect(const Ray& ray) const {
   validate(ray);

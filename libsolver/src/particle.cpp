@@ -54,9 +54,14 @@ std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p, const
   return out;
 }
 
+// into += before - after, exactly in modular 128-bit arithmetic: a hybrid walk's survivor
+// may carry more than it arrived with (its expected power is what arrived), so a term may
+// be negative; the total stays the exact integer it sums to.
 void add_diff(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& before, const std::array<std::uint64_t, 3>& after) {
-  for (std::size_t c = 0; c < 3; ++c) into[c] += before[c] - after[c];
+  for (std::size_t c = 0; c < 3; ++c) into[c] = into[c] + before[c] - after[c];
 }
+
+std::uint64_t largest(const std::array<std::uint64_t, 3>& p) { return std::max({p[0], p[1], p[2]}); }
 
 }  // namespace
 
@@ -147,10 +152,20 @@ LightTable::Start LightTable::pick(double u) const {
 Termination parse_termination(std::string_view name) {
   if (name == "truncated") return Termination::Truncated;
   if (name == "roulette") return Termination::Roulette;
-  throw std::invalid_argument("unknown walk termination '" + std::string(name) + "' (known: truncated, roulette)");
+  if (name == "hybrid") return Termination::Hybrid;
+  if (name == "discrete") return Termination::Discrete;
+  throw std::invalid_argument("unknown walk termination '" + std::string(name) +
+                              "' (known: truncated, roulette, hybrid, discrete)");
 }
 
-std::string_view termination_name(Termination t) { return t == Termination::Roulette ? "roulette" : "truncated"; }
+std::string_view termination_name(Termination t) {
+  switch (t) {
+    case Termination::Roulette: return "roulette";
+    case Termination::Hybrid: return "hybrid";
+    case Termination::Discrete: return "discrete";
+    default: return "truncated";
+  }
+}
 
 qmc::SequenceOptions walk_sequence_options(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points) {
   qmc::SequenceOptions so;
@@ -234,7 +249,10 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
   const scene::Scene& s = scene_;
   const scene::RayCaster& caster = caster_;
   const LightTable& lights = lights_;
-  const std::uint32_t dims = walk_dimensions(walk.bounces);
+  const bool discrete = walk.termination == Termination::Discrete;
+  const std::uint32_t dims = walk_dimensions(walk.bounces, discrete);
+  if (walk.termination == Termination::Hybrid && !(walk.weight_window > 0 && walk.weight_window <= 1))
+    throw std::invalid_argument("a hybrid walk's weight window must be in (0, 1], not " + std::to_string(walk.weight_window));
   if (sequence.dims() < dims)
     throw std::invalid_argument("the sequence has " + std::to_string(sequence.dims()) + " dimensions; " +
                                 std::to_string(walk.bounces) + " bounces need " + std::to_string(dims));
@@ -272,6 +290,16 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
     for (std::size_t k = 0; k + 1 < first_cell.size(); ++k) first_cell[k + 1] += first_cell[k];
   }
   const bool dense_pilot = pilot && first_cell.back() <= pilot->dense_bytes / sizeof(PilotCell);
+  // The corners of the element (or, without an element mesh, the triangle) holding the hit
+  // at barycentric (hu, hv) of triangle t: where a discrete walk starts again.
+  auto element_points = [&](std::uint32_t t, double hu, double hv) -> std::array<Vec3, 3> {
+    const Vec3 a = s.vertex(t, 0), b = s.vertex(t, 1), c = s.vertex(t, 2);
+    if (!elements_) return {a, b, c};
+    const auto w = element_corners(elements_->elements()[elements_->locate(t, {1 - hu - hv, hu, hv})]);
+    std::array<Vec3, 3> out;
+    for (std::size_t k = 0; k < 3; ++k) out[k] = w[k][0] * a + w[k][1] * b + w[k][2] * c;
+    return out;
+  };
   std::vector<Tallies> partial(threads);
   std::mutex merge;
   // One body on purpose: the walk is the pass's hot loop (docs/BENCHMARKS.md measures it
@@ -355,16 +383,18 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         if (buffer.size() == kFlush) flush();
       };
       std::vector<double> u(dims);
+      qmc::SequenceCursor cursor(sequence);  // a block's paths are consecutive points: the cursor steps
       for (std::uint64_t b; (b = next_block.fetch_add(1)) < blocks;) {
         const std::uint64_t begin = first + b * kBlock, end = std::min(first + count, begin + kBlock);
         for (std::uint64_t i = begin; i < end; ++i) {
           // Coordinates are fetched as the walk needs them: most walks end (escape,
           // roulette) long before 2M + 4.
           std::uint32_t fetched = 0;
+          cursor.seek(i);
           auto need = [&](std::uint32_t upto) {
             if (upto <= fetched) return;
             const std::uint32_t to = std::min(dims, std::max(upto, fetched + kFetch));
-            sequence.coordinates(i, fetched, std::span(u.data() + fetched, to - fetched));
+            cursor.coordinates(fetched, std::span(u.data() + fetched, to - fetched));
             fetched = to;
           };
           need(4);
@@ -377,6 +407,8 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           Vec3 n = start.back ? -1.0 * s.normal[lt] : s.normal[lt];
           Vec3 d = cosine_direction(n, u[2], u[3]);
           std::array<std::uint64_t, 3> power = start.power;
+          // Hybrid: the weight window in power units (of the largest start channel).
+          const auto window = static_cast<std::uint64_t>(walk.weight_window * static_cast<double>(largest(power)));
           add(out.emitted, power);
           ++out.paths;
           bool alive = true;
@@ -399,8 +431,9 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
             const scene::Material& m = s.material_of(t);
             p = inset(s, t, hit.point, caster.epsilon());
             n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
-            // Segment s used u(2s+2), u(2s+3) for its direction; segment s+1 uses the next two.
-            const std::size_t du = 2 * static_cast<std::size_t>(segment) + 4;
+            // Segment s used u(2s+2), u(2s+3) for its direction; segment s+1 uses the next two
+            // (a discrete walk: u(4s+4), u(4s+5) for its start on the element, then two).
+            const std::size_t du = discrete ? 4 * static_cast<std::size_t>(segment) + 6 : 2 * static_cast<std::size_t>(segment) + 4;
             if (m.mirror) {
               const auto after = scaled(power, m.reflectance);
               add_diff(out.absorbed, power, after);
@@ -412,7 +445,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
               need(static_cast<std::uint32_t>(du + 2));
               double u1 = u[du], u2 = u[du + 1];
               std::array<std::uint64_t, 3> after{};
-              if (walk.termination == Termination::Roulette) {
+              if (walk.termination == Termination::Roulette || discrete) {
                 // Survive with q = max rho; the first coordinate's remainder stays uniform.
                 const double q = m.reflectance.max();
                 if (!(u1 < q)) {
@@ -424,9 +457,30 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
                 after = scaled(power, m.reflectance / q);
               } else {
                 after = scaled(power, m.reflectance);
+                const std::uint64_t most = largest(after);
+                if (walk.termination == Termination::Hybrid && most < window) {
+                  // Below the window: survive with q = most / window, the survivor's power
+                  // after x window / most (its largest channel back at the window): the
+                  // expected power is after's, and no channel exceeds the window.
+                  const double q = static_cast<double>(most) / static_cast<double>(window);
+                  if (!(u1 < q)) {
+                    add(out.absorbed, power);
+                    alive = false;
+                    break;
+                  }
+                  u1 = std::min(u1 / q, std::nextafter(1.0, 0.0));
+                  for (std::size_t c = 0; c < 3; ++c)
+                    after[c] = static_cast<std::uint64_t>(static_cast<double>(after[c]) / q + 0.5);
+                }
               }
               add_diff(out.absorbed, power, after);
               power = after;
+              if (discrete) {
+                // A new start, uniform on the element (or triangle) hit, from the two
+                // coordinates before the direction's.
+                const std::array<Vec3, 3> c = element_points(t, hit.u, hit.v);
+                p = inset(s, t, uniform_triangle_point(c[0], c[2], c[1], u[du - 2], u[du - 1]), caster.epsilon());
+              }
               d = cosine_direction(n, u1, u2);
             }
             if (zero(power)) {

@@ -29,13 +29,38 @@ inline void frame(Vec3 n, Vec3& t, Vec3& b) {
   b = {c, sign + n.y * n.y * a, -n.y};
 }
 
+// (sin 2 pi u, cos 2 pi u) for u in [0, 1), within about 1 ulp, by the same operations on
+// every machine: libm's sincos is chosen per CPU (an FMA variant or not), and its last
+// bits with it, so a walk's directions, amplified over its bounces, would differ between
+// machines. u is reduced exactly to the nearest quarter turn q/4 (|u - q/4| <= 1/8,
+// Sterbenz), then r = 2 pi (u - q/4) in [-pi/4, pi/4] goes through Taylor polynomials to
+// r^15 and r^16, whose first terms left out are below 5e-17 there.
+inline void sincos_2pi(double u, double& sin_out, double& cos_out) {
+  const double q = std::floor(4 * u + 0.5);
+  const double r = 6.283185307179586 * (u - 0.25 * q);
+  const double r2 = r * r;
+  const double sr =
+      r * (1 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 +
+          r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000))))))));
+  const double cr =
+      1 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
+          r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 + r2 * (1.0 / 20922789888000))))))));
+  switch (static_cast<int>(q) & 3) {
+    case 0: sin_out = sr, cos_out = cr; break;
+    case 1: sin_out = cr, cos_out = -sr; break;
+    case 2: sin_out = -sr, cos_out = -cr; break;
+    default: sin_out = -cr, cos_out = sr; break;
+  }
+}
+
 // A cosine-distributed direction about n: theta = arcsin(sqrt(u1)), phi = 2 pi u2.
 inline Vec3 cosine_direction(Vec3 n, double u1, double u2) {
   Vec3 t, b;
   frame(n, t, b);
   const double sin_theta = std::sqrt(u1), cos_theta = std::sqrt(std::max(0.0, 1.0 - u1));
-  const double phi = 6.283185307179586 * u2;
-  return (sin_theta * std::cos(phi)) * t + (sin_theta * std::sin(phi)) * b + cos_theta * n;
+  double sp, cp;
+  sincos_2pi(u2, sp, cp);
+  return (sin_theta * cp) * t + (sin_theta * sp) * b + cos_theta * n;
 }
 
 // Moves p (on triangle t) 2 epsilon towards the triangle's centroid (at most a quarter of

@@ -292,7 +292,9 @@ endif()
 
 # Behaviour unchanged: fixed runs of every sequence family, the exports and a render give
 # the recorded bytes and pixels (check_outputs.cmake; -DUPDATE=ON regenerates on purpose).
+# Embree's kernels round differently per instruction set (SSE, AVX2, AVX-512) and long
+# walks amplify the last bits, so the runs pin SSE4.2, which every x86-64 CI machine has.
 add_test(NAME cli.outputs_unchanged
-  COMMAND ${CMAKE_COMMAND} -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DRENDER=$<TARGET_FILE:qmcrad-render>
+  COMMAND ${CMAKE_COMMAND} -E env QMCRAD_EMBREE_ISA=sse4.2 ${CMAKE_COMMAND} -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DRENDER=$<TARGET_FILE:qmcrad-render>
           -DCMP=$<TARGET_FILE:qmcrad-compare> -DS=${S} -DG=${CMAKE_CURRENT_SOURCE_DIR}/golden -DOUT=${O}/outputs
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.cmake)

@@ -2,8 +2,9 @@
 # fixed runs must be the bytes and pixels recorded in golden/outputs.sha256 and
 # golden/renders/. A refactoring that keeps behaviour keeps them; a change that
 # means to alter results regenerates them on purpose (-DUPDATE=ON, below) and says why.
-#   cmake -DPRE=... -DRENDER=... -DCMP=... -DS=data/scenes -DG=tests/apps/golden -DOUT=dir
-#         [-DUPDATE=ON] -P check_outputs.cmake
+#   QMCRAD_EMBREE_ISA=sse4.2 cmake -DPRE=... -DRENDER=... -DCMP=... -DS=data/scenes
+#         -DG=tests/apps/golden -DOUT=dir [-DUPDATE=ON] -P check_outputs.cmake
+# (the instruction set pinned: Embree's kernels for each round hits differently).
 file(MAKE_DIRECTORY ${OUT})
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
@@ -25,10 +26,13 @@ run(${PRE} ${S}/cornell-box/scene.toml -o ${OUT}/cornell-auto.sol --paths 20000 
 list(APPEND names cornell-auto.csv cornell-auto.ply)
 # Every sequence family and randomisation, roulette, and padding (sobol past its 3667
 # dimensions), on small runs.
-foreach(spec "office;halton-perm;--seed;3" "office;halton-owen;--seed;3" "office;faure-perm;--seed;2"
-             "office;faure-owen;--seed;2" "office;sobol-shift;--seed;5" "office;sobol-owen;--seed;5;--termination;roulette"
-             "office;random;--seed;7" "office;icg" "office;lcg;--seed;9" "office;hammersley" "office;faure"
-             "cube;sobol;--analytic;--bounces;2000" "teapot-box;sobol;--analytic;--bounces;29")
+# The paper's truncated walks (the default until #16) on each; roulette, hybrid and discrete.
+set(T --termination truncated)
+foreach(spec "office;halton-perm;--seed;3;${T}" "office;halton-owen;--seed;3;${T}" "office;faure-perm;--seed;2;${T}"
+             "office;faure-owen;--seed;2;${T}" "office;sobol-shift;--seed;5;${T}" "office;sobol-owen;--seed;5;--termination;roulette"
+             "office;random;--seed;7;${T}" "office;icg;${T}" "office;lcg;--seed;9;${T}" "office;hammersley;${T}" "office;faure;${T}"
+             "cube;sobol;--analytic;--bounces;2000;${T}" "teapot-box;sobol;--analytic;--bounces;29;${T}"
+             "office;halton;--termination;hybrid" "cornell-box-8x8;sobol;--termination;discrete")
   list(POP_FRONT spec scene sequence)
   set(name ${scene}-${sequence}.csv)
   run(${PRE} ${S}/${scene}/scene.toml -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --sequence ${sequence} ${spec}

@@ -48,7 +48,7 @@ endforeach()
 if(study_ds STREQUAL "")
   message(FATAL_ERROR "no sobol truncated N = 1000 run in analytic-runs.csv")
 endif()
-run(o ${PRE} ${S}/cube/scene.toml --analytic --sequence sobol --paths 1000 --bounces 29 -o ${OUT}/cube.sol)
+run(o ${PRE} ${S}/cube/scene.toml --analytic --sequence sobol --paths 1000 --bounces 29 --termination truncated -o ${OUT}/cube.sol)
 run(o ${CMP} ${OUT}/cube.sol --analytic --json)
 string(JSON tool_ds GET "${o}" delta_sigma)
 # The study prints %.6g; the tools' value must round to the same six digits.
@@ -74,7 +74,7 @@ foreach(line IN LISTS rows)
   endif()
 endforeach()
 # The study's termination mode is the paper's, on the scene's triangles: --refine none.
-run(o ${PRE} ${S}/cube/scene.toml --analytic --sequence sobol --bounces 6 --epsilon 0.003 --delta-n 1000 --window 2
+run(o ${PRE} ${S}/cube/scene.toml --analytic --sequence sobol --bounces 6 --termination truncated --epsilon 0.003 --delta-n 1000 --window 2
     --refine none -o ${OUT}/cube_adaptive.sol --json)
 string(JSON tool_n GET "${o}" terminated_at)
 if(study_n STREQUAL "" OR NOT study_n EQUAL tool_n)

@@ -135,6 +135,36 @@ TEST(Sequence, CoordinateRangesEqualSamples) {
   }
 }
 
+TEST(Sequence, CursorEqualsCoordinatesInAnyOrder) {
+  // Stepping through consecutive indices (the Sobol kinds' one XOR per dimension), across
+  // carries of many bits (2^k - 1 -> 2^k), jumping back and ahead, and past the native
+  // dimensions (padding): every coordinate equals the sequence's own.
+  for (SequenceKind kind : all_kinds()) {
+    const qmc::Sequence seq({.kind = kind, .dims = 40, .seed = 9, .points = 1 << 20, .padding = qmc::Padding::ScrambledSobol});
+    const qmc::Sequence narrow({.kind = kind, .dims = 3700, .seed = 9, .points = 1 << 20, .padding = qmc::Padding::ScrambledSobol});
+    for (const qmc::Sequence* s : {&seq, &narrow}) {
+      qmc::SequenceCursor cursor(*s);
+      EXPECT_THROW(cursor.coordinates(0, std::span<double>()), qmc::QmcError);  // not placed yet
+      std::vector<std::uint64_t> order;
+      for (std::uint64_t i = 0; i < 600; ++i) order.push_back(i);
+      for (std::uint64_t i = 65530; i < 65540; ++i) order.push_back(i);
+      for (std::uint64_t i : {5u, 5u, 4u, 131071u, 7u, 8u}) order.push_back(i);
+      std::vector<double> got(12), want(12);
+      for (const std::uint64_t i : order) {
+        cursor.seek(i);
+        ASSERT_EQ(cursor.index(), i);
+        for (std::uint32_t first : {0u, 5u, 28u, s->dims() - 12}) {
+          cursor.coordinates(first, got);
+          s->coordinates(i, first, want);
+          ASSERT_EQ(got, want) << name(kind) << " point " << i << " from " << first;
+        }
+      }
+      std::vector<double> past(2);
+      EXPECT_THROW(cursor.coordinates(s->dims() - 1, past), qmc::QmcError);
+    }
+  }
+}
+
 TEST(Sequence, CoordinateDoesNotDependOnTotalDimension) {
   // Everything but the kinds whose construction depends on the dimension count: Faure
   // (base = next prime >= dims) and the lcg/icg streams (point i starts at i*dims).

@@ -26,7 +26,7 @@ inline solver::Solution solve_range(const scene::Scene& s, qmc::SequenceKind kin
                                     std::uint64_t seed = 0) {
   const scene::RayCaster caster(s);
   const solver::ParticlePass pass(s, caster);
-  const qmc::Sequence seq({.kind = kind, .dims = solver::walk_dimensions(bounces), .seed = seed,
+  const qmc::Sequence seq({.kind = kind, .dims = solver::walk_dimensions(bounces, termination == solver::Termination::Discrete), .seed = seed,
                            .points = first + paths, .padding = qmc::Padding::ScrambledSobol});
   solver::Solution sol;
   sol.fingerprint = s.fingerprint();

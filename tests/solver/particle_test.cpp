@@ -104,6 +104,70 @@ TEST(Particle, FurnaceConvergesPerTriangleForEverySequence) {
   }
 }
 
+TEST(Particle, HybridAndDiscreteWalksAreUnbiasedAndExact) {
+  // The furnace cube in colour, rho = (0.9, 0.5, 0.2): exact L_c = 0.5 / (1 - rho_c) =
+  // (5, 1, 0.625). The hybrid walk attenuates all three channels while its largest is above
+  // the window, then plays roulette on the largest and rescales all three: each channel's
+  // expectation is kept. The discrete walk restarts on the triangle hit, which in the
+  // furnace changes nothing in expectation. 2^17 Owen-scrambled Sobol paths of up to
+  // default_bounces(0.9) = 64 bounces; the means' relative spread is about 1/sqrt(N x
+  // deposits) ~ 3e-3 for the 0.9 channel; 1.5e-2 is beyond four standard deviations.
+  sc::Scene cube = data_scene("cube");
+  const sc::Color rho{0.9, 0.5, 0.2};
+  sv::make_analytic(cube, rho, {0.5, 0.5, 0.5});
+  const std::uint32_t m = sv::default_bounces(0.9);
+  for (const auto t : {sv::Termination::Hybrid, sv::Termination::Discrete}) {
+    const auto sol = solve(cube, qmc::SequenceKind::SobolOwen, 1 << 17, m, 2, t, 3);
+    const sc::Color mean = mean_radiance(cube, sol);
+    EXPECT_NEAR(mean.r / 5.0, 1, 1.5e-2) << sv::termination_name(t);
+    EXPECT_NEAR(mean.g / 1.0, 1, 1.5e-2) << sv::termination_name(t);
+    EXPECT_NEAR(mean.b / 0.625, 1, 1.5e-2) << sv::termination_name(t);
+    // Power is accounted exactly: what was emitted is absorbed (with the survivors'
+    // gains taken off), escaped or cut by the truncation, to the unit.
+    for (std::size_t c = 0; c < 3; ++c)
+      EXPECT_TRUE(sol.tallies.emitted[c] == sol.tallies.absorbed[c] + sol.tallies.escaped[c] + sol.tallies.truncated[c]);
+    // Any thread count gives the same integers.
+    const auto one = solve(cube, qmc::SequenceKind::SobolOwen, 1 << 12, m, 1, t, 3);
+    const auto three = solve(cube, qmc::SequenceKind::SobolOwen, 1 << 12, m, 3, t, 3);
+    EXPECT_TRUE(one.tallies == three.tallies) << sv::termination_name(t);
+  }
+  // The hybrid walk casts fewer rays than the truncated one and more than roulette's:
+  // with the window at 0.3 of the start, at rho_max = 0.9 it attenuates for
+  // ln 0.3 / ln 0.9 = 11.4 bounces (12 segments), then plays roulette (10 more expected).
+  const auto hybrid = solve(cube, qmc::SequenceKind::Sobol, 4096, m, 2, sv::Termination::Hybrid);
+  const auto roulette = solve(cube, qmc::SequenceKind::Sobol, 4096, m, 2, sv::Termination::Roulette);
+  const double per_path = static_cast<double>(hybrid.tallies.rays) / 4096;
+  EXPECT_GT(per_path, static_cast<double>(roulette.tallies.rays) / 4096);
+  EXPECT_LT(per_path, m + 1.0);
+  EXPECT_NEAR(per_path, 12 + 10, 2);
+}
+
+TEST(Particle, ADiscreteWalkStartsAgainOnTheElementHit) {
+  // On an element mesh the discrete walk's new start is uniform on the element hit; in the
+  // furnace every element's L is still 1 (each one's incoming power is its share of the
+  // whole), within QMC noise: 2^17 paths over 192 elements, about 1400 deposits each, a
+  // relative spread near 3%; 0.12 is four of them.
+  sc::Scene cube = data_scene("cube");
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const sc::RayCaster caster(cube);
+  const sv::ElementMesh mesh = sv::ElementMesh::uniform(cube.triangle_count(), 2);
+  const sv::ParticlePass pass(cube, caster, &mesh);
+  const std::uint32_t m = sv::default_bounces(0.5);
+  const qmc::Sequence seq = sv::walk_sequence("sobol-owen", sv::walk_dimensions(m, true), 1, 1 << 17);
+  EXPECT_EQ(seq.dims(), 4 * m + 4);
+  sv::Tallies t;
+  pass.trace(seq, {m, sv::Termination::Discrete}, 0, 1 << 17, 2, t);
+  EXPECT_EQ(t.escaped[0], 0u);
+  // Incoming power per unit area is the same on every element: L_A = rho E / (pi A) = 1/2.
+  double total = 0;
+  for (const auto& e : t.incoming) total += static_cast<double>(e[0]);
+  for (std::size_t e = 0; e < mesh.size(); ++e) EXPECT_NEAR(static_cast<double>(t.incoming[e][0]) / total * 192, 1, 0.12) << e;
+  // Too few dimensions for a discrete walk: refused.
+  const qmc::Sequence short_seq = sv::walk_sequence("sobol", sv::walk_dimensions(m), 1, 16);
+  EXPECT_THROW(pass.trace(short_seq, {m, sv::Termination::Discrete}, 0, 16, 1, t), std::invalid_argument);
+  EXPECT_THROW(pass.trace(seq, {m, sv::Termination::Hybrid, 0.0}, 0, 16, 1, t), std::invalid_argument);
+}
+
 TEST(Particle, RouletteIsUnbiasedAndMirrorsKeepTheFurnace) {
   sc::Scene cube = data_scene("cube");
   sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
@@ -377,6 +441,8 @@ TEST(ParticlePass, ContractWithItsCallers) {
   EXPECT_EQ(pass.new_tallies().incoming.size(), pass.lights().surfaces());
 
   EXPECT_EQ(sv::parse_termination("roulette"), sv::Termination::Roulette);
+  for (const char* name : {"truncated", "roulette", "hybrid", "discrete"})
+    EXPECT_EQ(sv::termination_name(sv::parse_termination(name)), name);
   EXPECT_EQ(sv::termination_name(sv::parse_termination("truncated")), "truncated");
   EXPECT_THROW(sv::parse_termination("russian"), std::invalid_argument);
 

@@ -134,12 +134,37 @@ class Sequence {
   std::uint32_t base(std::uint32_t j) const;
 
  private:
+  friend class SequenceCursor;
   std::uint64_t padded_bits(std::uint64_t i, std::uint32_t j) const;
   void check_dimension(std::uint32_t j) const;
 
   SequenceOptions options_;
   std::uint32_t native_dims_ = 0;
   std::shared_ptr<const detail::Source> source_;  // the generator and its randomiser (immutable, shared by copies)
+};
+
+/// A position in a sequence for a caller that visits points mostly in index order (a
+/// thread tracing a block of consecutive paths): coordinates equal Sequence::coordinates,
+/// at less cost. For the Sobol kinds, moving to the next index updates the unrandomised
+/// bits of every native dimension with one XOR each (natural order: the columns 0 .. t,
+/// t the trailing ones of the index), and a coordinate is randomised and converted only
+/// when asked; any other move, or another kind, computes the point afresh. Not thread-safe:
+/// one cursor per thread, over a sequence that outlives it.
+class SequenceCursor {
+ public:
+  explicit SequenceCursor(const Sequence& sequence);
+  /// Moves to point i.
+  void seek(std::uint64_t i);
+  std::uint64_t index() const { return index_; }
+  /// Coordinates first .. first + out.size() - 1 of the current point (as Sequence::coordinates).
+  void coordinates(std::uint32_t first, std::span<double> out) const;
+
+ private:
+  const Sequence& sequence_;
+  const detail::Source* stepping_ = nullptr;  // the source, when it steps
+  std::uint64_t index_ = 0;
+  bool valid_ = false;
+  std::vector<std::uint64_t> bits_;  // stepping: the unrandomised bits of the native dimensions
 };
 
 /// The 64 generator-matrix columns of Sobol dimension j (j < 3667): column k is the 64-bit

@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <span>
+#include <string>
 
 #include "qmcrad/scene/scene.hpp"
 
@@ -43,6 +44,13 @@ struct Hit {
 
 struct RayCasterOptions {
   unsigned threads = 0;  ///< Embree's build threads; 0: all cores
+  /// The widest instruction set Embree may use ("sse4.2", "avx", "avx2", "avx512"; empty:
+  /// the best the CPU has). Embree's kernels for different sets round the hits'
+  /// coordinates differently in the last float bits, and long walks amplify that, so a
+  /// result is bitwise the same on two machines only at the same set: pin "sse4.2" (every
+  /// x86-64 machine of the last decade has it; single rays cast about as fast) to compare
+  /// bytes across machines. Another name throws SceneError.
+  std::string isa;
 };
 
 class RayCaster {
@@ -67,6 +75,10 @@ class RayCaster {
   Ray spawn_to(Vec3 point, Vec3 n, Vec3 target) const;
 
   double build_seconds() const { return build_seconds_; }
+  /// Embree's scene (an RTCScene), for a benchmark that casts plain Embree rays against the
+  /// same BVH (bench/ceiling.hpp); its coordinates are relative to centre().
+  void* embree_scene() const;
+  Vec3 centre() const { return centre_; }
   const Scene& scene() const { return scene_; }
 
   struct Embree;  ///< Embree's device and scene (implementation detail)

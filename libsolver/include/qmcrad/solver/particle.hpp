@@ -28,14 +28,30 @@ __extension__ typedef unsigned __int128 u128;
 /// Power units per unit of S_c / N: 2^60 (a path's power < 3 * 2^60 fits 64 bits).
 inline constexpr double kPowerScale = 0x1p60;
 
+/// How a walk goes on after a diffuse hit (docs/ALGORITHM.md section 4; docs/RESULTS.md
+/// compares them). Every walk stops after M + 1 segments at most.
 enum class Termination {
-  Truncated,  ///< the paper's: exactly M + 1 segments (biased by the truncation, < tolerance)
-  Roulette,   ///< Russian roulette on rho after the first segment: unbiased
+  Truncated,  ///< the paper's: power times rho, exactly M + 1 segments (biased by the truncation, < tolerance)
+  Roulette,   ///< Russian roulette: survives with q = max rho, power times rho / q: unbiased
+  /// Power times rho while the path's weight (its largest channel over its start's) stays
+  /// at or above WalkOptions::weight_window; below, Russian roulette that brings the
+  /// survivor's weight back to the window. Unbiased; between the two others in rays per
+  /// path and in error per path (docs/RESULTS.md section 7). No splitting: a path's weight
+  /// never rises above its start's (lights are chosen by power), so none is worth it.
+  Hybrid,
+  /// RenderPark's discrete walk: roulette as above, but each bounce starts again at a
+  /// uniform point of the element hit (two more coordinates a bounce: 4M + 4 dimensions).
+  /// It solves the element-wise (Galerkin) system, which is exact in the analytic furnace
+  /// and biased for the continuous equation elsewhere (as the elements are coarse).
+  Discrete,
 };
 
 struct WalkOptions {
-  std::uint32_t bounces = 29;  ///< M: M + 1 segments, 2M + 4 dimensions
+  std::uint32_t bounces = 29;  ///< M: at most M + 1 segments (walk_dimensions(M, termination) coordinates)
   Termination termination = Termination::Truncated;
+  /// Hybrid: the weight below which roulette takes over. 0.3: of the windows studied
+  /// (0.1, 0.3; docs/RESULTS.md section 7) the better in error x seconds on every scene.
+  double weight_window = 0.3;
 };
 
 /// Per surface (a triangle's front; a two-sided triangle's back has a surface of its own)
@@ -81,7 +97,7 @@ class LightTable {
   scene::Color total_;
 };
 
-/// "truncated" or "roulette"; throws std::invalid_argument naming the word otherwise.
+/// "truncated", "roulette", "hybrid" or "discrete"; throws std::invalid_argument naming the word otherwise.
 Termination parse_termination(std::string_view name);
 std::string_view termination_name(Termination termination);
 

@@ -113,7 +113,8 @@ ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights,
                             const RefineOptions& options, RefineReport* report = nullptr);
 
 /// Auto refinement's first step: paths [0, min(pilot_paths, paths)) of sequence traced by
-/// plain (a pass over the scene's own triangles) into pilot cells, the mesh decided from
+/// plain (a pass over the scene's own triangles), as truncated walks of walk's M whatever
+/// walk's termination (the most deposits a path), into pilot cells, the mesh decided from
 /// them, and the cells added into its tallies (no pilot at all, and empty tallies, when no
 /// triangle is large enough to split: pilot_depths all 0). A mesh that splits nothing is left out
 /// (mesh empty): whole elements number their tally surfaces as the triangles do, so the

@@ -7,8 +7,11 @@
 
 namespace qmcrad::solver {
 
-/// Dimensions of one walk with M bounces (M + 1 segments): 2M + 4.
-inline constexpr std::uint32_t walk_dimensions(std::uint32_t bounces) { return 2 * bounces + 4; }
+/// Dimensions of one walk with M bounces (M + 1 segments): 2M + 4; a discrete walk
+/// (particle.hpp's Termination::Discrete) draws a new start on each element hit: 4M + 4.
+inline constexpr std::uint32_t walk_dimensions(std::uint32_t bounces, bool discrete = false) {
+  return discrete ? 4 * bounces + 4 : 2 * bounces + 4;
+}
 
 /// The default M: the smallest M whose relative truncation bias rho_max^(M+2) is below
 /// tolerance. (The tallies hold T^0 .. T^M L0, so the radiance of reflection holds terms
