@@ -50,8 +50,8 @@ int main(int argc, char** argv) {
     for (const char* name : {"cube", "office", "cornell-box", "teapot-box", "living-room"})
       scenes.push_back(data + "/scenes/" + name + "/scene.toml");
 
-  std::printf("| scene | triangles | M | rays/path | Embree rays/s | RayCaster::intersect rays/s | pass rays/s | pass / Embree |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| scene | triangles | M | rays/path | Embree rays/s | Embree streams of 256 | RayCaster::intersect rays/s | pass rays/s | pass / Embree |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& file : scenes) {
     sc::Scene s = sc::load_scene(file).scene;
     if (!own) sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
       if (!m.mirror) rho = std::max(rho, m.reflectance.max());
     const sv::WalkOptions walk{sv::default_bounces(std::min(rho, 0.999)), sv::parse_termination(termination)};
     const qmc::Sequence seq(sv::walk_sequence_options(sequence, sv::walk_dimensions(walk.bounces), 1, paths));
-    double pass_rate = 0, ceiling = 0, wrapped = 0;
+    double pass_rate = 0, ceiling = 0, wrapped = 0, streamed = 0;
     std::uint64_t rays = 0;
     std::vector<sc::Ray> sample;
     for (unsigned r = 0; r < repeat; ++r) {
@@ -74,14 +74,15 @@ int main(int argc, char** argv) {
       if (sample.empty()) sample = qmcrad::bench::ceiling_rays(s, caster, std::min<std::uint64_t>(rays, 4000000));
       ceiling = std::max(ceiling, qmcrad::bench::ceiling_rays_per_second(caster, sample, threads));
       wrapped = std::max(wrapped, qmcrad::bench::caster_rays_per_second(caster, sample, threads));
+      streamed = std::max(streamed, qmcrad::bench::ceiling_rays_per_second(caster, sample, threads, 256));
     }
     std::string name = file;
     if (const auto slash = name.rfind('/'); slash != std::string::npos && slash > 0) {
       const auto before = name.rfind('/', slash - 1);
       name = name.substr(before == std::string::npos ? 0 : before + 1, slash - (before == std::string::npos ? 0 : before + 1));
     }
-    std::printf("| %s | %zu | %u | %.2f | %.3g | %.3g | %.3g | %.2f |\n", name.c_str(), s.triangle_count(), walk.bounces,
-                static_cast<double>(rays) / static_cast<double>(paths), ceiling, wrapped, pass_rate, pass_rate / ceiling);
+    std::printf("| %s | %zu | %u | %.2f | %.3g | %.3g | %.3g | %.3g | %.2f |\n", name.c_str(), s.triangle_count(), walk.bounces,
+                static_cast<double>(rays) / static_cast<double>(paths), ceiling, streamed, wrapped, pass_rate, pass_rate / ceiling);
     std::fflush(stdout);
   }
   return 0;

@@ -49,9 +49,10 @@ inline std::vector<sc::Ray> ceiling_rays(const sc::Scene& s, const sc::RayCaster
   return rays;
 }
 
-/// Plain Embree's closest-hit rate for rays on threads threads: rtcIntersect1 per ray,
-/// the rays converted to Embree's form beforehand.
-inline double ceiling_rays_per_second(const sc::RayCaster& caster, const std::vector<sc::Ray>& rays, unsigned threads = 1) {
+/// Plain Embree's closest-hit rate for rays on threads threads: rtcIntersect1 per ray (or,
+/// stream > 0, rtcIntersect1M on streams of that many), the rays converted beforehand.
+inline double ceiling_rays_per_second(const sc::RayCaster& caster, const std::vector<sc::Ray>& rays, unsigned threads = 1,
+                                      std::size_t stream = 0) {
   const sc::Vec3 c = caster.centre();
   std::vector<RTCRayHit> work(rays.size());
   for (std::size_t k = 0; k < rays.size(); ++k) {
@@ -76,6 +77,12 @@ inline double ceiling_rays_per_second(const sc::RayCaster& caster, const std::ve
     pool.emplace_back([&, id] {
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
+      if (stream) {
+        const std::size_t lo = work.size() * id / threads, hi = work.size() * (id + 1) / threads;
+        for (std::size_t k = lo; k < hi; k += stream)
+          rtcIntersect1M(scene, &context, work.data() + k, static_cast<unsigned>(std::min<std::size_t>(stream, hi - k)), sizeof(RTCRayHit));
+        return;
+      }
       for (std::size_t k = id; k < work.size(); k += threads) rtcIntersect1(scene, &context, &work[k]);
     });
   for (auto& t : pool) t.join();

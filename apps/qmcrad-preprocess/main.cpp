@@ -188,7 +188,8 @@ class Preprocess {
     if (!a_.resume.empty() && !(solution_.settings == settings))
       throw BadCommandLine("--resume: " + a_.resume + " was made with other settings (sequence " + solution_.settings.sequence +
                            ", seed " + std::to_string(solution_.settings.seed) + ", " +
-                           std::to_string(solution_.settings.bounces) + " bounces)");
+                           std::to_string(solution_.settings.bounces) + " bounces, " +
+                           std::string(sv::termination_name(solution_.settings.termination)) + " walks)");
     solution_.fingerprint = fingerprint;
     solution_.settings = settings;
   }
@@ -255,7 +256,9 @@ class Preprocess {
     if (refine_.mode != sv::RefineMode::Auto || mesh_ || !a_.resume.empty()) return;  // a resume keeps its elements
     if (progress())
       std::fprintf(stderr, "\033[Kqmcrad-preprocess: pilot of %llu paths\r",
-                   static_cast<unsigned long long>(std::min(refine_.pilot_paths, target_)));
+                   static_cast<unsigned long long>(std::min(refine_.pilot_paths ? refine_.pilot_paths
+                                                                                : sv::pilot_paths_for(walk_.termination),
+                                                            target_)));
     sv::Refined r = sv::pilot_and_refine(*pass_, sequences_[0], walk_, target_, threads_, refine_);
     solution_.tallies = std::move(r.tallies);
     refine_report_ = std::move(r.report);
@@ -521,8 +524,9 @@ int main(int argc, char** argv) {
   app.add_option("--refine-tolerance", a.refine_tolerance, "--refine auto: relative variation not worth a split")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("--max-elements", a.max_elements, "--refine auto: the element budget (default: triangles + 2^20)");
-  app.add_option("--refine-paths", a.refine_paths, "--refine auto: the pilot, the first paths the mesh is decided from")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--refine-paths", a.refine_paths, "--refine auto: the pilot, the first paths the mesh is decided from (default 2^19 truncated walks, "
+                 "2^21 of the other walks)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--max-level", a.max_level, "--refine auto: the deepest element level")
       ->capture_default_str()->check(CLI::Range(0u, 15u));
   // The rules between options that depend on values (the rest are CLI11's needs/excludes,

@@ -306,14 +306,10 @@ Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequenc
     r.report.per_level = {scene.triangle_count()};
     return r;
   }
-  const std::uint64_t pilot_paths = std::min(options.pilot_paths, paths);
-  // The pilot's paths are truncated walks whatever the walk: each deposits at all its M + 1
-  // hits, where a roulette walk's about 1/(1 - rho) would leave the cells 5-15x fewer
-  // deposits to decide the mesh from at the same pilot size. They stay part of the
-  // solution, each path an estimate of the same answer (within the truncation's bias,
-  // below the tolerance).
+  const std::uint64_t pilot_paths =
+      std::min(options.pilot_paths ? options.pilot_paths : pilot_paths_for(walk.termination), paths);
   WalkOptions pilot_walk = walk;
-  pilot_walk.termination = Termination::Truncated;
+  if (walk.termination == Termination::Discrete) pilot_walk.termination = Termination::Roulette;
   plain.trace_pilot(sequence, pilot_walk, 0, pilot_paths, threads, r.tallies, pilot);
   ElementMesh mesh = refine_elements(scene, plain.lights(), pilot, options, &r.report);
   r.report.pilot_paths = pilot_paths;

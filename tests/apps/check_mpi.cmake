@@ -20,8 +20,8 @@ function(same a b what)
   endif()
 endfunction()
 
-# Fixed N, refined from a pilot of 5000 paths (every rank traces the pilot, then its share).
-set(P --refine-paths 5000)
+# Fixed N, refined from a pilot of 5000 truncated paths (every rank traces the pilot, then its share).
+set(P --refine-paths 5000 --termination truncated)  # truncated: 5000 paths deposit enough to split (the walk is not what is tested)
 run(${EXE} ${SCENE} -o ${OUT}/one.sol --paths 30000 --threads 1 ${P} --export-csv ${OUT}/one.csv --json)
 string(JSON elements GET "${last_out}" elements)
 if(NOT elements GREATER 252)
@@ -55,7 +55,7 @@ same(${OUT}/rep1.csv ${OUT}/rep2.csv "replicates, 2 ranks")
 
 # --resume: a one-process start continued by 2 ranks equals one run.
 run(${EXE} ${SCENE} -o ${OUT}/part.sol --paths 10000 ${P})
-run(${MPI} -np 2 ${EXE} ${SCENE} -o ${OUT}/resumed.sol --resume ${OUT}/part.sol --paths 30000 --threads 1
+run(${MPI} -np 2 ${EXE} ${SCENE} -o ${OUT}/resumed.sol --resume ${OUT}/part.sol --paths 30000 --threads 1 --termination truncated
     --export-csv ${OUT}/resumed.csv)
 same(${OUT}/one.csv ${OUT}/resumed.csv "resume on 2 ranks")
 

@@ -46,8 +46,18 @@ struct RefineOptions {
   std::uint8_t max_level = 6;       ///< Auto: the deepest element (the pilot's cells), <= 15
   double tolerance = 0.02;          ///< Auto: relative variation not worth a split
   std::uint64_t max_elements = 0;   ///< Auto: the element budget (0: default_max_elements)
-  std::uint64_t pilot_paths = std::uint64_t{1} << 19;  ///< Auto: paths the mesh is decided from
+  /// Auto: paths the mesh is decided from; 0: pilot_paths_for(the walk's termination).
+  std::uint64_t pilot_paths = 0;
 };
+
+/// The default pilot: 2^19 truncated walks, or 2^21 of the others. A roulette path casts
+/// 3-12x fewer rays than a truncated one in our scenes and deposits its whole power at
+/// each hit, so 2^21 of them decide as many elements (docs/RESULTS.md section 7: 1843
+/// against 1249 on the Cornell box, 2307 against 2016 in the office, 5114 against 5756
+/// in the living room) in 0.3-1.3x the seconds.
+inline std::uint64_t pilot_paths_for(Termination termination) {
+  return termination == Termination::Truncated ? std::uint64_t{1} << 19 : std::uint64_t{1} << 21;
+}
 
 /// "none", "auto" or "uniform:L" (L in 0..kMaxElementLevel); throws std::invalid_argument
 /// naming the text otherwise. Only mode and level are set.
@@ -113,8 +123,8 @@ ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights,
                             const RefineOptions& options, RefineReport* report = nullptr);
 
 /// Auto refinement's first step: paths [0, min(pilot_paths, paths)) of sequence traced by
-/// plain (a pass over the scene's own triangles), as truncated walks of walk's M whatever
-/// walk's termination (the most deposits a path), into pilot cells, the mesh decided from
+/// plain (a pass over the scene's own triangles), with walk (a discrete walk's pilot is a
+/// roulette one: the pilot's cells are not elements), into pilot cells, the mesh decided from
 /// them, and the cells added into its tallies (no pilot at all, and empty tallies, when no
 /// triangle is large enough to split: pilot_depths all 0). A mesh that splits nothing is left out
 /// (mesh empty): whole elements number their tally surfaces as the triangles do, so the
