@@ -126,11 +126,6 @@ RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options)
   }
   for (std::size_t t = 0; t < scene.triangle_count(); ++t)
     for (std::size_t c = 0; c < 3; ++c) idx[3 * t + c] = scene.triangles[t][c];
-  records_.resize(scene.triangle_count());
-  for (std::size_t t = 0; t < scene.triangle_count(); ++t) {
-    const Vec3 a = scene.vertex(t, 0), b = scene.vertex(t, 1), c = scene.vertex(t, 2);
-    records_[t] = {a, b - a, c - a, scene.normal[t], (1.0 / 3.0) * (a + b + c), scene.triangle_material[t]};
-  }
   rtcCommitGeometry(geometry);
   embree_->scene = rtcNewScene(embree_->device);
   rtcSetSceneFlags(embree_->scene, static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
@@ -178,8 +173,7 @@ Hit RayCaster::closest(const Ray& ray, std::uint32_t skip) const {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
   hit.triangle = rh.hit.primID;
   hit.t = static_cast<double>(rh.ray.tfar);
-  const Record& r = records_[hit.triangle];
-  hit.normal = r.normal;
+  hit.normal = scene_.normal[hit.triangle];
   // The point from the hit's barycentric coordinates, clamped into the triangle, in
   // double: origin + t direction with Embree's float t can land 1e-7 outside the
   // triangle, beyond a neighbouring wall's plane, where the next ray would start outside
@@ -190,10 +184,9 @@ Hit RayCaster::closest(const Ray& ray, std::uint32_t skip) const {
     bu /= sum;
     bv /= sum;
   }
-  const Vec3 p = r.a + bu * r.e1 + bv * r.e2;
-  hit.point = p - dot(p - r.a, hit.normal) * hit.normal;
-  hit.centroid = r.centroid;
-  hit.material = r.material;
+  const Vec3 a = scene_.vertex(hit.triangle, 0);
+  const Vec3 p = a + bu * (scene_.vertex(hit.triangle, 1) - a) + bv * (scene_.vertex(hit.triangle, 2) - a);
+  hit.point = p - dot(p - a, hit.normal) * hit.normal;
   hit.u = bu;
   hit.v = bv;
   hit.back_face = dot(ray.direction, hit.normal) > 0;

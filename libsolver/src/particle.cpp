@@ -428,8 +428,8 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
               alive = false;
               break;
             }
-            const scene::Material& m = s.materials[hit.material];
-            p = inset(hit.centroid, hit.point, caster.epsilon());
+            const scene::Material& m = s.material_of(t);
+            p = inset(s, t, hit.point, caster.epsilon());
             n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
             // Segment s used u(2s+2), u(2s+3) for its direction; segment s+1 uses the next two
             // (a discrete walk: u(4s+4), u(4s+5) for its start on the element, then two).

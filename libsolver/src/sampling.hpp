@@ -68,12 +68,10 @@ inline Vec3 cosine_direction(Vec3 n, double u1, double u2) {
 // planes, where a ray handed to Embree (in float) may start behind them and leave the
 // room; 2 epsilon (2e-6 of the scene's size) is 30 times that rounding. The band not
 // sampled is 2e-6 of the scene's size wide: a bias far below any estimate's noise.
-inline Vec3 inset(Vec3 centroid, Vec3 p, double epsilon) {
+inline Vec3 inset(const scene::Scene& s, std::uint32_t t, Vec3 p, double epsilon) {
+  const Vec3 centroid = (1.0 / 3.0) * (s.vertex(t, 0) + s.vertex(t, 1) + s.vertex(t, 2));
   const double to_centre = scene::length(centroid - p);
   return to_centre > 0 ? p + (std::min(2 * epsilon, 0.25 * to_centre) / to_centre) * (centroid - p) : p;
-}
-inline Vec3 inset(const scene::Scene& s, std::uint32_t t, Vec3 p, double epsilon) {
-  return inset((1.0 / 3.0) * (s.vertex(t, 0) + s.vertex(t, 1) + s.vertex(t, 2)), p, epsilon);
 }
 
 inline Vec3 reflect(Vec3 d, Vec3 n) { return d - (2 * scene::dot(d, n)) * n; }

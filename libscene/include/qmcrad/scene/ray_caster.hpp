@@ -15,7 +15,6 @@
 #include <memory>
 #include <span>
 #include <string>
-#include <vector>
 
 #include "qmcrad/scene/scene.hpp"
 
@@ -40,11 +39,6 @@ struct Hit {
   /// triangle; vertex 0's is 1 - u - v): where the hit lies on the triangle, for the
   /// element that holds it.
   double u = 0, v = 0;
-  /// The triangle's centroid, (1/3)(v0 + v1 + v2) as Scene's vertices give it, and its
-  /// material index: what a walk needs next, from the caster's per-triangle record (one
-  /// place in memory), so that a large scene's hit reads no other array.
-  Vec3 centroid;
-  std::uint32_t material = 0;
   bool hit() const { return triangle != kNoHit; }
 };
 
@@ -92,17 +86,7 @@ class RayCaster {
  private:
   /// The closest hit, skipping triangle skip (kNoHit: none).
   Hit closest(const Ray& ray, std::uint32_t skip) const;
-  // What a hit is rebuilt from, per triangle, in one 128-byte block (two cache lines that
-  // are fetched together), instead of the triangle's indices, then its three vertices and
-  // its normal from four arrays: on a 10^6-triangle scene those were three to five cache
-  // misses a ray, half of the call's time (docs/RESULTS.md section 7). The values are
-  // exactly those the arrays give (e1 = v1 - v0 in double, and so on).
-  struct alignas(128) Record {
-    Vec3 a, e1, e2, normal, centroid;
-    std::uint32_t material;
-  };
   const Scene& scene_;
-  std::vector<Record> records_;
   std::unique_ptr<Embree> embree_;
   Vec3 centre_;
   double epsilon_ = 0;
