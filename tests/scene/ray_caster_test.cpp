@@ -90,6 +90,26 @@ TEST(RayCaster, InvalidRaysThrowInsteadOfAborting) {
   EXPECT_THROW(caster.intersect({{0, 0, 0}, {0, 0, 0}}), sc::SceneError);
   EXPECT_THROW(caster.occluded({{0, 0, 0}, {1, 0, 0}, 2, 1}), sc::SceneError);
   EXPECT_THROW(caster.occluded({{0, 0, 0}, {1, 0, 0}, -1, 1}), sc::SceneError);
+  // The one-sum finiteness test: an infinity and its negative (a NaN sum), a NaN alone.
+  EXPECT_THROW(caster.intersect({{inf, -inf, 0}, {1, 0, 0}}), sc::SceneError);
+  EXPECT_THROW(caster.intersect({{0.5, 0.5, 0.5}, {1, nan, 0}}), sc::SceneError);
+}
+
+TEST(RayCaster, APinnedInstructionSetCastsTheSameScene) {
+  // The CPU's best kernels and SSE4.2's, pinned: hits on the same
+  // triangles at distances within float rounding (the kernels may differ in the last
+  // bits, which is why the golden test pins one); an unknown name is refused.
+  const sc::Scene s = cube();
+  const sc::RayCaster best(s), sse(s, {.isa = "sse4.2"});
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.1, 0.9);
+  for (int k = 0; k < 500; ++k) {
+    const sc::Ray r{{u(rng), u(rng), u(rng)}, {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5}};
+    const sc::Hit a = best.intersect(r), b = sse.intersect(r);
+    ASSERT_EQ(a.triangle, b.triangle);
+    EXPECT_NEAR(a.t, b.t, 1e-5 * a.t);  // a few float ulps of the distance
+  }
+  EXPECT_THROW(sc::RayCaster(s, {.isa = "mmx"}), sc::SceneError);
 }
 
 TEST(RayCaster, ClosedCubeNeitherLeaksNorSelfIntersectsAtAnyScaleOrPlace) {

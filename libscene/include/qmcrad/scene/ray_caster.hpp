@@ -48,8 +48,8 @@ struct RayCasterOptions {
   /// the best the CPU has). Embree's kernels for different sets round the hits'
   /// coordinates differently in the last float bits, and long walks amplify that, so a
   /// result is bitwise the same on two machines only at the same set: pin "sse4.2" (every
-  /// x86-64 machine of the last decade has it; single rays cast about as fast) to compare
-  /// bytes across machines. Another name throws SceneError.
+  /// x86-64 machine of the last decade has it) to compare bytes across machines. Another
+  /// name throws SceneError.
   std::string isa;
 };
 
