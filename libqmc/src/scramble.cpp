@@ -56,6 +56,20 @@ std::uint32_t lk_hash(std::uint32_t x, std::uint32_t seed) {
 
 }  // namespace
 
+OwenKey::OwenKey(std::uint64_t key)
+    : hi_seed(static_cast<std::uint32_t>(mix64(key))), lo_start(mix64(key + 0x9e3779b97f4a7c15ULL)) {}
+
+std::uint64_t owen_scramble_base2(std::uint64_t v, const OwenKey& key) {
+  const auto hi = static_cast<std::uint32_t>(v >> 32);
+  const auto lo = static_cast<std::uint32_t>(v);
+  const std::uint32_t hi_s = reverse32(lk_hash(reverse32(hi), key.hi_seed));
+  // hash_words(key, hi, 0x0ee1) from its first step, which depends on the key alone.
+  const std::uint64_t h = mix64(key.lo_start ^ (std::uint64_t{hi} + 0x632be59bd9b4e019ULL));
+  const auto lo_key = static_cast<std::uint32_t>(mix64(h ^ (0x0ee1 + 0x85157af5ULL)));
+  const std::uint32_t lo_s = reverse32(lk_hash(reverse32(lo), lo_key));
+  return (std::uint64_t{hi_s} << 32) | lo_s;
+}
+
 std::uint64_t owen_scramble_base2(std::uint64_t v, std::uint64_t key) {
   const auto hi = static_cast<std::uint32_t>(v >> 32);
   const auto lo = static_cast<std::uint32_t>(v);

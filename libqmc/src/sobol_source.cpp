@@ -28,6 +28,8 @@ class SobolSource final : public Source {
       for (unsigned k = 0; k < 64; ++k) rows_[std::size_t{k} * native + j] = columns_[std::size_t{j} * 64 + k];
     if (randomisation_ != Randomisation::None)
       for (std::uint32_t j = 0; j < native; ++j) keys_.push_back(hash_words(o.seed, j, kSaltDimension));
+    if (randomisation_ == Randomisation::Owen)
+      for (const std::uint64_t k : keys_) owen_keys_.emplace_back(k);
     // steps_[t][j]: the XOR of dimension j's columns 0 .. t.
     steps_.resize(rows_.size());
     for (unsigned t = 0; t < 64; ++t)
@@ -78,7 +80,7 @@ class SobolSource final : public Source {
  private:
   std::uint64_t randomise(std::uint64_t v, std::uint32_t j) const {
     switch (randomisation_) {
-      case Randomisation::Owen: return owen_scramble_base2(v, keys_[j]);
+      case Randomisation::Owen: return owen_scramble_base2(v, owen_keys_[j]);
       case Randomisation::DigitalShift: return v ^ keys_[j];
       default: return v;
     }
@@ -89,6 +91,7 @@ class SobolSource final : public Source {
   std::vector<std::uint64_t> columns_;  // 64 columns per dimension
   std::vector<std::uint64_t> rows_;     // the same, bit-major: [bit][dimension]
   std::vector<std::uint64_t> keys_;     // randomised: one key per dimension
+  std::vector<OwenKey> owen_keys_;      // Owen: the same keys, their per-key hashing done
   std::vector<std::uint64_t> steps_;    // [trailing ones][dimension]: see Source::step_row
 };
 

@@ -12,6 +12,7 @@
 #include <boost/random/sobol.hpp>
 
 #include "qmcrad/qmc/error.hpp"
+#include "qmcrad/qmc/scramble.hpp"
 
 namespace qmc = qmcrad::qmc;
 using qmc::SequenceKind;
@@ -162,6 +163,14 @@ TEST(Sequence, CursorEqualsCoordinatesInAnyOrder) {
       std::vector<double> past(2);
       EXPECT_THROW(cursor.coordinates(s->dims() - 1, past), qmc::QmcError);
     }
+  }
+}
+
+TEST(Sequence, OwenKeysScrambleAsTheirKeys) {
+  std::mt19937_64 rng(11);
+  for (int k = 0; k < 100000; ++k) {
+    const std::uint64_t v = rng(), key = rng();
+    ASSERT_EQ(qmc::owen_scramble_base2(v, qmc::OwenKey(key)), qmc::owen_scramble_base2(v, key)) << v << " " << key;
   }
 }
 

@@ -20,4 +20,14 @@ std::uint32_t permutation_element(std::uint32_t i, std::uint32_t n, std::uint32_
 /// the last 32 use the same hash keyed by the key and the whole 32-digit prefix.
 std::uint64_t owen_scramble_base2(std::uint64_t v, std::uint64_t key);
 
+/// A key of owen_scramble_base2 with the work that depends on the key alone done once: a
+/// sequence scrambling many points of one dimension keeps one per dimension.
+struct OwenKey {
+  explicit OwenKey(std::uint64_t key);
+  std::uint32_t hi_seed;   ///< the first 32 digits' hash seed
+  std::uint64_t lo_start;  ///< the first step of the last 32 digits' key hash
+};
+/// owen_scramble_base2(v, key) for the OwenKey of key: the same bits, at less cost.
+std::uint64_t owen_scramble_base2(std::uint64_t v, const OwenKey& key);
+
 }  // namespace qmcrad::qmc
