@@ -287,3 +287,30 @@ TEST(Refine, TheFurnaceIsExactPerElementInHardRooms) {
     }
   }
 }
+
+TEST(Refine, ThePilotWalksTheRunsWalk) {
+  // The pilot's paths are walks of the run's kind (a discrete run's pilot plays roulette:
+  // its cells are not elements), 2^19 of them by default for truncated walks and 2^21
+  // for the others; a run of fewer paths is all pilot.
+  EXPECT_EQ(sv::pilot_paths_for(sv::Termination::Truncated), 1u << 19);
+  for (const auto t : {sv::Termination::Roulette, sv::Termination::Hybrid, sv::Termination::Discrete})
+    EXPECT_EQ(sv::pilot_paths_for(t), 1u << 21);
+  sc::Scene cube = data_scene("cube");
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const sc::RayCaster caster(cube);
+  const sv::ParticlePass plain(cube, caster);
+  const std::uint32_t m = sv::default_bounces(0.5);
+  const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(m, true), 0, 8192);
+  sv::RefineOptions o;  // auto, the default pilot
+  std::uint64_t rays[3] = {};
+  int k = 0;
+  for (const auto t : {sv::Termination::Truncated, sv::Termination::Roulette, sv::Termination::Discrete}) {
+    const sv::Refined r = sv::pilot_and_refine(plain, seq, {m, t}, 8192, 2, o);
+    EXPECT_EQ(r.report.pilot_paths, 8192u);
+    EXPECT_EQ(r.tallies.paths, 8192u);
+    rays[k++] = r.tallies.rays;
+  }
+  EXPECT_EQ(rays[0], 8192u * (m + 1));                   // truncated: every segment
+  EXPECT_NEAR(static_cast<double>(rays[1]) / 8192, 2, 0.1);  // roulette at rho = 1/2: 1 / (1 - rho) rays
+  EXPECT_EQ(rays[2], rays[1]);                              // the discrete run's pilot is that roulette
+}
