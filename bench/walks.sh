@@ -6,6 +6,9 @@
 #   bench/walks.sh [BUILD_DIR]           walks x sequences on the paper's four scenes and the 4 x 4 cube
 #   bench/walks.sh [BUILD_DIR] levels    the QMC gain against element count (the cube, uniform:0..4)
 #   bench/walks.sh [BUILD_DIR] rho       the 4 x 4 cube at rho = 0.8 and 0.95
+#   bench/walks.sh [BUILD_DIR] every     every sequence of the catalogue, the 4 x 4 cube
+#   bench/walks.sh [BUILD_DIR] cornell   the Cornell box's own materials at 736 elements, against
+#                                        a reference of 3.2e7 roulette Owen-scrambled Sobol paths
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"
@@ -16,14 +19,18 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
 # run LABEL SCENE REFINE WALK SEQUENCE [OPTIONS...]; WALK hybridW sets --weight-window W.
+# REFERENCE (a solution file) replaces the analytic furnace by the scene's own materials.
+REFERENCE=""
 run() {
   local label=$1 scene=$2 refine=$3 walk=$4 sequence=$5
   shift 5
   local opts=(--termination "$walk")
   case $walk in hybrid?*) opts=(--termination hybrid --weight-window "${walk#hybrid}") ;; esac
-  "$pre" "$root/data/scenes/$scene/scene.toml" --analytic --refine "$refine" --sequence "$sequence" --paths 1000000 \
+  local setting=(--analytic) against=(--analytic)
+  if [ -n "$REFERENCE" ]; then setting=(); against=("$REFERENCE"); fi
+  "$pre" "$root/data/scenes/$scene/scene.toml" "${setting[@]}" --refine "$refine" --sequence "$sequence" --paths 1000000 \
     --threads 2 -o "$tmp/w.qsol" "${opts[@]}" "$@" --json > "$tmp/run.json"
-  "$cmp" "$tmp/w.qsol" --analytic --json > "$tmp/cmp.json"
+  "$cmp" "$tmp/w.qsol" "${against[@]}" --json > "$tmp/cmp.json"
   python3 - "$label" "$walk" "$sequence" "$tmp/run.json" "$tmp/cmp.json" <<'PY'
 import json, sys
 label, walk, seq, run, cmp = sys.argv[1:]
@@ -50,5 +57,14 @@ case $mode in
     for rho in 0.8 0.95; do
       for w in $walks; do for s in sobol random; do run "cube 4x4, rho $rho" cube uniform:2 "$w" "$s" --analytic-reflectance "$rho"; done; done
     done ;;
-  *) echo "bench/walks.sh: error: unknown mode '$mode' (walks, levels, rho)" >&2; exit 3 ;;
+  every)
+    for s in $("$build/apps/qmcrad-seq/qmcrad-seq" --list | awk '{print $1}'); do
+      for w in roulette truncated; do run "cube 4x4" cube uniform:2 "$w" "$s"; done
+    done ;;
+  cornell)
+    REFERENCE="$tmp/reference.qsol"
+    "$pre" "$root/data/scenes/cornell-box/scene.toml" --refine uniform:2 --sequence sobol-owen --seed 99 --paths 32000000 \
+      --threads 2 -o "$REFERENCE" > /dev/null
+    for w in $walks; do for s in sobol sobol-owen halton random; do run "cornell-box" cornell-box uniform:2 "$w" "$s"; done; done ;;
+  *) echo "bench/walks.sh: error: unknown mode '$mode' (walks, levels, rho, every, cornell)" >&2; exit 3 ;;
 esac
