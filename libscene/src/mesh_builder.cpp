@@ -83,6 +83,13 @@ std::uint32_t MeshBuilder::material_for(const std::optional<Rgb8>& face, std::sp
     std::snprintf(name, sizeof name, "color-%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
     m.name = name;
     m.reflectance = {std::min(rgb[0] / 255.0, 0.999), std::min(rgb[1] / 255.0, 0.999), std::min(rgb[2] / 255.0, 0.999)};
+    if (!warned_white_ && std::max({rgb[0], rgb[1], rgb[2]}) >= 255) {
+      // As the MTL reader's Kd 1: said once a file, with what to do.
+      warned_white_ = true;
+      warn({path_, 0}, std::string("colour channel 255 is taken as reflectance 0.999 (") + name +
+                           "); no real surface reflects that much (white paint 0.7-0.9, 180-230 in 8 bits), and at "
+                           "0.999 a walk lasts about 1000 bounces: give the measured colour");
+    }
     mesh_.materials.push_back(m);
     mesh_.material_defined.push_back(1);
     mesh_.material_used_at.push_back({path_, 0});

@@ -69,6 +69,7 @@ class MeshBuilder {
   std::map<Rgb8, std::uint32_t> by_color_;
   std::vector<std::uint32_t> scratch_;
   std::size_t short_faces_ = 0, fell_back_ = 0, strip_degenerate_ = 0;
+  bool warned_white_ = false;  // a colour channel of 255 (reflectance 0.999) was reported
   Location first_short_, first_fallback_;
 };
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "helpers.hpp"
@@ -144,6 +145,10 @@ TEST(ImportPlyOffStl, PlyAsciiWithFaceColoursAndBinaryWithVertexColours) {
   ASSERT_EQ(ascii.triangles.size(), 3u);
   EXPECT_EQ(ascii.materials[ascii.triangle_material[0]].reflectance, (sc::Color{0.999, 0, 0}));
   EXPECT_NEAR(ascii.materials[ascii.triangle_material[2]].reflectance.b, 1.0 / 255 * 255 * 0.999, 1e-3);
+  // A channel of 255 is reflectance 0.999: said once, with what to do.
+  EXPECT_EQ(std::count_if(ascii.warnings.begin(), ascii.warnings.end(),
+                          [](const auto& w) { return w.message.find("colour channel 255") != std::string::npos; }),
+            1);
   const sc::MeshData plain = sc::read_mesh(fixture("colored_ascii.ply"), false);
   EXPECT_EQ(plain.materials.size(), 1u);  // colours not asked for: the default material only
   const sc::MeshData binary = sc::read_mesh(fixture("tetra_binary.ply"), true);
