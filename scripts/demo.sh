@@ -20,7 +20,7 @@ echo
 # Exit 1 (warnings) is expected for the Cornell box: it is open at the front, as published.
 "$mesh_tool" check "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" --verbose || [ $? -eq 1 ]
 echo
-echo "Solving the Cornell box (2 x 10^6 paths; the elements refined from the first 2^19):"
+echo "Solving the Cornell box (2 x 10^6 paths; the elements refined from the first 2^21):"
 "$pre_tool" "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" -o "$out_dir/cornell-box.sol" --paths 2000000 \
   --export-ply "$out_dir/cornell-box-radiance.ply" --export-csv "$out_dir/cornell-box-radiance.csv"
 echo
