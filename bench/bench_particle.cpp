@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -76,11 +77,7 @@ int main(int argc, char** argv) {
       wrapped = std::max(wrapped, qmcrad::bench::caster_rays_per_second(caster, sample, threads));
       streamed = std::max(streamed, qmcrad::bench::ceiling_rays_per_second(caster, sample, threads, 256));
     }
-    std::string name = file;
-    if (const auto slash = name.rfind('/'); slash != std::string::npos && slash > 0) {
-      const auto before = name.rfind('/', slash - 1);
-      name = name.substr(before == std::string::npos ? 0 : before + 1, slash - (before == std::string::npos ? 0 : before + 1));
-    }
+    const std::string name = std::filesystem::path(file).parent_path().filename().string();  // the scene's folder
     std::printf("| %s | %zu | %u | %.2f | %.3g | %.3g | %.3g | %.3g | %.2f |\n", name.c_str(), s.triangle_count(), walk.bounces,
                 static_cast<double>(rays) / static_cast<double>(paths), ceiling, streamed, wrapped, pass_rate, pass_rate / ceiling);
     std::fflush(stdout);

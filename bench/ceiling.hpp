@@ -92,17 +92,20 @@ inline double ceiling_rays_per_second(const sc::RayCaster& caster, const std::ve
 /// The same rays through RayCaster::intersect (validation, the double-precision hit, the
 /// edge rule): what any caller of the library pays per ray.
 inline double caster_rays_per_second(const sc::RayCaster& caster, const std::vector<sc::Ray>& rays, unsigned threads = 1) {
+  std::vector<std::uint64_t> hits(threads);  // what the casts found: the calls are kept
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
   for (unsigned id = 0; id < threads; ++id)
     pool.emplace_back([&, id] {
-      for (std::size_t k = id; k < rays.size(); k += threads) {
-        const sc::Hit h = caster.intersect(rays[k]);
-        if (h.triangle == 0xFFFFFFFEu) std::abort();  // keeps the call
-      }
+      std::uint64_t found = 0;
+      for (std::size_t k = id; k < rays.size(); k += threads) found += caster.intersect(rays[k]).hit();
+      hits[id] = found;
     });
   for (auto& t : pool) t.join();
-  return static_cast<double>(rays.size()) / seconds(t0);
+  const double rate = static_cast<double>(rays.size()) / seconds(t0);
+  volatile std::uint64_t sink = 0;
+  for (const std::uint64_t h : hits) sink = sink + h;
+  return rate;
 }
 
 }  // namespace qmcrad::bench

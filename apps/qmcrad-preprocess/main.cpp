@@ -241,6 +241,7 @@ class Preprocess {
       throw BadCommandLine("--paths " + std::to_string(target_) + " is fewer than the " +
                            std::to_string(solution_.tallies.paths) + " paths already in " + a_.resume);
     walk_ = {settings.bounces, settings.termination, a_.weight_window};
+    if (!refine_.pilot_paths) refine_.pilot_paths = sv::pilot_paths_for(walk_.termination);
     if (refine_.max_elements && refine_.max_elements < scene().triangle_count())
       throw BadCommandLine("--max-elements " + std::to_string(refine_.max_elements) + " is fewer than the scene's " +
                            std::to_string(scene().triangle_count()) + " triangles (every triangle is at least one element)");
@@ -256,9 +257,7 @@ class Preprocess {
     if (refine_.mode != sv::RefineMode::Auto || mesh_ || !a_.resume.empty()) return;  // a resume keeps its elements
     if (progress())
       std::fprintf(stderr, "\033[Kqmcrad-preprocess: pilot of %llu paths\r",
-                   static_cast<unsigned long long>(std::min(refine_.pilot_paths ? refine_.pilot_paths
-                                                                                : sv::pilot_paths_for(walk_.termination),
-                                                            target_)));
+                   static_cast<unsigned long long>(std::min(refine_.pilot_paths, target_)));
     sv::Refined r = sv::pilot_and_refine(*pass_, sequences_[0], walk_, target_, threads_, refine_);
     solution_.tallies = std::move(r.tallies);
     refine_report_ = std::move(r.report);

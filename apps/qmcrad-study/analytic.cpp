@@ -115,7 +115,8 @@ void measure_replicate(const Plan& plan, const Prepared& p, const std::string& s
                        std::uint32_t R, Progress& progress, std::vector<Run>& runs) {
   const bool extensible = qmc::sequence_info(qmc::parse_sequence(seq)).extensible;
   const solver::WalkOptions walk{plan.bounces, solver::parse_termination(term)};
-  const std::uint64_t seed = solver::replicate_seed(seq, plan.o.seed, r, R, plan.ns.back(), plan.dims);
+  const std::uint32_t dims = solver::walk_dimensions(plan.bounces, walk.termination == solver::Termination::Discrete);
+  const std::uint64_t seed = solver::replicate_seed(seq, plan.o.seed, r, R, plan.ns.back(), dims);
   solver::Tallies t;
   std::uint64_t done = 0;
   double seconds = 0;
@@ -124,7 +125,7 @@ void measure_replicate(const Plan& plan, const Prepared& p, const std::string& s
     progress.step(p.label + " " + seq + " " + term + " replicate " + std::to_string(r + 1) + "/" + std::to_string(R) +
                   " N = " + std::to_string(n));
     if (!extensible || !sequence) {
-      sequence.emplace(solver::walk_sequence(seq, plan.dims, seed, extensible ? plan.ns.back() : n));
+      sequence.emplace(solver::walk_sequence(seq, dims, seed, extensible ? plan.ns.back() : n));
       t = {};
       done = 0;
       seconds = 0;

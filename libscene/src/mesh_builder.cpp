@@ -86,9 +86,8 @@ std::uint32_t MeshBuilder::material_for(const std::optional<Rgb8>& face, std::sp
     if (!warned_white_ && std::max({rgb[0], rgb[1], rgb[2]}) >= 255) {
       // As the MTL reader's Kd 1: said once a file, with what to do.
       warned_white_ = true;
-      warn({path_, 0}, std::string("colour channel 255 is taken as reflectance 0.999 (") + name +
-                           "); no real surface reflects that much (white paint 0.7-0.9, 180-230 in 8 bits), and at "
-                           "0.999 a walk lasts about 1000 bounces: give the measured colour");
+      warn({path_, 0}, std::string("colour channel 255 is taken as reflectance 0.999 (") + name + "); " + kWhiteHint +
+                           " (180-230 in 8 bits)");
     }
     mesh_.materials.push_back(m);
     mesh_.material_defined.push_back(1);

@@ -116,9 +116,7 @@ Material to_material(const std::string& name, const MtlEntry& e, Diagnostics& wa
     // warning, never a silent change: docs/ALGORITHM.md, where qmcrad departs).
     constexpr double kMax = 0.999;
     warnings.push_back({e.where, "material '" + name + "': Kd " + std::to_string(m.reflectance.max()) +
-                                     " >= 1 is clamped to 0.999; no real surface reflects that much (white paint "
-                                     "0.7-0.9), and at 0.999 a walk lasts about 1000 bounces (6904 with "
-                                     "--termination truncated): give the measured Kd, e.g. 0.8"});
+                                     " >= 1 is clamped to 0.999; " + detail::kWhiteHint + ", e.g. Kd 0.8"});
     m.reflectance = {std::min(m.reflectance.r, kMax), std::min(m.reflectance.g, kMax), std::min(m.reflectance.b, kMax)};
   }
   return m;

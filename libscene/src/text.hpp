@@ -75,6 +75,12 @@ std::string extension(const std::string& path);  ///< lower case, with the dot: 
 std::string directory_of(const std::string& path);  ///< with a trailing '/', or ""
 std::string join_path(const std::string& dir, const std::string& name);
 
+/// What the warnings for a reflectance of 1 (clamped to 0.999) say to do: the MTL
+/// reader's Kd 1 and the PLY/OFF readers' colour 255.
+inline constexpr const char* kWhiteHint =
+    "no real surface reflects that much (white paint 0.7-0.9), and at 0.999 a walk lasts about 1000 bounces "
+    "(6904 with --termination truncated): give the measured value";
+
 inline SceneError invalid(const Location& where, const std::string& what) {
   return {SceneError::Kind::Invalid, where, what};
 }

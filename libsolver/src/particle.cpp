@@ -290,12 +290,12 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
     for (std::size_t k = 0; k + 1 < first_cell.size(); ++k) first_cell[k + 1] += first_cell[k];
   }
   const bool dense_pilot = pilot && first_cell.back() <= pilot->dense_bytes / sizeof(PilotCell);
-  // The corners of the element (or, without an element mesh, the triangle) holding the hit
-  // at barycentric (hu, hv) of triangle t: where a discrete walk starts again.
-  auto element_points = [&](std::uint32_t t, double hu, double hv) -> std::array<Vec3, 3> {
+  // The corners of element e of triangle t (element_of: without an element mesh, the
+  // triangle): where a discrete walk starts again.
+  auto element_points = [&](std::uint32_t t, std::uint32_t e) -> std::array<Vec3, 3> {
     const Vec3 a = s.vertex(t, 0), b = s.vertex(t, 1), c = s.vertex(t, 2);
     if (!elements_) return {a, b, c};
-    const auto w = element_corners(elements_->elements()[elements_->locate(t, {1 - hu - hv, hu, hv})]);
+    const auto w = element_corners(elements_->elements()[e]);
     std::array<Vec3, 3> out;
     for (std::size_t k = 0; k < 3; ++k) out[k] = w[k][0] * a + w[k][1] * b + w[k][2] * c;
     return out;
@@ -347,7 +347,9 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         for (const Deposit& d : buffer) add(tallies.incoming[d.surface], d.power);
         buffer.clear();
       };
-      auto deposit = [&](std::uint32_t t, bool back, double hu, double hv, const std::array<std::uint64_t, 3>& power) {
+      // A hit on element e (element_of) of triangle t at barycentric (hu, hv).
+      auto deposit = [&](std::uint32_t t, std::uint32_t e, bool back, double hu, double hv,
+                         const std::array<std::uint64_t, 3>& power) {
         if (pilot) {
           Barycentric w{1 - hu - hv, hu, hv};
           std::uint64_t path = 0;
@@ -374,7 +376,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           if (raw.size() >= std::max(kFlush, cells.size())) fold();
           return;
         }
-        const std::uint32_t surface = surface_of(t, back, hu, hv);
+        const std::uint32_t surface = surface_of_element(e, t, back);
         if (dense) {
           add(out.incoming[surface], power);
           return;
@@ -440,7 +442,8 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
               power = after;
               d = detail::reflect(d, hit.normal);
             } else {
-              deposit(t, hit.back_face, hit.u, hit.v, power);
+              const std::uint32_t e = element_of(t, hit.u, hit.v);
+              deposit(t, e, hit.back_face, hit.u, hit.v, power);
               if (segment == walk.bounces) break;
               need(static_cast<std::uint32_t>(du + 2));
               double u1 = u[du], u2 = u[du + 1];
@@ -478,7 +481,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
               if (discrete) {
                 // A new start, uniform on the element (or triangle) hit, from the two
                 // coordinates before the direction's.
-                const std::array<Vec3, 3> c = element_points(t, hit.u, hit.v);
+                const std::array<Vec3, 3> c = element_points(t, e);
                 p = inset(s, t, uniform_triangle_point(c[0], c[2], c[1], u[du - 2], u[du - 1]), caster.epsilon());
               }
               d = cosine_direction(n, u1, u2);

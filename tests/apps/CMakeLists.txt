@@ -267,6 +267,10 @@ qmcrad_cli_test(study_point_set_termination TOOL qmcrad-study EXIT 3 STDERR "ham
   ARGS termination --scenes ${S}/cube/scene.toml --sequences hammersley -o ${O}/x)
 qmcrad_cli_test(study_hammersley_analytic TOOL qmcrad-study EXIT 0 STDOUT "analytic.csv"
   ARGS analytic --scenes ${S}/cube/scene.toml --sequences hammersley --terminations truncated --paths 64,256 -o ${O}/study_h)
+# Every walk, the discrete one with its 4M + 4 dimensions among them.
+qmcrad_cli_test(study_every_walk TOOL qmcrad-study EXIT 0 STDOUT "analytic.csv"
+  ARGS analytic --scenes ${S}/cube/scene.toml --sequences sobol --terminations truncated,roulette,hybrid,discrete
+       --paths 64,256 --bounces 8 -o ${O}/study_walks)
 
 # qmcrad-preprocess under mpirun: bitwise the one-process solution (check_mpi.cmake).
 if(QMCRAD_HAVE_MPI AND MPIEXEC_EXECUTABLE)

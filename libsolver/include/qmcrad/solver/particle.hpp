@@ -134,11 +134,19 @@ class ParticlePass {
   const LightTable& lights() const { return lights_; }
   /// Tally surfaces: the triangles' (lights().surfaces()), or the element mesh's.
   std::size_t surfaces() const { return surfaces_; }
+  /// The element of triangle t that holds barycentric (u, v): an index into the element
+  /// mesh, or t without one.
+  std::uint32_t element_of(std::uint32_t t, double u, double v) const {
+    return elements_ ? elements_->locate(t, {1 - u - v, u, v}) : t;
+  }
+  /// The surface a hit on element e of triangle t (its back side or not) deposits into.
+  std::uint32_t surface_of_element(std::uint32_t e, std::uint32_t t, bool back) const {
+    if (!elements_) return back ? lights_.back_surface(t) : t;
+    return back && element_back_[e] != 0xFFFFFFFFu ? element_back_[e] : e;
+  }
   /// The surface a hit on triangle t (its back side or not) at barycentric (u, v) deposits into.
   std::uint32_t surface_of(std::uint32_t t, bool back, double u, double v) const {
-    if (!elements_) return back ? lights_.back_surface(t) : t;
-    const std::uint32_t e = elements_->locate(t, {1 - u - v, u, v});
-    return back && element_back_[e] != 0xFFFFFFFFu ? element_back_[e] : e;
+    return surface_of_element(element_of(t, u, v), t, back);
   }
   /// Empty tallies of this scene's surfaces.
   Tallies new_tallies() const;
