@@ -3,6 +3,7 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(embree 3.13 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian ships it as a shared library (README.Debian)
 include(CGAL_TBB_support)  # CGAL::TBB_support: parallel self-intersection tests
 # The one CGAL translation unit, compiled apart: CGAL's headers are slow, and its flags
 # (-frounding-math) must not reach the ray caster. libscene takes only its link needs.
@@ -22,6 +23,7 @@ qmcrad_library(scene
     src/ply.cpp
     src/off.cpp
     src/stl.cpp
+    src/gltf.cpp
     src/import.cpp
     src/scene_file.cpp
     src/ray_caster.cpp
@@ -29,4 +31,4 @@ qmcrad_library(scene
     src/files.cpp
     src/export.cpp
     src/normals.cpp
-  PRIVATE_LINKS tomlplusplus::tomlplusplus embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)
+  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)

@@ -37,7 +37,7 @@ qmcrad_test(solver_tests SOURCES solver/walk_test.cpp solver/stopping_test.cpp s
 target_compile_definitions(solver_tests PRIVATE QMCRAD_DATA="${PROJECT_SOURCE_DIR}/data/")
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
-target_sources(scene_tests PRIVATE scene/import_test.cpp scene/user_files_test.cpp scene/triangulate_test.cpp scene/ray_caster_test.cpp scene/validate_test.cpp scene/scenes_test.cpp scene/normals_test.cpp)
+target_sources(scene_tests PRIVATE scene/import_test.cpp scene/gltf_test.cpp scene/user_files_test.cpp scene/triangulate_test.cpp scene/ray_caster_test.cpp scene/validate_test.cpp scene/scenes_test.cpp scene/normals_test.cpp)
 target_compile_definitions(scene_tests PRIVATE QMCRAD_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/scene/fixtures/"
                                                QMCRAD_DATA="${PROJECT_SOURCE_DIR}/data/")
 

@@ -10,7 +10,8 @@ MeshData read_mesh(const std::string& path, bool colors) {
   if (ext == ".ply") return read_ply(path, colors);
   if (ext == ".off") return read_off(path, colors);
   if (ext == ".stl") return read_stl(path, colors);
-  throw detail::unreadable({path, 0}, "unknown mesh file type '" + ext + "' (known: .obj, .ply, .off, .stl)");
+  if (ext == ".gltf" || ext == ".glb") return read_gltf(path);
+  throw detail::unreadable({path, 0}, "unknown mesh file type '" + ext + "' (known: .obj, .ply, .off, .stl, .gltf, .glb)");
 }
 
 }  // namespace qmcrad::scene

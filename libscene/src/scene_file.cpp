@@ -173,7 +173,7 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
       const auto& tri = mesh.triangles[t];
       scene.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
       scene.triangle_material.push_back(resolved[mesh.triangle_material[t]]);
-      scene.two_sided.push_back(spec.two_sided ? 1 : 0);
+      scene.two_sided.push_back(spec.two_sided || (!mesh.triangle_two_sided.empty() && mesh.triangle_two_sided[t]) ? 1 : 0);
     }
   }
   scene.finalize();
@@ -305,6 +305,13 @@ LoadedScene load_scene_file(const std::string& path) {
   for (const auto& [name, o] : overrides)
     if (!o.used) warnings.push_back({o.where, "material '" + name + "' is defined but no face uses it"});
   read_cameras(root, path, warnings, out.scene);
+  // No [[cameras]]: the mesh files' own (glTF), else one framed.
+  if (out.scene.cameras.empty())
+    for (const auto& [spec, mesh] : meshes)
+      for (Camera c : mesh.cameras) {
+        c.eye = spec.scale * c.eye, c.look_at = spec.scale * c.look_at;
+        out.scene.cameras.push_back(c);
+      }
   if (out.scene.cameras.empty()) out.scene.cameras.push_back(frame_camera(out.scene));
   if (const toml::node* n = root.get("solver")) out.scene.solver_defaults = raw_table(*n, path, "[solver]");
   if (const toml::node* n = root.get("render")) out.scene.render_defaults = raw_table(*n, path, "[render]");
@@ -324,7 +331,8 @@ LoadedScene load_scene(const std::string& path) {
   meshes.emplace_back(spec, read_mesh(path));
   out.warnings = std::move(meshes.back().second.warnings);
   out.scene = assemble(path, meshes, out.warnings, none);
-  out.scene.cameras.push_back(frame_camera(out.scene));
+  out.scene.cameras = meshes.back().second.cameras;
+  if (out.scene.cameras.empty()) out.scene.cameras.push_back(frame_camera(out.scene));
   return out;
 }
 

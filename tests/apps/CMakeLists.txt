@@ -70,6 +70,12 @@ qmcrad_cli_test(mesh_unreadable TOOL qmcrad-mesh EXIT 4 STDERR "qmcrad-mesh: err
 qmcrad_cli_test(mesh_missing TOOL qmcrad-mesh EXIT 4 STDERR "cannot open" ARGS check ${F}/nowhere.obj)
 qmcrad_cli_test(mesh_truncated TOOL qmcrad-mesh EXIT 4 STDERR "truncated" ARGS check ${F}/truncated_binary.ply)
 qmcrad_cli_test(mesh_scene_file TOOL qmcrad-mesh EXIT 1 STDERR "defined but no face uses it" ARGS check ${F}/scene.toml)
+# glTF: invalid contents exit 2, unreadable files 4, each named by its JSON pointer.
+set(GF ${F}/gltf)
+qmcrad_cli_test(mesh_gltf_features TOOL qmcrad-mesh EXIT 1 STDOUT "triangles +9" STDERR "KHR_materials_clearcoat is not modelled" ARGS check ${GF}/features.glb)
+qmcrad_cli_test(mesh_gltf_bad_index TOOL qmcrad-mesh EXIT 2 STDERR "bad_index.gltf: /accessors/2: index 9 .element 4. is out of range" ARGS check ${GF}/bad_index.gltf)
+qmcrad_cli_test(mesh_gltf_not_json TOOL qmcrad-mesh EXIT 4 STDERR "not_json.gltf: not a readable glTF 2.0 file" ARGS check ${GF}/not_json.gltf)
+qmcrad_cli_test(mesh_gltf_missing_bin TOOL qmcrad-mesh EXIT 4 STDERR "features_missing.bin" ARGS check ${GF}/missing_bin.gltf)
 qmcrad_cli_test(mesh_no_command TOOL qmcrad-mesh EXIT 3 STDERR "qmcrad-mesh: error:" ARGS)
 qmcrad_cli_test(mesh_bad_tolerance TOOL qmcrad-mesh EXIT 3 STDERR "qmcrad-mesh: error:" ARGS check ${F}/lit_cube.obj --weld-tolerance -1)
 qmcrad_cli_test(mesh_clean TOOL qmcrad-mesh EXIT 0 STDOUT "welded 16 vertices.*wrote" ARGS clean ${F}/soup_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/cleaned_cube.obj)
@@ -290,8 +296,12 @@ if(Python3_FOUND)
   add_test(NAME cli.large_scene_generator
     COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DROOT=${PROJECT_SOURCE_DIR} -DMESH=$<TARGET_FILE:qmcrad-mesh>
             -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DOUT=${O}/large_scene -P ${CMAKE_CURRENT_SOURCE_DIR}/check_large_scene.cmake)
+  # A glTF copy of an OBJ scene (scripts/obj_to_gltf.py) solves to the OBJ's answer.
+  add_test(NAME cli.gltf_copy_same_answer
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gltf_copy.py $<TARGET_FILE:qmcrad-preprocess> ${PROJECT_SOURCE_DIR} ${O}/gltf_copy)
 else()
   qmcrad_skipped_test(cli.large_scene_generator "needs python3 (apt-get install python3)")
+  qmcrad_skipped_test(cli.gltf_copy_same_answer "needs python3 (apt-get install python3)")
 endif()
 
 # Behaviour unchanged: fixed runs of every sequence family, the exports and a render give

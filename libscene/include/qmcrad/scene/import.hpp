@@ -26,6 +26,10 @@ struct MeshData {
   std::vector<Material> materials;
   std::vector<std::uint8_t> material_defined;
   std::vector<Location> material_used_at;  ///< where each material is first named (empty: nowhere in particular)
+  /// Per triangle, 1 where the file makes it two-sided (glTF doubleSided); empty: none is.
+  std::vector<std::uint8_t> triangle_two_sided;
+  /// The file's own cameras (glTF camera nodes); empty: the file has none.
+  std::vector<Camera> cameras;
   std::size_t polygons = 0;               ///< faces read (before triangulation)
   std::size_t polygons_triangulated = 0;  ///< faces with more than 3 vertices
   Diagnostics warnings;
@@ -49,7 +53,21 @@ MeshData read_off(const std::string& path, bool colors);
 /// STL, ascii or binary; equal coordinates become one vertex. STL has no colours.
 MeshData read_stl(const std::string& path, bool colors);
 
-/// By extension (.obj, .ply, .off, .stl, case-insensitive).
+/// glTF 2.0: .gltf (buffers and images external or embedded as data URIs) and .glb. The
+/// default scene's node tree with its transforms (a mirroring transform keeps the front
+/// faces front), TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN primitives, indexed or not
+/// (points and lines are skipped, with a warning), NORMAL as corner_normals, perspective
+/// camera nodes as cameras (512 pixels on the longer side, in the camera's aspect ratio).
+/// Materials: baseColorFactor -> reflectance (times the linear mean of baseColorTexture,
+/// with a warning; >= 1 is clamped to 0.999 as Kd 1 is), emissiveFactor x
+/// KHR_materials_emissive_strength -> emission, doubleSided -> two-sided, and a mirror
+/// when metallic >= 0.99 and roughness <= 0.01 (its reflectance the base colour); other
+/// metals are diffuse with a warning, as is every other material extension. A file that
+/// requires an extension qmcrad does not read (Draco, meshopt, quantisation) is refused.
+/// Problems are named by JSON pointer (/meshes/0/primitives/1/indices).
+MeshData read_gltf(const std::string& path);
+
+/// By extension (.obj, .ply, .off, .stl, .gltf, .glb, case-insensitive).
 MeshData read_mesh(const std::string& path, bool colors = false);
 
 struct LoadedScene {

@@ -1,0 +1,542 @@
+// glTF 2.0 (.gltf with external or embedded buffers, and .glb), through tinygltf: it parses
+// the JSON, resolves buffers and decodes images; the geometry, the transforms and the
+// materials' meaning are read here, where every problem can be named by its JSON pointer
+// (/meshes/2/primitives/0/indices), the way the Khronos validator names them. glTF has no
+// lines worth naming: a .glb is binary, and exporters write a .gltf's JSON on one line.
+//
+// Why tinygltf and not assimp (docs/DEPENDENCIES.md): assimp converts glTF into its own
+// scene model, which has no place for KHR_materials_emissive_strength's scale or for the
+// spec's material defaults, so what a file means would reach us through a second
+// interpretation; tinygltf hands over the document as written.
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <cstdio>
+#include <optional>
+#include <set>
+
+#include "qmcrad/scene/import.hpp"
+#include "text.hpp"
+
+namespace qmcrad::scene {
+
+using detail::invalid;
+using detail::unreadable;
+
+namespace {
+
+// A column-major 4 x 4 matrix, as glTF writes them.
+using Mat4 = std::array<double, 16>;
+
+constexpr Mat4 kIdentity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+Mat4 multiply(const Mat4& a, const Mat4& b) {
+  Mat4 c{};
+  for (std::size_t col = 0; col < 4; ++col)
+    for (std::size_t row = 0; row < 4; ++row) {
+      double s = 0;
+      for (std::size_t k = 0; k < 4; ++k) s += a[k * 4 + row] * b[col * 4 + k];
+      c[col * 4 + row] = s;
+    }
+  return c;
+}
+
+Vec3 transform_point(const Mat4& m, const Vec3& p) {
+  return {m[0] * p.x + m[4] * p.y + m[8] * p.z + m[12], m[1] * p.x + m[5] * p.y + m[9] * p.z + m[13],
+          m[2] * p.x + m[6] * p.y + m[10] * p.z + m[14]};
+}
+
+Vec3 transform_direction(const Mat4& m, const Vec3& d) {
+  return {m[0] * d.x + m[4] * d.y + m[8] * d.z, m[1] * d.x + m[5] * d.y + m[9] * d.z, m[2] * d.x + m[6] * d.y + m[10] * d.z};
+}
+
+double determinant3(const Mat4& m) {
+  return m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) + m[8] * (m[1] * m[6] - m[5] * m[2]);
+}
+
+// The inverse transpose of the upper 3 x 3 (normals), as a Mat4 without translation; the
+// scale does not matter, normals are normalised after.
+Mat4 normal_matrix(const Mat4& m) {
+  // Cofactors: the inverse transpose up to the determinant's factor.
+  Mat4 n = kIdentity;
+  n[0] = m[5] * m[10] - m[6] * m[9];
+  n[1] = m[6] * m[8] - m[4] * m[10];
+  n[2] = m[4] * m[9] - m[5] * m[8];
+  n[4] = m[2] * m[9] - m[1] * m[10];
+  n[5] = m[0] * m[10] - m[2] * m[8];
+  n[6] = m[1] * m[8] - m[0] * m[9];
+  n[8] = m[1] * m[6] - m[2] * m[5];
+  n[9] = m[2] * m[4] - m[0] * m[6];
+  n[10] = m[0] * m[5] - m[1] * m[4];
+  if (determinant3(m) < 0)
+    for (double& v : n) v = -v;
+  return n;
+}
+
+std::string pointer(const std::string& array, int index) { return "/" + array + "/" + std::to_string(index); }
+
+class Reader {
+ public:
+  Reader(const std::string& path, tinygltf::Model& model) : path_(path), model_(model) {}
+
+  MeshData read() {
+    check_required_extensions();
+    read_materials();
+    const std::vector<int> roots = scene_roots();
+    std::vector<int> stack;  // the nodes on the way down: a node that is its own ancestor is an error
+    for (int r : roots) visit(r, kIdentity, stack);
+    report_skipped();
+    return builder_finish();
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const { throw invalid({path_, 0}, where + ": " + what); }
+  void warn(const std::string& what) { mesh_.warnings.push_back({{path_, 0}, what}); }
+  // A material's warnings wait until some triangle uses it: files carry unused materials.
+  void warn_material(const std::string& what) { material_warnings_.back().push_back(what); }
+
+  void check_required_extensions() {
+    // Geometry compression and quantisation change what the accessors hold; refuse them
+    // by name rather than read numbers that mean something else.
+    static const std::set<std::string> known{"KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit"};
+    for (const std::string& e : model_.extensionsRequired)
+      if (!known.count(e))
+        throw invalid({path_, 0}, "/extensionsRequired: the file requires " + e +
+                                      ", which qmcrad does not read (decompress it first, e.g. gltf-transform copy --no-compress)");
+  }
+
+  // The mean linear colour of a texture (texels are sRGB-encoded for base and emissive
+  // colours, glTF 3.9.2), or nothing when its image was not decoded.
+  std::optional<Color> texture_mean(int texture, const std::string& where) {
+    if (texture < 0) return std::nullopt;
+    if (texture >= static_cast<int>(model_.textures.size())) fail(where, "texture " + std::to_string(texture) + " does not exist");
+    const int source = model_.textures[static_cast<std::size_t>(texture)].source;
+    if (source < 0 || source >= static_cast<int>(model_.images.size())) return std::nullopt;
+    const tinygltf::Image& img = model_.images[static_cast<std::size_t>(source)];
+    if (img.image.empty() || img.width <= 0 || img.height <= 0 || img.component < 3 || img.bits != 8) return std::nullopt;
+    auto linear = [](unsigned char v) {
+      const double c = v / 255.0;
+      return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    };
+    std::array<double, 256> table{};
+    for (int k = 0; k < 256; ++k) table[static_cast<std::size_t>(k)] = linear(static_cast<unsigned char>(k));
+    const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+    const auto stride = static_cast<std::size_t>(img.component);
+    if (img.image.size() < n * stride) return std::nullopt;
+    double r = 0, g = 0, b = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      r += table[img.image[k * stride]], g += table[img.image[k * stride + 1]], b += table[img.image[k * stride + 2]];
+    }
+    const double inv = 1.0 / static_cast<double>(n);
+    return Color{r * inv, g * inv, b * inv};
+  }
+
+  static std::string triple(const Color& c) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", c.r, c.g, c.b);
+    return buf;
+  }
+
+  // glTF materials as radiosity materials (import.hpp says the rules).
+  void read_materials() {
+    mesh_.materials.push_back(default_material());
+    mesh_.materials.back().name.clear();
+    mesh_.material_defined.push_back(0);
+    for (std::size_t k = 0; k < model_.materials.size(); ++k) {
+      const tinygltf::Material& g = model_.materials[k];
+      const std::string where = pointer("materials", static_cast<int>(k));
+      Material m;
+      m.name = g.name.empty() ? "material" + std::to_string(k) : g.name;
+      const std::string label = "material '" + m.name + "' (" + where + ")";
+      material_warnings_.emplace_back();
+      const auto& base = g.pbrMetallicRoughness.baseColorFactor;
+      if (base.size() < 3) fail(where, "baseColorFactor needs 4 values");
+      Color colour{base[0], base[1], base[2]};
+      if (std::min({colour.r, colour.g, colour.b}) < 0 || !std::isfinite(colour.sum()))
+        fail(where + "/pbrMetallicRoughness/baseColorFactor", "a negative or non-finite base colour " + triple(colour));
+      if (g.pbrMetallicRoughness.baseColorTexture.index >= 0) {
+        if (const auto mean = texture_mean(g.pbrMetallicRoughness.baseColorTexture.index, where)) {
+          colour = colour * *mean;
+          warn_material(label + ": baseColorTexture is averaged to the reflectance " + triple(colour) +
+               " (radiosity keeps one colour per material)");
+        } else {
+          warn_material(label + ": baseColorTexture's image could not be decoded; baseColorFactor alone is used");
+        }
+      }
+      Color emission{0, 0, 0};
+      if (g.emissiveFactor.size() >= 3) emission = {g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]};
+      if (std::min({emission.r, emission.g, emission.b}) < 0 || !std::isfinite(emission.sum()))
+        fail(where + "/emissiveFactor", "a negative or non-finite emissive factor " + triple(emission));
+      if (auto e = g.extensions.find("KHR_materials_emissive_strength"); e != g.extensions.end()) {
+        const tinygltf::Value& v = e->second.Get("emissiveStrength");
+        if (v.IsNumber()) {
+          const double s = v.GetNumberAsDouble();
+          if (!(s >= 0) || !std::isfinite(s))
+            fail(where + "/extensions/KHR_materials_emissive_strength", "emissiveStrength " + std::to_string(s) + " must be >= 0");
+          emission = emission * s;
+        }
+      }
+      if (g.emissiveTexture.index >= 0 && emission.max() > 0) {
+        if (const auto mean = texture_mean(g.emissiveTexture.index, where)) {
+          emission = emission * *mean;
+          warn_material(label + ": emissiveTexture is averaged to the emission " + triple(emission));
+        }
+      }
+      m.emission = emission;
+      for (const auto& [name, value] : g.extensions) {
+        (void)value;
+        if (name == "KHR_materials_emissive_strength" || name == "KHR_materials_ior") continue;
+        warn_material(label + ": " + name + " is not modelled (radiosity has diffuse surfaces and perfect mirrors); ignored");
+      }
+      const double metal = g.pbrMetallicRoughness.metallicFactor, rough = g.pbrMetallicRoughness.roughnessFactor;
+      // A mirror: a smooth metal (glTF's specular reflectance of a metal is its base colour).
+      // Below these it is rough or a dielectric, whose diffuse part is what radiosity keeps.
+      constexpr double kMirrorMetal = 0.99, kMirrorRough = 0.01;
+      const bool mirror = metal >= kMirrorMetal && rough <= kMirrorRough && g.pbrMetallicRoughness.metallicRoughnessTexture.index < 0;
+      if (mirror && m.emits()) {
+        warn_material(label + " is both a mirror (metallic, roughness 0) and an emitter; it is taken as a diffuse emitter");
+      } else if (mirror) {
+        m.mirror = true;
+        m.reflectance = {std::min(colour.r, 1.0), std::min(colour.g, 1.0), std::min(colour.b, 1.0)};
+        mesh_.materials.push_back(m);
+        mesh_.material_defined.push_back(1);
+        continue;
+      } else if (metal > 0) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, ": metallic %.3g, roughness %.3g is not a mirror (metallic >= %.2f and roughness <= %.2f are); ", metal,
+                      rough, kMirrorMetal, kMirrorRough);
+        warn_material(label + buf + "taken as diffuse with its base colour" +
+             (g.pbrMetallicRoughness.metallicFactor == 1 && g.pbrMetallicRoughness.roughnessFactor == 1
+                  ? " (glTF's defaults are metallic 1, roughness 1: the file gives neither)"
+                  : ""));
+      }
+      m.reflectance = colour;
+      if (m.reflectance.max() >= 1) {
+        constexpr double kMax = 0.999;  // as the MTL reader's Kd 1: the series needs rho < 1
+        warn_material(label + ": base colour " + triple(colour) + " >= 1 is clamped to 0.999; " + detail::kWhiteHint +
+             ", e.g. baseColorFactor 0.8");
+        m.reflectance = {std::min(colour.r, kMax), std::min(colour.g, kMax), std::min(colour.b, kMax)};
+      }
+      mesh_.materials.push_back(m);
+      mesh_.material_defined.push_back(1);
+    }
+    double_sided_.resize(model_.materials.size());
+    for (std::size_t k = 0; k < model_.materials.size(); ++k) double_sided_[k] = model_.materials[k].doubleSided ? 1 : 0;
+  }
+
+  std::vector<int> scene_roots() {
+    if (!model_.scenes.empty()) {
+      const int s = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+      if (s >= static_cast<int>(model_.scenes.size())) fail("/scene", "scene " + std::to_string(s) + " does not exist");
+      if (model_.scenes.size() > 1)
+        warn("the file has " + std::to_string(model_.scenes.size()) + " scenes; scene " + std::to_string(s) + " ('" +
+             model_.scenes[static_cast<std::size_t>(s)].name + "') is read");
+      return model_.scenes[static_cast<std::size_t>(s)].nodes;
+    }
+    // No scene: every node that is nobody's child (glTF 3.5.1 leaves this to the reader).
+    std::vector<std::uint8_t> child(model_.nodes.size(), 0);
+    for (const tinygltf::Node& n : model_.nodes)
+      for (int c : n.children)
+        if (c >= 0 && c < static_cast<int>(child.size())) child[static_cast<std::size_t>(c)] = 1;
+    std::vector<int> roots;
+    for (std::size_t k = 0; k < model_.nodes.size(); ++k)
+      if (!child[k]) roots.push_back(static_cast<int>(k));
+    return roots;
+  }
+
+  Mat4 local_matrix(const tinygltf::Node& n, const std::string& where) const {
+    if (n.matrix.size() == 16) {
+      Mat4 m{};
+      std::copy(n.matrix.begin(), n.matrix.end(), m.begin());
+      return m;
+    }
+    if (!n.matrix.empty()) fail(where + "/matrix", "a matrix needs 16 values, not " + std::to_string(n.matrix.size()));
+    Mat4 t = kIdentity;
+    if (n.translation.size() == 3) t[12] = n.translation[0], t[13] = n.translation[1], t[14] = n.translation[2];
+    Mat4 r = kIdentity;
+    if (n.rotation.size() == 4) {
+      double x = n.rotation[0], y = n.rotation[1], z = n.rotation[2], w = n.rotation[3];
+      const double len = std::sqrt(x * x + y * y + z * z + w * w);
+      if (!(len > 0) || !std::isfinite(len)) fail(where + "/rotation", "the rotation quaternion is zero or not finite");
+      x /= len, y /= len, z /= len, w /= len;  // exporters write 7 digits: a unit quaternion to ~1e-7
+      r[0] = 1 - 2 * (y * y + z * z), r[1] = 2 * (x * y + z * w), r[2] = 2 * (x * z - y * w);
+      r[4] = 2 * (x * y - z * w), r[5] = 1 - 2 * (x * x + z * z), r[6] = 2 * (y * z + x * w);
+      r[8] = 2 * (x * z + y * w), r[9] = 2 * (y * z - x * w), r[10] = 1 - 2 * (x * x + y * y);
+    }
+    Mat4 s = kIdentity;
+    if (n.scale.size() == 3) s[0] = n.scale[0], s[5] = n.scale[1], s[10] = n.scale[2];
+    return multiply(t, multiply(r, s));
+  }
+
+  void visit(int index, const Mat4& parent, std::vector<int>& stack) {
+    const std::string where = pointer("nodes", index);
+    if (index < 0 || index >= static_cast<int>(model_.nodes.size())) fail(where, "the node does not exist");
+    if (std::find(stack.begin(), stack.end(), index) != stack.end()) fail(where, "the node is its own ancestor (a cycle)");
+    const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(index)];
+    const Mat4 world = multiply(parent, local_matrix(node, where));
+    for (double v : world)
+      if (!std::isfinite(v)) fail(where, "its transform is not finite");
+    if (node.mesh >= 0) add_mesh(node.mesh, world, where);
+    if (node.camera >= 0) add_camera(node.camera, world, where);
+    stack.push_back(index);
+    for (int c : node.children) visit(c, world, stack);
+    stack.pop_back();
+  }
+
+  // An accessor's elements as doubles (components of each), checked against its buffer.
+  std::vector<double> read_accessor(int index, int want_type, const std::string& where, bool integers) const {
+    if (index < 0 || index >= static_cast<int>(model_.accessors.size()))
+      fail(where, "accessor " + std::to_string(index) + " does not exist");
+    const std::string at = pointer("accessors", index);
+    const tinygltf::Accessor& a = model_.accessors[static_cast<std::size_t>(index)];
+    if (a.sparse.isSparse) fail(at, "sparse accessors are not read");
+    if (a.type != want_type)
+      fail(at, std::string("type ") + (a.type == TINYGLTF_TYPE_SCALAR ? "SCALAR" : a.type == TINYGLTF_TYPE_VEC2 ? "VEC2" : a.type == TINYGLTF_TYPE_VEC3 ? "VEC3" : a.type == TINYGLTF_TYPE_VEC4 ? "VEC4" : "other") +
+                   " where " + (want_type == TINYGLTF_TYPE_SCALAR ? "SCALAR" : "VEC3") + " is needed (" + where + ")");
+    const int comps = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
+    const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
+    if (integers) {
+      if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+          a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+        fail(at, "indices must be unsigned bytes, shorts or ints (componentType " + std::to_string(a.componentType) + ")");
+    } else if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) {
+      fail(at, "componentType " + std::to_string(a.componentType) + " where FLOAT (5126) is needed (" + where +
+                   "; quantised meshes, KHR_mesh_quantization, are not read)");
+    }
+    std::vector<double> out(a.count * static_cast<std::size_t>(comps), 0.0);
+    if (a.bufferView < 0) return out;  // no buffer view: all zeros (glTF 3.6.2.3)
+    if (a.bufferView >= static_cast<int>(model_.bufferViews.size())) fail(at, "bufferView " + std::to_string(a.bufferView) + " does not exist");
+    const tinygltf::BufferView& v = model_.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    if (v.buffer < 0 || v.buffer >= static_cast<int>(model_.buffers.size()))
+      fail(pointer("bufferViews", a.bufferView), "buffer " + std::to_string(v.buffer) + " does not exist");
+    const std::vector<unsigned char>& data = model_.buffers[static_cast<std::size_t>(v.buffer)].data;
+    const int stride = a.ByteStride(v);
+    if (stride <= 0) fail(at, "its byte stride is invalid");
+    const std::size_t element = static_cast<std::size_t>(comps) * static_cast<std::size_t>(size);
+    if (a.count == 0) return out;
+    // The last byte read, in the view and in the buffer (unsigned arithmetic: no overflow
+    // for counts below 2^40 and strides below 256).
+    const std::size_t last = a.byteOffset + (a.count - 1) * static_cast<std::size_t>(stride) + element;
+    if (last > v.byteLength)
+      fail(at, "its " + std::to_string(a.count) + " elements run past the end of bufferView " + std::to_string(a.bufferView) + " (" +
+                   std::to_string(last) + " > " + std::to_string(v.byteLength) + " bytes)");
+    if (v.byteOffset + v.byteLength > data.size())
+      fail(pointer("bufferViews", a.bufferView), "it runs past the end of buffer " + std::to_string(v.buffer) + " (" +
+                                                    std::to_string(v.byteOffset + v.byteLength) + " > " + std::to_string(data.size()) +
+                                                    " bytes; a truncated or missing .bin?)");
+    const unsigned char* base = data.data() + v.byteOffset + a.byteOffset;
+    for (std::size_t k = 0; k < a.count; ++k) {
+      const unsigned char* p = base + k * static_cast<std::size_t>(stride);
+      for (int c = 0; c < comps; ++c) {
+        double value = 0;
+        switch (a.componentType) {
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: value = p[c]; break;
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            std::uint16_t u;
+            std::memcpy(&u, p + 2 * c, 2);
+            value = u;
+            break;
+          }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+            std::uint32_t u;
+            std::memcpy(&u, p + 4 * c, 4);
+            value = u;
+            break;
+          }
+          default: {
+            float f;
+            std::memcpy(&f, p + 4 * c, 4);
+            if (!std::isfinite(f)) fail(at, "element " + std::to_string(k) + " is not finite");
+            value = f;
+          }
+        }
+        out[k * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)] = value;
+      }
+    }
+    return out;
+  }
+
+  void add_mesh(int index, const Mat4& world, const std::string& node_where) {
+    if (index >= static_cast<int>(model_.meshes.size())) fail(node_where, "mesh " + std::to_string(index) + " does not exist");
+    const tinygltf::Mesh& mesh = model_.meshes[static_cast<std::size_t>(index)];
+    const bool flip = determinant3(world) < 0;  // a mirroring transform turns the winding (glTF 3.7.4)
+    if (determinant3(world) == 0) {
+      warn(node_where + ": its transform flattens mesh " + std::to_string(index) + " (scale 0); its triangles are skipped");
+      return;
+    }
+    const Mat4 nm = normal_matrix(world);
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const tinygltf::Primitive& prim = mesh.primitives[p];
+      const std::string where = pointer("meshes", index) + "/primitives/" + std::to_string(p);
+      const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+      if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        if (skipped_primitives_++ == 0) first_skipped_ = where;
+        continue;
+      }
+      const auto pos = prim.attributes.find("POSITION");
+      if (pos == prim.attributes.end()) fail(where, "a primitive without POSITION");
+      const std::vector<double> xyz = read_accessor(pos->second, TINYGLTF_TYPE_VEC3, where + "/attributes/POSITION", false);
+      const std::size_t count = xyz.size() / 3;
+      std::vector<double> normals;
+      if (const auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end()) {
+        normals = read_accessor(nrm->second, TINYGLTF_TYPE_VEC3, where + "/attributes/NORMAL", false);
+        if (normals.size() != xyz.size()) fail(where + "/attributes/NORMAL", "NORMAL and POSITION have different counts");
+      }
+      std::vector<std::uint32_t> order;
+      if (prim.indices >= 0) {
+        const std::vector<double> idx = read_accessor(prim.indices, TINYGLTF_TYPE_SCALAR, where + "/indices", true);
+        order.reserve(idx.size());
+        for (std::size_t k = 0; k < idx.size(); ++k) {
+          if (idx[k] >= static_cast<double>(count))
+            fail(pointer("accessors", prim.indices),
+                 "index " + std::to_string(static_cast<std::uint64_t>(idx[k])) + " (element " + std::to_string(k) + ") is out of range: the primitive has " +
+                     std::to_string(count) + " vertices (" + where + ")");
+          order.push_back(static_cast<std::uint32_t>(idx[k]));
+        }
+      } else {
+        order.resize(count);
+        for (std::size_t k = 0; k < count; ++k) order[k] = static_cast<std::uint32_t>(k);
+      }
+      std::uint32_t material = 0;
+      bool two_sided = false;
+      if (prim.material >= 0) {
+        if (prim.material >= static_cast<int>(model_.materials.size()))
+          fail(where + "/material", "material " + std::to_string(prim.material) + " does not exist");
+        material = static_cast<std::uint32_t>(prim.material) + 1;
+        two_sided = double_sided_[static_cast<std::size_t>(prim.material)] != 0;
+      }
+      const auto base = static_cast<std::uint32_t>(mesh_.vertices.size());
+      for (std::size_t k = 0; k < count; ++k) mesh_.vertices.push_back(transform_point(world, {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}));
+      auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        if (a == b || b == c || a == c) {
+          ++repeated_;
+          return;
+        }
+        if (flip) std::swap(b, c);
+        mesh_.triangles.push_back({base + a, base + b, base + c});
+        mesh_.triangle_material.push_back(material);
+        mesh_.triangle_two_sided.push_back(two_sided ? 1 : 0);
+        std::array<Vec3, 3> corner{};
+        if (!normals.empty()) {
+          const std::array<std::uint32_t, 3> v{a, b, c};
+          for (std::size_t j = 0; j < 3; ++j) {
+            const Vec3 n = transform_direction(nm, {normals[3 * v[j]], normals[3 * v[j] + 1], normals[3 * v[j] + 2]});
+            const double len = length(n);
+            corner[j] = len > 0 ? (1 / len) * n : Vec3{0, 0, 0};
+          }
+          any_normals_ = true;
+        }
+        corners_.push_back(corner);
+      };
+      const std::size_t n = order.size();
+      if (mode == TINYGLTF_MODE_TRIANGLES) {
+        if (n % 3) warn(where + ": " + std::to_string(n) + " indices are not a multiple of 3; the last " + std::to_string(n % 3) + " are ignored");
+        for (std::size_t k = 0; k + 2 < n; k += 3) triangle(order[k], order[k + 1], order[k + 2]);
+      } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+        for (std::size_t k = 0; k + 2 < n; ++k)
+          k % 2 ? triangle(order[k + 1], order[k], order[k + 2]) : triangle(order[k], order[k + 1], order[k + 2]);
+      } else {
+        for (std::size_t k = 1; k + 1 < n; ++k) triangle(order[0], order[k], order[k + 1]);
+      }
+    }
+  }
+
+  void add_camera(int index, const Mat4& world, const std::string& node_where) {
+    if (index >= static_cast<int>(model_.cameras.size())) fail(node_where, "camera " + std::to_string(index) + " does not exist");
+    const tinygltf::Camera& g = model_.cameras[static_cast<std::size_t>(index)];
+    const std::string where = pointer("cameras", index);
+    if (g.type != "perspective") {
+      warn(where + ": an " + g.type + " camera is not read (qmcrad's cameras are pinholes)");
+      return;
+    }
+    Camera c;
+    c.name = g.name.empty() ? "camera" + std::to_string(index) : g.name;
+    // A camera looks down its node's -z with +y up (glTF 3.10.1).
+    c.eye = transform_point(world, {0, 0, 0});
+    const Vec3 forward = transform_direction(world, {0, 0, -1});
+    c.up = transform_direction(world, {0, 1, 0});
+    const double len = length(forward);
+    if (!(len > 0)) fail(node_where, "camera '" + c.name + "' has a degenerate transform");
+    c.look_at = c.eye + (1 / len) * forward;
+    c.fov_y = g.perspective.yfov * 180 / 3.14159265358979323846;
+    // The image: 512 pixels on its longer side, in the camera's aspect ratio (square when
+    // the file gives none).
+    const double aspect = g.perspective.aspectRatio > 0 ? g.perspective.aspectRatio : 1.0;
+    constexpr double kLonger = 512;
+    c.width = static_cast<std::uint32_t>(std::lround(aspect >= 1 ? kLonger : kLonger * aspect));
+    c.height = static_cast<std::uint32_t>(std::lround(aspect >= 1 ? kLonger / aspect : kLonger));
+    c.width = std::max<std::uint32_t>(c.width, 1), c.height = std::max<std::uint32_t>(c.height, 1);
+    for (const Camera& other : mesh_.cameras)
+      if (other.name == c.name) c.name += "-" + std::to_string(mesh_.cameras.size());
+    validate_camera(c, {path_ + " " + where, 0});
+    mesh_.cameras.push_back(c);
+  }
+
+  void report_skipped() {
+    std::vector<std::uint8_t> used(mesh_.materials.size(), 0);
+    for (std::uint32_t m : mesh_.triangle_material) used[m] = 1;
+    for (std::size_t k = 0; k < material_warnings_.size(); ++k)
+      if (used[k + 1])
+        for (const std::string& w : material_warnings_[k]) warn(w);
+    if (skipped_primitives_)
+      warn(std::to_string(skipped_primitives_) + " primitive(s) of points or lines are skipped (first: " + first_skipped_ + ")");
+    if (repeated_) warn(std::to_string(repeated_) + " triangle(s) with a repeated vertex index are dropped");
+    if (model_.extensionsUsed.end() != std::find(model_.extensionsUsed.begin(), model_.extensionsUsed.end(), "KHR_lights_punctual"))
+      warn("KHR_lights_punctual lights (point, spot, directional) are not read: light comes from emissive surfaces only");
+  }
+
+  MeshData builder_finish() {
+    if (mesh_.triangles.empty()) throw invalid({path_, 0}, "no triangles in the file's scene");
+    if (any_normals_) mesh_.corner_normals = std::move(corners_);
+    mesh_.polygons = mesh_.triangles.size();
+    return std::move(mesh_);
+  }
+
+  std::string path_;
+  tinygltf::Model& model_;
+  MeshData mesh_;
+  std::vector<std::uint8_t> double_sided_;
+  std::vector<std::vector<std::string>> material_warnings_;
+  std::vector<std::array<Vec3, 3>> corners_;
+  bool any_normals_ = false;
+  std::size_t skipped_primitives_ = 0, repeated_ = 0;
+  std::string first_skipped_;
+};
+
+}  // namespace
+
+MeshData read_gltf(const std::string& path) {
+  const std::string content = detail::read_file(path);
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err, warn;
+  const std::string dir = detail::directory_of(path);
+  const bool binary = content.size() >= 4 && content.compare(0, 4, "glTF") == 0;
+  bool ok = false;
+  if (binary) {
+    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(content.data()),
+                                     static_cast<unsigned int>(content.size()), dir.empty() ? "." : dir);
+  } else {
+    const std::string_view text = detail::require_text(content, path, "glTF");
+    ok = loader.LoadASCIIFromString(&model, &err, &warn, text.data(), static_cast<unsigned int>(text.size()), dir.empty() ? "." : dir);
+  }
+  if (!ok) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+    throw unreadable({path, 0}, "not a readable glTF 2.0 file: " + (err.empty() ? std::string("tinygltf gave no reason") : err));
+  }
+  MeshData out = Reader(path, model).read();
+  // tinygltf's own warnings (a missing image, say), one line each.
+  for (std::size_t at = 0; at < warn.size();) {
+    std::size_t end = warn.find('\n', at);
+    if (end == std::string::npos) end = warn.size();
+    if (end > at) out.warnings.push_back({{path, 0}, warn.substr(at, end - at)});
+    at = end + 1;
+  }
+  return out;
+}
+
+}  // namespace qmcrad::scene
