@@ -3,7 +3,8 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(embree 3.13 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(TBB REQUIRED)
-find_package(TinyGLTF REQUIRED)  # Debian ships it as a shared library (README.Debian)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # Debian ships it as a shared library (README.Debian)
 include(CGAL_TBB_support)  # CGAL::TBB_support: parallel self-intersection tests
 # The one CGAL translation unit, compiled apart: CGAL's headers are slow, and its flags
 # (-frounding-math) must not reach the ray caster. libscene takes only its link needs.
@@ -24,6 +25,7 @@ qmcrad_library(scene
     src/off.cpp
     src/stl.cpp
     src/gltf.cpp
+    src/gltf_export.cpp
     src/import.cpp
     src/scene_file.cpp
     src/ray_caster.cpp
@@ -31,4 +33,4 @@ qmcrad_library(scene
     src/files.cpp
     src/export.cpp
     src/normals.cpp
-  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)
+  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)

@@ -1,5 +1,6 @@
 # libsolver: the particle pass, the solution file, the gather pass. Knows qmc and scene,
 # writes no image files (no link to qmcrad::image).
+find_package(nlohmann_json 3 REQUIRED)
 qmcrad_library(solver
   SOURCES
     src/walk.cpp
@@ -10,4 +11,5 @@ qmcrad_library(solver
     src/elements.cpp
     src/refine.cpp
     src/render.cpp
-  PUBLIC_LINKS qmcrad::qmc qmcrad::scene)
+  PUBLIC_LINKS qmcrad::qmc qmcrad::scene
+  PRIVATE_LINKS nlohmann_json::nlohmann_json)

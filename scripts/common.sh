@@ -40,6 +40,27 @@ qmcrad_install_deps() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
+# What the tests add to the build packages: Node.js and npm (the Khronos glTF validator,
+# from the npm registry, in $QMCRAD_BUILD_DIR/viewer/node_modules; viewer/package-lock.json
+# pins it). A machine that has node and npm already (another distribution of them) keeps
+# its own: Debian's npm conflicts with NodeSource's nodejs.
+qmcrad_install_test_tools() {
+  if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+    qmcrad_log "installing: nodejs npm"
+    local sudo=()
+    if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
+    "${sudo[@]}" apt-get update -q
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends nodejs npm
+  fi
+  local dir=$QMCRAD_BUILD_DIR/viewer
+  mkdir -p "$dir"
+  if ! cmp -s "$QMCRAD_ROOT/viewer/package-lock.json" "$dir/package-lock.json" || [ ! -d "$dir/node_modules" ]; then
+    qmcrad_log "npm ci in $dir (viewer/package-lock.json)"
+    cp "$QMCRAD_ROOT/viewer/package.json" "$QMCRAD_ROOT/viewer/package-lock.json" "$dir/"
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+}
+
 qmcrad_build() {
   local args=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo)
   # CI builds with warnings as errors; QMCRAD_CMAKE_ARGS adds anything else (e.g. -DQMCRAD_SANITIZE=ON).

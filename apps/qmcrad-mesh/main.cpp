@@ -195,9 +195,9 @@ int main(int argc, char** argv) {
   check_cmd->add_flag("--json", as_json, "Print the report as one JSON object");
   check_cmd->add_flag("--no-self-intersections", no_self, "Skip the self-intersection test (the slowest)");
   check_cmd->add_flag("--verbose", verbose, "Also build the ray-casting BVH and print the times");
-  CLI::App* clean_cmd = app.add_subcommand("clean", "Weld, drop degenerate and duplicate faces, orient; write .obj(+.mtl) or .ply");
+  CLI::App* clean_cmd = app.add_subcommand("clean", "Weld, drop degenerate and duplicate faces, orient; write .obj(+.mtl), .glb or .ply");
   clean_cmd->add_option("IN", in, "Scene file or mesh file")->required();
-  clean_cmd->add_option("OUT", out, "Output mesh (.obj or .ply)")->required();
+  clean_cmd->add_option("OUT", out, "Output mesh (.obj, .glb or .ply)")->required();
   clean_cmd->add_option("--weld-tolerance", tolerance, "Vertices closer than this are one (metres; default 1e-6 x diagonal)")
       ->check(CLI::NonNegativeNumber);
   clean_cmd->add_flag("--json", as_json, "Print the before/after counts as one JSON object");

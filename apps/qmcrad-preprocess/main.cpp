@@ -57,7 +57,7 @@ constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
 using qmcrad::apps::BadCommandLine;
 
 struct Args {
-  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, termination = "roulette";
+  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, export_gltf, termination = "roulette";
   std::uint64_t seed = 0, paths = 0, delta_n = 1000;
   std::optional<std::uint32_t> bounces;
   double tolerance = 1e-3, epsilon = 0, target_error = 0, weight_window = sv::WalkOptions{}.weight_window;
@@ -368,6 +368,7 @@ class Preprocess {
     sv::write_solution(solution_, a_.output);
     if (!a_.export_csv.empty()) sc::write_file_atomic(a_.export_csv, sv::solution_csv(solution_, scene()));
     if (!a_.export_ply.empty()) sc::write_file_atomic(a_.export_ply, sv::solution_ply(solution_, scene()));
+    if (!a_.export_gltf.empty()) sc::write_glb(sv::solution_gltf(solution_, scene()), a_.export_gltf);
   }
 
   json figures(std::size_t unhit) {
@@ -517,6 +518,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--export-ply", a.export_ply, "Also write the mesh (the element mesh) with per-face radiance (PLY)");
   app.add_option("--export-csv", a.export_csv, "Also write one CSV row per triangle (or element)");
+  app.add_option("--export-gltf", a.export_gltf,
+                 "Also write the element mesh as glTF 2.0 binary (.glb): smooth radiance as COLOR_0 (unlit), per-element values in "
+                 "its extras, the scene's cameras")
+      ->check([](const std::string& v) { return v.size() > 4 && v.compare(v.size() - 4, 4, ".glb") == 0 ? std::string() : "must end in .glb"; });
   app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
   app.add_option("--refine", a.refine, "The element mesh: auto (refined from a pilot of the paths), none (one element "
                  "per triangle) or uniform:LEVEL (every triangle split into 4^LEVEL)")->capture_default_str();

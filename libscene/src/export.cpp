@@ -108,11 +108,12 @@ std::string ply_text(const std::vector<Vec3>& vertices, const std::vector<std::a
 void write_mesh(const Scene& s, const std::string& path) {
   const std::string ext = detail::extension(path);
   if (ext == ".obj") return write_obj(s, path);
-  if (ext != ".ply") throw detail::unreadable({path, 0}, "cannot write '" + ext + "' files (known: .obj, .ply)");
+  if (ext == ".glb") return write_glb(gltf_of(s), path);
+  if (ext != ".ply") throw detail::unreadable({path, 0}, "cannot write '" + ext + "' files (known: .obj, .glb, .ply)");
   for (const Material& m : s.materials)
     if (m.mirror || m.emits())
       throw detail::invalid({path, 0}, "material '" + m.name + "' is a " + (m.mirror ? "mirror" : "light") +
-                                           ", which PLY cannot carry: write .obj instead");
+                                           ", which PLY cannot carry: write .obj or .glb instead");
   FaceValues f;
   f.comment = "qmcrad mesh";
   f.colors.reserve(s.triangle_count());

@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <cstdio>
 #include <optional>
 #include <set>
@@ -187,9 +188,14 @@ class Reader {
         }
       }
       m.emission = emission;
+      if (m.emits() && g.doubleSided)
+        warn_material(label + " emits and is doubleSided: it emits on both sides, as glTF viewers and Blender show it (a scene "
+                              "file's two_sided = false makes the mesh one-sided; in Blender, Backface Culling)");
       for (const auto& [name, value] : g.extensions) {
         (void)value;
-        if (name == "KHR_materials_emissive_strength" || name == "KHR_materials_ior") continue;
+        // The specular lobe of a dielectric (its strength, colour, index): radiosity keeps
+        // the diffuse part, as it does of every glTF material; Blender writes these always.
+        if (name == "KHR_materials_emissive_strength" || name == "KHR_materials_ior" || name == "KHR_materials_specular") continue;
         warn_material(label + ": " + name + " is not modelled (radiosity has diffuse surfaces and perfect mirrors); ignored");
       }
       const double metal = g.pbrMetallicRoughness.metallicFactor, rough = g.pbrMetallicRoughness.roughnessFactor;
@@ -369,6 +375,8 @@ class Reader {
       return;
     }
     const Mat4 nm = normal_matrix(world);
+    // Primitives of one mesh that share a POSITION accessor share their vertices.
+    std::map<int, std::uint32_t> first_vertex;
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       const tinygltf::Primitive& prim = mesh.primitives[p];
       const std::string where = pointer("meshes", index) + "/primitives/" + std::to_string(p);
@@ -409,8 +417,10 @@ class Reader {
         material = static_cast<std::uint32_t>(prim.material) + 1;
         two_sided = double_sided_[static_cast<std::size_t>(prim.material)] != 0;
       }
-      const auto base = static_cast<std::uint32_t>(mesh_.vertices.size());
-      for (std::size_t k = 0; k < count; ++k) mesh_.vertices.push_back(transform_point(world, {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}));
+      const auto [at, fresh] = first_vertex.emplace(pos->second, static_cast<std::uint32_t>(mesh_.vertices.size()));
+      const std::uint32_t base = at->second;
+      if (fresh)
+        for (std::size_t k = 0; k < count; ++k) mesh_.vertices.push_back(transform_point(world, {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}));
       auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         if (a == b || b == c || a == c) {
           ++repeated_;
@@ -470,6 +480,10 @@ class Reader {
     c.width = static_cast<std::uint32_t>(std::lround(aspect >= 1 ? kLonger : kLonger * aspect));
     c.height = static_cast<std::uint32_t>(std::lround(aspect >= 1 ? kLonger / aspect : kLonger));
     c.width = std::max<std::uint32_t>(c.width, 1), c.height = std::max<std::uint32_t>(c.height, 1);
+    // qmcrad's own export keeps the image size in the camera's extras.
+    const tinygltf::Value &w = g.extras.Get("width"), &h = g.extras.Get("height");
+    if (w.IsInt() && h.IsInt() && w.Get<int>() > 0 && h.Get<int>() > 0)
+      c.width = static_cast<std::uint32_t>(w.Get<int>()), c.height = static_cast<std::uint32_t>(h.Get<int>());
     for (const Camera& other : mesh_.cameras)
       if (other.name == c.name) c.name += "-" + std::to_string(mesh_.cameras.size());
     validate_camera(c, {path_ + " " + where, 0});

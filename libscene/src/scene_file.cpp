@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -22,7 +23,7 @@ struct MeshSpec {
   std::string file;
   std::string material;  // default for faces naming none ("" = built-in default)
   double scale = 1.0;
-  bool two_sided = false;
+  std::optional<bool> two_sided;  ///< unset: the file's own (glTF doubleSided), else all or none
   bool colors = false;
   Location where;
 };
@@ -173,7 +174,8 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
       const auto& tri = mesh.triangles[t];
       scene.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
       scene.triangle_material.push_back(resolved[mesh.triangle_material[t]]);
-      scene.two_sided.push_back(spec.two_sided || (!mesh.triangle_two_sided.empty() && mesh.triangle_two_sided[t]) ? 1 : 0);
+      const bool from_file = !mesh.triangle_two_sided.empty() && mesh.triangle_two_sided[t];
+      scene.two_sided.push_back(spec.two_sided.value_or(from_file) ? 1 : 0);
     }
   }
   scene.finalize();

@@ -1,5 +1,7 @@
 #include "qmcrad/solver/solution.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -384,6 +386,70 @@ std::string solution_ply(const Solution& s, const scene::Scene& scene) {
     faces.push_back(smooth.corners[i]);
   }
   return scene::ply_text(smooth.positions, faces, f, "vertex_radiance", smooth.values);
+}
+
+scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
+  const SmoothRadiance smooth = smooth_radiance(s, scene);
+  const std::vector<Element> elements = elements_of(s);
+  scene::GltfExport e;
+  e.name = "qmcrad solution";
+  e.generator = "qmcrad-preprocess";
+  e.unlit = true;
+  e.positions = smooth.positions;
+  // COLOR_0 must lie in [0, 1]: the radiance over the brightest non-emitting element's, so
+  // that every reflecting surface keeps its value and only emitters (and anything
+  // brighter than every reflector) clip at 1. _RADIANCE holds the radiance itself.
+  double scale = 0;
+  for (std::size_t i = 0; i < s.emitted.size(); ++i)
+    if (s.emitted[i].max() == 0) scale = std::max(scale, s.reflected[i].max());
+  if (!(scale > 0)) scale = 1;
+  std::size_t clipped = 0;
+  for (const scene::Color& L : smooth.values) {
+    const scene::Color c = (1 / scale) * L;
+    if (c.max() > 1) ++clipped;
+    e.vertex_colors.push_back({std::min(c.r, 1.0), std::min(c.g, 1.0), std::min(c.b, 1.0)});
+  }
+  e.vertex_attributes.emplace_back("_RADIANCE", smooth.values);
+  e.cameras = scene.cameras;
+  // One-sided elements, then two-sided ones: the order the writer's primitives take.
+  std::vector<std::size_t> order;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < elements.size(); ++i) {
+      const std::uint32_t t = elements[i].triangle;
+      const bool two = !scene.two_sided.empty() && scene.two_sided[t];
+      if (two == (pass == 1)) order.push_back(i);
+    }
+  nlohmann::json element = nlohmann::json::array(), triangle = nlohmann::json::array(), area = nlohmann::json::array(),
+                 radiance = nlohmann::json::array(), mirror = nlohmann::json::array();
+  for (std::size_t i : order) {
+    const std::uint32_t t = elements[i].triangle;
+    e.triangles.push_back(smooth.corners[i]);
+    e.triangle_two_sided.push_back(!scene.two_sided.empty() && scene.two_sided[t] ? 1 : 0);
+    element.push_back(i);
+    triangle.push_back(t);
+    area.push_back(s.area[i]);
+    const scene::Color L = s.emitted[i] + s.reflected[i];
+    radiance.push_back(L.r), radiance.push_back(L.g), radiance.push_back(L.b);
+    mirror.push_back(scene.material_of(t).mirror ? 1 : 0);
+  }
+  char fingerprint[20];
+  std::snprintf(fingerprint, sizeof fingerprint, "%016llx", static_cast<unsigned long long>(s.fingerprint));
+  nlohmann::json q = {{"format", 1},
+                      {"quantity", "radiance (emitted + reflected, front side), linear RGB, the scene's unit (W/(sr m^2))"},
+                      {"color_0", "min(1, radiance / color_scale) per vertex (the smooth reconstruction); _RADIANCE: the radiance"},
+                      {"color_scale", scale},
+                      {"color_0_clipped_vertices", clipped},
+                      {"paths", s.tallies.paths},
+                      {"sequence", s.settings.sequence},
+                      {"walk", termination_name(s.settings.termination)},
+                      {"scene_fingerprint", fingerprint},
+                      {"element", element},
+                      {"triangle", triangle},
+                      {"area", area},
+                      {"radiance", radiance},
+                      {"mirror", mirror}};
+  e.extras = nlohmann::json{{"qmcrad", q}}.dump();
+  return e;
 }
 
 SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, bool with_emission) {

@@ -298,10 +298,24 @@ if(Python3_FOUND)
             -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DOUT=${O}/large_scene -P ${CMAKE_CURRENT_SOURCE_DIR}/check_large_scene.cmake)
   # A glTF copy of an OBJ scene (scripts/obj_to_gltf.py) solves to the OBJ's answer.
   add_test(NAME cli.gltf_copy_same_answer
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gltf_copy.py $<TARGET_FILE:qmcrad-preprocess> ${PROJECT_SOURCE_DIR} ${O}/gltf_copy)
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gltf_copy.py $<TARGET_FILE:qmcrad-preprocess> ${PROJECT_SOURCE_DIR} ${O}/gltf_copy
+            $<TARGET_FILE:qmcrad-mesh>)
 else()
   qmcrad_skipped_test(cli.large_scene_generator "needs python3 (apt-get install python3)")
   qmcrad_skipped_test(cli.gltf_copy_same_answer "needs python3 (apt-get install python3)")
+endif()
+
+# The Khronos glTF validator (npm gltf-validator, which scripts/test.sh installs into
+# build/viewer/node_modules) passes every exported .glb of data/scenes with no error.
+find_program(QMCRAD_NODE node)
+set(QMCRAD_NODE_MODULES ${PROJECT_BINARY_DIR}/viewer/node_modules CACHE PATH "npm modules of viewer/package.json (scripts/test.sh: npm ci)")
+if(QMCRAD_NODE AND EXISTS ${QMCRAD_NODE_MODULES}/gltf-validator)
+  add_test(NAME cli.gltf_exports_validate
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_gltf_valid.sh $<TARGET_FILE:qmcrad-preprocess> $<TARGET_FILE:qmcrad-mesh>
+            ${QMCRAD_NODE} ${QMCRAD_NODE_MODULES} ${S} ${O}/gltf_valid)
+  set_tests_properties(cli.gltf_exports_validate PROPERTIES FAIL_REGULAR_EXPRESSION "[1-9][0-9]* errors")
+else()
+  qmcrad_skipped_test(cli.gltf_exports_validate "needs node and npm ci in build/viewer (scripts/test.sh does both)")
 endif()
 
 # Behaviour unchanged: fixed runs of every sequence family, the exports and a render give
@@ -312,3 +326,5 @@ add_test(NAME cli.outputs_unchanged
   COMMAND ${CMAKE_COMMAND} -E env QMCRAD_EMBREE_ISA=sse4.2 ${CMAKE_COMMAND} -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DRENDER=$<TARGET_FILE:qmcrad-render>
           -DCMP=$<TARGET_FILE:qmcrad-compare> -DS=${S} -DG=${CMAKE_CURRENT_SOURCE_DIR}/golden -DOUT=${O}/outputs
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.cmake)
+qmcrad_cli_test(pre_export_gltf_not_glb TOOL qmcrad-preprocess EXIT 3 STDERR "--export-gltf.*must end in .glb"
+  ARGS ${S}/cube/scene.toml -o ${O}/x.sol --export-gltf ${O}/x.gltf)

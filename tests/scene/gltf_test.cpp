@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "helpers.hpp"
+#include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/import.hpp"
 
 namespace sc = qmcrad::scene;
@@ -106,4 +107,110 @@ TEST(ImportGltf, BrokenFilesNameTheFault) {
   expect_error("gltf/not_json.gltf", Kind::Unreadable, {"not_json.gltf: not a readable glTF 2.0 file", "parse error"});
   expect_error("gltf/truncated.glb", Kind::Unreadable, {"truncated.glb: not a readable glTF 2.0 file"});
   expect_error("gltf/nowhere.glb", Kind::Unreadable, {"nowhere.glb", "cannot open"});
+}
+
+TEST(ExportGltf, AWrittenSceneReadsBackAsTheSameScene) {
+  // Every data scene: the same triangles (positions to float), materials and sidedness.
+  for (const char* name : {"cube", "cornell-box", "cornell-box-mirror", "office", "teapot-box", "living-room"}) {
+    const sc::Scene s = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/" + name + "/scene.toml").scene;
+    const std::string path = ::testing::TempDir() + std::string(name) + ".glb";
+    sc::write_glb(sc::gltf_of(s), path);
+    const auto back = sc::load_scene(path);
+    const sc::Scene& r = back.scene;
+    ASSERT_EQ(r.triangle_count(), s.triangle_count()) << name;
+    EXPECT_EQ(r.lights.size(), s.lights.size()) << name;
+    for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+      const sc::Material &a = s.material_of(t), &b = r.material_of(t);
+      ASSERT_EQ(a.reflectance, b.reflectance) << name << " triangle " << t;
+      ASSERT_EQ(a.emission, b.emission) << name << " triangle " << t;
+      ASSERT_EQ(a.mirror, b.mirror) << name << " triangle " << t;
+      ASSERT_EQ(a.name, b.name) << name << " triangle " << t;
+      // Positions are floats in glTF: within half a float ulp of the scene's size.
+      for (int k = 0; k < 3; ++k) {
+        const sc::Vec3 d = s.vertex(t, k) - r.vertex(t, k);
+        ASSERT_LE(sc::length(d), 1e-7 * s.bounds.diagonal()) << name << " triangle " << t;
+      }
+    }
+    EXPECT_EQ(r.two_sided, s.two_sided) << name;
+    ASSERT_EQ(r.cameras.size(), s.cameras.size()) << name;
+    for (std::size_t c = 0; c < s.cameras.size(); ++c) {
+      EXPECT_EQ(r.cameras[c].name, s.cameras[c].name);
+      EXPECT_NEAR(r.cameras[c].fov_y, s.cameras[c].fov_y, 1e-9);
+      expect_near(r.cameras[c].eye, s.cameras[c].eye, "eye");
+      const sc::Vec3 f = s.cameras[c].look_at - s.cameras[c].eye, g = r.cameras[c].look_at - r.cameras[c].eye;
+      expect_near((1 / sc::length(g)) * g, (1 / sc::length(f)) * f, "view direction");
+      // The same image: glTF's up is the scene file's made orthogonal to the view.
+      const sc::Vec3 right = sc::cross(f, s.cameras[c].up), up = sc::cross(right, f);
+      expect_near(r.cameras[c].up, (1 / sc::length(up)) * up, "up");
+      EXPECT_EQ(r.cameras[c].width, s.cameras[c].width);
+      EXPECT_EQ(r.cameras[c].height, s.cameras[c].height);
+    }
+    for (const auto& w : back.warnings)  // a written file is clean: no defaults, no extensions
+      ADD_FAILURE() << name << ": " << w.str();
+  }
+  // The cube's coordinates are floats: bitwise the same scene.
+  const sc::Scene cube = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/" + "cube/scene.toml").scene;
+  sc::write_glb(sc::gltf_of(cube), ::testing::TempDir() + "cube-again.glb");
+  EXPECT_EQ(sc::load_scene(::testing::TempDir() + "cube-again.glb").scene.fingerprint(), cube.fingerprint());
+}
+
+TEST(ExportGltf, InconsistentInputIsRefused) {
+  sc::GltfExport e;
+  e.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  e.triangles = {{0, 1, 2}};
+  e.materials = {sc::default_material()};
+  EXPECT_NO_THROW(sc::glb_bytes(e));
+  e.vertex_colors = {{0, 0, 0}, {1, 1, 1}, {1.5, 0, 0}};
+  EXPECT_THROW(sc::glb_bytes(e), std::invalid_argument);  // COLOR_0 above 1
+  e.vertex_colors.clear();
+  e.vertex_attributes = {{"RADIANCE", {{0, 0, 0}, {1, 1, 1}, {2, 0, 0}}}};
+  EXPECT_THROW(sc::glb_bytes(e), std::invalid_argument);  // not named _...
+  e.vertex_attributes = {{"_RADIANCE", {{0, 0, 0}}}};
+  EXPECT_THROW(sc::glb_bytes(e), std::invalid_argument);  // not one per position
+  e.vertex_attributes.clear();
+  e.extras = "[1, 2]";
+  EXPECT_THROW(sc::glb_bytes(e), std::invalid_argument);  // not an object
+  e.extras.clear();
+  e.triangles = {{0, 1, 3}};
+  EXPECT_THROW(sc::glb_bytes(e), std::invalid_argument);  // index out of range
+}
+
+TEST(ImportGltf, BlendersExportOfTheCornellBox) {
+  // blender/cornell-box-blender.glb: Blender 3.4's glTF export (make_cornell_box.py there)
+  // of data/scenes/cornell-box. Its values went through Blender's floats: 1e-6.
+  const auto loaded = sc::load_scene(fixture("gltf/blender/cornell-box-blender.glb"));
+  const sc::Scene& s = loaded.scene;
+  const auto obj = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cornell-box/scene.toml");
+  ASSERT_EQ(s.triangle_count(), obj.scene.triangle_count());
+  EXPECT_NEAR(s.total_area, obj.scene.total_area, 1e-6);
+  auto find = [](const sc::Scene& sc_, const std::string& name) -> const sc::Material& {
+    for (const sc::Material& m : sc_.materials)
+      if (m.name == name) return m;
+    throw std::runtime_error("no material " + name);
+  };
+  for (const char* name : {"white", "red", "green", "light"}) {
+    const sc::Material &a = find(s, name), &b = find(obj.scene, name);
+    EXPECT_NEAR(a.reflectance.r, b.reflectance.r, 1e-6) << name;
+    EXPECT_NEAR(a.reflectance.g, b.reflectance.g, 1e-6) << name;
+    EXPECT_NEAR(a.reflectance.b, b.reflectance.b, 1e-6) << name;
+    EXPECT_NEAR(a.emission.r, b.emission.r, 1e-5) << name;  // 17 x a float factor
+    EXPECT_NEAR(a.emission.g, b.emission.g, 1e-5) << name;
+    EXPECT_NEAR(a.emission.b, b.emission.b, 1e-5) << name;
+    EXPECT_FALSE(a.mirror) << name;
+  }
+  ASSERT_EQ(s.lights.size(), 2u);
+  // Blender writes doubleSided for every material; the lamp's warning says what to do.
+  for (std::uint8_t t : s.two_sided) EXPECT_EQ(t, 1);
+  EXPECT_TRUE(has_warning(loaded.warnings, "'light' (/materials/3) emits and is doubleSided")) << all(loaded.warnings);
+  EXPECT_FALSE(has_warning(loaded.warnings, "KHR_materials_specular")) << all(loaded.warnings);
+  // Its camera is the scene file's, through Blender's Z-up frame and back.
+  ASSERT_EQ(s.cameras.size(), 1u);
+  const sc::Camera &c = s.cameras[0], &want = obj.scene.cameras[0];
+  expect_near(c.eye, want.eye, "eye");
+  EXPECT_NEAR(c.fov_y, want.fov_y, 1e-5);
+  const sc::Vec3 f = c.look_at - c.eye;
+  expect_near((1 / sc::length(f)) * f, {0, 0, 1}, "view direction");
+  // two_sided = false in a scene file makes it one-sided, as the OBJ is.
+  const auto one = sc::load_scene(fixture("gltf/blender/one-sided.toml"));
+  for (std::uint8_t t : one.scene.two_sided) EXPECT_EQ(t, 0);
 }

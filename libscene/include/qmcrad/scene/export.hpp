@@ -29,9 +29,45 @@ std::string ply_text(const std::vector<Vec3>& vertices, const std::vector<std::a
                      const FaceValues& faces, const std::string& vertex_name = "",
                      const std::vector<Color>& vertex_values = {});
 
+/// A triangle mesh to write as glTF 2.0 binary (.glb).
+struct GltfExport {
+  std::string name;       ///< the mesh's and its node's name
+  std::string generator;  ///< asset.generator ("qmcrad" when empty)
+  std::vector<Vec3> positions;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  /// Per triangle, an index into materials (empty: material 0 for all), and 1 where the
+  /// triangle is two-sided (glTF doubleSided; empty: none is). One primitive is written
+  /// per (material, sidedness).
+  std::vector<std::uint32_t> triangle_material;
+  std::vector<std::uint8_t> triangle_two_sided;
+  /// As glTF PBR materials: diffuse (metallic 0, roughness 1, reflectance as base colour,
+  /// emission as emissiveFactor x KHR_materials_emissive_strength) or mirrors (metallic 1,
+  /// roughness 0): what read_gltf reads back as the same material.
+  std::vector<Material> materials;
+  /// unlit: KHR_materials_unlit materials of base colour 1, so that what is seen is
+  /// COLOR_0 (the solution's radiance); materials is then unused.
+  bool unlit = false;
+  std::vector<Color> vertex_colors;  ///< COLOR_0, float RGB in [0, 1] (glTF's range), one per position (empty: none)
+  /// Application-specific vertex attributes (glTF 3.7.2.1: names begin with '_'), float
+  /// RGB, one per position, any finite value: e.g. "_RADIANCE".
+  std::vector<std::pair<std::string, std::vector<Color>>> vertex_attributes;
+  std::vector<Camera> cameras;       ///< camera nodes (perspective, the image's aspect ratio)
+  std::string extras;                ///< a JSON object: the mesh's extras ("": none)
+};
+
+/// The .glb bytes: one buffer, positions as floats with their bounds, indices as unsigned
+/// ints. Throws std::invalid_argument for inconsistent input (sizes, indices, a COLOR_0
+/// outside [0, 1], an attribute not finite or not named _..., extras that are not a JSON
+/// object, over 4 GiB).
+std::vector<unsigned char> glb_bytes(const GltfExport& mesh);
+/// Writes them atomically; throws SceneError naming the file when it cannot be written.
+void write_glb(const GltfExport& mesh, const std::string& path);
+/// A scene's triangles, materials, sidedness and cameras, ready for write_glb.
+GltfExport gltf_of(const Scene& scene);
+
 /// Writes the mesh as .obj (+ .mtl beside it: materials by name, mirrors as illum 3,
-/// emission as Ke) or .ply (reflectances as face colours; a scene with lights or mirrors
-/// must be written as OBJ). Throws SceneError naming the file.
+/// emission as Ke), .glb (gltf_of) or .ply (reflectances as face colours; a scene with
+/// lights or mirrors must be written as OBJ or glTF). Throws SceneError naming the file.
 void write_mesh(const Scene& scene, const std::string& path);
 
 }  // namespace qmcrad::scene

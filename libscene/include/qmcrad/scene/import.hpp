@@ -57,7 +57,8 @@ MeshData read_stl(const std::string& path, bool colors);
 /// default scene's node tree with its transforms (a mirroring transform keeps the front
 /// faces front), TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN primitives, indexed or not
 /// (points and lines are skipped, with a warning), NORMAL as corner_normals, perspective
-/// camera nodes as cameras (512 pixels on the longer side, in the camera's aspect ratio).
+/// camera nodes as cameras (512 pixels on the longer side, in the camera's aspect ratio,
+/// unless its extras give width and height, as qmcrad's export does).
 /// Materials: baseColorFactor -> reflectance (times the linear mean of baseColorTexture,
 /// with a warning; >= 1 is clamped to 0.999 as Kd 1 is), emissiveFactor x
 /// KHR_materials_emissive_strength -> emission, doubleSided -> two-sided, and a mirror

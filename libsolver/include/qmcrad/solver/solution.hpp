@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/elements.hpp"
 #include "qmcrad/solver/particle.hpp"
@@ -101,6 +102,18 @@ std::string solution_csv(const Solution& solution, const scene::Scene& scene);
 /// properties) and a display colour (the radiance over the largest one, gamma 1/2.2);
 /// an element mesh also gets per-vertex radiance (smooth_radiance), ascii PLY.
 std::string solution_ply(const Solution& solution, const scene::Scene& scene);
+
+/// The solution as a glTF 2.0 mesh (scene::write_glb): the element mesh with per vertex
+/// the smooth radiance (smooth_radiance: linear, emitted + reflected, front side, the
+/// scene's unit) as _RADIANCE, and as COLOR_0 over the brightest reflecting element's
+/// (glTF's colours lie in [0, 1]: emitters clip at 1), unlit (KHR_materials_unlit, so
+/// that viewers show COLOR_0 as it is), the scene's cameras as camera nodes. One-sided elements first, then
+/// the two-sided ones (their glTF material doubleSided). The mesh's extras hold per glTF
+/// triangle, in that order, under "qmcrad": element (its index in the solution and the
+/// CSV), triangle (the scene triangle it lies on), area (m^2), radiance (flat RGB),
+/// mirror (1: a mirror, whose diffuse radiance is 0), with the solution's paths, sequence,
+/// walk and scene fingerprint.
+scene::GltfExport solution_gltf(const Solution& solution, const scene::Scene& scene);
 
 /// The smooth (linear) reconstruction of a solution: per vertex of the element mesh, the
 /// area-weighted mean radiance (emitted + reflected, front side) of the elements having

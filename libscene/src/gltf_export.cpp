@@ -1,0 +1,270 @@
+// glTF 2.0 binary (.glb) output, written with nlohmann-json: the JSON chunk and one BIN
+// chunk (glTF 4.4), positions as floats with their bounds (the validator requires them),
+// indices as unsigned ints, COLOR_0 as float RGB, cameras as nodes.
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+#include "qmcrad/scene/export.hpp"
+#include "qmcrad/scene/files.hpp"
+#include "text.hpp"
+
+namespace qmcrad::scene {
+
+namespace {
+
+using json = nlohmann::json;
+
+constexpr double kPi = 3.14159265358979323846;
+
+Vec3 unit(const Vec3& v) { return (1 / length(v)) * v; }
+
+class Bin {
+ public:
+  // Appends bytes as a buffer view, 4-byte aligned (every component here is 4 bytes).
+  std::size_t view(json& doc, const void* data, std::size_t bytes, int target) {
+    while (bin_.size() % 4) bin_.push_back(0);
+    json v = {{"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", bytes}};
+    if (target) v["target"] = target;
+    doc["bufferViews"].push_back(v);
+    const auto* p = static_cast<const unsigned char*>(data);
+    bin_.insert(bin_.end(), p, p + bytes);
+    return doc["bufferViews"].size() - 1;
+  }
+  std::vector<unsigned char>& bytes() { return bin_; }
+
+ private:
+  std::vector<unsigned char> bin_;
+};
+
+// The rotation (x, y, z, w) that turns a camera's -z to the view direction and +y to up.
+std::array<double, 4> look_rotation(const Camera& c) {
+  const Vec3 f = unit(c.look_at - c.eye);
+  const Vec3 r = unit(cross(f, c.up));
+  const Vec3 u = cross(r, f);
+  const Vec3 b = -1.0 * f;  // the camera's +z
+  // Columns r, u, b.
+  const double m00 = r.x, m01 = u.x, m02 = b.x, m10 = r.y, m11 = u.y, m12 = b.y, m20 = r.z, m21 = u.z, m22 = b.z;
+  const double t = m00 + m11 + m22;
+  std::array<double, 4> q{};
+  if (t > 0) {
+    const double s = std::sqrt(t + 1) * 2;
+    q = {(m21 - m12) / s, (m02 - m20) / s, (m10 - m01) / s, s / 4};
+  } else if (m00 > m11 && m00 > m22) {
+    const double s = std::sqrt(1 + m00 - m11 - m22) * 2;
+    q = {s / 4, (m01 + m10) / s, (m02 + m20) / s, (m21 - m12) / s};
+  } else if (m11 > m22) {
+    const double s = std::sqrt(1 + m11 - m00 - m22) * 2;
+    q = {(m01 + m10) / s, s / 4, (m12 + m21) / s, (m02 - m20) / s};
+  } else {
+    const double s = std::sqrt(1 + m22 - m00 - m11) * 2;
+    q = {(m02 + m20) / s, (m12 + m21) / s, s / 4, (m10 - m01) / s};
+  }
+  const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (double& v : q) v /= len;
+  return q;
+}
+
+json material_json(const Material& m, bool two_sided, bool unlit, bool& uses_strength) {
+  json g;
+  g["name"] = m.name.empty() ? "default" : m.name;
+  if (unlit) {
+    g["pbrMetallicRoughness"] = {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}};
+    g["extensions"]["KHR_materials_unlit"] = json::object();
+  } else if (m.mirror) {
+    g["pbrMetallicRoughness"] = {{"baseColorFactor", {m.reflectance.r, m.reflectance.g, m.reflectance.b, 1.0}},
+                                 {"metallicFactor", 1.0},
+                                 {"roughnessFactor", 0.0}};
+  } else {
+    g["pbrMetallicRoughness"] = {{"baseColorFactor", {m.reflectance.r, m.reflectance.g, m.reflectance.b, 1.0}},
+                                 {"metallicFactor", 0.0},
+                                 {"roughnessFactor", 1.0}};
+    if (m.emits()) {
+      // emissiveFactor is at most 1 (the schema): the rest is the strength, a power of
+      // two, so that factor x strength gives the emission back bitwise.
+      const double s = m.emission.max() > 1 ? std::exp2(std::ceil(std::log2(m.emission.max()))) : 1.0;
+      g["emissiveFactor"] = {m.emission.r / s, m.emission.g / s, m.emission.b / s};
+      if (s > 1) {
+        g["extensions"]["KHR_materials_emissive_strength"] = {{"emissiveStrength", s}};
+        uses_strength = true;
+      }
+    }
+  }
+  if (two_sided) g["doubleSided"] = true;
+  return g;
+}
+
+}  // namespace
+
+std::vector<unsigned char> glb_bytes(const GltfExport& e) {
+  const std::size_t n = e.triangles.size();
+  if (!e.triangle_material.empty() && e.triangle_material.size() != n)
+    throw std::invalid_argument("glb_bytes: triangle_material has " + std::to_string(e.triangle_material.size()) + " entries for " +
+                                std::to_string(n) + " triangles");
+  if (!e.triangle_two_sided.empty() && e.triangle_two_sided.size() != n)
+    throw std::invalid_argument("glb_bytes: triangle_two_sided does not have one entry per triangle");
+  if (n == 0 || e.positions.empty()) throw std::invalid_argument("glb_bytes: no triangles");
+  for (const auto& t : e.triangles)
+    for (std::uint32_t v : t)
+      if (v >= e.positions.size()) throw std::invalid_argument("glb_bytes: a vertex index out of range");
+
+  json doc;
+  doc["asset"] = {{"version", "2.0"}, {"generator", e.generator.empty() ? "qmcrad" : e.generator}};
+  doc["bufferViews"] = json::array();
+  doc["accessors"] = json::array();
+  Bin bin;
+
+  // Positions (float, as glTF requires) with their bounds, and COLOR_0.
+  std::vector<float> xyz;
+  xyz.reserve(3 * e.positions.size());
+  std::array<double, 3> lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const Vec3& p : e.positions) {
+    const std::array<float, 3> f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+    for (std::size_t k = 0; k < 3; ++k) {
+      xyz.push_back(f[k]);
+      lo[k] = std::min(lo[k], static_cast<double>(f[k]));
+      hi[k] = std::max(hi[k], static_cast<double>(f[k]));
+    }
+  }
+  const std::size_t pv = bin.view(doc, xyz.data(), xyz.size() * sizeof(float), 34962);  // ARRAY_BUFFER
+  doc["accessors"].push_back({{"bufferView", pv}, {"componentType", 5126}, {"count", e.positions.size()}, {"type", "VEC3"},
+                              {"min", lo}, {"max", hi}});
+  const std::size_t position_accessor = 0;
+  // Float RGB attributes: COLOR_0 (in [0, 1]) and the application's own.
+  auto rgb_accessor = [&](const std::vector<Color>& values, const std::string& what, bool unit) {
+    if (values.size() != e.positions.size())
+      throw std::invalid_argument("glb_bytes: " + what + " does not have one entry per position");
+    std::vector<float> rgb;
+    rgb.reserve(3 * values.size());
+    for (const Color& c : values)
+      for (double v : {c.r, c.g, c.b}) {
+        if (!std::isfinite(v) || (unit && !(v >= 0 && v <= 1)))
+          throw std::invalid_argument("glb_bytes: a value of " + what + (unit ? " outside [0, 1]" : " is not finite"));
+        rgb.push_back(static_cast<float>(v));
+      }
+    const std::size_t view = bin.view(doc, rgb.data(), rgb.size() * sizeof(float), 34962);
+    doc["accessors"].push_back({{"bufferView", view}, {"componentType", 5126}, {"count", values.size()}, {"type", "VEC3"}});
+    return doc["accessors"].size() - 1;
+  };
+  json attributes = {{"POSITION", position_accessor}};
+  if (!e.vertex_colors.empty()) attributes["COLOR_0"] = rgb_accessor(e.vertex_colors, "COLOR_0", true);
+  for (const auto& [name, values] : e.vertex_attributes) {
+    if (name.size() < 2 || name[0] != '_') throw std::invalid_argument("glb_bytes: attribute '" + name + "' must begin with '_'");
+    attributes[name] = rgb_accessor(values, name, false);
+  }
+
+  // One primitive per (material, sidedness), triangles in their order within each.
+  std::map<std::pair<std::uint32_t, bool>, std::vector<std::uint32_t>> groups;
+  for (std::size_t t = 0; t < n; ++t) {
+    const std::uint32_t m = e.triangle_material.empty() ? 0 : e.triangle_material[t];
+    const bool two = !e.triangle_two_sided.empty() && e.triangle_two_sided[t];
+    auto& idx = groups[{m, two}];
+    idx.insert(idx.end(), e.triangles[t].begin(), e.triangles[t].end());
+  }
+  json primitives = json::array();
+  doc["materials"] = json::array();
+  bool uses_strength = false;
+  for (const auto& [key, idx] : groups) {
+    if (!e.unlit && key.first >= e.materials.size()) throw std::invalid_argument("glb_bytes: a material index out of range");
+    const Material m = e.unlit || e.materials.empty() ? Material{} : e.materials[key.first];
+    doc["materials"].push_back(material_json(m, key.second, e.unlit, uses_strength));
+    if (e.unlit) doc["materials"].back()["name"] = key.second ? "radiance (two-sided)" : "radiance";
+    const std::size_t iv = bin.view(doc, idx.data(), idx.size() * sizeof(std::uint32_t), 34963);  // ELEMENT_ARRAY_BUFFER
+    doc["accessors"].push_back({{"bufferView", iv}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}});
+    json prim = {{"attributes", attributes}, {"indices", doc["accessors"].size() - 1},
+                 {"material", doc["materials"].size() - 1}, {"mode", 4}};
+    primitives.push_back(prim);
+  }
+  json mesh = {{"name", e.name.empty() ? "mesh" : e.name}, {"primitives", primitives}};
+  if (!e.extras.empty()) {
+    json extras = json::parse(e.extras, nullptr, false);
+    if (extras.is_discarded() || !extras.is_object()) throw std::invalid_argument("glb_bytes: extras is not a JSON object");
+    mesh["extras"] = extras;
+  }
+  doc["meshes"] = json::array({mesh});
+  doc["nodes"] = json::array({{{"name", e.name.empty() ? "mesh" : e.name}, {"mesh", 0}}});
+  json roots = json::array({0});
+  if (!e.cameras.empty()) {
+    doc["cameras"] = json::array();
+    // znear: glTF needs one > 0; a thousandth of the scene's size keeps the depth buffer
+    // of a viewer fine without clipping what is near the eye.
+    double size = 0;
+    for (std::size_t k = 0; k < 3; ++k) size = std::max(size, hi[k] - lo[k]);
+    const double znear = std::max(size, 1e-6) * 1e-3;
+    for (const Camera& c : e.cameras) {
+      doc["cameras"].push_back({{"name", c.name},
+                                {"type", "perspective"},
+                                {"perspective",
+                                 {{"yfov", c.fov_y * kPi / 180},
+                                  {"aspectRatio", static_cast<double>(c.width) / static_cast<double>(c.height)},
+                                  {"znear", znear}}},
+                                // glTF cameras have no image size: kept for qmcrad's reader.
+                                {"extras", {{"width", c.width}, {"height", c.height}}}});
+      const auto q = look_rotation(c);
+      doc["nodes"].push_back({{"name", c.name},
+                              {"camera", doc["cameras"].size() - 1},
+                              {"translation", {c.eye.x, c.eye.y, c.eye.z}},
+                              {"rotation", {q[0], q[1], q[2], q[3]}}});
+      roots.push_back(doc["nodes"].size() - 1);
+    }
+  }
+  doc["scenes"] = json::array({{{"nodes", roots}}});
+  doc["scene"] = 0;
+  std::vector<std::string> used;
+  if (e.unlit) used.emplace_back("KHR_materials_unlit");
+  if (uses_strength) used.emplace_back("KHR_materials_emissive_strength");
+  if (!used.empty()) doc["extensionsUsed"] = used;
+  std::vector<unsigned char>& b = bin.bytes();
+  while (b.size() % 4) b.push_back(0);
+  doc["buffers"] = json::array({{{"byteLength", b.size()}}});
+
+  // The container: header, JSON chunk (padded with spaces), BIN chunk (padded with zeros).
+  std::string text = doc.dump();
+  while (text.size() % 4) text.push_back(' ');
+  const auto total = static_cast<std::uint64_t>(12 + 8 + text.size() + 8 + b.size());
+  if (total > 0xffffffffu) throw std::invalid_argument("glb_bytes: the mesh needs more than 4 GiB, the .glb limit");
+  std::vector<unsigned char> out;
+  out.reserve(static_cast<std::size_t>(total));
+  auto u32 = [&out](std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) out.push_back(static_cast<unsigned char>(v >> (8 * k)));
+  };
+  u32(0x46546C67);  // "glTF"
+  u32(2);
+  u32(static_cast<std::uint32_t>(total));
+  u32(static_cast<std::uint32_t>(text.size()));
+  u32(0x4E4F534A);  // "JSON"
+  out.insert(out.end(), text.begin(), text.end());
+  u32(static_cast<std::uint32_t>(b.size()));
+  u32(0x004E4942);  // "BIN"
+  out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+
+GltfExport gltf_of(const Scene& s) {
+  GltfExport e;
+  e.name = s.source.empty() ? "scene" : s.source.substr(s.source.find_last_of('/') + 1);
+  e.positions = s.vertices;
+  e.triangles = s.triangles;
+  e.triangle_material = s.triangle_material;
+  e.triangle_two_sided = s.two_sided;
+  e.materials = s.materials;
+  e.cameras = s.cameras;
+  return e;
+}
+
+void write_glb(const GltfExport& e, const std::string& path) {
+  const std::vector<unsigned char> bytes = glb_bytes(e);
+  try {
+    write_file_atomic(path, std::string(bytes.begin(), bytes.end()));
+  } catch (const WriteError& err) {
+    throw detail::unreadable({path, 0}, "cannot write the file (" + std::string(err.what()) + ")");
+  }
+}
+
+}  // namespace qmcrad::scene
