@@ -64,16 +64,19 @@ void write_obj(const Scene& s, const std::string& path) {
 std::string ply_text(const Scene& s, const FaceValues& f) { return ply_text(s.vertices, s.triangles, f); }
 
 std::string ply_text(const std::vector<Vec3>& vertices, const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                     const FaceValues& f, const std::string& vertex_name, const std::vector<Color>& vertex_values) {
+                     const FaceValues& f, const std::string& vertex_name, const std::vector<Color>& vertex_values,
+                     const std::vector<std::array<int, 3>>& vertex_colors) {
   const std::size_t n = triangles.size();
   if ((!f.name.empty() && f.values.size() != n) || (!f.colors.empty() && f.colors.size() != n) ||
-      (!vertex_name.empty() && vertex_values.size() != vertices.size()))
+      (!vertex_name.empty() && vertex_values.size() != vertices.size()) ||
+      (!vertex_colors.empty() && vertex_colors.size() != vertices.size()))
     throw std::invalid_argument("ply_text: " + std::to_string(n) + " triangles but " + std::to_string(f.values.size()) +
                                 " values and " + std::to_string(f.colors.size()) + " colours");
   std::string out = "ply\nformat ascii 1.0\ncomment " + f.comment + "\nelement vertex " + std::to_string(vertices.size()) +
                     "\nproperty double x\nproperty double y\nproperty double z\n";
   if (!vertex_name.empty())
     for (const char* c : {"_r", "_g", "_b"}) out += "property float " + vertex_name + c + "\n";
+  if (!vertex_colors.empty()) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   out += "element face " + std::to_string(n) + "\nproperty list uchar int vertex_indices\n";
   if (!f.name.empty())
     for (const char* c : {"_r", "_g", "_b"}) out += "property float " + f.name + c + "\n";
@@ -85,6 +88,10 @@ std::string ply_text(const std::vector<Vec3>& vertices, const std::vector<std::a
     out += g17(v.x) + " " + g17(v.y) + " " + g17(v.z);
     if (!vertex_name.empty()) {
       std::snprintf(buf, sizeof buf, " %.9g %.9g %.9g", vertex_values[i].r, vertex_values[i].g, vertex_values[i].b);
+      out += buf;
+    }
+    if (!vertex_colors.empty()) {
+      std::snprintf(buf, sizeof buf, " %d %d %d", vertex_colors[i][0], vertex_colors[i][1], vertex_colors[i][2]);
       out += buf;
     }
     out += "\n";

@@ -363,29 +363,25 @@ std::array<int, 3> display(const scene::Color& L, double peak) {
 std::string solution_ply(const Solution& s, const scene::Scene& scene) {
   double peak = 0;
   for (std::size_t t = 0; t < s.emitted.size(); ++t) peak = std::max(peak, (s.emitted[t] + s.reflected[t]).max());
-  scene::FaceValues f;
-  f.comment = "qmcrad solution: radiance per face (emitted + reflected)";
-  f.name = "radiance";
-  if (s.per_triangle()) {
-    for (std::size_t t = 0; t < scene.triangle_count(); ++t) {
-      const scene::Color L = s.emitted[t] + s.reflected[t];
-      f.values.push_back(L);
-      f.colors.push_back(display(L, peak));
-    }
-    return scene::ply_text(scene, f);
-  }
-  // The element mesh: per face its radiance; per vertex the smooth (linear) reconstruction.
+  // The element mesh (a per-triangle solution's is the scene's triangles): per face its
+  // radiance; per vertex the smooth (linear) reconstruction, with display colours, which
+  // are what Blender and MeshLab show of a PLY.
   const SmoothRadiance smooth = smooth_radiance(s, scene);
-  f.comment = "qmcrad solution on its element mesh: radiance per element (emitted + reflected), and per vertex the "
-              "area-weighted mean of the elements that share it (same material and plane)";
-  std::vector<std::array<std::uint32_t, 3>> faces;
-  for (std::size_t i = 0; i < s.elements.size(); ++i) {
+  scene::FaceValues f;
+  f.comment = s.per_triangle() ? "qmcrad solution: radiance per face (emitted + reflected), and per vertex the area-weighted mean "
+                                 "of the faces that share it (same material and plane)"
+                               : "qmcrad solution on its element mesh: radiance per element (emitted + reflected), and per vertex the "
+                                 "area-weighted mean of the elements that share it (same material and plane)";
+  f.name = "radiance";
+  for (std::size_t i = 0; i < s.emitted.size(); ++i) {
     const scene::Color L = s.emitted[i] + s.reflected[i];
     f.values.push_back(L);
     f.colors.push_back(display(L, peak));
-    faces.push_back(smooth.corners[i]);
   }
-  return scene::ply_text(smooth.positions, faces, f, "vertex_radiance", smooth.values);
+  std::vector<std::array<int, 3>> vertex_colors;
+  vertex_colors.reserve(smooth.values.size());
+  for (const scene::Color& L : smooth.values) vertex_colors.push_back(display(L, peak));
+  return scene::ply_text(smooth.positions, smooth.corners, f, "vertex_radiance", smooth.values, vertex_colors);
 }
 
 scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {

@@ -318,6 +318,17 @@ else()
   qmcrad_skipped_test(cli.gltf_exports_validate "needs node and npm ci in build/viewer (scripts/test.sh does both)")
 endif()
 
+# The exports show their radiance in Blender (Debian's blender, with python3-numpy for its
+# glTF add-on), when it is installed: the tests do not install it (about 400 MB).
+find_program(QMCRAD_BLENDER blender)
+if(QMCRAD_BLENDER)
+  add_test(NAME cli.blender_imports_exports
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_import.sh $<TARGET_FILE:qmcrad-preprocess> ${QMCRAD_BLENDER} ${S} ${O}/blender)
+  set_tests_properties(cli.blender_imports_exports PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+else()
+  qmcrad_skipped_test(cli.blender_imports_exports "needs blender (apt-get install blender python3-numpy)")
+endif()
+
 # Behaviour unchanged: fixed runs of every sequence family, the exports and a render give
 # the recorded bytes and pixels (check_outputs.cmake; -DUPDATE=ON regenerates on purpose).
 # Embree's kernels round differently per instruction set (SSE, AVX2, AVX-512) and long

@@ -24,10 +24,11 @@ struct FaceValues {
 std::string ply_text(const Scene& scene, const FaceValues& faces);
 
 /// The same for any triangle mesh (vertices, faces), and optionally per-vertex values
-/// (float properties vertex_name_r, _g, _b).
+/// (float properties vertex_name_r, _g, _b) and display colours (uchar red, green, blue:
+/// what Blender's and MeshLab's PLY readers show; they ignore face colours).
 std::string ply_text(const std::vector<Vec3>& vertices, const std::vector<std::array<std::uint32_t, 3>>& triangles,
                      const FaceValues& faces, const std::string& vertex_name = "",
-                     const std::vector<Color>& vertex_values = {});
+                     const std::vector<Color>& vertex_values = {}, const std::vector<std::array<int, 3>>& vertex_colors = {});
 
 /// A triangle mesh to write as glTF 2.0 binary (.glb).
 struct GltfExport {

@@ -98,9 +98,10 @@ std::vector<Element> elements_of(const Solution& solution);
 /// Per element: element,triangle,level,area, the corners' barycentric weights of vertices
 /// 1 and 2 (corner0_w1 .. corner2_w2), emitted, reflected and reflected_back (RGB each).
 std::string solution_csv(const Solution& solution, const scene::Scene& scene);
-/// The mesh (the element mesh, for an element solution) with per-face radiance (float
-/// properties) and a display colour (the radiance over the largest one, gamma 1/2.2);
-/// an element mesh also gets per-vertex radiance (smooth_radiance), ascii PLY.
+/// The element mesh (a per-triangle solution's is the scene's triangles) with per-face
+/// radiance (float properties) and a display colour (the radiance over the largest one,
+/// gamma 1/2.2), and per vertex the smooth radiance (smooth_radiance) and its display
+/// colour (what Blender and MeshLab show), ascii PLY.
 std::string solution_ply(const Solution& solution, const scene::Scene& scene);
 
 /// The solution as a glTF 2.0 mesh (scene::write_glb): the element mesh with per vertex
