@@ -40,25 +40,42 @@ qmcrad_install_deps() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
-# What the tests add to the build packages: Node.js and npm (the Khronos glTF validator,
-# from the npm registry, in $QMCRAD_BUILD_DIR/viewer/node_modules; viewer/package-lock.json
-# pins it). A machine that has node and npm already (another distribution of them) keeps
-# its own: Debian's npm conflicts with NodeSource's nodejs.
+# What the tests add to the build packages: Node.js and npm, for the npm packages of
+# viewer/package-lock.json (three.js, the Khronos glTF validator, playwright-core), which
+# go to $QMCRAD_BUILD_DIR/viewer/node_modules, and Chromium, which the viewer's test drives
+# headless. A machine that has node and npm already (another distribution of them) keeps
+# its own: Debian's npm conflicts with NodeSource's nodejs. When the npm registry cannot be
+# reached, the tests that need its packages are skipped (ctest says so), the rest run.
 qmcrad_install_test_tools() {
-  if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
-    qmcrad_log "installing: nodejs npm"
+  local pkgs=()
+  if ! command -v node >/dev/null || ! command -v npm >/dev/null; then pkgs+=(nodejs npm); fi
+  command -v chromium >/dev/null || pkgs+=(chromium)
+  if [ ${#pkgs[@]} -gt 0 ]; then
+    qmcrad_log "installing: ${pkgs[*]}"
     local sudo=()
     if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
     "${sudo[@]}" apt-get update -q
-    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends nodejs npm
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${pkgs[@]}"
   fi
   local dir=$QMCRAD_BUILD_DIR/viewer
   mkdir -p "$dir"
-  if ! cmp -s "$QMCRAD_ROOT/viewer/package-lock.json" "$dir/package-lock.json" || [ ! -d "$dir/node_modules" ]; then
-    qmcrad_log "npm ci in $dir (viewer/package-lock.json)"
-    cp "$QMCRAD_ROOT/viewer/package.json" "$QMCRAD_ROOT/viewer/package-lock.json" "$dir/"
-    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  if cmp -s "$QMCRAD_ROOT/viewer/package-lock.json" "$dir/package-lock.json" && [ -d "$dir/node_modules" ]; then return; fi
+  qmcrad_log "npm ci in $dir (viewer/package-lock.json)"
+  rm -rf "$dir/node_modules" "$dir/package-lock.json" "$dir/.npm-ci"
+  mkdir -p "$dir/.npm-ci"
+  cp "$QMCRAD_ROOT/viewer/package.json" "$QMCRAD_ROOT/viewer/package-lock.json" "$dir/.npm-ci/"
+  # npm trusts the system's certificate store as well as its own (a proxy's CA lives there).
+  local ca=()
+  if [ -z "${NODE_EXTRA_CA_CERTS:-}" ] && [ -f /etc/ssl/certs/ca-certificates.crt ]; then
+    ca=(env NODE_EXTRA_CA_CERTS=/etc/ssl/certs/ca-certificates.crt)
   fi
+  if (cd "$dir/.npm-ci" && "${ca[@]}" npm ci --no-audit --no-fund --loglevel=error); then
+    mv "$dir/.npm-ci/node_modules" "$dir/node_modules"
+    cp "$dir/.npm-ci/package.json" "$dir/.npm-ci/package-lock.json" "$dir/"
+  else
+    qmcrad_log "warning: npm ci failed (is the npm registry reachable?): the viewer is not built and its tests and the glTF validator's are skipped"
+  fi
+  rm -rf "$dir/.npm-ci"
 }
 
 qmcrad_build() {

@@ -80,6 +80,14 @@ mkdir -p "$dir"
 t_start=$SECONDS
 step bootstrap mmdebstrap --variant=apt --include=ca-certificates,git bookworm "$root" "$sources"
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# This machine's own certificate authorities (a TLS-inspecting proxy's, say), as its
+# resolv.conf: without them npm cannot reach its registry from the chroot, where a new
+# user's machine, on the same network, would have them.
+if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
+  mkdir -p "$root/usr/local/share/ca-certificates"
+  cp /usr/local/share/ca-certificates/*.crt "$root/usr/local/share/ca-certificates/"
+  in_chroot update-ca-certificates >/dev/null 2>&1 || true
+fi
 mount -t proc proc "$root/proc"
 mount --rbind /sys "$root/sys" && mount --make-rslave "$root/sys"
 mount --rbind /dev "$root/dev" && mount --make-rslave "$root/dev"

@@ -318,6 +318,25 @@ else()
   qmcrad_skipped_test(cli.gltf_exports_validate "needs node and npm ci in build/viewer (scripts/test.sh does both)")
 endif()
 
+# The browser viewer (viewer/, three.js from npm) in headless Chromium against qmcrad-render
+# of the same solution and camera (check_viewer.sh says the tolerance), and qmcrad-view.
+find_program(QMCRAD_CHROMIUM chromium)
+if(QMCRAD_VIEWER_BUILT AND QMCRAD_NODE AND QMCRAD_CHROMIUM AND EXISTS ${QMCRAD_NODE_MODULES}/playwright-core)
+  add_test(NAME cli.viewer_matches_render
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.sh $<TARGET_FILE:qmcrad-preprocess> $<TARGET_FILE:qmcrad-render>
+            $<TARGET_FILE:qmcrad-compare> ${QMCRAD_NODE} ${QMCRAD_NODE_MODULES} ${PROJECT_BINARY_DIR}/viewer/www ${S} ${O}/viewer)
+  set_tests_properties(cli.viewer_matches_render PROPERTIES ENVIRONMENT "CHROMIUM=${QMCRAD_CHROMIUM}" FAIL_REGULAR_EXPRESSION "FAIL")
+else()
+  qmcrad_skipped_test(cli.viewer_matches_render "needs the viewer built (npm ci in build/viewer), node and chromium: scripts/test.sh installs them")
+endif()
+if(QMCRAD_VIEWER_BUILT AND Python3_FOUND)
+  add_test(NAME cli.viewer_served_by_qmcrad_view
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_view.py ${PROJECT_BINARY_DIR}/apps/qmcrad-view/qmcrad-view
+            ${PROJECT_SOURCE_DIR}/tests/scene/fixtures/gltf/features.glb)
+else()
+  qmcrad_skipped_test(cli.viewer_served_by_qmcrad_view "needs the viewer built (npm ci in build/viewer) and python3")
+endif()
+
 # The exports show their radiance in Blender (Debian's blender, with python3-numpy for its
 # glTF add-on), when it is installed: the tests do not install it (about 400 MB).
 find_program(QMCRAD_BLENDER blender)

@@ -1,0 +1,343 @@
+// qmcrad's viewer: opens a solution exported by qmcrad-preprocess --export-gltf and shows
+// its radiance as qmcrad-render's sRGB view does (scene-linear Rec.709, times 2^exposure,
+// clipped to [0, 1] per channel, through the sRGB curve), or a false-colour map of
+// luminance (cd/m²) or illuminance (lx) with its legend, and the values under the cursor.
+//
+// The photometric convention is qmcrad's (docs/PHOTOMETRY.md): Y = 0.2126 R + 0.7152 G +
+// 0.0722 B (Rec.709 primaries, D65 white), times 179 lm/W (Radiance's white efficacy).
+//
+// URL parameters: solution (the .glb, default solution.glb), camera (index or name),
+// exposure (EV), mode (radiance | luminance | illuminance), scale (log | linear), max,
+// nav (orbit | walk),
+// width and height (a fixed canvas size), ui=0 (no panels: screenshots).
+// window.qmcradReady is true once the first frame of the solution is drawn.
+
+import * as THREE from 'three';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+const EFFICACY = 179;  // lm/W
+const Y_WEIGHTS = new THREE.Vector3(0.2126, 0.7152, 0.0722);
+
+const params = new URLSearchParams(location.search);
+const $ = (id) => document.getElementById(id);
+const ui = params.get('ui') !== '0';
+if (!ui) for (const id of ['panel', 'legend', 'probe']) $(id).style.display = 'none';
+
+const canvas = $('view');
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+// The shader writes display values itself (the sRGB curve), so three must not encode again.
+renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
+renderer.toneMapping = THREE.NoToneMapping;
+renderer.setPixelRatio(1);
+
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0, 0, 0);
+let camera = new THREE.PerspectiveCamera(45, 1, 0.01, 1e5);
+let controls = null;
+let cameras = [];         // {name, camera (three), width, height}
+let meshes = [];          // the solution's meshes, with their glTF triangle offset
+let extras = null;        // extras.qmcrad of the solution's mesh
+let maxValue = { luminance: 1, illuminance: 1 };
+
+const fixedSize = params.has('width') && params.has('height') ? [Number(params.get('width')), Number(params.get('height'))] : null;
+
+// Radiance (or irradiance) per vertex in, display value out.
+const material = (side, hasIrradiance) => new THREE.ShaderMaterial({
+  side,
+  uniforms: {
+    exposure: { value: 1 },
+    mode: { value: 0 },      // 0 radiance, 1 luminance, 2 illuminance
+    logScale: { value: 1 },
+    maxValue: { value: 1 },
+  },
+  vertexShader: `
+    attribute vec3 _radiance;
+    ${hasIrradiance ? 'attribute vec3 _irradiance;' : ''}
+    varying vec3 vRadiance;
+    varying vec3 vIrradiance;
+    void main() {
+      vRadiance = _radiance;
+      vIrradiance = ${hasIrradiance ? '_irradiance' : 'vec3(0.0)'};
+      gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+    }`,
+  fragmentShader: `
+    uniform float exposure;
+    uniform int mode;
+    uniform int logScale;
+    uniform float maxValue;
+    varying vec3 vRadiance;
+    varying vec3 vIrradiance;
+    float srgb(float c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055; }
+    // The false-colour scale (Radiance's falsecolor: blue, cyan, green, yellow, red, magenta).
+    vec3 palette(float t) {
+      t = clamp(t, 0.0, 1.0);
+      vec3 c0 = vec3(0.0, 0.0, 0.5), c1 = vec3(0.0, 0.4, 1.0), c2 = vec3(0.0, 0.85, 0.6), c3 = vec3(0.55, 0.9, 0.0);
+      vec3 c4 = vec3(1.0, 0.8, 0.0), c5 = vec3(1.0, 0.25, 0.0), c6 = vec3(0.85, 0.0, 0.55);
+      float s = t * 6.0;
+      if (s < 1.0) return mix(c0, c1, s);
+      if (s < 2.0) return mix(c1, c2, s - 1.0);
+      if (s < 3.0) return mix(c2, c3, s - 2.0);
+      if (s < 4.0) return mix(c3, c4, s - 3.0);
+      if (s < 5.0) return mix(c4, c5, s - 4.0);
+      return mix(c5, c6, s - 5.0);
+    }
+    void main() {
+      if (mode == 0) {
+        vec3 c = clamp(vRadiance * exposure, 0.0, 1.0);
+        gl_FragColor = vec4(srgb(c.r), srgb(c.g), srgb(c.b), 1.0);
+        return;
+      }
+      vec3 q = mode == 1 ? vRadiance : vIrradiance;
+      float v = ${EFFICACY.toFixed(1)} * dot(q, vec3(${Y_WEIGHTS.x}, ${Y_WEIGHTS.y}, ${Y_WEIGHTS.z}));
+      // Logarithmic: four decades below the maximum.
+      float t = logScale == 1 ? (v > 0.0 ? 1.0 + log(v / maxValue) / log(10.0) / 4.0 : 0.0) : v / maxValue;
+      gl_FragColor = vec4(palette(t), 1.0);
+    }`,
+});
+
+function showError(text) {
+  $('error').textContent = text;
+  $('error').classList.remove('hidden');
+  window.qmcradError = text;
+}
+
+function resize() {
+  const [w, h] = fixedSize || [window.innerWidth, window.innerHeight];
+  renderer.setSize(w, h, false);
+  canvas.style.width = `${w}px`;
+  canvas.style.height = `${h}px`;
+  camera.aspect = w / h;
+  camera.updateProjectionMatrix();
+}
+
+function photometric(rgb) { return EFFICACY * (Y_WEIGHTS.x * rgb[0] + Y_WEIGHTS.y * rgb[1] + Y_WEIGHTS.z * rgb[2]); }
+
+function fmt(v) { return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-2 && v !== 0) ? v.toExponential(3) : v.toPrecision(4); }
+
+function drawLegend() {
+  const mode = $('mode').value;
+  $('legend').classList.toggle('hidden', mode === 'radiance' || !ui);
+  if (mode === 'radiance') return;
+  const ctx = $('legend-canvas').getContext('2d');
+  const W = 90, H = 260, top = 20, bottom = 240;
+  ctx.clearRect(0, 0, W, H);
+  ctx.fillStyle = '#ddd';
+  ctx.font = '11px system-ui';
+  ctx.fillText(mode === 'luminance' ? 'cd/m²' : 'lx', 4, 12);
+  const stops = [[0, 0, 0.5], [0, 0.4, 1], [0, 0.85, 0.6], [0.55, 0.9, 0], [1, 0.8, 0], [1, 0.25, 0], [0.85, 0, 0.55]];
+  const g = ctx.createLinearGradient(0, bottom, 0, top);
+  stops.forEach((c, i) => g.addColorStop(i / 6, `rgb(${c.map((x) => Math.round(255 * x)).join(',')})`));
+  ctx.fillStyle = g;
+  ctx.fillRect(4, top, 18, bottom - top);
+  ctx.fillStyle = '#ddd';
+  const max = maxValue[mode];
+  const log = $('scale').value === 'log';
+  for (let k = 0; k <= 4; ++k) {
+    const t = k / 4;
+    const v = log ? max * Math.pow(10, 4 * (t - 1)) : max * t;
+    const y = bottom - t * (bottom - top);
+    ctx.fillText(fmt(v), 26, y + 4);
+    ctx.fillRect(22, y, 3, 1);
+  }
+}
+
+function updateUniforms() {
+  const ev = Number($('exposure').value);
+  $('exposure-value').textContent = `${ev} EV`;
+  const mode = ['radiance', 'luminance', 'illuminance'].indexOf($('mode').value);
+  const max = Number($('max').value) || maxValue[$('mode').value] || 1;
+  if (mode > 0) maxValue[$('mode').value] = max;
+  for (const { mesh } of meshes) {
+    const u = mesh.material.uniforms;
+    u.exposure.value = Math.pow(2, ev);
+    u.mode.value = mode;
+    u.logScale.value = $('scale').value === 'log' ? 1 : 0;
+    u.maxValue.value = max;
+  }
+  drawLegend();
+}
+
+function useCamera(k) {
+  const c = cameras[k];
+  if (!c) return;
+  c.camera.updateWorldMatrix(true, false);
+  camera = new THREE.PerspectiveCamera(c.camera.fov, 1, c.camera.near, 1e5);
+  c.camera.matrixWorld.decompose(camera.position, camera.quaternion, new THREE.Vector3());
+  resize();
+  setNavigation($('nav').value);
+}
+
+// Orbit: about the point the camera looks at, at the distance of the scene's centre.
+// Walk: WASD / arrows move, Q/E down/up, a drag turns the view.
+const keys = new Set();
+let walkDrag = null;
+function setNavigation(mode) {
+  if (controls) controls.dispose();
+  controls = null;
+  if (mode === 'orbit') {
+    // The target first: OrbitControls turns the camera to its target as it is made.
+    const box = new THREE.Box3();
+    for (const { mesh } of meshes) box.expandByObject(mesh);
+    const dir = new THREE.Vector3(0, 0, -1).applyQuaternion(camera.quaternion);
+    const d = box.isEmpty() ? 1 : Math.max(box.getCenter(new THREE.Vector3()).sub(camera.position).dot(dir), 1e-3);
+    const target = camera.position.clone().addScaledVector(dir, d);
+    controls = new OrbitControls(camera, canvas);
+    controls.target.copy(target);
+    controls.update();
+  }
+}
+window.addEventListener('keydown', (e) => keys.add(e.key.toLowerCase()));
+window.addEventListener('keyup', (e) => keys.delete(e.key.toLowerCase()));
+canvas.addEventListener('pointerdown', (e) => { if ($('nav').value === 'walk') walkDrag = [e.clientX, e.clientY]; });
+window.addEventListener('pointerup', () => { walkDrag = null; });
+canvas.addEventListener('pointermove', (e) => {
+  if (walkDrag) {
+    const euler = new THREE.Euler().setFromQuaternion(camera.quaternion, 'YXZ');
+    euler.y -= (e.clientX - walkDrag[0]) * 0.004;
+    euler.x = Math.max(-1.5, Math.min(1.5, euler.x - (e.clientY - walkDrag[1]) * 0.004));
+    camera.quaternion.setFromEuler(euler);
+    walkDrag = [e.clientX, e.clientY];
+  }
+  probe(e);
+});
+
+let sceneSize = 1;
+let last = performance.now();
+function walk() {
+  const now = performance.now();
+  const dt = Math.min((now - last) / 1000, 0.1);
+  last = now;
+  if ($('nav').value !== 'walk' || keys.size === 0) return;
+  const speed = 0.3 * sceneSize * dt * (keys.has('shift') ? 3 : 1);
+  const f = new THREE.Vector3(0, 0, -1).applyQuaternion(camera.quaternion);
+  const r = new THREE.Vector3(1, 0, 0).applyQuaternion(camera.quaternion);
+  const u = new THREE.Vector3(0, 1, 0);
+  if (keys.has('w') || keys.has('arrowup')) camera.position.addScaledVector(f, speed);
+  if (keys.has('s') || keys.has('arrowdown')) camera.position.addScaledVector(f, -speed);
+  if (keys.has('d') || keys.has('arrowright')) camera.position.addScaledVector(r, speed);
+  if (keys.has('a') || keys.has('arrowleft')) camera.position.addScaledVector(r, -speed);
+  if (keys.has('e')) camera.position.addScaledVector(u, speed);
+  if (keys.has('q')) camera.position.addScaledVector(u, -speed);
+}
+
+// The values under the cursor: the element's (from the extras) and the interpolated ones.
+const raycaster = new THREE.Raycaster();
+function probe(e) {
+  if (!ui || !extras) return;
+  const rect = canvas.getBoundingClientRect();
+  const p = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
+  raycaster.setFromCamera(p, camera);
+  const hit = raycaster.intersectObjects(meshes.map((m) => m.mesh), false)[0];
+  const box = $('probe');
+  if (!hit) { box.classList.add('hidden'); return; }
+  const m = meshes.find((x) => x.mesh === hit.object);
+  const k = m.offset + hit.faceIndex;
+  const L = extras.radiance.slice(3 * k, 3 * k + 3);
+  let text = `element ${extras.element[k]} (triangle ${extras.triangle[k]}), ${fmt(extras.area[k])} m²\n` +
+             `radiance ${L.map(fmt).join(' ')} W/(sr m²)\nluminance ${fmt(photometric(L))} cd/m²`;
+  if (extras.irradiance) {
+    const E = extras.irradiance.slice(3 * k, 3 * k + 3);
+    text += `\nilluminance ${fmt(photometric(E))} lx`;
+  }
+  if (extras.mirror[k]) text += '\n(a mirror: its radiance is what it reflects, not shown)';
+  box.textContent = text;
+  box.classList.remove('hidden');
+}
+
+function frame() {
+  walk();
+  if (controls) controls.update();
+  renderer.render(scene, camera);
+  if (meshes.length && !window.qmcradReady) window.qmcradReady = true;
+  requestAnimationFrame(frame);
+}
+
+async function open(url) {
+  window.qmcradReady = false;
+  for (const { mesh } of meshes) mesh.removeFromParent();
+  meshes = [];
+  cameras = [];
+  let gltf;
+  try {
+    gltf = await new GLTFLoader().loadAsync(url);
+  } catch (err) {
+    showError(`cannot open ${url}: ${err.message || err}`);
+    return;
+  }
+  const json = gltf.parser.json;
+  extras = json.meshes?.[0]?.extras?.qmcrad ?? null;
+  if (!extras) {
+    showError(`${url} is not a qmcrad solution (no extras.qmcrad: export it with qmcrad-preprocess --export-gltf)`);
+    return;
+  }
+  $('title').textContent = `qmcrad: ${decodeURIComponent(url.split('/').pop())}, ${extras.paths} paths`;
+  // The solution's primitives, with the glTF triangle index of each one's first triangle.
+  const primitives = json.meshes[0].primitives;
+  const counts = primitives.map((p) => json.accessors[p.indices].count / 3);
+  const hasIrradiance = primitives.every((p) => '_IRRADIANCE' in p.attributes);
+  $('mode').querySelector('option[value=illuminance]').disabled = !hasIrradiance;
+  gltf.scene.traverse((o) => {
+    if (!o.isMesh) return;
+    const a = gltf.parser.associations.get(o);
+    const k = a?.primitives ?? 0;
+    const offset = counts.slice(0, k).reduce((x, y) => x + y, 0);
+    const side = json.materials?.[primitives[k].material]?.doubleSided ? THREE.DoubleSide : THREE.FrontSide;
+    o.material = material(side, hasIrradiance);
+    meshes.push({ mesh: o, offset });
+  });
+  scene.add(gltf.scene);
+  // The largest luminance and illuminance of a reflecting element: the false colours' max.
+  const n = extras.element.length;
+  let lmax = 0, emax = 0;
+  for (let k = 0; k < n; ++k) {
+    lmax = Math.max(lmax, photometric(extras.radiance.slice(3 * k, 3 * k + 3)) * (extras.mirror[k] ? 0 : 1));
+    if (extras.irradiance) emax = Math.max(emax, photometric(extras.irradiance.slice(3 * k, 3 * k + 3)));
+  }
+  maxValue = { luminance: extras.color_scale ? photometric([extras.color_scale, extras.color_scale, extras.color_scale]) : lmax || 1,
+               illuminance: emax || 1 };
+  const box = new THREE.Box3().setFromObject(gltf.scene);
+  sceneSize = box.isEmpty() ? 1 : box.getSize(new THREE.Vector3()).length();
+  // Cameras: the file's, with qmcrad's image size from their extras.
+  const select = $('camera');
+  select.innerHTML = '';
+  gltf.cameras.forEach((c, k) => {
+    const def = json.cameras?.[k] ?? {};
+    cameras.push({ name: def.name || `camera ${k}`, camera: c, width: def.extras?.width, height: def.extras?.height });
+    select.add(new Option(cameras[k].name, String(k)));
+  });
+  if (cameras.length === 0) {
+    const c = new THREE.PerspectiveCamera(45, 1, 0.01, 1e5);
+    c.position.copy(box.getCenter(new THREE.Vector3())).add(new THREE.Vector3(0, 0, sceneSize));
+    cameras.push({ name: 'default', camera: c });
+    select.add(new Option('default', '0'));
+  }
+  const want = params.get('camera');
+  let k = 0;
+  if (want !== null) {
+    k = cameras.findIndex((c) => c.name === want);
+    if (k < 0) k = Number.isInteger(Number(want)) ? Number(want) : 0;
+  }
+  select.value = String(k);
+  useCamera(k);
+  $('max').value = '';
+  updateUniforms();
+}
+
+for (const id of ['exposure', 'mode', 'scale', 'max']) $(id).addEventListener('input', updateUniforms);
+$('camera').addEventListener('change', () => useCamera(Number($('camera').value)));
+$('nav').addEventListener('change', () => setNavigation($('nav').value));
+$('file').addEventListener('change', () => {
+  const f = $('file').files[0];
+  if (f) open(URL.createObjectURL(f));
+});
+window.addEventListener('resize', resize);
+
+$('exposure').value = params.get('exposure') ?? '0';
+if (params.has('mode')) $('mode').value = params.get('mode');
+if (params.has('nav')) $('nav').value = params.get('nav');
+if (params.has('scale')) $('scale').value = params.get('scale');
+if (params.has('max')) $('max').value = params.get('max');
+resize();
+requestAnimationFrame(frame);
+open(params.get('solution') ?? 'solution.glb').then(() => { if (params.has('max')) $('max').value = params.get('max'); updateUniforms(); });
