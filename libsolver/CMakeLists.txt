@@ -6,6 +6,7 @@ qmcrad_library(solver
     src/walk.cpp
     src/particle.cpp
     src/solution.cpp
+    src/photometry.cpp
     src/replicates.cpp
     src/stopping.cpp
     src/elements.cpp

@@ -20,6 +20,9 @@ class Mesh:
         self.vertices = []
         self.index = {}
         self.faces = []  # (a, b, c, material)
+        self.groups = []  # per face: its named surface (OBJ g), or None
+        self.group = None  # the name for the faces made next; a function (box face) -> name too
+        self._face = None
 
     def vertex(self, p):
         key = tuple(round(c, ROUND) + 0.0 for c in p)
@@ -36,6 +39,7 @@ class Mesh:
         if norm(cross(sub(pb, pa), sub(pc, pa))) < 1e-12:
             return  # degenerate (a patch pole)
         self.faces.append((ia, ib, ic, material))
+        self.groups.append(self.group(self._face) if callable(self.group) else self.group)
 
     def grid(self, p00, p10, p11, p01, nu, nv, material):
         """A bilinear grid over a quad wound counter-clockwise about its normal."""
@@ -65,6 +69,7 @@ class Mesh:
             p00 = origin
             corners = (p00, add(p00, U), add(add(p00, U), V), add(p00, V))
             m = (lambda i, j, n=name: material(n, i, j)) if callable(material) else material
+            self._face = name
             self.grid(*corners, cells[u], cells[v], m)
 
     def write(self, folder, name, materials, header):
@@ -88,10 +93,14 @@ class Mesh:
             for v in self.vertices:
                 f.write('v %s\n' % fmt(v))
             for m in materials:
-                faces = [fc for fc in self.faces if fc[3] == m]
+                faces = [(fc, g) for fc, g in zip(self.faces, self.groups) if fc[3] == m]
                 if faces:
                     f.write('usemtl %s\n' % m)
-                    for a, b, c, _ in faces:
+                    last = None
+                    for (a, b, c, _), g in faces:
+                        if g is not None and g != last:  # a named surface (the triangle order stays)
+                            f.write('g %s\n' % g)
+                            last = g
                         f.write('f %d %d %d\n' % (a + 1, b + 1, c + 1))
         return len(self.faces)
 
@@ -200,9 +209,11 @@ def cornell(out, mirror, split):
     return n
 
 
-def leg_table(m, x0, z0, x1, z1, height, top, leg, material, gap=0.002):
-    """A table: a top slab over four legs, none touching."""
+def leg_table(m, x0, z0, x1, z1, height, top, leg, material, gap=0.002, legs_group=None):
+    """A table: a top slab over four legs, none touching (the legs named legs_group, when given)."""
     m.box((x0, height - top, z0), (x1, height, z1), material)
+    if legs_group is not None:
+        m.group = legs_group
     for lx, lz in ((x0 + 0.03, z0 + 0.03), (x1 - 0.03 - leg, z0 + 0.03), (x0 + 0.03, z1 - 0.03 - leg), (x1 - 0.03 - leg, z1 - 0.03 - leg)):
         m.box((lx, gap, lz), (lx + leg, height - top - gap, lz + leg), material)
 
@@ -216,12 +227,21 @@ def office(out):
         if face == '-z' and (i, j) == (1, 1):  # the wall at z = 0, cells along y then x
             return 'window'
         return {'-y': 'floor', '+y': 'ceiling'}.get(face, 'wall')
+    # Named surfaces (OBJ g), for per-surface tables of illuminance: the room's faces, the
+    # desk's top (the task area of a lighting standard) apart from its legs, each object.
+    m.group = lambda face: {'-y': 'floor', '+y': 'ceiling', '-z': 'window wall', '+z': 'back wall',
+                            '-x': 'left wall', '+x': 'right wall'}[face]
     m.box((0, 0, 0), (5, 3, 4), room, inward=True, cells=(3, 2, 3))
-    leg_table(m, 1.5, 2.8, 3.3, 3.6, 0.75, 0.04, 0.05, 'wood')
+    m.group = lambda face: 'desk top' if face == '+y' else 'desk'
+    leg_table(m, 1.5, 2.8, 3.3, 3.6, 0.75, 0.04, 0.05, 'wood', legs_group='desk')
+    m.group = 'monitor'
     m.box((2.2, 0.752, 3.3), (2.8, 1.15, 3.35), 'dark')           # monitor on the desk
+    m.group = 'chair'
     leg_table(m, 2.15, 2.0, 2.65, 2.5, 0.45, 0.05, 0.04, 'fabric')  # chair seat and legs
     m.box((2.15, 0.47, 1.92), (2.65, 0.95, 1.98), 'fabric')        # chair back
+    m.group = 'cabinet'
     m.box((4.3, 0.002, 0.3), (4.9, 1.2, 0.9), 'metal')             # cabinet
+    m.group = 'shelf'
     m.box((0.1, 0.002, 1.0), (0.45, 2.0, 2.6), 'wood')             # shelf
     mats = {'floor': {'reflectance': (0.35, 0.3, 0.25)}, 'ceiling': {'reflectance': (0.8, 0.8, 0.8)},
             'wall': {'reflectance': (0.7, 0.68, 0.6)}, 'wood': {'reflectance': (0.45, 0.3, 0.18)},

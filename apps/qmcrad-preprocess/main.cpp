@@ -41,6 +41,7 @@
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/replicates.hpp"
+#include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "common/ray_casting.hpp"
@@ -57,7 +58,7 @@ constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
 using qmcrad::apps::BadCommandLine;
 
 struct Args {
-  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, export_gltf, termination = "roulette";
+  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, export_gltf, export_photometry, termination = "roulette";
   std::uint64_t seed = 0, paths = 0, delta_n = 1000;
   std::optional<std::uint32_t> bounces;
   double tolerance = 1e-3, epsilon = 0, target_error = 0, weight_window = sv::WalkOptions{}.weight_window;
@@ -369,6 +370,8 @@ class Preprocess {
     if (!a_.export_csv.empty()) sc::write_file_atomic(a_.export_csv, sv::solution_csv(solution_, scene()));
     if (!a_.export_ply.empty()) sc::write_file_atomic(a_.export_ply, sv::solution_ply(solution_, scene()));
     if (!a_.export_gltf.empty()) sc::write_glb(sv::solution_gltf(solution_, scene()), a_.export_gltf);
+    if (!a_.export_photometry.empty())
+      sc::write_file_atomic(a_.export_photometry, sv::photometry_csv(sv::photometry(solution_, scene())));
   }
 
   json figures(std::size_t unhit) {
@@ -421,6 +424,21 @@ class Preprocess {
     j["replicates"] = a_.replicates;
     j["error_estimate"] = error_history_;
     j["terminated_at"] = terminated_at_ ? json(*terminated_at_) : json(nullptr);
+    // Illuminance (lx) and luminance (cd/m^2) over all elements, per material and per
+    // named surface (photometry.hpp gives the convention).
+    const sv::Photometry ph = sv::photometry(solution_, scene());
+    auto summary = [](const sv::PhotometrySummary& x) {
+      return json{{"name", x.name},          {"elements", x.elements}, {"area_m2", x.area}, {"illuminance_min_lux", x.e_min},
+                  {"illuminance_mean_lux", x.e_mean}, {"illuminance_max_lux", x.e_max}, {"uniformity_u0", x.u0},
+                  {"luminance_mean_cd_m2", x.l_mean}};
+    };
+    json by_material = json::array(), by_surface = json::array();
+    for (const auto& x : ph.by_material) by_material.push_back(summary(x));
+    for (const auto& x : ph.by_surface) by_surface.push_back(summary(x));
+    j["photometry"] = {{"convention", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709 primaries, D65), 179 lm/W"},
+                       {"all", summary(ph.all)},
+                       {"by_material", by_material},
+                       {"by_surface", by_surface}};
     return j;
   }
 
@@ -522,6 +540,9 @@ int main(int argc, char** argv) {
                  "Also write the element mesh as glTF 2.0 binary (.glb): smooth radiance as COLOR_0 (unlit), per-element values in "
                  "its extras, the scene's cameras")
       ->check([](const std::string& v) { return v.size() > 4 && v.compare(v.size() - 4, 4, ".glb") == 0 ? std::string() : "must end in .glb"; });
+  app.add_option("--export-photometry", a.export_photometry,
+                 "Also write illuminance (lx: minimum, mean, maximum, U0) and mean luminance (cd/m^2) over all elements, per "
+                 "material and per named surface (CSV)");
   app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
   app.add_option("--refine", a.refine, "The element mesh: auto (refined from a pilot of the paths), none (one element "
                  "per triangle) or uniform:LEVEL (every triangle split into 4^LEVEL)")->capture_default_str();

@@ -286,7 +286,16 @@ class Reader {
     const Mat4 world = multiply(parent, local_matrix(node, where));
     for (double v : world)
       if (!std::isfinite(v)) fail(where, "its transform is not finite");
-    if (node.mesh >= 0) add_mesh(node.mesh, world, where);
+    if (node.mesh >= 0) {
+      // The node's name names its triangles' surface (else its mesh's, else the node's index).
+      std::string name = node.name;
+      if (name.empty() && node.mesh < static_cast<int>(model_.meshes.size())) name = model_.meshes[static_cast<std::size_t>(node.mesh)].name;
+      if (name.empty()) name = "node " + std::to_string(index);
+      auto [it, fresh] = group_index_.emplace(name, static_cast<std::uint32_t>(mesh_.groups.size()));
+      if (fresh) mesh_.groups.push_back(name);
+      group_ = it->second;
+      add_mesh(node.mesh, world, where);
+    }
     if (node.camera >= 0) add_camera(node.camera, world, where);
     stack.push_back(index);
     for (int c : node.children) visit(c, world, stack);
@@ -430,6 +439,7 @@ class Reader {
         mesh_.triangles.push_back({base + a, base + b, base + c});
         mesh_.triangle_material.push_back(material);
         mesh_.triangle_two_sided.push_back(two_sided ? 1 : 0);
+        mesh_.triangle_group.push_back(group_);
         std::array<Vec3, 3> corner{};
         if (!normals.empty()) {
           const std::array<std::uint32_t, 3> v{a, b, c};
@@ -515,6 +525,8 @@ class Reader {
   MeshData mesh_;
   std::vector<std::uint8_t> double_sided_;
   std::vector<std::vector<std::string>> material_warnings_;
+  std::map<std::string, std::uint32_t> group_index_;
+  std::uint32_t group_ = 0;
   std::vector<std::array<Vec3, 3>> corners_;
   bool any_normals_ = false;
   std::size_t skipped_primitives_ = 0, repeated_ = 0;

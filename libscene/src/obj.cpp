@@ -127,7 +127,10 @@ struct RawFace {
   std::vector<long long> index;   // 1-based, already made absolute
   std::vector<long long> normal;  // per corner, 1-based and absolute; 0: none
   std::uint32_t material;
+  std::uint32_t group;  ///< index into MeshData::groups, or kNoGroup
 };
+
+constexpr std::uint32_t kNoGroup = 0xFFFFFFFFu;
 
 // One OBJ file read line by line into faces and materials, then resolved: the materials
 // named by usemtl from the MTL files, the faces' indices checked (forward references are
@@ -169,7 +172,14 @@ class ObjReader {
       mtllib(where);
     } else if (key == "vn") {
       normal(where);
-    } else if (key == "vt" || key == "vp" || key == "g" || key == "o" || key == "s" || key == "mg" ||
+    } else if (key == "g" || key == "o") {
+      // Named surfaces (photometry's per-surface tables): g names a group, o an object;
+      // a g under an o names the surface, a new o starts afresh. Several names on a g line
+      // are one name, as the line writes it.
+      const std::string name = tok_.size() < 2 ? std::string() : material_name(line, tok_[1]);
+      if (key == "o") object_ = name;
+      group_ = name.empty() ? (key == "o" ? kNoGroup : group_of(object_)) : group_of(name);
+    } else if (key == "vt" || key == "vp" || key == "s" || key == "mg" ||
                key == "cstype" || key == "deg" || key == "curv" || key == "surf" || key == "parm" || key == "end" ||
                key == "usemap" || key == "maplib") {
       // Texture coordinates, groups and smoothing: nothing the radiosity setting uses.
@@ -217,7 +227,7 @@ class ObjReader {
   }
 
   void face(const Location& where) {
-    RawFace face{where.line, {}, {}, current_};
+    RawFace face{where.line, {}, {}, current_, group_};
     for (std::size_t k = 1; k < tok_.size(); ++k) {
       face.normal.push_back(normal_index(tok_[k], where));
       const std::string_view ref = tok_[k].substr(0, tok_[k].find('/'));
@@ -243,6 +253,14 @@ class ObjReader {
                                              "); its materials get the default"});
       }
     }
+  }
+
+  // The index of a surface name in MeshData::groups (kNoGroup for an empty one).
+  std::uint32_t group_of(const std::string& name) {
+    if (name.empty()) return kNoGroup;
+    auto [it, fresh] = group_index_.emplace(name, static_cast<std::uint32_t>(mesh_.groups.size()));
+    if (fresh) mesh_.groups.push_back(name);
+    return it->second;
   }
 
   // The material slot of a name, made at its first usemtl.
@@ -317,6 +335,7 @@ class ObjReader {
       for (const auto& t : triangulate_polygon(mesh_.vertices, polygon, &fallback)) {
         mesh_.triangles.push_back(t);
         mesh_.triangle_material.push_back(f.material);
+        if (!mesh_.groups.empty()) mesh_.triangle_group.push_back(f.group);
         if (normals_.empty()) continue;
         std::array<Vec3, 3> corner{};
         for (std::size_t k = 0; k < 3 && normals; ++k)
@@ -348,6 +367,9 @@ class ObjReader {
   std::size_t skipped_elements_ = 0, short_faces_ = 0;
   Location first_short_;
   std::uint32_t current_ = 0;
+  std::uint32_t group_ = kNoGroup;
+  std::string object_;
+  std::map<std::string, std::uint32_t> group_index_;
   std::vector<std::string_view> tok_;
 };
 

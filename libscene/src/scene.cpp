@@ -82,6 +82,16 @@ void Scene::finalize() {
   if (triangle_material.size() != n) throw invalid(source, "internal: one material index per triangle is needed");
   if (two_sided.empty()) two_sided.assign(n, 0);
   if (two_sided.size() != n) throw invalid(source, "internal: one sidedness flag per triangle is needed");
+  // Surfaces: triangles given none (a scene made in code, triangles appended to a loaded
+  // one) are the surface "scene".
+  if (triangle_surface.size() < n) {
+    auto named = std::find(surface_names.begin(), surface_names.end(), "scene");
+    if (named == surface_names.end()) named = surface_names.insert(surface_names.end(), "scene");
+    triangle_surface.resize(n, static_cast<std::uint32_t>(named - surface_names.begin()));
+  }
+  if (triangle_surface.size() != n) throw invalid(source, "internal: one surface index per triangle is needed");
+  for (std::uint32_t k : triangle_surface)
+    if (k >= surface_names.size()) throw invalid(source, "internal: a surface index out of range");
   if (n == 0) throw invalid(source, "the scene has no triangles");
   for (const Material& m : materials) check_material(m, source);
   for (std::size_t v = 0; v < vertices.size(); ++v)

@@ -170,10 +170,25 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
       else scene.corner_normals.insert(scene.corner_normals.end(), mesh.corner_normals.begin(), mesh.corner_normals.end());
     }
     for (const Vec3& v : mesh.vertices) scene.vertices.push_back(spec.scale * v);
+    // Surfaces: the file's groups; a triangle in none belongs to the file's own name.
+    std::vector<std::uint32_t> surface(mesh.groups.size() + 1);
+    auto surface_of = [&](const std::string& name) {
+      for (std::size_t k = 0; k < scene.surface_names.size(); ++k)
+        if (scene.surface_names[k] == name) return static_cast<std::uint32_t>(k);
+      scene.surface_names.push_back(name);
+      return static_cast<std::uint32_t>(scene.surface_names.size() - 1);
+    };
+    for (std::size_t g = 0; g < mesh.groups.size(); ++g) surface[g] = surface_of(mesh.groups[g]);
+    const std::string file = spec.file.substr(spec.file.find_last_of('/') + 1);
+    bool ungrouped = mesh.groups.empty();
+    for (std::uint32_t g : mesh.triangle_group) ungrouped = ungrouped || g >= mesh.groups.size();
+    if (ungrouped) surface[mesh.groups.size()] = surface_of(file.substr(0, file.find_last_of('.')));
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       const auto& tri = mesh.triangles[t];
       scene.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
       scene.triangle_material.push_back(resolved[mesh.triangle_material[t]]);
+      const std::uint32_t g = mesh.triangle_group.empty() ? 0xFFFFFFFFu : mesh.triangle_group[t];
+      scene.triangle_surface.push_back(surface[g < mesh.groups.size() ? g : mesh.groups.size()]);
       const bool from_file = !mesh.triangle_two_sided.empty() && mesh.triangle_two_sided[t];
       scene.two_sided.push_back(spec.two_sided.value_or(from_file) ? 1 : 0);
     }

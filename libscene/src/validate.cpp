@@ -268,6 +268,7 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
   Scene& c = out.scene;
   c.source = s.source;
   c.materials = s.materials;
+  c.surface_names = s.surface_names;
   c.cameras = s.cameras;
   c.solver_defaults = s.solver_defaults;
   c.render_defaults = s.render_defaults;
@@ -285,6 +286,7 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
     c.triangles.push_back(t);
     c.triangle_material.push_back(s.triangle_material[origin[f]]);
     c.two_sided.push_back(s.two_sided.empty() ? 0 : s.two_sided[origin[f]]);
+    if (!s.triangle_surface.empty()) c.triangle_surface.push_back(s.triangle_surface[origin[f]]);
   }
   out.unused_vertices_removed = s.vertices.size() - out.welded_vertices - c.vertices.size();
   c.finalize();

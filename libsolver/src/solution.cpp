@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "qmcrad/solver/photometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -322,12 +324,20 @@ std::vector<Element> elements_of(const Solution& s) {
 }
 
 std::string solution_csv(const Solution& s, const scene::Scene& scene) {
-  char buf[768];
+  char buf[800];
+  // Illuminance of the front side (photometry.hpp); a mirror's is not tallied: empty.
+  const std::vector<scene::Color> E = irradiance(s);
+  auto lux = [&](std::size_t i) {
+    if (s.mirror[i]) return std::string();
+    char v[32];
+    std::snprintf(v, sizeof v, "%.9g", illuminance_lux(E[i]));
+    return std::string(v);
+  };
   if (s.per_triangle()) {
-    std::string out = "triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b\n";
+    std::string out = "triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b,illuminance_lux\n";
     for (std::size_t t = 0; t < s.emitted.size(); ++t) {
-      std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, scene.area[t], s.emitted[t].r,
-                    s.emitted[t].g, s.emitted[t].b, s.reflected[t].r, s.reflected[t].g, s.reflected[t].b);
+      std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s\n", t, scene.area[t], s.emitted[t].r,
+                    s.emitted[t].g, s.emitted[t].b, s.reflected[t].r, s.reflected[t].g, s.reflected[t].b, lux(t).c_str());
       out += buf;
     }
     return out;
@@ -336,15 +346,16 @@ std::string solution_csv(const Solution& s, const scene::Scene& scene) {
   // (the weights of vertices 1 and 2; vertex 0's is 1 minus both), and both sides.
   std::string out =
       "element,triangle,level,area,corner0_w1,corner0_w2,corner1_w1,corner1_w2,corner2_w1,corner2_w2,"
-      "emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b,reflected_back_r,reflected_back_g,reflected_back_b\n";
+      "emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b,reflected_back_r,reflected_back_g,reflected_back_b,"
+      "illuminance_lux\n";
   for (std::size_t i = 0; i < s.elements.size(); ++i) {
     const Element& e = s.elements[i];
     const auto c = element_corners(e);
     std::snprintf(buf, sizeof buf,
-                  "%zu,%u,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", i,
+                  "%zu,%u,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s\n", i,
                   e.triangle, unsigned{e.level}, s.area[i], c[0][1], c[0][2], c[1][1], c[1][2], c[2][1], c[2][2], s.emitted[i].r,
                   s.emitted[i].g, s.emitted[i].b, s.reflected[i].r, s.reflected[i].g, s.reflected[i].b, s.reflected_back[i].r,
-                  s.reflected_back[i].g, s.reflected_back[i].b);
+                  s.reflected_back[i].g, s.reflected_back[i].b, lux(i).c_str());
     out += buf;
   }
   return out;
@@ -406,6 +417,8 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
     e.vertex_colors.push_back({std::min(c.r, 1.0), std::min(c.g, 1.0), std::min(c.b, 1.0)});
   }
   e.vertex_attributes.emplace_back("_RADIANCE", smooth.values);
+  if (!smooth.irradiance.empty()) e.vertex_attributes.emplace_back("_IRRADIANCE", smooth.irradiance);
+  const std::vector<scene::Color> E = irradiance(s);
   e.cameras = scene.cameras;
   // One-sided elements, then two-sided ones: the order the writer's primitives take.
   std::vector<std::size_t> order;
@@ -416,7 +429,8 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
       if (two == (pass == 1)) order.push_back(i);
     }
   nlohmann::json element = nlohmann::json::array(), triangle = nlohmann::json::array(), area = nlohmann::json::array(),
-                 radiance = nlohmann::json::array(), mirror = nlohmann::json::array();
+                 radiance = nlohmann::json::array(), mirror = nlohmann::json::array(), irr = nlohmann::json::array(),
+                 lux = nlohmann::json::array();
   for (std::size_t i : order) {
     const std::uint32_t t = elements[i].triangle;
     e.triangles.push_back(smooth.corners[i]);
@@ -426,6 +440,8 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
     area.push_back(s.area[i]);
     const scene::Color L = s.emitted[i] + s.reflected[i];
     radiance.push_back(L.r), radiance.push_back(L.g), radiance.push_back(L.b);
+    irr.push_back(E[i].r), irr.push_back(E[i].g), irr.push_back(E[i].b);
+    lux.push_back(illuminance_lux(E[i]));
     mirror.push_back(scene.material_of(t).mirror ? 1 : 0);
   }
   char fingerprint[20];
@@ -443,6 +459,9 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
                       {"triangle", triangle},
                       {"area", area},
                       {"radiance", radiance},
+                      {"irradiance", irr},
+                      {"illuminance_lux", lux},
+                      {"photometry", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709, D65), 179 lm/W"},
                       {"mirror", mirror}};
   e.extras = nlohmann::json{{"qmcrad", q}}.dump();
   return e;
@@ -451,6 +470,8 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
 SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, bool with_emission) {
   SmoothRadiance out;
   const std::vector<Element> elements = elements_of(s);
+  // The front sides' irradiance too, where the solution has its tallies.
+  const std::vector<scene::Color> E = s.tallies.incoming.empty() ? std::vector<scene::Color>{} : irradiance(s);
   // Vertices are one where position (to 1e-9 of the scene's size: midpoints computed from
   // two triangles differ in the last bits), material and plane agree: material
   // boundaries and creases keep their discontinuities.
@@ -476,16 +497,21 @@ SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, boo
       if (fresh) {
         out.positions.push_back(p);
         out.values.push_back({});
+        if (!E.empty()) out.irradiance.push_back({});
         weight.push_back(0);
       }
       out.corners[i][k] = it->second;
       const double a = s.area[i];
       out.values[it->second] = out.values[it->second] + a * (with_emission ? s.emitted[i] + s.reflected[i] : s.reflected[i]);
+      if (!E.empty()) out.irradiance[it->second] = out.irradiance[it->second] + a * E[i];
       weight[it->second] += a;
     }
   }
   for (std::size_t v = 0; v < out.values.size(); ++v)
-    if (weight[v] > 0) out.values[v] = (1 / weight[v]) * out.values[v];
+    if (weight[v] > 0) {
+      out.values[v] = (1 / weight[v]) * out.values[v];
+      if (!E.empty()) out.irradiance[v] = (1 / weight[v]) * out.irradiance[v];
+    }
   return out;
 }
 

@@ -364,10 +364,13 @@ TEST(Solution, CsvHasOneRowPerTriangle) {
   const sc::Scene s = data_scene("cube");
   const auto sol = solve(s, qmc::SequenceKind::Sobol, 1000, 3);
   const std::string csv = sv::solution_csv(sol, s);
-  EXPECT_EQ(csv.rfind("triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b,illuminance_lux\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
   const std::string ply = sv::solution_ply(sol, s);
   EXPECT_NE(ply.find("property float radiance_r"), std::string::npos);
+  // Per-vertex display colours: what Blender and MeshLab show of a PLY.
+  EXPECT_NE(ply.find("property float vertex_radiance_r"), std::string::npos);
+  EXPECT_NE(ply.find("property uchar red\nproperty uchar green\nproperty uchar blue\nelement face"), std::string::npos);
 }
 
 TEST(Solution, ErrorsAgainstTheAnalyticAndAReference) {

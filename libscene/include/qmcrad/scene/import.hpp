@@ -28,6 +28,10 @@ struct MeshData {
   std::vector<Location> material_used_at;  ///< where each material is first named (empty: nowhere in particular)
   /// Per triangle, 1 where the file makes it two-sided (glTF doubleSided); empty: none is.
   std::vector<std::uint8_t> triangle_two_sided;
+  /// Named surfaces (OBJ g and o, glTF node names) and per triangle an index into them,
+  /// or 0xFFFFFFFF for a triangle in none; both empty when the file names none.
+  std::vector<std::string> groups;
+  std::vector<std::uint32_t> triangle_group;
   /// The file's own cameras (glTF camera nodes); empty: the file has none.
   std::vector<Camera> cameras;
   std::size_t polygons = 0;               ///< faces read (before triangulation)

@@ -81,6 +81,11 @@ class Scene {
   /// part of the fingerprint.
   std::vector<std::array<Vec3, 3>> corner_normals;
   std::vector<Material> materials;
+  /// Named surfaces, for per-surface tables (photometry): the mesh files' groups (OBJ g
+  /// and o, glTF nodes), else each mesh file's name; per triangle an index into them. Not
+  /// part of the fingerprint.
+  std::vector<std::string> surface_names;
+  std::vector<std::uint32_t> triangle_surface;
   std::vector<Camera> cameras;
   /// [solver] and [render] tables of a scene file, as key -> value text, for the tools.
   std::map<std::string, std::string> solver_defaults, render_defaults;

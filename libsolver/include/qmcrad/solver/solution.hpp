@@ -112,8 +112,9 @@ std::string solution_ply(const Solution& solution, const scene::Scene& scene);
 /// the two-sided ones (their glTF material doubleSided). The mesh's extras hold per glTF
 /// triangle, in that order, under "qmcrad": element (its index in the solution and the
 /// CSV), triangle (the scene triangle it lies on), area (m^2), radiance (flat RGB),
-/// mirror (1: a mirror, whose diffuse radiance is 0), with the solution's paths, sequence,
-/// walk and scene fingerprint.
+/// irradiance (flat RGB, W/m^2, front side), illuminance_lux, mirror (1: a mirror, whose
+/// diffuse radiance is 0), with the solution's paths, sequence, walk and scene
+/// fingerprint; per vertex _IRRADIANCE, the smooth irradiance.
 scene::GltfExport solution_gltf(const Solution& solution, const scene::Scene& scene);
 
 /// The smooth (linear) reconstruction of a solution: per vertex of the element mesh, the
@@ -124,6 +125,9 @@ scene::GltfExport solution_gltf(const Solution& solution, const scene::Scene& sc
 struct SmoothRadiance {
   std::vector<scene::Vec3> positions;
   std::vector<scene::Color> values;
+  /// The same mean of the front sides' irradiance (photometry.hpp), W/m^2; empty when
+  /// the solution has no tallies.
+  std::vector<scene::Color> irradiance;
   std::vector<std::array<std::uint32_t, 3>> corners;
 };
 /// with_emission false: of the reflected radiance alone (what the gather pass reads).
