@@ -9,4 +9,4 @@ endif()
 # Debian fault: OpenColorIOConfig.cmake computes an empty prefix; pkg-config works.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
-qmcrad_library(image SOURCES src/image.cpp src/io.cpp src/compare.cpp PRIVATE_LINKS OpenImageIO::OpenImageIO PkgConfig::OCIO)
+qmcrad_library(image SOURCES src/image.cpp src/io.cpp src/compare.cpp src/falsecolor.cpp PRIVATE_LINKS OpenImageIO::OpenImageIO PkgConfig::OCIO)

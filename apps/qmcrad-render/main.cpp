@@ -20,9 +20,11 @@
 #include "common/rendered_image.hpp"
 #include <nlohmann/json.hpp>
 
+#include "qmcrad/image/falsecolor.hpp"
 #include "qmcrad/image/io.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "common/ray_casting.hpp"
@@ -40,7 +42,9 @@ using qmcrad::apps::BadCommandLine;
 struct Args {
   std::string scene, solution, camera, display, view, background = "0";
   std::vector<std::string> outputs;
-  std::string light_choice = "auto", quality;
+  std::string light_choice = "auto", quality, quantity = "radiance", falsecolor;
+  double falsecolor_max = 0;
+  unsigned falsecolor_decades = 0;
   std::uint32_t width = 0, height = 0, spp = 4, gather = 16, light_samples = 1, max_spp = 0;
   unsigned threads = 0;
   std::uint64_t seed = 0;
@@ -100,6 +104,7 @@ sv::RenderOptions render_options(const Args& a) {
   o.threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   o.seed = a.seed;
   o.background = parse_rgb(a.background);
+  o.irradiance = a.quantity == "illuminance";
   return o;
 }
 
@@ -159,7 +164,48 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
                                  (o.seconds > 0 ? " seconds=" + std::to_string(o.seconds) : std::string()) +
                                  " neighbours=" + (o.neighbours ? "on" : "off") + (o.smooth ? " smooth" : "") + " crease_angle=" + std::to_string(o.crease_angle) + " seed=" + std::to_string(o.seed)},
                 {"seconds", std::to_string(r.stats.seconds)}};
-  for (const std::string& output : a.outputs) im::write_image(image, output, w);
+  // Photometric images: the quantity in cd/m^2 or lx in every channel (photometry.hpp's
+  // convention); an irradiance render's pixel is E / pi.
+  const bool photometric = a.quantity != "radiance";
+  std::vector<double> value;
+  if (photometric || !a.falsecolor.empty()) {
+    value.resize(std::size_t{image.width()} * image.height());
+    for (std::uint32_t y = 0; y < image.height(); ++y)
+      for (std::uint32_t x = 0; x < image.width(); ++x) {
+        const im::Rgb& p = image.at(x, y);
+        const sc::Color c{p.r, p.g, p.b};
+        value[std::size_t{y} * image.width() + x] = a.quantity == "illuminance" ? sv::illuminance_lux(3.14159265358979323846 * c) : sv::luminance_cd(c);
+      }
+  }
+  const char* unit = a.quantity == "illuminance" ? "lx" : "cd/m2";
+  if (photometric) {
+    im::Image q(image.width(), image.height());
+    for (std::uint32_t y = 0; y < image.height(); ++y)
+      for (std::uint32_t x = 0; x < image.width(); ++x) {
+        const auto v = static_cast<float>(value[std::size_t{y} * image.width() + x]);
+        q.at(x, y) = {v, v, v};
+      }
+    w.metadata["quantity"] = std::string(a.quantity == "illuminance" ? "illuminance" : "luminance") + ", " + unit +
+                             " in every channel (Rec.709 Y, 179 lm/W)";
+    for (const std::string& output : a.outputs) im::write_image(q, output, w);
+  } else {
+    for (const std::string& output : a.outputs) im::write_image(image, output, w);
+  }
+  if (!a.falsecolor.empty()) {
+    im::FalseColorOptions f;
+    f.max = a.falsecolor_max;
+    f.decades = a.falsecolor_decades;
+    f.unit = unit;
+    const im::FalseColor fc = im::false_color(value, image.width(), image.height(), f);
+    im::WriteOptions plain;  // the palette as it is: no exposure
+    plain.display = a.display;
+    plain.view = a.view;
+    plain.metadata = w.metadata;
+    plain.metadata["falsecolor"] = std::string(a.quantity == "illuminance" ? "illuminance" : "luminance") + ", " + unit + ", " +
+                                   (f.decades ? std::to_string(f.decades) + " decades below " : "linear from 0 to ") +
+                                   std::to_string(fc.max);
+    im::write_image(fc.image, a.falsecolor, plain);
+  }
 }
 
 void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& o) {
@@ -167,6 +213,8 @@ void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& 
   if (a.as_json) {
     nlohmann::json j;
     j["images"] = a.outputs;
+    j["quantity"] = a.quantity;
+    if (!a.falsecolor.empty()) j["falsecolor"] = a.falsecolor;
     j["width"] = r.width;
     j["height"] = r.height;
     j["pixels"] = r.stats.pixels;
@@ -190,6 +238,7 @@ void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& 
                 o.spp, r.stats.max_spp, o.gather, static_cast<double>(rays), r.stats.seconds,
                 static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12), r.stats.estimated_error);
     for (const std::string& output : a.outputs) std::printf("wrote %s\n", output.c_str());
+    if (!a.falsecolor.empty()) std::printf("wrote %s\n", a.falsecolor.c_str());
   }
 }
 
@@ -219,8 +268,17 @@ int main(int argc, char** argv) {
   Args a;
   app.add_option("SCENE", a.scene, "Scene file or mesh file")->required();
   app.add_option("SOLUTION", a.solution, "Solution file from qmcrad-preprocess")->required();
-  app.add_option("-o,--output", a.outputs, "Image(s) to write (.exr, .hdr, .png, .jpg, .tif); repeat for several")
-      ->required();
+  app.add_option("-o,--output", a.outputs, "Image(s) to write (.exr, .hdr, .png, .jpg, .tif); repeat for several");
+  app.add_option("--quantity", a.quantity,
+                 "What -o holds: radiance, luminance (cd/m^2) or illuminance (lx, at the surface each pixel sees), the "
+                 "photometric ones in every channel of an .exr or .hdr (docs/PHOTOMETRY.md)")
+      ->capture_default_str()->check(CLI::IsMember({"radiance", "luminance", "illuminance"}));
+  app.add_option("--falsecolor", a.falsecolor,
+                 "Also write a false-colour picture (.png, .jpg, .tif) of the luminance (or of --quantity) with a legend");
+  app.add_option("--falsecolor-max", a.falsecolor_max, "The top of the false-colour scale (default: the 99th percentile, "
+                 "rounded up to 1, 2 or 5 x 10^k)")->check(CLI::PositiveNumber);
+  app.add_option("--falsecolor-decades", a.falsecolor_decades, "A logarithmic false-colour scale over this many decades "
+                 "below the top (default: linear from 0)")->check(CLI::Range(1u, 12u));
   app.add_option("--camera", a.camera, "Camera name (default: the scene's first)");
   app.add_option("--width", a.width, "Width in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
   app.add_option("--height", a.height, "Height in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
@@ -269,8 +327,19 @@ int main(int argc, char** argv) {
     using qmcrad::apps::only_with;
     bool display_referred = false;
     for (const auto& o : a.outputs) display_referred = display_referred || im::is_display_referred(o);
+    display_referred = display_referred || !a.falsecolor.empty();
     for (const char* o : {"--display", "--view", "--exposure"})
       only_with(app, o, display_referred, "a display-referred output (.png, .jpg, .tif): every -o is scene-referred");
+    if (a.outputs.empty() && a.falsecolor.empty()) throw BadCommandLine("nothing to write: give -o FILE or --falsecolor FILE");
+    if (a.quantity != "radiance")
+      for (const auto& o : a.outputs)
+        if (im::is_display_referred(o))
+          throw BadCommandLine("-o " + o + ": a " + a.quantity + " image in " + (a.quantity == "illuminance" ? "lx" : "cd/m^2") +
+                               " is data, not a picture: write .exr or .hdr (or --falsecolor " + o + ")");
+    if (!a.falsecolor.empty() && !im::is_display_referred(a.falsecolor))
+      throw BadCommandLine("--falsecolor " + a.falsecolor + ": a false-colour picture is display-referred: .png, .jpg or .tif");
+    only_with(app, "--falsecolor-max", !a.falsecolor.empty(), "--falsecolor");
+    only_with(app, "--falsecolor-decades", !a.falsecolor.empty(), "--falsecolor");
     only_with(app, "--no-neighbours", a.gather > 0, "gather rays (--gather is 0)");
     only_with(app, "--smooth", a.gather > 0, "gather rays (--gather is 0)");
     if (a.all_lights && given(app, "--light-choice") && a.light_choice != "all")

@@ -292,7 +292,8 @@ class Renderer {
       ++c.eye;
       const scene::Hit h = caster_.intersect(ray);
       if (!h.hit()) {
-        smp.escaped = smp.weight * o_.background;
+        // Irradiance: no surface, no value (the background lights surfaces, through gathers).
+        if (!o_.irradiance) smp.escaped = smp.weight * o_.background;
         return smp;
       }
       const std::uint32_t t = h.triangle;
@@ -301,7 +302,8 @@ class Renderer {
       const Vec3 x = detail::inset(s_, t, h.point, caster_.epsilon());
       if (m.mirror) {
         if (depth >= o_.mirror_depth) return smp;
-        smp.weight = smp.weight * m.reflectance;
+        // A mirror shows the surface behind it; its irradiance is that surface's own.
+        if (!o_.irradiance) smp.weight = smp.weight * m.reflectance;
         ray = caster_.spawn(x, h.normal, detail::reflect(ray.direction, h.normal));
         continue;
       }
@@ -313,9 +315,10 @@ class Renderer {
         pt.smooth = true;
       }
       smp.surface = h.back_face ? table_.back_surface(t) : t;
-      smp.rho = m.reflectance;
-      smp.base = o_.emission ? m.emission : scene::Color{};
-      if (o_.direct) smp.base = smp.base + direct(pt, m.reflectance, pixel, j, scratch, c);
+      // Irradiance: the same estimate with reflectance 1 and no emission is E / pi.
+      smp.rho = o_.irradiance ? Color{1, 1, 1} : m.reflectance;
+      smp.base = o_.emission && !o_.irradiance ? m.emission : scene::Color{};
+      if (o_.direct) smp.base = smp.base + direct(pt, smp.rho, pixel, j, scratch, c);
       if (o_.indirect) {
         const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * cap_ + j, 0x6a7e), k1 = qmc::mix64(k0 + 1);
         for (std::uint32_t g = 0; g < o_.gather; ++g) {

@@ -201,6 +201,19 @@ qmcrad_cli_test(render_json TOOL qmcrad-render EXIT 0 STDOUT "\"eye_rays\": 256,
   ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/cube.png --width 8 --height 8 --json)
 qmcrad_cli_test(render_exr TOOL qmcrad-render EXIT 0 STDOUT "wrote"
   ARGS ${S}/cube/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/cube.exr --width 8 --height 8 --all-lights --light-samples 4)
+# Photometric images: data in .exr/.hdr, pictures through --falsecolor.
+set(CUBE_SOL ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol)
+qmcrad_cli_test(render_illuminance TOOL qmcrad-render EXIT 0 STDOUT "wrote .*cube_lux.exr.*wrote .*cube_lux.png"
+  ARGS ${S}/cube/scene.toml ${CUBE_SOL} -o ${O}/cube_lux.exr --quantity illuminance --falsecolor ${O}/cube_lux.png --falsecolor-decades 2 --width 16 --height 16)
+qmcrad_cli_test(render_falsecolor_only TOOL qmcrad-render EXIT 0 STDOUT "\"falsecolor\": .*cube_cd.png.*\"quantity\": \"radiance\""
+  ARGS ${S}/cube/scene.toml ${CUBE_SOL} --falsecolor ${O}/cube_cd.png --width 16 --height 16 --json)
+qmcrad_cli_test(render_luminance_png TOOL qmcrad-render EXIT 3 STDERR "a luminance image in cd/m.2 is data, not a picture"
+  ARGS ${S}/cube/scene.toml ${CUBE_SOL} -o ${O}/x.png --quantity luminance)
+qmcrad_cli_test(render_falsecolor_exr TOOL qmcrad-render EXIT 3 STDERR "--falsecolor .*x.exr: a false-colour picture is display-referred"
+  ARGS ${S}/cube/scene.toml ${CUBE_SOL} --falsecolor ${O}/x.exr)
+qmcrad_cli_test(render_nothing_to_write TOOL qmcrad-render EXIT 3 STDERR "nothing to write" ARGS ${S}/cube/scene.toml ${CUBE_SOL})
+qmcrad_cli_test(render_decades_alone TOOL qmcrad-render EXIT 3 STDERR "--falsecolor-decades"
+  ARGS ${S}/cube/scene.toml ${CUBE_SOL} -o ${O}/x.exr --falsecolor-decades 2)
 qmcrad_cli_test(render_other_scene TOOL qmcrad-render EXIT 4 STDERR "another scene"
   ARGS ${S}/office/scene.toml ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol -o ${O}/x.png)
 qmcrad_cli_test(render_bad_camera TOOL qmcrad-render EXIT 3 STDERR "no camera 'top'"

@@ -69,6 +69,37 @@ TEST(Render, FurnaceIsOneInEveryPixel) {
   EXPECT_LT(err[err.size() / 2], 0.02);
 }
 
+TEST(Render, IrradianceInTheFurnaceIsPiInEveryPixel) {
+  // Irradiance mode: E / pi per pixel, the surface's reflectance taken as 1 and its
+  // emission left out. In the furnace every surface receives L = 1 from its hemisphere:
+  // E = pi, the pixel 1 (the direct part, 0.5, from every light; the gathered part, the
+  // solution's L_A = 0.5), as the radiance image is but for a different split; the
+  // tolerances are those of FurnaceIsOneInEveryPixel, the gather carrying twice the weight.
+  sc::Scene cube = qmcrad::test::data_scene("cube");
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const auto sol = solve(cube, 1000000, 29);
+  const sc::RayCaster caster(cube);
+  const auto img = sv::render(cube, caster, sol, cube.cameras[0],
+                              {.width = 32, .height = 32, .spp = 4, .gather = 16, .light_samples = 16, .light_choice = sv::LightChoice::All,
+                               .irradiance = true, .threads = 2});
+  double worst = 0;
+  for (float v : img.rgb) worst = std::max(worst, std::abs(static_cast<double>(v) - 1.0));
+  EXPECT_LT(worst, 0.05);
+  EXPECT_NEAR(mean(img.rgb, 0), 1.0, 5e-3);
+  // With a reflectance of 0.5 the radiance of a non-emitting view would be half of it:
+  // irradiance does not depend on the surface's own reflectance or emission.
+  sc::Scene dark = cube;
+  for (sc::Material& m : dark.materials) m.reflectance = {0.1, 0.1, 0.1};
+  dark.finalize();
+  const auto same = sv::render(dark, caster, sol, cube.cameras[0],
+                               {.width = 8, .height = 8, .spp = 4, .gather = 16, .light_samples = 16, .light_choice = sv::LightChoice::All,
+                                .irradiance = true, .threads = 2});
+  const auto ref = sv::render(cube, caster, sol, cube.cameras[0],
+                              {.width = 8, .height = 8, .spp = 4, .gather = 16, .light_samples = 16, .light_choice = sv::LightChoice::All,
+                               .irradiance = true, .threads = 2});
+  EXPECT_EQ(same.rgb, ref.rgb);
+}
+
 TEST(Render, DirectLightMatchesTheFormFactor) {
   // A unit-size square light (L0 = 1, facing down) 1 above a large floor (rho = 0.5); a
   // camera between them looks straight down at the point under the light's centre. The

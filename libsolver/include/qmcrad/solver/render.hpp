@@ -89,6 +89,11 @@ struct RenderOptions {
   /// An element solution's L_A read linearly across each element from the per-vertex
   /// reconstruction (solution.hpp, smooth_radiance) instead of constant per element.
   bool smooth = false;
+  /// Irradiance instead of radiance: each pixel E / pi at the first diffuse surface the
+  /// eye sees (through mirrors, unattenuated): the same direct and gathered light with the
+  /// surface's reflectance taken as 1 and its emission left out (Radiance's rtrace -i).
+  /// pi times the pixel is W/m^2 per channel; photometry.hpp makes it lux.
+  bool irradiance = false;
   unsigned threads = 1;
   std::uint64_t seed = 0;
   scene::Color background{};
