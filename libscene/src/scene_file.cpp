@@ -4,12 +4,14 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
 
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/photometry.hpp"
 #include "text.hpp"
 
 namespace qmcrad::scene {
@@ -32,6 +34,9 @@ struct Override {
   Material material;
   Location where;
   bool used = false;
+  /// A light given photometrically: its total luminous flux (lm) or its luminance
+  /// (cd/m^2); the emission's colour (Y normalised to 1) then says only its hue.
+  std::optional<double> lumens, luminance;
 };
 
 Location at(const std::string& path, const toml::node& node) {
@@ -216,7 +221,7 @@ std::map<std::string, Override> read_materials(const toml::table& root, const st
     for (auto&& [key, node] : table(*mats, path, "[materials]")) {
       const std::string name(key.str());
       const toml::table& t = table(node, path, "material '" + name + "'");
-      warn_unknown(t, {"reflectance", "emission", "mirror"}, path, "material '" + name + "'", warnings);
+      warn_unknown(t, {"reflectance", "emission", "mirror", "lumens", "luminance"}, path, "material '" + name + "'", warnings);
       Override o;
       o.where = at(path, node);
       o.material.name = name;
@@ -224,6 +229,27 @@ std::map<std::string, Override> read_materials(const toml::table& root, const st
       if (o.material.mirror) o.material.reflectance = {1, 1, 1};
       if (const toml::node* n = t.get("reflectance")) o.material.reflectance = color(*n, path, "reflectance");
       if (const toml::node* n = t.get("emission")) o.material.emission = color(*n, path, "emission");
+      // Photometric lights (docs/PHOTOMETRY.md's convention): lumens over the material's
+      // emitting area, or cd/m^2; the emission, when given, is the colour (white if not).
+      const toml::node* lm = t.get("lumens");
+      const toml::node* cd = t.get("luminance");
+      if (lm && cd) throw invalid(at(path, *cd), "material '" + name + "' gives both lumens and luminance: one says the light's strength");
+      if (lm || cd) {
+        const toml::node& n = lm ? *lm : *cd;
+        const double v = number(n, path, lm ? "lumens" : "luminance");
+        if (lm ? !(v > 0) : !(v >= 0))
+          throw invalid(at(path, n), std::string(lm ? "lumens" : "luminance") + " " + std::to_string(v) + (lm ? " must be positive" : " must be >= 0"));
+        if (o.material.mirror) throw invalid(at(path, n), "material '" + name + "' is a mirror: mirrors do not emit");
+        if (!t.get("emission")) o.material.emission = {1, 1, 1};
+        if (!(luma(o.material.emission) > 0))
+          throw invalid(at(path, n), "material '" + name + "': its emission colour has no luminance to scale to the " +
+                                         (lm ? "lumens" : "luminance") + " (give e.g. emission = [1, 0.9, 0.8])");
+        // The colour with Y = 1: the strength is set from it once the area is known.
+        o.material.emission = (1 / luma(o.material.emission)) * o.material.emission;
+        if (lm) o.lumens = v;
+        else o.luminance = v;
+        if (cd) o.material.emission = (v / kLuminousEfficacy) * o.material.emission;
+      }
       // Check values here, where the line is known.
       Scene probe;
       probe.source = o.where.str();
@@ -303,6 +329,26 @@ void read_cameras(const toml::table& root, const std::string& path, Diagnostics&
   }
 }
 
+// Lights given in lumens: the radiance that gives that flux over the material's emitting
+// area (both sides of two-sided triangles): Phi = 179 lm/W x pi x L_Y x area.
+void set_lumens(Scene& scene, const std::map<std::string, Override>& overrides) {
+  bool changed = false;
+  for (const auto& [name, o] : overrides) {
+    if (!o.lumens) continue;
+    for (std::size_t k = 0; k < scene.materials.size(); ++k) {
+      if (scene.materials[k].name != name) continue;
+      double area = 0;
+      for (std::size_t t = 0; t < scene.triangle_count(); ++t)
+        if (scene.triangle_material[t] == k) area += scene.area[t] * (scene.two_sided[t] ? 2 : 1);
+      if (!(area > 0)) continue;  // no face uses it: the caller warns
+      const double kPi = 3.14159265358979323846;
+      scene.materials[k].emission = (*o.lumens / (kLuminousEfficacy * kPi * area)) * scene.materials[k].emission;
+      changed = true;
+    }
+  }
+  if (changed) scene.finalize();
+}
+
 LoadedScene load_scene_file(const std::string& path) {
   const std::string content = detail::read_file(path);
   const std::string_view body = detail::require_text(content, path, "TOML");
@@ -319,6 +365,7 @@ LoadedScene load_scene_file(const std::string& path) {
   std::map<std::string, Override> overrides = read_materials(root, path, warnings);
   const std::vector<std::pair<MeshSpec, MeshData>> meshes = read_meshes(root, path, warnings);
   out.scene = assemble(path, meshes, warnings, overrides);
+  set_lumens(out.scene, overrides);
   for (const auto& [name, o] : overrides)
     if (!o.used) warnings.push_back({o.where, "material '" + name + "' is defined but no face uses it"});
   read_cameras(root, path, warnings, out.scene);

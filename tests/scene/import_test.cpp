@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "helpers.hpp"
+#include "qmcrad/scene/photometry.hpp"
 
 namespace sc = qmcrad::scene;
 using Kind = sc::SceneError::Kind;
@@ -265,4 +266,27 @@ TEST(Scene, FingerprintIsStableAndSensitive) {
   auto viewed = a;
   viewed.cameras[0].fov_y = 10;
   EXPECT_EQ(viewed.fingerprint(), a.fingerprint());  // nor do cameras
+}
+
+TEST(SceneFile, LightsInLumensAndCandelasPerSquareMetre) {
+  // 1000 lm over the cube's 1 m^2 light (one-sided): 179 lm/W x pi x Y(L) x 1 m^2 = 1000,
+  // the colour (1, 0.9, 0.7) kept as the hue.
+  const auto lm = sc::load_scene(fixture("photometric/lumens.toml"));
+  ASSERT_EQ(lm.scene.lights.size(), 2u);
+  const sc::Material& light = lm.scene.material_of(lm.scene.lights[0]);
+  double flux = 0;
+  for (std::uint32_t t : lm.scene.lights) flux += sc::kLuminousEfficacy * M_PI * sc::luma(lm.scene.material_of(t).emission) * lm.scene.area[t];
+  EXPECT_NEAR(flux, 1000, 1e-9);
+  EXPECT_NEAR(light.emission.g / light.emission.r, 0.9, 1e-12);
+  EXPECT_NEAR(light.emission.b / light.emission.r, 0.7, 1e-12);
+  // 500 cd/m^2, white.
+  const auto cd = sc::load_scene(fixture("photometric/luminance.toml"));
+  const sc::Material& lamp = cd.scene.material_of(cd.scene.lights[0]);
+  EXPECT_NEAR(sc::luminance_cd(lamp.emission), 500, 1e-9);
+  EXPECT_NEAR(lamp.emission.r, lamp.emission.b, 1e-15);
+  // Broken: each named where it is.
+  expect_error("photometric/both.toml", Kind::Invalid, {"both.toml:5:", "both lumens and luminance"});
+  expect_error("photometric/no_colour.toml", Kind::Invalid, {"no_colour.toml:5:", "no luminance to scale"});
+  expect_error("photometric/mirror_lumens.toml", Kind::Invalid, {"mirror_lumens.toml:5:", "mirrors do not emit"});
+  expect_error("photometric/zero_lumens.toml", Kind::Invalid, {"zero_lumens.toml:4:", "lumens 0", "must be positive"});
 }

@@ -14,20 +14,18 @@
 #include <string>
 #include <vector>
 
+#include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/solution.hpp"
 
 namespace qmcrad::solver {
 
-inline constexpr double kLuminousEfficacy = 179;  ///< lm/W, equal-energy white (Radiance's)
-inline constexpr double kLumaR = 0.2126, kLumaG = 0.7152, kLumaB = 0.0722;  ///< Rec.709 Y
-
-/// The photometric Y of a linear RGB value (its unit unchanged).
-inline double luma(const scene::Color& c) { return kLumaR * c.r + kLumaG * c.g + kLumaB * c.b; }
-/// cd/m^2 of a radiance in W/(sr m^2).
-inline double luminance_cd(const scene::Color& radiance) { return kLuminousEfficacy * luma(radiance); }
-/// lx of an irradiance in W/m^2.
-inline double illuminance_lux(const scene::Color& irradiance) { return kLuminousEfficacy * luma(irradiance); }
+// The convention's constants and conversions (scene/photometry.hpp: scene files give
+// lights in lumens or cd/m^2 with the same).
+using scene::illuminance_lux;
+using scene::kLuminousEfficacy;
+using scene::luma;
+using scene::luminance_cd;
 
 /// Per element (per triangle for a per-triangle solution), the irradiance of its front
 /// side: the incident power the particles brought it over its area, W/m^2 per channel
