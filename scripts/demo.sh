@@ -3,7 +3,8 @@
 # box (the published geometry, 46 triangles), qmcrad-preprocess solves it (the particle
 # pass: the element mesh refined from the solution itself, radiance per element, the
 # solution file, a PLY of the element mesh with radiance per face and per vertex for
-# MeshLab or Blender, a CSV), and qmcrad-render
+# MeshLab or Blender, a glTF binary for the browser viewer and glTF tools, a CSV with the
+# illuminance in lux, a table of lux per surface), and qmcrad-render
 # renders it (the gather pass) to out/cornell-box.png and out/cornell-box.exr. Then the
 # analytic furnace test and qmcrad-seq's discrepancy table. About a minute on 2 cores.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -22,7 +23,8 @@ echo
 echo
 echo "Solving the Cornell box (2 x 10^6 paths; the elements refined from the first 2^21):"
 "$pre_tool" "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" -o "$out_dir/cornell-box.sol" --paths 2000000 \
-  --export-ply "$out_dir/cornell-box-radiance.ply" --export-csv "$out_dir/cornell-box-radiance.csv"
+  --export-ply "$out_dir/cornell-box-radiance.ply" --export-csv "$out_dir/cornell-box-radiance.csv" \
+  --export-gltf "$out_dir/cornell-box.glb" --export-photometry "$out_dir/cornell-box-lux.csv"
 echo
 echo "Rendering it (512 x 512, --quality high: 8 to 1024 eye rays per pixel, adaptive, 16 gather rays each):"
 render_tool="$QMCRAD_BUILD_DIR/apps/qmcrad-render/qmcrad-render"
@@ -59,4 +61,6 @@ echo
 echo "qmcrad demo: rendered $QMCRAD_ROOT/out/cornell-box.png (and .exr, scene-referred)"
 echo "  from $out_dir/cornell-box.sol (the solution);"
 echo "  $out_dir/cornell-box-radiance.ply (the element mesh, radiance per face and vertex: MeshLab or Blender),"
-echo "  $out_dir/cornell-box-radiance.csv and $table"
+echo "  $out_dir/cornell-box-radiance.csv, $out_dir/cornell-box-lux.csv (lux per surface) and $table;"
+echo "  $out_dir/cornell-box.glb (glTF: open it in Blender, or in the browser with"
+echo "  $QMCRAD_BUILD_DIR/apps/qmcrad-view/qmcrad-view $out_dir/cornell-box.glb, once scripts/test.sh has installed the viewer)"

@@ -214,3 +214,14 @@ TEST(ImportGltf, BlendersExportOfTheCornellBox) {
   const auto one = sc::load_scene(fixture("gltf/blender/one-sided.toml"));
   for (std::uint8_t t : one.scene.two_sided) EXPECT_EQ(t, 0);
 }
+
+TEST(ImportGltf, ATexturedBaseColourIsItsLinearMean) {
+  // textured.gltf: a 2 x 2 sRGB texture (red, green, blue, white; the linear mean 0.5 per
+  // channel) times baseColorFactor (0.8, 0.6, 0.4).
+  const auto loaded = sc::load_scene(fixture("gltf/textured.gltf"));
+  const sc::Color rho = loaded.scene.material_of(0).reflectance;
+  EXPECT_NEAR(rho.r, 0.4, 1e-12);
+  EXPECT_NEAR(rho.g, 0.3, 1e-12);
+  EXPECT_NEAR(rho.b, 0.2, 1e-12);
+  EXPECT_TRUE(has_warning(loaded.warnings, "baseColorTexture is averaged to the reflectance (0.4, 0.3, 0.2)")) << all(loaded.warnings);
+}
