@@ -541,6 +541,7 @@ MeshData read_gltf(const std::string& path) {
   tinygltf::Model model;
   std::string err, warn;
   const std::string dir = detail::directory_of(path);
+  if (content.size() > 0xffffffffu) throw invalid({path, 0}, "the file is over 4 GiB, more than glTF's 32-bit sizes address");
   const bool binary = content.size() >= 4 && content.compare(0, 4, "glTF") == 0;
   bool ok = false;
   if (binary) {

@@ -39,12 +39,26 @@ sc::Camera camera(sc::Vec3 eye, sc::Vec3 at, double fov, std::uint32_t size, sc:
   return c;
 }
 
+// The analytic furnace cube (L = 1 everywhere) and its solution of 10^6 paths, M = 29,
+// made once for the tests that render it.
+const sc::Scene& furnace_cube() {
+  static const sc::Scene cube = [] {
+    sc::Scene c = qmcrad::test::data_scene("cube");
+    sv::make_analytic(c, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    return c;
+  }();
+  return cube;
+}
+const sv::Solution& furnace_solution() {
+  static const sv::Solution sol = solve(furnace_cube(), 1000000, 29);
+  return sol;
+}
+
 }  // namespace
 
 TEST(Render, FurnaceIsOneInEveryPixel) {
-  sc::Scene cube = qmcrad::test::data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
-  const auto sol = solve(cube, 1000000, 29);
+  const sc::Scene& cube = furnace_cube();
+  const sv::Solution& sol = furnace_solution();
   const sc::RayCaster caster(cube);
   // Every light (all 12 wall triangles emit) at every eye sample, 16 stratified
   // solid-angle samples each: L0 = 0.5 exactly; direct = 0.25 to ~1e-3 (a smooth
@@ -75,9 +89,8 @@ TEST(Render, IrradianceInTheFurnaceIsPiInEveryPixel) {
   // E = pi, the pixel 1 (the direct part, 0.5, from every light; the gathered part, the
   // solution's L_A = 0.5), as the radiance image is but for a different split; the
   // tolerances are those of FurnaceIsOneInEveryPixel, the gather carrying twice the weight.
-  sc::Scene cube = qmcrad::test::data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
-  const auto sol = solve(cube, 1000000, 29);
+  const sc::Scene& cube = furnace_cube();
+  const sv::Solution& sol = furnace_solution();
   const sc::RayCaster caster(cube);
   const auto img = sv::render(cube, caster, sol, cube.cameras[0],
                               {.width = 32, .height = 32, .spp = 4, .gather = 16, .light_samples = 16, .light_choice = sv::LightChoice::All,
