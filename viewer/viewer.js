@@ -253,9 +253,11 @@ function frame() {
   requestAnimationFrame(frame);
 }
 
+let loaded = null;  // the open solution's glTF scene
 async function open(url) {
   window.qmcradReady = false;
-  for (const { mesh } of meshes) mesh.removeFromParent();
+  if (loaded) loaded.removeFromParent();
+  loaded = null;
   meshes = [];
   cameras = [];
   let gltf;
@@ -287,6 +289,7 @@ async function open(url) {
     meshes.push({ mesh: o, offset });
   });
   scene.add(gltf.scene);
+  loaded = gltf.scene;
   // The largest luminance and illuminance of a reflecting element: the false colours' max.
   const n = extras.element.length;
   let lmax = 0, emax = 0;
