@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -329,20 +330,56 @@ void read_cameras(const toml::table& root, const std::string& path, Diagnostics&
   }
 }
 
-// Lights given in lumens: the radiance that gives that flux over the material's emitting
-// area (both sides of two-sided triangles): Phi = 179 lm/W x pi x L_Y x area.
+// Lights given in lumens: each light (a connected patch of the material's faces: they
+// share a vertex position) gets the radiance that gives that flux over its emitting area
+// (both sides of two-sided faces): Phi = 179 lm/W x pi x L_Y x area. Lights of other areas
+// get copies of the material (same name) with their own radiance.
 void set_lumens(Scene& scene, const std::map<std::string, Override>& overrides) {
   bool changed = false;
+  const double kPi = 3.14159265358979323846;
   for (const auto& [name, o] : overrides) {
     if (!o.lumens) continue;
-    for (std::size_t k = 0; k < scene.materials.size(); ++k) {
+    const std::size_t materials = scene.materials.size();
+    for (std::size_t k = 0; k < materials; ++k) {
       if (scene.materials[k].name != name) continue;
-      double area = 0;
-      for (std::size_t t = 0; t < scene.triangle_count(); ++t)
-        if (scene.triangle_material[t] == k) area += scene.area[t] * (scene.two_sided[t] ? 2 : 1);
-      if (!(area > 0)) continue;  // no face uses it: the caller warns
-      const double kPi = 3.14159265358979323846;
-      scene.materials[k].emission = (*o.lumens / (kLuminousEfficacy * kPi * area)) * scene.materials[k].emission;
+      std::vector<std::uint32_t> tris;
+      for (std::uint32_t t = 0; t < scene.triangle_count(); ++t)
+        if (scene.triangle_material[t] == k) tris.push_back(t);
+      if (tris.empty()) continue;  // no face uses it: the caller warns
+      // Union-find over the triangles, joined through shared vertex positions.
+      std::vector<std::uint32_t> parent(tris.size());
+      for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+      auto find = [&](std::uint32_t i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+      };
+      std::map<std::array<double, 3>, std::uint32_t> first;
+      for (std::uint32_t i = 0; i < tris.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+          const Vec3 p = scene.vertex(tris[i], c);
+          const auto [it, fresh] = first.emplace(std::array<double, 3>{p.x, p.y, p.z}, i);
+          if (!fresh) parent[find(i)] = find(it->second);
+        }
+      std::map<std::uint32_t, double> area;  // per light (its root): emitting area
+      for (std::uint32_t i = 0; i < tris.size(); ++i) area[find(i)] += scene.area[tris[i]] * (scene.two_sided[tris[i]] ? 2 : 1);
+      const Color colour = scene.materials[k].emission;  // Y = 1 (read_materials)
+      std::map<double, std::uint32_t> by_area;  // lights of one area share one material
+      for (const auto& [root, a] : area) {
+        if (!(a > 0)) continue;
+        if (by_area.empty()) {
+          by_area[a] = static_cast<std::uint32_t>(k);
+          scene.materials[k].emission = (*o.lumens / (kLuminousEfficacy * kPi * a)) * colour;
+        } else if (!by_area.count(a)) {
+          Material m = scene.materials[k];
+          m.emission = (*o.lumens / (kLuminousEfficacy * kPi * a)) * colour;
+          by_area[a] = static_cast<std::uint32_t>(scene.materials.size());
+          scene.materials.push_back(m);
+        }
+      }
+      for (std::uint32_t i = 0; i < tris.size(); ++i) {
+        const auto it = by_area.find(area[find(i)]);
+        if (it != by_area.end()) scene.triangle_material[tris[i]] = it->second;
+      }
       changed = true;
     }
   }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "helpers.hpp"
 #include "qmcrad/scene/photometry.hpp"
@@ -279,6 +280,19 @@ TEST(SceneFile, LightsInLumensAndCandelasPerSquareMetre) {
   EXPECT_NEAR(flux, 1000, 1e-9);
   EXPECT_NEAR(light.emission.g / light.emission.r, 0.9, 1e-12);
   EXPECT_NEAR(light.emission.b / light.emission.r, 0.7, 1e-12);
+  // lumens is per light: two lamps of one material (1 and 0.5 m^2, apart) emit 800 lm
+  // each, the smaller one at twice the radiance (a copy of the material, the same name).
+  const auto two = sc::load_scene(fixture("photometric/two_lamps.toml"));
+  ASSERT_EQ(two.scene.lights.size(), 4u);
+  std::map<std::uint32_t, double> per_material;
+  for (std::uint32_t t : two.scene.lights)
+    per_material[two.scene.triangle_material[t]] +=
+        sc::kLuminousEfficacy * M_PI * sc::luma(two.scene.material_of(t).emission) * two.scene.area[t];
+  ASSERT_EQ(per_material.size(), 2u);
+  for (const auto& [m, phi] : per_material) {
+    EXPECT_NEAR(phi, 800, 1e-9) << m;
+    EXPECT_EQ(two.scene.materials[m].name, "lamp");
+  }
   // 500 cd/m^2, white.
   const auto cd = sc::load_scene(fixture("photometric/luminance.toml"));
   const sc::Material& lamp = cd.scene.material_of(cd.scene.lights[0]);
