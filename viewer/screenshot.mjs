@@ -1,6 +1,7 @@
 // A screenshot of the viewer in headless Chromium (Debian's, through playwright-core):
 // serves WWW and the solution on 127.0.0.1, opens the page without its panels at the
-// given size and camera, waits for the first frame, and writes the canvas as a PNG.
+// given size and camera, waits for the first frame, writes the canvas as a PNG, and
+// prints the values the page gives for the surface at the image's centre.
 //
 //   node screenshot.mjs WWW SOLUTION.glb OUT.png WIDTH HEIGHT [CAMERA] [MODE]
 //       (run where node_modules holds playwright-core; CHROMIUM overrides /usr/bin/chromium)
@@ -53,6 +54,9 @@ try {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.locator('#view').screenshot({ path: out });
   console.log(`screenshot: ${out} (${width} x ${height})`);
+  // What the page says of the surface at the image's centre.
+  const probe = await page.evaluate(([x, y]) => window.qmcradProbe(x, y), [Number(width) / 2, Number(height) / 2]);
+  console.log(`probe at the centre: ${probe === null ? 'nothing' : probe.replaceAll('\n', '; ')}`);
   for (const m of messages) if (!m.startsWith('console log')) console.log(m);
 } catch (e) {
   console.log(`screenshot: FAIL: ${e.message}`);

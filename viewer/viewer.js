@@ -38,6 +38,7 @@ let controls = null;
 let cameras = [];         // {name, camera (three), width, height}
 let meshes = [];          // the solution's meshes, with their glTF triangle offset
 let extras = null;        // extras.qmcrad of the solution's mesh
+let arrays = {};          // its per-triangle arrays (binary accessors named in extras.qmcrad.arrays)
 let maxValue = { luminance: 1, illuminance: 1 };
 
 const fixedSize = params.has('width') && params.has('height') ? [Number(params.get('width')), Number(params.get('height'))] : null;
@@ -112,6 +113,8 @@ function resize() {
 }
 
 function photometric(rgb) { return EFFICACY * (Y_WEIGHTS.x * rgb[0] + Y_WEIGHTS.y * rgb[1] + Y_WEIGHTS.z * rgb[2]); }
+
+function rgb(array, k) { return Array.from(array.subarray(3 * k, 3 * k + 3)); }
 
 function fmt(v) { return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-2 && v !== 0) ? v.toExponential(3) : v.toPrecision(4); }
 
@@ -223,26 +226,30 @@ function walk() {
 
 // The values under the cursor: the element's (from the extras) and the interpolated ones.
 const raycaster = new THREE.Raycaster();
-function probe(e) {
-  if (!ui || !extras) return;
+// The text for the surface at client position (x, y), or null where there is none.
+function probeText(x, y) {
+  if (!extras) return null;
   const rect = canvas.getBoundingClientRect();
-  const p = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
+  const p = new THREE.Vector2(((x - rect.left) / rect.width) * 2 - 1, -((y - rect.top) / rect.height) * 2 + 1);
   raycaster.setFromCamera(p, camera);
   const hit = raycaster.intersectObjects(meshes.map((m) => m.mesh), false)[0];
-  const box = $('probe');
-  if (!hit) { box.classList.add('hidden'); return; }
-  const m = meshes.find((x) => x.mesh === hit.object);
+  if (!hit) return null;
+  const m = meshes.find((o) => o.mesh === hit.object);
   const k = m.offset + hit.faceIndex;
-  const L = extras.radiance.slice(3 * k, 3 * k + 3);
-  let text = `element ${extras.element[k]} (triangle ${extras.triangle[k]}), ${fmt(extras.area[k])} m²\n` +
+  const L = rgb(arrays.radiance, k);
+  let text = `element ${arrays.element[k]} (triangle ${arrays.triangle[k]}), ${fmt(arrays.area[k])} m²\n` +
              `radiance ${L.map(fmt).join(' ')} W/(sr m²)\nluminance ${fmt(photometric(L))} cd/m²`;
-  if (extras.irradiance) {
-    const E = extras.irradiance.slice(3 * k, 3 * k + 3);
-    text += `\nilluminance ${fmt(photometric(E))} lx`;
-  }
-  if (extras.mirror[k]) text += '\n(a mirror: its radiance is what it reflects, not shown)';
-  box.textContent = text;
-  box.classList.remove('hidden');
+  if (arrays.irradiance) text += `\nilluminance ${fmt(photometric(rgb(arrays.irradiance, k)))} lx`;
+  if (arrays.mirror[k]) text += '\n(a mirror: its radiance is what it reflects, not shown)';
+  return text;
+}
+window.qmcradProbe = probeText;  // for tests: the values at a canvas position
+function probe(e) {
+  if (!ui) return;
+  const text = probeText(e.clientX, e.clientY);
+  const box = $('probe');
+  box.classList.toggle('hidden', text === null);
+  if (text !== null) box.textContent = text;
 }
 
 function frame() {
@@ -273,6 +280,12 @@ async function open(url) {
     showError(`${url} is not a qmcrad solution (no extras.qmcrad: export it with qmcrad-preprocess --export-gltf)`);
     return;
   }
+  arrays = {};
+  for (const [name, index] of Object.entries(extras.arrays ?? {})) arrays[name] = (await gltf.parser.getDependency('accessor', index)).array;
+  if (!arrays.element || !arrays.radiance) {
+    showError(`${url}: its extras name no per-element arrays (an export of another qmcrad version?)`);
+    return;
+  }
   $('title').textContent = `qmcrad: ${decodeURIComponent(url.split('/').pop())}, ${extras.paths} paths`;
   // The solution's primitives, with the glTF triangle index of each one's first triangle.
   const primitives = json.meshes[0].primitives;
@@ -291,11 +304,11 @@ async function open(url) {
   scene.add(gltf.scene);
   loaded = gltf.scene;
   // The largest luminance and illuminance of a reflecting element: the false colours' max.
-  const n = extras.element.length;
+  const n = arrays.element.length;
   let lmax = 0, emax = 0;
   for (let k = 0; k < n; ++k) {
-    lmax = Math.max(lmax, photometric(extras.radiance.slice(3 * k, 3 * k + 3)) * (extras.mirror[k] ? 0 : 1));
-    if (extras.irradiance) emax = Math.max(emax, photometric(extras.irradiance.slice(3 * k, 3 * k + 3)));
+    lmax = Math.max(lmax, photometric(rgb(arrays.radiance, k)) * (arrays.mirror[k] ? 0 : 1));
+    if (arrays.irradiance) emax = Math.max(emax, photometric(rgb(arrays.irradiance, k)));
   }
   maxValue = { luminance: extras.color_scale ? photometric([extras.color_scale, extras.color_scale, extras.color_scale]) : lmax || 1,
                illuminance: emax || 1 };

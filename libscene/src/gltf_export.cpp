@@ -182,11 +182,41 @@ std::vector<unsigned char> glb_bytes(const GltfExport& e) {
     primitives.push_back(prim);
   }
   json mesh = {{"name", e.name.empty() ? "mesh" : e.name}, {"primitives", primitives}};
+  json extras = json::object();
   if (!e.extras.empty()) {
-    json extras = json::parse(e.extras, nullptr, false);
+    extras = json::parse(e.extras, nullptr, false);
     if (extras.is_discarded() || !extras.is_object()) throw std::invalid_argument("glb_bytes: extras is not a JSON object");
-    mesh["extras"] = extras;
   }
+  // Per-triangle arrays: binary accessors (a JSON array of 10^6 values costs 10 times the
+  // bytes and holds every value as a node in memory), named in the extras.
+  for (const GltfExport::TriangleArray& a : e.triangle_arrays) {
+    if ((a.components != 1 && a.components != 3) || a.values.size() != n * a.components)
+      throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' does not have " + std::to_string(a.components) +
+                                  " values per triangle");
+    std::size_t view = 0;
+    if (a.integer) {
+      std::vector<std::uint32_t> v;
+      v.reserve(a.values.size());
+      for (double x : a.values) {
+        if (!(x >= 0 && x <= 4294967295.0) || x != std::floor(x))
+          throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' holds a value that is no unsigned 32-bit integer");
+        v.push_back(static_cast<std::uint32_t>(x));
+      }
+      view = bin.view(doc, v.data(), v.size() * sizeof(std::uint32_t), 0);
+    } else {
+      std::vector<float> v;
+      v.reserve(a.values.size());
+      for (double x : a.values) {
+        if (!std::isfinite(x)) throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' holds a value that is not finite");
+        v.push_back(static_cast<float>(x));
+      }
+      view = bin.view(doc, v.data(), v.size() * sizeof(float), 0);
+    }
+    doc["accessors"].push_back({{"bufferView", view}, {"componentType", a.integer ? 5125 : 5126}, {"count", n},
+                                {"type", a.components == 3 ? "VEC3" : "SCALAR"}, {"name", a.name}});
+    extras[e.arrays_key]["arrays"][a.name] = doc["accessors"].size() - 1;
+  }
+  if (!extras.empty()) mesh["extras"] = extras;
   doc["meshes"] = json::array({mesh});
   doc["nodes"] = json::array({{{"name", e.name.empty() ? "mesh" : e.name}, {"mesh", 0}}});
   json roots = json::array({0});

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <unordered_map>
 #include <sstream>
 
 #include "qmcrad/scene/export.hpp"
@@ -428,22 +429,23 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
       const bool two = !scene.two_sided.empty() && scene.two_sided[t];
       if (two == (pass == 1)) order.push_back(i);
     }
-  nlohmann::json element = nlohmann::json::array(), triangle = nlohmann::json::array(), area = nlohmann::json::array(),
-                 radiance = nlohmann::json::array(), mirror = nlohmann::json::array(), irr = nlohmann::json::array(),
-                 lux = nlohmann::json::array();
+  scene::GltfExport::TriangleArray element{"element", 1, true, {}}, triangle{"triangle", 1, true, {}}, area{"area", 1, false, {}},
+      radiance{"radiance", 3, false, {}}, irr{"irradiance", 3, false, {}}, lux{"illuminance_lux", 1, false, {}},
+      mirror{"mirror", 1, true, {}};
   for (std::size_t i : order) {
     const std::uint32_t t = elements[i].triangle;
     e.triangles.push_back(smooth.corners[i]);
     e.triangle_two_sided.push_back(!scene.two_sided.empty() && scene.two_sided[t] ? 1 : 0);
-    element.push_back(i);
-    triangle.push_back(t);
-    area.push_back(s.area[i]);
+    element.values.push_back(static_cast<double>(i));
+    triangle.values.push_back(t);
+    area.values.push_back(s.area[i]);
     const scene::Color L = s.emitted[i] + s.reflected[i];
-    radiance.push_back(L.r), radiance.push_back(L.g), radiance.push_back(L.b);
-    irr.push_back(E[i].r), irr.push_back(E[i].g), irr.push_back(E[i].b);
-    lux.push_back(illuminance_lux(E[i]));
-    mirror.push_back(scene.material_of(t).mirror ? 1 : 0);
+    radiance.values.insert(radiance.values.end(), {L.r, L.g, L.b});
+    irr.values.insert(irr.values.end(), {E[i].r, E[i].g, E[i].b});
+    lux.values.push_back(illuminance_lux(E[i]));
+    mirror.values.push_back(scene.material_of(t).mirror ? 1 : 0);
   }
+  e.triangle_arrays = {element, triangle, area, radiance, irr, lux, mirror};
   char fingerprint[20];
   std::snprintf(fingerprint, sizeof fingerprint, "%016llx", static_cast<unsigned long long>(s.fingerprint));
   nlohmann::json q = {{"format", 1},
@@ -455,14 +457,8 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
                       {"sequence", s.settings.sequence},
                       {"walk", termination_name(s.settings.termination)},
                       {"scene_fingerprint", fingerprint},
-                      {"element", element},
-                      {"triangle", triangle},
-                      {"area", area},
-                      {"radiance", radiance},
-                      {"irradiance", irr},
-                      {"illuminance_lux", lux},
                       {"photometry", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709, D65), 179 lm/W"},
-                      {"mirror", mirror}};
+                      {"arrays_order", "per glTF triangle: the primitives in order, each one's triangles in order"}};
   e.extras = nlohmann::json{{"qmcrad", q}}.dump();
   return e;
 }
@@ -481,7 +477,17 @@ SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, boo
     hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
   }
   const double q = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-300}) * 1e-9;
-  std::map<std::array<long long, 7>, std::uint32_t> index;
+  // A hash map (the first-seen order numbers the vertices, so the output does not depend
+  // on it): a tree of 3 x 10^6 keys cost twice the time and memory.
+  struct KeyHash {
+    std::size_t operator()(const std::array<long long, 7>& k) const {
+      std::uint64_t h = 0x9E3779B97F4A7C15ull;
+      for (long long v : k) h = (h ^ static_cast<std::uint64_t>(v)) * 0xBF58476D1CE4E5B9ull, h ^= h >> 31;
+      return static_cast<std::size_t>(h);
+    }
+  };
+  std::unordered_map<std::array<long long, 7>, std::uint32_t, KeyHash> index;
+  index.reserve(3 * elements.size());
   std::vector<double> weight;
   out.corners.resize(elements.size());
   for (std::size_t i = 0; i < elements.size(); ++i) {

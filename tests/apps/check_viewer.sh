@@ -14,7 +14,11 @@ mkdir -p "$out"
 scene=$scenes/cornell-box/scene.toml
 "$pre" "$scene" -o "$out/box.qrs" --paths 1000000 --threads 2 --export-gltf "$out/box.glb" >/dev/null
 "$render" "$scene" "$out/box.qrs" -o "$out/render.png" --quality high --threads 2 >/dev/null
-(cd "$modules/.." && "$node" "$(cd "$(dirname "$0")/../../viewer" && pwd)/screenshot.mjs" "$www" "$out/box.glb" "$out/viewer.png" 256 256 main)
+shot=$(cd "$modules/.." && "$node" "$(cd "$(dirname "$0")/../../viewer" && pwd)/screenshot.mjs" "$www" "$out/box.glb" "$out/viewer.png" 256 256 main)
+echo "$shot"
+# The values under the cursor: the element read from the binary arrays, with its lux.
+echo "$shot" | grep -Eq "probe at the centre: element [0-9]+ \(triangle [0-9]+\).*cd/m².*illuminance [0-9.e+-]+ lx" \
+  || { echo "FAIL: the page gives no element's values at the centre"; exit 1; }
 # qmcrad-compare exits as idiff does (1: pixels over its threshold): the metric is what counts.
 rmse=$("$compare" "$out/viewer.png" "$out/render.png" --metric rmse || true)
 case $rmse in [0-9]*) ;; *) echo "FAIL: no RMSE from qmcrad-compare: $rmse"; exit 1 ;; esac

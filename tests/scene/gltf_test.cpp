@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "helpers.hpp"
 #include "qmcrad/scene/export.hpp"
@@ -173,6 +174,33 @@ TEST(ExportGltf, InconsistentInputIsRefused) {
   e.extras.clear();
   e.triangles = {{0, 1, 3}};
   EXPECT_THROW(sc::glb_bytes(e), std::invalid_argument);  // index out of range
+  e.triangles = {{0, 1, 2}};
+  e.triangle_arrays = {{"radiance", 3, false, {1, 2}}};
+  EXPECT_THROW(sc::glb_bytes(e), std::invalid_argument);  // not 3 values per triangle
+  e.triangle_arrays = {{"element", 1, true, {0.5}}};
+  EXPECT_THROW(sc::glb_bytes(e), std::invalid_argument);  // not an integer
+}
+
+TEST(ExportGltf, TriangleArraysAreAccessorsNamedInTheExtras) {
+  sc::GltfExport e;
+  e.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  e.triangles = {{0, 1, 2}, {1, 3, 2}};
+  e.materials = {sc::default_material()};
+  e.extras = R"({"qmcrad": {"format": 1}})";
+  e.triangle_arrays = {{"element", 1, true, {7, 9}}, {"radiance", 3, false, {0.5, 0.25, 0.125, 1, 2, 4}}};
+  const std::vector<unsigned char> glb = sc::glb_bytes(e);
+  // The JSON chunk: after the 12-byte header, its length and type.
+  std::uint32_t length = 0;
+  std::memcpy(&length, glb.data() + 12, 4);
+  const std::string json(reinterpret_cast<const char*>(glb.data()) + 20, length);
+  EXPECT_NE(json.find(R"("qmcrad":{"arrays":{"element":)"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("format":1)"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("componentType":5125,"count":2,"name":"element","type":"SCALAR")"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("componentType":5126,"count":2,"name":"radiance","type":"VEC3")"), std::string::npos) << json;
+  // And it is a glTF file qmcrad reads back (the arrays are extra data, not geometry).
+  const std::string path = ::testing::TempDir() + "arrays.glb";
+  sc::write_glb(e, path);
+  EXPECT_EQ(sc::load_scene(path).scene.triangle_count(), 2u);
 }
 
 TEST(ImportGltf, BlendersExportOfTheCornellBox) {

@@ -54,6 +54,18 @@ struct GltfExport {
   std::vector<std::pair<std::string, std::vector<Color>>> vertex_attributes;
   std::vector<Camera> cameras;       ///< camera nodes (perspective, the image's aspect ratio)
   std::string extras;                ///< a JSON object: the mesh's extras ("": none)
+  /// Per-triangle arrays, in the glb's triangle order (primitives in (material,
+  /// sidedness) order, each's triangles in their order): accessors of the binary buffer,
+  /// unsigned ints (integer) or floats, `components` values per triangle (1 or 3); each is
+  /// named in the mesh's extras as extras[arrays_key]["arrays"][name] = its accessor.
+  struct TriangleArray {
+    std::string name;
+    unsigned components = 1;
+    bool integer = false;
+    std::vector<double> values;
+  };
+  std::vector<TriangleArray> triangle_arrays;
+  std::string arrays_key = "qmcrad";
 };
 
 /// The .glb bytes: one buffer, positions as floats with their bounds, indices as unsigned

@@ -109,11 +109,11 @@ std::string solution_ply(const Solution& solution, const scene::Scene& scene);
 /// scene's unit) as _RADIANCE, and as COLOR_0 over the brightest reflecting element's
 /// (glTF's colours lie in [0, 1]: emitters clip at 1), unlit (KHR_materials_unlit, so
 /// that viewers show COLOR_0 as it is), the scene's cameras as camera nodes. One-sided elements first, then
-/// the two-sided ones (their glTF material doubleSided). The mesh's extras hold per glTF
-/// triangle, in that order, under "qmcrad": element (its index in the solution and the
-/// CSV), triangle (the scene triangle it lies on), area (m^2), radiance (flat RGB),
-/// irradiance (flat RGB, W/m^2, front side), illuminance_lux, mirror (1: a mirror, whose
-/// diffuse radiance is 0), with the solution's paths, sequence, walk and scene
+/// the two-sided ones (their glTF material doubleSided). Per glTF triangle, in that order,
+/// binary accessors named in the mesh's extras.qmcrad.arrays: element (its index in the
+/// solution and the CSV), triangle (the scene triangle it lies on), area (m^2), radiance,
+/// irradiance (RGB, W/m^2, front side), illuminance_lux, mirror (1: a mirror, whose
+/// diffuse radiance is 0); the extras also hold the solution's paths, sequence, walk and scene
 /// fingerprint; per vertex _IRRADIANCE, the smooth irradiance.
 scene::GltfExport solution_gltf(const Solution& solution, const scene::Scene& scene);
 
