@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/image/compare.hpp"
+#include "qmcrad/image/falsecolor.hpp"
 #include "qmcrad/image/io.hpp"
 #include "qmcrad/solver/solution.hpp"
 
@@ -59,10 +60,6 @@ im::Rgb ramp(double t) {
   return {c(0), c(1), c(2)};
 }
 
-// The inverse of the sRGB curve, so that a display colour survives the display transform.
-float to_linear(float v) {
-  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
 
 void write_diff(const im::Image& a, const im::Image& b, double peak, const std::string& path) {
   const std::uint32_t bar = 16;
@@ -72,12 +69,12 @@ void write_diff(const im::Image& a, const im::Image& b, double peak, const std::
       const im::Rgb &p = a.at(x, y), &q = b.at(x, y);
       const double d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
       im::Rgb c = ramp(peak > 0 ? d / peak : 0);
-      if (im::is_display_referred(path)) c = {to_linear(c.r), to_linear(c.g), to_linear(c.b)};
+      if (im::is_display_referred(path)) c = im::srgb_to_linear(c);  // survives the display transform
       out.at(x, y) = c;
     }
     // The colour bar: 0 at the bottom, the largest error at the top.
     im::Rgb c = ramp(1.0 - static_cast<double>(y) / std::max(1u, a.height() - 1));
-    if (im::is_display_referred(path)) c = {to_linear(c.r), to_linear(c.g), to_linear(c.b)};
+    if (im::is_display_referred(path)) c = im::srgb_to_linear(c);
     for (std::uint32_t x = a.width() + 2; x < a.width() + bar; ++x) out.at(x, y) = c;
   }
   im::write_image(out, path, {.metadata = {{"max_error", std::to_string(peak)}}});

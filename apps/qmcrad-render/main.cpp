@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -174,7 +175,7 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
       for (std::uint32_t x = 0; x < image.width(); ++x) {
         const im::Rgb& p = image.at(x, y);
         const sc::Color c{p.r, p.g, p.b};
-        value[std::size_t{y} * image.width() + x] = a.quantity == "illuminance" ? sv::illuminance_lux(3.14159265358979323846 * c) : sv::luminance_cd(c);
+        value[std::size_t{y} * image.width() + x] = a.quantity == "illuminance" ? sv::illuminance_lux(std::numbers::pi * c) : sv::luminance_cd(c);
       }
   }
   const char* unit = a.quantity == "illuminance" ? "lx" : "cd/m2";

@@ -27,8 +27,6 @@ constexpr Glyph kFont[] = {
     {'l', {0x0C, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E}}, {'x', {0x00, 0x00, 0x11, 0x0A, 0x04, 0x0A, 0x11}},
 };
 
-float to_linear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
-Rgb linear(const Rgb& c) { return {to_linear(c.r), to_linear(c.g), to_linear(c.b)}; }
 
 // Text at (x, y) (its top left), each font pixel a scale x scale square; unknown
 // characters are blanks.
@@ -66,6 +64,11 @@ std::string label(double v) {
 }
 
 }  // namespace
+
+Rgb srgb_to_linear(const Rgb& c) {
+  auto f = [](float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); };
+  return {f(c.r), f(c.g), f(c.b)};
+}
 
 Rgb false_color_palette(double t) {
   static constexpr double stops[7][3] = {{0, 0, 0.5}, {0, 0.4, 1}, {0, 0.85, 0.6}, {0.55, 0.9, 0}, {1, 0.8, 0}, {1, 0.25, 0}, {0.85, 0, 0.55}};
@@ -107,18 +110,18 @@ FalseColor false_color(const std::vector<double>& values, std::uint32_t width, s
   for (std::uint32_t y = 0; y < height; ++y)
     for (std::uint32_t x = 0; x < width; ++x) {
       const double t = t_of(values[std::uint64_t{y} * width + x]);
-      out.image.at(x, y) = t < 0 ? Rgb{} : linear(false_color_palette(t));
+      out.image.at(x, y) = t < 0 ? Rgb{} : srgb_to_linear(false_color_palette(t));
     }
   // The bar from below the unit to the bottom; an image too small for a legend gets its
   // strip and bar without labels.
   const bool labelled = height >= 12 * scale + 20;
   const std::uint32_t y0 = labelled ? 12 * scale + 6 : 0, y1 = labelled ? height - 6 : height, bx = width + 6, bw = 14;
-  const Rgb grey = linear({0.85f, 0.85f, 0.85f});
+  const Rgb grey = srgb_to_linear({0.85f, 0.85f, 0.85f});
   for (std::uint32_t y = 0; y < height; ++y)
-    for (std::uint32_t x = width; x < width + strip; ++x) out.image.at(x, y) = linear({0.08f, 0.08f, 0.08f});
+    for (std::uint32_t x = width; x < width + strip; ++x) out.image.at(x, y) = srgb_to_linear({0.08f, 0.08f, 0.08f});
   for (std::uint32_t y = y0; y < y1; ++y) {
     const double t = 1 - static_cast<double>(y - y0) / std::max(1u, y1 - y0 - 1);
-    for (std::uint32_t x = bx; x < bx + bw; ++x) out.image.at(x, y) = linear(false_color_palette(t));
+    for (std::uint32_t x = bx; x < bx + bw; ++x) out.image.at(x, y) = srgb_to_linear(false_color_palette(t));
   }
   if (!labelled) return out;
   draw_text(out.image, bx, 3, o.unit, grey, scale);

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 #include <cstdio>
 #include <optional>
 #include <set>
@@ -378,8 +379,9 @@ class Reader {
   void add_mesh(int index, const Mat4& world, const std::string& node_where) {
     if (index >= static_cast<int>(model_.meshes.size())) fail(node_where, "mesh " + std::to_string(index) + " does not exist");
     const tinygltf::Mesh& mesh = model_.meshes[static_cast<std::size_t>(index)];
-    const bool flip = determinant3(world) < 0;  // a mirroring transform turns the winding (glTF 3.7.4)
-    if (determinant3(world) == 0) {
+    const double det = determinant3(world);
+    const bool flip = det < 0;  // a mirroring transform turns the winding (glTF 3.7.4)
+    if (det == 0) {
       warn(node_where + ": its transform flattens mesh " + std::to_string(index) + " (scale 0); its triangles are skipped");
       return;
     }
@@ -482,7 +484,7 @@ class Reader {
     const double len = length(forward);
     if (!(len > 0)) fail(node_where, "camera '" + c.name + "' has a degenerate transform");
     c.look_at = c.eye + (1 / len) * forward;
-    c.fov_y = g.perspective.yfov * 180 / 3.14159265358979323846;
+    c.fov_y = g.perspective.yfov * 180 / std::numbers::pi;
     // The image: 512 pixels on its longer side, in the camera's aspect ratio (square when
     // the file gives none).
     const double aspect = g.perspective.aspectRatio > 0 ? g.perspective.aspectRatio : 1.0;

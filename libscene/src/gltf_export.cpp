@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -20,8 +21,6 @@ namespace qmcrad::scene {
 namespace {
 
 using json = nlohmann::json;
-
-constexpr double kPi = 3.14159265358979323846;
 
 Vec3 unit(const Vec3& v) { return (1 / length(v)) * v; }
 
@@ -231,7 +230,7 @@ std::vector<unsigned char> glb_bytes(const GltfExport& e) {
       doc["cameras"].push_back({{"name", c.name},
                                 {"type", "perspective"},
                                 {"perspective",
-                                 {{"yfov", c.fov_y * kPi / 180},
+                                 {{"yfov", c.fov_y * std::numbers::pi / 180},
                                   {"aspectRatio", static_cast<double>(c.width) / static_cast<double>(c.height)},
                                   {"znear", znear}}},
                                 // glTF cameras have no image size: kept for qmcrad's reader.

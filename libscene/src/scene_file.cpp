@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -127,6 +128,7 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
     return it->second;
   };
   const bool any_normals = std::any_of(meshes.begin(), meshes.end(), [](const auto& m) { return !m.second.corner_normals.empty(); });
+  std::map<std::string, std::uint32_t> surface_index;  // surface name -> index into scene.surface_names
   for (const auto& [spec, mesh] : meshes) {
     Material fallback = default_material();
     if (!spec.material.empty()) {
@@ -179,10 +181,9 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
     // Surfaces: the file's groups; a triangle in none belongs to the file's own name.
     std::vector<std::uint32_t> surface(mesh.groups.size() + 1);
     auto surface_of = [&](const std::string& name) {
-      for (std::size_t k = 0; k < scene.surface_names.size(); ++k)
-        if (scene.surface_names[k] == name) return static_cast<std::uint32_t>(k);
-      scene.surface_names.push_back(name);
-      return static_cast<std::uint32_t>(scene.surface_names.size() - 1);
+      const auto [it, fresh] = surface_index.emplace(name, static_cast<std::uint32_t>(scene.surface_names.size()));
+      if (fresh) scene.surface_names.push_back(name);
+      return it->second;
     };
     for (std::size_t g = 0; g < mesh.groups.size(); ++g) surface[g] = surface_of(mesh.groups[g]);
     const std::string file = spec.file.substr(spec.file.find_last_of('/') + 1);
@@ -336,7 +337,6 @@ void read_cameras(const toml::table& root, const std::string& path, Diagnostics&
 // get copies of the material (same name) with their own radiance.
 void set_lumens(Scene& scene, const std::map<std::string, Override>& overrides) {
   bool changed = false;
-  const double kPi = 3.14159265358979323846;
   for (const auto& [name, o] : overrides) {
     if (!o.lumens) continue;
     const std::size_t materials = scene.materials.size();
@@ -368,10 +368,10 @@ void set_lumens(Scene& scene, const std::map<std::string, Override>& overrides) 
         if (!(a > 0)) continue;
         if (by_area.empty()) {
           by_area[a] = static_cast<std::uint32_t>(k);
-          scene.materials[k].emission = (*o.lumens / (kLuminousEfficacy * kPi * a)) * colour;
+          scene.materials[k].emission = (*o.lumens / (kLuminousEfficacy * std::numbers::pi * a)) * colour;
         } else if (!by_area.count(a)) {
           Material m = scene.materials[k];
-          m.emission = (*o.lumens / (kLuminousEfficacy * kPi * a)) * colour;
+          m.emission = (*o.lumens / (kLuminousEfficacy * std::numbers::pi * a)) * colour;
           by_area[a] = static_cast<std::uint32_t>(scene.materials.size());
           scene.materials.push_back(m);
         }

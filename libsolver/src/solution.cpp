@@ -12,6 +12,7 @@
 #include <map>
 #include <unordered_map>
 #include <sstream>
+#include <stdexcept>
 
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/files.hpp"
@@ -397,7 +398,8 @@ std::string solution_ply(const Solution& s, const scene::Scene& scene) {
 }
 
 scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
-  const SmoothRadiance smooth = smooth_radiance(s, scene);
+  const std::vector<scene::Color> E = irradiance(s);
+  const SmoothRadiance smooth = smooth_radiance(s, scene, true, &E);
   const std::vector<Element> elements = elements_of(s);
   scene::GltfExport e;
   e.name = "qmcrad solution";
@@ -418,8 +420,7 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
     e.vertex_colors.push_back({std::min(c.r, 1.0), std::min(c.g, 1.0), std::min(c.b, 1.0)});
   }
   e.vertex_attributes.emplace_back("_RADIANCE", smooth.values);
-  if (!smooth.irradiance.empty()) e.vertex_attributes.emplace_back("_IRRADIANCE", smooth.irradiance);
-  const std::vector<scene::Color> E = irradiance(s);
+  e.vertex_attributes.emplace_back("_IRRADIANCE", smooth.irradiance);
   e.cameras = scene.cameras;
   // One-sided elements, then two-sided ones: the order the writer's primitives take.
   std::vector<std::size_t> order;
@@ -463,11 +464,14 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   return e;
 }
 
-SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, bool with_emission) {
+SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, bool with_emission,
+                               const std::vector<scene::Color>* per_element_irradiance) {
   SmoothRadiance out;
   const std::vector<Element> elements = elements_of(s);
-  // The front sides' irradiance too, where the solution has its tallies.
-  const std::vector<scene::Color> E = s.tallies.incoming.empty() ? std::vector<scene::Color>{} : irradiance(s);
+  static const std::vector<scene::Color> kNone;
+  const std::vector<scene::Color>& E = per_element_irradiance ? *per_element_irradiance : kNone;
+  if (!E.empty() && E.size() != elements.size())
+    throw std::invalid_argument("smooth_radiance: the irradiance is not one value per element");
   // Vertices are one where position (to 1e-9 of the scene's size: midpoints computed from
   // two triangles differ in the last bits), material and plane agree: material
   // boundaries and creases keep their discontinuities.

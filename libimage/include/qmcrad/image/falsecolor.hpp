@@ -32,4 +32,8 @@ FalseColor false_color(const std::vector<double>& values, std::uint32_t width, s
 /// The palette's display colour (sRGB-encoded, 0..1) at t in [0, 1].
 Rgb false_color_palette(double t);
 
+/// The linear value whose sRGB encoding is this display colour (0..1 per channel): what
+/// to store so that a display-referred file written through the sRGB view shows it.
+Rgb srgb_to_linear(const Rgb& display);
+
 }  // namespace qmcrad::image

@@ -125,13 +125,15 @@ scene::GltfExport solution_gltf(const Solution& solution, const scene::Scene& sc
 struct SmoothRadiance {
   std::vector<scene::Vec3> positions;
   std::vector<scene::Color> values;
-  /// The same mean of the front sides' irradiance (photometry.hpp), W/m^2; empty when
-  /// the solution has no tallies.
+  /// The same mean of the per-element irradiance given (photometry.hpp's irradiance()),
+  /// W/m^2; empty when none was given.
   std::vector<scene::Color> irradiance;
   std::vector<std::array<std::uint32_t, 3>> corners;
 };
 /// with_emission false: of the reflected radiance alone (what the gather pass reads).
-SmoothRadiance smooth_radiance(const Solution& solution, const scene::Scene& scene, bool with_emission = true);
+/// per_element_irradiance, one value per element: averaged the same way into irradiance.
+SmoothRadiance smooth_radiance(const Solution& solution, const scene::Scene& scene, bool with_emission = true,
+                               const std::vector<scene::Color>* per_element_irradiance = nullptr);
 
 /// The paper's test: every diffuse material becomes reflectance rho and emission L0 (per
 /// channel); mirrors stay mirrors with reflectance 1. Exact L = L0 / (1 - rho) when closed.
