@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -144,17 +145,7 @@ void* RayCaster::embree_scene() const { return embree_->scene; }
 Hit RayCaster::intersect(const Ray& ray) const {
   validate(ray);
   Hit hit = closest(ray, kNoHit);
-  // A ray that passes exactly through a box's convex edge touches both faces there at the
-  // same distance, and Embree may return the one that turns its back to the ray (then a
-  // particle would be absorbed on it: docs/NUMERICS.md). In a scene with consistent
-  // normals a one-sided face is only ever reached from behind that way, so a back-face hit
-  // within a few offsets of the face's edge is looked past: the answer is the next hit
-  // (the face the ray sees at the same distance, or what lies beyond the edge when the
-  // ray only grazes it). A face with flipped normals is still hit from behind away from
-  // its edges, and counted.
-  if (hit.hit() && hit.back_face && !(scene_.two_sided.size() > hit.triangle && scene_.two_sided[hit.triangle]) &&
-      edge_distance(scene_, hit.triangle, hit.point) <= 8 * epsilon_)
-    return closest(ray, hit.triangle);
+  if (looks_past(hit)) return closest(ray, hit.triangle);
   return hit;
 }
 
@@ -169,16 +160,20 @@ Hit RayCaster::closest(const Ray& ray, std::uint32_t skip) const {
   to_embree(ray, centre_, rh.ray);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(embree_->scene, &sc.context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return Hit{};
+  return make_hit(ray, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
+}
+
+Hit RayCaster::make_hit(const Ray& ray, std::uint32_t triangle, float t, float u, float v) const {
   Hit hit;
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-  hit.triangle = rh.hit.primID;
-  hit.t = static_cast<double>(rh.ray.tfar);
+  hit.triangle = triangle;
+  hit.t = static_cast<double>(t);
   hit.normal = scene_.normal[hit.triangle];
   // The point from the hit's barycentric coordinates, clamped into the triangle, in
   // double: origin + t direction with Embree's float t can land 1e-7 outside the
   // triangle, beyond a neighbouring wall's plane, where the next ray would start outside
   // the room. Then it is put back on the plane exactly.
-  double bu = std::clamp(static_cast<double>(rh.hit.u), 0.0, 1.0), bv = std::clamp(static_cast<double>(rh.hit.v), 0.0, 1.0);
+  double bu = std::clamp(static_cast<double>(u), 0.0, 1.0), bv = std::clamp(static_cast<double>(v), 0.0, 1.0);
   if (bu + bv > 1) {
     const double sum = bu + bv;
     bu /= sum;
@@ -193,6 +188,19 @@ Hit RayCaster::closest(const Ray& ray, std::uint32_t skip) const {
   return hit;
 }
 
+bool RayCaster::looks_past(const Hit& hit) const {
+  // A ray that passes exactly through a box's convex edge touches both faces there at the
+  // same distance, and Embree may return the one that turns its back to the ray (then a
+  // particle would be absorbed on it: docs/NUMERICS.md). In a scene with consistent
+  // normals a one-sided face is only ever reached from behind that way, so a back-face hit
+  // within a few offsets of the face's edge is looked past: the answer is the next hit
+  // (the face the ray sees at the same distance, or what lies beyond the edge when the
+  // ray only grazes it). A face with flipped normals is still hit from behind away from
+  // its edges, and counted.
+  return hit.hit() && hit.back_face && !(scene_.two_sided.size() > hit.triangle && scene_.two_sided[hit.triangle]) &&
+         edge_distance(scene_, hit.triangle, hit.point) <= 8 * epsilon_;
+}
+
 bool RayCaster::occluded(const Ray& ray) const {
   validate(ray);
   RTCIntersectContext context;
@@ -205,7 +213,42 @@ bool RayCaster::occluded(const Ray& ray) const {
 
 void RayCaster::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
   if (hits.size() < rays.size()) throw detail::invalid({"ray", 0}, "fewer hit slots than rays");
-  for (std::size_t k = 0; k < rays.size(); ++k) hits[k] = intersect(rays[k]);
+  // The same hits as intersect(ray) one by one, cast in chunks: the casts of a chunk do
+  // not wait on each other (the processor overlaps one's traversal with the next's), and
+  // the scene data of a chunk's hits is fetched before it is used (a large scene's
+  // triangles are out of cache: Embree reads its own copies of them).
+  constexpr std::size_t kChunk = 64;
+  std::array<RTCRayHit, kChunk> rh;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t at = 0; at < rays.size(); at += kChunk) {
+    const std::size_t n = std::min(kChunk, rays.size() - at);
+    for (std::size_t k = 0; k < n; ++k) {
+      validate(rays[at + k]);
+      to_embree(rays[at + k], centre_, rh[k].ray);
+      rh[k].hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      rtcIntersect1(embree_->scene, &context, &rh[k]);
+      if (rh[k].hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+        const std::uint32_t t = rh[k].hit.primID;
+        __builtin_prefetch(&scene_.triangles[t]);
+        __builtin_prefetch(&scene_.normal[t]);
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      if (rh[k].hit.geomID != RTC_INVALID_GEOMETRY_ID)
+        for (const std::uint32_t v : scene_.triangles[rh[k].hit.primID]) __builtin_prefetch(&scene_.vertices[v]);
+    for (std::size_t k = 0; k < n; ++k) {
+      Hit& hit = hits[at + k];
+      if (rh[k].hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+        hit = Hit{};
+        continue;
+      }
+      hit = make_hit(rays[at + k], rh[k].hit.primID, rh[k].ray.tfar, rh[k].hit.u, rh[k].hit.v);
+      if (looks_past(hit)) hit = closest(rays[at + k], hit.triangle);
+    }
+  }
 }
 
 void RayCaster::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {

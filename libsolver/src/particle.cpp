@@ -27,8 +27,13 @@ using detail::uniform_triangle_point;
 // Paths per work block handed to a thread: large enough that the atomic fetch is noise,
 // small enough that two threads finish together. Blocks do not change any result.
 constexpr std::uint64_t kBlock = 256;
-// Coordinates fetched at a time: 8 segments' worth.
-constexpr std::uint32_t kFetch = 16;
+// Paths in flight per thread (a wave, below): enough that their casts and their own work
+// overlap, few enough that their state stays in the first-level cache.
+constexpr std::uint32_t kWave = 64;
+// Coordinates a path holds: its first kFirstWindow (the light, its point, its direction
+// and two bounces: most roulette walks), then kWindow at a time.
+constexpr std::uint32_t kFirstWindow = 8;
+constexpr std::uint32_t kWindow = 16;
 // Deposits a thread buffers before adding them to the shared tallies (under a lock):
 // 2 MB per thread, whatever the scene's size. Integer sums do not depend on the order.
 constexpr std::size_t kFlush = std::size_t{1} << 16;
@@ -384,115 +389,176 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         buffer.push_back({surface, power});
         if (buffer.size() == kFlush) flush();
       };
-      std::vector<double> u(dims);
-      qmc::SequenceCursor cursor(sequence);  // a block's paths are consecutive points: the cursor steps
-      for (std::uint64_t b; (b = next_block.fetch_add(1)) < blocks;) {
-        const std::uint64_t begin = first + b * kBlock, end = std::min(first + count, begin + kBlock);
-        for (std::uint64_t i = begin; i < end; ++i) {
-          // Coordinates are fetched as the walk needs them: most walks end (escape,
-          // roulette) long before 2M + 4.
-          std::uint32_t fetched = 0;
-          cursor.seek(i);
-          auto need = [&](std::uint32_t upto) {
-            if (upto <= fetched) return;
-            const std::uint32_t to = std::min(dims, std::max(upto, fetched + kFetch));
-            cursor.coordinates(fetched, std::span(u.data() + fetched, to - fetched));
-            fetched = to;
-          };
-          need(4);
-          const LightTable::Start start = lights.pick(u[0]);
-          // A uniform point on the light triangle from (remainder, u1). (u = 0 gives a
-          // corner, on the planes of the faces meeting there: inset.)
-          const std::uint32_t lt = start.triangle;
-          Vec3 p = inset(s, lt, uniform_triangle_point(s.vertex(lt, 0), s.vertex(lt, 2), s.vertex(lt, 1), start.r, u[1]),
-                         caster.epsilon());
-          Vec3 n = start.back ? -1.0 * s.normal[lt] : s.normal[lt];
-          Vec3 d = cosine_direction(n, u[2], u[3]);
-          std::array<std::uint64_t, 3> power = start.power;
-          // Hybrid: the weight window in power units (of the largest start channel).
-          const auto window = static_cast<std::uint64_t>(walk.weight_window * static_cast<double>(largest(power)));
-          add(out.emitted, power);
-          ++out.paths;
-          bool alive = true;
-          for (std::uint32_t segment = 0; segment <= walk.bounces && alive; ++segment) {
-            const scene::Hit hit = caster.intersect(caster.spawn(p, n, d));
-            ++out.rays;
-            if (!hit.hit()) {
-              add(out.escaped, power);
-              alive = false;
-              break;
+      // A wave of paths in flight, each one segment at a time: the rays of a wave are cast
+      // together (RayCaster::intersect on a batch) and the paths' own work between casts
+      // does not wait on one another's. Paths start in index order, each a sequence point;
+      // a path's arithmetic does not depend on the wave, and the tallies are integer sums,
+      // so the result is the same for any wave, block or thread count.
+      struct Walker {
+        Vec3 p, n, d;
+        std::array<std::uint64_t, 3> power;
+        std::uint64_t window;  // hybrid: the weight window in power units (of the largest start channel)
+        std::uint64_t index;   // the path's sequence point
+        std::uint32_t segment;
+        std::uint32_t base, filled;  // u holds coordinates base .. base + filled - 1
+        std::array<double, kWindow> u;
+      };
+      std::vector<Walker> wave(kWave);
+      std::vector<std::uint32_t> live, next;  // the walkers in flight, in ray order
+      std::vector<std::uint32_t> idle;        // free walkers
+      std::vector<scene::Ray> rays, next_rays;
+      std::vector<scene::Hit> hits(kWave);
+      live.reserve(kWave), next.reserve(kWave), rays.reserve(kWave), next_rays.reserve(kWave);
+      for (std::uint32_t k = kWave; k-- > 0;) idle.push_back(k);
+      // Coordinates from <= j < to of walker w's point (to - from <= kWindow): the
+      // window holds them afterwards. Walks that outlive the first window (long roulette
+      // walks, high M) fetch the next from the point at random.
+      auto need = [&](Walker& w, std::uint32_t from, std::uint32_t to) {
+        if (from >= w.base && to <= w.base + w.filled) return;
+        w.base = from;
+        w.filled = std::min(dims - from, kWindow);
+        sequence.coordinates(w.index, from, std::span(w.u.data(), w.filled));
+      };
+      auto coordinate = [](const Walker& w, std::size_t j) { return w.u[j - w.base]; };
+      // The first window of a block's consecutive points comes from a stepping cursor.
+      qmc::SequenceCursor cursor(sequence);
+      const std::uint32_t first_window = std::min(dims, kFirstWindow);
+      std::uint64_t at = 0, end = 0;  // the current block's next path, and its end
+      bool more = true;
+      auto start = [&](Walker& w) {
+        w.index = at++;
+        cursor.seek(w.index);
+        w.base = 0;
+        w.filled = first_window;
+        cursor.coordinates(0, std::span(w.u.data(), first_window));
+        const LightTable::Start st = lights.pick(w.u[0]);
+        // A uniform point on the light triangle from (remainder, u1). (u = 0 gives a
+        // corner, on the planes of the faces meeting there: inset.)
+        const std::uint32_t lt = st.triangle;
+        w.p = inset(s, lt, uniform_triangle_point(s.vertex(lt, 0), s.vertex(lt, 2), s.vertex(lt, 1), st.r, w.u[1]),
+                    caster.epsilon());
+        w.n = st.back ? -1.0 * s.normal[lt] : s.normal[lt];
+        w.d = cosine_direction(w.n, w.u[2], w.u[3]);
+        w.power = st.power;
+        w.window = static_cast<std::uint64_t>(walk.weight_window * static_cast<double>(largest(w.power)));
+        w.segment = 0;
+        add(out.emitted, w.power);
+        ++out.paths;
+      };
+      // Walker w's ray found hit: deposits, and true when the walk goes on (w holds its
+      // next segment's start and direction).
+      auto step = [&](Walker& w, const scene::Hit& hit) -> bool {
+        ++out.rays;
+        if (!hit.hit()) {
+          add(out.escaped, w.power);
+          return false;
+        }
+        const std::uint32_t t = hit.triangle;
+        const bool two_sided = !s.two_sided.empty() && s.two_sided[t];
+        if (hit.back_face && !two_sided) {  // flipped normals, usually: absorbed, counted
+          ++out.back_face_hits;
+          add(out.absorbed, w.power);
+          return false;
+        }
+        const scene::Material& m = s.material_of(t);
+        w.p = inset(s, t, hit.point, caster.epsilon());
+        w.n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
+        const std::uint32_t segment = w.segment;
+        // Segment s used u(2s+2), u(2s+3) for its direction; segment s+1 uses the next two
+        // (a discrete walk: u(4s+4), u(4s+5) for its start on the element, then two).
+        const std::uint32_t du = discrete ? 4 * segment + 6 : 2 * segment + 4;
+        if (m.mirror) {
+          const auto after = scaled(w.power, m.reflectance);
+          add_diff(out.absorbed, w.power, after);
+          w.power = after;
+          w.d = detail::reflect(w.d, hit.normal);
+        } else {
+          const std::uint32_t e = element_of(t, hit.u, hit.v);
+          deposit(t, e, hit.back_face, hit.u, hit.v, w.power);
+          if (segment == walk.bounces) {
+            add(out.truncated, w.power);
+            return false;
+          }
+          need(w, discrete ? du - 2 : du, du + 2);
+          double u1 = coordinate(w, du), u2 = coordinate(w, du + 1);
+          std::array<std::uint64_t, 3> after{};
+          if (walk.termination == Termination::Roulette || discrete) {
+            // Survive with q = max rho; the first coordinate's remainder stays uniform.
+            const double q = m.reflectance.max();
+            if (!(u1 < q)) {
+              add(out.absorbed, w.power);
+              return false;
             }
-            const std::uint32_t t = hit.triangle;
-            const bool two_sided = !s.two_sided.empty() && s.two_sided[t];
-            if (hit.back_face && !two_sided) {  // flipped normals, usually: absorbed, counted
-              ++out.back_face_hits;
-              add(out.absorbed, power);
-              alive = false;
-              break;
-            }
-            const scene::Material& m = s.material_of(t);
-            p = inset(s, t, hit.point, caster.epsilon());
-            n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
-            // Segment s used u(2s+2), u(2s+3) for its direction; segment s+1 uses the next two
-            // (a discrete walk: u(4s+4), u(4s+5) for its start on the element, then two).
-            const std::size_t du = discrete ? 4 * static_cast<std::size_t>(segment) + 6 : 2 * static_cast<std::size_t>(segment) + 4;
-            if (m.mirror) {
-              const auto after = scaled(power, m.reflectance);
-              add_diff(out.absorbed, power, after);
-              power = after;
-              d = detail::reflect(d, hit.normal);
-            } else {
-              const std::uint32_t e = element_of(t, hit.u, hit.v);
-              deposit(t, e, hit.back_face, hit.u, hit.v, power);
-              if (segment == walk.bounces) break;
-              need(static_cast<std::uint32_t>(du + 2));
-              double u1 = u[du], u2 = u[du + 1];
-              std::array<std::uint64_t, 3> after{};
-              if (walk.termination == Termination::Roulette || discrete) {
-                // Survive with q = max rho; the first coordinate's remainder stays uniform.
-                const double q = m.reflectance.max();
-                if (!(u1 < q)) {
-                  add(out.absorbed, power);
-                  alive = false;
-                  break;
-                }
-                u1 = std::min(u1 / q, std::nextafter(1.0, 0.0));
-                after = scaled(power, m.reflectance / q);
-              } else {
-                after = scaled(power, m.reflectance);
-                const std::uint64_t most = largest(after);
-                if (walk.termination == Termination::Hybrid && most < window) {
-                  // Below the window: survive with q = most / window, the survivor's power
-                  // after x window / most (its largest channel back at the window): the
-                  // expected power is after's, and no channel exceeds the window.
-                  const double q = static_cast<double>(most) / static_cast<double>(window);
-                  if (!(u1 < q)) {
-                    add(out.absorbed, power);
-                    alive = false;
-                    break;
-                  }
-                  u1 = std::min(u1 / q, std::nextafter(1.0, 0.0));
-                  for (std::size_t c = 0; c < 3; ++c)
-                    after[c] = static_cast<std::uint64_t>(static_cast<double>(after[c]) / q + 0.5);
-                }
+            u1 = std::min(u1 / q, std::nextafter(1.0, 0.0));
+            after = scaled(w.power, m.reflectance / q);
+          } else {
+            after = scaled(w.power, m.reflectance);
+            const std::uint64_t most = largest(after);
+            if (walk.termination == Termination::Hybrid && most < w.window) {
+              // Below the window: survive with q = most / window, the survivor's power
+              // after x window / most (its largest channel back at the window): the
+              // expected power is after's, and no channel exceeds the window.
+              const double q = static_cast<double>(most) / static_cast<double>(w.window);
+              if (!(u1 < q)) {
+                add(out.absorbed, w.power);
+                return false;
               }
-              add_diff(out.absorbed, power, after);
-              power = after;
-              if (discrete) {
-                // A new start, uniform on the element (or triangle) hit, from the two
-                // coordinates before the direction's.
-                const std::array<Vec3, 3> c = element_points(t, e);
-                p = inset(s, t, uniform_triangle_point(c[0], c[2], c[1], u[du - 2], u[du - 1]), caster.epsilon());
-              }
-              d = cosine_direction(n, u1, u2);
-            }
-            if (zero(power)) {
-              alive = false;
-              break;
+              u1 = std::min(u1 / q, std::nextafter(1.0, 0.0));
+              for (std::size_t c = 0; c < 3; ++c)
+                after[c] = static_cast<std::uint64_t>(static_cast<double>(after[c]) / q + 0.5);
             }
           }
-          if (alive) add(out.truncated, power);
+          add_diff(out.absorbed, w.power, after);
+          w.power = after;
+          if (discrete) {
+            // A new start, uniform on the element (or triangle) hit, from the two
+            // coordinates before the direction's.
+            const std::array<Vec3, 3> c = element_points(t, e);
+            w.p = inset(s, t, uniform_triangle_point(c[0], c[2], c[1], coordinate(w, du - 2), coordinate(w, du - 1)),
+                        caster.epsilon());
+          }
+          w.d = cosine_direction(w.n, u1, u2);
         }
+        if (zero(w.power)) return false;
+        if (++w.segment > walk.bounces) {  // a mirror's reflection was the last segment
+          add(out.truncated, w.power);
+          return false;
+        }
+        return true;
+      };
+      while (true) {
+        // Fill the wave from the blocks.
+        while (!idle.empty() && more) {
+          if (at == end) {
+            const std::uint64_t b = next_block.fetch_add(1);
+            if (b >= blocks) {
+              more = false;
+              break;
+            }
+            at = first + b * kBlock;
+            end = std::min(first + count, at + kBlock);
+          }
+          const std::uint32_t k = idle.back();
+          idle.pop_back();
+          start(wave[k]);
+          live.push_back(k);
+          rays.push_back(caster.spawn(wave[k].p, wave[k].n, wave[k].d));
+        }
+        if (live.empty()) break;
+        caster.intersect(rays, std::span(hits.data(), rays.size()));
+        next.clear();
+        next_rays.clear();
+        for (std::size_t j = 0; j < live.size(); ++j) {
+          Walker& w = wave[live[j]];
+          if (step(w, hits[j])) {
+            next.push_back(live[j]);
+            next_rays.push_back(caster.spawn(w.p, w.n, w.d));
+          } else {
+            idle.push_back(live[j]);
+          }
+        }
+        live.swap(next);
+        rays.swap(next_rays);
       }
       flush();
     }

@@ -69,6 +69,13 @@ TEST(RayCaster, BatchesEqualSingleRays) {
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<sc::Ray> rays;
   for (int k = 0; k < 200; ++k) rays.push_back({{u(rng), u(rng), u(rng)}, {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5}});
+  // Rays through the cube's edges and corners, where the edge rule looks past a back face
+  // (a second cast inside the batch).
+  for (int k = 0; k < 100; ++k) {
+    const sc::Vec3 o{u(rng), u(rng), u(rng)};
+    const sc::Vec3 edge{1, 1, u(rng)}, corner{0, 1, 1};
+    rays.push_back({o, (k % 2 ? edge : corner) - o});
+  }
   std::vector<sc::Hit> hits(rays.size());
   std::vector<std::uint8_t> blocked(rays.size());
   caster.intersect(rays, hits);
@@ -77,6 +84,10 @@ TEST(RayCaster, BatchesEqualSingleRays) {
     const sc::Hit h = caster.intersect(rays[k]);
     EXPECT_EQ(hits[k].triangle, h.triangle);
     EXPECT_EQ(hits[k].t, h.t);
+    EXPECT_EQ(hits[k].point, h.point);
+    EXPECT_EQ(hits[k].u, h.u);
+    EXPECT_EQ(hits[k].v, h.v);
+    EXPECT_EQ(hits[k].back_face, h.back_face);
     EXPECT_EQ(blocked[k], h.hit() ? 1 : 0);
   }
 }

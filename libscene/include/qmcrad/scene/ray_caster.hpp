@@ -64,6 +64,8 @@ class RayCaster {
 
   Hit intersect(const Ray& ray) const;
   bool occluded(const Ray& ray) const;
+  /// The hits of many rays, each what intersect(ray) gives, faster: the casts of a batch
+  /// overlap, and their hits' scene data is fetched ahead. A bad ray throws SceneError.
   void intersect(std::span<const Ray> rays, std::span<Hit> hits) const;
   void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
 
@@ -86,6 +88,10 @@ class RayCaster {
  private:
   /// The closest hit, skipping triangle skip (kNoHit: none).
   Hit closest(const Ray& ray, std::uint32_t skip) const;
+  /// The hit of ray on triangle at Embree's distance t and barycentric (u, v), in double.
+  Hit make_hit(const Ray& ray, std::uint32_t triangle, float t, float u, float v) const;
+  /// Whether hit is a back face touched at its edge, to be looked past (intersect()).
+  bool looks_past(const Hit& hit) const;
   const Scene& scene_;
   std::unique_ptr<Embree> embree_;
   Vec3 centre_;
