@@ -256,11 +256,6 @@ void RayCaster::occluded(std::span<const Ray> rays, std::span<std::uint8_t> bloc
   for (std::size_t k = 0; k < rays.size(); ++k) blocked[k] = occluded(rays[k]) ? 1 : 0;
 }
 
-Ray RayCaster::spawn(Vec3 point, Vec3 n, Vec3 d, double tmax) const {
-  const double side = dot(d, n) >= 0 ? 1.0 : -1.0;
-  return {point + (side * epsilon_) * n, d, 0, tmax};
-}
-
 Ray RayCaster::spawn_to(Vec3 point, Vec3 n, Vec3 target) const {
   Ray r = spawn(point, n, target - point);
   const double len = length(target - r.origin);

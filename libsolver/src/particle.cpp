@@ -31,9 +31,10 @@ constexpr std::uint64_t kBlock = 256;
 // overlap, few enough that their state stays in the first-level cache.
 constexpr std::uint32_t kWave = 64;
 // Coordinates a path holds: its first kFirstWindow (the light, its point, its direction
-// and two bounces: most roulette walks), then kWindow at a time.
+// and two bounces: most roulette walks) or, walks that use more, kWindow; then kWindow at
+// a time.
 constexpr std::uint32_t kFirstWindow = 8;
-constexpr std::uint32_t kWindow = 16;
+constexpr std::uint32_t kWindow = 24;
 // Deposits a thread buffers before adding them to the shared tallies (under a lock):
 // 2 MB per thread, whatever the scene's size. Integer sums do not depend on the order.
 constexpr std::size_t kFlush = std::size_t{1} << 16;
@@ -401,14 +402,16 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         std::uint64_t index;   // the path's sequence point
         std::uint32_t segment;
         std::uint32_t base, filled;  // u holds coordinates base .. base + filled - 1
+        bool diffuse;                // the next direction is cosine-distributed from (u1, u2)
+        double u1, u2;
         std::array<double, kWindow> u;
       };
       std::vector<Walker> wave(kWave);
       std::vector<std::uint32_t> live, next;  // the walkers in flight, in ray order
       std::vector<std::uint32_t> idle;        // free walkers
-      std::vector<scene::Ray> rays, next_rays;
+      std::vector<scene::Ray> rays;
       std::vector<scene::Hit> hits(kWave);
-      live.reserve(kWave), next.reserve(kWave), rays.reserve(kWave), next_rays.reserve(kWave);
+      live.reserve(kWave), next.reserve(kWave), rays.reserve(kWave);
       for (std::uint32_t k = kWave; k-- > 0;) idle.push_back(k);
       // Coordinates from <= j < to of walker w's point (to - from <= kWindow): the
       // window holds them afterwards. Walks that outlive the first window (long roulette
@@ -422,7 +425,9 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       auto coordinate = [](const Walker& w, std::size_t j) { return w.u[j - w.base]; };
       // The first window of a block's consecutive points comes from a stepping cursor.
       qmc::SequenceCursor cursor(sequence);
-      const std::uint32_t first_window = std::min(dims, kFirstWindow);
+      // Truncated and hybrid walks use most of theirs: fetched at once.
+      const std::uint32_t first_window =
+          std::min(dims, walk.termination == Termination::Truncated || walk.termination == Termination::Hybrid ? kWindow : kFirstWindow);
       std::uint64_t at = 0, end = 0;  // the current block's next path, and its end
       bool more = true;
       auto start = [&](Walker& w) {
@@ -438,7 +443,9 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         w.p = inset(s, lt, uniform_triangle_point(s.vertex(lt, 0), s.vertex(lt, 2), s.vertex(lt, 1), st.r, w.u[1]),
                     caster.epsilon());
         w.n = st.back ? -1.0 * s.normal[lt] : s.normal[lt];
-        w.d = cosine_direction(w.n, w.u[2], w.u[3]);
+        w.diffuse = true;
+        w.u1 = w.u[2];
+        w.u2 = w.u[3];
         w.power = st.power;
         w.window = static_cast<std::uint64_t>(walk.weight_window * static_cast<double>(largest(w.power)));
         w.segment = 0;
@@ -446,7 +453,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         ++out.paths;
       };
       // Walker w's ray found hit: deposits, and true when the walk goes on (w holds its
-      // next segment's start and direction).
+      // next segment's start, and its direction or the coordinates of a cosine-distributed one).
       auto step = [&](Walker& w, const scene::Hit& hit) -> bool {
         ++out.rays;
         if (!hit.hit()) {
@@ -471,6 +478,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           const auto after = scaled(w.power, m.reflectance);
           add_diff(out.absorbed, w.power, after);
           w.power = after;
+          w.diffuse = false;
           w.d = detail::reflect(w.d, hit.normal);
         } else {
           const std::uint32_t e = element_of(t, hit.u, hit.v);
@@ -517,7 +525,9 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
             w.p = inset(s, t, uniform_triangle_point(c[0], c[2], c[1], coordinate(w, du - 2), coordinate(w, du - 1)),
                         caster.epsilon());
           }
-          w.d = cosine_direction(w.n, u1, u2);
+          w.diffuse = true;
+          w.u1 = u1;
+          w.u2 = u2;
         }
         if (zero(w.power)) return false;
         if (++w.segment > walk.bounces) {  // a mirror's reflection was the last segment
@@ -525,6 +535,17 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           return false;
         }
         return true;
+      };
+      // The wave's next rays, in three loops whose iterations are independent (the
+      // processor overlaps them): directions, then the rays.
+      auto cast = [&]() {
+        for (const std::uint32_t k : live) {
+          Walker& w = wave[k];
+          if (w.diffuse) w.d = cosine_direction(w.n, w.u1, w.u2);
+        }
+        rays.clear();
+        for (const std::uint32_t k : live) rays.push_back(caster.spawn(wave[k].p, wave[k].n, wave[k].d));
+        caster.intersect(rays, std::span(hits.data(), rays.size()));
       };
       while (true) {
         // Fill the wave from the blocks.
@@ -542,23 +563,17 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           idle.pop_back();
           start(wave[k]);
           live.push_back(k);
-          rays.push_back(caster.spawn(wave[k].p, wave[k].n, wave[k].d));
         }
         if (live.empty()) break;
-        caster.intersect(rays, std::span(hits.data(), rays.size()));
+        cast();
         next.clear();
-        next_rays.clear();
         for (std::size_t j = 0; j < live.size(); ++j) {
-          Walker& w = wave[live[j]];
-          if (step(w, hits[j])) {
+          if (step(wave[live[j]], hits[j]))
             next.push_back(live[j]);
-            next_rays.push_back(caster.spawn(w.p, w.n, w.d));
-          } else {
+          else
             idle.push_back(live[j]);
-          }
         }
         live.swap(next);
-        rays.swap(next_rays);
       }
       flush();
     }

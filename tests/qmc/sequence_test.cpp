@@ -1,5 +1,6 @@
 #include "qmcrad/qmc/sequence.hpp"
 
+#include <bit>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -216,6 +217,24 @@ TEST(Sequence, AllOnesDigitsDoNotRoundToOne) {
   EXPECT_EQ(seq.sample_float(p - 1, 1), qmc::kOneMinusEpsilonF);
   EXPECT_EQ(qmc::double_to_float(qmc::kOneMinusEpsilon), qmc::kOneMinusEpsilonF);
   EXPECT_EQ(qmc::fixed_to_float(~0ULL), qmc::kOneMinusEpsilonF);
+}
+
+TEST(Sequence, FixedPointConversionsRoundTowardZero) {
+  // Against the exact value in long double (64 significant bits: x / 2^64 exactly),
+  // truncated to 53 (24) significant bits by hand: every width of x, both ends of each.
+  std::mt19937_64 rng(5);
+  std::vector<std::uint64_t> xs{0, 1, 2, 3, (1ULL << 53) - 1, 1ULL << 53, (1ULL << 53) + 1, 1ULL << 63, ~0ULL, ~0ULL - 1};
+  for (int bits = 1; bits <= 64; ++bits)
+    for (int k = 0; k < 200; ++k) xs.push_back((rng() >> (64 - bits)) | (1ULL << (bits - 1)));
+  for (const std::uint64_t x : xs) {
+    const int width = 64 - std::countl_zero(x);
+    const auto truncated = [&](int keep) {
+      const int drop = std::max(0, width - keep);
+      return std::ldexp(static_cast<long double>(x >> drop), drop - 64);
+    };
+    ASSERT_EQ(static_cast<long double>(qmc::fixed_to_double(x)), truncated(53)) << x;
+    ASSERT_EQ(static_cast<long double>(qmc::fixed_to_float(x)), truncated(24)) << x;
+  }
 }
 
 TEST(Sequence, RandomisationsChangeThePointsAndDependOnTheSeed) {

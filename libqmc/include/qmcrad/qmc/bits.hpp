@@ -20,17 +20,21 @@ inline constexpr float kOneMinusEpsilonF = 0x1.fffffep-1f;
 /// otherwise, and never 1.0. Rounding toward zero (not to nearest) keeps every point
 /// inside the dyadic interval it lies in exactly, since the interval ends are doubles, so
 /// net properties survive the conversion.
+/// The conversion is signed: an unsigned 64-bit one costs baseline x86-64 a branch on the
+/// top bit, mispredicted for half of all points.
 inline double fixed_to_double(std::uint64_t x) {
   const int drop = 11 - std::countl_zero(x);  // bits past the 53 significant ones
-  if (drop > 0) x &= ~((std::uint64_t{1} << drop) - 1);
-  return static_cast<double>(x) * 0x1p-64;
+  if (drop <= 0) return static_cast<double>(static_cast<std::int64_t>(x)) * 0x1p-64;  // below 2^53: exact
+  x &= ~((std::uint64_t{1} << drop) - 1);  // 53 significant bits, the lowest (at least) clear
+  return static_cast<double>(static_cast<std::int64_t>(x >> 1)) * 0x1p-63;
 }
 
 /// The same binary fraction as a float, rounded toward zero to 24 significant bits.
 inline float fixed_to_float(std::uint64_t x) {
   const int drop = 40 - std::countl_zero(x);
-  if (drop > 0) x &= ~((std::uint64_t{1} << drop) - 1);
-  return static_cast<float>(x) * 0x1p-64f;
+  if (drop <= 0) return static_cast<float>(static_cast<std::int64_t>(x)) * 0x1p-64f;  // below 2^24: exact
+  x &= ~((std::uint64_t{1} << drop) - 1);
+  return static_cast<float>(static_cast<std::int64_t>(x >> 1)) * 0x1p-63f;
 }
 
 /// A double in [0, 1) as a float, rounded down so that it stays below 1 and on the same

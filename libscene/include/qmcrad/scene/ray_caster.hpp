@@ -72,7 +72,10 @@ class RayCaster {
   double epsilon() const { return epsilon_; }
   /// A ray leaving point (on a surface of unit normal n) in direction d, its origin moved
   /// epsilon() off the surface on d's side.
-  Ray spawn(Vec3 point, Vec3 n, Vec3 d, double tmax = std::numeric_limits<double>::infinity()) const;
+  Ray spawn(Vec3 point, Vec3 n, Vec3 d, double tmax = std::numeric_limits<double>::infinity()) const {
+    const double side = dot(d, n) >= 0 ? 1.0 : -1.0;
+    return {point + (side * epsilon_) * n, d, 0, tmax};
+  }
   /// A ray from point to target (for shadow rays): it stops epsilon() short of target.
   Ray spawn_to(Vec3 point, Vec3 n, Vec3 target) const;
 
