@@ -35,6 +35,7 @@ constexpr std::uint32_t kWave = 64;
 // a time.
 constexpr std::uint32_t kFirstWindow = 8;
 constexpr std::uint32_t kWindow = 24;
+constexpr std::uint32_t kNoWalker = 0xFFFFFFFFu;
 // Deposits a thread buffers before adding them to the shared tallies (under a lock):
 // 2 MB per thread, whatever the scene's size. Integer sums do not depend on the order.
 constexpr std::size_t kFlush = std::size_t{1} << 16;
@@ -401,6 +402,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         std::uint64_t window;  // hybrid: the weight window in power units (of the largest start channel)
         std::uint64_t index;   // the path's sequence point
         std::uint32_t segment;
+        std::uint32_t triangle;      // the one p lies on
         std::uint32_t base, filled;  // u holds coordinates base .. base + filled - 1
         bool diffuse;                // the next direction is cosine-distributed from (u1, u2)
         double u1, u2;
@@ -468,7 +470,8 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           return false;
         }
         const scene::Material& m = s.material_of(t);
-        w.p = inset(s, t, hit.point, caster.epsilon());
+        w.p = hit.point;  // moved off the triangle's edges after the step (inset)
+        w.triangle = t;
         w.n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
         const std::uint32_t segment = w.segment;
         // Segment s used u(2s+2), u(2s+3) for its direction; segment s+1 uses the next two
@@ -522,8 +525,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
             // A new start, uniform on the element (or triangle) hit, from the two
             // coordinates before the direction's.
             const std::array<Vec3, 3> c = element_points(t, e);
-            w.p = inset(s, t, uniform_triangle_point(c[0], c[2], c[1], coordinate(w, du - 2), coordinate(w, du - 1)),
-                        caster.epsilon());
+            w.p = uniform_triangle_point(c[0], c[2], c[1], coordinate(w, du - 2), coordinate(w, du - 1));
           }
           w.diffuse = true;
           w.u1 = u1;
@@ -539,10 +541,24 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       // The wave's next rays, in three loops whose iterations are independent (the
       // processor overlaps them): directions, then the rays.
       auto cast = [&]() {
+        std::uint32_t pending = kNoWalker;  // a diffuse walker waiting for a second one
         for (const std::uint32_t k : live) {
-          Walker& w = wave[k];
-          if (w.diffuse) w.d = cosine_direction(w.n, w.u1, w.u2);
+          if (!wave[k].diffuse) continue;
+          if (pending == kNoWalker) {
+            pending = k;
+            continue;
+          }
+          Walker& a = wave[pending];
+          Walker& b = wave[k];
+          const Vec3 n[2] = {a.n, b.n};
+          const double u1[2] = {a.u1, b.u1}, u2[2] = {a.u2, b.u2};
+          Vec3 d[2];
+          detail::cosine_directions(n, u1, u2, d);
+          a.d = d[0];
+          b.d = d[1];
+          pending = kNoWalker;
         }
+        if (pending != kNoWalker) wave[pending].d = cosine_direction(wave[pending].n, wave[pending].u1, wave[pending].u2);
         rays.clear();
         for (const std::uint32_t k : live) rays.push_back(caster.spawn(wave[k].p, wave[k].n, wave[k].d));
         caster.intersect(rays, std::span(hits.data(), rays.size()));
@@ -574,6 +590,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
             idle.push_back(live[j]);
         }
         live.swap(next);
+        for (const std::uint32_t k : live) wave[k].p = inset(s, wave[k].triangle, wave[k].p, caster.epsilon());
       }
       flush();
     }

@@ -10,6 +10,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "qmcrad/qmc/bits.hpp"
 #include "qmcrad/qmc/radical_inverse.hpp"
 #include "qmcrad/qmc/scramble.hpp"
@@ -62,6 +66,66 @@ inline Vec3 cosine_direction(Vec3 n, double u1, double u2) {
   sincos_2pi(u2, sp, cp);
   return (sin_theta * cp) * t + (sin_theta * sp) * b + cos_theta * n;
 }
+
+// Two cosine-distributed directions at once, each bitwise what cosine_direction gives: the
+// same operations in the same order, in the two lanes of SSE2 registers (every x86-64
+// processor has them; no fused multiply-add). The particle pass computes a wave's
+// directions in pairs: half the instructions, and the two dependency chains of the
+// polynomials overlap.
+#if defined(__SSE2__)
+inline void cosine_directions(const Vec3 n[2], const double u1[2], const double u2[2], Vec3 out[2]) {
+  const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd(), sign_bit = _mm_set1_pd(-0.0);
+  const __m128d nx = _mm_set_pd(n[1].x, n[0].x), ny = _mm_set_pd(n[1].y, n[0].y), nz = _mm_set_pd(n[1].z, n[0].z);
+  // frame()
+  const __m128d sign = _mm_or_pd(_mm_and_pd(nz, sign_bit), one);
+  const __m128d a = _mm_div_pd(_mm_set1_pd(-1.0), _mm_add_pd(sign, nz));
+  const __m128d c = _mm_mul_pd(_mm_mul_pd(nx, ny), a);
+  const __m128d tx = _mm_add_pd(one, _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(sign, nx), nx), a));
+  const __m128d ty = _mm_mul_pd(sign, c);
+  const __m128d tz = _mm_mul_pd(_mm_xor_pd(sign, sign_bit), nx);
+  const __m128d bx = c;
+  const __m128d by = _mm_add_pd(sign, _mm_mul_pd(_mm_mul_pd(ny, ny), a));
+  const __m128d bz = _mm_xor_pd(ny, sign_bit);
+  const __m128d v1 = _mm_set_pd(u1[1], u1[0]), v2 = _mm_set_pd(u2[1], u2[0]);
+  const __m128d sin_theta = _mm_sqrt_pd(v1), cos_theta = _mm_sqrt_pd(_mm_max_pd(zero, _mm_sub_pd(one, v1)));
+  // sincos_2pi(): 4 u + 1/2 lies in [1/2, 9/2), so its floor is its truncation.
+  const __m128i qi = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(4.0), v2), _mm_set1_pd(0.5)));
+  const __m128d q = _mm_cvtepi32_pd(qi);
+  const __m128d r = _mm_mul_pd(_mm_set1_pd(6.283185307179586), _mm_sub_pd(v2, _mm_mul_pd(_mm_set1_pd(0.25), q)));
+  const __m128d r2 = _mm_mul_pd(r, r);
+  auto term = [&](__m128d acc, double k) { return _mm_add_pd(_mm_set1_pd(k), _mm_mul_pd(r2, acc)); };
+  __m128d sp = _mm_set1_pd(-1.0 / 1307674368000);
+  for (const double k : {1.0 / 6227020800, -1.0 / 39916800, 1.0 / 362880, -1.0 / 5040, 1.0 / 120, -1.0 / 6}) sp = term(sp, k);
+  const __m128d sr = _mm_mul_pd(r, _mm_add_pd(one, _mm_mul_pd(r2, sp)));
+  __m128d cp = _mm_set1_pd(1.0 / 20922789888000);
+  for (const double k : {-1.0 / 87178291200, 1.0 / 479001600, -1.0 / 3628800, 1.0 / 40320, -1.0 / 720, 1.0 / 24, -0.5}) cp = term(cp, k);
+  const __m128d cr = _mm_add_pd(one, _mm_mul_pd(r2, cp));
+  // The quadrant: odd swaps sine and cosine; the sine is negative in quadrants 2 and 3,
+  // the cosine in 1 and 2 (a negation is exact, as the scalar version's).
+  const __m128i q32 = _mm_shuffle_epi32(qi, _MM_SHUFFLE(1, 1, 0, 0));  // each lane's q in both halves of a 64-bit lane
+  const __m128i lane = _mm_set1_epi32(1);
+  const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(q32, lane), lane));
+  const __m128d s_neg = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(q32, _mm_set1_epi32(2)), _mm_set1_epi32(2)));
+  const __m128d c_neg = _mm_castsi128_pd(
+      _mm_cmpeq_epi32(_mm_and_si128(_mm_add_epi32(q32, lane), _mm_set1_epi32(2)), _mm_set1_epi32(2)));
+  const __m128d s_abs = _mm_or_pd(_mm_and_pd(odd, cr), _mm_andnot_pd(odd, sr));
+  const __m128d c_abs = _mm_or_pd(_mm_and_pd(odd, sr), _mm_andnot_pd(odd, cr));
+  const __m128d sin_phi = _mm_xor_pd(s_abs, _mm_and_pd(s_neg, sign_bit));
+  const __m128d cos_phi = _mm_xor_pd(c_abs, _mm_and_pd(c_neg, sign_bit));
+  // (sin_theta cos_phi) t + (sin_theta sin_phi) b + cos_theta n
+  const __m128d ka = _mm_mul_pd(sin_theta, cos_phi), kb = _mm_mul_pd(sin_theta, sin_phi);
+  auto combine = [&](__m128d t, __m128d b, __m128d nn) {
+    return _mm_add_pd(_mm_add_pd(_mm_mul_pd(ka, t), _mm_mul_pd(kb, b)), _mm_mul_pd(cos_theta, nn));
+  };
+  const __m128d dx = combine(tx, bx, nx), dy = combine(ty, by, ny), dz = combine(tz, bz, nz);
+  out[0] = {_mm_cvtsd_f64(dx), _mm_cvtsd_f64(dy), _mm_cvtsd_f64(dz)};
+  out[1] = {_mm_cvtsd_f64(_mm_unpackhi_pd(dx, dx)), _mm_cvtsd_f64(_mm_unpackhi_pd(dy, dy)), _mm_cvtsd_f64(_mm_unpackhi_pd(dz, dz))};
+}
+#else
+inline void cosine_directions(const Vec3 n[2], const double u1[2], const double u2[2], Vec3 out[2]) {
+  for (int k = 0; k < 2; ++k) out[k] = cosine_direction(n[k], u1[k], u2[k]);
+}
+#endif
 
 // Moves p (on triangle t) 2 epsilon towards the triangle's centroid (at most a quarter of
 // the way). A point near an edge lies within float rounding of the neighbouring faces'
