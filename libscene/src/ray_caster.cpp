@@ -246,7 +246,7 @@ void RayCaster::intersect(std::span<const Ray> rays, std::span<Hit> hits) const 
         continue;
       }
       hit = make_hit(rays[at + k], rh[k].hit.primID, rh[k].ray.tfar, rh[k].hit.u, rh[k].hit.v);
-      if (looks_past(hit)) hit = closest(rays[at + k], hit.triangle);
+      if (hit.back_face && looks_past(hit)) hit = closest(rays[at + k], hit.triangle);
     }
   }
 }

@@ -53,11 +53,15 @@ bool zero(const std::array<std::uint64_t, 3>& p) { return (p[0] | p[1] | p[2]) =
 
 // P' = round(rho P) per channel (half up: the values are non-negative, and a plain
 // conversion is faster than nearbyint, a libm call on baseline x86-64), never above P.
+// Powers are below 3 x 2^60 (LightTable) and rho P below P, so the conversions go through
+// int64, one instruction each way (unsigned 64-bit ones branch on the top bit).
 std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p, const scene::Color& rho) {
   const double f[3] = {rho.r, rho.g, rho.b};
   std::array<std::uint64_t, 3> out{};
-  for (std::size_t c = 0; c < 3; ++c)
-    out[c] = std::min(p[c], static_cast<std::uint64_t>(f[c] * static_cast<double>(p[c]) + 0.5));
+  for (std::size_t c = 0; c < 3; ++c) {
+    const double x = f[c] * static_cast<double>(static_cast<std::int64_t>(p[c])) + 0.5;
+    out[c] = std::min(p[c], static_cast<std::uint64_t>(static_cast<std::int64_t>(x)));
+  }
   return out;
 }
 
@@ -129,6 +133,11 @@ LightTable::LightTable(const scene::Scene& s) {
     weight_.push_back(w);
     cdf_.push_back(sum += w);
   }
+  const std::size_t cells = cdf_.size();
+  for (std::size_t j = 0; j < cells; ++j) {
+    bound_.push_back(sum * static_cast<double>(j) / static_cast<double>(cells));
+    guide_.push_back(static_cast<std::uint32_t>(std::upper_bound(cdf_.begin(), cdf_.end(), bound_.back()) - cdf_.begin()));
+  }
   // The start power of a path from light k, channel c: (Phi_kc / S_c) (W / w_k), in 2^-60
   // units of S_c / N (W = sum of the weights, w_k = light k's weight).
   for (std::size_t k = 0; k < power.size(); ++k) {
@@ -143,7 +152,13 @@ LightTable::LightTable(const scene::Scene& s) {
 
 LightTable::Start LightTable::pick(double u) const {
   const double x = u * cdf_.back();
-  auto k = static_cast<std::size_t>(std::upper_bound(cdf_.begin(), cdf_.end(), x) - cdf_.begin());
+  // The first light whose cdf exceeds x (std::upper_bound's answer), from the guide.
+  const std::size_t cells = guide_.size();
+  auto j = static_cast<std::size_t>(std::min(static_cast<double>(cells - 1), std::max(0.0, x / cdf_.back() * static_cast<double>(cells))));
+  while (j > 0 && bound_[j] > x) --j;                      // rounding may put x below cell j
+  while (j + 1 < cells && bound_[j + 1] <= x) ++j;         // or above it
+  std::size_t k = guide_[j];
+  while (k < cdf_.size() && cdf_[k] <= x) ++k;
   k = std::min(k, cdf_.size() - 1);
   while (weight_[k] == 0 && k + 1 < cdf_.size()) ++k;
   const double lo = k == 0 ? 0.0 : cdf_[k - 1];

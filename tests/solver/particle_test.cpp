@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/scene/import.hpp"
@@ -31,6 +32,34 @@ namespace {
 constexpr double kQuantisation = 1e-11;
 
 }  // namespace
+
+TEST(Particle, TheLightGuidePicksWhatABinarySearchPicks) {
+  // Lights of powers spread over 10 decades, some dark, a few equal: the guide table's
+  // answer against std::upper_bound on the same cdf, for random u and u at every cdf step.
+  sc::Scene s = qmcrad::test::data_scene("living-room");
+  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (std::size_t k = 0; k < s.light_power.size(); ++k) {
+    const double f = k % 17 == 0 ? 0.0 : k % 5 == 0 ? 1.0 : std::pow(10.0, -10 * u01(rng));
+    s.light_power[k] = {f * s.light_power[k].r, f * s.light_power[k].g, f * s.light_power[k].b};
+  }
+  const sv::LightTable lights(s);
+  const sc::Color total = lights.total_power();
+  std::vector<double> cdf;
+  double sum = 0;
+  for (const auto& p : s.light_power) cdf.push_back(sum += p.r / total.r + p.g / total.g + p.b / total.b);
+  std::vector<double> us{0.0, std::nextafter(1.0, 0.0)};
+  for (int k = 0; k < 100000; ++k) us.push_back(u01(rng));
+  for (const double c : cdf) us.push_back(std::min(c / sum, std::nextafter(1.0, 0.0)));
+  for (const double u : us) {
+    const double x = u * cdf.back();
+    auto k = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), x) - cdf.begin());
+    k = std::min(k, cdf.size() - 1);
+    while (s.light_power[k].max() == 0 && k + 1 < cdf.size()) ++k;
+    ASSERT_EQ(lights.pick(u).triangle, s.lights[k]) << "u = " << u;
+  }
+}
 
 TEST(Particle, TruncatedFurnaceIsExactOnAverage) {
   // In a closed furnace each path deposits sum_{j<=M} rho^j of its power, wherever it

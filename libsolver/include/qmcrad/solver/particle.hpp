@@ -93,6 +93,11 @@ class LightTable {
   std::vector<std::uint32_t> light_;
   std::vector<std::uint8_t> both_sides_;
   std::vector<double> cdf_, weight_;
+  // A guide to the cdf (the cutpoint method): cell j of cdf_.size() equal cells of
+  // [0, total) begins at bound_[j], and guide_[j] is the first light whose cdf exceeds
+  // it, where pick()'s search starts: O(1) expected, the binary search's answer exactly.
+  std::vector<double> bound_;
+  std::vector<std::uint32_t> guide_;
   std::vector<std::array<std::uint64_t, 3>> power_;
   scene::Color total_;
 };
