@@ -199,10 +199,10 @@ void Sequence::digits(std::uint64_t i, std::uint32_t j, std::span<std::uint32_t>
 
 namespace qmcrad::qmc {
 
-SequenceCursor::SequenceCursor(const Sequence& sequence) : sequence_(sequence) {
+SequenceCursor::SequenceCursor(const Sequence& sequence, std::uint32_t stepped) : sequence_(sequence) {
   if (sequence.source_->steps()) {
     stepping_ = sequence.source_.get();
-    bits_.resize(sequence.native_dims());
+    bits_.resize(std::min(sequence.native_dims(), stepped));
   }
 }
 
@@ -225,9 +225,12 @@ void SequenceCursor::coordinates(std::uint32_t first, std::span<double> out) con
     throw QmcError(std::string(sequence_.info().name) + ": coordinates " + std::to_string(first) + " .. " +
                    std::to_string(first + out.size()) + " requested, " + std::to_string(dims) + " configured");
   const auto end = first + static_cast<std::uint32_t>(out.size());
-  const auto native = static_cast<std::uint32_t>(bits_.size());
-  if (first < native) stepping_->finish(bits_.data() + first, first, out.first(std::min(end, native) - first));
-  for (std::uint32_t j = std::max(first, native); j < end; ++j) out[j - first] = fixed_to_double(sequence_.padded_bits(index_, j));
+  const auto stepped = static_cast<std::uint32_t>(bits_.size());
+  if (first < stepped) stepping_->finish(bits_.data() + first, first, out.first(std::min(end, stepped) - first));
+  if (end > stepped) {  // past the stepped dimensions: from the point
+    const std::uint32_t from = std::max(first, stepped);
+    sequence_.coordinates(index_, from, out.subspan(from - first));
+  }
 }
 
 }  // namespace qmcrad::qmc

@@ -30,10 +30,9 @@ constexpr std::uint64_t kBlock = 256;
 // Paths in flight per thread (a wave, below): enough that their casts and their own work
 // overlap, few enough that their state stays in the first-level cache.
 constexpr std::uint32_t kWave = 64;
-// Coordinates a path holds: its first kFirstWindow (the light, its point, its direction
-// and two bounces: most roulette walks) or, walks that use more, kWindow; then kWindow at
-// a time.
-constexpr std::uint32_t kFirstWindow = 8;
+// Coordinates a path holds at a time (below): kWindow for walks that use many, kShortWindow
+// (the light, its point, its direction and four bounces) for walks that mostly end early.
+constexpr std::uint32_t kShortWindow = 12;
 constexpr std::uint32_t kWindow = 24;
 constexpr std::uint32_t kNoWalker = 0xFFFFFFFFu;
 // Deposits a thread buffers before adding them to the shared tallies (under a lock):
@@ -322,6 +321,10 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
     for (std::size_t k = 0; k < 3; ++k) out[k] = w[k][0] * a + w[k][1] * b + w[k][2] * c;
     return out;
   };
+  // Coordinates a walker holds at a time: truncated and hybrid walks use most of theirs,
+  // fetched at once; most roulette walks end within the first few bounces.
+  const std::uint32_t held =
+      walk.termination == Termination::Truncated || walk.termination == Termination::Hybrid ? kWindow : kShortWindow;
   std::vector<Tallies> partial(threads);
   std::mutex merge;
   // One body on purpose: the walk is the pass's hot loop (docs/BENCHMARKS.md measures it
@@ -436,15 +439,14 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       auto need = [&](Walker& w, std::uint32_t from, std::uint32_t to) {
         if (from >= w.base && to <= w.base + w.filled) return;
         w.base = from;
-        w.filled = std::min(dims - from, kWindow);
+        w.filled = std::min(dims - from, held);
         sequence.coordinates(w.index, from, std::span(w.u.data(), w.filled));
       };
       auto coordinate = [](const Walker& w, std::size_t j) { return w.u[j - w.base]; };
-      // The first window of a block's consecutive points comes from a stepping cursor.
-      qmc::SequenceCursor cursor(sequence);
-      // Truncated and hybrid walks use most of theirs: fetched at once.
-      const std::uint32_t first_window =
-          std::min(dims, walk.termination == Termination::Truncated || walk.termination == Termination::Hybrid ? kWindow : kFirstWindow);
+      // The first window of a block's consecutive points comes from a cursor stepping
+      // those dimensions only.
+      const std::uint32_t first_window = std::min(dims, held);
+      qmc::SequenceCursor cursor(sequence, first_window);
       std::uint64_t at = 0, end = 0;  // the current block's next path, and its end
       bool more = true;
       auto start = [&](Walker& w) {

@@ -144,8 +144,9 @@ TEST(Sequence, CursorEqualsCoordinatesInAnyOrder) {
   for (SequenceKind kind : all_kinds()) {
     const qmc::Sequence seq({.kind = kind, .dims = 40, .seed = 9, .points = 1 << 20, .padding = qmc::Padding::ScrambledSobol});
     const qmc::Sequence narrow({.kind = kind, .dims = 3700, .seed = 9, .points = 1 << 20, .padding = qmc::Padding::ScrambledSobol});
-    for (const qmc::Sequence* s : {&seq, &narrow}) {
-      qmc::SequenceCursor cursor(*s);
+    // A cursor that steps only the first 7 dimensions (the rest from the point): the same.
+    for (const auto& [s, stepped] : {std::pair{&seq, ~0u}, std::pair{&narrow, ~0u}, std::pair{&seq, 7u}}) {
+      qmc::SequenceCursor cursor(*s, stepped);
       EXPECT_THROW(cursor.coordinates(0, std::span<double>()), qmc::QmcError);  // not placed yet
       std::vector<std::uint64_t> order;
       for (std::uint64_t i = 0; i < 600; ++i) order.push_back(i);
@@ -158,7 +159,7 @@ TEST(Sequence, CursorEqualsCoordinatesInAnyOrder) {
         for (std::uint32_t first : {0u, 5u, 28u, s->dims() - 12}) {
           cursor.coordinates(first, got);
           s->coordinates(i, first, want);
-          ASSERT_EQ(got, want) << name(kind) << " point " << i << " from " << first;
+          ASSERT_EQ(got, want) << name(kind) << " point " << i << " from " << first << " stepping " << stepped;
         }
       }
       std::vector<double> past(2);

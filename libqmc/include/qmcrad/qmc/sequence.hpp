@@ -13,6 +13,7 @@
 // block of b^m consecutive points, [t b^m, (t+1) b^m), is a net.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -152,7 +153,10 @@ class Sequence {
 /// one cursor per thread, over a sequence that outlives it.
 class SequenceCursor {
  public:
-  explicit SequenceCursor(const Sequence& sequence);
+  /// Steps the first `stepped` dimensions (all by default): a caller that mostly reads the
+  /// first few pays for those only; later ones are computed from the point, as
+  /// Sequence::coordinates does, with the same values.
+  explicit SequenceCursor(const Sequence& sequence, std::uint32_t stepped = std::numeric_limits<std::uint32_t>::max());
   /// Moves to point i.
   void seek(std::uint64_t i);
   std::uint64_t index() const { return index_; }
