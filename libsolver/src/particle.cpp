@@ -117,57 +117,58 @@ LightTable::LightTable(const scene::Scene& s) {
     const double sides = (!s.two_sided.empty() && s.two_sided[t]) ? 2.0 : 1.0;
     const scene::Color p{sides * s.light_power[k].r, sides * s.light_power[k].g, sides * s.light_power[k].b};
     power.push_back(p);
-    light_.push_back(t);
-    both_sides_.push_back(sides == 2.0);
+    lights_.push_back({0, 0, 0, t, sides == 2.0, {}});
     total_ += p;
   }
-  if (light_.empty()) throw std::invalid_argument("the scene has no light: no material emits");
+  if (lights_.empty()) throw std::invalid_argument("the scene has no light: no material emits");
   const double totals[3] = {total_.r, total_.g, total_.b};
   double sum = 0;
-  for (const auto& p : power) {
-    const double v[3] = {p.r, p.g, p.b};
+  for (std::size_t k = 0; k < power.size(); ++k) {
+    const double v[3] = {power[k].r, power[k].g, power[k].b};
     double w = 0;
     for (std::size_t c = 0; c < 3; ++c)
       if (totals[c] > 0) w += v[c] / totals[c];
-    weight_.push_back(w);
-    cdf_.push_back(sum += w);
+    lights_[k].weight = w;
+    lights_[k].lo = sum;
+    lights_[k].cdf = sum += w;
   }
-  const std::size_t cells = cdf_.size();
+  const std::size_t cells = lights_.size();
+  std::size_t k = 0;
   for (std::size_t j = 0; j < cells; ++j) {
-    bound_.push_back(sum * static_cast<double>(j) / static_cast<double>(cells));
-    guide_.push_back(static_cast<std::uint32_t>(std::upper_bound(cdf_.begin(), cdf_.end(), bound_.back()) - cdf_.begin()));
+    const double bound = sum * static_cast<double>(j) / static_cast<double>(cells);
+    while (k < cells && lights_[k].cdf <= bound) ++k;
+    guide_.push_back({bound, static_cast<std::uint32_t>(k)});
   }
+  cells_per_weight_ = static_cast<double>(cells) / sum;
   // The start power of a path from light k, channel c: (Phi_kc / S_c) (W / w_k), in 2^-60
   // units of S_c / N (W = sum of the weights, w_k = light k's weight).
-  for (std::size_t k = 0; k < power.size(); ++k) {
-    const double v[3] = {power[k].r, power[k].g, power[k].b};
-    std::array<std::uint64_t, 3> p{};
+  for (std::size_t l = 0; l < power.size(); ++l) {
+    const double v[3] = {power[l].r, power[l].g, power[l].b};
     for (std::size_t c = 0; c < 3; ++c)
-      if (totals[c] > 0 && weight_[k] > 0)
-        p[c] = static_cast<std::uint64_t>(v[c] / totals[c] * (sum / weight_[k]) * kPowerScale + 0.5);
-    power_.push_back(p);
+      if (totals[c] > 0 && lights_[l].weight > 0)
+        lights_[l].power[c] = static_cast<std::uint64_t>(v[c] / totals[c] * (sum / lights_[l].weight) * kPowerScale + 0.5);
   }
 }
 
 LightTable::Start LightTable::pick(double u) const {
-  const double x = u * cdf_.back();
+  const std::size_t n = lights_.size();
+  const double x = u * lights_.back().cdf;
   // The first light whose cdf exceeds x (std::upper_bound's answer), from the guide.
-  const std::size_t cells = guide_.size();
-  auto j = static_cast<std::size_t>(std::min(static_cast<double>(cells - 1), std::max(0.0, x / cdf_.back() * static_cast<double>(cells))));
-  while (j > 0 && bound_[j] > x) --j;                      // rounding may put x below cell j
-  while (j + 1 < cells && bound_[j + 1] <= x) ++j;         // or above it
-  std::size_t k = guide_[j];
-  while (k < cdf_.size() && cdf_[k] <= x) ++k;
-  k = std::min(k, cdf_.size() - 1);
-  while (weight_[k] == 0 && k + 1 < cdf_.size()) ++k;
-  const double lo = k == 0 ? 0.0 : cdf_[k - 1];
-  double r = std::clamp((x - lo) / weight_[k], 0.0, std::nextafter(1.0, 0.0));
+  auto j = static_cast<std::size_t>(static_cast<std::int64_t>(std::clamp(x * cells_per_weight_, 0.0, static_cast<double>(n - 1))));
+  while (j > 0 && guide_[j].bound > x) --j;          // rounding may put x below cell j
+  while (j + 1 < n && guide_[j + 1].bound <= x) ++j;  // or above it
+  std::size_t k = guide_[j].first;
+  while (k < n && lights_[k].cdf <= x) ++k;
+  k = std::min(k, n - 1);
+  while (lights_[k].weight == 0 && k + 1 < n) ++k;
+  const Light& l = lights_[k];
+  double r = std::clamp((x - l.lo) / l.weight, 0.0, std::nextafter(1.0, 0.0));
   bool back = false;
-  if (both_sides_[k]) {  // one bit of the remainder picks the side
+  if (l.both_sides) {  // one bit of the remainder picks the side
     back = r >= 0.5;
     r = back ? 2 * r - 1 : 2 * r;
   }
-  return {light_[k], back, r, power_[k]};
+  return {l.triangle, back, r, l.power};
 }
 
 Termination parse_termination(std::string_view name) {
@@ -599,6 +600,13 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         }
         if (live.empty()) break;
         cast();
+        // A large scene's per-triangle data is out of cache: fetched for the whole wave
+        // before the first step needs it.
+        for (std::size_t j = 0; j < live.size(); ++j)
+          if (hits[j].hit()) {
+            __builtin_prefetch(&s.triangle_material[hits[j].triangle]);
+            if (!s.two_sided.empty()) __builtin_prefetch(&s.two_sided[hits[j].triangle]);
+          }
         next.clear();
         for (std::size_t j = 0; j < live.size(); ++j) {
           if (step(wave[live[j]], hits[j]))

@@ -90,15 +90,23 @@ class LightTable {
  private:
   std::size_t surfaces_;
   std::vector<std::uint32_t> back_;
-  std::vector<std::uint32_t> light_;
-  std::vector<std::uint8_t> both_sides_;
-  std::vector<double> cdf_, weight_;
-  // A guide to the cdf (the cutpoint method): cell j of cdf_.size() equal cells of
-  // [0, total) begins at bound_[j], and guide_[j] is the first light whose cdf exceeds
-  // it, where pick()'s search starts: O(1) expected, the binary search's answer exactly.
-  std::vector<double> bound_;
-  std::vector<std::uint32_t> guide_;
-  std::vector<std::array<std::uint64_t, 3>> power_;
+  // What pick() reads of light k, together (one cache line in a scene of 10^6 lights).
+  struct Light {
+    double cdf, lo, weight;  // the cdf after and before it, its weight (their difference)
+    std::uint32_t triangle;
+    bool both_sides;
+    std::array<std::uint64_t, 3> power;
+  };
+  std::vector<Light> lights_;
+  // A guide to the cdf (the cutpoint method): cell j of lights_.size() equal cells of
+  // [0, total) begins at bound, and first is the first light whose cdf exceeds it, where
+  // pick()'s search starts: O(1) expected, the binary search's answer exactly.
+  struct Cell {
+    double bound;
+    std::uint32_t first;
+  };
+  std::vector<Cell> guide_;
+  double cells_per_weight_ = 0;
   scene::Color total_;
 };
 
