@@ -83,7 +83,10 @@ inline double ceiling_rays_per_second(const sc::RayCaster& caster, const std::ve
           rtcIntersect1M(scene, &context, work.data() + k, static_cast<unsigned>(std::min<std::size_t>(stream, hi - k)), sizeof(RTCRayHit));
         return;
       }
-      for (std::size_t k = id; k < work.size(); k += threads) rtcIntersect1(scene, &context, &work[k]);
+      // Each thread its own contiguous share: interleaved rays would share cache lines
+      // (a RTCRayHit is 80 bytes) that both threads write, and slow the ceiling.
+      const std::size_t lo = work.size() * id / threads, hi = work.size() * (id + 1) / threads;
+      for (std::size_t k = lo; k < hi; ++k) rtcIntersect1(scene, &context, &work[k]);
     });
   for (auto& t : pool) t.join();
   return static_cast<double>(rays.size()) / seconds(t0);
