@@ -37,18 +37,22 @@ std::string partition_error(const std::vector<Element>& elements, std::uint64_t 
 }
 
 unsigned descend(Barycentric& w) {
-  // The child: the first corner whose weight is at least 1/2 (its corner child), else the
-  // middle one. Chosen and applied without branches (random hits would mispredict them):
-  // corner child k: w' = 2 w - e_k; the middle child (m01, m12, m20): a point
-  // a P0 + b P1 + c P2 is (1 - 2c) m01 + (1 - 2a) m12 + (1 - 2b) m20, w' = -2 (c, a, b) + 1.
-  // (2w + (-1) and -2x + 1 are bitwise 2w - 1 and 1 - 2x.)
-  const unsigned child = w[0] >= 0.5 ? 0u : w[1] >= 0.5 ? 1u : w[2] >= 0.5 ? 2u : 3u;
-  static constexpr std::array<std::array<unsigned, 3>, 4> kFrom{{{0, 1, 2}, {0, 1, 2}, {0, 1, 2}, {2, 0, 1}}};
-  static constexpr std::array<double, 4> kScale{2, 2, 2, -2};
-  static constexpr std::array<std::array<double, 3>, 4> kOffset{{{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}, {1, 1, 1}}};
-  const Barycentric v = w;
-  for (std::size_t i = 0; i < 3; ++i) w[i] = kScale[child] * v[kFrom[child][i]] + kOffset[child][i];
-  return child;
+  if (w[0] >= 0.5) {
+    w = {2 * w[0] - 1, 2 * w[1], 2 * w[2]};
+    return 0;
+  }
+  if (w[1] >= 0.5) {
+    w = {2 * w[0], 2 * w[1] - 1, 2 * w[2]};
+    return 1;
+  }
+  if (w[2] >= 0.5) {
+    w = {2 * w[0], 2 * w[1], 2 * w[2] - 1};
+    return 2;
+  }
+  // The middle child (m01, m12, m20): a point a P0 + b P1 + c P2 is
+  // (1 - 2c) m01 + (1 - 2a) m12 + (1 - 2b) m20.
+  w = {1 - 2 * w[2], 1 - 2 * w[0], 1 - 2 * w[1]};
+  return 3;
 }
 
 std::array<Barycentric, 3> element_corners(const Element& e) {
@@ -113,6 +117,9 @@ std::uint32_t ElementMesh::locate(std::uint32_t t, Barycentric w) const {
 std::uint32_t ElementMesh::locate_path(std::uint32_t t, unsigned level, std::uint64_t path) const {
   const std::uint32_t lo = first_[t], hi = first_[t + 1];
   if (hi - lo == 1) return lo;
+  // A triangle refined uniformly to its deepest level (4^depth elements, in path order):
+  // the element is the path itself.
+  if (level < 16 && level == max_level_[t] && hi - lo == std::uint32_t{1} << (2 * level)) return lo + static_cast<std::uint32_t>(path);
   const std::uint64_t key = path << (2u * (kMaxElementLevel - level));
   const auto it = std::upper_bound(elements_.begin() + lo, elements_.begin() + hi, key,
                                    [](std::uint64_t k, const Element& e) { return k < start_of(e); });
