@@ -450,18 +450,22 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       qmc::SequenceCursor cursor(sequence, first_window);
       std::uint64_t at = 0, end = 0;  // the current block's next path, and its end
       bool more = true;
-      auto start = [&](Walker& w) {
+      // A path starts in two loops (the second's iterations overlap): its coordinates,
+      // then its light, point and power.
+      auto place = [&](Walker& w) {
         w.index = at++;
         cursor.seek(w.index);
         w.base = 0;
         w.filled = first_window;
         cursor.coordinates(0, std::span(w.u.data(), first_window));
+      };
+      auto start = [&](Walker& w) {
         const LightTable::Start st = lights.pick(w.u[0]);
         // A uniform point on the light triangle from (remainder, u1). (u = 0 gives a
         // corner, on the planes of the faces meeting there: inset.)
         const std::uint32_t lt = st.triangle;
-        w.p = inset(s, lt, uniform_triangle_point(s.vertex(lt, 0), s.vertex(lt, 2), s.vertex(lt, 1), st.r, w.u[1]),
-                    caster.epsilon());
+        w.p = uniform_triangle_point(s.vertex(lt, 0), s.vertex(lt, 2), s.vertex(lt, 1), st.r, w.u[1]);  // inset in cast()
+        w.triangle = lt;
         w.n = st.back ? -1.0 * s.normal[lt] : s.normal[lt];
         w.diffuse = true;
         w.u1 = w.u[2];
@@ -488,7 +492,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           return false;
         }
         const scene::Material& m = s.material_of(t);
-        w.p = hit.point;  // moved off the triangle's edges after the step (inset)
+        w.p = hit.point;  // moved off the triangle's edges in cast() (inset)
         w.triangle = t;
         w.n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
         const std::uint32_t segment = w.segment;
@@ -556,9 +560,10 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         }
         return true;
       };
-      // The wave's next rays, in three loops whose iterations are independent (the
-      // processor overlaps them): directions, then the rays.
+      // The wave's next rays, in loops whose iterations are independent (the processor
+      // overlaps them): the starts moved off the triangles' edges, the directions, the rays.
       auto cast = [&]() {
+        for (const std::uint32_t k : live) wave[k].p = inset(s, wave[k].triangle, wave[k].p, caster.epsilon());
         std::uint32_t pending = kNoWalker;  // a diffuse walker waiting for a second one
         for (const std::uint32_t k : live) {
           if (!wave[k].diffuse) continue;
@@ -583,6 +588,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       };
       while (true) {
         // Fill the wave from the blocks.
+        const std::size_t started = live.size();
         while (!idle.empty() && more) {
           if (at == end) {
             const std::uint64_t b = next_block.fetch_add(1);
@@ -595,9 +601,10 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           }
           const std::uint32_t k = idle.back();
           idle.pop_back();
-          start(wave[k]);
+          place(wave[k]);
           live.push_back(k);
         }
+        for (std::size_t j = started; j < live.size(); ++j) start(wave[live[j]]);
         if (live.empty()) break;
         cast();
         // A large scene's per-triangle data is out of cache: fetched for the whole wave
@@ -615,7 +622,6 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
             idle.push_back(live[j]);
         }
         live.swap(next);
-        for (const std::uint32_t k : live) wave[k].p = inset(s, wave[k].triangle, wave[k].p, caster.epsilon());
       }
       flush();
     }
