@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The particle pass against plain Embree on closed halls of 10^2 .. 10^6 triangles
 # (scripts/make_large_scene.py), then on the data scenes, in one run, 2 threads.
-#   bench/particle_ceiling.sh [BUILD_DIR] [WORK_DIR]      (about 5 minutes)
+#   bench/particle_ceiling.sh [BUILD_DIR] [WORK_DIR]      (about 2 minutes)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"

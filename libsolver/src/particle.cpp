@@ -328,10 +328,9 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       walk.termination == Termination::Truncated || walk.termination == Termination::Hybrid ? kWindow : kShortWindow;
   std::vector<Tallies> partial(threads);
   std::mutex merge;
-  // One body on purpose: the walk is the pass's hot loop (docs/BENCHMARKS.md measures it
-  // against the ray-casting ceiling); its state (power, point, normal, direction, the
-  // fetched coordinates) stays in registers across segments, and the deposit path is
-  // chosen once per thread.
+  // The pass's hot loop (docs/BENCHMARKS.md measures it against the ray-casting ceiling):
+  // each thread walks a wave of paths (below), and the deposit path is chosen once per
+  // thread.
   detail::run_threads(threads, [&](unsigned id) {
     {
       Tallies& out = partial[id];
