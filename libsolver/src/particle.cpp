@@ -433,7 +433,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       std::vector<scene::Hit> hits(kWave);
       live.reserve(kWave), next.reserve(kWave), rays.reserve(kWave);
       for (std::uint32_t k = kWave; k-- > 0;) idle.push_back(k);
-      // Coordinates from <= j < to of walker w's point (to - from <= kWindow): the
+      // Coordinates from <= j < to of walker w's point (to - from <= held): the
       // window holds them afterwards. Walks that outlive the first window (long roulette
       // walks, high M) fetch the next from the point at random.
       auto need = [&](Walker& w, std::uint32_t from, std::uint32_t to) {

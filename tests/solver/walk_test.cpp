@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <tuple>
+#include <vector>
 
 #include "../../libsolver/src/sampling.hpp"  // internal: the walk's samplers
 
+namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;
 
 TEST(Walk, DimensionsPerPath) {
@@ -37,6 +41,35 @@ TEST(Walk, RefusesReflectanceOneAndBadTolerances) {
   EXPECT_THROW(sv::default_bounces(std::nan("")), std::invalid_argument);
   EXPECT_THROW(sv::default_bounces(0.5, 0.0), std::invalid_argument);
   EXPECT_THROW(sv::default_bounces(0.5, 1.0), std::invalid_argument);
+}
+
+// The particle pass's directions two at a time (SSE2 lanes) are bitwise the scalar ones:
+// normals of every sign (the frame's two branches, n.z = -0), every quadrant of phi, u
+// at 0 and just below 1.
+TEST(Walk, PairedCosineDirectionsAreBitwiseTheScalarOnes) {
+  namespace d = qmcrad::solver::detail;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::vector<sc::Vec3> normals{{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {0, -1, 0}, {0, 0, -0.0}};
+  for (int k = 0; k < 2000; ++k) normals.push_back(d::normalized({u01(rng) - 0.5, u01(rng) - 0.5, u01(rng) - 0.5}));
+  std::vector<double> us{0.0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 0x1.fffffffffffffp-1};
+  for (int k = 0; k < 200; ++k) us.push_back(u01(rng));
+  std::size_t checked = 0;
+  for (std::size_t a = 0; a + 1 < normals.size(); a += 2)
+    for (std::size_t b = 0; b < us.size(); b += 3) {
+      const sc::Vec3 n[2] = {normals[a], normals[a + 1]};
+      const double u1[2] = {us[b], us[(b + 1) % us.size()]}, u2[2] = {us[(b + 2) % us.size()], us[(b + 5) % us.size()]};
+      sc::Vec3 out[2];
+      d::cosine_directions(n, u1, u2, out);
+      for (int k = 0; k < 2; ++k) {
+        const sc::Vec3 want = d::cosine_direction(n[k], u1[k], u2[k]);
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(out[k].x), std::bit_cast<std::uint64_t>(want.x)) << a << " " << b << " " << k;
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(out[k].y), std::bit_cast<std::uint64_t>(want.y)) << a << " " << b << " " << k;
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(out[k].z), std::bit_cast<std::uint64_t>(want.z)) << a << " " << b << " " << k;
+        ++checked;
+      }
+    }
+  EXPECT_GT(checked, 100000u);
 }
 
 // The walk's own sin/cos of 2 pi u (sampling.hpp, the same bits on every machine) against
