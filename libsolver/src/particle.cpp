@@ -139,7 +139,7 @@ LightTable::LightTable(const scene::Scene& s) {
     while (k < cells && lights_[k].cdf <= bound) ++k;
     guide_.push_back({bound, static_cast<std::uint32_t>(k)});
   }
-  cells_per_weight_ = static_cast<double>(cells) / sum;
+  cells_per_weight_ = sum > 0 ? static_cast<double>(cells) / sum : 0.0;  // 0: powers that underflowed, cell 0
   // The start power of a path from light k, channel c: (Phi_kc / S_c) (W / w_k), in 2^-60
   // units of S_c / N (W = sum of the weights, w_k = light k's weight).
   for (std::size_t l = 0; l < power.size(); ++l) {
