@@ -77,15 +77,14 @@ inline double ceiling_rays_per_second(const sc::RayCaster& caster, const std::ve
     pool.emplace_back([&, id] {
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
+      // Each thread its own contiguous share: interleaved rays would share cache lines
+      // (a RTCRayHit is 80 bytes) that both threads write, and slow the ceiling.
+      const std::size_t lo = work.size() * id / threads, hi = work.size() * (id + 1) / threads;
       if (stream) {
-        const std::size_t lo = work.size() * id / threads, hi = work.size() * (id + 1) / threads;
         for (std::size_t k = lo; k < hi; k += stream)
           rtcIntersect1M(scene, &context, work.data() + k, static_cast<unsigned>(std::min<std::size_t>(stream, hi - k)), sizeof(RTCRayHit));
         return;
       }
-      // Each thread its own contiguous share: interleaved rays would share cache lines
-      // (a RTCRayHit is 80 bytes) that both threads write, and slow the ceiling.
-      const std::size_t lo = work.size() * id / threads, hi = work.size() * (id + 1) / threads;
       for (std::size_t k = lo; k < hi; ++k) rtcIntersect1(scene, &context, &work[k]);
     });
   for (auto& t : pool) t.join();

@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -39,16 +40,24 @@ inline void frame(Vec3 n, Vec3& t, Vec3& b) {
 // machines. u is reduced exactly to the nearest quarter turn q/4 (|u - q/4| <= 1/8,
 // Sterbenz), then r = 2 pi (u - q/4) in [-pi/4, pi/4] goes through Taylor polynomials to
 // r^15 and r^16, whose first terms left out are below 5e-17 there.
+// The Taylor coefficients of sin(r)/r - 1 and cos(r) - 1 in r^2, innermost (highest)
+// first: both versions below evaluate p = k0, p = k + r^2 p, ... in this order.
+inline constexpr double kSinTerms[] = {-1.0 / 1307674368000, 1.0 / 6227020800, -1.0 / 39916800, 1.0 / 362880,
+                                       -1.0 / 5040, 1.0 / 120, -1.0 / 6};
+inline constexpr double kCosTerms[] = {1.0 / 20922789888000, -1.0 / 87178291200, 1.0 / 479001600, -1.0 / 3628800,
+                                       1.0 / 40320, -1.0 / 720, 1.0 / 24, -0.5};
+
 inline void sincos_2pi(double u, double& sin_out, double& cos_out) {
   const double q = std::floor(4 * u + 0.5);
   const double r = 6.283185307179586 * (u - 0.25 * q);
   const double r2 = r * r;
-  const double sr =
-      r * (1 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 +
-          r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000))))))));
-  const double cr =
-      1 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
-          r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 + r2 * (1.0 / 20922789888000))))))));
+  double sp = kSinTerms[0], cp = kCosTerms[0];
+#pragma GCC unroll 8
+  for (std::size_t k = 1; k < std::size(kSinTerms); ++k) sp = kSinTerms[k] + r2 * sp;
+#pragma GCC unroll 8
+  for (std::size_t k = 1; k < std::size(kCosTerms); ++k) cp = kCosTerms[k] + r2 * cp;
+  const double sr = r * (1 + r2 * sp);
+  const double cr = 1 + r2 * cp;
   switch (static_cast<int>(q) & 3) {
     case 0: sin_out = sr, cos_out = cr; break;
     case 1: sin_out = cr, cos_out = -sr; break;
@@ -93,12 +102,12 @@ inline void cosine_directions(const Vec3 n[2], const double u1[2], const double 
   const __m128d q = _mm_cvtepi32_pd(qi);
   const __m128d r = _mm_mul_pd(_mm_set1_pd(6.283185307179586), _mm_sub_pd(v2, _mm_mul_pd(_mm_set1_pd(0.25), q)));
   const __m128d r2 = _mm_mul_pd(r, r);
-  auto term = [&](__m128d acc, double k) { return _mm_add_pd(_mm_set1_pd(k), _mm_mul_pd(r2, acc)); };
-  __m128d sp = _mm_set1_pd(-1.0 / 1307674368000);
-  for (const double k : {1.0 / 6227020800, -1.0 / 39916800, 1.0 / 362880, -1.0 / 5040, 1.0 / 120, -1.0 / 6}) sp = term(sp, k);
+  __m128d sp = _mm_set1_pd(kSinTerms[0]), cp = _mm_set1_pd(kCosTerms[0]);
+#pragma GCC unroll 8
+  for (std::size_t k = 1; k < std::size(kSinTerms); ++k) sp = _mm_add_pd(_mm_set1_pd(kSinTerms[k]), _mm_mul_pd(r2, sp));
+#pragma GCC unroll 8
+  for (std::size_t k = 1; k < std::size(kCosTerms); ++k) cp = _mm_add_pd(_mm_set1_pd(kCosTerms[k]), _mm_mul_pd(r2, cp));
   const __m128d sr = _mm_mul_pd(r, _mm_add_pd(one, _mm_mul_pd(r2, sp)));
-  __m128d cp = _mm_set1_pd(1.0 / 20922789888000);
-  for (const double k : {-1.0 / 87178291200, 1.0 / 479001600, -1.0 / 3628800, 1.0 / 40320, -1.0 / 720, 1.0 / 24, -0.5}) cp = term(cp, k);
   const __m128d cr = _mm_add_pd(one, _mm_mul_pd(r2, cp));
   // The quadrant: odd swaps sine and cosine; the sine is negative in quadrants 2 and 3,
   // the cosine in 1 and 2 (a negation is exact, as the scalar version's).
