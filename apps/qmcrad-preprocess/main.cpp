@@ -61,7 +61,8 @@ struct Args {
   std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, export_gltf, export_photometry, termination = "roulette";
   std::uint64_t seed = 0, paths = 0, delta_n = 1000;
   std::optional<std::uint32_t> bounces;
-  double tolerance = 1e-3, epsilon = 0, target_error = 0, weight_window = sv::WalkOptions{}.weight_window;
+  std::optional<double> tolerance;
+  double epsilon = 0, target_error = 0, weight_window = sv::WalkOptions{}.weight_window;
   std::uint32_t replicates = 1;
   std::uint32_t window = 2;
   unsigned threads = 0;
@@ -185,7 +186,11 @@ class Preprocess {
       settings.analytic_emission = parse_rgb(a_.analytic_emission, "--analytic-emission");
       sv::make_analytic(scene(), settings.analytic_reflectance, settings.analytic_emission);
     }
-    settings.bounces = a_.bounces ? *a_.bounces : sv::default_bounces(scene().max_diffuse_reflectance(), a_.tolerance);
+    // A truncated walk's cost grows with M, so its default tolerance is the paper's 10^-3;
+    // the others end by roulette, and their cap costs nothing: it drops 2^-53 of the power.
+    const double tolerance =
+        a_.tolerance ? *a_.tolerance : settings.termination == sv::Termination::Truncated ? 1e-3 : sv::kUnbiasedTolerance;
+    settings.bounces = a_.bounces ? *a_.bounces : sv::default_bounces(scene().max_diffuse_reflectance(), tolerance);
     if (!a_.resume.empty() && !(solution_.settings == settings))
       throw BadCommandLine("--resume: " + a_.resume + " was made with other settings (sequence " + solution_.settings.sequence +
                            ", seed " + std::to_string(solution_.settings.seed) + ", " +
@@ -215,12 +220,20 @@ class Preprocess {
   // options the sequence cannot serve.
   void plan() {
     const sv::SolverSettings& settings = solution_.settings;
-    dims_ = sv::walk_dimensions(settings.bounces, settings.termination == sv::Termination::Discrete);
+    const bool discrete = settings.termination == sv::Termination::Discrete;
+    dims_ = sv::walk_dimensions(settings.bounces, discrete);
+    // Only walks that end by roulette have paths that outlive the others (the paper's
+    // truncated walks keep every native dimension, as in its tables).
+    native_ = settings.termination == sv::Termination::Truncated
+                  ? 0
+                  : sv::native_walk_dimensions(scene().max_diffuse_reflectance(), discrete);
     const auto& info = qmc::sequence_info(qmc::parse_sequence(a_.sequence));
     const std::string name(info.name);
     if (dims_ > info.max_dims && group_.root())
       std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
                    dims_, name.c_str(), info.max_dims);
+    // (An unrandomised kind's padding past native_ is keyed by the seed too, but only the
+    // rare paths that outlive the tolerance's M read it: that is no use for a seed.)
     if (a_.seed_given && !qmc::seed_changes_points(sv::walk_sequence_options(a_.sequence, dims_, a_.seed, 1)))
       throw BadCommandLine("--seed needs a randomised sequence (" + name +
                            " is not, and needs no padding here: the seed would change nothing; e.g. sobol-owen)");
@@ -234,7 +247,7 @@ class Preprocess {
     // Replicate r runs with its own seed; one replicate is the plain run.
     for (std::uint32_t r = 0; r < a_.replicates; ++r)
       sequences_.push_back(sv::walk_sequence(a_.sequence, dims_, sv::replicate_seed(a_.sequence, a_.seed, r, a_.replicates, target_, dims_),
-                                             target_));
+                                             target_, native_));
     // Default: the cores of this machine shared by the ranks on it.
     threads_ = a_.threads ? a_.threads
                           : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(std::max(1, group_.local_size())));
@@ -395,6 +408,7 @@ class Preprocess {
     j["paths_per_second"] = static_cast<double>(T.paths) / std::max(solution_.seconds, 1e-12);
     j["bounces"] = settings.bounces;
     j["dimensions"] = dims_;
+    j["native_dimensions"] = sequences_.front().native_dims();
     j["sequence"] = settings.sequence;
     j["seed"] = settings.seed;
     j["analytic"] = settings.analytic;
@@ -479,7 +493,7 @@ class Preprocess {
   std::optional<sv::ElementMesh> mesh_;
   sv::RefineReport refine_report_;
   bool refined_ = false;
-  std::uint32_t dims_ = 0;
+  std::uint32_t dims_ = 0, native_ = 0;  // the walk's dimensions, and those an unrandomised sequence makes itself
   std::uint64_t target_ = 0;
   unsigned threads_ = 1;
   std::vector<qmc::Sequence> sequences_;
@@ -519,9 +533,10 @@ int main(int argc, char** argv) {
                          ->capture_default_str()->check(CLI::Range(1u, 1000u))->excludes(epsilon);
   app.add_option("--target-error", a.target_error, "Stop when the area-weighted 95% half-width, relative, is below "
                  "this (needs --replicates R >= 2; checked every --delta-n paths)")->check(CLI::PositiveNumber);
-  auto* bounces = app.add_option("--bounces", a.bounces, "M: M + 1 segments per path (default: from the truncation tolerance)");
-  app.add_option("--tolerance", a.tolerance, "Truncation tolerance: the smallest M with rho_max^(M+2) below it")
-      ->capture_default_str()->check(CLI::Range(1e-300, 0.999999))->excludes(bounces);
+  auto* bounces = app.add_option("--bounces", a.bounces, "M: M + 1 segments per path at most (default: from the truncation tolerance)");
+  app.add_option("--tolerance", a.tolerance, "Truncation tolerance: the smallest M with rho_max^(M+2) below it (default: "
+                 "1e-3 for truncated walks; 2^-53 for the others, whose cap then costs nothing)")
+      ->check(CLI::Range(1e-300, 0.999999))->excludes(bounces);
   app.add_option("--termination", a.termination, "The walk: roulette (Russian roulette on rho: unbiased, the fastest to a given error, docs/RESULTS.md section 7), truncated (the paper's: M + 1 attenuated segments), hybrid (attenuated, then roulette below --weight-window) or discrete (RenderPark's: each bounce restarts on the element hit; solves the element-wise system)")
       ->capture_default_str()->check(CLI::IsMember({"truncated", "roulette", "hybrid", "discrete"}));
   app.add_option("--weight-window", a.weight_window, "--termination hybrid: the path weight below which roulette "

@@ -89,7 +89,12 @@ const SequenceInfo& sequence_info(SequenceKind kind) {
 bool seed_changes_points(const SequenceOptions& o) {
   const SequenceInfo& info = sequence_info(o.kind);
   return info.randomised || info.randomisation == Randomisation::StreamOffset ||
-         (o.padding != Padding::None && o.dims > info.max_dims);
+         (o.padding != Padding::None && o.dims > native_dimensions(o));
+}
+
+std::uint32_t native_dimensions(const SequenceOptions& o) {
+  const std::uint32_t limit = sequence_info(o.kind).max_dims;
+  return std::min(o.dims, o.native_limit ? std::min(o.native_limit, limit) : limit);
 }
 
 SequenceKind parse_sequence(std::string_view name) {
@@ -134,10 +139,11 @@ std::vector<std::uint64_t> sobol_columns(std::uint32_t j) {
 Sequence::Sequence(const SequenceOptions& options) : options_(options) {
   const SequenceInfo& si = sequence_info(options.kind);
   if (options.dims == 0) throw QmcError(std::string(si.name) + ": dims must be at least 1");
-  if (options.dims > si.max_dims && options.padding == Padding::None)
+  native_dims_ = native_dimensions(options);
+  if (options.dims > native_dims_ && options.padding == Padding::None)
     throw QmcError(std::string(si.name) + ": " + std::to_string(options.dims) + " dimensions requested, at most " +
-                   std::to_string(si.max_dims) + " are supported (use padding 'scrambled-sobol' for more)");
-  native_dims_ = std::min(options.dims, si.max_dims);
+                   std::to_string(native_dims_) + " are " + (native_dims_ < si.max_dims ? "native here" : "supported") +
+                   " (use padding 'scrambled-sobol' for more)");
   if (si.generator == Generator::Hammersley && options.points == 0)
     throw QmcError("hammersley: the number of points N must be given (it is a point set, not a sequence)");
   source_ = make_source(si, options, native_dims_);

@@ -189,18 +189,25 @@ std::string_view termination_name(Termination t) {
   }
 }
 
-qmc::SequenceOptions walk_sequence_options(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points) {
+qmc::SequenceOptions walk_sequence_options(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points,
+                                           std::uint32_t native) {
   qmc::SequenceOptions so;
   so.kind = qmc::parse_sequence(name);
   so.dims = dims;
   so.seed = seed;
   so.points = points;
-  if (dims > qmc::sequence_info(so.kind).max_dims) so.padding = qmc::Padding::ScrambledSobol;
+  // An unrandomised kind's early points share values across all their dimensions (Sobol's
+  // point 0 is all zeros, which survives every roulette; its point 1 all halves; Halton's
+  // point i < p is i/p in each base p > i): past the first bounces, those would walk
+  // on to the cap. Its dimensions past native come from the padding.
+  if (qmc::sequence_info(so.kind).randomisation == qmc::Randomisation::None && native > 0) so.native_limit = native;
+  if (dims > qmc::native_dimensions(so)) so.padding = qmc::Padding::ScrambledSobol;
   return so;
 }
 
-qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points) {
-  return qmc::Sequence(walk_sequence_options(name, dims, seed, points));
+qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points,
+                            std::uint32_t native) {
+  return qmc::Sequence(walk_sequence_options(name, dims, seed, points, native));
 }
 
 std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uint32_t r, std::uint32_t replicates,

@@ -93,11 +93,22 @@ qmcrad_cli_test(pre_adaptive TOOL qmcrad-preprocess EXIT 0 STDOUT "\"terminated_
   ARGS ${S}/cube/scene.toml -o ${O}/cube_adaptive.sol --epsilon 0.01 --delta-n 1000 --window 2 --bounces 6 --json)
 qmcrad_cli_test(pre_exports TOOL qmcrad-preprocess EXIT 0 STDOUT "wrote"
   ARGS ${S}/cube/scene.toml -o ${O}/cube.sol --paths 1000 --analytic --export-csv ${O}/cube.csv --export-ply ${O}/cube.ply)
-# rho = 0.999: the automatic M is 6903 bounces, 13810 dimensions, past Sobol's 3667: the
-# padding is used and said so.
-qmcrad_cli_test(pre_rho_near_one TOOL qmcrad-preprocess EXIT 0 STDOUT "\"bounces\": 6903,.*\"dimensions\": 13810,"
+# rho = 0.999: a truncated walk's automatic M is 6903 bounces (rho^(M+2) < 10^-3), 13810
+# dimensions, past Sobol's 3667: the padding is used and said so.
+qmcrad_cli_test(pre_rho_near_one TOOL qmcrad-preprocess EXIT 0 STDOUT "\"bounces\": 6903,.*\"dimensions\": 13810,.*\"native_dimensions\": 3667,"
   STDERR "13810 dimensions exceed sobol's 3667; the rest are padded"
-  ARGS ${S}/cube/scene.toml -o ${O}/cube_999.sol --analytic --analytic-reflectance 0.999 --paths 256 --json)
+  ARGS ${S}/cube/scene.toml -o ${O}/cube_999.sol --analytic --analytic-reflectance 0.999 --paths 16 --termination truncated --json)
+# The default roulette walk's cap drops 2^-53 of the power: M = 36717 (rho^(M+2) < 2^-53).
+qmcrad_cli_test(pre_rho_near_one_roulette TOOL qmcrad-preprocess EXIT 0 STDOUT "\"bounces\": 36717,.*\"dimensions\": 73438,.*\"native_dimensions\": 3667,"
+  ARGS ${S}/cube/scene.toml -o ${O}/cube_999r.sol --analytic --analytic-reflectance 0.999 --paths 64 --json)
+# Roulette in the furnace (rho = 1/2): M = 52, and plain Sobol makes the first 20 dimensions
+# (those of the 10^-3 walk, M = 8) itself; a truncated walk keeps all of them native.
+qmcrad_cli_test(pre_roulette_native TOOL qmcrad-preprocess EXIT 0 STDOUT "\"bounces\": 52,.*\"dimensions\": 108,.*\"native_dimensions\": 20,"
+  ARGS ${S}/cube/scene.toml -o ${O}/cube_native.sol --analytic --paths 64 --json)
+qmcrad_cli_test(pre_truncated_native TOOL qmcrad-preprocess EXIT 0 STDOUT "\"bounces\": 8,.*\"dimensions\": 20,.*\"native_dimensions\": 20,"
+  ARGS ${S}/cube/scene.toml -o ${O}/cube_native_t.sol --analytic --paths 64 --termination truncated --json)
+qmcrad_cli_test(pre_randomised_native TOOL qmcrad-preprocess EXIT 0 STDOUT "\"bounces\": 52,.*\"dimensions\": 108,.*\"native_dimensions\": 108,"
+  ARGS ${S}/cube/scene.toml -o ${O}/cube_native_o.sol --analytic --paths 64 --sequence sobol-owen --json)
 qmcrad_cli_test(pre_unhit_note TOOL qmcrad-preprocess EXIT 0 STDOUT "\"unhit_triangles\": [1-9]" STDERR "(triangles|elements) received no particle"
   ARGS ${S}/living-room/scene.toml -o ${O}/lr_10.sol --paths 10 --json)
 qmcrad_cli_test(pre_json_costs TOOL qmcrad-preprocess EXIT 0

@@ -298,6 +298,41 @@ TEST(Sequence, ClearErrors) {
   EXPECT_THROW(qmc::parse_padding("zeros"), qmc::QmcError);
 }
 
+TEST(Sequence, ANativeLimitPadsTheDimensionsPastIt) {
+  // Sobol's first 20 dimensions as they are, the rest scrambled pairs: point 0 is all
+  // zeros only in the native ones.
+  const qmc::Sequence limited({.kind = SequenceKind::Sobol, .dims = 108, .padding = qmc::Padding::ScrambledSobol,
+                               .native_limit = 20});
+  const auto plain = make(SequenceKind::Sobol, 108);
+  EXPECT_EQ(limited.native_dims(), 20u);
+  EXPECT_EQ(qmc::native_dimensions(limited.options()), 20u);
+  std::vector<double> p(108);
+  for (std::uint64_t i = 0; i < 256; ++i) {
+    limited.point(i, p);
+    for (std::uint32_t j = 0; j < 20; ++j) ASSERT_EQ(p[j], plain.sample(i, j)) << i << " " << j;
+    for (std::uint32_t j = 20; j < 108; ++j) ASSERT_EQ(p[j], limited.sample(i, j));
+  }
+  limited.point(0, p);
+  int zeros = 0;
+  for (std::uint32_t j = 20; j < 108; ++j) zeros += p[j] == 0.0;
+  EXPECT_EQ(zeros, 0);
+  // The padding is the same as past the kind's own limit: pair k of the padding, wherever it starts.
+  const qmc::Sequence wide({.kind = SequenceKind::Sobol, .dims = 3667 + 88, .padding = qmc::Padding::ScrambledSobol});
+  for (std::uint64_t i = 0; i < 64; ++i)
+    for (std::uint32_t k = 0; k < 88; ++k) ASSERT_EQ(limited.sample(i, 20 + k), wide.sample(i, 3667 + k));
+  // The seed keys the padding; a limit past the kind's own, or past dims, changes nothing.
+  EXPECT_TRUE(qmc::seed_changes_points(limited.options()));
+  EXPECT_EQ(qmc::native_dimensions({.kind = SequenceKind::Sobol, .dims = 108, .native_limit = 5000}), 108u);
+  EXPECT_EQ(qmc::native_dimensions({.kind = SequenceKind::Sobol, .dims = 5000, .native_limit = 4000}), 3667u);
+  // Without a padding the dimensions past the limit are refused, naming the limit.
+  try {
+    qmc::Sequence({.kind = SequenceKind::Sobol, .dims = 108, .native_limit = 20});
+    FAIL() << "no padding past a native limit";
+  } catch (const qmc::QmcError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 20 are native here"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Sequence, PaddingServesDimensionsPastTheLimit) {
   const qmc::Sequence padded({.kind = SequenceKind::Sobol, .dims = 5000, .padding = qmc::Padding::ScrambledSobol});
   const auto plain = make(SequenceKind::Sobol, 3667);

@@ -15,6 +15,7 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/walk.hpp"
+#include "qmcrad/solver/walk.hpp"
 #include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
@@ -195,6 +196,36 @@ TEST(Particle, ADiscreteWalkStartsAgainOnTheElementHit) {
   const qmc::Sequence short_seq = sv::walk_sequence("sobol", sv::walk_dimensions(m), 1, 16);
   EXPECT_THROW(pass.trace(short_seq, {m, sv::Termination::Discrete}, 0, 16, 1, t), std::invalid_argument);
   EXPECT_THROW(pass.trace(seq, {m, sv::Termination::Hybrid, 0.0}, 0, 16, 1, t), std::invalid_argument);
+}
+
+TEST(Particle, PlainSobolsFirstPointsDoNotOutliveTheirWalks) {
+  // Plain Sobol's point 0 is all zeros: u < q in every roulette, so with every dimension
+  // native its path walks to the cap, along the normal. walk_sequence's native limit
+  // (the 10^-3 walk's 20 dimensions here) gives it padding past them.
+  sc::Scene cube = data_scene("cube");
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const sc::RayCaster caster(cube);
+  const sv::ParticlePass pass(cube, caster);
+  const std::uint32_t m = sv::default_bounces(0.5, sv::kUnbiasedTolerance);
+  ASSERT_EQ(m, 52u);
+  const std::uint32_t native = sv::native_walk_dimensions(0.5);
+  ASSERT_EQ(native, 20u);
+  const sv::WalkOptions walk{m, sv::Termination::Roulette};
+  auto rays_of_point_0 = [&](std::uint32_t limit) {
+    sv::Tallies t;
+    pass.trace(sv::walk_sequence("sobol", sv::walk_dimensions(m), 0, 1, limit), walk, 0, 1, 1, t);
+    return t.rays;
+  };
+  EXPECT_EQ(rays_of_point_0(0), m + 1);  // every dimension native: to the cap
+  // With the limit it survives the 8 roulettes of the native dimensions, then the padding's.
+  const std::uint64_t limited = rays_of_point_0(native);
+  EXPECT_GE(limited, 9u);
+  EXPECT_LT(limited, 30u);  // 9 + the padding's: 22 more survivals in a row would be 2^-22
+  // The first 2^12 points: about 2 rays a path (1/(1 - rho)), none past the cap's tail.
+  sv::Tallies t;
+  pass.trace(sv::walk_sequence("sobol", sv::walk_dimensions(m), 0, 4096, native), walk, 0, 4096, 2, t);
+  EXPECT_NEAR(static_cast<double>(t.rays) / 4096.0, 2.0, 0.01);  // Sobol's survivals are exact to 1/4096 per bounce
+  EXPECT_EQ(t.truncated, (std::array<sv::u128, 3>{}));
 }
 
 TEST(Particle, RouletteIsUnbiasedAndMirrorsKeepTheFurnace) {

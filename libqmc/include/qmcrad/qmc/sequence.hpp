@@ -60,6 +60,10 @@ struct SequenceOptions {
   std::uint64_t seed = 0;       ///< randomised kinds: the randomisation; lcg/icg: stream offset
   std::uint64_t points = 0;     ///< Hammersley: N, the size of the point set (required)
   Padding padding = Padding::None;
+  /// At most this many dimensions from the kind itself (0: its max_dims), the rest from
+  /// the padding, which must then be set: an unrandomised kind's points beyond a walk's
+  /// first bounces (solver::walk_sequence_options) get no values shared by every dimension.
+  std::uint32_t native_limit = 0;
 };
 
 /// What makes a sequence's points, and how its seed changes them: a catalogue entry is one
@@ -96,8 +100,10 @@ struct SequenceInfo {
 /// Whether the seed changes any point of the sequence these options make: a randomised
 /// kind, the stream offset of lcg/icg, or the scrambled-Sobol padding past the native
 /// dimensions (keyed by the seed). Plain Halton, Faure, Sobol and Hammersley within their
-/// dimensions ignore it.
+/// native dimensions ignore it.
 bool seed_changes_points(const SequenceOptions& options);
+/// The dimensions the kind itself makes: dims, at most max_dims and the native_limit.
+std::uint32_t native_dimensions(const SequenceOptions& options);
 
 /// Every sequence, in a fixed order.
 std::span<const SequenceInfo> sequence_catalogue();

@@ -116,10 +116,15 @@ std::string_view termination_name(Termination termination);
 
 /// The sequence a particle pass traces: the named kind in dims dimensions (2M + 4), padded
 /// with scrambled Sobol pairs past the kind's own limit (native_dims() < dims() then), with
-/// points its size (a point set's N). Throws qmc::QmcError for an unknown name.
-qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points);
+/// points its size (a point set's N). An unrandomised kind (sobol, halton, faure,
+/// hammersley) makes at most native of them (0: no limit; native_walk_dimensions gives a
+/// scene's), the rest are padding: its early points would otherwise survive every roulette
+/// (docs/ALGORITHM.md section 4). Throws qmc::QmcError for an unknown name.
+qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points,
+                            std::uint32_t native = 0);
 /// The options walk_sequence builds its sequence from (no sequence is made).
-qmc::SequenceOptions walk_sequence_options(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points);
+qmc::SequenceOptions walk_sequence_options(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points,
+                                           std::uint32_t native = 0);
 
 /// The seed of replicate r of R: seed + r for a randomised kind; for lcg and icg, whose
 /// seed is a stream offset, disjoint stretches of points x dims elements of their period
