@@ -15,3 +15,8 @@ target_compile_definitions(qmcrad-bench-particle PRIVATE QMCRAD_DEFAULT_DATA="${
 add_executable(qmcrad-bench-render bench_render.cpp)
 target_link_libraries(qmcrad-bench-render PRIVATE qmcrad::solver qmcrad::scene qmcrad::qmc embree CLI11::CLI11 qmcrad::warnings)
 target_compile_definitions(qmcrad-bench-render PRIVATE QMCRAD_DEFAULT_DATA="${PROJECT_SOURCE_DIR}/data")
+
+# The 4 x 4 furnace cube's error for each layout of the quasi-random numbers (per path, per
+# element as RenderPark's, array-RQMC), cast analytically: docs/RESULTS.md section 7.
+add_executable(qmcrad-bench-local-walks bench_local_walks.cpp)
+target_link_libraries(qmcrad-bench-local-walks PRIVATE qmcrad::qmc CLI11::CLI11 qmcrad::warnings)

@@ -61,8 +61,11 @@ int main(int argc, char** argv) {
     double rho = 0;
     for (const auto& m : s.materials)
       if (!m.mirror) rho = std::max(rho, m.reflectance.max());
-    const sv::WalkOptions walk{sv::default_bounces(std::min(rho, 0.999)), sv::parse_termination(termination)};
-    const qmc::Sequence seq(sv::walk_sequence_options(sequence, sv::walk_dimensions(walk.bounces), 1, paths));
+    rho = std::min(rho, 0.999);
+    const sv::Termination kind = sv::parse_termination(termination);
+    const sv::WalkOptions walk{sv::default_walk_bounces(rho, kind), kind};
+    const qmc::Sequence seq(sv::walk_sequence_options(sequence, sv::walk_dimensions(walk.bounces, kind == sv::Termination::Discrete),
+                                                      1, paths, sv::walk_native_dimensions(rho, kind)));
     double pass_rate = 0, ceiling = 0, wrapped = 0, streamed = 0;
     std::uint64_t rays = 0;
     std::vector<sc::Ray> sample;

@@ -186,11 +186,8 @@ class Preprocess {
       settings.analytic_emission = parse_rgb(a_.analytic_emission, "--analytic-emission");
       sv::make_analytic(scene(), settings.analytic_reflectance, settings.analytic_emission);
     }
-    // A truncated walk's cost grows with M, so its default tolerance is the paper's 10^-3;
-    // the others end by roulette, and their cap costs nothing: it drops 2^-53 of the power.
-    const double tolerance =
-        a_.tolerance ? *a_.tolerance : settings.termination == sv::Termination::Truncated ? 1e-3 : sv::kUnbiasedTolerance;
-    settings.bounces = a_.bounces ? *a_.bounces : sv::default_bounces(scene().max_diffuse_reflectance(), tolerance);
+    settings.bounces =
+        a_.bounces ? *a_.bounces : sv::default_walk_bounces(scene().max_diffuse_reflectance(), settings.termination, a_.tolerance);
     if (!a_.resume.empty() && !(solution_.settings == settings))
       throw BadCommandLine("--resume: " + a_.resume + " was made with other settings (sequence " + solution_.settings.sequence +
                            ", seed " + std::to_string(solution_.settings.seed) + ", " +
@@ -220,13 +217,8 @@ class Preprocess {
   // options the sequence cannot serve.
   void plan() {
     const sv::SolverSettings& settings = solution_.settings;
-    const bool discrete = settings.termination == sv::Termination::Discrete;
-    dims_ = sv::walk_dimensions(settings.bounces, discrete);
-    // Only walks that end by roulette have paths that outlive the others (the paper's
-    // truncated walks keep every native dimension, as in its tables).
-    native_ = settings.termination == sv::Termination::Truncated
-                  ? 0
-                  : sv::native_walk_dimensions(scene().max_diffuse_reflectance(), discrete);
+    dims_ = sv::walk_dimensions(settings.bounces, settings.termination == sv::Termination::Discrete);
+    native_ = sv::walk_native_dimensions(scene().max_diffuse_reflectance(), settings.termination);
     const auto& info = qmc::sequence_info(qmc::parse_sequence(a_.sequence));
     const std::string name(info.name);
     if (dims_ > info.max_dims && group_.root())

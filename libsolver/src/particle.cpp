@@ -171,6 +171,15 @@ LightTable::Start LightTable::pick(double u) const {
   return {l.triangle, back, r, l.power};
 }
 
+std::uint32_t default_walk_bounces(double rho_max, Termination termination, std::optional<double> tolerance) {
+  return default_bounces(rho_max, tolerance ? *tolerance : termination == Termination::Truncated ? 1e-3 : kUnbiasedTolerance);
+}
+
+std::uint32_t walk_native_dimensions(double rho_max, Termination termination) {
+  if (termination == Termination::Truncated) return 0;
+  return walk_dimensions(default_bounces(rho_max), termination == Termination::Discrete);
+}
+
 Termination parse_termination(std::string_view name) {
   if (name == "truncated") return Termination::Truncated;
   if (name == "roulette") return Termination::Roulette;

@@ -74,17 +74,18 @@ TEST(Numerics, RouletteNearOneIsUnbiasedWithinItsSpread) {
   // Roulette on rho = 0.99 and 0.999: a walk survives each bounce with probability rho,
   // so its length is geometric (mean 1/(1 - rho)) and its deposit relative spread about 1
   // per path; with Owen-scrambled Sobol and N = 2^13 the area mean is off by 0.4% and
-  // 1.1% measured. The bound 3% is about 3 sigma of plain Monte Carlo (1/sqrt(N) = 1.1%).
-  // Walks are capped at M bounces, which removes rho^(M+1) < 1e-3 of the power, as the
-  // truncated walks do.
+  // 1.2% measured. The bound 3% is about 3 sigma of plain Monte Carlo (1/sqrt(N) = 1.1%).
+  // Walks are capped at the default M of roulette (3654 and 36717), which removes less
+  // than 2^-53 of the power.
   for (const double rho : {0.99, 0.999}) {
     sc::Scene cube = data_scene("cube");
     sv::make_analytic(cube, {rho, rho, rho}, {0.5, 0.5, 0.5});
-    const std::uint32_t m = sv::default_bounces(rho);
+    const std::uint32_t m = sv::default_walk_bounces(rho, sv::Termination::Roulette);
+    EXPECT_LT(std::pow(rho, m + 2), 0x1p-53);
     const auto sol = solve(cube, qmc::SequenceKind::SobolOwen, 8192, m, 2, sv::Termination::Roulette, 5);
     ASSERT_TRUE(all_finite(sol));
     EXPECT_NEAR(mean_radiance(cube, sol).r / (0.5 / (1 - rho)), 1, 0.03) << rho;
-    // The mean walk is about 1/(1 - rho) segments long, not M + 1 (0.4% and 1.1% off
+    // The mean walk is about 1/(1 - rho) segments long, not M + 1 (0.4% and 1.2% off
     // measured, the same spread as the mean).
     const double segments = static_cast<double>(sol.tallies.rays) / 8192;
     EXPECT_NEAR(segments * (1 - rho), 1, 0.1) << rho;

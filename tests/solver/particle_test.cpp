@@ -206,10 +206,14 @@ TEST(Particle, PlainSobolsFirstPointsDoNotOutliveTheirWalks) {
   sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const sc::RayCaster caster(cube);
   const sv::ParticlePass pass(cube, caster);
-  const std::uint32_t m = sv::default_bounces(0.5, sv::kUnbiasedTolerance);
-  ASSERT_EQ(m, 52u);
-  const std::uint32_t native = sv::native_walk_dimensions(0.5);
+  const std::uint32_t m = sv::default_walk_bounces(0.5, sv::Termination::Roulette);
+  ASSERT_EQ(m, 52u);  // 2^-54 < 2^-53
+  EXPECT_EQ(sv::default_walk_bounces(0.5, sv::Termination::Truncated), 8u);  // 2^-10 < 10^-3
+  EXPECT_EQ(sv::default_walk_bounces(0.5, sv::Termination::Roulette, 1e-3), 8u);
+  const std::uint32_t native = sv::walk_native_dimensions(0.5, sv::Termination::Roulette);
   ASSERT_EQ(native, 20u);
+  EXPECT_EQ(sv::walk_native_dimensions(0.5, sv::Termination::Discrete), 36u);
+  EXPECT_EQ(sv::walk_native_dimensions(0.5, sv::Termination::Truncated), 0u);
   const sv::WalkOptions walk{m, sv::Termination::Roulette};
   auto rays_of_point_0 = [&](std::uint32_t limit) {
     sv::Tallies t;

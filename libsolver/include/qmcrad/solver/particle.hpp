@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -110,6 +111,16 @@ class LightTable {
   scene::Color total_;
 };
 
+/// A walk's default M in a scene of maximum reflectance rho_max: default_bounces (walk.hpp)
+/// of tolerance, by default 10^-3 for truncated walks (the paper's; their cost grows with
+/// M) and kUnbiasedTolerance for the others (roulette ends them; their cap costs nothing).
+std::uint32_t default_walk_bounces(double rho_max, Termination termination, std::optional<double> tolerance = {});
+/// The dimensions an unrandomised sequence makes itself in such a walk (walk_sequence's
+/// native; past them, padding): a walk that ends by roulette takes those of the 10^-3 walk,
+/// whose bounces carry all but 10^-3 of the power; a truncated walk every one (0), as in
+/// the paper's tables.
+std::uint32_t walk_native_dimensions(double rho_max, Termination termination);
+
 /// "truncated", "roulette", "hybrid" or "discrete"; throws std::invalid_argument naming the word otherwise.
 Termination parse_termination(std::string_view name);
 std::string_view termination_name(Termination termination);
@@ -117,8 +128,8 @@ std::string_view termination_name(Termination termination);
 /// The sequence a particle pass traces: the named kind in dims dimensions (2M + 4), padded
 /// with scrambled Sobol pairs past the kind's own limit (native_dims() < dims() then), with
 /// points its size (a point set's N). An unrandomised kind (sobol, halton, faure,
-/// hammersley) makes at most native of them (0: no limit; native_walk_dimensions gives a
-/// scene's), the rest are padding: its early points would otherwise survive every roulette
+/// hammersley) makes at most native of them (0: no limit; walk_native_dimensions gives a
+/// walk's), the rest are padding: its early points would otherwise survive every roulette
 /// (docs/ALGORITHM.md section 4). Throws qmc::QmcError for an unknown name.
 qmc::Sequence walk_sequence(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points,
                             std::uint32_t native = 0);

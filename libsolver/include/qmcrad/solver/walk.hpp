@@ -25,11 +25,4 @@ std::uint32_t default_bounces(double rho_max, double tolerance = 1e-3);
 /// in double precision (rho = 1/2: M = 52, and 2^-53 of the paths reach it).
 inline constexpr double kUnbiasedTolerance = 0x1p-53;
 
-/// The dimensions an unrandomised sequence makes itself in a scene of maximum reflectance
-/// rho_max (particle.hpp's walk_sequence; past them, padding): those of the walk of the
-/// default tolerance, 10^-3, whose bounces carry all but 10^-3 of the power.
-inline std::uint32_t native_walk_dimensions(double rho_max, bool discrete = false) {
-  return walk_dimensions(default_bounces(rho_max), discrete);
-}
-
 }  // namespace qmcrad::solver
