@@ -1,5 +1,5 @@
 // Where a walk takes its quasi-random numbers from, on the 4 x 4 furnace cube (the unit cube,
-// each face cut into 4 x 4 squares, 96 of them or 192 triangles; rho = 1/2, L0 = 1/2, exact
+// each face cut into 4 x 4 squares, 96 of them or 192 triangles; --cells sets the 4; rho = 1/2, L0 = 1/2, exact
 // L = 1 everywhere), roulette walks and the collision estimator, as RenderPark's random-walk
 // radiosity and qmcrad's particle pass. The cube is cast analytically, so this measures the
 // error of each sampling layout, not a ray caster (docs/RESULTS.md section 7):
@@ -38,7 +38,6 @@ namespace {
 using qmcrad::qmc::Sequence;
 using qmcrad::qmc::SequenceOptions;
 
-constexpr int kCells = 4;        // squares per face side
 constexpr double kRho = 0.5;     // every face's reflectance, and the roulette's survival
 constexpr double kL0 = 0.5;      // every face's emission (the exact L is L0 / (1 - rho) = 1)
 constexpr std::uint32_t kM = 52; // the cap: rho^(M+2) < 2^-53, as qmcrad's roulette default
@@ -49,7 +48,8 @@ struct Point {
 
 struct Cube {
   bool quads;
-  std::size_t elements() const { return quads ? 6 * kCells * kCells : 12 * kCells * kCells; }
+  int kCells;  // squares per face side
+  std::size_t elements() const { return static_cast<std::size_t>(quads ? 6 * kCells * kCells : 12 * kCells * kCells); }
 
   // Face f lies in x_a = f % 2 (a = f / 2), its coordinates x_b, x_c (b, c the next axes).
   static void axes(int f, int& a, int& b, int& c) {
@@ -271,9 +271,11 @@ Result element_walks(const Cube& cube, const std::string& kind, std::uint64_t n,
 int main(int argc, char** argv) {
   CLI::App app{"The 4 x 4 furnace cube's error for each layout of the quasi-random numbers (analytic caster)"};
   std::uint64_t paths = 1000000;
+  int cells = 4;
   std::vector<std::string> sequences{"sobol", "halton", "sobol-owen", "random"};
   std::vector<std::string> layouts{"path", "element", "element-discrete", "element-sorted"};
   app.add_option("--paths", paths, "Paths")->capture_default_str()->check(CLI::Range(std::uint64_t{192}, std::uint64_t{1} << 26));
+  app.add_option("--cells", cells, "Squares per face side (4: the 4 x 4 cube)")->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--sequences", sequences, "Sequences")->delimiter(',');
   app.add_option("--layouts", layouts, "path, element, element-discrete, element-sorted")->delimiter(',');
   CLI11_PARSE(app, argc, argv);
@@ -285,7 +287,7 @@ int main(int argc, char** argv) {
   try {
     std::printf("| elements | layout | sequence | RMS error of L | its first hits' |\n|---|---|---|---:|---:|\n");
     for (const bool quads : {true, false}) {
-      const Cube cube{quads};
+      const Cube cube{quads, cells};
       for (const auto& l : layouts)
         for (const auto& s : sequences) {
           const Result r = l == "path" ? path_walks(cube, s, paths) : element_walks(cube, s, paths, l);
