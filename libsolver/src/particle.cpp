@@ -342,6 +342,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
   // fetched at once; most roulette walks end within the first few bounces.
   const std::uint32_t held =
       walk.termination == Termination::Truncated || walk.termination == Termination::Hybrid ? kWindow : kShortWindow;
+  const std::uint32_t native = sequence.native_dims();
   std::vector<Tallies> partial(threads);
   std::mutex merge;
   // The pass's hot loop (docs/BENCHMARKS.md measures it against the ray-casting ceiling):
@@ -452,10 +453,13 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       // Coordinates from <= j < to of walker w's point (to - from <= held): the
       // window holds them afterwards. Walks that outlive the first window (long roulette
       // walks, high M) fetch the next from the point at random.
+      // A window stops at the sequence's native dimensions: the padding past them costs two
+      // hashes a coordinate, and only the walks that outlive the native bounces read it.
       auto need = [&](Walker& w, std::uint32_t from, std::uint32_t to) {
         if (from >= w.base && to <= w.base + w.filled) return;
         w.base = from;
         w.filled = std::min(dims - from, held);
+        if (to <= native) w.filled = std::min(w.filled, native - from);
         sequence.coordinates(w.index, from, std::span(w.u.data(), w.filled));
       };
       auto coordinate = [](const Walker& w, std::size_t j) { return w.u[j - w.base]; };
