@@ -5,6 +5,7 @@ qmcrad_library(solver
   SOURCES
     src/walk.cpp
     src/particle.cpp
+    src/particle_array.cpp
     src/solution.cpp
     src/photometry.cpp
     src/replicates.cpp

@@ -58,7 +58,7 @@ constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
 using qmcrad::apps::BadCommandLine;
 
 struct Args {
-  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, export_gltf, export_photometry, termination = "roulette";
+  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, export_gltf, export_photometry, termination = "roulette", layout = "path";
   std::uint64_t seed = 0, paths = 0, delta_n = 1000;
   std::optional<std::uint32_t> bounces;
   std::optional<double> tolerance;
@@ -167,6 +167,7 @@ class Preprocess {
     settings.sequence = a_.sequence;
     settings.seed = a_.seed;
     settings.termination = sv::parse_termination(a_.termination);
+    settings.layout = sv::parse_layout(a_.layout);
     settings.analytic = a_.analytic;
     settings.replicates = a_.replicates;
     const std::uint64_t fingerprint = scene().fingerprint();
@@ -192,7 +193,8 @@ class Preprocess {
       throw BadCommandLine("--resume: " + a_.resume + " was made with other settings (sequence " + solution_.settings.sequence +
                            ", seed " + std::to_string(solution_.settings.seed) + ", " +
                            std::to_string(solution_.settings.bounces) + " bounces, " +
-                           std::string(sv::termination_name(solution_.settings.termination)) + " walks)");
+                           std::string(sv::termination_name(solution_.settings.termination)) + " walks, " +
+                           std::string(sv::layout_name(solution_.settings.layout)) + " layout)");
     solution_.fingerprint = fingerprint;
     solution_.settings = settings;
   }
@@ -246,7 +248,9 @@ class Preprocess {
     if (solution_.tallies.paths > target_)
       throw BadCommandLine("--paths " + std::to_string(target_) + " is fewer than the " +
                            std::to_string(solution_.tallies.paths) + " paths already in " + a_.resume);
-    walk_ = {settings.bounces, settings.termination, a_.weight_window};
+    walk_ = {settings.bounces, settings.termination, a_.weight_window, settings.layout};
+    if (walk_.layout == sv::Layout::Element && group_.size() > 1)
+      throw BadCommandLine("--layout element walks the arrays of one process: not under MPI (" + std::to_string(group_.size()) + " ranks)");
     if (!refine_.pilot_paths) refine_.pilot_paths = sv::pilot_paths_for(walk_.termination);
     if (refine_.max_elements && refine_.max_elements < scene().triangle_count())
       throw BadCommandLine("--max-elements " + std::to_string(refine_.max_elements) + " is fewer than the scene's " +
@@ -331,6 +335,8 @@ class Preprocess {
   // Chunks of paths up to the target, or windows of delta-n until the adaptive stop.
   void trace_to_target(std::chrono::steady_clock::time_point t1) {
     const std::uint64_t chunk = adaptive() ? a_.delta_n : std::max<std::uint64_t>(4096, target_ / 100);
+    // The element layout's paths walk in whole arrays: a chunk ends at an array's end.
+    const bool arrays = walk_.layout == sv::Layout::Element;
     // A fixed N under MPI: each rank keeps its shares and the ranks sum once at the end (a
     // sum per chunk would move the whole tally set every chunk); adaptive runs sum every
     // window, since every rank needs the total to decide.
@@ -339,7 +345,8 @@ class Preprocess {
     const std::uint64_t resumed_paths = solution_.tallies.paths;
     std::uint64_t done = resumed_paths;
     while (done < target_) {
-      const std::uint64_t n = std::min(chunk, target_ - done);
+      const std::uint64_t n = arrays ? std::min(target_ - done, (done / sv::kArrayPaths + 1) * sv::kArrayPaths - done)
+                                     : std::min(chunk, target_ - done);
       if (sum_at_end)
         trace_share(sequences_[0], done, n, mine);
       else
@@ -405,6 +412,7 @@ class Preprocess {
     j["seed"] = settings.seed;
     j["analytic"] = settings.analytic;
     j["termination"] = a_.termination;
+    j["layout"] = a_.layout;
     j["threads"] = threads_;
     j["ranks"] = group_.size();
     j["triangles"] = scene().triangle_count();
@@ -531,6 +539,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-300, 0.999999))->excludes(bounces);
   app.add_option("--termination", a.termination, "The walk: roulette (Russian roulette on rho: unbiased, the fastest to a given error, docs/RESULTS.md section 7), truncated (the paper's: M + 1 attenuated segments), hybrid (attenuated, then roulette below --weight-window) or discrete (RenderPark's: each bounce restarts on the element hit; solves the element-wise system)")
       ->capture_default_str()->check(CLI::IsMember({"truncated", "roulette", "hybrid", "discrete"}));
+  app.add_option("--layout", a.layout, "Where the bounces take their numbers from: path (path i takes point i: any split of a run "
+                 "gives the same sums) or element (array-RQMC per element: 2^20 paths at a time walk a generation at a time, "
+                 "each element's hits matched to its own points; roulette and truncated walks, no --resume, --epsilon, "
+                 "--replicates or MPI; docs/RESULTS.md section 7)")
+      ->capture_default_str()->check(CLI::IsMember({"path", "element"}));
   app.add_option("--weight-window", a.weight_window, "--termination hybrid: the path weight below which roulette "
                  "takes over (any value is unbiased; not kept in the solution)")->capture_default_str()->check(CLI::Range(1e-6, 1.0));
   app.add_option("--threads", a.threads, "Threads (default: all cores); results do not depend on it");
@@ -568,6 +581,12 @@ int main(int argc, char** argv) {
     only_with(app, "--delta-n", given(app, "--epsilon") || a.replicates > 1, "--epsilon or --replicates R (R >= 2)");
     only_with(app, "--target-error", a.replicates > 1, "--replicates R (R >= 2)");
     only_with(app, "--weight-window", a.termination == "hybrid", "--termination hybrid");
+    if (a.layout == "element") {
+      if (a.termination != "roulette" && a.termination != "truncated")
+        throw BadCommandLine("--layout element walks roulette and truncated walks, not " + a.termination);
+      for (const char* o : {"--resume", "--epsilon", "--replicates"})
+        if (given(app, o)) throw BadCommandLine(std::string("--layout element traces whole arrays in one run: not with ") + o);
+    }
     if (given(app, "--analytic-reflectance") || given(app, "--analytic-emission")) a.analytic = true;
     a.seed_given = given(app, "--seed");
     if (!a.quality.empty()) {

@@ -192,7 +192,7 @@ void write_solution(const Solution& s, const std::string& path) {
     Writer w(out);
     w.put_bytes(kMagic, 8);
     w.put(s.per_triangle() ? kVersion : kVersionElements);
-    w.put(std::uint32_t{0});
+    w.put(std::uint32_t{s.settings.layout == Layout::Element ? 1u : 0u});  // flags (0 before the element layout)
     w.put(s.fingerprint);
     w.put_string(s.settings.sequence);
     w.put(s.settings.seed);
@@ -262,8 +262,10 @@ Solution read_solution(const std::string& path) {
     throw SolutionError(path + ": solution file version " + std::to_string(version) + ", this build reads " +
                         std::to_string(kVersion) + " and " + std::to_string(kVersionElements));
   if (fnv1a(b, b.size() - 8) != stored) throw SolutionError(path + ": checksum mismatch: the solution file is corrupt");
-  r.get<std::uint32_t>();
+  const auto flags = r.get<std::uint32_t>();
+  if (flags > 1) throw SolutionError(path + ": unknown flags " + std::to_string(flags) + " (this build knows bit 0, the element layout)");
   Solution s;
+  s.settings.layout = flags & 1 ? Layout::Element : Layout::Path;
   s.fingerprint = r.get<std::uint64_t>();
   s.settings.sequence = r.get_string();
   s.settings.seed = r.get<std::uint64_t>();

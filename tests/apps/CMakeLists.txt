@@ -131,6 +131,17 @@ add_test(NAME cli.pre_resume_analytic
 add_test(NAME cli.pre_resume_is_one_run
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> -DSCENE=${S}/cornell-box/scene.toml -DOUT=${O}
           "-DFIRST=--refine-paths;500" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.cmake)
+add_test(NAME cli.pre_layout_element
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> -DSCENE=${S}/cube/scene.toml -DOUT=${O}/layout
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.cmake)
+qmcrad_cli_test(rule_layout_hybrid TOOL qmcrad-preprocess EXIT 3 STDERR "--layout element walks roulette and truncated walks, not hybrid"
+  ARGS ${S}/cube/scene.toml -o ${O}/x.sol --layout element --termination hybrid)
+qmcrad_cli_test(rule_layout_epsilon TOOL qmcrad-preprocess EXIT 3 STDERR "--layout element traces whole arrays in one run: not with --epsilon"
+  ARGS ${S}/cube/scene.toml -o ${O}/x.sol --layout element --epsilon 0.01)
+qmcrad_cli_test(rule_layout_replicates TOOL qmcrad-preprocess EXIT 3 STDERR "not with --replicates"
+  ARGS ${S}/cube/scene.toml -o ${O}/x.sol --layout element --replicates 2 --sequence sobol-owen)
+qmcrad_cli_test(rule_layout_unknown TOOL qmcrad-preprocess EXIT 3 STDERR "--layout"
+  ARGS ${S}/cube/scene.toml -o ${O}/x.sol --layout elements)
 qmcrad_cli_test(pre_replicates TOOL qmcrad-preprocess EXIT 0
   STDOUT "\"error_estimate\": .*\"replicates\": 4,.*\"terminated_at\": [0-9]+"
   ARGS ${S}/cube/scene.toml -o ${O}/cube_rep.sol --sequence sobol-owen --replicates 4 --target-error 0.02 --delta-n 2000 --json)

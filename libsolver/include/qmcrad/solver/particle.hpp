@@ -47,12 +47,29 @@ enum class Termination {
   Discrete,
 };
 
+/// Where a walk's bounces take their quasi-random numbers from (docs/RESULTS.md section 7).
+enum class Layout {
+  Path,  ///< path i takes point i of one (2M + 4)-dimensional sequence: any split of the paths gives the same sums
+  /// Array-RQMC per element: the paths of an array (kArrayPaths consecutive ones, aligned)
+  /// walk a generation at a time; a generation's diffuse hits on a surface are sorted along
+  /// a Hilbert curve of their triangle, and matched to that surface's next points of a
+  /// 4-dimensional sequence of the run's kind, sorted by their first coordinate (the others:
+  /// the roulette, the direction). Births take the path's point, as in Path. Roulette and
+  /// truncated walks only; a run must trace whole arrays in one call each (no resume, no
+  /// adaptive stop, one process).
+  Element,
+};
+
+/// Paths of an array of Layout::Element: paths [k 2^20, (k + 1) 2^20) walk together.
+inline constexpr std::uint64_t kArrayPaths = std::uint64_t{1} << 20;
+
 struct WalkOptions {
   std::uint32_t bounces = 29;  ///< M: at most M + 1 segments (walk_dimensions(M, termination) coordinates)
   Termination termination = Termination::Truncated;
   /// Hybrid: the weight below which roulette takes over. 0.3: of the windows studied
   /// (0.1, 0.3; docs/RESULTS.md section 7) the better in error x seconds on every scene.
   double weight_window = 0.3;
+  Layout layout = Layout::Path;
 };
 
 /// Per surface (a triangle's front; a two-sided triangle's back has a surface of its own)
@@ -121,6 +138,10 @@ std::uint32_t default_walk_bounces(double rho_max, Termination termination, std:
 /// the paper's tables.
 std::uint32_t walk_native_dimensions(double rho_max, Termination termination);
 
+/// "path" or "element"; throws std::invalid_argument naming the word otherwise.
+Layout parse_layout(std::string_view name);
+std::string_view layout_name(Layout layout);
+
 /// "truncated", "roulette", "hybrid" or "discrete"; throws std::invalid_argument naming the word otherwise.
 Termination parse_termination(std::string_view name);
 std::string_view termination_name(Termination termination);
@@ -185,7 +206,10 @@ class ParticlePass {
   /// threads. Deterministic: the same tallies for any threads and any split of the index
   /// range. The sequence must have at least 2M + 4 dimensions. Memory: the caller's tallies
   /// are the only per-surface set (48 bytes a surface); each thread adds a 2 MB buffer of
-  /// deposits, whatever the scene's size.
+  /// deposits, whatever the scene's size. Layout::Element: the same tallies for any
+  /// threads, and for a split at multiples of kArrayPaths (a split inside an array walks
+  /// its parts as arrays of their own); each thread keeps its own per-surface tallies,
+  /// and an array's walkers take about 150 bytes a path.
   void trace(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
              unsigned threads, Tallies& tallies) const;
 
@@ -200,6 +224,9 @@ class ParticlePass {
  private:
   void trace_into(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
                   unsigned threads, Tallies& tallies, Pilot* pilot) const;
+  // Layout::Element (particle_array.cpp).
+  void trace_arrays(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                    unsigned threads, Tallies& tallies) const;
 
   const scene::Scene& scene_;
   const scene::RayCaster& caster_;

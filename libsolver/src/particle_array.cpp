@@ -1,0 +1,312 @@
+// The particle pass in Layout::Element (particle.hpp): array-RQMC per element. The paths of
+// an array walk a generation at a time. Births take their path's point, as in the path
+// layout; afterwards a generation's diffuse hits on a surface are sorted along a Hilbert
+// curve of their triangle's barycentric coordinates and matched to that surface's next
+// points of a 4-dimensional sequence, sorted by their first coordinate: the k-th hit in
+// curve order takes the k-th point in that order (Lécot's and L'Ecuyer's array-RQMC), and
+// its roulette and direction come from the point's other three coordinates. Every surface's
+// bounces are then a low-dimensional quadrature of their own, whatever the generation:
+// docs/RESULTS.md section 7 measures what that gains.
+//
+// Determinism: births and casts depend on their walker alone, the order of a generation is
+// a sort by (surface, curve position, path), a surface's points are the consecutive ones of
+// its own block of the sequence, and the tallies are integer sums: the same result for any
+// thread count.
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "qmcrad/qmc/bits.hpp"
+#include "qmcrad/solver/particle.hpp"
+#include "qmcrad/solver/walk.hpp"
+#include "parallel.hpp"
+#include "power.hpp"
+#include "sampling.hpp"
+
+namespace qmcrad::solver {
+
+using scene::Vec3;
+
+namespace {
+
+using detail::add;
+using detail::add_diff;
+using detail::scaled;
+using detail::zero;
+
+// Casts per batch handed to RayCaster::intersect (as the path layout's wave).
+constexpr std::size_t kBatch = 64;
+
+// Position along a Hilbert curve of the unit square (2^16 cells a side) of (x, y) in [0, 1].
+std::uint32_t hilbert(double x, double y) {
+  auto cell = [](double c) { return static_cast<std::uint32_t>(std::clamp(c, 0.0, 1.0) * 65535.0); };
+  std::uint32_t px = cell(x), py = cell(y), d = 0;
+  for (std::uint32_t s = 1u << 15; s > 0; s >>= 1) {
+    const std::uint32_t rx = (px & s) ? 1u : 0u, ry = (py & s) ? 1u : 0u;
+    d += s * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) {
+        px = 65535 - px;
+        py = 65535 - py;
+      }
+      std::swap(px, py);
+    }
+  }
+  return d;
+}
+
+// A walker waiting for its point: its sort key, (surface << 32) | curve position.
+struct Item {
+  std::uint64_t key;
+  std::uint32_t walker;
+  friend bool operator<(const Item& a, const Item& b) { return a.key != b.key ? a.key < b.key : a.walker < b.walker; }
+};
+
+struct Walker {
+  Vec3 p, n, d;  // where it is, the side it is on, its next direction
+  std::array<std::uint64_t, 3> power;
+  std::uint64_t path;
+  std::uint32_t triangle, surface, segment;
+};
+
+constexpr std::uint64_t kEnded = ~std::uint64_t{0};     // a walker's key once it has ended
+constexpr std::uint64_t kAlive = kEnded - 1;             // and once its roulette let it go on
+
+}  // namespace
+
+Layout parse_layout(std::string_view name) {
+  if (name == "path") return Layout::Path;
+  if (name == "element") return Layout::Element;
+  throw std::invalid_argument("unknown layout '" + std::string(name) + "' (known: path, element)");
+}
+
+std::string_view layout_name(Layout layout) { return layout == Layout::Element ? "element" : "path"; }
+
+void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first,
+                                std::uint64_t count, unsigned threads, Tallies& tallies) const {
+  if (walk.termination != Termination::Roulette && walk.termination != Termination::Truncated)
+    throw std::invalid_argument("the element layout walks roulette and truncated walks only, not " +
+                                std::string(termination_name(walk.termination)));
+  if (sequence.dims() < 4) throw std::invalid_argument("the element layout needs a sequence of 4 dimensions at least");
+  const scene::Scene& s = scene_;
+  const scene::RayCaster& caster = caster_;
+  const bool roulette = walk.termination == Termination::Roulette;
+  threads = std::max(1u, threads);
+  // The bounces' points: a 4-dimensional sequence of the run's kind and seed. Surface s's
+  // points in the array part that starts at path f are the consecutive ones from index
+  // block(s, f) x 2^32 on (a surface takes far fewer than 2^32 points in an array): a
+  // randomised kind's blocks are hashed per surface, so that surfaces' points are
+  // independent; an unrandomised kind's are one block per array, the same for every
+  // surface (as RenderPark's per-patch sequences).
+  qmc::SequenceOptions so = sequence.options();
+  so.dims = 4;
+  so.points = 0;
+  so.native_limit = 0;
+  so.padding = qmc::Padding::None;
+  if (so.kind == qmc::SequenceKind::Hammersley) so.kind = qmc::SequenceKind::Halton;  // a point set has no blocks
+  const qmc::Sequence bounces(so);
+  const bool randomised = qmc::sequence_info(so.kind).randomised;
+  std::vector<Tallies> partial(threads);
+  for (Tallies& t : partial) t.resize(surfaces_);
+  std::vector<Walker> walkers;
+  std::vector<std::uint64_t> used;  // points a surface has taken in this array part
+  std::vector<std::uint64_t> keys;  // per walker: (surface << 32) | curve position, or kEnded
+  std::vector<Item> items;
+  std::vector<std::size_t> starts, fill;  // where each surface's items start (a counting sort)
+  std::vector<std::size_t> runs;   // where each surface's run of items starts, for the surfaces hit
+  std::vector<std::array<double, 3>> draws;  // per walker: its roulette's and direction's coordinates
+  std::vector<std::size_t> kept_until(threads);
+  // A thread's contiguous share of [0, size).
+  auto share = [&](unsigned id, std::size_t size) {
+    return std::pair<std::size_t, std::size_t>{size * id / threads, size * (id + 1) / threads};
+  };
+  for (std::uint64_t begin = first; begin < first + count;) {
+    const std::uint64_t end = std::min(first + count, (begin / kArrayPaths + 1) * kArrayPaths);
+    const std::uint64_t n = end - begin;
+    walkers.resize(n);
+    used.assign(surfaces_, 0);
+    auto block = [&](std::uint32_t surface) -> std::uint64_t {
+      const std::uint64_t b = randomised ? qmc::hash_words(so.seed, surface, begin) >> 33 : begin / kArrayPaths;
+      return (b << 32) + used[surface];
+    };
+    // Births, from the path's own point (the path layout's start: light, point, direction).
+    detail::run_threads(threads, [&](unsigned id) {
+      Tallies& out = partial[id];
+      const auto [lo, hi] = share(id, n);
+      std::array<double, 4> u{};
+      for (std::size_t k = lo; k < hi; ++k) {
+        Walker& w = walkers[k];
+        w.path = begin + k;
+        sequence.coordinates(w.path, 0, u);
+        const LightTable::Start st = lights_.pick(u[0]);
+        const std::uint32_t lt = st.triangle;
+        w.p = detail::uniform_triangle_point(s.vertex(lt, 0), s.vertex(lt, 2), s.vertex(lt, 1), st.r, u[1]);
+        w.triangle = lt;
+        w.n = st.back ? -1.0 * s.normal[lt] : s.normal[lt];
+        w.d = detail::cosine_direction(w.n, u[2], u[3]);
+        w.power = st.power;
+        w.segment = 0;
+        add(out.emitted, w.power);
+        ++out.paths;
+      }
+    });
+    while (!walkers.empty()) {
+      // Cast every walker's ray; a mirror's reflection is cast again at once. A diffuse
+      // hit deposits, and the walker waits for its point (keyed), or ends at the cap.
+      keys.assign(walkers.size(), kEnded);
+      detail::run_threads(threads, [&](unsigned id) {
+        Tallies& out = partial[id];
+        const auto [lo, hi] = share(id, walkers.size());
+        std::vector<std::size_t> live;
+        std::vector<scene::Ray> rays;
+        std::vector<scene::Hit> hits(kBatch);
+        for (std::size_t at = lo; at < hi; at += kBatch) {
+          live.clear();
+          for (std::size_t k = at; k < std::min(hi, at + kBatch); ++k) live.push_back(k);
+          while (!live.empty()) {
+            rays.clear();
+            for (const std::size_t k : live) {
+              Walker& w = walkers[k];
+              w.p = detail::inset(s, w.triangle, w.p, caster.epsilon());
+              rays.push_back(caster.spawn(w.p, w.n, w.d));
+            }
+            caster.intersect(rays, std::span(hits.data(), rays.size()));
+            std::size_t kept = 0;
+            for (std::size_t j = 0; j < live.size(); ++j) {
+              Walker& w = walkers[live[j]];
+              const scene::Hit& hit = hits[j];
+              ++out.rays;
+              if (!hit.hit()) {
+                add(out.escaped, w.power);
+                continue;
+              }
+              const std::uint32_t t = hit.triangle;
+              const bool two_sided = !s.two_sided.empty() && s.two_sided[t];
+              if (hit.back_face && !two_sided) {
+                ++out.back_face_hits;
+                add(out.absorbed, w.power);
+                continue;
+              }
+              const scene::Material& m = s.material_of(t);
+              w.p = hit.point;
+              w.triangle = t;
+              w.n = hit.back_face ? -1.0 * hit.normal : hit.normal;
+              if (m.mirror) {
+                const auto after = scaled(w.power, m.reflectance);
+                add_diff(out.absorbed, w.power, after);
+                w.power = after;
+                w.d = detail::reflect(w.d, hit.normal);
+                if (zero(w.power)) continue;
+                if (++w.segment > walk.bounces) {
+                  add(out.truncated, w.power);
+                  continue;
+                }
+                live[kept++] = live[j];  // cast again in this loop
+                continue;
+              }
+              w.surface = surface_of(t, hit.back_face, hit.u, hit.v);
+              add(out.incoming[w.surface], w.power);
+              if (w.segment == walk.bounces) {
+                add(out.truncated, w.power);
+                continue;
+              }
+              keys[live[j]] = (std::uint64_t{w.surface} << 32) | hilbert(hit.u, hit.v);
+            }
+            live.resize(kept);
+          }
+        }
+      });
+      // The generation's order: by surface (a counting sort), then along the curve (each
+      // surface's run sorted on its own, below); equal keys in walker order, which does not
+      // depend on the threads either.
+      starts.assign(surfaces_ + 1, 0);
+      for (const std::uint64_t key : keys)
+        if (key != kEnded) ++starts[(key >> 32) + 1];
+      for (std::size_t k = 0; k < surfaces_; ++k) starts[k + 1] += starts[k];
+      items.resize(starts[surfaces_]);
+      fill = starts;
+      for (std::size_t k = 0; k < walkers.size(); ++k)
+        if (keys[k] != kEnded) items[fill[keys[k] >> 32]++] = {keys[k], static_cast<std::uint32_t>(k)};
+      runs.clear();
+      for (std::size_t k = 0; k < surfaces_; ++k)
+        if (starts[k + 1] > starts[k]) runs.push_back(starts[k]);
+      runs.push_back(items.size());
+      draws.resize(walkers.size());
+      detail::run_threads(threads, [&](unsigned id) {
+        const auto [lo, hi] = share(id, runs.size() - 1);
+        qmc::SequenceCursor cursor(bounces);
+        std::vector<std::array<double, 4>> points;
+        std::vector<std::pair<double, std::uint32_t>> rank;  // (first coordinate, point)
+        for (std::size_t r = lo; r < hi; ++r) {
+          const std::size_t a = runs[r], b = runs[r + 1];
+          std::sort(items.begin() + static_cast<std::ptrdiff_t>(a), items.begin() + static_cast<std::ptrdiff_t>(b));
+          const auto surface = static_cast<std::uint32_t>(items[a].key >> 32);
+          const std::uint64_t from = block(surface);
+          points.resize(b - a);
+          rank.resize(b - a);
+          for (std::size_t k = 0; k < points.size(); ++k) {
+            cursor.seek(from + k);  // consecutive: one XOR a dimension for the Sobol kinds
+            cursor.coordinates(0, points[k]);
+            rank[k] = {points[k][0], static_cast<std::uint32_t>(k)};
+          }
+          std::sort(rank.begin(), rank.end());
+          for (std::size_t k = a; k < b; ++k) {
+            const std::array<double, 4>& u = points[rank[k - a].second];
+            draws[items[k].walker] = {u[1], u[2], u[3]};
+          }
+        }
+      });
+      for (std::size_t r = 0; r + 1 < runs.size(); ++r) used[items[runs[r]].key >> 32] += runs[r + 1] - runs[r];
+      // The roulette and the next direction, walker by walker (in order: no walker waits
+      // on memory), and the walkers that go on, compacted per thread.
+      detail::run_threads(threads, [&](unsigned id) {
+        Tallies& out = partial[id];
+        const auto [lo, hi] = share(id, walkers.size());
+        std::size_t kept = lo;
+        for (std::size_t k = lo; k < hi; ++k) {
+          if (keys[k] == kEnded) continue;
+          Walker& w = walkers[k];
+          const std::array<double, 3>& u = draws[k];
+          const scene::Color& rho = s.material_of(w.triangle).reflectance;
+          std::array<std::uint64_t, 3> after{};
+          if (roulette) {
+            const double q = rho.max();
+            if (!(u[0] < q)) {
+              add(out.absorbed, w.power);
+              continue;
+            }
+            after = scaled(w.power, rho / q);
+          } else {
+            after = scaled(w.power, rho);
+          }
+          add_diff(out.absorbed, w.power, after);
+          w.power = after;
+          if (zero(w.power)) continue;
+          w.d = detail::cosine_direction(w.n, u[1], u[2]);
+          ++w.segment;
+          walkers[kept++] = w;
+        }
+        kept_until[id] = kept;
+      });
+      // Each thread's kept walkers sit at the start of its share: close the gaps.
+      std::size_t size = 0;
+      for (unsigned id = 0; id < threads; ++id) {
+        const std::size_t lo = share(id, walkers.size()).first;
+        std::move(walkers.begin() + static_cast<std::ptrdiff_t>(lo), walkers.begin() + static_cast<std::ptrdiff_t>(kept_until[id]),
+                  walkers.begin() + static_cast<std::ptrdiff_t>(size));
+        size += kept_until[id] - lo;
+      }
+      walkers.resize(size);
+    }
+    begin = end;
+  }
+  if (tallies.incoming.empty()) tallies.resize(surfaces_);
+  for (const Tallies& t : partial) tallies += t;
+}
+
+}  // namespace qmcrad::solver

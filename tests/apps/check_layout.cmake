@@ -1,0 +1,32 @@
+# The element layout from the command line: a run says its layout in --json and keeps it in
+# the solution file, two thread counts give the same file (CSV, %.17g), and a --resume of
+# it, which would go on in the path layout, is refused as made with other settings.
+file(MAKE_DIRECTORY ${OUT})
+function(run expect_rc)
+  execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL expect_rc)
+    message(FATAL_ERROR "${EXE} ${ARGN}: exit ${rc}, expected ${expect_rc}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction()
+run(0 ${SCENE} --analytic --refine uniform:1 -o ${OUT}/el1.sol --paths 5000 --threads 1 --layout element --json
+    --export-csv ${OUT}/el1.csv)
+if(NOT out MATCHES "\"layout\": \"element\"")
+  message(FATAL_ERROR "--json does not say the layout:\n${out}")
+endif()
+run(0 ${SCENE} --analytic --refine uniform:1 -o ${OUT}/el3.sol --paths 5000 --threads 3 --layout element
+    --export-csv ${OUT}/el3.csv)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/el1.csv ${OUT}/el3.csv RESULT_VARIABLE differ)
+if(differ)
+  message(FATAL_ERROR "the element layout's solution depends on the thread count")
+endif()
+run(0 ${SCENE} --analytic --refine uniform:1 -o ${OUT}/pa.sol --paths 5000 --threads 1 --export-csv ${OUT}/pa.csv)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/el1.csv ${OUT}/pa.csv RESULT_VARIABLE differ)
+if(NOT differ)
+  message(FATAL_ERROR "the element layout gave the path layout's solution")
+endif()
+run(3 ${SCENE} --analytic -o ${OUT}/r.sol --resume ${OUT}/el1.sol --paths 8000)
+if(NOT err MATCHES "other settings.*element layout")
+  message(FATAL_ERROR "a resume of an element-layout solution is not refused for its layout:\n${err}")
+endif()
