@@ -9,6 +9,8 @@
 #   bench/walks.sh [BUILD_DIR] every     every sequence of the catalogue, the 4 x 4 cube
 #   bench/walks.sh [BUILD_DIR] cornell   the Cornell box's own materials at 736 elements, against
 #                                        a reference of 3.2e7 roulette Owen-scrambled Sobol paths
+#   bench/walks.sh [BUILD_DIR] layouts   roulette walks in the path and element layouts (--layout), the
+#                                        4 x 4 cube, the paper's furnaces, and the cube at 12 .. 3072 elements
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"
@@ -66,5 +68,19 @@ case $mode in
     "$pre" "$root/data/scenes/cornell-box/scene.toml" --refine uniform:2 --sequence sobol-owen --seed 99 --paths 32000000 \
       --threads 2 -o "$REFERENCE" > /dev/null
     for w in $walks; do for s in sobol sobol-owen halton random; do run "cornell-box" cornell-box uniform:2 "$w" "$s"; done; done ;;
-  *) echo "bench/walks.sh: error: unknown mode '$mode' (walks, levels, rho, every, cornell)" >&2; exit 3 ;;
+  layouts)
+    for layout in path element; do
+      for s in sobol sobol-owen halton random; do run "cube 4x4, $layout" cube uniform:2 roulette "$s" --layout "$layout"; done
+    done
+    for scene in office living-room teapot-box; do
+      for layout in path element; do
+        for s in sobol sobol-owen random; do run "$scene, $layout" "$scene" none roulette "$s" --layout "$layout"; done
+      done
+    done
+    for level in 0 1 3 4; do
+      for layout in path element; do
+        for s in sobol sobol-owen random; do run "cube L$level, $layout" cube "uniform:$level" roulette "$s" --layout "$layout"; done
+      done
+    done ;;
+  *) echo "bench/walks.sh: error: unknown mode '$mode' (walks, levels, rho, every, cornell, layouts)" >&2; exit 3 ;;
 esac
