@@ -14,6 +14,7 @@
 // thread count.
 
 #include <algorithm>
+#include <bit>
 #include <array>
 #include <cstdint>
 #include <numeric>
@@ -42,30 +43,25 @@ using detail::zero;
 // Casts per batch handed to RayCaster::intersect (as the path layout's wave).
 constexpr std::size_t kBatch = 64;
 
-// Position along a Hilbert curve of the unit square (2^16 cells a side) of (x, y) in [0, 1].
+// Position along a Hilbert curve of the unit square (1024 cells a side: far finer than the
+// hits an element gets in a generation) of (x, y) in [0, 1].
 std::uint32_t hilbert(double x, double y) {
-  auto cell = [](double c) { return static_cast<std::uint32_t>(std::clamp(c, 0.0, 1.0) * 65535.0); };
+  constexpr std::uint32_t kSide = 1024;
+  auto cell = [](double c) { return static_cast<std::uint32_t>(std::clamp(c, 0.0, 1.0) * (kSide - 1)); };
   std::uint32_t px = cell(x), py = cell(y), d = 0;
-  for (std::uint32_t s = 1u << 15; s > 0; s >>= 1) {
+  for (std::uint32_t s = kSide / 2; s > 0; s >>= 1) {
     const std::uint32_t rx = (px & s) ? 1u : 0u, ry = (py & s) ? 1u : 0u;
     d += s * s * ((3 * rx) ^ ry);
     if (ry == 0) {
       if (rx == 1) {
-        px = 65535 - px;
-        py = 65535 - py;
+        px = kSide - 1 - px;
+        py = kSide - 1 - py;
       }
       std::swap(px, py);
     }
   }
   return d;
 }
-
-// A walker waiting for its point: its sort key, (surface << 32) | curve position.
-struct Item {
-  std::uint64_t key;
-  std::uint32_t walker;
-  friend bool operator<(const Item& a, const Item& b) { return a.key != b.key ? a.key < b.key : a.walker < b.walker; }
-};
 
 struct Walker {
   Vec3 p, n, d;  // where it is, the side it is on, its next direction
@@ -116,7 +112,10 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
   std::vector<Walker> walkers;
   std::vector<std::uint64_t> used;  // points a surface has taken in this array part
   std::vector<std::uint64_t> keys;  // per walker: (surface << 32) | curve position, or kEnded
-  std::vector<Item> items;
+  // A walker waiting for its point, in its surface's run: (curve position << 32) | walker,
+  // so that one integer sort orders a run along the curve, equal positions by walker.
+  std::vector<std::uint64_t> items;
+  std::vector<std::uint32_t> run_surface;  // the surface of each run
   std::vector<std::size_t> starts, fill;  // where each surface's items start (a counting sort)
   std::vector<std::size_t> runs;   // where each surface's run of items starts, for the surfaces hit
   std::vector<std::array<double, 3>> draws;  // per walker: its roulette's and direction's coordinates
@@ -139,10 +138,12 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
       Tallies& out = partial[id];
       const auto [lo, hi] = share(id, n);
       std::array<double, 4> u{};
+      qmc::SequenceCursor cursor(sequence, 4);  // consecutive paths: the stepping cursor
       for (std::size_t k = lo; k < hi; ++k) {
         Walker& w = walkers[k];
         w.path = begin + k;
-        sequence.coordinates(w.path, 0, u);
+        cursor.seek(w.path);
+        cursor.coordinates(0, u);
         const LightTable::Start st = lights_.pick(u[0]);
         const std::uint32_t lt = st.triangle;
         w.p = detail::uniform_triangle_point(s.vertex(lt, 0), s.vertex(lt, 2), s.vertex(lt, 1), st.r, u[1]);
@@ -231,37 +232,42 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
       items.resize(starts[surfaces_]);
       fill = starts;
       for (std::size_t k = 0; k < walkers.size(); ++k)
-        if (keys[k] != kEnded) items[fill[keys[k] >> 32]++] = {keys[k], static_cast<std::uint32_t>(k)};
+        if (keys[k] != kEnded) items[fill[keys[k] >> 32]++] = (keys[k] << 32) | k;
       runs.clear();
+      run_surface.clear();
       for (std::size_t k = 0; k < surfaces_; ++k)
-        if (starts[k + 1] > starts[k]) runs.push_back(starts[k]);
+        if (starts[k + 1] > starts[k]) {
+          runs.push_back(starts[k]);
+          run_surface.push_back(static_cast<std::uint32_t>(k));
+        }
       runs.push_back(items.size());
       draws.resize(walkers.size());
       detail::run_threads(threads, [&](unsigned id) {
         const auto [lo, hi] = share(id, runs.size() - 1);
         qmc::SequenceCursor cursor(bounces);
         std::vector<std::array<double, 4>> points;
-        std::vector<std::pair<double, std::uint32_t>> rank;  // (first coordinate, point)
+        std::vector<std::uint64_t> rank;  // (first coordinate's bits, point)
         for (std::size_t r = lo; r < hi; ++r) {
           const std::size_t a = runs[r], b = runs[r + 1];
           std::sort(items.begin() + static_cast<std::ptrdiff_t>(a), items.begin() + static_cast<std::ptrdiff_t>(b));
-          const auto surface = static_cast<std::uint32_t>(items[a].key >> 32);
-          const std::uint64_t from = block(surface);
+          const std::uint64_t from = block(run_surface[r]);
           points.resize(b - a);
           rank.resize(b - a);
           for (std::size_t k = 0; k < points.size(); ++k) {
             cursor.seek(from + k);  // consecutive: one XOR a dimension for the Sobol kinds
             cursor.coordinates(0, points[k]);
-            rank[k] = {points[k][0], static_cast<std::uint32_t>(k)};
+            // The first coordinate's bits (a non-negative double's order is its bits'),
+            // to 2^-32, above the point's place in the run: one integer sort.
+            rank[k] = (std::bit_cast<std::uint64_t>(points[k][0]) >> 20 << 20) | k;
           }
           std::sort(rank.begin(), rank.end());
           for (std::size_t k = a; k < b; ++k) {
-            const std::array<double, 4>& u = points[rank[k - a].second];
-            draws[items[k].walker] = {u[1], u[2], u[3]};
+            const std::array<double, 4>& u = points[rank[k - a] & 0xFFFFF];
+            draws[items[k] & 0xFFFFFFFF] = {u[1], u[2], u[3]};
           }
         }
       });
-      for (std::size_t r = 0; r + 1 < runs.size(); ++r) used[items[runs[r]].key >> 32] += runs[r + 1] - runs[r];
+      for (std::size_t r = 0; r + 1 < runs.size(); ++r) used[run_surface[r]] += runs[r + 1] - runs[r];
       // The roulette and the next direction, walker by walker (in order: no walker waits
       // on memory), and the walkers that go on, compacted per thread.
       detail::run_threads(threads, [&](unsigned id) {
