@@ -584,6 +584,9 @@ int main(int argc, char** argv) {
     if (a.layout == "element") {
       if (a.termination != "roulette" && a.termination != "truncated")
         throw BadCommandLine("--layout element walks roulette and truncated walks, not " + a.termination);
+      if (a.sequence == "lcg" || a.sequence == "icg")
+        throw BadCommandLine("--layout element needs a sequence of more than 2^31 points (random or a low-discrepancy one), not " +
+                             a.sequence);
       for (const char* o : {"--resume", "--epsilon", "--replicates"})
         if (given(app, o)) throw BadCommandLine(std::string("--layout element traces whole arrays in one run: not with ") + o);
     }

@@ -89,6 +89,10 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
     throw std::invalid_argument("the element layout walks roulette and truncated walks only, not " +
                                 std::string(termination_name(walk.termination)));
   if (sequence.dims() < 4) throw std::invalid_argument("the element layout needs a sequence of 4 dimensions at least");
+  if (qmc::sequence_info(sequence.options().kind).randomisation == qmc::Randomisation::StreamOffset)
+    throw std::invalid_argument(std::string(qmc::sequence_info(sequence.options().kind).name) +
+                                ": the element layout takes each surface's points from a block of its own, far past a "
+                                "2^31-element stream (use random or a low-discrepancy kind)");
   const scene::Scene& s = scene_;
   const scene::RayCaster& caster = caster_;
   const bool roulette = walk.termination == Termination::Roulette;
@@ -97,8 +101,8 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
   // points in the array part that starts at path f are the consecutive ones from index
   // block(s, f) x 2^32 on (a surface takes far fewer than 2^32 points in an array): a
   // randomised kind's blocks are hashed per surface, so that surfaces' points are
-  // independent; an unrandomised kind's are one block per array, the same for every
-  // surface (as RenderPark's per-patch sequences).
+  // independent; an unrandomised low-discrepancy kind's are one block per array, the same
+  // for every surface (as RenderPark's per-patch sequences).
   qmc::SequenceOptions so = sequence.options();
   so.dims = 4;
   so.points = 0;
@@ -106,7 +110,9 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
   so.padding = qmc::Padding::None;
   if (so.kind == qmc::SequenceKind::Hammersley) so.kind = qmc::SequenceKind::Halton;  // a point set has no blocks
   const qmc::Sequence bounces(so);
-  const bool randomised = qmc::sequence_info(so.kind).randomised;
+  // Every kind but the unrandomised low-discrepancy ones (pseudo-random streams included,
+  // whose shared block would give every surface the same numbers) takes hashed blocks.
+  const bool randomised = qmc::sequence_info(so.kind).randomisation != qmc::Randomisation::None;
   std::vector<Tallies> partial(threads);
   for (Tallies& t : partial) t.resize(surfaces_);
   std::vector<Walker> walkers;

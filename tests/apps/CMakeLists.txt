@@ -140,6 +140,8 @@ qmcrad_cli_test(rule_layout_epsilon TOOL qmcrad-preprocess EXIT 3 STDERR "--layo
   ARGS ${S}/cube/scene.toml -o ${O}/x.sol --layout element --epsilon 0.01)
 qmcrad_cli_test(rule_layout_replicates TOOL qmcrad-preprocess EXIT 3 STDERR "not with --replicates"
   ARGS ${S}/cube/scene.toml -o ${O}/x.sol --layout element --replicates 2 --sequence sobol-owen)
+qmcrad_cli_test(rule_layout_lcg TOOL qmcrad-preprocess EXIT 3 STDERR "--layout element needs a sequence of more than 2\\^31 points"
+  ARGS ${S}/cube/scene.toml -o ${O}/x.sol --layout element --sequence lcg)
 qmcrad_cli_test(rule_layout_unknown TOOL qmcrad-preprocess EXIT 3 STDERR "--layout"
   ARGS ${S}/cube/scene.toml -o ${O}/x.sol --layout elements)
 qmcrad_cli_test(pre_replicates TOOL qmcrad-preprocess EXIT 0

@@ -113,6 +113,7 @@ TEST(ElementLayout, RefusesWalksItDoesNotWalk) {
   const sc::Scene s = data_scene("cube");
   EXPECT_THROW(trace_elements(s, qmc::SequenceKind::Sobol, 0, 10, 6, 1, sv::Termination::Hybrid), std::invalid_argument);
   EXPECT_THROW(trace_elements(s, qmc::SequenceKind::Sobol, 0, 10, 6, 1, sv::Termination::Discrete), std::invalid_argument);
+  EXPECT_THROW(trace_elements(s, qmc::SequenceKind::Lcg, 0, 10, 6, 1), std::invalid_argument);
   EXPECT_EQ(sv::parse_layout("element"), sv::Layout::Element);
   EXPECT_EQ(sv::layout_name(sv::Layout::Path), "path");
   EXPECT_THROW(sv::parse_layout("elements"), std::invalid_argument);

@@ -55,8 +55,8 @@ enum class Layout {
   /// a Hilbert curve of their triangle, and matched to that surface's next points of a
   /// 4-dimensional sequence of the run's kind, sorted by their first coordinate (the others:
   /// the roulette, the direction). Births take the path's point, as in Path. Roulette and
-  /// truncated walks only; a run must trace whole arrays in one call each (no resume, no
-  /// adaptive stop, one process).
+  /// truncated walks only, any sequence but lcg and icg; a run must trace whole arrays in
+  /// one call each (no resume, no adaptive stop, one process).
   Element,
 };
 
