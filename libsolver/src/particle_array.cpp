@@ -99,10 +99,12 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
   threads = std::max(1u, threads);
   // The bounces' points: a 4-dimensional sequence of the run's kind and seed. Surface s's
   // points in the array part that starts at path f are the consecutive ones from index
-  // block(s, f) x 2^32 on (a surface takes far fewer than 2^32 points in an array): a
-  // randomised kind's blocks are hashed per surface, so that surfaces' points are
-  // independent; an unrandomised low-discrepancy kind's are one block per array, the same
-  // for every surface (as RenderPark's per-patch sequences).
+  // block(s, f) x 2^32 on (a surface takes far fewer than 2^32 points in an array), the
+  // block hashed from (seed, s, f) for every kind. For an unrandomised kind that is a
+  // digital shift of its first points per surface: with one block shared by every surface
+  // (as RenderPark's per-patch sequences) a surface hit once a generation took plain
+  // Sobol's point 0 every time, which survives every roulette along the normal (4.5 rays
+  // a path for 2 with Halton on 3072 elements; ElementLayout.FewHitsASurfaceStayUnbiased).
   qmc::SequenceOptions so = sequence.options();
   so.dims = 4;
   so.points = 0;
@@ -110,9 +112,6 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
   so.padding = qmc::Padding::None;
   if (so.kind == qmc::SequenceKind::Hammersley) so.kind = qmc::SequenceKind::Halton;  // a point set has no blocks
   const qmc::Sequence bounces(so);
-  // Every kind but the unrandomised low-discrepancy ones (pseudo-random streams included,
-  // whose shared block would give every surface the same numbers) takes hashed blocks.
-  const bool randomised = qmc::sequence_info(so.kind).randomisation != qmc::Randomisation::None;
   std::vector<Tallies> partial(threads);
   for (Tallies& t : partial) t.resize(surfaces_);
   std::vector<Walker> walkers;
@@ -136,7 +135,7 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
     walkers.resize(n);
     used.assign(surfaces_, 0);
     auto block = [&](std::uint32_t surface) -> std::uint64_t {
-      const std::uint64_t b = randomised ? qmc::hash_words(so.seed, surface, begin) >> 33 : begin / kArrayPaths;
+      const std::uint64_t b = qmc::hash_words(so.seed, surface, begin) >> 33;
       return (b << 32) + used[surface];
     };
     // Births, from the path's own point (the path layout's start: light, point, direction).

@@ -130,3 +130,18 @@ TEST(ElementLayout, TheSolutionFileKeepsTheLayout) {
   sv::write_solution(sol, path);
   EXPECT_EQ(sv::read_solution(path).settings.layout, sv::Layout::Path);
 }
+
+TEST(ElementLayout, FewHitsASurfaceStayUnbiased) {
+  // 3072 elements and 2048 paths: most elements get one hit or none a generation, so each
+  // run takes the first point of its block. Were the blocks of an unrandomised kind the
+  // same for every surface, that would be plain Sobol's point 0 everywhere: it survives
+  // every roulette (u = 0 < q) along the normal. Hashed blocks keep the roulette's
+  // survival at rho: about 2 rays a path (spread sqrt(2 / 2048) = 0.03; 0.1 is 3 of it).
+  sc::Scene cube = data_scene("cube");
+  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  const sv::ElementMesh mesh = sv::ElementMesh::uniform(cube.triangle_count(), 4);
+  for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::SobolOwen}) {
+    const sv::Tallies t = trace_elements(cube, kind, 0, 2048, 52, 2, sv::Termination::Roulette, 0, &mesh);
+    EXPECT_NEAR(static_cast<double>(t.rays) / 2048.0, 2.0, 0.1) << static_cast<int>(kind);
+  }
+}

@@ -208,8 +208,7 @@ class ParticlePass {
   /// are the only per-surface set (48 bytes a surface); each thread adds a 2 MB buffer of
   /// deposits, whatever the scene's size. Layout::Element: the same tallies for any
   /// threads, and for a split at multiples of kArrayPaths (a split inside an array walks
-  /// its parts as arrays of their own, which with an unrandomised kind reuse the array's
-  /// points); each thread keeps its own per-surface tallies, and an array takes about 160
+  /// its parts as arrays of their own); each thread keeps its own per-surface tallies, and an array takes about 160
   /// bytes a path (its walkers, their keys and their coordinates).
   void trace(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
              unsigned threads, Tallies& tallies) const;
