@@ -31,6 +31,7 @@
 #include <CLI/CLI.hpp>
 
 #include "qmcrad/qmc/error.hpp"
+#include "qmcrad/qmc/hilbert.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 
 namespace {
@@ -127,20 +128,7 @@ struct Cube {
   static std::uint64_t hilbert(const Point& q, int face) {
     int a, b, c;
     axes(face, a, b, c);
-    auto x = static_cast<std::uint32_t>(q.x[b] * 65535.0), y = static_cast<std::uint32_t>(q.x[c] * 65535.0);
-    std::uint64_t d = 0;
-    for (std::uint32_t s = 1u << 15; s > 0; s >>= 1) {
-      const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
-      d += std::uint64_t{s} * s * ((3 * rx) ^ ry);
-      if (ry == 0) {
-        if (rx == 1) {
-          x = 65535 - x;
-          y = 65535 - y;
-        }
-        std::swap(x, y);
-      }
-    }
-    return d;
+    return qmcrad::qmc::hilbert_index(q.x[b], q.x[c], 16);
   }
 };
 

@@ -231,6 +231,9 @@ class Preprocess {
     if (a_.seed_given && !qmc::seed_changes_points(sv::walk_sequence_options(a_.sequence, dims_, a_.seed, 1)))
       throw BadCommandLine("--seed needs a randomised sequence (" + name +
                            " is not, and needs no padding here: the seed would change nothing; e.g. sobol-owen)");
+    if (settings.layout == sv::Layout::Element && info.randomisation == qmc::Randomisation::StreamOffset)
+      throw BadCommandLine("--layout element needs a sequence of more than 2^31 points (random or a low-discrepancy one), not " +
+                           name);
     if (a_.replicates > 1 && !info.randomised)
       throw BadCommandLine("--replicates needs a randomised sequence (e.g. sobol-owen); " + name + " is not");
     if ((adaptive() || !a_.resume.empty()) && !info.extensible)
@@ -584,9 +587,6 @@ int main(int argc, char** argv) {
     if (a.layout == "element") {
       if (a.termination != "roulette" && a.termination != "truncated")
         throw BadCommandLine("--layout element walks roulette and truncated walks, not " + a.termination);
-      if (a.sequence == "lcg" || a.sequence == "icg")
-        throw BadCommandLine("--layout element needs a sequence of more than 2^31 points (random or a low-discrepancy one), not " +
-                             a.sequence);
       for (const char* o : {"--resume", "--epsilon", "--replicates"})
         if (given(app, o)) throw BadCommandLine(std::string("--layout element traces whole arrays in one run: not with ") + o);
     }

@@ -245,14 +245,13 @@ Tallies ParticlePass::new_tallies() const {
 
 void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
                          unsigned threads, Tallies& tallies) const {
-  if (walk.layout == Layout::Element) {
-    if (!tallies.incoming.empty() && tallies.incoming.size() != surfaces_)
-      throw std::invalid_argument("tallies of " + std::to_string(tallies.incoming.size()) + " surfaces, the pass has " +
-                                  std::to_string(surfaces_));
+  if (!tallies.incoming.empty() && tallies.incoming.size() != surfaces_)
+    throw std::invalid_argument("tallies of " + std::to_string(tallies.incoming.size()) + " surfaces, the pass has " +
+                                std::to_string(surfaces_));
+  if (walk.layout == Layout::Element)
     trace_arrays(sequence, walk, first, count, threads, tallies);
-    return;
-  }
-  trace_into(sequence, walk, first, count, threads, tallies, nullptr);
+  else
+    trace_into(sequence, walk, first, count, threads, tallies, nullptr);
 }
 
 void ParticlePass::trace_pilot(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
@@ -279,10 +278,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
   if (sequence.dims() < dims)
     throw std::invalid_argument("the sequence has " + std::to_string(sequence.dims()) + " dimensions; " +
                                 std::to_string(walk.bounces) + " bounces need " + std::to_string(dims));
-  if (tallies.incoming.empty() && !pilot) tallies.resize(surfaces_);
-  if (!pilot && tallies.incoming.size() != surfaces_)
-    throw std::invalid_argument("tallies of " + std::to_string(tallies.incoming.size()) + " surfaces, the pass has " +
-                                std::to_string(surfaces_));
+  if (tallies.incoming.empty() && !pilot) tallies.resize(surfaces_);  // (trace() checked a given size)
   threads = std::max(1u, threads);
   std::atomic<std::uint64_t> next_block{0};
   const std::uint64_t blocks = (count + kBlock - 1) / kBlock;
@@ -464,17 +460,14 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         cursor.coordinates(0, std::span(w.u.data(), first_window));
       };
       auto start = [&](Walker& w) {
-        const LightTable::Start st = lights.pick(w.u[0]);
-        // A uniform point on the light triangle from (remainder, u1). (u = 0 gives a
-        // corner, on the planes of the faces meeting there: inset.)
-        const std::uint32_t lt = st.triangle;
-        w.p = uniform_triangle_point(s.vertex(lt, 0), s.vertex(lt, 2), s.vertex(lt, 1), st.r, w.u[1]);  // inset in cast()
-        w.triangle = lt;
-        w.n = st.back ? -1.0 * s.normal[lt] : s.normal[lt];
+        const detail::Birth b = detail::birth(s, lights, w.u[0], w.u[1]);  // inset in cast()
+        w.p = b.p;
+        w.n = b.n;
+        w.triangle = b.triangle;
         w.diffuse = true;
         w.u1 = w.u[2];
         w.u2 = w.u[3];
-        w.power = st.power;
+        w.power = b.power;
         w.window = static_cast<std::uint64_t>(walk.weight_window * static_cast<double>(largest(w.power)));
         w.segment = 0;
         add(out.emitted, w.power);

@@ -9,7 +9,8 @@
 // docs/RESULTS.md section 7 measures what that gains.
 //
 // Determinism: births and casts depend on their walker alone, the order of a generation is
-// a sort by (surface, curve position, path), a surface's points are the consecutive ones of
+// a sort by (surface, curve position, place among the walkers, whose order does not depend
+// on the threads either), a surface's points are the consecutive ones of
 // its own block of the sequence, and the tallies are integer sums: the same result for any
 // thread count.
 
@@ -17,14 +18,13 @@
 #include <bit>
 #include <array>
 #include <cstdint>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "qmcrad/qmc/bits.hpp"
+#include "qmcrad/qmc/hilbert.hpp"
 #include "qmcrad/solver/particle.hpp"
-#include "qmcrad/solver/walk.hpp"
 #include "parallel.hpp"
 #include "power.hpp"
 #include "sampling.hpp"
@@ -43,35 +43,17 @@ using detail::zero;
 // Casts per batch handed to RayCaster::intersect (as the path layout's wave).
 constexpr std::size_t kBatch = 64;
 
-// Position along a Hilbert curve of the unit square (1024 cells a side: far finer than the
-// hits an element gets in a generation) of (x, y) in [0, 1].
-std::uint32_t hilbert(double x, double y) {
-  constexpr std::uint32_t kSide = 1024;
-  auto cell = [](double c) { return static_cast<std::uint32_t>(std::clamp(c, 0.0, 1.0) * (kSide - 1)); };
-  std::uint32_t px = cell(x), py = cell(y), d = 0;
-  for (std::uint32_t s = kSide / 2; s > 0; s >>= 1) {
-    const std::uint32_t rx = (px & s) ? 1u : 0u, ry = (py & s) ? 1u : 0u;
-    d += s * s * ((3 * rx) ^ ry);
-    if (ry == 0) {
-      if (rx == 1) {
-        px = kSide - 1 - px;
-        py = kSide - 1 - py;
-      }
-      std::swap(px, py);
-    }
-  }
-  return d;
-}
+// The curve a generation's hits on a surface are sorted along: 1024 cells a side of their
+// triangle's barycentric (u, v), far finer than the hits an element gets in a generation.
+constexpr unsigned kCurveBits = 10;
 
 struct Walker {
   Vec3 p, n, d;  // where it is, the side it is on, its next direction
   std::array<std::uint64_t, 3> power;
-  std::uint64_t path;
   std::uint32_t triangle, surface, segment;
 };
 
-constexpr std::uint64_t kEnded = ~std::uint64_t{0};     // a walker's key once it has ended
-constexpr std::uint64_t kAlive = kEnded - 1;             // and once its roulette let it go on
+constexpr std::uint64_t kEnded = ~std::uint64_t{0};  // a walker's key once it has ended
 
 }  // namespace
 
@@ -146,16 +128,14 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
       qmc::SequenceCursor cursor(sequence, 4);  // consecutive paths: the stepping cursor
       for (std::size_t k = lo; k < hi; ++k) {
         Walker& w = walkers[k];
-        w.path = begin + k;
-        cursor.seek(w.path);
+        cursor.seek(begin + k);
         cursor.coordinates(0, u);
-        const LightTable::Start st = lights_.pick(u[0]);
-        const std::uint32_t lt = st.triangle;
-        w.p = detail::uniform_triangle_point(s.vertex(lt, 0), s.vertex(lt, 2), s.vertex(lt, 1), st.r, u[1]);
-        w.triangle = lt;
-        w.n = st.back ? -1.0 * s.normal[lt] : s.normal[lt];
+        const detail::Birth b = detail::birth(s, lights_, u[0], u[1]);
+        w.p = b.p;
+        w.n = b.n;
+        w.triangle = b.triangle;
+        w.power = b.power;
         w.d = detail::cosine_direction(w.n, u[2], u[3]);
-        w.power = st.power;
         w.segment = 0;
         add(out.emitted, w.power);
         ++out.paths;
@@ -221,7 +201,7 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
                 add(out.truncated, w.power);
                 continue;
               }
-              keys[live[j]] = (std::uint64_t{w.surface} << 32) | hilbert(hit.u, hit.v);
+              keys[live[j]] = (std::uint64_t{w.surface} << 32) | qmc::hilbert_index(hit.u, hit.v, kCurveBits);
             }
             live.resize(kept);
           }

@@ -7,6 +7,11 @@
 #include <functional>
 #include <map>
 
+#include <cstdlib>
+#include <utility>
+#include <vector>
+
+#include "qmcrad/qmc/hilbert.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 
 namespace qmc = qmcrad::qmc;
@@ -132,4 +137,25 @@ TEST(Nets, ScrambledDigitsMatchTheSampledValue) {
         ASSERT_LT(seq.sample(i, j), v + scale + 1e-12);
       }
   }
+}
+
+TEST(Hilbert, EveryCellOnceAndNeighboursInTurn) {
+  // 2^3 x 2^3 cells: each index once, and consecutive indices are side-neighbouring cells
+  // (what array-RQMC's sort relies on: states close along the curve are close on the square).
+  constexpr unsigned kBits = 3;
+  constexpr int kSide = 1 << kBits;
+  std::vector<std::pair<int, int>> cell_of(kSide * kSide, {-1, -1});
+  for (int i = 0; i < kSide; ++i)
+    for (int j = 0; j < kSide; ++j) {
+      // The cell's centre, as a coordinate in [0, 1] the function maps back to cell (i, j).
+      const std::uint64_t d = qmcrad::qmc::hilbert_index(i / double(kSide - 1), j / double(kSide - 1), kBits);
+      ASSERT_LT(d, std::uint64_t{kSide * kSide});
+      ASSERT_EQ(cell_of[d].first, -1) << d;
+      cell_of[d] = {i, j};
+    }
+  for (std::size_t d = 1; d < cell_of.size(); ++d)
+    EXPECT_EQ(std::abs(cell_of[d].first - cell_of[d - 1].first) + std::abs(cell_of[d].second - cell_of[d - 1].second), 1) << d;
+  // Outside [0, 1] clamps to the border cells.
+  EXPECT_EQ(qmcrad::qmc::hilbert_index(-1, -1, kBits), qmcrad::qmc::hilbert_index(0, 0, kBits));
+  EXPECT_EQ(qmcrad::qmc::hilbert_index(2, 0, kBits), qmcrad::qmc::hilbert_index(1, 0, kBits));
 }
