@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
     for (const char* name : {"cube", "office", "cornell-box", "teapot-box", "living-room"})
       scenes.push_back(data + "/scenes/" + name + "/scene.toml");
 
-  std::printf("| scene | triangles | M | rays/path | Embree rays/s | Embree streams of 256 | RayCaster::intersect rays/s | pass rays/s | pass / Embree |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| scene | triangles | M | rays/path | Embree rays/s | Embree streams of 256 | RayCaster::intersect rays/s | batches of 64 | pass rays/s | pass / Embree |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& file : scenes) {
     sc::Scene s = sc::load_scene(file).scene;
     if (!own) sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     const sv::WalkOptions walk{sv::default_walk_bounces(rho, kind), kind};
     const qmc::Sequence seq(sv::walk_sequence_options(sequence, sv::walk_dimensions(walk.bounces, kind == sv::Termination::Discrete),
                                                       1, paths, sv::walk_native_dimensions(rho, kind)));
-    double pass_rate = 0, ceiling = 0, wrapped = 0, streamed = 0;
+    double pass_rate = 0, ceiling = 0, wrapped = 0, batched = 0, streamed = 0;
     std::uint64_t rays = 0;
     std::vector<sc::Ray> sample;
     for (unsigned r = 0; r < repeat; ++r) {
@@ -78,11 +78,12 @@ int main(int argc, char** argv) {
       if (sample.empty()) sample = qmcrad::bench::ceiling_rays(s, caster, std::min<std::uint64_t>(rays, 4000000));
       ceiling = std::max(ceiling, qmcrad::bench::ceiling_rays_per_second(caster, sample, threads));
       wrapped = std::max(wrapped, qmcrad::bench::caster_rays_per_second(caster, sample, threads));
+      batched = std::max(batched, qmcrad::bench::caster_batch_rays_per_second(caster, sample, threads));
       streamed = std::max(streamed, qmcrad::bench::ceiling_rays_per_second(caster, sample, threads, 256));
     }
     const std::string name = std::filesystem::path(file).parent_path().filename().string();  // the scene's folder
-    std::printf("| %s | %zu | %u | %.2f | %.3g | %.3g | %.3g | %.3g | %.2f |\n", name.c_str(), s.triangle_count(), walk.bounces,
-                static_cast<double>(rays) / static_cast<double>(paths), ceiling, streamed, wrapped, pass_rate, pass_rate / ceiling);
+    std::printf("| %s | %zu | %u | %.2f | %.3g | %.3g | %.3g | %.3g | %.3g | %.2f |\n", name.c_str(), s.triangle_count(), walk.bounces,
+                static_cast<double>(rays) / static_cast<double>(paths), ceiling, streamed, wrapped, batched, pass_rate, pass_rate / ceiling);
     std::fflush(stdout);
   }
   return 0;

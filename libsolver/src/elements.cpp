@@ -101,6 +101,45 @@ void ElementMesh::index() {
     max_level_[e.triangle] = std::max(max_level_[e.triangle], e.level);
   }
   for (std::size_t t = 0; t < n; ++t) first_[t + 1] += first_[t];
+  // Each grid level a triangle descends to: every cell's path, from its centroid.
+  for (auto& g : grid_paths_) g.clear();
+  for (const std::uint8_t depth : max_level_) {
+    if (depth == 0 || depth > kGridLevels || !grid_paths_[depth].empty()) continue;
+    const std::uint32_t cells = 1u << depth;
+    std::vector<std::uint32_t>& g = grid_paths_[depth];
+    g.assign(2 * std::size_t{cells} * cells, 0);
+    for (std::uint32_t i = 0; i < cells; ++i)
+      for (std::uint32_t j = 0; i + j < cells; ++j)
+        for (std::uint32_t down = 0; down < (i + j + 1 < cells ? 2u : 1u); ++down) {
+          const double a = (i + (down ? 2.0 : 1.0) / 3) / cells, b = (j + (down ? 2.0 : 1.0) / 3) / cells;
+          Barycentric w{1 - a - b, a, b};
+          std::uint64_t path = 0;
+          for (unsigned l = 0; l < depth; ++l) path = (path << 2) | descend(w);
+          g[2 * (std::size_t{i} * cells + j) + down] = static_cast<std::uint32_t>(path);
+        }
+  }
+}
+
+std::uint64_t ElementMesh::path_to(Barycentric w, unsigned depth) const {
+  if (depth <= kGridLevels) {
+    // The cell of the level's grid that holds w, unless w is within 10^-9 of one of the
+    // grid's lines (or outside the triangle): descend()'s doublings and its middle child's
+    // subtraction round by a few ulps, so only there could the two disagree. The floors
+    // and fractions are exact (a power-of-two scale of a double).
+    constexpr double kNear = 1e-9;
+    const auto cells = static_cast<double>(1u << depth);
+    const double x = cells * w[1], y = cells * w[2];
+    const auto i = static_cast<std::int64_t>(x), j = static_cast<std::int64_t>(y);
+    const double fx = x - static_cast<double>(i), fy = y - static_cast<double>(j), s = fx + fy;
+    const double far_x = std::min(fx, 1 - fx), far_y = std::min(fy, 1 - fy), far_s = std::abs(s - 1);
+    const double z = cells * w[0] - static_cast<double>(static_cast<std::int64_t>(cells) - 1 - i - j);  // w0's grid position
+    if (std::min({far_x, far_y, far_s}) > kNear && std::abs(z - (1 - s)) < kNear && i >= 0 && j >= 0 &&
+        i + j < static_cast<std::int64_t>(cells))
+      return grid_paths_[depth][2 * (static_cast<std::size_t>(i) * (std::size_t{1} << depth) + static_cast<std::size_t>(j)) + (s > 1)];
+  }
+  std::uint64_t path = 0;
+  for (unsigned l = 0; l < depth; ++l) path = (path << 2) | descend(w);
+  return path;
 }
 
 std::uint32_t ElementMesh::locate(std::uint32_t t, Barycentric w) const {
@@ -108,10 +147,8 @@ std::uint32_t ElementMesh::locate(std::uint32_t t, Barycentric w) const {
   if (hi - lo == 1) return lo;  // a whole triangle, the common case
   // The point's address down to the triangle's deepest level, then the last element that
   // starts at or before it.
-  std::uint64_t path = 0;
   const unsigned depth = max_level_[t];
-  for (unsigned l = 0; l < depth; ++l) path = (path << 2) | descend(w);
-  return locate_path(t, depth, path);
+  return locate_path(t, depth, path_to(w, depth));
 }
 
 std::uint32_t ElementMesh::locate_path(std::uint32_t t, unsigned level, std::uint64_t path) const {

@@ -61,6 +61,33 @@ TEST(Elements, EveryPointFindsTheElementThatHoldsIt) {
   EXPECT_EQ(mesh.locate(1, {0, 0, 1}), mesh.first(1));
 }
 
+TEST(Elements, TheGridFindsTheDescentsElement) {
+  // locate() finds a point's path at levels up to 8 from the level's grid of cells; it must
+  // be the element descend() gives, for every point: random ones, ones on the grid's lines
+  // (where descend's ties decide), and Embree-like float barycentrics, level by level.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (std::uint8_t level = 1; level <= 9; ++level) {
+    const sv::ElementMesh mesh = sv::ElementMesh::uniform(1, level);
+    const double cells = std::ldexp(1.0, level);
+    for (int k = 0; k < 20000; ++k) {
+      double a = u(rng), b = u(rng);
+      if (a + b > 1) a = 1 - a, b = 1 - b;
+      switch (k % 5) {
+        case 1: a = std::floor(a * cells) / cells; break;  // on a line w1 = i / 2^level
+        case 2: b = std::floor(b * cells) / cells; break;
+        case 3: b = std::max(0.0, std::floor((a + b) * cells) / cells - a); break;  // on a line w1 + w2 = k / 2^level
+        case 4: a = static_cast<float>(a), b = static_cast<float>(b); break;
+        default: break;
+      }
+      sv::Barycentric w{1 - a - b, a, b}, d = w;
+      std::uint64_t path = 0;
+      for (unsigned l = 0; l < level; ++l) path = (path << 2) | sv::descend(d);
+      ASSERT_EQ(mesh.locate(0, w), path) << "level " << int{level} << " point " << a << " " << b;
+    }
+  }
+}
+
 TEST(Elements, UniformMeshesAndThePartitionRule) {
   const sv::ElementMesh m = sv::ElementMesh::uniform(5, 3);
   EXPECT_EQ(m.size(), 5u * 64);

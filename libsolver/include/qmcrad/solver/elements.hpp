@@ -74,6 +74,14 @@ class ElementMesh {
  private:
   ElementMesh() = default;
   void index();
+  std::uint64_t path_to(Barycentric w, unsigned depth) const;
+
+  // Levels up to kGridLevels find a point's path from the level's regular grid of
+  // sub-triangles (two floors and a table) instead of depth branchy descents:
+  // grid_paths_[depth][2 (i 2^depth + j) + down] for the cell at (floor(2^depth w1),
+  // floor(2^depth w2)), upper or lower half. Empty for the levels no triangle reaches.
+  static constexpr unsigned kGridLevels = 8;
+  std::array<std::vector<std::uint32_t>, kGridLevels + 1> grid_paths_;
 
   std::vector<Element> elements_;
   std::vector<std::uint32_t> first_;     // per triangle, and one past the last
