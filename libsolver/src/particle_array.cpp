@@ -29,6 +29,7 @@
 #include "qmcrad/solver/particle.hpp"
 #include "parallel.hpp"
 #include "power.hpp"
+#include "radix_sort.hpp"
 #include "sampling.hpp"
 
 namespace qmcrad::solver {
@@ -57,34 +58,6 @@ struct Walker {
 
 constexpr std::uint64_t kEnded = ~std::uint64_t{0};  // a walker's key once it has ended
 
-// Sorts v, whose values are in increasing order of their bits below lo, by bits
-// [lo, lo + width) alone, stably: the order std::sort gives the whole values. A least
-// significant digit radix sort, 11 bits a pass, a pass skipped when its digit is the same
-// for every value (the exponent's bits of coordinates in [0, 1), mostly); short runs go
-// to std::sort. scratch is the pass's buffer.
-void sort_by_bits(std::span<std::uint64_t> v, unsigned lo, unsigned width, std::vector<std::uint64_t>& scratch) {
-  constexpr unsigned kDigit = 11;
-  constexpr std::size_t kShort = 256;  // below it the histograms cost more than a comparison sort
-  if (v.size() < kShort) {
-    std::sort(v.begin(), v.end());
-    return;
-  }
-  scratch.resize(v.size());
-  std::span<std::uint64_t> from = v, to(scratch.data(), v.size());
-  std::array<std::size_t, std::size_t{1} << kDigit> count;
-  for (unsigned shift = lo; shift < lo + width; shift += kDigit) {
-    const unsigned bits = std::min(kDigit, lo + width - shift);
-    const std::uint64_t mask = (std::uint64_t{1} << bits) - 1;
-    count.fill(0);
-    for (const std::uint64_t x : from) ++count[(x >> shift) & mask];
-    if (count[(from[0] >> shift) & mask] == from.size()) continue;  // one digit: nothing moves
-    std::size_t sum = 0;
-    for (std::size_t d = 0; d <= mask; ++d) sum += std::exchange(count[d], sum);
-    for (const std::uint64_t x : from) to[count[(x >> shift) & mask]++] = x;
-    std::swap(from, to);
-  }
-  if (from.data() != v.data()) std::copy(from.begin(), from.end(), v.begin());
-}
 
 }  // namespace
 
@@ -267,7 +240,7 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
         for (std::size_t r = lo; r < hi; ++r) {
           const std::size_t a = runs[r], b = runs[r + 1];
           // (curve position << 32) | walker, filled in walker order: sorted by the position.
-          sort_by_bits(std::span(items.data() + a, b - a), 32, 2 * kCurveBits, scratch);
+          detail::sort_by_bits(std::span(items.data() + a, b - a), 32, 2 * kCurveBits, scratch);
           const std::uint64_t from = block(run_surface[r]);
           points.resize(b - a);
           rank.resize(b - a);
@@ -278,7 +251,7 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
             // to 2^-32, above the point's place in the run: one integer sort.
             rank[k] = (std::bit_cast<std::uint64_t>(points[k][0]) >> 20 << 20) | k;
           }
-          sort_by_bits(rank, 20, 44, scratch);
+          detail::sort_by_bits(rank, 20, 44, scratch);
           for (std::size_t k = a; k < b; ++k) {
             const std::array<double, 4>& u = points[rank[k - a] & 0xFFFFF];
             draws[items[k] & 0xFFFFFFFF] = {u[1], u[2], u[3]};

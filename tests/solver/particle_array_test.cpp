@@ -1,9 +1,14 @@
 // The particle pass's element layout (array-RQMC per element, particle.hpp's Layout::Element).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <random>
 #include <stdexcept>
+#include <vector>
 
+#include "../../libsolver/src/radix_sort.hpp"  // internal: the layout's sort
 #include "helpers.hpp"
 #include "qmcrad/solver/elements.hpp"
 
@@ -144,4 +149,33 @@ TEST(ElementLayout, FewHitsASurfaceStayUnbiased) {
     const sv::Tallies t = trace_elements(cube, kind, 0, 2048, 52, 2, sv::Termination::Roulette, 0, &mesh);
     EXPECT_NEAR(static_cast<double>(t.rays) / 2048.0, 2.0, 0.1) << static_cast<int>(kind);
   }
+}
+
+TEST(ElementLayout, TheRadixSortGivesTheComparisonSortsOrder) {
+  // The layout's two sorts: (curve position << 32) | walker, and (a coordinate's double bits
+  // to 32 mantissa bits << 20) | point, each filled in increasing order of its low field.
+  // Sizes either side of the comparison sort's cut-off, few distinct digits (ties, passes
+  // skipped) and many.
+  std::mt19937_64 rng(5);
+  std::vector<std::uint64_t> scratch;
+  for (const std::size_t n : {0u, 1u, 255u, 256u, 257u, 5000u, 70000u})
+    for (const unsigned spread : {1u, 7u, 1u << 20}) {
+      std::vector<std::uint64_t> curve(n), rank(n);
+      std::uniform_int_distribution<std::uint64_t> cell(0, spread - 1);
+      std::uniform_real_distribution<double> u(0, 1);
+      for (std::size_t k = 0; k < n; ++k) {
+        curve[k] = (cell(rng) << 32) | (3 * k + 1);
+        const double x = spread == 1 ? 0.5 : spread == 7 ? static_cast<double>(cell(rng)) / 8 : u(rng) * u(rng);
+        rank[k] = (std::bit_cast<std::uint64_t>(x) >> 20 << 20) | k;
+      }
+      for (auto* keys : {&curve, &rank}) {
+        std::vector<std::uint64_t> want = *keys;
+        std::sort(want.begin(), want.end());
+        if (keys == &curve)
+          sv::detail::sort_by_bits(*keys, 32, 20, scratch);
+        else
+          sv::detail::sort_by_bits(*keys, 20, 44, scratch);
+        ASSERT_EQ(*keys, want) << n << " values, spread " << spread;
+      }
+    }
 }
