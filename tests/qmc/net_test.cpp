@@ -158,4 +158,9 @@ TEST(Hilbert, EveryCellOnceAndNeighboursInTurn) {
   // Outside [0, 1] clamps to the border cells.
   EXPECT_EQ(qmcrad::qmc::hilbert_index(-1, -1, kBits), qmcrad::qmc::hilbert_index(0, 0, kBits));
   EXPECT_EQ(qmcrad::qmc::hilbert_index(2, 0, kBits), qmcrad::qmc::hilbert_index(1, 0, kBits));
+  // Which of the curve's turnings: the element layout's order, and so its results, depend
+  // on it (x along a row, rows from y = 0): up the left half, down the right.
+  const std::uint64_t want[16] = {0, 1, 14, 15, 3, 2, 13, 12, 4, 7, 8, 11, 5, 6, 9, 10};
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(qmcrad::qmc::hilbert_index(i / 3.0, j / 3.0, 2), want[4 * j + i]) << i << " " << j;
 }
