@@ -22,7 +22,6 @@ using scene::Vec3;
 
 namespace {
 
-using detail::cosine_direction;
 using detail::inset;
 using detail::uniform_triangle_point;
 // Paths per work block handed to a thread: large enough that the atomic fetch is noise,
@@ -35,7 +34,6 @@ constexpr std::uint32_t kWave = 64;
 // (the light, its point, its direction and four bounces) for walks that mostly end early.
 constexpr std::uint32_t kShortWindow = 12;
 constexpr std::uint32_t kWindow = 24;
-constexpr std::uint32_t kNoWalker = 0xFFFFFFFFu;
 // Deposits a thread buffers before adding them to the shared tallies (under a lock):
 // 2 MB per thread, whatever the scene's size. Integer sums do not depend on the order.
 constexpr std::size_t kFlush = std::size_t{1} << 16;
@@ -561,24 +559,10 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       // overlaps them): the starts moved off the triangles' edges, the directions, the rays.
       auto cast = [&]() {
         for (const std::uint32_t k : live) wave[k].p = inset(s, wave[k].triangle, wave[k].p, caster.epsilon());
-        std::uint32_t pending = kNoWalker;  // a diffuse walker waiting for a second one
-        for (const std::uint32_t k : live) {
-          if (!wave[k].diffuse) continue;
-          if (pending == kNoWalker) {
-            pending = k;
-            continue;
-          }
-          Walker& a = wave[pending];
-          Walker& b = wave[k];
-          const Vec3 n[2] = {a.n, b.n};
-          const double u1[2] = {a.u1, b.u1}, u2[2] = {a.u2, b.u2};
-          Vec3 d[2];
-          detail::cosine_directions(n, u1, u2, d);
-          a.d = d[0];
-          b.d = d[1];
-          pending = kNoWalker;
-        }
-        if (pending != kNoWalker) wave[pending].d = cosine_direction(wave[pending].n, wave[pending].u1, wave[pending].u2);
+        detail::DirectionPairs pairs;
+        for (const std::uint32_t k : live)
+          if (wave[k].diffuse) pairs.add(&wave[k].d, wave[k].n, wave[k].u1, wave[k].u2);
+        pairs.flush();
         rays.clear();
         for (const std::uint32_t k : live) rays.push_back(caster.spawn(wave[k].p, wave[k].n, wave[k].d));
         caster.intersect(rays, std::span(hits.data(), rays.size()));

@@ -136,6 +136,36 @@ inline void cosine_directions(const Vec3 n[2], const double u1[2], const double 
 }
 #endif
 
+// Cosine-distributed directions two at a time (cosine_directions' lanes) for a loop that
+// makes one a step: add() writes a direction to *out once it has a pair for it, flush()
+// the last one alone. Bitwise cosine_direction's, in any pairing.
+class DirectionPairs {
+ public:
+  void add(Vec3* out, Vec3 n, double u1, double u2) {
+    if (!pending_) {
+      pending_ = out;
+      n_ = n, u1_ = u1, u2_ = u2;
+      return;
+    }
+    const Vec3 ns[2] = {n_, n};
+    const double a[2] = {u1_, u1}, b[2] = {u2_, u2};
+    Vec3 d[2];
+    cosine_directions(ns, a, b, d);
+    *pending_ = d[0];
+    *out = d[1];
+    pending_ = nullptr;
+  }
+  void flush() {
+    if (pending_) *pending_ = cosine_direction(n_, u1_, u2_);
+    pending_ = nullptr;
+  }
+
+ private:
+  Vec3* pending_ = nullptr;
+  Vec3 n_;
+  double u1_ = 0, u2_ = 0;
+};
+
 // Moves p (on triangle t) 2 epsilon towards the triangle's centroid (at most a quarter of
 // the way). A point near an edge lies within float rounding of the neighbouring faces'
 // planes, where a ray handed to Embree (in float) may start behind them and leave the
