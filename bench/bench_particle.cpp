@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
       if (sample.empty()) sample = qmcrad::bench::ceiling_rays(s, caster, std::min<std::uint64_t>(rays, 4000000));
       ceiling = std::max(ceiling, qmcrad::bench::ceiling_rays_per_second(caster, sample, threads));
       wrapped = std::max(wrapped, qmcrad::bench::caster_rays_per_second(caster, sample, threads));
-      batched = std::max(batched, qmcrad::bench::caster_batch_rays_per_second(caster, sample, threads));
+      batched = std::max(batched, qmcrad::bench::caster_rays_per_second(caster, sample, threads, 64));
       streamed = std::max(streamed, qmcrad::bench::ceiling_rays_per_second(caster, sample, threads, 256));
     }
     const std::string name = std::filesystem::path(file).parent_path().filename().string();  // the scene's folder

@@ -93,40 +93,27 @@ inline double ceiling_rays_per_second(const sc::RayCaster& caster, const std::ve
 }
 
 /// The same rays through RayCaster::intersect (validation, the double-precision hit, the
-/// edge rule): what any caller of the library pays per ray.
-inline double caster_rays_per_second(const sc::RayCaster& caster, const std::vector<sc::Ray>& rays, unsigned threads = 1) {
+/// edge rule): what any caller of the library pays per ray. batch 0: one ray a call, the
+/// threads' rays interleaved; otherwise the span call on batches of that many (the
+/// particle pass's: 64), each thread its own contiguous share, as the ceiling's.
+inline double caster_rays_per_second(const sc::RayCaster& caster, const std::vector<sc::Ray>& rays, unsigned threads = 1,
+                                     std::size_t batch = 0) {
   std::vector<std::uint64_t> hits(threads);  // what the casts found: the calls are kept
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
   for (unsigned id = 0; id < threads; ++id)
     pool.emplace_back([&, id] {
       std::uint64_t found = 0;
-      for (std::size_t k = id; k < rays.size(); k += threads) found += caster.intersect(rays[k]).hit();
-      hits[id] = found;
-    });
-  for (auto& t : pool) t.join();
-  const double rate = static_cast<double>(rays.size()) / seconds(t0);
-  volatile std::uint64_t sink = 0;
-  for (const std::uint64_t h : hits) sink = sink + h;
-  return rate;
-}
-
-/// The same rays through RayCaster::intersect on batches of 64 (the particle pass's call):
-/// each thread its own contiguous share, as the ceiling's.
-inline double caster_batch_rays_per_second(const sc::RayCaster& caster, const std::vector<sc::Ray>& rays, unsigned threads = 1) {
-  constexpr std::size_t kBatch = 64;
-  std::vector<std::uint64_t> hits(threads);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::thread> pool;
-  for (unsigned id = 0; id < threads; ++id)
-    pool.emplace_back([&, id] {
-      std::vector<sc::Hit> out(kBatch);
-      std::uint64_t found = 0;
-      const std::size_t lo = rays.size() * id / threads, hi = rays.size() * (id + 1) / threads;
-      for (std::size_t k = lo; k < hi; k += kBatch) {
-        const std::size_t n = std::min(kBatch, hi - k);
-        caster.intersect(std::span(rays.data() + k, n), std::span(out.data(), n));
-        for (std::size_t j = 0; j < n; ++j) found += out[j].hit();
+      if (batch == 0) {
+        for (std::size_t k = id; k < rays.size(); k += threads) found += caster.intersect(rays[k]).hit();
+      } else {
+        std::vector<sc::Hit> out(batch);
+        const std::size_t lo = rays.size() * id / threads, hi = rays.size() * (id + 1) / threads;
+        for (std::size_t k = lo; k < hi; k += batch) {
+          const std::size_t n = std::min(batch, hi - k);
+          caster.intersect(std::span(rays.data() + k, n), std::span(out.data(), n));
+          for (std::size_t j = 0; j < n; ++j) found += out[j].hit();
+        }
       }
       hits[id] = found;
     });
