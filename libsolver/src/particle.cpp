@@ -130,7 +130,7 @@ LightTable::Start LightTable::pick(double u) const {
   const std::size_t n = lights_.size();
   const double x = u * lights_.back().cdf;
   // The first light whose cdf exceeds x (std::upper_bound's answer), from the guide.
-  auto j = static_cast<std::size_t>(static_cast<std::int64_t>(std::clamp(x * cells_per_weight_, 0.0, static_cast<double>(n - 1))));
+  std::size_t j = cell(x);
   while (j > 0 && guide_[j].bound > x) --j;          // rounding may put x below cell j
   while (j + 1 < n && guide_[j + 1].bound <= x) ++j;  // or above it
   std::size_t k = guide_[j].first;
@@ -427,6 +427,7 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
       std::vector<std::uint32_t> idle;        // free walkers
       std::vector<scene::Ray> rays;
       std::vector<scene::Hit> hits(kWave);
+      std::array<LightTable::Start, kWave> picked{};  // the lights of the paths a wave starts
       live.reserve(kWave), next.reserve(kWave), rays.reserve(kWave);
       for (std::uint32_t k = kWave; k-- > 0;) idle.push_back(k);
       // Coordinates from <= j < to of walker w's point (to - from <= held): the
@@ -457,8 +458,8 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
         w.filled = first_window;
         cursor.coordinates(0, std::span(w.u.data(), first_window));
       };
-      auto start = [&](Walker& w) {
-        const detail::Birth b = detail::birth(s, lights, w.u[0], w.u[1]);  // inset in cast()
+      auto start = [&](Walker& w, const LightTable::Start& light) {
+        const detail::Birth b = detail::birth(s, light, w.u[1]);  // inset in cast()
         w.p = b.p;
         w.n = b.n;
         w.triangle = b.triangle;
@@ -585,7 +586,20 @@ void ParticlePass::trace_into(const qmc::Sequence& sequence, const WalkOptions& 
           place(wave[k]);
           live.push_back(k);
         }
-        for (std::size_t j = started; j < live.size(); ++j) start(wave[live[j]]);
+        // The new paths' lights, points and powers in stages, each over all of them: in a
+        // large scene each stage's reads miss the cache (the guide's cell, the light's
+        // record, the triangle's indices and normal, its vertices); fetched a stage ahead,
+        // the paths' misses overlap instead of following one another.
+        for (std::size_t j = started; j < live.size(); ++j) lights.prefetch_cell(wave[live[j]].u[0]);
+        for (std::size_t j = started; j < live.size(); ++j) lights.prefetch_light(wave[live[j]].u[0]);
+        for (std::size_t j = started; j < live.size(); ++j) {
+          const LightTable::Start& l = picked[j - started] = lights.pick(wave[live[j]].u[0]);
+          __builtin_prefetch(&s.triangles[l.triangle]);
+          __builtin_prefetch(&s.normal[l.triangle]);
+        }
+        for (std::size_t j = started; j < live.size(); ++j)
+          for (const std::uint32_t v : s.triangles[picked[j - started].triangle]) __builtin_prefetch(&s.vertices[v]);
+        for (std::size_t j = started; j < live.size(); ++j) start(wave[live[j]], picked[j - started]);
         if (live.empty()) break;
         cast();
         // A large scene's per-triangle data is out of cache: fetched for the whole wave

@@ -22,11 +22,14 @@ struct Birth {
   std::array<std::uint64_t, 3> power;
 };
 
-inline Birth birth(const scene::Scene& s, const LightTable& lights, double u0, double u1) {
-  const LightTable::Start st = lights.pick(u0);
+inline Birth birth(const scene::Scene& s, const LightTable::Start& st, double u1) {
   const std::uint32_t t = st.triangle;
   return {uniform_triangle_point(s.vertex(t, 0), s.vertex(t, 2), s.vertex(t, 1), st.r, u1),
           st.back ? -1.0 * s.normal[t] : s.normal[t], t, st.power};
+}
+
+inline Birth birth(const scene::Scene& s, const LightTable& lights, double u0, double u1) {
+  return birth(s, lights.pick(u0), u1);
 }
 
 inline void add(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& p) {

@@ -11,6 +11,7 @@
 // count and a run resumed with more paths equals one run with all of them. Power taken
 // out at a hit is P - round(rho P): emitted = absorbed + escaped + truncated exactly.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -104,8 +105,19 @@ class LightTable {
     std::array<std::uint64_t, 3> power;  ///< in 2^-60 units of S_c / N
   };
   Start pick(double u) const;
+  /// For a caller that starts many paths at once: prefetch_cell(u) fetches the guide's
+  /// cell pick(u) reads first, then prefetch_light(u) (reading that cell) the light record
+  /// it reads next, so that pick(u) finds both in cache. Neither changes pick's answer.
+  void prefetch_cell(double u) const { __builtin_prefetch(&guide_[cell(u * lights_.back().cdf)]); }
+  void prefetch_light(double u) const { __builtin_prefetch(&lights_[guide_[cell(u * lights_.back().cdf)].first]); }
 
  private:
+  // The guide's cell of x in [0, total], before rounding is corrected (pick()).
+  std::size_t cell(double x) const {
+    return static_cast<std::size_t>(
+        static_cast<std::int64_t>(std::clamp(x * cells_per_weight_, 0.0, static_cast<double>(lights_.size() - 1))));
+  }
+
   std::size_t surfaces_;
   std::vector<std::uint32_t> back_;
   // What pick() reads of light k, together (one cache line in a scene of 10^6 lights).
