@@ -161,11 +161,12 @@ Hit RayCaster::closest(const Ray& ray, std::uint32_t skip) const {
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(embree_->scene, &sc.context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return Hit{};
-  return make_hit(ray, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
+  Hit hit;
+  make_hit(ray, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v, hit);
+  return hit;
 }
 
-Hit RayCaster::make_hit(const Ray& ray, std::uint32_t triangle, float t, float u, float v) const {
-  Hit hit;
+void RayCaster::make_hit(const Ray& ray, std::uint32_t triangle, float t, float u, float v, Hit& hit) const {
   hit.triangle = triangle;
   hit.t = static_cast<double>(t);
   hit.normal = scene_.normal[hit.triangle];
@@ -185,7 +186,6 @@ Hit RayCaster::make_hit(const Ray& ray, std::uint32_t triangle, float t, float u
   hit.u = bu;
   hit.v = bv;
   hit.back_face = dot(ray.direction, hit.normal) > 0;
-  return hit;
 }
 
 bool RayCaster::looks_past(const Hit& hit) const {
@@ -245,7 +245,7 @@ void RayCaster::intersect(std::span<const Ray> rays, std::span<Hit> hits) const 
         hit = Hit{};
         continue;
       }
-      hit = make_hit(rays[at + k], rh[k].hit.primID, rh[k].ray.tfar, rh[k].hit.u, rh[k].hit.v);
+      make_hit(rays[at + k], rh[k].hit.primID, rh[k].ray.tfar, rh[k].hit.u, rh[k].hit.v, hit);
       if (hit.back_face && looks_past(hit)) hit = closest(rays[at + k], hit.triangle);
     }
   }

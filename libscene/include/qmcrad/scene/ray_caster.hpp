@@ -92,7 +92,11 @@ class RayCaster {
   /// The closest hit, skipping triangle skip (kNoHit: none).
   Hit closest(const Ray& ray, std::uint32_t skip) const;
   /// The hit of ray on triangle at Embree's distance t and barycentric (u, v), in double.
-  Hit make_hit(const Ray& ray, std::uint32_t triangle, float t, float u, float v) const;
+  /// The hit of ray on triangle at Embree's distance t and barycentric (u, v), in double,
+  /// written into hit in place: a returned one's copy into the batch's slot read it back
+  /// in 16-byte loads of the 8-byte stores that had just made it, which cannot be
+  /// forwarded and stall (the profile's share of the two fell from 8.7% to 7.3%).
+  void make_hit(const Ray& ray, std::uint32_t triangle, float t, float u, float v, Hit& hit) const;
   /// Whether hit is a back face touched at its edge, to be looked past (intersect()).
   bool looks_past(const Hit& hit) const;
   const Scene& scene_;
