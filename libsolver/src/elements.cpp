@@ -132,9 +132,10 @@ std::uint64_t ElementMesh::path_to(Barycentric w, unsigned depth) const {
     const auto i = static_cast<std::int64_t>(x), j = static_cast<std::int64_t>(y);
     const double fx = x - static_cast<double>(i), fy = y - static_cast<double>(j), s = fx + fy;
     const double far_x = std::min(fx, 1 - fx), far_y = std::min(fy, 1 - fy), far_s = std::abs(s - 1);
-    const double z = cells * w[0] - static_cast<double>(static_cast<std::int64_t>(cells) - 1 - i - j);  // w0's grid position
-    if (std::min({far_x, far_y, far_s}) > kNear && std::abs(z - (1 - s)) < kNear && i >= 0 && j >= 0 &&
-        i + j < static_cast<std::int64_t>(cells))
+    const auto last = static_cast<std::int64_t>(cells) - 1;  // the row i + j = last has no lower halves
+    const double z = cells * w[0] - static_cast<double>(last - i - j);  // w0's grid position
+    if (std::min({far_x, far_y, far_s}) > kNear && std::abs(z - (1 - s)) < kNear && i >= 0 && j >= 0 && i + j <= last &&
+        (i + j < last || s < 1))
       return grid_paths_[depth][2 * (static_cast<std::size_t>(i) * (std::size_t{1} << depth) + static_cast<std::size_t>(j)) + (s > 1)];
   }
   std::uint64_t path = 0;

@@ -85,6 +85,15 @@ TEST(Elements, TheGridFindsTheDescentsElement) {
       for (unsigned l = 0; l < level; ++l) path = (path << 2) | sv::descend(d);
       ASSERT_EQ(mesh.locate(0, w), path) << "level " << int{level} << " point " << a << " " << b;
     }
+    // Just outside the hypotenuse (w0 < 0, as a caller's rounding may give): the descent's
+    // answer too, not a cell the grid does not have.
+    for (const double a : {0.1, 0.5, 0.9}) {
+      const sv::Barycentric w{-1e-6, a, 1 + 1e-6 - a};
+      sv::Barycentric d = w;
+      std::uint64_t path = 0;
+      for (unsigned l = 0; l < level; ++l) path = (path << 2) | sv::descend(d);
+      EXPECT_EQ(mesh.locate(0, w), path) << "level " << int{level} << " outside at " << a;
+    }
   }
 }
 

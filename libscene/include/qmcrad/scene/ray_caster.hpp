@@ -91,7 +91,6 @@ class RayCaster {
  private:
   /// The closest hit, skipping triangle skip (kNoHit: none).
   Hit closest(const Ray& ray, std::uint32_t skip) const;
-  /// The hit of ray on triangle at Embree's distance t and barycentric (u, v), in double.
   /// The hit of ray on triangle at Embree's distance t and barycentric (u, v), in double,
   /// written into hit in place: a returned one's copy into the batch's slot read it back
   /// in 16-byte loads of the 8-byte stores that had just made it, which cannot be
