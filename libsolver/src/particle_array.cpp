@@ -58,7 +58,6 @@ struct Walker {
 
 constexpr std::uint64_t kEnded = ~std::uint64_t{0};  // a walker's key once it has ended
 
-
 }  // namespace
 
 Layout parse_layout(std::string_view name) {
