@@ -109,7 +109,9 @@ class LightTable {
   /// cell pick(u) reads first, then prefetch_light(u) (reading that cell) the light record
   /// it reads next, so that pick(u) finds both in cache. Neither changes pick's answer.
   void prefetch_cell(double u) const { __builtin_prefetch(&guide_[cell(u * lights_.back().cdf)]); }
-  void prefetch_light(double u) const { __builtin_prefetch(&lights_[guide_[cell(u * lights_.back().cdf)].first]); }
+  void prefetch_light(double u) const {  // (a cell's first may be one past the last light: lights that all underflowed)
+    __builtin_prefetch(lights_.data() + guide_[cell(u * lights_.back().cdf)].first);
+  }
 
  private:
   // The guide's cell of x in [0, total], before rounding is corrected (pick()).
