@@ -14,6 +14,13 @@ constexpr std::uint64_t kWhole = std::uint64_t{1} << (2 * kMaxElementLevel);
 std::uint64_t start_of(const Element& e) { return e.path << (2u * (kMaxElementLevel - unsigned{e.level})); }
 std::uint64_t size_of(const Element& e) { return std::uint64_t{1} << (2u * (kMaxElementLevel - unsigned{e.level})); }
 
+// The path of the sub-triangle at depth that holds w, one descend() a level.
+std::uint64_t descent(Barycentric w, unsigned depth) {
+  std::uint64_t path = 0;
+  for (unsigned l = 0; l < depth; ++l) path = (path << 2) | descend(w);
+  return path;
+}
+
 Barycentric midpoint(const Barycentric& a, const Barycentric& b) {
   return {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
 }
@@ -112,10 +119,7 @@ void ElementMesh::index() {
       for (std::uint32_t j = 0; i + j < cells; ++j)
         for (std::uint32_t down = 0; down < (i + j + 1 < cells ? 2u : 1u); ++down) {
           const double a = (i + (down ? 2.0 : 1.0) / 3) / cells, b = (j + (down ? 2.0 : 1.0) / 3) / cells;
-          Barycentric w{1 - a - b, a, b};
-          std::uint64_t path = 0;
-          for (unsigned l = 0; l < depth; ++l) path = (path << 2) | descend(w);
-          g[2 * (std::size_t{i} * cells + j) + down] = static_cast<std::uint32_t>(path);
+          g[2 * (std::size_t{i} * cells + j) + down] = static_cast<std::uint32_t>(descent({1 - a - b, a, b}, depth));
         }
   }
 }
@@ -127,20 +131,18 @@ std::uint64_t ElementMesh::path_to(Barycentric w, unsigned depth) const {
     // subtraction round by a few ulps, so only there could the two disagree. The floors
     // and fractions are exact (a power-of-two scale of a double).
     constexpr double kNear = 1e-9;
-    const auto cells = static_cast<double>(1u << depth);
+    const std::int64_t n = std::int64_t{1} << depth, last = n - 1;  // the row i + j = last has no lower halves
+    const auto cells = static_cast<double>(n);
     const double x = cells * w[1], y = cells * w[2];
     const auto i = static_cast<std::int64_t>(x), j = static_cast<std::int64_t>(y);
     const double fx = x - static_cast<double>(i), fy = y - static_cast<double>(j), s = fx + fy;
     const double far_x = std::min(fx, 1 - fx), far_y = std::min(fy, 1 - fy), far_s = std::abs(s - 1);
-    const auto last = static_cast<std::int64_t>(cells) - 1;  // the row i + j = last has no lower halves
     const double z = cells * w[0] - static_cast<double>(last - i - j);  // w0's grid position
     if (std::min({far_x, far_y, far_s}) > kNear && std::abs(z - (1 - s)) < kNear && i >= 0 && j >= 0 && i + j <= last &&
         (i + j < last || s < 1))
-      return grid_paths_[depth][2 * (static_cast<std::size_t>(i) * (std::size_t{1} << depth) + static_cast<std::size_t>(j)) + (s > 1)];
+      return grid_paths_[depth][static_cast<std::size_t>(2 * (i * n + j)) + (s > 1)];
   }
-  std::uint64_t path = 0;
-  for (unsigned l = 0; l < depth; ++l) path = (path << 2) | descend(w);
-  return path;
+  return descent(w, depth);
 }
 
 std::uint32_t ElementMesh::locate(std::uint32_t t, Barycentric w) const {

@@ -129,7 +129,6 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
       const auto [lo, hi] = share(id, n);
       std::array<double, 4> u{};
       qmc::SequenceCursor cursor(sequence, 4);  // consecutive paths: the stepping cursor
-      detail::DirectionPairs pairs;
       for (std::size_t k = lo; k < hi; ++k) {
         Walker& w = walkers[k];
         cursor.seek(begin + k);
@@ -139,12 +138,11 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
         w.n = b.n;
         w.triangle = b.triangle;
         w.power = b.power;
-        pairs.add(&w.d, w.n, u[2], u[3]);
+        w.d = detail::cosine_direction(w.n, u[2], u[3]);
         w.segment = 0;
         add(out.emitted, w.power);
         ++out.paths;
       }
-      pairs.flush();
     });
     while (!walkers.empty()) {
       // Cast every walker's ray; a mirror's reflection is cast again at once. A diffuse
@@ -266,7 +264,6 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
         Tallies& out = partial[id];
         const auto [lo, hi] = share(id, walkers.size());
         std::size_t kept = lo;
-        detail::DirectionPairs pairs;  // a survivor's direction, once it has its place
         for (std::size_t k = lo; k < hi; ++k) {
           if (keys[k] == kEnded) continue;
           Walker& w = walkers[k];
@@ -286,13 +283,10 @@ void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions
           add_diff(out.absorbed, w.power, after);
           w.power = after;
           if (zero(w.power)) continue;
+          w.d = detail::cosine_direction(w.n, u[1], u[2]);
           ++w.segment;
-          // Walkers move only down (kept <= k): the survivor's place is not read again.
-          walkers[kept] = w;
-          pairs.add(&walkers[kept].d, walkers[kept].n, u[1], u[2]);
-          ++kept;
+          walkers[kept++] = w;
         }
-        pairs.flush();
         kept_until[id] = kept;
       });
       // Each thread's kept walkers sit at the start of its share: close the gaps.
