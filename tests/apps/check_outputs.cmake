@@ -22,8 +22,8 @@ list(APPEND names cornell.csv cornell.ply)
 # The demo's scene, the published box, refined by default (a pilot of 5000 paths, then
 # the rest on the elements), and its element exports.
 run(${PRE} ${S}/cornell-box/scene.toml -o ${OUT}/cornell-auto.sol --paths 20000 --threads 2 --refine-paths 5000
-    --export-csv ${OUT}/cornell-auto.csv --export-ply ${OUT}/cornell-auto.ply)
-list(APPEND names cornell-auto.csv cornell-auto.ply)
+    --export-csv ${OUT}/cornell-auto.csv --export-ply ${OUT}/cornell-auto.ply --export-gltf ${OUT}/cornell-auto.glb)
+list(APPEND names cornell-auto.csv cornell-auto.ply cornell-auto.glb)
 # Every sequence family and randomisation, roulette, and padding (sobol past its 3667
 # dimensions), on small runs.
 # The paper's truncated walks (the default until #16) on each; roulette, hybrid and discrete.
@@ -32,7 +32,9 @@ foreach(spec "office;halton-perm;--seed;3;${T}" "office;halton-owen;--seed;3;${T
              "office;faure-owen;--seed;2;${T}" "office;sobol-shift;--seed;5;${T}" "office;sobol-owen;--seed;5;--termination;roulette"
              "office;random;--seed;7;${T}" "office;icg;${T}" "office;lcg;--seed;9;${T}" "office;hammersley;${T}" "office;faure;${T}"
              "cube;sobol;--analytic;--bounces;2000;${T}" "teapot-box;sobol;--analytic;--bounces;29;${T}"
-             "office;halton;--termination;hybrid" "cornell-box-8x8;sobol;--termination;discrete")
+             "office;halton;--termination;hybrid" "cornell-box-8x8;sobol;--termination;discrete"
+             # The element layout (array-RQMC per element): roulette on two-sided surfaces, truncated.
+             "teapot-box;sobol-owen;--seed;4;--layout;element" "cornell-box-8x8;halton;--layout;element;${T}")
   list(POP_FRONT spec scene sequence)
   set(name ${scene}-${sequence}.csv)
   run(${PRE} ${S}/${scene}/scene.toml -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --sequence ${sequence} ${spec}
