@@ -5,7 +5,9 @@ qmcrad_library(solver
   SOURCES
     src/walk.cpp
     src/particle.cpp
+    src/particle_paths.cpp
     src/particle_array.cpp
+    src/surfaces.cpp
     src/solution.cpp
     src/photometry.cpp
     src/replicates.cpp

@@ -212,7 +212,7 @@ class Preprocess {
     if (a_.resume.empty() && refine_.mode == sv::RefineMode::Uniform)
       mesh_.emplace(sv::ElementMesh::uniform(scene().triangle_count(), refine_.level));
     pass_ = std::make_unique<sv::ParticlePass>(scene(), *caster_, mesh_ ? &*mesh_ : nullptr);
-    solution_.total_power = pass_->lights().total_power();
+    solution_.total_power = pass_->total_power();
   }
 
   // Dimensions, the target number of paths, one sequence per replicate, threads; and the

@@ -67,7 +67,7 @@ Solved solve(const Prepared& p, const std::string& mode, const std::string& sequ
   Solved s;
   s.solution.fingerprint = p.fingerprint;
   s.solution.settings.analytic = p.analytic;
-  s.solution.total_power = p.pass->lights().total_power();
+  s.solution.total_power = p.pass->total_power();
   s.solution.tallies = std::move(tallies);
   if (mesh)
     s.solution.compute_radiance(p.scene, *mesh);

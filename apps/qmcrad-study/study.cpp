@@ -65,7 +65,7 @@ solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies) 
   solver::Solution s;
   s.fingerprint = p.fingerprint;
   s.settings.analytic = p.analytic;
-  s.total_power = p.pass->lights().total_power();
+  s.total_power = p.pass->total_power();
   s.tallies = tallies;
   s.compute_radiance(p.scene);
   return s;

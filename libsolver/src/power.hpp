@@ -1,7 +1,6 @@
 #pragma once
-// What both layouts of the particle pass share (internal): a path's start on a light, and
-// its power along the way, integer units of 2^-60 S_c / N per channel (particle.hpp), with
-// the exact sums of the tallies.
+// A particle's power (internal), integer units of 2^-60 S_c / N per channel (particle.hpp),
+// and the exact sums of the tallies.
 
 #include <algorithm>
 #include <array>
@@ -9,28 +8,8 @@
 
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/particle.hpp"
-#include "sampling.hpp"
 
 namespace qmcrad::solver::detail {
-
-// Where a path starts: the light u0 picks (by power), a uniform point on it from (u0's
-// remainder, u1), the side it leaves from, and its power. (u = 0 gives a corner, on the
-// planes of the faces meeting there: the caller insets it before the cast.)
-struct Birth {
-  scene::Vec3 p, n;
-  std::uint32_t triangle;
-  std::array<std::uint64_t, 3> power;
-};
-
-inline Birth birth(const scene::Scene& s, const LightTable::Start& st, double u1) {
-  const std::uint32_t t = st.triangle;
-  return {uniform_triangle_point(s.vertex(t, 0), s.vertex(t, 2), s.vertex(t, 1), st.r, u1),
-          st.back ? -1.0 * s.normal[t] : s.normal[t], t, st.power};
-}
-
-inline Birth birth(const scene::Scene& s, const LightTable& lights, double u0, double u1) {
-  return birth(s, lights.pick(u0), u1);
-}
 
 inline void add(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& p) {
   for (std::size_t c = 0; c < 3; ++c) into[c] += p[c];
@@ -40,7 +19,7 @@ inline bool zero(const std::array<std::uint64_t, 3>& p) { return (p[0] | p[1] | 
 
 // P' = round(rho P) per channel (half up: the values are non-negative, and a plain
 // conversion is faster than nearbyint, a libm call on baseline x86-64), never above P.
-// Powers are below 3 x 2^60 (LightTable) and rho P below P, so the conversions go through
+// Powers are below 3 x 2^60 (PowerTable) and rho P below P, so the conversions go through
 // int64, one instruction each way (unsigned 64-bit ones branch on the top bit).
 inline std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p, const scene::Color& rho) {
   const double f[3] = {rho.r, rho.g, rho.b};

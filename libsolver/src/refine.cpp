@@ -114,9 +114,8 @@ namespace {
 // The quadtrees of every triangle, pruned for a given price of a split.
 class Pruner {
  public:
-  Pruner(const scene::Scene& scene, const LightTable& lights, const Pilot& pilot, const RefineOptions& o)
-      : scene_(scene), lights_(lights), pilot_(pilot), o_(o), depth_(pilot.depth) {
-    const scene::Color total = lights.total_power();
+  Pruner(const scene::Scene& scene, const scene::Color& total, const Pilot& pilot, const RefineOptions& o)
+      : scene_(scene), map_(scene), pilot_(pilot), o_(o), depth_(pilot.depth) {
     const double top = std::max(total.max(), 1e-300);
     ratio_ = {total.r / top, total.g / top, total.b / top};
   }
@@ -127,8 +126,7 @@ class Pruner {
     out_ = out;
     std::uint64_t count = 0;
     for (std::uint32_t t = 0; t < scene_.triangle_count(); ++t) {
-      const std::uint32_t back = lights_.back_surface(t);
-      const Range front = range_of(t), behind = back != t ? range_of(back) : Range{0, 0};
+      const Range front = range_of(t), behind = map_.has_back(t) ? range_of(map_.back(t)) : Range{0, 0};
       const std::size_t mark = out_ ? out_->size() : 0;
       const Node n = node(t, 0, 0, front, behind);
       if (out_ && out_->size() == mark) out_->push_back({t, 0, 0});
@@ -185,7 +183,7 @@ class Pruner {
   Node node(std::uint32_t t, unsigned level, std::uint64_t path, Range front, Range back) {
     Node n;
     const double area = scene_.area[t] * std::ldexp(1.0, -2 * static_cast<int>(level));
-    const std::uint64_t back_surface = lights_.back_surface(t);
+    const std::uint64_t back_surface = map_.back(t);
     if (level == pilot_.depth_of(t)) {  // a cell: at most one per side
       if (front.hi > front.lo) n.side[0] = cell_side(t, pilot_.cells[front.lo]);
       if (back.hi > back.lo) n.side[1] = cell_side(t, pilot_.cells[back.lo]);
@@ -243,7 +241,7 @@ class Pruner {
   }
 
   const scene::Scene& scene_;
-  const LightTable& lights_;
+  const SurfaceMap map_;
   const Pilot& pilot_;
   const RefineOptions& o_;
   const unsigned depth_;
@@ -254,7 +252,7 @@ class Pruner {
 
 }  // namespace
 
-ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights, const Pilot& pilot, const RefineOptions& options,
+ElementMesh refine_elements(const scene::Scene& scene, const scene::Color& total_power, const Pilot& pilot, const RefineOptions& options,
                             RefineReport* report) {
   if (options.max_level > pilot.depth)
     throw std::invalid_argument("a refinement deeper (" + std::to_string(options.max_level) + ") than its pilot's cells (" +
@@ -263,7 +261,7 @@ ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights,
   if (budget < scene.triangle_count())
     throw std::invalid_argument("--max-elements " + std::to_string(budget) + " is fewer than the scene's " +
                                 std::to_string(scene.triangle_count()) + " triangles");
-  Pruner pruner(scene, lights, pilot, options);
+  Pruner pruner(scene, total_power, pilot, options);
   double lambda = 0;
   std::vector<Element> elements;
   if (pruner.run(0, &elements) > budget) {
@@ -311,37 +309,27 @@ Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequenc
   WalkOptions pilot_walk = walk;
   if (walk.termination == Termination::Discrete) pilot_walk.termination = Termination::Roulette;
   plain.trace_pilot(sequence, pilot_walk, 0, pilot_paths, threads, r.tallies, pilot);
-  ElementMesh mesh = refine_elements(scene, plain.lights(), pilot, options, &r.report);
+  ElementMesh mesh = refine_elements(scene, plain.total_power(), pilot, options, &r.report);
   r.report.pilot_paths = pilot_paths;
-  add_pilot(scene, plain.lights(), mesh, pilot, r.tallies);
+  add_pilot(scene, mesh, pilot, r.tallies);
   if (mesh.size() != scene.triangle_count()) r.mesh.emplace(std::move(mesh));
   return r;
 }
 
-void add_pilot(const scene::Scene& scene, const LightTable& lights, const ElementMesh& mesh, const Pilot& pilot, Tallies& tallies) {
+void add_pilot(const scene::Scene& scene, const ElementMesh& mesh, const Pilot& pilot, Tallies& tallies) {
   const std::size_t triangles = scene.triangle_count();
-  // Tally surfaces back to triangles (and sides).
-  std::vector<std::uint32_t> triangle_of(lights.surfaces());
-  for (std::uint32_t t = 0; t < triangles; ++t) {
-    triangle_of[t] = t;
-    triangle_of[lights.back_surface(t)] = t;
-  }
-  const std::vector<std::uint32_t> back = element_back_surfaces(scene, mesh);
-  std::size_t surfaces = mesh.size();
-  for (const std::uint32_t b : back)
-    if (b != 0xFFFFFFFFu) ++surfaces;
-  if (tallies.incoming.empty()) tallies.resize(surfaces);
-  if (tallies.incoming.size() != surfaces) throw std::invalid_argument("tallies of another element mesh");
+  const SurfaceMap sides(scene), surfaces(scene, mesh);  // the pilot's (triangles') and the mesh's
+  if (tallies.incoming.empty()) tallies.resize(surfaces.size());
+  if (tallies.incoming.size() != surfaces.size()) throw std::invalid_argument("tallies of another element mesh");
   for (std::uint32_t t = 0; t < triangles; ++t)
     if (mesh.max_level(t) > pilot.depth_of(t))
       throw std::invalid_argument("an element mesh finer than the pilot's cells (triangle " + std::to_string(t) + ")");
   const std::uint64_t mask = (std::uint64_t{1} << (2 * pilot.depth)) - 1;
   for (const PilotCell& c : pilot.cells) {
     const std::uint64_t surface = c.key >> (2 * pilot.depth);
-    if (surface >= triangle_of.size()) throw std::invalid_argument("a pilot of another scene");
-    const std::uint32_t t = triangle_of[surface];
-    const std::uint32_t e = mesh.locate_path(t, pilot.depth, c.key & mask);
-    const std::uint32_t into = surface != t && back[e] != 0xFFFFFFFFu ? back[e] : e;
+    if (surface >= sides.size()) throw std::invalid_argument("a pilot of another scene");
+    const SurfaceMap::Side side = sides.side_of(static_cast<std::uint32_t>(surface));
+    const std::uint32_t into = surfaces.surface(mesh.locate_path(side.piece, pilot.depth, c.key & mask), side.back);
     for (std::size_t k = 0; k < 3; ++k) tallies.incoming[into][k] += c.power[k];
   }
 }

@@ -102,23 +102,21 @@ class Renderer {
     if (o.crease_angle > 0) shading_ = scene::crease_normals(s, o.crease_angle);
     if (sol.triangle_count() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
     if (sol.per_triangle() && !o.smooth) {
-      surface_radiance_.assign(table_.surfaces(), {});
+      surface_radiance_.assign(table_.size(), {});
       for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
         surface_radiance_[t] = sol.reflected[t];
-        if (table_.back_surface(t) != t) surface_radiance_[table_.back_surface(t)] = sol.reflected_back[t];
+        if (table_.has_back(t)) surface_radiance_[table_.back(t)] = sol.reflected_back[t];
       }
       return;
     }
     // Per element (a per-triangle solution's triangles are whole elements): fronts are
-    // elements, backs follow (element_back_surfaces).
+    // elements, backs follow (SurfaceMap).
     mesh_.emplace(elements_of(sol), s.triangle_count());
-    element_back_ = element_back_surfaces(s, *mesh_);
+    elements_.emplace(s, *mesh_);
     surface_radiance_ = sol.reflected;
-    surface_radiance_.resize(sol.reflected.size() +
-                             static_cast<std::size_t>(std::count_if(element_back_.begin(), element_back_.end(),
-                                                                    [](std::uint32_t b) { return b != kNone; })));
-    for (std::size_t i = 0; i < element_back_.size(); ++i)
-      if (element_back_[i] != kNone) surface_radiance_[element_back_[i]] = sol.reflected_back[i];
+    surface_radiance_.resize(elements_->size());
+    for (std::uint32_t i = 0; i < elements_->pieces(); ++i)
+      if (elements_->has_back(i)) surface_radiance_[elements_->back(i)] = sol.reflected_back[i];
     if (o.smooth) {
       // The linear reconstruction of the reflected radiance (front sides): per vertex the
       // area-weighted mean of the elements sharing it (smooth_radiance, on L_A alone).
@@ -131,10 +129,10 @@ class Renderer {
   // The reflected radiance at a hit: its triangle side's, or its element's (piecewise
   // constant, or linear across the element with smooth).
   Color reflected_at(const scene::Hit& h) const {
-    if (!mesh_) return surface_radiance_[h.back_face ? table_.back_surface(h.triangle) : h.triangle];
+    if (!mesh_) return surface_radiance_[table_.surface(h.triangle, h.back_face)];
     Barycentric w{1 - h.u - h.v, h.u, h.v};
     const std::uint32_t e = mesh_->locate(h.triangle, w);
-    if (h.back_face && element_back_[e] != kNone) return surface_radiance_[element_back_[e]];
+    if (h.back_face && elements_->has_back(e)) return surface_radiance_[elements_->back(e)];
     if (corners_.empty()) return surface_radiance_[e];
     // The hit's coordinates inside its element: the same descent locate made.
     for (unsigned l = 0; l < mesh_->elements()[e].level; ++l) descend(w);
@@ -314,7 +312,7 @@ class Renderer {
         pt.ns = h.back_face ? -1.0 * ns : ns;
         pt.smooth = true;
       }
-      smp.surface = h.back_face ? table_.back_surface(t) : t;
+      smp.surface = table_.surface(t, h.back_face);
       // Irradiance: the same estimate with reflectance 1 and no emission is E / pi.
       smp.rho = o_.irradiance ? Color{1, 1, 1} : m.reflectance;
       smp.base = o_.emission && !o_.irradiance ? m.emission : scene::Color{};
@@ -336,7 +334,7 @@ class Renderer {
   const scene::Scene& s_;
   const scene::RayCaster& caster_;
   const RenderOptions& o_;
-  LightTable table_;
+  SurfaceMap table_;  // the triangles' sides
   detail::LightSelection selection_;
   detail::ScrambledSobolPairs pairs_;
   // Eye sample j of pixel p is sample p cap + j of the image for its keys: a pixel's
@@ -344,7 +342,7 @@ class Renderer {
   std::uint64_t cap_;
   std::vector<Color> surface_radiance_;
   std::optional<ElementMesh> mesh_;
-  std::vector<std::uint32_t> element_back_;
+  std::optional<SurfaceMap> elements_;  // the element mesh's sides
   std::vector<Color> vertex_radiance_;
   std::vector<std::array<std::uint32_t, 3>> corners_;
   scene::ShadingNormals shading_;  // empty: flat shading

@@ -10,12 +10,14 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <unordered_map>
 #include <sstream>
 #include <stdexcept>
 
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/files.hpp"
+#include "qmcrad/solver/surfaces.hpp"
 
 namespace qmcrad::solver {
 
@@ -144,45 +146,41 @@ scene::Color reflected_radiance(const Solution& s, const scene::Material& m, dou
 
 }  // namespace
 
-void Solution::compute_radiance(const scene::Scene& scene) {
-  if (!per_triangle()) throw SolutionError("compute_radiance: the tallies are per triangle, the solution holds an element mesh");
-  const std::size_t n = scene.triangle_count();
-  emitted.assign(n, {});
-  reflected.assign(n, {});
-  reflected_back.assign(n, {});
-  area = scene.area;
-  mirror.assign(n, 0);
-  for (std::size_t t = 0; t < n; ++t) mirror[t] = scene.material_of(t).mirror ? 1 : 0;
-  const LightTable table(scene);
-  for (std::size_t t = 0; t < n; ++t) {
-    const scene::Material& m = scene.material_of(t);
-    emitted[t] = m.emission;
-    if (m.mirror || !(scene.area[t] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
-    reflected[t] = reflected_radiance(*this, m, scene.area[t], t);
-    const std::uint32_t b = table.back_surface(static_cast<std::uint32_t>(t));
-    if (b != t) reflected_back[t] = reflected_radiance(*this, m, scene.area[t], b);
+namespace {
+
+// The radiance of every piece (triangle, or element) from the tallies: piece i of triangle
+// triangle_of(i), of area area_of(i), has surfaces numbered by map.
+template <class TriangleOf, class AreaOf>
+void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceMap& map, TriangleOf triangle_of, AreaOf area_of) {
+  const std::size_t n = map.pieces();
+  sol.emitted.assign(n, {});
+  sol.reflected.assign(n, {});
+  sol.reflected_back.assign(n, {});
+  sol.area.assign(n, 0);
+  sol.mirror.assign(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const scene::Material& m = scene.material_of(triangle_of(i));
+    sol.area[i] = area_of(i);
+    sol.mirror[i] = m.mirror ? 1 : 0;
+    sol.emitted[i] = m.emission;
+    if (m.mirror || !(sol.area[i] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
+    sol.reflected[i] = reflected_radiance(sol, m, sol.area[i], i);
+    if (map.has_back(i)) sol.reflected_back[i] = reflected_radiance(sol, m, sol.area[i], map.back(i));
   }
 }
 
+}  // namespace
+
+void Solution::compute_radiance(const scene::Scene& scene) {
+  if (!per_triangle()) throw SolutionError("compute_radiance: the tallies are per triangle, the solution holds an element mesh");
+  radiance_of_pieces(*this, scene, SurfaceMap(scene), [](std::uint32_t t) { return t; },
+                     [&](std::uint32_t t) { return scene.area[t]; });
+}
+
 void Solution::compute_radiance(const scene::Scene& scene, const ElementMesh& mesh) {
-  const std::size_t n = mesh.size();
-  const std::vector<std::uint32_t> back = element_back_surfaces(scene, mesh);
   elements = mesh.elements();
-  emitted.assign(n, {});
-  reflected.assign(n, {});
-  reflected_back.assign(n, {});
-  area.assign(n, 0);
-  mirror.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t t = elements[i].triangle;
-    const scene::Material& m = scene.material_of(t);
-    area[i] = scene.area[t] * area_fraction(elements[i]);
-    mirror[i] = m.mirror ? 1 : 0;
-    emitted[i] = m.emission;
-    if (m.mirror || !(area[i] > 0)) continue;
-    reflected[i] = reflected_radiance(*this, m, area[i], i);
-    if (back[i] != 0xFFFFFFFFu) reflected_back[i] = reflected_radiance(*this, m, area[i], back[i]);
-  }
+  radiance_of_pieces(*this, scene, SurfaceMap(scene, mesh), [&](std::uint32_t i) { return elements[i].triangle; },
+                     [&](std::uint32_t i) { return scene.area[elements[i].triangle] * area_fraction(elements[i]); });
 }
 
 void write_solution(const Solution& s, const std::string& path) {
@@ -528,28 +526,19 @@ SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, boo
 }
 
 std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
-  if (!per_triangle()) {  // the elements on which nothing landed
-    const ElementMesh mesh(elements, triangle_count());
-    const std::vector<std::uint32_t> back = element_back_surfaces(scene, mesh);
-    auto empty = [&](std::size_t surface) {
-      if (surface >= tallies.incoming.size()) return true;
-      const auto& in = tallies.incoming[surface];
-      return in[0] == 0 && in[1] == 0 && in[2] == 0;
-    };
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < elements.size(); ++i)
-      if (!scene.material_of(elements[i].triangle).mirror && empty(i) && (back[i] == 0xFFFFFFFFu || empty(back[i]))) ++n;
-    return n;
-  }
-  const LightTable table(scene);
+  // The pieces (triangles, or the elements on which nothing landed) neither of whose sides
+  // holds a deposit.
+  const std::optional<ElementMesh> mesh =
+      per_triangle() ? std::nullopt : std::optional<ElementMesh>(ElementMesh(elements, triangle_count()));
+  const SurfaceMap map = mesh ? SurfaceMap(scene, *mesh) : SurfaceMap(scene);
   auto empty = [&](std::size_t surface) {
     if (surface >= tallies.incoming.size()) return true;
     const auto& in = tallies.incoming[surface];
     return in[0] == 0 && in[1] == 0 && in[2] == 0;
   };
   std::size_t n = 0;
-  for (std::size_t t = 0; t < scene.triangle_count(); ++t)
-    if (!scene.material_of(t).mirror && empty(t) && empty(table.back_surface(static_cast<std::uint32_t>(t)))) ++n;
+  for (std::uint32_t i = 0; i < map.pieces(); ++i)
+    if (!scene.material_of(mesh ? elements[i].triangle : i).mirror && empty(i) && empty(map.back(i))) ++n;
   return n;
 }
 

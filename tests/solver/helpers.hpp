@@ -30,7 +30,7 @@ inline solver::Solution solve_range(const scene::Scene& s, qmc::SequenceKind kin
                            .points = first + paths, .padding = qmc::Padding::ScrambledSobol});
   solver::Solution sol;
   sol.fingerprint = s.fingerprint();
-  sol.total_power = pass.lights().total_power();
+  sol.total_power = pass.total_power();
   pass.trace(seq, {bounces, termination}, first, paths, threads, sol.tallies);
   sol.compute_radiance(s);
   return sol;

@@ -40,7 +40,7 @@ sv::Solution solution_of(const sc::Scene& s, sv::Tallies t) {
   const sv::ParticlePass pass(s, caster);
   sv::Solution sol;
   sol.fingerprint = s.fingerprint();
-  sol.total_power = pass.lights().total_power();
+  sol.total_power = pass.total_power();
   sol.tallies = std::move(t);
   sol.compute_radiance(s);
   return sol;

@@ -45,7 +45,7 @@ TEST(Particle, TheLightGuidePicksWhatABinarySearchPicks) {
     const double f = k % 17 == 0 ? 0.0 : k % 5 == 0 ? 1.0 : std::pow(10.0, -10 * u01(rng));
     s.light_power[k] = {f * s.light_power[k].r, f * s.light_power[k].g, f * s.light_power[k].b};
   }
-  const sv::LightTable lights(s);
+  const sv::PowerTable lights(s);
   const sc::Color total = lights.total_power();
   std::vector<double> cdf;
   double sum = 0;
@@ -58,7 +58,8 @@ TEST(Particle, TheLightGuidePicksWhatABinarySearchPicks) {
     auto k = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), x) - cdf.begin());
     k = std::min(k, cdf.size() - 1);
     while (s.light_power[k].max() == 0 && k + 1 < cdf.size()) ++k;
-    ASSERT_EQ(lights.pick(u).triangle, s.lights[k]) << "u = " << u;
+    ASSERT_EQ(lights.pick(u).emitter, k) << "u = " << u;
+    ASSERT_EQ(lights.pick(u).ref.index, s.lights[k]) << "u = " << u;
   }
 }
 
@@ -499,13 +500,13 @@ TEST(ParticlePass, ContractWithItsCallers) {
   const sv::ParticlePass pass(s, caster);
   const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(3), 0, 100);
   sv::Tallies other;
-  other.resize(pass.lights().surfaces() + 1);
+  other.resize(pass.surface_map().size() + 1);
   EXPECT_THROW(pass.trace(seq, {3}, 0, 10, 1, other), std::invalid_argument);
   sv::Tallies fresh;  // empty tallies are sized
   pass.trace(seq, {3}, 0, 10, 1, fresh);
-  EXPECT_EQ(fresh.incoming.size(), pass.lights().surfaces());
+  EXPECT_EQ(fresh.incoming.size(), pass.surface_map().size());
   EXPECT_EQ(fresh.paths, 10u);
-  EXPECT_EQ(pass.new_tallies().incoming.size(), pass.lights().surfaces());
+  EXPECT_EQ(pass.new_tallies().incoming.size(), pass.surface_map().size());
 
   EXPECT_EQ(sv::parse_termination("roulette"), sv::Termination::Roulette);
   for (const char* name : {"truncated", "roulette", "hybrid", "discrete"})
@@ -622,7 +623,7 @@ TEST(ElementPass, ElementsShareOutTheirTriangleExactly) {
 
   // The furnace: L = 1 on every element, up to the truncation (0.5^14) and the noise.
   sv::Solution sol;
-  sol.total_power = fine.lights().total_power();
+  sol.total_power = fine.total_power();
   sol.tallies = one;
   sol.compute_radiance(s, mesh);
   ASSERT_EQ(sol.elements.size(), mesh.size());
@@ -647,7 +648,7 @@ TEST(ElementPass, TwoSidedElementsHaveBacksOfTheirOwn) {
   const sc::RayCaster caster(s);
   const sv::ElementMesh mesh = sv::ElementMesh::uniform(s.triangle_count(), 1);
   const sv::ParticlePass plain(s, caster), fine(s, caster, &mesh);
-  const std::vector<std::uint32_t> back = sv::element_back_surfaces(s, mesh);
+  const sv::SurfaceMap back(s, mesh);
   std::size_t two_sided = 0;
   for (std::uint32_t t = 0; t < s.triangle_count(); ++t) two_sided += s.two_sided[t] ? 1u : 0u;
   ASSERT_GT(two_sided, 0u);
@@ -661,8 +662,8 @@ TEST(ElementPass, TwoSidedElementsHaveBacksOfTheirOwn) {
     if (!s.two_sided[t]) continue;
     std::array<sv::u128, 3> sum{};
     for (std::uint32_t i = mesh.first(t); i < mesh.first(t + 1); ++i)
-      for (std::size_t c = 0; c < 3; ++c) sum[c] += parts.incoming[back[i]][c];
-    EXPECT_TRUE(sum == whole.incoming[plain.lights().back_surface(t)]) << "triangle " << t;
+      for (std::size_t c = 0; c < 3; ++c) sum[c] += parts.incoming[back.back(i)][c];
+    EXPECT_TRUE(sum == whole.incoming[plain.surface_map().back(t)]) << "triangle " << t;
     ++checked;
   }
   EXPECT_EQ(checked, two_sided);

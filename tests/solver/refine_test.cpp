@@ -98,12 +98,12 @@ TEST(Refine, PilotAddedIntoAMeshEqualsAPassOverIt) {
       const sv::ParticlePass fine(s, caster, &mesh);
       sv::Tallies direct, rebinned = p.counts;
       fine.trace(seq, {bounces}, 0, 20000, 2, direct);
-      sv::add_pilot(s, plain.lights(), mesh, p.pilot, rebinned);
+      sv::add_pilot(s, mesh, p.pilot, rebinned);
       EXPECT_EQ(rebinned, direct) << name << " level " << int{level};
     }
     const sv::ElementMesh too_fine = sv::ElementMesh::uniform(s.triangle_count(), cube ? 7 : 4);
     sv::Tallies t;
-    EXPECT_THROW(sv::add_pilot(s, plain.lights(), too_fine, p.pilot, t), std::invalid_argument);
+    EXPECT_THROW(sv::add_pilot(s, too_fine, p.pilot, t), std::invalid_argument);
   }
 }
 
@@ -115,7 +115,7 @@ TEST(Refine, AShadowGetsFineAndTheBudgetHolds) {
   const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, 1 << 17);
   const Piloted p = pilot_of(plain, seq, bounces, 0, 1 << 17, 2, 6);
   sv::RefineOptions o;
-  const sv::ElementMesh mesh = sv::refine_elements(s, plain.lights(), p.pilot, o);
+  const sv::ElementMesh mesh = sv::refine_elements(s, plain.total_power(), p.pilot, o);
   // The floor (material white, normal +y, at y = 0) around the blocks is refined; the
   // light (uniform: it receives little, and evenly) is not split deeply.
   std::size_t floor = 0;
@@ -126,14 +126,14 @@ TEST(Refine, AShadowGetsFineAndTheBudgetHolds) {
   for (const std::uint64_t budget : {std::uint64_t{46}, std::uint64_t{100}, std::uint64_t{300}}) {
     o.max_elements = budget;
     sv::RefineReport report;
-    const sv::ElementMesh small = sv::refine_elements(s, plain.lights(), p.pilot, o, &report);
+    const sv::ElementMesh small = sv::refine_elements(s, plain.total_power(), p.pilot, o, &report);
     EXPECT_LE(small.size(), budget);
     EXPECT_GT(report.lambda, 0);
     // The budget is used, not left idle: within a few splits (3 elements each) of it.
     EXPECT_GE(small.size() + 12, budget) << budget;
   }
   o.max_elements = 45;
-  EXPECT_THROW(sv::refine_elements(s, plain.lights(), p.pilot, o), std::invalid_argument);
+  EXPECT_THROW(sv::refine_elements(s, plain.total_power(), p.pilot, o), std::invalid_argument);
 }
 
 TEST(Refine, ErrorsOnTheCommonRefinement) {
@@ -170,12 +170,12 @@ sv::Solution refined_solution(const sc::Scene& s, std::uint32_t bounces, std::ui
   const sv::ParticlePass plain(s, caster);
   const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, paths);
   Piloted p = pilot_of(plain, seq, bounces, 0, pilot_paths, 2, 6);
-  mesh = given ? *given : sv::refine_elements(s, plain.lights(), p.pilot, sv::RefineOptions{});
-  sv::add_pilot(s, plain.lights(), mesh, p.pilot, p.counts);
+  mesh = given ? *given : sv::refine_elements(s, plain.total_power(), p.pilot, sv::RefineOptions{});
+  sv::add_pilot(s, mesh, p.pilot, p.counts);
   const sv::ParticlePass fine(s, caster, &mesh);
   fine.trace(seq, {bounces}, pilot_paths, paths - pilot_paths, 2, p.counts);
   sv::Solution sol;
-  sol.total_power = fine.lights().total_power();
+  sol.total_power = fine.total_power();
   sol.tallies = p.counts;
   sol.compute_radiance(s, mesh);
   return sol;

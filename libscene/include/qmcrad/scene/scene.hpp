@@ -108,6 +108,9 @@ class Scene {
   std::size_t triangle_count() const { return triangles.size(); }
   Vec3 vertex(std::size_t t, int k) const { return vertices[triangles[t][static_cast<std::size_t>(k)]]; }
   const Material& material_of(std::size_t t) const { return materials[triangle_material[t]]; }
+  /// Whether triangle t reflects and emits on both sides (after finalize(), which sizes
+  /// two_sided; before it, an empty two_sided means one-sided everywhere).
+  bool is_two_sided(std::size_t t) const { return t < two_sided.size() && two_sided[t] != 0; }
   /// The largest reflectance channel of the diffuse (non-mirror) materials: the rho_max
   /// that sets the truncation of the radiance series.
   double max_diffuse_reflectance() const;

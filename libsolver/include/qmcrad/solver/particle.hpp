@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -22,6 +23,8 @@
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/elements.hpp"
+#include "qmcrad/solver/emitters.hpp"
+#include "qmcrad/solver/surfaces.hpp"
 
 namespace qmcrad::solver {
 
@@ -88,50 +91,48 @@ struct Tallies {
   friend bool operator==(const Tallies&, const Tallies&) = default;
 };
 
-/// Light selection and the mapping from triangles to tally surfaces of a scene.
-class LightTable {
+/// The particle pass's choice among a scene's emitters (emitters.hpp): emitter k with
+/// probability w_k / W, w_k its power normalised per channel (the sum over the channels of
+/// its power over the channel's total), W their sum; a path from it starts with power
+/// (Phi_kc / S_c) (W / w_k) in 2^-60 units of S_c / N per channel c.
+class PowerTable {
  public:
-  explicit LightTable(const scene::Scene& scene);
-  std::size_t surfaces() const { return surfaces_; }
-  /// Surface of triangle t's back side (two-sided triangles), or its front (t) otherwise.
-  std::uint32_t back_surface(std::uint32_t t) const { return back_[t]; }
-  /// Total emitted power per channel, S_c (both sides of two-sided lights).
+  /// Throws std::invalid_argument when nothing emits.
+  explicit PowerTable(const scene::Scene& scene);
+  /// Total emitted power per channel, S_c (both sides of two-sided emitters).
   const scene::Color& total_power() const { return total_; }
 
   struct Start {
-    std::uint32_t triangle;
-    bool back;                      ///< leaves from the back of a two-sided light
+    std::uint32_t emitter;          ///< its index among the scene's emitters
+    EmitterRef ref;                 ///< how to reach it
     double r;                       ///< the selection coordinate's remainder, in [0, 1)
     std::array<std::uint64_t, 3> power;  ///< in 2^-60 units of S_c / N
   };
   Start pick(double u) const;
   /// For a caller that starts many paths at once: prefetch_cell(u) fetches the guide's
-  /// cell pick(u) reads first, then prefetch_light(u) (reading that cell) the light record
+  /// cell pick(u) reads first, then prefetch_emitter(u) (reading that cell) the record
   /// it reads next, so that pick(u) finds both in cache. Neither changes pick's answer.
-  void prefetch_cell(double u) const { __builtin_prefetch(&guide_[cell(u * lights_.back().cdf)]); }
-  void prefetch_light(double u) const {  // (a cell's first may be one past the last light: lights that all underflowed)
-    __builtin_prefetch(lights_.data() + guide_[cell(u * lights_.back().cdf)].first);
+  void prefetch_cell(double u) const { __builtin_prefetch(&guide_[cell(u * emitters_.back().cdf)]); }
+  void prefetch_emitter(double u) const {  // (a cell's first may be one past the last: powers that all underflowed)
+    __builtin_prefetch(emitters_.data() + guide_[cell(u * emitters_.back().cdf)].first);
   }
 
  private:
   // The guide's cell of x in [0, total], before rounding is corrected (pick()).
   std::size_t cell(double x) const {
     return static_cast<std::size_t>(
-        static_cast<std::int64_t>(std::clamp(x * cells_per_weight_, 0.0, static_cast<double>(lights_.size() - 1))));
+        static_cast<std::int64_t>(std::clamp(x * cells_per_weight_, 0.0, static_cast<double>(emitters_.size() - 1))));
   }
 
-  std::size_t surfaces_;
-  std::vector<std::uint32_t> back_;
-  // What pick() reads of light k, together (one cache line in a scene of 10^6 lights).
-  struct Light {
+  // What pick() reads of emitter k, together (one cache line in a scene of 10^6 emitters).
+  struct Entry {
     double cdf, lo, weight;  // the cdf after and before it, its weight (their difference)
-    std::uint32_t triangle;
-    bool both_sides;
+    EmitterRef ref;
     std::array<std::uint64_t, 3> power;
   };
-  std::vector<Light> lights_;
-  // A guide to the cdf (the cutpoint method): cell j of lights_.size() equal cells of
-  // [0, total) begins at bound, and first is the first light whose cdf exceeds it, where
+  std::vector<Entry> emitters_;
+  // A guide to the cdf (the cutpoint method): cell j of emitters_.size() equal cells of
+  // [0, total) begins at bound, and first is the first emitter whose cdf exceeds it, where
   // pick()'s search starts: O(1) expected, the binary search's answer exactly.
   struct Cell {
     double bound;
@@ -180,37 +181,39 @@ std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uin
 
 struct Pilot;  // refine.hpp
 
-/// The tally surfaces of an element mesh's backs: element i's front is surface i; the back
-/// of an element of a two-sided triangle is surface E + its rank among those (E elements),
-/// -1 (all ones) for the others.
-std::vector<std::uint32_t> element_back_surfaces(const scene::Scene& scene, const ElementMesh& mesh);
+namespace detail {
+class Emitters;  // libsolver/src/emitters/emitters.hpp
+}
 
-/// The particle pass over one scene: its ray caster and light table, built once, trace
-/// any range of paths of any sequence and walk; with an element mesh, every hit deposits
-/// into the element that holds it (found from the hit's barycentric coordinates).
+/// The particle pass over one scene: its ray caster, emitters and power table, built once,
+/// trace any range of paths of any sequence and walk; with an element mesh, every hit
+/// deposits into the element that holds it (found from the hit's barycentric coordinates).
 class ParticlePass {
  public:
   /// scene, caster (and elements) must outlive the pass. Throws std::invalid_argument when
   /// nothing emits, or when the element mesh is of another triangle count.
   ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster, const ElementMesh* elements = nullptr);
+  ~ParticlePass();
+  ParticlePass(const ParticlePass&) = delete;
+  ParticlePass& operator=(const ParticlePass&) = delete;
 
   const scene::Scene& scene() const { return scene_; }
-  const LightTable& lights() const { return lights_; }
-  /// Tally surfaces: the triangles' (lights().surfaces()), or the element mesh's.
-  std::size_t surfaces() const { return surfaces_; }
+  const PowerTable& power_table() const { return power_; }
+  /// Total emitted power per channel, S_c: the unit of the tallies is S_c / N.
+  const scene::Color& total_power() const { return power_.total_power(); }
+  /// Tally surfaces: the triangles' sides, or the element mesh's elements' sides.
+  const SurfaceMap& surface_map() const { return map_; }
+  std::size_t surfaces() const { return map_.size(); }
   /// The element of triangle t that holds barycentric (u, v): an index into the element
   /// mesh, or t without one.
   std::uint32_t element_of(std::uint32_t t, double u, double v) const {
     return elements_ ? elements_->locate(t, {1 - u - v, u, v}) : t;
   }
-  /// The surface a hit on element e of triangle t (its back side or not) deposits into.
-  std::uint32_t surface_of_element(std::uint32_t e, std::uint32_t t, bool back) const {
-    if (!elements_) return back ? lights_.back_surface(t) : t;
-    return back && element_back_[e] != 0xFFFFFFFFu ? element_back_[e] : e;
-  }
+  /// The surface a hit on element e (element_of; its back side or not) deposits into.
+  std::uint32_t surface_of_element(std::uint32_t e, bool back) const { return map_.surface(e, back); }
   /// The surface a hit on triangle t (its back side or not) at barycentric (u, v) deposits into.
   std::uint32_t surface_of(std::uint32_t t, bool back, double u, double v) const {
-    return surface_of_element(element_of(t, u, v), t, back);
+    return surface_of_element(element_of(t, u, v), back);
   }
   /// Empty tallies of this scene's surfaces.
   Tallies new_tallies() const;
@@ -236,18 +239,19 @@ class ParticlePass {
                    unsigned threads, Tallies& counts, Pilot& pilot) const;
 
  private:
-  void trace_into(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
-                  unsigned threads, Tallies& tallies, Pilot* pilot) const;
+  // Layout::Path (particle_paths.cpp): into tallies, or into a pilot's cells.
+  void trace_paths(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                   unsigned threads, Tallies& tallies, Pilot* pilot) const;
   // Layout::Element (particle_array.cpp).
   void trace_arrays(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
                     unsigned threads, Tallies& tallies) const;
 
   const scene::Scene& scene_;
   const scene::RayCaster& caster_;
-  LightTable lights_;
+  std::unique_ptr<const detail::Emitters> emitters_;
+  PowerTable power_;
   const ElementMesh* elements_;
-  std::vector<std::uint32_t> element_back_;
-  std::size_t surfaces_;
+  SurfaceMap map_;
 };
 
 }  // namespace qmcrad::solver

@@ -69,7 +69,7 @@ std::string refine_name(const RefineOptions& options);
 std::uint64_t default_max_elements(std::size_t triangles);
 
 /// One pilot cell: a sub-triangle at the pilot's depth of one triangle side (key: the
-/// side's tally surface in LightTable numbering, then the path, 2 bits a level).
+/// side's tally surface in SurfaceMap numbering, then the path, 2 bits a level).
 struct PilotCell {
   std::uint64_t key = 0;
   std::uint64_t hits = 0;
@@ -117,9 +117,10 @@ struct RefineReport {
   std::vector<std::uint64_t> per_level;  ///< elements per level
 };
 
-/// The element mesh the pilot asks for (Auto). The scalar's weights: lights.total_power()
-/// per channel and each triangle's reflectance, as the pilot's deposits used them.
-ElementMesh refine_elements(const scene::Scene& scene, const LightTable& lights, const Pilot& pilot,
+/// The element mesh the pilot asks for (Auto). The scalar's weights: total_power (the
+/// pass's, ParticlePass::total_power) per channel and each triangle's reflectance, as the
+/// pilot's deposits used them.
+ElementMesh refine_elements(const scene::Scene& scene, const scene::Color& total_power, const Pilot& pilot,
                             const RefineOptions& options, RefineReport* report = nullptr);
 
 /// Auto refinement's first step: paths [0, min(pilot_paths, paths)) of sequence traced by
@@ -141,7 +142,7 @@ Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequenc
 /// The pilot's cells added into the tallies of a pass over mesh (sized when empty): each
 /// cell into the element (side) that holds it. The mesh's levels must not exceed the
 /// pilot's depth (throws std::invalid_argument).
-void add_pilot(const scene::Scene& scene, const LightTable& lights, const ElementMesh& mesh, const Pilot& pilot,
+void add_pilot(const scene::Scene& scene, const ElementMesh& mesh, const Pilot& pilot,
                Tallies& tallies);
 
 }  // namespace qmcrad::solver

@@ -1,0 +1,45 @@
+#pragma once
+// What an emitter gives either pass (internal; Emitters in emitters.hpp hands them out).
+
+#include <cstdint>
+
+#include "qmcrad/scene/scene.hpp"
+#include "qmcrad/solver/emitters.hpp"
+#include "../sampling.hpp"
+
+namespace qmcrad::solver::detail {
+
+// A particle's start (the particle pass): where it leaves from, the normal of the side it
+// leaves (the axis of a cosine-distributed direction; the side its ray is spawned on),
+// the scene triangle it lies on (kNoTriangle: none; a start on one is moved off its edges
+// before the cast) and its direction: cosine-distributed about n from the walk's two
+// direction coordinates (cosine), or d.
+struct Emission {
+  scene::Vec3 p, n;
+  std::uint32_t triangle = kNoTriangle;
+  bool cosine = true;
+  scene::Vec3 d{};
+};
+
+// One sample of the light an emitter sends to a shading point x (the gather pass):
+// direction is the unit vector from x towards it, and the shadow ray runs from x to target
+// (just off the emitter's surface, on x's side). The reflected radiance's estimate is
+// rho / pi * cos(theta_x) * inv_pdf * radiance; a delta emitter (a point or a direction:
+// no area) gives as radiance the irradiance it brings per unit of cosine, and inv_pdf 1.
+// valid false: the sample brings nothing, and no shadow ray is cast.
+struct Incident {
+  bool valid = false;
+  bool delta = false;
+  scene::Vec3 direction{}, target{};
+  scene::Color radiance{};
+  double inv_pdf = 0;  // 1 / the density of direction in solid angle
+};
+
+// An emitter as seen from a point: what its samples there share, set up once (view()).
+struct EmitterView {
+  std::uint32_t emitter = 0;
+  bool lit = false;  // the point is on a side the emitter lights (else it brings nothing)
+  SphericalTriangle sph{};  // Triangle: the solid angle it subtends
+};
+
+}  // namespace qmcrad::solver::detail

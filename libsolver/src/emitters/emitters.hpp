@@ -1,0 +1,96 @@
+#pragma once
+// A scene's emitters, the one way both passes reach its light (internal). Emitter k has a
+// kind (EmitterKind) and the kind's own index; each call below dispatches on the kind to
+// its file (triangle.hpp). A new kind: a file beside triangle.hpp, an EmitterKind, its
+// emitters appended in the constructor, and a case in each switch below.
+
+#include <cstdint>
+#include <vector>
+
+#include "qmcrad/scene/scene.hpp"
+#include "qmcrad/solver/emitters.hpp"
+#include "emission.hpp"
+#include "triangle.hpp"
+
+namespace qmcrad::solver::detail {
+
+class Emitters {
+ public:
+  // Every emitting triangle, in the order of scene.lights. The scene must outlive this.
+  explicit Emitters(const scene::Scene& s) : s_(s) {
+    for (std::size_t k = 0; k < s.lights.size(); ++k) {
+      const std::uint32_t t = s.lights[k];
+      const bool two = s.is_two_sided(t);
+      refs_.push_back({t, EmitterKind::Triangle, two});
+      const double sides = two ? 2.0 : 1.0;
+      power_.push_back({sides * s.light_power[k].r, sides * s.light_power[k].g, sides * s.light_power[k].b});
+    }
+  }
+
+  std::size_t size() const { return refs_.size(); }
+  bool empty() const { return refs_.empty(); }
+  const EmitterRef& ref(std::size_t k) const { return refs_[k]; }
+  // Emitter k's power per channel (both sides of a two-sided one).
+  const scene::Color& power(std::size_t k) const { return power_[k]; }
+
+  // A particle's start on e from u0 (uniform in [0, 1): the power choice's remainder, which
+  // a two-sided emitter splits for the side) and u1, the birth's second coordinate.
+  Emission emit(const EmitterRef& e, double u0, double u1) const {
+    switch (e.kind) {
+      case EmitterKind::Triangle: return TriangleLights::emit(s_, e.index, e.two_sided, u0, u1);
+    }
+    return {};
+  }
+  // Fetches what emit(e, ...) reads (stage 0), then what that points to (stage 1), for a
+  // caller that starts many particles at once; neither changes emit's answer.
+  void prefetch(const EmitterRef& e, unsigned stage) const {
+    switch (e.kind) {
+      case EmitterKind::Triangle: TriangleLights::prefetch(s_, e.index, stage); return;
+    }
+  }
+
+  // Whether x is on a side emitter k lights.
+  bool lights(std::size_t k, scene::Vec3 x) const {
+    const EmitterRef& e = refs_[k];
+    switch (e.kind) {
+      case EmitterKind::Triangle: return TriangleLights::lights(s_, e.index, e.two_sided, x);
+    }
+    return false;
+  }
+  // Emitter k as seen from x.
+  EmitterView view(std::size_t k, scene::Vec3 x) const {
+    EmitterView v;
+    v.emitter = static_cast<std::uint32_t>(k);
+    v.lit = lights(k, x);
+    if (!v.lit) return v;
+    switch (refs_[k].kind) {
+      case EmitterKind::Triangle: TriangleLights::view(s_, refs_[k].index, x, v); break;
+    }
+    return v;
+  }
+  // One sample (u1, u2 uniform in [0, 1)) of the light of view v at x; epsilon is the ray
+  // caster's (how far off the emitter's surface the shadow ray ends).
+  Incident incident(const EmitterView& v, scene::Vec3 x, double u1, double u2, double epsilon) const {
+    if (!v.lit) return {};
+    switch (refs_[v.emitter].kind) {
+      case EmitterKind::Triangle: return TriangleLights::incident(s_, refs_[v.emitter].index, v, x, u1, u2, epsilon);
+    }
+    return {};
+  }
+  // Emitter k's unoccluded contribution at x (unit normal n; x on a lit side), summed over
+  // the channels, before the reflectance: the integral of L cos(theta) over the directions
+  // above x's tangent plane, exact (pi times the mean of what incident() estimates).
+  double unoccluded(std::size_t k, scene::Vec3 x, scene::Vec3 n) const {
+    switch (refs_[k].kind) {
+      case EmitterKind::Triangle: return TriangleLights::unoccluded(s_, refs_[k].index, x, n);
+    }
+    return 0;
+  }
+
+ private:
+  const scene::Scene& s_;
+  std::vector<EmitterRef> refs_;
+  std::vector<scene::Color> power_;
+};
+
+}  // namespace qmcrad::solver::detail

@@ -1,0 +1,154 @@
+#pragma once
+// A walk's step, written once (internal): both layouts of the particle pass (particle_paths.cpp,
+// particle_array.cpp) call it. A step is two halves, because the element layout draws a
+// bounce's numbers only after a whole generation has arrived:
+//  - arrive(): the particle's ray found a hit. It escapes, is absorbed on the back of a
+//    one-sided face, is reflected by a mirror (and goes on, unless its power is zero or it
+//    is at the cap), or lands on a diffuse surface, where the caller deposits its power and
+//    asks capped() whether it ends there;
+//  - bounce(): after a diffuse landing, the termination's rule (WalkOptions::termination)
+//    with the bounce's first coordinate: the particle goes on with its new power, or is
+//    absorbed. The direction is the caller's (cosine-distributed from the next two
+//    coordinates); a discrete walk's new start on the element hit is restart().
+// A new termination is a case in bounce() and an entry of the catalogue (particle.cpp).
+// Power is exact (power.hpp): at every end, emitted = absorbed + escaped + truncated.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/scene.hpp"
+#include "qmcrad/solver/particle.hpp"
+#include "emitters/emission.hpp"
+#include "power.hpp"
+#include "sampling.hpp"
+
+namespace qmcrad::solver::detail {
+
+// What both layouts keep of a particle in flight.
+struct Particle {
+  scene::Vec3 p, n, d;  // where it is, the normal of the side it is on, its next direction
+  std::array<std::uint64_t, 3> power;
+  std::uint64_t window;    // hybrid: the weight window in power units (of its largest start channel)
+  std::uint32_t segment;   // the segment its next ray casts (0: the one from the light)
+  std::uint32_t triangle;  // the one p lies on (kNoTriangle: none)
+};
+
+class WalkStep {
+ public:
+  WalkStep(const scene::Scene& s, const WalkOptions& o)
+      : s_(s), o_(o), roulette_(o.termination == Termination::Roulette || o.termination == Termination::Discrete),
+        hybrid_(o.termination == Termination::Hybrid) {}
+
+  // A particle's start from an emitter with power (counted as emitted). Its first
+  // direction is the caller's (e.cosine: from the walk's coordinates 2 and 3).
+  void start(Particle& w, const Emission& e, const std::array<std::uint64_t, 3>& power, Tallies& out) const {
+    w.p = e.p;
+    w.n = e.n;
+    w.d = e.d;
+    w.triangle = e.triangle;
+    w.power = power;
+    w.window = static_cast<std::uint64_t>(o_.weight_window * static_cast<double>(largest(w.power)));
+    w.segment = 0;
+    add(out.emitted, w.power);
+    ++out.paths;
+  }
+
+  enum class Arrival { Ended, Mirror, Diffuse };
+  // The particle's ray found hit (counted): Ended, Mirror (reflected: cast it again from
+  // p along d) or Diffuse (p, n and triangle are the landing's; the caller deposits).
+  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out) const {
+    ++out.rays;
+    if (!hit.hit()) {
+      add(out.escaped, w.power);
+      return Arrival::Ended;
+    }
+    const std::uint32_t t = hit.triangle;
+    if (hit.back_face && !s_.is_two_sided(t)) {  // flipped normals, usually: absorbed, counted
+      ++out.back_face_hits;
+      add(out.absorbed, w.power);
+      return Arrival::Ended;
+    }
+    const scene::Material& m = s_.material_of(t);
+    w.p = hit.point;  // moved off the triangle's edges before the next cast (inset)
+    w.triangle = t;
+    w.n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
+    if (!m.mirror) return Arrival::Diffuse;
+    take(w, scaled(w.power, m.reflectance), out);
+    w.d = reflect(w.d, hit.normal);
+    return next_segment(w, out) ? Arrival::Mirror : Arrival::Ended;
+  }
+
+  // After a diffuse landing's deposit: true (counted as truncated) when it was the last
+  // segment a walk may have.
+  bool capped(const Particle& w, Tallies& out) const {
+    if (w.segment != o_.bounces) return false;
+    add(out.truncated, w.power);
+    return true;
+  }
+
+  // The termination's rule after a diffuse landing on material m, with u the bounce's
+  // first coordinate (a survivor's u is rescaled to stay uniform: a discrete walk reuses
+  // it for the direction). True: the particle goes on, its power the new one.
+  bool bounce(Particle& w, const scene::Material& m, double& u, Tallies& out) const {
+    std::array<std::uint64_t, 3> after{};
+    if (roulette_) {
+      // Survive with q = max rho; the coordinate's remainder stays uniform.
+      const double q = m.reflectance.max();
+      if (!(u < q)) {
+        add(out.absorbed, w.power);
+        return false;
+      }
+      u = std::min(u / q, std::nextafter(1.0, 0.0));
+      after = scaled(w.power, m.reflectance / q);
+    } else {
+      after = scaled(w.power, m.reflectance);
+      const std::uint64_t most = largest(after);
+      if (hybrid_ && most < w.window) {
+        // Below the window: survive with q = most / window, the survivor's power after x
+        // window / most (its largest channel back at the window): the expected power is
+        // after's, and no channel exceeds the window.
+        const double q = static_cast<double>(most) / static_cast<double>(w.window);
+        if (!(u < q)) {
+          add(out.absorbed, w.power);
+          return false;
+        }
+        u = std::min(u / q, std::nextafter(1.0, 0.0));
+        for (std::size_t c = 0; c < 3; ++c) after[c] = static_cast<std::uint64_t>(static_cast<double>(after[c]) / q + 0.5);
+      }
+    }
+    take(w, after, out);
+    return next_segment(w, out);
+  }
+
+  // A discrete walk's new start: uniform on the element (corners c) it landed on, from two
+  // coordinates of its own.
+  static void restart(Particle& w, const std::array<scene::Vec3, 3>& c, double ua, double ub) {
+    w.p = uniform_triangle_point(c[0], c[2], c[1], ua, ub);
+  }
+
+ private:
+  // The particle's power becomes after; the difference is absorbed.
+  static void take(Particle& w, const std::array<std::uint64_t, 3>& after, Tallies& out) {
+    add_diff(out.absorbed, w.power, after);
+    w.power = after;
+  }
+  // After a reflection or a bounce: false when the power is gone or the cap reached (a
+  // mirror's reflection was the last segment: truncated).
+  bool next_segment(Particle& w, Tallies& out) const {
+    if (zero(w.power)) return false;
+    if (++w.segment > o_.bounces) {
+      add(out.truncated, w.power);
+      return false;
+    }
+    return true;
+  }
+
+  const scene::Scene& s_;
+  const WalkOptions& o_;
+  bool roulette_, hybrid_;
+};
+
+}  // namespace qmcrad::solver::detail
