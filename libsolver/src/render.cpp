@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -15,7 +16,8 @@
 #include "qmcrad/qmc/scramble.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/normals.hpp"
-#include "light_selection.hpp"
+#include "emitters/emitters.hpp"
+#include "light_choice.hpp"
 #include "parallel.hpp"
 #include "sampling.hpp"
 
@@ -89,16 +91,17 @@ struct Point {
   }
 };
 
-// A thread's working space: the pixel's light permutation, a local light table.
+// A thread's working space: the light rule's, and its picks.
 struct Scratch {
-  std::vector<std::uint32_t> perm;
-  std::vector<double> cdf;
+  detail::LightScratch light;
+  detail::LightPicks picks;
 };
 
 class Renderer {
  public:
   Renderer(const scene::Scene& s, const scene::RayCaster& c, const Solution& sol, const RenderOptions& o)
-      : s_(s), caster_(c), o_(o), table_(s), selection_(s, o), cap_(std::max(o.spp, o.max_spp)) {
+      : s_(s), caster_(c), o_(o), table_(s), emitters_(s), cap_(std::max(o.spp, o.max_spp)),
+        rule_(detail::make_light_rule(emitters_, o, cap_)) {
     if (o.crease_angle > 0) shading_ = scene::crease_normals(s, o.crease_angle);
     if (sol.triangle_count() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
     if (sol.per_triangle() && !o.smooth) {
@@ -140,127 +143,38 @@ class Renderer {
     return w[0] * vertex_radiance_[c[0]] + w[1] * vertex_radiance_[c[1]] + w[2] * vertex_radiance_[c[2]];
   }
 
-  const detail::LightSelection& selection() const { return selection_; }
+  const detail::LightRule& rule() const { return *rule_; }
 
-  bool two_sided(std::uint32_t t) const { return !s_.two_sided.empty() && s_.two_sided[t]; }
+  bool two_sided(std::uint32_t t) const { return s_.is_two_sided(t); }
 
-  // The light that light k sends to x (surface normal n) reflected by rho, one sample.
-  // By solid angle (Arvo 1995, "Stratified sampling of spherical triangles"): the
-  // estimate rho/pi L0 cos(theta) Omega is bounded by 2 rho L0, where area sampling's
-  // 1/r^2 is not (a shading point next to a light). Tiny or degenerate spherical
-  // triangles (Omega < 1e-7: far lights) fall back to area sampling.
-  // N samples of light k (eq. 6's N), from an Owen-scrambled Sobol (0,2)-net: stratified.
-  Color light_sample(std::size_t k, const Point& p, const Color& rho, std::uint64_t key, Counters& c) const {
-    Color sum{};
-    const std::uint64_t k0 = qmc::mix64(key), k1 = qmc::mix64(key ^ 0x9e3779b97f4a7c15ULL);
-    const LightView v = view(k, p);
-    for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
-      const auto [u1, u2] = pairs_(i, k0, k1);
-      sum = sum + light_point(v, p, rho, u1, u2, c);
-    }
-    return (1.0 / o_.light_samples) * sum;
-  }
-
-  // Light k as seen from p: whether p is on its lit side, and its spherical triangle (the
-  // set-up its samples from p share).
-  struct LightView {
-    std::uint32_t l;
-    bool lit;
-    detail::SphericalTriangle sph;
-  };
-  LightView view(std::size_t k, const Point& p) const {
-    LightView v{s_.lights[k], selection_.lit_from(s_.lights[k], p.x), {}};
-    if (v.lit) v.sph = detail::spherical_triangle(p.x, s_.vertex(v.l, 0), s_.vertex(v.l, 1), s_.vertex(v.l, 2));
-    return v;
-  }
-
-  Color light_point(const LightView& v, const Point& p, const Color& rho, double u1, double u2, Counters& c) const {
-    if (!v.lit) return {};
-    const Vec3 x = p.x, n = p.n;
-    const std::uint32_t l = v.l;
-    const Vec3 A = s_.vertex(l, 0), B = s_.vertex(l, 1), C = s_.vertex(l, 2);
-    const Color emitted = rho * s_.material_of(l).emission;
-    if (v.sph.valid) {
-      const Vec3 dir = detail::spherical_triangle_sample(v.sph, u1, u2);
-      const double omega = v.sph.omega;
-      const double cos_x = p.cosine(dir);
-      if (!(cos_x > 0) || !scene::is_finite(dir)) return {};
-      const double tl = scene::dot(A - x, s_.normal[l]) / scene::dot(dir, s_.normal[l]);
-      if (!(tl > 0) || !std::isfinite(tl)) return {};
-      ++c.shadow;
-      if (caster_.occluded(caster_.spawn_to(x, n, off_light(l, x + tl * dir, x)))) return {};
-      return (cos_x * omega / kPi) * emitted;
-    }
-    // Area sampling: a uniform point y on the triangle, pdf 1/|A|.
-    const Vec3 y = detail::uniform_triangle_point(A, B, C, u1, u2);
-    const Vec3 d = y - x;
-    const double r2 = scene::dot(d, d);
-    if (!(r2 > 0)) return {};
-    const Vec3 dn = (1 / std::sqrt(r2)) * d;
-    const double cos_x = p.cosine(dn), cos_l = std::abs(scene::dot(s_.normal[l], dn));
+  // One sample of the light emitter view v sends to p, reflected by rho: the emitter's
+  // incident sample (emitters/), its cosine at p and a shadow ray.
+  Color light_point(const detail::EmitterView& v, const Point& p, const Color& rho, double u1, double u2, Counters& c) const {
+    const detail::Incident in = emitters_.incident(v, p.x, u1, u2, caster_.epsilon());
+    if (!in.valid) return {};
+    const double cos_x = p.cosine(in.direction);
     if (!(cos_x > 0)) return {};
     ++c.shadow;
-    if (caster_.occluded(caster_.spawn_to(x, n, off_light(l, y, x)))) return {};
-    return (cos_x * cos_l / r2 * s_.area[l] / kPi) * emitted;
+    if (caster_.occluded(caster_.spawn_to(p.x, p.n, in.target))) return {};
+    return (cos_x * in.inv_pdf / kPi) * (rho * in.radiance);
   }
 
-  // A shadow ray's end: epsilon off the light's surface towards x, along the light's
-  // normal. (Stopping epsilon short along the ray instead leaves a grazing ray, from a
-  // point near an edge to a perpendicular light, within float error of the light's own
-  // plane, where Embree reports it occluded by the light itself.)
-  Vec3 off_light(std::uint32_t l, Vec3 y, Vec3 x) const {
-    const double side = scene::dot(s_.normal[l], x - y) >= 0 ? 1.0 : -1.0;
-    return y + (side * caster_.epsilon()) * s_.normal[l];
-  }
-
-  // Direct light at x (eq. 6) for eye sample j of pixel. Local and Stratified: N light
-  // samples, each one light and one point on it from point j N + i of the pixel's
-  // Owen-scrambled Sobol (0,2)-sequence (the light from the first coordinate, rescaled
-  // into the light's interval for the point), weighted by 1 / the light's probability.
-  // All: every light, N points each. Permutation: the lights the rule picks, each by
-  // light_sample (N points of a net of the sample's own), their sum weighted as the rule
-  // says.
+  // Direct light at x (eq. 6) for eye sample j of pixel: the emitters the light rule picks,
+  // each the mean over the light samples (eq. 6's N) of its weight times its points'
+  // estimates.
   Color direct(const Point& pt, const Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch, Counters& c) const {
-    if (s_.lights.empty()) return {};
-    if (selection_.picks()) {
-      const std::vector<double>* table = &selection_.power_table();
-      if (selection_.choice() == LightChoice::Local) {
-        selection_.local_table(pt.x, pt.ns, scratch.cdf);
-        if (!(scratch.cdf.back() > 0)) return {};
-        table = &scratch.cdf;
-      }
-      const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel, 0x57a7), k1 = qmc::mix64(k0 ^ 0x9e3779b97f4a7c15ULL);
-      Color sum{};
-      for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
-        const auto [u1, u2] = pairs_(std::uint64_t{j} * o_.light_samples + i, k0, k1);
-        const detail::LightSelection::Pick p = detail::LightSelection::pick(*table, u1);
-        sum = sum + (1 / p.probability) * light_point(view(p.light, pt), pt, rho, p.u, u2, c);
-      }
-      return (1.0 / o_.light_samples) * sum;
-    }
-    if (selection_.choice() == LightChoice::All) {
-      // Every light, each from its own Owen-scrambled (0,2)-sequence over the pixel's
-      // samples (points j N .. j N + N - 1): stratified per light across the pixel.
-      Color sum{};
-      for (std::uint32_t k = 0; k < s_.lights.size(); ++k) {
-        const LightView v = view(k, pt);
-        if (!v.lit) continue;
-        const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel, 0xa11000000ULL + k), k1 = qmc::mix64(k0 ^ 0x9e3779b97f4a7c15ULL);
-        Color light{};
-        for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
-          const auto [u1, u2] = pairs_(std::uint64_t{j} * o_.light_samples + i, k0, k1);
-          light = light + light_point(v, pt, rho, u1, u2, c);
-        }
-        sum = sum + light;
-      }
-      return (1.0 / o_.light_samples) * sum;
-    }
-    const std::uint64_t key = qmc::hash_words(o_.seed, pixel * cap_ + j, 0x11647);
+    if (emitters_.empty()) return {};
+    rule_->sample({pt.x, pt.ns, pixel, j, scratch.light}, scratch.picks);
     Color sum{};
-    const double weight = selection_.choose(key, j, scratch.perm, [&](std::uint32_t k, std::uint64_t light_key) {
-      sum = sum + light_sample(k, pt, rho, light_key, c);
-    });
-    return weight * sum;
+    for (const detail::LightPicks::Pick& pick : scratch.picks.picks) {
+      const detail::EmitterView v = emitters_.view(pick.emitter, pt.x);
+      if (!v.lit) continue;
+      Color light{};
+      for (std::uint32_t k = pick.first; k < pick.first + pick.count; ++k)
+        light = light + light_point(v, pt, rho, scratch.picks.points[k][0], scratch.picks.points[k][1], c);
+      sum = sum + pick.weight * light;
+    }
+    return (1.0 / o_.light_samples) * sum;
   }
 
   // The reflected radiance a gather ray from x in direction d brings back.
@@ -335,11 +249,12 @@ class Renderer {
   const scene::RayCaster& caster_;
   const RenderOptions& o_;
   SurfaceMap table_;  // the triangles' sides
-  detail::LightSelection selection_;
+  detail::Emitters emitters_;
   detail::ScrambledSobolPairs pairs_;
   // Eye sample j of pixel p is sample p cap + j of the image for its keys: a pixel's
   // samples never share keys with another's (and fixed OS keeps the keys it always had).
   std::uint64_t cap_;
+  std::unique_ptr<detail::LightRule> rule_;
   std::vector<Color> surface_radiance_;
   std::optional<ElementMesh> mesh_;
   std::optional<SurfaceMap> elements_;  // the element mesh's sides
@@ -348,65 +263,162 @@ class Renderer {
   scene::ShadingNormals shading_;  // empty: flat shading
 };
 
-}  // namespace
+// The pinhole: right = normalize(cross(forward, up)), row 0 at the top; the eye ray of a
+// position (x, y) in pixels of a w x h image.
+class Pinhole {
+ public:
+  Pinhole(const scene::Camera& camera, std::uint32_t w, std::uint32_t h) : eye_(camera.eye), w_(w), h_(h) {
+    forward_ = (1 / scene::length(camera.look_at - camera.eye)) * (camera.look_at - camera.eye);
+    const Vec3 cr = scene::cross(forward_, camera.up);
+    right_ = (1 / scene::length(cr)) * cr;
+    up_ = scene::cross(right_, forward_);
+    tan_half_ = std::tan(camera.fov_y * kPi / 360.0);
+    aspect_ = static_cast<double>(w) / static_cast<double>(h);
+  }
+  Vec3 eye() const { return eye_; }
+  Vec3 direction(double x, double y) const {
+    const double px = (2 * x / w_ - 1) * tan_half_ * aspect_;
+    const double py = (1 - 2 * y / h_) * tan_half_;
+    return forward_ + px * right_ + py * up_;
+  }
 
-RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
-                     const scene::Camera& camera, const RenderOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  RenderOptions o = options;
-  if (!o.width) o.width = camera.width;
-  if (!o.height) o.height = camera.height;
-  if (o.spp == 0) throw std::invalid_argument("--spp must be at least 1");
-  if (o.max_spp > (1u << 16)) throw std::invalid_argument("--max-spp must be at most 65536");
-  if (!(o.seconds >= 0) || !std::isfinite(o.seconds)) throw std::invalid_argument("--seconds must be a finite number >= 0");
-  if (o.max_spp > o.spp && !(o.pixel_error > 0 && std::isfinite(o.pixel_error)))
-    throw std::invalid_argument("--pixel-error must be a positive number");
-  if (o.light_samples == 0) throw std::invalid_argument("--light-samples must be at least 1");
-  if (!o.width || !o.height || std::uint64_t{o.width} * o.height > (std::uint64_t{1} << 28))
-    throw std::invalid_argument("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
-                                " must have 1 to 2^28 pixels");
-  scene::validate_camera(camera, {"camera", 0});
-  const Renderer r(s, caster, solution, o);
+ private:
+  Vec3 eye_, forward_, right_, up_;
+  double tan_half_, aspect_;
+  std::uint32_t w_, h_;
+};
 
-  // The pinhole: right = normalize(cross(forward, up)), row 0 at the top.
-  const Vec3 forward = (1 / scene::length(camera.look_at - camera.eye)) * (camera.look_at - camera.eye);
-  const Vec3 cr = scene::cross(forward, camera.up);
-  const Vec3 right = (1 / scene::length(cr)) * cr;
-  const Vec3 up = scene::cross(right, forward);
-  const double tan_half = std::tan(camera.fov_y * kPi / 360.0);
-  const double aspect = static_cast<double>(o.width) / static_cast<double>(o.height);
-  const std::uint32_t w = o.width, h = o.height;
-  const std::uint32_t cap = std::max(o.spp, o.max_spp);
-  std::vector<std::array<double, 2>> offsets(cap);
-  for (std::uint32_t j = 0; j < cap; ++j) offsets[j] = detail::halton_pixel_offset(j);
-  std::vector<Row> rows(h);
-  std::vector<PixelStats> stats(std::size_t{w} * h);
-  const unsigned threads = std::max(1u, o.threads);
-  std::vector<Counters> counters(threads);
-  std::vector<Scratch> scratch(threads);
-  auto parallel_rows = [&](auto&& body) {
-    std::atomic<std::uint32_t> next_row{0};
-    detail::run_threads(threads, [&](unsigned id) {
-      for (std::uint32_t y; (y = next_row.fetch_add(1)) < h;) {
-        body(id, y);
-        if (o.progress) o.progress->rows.fetch_add(1, std::memory_order_relaxed);
+// One render's image while it is sampled: per row its pixels' constant parts and groups,
+// per pixel its samples' statistics, per thread its counters and scratch. The steps:
+// first_pass(), adaptive_rounds(), resolve().
+class Frame {
+ public:
+  Frame(const Renderer& r, const scene::Camera& camera, const RenderOptions& o)
+      : r_(r), o_(o), pinhole_(camera, o.width, o.height), w_(o.width), h_(o.height), cap_(std::max(o.spp, o.max_spp)),
+        threads_(std::max(1u, o.threads)), offsets_(cap_), rows_(h_), stats_(std::size_t{w_} * h_), counters_(threads_),
+        scratch_(threads_) {
+    for (std::uint32_t j = 0; j < cap_; ++j) offsets_[j] = detail::halton_pixel_offset(j);
+  }
+
+  // Every pixel's first OS eye samples.
+  void first_pass() {
+    parallel_rows([&](unsigned id, std::uint32_t y) {
+      Row& row = rows_[y];
+      row.constant.assign(w_, {});
+      row.begin.assign(w_ + 1, 0);
+      for (std::uint32_t x = 0; x < w_; ++x) {
+        row.begin[x] = static_cast<std::uint32_t>(row.groups.size());
+        sample_pixel(row, x, y, 0, o_.spp, id);
+      }
+      row.begin[w_] = static_cast<std::uint32_t>(row.groups.size());
+    });
+  }
+
+  // Adaptive rounds: every pixel above the target doubles its samples (up to cap). A
+  // pixel's target is pixel_error x the larger of its mean luminance and the image's (the
+  // first pass's, summed in pixel order: the same for any thread count). With a time
+  // budget, when no pixel is above the target, the target halves (down to 1e-6, far below
+  // any pixel's reachable error); a round starts only when it is expected, at the mean cost
+  // per sample so far, to end within the budget (of seconds since start).
+  void adaptive_rounds(std::chrono::steady_clock::time_point start) {
+    target_ = o_.pixel_error;
+    if (cap_ <= o_.spp) return;
+    double image_mean = 0;
+    for (const PixelStats& st : stats_) image_mean += st.mean();
+    image_mean /= static_cast<double>(stats_.size());
+    std::vector<std::uint8_t> mask(stats_.size());
+    for (;;) {
+      mark(mask, image_mean);
+      std::uint64_t extend = 0, added = 0, done = 0, open = 0;
+      for (std::size_t p = 0; p < stats_.size(); ++p) {
+        done += stats_[p].n;
+        if (stats_[p].n < cap_) ++open;
+        if (mask[p]) {
+          ++extend;
+          added += std::min(stats_[p].n, cap_ - stats_[p].n);
+        }
+      }
+      if (o_.seconds > 0) {
+        if (!extend && open && target_ > 1e-6) {
+          target_ /= 2;
+          continue;
+        }
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (!extend || elapsed + elapsed * static_cast<double>(added) / static_cast<double>(done) > o_.seconds) break;
+      } else if (!extend) {
+        break;
+      }
+      ++rounds_;
+      if (o_.progress) {
+        o_.progress->rows = 0;
+        o_.progress->pixels = static_cast<std::uint32_t>(std::min<std::uint64_t>(extend, 0xFFFFFFFFu));
+        o_.progress->round = rounds_;
+      }
+      extend_rows(mask);
+    }
+  }
+
+  // The image: per pixel constant + sum over groups of (weight x rho) x indirect, the
+  // indirect being the mean of the group's gather rays and (with reuse) those of the same
+  // surface in the 8 neighbouring pixels, over the pixel's samples; and its figures.
+  RenderedImage resolve() {
+    RenderedImage out;
+    out.width = w_;
+    out.height = h_;
+    out.rgb.assign(std::size_t{w_} * h_ * 3, 0.0f);
+    parallel_rows([&](unsigned, std::uint32_t y) {
+      for (std::uint32_t x = 0; x < w_; ++x) {
+        const Color sum = resolve_pixel(x, y);
+        const std::size_t pixel = std::size_t{y} * w_ + x;
+        const double inv = 1.0 / stats_[pixel].n;
+        out.rgb[3 * pixel] = static_cast<float>(sum.r * inv);
+        out.rgb[3 * pixel + 1] = static_cast<float>(sum.g * inv);
+        out.rgb[3 * pixel + 2] = static_cast<float>(sum.b * inv);
       }
     });
-  };
+    for (const Counters& c : counters_) {
+      out.stats.eye_rays += c.eye;
+      out.stats.shadow_rays += c.shadow;
+      out.stats.gather_rays += c.gather;
+    }
+    double error_sq = 0, mean_sq = 0;
+    for (const PixelStats& st : stats_) {
+      out.stats.samples += st.n;
+      out.stats.max_spp = std::max(out.stats.max_spp, st.n);
+      const double se = st.n > 1 ? st.standard_error() : 0.0;
+      error_sq += se * se;
+      mean_sq += st.mean() * st.mean();
+    }
+    out.stats.estimated_error = mean_sq > 0 ? std::sqrt(error_sq / mean_sq) : 0;
+    out.stats.rounds = rounds_;
+    out.stats.pixel_error = cap_ > o_.spp ? target_ : 0;
+    out.stats.pixels = std::uint64_t{w_} * h_;
+    out.stats.light_choice = r_.rule().choice();
+    return out;
+  }
+
+ private:
+  // body(thread, row) over every row, the rows handed out in order.
+  template <class Body>
+  void parallel_rows(Body&& body) {
+    std::atomic<std::uint32_t> next_row{0};
+    detail::run_threads(threads_, [&](unsigned id) {
+      for (std::uint32_t y; (y = next_row.fetch_add(1)) < h_;) {
+        body(id, y);
+        if (o_.progress) o_.progress->rows.fetch_add(1, std::memory_order_relaxed);
+      }
+    });
+  }
 
   // Eye samples [j0, j1) of pixel (x, y) into row, whose last groups are the pixel's: its
   // constant part, its groups, and its samples' luminance statistics.
-  const bool uses_permutation = r.selection().uses_permutation();
-  auto sample_pixel = [&](Row& row, std::uint32_t x, std::uint32_t y, std::uint32_t j0, std::uint32_t j1, unsigned id) {
-    const std::uint64_t pixel = std::uint64_t{y} * w + x;
-    // A permutation of the lights per pixel (Fisher-Yates, keyed by the pixel), built only
-    // where direct() uses it: O(LS) per pixel is too much when every triangle emits.
-    if (uses_permutation) r.selection().permutation(pixel, scratch[id].perm);
-    PixelStats& st = stats[pixel];
+  void sample_pixel(Row& row, std::uint32_t x, std::uint32_t y, std::uint32_t j0, std::uint32_t j1, unsigned id) {
+    const std::uint64_t pixel = std::uint64_t{y} * w_ + x;
+    r_.rule().begin_pixel(pixel, scratch_[id].light);
+    PixelStats& st = stats_[pixel];
     for (std::uint32_t j = j0; j < j1; ++j) {
-      const double px = (2 * (x + offsets[j][0]) / w - 1) * tan_half * aspect;
-      const double py = (1 - 2 * (y + offsets[j][1]) / h) * tan_half;
-      const Sample smp = r.eye_sample(camera.eye, forward + px * right + py * up, pixel, j, scratch[id], counters[id]);
+      const Vec3 dir = pinhole_.direction(x + offsets_[j][0], y + offsets_[j][1]);
+      const Sample smp = r_.eye_sample(pinhole_.eye(), dir, pixel, j, scratch_[id], counters_[id]);
       Color value = smp.escaped;
       row.constant[x] = row.constant[x] + smp.escaped;
       if (smp.surface != kNone) {
@@ -428,153 +440,122 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
       st.sum_sq += v * v;
     }
     st.n = j1;
-  };
+  }
 
-  // The first pass: every pixel's first OS eye samples.
-  parallel_rows([&](unsigned id, std::uint32_t y) {
-    Row& row = rows[y];
-    row.constant.assign(w, {});
-    row.begin.assign(w + 1, 0);
-    for (std::uint32_t x = 0; x < w; ++x) {
-      row.begin[x] = static_cast<std::uint32_t>(row.groups.size());
-      sample_pixel(row, x, y, 0, o.spp, id);
-    }
-    row.begin[w] = static_cast<std::uint32_t>(row.groups.size());
-  });
-
-  // Adaptive rounds: every pixel above the target doubles its samples (up to cap). A
-  // pixel's target is pixel_error x the larger of its mean luminance and the image's
-  // (the first pass's, summed in pixel order: the same for any thread count).
-  RenderedImage out;
-  double target = o.pixel_error;
-  if (cap > o.spp) {
-    double image_mean = 0;
-    for (const PixelStats& st : stats) image_mean += st.mean();
-    image_mean /= static_cast<double>(stats.size());
+  // The pixels the next round extends: those above the target, and in the first round
+  // also their 8 neighbours, so that an edge the first OS samples all missed (their spread
+  // zero) is still looked for where the next pixel sees it.
+  void mark(std::vector<std::uint8_t>& mask, double image_mean) const {
     const auto needs = [&](const PixelStats& st) {
-      return st.n < cap && st.standard_error() > target * std::max(st.mean(), image_mean);
+      return st.n < cap_ && st.standard_error() > target_ * std::max(st.mean(), image_mean);
     };
-    const auto sampling_start = t0;
-    std::vector<std::uint8_t> extend_mask(stats.size());
-    for (;;) {
-      // The pixels this round extends: those above the target, and in the first round
-      // also their 8 neighbours, so that an edge the first OS samples all missed (their
-      // spread zero) is still looked for where the next pixel sees it.
-      std::uint64_t extend = 0, added = 0, done = 0, open = 0;
-      for (std::size_t p = 0; p < stats.size(); ++p) extend_mask[p] = needs(stats[p]) ? 1 : 0;
-      if (out.stats.rounds == 0) {
-        std::vector<std::uint8_t> own = extend_mask;
-        for (std::uint32_t y = 0; y < h; ++y)
-          for (std::uint32_t x = 0; x < w; ++x) {
-            if (own[std::size_t{y} * w + x] || stats[std::size_t{y} * w + x].n >= cap) continue;
-            for (std::uint32_t ny = y ? y - 1 : 0; ny <= std::min(y + 1, h - 1) && !extend_mask[std::size_t{y} * w + x]; ++ny)
-              for (std::uint32_t nx = x ? x - 1 : 0; nx <= std::min(x + 1, w - 1); ++nx)
-                if (own[std::size_t{ny} * w + nx]) {
-                  extend_mask[std::size_t{y} * w + x] = 1;
-                  break;
-                }
-          }
+    for (std::size_t p = 0; p < stats_.size(); ++p) mask[p] = needs(stats_[p]) ? 1 : 0;
+    if (rounds_ != 0) return;
+    const std::vector<std::uint8_t> own = mask;
+    for (std::uint32_t y = 0; y < h_; ++y)
+      for (std::uint32_t x = 0; x < w_; ++x) {
+        if (own[std::size_t{y} * w_ + x] || stats_[std::size_t{y} * w_ + x].n >= cap_) continue;
+        for (std::uint32_t ny = y ? y - 1 : 0; ny <= std::min(y + 1, h_ - 1) && !mask[std::size_t{y} * w_ + x]; ++ny)
+          for (std::uint32_t nx = x ? x - 1 : 0; nx <= std::min(x + 1, w_ - 1); ++nx)
+            if (own[std::size_t{ny} * w_ + nx]) {
+              mask[std::size_t{y} * w_ + x] = 1;
+              break;
+            }
       }
-      for (std::size_t p = 0; p < stats.size(); ++p) {
-        done += stats[p].n;
-        if (stats[p].n < cap) ++open;
-        if (extend_mask[p]) {
-          ++extend;
-          added += std::min(stats[p].n, cap - stats[p].n);
-        }
-      }
-      if (o.seconds > 0) {
-        // A time budget: when no pixel is above the target, the target halves (down to
-        // 1e-6, far below any pixel's reachable error); a round starts only when it is
-        // expected, at the mean cost per sample so far, to end within the budget.
-        if (!extend && open && target > 1e-6) {
-          target /= 2;
-          continue;
-        }
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - sampling_start).count();
-        if (!extend || elapsed + elapsed * static_cast<double>(added) / static_cast<double>(done) > o.seconds) break;
-      } else if (!extend) {
-        break;
-      }
-      ++out.stats.rounds;
-      if (o.progress) {
-        o.progress->rows = 0;
-        o.progress->pixels = static_cast<std::uint32_t>(std::min<std::uint64_t>(extend, 0xFFFFFFFFu));
-        o.progress->round = out.stats.rounds;
-      }
-      parallel_rows([&](unsigned id, std::uint32_t y) {
-        const std::uint8_t* mask = &extend_mask[std::size_t{y} * w];
-        if (std::none_of(mask, mask + w, [](std::uint8_t m) { return m != 0; })) return;
-        const Row& old = rows[y];
-        Row row;
-        row.constant = old.constant;
-        row.begin.assign(w + 1, 0);
-        row.groups.reserve(old.groups.size());
-        for (std::uint32_t x = 0; x < w; ++x) {
-          row.begin[x] = static_cast<std::uint32_t>(row.groups.size());
-          row.groups.insert(row.groups.end(), old.groups.begin() + old.begin[x], old.groups.begin() + old.begin[x + 1]);
-          const std::uint32_t n = stats[std::size_t{y} * w + x].n;
-          if (mask[x]) sample_pixel(row, x, y, n, n + std::min(n, cap - n), id);
-        }
-        row.begin[w] = static_cast<std::uint32_t>(row.groups.size());
-        rows[y] = std::move(row);
-      });
-    }
   }
 
-  // Resolve: constant + sum over groups of (weight x rho) x indirect, the indirect being
-  // the mean of the group's gather rays and (with reuse) those of the same surface in the
-  // 8 neighbouring pixels, over the pixel's samples.
-  out.width = w;
-  out.height = h;
-  out.rgb.assign(std::size_t{w} * h * 3, 0.0f);
-  parallel_rows([&](unsigned, std::uint32_t y) {
-    const Row& row = rows[y];
-    for (std::uint32_t x = 0; x < w; ++x) {
-      Color sum = row.constant[x];
-      for (std::uint32_t k = row.begin[x]; k < row.begin[x + 1]; ++k) {
-        const Group& g = row.groups[k];
-        Color gather = g.gather;
-        std::uint64_t count = g.count;
-        if (o.neighbours && o.indirect)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-              const long nx = static_cast<long>(x) + dx, ny = static_cast<long>(y) + dy;
-              if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= static_cast<long>(w) || ny >= static_cast<long>(h)) continue;
-              const Row& other = rows[static_cast<std::size_t>(ny)];
-              for (std::uint32_t q = other.begin[static_cast<std::size_t>(nx)]; q < other.begin[static_cast<std::size_t>(nx) + 1]; ++q)
-                if (other.groups[q].surface == g.surface) {
-                  gather = gather + other.groups[q].gather;
-                  count += other.groups[q].count;
-                }
-            }
-        const Color indirect = count ? (1.0 / static_cast<double>(count)) * gather : Color{};
-        sum = sum + g.weight_rho * indirect;
+  // The marked pixels' samples doubled (up to cap), row by row: a row is rebuilt with
+  // each pixel's groups followed by its new samples'.
+  void extend_rows(const std::vector<std::uint8_t>& extend) {
+    parallel_rows([&](unsigned id, std::uint32_t y) {
+      const std::uint8_t* mask = &extend[std::size_t{y} * w_];
+      if (std::none_of(mask, mask + w_, [](std::uint8_t m) { return m != 0; })) return;
+      const Row& old = rows_[y];
+      Row row;
+      row.constant = old.constant;
+      row.begin.assign(w_ + 1, 0);
+      row.groups.reserve(old.groups.size());
+      for (std::uint32_t x = 0; x < w_; ++x) {
+        row.begin[x] = static_cast<std::uint32_t>(row.groups.size());
+        row.groups.insert(row.groups.end(), old.groups.begin() + old.begin[x], old.groups.begin() + old.begin[x + 1]);
+        const std::uint32_t n = stats_[std::size_t{y} * w_ + x].n;
+        if (mask[x]) sample_pixel(row, x, y, n, n + std::min(n, cap_ - n), id);
       }
-      const std::size_t pixel = std::size_t{y} * w + x;
-      const double inv = 1.0 / stats[pixel].n;
-      out.rgb[3 * pixel] = static_cast<float>(sum.r * inv);
-      out.rgb[3 * pixel + 1] = static_cast<float>(sum.g * inv);
-      out.rgb[3 * pixel + 2] = static_cast<float>(sum.b * inv);
+      row.begin[w_] = static_cast<std::uint32_t>(row.groups.size());
+      rows_[y] = std::move(row);
+    });
+  }
+
+  // Pixel (x, y)'s sum over its samples (see resolve()).
+  Color resolve_pixel(std::uint32_t x, std::uint32_t y) const {
+    const Row& row = rows_[y];
+    Color sum = row.constant[x];
+    for (std::uint32_t k = row.begin[x]; k < row.begin[x + 1]; ++k) {
+      const Group& g = row.groups[k];
+      Color gather = g.gather;
+      std::uint64_t count = g.count;
+      if (o_.neighbours && o_.indirect)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const long nx = static_cast<long>(x) + dx, ny = static_cast<long>(y) + dy;
+            if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= static_cast<long>(w_) || ny >= static_cast<long>(h_)) continue;
+            const Row& other = rows_[static_cast<std::size_t>(ny)];
+            for (std::uint32_t q = other.begin[static_cast<std::size_t>(nx)]; q < other.begin[static_cast<std::size_t>(nx) + 1]; ++q)
+              if (other.groups[q].surface == g.surface) {
+                gather = gather + other.groups[q].gather;
+                count += other.groups[q].count;
+              }
+          }
+      const Color indirect = count ? (1.0 / static_cast<double>(count)) * gather : Color{};
+      sum = sum + g.weight_rho * indirect;
     }
-  });
-  for (const Counters& c : counters) {
-    out.stats.eye_rays += c.eye;
-    out.stats.shadow_rays += c.shadow;
-    out.stats.gather_rays += c.gather;
+    return sum;
   }
-  double error_sq = 0, mean_sq = 0;
-  for (const PixelStats& st : stats) {
-    out.stats.samples += st.n;
-    out.stats.max_spp = std::max(out.stats.max_spp, st.n);
-    const double se = st.n > 1 ? st.standard_error() : 0.0;
-    error_sq += se * se;
-    mean_sq += st.mean() * st.mean();
-  }
-  out.stats.estimated_error = mean_sq > 0 ? std::sqrt(error_sq / mean_sq) : 0;
-  out.stats.pixel_error = cap > o.spp ? target : 0;
-  out.stats.pixels = std::uint64_t{w} * h;
-  out.stats.light_choice = r.selection().choice();
+
+  const Renderer& r_;
+  const RenderOptions& o_;
+  const Pinhole pinhole_;
+  const std::uint32_t w_, h_, cap_;
+  const unsigned threads_;
+  std::vector<std::array<double, 2>> offsets_;  // eye sample j's position in its pixel
+  std::vector<Row> rows_;
+  std::vector<PixelStats> stats_;
+  std::vector<Counters> counters_;
+  std::vector<Scratch> scratch_;
+  double target_ = 0;        // the adaptive target reached
+  std::uint32_t rounds_ = 0;  // adaptive rounds done
+};
+
+// The options in effect for camera (its size where none is given). Throws
+// std::invalid_argument naming the option that cannot be rendered.
+RenderOptions checked(const RenderOptions& options, const scene::Camera& camera) {
+  RenderOptions o = options;
+  if (!o.width) o.width = camera.width;
+  if (!o.height) o.height = camera.height;
+  if (o.spp == 0) throw std::invalid_argument("spp (eye samples per pixel) must be at least 1");
+  if (o.max_spp > (1u << 16)) throw std::invalid_argument("max_spp must be at most 65536");
+  if (!(o.seconds >= 0) || !std::isfinite(o.seconds)) throw std::invalid_argument("seconds must be a finite number >= 0");
+  if (o.max_spp > o.spp && !(o.pixel_error > 0 && std::isfinite(o.pixel_error)))
+    throw std::invalid_argument("pixel_error must be a positive number");
+  if (o.light_samples == 0) throw std::invalid_argument("light_samples must be at least 1");
+  if (!o.width || !o.height || std::uint64_t{o.width} * o.height > (std::uint64_t{1} << 28))
+    throw std::invalid_argument("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                                " must have 1 to 2^28 pixels");
+  scene::validate_camera(camera, {"camera", 0});
+  return o;
+}
+
+}  // namespace
+
+RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
+                     const scene::Camera& camera, const RenderOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const RenderOptions o = checked(options, camera);
+  const Renderer r(s, caster, solution, o);
+  Frame frame(r, camera, o);
+  frame.first_pass();
+  frame.adaptive_rounds(t0);
+  RenderedImage out = frame.resolve();
   out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
