@@ -5,12 +5,13 @@
 # machine's speed hits both alike. Prints a Markdown table of the best seconds and
 # new / old (below 1: the new build is faster). This machine's timings wander 10-20%
 # between runs: only ratios from one run of this script are comparable.
-#   bench/ab.sh OLD_BUILD NEW_BUILD [N]
+#   bench/ab.sh OLD_BUILD NEW_BUILD [N] [FILTER]    (FILTER: run only the cases whose label holds it)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 old="${1:?usage: bench/ab.sh OLD_BUILD NEW_BUILD [N]}"
 new="${2:?usage: bench/ab.sh OLD_BUILD NEW_BUILD [N]}"
 n="${3:-5}"
+filter="${4:-}"
 S="$root/data/scenes"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
@@ -19,7 +20,7 @@ trap 'rm -rf "$tmp"' EXIT
 seconds() {
   local build=$1 tool=$2
   shift 2
-  "$build/apps/$tool/$tool" "$@" --json > "$tmp/run.json"
+  "$build/apps/$tool/$tool" "$@" --json > "$tmp/run.json" 2> /dev/null
   python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["seconds"])' "$tmp/run.json"
 }
 
@@ -29,6 +30,7 @@ echo "|---|---:|---:|---:|"
 case_() {
   local label=$1 tool=$2
   shift 2
+  case $label in *"$filter"*) ;; *) return 0 ;; esac
   local best_old=inf best_new=inf t
   for _ in $(seq "$n"); do
     t=$(seconds "$old" "$tool" "$@")
@@ -51,12 +53,12 @@ case_ "particle: cornell-box, auto refine, 2 10^6 paths" "${pre[@]}" "$S/cornell
   -o "$tmp/c.sol"
 case_ "particle: cube 4x4, element layout, 2^21 paths" "${pre[@]}" "$S/cube/scene.toml" --analytic --refine uniform:2 \
   --layout element --paths 2097152 --threads 2 -o "$tmp/d.sol"
-case_ "particle: living-room, roulette, 10^6 paths" "${pre[@]}" "$S/living-room/scene.toml" --refine none --paths 1000000 \
+case_ "particle: living-room, roulette, 4 10^6 paths" "${pre[@]}" "$S/living-room/scene.toml" --refine none --paths 4000000 \
   --threads 2 -o "$tmp/e.sol"
 # The gather pass on solutions of the new build, in each light choice.
-"$new/apps/qmcrad-preprocess/qmcrad-preprocess" "$S/cornell-box/scene.toml" --paths 200000 --threads 2 -o "$tmp/cornell.sol" > /dev/null
-"$new/apps/qmcrad-preprocess/qmcrad-preprocess" "$S/office/scene.toml" --paths 200000 --threads 2 -o "$tmp/office.sol" > /dev/null
-"$new/apps/qmcrad-preprocess/qmcrad-preprocess" "$S/living-room/scene.toml" --paths 200000 --threads 2 -o "$tmp/living.sol" > /dev/null
+"$new/apps/qmcrad-preprocess/qmcrad-preprocess" "$S/cornell-box/scene.toml" --paths 200000 --threads 2 -o "$tmp/cornell.sol" > /dev/null 2>&1
+"$new/apps/qmcrad-preprocess/qmcrad-preprocess" "$S/office/scene.toml" --paths 200000 --threads 2 -o "$tmp/office.sol" > /dev/null 2>&1
+"$new/apps/qmcrad-preprocess/qmcrad-preprocess" "$S/living-room/scene.toml" --paths 200000 --threads 2 -o "$tmp/living.sol" > /dev/null 2>&1
 ren=(qmcrad-render)
 for choice in all local stratified permutation; do
   case_ "gather: cornell-box 256^2, $choice" "${ren[@]}" "$S/cornell-box/scene.toml" "$tmp/cornell.sol" -o "$tmp/c.exr" \

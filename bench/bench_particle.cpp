@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& file : scenes) {
     sc::Scene s = sc::load_scene(file).scene;
-    if (!own) sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    if (!own) sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     const sc::RayCaster caster(s);
     const sv::ParticlePass pass(s, caster);
     double rho = 0;

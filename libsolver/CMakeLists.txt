@@ -9,6 +9,9 @@ qmcrad_library(solver
     src/particle_array.cpp
     src/surfaces.cpp
     src/solution.cpp
+    src/solution_file.cpp
+    src/export.cpp
+    src/metrics.cpp
     src/photometry.cpp
     src/replicates.cpp
     src/stopping.cpp

@@ -24,7 +24,9 @@
 #include "qmcrad/image/compare.hpp"
 #include "qmcrad/image/falsecolor.hpp"
 #include "qmcrad/image/io.hpp"
+#include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/solution.hpp"
+#include "qmcrad/solver/solution_file.hpp"
 
 namespace im = qmcrad::image;
 namespace sv = qmcrad::solver;

@@ -42,7 +42,9 @@
 #include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/photometry.hpp"
+#include "qmcrad/solver/export.hpp"
 #include "qmcrad/solver/solution.hpp"
+#include "qmcrad/solver/solution_file.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "common/ray_casting.hpp"
 
@@ -185,7 +187,7 @@ class Preprocess {
     if (a_.analytic) {
       settings.analytic_reflectance = parse_rgb(a_.analytic_reflectance, "--analytic-reflectance");
       settings.analytic_emission = parse_rgb(a_.analytic_emission, "--analytic-emission");
-      sv::make_analytic(scene(), settings.analytic_reflectance, settings.analytic_emission);
+      sc::make_analytic(scene(), settings.analytic_reflectance, settings.analytic_emission);
     }
     settings.bounces =
         a_.bounces ? *a_.bounces : sv::default_walk_bounces(scene().max_diffuse_reflectance(), settings.termination, a_.tolerance);
@@ -540,13 +542,15 @@ int main(int argc, char** argv) {
   app.add_option("--tolerance", a.tolerance, "Truncation tolerance: the smallest M with rho_max^(M+2) below it (default: "
                  "1e-3 for truncated walks; 2^-53 for the others, whose cap then costs nothing)")
       ->check(CLI::Range(1e-300, 0.999999))->excludes(bounces);
-  app.add_option("--termination", a.termination, "The walk: roulette (Russian roulette on rho: unbiased, the fastest to a given error, docs/RESULTS.md section 7), truncated (the paper's: M + 1 attenuated segments), hybrid (attenuated, then roulette below --weight-window) or discrete (RenderPark's: each bounce restarts on the element hit; solves the element-wise system)")
-      ->capture_default_str()->check(CLI::IsMember({"truncated", "roulette", "hybrid", "discrete"}));
-  app.add_option("--layout", a.layout, "Where the bounces take their numbers from: path (path i takes point i: any split of a run "
-                 "gives the same sums) or element (array-RQMC per element: 2^20 paths at a time walk a generation at a time, "
-                 "each element's hits matched to its own points; roulette and truncated walks, no --resume, --epsilon, "
-                 "--replicates or MPI; docs/RESULTS.md section 7)")
-      ->capture_default_str()->check(CLI::IsMember({"path", "element"}));
+  std::string walks = "The walk:", layouts = "Where the bounces take their numbers from:";
+  for (const sv::TerminationInfo& t : sv::termination_catalogue())
+    walks += " " + std::string(t.name) + " (" + std::string(t.description) + ")";
+  for (const sv::LayoutInfo& l : sv::layout_catalogue())
+    layouts += " " + std::string(l.name) + " (" + std::string(l.description) + ")";
+  layouts += "; the element layout: roulette and truncated walks, no --resume, --epsilon, --replicates or MPI "
+             "(docs/RESULTS.md section 7)";
+  app.add_option("--termination", a.termination, walks)->capture_default_str()->check(CLI::IsMember(sv::termination_names()));
+  app.add_option("--layout", a.layout, layouts)->capture_default_str()->check(CLI::IsMember(sv::layout_names()));
   app.add_option("--weight-window", a.weight_window, "--termination hybrid: the path weight below which roulette "
                  "takes over (any value is unbiased; not kept in the solution)")->capture_default_str()->check(CLI::Range(1e-6, 1.0));
   app.add_option("--threads", a.threads, "Threads (default: all cores); results do not depend on it");

@@ -28,6 +28,7 @@
 #include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution.hpp"
+#include "qmcrad/solver/solution_file.hpp"
 #include "common/ray_casting.hpp"
 
 namespace sc = qmcrad::scene;
@@ -251,7 +252,7 @@ int run(const Args& a) {
   sv::check_matches(solution, scene, a.solution);
   // An analytic solution was computed with the analytic materials: render with them too.
   if (solution.settings.analytic)
-    sv::make_analytic(scene, solution.settings.analytic_reflectance, solution.settings.analytic_emission);
+    sc::make_analytic(scene, solution.settings.analytic_reflectance, solution.settings.analytic_emission);
   const sc::Camera& camera = camera_of(a, scene);
   check_display(a);
   const sv::RenderOptions o = render_options(a);

@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "Base seed")->capture_default_str();
   app.add_option("--bounces", o.bounces, "analytic: M, one (default 29); termination: a list (default 6,auto)")->delimiter(',');
   app.add_option("--terminations", o.terminations, "analytic: walk terminations (truncated,roulette)")
-      ->delimiter(',')->check(CLI::IsMember({"truncated", "roulette", "hybrid", "discrete"}));
+      ->delimiter(',')->check(CLI::IsMember(qmcrad::solver::termination_names()));
   app.add_option("--epsilons", o.epsilons, "termination: epsilons (default 1e-3,3.3e-4,1e-4)")
       ->delimiter(',')->check(CLI::PositiveNumber);
   app.add_option("--analytic-scenes", o.analytic_scenes, "termination: scenes (by name) run in the analytic setting "

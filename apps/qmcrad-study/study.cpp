@@ -41,7 +41,7 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting) {
     for (std::size_t t = 0; t < p->scene.triangle_count(); ++t)
       if (p->scene.material_of(t).emission.max() > 0) analytic = false;
   }
-  if (analytic) solver::make_analytic(p->scene, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  if (analytic) scene::make_analytic(p->scene, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   p->analytic = analytic;
   p->fingerprint = p->scene.fingerprint();
   if (p->scene.lights.empty()) throw scene::SceneError(scene::SceneError::Kind::Invalid, {path}, scene::kNoLightHint);

@@ -14,6 +14,7 @@
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/solution.hpp"
 

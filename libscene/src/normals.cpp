@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <unordered_map>
 
 namespace qmcrad::scene {
@@ -71,7 +72,7 @@ ShadingNormals crease_normals(const Scene& s, double crease_degrees) {
       at[s.vertex(t, k)].push_back(static_cast<std::uint32_t>(c));
       angle[c] = corner_angle(s, t, k);
     }
-  const double cos_crease = std::cos(std::min(crease_degrees, 180.0) * 3.14159265358979323846 / 180.0);
+  const double cos_crease = std::cos(std::min(crease_degrees, 180.0) * std::numbers::pi / 180.0);
   for (const auto& [position, corners] : at) {
     if (corners.size() < 2) continue;
     for (const std::uint32_t c : corners) {

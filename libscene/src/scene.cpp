@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <numbers>
 #include <cmath>
 #include <limits>
 
@@ -9,7 +10,6 @@ namespace qmcrad::scene {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 bool finite(const Color& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
 
@@ -128,7 +128,7 @@ void Scene::finalize() {
     total_area += f.area;
     const Material& m = material_of(t);
     if (m.emits() && f.area > 0) {
-      const double k = kPi * f.area;
+      const double k = std::numbers::pi * f.area;
       const Color p{k * m.emission.r, k * m.emission.g, k * m.emission.b};
       lights.push_back(static_cast<std::uint32_t>(t));
       light_power.push_back(p);
@@ -180,9 +180,22 @@ Camera frame_camera(const Scene& s) {
   } else {
     cam.fov_y = 40;
     const double radius = std::max(0.5 * s.bounds.diagonal(), 1e-9);
-    cam.eye = c - Vec3{0, 0, radius / std::sin(cam.fov_y * kPi / 360.0)};
+    cam.eye = c - Vec3{0, 0, radius / std::sin(cam.fov_y * std::numbers::pi / 360.0)};
   }
   return cam;
+}
+
+void make_analytic(Scene& scene, const Color& rho, const Color& emission) {
+  for (Material& m : scene.materials) {
+    if (m.mirror) {
+      m.reflectance = {1, 1, 1};
+      m.emission = {};
+    } else {
+      m.reflectance = rho;
+      m.emission = emission;
+    }
+  }
+  scene.finalize();
 }
 
 }  // namespace qmcrad::scene

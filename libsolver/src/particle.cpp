@@ -114,22 +114,76 @@ std::uint32_t walk_native_dimensions(double rho_max, Termination termination) {
   return walk_dimensions(default_bounces(rho_max), termination == Termination::Discrete);
 }
 
-Termination parse_termination(std::string_view name) {
-  if (name == "truncated") return Termination::Truncated;
-  if (name == "roulette") return Termination::Roulette;
-  if (name == "hybrid") return Termination::Hybrid;
-  if (name == "discrete") return Termination::Discrete;
-  throw std::invalid_argument("unknown walk termination '" + std::string(name) +
-                              "' (known: truncated, roulette, hybrid, discrete)");
+namespace {
+
+// A new termination: an entry here, and its rule in WalkStep::bounce (walk_step.hpp).
+constexpr TerminationInfo kTerminations[] = {
+    {Termination::Truncated, "truncated", "the paper's: M + 1 attenuated segments (biased by the truncation, < tolerance)",
+     false, true},
+    {Termination::Roulette, "roulette",
+     "Russian roulette on rho: unbiased, the fastest to a given error (docs/RESULTS.md section 7)", true, true},
+    {Termination::Hybrid, "hybrid", "attenuated, then roulette below --weight-window: unbiased", true, false},
+    {Termination::Discrete, "discrete",
+     "RenderPark's: each bounce restarts on the element hit; solves the element-wise system", true, false},
+};
+
+constexpr LayoutInfo kLayouts[] = {
+    {Layout::Path, "path", "path i takes point i: any split of a run gives the same sums"},
+    {Layout::Element, "element",
+     "array-RQMC per element: 2^20 paths at a time walk a generation at a time, each element's hits matched to its "
+     "own points"},
+};
+
+template <class Info>
+std::string known_names(std::span<const Info> catalogue) {
+  std::string out;
+  for (const Info& i : catalogue) out += (out.empty() ? "" : ", ") + std::string(i.name);
+  return out;
 }
 
-std::string_view termination_name(Termination t) {
-  switch (t) {
-    case Termination::Roulette: return "roulette";
-    case Termination::Hybrid: return "hybrid";
-    case Termination::Discrete: return "discrete";
-    default: return "truncated";
-  }
+}  // namespace
+
+std::span<const TerminationInfo> termination_catalogue() { return kTerminations; }
+
+const TerminationInfo& termination_info(Termination t) {
+  for (const TerminationInfo& i : kTerminations)
+    if (i.kind == t) return i;
+  return kTerminations[0];
+}
+
+Termination parse_termination(std::string_view name) {
+  for (const TerminationInfo& i : kTerminations)
+    if (i.name == name) return i.kind;
+  throw std::invalid_argument("unknown walk termination '" + std::string(name) + "' (known: " +
+                              known_names(termination_catalogue()) + ")");
+}
+
+std::string_view termination_name(Termination t) { return termination_info(t).name; }
+
+std::span<const LayoutInfo> layout_catalogue() { return kLayouts; }
+
+Layout parse_layout(std::string_view name) {
+  for (const LayoutInfo& i : kLayouts)
+    if (i.name == name) return i.kind;
+  throw std::invalid_argument("unknown layout '" + std::string(name) + "' (known: " + known_names(layout_catalogue()) + ")");
+}
+
+std::string_view layout_name(Layout layout) {
+  for (const LayoutInfo& i : kLayouts)
+    if (i.kind == layout) return i.name;
+  return kLayouts[0].name;
+}
+
+std::vector<std::string> termination_names() {
+  std::vector<std::string> out;
+  for (const TerminationInfo& i : kTerminations) out.emplace_back(i.name);
+  return out;
+}
+
+std::vector<std::string> layout_names() {
+  std::vector<std::string> out;
+  for (const LayoutInfo& i : kLayouts) out.emplace_back(i.name);
+  return out;
 }
 
 qmc::SequenceOptions walk_sequence_options(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points,

@@ -47,9 +47,9 @@ constexpr std::size_t kBatch = 64;
 // triangle's barycentric (u, v), far finer than the hits an element gets in a generation.
 constexpr unsigned kCurveBits = 10;
 
-struct Walker : detail::Particle {
-  std::uint32_t surface;  // the surface of its last diffuse landing
-};
+// A walker is a particle alone (112 bytes): its surface, while it waits for its point,
+// is in its key.
+using Walker = detail::Particle;
 
 constexpr std::uint64_t kEnded = ~std::uint64_t{0};  // a walker's key once it has ended
 
@@ -159,10 +159,10 @@ class ArrayRun {
             const detail::WalkStep::Arrival a = step_.arrive(w, hit, out);
             if (a == detail::WalkStep::Arrival::Mirror) live[kept++] = live[j];  // cast again in this loop
             if (a != detail::WalkStep::Arrival::Diffuse) continue;
-            w.surface = pass_.surface_of(hit.triangle, hit.back_face, hit.u, hit.v);
-            detail::add(out.incoming[w.surface], w.power);
+            const std::uint32_t surface = pass_.surface_of(hit.triangle, hit.back_face, hit.u, hit.v);
+            detail::add(out.incoming[surface], w.power);
             if (step_.capped(w, out)) continue;
-            keys_[live[j]] = (std::uint64_t{w.surface} << 32) | qmc::hilbert_index(hit.u, hit.v, kCurveBits);
+            keys_[live[j]] = (std::uint64_t{surface} << 32) | qmc::hilbert_index(hit.u, hit.v, kCurveBits);
           }
           live.resize(kept);
         }
@@ -280,17 +280,9 @@ class ArrayRun {
 
 }  // namespace
 
-Layout parse_layout(std::string_view name) {
-  if (name == "path") return Layout::Path;
-  if (name == "element") return Layout::Element;
-  throw std::invalid_argument("unknown layout '" + std::string(name) + "' (known: path, element)");
-}
-
-std::string_view layout_name(Layout layout) { return layout == Layout::Element ? "element" : "path"; }
-
 void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first,
                                 std::uint64_t count, unsigned threads, Tallies& tallies) const {
-  if (walk.termination != Termination::Roulette && walk.termination != Termination::Truncated)
+  if (!termination_info(walk.termination).element_layout)
     throw std::invalid_argument("the element layout walks roulette and truncated walks only, not " +
                                 std::string(termination_name(walk.termination)));
   if (sequence.dims() < 4) throw std::invalid_argument("the element layout needs a sequence of 4 dimensions at least");

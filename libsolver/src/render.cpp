@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -16,6 +17,7 @@
 #include "qmcrad/qmc/scramble.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/normals.hpp"
+#include "qmcrad/scene/photometry.hpp"
 #include "emitters/emitters.hpp"
 #include "light_choice.hpp"
 #include "parallel.hpp"
@@ -28,7 +30,7 @@ using scene::Vec3;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using std::numbers::pi;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
 // One eye sample's first diffuse hit, kept for neighbour reuse.
@@ -71,7 +73,7 @@ struct PixelStats {
   }
 };
 
-inline double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+inline double luminance(const Color& c) { return scene::luma(c); }
 
 struct Counters {
   std::uint64_t eye = 0, shadow = 0, gather = 0;
@@ -156,7 +158,7 @@ class Renderer {
     if (!(cos_x > 0)) return {};
     ++c.shadow;
     if (caster_.occluded(caster_.spawn_to(p.x, p.n, in.target))) return {};
-    return (cos_x * in.inv_pdf / kPi) * (rho * in.radiance);
+    return (cos_x * in.inv_pdf / pi) * (rho * in.radiance);
   }
 
   // Direct light at x (eq. 6) for eye sample j of pixel: the emitters the light rule picks,
@@ -272,7 +274,7 @@ class Pinhole {
     const Vec3 cr = scene::cross(forward_, camera.up);
     right_ = (1 / scene::length(cr)) * cr;
     up_ = scene::cross(right_, forward_);
-    tan_half_ = std::tan(camera.fov_y * kPi / 360.0);
+    tan_half_ = std::tan(camera.fov_y * pi / 360.0);
     aspect_ = static_cast<double>(w) / static_cast<double>(h);
   }
   Vec3 eye() const { return eye_; }

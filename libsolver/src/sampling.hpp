@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <numbers>
 #include <utility>
 #include <vector>
 
@@ -49,7 +50,7 @@ inline constexpr double kCosTerms[] = {1.0 / 20922789888000, -1.0 / 87178291200,
 
 inline void sincos_2pi(double u, double& sin_out, double& cos_out) {
   const double q = std::floor(4 * u + 0.5);
-  const double r = 6.283185307179586 * (u - 0.25 * q);
+  const double r = 2 * std::numbers::pi * (u - 0.25 * q);
   const double r2 = r * r;
   double sp = kSinTerms[0], cp = kCosTerms[0];
 #pragma GCC unroll 8
@@ -100,7 +101,7 @@ inline void cosine_directions(const Vec3 n[2], const double u1[2], const double 
   // sincos_2pi(): 4 u + 1/2 lies in [1/2, 9/2), so its floor is its truncation.
   const __m128i qi = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(4.0), v2), _mm_set1_pd(0.5)));
   const __m128d q = _mm_cvtepi32_pd(qi);
-  const __m128d r = _mm_mul_pd(_mm_set1_pd(6.283185307179586), _mm_sub_pd(v2, _mm_mul_pd(_mm_set1_pd(0.25), q)));
+  const __m128d r = _mm_mul_pd(_mm_set1_pd(2 * std::numbers::pi), _mm_sub_pd(v2, _mm_mul_pd(_mm_set1_pd(0.25), q)));
   const __m128d r2 = _mm_mul_pd(r, r);
   __m128d sp = _mm_set1_pd(kSinTerms[0]), cp = _mm_set1_pd(kCosTerms[0]);
 #pragma GCC unroll 8
@@ -202,7 +203,6 @@ struct SphericalTriangle {
 };
 
 inline SphericalTriangle spherical_triangle(Vec3 x, Vec3 A, Vec3 B, Vec3 C) {
-  constexpr double kPi = 3.14159265358979323846;
   SphericalTriangle t{};
   t.a = normalized(A - x);
   t.b = normalized(B - x);
@@ -212,7 +212,7 @@ inline SphericalTriangle spherical_triangle(Vec3 x, Vec3 A, Vec3 B, Vec3 C) {
   t.alpha = std::acos(std::clamp(scene::dot(nab, nac), -1.0, 1.0));
   const double beta = std::acos(std::clamp(-scene::dot(nab, nbc), -1.0, 1.0));
   const double gamma = std::acos(std::clamp(scene::dot(nac, nbc), -1.0, 1.0));
-  t.omega = t.alpha + beta + gamma - kPi;
+  t.omega = t.alpha + beta + gamma - std::numbers::pi;
   t.valid = std::isfinite(t.omega) && t.omega > 1e-7;
   if (!t.valid) return t;
   t.cos_alpha = std::cos(t.alpha);

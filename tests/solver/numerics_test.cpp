@@ -11,6 +11,7 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/render.hpp"
+#include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "helpers.hpp"
@@ -54,7 +55,7 @@ TEST(Numerics, ReflectanceNearOneGrowsMAndStaysExactOnAverage) {
   } cases[] = {{0.9, 64, 0.11}, {0.99, 686, 0.026}, {0.999, 6903, 0.012}};
   for (const auto& c : cases) {
     sc::Scene cube = data_scene("cube");
-    sv::make_analytic(cube, {c.rho, c.rho, c.rho}, {0.5, 0.5, 0.5});
+    sc::make_analytic(cube, {c.rho, c.rho, c.rho}, {0.5, 0.5, 0.5});
     const std::uint32_t m = sv::default_bounces(c.rho);
     EXPECT_EQ(m, c.m) << c.rho;
     const auto sol = solve(cube, qmc::SequenceKind::Sobol, 2048, m);
@@ -79,7 +80,7 @@ TEST(Numerics, RouletteNearOneIsUnbiasedWithinItsSpread) {
   // than 2^-53 of the power.
   for (const double rho : {0.99, 0.999}) {
     sc::Scene cube = data_scene("cube");
-    sv::make_analytic(cube, {rho, rho, rho}, {0.5, 0.5, 0.5});
+    sc::make_analytic(cube, {rho, rho, rho}, {0.5, 0.5, 0.5});
     const std::uint32_t m = sv::default_walk_bounces(rho, sv::Termination::Roulette);
     EXPECT_LT(std::pow(rho, m + 2), 0x1p-53);
     const auto sol = solve(cube, qmc::SequenceKind::SobolOwen, 8192, m, 2, sv::Termination::Roulette, 5);
@@ -105,7 +106,7 @@ TEST(Numerics, ReflectanceZeroIsEmissionOnly) {
   // rho = 0: M = 0, one segment per path; every particle is absorbed where it lands, so
   // L_A = 0 exactly (no 0/0) and L = L0 everywhere, which is the exact L0 / (1 - 0).
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0, 0, 0}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0, 0, 0}, {0.5, 0.5, 0.5});
   const std::uint32_t m = sv::default_bounces(0);
   EXPECT_EQ(m, 0u);
   auto sol = solve(cube, qmc::SequenceKind::Sobol, 4096, m);
@@ -131,7 +132,7 @@ TEST(Numerics, SameSolutionAtAnyScaleAndPlace) {
   // 1.1e-16 (no path changes triangle); the bound 1e-3 allows a few such paths of 2^15.
   const auto reference = [] {
     sc::Scene cube = data_scene("cube");
-    sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     return solve(cube, qmc::SequenceKind::Sobol, 32768, 9);
   }();
   const struct {
@@ -141,7 +142,7 @@ TEST(Numerics, SameSolutionAtAnyScaleAndPlace) {
   for (const auto& c : cases) {
     sc::Scene cube = data_scene("cube");
     for (auto& v : cube.vertices) v = c.scale * v + sc::Vec3{c.shift, -c.shift, c.shift};
-    sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     cube.finalize();
     const auto sol = solve(cube, qmc::SequenceKind::Sobol, 32768, 9);
     ASSERT_TRUE(all_finite(sol));
@@ -177,7 +178,7 @@ TEST(Numerics, TinyAndSliverTrianglesGiveFiniteRadianceAndUnhitOnesAreCounted) {
   cube.triangle_material.push_back(cube.triangle_material[0]);
   cube.two_sided.push_back(0);
   cube.two_sided.push_back(0);
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   cube.finalize();
   const std::size_t tiny = cube.triangle_count() - 2, sliver = cube.triangle_count() - 1;
   ASSERT_GT(cube.normal[tiny].y, 0.99);
@@ -205,7 +206,7 @@ TEST(Numerics, EmissionFrom1e20To1e20ScalesLinearly) {
   // their precision: the lights are chosen by per-channel power.
   const auto solve_emission = [](const sc::Color& e) {
     sc::Scene cube = data_scene("cube");
-    sv::make_analytic(cube, {0.5, 0.5, 0.5}, e);
+    sc::make_analytic(cube, {0.5, 0.5, 0.5}, e);
     return solve(cube, qmc::SequenceKind::Halton, 8192, 9);
   };
   const auto one = solve_emission({1, 1, 1});
@@ -230,7 +231,7 @@ TEST(Numerics, PathIndicesCross2To32WithoutWrapping) {
   // and not those of i = 0..19 (a 32-bit index would wrap to them). Every coordinate of
   // those points is below 1.
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const std::uint64_t start = (std::uint64_t{1} << 32) - 10;
   for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::SobolOwen,
                           qmc::SequenceKind::Random}) {
@@ -280,7 +281,7 @@ TEST(Numerics, TalliesOfABillionDepositsStayExact) {
 
 TEST(Numerics, DegenerateCamerasAreRefusedAndExtremeImageSizesRender) {
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   cube.finalize();
   const sc::RayCaster caster(cube);
   const auto sol = solve(cube, qmc::SequenceKind::Sobol, 4096, 9);

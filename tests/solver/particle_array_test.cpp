@@ -11,6 +11,7 @@
 #include "../../libsolver/src/radix_sort.hpp"  // internal: the layout's sort
 #include "helpers.hpp"
 #include "qmcrad/solver/elements.hpp"
+#include "qmcrad/solver/solution_file.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;
@@ -80,7 +81,7 @@ TEST(ElementLayout, TheFurnaceOnAverageAndPerElement) {
   // of it); per element of the 4 x 4 cube (192 elements, about 700 hits each) 0.1 is
   // over 4 times MC's relative spread of 1/sqrt(700) x 0.5 (L's reflected half).
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const sv::ElementMesh mesh = sv::ElementMesh::uniform(cube.triangle_count(), 2);
   const sv::Tallies t = trace_elements(cube, qmc::SequenceKind::SobolOwen, 0, 1 << 16, 52, 2, sv::Termination::Roulette, 7, &mesh);
   ASSERT_EQ(t.incoming.size(), 192u);
@@ -106,7 +107,7 @@ TEST(ElementLayout, ArraysSplitAtTheirBoundsAddUp) {
   // Paths [0, 2^20 + 4096) at once equal [0, 2^20) and then [2^20, 2^20 + 4096): the
   // second array's walk does not depend on the first's.
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const std::uint64_t n = sv::kArrayPaths + 4096;
   const sv::Tallies all = trace_elements(cube, qmc::SequenceKind::Sobol, 0, n, 8, 2);
   sv::Tallies parts = trace_elements(cube, qmc::SequenceKind::Sobol, 0, sv::kArrayPaths, 8, 2);
@@ -143,7 +144,7 @@ TEST(ElementLayout, FewHitsASurfaceStayUnbiased) {
   // every roulette (u = 0 < q) along the normal. Hashed blocks keep the roulette's
   // survival at rho: about 2 rays a path (spread sqrt(2 / 2048) = 0.03; 0.1 is 3 of it).
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const sv::ElementMesh mesh = sv::ElementMesh::uniform(cube.triangle_count(), 4);
   for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::SobolOwen}) {
     const sv::Tallies t = trace_elements(cube, kind, 0, 2048, 52, 2, sv::Termination::Roulette, 0, &mesh);

@@ -13,7 +13,10 @@
 
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/solver/export.hpp"
+#include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/solution.hpp"
+#include "qmcrad/solver/solution_file.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "helpers.hpp"
@@ -38,7 +41,7 @@ TEST(Particle, TheLightGuidePicksWhatABinarySearchPicks) {
   // Lights of powers spread over 10 decades, some dark, a few equal: the guide table's
   // answer against std::upper_bound on the same cdf, for random u and u at every cdf step.
   sc::Scene s = qmcrad::test::data_scene("living-room");
-  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u01(0, 1);
   for (std::size_t k = 0; k < s.light_power.size(); ++k) {
@@ -68,7 +71,7 @@ TEST(Particle, TruncatedFurnaceIsExactOnAverage) {
   // goes: the area-weighted mean radiance is L0 sum_{j<=M+1} rho^j exactly, for any
   // sequence. (M = 2, rho = L0 = 1/2: 0.9375.)
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::Lcg, qmc::SequenceKind::Random})
     for (std::uint32_t m : {0u, 2u, 9u}) {
       const auto sol = solve(cube, kind, 20000, m);
@@ -85,7 +88,7 @@ TEST(Particle, AnalyticCubeAtAMillionPathsIsWithinTheStatedBound) {
   // 10^5.) Not one of the 3e7 rays may be lost at an edge or corner: every path runs its
   // M + 1 segments and no particle ends on a back face.
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const auto sol = solve(cube, qmc::SequenceKind::Sobol, 1000000, 29);
   double dsigma = 0;
   for (std::size_t t = 0; t < cube.triangle_count(); ++t) {
@@ -100,7 +103,7 @@ TEST(Particle, AnalyticCubeAtAMillionPathsIsWithinTheStatedBound) {
 TEST(Particle, RgbFurnacePerChannel) {
   sc::Scene office = data_scene("office");
   const sc::Color rho{0.2, 0.5, 0.8}, l0{0.5, 0.5, 0.5};
-  sv::make_analytic(office, rho, l0);
+  sc::make_analytic(office, rho, l0);
   const std::uint32_t m = sv::default_bounces(0.8, 1e-9);  // truncation bias below 1e-9
   const auto sol = solve(office, qmc::SequenceKind::SobolOwen, 20000, m, 2, sv::Termination::Truncated, 3);
   const sc::Color mean = mean_radiance(office, sol);
@@ -116,7 +119,7 @@ TEST(Particle, FurnaceConvergesPerTriangleForEverySequence) {
   // teapot-box (two-sided teapot in a closed box) and the office, at 10^3 and 10^5.
   for (const char* name : {"teapot-box", "office"}) {
     sc::Scene s = data_scene(name);
-    sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::Faure,
                             qmc::SequenceKind::Lcg, qmc::SequenceKind::Random}) {
       double err[2];
@@ -145,7 +148,7 @@ TEST(Particle, HybridAndDiscreteWalksAreUnbiasedAndExact) {
   // deposits) ~ 3e-3 for the 0.9 channel; 1.5e-2 is beyond four standard deviations.
   sc::Scene cube = data_scene("cube");
   const sc::Color rho{0.9, 0.5, 0.2};
-  sv::make_analytic(cube, rho, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, rho, {0.5, 0.5, 0.5});
   const std::uint32_t m = sv::default_bounces(0.9);
   for (const auto t : {sv::Termination::Hybrid, sv::Termination::Discrete}) {
     const auto sol = solve(cube, qmc::SequenceKind::SobolOwen, 1 << 17, m, 2, t, 3);
@@ -179,7 +182,7 @@ TEST(Particle, ADiscreteWalkStartsAgainOnTheElementHit) {
   // whole), within QMC noise: 2^17 paths over 192 elements, about 1400 deposits each, a
   // relative spread near 3%; 0.12 is four of them.
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const sc::RayCaster caster(cube);
   const sv::ElementMesh mesh = sv::ElementMesh::uniform(cube.triangle_count(), 2);
   const sv::ParticlePass pass(cube, caster, &mesh);
@@ -204,7 +207,7 @@ TEST(Particle, PlainSobolsFirstPointsDoNotOutliveTheirWalks) {
   // native its path walks to the cap, along the normal. walk_sequence's native limit
   // (the 10^-3 walk's 20 dimensions here) gives it padding past them.
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const sc::RayCaster caster(cube);
   const sv::ParticlePass pass(cube, caster);
   const std::uint32_t m = sv::default_walk_bounces(0.5, sv::Termination::Roulette);
@@ -235,7 +238,7 @@ TEST(Particle, PlainSobolsFirstPointsDoNotOutliveTheirWalks) {
 
 TEST(Particle, RouletteIsUnbiasedAndMirrorsKeepTheFurnace) {
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const auto sol = solve(cube, qmc::SequenceKind::SobolOwen, 100000, 60, 2, sv::Termination::Roulette, 1);
   // Roulette's estimate of the mean is not exact per run: 100000 paths of about 2 deposits,
   // relative spread ~3e-3; 1e-2 is over three standard deviations.
@@ -248,7 +251,7 @@ TEST(Particle, RouletteIsUnbiasedAndMirrorsKeepTheFurnace) {
       mirrored.triangle_material[t] = static_cast<std::uint32_t>(mirrored.materials.size() - 1);
     }
   mirrored.finalize();
-  sv::make_analytic(mirrored, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(mirrored, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const auto m = solve(mirrored, qmc::SequenceKind::Sobol, 100000, 40);
   EXPECT_NEAR(mean_radiance(mirrored, m).r, 1.0, 1e-3);  // the truncation bias is 0.5^40; 1e-3 allows the noise of mirror paths
   for (std::size_t t = 0; t < mirrored.triangle_count(); ++t) {
@@ -357,7 +360,7 @@ TEST(Particle, LargeScenesBufferDepositsWithTheSameResult) {
         }
       }
   }
-  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   s.finalize();
   ASSERT_EQ(s.triangle_count(), 6u * 2 * g * g);
   for (std::size_t t = 0; t < s.triangle_count(); ++t) ASSERT_NEAR(sc::dot(s.normal[t], coarse.normal[2 * (t / (2 * g * g))]), 1, 1e-9);
@@ -440,7 +443,7 @@ TEST(Solution, CsvHasOneRowPerTriangle) {
 
 TEST(Solution, ErrorsAgainstTheAnalyticAndAReference) {
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   auto small = solve(cube, qmc::SequenceKind::Sobol, 1000, 29), large = solve(cube, qmc::SequenceKind::Sobol, 100000, 29);
   for (auto* s : {&small, &large}) {
     s->settings.analytic = true;
@@ -600,7 +603,7 @@ TEST(SolutionFile, HoldsAnElementMesh) {
 // depend on the thread count, and the furnace is exact on every element.
 TEST(ElementPass, ElementsShareOutTheirTriangleExactly) {
   sc::Scene s = data_scene("cube");
-  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const sc::RayCaster caster(s);
   const sv::ElementMesh mesh = sv::ElementMesh::uniform(s.triangle_count(), 2);
   const sv::ParticlePass plain(s, caster), fine(s, caster, &mesh);
@@ -644,7 +647,7 @@ TEST(ElementPass, ElementsShareOutTheirTriangleExactly) {
 // the triangle's back tally exactly.
 TEST(ElementPass, TwoSidedElementsHaveBacksOfTheirOwn) {
   sc::Scene s = data_scene("teapot-box");
-  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const sc::RayCaster caster(s);
   const sv::ElementMesh mesh = sv::ElementMesh::uniform(s.triangle_count(), 1);
   const sv::ParticlePass plain(s, caster), fine(s, caster, &mesh);

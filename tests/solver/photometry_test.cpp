@@ -29,7 +29,7 @@ TEST(Photometry, TheFurnaceIsUniformAtTheConventionsValue) {
   // leave each one within 0.5% (the per-triangle error of the furnace at these paths is
   // ~1e-3, test Particle.FurnaceConvergesPerTriangleForEverySequence).
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const sv::Solution sol = solve(cube, qmc::SequenceKind::Sobol, 1 << 18, 29);
   const sv::Photometry p = sv::photometry(sol, cube);
   const double want = 179 * M_PI;

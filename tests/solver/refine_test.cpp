@@ -12,6 +12,7 @@
 #include "qmcrad/scene/validate.hpp"
 
 #include "helpers.hpp"
+#include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/refine.hpp"
 
 namespace sc = qmcrad::scene;
@@ -81,7 +82,7 @@ TEST(Refine, PilotAddedIntoAMeshEqualsAPassOverIt) {
   // two-sided scenes, elements coarser than the cells and as fine).
   for (const char* name : {"cornell-box", "teapot-box", "cube"}) {
     sc::Scene s = data_scene(name);
-    if (std::string(name) == "cube") sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    if (std::string(name) == "cube") sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     const sc::RayCaster caster(s);
     const sv::ParticlePass plain(s, caster);
     const std::uint32_t bounces = 6;
@@ -224,7 +225,7 @@ sc::Scene l_shaped_room() {
                               {{0, y, 1}, {1, y, 1}, {1, y, 2}, {0, y, 2}}};
     for (const auto& r : q) add_facing(s, r[0], r[1], r[2], inside), add_facing(s, r[0], r[2], r[3], inside);
   }
-  sv::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   return s;
 }
 
@@ -239,7 +240,7 @@ TEST(Refine, TheFurnaceIsExactPerElementInHardRooms) {
   std::vector<std::pair<std::string, sc::Scene>> rooms;
   {
     sc::Scene cube = data_scene("cube");
-    sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     rooms.emplace_back("cube", std::move(cube));
   }
   rooms.emplace_back("l-shaped", l_shaped_room());
@@ -252,13 +253,13 @@ TEST(Refine, TheFurnaceIsExactPerElementInHardRooms) {
     cube.materials.push_back(mirror);
     for (std::size_t t = 0; t < cube.triangle_count(); ++t)
       if (cube.normal[t].x > 0.99) cube.triangle_material[t] = static_cast<std::uint32_t>(cube.materials.size() - 1);
-    sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     rooms.emplace_back("mirror wall", std::move(cube));
   }
   {
     sc::Scene cube = data_scene("cube");
     for (auto& v : cube.vertices) v = v + sc::Vec3{1e5, -1e5, 1e5};
-    sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     rooms.emplace_back("far cube", std::move(cube));
   }
   const std::uint32_t bounces = 14;
@@ -296,7 +297,7 @@ TEST(Refine, ThePilotWalksTheRunsWalk) {
   for (const auto t : {sv::Termination::Roulette, sv::Termination::Hybrid, sv::Termination::Discrete})
     EXPECT_EQ(sv::pilot_paths_for(t), 1u << 21);
   sc::Scene cube = data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const sc::RayCaster caster(cube);
   const sv::ParticlePass plain(cube, caster);
   const std::uint32_t m = sv::default_bounces(0.5);

@@ -44,7 +44,7 @@ sc::Camera camera(sc::Vec3 eye, sc::Vec3 at, double fov, std::uint32_t size, sc:
 const sc::Scene& furnace_cube() {
   static const sc::Scene cube = [] {
     sc::Scene c = qmcrad::test::data_scene("cube");
-    sv::make_analytic(c, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    sc::make_analytic(c, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     return c;
   }();
   return cube;
@@ -209,7 +209,7 @@ TEST(Render, EveryLightChoiceIsUnbiasedInTheFurnace) {
   // triangles is a light, so that every shading point has lights meeting its own plane at
   // a corner (the local table's clipping to the tangent plane).
   sc::Scene cube = qmcrad::test::data_scene("cube");
-  sv::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const auto sol = solve(cube, 200000, 29);
   const sc::RayCaster caster(cube);
   for (const sv::LightChoice c : {sv::LightChoice::Auto, sv::LightChoice::All, sv::LightChoice::Local,

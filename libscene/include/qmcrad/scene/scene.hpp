@@ -121,6 +121,11 @@ class Scene {
   std::uint64_t fingerprint() const;
 };
 
+/// The paper's analytic test: every diffuse material becomes reflectance rho and emission L0
+/// (per channel); mirrors stay mirrors with reflectance 1. Exact L = L0 / (1 - rho) when
+/// closed. Finalizes the scene again.
+void make_analytic(Scene& scene, const Color& rho, const Color& emission);
+
 /// A camera that frames the scene when its file names none: if the surfaces face inward
 /// (a room: the area-weighted normals point to the centre), the eye sits inside near the
 /// -z wall looking at the centre; otherwise outside on the -z side, far enough for the

@@ -16,6 +16,8 @@
 #include <memory>
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -153,13 +155,34 @@ std::uint32_t default_walk_bounces(double rho_max, Termination termination, std:
 /// the paper's tables.
 std::uint32_t walk_native_dimensions(double rho_max, Termination termination);
 
-/// "path" or "element"; throws std::invalid_argument naming the word otherwise.
-Layout parse_layout(std::string_view name);
-std::string_view layout_name(Layout layout);
-
-/// "truncated", "roulette", "hybrid" or "discrete"; throws std::invalid_argument naming the word otherwise.
+/// A walk's termination as the tools name and describe it (the catalogue: one entry a kind).
+struct TerminationInfo {
+  Termination kind;
+  std::string_view name;         ///< the command-line name, e.g. "roulette"
+  std::string_view description;  ///< one line for a tool's help
+  bool unbiased;                 ///< its cap leaves out less than a double's rounding (kUnbiasedTolerance)
+  bool element_layout;           ///< Layout::Element walks it
+};
+/// Every termination, in a fixed order.
+std::span<const TerminationInfo> termination_catalogue();
+const TerminationInfo& termination_info(Termination termination);
+/// A name of the catalogue; throws std::invalid_argument naming the word and the known ones otherwise.
 Termination parse_termination(std::string_view name);
 std::string_view termination_name(Termination termination);
+
+/// A layout as the tools name and describe it.
+struct LayoutInfo {
+  Layout kind;
+  std::string_view name;         ///< "path" or "element"
+  std::string_view description;  ///< one line for a tool's help
+};
+std::span<const LayoutInfo> layout_catalogue();
+/// A name of the catalogue; throws std::invalid_argument naming the word and the known ones otherwise.
+Layout parse_layout(std::string_view name);
+std::string_view layout_name(Layout layout);
+/// The catalogue's names, for a tool's list of choices.
+std::vector<std::string> termination_names();
+std::vector<std::string> layout_names();
 
 /// The sequence a particle pass traces: the named kind in dims dimensions (2M + 4), padded
 /// with scrambled Sobol pairs past the kind's own limit (native_dims() < dims() then), with
