@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   const qmc::Sequence seq({.kind = qmc::SequenceKind::Sobol, .dims = sv::walk_dimensions(26)});
   sv::Solution sol;
   sol.total_power = pass.total_power();
-  pass.trace(seq, {26}, 0, 1000000, 2, sol.tallies);
+  pass.trace(seq, {26, sv::Termination::Truncated}, 0, 1000000, 2, sol.tallies);
   sol.compute_radiance(s);
   std::printf("| scene | size | OS | SR | threads | seconds | rays | rays/s | ceiling rays/s (1 thread) | ratio |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");

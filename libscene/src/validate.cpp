@@ -53,14 +53,19 @@ std::vector<std::uint32_t> weld_map(const std::vector<Vec3>& v, double tol) {
   };
   struct KeyHash {
     std::size_t operator()(const Key& k) const {
-      return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+      // In unsigned arithmetic (the bits of the signed products, without their overflow,
+      // which a coordinate of 1e20 reaches).
+      const auto u = [](long long c) { return static_cast<unsigned long long>(c); };
+      return std::hash<unsigned long long>()(u(k.x) * 73856093ULL ^ u(k.y) * 19349663ULL ^ u(k.z) * 83492791ULL);
     }
   };
   std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> grid;
-  auto key_of = [&](const Vec3& p) {
-    return Key{static_cast<long long>(std::floor(p.x / cell)), static_cast<long long>(std::floor(p.y / cell)),
-               static_cast<long long>(std::floor(p.z / cell))};
+  // A cell's index, clamped to the range of long long (a coordinate of 1e20 over a tolerance
+  // of 1e-6 is past it; such far cells merge, and the distance test still decides).
+  auto index = [&](double c) {
+    return static_cast<long long>(std::clamp(std::floor(c / cell), -0x1p62, 0x1p62));
   };
+  auto key_of = [&](const Vec3& p) { return Key{index(p.x), index(p.y), index(p.z)}; };
   const Vec3 origin = v.empty() ? Vec3{} : v[0];
   for (std::uint32_t i = 0; i < v.size(); ++i) {
     const Vec3 p = v[i] - origin;

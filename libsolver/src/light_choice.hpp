@@ -93,7 +93,7 @@ class LightRule {
 
  protected:
   // The keys of a (0,2)-sequence: k0 from the given key, k1 from it another way.
-  static std::array<std::uint64_t, 2> keys(std::uint64_t k0) { return {k0, qmc::mix64(k0 ^ 0x9e3779b97f4a7c15ULL)}; }
+  static std::array<std::uint64_t, 2> keys(std::uint64_t k0) { return {k0, qmc::mix64(k0 ^ salt::kSecondKey)}; }
 
   const Emitters& emitters_;
   const RenderOptions& o_;
@@ -110,7 +110,7 @@ class AllEmitters final : public LightRule {
     out.clear();
     for (std::uint32_t k = 0; k < emitters_.size(); ++k) {
       out.add(k, 1.0);
-      const auto [k0, k1] = keys(qmc::hash_words(o_.seed, q.pixel, 0xa11000000ULL + k));
+      const auto [k0, k1] = keys(qmc::hash_words(o_.seed, q.pixel, salt::kAllEmitters + k));
       for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
         const auto [u1, u2] = pairs_(std::uint64_t{q.j} * o_.light_samples + i, k0, k1);
         out.point(u1, u2);
@@ -137,7 +137,7 @@ class TableChoice : public LightRule {
     out.clear();
     const std::vector<double>* cdf = table(q);
     if (!cdf) return;
-    const auto [k0, k1] = keys(qmc::hash_words(o_.seed, q.pixel, 0x57a7));
+    const auto [k0, k1] = keys(qmc::hash_words(o_.seed, q.pixel, salt::kLightTable));
     for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
       const auto [u1, u2] = pairs_(std::uint64_t{q.j} * o_.light_samples + i, k0, k1);
       const Pick p = pick(*cdf, u1);
@@ -246,7 +246,7 @@ class PermutationChoice final : public LightRule {
 
   void sample(const LightQuery& q, LightPicks& out) const override {
     out.clear();
-    const std::uint64_t key = qmc::hash_words(o_.seed, q.pixel * sample_keys_ + q.j, 0x11647);
+    const std::uint64_t key = qmc::hash_words(o_.seed, q.pixel * sample_keys_ + q.j, salt::kPermutation);
     const std::vector<std::uint32_t>& perm = q.scratch.perm;
     if (lights_ <= o_.spp) {
       add(out, perm[q.j % lights_], static_cast<double>(lights_), key);
@@ -270,7 +270,7 @@ class PermutationChoice final : public LightRule {
   // Emitter k with weight, its N points from the light key's own net.
   void add(LightPicks& out, std::uint32_t k, double weight, std::uint64_t light_key) const {
     out.add(k, weight);
-    const std::uint64_t k0 = qmc::mix64(light_key), k1 = qmc::mix64(light_key ^ 0x9e3779b97f4a7c15ULL);
+    const std::uint64_t k0 = qmc::mix64(light_key), k1 = qmc::mix64(light_key ^ salt::kSecondKey);
     for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
       const auto [u1, u2] = pairs_(i, k0, k1);
       out.point(u1, u2);

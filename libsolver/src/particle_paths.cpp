@@ -201,7 +201,7 @@ class Deposits {
     const scene::Color& rho = run_.s.material_of(t).reflectance;
     const double q = rho.r * run_.ratio[0] * static_cast<double>(power[0]) + rho.g * run_.ratio[1] * static_cast<double>(power[1]) +
                      rho.b * run_.ratio[2] * static_cast<double>(power[2]);
-    const auto scalar = static_cast<std::uint64_t>(q) >> 30;  // q < 3 * 2^60: the square fits 64 bits
+    const auto scalar = static_cast<std::uint64_t>(q) >> kPilotScalarShift;  // (refine.hpp)
     const std::uint64_t key = (side << (2 * depth)) | path;
     if (run_.dense_pilot) {
       PilotCell& c = cells_[run_.first_cell[side] + (path >> (2 * (depth - own)))];

@@ -9,8 +9,9 @@ namespace qmcrad::solver {
 namespace {
 
 // How many spreads of its null distribution the children's spread must exceed to count
-// as real variation: 4 (for a chi-square with 3 degrees of freedom, scaled, a false split
-// about once in 300 nodes of uniform illumination; the pruning then weighs it).
+// as real variation: 6 (a chi-square with 3 degrees of freedom, scaled: a false split
+// about once in 2000 nodes of uniform illumination, where 4 gave one in 200; the pruning
+// then weighs it).
 constexpr double kSignificance = 6.0;
 // Nodes with fewer pilot hits are not split: the chi-square picture needs counts.
 constexpr std::uint64_t kMinHits = 1024;
@@ -163,7 +164,7 @@ class Pruner {
     Side s;
     s.s = rho.r * ratio_[0] * static_cast<double>(c.power[0]) + rho.g * ratio_[1] * static_cast<double>(c.power[1]) +
           rho.b * ratio_[2] * static_cast<double>(c.power[2]);
-    s.q = static_cast<double>(c.square) * 0x1p60;  // the squares were of the scalar >> 30
+    s.q = static_cast<double>(c.square) * (kPilotScalarUnit * kPilotScalarUnit);  // back to the scalar's own units
     s.hits = c.hits;
     return s;
   }

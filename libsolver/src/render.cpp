@@ -234,7 +234,7 @@ class Renderer {
       smp.base = o_.emission && !o_.irradiance ? m.emission : scene::Color{};
       if (o_.direct) smp.base = smp.base + direct(pt, smp.rho, pixel, j, scratch, c);
       if (o_.indirect) {
-        const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * cap_ + j, 0x6a7e), k1 = qmc::mix64(k0 + 1);
+        const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * cap_ + j, detail::salt::kGather), k1 = qmc::mix64(k0 + 1);
         for (std::uint32_t g = 0; g < o_.gather; ++g) {
           const auto [u1, u2] = pairs_(g, k0, k1);
           const Vec3 d = detail::cosine_direction(pt.ns, u1, u2);

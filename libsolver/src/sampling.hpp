@@ -241,6 +241,17 @@ inline std::array<double, 2> halton_pixel_offset(std::uint32_t j) {
   return {qmc::radical_inverse(2, j), qmc::radical_inverse(3, j)};
 }
 
+// The salts of the gather pass's hashed keys, qmc::hash_words(seed, index, salt): one per
+// stream of numbers, so that no two streams share a scrambling.
+namespace salt {
+inline constexpr std::uint64_t kLightTable = 0x57a7;        // Stratified, Local: a pixel's emitters and points
+inline constexpr std::uint64_t kAllEmitters = 0xa11000000;  // All: plus the emitter, a pixel's points on it
+inline constexpr std::uint64_t kPermutation = 0x11647;      // Permutation: an eye sample's emitters
+inline constexpr std::uint64_t kGather = 0x6a7e;            // an eye sample's gather directions
+// A key pair's second key from its first: mix64(k0 ^ kSecondKey) (the golden ratio's bits).
+inline constexpr std::uint64_t kSecondKey = 0x9e3779b97f4a7c15ULL;
+}  // namespace salt
+
 // Points of the first two Sobol dimensions (a (0,2)-sequence), Owen-scrambled by a key
 // pair: the stratified 2-D samples of the gather pass (light samples, gather directions).
 class ScrambledSobolPairs {

@@ -128,3 +128,22 @@ TEST(WriteMesh, ObjRoundTripKeepsGeometryAndMaterials) {
   EXPECT_NEAR(ply.materials[ply.triangle_material[0]].reflectance.r, 179.0 / 255, 1e-12);  // 0.7 -> 179
   std::filesystem::remove_all(dir);
 }
+
+// Welding at coordinates whose grid cells are past a 64-bit integer (1e20 over a 1e-6
+// tolerance): the cells are clamped and hashed in unsigned arithmetic (a signed product
+// overflowed there, found by fuzzing), and the distance test still decides.
+TEST(Validate, FarCoordinatesWeldByDistance) {
+  sc::Scene s;
+  const double far = 1e20;
+  // Two triangles sharing an edge, with the shared corners given twice.
+  s.vertices = {{far, 0, 0}, {far, 1e15, 0}, {far, 0, 1e15}, {far, 1e15, 0}, {far, 0, 1e15}, {far, 1e15, 1e15}};
+  s.triangles = {{0, 1, 2}, {3, 5, 4}};
+  s.materials.push_back({});
+  s.triangle_material = {0, 0};
+  s.finalize();
+  sc::ValidationOptions o;
+  o.weld_tolerance = 1e-6;
+  const auto r = sc::validate(s, o);
+  EXPECT_EQ(r.duplicate_vertices, 2u);
+  EXPECT_EQ(r.boundary_edges, 4u);  // the shared edge is interior once welded
+}

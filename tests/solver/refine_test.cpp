@@ -28,11 +28,12 @@ struct Piloted {
 };
 
 Piloted pilot_of(const sv::ParticlePass& pass, const qmc::Sequence& seq, std::uint32_t bounces, std::uint64_t first,
-                 std::uint64_t paths, unsigned threads, unsigned depth, bool by_area = true) {
+                 std::uint64_t paths, unsigned threads, unsigned depth, bool by_area = true,
+                 sv::Termination termination = sv::Termination::Roulette) {
   Piloted p;
   p.pilot.depth = depth;
   if (by_area) p.pilot.triangle_depth = sv::pilot_depths(pass.scene(), depth);
-  pass.trace_pilot(seq, {bounces}, first, paths, threads, p.counts, p.pilot);
+  pass.trace_pilot(seq, {bounces, termination}, first, paths, threads, p.counts, p.pilot);
   return p;
 }
 
@@ -114,7 +115,8 @@ TEST(Refine, AShadowGetsFineAndTheBudgetHolds) {
   const sv::ParticlePass plain(s, caster);
   const std::uint32_t bounces = 10;
   const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, 1 << 17);
-  const Piloted p = pilot_of(plain, seq, bounces, 0, 1 << 17, 2, 6);
+  // Truncated walks (the library's default until #27): the figures below were set on their pilot.
+  const Piloted p = pilot_of(plain, seq, bounces, 0, 1 << 17, 2, 6, true, sv::Termination::Truncated);
   sv::RefineOptions o;
   const sv::ElementMesh mesh = sv::refine_elements(s, plain.total_power(), p.pilot, o);
   // The floor (material white, normal +y, at y = 0) around the blocks is refined; the

@@ -71,7 +71,7 @@ inline constexpr std::uint64_t kArrayPaths = std::uint64_t{1} << 20;
 
 struct WalkOptions {
   std::uint32_t bounces = 29;  ///< M: at most M + 1 segments (walk_dimensions(M, termination) coordinates)
-  Termination termination = Termination::Truncated;
+  Termination termination = Termination::Roulette;  ///< the tools' default too (docs/RESULTS.md section 7)
   /// Hybrid: the weight below which roulette takes over. 0.3: of the windows studied
   /// (0.1, 0.3; docs/RESULTS.md section 7) the better in error x seconds on every scene.
   double weight_window = 0.3;

@@ -68,6 +68,12 @@ std::string refine_name(const RefineOptions& options);
 /// at most 2.05 * 10^6 elements, about 150 bytes each in the preprocessor).
 std::uint64_t default_max_elements(std::size_t triangles);
 
+/// A pilot cell's squares are of each hit's scalar in units of 2^30 power units
+/// (kPowerScale units of S_c / N): a scalar below 3 x 2^60 is below 3 x 2^30 of them, so
+/// its square fits 64 bits and a cell's sum 128.
+inline constexpr unsigned kPilotScalarShift = 30;
+inline constexpr double kPilotScalarUnit = 0x1p30;  ///< 2^kPilotScalarShift
+
 /// One pilot cell: a sub-triangle at the pilot's depth of one triangle side (key: the
 /// side's tally surface in SurfaceMap numbering, then the path, 2 bits a level).
 struct PilotCell {

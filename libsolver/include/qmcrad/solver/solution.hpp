@@ -23,7 +23,7 @@ struct SolverSettings {
   std::string sequence = "sobol";
   std::uint64_t seed = 0;
   std::uint32_t bounces = 0;
-  Termination termination = Termination::Truncated;
+  Termination termination = Termination::Roulette;
   Layout layout = Layout::Path;  ///< kept in the file's flags word (bit 0: element); files before it are Path
   std::uint32_t replicates = 1;  ///< > 1: R randomised replicates (seeds seed .. seed+R-1), tallies summed
   bool analytic = false;
