@@ -32,17 +32,27 @@ qmcrad_test(qmc_tests
 add_subdirectory(apps)
 
 qmcrad_test(image_tests SOURCES image/image_test.cpp image/io_test.cpp image/compare_test.cpp LINKS qmcrad::image)
-qmcrad_test(scene_tests SOURCES scene/geometry_test.cpp LINKS qmcrad::scene)
-qmcrad_test(solver_tests SOURCES solver/walk_test.cpp solver/stopping_test.cpp solver/elements_test.cpp solver/refine_test.cpp solver/numerics_test.cpp solver/particle_test.cpp solver/particle_array_test.cpp solver/replicates_test.cpp solver/render_test.cpp solver/photometry_test.cpp LINKS qmcrad::solver)
+qmcrad_test(scene_tests SOURCES scene/geometry_test.cpp scene/import_test.cpp scene/gltf_test.cpp scene/user_files_test.cpp
+                                scene/triangulate_test.cpp scene/ray_caster_test.cpp scene/validate_test.cpp scene/scenes_test.cpp
+                                scene/normals_test.cpp LINKS qmcrad::scene)
+target_compile_definitions(scene_tests PRIVATE QMCRAD_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/scene/fixtures/"
+                                               QMCRAD_DATA="${PROJECT_SOURCE_DIR}/data/")
+qmcrad_test(solver_tests SOURCES solver/walk_test.cpp solver/stopping_test.cpp solver/elements_test.cpp solver/refine_test.cpp solver/numerics_test.cpp solver/particle_test.cpp solver/solution_test.cpp solver/particle_array_test.cpp solver/replicates_test.cpp solver/render_test.cpp solver/photometry_test.cpp LINKS qmcrad::solver)
 target_compile_definitions(solver_tests PRIVATE QMCRAD_DATA="${PROJECT_SOURCE_DIR}/data/")
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
-target_sources(scene_tests PRIVATE scene/import_test.cpp scene/gltf_test.cpp scene/user_files_test.cpp scene/triangulate_test.cpp scene/ray_caster_test.cpp scene/validate_test.cpp scene/scenes_test.cpp scene/normals_test.cpp)
-target_compile_definitions(scene_tests PRIVATE QMCRAD_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/scene/fixtures/"
-                                               QMCRAD_DATA="${PROJECT_SOURCE_DIR}/data/")
+find_package(Python3 COMPONENTS Interpreter)
+# No library function longer than 100 lines (scripts/long_functions.py).
+file(GLOB_RECURSE qmcrad_library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib*/src/*.cpp ${PROJECT_SOURCE_DIR}/lib*/src/*.hpp)
+if(Python3_FOUND)
+  add_test(NAME no_long_functions COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/long_functions.py --max 100 ${qmcrad_library_sources})
+  # The checker finds a long one: render.cpp's functions are not all under 5 lines.
+  add_test(NAME no_long_functions_finds_one
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/long_functions.py --max 5 ${PROJECT_SOURCE_DIR}/libsolver/src/render.cpp)
+  set_tests_properties(no_long_functions_finds_one PROPERTIES WILL_FAIL TRUE)
+endif()
 
 # The committed scenes are what scripts/make_scenes.py makes: regenerate and compare.
-find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME scenes_are_generated
     COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenes

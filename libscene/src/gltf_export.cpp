@@ -37,6 +37,7 @@ class Bin {
     return doc["bufferViews"].size() - 1;
   }
   std::vector<unsigned char>& bytes() { return bin_; }
+  const std::vector<unsigned char>& bytes() const { return bin_; }
 
  private:
   std::vector<unsigned char> bin_;
@@ -99,45 +100,79 @@ json material_json(const Material& m, bool two_sided, bool unlit, bool& uses_str
   return g;
 }
 
-}  // namespace
+// The .glb of an export, in named steps: the checks, the vertex attributes, one primitive
+// per (material, sidedness), the per-triangle arrays, the cameras, the container.
+class GlbBuilder {
+ public:
+  explicit GlbBuilder(const GltfExport& e) : e_(e), n_(e.triangles.size()) {}
 
-std::vector<unsigned char> glb_bytes(const GltfExport& e) {
-  const std::size_t n = e.triangles.size();
-  if (!e.triangle_material.empty() && e.triangle_material.size() != n)
-    throw std::invalid_argument("glb_bytes: triangle_material has " + std::to_string(e.triangle_material.size()) + " entries for " +
-                                std::to_string(n) + " triangles");
-  if (!e.triangle_two_sided.empty() && e.triangle_two_sided.size() != n)
-    throw std::invalid_argument("glb_bytes: triangle_two_sided does not have one entry per triangle");
-  if (n == 0 || e.positions.empty()) throw std::invalid_argument("glb_bytes: no triangles");
-  for (const auto& t : e.triangles)
-    for (std::uint32_t v : t)
-      if (v >= e.positions.size()) throw std::invalid_argument("glb_bytes: a vertex index out of range");
-
-  json doc;
-  doc["asset"] = {{"version", "2.0"}, {"generator", e.generator.empty() ? "qmcrad" : e.generator}};
-  doc["bufferViews"] = json::array();
-  doc["accessors"] = json::array();
-  Bin bin;
-
-  // Positions (float, as glTF requires) with their bounds, and COLOR_0.
-  std::vector<float> xyz;
-  xyz.reserve(3 * e.positions.size());
-  std::array<double, 3> lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  for (const Vec3& p : e.positions) {
-    const std::array<float, 3> f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
-    for (std::size_t k = 0; k < 3; ++k) {
-      xyz.push_back(f[k]);
-      lo[k] = std::min(lo[k], static_cast<double>(f[k]));
-      hi[k] = std::max(hi[k], static_cast<double>(f[k]));
-    }
+  std::vector<unsigned char> build() {
+    check();
+    doc_["asset"] = {{"version", "2.0"}, {"generator", e_.generator.empty() ? "qmcrad" : e_.generator}};
+    doc_["bufferViews"] = json::array();
+    doc_["accessors"] = json::array();
+    const json attributes = vertex_attributes();
+    json mesh = {{"name", e_.name.empty() ? "mesh" : e_.name}, {"primitives", primitives(attributes)}};
+    const json extras = triangle_arrays();
+    if (!extras.empty()) mesh["extras"] = extras;
+    doc_["meshes"] = json::array({mesh});
+    doc_["nodes"] = json::array({{{"name", e_.name.empty() ? "mesh" : e_.name}, {"mesh", 0}}});
+    json roots = json::array({0});
+    cameras(roots);
+    doc_["scenes"] = json::array({{{"nodes", roots}}});
+    doc_["scene"] = 0;
+    std::vector<std::string> used;
+    if (e_.unlit) used.emplace_back("KHR_materials_unlit");
+    if (uses_strength_) used.emplace_back("KHR_materials_emissive_strength");
+    if (!used.empty()) doc_["extensionsUsed"] = used;
+    std::vector<unsigned char>& b = bin_.bytes();
+    while (b.size() % 4) b.push_back(0);
+    doc_["buffers"] = json::array({{{"byteLength", b.size()}}});
+    return container();
   }
-  const std::size_t pv = bin.view(doc, xyz.data(), xyz.size() * sizeof(float), 34962);  // ARRAY_BUFFER
-  doc["accessors"].push_back({{"bufferView", pv}, {"componentType", 5126}, {"count", e.positions.size()}, {"type", "VEC3"},
-                              {"min", lo}, {"max", hi}});
-  const std::size_t position_accessor = 0;
-  // Float RGB attributes: COLOR_0 (in [0, 1]) and the application's own.
-  auto rgb_accessor = [&](const std::vector<Color>& values, const std::string& what, bool unit) {
-    if (values.size() != e.positions.size())
+
+ private:
+  void check() const {
+    if (!e_.triangle_material.empty() && e_.triangle_material.size() != n_)
+      throw std::invalid_argument("glb_bytes: triangle_material has " + std::to_string(e_.triangle_material.size()) +
+                                  " entries for " + std::to_string(n_) + " triangles");
+    if (!e_.triangle_two_sided.empty() && e_.triangle_two_sided.size() != n_)
+      throw std::invalid_argument("glb_bytes: triangle_two_sided does not have one entry per triangle");
+    if (n_ == 0 || e_.positions.empty()) throw std::invalid_argument("glb_bytes: no triangles");
+    for (const auto& t : e_.triangles)
+      for (std::uint32_t v : t)
+        if (v >= e_.positions.size()) throw std::invalid_argument("glb_bytes: a vertex index out of range");
+  }
+
+  // Positions (float, as glTF requires) with their bounds, COLOR_0 and the application's
+  // own attributes: the primitives' attributes.
+  json vertex_attributes() {
+    std::vector<float> xyz;
+    xyz.reserve(3 * e_.positions.size());
+    for (const Vec3& p : e_.positions) {
+      const std::array<float, 3> f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+      for (std::size_t k = 0; k < 3; ++k) {
+        xyz.push_back(f[k]);
+        lo_[k] = std::min(lo_[k], static_cast<double>(f[k]));
+        hi_[k] = std::max(hi_[k], static_cast<double>(f[k]));
+      }
+    }
+    const std::size_t pv = bin_.view(doc_, xyz.data(), xyz.size() * sizeof(float), 34962);  // ARRAY_BUFFER
+    doc_["accessors"].push_back({{"bufferView", pv}, {"componentType", 5126}, {"count", e_.positions.size()}, {"type", "VEC3"},
+                                 {"min", lo_}, {"max", hi_}});
+    const std::size_t position_accessor = 0;
+    json attributes = {{"POSITION", position_accessor}};
+    if (!e_.vertex_colors.empty()) attributes["COLOR_0"] = rgb_accessor(e_.vertex_colors, "COLOR_0", true);
+    for (const auto& [name, values] : e_.vertex_attributes) {
+      if (name.size() < 2 || name[0] != '_') throw std::invalid_argument("glb_bytes: attribute '" + name + "' must begin with '_'");
+      attributes[name] = rgb_accessor(values, name, false);
+    }
+    return attributes;
+  }
+
+  // A float RGB attribute (unit: each value in [0, 1], as COLOR_0's must be).
+  std::size_t rgb_accessor(const std::vector<Color>& values, const std::string& what, bool unit) {
+    if (values.size() != e_.positions.size())
       throw std::invalid_argument("glb_bytes: " + what + " does not have one entry per position");
     std::vector<float> rgb;
     rgb.reserve(3 * values.size());
@@ -147,133 +182,137 @@ std::vector<unsigned char> glb_bytes(const GltfExport& e) {
           throw std::invalid_argument("glb_bytes: a value of " + what + (unit ? " outside [0, 1]" : " is not finite"));
         rgb.push_back(static_cast<float>(v));
       }
-    const std::size_t view = bin.view(doc, rgb.data(), rgb.size() * sizeof(float), 34962);
-    doc["accessors"].push_back({{"bufferView", view}, {"componentType", 5126}, {"count", values.size()}, {"type", "VEC3"}});
-    return doc["accessors"].size() - 1;
-  };
-  json attributes = {{"POSITION", position_accessor}};
-  if (!e.vertex_colors.empty()) attributes["COLOR_0"] = rgb_accessor(e.vertex_colors, "COLOR_0", true);
-  for (const auto& [name, values] : e.vertex_attributes) {
-    if (name.size() < 2 || name[0] != '_') throw std::invalid_argument("glb_bytes: attribute '" + name + "' must begin with '_'");
-    attributes[name] = rgb_accessor(values, name, false);
+    const std::size_t view = bin_.view(doc_, rgb.data(), rgb.size() * sizeof(float), 34962);
+    doc_["accessors"].push_back({{"bufferView", view}, {"componentType", 5126}, {"count", values.size()}, {"type", "VEC3"}});
+    return doc_["accessors"].size() - 1;
   }
 
   // One primitive per (material, sidedness), triangles in their order within each.
-  std::map<std::pair<std::uint32_t, bool>, std::vector<std::uint32_t>> groups;
-  for (std::size_t t = 0; t < n; ++t) {
-    const std::uint32_t m = e.triangle_material.empty() ? 0 : e.triangle_material[t];
-    const bool two = !e.triangle_two_sided.empty() && e.triangle_two_sided[t];
-    auto& idx = groups[{m, two}];
-    idx.insert(idx.end(), e.triangles[t].begin(), e.triangles[t].end());
-  }
-  json primitives = json::array();
-  doc["materials"] = json::array();
-  bool uses_strength = false;
-  for (const auto& [key, idx] : groups) {
-    if (!e.unlit && key.first >= e.materials.size()) throw std::invalid_argument("glb_bytes: a material index out of range");
-    const Material m = e.unlit || e.materials.empty() ? Material{} : e.materials[key.first];
-    doc["materials"].push_back(material_json(m, key.second, e.unlit, uses_strength));
-    if (e.unlit) doc["materials"].back()["name"] = key.second ? "radiance (two-sided)" : "radiance";
-    const std::size_t iv = bin.view(doc, idx.data(), idx.size() * sizeof(std::uint32_t), 34963);  // ELEMENT_ARRAY_BUFFER
-    doc["accessors"].push_back({{"bufferView", iv}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}});
-    json prim = {{"attributes", attributes}, {"indices", doc["accessors"].size() - 1},
-                 {"material", doc["materials"].size() - 1}, {"mode", 4}};
-    primitives.push_back(prim);
-  }
-  json mesh = {{"name", e.name.empty() ? "mesh" : e.name}, {"primitives", primitives}};
-  json extras = json::object();
-  if (!e.extras.empty()) {
-    extras = json::parse(e.extras, nullptr, false);
-    if (extras.is_discarded() || !extras.is_object()) throw std::invalid_argument("glb_bytes: extras is not a JSON object");
-  }
-  // Per-triangle arrays: binary accessors (a JSON array of 10^6 values costs 10 times the
-  // bytes and holds every value as a node in memory), named in the extras.
-  for (const GltfExport::TriangleArray& a : e.triangle_arrays) {
-    if ((a.components != 1 && a.components != 3) || a.values.size() != n * a.components)
-      throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' does not have " + std::to_string(a.components) +
-                                  " values per triangle");
-    std::size_t view = 0;
-    if (a.integer) {
-      std::vector<std::uint32_t> v;
-      v.reserve(a.values.size());
-      for (double x : a.values) {
-        if (!(x >= 0 && x <= 4294967295.0) || x != std::floor(x))
-          throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' holds a value that is no unsigned 32-bit integer");
-        v.push_back(static_cast<std::uint32_t>(x));
-      }
-      view = bin.view(doc, v.data(), v.size() * sizeof(std::uint32_t), 0);
-    } else {
-      std::vector<float> v;
-      v.reserve(a.values.size());
-      for (double x : a.values) {
-        if (!std::isfinite(x)) throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' holds a value that is not finite");
-        v.push_back(static_cast<float>(x));
-      }
-      view = bin.view(doc, v.data(), v.size() * sizeof(float), 0);
+  json primitives(const json& attributes) {
+    std::map<std::pair<std::uint32_t, bool>, std::vector<std::uint32_t>> groups;
+    for (std::size_t t = 0; t < n_; ++t) {
+      const std::uint32_t m = e_.triangle_material.empty() ? 0 : e_.triangle_material[t];
+      const bool two = !e_.triangle_two_sided.empty() && e_.triangle_two_sided[t];
+      auto& idx = groups[{m, two}];
+      idx.insert(idx.end(), e_.triangles[t].begin(), e_.triangles[t].end());
     }
-    doc["accessors"].push_back({{"bufferView", view}, {"componentType", a.integer ? 5125 : 5126}, {"count", n},
-                                {"type", a.components == 3 ? "VEC3" : "SCALAR"}, {"name", a.name}});
-    extras[e.arrays_key]["arrays"][a.name] = doc["accessors"].size() - 1;
+    json out = json::array();
+    doc_["materials"] = json::array();
+    for (const auto& [key, idx] : groups) {
+      if (!e_.unlit && key.first >= e_.materials.size()) throw std::invalid_argument("glb_bytes: a material index out of range");
+      const Material m = e_.unlit || e_.materials.empty() ? Material{} : e_.materials[key.first];
+      doc_["materials"].push_back(material_json(m, key.second, e_.unlit, uses_strength_));
+      if (e_.unlit) doc_["materials"].back()["name"] = key.second ? "radiance (two-sided)" : "radiance";
+      const std::size_t iv = bin_.view(doc_, idx.data(), idx.size() * sizeof(std::uint32_t), 34963);  // ELEMENT_ARRAY_BUFFER
+      doc_["accessors"].push_back({{"bufferView", iv}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}});
+      out.push_back({{"attributes", attributes}, {"indices", doc_["accessors"].size() - 1},
+                     {"material", doc_["materials"].size() - 1}, {"mode", 4}});
+    }
+    return out;
   }
-  if (!extras.empty()) mesh["extras"] = extras;
-  doc["meshes"] = json::array({mesh});
-  doc["nodes"] = json::array({{{"name", e.name.empty() ? "mesh" : e.name}, {"mesh", 0}}});
-  json roots = json::array({0});
-  if (!e.cameras.empty()) {
-    doc["cameras"] = json::array();
+
+  // The mesh's extras: the export's own, and the per-triangle arrays as binary accessors (a
+  // JSON array of 10^6 values costs 10 times the bytes and holds every value as a node in
+  // memory), named in them.
+  json triangle_arrays() {
+    json extras = json::object();
+    if (!e_.extras.empty()) {
+      extras = json::parse(e_.extras, nullptr, false);
+      if (extras.is_discarded() || !extras.is_object()) throw std::invalid_argument("glb_bytes: extras is not a JSON object");
+    }
+    for (const GltfExport::TriangleArray& a : e_.triangle_arrays) {
+      if ((a.components != 1 && a.components != 3) || a.values.size() != n_ * a.components)
+        throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' does not have " + std::to_string(a.components) +
+                                    " values per triangle");
+      const std::size_t view = a.integer ? integer_view(a) : float_view(a);
+      doc_["accessors"].push_back({{"bufferView", view}, {"componentType", a.integer ? 5125 : 5126}, {"count", n_},
+                                   {"type", a.components == 3 ? "VEC3" : "SCALAR"}, {"name", a.name}});
+      extras[e_.arrays_key]["arrays"][a.name] = doc_["accessors"].size() - 1;
+    }
+    return extras;
+  }
+  std::size_t integer_view(const GltfExport::TriangleArray& a) {
+    std::vector<std::uint32_t> v;
+    v.reserve(a.values.size());
+    for (double x : a.values) {
+      if (!(x >= 0 && x <= 4294967295.0) || x != std::floor(x))
+        throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' holds a value that is no unsigned 32-bit integer");
+      v.push_back(static_cast<std::uint32_t>(x));
+    }
+    return bin_.view(doc_, v.data(), v.size() * sizeof(std::uint32_t), 0);
+  }
+  std::size_t float_view(const GltfExport::TriangleArray& a) {
+    std::vector<float> v;
+    v.reserve(a.values.size());
+    for (double x : a.values) {
+      if (!std::isfinite(x)) throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' holds a value that is not finite");
+      v.push_back(static_cast<float>(x));
+    }
+    return bin_.view(doc_, v.data(), v.size() * sizeof(float), 0);
+  }
+
+  // The cameras as camera nodes, added to the scene's roots.
+  void cameras(json& roots) {
+    if (e_.cameras.empty()) return;
+    doc_["cameras"] = json::array();
     // znear: glTF needs one > 0; a thousandth of the scene's size keeps the depth buffer
     // of a viewer fine without clipping what is near the eye.
     double size = 0;
-    for (std::size_t k = 0; k < 3; ++k) size = std::max(size, hi[k] - lo[k]);
+    for (std::size_t k = 0; k < 3; ++k) size = std::max(size, hi_[k] - lo_[k]);
     const double znear = std::max(size, 1e-6) * 1e-3;
-    for (const Camera& c : e.cameras) {
-      doc["cameras"].push_back({{"name", c.name},
-                                {"type", "perspective"},
-                                {"perspective",
-                                 {{"yfov", c.fov_y * std::numbers::pi / 180},
-                                  {"aspectRatio", static_cast<double>(c.width) / static_cast<double>(c.height)},
-                                  {"znear", znear}}},
-                                // glTF cameras have no image size: kept for qmcrad's reader.
-                                {"extras", {{"width", c.width}, {"height", c.height}}}});
+    for (const Camera& c : e_.cameras) {
+      doc_["cameras"].push_back({{"name", c.name},
+                                 {"type", "perspective"},
+                                 {"perspective",
+                                  {{"yfov", c.fov_y * std::numbers::pi / 180},
+                                   {"aspectRatio", static_cast<double>(c.width) / static_cast<double>(c.height)},
+                                   {"znear", znear}}},
+                                 // glTF cameras have no image size: kept for qmcrad's reader.
+                                 {"extras", {{"width", c.width}, {"height", c.height}}}});
       const auto q = look_rotation(c);
-      doc["nodes"].push_back({{"name", c.name},
-                              {"camera", doc["cameras"].size() - 1},
-                              {"translation", {c.eye.x, c.eye.y, c.eye.z}},
-                              {"rotation", {q[0], q[1], q[2], q[3]}}});
-      roots.push_back(doc["nodes"].size() - 1);
+      doc_["nodes"].push_back({{"name", c.name},
+                               {"camera", doc_["cameras"].size() - 1},
+                               {"translation", {c.eye.x, c.eye.y, c.eye.z}},
+                               {"rotation", {q[0], q[1], q[2], q[3]}}});
+      roots.push_back(doc_["nodes"].size() - 1);
     }
   }
-  doc["scenes"] = json::array({{{"nodes", roots}}});
-  doc["scene"] = 0;
-  std::vector<std::string> used;
-  if (e.unlit) used.emplace_back("KHR_materials_unlit");
-  if (uses_strength) used.emplace_back("KHR_materials_emissive_strength");
-  if (!used.empty()) doc["extensionsUsed"] = used;
-  std::vector<unsigned char>& b = bin.bytes();
-  while (b.size() % 4) b.push_back(0);
-  doc["buffers"] = json::array({{{"byteLength", b.size()}}});
 
   // The container: header, JSON chunk (padded with spaces), BIN chunk (padded with zeros).
-  std::string text = doc.dump();
-  while (text.size() % 4) text.push_back(' ');
-  const auto total = static_cast<std::uint64_t>(12 + 8 + text.size() + 8 + b.size());
-  if (total > 0xffffffffu) throw std::invalid_argument("glb_bytes: the mesh needs more than 4 GiB, the .glb limit");
-  std::vector<unsigned char> out;
-  out.reserve(static_cast<std::size_t>(total));
-  auto u32 = [&out](std::uint32_t v) {
-    for (int k = 0; k < 4; ++k) out.push_back(static_cast<unsigned char>(v >> (8 * k)));
-  };
-  u32(0x46546C67);  // "glTF"
-  u32(2);
-  u32(static_cast<std::uint32_t>(total));
-  u32(static_cast<std::uint32_t>(text.size()));
-  u32(0x4E4F534A);  // "JSON"
-  out.insert(out.end(), text.begin(), text.end());
-  u32(static_cast<std::uint32_t>(b.size()));
-  u32(0x004E4942);  // "BIN"
-  out.insert(out.end(), b.begin(), b.end());
-  return out;
-}
+  std::vector<unsigned char> container() const {
+    const std::vector<unsigned char>& b = bin_.bytes();
+    std::string text = doc_.dump();
+    while (text.size() % 4) text.push_back(' ');
+    const auto total = static_cast<std::uint64_t>(12 + 8 + text.size() + 8 + b.size());
+    if (total > 0xffffffffu) throw std::invalid_argument("glb_bytes: the mesh needs more than 4 GiB, the .glb limit");
+    std::vector<unsigned char> out;
+    out.reserve(static_cast<std::size_t>(total));
+    auto u32 = [&out](std::uint32_t v) {
+      for (int k = 0; k < 4; ++k) out.push_back(static_cast<unsigned char>(v >> (8 * k)));
+    };
+    u32(0x46546C67);  // "glTF"
+    u32(2);
+    u32(static_cast<std::uint32_t>(total));
+    u32(static_cast<std::uint32_t>(text.size()));
+    u32(0x4E4F534A);  // "JSON"
+    out.insert(out.end(), text.begin(), text.end());
+    u32(static_cast<std::uint32_t>(b.size()));
+    u32(0x004E4942);  // "BIN"
+    out.insert(out.end(), b.begin(), b.end());
+    return out;
+  }
+
+  const GltfExport& e_;
+  const std::size_t n_;
+  json doc_;
+  Bin bin_;
+  std::array<double, 3> lo_{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi_{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};  // the positions' bounds
+  bool uses_strength_ = false;
+};
+
+}  // namespace
+
+std::vector<unsigned char> glb_bytes(const GltfExport& e) { return GlbBuilder(e).build(); }
 
 GltfExport gltf_of(const Scene& s) {
   GltfExport e;
