@@ -8,29 +8,31 @@ find_package(nlohmann_json 3 REQUIRED)  # Debian ships it as a shared library (R
 include(CGAL_TBB_support)  # CGAL::TBB_support: parallel self-intersection tests
 # The one CGAL translation unit, compiled apart: CGAL's headers are slow, and its flags
 # (-frounding-math) must not reach the ray caster. libscene takes only its link needs.
-add_library(qmcrad_scene_cgal OBJECT src/cgal_soup.cpp)
+add_library(qmcrad_scene_cgal OBJECT src/geometry/cgal_soup.cpp)
 target_include_directories(qmcrad_scene_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(qmcrad_scene_cgal PRIVATE CGAL::CGAL CGAL::TBB_support qmcrad::warnings)
 set_target_properties(qmcrad_scene_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 qmcrad_library(scene
   SOURCES
-    src/geometry.cpp
     src/scene.cpp
     src/text.cpp
-    src/triangulate.cpp
-    src/obj.cpp
-    src/mesh_builder.cpp
-    src/ply.cpp
-    src/off.cpp
-    src/stl.cpp
-    src/gltf.cpp
-    src/gltf_export.cpp
-    src/import.cpp
-    src/scene_file.cpp
     src/ray_caster.cpp
-    src/validate.cpp
-    src/files.cpp
-    src/export.cpp
-    src/normals.cpp
+    # io/: the readers (over MeshBuilder, or glTF's own), the scene file, the writers.
+    src/io/mesh_builder.cpp
+    src/io/obj.cpp
+    src/io/ply.cpp
+    src/io/off.cpp
+    src/io/stl.cpp
+    src/io/gltf.cpp
+    src/io/import.cpp
+    src/io/scene_file.cpp
+    src/io/files.cpp
+    src/io/export.cpp
+    src/io/gltf_export.cpp
+    # geometry/: vectors, triangulation, normals, validation and clean-up (CGAL apart).
+    src/geometry/geometry.cpp
+    src/geometry/triangulate.cpp
+    src/geometry/normals.cpp
+    src/geometry/validate.cpp
   PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)

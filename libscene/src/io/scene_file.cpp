@@ -14,7 +14,7 @@
 
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
-#include "text.hpp"
+#include "../text.hpp"
 
 namespace qmcrad::scene {
 

@@ -14,7 +14,7 @@
 
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/files.hpp"
-#include "text.hpp"
+#include "../text.hpp"
 
 namespace qmcrad::scene {
 

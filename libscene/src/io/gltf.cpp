@@ -22,7 +22,7 @@
 #include <set>
 
 #include "qmcrad/scene/import.hpp"
-#include "text.hpp"
+#include "../text.hpp"
 
 namespace qmcrad::scene {
 

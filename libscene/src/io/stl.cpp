@@ -13,7 +13,7 @@
 
 #include "mesh_builder.hpp"
 #include "qmcrad/scene/import.hpp"
-#include "text.hpp"
+#include "../text.hpp"
 
 namespace qmcrad::scene {
 

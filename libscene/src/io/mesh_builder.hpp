@@ -28,6 +28,23 @@ Diagnostic short_faces_warning(std::size_t faces, const Location& where);
 /// A colour channel from a file: integers 0..255 as they are, floats in [0, 1] scaled.
 int color_channel(double value, bool is_float);
 
+/// Ear clipping of a file's polygons with the bookkeeping every reader shares (MeshBuilder,
+/// the OBJ reader): polygons of more than three vertices counted into
+/// MeshData::polygons_triangulated, and those ear clipping could not cut (fanned instead)
+/// into one warning, first at where.
+class PolygonCutter {
+ public:
+  /// The triangles of polygon (indices into vertices), of the face at where.
+  std::vector<std::array<std::uint32_t, 3>> cut(const std::vector<Vec3>& vertices, const std::vector<std::uint32_t>& polygon,
+                                                const Location& where, MeshData& mesh);
+  /// The fallback warning into mesh, when any polygon fell back.
+  void warn(MeshData& mesh) const;
+
+ private:
+  std::size_t fell_back_ = 0;
+  Location first_;
+};
+
 class MeshBuilder {
  public:
   /// colors: whether the caller asked for the file's colours as materials.
@@ -68,9 +85,10 @@ class MeshBuilder {
   std::vector<Rgb8> vertex_color_;
   std::map<Rgb8, std::uint32_t> by_color_;
   std::vector<std::uint32_t> scratch_;
-  std::size_t short_faces_ = 0, fell_back_ = 0, strip_degenerate_ = 0;
+  PolygonCutter cutter_;
+  std::size_t short_faces_ = 0, strip_degenerate_ = 0;
   bool warned_white_ = false;  // a colour channel of 255 (reflectance 0.999) was reported
-  Location first_short_, first_fallback_;
+  Location first_short_;
 };
 
 }  // namespace qmcrad::scene::detail

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "qmcrad/scene/triangulate.hpp"
-#include "text.hpp"
+#include "../text.hpp"
 
 namespace qmcrad::scene::detail {
 
@@ -105,13 +105,24 @@ void MeshBuilder::add_polygon(std::span<const std::int64_t> polygon, const Locat
   }
   const std::uint32_t material = material_for(color, polygon);
   scratch_.assign(polygon.begin(), polygon.end());
-  if (polygon.size() > 3) ++mesh_.polygons_triangulated;
-  bool fallback = false;
-  for (const auto& t : triangulate_polygon(mesh_.vertices, scratch_, &fallback)) {
+  for (const auto& t : cutter_.cut(mesh_.vertices, scratch_, where, mesh_)) {
     mesh_.triangles.push_back(t);
     mesh_.triangle_material.push_back(material);
   }
-  if (fallback && fell_back_++ == 0) first_fallback_ = where;
+}
+
+std::vector<std::array<std::uint32_t, 3>> PolygonCutter::cut(const std::vector<Vec3>& vertices,
+                                                             const std::vector<std::uint32_t>& polygon, const Location& where,
+                                                             MeshData& mesh) {
+  if (polygon.size() > 3) ++mesh.polygons_triangulated;
+  bool fallback = false;
+  std::vector<std::array<std::uint32_t, 3>> out = triangulate_polygon(vertices, polygon, &fallback);
+  if (fallback && fell_back_++ == 0) first_ = where;
+  return out;
+}
+
+void PolygonCutter::warn(MeshData& mesh) const {
+  if (fell_back_) mesh.warnings.push_back(fallback_warning(fell_back_, first_));
 }
 
 void MeshBuilder::add_strip(std::span<const std::int64_t> strip, const Location& where) {
@@ -139,7 +150,7 @@ void MeshBuilder::add_strip(std::span<const std::int64_t> strip, const Location&
 
 MeshData MeshBuilder::finish() {
   if (short_faces_) mesh_.warnings.push_back(short_faces_warning(short_faces_, first_short_));
-  if (fell_back_) mesh_.warnings.push_back(fallback_warning(fell_back_, first_fallback_));
+  cutter_.warn(mesh_);
   if (colors_ && by_color_.empty())
     mesh_.warnings.push_back({{path_, 0}, "colours were asked for but the file has none; the default material is used"});
   if (mesh_.triangles.empty())

@@ -8,7 +8,7 @@
 #include <unordered_map>
 
 #include "cgal_soup.hpp"
-#include "text.hpp"
+#include "../text.hpp"
 
 namespace qmcrad::scene {
 

@@ -1,6 +1,6 @@
 #include "qmcrad/scene/import.hpp"
 
-#include "text.hpp"
+#include "../text.hpp"
 
 namespace qmcrad::scene {
 
@@ -12,6 +12,12 @@ MeshData read_mesh(const std::string& path, bool colors) {
   if (ext == ".stl") return read_stl(path, colors);
   if (ext == ".gltf" || ext == ".glb") return read_gltf(path);
   throw detail::unreadable({path, 0}, "unknown mesh file type '" + ext + "' (known: .obj, .ply, .off, .stl, .gltf, .glb)");
+}
+
+Material default_material() {
+  Material m;
+  m.name = "default";
+  return m;
 }
 
 }  // namespace qmcrad::scene

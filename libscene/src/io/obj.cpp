@@ -8,7 +8,7 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/triangulate.hpp"
 #include "mesh_builder.hpp"
-#include "text.hpp"
+#include "../text.hpp"
 
 namespace qmcrad::scene {
 
@@ -312,8 +312,7 @@ class ObjReader {
   void triangulate() {
     const auto nv = static_cast<long long>(mesh_.vertices.size());
     const auto nn = static_cast<long long>(normals_.size());
-    std::size_t fell_back = 0;
-    Location first_fallback;
+    detail::PolygonCutter cutter;
     std::vector<std::uint32_t> polygon;
     for (const RawFace& f : faces_) {
       polygon.clear();
@@ -330,9 +329,7 @@ class ObjReader {
                               std::to_string(f.line);
         normals = normals && idx > 0 && idx <= nn;
       }
-      if (polygon.size() > 3) ++mesh_.polygons_triangulated;
-      bool fallback = false;
-      for (const auto& t : triangulate_polygon(mesh_.vertices, polygon, &fallback)) {
+      for (const auto& t : cutter.cut(mesh_.vertices, polygon, {path_, f.line}, mesh_)) {
         mesh_.triangles.push_back(t);
         mesh_.triangle_material.push_back(f.material);
         if (!mesh_.groups.empty()) mesh_.triangle_group.push_back(f.group);
@@ -346,9 +343,8 @@ class ObjReader {
             }
         mesh_.corner_normals.push_back(corner);
       }
-      if (fallback && fell_back++ == 0) first_fallback = {path_, f.line};
     }
-    if (fell_back) mesh_.warnings.push_back(detail::fallback_warning(fell_back, first_fallback));
+    cutter.warn(mesh_);
     if (bad_normals_)
       mesh_.warnings.push_back({{path_, 0}, std::to_string(bad_normals_) + " face corner(s) name a normal the file does not have (first: " +
                                                 first_bad_normal_ + "); those faces get computed normals"});
@@ -374,12 +370,6 @@ class ObjReader {
 };
 
 }  // namespace
-
-Material default_material() {
-  Material m;
-  m.name = "default";
-  return m;
-}
 
 MeshData read_obj(const std::string& path) { return ObjReader(path).read(); }
 
