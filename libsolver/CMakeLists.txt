@@ -14,6 +14,7 @@ qmcrad_library(solver
     src/metrics.cpp
     src/photometry.cpp
     src/replicates.cpp
+    src/solve.cpp
     src/stopping.cpp
     src/elements.cpp
     src/refine.cpp

@@ -44,6 +44,7 @@
 #include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/export.hpp"
 #include "qmcrad/solver/solution.hpp"
+#include "qmcrad/solver/solve.hpp"
 #include "qmcrad/solver/solution_file.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "common/ray_casting.hpp"
@@ -103,18 +104,35 @@ std::pair<double, double> memory_mb() {
 
 using qmcrad::apps::seconds_since;
 
-// One run of the tool, in named steps: load, settle the settings (and a resume's), build
-// the ray caster and the pass, plan the sequences and the target, trace (replicates, then
-// to the target or the adaptive stop), write and report. Under MPI every rank runs every
-// step; rank 0 alone writes and reports.
-class Preprocess {
+// The MPI group as the solver's Distribution. For the tests of a failing rank:
+// QMCRAD_TEST_FAIL_RANK=r makes rank r fail after its first share of paths.
+class GroupDistribution : public sv::Distribution {
  public:
-  Preprocess(const Args& a, const qmcrad::apps::Group& group) : a_(a), group_(group) {
-    // For the tests of a failing rank: QMCRAD_TEST_FAIL_RANK=r makes rank r fail after
-    // its first share of paths.
+  explicit GroupDistribution(const qmcrad::apps::Group& group) : group_(group) {
     const char* fail_env = std::getenv("QMCRAD_TEST_FAIL_RANK");
     fail_rank_ = fail_env ? std::atoi(fail_env) : -1;
   }
+  int rank() const override { return group_.rank(); }
+  int size() const override { return group_.size(); }
+  void sum(sv::Tallies& tallies) override { group_.sum(tallies); }
+  void traced() override {
+    if (traced_once_ && group_.rank() == fail_rank_) throw std::runtime_error("failure injected by QMCRAD_TEST_FAIL_RANK");
+    traced_once_ = true;
+  }
+
+ private:
+  const qmcrad::apps::Group& group_;
+  int fail_rank_ = -1;
+  bool traced_once_ = false;
+};
+
+// One run of the tool, in named steps: load, settle the settings (and a resume's), build
+// the ray caster, plan the target and the solver, run it (solve.hpp: replicates, the pilot
+// and its element mesh, the paths to the target or the adaptive stop), write and report. Under MPI every rank runs every
+// step; rank 0 alone writes and reports.
+class Preprocess {
+ public:
+  Preprocess(const Args& a, const qmcrad::apps::Group& group) : a_(a), group_(group) {}
 
   int run() {
     t0_ = std::chrono::steady_clock::now();
@@ -124,13 +142,8 @@ class Preprocess {
     plan();
     setup_seconds_ = seconds_since(t0_);
     const auto t1 = std::chrono::steady_clock::now();
-    const double previous_seconds = solution_.seconds;
-    if (a_.replicates > 1) trace_replicates();
-    refine_mesh();
-    trace_to_target(t1);
+    solution_ = solver_->run(std::move(solution_), [&](const sv::SolveProgress& p) { show(p, t1); });
     if (progress()) std::fprintf(stderr, "\n");
-    solution_.seconds = previous_seconds + seconds_since(t1);
-    compute_radiance();
     if (!group_.root()) return kOk;  // rank 0 writes and reports
     write();
     report();
@@ -139,12 +152,7 @@ class Preprocess {
 
  private:
   bool progress() const { return group_.root() && stderr_is_terminal(); }
-  void compute_radiance() {
-    if (mesh_)
-      solution_.compute_radiance(scene(), *mesh_);
-    else
-      solution_.compute_radiance(scene());
-  }
+  const sv::ElementMesh* mesh() const { return solver_->mesh(); }
   sc::Scene& scene() { return loaded_.scene; }
 
   // The scene, its warnings, and what loading it cost.
@@ -181,8 +189,6 @@ class Preprocess {
     if (!a_.resume.empty()) {
       solution_ = sv::read_solution(a_.resume);
       sv::check_matches(solution_, scene(), a_.resume);
-      // A resumed solution goes on on its own elements (its mesh was decided by its pilot).
-      if (!solution_.per_triangle()) mesh_.emplace(solution_.elements, scene().triangle_count());
     }
     if (a_.analytic) {
       settings.analytic_reflectance = parse_rgb(a_.analytic_reflectance, "--analytic-reflectance");
@@ -201,7 +207,7 @@ class Preprocess {
     solution_.settings = settings;
   }
 
-  // The BVH and the particle pass.
+  // The BVH.
   void build() {
     if (progress())
       std::fprintf(stderr, "\033[Kqmcrad-preprocess: building the BVH of %zu triangles\r", scene().triangle_count());
@@ -211,174 +217,71 @@ class Preprocess {
     bvh_seconds_ = seconds_since(t);
     bvh_mb_ = memory_mb().first - before_mb, bvh_peak_mb_ = memory_mb().second;
     if (progress()) std::fprintf(stderr, "\033[K");
-    if (a_.resume.empty() && refine_.mode == sv::RefineMode::Uniform)
-      mesh_.emplace(sv::ElementMesh::uniform(scene().triangle_count(), refine_.level));
-    pass_ = std::make_unique<sv::ParticlePass>(scene(), *caster_, mesh_ ? &*mesh_ : nullptr);
-    solution_.total_power = pass_->total_power();
   }
 
-  // Dimensions, the target number of paths, one sequence per replicate, threads; and the
-  // options the sequence cannot serve.
+  // The target number of paths and the threads; the solver (solve.hpp), which checks the
+  // settings it cannot serve (a SettingError, said here with the option's name); the
+  // options the sequence makes pointless.
   void plan() {
     const sv::SolverSettings& settings = solution_.settings;
-    dims_ = sv::walk_dimensions(settings.bounces, settings.termination == sv::Termination::Discrete);
-    native_ = sv::walk_native_dimensions(scene().max_diffuse_reflectance(), settings.termination);
+    const std::uint32_t dims = sv::walk_dimensions(settings.bounces, settings.termination == sv::Termination::Discrete);
     const auto& info = qmc::sequence_info(qmc::parse_sequence(a_.sequence));
     const std::string name(info.name);
-    if (dims_ > info.max_dims && group_.root())
+    if (dims > info.max_dims && group_.root())
       std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
-                   dims_, name.c_str(), info.max_dims);
-    // (An unrandomised kind's padding past native_ is keyed by the seed too, but only the
-    // rare paths that outlive the tolerance's M read it: that is no use for a seed.)
-    if (a_.seed_given && !qmc::seed_changes_points(sv::walk_sequence_options(a_.sequence, dims_, a_.seed, 1)))
+                   dims, name.c_str(), info.max_dims);
+    // (An unrandomised kind's padding past the native dimensions is keyed by the seed too,
+    // but only the rare paths that outlive the tolerance's M read it: that is no use for a seed.)
+    if (a_.seed_given && !qmc::seed_changes_points(sv::walk_sequence_options(a_.sequence, dims, a_.seed, 1)))
       throw BadCommandLine("--seed needs a randomised sequence (" + name +
                            " is not, and needs no padding here: the seed would change nothing; e.g. sobol-owen)");
-    if (settings.layout == sv::Layout::Element && info.randomisation == qmc::Randomisation::StreamOffset)
-      throw BadCommandLine("--layout element needs a sequence of more than 2^31 points (random or a low-discrepancy one), not " +
-                           name);
-    if (a_.replicates > 1 && !info.randomised)
-      throw BadCommandLine("--replicates needs a randomised sequence (e.g. sobol-owen); " + name + " is not");
-    if ((adaptive() || !a_.resume.empty()) && !info.extensible)
+    if (!a_.resume.empty() && !info.extensible)
       throw BadCommandLine(name + " is a point set, not extensible: it cannot run adaptively or resume");
-    target_ = a_.paths ? a_.paths : (adaptive() || a_.target_error > 0 ? std::uint64_t{1} << 40 : 100000);
-    if (!a_.paths && scene().solver_defaults.count("paths") && !adaptive())
-      target_ = std::stoull(scene().solver_defaults.at("paths"));
-    // Replicate r runs with its own seed; one replicate is the plain run.
-    for (std::uint32_t r = 0; r < a_.replicates; ++r)
-      sequences_.push_back(sv::walk_sequence(a_.sequence, dims_, sv::replicate_seed(a_.sequence, a_.seed, r, a_.replicates, target_, dims_),
-                                             target_, native_));
-    // Default: the cores of this machine shared by the ranks on it.
-    threads_ = a_.threads ? a_.threads
-                          : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(std::max(1, group_.local_size())));
-    if (solution_.tallies.paths > target_)
-      throw BadCommandLine("--paths " + std::to_string(target_) + " is fewer than the " +
+    sv::SolveOptions o;
+    o.paths = a_.paths ? a_.paths : (adaptive() || a_.target_error > 0 ? std::uint64_t{1} << 40 : 100000);
+    if (!a_.paths && scene().solver_defaults.count("paths") && !adaptive()) o.paths = std::stoull(scene().solver_defaults.at("paths"));
+    if (solution_.tallies.paths > o.paths)
+      throw BadCommandLine("--paths " + std::to_string(o.paths) + " is fewer than the " +
                            std::to_string(solution_.tallies.paths) + " paths already in " + a_.resume);
-    walk_ = {settings.bounces, settings.termination, a_.weight_window, settings.layout};
-    if (walk_.layout == sv::Layout::Element && group_.size() > 1)
-      throw BadCommandLine("--layout element walks the arrays of one process: not under MPI (" + std::to_string(group_.size()) + " ranks)");
-    if (!refine_.pilot_paths) refine_.pilot_paths = sv::pilot_paths_for(walk_.termination);
-    if (refine_.max_elements && refine_.max_elements < scene().triangle_count())
-      throw BadCommandLine("--max-elements " + std::to_string(refine_.max_elements) + " is fewer than the scene's " +
-                           std::to_string(scene().triangle_count()) + " triangles (every triangle is at least one element)");
+    // Default: the cores of this machine shared by the processes on it.
+    o.threads = a_.threads ? a_.threads
+                           : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(std::max(1, group_.local_size())));
+    o.weight_window = a_.weight_window;
+    o.refine = a_.resume.empty() ? refine_ : sv::RefineOptions{sv::RefineMode::None};
+    o.epsilon = a_.epsilon;
+    o.delta_n = a_.delta_n;
+    o.window = a_.window;
+    o.target_error = a_.target_error;
+    o.fingerprint = solution_.fingerprint;
+    options_ = o;
+    try {
+      solver_ = std::make_unique<sv::Solver>(scene(), *caster_, settings, o, &distribution_);
+    } catch (const sv::SettingError& e) {
+      std::string flag = "--" + e.setting();
+      std::replace(flag.begin(), flag.end(), '_', '-');
+      throw BadCommandLine(flag + " " + e.detail());
+    }
   }
 
   bool adaptive() const { return a_.epsilon > 0; }
 
-  // Auto refinement (refine.hpp): the first pilot paths deposit into fine cells, the
-  // element mesh is decided from them, their cells go into the mesh's tallies, and the
-  // pass goes on over the mesh. Every rank traces the whole pilot (it is small), so all
-  // hold the same mesh and tallies without an exchange.
-  void refine_mesh() {
-    if (refine_.mode != sv::RefineMode::Auto || mesh_ || !a_.resume.empty()) return;  // a resume keeps its elements
-    if (progress())
-      std::fprintf(stderr, "\033[Kqmcrad-preprocess: pilot of %llu paths\r",
-                   static_cast<unsigned long long>(std::min(refine_.pilot_paths, target_)));
-    sv::Refined r = sv::pilot_and_refine(*pass_, sequences_[0], walk_, target_, threads_, refine_);
-    solution_.tallies = std::move(r.tallies);
-    refine_report_ = std::move(r.report);
-    refined_ = true;
-    if (!r.mesh) return;  // nothing split: a per-triangle solution
-    mesh_ = std::move(r.mesh);
-    pass_ = std::make_unique<sv::ParticlePass>(scene(), *caster_, &*mesh_);
-  }
-
-  // This rank's contiguous share of paths [first, first + n), added into part.
-  void trace_share(const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& part) {
-    const auto p = static_cast<sv::u128>(group_.size());
-    const auto lo = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group_.rank()) / p);
-    const auto hi = static_cast<std::uint64_t>(n * static_cast<sv::u128>(group_.rank() + 1) / p);
-    pass_->trace(sq, walk_, first + lo, hi - lo, threads_, part);
-    if (traced_once_ && group_.rank() == fail_rank_) throw std::runtime_error("failure injected by QMCRAD_TEST_FAIL_RANK");
-    traced_once_ = true;
-  }
-
-  // Paths [first, first + n) into tallies: every rank traces its share and the ranks'
-  // integer tallies are summed, so every rank holds the same total.
-  void trace(const qmc::Sequence& sq, std::uint64_t first, std::uint64_t n, sv::Tallies& into) {
-    if (group_.size() == 1) {
-      pass_->trace(sq, walk_, first, n, threads_, into);
-      return;
-    }
-    sv::Tallies part;
-    trace_share(sq, first, n, part);
-    group_.sum(part);
-    if (into.incoming.empty()) into = pass_->new_tallies();
-    into += part;
-  }
-
-  // Every delta-n paths per replicate: the replicates' spread gives the error of their
-  // mean; stop when its area-weighted 95% half-width is below --target-error (relative).
-  void trace_replicates() {
-    std::vector<sv::Tallies> rep(a_.replicates);
-    std::uint64_t per = 0;
-    while (per < target_) {
-      const std::uint64_t n = std::min(a_.delta_n, target_ - per);
-      std::vector<std::vector<sc::Color>> radiance;
-      for (std::uint32_t r = 0; r < a_.replicates; ++r) {
-        trace(sequences_[r], per, n, rep[r]);
-        sv::Solution one;
-        one.total_power = solution_.total_power;
-        one.tallies = rep[r];
-        one.compute_radiance(scene());
-        radiance.push_back(std::move(one.reflected));
-      }
-      per += n;
-      const sv::ReplicateEstimate e = sv::estimate_from_replicates(scene(), radiance);
-      error_history_.push_back(e.relative_half_width);
-      if (progress())
-        std::fprintf(stderr, "\r%llu paths x %u replicates  error +-%.3g   ", static_cast<unsigned long long>(per),
-                     a_.replicates, e.relative_half_width);
-      if (a_.target_error > 0 && e.relative_half_width < a_.target_error) {
-        terminated_at_ = per;
-        break;
-      }
-    }
-    for (const auto& t : rep) solution_.tallies += t;
-    target_ = solution_.tallies.paths;  // done: trace_to_target traces nothing
-  }
-
-  // Chunks of paths up to the target, or windows of delta-n until the adaptive stop.
-  void trace_to_target(std::chrono::steady_clock::time_point t1) {
-    const std::uint64_t chunk = adaptive() ? a_.delta_n : std::max<std::uint64_t>(4096, target_ / 100);
-    // The element layout's paths walk in whole arrays: a chunk ends at an array's end.
-    const bool arrays = walk_.layout == sv::Layout::Element;
-    // A fixed N under MPI: each rank keeps its shares and the ranks sum once at the end (a
-    // sum per chunk would move the whole tally set every chunk); adaptive runs sum every
-    // window, since every rank needs the total to decide.
-    const bool sum_at_end = !adaptive() && group_.size() > 1;
-    sv::Tallies mine;
-    const std::uint64_t resumed_paths = solution_.tallies.paths;
-    std::uint64_t done = resumed_paths;
-    while (done < target_) {
-      const std::uint64_t n = arrays ? std::min(target_ - done, (done / sv::kArrayPaths + 1) * sv::kArrayPaths - done)
-                                     : std::min(chunk, target_ - done);
-      if (sum_at_end)
-        trace_share(sequences_[0], done, n, mine);
+  // The progress line on a terminal: the pilot, the replicates' error, or the paths, their
+  // rate and what is left (the estimated time, or the adaptive stop's last dE).
+  void show(const sv::SolveProgress& p, std::chrono::steady_clock::time_point t1) const {
+    if (!progress()) return;
+    using Stage = sv::SolveProgress::Stage;
+    const auto n = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+    if (p.stage == Stage::Pilot) {
+      std::fprintf(stderr, "\033[Kqmcrad-preprocess: pilot of %llu paths\r", n(p.target));
+    } else if (p.stage == Stage::Replicates) {
+      std::fprintf(stderr, "\r%llu paths x %u replicates  error +-%.3g   ", n(p.paths), a_.replicates, p.error.value_or(0));
+    } else {
+      const double rate = static_cast<double>(p.paths - p.resumed) / std::max(seconds_since(t1), 1e-9);
+      if (adaptive())
+        std::fprintf(stderr, "\r%llu paths  %.3g paths/s  dE %.3g   ", n(p.paths), rate, p.delta_e.value_or(0));
       else
-        trace(sequences_[0], done, n, solution_.tallies);
-      done += n;
-      if (adaptive()) {
-        compute_radiance();
-        if (stop_.add(solution_.area, solution_.emitted, solution_.reflected)) {
-          terminated_at_ = solution_.tallies.paths;
-          break;
-        }
-      }
-      if (progress()) {
-        const double rate = static_cast<double>(done - resumed_paths) / std::max(seconds_since(t1), 1e-9);
-        const auto& history = stop_.history();
-        if (adaptive())
-          std::fprintf(stderr, "\r%llu paths  %.3g paths/s  dE %.3g   ", static_cast<unsigned long long>(done), rate,
-                       history.empty() ? 0.0 : history.back());
-        else
-          std::fprintf(stderr, "\r%llu / %llu paths  %.3g paths/s  ETA %.0f s   ", static_cast<unsigned long long>(done),
-                       static_cast<unsigned long long>(target_), rate, static_cast<double>(target_ - done) / rate);
-      }
-    }
-    if (sum_at_end) {
-      if (mine.incoming.empty()) mine = pass_->new_tallies();
-      group_.sum(mine);
-      solution_.tallies += mine;
+        std::fprintf(stderr, "\r%llu / %llu paths  %.3g paths/s  ETA %.0f s   ", n(p.paths), n(p.target), rate,
+                     static_cast<double>(p.target - p.paths) / rate);
     }
   }
 
@@ -411,20 +314,21 @@ class Preprocess {
     j["rays_per_second"] = static_cast<double>(T.rays) / std::max(solution_.seconds, 1e-12);
     j["paths_per_second"] = static_cast<double>(T.paths) / std::max(solution_.seconds, 1e-12);
     j["bounces"] = settings.bounces;
-    j["dimensions"] = dims_;
-    j["native_dimensions"] = sequences_.front().native_dims();
+    const sv::SolveReport& sr = solver_->report();
+    j["dimensions"] = sr.dimensions;
+    j["native_dimensions"] = sr.native_dimensions;
     j["sequence"] = settings.sequence;
     j["seed"] = settings.seed;
     j["analytic"] = settings.analytic;
     j["termination"] = a_.termination;
     j["layout"] = a_.layout;
-    j["threads"] = threads_;
+    j["threads"] = options_.threads;
     j["ranks"] = group_.size();
     j["triangles"] = scene().triangle_count();
-    j["elements"] = mesh_ ? mesh_->size() : scene().triangle_count();
-    j["refine"] = {{"mode", a_.resume.empty() ? sv::refine_name(refine_) : (mesh_ ? "resumed elements" : "none")}};
-    if (refined_) {
-      const sv::RefineReport& r = refine_report_;
+    j["elements"] = mesh() ? mesh()->size() : scene().triangle_count();
+    j["refine"] = {{"mode", a_.resume.empty() ? sv::refine_name(refine_) : (mesh() ? "resumed elements" : "none")}};
+    if (sr.refine) {
+      const sv::RefineReport& r = *sr.refine;
       j["refine"]["tolerance"] = refine_.tolerance;
       j["refine"]["max_level"] = refine_.max_level;
       j["refine"]["max_elements"] = refine_.max_elements ? refine_.max_elements : sv::default_max_elements(scene().triangle_count());
@@ -439,10 +343,10 @@ class Preprocess {
     j["truncated_fraction"] = T.fraction_of_emitted(T.truncated);
     j["back_face_hits"] = T.back_face_hits;
     j["unhit_triangles"] = unhit;
-    j["delta_e"] = stop_.history();
+    j["delta_e"] = sr.delta_e;
     j["replicates"] = a_.replicates;
-    j["error_estimate"] = error_history_;
-    j["terminated_at"] = terminated_at_ ? json(*terminated_at_) : json(nullptr);
+    j["error_estimate"] = sr.error_estimate;
+    j["terminated_at"] = sr.stopped_at ? json(*sr.stopped_at) : json(nullptr);
     // Illuminance (lx) and luminance (cd/m^2) over all elements, per material and per
     // named surface (photometry.hpp gives the convention).
     const sv::Photometry ph = sv::photometry(solution_, scene());
@@ -472,14 +376,14 @@ class Preprocess {
                   static_cast<double>(T.rays) / std::max(solution_.seconds, 1e-12), solution_.settings.bounces,
                   solution_.settings.sequence.c_str(), 100 * T.fraction_of_emitted(T.escaped),
                   static_cast<unsigned long long>(T.back_face_hits),
-                  terminated_at_ ? (", terminated at " + std::to_string(*terminated_at_) + " paths").c_str() : "",
+                  solver_->report().stopped_at ? (", terminated at " + std::to_string(*solver_->report().stopped_at) + " paths").c_str() : "",
                   a_.output.c_str());
     }
     if (unhit)
       std::fprintf(stderr,
                    "qmcrad-preprocess: note: %zu of %zu %s received no particle: their reflected radiance is 0 "
                    "(more paths, or they see no light)\n",
-                   unhit, mesh_ ? mesh_->size() : scene().triangle_count(), mesh_ ? "elements" : "triangles");
+                   unhit, mesh() ? mesh()->size() : scene().triangle_count(), mesh() ? "elements" : "triangles");
     if (T.back_face_hits)
       std::fprintf(stderr, "qmcrad-preprocess: warning: %llu particles hit the back of one-sided faces (flipped normals?)\n",
                    static_cast<unsigned long long>(T.back_face_hits));
@@ -487,25 +391,14 @@ class Preprocess {
 
   const Args& a_;
   const qmcrad::apps::Group& group_;
-  int fail_rank_ = -1;
-  bool traced_once_ = false;
   std::chrono::steady_clock::time_point t0_;
   sc::LoadedScene loaded_;
   sv::Solution solution_;
   std::unique_ptr<sc::RayCaster> caster_;
-  std::unique_ptr<sv::ParticlePass> pass_;
   sv::RefineOptions refine_;
-  std::optional<sv::ElementMesh> mesh_;
-  sv::RefineReport refine_report_;
-  bool refined_ = false;
-  std::uint32_t dims_ = 0, native_ = 0;  // the walk's dimensions, and those an unrandomised sequence makes itself
-  std::uint64_t target_ = 0;
-  unsigned threads_ = 1;
-  std::vector<qmc::Sequence> sequences_;
-  sv::WalkOptions walk_;
-  sv::DeltaEStop stop_{a_.epsilon, a_.window};
-  std::optional<std::uint64_t> terminated_at_;
-  std::vector<double> error_history_;
+  sv::SolveOptions options_;
+  GroupDistribution distribution_{group_};
+  std::unique_ptr<sv::Solver> solver_;
   double load_seconds_ = 0, scene_mb_ = 0, load_peak_mb_ = 0, bvh_seconds_ = 0, bvh_mb_ = 0, bvh_peak_mb_ = 0, setup_seconds_ = 0;
 };
 

@@ -23,6 +23,7 @@
 #include "qmcrad/image/io.hpp"
 #include "qmcrad/scene/validate.hpp"
 #include "qmcrad/solver/refine.hpp"
+#include "qmcrad/solver/solve.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "study.hpp"
@@ -49,31 +50,22 @@ struct Solved {
 
 Solved solve(const Prepared& p, const std::string& mode, const std::string& sequence, std::uint64_t seed, std::uint64_t paths,
              unsigned threads) {
-  const std::uint32_t bounces = solver::default_bounces(p.scene.max_diffuse_reflectance());
-  const solver::WalkOptions walk{bounces, solver::Termination::Truncated};
-  const qmc::Sequence seq = solver::walk_sequence(sequence, solver::walk_dimensions(bounces), seed, paths);
-  const solver::RefineOptions r = solver::parse_refine(mode);
+  solver::SolverSettings settings;
+  settings.sequence = sequence;
+  settings.seed = seed;
+  settings.bounces = solver::default_bounces(p.scene.max_diffuse_reflectance());
+  settings.termination = solver::Termination::Truncated;
+  settings.analytic = p.analytic;
+  solver::SolveOptions o;
+  o.paths = paths;
+  o.refine = solver::parse_refine(mode);
+  o.threads = threads;
+  o.fingerprint = p.fingerprint;
   const auto t0 = std::chrono::steady_clock::now();
-  std::optional<solver::ElementMesh> mesh;
-  solver::Tallies tallies;
-  if (r.mode == solver::RefineMode::Uniform) mesh.emplace(solver::ElementMesh::uniform(p.scene.triangle_count(), r.level));
-  if (r.mode == solver::RefineMode::Auto) {
-    solver::Refined refined = solver::pilot_and_refine(*p.pass, seq, walk, paths, threads, r);
-    mesh = std::move(refined.mesh);
-    tallies = std::move(refined.tallies);
-  }
-  const solver::ParticlePass fine(p.scene, *p.caster, mesh ? &*mesh : nullptr);
-  fine.trace(seq, walk, tallies.paths, paths - tallies.paths, threads, tallies);
+  solver::Solver solver(p.scene, *p.caster, settings, o);
   Solved s;
-  s.solution.fingerprint = p.fingerprint;
-  s.solution.settings.analytic = p.analytic;
-  s.solution.total_power = p.pass->total_power();
-  s.solution.tallies = std::move(tallies);
-  if (mesh)
-    s.solution.compute_radiance(p.scene, *mesh);
-  else
-    s.solution.compute_radiance(p.scene);
-  s.elements = mesh ? mesh->size() : p.scene.triangle_count();
+  s.solution = solver.run();
+  s.elements = solver.mesh() ? solver.mesh()->size() : p.scene.triangle_count();
   s.seconds = seconds_since(t0);
   return s;
 }

@@ -16,6 +16,7 @@
 #include "qmcrad/scene/files.hpp"
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/solution.hpp"
+#include "qmcrad/solver/solve.hpp"
 #include "common/ray_casting.hpp"
 
 namespace fs = std::filesystem;
@@ -62,13 +63,9 @@ image::Image mean_of(const image::Image& a, const image::Image& b) {
 }
 
 solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies) {
-  solver::Solution s;
-  s.fingerprint = p.fingerprint;
-  s.settings.analytic = p.analytic;
-  s.total_power = p.pass->total_power();
-  s.tallies = tallies;
-  s.compute_radiance(p.scene);
-  return s;
+  solver::SolverSettings settings;
+  settings.analytic = p.analytic;
+  return solver::solution_of(*p.pass, tallies, settings, p.fingerprint);
 }
 
 bool replicable(const std::string& name) {

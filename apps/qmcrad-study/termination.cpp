@@ -12,6 +12,7 @@
 #include <thread>
 #include <tuple>
 
+#include "qmcrad/solver/solve.hpp"
 #include "qmcrad/solver/stopping.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "common/timing.hpp"
@@ -85,22 +86,28 @@ void measure_replicate(const Plan& plan, const Prepared& p, const std::string& b
                        const std::string& seq, std::uint32_t r, std::uint32_t R, std::vector<Run>& runs) {
   const Options& o = plan.o;
   const std::uint32_t dims = solver::walk_dimensions(bounces);
-  const solver::WalkOptions walk{bounces, solver::Termination::Truncated};
-  const qmc::Sequence sequence =
-      solver::walk_sequence(seq, dims, solver::replicate_seed(seq, o.seed, r, R, o.max_paths, dims), o.max_paths);
-  solver::Tallies t;
-  solver::DeltaEStop stop(plan.eps.back(), o.window);
+  solver::SolverSettings settings;
+  settings.sequence = seq;
+  settings.seed = solver::replicate_seed(seq, o.seed, r, R, o.max_paths, dims);  // one run per replicate
+  settings.bounces = bounces;
+  settings.termination = solver::Termination::Truncated;
+  settings.analytic = p.analytic;
+  solver::SolveOptions so;
+  so.paths = o.max_paths;
+  so.refine.mode = solver::RefineMode::None;
+  so.epsilon = plan.eps.back();
+  so.delta_n = o.delta_n;
+  so.window = o.window;
+  so.threads = plan.threads;
+  so.fingerprint = p.fingerprint;
+  solver::Solver solver(p.scene, *p.caster, settings, so);
   std::vector<double> seconds, dsw;  // after each window
   const auto t0 = std::chrono::steady_clock::now();
-  while (t.paths < o.max_paths) {
-    const std::uint64_t n = std::min(o.delta_n, o.max_paths - t.paths);
-    p.pass->trace(sequence, walk, t.paths, n, plan.threads, t);
-    const solver::Solution s = solution_of(p, t);
-    const bool done = stop.add(p.scene, s.reflected);
+  solver.run({}, [&](const solver::SolveProgress& pr) {
     seconds.push_back(apps::seconds_since(t0));
-    dsw.push_back(p.analytic ? solver::solution_errors(s, nullptr).delta_sigma_w : std::nan(""));
-    if (done) break;
-  }
+    dsw.push_back(p.analytic ? solver::solution_errors(*pr.solution, nullptr).delta_sigma_w : std::nan(""));
+  });
+  const std::vector<double>& history = solver.report().delta_e;
   for (const double e : plan.eps) {
     Run run;
     run.scene = p.label;
@@ -109,7 +116,7 @@ void measure_replicate(const Plan& plan, const Prepared& p, const std::string& b
     run.bounces = bounces;
     run.replicate = r;
     run.epsilon = e;
-    if (const auto w = solver::DeltaEStop::windows_to_stop(stop.history(), e, o.window)) {
+    if (const auto w = solver::DeltaEStop::windows_to_stop(history, e, o.window)) {
       run.paths = *w * o.delta_n;
       run.seconds = seconds[*w - 1];
       run.delta_sigma_w = dsw[*w - 1];

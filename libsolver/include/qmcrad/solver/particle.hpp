@@ -221,6 +221,8 @@ class ParticlePass {
   ParticlePass& operator=(const ParticlePass&) = delete;
 
   const scene::Scene& scene() const { return scene_; }
+  /// The element mesh hits deposit into (null: the scene's triangles).
+  const ElementMesh* elements() const { return elements_; }
   const PowerTable& power_table() const { return power_; }
   /// Total emitted power per channel, S_c: the unit of the tallies is S_c / N.
   const scene::Color& total_power() const { return power_.total_power(); }
