@@ -27,7 +27,9 @@ struct Line {
 std::vector<Line> split_lines(std::string_view text);
 
 /// The same lines, one at a time, without copying them (a line joined by a trailing
-/// backslash is copied once): f(number, text). For files of millions of lines.
+/// backslash is copied once): f(number, text). For files of millions of lines. text views
+/// the file's text, except for a joined line: a buffer of this function's, valid only
+/// during the call (a caller that keeps views of it copies it first).
 template <class F>
 void for_each_line(std::string_view text, F&& f) {
   std::size_t number = 1, start = 0, pending_number = 0;

@@ -304,3 +304,21 @@ TEST(SceneFile, LightsInLumensAndCandelasPerSquareMetre) {
   expect_error("photometric/mirror_lumens.toml", Kind::Invalid, {"mirror_lumens.toml:5:", "mirrors do not emit"});
   expect_error("photometric/zero_lumens.toml", Kind::Invalid, {"zero_lumens.toml:4:", "lumens 0", "must be positive"});
 }
+
+// Fuzzing findings, each with its input kept as a fixture (and a seed of fuzz/):
+// an OFF line joined by a trailing backslash was read from a freed buffer
+// (fuzz_joined_lines.off: a use after free under ASan); a PLY element of no properties
+// was counted through item by item (fuzz_empty_elements.ply promises 10^8: a hang).
+TEST(ImportOff, AJoinedLineKeepsItsValues) {
+  const auto loaded = sc::load_scene(fixture("joined_face.off"));
+  ASSERT_EQ(loaded.scene.triangle_count(), 2u);
+  EXPECT_EQ(loaded.scene.triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
+  EXPECT_EQ(loaded.scene.triangles[1], (std::array<std::uint32_t, 3>{1, 3, 2}));
+  EXPECT_THROW(sc::load_scene(fixture("fuzz_joined_lines.off")), sc::SceneError);
+}
+
+TEST(ImportPly, ElementsOfNoPropertiesAreSkipped) {
+  const auto loaded = sc::load_scene(fixture("empty_elements.ply"));
+  EXPECT_EQ(loaded.scene.triangle_count(), 1u);
+  EXPECT_THROW(sc::load_scene(fixture("fuzz_empty_elements.ply")), sc::SceneError);
+}

@@ -5,6 +5,9 @@
 
 #include <bit>
 #include <cstring>
+#include <deque>
+#include <functional>
+#include <string>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -58,9 +61,12 @@ std::optional<detail::Rgb8> parse_color(std::span<const std::string_view> tok, c
   return rgb;
 }
 
-// The logical lines of an ascii OFF: comments removed, blank lines skipped.
+// The logical lines of an ascii OFF: comments removed, blank lines skipped. Their tokens
+// view the file's text, or for a line joined by a trailing backslash (which for_each_line
+// hands over in a buffer of its own, valid during the call only) a copy kept in joined.
 struct Lines {
   std::vector<std::pair<std::size_t, std::vector<std::string_view>>> items;
+  std::deque<std::string> joined;
   std::size_t next = 0;
   bool done() const { return next >= items.size(); }
 };
@@ -233,6 +239,9 @@ MeshData read_off(const std::string& path, bool colors) {
   Lines lines;  // the logical lines after the keyword's
   detail::for_each_line(text, [&](std::size_t number, std::string_view line) {
     if (number <= k.line) return;
+    const std::less<const char*> before;
+    if (before(line.data(), text.data()) || before(text.data() + text.size(), line.data() + line.size()))
+      line = lines.joined.emplace_back(line);  // not a view of the text: a joined line
     auto tok = detail::tokens(line);
     if (!tok.empty()) lines.items.emplace_back(number, std::move(tok));
   });

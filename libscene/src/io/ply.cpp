@@ -261,6 +261,9 @@ struct Polygon {
 void read_element(const Element& e, Body& body, std::uint64_t left, const std::string& path, detail::MeshBuilder& b,
                   std::vector<std::int64_t>& pool, std::vector<Polygon>& polygons) {
   const bool is_vertex = e.name == "vertex", is_face = e.name == "face", is_strip = e.name == "tristrips";
+  // Items of no properties take no bytes and say nothing: skipped, not counted through (a
+  // header may promise 10^8 of them, found by fuzzing). Vertices and faces need theirs.
+  if (e.properties.empty() && !is_vertex && !is_face && !is_strip) return;
   std::size_t x = kNone, y = kNone, z = kNone, r = kNone, g = kNone, bl = kNone, indices = kNone;
   std::size_t nx = kNone, ny = kNone, nz = kNone;
   if (is_vertex) {
