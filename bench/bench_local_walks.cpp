@@ -39,9 +39,9 @@ namespace {
 using qmcrad::qmc::Sequence;
 using qmcrad::qmc::SequenceOptions;
 
-constexpr double kRho = 0.5;     // every face's reflectance, and the roulette's survival
-constexpr double kL0 = 0.5;      // every face's emission (the exact L is L0 / (1 - rho) = 1)
-constexpr std::uint32_t kM = 52; // the cap: rho^(M+2) < 2^-53, as qmcrad's roulette default
+constexpr double kRho = 0.5;      // every face's reflectance, and the roulette's survival
+constexpr double kL0 = 0.5;       // every face's emission (the exact L is L0 / (1 - rho) = 1)
+constexpr std::uint32_t kM = 52;  // the cap: rho^(M+2) < 2^-53, as qmcrad's roulette default
 
 struct Point {
   double x[3];
@@ -141,7 +141,8 @@ struct Result {
 double rms(const std::vector<double>& hits, std::uint64_t n, std::size_t elements, bool reflected_only) {
   double sum = 0;
   for (const double h : hits) {
-    const double l = (reflected_only ? 0.0 : kL0) + kRho * h * (kL0 * 6.0 / static_cast<double>(n)) / (6.0 / static_cast<double>(elements));
+    const double l =
+        (reflected_only ? 0.0 : kL0) + kRho * h * (kL0 * 6.0 / static_cast<double>(n)) / (6.0 / static_cast<double>(elements));
     const double exact = reflected_only ? kRho * kL0 : 1.0;  // the first hits: rho L0
     sum += (l - exact) * (l - exact);
   }
@@ -279,8 +280,8 @@ int main(int argc, char** argv) {
       for (const auto& l : layouts)
         for (const auto& s : sequences) {
           const Result r = l == "path" ? path_walks(cube, s, paths) : element_walks(cube, s, paths, l);
-          std::printf("| %zu %s | %s | %s | %.3e | %.3e |\n", cube.elements(), quads ? "squares" : "triangles", l.c_str(), s.c_str(),
-                      r.error, r.first);
+          std::printf("| %zu %s | %s | %s | %.3e | %.3e |\n", cube.elements(), quads ? "squares" : "triangles", l.c_str(),
+                      s.c_str(), r.error, r.first);
           std::fflush(stdout);
         }
     }

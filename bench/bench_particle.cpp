@@ -51,7 +51,9 @@ int main(int argc, char** argv) {
     for (const char* name : {"cube", "office", "cornell-box", "teapot-box", "living-room"})
       scenes.push_back(data + "/scenes/" + name + "/scene.toml");
 
-  std::printf("| scene | triangles | M | rays/path | Embree rays/s | Embree streams of 256 | RayCaster::intersect rays/s | batches of 64 | pass rays/s | pass / Embree |\n");
+  std::printf(
+      "| scene | triangles | M | rays/path | Embree rays/s | Embree streams of 256 | RayCaster::intersect rays/s | batches of 64 "
+      "| pass rays/s | pass / Embree |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& file : scenes) {
     sc::Scene s = sc::load_scene(file).scene;
@@ -64,8 +66,9 @@ int main(int argc, char** argv) {
     rho = std::min(rho, 0.999);
     const sv::Termination kind = sv::parse_termination(termination);
     const sv::WalkOptions walk{sv::default_walk_bounces(rho, kind), kind};
-    const qmc::Sequence seq(sv::walk_sequence_options(sequence, sv::walk_dimensions(walk.bounces, kind == sv::Termination::Discrete),
-                                                      1, paths, sv::walk_native_dimensions(rho, kind)));
+    const qmc::Sequence seq(sv::walk_sequence_options(sequence,
+                                                      sv::walk_dimensions(walk.bounces, kind == sv::Termination::Discrete), 1,
+                                                      paths, sv::walk_native_dimensions(rho, kind)));
     double pass_rate = 0, ceiling = 0, wrapped = 0, batched = 0, streamed = 0;
     std::uint64_t rays = 0;
     std::vector<sc::Ray> sample;
@@ -82,8 +85,9 @@ int main(int argc, char** argv) {
       streamed = std::max(streamed, qmcrad::bench::ceiling_rays_per_second(caster, sample, threads, 256));
     }
     const std::string name = std::filesystem::path(file).parent_path().filename().string();  // the scene's folder
-    std::printf("| %s | %zu | %u | %.2f | %.3g | %.3g | %.3g | %.3g | %.3g | %.2f |\n", name.c_str(), s.triangle_count(), walk.bounces,
-                static_cast<double>(rays) / static_cast<double>(paths), ceiling, streamed, wrapped, batched, pass_rate, pass_rate / ceiling);
+    std::printf("| %s | %zu | %u | %.2f | %.3g | %.3g | %.3g | %.3g | %.3g | %.2f |\n", name.c_str(), s.triangle_count(),
+                walk.bounces, static_cast<double>(rays) / static_cast<double>(paths), ceiling, streamed, wrapped, batched,
+                pass_rate, pass_rate / ceiling);
     std::fflush(stdout);
   }
   return 0;

@@ -54,8 +54,7 @@ int main(int argc, char** argv) {
   app.add_option("--dims", dims, "Dimensions per point")->capture_default_str();
   app.add_option("--seconds", seconds, "Minimum time per measurement")->capture_default_str();
   app.add_option("--repeats", repeats, "Measurements per sequence (best is kept)")->capture_default_str();
-  app.add_option("--start", start, "First point index (large values exercise long digit expansions)")
-      ->capture_default_str();
+  app.add_option("--start", start, "First point index (large values exercise long digit expansions)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   double sink = 0;

@@ -44,7 +44,8 @@ sc::Scene synthetic(std::size_t n) {
         for (int j = 0; j <= cells; ++j) s.vertices.push_back(f.o + (double(i) / cells) * a + (double(j) / cells) * b);
       for (int i = 0; i < cells; ++i)
         for (int j = 0; j < cells; ++j) {
-          const std::uint32_t v00 = base + static_cast<std::uint32_t>(i * (cells + 1) + j), v10 = v00 + static_cast<std::uint32_t>(cells + 1);
+          const std::uint32_t v00 = base + static_cast<std::uint32_t>(i * (cells + 1) + j),
+                              v10 = v00 + static_cast<std::uint32_t>(cells + 1);
           s.triangles.push_back({v00, v10, v10 + 1});
           s.triangles.push_back({v00, v10 + 1, v00 + 1});
         }
@@ -124,8 +125,13 @@ Row measure(const std::string& name, const sc::Scene& s, std::size_t n_rays, uns
       });
     for (auto& t : pool) t.join();
   });
-  return {name, s.triangle_count(), caster.build_seconds(), rate(rays.size(), closest_s), rate(rays.size(), mt_s),
-          rate(rays.size(), occluded_s), static_cast<double>(hit) / static_cast<double>(rays.size())};
+  return {name,
+          s.triangle_count(),
+          caster.build_seconds(),
+          rate(rays.size(), closest_s),
+          rate(rays.size(), mt_s),
+          rate(rays.size(), occluded_s),
+          static_cast<double>(hit) / static_cast<double>(rays.size())};
 }
 
 }  // namespace
@@ -154,11 +160,13 @@ int main(int argc, char** argv) {
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     rows.push_back(measure("synthetic", s, n_rays, threads));
   }
-  std::printf("| scene | triangles | BVH build s | closest hit rays/s (1 thread) | ratio to cube | rays/s (%u threads) | occlusion rays/s | hit fraction |\n",
-              threads);
+  std::printf(
+      "| scene | triangles | BVH build s | closest hit rays/s (1 thread) | ratio to cube | rays/s (%u threads) | occlusion "
+      "rays/s | hit fraction |\n",
+      threads);
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Row& r : rows)
-    std::printf("| %s | %zu | %.4f | %.3g | %.2f | %.3g | %.3g | %.4f |\n", r.name.c_str(), r.triangles, r.build_s,
-                r.closest, r.closest / rows[0].closest, r.closest_mt, r.occluded, r.hit_fraction);
+    std::printf("| %s | %zu | %.4f | %.3g | %.2f | %.3g | %.3g | %.4f |\n", r.name.c_str(), r.triangles, r.build_s, r.closest,
+                r.closest / rows[0].closest, r.closest_mt, r.occluded, r.hit_fraction);
   return 0;
 }

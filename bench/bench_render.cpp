@@ -46,8 +46,8 @@ int main(int argc, char** argv) {
     const auto img = sv::render(s, caster, sol, s.cameras[0],
                                 {.width = size, .height = size, .spp = spp, .gather = gather, .threads = threads});
     const double rays = static_cast<double>(img.stats.eye_rays + img.stats.shadow_rays + img.stats.gather_rays);
-    std::printf("| %s | %ux%u | %u | %u | %u | %.2f | %.3g | %.3g | %.3g | %.2f |\n", scene_name.c_str(), size, size, spp,
-                gather, threads, img.stats.seconds, rays, rays / img.stats.seconds, ceiling,
+    std::printf("| %s | %ux%u | %u | %u | %u | %.2f | %.3g | %.3g | %.3g | %.2f |\n", scene_name.c_str(), size, size, spp, gather,
+                threads, img.stats.seconds, rays, rays / img.stats.seconds, ceiling,
                 rays / img.stats.seconds / (ceiling * threads));
     std::fflush(stdout);
   }

@@ -83,7 +83,8 @@ inline double ceiling_rays_per_second(const sc::RayCaster& caster, const std::ve
       const std::size_t lo = work.size() * id / threads, hi = work.size() * (id + 1) / threads;
       if (stream) {
         for (std::size_t k = lo; k < hi; k += stream)
-          rtcIntersect1M(scene, &context, work.data() + k, static_cast<unsigned>(std::min<std::size_t>(stream, hi - k)), sizeof(RTCRayHit));
+          rtcIntersect1M(scene, &context, work.data() + k, static_cast<unsigned>(std::min<std::size_t>(stream, hi - k)),
+                         sizeof(RTCRayHit));
         return;
       }
       for (std::size_t k = lo; k < hi; ++k) rtcIntersect1(scene, &context, &work[k]);

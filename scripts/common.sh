@@ -50,6 +50,13 @@ qmcrad_install_test_tools() {
   local pkgs=()
   if ! command -v node >/dev/null || ! command -v npm >/dev/null; then pkgs+=(nodejs npm); fi
   command -v chromium >/dev/null || pkgs+=(chromium)
+  # The source format's check (scripts/check_format.sh) and the readers' fuzzing (fuzz/):
+  # clang-format, clang and its libFuzzer runtime (a recommendation of clang, not a dependency).
+  command -v clang-format >/dev/null || pkgs+=(clang-format)
+  command -v clang++ >/dev/null || pkgs+=(clang)
+  if command -v dpkg-query >/dev/null && ! dpkg-query -W -f='${Status}' libclang-rt-14-dev 2>/dev/null | grep -q 'install ok installed'; then
+    pkgs+=(libclang-rt-14-dev)
+  fi
   if [ ${#pkgs[@]} -gt 0 ]; then
     qmcrad_log "installing: ${pkgs[*]}"
     local sudo=()
@@ -88,4 +95,27 @@ qmcrad_build() {
   cmake -S "$QMCRAD_ROOT" -B "$QMCRAD_BUILD_DIR" "${args[@]}" >/dev/null
   qmcrad_log "building"
   cmake --build "$QMCRAD_BUILD_DIR" -j "$(nproc)"
+}
+
+# Whether clang++ here builds libFuzzer harnesses under ASan and UBSan.
+qmcrad_have_fuzzer() {
+  command -v clang++ >/dev/null || return 1
+  local dir
+  dir=$(mktemp -d)
+  printf 'extern "C" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long) { return 0; }\n' > "$dir/probe.cpp"
+  clang++ -fsanitize=fuzzer,address,undefined "$dir/probe.cpp" -o "$dir/probe" >/dev/null 2>&1
+  local rc=$?
+  rm -rf "$dir"
+  return $rc
+}
+
+# The readers' fuzzing (fuzz/CMakeLists.txt): a clang build of libscene and the harnesses
+# in $QMCRAD_BUILD_DIR/fuzz, then QMCRAD_FUZZ_RUNS inputs a format (ctest -L fuzz).
+qmcrad_fuzz() {
+  local dir=$QMCRAD_BUILD_DIR/fuzz
+  qmcrad_log "fuzzing the readers (clang, libFuzzer, ASan, UBSan) in $dir"
+  CXX=clang++ cmake -S "$QMCRAD_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQMCRAD_FUZZ=ON \
+    -DQMCRAD_BUILD_TESTS=OFF -DQMCRAD_BUILD_BENCH=OFF -DQMCRAD_MPI=OFF ${QMCRAD_FUZZ_RUNS:+-DQMCRAD_FUZZ_RUNS=$QMCRAD_FUZZ_RUNS} >/dev/null
+  cmake --build "$dir" --target qmcrad-fuzz -j "$(nproc)"
+  ctest --test-dir "$dir" -L fuzz --output-on-failure -j "$(nproc)"
 }

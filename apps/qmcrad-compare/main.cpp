@@ -56,12 +56,9 @@ im::Rgb ramp(double t) {
   t = std::clamp(t, 0.0, 1.0) * 4;
   const int k = std::min(3, static_cast<int>(t));
   const double f = t - k;
-  auto c = [&](int ch) {
-    return static_cast<float>(stops[k][ch] + f * (stops[k + 1][ch] - stops[k][ch]));
-  };
+  auto c = [&](int ch) { return static_cast<float>(stops[k][ch] + f * (stops[k + 1][ch] - stops[k][ch])); };
   return {c(0), c(1), c(2)};
 }
-
 
 void write_diff(const im::Image& a, const im::Image& b, double peak, const std::string& path) {
   const std::uint32_t bar = 16;
@@ -120,13 +117,14 @@ int compare_images(const Args& a) {
       warns += w;
     }
   const double pixels = static_cast<double>(img.width()) * img.height();
-  const int code = 100.0 * static_cast<double>(fails) / pixels > a.fail_percent ? kFail
+  const int code = 100.0 * static_cast<double>(fails) / pixels > a.fail_percent   ? kFail
                    : 100.0 * static_cast<double>(warns) / pixels > a.warn_percent ? kWarn
-                                                                                    : kPass;
+                                                                                  : kPass;
   if (!a.diff.empty()) write_diff(img, ref, r.max_abs, a.diff);
-  const std::map<std::string, double> metrics{{"mse", r.mse},       {"rmse", r.rmse},         {"psnr", r.psnr},
-                                              {"mean_abs", r.mean_abs}, {"max_abs", r.max_abs}, {"relative_mse", r.relative_mse},
-                                              {"ssim", r.ssim}, {"relative_rmse", r.relative_rmse}};
+  const std::map<std::string, double> metrics{{"mse", r.mse},         {"rmse", r.rmse},
+                                              {"psnr", r.psnr},       {"mean_abs", r.mean_abs},
+                                              {"max_abs", r.max_abs}, {"relative_mse", r.relative_mse},
+                                              {"ssim", r.ssim},       {"relative_rmse", r.relative_rmse}};
   if (!a.metric.empty()) {
     std::printf("%.17g\n", metrics.at(a.metric));
   } else if (a.as_json) {
@@ -139,11 +137,14 @@ int compare_images(const Args& a) {
     j["result"] = code == kPass ? "pass" : code == kWarn ? "warning" : "failure";
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("MSE %.6g  RMSE %.6g  PSNR %.4g dB  mean abs %.6g  max abs %.6g at (%u, %u) channel %u\nrelative MSE %.6g  SSIM %.6f\n"
-                "%llu pixels over the failure threshold, %llu over the warning one: %s\n",
-                r.mse, r.rmse, r.psnr, r.mean_abs, r.max_abs, r.max_x, r.max_y, r.max_channel, r.relative_mse, r.ssim,
-                static_cast<unsigned long long>(fails), static_cast<unsigned long long>(warns),
-                code == kPass ? "PASS" : code == kWarn ? "WARNING" : "FAILURE");
+    std::printf(
+        "MSE %.6g  RMSE %.6g  PSNR %.4g dB  mean abs %.6g  max abs %.6g at (%u, %u) channel %u\nrelative MSE %.6g  SSIM %.6f\n"
+        "%llu pixels over the failure threshold, %llu over the warning one: %s\n",
+        r.mse, r.rmse, r.psnr, r.mean_abs, r.max_abs, r.max_x, r.max_y, r.max_channel, r.relative_mse, r.ssim,
+        static_cast<unsigned long long>(fails), static_cast<unsigned long long>(warns),
+        code == kPass   ? "PASS"
+        : code == kWarn ? "WARNING"
+                        : "FAILURE");
   }
   return code;
 }
@@ -165,14 +166,16 @@ int compare_solutions(const Args& a) {
     return kBadCommandLine;
   }
   if (a.as_json) {
-    json j{{"triangles", e.triangles},   {"delta_sigma", e.delta_sigma}, {"delta_sigma_w", e.delta_sigma_w},
-           {"rmse_area", e.rmse_area},    {"max_error", e.max_error},     {"max_triangle", e.max_triangle},
-           {"paths", s.tallies.paths},    {"sequence", s.settings.sequence}, {"reference", a.analytic ? "analytic" : a.second}};
+    json j{{"triangles", e.triangles}, {"delta_sigma", e.delta_sigma},    {"delta_sigma_w", e.delta_sigma_w},
+           {"rmse_area", e.rmse_area}, {"max_error", e.max_error},        {"max_triangle", e.max_triangle},
+           {"paths", s.tallies.paths}, {"sequence", s.settings.sequence}, {"reference", a.analytic ? "analytic" : a.second}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("%zu triangles against %s: delta sigma %.6g, delta sigma_w %.6g, area-weighted RMSE %.6g, max error %.6g at triangle %zu\n",
-                e.triangles, a.analytic ? "the exact analytic solution" : a.second.c_str(), e.delta_sigma, e.delta_sigma_w,
-                e.rmse_area, e.max_error, e.max_triangle);
+    std::printf(
+        "%zu triangles against %s: delta sigma %.6g, delta sigma_w %.6g, area-weighted RMSE %.6g, max error %.6g at triangle "
+        "%zu\n",
+        e.triangles, a.analytic ? "the exact analytic solution" : a.second.c_str(), e.delta_sigma, e.delta_sigma_w, e.rmse_area,
+        e.max_error, e.max_triangle);
   }
   return kPass;
 }
@@ -180,8 +183,9 @@ int compare_solutions(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"qmcrad-compare: compare an image with a reference (idiff's thresholds and exit codes), or a solution "
-               "with the exact analytic one or a reference solution"};
+  CLI::App app{
+      "qmcrad-compare: compare an image with a reference (idiff's thresholds and exit codes), or a solution "
+      "with the exact analytic one or a reference solution"};
   Args a;
   app.add_option("FIRST", a.first, "Image or solution")->required();
   app.add_option("SECOND", a.second, "Reference image or reference solution");
@@ -198,27 +202,33 @@ int main(int argc, char** argv) {
   app.add_option("-o", a.diff, "Images: write a false-colour difference image with a colour bar");
   auto* as_json = app.add_flag("--json", a.as_json, "Print the figures as one JSON object");
   app.add_option("--metric", a.metric, "Images: print only this metric")
-      ->check(CLI::IsMember({"mse", "rmse", "psnr", "mean_abs", "max_abs", "relative_mse", "ssim", "relative_rmse"}))->excludes(as_json);
-  app.add_option("--exclude-above", a.exclude_above, "Images: leave pixels whose reference exceeds this in a channel "
+      ->check(CLI::IsMember({"mse", "rmse", "psnr", "mean_abs", "max_abs", "relative_mse", "ssim", "relative_rmse"}))
+      ->excludes(as_json);
+  app.add_option("--exclude-above", a.exclude_above,
+                 "Images: leave pixels whose reference exceeds this in a channel "
                  "(the lights) out of relative_rmse");
   const auto rules = [&] {
     if (!is_solution(a.first)) return;
-    for (const char* o : {"--fail", "--failrelative", "--failpercent", "--warn", "--warnrelative", "--warnpercent", "-o", "--metric"})
+    for (const char* o :
+         {"--fail", "--failrelative", "--failpercent", "--warn", "--warnrelative", "--warnpercent", "-o", "--metric"})
       qmcrad::apps::only_with(app, o, false, "images to compare (" + a.first + " is a solution)");
   };
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-compare", rules)) return *exit;
-  return qmcrad::apps::run_guarded("qmcrad-compare", [&] {
-    if (is_solution(a.first)) {
-      if (a.analytic == !a.second.empty()) {
-        std::fprintf(stderr, "qmcrad-compare: error: a solution is compared with --analytic or with a reference solution\n");
-        return kBadCommandLine;
-      }
-      return compare_solutions(a);
-    }
-    if (a.second.empty() || a.analytic) {
-      std::fprintf(stderr, "qmcrad-compare: error: an image needs a reference image\n");
-      return kBadCommandLine;
-    }
-    return compare_images(a);
-  }, kFileError);
+  return qmcrad::apps::run_guarded(
+      "qmcrad-compare",
+      [&] {
+        if (is_solution(a.first)) {
+          if (a.analytic == !a.second.empty()) {
+            std::fprintf(stderr, "qmcrad-compare: error: a solution is compared with --analytic or with a reference solution\n");
+            return kBadCommandLine;
+          }
+          return compare_solutions(a);
+        }
+        if (a.second.empty() || a.analytic) {
+          std::fprintf(stderr, "qmcrad-compare: error: an image needs a reference image\n");
+          return kBadCommandLine;
+        }
+        return compare_images(a);
+      },
+      kFileError);
 }

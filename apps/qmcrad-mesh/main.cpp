@@ -63,8 +63,8 @@ void print_report(const sc::ValidationReport& r, const std::string& title) {
   auto row = [](const char* name, std::size_t v, const char* meaning) {
     std::printf("  %-20s %10zu  %s\n", name, v, v ? meaning : "");
   };
-  std::printf("  %-20s %10zu\n  %-20s %10zu\n  %-20s %10zu\n", "vertices", r.vertices, "triangles", r.triangles,
-              "materials", r.materials);
+  std::printf("  %-20s %10zu\n  %-20s %10zu\n  %-20s %10zu\n", "vertices", r.vertices, "triangles", r.triangles, "materials",
+              r.materials);
   std::printf("  %-20s %10zu  %s\n", "lights", r.lights, r.lights ? "" : sc::kNoLightHint);
   std::printf("  %-20s %10.4g m^2\n  %-20s %10.3g m\n", "total area", r.total_area, "weld tolerance", r.weld_tolerance);
   row("degenerate faces", r.degenerate_faces, "zero area or needles: run clean");
@@ -74,15 +74,15 @@ void print_report(const sc::ValidationReport& r, const std::string& title) {
   row("non-manifold edges", r.non_manifold_edges, "shared by 3+ faces");
   row("boundary edges", r.boundary_edges, "the scene is open: light leaks");
   row("inconsistent edges", r.inconsistent_edges, "mixed orientation: run clean");
-  if (r.self_intersections_checked) row("self-intersections", r.self_intersections, "face pairs crossing or touching");
-  else std::printf("  %-20s %10s\n", "self-intersections", "unchecked");
+  if (r.self_intersections_checked)
+    row("self-intersections", r.self_intersections, "face pairs crossing or touching");
+  else
+    std::printf("  %-20s %10s\n", "self-intersections", "unchecked");
   row("tiny triangles", r.tiny_triangles, "area < 1e-9 of the total: few paths hit them");
   std::printf("  %-20s %10s\n", "closed", r.closed ? "yes" : "no");
 }
 
-int exit_for(const sc::SceneError& e) {
-  return e.kind() == sc::SceneError::Kind::Unreadable ? kUnreadable : kUnusable;
-}
+int exit_for(const sc::SceneError& e) { return e.kind() == sc::SceneError::Kind::Unreadable ? kUnreadable : kUnusable; }
 
 int verdict(const sc::ValidationReport& r, bool import_warnings) {
   if (r.unusable) return kUnusable;
@@ -139,8 +139,10 @@ int check(const std::string& path, const sc::ValidationOptions& options, bool as
   }
   print_warnings(warnings_of(loaded.warnings, r));
   print_report(r, path);
-  if (r.unusable) std::printf("unusable: %s\n", r.unusable_reason.c_str());
-  else std::printf("%s\n", code == kClean ? "clean" : "usable, with warnings");
+  if (r.unusable)
+    std::printf("unusable: %s\n", r.unusable_reason.c_str());
+  else
+    std::printf("%s\n", code == kClean ? "clean" : "usable, with warnings");
   if (verbose)
     std::fprintf(stderr, "qmcrad-mesh: import %.3f s, validation %.3f s, BVH build %.3f s\n", import_s, validate_s, bvh_s);
   return code;
@@ -188,14 +190,16 @@ int main(int argc, char** argv) {
   std::string scene, in, out;
   double tolerance = 0;
   bool as_json = false, no_self = false, verbose = false;
-  CLI::App* check_cmd = app.add_subcommand("check", "Report what the mesh contains (exit 0 clean, 1 warnings, 2 unusable, 4 unreadable)");
+  CLI::App* check_cmd =
+      app.add_subcommand("check", "Report what the mesh contains (exit 0 clean, 1 warnings, 2 unusable, 4 unreadable)");
   check_cmd->add_option("SCENE", scene, "Scene file or mesh file")->required();
   check_cmd->add_option("--weld-tolerance", tolerance, "Vertices closer than this are one (metres; default 1e-6 x diagonal)")
       ->check(CLI::NonNegativeNumber);
   check_cmd->add_flag("--json", as_json, "Print the report as one JSON object");
   check_cmd->add_flag("--no-self-intersections", no_self, "Skip the self-intersection test (the slowest)");
   check_cmd->add_flag("--verbose", verbose, "Also build the ray-casting BVH and print the times");
-  CLI::App* clean_cmd = app.add_subcommand("clean", "Weld, drop degenerate and duplicate faces, orient; write .obj(+.mtl), .glb or .ply");
+  CLI::App* clean_cmd =
+      app.add_subcommand("clean", "Weld, drop degenerate and duplicate faces, orient; write .obj(+.mtl), .glb or .ply");
   clean_cmd->add_option("IN", in, "Scene file or mesh file")->required();
   clean_cmd->add_option("OUT", out, "Output mesh (.obj, .glb or .ply)")->required();
   clean_cmd->add_option("--weld-tolerance", tolerance, "Vertices closer than this are one (metres; default 1e-6 x diagonal)")
@@ -210,6 +214,8 @@ int main(int argc, char** argv) {
   };
   return qmcrad::apps::run_guarded(
       "qmcrad-mesh",
-      [&] { return check_cmd->parsed() ? check(scene, {tolerance, !no_self}, as_json, verbose) : clean(in, out, tolerance, as_json); },
+      [&] {
+        return check_cmd->parsed() ? check(scene, {tolerance, !no_self}, as_json, verbose) : clean(in, out, tolerance, as_json);
+      },
       kUnusable, scene_error);
 }

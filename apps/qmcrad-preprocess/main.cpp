@@ -61,7 +61,8 @@ constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
 using qmcrad::apps::BadCommandLine;
 
 struct Args {
-  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, export_gltf, export_photometry, termination = "roulette", layout = "path";
+  std::string scene, output, sequence = "sobol", resume, export_ply, export_csv, export_gltf, export_photometry,
+                             termination = "roulette", layout = "path";
   std::uint64_t seed = 0, paths = 0, delta_n = 1000;
   std::optional<std::uint32_t> bounces;
   std::optional<double> tolerance;
@@ -165,8 +166,7 @@ class Preprocess {
     if (group_.root())
       for (const auto& w : loaded_.warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
     // A mesh without light is valid (qmcrad-mesh warns), but there is nothing to solve.
-    if (scene().lights.empty() && !a_.analytic)
-      throw sc::SceneError(sc::SceneError::Kind::Invalid, {a_.scene}, sc::kNoLightHint);
+    if (scene().lights.empty() && !a_.analytic) throw sc::SceneError(sc::SceneError::Kind::Invalid, {a_.scene}, sc::kNoLightHint);
   }
 
   // The settings from the options; the analytic materials; a resumed solution, which must
@@ -195,8 +195,9 @@ class Preprocess {
       settings.analytic_emission = parse_rgb(a_.analytic_emission, "--analytic-emission");
       sc::make_analytic(scene(), settings.analytic_reflectance, settings.analytic_emission);
     }
-    settings.bounces =
-        a_.bounces ? *a_.bounces : sv::default_walk_bounces(scene().max_diffuse_reflectance(), settings.termination, a_.tolerance);
+    settings.bounces = a_.bounces
+                           ? *a_.bounces
+                           : sv::default_walk_bounces(scene().max_diffuse_reflectance(), settings.termination, a_.tolerance);
     if (!a_.resume.empty() && !(solution_.settings == settings))
       throw BadCommandLine("--resume: " + a_.resume + " was made with other settings (sequence " + solution_.settings.sequence +
                            ", seed " + std::to_string(solution_.settings.seed) + ", " +
@@ -228,7 +229,8 @@ class Preprocess {
     const auto& info = qmc::sequence_info(qmc::parse_sequence(a_.sequence));
     const std::string name(info.name);
     if (dims > info.max_dims && group_.root())
-      std::fprintf(stderr, "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
+      std::fprintf(stderr,
+                   "qmcrad-preprocess: note: %u dimensions exceed %s's %u; the rest are padded with scrambled Sobol pairs\n",
                    dims, name.c_str(), info.max_dims);
     // (An unrandomised kind's padding past the native dimensions is keyed by the seed too,
     // but only the rare paths that outlive the tolerance's M read it: that is no use for a seed.)
@@ -239,13 +241,15 @@ class Preprocess {
       throw BadCommandLine(name + " is a point set, not extensible: it cannot run adaptively or resume");
     sv::SolveOptions o;
     o.paths = a_.paths ? a_.paths : (adaptive() || a_.target_error > 0 ? std::uint64_t{1} << 40 : 100000);
-    if (!a_.paths && scene().solver_defaults.count("paths") && !adaptive()) o.paths = std::stoull(scene().solver_defaults.at("paths"));
+    if (!a_.paths && scene().solver_defaults.count("paths") && !adaptive())
+      o.paths = std::stoull(scene().solver_defaults.at("paths"));
     if (solution_.tallies.paths > o.paths)
       throw BadCommandLine("--paths " + std::to_string(o.paths) + " is fewer than the " +
                            std::to_string(solution_.tallies.paths) + " paths already in " + a_.resume);
     // Default: the cores of this machine shared by the processes on it.
-    o.threads = a_.threads ? a_.threads
-                           : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(std::max(1, group_.local_size())));
+    o.threads = a_.threads
+                    ? a_.threads
+                    : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(std::max(1, group_.local_size())));
     o.weight_window = a_.weight_window;
     o.refine = a_.resume.empty() ? refine_ : sv::RefineOptions{sv::RefineMode::None};
     o.epsilon = a_.epsilon;
@@ -309,8 +313,9 @@ class Preprocess {
     // Resident memory (MB) the scene added when loaded, the BVH when built, and the
     // process's peak: scene + BVH + one set of tallies + 2 MB per thread + the solution.
     const auto [rss, peak] = memory_mb();
-    j["memory_mb"] = {{"scene", scene_mb_}, {"bvh", bvh_mb_}, {"peak_while_loading", load_peak_mb_},
-                      {"peak_after_bvh", bvh_peak_mb_}, {"now", rss}, {"peak", peak}};
+    j["memory_mb"] = {
+        {"scene", scene_mb_}, {"bvh", bvh_mb_}, {"peak_while_loading", load_peak_mb_}, {"peak_after_bvh", bvh_peak_mb_},
+        {"now", rss},         {"peak", peak}};
     j["rays_per_second"] = static_cast<double>(T.rays) / std::max(solution_.seconds, 1e-12);
     j["paths_per_second"] = static_cast<double>(T.paths) / std::max(solution_.seconds, 1e-12);
     j["bounces"] = settings.bounces;
@@ -331,13 +336,17 @@ class Preprocess {
       const sv::RefineReport& r = *sr.refine;
       j["refine"]["tolerance"] = refine_.tolerance;
       j["refine"]["max_level"] = refine_.max_level;
-      j["refine"]["max_elements"] = refine_.max_elements ? refine_.max_elements : sv::default_max_elements(scene().triangle_count());
+      j["refine"]["max_elements"] =
+          refine_.max_elements ? refine_.max_elements : sv::default_max_elements(scene().triangle_count());
       j["refine"]["pilot_paths"] = r.pilot_paths;
       j["refine"]["pilot_cells"] = r.cells;
       j["refine"]["budget_price"] = r.lambda;
       // One step today: the mesh is decided once, after the pilot.
-      j["refine"]["history"] = json::array({{{"paths", r.pilot_paths}, {"elements_before", scene().triangle_count()},
-                                            {"elements", r.elements}, {"splits", r.splits}, {"per_level", r.per_level}}});
+      j["refine"]["history"] = json::array({{{"paths", r.pilot_paths},
+                                             {"elements_before", scene().triangle_count()},
+                                             {"elements", r.elements},
+                                             {"splits", r.splits},
+                                             {"per_level", r.per_level}}});
     }
     j["escaped_fraction"] = T.fraction_of_emitted(T.escaped);
     j["truncated_fraction"] = T.fraction_of_emitted(T.truncated);
@@ -351,8 +360,13 @@ class Preprocess {
     // named surface (photometry.hpp gives the convention).
     const sv::Photometry ph = sv::photometry(solution_, scene());
     auto summary = [](const sv::PhotometrySummary& x) {
-      return json{{"name", x.name},          {"elements", x.elements}, {"area_m2", x.area}, {"illuminance_min_lux", x.e_min},
-                  {"illuminance_mean_lux", x.e_mean}, {"illuminance_max_lux", x.e_max}, {"uniformity_u0", x.u0},
+      return json{{"name", x.name},
+                  {"elements", x.elements},
+                  {"area_m2", x.area},
+                  {"illuminance_min_lux", x.e_min},
+                  {"illuminance_mean_lux", x.e_mean},
+                  {"illuminance_max_lux", x.e_max},
+                  {"uniformity_u0", x.u0},
                   {"luminance_mean_cd_m2", x.l_mean}};
     };
     json by_material = json::array(), by_surface = json::array();
@@ -371,13 +385,15 @@ class Preprocess {
     if (a_.as_json) {
       std::printf("%s\n", figures(unhit).dump(2).c_str());
     } else {
-      std::printf("%llu paths, %llu rays in %.3f s (%.3g rays/s), %u bounces, %s; escaped %.4g%%, back-face hits %llu%s\nwrote %s\n",
-                  static_cast<unsigned long long>(T.paths), static_cast<unsigned long long>(T.rays), solution_.seconds,
-                  static_cast<double>(T.rays) / std::max(solution_.seconds, 1e-12), solution_.settings.bounces,
-                  solution_.settings.sequence.c_str(), 100 * T.fraction_of_emitted(T.escaped),
-                  static_cast<unsigned long long>(T.back_face_hits),
-                  solver_->report().stopped_at ? (", terminated at " + std::to_string(*solver_->report().stopped_at) + " paths").c_str() : "",
-                  a_.output.c_str());
+      std::printf(
+          "%llu paths, %llu rays in %.3f s (%.3g rays/s), %u bounces, %s; escaped %.4g%%, back-face hits %llu%s\nwrote %s\n",
+          static_cast<unsigned long long>(T.paths), static_cast<unsigned long long>(T.rays), solution_.seconds,
+          static_cast<double>(T.rays) / std::max(solution_.seconds, 1e-12), solution_.settings.bounces,
+          solution_.settings.sequence.c_str(), 100 * T.fraction_of_emitted(T.escaped),
+          static_cast<unsigned long long>(T.back_face_hits),
+          solver_->report().stopped_at ? (", terminated at " + std::to_string(*solver_->report().stopped_at) + " paths").c_str()
+                                       : "",
+          a_.output.c_str());
     }
     if (unhit)
       std::fprintf(stderr,
@@ -418,34 +434,50 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", a.output, "Solution file to write")->required();
   app.add_option("--sequence", a.sequence, "Sequence (qmcrad-seq --list)")->capture_default_str();
   app.add_option("--seed", a.seed, "Randomisation seed (a randomised sequence, lcg/icg, or padding only)")->capture_default_str();
-  app.add_option("--paths", a.paths, "Paths in total (default: the scene's [solver] paths, else 100000; "
+  app.add_option("--paths", a.paths,
+                 "Paths in total (default: the scene's [solver] paths, else 100000; "
                  "with --epsilon or --target-error: the most to trace)");
   auto* epsilon = app.add_option("--epsilon", a.epsilon, "Adaptive termination: stop when dE < E for --window windows")
                       ->check(CLI::PositiveNumber);
   app.add_option("--delta-n", a.delta_n, "Paths per window (needs --epsilon, or --replicates R >= 2)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--window", a.window, "Adaptive termination: windows in a row below epsilon")
-      ->capture_default_str()->check(CLI::PositiveNumber)->needs(epsilon);
-  auto* replicates = app.add_option("--replicates", a.replicates, "R independently randomised replicates (seeds S .. S+R-1), "
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->needs(epsilon);
+  auto* replicates = app.add_option("--replicates", a.replicates,
+                                    "R independently randomised replicates (seeds S .. S+R-1), "
                                     "summed; their spread estimates the error")
-                         ->capture_default_str()->check(CLI::Range(1u, 1000u))->excludes(epsilon);
-  app.add_option("--target-error", a.target_error, "Stop when the area-weighted 95% half-width, relative, is below "
-                 "this (needs --replicates R >= 2; checked every --delta-n paths)")->check(CLI::PositiveNumber);
-  auto* bounces = app.add_option("--bounces", a.bounces, "M: M + 1 segments per path at most (default: from the truncation tolerance)");
-  app.add_option("--tolerance", a.tolerance, "Truncation tolerance: the smallest M with rho_max^(M+2) below it (default: "
+                         ->capture_default_str()
+                         ->check(CLI::Range(1u, 1000u))
+                         ->excludes(epsilon);
+  app.add_option("--target-error", a.target_error,
+                 "Stop when the area-weighted 95% half-width, relative, is below "
+                 "this (needs --replicates R >= 2; checked every --delta-n paths)")
+      ->check(CLI::PositiveNumber);
+  auto* bounces =
+      app.add_option("--bounces", a.bounces, "M: M + 1 segments per path at most (default: from the truncation tolerance)");
+  app.add_option("--tolerance", a.tolerance,
+                 "Truncation tolerance: the smallest M with rho_max^(M+2) below it (default: "
                  "1e-3 for truncated walks; 2^-53 for the others, whose cap then costs nothing)")
-      ->check(CLI::Range(1e-300, 0.999999))->excludes(bounces);
+      ->check(CLI::Range(1e-300, 0.999999))
+      ->excludes(bounces);
   std::string walks = "The walk:", layouts = "Where the bounces take their numbers from:";
   for (const sv::TerminationInfo& t : sv::termination_catalogue())
     walks += " " + std::string(t.name) + " (" + std::string(t.description) + ")";
   for (const sv::LayoutInfo& l : sv::layout_catalogue())
     layouts += " " + std::string(l.name) + " (" + std::string(l.description) + ")";
-  layouts += "; the element layout: roulette and truncated walks, no --resume, --epsilon, --replicates or MPI "
-             "(docs/RESULTS.md section 7)";
+  layouts +=
+      "; the element layout: roulette and truncated walks, no --resume, --epsilon, --replicates or MPI "
+      "(docs/RESULTS.md section 7)";
   app.add_option("--termination", a.termination, walks)->capture_default_str()->check(CLI::IsMember(sv::termination_names()));
   app.add_option("--layout", a.layout, layouts)->capture_default_str()->check(CLI::IsMember(sv::layout_names()));
-  app.add_option("--weight-window", a.weight_window, "--termination hybrid: the path weight below which roulette "
-                 "takes over (any value is unbiased; not kept in the solution)")->capture_default_str()->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--weight-window", a.weight_window,
+                 "--termination hybrid: the path weight below which roulette "
+                 "takes over (any value is unbiased; not kept in the solution)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
   app.add_option("--threads", a.threads, "Threads (default: all cores); results do not depend on it");
   app.add_option("--quality", a.quality, qmcrad::apps::kQualityHelp)->check(CLI::IsMember({"low", "medium", "high"}));
   app.add_option("--resume", a.resume, "Continue this solution up to --paths in total")->excludes(replicates);
@@ -456,24 +488,32 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--export-ply", a.export_ply, "Also write the mesh (the element mesh) with per-face radiance (PLY)");
   app.add_option("--export-csv", a.export_csv, "Also write one CSV row per triangle (or element)");
-  app.add_option("--export-gltf", a.export_gltf,
-                 "Also write the element mesh as glTF 2.0 binary (.glb): smooth radiance as COLOR_0 (unlit), per-element values in "
-                 "its extras, the scene's cameras")
-      ->check([](const std::string& v) { return v.size() > 4 && v.compare(v.size() - 4, 4, ".glb") == 0 ? std::string() : "must end in .glb"; });
+  app.add_option(
+         "--export-gltf", a.export_gltf,
+         "Also write the element mesh as glTF 2.0 binary (.glb): smooth radiance as COLOR_0 (unlit), per-element values in "
+         "its extras, the scene's cameras")
+      ->check([](const std::string& v) {
+        return v.size() > 4 && v.compare(v.size() - 4, 4, ".glb") == 0 ? std::string() : "must end in .glb";
+      });
   app.add_option("--export-photometry", a.export_photometry,
                  "Also write illuminance (lx: minimum, mean, maximum, U0) and mean luminance (cd/m^2) over all elements, per "
                  "material and per named surface (CSV)");
   app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
-  app.add_option("--refine", a.refine, "The element mesh: auto (refined from a pilot of the paths), none (one element "
-                 "per triangle) or uniform:LEVEL (every triangle split into 4^LEVEL)")->capture_default_str();
+  app.add_option("--refine", a.refine,
+                 "The element mesh: auto (refined from a pilot of the paths), none (one element "
+                 "per triangle) or uniform:LEVEL (every triangle split into 4^LEVEL)")
+      ->capture_default_str();
   app.add_option("--refine-tolerance", a.refine_tolerance, "--refine auto: relative variation not worth a split")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--max-elements", a.max_elements, "--refine auto: the element budget (default: triangles + 2^20)");
-  app.add_option("--refine-paths", a.refine_paths, "--refine auto: the pilot, the first paths the mesh is decided from (default 2^19 truncated walks, "
+  app.add_option("--refine-paths", a.refine_paths,
+                 "--refine auto: the pilot, the first paths the mesh is decided from (default 2^19 truncated walks, "
                  "2^21 of the other walks)")
       ->check(CLI::PositiveNumber);
   app.add_option("--max-level", a.max_level, "--refine auto: the deepest element level")
-      ->capture_default_str()->check(CLI::Range(0u, 15u));
+      ->capture_default_str()
+      ->check(CLI::Range(0u, 15u));
   // The rules between options that depend on values (the rest are CLI11's needs/excludes,
   // listed by --help); --seed is checked once the sequence's dimensions are known.
   const auto rules = [&] {

@@ -159,12 +159,14 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
   w.metadata = {{"scene", a.scene},
                 {"solution", a.solution},
                 {"camera", camera.name},
-                {"settings", "spp=" + std::to_string(o.spp) + " gather=" + std::to_string(o.gather) +
-                                 " light_samples=" + std::to_string(o.light_samples) + " light_choice=" + sv::light_choice_name(o.light_choice) +
-                                 (o.max_spp > o.spp ? " max_spp=" + std::to_string(o.max_spp) + " pixel_error=" +
-                                                          std::to_string(o.pixel_error) : std::string()) +
+                {"settings", "spp=" + std::to_string(o.spp) + " gather=" + std::to_string(o.gather) + " light_samples=" +
+                                 std::to_string(o.light_samples) + " light_choice=" + sv::light_choice_name(o.light_choice) +
+                                 (o.max_spp > o.spp
+                                      ? " max_spp=" + std::to_string(o.max_spp) + " pixel_error=" + std::to_string(o.pixel_error)
+                                      : std::string()) +
                                  (o.seconds > 0 ? " seconds=" + std::to_string(o.seconds) : std::string()) +
-                                 " neighbours=" + (o.neighbours ? "on" : "off") + (o.smooth ? " smooth" : "") + " crease_angle=" + std::to_string(o.crease_angle) + " seed=" + std::to_string(o.seed)},
+                                 " neighbours=" + (o.neighbours ? "on" : "off") + (o.smooth ? " smooth" : "") +
+                                 " crease_angle=" + std::to_string(o.crease_angle) + " seed=" + std::to_string(o.seed)},
                 {"seconds", std::to_string(r.stats.seconds)}};
   // Photometric images: the quantity in cd/m^2 or lx in every channel (photometry.hpp's
   // convention); an irradiance render's pixel is E / pi.
@@ -176,7 +178,8 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
       for (std::uint32_t x = 0; x < image.width(); ++x) {
         const im::Rgb& p = image.at(x, y);
         const sc::Color c{p.r, p.g, p.b};
-        value[std::size_t{y} * image.width() + x] = a.quantity == "illuminance" ? sv::illuminance_lux(std::numbers::pi * c) : sv::luminance_cd(c);
+        value[std::size_t{y} * image.width() + x] =
+            a.quantity == "illuminance" ? sv::illuminance_lux(std::numbers::pi * c) : sv::luminance_cd(c);
       }
   }
   const char* unit = a.quantity == "illuminance" ? "lx" : "cd/m2";
@@ -234,11 +237,12 @@ void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& 
     j["rays_per_second"] = static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12);
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("%ux%u, %.4g eye rays per pixel (%u to %u), %u gather rays each: %.3g rays in %.2f s (%.3g rays/s); "
-                "estimated relative error %.3g\n",
-                r.width, r.height, static_cast<double>(r.stats.samples) / static_cast<double>(std::max<std::uint64_t>(r.stats.pixels, 1)),
-                o.spp, r.stats.max_spp, o.gather, static_cast<double>(rays), r.stats.seconds,
-                static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12), r.stats.estimated_error);
+    std::printf(
+        "%ux%u, %.4g eye rays per pixel (%u to %u), %u gather rays each: %.3g rays in %.2f s (%.3g rays/s); "
+        "estimated relative error %.3g\n",
+        r.width, r.height, static_cast<double>(r.stats.samples) / static_cast<double>(std::max<std::uint64_t>(r.stats.pixels, 1)),
+        o.spp, r.stats.max_spp, o.gather, static_cast<double>(rays), r.stats.seconds,
+        static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12), r.stats.estimated_error);
     for (const std::string& output : a.outputs) std::printf("wrote %s\n", output.c_str());
     if (!a.falsecolor.empty()) std::printf("wrote %s\n", a.falsecolor.c_str());
   }
@@ -274,39 +278,57 @@ int main(int argc, char** argv) {
   app.add_option("--quantity", a.quantity,
                  "What -o holds: radiance, luminance (cd/m^2) or illuminance (lx, at the surface each pixel sees), the "
                  "photometric ones in every channel of an .exr or .hdr (docs/PHOTOMETRY.md)")
-      ->capture_default_str()->check(CLI::IsMember({"radiance", "luminance", "illuminance"}));
+      ->capture_default_str()
+      ->check(CLI::IsMember({"radiance", "luminance", "illuminance"}));
   app.add_option("--falsecolor", a.falsecolor,
                  "Also write a false-colour picture (.png, .jpg, .tif) of the luminance (or of --quantity) with a legend");
-  app.add_option("--falsecolor-max", a.falsecolor_max, "The top of the false-colour scale (default: the 99th percentile, "
-                 "rounded up to 1, 2 or 5 x 10^k)")->check(CLI::PositiveNumber);
-  app.add_option("--falsecolor-decades", a.falsecolor_decades, "A logarithmic false-colour scale over this many decades "
-                 "below the top (default: linear from 0)")->check(CLI::Range(1u, 12u));
+  app.add_option("--falsecolor-max", a.falsecolor_max,
+                 "The top of the false-colour scale (default: the 99th percentile, "
+                 "rounded up to 1, 2 or 5 x 10^k)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--falsecolor-decades", a.falsecolor_decades,
+                 "A logarithmic false-colour scale over this many decades "
+                 "below the top (default: linear from 0)")
+      ->check(CLI::Range(1u, 12u));
   app.add_option("--camera", a.camera, "Camera name (default: the scene's first)");
   app.add_option("--width", a.width, "Width in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
   app.add_option("--height", a.height, "Height in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
   app.add_option("--spp", a.spp, "OS: eye rays per pixel")->capture_default_str()->check(CLI::Range(1u, 4096u));
   app.add_option("--gather", a.gather, "SR: gather rays per eye ray")->capture_default_str()->check(CLI::Range(0u, 65536u));
-  app.add_flag("--smooth", a.smooth, "Gather rays read L_A linearly across each element (per-vertex means) instead of "
+  app.add_flag("--smooth", a.smooth,
+               "Gather rays read L_A linearly across each element (per-vertex means) instead of "
                "constant per element (needs --gather > 0)");
-  auto* crease = app.add_option("--crease-angle", a.crease_angle, "Shading normals at the eye hits: neighbouring triangles "
+  auto* crease = app.add_option("--crease-angle", a.crease_angle,
+                                "Shading normals at the eye hits: neighbouring triangles "
                                 "meeting at less than this many degrees shade smooth (0: flat)")
-                     ->capture_default_str()->check(CLI::Range(0.0, 180.0));
+                     ->capture_default_str()
+                     ->check(CLI::Range(0.0, 180.0));
   app.add_flag("--flat", a.flat, "Shade every triangle with its face normal (--crease-angle 0)")->excludes(crease);
   app.add_flag("--no-neighbours", a.no_neighbours, "Do not reuse the neighbouring pixels' gather rays (needs --gather > 0)");
   app.add_option("--light-samples", a.light_samples, "N: stratified solid-angle samples per light evaluated")
-      ->capture_default_str()->check(CLI::Range(1u, 4096u));
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 4096u));
   app.add_option("--quality", a.quality, qmcrad::apps::kQualityHelp)->check(CLI::IsMember({"low", "medium", "high"}));
-  app.add_option("--light-choice", a.light_choice, "Direct light: auto (all up to 16 lights, local up to 64, then "
+  app.add_option("--light-choice", a.light_choice,
+                 "Direct light: auto (all up to 16 lights, local up to 64, then "
                  "stratified), all (every light at every sample), local (one light per sample by its contribution, "
                  "stratified over the pixel), stratified (the same by power), permutation (the paper's)")
-      ->capture_default_str()->check(CLI::IsMember({"auto", "all", "local", "stratified", "permutation"}));
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "all", "local", "stratified", "permutation"}));
   app.add_flag("--all-lights", a.all_lights, "Every light at every eye ray: --light-choice all");
-  app.add_option("--max-spp", a.max_spp, "Adaptive oversampling: a pixel's eye rays double from --spp up to this many "
-                 "while its standard error is above --pixel-error")->check(CLI::Range(1u, 65536u));
-  app.add_option("--pixel-error", a.pixel_error, "Adaptive: a pixel's target standard error, relative to the larger of its "
-                 "luminance and the image's mean")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--seconds", a.seconds, "Adaptive with a time budget: rounds go on (the target halving) while they fit "
-                 "(default --max-spp 4096)")->check(CLI::PositiveNumber);
+  app.add_option("--max-spp", a.max_spp,
+                 "Adaptive oversampling: a pixel's eye rays double from --spp up to this many "
+                 "while its standard error is above --pixel-error")
+      ->check(CLI::Range(1u, 65536u));
+  app.add_option("--pixel-error", a.pixel_error,
+                 "Adaptive: a pixel's target standard error, relative to the larger of its "
+                 "luminance and the image's mean")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seconds", a.seconds,
+                 "Adaptive with a time budget: rounds go on (the target halving) while they fit "
+                 "(default --max-spp 4096)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--threads", a.threads, "Threads (default: all cores); the image does not depend on it");
   app.add_option("--seed", a.seed, "Seed of the light permutations and gather directions")->capture_default_str();
   // The display transform applies to display-referred outputs only.
@@ -353,6 +375,7 @@ int main(int argc, char** argv) {
   };
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-render", rules)) return *exit;
   using qmcrad::apps::on;
-  return qmcrad::apps::run_guarded("qmcrad-render", [&] { return run(a); }, kFailure, on<sc::SceneError>(kBadInput),
-                                   on<sv::SolutionError>(kBadInput), on<im::ImageError>(kBadCommandLine));
+  return qmcrad::apps::run_guarded(
+      "qmcrad-render", [&] { return run(a); }, kFailure, on<sc::SceneError>(kBadInput), on<sv::SolutionError>(kBadInput),
+      on<im::ImageError>(kBadCommandLine));
 }

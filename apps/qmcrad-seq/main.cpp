@@ -41,9 +41,8 @@ struct Args {
 void list_sequences() {
   for (const auto& s : qmc::sequence_catalogue()) {
     const std::string limit = s.max_dims == UINT32_MAX ? "any" : std::to_string(s.max_dims);
-    std::printf("%-12s %-11s %-10s max dims %-7s %s\n", std::string(s.name).c_str(),
-                s.randomised ? "randomised" : "fixed", s.extensible ? "extensible" : "point set", limit.c_str(),
-                std::string(s.description).c_str());
+    std::printf("%-12s %-11s %-10s max dims %-7s %s\n", std::string(s.name).c_str(), s.randomised ? "randomised" : "fixed",
+                s.extensible ? "extensible" : "point set", limit.c_str(), std::string(s.description).c_str());
   }
 }
 
@@ -65,8 +64,7 @@ int run(const Args& a) {
       seq.point(a.start + k, row);
       all.insert(all.end(), row.begin(), row.end());
     }
-    const double d = a.discrepancy == "l2star" ? qmc::l2_star_discrepancy(all, a.dims)
-                                               : qmc::star_discrepancy(all, a.dims);
+    const double d = a.discrepancy == "l2star" ? qmc::l2_star_discrepancy(all, a.dims) : qmc::star_discrepancy(all, a.dims);
     std::printf("%.17g\n", d);
     return 0;
   }
@@ -102,10 +100,13 @@ int main(int argc, char** argv) {
   app.add_option("--seed", a.seed, "Randomisation seed (lcg/icg: stream offset; refused where it changes nothing)")
       ->capture_default_str();
   app.add_option("--points", a.points, "Hammersley only: the size N of the point set (default start + count)");
-  app.add_option("--padding", a.padding, "Past a sequence's dimension limit: none or scrambled-sobol "
-                 "(scrambled-sobol needs --dims past the limit)")->capture_default_str();
-  auto* discrepancy = app.add_option("--discrepancy", a.discrepancy, "Print the discrepancy of the points instead: l2star or star")
-                          ->check(CLI::IsMember({"l2star", "star"}));
+  app.add_option("--padding", a.padding,
+                 "Past a sequence's dimension limit: none or scrambled-sobol "
+                 "(scrambled-sobol needs --dims past the limit)")
+      ->capture_default_str();
+  auto* discrepancy =
+      app.add_option("--discrepancy", a.discrepancy, "Print the discrepancy of the points instead: l2star or star")
+          ->check(CLI::IsMember({"l2star", "star"}));
   app.add_flag("--float", a.as_float, "Print single-precision values (%.9g)")->excludes(discrepancy);
   // The rules that depend on values: --list alone; --points for Hammersley; --seed and
   // --padding only where they change a point.
@@ -136,6 +137,6 @@ int main(int argc, char** argv) {
     list_sequences();
     return 0;
   }
-  return qmcrad::apps::run_guarded("qmcrad-seq", [&] { return run(a); }, kExitFailure,
-                                   qmcrad::apps::on<qmc::QmcError>(kExitBadCommandLine));
+  return qmcrad::apps::run_guarded(
+      "qmcrad-seq", [&] { return run(a); }, kExitFailure, qmcrad::apps::on<qmc::QmcError>(kExitBadCommandLine));
 }

@@ -44,25 +44,41 @@ struct PaperValue {
   const char* value;
 };
 constexpr PaperValue kTable2[] = {
-    {"cube", "lcg", 1000, "0.0648"},         {"cube", "icg", 1000, "0.0469"},         {"cube", "halton", 1000, "0.0376"},
-    {"cube", "faure", 1000, "0.0458"},       {"cube", "sobol", 1000, "0.0459"},       {"cube", "lcg", 10000, "0.0139"},
-    {"cube", "icg", 10000, "0.0150"},        {"cube", "halton", 10000, "0.0101"},     {"cube", "faure", 10000, "0.0155"},
-    {"cube", "sobol", 10000, "0.0153"},      {"cube", "lcg", 100000, "0.00417"},      {"cube", "icg", 100000, "0.00426"},
-    {"cube", "halton", 100000, "0.00389"},   {"cube", "faure", 100000, "0.0139 (sic)"}, {"cube", "sobol", 100000, "0.00347"},
-    {"living-room", "lcg", 100000, "0.641"}, {"living-room", "icg", 100000, "0.551"}, {"living-room", "halton", 100000, "0.525"},
-    {"living-room", "faure", 100000, "0.727"}, {"living-room", "sobol", 100000, "0.574"}, {"office", "lcg", 100000, "0.137"},
-    {"office", "icg", 100000, "0.127"},      {"office", "halton", 100000, "0.137"},   {"office", "faure", 100000, "0.136"},
-    {"office", "sobol", 100000, "0.140"},    {"teapot-box", "lcg", 100000, "0.461"},  {"teapot-box", "icg", 100000, "0.438"},
-    {"teapot-box", "halton", 100000, "0.435"}, {"teapot-box", "faure", 100000, "0.413"}, {"teapot-box", "sobol", 100000, "0.422"},
+    {"cube", "lcg", 1000, "0.0648"},           {"cube", "icg", 1000, "0.0469"},
+    {"cube", "halton", 1000, "0.0376"},        {"cube", "faure", 1000, "0.0458"},
+    {"cube", "sobol", 1000, "0.0459"},         {"cube", "lcg", 10000, "0.0139"},
+    {"cube", "icg", 10000, "0.0150"},          {"cube", "halton", 10000, "0.0101"},
+    {"cube", "faure", 10000, "0.0155"},        {"cube", "sobol", 10000, "0.0153"},
+    {"cube", "lcg", 100000, "0.00417"},        {"cube", "icg", 100000, "0.00426"},
+    {"cube", "halton", 100000, "0.00389"},     {"cube", "faure", 100000, "0.0139 (sic)"},
+    {"cube", "sobol", 100000, "0.00347"},      {"living-room", "lcg", 100000, "0.641"},
+    {"living-room", "icg", 100000, "0.551"},   {"living-room", "halton", 100000, "0.525"},
+    {"living-room", "faure", 100000, "0.727"}, {"living-room", "sobol", 100000, "0.574"},
+    {"office", "lcg", 100000, "0.137"},        {"office", "icg", 100000, "0.127"},
+    {"office", "halton", 100000, "0.137"},     {"office", "faure", 100000, "0.136"},
+    {"office", "sobol", 100000, "0.140"},      {"teapot-box", "lcg", 100000, "0.461"},
+    {"teapot-box", "icg", 100000, "0.438"},    {"teapot-box", "halton", 100000, "0.435"},
+    {"teapot-box", "faure", 100000, "0.413"},  {"teapot-box", "sobol", 100000, "0.422"},
 };
 constexpr PaperValue kTable3[] = {
-    {"cube", "lcg", 100000, "4.8e-4"},          {"cube", "halton", 100000, "4.0e-4"},       {"cube", "faure", 100000, "4.0e-4"},
-    {"living-room", "lcg", 100000, "2.8e-3"},   {"living-room", "icg", 100000, "2.8e-3"},   {"living-room", "halton", 100000, "2.8e-3"},
-    {"living-room", "faure", 100000, "2.8e-3"}, {"living-room", "sobol", 100000, "2.8e-3"}, {"office", "lcg", 100000, "6.6e-3"},
-    {"office", "icg", 100000, "6.6e-3"},        {"office", "halton", 100000, "6.6e-3"},     {"office", "faure", 100000, "6.6e-3"},
-    {"office", "sobol", 100000, "6.6e-3"},      {"teapot-box", "lcg", 100000, "5.4e-4 .. 6.1e-4"},
-    {"teapot-box", "icg", 100000, "5.4e-4 .. 6.1e-4"}, {"teapot-box", "halton", 100000, "5.4e-4 .. 6.1e-4"},
-    {"teapot-box", "faure", 100000, "5.4e-4 .. 6.1e-4"}, {"teapot-box", "sobol", 100000, "5.4e-4 .. 6.1e-4"},
+    {"cube", "lcg", 100000, "4.8e-4"},
+    {"cube", "halton", 100000, "4.0e-4"},
+    {"cube", "faure", 100000, "4.0e-4"},
+    {"living-room", "lcg", 100000, "2.8e-3"},
+    {"living-room", "icg", 100000, "2.8e-3"},
+    {"living-room", "halton", 100000, "2.8e-3"},
+    {"living-room", "faure", 100000, "2.8e-3"},
+    {"living-room", "sobol", 100000, "2.8e-3"},
+    {"office", "lcg", 100000, "6.6e-3"},
+    {"office", "icg", 100000, "6.6e-3"},
+    {"office", "halton", 100000, "6.6e-3"},
+    {"office", "faure", 100000, "6.6e-3"},
+    {"office", "sobol", 100000, "6.6e-3"},
+    {"teapot-box", "lcg", 100000, "5.4e-4 .. 6.1e-4"},
+    {"teapot-box", "icg", 100000, "5.4e-4 .. 6.1e-4"},
+    {"teapot-box", "halton", 100000, "5.4e-4 .. 6.1e-4"},
+    {"teapot-box", "faure", 100000, "5.4e-4 .. 6.1e-4"},
+    {"teapot-box", "sobol", 100000, "5.4e-4 .. 6.1e-4"},
 };
 
 template <std::size_t K>
@@ -78,7 +94,6 @@ std::uint32_t bounces_of(const Options& o) {
   if (o.bounces[0] == "auto") return solver::default_bounces(0.5);
   return static_cast<std::uint32_t>(std::stoul(o.bounces[0]));
 }
-
 
 std::string csv_header() {
   return "scene,triangles,sequence,termination,bounces,paths,replicates,delta_sigma,delta_sigma_ci,delta_sigma_w,"
@@ -177,11 +192,10 @@ std::vector<Run> measure(const Plan& plan, std::vector<std::pair<std::string, st
 }
 
 std::string run_row(const Run& r) {
-  return r.scene + "," + std::to_string(r.triangles) + "," + r.sequence + "," + r.termination + "," +
-         std::to_string(r.bounces) + "," + std::to_string(r.replicate) + "," + std::to_string(r.seed) + "," +
-         std::to_string(r.paths) + "," + std::to_string(r.rays) + "," + num(r.seconds, 6) + "," + num(r.delta_sigma, 6) +
-         "," + num(r.delta_sigma_w, 6) + "," + num(r.rmse_area, 6) + "," + num(r.max_error, 6) + "," +
-         std::to_string(r.unhit) + "," + num(r.escaped, 6) + "\n";
+  return r.scene + "," + std::to_string(r.triangles) + "," + r.sequence + "," + r.termination + "," + std::to_string(r.bounces) +
+         "," + std::to_string(r.replicate) + "," + std::to_string(r.seed) + "," + std::to_string(r.paths) + "," +
+         std::to_string(r.rays) + "," + num(r.seconds, 6) + "," + num(r.delta_sigma, 6) + "," + num(r.delta_sigma_w, 6) + "," +
+         num(r.rmse_area, 6) + "," + num(r.max_error, 6) + "," + std::to_string(r.unhit) + "," + num(r.escaped, 6) + "\n";
 }
 
 // The replicates of each (scene, sequence, termination, N), aggregated.
@@ -211,7 +225,8 @@ Aggregates aggregate(const std::vector<Run>& runs) {
   return agg;
 }
 
-std::string aggregate_csv(const Plan& plan, const Aggregates& agg, const std::vector<std::pair<std::string, std::size_t>>& sizes) {
+std::string aggregate_csv(const Plan& plan, const Aggregates& agg,
+                          const std::vector<std::pair<std::string, std::size_t>>& sizes) {
   std::string csv = csv_header();
   for (const auto& [key, a] : agg) {
     const auto& [scene, seq, term, n] = key;
@@ -238,7 +253,8 @@ std::string scene_notes(const Plan& plan, const Aggregates& agg, const std::stri
       escaped = std::max(escaped, a.escaped);
       any_unhit = any_unhit || a.unhit > 0;
     }
-  if (escaped > 0) md += "\nThe scene is open: up to " + num(100 * escaped) + "% of the power escapes, so L = 1 is not its exact solution.\n";
+  if (escaped > 0)
+    md += "\nThe scene is open: up to " + num(100 * escaped) + "% of the power escapes, so L = 1 is not its exact solution.\n";
   if (any_unhit) {
     // Triangles no particle reached have L_A = 0: an error of 1/2 each, which dominates
     // delta sigma (unweighted) until N is large enough to reach the smallest triangle.
@@ -350,10 +366,20 @@ std::string truncated_vs_roulette(const Plan& plan, const Aggregates& agg, const
 // Error over N and over seconds, one line per sequence (roulette dashed).
 void scene_plots(const Plan& plan, const Aggregates& agg, const std::string& label, std::vector<Plot>& plots) {
   const Options& o = plan.o;
-  Plot by_n{"analytic-" + label + "-error.png", label + ": {/Symbol Ds} over N (furnace, M = " + std::to_string(plan.bounces) + ")",
-            "paths N", "{/Symbol Ds}", true, true, {}};
-  Plot by_t{"analytic-" + label + "-time.png", label + ": {/Symbol Ds} over seconds (" + std::to_string(plan.threads) + " threads)",
-            "seconds", "{/Symbol Ds}", true, true, {}};
+  Plot by_n{"analytic-" + label + "-error.png",
+            label + ": {/Symbol Ds} over N (furnace, M = " + std::to_string(plan.bounces) + ")",
+            "paths N",
+            "{/Symbol Ds}",
+            true,
+            true,
+            {}};
+  Plot by_t{"analytic-" + label + "-time.png",
+            label + ": {/Symbol Ds} over seconds (" + std::to_string(plan.threads) + " threads)",
+            "seconds",
+            "{/Symbol Ds}",
+            true,
+            true,
+            {}};
   for (const auto& term : o.terminations)
     for (std::size_t q = 0; q < o.sequences.size(); ++q) {
       const std::string& s = o.sequences[q];
@@ -380,8 +406,9 @@ void run_analytic(const Options& o, Output& out) {
   std::vector<std::pair<std::string, std::size_t>> scene_sizes;
   const std::vector<Run> runs = measure(plan, scene_sizes);
 
-  std::string all = "scene,triangles,sequence,termination,bounces,replicate,seed,paths,rays,seconds,delta_sigma,delta_sigma_w,"
-                    "rmse_area,max_error,unhit_triangles,escaped_fraction\n";
+  std::string all =
+      "scene,triangles,sequence,termination,bounces,replicate,seed,paths,rays,seconds,delta_sigma,delta_sigma_w,"
+      "rmse_area,max_error,unhit_triangles,escaped_fraction\n";
   for (const Run& r : runs) all += run_row(r);
   out.write("analytic-runs.csv", all);
   const Aggregates agg = aggregate(runs);
@@ -389,8 +416,8 @@ void run_analytic(const Options& o, Output& out) {
 
   std::string md = "# qmcrad-study analytic\n\n`" + o.command_line + "`\n\nMachine: " + machine_description() + "; " +
                    std::to_string(plan.threads) + " threads. M = " + std::to_string(plan.bounces) + " (" +
-                   std::to_string(plan.dims) + " dimensions). Randomised and pseudo-random sequences: " +
-                   std::to_string(o.replicates) +
+                   std::to_string(plan.dims) +
+                   " dimensions). Randomised and pseudo-random sequences: " + std::to_string(o.replicates) +
                    " replicates, mean ± 95% Student-t half-width; the deterministic ones are one run.\n\n"
                    "Δσ = Σ_k (L_k − 1)² / K and Δσw = Σ_k (L_k − 1)² |A_k| / (K Σ|A|), the formulas of the paper's "
                    "section 4 (mean squares). √Δσ is an RMS error: the paper's printed Table 2 values fall like N^−1/2, "

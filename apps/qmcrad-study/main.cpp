@@ -34,8 +34,8 @@ std::string data_scene(const std::string& name) {
     const fs::path p = root / name / "scene.toml";
     if (fs::exists(p)) return p.string();
   }
-  throw st::BadCommandLine("the default scene " + name + " is not in data/scenes here nor in " QMCRAD_DATA_DIR
-                           "/scenes: give --scenes");
+  throw st::BadCommandLine("the default scene " + name +
+                           " is not in data/scenes here nor in " QMCRAD_DATA_DIR "/scenes: give --scenes");
 }
 
 void defaults(st::Options& o) {
@@ -60,8 +60,8 @@ void defaults(st::Options& o) {
                          : std::vector<std::string>{"lcg", "icg", "halton", "faure", "sobol", "sobol-owen"};
   for (const auto& s : o.sequences) (void)qmcrad::qmc::parse_sequence(s);  // an unknown name fails here
   if (o.paths.empty())
-    o.paths = render ? std::vector<std::uint64_t>{10000, 100000, 1000000}
-                     : std::vector<std::uint64_t>{1000, 10000, 100000, 1000000};
+    o.paths =
+        render ? std::vector<std::uint64_t>{10000, 100000, 1000000} : std::vector<std::uint64_t>{1000, 10000, 100000, 1000000};
   if (o.terminations.empty()) o.terminations = {"truncated", "roulette"};
   if (o.analytic_scenes.empty()) o.analytic_scenes = {"cube"};
   if (o.epsilons.empty()) o.epsilons = {1e-3, 3.3e-4, 1e-4};
@@ -79,38 +79,55 @@ void defaults(st::Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"qmcrad-study: measures error against cost and reproduces the paper's tables (CSV, Markdown, plots)"};
   st::Options o;
-  app.add_option("MODE", o.mode, "analytic, termination, render or refine")->required()->check(
-      CLI::IsMember({"analytic", "termination", "render", "refine"}));
+  app.add_option("MODE", o.mode, "analytic, termination, render or refine")
+      ->required()
+      ->check(CLI::IsMember({"analytic", "termination", "render", "refine"}));
   app.add_option("-o,--output", o.output, "Directory to write into (created)")->required();
   app.add_option("--scenes", o.scenes, "Scene files, comma-separated (default: the paper's four, or cornell-box-8x8 for render)")
       ->delimiter(',');
   app.add_option("--sequences", o.sequences, "Sequences, comma-separated (qmcrad-seq --list)")->delimiter(',');
   app.add_option("--paths", o.paths, "analytic, render: path counts N, comma-separated")->delimiter(',');
   app.add_option("--replicates", o.replicates, "analytic, termination: replicates of randomised and pseudo-random sequences")
-      ->capture_default_str()->check(CLI::Range(1u, 1000u));
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 1000u));
   app.add_option("--threads", o.threads, "Threads (default: all cores)");
   app.add_option("--seed", o.seed, "Base seed")->capture_default_str();
   app.add_option("--bounces", o.bounces, "analytic: M, one (default 29); termination: a list (default 6,auto)")->delimiter(',');
   app.add_option("--terminations", o.terminations, "analytic: walk terminations (truncated,roulette)")
-      ->delimiter(',')->check(CLI::IsMember(qmcrad::solver::termination_names()));
+      ->delimiter(',')
+      ->check(CLI::IsMember(qmcrad::solver::termination_names()));
   app.add_option("--epsilons", o.epsilons, "termination: epsilons (default 1e-3,3.3e-4,1e-4)")
-      ->delimiter(',')->check(CLI::PositiveNumber);
-  app.add_option("--analytic-scenes", o.analytic_scenes, "termination: scenes (by name) run in the analytic setting "
-                 "(default cube, as in the paper; 'none' for none)")->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  app.add_option("--analytic-scenes", o.analytic_scenes,
+                 "termination: scenes (by name) run in the analytic setting "
+                 "(default cube, as in the paper; 'none' for none)")
+      ->delimiter(',');
   app.add_option("--delta-n", o.delta_n, "termination: paths per window")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--window", o.window, "termination: T, windows in a row below epsilon")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--max-paths", o.max_paths, "termination: give up after this many paths")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--window", o.window, "termination: T, windows in a row below epsilon")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-paths", o.max_paths, "termination: give up after this many paths")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--spp", o.spp, "render: OS values (default 1,4,16)")->delimiter(',')->check(CLI::PositiveNumber);
   app.add_option("--gather", o.gather, "render: SR values (default 4,16,64)")->delimiter(',')->check(CLI::PositiveNumber);
   app.add_option("--width", o.width, "render: image width")->capture_default_str()->check(CLI::Range(1u, 16384u));
   app.add_option("--height", o.height, "render: image height (default: the camera's aspect)")->check(CLI::Range(1u, 16384u));
-  app.add_option("--reference-paths", o.reference_paths, "render: paths of each reference half")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--reference-spp", o.reference_spp, "render: OS of the reference")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--reference-gather", o.reference_gather, "render: SR of the reference")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--reference-paths", o.reference_paths, "render: paths of each reference half")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--reference-spp", o.reference_spp, "render: OS of the reference")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--reference-gather", o.reference_gather, "render: SR of the reference")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--refines", o.refines, "refine: element meshes, comma-separated (default none,uniform:1,...,uniform:4,auto)")
       ->delimiter(',');
   app.add_option("--reference-level", o.reference_level, "refine: the reference's uniform level")
-      ->capture_default_str()->check(CLI::Range(0u, 8u));
+      ->capture_default_str()
+      ->check(CLI::Range(0u, 8u));
   // Each mode's own options are refused in the others (never silently ignored).
   const auto rules = [&] {
     using qmcrad::apps::mode_options, qmcrad::apps::only_with;
@@ -121,8 +138,8 @@ int main(int argc, char** argv) {
     only_with(app, "--sequences", m != "refine", "analytic, termination or render mode (refine traces sobol)");
     mode_options(app, m, "analytic", {"--terminations"});
     mode_options(app, m, "termination", {"--epsilons", "--analytic-scenes", "--delta-n", "--window", "--max-paths"});
-    for (const char* opt : {"--spp", "--gather", "--width", "--height", "--reference-paths", "--reference-spp",
-                            "--reference-gather"})
+    for (const char* opt :
+         {"--spp", "--gather", "--width", "--height", "--reference-paths", "--reference-spp", "--reference-gather"})
       only_with(app, opt, m == "render" || m == "refine", "render or refine mode (the mode is " + m + ")");
     mode_options(app, m, "refine", {"--refines", "--reference-level"});
     // refine renders at the camera's size unless told.

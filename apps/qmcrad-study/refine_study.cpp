@@ -133,7 +133,7 @@ void run_refine(const Options& o, Output& out) {
     const std::uint32_t height =
         o.height ? o.height
                  : std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(static_cast<double>(width) * camera.height /
-                                                                                  std::max<std::uint32_t>(1, camera.width))));
+                                                                                     std::max<std::uint32_t>(1, camera.width))));
     const View view{camera, width, height, threads};
     // The reference.
     std::vector<image::Image> halves;
@@ -145,7 +145,8 @@ void run_refine(const Options& o, Output& out) {
       halves.push_back(render(*p, view, s.solution, o.reference_spp, o.reference_gather, h));
     }
     progress.step(p->label + " light mask");
-    const image::Image mask = render(*p, view, solve(*p, "none", "sobol", 0, 1000, threads).solution, o.reference_spp, 0, 0, true);
+    const image::Image mask =
+        render(*p, view, solve(*p, "none", "sobol", 0, 1000, threads).solution, o.reference_spp, 0, 0, true);
     const image::Image ref = mean_of(halves[0], halves[1]);
     const double own = relative_rmse(halves[0], halves[1], mask) / 2;
     const double ref_seconds = seconds_since(t0);
@@ -161,7 +162,8 @@ void run_refine(const Options& o, Output& out) {
         const Solved s = solve(*p, mode, "sobol", o.seed, n, threads);
         double furnace = std::nan("");
         progress.step(p->label + " " + mode + " furnace");
-        if (analytic) furnace = solver::solution_errors(solve(*analytic, mode, "sobol", o.seed, n, threads).solution, nullptr).rmse_area;
+        if (analytic)
+          furnace = solver::solution_errors(solve(*analytic, mode, "sobol", o.seed, n, threads).solution, nullptr).rmse_area;
         for (const std::uint32_t spp : o.spp)
           for (const std::uint32_t gather : o.gather) {
             progress.step(p->label + " " + mode + " OS " + std::to_string(spp) + " SR " + std::to_string(gather));
@@ -184,13 +186,12 @@ void run_refine(const Options& o, Output& out) {
                              num(r.preprocess_seconds + r.render_seconds)});
           }
       }
-    md += "\n## " + p->label + " (" + std::to_string(p->scene.triangle_count()) + " triangles, " + std::to_string(width) +
-          " × " + std::to_string(height) + ")\n\nReference: " + num(ref_seconds) + " s; its own relative RMSE is about " +
-          num(own) + " (errors near it are not resolved). Written to " + ref_file + "." +
-          (closed ? "" : " Not closed: no furnace.") + "\n\n" +
-          markdown_table({"refine", "N", "elements", "OS", "SR", "relative RMSE", "furnace RMSE", "particle s", "gather s",
-                          "total s"},
-                         table);
+    md +=
+        "\n## " + p->label + " (" + std::to_string(p->scene.triangle_count()) + " triangles, " + std::to_string(width) + " × " +
+        std::to_string(height) + ")\n\nReference: " + num(ref_seconds) + " s; its own relative RMSE is about " + num(own) +
+        " (errors near it are not resolved). Written to " + ref_file + "." + (closed ? "" : " Not closed: no furnace.") + "\n\n" +
+        markdown_table(
+            {"refine", "N", "elements", "OS", "SR", "relative RMSE", "furnace RMSE", "particle s", "gather s", "total s"}, table);
   }
   std::string csv = "scene,refine,paths,elements,spp,gather,preprocess_seconds,render_seconds,relative_rmse,furnace_rmse\n";
   for (const Row& r : rows) csv += row_csv(r);

@@ -69,9 +69,10 @@ Setup setup_of(const Options& o, const Prepared& p, unsigned threads) {
   const std::uint32_t height =
       o.height ? o.height
                : std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(static_cast<double>(width) * camera.height /
-                                                                                std::max<std::uint32_t>(1, camera.width))));
+                                                                                   std::max<std::uint32_t>(1, camera.width))));
   const std::uint32_t bounces = solver::default_bounces(p.scene.max_diffuse_reflectance());
-  return {p, camera, width, height, bounces, solver::walk_dimensions(bounces), {bounces, solver::Termination::Truncated}, threads};
+  return {p,      camera, width, height, bounces, solver::walk_dimensions(bounces), {bounces, solver::Termination::Truncated},
+          threads};
 }
 
 // The reference: the mean of two independent halves (their difference is its own error),
@@ -198,9 +199,9 @@ std::string scene_section(const Setup& u, const Reference& ref, const std::strin
                     num(q.rmse_clipped), num(q.rmse_indirect), num(q.relative_mse), num(q.ssim, 4), num(q.preprocess_seconds),
                     num(q.render_seconds), num(q.total_seconds()), q.frontier ? "★" : ""});
   }
-  return "\n## " + u.p.label + " (" + std::to_string(u.width) + " × " + std::to_string(u.height) + ", M = " +
-         std::to_string(u.bounces) + ")\n\nReference: " + num(ref.seconds) + " s; its own RMSE is about " + num(ref.error) +
-         " (clipped " + num(ref.error_clipped) + ", indirect " + num(ref.error_indirect) +
+  return "\n## " + u.p.label + " (" + std::to_string(u.width) + " × " + std::to_string(u.height) +
+         ", M = " + std::to_string(u.bounces) + ")\n\nReference: " + num(ref.seconds) + " s; its own RMSE is about " +
+         num(ref.error) + " (clipped " + num(ref.error_clipped) + ", indirect " + num(ref.error_indirect) +
          "; errors near it are not resolved). Written to " + ref_file + ".\n\n" +
          markdown_table({"sequence", "N", "OS", "SR", "RMSE", "RMSE clipped", "RMSE indirect", "relMSE", "SSIM", "particle s",
                          "gather s", "total s", ""},
@@ -247,7 +248,8 @@ void run_render(const Options& o, Output& out) {
   std::string md = "# qmcrad-study render\n\n`" + o.command_line + "`\n\nMachine: " + machine_description() + "; " +
                    std::to_string(threads) +
                    " threads. RMSE of linear radiance against the reference (the mean of two independent qmcrad renders "
-                   "of " + std::to_string(o.reference_paths) + " paths, OS " + std::to_string(o.reference_spp) + ", SR " +
+                   "of " +
+                   std::to_string(o.reference_paths) + " paths, OS " + std::to_string(o.reference_spp) + ", SR " +
                    std::to_string(o.reference_gather) +
                    ", all lights at every sample, no neighbour reuse). Seconds: particle pass to N plus the gather pass. "
                    "RMSE clipped: every channel clipped to [0, 1] first (a display at exposure 0; the light's own "
@@ -281,7 +283,9 @@ void run_render(const Options& o, Output& out) {
                                     p->label + ": RMSE of the reflected light alone over seconds", "RMSE, indirect",
                                     &Point::rmse_indirect));
   }
-  std::string csv = "scene,sequence,paths,spp,gather,rmse,rmse_clipped,rmse_indirect,relative_mse,ssim,preprocess_seconds,render_seconds,total_seconds,frontier\n";
+  std::string csv =
+      "scene,sequence,paths,spp,gather,rmse,rmse_clipped,rmse_indirect,relative_mse,ssim,preprocess_seconds,render_seconds,total_"
+      "seconds,frontier\n";
   for (const Point& q : points) csv += point_row(q);
   out.write("render.csv", csv);
   out.report("render", plots, std::move(md));

@@ -206,7 +206,8 @@ std::string gp_string(const std::string& s) {
 }  // namespace
 
 std::vector<std::string> Output::draw(const std::string& mode, const std::vector<Plot>& plots) {
-  std::string gp = "# Drawn by qmcrad-study; run in this directory: gnuplot " + mode + ".gp\n"
+  std::string gp = "# Drawn by qmcrad-study; run in this directory: gnuplot " + mode +
+                   ".gp\n"
                    "set terminal pngcairo size 900,600 enhanced font 'sans,11'\nset grid\nset key outside right\n";
   for (std::size_t p = 0; p < plots.size(); ++p) {
     const Plot& plot = plots[p];
@@ -229,8 +230,7 @@ std::vector<std::string> Output::draw(const std::string& mode, const std::vector
       dat += "\n\n";
       cmd += std::string(block ? "," : "") + " " + gp_string(data) + " index " + std::to_string(block) + " using 1:2 with " +
              (s.points_only ? "points pt 7" : "linespoints") + (s.dashed ? " dashtype 2" : "") +
-             (s.color > 0 ? " linecolor " + std::to_string(s.color) : std::string()) + " linewidth 2 title " +
-             gp_string(s.title);
+             (s.color > 0 ? " linecolor " + std::to_string(s.color) : std::string()) + " linewidth 2 title " + gp_string(s.title);
       ++block;
     }
     if (block == 0) cmd = "plot NaN notitle";
@@ -240,8 +240,8 @@ std::vector<std::string> Output::draw(const std::string& mode, const std::vector
   write("plots/" + mode + ".gp", gp);
   const auto gnuplot = find_on_path("gnuplot");
   if (!gnuplot) {
-    note = "gnuplot not found on PATH: no PNG plots drawn (apt-get install gnuplot-nox, then run gnuplot " + mode +
-           ".gp in " + (fs::path(dir_) / "plots").string() + ")";
+    note = "gnuplot not found on PATH: no PNG plots drawn (apt-get install gnuplot-nox, then run gnuplot " + mode + ".gp in " +
+           (fs::path(dir_) / "plots").string() + ")";
     return {};
   }
   const std::string command = "cd " + quoted((fs::path(dir_) / "plots").string()) + " && " + quoted(*gnuplot) + " " +

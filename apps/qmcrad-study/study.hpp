@@ -71,7 +71,6 @@ image::Image mean_of(const image::Image& a, const image::Image& b);
 /// A solution of p from tallies (radiance computed; analytic settings when p is).
 solver::Solution solution_of(const Prepared& p, const solver::Tallies& tallies);
 
-
 struct MeanCi {
   double mean = 0, half_width = 0;  ///< half_width: 95% Student-t; 0 for one value
   std::size_t n = 0;

@@ -65,7 +65,7 @@ using Aggregates = std::map<Key, Agg>;
 // What every step of the mode shares.
 struct Plan {
   const Options& o;
-  std::vector<double> eps;                  // descending
+  std::vector<double> eps;                 // descending
   std::vector<std::string> bounce_labels;  // numbers or "auto"
   unsigned threads;
 };
@@ -82,8 +82,8 @@ Plan plan_of(const Options& o) {
 
 // One replicate traced window by window until the rule stops for the smallest epsilon (or
 // the cap); the dE history then answers for every epsilon.
-void measure_replicate(const Plan& plan, const Prepared& p, const std::string& bl, std::uint32_t bounces,
-                       const std::string& seq, std::uint32_t r, std::uint32_t R, std::vector<Run>& runs) {
+void measure_replicate(const Plan& plan, const Prepared& p, const std::string& bl, std::uint32_t bounces, const std::string& seq,
+                       std::uint32_t r, std::uint32_t R, std::vector<Run>& runs) {
   const Options& o = plan.o;
   const std::uint32_t dims = solver::walk_dimensions(bounces);
   solver::SolverSettings settings;
@@ -133,19 +133,19 @@ std::vector<Run> measure(const Plan& plan, std::vector<std::string>& labels, std
   Progress progress(steps * o.scenes.size() * plan.bounce_labels.size());
   std::vector<Run> runs;
   for (const std::string& path : o.scenes) {
-    const bool analytic = std::find(o.analytic_scenes.begin(), o.analytic_scenes.end(), scene_label(path)) !=
-                          o.analytic_scenes.end();
+    const bool analytic =
+        std::find(o.analytic_scenes.begin(), o.analytic_scenes.end(), scene_label(path)) != o.analytic_scenes.end();
     const auto p = prepare(path, analytic ? Setting::Analytic : Setting::AnalyticIfNoLight);
     labels.push_back(p->label);
     analytic_scene[p->label] = p->analytic;
     for (const std::string& bl : plan.bounce_labels) {
-      const std::uint32_t bounces = bl == "auto" ? solver::default_bounces(p->scene.max_diffuse_reflectance())
-                                                 : static_cast<std::uint32_t>(std::stoul(bl));
+      const std::uint32_t bounces =
+          bl == "auto" ? solver::default_bounces(p->scene.max_diffuse_reflectance()) : static_cast<std::uint32_t>(std::stoul(bl));
       for (const std::string& seq : o.sequences) {
         const std::uint32_t R = replicable(seq) ? o.replicates : 1;
         for (std::uint32_t r = 0; r < R; ++r) {
-          progress.step(p->label + " M = " + std::to_string(bounces) + " " + seq + " replicate " + std::to_string(r + 1) +
-                        "/" + std::to_string(R));
+          progress.step(p->label + " M = " + std::to_string(bounces) + " " + seq + " replicate " + std::to_string(r + 1) + "/" +
+                        std::to_string(R));
           measure_replicate(plan, *p, bl, bounces, seq, r, R, runs);
         }
       }
@@ -155,9 +155,9 @@ std::vector<Run> measure(const Plan& plan, std::vector<std::string>& labels, std
 }
 
 std::string run_row(const Run& r) {
-  return r.scene + "," + r.sequence + "," + std::to_string(r.bounces) + "," + std::to_string(r.replicate) + "," +
-         num(r.epsilon) + "," + (r.paths ? std::to_string(*r.paths) : std::string("")) + "," +
-         (r.paths ? num(r.seconds, 6) : std::string("")) + "," + (r.paths ? num(r.delta_sigma_w, 6) : std::string("")) + "\n";
+  return r.scene + "," + r.sequence + "," + std::to_string(r.bounces) + "," + std::to_string(r.replicate) + "," + num(r.epsilon) +
+         "," + (r.paths ? std::to_string(*r.paths) : std::string("")) + "," + (r.paths ? num(r.seconds, 6) : std::string("")) +
+         "," + (r.paths ? num(r.delta_sigma_w, 6) : std::string("")) + "\n";
 }
 
 Aggregates aggregate(const std::vector<Run>& runs) {
@@ -189,9 +189,9 @@ std::string aggregate_csv(const Aggregates& agg) {
   std::string csv = "scene,bounces,sequence,epsilon,replicates,not_terminated,paths,paths_ci,seconds,delta_sigma_w\n";
   for (const auto& [key, a] : agg) {
     const auto& [scene, bl, seq, e] = key;
-    csv += scene + "," + std::to_string(a.bounces) + "," + seq + "," + num(e) + "," + std::to_string(a.paths.n + a.not_terminated) +
-           "," + std::to_string(a.not_terminated) + "," + num(a.paths.mean, 8) + "," + num(a.paths.half_width, 3) + "," +
-           num(a.seconds.mean, 4) + "," + num(a.dsw.mean, 4) + "\n";
+    csv += scene + "," + std::to_string(a.bounces) + "," + seq + "," + num(e) + "," +
+           std::to_string(a.paths.n + a.not_terminated) + "," + std::to_string(a.not_terminated) + "," + num(a.paths.mean, 8) +
+           "," + num(a.paths.half_width, 3) + "," + num(a.seconds.mean, 4) + "," + num(a.dsw.mean, 4) + "\n";
   }
   return csv;
 }
@@ -231,8 +231,13 @@ std::string table_for(const Plan& plan, const Aggregates& agg, const std::vector
 // Paths to terminate over epsilon, one line per sequence and M.
 Plot plot_for(const Plan& plan, const Aggregates& agg, const std::string& l) {
   const Options& o = plan.o;
-  Plot plot{"termination-" + l + ".png", l + ": paths to terminate over {/Symbol e} (T = " + std::to_string(o.window) + ")",
-            "{/Symbol e}", "paths", true, true, {}};
+  Plot plot{"termination-" + l + ".png",
+            l + ": paths to terminate over {/Symbol e} (T = " + std::to_string(o.window) + ")",
+            "{/Symbol e}",
+            "paths",
+            true,
+            true,
+            {}};
   for (const std::string& bl : plan.bounce_labels)
     for (std::size_t q = 0; q < o.sequences.size(); ++q) {
       const std::string& seq = o.sequences[q];
@@ -262,14 +267,15 @@ void run_termination(const Options& o, Output& out) {
   out.write("termination.csv", aggregate_csv(agg));
 
   std::string md = "# qmcrad-study termination\n\n`" + o.command_line + "`\n\nMachine: " + machine_description() + "; " +
-                   std::to_string(plan.threads) + " threads. ΔN = " + std::to_string(o.delta_n) + ", T = " +
-                   std::to_string(o.window) + ", at most " + std::to_string(o.max_paths) +
+                   std::to_string(plan.threads) + " threads. ΔN = " + std::to_string(o.delta_n) +
+                   ", T = " + std::to_string(o.window) + ", at most " + std::to_string(o.max_paths) +
                    " paths. Randomised and pseudo-random sequences: " + std::to_string(o.replicates) +
                    " replicates, mean ± 95% half-width. Cells: paths to terminate (the paper's Table 1 value); "
                    "\"> max\": not terminated within the cap.\n";
   for (const auto& [label, analytic] : analytic_scene)
     if (analytic)
-      md += "\n" + label + " runs in the analytic setting (ρ = L0 = 1/2 everywhere), as the paper's cube; "
+      md += "\n" + label +
+            " runs in the analytic setting (ρ = L0 = 1/2 everywhere), as the paper's cube; "
             "its cells add Δσw at termination.\n";
   for (const std::string& bl : plan.bounce_labels) md += table_for(plan, agg, labels, bl);
   std::vector<Plot> plots;

@@ -27,7 +27,6 @@ constexpr Glyph kFont[] = {
     {'l', {0x0C, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E}}, {'x', {0x00, 0x00, 0x11, 0x0A, 0x04, 0x0A, 0x11}},
 };
 
-
 // Text at (x, y) (its top left), each font pixel a scale x scale square; unknown
 // characters are blanks.
 void draw_text(Image& img, std::uint32_t x, std::uint32_t y, const std::string& text, const Rgb& colour, std::uint32_t scale) {
@@ -71,7 +70,8 @@ Rgb srgb_to_linear(const Rgb& c) {
 }
 
 Rgb false_color_palette(double t) {
-  static constexpr double stops[7][3] = {{0, 0, 0.5}, {0, 0.4, 1}, {0, 0.85, 0.6}, {0.55, 0.9, 0}, {1, 0.8, 0}, {1, 0.25, 0}, {0.85, 0, 0.55}};
+  static constexpr double stops[7][3] = {{0, 0, 0.5}, {0, 0.4, 1},  {0, 0.85, 0.6}, {0.55, 0.9, 0},
+                                         {1, 0.8, 0}, {1, 0.25, 0}, {0.85, 0, 0.55}};
   t = std::clamp(std::isnan(t) ? 0.0 : t, 0.0, 1.0) * 6;
   const int k = std::min(5, static_cast<int>(t));
   const double f = t - k;

@@ -6,8 +6,7 @@ static_assert(sizeof(Rgb) == 3 * sizeof(float), "Rgb must be three packed floats
 
 Image::Image(std::uint32_t width, std::uint32_t height) : width_(width), height_(height) {
   const std::uint64_t n = std::uint64_t{width} * height;
-  if (n == 0)
-    throw ImageError("image size " + std::to_string(width) + "x" + std::to_string(height) + " has no pixels");
+  if (n == 0) throw ImageError("image size " + std::to_string(width) + "x" + std::to_string(height) + " has no pixels");
   if (n > kMaxPixels)
     throw ImageError("image size " + std::to_string(width) + "x" + std::to_string(height) + " exceeds " +
                      std::to_string(kMaxPixels) + " pixels");
@@ -16,8 +15,8 @@ Image::Image(std::uint32_t width, std::uint32_t height) : width_(width), height_
 
 std::size_t Image::index(std::uint32_t x, std::uint32_t y) const {
   if (x >= width_ || y >= height_)
-    throw ImageError("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
-                     std::to_string(width_) + "x" + std::to_string(height_) + " image");
+    throw ImageError("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " + std::to_string(width_) +
+                     "x" + std::to_string(height_) + " image");
   return std::size_t{y} * width_ + x;
 }
 

@@ -148,8 +148,7 @@ Image read_image(const std::string& path, std::map<std::string, std::string>* me
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw ImageError(path + ": no pixels");
   std::vector<float> px(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
                         static_cast<std::size_t>(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
-    throw ImageError(path + ": " + in->geterror());
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) throw ImageError(path + ": " + in->geterror());
   Image img(static_cast<std::uint32_t>(spec.width), static_cast<std::uint32_t>(spec.height));
   const auto nc = static_cast<std::size_t>(spec.nchannels);
   for (std::uint32_t y = 0; y < img.height(); ++y)

@@ -80,9 +80,9 @@ double star_discrepancy(std::span<const double> points, std::size_t dims) {
   }
   const double cost = std::pow(nd + 1.0, static_cast<double>(dims)) * nd;
   if (cost > kStarDiscrepancyBudget)
-    throw QmcError("star discrepancy: " + std::to_string(n) + " points in " + std::to_string(dims) +
-                   " dimensions need about " + std::to_string(cost) + " operations, more than the budget of " +
-                   std::to_string(kStarDiscrepancyBudget) + " (use l2star)");
+    throw QmcError("star discrepancy: " + std::to_string(n) + " points in " + std::to_string(dims) + " dimensions need about " +
+                   std::to_string(cost) + " operations, more than the budget of " + std::to_string(kStarDiscrepancyBudget) +
+                   " (use l2star)");
   // Grid per dimension: the distinct coordinates and 1.
   std::vector<std::vector<double>> grid(dims);
   for (std::size_t d = 0; d < dims; ++d) {

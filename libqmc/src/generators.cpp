@@ -21,7 +21,10 @@ std::uint64_t inverse_mod(std::uint64_t x, std::uint64_t p) {
   while (r1 != 0) {
     const std::int64_t q = r0 / r1;
     const std::int64_t r2 = r0 - q * r1, t2 = t0 - q * t1;
-    r0 = r1; r1 = r2; t0 = t1; t1 = t2;
+    r0 = r1;
+    r1 = r2;
+    t0 = t1;
+    t1 = t2;
   }
   if (t0 < 0) t0 += static_cast<std::int64_t>(p);
   return static_cast<std::uint64_t>(t0);
@@ -31,8 +34,8 @@ std::uint64_t lcg_state(std::uint64_t n) { return pow_mod(kLcgMultiplier, n % kL
 
 Mat2 mat2_pow_mod(Mat2 m, std::uint64_t e, std::uint64_t p) {
   auto mul = [p](const Mat2& a, const Mat2& b) {
-    return Mat2{(a[0] * b[0] + a[1] * b[2]) % p, (a[0] * b[1] + a[1] * b[3]) % p,
-                (a[2] * b[0] + a[3] * b[2]) % p, (a[2] * b[1] + a[3] * b[3]) % p};
+    return Mat2{(a[0] * b[0] + a[1] * b[2]) % p, (a[0] * b[1] + a[1] * b[3]) % p, (a[2] * b[0] + a[3] * b[2]) % p,
+                (a[2] * b[1] + a[3] * b[3]) % p};
   };
   Mat2 r{1, 0, 0, 1};
   while (e != 0) {

@@ -43,8 +43,7 @@ double fold_digits(const Radix& radix, std::span<const std::uint32_t> digits) {
   for (unsigned r = 0; r < k; ++r) numerator = numerator * radix.base + digits[r];
   // A 64-bit index has at most one digit past the K that fit: it adds y_K / b units of b^-K.
   const long double tail = digits.size() > k ? static_cast<long double>(digits[k]) / radix.base : 0.0L;
-  return std::min(static_cast<double>((static_cast<long double>(numerator) + tail) / radix.power[k]),
-                  kOneMinusEpsilon);
+  return std::min(static_cast<double>((static_cast<long double>(numerator) + tail) / radix.power[k]), kOneMinusEpsilon);
 }
 
 double radical_inverse(const Radix& radix, std::uint64_t i) {
@@ -61,8 +60,7 @@ double radical_inverse(const Radix& radix, std::uint64_t i) {
   }
   // i < b now (b^(K+1) > 2^64 > index): the last digit adds i / b units of b^-K.
   const long double tail = i != 0 ? static_cast<long double>(i) / radix.base : 0.0L;
-  return std::min(static_cast<double>((static_cast<long double>(reversed) + tail) / radix.power[d]),
-                  kOneMinusEpsilon);
+  return std::min(static_cast<double>((static_cast<long double>(reversed) + tail) / radix.power[d]), kOneMinusEpsilon);
 }
 
 double radical_inverse(std::uint32_t base, std::uint64_t i) { return radical_inverse(Radix(base), i); }
@@ -82,8 +80,7 @@ std::uint32_t next_prime(std::uint32_t n) {
 
 std::vector<std::uint32_t> first_primes(std::size_t count) {
   if (count > kMaxPrimes)
-    throw QmcError(std::to_string(count) + " primes requested; at most " + std::to_string(kMaxPrimes) +
-                   " are served");
+    throw QmcError(std::to_string(count) + " primes requested; at most " + std::to_string(kMaxPrimes) + " are served");
   // One sieve up to the 100000th prime (1299709), built on first use.
   static std::vector<std::uint32_t> primes;
   static std::once_flag once;

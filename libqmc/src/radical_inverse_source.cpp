@@ -168,10 +168,10 @@ class RadicalInverseSource final : public Source {
   Randomisation randomisation_;
   std::uint64_t points_;
   std::uint32_t native_;
-  std::vector<Radix> radix_;              // Halton, Hammersley: one per dimension; Faure: one
-  std::vector<std::uint32_t> faure_;      // (K+1)^2 Pascal-power entries per dimension
-  std::vector<std::uint64_t> keys_;       // randomised: one key per dimension
-  std::vector<std::uint32_t> zeros_;      // permutations: the image of digit 0, P per dimension
+  std::vector<Radix> radix_;          // Halton, Hammersley: one per dimension; Faure: one
+  std::vector<std::uint32_t> faure_;  // (K+1)^2 Pascal-power entries per dimension
+  std::vector<std::uint64_t> keys_;   // randomised: one key per dimension
+  std::vector<std::uint32_t> zeros_;  // permutations: the image of digit 0, P per dimension
   unsigned zeros_stride_ = 0;
 };
 

@@ -15,7 +15,6 @@ namespace qmcrad::qmc::detail {
 
 namespace {
 
-
 class CongruentialSource final : public Source {
  public:
   CongruentialSource(const SequenceInfo& info, const SequenceOptions& o)

@@ -39,10 +39,9 @@ void validate(const Ray& r) {
   const double sum = r.origin.x + r.origin.y + r.origin.z + r.direction.x + r.direction.y + r.direction.z;
   const bool finite = std::isfinite(sum) || (is_finite(r.origin) && is_finite(r.direction));
   if (!finite || !(dot(r.direction, r.direction) > 0) || !(r.tmin >= 0) || !(r.tmin <= r.tmax) || std::isnan(r.tmax))
-    throw detail::invalid({"ray", 0}, "invalid ray: origin (" + std::to_string(r.origin.x) + ", " +
-                                          std::to_string(r.origin.y) + ", " + std::to_string(r.origin.z) +
-                                          "), direction (" + std::to_string(r.direction.x) + ", " +
-                                          std::to_string(r.direction.y) + ", " + std::to_string(r.direction.z) +
+    throw detail::invalid({"ray", 0}, "invalid ray: origin (" + std::to_string(r.origin.x) + ", " + std::to_string(r.origin.y) +
+                                          ", " + std::to_string(r.origin.z) + "), direction (" + std::to_string(r.direction.x) +
+                                          ", " + std::to_string(r.direction.y) + ", " + std::to_string(r.direction.z) +
                                           "), t in [" + std::to_string(r.tmin) + ", " + std::to_string(r.tmax) +
                                           "]: needs finite values, a non-zero direction and 0 <= tmin <= tmax");
 }
@@ -92,8 +91,7 @@ double edge_distance(const Scene& s, std::uint32_t t, Vec3 p) {
 
 }  // namespace
 
-RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options)
-    : scene_(scene), embree_(std::make_unique<Embree>()) {
+RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options) : scene_(scene), embree_(std::make_unique<Embree>()) {
   const auto t0 = std::chrono::steady_clock::now();
   if (scene.area.size() != scene.triangle_count())
     throw detail::invalid({scene.source, 0}, "internal: the scene must be finalized before ray casting");
@@ -102,8 +100,8 @@ RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options)
   std::string config = options.threads ? "threads=" + std::to_string(options.threads) : "";
   if (!options.isa.empty()) {
     if (options.isa != "sse4.2" && options.isa != "avx" && options.isa != "avx2" && options.isa != "avx512")
-      throw detail::invalid({scene.source, 0}, "unknown Embree instruction set '" + options.isa +
-                                                   "' (known: sse4.2, avx, avx2, avx512)");
+      throw detail::invalid({scene.source, 0},
+                            "unknown Embree instruction set '" + options.isa + "' (known: sse4.2, avx, avx2, avx512)");
     config += (config.empty() ? "" : ",") + std::string("max_isa=") + options.isa;
   }
   embree_->device = rtcNewDevice(config.c_str());
@@ -111,10 +109,10 @@ RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options)
   rtcSetDeviceErrorFunction(embree_->device, on_embree_error, embree_.get());
 
   RTCGeometry geometry = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                         3 * sizeof(float), scene.vertices.size()));
+  auto* v = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), scene.vertices.size()));
   auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(std::uint32_t), scene.triangle_count()));
+                                                                  3 * sizeof(std::uint32_t), scene.triangle_count()));
   if (!v || !idx) {
     rtcReleaseGeometry(geometry);
     throw detail::invalid({scene.source, 0}, "Embree: cannot allocate geometry buffers: " + embree_->error);

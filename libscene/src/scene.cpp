@@ -10,16 +10,13 @@ namespace qmcrad::scene {
 
 namespace {
 
-
 bool finite(const Color& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
 
 std::string str(const Color& c) {
   return "[" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + "]";
 }
 
-SceneError invalid(const std::string& file, const std::string& what) {
-  return {SceneError::Kind::Invalid, {file, 0}, what};
-}
+SceneError invalid(const std::string& file, const std::string& what) { return {SceneError::Kind::Invalid, {file, 0}, what}; }
 
 void check_material(const Material& m, const std::string& file) {
   const std::string who = "material '" + m.name + "'";
@@ -70,9 +67,9 @@ void validate_camera(const Camera& c, const Location& where) {
   if (length(forward) == 0) throw fail("eye and look_at are the same point");
   if (length(c.up) == 0) throw fail("up is the zero vector");
   // Parallel when the sine of the angle between them is below 1e-9: no image plane.
-  if (length(cross(forward, c.up)) <= 1e-9 * length(forward) * length(c.up))
-    throw fail("up is parallel to the view direction");
-  if (c.width == 0 || c.height == 0) throw fail("image size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " has no pixels");
+  if (length(cross(forward, c.up)) <= 1e-9 * length(forward) * length(c.up)) throw fail("up is parallel to the view direction");
+  if (c.width == 0 || c.height == 0)
+    throw fail("image size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " has no pixels");
   if (std::uint64_t{c.width} * c.height > (std::uint64_t{1} << 28))
     throw fail("image size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " exceeds 2^28 pixels");
 }
@@ -108,8 +105,8 @@ void Scene::finalize() {
       bounds.hi = {std::max(bounds.hi.x, p.x), std::max(bounds.hi.y, p.y), std::max(bounds.hi.z, p.z)};
     }
     if (triangle_material[t] >= materials.size())
-      throw invalid(source, "triangle " + std::to_string(t) + " uses material " + std::to_string(triangle_material[t]) +
-                                " of " + std::to_string(materials.size()));
+      throw invalid(source, "triangle " + std::to_string(t) + " uses material " + std::to_string(triangle_material[t]) + " of " +
+                                std::to_string(materials.size()));
   }
 
   // Frames from coordinates relative to the centre: a scene far from the origin keeps the

@@ -73,7 +73,7 @@ double parse_double(std::string_view token, const Location& where, std::string_v
 long long parse_integer(std::string_view token, const Location& where, std::string_view what);
 
 std::string lower(std::string_view s);
-std::string extension(const std::string& path);  ///< lower case, with the dot: ".obj"
+std::string extension(const std::string& path);     ///< lower case, with the dot: ".obj"
 std::string directory_of(const std::string& path);  ///< with a trailing '/', or ""
 std::string join_path(const std::string& dir, const std::string& name);
 
@@ -83,9 +83,7 @@ inline constexpr const char* kWhiteHint =
     "no real surface reflects that much (white paint 0.7-0.9), and at 0.999 a walk lasts about 1000 bounces "
     "(6904 with --termination truncated): give the measured value";
 
-inline SceneError invalid(const Location& where, const std::string& what) {
-  return {SceneError::Kind::Invalid, where, what};
-}
+inline SceneError invalid(const Location& where, const std::string& what) { return {SceneError::Kind::Invalid, where, what}; }
 inline SceneError unreadable(const Location& where, const std::string& what) {
   return {SceneError::Kind::Unreadable, where, what};
 }

@@ -159,7 +159,8 @@ std::uint32_t ElementMesh::locate_path(std::uint32_t t, unsigned level, std::uin
   if (hi - lo == 1) return lo;
   // A triangle refined uniformly to its deepest level (4^depth elements, in path order):
   // the element is the path itself.
-  if (level < 16 && level == max_level_[t] && hi - lo == std::uint32_t{1} << (2 * level)) return lo + static_cast<std::uint32_t>(path);
+  if (level < 16 && level == max_level_[t] && hi - lo == std::uint32_t{1} << (2 * level))
+    return lo + static_cast<std::uint32_t>(path);
   const std::uint64_t key = path << (2u * (kMaxElementLevel - level));
   const auto it = std::upper_bound(elements_.begin() + lo, elements_.begin() + hi, key,
                                    [](std::uint64_t k, const Element& e) { return k < start_of(e); });

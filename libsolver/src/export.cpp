@@ -44,11 +44,12 @@ std::string solution_csv(const Solution& s, const scene::Scene& scene) {
   for (std::size_t i = 0; i < s.elements.size(); ++i) {
     const Element& e = s.elements[i];
     const auto c = element_corners(e);
-    std::snprintf(buf, sizeof buf,
-                  "%zu,%u,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s\n", i,
-                  e.triangle, unsigned{e.level}, s.area[i], c[0][1], c[0][2], c[1][1], c[1][2], c[2][1], c[2][2], s.emitted[i].r,
-                  s.emitted[i].g, s.emitted[i].b, s.reflected[i].r, s.reflected[i].g, s.reflected[i].b, s.reflected_back[i].r,
-                  s.reflected_back[i].g, s.reflected_back[i].b, lux(i).c_str());
+    std::snprintf(
+        buf, sizeof buf,
+        "%zu,%u,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s\n", i,
+        e.triangle, unsigned{e.level}, s.area[i], c[0][1], c[0][2], c[1][1], c[1][2], c[2][1], c[2][2], s.emitted[i].r,
+        s.emitted[i].g, s.emitted[i].b, s.reflected[i].r, s.reflected[i].g, s.reflected[i].b, s.reflected_back[i].r,
+        s.reflected_back[i].g, s.reflected_back[i].b, lux(i).c_str());
     out += buf;
   }
   return out;
@@ -58,7 +59,9 @@ namespace {
 
 // Display colours: radiance over the brightest face's, through a 2.2 gamma.
 std::array<int, 3> display(const scene::Color& L, double peak) {
-  auto d = [peak](double v) { return peak > 0 ? static_cast<int>(std::lround(255 * std::pow(std::clamp(v / peak, 0.0, 1.0), 1 / 2.2))) : 0; };
+  auto d = [peak](double v) {
+    return peak > 0 ? static_cast<int>(std::lround(255 * std::pow(std::clamp(v / peak, 0.0, 1.0), 1 / 2.2))) : 0;
+  };
   return {d(L.r), d(L.g), d(L.b)};
 }
 
@@ -72,10 +75,11 @@ std::string solution_ply(const Solution& s, const scene::Scene& scene) {
   // are what Blender and MeshLab show of a PLY.
   const SmoothRadiance smooth = smooth_radiance(s, scene);
   scene::FaceValues f;
-  f.comment = s.per_triangle() ? "qmcrad solution: radiance per face (emitted + reflected), and per vertex the area-weighted mean "
-                                 "of the faces that share it (same material and plane)"
-                               : "qmcrad solution on its element mesh: radiance per element (emitted + reflected), and per vertex the "
-                                 "area-weighted mean of the elements that share it (same material and plane)";
+  f.comment = s.per_triangle()
+                  ? "qmcrad solution: radiance per face (emitted + reflected), and per vertex the area-weighted mean "
+                    "of the faces that share it (same material and plane)"
+                  : "qmcrad solution on its element mesh: radiance per element (emitted + reflected), and per vertex the "
+                    "area-weighted mean of the elements that share it (same material and plane)";
   f.name = "radiance";
   for (std::size_t i = 0; i < s.emitted.size(); ++i) {
     const scene::Color L = s.emitted[i] + s.reflected[i];
@@ -140,17 +144,18 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   e.triangle_arrays = {element, triangle, area, radiance, irr, lux, mirror};
   char fingerprint[20];
   std::snprintf(fingerprint, sizeof fingerprint, "%016llx", static_cast<unsigned long long>(s.fingerprint));
-  nlohmann::json q = {{"format", 1},
-                      {"quantity", "radiance (emitted + reflected, front side), linear RGB, the scene's unit (W/(sr m^2))"},
-                      {"color_0", "min(1, radiance / color_scale) per vertex (the smooth reconstruction); _RADIANCE: the radiance"},
-                      {"color_scale", scale},
-                      {"color_0_clipped_vertices", clipped},
-                      {"paths", s.tallies.paths},
-                      {"sequence", s.settings.sequence},
-                      {"walk", termination_name(s.settings.termination)},
-                      {"scene_fingerprint", fingerprint},
-                      {"photometry", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709, D65), 179 lm/W"},
-                      {"arrays_order", "per glTF triangle: the primitives in order, each one's triangles in order"}};
+  nlohmann::json q = {
+      {"format", 1},
+      {"quantity", "radiance (emitted + reflected, front side), linear RGB, the scene's unit (W/(sr m^2))"},
+      {"color_0", "min(1, radiance / color_scale) per vertex (the smooth reconstruction); _RADIANCE: the radiance"},
+      {"color_scale", scale},
+      {"color_0_clipped_vertices", clipped},
+      {"paths", s.tallies.paths},
+      {"sequence", s.settings.sequence},
+      {"walk", termination_name(s.settings.termination)},
+      {"scene_fingerprint", fingerprint},
+      {"photometry", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709, D65), 179 lm/W"},
+      {"arrays_order", "per glTF triangle: the primitives in order, each one's triangles in order"}};
   e.extras = nlohmann::json{{"qmcrad", q}}.dump();
   return e;
 }

@@ -241,7 +241,8 @@ class PermutationChoice final : public LightRule {
     std::vector<std::uint32_t>& perm = scratch.perm;
     perm.resize(lights_);
     std::iota(perm.begin(), perm.end(), 0u);
-    for (std::size_t k = perm.size(); k > 1; --k) std::swap(perm[k - 1], perm[qmc::mix64(qmc::hash_words(o_.seed, pixel, k)) % k]);
+    for (std::size_t k = perm.size(); k > 1; --k)
+      std::swap(perm[k - 1], perm[qmc::mix64(qmc::hash_words(o_.seed, pixel, k)) % k]);
   }
 
   void sample(const LightQuery& q, LightPicks& out) const override {

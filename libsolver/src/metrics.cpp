@@ -36,7 +36,8 @@ SolutionErrors solution_errors(const Solution& s, const Solution* ref) {
   auto mirror = [](const Solution& x, std::size_t i) { return i < x.mirror.size() && x.mirror[i]; };
   if (!ref) {
     for (std::size_t i = 0; i < mine.size(); ++i)
-      if (!mirror(s, i)) piece(s.emitted[i] + s.reflected[i], {exact[0], exact[1], exact[2]}, i < s.area.size() ? s.area[i] : 0, mine[i].triangle);
+      if (!mirror(s, i))
+        piece(s.emitted[i] + s.reflected[i], {exact[0], exact[1], exact[2]}, i < s.area.size() ? s.area[i] : 0, mine[i].triangle);
   } else {
     // On the common refinement: quadtree cells either nest or are disjoint, so walking
     // both element lists in order, each overlap is the smaller of the two cells.

@@ -95,7 +95,7 @@ PowerTable::Start PowerTable::pick(double u) const {
   const double x = u * emitters_.back().cdf;
   // The first emitter whose cdf exceeds x (std::upper_bound's answer), from the guide.
   std::size_t j = cell(x);
-  while (j > 0 && guide_[j].bound > x) --j;          // rounding may put x below cell j
+  while (j > 0 && guide_[j].bound > x) --j;           // rounding may put x below cell j
   while (j + 1 < n && guide_[j + 1].bound <= x) ++j;  // or above it
   std::size_t k = guide_[j].first;
   while (k < n && emitters_[k].cdf <= x) ++k;
@@ -118,13 +118,13 @@ namespace {
 
 // A new termination: an entry here, and its rule in WalkStep::bounce (walk_step.hpp).
 constexpr TerminationInfo kTerminations[] = {
-    {Termination::Truncated, "truncated", "the paper's: M + 1 attenuated segments (biased by the truncation, < tolerance)",
-     false, true},
+    {Termination::Truncated, "truncated", "the paper's: M + 1 attenuated segments (biased by the truncation, < tolerance)", false,
+     true},
     {Termination::Roulette, "roulette",
      "Russian roulette on rho: unbiased, the fastest to a given error (docs/RESULTS.md section 7)", true, true},
     {Termination::Hybrid, "hybrid", "attenuated, then roulette below --weight-window: unbiased", true, false},
-    {Termination::Discrete, "discrete",
-     "RenderPark's: each bounce restarts on the element hit; solves the element-wise system", true, false},
+    {Termination::Discrete, "discrete", "RenderPark's: each bounce restarts on the element hit; solves the element-wise system",
+     true, false},
 };
 
 constexpr LayoutInfo kLayouts[] = {
@@ -154,8 +154,8 @@ const TerminationInfo& termination_info(Termination t) {
 Termination parse_termination(std::string_view name) {
   for (const TerminationInfo& i : kTerminations)
     if (i.name == name) return i.kind;
-  throw std::invalid_argument("unknown walk termination '" + std::string(name) + "' (known: " +
-                              known_names(termination_catalogue()) + ")");
+  throw std::invalid_argument("unknown walk termination '" + std::string(name) +
+                              "' (known: " + known_names(termination_catalogue()) + ")");
 }
 
 std::string_view termination_name(Termination t) { return termination_info(t).name; }

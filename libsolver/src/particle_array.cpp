@@ -59,9 +59,8 @@ class ArrayRun {
  public:
   ArrayRun(const ParticlePass& pass, const scene::RayCaster& caster, const detail::Emitters& emitters,
            const qmc::Sequence& sequence, const WalkOptions& walk, unsigned threads)
-      : pass_(pass), s_(pass.scene()), caster_(caster), emitters_(emitters), sequence_(sequence),
-        step_(pass.scene(), walk), threads_(std::max(1u, threads)), bounces_(bounce_points(sequence)),
-        partial_(threads_), kept_until_(threads_) {
+      : pass_(pass), s_(pass.scene()), caster_(caster), emitters_(emitters), sequence_(sequence), step_(pass.scene(), walk),
+        threads_(std::max(1u, threads)), bounces_(bounce_points(sequence)), partial_(threads_), kept_until_(threads_) {
     for (Tallies& t : partial_) t.resize(pass.surfaces());
   }
 
@@ -248,7 +247,8 @@ class ArrayRun {
     std::size_t size = 0;
     for (unsigned id = 0; id < threads_; ++id) {
       const std::size_t lo = share(id, walkers_.size()).first;
-      std::move(walkers_.begin() + static_cast<std::ptrdiff_t>(lo), walkers_.begin() + static_cast<std::ptrdiff_t>(kept_until_[id]),
+      std::move(walkers_.begin() + static_cast<std::ptrdiff_t>(lo),
+                walkers_.begin() + static_cast<std::ptrdiff_t>(kept_until_[id]),
                 walkers_.begin() + static_cast<std::ptrdiff_t>(size));
       size += kept_until_[id] - lo;
     }
@@ -264,24 +264,24 @@ class ArrayRun {
   const unsigned threads_;
   const qmc::Sequence bounces_;
   std::vector<Tallies> partial_;
-  std::uint64_t begin_ = 0;         // the array part's first path
+  std::uint64_t begin_ = 0;  // the array part's first path
   std::vector<Walker> walkers_;
   std::vector<std::uint64_t> used_;  // points a surface has taken in this array part
   std::vector<std::uint64_t> keys_;  // per walker: (surface << 32) | curve position, or kEnded
   // A walker waiting for its point, in its surface's run: (curve position << 32) | walker,
   // so that one integer sort orders a run along the curve, equal positions by walker.
   std::vector<std::uint64_t> items_;
-  std::vector<std::uint32_t> run_surface_;  // the surface of each run
-  std::vector<std::size_t> starts_, fill_;  // where each surface's items start (a counting sort)
-  std::vector<std::size_t> runs_;           // where each surface's run of items starts, for the surfaces hit
+  std::vector<std::uint32_t> run_surface_;    // the surface of each run
+  std::vector<std::size_t> starts_, fill_;    // where each surface's items start (a counting sort)
+  std::vector<std::size_t> runs_;             // where each surface's run of items starts, for the surfaces hit
   std::vector<std::array<double, 3>> draws_;  // per walker: its roulette's and direction's coordinates
   std::vector<std::size_t> kept_until_;
 };
 
 }  // namespace
 
-void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first,
-                                std::uint64_t count, unsigned threads, Tallies& tallies) const {
+void ParticlePass::trace_arrays(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                                unsigned threads, Tallies& tallies) const {
   if (!termination_info(walk.termination).element_layout)
     throw std::invalid_argument("the element layout walks roulette and truncated walks only, not " +
                                 std::string(termination_name(walk.termination)));

@@ -59,9 +59,9 @@ struct Deposit {
 
 // What a run's threads share.
 struct PathRun {
-  PathRun(const ParticlePass& pass, const scene::RayCaster& caster, const detail::Emitters& emitters,
-          const ElementMesh* elements, const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first,
-          std::uint64_t count, Tallies& tallies, Pilot* pilot);
+  PathRun(const ParticlePass& pass, const scene::RayCaster& caster, const detail::Emitters& emitters, const ElementMesh* elements,
+          const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count, Tallies& tallies,
+          Pilot* pilot);
 
   const ParticlePass& pass;
   const scene::Scene& s;
@@ -113,7 +113,8 @@ struct PathRun {
 };
 
 PathRun::PathRun(const ParticlePass& ps, const scene::RayCaster& rc, const detail::Emitters& em, const ElementMesh* mesh,
-                 const qmc::Sequence& seq, const WalkOptions& wo, std::uint64_t from, std::uint64_t n, Tallies& into, Pilot* cells)
+                 const qmc::Sequence& seq, const WalkOptions& wo, std::uint64_t from, std::uint64_t n, Tallies& into,
+                 Pilot* cells)
     : pass(ps), s(ps.scene()), caster(rc), emitters(em), elements(mesh), sequence(seq), walk(wo), step(ps.scene(), wo),
       discrete(wo.termination == Termination::Discrete), dims(walk_dimensions(wo.bounces, discrete)),
       held(wo.termination == Termination::Truncated || wo.termination == Termination::Hybrid ? kWindow : kShortWindow),
@@ -199,7 +200,8 @@ class Deposits {
     path <<= 2 * (depth - own);  // keys laid out at the pilot's depth
     const std::uint64_t side = run_.pass.surface_map().surface(t, back);
     const scene::Color& rho = run_.s.material_of(t).reflectance;
-    const double q = rho.r * run_.ratio[0] * static_cast<double>(power[0]) + rho.g * run_.ratio[1] * static_cast<double>(power[1]) +
+    const double q = rho.r * run_.ratio[0] * static_cast<double>(power[0]) +
+                     rho.g * run_.ratio[1] * static_cast<double>(power[1]) +
                      rho.b * run_.ratio[2] * static_cast<double>(power[2]);
     const auto scalar = static_cast<std::uint64_t>(q) >> kPilotScalarShift;  // (refine.hpp)
     const std::uint64_t key = (side << (2 * depth)) | path;
@@ -234,8 +236,8 @@ class Deposits {
 class PathWalker {
  public:
   PathWalker(PathRun& run, Tallies& out)
-      : run_(run), out_(out), deposits_(run, out), wave_(kWave), hits_(kWave),
-        first_window_(std::min(run.dims, run.held)), cursor_(run.sequence, first_window_) {
+      : run_(run), out_(out), deposits_(run, out), wave_(kWave), hits_(kWave), first_window_(std::min(run.dims, run.held)),
+        cursor_(run.sequence, first_window_) {
     live_.reserve(kWave), next_.reserve(kWave), rays_.reserve(kWave);
     for (std::uint32_t k = kWave; k-- > 0;) idle_.push_back(k);
   }
@@ -405,8 +407,8 @@ class PathWalker {
 
 }  // namespace
 
-void ParticlePass::trace_paths(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first,
-                               std::uint64_t count, unsigned threads, Tallies& tallies, Pilot* pilot) const {
+void ParticlePass::trace_paths(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+                               unsigned threads, Tallies& tallies, Pilot* pilot) const {
   PathRun run(*this, caster_, *emitters_, elements_, sequence, walk, first, count, tallies, pilot);
   threads = std::max(1u, threads);
   std::vector<Tallies> partial(threads);

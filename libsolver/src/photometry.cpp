@@ -65,7 +65,9 @@ Photometry photometry(const Solution& sol, const scene::Scene& scene) {
 }
 
 std::string photometry_csv(const Photometry& p) {
-  std::string out = "kind,name,elements,area_m2,illuminance_min_lux,illuminance_mean_lux,illuminance_max_lux,uniformity_u0,luminance_mean_cd_m2\n";
+  std::string out =
+      "kind,name,elements,area_m2,illuminance_min_lux,illuminance_mean_lux,illuminance_max_lux,uniformity_u0,luminance_mean_cd_"
+      "m2\n";
   auto row = [&out](const char* kind, const PhotometrySummary& s) {
     // A name with a comma or a quote is quoted, its quotes doubled (RFC 4180).
     std::string name = s.name;
@@ -75,7 +77,8 @@ std::string photometry_csv(const Photometry& p) {
       name = q + "\"";
     }
     char buf[256];
-    std::snprintf(buf, sizeof buf, ",%zu,%.9g,%.6g,%.6g,%.6g,%.4f,%.6g\n", s.elements, s.area, s.e_min, s.e_mean, s.e_max, s.u0, s.l_mean);
+    std::snprintf(buf, sizeof buf, ",%zu,%.9g,%.6g,%.6g,%.6g,%.4f,%.6g\n", s.elements, s.area, s.e_min, s.e_mean, s.e_max, s.u0,
+                  s.l_mean);
     out += std::string(kind) + "," + name + buf;
   };
   row("all", p.all);

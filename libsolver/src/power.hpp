@@ -34,7 +34,8 @@ inline std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p
 // into += before - after, exactly in modular 128-bit arithmetic: a hybrid walk's survivor
 // may carry more than it arrived with (its expected power is what arrived), so a term may
 // be negative; the total stays the exact integer it sums to.
-inline void add_diff(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& before, const std::array<std::uint64_t, 3>& after) {
+inline void add_diff(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& before,
+                     const std::array<std::uint64_t, 3>& after) {
   for (std::size_t c = 0; c < 3; ++c) into[c] = into[c] + before[c] - after[c];
 }
 

@@ -145,8 +145,8 @@ class Pruner {
     std::uint64_t hits = 0;
   };
   struct Node {
-    double error = 0;        // the best subtree's cost
-    double leaf = 0;         // B: the squared error (times area) of the node left whole
+    double error = 0;  // the best subtree's cost
+    double leaf = 0;   // B: the squared error (times area) of the node left whole
     std::uint64_t elements = 1;
     Side side[2];
   };
@@ -200,8 +200,7 @@ class Pruner {
       const Range b = back.hi > back.lo ? child_range(back, back_surface, level, path, ch) : Range{0, 0};
       const std::size_t before = out_ ? out_->size() : 0;
       child[ch] = node(t, level + 1, (path << 2) | ch, f, b);
-      if (out_ && out_->size() == before)
-        out_->push_back({t, static_cast<std::uint8_t>(level + 1), (path << 2) | ch});
+      if (out_ && out_->size() == before) out_->push_back({t, static_cast<std::uint8_t>(level + 1), (path << 2) | ch});
       children_error += child[ch].error;
       children_leaf += child[ch].leaf;
       children_elements += child[ch].elements;
@@ -253,8 +252,8 @@ class Pruner {
 
 }  // namespace
 
-ElementMesh refine_elements(const scene::Scene& scene, const scene::Color& total_power, const Pilot& pilot, const RefineOptions& options,
-                            RefineReport* report) {
+ElementMesh refine_elements(const scene::Scene& scene, const scene::Color& total_power, const Pilot& pilot,
+                            const RefineOptions& options, RefineReport* report) {
   if (options.max_level > pilot.depth)
     throw std::invalid_argument("a refinement deeper (" + std::to_string(options.max_level) + ") than its pilot's cells (" +
                                 std::to_string(pilot.depth) + ")");
@@ -270,7 +269,8 @@ ElementMesh refine_elements(const scene::Scene& scene, const scene::Color& total
     // grows; bracket it by doubling from the scale of one cell's squared value, then
     // bisect (48 halvings: to 4 10^-15 of the bracket, past any change of the count).
     double lo = 0, hi = 1;
-    for (const PilotCell& c : pilot.cells) hi = std::max(hi, std::pow(static_cast<double>(c.power[0] + c.power[1] + c.power[2]), 2));
+    for (const PilotCell& c : pilot.cells)
+      hi = std::max(hi, std::pow(static_cast<double>(c.power[0] + c.power[1] + c.power[2]), 2));
     while (pruner.run(hi, nullptr) > budget) hi *= 2;
     for (int i = 0; i < 48; ++i) {
       const double mid = (lo + hi) / 2;
@@ -292,8 +292,8 @@ ElementMesh refine_elements(const scene::Scene& scene, const scene::Color& total
   return mesh;
 }
 
-Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequence, const WalkOptions& walk,
-                         std::uint64_t paths, unsigned threads, const RefineOptions& options) {
+Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t paths,
+                         unsigned threads, const RefineOptions& options) {
   const scene::Scene& scene = plain.scene();
   Refined r;
   Pilot pilot;

@@ -38,10 +38,10 @@ struct Sample {
   std::uint32_t surface = kNone;
   Color weight{1, 1, 1};  // mirror attenuation on the way
   Color rho;
-  Color base;             // emission + direct, before weight
-  Color gather;           // sum of the gather rays' radiance
+  Color base;    // emission + direct, before weight
+  Color gather;  // sum of the gather rays' radiance
   std::uint32_t count = 0;
-  Color escaped;          // weight x background when no diffuse hit
+  Color escaped;  // weight x background when no diffuse hit
 };
 
 // A pixel's eye samples that first hit the same surface, summed: what neighbour reuse needs.
@@ -191,7 +191,8 @@ class Renderer {
       if (h.back_face && !two_sided(h.triangle)) return {};
       if (m.mirror && depth < o_.mirror_depth) {
         w = w * m.reflectance;
-        ray = caster_.spawn(detail::inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, detail::reflect(ray.direction, h.normal));
+        ray = caster_.spawn(detail::inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal,
+                            detail::reflect(ray.direction, h.normal));
         continue;
       }
       if (m.mirror) return {};
@@ -502,7 +503,8 @@ class Frame {
             const long nx = static_cast<long>(x) + dx, ny = static_cast<long>(y) + dy;
             if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= static_cast<long>(w_) || ny >= static_cast<long>(h_)) continue;
             const Row& other = rows_[static_cast<std::size_t>(ny)];
-            for (std::uint32_t q = other.begin[static_cast<std::size_t>(nx)]; q < other.begin[static_cast<std::size_t>(nx) + 1]; ++q)
+            for (std::uint32_t q = other.begin[static_cast<std::size_t>(nx)]; q < other.begin[static_cast<std::size_t>(nx) + 1];
+                 ++q)
               if (other.groups[q].surface == g.surface) {
                 gather = gather + other.groups[q].gather;
                 count += other.groups[q].count;
@@ -524,7 +526,7 @@ class Frame {
   std::vector<PixelStats> stats_;
   std::vector<Counters> counters_;
   std::vector<Scratch> scratch_;
-  double target_ = 0;        // the adaptive target reached
+  double target_ = 0;         // the adaptive target reached
   std::uint32_t rounds_ = 0;  // adaptive rounds done
 };
 
@@ -549,8 +551,8 @@ RenderOptions checked(const RenderOptions& options, const scene::Camera& camera)
 
 }  // namespace
 
-RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
-                     const scene::Camera& camera, const RenderOptions& options) {
+RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution, const scene::Camera& camera,
+                     const RenderOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   const RenderOptions o = checked(options, camera);
   const Renderer r(s, caster, solution, o);
@@ -563,7 +565,8 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
 }
 
 std::optional<LightChoice> parse_light_choice(const std::string& name) {
-  for (const LightChoice c : {LightChoice::Auto, LightChoice::Local, LightChoice::Stratified, LightChoice::All, LightChoice::Permutation})
+  for (const LightChoice c :
+       {LightChoice::Auto, LightChoice::Local, LightChoice::Stratified, LightChoice::All, LightChoice::Permutation})
     if (name == light_choice_name(c)) return c;
   return std::nullopt;
 }

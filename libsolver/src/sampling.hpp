@@ -44,9 +44,9 @@ inline void frame(Vec3 n, Vec3& t, Vec3& b) {
 // The Taylor coefficients of sin(r)/r - 1 and cos(r) - 1 in r^2, innermost (highest)
 // first: both versions below evaluate p = k0, p = k + r^2 p, ... in this order.
 inline constexpr double kSinTerms[] = {-1.0 / 1307674368000, 1.0 / 6227020800, -1.0 / 39916800, 1.0 / 362880,
-                                       -1.0 / 5040, 1.0 / 120, -1.0 / 6};
+                                       -1.0 / 5040,          1.0 / 120,        -1.0 / 6};
 inline constexpr double kCosTerms[] = {1.0 / 20922789888000, -1.0 / 87178291200, 1.0 / 479001600, -1.0 / 3628800,
-                                       1.0 / 40320, -1.0 / 720, 1.0 / 24, -0.5};
+                                       1.0 / 40320,          -1.0 / 720,         1.0 / 24,        -0.5};
 
 inline void sincos_2pi(double u, double& sin_out, double& cos_out) {
   const double q = std::floor(4 * u + 0.5);
@@ -116,8 +116,8 @@ inline void cosine_directions(const Vec3 n[2], const double u1[2], const double 
   const __m128i lane = _mm_set1_epi32(1);
   const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(q32, lane), lane));
   const __m128d s_neg = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(q32, _mm_set1_epi32(2)), _mm_set1_epi32(2)));
-  const __m128d c_neg = _mm_castsi128_pd(
-      _mm_cmpeq_epi32(_mm_and_si128(_mm_add_epi32(q32, lane), _mm_set1_epi32(2)), _mm_set1_epi32(2)));
+  const __m128d c_neg =
+      _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(_mm_add_epi32(q32, lane), _mm_set1_epi32(2)), _mm_set1_epi32(2)));
   const __m128d s_abs = _mm_or_pd(_mm_and_pd(odd, cr), _mm_andnot_pd(odd, sr));
   const __m128d c_abs = _mm_or_pd(_mm_and_pd(odd, sr), _mm_andnot_pd(odd, cr));
   const __m128d sin_phi = _mm_xor_pd(s_abs, _mm_and_pd(s_neg, sign_bit));
@@ -129,7 +129,8 @@ inline void cosine_directions(const Vec3 n[2], const double u1[2], const double 
   };
   const __m128d dx = combine(tx, bx, nx), dy = combine(ty, by, ny), dz = combine(tz, bz, nz);
   out[0] = {_mm_cvtsd_f64(dx), _mm_cvtsd_f64(dy), _mm_cvtsd_f64(dz)};
-  out[1] = {_mm_cvtsd_f64(_mm_unpackhi_pd(dx, dx)), _mm_cvtsd_f64(_mm_unpackhi_pd(dy, dy)), _mm_cvtsd_f64(_mm_unpackhi_pd(dz, dz))};
+  out[1] = {_mm_cvtsd_f64(_mm_unpackhi_pd(dx, dx)), _mm_cvtsd_f64(_mm_unpackhi_pd(dy, dy)),
+            _mm_cvtsd_f64(_mm_unpackhi_pd(dz, dz))};
 }
 #else
 inline void cosine_directions(const Vec3 n[2], const double u1[2], const double u2[2], Vec3 out[2]) {
@@ -207,7 +208,8 @@ inline SphericalTriangle spherical_triangle(Vec3 x, Vec3 A, Vec3 B, Vec3 C) {
   t.a = normalized(A - x);
   t.b = normalized(B - x);
   const Vec3 cc = normalized(C - x);
-  const Vec3 nab = normalized(scene::cross(t.a, t.b)), nac = normalized(scene::cross(t.a, cc)), nbc = normalized(scene::cross(t.b, cc));
+  const Vec3 nab = normalized(scene::cross(t.a, t.b)), nac = normalized(scene::cross(t.a, cc)),
+             nbc = normalized(scene::cross(t.b, cc));
   // The spherical triangle's angles at a, b and c; its area is their excess over pi.
   t.alpha = std::acos(std::clamp(scene::dot(nab, nac), -1.0, 1.0));
   const double beta = std::acos(std::clamp(-scene::dot(nab, nbc), -1.0, 1.0));

@@ -65,14 +65,15 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
 
 void Solution::compute_radiance(const scene::Scene& scene) {
   if (!per_triangle()) throw SolutionError("compute_radiance: the tallies are per triangle, the solution holds an element mesh");
-  radiance_of_pieces(*this, scene, SurfaceMap(scene), [](std::uint32_t t) { return t; },
-                     [&](std::uint32_t t) { return scene.area[t]; });
+  radiance_of_pieces(
+      *this, scene, SurfaceMap(scene), [](std::uint32_t t) { return t; }, [&](std::uint32_t t) { return scene.area[t]; });
 }
 
 void Solution::compute_radiance(const scene::Scene& scene, const ElementMesh& mesh) {
   elements = mesh.elements();
-  radiance_of_pieces(*this, scene, SurfaceMap(scene, mesh), [&](std::uint32_t i) { return elements[i].triangle; },
-                     [&](std::uint32_t i) { return scene.area[elements[i].triangle] * area_fraction(elements[i]); });
+  radiance_of_pieces(
+      *this, scene, SurfaceMap(scene, mesh), [&](std::uint32_t i) { return elements[i].triangle; },
+      [&](std::uint32_t i) { return scene.area[elements[i].triangle] * area_fraction(elements[i]); });
 }
 
 void check_matches(const Solution& s, const scene::Scene& scene, const std::string& path) {
@@ -126,7 +127,8 @@ SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, boo
       const scene::Vec3 p = bary[k][0] * A + bary[k][1] * B + bary[k][2] * C;
       const std::array<long long, 7> key = {std::llround((p.x - lo.x) / q), std::llround((p.y - lo.y) / q),
                                             std::llround((p.z - lo.z) / q), static_cast<long long>(scene.triangle_material[t]),
-                                            std::llround(n.x * 1e6), std::llround(n.y * 1e6), std::llround(n.z * 1e6)};
+                                            std::llround(n.x * 1e6),        std::llround(n.y * 1e6),
+                                            std::llround(n.z * 1e6)};
       const auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(out.positions.size()));
       if (fresh) {
         out.positions.push_back(p);

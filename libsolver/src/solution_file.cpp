@@ -17,7 +17,7 @@ namespace qmcrad::solver {
 namespace {
 
 constexpr char kMagic[8] = {'Q', 'M', 'C', 'R', 'A', 'D', 'S', 'L'};
-constexpr std::uint32_t kVersion = 3;  // 2: the replicate count; 3: areas and mirror flags
+constexpr std::uint32_t kVersion = 3;          // 2: the replicate count; 3: areas and mirror flags
 constexpr std::uint32_t kVersionElements = 4;  // 3 plus the element table of an element mesh
 // Record sizes in bytes: a tally (three 128-bit integers), an element of the element table
 // (triangle u32, level u8, path u64), a value (emitted, reflected and reflected_back as
@@ -202,7 +202,8 @@ Solution read_solution(const std::string& path) {
                         std::to_string(kVersion) + " and " + std::to_string(kVersionElements));
   if (fnv1a(b, b.size() - 8) != stored) throw SolutionError(path + ": checksum mismatch: the solution file is corrupt");
   const auto flags = r.get<std::uint32_t>();
-  if (flags > 1) throw SolutionError(path + ": unknown flags " + std::to_string(flags) + " (this build knows bit 0, the element layout)");
+  if (flags > 1)
+    throw SolutionError(path + ": unknown flags " + std::to_string(flags) + " (this build knows bit 0, the element layout)");
   Solution s;
   s.settings.layout = flags & 1 ? Layout::Element : Layout::Path;
   s.fingerprint = r.get<std::uint64_t>();
@@ -224,7 +225,8 @@ Solution read_solution(const std::string& path) {
   std::uint64_t values = triangles;  // one per element
   if (version == kVersionElements) {
     values = r.get<std::uint64_t>();
-    if (values > r.left() / (kElementBytes + kValueBytes)) throw SolutionError(path + ": inconsistent sizes in the solution file");
+    if (values > r.left() / (kElementBytes + kValueBytes))
+      throw SolutionError(path + ": inconsistent sizes in the solution file");
     s.elements.resize(values);
     for (Element& e : s.elements) {
       e.triangle = r.get<std::uint32_t>();

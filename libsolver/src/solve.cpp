@@ -37,8 +37,8 @@ Solution solution_of(const ParticlePass& pass, Tallies tallies, const SolverSett
 
 Solver::Solver(const scene::Scene& scene, const scene::RayCaster& caster, const SolverSettings& settings,
                const SolveOptions& options, Distribution* distribution)
-    : scene_(scene), caster_(caster), settings_(settings), options_(options), distribution_(distribution),
-      walk_{settings.bounces, settings.termination, options.weight_window, settings.layout},
+    : scene_(scene), caster_(caster), settings_(settings), options_(options),
+      distribution_(distribution), walk_{settings.bounces, settings.termination, options.weight_window, settings.layout},
       stop_(options.epsilon, options.window) {
   check(settings);
   const bool discrete = settings.termination == Termination::Discrete;
@@ -46,10 +46,10 @@ Solver::Solver(const scene::Scene& scene, const scene::RayCaster& caster, const 
   const std::uint32_t native = walk_native_dimensions(scene.max_diffuse_reflectance(), settings.termination);
   // Replicate r runs with its own seed; one replicate is the plain run.
   for (std::uint32_t r = 0; r < settings.replicates; ++r)
-    sequences_.push_back(walk_sequence(
-        settings.sequence, report_.dimensions,
-        replicate_seed(settings.sequence, settings.seed, r, settings.replicates, options.paths, report_.dimensions),
-        options.paths, native));
+    sequences_.push_back(
+        walk_sequence(settings.sequence, report_.dimensions,
+                      replicate_seed(settings.sequence, settings.seed, r, settings.replicates, options.paths, report_.dimensions),
+                      options.paths, native));
   report_.native_dimensions = sequences_.front().native_dims();
   if (!options_.refine.pilot_paths) options_.refine.pilot_paths = pilot_paths_for(settings.termination);
 }
@@ -62,9 +62,11 @@ void Solver::check(const SolverSettings& settings) const {
   if (settings.replicates == 0) throw SettingError("replicates", "must be at least 1");
   if (settings.layout == Layout::Element) {
     if (!termination_info(settings.termination).element_layout)
-      throw SettingError("layout", "element walks roulette and truncated walks, not " + std::string(termination_name(settings.termination)));
+      throw SettingError(
+          "layout", "element walks roulette and truncated walks, not " + std::string(termination_name(settings.termination)));
     if (info.randomisation == qmc::Randomisation::StreamOffset)
-      throw SettingError("layout", "element needs a sequence of more than 2^31 points (random or a low-discrepancy one), not " + name);
+      throw SettingError("layout",
+                         "element needs a sequence of more than 2^31 points (random or a low-discrepancy one), not " + name);
     for (const auto& [given, what] : {std::pair{options_.epsilon > 0, "epsilon"}, {settings.replicates > 1, "replicates"}})
       if (given) throw SettingError("layout", std::string("element traces whole arrays in one run: not with ") + what);
     if (distribution_ && distribution_->size() > 1)
@@ -89,7 +91,8 @@ Solution Solver::run(Solution resumed, const SolveCallback& progress) {
   if (resuming) {
     const qmc::SequenceInfo& info = qmc::sequence_info(qmc::parse_sequence(settings_.sequence));
     if (!info.extensible)
-      throw SettingError("sequence", std::string(info.name) + " is a point set, not extensible: it cannot run adaptively or resume");
+      throw SettingError("sequence",
+                         std::string(info.name) + " is a point set, not extensible: it cannot run adaptively or resume");
     if (s.tallies.paths > options_.paths)
       throw SettingError("paths", std::to_string(options_.paths) + " is fewer than the " + std::to_string(s.tallies.paths) +
                                       " paths the resumed solution holds");
@@ -97,7 +100,8 @@ Solution Solver::run(Solution resumed, const SolveCallback& progress) {
     if (!s.per_triangle()) mesh_.emplace(s.elements, scene_.triangle_count());
   } else {
     s.fingerprint = options_.fingerprint ? options_.fingerprint : scene_.fingerprint();
-    if (options_.refine.mode == RefineMode::Uniform) mesh_.emplace(ElementMesh::uniform(scene_.triangle_count(), options_.refine.level));
+    if (options_.refine.mode == RefineMode::Uniform)
+      mesh_.emplace(ElementMesh::uniform(scene_.triangle_count(), options_.refine.level));
   }
   s.settings = settings_;
   pass_ = std::make_unique<ParticlePass>(scene_, caster_, mesh_ ? &*mesh_ : nullptr);
@@ -200,8 +204,8 @@ void Solver::trace_to_target(Solution& s, const SolveCallback& progress) {
   const std::uint64_t resumed = s.tallies.paths;
   std::uint64_t done = resumed;
   while (done < target) {
-    const std::uint64_t n = arrays ? std::min(target - done, (done / kArrayPaths + 1) * kArrayPaths - done)
-                                   : std::min(chunk, target - done);
+    const std::uint64_t n =
+        arrays ? std::min(target - done, (done / kArrayPaths + 1) * kArrayPaths - done) : std::min(chunk, target - done);
     if (sum_at_end)
       trace_share(sequences_[0], done, n, mine);
     else

@@ -41,8 +41,7 @@ bool DeltaEStop::add(const std::vector<double>& area, const std::vector<scene::C
   return below_ >= window_;
 }
 
-std::optional<std::size_t> DeltaEStop::windows_to_stop(const std::vector<double>& history, double epsilon,
-                                                         std::uint32_t window) {
+std::optional<std::size_t> DeltaEStop::windows_to_stop(const std::vector<double>& history, double epsilon, std::uint32_t window) {
   std::uint32_t below = 0;
   for (std::size_t w = 0; w < history.size(); ++w) {
     below = history[w] < epsilon ? below + 1 : 0;

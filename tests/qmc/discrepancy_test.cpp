@@ -66,6 +66,6 @@ TEST(L2StarDiscrepancy, LowDiscrepancyBeatsRandomAndDecreases) {
   const double sobol_small = qmc::l2_star_discrepancy(points(qmc::SequenceKind::Sobol, 4, 256), 4);
   const double sobol_large = qmc::l2_star_discrepancy(points(qmc::SequenceKind::Sobol, 4, 4096), 4);
   const double random_large = qmc::l2_star_discrepancy(points(qmc::SequenceKind::Random, 4, 4096), 4);
-  EXPECT_LT(sobol_large, sobol_small / 8);  // roughly N^-1 (log N)^2 against 16x more points
+  EXPECT_LT(sobol_large, sobol_small / 8);   // roughly N^-1 (log N)^2 against 16x more points
   EXPECT_LT(sobol_large, random_large / 4);  // random: about N^-1/2
 }

@@ -43,8 +43,7 @@ void for_each_split(unsigned m, unsigned s, const std::function<void(const std::
 }
 
 // Checks the (0, m, s)-net property of points [first, first + b^m) in dimensions dims.
-::testing::AssertionResult is_net(const qmc::Sequence& seq, std::vector<std::uint32_t> dims, unsigned m,
-                                  std::uint64_t first) {
+::testing::AssertionResult is_net(const qmc::Sequence& seq, std::vector<std::uint32_t> dims, unsigned m, std::uint64_t first) {
   const std::uint32_t b = seq.base(dims[0]);
   const std::uint64_t n = ipow(b, m);
   std::vector<std::vector<std::uint32_t>> digits(n * dims.size(), std::vector<std::uint32_t>(m));
@@ -65,8 +64,7 @@ void for_each_split(unsigned m, unsigned s, const std::function<void(const std::
       }
     }
   });
-  if (!failure.empty())
-    return ::testing::AssertionFailure() << failure << " (m = " << m << ", first = " << first << ")";
+  if (!failure.empty()) return ::testing::AssertionFailure() << failure << " (m = " << m << ", first = " << first << ")";
   return ::testing::AssertionSuccess();
 }
 
@@ -113,8 +111,7 @@ TEST(Nets, HaltonCoordinatesAreStratifiedInTheirBase) {
 }
 
 TEST(Nets, PaddedPairsAre0m2Nets) {
-  const qmc::Sequence seq({.kind = SequenceKind::Halton, .dims = 100004, .seed = 9,
-                           .padding = qmc::Padding::ScrambledSobol});
+  const qmc::Sequence seq({.kind = SequenceKind::Halton, .dims = 100004, .seed = 9, .padding = qmc::Padding::ScrambledSobol});
   for (unsigned m = 0; m <= 10; ++m)
     for (std::uint64_t t : {0u, 3u}) {
       EXPECT_TRUE(is_net(seq, {100000, 100001}, m, t << m));
@@ -124,8 +121,8 @@ TEST(Nets, PaddedPairsAre0m2Nets) {
 
 TEST(Nets, ScrambledDigitsMatchTheSampledValue) {
   // The digit view and the double view are one point.
-  for (SequenceKind kind : {SequenceKind::HaltonOwen, SequenceKind::FaurePerm, SequenceKind::FaureOwen,
-                            SequenceKind::SobolOwen, SequenceKind::HaltonPerm}) {
+  for (SequenceKind kind : {SequenceKind::HaltonOwen, SequenceKind::FaurePerm, SequenceKind::FaureOwen, SequenceKind::SobolOwen,
+                            SequenceKind::HaltonPerm}) {
     const qmc::Sequence seq({.kind = kind, .dims = 4, .seed = 8});
     for (std::uint64_t i = 0; i < 200; ++i)
       for (std::uint32_t j = 0; j < 4; ++j) {

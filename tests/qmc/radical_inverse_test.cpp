@@ -36,8 +36,24 @@ double ulps_apart(double computed, long double exact) {
 TEST(FastDiv, MatchesHardwareDivision) {
   std::mt19937_64 rng(42);
   const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
-  std::vector<std::uint64_t> divisors{1, 2, 3, 5, 7, 10, 11, 13, 67, 293, 65521, 1299709, 2147483647ULL,
-                                      (1ULL << 32) + 15, (1ULL << 63) - 25, 1ULL << 63, (1ULL << 63) + 1, max};
+  std::vector<std::uint64_t> divisors{1,
+                                      2,
+                                      3,
+                                      5,
+                                      7,
+                                      10,
+                                      11,
+                                      13,
+                                      67,
+                                      293,
+                                      65521,
+                                      1299709,
+                                      2147483647ULL,
+                                      (1ULL << 32) + 15,
+                                      (1ULL << 63) - 25,
+                                      1ULL << 63,
+                                      (1ULL << 63) + 1,
+                                      max};
   for (int k = 0; k < 50; ++k) divisors.push_back(rng() >> (rng() % 64));
   for (std::uint64_t d : divisors) {
     if (d == 0) continue;
@@ -70,8 +86,8 @@ TEST(RadicalInverse, WithinHalfAnUlpOfExactForAll64BitIndices) {
   double worst = 0;
   for (std::uint32_t b : bases) {
     const qmc::Radix radix(b);
-    std::vector<std::uint64_t> indices{1, 2, b - 1ULL, b, std::numeric_limits<std::uint64_t>::max(), 1ULL << 63,
-                                       (1ULL << 63) - 1};
+    std::vector<std::uint64_t> indices{
+        1, 2, b - 1ULL, b, std::numeric_limits<std::uint64_t>::max(), 1ULL << 63, (1ULL << 63) - 1};
     std::uint64_t p = 1;
     for (unsigned d = 0; d < radix.max_digits; ++d) p *= b;
     indices.push_back(p - 1);  // all digits b-1

@@ -36,7 +36,7 @@ std::string name(SequenceKind k) { return std::string(qmc::sequence_info(k).name
 
 TEST(Sequence, HaltonKnownValues) {
   const auto seq = make(SequenceKind::Halton, 2);
-  const double expected[8][2] = {{0, 0},         {1. / 2, 1. / 3}, {1. / 4, 2. / 3}, {3. / 4, 1. / 9},
+  const double expected[8][2] = {{0, 0},           {1. / 2, 1. / 3}, {1. / 4, 2. / 3}, {3. / 4, 1. / 9},
                                  {1. / 8, 4. / 9}, {5. / 8, 7. / 9}, {3. / 8, 2. / 9}, {7. / 8, 5. / 9}};
   for (std::uint64_t i = 0; i < 8; ++i)
     for (std::uint32_t j = 0; j < 2; ++j) EXPECT_DOUBLE_EQ(seq.sample(i, j), expected[i][j]) << i << "," << j;
@@ -44,7 +44,7 @@ TEST(Sequence, HaltonKnownValues) {
 
 TEST(Sequence, SobolKnownValuesNaturalOrder) {
   const auto seq = make(SequenceKind::Sobol, 3);
-  const double expected[8][3] = {{0, 0, 0},          {.5, .5, .5},       {.25, .75, .75},     {.75, .25, .25},
+  const double expected[8][3] = {{0, 0, 0},          {.5, .5, .5},       {.25, .75, .75},    {.75, .25, .25},
                                  {.125, .625, .375}, {.625, .125, .875}, {.375, .375, .625}, {.875, .875, .125}};
   for (std::uint64_t i = 0; i < 8; ++i)
     for (std::uint32_t j = 0; j < 3; ++j) EXPECT_EQ(seq.sample(i, j), expected[i][j]) << i << "," << j;
@@ -143,7 +143,8 @@ TEST(Sequence, CursorEqualsCoordinatesInAnyOrder) {
   // dimensions (padding): every coordinate equals the sequence's own.
   for (SequenceKind kind : all_kinds()) {
     const qmc::Sequence seq({.kind = kind, .dims = 40, .seed = 9, .points = 1 << 20, .padding = qmc::Padding::ScrambledSobol});
-    const qmc::Sequence narrow({.kind = kind, .dims = 3700, .seed = 9, .points = 1 << 20, .padding = qmc::Padding::ScrambledSobol});
+    const qmc::Sequence narrow(
+        {.kind = kind, .dims = 3700, .seed = 9, .points = 1 << 20, .padding = qmc::Padding::ScrambledSobol});
     // A cursor that steps only the first 7 dimensions (the rest from the point): the same.
     for (const auto& [s, stepped] : {std::pair{&seq, ~0u}, std::pair{&narrow, ~0u}, std::pair{&seq, 7u}}) {
       qmc::SequenceCursor cursor(*s, stepped);
@@ -301,8 +302,8 @@ TEST(Sequence, ClearErrors) {
 TEST(Sequence, ANativeLimitPadsTheDimensionsPastIt) {
   // Sobol's first 20 dimensions as they are, the rest scrambled pairs: point 0 is all
   // zeros only in the native ones.
-  const qmc::Sequence limited({.kind = SequenceKind::Sobol, .dims = 108, .padding = qmc::Padding::ScrambledSobol,
-                               .native_limit = 20});
+  const qmc::Sequence limited(
+      {.kind = SequenceKind::Sobol, .dims = 108, .padding = qmc::Padding::ScrambledSobol, .native_limit = 20});
   const auto plain = make(SequenceKind::Sobol, 108);
   EXPECT_EQ(limited.native_dims(), 20u);
   EXPECT_EQ(qmc::native_dimensions(limited.options()), 20u);
@@ -363,7 +364,7 @@ TEST(Sequence, PaddingServesDimensionsPastTheLimit) {
     EXPECT_EQ(*std::max_element(strata.begin(), strata.end()), 1) << j;
   }
   // A very high dimension (roulette-free walks of thousands of bounces) works for any kind.
-  const qmc::Sequence faure({.kind = SequenceKind::FaureOwen, .dims = 200001, .seed = 4,
-                             .padding = qmc::Padding::ScrambledSobol});
+  const qmc::Sequence faure(
+      {.kind = SequenceKind::FaureOwen, .dims = 200001, .seed = 4, .padding = qmc::Padding::ScrambledSobol});
   EXPECT_LT(faure.sample(123, 200000), 1.0);
 }

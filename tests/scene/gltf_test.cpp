@@ -62,7 +62,8 @@ TEST(ImportGltf, EveryRuleOfTheReader) {
   // glTF's defaults (base colour 1, metallic 1, roughness 1): diffuse 0.999, two warnings.
   EXPECT_FALSE(s.material_of(6).mirror);
   EXPECT_EQ(s.material_of(6).reflectance, (sc::Color{0.999, 0.999, 0.999}));
-  EXPECT_TRUE(has_warning(loaded.warnings, "material 'defaults' (/materials/3): metallic 1, roughness 1 is not a mirror")) << all(loaded.warnings);
+  EXPECT_TRUE(has_warning(loaded.warnings, "material 'defaults' (/materials/3): metallic 1, roughness 1 is not a mirror"))
+      << all(loaded.warnings);
   EXPECT_TRUE(has_warning(loaded.warnings, "glTF's defaults are metallic 1, roughness 1")) << all(loaded.warnings);
   EXPECT_TRUE(has_warning(loaded.warnings, "base colour (1, 1, 1) >= 1 is clamped to 0.999")) << all(loaded.warnings);
   // No material: qmcrad's default grey. doubleSided: two-sided; the others are not.
@@ -99,12 +100,15 @@ TEST(ImportGltf, OnlyPointsAndLinesIsNoScene) {
 
 TEST(ImportGltf, BrokenFilesNameTheFault) {
   expect_error("gltf/bad_index.gltf", Kind::Invalid,
-               {"bad_index.gltf: /accessors/2: index 9 (element 4) is out of range: the primitive has 4 vertices (/meshes/0/primitives/0)"});
+               {"bad_index.gltf: /accessors/2: index 9 (element 4) is out of range: the primitive has 4 vertices "
+                "(/meshes/0/primitives/0)"});
   expect_error("gltf/cycle.gltf", Kind::Invalid, {"cycle.gltf: /nodes/", "its own ancestor"});
-  expect_error("gltf/past_view.gltf", Kind::Invalid, {"past_view.gltf: /accessors/0: its 400 elements run past the end of bufferView 0"});
+  expect_error("gltf/past_view.gltf", Kind::Invalid,
+               {"past_view.gltf: /accessors/0: its 400 elements run past the end of bufferView 0"});
   expect_error("gltf/position_vec2.gltf", Kind::Invalid, {"/accessors/0: type VEC2 where VEC3 is needed", "POSITION"});
   expect_error("gltf/draco_required.gltf", Kind::Invalid, {"/extensionsRequired: the file requires KHR_draco_mesh_compression"});
-  expect_error("gltf/missing_bin.gltf", Kind::Unreadable, {"missing_bin.gltf: not a readable glTF 2.0 file", "features_missing.bin"});
+  expect_error("gltf/missing_bin.gltf", Kind::Unreadable,
+               {"missing_bin.gltf: not a readable glTF 2.0 file", "features_missing.bin"});
   expect_error("gltf/not_json.gltf", Kind::Unreadable, {"not_json.gltf: not a readable glTF 2.0 file", "parse error"});
   expect_error("gltf/truncated.glb", Kind::Unreadable, {"truncated.glb: not a readable glTF 2.0 file"});
   expect_error("gltf/nowhere.glb", Kind::Unreadable, {"nowhere.glb", "cannot open"});
@@ -251,5 +255,6 @@ TEST(ImportGltf, ATexturedBaseColourIsItsLinearMean) {
   EXPECT_NEAR(rho.r, 0.4, 1e-12);
   EXPECT_NEAR(rho.g, 0.3, 1e-12);
   EXPECT_NEAR(rho.b, 0.2, 1e-12);
-  EXPECT_TRUE(has_warning(loaded.warnings, "baseColorTexture is averaged to the reflectance (0.4, 0.3, 0.2)")) << all(loaded.warnings);
+  EXPECT_TRUE(has_warning(loaded.warnings, "baseColorTexture is averaged to the reflectance (0.4, 0.3, 0.2)"))
+      << all(loaded.warnings);
 }

@@ -43,9 +43,9 @@ TEST(ImportObj, MtlRulesForLightsAndMirrors) {
   const sc::Scene& s = loaded.scene;
   ASSERT_EQ(s.triangle_count(), 6u);
   EXPECT_EQ(s.material_of(0).emission, (sc::Color{10, 9, 8}));
-  EXPECT_TRUE(s.material_of(1).mirror);  // illum 3
+  EXPECT_TRUE(s.material_of(1).mirror);                           // illum 3
   EXPECT_EQ(s.material_of(1).reflectance, (sc::Color{1, 1, 1}));  // no Ks: a perfect mirror
-  EXPECT_TRUE(s.material_of(2).mirror);  // Ns >= 1000 with Ks
+  EXPECT_TRUE(s.material_of(2).mirror);                           // Ns >= 1000 with Ks
   EXPECT_EQ(s.material_of(2).reflectance, (sc::Color{0.9, 0.8, 0.7}));
   EXPECT_EQ(s.material_of(3).reflectance, (sc::Color{0.999, 0.999, 0.999}));  // Kd 1 clamped
   EXPECT_TRUE(has_warning(loaded.warnings, "materials.mtl:10: material 'bright': Kd")) << all(loaded.warnings);
@@ -116,7 +116,8 @@ TEST(ImportObj, VertexNormalsPerCorner) {
   // A normal the file does not have: a warning, computed normals for the face.
   const auto bad = sc::load_scene(fixture("bad_normal_index.obj"));
   ASSERT_EQ(bad.warnings.size(), 1u);
-  EXPECT_NE(bad.warnings[0].str().find("normal index 2 out of range (1 normals) at line 5"), std::string::npos) << bad.warnings[0].str();
+  EXPECT_NE(bad.warnings[0].str().find("normal index 2 out of range (1 normals) at line 5"), std::string::npos)
+      << bad.warnings[0].str();
   EXPECT_EQ(sc::length(bad.scene.corner_normals[0][0]), 0.0);
   // A corner without a normal: none for that triangle.
   EXPECT_EQ(sc::length(s.corner_normals[2][0]) + sc::length(s.corner_normals[2][1]) + sc::length(s.corner_normals[2][2]), 0.0);
@@ -133,7 +134,9 @@ TEST(ImportObj, UsableProblemsAreWarnings) {
       << all(missing_mtl.warnings);
   EXPECT_EQ(missing_mtl.scene.material_of(0).reflectance, sc::default_material().reflectance);
   const auto missing_material = sc::load_scene(fixture("missing_material.obj"));
-  EXPECT_TRUE(has_warning(missing_material.warnings, "missing_material.obj:5: material 'nosuch' is defined neither in a material library nor in a scene file"))
+  EXPECT_TRUE(
+      has_warning(missing_material.warnings,
+                  "missing_material.obj:5: material 'nosuch' is defined neither in a material library nor in a scene file"))
       << all(missing_material.warnings);
   const auto unknown = sc::load_scene(fixture("unknown_keyword.obj"));
   EXPECT_TRUE(has_warning(unknown.warnings, "unknown keywords ignored: 'frobnicate'")) << all(unknown.warnings);
@@ -184,7 +187,8 @@ TEST(ImportPlyOffStl, OffAndStl) {
 TEST(ImportPlyOffStl, BrokenFiles) {
   expect_error("huge_header.ply", Kind::Invalid, {"huge_header.ply:3:", "1000000000000"});
   expect_error("huge_header2.ply", Kind::Unreadable, {"huge_header2.ply", "100000000 vertices", "truncated"});
-  expect_error("truncated_binary.ply", Kind::Unreadable, {"truncated_binary.ply", "truncated: the body ends inside element face 3"});
+  expect_error("truncated_binary.ply", Kind::Unreadable,
+               {"truncated_binary.ply", "truncated: the body ends inside element face 3"});
   expect_error("no_end_header.ply", Kind::Unreadable, {"no_end_header.ply", "no end_header"});
   expect_error("garbage.ply", Kind::Unreadable, {"garbage.ply"});
   expect_error("utf16.ply", Kind::Unreadable, {"utf16.ply", "not a PLY file"});
@@ -276,7 +280,8 @@ TEST(SceneFile, LightsInLumensAndCandelasPerSquareMetre) {
   ASSERT_EQ(lm.scene.lights.size(), 2u);
   const sc::Material& light = lm.scene.material_of(lm.scene.lights[0]);
   double flux = 0;
-  for (std::uint32_t t : lm.scene.lights) flux += sc::kLuminousEfficacy * M_PI * sc::luma(lm.scene.material_of(t).emission) * lm.scene.area[t];
+  for (std::uint32_t t : lm.scene.lights)
+    flux += sc::kLuminousEfficacy * M_PI * sc::luma(lm.scene.material_of(t).emission) * lm.scene.area[t];
   EXPECT_NEAR(flux, 1000, 1e-9);
   EXPECT_NEAR(light.emission.g / light.emission.r, 0.9, 1e-12);
   EXPECT_NEAR(light.emission.b / light.emission.r, 0.7, 1e-12);

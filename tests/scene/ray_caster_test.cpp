@@ -36,7 +36,7 @@ TEST(RayCaster, ClosestHitFromInside) {
   const sc::RayCaster caster(s);
   const sc::Hit h = caster.intersect({{0.5, 0.5, 0.5}, {1, 0, 0}});
   ASSERT_TRUE(h.hit());
-  EXPECT_NEAR(h.t, 0.5, 1e-6);  // Embree's float t
+  EXPECT_NEAR(h.t, 0.5, 1e-6);       // Embree's float t
   EXPECT_DOUBLE_EQ(h.point.x, 1.0);  // projected onto the wall's plane in double
   EXPECT_NEAR(h.point.y, 0.5, 1e-6);
   EXPECT_EQ(h.normal, (sc::Vec3{-1, 0, 0}));

@@ -20,10 +20,10 @@ struct Expect {
 }  // namespace
 
 TEST(Scenes, LoadValidateAndCast) {
-  for (const Expect e : {Expect{"cube", 12, 12, true}, Expect{"cornell-box", 46, 46, false},
-                         Expect{"cornell-box-8x8", 900, 1100, false},
-                         Expect{"cornell-box-mirror", 900, 1100, false}, Expect{"office", 240, 320, true},
-                         Expect{"living-room", 3300, 3900, true}, Expect{"teapot-box", 1400, 1600, true}}) {
+  for (const Expect e :
+       {Expect{"cube", 12, 12, true}, Expect{"cornell-box", 46, 46, false}, Expect{"cornell-box-8x8", 900, 1100, false},
+        Expect{"cornell-box-mirror", 900, 1100, false}, Expect{"office", 240, 320, true}, Expect{"living-room", 3300, 3900, true},
+        Expect{"teapot-box", 1400, 1600, true}}) {
     const auto loaded = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/" + e.name + "/scene.toml");
     const sc::Scene& s = loaded.scene;
     EXPECT_TRUE(loaded.warnings.empty()) << e.name;

@@ -120,8 +120,10 @@ TEST(UserFiles, ValidVariantsAreRead) {
     EXPECT_EQ(loaded.scene.triangle_count(), v.triangles) << v.file;
     // Float files hold their coordinates to 1e-7; the area to 1e-6 relative.
     EXPECT_NEAR(loaded.scene.total_area, v.area, 1e-6 * v.area) << v.file;
-    if (v.warning) EXPECT_TRUE(has_warning(loaded.warnings, v.warning)) << v.file << ":\n" << all(loaded.warnings);
-    else EXPECT_TRUE(loaded.warnings.empty()) << v.file << ":\n" << all(loaded.warnings);
+    if (v.warning)
+      EXPECT_TRUE(has_warning(loaded.warnings, v.warning)) << v.file << ":\n" << all(loaded.warnings);
+    else
+      EXPECT_TRUE(loaded.warnings.empty()) << v.file << ":\n" << all(loaded.warnings);
   }
 }
 
@@ -131,7 +133,7 @@ TEST(UserFiles, ColoursAndWindingOfTheVariants) {
   ASSERT_EQ(off.triangles.size(), 4u);
   EXPECT_EQ(off.materials[off.triangle_material[0]].reflectance, (sc::Color{0.999, 0, 0}));
   EXPECT_EQ(off.materials[off.triangle_material[2]].reflectance, (sc::Color{0, 0, 0.999}));  // RGBA: alpha ignored
-  EXPECT_NEAR(off.materials[off.triangle_material[3]].reflectance.g, 128.0 / 255, 1e-12);   // floats in [0, 1]
+  EXPECT_NEAR(off.materials[off.triangle_material[3]].reflectance.g, 128.0 / 255, 1e-12);    // floats in [0, 1]
   const sc::MeshData coff = sc::read_mesh(fixture(user("coff_noff.off")), true);
   EXPECT_EQ(coff.materials[coff.triangle_material[0]].reflectance, (sc::Color{0.999, 0, 0}));
   const sc::MeshData ply = sc::read_mesh(fixture(user("float_vertex_colors.ply")), true);
@@ -153,7 +155,8 @@ TEST(UserFiles, BrokenVariantsAreRefusedByKind) {
   expect_error(user("no_counts.off"), Kind::Unreadable, {"no_counts.off:1:", "counts missing"});
   expect_error(user("truncated_loop.stl"), Kind::Unreadable, {"truncated_loop.stl:3:", "no endloop"});
   // Invalid contents (exit 2).
-  expect_error(user("no_version_bad_index.ply"), Kind::Invalid, {"no_version_bad_index.ply:13:", "vertex index 5 out of range (3 vertices)"});
+  expect_error(user("no_version_bad_index.ply"), Kind::Invalid,
+               {"no_version_bad_index.ply:13:", "vertex index 5 out of range (3 vertices)"});
   expect_error(user("no_z.ply"), Kind::Invalid, {"no_z.ply:3:", "needs x, y and z"});
   expect_error(user("list_count_not_integer.ply"), Kind::Invalid,
                {"list_count_not_integer.ply:11:", "(vertex 0) '7.9' is not an integer"});

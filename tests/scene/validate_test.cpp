@@ -37,7 +37,7 @@ TEST(Validate, EachDefectIsCounted) {
   EXPECT_EQ(open.boundary_edges, 4u);
   const auto soup = check("soup_cube.obj");
   EXPECT_EQ(soup.duplicate_vertices, 16u);  // 24 corners, 8 distinct
-  EXPECT_TRUE(soup.closed);                  // judged on welded vertices
+  EXPECT_TRUE(soup.closed);                 // judged on welded vertices
   const auto flipped = check("flipped_face.obj");
   EXPECT_EQ(flipped.inconsistent_edges, 4u);  // the floor's outline
   EXPECT_TRUE(flipped.closed);
@@ -48,7 +48,7 @@ TEST(Validate, EachDefectIsCounted) {
   EXPECT_TRUE(duplicate.closed);
   const auto back = check("back_to_back.obj");
   EXPECT_EQ(back.coincident_faces, 4u);  // the wall's two triangles and their reversed copies
-  EXPECT_FALSE(back.closed);  // the reversed copy makes its edges shared by 3 faces
+  EXPECT_FALSE(back.closed);             // the reversed copy makes its edges shared by 3 faces
   EXPECT_GT(back.non_manifold_edges, 0u);
   const auto nm = check("non_manifold.obj");
   EXPECT_EQ(nm.non_manifold_edges, 1u);

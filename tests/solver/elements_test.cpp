@@ -37,8 +37,9 @@ TEST(Elements, ChildrenQuarterTheTriangleAndKeepItsWinding) {
 
 TEST(Elements, EveryPointFindsTheElementThatHoldsIt) {
   // Triangle 0 refined unevenly (levels 1 to 3), triangle 1 whole, triangle 2 at level 2.
-  std::vector<sv::Element> e{{0, 1, 0}, {0, 2, 0b0100}, {0, 3, 0b010100}, {0, 3, 0b010101}, {0, 3, 0b010110},
-                             {0, 3, 0b010111}, {0, 2, 0b0110}, {0, 2, 0b0111}, {0, 1, 2}, {0, 1, 3}, {1, 0, 0}};
+  std::vector<sv::Element> e{{0, 1, 0},        {0, 2, 0b0100},   {0, 3, 0b010100}, {0, 3, 0b010101},
+                             {0, 3, 0b010110}, {0, 3, 0b010111}, {0, 2, 0b0110},   {0, 2, 0b0111},
+                             {0, 1, 2},        {0, 1, 3},        {1, 0, 0}};
   for (std::uint64_t p = 0; p < 16; ++p) e.push_back({2, 2, p});
   const sv::ElementMesh mesh(e, 3);
   EXPECT_EQ(mesh.size(), e.size());

@@ -20,14 +20,16 @@ inline scene::Scene data_scene(const std::string& name) {
 
 /// Paths [first, first + paths) of sequence kind (padded past its dimension limit) traced
 /// into a fresh solution of s, radiance computed.
-inline solver::Solution solve_range(const scene::Scene& s, qmc::SequenceKind kind, std::uint64_t first,
-                                    std::uint64_t paths, std::uint32_t bounces, unsigned threads = 2,
-                                    solver::Termination termination = solver::Termination::Truncated,
-                                    std::uint64_t seed = 0) {
+inline solver::Solution solve_range(const scene::Scene& s, qmc::SequenceKind kind, std::uint64_t first, std::uint64_t paths,
+                                    std::uint32_t bounces, unsigned threads = 2,
+                                    solver::Termination termination = solver::Termination::Truncated, std::uint64_t seed = 0) {
   const scene::RayCaster caster(s);
   const solver::ParticlePass pass(s, caster);
-  const qmc::Sequence seq({.kind = kind, .dims = solver::walk_dimensions(bounces, termination == solver::Termination::Discrete), .seed = seed,
-                           .points = first + paths, .padding = qmc::Padding::ScrambledSobol});
+  const qmc::Sequence seq({.kind = kind,
+                           .dims = solver::walk_dimensions(bounces, termination == solver::Termination::Discrete),
+                           .seed = seed,
+                           .points = first + paths,
+                           .padding = qmc::Padding::ScrambledSobol});
   solver::Solution sol;
   sol.fingerprint = s.fingerprint();
   sol.total_power = pass.total_power();

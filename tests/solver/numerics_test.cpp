@@ -233,8 +233,8 @@ TEST(Numerics, PathIndicesCross2To32WithoutWrapping) {
   sc::Scene cube = data_scene("cube");
   sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const std::uint64_t start = (std::uint64_t{1} << 32) - 10;
-  for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::SobolOwen,
-                          qmc::SequenceKind::Random}) {
+  for (const auto kind :
+       {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::SobolOwen, qmc::SequenceKind::Random}) {
     const std::string name(qmc::sequence_info(kind).name);
     const auto whole = solve_range(cube, kind, start, 20, 5);
     auto low = solve_range(cube, kind, start, 10, 5);

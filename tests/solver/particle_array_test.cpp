@@ -27,7 +27,10 @@ sv::Tallies trace_elements(const sc::Scene& s, qmc::SequenceKind kind, std::uint
                            std::uint64_t seed = 0, const sv::ElementMesh* mesh = nullptr) {
   const sc::RayCaster caster(s);
   const sv::ParticlePass pass(s, caster, mesh);
-  const qmc::Sequence seq({.kind = kind, .dims = sv::walk_dimensions(bounces), .seed = seed, .points = first + n,
+  const qmc::Sequence seq({.kind = kind,
+                           .dims = sv::walk_dimensions(bounces),
+                           .seed = seed,
+                           .points = first + n,
                            .padding = qmc::Padding::ScrambledSobol});
   sv::WalkOptions walk{bounces, termination};
   walk.layout = sv::Layout::Element;
@@ -83,7 +86,8 @@ TEST(ElementLayout, TheFurnaceOnAverageAndPerElement) {
   sc::Scene cube = data_scene("cube");
   sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const sv::ElementMesh mesh = sv::ElementMesh::uniform(cube.triangle_count(), 2);
-  const sv::Tallies t = trace_elements(cube, qmc::SequenceKind::SobolOwen, 0, 1 << 16, 52, 2, sv::Termination::Roulette, 7, &mesh);
+  const sv::Tallies t =
+      trace_elements(cube, qmc::SequenceKind::SobolOwen, 0, 1 << 16, 52, 2, sv::Termination::Roulette, 7, &mesh);
   ASSERT_EQ(t.incoming.size(), 192u);
   // Radiance per element: L0 + rho x (incoming power) / (pi x area); each path carries
   // S / N, S = pi x L0 x area (6 m^2), so L = L0 + rho L0 x 6 x units / (N x 2^60 x element area).
@@ -98,8 +102,8 @@ TEST(ElementLayout, TheFurnaceOnAverageAndPerElement) {
   EXPECT_NEAR(mean, 1.0, 1e-2);
   EXPECT_LT(worst, 0.1);
   // The truncated walk's tallies hold T^0 .. T^M: their mean is 1 - 2^-(M+2) in the furnace.
-  const sv::Solution sol = solution_of(cube, trace_elements(cube, qmc::SequenceKind::SobolOwen, 0, 1 << 14, 8, 2,
-                                                            sv::Termination::Truncated, 7));
+  const sv::Solution sol =
+      solution_of(cube, trace_elements(cube, qmc::SequenceKind::SobolOwen, 0, 1 << 14, 8, 2, sv::Termination::Truncated, 7));
   EXPECT_NEAR(mean_radiance(cube, sol).r, 1.0 - std::pow(0.5, 10), 5e-3);  // the noise of 2^14 truncated paths
 }
 

@@ -119,8 +119,8 @@ TEST(Particle, FurnaceConvergesPerTriangleForEverySequence) {
   for (const char* name : {"teapot-box", "office"}) {
     sc::Scene s = data_scene(name);
     sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
-    for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::Faure,
-                            qmc::SequenceKind::Lcg, qmc::SequenceKind::Random}) {
+    for (const auto kind : {qmc::SequenceKind::Sobol, qmc::SequenceKind::Halton, qmc::SequenceKind::Faure, qmc::SequenceKind::Lcg,
+                            qmc::SequenceKind::Random}) {
       double err[2];
       int k = 0;
       for (std::uint64_t n : {1000u, 100000u}) {
@@ -210,7 +210,7 @@ TEST(Particle, PlainSobolsFirstPointsDoNotOutliveTheirWalks) {
   const sc::RayCaster caster(cube);
   const sv::ParticlePass pass(cube, caster);
   const std::uint32_t m = sv::default_walk_bounces(0.5, sv::Termination::Roulette);
-  ASSERT_EQ(m, 52u);  // 2^-54 < 2^-53
+  ASSERT_EQ(m, 52u);                                                         // 2^-54 < 2^-53
   EXPECT_EQ(sv::default_walk_bounces(0.5, sv::Termination::Truncated), 8u);  // 2^-10 < 10^-3
   EXPECT_EQ(sv::default_walk_bounces(0.5, sv::Termination::Roulette, 1e-3), 8u);
   const std::uint32_t native = sv::walk_native_dimensions(0.5, sv::Termination::Roulette);
@@ -340,7 +340,8 @@ TEST(Particle, LargeScenesBufferDepositsWithTheSameResult) {
     const sc::Vec3 centre = 0.25 * (a + b + c + d);
     const sc::Vec3 e0 = q[0] - centre, e1 = sc::cross(n, e0);
     std::sort(q.begin(), q.end(), [&](const sc::Vec3& x, const sc::Vec3& y) {
-      return std::atan2(sc::dot(x - centre, e1), sc::dot(x - centre, e0)) < std::atan2(sc::dot(y - centre, e1), sc::dot(y - centre, e0));
+      return std::atan2(sc::dot(x - centre, e1), sc::dot(x - centre, e0)) <
+             std::atan2(sc::dot(y - centre, e1), sc::dot(y - centre, e0));
     });
     const auto base = static_cast<std::uint32_t>(s.vertices.size());
     for (std::uint32_t i = 0; i <= g; ++i)
@@ -362,7 +363,8 @@ TEST(Particle, LargeScenesBufferDepositsWithTheSameResult) {
   sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   s.finalize();
   ASSERT_EQ(s.triangle_count(), 6u * 2 * g * g);
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) ASSERT_NEAR(sc::dot(s.normal[t], coarse.normal[2 * (t / (2 * g * g))]), 1, 1e-9);
+  for (std::size_t t = 0; t < s.triangle_count(); ++t)
+    ASSERT_NEAR(sc::dot(s.normal[t], coarse.normal[2 * (t / (2 * g * g))]), 1, 1e-9);
   const auto one = solve(s, qmc::SequenceKind::Sobol, 20000, 6, 1);
   const auto three = solve(s, qmc::SequenceKind::Sobol, 20000, 6, 3);
   EXPECT_TRUE(one.tallies == three.tallies);

@@ -48,7 +48,8 @@ TEST(Photometry, TheFurnaceIsUniformAtTheConventionsValue) {
   EXPECT_EQ(p.by_surface[0].name, "cube");
   const std::string csv = sv::photometry_csv(p);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "kind,name,elements,area_m2,illuminance_min_lux,illuminance_mean_lux,illuminance_max_lux,uniformity_u0,luminance_mean_cd_m2");
+            "kind,name,elements,area_m2,illuminance_min_lux,illuminance_mean_lux,illuminance_max_lux,uniformity_u0,luminance_"
+            "mean_cd_m2");
   EXPECT_NE(csv.find("\nsurface,cube,12,6,"), std::string::npos) << csv;
 }
 

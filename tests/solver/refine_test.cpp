@@ -313,7 +313,7 @@ TEST(Refine, ThePilotWalksTheRunsWalk) {
     EXPECT_EQ(r.tallies.paths, 8192u);
     rays[k++] = r.tallies.rays;
   }
-  EXPECT_EQ(rays[0], 8192u * (m + 1));                   // truncated: every segment
+  EXPECT_EQ(rays[0], 8192u * (m + 1));                       // truncated: every segment
   EXPECT_NEAR(static_cast<double>(rays[1]) / 8192, 2, 0.1);  // roulette at rho = 1/2: 1 / (1 - rho) rays
-  EXPECT_EQ(rays[2], rays[1]);                              // the discrete run's pilot is that roulette
+  EXPECT_EQ(rays[2], rays[1]);                               // the discrete run's pilot is that roulette
 }

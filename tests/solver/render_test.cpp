@@ -65,7 +65,13 @@ TEST(Render, FurnaceIsOneInEveryPixel) {
   // integral over a (0,2)-net of 16); indirect = rho x L_A ~ 0.25 (the solution's
   // per-triangle error at 10^6 paths is ~1e-3; 16 x 4 x 9 gather rays average it).
   const auto img = sv::render(cube, caster, sol, cube.cameras[0],
-                              {.width = 32, .height = 32, .spp = 4, .gather = 16, .light_samples = 16, .light_choice = sv::LightChoice::All, .threads = 2});
+                              {.width = 32,
+                               .height = 32,
+                               .spp = 4,
+                               .gather = 16,
+                               .light_samples = 16,
+                               .light_choice = sv::LightChoice::All,
+                               .threads = 2});
   double worst = 0;
   for (float v : img.rgb) worst = std::max(worst, std::abs(static_cast<double>(v) - 1.0));
   EXPECT_LT(worst, 0.03);
@@ -75,7 +81,14 @@ TEST(Render, FurnaceIsOneInEveryPixel) {
   RecordProperty("worst_pixel_error", std::to_string(worst));
   // The paper's per-pixel light permutation: exact on average (the mean over 1024 pixels
   // to 3e-3) and in the median pixel (to 2%), with a tail where lights change fast.
-  const auto perm = sv::render(cube, caster, sol, cube.cameras[0], {.width = 32, .height = 32, .spp = 12, .gather = 16, .light_samples = 4, .light_choice = sv::LightChoice::Permutation, .threads = 2});
+  const auto perm = sv::render(cube, caster, sol, cube.cameras[0],
+                               {.width = 32,
+                                .height = 32,
+                                .spp = 12,
+                                .gather = 16,
+                                .light_samples = 4,
+                                .light_choice = sv::LightChoice::Permutation,
+                                .threads = 2});
   EXPECT_NEAR(mean(perm.rgb, 0), 1.0, 3e-3);
   std::vector<double> err;
   for (std::size_t k = 0; k < perm.rgb.size(); k += 3) err.push_back(std::abs(static_cast<double>(perm.rgb[k]) - 1.0));
@@ -93,8 +106,14 @@ TEST(Render, IrradianceInTheFurnaceIsPiInEveryPixel) {
   const sv::Solution& sol = furnace_solution();
   const sc::RayCaster caster(cube);
   const auto img = sv::render(cube, caster, sol, cube.cameras[0],
-                              {.width = 32, .height = 32, .spp = 4, .gather = 16, .light_samples = 16, .light_choice = sv::LightChoice::All,
-                               .irradiance = true, .threads = 2});
+                              {.width = 32,
+                               .height = 32,
+                               .spp = 4,
+                               .gather = 16,
+                               .light_samples = 16,
+                               .light_choice = sv::LightChoice::All,
+                               .irradiance = true,
+                               .threads = 2});
   double worst = 0;
   for (float v : img.rgb) worst = std::max(worst, std::abs(static_cast<double>(v) - 1.0));
   EXPECT_LT(worst, 0.05);
@@ -105,11 +124,23 @@ TEST(Render, IrradianceInTheFurnaceIsPiInEveryPixel) {
   for (sc::Material& m : dark.materials) m.reflectance = {0.1, 0.1, 0.1};
   dark.finalize();
   const auto same = sv::render(dark, caster, sol, cube.cameras[0],
-                               {.width = 8, .height = 8, .spp = 4, .gather = 16, .light_samples = 16, .light_choice = sv::LightChoice::All,
-                                .irradiance = true, .threads = 2});
+                               {.width = 8,
+                                .height = 8,
+                                .spp = 4,
+                                .gather = 16,
+                                .light_samples = 16,
+                                .light_choice = sv::LightChoice::All,
+                                .irradiance = true,
+                                .threads = 2});
   const auto ref = sv::render(cube, caster, sol, cube.cameras[0],
-                              {.width = 8, .height = 8, .spp = 4, .gather = 16, .light_samples = 16, .light_choice = sv::LightChoice::All,
-                               .irradiance = true, .threads = 2});
+                              {.width = 8,
+                               .height = 8,
+                               .spp = 4,
+                               .gather = 16,
+                               .light_samples = 16,
+                               .light_choice = sv::LightChoice::All,
+                               .irradiance = true,
+                               .threads = 2});
   EXPECT_EQ(same.rgb, ref.rgb);
 }
 
@@ -119,7 +150,8 @@ TEST(Render, DirectLightMatchesTheFormFactor) {
   // floor's radiance there is rho L0 F with F the point-to-square form factor (four
   // corner rectangles of X = Y = 1/2). A 2-degree view keeps F constant to 1e-4.
   sc::Scene s;
-  s.vertices = {{-50, 0, -50}, {50, 0, -50}, {50, 0, 50}, {-50, 0, 50}, {-0.5, 1, -0.5}, {0.5, 1, -0.5}, {0.5, 1, 0.5}, {-0.5, 1, 0.5}};
+  s.vertices = {{-50, 0, -50},   {50, 0, -50},   {50, 0, 50},   {-50, 0, 50},
+                {-0.5, 1, -0.5}, {0.5, 1, -0.5}, {0.5, 1, 0.5}, {-0.5, 1, 0.5}};
   s.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}};
   s.materials = {{"floor", {0.5, 0.5, 0.5}, {}, false}, {"lamp", {0, 0, 0}, {1, 1, 1}, false}};
   s.triangle_material = {0, 0, 1, 1};
@@ -218,7 +250,8 @@ TEST(Render, EveryLightChoiceIsUnbiasedInTheFurnace) {
                                 {.width = 32, .height = 32, .spp = 8, .gather = 4, .light_choice = c, .threads = 2});
     EXPECT_EQ(img.stats.light_choice, c == sv::LightChoice::Auto ? sv::LightChoice::All : c);
     double sq = 0;
-    for (std::size_t k = 1; k < img.rgb.size(); k += 3) sq += (static_cast<double>(img.rgb[k]) - 1.0) * (static_cast<double>(img.rgb[k]) - 1.0);
+    for (std::size_t k = 1; k < img.rgb.size(); k += 3)
+      sq += (static_cast<double>(img.rgb[k]) - 1.0) * (static_cast<double>(img.rgb[k]) - 1.0);
     const double rmse = std::sqrt(sq / 1024);
     RecordProperty(std::string("rmse_") + sv::light_choice_name(c), std::to_string(rmse));
     // The pixels' errors are independent (each pixel has its own scrambling): their mean
@@ -245,7 +278,7 @@ TEST(Render, AdaptiveOversamplingSpendsItsSamplesOnEdgesAndConverges) {
   EXPECT_GT(a.stats.rounds, 0u);
   EXPECT_EQ(a.stats.max_spp, 512u);  // the light's edges
   const double mean_spp = static_cast<double>(a.stats.samples) / 576.0;
-  EXPECT_LT(mean_spp, 128.0);  // the flat walls stop early (512 if every pixel went on)
+  EXPECT_LT(mean_spp, 128.0);                    // the flat walls stop early (512 if every pixel went on)
   EXPECT_EQ(a.stats.eye_rays, a.stats.samples);  // no mirror: one eye ray a sample
   // The same for any thread count.
   adaptive.threads = 3;
@@ -299,8 +332,9 @@ TEST(Render, ShadingNormalsSmoothAFacetedSphere) {
   for (int i = 0; i <= stacks; ++i)
     for (int j = 0; j <= slices; ++j) {
       const double theta = M_PI * i / stacks, phi = 2 * M_PI * (j % slices) / slices;
-      s.vertices.push_back(i == 0 || i == stacks ? sc::Vec3{0, i == 0 ? 1.0 : -1.0, 0}
-                                                 : sc::Vec3{std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)});
+      s.vertices.push_back(i == 0 || i == stacks
+                               ? sc::Vec3{0, i == 0 ? 1.0 : -1.0, 0}
+                               : sc::Vec3{std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)});
     }
   auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (slices + 1) + j); };
   for (int i = 0; i < stacks; ++i)

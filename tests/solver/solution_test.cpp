@@ -86,7 +86,8 @@ TEST(Solution, CsvHasOneRowPerTriangle) {
   const sc::Scene s = data_scene("cube");
   const auto sol = solve(s, qmc::SequenceKind::Sobol, 1000, 3);
   const std::string csv = sv::solution_csv(sol, s);
-  EXPECT_EQ(csv.rfind("triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b,illuminance_lux\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b,illuminance_lux\n", 0),
+            0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
   const std::string ply = sv::solution_ply(sol, s);
   EXPECT_NE(ply.find("property float radiance_r"), std::string::npos);
@@ -157,7 +158,8 @@ TEST(SolutionFile, HoldsAnElementMesh) {
   sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1000, 4);
   ASSERT_TRUE(sol.per_triangle());
   // Triangle 0 in four (level 1), its child 3 in four again (level 2); the rest whole.
-  std::vector<sv::Element> elements{{0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 2, 0b1100}, {0, 2, 0b1101}, {0, 2, 0b1110}, {0, 2, 0b1111}};
+  std::vector<sv::Element> elements{{0, 1, 0},      {0, 1, 1},      {0, 1, 2},     {0, 2, 0b1100},
+                                    {0, 2, 0b1101}, {0, 2, 0b1110}, {0, 2, 0b1111}};
   for (std::uint32_t t = 1; t < s.triangle_count(); ++t) elements.push_back({t, 0, 0});
   sv::Solution refined = sol;
   refined.elements = elements;
@@ -217,4 +219,3 @@ TEST(SolutionFile, HoldsAnElementMesh) {
   refused(unfinished, "the elements do not cover the 12 triangles");
   std::filesystem::remove_all(dir);
 }
-

@@ -12,15 +12,12 @@ struct P2 {
 
 double orient(P2 a, P2 b, P2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
 
-bool inside_or_on(P2 p, P2 a, P2 b, P2 c) {
-  return orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0;
-}
+bool inside_or_on(P2 p, P2 a, P2 b, P2 c) { return orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0; }
 
 }  // namespace
 
 std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Vec3> points,
-                                                              std::span<const std::uint32_t> polygon,
-                                                              bool* fell_back) {
+                                                              std::span<const std::uint32_t> polygon, bool* fell_back) {
   std::vector<std::array<std::uint32_t, 3>> out;
   const std::size_t n = polygon.size();
   if (fell_back) *fell_back = false;
@@ -38,9 +35,12 @@ std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Ve
   std::vector<P2> p(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3 v = points[polygon[k]];
-    if (az >= ax && az >= ay) p[k] = {v.x, nrm.z >= 0 ? v.y : -v.y};
-    else if (ax >= ay) p[k] = {v.y, nrm.x >= 0 ? v.z : -v.z};
-    else p[k] = {v.z, nrm.y >= 0 ? v.x : -v.x};
+    if (az >= ax && az >= ay)
+      p[k] = {v.x, nrm.z >= 0 ? v.y : -v.y};
+    else if (ax >= ay)
+      p[k] = {v.y, nrm.x >= 0 ? v.z : -v.z};
+    else
+      p[k] = {v.z, nrm.y >= 0 ? v.x : -v.x};
   }
 
   const auto same = [&](std::size_t a, std::size_t b) {

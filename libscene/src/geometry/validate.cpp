@@ -21,9 +21,7 @@ constexpr double kDegenerate = 1e-12;
 // Below this fraction of the total area a triangle is "tiny": hit by almost no path.
 constexpr double kTiny = 1e-9;
 
-double tolerance_for(const Scene& s, double requested) {
-  return requested > 0 ? requested : 1e-6 * s.bounds.diagonal();
-}
+double tolerance_for(const Scene& s, double requested) { return requested > 0 ? requested : 1e-6 * s.bounds.diagonal(); }
 
 // Disjoint sets with path halving; a union keeps the smaller root.
 struct UnionFind {
@@ -62,9 +60,7 @@ std::vector<std::uint32_t> weld_map(const std::vector<Vec3>& v, double tol) {
   std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> grid;
   // A cell's index, clamped to the range of long long (a coordinate of 1e20 over a tolerance
   // of 1e-6 is past it; such far cells merge, and the distance test still decides).
-  auto index = [&](double c) {
-    return static_cast<long long>(std::clamp(std::floor(c / cell), -0x1p62, 0x1p62));
-  };
+  auto index = [&](double c) { return static_cast<long long>(std::clamp(std::floor(c / cell), -0x1p62, 0x1p62)); };
   auto key_of = [&](const Vec3& p) { return Key{index(p.x), index(p.y), index(p.z)}; };
   const Vec3 origin = v.empty() ? Vec3{} : v[0];
   for (std::uint32_t i = 0; i < v.size(); ++i) {
@@ -120,9 +116,12 @@ EdgeCounts count_edges(const detail::Triangles& tris) {
     }
   EdgeCounts n;
   for (const auto& [key, e] : edges) {
-    if (e.first == 1) ++n.boundary;
-    else if (e.first > 2) ++n.non_manifold;
-    else if (e.second != 1) ++n.inconsistent;
+    if (e.first == 1)
+      ++n.boundary;
+    else if (e.first > 2)
+      ++n.non_manifold;
+    else if (e.second != 1)
+      ++n.inconsistent;
   }
   return n;
 }
@@ -173,8 +172,8 @@ Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions pos
 }  // namespace
 
 bool ValidationReport::has_warnings() const {
-  return degenerate_faces || duplicate_vertices || duplicate_faces || coincident_faces || non_manifold_edges ||
-         boundary_edges || inconsistent_edges || self_intersections || tiny_triangles || lights == 0;
+  return degenerate_faces || duplicate_vertices || duplicate_faces || coincident_faces || non_manifold_edges || boundary_edges ||
+         inconsistent_edges || self_intersections || tiny_triangles || lights == 0;
 }
 
 ValidationReport validate(const Scene& s, const ValidationOptions& options) {

@@ -43,8 +43,8 @@ void write_obj(const Scene& s, const std::string& path) {
       if (m.emits()) mtl += "Ke " + triple(m.emission) + "\n";
     }
   }
-  std::string obj = "# qmcrad mesh: " + std::to_string(s.vertices.size()) + " vertices, " +
-                    std::to_string(s.triangle_count()) + " triangles\nmtllib " + mtl_name + "\n";
+  std::string obj = "# qmcrad mesh: " + std::to_string(s.vertices.size()) + " vertices, " + std::to_string(s.triangle_count()) +
+                    " triangles\nmtllib " + mtl_name + "\n";
   for (const Vec3& v : s.vertices) obj += "v " + g17(v.x) + " " + g17(v.y) + " " + g17(v.z) + "\n";
   std::uint32_t current = kNoVertex;
   for (std::size_t t = 0; t < s.triangle_count(); ++t) {

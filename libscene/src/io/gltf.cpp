@@ -96,7 +96,9 @@ class Reader {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const { throw invalid({path_, 0}, where + ": " + what); }
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw invalid({path_, 0}, where + ": " + what);
+  }
   void warn(const std::string& what) { mesh_.warnings.push_back({{path_, 0}, what}); }
   // A material's warnings wait until some triangle uses it: files carry unused materials.
   void warn_material(const std::string& what) { material_warnings_.back().push_back(what); }
@@ -107,15 +109,17 @@ class Reader {
     static const std::set<std::string> known{"KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit"};
     for (const std::string& e : model_.extensionsRequired)
       if (!known.count(e))
-        throw invalid({path_, 0}, "/extensionsRequired: the file requires " + e +
-                                      ", which qmcrad does not read (decompress it first, e.g. gltf-transform copy --no-compress)");
+        throw invalid({path_, 0},
+                      "/extensionsRequired: the file requires " + e +
+                          ", which qmcrad does not read (decompress it first, e.g. gltf-transform copy --no-compress)");
   }
 
   // The mean linear colour of a texture (texels are sRGB-encoded for base and emissive
   // colours, glTF 3.9.2), or nothing when its image was not decoded.
   std::optional<Color> texture_mean(int texture, const std::string& where) {
     if (texture < 0) return std::nullopt;
-    if (texture >= static_cast<int>(model_.textures.size())) fail(where, "texture " + std::to_string(texture) + " does not exist");
+    if (texture >= static_cast<int>(model_.textures.size()))
+      fail(where, "texture " + std::to_string(texture) + " does not exist");
     const int source = model_.textures[static_cast<std::size_t>(texture)].source;
     if (source < 0 || source >= static_cast<int>(model_.images.size())) return std::nullopt;
     const tinygltf::Image& img = model_.images[static_cast<std::size_t>(source)];
@@ -164,7 +168,7 @@ class Reader {
         if (const auto mean = texture_mean(g.pbrMetallicRoughness.baseColorTexture.index, where)) {
           colour = colour * *mean;
           warn_material(label + ": baseColorTexture is averaged to the reflectance " + triple(colour) +
-               " (radiosity keeps one colour per material)");
+                        " (radiosity keeps one colour per material)");
         } else {
           warn_material(label + ": baseColorTexture's image could not be decoded; baseColorFactor alone is used");
         }
@@ -178,7 +182,8 @@ class Reader {
         if (v.IsNumber()) {
           const double s = v.GetNumberAsDouble();
           if (!(s >= 0) || !std::isfinite(s))
-            fail(where + "/extensions/KHR_materials_emissive_strength", "emissiveStrength " + std::to_string(s) + " must be >= 0");
+            fail(where + "/extensions/KHR_materials_emissive_strength",
+                 "emissiveStrength " + std::to_string(s) + " must be >= 0");
           emission = emission * s;
         }
       }
@@ -190,20 +195,23 @@ class Reader {
       }
       m.emission = emission;
       if (m.emits() && g.doubleSided)
-        warn_material(label + " emits and is doubleSided: it emits on both sides, as glTF viewers and Blender show it (a scene "
-                              "file's two_sided = false makes the mesh one-sided; in Blender, Backface Culling)");
+        warn_material(label +
+                      " emits and is doubleSided: it emits on both sides, as glTF viewers and Blender show it (a scene "
+                      "file's two_sided = false makes the mesh one-sided; in Blender, Backface Culling)");
       for (const auto& [name, value] : g.extensions) {
         (void)value;
         // The specular lobe of a dielectric (its strength, colour, index): radiosity keeps
         // the diffuse part, as it does of every glTF material; Blender writes these always.
-        if (name == "KHR_materials_emissive_strength" || name == "KHR_materials_ior" || name == "KHR_materials_specular") continue;
+        if (name == "KHR_materials_emissive_strength" || name == "KHR_materials_ior" || name == "KHR_materials_specular")
+          continue;
         warn_material(label + ": " + name + " is not modelled (radiosity has diffuse surfaces and perfect mirrors); ignored");
       }
       const double metal = g.pbrMetallicRoughness.metallicFactor, rough = g.pbrMetallicRoughness.roughnessFactor;
       // A mirror: a smooth metal (glTF's specular reflectance of a metal is its base colour).
       // Below these it is rough or a dielectric, whose diffuse part is what radiosity keeps.
       constexpr double kMirrorMetal = 0.99, kMirrorRough = 0.01;
-      const bool mirror = metal >= kMirrorMetal && rough <= kMirrorRough && g.pbrMetallicRoughness.metallicRoughnessTexture.index < 0;
+      const bool mirror =
+          metal >= kMirrorMetal && rough <= kMirrorRough && g.pbrMetallicRoughness.metallicRoughnessTexture.index < 0;
       if (mirror && m.emits()) {
         warn_material(label + " is both a mirror (metallic, roughness 0) and an emitter; it is taken as a diffuse emitter");
       } else if (mirror) {
@@ -214,18 +222,19 @@ class Reader {
         continue;
       } else if (metal > 0) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, ": metallic %.3g, roughness %.3g is not a mirror (metallic >= %.2f and roughness <= %.2f are); ", metal,
+        std::snprintf(buf, sizeof buf,
+                      ": metallic %.3g, roughness %.3g is not a mirror (metallic >= %.2f and roughness <= %.2f are); ", metal,
                       rough, kMirrorMetal, kMirrorRough);
         warn_material(label + buf + "taken as diffuse with its base colour" +
-             (g.pbrMetallicRoughness.metallicFactor == 1 && g.pbrMetallicRoughness.roughnessFactor == 1
-                  ? " (glTF's defaults are metallic 1, roughness 1: the file gives neither)"
-                  : ""));
+                      (g.pbrMetallicRoughness.metallicFactor == 1 && g.pbrMetallicRoughness.roughnessFactor == 1
+                           ? " (glTF's defaults are metallic 1, roughness 1: the file gives neither)"
+                           : ""));
       }
       m.reflectance = colour;
       if (m.reflectance.max() >= 1) {
         constexpr double kMax = 0.999;  // as the MTL reader's Kd 1: the series needs rho < 1
         warn_material(label + ": base colour " + triple(colour) + " >= 1 is clamped to 0.999; " + detail::kWhiteHint +
-             ", e.g. baseColorFactor 0.8");
+                      ", e.g. baseColorFactor 0.8");
         m.reflectance = {std::min(colour.r, kMax), std::min(colour.g, kMax), std::min(colour.b, kMax)};
       }
       mesh_.materials.push_back(m);
@@ -290,7 +299,8 @@ class Reader {
     if (node.mesh >= 0) {
       // The node's name names its triangles' surface (else its mesh's, else the node's index).
       std::string name = node.name;
-      if (name.empty() && node.mesh < static_cast<int>(model_.meshes.size())) name = model_.meshes[static_cast<std::size_t>(node.mesh)].name;
+      if (name.empty() && node.mesh < static_cast<int>(model_.meshes.size()))
+        name = model_.meshes[static_cast<std::size_t>(node.mesh)].name;
       if (name.empty()) name = "node " + std::to_string(index);
       auto [it, fresh] = group_index_.emplace(name, static_cast<std::uint32_t>(mesh_.groups.size()));
       if (fresh) mesh_.groups.push_back(name);
@@ -311,7 +321,12 @@ class Reader {
     const tinygltf::Accessor& a = model_.accessors[static_cast<std::size_t>(index)];
     if (a.sparse.isSparse) fail(at, "sparse accessors are not read");
     if (a.type != want_type)
-      fail(at, std::string("type ") + (a.type == TINYGLTF_TYPE_SCALAR ? "SCALAR" : a.type == TINYGLTF_TYPE_VEC2 ? "VEC2" : a.type == TINYGLTF_TYPE_VEC3 ? "VEC3" : a.type == TINYGLTF_TYPE_VEC4 ? "VEC4" : "other") +
+      fail(at, std::string("type ") +
+                   (a.type == TINYGLTF_TYPE_SCALAR ? "SCALAR"
+                    : a.type == TINYGLTF_TYPE_VEC2 ? "VEC2"
+                    : a.type == TINYGLTF_TYPE_VEC3 ? "VEC3"
+                    : a.type == TINYGLTF_TYPE_VEC4 ? "VEC4"
+                                                   : "other") +
                    " where " + (want_type == TINYGLTF_TYPE_SCALAR ? "SCALAR" : "VEC3") + " is needed (" + where + ")");
     const int comps = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
     const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
@@ -325,7 +340,8 @@ class Reader {
     }
     std::vector<double> out(a.count * static_cast<std::size_t>(comps), 0.0);
     if (a.bufferView < 0) return out;  // no buffer view: all zeros (glTF 3.6.2.3)
-    if (a.bufferView >= static_cast<int>(model_.bufferViews.size())) fail(at, "bufferView " + std::to_string(a.bufferView) + " does not exist");
+    if (a.bufferView >= static_cast<int>(model_.bufferViews.size()))
+      fail(at, "bufferView " + std::to_string(a.bufferView) + " does not exist");
     const tinygltf::BufferView& v = model_.bufferViews[static_cast<std::size_t>(a.bufferView)];
     if (v.buffer < 0 || v.buffer >= static_cast<int>(model_.buffers.size()))
       fail(pointer("bufferViews", a.bufferView), "buffer " + std::to_string(v.buffer) + " does not exist");
@@ -338,12 +354,12 @@ class Reader {
     // for counts below 2^40 and strides below 256).
     const std::size_t last = a.byteOffset + (a.count - 1) * static_cast<std::size_t>(stride) + element;
     if (last > v.byteLength)
-      fail(at, "its " + std::to_string(a.count) + " elements run past the end of bufferView " + std::to_string(a.bufferView) + " (" +
-                   std::to_string(last) + " > " + std::to_string(v.byteLength) + " bytes)");
+      fail(at, "its " + std::to_string(a.count) + " elements run past the end of bufferView " + std::to_string(a.bufferView) +
+                   " (" + std::to_string(last) + " > " + std::to_string(v.byteLength) + " bytes)");
     if (v.byteOffset + v.byteLength > data.size())
       fail(pointer("bufferViews", a.bufferView), "it runs past the end of buffer " + std::to_string(v.buffer) + " (" +
-                                                    std::to_string(v.byteOffset + v.byteLength) + " > " + std::to_string(data.size()) +
-                                                    " bytes; a truncated or missing .bin?)");
+                                                     std::to_string(v.byteOffset + v.byteLength) + " > " +
+                                                     std::to_string(data.size()) + " bytes; a truncated or missing .bin?)");
     const unsigned char* base = data.data() + v.byteOffset + a.byteOffset;
     for (std::size_t k = 0; k < a.count; ++k) {
       const unsigned char* p = base + k * static_cast<std::size_t>(stride);
@@ -412,8 +428,8 @@ class Reader {
         for (std::size_t k = 0; k < idx.size(); ++k) {
           if (idx[k] >= static_cast<double>(count))
             fail(pointer("accessors", prim.indices),
-                 "index " + std::to_string(static_cast<std::uint64_t>(idx[k])) + " (element " + std::to_string(k) + ") is out of range: the primitive has " +
-                     std::to_string(count) + " vertices (" + where + ")");
+                 "index " + std::to_string(static_cast<std::uint64_t>(idx[k])) + " (element " + std::to_string(k) +
+                     ") is out of range: the primitive has " + std::to_string(count) + " vertices (" + where + ")");
           order.push_back(static_cast<std::uint32_t>(idx[k]));
         }
       } else {
@@ -431,7 +447,8 @@ class Reader {
       const auto [at, fresh] = first_vertex.emplace(pos->second, static_cast<std::uint32_t>(mesh_.vertices.size()));
       const std::uint32_t base = at->second;
       if (fresh)
-        for (std::size_t k = 0; k < count; ++k) mesh_.vertices.push_back(transform_point(world, {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}));
+        for (std::size_t k = 0; k < count; ++k)
+          mesh_.vertices.push_back(transform_point(world, {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}));
       auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         if (a == b || b == c || a == c) {
           ++repeated_;
@@ -456,7 +473,9 @@ class Reader {
       };
       const std::size_t n = order.size();
       if (mode == TINYGLTF_MODE_TRIANGLES) {
-        if (n % 3) warn(where + ": " + std::to_string(n) + " indices are not a multiple of 3; the last " + std::to_string(n % 3) + " are ignored");
+        if (n % 3)
+          warn(where + ": " + std::to_string(n) + " indices are not a multiple of 3; the last " + std::to_string(n % 3) +
+               " are ignored");
         for (std::size_t k = 0; k + 2 < n; k += 3) triangle(order[k], order[k + 1], order[k + 2]);
       } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
         for (std::size_t k = 0; k + 2 < n; ++k)
@@ -511,7 +530,8 @@ class Reader {
     if (skipped_primitives_)
       warn(std::to_string(skipped_primitives_) + " primitive(s) of points or lines are skipped (first: " + first_skipped_ + ")");
     if (repeated_) warn(std::to_string(repeated_) + " triangle(s) with a repeated vertex index are dropped");
-    if (model_.extensionsUsed.end() != std::find(model_.extensionsUsed.begin(), model_.extensionsUsed.end(), "KHR_lights_punctual"))
+    if (model_.extensionsUsed.end() !=
+        std::find(model_.extensionsUsed.begin(), model_.extensionsUsed.end(), "KHR_lights_punctual"))
       warn("KHR_lights_punctual lights (point, spot, directional) are not read: light comes from emissive surfaces only");
   }
 
@@ -551,7 +571,8 @@ MeshData read_gltf(const std::string& path) {
                                      static_cast<unsigned int>(content.size()), dir.empty() ? "." : dir);
   } else {
     const std::string_view text = detail::require_text(content, path, "glTF");
-    ok = loader.LoadASCIIFromString(&model, &err, &warn, text.data(), static_cast<unsigned int>(text.size()), dir.empty() ? "." : dir);
+    ok = loader.LoadASCIIFromString(&model, &err, &warn, text.data(), static_cast<unsigned int>(text.size()),
+                                    dir.empty() ? "." : dir);
   }
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();

@@ -158,13 +158,18 @@ class GlbBuilder {
       }
     }
     const std::size_t pv = bin_.view(doc_, xyz.data(), xyz.size() * sizeof(float), 34962);  // ARRAY_BUFFER
-    doc_["accessors"].push_back({{"bufferView", pv}, {"componentType", 5126}, {"count", e_.positions.size()}, {"type", "VEC3"},
-                                 {"min", lo_}, {"max", hi_}});
+    doc_["accessors"].push_back({{"bufferView", pv},
+                                 {"componentType", 5126},
+                                 {"count", e_.positions.size()},
+                                 {"type", "VEC3"},
+                                 {"min", lo_},
+                                 {"max", hi_}});
     const std::size_t position_accessor = 0;
     json attributes = {{"POSITION", position_accessor}};
     if (!e_.vertex_colors.empty()) attributes["COLOR_0"] = rgb_accessor(e_.vertex_colors, "COLOR_0", true);
     for (const auto& [name, values] : e_.vertex_attributes) {
-      if (name.size() < 2 || name[0] != '_') throw std::invalid_argument("glb_bytes: attribute '" + name + "' must begin with '_'");
+      if (name.size() < 2 || name[0] != '_')
+        throw std::invalid_argument("glb_bytes: attribute '" + name + "' must begin with '_'");
       attributes[name] = rgb_accessor(values, name, false);
     }
     return attributes;
@@ -205,8 +210,10 @@ class GlbBuilder {
       if (e_.unlit) doc_["materials"].back()["name"] = key.second ? "radiance (two-sided)" : "radiance";
       const std::size_t iv = bin_.view(doc_, idx.data(), idx.size() * sizeof(std::uint32_t), 34963);  // ELEMENT_ARRAY_BUFFER
       doc_["accessors"].push_back({{"bufferView", iv}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}});
-      out.push_back({{"attributes", attributes}, {"indices", doc_["accessors"].size() - 1},
-                     {"material", doc_["materials"].size() - 1}, {"mode", 4}});
+      out.push_back({{"attributes", attributes},
+                     {"indices", doc_["accessors"].size() - 1},
+                     {"material", doc_["materials"].size() - 1},
+                     {"mode", 4}});
     }
     return out;
   }
@@ -225,8 +232,11 @@ class GlbBuilder {
         throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' does not have " + std::to_string(a.components) +
                                     " values per triangle");
       const std::size_t view = a.integer ? integer_view(a) : float_view(a);
-      doc_["accessors"].push_back({{"bufferView", view}, {"componentType", a.integer ? 5125 : 5126}, {"count", n_},
-                                   {"type", a.components == 3 ? "VEC3" : "SCALAR"}, {"name", a.name}});
+      doc_["accessors"].push_back({{"bufferView", view},
+                                   {"componentType", a.integer ? 5125 : 5126},
+                                   {"count", n_},
+                                   {"type", a.components == 3 ? "VEC3" : "SCALAR"},
+                                   {"name", a.name}});
       extras[e_.arrays_key]["arrays"][a.name] = doc_["accessors"].size() - 1;
     }
     return extras;
@@ -236,7 +246,8 @@ class GlbBuilder {
     v.reserve(a.values.size());
     for (double x : a.values) {
       if (!(x >= 0 && x <= 4294967295.0) || x != std::floor(x))
-        throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' holds a value that is no unsigned 32-bit integer");
+        throw std::invalid_argument("glb_bytes: triangle array '" + a.name +
+                                    "' holds a value that is no unsigned 32-bit integer");
       v.push_back(static_cast<std::uint32_t>(x));
     }
     return bin_.view(doc_, v.data(), v.size() * sizeof(std::uint32_t), 0);
@@ -245,7 +256,8 @@ class GlbBuilder {
     std::vector<float> v;
     v.reserve(a.values.size());
     for (double x : a.values) {
-      if (!std::isfinite(x)) throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' holds a value that is not finite");
+      if (!std::isfinite(x))
+        throw std::invalid_argument("glb_bytes: triangle array '" + a.name + "' holds a value that is not finite");
       v.push_back(static_cast<float>(x));
     }
     return bin_.view(doc_, v.data(), v.size() * sizeof(float), 0);

@@ -136,14 +136,16 @@ void MeshBuilder::add_strip(std::span<const std::int64_t> strip, const Location&
     if (++run < 3) continue;
     const std::int64_t a = strip[k - 2], b = strip[k - 1], c = strip[k];
     // Triangles alternate their orientation along a strip: odd ones are flipped back.
-    const std::array<std::int64_t, 3> tri = (run % 2 == 1) ? std::array<std::int64_t, 3>{a, b, c} : std::array<std::int64_t, 3>{b, a, c};
+    const std::array<std::int64_t, 3> tri =
+        (run % 2 == 1) ? std::array<std::int64_t, 3>{a, b, c} : std::array<std::int64_t, 3>{b, a, c};
     if (a == b || b == c || a == c) {
       ++strip_degenerate_;  // strips join their pieces with repeated vertices
       continue;
     }
     ++mesh_.polygons;
     const std::uint32_t material = material_for(std::nullopt, tri);
-    mesh_.triangles.push_back({static_cast<std::uint32_t>(tri[0]), static_cast<std::uint32_t>(tri[1]), static_cast<std::uint32_t>(tri[2])});
+    mesh_.triangles.push_back(
+        {static_cast<std::uint32_t>(tri[0]), static_cast<std::uint32_t>(tri[1]), static_cast<std::uint32_t>(tri[2])});
     mesh_.triangle_material.push_back(material);
   }
 }
@@ -154,11 +156,13 @@ MeshData MeshBuilder::finish() {
   if (colors_ && by_color_.empty())
     mesh_.warnings.push_back({{path_, 0}, "colours were asked for but the file has none; the default material is used"});
   if (mesh_.triangles.empty())
-    throw invalid({path_, 0}, mesh_.vertices.empty() ? "no vertices and no faces" : "no faces (" + std::to_string(mesh_.vertices.size()) + " vertices)");
+    throw invalid({path_, 0}, mesh_.vertices.empty() ? "no vertices and no faces"
+                                                     : "no faces (" + std::to_string(mesh_.vertices.size()) + " vertices)");
   if (!vertex_normal_.empty()) {
     vertex_normal_.resize(mesh_.vertices.size(), Vec3{0, 0, 0});
     mesh_.corner_normals.reserve(mesh_.triangles.size());
-    for (const auto& t : mesh_.triangles) mesh_.corner_normals.push_back({vertex_normal_[t[0]], vertex_normal_[t[1]], vertex_normal_[t[2]]});
+    for (const auto& t : mesh_.triangles)
+      mesh_.corner_normals.push_back({vertex_normal_[t[0]], vertex_normal_[t[1]], vertex_normal_[t[2]]});
   }
   return std::move(mesh_);
 }

@@ -66,7 +66,8 @@ void read_mtl(const std::string& path, std::map<std::string, MtlEntry>& entries,
         continue;
       }
       const std::string name = material_name(line.text, tok[1]);
-      if (entries.count(name)) warnings.push_back({where, "material '" + name + "' is defined again; the last definition is used"});
+      if (entries.count(name))
+        warnings.push_back({where, "material '" + name + "' is defined again; the last definition is used"});
       current = &entries[name];
       *current = MtlEntry{};
       current->where = where;
@@ -77,9 +78,12 @@ void read_mtl(const std::string& path, std::map<std::string, MtlEntry>& entries,
         throw invalid(where, std::string(tok[0]) + " before any newmtl");
       continue;
     }
-    if (key == "kd") current->kd = parse_color(tok, where);
-    else if (key == "ke") current->ke = parse_color(tok, where);
-    else if (key == "ks") current->ks = parse_color(tok, where);
+    if (key == "kd")
+      current->kd = parse_color(tok, where);
+    else if (key == "ke")
+      current->ke = parse_color(tok, where);
+    else if (key == "ks")
+      current->ks = parse_color(tok, where);
     else if (key == "ns") {
       if (tok.size() < 2) throw invalid(where, "Ns needs a value");
       current->ns = detail::parse_double(tok[1], where, "Ns");
@@ -179,9 +183,8 @@ class ObjReader {
       const std::string name = tok_.size() < 2 ? std::string() : material_name(line, tok_[1]);
       if (key == "o") object_ = name;
       group_ = name.empty() ? (key == "o" ? kNoGroup : group_of(object_)) : group_of(name);
-    } else if (key == "vt" || key == "vp" || key == "s" || key == "mg" ||
-               key == "cstype" || key == "deg" || key == "curv" || key == "surf" || key == "parm" || key == "end" ||
-               key == "usemap" || key == "maplib") {
+    } else if (key == "vt" || key == "vp" || key == "s" || key == "mg" || key == "cstype" || key == "deg" || key == "curv" ||
+               key == "surf" || key == "parm" || key == "end" || key == "usemap" || key == "maplib") {
       // Texture coordinates, groups and smoothing: nothing the radiosity setting uses.
     } else if (key == "l" || key == "p") {
       ++skipped_elements_;
@@ -192,13 +195,15 @@ class ObjReader {
 
   void vertex(const Location& where) {
     if (tok_.size() < 4) throw invalid(where, "vertex needs 3 coordinates, got " + std::to_string(tok_.size() - 1));
-    mesh_.vertices.push_back({detail::parse_double(tok_[1], where, "coordinate"), detail::parse_double(tok_[2], where, "coordinate"),
+    mesh_.vertices.push_back({detail::parse_double(tok_[1], where, "coordinate"),
+                              detail::parse_double(tok_[2], where, "coordinate"),
                               detail::parse_double(tok_[3], where, "coordinate")});
   }
 
   void normal(const Location& where) {
     if (tok_.size() < 4) throw invalid(where, "normal needs 3 coordinates, got " + std::to_string(tok_.size() - 1));
-    const Vec3 n{detail::parse_double(tok_[1], where, "normal coordinate"), detail::parse_double(tok_[2], where, "normal coordinate"),
+    const Vec3 n{detail::parse_double(tok_[1], where, "normal coordinate"),
+                 detail::parse_double(tok_[2], where, "normal coordinate"),
                  detail::parse_double(tok_[3], where, "normal coordinate")};
     if (!is_finite(n)) throw invalid(where, "normal with a non-finite coordinate");
     normals_.push_back(n);
@@ -231,7 +236,8 @@ class ObjReader {
     for (std::size_t k = 1; k < tok_.size(); ++k) {
       face.normal.push_back(normal_index(tok_[k], where));
       const std::string_view ref = tok_[k].substr(0, tok_[k].find('/'));
-      face.index.push_back(absolute_index(detail::parse_integer(ref, where, "vertex index"), mesh_.vertices.size(), "vertex", where));
+      face.index.push_back(
+          absolute_index(detail::parse_integer(ref, where, "vertex index"), mesh_.vertices.size(), "vertex", where));
     }
     ++mesh_.polygons;
     if (face.index.size() < 3) {
@@ -287,8 +293,9 @@ class ObjReader {
         total += n;
         if (listed++ < kListedUnknown) list += (list.empty() ? "'" : ", '") + k + "'";
       }
-      mesh_.warnings.push_back({{path_, 0}, std::to_string(total) + " line(s) with unknown keywords ignored: " + list +
-                                                (unknown_.size() > kListedUnknown ? ", ..." : "")});
+      mesh_.warnings.push_back({{path_, 0},
+                                std::to_string(total) + " line(s) with unknown keywords ignored: " + list +
+                                    (unknown_.size() > kListedUnknown ? ", ..." : "")});
     }
   }
 
@@ -318,15 +325,15 @@ class ObjReader {
       polygon.clear();
       for (long long idx : f.index) {
         if (idx > nv)
-          throw invalid({path_, f.line}, "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(nv) +
-                                             " vertices)");
+          throw invalid({path_, f.line},
+                        "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(nv) + " vertices)");
         polygon.push_back(static_cast<std::uint32_t>(idx - 1));
       }
       bool normals = !normals_.empty();
       for (long long idx : f.normal) {
         if (idx > nn && bad_normals_++ == 0)
-          first_bad_normal_ = "normal index " + std::to_string(idx) + " out of range (" + std::to_string(nn) + " normals) at line " +
-                              std::to_string(f.line);
+          first_bad_normal_ = "normal index " + std::to_string(idx) + " out of range (" + std::to_string(nn) +
+                              " normals) at line " + std::to_string(f.line);
         normals = normals && idx > 0 && idx <= nn;
       }
       for (const auto& t : cutter.cut(mesh_.vertices, polygon, {path_, f.line}, mesh_)) {
@@ -346,8 +353,9 @@ class ObjReader {
     }
     cutter.warn(mesh_);
     if (bad_normals_)
-      mesh_.warnings.push_back({{path_, 0}, std::to_string(bad_normals_) + " face corner(s) name a normal the file does not have (first: " +
-                                                first_bad_normal_ + "); those faces get computed normals"});
+      mesh_.warnings.push_back({{path_, 0},
+                                std::to_string(bad_normals_) + " face corner(s) name a normal the file does not have (first: " +
+                                    first_bad_normal_ + "); those faces get computed normals"});
   }
 
   std::string path_;

@@ -120,11 +120,14 @@ MeshData read_binary(const std::string& path, std::string_view data, const Layou
     polygon.clear();
     for (std::int32_t k = 0; k < n; ++k) polygon.push_back(in.integer("a face index"));
     const std::int32_t nc = in.integer("a face's colour count");
-    if (nc < 0 || nc > 4) throw unreadable({path, 0}, "face " + std::to_string(f) + " has " + std::to_string(nc) + " colour values");
+    if (nc < 0 || nc > 4)
+      throw unreadable({path, 0}, "face " + std::to_string(f) + " has " + std::to_string(nc) + " colour values");
     std::array<double, 4> c{};
     for (std::int32_t k = 0; k < nc; ++k) c[static_cast<std::size_t>(k)] = in.real("a face colour");
     std::optional<detail::Rgb8> color;
-    if (nc >= 3) color = detail::Rgb8{detail::color_channel(c[0], true), detail::color_channel(c[1], true), detail::color_channel(c[2], true)};
+    if (nc >= 3)
+      color =
+          detail::Rgb8{detail::color_channel(c[0], true), detail::color_channel(c[1], true), detail::color_channel(c[2], true)};
     b.add_polygon(polygon, {path, 0}, color);
   }
   return b.finish();
@@ -134,7 +137,7 @@ MeshData read_binary(const std::string& path, std::string_view data, const Layou
 struct Keyword {
   Layout layout;
   std::vector<std::string_view> rest;  // the tokens after the keyword on its line
-  std::size_t end = 0, line = 1;        // the offset past its line, its number
+  std::size_t end = 0, line = 1;       // the offset past its line, its number
 };
 
 Keyword find_keyword(const std::string& content, const std::string& path) {
@@ -195,7 +198,8 @@ void read_vertices(const Layout& layout, std::uint64_t count, Lines& lines, cons
     v.clear();
     for (const auto t : tok) v.push_back(detail::parse_double(t, at, "OFF value"));
     if (v.size() < coords)
-      throw invalid(at, "vertex " + std::to_string(k) + " needs " + std::to_string(coords) + " coordinates, got " + std::to_string(v.size()));
+      throw invalid(at, "vertex " + std::to_string(k) + " needs " + std::to_string(coords) + " coordinates, got " +
+                            std::to_string(v.size()));
     Vec3 p{v[0], v[1], v[2]};
     if (layout.homogeneous) {
       if (v[3] == 0) throw invalid(at, "vertex " + std::to_string(k) + " has w = 0 (a point at infinity)");

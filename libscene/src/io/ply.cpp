@@ -43,9 +43,13 @@ std::optional<Type> parse_type(std::string_view t) {
 
 std::size_t size_of(Type t) {
   switch (t) {
-    case Type::Int8: case Type::UInt8: return 1;
-    case Type::Int16: case Type::UInt16: return 2;
-    case Type::Int32: case Type::UInt32: case Type::Float32: return 4;
+    case Type::Int8:
+    case Type::UInt8: return 1;
+    case Type::Int16:
+    case Type::UInt16: return 2;
+    case Type::Int32:
+    case Type::UInt32:
+    case Type::Float32: return 4;
     case Type::Float64: return 8;
   }
   return 0;
@@ -109,12 +113,18 @@ Header parse_header(const std::string& content, const std::string& path, detail:
     if (key == "comment" || key == "obj_info" || key == "end_header") return;
     if (key == "format") {
       if (tok.size() < 2) throw unreadable(where, "format line without a format");
-      if (tok[1] == "ascii") h.format = Format::Ascii;
-      else if (tok[1] == "binary_little_endian") h.format = Format::Little;
-      else if (tok[1] == "binary_big_endian") h.format = Format::Big;
-      else throw unreadable(where, "unknown PLY format '" + std::string(tok[1]) + "'");
-      if (tok.size() < 3) b.warn(where, "the format line has no version; read as PLY 1.0");
-      else if (tok[2] != "1.0") b.warn(where, "PLY version " + std::string(tok[2]) + "; read as 1.0");
+      if (tok[1] == "ascii")
+        h.format = Format::Ascii;
+      else if (tok[1] == "binary_little_endian")
+        h.format = Format::Little;
+      else if (tok[1] == "binary_big_endian")
+        h.format = Format::Big;
+      else
+        throw unreadable(where, "unknown PLY format '" + std::string(tok[1]) + "'");
+      if (tok.size() < 3)
+        b.warn(where, "the format line has no version; read as PLY 1.0");
+      else if (tok[2] != "1.0")
+        b.warn(where, "PLY version " + std::string(tok[2]) + "; read as 1.0");
       have_format = true;
     } else if (key == "element") {
       if (tok.size() < 3) throw unreadable(where, "element line needs a name and a count");
@@ -147,10 +157,11 @@ Header parse_header(const std::string& content, const std::string& path, detail:
     }
   });
   if (stray)
-    b.warn(first_stray.first, std::to_string(stray) + " header line(s) without a PLY keyword ignored (first here: '" +
-                                  first_stray.second + "')");
+    b.warn(first_stray.first,
+           std::to_string(stray) + " header line(s) without a PLY keyword ignored (first here: '" + first_stray.second + "')");
   if (!have_format) throw unreadable({path, 2}, "no format line in the PLY header");
-  h.body_line = 1 + static_cast<std::size_t>(std::count(content.begin(), content.begin() + static_cast<std::ptrdiff_t>(h.body), '\n'));
+  h.body_line =
+      1 + static_cast<std::size_t>(std::count(content.begin(), content.begin() + static_cast<std::ptrdiff_t>(h.body), '\n'));
   return h;
 }
 
@@ -177,7 +188,8 @@ class Body {
       const std::string_view tok = token();
       const double v = detail::parse_double(tok, where(), "PLY value (" + context_ + ")");
       if (!is_float(t) && v != std::floor(v))
-        throw invalid(where(), "PLY value (" + context_ + ") '" + std::string(tok) + "' is not an integer, as its property's type says");
+        throw invalid(where(),
+                      "PLY value (" + context_ + ") '" + std::string(tok) + "' is not an integer, as its property's type says");
       return v;
     }
     const std::size_t n = size_of(t);
@@ -185,7 +197,8 @@ class Body {
     std::array<unsigned char, 8> raw{};
     std::memcpy(raw.data(), data_.data() + at_, n);
     at_ += n;
-    if ((format_ == Format::Big) != (std::endian::native == std::endian::big)) std::reverse(raw.begin(), raw.begin() + static_cast<std::ptrdiff_t>(n));
+    if ((format_ == Format::Big) != (std::endian::native == std::endian::big))
+      std::reverse(raw.begin(), raw.begin() + static_cast<std::ptrdiff_t>(n));
     switch (t) {
       case Type::Int8: return static_cast<double>(std::bit_cast<std::int8_t>(raw[0]));
       case Type::UInt8: return raw[0];
@@ -274,7 +287,8 @@ void read_element(const Element& e, Body& body, std::uint64_t left, const std::s
     b.reserve_vertices(std::min<std::uint64_t>(e.count, left / 3));
   }
   if (is_vertex || is_face) {
-    r = e.find({"red", "diffuse_red", "r"}), g = e.find({"green", "diffuse_green", "g"}), bl = e.find({"blue", "diffuse_blue", "b"});
+    r = e.find({"red", "diffuse_red", "r"}), g = e.find({"green", "diffuse_green", "g"}),
+    bl = e.find({"blue", "diffuse_blue", "b"});
     if (r == kNone || g == kNone || bl == kNone) r = g = bl = kNone;
   }
   if (is_face || is_strip) {
@@ -293,7 +307,9 @@ void read_element(const Element& e, Body& body, std::uint64_t left, const std::s
       const Property& prop = e.properties[k];
       if (prop.list) {
         const double n = body.value(prop.count_type);
-        if (n < 0) throw invalid(body.where(), "a list of " + std::to_string(static_cast<long long>(n)) + " items in " + e.name + " " + std::to_string(i));
+        if (n < 0)
+          throw invalid(body.where(), "a list of " + std::to_string(static_cast<long long>(n)) + " items in " + e.name + " " +
+                                          std::to_string(i));
         for (std::uint64_t j = 0; j < static_cast<std::uint64_t>(n); ++j) {
           const double v = body.value(prop.type);
           if (k == indices) pool.push_back(static_cast<std::int64_t>(v));
@@ -301,15 +317,24 @@ void read_element(const Element& e, Body& body, std::uint64_t left, const std::s
         continue;
       }
       const double v = body.value(prop.type);
-      if (k == x) p.x = v;
-      else if (k == y) p.y = v;
-      else if (k == z) p.z = v;
-      else if (k == nx) normal.x = v;
-      else if (k == ny) normal.y = v;
-      else if (k == nz) normal.z = v;
-      else if (k == r) rgb[0] = detail::color_channel(v, is_float(prop.type));
-      else if (k == g) rgb[1] = detail::color_channel(v, is_float(prop.type));
-      else if (k == bl) rgb[2] = detail::color_channel(v, is_float(prop.type));
+      if (k == x)
+        p.x = v;
+      else if (k == y)
+        p.y = v;
+      else if (k == z)
+        p.z = v;
+      else if (k == nx)
+        normal.x = v;
+      else if (k == ny)
+        normal.y = v;
+      else if (k == nz)
+        normal.z = v;
+      else if (k == r)
+        rgb[0] = detail::color_channel(v, is_float(prop.type));
+      else if (k == g)
+        rgb[1] = detail::color_channel(v, is_float(prop.type));
+      else if (k == bl)
+        rgb[2] = detail::color_channel(v, is_float(prop.type));
     }
     std::optional<detail::Rgb8> color;
     if (r != kNone) color = detail::Rgb8{static_cast<int>(rgb[0]), static_cast<int>(rgb[1]), static_cast<int>(rgb[2])};
@@ -340,8 +365,8 @@ MeshData read_ply(const std::string& path, bool colors) {
   if (needed > left)
     throw unreadable({path, h.elements.empty() ? 0 : h.elements.back().line},
                      "the header promises " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
-                         " faces, which needs at least " + std::to_string(needed) + " bytes, but only " +
-                         std::to_string(left) + " follow: truncated or a bad header");
+                         " faces, which needs at least " + std::to_string(needed) + " bytes, but only " + std::to_string(left) +
+                         " follow: truncated or a bad header");
   Body body(content, h, path);
   std::vector<std::int64_t> pool;
   std::vector<Polygon> polygons;
@@ -349,8 +374,10 @@ MeshData read_ply(const std::string& path, bool colors) {
   if (!body.rest_is_empty()) b.warn({path, 0}, "data after the last element ignored");
   for (const Polygon& f : polygons) {
     const std::span<const std::int64_t> idx(pool.data() + f.begin, f.end - f.begin);
-    if (f.strip) b.add_strip(idx, f.where);
-    else b.add_polygon(idx, f.where, f.color);
+    if (f.strip)
+      b.add_strip(idx, f.where);
+    else
+      b.add_polygon(idx, f.where, f.color);
   }
   return b.finish();
 }

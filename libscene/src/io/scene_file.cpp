@@ -121,13 +121,14 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
   auto add = [&](const Material& m) {
     std::ostringstream key;
     key.precision(17);
-    key << m.reflectance.r << ' ' << m.reflectance.g << ' ' << m.reflectance.b << ' ' << m.emission.r << ' '
-        << m.emission.g << ' ' << m.emission.b << ' ' << m.mirror;
+    key << m.reflectance.r << ' ' << m.reflectance.g << ' ' << m.reflectance.b << ' ' << m.emission.r << ' ' << m.emission.g
+        << ' ' << m.emission.b << ' ' << m.mirror;
     auto [it, inserted] = index.try_emplace({m.name, key.str()}, static_cast<std::uint32_t>(scene.materials.size()));
     if (inserted) scene.materials.push_back(m);
     return it->second;
   };
-  const bool any_normals = std::any_of(meshes.begin(), meshes.end(), [](const auto& m) { return !m.second.corner_normals.empty(); });
+  const bool any_normals =
+      std::any_of(meshes.begin(), meshes.end(), [](const auto& m) { return !m.second.corner_normals.empty(); });
   std::map<std::string, std::uint32_t> surface_index;  // surface name -> index into scene.surface_names
   for (const auto& [spec, mesh] : meshes) {
     Material fallback = default_material();
@@ -144,8 +145,8 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
             found = true;
           }
         if (!found)
-          throw invalid(spec.where, "material '" + spec.material + "' is defined neither in the scene file nor in '" +
-                                        spec.file + "'");
+          throw invalid(spec.where,
+                        "material '" + spec.material + "' is defined neither in the scene file nor in '" + spec.file + "'");
       }
     }
     // Only the materials some triangle uses enter the scene.
@@ -165,17 +166,21 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
         resolved[k] = add(fallback);
         if (!m.name.empty()) {
           const Location where = k < mesh.material_used_at.size() ? mesh.material_used_at[k] : Location{spec.file, 0};
-          warnings.push_back({where, "material '" + m.name + "' is defined neither in a material library nor in a scene "
-                                     "file; the " + (spec.material.empty() ? "default" : "mesh's material '" + spec.material + "'") +
-                                     " is used"});
+          warnings.push_back({where, "material '" + m.name +
+                                         "' is defined neither in a material library nor in a scene "
+                                         "file; the " +
+                                         (spec.material.empty() ? "default" : "mesh's material '" + spec.material + "'") +
+                                         " is used"});
         }
       }
     }
     const auto base = static_cast<std::uint32_t>(scene.vertices.size());
     // Corner normals for every triangle as soon as one mesh has them (zero: none).
     if (any_normals) {
-      if (mesh.corner_normals.empty()) scene.corner_normals.resize(scene.triangles.size() + mesh.triangles.size());
-      else scene.corner_normals.insert(scene.corner_normals.end(), mesh.corner_normals.begin(), mesh.corner_normals.end());
+      if (mesh.corner_normals.empty())
+        scene.corner_normals.resize(scene.triangles.size() + mesh.triangles.size());
+      else
+        scene.corner_normals.insert(scene.corner_normals.end(), mesh.corner_normals.begin(), mesh.corner_normals.end());
     }
     for (const Vec3& v : mesh.vertices) scene.vertices.push_back(spec.scale * v);
     // Surfaces: the file's groups; a triangle in none belongs to the file's own name.
@@ -235,12 +240,14 @@ std::map<std::string, Override> read_materials(const toml::table& root, const st
       // emitting area, or cd/m^2; the emission, when given, is the colour (white if not).
       const toml::node* lm = t.get("lumens");
       const toml::node* cd = t.get("luminance");
-      if (lm && cd) throw invalid(at(path, *cd), "material '" + name + "' gives both lumens and luminance: one says the light's strength");
+      if (lm && cd)
+        throw invalid(at(path, *cd), "material '" + name + "' gives both lumens and luminance: one says the light's strength");
       if (lm || cd) {
         const toml::node& n = lm ? *lm : *cd;
         const double v = number(n, path, lm ? "lumens" : "luminance");
         if (lm ? !(v > 0) : !(v >= 0))
-          throw invalid(at(path, n), std::string(lm ? "lumens" : "luminance") + " " + std::to_string(v) + (lm ? " must be positive" : " must be >= 0"));
+          throw invalid(at(path, n), std::string(lm ? "lumens" : "luminance") + " " + std::to_string(v) +
+                                         (lm ? " must be positive" : " must be >= 0"));
         if (o.material.mirror) throw invalid(at(path, n), "material '" + name + "' is a mirror: mirrors do not emit");
         if (!t.get("emission")) o.material.emission = {1, 1, 1};
         if (!(luma(o.material.emission) > 0))
@@ -248,8 +255,10 @@ std::map<std::string, Override> read_materials(const toml::table& root, const st
                                          (lm ? "lumens" : "luminance") + " (give e.g. emission = [1, 0.9, 0.8])");
         // The colour with Y = 1: the strength is set from it once the area is known.
         o.material.emission = (1 / luma(o.material.emission)) * o.material.emission;
-        if (lm) o.lumens = v;
-        else o.luminance = v;
+        if (lm)
+          o.lumens = v;
+        else
+          o.luminance = v;
         if (cd) o.material.emission = (v / kLuminousEfficacy) * o.material.emission;
       }
       // Check values here, where the line is known.
@@ -363,7 +372,7 @@ void set_lumens(Scene& scene, const std::map<std::string, Override>& overrides) 
       std::map<std::uint32_t, double> area;  // per light (its root): emitting area
       for (std::uint32_t i = 0; i < tris.size(); ++i) area[find(i)] += scene.area[tris[i]] * (scene.two_sided[tris[i]] ? 2 : 1);
       const Color colour = scene.materials[k].emission;  // Y = 1 (read_materials)
-      std::map<double, std::uint32_t> by_area;  // lights of one area share one material
+      std::map<double, std::uint32_t> by_area;           // lights of one area share one material
       for (const auto& [root, a] : area) {
         if (!(a > 0)) continue;
         if (by_area.empty()) {

@@ -52,8 +52,8 @@ struct TriangleLights {
     v.sph = spherical_triangle(x, s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2));
   }
 
-  static Incident incident(const scene::Scene& s, std::uint32_t t, const EmitterView& v, scene::Vec3 x, double u1,
-                           double u2, double epsilon) {
+  static Incident incident(const scene::Scene& s, std::uint32_t t, const EmitterView& v, scene::Vec3 x, double u1, double u2,
+                           double epsilon) {
     const scene::Vec3 A = s.vertex(t, 0), N = s.normal[t];
     Incident in;
     in.radiance = s.material_of(t).emission;

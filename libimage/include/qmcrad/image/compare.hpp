@@ -26,7 +26,6 @@ struct CompareResult {
   double peak = 1;
 };
 
-CompareResult compare(const Image& image, const Image& reference,
-                      double exclude_above = std::numeric_limits<double>::infinity());
+CompareResult compare(const Image& image, const Image& reference, double exclude_above = std::numeric_limits<double>::infinity());
 
 }  // namespace qmcrad::image

@@ -19,15 +19,16 @@ struct FalseColorOptions {
 };
 
 struct FalseColor {
-  Image image;       ///< the picture and, on its right, the legend
-  double max = 0;    ///< the top of the scale used
+  Image image;     ///< the picture and, on its right, the legend
+  double max = 0;  ///< the top of the scale used
 };
 
 /// values: one per pixel, row-major from the top, width x height, >= 0 (NaN: black). The
 /// image holds display colours as linear values (the inverse of the sRGB curve of the
 /// palette), so that a display-referred file (PNG) written through the sRGB view shows
 /// the palette itself. Throws ImageError for a size that does not match.
-FalseColor false_color(const std::vector<double>& values, std::uint32_t width, std::uint32_t height, const FalseColorOptions& options);
+FalseColor false_color(const std::vector<double>& values, std::uint32_t width, std::uint32_t height,
+                       const FalseColorOptions& options);
 
 /// The palette's display colour (sRGB-encoded, 0..1) at t in [0, 1].
 Rgb false_color_palette(double t);

@@ -18,10 +18,10 @@
 namespace qmcrad::image {
 
 struct WriteOptions {
-  double exposure = 0;   ///< EV: display-referred outputs are multiplied by 2^exposure
-  std::string display{};  ///< "": the config's default
-  std::string view{};     ///< "": the display's default
-  bool half = true;      ///< EXR: half floats (else 32-bit float)
+  double exposure = 0;                            ///< EV: display-referred outputs are multiplied by 2^exposure
+  std::string display{};                          ///< "": the config's default
+  std::string view{};                             ///< "": the display's default
+  bool half = true;                               ///< EXR: half floats (else 32-bit float)
   std::map<std::string, std::string> metadata{};  ///< "qmcrad:<key>" attributes where the format has them
 };
 

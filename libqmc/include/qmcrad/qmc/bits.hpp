@@ -23,7 +23,7 @@ inline constexpr float kOneMinusEpsilonF = 0x1.fffffep-1f;
 /// The conversion is signed: an unsigned 64-bit one costs baseline x86-64 a branch on the
 /// top bit, mispredicted for half of all points.
 inline double fixed_to_double(std::uint64_t x) {
-  const int drop = 11 - std::countl_zero(x);  // bits past the 53 significant ones
+  const int drop = 11 - std::countl_zero(x);                                          // bits past the 53 significant ones
   if (drop <= 0) return static_cast<double>(static_cast<std::int64_t>(x)) * 0x1p-64;  // below 2^53: exact
   x &= ~((std::uint64_t{1} << drop) - 1);  // 53 significant bits, the lowest (at least) clear
   return static_cast<double>(static_cast<std::int64_t>(x >> 1)) * 0x1p-63;

@@ -37,7 +37,6 @@ using Mat2 = std::array<std::uint64_t, 4>;
 Mat2 mat2_pow_mod(Mat2 m, std::uint64_t e, std::uint64_t p);
 
 /// Philox4x32 with 10 rounds.
-std::array<std::uint32_t, 4> philox4x32_10(std::array<std::uint32_t, 4> counter,
-                                           std::array<std::uint32_t, 2> key);
+std::array<std::uint32_t, 4> philox4x32_10(std::array<std::uint32_t, 4> counter, std::array<std::uint32_t, 2> key);
 
 }  // namespace qmcrad::qmc

@@ -57,8 +57,8 @@ enum class Padding {
 struct SequenceOptions {
   SequenceKind kind = SequenceKind::Sobol;
   std::uint32_t dims = 2;
-  std::uint64_t seed = 0;       ///< randomised kinds: the randomisation; lcg/icg: stream offset
-  std::uint64_t points = 0;     ///< Hammersley: N, the size of the point set (required)
+  std::uint64_t seed = 0;    ///< randomised kinds: the randomisation; lcg/icg: stream offset
+  std::uint64_t points = 0;  ///< Hammersley: N, the size of the point set (required)
   Padding padding = Padding::None;
   /// At most this many dimensions from the kind itself (0: its max_dims), the rest from
   /// the padding, which must then be set: an unrandomised kind's points beyond a walk's
@@ -88,11 +88,11 @@ enum class Randomisation {
 
 struct SequenceInfo {
   SequenceKind kind;
-  std::string_view name;         ///< the command-line name, e.g. "sobol-owen"
+  std::string_view name;  ///< the command-line name, e.g. "sobol-owen"
   std::string_view description;
-  bool randomised;               ///< the seed changes the points
-  bool extensible;               ///< more points never change earlier ones
-  std::uint32_t max_dims;        ///< native dimension limit (before padding)
+  bool randomised;         ///< the seed changes the points
+  bool extensible;         ///< more points never change earlier ones
+  std::uint32_t max_dims;  ///< native dimension limit (before padding)
   Generator generator;
   Randomisation randomisation;
 };

@@ -13,9 +13,9 @@ namespace qmcrad::scene {
 
 /// Values per triangle to write with the mesh.
 struct FaceValues {
-  std::string comment;                    ///< a line for the file's header
-  std::string name;                       ///< RGB float properties name_r, name_g, name_b ("": none)
-  std::vector<Color> values;              ///< one per triangle when name is set
+  std::string comment;                     ///< a line for the file's header
+  std::string name;                        ///< RGB float properties name_r, name_g, name_b ("": none)
+  std::vector<Color> values;               ///< one per triangle when name is set
   std::vector<std::array<int, 3>> colors;  ///< display colours 0..255 per triangle (empty: none)
 };
 
@@ -27,8 +27,8 @@ std::string ply_text(const Scene& scene, const FaceValues& faces);
 /// (float properties vertex_name_r, _g, _b) and display colours (uchar red, green, blue:
 /// what Blender's and MeshLab's PLY readers show; they ignore face colours).
 std::string ply_text(const std::vector<Vec3>& vertices, const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                     const FaceValues& faces, const std::string& vertex_name = "",
-                     const std::vector<Color>& vertex_values = {}, const std::vector<std::array<int, 3>>& vertex_colors = {});
+                     const FaceValues& faces, const std::string& vertex_name = "", const std::vector<Color>& vertex_values = {},
+                     const std::vector<std::array<int, 3>>& vertex_colors = {});
 
 /// A triangle mesh to write as glTF 2.0 binary (.glb).
 struct GltfExport {
@@ -52,8 +52,8 @@ struct GltfExport {
   /// Application-specific vertex attributes (glTF 3.7.2.1: names begin with '_'), float
   /// RGB, one per position, any finite value: e.g. "_RADIANCE".
   std::vector<std::pair<std::string, std::vector<Color>>> vertex_attributes;
-  std::vector<Camera> cameras;       ///< camera nodes (perspective, the image's aspect ratio)
-  std::string extras;                ///< a JSON object: the mesh's extras ("": none)
+  std::vector<Camera> cameras;  ///< camera nodes (perspective, the image's aspect ratio)
+  std::string extras;           ///< a JSON object: the mesh's extras ("": none)
   /// Per-triangle arrays, in the glb's triangle order (primitives in (material,
   /// sidedness) order, each's triangles in their order): accessors of the binary buffer,
   /// unsigned ints (integer) or floats, `components` values per triangle (1 or 3); each is

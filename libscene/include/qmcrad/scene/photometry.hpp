@@ -10,7 +10,7 @@
 
 namespace qmcrad::scene {
 
-inline constexpr double kLuminousEfficacy = 179;  ///< lm/W, equal-energy white (Radiance's)
+inline constexpr double kLuminousEfficacy = 179;                            ///< lm/W, equal-energy white (Radiance's)
 inline constexpr double kLumaR = 0.2126, kLumaG = 0.7152, kLumaB = 0.0722;  ///< Rec.709 Y
 
 /// The photometric Y of a linear RGB value (its unit unchanged).

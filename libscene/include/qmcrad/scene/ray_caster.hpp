@@ -32,9 +32,9 @@ inline constexpr std::uint32_t kNoHit = std::numeric_limits<std::uint32_t>::max(
 struct Hit {
   std::uint32_t triangle = kNoHit;
   double t = std::numeric_limits<double>::infinity();  ///< point = origin + t direction
-  Vec3 point;           ///< on the triangle's plane
-  Vec3 normal;          ///< the triangle's unit normal (its counter-clockwise side)
-  bool back_face = false;  ///< the ray arrived from the side opposite the normal
+  Vec3 point;                                          ///< on the triangle's plane
+  Vec3 normal;                                         ///< the triangle's unit normal (its counter-clockwise side)
+  bool back_face = false;                              ///< the ray arrived from the side opposite the normal
   /// The point's barycentric weights of the triangle's vertices 1 and 2 (clamped into the
   /// triangle; vertex 0's is 1 - u - v): where the hit lies on the triangle, for the
   /// element that holds it.

@@ -75,7 +75,7 @@ class Scene {
   std::vector<Vec3> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> triangle_material;  ///< index into materials
-  std::vector<std::uint8_t> two_sided;            ///< 1: reflects and emits on both sides
+  std::vector<std::uint8_t> two_sided;           ///< 1: reflects and emits on both sides
   /// Per triangle, the mesh file's shading normal at each corner (all zero: none for this
   /// triangle); empty when no file gave normals. Rendering only (scene/normals.hpp): not
   /// part of the fingerprint.
@@ -92,8 +92,8 @@ class Scene {
   std::string source;  ///< the file it was read from
 
   // Derived by finalize().
-  std::vector<double> area;         ///< per triangle, m^2
-  std::vector<Vec3> normal;         ///< per triangle, unit, counter-clockwise side
+  std::vector<double> area;           ///< per triangle, m^2
+  std::vector<Vec3> normal;           ///< per triangle, unit, counter-clockwise side
   std::vector<std::uint32_t> lights;  ///< triangles whose material emits
   std::vector<Color> light_power;     ///< per light: pi * L0 * area (one side)
   Color total_power;                  ///< sum of light_power

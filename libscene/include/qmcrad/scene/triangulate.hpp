@@ -16,7 +16,6 @@ namespace qmcrad::scene {
 /// ear can be found (a self-intersecting or degenerate polygon), the rest is fanned and
 /// *fell_back is set.
 std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Vec3> points,
-                                                              std::span<const std::uint32_t> polygon,
-                                                              bool* fell_back = nullptr);
+                                                              std::span<const std::uint32_t> polygon, bool* fell_back = nullptr);
 
 }  // namespace qmcrad::scene

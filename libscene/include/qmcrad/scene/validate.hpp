@@ -30,22 +30,22 @@ struct ValidationOptions {
 struct ValidationReport {
   std::size_t vertices = 0, triangles = 0, materials = 0, lights = 0;
   double total_area = 0;
-  double weld_tolerance = 0;               ///< the tolerance used, metres
-  std::size_t degenerate_faces = 0;        ///< zero area, needles and caps: area <= 1e-12 x longest edge^2
-  std::size_t duplicate_vertices = 0;      ///< vertices that welding would merge into another
-  std::size_t duplicate_faces = 0;         ///< a second face on the same three (welded) vertices, same winding
-  std::size_t coincident_faces = 0;        ///< faces overlapping another in its plane (both of each pair; back to back too)
-  std::size_t non_manifold_edges = 0;      ///< edges shared by more than two faces
-  std::size_t boundary_edges = 0;          ///< edges of one face: the scene is open, light leaks
-  std::size_t inconsistent_edges = 0;      ///< edges whose two faces run the same way: mixed orientation
-  std::size_t self_intersections = 0;      ///< pairs of faces crossing or touching other than at shared edges/vertices
-  std::size_t tiny_triangles = 0;          ///< area < 1e-9 of the total
+  double weld_tolerance = 0;           ///< the tolerance used, metres
+  std::size_t degenerate_faces = 0;    ///< zero area, needles and caps: area <= 1e-12 x longest edge^2
+  std::size_t duplicate_vertices = 0;  ///< vertices that welding would merge into another
+  std::size_t duplicate_faces = 0;     ///< a second face on the same three (welded) vertices, same winding
+  std::size_t coincident_faces = 0;    ///< faces overlapping another in its plane (both of each pair; back to back too)
+  std::size_t non_manifold_edges = 0;  ///< edges shared by more than two faces
+  std::size_t boundary_edges = 0;      ///< edges of one face: the scene is open, light leaks
+  std::size_t inconsistent_edges = 0;  ///< edges whose two faces run the same way: mixed orientation
+  std::size_t self_intersections = 0;  ///< pairs of faces crossing or touching other than at shared edges/vertices
+  std::size_t tiny_triangles = 0;      ///< area < 1e-9 of the total
   bool self_intersections_checked = false;
   /// No light leaks: the one-sided faces have no boundary and no non-manifold edge (two-
   /// sided sheets, which reflect on both sides, may have open edges inside such an
   /// enclosure); when every face is two-sided, they must enclose by themselves.
   bool closed = false;
-  bool unusable = false;                   ///< nothing to solve: no face with area (no light is a warning)
+  bool unusable = false;  ///< nothing to solve: no face with area (no light is a warning)
   std::string unusable_reason;
 
   /// Anything worth a warning (the exit code 1 of qmcrad-mesh check), no light included.
@@ -69,6 +69,5 @@ struct CleanResult {
 /// winding of the larger area so a room stays inward and an object outward, and keeps
 /// every face's material and sidedness.
 CleanResult clean(const Scene& scene, const CleanOptions& options = {});
-
 
 }  // namespace qmcrad::scene

@@ -70,7 +70,7 @@ enum class Layout {
 inline constexpr std::uint64_t kArrayPaths = std::uint64_t{1} << 20;
 
 struct WalkOptions {
-  std::uint32_t bounces = 29;  ///< M: at most M + 1 segments (walk_dimensions(M, termination) coordinates)
+  std::uint32_t bounces = 29;                       ///< M: at most M + 1 segments (walk_dimensions(M, termination) coordinates)
   Termination termination = Termination::Roulette;  ///< the tools' default too (docs/RESULTS.md section 7)
   /// Hybrid: the weight below which roulette takes over. 0.3: of the windows studied
   /// (0.1, 0.3; docs/RESULTS.md section 7) the better in error x seconds on every scene.
@@ -105,9 +105,9 @@ class PowerTable {
   const scene::Color& total_power() const { return total_; }
 
   struct Start {
-    std::uint32_t emitter;          ///< its index among the scene's emitters
-    EmitterRef ref;                 ///< how to reach it
-    double r;                       ///< the selection coordinate's remainder, in [0, 1)
+    std::uint32_t emitter;               ///< its index among the scene's emitters
+    EmitterRef ref;                      ///< how to reach it
+    double r;                            ///< the selection coordinate's remainder, in [0, 1)
     std::array<std::uint64_t, 3> power;  ///< in 2^-60 units of S_c / N
   };
   Start pick(double u) const;
@@ -252,8 +252,8 @@ class ParticlePass {
   /// threads, and for a split at multiples of kArrayPaths (a split inside an array walks
   /// its parts as arrays of their own); each thread keeps its own per-surface tallies, and an array takes about 160
   /// bytes a path (its walkers, their keys and their coordinates).
-  void trace(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
-             unsigned threads, Tallies& tallies) const;
+  void trace(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count, unsigned threads,
+             Tallies& tallies) const;
 
   /// The pilot of a refinement (refine.hpp), on a pass without an element mesh: paths
   /// [first, first + count) deposit into pilot's cells at its depth (merged into what it

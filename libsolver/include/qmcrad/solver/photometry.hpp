@@ -38,9 +38,9 @@ std::vector<scene::Color> irradiance(const Solution& solution);
 struct PhotometrySummary {
   std::string name;
   std::size_t elements = 0;
-  double area = 0;  ///< m^2
+  double area = 0;                                  ///< m^2
   double e_min = 0, e_mean = 0, e_max = 0, u0 = 0;  ///< lx
-  double l_mean = 0;                                 ///< cd/m^2, area-weighted
+  double l_mean = 0;                                ///< cd/m^2, area-weighted
 };
 
 struct Photometry {

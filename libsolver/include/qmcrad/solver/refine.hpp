@@ -42,10 +42,10 @@ enum class RefineMode { None, Uniform, Auto };
 
 struct RefineOptions {
   RefineMode mode = RefineMode::Auto;
-  std::uint8_t level = 0;           ///< Uniform: every triangle split level times
-  std::uint8_t max_level = 6;       ///< Auto: the deepest element (the pilot's cells), <= 15
-  double tolerance = 0.02;          ///< Auto: relative variation not worth a split
-  std::uint64_t max_elements = 0;   ///< Auto: the element budget (0: default_max_elements)
+  std::uint8_t level = 0;          ///< Uniform: every triangle split level times
+  std::uint8_t max_level = 6;      ///< Auto: the deepest element (the pilot's cells), <= 15
+  double tolerance = 0.02;         ///< Auto: relative variation not worth a split
+  std::uint64_t max_elements = 0;  ///< Auto: the element budget (0: default_max_elements)
   /// Auto: paths the mesh is decided from; 0: pilot_paths_for(the walk's termination).
   std::uint64_t pilot_paths = 0;
 };
@@ -116,10 +116,10 @@ void merge_cells(std::vector<PilotCell>& cells, const std::vector<PilotCell>& ot
 /// What a refinement did: for --json and the docs.
 struct RefineReport {
   std::uint64_t pilot_paths = 0;
-  std::uint64_t cells = 0;         ///< pilot cells hit
+  std::uint64_t cells = 0;  ///< pilot cells hit
   std::uint64_t elements = 0;
-  std::uint64_t splits = 0;        ///< internal nodes of the quadtrees
-  double lambda = 0;               ///< the budget's price of a split (0: the budget did not bind)
+  std::uint64_t splits = 0;              ///< internal nodes of the quadtrees
+  double lambda = 0;                     ///< the budget's price of a split (0: the budget did not bind)
   std::vector<std::uint64_t> per_level;  ///< elements per level
 };
 
@@ -142,13 +142,12 @@ struct Refined {
   Tallies tallies;
   RefineReport report;
 };
-Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequence, const WalkOptions& walk,
-                         std::uint64_t paths, unsigned threads, const RefineOptions& options);
+Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t paths,
+                         unsigned threads, const RefineOptions& options);
 
 /// The pilot's cells added into the tallies of a pass over mesh (sized when empty): each
 /// cell into the element (side) that holds it. The mesh's levels must not exceed the
 /// pilot's depth (throws std::invalid_argument).
-void add_pilot(const scene::Scene& scene, const ElementMesh& mesh, const Pilot& pilot,
-               Tallies& tallies);
+void add_pilot(const scene::Scene& scene, const ElementMesh& mesh, const Pilot& pilot, Tallies& tallies);
 
 }  // namespace qmcrad::solver

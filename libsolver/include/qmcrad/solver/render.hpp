@@ -30,9 +30,9 @@
 //        changes fast scatter (10-18% in the furnace cube's worst 1%);
 //  - indirect light T T L (eq. 9): SR cosine-distributed gather rays (Owen-scrambled
 //    Sobol pairs per eye sample), each adding the reflected radiance L_A of the triangle
-//    side (or element, found from the hit's barycentric coordinates) it hits (never L0: that is in the direct part), times rho(x). With neighbour
-//    reuse, the gather rays of the 8 neighbouring pixels whose first hit lies on the same
-//    triangle (and side) are averaged in: a low-pass filter on indirect light only.
+//    side (or element, found from the hit's barycentric coordinates) it hits (never L0: that is in the direct part), times
+//    rho(x). With neighbour reuse, the gather rays of the 8 neighbouring pixels whose first hit lies on the same triangle (and
+//    side) are averaged in: a low-pass filter on indirect light only.
 // Rays that escape see the background. Deterministic for any thread count: every pixel
 // depends on (seed, pixel) only (and, with a time budget, on the number of rounds done).
 
@@ -63,8 +63,8 @@ struct RenderProgress {
 
 struct RenderOptions {
   std::uint32_t width = 0, height = 0;  ///< 0: the camera's
-  std::uint32_t spp = 4;                 ///< OS: eye rays per pixel
-  std::uint32_t gather = 16;             ///< SR: gather rays per eye ray
+  std::uint32_t spp = 4;                ///< OS: eye rays per pixel
+  std::uint32_t gather = 16;            ///< SR: gather rays per eye ray
   /// Adaptive oversampling: a pixel's eye rays double from spp up to this many while its
   /// standard error exceeds pixel_error (0, or at most spp: every pixel gets spp).
   std::uint32_t max_spp = 0;
@@ -75,11 +75,11 @@ struct RenderOptions {
   /// pixel is above it, while the next round is expected to end within this many seconds
   /// of the start. The image then depends on the rounds done (RenderStats::rounds).
   double seconds = 0;
-  std::uint32_t light_samples = 1;       ///< N of eq. 6: light samples per light evaluated
+  std::uint32_t light_samples = 1;  ///< N of eq. 6: light samples per light evaluated
   LightChoice light_choice = LightChoice::Auto;
   bool neighbours = true;
-  bool direct = true, indirect = true;   ///< for tests and studies
-  bool emission = true;                  ///< the emitted L0 the eye sees (off: reflected light only)
+  bool direct = true, indirect = true;  ///< for tests and studies
+  bool emission = true;                 ///< the emitted L0 the eye sees (off: reflected light only)
   std::uint32_t mirror_depth = 8;
   /// Shading normals at the eye hits from this crease angle in degrees (scene/normals.hpp):
   /// direct light's cosines and gather directions follow the interpolated normal where a
@@ -103,11 +103,11 @@ struct RenderOptions {
 
 struct RenderStats {
   std::uint64_t pixels = 0, eye_rays = 0, shadow_rays = 0, gather_rays = 0;
-  std::uint64_t samples = 0;        ///< eye samples (pixel samples) in all
-  std::uint32_t max_spp = 0;        ///< the most samples a pixel got
-  std::uint32_t rounds = 0;         ///< adaptive rounds after the first pass
+  std::uint64_t samples = 0;                     ///< eye samples (pixel samples) in all
+  std::uint32_t max_spp = 0;                     ///< the most samples a pixel got
+  std::uint32_t rounds = 0;                      ///< adaptive rounds after the first pass
   LightChoice light_choice = LightChoice::Auto;  ///< the rule in effect (never Auto)
-  double pixel_error = 0;           ///< the adaptive target reached (with a time budget: the last one)
+  double pixel_error = 0;                        ///< the adaptive target reached (with a time budget: the last one)
   /// The image's estimated relative RMSE: the root of the pixels' summed squared standard
   /// errors (of luminance, from their samples' spread; neighbour reuse not counted, so it
   /// overstates the indirect part's) over the root of their summed squared luminances.

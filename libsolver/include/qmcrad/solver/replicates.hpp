@@ -21,7 +21,6 @@ struct ReplicateEstimate {
 };
 
 /// replicates[r][k]: reflected radiance of triangle k in replicate r (R >= 2).
-ReplicateEstimate estimate_from_replicates(const scene::Scene& scene,
-                                           const std::vector<std::vector<scene::Color>>& replicates);
+ReplicateEstimate estimate_from_replicates(const scene::Scene& scene, const std::vector<std::vector<scene::Color>>& replicates);
 
 }  // namespace qmcrad::solver

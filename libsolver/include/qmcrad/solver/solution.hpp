@@ -34,7 +34,7 @@ struct SolverSettings {
 struct Solution {
   std::uint64_t fingerprint = 0;  ///< of the scene as loaded (before any --analytic change)
   SolverSettings settings;
-  scene::Color total_power;       ///< S_c, the tallies' unit is S_c / paths / 2^60
+  scene::Color total_power;  ///< S_c, the tallies' unit is S_c / paths / 2^60
   Tallies tallies;
   double seconds = 0;
   /// The element mesh the values below live on, sorted by triangle, each triangle's
@@ -45,8 +45,8 @@ struct Solution {
   /// (reflected), front side; for two-sided triangles the back side's reflected radiance
   /// too (0 for one-sided ones).
   std::vector<scene::Color> emitted, reflected, reflected_back;
-  std::vector<double> area;            ///< per element, so that a solution can be judged alone
-  std::vector<std::uint8_t> mirror;    ///< per element: 1 for mirrors (no diffuse radiance)
+  std::vector<double> area;          ///< per element, so that a solution can be judged alone
+  std::vector<std::uint8_t> mirror;  ///< per element: 1 for mirrors (no diffuse radiance)
 
   bool per_triangle() const { return elements.empty(); }
   /// The scene triangles the solution covers.

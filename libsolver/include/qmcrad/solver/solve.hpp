@@ -70,9 +70,9 @@ struct SolveOptions {
 /// Where a run is, for a tool's progress line (called after every chunk of paths).
 struct SolveProgress {
   enum class Stage { Pilot, Replicates, Paths } stage = Stage::Paths;
-  std::uint64_t paths = 0;     ///< traced so far (a replicate's, in Replicates)
-  std::uint64_t target = 0;    ///< the run's paths
-  std::uint64_t resumed = 0;   ///< the paths the run started from
+  std::uint64_t paths = 0;        ///< traced so far (a replicate's, in Replicates)
+  std::uint64_t target = 0;       ///< the run's paths
+  std::uint64_t resumed = 0;      ///< the paths the run started from
   std::optional<double> delta_e;  ///< the adaptive stop's last dE
   std::optional<double> error;    ///< the replicates' last relative half-width
   /// With the adaptive stop: the solution after this window (its radiance computed).
@@ -95,12 +95,12 @@ class Distribution {
 
 /// What a run found besides its solution.
 struct SolveReport {
-  std::uint32_t dimensions = 0;          ///< the walk's (2M + 4, or 4M + 4 for discrete walks)
-  std::uint32_t native_dimensions = 0;   ///< those the sequence makes itself (past them, padding)
+  std::uint32_t dimensions = 0;             ///< the walk's (2M + 4, or 4M + 4 for discrete walks)
+  std::uint32_t native_dimensions = 0;      ///< those the sequence makes itself (past them, padding)
   std::optional<std::uint64_t> stopped_at;  ///< paths at the adaptive stop or the error target
-  std::vector<double> delta_e;           ///< the adaptive stop's dE per window
-  std::vector<double> error_estimate;    ///< the replicates' relative half-width per window
-  std::optional<RefineReport> refine;    ///< when a pilot decided the element mesh
+  std::vector<double> delta_e;              ///< the adaptive stop's dE per window
+  std::vector<double> error_estimate;       ///< the replicates' relative half-width per window
+  std::optional<RefineReport> refine;       ///< when a pilot decided the element mesh
 };
 
 /// The solution of tallies traced by pass (on its element mesh, if it has one): the

@@ -35,8 +35,7 @@ class DeltaEStop {
   /// The number of windows after which the rule stops for epsilon, given a dE history
   /// (history[w] compares windows w and w+1); nothing if it never does. Lets one run
   /// answer for several epsilons.
-  static std::optional<std::size_t> windows_to_stop(const std::vector<double>& history, double epsilon,
-                                                    std::uint32_t window);
+  static std::optional<std::size_t> windows_to_stop(const std::vector<double>& history, double epsilon, std::uint32_t window);
 
  private:
   double epsilon_;

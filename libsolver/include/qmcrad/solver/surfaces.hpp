@@ -39,7 +39,7 @@ class SurfaceMap {
   Side side_of(std::uint32_t s) const { return s < back_.size() ? Side{s, false} : Side{back_piece_[s - back_.size()], true}; }
 
  private:
-  void number();  // back_ and size_ from back_piece_
+  void number();                           // back_ and size_ from back_piece_
   std::vector<std::uint32_t> back_;        // per piece: its back's surface, or itself
   std::vector<std::uint32_t> back_piece_;  // per back, in order: its piece
   std::size_t size_ = 0;
