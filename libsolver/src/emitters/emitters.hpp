@@ -79,7 +79,8 @@ class Emitters {
   }
   // Emitter k's unoccluded contribution at x (unit normal n; x on a lit side), summed over
   // the channels, before the reflectance: the integral of L cos(theta) over the directions
-  // above x's tangent plane, exact (pi times the mean of what incident() estimates).
+  // above x's tangent plane, exact (what cos(theta) radiance inv_pdf of incident()'s
+  // samples averages to: Emitters.IncidentSamplesAverageToTheUnoccludedContribution).
   double unoccluded(std::size_t k, scene::Vec3 x, scene::Vec3 n) const {
     switch (refs_[k].kind) {
       case EmitterKind::Triangle: return TriangleLights::unoccluded(s_, refs_[k].index, x, n);

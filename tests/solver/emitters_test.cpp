@@ -1,0 +1,148 @@
+// The emitter interface (libsolver/src/emitters/) and the light rules (light_choice.hpp),
+// against what each promises: a particle starts on its emitter, on the side chosen; the
+// incident samples average to the exact unoccluded contribution; every rule's weights make
+// its choice unbiased, and pmf() is the frequency of its picks.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "../../libsolver/src/emitters/emitters.hpp"  // internal: the emitter interface
+#include "../../libsolver/src/light_choice.hpp"       // internal: the light rules
+#include "helpers.hpp"
+#include "qmcrad/solver/render.hpp"
+
+namespace sc = qmcrad::scene;
+namespace sv = qmcrad::solver;
+using qmcrad::test::data_scene;
+
+namespace {
+
+// One emissive triangle in the plane z = 0 (normal +z), two-sided or not.
+sc::Scene one_light(bool two_sided) {
+  sc::Scene s;
+  s.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  s.triangles = {{0, 1, 2}};
+  sc::Material m;
+  m.emission = {1, 2, 3};
+  s.materials = {m};
+  s.triangle_material = {0};
+  s.two_sided = {static_cast<std::uint8_t>(two_sided ? 1 : 0)};
+  s.finalize();
+  return s;
+}
+
+// The mean over n random samples of cos(theta) x radiance (summed) x inv_pdf at x (normal n):
+// the unoccluded contribution's estimate.
+double mean_incident(const sv::detail::Emitters& e, std::size_t k, sc::Vec3 x, sc::Vec3 n, int samples) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u01(0, 1);
+  const sv::detail::EmitterView v = e.view(k, x);
+  double sum = 0;
+  for (int i = 0; i < samples; ++i) {
+    const sv::detail::Incident in = e.incident(v, x, u01(rng), u01(rng), 1e-9);
+    if (!in.valid) continue;
+    const double c = sc::dot(n, in.direction);
+    if (c > 0) sum += c * in.radiance.sum() * in.inv_pdf;
+  }
+  return sum / samples;
+}
+
+}  // namespace
+
+TEST(Emitters, AParticleStartsOnItsLightOnTheSideChosen) {
+  for (const bool two : {false, true}) {
+    const sc::Scene s = one_light(two);
+    const sv::detail::Emitters e(s);
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e.ref(0).two_sided, two);
+    EXPECT_EQ(e.power(0).r, (two ? 2 : 1) * s.light_power[0].r);
+    int back = 0;
+    for (int i = 0; i < 1000; ++i) {
+      const double u0 = (i + 0.5) / 1000, u1 = std::fmod(0.618034 * i, 1.0);
+      const sv::detail::Emission em = e.emit(e.ref(0), u0, u1);
+      EXPECT_EQ(em.triangle, 0u);
+      EXPECT_TRUE(em.cosine);
+      EXPECT_NEAR(em.p.z, 0, 1e-15);
+      EXPECT_GE(em.p.x, 0);
+      EXPECT_GE(em.p.y, 0);
+      EXPECT_LE(em.p.x + em.p.y, 1 + 1e-15);
+      back += em.n.z < 0 ? 1 : 0;
+      EXPECT_EQ(std::abs(em.n.z), 1);
+    }
+    EXPECT_EQ(back, two ? 500 : 0);  // the remainder's upper half picks the back
+  }
+}
+
+TEST(Emitters, IncidentSamplesAverageToTheUnoccludedContribution) {
+  const sc::Scene s = one_light(false);
+  const sv::detail::Emitters e(s);
+  // Near (a large solid angle, sampled by solid angle) and far (Omega < 1e-7: by area),
+  // facing the light and tilted; a point behind a one-sided light sees nothing.
+  struct Case {
+    sc::Vec3 x, n;
+  };
+  const sc::Vec3 down{0, 0, -1}, tilted = sv::detail::normalized(sc::Vec3{1, 0, -1});
+  for (const Case c : {Case{{0.3, 0.3, 0.5}, down}, Case{{0.1, 0.2, 0.05}, tilted}, Case{{0.3, 0.3, 3000}, down}}) {
+    ASSERT_TRUE(e.lights(0, c.x));
+    const double exact = e.unoccluded(0, c.x, c.n);
+    ASSERT_GT(exact, 0);
+    // 2^16 samples: the estimator's relative spread is below 1 here, so the mean is within
+    // about 0.4% (1 sigma); 2% is 5 sigma.
+    EXPECT_NEAR(mean_incident(e, 0, c.x, c.n, 1 << 16) / exact, 1, 0.02) << c.x.z;
+  }
+  EXPECT_FALSE(e.lights(0, {0.3, 0.3, -1}));
+  EXPECT_FALSE(e.incident(e.view(0, {0.3, 0.3, -1}), {0.3, 0.3, -1}, 0.5, 0.5, 1e-9).valid);
+}
+
+// Over many eye samples at one shading point: per emitter, the mean of (1 / N) x the sum
+// over the picks of weight x points on it is 1 (each rule's weights undo its choice), and
+// the share of the light samples that pick it is pmf().
+TEST(LightRules, EveryRuleIsUnbiasedAndItsPmfIsItsFrequency) {
+  for (const char* name : {"office", "living-room"}) {
+    const sc::Scene s = data_scene(name);
+    const sv::detail::Emitters e(s);
+    // A point below the room's lights, facing up (every light is above it).
+    const sc::Vec3 x = s.bounds.centre() + sc::Vec3{0, -0.45 * (s.bounds.hi.y - s.bounds.lo.y), 0}, n{0, 1, 0};
+    for (const sv::LightChoice choice :
+         {sv::LightChoice::All, sv::LightChoice::Stratified, sv::LightChoice::Local, sv::LightChoice::Permutation}) {
+      for (const std::uint32_t spp : {1u, 4u, 64u}) {
+        sv::RenderOptions o;
+        o.spp = spp;
+        o.light_samples = 2;
+        o.light_choice = choice;
+        o.seed = 5;
+        const auto rule = sv::detail::make_light_rule(e, o, spp);
+        sv::detail::LightScratch scratch;
+        sv::detail::LightPicks picks;
+        std::vector<double> mean(e.size(), 0), picked(e.size(), 0);
+        const std::uint64_t pixels = 16384 / spp;
+        for (std::uint64_t p = 0; p < pixels; ++p) {
+          rule->begin_pixel(p, scratch);
+          for (std::uint32_t j = 0; j < spp; ++j) {
+            rule->sample({x, n, p, j, scratch}, picks);
+            for (const auto& pick : picks.picks) {
+              mean[pick.emitter] += pick.weight * pick.count / o.light_samples;
+              picked[pick.emitter] += static_cast<double>(pick.count) / o.light_samples;
+            }
+          }
+        }
+        const double samples = static_cast<double>(pixels * spp);
+        for (std::uint32_t k = 0; k < e.size(); ++k) {
+          const double pmf = rule->pmf({x, n, 0, 0, scratch}, k);
+          ASSERT_GT(pmf, 0) << name << " " << sv::light_choice_name(choice) << " emitter " << k;
+          // 16384 eye samples x 2 light samples: a choice of probability p is made about
+          // 32768 p times; its relative spread is about 1 / sqrt(32768 p) (5 sigma below).
+          const double tolerance = std::min(0.5, 5 / std::sqrt(32768 * pmf));
+          EXPECT_NEAR(mean[k] / samples, 1, tolerance)
+              << name << " " << sv::light_choice_name(choice) << " spp " << spp << " emitter " << k;
+          EXPECT_NEAR(picked[k] / samples / pmf, 1, tolerance)
+              << name << " " << sv::light_choice_name(choice) << " spp " << spp << " emitter " << k;
+        }
+      }
+    }
+  }
+}
