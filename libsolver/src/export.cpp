@@ -41,8 +41,8 @@ std::string solution_csv(const Solution& s, const scene::Scene& scene) {
       "element,triangle,level,area,corner0_w1,corner0_w2,corner1_w1,corner1_w2,corner2_w1,corner2_w2,"
       "emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b,reflected_back_r,reflected_back_g,reflected_back_b,"
       "illuminance_lux\n";
-  for (std::size_t i = 0; i < s.elements.size(); ++i) {
-    const Element& e = s.elements[i];
+  for (std::size_t i = 0; i < s.elements->size(); ++i) {
+    const Element& e = (*s.elements)[i];
     const auto c = element_corners(e);
     std::snprintf(
         buf, sizeof buf,

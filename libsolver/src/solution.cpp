@@ -71,9 +71,10 @@ void Solution::compute_radiance(const scene::Scene& scene) {
 
 void Solution::compute_radiance(const scene::Scene& scene, const ElementMesh& mesh) {
   elements = mesh.elements();
+  const std::vector<Element>& e = *elements;
   radiance_of_pieces(
-      *this, scene, SurfaceMap(scene, mesh), [&](std::uint32_t i) { return elements[i].triangle; },
-      [&](std::uint32_t i) { return scene.area[elements[i].triangle] * area_fraction(elements[i]); });
+      *this, scene, SurfaceMap(scene, mesh), [&](std::uint32_t i) { return e[i].triangle; },
+      [&](std::uint32_t i) { return scene.area[e[i].triangle] * area_fraction(e[i]); });
 }
 
 void check_matches(const Solution& s, const scene::Scene& scene, const std::string& path) {
@@ -86,7 +87,7 @@ void check_matches(const Solution& s, const scene::Scene& scene, const std::stri
 }
 
 std::vector<Element> elements_of(const Solution& s) {
-  return s.per_triangle() ? ElementMesh::whole(s.emitted.size()).elements() : s.elements;
+  return s.per_triangle() ? ElementMesh::whole(s.emitted.size()).elements() : *s.elements;
 }
 
 SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, bool with_emission,
@@ -155,7 +156,7 @@ std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
   // The pieces (triangles, or the elements on which nothing landed) neither of whose sides
   // holds a deposit.
   const std::optional<ElementMesh> mesh =
-      per_triangle() ? std::nullopt : std::optional<ElementMesh>(ElementMesh(elements, triangle_count()));
+      per_triangle() ? std::nullopt : std::optional<ElementMesh>(ElementMesh(*elements, triangle_count()));
   const SurfaceMap map = mesh ? SurfaceMap(scene, *mesh) : SurfaceMap(scene);
   auto empty = [&](std::size_t surface) {
     if (surface >= tallies.incoming.size()) return true;
@@ -164,7 +165,7 @@ std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
   };
   std::size_t n = 0;
   for (std::uint32_t i = 0; i < map.pieces(); ++i)
-    if (!scene.material_of(mesh ? elements[i].triangle : i).mirror && empty(i) && empty(map.back(i))) ++n;
+    if (!scene.material_of(mesh ? (*elements)[i].triangle : i).mirror && empty(i) && empty(map.back(i))) ++n;
   return n;
 }
 

@@ -150,8 +150,8 @@ void write_solution(const Solution& s, const std::string& path) {
     w.put(static_cast<std::uint64_t>(s.triangle_count()));
     w.put(static_cast<std::uint64_t>(s.tallies.incoming.size()));
     if (!s.per_triangle()) {
-      w.put(static_cast<std::uint64_t>(s.elements.size()));
-      for (const Element& e : s.elements) {
+      w.put(static_cast<std::uint64_t>(s.elements->size()));
+      for (const Element& e : *s.elements) {
         w.put(e.triangle);
         w.put(e.level);
         w.put(e.path);
@@ -227,13 +227,13 @@ Solution read_solution(const std::string& path) {
     values = r.get<std::uint64_t>();
     if (values > r.left() / (kElementBytes + kValueBytes))
       throw SolutionError(path + ": inconsistent sizes in the solution file");
-    s.elements.resize(values);
-    for (Element& e : s.elements) {
+    s.elements.emplace(values);
+    for (Element& e : *s.elements) {
       e.triangle = r.get<std::uint32_t>();
       e.level = r.get<std::uint8_t>();
       e.path = r.get<std::uint64_t>();
     }
-    check_elements(s.elements, triangles, path);
+    check_elements(*s.elements, triangles, path);
   }
   // Sizes are checked against what is left before anything is allocated.
   if (surfaces > r.left() / kTallyBytes || values > r.left() / kValueBytes ||

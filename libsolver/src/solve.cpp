@@ -97,7 +97,7 @@ Solution Solver::run(Solution resumed, const SolveCallback& progress) {
       throw SettingError("paths", std::to_string(options_.paths) + " is fewer than the " + std::to_string(s.tallies.paths) +
                                       " paths the resumed solution holds");
     // A resumed solution goes on on its own elements (its mesh was decided by its pilot).
-    if (!s.per_triangle()) mesh_.emplace(s.elements, scene_.triangle_count());
+    if (!s.per_triangle()) mesh_.emplace(*s.elements, scene_.triangle_count());
   } else {
     s.fingerprint = options_.fingerprint ? options_.fingerprint : scene_.fingerprint();
     if (options_.refine.mode == RefineMode::Uniform)

@@ -440,7 +440,7 @@ TEST(ElementPass, ElementsShareOutTheirTriangleExactly) {
   sol.total_power = fine.total_power();
   sol.tallies = one;
   sol.compute_radiance(s, mesh);
-  ASSERT_EQ(sol.elements.size(), mesh.size());
+  ASSERT_EQ(sol.elements->size(), mesh.size());
   double worst = 0, area = 0;
   for (std::size_t i = 0; i < mesh.size(); ++i) {
     worst = std::max(worst, std::abs((sol.emitted[i] + sol.reflected[i]).max() - 1));

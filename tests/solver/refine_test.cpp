@@ -144,10 +144,10 @@ TEST(Refine, ErrorsOnTheCommonRefinement) {
   // pieces of their common refinement.
   sv::Solution a, b;
   a.settings.analytic = b.settings.analytic = false;
-  a.elements = {{0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 1, 3}};
-  b.elements = {{0, 0, 0}};
+  a.elements = std::vector<sv::Element>{{0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 1, 3}};
+  b.elements = std::vector<sv::Element>{{0, 0, 0}};
   for (sv::Solution* s : {&a, &b}) {
-    const std::size_t n = s->elements.size();
+    const std::size_t n = s->elements->size();
     s->emitted.assign(n, {});
     s->reflected_back.assign(n, {});
     s->mirror.assign(n, 0);

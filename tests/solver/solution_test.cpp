@@ -192,8 +192,8 @@ TEST(SolutionFile, HoldsAnElementMesh) {
   auto refused = [&](std::vector<sv::Element> table, const std::string& what) {
     sv::Solution bad = refined;
     bad.elements = std::move(table);
-    bad.emitted.resize(bad.elements.size()), bad.reflected.resize(bad.elements.size());
-    bad.reflected_back.resize(bad.elements.size()), bad.area.resize(bad.elements.size()), bad.mirror.resize(bad.elements.size());
+    const std::size_t n = bad.elements->size();
+    bad.emitted.resize(n), bad.reflected.resize(n), bad.reflected_back.resize(n), bad.area.resize(n), bad.mirror.resize(n);
     sv::write_solution(bad, file);
     try {
       sv::read_solution(file);

@@ -4,6 +4,7 @@
 // is solution_file.hpp, its exports export.hpp, its errors metrics.hpp.
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,9 +39,9 @@ struct Solution {
   Tallies tallies;
   double seconds = 0;
   /// The element mesh the values below live on, sorted by triangle, each triangle's
-  /// elements a partition of it. Empty: one element per triangle, the scene's own mesh
-  /// (--refine none, or a refinement that split nothing).
-  std::vector<Element> elements;
+  /// elements a partition of it. None: per triangle, the scene's own mesh (--refine none,
+  /// or a refinement that split nothing); elements_of() gives either as elements.
+  std::optional<std::vector<Element>> elements;
   /// Per element (per triangle while elements is empty): L0 (the emitted radiance) and L_A
   /// (reflected), front side; for two-sided triangles the back side's reflected radiance
   /// too (0 for one-sided ones).
@@ -48,9 +49,9 @@ struct Solution {
   std::vector<double> area;          ///< per element, so that a solution can be judged alone
   std::vector<std::uint8_t> mirror;  ///< per element: 1 for mirrors (no diffuse radiance)
 
-  bool per_triangle() const { return elements.empty(); }
+  bool per_triangle() const { return !elements; }
   /// The scene triangles the solution covers.
-  std::size_t triangle_count() const { return elements.empty() ? emitted.size() : elements.back().triangle + std::size_t{1}; }
+  std::size_t triangle_count() const { return !elements ? emitted.size() : elements->back().triangle + std::size_t{1}; }
 
   /// Recomputes the radiance from the tallies and the scene's materials.
   void compute_radiance(const scene::Scene& scene);
