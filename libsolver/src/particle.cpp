@@ -25,12 +25,15 @@ const ElementMesh* matching(const ElementMesh* mesh, const scene::Scene& scene) 
 }  // namespace
 
 Tallies& Tallies::operator+=(const Tallies& o) {
-  if (!o.incoming.empty()) {  // o without per-surface tallies adds its counts and totals only
-    if (incoming.empty() && paths == 0) incoming.assign(o.incoming.size(), {});  // an empty start takes the shape
-    if (incoming.size() != o.incoming.size()) throw std::invalid_argument("tallies of different scenes");
-    for (std::size_t s = 0; s < incoming.size(); ++s)
-      for (std::size_t c = 0; c < 3; ++c) incoming[s][c] += o.incoming[s][c];
-  }
+  if (incoming.empty() && paths == 0) incoming.assign(o.incoming.size(), {});  // an empty start takes the shape
+  if (incoming.size() != o.incoming.size()) throw std::invalid_argument("tallies of different scenes");
+  for (std::size_t s = 0; s < incoming.size(); ++s)
+    for (std::size_t c = 0; c < 3; ++c) incoming[s][c] += o.incoming[s][c];
+  TallyTotals::operator+=(o);
+  return *this;
+}
+
+TallyTotals& TallyTotals::operator+=(const TallyTotals& o) {
   paths += o.paths;
   rays += o.rays;
   back_face_hits += o.back_face_hits;
@@ -43,7 +46,7 @@ Tallies& Tallies::operator+=(const Tallies& o) {
   return *this;
 }
 
-double Tallies::fraction_of_emitted(const std::array<u128, 3>& part) const {
+double TallyTotals::fraction_of_emitted(const std::array<u128, 3>& part) const {
   double num = 0, den = 0;
   for (std::size_t c = 0; c < 3; ++c) {
     num += static_cast<double>(part[c]);
@@ -245,19 +248,18 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
   if (walk.layout == Layout::Element)
     trace_arrays(sequence, walk, first, count, threads, tallies);
   else
-    trace_paths(sequence, walk, first, count, threads, tallies, nullptr);
+    trace_paths(sequence, walk, first, count, threads, tallies, &tallies, nullptr);
 }
 
 void ParticlePass::trace_pilot(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
-                               unsigned threads, Tallies& counts, Pilot& pilot) const {
+                               unsigned threads, TallyTotals& counts, Pilot& pilot) const {
   if (elements_) throw std::invalid_argument("a pilot is traced on the scene's triangles, not on an element mesh");
   if (pilot.depth > 15) throw std::invalid_argument("a pilot deeper than 15 levels");
   if (!pilot.triangle_depth.empty() &&
       (pilot.triangle_depth.size() != scene_.triangle_count() ||
        *std::max_element(pilot.triangle_depth.begin(), pilot.triangle_depth.end()) > pilot.depth))
     throw std::invalid_argument("a pilot's triangle depths of another scene, or past its depth");
-  if (!counts.incoming.empty()) throw std::invalid_argument("a pilot's counts hold no per-surface tallies");
-  trace_paths(sequence, walk, first, count, threads, counts, &pilot);
+  trace_paths(sequence, walk, first, count, threads, counts, nullptr, &pilot);
 }
 
 }  // namespace qmcrad::solver

@@ -60,8 +60,8 @@ struct Deposit {
 // What a run's threads share.
 struct PathRun {
   PathRun(const ParticlePass& pass, const scene::RayCaster& caster, const detail::Emitters& emitters, const ElementMesh* elements,
-          const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count, Tallies& tallies,
-          Pilot* pilot);
+          const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
+          TallyTotals& totals, Tallies* tallies, Pilot* pilot);
 
   const ParticlePass& pass;
   const scene::Scene& s;
@@ -79,8 +79,9 @@ struct PathRun {
   std::uint32_t native;  // the sequence's own dimensions: past them, padding
   std::uint64_t first, count, blocks;
   std::atomic<std::uint64_t> next_block{0};
-  Tallies& tallies;
-  std::mutex merge;  // guards tallies' per-surface sums and the pilot
+  TallyTotals& totals;  // the caller's
+  Tallies* tallies;     // the caller's per-surface tallies (the same object as totals), or null: a pilot
+  std::mutex merge;     // guards tallies' per-surface sums and the pilot
   Pilot* pilot;
   // Per thread at most 2 MB besides the caller's tallies: a small scene's threads keep
   // their own per-surface tallies (48 bytes a surface, in cache), summed at the end; a
@@ -113,18 +114,19 @@ struct PathRun {
 };
 
 PathRun::PathRun(const ParticlePass& ps, const scene::RayCaster& rc, const detail::Emitters& em, const ElementMesh* mesh,
-                 const qmc::Sequence& seq, const WalkOptions& wo, std::uint64_t from, std::uint64_t n, Tallies& into,
-                 Pilot* cells)
+                 const qmc::Sequence& seq, const WalkOptions& wo, std::uint64_t from, std::uint64_t n, TallyTotals& sums,
+                 Tallies* into, Pilot* cells)
     : pass(ps), s(ps.scene()), caster(rc), emitters(em), elements(mesh), sequence(seq), walk(wo), step(ps.scene(), wo),
       discrete(wo.termination == Termination::Discrete), dims(walk_dimensions(wo.bounces, discrete)),
       held(wo.termination == Termination::Truncated || wo.termination == Termination::Hybrid ? kWindow : kShortWindow),
-      native(seq.native_dims()), first(from), count(n), blocks((n + kBlock - 1) / kBlock), tallies(into), pilot(cells) {
+      native(seq.native_dims()), first(from), count(n), blocks((n + kBlock - 1) / kBlock), totals(sums), tallies(into),
+      pilot(cells) {
   if (walk.termination == Termination::Hybrid && !(walk.weight_window > 0 && walk.weight_window <= 1))
     throw std::invalid_argument("a hybrid walk's weight window must be in (0, 1], not " + std::to_string(walk.weight_window));
   if (sequence.dims() < dims)
     throw std::invalid_argument("the sequence has " + std::to_string(sequence.dims()) + " dimensions; " +
                                 std::to_string(walk.bounces) + " bounces need " + std::to_string(dims));
-  if (tallies.incoming.empty() && !pilot) tallies.resize(pass.surfaces());  // (trace() checked a given size)
+  if (tallies && tallies->incoming.empty()) tallies->resize(pass.surfaces());  // (trace() checked a given size)
   dense = !pilot && pass.surfaces() * sizeof(std::array<u128, 3>) <= kFlush * sizeof(Deposit);
   if (!pilot) return;
   const scene::Color total = pass.total_power();
@@ -186,7 +188,7 @@ class Deposits {
       return;
     }
     const std::lock_guard<std::mutex> lock(run_.merge);
-    for (const Deposit& d : buffer_) detail::add(run_.tallies.incoming[d.surface], d.power);
+    for (const Deposit& d : buffer_) detail::add(run_.tallies->incoming[d.surface], d.power);
     buffer_.clear();
   }
 
@@ -408,12 +410,18 @@ class PathWalker {
 }  // namespace
 
 void ParticlePass::trace_paths(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
-                               unsigned threads, Tallies& tallies, Pilot* pilot) const {
-  PathRun run(*this, caster_, *emitters_, elements_, sequence, walk, first, count, tallies, pilot);
+                               unsigned threads, TallyTotals& totals, Tallies* tallies, Pilot* pilot) const {
+  PathRun run(*this, caster_, *emitters_, elements_, sequence, walk, first, count, totals, tallies, pilot);
   threads = std::max(1u, threads);
   std::vector<Tallies> partial(threads);
   detail::run_threads(threads, [&](unsigned id) { PathWalker(run, partial[id]).run(); });
-  for (const Tallies& t : partial) tallies += t;
+  // A dense run's threads hold per-surface tallies of their own; the others only totals
+  // (their deposits went to the caller's tallies, or to the pilot, as they were made).
+  for (const Tallies& t : partial)
+    if (run.dense)
+      *tallies += t;
+    else
+      totals += t;
 }
 
 }  // namespace qmcrad::solver

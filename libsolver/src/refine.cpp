@@ -309,7 +309,8 @@ Refined pilot_and_refine(const ParticlePass& plain, const qmc::Sequence& sequenc
       std::min(options.pilot_paths ? options.pilot_paths : pilot_paths_for(walk.termination), paths);
   WalkOptions pilot_walk = walk;
   if (walk.termination == Termination::Discrete) pilot_walk.termination = Termination::Roulette;
-  plain.trace_pilot(sequence, pilot_walk, 0, pilot_paths, threads, r.tallies, pilot);
+  TallyTotals& counts = r.tallies;  // the pilot's counts and totals; add_pilot sizes its per-surface tallies
+  plain.trace_pilot(sequence, pilot_walk, 0, pilot_paths, threads, counts, pilot);
   ElementMesh mesh = refine_elements(scene, plain.total_power(), pilot, options, &r.report);
   r.report.pilot_paths = pilot_paths;
   add_pilot(scene, mesh, pilot, r.tallies);

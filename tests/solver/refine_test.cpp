@@ -24,7 +24,7 @@ namespace {
 
 struct Piloted {
   sv::Pilot pilot;
-  sv::Tallies counts;
+  sv::TallyTotals counts;
 };
 
 Piloted pilot_of(const sv::ParticlePass& pass, const qmc::Sequence& seq, std::uint32_t bounces, std::uint64_t first,
@@ -98,7 +98,8 @@ TEST(Refine, PilotAddedIntoAMeshEqualsAPassOverIt) {
     for (const std::uint8_t level : levels) {
       const sv::ElementMesh mesh = sv::ElementMesh::uniform(s.triangle_count(), level);
       const sv::ParticlePass fine(s, caster, &mesh);
-      sv::Tallies direct, rebinned = p.counts;
+      sv::Tallies direct, rebinned;
+      static_cast<sv::TallyTotals&>(rebinned) = p.counts;  // the pilot's totals; add_pilot adds its cells
       fine.trace(seq, {bounces}, 0, 20000, 2, direct);
       sv::add_pilot(s, mesh, p.pilot, rebinned);
       EXPECT_EQ(rebinned, direct) << name << " level " << int{level};
@@ -174,12 +175,12 @@ sv::Solution refined_solution(const sc::Scene& s, std::uint32_t bounces, std::ui
   const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(bounces), 0, paths);
   Piloted p = pilot_of(plain, seq, bounces, 0, pilot_paths, 2, 6);
   mesh = given ? *given : sv::refine_elements(s, plain.total_power(), p.pilot, sv::RefineOptions{});
-  sv::add_pilot(s, mesh, p.pilot, p.counts);
-  const sv::ParticlePass fine(s, caster, &mesh);
-  fine.trace(seq, {bounces}, pilot_paths, paths - pilot_paths, 2, p.counts);
   sv::Solution sol;
+  static_cast<sv::TallyTotals&>(sol.tallies) = p.counts;  // the pilot's totals; add_pilot adds its cells
+  sv::add_pilot(s, mesh, p.pilot, sol.tallies);
+  const sv::ParticlePass fine(s, caster, &mesh);
+  fine.trace(seq, {bounces}, pilot_paths, paths - pilot_paths, 2, sol.tallies);
   sol.total_power = fine.total_power();
-  sol.tallies = p.counts;
   sol.compute_radiance(s, mesh);
   return sol;
 }

@@ -78,17 +78,28 @@ struct WalkOptions {
   Layout layout = Layout::Path;
 };
 
-/// Per surface (a triangle's front; a two-sided triangle's back has a surface of its own)
-/// and channel: incoming power in 2^-60 units of S_c / N, N the paths traced.
-struct Tallies {
-  std::vector<std::array<u128, 3>> incoming;
+/// What paths add up to besides the per-surface tallies: their counts, and per channel
+/// the power emitted and where it went, in 2^-60 units of S_c / N (a pilot's counts are
+/// these alone).
+struct TallyTotals {
   std::uint64_t paths = 0, rays = 0, back_face_hits = 0;
   std::array<u128, 3> emitted{}, absorbed{}, escaped{}, truncated{};
-  void resize(std::size_t surfaces) { incoming.assign(surfaces, {}); }
   /// part (escaped, truncated, absorbed) over the emitted power, summed over the channels
   /// (each channel's unit is its own S_c / N); 0 before any path.
   double fraction_of_emitted(const std::array<u128, 3>& part) const;
-  /// Adds o; an o without per-surface tallies (empty incoming) adds its counts and totals.
+  TallyTotals& operator+=(const TallyTotals& o);
+  friend bool operator==(const TallyTotals&, const TallyTotals&) = default;
+};
+
+/// The totals, and per surface (a triangle's front; a two-sided triangle's back has a
+/// surface of its own) and channel the incoming power in 2^-60 units of S_c / N, N the
+/// paths traced. Tallies{} has no surfaces yet: a trace (or the first tallies added to it)
+/// gives it its pass's.
+struct Tallies : TallyTotals {
+  std::vector<std::array<u128, 3>> incoming;
+  void resize(std::size_t surfaces) { incoming.assign(surfaces, {}); }
+  /// Adds o, of the same surfaces (std::invalid_argument otherwise; an empty Tallies{}
+  /// takes o's).
   Tallies& operator+=(const Tallies& o);
   friend bool operator==(const Tallies&, const Tallies&) = default;
 };
@@ -257,16 +268,16 @@ class ParticlePass {
 
   /// The pilot of a refinement (refine.hpp), on a pass without an element mesh: paths
   /// [first, first + count) deposit into pilot's cells at its depth (merged into what it
-  /// holds), and their counts and totals go into counts (whose per-surface tallies stay
-  /// empty). Deterministic like trace. Memory: each thread adds 5 MB of raw deposits and
+  /// holds), and their counts and totals go into counts. Deterministic like trace. Memory: each thread adds 5 MB of raw deposits and
   /// its own sorted cells until they are merged at the end.
   void trace_pilot(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
-                   unsigned threads, Tallies& counts, Pilot& pilot) const;
+                   unsigned threads, TallyTotals& counts, Pilot& pilot) const;
 
  private:
-  // Layout::Path (particle_paths.cpp): into tallies, or into a pilot's cells.
+  // Layout::Path (particle_paths.cpp): totals, and deposits into tallies (the same object)
+  // or into a pilot's cells (tallies null).
   void trace_paths(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
-                   unsigned threads, Tallies& tallies, Pilot* pilot) const;
+                   unsigned threads, TallyTotals& totals, Tallies* tallies, Pilot* pilot) const;
   // Layout::Element (particle_array.cpp).
   void trace_arrays(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
                     unsigned threads, Tallies& tallies) const;
