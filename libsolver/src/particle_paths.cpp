@@ -60,8 +60,8 @@ struct Deposit {
 // What a run's threads share.
 struct PathRun {
   PathRun(const ParticlePass& pass, const scene::RayCaster& caster, const detail::Emitters& emitters, const ElementMesh* elements,
-          const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
-          TallyTotals& totals, Tallies* tallies, Pilot* pilot);
+          const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count, TallyTotals& totals,
+          Tallies* tallies, Pilot* pilot);
 
   const ParticlePass& pass;
   const scene::Scene& s;

@@ -268,8 +268,8 @@ class ParticlePass {
 
   /// The pilot of a refinement (refine.hpp), on a pass without an element mesh: paths
   /// [first, first + count) deposit into pilot's cells at its depth (merged into what it
-  /// holds), and their counts and totals go into counts. Deterministic like trace. Memory: each thread adds 5 MB of raw deposits and
-  /// its own sorted cells until they are merged at the end.
+  /// holds), and their counts and totals go into counts. Deterministic like trace. Memory: each thread adds 5 MB of raw deposits
+  /// and its own sorted cells until they are merged at the end.
   void trace_pilot(const qmc::Sequence& sequence, const WalkOptions& walk, std::uint64_t first, std::uint64_t count,
                    unsigned threads, TallyTotals& counts, Pilot& pilot) const;
 
