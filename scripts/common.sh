@@ -110,9 +110,10 @@ qmcrad_have_fuzzer() {
 }
 
 # The readers' fuzzing (fuzz/CMakeLists.txt): a clang build of libscene and the harnesses
-# in $QMCRAD_BUILD_DIR/fuzz, then QMCRAD_FUZZ_RUNS inputs a format (ctest -L fuzz).
+# in $QMCRAD_BUILD_DIR/clang-fuzz (not fuzz/: the main build's own fuzz/ holds the replay
+# drivers), then QMCRAD_FUZZ_RUNS inputs a format (ctest -L fuzz).
 qmcrad_fuzz() {
-  local dir=$QMCRAD_BUILD_DIR/fuzz
+  local dir=$QMCRAD_BUILD_DIR/clang-fuzz
   qmcrad_log "fuzzing the readers (clang, libFuzzer, ASan, UBSan) in $dir"
   CXX=clang++ cmake -S "$QMCRAD_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQMCRAD_FUZZ=ON \
     -DQMCRAD_BUILD_TESTS=OFF -DQMCRAD_BUILD_BENCH=OFF -DQMCRAD_MPI=OFF ${QMCRAD_FUZZ_RUNS:+-DQMCRAD_FUZZ_RUNS=$QMCRAD_FUZZ_RUNS} >/dev/null

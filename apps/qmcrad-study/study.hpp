@@ -48,7 +48,7 @@ struct Options {
 /// "cube" for data/scenes/cube/scene.toml, the file's stem for a mesh file.
 std::string scene_label(const std::string& path);
 
-/// A scene ready to trace: loaded, finalized, with its ray caster and light table.
+/// A scene ready to trace: loaded, finalized, with its ray caster and particle pass.
 struct Prepared {
   std::string path, label;
   scene::Scene scene;
