@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <string>
 
 #include "qmcrad/qmc/sequence.hpp"
@@ -86,6 +87,8 @@ void Solver::check(const SolverSettings& settings) const {
 }
 
 Solution Solver::run(Solution resumed, const SolveCallback& progress) {
+  if (ran_) throw std::logic_error("Solver::run: a solver runs once (resume its solution with a new one)");
+  ran_ = true;
   Solution s = std::move(resumed);
   const bool resuming = s.tallies.paths > 0;
   if (resuming) {

@@ -120,7 +120,8 @@ class Solver {
 
   /// Continues resumed (a solution of this scene with these settings, or an empty one) up
   /// to the target or the stop, calling progress after every chunk; the solution holds its
-  /// radiance, its element mesh and its seconds (the resumed ones added).
+  /// radiance, its element mesh and its seconds (the resumed ones added). A solver runs
+  /// once (std::logic_error the second time): a longer run resumes its solution.
   Solution run(Solution resumed = {}, const SolveCallback& progress = {});
 
   const SolveReport& report() const { return report_; }
@@ -148,6 +149,7 @@ class Solver {
   std::unique_ptr<ParticlePass> pass_;
   DeltaEStop stop_;
   SolveReport report_;
+  bool ran_ = false;
 };
 
 }  // namespace qmcrad::solver
