@@ -143,7 +143,11 @@ class Preprocess {
     plan();
     setup_seconds_ = seconds_since(t0_);
     const auto t1 = std::chrono::steady_clock::now();
-    solution_ = solver_->run(std::move(solution_), [&](const sv::SolveProgress& p) { show(p, t1); });
+    try {  // (a resumed solution's checks: a point set cannot resume, nor go back to fewer paths)
+      solution_ = solver_->run(std::move(solution_), [&](const sv::SolveProgress& p) { show(p, t1); });
+    } catch (const sv::SettingError& e) {
+      throw flag_error(e);
+    }
     if (progress()) std::fprintf(stderr, "\n");
     if (!group_.root()) return kOk;  // rank 0 writes and reports
     write();
@@ -237,15 +241,10 @@ class Preprocess {
     if (a_.seed_given && !qmc::seed_changes_points(sv::walk_sequence_options(a_.sequence, dims, a_.seed, 1)))
       throw BadCommandLine("--seed needs a randomised sequence (" + name +
                            " is not, and needs no padding here: the seed would change nothing; e.g. sobol-owen)");
-    if (!a_.resume.empty() && !info.extensible)
-      throw BadCommandLine(name + " is a point set, not extensible: it cannot run adaptively or resume");
     sv::SolveOptions o;
     o.paths = a_.paths ? a_.paths : (adaptive() || a_.target_error > 0 ? std::uint64_t{1} << 40 : 100000);
     if (!a_.paths && scene().solver_defaults.count("paths") && !adaptive())
       o.paths = std::stoull(scene().solver_defaults.at("paths"));
-    if (solution_.tallies.paths > o.paths)
-      throw BadCommandLine("--paths " + std::to_string(o.paths) + " is fewer than the " +
-                           std::to_string(solution_.tallies.paths) + " paths already in " + a_.resume);
     // Default: the cores of this machine shared by the processes on it.
     o.threads = a_.threads
                     ? a_.threads
@@ -261,10 +260,15 @@ class Preprocess {
     try {
       solver_ = std::make_unique<sv::Solver>(scene(), *caster_, settings, o, &distribution_);
     } catch (const sv::SettingError& e) {
-      std::string flag = "--" + e.setting();
-      std::replace(flag.begin(), flag.end(), '_', '-');
-      throw BadCommandLine(flag + " " + e.detail());
+      throw flag_error(e);
     }
+  }
+
+  // A setting the solver refuses, said with the option's name.
+  static BadCommandLine flag_error(const sv::SettingError& e) {
+    std::string flag = "--" + e.setting();
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    return BadCommandLine(flag + " " + e.detail());
   }
 
   bool adaptive() const { return a_.epsilon > 0; }

@@ -55,8 +55,9 @@ double TallyTotals::fraction_of_emitted(const std::array<u128, 3>& part) const {
   return den > 0 ? num / den : 0;
 }
 
-PowerTable::PowerTable(const scene::Scene& s) {
-  const detail::Emitters emitters(s);
+PowerTable::PowerTable(const scene::Scene& s) : PowerTable(detail::Emitters(s)) {}
+
+PowerTable::PowerTable(const detail::Emitters& emitters) {
   if (emitters.empty()) throw std::invalid_argument("the scene has no light: no material emits");
   for (std::size_t k = 0; k < emitters.size(); ++k) {
     emitters_.push_back({0, 0, 0, emitters.ref(k), {}});
@@ -229,7 +230,7 @@ std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uin
 }
 
 ParticlePass::ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster, const ElementMesh* elements)
-    : scene_(scene), caster_(caster), emitters_(std::make_unique<const detail::Emitters>(scene)), power_(scene),
+    : scene_(scene), caster_(caster), emitters_(std::make_unique<const detail::Emitters>(scene)), power_(*emitters_),
       elements_(matching(elements, scene)), map_(elements_ ? SurfaceMap(scene, *elements_) : SurfaceMap(scene)) {}
 
 ParticlePass::~ParticlePass() = default;

@@ -58,8 +58,9 @@ class WalkStep {
 
   enum class Arrival { Ended, Mirror, Diffuse };
   // The particle's ray found hit (counted): Ended, Mirror (reflected: cast it again from
-  // p along d) or Diffuse (p, n and triangle are the landing's; the caller deposits).
-  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out) const {
+  // p along d) or Diffuse (p, n and triangle are the landing's, and landed, when given, its
+  // material, for bounce(); the caller deposits).
+  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out, const scene::Material** landed = nullptr) const {
     ++out.rays;
     if (!hit.hit()) {
       add(out.escaped, w.power);
@@ -75,7 +76,10 @@ class WalkStep {
     w.p = hit.point;  // moved off the triangle's edges before the next cast (inset)
     w.triangle = t;
     w.n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
-    if (!m.mirror) return Arrival::Diffuse;
+    if (!m.mirror) {
+      if (landed) *landed = &m;
+      return Arrival::Diffuse;
+    }
     take(w, scaled(w.power, m.reflectance), out);
     w.d = reflect(w.d, hit.normal);
     return next_segment(w, out) ? Arrival::Mirror : Arrival::Ended;

@@ -104,6 +104,10 @@ struct Tallies : TallyTotals {
   friend bool operator==(const Tallies&, const Tallies&) = default;
 };
 
+namespace detail {
+class Emitters;  // libsolver/src/emitters/emitters.hpp
+}
+
 /// The particle pass's choice among a scene's emitters (emitters.hpp): emitter k with
 /// probability w_k / W, w_k its power normalised per channel (the sum over the channels of
 /// its power over the channel's total), W their sum; a path from it starts with power
@@ -112,6 +116,8 @@ class PowerTable {
  public:
   /// Throws std::invalid_argument when nothing emits.
   explicit PowerTable(const scene::Scene& scene);
+  /// The same from the scene's emitters, already made (a ParticlePass's).
+  explicit PowerTable(const detail::Emitters& emitters);
   /// Total emitted power per channel, S_c (both sides of two-sided emitters).
   const scene::Color& total_power() const { return total_; }
 
@@ -214,10 +220,6 @@ std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uin
                              std::uint64_t points, std::uint32_t dims);
 
 struct Pilot;  // refine.hpp
-
-namespace detail {
-class Emitters;  // libsolver/src/emitters/emitters.hpp
-}
 
 /// The particle pass over one scene: its ray caster, emitters and power table, built once,
 /// trace any range of paths of any sequence and walk; with an element mesh, every hit
