@@ -160,6 +160,8 @@ TEST(UserFiles, BrokenVariantsAreRefusedByKind) {
   expect_error(user("no_z.ply"), Kind::Invalid, {"no_z.ply:3:", "needs x, y and z"});
   expect_error(user("list_count_not_integer.ply"), Kind::Invalid,
                {"list_count_not_integer.ply:11:", "(vertex 0) '7.9' is not an integer"});
+  expect_error(user("list_count_out_of_range.ply"), Kind::Invalid,
+               {"list_count_out_of_range.ply:14:", "(face 0) '5555", "out of its property's type's range [0, 255]"});
   expect_error(user("short_face_list.off"), Kind::Invalid, {"short_face_list.off:7:", "promises 4 vertices but lists 3"});
   expect_error(user("four_d.off"), Kind::Invalid, {"four_d.off:3:", "dimension 4"});
   expect_error(user("w_zero.off"), Kind::Invalid, {"w_zero.off:4:", "w = 0"});

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -56,6 +57,21 @@ std::size_t size_of(Type t) {
 }
 
 bool is_float(Type t) { return t == Type::Float32 || t == Type::Float64; }
+
+// The values an integer type holds, for an ASCII body's tokens (a binary body cannot leave them).
+std::pair<double, double> integer_range(Type t) {
+  switch (t) {
+    case Type::Int8: return {-128.0, 127.0};
+    case Type::UInt8: return {0.0, 255.0};
+    case Type::Int16: return {-32768.0, 32767.0};
+    case Type::UInt16: return {0.0, 65535.0};
+    case Type::Int32: return {-2147483648.0, 2147483647.0};
+    case Type::UInt32: return {0.0, 4294967295.0};
+    case Type::Float32:
+    case Type::Float64: break;
+  }
+  return {-HUGE_VAL, HUGE_VAL};
+}
 
 struct Property {
   std::string name;
@@ -190,6 +206,11 @@ class Body {
       if (!is_float(t) && v != std::floor(v))
         throw invalid(where(),
                       "PLY value (" + context_ + ") '" + std::string(tok) + "' is not an integer, as its property's type says");
+      const auto [lo, hi] = integer_range(t);
+      if (v < lo || v > hi)
+        throw invalid(where(), "PLY value (" + context_ + ") '" + std::string(tok) + "' is out of its property's type's range [" +
+                                   std::to_string(static_cast<long long>(lo)) + ", " +
+                                   std::to_string(static_cast<long long>(hi)) + "]");
       return v;
     }
     const std::size_t n = size_of(t);
