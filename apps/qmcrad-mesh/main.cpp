@@ -41,6 +41,7 @@ json to_json(const sc::ValidationReport& r) {
   j["triangles"] = r.triangles;
   j["materials"] = r.materials;
   j["lights"] = r.lights;
+  j["light_sources"] = r.light_sources;
   j["total_area"] = r.total_area;
   j["weld_tolerance"] = r.weld_tolerance;
   j["degenerate_faces"] = r.degenerate_faces;
@@ -65,7 +66,8 @@ void print_report(const sc::ValidationReport& r, const std::string& title) {
   };
   std::printf("  %-20s %10zu\n  %-20s %10zu\n  %-20s %10zu\n", "vertices", r.vertices, "triangles", r.triangles, "materials",
               r.materials);
-  std::printf("  %-20s %10zu  %s\n", "lights", r.lights, r.lights ? "" : sc::kNoLightHint);
+  std::printf("  %-20s %10zu  %s\n", "lights", r.lights, r.lights + r.light_sources ? "" : sc::kNoLightHint);
+  if (r.light_sources) std::printf("  %-20s %10zu\n", "light sources", r.light_sources);
   std::printf("  %-20s %10.4g m^2\n  %-20s %10.3g m\n", "total area", r.total_area, "weld tolerance", r.weld_tolerance);
   row("degenerate faces", r.degenerate_faces, "zero area or needles: run clean");
   row("duplicate vertices", r.duplicate_vertices, "within the weld tolerance: run clean");
@@ -101,7 +103,7 @@ using qmcrad::apps::seconds_since;
 std::vector<std::string> warnings_of(const sc::Diagnostics& w, const sc::ValidationReport& r) {
   std::vector<std::string> all;
   for (const auto& d : w) all.push_back(d.str());
-  if (r.lights == 0 && !r.unusable) all.emplace_back(sc::kNoLightHint);
+  if (r.lights + r.light_sources == 0 && !r.unusable) all.emplace_back(sc::kNoLightHint);
   return all;
 }
 

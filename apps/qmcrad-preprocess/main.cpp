@@ -170,7 +170,7 @@ class Preprocess {
     if (group_.root())
       for (const auto& w : loaded_.warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
     // A mesh without light is valid (qmcrad-mesh warns), but there is nothing to solve.
-    if (scene().lights.empty() && !a_.analytic) throw sc::SceneError(sc::SceneError::Kind::Invalid, {a_.scene}, sc::kNoLightHint);
+    if (!scene().has_light() && !a_.analytic) throw sc::SceneError(sc::SceneError::Kind::Invalid, {a_.scene}, sc::kNoLightHint);
   }
 
   // The settings from the options; the analytic materials; a resumed solution, which must

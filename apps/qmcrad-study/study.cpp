@@ -45,7 +45,7 @@ std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting) {
   if (analytic) scene::make_analytic(p->scene, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   p->analytic = analytic;
   p->fingerprint = p->scene.fingerprint();
-  if (p->scene.lights.empty()) throw scene::SceneError(scene::SceneError::Kind::Invalid, {path}, scene::kNoLightHint);
+  if (!p->scene.has_light()) throw scene::SceneError(scene::SceneError::Kind::Invalid, {path}, scene::kNoLightHint);
   p->caster = std::make_unique<scene::RayCaster>(p->scene, apps::ray_caster_options());
   p->pass = std::make_unique<solver::ParticlePass>(p->scene, *p->caster);
   return p;

@@ -74,6 +74,62 @@ void validate_camera(const Camera& c, const Location& where) {
     throw fail("image size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " exceeds 2^28 pixels");
 }
 
+double spot_falloff(const Light& spot, double cos_t) {
+  const double ci = std::cos(spot.inner_cone), co = std::cos(spot.outer_cone);
+  if (cos_t >= ci) return 1;
+  if (!(cos_t > co)) return 0;
+  const double ramp = (cos_t - co) / (ci - co);  // ci > co here: cos_t lies between them
+  return ramp * ramp;
+}
+
+double intensity_solid_angle(const Light& light) {
+  switch (light.kind) {
+    case Light::Kind::Point: return 4 * std::numbers::pi;
+    case Light::Kind::Spot: {
+      // 2 pi times the integral over cos t in [-1, 1] of the falloff: 1 on [cos inner, 1],
+      // the squared ramp on [cos outer, cos inner] (a third of its width).
+      const double ci = std::cos(light.inner_cone), co = std::cos(light.outer_cone);
+      return 2 * std::numbers::pi * ((1 - ci) + (ci - co) / 3);
+    }
+    case Light::Kind::Directional: break;
+  }
+  return 0;
+}
+
+const char* light_kind_name(Light::Kind kind) {
+  switch (kind) {
+    case Light::Kind::Point: return "point";
+    case Light::Kind::Spot: return "spot";
+    case Light::Kind::Directional: return "directional";
+  }
+  return "?";
+}
+
+namespace {
+
+bool non_negative(const Color& c) { return c.r >= 0 && c.g >= 0 && c.b >= 0 && std::isfinite(c.sum()); }
+
+// A light source's invariants; its direction normalised.
+void check_light(Light& l, const std::string& source) {
+  auto fail = [&](const std::string& what) {
+    return invalid(source, std::string(light_kind_name(l.kind)) + " light '" + l.name + "': " + what);
+  };
+  if (!is_finite(l.position) || !is_finite(l.direction)) throw fail("non-finite position or direction");
+  const double len = length(l.direction);
+  if (l.kind != Light::Kind::Point) {
+    if (!(len > 0)) throw fail("its direction is the zero vector");
+    l.direction = (1 / len) * l.direction;
+  }
+  if (!non_negative(l.intensity)) throw fail("its intensity must be finite and >= 0 in every channel");
+  if (!non_negative(l.irradiance)) throw fail("its illuminance must be finite and >= 0 in every channel");
+  if (l.kind == Light::Kind::Spot &&
+      !(l.inner_cone >= 0 && l.inner_cone <= l.outer_cone && l.outer_cone > 0 && l.outer_cone <= std::numbers::pi))
+    throw fail("its cones (inner " + std::to_string(l.inner_cone * 180 / std::numbers::pi) + ", outer " +
+               std::to_string(l.outer_cone * 180 / std::numbers::pi) + " degrees) need 0 <= inner <= outer <= 180, outer > 0");
+}
+
+}  // namespace
+
 void Scene::finalize() {
   const std::size_t n = triangles.size();
   if (triangle_material.size() != n) throw invalid(source, "internal: one material index per triangle is needed");
@@ -91,6 +147,7 @@ void Scene::finalize() {
     if (k >= surface_names.size()) throw invalid(source, "internal: a surface index out of range");
   if (n == 0) throw invalid(source, "the scene has no triangles");
   for (const Material& m : materials) check_material(m, source);
+  for (Light& l : light_sources) check_light(l, source);
   for (std::size_t v = 0; v < vertices.size(); ++v)
     if (!is_finite(vertices[v])) throw invalid(source, "vertex " + std::to_string(v + 1) + " is not finite");
 
@@ -157,6 +214,20 @@ std::uint64_t Scene::fingerprint() const {
     h.add(m.emission);
     h.add(std::uint64_t{m.mirror} | (std::uint64_t{two_sided.empty() ? 0u : two_sided[t]} << 1));
   }
+  // Light sources after the triangles: a scene without them hashes as it always has.
+  for (const Light& l : light_sources) {
+    h.add(std::uint64_t{static_cast<std::uint8_t>(l.kind)} + 0x11600);
+    h.add(l.position.x);
+    h.add(l.position.y);
+    h.add(l.position.z);
+    h.add(l.direction.x);
+    h.add(l.direction.y);
+    h.add(l.direction.z);
+    h.add(l.intensity);
+    h.add(l.irradiance);
+    h.add(l.inner_cone);
+    h.add(l.outer_cone);
+  }
   return h.value();
 }
 
@@ -183,6 +254,7 @@ Camera frame_camera(const Scene& s) {
 }
 
 void make_analytic(Scene& scene, const Color& rho, const Color& emission) {
+  scene.light_sources.clear();  // L = L0 / (1 - rho) holds for the surfaces' emission alone
   for (Material& m : scene.materials) {
     if (m.mirror) {
       m.reflectance = {1, 1, 1};

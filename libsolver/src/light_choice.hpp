@@ -5,7 +5,10 @@
 // eye sample evaluates, with what weight and at which points of each, and pmf() the
 // probability that it evaluates a given one. The renderer's direct() is then one code
 // path: for every pick, the mean over the light samples of weight x each point's estimate
-// (render.cpp). The rules:
+// (render.cpp). Delta emitters (points, spots, parallel light: is_delta) bring their light
+// from one direction without noise, so every rule evaluates each of them at every eye
+// sample, once, up to kMaxDeltaLights of them (as pbrt and Cycles treat a few lamps);
+// past that many they join the rule's choice like the others. The rules, over the rest:
 //  - All: every emitter at every sample, weight 1, each emitter's points from its own
 //    Owen-scrambled Sobol (0,2)-sequence over the pixel's samples;
 //  - Stratified, Local: one emitter per light sample, from a uniform u: the emitter whose
@@ -75,9 +78,23 @@ struct LightPicks {
   }
 };
 
+// Up to this many delta emitters are evaluated at every eye sample (one shadow ray each).
+inline constexpr std::size_t kMaxDeltaLights = 16;
+
 class LightRule {
  public:
-  LightRule(const Emitters& emitters, const RenderOptions& o) : emitters_(emitters), o_(o) {}
+  LightRule(const Emitters& emitters, const RenderOptions& o) : emitters_(emitters), o_(o) {
+    const bool apart = delta_count(emitters) <= kMaxDeltaLights;
+    position_.assign(emitters.size(), kAlways);
+    for (std::uint32_t k = 0; k < emitters.size(); ++k) {
+      if (apart && emitters.delta(k)) {
+        always_.push_back(k);
+      } else {
+        position_[k] = static_cast<std::uint32_t>(members_.size());
+        members_.push_back(k);
+      }
+    }
+  }
   virtual ~LightRule() = default;
   LightRule(const LightRule&) = delete;
   LightRule& operator=(const LightRule&) = delete;
@@ -88,16 +105,42 @@ class LightRule {
   // The emitters eye sample q.j of q.pixel evaluates at q.x, their weights and points (o.light_samples each
   // light sample), into out (cleared first).
   virtual void sample(const LightQuery& q, LightPicks& out) const = 0;
-  // The probability that one light sample at q evaluates emitter k (All: 1).
-  virtual double pmf(const LightQuery& q, std::uint32_t k) const = 0;
+  // The probability that one light sample at q evaluates emitter k (All, and a delta
+  // emitter evaluated at every sample: 1).
+  double pmf(const LightQuery& q, std::uint32_t k) const { return position_[k] == kAlways ? 1.0 : member_pmf(q, position_[k]); }
+
+  // The emitters the rule chooses among (all but the delta ones evaluated at every sample).
+  static std::size_t chosen_count(const Emitters& emitters) {
+    return delta_count(emitters) <= kMaxDeltaLights ? emitters.size() - delta_count(emitters) : emitters.size();
+  }
 
  protected:
+  static constexpr std::uint32_t kAlways = 0xFFFFFFFFu;
+  static std::size_t delta_count(const Emitters& emitters) {
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < emitters.size(); ++k) n += emitters.delta(k) ? 1u : 0u;
+    return n;
+  }
+  // Clears out and adds the delta emitters evaluated at every sample: one point each (its
+  // sample does not depend on it), weighted by the light samples it stands for.
+  void begin(LightPicks& out) const {
+    out.clear();
+    for (const std::uint32_t k : always_) {
+      out.add(k, static_cast<double>(o_.light_samples));
+      out.point(0.5, 0.5);
+    }
+  }
+  // The probability that one light sample evaluates member m (members_[m]).
+  virtual double member_pmf(const LightQuery& q, std::uint32_t m) const = 0;
+
   // The keys of a (0,2)-sequence: k0 from the given key, k1 from it another way.
   static std::array<std::uint64_t, 2> keys(std::uint64_t k0) { return {k0, qmc::mix64(k0 ^ salt::kSecondKey)}; }
 
   const Emitters& emitters_;
   const RenderOptions& o_;
   ScrambledSobolPairs pairs_;
+  std::vector<std::uint32_t> members_, always_;  // the emitters chosen among; those evaluated every sample
+  std::vector<std::uint32_t> position_;          // per emitter, its index in members_ (kAlways: none)
 };
 
 // All: every emitter, each from its own sequence over the pixel's samples (points
@@ -107,8 +150,8 @@ class AllEmitters final : public LightRule {
   using LightRule::LightRule;
   LightChoice choice() const override { return LightChoice::All; }
   void sample(const LightQuery& q, LightPicks& out) const override {
-    out.clear();
-    for (std::uint32_t k = 0; k < emitters_.size(); ++k) {
+    begin(out);
+    for (const std::uint32_t k : members_) {
       out.add(k, 1.0);
       const auto [k0, k1] = keys(qmc::hash_words(o_.seed, q.pixel, salt::kAllEmitters + k));
       for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
@@ -117,7 +160,9 @@ class AllEmitters final : public LightRule {
       }
     }
   }
-  double pmf(const LightQuery&, std::uint32_t) const override { return 1.0; }
+
+ private:
+  double member_pmf(const LightQuery&, std::uint32_t) const override { return 1.0; }
 };
 
 // Stratified and Local: one emitter per light sample from a cumulative table (table()),
@@ -127,32 +172,28 @@ class TableChoice : public LightRule {
  public:
   TableChoice(const Emitters& emitters, const RenderOptions& o) : LightRule(emitters, o) {
     double sum = 0;
-    for (std::size_t k = 0; k < emitters.size(); ++k) {
+    for (const std::uint32_t k : members_) {
       power_.push_back(emitters.power(k).sum());
       cdf_.push_back(sum += power_.back());
     }
   }
 
   void sample(const LightQuery& q, LightPicks& out) const override {
-    out.clear();
+    begin(out);
+    if (members_.empty()) return;
     const std::vector<double>* cdf = table(q);
     if (!cdf) return;
     const auto [k0, k1] = keys(qmc::hash_words(o_.seed, q.pixel, salt::kLightTable));
     for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
       const auto [u1, u2] = pairs_(std::uint64_t{q.j} * o_.light_samples + i, k0, k1);
       const Pick p = pick(*cdf, u1);
-      out.add(p.emitter, 1 / p.probability);
+      out.add(members_[p.emitter], 1 / p.probability);
       out.point(p.u, u2);
     }
   }
-  double pmf(const LightQuery& q, std::uint32_t k) const override {
-    const std::vector<double>* cdf = table(q);
-    if (!cdf) return 0;
-    return ((*cdf)[k] - (k ? (*cdf)[k - 1] : 0.0)) / cdf->back();
-  }
 
   struct Pick {
-    std::uint32_t emitter;
+    std::uint32_t emitter;  // the index into the table
     double probability;
     double u;  // the uniform rescaled into the emitter's interval
   };
@@ -167,10 +208,15 @@ class TableChoice : public LightRule {
   }
 
  protected:
-  // The table at q (cumulative, last entry > 0), or null when no emitter reaches q.x.
+  // The table at q over members_ (cumulative, last entry > 0), or null when none reaches q.x.
   virtual const std::vector<double>* table(const LightQuery& q) const = 0;
+  double member_pmf(const LightQuery& q, std::uint32_t m) const override {
+    const std::vector<double>* cdf = table(q);
+    if (!cdf) return 0;
+    return ((*cdf)[m] - (m ? (*cdf)[m - 1] : 0.0)) / cdf->back();
+  }
 
-  std::vector<double> power_;  // per emitter, summed over the channels
+  std::vector<double> power_;  // per member, summed over the channels
   std::vector<double> cdf_;    // cumulative power
 };
 
@@ -180,7 +226,9 @@ class StratifiedChoice final : public TableChoice {
   LightChoice choice() const override { return LightChoice::Stratified; }
 
  private:
-  const std::vector<double>* table(const LightQuery&) const override { return &cdf_; }
+  const std::vector<double>* table(const LightQuery&) const override {
+    return cdf_.empty() || !(cdf_.back() > 0) ? nullptr : &cdf_;
+  }
 };
 
 class LocalChoice final : public TableChoice {
@@ -198,12 +246,12 @@ class LocalChoice final : public TableChoice {
   // whose lit side x is on (every emitter incident() may return light from).
   const std::vector<double>* table(const LightQuery& q) const override {
     std::vector<double>& cdf = q.scratch.cdf;
-    cdf.resize(emitters_.size());
+    cdf.resize(members_.size());
     double contribution = 0, power = 0;
-    for (std::uint32_t k = 0; k < emitters_.size(); ++k) {
+    for (std::uint32_t k = 0; k < members_.size(); ++k) {
       cdf[k] = -1;  // x sees the emitter's unlit side (or its plane): it adds nothing
-      if (!emitters_.lights(k, q.x)) continue;
-      cdf[k] = emitters_.unoccluded(k, q.x, q.n);
+      if (!emitters_.lights(members_[k], q.x)) continue;
+      cdf[k] = emitters_.unoccluded(members_[k], q.x, q.n);
       contribution += cdf[k];
       power += power_[k];
     }
@@ -212,7 +260,7 @@ class LocalChoice final : public TableChoice {
     // contribution is zero by rounding (an emitter in x's tangent plane).
     const double share = contribution > 0 ? kPowerShare : 1.0;
     double sum = 0;
-    for (std::uint32_t k = 0; k < emitters_.size(); ++k) {
+    for (std::uint32_t k = 0; k < members_.size(); ++k) {
       if (cdf[k] >= 0) sum += (contribution > 0 ? (1 - share) * cdf[k] / contribution : 0.0) + share * power_[k] / power;
       cdf[k] = sum;
     }
@@ -228,9 +276,9 @@ class PermutationChoice final : public LightRule {
   static constexpr std::uint32_t kFactor = 4;
 
   PermutationChoice(const Emitters& emitters, const RenderOptions& o, std::uint64_t sample_keys)
-      : LightRule(emitters, o), lights_(static_cast<std::uint32_t>(emitters.size())), sample_keys_(sample_keys) {
+      : LightRule(emitters, o), lights_(static_cast<std::uint32_t>(members_.size())), sample_keys_(sample_keys) {
     double sum = 0;
-    for (std::size_t k = 0; k < emitters.size(); ++k) cdf_.push_back(sum += emitters.power(k).sum());
+    for (const std::uint32_t k : members_) cdf_.push_back(sum += emitters.power(k).sum());
   }
   LightChoice choice() const override { return LightChoice::Permutation; }
 
@@ -246,7 +294,8 @@ class PermutationChoice final : public LightRule {
   }
 
   void sample(const LightQuery& q, LightPicks& out) const override {
-    out.clear();
+    begin(out);
+    if (lights_ == 0) return;
     const std::uint64_t key = qmc::hash_words(o_.seed, q.pixel * sample_keys_ + q.j, salt::kPermutation);
     const std::vector<std::uint32_t>& perm = q.scratch.perm;
     if (lights_ <= o_.spp) {
@@ -260,17 +309,17 @@ class PermutationChoice final : public LightRule {
       add(out, static_cast<std::uint32_t>(k), 1 / power_share(k), key + 1);
     }
   }
-  double pmf(const LightQuery&, std::uint32_t k) const override {
+
+ private:
+  double member_pmf(const LightQuery&, std::uint32_t k) const override {
     if (lights_ <= o_.spp) return 1.0 / lights_;
     if (lights_ <= kFactor * o_.spp) return 1.0 / o_.spp;
     return power_share(k);
   }
-
- private:
   double power_share(std::size_t k) const { return (cdf_[k] - (k ? cdf_[k - 1] : 0.0)) / cdf_.back(); }
-  // Emitter k with weight, its N points from the light key's own net.
+  // Member k with weight, its N points from the light key's own net.
   void add(LightPicks& out, std::uint32_t k, double weight, std::uint64_t light_key) const {
-    out.add(k, weight);
+    out.add(members_[k], weight);
     const std::uint64_t k0 = qmc::mix64(light_key), k1 = qmc::mix64(light_key ^ salt::kSecondKey);
     for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
       const auto [u1, u2] = pairs_(i, k0, k1);
@@ -294,10 +343,10 @@ inline LightChoice effective_light_choice(LightChoice c, std::size_t lights) {
   return c == LightChoice::Local && lights > kMaxLocalLights ? LightChoice::Stratified : c;
 }
 
-// The rule in effect for o.light_choice over emitters (sample_keys: the eye samples a
+// The rule in effect for o.light_choice over the emitters it chooses among (sample_keys: the eye samples a
 // pixel's keys are spaced by).
 inline std::unique_ptr<LightRule> make_light_rule(const Emitters& emitters, const RenderOptions& o, std::uint64_t sample_keys) {
-  switch (effective_light_choice(o.light_choice, emitters.size())) {
+  switch (effective_light_choice(o.light_choice, LightRule::chosen_count(emitters))) {
     case LightChoice::All: return std::make_unique<AllEmitters>(emitters, o);
     case LightChoice::Stratified: return std::make_unique<StratifiedChoice>(emitters, o);
     case LightChoice::Local: return std::make_unique<LocalChoice>(emitters, o);

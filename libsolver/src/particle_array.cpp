@@ -123,7 +123,7 @@ class ArrayRun {
         cursor.seek(begin_ + k);
         cursor.coordinates(0, u);
         const PowerTable::Start st = pass_.power_table().pick(u[0]);
-        const detail::Emission e = emitters_.emit(st.ref, st.r, u[1]);
+        const detail::Emission e = emitters_.emit(st.ref, st.r, u[1], u[2], u[3]);
         step_.start(w, e, st.power, out);
         if (e.cosine) w.d = detail::cosine_direction(w.n, u[2], u[3]);
       }

@@ -307,7 +307,7 @@ class PathWalker {
     for (std::size_t j = started; j < live_.size(); ++j) {
       Walker& w = wave_[live_[j]];
       const PowerTable::Start& st = picked_[j - started];
-      const detail::Emission e = emitters.emit(st.ref, st.r, w.u[1]);  // inset in cast()
+      const detail::Emission e = emitters.emit(st.ref, st.r, w.u[1], w.u[2], w.u[3]);  // inset in cast()
       run_.step.start(w, e, st.power, out_);
       w.diffuse = e.cosine;
       w.u1 = w.u[2];

@@ -235,17 +235,39 @@ class Renderer {
       smp.base = o_.emission && !o_.irradiance ? m.emission : scene::Color{};
       if (o_.direct) smp.base = smp.base + direct(pt, smp.rho, pixel, j, scratch, c);
       if (o_.indirect) {
-        const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * cap_ + j, detail::salt::kGather), k1 = qmc::mix64(k0 + 1);
-        for (std::uint32_t g = 0; g < o_.gather; ++g) {
-          const auto [u1, u2] = pairs_(g, k0, k1);
-          const Vec3 d = detail::cosine_direction(pt.ns, u1, u2);
-          // A direction below the geometric surface (a shading normal tilted away) is lost.
-          if (!pt.smooth || scene::dot(n, d) > 0) smp.gather = smp.gather + gather_ray(x, n, d, c);
-        }
+        smp.gather = gather(pt, pixel, j, c);
         smp.count = o_.gather;
       }
       return smp;
     }
+  }
+
+  // The sum of eye sample j's gather rays' radiance at pt (cosine-distributed about ns).
+  Color gather(const Point& pt, std::uint64_t pixel, std::uint32_t j, Counters& c) const {
+    const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * cap_ + j, detail::salt::kGather), k1 = qmc::mix64(k0 + 1);
+    Color sum{};
+    for (std::uint32_t g = 0; g < o_.gather; ++g) {
+      const auto [u1, u2] = pairs_(g, k0, k1);
+      const Vec3 d = detail::cosine_direction(pt.ns, u1, u2);
+      // A direction below the geometric surface (a shading normal tilted away) is lost.
+      if (!pt.smooth || scene::dot(pt.n, d) > 0) sum = sum + gather_ray(pt.x, pt.n, d, c);
+    }
+    return sum;
+  }
+
+  // The irradiance at point i (x, unit normal n): the mean over spp samples of pi times
+  // direct()'s and gather()'s estimates with reflectance 1 (each estimates E / pi).
+  PointIrradiance irradiance(std::uint64_t i, Vec3 x, Vec3 n, Scratch& scratch, Counters& c) const {
+    const Point pt{x, n, n};
+    rule_->begin_pixel(i, scratch.light);
+    PointIrradiance out;
+    for (std::uint32_t j = 0; j < o_.spp; ++j) {
+      if (o_.direct) out.direct = out.direct + direct(pt, {1, 1, 1}, i, j, scratch, c);
+      if (o_.indirect && o_.gather) out.indirect = out.indirect + (1.0 / o_.gather) * gather(pt, i, j, c);
+    }
+    out.direct = (pi / o_.spp) * out.direct;
+    out.indirect = (pi / o_.spp) * out.indirect;
+    return out;
   }
 
   const scene::Scene& s_;
@@ -561,6 +583,33 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
   frame.adaptive_rounds(t0);
   RenderedImage out = frame.resolve();
   out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+std::vector<PointIrradiance> irradiance_at(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
+                                           std::span<const IrradiancePoint> points, const RenderOptions& options) {
+  RenderOptions o = options;
+  if (o.spp == 0) throw std::invalid_argument("spp (samples per point) must be at least 1");
+  if (o.light_samples == 0) throw std::invalid_argument("light_samples must be at least 1");
+  o.max_spp = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double len = scene::length(points[i].n);
+    if (!scene::is_finite(points[i].x) || !(len > 0) || !std::isfinite(len))
+      throw std::invalid_argument("point " + std::to_string(i) + ": a finite position and a non-zero normal are needed");
+  }
+  const Renderer r(s, caster, solution, o);
+  std::vector<PointIrradiance> out(points.size());
+  const unsigned threads = std::max(1u, o.threads);
+  std::atomic<std::size_t> next{0};
+  detail::run_threads(threads, [&](unsigned) {
+    Scratch scratch;
+    Counters c;
+    for (std::size_t i; (i = next.fetch_add(1)) < points.size();) {
+      const Vec3 n = (1 / scene::length(points[i].n)) * points[i].n;
+      out[i] = r.irradiance(i, points[i].x, n, scratch, c);
+      if (o.progress) o.progress->pixels.fetch_add(1, std::memory_order_relaxed);
+    }
+  });
   return out;
 }
 

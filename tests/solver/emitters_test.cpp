@@ -63,7 +63,7 @@ TEST(Emitters, AParticleStartsOnItsLightOnTheSideChosen) {
     int back = 0;
     for (int i = 0; i < 1000; ++i) {
       const double u0 = (i + 0.5) / 1000, u1 = std::fmod(0.618034 * i, 1.0);
-      const sv::detail::Emission em = e.emit(e.ref(0), u0, u1);
+      const sv::detail::Emission em = e.emit(e.ref(0), u0, u1, 0.5, 0.5);
       EXPECT_EQ(em.triangle, 0u);
       EXPECT_TRUE(em.cosine);
       EXPECT_NEAR(em.p.z, 0, 1e-15);

@@ -173,7 +173,7 @@ Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions pos
 
 bool ValidationReport::has_warnings() const {
   return degenerate_faces || duplicate_vertices || duplicate_faces || coincident_faces || non_manifold_edges || boundary_edges ||
-         inconsistent_edges || self_intersections || tiny_triangles || lights == 0;
+         inconsistent_edges || self_intersections || tiny_triangles || lights + light_sources == 0;
 }
 
 ValidationReport validate(const Scene& s, const ValidationOptions& options) {
@@ -182,6 +182,7 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
   r.triangles = s.triangle_count();
   r.materials = s.materials.size();
   r.lights = s.lights.size();
+  r.light_sources = s.light_sources.size();
   r.total_area = s.total_area;
   r.weld_tolerance = tolerance_for(s, options.weld_tolerance);
 

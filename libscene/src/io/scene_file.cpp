@@ -340,6 +340,125 @@ void read_cameras(const toml::table& root, const std::string& path, Diagnostics&
   }
 }
 
+// The hue of a light's colour (Y = 1), for photometric strengths; white without one.
+Color light_hue(const toml::table& t, const std::string& path, const std::string& who) {
+  if (const toml::node* n = t.get("color")) {
+    const Color c = color(*n, path, "color");
+    if (!(c.r >= 0 && c.g >= 0 && c.b >= 0) || !(luma(c) > 0))
+      throw invalid(at(path, *n), who + ": its color must be >= 0 in every channel with a luminance (Y) above 0");
+    return (1 / luma(c)) * c;
+  }
+  return {1, 1, 1};
+}
+
+// A light's strength key: present, a number, positive (zero: a light that gives nothing).
+std::optional<double> strength(const toml::table& t, const char* key, const std::string& path, const std::string& who) {
+  const toml::node* n = t.get(key);
+  if (!n) return std::nullopt;
+  const double v = number(*n, path, key);
+  if (!(v >= 0)) throw invalid(at(path, *n), who + ": " + key + " " + std::to_string(v) + " must be >= 0");
+  return v;
+}
+
+double cone_angle(const toml::table& t, const char* key, double fallback, const std::string& path) {
+  const toml::node* n = t.get(key);
+  return n ? number(*n, path, key) * std::numbers::pi / 180 : fallback;
+}
+
+// One [[lights]] table: its kind, place and strength in the scene file's units (cd, lm,
+// lx), converted to W through the colour's Y at 179 lm/W (docs/PHOTOMETRY.md).
+Light read_light(const toml::table& t, std::size_t k, const std::string& path, Diagnostics& warnings) {
+  warn_unknown(t,
+               {"type", "name", "position", "direction", "intensity", "lumens", "illuminance", "color", "inner_cone",
+                "outer_cone", "ies", "c0"},
+               path, "[[lights]]", warnings);
+  const Location where = at(path, t);
+  Light l;
+  l.name = "light" + std::to_string(k);
+  if (const toml::node* n = t.get("name")) l.name = text(*n, path, "name");
+  std::string who = "light '" + l.name + "'";
+  if (const toml::node* n = t.get("ies"))
+    throw invalid(at(path, *n), who + ": photometric files (ies) are not read yet; give the light's intensity or lumens");
+  const toml::node* type = t.get("type");
+  if (!type) throw invalid(where, who + " needs a type: point, spot or directional");
+  const std::string kind = text(*type, path, "type");
+  if (kind == "point")
+    l.kind = Light::Kind::Point;
+  else if (kind == "spot")
+    l.kind = Light::Kind::Spot;
+  else if (kind == "directional")
+    l.kind = Light::Kind::Directional;
+  else
+    throw invalid(at(path, *type), who + ": unknown type '" + kind + "' (point, spot or directional)");
+  who = std::string(light_kind_name(l.kind)) + " " + who;
+  const Color hue = light_hue(t, path, who);
+  const toml::node* position = t.get("position");
+  const toml::node* direction = t.get("direction");
+  const std::optional<double> cd = strength(t, "intensity", path, who), lm = strength(t, "lumens", path, who),
+                              lx = strength(t, "illuminance", path, who);
+  if (l.kind == Light::Kind::Directional) {
+    if (!direction) throw invalid(where, who + " needs a direction (where its light travels)");
+    if (cd || lm)
+      throw invalid(at(path, *t.get(cd ? "intensity" : "lumens")),
+                    who + ": a directional light is given by its illuminance (lx), not by " + (cd ? "intensity" : "lumens"));
+    if (!lx) throw invalid(where, who + " needs an illuminance (lx on a plane facing it)");
+    if (position) warnings.push_back({at(path, *position), who + ": a directional light has no position (ignored)"});
+    l.direction = vec3(*direction, path, "direction");
+    l.irradiance = (*lx / kLuminousEfficacy) * hue;
+  } else {
+    if (!position) throw invalid(where, who + " needs a position");
+    l.position = vec3(*position, path, "position");
+    if (l.kind == Light::Kind::Spot) {
+      if (!direction) throw invalid(where, who + " needs a direction (its axis)");
+      l.direction = vec3(*direction, path, "direction");
+      l.outer_cone = cone_angle(t, "outer_cone", l.outer_cone, path);
+      l.inner_cone = cone_angle(t, "inner_cone", 0.0, path);
+    } else if (direction) {
+      warnings.push_back({at(path, *direction), who + ": a point light shines every way; its direction is ignored"});
+    }
+    for (const char* key : {"inner_cone", "outer_cone"})
+      if (l.kind == Light::Kind::Point && t.get(key))
+        warnings.push_back({at(path, *t.get(key)), who + ": a point light has no cone; " + key + " is ignored"});
+    if (lx)
+      throw invalid(at(path, *t.get("illuminance")), who + ": illuminance gives a directional light; give intensity or lumens");
+    if (cd && lm) throw invalid(at(path, *t.get("lumens")), who + " gives both intensity and lumens: one says its strength");
+    if (!cd && !lm) throw invalid(where, who + " needs an intensity (cd) or lumens");
+    l.intensity = ((cd ? *cd : 0.0) / kLuminousEfficacy) * hue;
+  }
+  // Check values here, where the line is known (the lumens need a valid cone first).
+  Scene probe;
+  probe.source = where.str();
+  try {
+    probe.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    probe.triangles = {{0, 1, 2}};
+    probe.triangle_material = {0};
+    probe.materials = {Material{}};
+    probe.light_sources = {l};
+    probe.finalize();
+  } catch (const SceneError& e) {
+    throw invalid(where, std::string(e.what()).substr(probe.source.size() + 2));
+  }
+  l = probe.light_sources[0];
+  if (lm) l.intensity = (*lm / (kLuminousEfficacy * intensity_solid_angle(l))) * hue;
+  return l;
+}
+
+// [[lights]], names distinct.
+void read_lights(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene) {
+  const toml::node* lights = root.get("lights");
+  if (!lights) return;
+  const toml::array* list = lights->as_array();
+  if (!list) throw invalid(at(path, *lights), "lights must be an array of tables ([[lights]])");
+  std::set<std::string> names;
+  for (const Light& l : scene.light_sources) names.insert(l.name);
+  for (const toml::node& node : *list) {
+    Light l = read_light(table(node, path, "[[lights]]"), scene.light_sources.size(), path, warnings);
+    if (!names.insert(l.name).second) throw invalid(at(path, node), "a second light named '" + l.name + "'");
+    scene.light_sources.push_back(std::move(l));
+  }
+  scene.finalize();
+}
+
 // Lights given in lumens: each light (a connected patch of the material's faces: they
 // share a vertex position) gets the radiance that gives that flux over its emitting area
 // (both sides of two-sided faces): Phi = 179 lm/W x pi x L_Y x area. Lights of other areas
@@ -406,7 +525,7 @@ LoadedScene load_scene_file(const std::string& path) {
   }
   LoadedScene out;
   Diagnostics& warnings = out.warnings;
-  warn_unknown(root, {"meshes", "materials", "cameras", "solver", "render"}, path, "the scene file", warnings);
+  warn_unknown(root, {"meshes", "materials", "lights", "cameras", "solver", "render"}, path, "the scene file", warnings);
 
   std::map<std::string, Override> overrides = read_materials(root, path, warnings);
   const std::vector<std::pair<MeshSpec, MeshData>> meshes = read_meshes(root, path, warnings);
@@ -414,6 +533,7 @@ LoadedScene load_scene_file(const std::string& path) {
   set_lumens(out.scene, overrides);
   for (const auto& [name, o] : overrides)
     if (!o.used) warnings.push_back({o.where, "material '" + name + "' is defined but no face uses it"});
+  read_lights(root, path, warnings, out.scene);
   read_cameras(root, path, warnings, out.scene);
   // No [[cameras]]: the mesh files' own (glTF), else one framed.
   if (out.scene.cameras.empty())

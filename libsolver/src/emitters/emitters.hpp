@@ -1,8 +1,8 @@
 #pragma once
 // A scene's emitters, the one way both passes reach its light (internal). Emitter k has a
 // kind (EmitterKind) and the kind's own index; each call below dispatches on the kind to
-// its file (triangle.hpp). A new kind: a file beside triangle.hpp, an EmitterKind, its
-// emitters appended in the constructor, and a case in each switch below.
+// its file (triangle.hpp, punctual.hpp). A new kind: a file beside them, an EmitterKind,
+// its emitters appended in the constructor, and a case in each switch below.
 
 #include <cstdint>
 #include <vector>
@@ -10,13 +10,15 @@
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/emitters.hpp"
 #include "emission.hpp"
+#include "punctual.hpp"
 #include "triangle.hpp"
 
 namespace qmcrad::solver::detail {
 
 class Emitters {
  public:
-  // Every emitting triangle, in the order of scene.lights. The scene must outlive this.
+  // Every emitting triangle, in the order of scene.lights, then the light sources in
+  // theirs. The scene must outlive this.
   explicit Emitters(const scene::Scene& s) : s_(s) {
     for (std::size_t k = 0; k < s.lights.size(); ++k) {
       const std::uint32_t t = s.lights[k];
@@ -24,6 +26,20 @@ class Emitters {
       refs_.push_back({t, EmitterKind::Triangle, two});
       const double sides = two ? 2.0 : 1.0;
       power_.push_back({sides * s.light_power[k].r, sides * s.light_power[k].g, sides * s.light_power[k].b});
+    }
+    for (std::uint32_t k = 0; k < s.light_sources.size(); ++k) {
+      const scene::Light& l = s.light_sources[k];
+      switch (l.kind) {
+        case scene::Light::Kind::Point:
+        case scene::Light::Kind::Spot:
+          refs_.push_back({k, l.kind == scene::Light::Kind::Point ? EmitterKind::Point : EmitterKind::Spot, false});
+          power_.push_back(PointLights::power(l));
+          break;
+        case scene::Light::Kind::Directional:
+          refs_.push_back({k, EmitterKind::Directional, false});
+          power_.push_back(DirectionalLights::power(s, l));
+          break;
+      }
     }
   }
 
@@ -33,11 +49,19 @@ class Emitters {
   // Emitter k's power per channel (both sides of a two-sided one).
   const scene::Color& power(std::size_t k) const { return power_[k]; }
 
+  // Whether emitter k is a delta light (is_delta).
+  bool delta(std::size_t k) const { return is_delta(refs_[k].kind); }
+
   // A particle's start on e from u0 (uniform in [0, 1): the power choice's remainder, which
-  // a two-sided emitter splits for the side) and u1, the birth's second coordinate.
-  Emission emit(const EmitterRef& e, double u0, double u1) const {
+  // a two-sided emitter splits for the side), u1 (the birth's second coordinate) and the
+  // direction's two, u2 and u3: a Triangle leaves them to the caller (Emission::cosine),
+  // the others draw their direction from them.
+  Emission emit(const EmitterRef& e, double u0, double u1, double u2, double u3) const {
     switch (e.kind) {
       case EmitterKind::Triangle: return TriangleLights::emit(s_, e.index, e.two_sided, u0, u1);
+      case EmitterKind::Point:
+      case EmitterKind::Spot: return PointLights::emit(s_.light_sources[e.index], u2, u3);
+      case EmitterKind::Directional: return DirectionalLights::emit(s_, s_.light_sources[e.index], u0, u1);
     }
     return {};
   }
@@ -46,6 +70,9 @@ class Emitters {
   void prefetch(const EmitterRef& e, unsigned stage) const {
     switch (e.kind) {
       case EmitterKind::Triangle: TriangleLights::prefetch(s_, e.index, stage); return;
+      case EmitterKind::Point:
+      case EmitterKind::Spot:
+      case EmitterKind::Directional: return;  // a light source's record is small, and one of few
     }
   }
 
@@ -54,6 +81,9 @@ class Emitters {
     const EmitterRef& e = refs_[k];
     switch (e.kind) {
       case EmitterKind::Triangle: return TriangleLights::lights(s_, e.index, e.two_sided, x);
+      case EmitterKind::Point:
+      case EmitterKind::Spot: return PointLights::lights(s_.light_sources[e.index], x);
+      case EmitterKind::Directional: return true;
     }
     return false;
   }
@@ -65,15 +95,22 @@ class Emitters {
     if (!v.lit) return v;
     switch (refs_[k].kind) {
       case EmitterKind::Triangle: TriangleLights::view(s_, refs_[k].index, x, v); break;
+      case EmitterKind::Point:
+      case EmitterKind::Spot:
+      case EmitterKind::Directional: break;  // nothing to set up: one direction
     }
     return v;
   }
   // One sample (u1, u2 uniform in [0, 1)) of the light of view v at x; epsilon is the ray
-  // caster's (how far off the emitter's surface the shadow ray ends).
+  // caster's (how far off the emitter's surface the shadow ray ends). A delta emitter's
+  // sample is the same for every (u1, u2).
   Incident incident(const EmitterView& v, scene::Vec3 x, double u1, double u2, double epsilon) const {
     if (!v.lit) return {};
     switch (refs_[v.emitter].kind) {
       case EmitterKind::Triangle: return TriangleLights::incident(s_, refs_[v.emitter].index, v, x, u1, u2, epsilon);
+      case EmitterKind::Point:
+      case EmitterKind::Spot: return PointLights::incident(s_.light_sources[refs_[v.emitter].index], x);
+      case EmitterKind::Directional: return DirectionalLights::incident(s_, s_.light_sources[refs_[v.emitter].index], x);
     }
     return {};
   }
@@ -84,6 +121,9 @@ class Emitters {
   double unoccluded(std::size_t k, scene::Vec3 x, scene::Vec3 n) const {
     switch (refs_[k].kind) {
       case EmitterKind::Triangle: return TriangleLights::unoccluded(s_, refs_[k].index, x, n);
+      case EmitterKind::Point:
+      case EmitterKind::Spot: return PointLights::unoccluded(s_.light_sources[refs_[k].index], x, n);
+      case EmitterKind::Directional: return DirectionalLights::unoccluded(s_.light_sources[refs_[k].index], n);
     }
     return 0;
   }

@@ -1,12 +1,14 @@
 #pragma once
 // The scene model: only what the radiosity setting needs. Triangles in metres, a material
-// per triangle (diffuse reflectance, emitted radiance, or a perfect mirror), lights with
-// their power, cameras, and a fingerprint that ties a solution to its scene.
+// per triangle (diffuse reflectance, emitted radiance, or a perfect mirror), lights that
+// are not surfaces (points, spots, parallel light), cameras, and a fingerprint that ties a
+// solution to its scene.
 
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -63,6 +65,38 @@ struct Camera {
 /// or too large image, non-finite values.
 void validate_camera(const Camera& camera, const Location& where);
 
+/// A light that is not a surface (docs/PHOTOMETRY.md, "Lights"), in radiometric units per
+/// channel; the readers convert candela, lumens and lux through the colour's Y.
+struct Light {
+  enum class Kind : std::uint8_t {
+    Point,        ///< isotropic intensity from a position
+    Spot,         ///< intensity on its axis, KHR_lights_punctual's falloff between the cones
+    Directional,  ///< parallel light of an irradiance on a plane facing it, from outside the scene
+  };
+  Kind kind = Kind::Point;
+  std::string name;
+  Vec3 position{};           ///< point, spot (m)
+  Vec3 direction{0, 0, -1};  ///< unit (finalize() normalises): a spot's axis; where a directional light travels
+  Color intensity{};         ///< point, spot (on the axis): W/sr
+  Color irradiance{};        ///< directional: W/m^2 on a plane facing it
+  /// Spot: half-angles of the cones (radians), 0 <= inner <= outer <= pi. Full intensity
+  /// inside the inner one, none outside the outer one, between them
+  /// ((cos t - cos outer) / (cos inner - cos outer))^2 (spot_falloff).
+  double inner_cone = 0, outer_cone = std::numbers::pi / 4;
+  friend bool operator==(const Light&, const Light&) = default;
+};
+
+/// A spot's intensity at angle t from its axis over the axis's, from cos t: 1 inside the
+/// inner cone, 0 outside the outer one, the square of the linear ramp in cos t between
+/// (KHR_lights_punctual's recommended falloff, which three.js, Blender and Filament use).
+double spot_falloff(const Light& spot, double cos_t);
+/// The integral over the sphere of a point's or spot's intensity over its axis intensity:
+/// its flux per unit of intensity (sr). A point's is 4 pi; a spot's
+/// 2 pi ((1 - cos inner) + (cos inner - cos outer) / 3). 0 for a directional light.
+double intensity_solid_angle(const Light& light);
+/// The name of a light's kind: "point", "spot", "directional".
+const char* light_kind_name(Light::Kind kind);
+
 struct Bounds {
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   Vec3 centre() const { return 0.5 * (lo + hi); }
@@ -87,6 +121,8 @@ class Scene {
   std::vector<std::string> surface_names;
   std::vector<std::uint32_t> triangle_surface;
   std::vector<Camera> cameras;
+  /// Lights that are not surfaces ([[lights]] of a scene file, glTF KHR_lights_punctual).
+  std::vector<Light> light_sources;
   /// [solver] and [render] tables of a scene file, as key -> value text, for the tools.
   std::map<std::string, std::string> solver_defaults, render_defaults;
   std::string source;  ///< the file it was read from
@@ -100,8 +136,12 @@ class Scene {
   Bounds bounds;
   double total_area = 0;
 
+  /// Whether anything emits: an emissive triangle or a light source.
+  bool has_light() const { return !lights.empty() || !light_sources.empty(); }
+
   /// Computes the derived data and checks the invariants (indices in range, finite
-  /// vertices, material values in range). Throws SceneError (Invalid). Call after changing
+  /// vertices, material values in range, lights' values finite and in range, directions
+  /// normalised). Throws SceneError (Invalid). Call after changing
   /// the geometry or the materials.
   void finalize();
 
@@ -116,14 +156,15 @@ class Scene {
   double max_diffuse_reflectance() const;
 
   /// A stable 64-bit hash of what a solution depends on: vertex coordinates, triangles,
-  /// sidedness and each triangle's material values (not names, not cameras). The same
+  /// sidedness, each triangle's material values and the light sources (not names, not
+  /// cameras). The same
   /// scene gives the same fingerprint on every run and machine.
   std::uint64_t fingerprint() const;
 };
 
 /// The paper's analytic test: every diffuse material becomes reflectance rho and emission L0
-/// (per channel); mirrors stay mirrors with reflectance 1. Exact L = L0 / (1 - rho) when
-/// closed. Finalizes the scene again.
+/// (per channel); mirrors stay mirrors with reflectance 1; light sources are removed. Exact
+/// L = L0 / (1 - rho) when closed. Finalizes the scene again.
 void make_analytic(Scene& scene, const Color& rho, const Color& emission);
 
 /// A camera that frames the scene when its file names none: if the surfaces face inward

@@ -13,11 +13,12 @@ namespace qmcrad::scene {
 
 inline constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
 
-/// What a mesh without an emitting material lacks. Such a mesh is valid (bare meshes are
-/// the input of scene files, which add the lights by material), so validation calls it a
-/// warning; the particle pass refuses it with the same words.
+/// What a mesh without an emitting material or a light source lacks. Such a mesh is valid
+/// (bare meshes are the input of scene files, which add the lights), so validation calls it
+/// a warning; the particle pass refuses it with the same words.
 inline constexpr const char* kNoLightHint =
-    "no light: nothing to solve until a scene file gives a material emission ([materials.NAME] emission = ...)";
+    "no light: nothing to solve until a scene file gives a material emission ([materials.NAME] emission = ...) or a "
+    "light ([[lights]])";
 
 struct ValidationOptions {
   /// Vertices closer than this are one (metres); 0: the default, 1e-6 x the bounding-box
@@ -28,7 +29,9 @@ struct ValidationOptions {
 };
 
 struct ValidationReport {
-  std::size_t vertices = 0, triangles = 0, materials = 0, lights = 0;
+  std::size_t vertices = 0, triangles = 0, materials = 0;
+  std::size_t lights = 0;         ///< emitting triangles
+  std::size_t light_sources = 0;  ///< lights that are not surfaces (Scene::light_sources)
   double total_area = 0;
   double weld_tolerance = 0;           ///< the tolerance used, metres
   std::size_t degenerate_faces = 0;    ///< zero area, needles and caps: area <= 1e-12 x longest edge^2

@@ -1,7 +1,7 @@
 #pragma once
-// Emitters: what a scene's light comes from. An emitter is of a kind (today Triangle, a
-// triangle whose material emits; a point, spot, directional or goniometric light is a kind
-// of its own). Both passes reach emitters through one interface (libsolver/src/emitters/):
+// Emitters: what a scene's light comes from. An emitter is of a kind: a triangle whose
+// material emits, or one of the scene's light sources (scene::Light: a point, a spot, a
+// parallel light). Both passes reach emitters through one interface (libsolver/src/emitters/):
 // the particle pass chooses among them by power (PowerTable, particle.hpp) and starts a
 // particle on the one chosen; the gather pass samples the light one sends to a point.
 
@@ -10,11 +10,19 @@
 namespace qmcrad::solver {
 
 enum class EmitterKind : std::uint8_t {
-  Triangle,  ///< a triangle whose material emits: Lambertian radiance L0 on its lit side(s)
+  Triangle,     ///< a triangle whose material emits: Lambertian radiance L0 on its lit side(s)
+  Point,        ///< a point light: isotropic intensity (a delta in position)
+  Spot,         ///< a spot light: intensity on its axis with a falloff between two cones
+  Directional,  ///< parallel light from outside the scene (a delta in direction)
 };
 
+/// Whether an emitter of the kind sends light to a point from one direction only (a point
+/// or a direction: no area to sample, no noise in the gather pass).
+inline constexpr bool is_delta(EmitterKind kind) { return kind != EmitterKind::Triangle; }
+
 /// What a pass keeps of an emitter to reach it without another look-up: its kind, the
-/// kind's own index (a Triangle's: its scene triangle) and whether it emits on both sides.
+/// kind's own index (a Triangle's: its scene triangle; a light source's: its index in
+/// Scene::light_sources) and whether it emits on both sides.
 struct EmitterRef {
   std::uint32_t index = 0;
   EmitterKind kind = EmitterKind::Triangle;

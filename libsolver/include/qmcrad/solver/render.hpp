@@ -39,6 +39,7 @@
 #include <atomic>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,29 @@ struct RenderedImage {
   std::vector<float> rgb;  ///< linear radiance, 3 floats per pixel, row 0 at the top
   RenderStats stats;
 };
+
+/// A point where irradiance is read (a work plane's grid point, a sensor): its position
+/// and the normal of the plane it measures on (any length but zero).
+struct IrradiancePoint {
+  scene::Vec3 x, n;
+};
+
+/// The irradiance at a point, W/m^2 per channel: from the emitters directly, and by way of
+/// the surfaces (indirect).
+struct PointIrradiance {
+  scene::Color direct, indirect;
+  scene::Color total() const { return direct + indirect; }
+};
+
+/// The irradiance at each point as the gather pass computes it at a shading point, with the
+/// reflectance taken as 1: direct light by the light choice (delta lights exact, area
+/// lights by light_samples samples), indirect by gather rays into the solution; both the
+/// mean over spp samples (eye samples at a pixel). The points need not lie on surfaces.
+/// Deterministic for any thread count (point i depends on (seed, i)). progress->pixels
+/// counts the points done. Throws std::invalid_argument for zero spp or light_samples, a
+/// non-finite point or a zero normal, or a solution of another size.
+std::vector<PointIrradiance> irradiance_at(const scene::Scene& scene, const scene::RayCaster& caster, const Solution& solution,
+                                           std::span<const IrradiancePoint> points, const RenderOptions& options);
 
 /// Throws std::invalid_argument for a solution of another size, zero OS or a bad size.
 RenderedImage render(const scene::Scene& scene, const scene::RayCaster& caster, const Solution& solution,

@@ -1,0 +1,343 @@
+// Light sources (scene::Light: point, spot, directional) in both passes, against analytic
+// answers: the gather pass's irradiance at points is the inverse-square law exactly; the
+// particle pass's tallies are the light's flux through each triangle, and a closed room
+// holds the light's exact flux, reflected as the series says.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "../../libsolver/src/emitters/emitters.hpp"  // internal: the emitter interface
+#include "../../libsolver/src/light_choice.hpp"       // internal: the light rules
+#include "helpers.hpp"
+#include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/solver/render.hpp"
+
+namespace sc = qmcrad::scene;
+namespace sv = qmcrad::solver;
+namespace qmc = qmcrad::qmc;
+using std::numbers::pi;
+
+namespace {
+
+// A square floor [-h, h]^2 at z = 0 facing +z, of n x n cells (two triangles each), of
+// reflectance rho.
+sc::Scene floor_scene(double h, int n, double rho) {
+  sc::Scene s;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) s.vertices.push_back({-h + 2 * h * i / n, -h + 2 * h * j / n, 0});
+  auto v = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      s.triangles.push_back({v(i, j), v(i + 1, j), v(i + 1, j + 1)});
+      s.triangles.push_back({v(i, j), v(i + 1, j + 1), v(i, j + 1)});
+    }
+  sc::Material m;
+  m.reflectance = {rho, rho, rho};
+  s.materials = {m};
+  s.triangle_material.assign(s.triangles.size(), 0);
+  return s;
+}
+
+// A closed cube [-1, 1]^3 facing inward, each face n x n cells, of reflectance rho.
+sc::Scene closed_room(int n, double rho) {
+  sc::Scene s;
+  sc::Material m;
+  m.reflectance = {rho, rho, rho};
+  s.materials = {m};
+  // Face (axis a, side sign): corners from two in-plane axes, wound to face inward.
+  for (int a = 0; a < 3; ++a)
+    for (const double sign : {-1.0, 1.0}) {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      const auto base = static_cast<std::uint32_t>(s.vertices.size());
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+          double p[3];
+          p[a] = sign;
+          p[b] = -1 + 2.0 * i / n;
+          p[c] = -1 + 2.0 * j / n;
+          s.vertices.push_back({p[0], p[1], p[2]});
+        }
+      auto v = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (n + 1) + i); };
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          // (b, c) is counter-clockwise seen from +a: the +a face is wound the other way.
+          if (sign > 0) {
+            s.triangles.push_back({v(i, j), v(i + 1, j + 1), v(i + 1, j)});
+            s.triangles.push_back({v(i, j), v(i, j + 1), v(i + 1, j + 1)});
+          } else {
+            s.triangles.push_back({v(i, j), v(i + 1, j), v(i + 1, j + 1)});
+            s.triangles.push_back({v(i, j), v(i + 1, j + 1), v(i, j + 1)});
+          }
+        }
+    }
+  s.triangle_material.assign(s.triangles.size(), 0);
+  return s;
+}
+
+sc::Light point(sc::Vec3 p, sc::Color intensity) {
+  sc::Light l;
+  l.kind = sc::Light::Kind::Point;
+  l.name = "lamp";
+  l.position = p;
+  l.intensity = intensity;
+  return l;
+}
+
+sc::Light spot(sc::Vec3 p, sc::Vec3 axis, double inner_deg, double outer_deg, sc::Color intensity) {
+  sc::Light l = point(p, intensity);
+  l.kind = sc::Light::Kind::Spot;
+  l.direction = axis;
+  l.inner_cone = inner_deg * pi / 180;
+  l.outer_cone = outer_deg * pi / 180;
+  return l;
+}
+
+// The solid angle of triangle (A, B, C) seen from x (Van Oosterom and Strackee 1983).
+double solid_angle(sc::Vec3 x, sc::Vec3 A, sc::Vec3 B, sc::Vec3 C) {
+  const sc::Vec3 a = A - x, b = B - x, c = C - x;
+  const double la = sc::length(a), lb = sc::length(b), lc = sc::length(c);
+  const double num = std::abs(sc::dot(a, sc::cross(b, c)));
+  const double den = la * lb * lc + sc::dot(a, b) * lc + sc::dot(a, c) * lb + sc::dot(b, c) * la;
+  return 2 * std::atan2(num, den);
+}
+
+sv::Solution trace(const sc::Scene& s, std::uint64_t paths, std::uint32_t bounces, sv::Termination t) {
+  return qmcrad::test::solve(s, qmc::SequenceKind::Sobol, paths, bounces, 2, t);
+}
+
+std::vector<sv::PointIrradiance> at_floor_points(const sc::Scene& s, const sv::Solution& sol, const std::vector<sc::Vec3>& xs) {
+  const sc::RayCaster caster(s);
+  std::vector<sv::IrradiancePoint> pts;
+  for (const sc::Vec3& x : xs) pts.push_back({x, {0, 0, 1}});
+  sv::RenderOptions o;
+  o.spp = 1;
+  o.threads = 2;
+  return sv::irradiance_at(s, caster, sol, pts, o);
+}
+
+std::vector<sc::Vec3> floor_points(double h, int n) {
+  std::vector<sc::Vec3> xs;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) xs.push_back({-h + 2 * h * (i + 0.37) / n, -h + 2 * h * (j + 0.61) / n, 0});
+  return xs;
+}
+
+}  // namespace
+
+// The gather pass evaluates a delta light by one shadow ray, without noise: E = I h / d^3
+// at every point of a black floor, to rounding. (The floor is 1e-3; a delta light's
+// estimate is one product of doubles, so 1e-12 leaves room only for the rounding of d^3.)
+TEST(Lights, APointLightGivesTheInverseSquareLawAtEveryPoint) {
+  sc::Scene s = floor_scene(5, 4, 0);
+  const sc::Vec3 p{0.3, -0.2, 2};
+  s.light_sources = {point(p, {1, 2, 3})};
+  s.finalize();
+  const sv::Solution sol = trace(s, 1 << 12, 4, sv::Termination::Truncated);
+  const std::vector<sc::Vec3> xs = floor_points(5, 9);
+  const std::vector<sv::PointIrradiance> e = at_floor_points(s, sol, xs);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const double d = sc::length(p - xs[i]), exact = p.z / (d * d * d);
+    EXPECT_NEAR(e[i].direct.r / exact, 1, 1e-12) << i;
+    EXPECT_NEAR(e[i].direct.b / exact, 3, 3e-12) << i;
+    EXPECT_EQ(e[i].indirect.sum(), 0) << i;  // a black floor reflects nothing
+  }
+}
+
+// The particle pass births a point light's particles uniformly over the sphere: each
+// floor triangle receives I times the solid angle it subtends, the flux through it.
+TEST(Lights, APointLightsParticlesBringEachTriangleItsSolidAngle) {
+  sc::Scene s = floor_scene(2, 2, 0);
+  const sc::Vec3 p{0.25, 0.1, 1};
+  s.light_sources = {point(p, {2, 2, 2})};
+  s.finalize();
+  const std::uint64_t paths = 1 << 18;
+  const sv::Solution sol = trace(s, paths, 4, sv::Termination::Truncated);
+  EXPECT_DOUBLE_EQ(sol.total_power.r, 4 * pi * 2);  // Phi = 4 pi I
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
+    const double exact = 2 * solid_angle(p, s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2));
+    // Each triangle takes 3-12% of the paths, whose direction coordinates (a 2-D Sobol
+    // projection) meet its curved preimage with an error measured at most 0.3% at 2^18
+    // paths (and 3e-4 at 2^22: the QMC rate, about N^-0.85). 1% is outside that, and far
+    // inside a wrong distribution's error (a cosine lobe instead of the sphere: 30%).
+    EXPECT_NEAR(sv::incoming_power(sol, t, 0) / exact, 1, 0.01) << t;
+  }
+}
+
+// A spot is full inside its inner cone and zero outside its outer one, the squared ramp
+// in cos between; its flux is I times its falloff's solid angle.
+TEST(Lights, ASpotIsFullInsideItsInnerConeAndDarkOutsideItsOuterOne) {
+  sc::Scene s = floor_scene(5, 4, 0);
+  const sc::Vec3 p{0, 0, 2};
+  s.light_sources = {spot(p, {0, 0, -1}, 20, 40, {1, 1, 1})};
+  s.finalize();
+  const sv::Solution sol = trace(s, 1 << 12, 4, sv::Termination::Truncated);
+  const std::vector<sc::Vec3> xs = floor_points(5, 25);
+  const std::vector<sv::PointIrradiance> e = at_floor_points(s, sol, xs);
+  const double ci = std::cos(20 * pi / 180), co = std::cos(40 * pi / 180);
+  int inside = 0, outside = 0, between = 0;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const double d = sc::length(p - xs[i]), cos_t = p.z / d, full = p.z / (d * d * d);
+    if (cos_t >= ci) {
+      ++inside;
+      EXPECT_NEAR(e[i].direct.g / full, 1, 1e-12) << i;
+    } else if (cos_t <= co) {
+      ++outside;
+      EXPECT_EQ(e[i].direct.g, 0) << i;
+    } else {
+      ++between;
+      const double ramp = (cos_t - co) / (ci - co);
+      EXPECT_NEAR(e[i].direct.g / full, ramp * ramp, 1e-12) << i;
+    }
+  }
+  EXPECT_GT(inside, 4);
+  EXPECT_GT(outside, 4);
+  EXPECT_GT(between, 4);
+  const double flux = 2 * pi * ((1 - ci) + (ci - co) / 3);
+  EXPECT_NEAR(sol.total_power.g / flux, 1, 1e-15);
+}
+
+// The same spot's particles: the floor inside the outer cone receives its whole flux
+// (the floor is wider than the cone), split by the falloff: each triangle within the
+// inner cone's footprint gets I times its solid angle.
+TEST(Lights, ASpotsParticlesFollowItsFalloff) {
+  sc::Scene s = floor_scene(4, 16, 0);
+  const sc::Vec3 p{0, 0, 2};
+  s.light_sources = {spot(p, {0, 0, -1}, 30, 50, {1, 1, 1})};
+  s.finalize();
+  const sv::Solution sol = trace(s, 1 << 18, 4, sv::Termination::Truncated);
+  double sum = 0;
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) sum += sv::incoming_power(sol, t, 1);
+  // Everything lands: the outer cone's footprint (radius 2.4) lies inside the floor.
+  EXPECT_NEAR(sum / sol.total_power.g, 1, 1e-12);
+  const double ci = std::cos(30 * pi / 180);
+  int checked = 0;
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
+    bool in = true;
+    for (int k = 0; k < 3; ++k) in = in && p.z / sc::length(p - s.vertex(t, k)) >= ci;
+    if (!in) continue;
+    ++checked;
+    const double exact = solid_angle(p, s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2));
+    // As for the point light (about 1% of the paths a triangle): measured at most 0.35%.
+    EXPECT_NEAR(sv::incoming_power(sol, t, 1) / exact, 1, 0.01) << t;
+  }
+  EXPECT_GE(checked, 8);
+}
+
+// A directional light gives E cos(theta) on the floor, in both passes.
+TEST(Lights, ADirectionalLightGivesItsIlluminanceTimesTheCosine) {
+  sc::Scene s = floor_scene(3, 3, 0);
+  sc::Light sun;
+  sun.kind = sc::Light::Kind::Directional;
+  sun.name = "sun";
+  const double theta = 35 * pi / 180;
+  sun.direction = {std::sin(theta), 0, -std::cos(theta)};
+  sun.irradiance = {100, 50, 25};
+  s.light_sources = {sun};
+  s.finalize();
+  const sv::Solution sol = trace(s, 1 << 18, 4, sv::Termination::Truncated);
+  const std::vector<sc::Vec3> xs = floor_points(3, 7);
+  const std::vector<sv::PointIrradiance> e = at_floor_points(s, sol, xs);
+  for (std::size_t i = 0; i < xs.size(); ++i) EXPECT_NEAR(e[i].direct.r / (100 * std::cos(theta)), 1, 1e-12) << i;
+  // The particles: each triangle's irradiance is E cos(theta), to the births' error on the
+  // disc (each triangle takes about 1.6% of them; as for the point light, 1%).
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
+    EXPECT_NEAR(sv::incoming_power(sol, t, 2) / s.area[t] / (25 * std::cos(theta)), 1, 0.01) << t;
+  // The light enters over the bounding sphere's disc: power E pi R^2, the rest escapes.
+  const double R = 0.5 * s.bounds.diagonal();
+  EXPECT_NEAR(sol.total_power.r / (100 * pi * R * R), 1, 1e-15);
+}
+
+// A closed room of reflectance rho lit by a point or a spot: truncated walks deposit
+// Phi (1 + rho + ... + rho^M) in all, exactly (power is an integer of 2^-60 units: the
+// rounding of each reflection is below 1e-17 of it), so the mean illuminance is
+// Phi / (A (1 - rho)) to the series' tail rho^(M+1) and rounding; flux is conserved to the
+// last bit.
+TEST(Lights, AClosedRoomHoldsTheLightsExactFlux) {
+  for (const bool is_spot : {false, true}) {
+    sc::Scene s = closed_room(3, 0.6);
+    s.light_sources = {is_spot ? spot({0.1, 0.2, 0.9}, {0.2, -0.1, -1}, 15, 60, {3, 2, 1}) : point({0.1, 0.2, 0.3}, {3, 2, 1})};
+    s.finalize();
+    const std::uint32_t M = 80;  // 0.6^81 = 1e-18: the tail is below rounding
+    const sv::Solution sol = trace(s, 1 << 14, M, sv::Termination::Truncated);
+    const sv::Tallies& T = sol.tallies;
+    for (std::size_t c = 0; c < 3; ++c) EXPECT_TRUE(T.emitted[c] == T.absorbed[c] + T.escaped[c] + T.truncated[c]) << c;
+    EXPECT_TRUE(T.escaped[0] == 0);  // closed: nothing leaves
+    const double phi = sc::intensity_solid_angle(s.light_sources[0]) * 3;
+    double incoming = 0;
+    for (std::uint32_t t = 0; t < s.triangle_count(); ++t) incoming += sv::incoming_power(sol, t, 0);
+    EXPECT_NEAR(incoming / s.total_area / (phi / (s.total_area * (1 - 0.6))), 1, 1e-12) << is_spot;
+  }
+}
+
+// The emitter interface's delta kinds: an incident sample the same for every (u1, u2),
+// equal to the unoccluded contribution; a spot lights only inside its outer cone.
+TEST(Lights, DeltaEmittersAreOneDirectionAndTheirContributionIsExact) {
+  sc::Scene s = floor_scene(1, 1, 0.5);
+  s.light_sources = {point({0, 0, 1}, {1, 1, 1}), spot({0, 0, 1}, {0, 0, -1}, 10, 20, {1, 1, 1})};
+  s.finalize();
+  const sv::detail::Emitters e(s);
+  ASSERT_EQ(e.size(), 2u);  // the floor does not emit
+  EXPECT_TRUE(e.delta(0) && e.delta(1));
+  EXPECT_EQ(e.ref(0).kind, sv::EmitterKind::Point);
+  EXPECT_EQ(e.ref(1).kind, sv::EmitterKind::Spot);
+  const sc::Vec3 x{0.1, 0.05, 0}, n{0, 0, 1};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const sv::detail::EmitterView v = e.view(k, x);
+    const sv::detail::Incident a = e.incident(v, x, 0.1, 0.9, 1e-9), b = e.incident(v, x, 0.7, 0.2, 1e-9);
+    ASSERT_TRUE(a.valid && a.delta);
+    EXPECT_EQ(a.radiance, b.radiance);
+    EXPECT_NEAR(sc::dot(n, a.direction) * a.radiance.sum(), e.unoccluded(k, x, n), 1e-15);
+  }
+  EXPECT_FALSE(e.lights(1, {0.9, 0, 0}));  // 42 degrees off the axis: outside the outer cone
+  // Births from the spot stay inside its outer cone.
+  for (int i = 0; i < 1000; ++i) {
+    const sv::detail::Emission em = e.emit(e.ref(1), 0.5, 0.5, (i + 0.5) / 1000, std::fmod(0.618034 * i, 1.0));
+    EXPECT_FALSE(em.cosine);
+    EXPECT_EQ(em.triangle, sv::kNoTriangle);
+    EXPECT_GE(-em.d.z, std::cos(20 * pi / 180) - 1e-12);
+  }
+}
+
+// Every rule evaluates each delta light at every eye sample, once, with the weight of the
+// light samples it stands for; the rule's own choice is among the other emitters.
+TEST(LightRules, DeltaLightsAreEvaluatedAtEverySample) {
+  sc::Scene s = qmcrad::test::data_scene("office");
+  s.light_sources = {point(s.bounds.centre(), {1, 1, 1}), spot(s.bounds.centre(), {0, -1, 0}, 10, 30, {1, 1, 1})};
+  s.finalize();
+  const sv::detail::Emitters e(s);
+  const std::uint32_t first_delta = static_cast<std::uint32_t>(e.size() - 2);
+  const sc::Vec3 x = s.bounds.centre() + sc::Vec3{0, -0.45 * (s.bounds.hi.y - s.bounds.lo.y), 0}, n{0, 1, 0};
+  for (const sv::LightChoice choice :
+       {sv::LightChoice::All, sv::LightChoice::Stratified, sv::LightChoice::Local, sv::LightChoice::Permutation}) {
+    sv::RenderOptions o;
+    o.spp = 4;
+    o.light_samples = 3;
+    o.light_choice = choice;
+    const auto rule = sv::detail::make_light_rule(e, o, o.spp);
+    sv::detail::LightScratch scratch;
+    sv::detail::LightPicks picks;
+    for (std::uint64_t p = 0; p < 8; ++p) {
+      rule->begin_pixel(p, scratch);
+      for (std::uint32_t j = 0; j < o.spp; ++j) {
+        rule->sample({x, n, p, j, scratch}, picks);
+        int deltas = 0, others = 0;
+        for (const auto& pick : picks.picks) {
+          if (pick.emitter >= first_delta) {
+            ++deltas;
+            EXPECT_EQ(pick.weight, 3.0);
+            EXPECT_EQ(pick.count, 1u);
+          } else {
+            ++others;
+          }
+        }
+        EXPECT_EQ(deltas, 2) << sv::light_choice_name(choice);
+        EXPECT_GT(others, 0) << sv::light_choice_name(choice);
+      }
+    }
+    EXPECT_EQ(rule->pmf({x, n, 0, 0, scratch}, first_delta), 1.0);
+  }
+}
