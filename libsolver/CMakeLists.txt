@@ -8,6 +8,7 @@ qmcrad_library(solver
     src/particle_paths.cpp
     src/particle_array.cpp
     src/surfaces.cpp
+    src/emitters/summary.cpp
     src/solution.cpp
     src/solution_file.cpp
     src/export.cpp

@@ -37,6 +37,8 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/validate.hpp"
+#include "qmcrad/scene/photometry.hpp"
+#include "qmcrad/solver/emitters.hpp"
 #include "qmcrad/solver/stopping.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/refine.hpp"
@@ -376,6 +378,14 @@ class Preprocess {
     json by_material = json::array(), by_surface = json::array();
     for (const auto& x : ph.by_material) by_material.push_back(summary(x));
     for (const auto& x : ph.by_surface) by_surface.push_back(summary(x));
+    json lights = json::array();
+    for (const sv::LightSummary& l : sv::light_summary(scene()))
+      lights.push_back({{"kind", l.kind},
+                        {"name", l.name},
+                        {"count", l.count},
+                        {"flux_w", {l.flux.r, l.flux.g, l.flux.b}},
+                        {"lumens", sc::kLuminousEfficacy * sc::luma(l.flux)}});
+    j["lights"] = lights;
     j["photometry"] = {{"convention", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709 primaries, D65), 179 lm/W"},
                        {"all", summary(ph.all)},
                        {"by_material", by_material},
@@ -405,7 +415,9 @@ class Preprocess {
                    "(more paths, or they see no light)\n",
                    unhit, mesh() ? mesh()->size() : scene().triangle_count(), mesh() ? "elements" : "triangles");
     if (T.back_face_hits)
-      std::fprintf(stderr, "qmcrad-preprocess: warning: %llu particles hit the back of one-sided faces (flipped normals?)\n",
+      std::fprintf(stderr,
+                   "qmcrad-preprocess: warning: %llu particles hit the back of one-sided faces (flipped normals, or light "
+                   "from outside a closed room?)\n",
                    static_cast<unsigned long long>(T.back_face_hits));
   }
 

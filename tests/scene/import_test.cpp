@@ -310,6 +310,53 @@ TEST(SceneFile, LightsInLumensAndCandelasPerSquareMetre) {
   expect_error("photometric/zero_lumens.toml", Kind::Invalid, {"zero_lumens.toml:4:", "lumens 0", "must be positive"});
 }
 
+TEST(SceneFile, LightSourcesInCandelaLumensAndLux) {
+  const auto loaded = sc::load_scene(fixture("lights/lights.toml"));
+  const sc::Scene& s = loaded.scene;
+  EXPECT_TRUE(s.lights.empty());  // no material emits
+  EXPECT_TRUE(s.has_light());
+  ASSERT_EQ(s.light_sources.size(), 3u);
+  EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings[0].str();
+  // 1000 cd: Y = 1000 / 179 W/sr, the colour's hue kept.
+  const sc::Light& bulb = s.light_sources[0];
+  EXPECT_EQ(bulb.kind, sc::Light::Kind::Point);
+  EXPECT_EQ(bulb.name, "bulb");
+  EXPECT_NEAR(sc::luma(bulb.intensity) * sc::kLuminousEfficacy, 1000, 1e-9);
+  EXPECT_NEAR(bulb.intensity.g / bulb.intensity.r, 0.9, 1e-12);
+  // 800 lm from a spot of cones 20 and 40 degrees: the flux I Omega_f, unnamed: light1.
+  const sc::Light& spot = s.light_sources[1];
+  EXPECT_EQ(spot.kind, sc::Light::Kind::Spot);
+  EXPECT_EQ(spot.name, "light1");
+  EXPECT_NEAR(spot.direction.y, -1, 1e-15);  // normalised
+  EXPECT_NEAR(spot.inner_cone, 20 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(spot.outer_cone, 40 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(sc::luma(spot.intensity) * sc::kLuminousEfficacy * sc::intensity_solid_angle(spot), 800, 1e-9);
+  EXPECT_NEAR(spot.intensity.r, spot.intensity.b, 1e-15);  // white
+  // 50000 lx of parallel light.
+  const sc::Light& sun = s.light_sources[2];
+  EXPECT_EQ(sun.kind, sc::Light::Kind::Directional);
+  EXPECT_NEAR(sc::illuminance_lux(sun.irradiance), 50000, 1e-9);
+  EXPECT_NEAR(sc::length(sun.direction), 1, 1e-15);
+  // The lights are part of what a solution depends on.
+  sc::Scene moved = s;
+  moved.light_sources[0].position.x += 0.1;
+  EXPECT_NE(moved.fingerprint(), s.fingerprint());
+  // Broken: each named where it is.
+  expect_error("lights/no_type.toml", Kind::Invalid, {"no_type.toml:4:", "needs a type"});
+  expect_error("lights/unknown_type.toml", Kind::Invalid, {"unknown_type.toml:5:", "unknown type 'area'"});
+  expect_error("lights/spot_no_direction.toml", Kind::Invalid, {"spot_no_direction.toml:4:", "needs a direction"});
+  expect_error("lights/both_strengths.toml", Kind::Invalid, {"both_strengths.toml:8:", "both intensity and lumens"});
+  expect_error("lights/bad_cones.toml", Kind::Invalid, {"bad_cones.toml:4:", "inner 50", "outer 30", "0 <= inner <= outer"});
+  expect_error("lights/directional_lumens.toml", Kind::Invalid, {"directional_lumens.toml:7:", "by its illuminance"});
+  expect_error("lights/same_name.toml", Kind::Invalid, {"same_name.toml:10:", "a second light named 'a'"});
+  expect_error("lights/negative_intensity.toml", Kind::Invalid, {"negative_intensity.toml:7:", "intensity -5", ">= 0"});
+  expect_error("lights/black.toml", Kind::Invalid, {"black.toml:8:", "luminance (Y) above 0"});
+  expect_error("lights/zero_direction.toml", Kind::Invalid, {"zero_direction.toml:4:", "zero vector"});
+  expect_error("lights/not_tables.toml", Kind::Invalid, {"not_tables.toml:1:", "array of tables"});
+  const auto unknown = sc::load_scene(fixture("lights/unknown_key.toml"));
+  EXPECT_TRUE(has_warning(unknown.warnings, "unknown key 'brightness'"));
+}
+
 // Fuzzing findings, each with its input kept as a fixture (and a seed of fuzz/):
 // an OFF line joined by a trailing backslash was read from a freed buffer
 // (fuzz_joined_lines.off: a use after free under ASan); a PLY element of no properties

@@ -6,6 +6,10 @@
 // particle on the one chosen; the gather pass samples the light one sends to a point.
 
 #include <cstdint>
+#include <string>
+#include <vector>
+
+#include "qmcrad/scene/scene.hpp"
 
 namespace qmcrad::solver {
 
@@ -28,6 +32,18 @@ struct EmitterRef {
   EmitterKind kind = EmitterKind::Triangle;
   bool two_sided = false;
 };
+
+/// A scene's light as the tools list it: each light source by itself, the emitting
+/// triangles as one entry (kind "surfaces", count their number).
+struct LightSummary {
+  std::string kind;  ///< "surfaces", "point", "spot", "directional"
+  std::string name;  ///< the light source's; "emissive triangles" for the surfaces
+  std::size_t count = 1;
+  /// The power the particle pass emits, W per channel (both sides of two-sided emitters;
+  /// a directional light's through the scene's bounding disc).
+  scene::Color flux;
+};
+std::vector<LightSummary> light_summary(const scene::Scene& scene);
 
 /// A triangle index that is none: where a particle starts off every surface.
 inline constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
