@@ -117,6 +117,7 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   e.vertex_attributes.emplace_back("_RADIANCE", smooth.values);
   e.vertex_attributes.emplace_back("_IRRADIANCE", smooth.irradiance);
   e.cameras = scene.cameras;
+  e.lights = scene.light_sources;
   // One-sided elements, then two-sided ones: the order the writer's primitives take.
   std::vector<std::size_t> order;
   for (int pass = 0; pass < 2; ++pass)

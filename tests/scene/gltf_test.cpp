@@ -10,6 +10,7 @@
 #include "helpers.hpp"
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/photometry.hpp"
 
 namespace sc = qmcrad::scene;
 using Kind = sc::SceneError::Kind;
@@ -106,12 +107,65 @@ TEST(ImportGltf, BrokenFilesNameTheFault) {
   expect_error("gltf/past_view.gltf", Kind::Invalid,
                {"past_view.gltf: /accessors/0: its 400 elements run past the end of bufferView 0"});
   expect_error("gltf/position_vec2.gltf", Kind::Invalid, {"/accessors/0: type VEC2 where VEC3 is needed", "POSITION"});
-  expect_error("gltf/draco_required.gltf", Kind::Invalid, {"/extensionsRequired: the file requires KHR_draco_mesh_compression"});
+  expect_error("gltf/draco_required.gltf", Kind::Invalid,
+               {"/extensionsRequired: the file requires KHR_draco_mesh_compression", "decompress it first"});
   expect_error("gltf/missing_bin.gltf", Kind::Unreadable,
                {"missing_bin.gltf: not a readable glTF 2.0 file", "features_missing.bin"});
   expect_error("gltf/not_json.gltf", Kind::Unreadable, {"not_json.gltf: not a readable glTF 2.0 file", "parse error"});
   expect_error("gltf/truncated.glb", Kind::Unreadable, {"truncated.glb: not a readable glTF 2.0 file"});
   expect_error("gltf/nowhere.glb", Kind::Unreadable, {"nowhere.glb", "cannot open"});
+}
+
+// KHR_lights_punctual as Blender 3.4 writes it (make_fixtures.py, lit_room): the lights
+// are read in candela with their colour's hue, placed by their nodes, shining down -z.
+TEST(ImportGltf, PunctualLightsAsBlenderWritesThem) {
+  const auto loaded = sc::load_scene(fixture("gltf/lit_room.gltf"));
+  const sc::Scene& s = loaded.scene;
+  EXPECT_TRUE(s.lights.empty());
+  ASSERT_EQ(s.light_sources.size(), 2u);
+  const sc::Light &lamp = s.light_sources[0], &spot = s.light_sources[1];
+  EXPECT_EQ(lamp.kind, sc::Light::Kind::Point);
+  EXPECT_EQ(lamp.name, "Lamp");
+  EXPECT_NEAR(lamp.position.x, 2, 1e-12);
+  EXPECT_NEAR(lamp.position.y, 2, 1e-12);
+  EXPECT_NEAR(lamp.position.z, 1.5, 1e-12);
+  EXPECT_NEAR(sc::kLuminousEfficacy * sc::luma(lamp.intensity), 100, 1e-9);
+  EXPECT_EQ(spot.kind, sc::Light::Kind::Spot);
+  EXPECT_NEAR(spot.direction.y, -1, 1e-7);  // a quarter turn about x takes -z to -y (7 digits: the file's)
+  EXPECT_NEAR(spot.inner_cone, 0.3, 1e-15);
+  EXPECT_NEAR(spot.outer_cone, 0.6, 1e-15);
+  EXPECT_NEAR(sc::kLuminousEfficacy * sc::luma(spot.intensity), 500, 1e-9);
+  EXPECT_NEAR(spot.intensity.b / spot.intensity.r, 0.8, 1e-12);
+  EXPECT_TRUE(has_warning(loaded.warnings, "light 'Spot': range is ignored"));
+  EXPECT_TRUE(has_warning(loaded.warnings, "made by Blender, whose exporter drops area lights"));
+}
+
+// The export writes the light sources back: read again, every kind is the same light (to
+// the rounding of the node's quaternion and of the candela's Y).
+TEST(ExportGltf, LightSourcesReadBackAsTheSameLights) {
+  const sc::Scene s = sc::load_scene(fixture("lights/lights.toml")).scene;
+  const std::string path = ::testing::TempDir() + "lights.glb";
+  sc::write_glb(sc::gltf_of(s), path);
+  const sc::Scene r = sc::load_scene(path).scene;
+  ASSERT_EQ(r.light_sources.size(), s.light_sources.size());
+  for (std::size_t k = 0; k < s.light_sources.size(); ++k) {
+    const sc::Light &a = s.light_sources[k], &b = r.light_sources[k];
+    EXPECT_EQ(a.kind, b.kind) << k;
+    EXPECT_EQ(a.name, b.name) << k;
+    if (a.kind != sc::Light::Kind::Directional) {
+      EXPECT_NEAR(sc::length(a.position - b.position), 0, 1e-12) << k;
+    }
+    if (a.kind != sc::Light::Kind::Point) {
+      EXPECT_NEAR(sc::length(a.direction - b.direction), 0, 1e-12) << k;
+    }
+    for (const auto& [x, y] : {std::pair{a.intensity, b.intensity}, std::pair{a.irradiance, b.irradiance}}) {
+      EXPECT_NEAR(x.r, y.r, 1e-12 * (1 + x.r)) << k;
+      EXPECT_NEAR(x.g, y.g, 1e-12 * (1 + x.g)) << k;
+      EXPECT_NEAR(x.b, y.b, 1e-12 * (1 + x.b)) << k;
+    }
+    EXPECT_NEAR(a.inner_cone, b.inner_cone, 1e-15) << k;
+    EXPECT_NEAR(a.outer_cone, b.outer_cone, 1e-15) << k;
+  }
 }
 
 TEST(ExportGltf, AWrittenSceneReadsBackAsTheSameScene) {

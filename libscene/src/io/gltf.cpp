@@ -22,6 +22,7 @@
 #include <set>
 
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/photometry.hpp"
 #include "../text.hpp"
 
 namespace qmcrad::scene {
@@ -106,12 +107,18 @@ class Reader {
   void check_required_extensions() {
     // Geometry compression and quantisation change what the accessors hold; refuse them
     // by name rather than read numbers that mean something else.
-    static const std::set<std::string> known{"KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit"};
-    for (const std::string& e : model_.extensionsRequired)
-      if (!known.count(e))
-        throw invalid({path_, 0},
-                      "/extensionsRequired: the file requires " + e +
-                          ", which qmcrad does not read (decompress it first, e.g. gltf-transform copy --no-compress)");
+    static const std::set<std::string> known{"KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit",
+                                             "KHR_lights_punctual"};
+    static const std::set<std::string> compressed{"KHR_draco_mesh_compression", "EXT_meshopt_compression"};
+    for (const std::string& e : model_.extensionsRequired) {
+      if (known.count(e)) continue;
+      std::string hint = "remove the requirement, or what the extension adds, with a glTF editor";
+      if (compressed.count(e))
+        hint = "decompress it first, e.g. gltf-transform copy --no-compress";
+      else if (e == "KHR_mesh_quantization")
+        hint = "dequantise it first, e.g. gltf-transform dequantize";
+      throw invalid({path_, 0}, "/extensionsRequired: the file requires " + e + ", which qmcrad does not read (" + hint + ")");
+    }
   }
 
   // The mean linear colour of a texture (texels are sRGB-encoded for base and emissive
@@ -308,6 +315,11 @@ class Reader {
       add_mesh(node.mesh, world, where);
     }
     if (node.camera >= 0) add_camera(node.camera, world, where);
+    if (auto e = node.extensions.find("KHR_lights_punctual"); e != node.extensions.end()) {
+      const tinygltf::Value& light = e->second.Get("light");
+      if (!light.IsInt() && !light.IsNumber()) fail(where + "/extensions/KHR_lights_punctual", "its light is not an index");
+      add_light(light.IsInt() ? light.Get<int>() : static_cast<int>(light.Get<double>()), world, where);
+    }
     stack.push_back(index);
     for (int c : node.children) visit(c, world, stack);
     stack.pop_back();
@@ -521,6 +533,55 @@ class Reader {
     mesh_.cameras.push_back(c);
   }
 
+  // A KHR_lights_punctual light of a node: point and spot in candela, directional in lux,
+  // its colour (linear) the hue; it shines down the node's -z (from its origin).
+  void add_light(int index, const Mat4& world, const std::string& node_where) {
+    if (index < 0 || index >= static_cast<int>(model_.lights.size()))
+      fail(node_where + "/extensions/KHR_lights_punctual", "light " + std::to_string(index) + " does not exist");
+    const tinygltf::Light& g = model_.lights[static_cast<std::size_t>(index)];
+    const std::string where = "/extensions/KHR_lights_punctual/lights/" + std::to_string(index);
+    Light l;
+    l.name = g.name.empty() ? "light" + std::to_string(index) : g.name;
+    if (g.type == "point")
+      l.kind = Light::Kind::Point;
+    else if (g.type == "spot")
+      l.kind = Light::Kind::Spot;
+    else if (g.type == "directional")
+      l.kind = Light::Kind::Directional;
+    else
+      fail(where + "/type", "unknown light type '" + g.type + "' (point, spot or directional)");
+    Color colour{1, 1, 1};
+    if (g.color.size() == 3) colour = {g.color[0], g.color[1], g.color[2]};
+    if (!(colour.r >= 0 && colour.g >= 0 && colour.b >= 0) || !std::isfinite(colour.sum()))
+      fail(where + "/color", "the colour must be finite and >= 0");
+    if (!(g.intensity >= 0) || !std::isfinite(g.intensity)) fail(where + "/intensity", "the intensity must be finite and >= 0");
+    if (!(luma(colour) > 0) || g.intensity == 0) {
+      warn(where + ": light '" + l.name + "' gives no light (black or of intensity 0): skipped");
+      return;
+    }
+    const Color hue = (1 / luma(colour)) * colour;
+    if (g.range > 0) warn(where + ": light '" + l.name + "': range is ignored (light has no range: it falls off as 1/d^2)");
+    l.position = transform_point(world, {0, 0, 0});
+    l.direction = transform_direction(world, {0, 0, -1});
+    if (!(length(l.direction) > 0)) fail(node_where, "light '" + l.name + "' has a degenerate transform");
+    if (l.kind == Light::Kind::Directional) {
+      l.irradiance = (g.intensity / kLuminousEfficacy) * hue;
+    } else {
+      l.intensity = (g.intensity / kLuminousEfficacy) * hue;
+      if (l.kind == Light::Kind::Spot) {
+        l.inner_cone = g.spot.innerConeAngle, l.outer_cone = g.spot.outerConeAngle;
+        // The specification asks inner < outer <= pi / 2; a wider or hard-edged spot (qmcrad's
+        // own export of a scene file's) is read as what it says.
+        if (!(l.inner_cone >= 0 && l.inner_cone <= l.outer_cone && l.outer_cone > 0 && l.outer_cone <= std::numbers::pi))
+          fail(where + "/spot", "its cone angles (inner " + std::to_string(l.inner_cone) + ", outer " +
+                                    std::to_string(l.outer_cone) + " radians) need 0 <= inner <= outer <= pi, outer > 0");
+      }
+    }
+    for (const Light& other : mesh_.lights)
+      if (other.name == l.name) l.name += "-" + std::to_string(mesh_.lights.size());
+    mesh_.lights.push_back(l);
+  }
+
   void report_skipped() {
     std::vector<std::uint8_t> used(mesh_.materials.size(), 0);
     for (std::uint32_t m : mesh_.triangle_material) used[m] = 1;
@@ -530,9 +591,13 @@ class Reader {
     if (skipped_primitives_)
       warn(std::to_string(skipped_primitives_) + " primitive(s) of points or lines are skipped (first: " + first_skipped_ + ")");
     if (repeated_) warn(std::to_string(repeated_) + " triangle(s) with a repeated vertex index are dropped");
-    if (model_.extensionsUsed.end() !=
-        std::find(model_.extensionsUsed.begin(), model_.extensionsUsed.end(), "KHR_lights_punctual"))
-      warn("KHR_lights_punctual lights (point, spot, directional) are not read: light comes from emissive surfaces only");
+    // Blender writes no area lights (glTF has none): a room that had one loses it silently.
+    bool emits = false;
+    for (const Material& m : mesh_.materials) emits = emits || m.emits();
+    if (model_.asset.generator.find("Blender") != std::string::npos && (!mesh_.lights.empty() || !emits))
+      warn(
+          "made by Blender, whose exporter drops area lights (glTF has none): if the .blend had one, model it as an "
+          "emissive mesh or give it in a scene file's [[lights]]");
   }
 
   MeshData builder_finish() {

@@ -14,6 +14,7 @@
 
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/files.hpp"
+#include "qmcrad/scene/photometry.hpp"
 #include "../text.hpp"
 
 namespace qmcrad::scene {
@@ -119,11 +120,13 @@ class GlbBuilder {
     doc_["nodes"] = json::array({{{"name", e_.name.empty() ? "mesh" : e_.name}, {"mesh", 0}}});
     json roots = json::array({0});
     cameras(roots);
+    lights(roots);
     doc_["scenes"] = json::array({{{"nodes", roots}}});
     doc_["scene"] = 0;
     std::vector<std::string> used;
     if (e_.unlit) used.emplace_back("KHR_materials_unlit");
     if (uses_strength_) used.emplace_back("KHR_materials_emissive_strength");
+    if (!e_.lights.empty()) used.emplace_back("KHR_lights_punctual");
     if (!used.empty()) doc_["extensionsUsed"] = used;
     std::vector<unsigned char>& b = bin_.bytes();
     while (b.size() % 4) b.push_back(0);
@@ -290,6 +293,38 @@ class GlbBuilder {
     }
   }
 
+  // The light sources as KHR_lights_punctual lights on nodes that turn -z to their
+  // direction, added to the scene's roots: candela (lux) of the colour's Y, the colour
+  // scaled to a largest channel of 1 (glTF's range).
+  void lights(json& roots) {
+    if (e_.lights.empty()) return;
+    json list = json::array();
+    for (const Light& l : e_.lights) {
+      const bool directional = l.kind == Light::Kind::Directional;
+      const Color& value = directional ? l.irradiance : l.intensity;
+      const double most = value.max();
+      const Color colour = most > 0 ? (1 / most) * value : Color{1, 1, 1};
+      json g = {{"name", l.name},
+                {"type", light_kind_name(l.kind)},
+                {"color", {colour.r, colour.g, colour.b}},
+                {"intensity", kLuminousEfficacy * luma(value)}};
+      if (l.kind == Light::Kind::Spot) g["spot"] = {{"innerConeAngle", l.inner_cone}, {"outerConeAngle", l.outer_cone}};
+      list.push_back(g);
+      Camera pose;  // the node's pose: -z along the direction, +y up unless parallel to it
+      pose.eye = l.position;
+      pose.look_at = l.position + l.direction;
+      pose.up = std::abs(l.direction.y) > 0.99 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+      const auto q = look_rotation(pose);
+      json node = {{"name", l.name},
+                   {"rotation", {q[0], q[1], q[2], q[3]}},
+                   {"extensions", {{"KHR_lights_punctual", {{"light", list.size() - 1}}}}}};
+      if (!directional) node["translation"] = {l.position.x, l.position.y, l.position.z};
+      doc_["nodes"].push_back(node);
+      roots.push_back(doc_["nodes"].size() - 1);
+    }
+    doc_["extensions"]["KHR_lights_punctual"]["lights"] = list;
+  }
+
   // The container: header, JSON chunk (padded with spaces), BIN chunk (padded with zeros).
   std::vector<unsigned char> container() const {
     const std::vector<unsigned char>& b = bin_.bytes();
@@ -335,6 +370,7 @@ GltfExport gltf_of(const Scene& s) {
   e.triangle_two_sided = s.two_sided;
   e.materials = s.materials;
   e.cameras = s.cameras;
+  e.lights = s.light_sources;
   return e;
 }
 

@@ -111,6 +111,17 @@ std::map<std::string, std::string> raw_table(const toml::node& n, const std::str
   return out;
 }
 
+// A mesh file's own lights (glTF), scaled with it; a name another mesh's light has gets
+// the mesh's index.
+void append_lights(Scene& scene, const MeshSpec& spec, const MeshData& mesh, std::size_t mesh_index) {
+  for (Light l : mesh.lights) {
+    l.position = spec.scale * l.position;
+    for (const Light& other : scene.light_sources)
+      if (other.name == l.name) l.name += "-" + std::to_string(mesh_index);
+    scene.light_sources.push_back(std::move(l));
+  }
+}
+
 // Merges the meshes into one scene, resolving each face's material: a scene-file
 // definition of its name, else the mesh file's, else the mesh's default.
 Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, MeshData>>& meshes, Diagnostics& warnings,
@@ -130,7 +141,8 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
   const bool any_normals =
       std::any_of(meshes.begin(), meshes.end(), [](const auto& m) { return !m.second.corner_normals.empty(); });
   std::map<std::string, std::uint32_t> surface_index;  // surface name -> index into scene.surface_names
-  for (const auto& [spec, mesh] : meshes) {
+  for (std::size_t mesh_index = 0; mesh_index < meshes.size(); ++mesh_index) {
+    const auto& [spec, mesh] = meshes[mesh_index];
     Material fallback = default_material();
     if (!spec.material.empty()) {
       auto o = overrides.find(spec.material);
@@ -204,6 +216,7 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
       const bool from_file = !mesh.triangle_two_sided.empty() && mesh.triangle_two_sided[t];
       scene.two_sided.push_back(spec.two_sided.value_or(from_file) ? 1 : 0);
     }
+    append_lights(scene, spec, mesh, mesh_index);
   }
   scene.finalize();
   return scene;

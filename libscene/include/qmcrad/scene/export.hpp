@@ -53,7 +53,10 @@ struct GltfExport {
   /// RGB, one per position, any finite value: e.g. "_RADIANCE".
   std::vector<std::pair<std::string, std::vector<Color>>> vertex_attributes;
   std::vector<Camera> cameras;  ///< camera nodes (perspective, the image's aspect ratio)
-  std::string extras;           ///< a JSON object: the mesh's extras ("": none)
+  /// KHR_lights_punctual lights on nodes (candela and lux with the colour scaled to a
+  /// largest channel of 1: what read_gltf reads back as the same light).
+  std::vector<Light> lights;
+  std::string extras;  ///< a JSON object: the mesh's extras ("": none)
   /// Per-triangle arrays, in the glb's triangle order (primitives in (material,
   /// sidedness) order, each's triangles in their order): accessors of the binary buffer,
   /// unsigned ints (integer) or floats, `components` values per triangle (1 or 3); each is

@@ -34,6 +34,8 @@ struct MeshData {
   std::vector<std::uint32_t> triangle_group;
   /// The file's own cameras (glTF camera nodes); empty: the file has none.
   std::vector<Camera> cameras;
+  /// The file's own light sources (glTF KHR_lights_punctual); empty: none.
+  std::vector<Light> lights;
   std::size_t polygons = 0;               ///< faces read (before triangulation)
   std::size_t polygons_triangulated = 0;  ///< faces with more than 3 vertices
   Diagnostics warnings;
