@@ -6,7 +6,7 @@
 set(QMCRAD_FUZZ_RUNS 30000 CACHE STRING "Inputs each fuzz.FORMAT test runs")
 set(fixtures ${PROJECT_SOURCE_DIR}/tests/scene/fixtures)
 add_custom_target(qmcrad-fuzz)
-foreach(format obj mtl ply off stl gltf scene)
+foreach(format obj mtl ply off stl gltf scene ies ldt)
   if(format STREQUAL "gltf")
     file(GLOB_RECURSE seeds ${fixtures}/*.gltf ${fixtures}/*.glb)
   elseif(format STREQUAL "scene")

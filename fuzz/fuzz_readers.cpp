@@ -1,5 +1,5 @@
 // A libFuzzer harness for one of libscene's readers (QMCRAD_FUZZ_FORMAT: obj, mtl, ply,
-// off, stl, gltf, scene). Each input is written to a file of its format and loaded as a
+// off, stl, gltf, scene, and the photometric files ies and ldt). Each input is written to a file of its format and loaded as a
 // user's file would be (load_scene: read, assemble, finalize), then validated (welding,
 // topology; CGAL's self-intersection test left out, as it is slow on large random soups).
 // A SceneError is the documented answer to a bad file; anything else that escapes, and
@@ -18,6 +18,7 @@
 
 #include "qmcrad/scene/error.hpp"
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/photometric.hpp"
 #include "qmcrad/scene/validate.hpp"
 
 namespace {
@@ -73,6 +74,14 @@ fs::path stage(std::string_view format, std::string_view data) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const fs::path path = stage(QMCRAD_FUZZ_FORMAT, std::string_view(reinterpret_cast<const char*>(data), size));
   try {
+    const std::string_view format = QMCRAD_FUZZ_FORMAT;
+    if (format == "ies" || format == "ldt") {  // a luminaire's table, read and interpolated
+      const qmcrad::scene::PhotometricTable t = qmcrad::scene::read_photometric(path.string());
+      double sum = t.flux;
+      for (double c = -30; c < 400; c += 37) sum += t.candela_at(c, 0.37 * (c + 30));
+      if (!(sum >= 0)) std::abort();  // candela are >= 0: so is any interpolation of them
+      return 0;
+    }
     const qmcrad::scene::LoadedScene loaded = qmcrad::scene::load_scene(path.string());
     qmcrad::scene::ValidationOptions o;
     o.self_intersections = false;

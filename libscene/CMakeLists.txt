@@ -27,6 +27,7 @@ qmcrad_library(scene
     src/io/gltf.cpp
     src/io/import.cpp
     src/io/scene_file.cpp
+    src/io/photometric.cpp
     src/io/files.cpp
     src/io/export.cpp
     src/io/gltf_export.cpp

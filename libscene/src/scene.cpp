@@ -91,6 +91,7 @@ double intensity_solid_angle(const Light& light) {
       const double ci = std::cos(light.inner_cone), co = std::cos(light.outer_cone);
       return 2 * std::numbers::pi * ((1 - ci) + (ci - co) / 3);
     }
+    case Light::Kind::Goniometric: return light.table ? light.table->flux : 0.0;
     case Light::Kind::Directional: break;
   }
   return 0;
@@ -101,6 +102,7 @@ const char* light_kind_name(Light::Kind kind) {
     case Light::Kind::Point: return "point";
     case Light::Kind::Spot: return "spot";
     case Light::Kind::Directional: return "directional";
+    case Light::Kind::Goniometric: return "goniometric";
   }
   return "?";
 }
@@ -121,6 +123,14 @@ void check_light(Light& l, const std::string& source) {
     l.direction = (1 / len) * l.direction;
   }
   if (!non_negative(l.intensity)) throw fail("its intensity must be finite and >= 0 in every channel");
+  if (l.kind == Light::Kind::Goniometric) {
+    if (!l.table || l.table->c.size() < 2 || l.table->gamma.empty()) throw fail("it has no photometric table");
+    // c0 at right angles to the nadir: its part across it, made a unit vector.
+    const Vec3 across = l.c0 - dot(l.c0, l.direction) * l.direction;
+    if (!is_finite(l.c0) || !(length(across) > 1e-9 * length(l.c0)))
+      throw fail("its c0 must not be parallel to its direction (the C = 0 half-plane needs a direction across it)");
+    l.c0 = (1 / length(across)) * across;
+  }
   if (!non_negative(l.irradiance)) throw fail("its illuminance must be finite and >= 0 in every channel");
   if (l.kind == Light::Kind::Spot &&
       !(l.inner_cone >= 0 && l.inner_cone <= l.outer_cone && l.outer_cone > 0 && l.outer_cone <= std::numbers::pi))
@@ -227,6 +237,14 @@ std::uint64_t Scene::fingerprint() const {
     h.add(l.irradiance);
     h.add(l.inner_cone);
     h.add(l.outer_cone);
+    if (l.table) {
+      h.add(l.c0.x);
+      h.add(l.c0.y);
+      h.add(l.c0.z);
+      for (const double a : l.table->c) h.add(a);
+      for (const double a : l.table->gamma) h.add(a);
+      for (const double v : l.table->candela) h.add(v);
+    }
   }
   return h.value();
 }

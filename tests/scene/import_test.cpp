@@ -357,6 +357,27 @@ TEST(SceneFile, LightSourcesInCandelaLumensAndLux) {
   EXPECT_TRUE(has_warning(unknown.warnings, "unknown key 'brightness'"));
 }
 
+TEST(SceneFile, LuminairesFromPhotometricFiles) {
+  const auto loaded = sc::load_scene(fixture("lights/luminaires.toml"));
+  const sc::Scene& s = loaded.scene;
+  ASSERT_EQ(s.light_sources.size(), 3u);
+  const sc::Light &a = s.light_sources[0], &b = s.light_sources[1], &e = s.light_sources[2];
+  EXPECT_EQ(a.kind, sc::Light::Kind::Goniometric);
+  EXPECT_EQ(a.table, b.table);    // one file, read once
+  EXPECT_NEAR(a.c0.x, 1, 1e-15);  // made perpendicular to the nadir
+  EXPECT_NEAR(a.c0.y, 0, 1e-15);
+  // As measured: 1 W/sr per 179 cd; scaled to 500 lm with a warm hue.
+  EXPECT_NEAR(sc::luma(a.intensity) * sc::kLuminousEfficacy, 1, 1e-12);
+  EXPECT_NEAR(sc::kLuminousEfficacy * sc::luma(b.intensity) * sc::intensity_solid_angle(b), 500, 1e-9);
+  EXPECT_NEAR(b.intensity.b / b.intensity.r, 0.6, 1e-12);
+  EXPECT_EQ(e.table->format, "EULUMDAT");
+  EXPECT_NEAR(sc::intensity_solid_angle(a), a.table->flux, 0);
+  expect_error("lights/missing_ies.toml", Kind::Unreadable, {"missing_ies.toml:5:", "nowhere.ies", "does not exist"});
+  expect_error("lights/spot_ies.toml", Kind::Invalid, {"spot_ies.toml:6:", "a light with ies is goniometric"});
+  expect_error("lights/c0_parallel.toml", Kind::Invalid, {"c0_parallel.toml:4:", "c0 must not be parallel"});
+  expect_error("lights/broken_ies.toml", Kind::Invalid, {"negative.ies:9:", "candela -5"});
+}
+
 // Fuzzing findings, each with its input kept as a fixture (and a seed of fuzz/):
 // an OFF line joined by a trailing backslash was read from a freed buffer
 // (fuzz_joined_lines.off: a use after free under ASan); a PLY element of no properties

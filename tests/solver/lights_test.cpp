@@ -7,12 +7,15 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "../../libsolver/src/emitters/emitters.hpp"  // internal: the emitter interface
 #include "../../libsolver/src/light_choice.hpp"       // internal: the light rules
 #include "helpers.hpp"
+#include "qmcrad/scene/photometric.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/solver/render.hpp"
 
@@ -94,6 +97,30 @@ sc::Light spot(sc::Vec3 p, sc::Vec3 axis, double inner_deg, double outer_deg, sc
   l.inner_cone = inner_deg * pi / 180;
   l.outer_cone = outer_deg * pi / 180;
   return l;
+}
+
+// A luminaire of a fixture file at p, its nadir down (-z), C = 0 along +x, 1 W/sr per cd.
+sc::Light luminaire(sc::Vec3 p, const std::string& file) {
+  sc::Light l;
+  l.kind = sc::Light::Kind::Goniometric;
+  l.name = file;
+  l.position = p;
+  l.direction = {0, 0, -1};
+  l.c0 = {1, 0, 0};
+  l.intensity = {1, 1, 1};
+  l.table = std::make_shared<const sc::PhotometricTable>(
+      sc::read_photometric(std::string(QMCRAD_SCENE_FIXTURES) + "photometric/files/" + file));
+  return l;
+}
+
+// The documented orientation, computed apart from the solver: gamma from the nadir, C
+// anticlockwise from +x seen from above (towards +y), in degrees.
+double candela_from(const sc::Light& l, sc::Vec3 x) {
+  const sc::Vec3 v = x - l.position;
+  const double gamma = std::acos(-v.z / sc::length(v)) * 180 / pi;
+  double c = std::atan2(v.y, v.x) * 180 / pi;
+  if (c < 0) c += 360;
+  return l.table->candela_at(c, gamma);
 }
 
 // The solid angle of triangle (A, B, C) seen from x (Van Oosterom and Strackee 1983).
@@ -251,25 +278,83 @@ TEST(Lights, ADirectionalLightGivesItsIlluminanceTimesTheCosine) {
   EXPECT_NEAR(sol.total_power.r / (100 * pi * R * R), 1, 1e-15);
 }
 
-// A closed room of reflectance rho lit by a point or a spot: truncated walks deposit
-// Phi (1 + rho + ... + rho^M) in all, exactly (power is an integer of 2^-60 units: the
-// rounding of each reflection is below 1e-17 of it), so the mean illuminance is
-// Phi / (A (1 - rho)) to the series' tail rho^(M+1) and rounding; flux is conserved to the
-// last bit.
+// A closed room of reflectance rho lit by a point, or a spot and a luminaire of a
+// EULUMDAT file: truncated walks deposit what they emit times 1 + rho + ... + rho^M, exactly
+// (power is an integer of 2^-60 units: each reflection's rounding is below 1e-17 of it),
+// and emitted = absorbed + escaped + truncated to the last bit. With one light every path
+// emits Phi / N: the mean illuminance is Phi / (A (1 - rho)) to rounding. With two, the
+// paths' share of each is the Sobol first coordinate's, within 1 / N (6e-5) of the powers'.
 TEST(Lights, AClosedRoomHoldsTheLightsExactFlux) {
-  for (const bool is_spot : {false, true}) {
+  for (const bool two : {false, true}) {
     sc::Scene s = closed_room(3, 0.6);
-    s.light_sources = {is_spot ? spot({0.1, 0.2, 0.9}, {0.2, -0.1, -1}, 15, 60, {3, 2, 1}) : point({0.1, 0.2, 0.3}, {3, 2, 1})};
+    s.light_sources = {two ? spot({0.1, 0.2, 0.9}, {0.2, -0.1, -1}, 15, 60, {3, 2, 1}) : point({0.1, 0.2, 0.3}, {3, 2, 1})};
+    if (two) s.light_sources.push_back(luminaire({-0.3, 0.1, 0.5}, "isym3.ldt"));
     s.finalize();
     const std::uint32_t M = 80;  // 0.6^81 = 1e-18: the tail is below rounding
-    const sv::Solution sol = trace(s, 1 << 14, M, sv::Termination::Truncated);
+    const std::uint64_t paths = 1 << 14;
+    const sv::Solution sol = trace(s, paths, M, sv::Termination::Truncated);
     const sv::Tallies& T = sol.tallies;
     for (std::size_t c = 0; c < 3; ++c) EXPECT_TRUE(T.emitted[c] == T.absorbed[c] + T.escaped[c] + T.truncated[c]) << c;
     EXPECT_TRUE(T.escaped[0] == 0);  // closed: nothing leaves
-    const double phi = sc::intensity_solid_angle(s.light_sources[0]) * 3;
+    double phi = 0;
+    for (const sc::Light& l : s.light_sources) phi += sc::intensity_solid_angle(l) * l.intensity.r;
+    const double emitted = static_cast<double>(T.emitted[0]) / sv::kPowerScale * sol.total_power.r / paths;
     double incoming = 0;
     for (std::uint32_t t = 0; t < s.triangle_count(); ++t) incoming += sv::incoming_power(sol, t, 0);
-    EXPECT_NEAR(incoming / s.total_area / (phi / (s.total_area * (1 - 0.6))), 1, 1e-12) << is_spot;
+    EXPECT_NEAR(incoming / (emitted / (1 - 0.6)), 1, 1e-12) << two;
+    EXPECT_NEAR(emitted / phi, 1, two ? 1.0 / paths : 1e-12) << two;
+    EXPECT_NEAR(incoming / s.total_area / (phi / (s.total_area * (1 - 0.6))), 1, two ? 1.0 / paths : 1e-12) << two;
+  }
+}
+
+// A photometric file's light on a black floor: E = I(C, gamma) cos(gamma) / d^2 at every
+// point, C and gamma in the documented orientation (C = 90 along cross(-nadir, c0) = +y),
+// to rounding (the solver's angles come from atan2 of other products: 1e-9).
+TEST(Lights, AGoniometricLightGivesItsTablesIntensity) {
+  sc::Scene s = floor_scene(5, 4, 0);
+  const sc::Light l = luminaire({0.2, -0.1, 2}, "full.ies");
+  s.light_sources = {l};
+  s.finalize();
+  const sv::Solution sol = trace(s, 1 << 12, 4, sv::Termination::Truncated);
+  const std::vector<sc::Vec3> xs = floor_points(5, 11);
+  const std::vector<sv::PointIrradiance> e = at_floor_points(s, sol, xs);
+  double asymmetry = 0;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const double d = sc::length(l.position - xs[i]);
+    const double exact = candela_from(l, xs[i]) * (l.position.z / d) / (d * d);
+    EXPECT_NEAR(e[i].direct.g / exact, 1, 1e-9) << i;
+    // The table is not symmetric about the C0-C180 plane: a mirrored orientation would fail.
+    const sc::Vec3 mirrored{xs[i].x, 2 * l.position.y - xs[i].y, 0};
+    asymmetry = std::max(asymmetry, std::abs(candela_from(l, mirrored) / candela_from(l, xs[i]) - 1));
+  }
+  EXPECT_GT(asymmetry, 0.1);
+  EXPECT_NEAR(sol.total_power.r / l.table->flux, 1, 1e-12);  // the portable integral and libm's
+}
+
+// Its particles follow the table: each floor triangle receives the integral of I over the
+// solid angle it subtends (a 48 x 48 subdivision of it, midpoints: below 1e-4), within the
+// births' error (as for the point light: measured at most 0.3% at 2^18 paths).
+TEST(Lights, AGoniometricLightsParticlesFollowItsTable) {
+  sc::Scene s = floor_scene(3, 2, 0);
+  const sc::Light l = luminaire({0.4, 0.3, 1.5}, "full.ies");
+  s.light_sources = {l};
+  s.finalize();
+  const sv::Solution sol = trace(s, 1 << 18, 4, sv::Termination::Truncated);
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
+    const sc::Vec3 A = s.vertex(t, 0), B = s.vertex(t, 1), C = s.vertex(t, 2);
+    const int n = 48;
+    double exact = 0;
+    auto at = [&](int i, int j) { return A + (double(i) / n) * (B - A) + (double(j) / n) * (C - A); };
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; i + j < n; ++j) {
+        const sc::Vec3 p = at(i, j), q = at(i + 1, j), r = at(i, j + 1);
+        exact += candela_from(l, (1.0 / 3) * (p + q + r)) * solid_angle(l.position, p, q, r);
+        if (i + j + 1 < n) {
+          const sc::Vec3 u = at(i + 1, j + 1);
+          exact += candela_from(l, (1.0 / 3) * (q + u + r)) * solid_angle(l.position, q, u, r);
+        }
+      }
+    EXPECT_NEAR(sv::incoming_power(sol, t, 0) / exact, 1, 0.01) << t;
   }
 }
 
@@ -302,8 +387,26 @@ TEST(Lights, DeltaEmittersAreOneDirectionAndTheirContributionIsExact) {
   }
 }
 
-// Every rule evaluates each delta light at every eye sample, once, with the weight of the
-// light samples it stands for; the rule's own choice is among the other emitters.
+// A downlight's table (gamma 0-90) sends no particle upward, and its births are the same
+// for the same coordinates (sincos_2pi and Newton's iterations: no libm).
+TEST(Lights, AGoniometricLightsBirthsStayInsideItsTable) {
+  sc::Scene s = floor_scene(1, 1, 0.5);
+  s.light_sources = {luminaire({0, 0, 1}, "down.ies")};
+  s.finalize();
+  const sv::detail::Emitters e(s);
+  ASSERT_EQ(e.ref(0).kind, sv::EmitterKind::Goniometric);
+  for (int i = 0; i < 4096; ++i) {
+    const double u0 = (i + 0.5) / 4096, u2 = std::fmod(0.618034 * i, 1.0), u3 = std::fmod(0.754878 * i, 1.0);
+    const sv::detail::Emission em = e.emit(e.ref(0), u0, 0.5, u2, u3);
+    EXPECT_NEAR(sc::length(em.d), 1, 1e-15);
+    EXPECT_LE(em.d.z, 1e-15) << i;  // gamma <= 90: not above the horizon
+    const sv::detail::Emission again = e.emit(e.ref(0), u0, 0.5, u2, u3);
+    EXPECT_EQ(em.d, again.d);
+  }
+}
+
+// Every rule evaluates each delta light at every eye sample// Every rule evaluates each delta light at every eye sample, once,
+// with the weight of the light samples it stands for; the rule's own choice is among the other emitters.
 TEST(LightRules, DeltaLightsAreEvaluatedAtEverySample) {
   sc::Scene s = qmcrad::test::data_scene("office");
   s.light_sources = {point(s.bounds.centre(), {1, 1, 1}), spot(s.bounds.centre(), {0, -1, 0}, 10, 30, {1, 1, 1})};

@@ -1,7 +1,7 @@
 #pragma once
 // A scene's emitters, the one way both passes reach its light (internal). Emitter k has a
 // kind (EmitterKind) and the kind's own index; each call below dispatches on the kind to
-// its file (triangle.hpp, punctual.hpp). A new kind: a file beside them, an EmitterKind,
+// its file (triangle.hpp, punctual.hpp, goniometric.hpp). A new kind: a file beside them, an EmitterKind,
 // its emitters appended in the constructor, and a case in each switch below.
 
 #include <cstdint>
@@ -10,6 +10,7 @@
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/emitters.hpp"
 #include "emission.hpp"
+#include "goniometric.hpp"
 #include "punctual.hpp"
 #include "triangle.hpp"
 
@@ -19,7 +20,7 @@ class Emitters {
  public:
   // Every emitting triangle, in the order of scene.lights, then the light sources in
   // theirs. The scene must outlive this.
-  explicit Emitters(const scene::Scene& s) : s_(s) {
+  explicit Emitters(const scene::Scene& s) : s_(s), goniometric_(s.light_sources.size()) {
     for (std::size_t k = 0; k < s.lights.size(); ++k) {
       const std::uint32_t t = s.lights[k];
       const bool two = s.is_two_sided(t);
@@ -38,6 +39,11 @@ class Emitters {
         case scene::Light::Kind::Directional:
           refs_.push_back({k, EmitterKind::Directional, false});
           power_.push_back(DirectionalLights::power(s, l));
+          break;
+        case scene::Light::Kind::Goniometric:
+          goniometric_[k] = GoniometricLight(l);
+          refs_.push_back({k, EmitterKind::Goniometric, false});
+          power_.push_back(goniometric_[k].total() * l.intensity);
           break;
       }
     }
@@ -62,6 +68,16 @@ class Emitters {
       case EmitterKind::Point:
       case EmitterKind::Spot: return PointLights::emit(s_.light_sources[e.index], u2, u3);
       case EmitterKind::Directional: return DirectionalLights::emit(s_, s_.light_sources[e.index], u0, u1);
+      case EmitterKind::Goniometric: {
+        const scene::Light& l = s_.light_sources[e.index];
+        Emission em;
+        em.p = l.position;
+        em.d = goniometric_[e.index].direction(l, u0, u2, u3);
+        em.n = em.d;  // no surface: the ray starts epsilon along its own direction
+        em.triangle = kNoTriangle;
+        em.cosine = false;
+        return em;
+      }
     }
     return {};
   }
@@ -72,7 +88,8 @@ class Emitters {
       case EmitterKind::Triangle: TriangleLights::prefetch(s_, e.index, stage); return;
       case EmitterKind::Point:
       case EmitterKind::Spot:
-      case EmitterKind::Directional: return;  // a light source's record is small, and one of few
+      case EmitterKind::Directional:
+      case EmitterKind::Goniometric: return;  // a light source's record is small, and one of few
     }
   }
 
@@ -84,6 +101,7 @@ class Emitters {
       case EmitterKind::Point:
       case EmitterKind::Spot: return PointLights::lights(s_.light_sources[e.index], x);
       case EmitterKind::Directional: return true;
+      case EmitterKind::Goniometric: return goniometric_[e.index].lights(s_.light_sources[e.index], x);
     }
     return false;
   }
@@ -97,7 +115,8 @@ class Emitters {
       case EmitterKind::Triangle: TriangleLights::view(s_, refs_[k].index, x, v); break;
       case EmitterKind::Point:
       case EmitterKind::Spot:
-      case EmitterKind::Directional: break;  // nothing to set up: one direction
+      case EmitterKind::Directional:
+      case EmitterKind::Goniometric: break;  // nothing to set up: one direction
     }
     return v;
   }
@@ -111,6 +130,10 @@ class Emitters {
       case EmitterKind::Point:
       case EmitterKind::Spot: return PointLights::incident(s_.light_sources[refs_[v.emitter].index], x);
       case EmitterKind::Directional: return DirectionalLights::incident(s_, s_.light_sources[refs_[v.emitter].index], x);
+      case EmitterKind::Goniometric: {
+        const std::uint32_t k = refs_[v.emitter].index;
+        return goniometric_[k].incident(s_.light_sources[k], x);
+      }
     }
     return {};
   }
@@ -124,6 +147,10 @@ class Emitters {
       case EmitterKind::Point:
       case EmitterKind::Spot: return PointLights::unoccluded(s_.light_sources[refs_[k].index], x, n);
       case EmitterKind::Directional: return DirectionalLights::unoccluded(s_.light_sources[refs_[k].index], n);
+      case EmitterKind::Goniometric: {
+        const std::uint32_t l = refs_[k].index;
+        return goniometric_[l].unoccluded(s_.light_sources[l], x, n);
+      }
     }
     return 0;
   }
@@ -132,6 +159,7 @@ class Emitters {
   const scene::Scene& s_;
   std::vector<EmitterRef> refs_;
   std::vector<scene::Color> power_;
+  std::vector<GoniometricLight> goniometric_;  // per light source (set for the goniometric ones)
 };
 
 }  // namespace qmcrad::solver::detail

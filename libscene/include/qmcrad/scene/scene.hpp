@@ -8,12 +8,14 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "qmcrad/scene/error.hpp"
 #include "qmcrad/scene/geometry.hpp"
+#include "qmcrad/scene/photometric.hpp"
 
 namespace qmcrad::scene {
 
@@ -72,17 +74,26 @@ struct Light {
     Point,        ///< isotropic intensity from a position
     Spot,         ///< intensity on its axis, KHR_lights_punctual's falloff between the cones
     Directional,  ///< parallel light of an irradiance on a plane facing it, from outside the scene
+    Goniometric,  ///< a photometric file's intensity table (type C) about direction (nadir) and c0
   };
   Kind kind = Kind::Point;
   std::string name;
-  Vec3 position{};           ///< point, spot (m)
-  Vec3 direction{0, 0, -1};  ///< unit (finalize() normalises): a spot's axis; where a directional light travels
-  Color intensity{};         ///< point, spot (on the axis): W/sr
-  Color irradiance{};        ///< directional: W/m^2 on a plane facing it
+  Vec3 position{};  ///< point, spot (m)
+  /// Unit (finalize() normalises): a spot's axis; where a directional light travels; a
+  /// photometric table's nadir (gamma = 0).
+  Vec3 direction{0, 0, -1};
+  /// Goniometric: the table's C = 0 half-plane's direction (finalize() makes it a unit
+  /// vector at right angles to direction); C = 90 lies along cross(-direction, c0).
+  Vec3 c0{1, 0, 0};
+  /// Point, spot (on the axis): W/sr. Goniometric: W/sr per candela of the table.
+  Color intensity{};
+  Color irradiance{};  ///< directional: W/m^2 on a plane facing it
   /// Spot: half-angles of the cones (radians), 0 <= inner <= outer <= pi. Full intensity
   /// inside the inner one, none outside the outer one, between them
   /// ((cos t - cos outer) / (cos inner - cos outer))^2 (spot_falloff).
   double inner_cone = 0, outer_cone = std::numbers::pi / 4;
+  /// Goniometric: the luminaire's table (shared by the lights placed from one file).
+  std::shared_ptr<const PhotometricTable> table;
   friend bool operator==(const Light&, const Light&) = default;
 };
 
@@ -92,9 +103,10 @@ struct Light {
 double spot_falloff(const Light& spot, double cos_t);
 /// The integral over the sphere of a point's or spot's intensity over its axis intensity:
 /// its flux per unit of intensity (sr). A point's is 4 pi; a spot's
-/// 2 pi ((1 - cos inner) + (cos inner - cos outer) / 3). 0 for a directional light.
+/// 2 pi ((1 - cos inner) + (cos inner - cos outer) / 3); a goniometric light's its table's
+/// flux (lm per unit of intensity, which is W/sr per cd). 0 for a directional light.
 double intensity_solid_angle(const Light& light);
-/// The name of a light's kind: "point", "spot", "directional".
+/// The name of a light's kind: "point", "spot", "directional", "goniometric".
 const char* light_kind_name(Light::Kind kind);
 
 struct Bounds {

@@ -18,6 +18,7 @@ enum class EmitterKind : std::uint8_t {
   Point,        ///< a point light: isotropic intensity (a delta in position)
   Spot,         ///< a spot light: intensity on its axis with a falloff between two cones
   Directional,  ///< parallel light from outside the scene (a delta in direction)
+  Goniometric,  ///< a point light with a photometric file's intensity table
 };
 
 /// Whether an emitter of the kind sends light to a point from one direction only (a point
@@ -36,7 +37,7 @@ struct EmitterRef {
 /// A scene's light as the tools list it: each light source by itself, the emitting
 /// triangles as one entry (kind "surfaces", count their number).
 struct LightSummary {
-  std::string kind;  ///< "surfaces", "point", "spot", "directional"
+  std::string kind;  ///< "surfaces", "point", "spot", "directional", "goniometric"
   std::string name;  ///< the light source's; "emissive triangles" for the surfaces
   std::size_t count = 1;
   /// The power the particle pass emits, W per channel (both sides of two-sided emitters;

@@ -1,0 +1,160 @@
+// Photometric files (photometric.hpp): every symmetry of IES LM-63 and EULUMDAT unfolds to
+// the table the same distribution written over the full circle gives; the interpolation
+// is bilinear in the two angles; units and factors are honoured; the flux is the
+// interpolated table's integral; broken files are refused naming file and line.
+// The fixtures are written by fixtures/photometric/files/make_photometric.py.
+
+#include "qmcrad/scene/photometric.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "helpers.hpp"
+
+namespace sc = qmcrad::scene;
+using Kind = sc::SceneError::Kind;
+using namespace qmcrad::scene::testing;
+
+namespace {
+
+sc::PhotometricTable table(const std::string& name) { return sc::read_photometric(fixture("photometric/files/" + name)); }
+
+// f(C, gamma) of the fixtures' "full" shape (make_photometric.py).
+double full_shape(double c, double g) {
+  const double r = std::numbers::pi / 180;
+  return (1000 - 4 * g) * (1 + 0.3 * std::cos(c * r) + 0.2 * std::sin(c * r));
+}
+
+// The largest difference of two tables' interpolations over a grid of directions that
+// falls between their nodes as well as on them.
+double largest_difference(const sc::PhotometricTable& a, const sc::PhotometricTable& b) {
+  double most = 0;
+  for (double c = 0; c < 720; c += 7.3)
+    for (double g = 0; g <= 180; g += 6.1) most = std::max(most, std::abs(a.candela_at(c, g) - b.candela_at(c, g)));
+  return most;
+}
+
+}  // namespace
+
+// One plane, a quadrant, a half (0-180 and 90-270) and the full circle: each file unfolds
+// to the table of the same distribution written over all 16 planes. (The files print six
+// decimals: the nodes agree exactly, and so does everything interpolated between them.)
+TEST(Photometric, EverySymmetryUnfoldsToTheFullCircle) {
+  for (const char* shape : {"one", "quadrant", "half", "half90", "full"}) {
+    const sc::PhotometricTable t = table(std::string(shape) + ".ies"), full = table(std::string("full_") + shape + ".ies");
+    EXPECT_EQ(t.c.front(), 0) << shape;
+    EXPECT_EQ(t.c.back(), 360) << shape;
+    EXPECT_LT(largest_difference(t, full), 1e-9) << shape;
+    EXPECT_NEAR(t.flux / full.flux, 1, 1e-12) << shape;
+  }
+}
+
+// Bilinear in C and gamma: at the nodes the file's values; inside a cell the bilinear mix
+// of its corners; across the 0/360 seam the same.
+TEST(Photometric, IntensityIsBilinearInTheTwoAngles) {
+  const sc::PhotometricTable t = table("full.ies");
+  EXPECT_EQ(t.format, "IES LM-63-2002");
+  EXPECT_EQ(t.rated_lumens, 1000);
+  for (double c = 0; c < 360; c += 22.5)
+    for (double g = 0; g <= 180; g += 22.5) EXPECT_NEAR(t.candela_at(c, g), full_shape(c, g), 5e-7) << c << " " << g;
+  // Cell (C 22.5-45, gamma 45-67.5) at a quarter and two thirds of its sides.
+  const double s = 0.25, u = 2.0 / 3;
+  const double c = 22.5 + s * 22.5, g = 45 + u * 22.5;
+  const double mix = (1 - s) * ((1 - u) * full_shape(22.5, 45) + u * full_shape(22.5, 67.5)) +
+                     s * ((1 - u) * full_shape(45, 45) + u * full_shape(45, 67.5));
+  EXPECT_NEAR(t.candela_at(c, g), mix, 1e-6);
+  // The seam: between C = 337.5 and 360 (= 0), and C in another turn.
+  const double seam = 0.5 * (full_shape(337.5, 90) + full_shape(0, 90));
+  EXPECT_NEAR(t.candela_at(348.75, 90), seam, 1e-6);
+  EXPECT_NEAR(t.candela_at(348.75 - 360, 90), seam, 1e-6);
+}
+
+// A downlight's table (0-90) sends nothing upward, an uplight's (90-180) nothing downward.
+TEST(Photometric, OutsideTheVerticalRangeNothingIsSent) {
+  const sc::PhotometricTable down = table("down.ies"), up = table("up.ies"), full = table("full.ies");
+  for (double c = 0; c < 360; c += 45) {  // on the C nodes: the gamma nodes differ between the files
+    EXPECT_NEAR(down.candela_at(c, 90), full.candela_at(c, 90), 1e-6);
+    EXPECT_EQ(down.candela_at(c, 95), 0);
+    EXPECT_EQ(up.candela_at(c, 85), 0);
+    EXPECT_NEAR(up.candela_at(c, 150), full_shape(c, 150), 1e-6);
+  }
+}
+
+// LM-63-2002: candela x multiplier x ballast factor (the third field is for future use);
+// before 2002, x the ballast-lamp photometric factor too. Absolute photometry has no
+// rated lumens.
+TEST(Photometric, MultiplierAndFactorsAreHonoured) {
+  const sc::PhotometricTable s2002 = table("scaled.ies"), s1995 = table("scaled_1995.ies"), one = table("one.ies");
+  for (double g = 0; g <= 180; g += 10) {
+    EXPECT_NEAR(s2002.candela_at(0, g), 1.8 * one.candela_at(0, g), 1e-9);
+    EXPECT_NEAR(s1995.candela_at(0, g), 0.9 * one.candela_at(0, g), 1e-9);
+  }
+  EXPECT_EQ(s1995.format, "IES LM-63-1995");
+  const sc::PhotometricTable abs = table("absolute.ies");
+  EXPECT_EQ(abs.format, "IES LM-63-2019");
+  EXPECT_EQ(abs.rated_lumens, 0);
+}
+
+// EULUMDAT's five symmetries (cd/klm x 2000 lm / 1000) give the IES files' tables.
+TEST(Photometric, EulumdatEverySymmetry) {
+  const char* shapes[] = {"full", "one", "half", "half90", "quadrant"};
+  for (int isym = 0; isym <= 4; ++isym) {
+    const sc::PhotometricTable l = table("isym" + std::to_string(isym) + ".ldt"), i = table(std::string(shapes[isym]) + ".ies");
+    EXPECT_EQ(l.format, "EULUMDAT");
+    EXPECT_EQ(l.rated_lumens, 2000);
+    // Six decimals of cd/klm, times 2: within 1e-6 at the nodes.
+    EXPECT_LT(largest_difference(l, i), 2e-6) << isym;
+  }
+}
+
+// The flux is the interpolated table's exact integral: 2 pi (2 a - b pi) for the one-plane
+// table a - b gamma (a = 1000 cd, b = 720 / pi cd per radian), linear in gamma and so
+// interpolated exactly; and for the full shape, a fine midpoint sum of the interpolation.
+TEST(Photometric, FluxIsTheInterpolatedTablesIntegral) {
+  const double pi = std::numbers::pi;
+  EXPECT_NEAR(table("one.ies").flux / (2 * pi * (2000 - 720)), 1, 1e-13);
+  const sc::PhotometricTable t = table("full.ies");
+  // 1440 x 2880 midpoints: the bilinear interpolant is smooth within cells, the sum's
+  // error is of order h^2 (a few 1e-7 here) plus the kinks at the nodes (same order).
+  double sum = 0;
+  const int nc = 1440, ng = 2880;
+  for (int i = 0; i < nc; ++i)
+    for (int j = 0; j < ng; ++j) {
+      const double c = (i + 0.5) * 360.0 / nc, g = (j + 0.5) * 180.0 / ng;
+      sum += t.candela_at(c, g) * std::sin(g * pi / 180);
+    }
+  sum *= (2 * pi / nc) * (pi / ng);
+  EXPECT_NEAR(t.flux / sum, 1, 1e-6);
+}
+
+TEST(Photometric, BrokenFilesAreRefusedWithFileAndLine) {
+  const std::string b = "photometric/files/broken/";
+  auto refused = [&](const std::string& name, Kind kind, std::initializer_list<std::string> parts) {
+    try {
+      sc::read_photometric(fixture(b + name));
+      ADD_FAILURE() << name << ": no error";
+    } catch (const sc::SceneError& e) {
+      EXPECT_EQ(e.kind(), kind) << e.what();
+      for (const auto& p : parts)
+        EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << "'" << p << "' not in " << e.what();
+    }
+  };
+  refused("truncated.ies", Kind::Unreadable,
+          {"truncated.ies:10:", "truncated: the counts promise 9 vertical and 1 horizontal", "the file holds 16"});
+  refused("extra_values.ies", Kind::Invalid, {"extra_values.ies:10:", "3 value(s) after the 1 x 9 candela table"});
+  refused("negative.ies", Kind::Invalid, {"negative.ies:9:", "candela -5 at horizontal 0, vertical 45 is negative"});
+  refused("tilt_include.ies", Kind::Invalid, {"tilt_include.ies:4:", "TILT=INCLUDE"});
+  refused("tilt_file.ies", Kind::Invalid, {"tilt_file.ies:4:", "TILT=lamp.tlt"});
+  refused("type_b.ies", Kind::Invalid, {"type_b.ies:5:", "photometric type B"});
+  refused("bad_symmetry.ies", Kind::Invalid, {"bad_symmetry.ies:8:", "horizontal angles from 0 to 45"});
+  refused("descending.ies", Kind::Invalid, {"descending.ies:7:", "vertical angles are not ascending"});
+  refused("isym_planes.ldt", Kind::Invalid, {"isym_planes.ldt:4:", "Isym 4", "multiple of 4, not 18"});
+  refused("isym_contradiction.ldt", Kind::Invalid,
+          {"isym_contradiction.ldt:58:", "Isym 2", "contradicts its C-planes", "0 to 170"});
+  refused("negative.ldt", Kind::Invalid, {"negative.ldt:", "intensity -1 cd/klm at C 0, gamma 0 is negative"});
+  refused("nowhere.ies", Kind::Unreadable, {"nowhere.ies"});
+  EXPECT_THROW(sc::read_photometric(fixture("cube.obj")), sc::SceneError);  // neither .ies nor .ldt
+}
