@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <sstream>
@@ -15,7 +16,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "points.hpp"
+
 #include "common/cli.hpp"
+#include "common/timing.hpp"
 #include "common/exit.hpp"
 #include "common/quality.hpp"
 #include "common/rendered_image.hpp"
@@ -24,6 +28,7 @@
 #include "qmcrad/image/falsecolor.hpp"
 #include "qmcrad/image/io.hpp"
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/render.hpp"
@@ -42,7 +47,7 @@ constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
 using qmcrad::apps::BadCommandLine;
 
 struct Args {
-  std::string scene, solution, camera, display, view, background = "0";
+  std::string scene, solution, camera, display, view, background = "0", points;
   std::vector<std::string> outputs;
   std::string light_choice = "auto", quality, quantity = "radiance", falsecolor;
   double falsecolor_max = 0;
@@ -248,6 +253,36 @@ void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& 
   }
 }
 
+// --points: the irradiance at each point of the CSV, written to the -o CSV.
+int run_points(const Args& a, const sc::Scene& scene, const sv::Solution& solution) {
+  const qmcrad::apps::PointsFile in = qmcrad::apps::read_points(a.points);
+  sv::RenderOptions o = render_options(a);
+  const sc::RayCaster caster(scene, qmcrad::apps::ray_caster_options());
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<sv::PointIrradiance> e = sv::irradiance_at(scene, caster, solution, in.points, o);
+  const double seconds = qmcrad::apps::seconds_since(t0);
+  qmcrad::apps::write_points(a.outputs.front(), in, e);
+  double lo = HUGE_VAL, hi = 0, sum = 0;
+  for (const sv::PointIrradiance& p : e) {
+    const double lx = sc::illuminance_lux(p.total());
+    lo = std::min(lo, lx), hi = std::max(hi, lx), sum += lx;
+  }
+  const double mean = e.empty() ? 0.0 : sum / static_cast<double>(e.size());
+  if (e.empty()) lo = 0;
+  if (a.as_json) {
+    const nlohmann::json j = {
+        {"points", e.size()},           {"output", a.outputs.front()}, {"illuminance_min_lux", lo},
+        {"illuminance_mean_lux", mean}, {"illuminance_max_lux", hi},   {"uniformity_u0", mean > 0 ? lo / mean : 0.0},
+        {"samples_per_point", o.spp},   {"gather", o.gather},          {"seconds", seconds}};
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf(
+        "%zu points, %u samples each (%u gather rays): illuminance min %.4g, mean %.4g, max %.4g lx in %.2f s\nwrote %s\n",
+        e.size(), o.spp, o.gather, lo, mean, hi, seconds, a.outputs.front().c_str());
+  }
+  return kOk;
+}
+
 int run(const Args& a) {
   sc::LoadedScene loaded = sc::load_scene(a.scene);
   for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-render: warning: %s\n", w.str().c_str());
@@ -257,6 +292,7 @@ int run(const Args& a) {
   // An analytic solution was computed with the analytic materials: render with them too.
   if (solution.settings.analytic)
     sc::make_analytic(scene, solution.settings.analytic_reflectance, solution.settings.analytic_emission);
+  if (!a.points.empty()) return run_points(a, scene, solution);
   const sc::Camera& camera = camera_of(a, scene);
   check_display(a);
   const sv::RenderOptions o = render_options(a);
@@ -290,6 +326,10 @@ int main(int argc, char** argv) {
                  "A logarithmic false-colour scale over this many decades "
                  "below the top (default: linear from 0)")
       ->check(CLI::Range(1u, 12u));
+  app.add_option("--points", a.points,
+                 "Illuminance at points instead of an image: a CSV with a header naming x,y,z,nx,ny,nz (other columns "
+                 "are kept); -o OUT.csv gets each row with illuminance_lux, direct_lux, indirect_lux, irradiance_r,g,b "
+                 "(W/m^2). --spp samples per point");
   app.add_option("--camera", a.camera, "Camera name (default: the scene's first)");
   app.add_option("--width", a.width, "Width in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
   app.add_option("--height", a.height, "Height in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
@@ -340,6 +380,7 @@ int main(int argc, char** argv) {
   app.add_flag("--json", a.as_json, "Print the render's figures as one JSON object");
   const auto rules = [&] {
     using qmcrad::apps::given;
+    using qmcrad::apps::only_with;
     if (!a.quality.empty()) {
       const qmcrad::apps::Quality q = *qmcrad::apps::quality_level(a.quality);
       if (!given(app, "--spp")) a.spp = q.spp;
@@ -348,12 +389,20 @@ int main(int argc, char** argv) {
       if (!given(app, "--gather")) a.gather = q.gather;
       if (!given(app, "--light-samples")) a.light_samples = q.light_samples;
     }
-    using qmcrad::apps::only_with;
     bool display_referred = false;
     for (const auto& o : a.outputs) display_referred = display_referred || im::is_display_referred(o);
     display_referred = display_referred || !a.falsecolor.empty();
     for (const char* o : {"--display", "--view", "--exposure"})
       only_with(app, o, display_referred, "a display-referred output (.png, .jpg, .tif): every -o is scene-referred");
+    auto is_csv = [](const std::string& f) { return f.size() > 4 && f.compare(f.size() - 4, 4, ".csv") == 0; };
+    if (!a.points.empty()) {
+      if (a.outputs.size() != 1 || !is_csv(a.outputs.front()))
+        throw BadCommandLine("--points writes one CSV: give -o OUT.csv (and no other -o)");
+      for (const char* o : {"--falsecolor", "--camera", "--width", "--height", "--max-spp", "--seconds", "--quantity"})
+        only_with(app, o, false, "an image (not with --points)");
+    }
+    for (const auto& o : a.outputs)
+      if (is_csv(o) && a.points.empty()) throw BadCommandLine("-o " + o + ": a CSV is written for --points POINTS.csv");
     if (a.outputs.empty() && a.falsecolor.empty()) throw BadCommandLine("nothing to write: give -o FILE or --falsecolor FILE");
     if (a.quantity != "radiance")
       for (const auto& o : a.outputs)

@@ -125,6 +125,11 @@ qmcrad_cli_test(pre_resume_other_scene TOOL qmcrad-preprocess EXIT 4 STDERR "ano
   ARGS ${S}/office/scene.toml -o ${O}/x.sol --resume ${PROJECT_SOURCE_DIR}/tests/apps/golden/cube_1000.sol --paths 2000)
 qmcrad_cli_test(pre_resume_corrupt TOOL qmcrad-preprocess EXIT 4 STDERR "not a qmcrad solution file"
   ARGS ${S}/cube/scene.toml -o ${O}/x.sol --resume ${PROJECT_SOURCE_DIR}/tests/apps/golden/seq_sobol.txt --paths 2000)
+add_test(NAME cli.lights_end_to_end
+  COMMAND ${CMAKE_COMMAND} -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DRENDER=$<TARGET_FILE:qmcrad-render>
+          -DROOM=${PROJECT_SOURCE_DIR}/tests/scene/fixtures/gltf/lit_room.gltf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/lights
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_lights.cmake)
+qmcrad_cli_test(mesh_light_sources_only TOOL qmcrad-mesh EXIT 0 STDOUT "light sources +3" ARGS check ${F}/lights/lights.toml)
 add_test(NAME cli.pre_resume_analytic
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> "-DSCENE=${S}/cube/scene.toml;--analytic" -DOUT=${O}/analytic
           -DFIRST=--refine=none -P ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.cmake)
