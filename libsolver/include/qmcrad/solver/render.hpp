@@ -10,7 +10,10 @@
 //  - emission L0(x) when the eye sees an emitting side;
 //  - direct light T L0 (eq. 6), by solid-angle sampling of the light triangles (Arvo's
 //    spherical-triangle sampling; area sampling with the geometry term for tiny solid
-//    angles) and a shadow ray. Which lights a sample evaluates is the light choice:
+//    angles) and a shadow ray; the light sources (point, spot, directional, photometric:
+//    delta lights) by one shadow ray each, without noise, every one at every eye sample
+//    up to 16 of them (beyond, they join the choice below). Which lights a sample
+//    evaluates is the light choice:
 //      auto (the default): all up to 16 lights, local up to 64, stratified above (the
 //        lowest error x time measured, docs/RESULTS.md);
 //      all: every light at every sample (LS x N shadow rays), each light's points from
