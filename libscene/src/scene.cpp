@@ -92,9 +92,19 @@ double intensity_solid_angle(const Light& light) {
       return 2 * std::numbers::pi * ((1 - ci) + (ci - co) / 3);
     }
     case Light::Kind::Goniometric: return light.table ? light.table->flux : 0.0;
-    case Light::Kind::Directional: break;
+    case Light::Kind::Directional:
+    case Light::Kind::Sky: break;
   }
   return 0;
+}
+
+Color sky_radiance(const Light& sky, const Vec3& w) {
+  const double s = dot(w, sky.direction);  // the sine of the elevation
+  if (!(s > 0)) return {};
+  // Uniform: E_h = pi L. Overcast: E_h = integral of Lz (1 + 2 sin t) / 3 sin t over the
+  // upper hemisphere = 2 pi Lz / 3 (1/2 + 2/3) = 7 pi Lz / 9.
+  if (sky.sky_model == Light::SkyModel::Uniform) return (1 / std::numbers::pi) * sky.irradiance;
+  return (9 / (7 * std::numbers::pi) * (1 + 2 * std::min(s, 1.0)) / 3) * sky.irradiance;
 }
 
 const char* light_kind_name(Light::Kind kind) {
@@ -103,6 +113,7 @@ const char* light_kind_name(Light::Kind kind) {
     case Light::Kind::Spot: return "spot";
     case Light::Kind::Directional: return "directional";
     case Light::Kind::Goniometric: return "goniometric";
+    case Light::Kind::Sky: return "sky";
   }
   return "?";
 }
@@ -237,6 +248,7 @@ std::uint64_t Scene::fingerprint() const {
     h.add(l.irradiance);
     h.add(l.inner_cone);
     h.add(l.outer_cone);
+    h.add(std::uint64_t{static_cast<std::uint8_t>(l.sky_model)});
     if (l.table) {
       h.add(l.c0.x);
       h.add(l.c0.y);

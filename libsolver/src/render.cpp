@@ -105,6 +105,8 @@ class Renderer {
       : s_(s), caster_(c), o_(o), table_(s), emitters_(s), cap_(std::max(o.spp, o.max_spp)),
         rule_(detail::make_light_rule(emitters_, o, cap_)) {
     if (o.crease_angle > 0) shading_ = scene::crease_normals(s, o.crease_angle);
+    for (const scene::Light& l : s.light_sources)
+      if (l.kind == scene::Light::Kind::Sky) skies_.push_back(&l);
     if (sol.triangle_count() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
     if (sol.per_triangle() && !o.smooth) {
       surface_radiance_.assign(table_.size(), {});
@@ -169,7 +171,7 @@ class Renderer {
     rule_->sample({pt.x, pt.ns, pixel, j, scratch.light}, scratch.picks);
     Color sum{};
     for (const detail::LightPicks::Pick& pick : scratch.picks.picks) {
-      const detail::EmitterView v = emitters_.view(pick.emitter, pt.x);
+      const detail::EmitterView v = emitters_.view(pick.emitter, pt.x, pt.ns);
       if (!v.lit) continue;
       Color light{};
       for (std::uint32_t k = pick.first; k < pick.first + pick.count; ++k)
@@ -208,7 +210,7 @@ class Renderer {
       const scene::Hit h = caster_.intersect(ray);
       if (!h.hit()) {
         // Irradiance: no surface, no value (the background lights surfaces, through gathers).
-        if (!o_.irradiance) smp.escaped = smp.weight * o_.background;
+        if (!o_.irradiance) smp.escaped = smp.weight * (o_.background + sky(ray.direction));
         return smp;
       }
       const std::uint32_t t = h.triangle;
@@ -240,6 +242,15 @@ class Renderer {
       }
       return smp;
     }
+  }
+
+  // What an eye ray that leaves the scene along d sees of the skies (with emission on).
+  Color sky(Vec3 d) const {
+    Color sum{};
+    if (!o_.emission || skies_.empty()) return sum;
+    const Vec3 w = (1 / scene::length(d)) * d;
+    for (const scene::Light* l : skies_) sum = sum + scene::sky_radiance(*l, w);
+    return sum;
   }
 
   // The sum of eye sample j's gather rays' radiance at pt (cosine-distributed about ns).
@@ -280,6 +291,7 @@ class Renderer {
   // samples never share keys with another's (and fixed OS keeps the keys it always had).
   std::uint64_t cap_;
   std::unique_ptr<detail::LightRule> rule_;
+  std::vector<const scene::Light*> skies_;  // what escaping eye rays see
   std::vector<Color> surface_radiance_;
   std::optional<ElementMesh> mesh_;
   std::optional<SurfaceMap> elements_;  // the element mesh's sides

@@ -378,6 +378,24 @@ TEST(SceneFile, LuminairesFromPhotometricFiles) {
   expect_error("lights/broken_ies.toml", Kind::Invalid, {"negative.ies:9:", "candela -5"});
 }
 
+TEST(SceneFile, ASkyOfItsHorizontalIlluminance) {
+  const auto loaded = sc::load_scene(fixture("lights/sky.toml"));
+  ASSERT_EQ(loaded.scene.light_sources.size(), 1u);
+  const sc::Light& sky = loaded.scene.light_sources[0];
+  EXPECT_EQ(sky.kind, sc::Light::Kind::Sky);
+  EXPECT_EQ(sky.name, "sky");
+  EXPECT_EQ(sky.sky_model, sc::Light::SkyModel::Overcast);
+  EXPECT_NEAR(sc::illuminance_lux(sky.irradiance), 10000, 1e-9);
+  EXPECT_NEAR(sky.direction.z, 1, 1e-15);  // up, normalised
+  // The CIE overcast sky: the zenith three times as bright as the horizon; nothing below.
+  const sc::Color zenith = sc::sky_radiance(sky, {0, 0, 1}), horizon = sc::sky_radiance(sky, {1, 0, 1e-12});
+  EXPECT_NEAR(zenith.g / horizon.g, 3, 1e-9);
+  EXPECT_NEAR(sc::luma(zenith), 9 * sc::luma(sky.irradiance) / (7 * M_PI), 1e-12);  // Lz = 9 E_h / (7 pi)
+  EXPECT_EQ(sc::sky_radiance(sky, {0, 0, -1}).sum(), 0);
+  expect_error("lights/sky_unknown_type.toml", Kind::Invalid, {"sky_unknown_type.toml:5:", "unknown type 'clear'"});
+  expect_error("lights/sky_no_illuminance.toml", Kind::Invalid, {"sky_no_illuminance.toml:4:", "[sky] needs an illuminance"});
+}
+
 // Fuzzing findings, each with its input kept as a fixture (and a seed of fuzz/):
 // an OFF line joined by a trailing backslash was read from a freed buffer
 // (fuzz_joined_lines.off: a use after free under ASan); a PLY element of no properties

@@ -40,7 +40,7 @@ sc::Scene one_light(bool two_sided) {
 double mean_incident(const sv::detail::Emitters& e, std::size_t k, sc::Vec3 x, sc::Vec3 n, int samples) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u01(0, 1);
-  const sv::detail::EmitterView v = e.view(k, x);
+  const sv::detail::EmitterView v = e.view(k, x, n);
   double sum = 0;
   for (int i = 0; i < samples; ++i) {
     const sv::detail::Incident in = e.incident(v, x, u01(rng), u01(rng), 1e-9);
@@ -95,7 +95,7 @@ TEST(Emitters, IncidentSamplesAverageToTheUnoccludedContribution) {
     EXPECT_NEAR(mean_incident(e, 0, c.x, c.n, 1 << 16) / exact, 1, 0.02) << c.x.z;
   }
   EXPECT_FALSE(e.lights(0, {0.3, 0.3, -1}));
-  EXPECT_FALSE(e.incident(e.view(0, {0.3, 0.3, -1}), {0.3, 0.3, -1}, 0.5, 0.5, 1e-9).valid);
+  EXPECT_FALSE(e.incident(e.view(0, {0.3, 0.3, -1}, {0, 0, 1}), {0.3, 0.3, -1}, 0.5, 0.5, 1e-9).valid);
 }
 
 // Over many eye samples at one shading point: per emitter, the mean of (1 / N) x the sum

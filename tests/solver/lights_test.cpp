@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -358,7 +359,104 @@ TEST(Lights, AGoniometricLightsParticlesFollowItsTable) {
   }
 }
 
-// The emitter interface's delta kinds: an incident sample the same for every (u1, u2),
+sc::Light sky(sc::Light::SkyModel model, double e_h) {
+  sc::Light l;
+  l.kind = sc::Light::Kind::Sky;
+  l.name = "sky";
+  l.sky_model = model;
+  l.direction = {0, 0, 1};
+  l.irradiance = {e_h, e_h, e_h};
+  return l;
+}
+
+std::vector<sv::PointIrradiance> sky_points(const sc::Scene& s, const sv::Solution& sol, const std::vector<sc::Vec3>& xs) {
+  const sc::RayCaster caster(s);
+  std::vector<sv::IrradiancePoint> pts;
+  for (const sc::Vec3& x : xs) pts.push_back({x, {0, 0, 1}});
+  sv::RenderOptions o;
+  o.spp = 64;
+  o.light_samples = 16;
+  o.threads = 2;
+  return sv::irradiance_at(s, caster, sol, pts, o);
+}
+
+// An unobstructed floor under a sky of horizontal illuminance E_h gets E_h, in both
+// passes, for the uniform and the overcast sky. The gather pass samples the sky by cosine:
+// exact for the uniform one (each sample is pi L); the overcast one's samples spread by a
+// factor 3 (Lz / 3 at the horizon to Lz at the zenith), and 1024 scrambled Sobol samples
+// a point put the mean within 2e-5 (measured): 1% is far outside. The particles: a birth
+// takes four coordinates (the disc, the direction), and each triangle an eighth of the
+// floor: measured at most 0.6% off at 2^18 paths (0.34% at 2^21 on a finer floor: the
+// error falls as the paths grow, no bias), 1.5% allowed.
+TEST(Lights, AnUnobstructedFloorUnderASkyGetsItsHorizontalIlluminance) {
+  for (const auto model : {sc::Light::SkyModel::Uniform, sc::Light::SkyModel::Overcast}) {
+    sc::Scene s = floor_scene(3, 2, 0);
+    s.light_sources = {sky(model, 100)};
+    s.finalize();
+    const sv::Solution sol = trace(s, 1 << 18, 4, sv::Termination::Truncated);
+    const std::vector<sc::Vec3> xs = floor_points(3, 4);
+    const std::vector<sv::PointIrradiance> e = sky_points(s, sol, xs);
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      EXPECT_NEAR(e[i].direct.r / 100, 1, model == sc::Light::SkyModel::Uniform ? 1e-12 : 0.01) << i;
+    for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
+      EXPECT_NEAR(sv::incoming_power(sol, t, 0) / s.area[t] / 100, 1, 0.015) << t;
+    // The sky's power through the bounding sphere's disc: pi R^2 times 2 E_h or 12 E_h / 7.
+    const double R = 0.5 * s.bounds.diagonal();
+    EXPECT_NEAR(sol.total_power.r / (pi * R * R * 100 * (model == sc::Light::SkyModel::Uniform ? 2 : 12.0 / 7)), 1, 1e-15);
+  }
+}
+
+// A black box whose ceiling has a square opening, under a uniform sky: the floor's centre
+// gets E_h times the configuration factor of the opening (a differential area below the
+// centre of a parallel square; four corner rectangles, Howell's catalogue C-11).
+TEST(Lights, AUniformSkyThroughASquareOpeningGivesItsFormFactor) {
+  sc::Scene s = closed_room(4, 0);
+  // Remove the ceiling's (z = +1) four middle cells: a 1 x 1 opening at the centre.
+  std::vector<std::array<std::uint32_t, 3>> kept;
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    const sc::Vec3 c =
+        (1.0 / 3) * (s.vertices[s.triangles[t][0]] + s.vertices[s.triangles[t][1]] + s.vertices[s.triangles[t][2]]);
+    if (c.z > 0.99 && std::abs(c.x) < 0.5 && std::abs(c.y) < 0.5) continue;
+    kept.push_back(s.triangles[t]);
+  }
+  s.triangles = kept;
+  s.triangle_material.assign(kept.size(), 0);
+  s.light_sources = {sky(sc::Light::SkyModel::Uniform, 100)};
+  s.finalize();
+  const sv::Solution sol = trace(s, 1 << 12, 4, sv::Termination::Truncated);
+  // The floor's centre, 2 below the opening of half-side 0.5: X = Y = 0.5 / 2.
+  const double X = 0.25, Y = 0.25;
+  const double corner = (X / std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) +
+                         Y / std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y))) /
+                        (2 * pi);
+  const std::vector<sv::PointIrradiance> e = sky_points(s, sol, {{0, 0, -0.999}});
+  // The opening subtends 7% of the cosine-weighted hemisphere: of 1024 samples about 73
+  // pass, stratified (scrambled Sobol): measured 0.3% off; 5% holds it
+  // (a wrong factor, the opening's solid angle over 2 pi, is 14% off).
+  EXPECT_NEAR(e[0].direct.r / (100 * 4 * corner), 1, 0.05);
+}
+
+// An eye ray that leaves the scene sees the sky: a camera looking up from a floor sees the
+// uniform sky's luminance E_h / pi in every pixel.
+TEST(Lights, EyeRaysThatEscapeSeeTheSky) {
+  sc::Scene s = floor_scene(3, 1, 0.5);
+  s.light_sources = {sky(sc::Light::SkyModel::Uniform, 100)};
+  s.finalize();
+  const sv::Solution sol = trace(s, 1 << 10, 4, sv::Termination::Truncated);
+  const sc::RayCaster caster(s);
+  sc::Camera cam;
+  cam.eye = {0, 0, 1};
+  cam.look_at = {0, 0, 2};
+  cam.up = {0, 1, 0};
+  cam.fov_y = 60;
+  cam.width = cam.height = 8;
+  sv::RenderOptions o;
+  o.spp = 1;
+  const sv::RenderedImage img = sv::render(s, caster, sol, cam, o);
+  for (const float v : img.rgb) EXPECT_NEAR(v, 100 / pi, 1e-5);
+}
+
+// The emitter interface's delta kinds:// The emitter interface's delta kinds: an incident sample the same for every (u1, u2),
 // equal to the unoccluded contribution; a spot lights only inside its outer cone.
 TEST(Lights, DeltaEmittersAreOneDirectionAndTheirContributionIsExact) {
   sc::Scene s = floor_scene(1, 1, 0.5);
@@ -371,7 +469,7 @@ TEST(Lights, DeltaEmittersAreOneDirectionAndTheirContributionIsExact) {
   EXPECT_EQ(e.ref(1).kind, sv::EmitterKind::Spot);
   const sc::Vec3 x{0.1, 0.05, 0}, n{0, 0, 1};
   for (std::size_t k = 0; k < 2; ++k) {
-    const sv::detail::EmitterView v = e.view(k, x);
+    const sv::detail::EmitterView v = e.view(k, x, n);
     const sv::detail::Incident a = e.incident(v, x, 0.1, 0.9, 1e-9), b = e.incident(v, x, 0.7, 0.2, 1e-9);
     ASSERT_TRUE(a.valid && a.delta);
     EXPECT_EQ(a.radiance, b.radiance);

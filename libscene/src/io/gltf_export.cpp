@@ -126,7 +126,7 @@ class GlbBuilder {
     std::vector<std::string> used;
     if (e_.unlit) used.emplace_back("KHR_materials_unlit");
     if (uses_strength_) used.emplace_back("KHR_materials_emissive_strength");
-    if (!e_.lights.empty()) used.emplace_back("KHR_lights_punctual");
+    if (doc_.contains("extensions")) used.emplace_back("KHR_lights_punctual");
     if (!used.empty()) doc_["extensionsUsed"] = used;
     std::vector<unsigned char>& b = bin_.bytes();
     while (b.size() % 4) b.push_back(0);
@@ -297,9 +297,9 @@ class GlbBuilder {
   // direction, added to the scene's roots: candela (lux) of the colour's Y, the colour
   // scaled to a largest channel of 1 (glTF's range).
   void lights(json& roots) {
-    if (e_.lights.empty()) return;
     json list = json::array();
     for (const Light& l : e_.lights) {
+      if (l.kind == Light::Kind::Sky) continue;  // glTF has no sky: a viewer's environment is its own
       const bool directional = l.kind == Light::Kind::Directional;
       const Color& value = directional ? l.irradiance : l.intensity;
       const double most = value.max();
@@ -322,7 +322,7 @@ class GlbBuilder {
       doc_["nodes"].push_back(node);
       roots.push_back(doc_["nodes"].size() - 1);
     }
-    doc_["extensions"]["KHR_lights_punctual"]["lights"] = list;
+    if (!list.empty()) doc_["extensions"]["KHR_lights_punctual"]["lights"] = list;
   }
 
   // The container: header, JSON chunk (padded with spaces), BIN chunk (padded with zeros).

@@ -518,10 +518,42 @@ Light read_light(const toml::table& t, std::size_t k, const std::string& path, D
   return l;
 }
 
+// [sky]: a light source named "sky" of a type (uniform, overcast), its illuminance on an
+// unobstructed horizontal plane (lx), a colour and the zenith (up, default +y).
+void read_sky(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene) {
+  const toml::node* node = root.get("sky");
+  if (!node) return;
+  const toml::table& t = table(*node, path, "[sky]");
+  warn_unknown(t, {"type", "illuminance", "color", "up"}, path, "[sky]", warnings);
+  const Location where = at(path, *node);
+  Light l;
+  l.kind = Light::Kind::Sky;
+  l.name = "sky";
+  const std::string type = t.get("type") ? text(*t.get("type"), path, "type") : "uniform";
+  if (type == "uniform")
+    l.sky_model = Light::SkyModel::Uniform;
+  else if (type == "overcast")
+    l.sky_model = Light::SkyModel::Overcast;
+  else
+    throw invalid(at(path, *t.get("type")), "[sky]: unknown type '" + type + "' (uniform or overcast)");
+  const std::optional<double> lx = strength(t, "illuminance", path, "[sky]");
+  if (!lx) throw invalid(where, "[sky] needs an illuminance (lx on an unobstructed horizontal plane)");
+  l.irradiance = (*lx / kLuminousEfficacy) * light_hue(t, path, "[sky]");
+  l.direction = t.get("up") ? vec3(*t.get("up"), path, "up") : Vec3{0, 1, 0};
+  if (!(length(l.direction) > 0)) throw invalid(at(path, *t.get("up")), "[sky]: up is the zero vector");
+  for (const Light& other : scene.light_sources)
+    if (other.name == "sky") throw invalid(where, "[sky]: a light is already named 'sky'");
+  scene.light_sources.push_back(l);
+}
+
 // [[lights]], names distinct.
 void read_lights(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene) {
+  read_sky(root, path, warnings, scene);
   const toml::node* lights = root.get("lights");
-  if (!lights) return;
+  if (!lights) {
+    scene.finalize();
+    return;
+  }
   const toml::array* list = lights->as_array();
   if (!list) throw invalid(at(path, *lights), "lights must be an array of tables ([[lights]])");
   std::set<std::string> names;
@@ -601,7 +633,7 @@ LoadedScene load_scene_file(const std::string& path) {
   }
   LoadedScene out;
   Diagnostics& warnings = out.warnings;
-  warn_unknown(root, {"meshes", "materials", "lights", "cameras", "solver", "render"}, path, "the scene file", warnings);
+  warn_unknown(root, {"meshes", "materials", "lights", "sky", "cameras", "solver", "render"}, path, "the scene file", warnings);
 
   std::map<std::string, Override> overrides = read_materials(root, path, warnings);
   const std::vector<std::pair<MeshSpec, MeshData>> meshes = read_meshes(root, path, warnings);

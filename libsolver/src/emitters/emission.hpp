@@ -38,6 +38,7 @@ struct Incident {
 // An emitter as seen from a point: what its samples there share, set up once (view()).
 struct EmitterView {
   std::uint32_t emitter = 0;
+  scene::Vec3 n{};          // the point's (shading) normal
   bool lit = false;         // the point is on a side the emitter lights (else it brings nothing)
   SphericalTriangle sph{};  // Triangle: the solid angle it subtends
 };

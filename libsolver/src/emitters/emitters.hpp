@@ -1,7 +1,7 @@
 #pragma once
 // A scene's emitters, the one way both passes reach its light (internal). Emitter k has a
 // kind (EmitterKind) and the kind's own index; each call below dispatches on the kind to
-// its file (triangle.hpp, punctual.hpp, goniometric.hpp). A new kind: a file beside them, an EmitterKind,
+// its file (triangle.hpp, punctual.hpp, goniometric.hpp, sky.hpp). A new kind: a file beside them, an EmitterKind,
 // its emitters appended in the constructor, and a case in each switch below.
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include "emission.hpp"
 #include "goniometric.hpp"
 #include "punctual.hpp"
+#include "sky.hpp"
 #include "triangle.hpp"
 
 namespace qmcrad::solver::detail {
@@ -44,6 +45,10 @@ class Emitters {
           goniometric_[k] = GoniometricLight(l);
           refs_.push_back({k, EmitterKind::Goniometric, false});
           power_.push_back(goniometric_[k].total() * l.intensity);
+          break;
+        case scene::Light::Kind::Sky:
+          refs_.push_back({k, EmitterKind::Sky, false});
+          power_.push_back(SkyLights::power(s, l));
           break;
       }
     }
@@ -78,6 +83,7 @@ class Emitters {
         em.cosine = false;
         return em;
       }
+      case EmitterKind::Sky: return SkyLights::emit(s_, s_.light_sources[e.index], u0, u1, u2, u3);
     }
     return {};
   }
@@ -89,7 +95,8 @@ class Emitters {
       case EmitterKind::Point:
       case EmitterKind::Spot:
       case EmitterKind::Directional:
-      case EmitterKind::Goniometric: return;  // a light source's record is small, and one of few
+      case EmitterKind::Goniometric:
+      case EmitterKind::Sky: return;  // a light source's record is small, and one of few
     }
   }
 
@@ -102,13 +109,15 @@ class Emitters {
       case EmitterKind::Spot: return PointLights::lights(s_.light_sources[e.index], x);
       case EmitterKind::Directional: return true;
       case EmitterKind::Goniometric: return goniometric_[e.index].lights(s_.light_sources[e.index], x);
+      case EmitterKind::Sky: return true;
     }
     return false;
   }
-  // Emitter k as seen from x.
-  EmitterView view(std::size_t k, scene::Vec3 x) const {
+  // Emitter k as seen from x, of (shading) normal n.
+  EmitterView view(std::size_t k, scene::Vec3 x, scene::Vec3 n) const {
     EmitterView v;
     v.emitter = static_cast<std::uint32_t>(k);
+    v.n = n;
     v.lit = lights(k, x);
     if (!v.lit) return v;
     switch (refs_[k].kind) {
@@ -116,7 +125,8 @@ class Emitters {
       case EmitterKind::Point:
       case EmitterKind::Spot:
       case EmitterKind::Directional:
-      case EmitterKind::Goniometric: break;  // nothing to set up: one direction
+      case EmitterKind::Goniometric:
+      case EmitterKind::Sky: break;  // nothing to set up
     }
     return v;
   }
@@ -134,6 +144,7 @@ class Emitters {
         const std::uint32_t k = refs_[v.emitter].index;
         return goniometric_[k].incident(s_.light_sources[k], x);
       }
+      case EmitterKind::Sky: return SkyLights::incident(s_, s_.light_sources[refs_[v.emitter].index], x, v.n, u1, u2);
     }
     return {};
   }
@@ -151,6 +162,7 @@ class Emitters {
         const std::uint32_t l = refs_[k].index;
         return goniometric_[l].unoccluded(s_.light_sources[l], x, n);
       }
+      case EmitterKind::Sky: return SkyLights::unoccluded(s_.light_sources[refs_[k].index], n);
     }
     return 0;
   }

@@ -75,19 +75,24 @@ struct Light {
     Spot,         ///< intensity on its axis, KHR_lights_punctual's falloff between the cones
     Directional,  ///< parallel light of an irradiance on a plane facing it, from outside the scene
     Goniometric,  ///< a photometric file's intensity table (type C) about direction (nadir) and c0
+    Sky,          ///< light from every direction above the horizon (direction: the zenith), sky_model's luminance
   };
+  /// A sky's luminance over its directions: uniform, or the CIE standard overcast sky
+  /// L(t) = Lz (1 + 2 sin t) / 3 at elevation t.
+  enum class SkyModel : std::uint8_t { Uniform, Overcast };
   Kind kind = Kind::Point;
   std::string name;
   Vec3 position{};  ///< point, spot (m)
   /// Unit (finalize() normalises): a spot's axis; where a directional light travels; a
-  /// photometric table's nadir (gamma = 0).
+  /// photometric table's nadir (gamma = 0); a sky's zenith.
   Vec3 direction{0, 0, -1};
   /// Goniometric: the table's C = 0 half-plane's direction (finalize() makes it a unit
   /// vector at right angles to direction); C = 90 lies along cross(-direction, c0).
   Vec3 c0{1, 0, 0};
   /// Point, spot (on the axis): W/sr. Goniometric: W/sr per candela of the table.
   Color intensity{};
-  Color irradiance{};  ///< directional: W/m^2 on a plane facing it
+  Color irradiance{};  ///< directional: W/m^2 on a plane facing it; sky: on an unobstructed horizontal plane
+  SkyModel sky_model = SkyModel::Uniform;
   /// Spot: half-angles of the cones (radians), 0 <= inner <= outer <= pi. Full intensity
   /// inside the inner one, none outside the outer one, between them
   /// ((cos t - cos outer) / (cos inner - cos outer))^2 (spot_falloff).
@@ -106,7 +111,10 @@ double spot_falloff(const Light& spot, double cos_t);
 /// 2 pi ((1 - cos inner) + (cos inner - cos outer) / 3); a goniometric light's its table's
 /// flux (lm per unit of intensity, which is W/sr per cd). 0 for a directional light.
 double intensity_solid_angle(const Light& light);
-/// The name of a light's kind: "point", "spot", "directional", "goniometric".
+/// A sky's luminance (W/(sr m^2) per channel) towards direction w (unit), from a point
+/// looking at it: 0 below the horizon.
+Color sky_radiance(const Light& sky, const Vec3& w);
+/// The name of a light's kind: "point", "spot", "directional", "goniometric", "sky".
 const char* light_kind_name(Light::Kind kind);
 
 struct Bounds {

@@ -19,11 +19,12 @@ enum class EmitterKind : std::uint8_t {
   Spot,         ///< a spot light: intensity on its axis with a falloff between two cones
   Directional,  ///< parallel light from outside the scene (a delta in direction)
   Goniometric,  ///< a point light with a photometric file's intensity table
+  Sky,          ///< light from every direction above the horizon
 };
 
 /// Whether an emitter of the kind sends light to a point from one direction only (a point
 /// or a direction: no area to sample, no noise in the gather pass).
-inline constexpr bool is_delta(EmitterKind kind) { return kind != EmitterKind::Triangle; }
+inline constexpr bool is_delta(EmitterKind kind) { return kind != EmitterKind::Triangle && kind != EmitterKind::Sky; }
 
 /// What a pass keeps of an emitter to reach it without another look-up: its kind, the
 /// kind's own index (a Triangle's: its scene triangle; a light source's: its index in
@@ -37,7 +38,7 @@ struct EmitterRef {
 /// A scene's light as the tools list it: each light source by itself, the emitting
 /// triangles as one entry (kind "surfaces", count their number).
 struct LightSummary {
-  std::string kind;  ///< "surfaces", "point", "spot", "directional", "goniometric"
+  std::string kind;  ///< "surfaces", "point", "spot", "directional", "goniometric", "sky"
   std::string name;  ///< the light source's; "emissive triangles" for the surfaces
   std::size_t count = 1;
   /// The power the particle pass emits, W per channel (both sides of two-sided emitters;
