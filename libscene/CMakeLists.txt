@@ -16,6 +16,7 @@ set_target_properties(qmcrad_scene_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 qmcrad_library(scene
   SOURCES
     src/scene.cpp
+    src/grids.cpp
     src/text.cpp
     src/ray_caster.cpp
     # io/: the readers (over MeshBuilder, or glTF's own), the scene file, the writers.

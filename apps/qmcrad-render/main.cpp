@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "grids.hpp"
 #include "points.hpp"
 
 #include "common/cli.hpp"
@@ -47,7 +48,7 @@ constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
 using qmcrad::apps::BadCommandLine;
 
 struct Args {
-  std::string scene, solution, camera, display, view, background = "0", points;
+  std::string scene, solution, camera, display, view, background = "0", points, grids;
   std::vector<std::string> outputs;
   std::string light_choice = "auto", quality, quantity = "radiance", falsecolor;
   double falsecolor_max = 0;
@@ -283,6 +284,38 @@ int run_points(const Args& a, const sc::Scene& scene, const sv::Solution& soluti
   return kOk;
 }
 
+// --grids: every [[grids]] of the scene into the directory.
+int run_grids(const Args& a, const sc::Scene& scene, const sv::Solution& solution) {
+  if (scene.grids.empty()) throw BadCommandLine("--grids: " + a.scene + " has no [[grids]]");
+  const sv::RenderOptions o = render_options(a);
+  const sc::RayCaster caster(scene, qmcrad::apps::ray_caster_options());
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<qmcrad::apps::GridSummary> grids = qmcrad::apps::evaluate_grids(scene, caster, solution, o, a.grids);
+  const double seconds = qmcrad::apps::seconds_since(t0);
+  if (a.as_json) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& g : grids)
+      list.push_back({{"name", g.name},
+                      {"points", g.points},
+                      {"cells", {g.nu, g.nv}},
+                      {"spacing_m", {g.spacing_u, g.spacing_v}},
+                      {"illuminance_min_lux", g.e_min},
+                      {"illuminance_mean_lux", g.e_mean},
+                      {"illuminance_max_lux", g.e_max},
+                      {"uniformity_u0", g.u0},
+                      {"csv", g.csv},
+                      {"plan", g.plan}});
+    std::printf("%s\n", nlohmann::json{{"grids", list}, {"table", a.grids + "/grids.md"}, {"seconds", seconds}}.dump(2).c_str());
+    return kOk;
+  }
+  for (const auto& g : grids)
+    std::printf("grid '%s': %zu points (%.3g x %.3g m): Emin %.4g, Emean %.4g, Emax %.4g lx, U0 %.3f\nwrote %s\nwrote %s\n",
+                g.name.c_str(), g.points, g.spacing_u, g.spacing_v, g.e_min, g.e_mean, g.e_max, g.u0, g.csv.c_str(),
+                g.plan.c_str());
+  std::printf("wrote %s/grids.md\n", a.grids.c_str());
+  return kOk;
+}
+
 int run(const Args& a) {
   sc::LoadedScene loaded = sc::load_scene(a.scene);
   for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-render: warning: %s\n", w.str().c_str());
@@ -293,6 +326,7 @@ int run(const Args& a) {
   if (solution.settings.analytic)
     sc::make_analytic(scene, solution.settings.analytic_reflectance, solution.settings.analytic_emission);
   if (!a.points.empty()) return run_points(a, scene, solution);
+  if (!a.grids.empty()) return run_grids(a, scene, solution);
   const sc::Camera& camera = camera_of(a, scene);
   check_display(a);
   const sv::RenderOptions o = render_options(a);
@@ -330,6 +364,9 @@ int main(int argc, char** argv) {
                  "Illuminance at points instead of an image: a CSV with a header naming x,y,z,nx,ny,nz (other columns "
                  "are kept); -o OUT.csv gets each row with illuminance_lux, direct_lux, indirect_lux, irradiance_r,g,b "
                  "(W/m^2). --spp samples per point");
+  app.add_option("--grids", a.grids,
+                 "Illuminance on the scene file's [[grids]] instead of an image: into directory DIR, per grid NAME.csv "
+                 "(points with lux) and NAME.png (a false-colour plan), and grids.md (Emin, Emean, Emax, U0 of each)");
   app.add_option("--camera", a.camera, "Camera name (default: the scene's first)");
   app.add_option("--width", a.width, "Width in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
   app.add_option("--height", a.height, "Height in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
@@ -403,7 +440,14 @@ int main(int argc, char** argv) {
     }
     for (const auto& o : a.outputs)
       if (is_csv(o) && a.points.empty()) throw BadCommandLine("-o " + o + ": a CSV is written for --points POINTS.csv");
-    if (a.outputs.empty() && a.falsecolor.empty()) throw BadCommandLine("nothing to write: give -o FILE or --falsecolor FILE");
+    if (!a.grids.empty()) {
+      if (!a.points.empty()) throw BadCommandLine("--grids and --points: one at a time");
+      if (!a.outputs.empty()) throw BadCommandLine("--grids writes into its directory: no -o");
+      for (const char* o : {"--falsecolor", "--camera", "--width", "--height", "--max-spp", "--seconds", "--quantity"})
+        only_with(app, o, false, "an image (not with --grids)");
+    }
+    if (a.outputs.empty() && a.falsecolor.empty() && a.grids.empty())
+      throw BadCommandLine("nothing to write: give -o FILE, --falsecolor FILE or --grids DIR");
     if (a.quantity != "radiance")
       for (const auto& o : a.outputs)
         if (im::is_display_referred(o))

@@ -396,6 +396,37 @@ TEST(SceneFile, ASkyOfItsHorizontalIlluminance) {
   expect_error("lights/sky_no_illuminance.toml", Kind::Invalid, {"sky_no_illuminance.toml:4:", "[sky] needs an illuminance"});
 }
 
+TEST(SceneFile, WorkPlaneGrids) {
+  const sc::Scene s = sc::load_scene(fixture("lights/grids.toml")).scene;
+  ASSERT_EQ(s.grids.size(), 2u);
+  // EN 12464-1's p = 0.2 x 5^log10(d): 0.526 m for d = 4 (the office's floor, 5 x 4 m,
+  // less its 0.5 m band), 1 m for d = 10.
+  EXPECT_NEAR(sc::en12464_spacing(4), 0.2 * std::pow(5.0, std::log10(4.0)), 1e-15);
+  EXPECT_NEAR(sc::en12464_spacing(10), 1, 1e-15);
+  const sc::GridPoints desk = sc::grid_points(s, s.grids[1]);
+  EXPECT_EQ(desk.nu, 5u);
+  EXPECT_EQ(desk.nv, 3u);
+  EXPECT_EQ(desk.points.size(), 15u);
+  EXPECT_NEAR(desk.points[0].x.x, 1.1, 1e-12);  // the first cell's centre
+  EXPECT_NEAR(desk.points[0].x.z, 0.9, 1e-12);
+  EXPECT_NEAR(desk.points[0].n.y, 1, 1e-15);  // cross(u, v) = cross(+x, -z) = +y
+  // Over the two surfaces named floor (x 0..5 and the L at x 10..12): no points between
+  // them or over the L's missing square, some over each.
+  const sc::GridPoints floor = sc::grid_points(s, s.grids[0]);
+  int office = 0, l_shape = 0;
+  for (const sc::GridPoint& p : floor.points) {
+    EXPECT_NEAR(p.x.y, 0.75, 1e-12);
+    EXPECT_FALSE(p.x.x > 5 && p.x.x < 10) << p.x.x;
+    EXPECT_FALSE(p.x.x > 11 && p.x.z > 1) << p.x.x << " " << p.x.z;  // over the L's gap
+    (p.x.x < 5 ? office : l_shape) += 1;
+  }
+  EXPECT_GT(office, 8);  // cells of about 1 m: the two floors together are 12 m long
+  EXPECT_GT(l_shape, 2);
+  expect_error("lights/grid_not_planar.toml", Kind::Invalid, {"grid_not_planar.toml:4:", "surface 'room' is not planar"});
+  expect_error("lights/grid_no_surface.toml", Kind::Invalid, {"grid_no_surface.toml:4:", "no surface named 'attic'"});
+  expect_error("lights/grid_band.toml", Kind::Invalid, {"grid_band.toml:4:", "the band of 0.6", "leaves nothing"});
+}
+
 // Fuzzing findings, each with its input kept as a fixture (and a seed of fuzz/):
 // an OFF line joined by a trailing backslash was read from a freed buffer
 // (fuzz_joined_lines.off: a use after free under ASan); a PLY element of no properties

@@ -567,6 +567,82 @@ void read_lights(const toml::table& root, const std::string& path, Diagnostics& 
   scene.finalize();
 }
 
+// A grid over a named planar surface: the plane's rectangle that bounds the surface, axes
+// along the world's x (or z for a plane across x) projected into it, raised by height along
+// the surface's normal, its points kept over the surface's triangles; band 0.5 m.
+void grid_over_surface(const Scene& scene, const std::string& surface, Grid& g, const Location& where) {
+  const auto named = std::find(scene.surface_names.begin(), scene.surface_names.end(), surface);
+  if (named == scene.surface_names.end())
+    throw invalid(where, "grid '" + g.name + "': no surface named '" + surface + "' (the mesh files' groups and nodes)");
+  const auto k = static_cast<std::uint32_t>(named - scene.surface_names.begin());
+  Vec3 n{};
+  for (std::uint32_t t = 0; t < scene.triangle_count(); ++t)
+    if (scene.triangle_surface[t] == k && scene.area[t] > 0) {
+      if (g.over.empty()) n = scene.normal[t];
+      if (dot(scene.normal[t], n) < 1 - 1e-6)
+        throw invalid(where, "grid '" + g.name + "': surface '" + surface + "' is not planar (give a rectangle: corner, u, v)");
+      g.over.push_back(t);
+    }
+  if (g.over.empty()) throw invalid(where, "grid '" + g.name + "': surface '" + surface + "' has no area");
+  const Vec3 axis = std::abs(n.x) > 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
+  const Vec3 eu = (1 / length(axis - dot(axis, n) * n)) * (axis - dot(axis, n) * n), ev = cross(n, eu);
+  double lo_u = HUGE_VAL, hi_u = -HUGE_VAL, lo_v = HUGE_VAL, hi_v = -HUGE_VAL;
+  const Vec3 origin = scene.vertex(g.over[0], 0);
+  for (const std::uint32_t t : g.over)
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 d = scene.vertex(t, c) - origin;
+      lo_u = std::min(lo_u, dot(d, eu)), hi_u = std::max(hi_u, dot(d, eu));
+      lo_v = std::min(lo_v, dot(d, ev)), hi_v = std::max(hi_v, dot(d, ev));
+    }
+  g.corner = origin + lo_u * eu + lo_v * ev;
+  g.u = (hi_u - lo_u) * eu;
+  g.v = (hi_v - lo_v) * ev;
+}
+
+// [[grids]]: over a surface (surface, height) or a rectangle (corner, u, v: measured on
+// the side of cross(u, v)); spacing (default EN 12464-1's) and band (default 0.5 m over a
+// surface, 0 for a rectangle).
+void read_grids(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene) {
+  const toml::node* grids = root.get("grids");
+  if (!grids) return;
+  const toml::array* list = grids->as_array();
+  if (!list) throw invalid(at(path, *grids), "grids must be an array of tables ([[grids]])");
+  std::set<std::string> names;
+  for (const toml::node& node : *list) {
+    const toml::table& t = table(node, path, "[[grids]]");
+    warn_unknown(t, {"name", "surface", "height", "corner", "u", "v", "spacing", "band"}, path, "[[grids]]", warnings);
+    const Location where = at(path, node);
+    Grid g;
+    g.name = t.get("name") ? text(*t.get("name"), path, "name") : "grid" + std::to_string(scene.grids.size());
+    g.where = where.str();
+    const bool on_surface = t.get("surface") != nullptr;
+    if (on_surface == (t.get("corner") || t.get("u") || t.get("v")))
+      throw invalid(where, "grid '" + g.name + "' needs either a surface or a rectangle (corner, u, v), not both");
+    const double height = t.get("height") ? number(*t.get("height"), path, "height") : 0.0;
+    g.band = t.get("band") ? number(*t.get("band"), path, "band") : (on_surface ? 0.5 : 0.0);
+    g.spacing = t.get("spacing") ? number(*t.get("spacing"), path, "spacing") : 0.0;
+    if (g.band < 0) throw invalid(at(path, *t.get("band")), "grid '" + g.name + "': band must be >= 0");
+    if (t.get("spacing") && !(g.spacing > 0))
+      throw invalid(at(path, *t.get("spacing")), "grid '" + g.name + "': spacing must be > 0");
+    if (on_surface) {
+      grid_over_surface(scene, text(*t.get("surface"), path, "surface"), g, where);
+      const Vec3 n = (1 / length(cross(g.u, g.v))) * cross(g.u, g.v);
+      g.corner = g.corner + height * n;
+    } else {
+      if (!t.get("corner") || !t.get("u") || !t.get("v")) throw invalid(where, "grid '" + g.name + "' needs corner, u and v");
+      g.corner = vec3(*t.get("corner"), path, "corner");
+      g.u = vec3(*t.get("u"), path, "u");
+      g.v = vec3(*t.get("v"), path, "v");
+      const double len = length(cross(g.u, g.v));
+      if (!(len > 0)) throw invalid(where, "grid '" + g.name + "': u and v must span a plane");
+      g.corner = g.corner + (height / len) * cross(g.u, g.v);
+    }
+    (void)grid_points(scene, g);  // a band that leaves nothing fails here, with the line
+    if (!names.insert(g.name).second) throw invalid(where, "a second grid named '" + g.name + "'");
+    scene.grids.push_back(std::move(g));
+  }
+}
+
 // Lights given in lumens: each light (a connected patch of the material's faces: they
 // share a vertex position) gets the radiance that gives that flux over its emitting area
 // (both sides of two-sided faces): Phi = 179 lm/W x pi x L_Y x area. Lights of other areas
@@ -633,7 +709,8 @@ LoadedScene load_scene_file(const std::string& path) {
   }
   LoadedScene out;
   Diagnostics& warnings = out.warnings;
-  warn_unknown(root, {"meshes", "materials", "lights", "sky", "cameras", "solver", "render"}, path, "the scene file", warnings);
+  warn_unknown(root, {"meshes", "materials", "lights", "sky", "grids", "cameras", "solver", "render"}, path, "the scene file",
+               warnings);
 
   std::map<std::string, Override> overrides = read_materials(root, path, warnings);
   const std::vector<std::pair<MeshSpec, MeshData>> meshes = read_meshes(root, path, warnings);
@@ -642,6 +719,7 @@ LoadedScene load_scene_file(const std::string& path) {
   for (const auto& [name, o] : overrides)
     if (!o.used) warnings.push_back({o.where, "material '" + name + "' is defined but no face uses it"});
   read_lights(root, path, warnings, out.scene);
+  read_grids(root, path, warnings, out.scene);
   read_cameras(root, path, warnings, out.scene);
   // No [[cameras]]: the mesh files' own (glTF), else one framed.
   if (out.scene.cameras.empty())

@@ -15,6 +15,7 @@
 
 #include "qmcrad/scene/error.hpp"
 #include "qmcrad/scene/geometry.hpp"
+#include "qmcrad/scene/grids.hpp"
 #include "qmcrad/scene/photometric.hpp"
 
 namespace qmcrad::scene {
@@ -143,6 +144,9 @@ class Scene {
   std::vector<Camera> cameras;
   /// Lights that are not surfaces ([[lights]] of a scene file, glTF KHR_lights_punctual).
   std::vector<Light> light_sources;
+  /// Work-plane grids where illuminance is read ([[grids]]; grids.hpp). Not part of the
+  /// fingerprint.
+  std::vector<Grid> grids;
   /// [solver] and [render] tables of a scene file, as key -> value text, for the tools.
   std::map<std::string, std::string> solver_defaults, render_defaults;
   std::string source;  ///< the file it was read from

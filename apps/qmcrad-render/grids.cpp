@@ -1,0 +1,98 @@
+#include "grids.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include "qmcrad/image/falsecolor.hpp"
+#include "qmcrad/image/io.hpp"
+#include "qmcrad/scene/error.hpp"
+#include "qmcrad/scene/files.hpp"
+#include "qmcrad/scene/photometry.hpp"
+
+namespace qmcrad::apps {
+
+namespace {
+
+// A file name of a grid's name: letters, digits, '-' and '_' kept, the rest '-'.
+std::string file_name(const std::string& name) {
+  std::string out;
+  for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '-';
+  return out.empty() ? "grid" : out;
+}
+
+// The plan: one square of k x k pixels a cell, v up (row 0 is the far edge), cells not
+// over the surface black; at least 320 pixels on the longer side.
+void write_plan(const scene::GridPoints& gp, const std::vector<double>& lux, const std::string& path, const std::string& title) {
+  const std::uint32_t k = std::max<std::uint32_t>(1, (320 + std::max(gp.nu, gp.nv) - 1) / std::max(gp.nu, gp.nv));
+  const std::uint32_t w = gp.nu * k, h = gp.nv * k;
+  std::vector<double> values(std::size_t{w} * h, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t p = 0; p < gp.points.size(); ++p) {
+    const std::uint32_t row = gp.nv - 1 - gp.points[p].j;
+    for (std::uint32_t y = 0; y < k; ++y)
+      for (std::uint32_t x = 0; x < k; ++x) values[std::size_t{row * k + y} * w + gp.points[p].i * k + x] = lux[p];
+  }
+  image::FalseColorOptions f;
+  f.unit = "lx";
+  const image::FalseColor fc = image::false_color(values, w, h, f);
+  image::WriteOptions o;
+  o.metadata["falsecolor"] = "illuminance of grid '" + title + "', lx, linear from 0 to " + std::to_string(fc.max);
+  image::write_image(fc.image, path, o);
+}
+
+}  // namespace
+
+std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::RayCaster& caster,
+                                        const solver::Solution& solution, const solver::RenderOptions& options,
+                                        const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<GridSummary> out;
+  std::string md =
+      "| grid | points | spacing (m) | Emin (lx) | Emean (lx) | Emax (lx) | U0 |\n|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const scene::Grid& g : scene.grids) {
+    const scene::GridPoints gp = scene::grid_points(scene, g);
+    if (gp.points.empty())
+      throw scene::SceneError(scene::SceneError::Kind::Invalid, {g.where, 0}, "grid '" + g.name + "' has no points");
+    std::vector<solver::IrradiancePoint> pts;
+    for (const scene::GridPoint& p : gp.points) pts.push_back({p.x, p.n});
+    const std::vector<solver::PointIrradiance> e = solver::irradiance_at(scene, caster, solution, pts, options);
+    GridSummary s{g.name,
+                  dir + "/" + file_name(g.name) + ".csv",
+                  dir + "/" + file_name(g.name) + ".png",
+                  gp.points.size(),
+                  gp.nu,
+                  gp.nv,
+                  gp.spacing_u,
+                  gp.spacing_v};
+    std::vector<double> lux(e.size());
+    std::string csv = "i,j,x,y,z,nx,ny,nz,illuminance_lux,direct_lux,indirect_lux\n";
+    char buf[512];
+    double sum = 0;
+    s.e_min = HUGE_VAL;
+    for (std::size_t p = 0; p < e.size(); ++p) {
+      lux[p] = scene::illuminance_lux(e[p].total());
+      sum += lux[p];
+      s.e_min = std::min(s.e_min, lux[p]);
+      s.e_max = std::max(s.e_max, lux[p]);
+      const scene::GridPoint& q = gp.points[p];
+      std::snprintf(buf, sizeof buf, "%u,%u,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", q.i, q.j, q.x.x + 0.0, q.x.y + 0.0,
+                    q.x.z + 0.0, q.n.x + 0.0, q.n.y + 0.0, q.n.z + 0.0, lux[p], scene::illuminance_lux(e[p].direct),
+                    scene::illuminance_lux(e[p].indirect));
+      csv += buf;
+    }
+    s.e_mean = sum / static_cast<double>(e.size());
+    s.u0 = s.e_mean > 0 ? s.e_min / s.e_mean : 0.0;
+    scene::write_file_atomic(s.csv, csv);
+    write_plan(gp, lux, s.plan, g.name);
+    std::snprintf(buf, sizeof buf, "| %s | %zu | %.3g x %.3g | %.4g | %.4g | %.4g | %.3f |\n", g.name.c_str(), s.points,
+                  s.spacing_u, s.spacing_v, s.e_min, s.e_mean, s.e_max, s.u0);
+    md += buf;
+    out.push_back(std::move(s));
+  }
+  scene::write_file_atomic(dir + "/grids.md", md);
+  return out;
+}
+
+}  // namespace qmcrad::apps

@@ -1,0 +1,30 @@
+#pragma once
+// Work-plane grids (qmcrad-render --grids DIR): each [[grids]] of the scene evaluated at
+// its points and written as a CSV of points with lux, a false-colour plan (PNG) with a
+// legend, and one Markdown table of every grid's figures (grids.md).
+
+#include <string>
+#include <vector>
+
+#include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/scene.hpp"
+#include "qmcrad/solver/render.hpp"
+#include "qmcrad/solver/solution.hpp"
+
+namespace qmcrad::apps {
+
+struct GridSummary {
+  std::string name, csv, plan;
+  std::size_t points = 0;
+  std::uint32_t nu = 0, nv = 0;
+  double spacing_u = 0, spacing_v = 0;
+  double e_min = 0, e_mean = 0, e_max = 0, u0 = 0;  ///< lx; U0 = Emin / Emean
+};
+
+// Every grid of the scene, into dir (created when missing): dir/NAME.csv, dir/NAME.png,
+// dir/grids.md. Throws scene::SceneError for a grid with no points.
+std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::RayCaster& caster,
+                                        const solver::Solution& solution, const solver::RenderOptions& options,
+                                        const std::string& dir);
+
+}  // namespace qmcrad::apps

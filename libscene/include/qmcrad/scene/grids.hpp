@@ -1,0 +1,49 @@
+#pragma once
+// Work-plane grids (EN 12464-1, lighting practice): rectangles of points where
+// illuminance is read, a scene file's [[grids]] (README, "Grids"). A grid is a rectangle
+// corner + s u + t v (s, t in [0, 1]) measured on the side of cross(u, v); its points are
+// the centres of a grid of cells of about `spacing`, inside a band along the edges that is
+// left out; a grid over a named surface keeps only the points above it (an L-shaped floor).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "qmcrad/scene/geometry.hpp"
+
+namespace qmcrad::scene {
+
+class Scene;
+
+struct Grid {
+  std::string name;
+  Vec3 corner{}, u{}, v{};  ///< the rectangle; the measuring normal is normalize(cross(u, v))
+  /// The cells' size (m); 0: EN 12464-1's p = 0.2 x 5^log10(d) for the longer side d
+  /// (after the band), at most 10 m.
+  double spacing = 0;
+  double band = 0;  ///< left out along the edges (m)
+  /// Triangles a point must lie over (along the normal) to be kept; empty: all of them.
+  std::vector<std::uint32_t> over;
+  /// Where the grid was given, for messages ("scene.toml:12").
+  std::string where;
+};
+
+struct GridPoint {
+  Vec3 x, n;
+  std::uint32_t i = 0, j = 0;  ///< the cell along u and along v
+};
+
+struct GridPoints {
+  std::uint32_t nu = 0, nv = 0;  ///< cells along u and v (a plan of nu x nv)
+  double spacing_u = 0, spacing_v = 0;
+  std::vector<GridPoint> points;  ///< row by row (j, then i); cells not over the surface left out
+};
+
+/// EN 12464-1's grid spacing for an area whose longer side is d metres.
+double en12464_spacing(double d);
+
+/// The points of a grid. Throws SceneError (Invalid, naming the grid's place) for a
+/// degenerate rectangle or a band that leaves nothing.
+GridPoints grid_points(const Scene& scene, const Grid& grid);
+
+}  // namespace qmcrad::scene
