@@ -6,7 +6,9 @@
 # MeshLab or Blender, a glTF binary for the browser viewer and glTF tools, a CSV with the
 # illuminance in lux, a table of lux per surface), and qmcrad-render
 # renders it (the gather pass) to out/cornell-box.png and out/cornell-box.exr. Then the
-# analytic furnace test and qmcrad-seq's discrepancy table. About a minute on 2 cores.
+# office lit by IES downlights with its work-plane grid (out/office-grids: lux per point,
+# a false-colour plan, the table of Emin, Emean, Emax, U0), the analytic furnace test and
+# qmcrad-seq's discrepancy table. About a minute on 2 cores.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 qmcrad_install_deps
 qmcrad_build
@@ -31,6 +33,12 @@ render_tool="$QMCRAD_BUILD_DIR/apps/qmcrad-render/qmcrad-render"
 "$render_tool" "$QMCRAD_ROOT/data/scenes/cornell-box/scene.toml" "$out_dir/cornell-box.sol" \
   -o "$QMCRAD_ROOT/out/cornell-box.png" -o "$QMCRAD_ROOT/out/cornell-box.exr" \
   --width 512 --height 512 --quality high
+echo
+echo "The office lit by four IES downlights: illuminance on its work plane (EN 12464-1 grid at 0.75 m):"
+"$pre_tool" "$QMCRAD_ROOT/data/scenes/office-downlights/scene.toml" -o "$out_dir/office-downlights.sol" --paths 1000000
+"$render_tool" "$QMCRAD_ROOT/data/scenes/office-downlights/scene.toml" "$out_dir/office-downlights.sol" \
+  --grids "$QMCRAD_ROOT/out/office-grids"
+cat "$QMCRAD_ROOT/out/office-grids/grids.md"
 echo
 echo "The analytic test (every surface rho = L0 = 1/2, exact L = 1) on the teapot in a box:"
 "$pre_tool" "$QMCRAD_ROOT/data/scenes/teapot-box/scene.toml" -o "$out_dir/teapot-analytic.sol" --analytic \

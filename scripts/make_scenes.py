@@ -255,6 +255,40 @@ def office(out):
     return n
 
 
+def downlight_ies(path):
+    """A recessed LED downlight's IES LM-63-2002 file: rotationally symmetric (one C-plane),
+    I(gamma) = 597 cos^1.5(gamma) cd to 60 degrees, fading linearly to 0 at 90: about 1500 lm."""
+    gammas = list(range(0, 91, 5))
+    def cd(g):
+        c = 597.0 * math.cos(math.radians(g)) ** 1.5
+        return c if g <= 60 else c * (90 - g) / 30
+    lines = ['IESNA:LM-63-2002', '[TEST] qmcrad data/scenes/office-downlights (scripts/make_scenes.py)',
+             '[MANUFAC] qmcrad', '[LUMINAIRE] recessed LED downlight, 1500 lm', 'TILT=NONE',
+             '1 1500 1 %d 1 1 2 0.15 0.15 0' % len(gammas), '1 1 18',
+             ' '.join(str(g) for g in gammas), '0', ' '.join('%.1f' % cd(g) for g in gammas)]
+    with open(path, 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+
+
+def office_downlights(out):
+    """The office lit by four IES downlights instead of its ceiling panel and window (both
+    dark), with the work plane at desk height: the lighting designer's case."""
+    folder = os.path.join(out, 'office-downlights')
+    os.makedirs(folder, exist_ok=True)
+    downlight_ies(os.path.join(folder, 'downlight.ies'))
+    lights = ''.join('[[lights]]\nname = "downlight %d"\nies = "downlight.ies"\nposition = [%r, 2.98, %r]\n'
+                     'direction = [0.0, -1.0, 0.0]\n\n' % (k + 1, x, z)
+                     for k, (x, z) in enumerate([(1.25, 1.0), (3.75, 1.0), (1.25, 3.0), (3.75, 3.0)]))
+    extra = ('\n# The panel and the window do not emit: the downlights light the room.\n'
+             '[materials.ceiling_light]\nreflectance = [0.8, 0.8, 0.8]\n'
+             '[materials.window]\nreflectance = [0.1, 0.1, 0.1]\n\n' + lights +
+             '# The work plane: 0.75 m above the floor, EN 12464-1 spacing, a 0.5 m band.\n'
+             '[[grids]]\nname = "work plane"\nsurface = "floor"\nheight = 0.75\n')
+    scene_toml(folder, '../office/office.obj', ((4.6, 1.6, 0.4), (2.2, 0.9, 3.0), 60.0, 320, 240),
+               'The office lit by four 1500 lm IES downlights, with a work-plane grid.', extra)
+    return 4
+
+
 def living_room(out):
     """An 8 x 3 x 6 m living room: sofa, tables, a television, shelves of books; windows and lamps."""
     m = Mesh()
@@ -364,6 +398,7 @@ def main():
     print('cornell-box-8x8', cornell(out, False, True))
     print('cornell-box-mirror', cornell(out, True, True))
     print('office', office(out))
+    print('office-downlights', office_downlights(out))
     print('living-room', living_room(out))
     print('teapot-box', teapot_box(out, teapot_data))
 
