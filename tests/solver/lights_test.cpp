@@ -137,12 +137,15 @@ sv::Solution trace(const sc::Scene& s, std::uint64_t paths, std::uint32_t bounce
   return qmcrad::test::solve(s, qmc::SequenceKind::Sobol, paths, bounces, 2, t);
 }
 
-std::vector<sv::PointIrradiance> at_floor_points(const sc::Scene& s, const sv::Solution& sol, const std::vector<sc::Vec3>& xs) {
+// The irradiance at points facing +z, spp samples of light_samples each.
+std::vector<sv::PointIrradiance> at_floor_points(const sc::Scene& s, const sv::Solution& sol, const std::vector<sc::Vec3>& xs,
+                                                 std::uint32_t spp = 1, std::uint32_t light_samples = 1) {
   const sc::RayCaster caster(s);
   std::vector<sv::IrradiancePoint> pts;
   for (const sc::Vec3& x : xs) pts.push_back({x, {0, 0, 1}});
   sv::RenderOptions o;
-  o.spp = 1;
+  o.spp = spp;
+  o.light_samples = light_samples;
   o.threads = 2;
   return sv::irradiance_at(s, caster, sol, pts, o);
 }
@@ -369,15 +372,9 @@ sc::Light sky(sc::Light::SkyModel model, double e_h) {
   return l;
 }
 
+// A sky's samples at points: 64 x 16 a point.
 std::vector<sv::PointIrradiance> sky_points(const sc::Scene& s, const sv::Solution& sol, const std::vector<sc::Vec3>& xs) {
-  const sc::RayCaster caster(s);
-  std::vector<sv::IrradiancePoint> pts;
-  for (const sc::Vec3& x : xs) pts.push_back({x, {0, 0, 1}});
-  sv::RenderOptions o;
-  o.spp = 64;
-  o.light_samples = 16;
-  o.threads = 2;
-  return sv::irradiance_at(s, caster, sol, pts, o);
+  return at_floor_points(s, sol, xs, 64, 16);
 }
 
 // An unobstructed floor under a sky of horizontal illuminance E_h gets E_h, in both

@@ -26,6 +26,7 @@
 #include "qmcrad/solver/emitters.hpp"
 #include "../sampling.hpp"
 #include "emission.hpp"
+#include "punctual.hpp"
 
 namespace qmcrad::solver::detail {
 
@@ -81,17 +82,7 @@ class GoniometricLight {
   bool lights(const scene::Light& l, scene::Vec3 x) const { return candela_towards(l, x) > 0; }
 
   Incident incident(const scene::Light& l, scene::Vec3 x) const {
-    const scene::Vec3 d = l.position - x;
-    const double r2 = scene::dot(d, d);
-    if (!(r2 > 0)) return {};
-    Incident in;
-    in.valid = true;
-    in.delta = true;
-    in.direction = (1 / std::sqrt(r2)) * d;
-    in.target = l.position;
-    in.radiance = (candela_towards(l, x) / r2) * l.intensity;
-    in.inv_pdf = 1;
-    return in;
+    return from_position(l.position, candela_towards(l, x) * l.intensity, x);
   }
 
   double unoccluded(const scene::Light& l, scene::Vec3 x, scene::Vec3 n) const {

@@ -38,6 +38,22 @@ inline double portable_cbrt(double v) {
   return x;
 }
 
+// What a delta light at p brings to x when it sends intensity I (W/sr) towards x: I / d^2
+// per unit of cos(theta_x), from p's direction, the shadow ray ending at p.
+inline Incident from_position(scene::Vec3 p, const scene::Color& I, scene::Vec3 x) {
+  const scene::Vec3 d = p - x;
+  const double r2 = scene::dot(d, d);
+  if (!(r2 > 0)) return {};
+  Incident in;
+  in.valid = true;
+  in.delta = true;
+  in.direction = (1 / std::sqrt(r2)) * d;
+  in.target = p;
+  in.radiance = (1 / r2) * I;
+  in.inv_pdf = 1;
+  return in;
+}
+
 struct PointLights {
   static scene::Color power(const scene::Light& l) { return scene::intensity_solid_angle(l) * l.intensity; }
 
@@ -83,17 +99,7 @@ struct PointLights {
   static bool lights(const scene::Light& l, scene::Vec3 x) { return falloff(l, x) > 0; }
 
   static Incident incident(const scene::Light& l, scene::Vec3 x) {
-    const scene::Vec3 d = l.position - x;
-    const double r2 = scene::dot(d, d);
-    if (!(r2 > 0)) return {};
-    Incident in;
-    in.valid = true;
-    in.delta = true;
-    in.direction = (1 / std::sqrt(r2)) * d;
-    in.target = l.position;
-    in.radiance = (falloff(l, x) / r2) * l.intensity;
-    in.inv_pdf = 1;
-    return in;
+    return from_position(l.position, falloff(l, x) * l.intensity, x);
   }
 
   static double unoccluded(const scene::Light& l, scene::Vec3 x, scene::Vec3 n) {
