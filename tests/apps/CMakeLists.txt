@@ -387,8 +387,12 @@ if(QMCRAD_BLENDER)
   add_test(NAME cli.blender_imports_exports
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_import.sh $<TARGET_FILE:qmcrad-preprocess> ${QMCRAD_BLENDER} ${S} ${O}/blender)
   set_tests_properties(cli.blender_imports_exports PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME cli.blender_room_lights
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_room.sh $<TARGET_FILE:qmcrad-mesh> $<TARGET_FILE:qmcrad-preprocess>
+            ${QMCRAD_BLENDER} ${O}/blender-room)
 else()
   qmcrad_skipped_test(cli.blender_imports_exports "needs blender (apt-get install blender python3-numpy)")
+  qmcrad_skipped_test(cli.blender_room_lights "needs blender (apt-get install blender)")
 endif()
 
 # Behaviour unchanged: fixed runs of every sequence family, the exports and a render give
