@@ -26,23 +26,33 @@ bool over_triangle(const Scene& s, std::uint32_t t, Vec3 x, Vec3 n) {
 
 }  // namespace
 
-GridPoints grid_points(const Scene& s, const Grid& g) {
+GridPoints grid_cells(const Grid& g) {
   const double lu = length(g.u), lv = length(g.v);
   const Vec3 normal = cross(g.u, g.v);
-  if (!(lu > 0 && lv > 0 && length(normal) > 1e-12 * lu * lv) || !is_finite(g.corner))
+  if (!(lu > 0 && lv > 0 && length(normal) > 1e-12 * lu * lv) || !is_finite(g.corner) || !std::isfinite(lu * lv))
     throw detail::invalid({g.where, 0}, "grid '" + g.name + "': its rectangle is degenerate (u and v must span a plane)");
-  const Vec3 n = (1 / length(normal)) * normal, eu = (1 / lu) * g.u, ev = (1 / lv) * g.v;
   const double wu = lu - 2 * g.band, wv = lv - 2 * g.band;
   if (!(wu > 0 && wv > 0))
     throw detail::invalid({g.where, 0}, "grid '" + g.name + "': the band of " + std::to_string(g.band) +
                                             " m leaves nothing of its " + std::to_string(lu) + " x " + std::to_string(lv) + " m");
   const double p = g.spacing > 0 ? g.spacing : en12464_spacing(std::max(wu, wv));
-  GridPoints out;
   // At least one cell a side; cells of at most p, equal along each side.
-  out.nu = static_cast<std::uint32_t>(std::clamp(std::ceil(wu / p - 1e-9), 1.0, 4096.0));
-  out.nv = static_cast<std::uint32_t>(std::clamp(std::ceil(wv / p - 1e-9), 1.0, 4096.0));
+  const double cu = std::max(1.0, std::ceil(wu / p - 1e-9)), cv = std::max(1.0, std::ceil(wv / p - 1e-9));
+  if (!(cu * cv <= static_cast<double>(kMaxGridCells)))
+    throw detail::invalid({g.where, 0}, "grid '" + g.name + "': a spacing of " + std::to_string(p) + " m makes " +
+                                            std::to_string(cu * cv) + " cells, more than " + std::to_string(kMaxGridCells));
+  GridPoints out;
+  out.nu = static_cast<std::uint32_t>(cu);
+  out.nv = static_cast<std::uint32_t>(cv);
   out.spacing_u = wu / out.nu;
   out.spacing_v = wv / out.nv;
+  return out;
+}
+
+GridPoints grid_points(const Scene& s, const Grid& g) {
+  GridPoints out = grid_cells(g);
+  const Vec3 normal = cross(g.u, g.v);
+  const Vec3 n = (1 / length(normal)) * normal, eu = (1 / length(g.u)) * g.u, ev = (1 / length(g.v)) * g.v;
   for (std::uint32_t j = 0; j < out.nv; ++j)
     for (std::uint32_t i = 0; i < out.nu; ++i) {
       const Vec3 x = g.corner + (g.band + (i + 0.5) * out.spacing_u) * eu + (g.band + (j + 0.5) * out.spacing_v) * ev;

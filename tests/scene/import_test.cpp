@@ -425,6 +425,7 @@ TEST(SceneFile, WorkPlaneGrids) {
   expect_error("lights/grid_not_planar.toml", Kind::Invalid, {"grid_not_planar.toml:4:", "surface 'room' is not planar"});
   expect_error("lights/grid_no_surface.toml", Kind::Invalid, {"grid_no_surface.toml:4:", "no surface named 'attic'"});
   expect_error("lights/grid_band.toml", Kind::Invalid, {"grid_band.toml:4:", "the band of 0.6", "leaves nothing"});
+  expect_error("lights/grid_too_fine.toml", Kind::Invalid, {"grid_too_fine.toml:4:", "cells, more than 1048576"});
 }
 
 // Fuzzing findings, each with its input kept as a fixture (and a seed of fuzz/):

@@ -637,7 +637,7 @@ void read_grids(const toml::table& root, const std::string& path, Diagnostics& w
       if (!(len > 0)) throw invalid(where, "grid '" + g.name + "': u and v must span a plane");
       g.corner = g.corner + (height / len) * cross(g.u, g.v);
     }
-    (void)grid_points(scene, g);  // a band that leaves nothing fails here, with the line
+    (void)grid_cells(g);  // a band that leaves nothing, or too many cells, fail here with the line
     if (!names.insert(g.name).second) throw invalid(where, "a second grid named '" + g.name + "'");
     scene.grids.push_back(std::move(g));
   }

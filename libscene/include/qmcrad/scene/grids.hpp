@@ -39,11 +39,17 @@ struct GridPoints {
   std::vector<GridPoint> points;  ///< row by row (j, then i); cells not over the surface left out
 };
 
+/// The most cells a grid may have (a spacing far too small for its size is an error).
+inline constexpr std::uint64_t kMaxGridCells = std::uint64_t{1} << 20;
+
 /// EN 12464-1's grid spacing for an area whose longer side is d metres.
 double en12464_spacing(double d);
 
-/// The points of a grid. Throws SceneError (Invalid, naming the grid's place) for a
-/// degenerate rectangle or a band that leaves nothing.
+/// A grid's cells (nu, nv and their sizes; no points). Throws SceneError (Invalid, naming
+/// the grid's place) for a degenerate rectangle, a band that leaves nothing, or more than
+/// kMaxGridCells cells.
+GridPoints grid_cells(const Grid& grid);
+/// The points of a grid (grid_cells' checks, then each cell's centre).
 GridPoints grid_points(const Scene& scene, const Grid& grid);
 
 }  // namespace qmcrad::scene
