@@ -1,4 +1,6 @@
 # libimage: images, colour-managed output, comparison metrics. Knows no scene.
+# Image files go through OpenImageIO in a module loaded on first use (src/oiio_backend.hpp
+# says why): libimage itself links OpenColorIO only.
 find_package(OpenImageIO 2.4 REQUIRED)
 # Debian fault: OpenImageIO's target names /usr/include/opencv4, which does not exist.
 get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
@@ -9,4 +11,16 @@ endif()
 # Debian fault: OpenColorIOConfig.cmake computes an empty prefix; pkg-config works.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
-qmcrad_library(image SOURCES src/image.cpp src/io.cpp src/compare.cpp src/falsecolor.cpp PRIVATE_LINKS OpenImageIO::OpenImageIO PkgConfig::OCIO)
+
+add_library(qmcrad_image_oiio MODULE src/oiio_module.cpp)
+target_link_libraries(qmcrad_image_oiio PRIVATE OpenImageIO::OpenImageIO qmcrad::warnings)
+set_target_properties(qmcrad_image_oiio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib/qmcrad")
+set(_module_file "qmcrad_image_oiio${CMAKE_SHARED_MODULE_SUFFIX}")
+
+qmcrad_library(image SOURCES src/image.cpp src/io.cpp src/oiio_loader.cpp src/compare.cpp src/falsecolor.cpp
+               PRIVATE_LINKS PkgConfig::OCIO ${CMAKE_DL_LIBS})
+target_compile_definitions(qmcrad_image PRIVATE QMCRAD_IMAGE_MODULE_NAME="${_module_file}"
+                           QMCRAD_IMAGE_MODULE_BUILD_PATH="${CMAKE_BINARY_DIR}/lib/qmcrad/${_module_file}")
+# Whatever links libimage can read and write files once it is built.
+add_dependencies(qmcrad_image qmcrad_image_oiio)

@@ -1,8 +1,6 @@
 #include "qmcrad/image/compare.hpp"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -22,11 +20,30 @@ void check_finite(const Image& img, const char* which) {
     }
 }
 
-OIIO::ImageBuf to_buf(const Image& img) {
-  OIIO::ImageSpec spec(static_cast<int>(img.width()), static_cast<int>(img.height()), 3, OIIO::TypeDesc::FLOAT);
-  OIIO::ImageBuf buf(spec);
-  buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, img.data());
-  return buf;
+// Absolute differences over every pixel and channel, accumulated in double; the maximum is
+// the first in scan order (rows from the top, then columns, then channels), as
+// OpenImageIO's ImageBufAlgo::compare reports it (what these metrics were read from before
+// image files moved into a module).
+struct Differences {
+  double sum_abs = 0, sum_sq = 0, max_abs = 0;
+  std::uint32_t max_x = 0, max_y = 0, max_channel = 0;
+};
+
+Differences differences(const Image& a, const Image& b) {
+  Differences d;
+  for (std::uint32_t y = 0; y < b.height(); ++y)
+    for (std::uint32_t x = 0; x < b.width(); ++x) {
+      const Rgb& p = a.at(x, y);
+      const Rgb& q = b.at(x, y);
+      const float pa[3] = {p.r, p.g, p.b}, qa[3] = {q.r, q.g, q.b};
+      for (std::uint32_t c = 0; c < 3; ++c) {
+        const double e = std::abs(double(pa[c]) - double(qa[c]));
+        d.sum_abs += e;
+        d.sum_sq += e * e;
+        if (e > d.max_abs) d = {d.sum_abs, d.sum_sq, e, x, y, c};
+      }
+    }
+  return d;
 }
 
 std::vector<double> luminance(const Image& img) {
@@ -101,18 +118,15 @@ CompareResult compare(const Image& image, const Image& reference, double exclude
   r.relative_rmse = ref_sq > 0 ? std::sqrt(sq / ref_sq) : 0;
   r.excluded_pixels = excluded;
   r.peak = peak > 0 ? peak : 1;
-  const OIIO::ImageBuf a = to_buf(image), b = to_buf(reference);
-  // Thresholds no difference reaches: no pixel "fails", so error means a real error.
-  const float never = std::numeric_limits<float>::max();
-  const auto c = OIIO::ImageBufAlgo::compare(a, b, never, never);
-  if (c.error) throw ImageError("OpenImageIO could not compare the images");
-  r.mean_abs = c.meanerror;
-  r.rmse = c.rms_error;
-  r.mse = c.rms_error * c.rms_error;
-  r.max_abs = c.maxerror;
-  r.max_x = static_cast<std::uint32_t>(std::max(0, c.maxx));
-  r.max_y = static_cast<std::uint32_t>(std::max(0, c.maxy));
-  r.max_channel = static_cast<std::uint32_t>(std::max(0, c.maxc));
+  const Differences d = differences(image, reference);
+  const double n = 3.0 * reference.width() * reference.height();
+  r.mean_abs = d.sum_abs / n;
+  r.mse = d.sum_sq / n;
+  r.rmse = std::sqrt(r.mse);
+  r.max_abs = d.max_abs;
+  r.max_x = d.max_x;
+  r.max_y = d.max_y;
+  r.max_channel = d.max_channel;
   r.psnr = r.mse > 0 ? 10 * std::log10(r.peak * r.peak / r.mse) : std::numeric_limits<double>::infinity();
   r.relative_mse = rel / (3.0 * reference.width() * reference.height());
   r.ssim = ssim(image, reference, r.peak);

@@ -1,12 +1,15 @@
 #include "qmcrad/image/io.hpp"
 
 #include <OpenColorIO/OpenColorIO.h>
-#include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <utility>
+
+#include "oiio_backend.hpp"
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -55,6 +58,15 @@ OCIO::ConstConfigRcPtr config() {
     return env && *env ? OCIO::Config::CreateFromEnv() : builtin_config();
   } catch (const OCIO::Exception& e) {
     throw ImageError(std::string("OpenColorIO config ($OCIO): ") + e.what());
+  }
+}
+
+// The image-file module, or an ImageError naming the file that needed it.
+const detail::OiioBackend& backend_for(const std::string& path) {
+  try {
+    return detail::oiio_backend();
+  } catch (const ImageError& e) {
+    throw ImageError(path + ": " + e.what());
   }
 }
 
@@ -119,19 +131,21 @@ void write_image(const Image& linear, const std::string& path, const WriteOption
   if (!display && ext != ".exr" && ext != ".hdr")
     throw ImageError(path + ": unknown image type '" + ext + "' (known: .exr, .hdr, .png, .jpg, .tif)");
   const Image pixels = display ? to_display(linear, o) : linear;
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw ImageError(path + ": OpenImageIO cannot write this type: " + OIIO::geterror());
-  OIIO::TypeDesc type = display ? (ext == ".tif" || ext == ".tiff" ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8)
-                                : (o.half && ext == ".exr" ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
-  OIIO::ImageSpec spec(static_cast<int>(pixels.width()), static_cast<int>(pixels.height()), 3, type);
-  if (ext == ".exr") spec.attribute("compression", "zip");
-  for (const auto& [k, v] : o.metadata) spec.attribute("qmcrad:" + k, v);
-  if (display) spec.attribute("oiio:ColorSpace", "sRGB");
+  using detail::PixelType;
+  detail::PixelsToWrite p{.rgb = pixels.data(),
+                          .width = pixels.width(),
+                          .height = pixels.height(),
+                          .type = display ? (ext == ".tif" || ext == ".tiff" ? PixelType::UInt16 : PixelType::UInt8)
+                                          : (o.half && ext == ".exr" ? PixelType::Half : PixelType::Float)};
+  if (ext == ".exr") p.attributes.emplace_back("compression", "zip");
+  for (const auto& [k, v] : o.metadata) p.attributes.emplace_back("qmcrad:" + k, v);
+  if (display) p.attributes.emplace_back("oiio:ColorSpace", "sRGB");
+  const detail::OiioBackend& backend = backend_for(path);
   // Atomic: write beside the target, then rename.
   const std::string tmp = path + ".tmp" + ext;
-  if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close()) {
+  if (const std::string e = backend.write(tmp, p); !e.empty()) {
     std::remove(tmp.c_str());
-    throw ImageError(path + ": " + out->geterror());
+    throw ImageError(path + ": " + e);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
@@ -142,25 +156,16 @@ void write_image(const Image& linear, const std::string& path, const WriteOption
 }
 
 Image read_image(const std::string& path, std::map<std::string, std::string>* metadata) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw ImageError(path + ": cannot read the image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw ImageError(path + ": no pixels");
-  std::vector<float> px(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
-                        static_cast<std::size_t>(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) throw ImageError(path + ": " + in->geterror());
-  Image img(static_cast<std::uint32_t>(spec.width), static_cast<std::uint32_t>(spec.height));
-  const auto nc = static_cast<std::size_t>(spec.nchannels);
+  detail::PixelsRead r;
+  if (const std::string e = backend_for(path).read(path, r); !e.empty()) throw ImageError(path + ": " + e);
+  Image img(r.width, r.height);
   for (std::uint32_t y = 0; y < img.height(); ++y)
     for (std::uint32_t x = 0; x < img.width(); ++x) {
-      const float* p = px.data() + (std::size_t{y} * img.width() + x) * nc;
-      img.at(x, y) = nc >= 3 ? Rgb{p[0], p[1], p[2]} : Rgb{p[0], p[0], p[0]};
+      const float* p = r.rgb.data() + (std::size_t{y} * img.width() + x) * 3;
+      img.at(x, y) = {p[0], p[1], p[2]};
     }
   if (metadata)
-    for (const auto& a : spec.extra_attribs) {
-      const std::string name = a.name().string();
-      if (name.rfind("qmcrad:", 0) == 0) (*metadata)[name.substr(7)] = a.get_string();
-    }
+    for (auto& [k, v] : r.metadata) (*metadata)[k] = std::move(v);
   return img;
 }
 

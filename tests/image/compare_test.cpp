@@ -49,6 +49,17 @@ TEST(Compare, KnownOffsetAndOnePixel) {
   EXPECT_EQ(q.max_x, 7u);
   EXPECT_EQ(q.max_y, 3u);
   EXPECT_EQ(q.max_channel, 1u);
+  // A tie: the first in scan order (rows from the top, then columns, then channels).
+  // Flat images, so that the three errors are exactly equal.
+  im::Image flat(20, 10), tie(20, 10);
+  tie.at(2, 5).r = 1.0f;
+  tie.at(7, 3).g = 1.0f;
+  tie.at(9, 3).b = 1.0f;
+  const auto t = im::compare(tie, flat);
+  EXPECT_EQ(t.max_abs, 1.0);
+  EXPECT_EQ(t.max_x, 7u);
+  EXPECT_EQ(t.max_y, 3u);
+  EXPECT_EQ(t.max_channel, 1u);
 }
 
 TEST(Compare, RefusesDifferentSizesAndNaN) {

@@ -9,7 +9,7 @@
 //   or below exclude_above in every channel (leaving out the lights one sees);
 //   SSIM (Wang et al. 2004) on luminance (Rec.709 weights), an 11 x 11 Gaussian window of
 //   sigma 1.5, C1 = (0.01 peak)^2, C2 = (0.03 peak)^2, averaged over the image.
-// MSE, RMSE, PSNR, mean and max error come from OpenImageIO's ImageBufAlgo::compare.
+// Sums in double; the max error is the first in scan order (rows, columns, channels).
 // Images of different sizes, and non-finite pixels (NaN, Inf), throw ImageError naming them.
 
 #include <cstdint>

@@ -1,0 +1,81 @@
+// Finds and loads the OpenImageIO module (oiio_backend.hpp), once per process.
+// Where it looks, in order:
+//   1. $QMCRAD_IMAGE_MODULE, when set (then only there);
+//   2. beside the object holding this code: DIR/qmcrad/ (libimage as a shared library in
+//      lib/) and DIR/../lib/qmcrad/ (a program in bin/ with libimage linked in);
+//   3. the build tree's lib/qmcrad/, where the build puts it.
+
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <mutex>
+#include <vector>
+
+#include "oiio_backend.hpp"
+#include "qmcrad/image/image.hpp"
+
+#ifndef QMCRAD_IMAGE_MODULE_NAME
+#error "the build defines QMCRAD_IMAGE_MODULE_NAME and QMCRAD_IMAGE_MODULE_BUILD_PATH"
+#endif
+
+namespace qmcrad::image::detail {
+
+namespace {
+
+std::vector<std::string> candidates() {
+  if (const char* env = std::getenv("QMCRAD_IMAGE_MODULE"); env && *env) return {env};
+  std::vector<std::string> out;
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&candidates), &info) && info.dli_fname && *info.dli_fname) {
+    std::error_code ec;
+    const auto self = std::filesystem::canonical(info.dli_fname, ec);
+    if (!ec) {
+      const auto dir = self.parent_path();
+      out.push_back((dir / "qmcrad" / QMCRAD_IMAGE_MODULE_NAME).string());
+      out.push_back((dir.parent_path() / "lib" / "qmcrad" / QMCRAD_IMAGE_MODULE_NAME).string());
+    }
+  }
+  out.emplace_back(QMCRAD_IMAGE_MODULE_BUILD_PATH);
+  return out;
+}
+
+const OiioBackend* load(std::string& error) {
+  for (const std::string& path : candidates()) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+      error += "\n  " + path + ": no such file";
+      continue;
+    }
+    // RTLD_LOCAL: OpenImageIO's symbols stay out of the program's scope.
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* e = dlerror();
+      error += "\n  " + path + ": " + (e ? e : "dlopen failed");
+      continue;
+    }
+    using Entry = const OiioBackend* (*)();
+    auto entry = reinterpret_cast<Entry>(dlsym(handle, kBackendSymbol));
+    const OiioBackend* b = entry ? entry() : nullptr;
+    if (!b || b->abi != kBackendAbi || !b->write || !b->read) {
+      error += "\n  " + path + ": not a qmcrad image module of this build";
+      continue;  // never dlclose'd: OpenImageIO does not support unloading
+    }
+    return b;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+const OiioBackend& oiio_backend() {
+  static std::once_flag once;
+  static const OiioBackend* backend = nullptr;
+  static std::string error;
+  std::call_once(once, [] { backend = load(error); });
+  if (!backend)
+    throw ImageError("cannot load the image-file module (OpenImageIO); tried:" + error +
+                     "\n(set QMCRAD_IMAGE_MODULE to its path)");
+  return *backend;
+}
+
+}  // namespace qmcrad::image::detail
