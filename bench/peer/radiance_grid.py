@@ -3,6 +3,8 @@
 
     bench/peer/radiance_grid.py --radiance BIN [--build build] [--scene data/scenes/office-downlights/scene.toml]
                                 [--grid NAME] [--out out/radiance-grid] [--threads 2] [--levels 0.01,0.005,0.002]
+                                [--replicates 8] [--radiance-luminaire point|ies] [--qmcrad-ladder ...]
+                                [--radiance-ladder ...]
 
 Radiance is what lighting people trust. It is not a Debian package: build it from NREL's
 source (bench/peer/build_radiance.sh SRC: CMake, headless, rtrace, oconv, ies2rad), and give
@@ -12,18 +14,26 @@ The scene goes to Radiance as qmcrad models it: every triangle a polygon of a `p
 the triangle's reflectance (no specular: Lambertian), each photometric light through
 ies2rad (metres, white) turned from Radiance's z-up nadir to the light's direction, no
 emissive surface (the script refuses a scene that has one: Radiance's `light` material
-does not reflect, qmcrad's emitters do). Both tools read the grid's points (qmcrad-render
---grids writes them); Radiance by `rtrace -I` with -aa 0 (no irradiance cache: a pure
-Monte Carlo estimate, converging as qmcrad's does), -ab 16 and -lw 1e-7: with -ab 8 the
-room's light past the eighth bounce is left out and Radiance's grid is 0.3% low (measured on
-the office: 243.15 lx at -ab 8, 243.91 at -ab 16, qmcrad's unbiased walks 244.03).
+does not reflect, qmcrad's emitters do). A qmcrad photometric light is a point with no
+body, so by default its Radiance twin is ies2rad's illum sphere of 5 mm (-i): it gives the
+direct light and lets indirect rays through. --radiance-luminaire ies uses the file's
+luminous opening instead (here a 0.15 m square 2 cm under the ceiling), a `light` polygon
+that absorbs what reaches it and shadows the ceiling: the grid is then 0.09 % darker
+(measured: 243.84 against 244.06 lx, -ad 4096). Both tools read the grid's points (from a
+quick qmcrad-render --grids); qmcrad by --points (numbers only, as rtrace gives), Radiance
+by `rtrace -I` with -aa 0 (no irradiance cache: a pure Monte Carlo estimate, converging as
+qmcrad's does), -ab 16 and -lw 1e-7: with -ab 8 the room's light past the eighth bounce is
+left out and Radiance's grid is 0.3% low (243.15 lx at -ab 8, 243.91 at -ab 16).
 
 For each tool: a ladder of settings, each timed (wall clock, all processes, loading
-included, --threads threads: qmcrad's threads, rtrace -n); the last and finest is the
-tool's converged grid, and two runs of it with other seeds (qmcrad --seed; rtrace -u+,
-seeded by the clock) give its noise per point. Printed:
-  - agreement: per point the difference of the two converged grids over their combined
-    noise (sqrt of the sum of each's variance), its RMS and maximum, and the grids' means;
+included, --threads threads: qmcrad's threads, rtrace -n). The last rung is run
+--replicates times with other seeds (qmcrad --seed; rtrace -u+, seeded by the clock):
+their mean is the tool's converged grid, their spread its noise. Printed:
+  - agreement: per point Welch's t of the two converged grids (the difference over the
+    standard error of the difference of two replicate means), its RMS against the RMS
+    expected when the tools agree (above 1 for few replicates: a t of v degrees of freedom
+    has E t^2 = v / (v - 2)), its maximum, and the grids' means with the standard error
+    of their difference;
   - time to each level: each rung's RMS relative error against the tool's own converged
     grid, the time to the level read off log-log between the rungs that bracket it, and
     Radiance's time over qmcrad's.
@@ -118,7 +128,7 @@ def scene_to_radiance(scene_path, out):
     return scene, emits
 
 
-def radiance_lights(scene, scene_path, out, bin_dir):
+def radiance_lights(scene, scene_path, out, bin_dir, luminaire):
     """Each [[lights]] with ies as an ies2rad luminaire (metres, white) placed by xform:
     Radiance's luminaire has its nadir along -z, C = 0 along +x and C = 90 along +y; the
     rotation R = Rz Ry Rx (xform -rx -ry -rz, in that order) takes them to the light's
@@ -132,7 +142,8 @@ def radiance_lights(scene, scene_path, out, bin_dir):
         if src not in done:
             stem = f"lum{len(done)}"
             shutil.copy(src, os.path.join(out, stem + ".ies"))
-            run([os.path.join(bin_dir, "ies2rad"), "-dm", "-c", "1", "1", "1", "-o", stem, stem + ".ies"], cwd=out)
+            body = ["-i", "0.005"] if luminaire == "point" else []
+            run([os.path.join(bin_dir, "ies2rad"), "-dm", "-c", "1", "1", "1"] + body + ["-o", stem, stem + ".ies"], cwd=out)
             done[src] = stem
         unit = lambda v: [c / math.sqrt(sum(x * x for x in v)) for c in v]
         d = unit(light["direction"])
@@ -164,18 +175,19 @@ def grid_points(build, scene, grid, out, threads):
     return [tuple(float(r[k]) for k in ("x", "y", "z", "nx", "ny", "nz")) for r in rows]
 
 
-def qmcrad_grid(build, scene, grid, out, threads, paths, spp, gather, seed):
+def qmcrad_grid(build, scene, points_csv, out, threads, paths, spp, gather, seed):
+    """Illuminance at the grid's points (--points: numbers only, as rtrace -I gives; --grids
+    would add the plan image and the table) and the seconds of both processes."""
     pre = os.path.join(build, "apps/qmcrad-preprocess/qmcrad-preprocess")
     ren = os.path.join(build, "apps/qmcrad-render/qmcrad-render")
     sol = os.path.join(out, "q.sol")
     t0 = time.perf_counter()
     run([pre, scene, "-o", sol, "--paths", str(paths), "--threads", str(threads), "--sequence", "sobol-owen", "--seed", str(seed)])
-    d = os.path.join(out, "q")
-    run([ren, scene, sol, "--grids", d, "--spp", str(spp), "--gather", str(gather), "--threads", str(threads), "--seed",
-         str(seed)])
+    lux_csv = os.path.join(out, "q.csv")
+    run([ren, scene, sol, "--points", points_csv, "-o", lux_csv, "--spp", str(spp), "--gather", str(gather), "--threads",
+         str(threads), "--seed", str(seed)])
     seconds = time.perf_counter() - t0
-    name = re.sub(r"[^A-Za-z0-9_-]", "-", grid)
-    lux = [float(r["illuminance_lux"]) for r in csv.DictReader(open(os.path.join(d, name + ".csv")))]
+    lux = [float(r["illuminance_lux"]) for r in csv.DictReader(open(lux_csv))]
     return lux, seconds
 
 
@@ -215,6 +227,70 @@ def time_to(points, level):
     return None
 
 
+def mean_sd(runs):
+    """Per point: the mean of the replicates and the standard error of that mean."""
+    n = len(runs)
+    means = [sum(r[i] for r in runs) / n for i in range(len(runs[0]))]
+    var = [sum((r[i] - means[i]) ** 2 for r in runs) / (n - 1) for i in range(len(means))]
+    return means, [math.sqrt(v / n) for v in var]
+
+
+def agreement(q, r):
+    """Per point Welch's t of the two replicate means; its expected RMS when the tools agree
+    (E t^2 = v / (v - 2) for v Welch-Satterthwaite degrees of freedom, averaged); and the
+    difference of the grids' means with its standard error from the replicates' grid means."""
+    (mq, sq), (mr, sr) = mean_sd(q), mean_sd(r)
+    nq, nr = len(q), len(r)
+    t, et2 = [], []
+    for i in range(len(mq)):
+        vq, vr = sq[i] ** 2, sr[i] ** 2
+        t.append((mq[i] - mr[i]) / math.sqrt(max(vq + vr, 1e-300)))
+        dof = (vq + vr) ** 2 / max(vq * vq / (nq - 1) + vr * vr / (nr - 1), 1e-300)
+        et2.append(dof / (dof - 2) if dof > 2 else float("inf"))
+    grid_q = [sum(x) / len(x) for x in q]
+    grid_r = [sum(x) / len(x) for x in r]
+    gq, gr = sum(grid_q) / nq, sum(grid_r) / nr
+    se = math.sqrt(sum((g - gq) ** 2 for g in grid_q) / (nq - 1) / nq + sum((g - gr) ** 2 for g in grid_r) / (nr - 1) / nr)
+    # The per-point difference beyond the noise: sqrt(mean d^2 - mean (se_q^2 + se_r^2)).
+    d2 = sum((mq[i] - mr[i]) ** 2 for i in range(len(mq))) / len(mq)
+    n2 = sum(sq[i] ** 2 + sr[i] ** 2 for i in range(len(mq))) / len(mq)
+    return {"excess": math.sqrt(max(0.0, d2 - n2)), "diff_rms": math.sqrt(d2), "noise_rms": math.sqrt(n2), "t": t, "t_rms": math.sqrt(sum(v * v for v in t) / len(t)), "t_rms_expected": math.sqrt(sum(et2) / len(et2)),
+            "t_max": max(abs(v) for v in t), "beyond_3": sum(abs(v) > 3 for v in t), "mean_q": gq, "mean_r": gr,
+            "mean_diff_se": se, "sd_q": sq, "sd_r": sr, "ref_q": mq, "ref_r": mr}
+
+
+def report(a, points, q_ladder, q_curve, r_ladder, r_curve, g, times):
+    sd_pt = lambda sd, n: math.sqrt(sum(v * v for v in sd) / len(sd)) * math.sqrt(n)
+    body = "illum sphere of 5 mm" if a.radiance_luminaire == "point" else "the IES file's luminous opening"
+    md = [f"# qmcrad and Radiance on '{a.grid}' of {os.path.relpath(a.scene, ROOT)} ({len(points)} points, {a.threads} threads)",
+          "",
+          f"Each tool's converged grid: the mean of {a.replicates} runs of its last rung (qmcrad {q_ladder[-1][0]} paths, "
+          f"--spp {q_ladder[-1][1]} --gather {q_ladder[-1][2]}; Radiance -ad {r_ladder[-1]}); Radiance's luminaires as "
+          f"ies2rad's {body}.",
+          "",
+          "| | qmcrad | Radiance |", "|---|---:|---:|",
+          f"| mean of the converged grid (lx) | {g['mean_q']:.3f} | {g['mean_r']:.3f} |",
+          f"| noise of one run of the last rung per point, RMS (lx) | {sd_pt(g['sd_q'], a.replicates):.3f} | "
+          f"{sd_pt(g['sd_r'], a.replicates):.3f} |",
+] + [f"| time to {lv:g} of its own converged grid (s) | {'n/a' if tq is None else round(tq, 3)} | "
+         f"{'n/a' if tr is None else round(tr, 3)} |" for lv, tq, tr in times] + [
+          "",
+          f"Means differ by {g['mean_q'] - g['mean_r']:+.3f} lx ({100 * (g['mean_q'] / g['mean_r'] - 1):+.3f} %), "
+          f"standard error {g['mean_diff_se']:.3f} lx. Per point Welch's t of the two converged grids: RMS {g['t_rms']:.2f} "
+          f"(expected {g['t_rms_expected']:.2f} when they agree, from the replicates' degrees of freedom), maximum "
+          f"{g['t_max']:.2f}, {g['beyond_3']} of {len(points)} beyond 3. The differences' RMS is {g['diff_rms']:.3f} lx "
+          f"against {g['noise_rms']:.3f} lx of noise: {g['excess']:.3f} lx per point beyond it.",
+          "Radiance's time over qmcrad's: " + ", ".join(
+              f"{tr / tq:.2f} to {lv:g}" if tq and tr else f"n/a to {lv:g}" for lv, tq, tr in times) +
+          " (a time is at most the first rung's when that rung is already below the level).",
+          "", "| tool | setting | seconds | RMS relative error |", "|---|---|---:|---:|"]
+    for (paths, spp, gather), (sec, e) in zip(q_ladder, q_curve):
+        md.append(f"| qmcrad | {paths} paths, --spp {spp} --gather {gather} | {sec:.3f} | {e:.4f} |")
+    for ad, (sec, e) in zip(r_ladder, r_curve):
+        md.append(f"| Radiance | rtrace -I -aa 0 -ab 16 -ad {ad} | {sec:.3f} | {e:.4f} |")
+    return "\n".join(md) + "\n"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--radiance", required=True, help="Radiance's bin directory (rtrace, oconv, ies2rad)")
@@ -224,76 +300,61 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "out/radiance-grid"))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--levels", default="0.01,0.005,0.002", help="RMS relative errors to time, comma-separated")
-    ap.add_argument("--qmcrad-ladder", default="20000:1:4,60000:2:8,200000:4:16,600000:8:32,2000000:16:64,4000000:32:128",
-                    help="paths:spp:gather rungs; the last is the converged grid")
-    ap.add_argument("--radiance-ladder", default="64,256,1024,4096,16384", help="-ad rungs; the last is the converged grid")
+    ap.add_argument("--qmcrad-ladder", default="10000:16:64,20000:16:64,40000:16:64,100000:16:64,200000:32:128,"
+                    "500000:32:128,1000000:32:256,4000000:32:256",
+                    help="paths:spp:gather rungs; the last, run --replicates times, is the converged grid")
+    ap.add_argument("--radiance-ladder", default="16,32,64,128,256,512,1024,2048,4096",
+                    help="-ad rungs; the last, run --replicates times, is the converged grid")
+    ap.add_argument("--replicates", type=int, default=8, help="runs of each tool's last rung (other seeds)")
+    ap.add_argument("--radiance-luminaire", choices=("point", "ies"), default="point",
+                    help="point: ies2rad -i, an illum sphere of 5 mm, transparent to indirect rays, as qmcrad's "
+                         "light has no body; ies: the file's luminous opening, a light polygon that absorbs and "
+                         "shadows what reaches it")
     a = ap.parse_args()
+    if a.replicates < 3:
+        sys.exit("radiance_grid: --replicates must be at least 3 (the noise per point comes from them)")
     os.makedirs(a.out, exist_ok=True)
     scene, emits = scene_to_radiance(a.scene, a.out)
     if emits:
         sys.exit("radiance_grid: the scene has emissive materials (%s): Radiance's light material does not reflect, "
                  "qmcrad's emitters do; compare light sources only" % ", ".join(sorted(emits)))
-    radiance_lights(scene, a.scene, a.out, a.radiance)
+    radiance_lights(scene, a.scene, a.out, a.radiance, a.radiance_luminaire)
     points = grid_points(a.build, a.scene, a.grid, a.out, a.threads)
+    points_csv = os.path.join(a.out, "points.csv")
+    with open(points_csv, "w") as f:
+        f.write("label,x,y,z,nx,ny,nz\n" + "".join(f"p{i},%r,%r,%r,%r,%r,%r\n" % p for i, p in enumerate(points)))
     print(f"{len(points)} grid points of '{a.grid}' in {os.path.relpath(a.scene, ROOT)}", file=sys.stderr)
 
     q_ladder = [tuple(int(v) for v in r.split(":")) for r in a.qmcrad_ladder.split(",")]
     q_runs = []
-    for paths, spp, gather in q_ladder:
-        lux, s = qmcrad_grid(a.build, a.scene, a.grid, a.out, a.threads, paths, spp, gather, 0)
-        q_runs.append((s, lux))
-        print(f"qmcrad {paths} paths, {spp} x {gather}: {s:.2f} s, mean {sum(lux) / len(lux):.2f} lx", file=sys.stderr)
-    q_ref = q_runs[-1][1]
-    q_rep = [qmcrad_grid(a.build, a.scene, a.grid, a.out, a.threads, *q_ladder[-1], seed)[0] for seed in (1, 2)]
+    for paths, spp, gather in q_ladder[:-1]:
+        lux, sec = qmcrad_grid(a.build, a.scene, points_csv, a.out, a.threads, paths, spp, gather, 0)
+        q_runs.append((sec, lux))
+        print(f"qmcrad {paths} paths, {spp} x {gather}: {sec:.2f} s, mean {sum(lux) / len(lux):.2f} lx", file=sys.stderr)
+    q_rep = [qmcrad_grid(a.build, a.scene, points_csv, a.out, a.threads, *q_ladder[-1], seed + 1)[0]
+             for seed in range(a.replicates)]
     r_ladder = [int(v) for v in a.radiance_ladder.split(",")]
     r_runs = []
-    for ad in r_ladder:
-        lux, s = radiance_grid(a.radiance, a.out, points, a.threads, ad)
-        r_runs.append((s, lux))
-        print(f"radiance -ad {ad}: {s:.2f} s, mean {sum(lux) / len(lux):.2f} lx", file=sys.stderr)
-    r_ref = r_runs[-1][1]
+    for ad in r_ladder[:-1]:
+        lux, sec = radiance_grid(a.radiance, a.out, points, a.threads, ad)
+        r_runs.append((sec, lux))
+        print(f"radiance -ad {ad}: {sec:.2f} s, mean {sum(lux) / len(lux):.2f} lx", file=sys.stderr)
     r_rep = []
-    for _ in range(2):
+    for _ in range(a.replicates):
         time.sleep(1.1)  # rtrace -u+ seeds from the clock's second
         r_rep.append(radiance_grid(a.radiance, a.out, points, a.threads, r_ladder[-1])[0])
 
-    # Per point, the variance of a converged grid from its three runs (ref and two more).
-    def var(runs):
-        return [sum((r[i] - sum(x[i] for x in runs) / len(runs)) ** 2 for r in runs) / (len(runs) - 1) for i in range(len(points))]
-
-    vq, vr = var([q_ref] + q_rep), var([r_ref] + r_rep)
-    z = [(q_ref[i] - r_ref[i]) / math.sqrt(max(vq[i] + vr[i], 1e-300)) for i in range(len(points))]
-    z_rms = math.sqrt(sum(v * v for v in z) / len(z))
-    mean_q, mean_r = sum(q_ref) / len(q_ref), sum(r_ref) / len(r_ref)
-    q_curve = [(s, rms_rel(l, q_ref)) for s, l in q_runs[:-1]]
-    r_curve = [(s, rms_rel(l, r_ref)) for s, l in r_runs[:-1]]
+    g = agreement(q_rep, r_rep)
+    q_curve = [(sec, rms_rel(lux, g["ref_q"])) for sec, lux in q_runs]
+    r_curve = [(sec, rms_rel(lux, g["ref_r"])) for sec, lux in r_runs]
     levels = [float(v) for v in a.levels.split(",")]
     times = [(lv, time_to(q_curve, lv), time_to(r_curve, lv)) for lv in levels]
-
-    md = [f"# qmcrad and Radiance on '{a.grid}' of {os.path.relpath(a.scene, ROOT)} ({len(points)} points, {a.threads} threads)",
-          "",
-          "| | qmcrad | Radiance |", "|---|---:|---:|",
-          f"| mean of the converged grid (lx) | {mean_q:.2f} | {mean_r:.2f} |",
-          f"| its noise per point, RMS (lx) | {math.sqrt(sum(vq) / len(vq)):.3f} | {math.sqrt(sum(vr) / len(vr)):.3f} |",
-] + [f"| time to {lv:g} of its own converged grid (s) | {'n/a' if tq is None else round(tq, 3)} | "
-         f"{'n/a' if tr is None else round(tr, 3)} |" for lv, tq, tr in times] + [
-          "",
-          f"Means differ by {100 * (mean_q / mean_r - 1):+.2f} %; per point the difference over the combined noise has RMS "
-          f"{z_rms:.2f} and maximum {max(abs(v) for v in z):.2f} (1 and about 3 when they agree within their noise).",
-          "Radiance's time over qmcrad's: " + ", ".join(
-              f"{tr / tq:.2f} to {lv:g}" if tq and tr else f"n/a to {lv:g}" for lv, tq, tr in times) +
-          " (a time is at most the first rung's when that rung is already below the level).",
-          "", "| tool | setting | seconds | RMS relative error |", "|---|---|---:|---:|"]
-    for (paths, spp, gather), (s, e) in zip(q_ladder, q_curve):
-        md.append(f"| qmcrad | {paths} paths, --spp {spp} --gather {gather} | {s:.3f} | {e:.4f} |")
-    for ad, (s, e) in zip(r_ladder, r_curve):
-        md.append(f"| Radiance | rtrace -I -aa 0 -ab 16 -ad {ad} | {s:.3f} | {e:.4f} |")
-    text = "\n".join(md) + "\n"
+    text = report(a, points, q_ladder, q_curve, r_ladder, r_curve, g, times)
     open(os.path.join(a.out, "radiance-grid.md"), "w").write(text)
     with open(os.path.join(a.out, "radiance-grid.csv"), "w") as f:
-        f.write("x,y,z,qmcrad_lux,radiance_lux,qmcrad_sd,radiance_sd,z\n")
+        f.write("x,y,z,qmcrad_lux,radiance_lux,qmcrad_se,radiance_se,t\n")
         for i, p in enumerate(points):
-            f.write(f"{p[0]},{p[1]},{p[2]},{q_ref[i]},{r_ref[i]},{math.sqrt(vq[i])},{math.sqrt(vr[i])},{z[i]}\n")
+            f.write(f"{p[0]},{p[1]},{p[2]},{g['ref_q'][i]},{g['ref_r'][i]},{g['sd_q'][i]},{g['sd_r'][i]},{g['t'][i]}\n")
     print(text)
 
 
