@@ -380,6 +380,11 @@ else()
   qmcrad_skipped_test(cli.viewer_served_by_qmcrad_view "needs the viewer built (npm ci in build/viewer) and python3")
 endif()
 
+# The room of #28 as Blender 3.4.1 exported it (the committed file): everywhere.
+add_test(NAME cli.blender_room_file
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_room.sh $<TARGET_FILE:qmcrad-mesh> $<TARGET_FILE:qmcrad-preprocess>
+          $<TARGET_FILE:qmcrad-render> ${PROJECT_SOURCE_DIR}/tests/scene/fixtures/gltf/blender/room.glb ${O}/blender-room-file)
+set_tests_properties(cli.blender_room_file PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 # The exports show their radiance in Blender (Debian's blender, with python3-numpy for its
 # glTF add-on), when it is installed: the tests do not install it (about 400 MB).
 find_program(QMCRAD_BLENDER blender)
@@ -389,10 +394,11 @@ if(QMCRAD_BLENDER)
   set_tests_properties(cli.blender_imports_exports PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
   add_test(NAME cli.blender_room_lights
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_blender_room.sh $<TARGET_FILE:qmcrad-mesh> $<TARGET_FILE:qmcrad-preprocess>
-            ${QMCRAD_BLENDER} ${O}/blender-room)
+            $<TARGET_FILE:qmcrad-render> ${QMCRAD_BLENDER} ${O}/blender-room)
+  set_tests_properties(cli.blender_room_lights PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 else()
   qmcrad_skipped_test(cli.blender_imports_exports "needs blender (apt-get install blender python3-numpy)")
-  qmcrad_skipped_test(cli.blender_room_lights "needs blender (apt-get install blender)")
+  qmcrad_skipped_test(cli.blender_room_lights "needs blender (apt-get install blender); cli.blender_room_file reads its export")
 endif()
 
 # Behaviour unchanged: fixed runs of every sequence family, the exports and a render give

@@ -2,12 +2,18 @@
 # The room of issue #28 made in Blender (blender_room.py: a box, a point lamp, a spot and an
 # area light, exported by the stock glTF exporter with Punctual Lights): qmcrad reads its
 # lamp and spot (the area light is not in the file: a warning says Blender drops them), the
-# check passes with warnings only, and it solves with both lights in --json.
-#   check_blender_room.sh MESH PRE BLENDER OUT
+# check passes with warnings only, it solves with both lights in --json, and it renders.
+#   check_blender_room.sh MESH PRE RENDER BLENDER|ROOM.glb OUT
+# With a blender program the room is made now; with a .glb, it is that file (the fixture
+# tests/scene/fixtures/gltf/blender/room.glb is what Blender 3.4.1 wrote from
+# blender_room.py, so that the test runs where Blender is not installed).
 set -euo pipefail
-mesh=$1 pre=$2 blender=$3 out=$4
+mesh=$1 pre=$2 render=$3 source=$4 out=$5
 mkdir -p "$out"
-"$blender" -b --factory-startup --python-exit-code 1 --python "$(dirname "$0")/blender_room.py" -- "$out/room.glb" >/dev/null 2>&1
+case $source in
+  *.glb) cp "$source" "$out/room.glb" ;;
+  *) "$source" -b --factory-startup --python-exit-code 1 --python "$(dirname "$0")/blender_room.py" -- "$out/room.glb" >/dev/null 2>&1 ;;
+esac
 status=0
 "$mesh" check "$out/room.glb" >"$out/check.txt" 2>&1 || [ $? -eq 1 ] || { echo "FAIL: qmcrad-mesh check refused the room"; cat "$out/check.txt"; status=1; }
 grep -q "light sources *2" "$out/check.txt" || { echo "FAIL: not two light sources:"; cat "$out/check.txt"; status=1; }
@@ -16,5 +22,7 @@ grep -q "drops area lights" "$out/check.txt" || { echo "FAIL: no warning of the 
 for k in '"kind": "point"' '"kind": "spot"' '"back_face_hits": 0,'; do
   grep -q "$k" "$out/room.json" || { echo "FAIL: --json lacks $k"; status=1; }
 done
+"$render" "$out/room.glb" "$out/room.sol" -o "$out/room.png" --width 32 --height 24 >"$out/render.txt" 2>&1 &&
+  [ -s "$out/room.png" ] || { echo "FAIL: the room does not render"; cat "$out/render.txt"; status=1; }
 [ $status -eq 0 ] && echo "blender room: read, checked and solved with its point lamp and spot"
 exit $status
