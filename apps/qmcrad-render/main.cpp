@@ -50,7 +50,7 @@ using qmcrad::apps::BadCommandLine;
 struct Args {
   std::string scene, solution, camera, display, view, background = "0", points, grids;
   std::vector<std::string> outputs;
-  std::string light_choice = "auto", quality, quantity = "radiance", falsecolor;
+  std::string light_choice = "auto", pixel_samples = "owen-sobol", quality, quantity = "radiance", falsecolor;
   double falsecolor_max = 0;
   unsigned falsecolor_decades = 0;
   std::uint32_t width = 0, height = 0, spp = 4, gather = 16, light_samples = 1, max_spp = 0;
@@ -105,6 +105,7 @@ sv::RenderOptions render_options(const Args& a) {
   o.smooth = a.smooth;
   o.light_samples = a.light_samples;
   o.light_choice = a.all_lights ? sv::LightChoice::All : *sv::parse_light_choice(a.light_choice);
+  o.pixel_samples = *sv::parse_pixel_samples(a.pixel_samples);
   o.max_spp = a.max_spp;
   o.crease_angle = a.flat ? 0.0 : a.crease_angle;
   o.pixel_error = a.pixel_error;
@@ -167,6 +168,7 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
                 {"camera", camera.name},
                 {"settings", "spp=" + std::to_string(o.spp) + " gather=" + std::to_string(o.gather) + " light_samples=" +
                                  std::to_string(o.light_samples) + " light_choice=" + sv::light_choice_name(o.light_choice) +
+                                 " pixel_samples=" + sv::pixel_samples_name(o.pixel_samples) +
                                  (o.max_spp > o.spp
                                       ? " max_spp=" + std::to_string(o.max_spp) + " pixel_error=" + std::to_string(o.pixel_error)
                                       : std::string()) +
@@ -238,6 +240,7 @@ void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& 
     j["adaptive_rounds"] = r.stats.rounds;
     if (o.max_spp > o.spp) j["pixel_error"] = r.stats.pixel_error;
     j["light_choice"] = sv::light_choice_name(r.stats.light_choice);
+    j["pixel_samples"] = sv::pixel_samples_name(o.pixel_samples);
     j["estimated_relative_error"] = r.stats.estimated_error;
     j["seconds"] = r.stats.seconds;
     j["rays_per_second"] = static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12);
@@ -393,6 +396,12 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "all", "local", "stratified", "permutation"}));
   app.add_flag("--all-lights", a.all_lights, "Every light at every eye ray: --light-choice all");
+  app.add_option("--pixel-samples", a.pixel_samples,
+                 "Eye sample positions in a pixel: owen-sobol (a Sobol (0,2)-sequence Owen-scrambled per pixel: "
+                 "neighbouring pixels independent, an edge's error noise rather than a band) or halton (the paper's "
+                 "Halton (2, 3) points, the same in every pixel)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"owen-sobol", "halton"}));
   app.add_option("--max-spp", a.max_spp,
                  "Adaptive oversampling: a pixel's eye rays double from --spp up to this many "
                  "while its standard error is above --pixel-error")

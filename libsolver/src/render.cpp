@@ -332,10 +332,8 @@ class Frame {
  public:
   Frame(const Renderer& r, const scene::Camera& camera, const RenderOptions& o)
       : r_(r), o_(o), pinhole_(camera, o.width, o.height), w_(o.width), h_(o.height), cap_(std::max(o.spp, o.max_spp)),
-        threads_(std::max(1u, o.threads)), offsets_(cap_), rows_(h_), stats_(std::size_t{w_} * h_), counters_(threads_),
-        scratch_(threads_) {
-    for (std::uint32_t j = 0; j < cap_; ++j) offsets_[j] = detail::halton_pixel_offset(j);
-  }
+        threads_(std::max(1u, o.threads)), offsets_(o.pixel_samples, o.seed), rows_(h_), stats_(std::size_t{w_} * h_),
+        counters_(threads_), scratch_(threads_) {}
 
   // Every pixel's first OS eye samples.
   void first_pass() {
@@ -454,7 +452,8 @@ class Frame {
     r_.rule().begin_pixel(pixel, scratch_[id].light);
     PixelStats& st = stats_[pixel];
     for (std::uint32_t j = j0; j < j1; ++j) {
-      const Vec3 dir = pinhole_.direction(x + offsets_[j][0], y + offsets_[j][1]);
+      const auto [dx, dy] = offsets_(pixel, j);
+      const Vec3 dir = pinhole_.direction(x + dx, y + dy);
       const Sample smp = r_.eye_sample(pinhole_.eye(), dir, pixel, j, scratch_[id], counters_[id]);
       Color value = smp.escaped;
       row.constant[x] = row.constant[x] + smp.escaped;
@@ -555,7 +554,7 @@ class Frame {
   const Pinhole pinhole_;
   const std::uint32_t w_, h_, cap_;
   const unsigned threads_;
-  std::vector<std::array<double, 2>> offsets_;  // eye sample j's position in its pixel
+  detail::PixelSampler offsets_;  // eye sample j's position in its pixel
   std::vector<Row> rows_;
   std::vector<PixelStats> stats_;
   std::vector<Counters> counters_;
@@ -630,6 +629,20 @@ std::optional<LightChoice> parse_light_choice(const std::string& name) {
        {LightChoice::Auto, LightChoice::Local, LightChoice::Stratified, LightChoice::All, LightChoice::Permutation})
     if (name == light_choice_name(c)) return c;
   return std::nullopt;
+}
+
+std::optional<PixelSamples> parse_pixel_samples(const std::string& name) {
+  for (const PixelSamples p : {PixelSamples::OwenSobol, PixelSamples::Halton})
+    if (name == pixel_samples_name(p)) return p;
+  return std::nullopt;
+}
+
+const char* pixel_samples_name(PixelSamples p) {
+  switch (p) {
+    case PixelSamples::OwenSobol: return "owen-sobol";
+    case PixelSamples::Halton: return "halton";
+  }
+  return "?";
 }
 
 const char* light_choice_name(LightChoice c) {

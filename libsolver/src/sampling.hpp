@@ -21,6 +21,7 @@
 #include "qmcrad/qmc/scramble.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/scene.hpp"
+#include "qmcrad/solver/render.hpp"
 
 namespace qmcrad::solver::detail {
 
@@ -250,6 +251,7 @@ inline constexpr std::uint64_t kLightTable = 0x57a7;        // Stratified, Local
 inline constexpr std::uint64_t kAllEmitters = 0xa11000000;  // All: plus the emitter, a pixel's points on it
 inline constexpr std::uint64_t kPermutation = 0x11647;      // Permutation: an eye sample's emitters
 inline constexpr std::uint64_t kGather = 0x6a7e;            // an eye sample's gather directions
+inline constexpr std::uint64_t kPixel = 0x9178;             // a pixel's eye sample positions
 // A key pair's second key from its first: mix64(k0 ^ kSecondKey) (the golden ratio's bits).
 inline constexpr std::uint64_t kSecondKey = 0x9e3779b97f4a7c15ULL;
 }  // namespace salt
@@ -271,6 +273,26 @@ class ScrambledSobolPairs {
 
  private:
   std::vector<std::uint64_t> c0_, c1_;
+};
+
+// The position in its pixel's square of pixel p's eye sample j (render.hpp, PixelSamples):
+// Owen-scrambled Sobol pairs keyed by the pixel, or the paper's Halton points, the same
+// in every pixel.
+class PixelSampler {
+ public:
+  PixelSampler(PixelSamples kind, std::uint64_t seed) : kind_(kind), seed_(seed) {}
+
+  std::array<double, 2> operator()(std::uint64_t pixel, std::uint32_t j) const {
+    if (kind_ == PixelSamples::Halton) return halton_pixel_offset(j);
+    const std::uint64_t k0 = qmc::hash_words(seed_, pixel, salt::kPixel), k1 = qmc::mix64(k0 ^ salt::kSecondKey);
+    const auto [x, y] = pairs_(j, k0, k1);
+    return {x, y};
+  }
+
+ private:
+  PixelSamples kind_;
+  std::uint64_t seed_;
+  ScrambledSobolPairs pairs_;
 };
 
 }  // namespace qmcrad::solver::detail

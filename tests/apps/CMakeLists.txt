@@ -242,6 +242,10 @@ qmcrad_cli_test(render_luminance_png TOOL qmcrad-render EXIT 3 STDERR "a luminan
 qmcrad_cli_test(render_falsecolor_exr TOOL qmcrad-render EXIT 3 STDERR "--falsecolor .*x.exr: a false-colour picture is display-referred"
   ARGS ${S}/cube/scene.toml ${CUBE_SOL} --falsecolor ${O}/x.exr)
 qmcrad_cli_test(render_nothing_to_write TOOL qmcrad-render EXIT 3 STDERR "nothing to write" ARGS ${S}/cube/scene.toml ${CUBE_SOL})
+qmcrad_cli_test(render_bad_pixel_samples TOOL qmcrad-render EXIT 3 STDERR "--pixel-samples: nope not in \\{owen-sobol,halton\\}"
+  ARGS ${S}/cube/scene.toml ${CUBE_SOL} -o ${O}/x.png --pixel-samples nope)
+qmcrad_cli_test(render_json_pixel_samples TOOL qmcrad-render EXIT 0 STDOUT "\"pixel_samples\": \"halton\""
+  ARGS ${S}/cube/scene.toml ${CUBE_SOL} -o ${O}/cube_halton.png --width 8 --height 8 --pixel-samples halton --json)
 qmcrad_cli_test(render_decades_alone TOOL qmcrad-render EXIT 3 STDERR "--falsecolor-decades"
   ARGS ${S}/cube/scene.toml ${CUBE_SOL} -o ${O}/x.exr --falsecolor-decades 2)
 qmcrad_cli_test(render_other_scene TOOL qmcrad-render EXIT 4 STDERR "another scene"

@@ -376,3 +376,75 @@ TEST(Render, ShadingNormalsSmoothAFacetedSphere) {
   EXPECT_LT(variation(smooth), 0.5 * variation(flat));  // measured 0.13
   EXPECT_NEAR(mean(smooth.rgb, 1), mean(flat.rgb, 1), 0.03 * mean(flat.rgb, 1));
 }
+
+namespace {
+
+// An emitter (L0 = 1, black) filling the view below a horizontal edge that crosses pixel
+// row 8 of a 16-row image at 0.3 of the row's height: that row's pixels are covered 0.7,
+// the rows above 0 and the rows below 1. A 90-degree pinhole at the origin looks down -z;
+// at z = -1 the image row y (row 0 at the top) is at height 1 - 2 y / 16.
+struct EdgeScene {
+  sc::Scene s;
+  sv::Solution none;
+  EdgeScene() {
+    const double edge = 1 - 2 * 8.3 / 16;
+    s.vertices = {{-20, -3, -1}, {20, -3, -1}, {20, edge, -1}, {-20, edge, -1}};
+    s.triangles = {{0, 1, 2}, {0, 2, 3}};
+    s.materials = {{"lamp", {0, 0, 0}, {1, 1, 1}, false}};
+    s.triangle_material = {0, 0};
+    s.finalize();
+    none.emitted.assign(2, {});
+    none.reflected.assign(2, {});
+    none.reflected_back.assign(2, {});
+  }
+  std::vector<double> row(const sc::RayCaster& caster, sv::RenderOptions o, std::uint32_t y = 8) const {
+    o.height = 16;
+    o.gather = 0;
+    o.direct = o.indirect = false;
+    const auto img = sv::render(s, caster, none, camera({0, 0, 0}, {0, 0, -1}, 90, 16), o);
+    std::vector<double> out;
+    for (std::uint32_t x = 0; x < o.width; ++x) out.push_back(img.rgb[3 * (std::size_t{y} * o.width + x) + 1]);
+    return out;
+  }
+};
+
+}  // namespace
+
+TEST(Render, PixelSamplesDecorrelateAnEdgeAcrossARow) {
+  const EdgeScene e;
+  const sc::RayCaster caster(e.s);
+  // The paper's Halton points, the same in every pixel: at spp 4 their heights are 0, 1/3,
+  // 2/3, 1/9, two of them below the edge: the whole row at 0.5, a band 0.2 off.
+  for (double v : e.row(caster, {.width = 64, .spp = 4, .pixel_samples = sv::PixelSamples::Halton})) EXPECT_NEAR(v, 0.5, 1e-6);
+  // Owen-scrambled Sobol per pixel: one sample in each quarter of the pixel's height, the
+  // one in [0.25, 0.5) below the edge with probability 0.8, so a pixel is 0.5 or 0.75
+  // (mean 0.7, standard deviation 0.25 x 0.4 = 0.1). The row of 256 pixels: 0.7 within
+  // 0.02 (3.2 standard deviations of its mean, 0.00625).
+  const auto sobol = e.row(caster, {.width = 256, .spp = 4, .threads = 2});
+  double m = 0;
+  for (double v : sobol) {
+    EXPECT_TRUE(std::abs(v - 0.5) < 1e-6 || std::abs(v - 0.75) < 1e-6) << v;
+    m += v / static_cast<double>(sobol.size());
+  }
+  EXPECT_NEAR(m, 0.7, 0.02);
+  // 16 samples: one in each sixteenth of the height, so 11 or 12 of them below the edge.
+  for (double v : e.row(caster, {.width = 64, .spp = 16, .threads = 2}))
+    EXPECT_TRUE(std::abs(v - 11.0 / 16) < 1e-6 || std::abs(v - 12.0 / 16) < 1e-6) << v;
+  // The rows that the edge does not cross are exact either way.
+  for (double v : e.row(caster, {.width = 64, .spp = 4}, 7)) EXPECT_EQ(v, 0.0);
+  for (double v : e.row(caster, {.width = 64, .spp = 4}, 9)) EXPECT_EQ(v, 1.0);
+}
+
+TEST(Render, PixelSamplesAreUnbiasedInEveryPixel) {
+  // Each pixel's expected coverage over seeds is the true 0.7: 256 seeds of an 8-pixel row
+  // at spp 4 (standard deviation 0.1 a render): every pixel within 0.025 (4 standard
+  // deviations of a 256-seed mean), where the Halton pattern would be 0.2 off in all.
+  const EdgeScene e;
+  const sc::RayCaster caster(e.s);
+  std::vector<double> sum(8, 0.0);
+  for (std::uint64_t seed = 0; seed < 256; ++seed) {
+    const auto r = e.row(caster, {.width = 8, .spp = 4, .seed = seed});
+    for (std::size_t x = 0; x < 8; ++x) sum[x] += r[x] / 256;
+  }
+  for (double v : sum) EXPECT_NEAR(v, 0.7, 0.025);
+}

@@ -59,6 +59,19 @@ enum class LightChoice { Auto, Local, Stratified, All, Permutation };
 std::optional<LightChoice> parse_light_choice(const std::string& name);
 const char* light_choice_name(LightChoice c);
 
+/// Where a pixel's eye samples lie in its square.
+///  - OwenSobol: the first two Sobol dimensions, Owen-scrambled per pixel (a key hashed from
+///    the seed and the pixel): in every pixel a (0,2)-sequence (each power-of-two prefix one
+///    sample per elementary interval; a pixel given more samples keeps its first ones), each
+///    sample uniform over the pixel, and neighbouring pixels' patterns independent, so
+///    that an edge's error is noise that averages out along it, not a band.
+///  - Halton: the paper's (eq. 10) Halton (2, 3) points, the same in every pixel: an edge
+///    crossing a row at the same height in each pixel gets the same coverage error in all.
+enum class PixelSamples { OwenSobol, Halton };
+
+std::optional<PixelSamples> parse_pixel_samples(const std::string& name);
+const char* pixel_samples_name(PixelSamples p);
+
 /// A render's progress, for a tool to poll: the pass (0 the first, then the adaptive
 /// rounds), the rows of it traced, and the pixels the round extends.
 struct RenderProgress {
@@ -81,6 +94,7 @@ struct RenderOptions {
   double seconds = 0;
   std::uint32_t light_samples = 1;  ///< N of eq. 6: light samples per light evaluated
   LightChoice light_choice = LightChoice::Auto;
+  PixelSamples pixel_samples = PixelSamples::OwenSobol;
   bool neighbours = true;
   bool direct = true, indirect = true;  ///< for tests and studies
   bool emission = true;                 ///< the emitted L0 the eye sees (off: reflected light only)
