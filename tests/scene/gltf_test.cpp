@@ -116,6 +116,53 @@ TEST(ImportGltf, BrokenFilesNameTheFault) {
   expect_error("gltf/nowhere.glb", Kind::Unreadable, {"nowhere.glb", "cannot open"});
 }
 
+// Sparse accessors (glTF 3.6.2.3): a substitution over a buffer view, and one over zeros.
+TEST(ImportGltf, SparseAccessorsSubstituteTheirElements) {
+  const auto loaded = sc::load_scene(fixture("gltf/sparse.gltf"));
+  const sc::Scene& s = loaded.scene;
+  ASSERT_EQ(s.triangle_count(), 3u);
+  expect_near(s.vertex(0, 2), {1.5, 1.5, 0}, "the quad's substituted corner");
+  expect_near(s.vertex(1, 1), {1.5, 1.5, 0}, "the quad's substituted corner, second triangle");
+  expect_near(s.vertex(0, 1), {1, 0, 0}, "a corner left as the view has it");
+  expect_near(s.vertex(2, 0), {0, 0, 1}, "the triangle over zeros");
+  expect_near(s.vertex(2, 1), {1, 0, 1}, "the triangle over zeros");
+  expect_near(s.vertex(2, 2), {0, 1, 1}, "the triangle over zeros");
+  double area = 0;
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) area += s.area[t];
+  EXPECT_NEAR(area, 2.0, kTol);
+}
+
+// KHR_mesh_quantization: normalized SHORT positions (32767 -> 1) scaled by their node, BYTE
+// normals (127 -> 1), plain UNSIGNED_BYTE positions scaled by 0.1. Normalized shorts are
+// exact at 0 and 32767; the 0.1 scale is a float: 1e-6.
+TEST(ImportGltf, QuantizedMeshesAreDequantisedByTheirNodes) {
+  const auto loaded = sc::load_scene(fixture("gltf/quantized.gltf"));
+  const sc::Scene& s = loaded.scene;
+  ASSERT_EQ(s.triangle_count(), 3u);
+  expect_near(s.vertex(0, 1), {2, 0, 0}, "a normalized SHORT corner scaled by 2");
+  expect_near(s.vertex(0, 2), {2, 2, 0}, "a normalized SHORT corner scaled by 2");
+  expect_near(s.vertex(2, 1), {1, 0, 1}, "an UNSIGNED_BYTE corner scaled by 0.1, moved up 1");
+  expect_near(s.vertex(2, 2), {0, 1, 1}, "an UNSIGNED_BYTE corner scaled by 0.1, moved up 1");
+  expect_near(s.normal[0], {0, 0, 1}, "the quad's face normal");
+  double area = 0;
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) area += s.area[t];
+  EXPECT_NEAR(area, 4.5, kTol);
+}
+
+TEST(ImportGltf, BrokenSparseAndQuantizedFilesNameTheFault) {
+  expect_error(
+      "gltf/quantized_undeclared.gltf", Kind::Invalid,
+      {"/accessors/0: componentType 5122 (SHORT) where FLOAT (5126) is needed", "KHR_mesh_quantization", "does not declare"});
+  expect_error("gltf/quantized_normal_raw.gltf", Kind::Invalid,
+               {"/accessors/1: componentType 5120 (BYTE), not normalized,", "NORMAL", "normalized BYTE or SHORT normals"});
+  expect_error("gltf/sparse_unordered.gltf", Kind::Invalid,
+               {"/accessors/0/sparse/indices: index 1 (at 1) does not increase on the one before it"});
+  expect_error("gltf/sparse_past_count.gltf", Kind::Invalid,
+               {"/accessors/0/sparse/indices: index 7 (at 0) is not below the accessor's count 4"});
+  expect_error("gltf/sparse_short_values.gltf", Kind::Invalid,
+               {"/accessors/0/sparse/values: its 1 values run past the end of bufferView"});
+}
+
 // KHR_lights_punctual as Blender 3.4 writes it (make_fixtures.py, lit_room): the lights
 // are read in candela with their colour's hue, placed by their nodes, shining down -z.
 TEST(ImportGltf, PunctualLightsAsBlenderWritesThem) {

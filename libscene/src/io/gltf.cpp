@@ -84,7 +84,9 @@ std::string pointer(const std::string& array, int index) { return "/" + array + 
 
 class Reader {
  public:
-  Reader(const std::string& path, tinygltf::Model& model) : path_(path), model_(model) {}
+  Reader(const std::string& path, tinygltf::Model& model)
+      : path_(path), model_(model), quantized_(std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(),
+                                                         "KHR_mesh_quantization") != model.extensionsUsed.end()) {}
 
   MeshData read() {
     check_required_extensions();
@@ -108,15 +110,12 @@ class Reader {
     // Geometry compression and quantisation change what the accessors hold; refuse them
     // by name rather than read numbers that mean something else.
     static const std::set<std::string> known{"KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit",
-                                             "KHR_lights_punctual"};
+                                             "KHR_lights_punctual", "KHR_mesh_quantization"};
     static const std::set<std::string> compressed{"KHR_draco_mesh_compression", "EXT_meshopt_compression"};
     for (const std::string& e : model_.extensionsRequired) {
       if (known.count(e)) continue;
       std::string hint = "remove the requirement, or what the extension adds, with a glTF editor";
-      if (compressed.count(e))
-        hint = "decompress it first, e.g. gltf-transform copy --no-compress";
-      else if (e == "KHR_mesh_quantization")
-        hint = "dequantise it first, e.g. gltf-transform dequantize";
+      if (compressed.count(e)) hint = "decompress it first, e.g. gltf-transform copy --no-compress";
       throw invalid({path_, 0}, "/extensionsRequired: the file requires " + e + ", which qmcrad does not read (" + hint + ")");
     }
   }
@@ -325,13 +324,16 @@ class Reader {
     stack.pop_back();
   }
 
-  // An accessor's elements as doubles (components of each), checked against its buffer.
+  // An accessor's elements as doubles (components of each), checked against its buffer:
+  // its buffer view's elements (zeros without one, glTF 3.6.2.3), then its sparse
+  // substitutions (3.6.2.3). Integer components are read as they are or, for a normalized
+  // accessor, mapped to [0, 1] or [-1, 1] (3.11); positions and normals other than floats
+  // need KHR_mesh_quantization, whose node transforms then dequantise them.
   std::vector<double> read_accessor(int index, int want_type, const std::string& where, bool integers) const {
     if (index < 0 || index >= static_cast<int>(model_.accessors.size()))
       fail(where, "accessor " + std::to_string(index) + " does not exist");
     const std::string at = pointer("accessors", index);
     const tinygltf::Accessor& a = model_.accessors[static_cast<std::size_t>(index)];
-    if (a.sparse.isSparse) fail(at, "sparse accessors are not read");
     if (a.type != want_type)
       fail(at, std::string("type ") +
                    (a.type == TINYGLTF_TYPE_SCALAR ? "SCALAR"
@@ -340,68 +342,153 @@ class Reader {
                     : a.type == TINYGLTF_TYPE_VEC4 ? "VEC4"
                                                    : "other") +
                    " where " + (want_type == TINYGLTF_TYPE_SCALAR ? "SCALAR" : "VEC3") + " is needed (" + where + ")");
-    const int comps = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
-    const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
-    if (integers) {
-      if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-          a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-        fail(at, "indices must be unsigned bytes, shorts or ints (componentType " + std::to_string(a.componentType) + ")");
-    } else if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) {
-      fail(at, "componentType " + std::to_string(a.componentType) + " where FLOAT (5126) is needed (" + where +
-                   "; quantised meshes, KHR_mesh_quantization, are not read)");
+    check_component_type(a, at, where, integers);
+    const auto comps = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type)));
+    std::vector<double> out(a.count * comps, 0.0);
+    if (a.bufferView >= 0 && a.count > 0) {
+      const int stride = a.bufferView < static_cast<int>(model_.bufferViews.size())
+                             ? a.ByteStride(model_.bufferViews[static_cast<std::size_t>(a.bufferView)])
+                             : 1;
+      if (stride <= 0) fail(at, "its byte stride is invalid");
+      const Elements e{a.bufferView,    a.byteOffset, static_cast<std::size_t>(stride), a.count, comps,
+                       a.componentType, a.normalized};
+      read_elements(e, at, "elements", out.data());
     }
-    std::vector<double> out(a.count * static_cast<std::size_t>(comps), 0.0);
-    if (a.bufferView < 0) return out;  // no buffer view: all zeros (glTF 3.6.2.3)
-    if (a.bufferView >= static_cast<int>(model_.bufferViews.size()))
-      fail(at, "bufferView " + std::to_string(a.bufferView) + " does not exist");
-    const tinygltf::BufferView& v = model_.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    if (a.sparse.isSparse) apply_sparse(a, at, comps, out);
+    return out;
+  }
+
+  static const char* component_name(int type) {
+    switch (type) {
+      case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "UNSIGNED_BYTE";
+      case TINYGLTF_COMPONENT_TYPE_SHORT: return "SHORT";
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "UNSIGNED_SHORT";
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
+      default: return "unknown";
+    }
+  }
+  static bool unsigned_integer(int type) {
+    return type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+           type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+  }
+
+  // Indices: unsigned integers. Positions and normals: floats, or with KHR_mesh_quantization
+  // (declared in extensionsUsed) 8- or 16-bit integers, normals normalized signed ones.
+  void check_component_type(const tinygltf::Accessor& a, const std::string& at, const std::string& where, bool integers) const {
+    const int t = a.componentType;
+    const std::string named = std::to_string(t) + " (" + component_name(t) + ")";
+    if (integers) {
+      if (!unsigned_integer(t)) fail(at, "indices must be unsigned bytes, shorts or ints (componentType " + named + ")");
+      return;
+    }
+    if (t == TINYGLTF_COMPONENT_TYPE_FLOAT) return;
+    const bool small = t == TINYGLTF_COMPONENT_TYPE_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                       t == TINYGLTF_COMPONENT_TYPE_SHORT || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    if (!small) fail(at, "componentType " + named + " where FLOAT (5126) is needed (" + where + ")");
+    if (!quantized_)
+      fail(at, "componentType " + named + " where FLOAT (5126) is needed (" + where +
+                   "): integer positions and normals need KHR_mesh_quantization, which the file does not declare in "
+                   "extensionsUsed");
+    const bool normal = where.size() >= 6 && where.compare(where.size() - 6, 6, "NORMAL") == 0;
+    if (normal && (!a.normalized || (t != TINYGLTF_COMPONENT_TYPE_BYTE && t != TINYGLTF_COMPONENT_TYPE_SHORT)))
+      fail(at, "componentType " + named + (a.normalized ? "" : ", not normalized,") + " for " + where +
+                   ": KHR_mesh_quantization allows normalized BYTE or SHORT normals");
+  }
+
+  // count elements of comps components each, element k at byte offset + k stride of
+  // buffer view `view`: checked against the view and its buffer, floats checked finite.
+  struct Elements {
+    int view;
+    std::size_t offset, stride, count, comps;
+    int type;
+    bool normalized;
+  };
+  void read_elements(const Elements& e, const std::string& at, const std::string& what, double* out) const {
+    if (e.view < 0 || e.view >= static_cast<int>(model_.bufferViews.size()))
+      fail(at, "bufferView " + std::to_string(e.view) + " does not exist");
+    const tinygltf::BufferView& v = model_.bufferViews[static_cast<std::size_t>(e.view)];
     if (v.buffer < 0 || v.buffer >= static_cast<int>(model_.buffers.size()))
-      fail(pointer("bufferViews", a.bufferView), "buffer " + std::to_string(v.buffer) + " does not exist");
+      fail(pointer("bufferViews", e.view), "buffer " + std::to_string(v.buffer) + " does not exist");
     const std::vector<unsigned char>& data = model_.buffers[static_cast<std::size_t>(v.buffer)].data;
-    const int stride = a.ByteStride(v);
-    if (stride <= 0) fail(at, "its byte stride is invalid");
-    const std::size_t element = static_cast<std::size_t>(comps) * static_cast<std::size_t>(size);
-    if (a.count == 0) return out;
+    const auto size = static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(e.type)));
     // The last byte read, in the view and in the buffer (unsigned arithmetic: no overflow
     // for counts below 2^40 and strides below 256).
-    const std::size_t last = a.byteOffset + (a.count - 1) * static_cast<std::size_t>(stride) + element;
+    const std::size_t last = e.offset + (e.count - 1) * e.stride + e.comps * size;
     if (last > v.byteLength)
-      fail(at, "its " + std::to_string(a.count) + " elements run past the end of bufferView " + std::to_string(a.bufferView) +
+      fail(at, "its " + std::to_string(e.count) + " " + what + " run past the end of bufferView " + std::to_string(e.view) +
                    " (" + std::to_string(last) + " > " + std::to_string(v.byteLength) + " bytes)");
     if (v.byteOffset + v.byteLength > data.size())
-      fail(pointer("bufferViews", a.bufferView), "it runs past the end of buffer " + std::to_string(v.buffer) + " (" +
-                                                     std::to_string(v.byteOffset + v.byteLength) + " > " +
-                                                     std::to_string(data.size()) + " bytes; a truncated or missing .bin?)");
-    const unsigned char* base = data.data() + v.byteOffset + a.byteOffset;
-    for (std::size_t k = 0; k < a.count; ++k) {
-      const unsigned char* p = base + k * static_cast<std::size_t>(stride);
-      for (int c = 0; c < comps; ++c) {
-        double value = 0;
-        switch (a.componentType) {
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: value = p[c]; break;
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-            std::uint16_t u;
-            std::memcpy(&u, p + 2 * c, 2);
-            value = u;
-            break;
-          }
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-            std::uint32_t u;
-            std::memcpy(&u, p + 4 * c, 4);
-            value = u;
-            break;
-          }
-          default: {
-            float f;
-            std::memcpy(&f, p + 4 * c, 4);
-            if (!std::isfinite(f)) fail(at, "element " + std::to_string(k) + " is not finite");
-            value = f;
-          }
-        }
-        out[k * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)] = value;
+      fail(pointer("bufferViews", e.view), "it runs past the end of buffer " + std::to_string(v.buffer) + " (" +
+                                               std::to_string(v.byteOffset + v.byteLength) + " > " + std::to_string(data.size()) +
+                                               " bytes; a truncated or missing .bin?)");
+    const unsigned char* base = data.data() + v.byteOffset + e.offset;
+    for (std::size_t k = 0; k < e.count; ++k)
+      for (std::size_t c = 0; c < e.comps; ++c) {
+        const double value = component(base + k * e.stride + c * size, e.type, e.normalized);
+        if (!std::isfinite(value)) fail(at, "element " + std::to_string(k) + " is not finite");
+        out[k * e.comps + c] = value;
       }
+  }
+
+  // One component: an integer as it is or normalized (glTF 3.11: unsigned c / (2^n - 1),
+  // signed max(c / (2^(n-1) - 1), -1)), or a float.
+  static double component(const unsigned char* p, int type, bool normalized) {
+    auto get = [p](auto v) {
+      std::memcpy(&v, p, sizeof v);
+      return v;
+    };
+    switch (type) {
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        const double c = get(std::int8_t{});
+        return normalized ? std::max(c / 127.0, -1.0) : c;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[0] / 255.0 : p[0];
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        const double c = get(std::int16_t{});
+        return normalized ? std::max(c / 32767.0, -1.0) : c;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        const double c = get(std::uint16_t{});
+        return normalized ? c / 65535.0 : c;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return get(std::uint32_t{});
+      default: return get(float{});
     }
-    return out;
+  }
+
+  // The sparse substitutions: count strictly increasing indices below the accessor's count,
+  // and as many tightly packed elements of the accessor's type.
+  void apply_sparse(const tinygltf::Accessor& a, const std::string& at, std::size_t comps, std::vector<double>& out) const {
+    const std::string sat = at + "/sparse";
+    const auto& s = a.sparse;
+    if (s.count < 1 || static_cast<std::size_t>(s.count) > a.count)
+      fail(sat, "count " + std::to_string(s.count) + " is not between 1 and the accessor's count " + std::to_string(a.count));
+    const auto n = static_cast<std::size_t>(s.count);
+    const int it = s.indices.componentType;
+    if (!unsigned_integer(it))
+      fail(sat + "/indices", std::string("componentType ") + std::to_string(it) + " (" + component_name(it) +
+                                 ") where UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT is needed");
+    std::vector<double> idx(n);
+    const auto isize = static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(it)));
+    read_elements({s.indices.bufferView, static_cast<std::size_t>(s.indices.byteOffset), isize, n, 1, it, false},
+                  sat + "/indices", "indices", idx.data());
+    for (std::size_t k = 0; k < n; ++k) {
+      if (idx[k] >= static_cast<double>(a.count))
+        fail(sat + "/indices", "index " + std::to_string(static_cast<std::uint64_t>(idx[k])) + " (at " + std::to_string(k) +
+                                   ") is not below the accessor's count " + std::to_string(a.count));
+      if (k > 0 && idx[k] <= idx[k - 1])
+        fail(sat + "/indices", "index " + std::to_string(static_cast<std::uint64_t>(idx[k])) + " (at " + std::to_string(k) +
+                                   ") does not increase on the one before it");
+    }
+    std::vector<double> values(n * comps);
+    const auto size = static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType)));
+    read_elements({s.values.bufferView, static_cast<std::size_t>(s.values.byteOffset), comps * size, n, comps, a.componentType,
+                   a.normalized},
+                  sat + "/values", "values", values.data());
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t c = 0; c < comps; ++c) out[static_cast<std::size_t>(idx[k]) * comps + c] = values[k * comps + c];
   }
 
   void add_mesh(int index, const Mat4& world, const std::string& node_where) {
@@ -609,6 +696,7 @@ class Reader {
 
   std::string path_;
   tinygltf::Model& model_;
+  bool quantized_;  // KHR_mesh_quantization in extensionsUsed: integer positions and normals
   MeshData mesh_;
   std::vector<std::uint8_t> double_sided_;
   std::vector<std::vector<std::string>> material_warnings_;
