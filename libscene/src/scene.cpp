@@ -5,6 +5,8 @@
 #include <numbers>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <limits>
 
 namespace qmcrad::scene {
 
@@ -261,24 +263,64 @@ std::uint64_t Scene::fingerprint() const {
   return h.value();
 }
 
-Camera frame_camera(const Scene& s) {
+namespace {
+
+// The nearest triangle along the ray p + t d (t > 0), by Moller-Trumbore over every
+// triangle (a few rays when a scene has no camera: no acceleration structure needed), or
+// nothing. The determinant's threshold and the t > 1e-9 diagonal keep grazing and
+// self-hits out; it is a framing test, not a renderer.
+std::optional<std::size_t> first_hit(const Scene& s, Vec3 p, Vec3 d) {
+  std::optional<std::size_t> best;
+  double best_t = std::numeric_limits<double>::infinity();
+  const double eps = 1e-9 * std::max(s.bounds.diagonal(), 1e-300);
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    const Vec3 a = s.vertex(t, 0), e1 = s.vertex(t, 1) - a, e2 = s.vertex(t, 2) - a;
+    const Vec3 q = cross(d, e2);
+    const double det = dot(e1, q);
+    if (std::abs(det) < 1e-300) continue;
+    const Vec3 o = p - a;
+    const double u = dot(o, q) / det;
+    if (u < 0 || u > 1) continue;
+    const Vec3 r = cross(o, e1);
+    const double v = dot(d, r) / det;
+    if (v < 0 || u + v > 1) continue;
+    const double h = dot(e2, r) / det;
+    if (h > eps && h < best_t) best_t = h, best = t;
+  }
+  return best;
+}
+
+// Whether p is in a room: along each of the 6 axes and the 8 diagonals the first surface
+// met faces p (or is two-sided). An open backdrop, an object seen from outside or a box
+// with a missing wall lets some ray escape or meet a back face.
+bool enclosed(const Scene& s, Vec3 p) {
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z) {
+        if (std::abs(x) + std::abs(y) + std::abs(z) == 2 || (x == 0 && y == 0 && z == 0)) continue;
+        const Vec3 d{double(x), double(y), double(z)};
+        const auto t = first_hit(s, p, d);
+        if (!t || (!s.is_two_sided(*t) && dot(s.normal[*t], d) >= 0)) return false;
+      }
+  return true;
+}
+
+}  // namespace
+
+Camera frame_camera(const Scene& s, Framing framing) {
   const Vec3 c = s.bounds.centre();
   const Vec3 extent = s.bounds.hi - s.bounds.lo;
-  double inward = 0;
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    const Vec3 centroid = (1.0 / 3.0) * (s.vertex(t, 0) + s.vertex(t, 1) + s.vertex(t, 2));
-    inward += s.area[t] * dot(s.normal[t], c - centroid);
-  }
   Camera cam;
   cam.name = "auto";
   cam.look_at = c;
-  if (inward > 0 && extent.z > 0) {
+  if (extent.z > 0 && enclosed(s, c)) {
     cam.fov_y = 60;
     cam.eye = c - Vec3{0, 0, 0.45 * extent.z};
   } else {
     cam.fov_y = 40;
     const double radius = std::max(0.5 * s.bounds.diagonal(), 1e-9);
-    cam.eye = c - Vec3{0, 0, radius / std::sin(cam.fov_y * std::numbers::pi / 360.0)};
+    const double side = framing == Framing::GltfFront ? 1.0 : -1.0;
+    cam.eye = c + Vec3{0, 0, side * radius / std::sin(cam.fov_y * std::numbers::pi / 360.0)};
   }
   return cam;
 }

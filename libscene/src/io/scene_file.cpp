@@ -26,6 +26,11 @@ using detail::unreadable;
 
 namespace {
 
+bool is_gltf(const std::string& file) {
+  const std::string e = detail::extension(file);
+  return e == ".gltf" || e == ".glb";
+}
+
 struct MeshSpec {
   std::string file;
   std::string material;  // default for faces naming none ("" = built-in default)
@@ -728,7 +733,9 @@ LoadedScene load_scene_file(const std::string& path) {
         c.eye = spec.scale * c.eye, c.look_at = spec.scale * c.look_at;
         out.scene.cameras.push_back(c);
       }
-  if (out.scene.cameras.empty()) out.scene.cameras.push_back(frame_camera(out.scene));
+  const bool gltf = std::any_of(meshes.begin(), meshes.end(), [](const auto& m) { return is_gltf(m.first.file); });
+  if (out.scene.cameras.empty())
+    out.scene.cameras.push_back(frame_camera(out.scene, gltf ? Framing::GltfFront : Framing::MinusZ));
   if (const toml::node* n = root.get("solver")) out.scene.solver_defaults = raw_table(*n, path, "[solver]");
   if (const toml::node* n = root.get("render")) out.scene.render_defaults = raw_table(*n, path, "[render]");
   return out;
@@ -748,7 +755,8 @@ LoadedScene load_scene(const std::string& path) {
   out.warnings = std::move(meshes.back().second.warnings);
   out.scene = assemble(path, meshes, out.warnings, none);
   out.scene.cameras = meshes.back().second.cameras;
-  if (out.scene.cameras.empty()) out.scene.cameras.push_back(frame_camera(out.scene));
+  if (out.scene.cameras.empty())
+    out.scene.cameras.push_back(frame_camera(out.scene, is_gltf(path) ? Framing::GltfFront : Framing::MinusZ));
   return out;
 }
 

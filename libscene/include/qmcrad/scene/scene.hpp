@@ -191,10 +191,14 @@ class Scene {
 /// L = L0 / (1 - rho) when closed. Finalizes the scene again.
 void make_analytic(Scene& scene, const Color& rho, const Color& emission);
 
-/// A camera that frames the scene when its file names none: if the surfaces face inward
-/// (a room: the area-weighted normals point to the centre), the eye sits inside near the
-/// -z wall looking at the centre; otherwise outside on the -z side, far enough for the
-/// bounding sphere to fit the vertical field of view.
-Camera frame_camera(const Scene& scene);
+/// Which side an outside camera frames a scene from: -z, or +z looking down -z as glTF
+/// viewers do (glTF's front faces +Z).
+enum class Framing { MinusZ, GltfFront };
+
+/// A camera that frames the scene when its file names none: if the bounds' centre is in a
+/// room (along the 6 axes and 8 diagonals the first surface faces it), the eye sits inside
+/// near the -z wall looking at the centre; otherwise outside on the framing's side, far
+/// enough for the bounding sphere to fit the vertical field of view.
+Camera frame_camera(const Scene& scene, Framing framing = Framing::MinusZ);
 
 }  // namespace qmcrad::scene
