@@ -90,6 +90,98 @@ std::vector<Element> elements_of(const Solution& s) {
   return s.per_triangle() ? ElementMesh::whole(s.emitted.size()).elements() : *s.elements;
 }
 
+namespace {
+
+// The element mesh's vertices: one where position (to 1e-9 of the scene's size: midpoints
+// computed from two triangles differ in the last bits), material and plane agree, so that
+// material boundaries and creases keep their discontinuities. A hash map (the first-seen
+// order numbers the vertices, so the output does not depend on it): a tree of 3 x 10^6
+// keys cost twice the time and memory.
+class VertexIndex {
+ public:
+  using Key = std::array<long long, 7>;
+  VertexIndex(const scene::Scene& scene, std::size_t expected) : scene_(scene) {
+    lo_ = scene.vertices.empty() ? scene::Vec3{} : scene.vertices[0];
+    scene::Vec3 hi = lo_;
+    for (const scene::Vec3& v : scene.vertices) {
+      lo_ = {std::min(lo_.x, v.x), std::min(lo_.y, v.y), std::min(lo_.z, v.z)};
+      hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
+    }
+    q_ = std::max({hi.x - lo_.x, hi.y - lo_.y, hi.z - lo_.z, 1e-300}) * 1e-9;
+    map_.reserve(expected);
+  }
+  // The vertex at p on triangle t's plane and material, numbered next when new.
+  std::pair<std::uint32_t, bool> insert(const scene::Vec3& p, std::uint32_t t, std::uint32_t next) {
+    const auto [it, fresh] = map_.emplace(key(p, t), next);
+    return {it->second, fresh};
+  }
+  std::optional<std::uint32_t> find(const scene::Vec3& p, std::uint32_t t) const {
+    const auto it = map_.find(key(p, t));
+    return it == map_.end() ? std::nullopt : std::optional<std::uint32_t>(it->second);
+  }
+
+ private:
+  Key key(const scene::Vec3& p, std::uint32_t t) const {
+    const scene::Vec3 n = scene_.normal[t];
+    return {std::llround((p.x - lo_.x) / q_), std::llround((p.y - lo_.y) / q_),
+            std::llround((p.z - lo_.z) / q_), static_cast<long long>(scene_.triangle_material[t]),
+            std::llround(n.x * 1e6),          std::llround(n.y * 1e6),
+            std::llround(n.z * 1e6)};
+  }
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = 0x9E3779B97F4A7C15ull;
+      for (long long v : k) h = (h ^ static_cast<std::uint64_t>(v)) * 0xBF58476D1CE4E5B9ull, h ^= h >> 31;
+      return static_cast<std::size_t>(h);
+    }
+  };
+  const scene::Scene& scene_;
+  scene::Vec3 lo_{};
+  double q_ = 1;
+  std::unordered_map<Key, std::uint32_t, KeyHash> map_;
+};
+
+// The T-junctions: a vertex v at the midpoint of an element's edge (a, b), which the
+// element does not have as a corner, is a corner of finer elements across that edge (a
+// neighbour refined more); and again at the midpoints of (a, v) and (v, b). Each as
+// (v, a, b), coarse edges first (longest first; then by vertex, to be deterministic), so
+// that an edge's ends have their final values before the points on it take theirs.
+std::vector<std::array<std::uint32_t, 3>> t_junctions(const std::vector<Element>& elements, const scene::Scene& scene,
+                                                      const std::vector<std::array<std::uint32_t, 3>>& corners,
+                                                      const VertexIndex& index) {
+  struct Found {
+    double length;
+    std::array<std::uint32_t, 3> vab;
+  };
+  std::vector<Found> found;
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const std::uint32_t t = elements[i].triangle;
+    const scene::Vec3 A = scene.vertex(t, 0), B = scene.vertex(t, 1), C = scene.vertex(t, 2);
+    const auto at = [&](const Barycentric& w) { return w[0] * A + w[1] * B + w[2] * C; };
+    const auto bary = element_corners(elements[i]);
+    // Barycentric midpoints are exact (dyadic), so a point of this triangle is computed
+    // as its own finer elements compute their corners.
+    const auto walk = [&](auto&& self, std::uint32_t a, std::uint32_t b, const Barycentric& wa, const Barycentric& wb,
+                          int depth) -> void {
+      const Barycentric wm{0.5 * (wa[0] + wb[0]), 0.5 * (wa[1] + wb[1]), 0.5 * (wa[2] + wb[2])};
+      const auto m = depth < kMaxElementLevel ? index.find(at(wm), t) : std::nullopt;
+      if (!m || *m == a || *m == b) return;
+      found.push_back({scene::length(at(wa) - at(wb)), {*m, a, b}});
+      self(self, a, *m, wa, wm, depth + 1);
+      self(self, *m, b, wm, wb, depth + 1);
+    };
+    for (unsigned k = 0; k < 3; ++k) walk(walk, corners[i][k], corners[i][(k + 1) % 3], bary[k], bary[(k + 1) % 3], 0);
+  }
+  std::sort(found.begin(), found.end(),
+            [](const Found& x, const Found& y) { return x.length != y.length ? x.length > y.length : x.vab < y.vab; });
+  std::vector<std::array<std::uint32_t, 3>> out;
+  out.reserve(found.size());
+  for (const Found& f : found) out.push_back(f.vab);
+  return out;
+}
+
+}  // namespace
+
 SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, bool with_emission,
                                const std::vector<scene::Color>* per_element_irradiance) {
   SmoothRadiance out;
@@ -98,50 +190,27 @@ SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, boo
   const std::vector<scene::Color>& E = per_element_irradiance ? *per_element_irradiance : kNone;
   if (!E.empty() && E.size() != elements.size())
     throw std::invalid_argument("smooth_radiance: the irradiance is not one value per element");
-  // Vertices are one where position (to 1e-9 of the scene's size: midpoints computed from
-  // two triangles differ in the last bits), material and plane agree: material
-  // boundaries and creases keep their discontinuities.
-  scene::Vec3 lo = scene.vertices.empty() ? scene::Vec3{} : scene.vertices[0], hi = lo;
-  for (const scene::Vec3& v : scene.vertices) {
-    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
-    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
-  }
-  const double q = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-300}) * 1e-9;
-  // A hash map (the first-seen order numbers the vertices, so the output does not depend
-  // on it): a tree of 3 x 10^6 keys cost twice the time and memory.
-  struct KeyHash {
-    std::size_t operator()(const std::array<long long, 7>& k) const {
-      std::uint64_t h = 0x9E3779B97F4A7C15ull;
-      for (long long v : k) h = (h ^ static_cast<std::uint64_t>(v)) * 0xBF58476D1CE4E5B9ull, h ^= h >> 31;
-      return static_cast<std::size_t>(h);
-    }
-  };
-  std::unordered_map<std::array<long long, 7>, std::uint32_t, KeyHash> index;
-  index.reserve(3 * elements.size());
+  VertexIndex index(scene, 3 * elements.size());
   std::vector<double> weight;
   out.corners.resize(elements.size());
   for (std::size_t i = 0; i < elements.size(); ++i) {
     const std::uint32_t t = elements[i].triangle;
     const auto bary = element_corners(elements[i]);
-    const scene::Vec3 A = scene.vertex(t, 0), B = scene.vertex(t, 1), C = scene.vertex(t, 2), n = scene.normal[t];
+    const scene::Vec3 A = scene.vertex(t, 0), B = scene.vertex(t, 1), C = scene.vertex(t, 2);
     for (unsigned k = 0; k < 3; ++k) {
       const scene::Vec3 p = bary[k][0] * A + bary[k][1] * B + bary[k][2] * C;
-      const std::array<long long, 7> key = {std::llround((p.x - lo.x) / q), std::llround((p.y - lo.y) / q),
-                                            std::llround((p.z - lo.z) / q), static_cast<long long>(scene.triangle_material[t]),
-                                            std::llround(n.x * 1e6),        std::llround(n.y * 1e6),
-                                            std::llround(n.z * 1e6)};
-      const auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(out.positions.size()));
+      const auto [v, fresh] = index.insert(p, t, static_cast<std::uint32_t>(out.positions.size()));
       if (fresh) {
         out.positions.push_back(p);
         out.values.push_back({});
         if (!E.empty()) out.irradiance.push_back({});
         weight.push_back(0);
       }
-      out.corners[i][k] = it->second;
+      out.corners[i][k] = v;
       const double a = s.area[i];
-      out.values[it->second] = out.values[it->second] + a * (with_emission ? s.emitted[i] + s.reflected[i] : s.reflected[i]);
-      if (!E.empty()) out.irradiance[it->second] = out.irradiance[it->second] + a * E[i];
-      weight[it->second] += a;
+      out.values[v] = out.values[v] + a * (with_emission ? s.emitted[i] + s.reflected[i] : s.reflected[i]);
+      if (!E.empty()) out.irradiance[v] = out.irradiance[v] + a * E[i];
+      weight[v] += a;
     }
   }
   for (std::size_t v = 0; v < out.values.size(); ++v)
@@ -149,6 +218,13 @@ SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, boo
       out.values[v] = (1 / weight[v]) * out.values[v];
       if (!E.empty()) out.irradiance[v] = (1 / weight[v]) * out.irradiance[v];
     }
+  // A T-vertex takes what the coarse edge interpolates there: the reconstruction is then
+  // continuous across the edge (otherwise the fine side shows the vertex's own mean and
+  // the coarse side the mean of the edge's ends, a jump a viewer shows as a band).
+  for (const auto& [v, a, b] : t_junctions(elements, scene, out.corners, index)) {
+    out.values[v] = 0.5 * (out.values[a] + out.values[b]);
+    if (!E.empty()) out.irradiance[v] = 0.5 * (out.irradiance[a] + out.irradiance[b]);
+  }
   return out;
 }
 

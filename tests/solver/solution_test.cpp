@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include "qmcrad/qmc/error.hpp"
@@ -17,6 +18,7 @@
 #include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/solution_file.hpp"
+#include "qmcrad/solver/solve.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "helpers.hpp"
 
@@ -218,4 +220,105 @@ TEST(SolutionFile, HoldsAnElementMesh) {
   unfinished.back() = {11, 1, 0};  // a quarter of the last triangle
   refused(unfinished, "the elements do not cover the 12 triangles");
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// The largest jump of a linear reconstruction across the T-junctions of an element mesh:
+// per element edge (a, b), each vertex found at its midpoint (and again on the halves)
+// that is not a corner of the element, |value - (value_a + value_b) / 2| in the largest
+// channel, over the largest value. The vertices are found by position (to 1e-9 of the
+// scene) and plane here, independently of smooth_radiance's own search. count: how many.
+double t_junction_jump(const sv::SmoothRadiance& sm, const std::vector<sv::Element>& elements, const sc::Scene& s,
+                       std::size_t* count) {
+  const double q = 1e-9 * s.bounds.diagonal();
+  std::map<std::array<long long, 3>, std::vector<std::uint32_t>> at;
+  for (std::uint32_t v = 0; v < sm.positions.size(); ++v)
+    at[{std::llround(sm.positions[v].x / q), std::llround(sm.positions[v].y / q), std::llround(sm.positions[v].z / q)}].push_back(
+        v);
+  double peak = 0, jump = 0;
+  for (const sc::Color& c : sm.values) peak = std::max({peak, c.r, c.g, c.b});
+  *count = 0;
+  for (std::size_t i = 0; i < elements.size(); ++i)
+    for (unsigned k = 0; k < 3; ++k) {
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> edges{{sm.corners[i][k], sm.corners[i][(k + 1) % 3]}};
+      while (!edges.empty()) {
+        const auto [a, b] = edges.back();
+        edges.pop_back();
+        const sc::Vec3 m = 0.5 * (sm.positions[a] + sm.positions[b]);
+        const auto it = at.find({std::llround(m.x / q), std::llround(m.y / q), std::llround(m.z / q)});
+        if (it == at.end()) continue;
+        for (std::uint32_t v : it->second) {
+          // A vertex of the same plane and material as the element's triangle.
+          bool same_plane = false;
+          for (std::size_t j = 0; j < elements.size() && !same_plane; ++j)
+            for (unsigned c = 0; c < 3; ++c)
+              if (sm.corners[j][c] == v && sc::dot(s.normal[elements[j].triangle], s.normal[elements[i].triangle]) > 1 - 1e-9 &&
+                  s.triangle_material[elements[j].triangle] == s.triangle_material[elements[i].triangle])
+                same_plane = true;
+          if (!same_plane) continue;
+          ++*count;
+          const sc::Color lerp = 0.5 * (sm.values[a] + sm.values[b]), d = sm.values[v] - lerp;
+          jump = std::max({jump, std::abs(d.r), std::abs(d.g), std::abs(d.b)});
+          edges.push_back({a, v});
+          edges.push_back({v, b});
+        }
+      }
+    }
+  return peak > 0 ? jump / peak : jump;
+}
+
+}  // namespace
+
+TEST(SmoothRadiance, TJunctionsTakeWhatTheCoarseEdgeInterpolates) {
+  // A unit square of two triangles; triangle 0 split once (its four children L_A = 3),
+  // triangle 1 whole (L_A = 1). The children's corner at the diagonal's midpoint lies on
+  // triangle 1's edge: it takes the mean of the diagonal's ends (each (3/8 + 1/2) / (5/8) =
+  // 1.4, the area-weighted mean of the elements there), not the children's 3.
+  sc::Scene s;
+  s.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  s.triangles = {{0, 1, 2}, {0, 2, 3}};
+  s.materials = {{"grey", {0.5, 0.5, 0.5}, {}, false}};
+  s.triangle_material = {0, 0};
+  s.finalize();
+  sv::Solution sol;
+  sol.elements = std::vector<sv::Element>{{0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 1, 3}, {1, 0, 0}};
+  sol.emitted.assign(5, {});
+  sol.reflected = {{3, 3, 3}, {3, 3, 3}, {3, 3, 3}, {3, 3, 3}, {1, 1, 1}};
+  sol.reflected_back.assign(5, {});
+  sol.area = {0.125, 0.125, 0.125, 0.125, 0.5};
+  const sv::SmoothRadiance sm = sv::smooth_radiance(sol, s);
+  auto value_at = [&](sc::Vec3 p) {
+    for (std::size_t v = 0; v < sm.positions.size(); ++v)
+      if (sc::length(sm.positions[v] - p) < 1e-12) return sm.values[v].g;
+    return -1.0;
+  };
+  EXPECT_NEAR(value_at({0, 0, 0}), 1.4, 1e-12);
+  EXPECT_NEAR(value_at({1, 1, 0}), 1.4, 1e-12);
+  EXPECT_NEAR(value_at({0.5, 0.5, 0}), 1.4, 1e-12);  // 3 without the constraint
+  EXPECT_NEAR(value_at({0.5, 0, 0}), 3.0, 1e-12);    // inside triangle 0's split: its own mean
+  std::size_t n = 0;
+  EXPECT_EQ(t_junction_jump(sm, *sol.elements, s, &n), 0.0);
+  EXPECT_EQ(n, 1u);
+}
+
+TEST(SmoothRadiance, TheRefinedCornellBoxIsContinuousAcrossItsTJunctions) {
+  // The pilot refines the box unevenly (the floor by the blocks, the light's surroundings):
+  // 155 T-junctions on 871 elements. Each T-vertex's value equals its coarse edge's interpolation
+  // to rounding (values of order 1: 1e-12 of the largest).
+  const sc::Scene s = qmcrad::test::data_scene("cornell-box");
+  const sc::RayCaster caster(s);
+  sv::SolverSettings settings;
+  settings.bounces = sv::default_walk_bounces(s.max_diffuse_reflectance(), settings.termination);
+  sv::SolveOptions o;
+  o.paths = 1 << 19;
+  o.refine.pilot_paths = 1 << 19;
+  o.threads = 2;
+  sv::Solver solver(s, caster, settings, o);
+  const sv::Solution sol = solver.run();
+  ASSERT_TRUE(sol.elements.has_value());
+  const sv::SmoothRadiance sm = sv::smooth_radiance(sol, s);
+  std::size_t n = 0;
+  EXPECT_LT(t_junction_jump(sm, *sol.elements, s, &n), 1e-12);  // 6.7e-3 without the constraint
+  EXPECT_GT(n, 100u);                                           // 155 on 871 elements
 }

@@ -76,8 +76,10 @@ std::vector<Element> elements_of(const Solution& solution);
 /// The smooth (linear) reconstruction of a solution: per vertex of the element mesh, the
 /// area-weighted mean radiance (emitted + reflected, front side) of the elements having
 /// it as a corner, vertices shared only where position, material and plane agree (so
-/// material boundaries and creases stay discontinuous). corners: per element its three
-/// vertex indices.
+/// material boundaries and creases stay discontinuous); except at a T-junction (a corner
+/// of finer elements on the edge of a coarser one), which takes what the coarse edge
+/// interpolates there, so that the reconstruction is continuous across every edge.
+/// corners: per element its three vertex indices.
 struct SmoothRadiance {
   std::vector<scene::Vec3> positions;
   std::vector<scene::Color> values;
