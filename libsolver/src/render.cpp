@@ -332,7 +332,7 @@ class Frame {
  public:
   Frame(const Renderer& r, const scene::Camera& camera, const RenderOptions& o)
       : r_(r), o_(o), pinhole_(camera, o.width, o.height), w_(o.width), h_(o.height), cap_(std::max(o.spp, o.max_spp)),
-        threads_(std::max(1u, o.threads)), offsets_(o.pixel_samples, o.seed), rows_(h_), stats_(std::size_t{w_} * h_),
+        threads_(std::max(1u, o.threads)), pixel_sampler_(o.pixel_samples, o.seed), rows_(h_), stats_(std::size_t{w_} * h_),
         counters_(threads_), scratch_(threads_) {}
 
   // Every pixel's first OS eye samples.
@@ -452,7 +452,7 @@ class Frame {
     r_.rule().begin_pixel(pixel, scratch_[id].light);
     PixelStats& st = stats_[pixel];
     for (std::uint32_t j = j0; j < j1; ++j) {
-      const auto [dx, dy] = offsets_(pixel, j);
+      const auto [dx, dy] = pixel_sampler_(pixel, j);
       const Vec3 dir = pinhole_.direction(x + dx, y + dy);
       const Sample smp = r_.eye_sample(pinhole_.eye(), dir, pixel, j, scratch_[id], counters_[id]);
       Color value = smp.escaped;
@@ -554,7 +554,7 @@ class Frame {
   const Pinhole pinhole_;
   const std::uint32_t w_, h_, cap_;
   const unsigned threads_;
-  detail::PixelSampler offsets_;  // eye sample j's position in its pixel
+  detail::PixelSampler pixel_sampler_;  // eye sample j's position in its pixel
   std::vector<Row> rows_;
   std::vector<PixelStats> stats_;
   std::vector<Counters> counters_;
