@@ -114,7 +114,11 @@ TEST(ImportGltf, BrokenFilesNameTheFault) {
                {"past_view.gltf: /accessors/0: its 400 elements run past the end of bufferView 0"});
   expect_error("gltf/position_vec2.gltf", Kind::Invalid, {"/accessors/0: type VEC2 where VEC3 is needed", "POSITION"});
   expect_error("gltf/draco_required.gltf", Kind::Invalid,
-               {"/extensionsRequired: the file requires KHR_draco_mesh_compression", "decompress it first"});
+               {"/extensionsRequired: the file requires KHR_draco_mesh_compression", "its meshes are compressed"});
+  // Where tinygltf itself refuses the file ("accessor[0] invalid bufferView"), the required
+  // extension is still what is named.
+  expect_error("gltf/draco_accessors.gltf", Kind::Invalid,
+               {"/extensionsRequired: the file requires KHR_draco_mesh_compression", "its meshes are compressed"});
   expect_error("gltf/missing_bin.gltf", Kind::Unreadable,
                {"missing_bin.gltf: not a readable glTF 2.0 file", "features_missing.bin"});
   expect_error("gltf/not_json.gltf", Kind::Unreadable, {"not_json.gltf: not a readable glTF 2.0 file", "parse error"});

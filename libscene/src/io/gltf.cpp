@@ -11,6 +11,8 @@
 
 #include <tiny_gltf.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -82,6 +84,35 @@ Mat4 normal_matrix(const Mat4& m) {
 
 std::string pointer(const std::string& array, int index) { return "/" + array + "/" + std::to_string(index); }
 
+// The refusal of a required extension that qmcrad does not read, with a hint true of it.
+std::string required_extension_error(const std::string& e) {
+  std::string hint = "remove the requirement, or what the extension adds, with a glTF editor";
+  if (e == "KHR_draco_mesh_compression" || e == "EXT_meshopt_compression")
+    hint = "its meshes are compressed: write it uncompressed with a tool that decodes " + e + " first";
+  return "/extensionsRequired: the file requires " + e + ", which qmcrad does not read (" + hint + ")";
+}
+
+// When tinygltf refuses a file, the reason a user can act on may be a required extension
+// (Draco's accessors have no buffer view, which tinygltf 2.7 calls "invalid bufferView"):
+// the JSON's extensionsRequired, read here, named as the file's own fault when it has one.
+std::optional<std::string> required_extension_reason(const std::string& content, bool binary) {
+  std::string_view text = content;
+  if (binary) {
+    if (content.size() < 20) return std::nullopt;
+    std::uint32_t length = 0, kind = 0;
+    std::memcpy(&length, content.data() + 12, 4);
+    std::memcpy(&kind, content.data() + 16, 4);
+    if (kind != 0x4E4F534Au || length > content.size() - 20) return std::nullopt;
+    text = std::string_view(content).substr(20, length);
+  }
+  const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+  if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return std::nullopt;
+  for (const auto& e : doc["extensionsRequired"])
+    if (e.is_string() && (e == "KHR_draco_mesh_compression" || e == "EXT_meshopt_compression"))
+      return required_extension_error(e.get<std::string>());
+  return std::nullopt;
+}
+
 class Reader {
  public:
   Reader(const std::string& path, tinygltf::Model& model)
@@ -111,12 +142,9 @@ class Reader {
     // by name rather than read numbers that mean something else.
     static const std::set<std::string> known{"KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit",
                                              "KHR_lights_punctual", "KHR_mesh_quantization"};
-    static const std::set<std::string> compressed{"KHR_draco_mesh_compression", "EXT_meshopt_compression"};
     for (const std::string& e : model_.extensionsRequired) {
       if (known.count(e)) continue;
-      std::string hint = "remove the requirement, or what the extension adds, with a glTF editor";
-      if (compressed.count(e)) hint = "decompress it first, e.g. gltf-transform copy --no-compress";
-      throw invalid({path_, 0}, "/extensionsRequired: the file requires " + e + ", which qmcrad does not read (" + hint + ")");
+      throw invalid({path_, 0}, required_extension_error(e));
     }
   }
 
@@ -728,6 +756,7 @@ MeshData read_gltf(const std::string& path) {
                                     dir.empty() ? "." : dir);
   }
   if (!ok) {
+    if (const auto reason = required_extension_reason(content, binary)) throw invalid({path, 0}, *reason);
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw unreadable({path, 0}, "not a readable glTF 2.0 file: " + (err.empty() ? std::string("tinygltf gave no reason") : err));
   }
