@@ -84,11 +84,13 @@ Mat4 normal_matrix(const Mat4& m) {
 
 std::string pointer(const std::string& array, int index) { return "/" + array + "/" + std::to_string(index); }
 
+// The geometry compressions, whose accessors mean nothing without their decoder.
+bool is_compression(const std::string& e) { return e == "KHR_draco_mesh_compression" || e == "EXT_meshopt_compression"; }
+
 // The refusal of a required extension that qmcrad does not read, with a hint true of it.
 std::string required_extension_error(const std::string& e) {
   std::string hint = "remove the requirement, or what the extension adds, with a glTF editor";
-  if (e == "KHR_draco_mesh_compression" || e == "EXT_meshopt_compression")
-    hint = "its meshes are compressed: write it uncompressed with a tool that decodes " + e + " first";
+  if (is_compression(e)) hint = "its meshes are compressed: write it uncompressed with a tool that decodes " + e + " first";
   return "/extensionsRequired: the file requires " + e + ", which qmcrad does not read (" + hint + ")";
 }
 
@@ -108,8 +110,7 @@ std::optional<std::string> required_extension_reason(const std::string& content,
   const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
   if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return std::nullopt;
   for (const auto& e : doc["extensionsRequired"])
-    if (e.is_string() && (e == "KHR_draco_mesh_compression" || e == "EXT_meshopt_compression"))
-      return required_extension_error(e.get<std::string>());
+    if (e.is_string() && is_compression(e.get<std::string>())) return required_extension_error(e.get<std::string>());
   return std::nullopt;
 }
 
@@ -357,7 +358,10 @@ class Reader {
   // substitutions (3.6.2.3). Integer components are read as they are or, for a normalized
   // accessor, mapped to [0, 1] or [-1, 1] (3.11); positions and normals other than floats
   // need KHR_mesh_quantization, whose node transforms then dequantise them.
-  std::vector<double> read_accessor(int index, int want_type, const std::string& where, bool integers) const {
+  // What an accessor is read for: its component types differ (check_component_type).
+  enum class Role { Indices, Position, Normal };
+
+  std::vector<double> read_accessor(int index, int want_type, const std::string& where, Role role) const {
     if (index < 0 || index >= static_cast<int>(model_.accessors.size()))
       fail(where, "accessor " + std::to_string(index) + " does not exist");
     const std::string at = pointer("accessors", index);
@@ -370,13 +374,13 @@ class Reader {
                     : a.type == TINYGLTF_TYPE_VEC4 ? "VEC4"
                                                    : "other") +
                    " where " + (want_type == TINYGLTF_TYPE_SCALAR ? "SCALAR" : "VEC3") + " is needed (" + where + ")");
-    check_component_type(a, at, where, integers);
+    check_component_type(a, at, where, role);
     const auto comps = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type)));
     std::vector<double> out(a.count * comps, 0.0);
     if (a.bufferView >= 0 && a.count > 0) {
-      const int stride = a.bufferView < static_cast<int>(model_.bufferViews.size())
-                             ? a.ByteStride(model_.bufferViews[static_cast<std::size_t>(a.bufferView)])
-                             : 1;
+      if (a.bufferView >= static_cast<int>(model_.bufferViews.size()))
+        fail(at, "bufferView " + std::to_string(a.bufferView) + " does not exist");
+      const int stride = a.ByteStride(model_.bufferViews[static_cast<std::size_t>(a.bufferView)]);
       if (stride <= 0) fail(at, "its byte stride is invalid");
       const Elements e{a.bufferView,    a.byteOffset, static_cast<std::size_t>(stride), a.count, comps,
                        a.componentType, a.normalized};
@@ -404,10 +408,10 @@ class Reader {
 
   // Indices: unsigned integers. Positions and normals: floats, or with KHR_mesh_quantization
   // (declared in extensionsUsed) 8- or 16-bit integers, normals normalized signed ones.
-  void check_component_type(const tinygltf::Accessor& a, const std::string& at, const std::string& where, bool integers) const {
+  void check_component_type(const tinygltf::Accessor& a, const std::string& at, const std::string& where, Role role) const {
     const int t = a.componentType;
     const std::string named = std::to_string(t) + " (" + component_name(t) + ")";
-    if (integers) {
+    if (role == Role::Indices) {
       if (!unsigned_integer(t)) fail(at, "indices must be unsigned bytes, shorts or ints (componentType " + named + ")");
       return;
     }
@@ -419,8 +423,7 @@ class Reader {
       fail(at, "componentType " + named + " where FLOAT (5126) is needed (" + where +
                    "): integer positions and normals need KHR_mesh_quantization, which the file does not declare in "
                    "extensionsUsed");
-    const bool normal = where.size() >= 6 && where.compare(where.size() - 6, 6, "NORMAL") == 0;
-    if (normal && (!a.normalized || (t != TINYGLTF_COMPONENT_TYPE_BYTE && t != TINYGLTF_COMPONENT_TYPE_SHORT)))
+    if (role == Role::Normal && (!a.normalized || (t != TINYGLTF_COMPONENT_TYPE_BYTE && t != TINYGLTF_COMPONENT_TYPE_SHORT)))
       fail(at, "componentType " + named + (a.normalized ? "" : ", not normalized,") + " for " + where +
                    ": KHR_mesh_quantization allows normalized BYTE or SHORT normals");
   }
@@ -541,16 +544,17 @@ class Reader {
       }
       const auto pos = prim.attributes.find("POSITION");
       if (pos == prim.attributes.end()) fail(where, "a primitive without POSITION");
-      const std::vector<double> xyz = read_accessor(pos->second, TINYGLTF_TYPE_VEC3, where + "/attributes/POSITION", false);
+      const std::vector<double> xyz =
+          read_accessor(pos->second, TINYGLTF_TYPE_VEC3, where + "/attributes/POSITION", Role::Position);
       const std::size_t count = xyz.size() / 3;
       std::vector<double> normals;
       if (const auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end()) {
-        normals = read_accessor(nrm->second, TINYGLTF_TYPE_VEC3, where + "/attributes/NORMAL", false);
+        normals = read_accessor(nrm->second, TINYGLTF_TYPE_VEC3, where + "/attributes/NORMAL", Role::Normal);
         if (normals.size() != xyz.size()) fail(where + "/attributes/NORMAL", "NORMAL and POSITION have different counts");
       }
       std::vector<std::uint32_t> order;
       if (prim.indices >= 0) {
-        const std::vector<double> idx = read_accessor(prim.indices, TINYGLTF_TYPE_SCALAR, where + "/indices", true);
+        const std::vector<double> idx = read_accessor(prim.indices, TINYGLTF_TYPE_SCALAR, where + "/indices", Role::Indices);
         order.reserve(idx.size());
         for (std::size_t k = 0; k < idx.size(); ++k) {
           if (idx[k] >= static_cast<double>(count))
