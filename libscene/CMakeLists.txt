@@ -16,6 +16,7 @@ set_target_properties(qmcrad_scene_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 qmcrad_library(scene
   SOURCES
     src/scene.cpp
+    src/texture.cpp
     src/grids.cpp
     src/text.cpp
     src/ray_caster.cpp
@@ -26,6 +27,7 @@ qmcrad_library(scene
     src/io/off.cpp
     src/io/stl.cpp
     src/io/gltf.cpp
+    src/io/texels.cpp
     src/io/import.cpp
     src/io/scene_file.cpp
     src/io/photometric.cpp

@@ -28,7 +28,8 @@ void check_material(const Material& m, const std::string& file) {
   if (m.mirror) {
     if (m.reflectance.max() > 1) throw invalid(file, who + ": mirror reflectance " + str(m.reflectance) + " exceeds 1");
     if (m.emits()) throw invalid(file, who + ": a mirror cannot emit (emission " + str(m.emission) + ")");
-  } else if (m.reflectance.max() >= 1) {
+    if (m.reflectance_map) throw invalid(file, who + ": a mirror's reflectance cannot be textured");
+  } else if (m.reflectance_map ? m.reflectance.max() > 1 : m.reflectance.max() >= 1) {
     throw invalid(file, who + ": diffuse reflectance " + str(m.reflectance) +
                             " must be below 1 in every channel (the radiance series diverges at 1)");
   }
@@ -56,6 +57,63 @@ class Hasher {
   }
   std::uint64_t h_ = 0x71c0de5ca1ab1e5ULL;
 };
+
+constexpr Scene::Corners kWholeTriangle{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+
+Color rgb(const std::array<double, 4>& v) { return {v[0], v[1], v[2]}; }
+
+// Texture maps name textures and coordinate sets that exist, for every triangle.
+void check_texture_maps(const Scene& s) {
+  for (const Material& m : s.materials)
+    for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map}) {
+      if (!map) continue;
+      const std::string who = "material '" + m.name + "'";
+      if (map->texture >= s.textures.size() || !s.textures[map->texture].image)
+        throw invalid(s.source,
+                      who + " uses texture " + std::to_string(map->texture) + " of " + std::to_string(s.textures.size()));
+      if (map->texcoord >= s.texcoords.size() || s.texcoords[map->texcoord].size() != s.triangles.size())
+        throw invalid(s.source,
+                      who + " reads texture coordinates set " + std::to_string(map->texcoord) + ", which not every triangle has");
+      for (double a : map->transform)
+        if (!std::isfinite(a)) throw invalid(s.source, who + ": a texture transform is not finite");
+    }
+  for (const auto& set : s.texcoords)
+    for (const auto& corners : set)
+      for (const TexCoord& c : corners)
+        if (!std::isfinite(c[0]) || !std::isfinite(c[1])) throw invalid(s.source, "a texture coordinate is not finite");
+}
+
+// What textures add to the fingerprint: only textured materials' maps, their triangles'
+// coordinates and their images, so that an untextured scene hashes as it always has.
+void hash_textures(const Scene& s, Hasher& h) {
+  std::vector<std::uint8_t> used(s.textures.size(), 0);
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    const Material& m = s.material_of(t);
+    for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map}) {
+      if (!map) continue;
+      used[map->texture] = 1;
+      h.add(std::uint64_t{map->texture} + 0x7e4700);
+      for (double a : map->transform) h.add(a);
+      for (const TexCoord& c : s.texcoords[map->texcoord][t]) {
+        h.add(c[0]);
+        h.add(c[1]);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < s.textures.size(); ++k) {
+    if (!used[k]) continue;
+    const Texture& x = s.textures[k];
+    h.add(std::uint64_t{x.image->width} | (std::uint64_t{x.image->height} << 32));
+    h.add(std::uint64_t{x.srgb} | std::uint64_t{static_cast<std::uint8_t>(x.wrap_s)} << 8 |
+          std::uint64_t{static_cast<std::uint8_t>(x.wrap_t)} << 16 | std::uint64_t{static_cast<std::uint8_t>(x.filter)} << 24);
+    const std::vector<std::uint8_t>& b = x.image->rgba;
+    for (std::size_t i = 0; i < b.size(); i += 8) {
+      std::uint64_t w = 0;
+      for (std::size_t j = 0; j < 8 && i + j < b.size(); ++j) w |= std::uint64_t{b[i + j]} << (8 * j);
+      h.add(w);
+    }
+  }
+}
 
 }  // namespace
 
@@ -170,6 +228,7 @@ void Scene::finalize() {
     if (k >= surface_names.size()) throw invalid(source, "internal: a surface index out of range");
   if (n == 0) throw invalid(source, "the scene has no triangles");
   for (const Material& m : materials) check_material(m, source);
+  check_texture_maps(*this);
   for (Light& l : light_sources) check_light(l, source);
   for (std::size_t v = 0; v < vertices.size(); ++v)
     if (!is_finite(vertices[v])) throw invalid(source, "vertex " + std::to_string(v + 1) + " is not finite");
@@ -205,8 +264,7 @@ void Scene::finalize() {
     total_area += f.area;
     const Material& m = material_of(t);
     if (m.emits() && f.area > 0) {
-      const double k = std::numbers::pi * f.area;
-      const Color p{k * m.emission.r, k * m.emission.g, k * m.emission.b};
+      const Color p = (std::numbers::pi * f.area) * (m.emission_map ? mean_emission(t, kWholeTriangle) : m.emission);
       lights.push_back(static_cast<std::uint32_t>(t));
       light_power.push_back(p);
       total_power += p;
@@ -217,7 +275,10 @@ void Scene::finalize() {
 double Scene::max_diffuse_reflectance() const {
   double rho = 0;
   for (const Material& m : materials)
-    if (!m.mirror) rho = std::max(rho, m.reflectance.max());
+    if (!m.mirror) {
+      const Color most = m.reflectance_map ? m.reflectance * rgb(textures[m.reflectance_map->texture].max()) : m.reflectance;
+      rho = std::max(rho, std::min(most.max(), m.reflectance_map ? kMaxTexturedReflectance : 1.0));
+    }
   return rho;
 }
 
@@ -237,6 +298,7 @@ std::uint64_t Scene::fingerprint() const {
     h.add(m.emission);
     h.add(std::uint64_t{m.mirror} | (std::uint64_t{two_sided.empty() ? 0u : two_sided[t]} << 1));
   }
+  hash_textures(*this, h);
   // Light sources after the triangles: a scene without them hashes as it always has.
   for (const Light& l : light_sources) {
     h.add(std::uint64_t{static_cast<std::uint8_t>(l.kind)} + 0x11600);

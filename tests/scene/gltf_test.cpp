@@ -354,14 +354,30 @@ TEST(ImportGltf, BlendersExportOfTheCornellBox) {
   for (std::uint8_t t : one.scene.two_sided) EXPECT_EQ(t, 0);
 }
 
-TEST(ImportGltf, ATexturedBaseColourIsItsLinearMean) {
-  // textured.gltf: a 2 x 2 sRGB texture (red, green, blue, white; the linear mean 0.5 per
-  // channel) times baseColorFactor (0.8, 0.6, 0.4).
+TEST(ImportGltf, ABaseColourTextureMultipliesTheFactorAtEachPoint) {
+  // textured.gltf: a unit quad, a 2 x 2 sRGB texture (red, green above; blue, white below)
+  // sampled NEAREST, times baseColorFactor (0.8, 0.6, 0.4). Triangle 0 is (0,0) (1,0) (1,1),
+  // triangle 1 (0,0) (1,1) (0,1); a point at barycentric weights (b1, b2) of vertices 1, 2.
   const auto loaded = sc::load_scene(fixture("gltf/textured.gltf"));
-  const sc::Color rho = loaded.scene.material_of(0).reflectance;
-  EXPECT_NEAR(rho.r, 0.4, 1e-12);
-  EXPECT_NEAR(rho.g, 0.3, 1e-12);
-  EXPECT_NEAR(rho.b, 0.2, 1e-12);
-  EXPECT_TRUE(has_warning(loaded.warnings, "baseColorTexture is averaged to the reflectance (0.4, 0.3, 0.2)"))
-      << all(loaded.warnings);
+  const sc::Scene& s = loaded.scene;
+  ASSERT_TRUE(s.material_of(0).reflectance_map.has_value());
+  ASSERT_EQ(s.textures.size(), 1u);
+  EXPECT_EQ(s.textures[0].filter, sc::Texture::Filter::Nearest);
+  auto near = [](sc::Color a, sc::Color b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) < 1e-12; };
+  // (0.75, 0.25): bottom right, white (held at 0.999 nowhere: the factor is below it).
+  EXPECT_TRUE(near(s.reflectance_at(0, 0.5, 0.25), {0.8, 0.6, 0.4}));
+  // (0.75, 0.75): top right, green. (0.25, 0.75): top left, red. (0.25, 0.25): blue.
+  EXPECT_TRUE(near(s.reflectance_at(0, 0.0, 0.75), {0, 0.6, 0}));
+  EXPECT_TRUE(near(s.reflectance_at(1, 0.25, 0.5), {0.8, 0, 0}));
+  EXPECT_TRUE(near(s.reflectance_at(1, 0.25, 0.0), {0, 0, 0.4}));
+  // The area mean over the quad: the texture's linear mean 0.5 times the factor. Each
+  // triangle holds half of two texels and all of one: (white + green/2 + blue/2) / 2 and
+  // (red + green/2 + blue/2) / 2 of the texels' sum over 4, to the lattice's resolution.
+  const sc::Scene::Corners whole{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  const sc::Color m0 = s.mean_reflectance(0, whole), m1 = s.mean_reflectance(1, whole);
+  EXPECT_NEAR(0.5 * (m0.r + m1.r), 0.4, 0.02);
+  EXPECT_NEAR(0.5 * (m0.g + m1.g), 0.3, 0.02);
+  EXPECT_NEAR(m0.r, 0.8 * 0.5, 0.02);   // white's 1 of 2
+  EXPECT_NEAR(m1.g, 0.6 * 0.25, 0.02);  // half of green
+  EXPECT_FALSE(has_warning(loaded.warnings, "baseColorTexture")) << all(loaded.warnings);
 }

@@ -260,19 +260,32 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
   }
   std::unordered_map<std::uint32_t, double> flipped_area, kept_area;
   for (std::uint32_t f = 0; f < tris.size(); ++f) (flipped[f] ? flipped_area : kept_area)[part[f]] += s.area[origin[f]];
+  std::vector<std::uint8_t> turned(tris.size(), 0);
   for (std::uint32_t f = 0; f < tris.size(); ++f) {
     const bool reverse_part = flipped_area[part[f]] > kept_area[part[f]];
     const bool flip = flipped[f] != (reverse_part ? 1 : 0);
     if (flip) {
       std::swap(tris[f][1], tris[f][2]);
+      turned[f] = 1;
       ++out.flipped_faces;
     }
   }
 
-  // Compact the vertices; carry materials, sidedness, cameras and defaults.
+  // Compact the vertices; carry materials, textures, sidedness, cameras and defaults.
   Scene& c = out.scene;
   c.source = s.source;
   c.materials = s.materials;
+  c.textures = s.textures;
+  // Texture coordinates follow their corners when a face is turned.
+  c.texcoords.resize(s.texcoords.size());
+  for (std::size_t set = 0; set < s.texcoords.size(); ++set) {
+    if (s.texcoords[set].size() != s.triangle_count()) continue;
+    for (std::uint32_t f = 0; f < tris.size(); ++f) {
+      std::array<TexCoord, 3> k = s.texcoords[set][origin[f]];
+      if (turned[f]) std::swap(k[1], k[2]);
+      c.texcoords[set].push_back(k);
+    }
+  }
   c.surface_names = s.surface_names;
   c.cameras = s.cameras;
   c.solver_defaults = s.solver_defaults;

@@ -26,6 +26,7 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "../text.hpp"
+#include "texels.hpp"
 
 namespace qmcrad::scene {
 
@@ -149,31 +150,74 @@ class Reader {
     }
   }
 
-  // The mean linear colour of a texture (texels are sRGB-encoded for base and emissive
-  // colours, glTF 3.9.2), or nothing when its image was not decoded.
-  std::optional<Color> texture_mean(int texture, const std::string& where) {
-    if (texture < 0) return std::nullopt;
-    if (texture >= static_cast<int>(model_.textures.size()))
-      fail(where, "texture " + std::to_string(texture) + " does not exist");
-    const int source = model_.textures[static_cast<std::size_t>(texture)].source;
-    if (source < 0 || source >= static_cast<int>(model_.images.size())) return std::nullopt;
-    const tinygltf::Image& img = model_.images[static_cast<std::size_t>(source)];
-    if (img.image.empty() || img.width <= 0 || img.height <= 0 || img.component < 3 || img.bits != 8) return std::nullopt;
-    auto linear = [](unsigned char v) {
-      const double c = v / 255.0;
-      return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-    };
-    std::array<double, 256> table{};
-    for (int k = 0; k < 256; ++k) table[static_cast<std::size_t>(k)] = linear(static_cast<unsigned char>(k));
-    const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
-    const auto stride = static_cast<std::size_t>(img.component);
-    if (img.image.size() < n * stride) return std::nullopt;
-    double r = 0, g = 0, b = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      r += table[img.image[k * stride]], g += table[img.image[k * stride + 1]], b += table[img.image[k * stride + 2]];
+  // A material's texture (a textureInfo at where) as a map: its texture (one per glTF
+  // texture and colour encoding), its image (decoded once), its sampler's wrap and filter,
+  // its texCoord set and KHR_texture_transform. Nothing, with a warning, when its image was
+  // not decoded (an image in a format tinygltf does not decode, a missing file).
+  std::optional<TextureMap> texture_map(const tinygltf::TextureInfo& info, bool srgb, const std::string& where,
+                                        const std::string& label) {
+    if (info.index < 0) return std::nullopt;
+    if (info.index >= static_cast<int>(model_.textures.size()))
+      fail(where + "/index", "texture " + std::to_string(info.index) + " does not exist");
+    const tinygltf::Texture& g = model_.textures[static_cast<std::size_t>(info.index)];
+    std::shared_ptr<const TexelImage> img;
+    if (g.source >= 0 && g.source < static_cast<int>(model_.images.size())) {
+      auto [at, fresh] = images_.try_emplace(g.source);
+      if (fresh) {
+        const tinygltf::Image& i = model_.images[static_cast<std::size_t>(g.source)];
+        at->second = detail::texel_image(i.width, i.height, i.component, i.bits, i.image.data(), i.image.size());
+      }
+      img = at->second;
     }
-    const double inv = 1.0 / static_cast<double>(n);
-    return Color{r * inv, g * inv, b * inv};
+    if (!img) {
+      warn_material(label + ": " + where + " (texture " + std::to_string(info.index) +
+                    ") has no image qmcrad could decode; the factor alone is used");
+      return std::nullopt;
+    }
+    const auto [at, fresh] = textures_.try_emplace({info.index, srgb}, static_cast<std::uint32_t>(mesh_.textures.size()));
+    if (fresh) {
+      Texture t;
+      t.name = pointer("textures", info.index);
+      t.image = img;
+      t.srgb = srgb;
+      if (g.sampler >= 0 && g.sampler < static_cast<int>(model_.samplers.size())) {
+        const tinygltf::Sampler& sm = model_.samplers[static_cast<std::size_t>(g.sampler)];
+        auto wrap = [](int mode) {
+          return mode == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? Texture::Wrap::ClampToEdge
+                 : mode == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? Texture::Wrap::MirroredRepeat
+                                                                 : Texture::Wrap::Repeat;
+        };
+        t.wrap_s = wrap(sm.wrapS);
+        t.wrap_t = wrap(sm.wrapT);
+        if (sm.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST) t.filter = Texture::Filter::Nearest;
+      }
+      mesh_.textures.push_back(std::move(t));
+    }
+    TextureMap map;
+    map.texture = at->second;
+    map.texcoord = static_cast<std::uint32_t>(std::max(info.texCoord, 0));
+    if (auto e = info.extensions.find("KHR_texture_transform"); e != info.extensions.end()) {
+      const tinygltf::Value& v = e->second;
+      auto pair = [&](const char* key, TexCoord fallback) {
+        const tinygltf::Value& a = v.Get(key);
+        if (!a.IsArray()) return fallback;
+        if (a.ArrayLen() != 2 || !a.Get(0).IsNumber() || !a.Get(1).IsNumber())
+          fail(where + "/extensions/KHR_texture_transform/" + key, "needs two numbers");
+        return TexCoord{a.Get(0).GetNumberAsDouble(), a.Get(1).GetNumberAsDouble()};
+      };
+      const TexCoord offset = pair("offset", {0, 0}), scale = pair("scale", {1, 1});
+      const double rotation = v.Get("rotation").IsNumber() ? v.Get("rotation").GetNumberAsDouble() : 0.0;
+      if (!std::isfinite(offset[0] + offset[1] + scale[0] + scale[1] + rotation))
+        fail(where + "/extensions/KHR_texture_transform", "a non-finite offset, rotation or scale");
+      map.transform = texture_transform(offset, rotation, scale);
+      if (v.Get("texCoord").IsInt()) map.texcoord = static_cast<std::uint32_t>(std::max(v.Get("texCoord").GetNumberAsInt(), 0));
+    }
+    // A set no primitive could have (glTF has TEXCOORD_n for small n) is the file's error.
+    constexpr std::uint32_t kMaxSets = 8;
+    if (map.texcoord >= kMaxSets)
+      fail(where + "/texCoord", "texture coordinate set " + std::to_string(map.texcoord) + " is out of range");
+    texcoord_sets_ = std::max(texcoord_sets_, map.texcoord + 1);
+    return map;
   }
 
   static std::string triple(const Color& c) {
@@ -199,15 +243,9 @@ class Reader {
       Color colour{base[0], base[1], base[2]};
       if (std::min({colour.r, colour.g, colour.b}) < 0 || !std::isfinite(colour.sum()))
         fail(where + "/pbrMetallicRoughness/baseColorFactor", "a negative or non-finite base colour " + triple(colour));
-      if (g.pbrMetallicRoughness.baseColorTexture.index >= 0) {
-        if (const auto mean = texture_mean(g.pbrMetallicRoughness.baseColorTexture.index, where)) {
-          colour = colour * *mean;
-          warn_material(label + ": baseColorTexture is averaged to the reflectance " + triple(colour) +
-                        " (radiosity keeps one colour per material)");
-        } else {
-          warn_material(label + ": baseColorTexture's image could not be decoded; baseColorFactor alone is used");
-        }
-      }
+      // Texels are sRGB-encoded for base and emissive colours (glTF 3.9.2).
+      std::optional<TextureMap> base_map =
+          texture_map(g.pbrMetallicRoughness.baseColorTexture, true, where + "/pbrMetallicRoughness/baseColorTexture", label);
       Color emission{0, 0, 0};
       if (g.emissiveFactor.size() >= 3) emission = {g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]};
       if (std::min({emission.r, emission.g, emission.b}) < 0 || !std::isfinite(emission.sum()))
@@ -222,12 +260,7 @@ class Reader {
           emission = emission * s;
         }
       }
-      if (g.emissiveTexture.index >= 0 && emission.max() > 0) {
-        if (const auto mean = texture_mean(g.emissiveTexture.index, where)) {
-          emission = emission * *mean;
-          warn_material(label + ": emissiveTexture is averaged to the emission " + triple(emission));
-        }
-      }
+      if (emission.max() > 0) m.emission_map = texture_map(g.emissiveTexture, true, where + "/emissiveTexture", label);
       m.emission = emission;
       if (m.emits() && g.doubleSided)
         warn_material(label +
@@ -251,6 +284,9 @@ class Reader {
         warn_material(label + " is both a mirror (metallic, roughness 0) and an emitter; it is taken as a diffuse emitter");
       } else if (mirror) {
         m.mirror = true;
+        m.emission_map.reset();
+        if (base_map)
+          warn_material(label + ": a mirror's baseColorTexture is not modelled; its baseColorFactor is its reflectance");
         m.reflectance = {std::min(colour.r, 1.0), std::min(colour.g, 1.0), std::min(colour.b, 1.0)};
         mesh_.materials.push_back(m);
         mesh_.material_defined.push_back(1);
@@ -266,7 +302,12 @@ class Reader {
                            : ""));
       }
       m.reflectance = colour;
-      if (m.reflectance.max() >= 1) {
+      m.reflectance_map = base_map;
+      if (base_map) {
+        // The product with the texture is held below 1 where it is looked up
+        // (Scene::reflectance_at); the factor itself is at most 1 (glTF 5.19).
+        m.reflectance = {std::min(colour.r, 1.0), std::min(colour.g, 1.0), std::min(colour.b, 1.0)};
+      } else if (m.reflectance.max() >= 1) {
         constexpr double kMax = 0.999;  // as the MTL reader's Kd 1: the series needs rho < 1
         warn_material(label + ": base colour " + triple(colour) + " >= 1 is clamped to 0.999; " + detail::kWhiteHint +
                       ", e.g. baseColorFactor 0.8");
@@ -359,7 +400,7 @@ class Reader {
   // accessor, mapped to [0, 1] or [-1, 1] (3.11); positions and normals other than floats
   // need KHR_mesh_quantization, whose node transforms then dequantise them.
   // What an accessor is read for: its component types differ (check_component_type).
-  enum class Role { Indices, Position, Normal };
+  enum class Role { Indices, Position, Normal, TexCoord };
 
   std::vector<double> read_accessor(int index, int want_type, const std::string& where, Role role) const {
     if (index < 0 || index >= static_cast<int>(model_.accessors.size()))
@@ -373,7 +414,11 @@ class Reader {
                     : a.type == TINYGLTF_TYPE_VEC3 ? "VEC3"
                     : a.type == TINYGLTF_TYPE_VEC4 ? "VEC4"
                                                    : "other") +
-                   " where " + (want_type == TINYGLTF_TYPE_SCALAR ? "SCALAR" : "VEC3") + " is needed (" + where + ")");
+                   " where " +
+                   (want_type == TINYGLTF_TYPE_SCALAR ? "SCALAR"
+                    : want_type == TINYGLTF_TYPE_VEC2 ? "VEC2"
+                                                      : "VEC3") +
+                   " is needed (" + where + ")");
     check_component_type(a, at, where, role);
     const auto comps = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type)));
     std::vector<double> out(a.count * comps, 0.0);
@@ -416,6 +461,10 @@ class Reader {
       return;
     }
     if (t == TINYGLTF_COMPONENT_TYPE_FLOAT) return;
+    // Texture coordinates may also be normalized unsigned bytes or shorts (glTF 3.7.2.1).
+    if (role == Role::TexCoord && a.normalized &&
+        (t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))
+      return;
     const bool small = t == TINYGLTF_COMPONENT_TYPE_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
                        t == TINYGLTF_COMPONENT_TYPE_SHORT || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
     if (!small) fail(at, "componentType " + named + " where FLOAT (5126) is needed (" + where + ")");
@@ -522,6 +571,31 @@ class Reader {
       for (std::size_t c = 0; c < comps; ++c) out[static_cast<std::size_t>(idx[k]) * comps + c] = values[k * comps + c];
   }
 
+  // A primitive's texture coordinates of every set a material reads (empty where it lacks
+  // one: its corners get zero), count pairs each.
+  std::vector<std::vector<double>> read_texcoords(const tinygltf::Primitive& prim, const std::string& where,
+                                                  std::size_t count) const {
+    std::vector<std::vector<double>> uv(texcoord_sets_);
+    for (std::uint32_t k = 0; k < texcoord_sets_; ++k) {
+      const std::string name = "TEXCOORD_" + std::to_string(k);
+      if (const auto tc = prim.attributes.find(name); tc != prim.attributes.end()) {
+        uv[k] = read_accessor(tc->second, TINYGLTF_TYPE_VEC2, where + "/attributes/" + name, Role::TexCoord);
+        if (uv[k].size() / 2 != count) fail(where + "/attributes/" + name, name + " and POSITION have different counts");
+      }
+    }
+    return uv;
+  }
+
+  // A triangle's corners' texture coordinates (primitive vertices v) in every set.
+  void add_texcoords(const std::vector<std::vector<double>>& uv, const std::array<std::uint32_t, 3>& v) {
+    for (std::uint32_t k = 0; k < texcoord_sets_; ++k) {
+      std::array<TexCoord, 3> st{};
+      if (!uv[k].empty())
+        for (std::size_t j = 0; j < 3; ++j) st[j] = {uv[k][2 * v[j]], uv[k][2 * v[j] + 1]};
+      texcoords_[k].push_back(st);
+    }
+  }
+
   void add_mesh(int index, const Mat4& world, const std::string& node_where) {
     if (index >= static_cast<int>(model_.meshes.size())) fail(node_where, "mesh " + std::to_string(index) + " does not exist");
     const tinygltf::Mesh& mesh = model_.meshes[static_cast<std::size_t>(index)];
@@ -552,6 +626,7 @@ class Reader {
         normals = read_accessor(nrm->second, TINYGLTF_TYPE_VEC3, where + "/attributes/NORMAL", Role::Normal);
         if (normals.size() != xyz.size()) fail(where + "/attributes/NORMAL", "NORMAL and POSITION have different counts");
       }
+      const std::vector<std::vector<double>> uv = read_texcoords(prim, where, count);
       std::vector<std::uint32_t> order;
       if (prim.indices >= 0) {
         const std::vector<double> idx = read_accessor(prim.indices, TINYGLTF_TYPE_SCALAR, where + "/indices", Role::Indices);
@@ -601,6 +676,7 @@ class Reader {
           any_normals_ = true;
         }
         corners_.push_back(corner);
+        add_texcoords(uv, {a, b, c});
       };
       const std::size_t n = order.size();
       if (mode == TINYGLTF_MODE_TRIANGLES) {
@@ -722,6 +798,10 @@ class Reader {
   MeshData builder_finish() {
     if (mesh_.triangles.empty()) throw invalid({path_, 0}, "no triangles in the file's scene");
     if (any_normals_) mesh_.corner_normals = std::move(corners_);
+    if (!mesh_.textures.empty()) {
+      texcoords_.resize(texcoord_sets_);
+      mesh_.texcoords = std::move(texcoords_);
+    }
     mesh_.polygons = mesh_.triangles.size();
     return std::move(mesh_);
   }
@@ -736,6 +816,10 @@ class Reader {
   std::uint32_t group_ = 0;
   std::vector<std::array<Vec3, 3>> corners_;
   bool any_normals_ = false;
+  std::map<int, std::shared_ptr<const TexelImage>> images_;  // glTF image -> its texels
+  std::map<std::pair<int, bool>, std::uint32_t> textures_;   // (glTF texture, sRGB) -> mesh_.textures
+  std::uint32_t texcoord_sets_ = 0;                          // 1 + the largest set a map reads
+  std::vector<std::vector<std::array<TexCoord, 3>>> texcoords_ = decltype(texcoords_)(8);  // per set (kMaxSets)
   std::size_t skipped_primitives_ = 0, repeated_ = 0;
   std::string first_skipped_;
 };

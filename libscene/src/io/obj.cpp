@@ -2,13 +2,18 @@
 // can name the file and line of every problem.
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <map>
+#include <optional>
 #include <set>
+#include <tuple>
 
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/triangulate.hpp"
 #include "mesh_builder.hpp"
 #include "../text.hpp"
+#include "texels.hpp"
 
 namespace qmcrad::scene {
 
@@ -28,13 +33,6 @@ Color parse_color(const std::vector<std::string_view>& tok, const Location& wher
   return {r, detail::parse_double(tok[2], where, tok[0]), detail::parse_double(tok[3], where, tok[0])};
 }
 
-struct MtlEntry {
-  Location where;
-  Color kd{0.5, 0.5, 0.5}, ke{}, ks{};
-  double ns = 0;
-  int illum = -1;
-};
-
 // The material name of a newmtl/usemtl line: the rest of the line from the name's first
 // token (names may hold spaces), up to a '#' comment, without trailing blanks. The token
 // is a view into the line, so its offset is exact (a search for its text would find it
@@ -44,6 +42,67 @@ std::string material_name(std::string_view line, std::string_view first_token) {
   name = name.substr(0, name.find('#'));
   while (!name.empty() && (name.back() == ' ' || name.back() == '\t' || name.back() == '\r')) name.remove_suffix(1);
   return std::string(name);
+}
+
+bool is_number(std::string_view t) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  return ec == std::errc{} && end == t.data() + t.size();
+}
+
+// A map_Kd or map_Ke statement: its image file (relative to the MTL's directory) and the
+// options qmcrad models (-o, -s, -clamp).
+struct MtlMap {
+  Location where;
+  std::string file;
+  std::array<double, 3> offset{0, 0, 0}, scale{1, 1, 1};
+  bool clamp = false;
+};
+
+struct MtlEntry {
+  Location where;
+  Color kd{0.5, 0.5, 0.5}, ke{}, ks{};
+  double ns = 0;
+  int illum = -1;
+  std::optional<MtlMap> map_kd, map_ke;
+};
+
+// "map_Kd [-option values...] file": the options' value counts (MTL spec, "Texture map
+// statements"); the file is the rest of the line (names may hold spaces).
+MtlMap parse_map(std::string_view line, const std::vector<std::string_view>& tok, const std::string& dir, const Location& where) {
+  MtlMap m;
+  m.where = where;
+  std::size_t k = 1;
+  auto numbers = [&](std::array<double, 3>& out, const std::string& option) {
+    std::size_t n = 0;
+    while (k < tok.size() && n < 3 && is_number(tok[k])) out[n++] = detail::parse_double(tok[k++], where, option);
+    if (n == 0) throw invalid(where, std::string(tok[0]) + ": " + option + " needs a value");
+  };
+  while (k < tok.size() && tok[k].size() > 1 && tok[k][0] == '-') {
+    const std::string option = detail::lower(tok[k++]);
+    std::array<double, 3> ignored{};
+    if (option == "-o") {
+      numbers(m.offset, option);
+    } else if (option == "-s") {
+      numbers(m.scale, option);
+    } else if (option == "-t") {
+      numbers(ignored, option);
+    } else if (option == "-clamp") {
+      if (k < tok.size()) m.clamp = detail::lower(tok[k++]) == "on";
+    } else if (option == "-mm") {
+      k += 2;
+    } else if (option == "-blendu" || option == "-blendv" || option == "-bm" || option == "-boost" || option == "-cc" ||
+               option == "-texres" || option == "-imfchan") {
+      ++k;
+    } else {
+      throw invalid(where, std::string(tok[0]) + ": unknown option '" + option + "'");
+    }
+  }
+  if (k >= tok.size()) throw invalid(where, std::string(tok[0]) + " needs an image file");
+  std::string file = material_name(line, tok[k]);
+  std::replace(file.begin(), file.end(), '\\', '/');  // written on Windows
+  m.file = detail::join_path(dir, file);
+  return m;
 }
 
 // Reads the materials of an MTL file into entries (by name).
@@ -90,8 +149,12 @@ void read_mtl(const std::string& path, std::map<std::string, MtlEntry>& entries,
     } else if (key == "illum") {
       if (tok.size() < 2) throw invalid(where, "illum needs a value");
       current->illum = static_cast<int>(detail::parse_integer(tok[1], where, "illum"));
+    } else if (key == "map_kd") {
+      current->map_kd = parse_map(line.text, tok, detail::directory_of(path), where);
+    } else if (key == "map_ke") {
+      current->map_ke = parse_map(line.text, tok, detail::directory_of(path), where);
     }
-    // Ka, d, Tr, Ni, Tf, map_*, bump, refl...: nothing the radiosity setting uses.
+    // Ka, d, Tr, Ni, Tf, other maps, bump, refl...: nothing the radiosity setting uses.
   }
 }
 
@@ -107,6 +170,7 @@ Material to_material(const std::string& name, const MtlEntry& e, Diagnostics& wa
     warnings.push_back({e.where, "material '" + name + "' is both a mirror and an emitter; it is taken as a diffuse emitter"});
   } else if (mirror) {
     m.mirror = true;
+    if (e.map_kd) warnings.push_back({e.map_kd->where, "material '" + name + "': a mirror's map_Kd is not modelled; ignored"});
     m.reflectance = e.ks.max() > 0 ? e.ks : Color{1, 1, 1};
     if (m.reflectance.max() > 1) {
       warnings.push_back({e.where, "material '" + name + "': mirror reflectance above 1 is clamped to 1"});
@@ -115,7 +179,11 @@ Material to_material(const std::string& name, const MtlEntry& e, Diagnostics& wa
     return m;
   }
   m.reflectance = e.kd;
-  if (m.reflectance.max() >= 1) {
+  if (e.map_kd) {
+    // Kd multiplies map_Kd (MTL spec); the product is held below 1 where it is looked up
+    // (Scene::reflectance_at), so Kd 1 with a texture is the texture itself.
+    m.reflectance = {std::min(e.kd.r, 1.0), std::min(e.kd.g, 1.0), std::min(e.kd.b, 1.0)};
+  } else if (m.reflectance.max() >= 1) {
     // Kd 1 1 1 is common in files; the radiance series needs rho < 1 (a clamp with a
     // warning, never a silent change: docs/ALGORITHM.md, where qmcrad departs).
     constexpr double kMax = 0.999;
@@ -130,6 +198,7 @@ struct RawFace {
   std::size_t line;
   std::vector<long long> index;   // 1-based, already made absolute
   std::vector<long long> normal;  // per corner, 1-based and absolute; 0: none
+  std::vector<long long> uv;      // per corner, the same for vt
   std::uint32_t material;
   std::uint32_t group;  ///< index into MeshData::groups, or kNoGroup
 };
@@ -183,9 +252,11 @@ class ObjReader {
       const std::string name = tok_.size() < 2 ? std::string() : material_name(line, tok_[1]);
       if (key == "o") object_ = name;
       group_ = name.empty() ? (key == "o" ? kNoGroup : group_of(object_)) : group_of(name);
-    } else if (key == "vt" || key == "vp" || key == "s" || key == "mg" || key == "cstype" || key == "deg" || key == "curv" ||
-               key == "surf" || key == "parm" || key == "end" || key == "usemap" || key == "maplib") {
-      // Texture coordinates, groups and smoothing: nothing the radiosity setting uses.
+    } else if (key == "vt") {
+      texcoord(where);
+    } else if (key == "vp" || key == "s" || key == "mg" || key == "cstype" || key == "deg" || key == "curv" || key == "surf" ||
+               key == "parm" || key == "end" || key == "usemap" || key == "maplib") {
+      // Free-form geometry, smoothing, texture libraries: nothing the radiosity setting uses.
     } else if (key == "l" || key == "p") {
       ++skipped_elements_;
     } else {
@@ -209,6 +280,15 @@ class ObjReader {
     normals_.push_back(n);
   }
 
+  // vt u [v [w]], kept as texture.hpp's (s, t) = (u, 1 - v): OBJ's v runs up the image.
+  void texcoord(const Location& where) {
+    if (tok_.size() < 2) throw invalid(where, "texture coordinate needs a value");
+    const double u = detail::parse_double(tok_[1], where, "texture coordinate");
+    const double v = tok_.size() > 2 ? detail::parse_double(tok_[2], where, "texture coordinate") : 0.0;
+    if (!std::isfinite(u) || !std::isfinite(v)) throw invalid(where, "texture coordinate is not finite");
+    texcoords_.push_back({u, 1 - v});
+  }
+
   // The normal index of a face corner "v/vt/vn" or "v//vn" (0: none), made absolute.
   long long normal_index(std::string_view token, const Location& where) const {
     const std::size_t first = token.find('/');
@@ -217,6 +297,16 @@ class ObjReader {
     if (second == std::string_view::npos || second + 1 >= token.size()) return 0;
     return absolute_index(detail::parse_integer(token.substr(second + 1), where, "normal index"), normals_.size(), "normal",
                           where);
+  }
+
+  // The texture coordinate index of a face corner "v/vt" or "v/vt/vn" (0: none), made absolute.
+  long long texcoord_index(std::string_view token, const Location& where) const {
+    const std::size_t first = token.find('/');
+    if (first == std::string_view::npos) return 0;
+    const std::size_t second = std::min(token.find('/', first + 1), token.size());
+    if (second == first + 1) return 0;
+    return absolute_index(detail::parse_integer(token.substr(first + 1, second - first - 1), where, "texture coordinate index"),
+                          texcoords_.size(), "texture coordinate", where);
   }
 
   // A 1-based OBJ index made absolute: negative ones count back from the count of that
@@ -232,9 +322,10 @@ class ObjReader {
   }
 
   void face(const Location& where) {
-    RawFace face{where.line, {}, {}, current_, group_};
+    RawFace face{where.line, {}, {}, {}, current_, group_};
     for (std::size_t k = 1; k < tok_.size(); ++k) {
       face.normal.push_back(normal_index(tok_[k], where));
+      face.uv.push_back(texcoord_index(tok_[k], where));
       const std::string_view ref = tok_[k].substr(0, tok_[k].find('/'));
       face.index.push_back(
           absolute_index(detail::parse_integer(ref, where, "vertex index"), mesh_.vertices.size(), "vertex", where));
@@ -311,7 +402,52 @@ class ObjReader {
       if (it == mtl_.end()) continue;
       mesh_.materials[k] = to_material(name, it->second, mesh_.warnings);
       mesh_.material_defined[k] = 1;
+      if (!mesh_.materials[k].mirror) mesh_.materials[k].reflectance_map = texture_map(it->second.map_kd, true);
+      if (mesh_.materials[k].emits()) mesh_.materials[k].emission_map = texture_map(it->second.map_ke, true);
     }
+  }
+
+  // A map statement's texture (its image read once per file and encoding); nothing, with a
+  // warning, when the image cannot be read, as a missing MTL file is.
+  std::optional<TextureMap> texture_map(const std::optional<MtlMap>& m, bool srgb) {
+    if (!m) return std::nullopt;
+    const auto [at, fresh] = textures_.try_emplace({m->file, srgb, m->clamp}, static_cast<std::uint32_t>(mesh_.textures.size()));
+    if (fresh) {
+      Texture t;
+      t.name = m->file;
+      t.srgb = srgb;
+      t.wrap_s = t.wrap_t = m->clamp ? Texture::Wrap::ClampToEdge : Texture::Wrap::Repeat;
+      try {
+        t.image = detail::read_texel_image(m->file, m->where);
+      } catch (const SceneError& e) {
+        mesh_.warnings.push_back({m->where, std::string(e.what()) + "; the colour alone is used"});
+      }
+      mesh_.textures.push_back(std::move(t));
+    }
+    if (!mesh_.textures[at->second].image) return std::nullopt;
+    TextureMap map;
+    map.texture = at->second;
+    // -s and -o act on (u, v) with v up; in (s, t) = (u, 1 - v): s' = su s + ou,
+    // t' = 1 - (sv (1 - t) + ov) = sv t + (1 - sv - ov).
+    map.transform = {m->scale[0], 0, m->offset[0], 0, m->scale[1], 1 - m->scale[1] - m->offset[1]};
+    return map;
+  }
+
+  // The texture coordinates of triangle t's corners, cut from face f (polygon: its vertices).
+  std::array<TexCoord, 3> corner_texcoords(const RawFace& f, const std::vector<std::uint32_t>& polygon,
+                                           const std::array<std::uint32_t, 3>& t) {
+    std::array<TexCoord, 3> st{};
+    for (std::size_t k = 0; k < 3; ++k)
+      for (std::size_t c = 0; c < polygon.size(); ++c) {
+        if (polygon[c] != t[k]) continue;
+        const long long idx = f.uv[c];
+        if (idx > static_cast<long long>(texcoords_.size()) && bad_texcoords_++ == 0)
+          first_bad_texcoord_ = "texture coordinate index " + std::to_string(idx) + " out of range (" +
+                                std::to_string(texcoords_.size()) + ") at line " + std::to_string(f.line);
+        if (idx > 0 && idx <= static_cast<long long>(texcoords_.size())) st[k] = texcoords_[static_cast<std::size_t>(idx - 1)];
+        break;
+      }
+    return st;
   }
 
   // Indices in range (forward references allowed), then triangulation; a triangle's corner
@@ -340,6 +476,7 @@ class ObjReader {
         mesh_.triangles.push_back(t);
         mesh_.triangle_material.push_back(f.material);
         if (!mesh_.groups.empty()) mesh_.triangle_group.push_back(f.group);
+        if (!texcoords_.empty()) corner_texcoords_.push_back(corner_texcoords(f, polygon, t));
         if (normals_.empty()) continue;
         std::array<Vec3, 3> corner{};
         for (std::size_t k = 0; k < 3 && normals; ++k)
@@ -352,6 +489,12 @@ class ObjReader {
       }
     }
     cutter.warn(mesh_);
+    if (!texcoords_.empty()) mesh_.texcoords.push_back(std::move(corner_texcoords_));
+    if (bad_texcoords_)
+      mesh_.warnings.push_back({{path_, 0},
+                                std::to_string(bad_texcoords_) +
+                                    " face corner(s) name a texture coordinate the file does not have (first: " +
+                                    first_bad_texcoord_ + "); they get (0, 0)"});
     if (bad_normals_)
       mesh_.warnings.push_back({{path_, 0},
                                 std::to_string(bad_normals_) + " face corner(s) name a normal the file does not have (first: " +
@@ -364,7 +507,12 @@ class ObjReader {
   std::map<std::string, std::uint32_t> material_index_;  // name -> index into mesh_.materials
   std::vector<std::pair<std::string, Location>> used_;   // usemtl names in order, for resolution
   std::vector<RawFace> faces_;
-  std::vector<Vec3> normals_;  // vn, in file order
+  std::vector<Vec3> normals_;                              // vn, in file order
+  std::vector<TexCoord> texcoords_;                        // vt as (s, t), in file order
+  std::vector<std::array<TexCoord, 3>> corner_texcoords_;  // per triangle
+  std::size_t bad_texcoords_ = 0;
+  std::string first_bad_texcoord_;
+  std::map<std::tuple<std::string, bool, bool>, std::uint32_t> textures_;  // (file, sRGB, clamp) -> mesh_.textures
   std::size_t bad_normals_ = 0;
   std::string first_bad_normal_;
   std::map<std::string, std::size_t> unknown_;

@@ -130,6 +130,44 @@ void append_lights(Scene& scene, const MeshSpec& spec, const MeshData& mesh, std
   }
 }
 
+// What makes two materials of one name the same material: every value, as text.
+std::string material_key(const Material& m) {
+  std::ostringstream key;
+  key.precision(17);
+  key << m.reflectance.r << ' ' << m.reflectance.g << ' ' << m.reflectance.b << ' ' << m.emission.r << ' ' << m.emission.g << ' '
+      << m.emission.b << ' ' << m.mirror;
+  for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map}) {
+    key << " |";
+    if (!map) continue;
+    key << ' ' << map->texture << ' ' << map->texcoord;
+    for (double a : map->transform) key << ' ' << a;
+  }
+  return key.str();
+}
+
+// A mesh's material with its texture maps' indices moved by first (where the mesh's
+// textures start among the scene's).
+Material renumbered(Material m, std::uint32_t first) {
+  for (std::optional<TextureMap>* map : {&m.reflectance_map, &m.emission_map})
+    if (*map) (*map)->texture += first;
+  return m;
+}
+
+// The mesh's texture coordinates after the scene's triangles so far: every set the scene
+// has covers every triangle (zero where a mesh lacks the set).
+void append_texcoords(Scene& scene, const MeshData& mesh) {
+  const std::size_t before = scene.triangles.size(), n = mesh.triangles.size();
+  if (mesh.texcoords.size() > scene.texcoords.size()) scene.texcoords.resize(mesh.texcoords.size());
+  for (std::size_t k = 0; k < scene.texcoords.size(); ++k) {
+    auto& set = scene.texcoords[k];
+    set.resize(before);
+    if (k < mesh.texcoords.size() && mesh.texcoords[k].size() == n)
+      set.insert(set.end(), mesh.texcoords[k].begin(), mesh.texcoords[k].end());
+    else
+      set.resize(before + n);
+  }
+}
+
 // Merges the meshes into one scene, resolving each face's material: a scene-file
 // definition of its name, else the mesh file's, else the mesh's default.
 Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, MeshData>>& meshes, Diagnostics& warnings,
@@ -138,11 +176,7 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
   scene.source = source;
   std::map<std::pair<std::string, std::string>, std::uint32_t> index;  // (name, values) -> material
   auto add = [&](const Material& m) {
-    std::ostringstream key;
-    key.precision(17);
-    key << m.reflectance.r << ' ' << m.reflectance.g << ' ' << m.reflectance.b << ' ' << m.emission.r << ' ' << m.emission.g
-        << ' ' << m.emission.b << ' ' << m.mirror;
-    auto [it, inserted] = index.try_emplace({m.name, key.str()}, static_cast<std::uint32_t>(scene.materials.size()));
+    auto [it, inserted] = index.try_emplace({m.name, material_key(m)}, static_cast<std::uint32_t>(scene.materials.size()));
     if (inserted) scene.materials.push_back(m);
     return it->second;
   };
@@ -151,6 +185,10 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
   std::map<std::string, std::uint32_t> surface_index;  // surface name -> index into scene.surface_names
   for (std::size_t mesh_index = 0; mesh_index < meshes.size(); ++mesh_index) {
     const auto& [spec, mesh] = meshes[mesh_index];
+    // The mesh's textures join the scene's; its materials' maps are renumbered with them.
+    const auto first_texture = static_cast<std::uint32_t>(scene.textures.size());
+    scene.textures.insert(scene.textures.end(), mesh.textures.begin(), mesh.textures.end());
+    auto with_textures = [&](const Material& m) { return renumbered(m, first_texture); };
     Material fallback = default_material();
     if (!spec.material.empty()) {
       auto o = overrides.find(spec.material);
@@ -161,7 +199,7 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
         bool found = false;
         for (std::size_t k = 0; k < mesh.materials.size(); ++k)
           if (mesh.material_defined[k] && mesh.materials[k].name == spec.material) {
-            fallback = mesh.materials[k];
+            fallback = with_textures(mesh.materials[k]);
             found = true;
           }
         if (!found)
@@ -181,7 +219,7 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
         resolved[k] = add(o->second.material);
         o->second.used = true;
       } else if (mesh.material_defined[k]) {
-        resolved[k] = add(m);
+        resolved[k] = add(with_textures(m));
       } else {
         resolved[k] = add(fallback);
         if (!m.name.empty()) {
@@ -202,6 +240,7 @@ Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, 
       else
         scene.corner_normals.insert(scene.corner_normals.end(), mesh.corner_normals.begin(), mesh.corner_normals.end());
     }
+    append_texcoords(scene, mesh);
     for (const Vec3& v : mesh.vertices) scene.vertices.push_back(spec.scale * v);
     // Surfaces: the file's groups; a triangle in none belongs to the file's own name.
     std::vector<std::uint32_t> surface(mesh.groups.size() + 1);

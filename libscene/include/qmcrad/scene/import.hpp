@@ -24,6 +24,11 @@ struct MeshData {
   /// gives none for the face; empty when the file has no normals at all.
   std::vector<std::array<Vec3, 3>> corner_normals;
   std::vector<Material> materials;
+  /// The textures the materials' maps name (their indices are into this), and per set of
+  /// texture coordinates per triangle its corners' (s, t) (texture.hpp); empty when
+  /// nothing is textured.
+  std::vector<Texture> textures;
+  std::vector<std::vector<std::array<TexCoord, 3>>> texcoords;
   std::vector<std::uint8_t> material_defined;
   std::vector<Location> material_used_at;  ///< where each material is first named (empty: nowhere in particular)
   /// Per triangle, 1 where the file makes it two-sided (glTF doubleSided); empty: none is.

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "qmcrad/scene/geometry.hpp"
 #include "qmcrad/scene/grids.hpp"
 #include "qmcrad/scene/photometric.hpp"
+#include "qmcrad/scene/texture.hpp"
 
 namespace qmcrad::scene {
 
@@ -43,13 +45,18 @@ struct Color {
 
 struct Material {
   std::string name;
-  /// Diffuse: the reflectance rho per channel, each in [0, 1). Mirror: its specular
-  /// reflectance per channel, in [0, 1] (a perfect mirror is 1).
+  /// Diffuse: the reflectance rho per channel, each in [0, 1) (in [0, 1] when a texture
+  /// multiplies it: the product is held below 1, Scene::reflectance_at). Mirror: its
+  /// specular reflectance per channel, in [0, 1] (a perfect mirror is 1).
   Color reflectance{0.5, 0.5, 0.5};
   /// Emitted radiance L0 (W / (sr m^2), or any consistent unit), >= 0, diffuse emitters only.
   Color emission{};
   bool mirror = false;
+  /// Textures whose linear RGB multiplies reflectance (diffuse only) and emission across
+  /// the surface (texture.hpp); none: uniform.
+  std::optional<TextureMap> reflectance_map = std::nullopt, emission_map = std::nullopt;
   bool emits() const { return emission.r > 0 || emission.g > 0 || emission.b > 0; }
+  bool textured() const { return reflectance_map || emission_map; }
   friend bool operator==(const Material&, const Material&) = default;
 };
 
@@ -136,6 +143,11 @@ class Scene {
   /// part of the fingerprint.
   std::vector<std::array<Vec3, 3>> corner_normals;
   std::vector<Material> materials;
+  /// The images materials' texture maps read, and per set of texture coordinates (a
+  /// map's texcoord) per triangle the (s, t) of its three corners (texture.hpp's
+  /// convention). Empty when nothing is textured.
+  std::vector<Texture> textures;
+  std::vector<std::vector<std::array<TexCoord, 3>>> texcoords;
   /// Named surfaces, for per-surface tables (photometry): the mesh files' groups (OBJ g
   /// and o, glTF nodes), else each mesh file's name; per triangle an index into them. Not
   /// part of the fingerprint.
@@ -178,6 +190,24 @@ class Scene {
   /// The largest reflectance channel of the diffuse (non-mirror) materials: the rho_max
   /// that sets the truncation of the radiance series.
   double max_diffuse_reflectance() const;
+
+  /// Where triangle t's material varies: a texture map on reflectance or emission.
+  bool textured(std::size_t t) const { return material_of(t).textured(); }
+  /// Triangle t's diffuse reflectance at the point of barycentric weights b1, b2 of its
+  /// vertices 1 and 2 (vertex 0's is 1 - b1 - b2): the material's times its texture there,
+  /// each channel held at most kMaxTexturedReflectance. Untextured: the material's.
+  Color reflectance_at(std::size_t t, double b1, double b2) const;
+  /// Triangle t's emitted radiance at that point: the material's times its emission texture.
+  Color emission_at(std::size_t t, double b1, double b2) const;
+  /// The area means of reflectance_at and emission_at over the sub-triangle of t with these
+  /// barycentric corners (weights of vertices 0, 1, 2), from a lattice of points fine enough
+  /// for the texels the sub-triangle covers (texture.cpp).
+  using Corners = std::array<std::array<double, 3>, 3>;
+  Color mean_reflectance(std::size_t t, const Corners& corners) const;
+  Color mean_emission(std::size_t t, const Corners& corners) const;
+  /// A white texel times a factor of 1 is reflectance 1, where the radiance series
+  /// diverges: textured products are held at this, as an untextured 1 is read (Kd 1).
+  static constexpr double kMaxTexturedReflectance = 0.999;
 
   /// A stable 64-bit hash of what a solution depends on: vertex coordinates, triangles,
   /// sidedness, each triangle's material values and the light sources (not names, not

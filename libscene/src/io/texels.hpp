@@ -1,0 +1,26 @@
+#pragma once
+// Texture images for the readers (internal): decoded pixels as texture.hpp's RGBA8 texels.
+// One decoder for every format: stb_image, through tinygltf, which decodes a glTF file's
+// own images with it (PNG, JPEG, BMP, TGA, PSD, GIF, HDR, PIC, PNM), so an OBJ's map_Kd and
+// a glTF's baseColorTexture of the same PNG become the same texels.
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "qmcrad/scene/error.hpp"
+#include "qmcrad/scene/texture.hpp"
+
+namespace qmcrad::scene::detail {
+
+/// Pixels of 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA) components of 8 or 16 bits,
+/// row 0 at the top, as RGBA8 (16-bit values rounded to 8 bits); nullptr when the buffer is
+/// too short or the shape is not one of these.
+std::shared_ptr<const TexelImage> texel_image(int width, int height, int components, int bits, const unsigned char* data,
+                                              std::size_t size);
+
+/// An image file's texels. Throws SceneError (Unreadable) naming the file, and where it
+/// was named, when it cannot be opened or decoded.
+std::shared_ptr<const TexelImage> read_texel_image(const std::string& path, const Location& where);
+
+}  // namespace qmcrad::scene::detail

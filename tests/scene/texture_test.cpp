@@ -1,0 +1,130 @@
+// Textures: lookups, wrap modes, transforms, and the readers' conventions (an OBJ's map_Kd
+// and a glTF's baseColorTexture of the same image on the same quad agree).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "helpers.hpp"
+#include "qmcrad/scene/scene.hpp"
+
+namespace sc = qmcrad::scene;
+using sc::testing::all;
+using sc::testing::expect_error;
+using sc::testing::fixture;
+using sc::testing::has_warning;
+
+namespace {
+
+// A 2 x 2 texture: red, green above; blue, white below (8-bit codes given linear).
+sc::Texture quadrants(sc::Texture::Filter filter, sc::Texture::Wrap wrap) {
+  auto img = std::make_shared<sc::TexelImage>();
+  img->width = img->height = 2;
+  img->rgba = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  sc::Texture t;
+  t.image = img;
+  t.srgb = false;
+  t.filter = filter;
+  t.wrap_s = t.wrap_t = wrap;
+  return t;
+}
+
+// The triangle of s holding the point (x, y) of the z = 0 plane and its weights of
+// vertices 1 and 2.
+struct At {
+  std::size_t t;
+  double b1, b2;
+};
+std::optional<At> locate(const sc::Scene& s, double x, double y) {
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) {
+    const sc::Vec3 a = s.vertex(t, 0), b = s.vertex(t, 1), c = s.vertex(t, 2);
+    const double d = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    const double b1 = ((x - a.x) * (c.y - a.y) - (c.x - a.x) * (y - a.y)) / d;
+    const double b2 = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / d;
+    if (b1 >= 0 && b2 >= 0 && b1 + b2 <= 1) return At{t, b1, b2};
+  }
+  return std::nullopt;
+}
+
+sc::Color reflectance_at(const sc::Scene& s, double x, double y) {
+  const auto at = locate(s, x, y);
+  if (!at) return {-1, -1, -1};
+  return s.reflectance_at(at->t, at->b1, at->b2);
+}
+
+double distance(sc::Color a, sc::Color b) { return (a - b).norm(); }
+
+}  // namespace
+
+TEST(Texture, NearestAndBilinearLookups) {
+  const sc::Texture nearest = quadrants(sc::Texture::Filter::Nearest, sc::Texture::Wrap::Repeat);
+  EXPECT_EQ(nearest.lookup(0.1, 0.1)[0], 1.0);  // top left: red
+  EXPECT_EQ(nearest.lookup(0.9, 0.1)[1], 1.0);  // top right: green
+  EXPECT_EQ(nearest.lookup(0.1, 0.9)[2], 1.0);  // bottom left: blue
+  const sc::Texture linear = quadrants(sc::Texture::Filter::Linear, sc::Texture::Wrap::ClampToEdge);
+  // At a texel's centre, its own value; midway between red and green, half of each.
+  EXPECT_EQ(linear.lookup(0.25, 0.25)[0], 1.0);
+  EXPECT_EQ(linear.lookup(0.25, 0.25)[1], 0.0);
+  EXPECT_DOUBLE_EQ(linear.lookup(0.5, 0.25)[0], 0.5);
+  EXPECT_DOUBLE_EQ(linear.lookup(0.5, 0.25)[1], 0.5);
+  // Clamped: beyond the edge the edge texel's value.
+  EXPECT_EQ(linear.lookup(-3.0, 0.25)[0], 1.0);
+}
+
+TEST(Texture, WrapModes) {
+  const sc::Texture repeat = quadrants(sc::Texture::Filter::Nearest, sc::Texture::Wrap::Repeat);
+  const sc::Texture mirror = quadrants(sc::Texture::Filter::Nearest, sc::Texture::Wrap::MirroredRepeat);
+  const sc::Texture clamp = quadrants(sc::Texture::Filter::Nearest, sc::Texture::Wrap::ClampToEdge);
+  // s = 1.1: repeat reads s = 0.1 (red column), mirror reads 0.9 (green), clamp the edge (green).
+  EXPECT_EQ(repeat.lookup(1.1, 0.1)[0], 1.0);
+  EXPECT_EQ(mirror.lookup(1.1, 0.1)[1], 1.0);
+  EXPECT_EQ(clamp.lookup(1.1, 0.1)[1], 1.0);
+  // Negative and huge coordinates stay in range; non-finite ones read a texel, not garbage.
+  EXPECT_EQ(repeat.lookup(-0.9, 0.1)[0], 1.0);
+  for (const double s : {1e300, -1e300, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    const auto v = mirror.lookup(s, 0.1);
+    EXPECT_TRUE(v[3] == 1.0) << s;
+  }
+}
+
+TEST(Texture, TransformMatchesKhrTextureTransform) {
+  // KHR_texture_transform's example: offset (0.5, 0), rotation pi/2, scale (2, 1) maps
+  // (1, 0) to offset + R (2, 0) = (0.5, 0) + (2 cos, -2 sin) = (0.5, -2).
+  sc::TextureMap m;
+  m.transform = sc::texture_transform({0.5, 0}, std::acos(-1.0) / 2, {2, 1});
+  const sc::TexCoord p = m.apply({1, 0});
+  EXPECT_NEAR(p[0], 0.5, 1e-12);
+  EXPECT_NEAR(p[1], -2.0, 1e-12);
+}
+
+TEST(Texture, ObjMapKdMatchesTheGltfTextureOnTheSameQuad) {
+  // The same image on the same quad through OBJ's v-up coordinates and glTF's t-down ones:
+  // at each texel's centre the same reflectance, Kd (baseColorFactor) times the texel.
+  const auto obj = sc::load_scene(fixture("textures/textured.obj"));
+  const auto gltf = sc::load_scene(fixture("gltf/textured.gltf"));
+  EXPECT_FALSE(has_warning(obj.warnings, "map_Kd")) << all(obj.warnings);
+  const sc::Color red{0.8, 0, 0}, green{0, 0.6, 0}, blue{0, 0, 0.4}, white{0.8, 0.6, 0.4};
+  const struct {
+    double x, y;
+    sc::Color expected;
+  } points[] = {{0.25, 0.75, red}, {0.75, 0.75, green}, {0.25, 0.25, blue}, {0.75, 0.25, white}};
+  for (const auto& p : points) {
+    EXPECT_LT(distance(reflectance_at(obj.scene, p.x, p.y), p.expected), 1e-12) << p.x << " " << p.y;
+    EXPECT_LT(distance(reflectance_at(gltf.scene, p.x, p.y), p.expected), 1e-12) << p.x << " " << p.y;
+  }
+  EXPECT_NE(obj.scene.fingerprint(), sc::load_scene(fixture("textures/missing_image.obj")).scene.fingerprint());
+}
+
+TEST(Texture, ObjTextureFaults) {
+  const auto missing = sc::load_scene(fixture("textures/missing_image.obj"));
+  EXPECT_TRUE(has_warning(missing.warnings, "nowhere.png")) << all(missing.warnings);
+  EXPECT_FALSE(missing.scene.material_of(0).reflectance_map.has_value());
+  EXPECT_LT(distance(missing.scene.material_of(0).reflectance, {0.8, 0.6, 0.4}), 1e-12);
+  const auto garbage = sc::load_scene(fixture("textures/garbage_image.obj"));
+  EXPECT_TRUE(has_warning(garbage.warnings, "garbage.png' cannot be decoded")) << all(garbage.warnings);
+  expect_error("textures/bad_map_option.obj", sc::SceneError::Kind::Invalid, {"bad_map_option.mtl:3", "-zoom"});
+  const auto bad_vt = sc::load_scene(fixture("textures/bad_vt_index.obj"));
+  EXPECT_TRUE(has_warning(bad_vt.warnings, "texture coordinate index 9 out of range (4) at line 11")) << all(bad_vt.warnings);
+}
