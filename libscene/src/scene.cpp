@@ -229,6 +229,8 @@ void Scene::finalize() {
   if (n == 0) throw invalid(source, "the scene has no triangles");
   for (const Material& m : materials) check_material(m, source);
   check_texture_maps(*this);
+  texture_max.clear();
+  for (const Texture& x : textures) texture_max.push_back(rgb(x.max()));
   for (Light& l : light_sources) check_light(l, source);
   for (std::size_t v = 0; v < vertices.size(); ++v)
     if (!is_finite(vertices[v])) throw invalid(source, "vertex " + std::to_string(v + 1) + " is not finite");
@@ -276,7 +278,7 @@ double Scene::max_diffuse_reflectance() const {
   double rho = 0;
   for (const Material& m : materials)
     if (!m.mirror) {
-      const Color most = m.reflectance_map ? m.reflectance * rgb(textures[m.reflectance_map->texture].max()) : m.reflectance;
+      const Color most = m.reflectance_map ? m.reflectance * texture_max[m.reflectance_map->texture] : m.reflectance;
       rho = std::max(rho, std::min(most.max(), m.reflectance_map ? kMaxTexturedReflectance : 1.0));
     }
   return rho;

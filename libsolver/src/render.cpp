@@ -108,12 +108,15 @@ class Renderer {
     for (const scene::Light& l : s.light_sources)
       if (l.kind == scene::Light::Kind::Sky) skies_.push_back(&l);
     if (sol.triangle_count() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
+    textured_ = std::any_of(s.materials.begin(), s.materials.end(),
+                            [](const scene::Material& m) { return !m.mirror && m.reflectance_map; });
     if (sol.per_triangle() && !o.smooth) {
       surface_radiance_.assign(table_.size(), {});
       for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
         surface_radiance_[t] = sol.reflected[t];
         if (table_.has_back(t)) surface_radiance_[table_.back(t)] = sol.reflected_back[t];
       }
+      if (textured_) surface_incident_ = incident_light(sol, table_);
       return;
     }
     // Per element (a per-triangle solution's triangles are whole elements): fronts are
@@ -124,27 +127,54 @@ class Renderer {
     surface_radiance_.resize(elements_->size());
     for (std::uint32_t i = 0; i < elements_->pieces(); ++i)
       if (elements_->has_back(i)) surface_radiance_[elements_->back(i)] = sol.reflected_back[i];
+    if (textured_) surface_incident_ = incident_light(sol, *elements_);
     if (o.smooth) {
       // The linear reconstruction of the reflected radiance (front sides): per vertex the
-      // area-weighted mean of the elements sharing it (smooth_radiance, on L_A alone).
-      SmoothRadiance sm = smooth_radiance(sol, s, false);
+      // area-weighted mean of the elements sharing it (smooth_radiance, on L_A alone), and
+      // the same of the incident light a texture multiplies.
+      std::vector<Color> fronts;
+      if (textured_)
+        fronts.assign(surface_incident_.begin(), surface_incident_.begin() + static_cast<std::ptrdiff_t>(elements_->pieces()));
+      SmoothRadiance sm = smooth_radiance(sol, s, false, textured_ ? &fronts : nullptr);
       vertex_radiance_ = std::move(sm.values);
+      vertex_incident_ = std::move(sm.irradiance);
       corners_ = std::move(sm.corners);
     }
   }
 
+  // E / pi of every surface from its tally (fronts are pieces, backs follow): the light a
+  // textured surface reflects at a point times its reflectance there.
+  static std::vector<Color> incident_light(const Solution& sol, const SurfaceMap& map) {
+    std::vector<Color> out(map.size());
+    for (std::uint32_t i = 0; i < map.pieces(); ++i) {
+      if (sol.mirror[i] || !(sol.area[i] > 0)) continue;
+      const double k = 1.0 / (pi * sol.area[i]);
+      for (const std::uint32_t u : {i, map.back(i)})
+        out[u] = k * Color{incoming_power(sol, u, 0), incoming_power(sol, u, 1), incoming_power(sol, u, 2)};
+    }
+    return out;
+  }
+
   // The reflected radiance at a hit: its triangle side's, or its element's (piecewise
-  // constant, or linear across the element with smooth).
+  // constant, or linear across the element with smooth); on a textured surface, the
+  // texture's reflectance at the hit times the incident light there.
   Color reflected_at(const scene::Hit& h) const {
-    if (!mesh_) return surface_radiance_[table_.surface(h.triangle, h.back_face)];
+    if (textured_ && s_.material_of(h.triangle).reflectance_map)
+      return s_.reflectance_at(h.triangle, h.u, h.v) * value_at(h, surface_incident_, vertex_incident_);
+    return value_at(h, surface_radiance_, vertex_radiance_);
+  }
+
+  // A per-surface value at a hit (per_vertex: its linear reconstruction on front sides).
+  Color value_at(const scene::Hit& h, const std::vector<Color>& per_surface, const std::vector<Color>& per_vertex) const {
+    if (!mesh_) return per_surface[table_.surface(h.triangle, h.back_face)];
     Barycentric w{1 - h.u - h.v, h.u, h.v};
     const std::uint32_t e = mesh_->locate(h.triangle, w);
-    if (h.back_face && elements_->has_back(e)) return surface_radiance_[elements_->back(e)];
-    if (corners_.empty()) return surface_radiance_[e];
+    if (h.back_face && elements_->has_back(e)) return per_surface[elements_->back(e)];
+    if (corners_.empty()) return per_surface[e];
     // The hit's coordinates inside its element: the same descent locate made.
     for (unsigned l = 0; l < mesh_->elements()[e].level; ++l) descend(w);
     const auto& c = corners_[e];
-    return w[0] * vertex_radiance_[c[0]] + w[1] * vertex_radiance_[c[1]] + w[2] * vertex_radiance_[c[2]];
+    return w[0] * per_vertex[c[0]] + w[1] * per_vertex[c[1]] + w[2] * per_vertex[c[2]];
   }
 
   const detail::LightRule& rule() const { return *rule_; }
@@ -233,8 +263,8 @@ class Renderer {
       }
       smp.surface = table_.surface(t, h.back_face);
       // Irradiance: the same estimate with reflectance 1 and no emission is E / pi.
-      smp.rho = o_.irradiance ? Color{1, 1, 1} : m.reflectance;
-      smp.base = o_.emission && !o_.irradiance ? m.emission : scene::Color{};
+      smp.rho = o_.irradiance ? Color{1, 1, 1} : s_.reflectance_at(t, h.u, h.v);
+      smp.base = o_.emission && !o_.irradiance ? s_.emission_at(t, h.u, h.v) : scene::Color{};
       if (o_.direct) smp.base = smp.base + direct(pt, smp.rho, pixel, j, scratch, c);
       if (o_.indirect) {
         smp.gather = gather(pt, pixel, j, c);
@@ -293,6 +323,9 @@ class Renderer {
   std::unique_ptr<detail::LightRule> rule_;
   std::vector<const scene::Light*> skies_;  // what escaping eye rays see
   std::vector<Color> surface_radiance_;
+  bool textured_ = false;                // some diffuse reflectance is textured
+  std::vector<Color> surface_incident_;  // textured: E / pi per surface
+  std::vector<Color> vertex_incident_;   // and per vertex with smooth
   std::optional<ElementMesh> mesh_;
   std::optional<SurfaceMap> elements_;  // the element mesh's sides
   std::vector<Color> vertex_radiance_;

@@ -30,10 +30,10 @@ double incoming_power(const Solution& s, std::size_t surface, std::size_t c) {
 namespace {
 
 // L_A = rho / (pi |A|) (L, Psi_A) (eq. 8) of a surface of area |A| and its tally.
-scene::Color reflected_radiance(const Solution& s, const scene::Material& m, double area, std::size_t surface) {
+scene::Color reflected_radiance(const Solution& s, const scene::Color& rho, double area, std::size_t surface) {
   const double k = 1.0 / (std::numbers::pi * area);
-  return {m.reflectance.r * k * incoming_power(s, surface, 0), m.reflectance.g * k * incoming_power(s, surface, 1),
-          m.reflectance.b * k * incoming_power(s, surface, 2)};
+  return {rho.r * k * incoming_power(s, surface, 0), rho.g * k * incoming_power(s, surface, 1),
+          rho.b * k * incoming_power(s, surface, 2)};
 }
 
 }  // namespace
@@ -41,9 +41,12 @@ scene::Color reflected_radiance(const Solution& s, const scene::Material& m, dou
 namespace {
 
 // The radiance of every piece (triangle, or element) from the tallies: piece i of triangle
-// triangle_of(i), of area area_of(i), has surfaces numbered by map.
-template <class TriangleOf, class AreaOf>
-void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceMap& map, TriangleOf triangle_of, AreaOf area_of) {
+// triangle_of(i), of area area_of(i), with barycentric corners corners_of(i), has
+// surfaces numbered by map. A textured piece's reflectance and emission are their means
+// over it (the gather pass puts the texture back at each point: render.cpp).
+template <class TriangleOf, class AreaOf, class CornersOf>
+void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceMap& map, TriangleOf triangle_of, AreaOf area_of,
+                        CornersOf corners_of) {
   const std::size_t n = map.pieces();
   sol.emitted.assign(n, {});
   sol.reflected.assign(n, {});
@@ -51,13 +54,15 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
   sol.area.assign(n, 0);
   sol.mirror.assign(n, 0);
   for (std::uint32_t i = 0; i < n; ++i) {
-    const scene::Material& m = scene.material_of(triangle_of(i));
+    const std::uint32_t t = triangle_of(i);
+    const scene::Material& m = scene.material_of(t);
     sol.area[i] = area_of(i);
     sol.mirror[i] = m.mirror ? 1 : 0;
-    sol.emitted[i] = m.emission;
+    sol.emitted[i] = m.emission_map ? scene.mean_emission(t, corners_of(i)) : m.emission;
     if (m.mirror || !(sol.area[i] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
-    sol.reflected[i] = reflected_radiance(sol, m, sol.area[i], i);
-    if (map.has_back(i)) sol.reflected_back[i] = reflected_radiance(sol, m, sol.area[i], map.back(i));
+    const scene::Color rho = m.reflectance_map ? scene.mean_reflectance(t, corners_of(i)) : m.reflectance;
+    sol.reflected[i] = reflected_radiance(sol, rho, sol.area[i], i);
+    if (map.has_back(i)) sol.reflected_back[i] = reflected_radiance(sol, rho, sol.area[i], map.back(i));
   }
 }
 
@@ -66,7 +71,10 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
 void Solution::compute_radiance(const scene::Scene& scene) {
   if (!per_triangle()) throw SolutionError("compute_radiance: the tallies are per triangle, the solution holds an element mesh");
   radiance_of_pieces(
-      *this, scene, SurfaceMap(scene), [](std::uint32_t t) { return t; }, [&](std::uint32_t t) { return scene.area[t]; });
+      *this, scene, SurfaceMap(scene), [](std::uint32_t t) { return t; }, [&](std::uint32_t t) { return scene.area[t]; },
+      [](std::uint32_t) {
+        return scene::Scene::Corners{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+      });
 }
 
 void Solution::compute_radiance(const scene::Scene& scene, const ElementMesh& mesh) {
@@ -74,7 +82,8 @@ void Solution::compute_radiance(const scene::Scene& scene, const ElementMesh& me
   const std::vector<Element>& e = *elements;
   radiance_of_pieces(
       *this, scene, SurfaceMap(scene, mesh), [&](std::uint32_t i) { return e[i].triangle; },
-      [&](std::uint32_t i) { return scene.area[e[i].triangle] * area_fraction(e[i]); });
+      [&](std::uint32_t i) { return scene.area[e[i].triangle] * area_fraction(e[i]); },
+      [&](std::uint32_t i) { return element_corners(e[i]); });
 }
 
 void check_matches(const Solution& s, const scene::Scene& scene, const std::string& path) {

@@ -34,6 +34,7 @@ struct Particle {
   std::uint64_t window;    // hybrid: the weight window in power units (of its largest start channel)
   std::uint32_t segment;   // the segment its next ray casts (0: the one from the light)
   std::uint32_t triangle;  // the one p lies on (kNoTriangle: none)
+  scene::Color rho;        // the diffuse reflectance where it last landed (a texture's at the point)
 };
 
 class WalkStep {
@@ -49,7 +50,8 @@ class WalkStep {
     w.n = e.n;
     w.d = e.d;
     w.triangle = e.triangle;
-    w.power = power;
+    // An emission texture's start carries L0(x) over the emitter's bound (at most 1).
+    w.power = e.weighted ? scaled(power, e.weight) : power;
     w.window = static_cast<std::uint64_t>(o_.weight_window * static_cast<double>(largest(w.power)));
     w.segment = 0;
     add(out.emitted, w.power);
@@ -58,9 +60,9 @@ class WalkStep {
 
   enum class Arrival { Ended, Mirror, Diffuse };
   // The particle's ray found hit (counted): Ended, Mirror (reflected: cast it again from
-  // p along d) or Diffuse (p, n and triangle are the landing's, and landed, when given, its
-  // material, for bounce(); the caller deposits).
-  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out, const scene::Material** landed = nullptr) const {
+  // p along d) or Diffuse (p, n, triangle and rho are the landing's, for bounce(); the
+  // caller deposits).
+  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out) const {
     ++out.rays;
     if (!hit.hit()) {
       add(out.escaped, w.power);
@@ -77,7 +79,7 @@ class WalkStep {
     w.triangle = t;
     w.n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
     if (!m.mirror) {
-      if (landed) *landed = &m;
+      w.rho = m.reflectance_map ? s_.reflectance_at(t, hit.u, hit.v) : m.reflectance;
       return Arrival::Diffuse;
     }
     take(w, scaled(w.power, m.reflectance), out);
@@ -93,22 +95,22 @@ class WalkStep {
     return true;
   }
 
-  // The termination's rule after a diffuse landing on material m, with u the bounce's
+  // The termination's rule after a diffuse landing (reflectance w.rho), with u the bounce's
   // first coordinate (a survivor's u is rescaled to stay uniform: a discrete walk reuses
   // it for the direction). True: the particle goes on, its power the new one.
-  bool bounce(Particle& w, const scene::Material& m, double& u, Tallies& out) const {
+  bool bounce(Particle& w, double& u, Tallies& out) const {
     std::array<std::uint64_t, 3> after{};
     if (roulette_) {
       // Survive with q = max rho; the coordinate's remainder stays uniform.
-      const double q = m.reflectance.max();
+      const double q = w.rho.max();
       if (!(u < q)) {
         add(out.absorbed, w.power);
         return false;
       }
       u = std::min(u / q, std::nextafter(1.0, 0.0));
-      after = scaled(w.power, m.reflectance / q);
+      after = scaled(w.power, w.rho / q);
     } else {
-      after = scaled(w.power, m.reflectance);
+      after = scaled(w.power, w.rho);
       const std::uint64_t most = largest(after);
       if (hybrid_ && most < w.window) {
         // Below the window: survive with q = most / window, the survivor's power after x

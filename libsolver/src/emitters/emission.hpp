@@ -19,6 +19,10 @@ struct Emission {
   std::uint32_t triangle = kNoTriangle;
   bool cosine = true;
   scene::Vec3 d{};
+  // weighted: the start's power is the power table's times weight per channel (an emission
+  // texture's L0(x) over the emitter's bound, in [0, 1]).
+  bool weighted = false;
+  scene::Color weight{1, 1, 1};
 };
 
 // One sample of the light an emitter sends to a shading point x (the gather pass):

@@ -5,6 +5,7 @@
 // its emitters appended in the constructor, and a case in each switch below.
 
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "qmcrad/scene/scene.hpp"
@@ -27,7 +28,10 @@ class Emitters {
       const bool two = s.is_two_sided(t);
       refs_.push_back({t, EmitterKind::Triangle, two});
       const double sides = two ? 2.0 : 1.0;
-      power_.push_back({sides * s.light_power[k].r, sides * s.light_power[k].g, sides * s.light_power[k].b});
+      // Untextured: the scene's light_power; an emission texture's: its bound's (TriangleLights::bound).
+      const scene::Color p =
+          s.material_of(t).emission_map ? (std::numbers::pi * s.area[t]) * TriangleLights::bound(s, t) : s.light_power[k];
+      power_.push_back(sides * p);
     }
     for (std::uint32_t k = 0; k < s.light_sources.size(); ++k) {
       const scene::Light& l = s.light_sources[k];

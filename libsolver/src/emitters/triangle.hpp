@@ -11,6 +11,8 @@
 //  - Its unoccluded contribution at x is L0 times the projected solid angle of the part of
 //    it above x's tangent plane (Lambert's polygon formula), exact.
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -22,6 +24,15 @@
 namespace qmcrad::solver::detail {
 
 struct TriangleLights {
+  // Triangle t's emitted radiance, or its bound with an emission texture: the factor times
+  // the texture's largest texel, per channel. Its power (the choice among emitters) is
+  // pi |A| times this; a start's power is then weighted by L0(x) over it (at most 1), which
+  // is the power in expectation and never more than the table gives one start.
+  static scene::Color bound(const scene::Scene& s, std::uint32_t t) {
+    const scene::Material& m = s.material_of(t);
+    return m.emission_map ? m.emission * s.texture_max[m.emission_map->texture] : m.emission;
+  }
+
   // A particle's start on triangle t from the choice's remainder u0 and u1.
   static Emission emit(const scene::Scene& s, std::uint32_t t, bool two_sided, double u0, double u1) {
     bool back = false;
@@ -29,8 +40,29 @@ struct TriangleLights {
       back = u0 >= 0.5;
       u0 = back ? 2 * u0 - 1 : 2 * u0;
     }
-    return {uniform_triangle_point(s.vertex(t, 0), s.vertex(t, 2), s.vertex(t, 1), u0, u1),
-            back ? -1.0 * s.normal[t] : s.normal[t], t};
+    Emission e{uniform_triangle_point(s.vertex(t, 0), s.vertex(t, 2), s.vertex(t, 1), u0, u1),
+               back ? -1.0 * s.normal[t] : s.normal[t], t};
+    if (s.material_of(t).emission_map) {
+      // The point's weights: vertex 1 sqrt(u0) u1, vertex 2 sqrt(u0) (1 - u1).
+      const double r = std::sqrt(u0);
+      e.weighted = true;
+      e.weight = ratio(s.emission_at(t, r * u1, r * (1 - u1)), bound(s, t));
+    }
+    return e;
+  }
+
+  // a / b per channel, 0 where b is.
+  static scene::Color ratio(const scene::Color& a, const scene::Color& b) {
+    return {b.r > 0 ? a.r / b.r : 0, b.g > 0 ? a.g / b.g : 0, b.b > 0 ? a.b / b.b : 0};
+  }
+
+  // The weights of vertices 1 and 2 of the point y on triangle t's plane.
+  static std::array<double, 2> weights(const scene::Scene& s, std::uint32_t t, scene::Vec3 y) {
+    const scene::Vec3 a = s.vertex(t, 0), n = s.normal[t];
+    const double twice = 2 * s.area[t];
+    if (!(twice > 0)) return {0, 0};
+    return {-scene::dot(scene::cross(s.vertex(t, 2) - a, y - a), n) / twice,
+            scene::dot(scene::cross(s.vertex(t, 1) - a, y - a), n) / twice};
   }
 
   static void prefetch(const scene::Scene& s, std::uint32_t t, unsigned stage) {
@@ -56,13 +88,19 @@ struct TriangleLights {
                            double epsilon) {
     const scene::Vec3 A = s.vertex(t, 0), N = s.normal[t];
     Incident in;
+    const bool textured = s.material_of(t).emission_map.has_value();
     in.radiance = s.material_of(t).emission;
     if (v.sph.valid) {
       in.direction = spherical_triangle_sample(v.sph, u1, u2);
       if (!scene::is_finite(in.direction)) return {};
       const double tl = scene::dot(A - x, N) / scene::dot(in.direction, N);
       if (!(tl > 0) || !std::isfinite(tl)) return {};
-      in.target = off_light(N, x + tl * in.direction, x, epsilon);
+      const scene::Vec3 y = x + tl * in.direction;
+      if (textured) {
+        const auto [b1, b2] = weights(s, t, y);
+        in.radiance = s.emission_at(t, std::clamp(b1, 0.0, 1.0), std::clamp(b2, 0.0, 1.0));
+      }
+      in.target = off_light(N, y, x, epsilon);
       in.inv_pdf = v.sph.omega;
       in.valid = true;
       return in;
@@ -70,6 +108,7 @@ struct TriangleLights {
     // Area sampling: a uniform point y on the triangle, pdf 1/|A| in area, r^2 / (cos_l |A|)
     // in solid angle.
     const scene::Vec3 y = uniform_triangle_point(A, s.vertex(t, 1), s.vertex(t, 2), u1, u2);
+    if (textured) in.radiance = s.emission_at(t, std::sqrt(u1) * (1 - u2), std::sqrt(u1) * u2);
     const scene::Vec3 d = y - x;
     const double r2 = scene::dot(d, d);
     if (!(r2 > 0)) return {};
@@ -81,7 +120,7 @@ struct TriangleLights {
   }
 
   static double unoccluded(const scene::Scene& s, std::uint32_t t, scene::Vec3 x, scene::Vec3 n) {
-    return s.material_of(t).emission.sum() * projected_solid_angle(x, n, s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2));
+    return bound(s, t).sum() * projected_solid_angle(x, n, s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2));
   }
 
   // The integral of cos(theta) over the directions from x (unit normal n) to the part of

@@ -171,6 +171,7 @@ class Scene {
   Color total_power;                  ///< sum of light_power
   Bounds bounds;
   double total_area = 0;
+  std::vector<Color> texture_max;  ///< per texture, its largest linear value of each colour channel
 
   /// Whether anything emits: an emissive triangle or a light source.
   bool has_light() const { return !lights.empty() || !light_sources.empty(); }

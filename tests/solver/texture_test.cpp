@@ -1,0 +1,120 @@
+// Textured surfaces in both passes against analytic answers: a floor whose albedo texture
+// has four values, under a point light, through glTF and through OBJ's map_Kd (their two
+// texture-coordinate conventions).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "helpers.hpp"
+#include "qmcrad/scene/import.hpp"
+#include "qmcrad/solver/render.hpp"
+
+namespace sc = qmcrad::scene;
+namespace sv = qmcrad::solver;
+namespace qmc = qmcrad::qmc;
+using std::numbers::pi;
+
+namespace {
+
+double linear(int code) {
+  const double c = code / 255.0;
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+// floor.png's quadrants (make_textures.py), as the image shows them: top left, top right,
+// bottom left, bottom right; the floor spans [-1, 1]^2 in z = 0 with the image's top at +y.
+sc::Color floor_albedo(double x, double y) {
+  const int codes[4][3] = {{200, 60, 60}, {60, 200, 60}, {60, 60, 200}, {128, 128, 128}};
+  const int q = (y > 0 ? 0 : 2) + (x > 0 ? 1 : 0);
+  return {linear(codes[q][0]), linear(codes[q][1]), linear(codes[q][2])};
+}
+
+// The lamp, 1 W/sr per channel, off the centre: each quadrant receives a different power,
+// so the absorbed total tells a texture from its mean.
+constexpr double kLampX = 0.4, kLampY = 0.3, kHeight = 1.0;
+
+sc::Scene lit_floor(const std::string& file) {
+  sc::Scene s = sc::load_scene(std::string(QMCRAD_SCENE_FIXTURES) + "textures/" + file).scene;
+  sc::Light lamp;
+  lamp.kind = sc::Light::Kind::Point;
+  lamp.position = {kLampX, kLampY, kHeight};
+  lamp.intensity = {1, 1, 1};
+  s.light_sources.push_back(lamp);
+  s.finalize();
+  return s;
+}
+
+// E at (x, y, 0): I cos / r^2 = I h / r^3.
+double irradiance(double x, double y) {
+  const double dx = x - kLampX, dy = y - kLampY;
+  const double r = std::sqrt(dx * dx + dy * dy + kHeight * kHeight);
+  return kHeight / (r * r * r);
+}
+
+}  // namespace
+
+class TexturedFloor : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(TexturedFloor, RendersAlbedoTimesIrradianceOverPi) {
+  const sc::Scene s = lit_floor(GetParam());
+  const sc::RayCaster caster(s);
+  const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 20000, 2);
+  sc::Camera cam;
+  cam.eye = {0, 0, 2.5};
+  cam.look_at = {0, 0, 0};
+  cam.up = {0, 1, 0};
+  cam.fov_y = 40;  // the floor fills the view: 2.5 tan 20 = 0.91 m each way
+  cam.width = cam.height = 64;
+  sv::RenderOptions o;
+  o.spp = 16;
+  const sv::RenderedImage img = sv::render(s, caster, sol, cam, o);
+  // Away from the seams (two texels, 1/16 m, either side of x = 0 and y = 0, past the
+  // pixel's own footprint of 0.03 m), the pixel is the quadrant's rho times E / pi: the
+  // light is a point (one exact shadow ray), the gather rays escape (nothing else is in
+  // the scene), and E varies by under 0.1% across a pixel, so 1% is the bound
+  // with room for nothing but a wrong albedo, orientation or decode.
+  const double half = 2.5 * std::tan(20 * pi / 180);
+  int checked = 0;
+  double worst = 0;
+  for (std::uint32_t j = 0; j < cam.height; ++j)
+    for (std::uint32_t i = 0; i < cam.width; ++i) {
+      const double x = (2 * (i + 0.5) / cam.width - 1) * half, y = (1 - 2 * (j + 0.5) / cam.height) * half;
+      if (std::abs(x) < 0.0625 + 0.03 || std::abs(y) < 0.0625 + 0.03) continue;
+      const sc::Color want = floor_albedo(x, y) * (irradiance(x, y) / pi);
+      const float* px = &img.rgb[3 * (j * cam.width + i)];
+      const double got[3] = {px[0], px[1], px[2]}, w[3] = {want.r, want.g, want.b};
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(got[c] / w[c] - 1));
+      ++checked;
+    }
+  EXPECT_GT(checked, 2500);
+  EXPECT_LT(worst, 0.01) << GetParam();
+}
+
+TEST_P(TexturedFloor, ParticlesAreAbsorbedAsTheTexelsSay) {
+  // The particle pass reflects with the texel's albedo: what the floor absorbs is the
+  // integral of (1 - rho(x)) E(x) over it, here by the midpoint rule on 512^2 cells
+  // (the quadrants' edges lie on cell edges, so it is exact to 1e-6 of E's curvature).
+  const sc::Scene s = lit_floor(GetParam());
+  const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1 << 20, 1);
+  const int n = 512;
+  double want[3] = {0, 0, 0};
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      const double x = -1 + (a + 0.5) * 2.0 / n, y = -1 + (b + 0.5) * 2.0 / n;
+      const sc::Color rho = floor_albedo(x, y);
+      const double e = irradiance(x, y) * (4.0 / (n * n));
+      want[0] += (1 - rho.r) * e, want[1] += (1 - rho.g) * e, want[2] += (1 - rho.b) * e;
+    }
+  const double power[3] = {sol.total_power.r, sol.total_power.g, sol.total_power.b};
+  for (int c = 0; c < 3; ++c) {
+    const double got = static_cast<double>(sol.tallies.absorbed[static_cast<std::size_t>(c)]) / sv::kPowerScale * power[c] /
+                       static_cast<double>(sol.tallies.paths);
+    // 2^20 Sobol paths of a point light onto a plane: the estimate's error is O(1e-4) of it.
+    EXPECT_NEAR(got / want[c], 1.0, 2e-3) << GetParam() << " channel " << c;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(GltfAndObj, TexturedFloor, ::testing::Values("floor.gltf", "floor.obj"));
