@@ -1,9 +1,11 @@
 // Textured surfaces in both passes against analytic answers: a floor whose albedo texture
 // has four values, under a point light, through glTF and through OBJ's map_Kd (their two
-// texture-coordinate conventions).
+// texture-coordinate conventions); a quad emitting a texture, seen face-on; the textured
+// furnace, where albedo and emission textures vary and the radiance does not.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -118,3 +120,83 @@ TEST_P(TexturedFloor, ParticlesAreAbsorbedAsTheTexelsSay) {
 }
 
 INSTANTIATE_TEST_SUITE_P(GltfAndObj, TexturedFloor, ::testing::Values("floor.gltf", "floor.obj"));
+
+namespace {
+
+sc::Scene fixture_scene(const std::string& file) {
+  return sc::load_scene(std::string(QMCRAD_SCENE_FIXTURES) + "textures/" + file).scene;
+}
+
+}  // namespace
+
+class EmissionTexture : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EmissionTexture, AQuadSeenFaceOnShowsItsTexture) {
+  // glow: the floor quad, black, emitting floor.png times 1 (glTF emissiveTexture, OBJ
+  // map_Ke). Seen from above with +y up, every pixel away from the seams is its quadrant's
+  // linear value, exactly: nothing else lights or is lit.
+  const sc::Scene s = fixture_scene(GetParam());
+  const sc::RayCaster caster(s);
+  const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 4096, 1);
+  sc::Camera cam;
+  cam.eye = {0, 0, 2.5};
+  cam.look_at = {0, 0, 0};
+  cam.fov_y = 40;
+  cam.width = cam.height = 32;
+  sv::RenderOptions o;
+  o.spp = 4;
+  const sv::RenderedImage img = sv::render(s, caster, sol, cam, o);
+  const double half = 2.5 * std::tan(20 * pi / 180);
+  int checked = 0;
+  for (std::uint32_t j = 0; j < cam.height; ++j)
+    for (std::uint32_t i = 0; i < cam.width; ++i) {
+      const double x = (2 * (i + 0.5) / cam.width - 1) * half, y = (1 - 2 * (j + 0.5) / cam.height) * half;
+      if (std::abs(x) < 0.0625 + 0.06 || std::abs(y) < 0.0625 + 0.06) continue;
+      const sc::Color want = floor_albedo(x, y);
+      const float* px = &img.rgb[3 * (j * cam.width + i)];
+      // Float pixels: 1e-6 is their rounding.
+      EXPECT_NEAR(px[0], want.r, 1e-6) << GetParam() << " pixel " << i << ", " << j;
+      EXPECT_NEAR(px[1], want.g, 1e-6) << GetParam() << " pixel " << i << ", " << j;
+      EXPECT_NEAR(px[2], want.b, 1e-6) << GetParam() << " pixel " << i << ", " << j;
+      ++checked;
+    }
+  EXPECT_GT(checked, 500);
+}
+
+INSTANTIATE_TEST_SUITE_P(GltfAndObj, EmissionTexture, ::testing::Values("glow.gltf", "glow.obj"));
+
+TEST(TexturedFurnace, BothPassesAndTheImageAreC) {
+  // furnace.gltf (make_textures.py): a closed cube whose albedo is F T(x) and emission
+  // C (1 - F T(x)) for a checker T: the radiance is C = 0.5 everywhere.
+  const sc::Scene s = fixture_scene("furnace.gltf");
+  ASSERT_TRUE(s.material_of(0).reflectance_map && s.material_of(0).emission_map);
+  const double c = 0.5;
+  const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1 << 18, 60, 2, sv::Termination::Roulette);
+  // Each triangle's mean radiance: emitted (the texture's mean) plus reflected. Over this
+  // run and four Owen-scrambled ones (seeds 1-4) the worst triangle was 0.20-0.31% off and
+  // the mean at most 0.046%: 1% and 0.2% are three or four times those.
+  for (std::size_t t = 0; t < s.triangle_count(); ++t)
+    EXPECT_NEAR(sol.emitted[t].g + sol.reflected[t].g, c, 0.01 * c) << "triangle " << t;
+  EXPECT_NEAR(qmcrad::test::mean_radiance(s, sol).g, c, 0.002 * c);
+  // The image from the centre: emission, direct light from the 12 textured emitters and
+  // gather rays into the solution, each point's rho(x) from the texture.
+  const sc::RayCaster caster(s);
+  sc::Camera cam;
+  cam.eye = {0.5, 0.5, 0.5};
+  cam.look_at = {0.5, 0.5, 0};
+  cam.fov_y = 80;
+  cam.width = cam.height = 24;
+  sv::RenderOptions o;
+  o.spp = 16;
+  const sv::RenderedImage img = sv::render(s, caster, sol, cam, o);
+  double sum = 0, worst = 0;
+  for (std::size_t k = 1; k < img.rgb.size(); k += 3) {
+    sum += static_cast<double>(img.rgb[k]);
+    worst = std::max(worst, std::abs(static_cast<double>(img.rgb[k]) - c));
+  }
+  // The mean of 576 pixels was 0.008% off and the worst pixel 2.8% (16 samples, each with
+  // one light sample and the default gather rays): 0.3% and 5%.
+  const double mean = sum / static_cast<double>(img.rgb.size() / 3);
+  EXPECT_NEAR(mean, c, 0.003 * c);
+  EXPECT_LT(worst, 0.05 * c);
+}
