@@ -7,16 +7,25 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "text.hpp"
 
 namespace qmcrad::scene {
 
+// What the cut-out filter reads (pass_clear, below).
+struct CutOuts {
+  const Scene* scene;
+  std::vector<std::uint8_t> masked;  // per triangle
+};
+
 struct RayCaster::Embree {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
+  std::unique_ptr<CutOuts> cut_outs;  // what the filter reads; none without cut-outs
   std::mutex error_mutex;
   std::string error;  // the first error Embree reported
   ~Embree() {
@@ -76,6 +85,22 @@ void skip_one(const RTCFilterFunctionNArguments* args) {
     if (args->valid[k] != 0 && RTCHitN_primID(args->hit, args->N, k) == c->skip) args->valid[k] = 0;
 }
 
+// Cut-outs (Scene::clear_at): a hit where the triangle's mask is clear is rejected, so the
+// ray goes on to what lies behind, for intersect and occluded alike. Installed only when
+// the scene has a cut-out; a triangle of another material costs one table look-up.
+void pass_clear(const RTCFilterFunctionNArguments* args) {
+  const auto* c = static_cast<const CutOuts*>(args->geometryUserPtr);
+  for (unsigned k = 0; k < args->N; ++k) {
+    if (args->valid[k] == 0) continue;
+    const unsigned t = RTCHitN_primID(args->hit, args->N, k);
+    if (!c->masked[t]) continue;
+    // Embree's (u, v) are the weights of vertices 1 and 2, as Hit's are.
+    const double u = std::clamp(static_cast<double>(RTCHitN_u(args->hit, args->N, k)), 0.0, 1.0);
+    const double v = std::clamp(static_cast<double>(RTCHitN_v(args->hit, args->N, k)), 0.0, 1.0);
+    if (c->scene->clear_at(t, u, v)) args->valid[k] = 0;
+  }
+}
+
 // Distance from p (on the triangle's plane) to the nearest edge of triangle t.
 double edge_distance(const Scene& s, std::uint32_t t, Vec3 p) {
   double best = std::numeric_limits<double>::infinity();
@@ -125,6 +150,16 @@ RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options) : scen
   }
   for (std::size_t t = 0; t < scene.triangle_count(); ++t)
     for (std::size_t c = 0; c < 3; ++c) idx[3 * t + c] = scene.triangles[t][c];
+  if (scene.has_cut_outs()) {
+    embree_->cut_outs = std::make_unique<CutOuts>();
+    CutOuts& c = *embree_->cut_outs;
+    c.scene = &scene;
+    c.masked.resize(scene.triangle_count());
+    for (std::size_t t = 0; t < scene.triangle_count(); ++t) c.masked[t] = scene.material_of(t).mask ? 1 : 0;
+    rtcSetGeometryUserData(geometry, &c);
+    rtcSetGeometryIntersectFilterFunction(geometry, pass_clear);
+    rtcSetGeometryOccludedFilterFunction(geometry, pass_clear);
+  }
   rtcCommitGeometry(geometry);
   embree_->scene = rtcNewScene(embree_->device);
   rtcSetSceneFlags(embree_->scene, static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));

@@ -29,7 +29,10 @@ void check_material(const Material& m, const std::string& file) {
     if (m.reflectance.max() > 1) throw invalid(file, who + ": mirror reflectance " + str(m.reflectance) + " exceeds 1");
     if (m.emits()) throw invalid(file, who + ": a mirror cannot emit (emission " + str(m.emission) + ")");
     if (m.reflectance_map) throw invalid(file, who + ": a mirror's reflectance cannot be textured");
-  } else if (m.reflectance_map ? m.reflectance.max() > 1 : m.reflectance.max() >= 1) {
+  }
+  if (m.mask && (!std::isfinite(m.opacity) || !std::isfinite(m.alpha_cutoff) || m.opacity_channel > 3))
+    throw invalid(file, who + ": a cut-out needs a finite opacity and cutoff and a channel of 0 to 3");
+  if (!m.mirror && (m.reflectance_map ? m.reflectance.max() > 1 : m.reflectance.max() >= 1)) {
     throw invalid(file, who + ": diffuse reflectance " + str(m.reflectance) +
                             " must be below 1 in every channel (the radiance series diverges at 1)");
   }
@@ -65,7 +68,7 @@ Color rgb(const std::array<double, 4>& v) { return {v[0], v[1], v[2]}; }
 // Texture maps name textures and coordinate sets that exist, for every triangle.
 void check_texture_maps(const Scene& s) {
   for (const Material& m : s.materials)
-    for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map}) {
+    for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map, m.opacity_map}) {
       if (!map) continue;
       const std::string who = "material '" + m.name + "'";
       if (map->texture >= s.textures.size() || !s.textures[map->texture].image)
@@ -89,7 +92,12 @@ void hash_textures(const Scene& s, Hasher& h) {
   std::vector<std::uint8_t> used(s.textures.size(), 0);
   for (std::size_t t = 0; t < s.triangles.size(); ++t) {
     const Material& m = s.material_of(t);
-    for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map}) {
+    if (m.mask) {
+      h.add(m.opacity);
+      h.add(m.alpha_cutoff);
+      h.add(std::uint64_t{m.opacity_channel} + 0xc07);
+    }
+    for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map, m.opacity_map}) {
       if (!map) continue;
       used[map->texture] = 1;
       h.add(std::uint64_t{map->texture} + 0x7e4700);

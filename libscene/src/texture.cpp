@@ -133,7 +133,7 @@ Color held(const Color& c) {
 // 2^L x 2^L split (4^L points, a lattice that integrates the linear part exactly), L from
 // the texels it covers (two points a texel, 4 to 4096 points).
 template <class F>
-Color sub_triangle_mean(const Scene& s, const TextureMap& m, std::size_t t, const Scene::Corners& k, F f) {
+auto sub_triangle_mean(const Scene& s, const TextureMap& m, std::size_t t, const Scene::Corners& k, F f) {
   std::array<TexCoord, 3> st{};
   for (std::size_t i = 0; i < 3; ++i) st[i] = coordinates(s, m, t, k[i][0], k[i][1], k[i][2]);
   const double uv_area =
@@ -143,17 +143,17 @@ Color sub_triangle_mean(const Scene& s, const TextureMap& m, std::size_t t, cons
   unsigned level = 1;
   while (level < 6 && std::pow(4.0, level) < 2 * texels) ++level;
   const int n = 1 << level;
-  Color sum{};
+  decltype(f(0.0, 0.0)) sum{};
   auto add = [&](double a, double b) {  // local weights (1 - a - b, a, b) of the corners
     const double w0 = 1 - a - b;
-    sum += f(w0 * k[0][1] + a * k[1][1] + b * k[2][1], w0 * k[0][2] + a * k[1][2] + b * k[2][2]);
+    sum = sum + f(w0 * k[0][1] + a * k[1][1] + b * k[2][1], w0 * k[0][2] + a * k[1][2] + b * k[2][2]);
   };
   for (int i = 0; i < n; ++i)
     for (int j = 0; i + j < n; ++j) {
       add((i + 1.0 / 3) / n, (j + 1.0 / 3) / n);
       if (i + j + 2 <= n) add((i + 2.0 / 3) / n, (j + 2.0 / 3) / n);
     }
-  return sum / (static_cast<double>(n) * n);
+  return sum * (1.0 / (static_cast<double>(n) * n));
 }
 
 }  // namespace
@@ -181,6 +181,31 @@ Color Scene::mean_emission(std::size_t t, const Corners& corners) const {
   const Material& m = material_of(t);
   if (!m.emission_map) return m.emission;
   return sub_triangle_mean(*this, *m.emission_map, t, corners, [&](double b1, double b2) { return emission_at(t, b1, b2); });
+}
+
+bool Scene::clear_at(std::size_t t, double b1, double b2) const {
+  const Material& m = material_of(t);
+  if (!m.mask) return false;
+  double a = m.opacity;
+  if (m.opacity_map) {
+    const TexCoord st = coordinates(*this, *m.opacity_map, t, 1 - b1 - b2, b1, b2);
+    a *= textures[m.opacity_map->texture].lookup(st[0], st[1])[m.opacity_channel];
+  }
+  return a < m.alpha_cutoff;
+}
+
+double Scene::coverage(std::size_t t, const Corners& corners) const {
+  const Material& m = material_of(t);
+  if (!m.mask) return 1;
+  if (!m.opacity_map) return clear_at(t, 0, 0) ? 0 : 1;
+  return sub_triangle_mean(*this, *m.opacity_map, t, corners,
+                           [&](double b1, double b2) { return clear_at(t, b1, b2) ? 0.0 : 1.0; });
+}
+
+bool Scene::has_cut_outs() const {
+  for (const Material& m : materials)
+    if (m.mask) return true;
+  return false;
 }
 
 }  // namespace qmcrad::scene

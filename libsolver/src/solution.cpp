@@ -56,7 +56,8 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t t = triangle_of(i);
     const scene::Material& m = scene.material_of(t);
-    sol.area[i] = area_of(i);
+    // A cut-out's area is the part of it that is there (what its tally landed on).
+    sol.area[i] = m.mask ? area_of(i) * scene.coverage(t, corners_of(i)) : area_of(i);
     sol.mirror[i] = m.mirror ? 1 : 0;
     sol.emitted[i] = m.emission_map ? scene.mean_emission(t, corners_of(i)) : m.emission;
     if (m.mirror || !(sol.area[i] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally

@@ -128,3 +128,26 @@ TEST(Texture, ObjTextureFaults) {
   const auto bad_vt = sc::load_scene(fixture("textures/bad_vt_index.obj"));
   EXPECT_TRUE(has_warning(bad_vt.warnings, "texture coordinate index 9 out of range (4) at line 11")) << all(bad_vt.warnings);
 }
+
+TEST(Texture, AlphaModes) {
+  // sheet.gltf: MASK at 0.5 of the base colour texture's alpha, clear where s < 1/2.
+  const auto mask = sc::load_scene(fixture("textures/sheet.gltf"));
+  const sc::Scene& s = mask.scene;
+  std::size_t sheet = 0;
+  while (!s.material_of(sheet).mask) ++sheet;
+  EXPECT_TRUE(s.has_cut_outs());
+  // Triangle 0 of the sheet is (-1,-1) (1,-1) (1,1): (b1, b2) = (0.5, 0.25) is x = 0.5.
+  EXPECT_FALSE(s.clear_at(sheet, 0.5, 0.25));
+  EXPECT_TRUE(s.clear_at(sheet + 1, 0.25, 0.5));                                    // triangle 1: (-1,-1) (1,1) (-1,1), x = -0.5
+  EXPECT_NEAR(s.coverage(sheet, {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}), 0.75, 0.02);  // 3/4 of it is at x > 0
+  const auto blend = sc::load_scene(fixture("textures/sheet_blend.gltf"));
+  EXPECT_TRUE(has_warning(blend.warnings, "alphaMode BLEND is read as MASK with alphaCutoff 0.5")) << all(blend.warnings);
+  EXPECT_TRUE(blend.scene.has_cut_outs());
+  expect_error("textures/sheet_bad_mode.gltf", sc::SceneError::Kind::Invalid, {"/materials/0/alphaMode", "'CLEAR'"});
+  // map_d of a grey image: its red channel.
+  const auto obj = sc::load_scene(fixture("textures/sheet.obj"));
+  for (std::size_t t = 0; t < obj.scene.triangle_count(); ++t)
+    if (obj.scene.material_of(t).mask) {
+      EXPECT_EQ(obj.scene.material_of(t).opacity_channel, 0);
+    }
+}

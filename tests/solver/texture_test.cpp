@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "helpers.hpp"
 #include "qmcrad/scene/import.hpp"
@@ -200,3 +201,79 @@ TEST(TexturedFurnace, BothPassesAndTheImageAreC) {
   EXPECT_NEAR(mean, c, 0.003 * c);
   EXPECT_LT(worst, 0.05 * c);
 }
+
+class CutOut : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CutOut, LightPassesWhereTheSheetIsClearOnly) {
+  // sheet (make_textures.py): a floor (0.5) of four triangles and, 0.5 m above it, a black
+  // sheet cut out over x < 0 (glTF alphaMode MASK; OBJ map_d), under a lamp at (0, 0, 1)
+  // of 1 W/sr: the floor is lit as if nothing were there for x < 0 and dark for x > 0 (the
+  // cut's shadow falls on x = 0). The black sheet reflects nothing, so direct light is all.
+  sc::Scene s = fixture_scene(GetParam());
+  ASSERT_TRUE(s.has_cut_outs());
+  sc::Light lamp;
+  lamp.kind = sc::Light::Kind::Point;
+  lamp.position = {0, 0, 1};
+  lamp.intensity = {1, 1, 1};
+  s.light_sources.push_back(lamp);
+  s.finalize();
+  const sc::RayCaster caster(s);
+  auto e = [](double x, double y) { return 1.0 / std::pow(x * x + y * y + 1, 1.5); };  // I h / r^3
+  const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1 << 18, 2);
+
+  // The particle pass: the floor's triangles over x > 0 receive nothing, those over x < 0
+  // the lamp's flux onto [-1, 0] x [-1, 1] (midpoint rule, 400^2 cells: 1e-6 of it).
+  double want = 0;
+  for (int a = 0; a < 400; ++a)
+    for (int b = 0; b < 800; ++b) want += e(-1 + (a + 0.5) / 400, -1 + (b + 0.5) / 400) / (400.0 * 400.0);
+  double left = 0, right = 0;
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
+    if (s.material_of(t).mask) continue;
+    const double x = (s.vertex(t, 0).x + s.vertex(t, 1).x + s.vertex(t, 2).x) / 3;
+    (x < 0 ? left : right) += sv::incoming_power(sol, t, 1);
+  }
+  EXPECT_EQ(right, 0.0) << GetParam();
+  // 2^18 Sobol paths, 4% of them onto the lit half: its QMC error is O(1e-3).
+  EXPECT_NEAR(left / want, 1.0, 3e-3) << GetParam();
+
+  // Irradiance at points (--points): exact for a point light, zero in the shadow.
+  std::vector<sv::IrradiancePoint> points;
+  for (const double x : {-0.9, -0.5, -0.1, 0.1, 0.5, 0.9})
+    for (const double y : {-0.6, 0.0, 0.7}) points.push_back({{x, y, 0}, {0, 0, 1}});
+  sv::RenderOptions o;
+  const std::vector<sv::PointIrradiance> got = sv::irradiance_at(s, caster, sol, points, o);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const double x = points[k].x.x, y = points[k].x.y;
+    const double expected = x < 0 ? e(x, y) : 0.0;
+    EXPECT_NEAR(got[k].total().g, expected, 1e-9 * e(x, y)) << GetParam() << " at " << x << ", " << y;
+  }
+
+  // The image from above: through the clear half the floor, rho E / pi; the opaque half
+  // is the black sheet. Pixels within 0.07 m of the cut (a texel of bilinear alpha and a
+  // pixel's footprint, at the sheet's 0.8 scale) are left out.
+  sc::Camera cam;
+  cam.eye = {0, 0, 2.5};
+  cam.look_at = {0, 0, 0};
+  cam.fov_y = 40;
+  cam.width = cam.height = 32;
+  o.spp = 4;
+  const sv::RenderedImage img = sv::render(s, caster, sol, cam, o);
+  const double half = 2.5 * std::tan(20 * pi / 180);
+  int lit = 0, dark = 0;
+  for (std::uint32_t j = 0; j < cam.height; ++j)
+    for (std::uint32_t i = 0; i < cam.width; ++i) {
+      const double x = (2 * (i + 0.5) / cam.width - 1) * half, y = (1 - 2 * (j + 0.5) / cam.height) * half;
+      const double g = img.rgb[3 * (j * cam.width + i) + 1];
+      if (x < -0.07) {
+        EXPECT_NEAR(g / (0.5 * e(x, y) / pi), 1.0, 0.01) << GetParam() << " pixel " << i << ", " << j;
+        ++lit;
+      } else if (x > 0.07) {
+        EXPECT_EQ(g, 0.0) << GetParam() << " pixel " << i << ", " << j;
+        ++dark;
+      }
+    }
+  EXPECT_GT(lit, 400);
+  EXPECT_GT(dark, 400);
+}
+
+INSTANTIATE_TEST_SUITE_P(GltfAndObj, CutOut, ::testing::Values("sheet.gltf", "sheet.obj"));

@@ -220,6 +220,28 @@ class Reader {
     return map;
   }
 
+  // alphaMode (glTF 3.9.4): MASK cuts the surface out where the base colour's alpha
+  // (baseColorFactor's times the texture's) is below alphaCutoff. BLEND is read as MASK at
+  // 0.5, with a warning: radiosity's surfaces are there or not (coverage would need a
+  // random choice per ray). OPAQUE ignores alpha.
+  void read_alpha(const tinygltf::Material& g, const std::optional<TextureMap>& base_map, const std::string& where,
+                  const std::string& label, Material& m) {
+    if (g.alphaMode == "OPAQUE" || g.alphaMode.empty()) return;
+    if (g.alphaMode != "MASK" && g.alphaMode != "BLEND")
+      fail(where + "/alphaMode", "alphaMode '" + g.alphaMode + "' is none of OPAQUE, MASK, BLEND");
+    m.mask = true;
+    m.opacity = g.pbrMetallicRoughness.baseColorFactor.size() > 3 ? g.pbrMetallicRoughness.baseColorFactor[3] : 1.0;
+    m.alpha_cutoff = g.alphaMode == "MASK" ? g.alphaCutoff : 0.5;
+    if (!std::isfinite(m.alpha_cutoff) || m.alpha_cutoff < 0)
+      fail(where + "/alphaCutoff", "alphaCutoff " + std::to_string(m.alpha_cutoff) + " must be a number >= 0");
+    m.opacity_map = base_map;
+    m.opacity_channel = 3;
+    if (g.alphaMode == "BLEND")
+      warn_material(label +
+                    ": alphaMode BLEND is read as MASK with alphaCutoff 0.5 (a surface is there or not; "
+                    "partial coverage is not modelled)");
+  }
+
   static std::string triple(const Color& c) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", c.r, c.g, c.b);
@@ -301,6 +323,7 @@ class Reader {
                            ? " (glTF's defaults are metallic 1, roughness 1: the file gives neither)"
                            : ""));
       }
+      read_alpha(g, base_map, where, label, m);
       m.reflectance = colour;
       m.reflectance_map = base_map;
       if (base_map) {

@@ -64,7 +64,7 @@ struct MtlEntry {
   Color kd{0.5, 0.5, 0.5}, ke{}, ks{};
   double ns = 0;
   int illum = -1;
-  std::optional<MtlMap> map_kd, map_ke;
+  std::optional<MtlMap> map_kd, map_ke, map_d;
 };
 
 // "map_Kd [-option values...] file": the options' value counts (MTL spec, "Texture map
@@ -153,6 +153,8 @@ void read_mtl(const std::string& path, std::map<std::string, MtlEntry>& entries,
       current->map_kd = parse_map(line.text, tok, detail::directory_of(path), where);
     } else if (key == "map_ke") {
       current->map_ke = parse_map(line.text, tok, detail::directory_of(path), where);
+    } else if (key == "map_d") {
+      current->map_d = parse_map(line.text, tok, detail::directory_of(path), where);
     }
     // Ka, d, Tr, Ni, Tf, other maps, bump, refl...: nothing the radiosity setting uses.
   }
@@ -404,7 +406,20 @@ class ObjReader {
       mesh_.material_defined[k] = 1;
       if (!mesh_.materials[k].mirror) mesh_.materials[k].reflectance_map = texture_map(it->second.map_kd, true);
       if (mesh_.materials[k].emits()) mesh_.materials[k].emission_map = texture_map(it->second.map_ke, true);
+      cut_out(mesh_.materials[k], it->second.map_d);
     }
+  }
+
+  // map_d: a cut-out where the map is below one half (MTL has no cutoff; glTF's default),
+  // its alpha channel when the image has one that varies, else its grey (red) channel.
+  void cut_out(Material& m, const std::optional<MtlMap>& map_d) {
+    m.opacity_map = texture_map(map_d, false);
+    if (!m.opacity_map) return;
+    m.mask = true;
+    const TexelImage& img = *mesh_.textures[m.opacity_map->texture].image;
+    bool alpha = false;
+    for (std::size_t k = 3; k < img.rgba.size() && !alpha; k += 4) alpha = img.rgba[k] != 255;
+    m.opacity_channel = alpha ? 3 : 0;
   }
 
   // A map statement's texture (its image read once per file and encoding); nothing, with a

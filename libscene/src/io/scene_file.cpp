@@ -136,7 +136,8 @@ std::string material_key(const Material& m) {
   key.precision(17);
   key << m.reflectance.r << ' ' << m.reflectance.g << ' ' << m.reflectance.b << ' ' << m.emission.r << ' ' << m.emission.g << ' '
       << m.emission.b << ' ' << m.mirror;
-  for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map}) {
+  if (m.mask) key << " mask " << m.opacity << ' ' << m.alpha_cutoff << ' ' << int{m.opacity_channel};
+  for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map, m.opacity_map}) {
     key << " |";
     if (!map) continue;
     key << ' ' << map->texture << ' ' << map->texcoord;
@@ -148,7 +149,7 @@ std::string material_key(const Material& m) {
 // A mesh's material with its texture maps' indices moved by first (where the mesh's
 // textures start among the scene's).
 Material renumbered(Material m, std::uint32_t first) {
-  for (std::optional<TextureMap>* map : {&m.reflectance_map, &m.emission_map})
+  for (std::optional<TextureMap>* map : {&m.reflectance_map, &m.emission_map, &m.opacity_map})
     if (*map) (*map)->texture += first;
   return m;
 }

@@ -42,11 +42,13 @@ struct TriangleLights {
     }
     Emission e{uniform_triangle_point(s.vertex(t, 0), s.vertex(t, 2), s.vertex(t, 1), u0, u1),
                back ? -1.0 * s.normal[t] : s.normal[t], t};
-    if (s.material_of(t).emission_map) {
-      // The point's weights: vertex 1 sqrt(u0) u1, vertex 2 sqrt(u0) (1 - u1).
-      const double r = std::sqrt(u0);
+    const scene::Material& m = s.material_of(t);
+    if (m.emission_map || m.mask) {
+      // The point's weights: vertex 1 sqrt(u0) u1, vertex 2 sqrt(u0) (1 - u1). Where a
+      // cut-out is clear nothing is there to emit.
+      const double r = std::sqrt(u0), b1 = r * u1, b2 = r * (1 - u1);
       e.weighted = true;
-      e.weight = ratio(s.emission_at(t, r * u1, r * (1 - u1)), bound(s, t));
+      e.weight = s.clear_at(t, b1, b2) ? scene::Color{} : ratio(s.emission_at(t, b1, b2), bound(s, t));
     }
     return e;
   }
@@ -54,6 +56,12 @@ struct TriangleLights {
   // a / b per channel, 0 where b is.
   static scene::Color ratio(const scene::Color& a, const scene::Color& b) {
     return {b.r > 0 ? a.r / b.r : 0, b.g > 0 ? a.g / b.g : 0, b.b > 0 ? a.b / b.b : 0};
+  }
+
+  // The emitted radiance at the point of weights b of triangle t: none where it is cut out.
+  static scene::Color radiance_at(const scene::Scene& s, std::uint32_t t, std::array<double, 2> b) {
+    b = {std::clamp(b[0], 0.0, 1.0), std::clamp(b[1], 0.0, 1.0)};
+    return s.clear_at(t, b[0], b[1]) ? scene::Color{} : s.emission_at(t, b[0], b[1]);
   }
 
   // The weights of vertices 1 and 2 of the point y on triangle t's plane.
@@ -88,7 +96,7 @@ struct TriangleLights {
                            double epsilon) {
     const scene::Vec3 A = s.vertex(t, 0), N = s.normal[t];
     Incident in;
-    const bool textured = s.material_of(t).emission_map.has_value();
+    const bool textured = s.material_of(t).emission_map.has_value() || s.material_of(t).mask;
     in.radiance = s.material_of(t).emission;
     if (v.sph.valid) {
       in.direction = spherical_triangle_sample(v.sph, u1, u2);
@@ -96,10 +104,7 @@ struct TriangleLights {
       const double tl = scene::dot(A - x, N) / scene::dot(in.direction, N);
       if (!(tl > 0) || !std::isfinite(tl)) return {};
       const scene::Vec3 y = x + tl * in.direction;
-      if (textured) {
-        const auto [b1, b2] = weights(s, t, y);
-        in.radiance = s.emission_at(t, std::clamp(b1, 0.0, 1.0), std::clamp(b2, 0.0, 1.0));
-      }
+      if (textured) in.radiance = radiance_at(s, t, weights(s, t, y));
       in.target = off_light(N, y, x, epsilon);
       in.inv_pdf = v.sph.omega;
       in.valid = true;
@@ -108,7 +113,7 @@ struct TriangleLights {
     // Area sampling: a uniform point y on the triangle, pdf 1/|A| in area, r^2 / (cos_l |A|)
     // in solid angle.
     const scene::Vec3 y = uniform_triangle_point(A, s.vertex(t, 1), s.vertex(t, 2), u1, u2);
-    if (textured) in.radiance = s.emission_at(t, std::sqrt(u1) * (1 - u2), std::sqrt(u1) * u2);
+    if (textured) in.radiance = radiance_at(s, t, {std::sqrt(u1) * (1 - u2), std::sqrt(u1) * u2});
     const scene::Vec3 d = y - x;
     const double r2 = scene::dot(d, d);
     if (!(r2 > 0)) return {};

@@ -55,6 +55,13 @@ struct Material {
   /// Textures whose linear RGB multiplies reflectance (diffuse only) and emission across
   /// the surface (texture.hpp); none: uniform.
   std::optional<TextureMap> reflectance_map = std::nullopt, emission_map = std::nullopt;
+  /// A cut-out (glTF alphaMode MASK, OBJ map_d): where the opacity, opacity times the
+  /// opacity map's channel (3: alpha, 0: red, for a grey map), is below alpha_cutoff, the
+  /// surface is not there and every ray passes (Scene::clear_at).
+  bool mask = false;
+  double opacity = 1, alpha_cutoff = 0.5;
+  std::optional<TextureMap> opacity_map = std::nullopt;
+  std::uint8_t opacity_channel = 3;
   bool emits() const { return emission.r > 0 || emission.g > 0 || emission.b > 0; }
   bool textured() const { return reflectance_map || emission_map; }
   friend bool operator==(const Material&, const Material&) = default;
@@ -206,6 +213,12 @@ class Scene {
   using Corners = std::array<std::array<double, 3>, 3>;
   Color mean_reflectance(std::size_t t, const Corners& corners) const;
   Color mean_emission(std::size_t t, const Corners& corners) const;
+  /// Whether triangle t is cut out at that point (its material's mask: Material::mask).
+  bool clear_at(std::size_t t, double b1, double b2) const;
+  /// The fraction of the sub-triangle that is not cut out (1 without a mask).
+  double coverage(std::size_t t, const Corners& corners) const;
+  /// Whether some material is a cut-out (the ray caster then tests hits against masks).
+  bool has_cut_outs() const;
   /// A white texel times a factor of 1 is reflectance 1, where the radiance series
   /// diverges: textured products are held at this, as an untextured 1 is read (Kd 1).
   static constexpr double kMaxTexturedReflectance = 0.999;
