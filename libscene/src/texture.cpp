@@ -101,6 +101,14 @@ std::array<double, 4> Texture::mean() const {
   return {sum[0] / n, sum[1] / n, sum[2] / n, sum[3] / n};
 }
 
+std::string image_mime_type(const std::string& b) {
+  if (b.size() >= 8 && b.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return "image/png";
+  if (b.size() >= 3 && static_cast<unsigned char>(b[0]) == 0xFF && static_cast<unsigned char>(b[1]) == 0xD8 &&
+      static_cast<unsigned char>(b[2]) == 0xFF)
+    return "image/jpeg";
+  return "";
+}
+
 std::array<double, 6> texture_transform(const TexCoord& offset, double rotation, const TexCoord& scale) {
   // KHR_texture_transform: T(offset) R(rotation) S(scale), R = [cos sin; -sin cos].
   const double c = std::cos(rotation), s = std::sin(rotation);

@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -92,6 +94,74 @@ std::string solution_ply(const Solution& s, const scene::Scene& scene) {
   return scene::ply_text(smooth.positions, smooth.corners, f, "vertex_radiance", smooth.values, vertex_colors);
 }
 
+namespace {
+
+// The textured part of a solution's glTF: per textured diffuse material of the scene an
+// unlit material of its texture (the export's material 0 is the plain one), the textures
+// they use, and the texture coordinates at a point of a triangle (its map's transform
+// applied, so the export needs no KHR_texture_transform).
+class TexturedExport {
+ public:
+  TexturedExport(const scene::Scene& scene, scene::GltfExport& e) : scene_(scene), e_(e) {
+    e_.materials.assign(1, scene::Material{});
+    e_.materials[0].name = "radiance";
+    material_.assign(scene.materials.size(), 0);
+    std::map<std::uint32_t, std::uint32_t> texture;  // scene texture -> the export's
+    for (std::size_t k = 0; k < scene.materials.size(); ++k) {
+      const scene::Material& m = scene.materials[k];
+      if (m.mirror || !m.reflectance_map) continue;
+      const auto [at, fresh] = texture.try_emplace(m.reflectance_map->texture, static_cast<std::uint32_t>(e_.textures.size()));
+      if (fresh) e_.textures.push_back(scene.textures[m.reflectance_map->texture]);
+      scene::Material u;
+      u.name = m.name;
+      u.reflectance_map = scene::TextureMap{at->second, 0, {1, 0, 0, 0, 1, 0}};
+      material_[k] = static_cast<std::uint32_t>(e_.materials.size());
+      e_.materials.push_back(u);
+    }
+  }
+  // The export's material of scene triangle t: 0, or its textured one.
+  std::uint32_t material(std::uint32_t t) const { return material_[scene_.triangle_material[t]]; }
+  scene::TexCoord coordinates(std::uint32_t t, const Barycentric& w) const {
+    const scene::TextureMap& map = *scene_.material_of(t).reflectance_map;
+    const auto& c = scene_.texcoords[map.texcoord][t];
+    return map.apply({w[0] * c[0][0] + w[1] * c[1][0] + w[2] * c[2][0], w[0] * c[0][1] + w[1] * c[1][1] + w[2] * c[2][1]});
+  }
+
+ private:
+  const scene::Scene& scene_;
+  scene::GltfExport& e_;
+  std::vector<std::uint32_t> material_;  // per scene material
+};
+
+// Removes the vertices no triangle uses (a textured element's smooth-mesh corners, which
+// it replaced by its own), keeping the order of the rest.
+void drop_unused_vertices(scene::GltfExport& e) {
+  constexpr std::uint32_t kUnused = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> remap(e.positions.size(), kUnused);
+  for (const auto& t : e.triangles)
+    for (std::uint32_t v : t) remap[v] = 0;
+  std::uint32_t n = 0;
+  for (std::size_t v = 0; v < remap.size(); ++v) {
+    if (remap[v] == kUnused) continue;
+    remap[v] = n;
+    auto keep = [&](auto& values) {
+      if (!values.empty()) values[n] = values[v];
+    };
+    keep(e.positions), keep(e.vertex_colors), keep(e.texcoords);
+    for (auto& a : e.vertex_attributes) keep(a.second);
+    ++n;
+  }
+  auto shrink = [&](auto& values) {
+    if (!values.empty()) values.resize(n);
+  };
+  shrink(e.positions), shrink(e.vertex_colors), shrink(e.texcoords);
+  for (auto& a : e.vertex_attributes) shrink(a.second);
+  for (auto& t : e.triangles)
+    for (std::uint32_t& v : t) v = remap[v];
+}
+
+}  // namespace
+
 scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   const std::vector<scene::Color> E = irradiance(s);
   const SmoothRadiance smooth = smooth_radiance(s, scene, true, &E);
@@ -104,18 +174,24 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   // COLOR_0 must lie in [0, 1]: the radiance over the brightest non-emitting element's, so
   // that every reflecting surface keeps its value and only emitters (and anything
   // brighter than every reflector) clip at 1. _RADIANCE holds the radiance itself.
+  // On a textured element COLOR_0 is E / pi (the viewer multiplies it by the texture), so
+  // the scale covers those too.
   double scale = 0;
-  for (std::size_t i = 0; i < s.emitted.size(); ++i)
-    if (s.emitted[i].max() == 0) scale = std::max(scale, s.reflected[i].max());
+  for (std::size_t i = 0; i < s.emitted.size(); ++i) {
+    if (s.emitted[i].max() != 0) continue;
+    scale = std::max(scale, s.reflected[i].max());
+    const scene::Material& m = scene.material_of(elements[i].triangle);
+    if (m.reflectance_map && !m.mirror) scale = std::max(scale, E[i].max() / std::numbers::pi);
+  }
   if (!(scale > 0)) scale = 1;
   std::size_t clipped = 0;
-  for (const scene::Color& L : smooth.values) {
+  auto colour = [&](const scene::Color& L) {
     const scene::Color c = (1 / scale) * L;
     if (c.max() > 1) ++clipped;
-    e.vertex_colors.push_back({std::min(c.r, 1.0), std::min(c.g, 1.0), std::min(c.b, 1.0)});
-  }
-  e.vertex_attributes.emplace_back("_RADIANCE", smooth.values);
-  e.vertex_attributes.emplace_back("_IRRADIANCE", smooth.irradiance);
+    return scene::Color{std::min(c.r, 1.0), std::min(c.g, 1.0), std::min(c.b, 1.0)};
+  };
+  for (const scene::Color& L : smooth.values) e.vertex_colors.push_back(colour(L));
+  std::vector<scene::Color> vertex_radiance = smooth.values, vertex_irradiance = smooth.irradiance;
   e.cameras = scene.cameras;
   e.lights = scene.light_sources;
   // One-sided elements, then two-sided ones: the order the writer's primitives take.
@@ -129,9 +205,30 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   scene::GltfExport::TriangleArray element{"element", 1, true, {}}, triangle{"triangle", 1, true, {}}, area{"area", 1, false, {}},
       radiance{"radiance", 3, false, {}}, irr{"irradiance", 3, false, {}}, lux{"illuminance_lux", 1, false, {}},
       mirror{"mirror", 1, true, {}};
+  TexturedExport textured(scene, e);
   for (std::size_t i : order) {
     const std::uint32_t t = elements[i].triangle;
-    e.triangles.push_back(smooth.corners[i]);
+    e.triangle_material.push_back(textured.material(t));
+    if (e.triangle_material.back() == 0) {
+      e.triangles.push_back(smooth.corners[i]);
+    } else {
+      // Vertices of its own: texture coordinates jump where the smooth mesh shares a vertex
+      // across a seam. COLOR_0 is the incident light E / pi (on the colour scale), which the
+      // viewer multiplies by the texture: rho(x) E / pi.
+      std::array<std::uint32_t, 3> own{};
+      const std::array<Barycentric, 3> w = element_corners(elements[i]);
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::uint32_t v = smooth.corners[i][k];
+        own[k] = static_cast<std::uint32_t>(e.positions.size());
+        e.positions.push_back(smooth.positions[v]);
+        e.vertex_colors.push_back(colour((1 / std::numbers::pi) * smooth.irradiance[v]));
+        vertex_radiance.push_back(smooth.values[v]);
+        vertex_irradiance.push_back(smooth.irradiance[v]);
+        e.texcoords.resize(e.positions.size());
+        e.texcoords.back() = textured.coordinates(t, w[k]);
+      }
+      e.triangles.push_back(own);
+    }
     e.triangle_two_sided.push_back(!scene.two_sided.empty() && scene.two_sided[t] ? 1 : 0);
     element.values.push_back(static_cast<double>(i));
     triangle.values.push_back(t);
@@ -142,6 +239,10 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
     lux.values.push_back(illuminance_lux(E[i]));
     mirror.values.push_back(scene.material_of(t).mirror ? 1 : 0);
   }
+  if (!e.texcoords.empty()) e.texcoords.resize(e.positions.size());
+  e.vertex_attributes.emplace_back("_RADIANCE", std::move(vertex_radiance));
+  e.vertex_attributes.emplace_back("_IRRADIANCE", std::move(vertex_irradiance));
+  if (!e.textures.empty()) drop_unused_vertices(e);
   e.triangle_arrays = {element, triangle, area, radiance, irr, lux, mirror};
   char fingerprint[20];
   std::snprintf(fingerprint, sizeof fingerprint, "%016llx", static_cast<unsigned long long>(s.fingerprint));

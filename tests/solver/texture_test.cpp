@@ -7,12 +7,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <utility>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "helpers.hpp"
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/export.hpp"
+#include "qmcrad/solver/export.hpp"
 #include "qmcrad/solver/render.hpp"
 
 namespace sc = qmcrad::scene;
@@ -277,3 +281,52 @@ TEST_P(CutOut, LightPassesWhereTheSheetIsClearOnly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(GltfAndObj, CutOut, ::testing::Values("sheet.gltf", "sheet.obj"));
+
+TEST(TexturedExport, KeepsTheTextureUnderTheLight) {
+  // The glTF export of a textured solution: an unlit material with the texture, its own
+  // vertices with TEXCOORD_0 (the texture upright as in the scene), COLOR_0 the incident
+  // light, so that what a viewer shows is texture x light. Read back by read_gltf, the
+  // texture lies where it lay.
+  const sc::Scene s = lit_floor("floor.obj");
+  const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1 << 14, 1);
+  const sc::GltfExport e = sv::solution_gltf(sol, s);
+  ASSERT_EQ(e.textures.size(), 1u);
+  ASSERT_EQ(e.texcoords.size(), e.positions.size());
+  EXPECT_EQ(e.textures[0].image->mime_type, "image/png");  // the file's own bytes
+  const auto dir = std::filesystem::temp_directory_path() / "qmcrad_texture_export_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "floor.glb").string();
+  sc::write_glb(e, path);
+  const sc::Scene back = sc::load_scene(path).scene;
+  ASSERT_TRUE(back.material_of(0).reflectance_map.has_value());
+  for (const auto& [x, y] : {std::pair{-0.5, 0.5}, {0.5, 0.5}, {-0.5, -0.5}, {0.5, -0.5}}) {
+    // The triangle of back holding (x, y) and the texture there (unlit base colour 1).
+    bool found = false;
+    for (std::size_t t = 0; t < back.triangle_count() && !found; ++t) {
+      const sc::Vec3 a = back.vertex(t, 0), b = back.vertex(t, 1), c = back.vertex(t, 2);
+      const double d = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+      const double b1 = ((x - a.x) * (c.y - a.y) - (c.x - a.x) * (y - a.y)) / d;
+      const double b2 = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / d;
+      if (b1 < 0 || b2 < 0 || b1 + b2 > 1) continue;
+      found = true;
+      const sc::Color got = back.reflectance_at(t, b1, b2), want = floor_albedo(x, y);
+      EXPECT_NEAR(got.r, want.r, 1e-12) << x << ", " << y;
+      EXPECT_NEAR(got.g, want.g, 1e-12) << x << ", " << y;
+      EXPECT_NEAR(got.b, want.b, 1e-12) << x << ", " << y;
+    }
+    EXPECT_TRUE(found) << x << ", " << y;
+  }
+  // COLOR_0 of the textured vertices: E / pi over the colour scale, where E is the
+  // solution's smooth irradiance (_IRRADIANCE).
+  const auto& irr = e.vertex_attributes[1];
+  ASSERT_EQ(irr.first, "_IRRADIANCE");
+  double ratio = -1;
+  for (std::size_t v = 0; v < e.positions.size(); ++v) {
+    if (!(irr.second[v].g > 0)) continue;
+    const double r = e.vertex_colors[v].g / (irr.second[v].g / pi);
+    if (ratio < 0) ratio = r;
+    EXPECT_NEAR(r, ratio, 1e-9 * ratio);  // one scale for every vertex
+  }
+  EXPECT_GT(ratio, 0);
+  std::filesystem::remove_all(dir);
+}

@@ -165,7 +165,7 @@ class Reader {
       auto [at, fresh] = images_.try_emplace(g.source);
       if (fresh) {
         const tinygltf::Image& i = model_.images[static_cast<std::size_t>(g.source)];
-        at->second = detail::texel_image(i.width, i.height, i.component, i.bits, i.image.data(), i.image.size());
+        at->second = detail::texel_image(i.width, i.height, i.component, i.bits, i.image.data(), i.image.size(), encoded(i));
       }
       img = at->second;
     }
@@ -240,6 +240,24 @@ class Reader {
       warn_material(label +
                     ": alphaMode BLEND is read as MASK with alphaCutoff 0.5 (a surface is there or not; "
                     "partial coverage is not modelled)");
+  }
+
+  // An image's own bytes, for writers that embed it again: its buffer view's, or its
+  // file's (a data URI's are left to be encoded again).
+  std::string encoded(const tinygltf::Image& i) const {
+    if (i.bufferView >= 0 && i.bufferView < static_cast<int>(model_.bufferViews.size())) {
+      const tinygltf::BufferView& v = model_.bufferViews[static_cast<std::size_t>(i.bufferView)];
+      if (v.buffer < 0 || v.buffer >= static_cast<int>(model_.buffers.size())) return {};
+      const std::vector<unsigned char>& b = model_.buffers[static_cast<std::size_t>(v.buffer)].data;
+      if (v.byteOffset > b.size() || v.byteLength > b.size() - v.byteOffset) return {};
+      return std::string(reinterpret_cast<const char*>(b.data() + v.byteOffset), v.byteLength);
+    }
+    if (i.uri.empty() || i.uri.compare(0, 5, "data:") == 0) return {};
+    try {
+      return detail::read_file(detail::join_path(detail::directory_of(path_), i.uri));
+    } catch (const SceneError&) {
+      return {};
+    }
   }
 
   static std::string triple(const Color& c) {

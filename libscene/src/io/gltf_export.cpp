@@ -72,11 +72,66 @@ std::array<double, 4> look_rotation(const Camera& c) {
   return q;
 }
 
+// An uncompressed PNG of RGBA8 texels (zlib's stored blocks: no compressor needed), for a
+// texture whose file's bytes were not kept.
+std::string stored_png(const TexelImage& img) {
+  std::array<std::uint32_t, 256> table{};
+  for (std::uint32_t n = 0; n < 256; ++n) {
+    std::uint32_t c = n;
+    for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    table[n] = c;
+  }
+  auto be32 = [](std::string& out, std::uint32_t v) {
+    for (int k = 3; k >= 0; --k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xFF));
+  };
+  std::string png = "\x89PNG\r\n\x1a\n";
+  auto chunk = [&](const char* kind, const std::string& data) {
+    be32(png, static_cast<std::uint32_t>(data.size()));
+    const std::string body = std::string(kind, 4) + data;
+    std::uint32_t crc = 0xFFFFFFFFu;
+    for (const char ch : body) crc = table[(crc ^ static_cast<unsigned char>(ch)) & 0xFF] ^ (crc >> 8);
+    png += body;
+    be32(png, crc ^ 0xFFFFFFFFu);
+  };
+  std::string header;
+  be32(header, img.width);
+  be32(header, img.height);
+  header += std::string("\x08\x06\x00\x00\x00", 5);  // 8 bits, RGBA, deflate, no filter, no interlace
+  chunk("IHDR", header);
+  std::string raw;
+  raw.reserve((4 * std::size_t{img.width} + 1) * img.height);
+  for (std::uint32_t y = 0; y < img.height; ++y) {
+    raw.push_back('\0');  // filter: none
+    raw.append(reinterpret_cast<const char*>(img.rgba.data()) + 4 * std::size_t{img.width} * y, 4 * std::size_t{img.width});
+  }
+  std::string z = "\x78\x01";
+  std::uint32_t a = 1, b = 0;  // Adler-32
+  for (const char ch : raw) {
+    a = (a + static_cast<unsigned char>(ch)) % 65521;
+    b = (b + a) % 65521;
+  }
+  for (std::size_t at = 0; at < raw.size() || at == 0; at += 65535) {
+    const std::size_t n = std::min<std::size_t>(65535, raw.size() - at);
+    z.push_back(at + n >= raw.size() ? '\1' : '\0');
+    z.push_back(static_cast<char>(n & 0xFF));
+    z.push_back(static_cast<char>(n >> 8));
+    z.push_back(static_cast<char>(~n & 0xFF));
+    z.push_back(static_cast<char>((~n >> 8) & 0xFF));
+    z.append(raw, at, n);
+    if (raw.empty()) break;
+  }
+  be32(z, (b << 16) | a);
+  chunk("IDAT", z);
+  chunk("IEND", "");
+  return png;
+}
+
 json material_json(const Material& m, bool two_sided, bool unlit, bool& uses_strength) {
   json g;
   g["name"] = m.name.empty() ? "default" : m.name;
   if (unlit) {
     g["pbrMetallicRoughness"] = {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}};
+    if (m.reflectance_map) g["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", m.reflectance_map->texture}};
     g["extensions"]["KHR_materials_unlit"] = json::object();
   } else if (m.mirror) {
     g["pbrMetallicRoughness"] = {{"baseColorFactor", {m.reflectance.r, m.reflectance.g, m.reflectance.b, 1.0}},
@@ -114,6 +169,7 @@ class GlbBuilder {
     doc_["accessors"] = json::array();
     const json attributes = vertex_attributes();
     json mesh = {{"name", e_.name.empty() ? "mesh" : e_.name}, {"primitives", primitives(attributes)}};
+    textures();
     const json extras = triangle_arrays();
     if (!extras.empty()) mesh["extras"] = extras;
     doc_["meshes"] = json::array({mesh});
@@ -170,12 +226,52 @@ class GlbBuilder {
     const std::size_t position_accessor = 0;
     json attributes = {{"POSITION", position_accessor}};
     if (!e_.vertex_colors.empty()) attributes["COLOR_0"] = rgb_accessor(e_.vertex_colors, "COLOR_0", true);
+    if (!e_.texcoords.empty()) attributes["TEXCOORD_0"] = texcoord_accessor();
     for (const auto& [name, values] : e_.vertex_attributes) {
       if (name.size() < 2 || name[0] != '_')
         throw std::invalid_argument("glb_bytes: attribute '" + name + "' must begin with '_'");
       attributes[name] = rgb_accessor(values, name, false);
     }
     return attributes;
+  }
+
+  std::size_t texcoord_accessor() {
+    if (e_.texcoords.size() != e_.positions.size())
+      throw std::invalid_argument("glb_bytes: texcoords does not have one entry per position");
+    std::vector<float> st;
+    st.reserve(2 * e_.texcoords.size());
+    for (const TexCoord& c : e_.texcoords)
+      for (double v : c) {
+        if (!std::isfinite(v)) throw std::invalid_argument("glb_bytes: a texture coordinate is not finite");
+        st.push_back(static_cast<float>(v));
+      }
+    const std::size_t view = bin_.view(doc_, st.data(), st.size() * sizeof(float), 34962);
+    doc_["accessors"].push_back(
+        {{"bufferView", view}, {"componentType", 5126}, {"count", e_.texcoords.size()}, {"type", "VEC2"}});
+    return doc_["accessors"].size() - 1;
+  }
+
+  // The textures: each image in the binary buffer (its own PNG or JPEG bytes, else an
+  // uncompressed PNG of its texels), a sampler of its wrap and filter.
+  void textures() {
+    if (e_.textures.empty()) return;
+    doc_["images"] = doc_["samplers"] = doc_["textures"] = json::array();
+    auto wrap = [](Texture::Wrap w) {
+      return w == Texture::Wrap::ClampToEdge ? 33071 : w == Texture::Wrap::MirroredRepeat ? 33648 : 10497;
+    };
+    for (const Texture& t : e_.textures) {
+      if (!t.image) throw std::invalid_argument("glb_bytes: a texture without an image");
+      const bool own = !t.image->encoded.empty();
+      const std::string png = own ? std::string() : stored_png(*t.image);
+      const std::string& bytes = own ? t.image->encoded : png;
+      const std::size_t view = bin_.view(doc_, bytes.data(), bytes.size(), 0);
+      doc_["images"].push_back({{"bufferView", view}, {"mimeType", own ? t.image->mime_type : "image/png"}});
+      json sampler = {{"wrapS", wrap(t.wrap_s)}, {"wrapT", wrap(t.wrap_t)}};
+      if (t.filter == Texture::Filter::Nearest) sampler["magFilter"] = 9728;
+      doc_["samplers"].push_back(sampler);
+      const std::size_t k = doc_["textures"].size();
+      doc_["textures"].push_back({{"source", k}, {"sampler", k}});
+    }
   }
 
   // A float RGB attribute (unit: each value in [0, 1], as COLOR_0's must be).
@@ -207,10 +303,15 @@ class GlbBuilder {
     json out = json::array();
     doc_["materials"] = json::array();
     for (const auto& [key, idx] : groups) {
-      if (!e_.unlit && key.first >= e_.materials.size()) throw std::invalid_argument("glb_bytes: a material index out of range");
-      const Material m = e_.unlit || e_.materials.empty() ? Material{} : e_.materials[key.first];
+      if (!e_.materials.empty() ? key.first >= e_.materials.size() : key.first > 0 && !e_.unlit)
+        throw std::invalid_argument("glb_bytes: a material index out of range");
+      const Material m = key.first < e_.materials.size() ? e_.materials[key.first] : Material{};
+      if (m.reflectance_map && m.reflectance_map->texture >= e_.textures.size())
+        throw std::invalid_argument("glb_bytes: a texture index out of range");
       doc_["materials"].push_back(material_json(m, key.second, e_.unlit, uses_strength_));
-      if (e_.unlit) doc_["materials"].back()["name"] = key.second ? "radiance (two-sided)" : "radiance";
+      if (e_.unlit)
+        doc_["materials"].back()["name"] = std::string(key.second ? "radiance (two-sided)" : "radiance") +
+                                           (m.reflectance_map ? " x " + (m.name.empty() ? "texture" : m.name) : "");
       const std::size_t iv = bin_.view(doc_, idx.data(), idx.size() * sizeof(std::uint32_t), 34963);  // ELEMENT_ARRAY_BUFFER
       doc_["accessors"].push_back({{"bufferView", iv}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}});
       out.push_back({{"attributes", attributes},

@@ -12,7 +12,7 @@
 namespace qmcrad::scene::detail {
 
 std::shared_ptr<const TexelImage> texel_image(int width, int height, int components, int bits, const unsigned char* data,
-                                              std::size_t size) {
+                                              std::size_t size, std::string encoded) {
   if (width <= 0 || height <= 0 || components < 1 || components > 4 || (bits != 8 && bits != 16)) return nullptr;
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   const std::size_t bytes = static_cast<std::size_t>(bits / 8);
@@ -22,6 +22,8 @@ std::shared_ptr<const TexelImage> texel_image(int width, int height, int compone
   img->width = static_cast<std::uint32_t>(width);
   img->height = static_cast<std::uint32_t>(height);
   img->rgba.resize(4 * n);
+  img->mime_type = image_mime_type(encoded);
+  if (!img->mime_type.empty()) img->encoded = std::move(encoded);
   auto value = [&](std::size_t k) -> std::uint8_t {  // component k of the buffer, as 8 bits
     if (bytes == 1) return data[k];
     std::uint16_t v = 0;  // stb_image's 16-bit values, in the machine's byte order
@@ -57,7 +59,8 @@ std::shared_ptr<const TexelImage> read_texel_image(const std::string& path, cons
   const bool ok = tinygltf::LoadImageData(&image, 0, &err, &warn, 0, 0, reinterpret_cast<const unsigned char*>(content.data()),
                                           static_cast<int>(content.size()), nullptr);
   std::shared_ptr<const TexelImage> img =
-      ok ? texel_image(image.width, image.height, image.component, image.bits, image.image.data(), image.image.size()) : nullptr;
+      ok ? texel_image(image.width, image.height, image.component, image.bits, image.image.data(), image.image.size(), content)
+         : nullptr;
   if (!img)
     throw unreadable(where, "texture image '" + path + "' cannot be decoded (PNG, JPEG, BMP, TGA, GIF, HDR, PSD, PNM are read)");
   return img;

@@ -15,9 +15,10 @@ namespace qmcrad::scene::detail {
 
 /// Pixels of 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA) components of 8 or 16 bits,
 /// row 0 at the top, as RGBA8 (16-bit values rounded to 8 bits); nullptr when the buffer is
-/// too short or the shape is not one of these.
+/// too short or the shape is not one of these. encoded: the file's bytes, kept when they
+/// are PNG or JPEG (TexelImage::encoded).
 std::shared_ptr<const TexelImage> texel_image(int width, int height, int components, int bits, const unsigned char* data,
-                                              std::size_t size);
+                                              std::size_t size, std::string encoded = {});
 
 /// An image file's texels. Throws SceneError (Unreadable) naming the file, and where it
 /// was named, when it cannot be opened or decoded.

@@ -46,8 +46,15 @@ struct GltfExport {
   /// roughness 0): what read_gltf reads back as the same material.
   std::vector<Material> materials;
   /// unlit: KHR_materials_unlit materials of base colour 1, so that what is seen is
-  /// COLOR_0 (the solution's radiance); materials is then unused.
+  /// COLOR_0 (the solution's radiance), times a material's reflectance_map texture where
+  /// it has one (the rest of the material is then unused).
   bool unlit = false;
+  /// The textures materials' reflectance_map name (their texcoord and transform unused:
+  /// texcoords are the coordinates, transforms applied), embedded as their files' own PNG
+  /// or JPEG bytes, else as an uncompressed PNG; and TEXCOORD_0, one per position (empty:
+  /// none).
+  std::vector<Texture> textures;
+  std::vector<TexCoord> texcoords;
   std::vector<Color> vertex_colors;  ///< COLOR_0, float RGB in [0, 1] (glTF's range), one per position (empty: none)
   /// Application-specific vertex attributes (glTF 3.7.2.1: names begin with '_'), float
   /// RGB, one per position, any finite value: e.g. "_RADIANCE".

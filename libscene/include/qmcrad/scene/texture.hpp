@@ -30,7 +30,13 @@ using TexCoord = std::array<double, 2>;
 struct TexelImage {
   std::uint32_t width = 0, height = 0;
   std::vector<std::uint8_t> rgba;
+  /// The file's own bytes when they are PNG or JPEG (what a glTF writer embeds as they
+  /// are), with their MIME type; empty when the reader kept none.
+  std::string encoded, mime_type;
 };
+
+/// The MIME type of PNG or JPEG bytes ("image/png", "image/jpeg"), else "".
+std::string image_mime_type(const std::string& bytes);
 
 struct Texture {
   /// What happens outside [0, 1] (glTF's sampler wrapS / wrapT; OBJ's default is Repeat).
