@@ -2,8 +2,8 @@
 # benchmark (bench/peer/peer_bench.py). Run inside Blender:
 #
 #   blender -b --factory-startup -noaudio --python bench/peer/cycles_render.py -- \
-#       --obj scene.obj --eye X,Y,Z --look-at X,Y,Z --up X,Y,Z --fov-y DEG \
-#       --width W --height H --spp N --threads T --seed S --out image.exr --timing t.json
+#       --obj scene.obj [--gltf model.glb ...] --eye X,Y,Z --look-at X,Y,Z --up X,Y,Z --fov-y DEG \
+#       --width W --height H --spp N --threads T --seed S [--flat] --out image.exr --timing t.json
 #
 # The model, matched to qmcrad's:
 #  - every MTL material is a Lambertian (Diffuse BSDF, roughness 0) of colour Kd; Ke adds an
@@ -17,7 +17,15 @@
 #    clamping, no light threshold, no denoising, no adaptive sampling, black world;
 #  - the pinhole camera of qmcrad (eye, look-at, up, vertical field of view);
 #  - the image is written as linear float OpenEXR: scene-referred radiance, as qmcrad-render
-#    writes it.
+#    writes it;
+#  - --gltf files join the OBJ in its frame (glTF's +Y up is turned back: qmcrad reads
+#    glTF coordinates as they are), their materials as qmcrad reads them (gltf.cpp): a
+#    Lambertian of the base colour (factor x texture, the importer's nodes), plus an
+#    Emission of the emissive colour (factor x texture x strength), cut out where the alpha
+#    is below alphaCutoff (MASK: a Transparent BSDF where Math "greater than" is 0), one-
+#    sided unless doubleSided; metal, roughness, normal and occlusion maps are dropped as
+#    qmcrad drops them;
+#  - --flat shades every face with its face normal (qmcrad-render --flat).
 # The timing file gets the seconds of bpy.ops.render.render (scene sync, BVH build and
 # render; Blender's start-up is not counted).
 
@@ -29,7 +37,13 @@ import sys
 import time
 
 import bpy
+import numpy
 from mathutils import Matrix, Vector
+
+# Debian's Blender 3.4.1 glTF importer uses numpy.bool, which bookworm's numpy 1.24 removed
+# (docs/DEPENDENCIES.md; tests/apps/blender_import.py does the same).
+if "bool" not in numpy.__dict__:
+    numpy.bool = bool
 
 
 def parse_args():
@@ -37,6 +51,8 @@ def parse_args():
     p = argparse.ArgumentParser(prog="cycles_render.py")
     vec = lambda s: Vector([float(v) for v in s.split(",")])
     p.add_argument("--obj", required=True)
+    p.add_argument("--gltf", action="append", default=[])
+    p.add_argument("--flat", action="store_true")
     p.add_argument("--eye", type=vec, required=True)
     p.add_argument("--look-at", type=vec, required=True)
     p.add_argument("--up", type=vec, default=Vector((0, 1, 0)))
@@ -116,6 +132,88 @@ def build_material(mat, spec, analytic):
     nt.links.new(mix.outputs[0], out.inputs["Surface"])
 
 
+def linked(nt, socket):
+    """The output socket feeding socket, or None."""
+    for link in nt.links:
+        if link.to_socket == socket:
+            return link.from_socket
+    return None
+
+
+def feed(nt, source, target):
+    """Links what fed source (another node's output) into target, or copies its value."""
+    src = linked(nt, source)
+    if src is not None:
+        nt.links.new(src, target)
+    else:
+        v = source.default_value
+        target.default_value = v if not hasattr(v, "__len__") or len(v) == len(target.default_value) else (*v[:3], 1)
+
+
+def convert_gltf_material(mat):
+    """The importer's Principled BSDF as qmcrad's model of the glTF material."""
+    nt = mat.node_tree
+    bsdf = next((n for n in nt.nodes if n.type == "BSDF_PRINCIPLED"), None)
+    out = next((n for n in nt.nodes if n.type == "OUTPUT_MATERIAL"), None)
+    if bsdf is None or out is None:
+        return
+    diffuse = nt.nodes.new("ShaderNodeBsdfDiffuse")
+    diffuse.inputs["Roughness"].default_value = 0.0
+    feed(nt, bsdf.inputs["Base Color"], diffuse.inputs["Color"])
+    emission = nt.nodes.new("ShaderNodeEmission")
+    feed(nt, bsdf.inputs["Emission"], emission.inputs["Color"])
+    emission.inputs["Strength"].default_value = bsdf.inputs["Emission Strength"].default_value
+    if linked(nt, bsdf.inputs["Emission"]) is not None:
+        # A textured emission (a model's glowing details): not light-sampled, or Cycles 3.4
+        # (no light tree) spends its light samples on the model's thousands of mostly black
+        # emissive triangles, picked by area: at 64 spp on bench/peer/textured.sh's scene the
+        # relative RMSE against qmcrad's image was 0.63 with it and 0.092 without. Hit by
+        # BSDF rays the emission is still seen and lights the room.
+        mat.cycles.sample_as_light = False
+    add = nt.nodes.new("ShaderNodeAddShader")
+    nt.links.new(diffuse.outputs[0], add.inputs[0])
+    nt.links.new(emission.outputs[0], add.inputs[1])
+    front = add
+    alpha = linked(nt, bsdf.inputs["Alpha"])
+    if mat.blend_method in ("CLIP", "BLEND", "HASHED") and alpha is not None:
+        # qmcrad: MASK at alphaCutoff (BLEND at 0.5), a surface there or not.
+        cut = nt.nodes.new("ShaderNodeMath")
+        cut.operation = "GREATER_THAN"
+        nt.links.new(alpha, cut.inputs[0])
+        cut.inputs[1].default_value = mat.alpha_threshold if mat.blend_method == "CLIP" else 0.5
+        clear = nt.nodes.new("ShaderNodeBsdfTransparent")
+        mix = nt.nodes.new("ShaderNodeMixShader")
+        nt.links.new(cut.outputs[0], mix.inputs["Fac"])
+        nt.links.new(clear.outputs[0], mix.inputs[1])
+        nt.links.new(front.outputs[0], mix.inputs[2])
+        front = mix
+    if mat.use_backface_culling:  # not doubleSided: the back is black, as qmcrad's one-sided faces
+        black = nt.nodes.new("ShaderNodeBsdfDiffuse")
+        black.inputs["Color"].default_value = (0, 0, 0, 1)
+        geometry = nt.nodes.new("ShaderNodeNewGeometry")
+        side = nt.nodes.new("ShaderNodeMixShader")
+        nt.links.new(geometry.outputs["Backfacing"], side.inputs["Fac"])
+        nt.links.new(front.outputs[0], side.inputs[1])
+        nt.links.new(black.outputs[0], side.inputs[2])
+        front = side
+    nt.links.new(front.outputs[0], out.inputs["Surface"])
+    nt.nodes.remove(bsdf)
+
+
+def import_gltf(path):
+    """A glTF in the OBJ's frame, its materials converted."""
+    before = set(bpy.data.objects)
+    before_materials = set(bpy.data.materials)
+    bpy.ops.import_scene.gltf(filepath=path)
+    turn = Matrix.Rotation(math.radians(-90.0), 4, "X")  # the importer's +Y-up to +Z-up, undone
+    for obj in set(bpy.data.objects) - before:
+        if obj.parent is None:
+            obj.matrix_world = turn @ obj.matrix_world
+    for mat in set(bpy.data.materials) - before_materials:
+        if mat.use_nodes:
+            convert_gltf_material(mat)
+
+
 def main():
     a = parse_args()
     bpy.ops.wm.read_factory_settings(use_empty=True)
@@ -135,6 +233,13 @@ def main():
             obj.data.materials.append(bpy.data.materials.new("default"))
         for mat in obj.data.materials:
             build_material(mat, specs.get(mat.name.split(".")[0], default), analytic)
+    for path in a.gltf:
+        import_gltf(path)
+    if a.flat:
+        for obj in scene.objects:
+            if obj.type == "MESH":
+                for poly in obj.data.polygons:
+                    poly.use_smooth = False
 
     world = bpy.data.worlds.new("black")
     world.use_nodes = True
@@ -185,6 +290,8 @@ def main():
     c.filter_width = 1.0
     c.max_bounces = c.diffuse_bounces = c.glossy_bounces = a.bounces
     c.transmission_bounces = c.volume_bounces = c.transparent_max_bounces = 0
+    if a.gltf:
+        c.transparent_max_bounces = a.bounces  # cut-outs are transparent surfaces to Cycles
     c.caustics_reflective = True
     c.caustics_refractive = True
     c.blur_glossy = 0.0

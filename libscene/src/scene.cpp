@@ -1,5 +1,7 @@
 #include "qmcrad/scene/scene.hpp"
 
+#include "texture_bound.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <numbers>
@@ -239,6 +241,14 @@ void Scene::finalize() {
   check_texture_maps(*this);
   texture_max.clear();
   for (const Texture& x : textures) texture_max.push_back(rgb(x.max()));
+  emission_bound.clear();
+  if (std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.emits() && m.emission_map; })) {
+    emission_bound.resize(n);
+    for (std::size_t t = 0; t < n; ++t) {
+      const Material& m = material_of(t);
+      emission_bound[t] = m.emits() && m.emission_map ? detail::texel_bound(*this, t) : m.emission;
+    }
+  }
   for (Light& l : light_sources) check_light(l, source);
   for (std::size_t v = 0; v < vertices.size(); ++v)
     if (!is_finite(vertices[v])) throw invalid(source, "vertex " + std::to_string(v + 1) + " is not finite");

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "qmcrad/scene/scene.hpp"
+#include "texture_bound.hpp"
 
 namespace qmcrad::scene {
 
@@ -189,6 +190,36 @@ Color Scene::mean_emission(std::size_t t, const Corners& corners) const {
   const Material& m = material_of(t);
   if (!m.emission_map) return m.emission;
   return sub_triangle_mean(*this, *m.emission_map, t, corners, [&](double b1, double b2) { return emission_at(t, b1, b2); });
+}
+
+Color detail::texel_bound(const Scene& s, std::size_t t) {
+  const Material& m = s.material_of(t);
+  const TextureMap& map = *m.emission_map;
+  const Texture& x = s.textures[map.texture];
+  const std::uint32_t w = x.image->width, h = x.image->height;
+  // The texels bilinear filtering can reach from the triangle's coordinates: their box,
+  // one texel wider on each side, wrapped; the whole image when the box spans it.
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (const auto& b : std::array<std::array<double, 3>, 3>{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}) {
+    const TexCoord c = coordinates(s, map, t, b[0], b[1], b[2]);
+    for (std::size_t k = 0; k < 2; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
+  }
+  auto span = [](double a, double b, std::uint32_t n) {
+    const double i0 = std::floor(a * n - 0.5) - 1, i1 = std::floor(b * n - 0.5) + 2;
+    return std::pair<double, double>{i0, i1};
+  };
+  const auto [i0, i1] = span(lo[0], hi[0], w);
+  const auto [j0, j1] = span(lo[1], hi[1], h);
+  if (!(i1 - i0 < w) || !(j1 - j0 < h) || !std::isfinite(i0 + i1 + j0 + j1)) return m.emission * s.texture_max[map.texture];
+  const auto& table = x.srgb ? decode().srgb : decode().linear;
+  std::array<std::uint8_t, 3> most{};
+  for (auto j = static_cast<long>(j0); j <= static_cast<long>(j1); ++j)
+    for (auto i = static_cast<long>(i0); i <= static_cast<long>(i1); ++i) {
+      const std::uint8_t* p =
+          x.image->rgba.data() + 4 * (std::size_t{wrap_index(j, h, x.wrap_t)} * w + wrap_index(i, w, x.wrap_s));
+      for (std::size_t c = 0; c < 3; ++c) most[c] = std::max(most[c], p[c]);
+    }
+  return m.emission * Color{table[most[0]], table[most[1]], table[most[2]]};
 }
 
 bool Scene::clear_at(std::size_t t, double b1, double b2) const {

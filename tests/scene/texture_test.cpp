@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <optional>
 
 #include "helpers.hpp"
+#include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/scene.hpp"
 
 namespace sc = qmcrad::scene;
@@ -150,4 +152,45 @@ TEST(Texture, AlphaModes) {
     if (obj.scene.material_of(t).mask) {
       EXPECT_EQ(obj.scene.material_of(t).opacity_channel, 0);
     }
+}
+
+TEST(Texture, ExportedWithoutItsFileBytesAsAStoredPng) {
+  // textured.gltf's image is a data URI, whose bytes the reader does not keep: the writer
+  // encodes the texels as an uncompressed PNG, which reads back texel for texel.
+  const sc::Scene s = sc::load_scene(fixture("gltf/textured.gltf")).scene;
+  ASSERT_TRUE(s.textures.at(0).image->encoded.empty());
+  sc::GltfExport e;
+  e.unlit = true;
+  e.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+  e.triangles = {{0, 1, 2}};
+  e.texcoords = {{0, 1}, {1, 1}, {1, 0}};
+  e.textures = s.textures;
+  sc::Material m;
+  m.reflectance_map = sc::TextureMap{};
+  e.materials = {m};
+  e.triangle_material = {0};
+  const auto dir = std::filesystem::temp_directory_path() / "qmcrad_stored_png_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "stored.glb").string();
+  sc::write_glb(e, path);
+  const sc::Scene back = sc::load_scene(path).scene;
+  ASSERT_EQ(back.textures.size(), 1u);
+  EXPECT_EQ(back.textures[0].image->rgba, s.textures[0].image->rgba);
+  EXPECT_EQ(back.textures[0].image->mime_type, "image/png");  // kept from the glb's buffer view
+  EXPECT_EQ(back.textures[0].filter, sc::Texture::Filter::Nearest);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Texture, EmissionBoundHoldsEverywhere) {
+  // The largest emission on each triangle (the particle pass's bound for a textured
+  // emitter's starts) is at least the emission at every point of it.
+  const sc::Scene s = sc::load_scene(fixture("textures/furnace.gltf")).scene;
+  ASSERT_EQ(s.emission_bound.size(), s.triangle_count());
+  for (std::size_t t = 0; t < s.triangle_count(); ++t)
+    for (int i = 0; i <= 20; ++i)
+      for (int j = 0; i + j <= 20; ++j) {
+        const sc::Color e = s.emission_at(t, i / 20.0, j / 20.0), b = s.max_emission(t);
+        EXPECT_LE(e.r, b.r + 1e-15) << t;
+        EXPECT_LE(e.g, b.g + 1e-15) << t;
+      }
 }

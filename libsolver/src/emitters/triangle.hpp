@@ -24,14 +24,11 @@
 namespace qmcrad::solver::detail {
 
 struct TriangleLights {
-  // Triangle t's emitted radiance, or its bound with an emission texture: the factor times
-  // the texture's largest texel, per channel. Its power (the choice among emitters) is
+  // Triangle t's emitted radiance, or its bound with an emission texture (the factor times
+  // the largest texel on it: Scene::max_emission). Its power (the choice among emitters) is
   // pi |A| times this; a start's power is then weighted by L0(x) over it (at most 1), which
   // is the power in expectation and never more than the table gives one start.
-  static scene::Color bound(const scene::Scene& s, std::uint32_t t) {
-    const scene::Material& m = s.material_of(t);
-    return m.emission_map ? m.emission * s.texture_max[m.emission_map->texture] : m.emission;
-  }
+  static scene::Color bound(const scene::Scene& s, std::uint32_t t) { return s.max_emission(t); }
 
   // A particle's start on triangle t from the choice's remainder u0 and u1.
   static Emission emit(const scene::Scene& s, std::uint32_t t, bool two_sided, double u0, double u1) {

@@ -51,7 +51,9 @@ struct MeshData {
 /// Ns >= 1000 with a non-zero Ks; a mirror's reflectance is Ks (or 1 when Ks is absent or
 /// zero). An emitting mirror is taken as a diffuse emitter, with a warning. Vertex
 /// normals (vn, named by f v//vn or v/vt/vn) become corner_normals; a face naming a
-/// normal the file does not have gets none, with one warning for the file.
+/// normal the file does not have gets none, with one warning for the file. map_Kd and
+/// map_Ke (-o, -s, -clamp read) are the maps of reflectance and emission over vt (as
+/// t = 1 - v); map_d makes a cut-out below one half; a missing image is a warning.
 MeshData read_obj(const std::string& path);
 
 /// PLY (ascii and binary, either byte order; faces or triangle strips) and OFF (every
@@ -70,12 +72,14 @@ MeshData read_stl(const std::string& path, bool colors);
 /// (points and lines are skipped, with a warning), NORMAL as corner_normals, perspective
 /// camera nodes as cameras (512 pixels on the longer side, in the camera's aspect ratio,
 /// unless its extras give width and height, as qmcrad's export does).
-/// Materials: baseColorFactor -> reflectance (times the linear mean of baseColorTexture,
-/// with a warning; >= 1 is clamped to 0.999 as Kd 1 is), emissiveFactor x
-/// KHR_materials_emissive_strength -> emission, doubleSided -> two-sided, and a mirror
+/// Materials: baseColorFactor -> reflectance (>= 1 is clamped to 0.999 as Kd 1 is) and
+/// baseColorTexture its map, emissiveFactor x KHR_materials_emissive_strength -> emission
+/// and emissiveTexture its map (any texCoord, KHR_texture_transform, the sampler's wrap and
+/// NEAREST), alphaMode MASK (BLEND: MASK at 0.5, with a warning) -> a cut-out of the base
+/// colour's alpha, doubleSided -> two-sided, and a mirror
 /// when metallic >= 0.99 and roughness <= 0.01 (its reflectance the base colour); other
 /// metals are diffuse with a warning, as is every other material extension. A file that
-/// requires an extension qmcrad does not read (Draco, meshopt, quantisation) is refused.
+/// requires an extension qmcrad does not read (Draco, meshopt) is refused.
 /// Problems are named by JSON pointer (/meshes/0/primitives/1/indices).
 MeshData read_gltf(const std::string& path);
 

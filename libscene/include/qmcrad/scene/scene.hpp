@@ -179,6 +179,10 @@ class Scene {
   Bounds bounds;
   double total_area = 0;
   std::vector<Color> texture_max;  ///< per texture, its largest linear value of each colour channel
+  /// Per triangle, the largest emitted radiance on it (at least emission_at anywhere on
+  /// it): an emission texture's factor times the largest texel its coordinates reach.
+  /// Empty when no emission is textured (then it is the material's emission).
+  std::vector<Color> emission_bound;
 
   /// Whether anything emits: an emissive triangle or a light source.
   bool has_light() const { return !lights.empty() || !light_sources.empty(); }
@@ -219,6 +223,8 @@ class Scene {
   double coverage(std::size_t t, const Corners& corners) const;
   /// Whether some material is a cut-out (the ray caster then tests hits against masks).
   bool has_cut_outs() const;
+  /// emission_bound's value for triangle t.
+  Color max_emission(std::size_t t) const { return emission_bound.empty() ? material_of(t).emission : emission_bound[t]; }
   /// A white texel times a factor of 1 is reflectance 1, where the radiance series
   /// diverges: textured products are held at this, as an untextured 1 is read (Kd 1).
   static constexpr double kMaxTexturedReflectance = 0.999;
