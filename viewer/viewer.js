@@ -43,23 +43,32 @@ let maxValue = { luminance: 1, illuminance: 1 };
 
 const fixedSize = params.has('width') && params.has('height') ? [Number(params.get('width')), Number(params.get('height'))] : null;
 
-// Radiance (or irradiance) per vertex in, display value out.
-const material = (side, hasIrradiance) => new THREE.ShaderMaterial({
+// Radiance (or irradiance) per vertex in, display value out. A textured primitive (its
+// glTF material has a baseColorTexture: qmcrad's export of a textured surface) shows the
+// texture's reflectance at the point times the incident light E / pi, as qmcrad-render
+// does; the texture is sRGB-encoded and three decodes it to linear when it is sampled.
+const material = (side, hasIrradiance, map) => new THREE.ShaderMaterial({
   side,
+  defines: map && hasIrradiance ? { TEXTURED: 1 } : {},
   uniforms: {
     exposure: { value: 1 },
     mode: { value: 0 },      // 0 radiance, 1 luminance, 2 illuminance
     logScale: { value: 1 },
     maxValue: { value: 1 },
+    map: { value: map ?? null },
   },
   vertexShader: `
     attribute vec3 _radiance;
     ${hasIrradiance ? 'attribute vec3 _irradiance;' : ''}
     varying vec3 vRadiance;
     varying vec3 vIrradiance;
+    varying vec2 vUv;
     void main() {
       vRadiance = _radiance;
       vIrradiance = ${hasIrradiance ? '_irradiance' : 'vec3(0.0)'};
+      #ifdef TEXTURED
+      vUv = uv;
+      #endif
       gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
     }`,
   fragmentShader: `
@@ -67,8 +76,10 @@ const material = (side, hasIrradiance) => new THREE.ShaderMaterial({
     uniform int mode;
     uniform int logScale;
     uniform float maxValue;
+    uniform sampler2D map;
     varying vec3 vRadiance;
     varying vec3 vIrradiance;
+    varying vec2 vUv;
     float srgb(float c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055; }
     // The false-colour scale (Radiance's falsecolor: blue, cyan, green, yellow, red, magenta).
     vec3 palette(float t) {
@@ -84,12 +95,17 @@ const material = (side, hasIrradiance) => new THREE.ShaderMaterial({
       return mix(c5, c6, s - 5.0);
     }
     void main() {
+      #ifdef TEXTURED
+      vec3 radiance = texture2D(map, vUv).rgb * vIrradiance / 3.141592653589793;
+      #else
+      vec3 radiance = vRadiance;
+      #endif
       if (mode == 0) {
-        vec3 c = clamp(vRadiance * exposure, 0.0, 1.0);
+        vec3 c = clamp(radiance * exposure, 0.0, 1.0);
         gl_FragColor = vec4(srgb(c.r), srgb(c.g), srgb(c.b), 1.0);
         return;
       }
-      vec3 q = mode == 1 ? vRadiance : vIrradiance;
+      vec3 q = mode == 1 ? radiance : vIrradiance;
       float v = ${EFFICACY.toFixed(1)} * dot(q, vec3(${Y_WEIGHTS.x}, ${Y_WEIGHTS.y}, ${Y_WEIGHTS.z}));
       // Logarithmic: four decades below the maximum.
       float t = logScale == 1 ? (v > 0.0 ? 1.0 + log(v / maxValue) / log(10.0) / 4.0 : 0.0) : v / maxValue;
@@ -298,7 +314,7 @@ async function open(url) {
     const k = a?.primitives ?? 0;
     const offset = counts.slice(0, k).reduce((x, y) => x + y, 0);
     const side = json.materials?.[primitives[k].material]?.doubleSided ? THREE.DoubleSide : THREE.FrontSide;
-    o.material = material(side, hasIrradiance);
+    o.material = material(side, hasIrradiance, o.material?.map);
     meshes.push({ mesh: o, offset });
   });
   scene.add(gltf.scene);

@@ -373,6 +373,12 @@ if(QMCRAD_VIEWER_BUILT AND QMCRAD_NODE AND QMCRAD_CHROMIUM AND EXISTS ${QMCRAD_N
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.sh $<TARGET_FILE:qmcrad-preprocess> $<TARGET_FILE:qmcrad-render>
             $<TARGET_FILE:qmcrad-compare> ${QMCRAD_NODE} ${QMCRAD_NODE_MODULES} ${PROJECT_BINARY_DIR}/viewer/www ${S} ${O}/viewer)
   set_tests_properties(cli.viewer_matches_render PROPERTIES ENVIRONMENT "CHROMIUM=${QMCRAD_CHROMIUM}" FAIL_REGULAR_EXPRESSION "FAIL")
+  # A textured surface: the viewer multiplies the texture by the incident light per pixel.
+  add_test(NAME cli.viewer_shows_textures
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.sh $<TARGET_FILE:qmcrad-preprocess> $<TARGET_FILE:qmcrad-render>
+            $<TARGET_FILE:qmcrad-compare> ${QMCRAD_NODE} ${QMCRAD_NODE_MODULES} ${PROJECT_BINARY_DIR}/viewer/www ${S}
+            ${O}/viewer_textures ${PROJECT_SOURCE_DIR}/tests/scene/fixtures/textures/floor_lit.toml 0.02)
+  set_tests_properties(cli.viewer_shows_textures PROPERTIES ENVIRONMENT "CHROMIUM=${QMCRAD_CHROMIUM}" FAIL_REGULAR_EXPRESSION "FAIL")
 else()
   qmcrad_skipped_test(cli.viewer_matches_render "needs the viewer built (npm ci in build/viewer), node and chromium: scripts/test.sh installs them")
 endif()

@@ -2,16 +2,19 @@
 # The browser viewer shows what qmcrad-render shows: the Cornell box's solution exported as
 # .glb, opened in headless Chromium from the scene's camera (viewer/screenshot.mjs), against
 # qmcrad-render --quality high of the same solution and camera, both sRGB PNGs.
-#   check_viewer.sh PRE RENDER COMPARE NODE MODULES WWW SCENES OUT
+#   check_viewer.sh PRE RENDER COMPARE NODE MODULES WWW SCENES OUT [SCENE [TOLERANCE]]
+# SCENE (default SCENES/cornell-box/scene.toml) is rendered from its camera "main".
 #
 # The tolerance: RMSE of the display values (0..1) at most 0.035. The two differ where
 # they should: the render's direct light is exact per pixel (sharp shadow edges) where
 # the viewer interpolates the element mesh's values, and a rasteriser's edge pixels are
-# not a ray tracer's. Measured 0.022; the same viewer at +0.5 EV gives 0.052.
+# not a ray tracer's. Measured 0.022; the same viewer at +0.5 EV gives 0.052. The textured
+# floor (tests/scene/fixtures/textures/floor_lit.toml, at most 0.02): 0.0051, and 0.043 when
+# the viewer showed each element's mean colour instead of the texture times the light.
 set -euo pipefail
 pre=$1 render=$2 compare=$3 node=$4 modules=$5 www=$6 scenes=$7 out=$8
+scene=${9:-$scenes/cornell-box/scene.toml} tolerance=${10:-0.035}
 mkdir -p "$out"
-scene=$scenes/cornell-box/scene.toml
 "$pre" "$scene" -o "$out/box.qrs" --paths 1000000 --threads 2 --export-gltf "$out/box.glb" >/dev/null
 "$render" "$scene" "$out/box.qrs" -o "$out/render.png" --quality high --threads 2 >/dev/null
 shot=$(cd "$modules/.." && "$node" "$(cd "$(dirname "$0")/../../viewer" && pwd)/screenshot.mjs" "$www" "$out/box.glb" "$out/viewer.png" 256 256 main)
@@ -23,5 +26,5 @@ echo "$shot" | grep -Eq "probe at the centre: element [0-9]+ \(triangle [0-9]+\)
 rmse=$("$compare" "$out/viewer.png" "$out/render.png" --metric rmse || true)
 case $rmse in [0-9]*) ;; *) echo "FAIL: no RMSE from qmcrad-compare: $rmse"; exit 1 ;; esac
 "$compare" "$out/viewer.png" "$out/render.png" -o "$out/difference.png" >/dev/null 2>&1 || true
-echo "viewer against qmcrad-render: RMSE $rmse (at most 0.035); difference image $out/difference.png"
-awk -v r="$rmse" 'BEGIN { exit !(r <= 0.035) }' || { echo "FAIL: the viewer's image is not qmcrad-render's"; exit 1; }
+echo "viewer against qmcrad-render: RMSE $rmse (at most $tolerance); difference image $out/difference.png"
+awk -v r="$rmse" -v t="$tolerance" 'BEGIN { exit !(r <= t) }' || { echo "FAIL: the viewer's image is not qmcrad-render's"; exit 1; }
