@@ -57,6 +57,9 @@ try {
   // What the page says of the surface at the image's centre.
   const probe = await page.evaluate(([x, y]) => window.qmcradProbe(x, y), [Number(width) / 2, Number(height) / 2]);
   console.log(`probe at the centre: ${probe === null ? 'nothing' : probe.replaceAll('\n', '; ')}`);
+  // The jump across T-junctions against that across ordinary edges (window.qmcradSeams).
+  const seams = await page.evaluate(() => window.qmcradSeams());
+  console.log(`seams: ${JSON.stringify(seams)}`);
   for (const m of messages) if (!m.startsWith('console log')) console.log(m);
 } catch (e) {
   console.log(`screenshot: FAIL: ${e.message}`);

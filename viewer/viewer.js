@@ -260,6 +260,81 @@ function probeText(x, y) {
   return text;
 }
 window.qmcradProbe = probeText;  // for tests: the values at a canvas position
+
+// For tests: the drawn image's jump across the element mesh's T-junctions against its jump
+// across ordinary edges. A T-vertex is a vertex inside another triangle's edge (a finer
+// element's corner on a coarser one's side, at a dyadic fraction of it); an ordinary edge
+// is one two triangles share, where interpolation is continuous by construction. The jump
+// is the step of the canvas's luminance (display codes 0..255) across the edge, at each
+// T-vertex and at each ordinary edge's midpoint the camera sees (a ray to the point hits
+// it). Medians and counts.
+function seams() {
+  const gl = renderer.getContext();
+  const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+  const px = new Uint8Array(4 * w * h);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);  // rows bottom up
+  const lum = (x, y) => {
+    const i = Math.round(x), j = Math.round(y);
+    if (i < 0 || j < 0 || i >= w || j >= h) return NaN;
+    const k = 4 * ((h - 1 - j) * w + i);
+    return 0.2126 * px[k] + 0.7152 * px[k + 1] + 0.0722 * px[k + 2];
+  };
+  const screen = (p) => {
+    const v = p.clone().project(camera);
+    return [(v.x + 1) / 2 * w, (1 - v.y) / 2 * h, v];
+  };
+  const targets = meshes.map((m) => m.mesh);
+  const measure = (p, along, out) => {
+    const [x, y, v] = screen(p);
+    raycaster.setFromCamera(new THREE.Vector2(v.x, v.y), camera);
+    const hit = raycaster.intersectObjects(targets, false)[0];
+    if (!hit || Math.abs(hit.distance - camera.position.distanceTo(p)) > 1e-4 * sceneSize) return;
+    const [x2, y2] = screen(p.clone().addScaledVector(along, 1e-3 * sceneSize));
+    const len = Math.hypot(x2 - x, y2 - y);
+    if (!(len > 0)) return;
+    const nx = -(y2 - y) / len, ny = (x2 - x) / len;
+    const at = (d) => lum(x + d * nx, y + d * ny);
+    // The difference across the edge less the mean of the differences beside it: 0 on a
+    // linear ramp, the step on a discontinuity.
+    const jump = Math.abs(at(1) - at(-1) - (at(3) - at(1) + at(-1) - at(-3)) / 2);
+    if (Number.isFinite(jump)) out.push(jump);
+  };
+  const t = [], o = [];
+  const q = 1e-6 * sceneSize;
+  const key = (p) => `${Math.round(p.x / q)},${Math.round(p.y / q)},${Math.round(p.z / q)}`;
+  const vertices = new Set(), edges = new Map(), tris = [];
+  for (const { mesh } of meshes) {
+    mesh.updateWorldMatrix(true, false);
+    const pos = mesh.geometry.attributes.position, index = mesh.geometry.index;
+    const P = (k) => new THREE.Vector3().fromBufferAttribute(pos, k).applyMatrix4(mesh.matrixWorld);
+    for (let f = 0; f < index.count; f += 3) {
+      const c = [P(index.getX(f)), P(index.getX(f + 1)), P(index.getX(f + 2))];
+      tris.push(c);
+      for (let e = 0; e < 3; ++e) {
+        vertices.add(key(c[e]));
+        const ek = [key(c[e]), key(c[(e + 1) % 3])].sort().join('|');
+        edges.set(ek, (edges.get(ek) ?? 0) + 1);
+      }
+    }
+  }
+  for (const c of tris)
+    for (let e = 0; e < 3; ++e) {
+      const a = c[e], b = c[(e + 1) % 3];
+      const along = b.clone().sub(a).normalize();
+      let inside = false;
+      for (let m = 1; m <= 5; ++m)
+        for (let k = 1; k < 1 << m; k += 2) {
+          const p = a.clone().lerp(b, k / (1 << m));
+          if (!vertices.has(key(p))) continue;
+          inside = true;
+          measure(p, along, t);
+        }
+      if (!inside && edges.get([key(a), key(b)].sort().join('|')) === 2) measure(a.clone().lerp(b, 0.5), along, o);
+    }
+  const median = (v) => (v.length ? v.sort((x, y) => x - y)[v.length >> 1] : null);
+  return { t_junctions: t.length, t_median: median(t), ordinary: o.length, ordinary_median: median(o) };
+}
+window.qmcradSeams = seams;
 function probe(e) {
   if (!ui) return;
   const text = probeText(e.clientX, e.clientY);

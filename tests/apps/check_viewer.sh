@@ -26,5 +26,28 @@ echo "$shot" | grep -Eq "probe at the centre: element [0-9]+ \(triangle [0-9]+\)
 rmse=$("$compare" "$out/viewer.png" "$out/render.png" --metric rmse || true)
 case $rmse in [0-9]*) ;; *) echo "FAIL: no RMSE from qmcrad-compare: $rmse"; exit 1 ;; esac
 "$compare" "$out/viewer.png" "$out/render.png" -o "$out/difference.png" >/dev/null 2>&1 || true
+# T-junctions (a finer element's corner on a coarser one's side): the image's step across
+# them against that across ordinary edges (viewer.js, qmcradSeams), in display codes. The
+# refined Cornell box measured 1.39 at 130 T-vertices against 0.68 at 2366 ordinary edges;
+# the same solution exported by the old rule (unfix_t_junctions.py, checked below) 3.86.
+seams_ok() {  # the screenshot's output: steps within 1.5 codes of the ordinary edges'
+  echo "$1" | python3 -c '
+import json, sys
+for line in sys.stdin:
+    if line.startswith("seams: "):
+        s = json.loads(line[7:])
+        ok = s["t_junctions"] == 0 or s["t_median"] <= s["ordinary_median"] + 1.5
+        print(("" if ok else "over ") + "T-junction step %s codes at %d, ordinary %s at %d" %
+              (s["t_median"], s["t_junctions"], s["ordinary_median"], s["ordinary"]))
+        sys.exit(0 if ok else 1)
+sys.exit(2)'
+}
+seams_ok "$shot" || { echo "FAIL: the viewer shows bands along the element mesh's T-junctions"; exit 1; }
+if [ -z "${9:-}" ]; then
+  python3 "$(dirname "$0")/unfix_t_junctions.py" "$out/box.glb" "$out/unfixed.glb" > /dev/null
+  unfixed=$(cd "$modules/.." && "$node" "$(cd "$(dirname "$0")/../../viewer" && pwd)/screenshot.mjs" "$www" "$out/unfixed.glb" "$out/unfixed.png" 256 256 main)
+  ! seams_ok "$unfixed" > /dev/null || { echo "FAIL: the T-junction measure does not see the old export's bands"; exit 1; }
+  echo "the old rule's export: $(seams_ok "$unfixed" || true)"
+fi
 echo "viewer against qmcrad-render: RMSE $rmse (at most $tolerance); difference image $out/difference.png"
 awk -v r="$rmse" -v t="$tolerance" 'BEGIN { exit !(r <= t) }' || { echo "FAIL: the viewer's image is not qmcrad-render's"; exit 1; }
