@@ -34,7 +34,7 @@ struct Particle {
   std::uint64_t window;    // hybrid: the weight window in power units (of its largest start channel)
   std::uint32_t segment;   // the segment its next ray casts (0: the one from the light)
   std::uint32_t triangle;  // the one p lies on (kNoTriangle: none)
-  scene::Color rho;        // the diffuse reflectance where it last landed (a texture's at the point)
+  float hu, hv;            // where it last landed on a textured triangle (Hit's u, v): the texture's reflectance there
 };
 
 class WalkStep {
@@ -60,9 +60,9 @@ class WalkStep {
 
   enum class Arrival { Ended, Mirror, Diffuse };
   // The particle's ray found hit (counted): Ended, Mirror (reflected: cast it again from
-  // p along d) or Diffuse (p, n, triangle and rho are the landing's, for bounce(); the
-  // caller deposits).
-  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out) const {
+  // p along d) or Diffuse (p, n, triangle, hu and hv are the landing's, and landed, when
+  // given, its material, for reflectance() and bounce(); the caller deposits).
+  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out, const scene::Material** landed = nullptr) const {
     ++out.rays;
     if (!hit.hit()) {
       add(out.escaped, w.power);
@@ -79,7 +79,11 @@ class WalkStep {
     w.triangle = t;
     w.n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
     if (!m.mirror) {
-      w.rho = m.reflectance_map ? s_.reflectance_at(t, hit.u, hit.v) : m.reflectance;
+      if (m.reflectance_map) {
+        w.hu = static_cast<float>(hit.u);
+        w.hv = static_cast<float>(hit.v);
+      }
+      if (landed) *landed = &m;
       return Arrival::Diffuse;
     }
     take(w, scaled(w.power, m.reflectance), out);
@@ -95,22 +99,28 @@ class WalkStep {
     return true;
   }
 
-  // The termination's rule after a diffuse landing (reflectance w.rho), with u the bounce's
-  // first coordinate (a survivor's u is rescaled to stay uniform: a discrete walk reuses
-  // it for the direction). True: the particle goes on, its power the new one.
-  bool bounce(Particle& w, double& u, Tallies& out) const {
+  // The diffuse reflectance where the particle landed on material m: m's, or its texture's
+  // at the landing.
+  scene::Color reflectance(const Particle& w, const scene::Material& m) const {
+    return m.reflectance_map ? s_.reflectance_at(w.triangle, w.hu, w.hv) : m.reflectance;
+  }
+
+  // The termination's rule after a diffuse landing of reflectance rho (reflectance()), with
+  // u the bounce's first coordinate (a survivor's u is rescaled to stay uniform: a discrete
+  // walk reuses it for the direction). True: the particle goes on, its power the new one.
+  bool bounce(Particle& w, const scene::Color& rho, double& u, Tallies& out) const {
     std::array<std::uint64_t, 3> after{};
     if (roulette_) {
       // Survive with q = max rho; the coordinate's remainder stays uniform.
-      const double q = w.rho.max();
+      const double q = rho.max();
       if (!(u < q)) {
         add(out.absorbed, w.power);
         return false;
       }
       u = std::min(u / q, std::nextafter(1.0, 0.0));
-      after = scaled(w.power, w.rho / q);
+      after = scaled(w.power, rho / q);
     } else {
-      after = scaled(w.power, w.rho);
+      after = scaled(w.power, rho);
       const std::uint64_t most = largest(after);
       if (hybrid_ && most < w.window) {
         // Below the window: survive with q = most / window, the survivor's power after x

@@ -23,6 +23,7 @@ class Emitters {
   // Every emitting triangle, in the order of scene.lights, then the light sources in
   // theirs. The scene must outlive this.
   explicit Emitters(const scene::Scene& s) : s_(s), goniometric_(s.light_sources.size()) {
+    for (const scene::Material& m : s.materials) varying_ = varying_ || (m.emits() && (m.emission_map || m.mask));
     for (std::size_t k = 0; k < s.lights.size(); ++k) {
       const std::uint32_t t = s.lights[k];
       const bool two = s.is_two_sided(t);
@@ -73,7 +74,7 @@ class Emitters {
   // the others draw their direction from them.
   Emission emit(const EmitterRef& e, double u0, double u1, double u2, double u3) const {
     switch (e.kind) {
-      case EmitterKind::Triangle: return TriangleLights::emit(s_, e.index, e.two_sided, u0, u1);
+      case EmitterKind::Triangle: return TriangleLights::emit(s_, e.index, e.two_sided, varying_, u0, u1);
       case EmitterKind::Point:
       case EmitterKind::Spot: return PointLights::emit(s_.light_sources[e.index], u2, u3);
       case EmitterKind::Directional: return DirectionalLights::emit(s_, s_.light_sources[e.index], u0, u1);
@@ -173,6 +174,7 @@ class Emitters {
 
  private:
   const scene::Scene& s_;
+  bool varying_ = false;  // some emitting material has an emission texture or a cut-out
   std::vector<EmitterRef> refs_;
   std::vector<scene::Color> power_;
   std::vector<GoniometricLight> goniometric_;  // per light source (set for the goniometric ones)

@@ -30,8 +30,9 @@ struct TriangleLights {
   // is the power in expectation and never more than the table gives one start.
   static scene::Color bound(const scene::Scene& s, std::uint32_t t) { return s.max_emission(t); }
 
-  // A particle's start on triangle t from the choice's remainder u0 and u1.
-  static Emission emit(const scene::Scene& s, std::uint32_t t, bool two_sided, double u0, double u1) {
+  // A particle's start on triangle t from the choice's remainder u0 and u1; varying: some
+  // emitter of the scene has an emission texture or a cut-out (else none is looked up).
+  static Emission emit(const scene::Scene& s, std::uint32_t t, bool two_sided, bool varying, double u0, double u1) {
     bool back = false;
     if (two_sided) {  // one bit of the remainder picks the side
       back = u0 >= 0.5;
@@ -39,6 +40,7 @@ struct TriangleLights {
     }
     Emission e{uniform_triangle_point(s.vertex(t, 0), s.vertex(t, 2), s.vertex(t, 1), u0, u1),
                back ? -1.0 * s.normal[t] : s.normal[t], t};
+    if (!varying) return e;
     const scene::Material& m = s.material_of(t);
     if (m.emission_map || m.mask) {
       // The point's weights: vertex 1 sqrt(u0) u1, vertex 2 sqrt(u0) (1 - u1). Where a
