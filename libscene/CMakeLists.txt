@@ -4,6 +4,7 @@ find_package(embree 3.13 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(draco REQUIRED)  # KHR_draco_mesh_compression (io/gltf_draco.cpp)
 find_package(nlohmann_json 3 REQUIRED)  # Debian ships it as a shared library (README.Debian)
 include(CGAL_TBB_support)  # CGAL::TBB_support: parallel self-intersection tests
 # The one CGAL translation unit, compiled apart: CGAL's headers are slow, and its flags
@@ -27,6 +28,7 @@ qmcrad_library(scene
     src/io/off.cpp
     src/io/stl.cpp
     src/io/gltf.cpp
+    src/io/gltf_draco.cpp
     src/io/texels.cpp
     src/io/import.cpp
     src/io/scene_file.cpp
@@ -39,4 +41,4 @@ qmcrad_library(scene
     src/geometry/triangulate.cpp
     src/geometry/normals.cpp
     src/geometry/validate.cpp
-  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)
+  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)

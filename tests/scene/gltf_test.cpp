@@ -105,6 +105,20 @@ TEST(ImportGltf, OnlyPointsAndLinesIsNoScene) {
   expect_error("gltf/points_only.gltf", Kind::Invalid, {"points_only.gltf: no triangles in the file's scene"});
 }
 
+TEST(ImportGltf, DracoCompressedMeshesAreDecoded) {
+  // draco_quad.gltf: a 2 x 1 m quad as draco_encoder compresses it (positions quantised to
+  // 11 bits over the 2 m range: a step of 2 / 2047 m).
+  const auto loaded = sc::load_scene(fixture("gltf/draco_quad.gltf"));
+  const sc::Scene& s = loaded.scene;
+  ASSERT_EQ(s.triangle_count(), 2u);
+  const double step = 2.0 / 2047;
+  for (const sc::Vec3& v : s.vertices) {
+    const bool corner = (std::abs(v.x) < step || std::abs(v.x - 2) < step) && (std::abs(v.y) < step || std::abs(v.y - 1) < step);
+    EXPECT_TRUE(corner && std::abs(v.z) < step) << v.x << " " << v.y << " " << v.z;
+  }
+  EXPECT_NEAR(s.total_area, 2.0, 4 * step);
+}
+
 TEST(ImportGltf, BrokenFilesNameTheFault) {
   expect_error("gltf/bad_index.gltf", Kind::Invalid,
                {"bad_index.gltf: /accessors/2: index 9 (element 4) is out of range: the primitive has 4 vertices "
@@ -113,12 +127,15 @@ TEST(ImportGltf, BrokenFilesNameTheFault) {
   expect_error("gltf/past_view.gltf", Kind::Invalid,
                {"past_view.gltf: /accessors/0: its 400 elements run past the end of bufferView 0"});
   expect_error("gltf/position_vec2.gltf", Kind::Invalid, {"/accessors/0: type VEC2 where VEC3 is needed", "POSITION"});
-  expect_error("gltf/draco_required.gltf", Kind::Invalid,
-               {"/extensionsRequired: the file requires KHR_draco_mesh_compression", "its meshes are compressed"});
+  expect_error("gltf/meshopt_required.gltf", Kind::Invalid,
+               {"/extensionsRequired: the file requires EXT_meshopt_compression", "its meshes are compressed"});
   // Where tinygltf itself refuses the file ("accessor[0] invalid bufferView"), the required
   // extension is still what is named.
-  expect_error("gltf/draco_accessors.gltf", Kind::Invalid,
-               {"/extensionsRequired: the file requires KHR_draco_mesh_compression", "its meshes are compressed"});
+  expect_error("gltf/meshopt_accessors.gltf", Kind::Invalid,
+               {"/extensionsRequired: the file requires EXT_meshopt_compression", "its meshes are compressed"});
+  // Draco data that does not decode to what the primitive names.
+  expect_error("gltf/draco_corrupt.gltf", Kind::Invalid,
+               {"draco_corrupt.gltf: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression"});
   expect_error("gltf/missing_bin.gltf", Kind::Unreadable,
                {"missing_bin.gltf: not a readable glTF 2.0 file", "features_missing.bin"});
   expect_error("gltf/not_json.gltf", Kind::Unreadable, {"not_json.gltf: not a readable glTF 2.0 file", "parse error"});

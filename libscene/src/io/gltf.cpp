@@ -26,6 +26,7 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "../text.hpp"
+#include "gltf_draco.hpp"
 #include "texels.hpp"
 
 namespace qmcrad::scene {
@@ -85,8 +86,9 @@ Mat4 normal_matrix(const Mat4& m) {
 
 std::string pointer(const std::string& array, int index) { return "/" + array + "/" + std::to_string(index); }
 
-// The geometry compressions, whose accessors mean nothing without their decoder.
-bool is_compression(const std::string& e) { return e == "KHR_draco_mesh_compression" || e == "EXT_meshopt_compression"; }
+// The geometry compression qmcrad does not decode (Draco it does: gltf_draco.cpp), whose
+// accessors mean nothing without its decoder.
+bool is_compression(const std::string& e) { return e == "EXT_meshopt_compression"; }
 
 // The refusal of a required extension that qmcrad does not read, with a hint true of it.
 std::string required_extension_error(const std::string& e) {
@@ -876,7 +878,13 @@ MeshData read_gltf(const std::string& path) {
   if (content.size() > 0xffffffffu) throw invalid({path, 0}, "the file is over 4 GiB, more than glTF's 32-bit sizes address");
   const bool binary = content.size() >= 4 && content.compare(0, 4, "glTF") == 0;
   bool ok = false;
-  if (binary) {
+  // Draco-compressed primitives are decoded first (tinygltf 2.7 cannot): the same document
+  // as a GLB whose accessors hold the decoded geometry.
+  const std::optional<std::string> decoded = detail::decode_draco(content, binary, dir.empty() ? "." : dir, path);
+  if (decoded) {
+    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(decoded->data()),
+                                     static_cast<unsigned int>(decoded->size()), dir.empty() ? "." : dir);
+  } else if (binary) {
     ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(content.data()),
                                      static_cast<unsigned int>(content.size()), dir.empty() ? "." : dir);
   } else {
