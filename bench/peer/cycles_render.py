@@ -121,7 +121,12 @@ def build_material(mat, spec, analytic):
             nt.links.new(diffuse.outputs[0], add.inputs[0])
             nt.links.new(emission.outputs[0], add.inputs[1])
             front = add
-    # One-sided: the back of a face is black (absorbs, emits nothing).
+    nt.links.new(one_sided(nt, front).outputs[0], out.inputs["Surface"])
+
+
+def one_sided(nt, front):
+    """front on a face's front; its back black (absorbs, emits nothing), as qmcrad's
+    one-sided faces."""
     black = nt.nodes.new("ShaderNodeBsdfDiffuse")
     black.inputs["Color"].default_value = (0, 0, 0, 1)
     geometry = nt.nodes.new("ShaderNodeNewGeometry")
@@ -129,7 +134,7 @@ def build_material(mat, spec, analytic):
     nt.links.new(geometry.outputs["Backfacing"], mix.inputs["Fac"])
     nt.links.new(front.outputs[0], mix.inputs[1])
     nt.links.new(black.outputs[0], mix.inputs[2])
-    nt.links.new(mix.outputs[0], out.inputs["Surface"])
+    return mix
 
 
 def linked(nt, socket):
@@ -187,15 +192,8 @@ def convert_gltf_material(mat):
         nt.links.new(clear.outputs[0], mix.inputs[1])
         nt.links.new(front.outputs[0], mix.inputs[2])
         front = mix
-    if mat.use_backface_culling:  # not doubleSided: the back is black, as qmcrad's one-sided faces
-        black = nt.nodes.new("ShaderNodeBsdfDiffuse")
-        black.inputs["Color"].default_value = (0, 0, 0, 1)
-        geometry = nt.nodes.new("ShaderNodeNewGeometry")
-        side = nt.nodes.new("ShaderNodeMixShader")
-        nt.links.new(geometry.outputs["Backfacing"], side.inputs["Fac"])
-        nt.links.new(front.outputs[0], side.inputs[1])
-        nt.links.new(black.outputs[0], side.inputs[2])
-        front = side
+    if mat.use_backface_culling:  # not doubleSided
+        front = one_sided(nt, front)
     nt.links.new(front.outputs[0], out.inputs["Surface"])
     nt.nodes.remove(bsdf)
 

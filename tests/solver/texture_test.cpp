@@ -61,6 +61,33 @@ double irradiance(double x, double y) {
   return kHeight / (r * r * r);
 }
 
+// The camera above the floor (2.5 m up, looking down, +y up, 40 degrees), size x size.
+sc::Camera from_above(std::uint32_t size) {
+  sc::Camera cam;
+  cam.eye = {0, 0, 2.5};
+  cam.look_at = {0, 0, 0};
+  cam.up = {0, 1, 0};
+  cam.fov_y = 40;  // the floor fills the view: 2.5 tan 20 = 0.91 m each way
+  cam.width = cam.height = size;
+  return cam;
+}
+
+// f(x, y, pixel) for each pixel of img (of from_above) whose centre sees the floor at
+// (x, y) farther than margin from both seams (x = 0 and y = 0); how many.
+template <class F>
+int for_floor_pixels(const sv::RenderedImage& img, double margin, F f) {
+  const double half = 2.5 * std::tan(20 * pi / 180);
+  int n = 0;
+  for (std::uint32_t j = 0; j < img.height; ++j)
+    for (std::uint32_t i = 0; i < img.width; ++i) {
+      const double x = (2 * (i + 0.5) / img.width - 1) * half, y = (1 - 2 * (j + 0.5) / img.height) * half;
+      if (std::abs(x) < margin || std::abs(y) < margin) continue;
+      f(x, y, &img.rgb[3 * (j * img.width + i)]);
+      ++n;
+    }
+  return n;
+}
+
 }  // namespace
 
 class TexturedFloor : public ::testing::TestWithParam<const char*> {};
@@ -69,33 +96,20 @@ TEST_P(TexturedFloor, RendersAlbedoTimesIrradianceOverPi) {
   const sc::Scene s = lit_floor(GetParam());
   const sc::RayCaster caster(s);
   const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 20000, 2);
-  sc::Camera cam;
-  cam.eye = {0, 0, 2.5};
-  cam.look_at = {0, 0, 0};
-  cam.up = {0, 1, 0};
-  cam.fov_y = 40;  // the floor fills the view: 2.5 tan 20 = 0.91 m each way
-  cam.width = cam.height = 64;
   sv::RenderOptions o;
   o.spp = 16;
-  const sv::RenderedImage img = sv::render(s, caster, sol, cam, o);
+  const sv::RenderedImage img = sv::render(s, caster, sol, from_above(64), o);
   // Away from the seams (two texels, 1/16 m, either side of x = 0 and y = 0, past the
   // pixel's own footprint of 0.03 m), the pixel is the quadrant's rho times E / pi: the
   // light is a point (one exact shadow ray), the gather rays escape (nothing else is in
   // the scene), and E varies by under 0.1% across a pixel, so 1% is the bound
   // with room for nothing but a wrong albedo, orientation or decode.
-  const double half = 2.5 * std::tan(20 * pi / 180);
-  int checked = 0;
   double worst = 0;
-  for (std::uint32_t j = 0; j < cam.height; ++j)
-    for (std::uint32_t i = 0; i < cam.width; ++i) {
-      const double x = (2 * (i + 0.5) / cam.width - 1) * half, y = (1 - 2 * (j + 0.5) / cam.height) * half;
-      if (std::abs(x) < 0.0625 + 0.03 || std::abs(y) < 0.0625 + 0.03) continue;
-      const sc::Color want = floor_albedo(x, y) * (irradiance(x, y) / pi);
-      const float* px = &img.rgb[3 * (j * cam.width + i)];
-      const double got[3] = {px[0], px[1], px[2]}, w[3] = {want.r, want.g, want.b};
-      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(got[c] / w[c] - 1));
-      ++checked;
-    }
+  const int checked = for_floor_pixels(img, 0.0625 + 0.03, [&](double x, double y, const float* px) {
+    const sc::Color want = floor_albedo(x, y) * (irradiance(x, y) / pi);
+    const double got[3] = {px[0], px[1], px[2]}, w[3] = {want.r, want.g, want.b};
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(got[c] / w[c] - 1));
+  });
   EXPECT_GT(checked, 2500);
   EXPECT_LT(worst, 0.01) << GetParam();
 }
@@ -143,28 +157,16 @@ TEST_P(EmissionTexture, AQuadSeenFaceOnShowsItsTexture) {
   const sc::Scene s = fixture_scene(GetParam());
   const sc::RayCaster caster(s);
   const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 4096, 1);
-  sc::Camera cam;
-  cam.eye = {0, 0, 2.5};
-  cam.look_at = {0, 0, 0};
-  cam.fov_y = 40;
-  cam.width = cam.height = 32;
   sv::RenderOptions o;
   o.spp = 4;
-  const sv::RenderedImage img = sv::render(s, caster, sol, cam, o);
-  const double half = 2.5 * std::tan(20 * pi / 180);
-  int checked = 0;
-  for (std::uint32_t j = 0; j < cam.height; ++j)
-    for (std::uint32_t i = 0; i < cam.width; ++i) {
-      const double x = (2 * (i + 0.5) / cam.width - 1) * half, y = (1 - 2 * (j + 0.5) / cam.height) * half;
-      if (std::abs(x) < 0.0625 + 0.06 || std::abs(y) < 0.0625 + 0.06) continue;
-      const sc::Color want = floor_albedo(x, y);
-      const float* px = &img.rgb[3 * (j * cam.width + i)];
-      // Float pixels: 1e-6 is their rounding.
-      EXPECT_NEAR(px[0], want.r, 1e-6) << GetParam() << " pixel " << i << ", " << j;
-      EXPECT_NEAR(px[1], want.g, 1e-6) << GetParam() << " pixel " << i << ", " << j;
-      EXPECT_NEAR(px[2], want.b, 1e-6) << GetParam() << " pixel " << i << ", " << j;
-      ++checked;
-    }
+  const sv::RenderedImage img = sv::render(s, caster, sol, from_above(32), o);
+  const int checked = for_floor_pixels(img, 0.0625 + 0.06, [&](double x, double y, const float* px) {
+    const sc::Color want = floor_albedo(x, y);
+    // Float pixels: 1e-6 is their rounding.
+    EXPECT_NEAR(px[0], want.r, 1e-6) << GetParam() << " at " << x << ", " << y;
+    EXPECT_NEAR(px[1], want.g, 1e-6) << GetParam() << " at " << x << ", " << y;
+    EXPECT_NEAR(px[2], want.b, 1e-6) << GetParam() << " at " << x << ", " << y;
+  });
   EXPECT_GT(checked, 500);
 }
 
@@ -255,27 +257,19 @@ TEST_P(CutOut, LightPassesWhereTheSheetIsClearOnly) {
   // The image from above: through the clear half the floor, rho E / pi; the opaque half
   // is the black sheet. Pixels within 0.07 m of the cut (a texel of bilinear alpha and a
   // pixel's footprint, at the sheet's 0.8 scale) are left out.
-  sc::Camera cam;
-  cam.eye = {0, 0, 2.5};
-  cam.look_at = {0, 0, 0};
-  cam.fov_y = 40;
-  cam.width = cam.height = 32;
   o.spp = 4;
-  const sv::RenderedImage img = sv::render(s, caster, sol, cam, o);
-  const double half = 2.5 * std::tan(20 * pi / 180);
+  const sv::RenderedImage img = sv::render(s, caster, sol, from_above(32), o);
   int lit = 0, dark = 0;
-  for (std::uint32_t j = 0; j < cam.height; ++j)
-    for (std::uint32_t i = 0; i < cam.width; ++i) {
-      const double x = (2 * (i + 0.5) / cam.width - 1) * half, y = (1 - 2 * (j + 0.5) / cam.height) * half;
-      const double g = img.rgb[3 * (j * cam.width + i) + 1];
-      if (x < -0.07) {
-        EXPECT_NEAR(g / (0.5 * e(x, y) / pi), 1.0, 0.01) << GetParam() << " pixel " << i << ", " << j;
-        ++lit;
-      } else if (x > 0.07) {
-        EXPECT_EQ(g, 0.0) << GetParam() << " pixel " << i << ", " << j;
-        ++dark;
-      }
+  for_floor_pixels(img, 0, [&](double x, double y, const float* px) {
+    const double g = px[1];
+    if (x < -0.07) {
+      EXPECT_NEAR(g / (0.5 * e(x, y) / pi), 1.0, 0.01) << GetParam() << " at " << x << ", " << y;
+      ++lit;
+    } else if (x > 0.07) {
+      EXPECT_EQ(g, 0.0) << GetParam() << " at " << x << ", " << y;
+      ++dark;
     }
+  });
   EXPECT_GT(lit, 400);
   EXPECT_GT(dark, 400);
 }

@@ -17,17 +17,9 @@ import os
 import shutil
 import struct
 import sys
-import zlib
 
-
-def png_rgba(width, height, rgba):
-    raw = b"".join(b"\0" + bytes(c for px in rgba[y * width:(y + 1) * width] for c in px) for y in range(height))
-
-    def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)) +
-            chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
-
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from pngfile import png  # noqa: E402
 
 X0, X1, Y0, Y1, Z0, Z1 = -2.5, 2.5, -0.9, 3.1, -2.5, 4.0
 
@@ -78,7 +70,7 @@ def lattice():
                                                    "metallicFactor": 0}}],
            "meshes": [{"name": "lattice", "primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2, "material": 0}]}],
            "nodes": [{"name": "lattice", "mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0}
-    return json.dumps(doc, indent=1) + "\n", png_rgba(n, n, px)
+    return json.dumps(doc, indent=1) + "\n", png(n, n, px)
 
 
 CAMERA = {"eye": (1.8, 0.6, 3.8), "look_at": (0.0, 0.5, 0.0), "up": (0, 1, 0), "fov_y": 50.0, "width": 256, "height": 192}
