@@ -137,7 +137,7 @@ TEST(ImportGltf, BrokenFilesNameTheFault) {
   expect_error("gltf/draco_corrupt.gltf", Kind::Invalid,
                {"draco_corrupt.gltf: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression"});
   expect_error("gltf/missing_bin.gltf", Kind::Unreadable,
-               {"missing_bin.gltf: not a readable glTF 2.0 file", "features_missing.bin"});
+               {"missing_bin.gltf: /buffers/0: its file 'features_missing.bin' is not there"});
   expect_error("gltf/not_json.gltf", Kind::Unreadable, {"not_json.gltf: not a readable glTF 2.0 file", "parse error"});
   expect_error("gltf/truncated.glb", Kind::Unreadable, {"truncated.glb: not a readable glTF 2.0 file"});
   expect_error("gltf/nowhere.glb", Kind::Unreadable, {"nowhere.glb", "cannot open"});

@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <numbers>
 #include <cstdio>
@@ -97,23 +98,45 @@ std::string required_extension_error(const std::string& e) {
   return "/extensionsRequired: the file requires " + e + ", which qmcrad does not read (" + hint + ")";
 }
 
-// When tinygltf refuses a file, the reason a user can act on may be a required extension
-// (Draco's accessors have no buffer view, which tinygltf 2.7 calls "invalid bufferView"):
-// the JSON's extensionsRequired, read here, named as the file's own fault when it has one.
-std::optional<std::string> required_extension_reason(const std::string& content, bool binary) {
+// The JSON of a .gltf, or of a .glb's first chunk (null when it is not JSON).
+nlohmann::json document(const std::string& content, bool binary) {
   std::string_view text = content;
   if (binary) {
-    if (content.size() < 20) return std::nullopt;
+    if (content.size() < 20) return nullptr;
     std::uint32_t length = 0, kind = 0;
     std::memcpy(&length, content.data() + 12, 4);
     std::memcpy(&kind, content.data() + 16, 4);
-    if (kind != 0x4E4F534Au || length > content.size() - 20) return std::nullopt;
+    if (kind != 0x4E4F534Au || length > content.size() - 20) return nullptr;
     text = std::string_view(content).substr(20, length);
   }
   const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
-  if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return std::nullopt;
-  for (const auto& e : doc["extensionsRequired"])
-    if (e.is_string() && is_compression(e.get<std::string>())) return required_extension_error(e.get<std::string>());
+  return doc.is_object() ? doc : nlohmann::json(nullptr);
+}
+
+// When tinygltf refuses a file, the reason a user can act on, named by its JSON pointer:
+// a required compression (meshopt's accessors have no buffer view, which tinygltf 2.7
+// calls "invalid bufferView"), or a buffer whose file is not there (tinygltf's "File not
+// found" names the file, not which buffer wants it).
+// The refusal: invalid (a file's own fault) or unreadable (a file it names is missing).
+std::optional<SceneError> refusal_reason(const std::string& content, bool binary, const std::string& dir,
+                                         const std::string& path) {
+  const nlohmann::json doc = document(content, binary);
+  if (!doc.is_object()) return std::nullopt;
+  if (doc.contains("extensionsRequired") && doc["extensionsRequired"].is_array())
+    for (const auto& e : doc["extensionsRequired"])
+      if (e.is_string() && is_compression(e.get<std::string>()))
+        return invalid({path, 0}, required_extension_error(e.get<std::string>()));
+  if (doc.contains("buffers") && doc["buffers"].is_array())
+    for (std::size_t k = 0; k < doc["buffers"].size(); ++k) {
+      const nlohmann::json& b = doc["buffers"][k];
+      if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
+      const std::string uri = b["uri"].get<std::string>();
+      if (uri.compare(0, 5, "data:") == 0) continue;
+      const std::string file = detail::join_path(dir, uri);
+      std::error_code ec;
+      if (!std::filesystem::exists(file, ec))
+        return unreadable({path, 0}, "/buffers/" + std::to_string(k) + ": its file '" + uri + "' is not there (" + file + ")");
+    }
   return std::nullopt;
 }
 
@@ -893,7 +916,7 @@ MeshData read_gltf(const std::string& path) {
                                     dir.empty() ? "." : dir);
   }
   if (!ok) {
-    if (const auto reason = required_extension_reason(content, binary)) throw invalid({path, 0}, *reason);
+    if (auto reason = refusal_reason(content, binary, dir.empty() ? "." : dir, path)) throw *reason;
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw unreadable({path, 0}, "not a readable glTF 2.0 file: " + (err.empty() ? std::string("tinygltf gave no reason") : err));
   }
