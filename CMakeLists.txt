@@ -39,6 +39,12 @@ if(QMCRAD_MPI)
   endif()
 endif()
 
+# qmcrad/version.hpp, from the project's VERSION: qmcrad::version (header only).
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/qmcrad/version.hpp @ONLY)
+add_library(qmcrad_version INTERFACE)
+add_library(qmcrad::version ALIAS qmcrad_version)
+target_include_directories(qmcrad_version INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+
 add_subdirectory(libqmc)
 add_subdirectory(libscene)
 add_subdirectory(libimage)

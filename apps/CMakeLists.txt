@@ -3,7 +3,7 @@
 # Shared command-line helpers of the tools (header only).
 add_library(qmcrad_apps_common INTERFACE)
 target_include_directories(qmcrad_apps_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(qmcrad_apps_common INTERFACE CLI11::CLI11)
+target_link_libraries(qmcrad_apps_common INTERFACE CLI11::CLI11 qmcrad::version)
 
 add_subdirectory(qmcrad-seq)
 add_subdirectory(qmcrad-mesh)

@@ -16,6 +16,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "qmcrad/version.hpp"
+
 namespace qmcrad::apps {
 
 inline constexpr int kExitBadCommandLine = 3;
@@ -42,14 +44,17 @@ inline void mode_options(const CLI::App& app, const std::string& mode, const std
 }
 
 /// Parses, then runs CHECK (the rules between options; it throws BadCommandLine). Returns
-/// the exit code to leave with (help: 0; a bad command line: 3, with "tool: error: ..." on
-/// stderr), or nothing to go on.
+/// the exit code to leave with (help and --version, "tool VERSION": 0; a bad command line:
+/// 3, with "tool: error: ..." on stderr), or nothing to go on.
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* tool,
                                              const std::function<void()>& check = {}) {
+  app.set_version_flag("--version", std::string(tool) + " " + qmcrad::kVersion, "Print the version and exit");
   try {
     app.parse(argc, argv);
     if (check) check();
   } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "%s: error: %s\n", tool, e.what());

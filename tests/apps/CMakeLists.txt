@@ -15,6 +15,11 @@ function(qmcrad_cli_test name)
 endfunction()
 
 set(G ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+# Every tool's --version: "qmcrad-x VERSION" (qmcrad/version.hpp, from project(VERSION)), exit 0.
+foreach(tool qmcrad-seq qmcrad-mesh qmcrad-preprocess qmcrad-render qmcrad-compare qmcrad-study)
+  string(REPLACE "qmcrad-" "" short ${tool})
+  qmcrad_cli_test(version_${short} TOOL ${tool} EXIT 0 STDOUT "^${tool} ${PROJECT_VERSION}" ARGS --version)
+endforeach()
 qmcrad_cli_test(seq_sobol EXIT 0 GOLDEN ${G}/seq_sobol.txt ARGS --sequence sobol --dims 3 --count 8)
 qmcrad_cli_test(seq_faure EXIT 0 GOLDEN ${G}/seq_faure.txt ARGS --sequence faure --dims 3 --count 9)
 qmcrad_cli_test(seq_halton_start EXIT 0 GOLDEN ${G}/seq_halton_start.txt ARGS --sequence halton --dims 2 --count 4 --start 4)
@@ -421,3 +426,10 @@ add_test(NAME cli.outputs_unchanged
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.cmake)
 qmcrad_cli_test(pre_export_gltf_not_glb TOOL qmcrad-preprocess EXIT 3 STDERR "--export-gltf.*must end in .glb"
   ARGS ${S}/cube/scene.toml -o ${O}/x.sol --export-gltf ${O}/x.gltf)
+
+# qmcrad-view's --version (Python3 is found by now).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME cli.version_view COMMAND ${Python3_EXECUTABLE} ${PROJECT_BINARY_DIR}/apps/qmcrad-view/qmcrad-view --version)
+  set_tests_properties(cli.version_view PROPERTIES PASS_REGULAR_EXPRESSION "^qmcrad-view ${PROJECT_VERSION}")
+endif()
