@@ -106,7 +106,7 @@ CompareResult compare(const Image& image, const Image& reference, double exclude
       const Rgb& p = reference.at(x, y);
       const Rgb& q = image.at(x, y);
       peak = std::max({peak, static_cast<double>(p.r), static_cast<double>(p.g), static_cast<double>(p.b)});
-      const double ref[3] = {p.r, p.g, p.b};
+      const double ref[3] = {static_cast<double>(p.r), static_cast<double>(p.g), static_cast<double>(p.b)};
       const double d[3] = {double(q.r) - ref[0], double(q.g) - ref[1], double(q.b) - ref[2]};
       for (int c = 0; c < 3; ++c) rel += d[c] * d[c] / (ref[c] * ref[c] + 1e-2);
       if (std::max({ref[0], ref[1], ref[2]}) > exclude_above) {

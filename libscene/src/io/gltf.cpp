@@ -600,7 +600,7 @@ class Reader {
         return normalized ? c / 65535.0 : c;
       }
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return get(std::uint32_t{});
-      default: return get(float{});
+      default: return static_cast<double>(get(float{}));
     }
   }
 
