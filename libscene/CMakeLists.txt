@@ -29,6 +29,7 @@ qmcrad_library(scene
     src/io/stl.cpp
     src/io/gltf.cpp
     src/io/gltf_draco.cpp
+    src/io/glb.cpp
     src/io/texels.cpp
     src/io/import.cpp
     src/io/scene_file.cpp

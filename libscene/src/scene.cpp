@@ -63,10 +63,6 @@ class Hasher {
   std::uint64_t h_ = 0x71c0de5ca1ab1e5ULL;
 };
 
-constexpr Scene::Corners kWholeTriangle{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-
-Color rgb(const std::array<double, 4>& v) { return {v[0], v[1], v[2]}; }
-
 // Texture maps name textures and coordinate sets that exist, for every triangle.
 void check_texture_maps(const Scene& s) {
   for (const Material& m : s.materials)
@@ -240,7 +236,7 @@ void Scene::finalize() {
   for (const Material& m : materials) check_material(m, source);
   check_texture_maps(*this);
   texture_max.clear();
-  for (const Texture& x : textures) texture_max.push_back(rgb(x.max()));
+  for (const Texture& x : textures) texture_max.push_back(detail::rgb(x.max()));
   emission_bound.clear();
   if (std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.emits() && m.emission_map; })) {
     emission_bound.resize(n);

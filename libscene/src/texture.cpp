@@ -93,15 +93,6 @@ std::array<double, 4> Texture::max() const {
   return {table[most[0]], table[most[1]], table[most[2]], decode().linear[most[3]]};
 }
 
-std::array<double, 4> Texture::mean() const {
-  if (!image || image->rgba.empty()) return {1, 1, 1, 1};
-  const auto& table = srgb ? decode().srgb : decode().linear;
-  std::array<double, 4> sum{};
-  for (std::size_t k = 0; k < image->rgba.size(); ++k) sum[k % 4] += (k % 4 == 3 ? decode().linear : table)[image->rgba[k]];
-  const double n = static_cast<double>(image->rgba.size() / 4);
-  return {sum[0] / n, sum[1] / n, sum[2] / n, sum[3] / n};
-}
-
 std::string image_mime_type(const std::string& b) {
   if (b.size() >= 8 && b.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return "image/png";
   if (b.size() >= 3 && static_cast<unsigned char>(b[0]) == 0xFF && static_cast<unsigned char>(b[1]) == 0xD8 &&
@@ -125,12 +116,10 @@ TexCoord coordinates(const Scene& s, const TextureMap& m, std::size_t t, double 
   return m.apply({b0 * c[0][0] + b1 * c[1][0] + b2 * c[2][0], b0 * c[0][1] + b1 * c[1][1] + b2 * c[2][1]});
 }
 
-Color rgb(const std::array<double, 4>& v) { return {v[0], v[1], v[2]}; }
-
 // The factor times map's texture at the point (b1, b2) of triangle t.
 Color times_texture(const Scene& s, const Color& factor, const TextureMap& m, std::size_t t, double b1, double b2) {
   const TexCoord st = coordinates(s, m, t, 1 - b1 - b2, b1, b2);
-  return factor * rgb(s.textures[m.texture].lookup(st[0], st[1]));
+  return factor * detail::rgb(s.textures[m.texture].lookup(st[0], st[1]));
 }
 
 Color held(const Color& c) {
@@ -200,7 +189,7 @@ Color detail::texel_bound(const Scene& s, std::size_t t) {
   // The texels bilinear filtering can reach from the triangle's coordinates: their box,
   // one texel wider on each side, wrapped; the whole image when the box spans it.
   double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-  for (const auto& b : std::array<std::array<double, 3>, 3>{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}) {
+  for (const auto& b : Scene::kWholeTriangle) {
     const TexCoord c = coordinates(s, map, t, b[0], b[1], b[2]);
     for (std::size_t k = 0; k < 2; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
   }

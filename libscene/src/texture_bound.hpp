@@ -1,11 +1,15 @@
 #pragma once
 // What Scene::finalize needs of texture.cpp (internal).
 
+#include <array>
 #include <cstddef>
 
 #include "qmcrad/scene/scene.hpp"
 
 namespace qmcrad::scene::detail {
+
+/// The colour channels of a texture's RGBA value.
+inline Color rgb(const std::array<double, 4>& v) { return {v[0], v[1], v[2]}; }
 
 /// The largest emitted radiance on triangle t, whose material's emission is textured: the
 /// factor times the largest texel bilinear filtering can reach from its coordinates.

@@ -73,9 +73,7 @@ void Solution::compute_radiance(const scene::Scene& scene) {
   if (!per_triangle()) throw SolutionError("compute_radiance: the tallies are per triangle, the solution holds an element mesh");
   radiance_of_pieces(
       *this, scene, SurfaceMap(scene), [](std::uint32_t t) { return t; }, [&](std::uint32_t t) { return scene.area[t]; },
-      [](std::uint32_t) {
-        return scene::Scene::Corners{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-      });
+      [](std::uint32_t) { return scene::Scene::kWholeTriangle; });
 }
 
 void Solution::compute_radiance(const scene::Scene& scene, const ElementMesh& mesh) {

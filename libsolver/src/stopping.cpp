@@ -18,7 +18,7 @@ namespace {
 std::vector<scene::Color> emission_of(const scene::Scene& s) {
   std::vector<scene::Color> e(s.triangle_count());
   for (std::size_t t = 0; t < e.size(); ++t)
-    e[t] = s.material_of(t).emission_map ? s.mean_emission(t, {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}) : s.material_of(t).emission;
+    e[t] = s.material_of(t).emission_map ? s.mean_emission(t, scene::Scene::kWholeTriangle) : s.material_of(t).emission;
   return e;
 }
 }  // namespace

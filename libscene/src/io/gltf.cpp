@@ -27,6 +27,7 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "../text.hpp"
+#include "glb.hpp"
 #include "gltf_draco.hpp"
 #include "texels.hpp"
 
@@ -102,12 +103,9 @@ std::string required_extension_error(const std::string& e) {
 nlohmann::json document(const std::string& content, bool binary) {
   std::string_view text = content;
   if (binary) {
-    if (content.size() < 20) return nullptr;
-    std::uint32_t length = 0, kind = 0;
-    std::memcpy(&length, content.data() + 12, 4);
-    std::memcpy(&kind, content.data() + 16, 4);
-    if (kind != 0x4E4F534Au || length > content.size() - 20) return nullptr;
-    text = std::string_view(content).substr(20, length);
+    const auto chunks = detail::glb_chunks(content);
+    if (!chunks) return nullptr;
+    text = chunks->json;
   }
   const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
   return doc.is_object() ? doc : nlohmann::json(nullptr);
@@ -903,10 +901,10 @@ MeshData read_gltf(const std::string& path) {
   bool ok = false;
   // Draco-compressed primitives are decoded first (tinygltf 2.7 cannot): the same document
   // as a GLB whose accessors hold the decoded geometry.
-  const std::optional<std::string> decoded = detail::decode_draco(content, binary, dir.empty() ? "." : dir, path);
+  const std::optional<std::vector<unsigned char>> decoded = detail::decode_draco(content, binary, dir.empty() ? "." : dir, path);
   if (decoded) {
-    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(decoded->data()),
-                                     static_cast<unsigned int>(decoded->size()), dir.empty() ? "." : dir);
+    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, decoded->data(), static_cast<unsigned int>(decoded->size()),
+                                     dir.empty() ? "." : dir);
   } else if (binary) {
     ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(content.data()),
                                      static_cast<unsigned int>(content.size()), dir.empty() ? "." : dir);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../text.hpp"
+#include "glb.hpp"
 
 namespace qmcrad::scene::detail {
 
@@ -152,21 +153,14 @@ void decode_primitive(json& doc, std::string& bin, json& prim, const std::string
 
 }  // namespace
 
-std::optional<std::string> decode_draco(const std::string& content, bool binary, const std::string& dir,
-                                        const std::string& path) {
+std::optional<std::vector<unsigned char>> decode_draco(const std::string& content, bool binary, const std::string& dir,
+                                                       const std::string& path) {
   std::string_view text = content, bin;
   if (binary) {
-    if (content.size() < 20) return std::nullopt;
-    std::uint32_t length = 0;
-    std::memcpy(&length, content.data() + 12, 4);
-    if (length > content.size() - 20) return std::nullopt;
-    text = std::string_view(content).substr(20, length);
-    const std::size_t next = 20 + ((length + 3) & ~3u);
-    if (next + 8 <= content.size()) {
-      std::uint32_t bin_length = 0;
-      std::memcpy(&bin_length, content.data() + next, 4);
-      bin = std::string_view(content).substr(next + 8, std::min<std::size_t>(bin_length, content.size() - next - 8));
-    }
+    const auto chunks = glb_chunks(content);
+    if (!chunks) return std::nullopt;
+    text = chunks->json;
+    bin = chunks->bin;
   }
   json doc = json::parse(text, nullptr, false);
   if (!doc.is_object()) return std::nullopt;
@@ -186,20 +180,7 @@ std::optional<std::string> decode_draco(const std::string& content, bool binary,
       l.erase(std::remove(l.begin(), l.end(), kDraco), l.end());
     }
   doc["buffers"] = json::array({{{"byteLength", merged.size()}}});
-  std::string js = doc.dump();
-  while (js.size() % 4) js.push_back(' ');
-  while (merged.size() % 4) merged.push_back('\0');
-  std::string glb = "glTF";
-  auto u32 = [&](std::uint32_t x) { glb.append(reinterpret_cast<const char*>(&x), 4); };
-  u32(2);
-  u32(static_cast<std::uint32_t>(12 + 8 + js.size() + 8 + merged.size()));
-  u32(static_cast<std::uint32_t>(js.size()));
-  u32(0x4E4F534Au);  // JSON
-  glb += js;
-  u32(static_cast<std::uint32_t>(merged.size()));
-  u32(0x004E4942u);  // BIN
-  glb += merged;
-  return glb;
+  return glb_container(doc.dump(), merged);
 }
 
 }  // namespace qmcrad::scene::detail

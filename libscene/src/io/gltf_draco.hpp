@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace qmcrad::scene::detail {
 
@@ -14,6 +15,7 @@ namespace qmcrad::scene::detail {
 /// when the file uses no Draco. dir: where its external buffers are. Throws SceneError
 /// (Invalid, naming the JSON pointer) for a compressed primitive that does not decode, and
 /// (Unreadable) for a buffer that cannot be read.
-std::optional<std::string> decode_draco(const std::string& content, bool binary, const std::string& dir, const std::string& path);
+std::optional<std::vector<unsigned char>> decode_draco(const std::string& content, bool binary, const std::string& dir,
+                                                       const std::string& path);
 
 }  // namespace qmcrad::scene::detail

@@ -16,6 +16,7 @@
 #include "qmcrad/scene/files.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "../text.hpp"
+#include "glb.hpp"
 
 namespace qmcrad::scene {
 
@@ -429,25 +430,7 @@ class GlbBuilder {
   // The container: header, JSON chunk (padded with spaces), BIN chunk (padded with zeros).
   std::vector<unsigned char> container() const {
     const std::vector<unsigned char>& b = bin_.bytes();
-    std::string text = doc_.dump();
-    while (text.size() % 4) text.push_back(' ');
-    const auto total = static_cast<std::uint64_t>(12 + 8 + text.size() + 8 + b.size());
-    if (total > 0xffffffffu) throw std::invalid_argument("glb_bytes: the mesh needs more than 4 GiB, the .glb limit");
-    std::vector<unsigned char> out;
-    out.reserve(static_cast<std::size_t>(total));
-    auto u32 = [&out](std::uint32_t v) {
-      for (int k = 0; k < 4; ++k) out.push_back(static_cast<unsigned char>(v >> (8 * k)));
-    };
-    u32(0x46546C67);  // "glTF"
-    u32(2);
-    u32(static_cast<std::uint32_t>(total));
-    u32(static_cast<std::uint32_t>(text.size()));
-    u32(0x4E4F534A);  // "JSON"
-    out.insert(out.end(), text.begin(), text.end());
-    u32(static_cast<std::uint32_t>(b.size()));
-    u32(0x004E4942);  // "BIN"
-    out.insert(out.end(), b.begin(), b.end());
-    return out;
+    return detail::glb_container(doc_.dump(), std::string_view(reinterpret_cast<const char*>(b.data()), b.size()));
   }
 
   const GltfExport& e_;

@@ -141,7 +141,7 @@ class Emitters {
   Incident incident(const EmitterView& v, scene::Vec3 x, double u1, double u2, double epsilon) const {
     if (!v.lit) return {};
     switch (refs_[v.emitter].kind) {
-      case EmitterKind::Triangle: return TriangleLights::incident(s_, refs_[v.emitter].index, v, x, u1, u2, epsilon);
+      case EmitterKind::Triangle: return TriangleLights::incident(s_, refs_[v.emitter].index, varying_, v, x, u1, u2, epsilon);
       case EmitterKind::Point:
       case EmitterKind::Spot: return PointLights::incident(s_.light_sources[refs_[v.emitter].index], x);
       case EmitterKind::Directional: return DirectionalLights::incident(s_, s_.light_sources[refs_[v.emitter].index], x);

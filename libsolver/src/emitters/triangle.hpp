@@ -91,11 +91,12 @@ struct TriangleLights {
     v.sph = spherical_triangle(x, s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2));
   }
 
-  static Incident incident(const scene::Scene& s, std::uint32_t t, const EmitterView& v, scene::Vec3 x, double u1, double u2,
-                           double epsilon) {
+  // One sample of the light triangle t sends to x; varying as for emit().
+  static Incident incident(const scene::Scene& s, std::uint32_t t, bool varying, const EmitterView& v, scene::Vec3 x, double u1,
+                           double u2, double epsilon) {
     const scene::Vec3 A = s.vertex(t, 0), N = s.normal[t];
     Incident in;
-    const bool textured = s.material_of(t).emission_map.has_value() || s.material_of(t).mask;
+    const bool textured = varying && (s.material_of(t).emission_map || s.material_of(t).mask);
     in.radiance = s.material_of(t).emission;
     if (v.sph.valid) {
       in.direction = spherical_triangle_sample(v.sph, u1, u2);

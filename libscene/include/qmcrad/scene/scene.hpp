@@ -215,6 +215,7 @@ class Scene {
   /// barycentric corners (weights of vertices 0, 1, 2), from a lattice of points fine enough
   /// for the texels the sub-triangle covers (texture.cpp).
   using Corners = std::array<std::array<double, 3>, 3>;
+  static constexpr Corners kWholeTriangle{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
   Color mean_reflectance(std::size_t t, const Corners& corners) const;
   Color mean_emission(std::size_t t, const Corners& corners) const;
   /// Whether triangle t is cut out at that point (its material's mask: Material::mask).

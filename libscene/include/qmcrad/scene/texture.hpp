@@ -55,9 +55,8 @@ struct Texture {
   /// The linear RGBA value at (s, t), filtered and wrapped as the texture says.
   std::array<double, 4> lookup(double s, double t) const;
   /// The largest linear value of each channel over the image (the bound a walk's
-  /// truncation needs), and the mean of each.
+  /// truncation needs).
   std::array<double, 4> max() const;
-  std::array<double, 4> mean() const;
   friend bool operator==(const Texture&, const Texture&) = default;
 };
 
