@@ -199,7 +199,7 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   for (int pass = 0; pass < 2; ++pass)
     for (std::size_t i = 0; i < elements.size(); ++i) {
       const std::uint32_t t = elements[i].triangle;
-      const bool two = !scene.two_sided.empty() && scene.two_sided[t];
+      const bool two = scene.is_two_sided(t);
       if (two == (pass == 1)) order.push_back(i);
     }
   scene::GltfExport::TriangleArray element{"element", 1, true, {}}, triangle{"triangle", 1, true, {}}, area{"area", 1, false, {}},
@@ -229,7 +229,7 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
       }
       e.triangles.push_back(own);
     }
-    e.triangle_two_sided.push_back(!scene.two_sided.empty() && scene.two_sided[t] ? 1 : 0);
+    e.triangle_two_sided.push_back(scene.is_two_sided(t) ? 1 : 0);
     element.values.push_back(static_cast<double>(i));
     triangle.values.push_back(t);
     area.values.push_back(s.area[i]);

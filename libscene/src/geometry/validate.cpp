@@ -205,7 +205,7 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
   // edges of its own); a scene of two-sided faces only must enclose by itself.
   detail::Triangles one_sided;
   for (std::size_t k = 0; k < welded.size(); ++k)
-    if (s.two_sided.empty() || !s.two_sided[origin[k]]) one_sided.push_back(welded[k]);
+    if (!s.is_two_sided(origin[k])) one_sided.push_back(welded[k]);
   const EdgeCounts enclosure = one_sided.empty() ? edges : count_edges(one_sided);
   r.closed = !welded.empty() && enclosure.boundary == 0 && enclosure.non_manifold == 0;
 
@@ -303,7 +303,7 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
     }
     c.triangles.push_back(t);
     c.triangle_material.push_back(s.triangle_material[origin[f]]);
-    c.two_sided.push_back(s.two_sided.empty() ? 0 : s.two_sided[origin[f]]);
+    c.two_sided.push_back(s.is_two_sided(origin[f]) ? 1 : 0);
     if (!s.triangle_surface.empty()) c.triangle_surface.push_back(s.triangle_surface[origin[f]]);
   }
   out.unused_vertices_removed = s.vertices.size() - out.welded_vertices - c.vertices.size();
