@@ -15,6 +15,9 @@ option(QMCRAD_SANITIZE "Build with address and undefined-behaviour sanitizers" O
 option(QMCRAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QMCRAD_BUILD_BENCH "Build the benchmarks" ON)
 option(QMCRAD_MPI "Distributed particle pass with MPI (qmcrad-preprocess under mpirun)" ON)
+# The libraries static (the default: the tools as fast as one program) or shared (what the
+# Debian package ships: scripts/package.sh). Either way they install as one CMake package.
+option(BUILD_SHARED_LIBS "Build the four libraries as shared libraries" OFF)
 option(QMCRAD_FUZZ "libFuzzer harnesses of the readers under ASan and UBSan (needs clang; fuzz/)" OFF)
 if(QMCRAD_FUZZ)
   # Every object instrumented for coverage and the sanitizers; the harnesses add libFuzzer.
@@ -23,7 +26,14 @@ if(QMCRAD_FUZZ)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(QmcradWarnings)
+# Installed tools find shared libraries beside them wherever the prefix is moved ($ORIGIN),
+# unless the library directory is the system's own (a Debian package: no RPATH there).
+if(BUILD_SHARED_LIBS AND NOT CMAKE_INSTALL_FULL_LIBDIR IN_LIST CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES)
+  file(RELATIVE_PATH _lib_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/${_lib_from_bin}")
+endif()
 
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -43,13 +53,16 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/qmcrad/version.hpp @ONLY)
 add_library(qmcrad_version INTERFACE)
 add_library(qmcrad::version ALIAS qmcrad_version)
-target_include_directories(qmcrad_version INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+target_include_directories(qmcrad_version INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 add_subdirectory(libqmc)
 add_subdirectory(libscene)
 add_subdirectory(libimage)
 add_subdirectory(libsolver)
 add_subdirectory(apps)
+
+include(QmcradInstall)
 
 if(QMCRAD_BUILD_TESTS)
   enable_testing()

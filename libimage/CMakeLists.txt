@@ -20,7 +20,13 @@ set(_module_file "qmcrad_image_oiio${CMAKE_SHARED_MODULE_SUFFIX}")
 
 qmcrad_library(image SOURCES src/image.cpp src/io.cpp src/oiio_loader.cpp src/compare.cpp src/falsecolor.cpp
                PRIVATE_LINKS PkgConfig::OCIO ${CMAKE_DL_LIBS})
+# Installed beside the libraries, in lib/qmcrad/ (oiio_loader.cpp: where it is looked for).
+set(QMCRAD_MODULE_DIR ${CMAKE_INSTALL_LIBDIR}/qmcrad)
+file(RELATIVE_PATH _from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/qmcrad)
 target_compile_definitions(qmcrad_image PRIVATE QMCRAD_IMAGE_MODULE_NAME="${_module_file}"
-                           QMCRAD_IMAGE_MODULE_BUILD_PATH="${CMAKE_BINARY_DIR}/lib/qmcrad/${_module_file}")
+                           QMCRAD_IMAGE_MODULE_BUILD_PATH="${CMAKE_BINARY_DIR}/lib/qmcrad/${_module_file}"
+                           QMCRAD_IMAGE_MODULE_INSTALL_PATH="${CMAKE_INSTALL_FULL_LIBDIR}/qmcrad/${_module_file}"
+                           QMCRAD_IMAGE_MODULE_FROM_BIN="${_from_bin}")
+install(TARGETS qmcrad_image_oiio LIBRARY DESTINATION ${QMCRAD_MODULE_DIR} COMPONENT libraries)
 # Whatever links libimage can read and write files once it is built.
 add_dependencies(qmcrad_image qmcrad_image_oiio)

@@ -42,4 +42,7 @@ qmcrad_library(scene
     src/geometry/triangulate.cpp
     src/geometry/normals.cpp
     src/geometry/validate.cpp
-  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json embree qmcrad_scene_cgal $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)
+  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json embree $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)
+# The CGAL objects go into libscene itself (not as a linked target: an installed static
+# libscene would otherwise name an object library its users cannot have).
+target_sources(qmcrad_scene PRIVATE $<TARGET_OBJECTS:qmcrad_scene_cgal>)

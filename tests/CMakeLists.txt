@@ -30,6 +30,7 @@ qmcrad_test(qmc_tests
   LINKS qmcrad::qmc Boost::headers)
 
 add_subdirectory(apps)
+add_subdirectory(package)
 
 qmcrad_test(image_tests SOURCES image/image_test.cpp image/io_test.cpp image/compare_test.cpp LINKS qmcrad::image)
 qmcrad_test(scene_tests SOURCES scene/geometry_test.cpp scene/import_test.cpp scene/gltf_test.cpp scene/photometric_test.cpp scene/user_files_test.cpp

@@ -5,8 +5,14 @@
 # still made and says what is missing.
 set(QMCRAD_VIEWER_WWW ${PROJECT_BINARY_DIR}/viewer/www)
 set(QMCRAD_THREE ${PROJECT_BINARY_DIR}/viewer/node_modules/three)
-configure_file(qmcrad-view.py.in ${CMAKE_CURRENT_BINARY_DIR}/qmcrad-view
-  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE @ONLY)
+set(_exec OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+configure_file(qmcrad-view.py.in ${CMAKE_CURRENT_BINARY_DIR}/qmcrad-view FILE_PERMISSIONS ${_exec} @ONLY)
+# The installed script serves the installed page, found from where the script is.
+set(QMCRAD_VIEWER_WWW_BUILD ${QMCRAD_VIEWER_WWW})
+file(RELATIVE_PATH QMCRAD_VIEWER_WWW ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/qmcrad/viewer)
+configure_file(qmcrad-view.py.in ${CMAKE_CURRENT_BINARY_DIR}/install/qmcrad-view FILE_PERMISSIONS ${_exec} @ONLY)
+set(QMCRAD_VIEWER_WWW ${QMCRAD_VIEWER_WWW_BUILD})
+install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/install/qmcrad-view DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(EXISTS ${QMCRAD_THREE}/build/three.module.js)
   set(files
     ${PROJECT_SOURCE_DIR}/viewer/index.html ${PROJECT_SOURCE_DIR}/viewer/viewer.js
@@ -26,6 +32,7 @@ if(EXISTS ${QMCRAD_THREE}/build/three.module.js)
     list(APPEND outputs ${QMCRAD_VIEWER_WWW}/${rel})
   endforeach()
   add_custom_target(qmcrad-viewer-www ALL DEPENDS ${outputs})
+  install(DIRECTORY ${QMCRAD_VIEWER_WWW}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/qmcrad/viewer)
   set(QMCRAD_VIEWER_BUILT ON CACHE INTERNAL "the viewer page is in build/viewer/www")
 else()
   message(STATUS "qmcrad-view: no three.js in ${PROJECT_BINARY_DIR}/viewer/node_modules (scripts/test.sh runs npm ci there): the viewer's page is not built")

@@ -2,8 +2,10 @@
 // Where it looks, in order:
 //   1. $QMCRAD_IMAGE_MODULE, when set (then only there);
 //   2. beside the object holding this code: DIR/qmcrad/ (libimage as a shared library in
-//      lib/) and DIR/../lib/qmcrad/ (a program in bin/ with libimage linked in);
-//   3. the build tree's lib/qmcrad/, where the build puts it.
+//      the library directory) and DIR/<bin to lib>/qmcrad/ (a program in the install's
+//      bin/ with libimage linked in), so that a moved install still finds it;
+//   3. where `cmake --install` puts it for the configured prefix;
+//   4. the build tree's lib/qmcrad/, where the build puts it.
 
 #include <dlfcn.h>
 
@@ -15,7 +17,7 @@
 #include "qmcrad/image/image.hpp"
 
 #ifndef QMCRAD_IMAGE_MODULE_NAME
-#error "the build defines QMCRAD_IMAGE_MODULE_NAME and QMCRAD_IMAGE_MODULE_BUILD_PATH"
+#error "the build defines QMCRAD_IMAGE_MODULE_NAME, _BUILD_PATH, _INSTALL_PATH and _FROM_BIN"
 #endif
 
 namespace qmcrad::image::detail {
@@ -32,9 +34,10 @@ std::vector<std::string> candidates() {
     if (!ec) {
       const auto dir = self.parent_path();
       out.push_back((dir / "qmcrad" / QMCRAD_IMAGE_MODULE_NAME).string());
-      out.push_back((dir.parent_path() / "lib" / "qmcrad" / QMCRAD_IMAGE_MODULE_NAME).string());
+      out.push_back((dir / QMCRAD_IMAGE_MODULE_FROM_BIN / QMCRAD_IMAGE_MODULE_NAME).lexically_normal().string());
     }
   }
+  out.emplace_back(QMCRAD_IMAGE_MODULE_INSTALL_PATH);
   out.emplace_back(QMCRAD_IMAGE_MODULE_BUILD_PATH);
   return out;
 }

@@ -21,6 +21,13 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// kDefaultBounces made the walk's default M for this scene (the tools' rule).
+SolverSettings with_bounces(const scene::Scene& scene, SolverSettings settings) {
+  if (settings.bounces == kDefaultBounces)
+    settings.bounces = default_walk_bounces(scene.max_diffuse_reflectance(), settings.termination);
+  return settings;
+}
+
 }  // namespace
 
 Solution solution_of(const ParticlePass& pass, Tallies tallies, const SolverSettings& settings, std::uint64_t fingerprint) {
@@ -38,21 +45,21 @@ Solution solution_of(const ParticlePass& pass, Tallies tallies, const SolverSett
 
 Solver::Solver(const scene::Scene& scene, const scene::RayCaster& caster, const SolverSettings& settings,
                const SolveOptions& options, Distribution* distribution)
-    : scene_(scene), caster_(caster), settings_(settings), options_(options),
-      distribution_(distribution), walk_{settings.bounces, settings.termination, options.weight_window, settings.layout},
+    : scene_(scene), caster_(caster), settings_(with_bounces(scene, settings)), options_(options),
+      distribution_(distribution), walk_{settings_.bounces, settings_.termination, options.weight_window, settings_.layout},
       stop_(options.epsilon, options.window) {
-  check(settings);
-  const bool discrete = settings.termination == Termination::Discrete;
-  report_.dimensions = walk_dimensions(settings.bounces, discrete);
-  const std::uint32_t native = walk_native_dimensions(scene.max_diffuse_reflectance(), settings.termination);
+  check(settings_);
+  const bool discrete = settings_.termination == Termination::Discrete;
+  report_.dimensions = walk_dimensions(settings_.bounces, discrete);
+  const std::uint32_t native = walk_native_dimensions(scene.max_diffuse_reflectance(), settings_.termination);
   // Replicate r runs with its own seed; one replicate is the plain run.
-  for (std::uint32_t r = 0; r < settings.replicates; ++r)
+  for (std::uint32_t r = 0; r < settings_.replicates; ++r)
     sequences_.push_back(
-        walk_sequence(settings.sequence, report_.dimensions,
-                      replicate_seed(settings.sequence, settings.seed, r, settings.replicates, options.paths, report_.dimensions),
+        walk_sequence(settings_.sequence, report_.dimensions,
+                      replicate_seed(settings_.sequence, settings_.seed, r, settings_.replicates, options.paths, report_.dimensions),
                       options.paths, native));
   report_.native_dimensions = sequences_.front().native_dims();
-  if (!options_.refine.pilot_paths) options_.refine.pilot_paths = pilot_paths_for(settings.termination);
+  if (!options_.refine.pilot_paths) options_.refine.pilot_paths = pilot_paths_for(settings_.termination);
 }
 
 Solver::~Solver() = default;

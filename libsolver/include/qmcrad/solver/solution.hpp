@@ -20,10 +20,15 @@ class SolutionError : public std::runtime_error {
   explicit SolutionError(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// SolverSettings::bounces' default: the walk's M from default_walk_bounces for the scene's
+/// largest reflectance and the termination (qmcrad-preprocess's default), which a Solver
+/// puts in its solution's settings.
+inline constexpr std::uint32_t kDefaultBounces = 0xFFFFFFFFu;
+
 struct SolverSettings {
   std::string sequence = "sobol";
   std::uint64_t seed = 0;
-  std::uint32_t bounces = 0;
+  std::uint32_t bounces = kDefaultBounces;  ///< M: a path has at most M + 1 segments
   Termination termination = Termination::Roulette;
   Layout layout = Layout::Path;  ///< kept in the file's flags word (bit 0: element); files before it are Path
   std::uint32_t replicates = 1;  ///< > 1: R randomised replicates (seeds seed .. seed+R-1), tallies summed
