@@ -54,10 +54,10 @@ Solver::Solver(const scene::Scene& scene, const scene::RayCaster& caster, const 
   const std::uint32_t native = walk_native_dimensions(scene.max_diffuse_reflectance(), settings_.termination);
   // Replicate r runs with its own seed; one replicate is the plain run.
   for (std::uint32_t r = 0; r < settings_.replicates; ++r)
-    sequences_.push_back(
-        walk_sequence(settings_.sequence, report_.dimensions,
-                      replicate_seed(settings_.sequence, settings_.seed, r, settings_.replicates, options.paths, report_.dimensions),
-                      options.paths, native));
+    sequences_.push_back(walk_sequence(
+        settings_.sequence, report_.dimensions,
+        replicate_seed(settings_.sequence, settings_.seed, r, settings_.replicates, options.paths, report_.dimensions),
+        options.paths, native));
   report_.native_dimensions = sequences_.front().native_dims();
   if (!options_.refine.pilot_paths) options_.refine.pilot_paths = pilot_paths_for(settings_.termination);
 }
