@@ -35,6 +35,13 @@ if(BUILD_SHARED_LIBS AND NOT CMAKE_INSTALL_FULL_LIBDIR IN_LIST CMAKE_CXX_IMPLICI
   set(CMAKE_INSTALL_RPATH "$ORIGIN/${_lib_from_bin}")
 endif()
 
+# Debian's python3 (whose python3-numpy the module and the tests use), not another one
+# first on PATH; -DPython3_EXECUTABLE=... chooses any other.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python 3 interpreter")
+endif()
+option(QMCRAD_PYTHON "Build the Python module qmcrad when pybind11 is found (python/)" ON)
+
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
 # MPI for the distributed particle pass (apps/qmcrad-preprocess/distributed.hpp).
@@ -61,6 +68,9 @@ add_subdirectory(libscene)
 add_subdirectory(libimage)
 add_subdirectory(libsolver)
 add_subdirectory(apps)
+if(QMCRAD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 include(QmcradInstall)
 

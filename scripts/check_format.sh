@@ -6,7 +6,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-mapfile -t files < <(find apps bench fuzz lib* tests -name '*.cpp' -o -name '*.hpp' | grep -v '/fixtures/' | sort)
+mapfile -t files < <(find apps bench examples fuzz lib* python tests -name '*.cpp' -o -name '*.hpp' | grep -v '/fixtures/' | sort)
 if [ "${1:-}" = "--fix" ]; then
   clang-format -i "${files[@]}"
   exit 0

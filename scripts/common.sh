@@ -17,6 +17,8 @@ QMCRAD_PACKAGES=(
   libopenmpi-dev openmpi-bin
   # scripts/make_scenes.py and make_large_scene.py, and the tests that run them.
   python3
+  # The Python module (python/) and its test.
+  python3-dev pybind11-dev python3-numpy
 )
 
 qmcrad_log() { printf '==> %s\n' "$*" >&2; }

@@ -31,6 +31,7 @@ qmcrad_test(qmc_tests
 
 add_subdirectory(apps)
 add_subdirectory(package)
+add_subdirectory(python)
 
 qmcrad_test(image_tests SOURCES image/image_test.cpp image/io_test.cpp image/compare_test.cpp LINKS qmcrad::image)
 qmcrad_test(scene_tests SOURCES scene/geometry_test.cpp scene/import_test.cpp scene/gltf_test.cpp scene/photometric_test.cpp scene/user_files_test.cpp

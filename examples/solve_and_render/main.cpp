@@ -63,10 +63,10 @@ int main(int argc, char** argv) try {
   std::printf("triangles %zu\nelements %zu\npaths %llu\n", scene.triangle_count(), solution.area.size(),
               static_cast<unsigned long long>(solution.tallies.paths));
   std::printf("total power %.6g %.6g %.6g W\n", solution.total_power.r, solution.total_power.g, solution.total_power.b);
-  std::printf("illuminance mean %.6g lux, min %.6g, max %.6g; luminance mean %.6g cd/m^2\n", light.all.e_mean,
-              light.all.e_min, light.all.e_max, light.all.l_mean);
-  std::printf("image %ux%u, %llu eye rays, written to %s\n", r.width, r.height,
-              static_cast<unsigned long long>(r.stats.eye_rays), argv[2]);
+  std::printf("illuminance mean %.6g lux, min %.6g, max %.6g; luminance mean %.6g cd/m^2\n", light.all.e_mean, light.all.e_min,
+              light.all.e_max, light.all.l_mean);
+  std::printf("image %ux%u, %llu eye rays, written to %s\n", r.width, r.height, static_cast<unsigned long long>(r.stats.eye_rays),
+              argv[2]);
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "solve_and_render: error: %s\n", e.what());

@@ -3,7 +3,8 @@
 #    includes only the standard library and qmcrad's own headers (package.public_includes).
 #  - package.consumer: the build installed into a fresh prefix; examples/solve_and_render
 #    configured against it (find_package) and built with pkg-config too; both programs and
-#    the installed tools run on the Cornell box: the images must be identical.
+#    the installed tools run on the Cornell box: the images must be identical. The
+#    installed Python module imports from the prefix and renders the same image.
 
 file(GLOB_RECURSE _headers RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib*/include/qmcrad/*.hpp)
 set(_sources)
@@ -29,6 +30,7 @@ find_package(PkgConfig QUIET)
 add_test(NAME package.consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
           -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER} -DPKG_CONFIG=${PKG_CONFIG_EXECUTABLE}
+          -DPYTHON=$<$<BOOL:${QMCRAD_PYTHON_BUILT}>:${Python3_EXECUTABLE}> -DPYTHON_DIR=${QMCRAD_PYTHON_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_consumer.cmake)
 # It installs the whole build: alone, so that no other test's outputs are half-written.
 set_tests_properties(package.consumer PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)

@@ -1,5 +1,6 @@
 # package.consumer (see CMakeLists.txt). Inputs: BUILD, SOURCE, WORK, LIBDIR, GENERATOR, CXX,
-# PKG_CONFIG (empty: the pkg-config build is skipped).
+# PKG_CONFIG (empty: the pkg-config build is skipped), PYTHON and PYTHON_DIR (empty: the
+# module is not built).
 function(run what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -49,4 +50,20 @@ if(PKG_CONFIG)
   run("the pkg-config example" ${WORK}/pc_example ${scene} ${WORK}/pc.exr 100000 4)
   run("comparing the pkg-config example's image" ${prefix}/bin/qmcrad-compare ${WORK}/pc.exr ${WORK}/tools.exr --fail 0 --warn 0)
   message(STATUS "the pkg-config build's image equals them too")
+endif()
+
+if(PYTHON)
+  # The module from the prefix alone (not the build's), with the prefix's tools' image.
+  set(ENV{PYTHONPATH} ${prefix}/${PYTHON_DIR})
+  run("the installed Python module" ${PYTHON} -c "
+import os, sys, numpy as np, qmcrad
+assert qmcrad.__file__.startswith(os.path.realpath('${prefix}')) or qmcrad.__file__.startswith('${prefix}'), qmcrad.__file__
+scene = qmcrad.load_scene('${scene}')
+image, stats = qmcrad.render(scene, qmcrad.solve(scene, paths=100000), spp=4)
+qmcrad.write_image(image, '${WORK}/python.exr')
+print(qmcrad.__version__, qmcrad.__file__)
+")
+  message(STATUS "python: ${out}")
+  run("comparing the Python module's image" ${prefix}/bin/qmcrad-compare ${WORK}/python.exr ${WORK}/tools.exr --fail 0 --warn 0)
+  message(STATUS "the installed Python module's image equals them too")
 endif()

@@ -1,0 +1,74 @@
+"""qmcrad: quasi-Monte Carlo radiosity, from Python.
+
+The C++ libraries as the tools use them, with numpy arrays in and out. The same settings
+give the same numbers as the tools, bit for bit:
+
+    import qmcrad
+    pts = qmcrad.sequence("sobol-owen", 1024, 4, seed=7)     # == qmcrad-seq's points
+    d = qmcrad.discrepancy(pts, "l2star")                     # == qmcrad-seq --discrepancy
+    scene = qmcrad.load_scene("data/scenes/cornell-box/scene.toml")
+    sol = qmcrad.solve(scene, paths=100000)                   # == qmcrad-preprocess
+    img, stats = qmcrad.render(scene, sol, spp=4)             # == qmcrad-render
+    qmcrad.write_image(img, "box.exr")
+
+Functions
+---------
+sequence(name, count, dims, start=0, seed=0, points=0, padding="none")
+    count x dims float64 array: points start .. start+count-1 of the sequence `name`
+    (sequences() lists them; qmcrad-seq --list). points: Hammersley's N (default
+    start + count). A seed that changes nothing is refused (ValueError), as by qmcrad-seq.
+discrepancy(points, kind="l2star")
+    The L2-star ("l2star", Warnock's formula) or star ("star") discrepancy of an (N, dims)
+    array of points in [0, 1)^dims.
+load_scene(path) -> Scene
+    A scene file (.toml) or a mesh (.obj, .ply, .off, .stl, .gltf, .glb). Scene has the
+    arrays vertices (V, 3), triangles (T, 3), triangle_material (T,), area (T,), normals
+    (T, 3), emissive_triangles, and the lists materials, light_sources, lights (per kind of
+    emitter, as qmcrad-preprocess --json), cameras, warnings.
+solve(scene, *, paths=100000, sequence="sobol", seed=0, bounces=None, termination="roulette",
+      layout="path", refine=None, refine_tolerance=0.02, max_elements=0, refine_paths=0,
+      max_level=6, replicates=1, epsilon=0, delta_n=1000, window=2, target_error=0,
+      weight_window=..., analytic=False, analytic_reflectance=None, analytic_emission=None,
+      threads=0) -> Solution
+    The particle pass with qmcrad-preprocess's settings and defaults (refine None: "auto",
+    or "none" with replicates; bounces None: the walk's default M; threads 0: every core;
+    the result does not depend on it). Solution has per-element arrays area, triangle,
+    emitted, reflected, reflected_back, radiance (emitted + reflected), irradiance (W/m^2
+    per channel), illuminance (lux), the run's figures (a dict: qmcrad-preprocess --json's
+    keys), photometry(scene), errors(reference=None) (against the analytic solution, or a
+    reference solution), save(path) (a .qrs file qmcrad-render reads).
+read_solution(path) -> Solution
+    A solution file written by qmcrad-preprocess (its figures are empty).
+render(scene, solution, camera=None, *, width=0, height=0, spp=4, gather=16, max_spp=0,
+       pixel_error=0.02, light_samples=1, light_choice="auto", pixel_samples="owen-sobol",
+       quantity="radiance", neighbours=True, smooth=False, crease_angle=30,
+       background=(0, 0, 0), seed=0, threads=0) -> (image, stats)
+    The gather pass with qmcrad-render's settings: image is a (height, width, 3) float32
+    array of linear radiance (quantity "illuminance": E/pi); camera a name, an index or None
+    (the scene's first).
+write_image(image, path, *, exposure=0, half=True), read_image(path)
+    Through libimage: EXR/HDR linear, PNG/JPEG/TIFF display-referred, as the tools write.
+
+Errors are Python exceptions carrying the tools' messages: SceneError (a file that cannot
+be read, naming it and the line), SolutionError, ImageError, WriteError, and ValueError for
+a setting the libraries refuse.
+"""
+
+from ._qmcrad import (  # noqa: F401
+    __version__,
+    ImageError,
+    Scene,
+    SceneError,
+    Solution,
+    SolutionError,
+    WriteError,
+    discrepancy,
+    load_scene,
+    read_image,
+    read_solution,
+    render,
+    sequence,
+    sequences,
+    solve,
+    write_image,
+)

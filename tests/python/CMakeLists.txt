@@ -1,0 +1,9 @@
+# The Python module against the tools (test_qmcrad.py), when it is built.
+if(QMCRAD_PYTHON_BUILT)
+  add_test(NAME python.module COMMAND ${Python3_EXECUTABLE} -m unittest -v test_qmcrad
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python.module PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;QMCRAD_SEQ=$<TARGET_FILE:qmcrad-seq>;QMCRAD_PREPROCESS=$<TARGET_FILE:qmcrad-preprocess>;QMCRAD_RENDER=$<TARGET_FILE:qmcrad-render>;QMCRAD_DATA=${PROJECT_SOURCE_DIR}/data;QMCRAD_FIXTURES=${PROJECT_SOURCE_DIR}/tests/scene/fixtures;PYTHONDONTWRITEBYTECODE=1")
+else()
+  qmcrad_skipped_test(python.module "needs the Python module (apt-get install pybind11-dev python3-dev python3-numpy)")
+endif()

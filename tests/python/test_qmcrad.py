@@ -1,0 +1,163 @@
+"""The Python module against the tools: the same settings must give the same numbers.
+
+Run by ctest (tests/python/CMakeLists.txt) with PYTHONPATH at the module and the tools'
+paths in QMCRAD_SEQ, QMCRAD_PREPROCESS, QMCRAD_RENDER; QMCRAD_DATA is the repository's
+data/, QMCRAD_FIXTURES tests/scene/fixtures/.
+"""
+
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+
+import qmcrad
+
+SEQ, PRE, REN = (os.environ[k] for k in ("QMCRAD_SEQ", "QMCRAD_PREPROCESS", "QMCRAD_RENDER"))
+DATA, FIXTURES = os.environ["QMCRAD_DATA"], os.environ["QMCRAD_FIXTURES"]
+BOX = os.path.join(DATA, "scenes", "cornell-box", "scene.toml")
+CUBE = os.path.join(DATA, "scenes", "cube", "scene.toml")
+
+
+def tool(*args):
+    return subprocess.run(args, check=True, capture_output=True, text=True).stdout
+
+
+def tool_points(*args):
+    # qmcrad-seq prints %.17g, which reads back to the same double.
+    return np.array([[float(x) for x in line.split()] for line in tool(SEQ, *args).splitlines()])
+
+
+class Sequences(unittest.TestCase):
+    CASES = [  # name, count, dims, start, seed
+        ("sobol", 257, 6, 0, 0),
+        ("sobol-owen", 300, 5, 11, 5),
+        ("sobol-shift", 64, 3, 0, 9),
+        ("halton", 200, 8, 1000, 0),
+        ("halton-owen", 128, 4, 3, 2),
+        ("faure-perm", 125, 5, 0, 4),
+        ("hammersley", 100, 3, 0, 0),
+        ("lcg", 50, 4, 7, 3),
+        ("random", 64, 7, 0, 1),
+    ]
+
+    def test_points_equal_qmcrad_seq_bit_for_bit(self):
+        for name, count, dims, start, seed in self.CASES:
+            with self.subTest(name=name):
+                args = ["--sequence", name, "--count", str(count), "--dims", str(dims), "--start", str(start)]
+                if seed:
+                    args += ["--seed", str(seed)]
+                ours = qmcrad.sequence(name, count, dims, start=start, seed=seed)
+                self.assertEqual(ours.shape, (count, dims))
+                self.assertEqual(ours.dtype, np.float64)
+                self.assertTrue(np.array_equal(ours, tool_points(*args)), name)
+
+    def test_discrepancy_equals_qmcrad_seq(self):
+        for kind, count in (("l2star", 1000), ("star", 64)):
+            with self.subTest(kind=kind):
+                pts = qmcrad.sequence("halton", count, 2)
+                expected = float(tool(SEQ, "--sequence", "halton", "--count", str(count), "--dims", "2", "--discrepancy", kind))
+                self.assertEqual(qmcrad.discrepancy(pts, kind), expected)
+
+    def test_refusals_name_the_setting(self):
+        with self.assertRaisesRegex(ValueError, "unknown sequence 'sobolx'"):
+            qmcrad.sequence("sobolx", 4, 2)
+        with self.assertRaisesRegex(ValueError, "seed needs a randomised sequence"):
+            qmcrad.sequence("sobol", 4, 2, seed=1)
+        with self.assertRaisesRegex(ValueError, "l2star or star"):
+            qmcrad.discrepancy(np.zeros((4, 2)), "l1")
+        self.assertIn("sobol-owen", [s["name"] for s in qmcrad.sequences()])
+
+
+class Scenes(unittest.TestCase):
+    def test_arrays(self):
+        s = qmcrad.load_scene(BOX)
+        t = s.triangle_count
+        self.assertEqual(s.triangles.shape, (t, 3))
+        self.assertEqual(s.triangle_material.shape, (t,))
+        self.assertEqual(s.vertices.shape[1], 3)
+        self.assertLess(int(s.triangles.max()), s.vertices.shape[0])
+        # The triangles' areas from the arrays equal the scene's own.
+        v = s.vertices[s.triangles]
+        area = 0.5 * np.linalg.norm(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]), axis=1)
+        self.assertTrue(np.allclose(area, s.area, rtol=1e-12, atol=0))
+        emitting = [i for i, m in enumerate(s.materials) if max(m["emission"]) > 0]
+        self.assertTrue(emitting)
+        self.assertTrue(all(s.triangle_material[k] in emitting for k in s.emissive_triangles))
+        self.assertEqual(s.cameras[0]["name"], "main")
+        self.assertEqual(s.lights[0]["kind"], "surfaces")
+
+    def test_light_sources(self):
+        s = qmcrad.load_scene(os.path.join(DATA, "scenes", "office-downlights", "scene.toml"))
+        self.assertTrue(s.light_sources)
+        self.assertEqual({l["kind"] for l in s.light_sources}, {"goniometric"})
+
+    def test_a_broken_file_raises_with_its_line(self):
+        with self.assertRaisesRegex(qmcrad.SceneError, r"no_version_bad_index\.ply:13: vertex index 5 out of range"):
+            qmcrad.load_scene(os.path.join(FIXTURES, "users", "no_version_bad_index.ply"))
+        with self.assertRaisesRegex(qmcrad.SceneError, "cannot open"):
+            qmcrad.load_scene(os.path.join(FIXTURES, "no such file.obj"))
+
+
+class SolveAndRender(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.box = qmcrad.load_scene(BOX)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.tmp.name, name)
+
+    def test_the_furnace_equals_qmcrad_preprocess(self):
+        # The paper's test: rho = L0 = 1/2 everywhere, so L = L0 / (1 - rho) = 1 exactly.
+        cube = qmcrad.load_scene(CUBE)
+        ours = qmcrad.solve(cube, paths=1 << 16, analytic=True, refine="none", sequence="sobol-owen", seed=3, threads=2)
+        out = self.path("cube.qrs")
+        figures = json.loads(tool(PRE, CUBE, "--analytic", "--paths", str(1 << 16), "--refine", "none", "--sequence",
+                                  "sobol-owen", "--seed", "3", "--threads", "1", "-o", out, "--json"))
+        theirs = qmcrad.read_solution(out)
+        for name in ("area", "emitted", "reflected", "radiance", "illuminance"):
+            self.assertTrue(np.array_equal(getattr(ours, name), getattr(theirs, name)), name)
+        for key in ("paths", "rays", "bounces", "dimensions", "native_dimensions", "elements", "triangles",
+                    "escaped_fraction", "truncated_fraction", "back_face_hits", "unhit_triangles", "termination",
+                    "layout", "sequence", "seed", "analytic", "lights"):
+            self.assertEqual(ours.figures[key], figures[key], key)
+        self.assertEqual(ours.figures["photometry"]["all"], figures["photometry"]["all"])
+        errors = ours.errors()
+        # 2^16 Owen-scrambled paths on the 4 x 4 cube's 96 triangles: about 1% per triangle.
+        self.assertLess(errors["rmse_area"], 0.02)
+        self.assertTrue(np.all(np.abs(ours.radiance - 1) < 0.1))
+
+    def test_render_equals_qmcrad_render(self):
+        sol = qmcrad.solve(self.box, paths=100000)
+        self.assertEqual(sol.figures["refine"]["mode"], "auto")
+        sol.save(self.path("box.qrs"))
+        tool(PRE, BOX, "--paths", "100000", "-o", self.path("tool.qrs"))
+        self.assertTrue(np.array_equal(qmcrad.read_solution(self.path("tool.qrs")).radiance, sol.radiance))
+        image, stats = qmcrad.render(self.box, sol, spp=4, light_choice="local", smooth=True)
+        self.assertEqual(image.shape, (256, 256, 3))
+        self.assertEqual(stats["light_choice"], "local")
+        tool(REN, BOX, self.path("box.qrs"), "--spp", "4", "--light-choice", "local", "--smooth",
+             "-o", self.path("tool.exr"))
+        # Both through the same half-float EXR writer: equal to the bit.
+        qmcrad.write_image(image, self.path("ours.exr"))
+        self.assertTrue(np.array_equal(qmcrad.read_image(self.path("ours.exr")), qmcrad.read_image(self.path("tool.exr"))))
+
+    def test_refusals(self):
+        with self.assertRaisesRegex(ValueError, "termination"):
+            qmcrad.solve(self.box, paths=10, termination="forever")
+        sol = qmcrad.solve(self.box, paths=1000, refine="none")
+        with self.assertRaisesRegex(ValueError, "no camera 'side'.*cameras: main"):
+            qmcrad.render(self.box, sol, "side")
+        with self.assertRaises(qmcrad.SolutionError):
+            qmcrad.render(qmcrad.load_scene(CUBE), sol)
+
+
+if __name__ == "__main__":
+    unittest.main()
