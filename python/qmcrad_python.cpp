@@ -34,6 +34,7 @@
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/solution_file.hpp"
 #include "qmcrad/solver/solve.hpp"
+#include "qmcrad/solver/walk.hpp"
 #include "qmcrad/version.hpp"
 
 namespace py = pybind11;
@@ -523,6 +524,9 @@ PYBIND11_MODULE(_qmcrad, m) {
         py::arg("points") = 0, py::arg("padding") = "none");
   m.def("sequences", &sequences);
   m.def("discrepancy", &discrepancy, py::arg("points"), py::arg("kind") = "l2star");
+  m.def("replicate_seed", &sv::replicate_seed, py::arg("name"), py::arg("seed"), py::arg("replicate"), py::arg("replicates"),
+        py::arg("points"), py::arg("dims"));
+  m.def("walk_dimensions", &sv::walk_dimensions, py::arg("bounces"), py::arg("discrete") = false);
 
   py::class_<PyScene>(m, "Scene")
       .def_property_readonly("source", [](const PyScene& s) { return s.scene->source; })

@@ -20,6 +20,10 @@ sequence(name, count, dims, start=0, seed=0, points=0, padding="none")
 discrepancy(points, kind="l2star")
     The L2-star ("l2star", Warnock's formula) or star ("star") discrepancy of an (N, dims)
     array of points in [0, 1)^dims.
+replicate_seed(name, seed, replicate, replicates, points, dims), walk_dimensions(bounces)
+    The seed of replicate r of R as qmcrad-preprocess --replicates and qmcrad-study make it
+    (seed + r, or for lcg/icg disjoint stretches of points x dims), and a walk's dimensions
+    (2M + 4).
 load_scene(path) -> Scene
     A scene file (.toml) or a mesh (.obj, .ply, .off, .stl, .gltf, .glb). Scene has the
     arrays vertices (V, 3), triangles (T, 3), triangle_material (T,), area (T,), normals
@@ -66,9 +70,11 @@ from ._qmcrad import (  # noqa: F401
     load_scene,
     read_image,
     read_solution,
+    replicate_seed,
     render,
     sequence,
     sequences,
     solve,
+    walk_dimensions,
     write_image,
 )
