@@ -46,7 +46,10 @@ if(PKG_CONFIG)
   run("pkg-config" ${PKG_CONFIG} --cflags --libs --static qmcrad)
   string(STRIP "${out}" flags)
   separate_arguments(flags UNIX_COMMAND "${flags}")
-  run("building the example with pkg-config" ${CXX} -std=c++20 -O2 ${WORK}/solve_and_render/main.cpp -o ${WORK}/pc_example ${flags})
+  # A shared install outside the loader's paths is found through the program's RPATH, as a
+  # user would link it (a static one ignores it).
+  run("building the example with pkg-config" ${CXX} -std=c++20 -O2 ${WORK}/solve_and_render/main.cpp -o ${WORK}/pc_example ${flags}
+      -Wl,-rpath,${prefix}/${LIBDIR})
   run("the pkg-config example" ${WORK}/pc_example ${scene} ${WORK}/pc.exr 100000 4)
   run("comparing the pkg-config example's image" ${prefix}/bin/qmcrad-compare ${WORK}/pc.exr ${WORK}/tools.exr --fail 0 --warn 0)
   message(STATUS "the pkg-config build's image equals them too")
