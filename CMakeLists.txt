@@ -15,8 +15,9 @@ option(QMCRAD_SANITIZE "Build with address and undefined-behaviour sanitizers" O
 option(QMCRAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QMCRAD_BUILD_BENCH "Build the benchmarks" ON)
 option(QMCRAD_MPI "Distributed particle pass with MPI (qmcrad-preprocess under mpirun)" ON)
-# The libraries static (the default: the tools as fast as one program) or shared (what the
-# Debian package ships: scripts/package.sh). Either way they install as one CMake package.
+# The libraries static (the default: the tools as fast as one program) or shared (a
+# package for others to link needs nothing but them then). Either way they install as one
+# CMake package (cmake/QmcradInstall.cmake).
 option(BUILD_SHARED_LIBS "Build the four libraries as shared libraries" OFF)
 option(QMCRAD_FUZZ "libFuzzer harnesses of the readers under ASan and UBSan (needs clang; fuzz/)" OFF)
 if(QMCRAD_FUZZ)

@@ -6,7 +6,7 @@
 #   lib/cmake/qmcrad/              qmcradConfig.cmake, its version file, the targets
 #   lib/pkgconfig/qmcrad.pc
 #   share/qmcrad/viewer/           the viewer's page (when built)
-#   share/man/man1/, share/bash-completion/completions/   (cmake/QmcradDocs.cmake)
+#   lib/python3.../qmcrad/         the Python module (python/CMakeLists.txt says where)
 # The libraries' public headers include only the standard library, so a shared build's
 # package needs nothing else; a static one's users link the libraries' own dependencies,
 # which qmcradConfig.cmake finds for them (CGAL among them, never in a header).
