@@ -74,6 +74,8 @@ if(QMCRAD_PYTHON)
 endif()
 
 include(QmcradInstall)
+include(QmcradDocs)
+include(QmcradPackage)
 
 if(QMCRAD_BUILD_TESTS)
   enable_testing()

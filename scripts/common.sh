@@ -56,6 +56,8 @@ qmcrad_install_test_tools() {
   # clang-format, clang and its libFuzzer runtime (a recommendation of clang, not a dependency).
   command -v clang-format >/dev/null || pkgs+=(clang-format)
   command -v clang++ >/dev/null || pkgs+=(clang)
+  # The man pages (help2man) and their test; scripts/package.sh needs them too.
+  command -v help2man >/dev/null || pkgs+=(help2man)
   if command -v dpkg-query >/dev/null && ! dpkg-query -W -f='${Status}' libclang-rt-14-dev 2>/dev/null | grep -q 'install ok installed'; then
     pkgs+=(libclang-rt-14-dev)
   fi

@@ -4,7 +4,9 @@
 # build/viewer/node_modules), go to build/viewer/www. Without the modules the script is
 # still made and says what is missing.
 set(QMCRAD_VIEWER_WWW ${PROJECT_BINARY_DIR}/viewer/www)
-set(QMCRAD_THREE ${PROJECT_BINARY_DIR}/viewer/node_modules/three)
+# The npm modules (three.js): the build's own, or another build's (scripts/package.sh).
+set(QMCRAD_VIEWER_MODULES ${PROJECT_BINARY_DIR}/viewer/node_modules CACHE PATH "The viewer's npm modules (three.js)")
+set(QMCRAD_THREE ${QMCRAD_VIEWER_MODULES}/three)
 set(_exec OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 configure_file(qmcrad-view.py.in ${CMAKE_CURRENT_BINARY_DIR}/qmcrad-view FILE_PERMISSIONS ${_exec} @ONLY)
 # The installed script serves the installed page, found from where the script is.

@@ -34,3 +34,15 @@ add_test(NAME package.consumer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_consumer.cmake)
 # It installs the whole build: alone, so that no other test's outputs are half-written.
 set_tests_properties(package.consumer PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+
+# The man pages (help2man, cmake/QmcradDocs.cmake): each has its tool's options, exit status
+# and SEE ALSO. Bash completion (share/qmcrad-completion.bash): options, listed values and
+# sequence names come from the tools themselves.
+if(QMCRAD_MAN_PAGES)
+  add_test(NAME package.man_pages COMMAND ${CMAKE_COMMAND} "-DPAGES=${QMCRAD_MAN_PAGES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_man.cmake)
+else()
+  qmcrad_skipped_test(package.man_pages "needs help2man (apt-get install help2man)")
+endif()
+add_test(NAME package.bash_completion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_completion.sh ${PROJECT_SOURCE_DIR}/share/qmcrad-completion.bash
+          $<TARGET_FILE:qmcrad-preprocess> $<TARGET_FILE:qmcrad-render> $<TARGET_FILE_DIR:qmcrad-seq>)
