@@ -9,7 +9,7 @@
 #   lib/python3.../qmcrad/         the Python module (python/CMakeLists.txt says where)
 # The libraries' public headers include only the standard library, so a shared build's
 # package needs nothing else; a static one's users link the libraries' own dependencies,
-# which qmcradConfig.cmake finds for them (CGAL among them, never in a header).
+# which qmcradConfig.cmake finds for them (not CGAL: its code's libraries are named alone).
 include(CMakePackageConfigHelpers)
 
 set(QMCRAD_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/qmcrad)

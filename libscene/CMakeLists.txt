@@ -14,6 +14,18 @@ target_include_directories(qmcrad_scene_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(qmcrad_scene_cgal PRIVATE CGAL::CGAL CGAL::TBB_support qmcrad::warnings)
 set_target_properties(qmcrad_scene_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# What the CGAL objects need at link time, without CGAL's targets: the libraries CGAL::CGAL
+# names (GMP, MPFR), TBB (CGAL::TBB_support) and threads. An installed static libscene
+# then names these alone, and its users need no CGAL (qmcradConfig.cmake).
+find_package(Threads REQUIRED)
+get_target_property(_cgal_libs CGAL::CGAL INTERFACE_LINK_LIBRARIES)
+set(_cgal_links TBB::tbb Threads::Threads)
+foreach(lib ${_cgal_libs})
+  if(lib MATCHES "^/")  # a library file; its targets (Boost, Threads) are headers or here
+    list(APPEND _cgal_links $<LINK_ONLY:${lib}>)
+  endif()
+endforeach()
+
 qmcrad_library(scene
   SOURCES
     src/scene.cpp
@@ -42,7 +54,7 @@ qmcrad_library(scene
     src/geometry/triangulate.cpp
     src/geometry/normals.cpp
     src/geometry/validate.cpp
-  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json embree $<LINK_ONLY:CGAL::CGAL> $<LINK_ONLY:CGAL::TBB_support>)
+  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json embree ${_cgal_links})
 # The CGAL objects go into libscene itself (not as a linked target: an installed static
 # libscene would otherwise name an object library its users cannot have).
 target_sources(qmcrad_scene PRIVATE $<TARGET_OBJECTS:qmcrad_scene_cgal>)
