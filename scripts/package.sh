@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The Debian package: a shared-library build for /usr (build-deb/, apart from the test
 # build), then `cpack -G DEB`; prints the .deb's path. Installs what it needs (the build's
-# packages, help2man for the man pages, dpkg-dev for dpkg-shlibdeps).
+# packages, help2man for the man pages, dpkg-dev and file for dpkg-shlibdeps).
 #
 #   scripts/package.sh            -> out/qmcrad_<version>_<arch>.deb
 #   sudo apt-get install ./out/qmcrad_*.deb
@@ -9,7 +9,7 @@
 # The viewer's page goes in when its npm modules are there (scripts/test.sh installs them
 # in build/viewer/node_modules); without them the package has every tool but the page.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
-QMCRAD_PACKAGES+=(help2man dpkg-dev)
+QMCRAD_PACKAGES+=(help2man dpkg-dev file)  # file: CPack reads the binaries with it
 qmcrad_install_deps
 deb_build=${QMCRAD_DEB_BUILD_DIR:-$QMCRAD_ROOT/build-deb}
 modules=$QMCRAD_BUILD_DIR/viewer/node_modules
