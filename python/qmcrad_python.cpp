@@ -541,7 +541,8 @@ PYBIND11_MODULE(_qmcrad, m) {
       .def_property_readonly("triangles",
                              [](const PyScene& s) {
                                py::array_t<std::uint32_t> a({s.scene->triangle_count(), std::size_t{3}});
-                               std::copy_n(s.scene->triangles.front().data(), s.scene->triangle_count() * 3, a.mutable_data());
+                               for (std::size_t t = 0; t < s.scene->triangle_count(); ++t)
+                                 std::copy_n(s.scene->triangles[t].data(), 3, a.mutable_data() + 3 * t);
                                return a;
                              })
       .def_property_readonly("triangle_material",
