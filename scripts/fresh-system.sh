@@ -145,4 +145,8 @@ if [ $package -eq 1 ]; then
   step use-package in_root2 bash /tmp/qmcrad/check_package.sh
   grep '^check-package:' "$dir/use-package.log" || true
 fi
-echo "fresh-system: the README's commands pass on a new bookworm system ($((SECONDS - t_start)) s)"
+done=()
+[ $test -eq 1 ] && done+=("scripts/test.sh")
+[ $demo -eq 1 ] && done+=("scripts/demo.sh")
+[ $package -eq 1 ] && done+=("the .deb installed and used")
+echo "fresh-system: passed on a new bookworm system: ${done[*]:-nothing was asked} ($((SECONDS - t_start)) s)"
