@@ -92,12 +92,12 @@ in_root2() {
     LANG=C.UTF-8 DEBIAN_FRONTEND=noninteractive "$@"
 }
 
-# bootstrap ROOT: a bare bookworm (apt and what it needs) with this machine's resolver and
+# bootstrap ROOT PACKAGES: a bare bookworm (apt and what it needs, and PACKAGES) with this machine's resolver and
 # certificate authorities (a TLS-inspecting proxy's, say: without them npm cannot reach its
 # registry from the chroot, where a new user's machine, on the same network, would have them).
 bootstrap() {
   local r=$1
-  mmdebstrap --variant=apt --include=ca-certificates,git bookworm "$r" "$sources" || return 1
+  mmdebstrap --variant=apt --include="$2" bookworm "$r" "$sources" || return 1
   cp /etc/resolv.conf "$r/etc/resolv.conf"
   if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
     mkdir -p "$r/usr/local/share/ca-certificates"
@@ -113,7 +113,7 @@ unmount_all
 rm -rf "$root" "$root2"
 mkdir -p "$dir"
 t_start=$SECONDS
-step bootstrap bootstrap "$root"
+step bootstrap bootstrap "$root" ca-certificates,git
 step clone git clone -q "$repo" "$root/src"
 echo "fresh-system: testing $(git -C "$root/src" log -1 --format='%h %s' | cut -c1-72)"
 if [ $test -eq 1 ]; then
@@ -136,7 +136,8 @@ if [ $package -eq 1 ]; then
   deb=$(sed -n 's/^qmcrad package: //p' "$dir/package.log" | tail -n 1)
   [ -n "$deb" ] && [ -s "$root$deb" ] || { echo "fresh-system: scripts/package.sh printed no .deb, or it is missing"; exit 1; }
   echo "fresh-system: the package is $(basename "$deb") ($(stat -c %s "$root$deb") bytes)"
-  step bootstrap-package bootstrap "$root2"
+  # No git here: only what the package itself pulls in.
+  step bootstrap-package bootstrap "$root2" ca-certificates
   mkdir -p "$root2/tmp/qmcrad"
   cp "$root$deb" "$root2/tmp/qmcrad/"
   cp -r "$root/src/examples/solve_and_render" "$root2/tmp/qmcrad/example"
