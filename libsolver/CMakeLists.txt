@@ -16,6 +16,7 @@ qmcrad_library(solver
     src/photometry.cpp
     src/replicates.cpp
     src/solve.cpp
+    src/figures.cpp
     src/stopping.cpp
     src/elements.cpp
     src/refine.cpp

@@ -231,55 +231,9 @@ py::dict photometry_figures(const sv::Solution& solution, const sc::Scene& scene
   return d;
 }
 
-py::dict refine_figures(const sv::RefineOptions& refine, const sv::SolveReport& report, const sc::Scene& scene) {
-  py::dict d;
-  d["mode"] = sv::refine_name(refine);
-  if (report.refine) {
-    const sv::RefineReport& r = *report.refine;
-    d["tolerance"] = refine.tolerance;
-    d["max_level"] = refine.max_level;
-    d["max_elements"] = refine.max_elements ? refine.max_elements : sv::default_max_elements(scene.triangle_count());
-    d["pilot_paths"] = r.pilot_paths;
-    d["pilot_cells"] = r.cells;
-    d["budget_price"] = r.lambda;
-    d["per_level"] = r.per_level;
-    d["splits"] = r.splits;
-  }
-  return d;
-}
-
-// The figures qmcrad-preprocess --json prints that a run determines (not the file names,
-// the memory or the set-up times), under the same keys.
-py::dict figures(const sv::Solver& solver, const sv::Solution& s, const sv::SolveOptions& o, const sc::Scene& scene) {
-  const sv::SolveReport& r = solver.report();
-  const auto& T = s.tallies;
-  py::dict j;
-  j["paths"] = T.paths;
-  j["rays"] = T.rays;
-  j["seconds"] = s.seconds;
-  j["bounces"] = s.settings.bounces;
-  j["dimensions"] = r.dimensions;
-  j["native_dimensions"] = r.native_dimensions;
-  j["sequence"] = s.settings.sequence;
-  j["seed"] = s.settings.seed;
-  j["analytic"] = s.settings.analytic;
-  j["termination"] = std::string(sv::termination_name(s.settings.termination));
-  j["layout"] = std::string(sv::layout_name(s.settings.layout));
-  j["threads"] = o.threads;
-  j["triangles"] = scene.triangle_count();
-  j["elements"] = solver.mesh() ? solver.mesh()->size() : scene.triangle_count();
-  j["refine"] = refine_figures(o.refine, r, scene);
-  j["escaped_fraction"] = T.fraction_of_emitted(T.escaped);
-  j["truncated_fraction"] = T.fraction_of_emitted(T.truncated);
-  j["back_face_hits"] = T.back_face_hits;
-  j["unhit_triangles"] = s.unhit_triangles(scene);
-  j["delta_e"] = r.delta_e;
-  j["replicates"] = s.settings.replicates;
-  j["error_estimate"] = r.error_estimate;
-  j["terminated_at"] = r.stopped_at ? py::object(py::int_(*r.stopped_at)) : py::object(py::none());
-  j["lights"] = light_summary(scene);
-  j["photometry"] = photometry_figures(s, scene);
-  return j;
+// qmcrad-preprocess --json's figures of the run (the library's, under the same keys).
+py::dict figures(const sv::Solver& solver, const sv::Solution& s, const sc::Scene& scene) {
+  return py::module_::import("json").attr("loads")(sv::run_figures_json(solver, s, scene));
 }
 
 struct SolveArgs {
@@ -347,7 +301,7 @@ PySolution solve(const PyScene& ps, const SolveArgs& a) {
     py::gil_scoped_release unlocked;
     out.solution = solver.run();
   }
-  out.figures = figures(solver, out.solution, o, *scene);
+  out.figures = figures(solver, out.solution, *scene);
   return out;
 }
 

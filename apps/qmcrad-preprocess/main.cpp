@@ -304,15 +304,12 @@ class Preprocess {
       sc::write_file_atomic(a_.export_photometry, sv::photometry_csv(sv::photometry(solution_, scene())));
   }
 
-  json figures(std::size_t unhit) {
-    const auto& T = solution_.tallies;
-    const sv::SolverSettings& settings = solution_.settings;
-    json j;
+  // --json: the run's figures (the library's), and the tool's own: its files, set-up
+  // times, memory and processes.
+  json figures() {
+    json j = json::parse(sv::run_figures_json(*solver_, solution_, scene(), !a_.resume.empty()));
     j["scene"] = a_.scene;
     j["solution"] = a_.output;
-    j["paths"] = T.paths;
-    j["rays"] = T.rays;
-    j["seconds"] = solution_.seconds;
     j["setup_seconds"] = setup_seconds_;
     j["load_seconds"] = load_seconds_;
     j["bvh_seconds"] = bvh_seconds_;
@@ -322,74 +319,7 @@ class Preprocess {
     j["memory_mb"] = {
         {"scene", scene_mb_}, {"bvh", bvh_mb_}, {"peak_while_loading", load_peak_mb_}, {"peak_after_bvh", bvh_peak_mb_},
         {"now", rss},         {"peak", peak}};
-    j["rays_per_second"] = static_cast<double>(T.rays) / std::max(solution_.seconds, 1e-12);
-    j["paths_per_second"] = static_cast<double>(T.paths) / std::max(solution_.seconds, 1e-12);
-    j["bounces"] = settings.bounces;
-    const sv::SolveReport& sr = solver_->report();
-    j["dimensions"] = sr.dimensions;
-    j["native_dimensions"] = sr.native_dimensions;
-    j["sequence"] = settings.sequence;
-    j["seed"] = settings.seed;
-    j["analytic"] = settings.analytic;
-    j["termination"] = a_.termination;
-    j["layout"] = a_.layout;
-    j["threads"] = options_.threads;
     j["ranks"] = group_.size();
-    j["triangles"] = scene().triangle_count();
-    j["elements"] = mesh() ? mesh()->size() : scene().triangle_count();
-    j["refine"] = {{"mode", a_.resume.empty() ? sv::refine_name(refine_) : (mesh() ? "resumed elements" : "none")}};
-    if (sr.refine) {
-      const sv::RefineReport& r = *sr.refine;
-      j["refine"]["tolerance"] = refine_.tolerance;
-      j["refine"]["max_level"] = refine_.max_level;
-      j["refine"]["max_elements"] =
-          refine_.max_elements ? refine_.max_elements : sv::default_max_elements(scene().triangle_count());
-      j["refine"]["pilot_paths"] = r.pilot_paths;
-      j["refine"]["pilot_cells"] = r.cells;
-      j["refine"]["budget_price"] = r.lambda;
-      // One step today: the mesh is decided once, after the pilot.
-      j["refine"]["history"] = json::array({{{"paths", r.pilot_paths},
-                                             {"elements_before", scene().triangle_count()},
-                                             {"elements", r.elements},
-                                             {"splits", r.splits},
-                                             {"per_level", r.per_level}}});
-    }
-    j["escaped_fraction"] = T.fraction_of_emitted(T.escaped);
-    j["truncated_fraction"] = T.fraction_of_emitted(T.truncated);
-    j["back_face_hits"] = T.back_face_hits;
-    j["unhit_triangles"] = unhit;
-    j["delta_e"] = sr.delta_e;
-    j["replicates"] = a_.replicates;
-    j["error_estimate"] = sr.error_estimate;
-    j["terminated_at"] = sr.stopped_at ? json(*sr.stopped_at) : json(nullptr);
-    // Illuminance (lx) and luminance (cd/m^2) over all elements, per material and per
-    // named surface (photometry.hpp gives the convention).
-    const sv::Photometry ph = sv::photometry(solution_, scene());
-    auto summary = [](const sv::PhotometrySummary& x) {
-      return json{{"name", x.name},
-                  {"elements", x.elements},
-                  {"area_m2", x.area},
-                  {"illuminance_min_lux", x.e_min},
-                  {"illuminance_mean_lux", x.e_mean},
-                  {"illuminance_max_lux", x.e_max},
-                  {"uniformity_u0", x.u0},
-                  {"luminance_mean_cd_m2", x.l_mean}};
-    };
-    json by_material = json::array(), by_surface = json::array();
-    for (const auto& x : ph.by_material) by_material.push_back(summary(x));
-    for (const auto& x : ph.by_surface) by_surface.push_back(summary(x));
-    json lights = json::array();
-    for (const sv::LightSummary& l : sv::light_summary(scene()))
-      lights.push_back({{"kind", l.kind},
-                        {"name", l.name},
-                        {"count", l.count},
-                        {"flux_w", {l.flux.r, l.flux.g, l.flux.b}},
-                        {"lumens", sc::kLuminousEfficacy * sc::luma(l.flux)}});
-    j["lights"] = lights;
-    j["photometry"] = {{"convention", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709 primaries, D65), 179 lm/W"},
-                       {"all", summary(ph.all)},
-                       {"by_material", by_material},
-                       {"by_surface", by_surface}};
     return j;
   }
 
@@ -397,7 +327,7 @@ class Preprocess {
     const auto& T = solution_.tallies;
     const std::size_t unhit = solution_.unhit_triangles(scene());
     if (a_.as_json) {
-      std::printf("%s\n", figures(unhit).dump(2).c_str());
+      std::printf("%s\n", figures().dump(2).c_str());
     } else {
       std::printf(
           "%llu paths, %llu rays in %.3f s (%.3g rays/s), %u bounces, %s; escaped %.4g%%, back-face hits %llu%s\nwrote %s\n",

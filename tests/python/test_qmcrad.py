@@ -124,11 +124,12 @@ class SolveAndRender(unittest.TestCase):
         theirs = qmcrad.read_solution(out)
         for name in ("area", "emitted", "reflected", "radiance", "illuminance"):
             self.assertTrue(np.array_equal(getattr(ours, name), getattr(theirs, name)), name)
-        for key in ("paths", "rays", "bounces", "dimensions", "native_dimensions", "elements", "triangles",
-                    "escaped_fraction", "truncated_fraction", "back_face_hits", "unhit_triangles", "termination",
-                    "layout", "sequence", "seed", "analytic", "lights"):
+        # Every figure of the run but its times and threads, and the tool's own keys.
+        tool_only = {"scene", "solution", "setup_seconds", "load_seconds", "bvh_seconds", "memory_mb", "ranks"}
+        timed = {"seconds", "rays_per_second", "paths_per_second", "threads"}
+        self.assertEqual(set(ours.figures), set(figures) - tool_only)
+        for key in set(ours.figures) - timed:
             self.assertEqual(ours.figures[key], figures[key], key)
-        self.assertEqual(ours.figures["photometry"]["all"], figures["photometry"]["all"])
         errors = ours.errors()
         # 2^16 Owen-scrambled paths on the 4 x 4 cube's 96 triangles: about 1% per triangle.
         self.assertLess(errors["rmse_area"], 0.02)

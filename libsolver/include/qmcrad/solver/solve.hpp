@@ -125,6 +125,8 @@ class Solver {
   Solution run(Solution resumed = {}, const SolveCallback& progress = {});
 
   const SolveReport& report() const { return report_; }
+  /// The options as the run uses them (the pilot's paths resolved).
+  const SolveOptions& options() const { return options_; }
   /// The element mesh the run ended on (none: per triangle).
   const ElementMesh* mesh() const { return mesh_ ? &*mesh_ : nullptr; }
   const WalkOptions& walk() const { return walk_; }
@@ -151,5 +153,13 @@ class Solver {
   SolveReport report_;
   bool ran_ = false;
 };
+
+/// The figures of a run as one JSON object, as text: what qmcrad-preprocess --json prints
+/// of the run itself (paths, rays, seconds and rates, the walk's bounces and dimensions,
+/// the settings, the elements and how the pilot decided them, where the power went, the
+/// adaptive stop's dE and the replicates' error per window, the emitters by kind, the
+/// photometry). solver ran solution on scene (the analytic one, for an analytic run);
+/// resumed: the solution went on from another (its element mesh was not decided here).
+std::string run_figures_json(const Solver& solver, const Solution& solution, const scene::Scene& scene, bool resumed = false);
 
 }  // namespace qmcrad::solver
