@@ -92,9 +92,10 @@ in_root2() {
     LANG=C.UTF-8 DEBIAN_FRONTEND=noninteractive "$@"
 }
 
-# bootstrap ROOT PACKAGES: a bare bookworm (apt and what it needs, and PACKAGES) with this machine's resolver and
-# certificate authorities (a TLS-inspecting proxy's, say: without them npm cannot reach its
-# registry from the chroot, where a new user's machine, on the same network, would have them).
+# bootstrap ROOT PACKAGES: a bare bookworm (apt and what it needs, and PACKAGES, comma
+# separated) with this machine's resolver and certificate authorities (a TLS-inspecting
+# proxy's, say: without them npm cannot reach its registry from the chroot, where a new
+# user's machine, on the same network, would have them).
 bootstrap() {
   local r=$1
   mmdebstrap --variant=apt --include="$2" bookworm "$r" "$sources" || return 1
