@@ -24,42 +24,41 @@ string(REGEX REPLACE ", $" "" _see_also "${_see_also}")
 
 set(_man_dir ${PROJECT_BINARY_DIR}/man)
 set(_pages)
-if(QMCRAD_HELP2MAN)
-  foreach(entry ${_tools})
-    string(REPLACE "|" ";" f "${entry}")
-    list(GET f 0 tool)
-    list(GET f 1 name)
-    list(GET f 2 status)
-    set(include ${_man_dir}/${tool}.h2m)
-    file(CONFIGURE OUTPUT ${include} CONTENT "[EXIT STATUS]\n${status}\n[ENVIRONMENT]\nQMCRAD_EMBREE_ISA pins Embree's instruction set (sse4.2, avx, avx2, avx512); QMCRAD_IMAGE_MODULE names the image-file module.\n[SEE ALSO]\n${_see_also}. The README of qmcrad, installed in the package's documentation, has the scene file's keys and every option's rules.\n")
-    if(tool STREQUAL "qmcrad-view")
-      set(exe ${PROJECT_BINARY_DIR}/apps/qmcrad-view/qmcrad-view)
-      set(deps ${exe})
-    else()
-      set(exe $<TARGET_FILE:${tool}>)
-      set(deps ${tool})
-    endif()
-    # Compressed without a time stamp, as Debian's man pages are (gzip -n).
-    add_custom_command(OUTPUT ${_man_dir}/${tool}.1.gz
-      COMMAND ${QMCRAD_HELP2MAN} --no-info --no-discard-stderr --name=${name} --include=${include}
-              --output=${_man_dir}/${tool}.1 ${exe}
-      COMMAND gzip -9nf ${_man_dir}/${tool}.1
-      DEPENDS ${deps} ${include} VERBATIM)
-    list(APPEND _pages ${_man_dir}/${tool}.1.gz)
-  endforeach()
-  add_custom_target(qmcrad-man ALL DEPENDS ${_pages})
-  install(FILES ${_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT tools)
-  set(QMCRAD_MAN_PAGES ${_pages} CACHE INTERNAL "the man pages help2man makes")
-else()
+if(NOT QMCRAD_HELP2MAN)
   message(STATUS "no help2man: the tools' man pages are not made (apt-get install help2man)")
-  set(QMCRAD_MAN_PAGES "" CACHE INTERNAL "")
 endif()
-
 foreach(entry ${_tools})
   string(REPLACE "|" ";" f "${entry}")
   list(GET f 0 tool)
+  list(GET f 1 name)
+  list(GET f 2 status)
   install(FILES ${PROJECT_SOURCE_DIR}/share/qmcrad-completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
           RENAME ${tool} COMPONENT tools)
+  if(NOT QMCRAD_HELP2MAN)
+    continue()
+  endif()
+  set(include ${_man_dir}/${tool}.h2m)
+  file(CONFIGURE OUTPUT ${include} CONTENT "[EXIT STATUS]\n${status}\n[ENVIRONMENT]\nQMCRAD_EMBREE_ISA pins Embree's instruction set (sse4.2, avx, avx2, avx512); QMCRAD_IMAGE_MODULE names the image-file module.\n[SEE ALSO]\n${_see_also}. The README of qmcrad, installed in the package's documentation, has the scene file's keys and every option's rules.\n")
+  if(tool STREQUAL "qmcrad-view")
+    set(exe ${PROJECT_BINARY_DIR}/apps/qmcrad-view/qmcrad-view)
+    set(deps ${exe})
+  else()
+    set(exe $<TARGET_FILE:${tool}>)
+    set(deps ${tool})
+  endif()
+  # Compressed without a time stamp, as Debian's man pages are (gzip -n).
+  add_custom_command(OUTPUT ${_man_dir}/${tool}.1.gz
+    COMMAND ${QMCRAD_HELP2MAN} --no-info --no-discard-stderr --name=${name} --include=${include}
+            --output=${_man_dir}/${tool}.1 ${exe}
+    COMMAND gzip -9nf ${_man_dir}/${tool}.1
+    DEPENDS ${deps} ${include} VERBATIM)
+  list(APPEND _pages ${_man_dir}/${tool}.1.gz)
 endforeach()
+if(_pages)
+  add_custom_target(qmcrad-man ALL DEPENDS ${_pages})
+  install(FILES ${_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT tools)
+endif()
+set(QMCRAD_MAN_PAGES "${_pages}" CACHE INTERNAL "the man pages help2man makes")
+
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/qmcrad/scenes COMPONENT tools)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT tools)

@@ -26,7 +26,6 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
-#include "qmcrad/solver/emitters.hpp"
 #include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/refine.hpp"
@@ -184,20 +183,8 @@ py::list cameras(const sc::Scene& s) {
   return out;
 }
 
-// What qmcrad-preprocess --json says of the lights: one entry per kind of emitter.
-py::list light_summary(const sc::Scene& s) {
-  py::list out;
-  for (const sv::LightSummary& l : sv::light_summary(s)) {
-    py::dict d;
-    d["kind"] = l.kind;
-    d["name"] = l.name;
-    d["count"] = l.count;
-    d["flux_w"] = std::vector<double>{l.flux.r, l.flux.g, l.flux.b};  // a list, as in the JSON
-    d["lumens"] = sc::kLuminousEfficacy * sc::luma(l.flux);
-    out.append(d);
-  }
-  return out;
-}
+// JSON text of the library's (qmcrad-preprocess --json's figures) as Python objects.
+py::object from_json(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
 // --- solutions -------------------------------------------------------------------------
 
@@ -206,86 +193,21 @@ struct PySolution {
   py::dict figures;  ///< qmcrad-preprocess --json's figures of the run (empty when read from a file)
 };
 
-py::dict summary(const sv::PhotometrySummary& x) {
-  py::dict d;
-  d["name"] = x.name;
-  d["elements"] = x.elements;
-  d["area_m2"] = x.area;
-  d["illuminance_min_lux"] = x.e_min;
-  d["illuminance_mean_lux"] = x.e_mean;
-  d["illuminance_max_lux"] = x.e_max;
-  d["uniformity_u0"] = x.u0;
-  d["luminance_mean_cd_m2"] = x.l_mean;
-  return d;
-}
-
-py::dict photometry_figures(const sv::Solution& solution, const sc::Scene& scene) {
-  const sv::Photometry ph = sv::photometry(solution, scene);
-  py::list by_material, by_surface;
-  for (const auto& x : ph.by_material) by_material.append(summary(x));
-  for (const auto& x : ph.by_surface) by_surface.append(summary(x));
-  py::dict d;
-  d["all"] = summary(ph.all);
-  d["by_material"] = by_material;
-  d["by_surface"] = by_surface;
-  return d;
-}
-
 // qmcrad-preprocess --json's figures of the run (the library's, under the same keys).
 py::dict figures(const sv::Solver& solver, const sv::Solution& s, const sc::Scene& scene) {
-  return py::module_::import("json").attr("loads")(sv::run_figures_json(solver, s, scene));
+  return from_json(sv::run_figures_json(solver, s, scene));
 }
 
-struct SolveArgs {
-  std::uint64_t paths;
-  std::string sequence;
-  std::uint64_t seed;
-  std::optional<std::uint32_t> bounces;
-  std::string termination, layout;
-  std::optional<std::string> refine;  ///< none: auto, or none with replicates (qmcrad-preprocess's default)
-  double refine_tolerance;
-  std::uint64_t max_elements, refine_paths;
-  unsigned max_level;
-  std::uint32_t replicates;
-  double epsilon;
-  std::uint64_t delta_n;
-  std::uint32_t window;
-  double target_error, weight_window;
-  bool analytic;
-  std::optional<sc::Color> analytic_reflectance, analytic_emission;
-  unsigned threads;
-};
+sc::Color colour(const std::array<double, 3>& c) { return {c[0], c[1], c[2]}; }
 
-PySolution solve(const PyScene& ps, const SolveArgs& a) {
-  sv::SolverSettings settings;
-  settings.sequence = a.sequence;
-  settings.seed = a.seed;
-  settings.termination = sv::parse_termination(a.termination);
-  settings.layout = sv::parse_layout(a.layout);
-  settings.replicates = a.replicates;
-  settings.analytic = a.analytic;
-  if (a.bounces) settings.bounces = *a.bounces;
-  if (a.analytic_reflectance) settings.analytic_reflectance = *a.analytic_reflectance;
-  if (a.analytic_emission) settings.analytic_emission = *a.analytic_emission;
-  sv::SolveOptions o;
-  o.paths = a.paths;
-  o.threads = threads_or_all(a.threads);
-  o.weight_window = a.weight_window;
-  o.refine = sv::parse_refine(a.refine.value_or(a.replicates > 1 ? "none" : "auto"));
-  o.refine.tolerance = a.refine_tolerance;
-  o.refine.max_elements = a.max_elements;
-  o.refine.pilot_paths = a.refine_paths;
-  o.refine.max_level = static_cast<std::uint8_t>(a.max_level);
-  o.epsilon = a.epsilon;
-  o.delta_n = a.delta_n;
-  o.window = a.window;
-  o.target_error = a.target_error;
-  // The analytic test (the paper's): every diffuse material rho and L0, on a copy.
+// The particle pass as qmcrad-preprocess runs it; analytic: the paper's test (every
+// diffuse material rho and L0) on a copy of the scene, with its own ray caster.
+PySolution solve(const PyScene& ps, const sv::SolverSettings& settings, sv::SolveOptions o) {
   const sc::Scene* scene = ps.scene.get();
   const sc::RayCaster* caster = nullptr;
   std::optional<sc::Scene> analytic;
   std::optional<sc::RayCaster> analytic_caster;
-  if (a.analytic) {
+  if (settings.analytic) {
     o.fingerprint = ps.scene->fingerprint();
     analytic.emplace(*ps.scene);
     sc::make_analytic(*analytic, settings.analytic_reflectance, settings.analytic_emission);
@@ -365,43 +287,22 @@ py::array_t<float> pixels(const sv::RenderedImage& r) {
   return a;
 }
 
-struct RenderArgs {
-  std::uint32_t width, height, spp, gather, max_spp;
-  double pixel_error;
-  std::uint32_t light_samples;
-  std::string light_choice, pixel_samples, quantity;
-  bool neighbours, smooth;
-  double crease_angle;
-  sc::Color background;
-  std::uint64_t seed;
-  unsigned threads;
-};
-
-py::tuple render(const PyScene& ps, const PySolution& s, const py::object& camera, const RenderArgs& a) {
-  sv::check_matches(s.solution, *ps.scene, "the solution");
-  sv::RenderOptions o;
-  o.width = a.width;
-  o.height = a.height;
-  o.spp = a.spp;
-  o.gather = a.gather;
-  o.max_spp = a.max_spp;
-  o.pixel_error = a.pixel_error;
-  o.light_samples = a.light_samples;
-  const auto choice = sv::parse_light_choice(a.light_choice);
-  if (!choice) throw py::value_error("light_choice '" + a.light_choice + "' is not one of qmcrad-render's");
+// qmcrad-render's names for the light choice, the pixel samples and the quantity.
+void parse_render_names(sv::RenderOptions& o, const std::string& light_choice, const std::string& pixel_samples,
+                        const std::string& quantity) {
+  const auto choice = sv::parse_light_choice(light_choice);
+  if (!choice) throw py::value_error("light_choice '" + light_choice + "' is not one of qmcrad-render's");
   o.light_choice = *choice;
-  const auto samples = sv::parse_pixel_samples(a.pixel_samples);
-  if (!samples) throw py::value_error("pixel_samples '" + a.pixel_samples + "' is not owen-sobol or halton");
+  const auto samples = sv::parse_pixel_samples(pixel_samples);
+  if (!samples) throw py::value_error("pixel_samples '" + pixel_samples + "' is not owen-sobol or halton");
   o.pixel_samples = *samples;
-  if (a.quantity != "radiance" && a.quantity != "illuminance")
-    throw py::value_error("quantity '" + a.quantity + "' is not radiance or illuminance");
-  o.irradiance = a.quantity == "illuminance";
-  o.neighbours = a.neighbours;
-  o.smooth = a.smooth;
-  o.crease_angle = a.crease_angle;
-  o.background = a.background;
-  o.seed = a.seed;
-  o.threads = threads_or_all(a.threads);
+  if (quantity != "radiance" && quantity != "illuminance")
+    throw py::value_error("quantity '" + quantity + "' is not radiance or illuminance");
+  o.irradiance = quantity == "illuminance";
+}
+
+py::tuple render(const PyScene& ps, const PySolution& s, const py::object& camera, const sv::RenderOptions& o) {
+  sv::check_matches(s.solution, *ps.scene, "the solution");
   const sc::Camera& cam = camera_of(*ps.scene, camera);
   const sc::RayCaster& caster = ps.cast();
   sv::RenderedImage r;
@@ -425,11 +326,8 @@ py::tuple render(const PyScene& ps, const PySolution& s, const py::object& camer
 void write_image(const py::array_t<float, py::array::c_style | py::array::forcecast>& rgb, const std::string& path,
                  double exposure, bool half) {
   if (rgb.ndim() != 3 || rgb.shape(2) != 3) throw py::value_error("the image must be an array of shape (height, width, 3)");
-  const auto h = static_cast<std::uint32_t>(rgb.shape(0)), w = static_cast<std::uint32_t>(rgb.shape(1));
-  im::Image image(w, h);
-  const float* p = rgb.data();
-  for (std::uint32_t y = 0; y < h; ++y)
-    for (std::uint32_t x = 0; x < w; ++x, p += 3) image.at(x, y) = {p[0], p[1], p[2]};
+  const im::Image image(static_cast<std::uint32_t>(rgb.shape(1)), static_cast<std::uint32_t>(rgb.shape(0)),
+                        std::span<const float>(rgb.data(), static_cast<std::size_t>(rgb.size())));
   im::WriteOptions o;
   o.exposure = exposure;
   o.half = half;
@@ -439,12 +337,7 @@ void write_image(const py::array_t<float, py::array::c_style | py::array::forcec
 py::array_t<float> read_image(const std::string& path) {
   const im::Image image = im::read_image(path);
   py::array_t<float> a({static_cast<py::ssize_t>(image.height()), static_cast<py::ssize_t>(image.width()), py::ssize_t{3}});
-  float* p = a.mutable_data();
-  for (std::uint32_t y = 0; y < image.height(); ++y)
-    for (std::uint32_t x = 0; x < image.width(); ++x, p += 3) {
-      const auto& c = image.at(x, y);
-      p[0] = c.r, p[1] = c.g, p[2] = c.b;
-    }
+  std::copy_n(image.data(), std::size_t{image.width()} * image.height() * 3, a.mutable_data());
   return a;
 }
 
@@ -510,7 +403,7 @@ PYBIND11_MODULE(_qmcrad, m) {
       .def_property_readonly("materials", [](const PyScene& s) { return materials(*s.scene); })
       .def_property_readonly("emissive_triangles", [](const PyScene& s) { return py::array(py::cast(s.scene->lights)); })
       .def_property_readonly("light_sources", [](const PyScene& s) { return light_sources(*s.scene); })
-      .def_property_readonly("lights", [](const PyScene& s) { return light_summary(*s.scene); })
+      .def_property_readonly("lights", [](const PyScene& s) { return from_json(sv::lights_json(*s.scene)); })
       .def_property_readonly("cameras", [](const PyScene& s) { return cameras(*s.scene); })
       .def_property_readonly("total_power", [](const PyScene& s) { return rgb(s.scene->total_power); })
       .def("__repr__", [](const PyScene& s) {
@@ -533,7 +426,10 @@ PYBIND11_MODULE(_qmcrad, m) {
       .def_property_readonly("seconds", [](const PySolution& s) { return s.solution.seconds; })
       .def_property_readonly("fingerprint", [](const PySolution& s) { return s.solution.fingerprint; })
       .def_property_readonly("total_power", [](const PySolution& s) { return rgb(s.solution.total_power); })
-      .def("photometry", [](const PySolution& s, const PyScene& scene) { return photometry_figures(s.solution, *scene.scene); })
+      .def("photometry",
+           [](const PySolution& s, const PyScene& scene) {
+             return from_json(sv::photometry_json(sv::photometry(s.solution, *scene.scene)));
+           })
       .def("errors", &errors, py::arg("reference") = nullptr)
       .def("save", [](const PySolution& s, const std::string& path) { sv::write_solution(s.solution, path); })
       .def("__repr__", [](const PySolution& s) {
@@ -547,27 +443,9 @@ PYBIND11_MODULE(_qmcrad, m) {
       },
       py::arg("path"));
 
-  const SolveArgs sd{100000,
-                     "sobol",
-                     0,
-                     std::nullopt,
-                     "roulette",
-                     "path",
-                     std::nullopt,
-                     sv::RefineOptions{}.tolerance,
-                     0,
-                     0,
-                     sv::RefineOptions{}.max_level,
-                     1,
-                     0,
-                     1000,
-                     2,
-                     0,
-                     sv::WalkOptions{}.weight_window,
-                     false,
-                     std::nullopt,
-                     std::nullopt,
-                     0};
+  // The defaults are the library's (qmcrad-preprocess's and qmcrad-render's).
+  const sv::SolverSettings ss;
+  const sv::SolveOptions so;
   m.def(
       "solve",
       [](const PyScene& scene, std::uint64_t paths, const std::string& sequence, std::uint64_t seed,
@@ -576,39 +454,41 @@ PYBIND11_MODULE(_qmcrad, m) {
          unsigned max_level, std::uint32_t replicates, double epsilon, std::uint64_t delta_n, std::uint32_t window,
          double target_error, double weight_window, bool analytic, std::optional<std::array<double, 3>> analytic_reflectance,
          std::optional<std::array<double, 3>> analytic_emission, unsigned threads) {
-        auto colour = [](const std::optional<std::array<double, 3>>& c) {
-          return c ? std::optional<sc::Color>(sc::Color{(*c)[0], (*c)[1], (*c)[2]}) : std::nullopt;
-        };
-        return solve(scene, SolveArgs{paths,
-                                      sequence,
-                                      seed,
-                                      bounces,
-                                      termination,
-                                      layout,
-                                      std::move(refine),
-                                      refine_tolerance,
-                                      max_elements,
-                                      refine_paths,
-                                      max_level,
-                                      replicates,
-                                      epsilon,
-                                      delta_n,
-                                      window,
-                                      target_error,
-                                      weight_window,
-                                      analytic,
-                                      colour(analytic_reflectance),
-                                      colour(analytic_emission),
-                                      threads});
+        sv::SolverSettings settings;
+        settings.sequence = sequence;
+        settings.seed = seed;
+        if (bounces) settings.bounces = *bounces;
+        settings.termination = sv::parse_termination(termination);
+        settings.layout = sv::parse_layout(layout);
+        settings.replicates = replicates;
+        settings.analytic = analytic;
+        if (analytic_reflectance) settings.analytic_reflectance = colour(*analytic_reflectance);
+        if (analytic_emission) settings.analytic_emission = colour(*analytic_emission);
+        sv::SolveOptions o;
+        o.paths = paths;
+        o.weight_window = weight_window;
+        // None: qmcrad-preprocess's default, auto (none with replicates, which need the triangles).
+        o.refine = sv::parse_refine(refine.value_or(replicates > 1 ? "none" : "auto"));
+        o.refine.tolerance = refine_tolerance;
+        o.refine.max_elements = max_elements;
+        o.refine.pilot_paths = refine_paths;
+        o.refine.max_level = static_cast<std::uint8_t>(max_level);
+        o.epsilon = epsilon;
+        o.delta_n = delta_n;
+        o.window = window;
+        o.target_error = target_error;
+        o.threads = threads_or_all(threads);
+        return solve(scene, settings, o);
       },
-      py::arg("scene"), py::kw_only(), py::arg("paths") = sd.paths, py::arg("sequence") = sd.sequence, py::arg("seed") = sd.seed,
-      py::arg("bounces") = py::none(), py::arg("termination") = sd.termination, py::arg("layout") = sd.layout,
-      py::arg("refine") = py::none(), py::arg("refine_tolerance") = sd.refine_tolerance,
-      py::arg("max_elements") = sd.max_elements, py::arg("refine_paths") = sd.refine_paths, py::arg("max_level") = sd.max_level,
-      py::arg("replicates") = sd.replicates, py::arg("epsilon") = sd.epsilon, py::arg("delta_n") = sd.delta_n,
-      py::arg("window") = sd.window, py::arg("target_error") = sd.target_error, py::arg("weight_window") = sd.weight_window,
-      py::arg("analytic") = sd.analytic, py::arg("analytic_reflectance") = py::none(), py::arg("analytic_emission") = py::none(),
-      py::arg("threads") = sd.threads);
+      py::arg("scene"), py::kw_only(), py::arg("paths") = so.paths, py::arg("sequence") = ss.sequence, py::arg("seed") = ss.seed,
+      py::arg("bounces") = py::none(), py::arg("termination") = std::string(sv::termination_name(ss.termination)),
+      py::arg("layout") = std::string(sv::layout_name(ss.layout)), py::arg("refine") = py::none(),
+      py::arg("refine_tolerance") = so.refine.tolerance, py::arg("max_elements") = so.refine.max_elements,
+      py::arg("refine_paths") = so.refine.pilot_paths, py::arg("max_level") = unsigned{so.refine.max_level},
+      py::arg("replicates") = ss.replicates, py::arg("epsilon") = so.epsilon, py::arg("delta_n") = so.delta_n,
+      py::arg("window") = so.window, py::arg("target_error") = so.target_error, py::arg("weight_window") = so.weight_window,
+      py::arg("analytic") = ss.analytic, py::arg("analytic_reflectance") = py::none(), py::arg("analytic_emission") = py::none(),
+      py::arg("threads") = 0u);
 
   const sv::RenderOptions rd;
   m.def(
@@ -617,17 +497,30 @@ PYBIND11_MODULE(_qmcrad, m) {
          std::uint32_t spp, std::uint32_t gather, std::uint32_t max_spp, double pixel_error, std::uint32_t light_samples,
          const std::string& light_choice, const std::string& pixel_samples, const std::string& quantity, bool neighbours,
          bool smooth, double crease_angle, std::array<double, 3> background, std::uint64_t seed, unsigned threads) {
-        return render(
-            scene, solution, camera,
-            RenderArgs{width, height, spp, gather, max_spp, pixel_error, light_samples, light_choice, pixel_samples, quantity,
-                       neighbours, smooth, crease_angle, sc::Color{background[0], background[1], background[2]}, seed, threads});
+        sv::RenderOptions o;
+        o.width = width;
+        o.height = height;
+        o.spp = spp;
+        o.gather = gather;
+        o.max_spp = max_spp;
+        o.pixel_error = pixel_error;
+        o.light_samples = light_samples;
+        parse_render_names(o, light_choice, pixel_samples, quantity);
+        o.neighbours = neighbours;
+        o.smooth = smooth;
+        o.crease_angle = crease_angle;
+        o.background = colour(background);
+        o.seed = seed;
+        o.threads = threads_or_all(threads);
+        return render(scene, solution, camera, o);
       },
       py::arg("scene"), py::arg("solution"), py::arg("camera") = py::none(), py::kw_only(), py::arg("width") = rd.width,
       py::arg("height") = rd.height, py::arg("spp") = rd.spp, py::arg("gather") = rd.gather, py::arg("max_spp") = rd.max_spp,
-      py::arg("pixel_error") = rd.pixel_error, py::arg("light_samples") = rd.light_samples, py::arg("light_choice") = "auto",
-      py::arg("pixel_samples") = "owen-sobol", py::arg("quantity") = "radiance", py::arg("neighbours") = rd.neighbours,
-      py::arg("smooth") = rd.smooth, py::arg("crease_angle") = rd.crease_angle,
-      py::arg("background") = std::array<double, 3>{0, 0, 0}, py::arg("seed") = rd.seed, py::arg("threads") = 0);
+      py::arg("pixel_error") = rd.pixel_error, py::arg("light_samples") = rd.light_samples,
+      py::arg("light_choice") = sv::light_choice_name(rd.light_choice),
+      py::arg("pixel_samples") = sv::pixel_samples_name(rd.pixel_samples), py::arg("quantity") = "radiance",
+      py::arg("neighbours") = rd.neighbours, py::arg("smooth") = rd.smooth, py::arg("crease_angle") = rd.crease_angle,
+      py::arg("background") = std::array<double, 3>{0, 0, 0}, py::arg("seed") = rd.seed, py::arg("threads") = 0u);
 
   m.def("write_image", &write_image, py::arg("image"), py::arg("path"), py::kw_only(), py::arg("exposure") = 0.0,
         py::arg("half") = true);

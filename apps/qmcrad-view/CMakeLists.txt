@@ -8,12 +8,12 @@ set(QMCRAD_VIEWER_WWW ${PROJECT_BINARY_DIR}/viewer/www)
 set(QMCRAD_VIEWER_MODULES ${PROJECT_BINARY_DIR}/viewer/node_modules CACHE PATH "The viewer's npm modules (three.js)")
 set(QMCRAD_THREE ${QMCRAD_VIEWER_MODULES}/three)
 set(_exec OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+# The script in the build serves the build's page; the installed one the installed page,
+# found from where the script is (QMCRAD_VIEW_WWW relative).
+set(QMCRAD_VIEW_WWW ${QMCRAD_VIEWER_WWW})
 configure_file(qmcrad-view.py.in ${CMAKE_CURRENT_BINARY_DIR}/qmcrad-view FILE_PERMISSIONS ${_exec} @ONLY)
-# The installed script serves the installed page, found from where the script is.
-set(QMCRAD_VIEWER_WWW_BUILD ${QMCRAD_VIEWER_WWW})
-file(RELATIVE_PATH QMCRAD_VIEWER_WWW ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/qmcrad/viewer)
+file(RELATIVE_PATH QMCRAD_VIEW_WWW ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/qmcrad/viewer)
 configure_file(qmcrad-view.py.in ${CMAKE_CURRENT_BINARY_DIR}/install/qmcrad-view FILE_PERMISSIONS ${_exec} @ONLY)
-set(QMCRAD_VIEWER_WWW ${QMCRAD_VIEWER_WWW_BUILD})
 install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/install/qmcrad-view DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(EXISTS ${QMCRAD_THREE}/build/three.module.js)
   set(files

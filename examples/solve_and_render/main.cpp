@@ -50,12 +50,7 @@ int main(int argc, char** argv) try {
   render.threads = threads;
   const sv::RenderedImage r = sv::render(scene, caster, solution, scene.cameras.front(), render);
 
-  qmcrad::image::Image image(r.width, r.height);
-  for (std::uint32_t y = 0; y < r.height; ++y)
-    for (std::uint32_t x = 0; x < r.width; ++x) {
-      const float* p = &r.rgb[(std::size_t{y} * r.width + x) * 3];
-      image.at(x, y) = {p[0], p[1], p[2]};
-    }
+  const qmcrad::image::Image image(r.width, r.height, r.rgb);
   qmcrad::image::write_image(image, argv[2]);
 
   // The solution's figures.

@@ -13,6 +13,13 @@ Image::Image(std::uint32_t width, std::uint32_t height) : width_(width), height_
   pixels_.resize(n);
 }
 
+Image::Image(std::uint32_t width, std::uint32_t height, std::span<const float> rgb) : Image(width, height) {
+  if (rgb.size() != pixels_.size() * 3)
+    throw ImageError(std::to_string(rgb.size()) + " floats for a " + std::to_string(width) + "x" + std::to_string(height) +
+                     " RGB image (" + std::to_string(pixels_.size() * 3) + " needed)");
+  for (std::size_t i = 0; i < pixels_.size(); ++i) pixels_[i] = {rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]};
+}
+
 std::size_t Image::index(std::uint32_t x, std::uint32_t y) const {
   if (x >= width_ || y >= height_)
     throw ImageError("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " + std::to_string(width_) +

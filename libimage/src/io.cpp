@@ -158,12 +158,7 @@ void write_image(const Image& linear, const std::string& path, const WriteOption
 Image read_image(const std::string& path, std::map<std::string, std::string>* metadata) {
   detail::PixelsRead r;
   if (const std::string e = backend_for(path).read(path, r); !e.empty()) throw ImageError(path + ": " + e);
-  Image img(r.width, r.height);
-  for (std::uint32_t y = 0; y < img.height(); ++y)
-    for (std::uint32_t x = 0; x < img.width(); ++x) {
-      const float* p = r.rgb.data() + (std::size_t{y} * img.width() + x) * 3;
-      img.at(x, y) = {p[0], p[1], p[2]};
-    }
+  Image img(r.width, r.height, r.rgb);
   if (metadata)
     for (auto& [k, v] : r.metadata) (*metadata)[k] = std::move(v);
   return img;

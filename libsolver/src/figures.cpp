@@ -50,25 +50,28 @@ json summary(const PhotometrySummary& x) {
               {"luminance_mean_cd_m2", x.l_mean}};
 }
 
-// The emitters by kind, and illuminance (lx) and luminance (cd/m^2) over all elements, per
-// material and per named surface (photometry.hpp gives the convention).
-void light_figures(json& j, const Solution& solution, const scene::Scene& scene) {
-  json lights = json::array();
+// The emitters by kind (qmcrad-preprocess --json's "lights").
+json lights(const scene::Scene& scene) {
+  json out = json::array();
   for (const LightSummary& l : light_summary(scene))
-    lights.push_back({{"kind", l.kind},
-                      {"name", l.name},
-                      {"count", l.count},
-                      {"flux_w", {l.flux.r, l.flux.g, l.flux.b}},
-                      {"lumens", scene::kLuminousEfficacy * scene::luma(l.flux)}});
-  j["lights"] = lights;
-  const Photometry ph = photometry(solution, scene);
+    out.push_back({{"kind", l.kind},
+                   {"name", l.name},
+                   {"count", l.count},
+                   {"flux_w", {l.flux.r, l.flux.g, l.flux.b}},
+                   {"lumens", scene::kLuminousEfficacy * scene::luma(l.flux)}});
+  return out;
+}
+
+// Illuminance (lx) and luminance (cd/m^2) over all elements, per material and per named
+// surface (photometry.hpp gives the convention).
+json photometry_figures(const Photometry& ph) {
   json by_material = json::array(), by_surface = json::array();
   for (const auto& x : ph.by_material) by_material.push_back(summary(x));
   for (const auto& x : ph.by_surface) by_surface.push_back(summary(x));
-  j["photometry"] = {{"convention", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709 primaries, D65), 179 lm/W"},
-                     {"all", summary(ph.all)},
-                     {"by_material", by_material},
-                     {"by_surface", by_surface}};
+  return {{"convention", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709 primaries, D65), 179 lm/W"},
+          {"all", summary(ph.all)},
+          {"by_material", by_material},
+          {"by_surface", by_surface}};
 }
 
 }  // namespace
@@ -103,8 +106,13 @@ std::string run_figures_json(const Solver& solver, const Solution& solution, con
   j["replicates"] = settings.replicates;
   j["error_estimate"] = sr.error_estimate;
   j["terminated_at"] = sr.stopped_at ? json(*sr.stopped_at) : json(nullptr);
-  light_figures(j, solution, scene);
+  j["lights"] = lights(scene);
+  j["photometry"] = photometry_figures(photometry(solution, scene));
   return j.dump();
 }
+
+std::string photometry_json(const Photometry& photometry) { return photometry_figures(photometry).dump(); }
+
+std::string lights_json(const scene::Scene& scene) { return lights(scene).dump(); }
 
 }  // namespace qmcrad::solver

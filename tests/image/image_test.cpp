@@ -1,6 +1,9 @@
 #include "qmcrad/image/image.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "qmcrad/image/falsecolor.hpp"
@@ -16,6 +19,23 @@ TEST(Image, StartsBlackAndAddressesRowsFromTheTop) {
   EXPECT_EQ(im.at(2, 1), (img::Rgb{0, 0, 0}));
   im.at(1, 1) = {1, 2, 3};
   EXPECT_EQ(im.data()[(1 * 3 + 1) * 3 + 2], 3.0f);
+}
+
+TEST(Image, TakesInterleavedRgbRowsFromTheTop) {
+  const std::vector<float> rgb = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18};  // 3 x 2
+  const img::Image im(3, 2, rgb);
+  EXPECT_EQ(im.at(0, 0), (img::Rgb{1, 2, 3}));
+  EXPECT_EQ(im.at(2, 0), (img::Rgb{7, 8, 9}));
+  EXPECT_EQ(im.at(0, 1), (img::Rgb{10, 11, 12}));
+  EXPECT_TRUE(std::equal(rgb.begin(), rgb.end(), im.data()));
+  // One float short, or a pixel too many: refused, naming both counts.
+  EXPECT_THROW(img::Image(3, 2, std::span<const float>(rgb).first(17)), img::ImageError);
+  try {
+    img::Image(4, 2, rgb);
+    FAIL();
+  } catch (const img::ImageError& e) {
+    EXPECT_NE(std::string(e.what()).find("18 floats for a 4x2 RGB image (24 needed)"), std::string::npos);
+  }
 }
 
 TEST(Image, RefusesBadSizesAndPixels) {

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ class Image {
   Image() = default;
   /// A black image; throws ImageError for a zero or too large size.
   Image(std::uint32_t width, std::uint32_t height);
+  /// The image of interleaved R, G, B floats, row-major from the top row (data()'s
+  /// layout; a renderer's or a numpy array's pixels); throws ImageError unless rgb holds
+  /// 3 floats per pixel.
+  Image(std::uint32_t width, std::uint32_t height, std::span<const float> rgb);
 
   std::uint32_t width() const { return width_; }
   std::uint32_t height() const { return height_; }

@@ -23,6 +23,7 @@
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/elements.hpp"
 #include "qmcrad/solver/particle.hpp"
+#include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/stopping.hpp"
@@ -161,5 +162,9 @@ class Solver {
 /// photometry). solver ran solution on scene (the analytic one, for an analytic run);
 /// resumed: the solution went on from another (its element mesh was not decided here).
 std::string run_figures_json(const Solver& solver, const Solution& solution, const scene::Scene& scene, bool resumed = false);
+/// Two of those figures on their own, as JSON text: "photometry" (its convention, all
+/// elements, per material, per named surface) and "lights" (the emitters by kind).
+std::string photometry_json(const Photometry& photometry);
+std::string lights_json(const scene::Scene& scene);
 
 }  // namespace qmcrad::solver
