@@ -65,6 +65,31 @@ foreach(spec "cornell_48;cornell-box-8x8;cornell;--width;48;--height;48;--spp;4;
   list(APPEND renders ${name})
 endforeach()
 
+# Every kind of light source, mirrors and textures (golden/scenes): the particle pass with
+# elements and without, in both layouts; renders in two light choices, smooth, of
+# irradiance, and the work plane's grid (irradiance_at).
+set(L ${G}/scenes/lights.toml)
+set(X ${G}/scenes/textured.toml)
+run(${PRE} ${L} -o ${OUT}/lights.sol --paths 20000 --threads 2 --refine-paths 5000 --export-csv ${OUT}/lights.csv)
+run(${PRE} ${L} -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --layout element --termination truncated
+    --export-csv ${OUT}/lights-element.csv)
+run(${PRE} ${L} -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --termination hybrid --export-csv ${OUT}/lights-hybrid.csv)
+run(${PRE} ${X} -o ${OUT}/textured.sol --paths 20000 --threads 2 --refine-paths 5000 --export-csv ${OUT}/textured.csv)
+run(${PRE} ${X} -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --export-csv ${OUT}/textured-triangles.csv)
+run(${RENDER} ${L} ${OUT}/lights.sol --grids ${OUT}/grids --threads 2 --spp 8)
+file(COPY_FILE ${OUT}/grids/floor.csv ${OUT}/lights-grid.csv)
+list(APPEND names lights.csv lights-element.csv lights-hybrid.csv textured.csv textured-triangles.csv lights-grid.csv)
+foreach(spec "lights_all;${L};lights;--spp;4;--gather;4"
+             "lights_local;${L};lights;--spp;4;--gather;4;--light-choice;local;--light-samples;2;--smooth"
+             "lights_irradiance;${L};lights;--spp;2;--gather;4;--quantity;illuminance"
+             "lights_stratified;${L};lights;--spp;2;--gather;4;--light-choice;stratified;--max-spp;8"
+             "textured;${X};textured;--spp;4;--gather;4"
+             "textured_smooth;${X};textured;--spp;2;--gather;4;--smooth;--light-choice;permutation")
+  list(POP_FRONT spec name scene solution)
+  run(${RENDER} ${scene} ${OUT}/${solution}.sol -o ${OUT}/${name}.exr --threads 2 ${spec})
+  list(APPEND renders ${name})
+endforeach()
+
 set(lines "")
 foreach(n ${names})
   file(SHA256 ${OUT}/${n} h)
