@@ -20,6 +20,10 @@ qmcrad_library(solver
     src/stopping.cpp
     src/elements.cpp
     src/refine.cpp
+    src/gather/solution_lookup.cpp
+    src/gather/estimator.cpp
+    src/gather/adaptive_image.cpp
+    src/render_options.cpp
     src/render.cpp
   PUBLIC_LINKS qmcrad::qmc qmcrad::scene
   PRIVATE_LINKS nlohmann_json::nlohmann_json)

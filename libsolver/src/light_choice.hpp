@@ -5,7 +5,7 @@
 // eye sample evaluates, with what weight and at which points of each, and pmf() the
 // probability that it evaluates a given one. The renderer's direct() is then one code
 // path: for every pick, the mean over the light samples of weight x each point's estimate
-// (render.cpp). Delta emitters (points, spots, parallel light: is_delta) bring their light
+// (gather/estimator.cpp). Delta emitters (points, spots, parallel light: is_delta) bring their light
 // from one direction without noise, so every rule evaluates each of them at every eye
 // sample, once, up to kMaxDeltaLights of them (as pbrt and Cycles treat a few lamps);
 // past that many they join the rule's choice like the others. The rules, over the rest:

@@ -43,7 +43,7 @@ namespace {
 // The radiance of every piece (triangle, or element) from the tallies: piece i of triangle
 // triangle_of(i), of area area_of(i), with barycentric corners corners_of(i), has
 // surfaces numbered by map. A textured piece's reflectance and emission are their means
-// over it (the gather pass puts the texture back at each point: render.cpp).
+// over it (the gather pass puts the texture back at each point: gather/solution_lookup.hpp).
 template <class TriangleOf, class AreaOf, class CornersOf>
 void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceMap& map, TriangleOf triangle_of, AreaOf area_of,
                         CornersOf corners_of) {

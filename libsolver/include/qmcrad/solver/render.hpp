@@ -1,8 +1,9 @@
 #pragma once
 // The gather pass (docs/ALGORITHM.md sections 2 and 5): pixels from a saved solution.
 //
-// Per pixel, OS eye rays through Halton (2, 3) positions in the pixel (eq. 10); with
-// adaptive oversampling (max_spp > spp) a pixel whose samples disagree gets more of the
+// Per pixel, OS eye rays through positions in the pixel of an extensible sequence
+// (pixel_samples: an Owen-scrambled Sobol (0,2)-sequence per pixel by default, or the
+// paper's Halton (2, 3) points of eq. 10); with adaptive oversampling (max_spp > spp) a pixel whose samples disagree gets more of the
 // same extensible sequence, in rounds that double its count, until its standard error is
 // below pixel_error (relative to the larger of its own luminance and the image's mean) or
 // it has max_spp. At the first diffuse hit x (after up to mirror_depth mirror
@@ -162,7 +163,12 @@ struct PointIrradiance {
 std::vector<PointIrradiance> irradiance_at(const scene::Scene& scene, const scene::RayCaster& caster, const Solution& solution,
                                            std::span<const IrradiancePoint> points, const RenderOptions& options);
 
-/// Throws std::invalid_argument for a solution of another size, zero OS or a bad size.
+/// The options a render through camera runs with (its size where none is given). Throws
+/// std::invalid_argument naming the option that cannot be rendered, or scene::SceneError
+/// for a camera that cannot form an image.
+RenderOptions checked_options(const RenderOptions& options, const scene::Camera& camera);
+
+/// Throws std::invalid_argument for a solution of another size and as checked_options does.
 RenderedImage render(const scene::Scene& scene, const scene::RayCaster& caster, const Solution& solution,
                      const scene::Camera& camera, const RenderOptions& options);
 

@@ -1,0 +1,151 @@
+#include "estimator.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+#include "qmcrad/qmc/bits.hpp"
+
+namespace qmcrad::solver::detail {
+
+using scene::Color;
+using scene::Vec3;
+using std::numbers::pi;
+
+Estimator::Estimator(const scene::Scene& s, const scene::RayCaster& c, const Solution& sol, const RenderOptions& o)
+    : s_(s), caster_(c), o_(o), lookup_(s, sol, o.smooth), emitters_(s), cap_(std::max(o.spp, o.max_spp)),
+      rule_(make_light_rule(emitters_, o, cap_)) {
+  if (o.crease_angle > 0) shading_ = scene::crease_normals(s, o.crease_angle);
+  for (const scene::Light& l : s.light_sources)
+    if (l.kind == scene::Light::Kind::Sky) skies_.push_back(&l);
+}
+
+// One sample of the light emitter view v sends to p, reflected by rho: the emitter's
+// incident sample (emitters/), its cosine at p and a shadow ray.
+Color Estimator::light_point(const EmitterView& v, const ShadingPoint& p, const Color& rho, double u1, double u2,
+                             Counters& c) const {
+  const Incident in = emitters_.incident(v, p.x, u1, u2, caster_.epsilon());
+  if (!in.valid) return {};
+  const double cos_x = p.cosine(in.direction);
+  if (!(cos_x > 0)) return {};
+  ++c.shadow;
+  if (caster_.occluded(caster_.spawn_to(p.x, p.n, in.target))) return {};
+  return (cos_x * in.inv_pdf / pi) * (rho * in.radiance);
+}
+
+// Direct light at x (eq. 6) for eye sample j of pixel: the emitters the light rule picks,
+// each the mean over the light samples (eq. 6's N) of its weight times its points'
+// estimates.
+Color Estimator::direct(const ShadingPoint& pt, const Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
+                        Counters& c) const {
+  if (emitters_.empty()) return {};
+  rule_->sample({pt.x, pt.ns, pixel, j, scratch.light}, scratch.picks);
+  Color sum{};
+  for (const LightPicks::Pick& pick : scratch.picks.picks) {
+    const EmitterView v = emitters_.view(pick.emitter, pt.x, pt.ns);
+    if (!v.lit) continue;
+    Color light{};
+    for (std::uint32_t k = pick.first; k < pick.first + pick.count; ++k)
+      light = light + light_point(v, pt, rho, scratch.picks.points[k][0], scratch.picks.points[k][1], c);
+    sum = sum + pick.weight * light;
+  }
+  return (1.0 / o_.light_samples) * sum;
+}
+
+// The reflected radiance a gather ray from x in direction d brings back.
+Color Estimator::gather_ray(Vec3 x, Vec3 n, Vec3 d, Counters& c) const {
+  Color w{1, 1, 1};
+  scene::Ray ray = caster_.spawn(x, n, d);
+  for (std::uint32_t depth = 0;; ++depth) {
+    ++c.gather;
+    const scene::Hit h = caster_.intersect(ray);
+    if (!h.hit()) return w * o_.background;
+    const scene::Material& m = s_.material_of(h.triangle);
+    if (h.back_face && !s_.is_two_sided(h.triangle)) return {};
+    if (m.mirror && depth < o_.mirror_depth) {
+      w = w * m.reflectance;
+      ray = caster_.spawn(inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, reflect(ray.direction, h.normal));
+      continue;
+    }
+    if (m.mirror) return {};
+    return w * lookup_.reflected_at(h);
+  }
+}
+
+Sample Estimator::eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::uint32_t j, Scratch& scratch, Counters& c) const {
+  Sample smp;
+  scene::Ray ray{origin, dir};
+  for (std::uint32_t depth = 0;; ++depth) {
+    ++c.eye;
+    const scene::Hit h = caster_.intersect(ray);
+    if (!h.hit()) {
+      // Irradiance: no surface, no value (the background lights surfaces, through gathers).
+      if (!o_.irradiance) smp.escaped = smp.weight * (o_.background + sky(ray.direction));
+      return smp;
+    }
+    const std::uint32_t t = h.triangle;
+    const scene::Material& m = s_.material_of(t);
+    if (h.back_face && !s_.is_two_sided(t)) return smp;  // the unlit back of a one-sided face: black
+    const Vec3 x = inset(s_, t, h.point, caster_.epsilon());
+    if (m.mirror) {
+      if (depth >= o_.mirror_depth) return smp;
+      // A mirror shows the surface behind it; its irradiance is that surface's own.
+      if (!o_.irradiance) smp.weight = smp.weight * m.reflectance;
+      ray = caster_.spawn(x, h.normal, reflect(ray.direction, h.normal));
+      continue;
+    }
+    const Vec3 n = h.back_face ? -1.0 * h.normal : h.normal;
+    ShadingPoint pt{x, n, n};
+    if (!shading_.smooth.empty() && shading_.smooth[t]) {
+      const Vec3 ns = scene::shading_normal(s_, shading_, t, 1 - h.u - h.v, h.u, h.v);
+      pt.ns = h.back_face ? -1.0 * ns : ns;
+      pt.smooth = true;
+    }
+    smp.surface = lookup_.side_of(h);
+    // Irradiance: the same estimate with reflectance 1 and no emission is E / pi.
+    smp.rho = o_.irradiance ? Color{1, 1, 1} : s_.reflectance_at(t, h.u, h.v);
+    smp.base = o_.emission && !o_.irradiance ? s_.emission_at(t, h.u, h.v) : scene::Color{};
+    if (o_.direct) smp.base = smp.base + direct(pt, smp.rho, pixel, j, scratch, c);
+    if (o_.indirect) {
+      smp.gather = gather(pt, pixel, j, c);
+      smp.count = o_.gather;
+    }
+    return smp;
+  }
+}
+
+// What an eye ray that leaves the scene along d sees of the skies (with emission on).
+Color Estimator::sky(Vec3 d) const {
+  Color sum{};
+  if (!o_.emission || skies_.empty()) return sum;
+  const Vec3 w = (1 / scene::length(d)) * d;
+  for (const scene::Light* l : skies_) sum = sum + scene::sky_radiance(*l, w);
+  return sum;
+}
+
+// The sum of eye sample j's gather rays' radiance at pt (cosine-distributed about ns).
+Color Estimator::gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c) const {
+  const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * cap_ + j, salt::kGather), k1 = qmc::mix64(k0 + 1);
+  Color sum{};
+  for (std::uint32_t g = 0; g < o_.gather; ++g) {
+    const auto [u1, u2] = pairs_(g, k0, k1);
+    const Vec3 d = cosine_direction(pt.ns, u1, u2);
+    // A direction below the geometric surface (a shading normal tilted away) is lost.
+    if (!pt.smooth || scene::dot(pt.n, d) > 0) sum = sum + gather_ray(pt.x, pt.n, d, c);
+  }
+  return sum;
+}
+
+PointIrradiance Estimator::irradiance(std::uint64_t i, Vec3 x, Vec3 n, Scratch& scratch, Counters& c) const {
+  const ShadingPoint pt{x, n, n};
+  rule_->begin_pixel(i, scratch.light);
+  PointIrradiance out;
+  for (std::uint32_t j = 0; j < o_.spp; ++j) {
+    if (o_.direct) out.direct = out.direct + direct(pt, {1, 1, 1}, i, j, scratch, c);
+    if (o_.indirect && o_.gather) out.indirect = out.indirect + (1.0 / o_.gather) * gather(pt, i, j, c);
+  }
+  out.direct = (pi / o_.spp) * out.direct;
+  out.indirect = (pi / o_.spp) * out.indirect;
+  return out;
+}
+
+}  // namespace qmcrad::solver::detail
