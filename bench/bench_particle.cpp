@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     const sv::ParticlePass pass(s, caster);
     double rho = 0;
     for (const auto& m : s.materials)
-      if (!m.mirror) rho = std::max(rho, m.reflectance.max());
+      if (m.diffuse()) rho = std::max(rho, m.reflectance.max());
     rho = std::min(rho, 0.999);
     const sv::Termination kind = sv::parse_termination(termination);
     const sv::WalkOptions walk{sv::default_walk_bounces(rho, kind), kind};

@@ -143,7 +143,8 @@ py::list materials(const sc::Scene& s) {
     d["name"] = m.name;
     d["reflectance"] = rgb(m.reflectance);
     d["emission"] = rgb(m.emission);
-    d["mirror"] = m.mirror;
+    d["mirror"] = m.is_mirror();
+    d["kind"] = std::string(sc::material_kind_name(m.kind));
     d["textured"] = m.textured();
     d["cut_out"] = m.mask;
     out.append(d);

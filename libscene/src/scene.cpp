@@ -27,14 +27,14 @@ void check_material(const Material& m, const std::string& file) {
   if (!finite(m.reflectance) || !finite(m.emission)) throw invalid(file, who + " has a non-finite value");
   const double lo = std::min({m.reflectance.r, m.reflectance.g, m.reflectance.b});
   if (lo < 0) throw invalid(file, who + ": reflectance " + str(m.reflectance) + " is negative");
-  if (m.mirror) {
+  if (m.is_mirror()) {
     if (m.reflectance.max() > 1) throw invalid(file, who + ": mirror reflectance " + str(m.reflectance) + " exceeds 1");
     if (m.emits()) throw invalid(file, who + ": a mirror cannot emit (emission " + str(m.emission) + ")");
     if (m.reflectance_map) throw invalid(file, who + ": a mirror's reflectance cannot be textured");
   }
   if (m.mask && (!std::isfinite(m.opacity) || !std::isfinite(m.alpha_cutoff) || m.opacity_channel > 3))
     throw invalid(file, who + ": a cut-out needs a finite opacity and cutoff and a channel of 0 to 3");
-  if (!m.mirror && (m.reflectance_map ? m.reflectance.max() > 1 : m.reflectance.max() >= 1)) {
+  if (m.diffuse() && (m.reflectance_map ? m.reflectance.max() > 1 : m.reflectance.max() >= 1)) {
     throw invalid(file, who + ": diffuse reflectance " + str(m.reflectance) +
                             " must be below 1 in every channel (the radiance series diverges at 1)");
   }
@@ -173,6 +173,24 @@ Color sky_radiance(const Light& sky, const Vec3& w) {
   return (9 / (7 * std::numbers::pi) * (1 + 2 * std::min(s, 1.0)) / 3) * sky.irradiance;
 }
 
+namespace {
+
+// A new material kind: an entry here, and its lobes and weights in surface.hpp.
+constexpr MaterialKindInfo kMaterialKinds[] = {
+    {MaterialKind::Diffuse, "diffuse", "Lambertian reflection of reflectance rho (textured or not); may emit"},
+    {MaterialKind::Mirror, "mirror", "perfect specular reflection of reflectance R per channel"},
+};
+
+}  // namespace
+
+std::span<const MaterialKindInfo> material_kind_catalogue() { return kMaterialKinds; }
+
+std::string_view material_kind_name(MaterialKind kind) {
+  for (const MaterialKindInfo& k : kMaterialKinds)
+    if (k.kind == kind) return k.name;
+  return "?";
+}
+
 const char* light_kind_name(Light::Kind kind) {
   switch (kind) {
     case Light::Kind::Point: return "point";
@@ -291,7 +309,7 @@ void Scene::finalize() {
 double Scene::max_diffuse_reflectance() const {
   double rho = 0;
   for (const Material& m : materials)
-    if (!m.mirror) {
+    if (m.diffuse()) {
       const Color most = m.reflectance_map ? m.reflectance * texture_max[m.reflectance_map->texture] : m.reflectance;
       rho = std::max(rho, std::min(most.max(), m.reflectance_map ? kMaxTexturedReflectance : 1.0));
     }
@@ -312,7 +330,10 @@ std::uint64_t Scene::fingerprint() const {
     const Material& m = material_of(t);
     h.add(m.reflectance);
     h.add(m.emission);
-    h.add(std::uint64_t{m.mirror} | (std::uint64_t{two_sided.empty() ? 0u : two_sided[t]} << 1));
+    // The kind's low bit, the sidedness, then the kind's other bits: a mirror hashes as the
+    // flag this word once held (a kind of its own before there were kinds).
+    const auto kind = static_cast<std::uint64_t>(m.kind);
+    h.add((kind & 1) | (std::uint64_t{two_sided.empty() ? 0u : two_sided[t]} << 1) | (kind >> 1 << 2));
   }
   hash_textures(*this, h);
   // Light sources after the triangles: a scene without them hashes as it always has.
@@ -406,7 +427,7 @@ Camera frame_camera(const Scene& s, Framing framing) {
 void make_analytic(Scene& scene, const Color& rho, const Color& emission) {
   scene.light_sources.clear();  // L = L0 / (1 - rho) holds for the surfaces' emission alone
   for (Material& m : scene.materials) {
-    if (m.mirror) {
+    if (m.is_mirror()) {
       m.reflectance = {1, 1, 1};
       m.emission = {};
     } else {

@@ -109,7 +109,7 @@ class TexturedExport {
     std::map<std::uint32_t, std::uint32_t> texture;  // scene texture -> the export's
     for (std::size_t k = 0; k < scene.materials.size(); ++k) {
       const scene::Material& m = scene.materials[k];
-      if (m.mirror || !m.reflectance_map) continue;
+      if (!m.diffuse() || !m.reflectance_map) continue;
       const auto [at, fresh] = texture.try_emplace(m.reflectance_map->texture, static_cast<std::uint32_t>(e_.textures.size()));
       if (fresh) e_.textures.push_back(scene.textures[m.reflectance_map->texture]);
       scene::Material u;
@@ -181,7 +181,7 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
     if (s.emitted[i].max() != 0) continue;
     scale = std::max(scale, s.reflected[i].max());
     const scene::Material& m = scene.material_of(elements[i].triangle);
-    if (m.reflectance_map && !m.mirror) scale = std::max(scale, E[i].max() / std::numbers::pi);
+    if (m.reflectance_map && m.diffuse()) scale = std::max(scale, E[i].max() / std::numbers::pi);
   }
   if (!(scale > 0)) scale = 1;
   std::size_t clipped = 0;
@@ -237,7 +237,7 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
     radiance.values.insert(radiance.values.end(), {L.r, L.g, L.b});
     irr.values.insert(irr.values.end(), {E[i].r, E[i].g, E[i].b});
     lux.values.push_back(illuminance_lux(E[i]));
-    mirror.values.push_back(scene.material_of(t).mirror ? 1 : 0);
+    mirror.values.push_back(scene.material_of(t).diffuse() ? 0 : 1);
   }
   if (!e.texcoords.empty()) e.texcoords.resize(e.positions.size());
   e.vertex_attributes.emplace_back("_RADIANCE", std::move(vertex_radiance));

@@ -237,7 +237,7 @@ class ArrayRun {
         if (keys_[k] == kEnded) continue;
         Walker& w = walkers_[k];
         std::array<double, 3> u = draws_[k];
-        if (!step_.bounce(w, step_.reflectance(w, s_.material_of(w.triangle)), u[0], out)) continue;
+        if (!step_.bounce(w, step_.reflectance(w), u[0], out)) continue;
         w.d = detail::cosine_direction(w.n, u[1], u[2]);
         walkers_[kept++] = w;
       }

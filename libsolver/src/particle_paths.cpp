@@ -357,8 +357,8 @@ class PathWalker {
     // Segment s used u(2s+2), u(2s+3) for its direction; segment s+1 uses the next two (a
     // discrete walk: u(4s+4), u(4s+5) for its start on the element, then two).
     const std::uint32_t du = run_.discrete ? 4 * w.segment + 6 : 2 * w.segment + 4;
-    const scene::Material* m = nullptr;
-    switch (run_.step.arrive(w, hit, out_, &m)) {
+    scene::Color rho;
+    switch (run_.step.arrive(w, hit, out_, &rho)) {
       case detail::WalkStep::Arrival::Ended: return false;
       case detail::WalkStep::Arrival::Mirror: w.diffuse = false; return true;
       case detail::WalkStep::Arrival::Diffuse: break;
@@ -370,7 +370,7 @@ class PathWalker {
     need(w, run_.discrete ? du - 2 : du, du + 2);
     double u1 = coordinate(w, du);
     const double u2 = coordinate(w, du + 1);
-    if (!run_.step.bounce(w, run_.step.reflectance(w, *m), u1, out_)) return false;
+    if (!run_.step.bounce(w, rho, u1, out_)) return false;
     if (run_.discrete)  // a new start from the two coordinates before the direction's
       detail::WalkStep::restart(w, run_.element_points(t, e), coordinate(w, du - 2), coordinate(w, du - 1));
     w.diffuse = true;

@@ -58,9 +58,9 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
     const scene::Material& m = scene.material_of(t);
     // A cut-out's area is the part of it that is there (what its tally landed on).
     sol.area[i] = m.mask ? area_of(i) * scene.coverage(t, corners_of(i)) : area_of(i);
-    sol.mirror[i] = m.mirror ? 1 : 0;
+    sol.mirror[i] = m.diffuse() ? 0 : 1;
     sol.emitted[i] = m.emission_map ? scene.mean_emission(t, corners_of(i)) : m.emission;
-    if (m.mirror || !(sol.area[i] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
+    if (!m.diffuse() || !(sol.area[i] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
     const scene::Color rho = m.reflectance_map ? scene.mean_reflectance(t, corners_of(i)) : m.reflectance;
     sol.reflected[i] = reflected_radiance(sol, rho, sol.area[i], i);
     if (map.has_back(i)) sol.reflected_back[i] = reflected_radiance(sol, rho, sol.area[i], map.back(i));
@@ -249,7 +249,7 @@ std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
   };
   std::size_t n = 0;
   for (std::uint32_t i = 0; i < map.pieces(); ++i)
-    if (!scene.material_of(mesh ? (*elements)[i].triangle : i).mirror && empty(i) && empty(map.back(i))) ++n;
+    if (scene.material_of(mesh ? (*elements)[i].triangle : i).diffuse() && empty(i) && empty(map.back(i))) ++n;
   return n;
 }
 

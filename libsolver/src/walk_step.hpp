@@ -2,10 +2,11 @@
 // A walk's step, written once (internal): both layouts of the particle pass (particle_paths.cpp,
 // particle_array.cpp) call it. A step is two halves, because the element layout draws a
 // bounce's numbers only after a whole generation has arrived:
-//  - arrive(): the particle's ray found a hit. It escapes, is absorbed on the back of a
-//    one-sided face, is reflected by a mirror (and goes on, unless its power is zero or it
-//    is at the cap), or lands on a diffuse surface, where the caller deposits its power and
-//    asks capped() whether it ends there;
+//  - arrive(): the particle's ray found a hit, or escaped. The surface's response
+//    (scene/surface.hpp) says the rest: the back of a one-sided face absorbs it, a
+//    specular lobe reflects it (it goes on, unless its power is zero or it is at the cap),
+//    a diffuse lobe lands it, where the caller deposits its power and asks capped() whether
+//    it ends there;
 //  - bounce(): after a diffuse landing, the termination's rule (WalkOptions::termination)
 //    with the bounce's first coordinate: the particle goes on with its new power, or is
 //    absorbed. The direction is the caller's (cosine-distributed from the next two
@@ -20,6 +21,7 @@
 
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/scene.hpp"
+#include "qmcrad/scene/surface.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "emitters/emission.hpp"
 #include "power.hpp"
@@ -59,34 +61,41 @@ class WalkStep {
   }
 
   enum class Arrival { Ended, Mirror, Diffuse };
-  // The particle's ray found hit (counted): Ended, Mirror (reflected: cast it again from
-  // p along d) or Diffuse (p, n, triangle, hu and hv are the landing's, and landed, when
-  // given, its material, for reflectance() and bounce(); the caller deposits).
-  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out, const scene::Material** landed = nullptr) const {
+  // The particle's ray found hit (counted), and the surface's response (scene/surface.hpp)
+  // says what happens: Ended (escaped, or absorbed: the unlit back of a one-sided face,
+  // counted, or a surface of no lobe), Mirror (reflected: cast it again from p along d)
+  // or Diffuse (p, n, triangle, hu and hv are the landing's and rho, when given, its
+  // diffuse reflectance, for bounce(); the caller deposits).
+  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out, scene::Color* rho = nullptr) const {
+    static_assert(scene::one_lobe_each(), "a walk follows a surface's one lobe: a kind with two needs a choice here");
     ++out.rays;
     if (!hit.hit()) {
       add(out.escaped, w.power);
       return Arrival::Ended;
     }
     const std::uint32_t t = hit.triangle;
-    if (hit.back_face && !s_.is_two_sided(t)) {  // flipped normals, usually: absorbed, counted
+    // A walker keeps where it landed in floats (reflectance()): the response is read there.
+    const float hu = static_cast<float>(hit.u), hv = static_cast<float>(hit.v);
+    const scene::Response r = scene::respond(s_, t, hit.back_face, hu, hv);
+    if (!r.lit) {  // flipped normals, usually: absorbed, counted
       ++out.back_face_hits;
       add(out.absorbed, w.power);
       return Arrival::Ended;
     }
-    const scene::Material& m = s_.material_of(t);
     w.p = hit.point;  // moved off the triangle's edges before the next cast (inset)
     w.triangle = t;
     w.n = hit.back_face ? -1.0 * hit.normal : hit.normal;  // the side the particle arrived on
-    if (!m.mirror) {
-      if (m.reflectance_map) {
-        w.hu = static_cast<float>(hit.u);
-        w.hv = static_cast<float>(hit.v);
-      }
-      if (landed) *landed = &m;
+    if (r.lobes.has(scene::Lobes::kDiffuse)) {
+      w.hu = hu;
+      w.hv = hv;
+      if (rho) *rho = r.diffuse;
       return Arrival::Diffuse;
     }
-    take(w, scaled(w.power, m.reflectance), out);
+    if (!r.lobes.has(scene::Lobes::kSpecular)) {
+      add(out.absorbed, w.power);
+      return Arrival::Ended;
+    }
+    take(w, scaled(w.power, r.specular), out);
     w.d = reflect(w.d, hit.normal);
     return next_segment(w, out) ? Arrival::Mirror : Arrival::Ended;
   }
@@ -99,11 +108,10 @@ class WalkStep {
     return true;
   }
 
-  // The diffuse reflectance where the particle landed on material m: m's, or its texture's
-  // at the landing.
-  scene::Color reflectance(const Particle& w, const scene::Material& m) const {
-    return m.reflectance_map ? s_.reflectance_at(w.triangle, w.hu, w.hv) : m.reflectance;
-  }
+  // The diffuse reflectance where the particle landed (what arrive() gave as rho), for a
+  // caller that bounces it later: the response at the landing, on its front (a landing that
+  // bounces is on a lit side, and both sides of a two-sided face respond alike).
+  scene::Color reflectance(const Particle& w) const { return scene::respond(s_, w.triangle, false, w.hu, w.hv).diffuse; }
 
   // The termination's rule after a diffuse landing of reflectance rho (reflectance()), with
   // u the bounce's first coordinate (a survivor's u is rescaled to stay uniform: a discrete

@@ -60,14 +60,14 @@ TEST(ImportGltf, EveryRuleOfTheReader) {
   ASSERT_EQ(s.lights.size(), 2u);
   // The fan under a matrix (x 2, moved 10 in x): a mirror of the base colour, 2 m^2 each.
   for (std::size_t t = 4; t < 6; ++t) {
-    EXPECT_TRUE(s.material_of(t).mirror);
+    EXPECT_TRUE(s.material_of(t).is_mirror());
     EXPECT_EQ(s.material_of(t).reflectance, (sc::Color{0.9, 0.9, 0.8}));
     EXPECT_NEAR(s.area[t], 2, 1e-12);
     expect_near(s.normal[t], {0, 0, 1}, "fan");
     for (int k = 0; k < 3; ++k) EXPECT_GE(s.vertex(t, k).x, 10.0);
   }
   // glTF's defaults (base colour 1, metallic 1, roughness 1): diffuse 0.999, two warnings.
-  EXPECT_FALSE(s.material_of(6).mirror);
+  EXPECT_FALSE(s.material_of(6).is_mirror());
   EXPECT_EQ(s.material_of(6).reflectance, (sc::Color{0.999, 0.999, 0.999}));
   EXPECT_TRUE(has_warning(loaded.warnings, "material 'defaults' (/materials/3): metallic 1, roughness 1 is not a mirror"))
       << all(loaded.warnings);
@@ -252,7 +252,7 @@ TEST(ExportGltf, AWrittenSceneReadsBackAsTheSameScene) {
       const sc::Material &a = s.material_of(t), &b = r.material_of(t);
       ASSERT_EQ(a.reflectance, b.reflectance) << name << " triangle " << t;
       ASSERT_EQ(a.emission, b.emission) << name << " triangle " << t;
-      ASSERT_EQ(a.mirror, b.mirror) << name << " triangle " << t;
+      ASSERT_EQ(a.kind, b.kind) << name << " triangle " << t;
       ASSERT_EQ(a.name, b.name) << name << " triangle " << t;
       // Positions are floats in glTF: within half a float ulp of the scene's size.
       for (int k = 0; k < 3; ++k) {
@@ -352,7 +352,7 @@ TEST(ImportGltf, BlendersExportOfTheCornellBox) {
     EXPECT_NEAR(a.emission.r, b.emission.r, 1e-5) << name;  // 17 x a float factor
     EXPECT_NEAR(a.emission.g, b.emission.g, 1e-5) << name;
     EXPECT_NEAR(a.emission.b, b.emission.b, 1e-5) << name;
-    EXPECT_FALSE(a.mirror) << name;
+    EXPECT_FALSE(a.is_mirror()) << name;
   }
   ASSERT_EQ(s.lights.size(), 2u);
   // Blender writes doubleSided for every material; the lamp's warning says what to do.

@@ -44,13 +44,13 @@ TEST(ImportObj, MtlRulesForLightsAndMirrors) {
   const sc::Scene& s = loaded.scene;
   ASSERT_EQ(s.triangle_count(), 6u);
   EXPECT_EQ(s.material_of(0).emission, (sc::Color{10, 9, 8}));
-  EXPECT_TRUE(s.material_of(1).mirror);                           // illum 3
+  EXPECT_TRUE(s.material_of(1).is_mirror());                      // illum 3
   EXPECT_EQ(s.material_of(1).reflectance, (sc::Color{1, 1, 1}));  // no Ks: a perfect mirror
-  EXPECT_TRUE(s.material_of(2).mirror);                           // Ns >= 1000 with Ks
+  EXPECT_TRUE(s.material_of(2).is_mirror());                      // Ns >= 1000 with Ks
   EXPECT_EQ(s.material_of(2).reflectance, (sc::Color{0.9, 0.8, 0.7}));
   EXPECT_EQ(s.material_of(3).reflectance, (sc::Color{0.999, 0.999, 0.999}));  // Kd 1 clamped
   EXPECT_TRUE(has_warning(loaded.warnings, "materials.mtl:10: material 'bright': Kd")) << all(loaded.warnings);
-  EXPECT_FALSE(s.material_of(4).mirror);  // an emitting mirror is an emitter
+  EXPECT_FALSE(s.material_of(4).is_mirror());  // an emitting mirror is an emitter
   EXPECT_TRUE(has_warning(loaded.warnings, "both a mirror and an emitter")) << all(loaded.warnings);
   // Lights: the lamp and both glowing faces, with power pi * L0 * area.
   ASSERT_EQ(s.lights.size(), 3u);
@@ -453,7 +453,7 @@ namespace {
 // leaving out the faces named in skip ("-x", "+x", "-y", "+y", "-z", "+z").
 sc::Scene box(bool inward, const std::set<std::string>& skip = {}) {
   sc::Scene s;
-  s.materials = {{"wall", {0.5, 0.5, 0.5}, {}, false}};
+  s.materials = {{"wall", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
   auto quad = [&](sc::Vec3 a, sc::Vec3 b, sc::Vec3 c, sc::Vec3 d) {  // counter-clockwise seen from outside
     const auto n = static_cast<std::uint32_t>(s.vertices.size());
     for (const sc::Vec3& v : {a, b, c, d}) s.vertices.push_back(v);

@@ -41,7 +41,7 @@ sc::Scene sphere(int stacks, int slices, bool weld) {
       if (i > 0) s.triangles.push_back({index(i, j), index(i, j + 1), index(i + 1, j)});
       if (i < stacks - 1) s.triangles.push_back({index(i, j + 1), index(i + 1, j + 1), index(i + 1, j)});
     }
-  s.materials = {{"white", {0.5, 0.5, 0.5}, {}, false}};
+  s.materials = {{"white", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
   s.triangle_material.assign(s.triangles.size(), 0);
   s.finalize();
   return s;
@@ -90,7 +90,7 @@ TEST(ShadingNormals, ACubeStaysFlatAtAnyCreaseBelowItsRightAngles) {
   s.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   s.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
                  {3, 6, 2}, {3, 7, 6}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
-  s.materials = {{"white", {0.5, 0.5, 0.5}, {}, false}};
+  s.materials = {{"white", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
   s.triangle_material.assign(12, 0);
   s.finalize();
   const sc::ShadingNormals n = sc::crease_normals(s, 89);

@@ -49,6 +49,9 @@ TEST(Scenes, LoadValidateAndCast) {
 TEST(Scenes, CornellBoxMirrorHasAMirror) {
   const auto s = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cornell-box-mirror/scene.toml").scene;
   std::size_t mirrors = 0;
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) mirrors += s.material_of(t).mirror;
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) mirrors += s.material_of(t).is_mirror() ? 1u : 0u;
   EXPECT_EQ(mirrors, 160u);  // the tall block: 5 faces of 4 x 4 cells, 2 triangles each
+  // Its fingerprint as before materials had kinds (a mirror flag then): solution files
+  // written then still match.
+  EXPECT_EQ(s.fingerprint(), 0x3e3b69dcfb6c3c17u);
 }

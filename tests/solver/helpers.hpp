@@ -50,7 +50,7 @@ inline scene::Color mean_radiance(const scene::Scene& s, const solver::Solution&
   double a = 0;
   scene::Color m{};
   for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    if (s.material_of(t).mirror) continue;
+    if (!s.material_of(t).diffuse()) continue;
     a += s.area[t];
     m.r += s.area[t] * (sol.emitted[t].r + sol.reflected[t].r);
     m.g += s.area[t] * (sol.emitted[t].g + sol.reflected[t].g);

@@ -246,7 +246,7 @@ TEST(Particle, RouletteIsUnbiasedAndMirrorsKeepTheFurnace) {
   sc::Scene mirrored = data_scene("cube");
   for (std::size_t t = 0; t < mirrored.triangle_count(); ++t)
     if (mirrored.normal[t].x > 0.5) {  // the x = 0 wall
-      mirrored.materials.push_back({"mirror", {1, 1, 1}, {}, true});
+      mirrored.materials.push_back({"mirror", sc::MaterialKind::Mirror, {1, 1, 1}, {}});
       mirrored.triangle_material[t] = static_cast<std::uint32_t>(mirrored.materials.size() - 1);
     }
   mirrored.finalize();
@@ -254,7 +254,7 @@ TEST(Particle, RouletteIsUnbiasedAndMirrorsKeepTheFurnace) {
   const auto m = solve(mirrored, qmc::SequenceKind::Sobol, 100000, 40);
   EXPECT_NEAR(mean_radiance(mirrored, m).r, 1.0, 1e-3);  // the truncation bias is 0.5^40; 1e-3 allows the noise of mirror paths
   for (std::size_t t = 0; t < mirrored.triangle_count(); ++t) {
-    if (mirrored.material_of(t).mirror) {
+    if (mirrored.material_of(t).is_mirror()) {
       EXPECT_EQ(m.reflected[t].r, 0.0);
       continue;
     }
@@ -284,7 +284,8 @@ TEST(Particle, ParallelSquaresGiveTheFormFactor) {
   sc::Scene s;
   s.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   s.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
-  s.materials = {{"lamp", {0, 0, 0}, {1, 1, 1}, false}, {"wall", {0.5, 0.5, 0.5}, {}, false}};
+  s.materials = {{"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}},
+                 {"wall", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
   s.triangle_material = {0, 0, 1, 1};
   s.finalize();
   const double x = 1, y = 1;

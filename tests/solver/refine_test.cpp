@@ -251,7 +251,7 @@ TEST(Refine, TheFurnaceIsExactPerElementInHardRooms) {
     sc::Scene cube = data_scene("cube");
     sc::Material mirror;
     mirror.name = "mirror";
-    mirror.mirror = true;
+    mirror.kind = sc::MaterialKind::Mirror;
     mirror.reflectance = {1, 1, 1};
     cube.materials.push_back(mirror);
     for (std::size_t t = 0; t < cube.triangle_count(); ++t)

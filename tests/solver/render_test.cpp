@@ -153,7 +153,8 @@ TEST(Render, DirectLightMatchesTheFormFactor) {
   s.vertices = {{-50, 0, -50},   {50, 0, -50},   {50, 0, 50},   {-50, 0, 50},
                 {-0.5, 1, -0.5}, {0.5, 1, -0.5}, {0.5, 1, 0.5}, {-0.5, 1, 0.5}};
   s.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}};
-  s.materials = {{"floor", {0.5, 0.5, 0.5}, {}, false}, {"lamp", {0, 0, 0}, {1, 1, 1}, false}};
+  s.materials = {{"floor", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}},
+                 {"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}}};
   s.triangle_material = {0, 0, 1, 1};
   s.finalize();
   ASSERT_GT(s.normal[0].y, 0);
@@ -174,7 +175,9 @@ TEST(Render, MirrorShowsTheWallItFaces) {
   // A closed box: the x = 0 wall a mirror (reflectance 0.9), the x = 1 wall emits red,
   // everything black. Looking at the mirror shows 0.9 x the red wall.
   sc::Scene s = qmcrad::test::data_scene("cube");
-  s.materials = {{"black", {0, 0, 0}, {}, false}, {"red", {0, 0, 0}, {1, 0, 0}, false}, {"mirror", {0.9, 0.9, 0.9}, {}, true}};
+  s.materials = {{"black", sc::MaterialKind::Diffuse, {0, 0, 0}, {}},
+                 {"red", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 0, 0}},
+                 {"mirror", sc::MaterialKind::Mirror, {0.9, 0.9, 0.9}, {}}};
   for (std::size_t t = 0; t < s.triangle_count(); ++t)
     s.triangle_material[t] = s.normal[t].x > 0.5 ? 2u : s.normal[t].x < -0.5 ? 1u : 0u;
   s.finalize();
@@ -207,8 +210,8 @@ TEST(Render, NeighbourReuseLowersVarianceKeepsMeanAndEdges) {
   // light is its own triangle's rho times gathered radiance, so the dark side's pixels
   // never rise towards the bright side's.
   sc::Scene two = s;
-  two.materials.push_back({"bright", {0.8, 0.8, 0.8}, {}, false});
-  two.materials.push_back({"dark", {0.1, 0.1, 0.1}, {}, false});
+  two.materials.push_back({"bright", sc::MaterialKind::Diffuse, {0.8, 0.8, 0.8}, {}});
+  two.materials.push_back({"dark", sc::MaterialKind::Diffuse, {0.1, 0.1, 0.1}, {}});
   const auto hit = caster.intersect({cam.eye, cam.look_at - cam.eye});
   ASSERT_TRUE(hit.hit());
   two.triangle_material[hit.triangle] = static_cast<std::uint32_t>(two.materials.size() - 2);
@@ -347,7 +350,8 @@ TEST(Render, ShadingNormalsSmoothAFacetedSphere) {
   s.vertices.insert(s.vertices.end(), {{-2, 4, -6}, {2, 4, -6}, {2, 4, -2}, {-2, 4, -2}});
   s.triangles.push_back({base, base + 1, base + 2});
   s.triangles.push_back({base, base + 2, base + 3});
-  s.materials = {{"white", {0.8, 0.8, 0.8}, {}, false}, {"lamp", {0, 0, 0}, {1, 1, 1}, false}};
+  s.materials = {{"white", sc::MaterialKind::Diffuse, {0.8, 0.8, 0.8}, {}},
+                 {"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}}};
   s.triangle_material.assign(s.triangles.size(), 0);
   s.triangle_material[sphere] = s.triangle_material[sphere + 1] = 1;
   s.finalize();
@@ -390,7 +394,7 @@ struct EdgeScene {
     const double edge = 1 - 2 * 8.3 / 16;
     s.vertices = {{-20, -3, -1}, {20, -3, -1}, {20, edge, -1}, {-20, edge, -1}};
     s.triangles = {{0, 1, 2}, {0, 2, 3}};
-    s.materials = {{"lamp", {0, 0, 0}, {1, 1, 1}, false}};
+    s.materials = {{"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}}};
     s.triangle_material = {0, 0};
     s.finalize();
     none.emitted.assign(2, {});

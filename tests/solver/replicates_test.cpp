@@ -22,7 +22,7 @@ TEST(Replicates, IntervalCoversTheTruthAtTheStatedRate) {
   sc::Scene s;
   s.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 2, 0}, {0, 0, 1}, {3, 0, 1}, {0, 2, 1}};
   s.triangles = {{0, 1, 2}, {3, 4, 5}};
-  s.materials = {{"m", {0.5, 0.5, 0.5}, {1, 1, 1}, false}};
+  s.materials = {{"m", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {1, 1, 1}}};
   s.triangle_material = {0, 0};
   s.finalize();
   std::mt19937_64 rng(9);

@@ -278,7 +278,7 @@ TEST(SmoothRadiance, TJunctionsTakeWhatTheCoarseEdgeInterpolates) {
   sc::Scene s;
   s.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   s.triangles = {{0, 1, 2}, {0, 2, 3}};
-  s.materials = {{"grey", {0.5, 0.5, 0.5}, {}, false}};
+  s.materials = {{"grey", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
   s.triangle_material = {0, 0};
   s.finalize();
   sv::Solution sol;

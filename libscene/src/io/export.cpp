@@ -36,7 +36,7 @@ void write_obj(const Scene& s, const std::string& path) {
   std::string mtl = "# qmcrad materials\n";
   for (const Material& m : s.materials) {
     mtl += "newmtl " + m.name + "\n";
-    if (m.mirror) {
+    if (m.is_mirror()) {
       mtl += "Kd 0 0 0\nKs " + triple(m.reflectance) + "\nillum 3\n";
     } else {
       mtl += "Kd " + triple(m.reflectance) + "\n";
@@ -118,8 +118,9 @@ void write_mesh(const Scene& s, const std::string& path) {
   if (ext == ".glb") return write_glb(gltf_of(s), path);
   if (ext != ".ply") throw detail::unreadable({path, 0}, "cannot write '" + ext + "' files (known: .obj, .glb, .ply)");
   for (const Material& m : s.materials)
-    if (m.mirror || m.emits())
-      throw detail::invalid({path, 0}, "material '" + m.name + "' is a " + (m.mirror ? "mirror" : "light") +
+    if (!m.diffuse() || m.emits())
+      throw detail::invalid({path, 0}, "material '" + m.name + "' is a " +
+                                           (m.emits() ? "light" : std::string(material_kind_name(m.kind))) +
                                            ", which PLY cannot carry: write .obj or .glb instead");
   FaceValues f;
   f.comment = "qmcrad mesh";

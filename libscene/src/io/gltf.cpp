@@ -346,7 +346,7 @@ class Reader {
       if (mirror && m.emits()) {
         warn_material(label + " is both a mirror (metallic, roughness 0) and an emitter; it is taken as a diffuse emitter");
       } else if (mirror) {
-        m.mirror = true;
+        m.kind = MaterialKind::Mirror;
         m.emission_map.reset();
         if (base_map)
           warn_material(label + ": a mirror's baseColorTexture is not modelled; its baseColorFactor is its reflectance");

@@ -134,7 +134,7 @@ json material_json(const Material& m, bool two_sided, bool unlit, bool& uses_str
     g["pbrMetallicRoughness"] = {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}};
     if (m.reflectance_map) g["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", m.reflectance_map->texture}};
     g["extensions"]["KHR_materials_unlit"] = json::object();
-  } else if (m.mirror) {
+  } else if (m.is_mirror()) {
     g["pbrMetallicRoughness"] = {{"baseColorFactor", {m.reflectance.r, m.reflectance.g, m.reflectance.b, 1.0}},
                                  {"metallicFactor", 1.0},
                                  {"roughnessFactor", 0.0}};

@@ -171,7 +171,7 @@ Material to_material(const std::string& name, const MtlEntry& e, Diagnostics& wa
   if (mirror && m.emits()) {
     warnings.push_back({e.where, "material '" + name + "' is both a mirror and an emitter; it is taken as a diffuse emitter"});
   } else if (mirror) {
-    m.mirror = true;
+    m.kind = MaterialKind::Mirror;
     if (e.map_kd) warnings.push_back({e.map_kd->where, "material '" + name + "': a mirror's map_Kd is not modelled; ignored"});
     m.reflectance = e.ks.max() > 0 ? e.ks : Color{1, 1, 1};
     if (m.reflectance.max() > 1) {
@@ -404,7 +404,7 @@ class ObjReader {
       if (it == mtl_.end()) continue;
       mesh_.materials[k] = to_material(name, it->second, mesh_.warnings);
       mesh_.material_defined[k] = 1;
-      if (!mesh_.materials[k].mirror) mesh_.materials[k].reflectance_map = texture_map(it->second.map_kd, true);
+      if (mesh_.materials[k].diffuse()) mesh_.materials[k].reflectance_map = texture_map(it->second.map_kd, true);
       if (mesh_.materials[k].emits()) mesh_.materials[k].emission_map = texture_map(it->second.map_ke, true);
       cut_out(mesh_.materials[k], it->second.map_d);
     }

@@ -135,7 +135,7 @@ std::string material_key(const Material& m) {
   std::ostringstream key;
   key.precision(17);
   key << m.reflectance.r << ' ' << m.reflectance.g << ' ' << m.reflectance.b << ' ' << m.emission.r << ' ' << m.emission.g << ' '
-      << m.emission.b << ' ' << m.mirror;
+      << m.emission.b << ' ' << static_cast<int>(m.kind);
   if (m.mask) key << " mask " << m.opacity << ' ' << m.alpha_cutoff << ' ' << int{m.opacity_channel};
   for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map, m.opacity_map}) {
     key << " |";
@@ -293,8 +293,9 @@ std::map<std::string, Override> read_materials(const toml::table& root, const st
       Override o;
       o.where = at(path, node);
       o.material.name = name;
-      if (const toml::node* n = t.get("mirror")) o.material.mirror = boolean(*n, path, "mirror");
-      if (o.material.mirror) o.material.reflectance = {1, 1, 1};
+      if (const toml::node* n = t.get("mirror"))
+        o.material.kind = boolean(*n, path, "mirror") ? MaterialKind::Mirror : MaterialKind::Diffuse;
+      if (o.material.is_mirror()) o.material.reflectance = {1, 1, 1};
       if (const toml::node* n = t.get("reflectance")) o.material.reflectance = color(*n, path, "reflectance");
       if (const toml::node* n = t.get("emission")) o.material.emission = color(*n, path, "emission");
       // Photometric lights (docs/PHOTOMETRY.md's convention): lumens over the material's
@@ -309,7 +310,7 @@ std::map<std::string, Override> read_materials(const toml::table& root, const st
         if (lm ? !(v > 0) : !(v >= 0))
           throw invalid(at(path, n), std::string(lm ? "lumens" : "luminance") + " " + std::to_string(v) +
                                          (lm ? " must be positive" : " must be >= 0"));
-        if (o.material.mirror) throw invalid(at(path, n), "material '" + name + "' is a mirror: mirrors do not emit");
+        if (o.material.is_mirror()) throw invalid(at(path, n), "material '" + name + "' is a mirror: mirrors do not emit");
         if (!t.get("emission")) o.material.emission = {1, 1, 1};
         if (!(luma(o.material.emission) > 0))
           throw invalid(at(path, n), "material '" + name + "': its emission colour has no luminance to scale to the " +

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "qmcrad/qmc/bits.hpp"
+#include "qmcrad/scene/surface.hpp"
 
 namespace qmcrad::solver::detail {
 
@@ -20,13 +21,16 @@ Estimator::Estimator(const scene::Scene& s, const scene::RayCaster& c, const Sol
 }
 
 // One sample of the light emitter view v sends to p, reflected by rho: the emitter's
-// incident sample (emitters/), its cosine at p and a shadow ray.
+// incident sample (emitters/), its cosine at p and a shadow ray. A surface on the shadow
+// ray passes light only by a transmission lobe of its response (scene/surface.hpp); as no
+// kind has one, the first surface met stops it: the ray caster's occlusion test.
 Color Estimator::light_point(const EmitterView& v, const ShadingPoint& p, const Color& rho, double u1, double u2,
                              Counters& c) const {
   const Incident in = emitters_.incident(v, p.x, u1, u2, caster_.epsilon());
   if (!in.valid) return {};
   const double cos_x = p.cosine(in.direction);
   if (!(cos_x > 0)) return {};
+  static_assert(!scene::some_kind_transmits(), "a shadow ray must multiply the transmitted weights of the surfaces it meets");
   ++c.shadow;
   if (caster_.occluded(caster_.spawn_to(p.x, p.n, in.target))) return {};
   return (cos_x * in.inv_pdf / pi) * (rho * in.radiance);
@@ -51,7 +55,8 @@ Color Estimator::direct(const ShadingPoint& pt, const Color& rho, std::uint64_t 
   return (1.0 / o_.light_samples) * sum;
 }
 
-// The reflected radiance a gather ray from x in direction d brings back.
+// The reflected radiance a gather ray from x in direction d brings back: through up to
+// mirror_depth specular reflections, the solution's at the diffuse surface it reaches.
 Color Estimator::gather_ray(Vec3 x, Vec3 n, Vec3 d, Counters& c) const {
   Color w{1, 1, 1};
   scene::Ray ray = caster_.spawn(x, n, d);
@@ -59,18 +64,17 @@ Color Estimator::gather_ray(Vec3 x, Vec3 n, Vec3 d, Counters& c) const {
     ++c.gather;
     const scene::Hit h = caster_.intersect(ray);
     if (!h.hit()) return w * o_.background;
-    const scene::Material& m = s_.material_of(h.triangle);
-    if (h.back_face && !s_.is_two_sided(h.triangle)) return {};
-    if (m.mirror && depth < o_.mirror_depth) {
-      w = w * m.reflectance;
-      ray = caster_.spawn(inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, reflect(ray.direction, h.normal));
-      continue;
-    }
-    if (m.mirror) return {};
-    return w * lookup_.reflected_at(h);
+    const scene::Response r = scene::respond(s_, h.triangle, h.back_face, h.u, h.v);
+    if (r.lobes.has(scene::Lobes::kDiffuse)) return w * lookup_.reflected_at(h, r.diffuse);
+    if (!r.lobes.has(scene::Lobes::kSpecular) || depth >= o_.mirror_depth) return {};
+    w = w * r.specular;
+    ray = caster_.spawn(inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, reflect(ray.direction, h.normal));
   }
 }
 
+// Eye sample j of pixel: through up to mirror_depth specular reflections (each scaling
+// the sample by its weight), the first diffuse surface's emission, direct light and
+// gather rays; what escapes sees the background and the skies.
 Sample Estimator::eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::uint32_t j, Scratch& scratch, Counters& c) const {
   Sample smp;
   scene::Ray ray{origin, dir};
@@ -82,35 +86,39 @@ Sample Estimator::eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::ui
       if (!o_.irradiance) smp.escaped = smp.weight * (o_.background + sky(ray.direction));
       return smp;
     }
-    const std::uint32_t t = h.triangle;
-    const scene::Material& m = s_.material_of(t);
-    if (h.back_face && !s_.is_two_sided(t)) return smp;  // the unlit back of a one-sided face: black
-    const Vec3 x = inset(s_, t, h.point, caster_.epsilon());
-    if (m.mirror) {
-      if (depth >= o_.mirror_depth) return smp;
-      // A mirror shows the surface behind it; its irradiance is that surface's own.
-      if (!o_.irradiance) smp.weight = smp.weight * m.reflectance;
-      ray = caster_.spawn(x, h.normal, reflect(ray.direction, h.normal));
-      continue;
-    }
-    const Vec3 n = h.back_face ? -1.0 * h.normal : h.normal;
-    ShadingPoint pt{x, n, n};
-    if (!shading_.smooth.empty() && shading_.smooth[t]) {
-      const Vec3 ns = scene::shading_normal(s_, shading_, t, 1 - h.u - h.v, h.u, h.v);
-      pt.ns = h.back_face ? -1.0 * ns : ns;
-      pt.smooth = true;
-    }
-    smp.surface = lookup_.side_of(h);
-    // Irradiance: the same estimate with reflectance 1 and no emission is E / pi.
-    smp.rho = o_.irradiance ? Color{1, 1, 1} : s_.reflectance_at(t, h.u, h.v);
-    smp.base = o_.emission && !o_.irradiance ? s_.emission_at(t, h.u, h.v) : scene::Color{};
-    if (o_.direct) smp.base = smp.base + direct(pt, smp.rho, pixel, j, scratch, c);
-    if (o_.indirect) {
-      smp.gather = gather(pt, pixel, j, c);
-      smp.count = o_.gather;
-    }
-    return smp;
+    const scene::Response r = scene::respond(s_, h.triangle, h.back_face, h.u, h.v);
+    if (r.lobes.has(scene::Lobes::kDiffuse)) return shade(h, r.diffuse, smp, pixel, j, scratch, c);
+    // The unlit back of a one-sided face, or a surface of no lobe: black.
+    if (!r.lobes.has(scene::Lobes::kSpecular) || depth >= o_.mirror_depth) return smp;
+    // A mirror shows the surface behind it; its irradiance is that surface's own.
+    if (!o_.irradiance) smp.weight = smp.weight * r.specular;
+    ray = caster_.spawn(inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, reflect(ray.direction, h.normal));
   }
+}
+
+// The eye sample smp's first diffuse hit h, of reflectance rho: its surface, emission,
+// direct light and gather rays.
+Sample Estimator::shade(const scene::Hit& h, const Color& rho, Sample smp, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
+                        Counters& c) const {
+  const std::uint32_t t = h.triangle;
+  const Vec3 x = inset(s_, t, h.point, caster_.epsilon());
+  const Vec3 n = h.back_face ? -1.0 * h.normal : h.normal;
+  ShadingPoint pt{x, n, n};
+  if (!shading_.smooth.empty() && shading_.smooth[t]) {
+    const Vec3 ns = scene::shading_normal(s_, shading_, t, 1 - h.u - h.v, h.u, h.v);
+    pt.ns = h.back_face ? -1.0 * ns : ns;
+    pt.smooth = true;
+  }
+  smp.surface = lookup_.side_of(h);
+  // Irradiance: the same estimate with reflectance 1 and no emission is E / pi.
+  smp.rho = o_.irradiance ? Color{1, 1, 1} : rho;
+  smp.base = o_.emission && !o_.irradiance ? s_.emission_at(t, h.u, h.v) : scene::Color{};
+  if (o_.direct) smp.base = smp.base + direct(pt, smp.rho, pixel, j, scratch, c);
+  if (o_.indirect) {
+    smp.gather = gather(pt, pixel, j, c);
+    smp.count = o_.gather;
+  }
+  return smp;
 }
 
 // What an eye ray that leaves the scene along d sees of the skies (with emission on).

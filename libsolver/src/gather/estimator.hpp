@@ -80,6 +80,8 @@ class Estimator {
                            Counters& c) const;
   scene::Color direct(const ShadingPoint& pt, const scene::Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
                       Counters& c) const;
+  Sample shade(const scene::Hit& h, const scene::Color& rho, Sample smp, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
+               Counters& c) const;
   scene::Color gather_ray(scene::Vec3 x, scene::Vec3 n, scene::Vec3 d, Counters& c) const;
   scene::Color gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c) const;
   scene::Color sky(scene::Vec3 d) const;

@@ -34,12 +34,11 @@ class SolutionLookup {
   // textured surface reflects at a point times its reflectance there.
   static std::vector<scene::Color> incident_light(const Solution& sol, const SurfaceMap& map);
 
-  // The reflected radiance at hit h: its triangle side's, or its element's (piecewise
-  // constant, or linear across the element with smooth); on a textured surface, the
-  // texture's reflectance at the hit times the incident light there.
-  scene::Color reflected_at(const scene::Hit& h) const {
-    if (textured_ && s_.material_of(h.triangle).reflectance_map)
-      return s_.reflectance_at(h.triangle, h.u, h.v) * value_at(h, surface_incident_, vertex_incident_);
+  // The reflected radiance at hit h, of diffuse reflectance rho there (its response): its
+  // triangle side's, or its element's (piecewise constant, or linear across the element
+  // with smooth); on a textured surface, rho times the incident light there.
+  scene::Color reflected_at(const scene::Hit& h, const scene::Color& rho) const {
+    if (textured_ && s_.material_of(h.triangle).reflectance_map) return rho * value_at(h, surface_incident_, vertex_incident_);
     return value_at(h, surface_radiance_, vertex_radiance_);
   }
 

@@ -11,7 +11,9 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "qmcrad/scene/error.hpp"
@@ -43,15 +45,32 @@ struct Color {
   friend bool operator==(const Color&, const Color&) = default;
 };
 
+/// What a material does to the light arriving at it (surface.hpp's respond(), which every
+/// ray and walk asks, gives its lobes and their weights).
+enum class MaterialKind : std::uint8_t {
+  Diffuse,  ///< Lambertian reflection of reflectance rho; may emit and be textured
+  Mirror,   ///< perfect specular reflection of reflectance R per channel
+};
+
+/// A material kind as the files and tools name it (the catalogue: one entry a kind).
+struct MaterialKindInfo {
+  MaterialKind kind;
+  std::string_view name;         ///< "diffuse", "mirror"
+  std::string_view description;  ///< one line
+};
+/// Every kind, in a fixed order.
+std::span<const MaterialKindInfo> material_kind_catalogue();
+std::string_view material_kind_name(MaterialKind kind);
+
 struct Material {
   std::string name;
+  MaterialKind kind = MaterialKind::Diffuse;
   /// Diffuse: the reflectance rho per channel, each in [0, 1) (in [0, 1] when a texture
   /// multiplies it: the product is held below 1, Scene::reflectance_at). Mirror: its
   /// specular reflectance per channel, in [0, 1] (a perfect mirror is 1).
   Color reflectance{0.5, 0.5, 0.5};
   /// Emitted radiance L0 (W / (sr m^2), or any consistent unit), >= 0, diffuse emitters only.
   Color emission{};
-  bool mirror = false;
   /// Textures whose linear RGB multiplies reflectance (diffuse only) and emission across
   /// the surface (texture.hpp); none: uniform.
   std::optional<TextureMap> reflectance_map = std::nullopt, emission_map = std::nullopt;
@@ -63,6 +82,10 @@ struct Material {
   std::optional<TextureMap> opacity_map = std::nullopt;
   std::uint8_t opacity_channel = 3;
   bool emits() const { return emission.r > 0 || emission.g > 0 || emission.b > 0; }
+  /// Whether it reflects diffusely: it then holds a radiosity (the particle pass deposits
+  /// on it, a solution keeps its L_A); the others' light is the view's (a mirror's).
+  bool diffuse() const { return kind == MaterialKind::Diffuse; }
+  bool is_mirror() const { return kind == MaterialKind::Mirror; }
   bool textured() const { return reflectance_map || emission_map; }
   friend bool operator==(const Material&, const Material&) = default;
 };

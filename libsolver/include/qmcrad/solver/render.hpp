@@ -3,11 +3,10 @@
 //
 // Per pixel, OS eye rays through positions in the pixel of an extensible sequence
 // (pixel_samples: an Owen-scrambled Sobol (0,2)-sequence per pixel by default, or the
-// paper's Halton (2, 3) points of eq. 10); with adaptive oversampling (max_spp > spp) a pixel whose samples disagree gets more of the
-// same extensible sequence, in rounds that double its count, until its standard error is
-// below pixel_error (relative to the larger of its own luminance and the image's mean) or
-// it has max_spp. At the first diffuse hit x (after up to mirror_depth mirror
-// reflections, each scaled by the mirror's reflectance):
+// paper's Halton (2, 3) points of eq. 10); with adaptive oversampling (max_spp > spp) a pixel whose samples disagree gets more of
+// the same extensible sequence, in rounds that double its count, until its standard error is below pixel_error (relative to the
+// larger of its own luminance and the image's mean) or it has max_spp. At the first diffuse hit x (after up to mirror_depth
+// mirror reflections, each scaled by the mirror's reflectance):
 //  - emission L0(x) when the eye sees an emitting side;
 //  - direct light T L0 (eq. 6), by solid-angle sampling of the light triangles (Arvo's
 //    spherical-triangle sampling; area sampling with the geometry term for tiny solid
