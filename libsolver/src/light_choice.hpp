@@ -12,8 +12,8 @@
 //  - All: every emitter at every sample, weight 1, each emitter's points from its own
 //    Owen-scrambled Sobol (0,2)-sequence over the pixel's samples;
 //  - Stratified, Local: one emitter per light sample, from a uniform u: the emitter whose
-//    interval of a cumulative table holds u, weight 1 / its probability, and u rescaled to
-//    [0, 1) inside that interval for the point on it, so that a stratified u stratifies the
+//    interval of a cumulative table holds u (cumulative_table.hpp), weight 1 / its
+//    probability, and u rescaled to [0, 1) inside that interval for the point on it, so that a stratified u stratifies the
 //    emitter and the point together. The table is the emitters' power (Stratified), or each
 //    one's exact unoccluded contribution at the shading point, mixed with the power of the
 //    emitters that may contribute (Local);
@@ -35,6 +35,7 @@
 #include "qmcrad/qmc/bits.hpp"
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/render.hpp"
+#include "cumulative_table.hpp"
 #include "emitters/emitters.hpp"
 #include "sampling.hpp"
 
@@ -186,25 +187,10 @@ class TableChoice : public LightRule {
     const auto [k0, k1] = keys(qmc::hash_words(o_.seed, q.pixel, salt::kLightTable));
     for (std::uint32_t i = 0; i < o_.light_samples; ++i) {
       const auto [u1, u2] = pairs_(std::uint64_t{q.j} * o_.light_samples + i, k0, k1);
-      const Pick p = pick(*cdf, u1);
-      out.add(members_[p.emitter], 1 / p.probability);
+      const TablePick p = pick_interval(*cdf, u1);
+      out.add(members_[p.index], 1 / p.probability);
       out.point(p.u, u2);
     }
-  }
-
-  struct Pick {
-    std::uint32_t emitter;  // the index into the table
-    double probability;
-    double u;  // the uniform rescaled into the emitter's interval
-  };
-  // The emitter of table cdf (cumulative, last entry > 0) whose interval holds u in [0, 1).
-  static Pick pick(const std::vector<double>& cdf, double u) {
-    const double total = cdf.back(), v = u * total;
-    auto k = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), v) - cdf.begin());
-    k = std::min(k, cdf.size() - 1);
-    while (k > 0 && !(cdf[k] > cdf[k - 1])) --k;  // never an empty interval (u rounding onto its end)
-    const double lo = k ? cdf[k - 1] : 0.0, width = cdf[k] - lo;
-    return {static_cast<std::uint32_t>(k), width / total, std::clamp((v - lo) / width, 0.0, std::nextafter(1.0, 0.0))};
   }
 
  protected:
@@ -250,7 +236,7 @@ class LocalChoice final : public TableChoice {
     double contribution = 0, power = 0;
     for (std::uint32_t k = 0; k < members_.size(); ++k) {
       cdf[k] = -1;  // x sees the emitter's unlit side (or its plane): it adds nothing
-      if (!emitters_.lights(members_[k], q.x)) continue;
+      if (!emitters_.illuminates(members_[k], q.x)) continue;
       cdf[k] = emitters_.unoccluded(members_[k], q.x, q.n);
       contribution += cdf[k];
       power += power_[k];
@@ -303,10 +289,8 @@ class PermutationChoice final : public LightRule {
     } else if (lights_ <= kFactor * o_.spp) {
       for (std::uint32_t k = q.j % o_.spp; k < lights_; k += o_.spp) add(out, perm[k], static_cast<double>(o_.spp), key + k);
     } else {
-      const double u = static_cast<double>(qmc::mix64(key) >> 11) * 0x1p-53 * cdf_.back();
-      auto k = static_cast<std::size_t>(std::upper_bound(cdf_.begin(), cdf_.end(), u) - cdf_.begin());
-      k = std::min(k, cdf_.size() - 1);
-      add(out, static_cast<std::uint32_t>(k), 1 / power_share(k), key + 1);
+      const TablePick p = pick_interval(cdf_, static_cast<double>(qmc::mix64(key) >> 11) * 0x1p-53);
+      add(out, p.index, 1 / p.probability, key + 1);
     }
   }
 

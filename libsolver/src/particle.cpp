@@ -8,6 +8,7 @@
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/walk.hpp"
+#include "cumulative_table.hpp"
 #include "emitters/emitters.hpp"
 
 namespace qmcrad::solver {
@@ -103,10 +104,9 @@ PowerTable::Start PowerTable::pick(double u) const {
   while (j + 1 < n && guide_[j + 1].bound <= x) ++j;  // or above it
   std::size_t k = guide_[j].first;
   while (k < n && emitters_[k].cdf <= x) ++k;
-  k = std::min(k, n - 1);
-  while (emitters_[k].weight == 0 && k + 1 < n) ++k;
+  k = detail::settle_interval(k, n, [&](std::size_t i) { return emitters_[i].cdf; });
   const Entry& e = emitters_[k];
-  return {static_cast<std::uint32_t>(k), e.ref, std::clamp((x - e.lo) / e.weight, 0.0, std::nextafter(1.0, 0.0)), e.power};
+  return {static_cast<std::uint32_t>(k), e.ref, detail::rescaled(x, e.lo, e.weight), e.power};
 }
 
 std::uint32_t default_walk_bounces(double rho_max, Termination termination, std::optional<double> tolerance) {

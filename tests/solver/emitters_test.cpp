@@ -87,14 +87,14 @@ TEST(Emitters, IncidentSamplesAverageToTheUnoccludedContribution) {
   };
   const sc::Vec3 down{0, 0, -1}, tilted = sv::detail::normalized(sc::Vec3{1, 0, -1});
   for (const Case c : {Case{{0.3, 0.3, 0.5}, down}, Case{{0.1, 0.2, 0.05}, tilted}, Case{{0.3, 0.3, 3000}, down}}) {
-    ASSERT_TRUE(e.lights(0, c.x));
+    ASSERT_TRUE(e.illuminates(0, c.x));
     const double exact = e.unoccluded(0, c.x, c.n);
     ASSERT_GT(exact, 0);
     // 2^16 samples: the estimator's relative spread is below 1 here, so the mean is within
     // about 0.4% (1 sigma); 2% is 5 sigma.
     EXPECT_NEAR(mean_incident(e, 0, c.x, c.n, 1 << 16) / exact, 1, 0.02) << c.x.z;
   }
-  EXPECT_FALSE(e.lights(0, {0.3, 0.3, -1}));
+  EXPECT_FALSE(e.illuminates(0, {0.3, 0.3, -1}));
   EXPECT_FALSE(e.incident(e.view(0, {0.3, 0.3, -1}, {0, 0, 1}), {0.3, 0.3, -1}, 0.5, 0.5, 1e-9).valid);
 }
 

@@ -453,7 +453,7 @@ TEST(Lights, EyeRaysThatEscapeSeeTheSky) {
   for (const float v : img.rgb) EXPECT_NEAR(v, 100 / pi, 1e-5);
 }
 
-// The emitter interface's delta kinds:// The emitter interface's delta kinds: an incident sample the same for every (u1, u2),
+// The emitter interface's delta kinds: an incident sample the same for every (u1, u2),
 // equal to the unoccluded contribution; a spot lights only inside its outer cone.
 TEST(Lights, DeltaEmittersAreOneDirectionAndTheirContributionIsExact) {
   sc::Scene s = floor_scene(1, 1, 0.5);
@@ -472,7 +472,7 @@ TEST(Lights, DeltaEmittersAreOneDirectionAndTheirContributionIsExact) {
     EXPECT_EQ(a.radiance, b.radiance);
     EXPECT_NEAR(sc::dot(n, a.direction) * a.radiance.sum(), e.unoccluded(k, x, n), 1e-15);
   }
-  EXPECT_FALSE(e.lights(1, {0.9, 0, 0}));  // 42 degrees off the axis: outside the outer cone
+  EXPECT_FALSE(e.illuminates(1, {0.9, 0, 0}));  // 42 degrees off the axis: outside the outer cone
   // Births from the spot stay inside its outer cone.
   for (int i = 0; i < 1000; ++i) {
     const sv::detail::Emission em = e.emit(e.ref(1), 0.5, 0.5, (i + 0.5) / 1000, std::fmod(0.618034 * i, 1.0));
@@ -480,6 +480,37 @@ TEST(Lights, DeltaEmittersAreOneDirectionAndTheirContributionIsExact) {
     EXPECT_EQ(em.triangle, sv::kNoTriangle);
     EXPECT_GE(-em.d.z, std::cos(20 * pi / 180) - 1e-12);
   }
+}
+
+// Every kind declares its type (pbrt-v4's light types), and the passes ask it: the delta
+// ones are the point-like and the parallel light; escaping rays see the infinite ones only.
+TEST(Lights, EveryKindDeclaresItsTypeAndEscapingRaysSeeTheInfiniteOnes) {
+  sc::Scene s = floor_scene(1, 1, 0.5);
+  s.materials.push_back({"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}});
+  s.triangle_material[1] = 1;
+  sc::Light sun;
+  sun.kind = sc::Light::Kind::Directional;
+  sun.direction = {0, 0, -1};
+  sun.irradiance = {10, 10, 10};
+  s.light_sources = {point({0, 0, 1}, {1, 1, 1}), spot({0, 0, 1}, {0, 0, -1}, 10, 20, {1, 1, 1}), sun,
+                     luminaire({0, 0, 1}, "down.ies"), sky(sc::Light::SkyModel::Overcast, 100)};
+  s.finalize();
+  const sv::detail::Emitters e(s);
+  ASSERT_EQ(e.size(), 6u);
+  const sv::EmitterType expected[] = {sv::EmitterType::Area,          sv::EmitterType::DeltaPosition,
+                                      sv::EmitterType::DeltaPosition, sv::EmitterType::DeltaDirection,
+                                      sv::EmitterType::DeltaPosition, sv::EmitterType::Infinite};
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    EXPECT_EQ(e.type(k), expected[k]) << k;
+    EXPECT_EQ(e.delta(k), k >= 1 && k <= 4) << k;
+  }
+  // An escaping ray sees the overcast sky's luminance (any length of direction), nothing
+  // below the horizon; the parallel light is a delta: no ray sees it.
+  for (const sc::Vec3 d : {sc::Vec3{0, 0, 2}, sc::Vec3{1, 0, 1}, sc::Vec3{0, 1, -0.5}, sc::Vec3{0, 0, -1}})
+    EXPECT_EQ(e.escaped(d), sc::sky_radiance(s.light_sources[4], (1 / sc::length(d)) * d));
+  s.light_sources.pop_back();
+  s.finalize();
+  EXPECT_EQ(sv::detail::Emitters(s).escaped({0, 0, -1}), sc::Color{});
 }
 
 // A downlight's table (gamma 0-90) sends no particle upward, and its births are the same

@@ -1,8 +1,10 @@
 #pragma once
 // A scene's emitters, the one way both passes reach its light (internal). Emitter k has a
 // kind (EmitterKind) and the kind's own index; each call below dispatches on the kind to
-// its file (triangle.hpp, punctual.hpp, goniometric.hpp, sky.hpp). A new kind: a file beside them, an EmitterKind,
-// its emitters appended in the constructor, and a case in each switch below.
+// its file (triangle.hpp, punctual.hpp, goniometric.hpp, sky.hpp), where the kind also
+// declares its type (kType: EmitterType, what the passes ask of it). A new kind: a file
+// beside them, an EmitterKind, its emitters appended in the constructor, and a case in
+// each switch below (every switch names every kind: the compiler lists one left out).
 
 #include <cstdint>
 #include <numbers>
@@ -57,6 +59,8 @@ class Emitters {
           break;
       }
     }
+    for (std::uint32_t k = 0; k < refs_.size(); ++k)
+      if (type(k) == EmitterType::Infinite) infinite_.push_back(k);
   }
 
   std::size_t size() const { return refs_.size(); }
@@ -65,8 +69,30 @@ class Emitters {
   // Emitter k's power per channel (both sides of a two-sided one).
   const scene::Color& power(std::size_t k) const { return power_[k]; }
 
-  // Whether emitter k is a delta light (is_delta).
-  bool delta(std::size_t k) const { return is_delta(refs_[k].kind); }
+  // Emitter k's type, as its kind declares it.
+  EmitterType type(std::size_t k) const {
+    switch (refs_[k].kind) {
+      case EmitterKind::Triangle: return TriangleLights::kType;
+      case EmitterKind::Point:
+      case EmitterKind::Spot: return PointLights::kType;
+      case EmitterKind::Directional: return DirectionalLights::kType;
+      case EmitterKind::Goniometric: return GoniometricLight::kType;
+      case EmitterKind::Sky: return SkyLights::kType;
+    }
+    return EmitterType::Area;
+  }
+  // Whether emitter k sends light to a point from one direction only (is_delta).
+  bool delta(std::size_t k) const { return is_delta(type(k)); }
+
+  // What a ray that leaves the scene along d (any length) sees: the sum of the infinite
+  // emitters' radiance towards it (pbrt's Le of its infinite lights).
+  scene::Color escaped(scene::Vec3 d) const {
+    scene::Color sum{};
+    if (infinite_.empty()) return sum;
+    const scene::Vec3 w = (1 / scene::length(d)) * d;
+    for (const std::uint32_t k : infinite_) sum = sum + radiance_towards(k, w);
+    return sum;
+  }
 
   // A particle's start on e from u0 (uniform in [0, 1): the power choice's remainder, which
   // a two-sided emitter splits for the side), u1 (the birth's second coordinate) and the
@@ -105,15 +131,16 @@ class Emitters {
     }
   }
 
-  // Whether x is on a side emitter k lights.
-  bool lights(std::size_t k, scene::Vec3 x) const {
+  // Whether emitter k illuminates x: x is on a side it lights (a triangle's lit side, inside
+  // a spot's cone, where a luminaire's table is not zero).
+  bool illuminates(std::size_t k, scene::Vec3 x) const {
     const EmitterRef& e = refs_[k];
     switch (e.kind) {
-      case EmitterKind::Triangle: return TriangleLights::lights(s_, e.index, e.two_sided, x);
+      case EmitterKind::Triangle: return TriangleLights::illuminates(s_, e.index, e.two_sided, x);
       case EmitterKind::Point:
-      case EmitterKind::Spot: return PointLights::lights(s_.light_sources[e.index], x);
+      case EmitterKind::Spot: return PointLights::illuminates(s_.light_sources[e.index], x);
       case EmitterKind::Directional: return true;
-      case EmitterKind::Goniometric: return goniometric_[e.index].lights(s_.light_sources[e.index], x);
+      case EmitterKind::Goniometric: return goniometric_[e.index].illuminates(s_.light_sources[e.index], x);
       case EmitterKind::Sky: return true;
     }
     return false;
@@ -123,7 +150,7 @@ class Emitters {
     EmitterView v;
     v.emitter = static_cast<std::uint32_t>(k);
     v.n = n;
-    v.lit = lights(k, x);
+    v.lit = illuminates(k, x);
     if (!v.lit) return v;
     switch (refs_[k].kind) {
       case EmitterKind::Triangle: TriangleLights::view(s_, refs_[k].index, x, v); break;
@@ -173,11 +200,25 @@ class Emitters {
   }
 
  private:
+  // What infinite emitter k sends along the unit direction w (escaped()).
+  scene::Color radiance_towards(std::uint32_t k, scene::Vec3 w) const {
+    switch (refs_[k].kind) {
+      case EmitterKind::Sky: return SkyLights::radiance(s_.light_sources[refs_[k].index], w);
+      case EmitterKind::Triangle:
+      case EmitterKind::Point:
+      case EmitterKind::Spot:
+      case EmitterKind::Directional:
+      case EmitterKind::Goniometric: break;  // not infinite: no escaping ray sees them
+    }
+    return {};
+  }
+
   const scene::Scene& s_;
   bool varying_ = false;  // some emitting material has an emission texture or a cut-out
   std::vector<EmitterRef> refs_;
   std::vector<scene::Color> power_;
   std::vector<GoniometricLight> goniometric_;  // per light source (set for the goniometric ones)
+  std::vector<std::uint32_t> infinite_;        // the emitters of type Infinite, in order
 };
 
 }  // namespace qmcrad::solver::detail

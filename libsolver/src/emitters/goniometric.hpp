@@ -24,6 +24,7 @@
 
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/emitters.hpp"
+#include "../cumulative_table.hpp"
 #include "../sampling.hpp"
 #include "emission.hpp"
 #include "punctual.hpp"
@@ -32,6 +33,8 @@ namespace qmcrad::solver::detail {
 
 class GoniometricLight {
  public:
+  static constexpr EmitterType kType = EmitterType::DeltaPosition;
+
   GoniometricLight() = default;
   explicit GoniometricLight(const scene::Light& l) : t_(l.table.get()) {
     const std::size_t ng = t_->gamma.size();
@@ -49,10 +52,7 @@ class GoniometricLight {
   // A particle's direction from u0 (the cell), u2 (gamma) and u3 (C).
   scene::Vec3 direction(const scene::Light& l, double u0, double u2, double u3) const {
     const std::size_t ng = t_->gamma.size(), cells_per_plane = ng - 1;
-    const double v = u0 * total();
-    std::size_t k = static_cast<std::size_t>(std::upper_bound(cdf_.begin(), cdf_.end(), v) - cdf_.begin());
-    k = std::min(k, cdf_.size() - 1);
-    while (k > 0 && !(cdf_[k] > cdf_[k - 1])) --k;  // never an empty cell (u0 rounding onto its end)
+    const std::size_t k = pick_interval(cdf_, u0).index;
     const std::size_t i = k / cells_per_plane, j = k % cells_per_plane;
     const double gamma = sample_gamma(i, j, u2);
     // C given gamma: f(s) = A (1 - s) + B s over the cell's C interval; its cumulative
@@ -79,7 +79,7 @@ class GoniometricLight {
     return t_->candela_at(c, gamma);
   }
 
-  bool lights(const scene::Light& l, scene::Vec3 x) const { return candela_towards(l, x) > 0; }
+  bool illuminates(const scene::Light& l, scene::Vec3 x) const { return candela_towards(l, x) > 0; }
 
   Incident incident(const scene::Light& l, scene::Vec3 x) const {
     return from_position(l.position, candela_towards(l, x) * l.intensity, x);

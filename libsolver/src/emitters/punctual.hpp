@@ -55,6 +55,8 @@ inline Incident from_position(scene::Vec3 p, const scene::Color& I, scene::Vec3 
 }
 
 struct PointLights {
+  static constexpr EmitterType kType = EmitterType::DeltaPosition;
+
   static scene::Color power(const scene::Light& l) { return scene::intensity_solid_angle(l) * l.intensity; }
 
   // The cosine from the axis of a spot's direction for u uniform in [0, 1): the falloff's
@@ -96,7 +98,7 @@ struct PointLights {
     return scene::spot_falloff(l, scene::dot(d, l.direction) / len);
   }
 
-  static bool lights(const scene::Light& l, scene::Vec3 x) { return falloff(l, x) > 0; }
+  static bool illuminates(const scene::Light& l, scene::Vec3 x) { return falloff(l, x) > 0; }
 
   static Incident incident(const scene::Light& l, scene::Vec3 x) {
     return from_position(l.position, falloff(l, x) * l.intensity, x);
@@ -117,6 +119,8 @@ struct PointLights {
 //  - At x it is a delta light from -d, bringing E per unit of cos(theta_x); the shadow
 //    ray runs out of the sphere.
 struct DirectionalLights {
+  static constexpr EmitterType kType = EmitterType::DeltaDirection;
+
   static double radius(const scene::Scene& s) { return 0.5 * s.bounds.diagonal(); }
 
   static scene::Color power(const scene::Scene& s, const scene::Light& l) {

@@ -13,6 +13,7 @@
 //    coordinates) moved 2 R towards the sky, travelling along -w.
 //  - At x (normal n) a sample is a cosine-distributed direction about n (inv_pdf pi / cos):
 //    the estimate rho L(w), zero below the horizon; the shadow ray runs out of the sphere.
+//  - A ray that leaves the scene along w sees L(w) (radiance(): Emitters::escaped).
 //  - Its unoccluded contribution at x is exact: with cos a = n . zenith, E_h (1 + cos a) / 2
 //    for the uniform sky; for the overcast one the uniform part Lz / 3 plus the sine part,
 //    (2 Lz / 3) (2 / 3) ((pi - a) cos a + sin a) (the integral of (w . zenith)(w . n) over
@@ -31,6 +32,8 @@
 namespace qmcrad::solver::detail {
 
 struct SkyLights {
+  static constexpr EmitterType kType = EmitterType::Infinite;
+
   // The integral of the sky's luminance over its directions per unit of E_h.
   static double luminance_integral(const scene::Light& l) {
     return l.sky_model == scene::Light::SkyModel::Uniform ? 2.0 : 12.0 / 7;
@@ -67,6 +70,9 @@ struct SkyLights {
     in.inv_pdf = std::numbers::pi / c;
     return in;
   }
+
+  // What a ray that leaves the scene along w (unit) sees of the sky: L(w).
+  static scene::Color radiance(const scene::Light& l, scene::Vec3 w) { return scene::sky_radiance(l, w); }
 
   static double unoccluded(const scene::Light& l, scene::Vec3 n) {
     const double ca = std::clamp(scene::dot(n, l.direction), -1.0, 1.0);

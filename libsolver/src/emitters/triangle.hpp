@@ -24,6 +24,8 @@
 namespace qmcrad::solver::detail {
 
 struct TriangleLights {
+  static constexpr EmitterType kType = EmitterType::Area;
+
   // Triangle t's emitted radiance, or its bound with an emission texture (the factor times
   // the largest texel on it: Scene::max_emission). Its power (the choice among emitters) is
   // pi |A| times this; a start's power is then weighted by L0(x) over it (at most 1), which
@@ -82,7 +84,7 @@ struct TriangleLights {
   }
 
   // Whether x is on a lit side of triangle t (not in its plane).
-  static bool lights(const scene::Scene& s, std::uint32_t t, bool two_sided, scene::Vec3 x) {
+  static bool illuminates(const scene::Scene& s, std::uint32_t t, bool two_sided, scene::Vec3 x) {
     const double facing = scene::dot(s.normal[t], x - s.vertex(t, 0));
     return facing > 0 || (two_sided && facing < 0);
   }

@@ -16,8 +16,6 @@ Estimator::Estimator(const scene::Scene& s, const scene::RayCaster& c, const Sol
     : s_(s), caster_(c), o_(o), lookup_(s, sol, o.smooth), emitters_(s), cap_(std::max(o.spp, o.max_spp)),
       rule_(make_light_rule(emitters_, o, cap_)) {
   if (o.crease_angle > 0) shading_ = scene::crease_normals(s, o.crease_angle);
-  for (const scene::Light& l : s.light_sources)
-    if (l.kind == scene::Light::Kind::Sky) skies_.push_back(&l);
 }
 
 // One sample of the light emitter view v sends to p, reflected by rho: the emitter's
@@ -83,7 +81,7 @@ Sample Estimator::eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::ui
     const scene::Hit h = caster_.intersect(ray);
     if (!h.hit()) {
       // Irradiance: no surface, no value (the background lights surfaces, through gathers).
-      if (!o_.irradiance) smp.escaped = smp.weight * (o_.background + sky(ray.direction));
+      if (!o_.irradiance) smp.escaped = smp.weight * (o_.background + escaped(ray.direction));
       return smp;
     }
     const scene::Response r = scene::respond(s_, h.triangle, h.back_face, h.u, h.v);
@@ -121,14 +119,8 @@ Sample Estimator::shade(const scene::Hit& h, const Color& rho, Sample smp, std::
   return smp;
 }
 
-// What an eye ray that leaves the scene along d sees of the skies (with emission on).
-Color Estimator::sky(Vec3 d) const {
-  Color sum{};
-  if (!o_.emission || skies_.empty()) return sum;
-  const Vec3 w = (1 / scene::length(d)) * d;
-  for (const scene::Light* l : skies_) sum = sum + scene::sky_radiance(*l, w);
-  return sum;
-}
+// What an eye ray that leaves the scene along d sees of the emitters (with emission on).
+Color Estimator::escaped(Vec3 d) const { return o_.emission ? emitters_.escaped(d) : Color{}; }
 
 // The sum of eye sample j's gather rays' radiance at pt (cosine-distributed about ns).
 Color Estimator::gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c) const {

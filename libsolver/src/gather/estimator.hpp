@@ -84,7 +84,7 @@ class Estimator {
                Counters& c) const;
   scene::Color gather_ray(scene::Vec3 x, scene::Vec3 n, scene::Vec3 d, Counters& c) const;
   scene::Color gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c) const;
-  scene::Color sky(scene::Vec3 d) const;
+  scene::Color escaped(scene::Vec3 d) const;
 
   const scene::Scene& s_;
   const scene::RayCaster& caster_;
@@ -96,8 +96,7 @@ class Estimator {
   // samples never share keys with another's (and fixed OS keeps the keys it always had).
   std::uint64_t cap_;
   std::unique_ptr<LightRule> rule_;
-  std::vector<const scene::Light*> skies_;  // what escaping eye rays see
-  scene::ShadingNormals shading_;           // empty: flat shading
+  scene::ShadingNormals shading_;  // empty: flat shading
 };
 
 }  // namespace qmcrad::solver::detail

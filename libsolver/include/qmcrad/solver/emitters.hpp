@@ -1,9 +1,11 @@
 #pragma once
 // Emitters: what a scene's light comes from. An emitter is of a kind: a triangle whose
 // material emits, or one of the scene's light sources (scene::Light: a point, a spot, a
-// parallel light). Both passes reach emitters through one interface (libsolver/src/emitters/):
-// the particle pass chooses among them by power (PowerTable, particle.hpp) and starts a
-// particle on the one chosen; the gather pass samples the light one sends to a point.
+// parallel light, a photometric luminaire, a sky). Both passes reach emitters through one
+// interface (libsolver/src/emitters/): the particle pass chooses among them by power and
+// starts a particle on the one chosen; the gather pass samples the light one sends to a
+// point, and asks them what a ray that leaves the scene sees. Each kind declares its type
+// (EmitterType), which is all a pass asks of it beyond those calls.
 
 #include <cstdint>
 #include <string>
@@ -22,9 +24,20 @@ enum class EmitterKind : std::uint8_t {
   Sky,          ///< light from every direction above the horizon
 };
 
-/// Whether an emitter of the kind sends light to a point from one direction only (a point
-/// or a direction: no area to sample, no noise in the gather pass).
-inline constexpr bool is_delta(EmitterKind kind) { return kind != EmitterKind::Triangle && kind != EmitterKind::Sky; }
+/// How an emitter's light reaches a point, as pbrt-v4's lights declare it (LightType):
+/// what the passes ask of a kind instead of telling kinds apart.
+enum class EmitterType : std::uint8_t {
+  DeltaPosition,   ///< from one point (point, spot, goniometric): one direction at a point, no area to sample
+  DeltaDirection,  ///< from one direction (a parallel light), from outside the scene
+  Area,            ///< from a surface of the scene (an emitting triangle): sampled over its solid angle
+  Infinite,        ///< from directions outside the scene (a sky): sampled over them; escaping rays see it
+};
+
+/// Whether the type sends light to a point from one direction only (no noise in the gather
+/// pass: one shadow ray is exact).
+inline constexpr bool is_delta(EmitterType type) {
+  return type == EmitterType::DeltaPosition || type == EmitterType::DeltaDirection;
+}
 
 /// What a pass keeps of an emitter to reach it without another look-up: its kind, the
 /// kind's own index (a Triangle's: its scene triangle; a light source's: its index in
