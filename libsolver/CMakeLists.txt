@@ -24,6 +24,7 @@ qmcrad_library(solver
     src/gather/estimator.cpp
     src/gather/adaptive_image.cpp
     src/render_options.cpp
+    src/quality.cpp
     src/render.cpp
   PUBLIC_LINKS qmcrad::qmc qmcrad::scene
   PRIVATE_LINKS nlohmann_json::nlohmann_json)

@@ -26,8 +26,10 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/solver/catalogue.hpp"
 #include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/photometry.hpp"
+#include "qmcrad/solver/quality.hpp"
 #include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution.hpp"
@@ -291,15 +293,19 @@ py::array_t<float> pixels(const sv::RenderedImage& r) {
 // qmcrad-render's names for the light choice, the pixel samples and the quantity.
 void parse_render_names(sv::RenderOptions& o, const std::string& light_choice, const std::string& pixel_samples,
                         const std::string& quantity) {
-  const auto choice = sv::parse_light_choice(light_choice);
-  if (!choice) throw py::value_error("light_choice '" + light_choice + "' is not one of qmcrad-render's");
-  o.light_choice = *choice;
-  const auto samples = sv::parse_pixel_samples(pixel_samples);
-  if (!samples) throw py::value_error("pixel_samples '" + pixel_samples + "' is not owen-sobol or halton");
-  o.pixel_samples = *samples;
+  o.light_choice = sv::parse_light_choice(light_choice);  // ValueError naming the known ones
+  o.pixel_samples = sv::parse_pixel_samples(pixel_samples);
   if (quantity != "radiance" && quantity != "illuminance")
     throw py::value_error("quantity '" + quantity + "' is not radiance or illuminance");
   o.irradiance = quantity == "illuminance";
+}
+
+// A catalogue's choices as {name: description}, in its order (the tools' lists and help).
+template <class Info>
+py::dict choices(std::span<const Info> catalogue) {
+  py::dict out;
+  for (const Info& i : catalogue) out[py::str(std::string(i.name))] = std::string(i.description);
+  return out;
 }
 
 py::tuple render(const PyScene& ps, const PySolution& s, const py::object& camera, const sv::RenderOptions& o) {
@@ -347,6 +353,14 @@ py::array_t<float> read_image(const std::string& path) {
 PYBIND11_MODULE(_qmcrad, m) {
   m.doc() = "qmcrad: quasi-Monte Carlo radiosity (the C++ libraries; see the package qmcrad)";
   m.attr("__version__") = qmcrad::kVersion;
+  // The choices of solve() and render(), as the tools list them.
+  py::dict all;
+  all["termination"] = choices(sv::termination_catalogue());
+  all["layout"] = choices(sv::layout_catalogue());
+  all["light_choice"] = choices(sv::light_choice_catalogue());
+  all["pixel_samples"] = choices(sv::pixel_samples_catalogue());
+  all["quality"] = choices(sv::quality_catalogue());
+  m.attr("CHOICES") = all;
 
   // The libraries' errors keep their messages (the tools print the same after "error: ").
   static py::exception<sc::SceneError> scene_error(m, "SceneError", PyExc_RuntimeError);
@@ -449,12 +463,13 @@ PYBIND11_MODULE(_qmcrad, m) {
   const sv::SolveOptions so;
   m.def(
       "solve",
-      [](const PyScene& scene, std::uint64_t paths, const std::string& sequence, std::uint64_t seed,
-         std::optional<std::uint32_t> bounces, const std::string& termination, const std::string& layout,
-         std::optional<std::string> refine, double refine_tolerance, std::uint64_t max_elements, std::uint64_t refine_paths,
-         unsigned max_level, std::uint32_t replicates, double epsilon, std::uint64_t delta_n, std::uint32_t window,
-         double target_error, double weight_window, bool analytic, std::optional<std::array<double, 3>> analytic_reflectance,
-         std::optional<std::array<double, 3>> analytic_emission, unsigned threads) {
+      [](const PyScene& scene, std::optional<std::uint64_t> paths, std::optional<std::string> quality,
+         const std::string& sequence, std::uint64_t seed, std::optional<std::uint32_t> bounces, const std::string& termination,
+         const std::string& layout, std::optional<std::string> refine, double refine_tolerance, std::uint64_t max_elements,
+         std::uint64_t refine_paths, unsigned max_level, std::uint32_t replicates, double epsilon, std::uint64_t delta_n,
+         std::uint32_t window, double target_error, double weight_window, bool analytic,
+         std::optional<std::array<double, 3>> analytic_reflectance, std::optional<std::array<double, 3>> analytic_emission,
+         unsigned threads) {
         sv::SolverSettings settings;
         settings.sequence = sequence;
         settings.seed = seed;
@@ -466,7 +481,14 @@ PYBIND11_MODULE(_qmcrad, m) {
         if (analytic_reflectance) settings.analytic_reflectance = colour(*analytic_reflectance);
         if (analytic_emission) settings.analytic_emission = colour(*analytic_emission);
         sv::SolveOptions o;
-        o.paths = paths;
+        // The quality's paths unless given (it sets the paths: not with epsilon or
+        // replicates, as qmcrad-preprocess --quality), else the library's.
+        if (quality && (epsilon > 0 || replicates > 1))
+          throw py::value_error("quality sets the paths: not with epsilon or replicates (give paths instead)");
+        if (paths)
+          o.paths = *paths;
+        else if (quality)
+          o.paths = sv::quality_level(*quality).paths;
         o.weight_window = weight_window;
         // None: qmcrad-preprocess's default, auto (none with replicates, which need the triangles).
         o.refine = sv::parse_refine(refine.value_or(replicates > 1 ? "none" : "auto"));
@@ -481,8 +503,9 @@ PYBIND11_MODULE(_qmcrad, m) {
         o.threads = threads_or_all(threads);
         return solve(scene, settings, o);
       },
-      py::arg("scene"), py::kw_only(), py::arg("paths") = so.paths, py::arg("sequence") = ss.sequence, py::arg("seed") = ss.seed,
-      py::arg("bounces") = py::none(), py::arg("termination") = std::string(sv::termination_name(ss.termination)),
+      py::arg("scene"), py::kw_only(), py::arg("paths") = py::none(), py::arg("quality") = py::none(),
+      py::arg("sequence") = ss.sequence, py::arg("seed") = ss.seed, py::arg("bounces") = py::none(),
+      py::arg("termination") = std::string(sv::termination_name(ss.termination)),
       py::arg("layout") = std::string(sv::layout_name(ss.layout)), py::arg("refine") = py::none(),
       py::arg("refine_tolerance") = so.refine.tolerance, py::arg("max_elements") = so.refine.max_elements,
       py::arg("refine_paths") = so.refine.pilot_paths, py::arg("max_level") = unsigned{so.refine.max_level},
@@ -495,17 +518,27 @@ PYBIND11_MODULE(_qmcrad, m) {
   m.def(
       "render",
       [](const PyScene& scene, const PySolution& solution, const py::object& camera, std::uint32_t width, std::uint32_t height,
-         std::uint32_t spp, std::uint32_t gather, std::uint32_t max_spp, double pixel_error, std::uint32_t light_samples,
+         std::optional<std::string> quality, std::optional<std::uint32_t> spp, std::optional<std::uint32_t> gather,
+         std::optional<std::uint32_t> max_spp, std::optional<double> pixel_error, std::optional<std::uint32_t> light_samples,
          const std::string& light_choice, const std::string& pixel_samples, const std::string& quantity, bool neighbours,
          bool smooth, double crease_angle, std::array<double, 3> background, std::uint64_t seed, unsigned threads) {
         sv::RenderOptions o;
         o.width = width;
         o.height = height;
-        o.spp = spp;
-        o.gather = gather;
-        o.max_spp = max_spp;
-        o.pixel_error = pixel_error;
-        o.light_samples = light_samples;
+        // A setting given wins; else the quality's, as qmcrad-render --quality; else the library's.
+        if (quality) {
+          const sv::QualityLevel& q = sv::quality_level(*quality);
+          o.spp = spp.value_or(q.spp);
+          o.max_spp = q.max_spp > o.spp ? q.max_spp : 0;
+          o.gather = q.gather;
+          o.pixel_error = q.pixel_error;
+          o.light_samples = q.light_samples;
+        }
+        o.spp = spp.value_or(o.spp);
+        o.gather = gather.value_or(o.gather);
+        o.max_spp = max_spp.value_or(o.max_spp);
+        o.pixel_error = pixel_error.value_or(o.pixel_error);
+        o.light_samples = light_samples.value_or(o.light_samples);
         parse_render_names(o, light_choice, pixel_samples, quantity);
         o.neighbours = neighbours;
         o.smooth = smooth;
@@ -516,8 +549,8 @@ PYBIND11_MODULE(_qmcrad, m) {
         return render(scene, solution, camera, o);
       },
       py::arg("scene"), py::arg("solution"), py::arg("camera") = py::none(), py::kw_only(), py::arg("width") = rd.width,
-      py::arg("height") = rd.height, py::arg("spp") = rd.spp, py::arg("gather") = rd.gather, py::arg("max_spp") = rd.max_spp,
-      py::arg("pixel_error") = rd.pixel_error, py::arg("light_samples") = rd.light_samples,
+      py::arg("height") = rd.height, py::arg("quality") = py::none(), py::arg("spp") = py::none(), py::arg("gather") = py::none(),
+      py::arg("max_spp") = py::none(), py::arg("pixel_error") = py::none(), py::arg("light_samples") = py::none(),
       py::arg("light_choice") = sv::light_choice_name(rd.light_choice),
       py::arg("pixel_samples") = sv::pixel_samples_name(rd.pixel_samples), py::arg("quantity") = "radiance",
       py::arg("neighbours") = rd.neighbours, py::arg("smooth") = rd.smooth, py::arg("crease_angle") = rd.crease_angle,

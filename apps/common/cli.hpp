@@ -66,8 +66,10 @@ inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** arg
   return std::nullopt;
 }
 
-/// "R" (grey) or "R,G,B"; throws std::invalid_argument naming the option otherwise.
-inline std::array<double, 3> parse_rgb(const std::string& text, const std::string& option) {
+/// "R" (grey) or "R,G,B" as a Color (an aggregate of three doubles, scene::Color); throws
+/// BadCommandLine naming the option otherwise.
+template <class Color>
+Color parse_rgb(const std::string& text, const std::string& option) {
   std::vector<double> v;
   std::stringstream ss(text);
   for (std::string part; std::getline(ss, part, ',');) {
@@ -77,11 +79,11 @@ inline std::array<double, 3> parse_rgb(const std::string& text, const std::strin
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || used != part.size()) throw std::invalid_argument(option + ": '" + text + "' is not R or R,G,B");
+    if (used == 0 || used != part.size()) throw BadCommandLine(option + ": '" + text + "' is not R or R,G,B");
   }
-  if (v.size() == 1) return {v[0], v[0], v[0]};
-  if (v.size() == 3) return {v[0], v[1], v[2]};
-  throw std::invalid_argument(option + ": '" + text + "' is not R or R,G,B");
+  if (v.size() == 1) return Color{v[0], v[0], v[0]};
+  if (v.size() == 3) return Color{v[0], v[1], v[2]};
+  throw BadCommandLine(option + ": '" + text + "' is not R or R,G,B");
 }
 
 }  // namespace qmcrad::apps

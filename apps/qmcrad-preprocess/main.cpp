@@ -80,15 +80,6 @@ struct Args {
   unsigned max_level = sv::RefineOptions{}.max_level;
 };
 
-sc::Color parse_rgb(const std::string& text, const char* option) {
-  try {
-    const auto v = qmcrad::apps::parse_rgb(text, option);
-    return {v[0], v[1], v[2]};
-  } catch (const std::invalid_argument& e) {
-    throw BadCommandLine(e.what());
-  }
-}
-
 bool stderr_is_terminal() {
   static const bool tty = isatty(STDERR_FILENO) != 0;
   return tty;
@@ -197,8 +188,8 @@ class Preprocess {
       sv::check_matches(solution_, scene(), a_.resume);
     }
     if (a_.analytic) {
-      settings.analytic_reflectance = parse_rgb(a_.analytic_reflectance, "--analytic-reflectance");
-      settings.analytic_emission = parse_rgb(a_.analytic_emission, "--analytic-emission");
+      settings.analytic_reflectance = qmcrad::apps::parse_rgb<sc::Color>(a_.analytic_reflectance, "--analytic-reflectance");
+      settings.analytic_emission = qmcrad::apps::parse_rgb<sc::Color>(a_.analytic_emission, "--analytic-emission");
       sc::make_analytic(scene(), settings.analytic_reflectance, settings.analytic_emission);
     }
     settings.bounces = a_.bounces
@@ -425,7 +416,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1e-6, 1.0));
   app.add_option("--threads", a.threads, "Threads (default: all cores); results do not depend on it");
-  app.add_option("--quality", a.quality, qmcrad::apps::kQualityHelp)->check(CLI::IsMember({"low", "medium", "high"}));
+  qmcrad::apps::add_quality_option(app, a.quality);
   app.add_option("--resume", a.resume, "Continue this solution up to --paths in total")->excludes(replicates);
   app.add_flag("--analytic", a.analytic, "Every diffuse material becomes rho = 1/2, L0 = 1/2 (exact L = 1 when closed)");
   app.add_option("--analytic-reflectance", a.analytic_reflectance, "The analytic rho, as R or R,G,B (implies --analytic)")
@@ -478,7 +469,7 @@ int main(int argc, char** argv) {
     if (!a.quality.empty()) {
       if (given(app, "--epsilon") || a.replicates > 1)
         throw BadCommandLine("--quality sets the paths: not with --epsilon or --replicates (give --paths instead)");
-      if (!given(app, "--paths")) a.paths = qmcrad::apps::quality_level(a.quality)->paths;
+      if (!given(app, "--paths")) a.paths = sv::quality_level(a.quality).paths;
     }
     // Replicates work on the scene's triangles: their default is --refine none.
     if (a.replicates > 1 && !given(app, "--refine")) a.refine = "none";

@@ -31,6 +31,7 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/solver/catalogue.hpp"
 #include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution.hpp"
@@ -47,27 +48,23 @@ constexpr int kOk = 0, kFailure = 1, kBadCommandLine = 3, kBadInput = 4;
 
 using qmcrad::apps::BadCommandLine;
 
+// The library's defaults (RenderOptions{}) are the tool's.
+const sv::RenderOptions kDefaults;
+
 struct Args {
   std::string scene, solution, camera, display, view, background = "0", points, grids;
   std::vector<std::string> outputs;
-  std::string light_choice = "auto", pixel_samples = "owen-sobol", quality, quantity = "radiance", falsecolor;
+  std::string light_choice{sv::light_choice_name(kDefaults.light_choice)},
+      pixel_samples{sv::pixel_samples_name(kDefaults.pixel_samples)}, quality, quantity = "radiance", falsecolor;
   double falsecolor_max = 0;
   unsigned falsecolor_decades = 0;
-  std::uint32_t width = 0, height = 0, spp = 4, gather = 16, light_samples = 1, max_spp = 0;
+  std::uint32_t width = 0, height = 0, spp = kDefaults.spp, gather = kDefaults.gather, light_samples = kDefaults.light_samples,
+                max_spp = 0;
   unsigned threads = 0;
-  std::uint64_t seed = 0;
-  double exposure = 0, pixel_error = 0.02, seconds = 0, crease_angle = 30;
+  std::uint64_t seed = kDefaults.seed;
+  double exposure = 0, pixel_error = kDefaults.pixel_error, seconds = 0, crease_angle = kDefaults.crease_angle;
   bool no_neighbours = false, all_lights = false, as_json = false, smooth = false, flat = false;
 };
-
-sc::Color parse_rgb(const std::string& text) {
-  try {
-    const auto v = qmcrad::apps::parse_rgb(text, "--background");
-    return {v[0], v[1], v[2]};
-  } catch (const std::invalid_argument& e) {
-    throw BadCommandLine(e.what());
-  }
-}
 
 // The camera asked for, or the scene's first.
 const sc::Camera& camera_of(const Args& a, const sc::Scene& scene) {
@@ -104,15 +101,15 @@ sv::RenderOptions render_options(const Args& a) {
   o.neighbours = !a.no_neighbours;
   o.smooth = a.smooth;
   o.light_samples = a.light_samples;
-  o.light_choice = a.all_lights ? sv::LightChoice::All : *sv::parse_light_choice(a.light_choice);
-  o.pixel_samples = *sv::parse_pixel_samples(a.pixel_samples);
+  o.light_choice = a.all_lights ? sv::LightChoice::All : sv::parse_light_choice(a.light_choice);
+  o.pixel_samples = sv::parse_pixel_samples(a.pixel_samples);
   o.max_spp = a.max_spp;
   o.crease_angle = a.flat ? 0.0 : a.crease_angle;
   o.pixel_error = a.pixel_error;
   o.seconds = a.seconds;
   o.threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   o.seed = a.seed;
-  o.background = parse_rgb(a.background);
+  o.background = qmcrad::apps::parse_rgb<sc::Color>(a.background, "--background");
   o.irradiance = a.quantity == "illuminance";
   return o;
 }
@@ -166,9 +163,10 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
   w.metadata = {{"scene", a.scene},
                 {"solution", a.solution},
                 {"camera", camera.name},
-                {"settings", "spp=" + std::to_string(o.spp) + " gather=" + std::to_string(o.gather) + " light_samples=" +
-                                 std::to_string(o.light_samples) + " light_choice=" + sv::light_choice_name(o.light_choice) +
-                                 " pixel_samples=" + sv::pixel_samples_name(o.pixel_samples) +
+                {"settings", "spp=" + std::to_string(o.spp) + " gather=" + std::to_string(o.gather) +
+                                 " light_samples=" + std::to_string(o.light_samples) +
+                                 " light_choice=" + std::string(sv::light_choice_name(o.light_choice)) +
+                                 " pixel_samples=" + std::string(sv::pixel_samples_name(o.pixel_samples)) +
                                  (o.max_spp > o.spp
                                       ? " max_spp=" + std::to_string(o.max_spp) + " pixel_error=" + std::to_string(o.pixel_error)
                                       : std::string()) +
@@ -239,8 +237,8 @@ void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& 
     j["max_spp"] = r.stats.max_spp;
     j["adaptive_rounds"] = r.stats.rounds;
     if (o.max_spp > o.spp) j["pixel_error"] = r.stats.pixel_error;
-    j["light_choice"] = sv::light_choice_name(r.stats.light_choice);
-    j["pixel_samples"] = sv::pixel_samples_name(o.pixel_samples);
+    j["light_choice"] = std::string(sv::light_choice_name(r.stats.light_choice));
+    j["pixel_samples"] = std::string(sv::pixel_samples_name(o.pixel_samples));
     j["estimated_relative_error"] = r.stats.estimated_error;
     j["seconds"] = r.stats.seconds;
     j["rays_per_second"] = static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12);
@@ -388,20 +386,15 @@ int main(int argc, char** argv) {
   app.add_option("--light-samples", a.light_samples, "N: stratified solid-angle samples per light evaluated")
       ->capture_default_str()
       ->check(CLI::Range(1u, 4096u));
-  app.add_option("--quality", a.quality, qmcrad::apps::kQualityHelp)->check(CLI::IsMember({"low", "medium", "high"}));
-  app.add_option("--light-choice", a.light_choice,
-                 "Direct light: auto (all up to 16 lights, local up to 64, then "
-                 "stratified), all (every light at every sample), local (one light per sample by its contribution, "
-                 "stratified over the pixel), stratified (the same by power), permutation (the paper's)")
+  qmcrad::apps::add_quality_option(app, a.quality);
+  app.add_option("--light-choice", a.light_choice, "Direct light: " + sv::catalogue_help(sv::light_choice_catalogue()))
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "all", "local", "stratified", "permutation"}));
+      ->check(CLI::IsMember(sv::catalogue_names(sv::light_choice_catalogue())));
   app.add_flag("--all-lights", a.all_lights, "Every light at every eye ray: --light-choice all");
   app.add_option("--pixel-samples", a.pixel_samples,
-                 "Eye sample positions in a pixel: owen-sobol (a Sobol (0,2)-sequence Owen-scrambled per pixel: "
-                 "neighbouring pixels independent, an edge's error noise rather than a band) or halton (the paper's "
-                 "Halton (2, 3) points, the same in every pixel)")
+                 "Eye sample positions in a pixel: " + sv::catalogue_help(sv::pixel_samples_catalogue()))
       ->capture_default_str()
-      ->check(CLI::IsMember({"owen-sobol", "halton"}));
+      ->check(CLI::IsMember(sv::catalogue_names(sv::pixel_samples_catalogue())));
   app.add_option("--max-spp", a.max_spp,
                  "Adaptive oversampling: a pixel's eye rays double from --spp up to this many "
                  "while its standard error is above --pixel-error")
@@ -428,7 +421,7 @@ int main(int argc, char** argv) {
     using qmcrad::apps::given;
     using qmcrad::apps::only_with;
     if (!a.quality.empty()) {
-      const qmcrad::apps::Quality q = *qmcrad::apps::quality_level(a.quality);
+      const sv::QualityLevel& q = sv::quality_level(a.quality);
       if (!given(app, "--spp")) a.spp = q.spp;
       if (!given(app, "--max-spp") && !given(app, "--seconds")) a.max_spp = q.max_spp > a.spp ? q.max_spp : 0;
       if (!given(app, "--pixel-error")) a.pixel_error = q.pixel_error;

@@ -316,11 +316,6 @@ class PermutationChoice final : public LightRule {
   std::vector<double> cdf_;    // cumulative power
 };
 
-// Above this many emitters, Local is Stratified: its table costs O(LS) per light sample.
-inline constexpr std::uint32_t kMaxLocalLights = 64;
-// Auto: All up to this many emitters, then Local, then Stratified.
-inline constexpr std::uint32_t kMaxAllLights = 16;
-
 // The rule in effect for a choice and a number of emitters.
 inline LightChoice effective_light_choice(LightChoice c, std::size_t lights) {
   if (c == LightChoice::Auto) c = lights <= kMaxAllLights ? LightChoice::All : LightChoice::Local;

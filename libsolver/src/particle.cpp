@@ -6,6 +6,7 @@
 #include <string>
 
 #include "qmcrad/qmc/error.hpp"
+#include "qmcrad/solver/catalogue.hpp"
 #include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/walk.hpp"
 #include "cumulative_table.hpp"
@@ -138,57 +139,27 @@ constexpr LayoutInfo kLayouts[] = {
      "own points"},
 };
 
-template <class Info>
-std::string known_names(std::span<const Info> catalogue) {
-  std::string out;
-  for (const Info& i : catalogue) out += (out.empty() ? "" : ", ") + std::string(i.name);
-  return out;
-}
-
 }  // namespace
 
 std::span<const TerminationInfo> termination_catalogue() { return kTerminations; }
 
-const TerminationInfo& termination_info(Termination t) {
-  for (const TerminationInfo& i : kTerminations)
-    if (i.kind == t) return i;
-  return kTerminations[0];
-}
+const TerminationInfo& termination_info(Termination t) { return catalogue_entry_of(termination_catalogue(), t); }
 
 Termination parse_termination(std::string_view name) {
-  for (const TerminationInfo& i : kTerminations)
-    if (i.name == name) return i.kind;
-  throw std::invalid_argument("unknown walk termination '" + std::string(name) +
-                              "' (known: " + known_names(termination_catalogue()) + ")");
+  return catalogue_entry(termination_catalogue(), name, "walk termination").kind;
 }
 
 std::string_view termination_name(Termination t) { return termination_info(t).name; }
 
 std::span<const LayoutInfo> layout_catalogue() { return kLayouts; }
 
-Layout parse_layout(std::string_view name) {
-  for (const LayoutInfo& i : kLayouts)
-    if (i.name == name) return i.kind;
-  throw std::invalid_argument("unknown layout '" + std::string(name) + "' (known: " + known_names(layout_catalogue()) + ")");
-}
+Layout parse_layout(std::string_view name) { return catalogue_entry(layout_catalogue(), name, "layout").kind; }
 
-std::string_view layout_name(Layout layout) {
-  for (const LayoutInfo& i : kLayouts)
-    if (i.kind == layout) return i.name;
-  return kLayouts[0].name;
-}
+std::string_view layout_name(Layout layout) { return catalogue_entry_of(layout_catalogue(), layout).name; }
 
-std::vector<std::string> termination_names() {
-  std::vector<std::string> out;
-  for (const TerminationInfo& i : kTerminations) out.emplace_back(i.name);
-  return out;
-}
+std::vector<std::string> termination_names() { return catalogue_names(termination_catalogue()); }
 
-std::vector<std::string> layout_names() {
-  std::vector<std::string> out;
-  for (const LayoutInfo& i : kLayouts) out.emplace_back(i.name);
-  return out;
-}
+std::vector<std::string> layout_names() { return catalogue_names(layout_catalogue()); }
 
 qmc::SequenceOptions walk_sequence_options(std::string_view name, std::uint32_t dims, std::uint64_t seed, std::uint64_t points,
                                            std::uint32_t native) {

@@ -1,9 +1,10 @@
-// The render options' checks and the names of their enums (render.hpp).
+// The render options' checks and the catalogues of their choices (render.hpp).
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "qmcrad/solver/catalogue.hpp"
 #include "qmcrad/solver/render.hpp"
 
 namespace qmcrad::solver {
@@ -25,36 +26,41 @@ RenderOptions checked_options(const RenderOptions& options, const scene::Camera&
   return o;
 }
 
-std::optional<LightChoice> parse_light_choice(const std::string& name) {
-  for (const LightChoice c :
-       {LightChoice::Auto, LightChoice::Local, LightChoice::Stratified, LightChoice::All, LightChoice::Permutation})
-    if (name == light_choice_name(c)) return c;
-  return std::nullopt;
+namespace {
+
+// A new light choice: an entry here, a LightRule (light_choice.hpp) and its case in make_light_rule.
+constexpr LightChoiceInfo kLightChoices[] = {
+    {LightChoice::Auto, "auto", "all up to 16 lights, local up to 64, then stratified"},
+    {LightChoice::All, "all", "every light at every sample"},
+    {LightChoice::Local, "local", "one light per sample by its contribution, stratified over the pixel"},
+    {LightChoice::Stratified, "stratified", "one light per sample by its power, stratified over the pixel"},
+    {LightChoice::Permutation, "permutation", "the paper's: a permutation of the lights per pixel"},
+};
+
+// A new pixel sampler: an entry here and its case in PixelSampler (sampling.hpp).
+constexpr PixelSamplesInfo kPixelSamples[] = {
+    {PixelSamples::OwenSobol, "owen-sobol",
+     "a Sobol (0,2)-sequence Owen-scrambled per pixel: neighbouring pixels independent, an edge's error noise rather than a "
+     "band"},
+    {PixelSamples::Halton, "halton", "the paper's Halton (2, 3) points, the same in every pixel"},
+};
+
+}  // namespace
+
+std::span<const LightChoiceInfo> light_choice_catalogue() { return kLightChoices; }
+
+LightChoice parse_light_choice(std::string_view name) {
+  return catalogue_entry(light_choice_catalogue(), name, "light choice").kind;
 }
 
-std::optional<PixelSamples> parse_pixel_samples(const std::string& name) {
-  for (const PixelSamples p : {PixelSamples::OwenSobol, PixelSamples::Halton})
-    if (name == pixel_samples_name(p)) return p;
-  return std::nullopt;
+std::string_view light_choice_name(LightChoice c) { return catalogue_entry_of(light_choice_catalogue(), c).name; }
+
+std::span<const PixelSamplesInfo> pixel_samples_catalogue() { return kPixelSamples; }
+
+PixelSamples parse_pixel_samples(std::string_view name) {
+  return catalogue_entry(pixel_samples_catalogue(), name, "pixel samples").kind;
 }
 
-const char* pixel_samples_name(PixelSamples p) {
-  switch (p) {
-    case PixelSamples::OwenSobol: return "owen-sobol";
-    case PixelSamples::Halton: return "halton";
-  }
-  return "?";
-}
-
-const char* light_choice_name(LightChoice c) {
-  switch (c) {
-    case LightChoice::Auto: return "auto";
-    case LightChoice::Local: return "local";
-    case LightChoice::Stratified: return "stratified";
-    case LightChoice::All: return "all";
-    case LightChoice::Permutation: return "permutation";
-  }
-  return "?";
-}
+std::string_view pixel_samples_name(PixelSamples p) { return catalogue_entry_of(pixel_samples_catalogue(), p).name; }
 
 }  // namespace qmcrad::solver

@@ -29,13 +29,14 @@ load_scene(path) -> Scene
     arrays vertices (V, 3), triangles (T, 3), triangle_material (T,), area (T,), normals
     (T, 3), emissive_triangles, and the lists materials, light_sources, lights (per kind of
     emitter, as qmcrad-preprocess --json), cameras, warnings.
-solve(scene, *, paths=100000, sequence="sobol", seed=0, bounces=None, termination="roulette",
+solve(scene, *, paths=None, quality=None, sequence="sobol", seed=0, bounces=None, termination="roulette",
       layout="path", refine=None, refine_tolerance=0.02, max_elements=0, refine_paths=0,
       max_level=6, replicates=1, epsilon=0, delta_n=1000, window=2, target_error=0,
       weight_window=..., analytic=False, analytic_reflectance=None, analytic_emission=None,
       threads=0) -> Solution
-    The particle pass with qmcrad-preprocess's settings and defaults (refine None: "auto",
-    or "none" with replicates; bounces None: the walk's default M; threads 0: every core;
+    The particle pass with qmcrad-preprocess's settings and defaults (paths None: the
+    quality level's, else 100000; refine None: "auto", or "none" with replicates; bounces
+    None: the walk's default M; threads 0: every core;
     the result does not depend on it). Solution has per-element arrays area, triangle,
     emitted, reflected, reflected_back, radiance (emitted + reflected), irradiance (W/m^2
     per channel), illuminance (lux), the run's figures (a dict: qmcrad-preprocess --json's
@@ -43,13 +44,17 @@ solve(scene, *, paths=100000, sequence="sobol", seed=0, bounces=None, terminatio
     reference solution), save(path) (a .qrs file qmcrad-render reads).
 read_solution(path) -> Solution
     A solution file written by qmcrad-preprocess (its figures are empty).
-render(scene, solution, camera=None, *, width=0, height=0, spp=4, gather=16, max_spp=0,
-       pixel_error=0.02, light_samples=1, light_choice="auto", pixel_samples="owen-sobol",
+render(scene, solution, camera=None, *, width=0, height=0, quality=None, spp=None, gather=None,
+       max_spp=None, pixel_error=None, light_samples=None, light_choice="auto", pixel_samples="owen-sobol",
        quantity="radiance", neighbours=True, smooth=False, crease_angle=30,
        background=(0, 0, 0), seed=0, threads=0) -> (image, stats)
     The gather pass with qmcrad-render's settings: image is a (height, width, 3) float32
     array of linear radiance (quantity "illuminance": E/pi); camera a name, an index or None
-    (the scene's first).
+    (the scene's first). A setting None is the quality level's, else the tool's default
+    (spp 4, gather 16, max_spp 0, pixel_error 0.02, light_samples 1).
+CHOICES
+    The named choices of solve() and render() ("termination", "layout", "light_choice",
+    "pixel_samples", "quality"), each {name: description} as the tools' help lists them.
 write_image(image, path, *, exposure=0, half=True), read_image(path)
     Through libimage: EXR/HDR linear, PNG/JPEG/TIFF display-referred, as the tools write.
 
@@ -60,6 +65,7 @@ a setting the libraries refuse.
 
 from ._qmcrad import (  # noqa: F401
     __version__,
+    CHOICES,
     ImageError,
     Scene,
     SceneError,

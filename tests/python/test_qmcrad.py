@@ -150,6 +150,29 @@ class SolveAndRender(unittest.TestCase):
         qmcrad.write_image(image, self.path("ours.exr"))
         self.assertTrue(np.array_equal(qmcrad.read_image(self.path("ours.exr")), qmcrad.read_image(self.path("tool.exr"))))
 
+    def test_quality_levels_and_choices_are_the_tools(self):
+        # quality= sets what qmcrad-preprocess and qmcrad-render --quality set, a setting
+        # given still wins; the choices are the tools' catalogues.
+        self.assertEqual(list(qmcrad.CHOICES["quality"]), ["low", "medium", "high"])
+        self.assertEqual(list(qmcrad.CHOICES["light_choice"]), ["auto", "all", "local", "stratified", "permutation"])
+        self.assertIn("owen-sobol", qmcrad.CHOICES["pixel_samples"])
+        sol = qmcrad.solve(self.box, quality="low", refine="none")
+        self.assertEqual(sol.figures["paths"], 100000)
+        self.assertEqual(qmcrad.solve(self.box, quality="low", paths=2000, refine="none").figures["paths"], 2000)
+        sol.save(self.path("q.qrs"))
+        image, stats = qmcrad.render(self.box, sol, quality="low", width=32, height=32, threads=2)
+        tool(REN, BOX, self.path("q.qrs"), "--quality", "low", "--width", "32", "--height", "32", "--threads", "2",
+             "-o", self.path("q.exr"))
+        qmcrad.write_image(image, self.path("ours-q.exr"))
+        self.assertTrue(np.array_equal(qmcrad.read_image(self.path("ours-q.exr")), qmcrad.read_image(self.path("q.exr"))))
+        self.assertGreater(stats["max_spp"], 4)  # adaptive: low's cap is 64
+        with self.assertRaisesRegex(ValueError, "unknown quality level 'best' \\(known: low, medium, high\\)"):
+            qmcrad.render(self.box, sol, quality="best")
+        with self.assertRaisesRegex(ValueError, "unknown light choice 'some'"):
+            qmcrad.render(self.box, sol, light_choice="some")
+        with self.assertRaisesRegex(ValueError, "quality sets the paths"):
+            qmcrad.solve(self.box, quality="low", replicates=2)
+
     def test_refusals(self):
         with self.assertRaisesRegex(ValueError, "termination"):
             qmcrad.solve(self.box, paths=10, termination="forever")

@@ -256,7 +256,7 @@ TEST(Render, EveryLightChoiceIsUnbiasedInTheFurnace) {
     for (std::size_t k = 1; k < img.rgb.size(); k += 3)
       sq += (static_cast<double>(img.rgb[k]) - 1.0) * (static_cast<double>(img.rgb[k]) - 1.0);
     const double rmse = std::sqrt(sq / 1024);
-    RecordProperty(std::string("rmse_") + sv::light_choice_name(c), std::to_string(rmse));
+    RecordProperty("rmse_" + std::string(sv::light_choice_name(c)), std::to_string(rmse));
     // The pixels' errors are independent (each pixel has its own scrambling): their mean
     // is within 4 standard errors, rmse / sqrt(1024), plus the solution's 1e-3. A bias
     // (a light the choice never picks where it shines) is 0.2 here.

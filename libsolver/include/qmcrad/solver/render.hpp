@@ -44,6 +44,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "qmcrad/scene/ray_caster.hpp"
@@ -55,9 +56,21 @@ namespace qmcrad::solver {
 /// Which lights an eye sample's direct light evaluates (see the header comment).
 enum class LightChoice { Auto, Local, Stratified, All, Permutation };
 
-/// "auto", "local", "stratified", "all", "permutation"; nullopt for another name.
-std::optional<LightChoice> parse_light_choice(const std::string& name);
-const char* light_choice_name(LightChoice c);
+/// Auto evaluates every light at every sample up to this many lights, then Local.
+inline constexpr std::uint32_t kMaxAllLights = 16;
+/// Above this many lights, Local is Stratified: its table costs O(lights) per light sample.
+inline constexpr std::uint32_t kMaxLocalLights = 64;
+
+/// A light choice as the tools name and describe it (the catalogue: one entry a choice).
+struct LightChoiceInfo {
+  LightChoice kind;
+  std::string_view name;         ///< "auto", "all", "local", "stratified", "permutation"
+  std::string_view description;  ///< one line for a tool's help
+};
+std::span<const LightChoiceInfo> light_choice_catalogue();
+/// A name of the catalogue; throws std::invalid_argument naming the word and the known ones otherwise.
+LightChoice parse_light_choice(std::string_view name);
+std::string_view light_choice_name(LightChoice c);
 
 /// Where a pixel's eye samples lie in its square.
 ///  - OwenSobol: the first two Sobol dimensions, Owen-scrambled per pixel (a key hashed from
@@ -69,8 +82,16 @@ const char* light_choice_name(LightChoice c);
 ///    crossing a row at the same height in each pixel gets the same coverage error in all.
 enum class PixelSamples { OwenSobol, Halton };
 
-std::optional<PixelSamples> parse_pixel_samples(const std::string& name);
-const char* pixel_samples_name(PixelSamples p);
+/// A pixel sampler as the tools name and describe it.
+struct PixelSamplesInfo {
+  PixelSamples kind;
+  std::string_view name;         ///< "owen-sobol", "halton"
+  std::string_view description;  ///< one line for a tool's help
+};
+std::span<const PixelSamplesInfo> pixel_samples_catalogue();
+/// A name of the catalogue; throws std::invalid_argument naming the word and the known ones otherwise.
+PixelSamples parse_pixel_samples(std::string_view name);
+std::string_view pixel_samples_name(PixelSamples p);
 
 /// A render's progress, for a tool to poll: the pass (0 the first, then the adaptive
 /// rounds), the rows of it traced, and the pixels the round extends.
