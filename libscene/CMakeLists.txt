@@ -4,7 +4,7 @@ find_package(embree 3.13 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(TinyGLTF REQUIRED)
-find_package(draco REQUIRED)  # KHR_draco_mesh_compression (io/gltf_draco.cpp)
+find_package(draco REQUIRED)  # KHR_draco_mesh_compression (io/gltf/draco.cpp)
 find_package(nlohmann_json 3 REQUIRED)  # Debian ships it as a shared library (README.Debian)
 include(CGAL_TBB_support)  # CGAL::TBB_support: parallel self-intersection tests
 # The one CGAL translation unit, compiled apart: CGAL's headers are slow, and its flags
@@ -36,19 +36,33 @@ qmcrad_library(scene
     # io/: the readers (over MeshBuilder, or glTF's own), the scene file, the writers.
     src/io/mesh_builder.cpp
     src/io/obj.cpp
+    src/io/mtl.cpp
     src/io/ply.cpp
     src/io/off.cpp
     src/io/stl.cpp
-    src/io/gltf.cpp
-    src/io/gltf_draco.cpp
-    src/io/glb.cpp
+    src/io/gltf/reader.cpp
+    src/io/gltf/document.cpp
+    src/io/gltf/accessors.cpp
+    src/io/gltf/materials.cpp
+    src/io/gltf/punctual.cpp
+    src/io/gltf/draco.cpp
+    src/io/gltf/glb.cpp
     src/io/texels.cpp
     src/io/import.cpp
-    src/io/scene_file.cpp
+    src/io/scene_file/scene_file.cpp
+    src/io/scene_file/values.cpp
+    src/io/scene_file/materials.cpp
+    src/io/scene_file/meshes.cpp
+    src/io/scene_file/assembly.cpp
+    src/io/scene_file/lights.cpp
+    src/io/scene_file/sky.cpp
+    src/io/scene_file/grids.cpp
+    src/io/scene_file/cameras.cpp
     src/io/photometric.cpp
     src/io/files.cpp
     src/io/export.cpp
-    src/io/gltf_export.cpp
+    src/io/gltf/export.cpp
+    src/io/png_writer.cpp
     # geometry/: vectors, triangulation, normals, validation and clean-up (CGAL apart).
     src/geometry/geometry.cpp
     src/geometry/triangulate.cpp

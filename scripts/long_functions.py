@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""Lists the functions of C++ sources longer than a limit (default 100 lines), a body
+"""Lists the functions of C++ sources longer than a limit (default 100 lines), and with
+--max-file the files longer than that many lines, a body
 being the lines from the one that opens it to the one that closes it. A function is a
 brace block whose opening line (with the lines before it up to the last ';', '{' or '}')
 has a parameter list ')' before the '{' and is not a control statement or a lambda, at
 any depth (member functions in classes count; lambdas count as part of their function).
 Exits 1 when any is over the limit.
-  scripts/long_functions.py [--max N] FILE...
+  scripts/long_functions.py [--max N] [--max-file M] FILE...
 """
 import re
 import sys
@@ -78,14 +79,26 @@ def functions(path):
 
 
 def main(argv):
-    limit = 100
-    if len(argv) >= 2 and argv[0] == "--max":
-        limit = int(argv[1])
+    limit, file_limit = 100, None
+    while len(argv) >= 2 and argv[0] in ("--max", "--max-file"):
+        if argv[0] == "--max":
+            limit = int(argv[1])
+        else:
+            file_limit = int(argv[1])
         argv = argv[2:]
     over = [f for p in argv for f in functions(p) if f[2] > limit]
     for path, start, length, name in sorted(over, key=lambda f: -f[2]):
         print(f"{path}:{start}: {name}: {length} lines (limit {limit})")
-    return 1 if over else 0
+    long_files = []
+    if file_limit is not None:
+        for p in argv:
+            with open(p, encoding="utf-8") as f:
+                n = sum(1 for _ in f)
+            if n > file_limit:
+                long_files.append((p, n))
+    for path, n in sorted(long_files, key=lambda f: -f[1]):
+        print(f"{path}: {n} lines (file limit {file_limit})")
+    return 1 if over or long_files else 0
 
 
 if __name__ == "__main__":

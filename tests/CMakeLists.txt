@@ -45,14 +45,21 @@ target_compile_definitions(solver_tests PRIVATE QMCRAD_SCENE_FIXTURES="${CMAKE_C
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
 find_package(Python3 COMPONENTS Interpreter)
-# No library function longer than 100 lines (scripts/long_functions.py).
-file(GLOB_RECURSE qmcrad_library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib*/src/*.cpp ${PROJECT_SOURCE_DIR}/lib*/src/*.hpp)
+# No library function longer than 100 lines, no library source file longer than 600
+# (scripts/long_functions.py): smoke alarms for a function or a file that holds two ideas.
+file(GLOB_RECURSE qmcrad_library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib*/src/*.cpp ${PROJECT_SOURCE_DIR}/lib*/src/*.hpp
+     ${PROJECT_SOURCE_DIR}/lib*/include/*.hpp)
 if(Python3_FOUND)
-  add_test(NAME no_long_functions COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/long_functions.py --max 100 ${qmcrad_library_sources})
+  add_test(NAME no_long_functions COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/long_functions.py --max 100
+                                          --max-file 600 ${qmcrad_library_sources})
   # The checker finds a long one: render.cpp's functions are not all under 5 lines.
   add_test(NAME no_long_functions_finds_one
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/long_functions.py --max 5 ${PROJECT_SOURCE_DIR}/libsolver/src/render.cpp)
   set_tests_properties(no_long_functions_finds_one PROPERTIES WILL_FAIL TRUE)
+  # And a long file: render.cpp is over 20 lines.
+  add_test(NAME no_long_files_finds_one COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/long_functions.py --max 1000
+                                                --max-file 20 ${PROJECT_SOURCE_DIR}/libsolver/src/render.cpp)
+  set_tests_properties(no_long_files_finds_one PROPERTIES WILL_FAIL TRUE)
 endif()
 
 # The committed scenes are what scripts/make_scenes.py makes: regenerate and compare.

@@ -19,7 +19,7 @@
 #  - the image is written as linear float OpenEXR: scene-referred radiance, as qmcrad-render
 #    writes it;
 #  - --gltf files join the OBJ in its frame (glTF's +Y up is turned back: qmcrad reads
-#    glTF coordinates as they are), their materials as qmcrad reads them (gltf.cpp): a
+#    glTF coordinates as they are), their materials as qmcrad reads them (libscene/src/io/gltf/materials.cpp): a
 #    Lambertian of the base colour (factor x texture, the importer's nodes), plus an
 #    Emission of the emissive colour (factor x texture x strength), cut out where the alpha
 #    is below alphaCutoff (MASK: a Transparent BSDF where Math "greater than" is 0), one-

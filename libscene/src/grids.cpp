@@ -8,6 +8,8 @@
 
 namespace qmcrad::scene {
 
+using detail::invalid;
+
 double en12464_spacing(double d) { return std::min(10.0, 0.2 * std::pow(5.0, std::log10(std::max(d, 1e-9)))); }
 
 namespace {
@@ -25,6 +27,35 @@ bool over_triangle(const Scene& s, std::uint32_t t, Vec3 x, Vec3 n) {
 }
 
 }  // namespace
+
+void grid_over_surface(const Scene& scene, const std::string& surface, Grid& g, const Location& where) {
+  const auto named = std::find(scene.surface_names.begin(), scene.surface_names.end(), surface);
+  if (named == scene.surface_names.end())
+    throw invalid(where, "grid '" + g.name + "': no surface named '" + surface + "' (the mesh files' groups and nodes)");
+  const auto k = static_cast<std::uint32_t>(named - scene.surface_names.begin());
+  Vec3 n{};
+  for (std::uint32_t t = 0; t < scene.triangle_count(); ++t)
+    if (scene.triangle_surface[t] == k && scene.area[t] > 0) {
+      if (g.over.empty()) n = scene.normal[t];
+      if (dot(scene.normal[t], n) < 1 - 1e-6)
+        throw invalid(where, "grid '" + g.name + "': surface '" + surface + "' is not planar (give a rectangle: corner, u, v)");
+      g.over.push_back(t);
+    }
+  if (g.over.empty()) throw invalid(where, "grid '" + g.name + "': surface '" + surface + "' has no area");
+  const Vec3 axis = std::abs(n.x) > 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
+  const Vec3 eu = (1 / length(axis - dot(axis, n) * n)) * (axis - dot(axis, n) * n), ev = cross(n, eu);
+  double lo_u = HUGE_VAL, hi_u = -HUGE_VAL, lo_v = HUGE_VAL, hi_v = -HUGE_VAL;
+  const Vec3 origin = scene.vertex(g.over[0], 0);
+  for (const std::uint32_t t : g.over)
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 d = scene.vertex(t, c) - origin;
+      lo_u = std::min(lo_u, dot(d, eu)), hi_u = std::max(hi_u, dot(d, eu));
+      lo_v = std::min(lo_v, dot(d, ev)), hi_v = std::max(hi_v, dot(d, ev));
+    }
+  g.corner = origin + lo_u * eu + lo_v * ev;
+  g.u = (hi_u - lo_u) * eu;
+  g.v = (hi_v - lo_v) * ev;
+}
 
 GridPoints grid_cells(const Grid& g) {
   const double lu = length(g.u), lv = length(g.v);

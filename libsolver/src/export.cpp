@@ -160,6 +160,50 @@ void drop_unused_vertices(scene::GltfExport& e) {
     for (std::uint32_t& v : t) v = remap[v];
 }
 
+// COLOR_0 must lie in [0, 1]: the radiance over the brightest non-emitting element's, so
+// that every reflecting surface keeps its value and only emitters (and anything brighter
+// than every reflector) clip at 1. On a textured element COLOR_0 is E / pi (the viewer
+// multiplies it by the texture), so the scale covers those too.
+double colour_scale(const Solution& s, const scene::Scene& scene, const std::vector<Element>& elements,
+                    const std::vector<scene::Color>& E) {
+  double scale = 0;
+  for (std::size_t i = 0; i < s.emitted.size(); ++i) {
+    if (s.emitted[i].max() != 0) continue;
+    scale = std::max(scale, s.reflected[i].max());
+    const scene::Material& m = scene.material_of(elements[i].triangle);
+    if (m.reflectance_map && m.diffuse()) scale = std::max(scale, E[i].max() / std::numbers::pi);
+  }
+  return scale > 0 ? scale : 1;
+}
+
+// One-sided elements, then two-sided ones: the order the writer's primitives take.
+std::vector<std::size_t> primitive_order(const scene::Scene& scene, const std::vector<Element>& elements) {
+  std::vector<std::size_t> order;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < elements.size(); ++i)
+      if (scene.is_two_sided(elements[i].triangle) == (pass == 1)) order.push_back(i);
+  return order;
+}
+
+// The export's extras: what its values are, the colour scale, and the run that made it.
+std::string solution_extras(const Solution& s, double scale, std::size_t clipped) {
+  char fingerprint[20];
+  std::snprintf(fingerprint, sizeof fingerprint, "%016llx", static_cast<unsigned long long>(s.fingerprint));
+  nlohmann::json q = {
+      {"format", 1},
+      {"quantity", "radiance (emitted + reflected, front side), linear RGB, the scene's unit (W/(sr m^2))"},
+      {"color_0", "min(1, radiance / color_scale) per vertex (the smooth reconstruction); _RADIANCE: the radiance"},
+      {"color_scale", scale},
+      {"color_0_clipped_vertices", clipped},
+      {"paths", s.tallies.paths},
+      {"sequence", s.settings.sequence},
+      {"walk", termination_name(s.settings.termination)},
+      {"scene_fingerprint", fingerprint},
+      {"photometry", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709, D65), 179 lm/W"},
+      {"arrays_order", "per glTF triangle: the primitives in order, each one's triangles in order"}};
+  return nlohmann::json{{"qmcrad", q}}.dump();
+}
+
 }  // namespace
 
 scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
@@ -171,19 +215,7 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   e.generator = "qmcrad-preprocess";
   e.unlit = true;
   e.positions = smooth.positions;
-  // COLOR_0 must lie in [0, 1]: the radiance over the brightest non-emitting element's, so
-  // that every reflecting surface keeps its value and only emitters (and anything
-  // brighter than every reflector) clip at 1. _RADIANCE holds the radiance itself.
-  // On a textured element COLOR_0 is E / pi (the viewer multiplies it by the texture), so
-  // the scale covers those too.
-  double scale = 0;
-  for (std::size_t i = 0; i < s.emitted.size(); ++i) {
-    if (s.emitted[i].max() != 0) continue;
-    scale = std::max(scale, s.reflected[i].max());
-    const scene::Material& m = scene.material_of(elements[i].triangle);
-    if (m.reflectance_map && m.diffuse()) scale = std::max(scale, E[i].max() / std::numbers::pi);
-  }
-  if (!(scale > 0)) scale = 1;
+  const double scale = colour_scale(s, scene, elements, E);
   std::size_t clipped = 0;
   auto colour = [&](const scene::Color& L) {
     const scene::Color c = (1 / scale) * L;
@@ -194,19 +226,11 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   std::vector<scene::Color> vertex_radiance = smooth.values, vertex_irradiance = smooth.irradiance;
   e.cameras = scene.cameras;
   e.lights = scene.light_sources;
-  // One-sided elements, then two-sided ones: the order the writer's primitives take.
-  std::vector<std::size_t> order;
-  for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t i = 0; i < elements.size(); ++i) {
-      const std::uint32_t t = elements[i].triangle;
-      const bool two = scene.is_two_sided(t);
-      if (two == (pass == 1)) order.push_back(i);
-    }
   scene::GltfExport::TriangleArray element{"element", 1, true, {}}, triangle{"triangle", 1, true, {}}, area{"area", 1, false, {}},
       radiance{"radiance", 3, false, {}}, irr{"irradiance", 3, false, {}}, lux{"illuminance_lux", 1, false, {}},
       mirror{"mirror", 1, true, {}};
   TexturedExport textured(scene, e);
-  for (std::size_t i : order) {
+  for (const std::size_t i : primitive_order(scene, elements)) {
     const std::uint32_t t = elements[i].triangle;
     e.triangle_material.push_back(textured.material(t));
     if (e.triangle_material.back() == 0) {
@@ -244,21 +268,7 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   e.vertex_attributes.emplace_back("_IRRADIANCE", std::move(vertex_irradiance));
   if (!e.textures.empty()) drop_unused_vertices(e);
   e.triangle_arrays = {element, triangle, area, radiance, irr, lux, mirror};
-  char fingerprint[20];
-  std::snprintf(fingerprint, sizeof fingerprint, "%016llx", static_cast<unsigned long long>(s.fingerprint));
-  nlohmann::json q = {
-      {"format", 1},
-      {"quantity", "radiance (emitted + reflected, front side), linear RGB, the scene's unit (W/(sr m^2))"},
-      {"color_0", "min(1, radiance / color_scale) per vertex (the smooth reconstruction); _RADIANCE: the radiance"},
-      {"color_scale", scale},
-      {"color_0_clipped_vertices", clipped},
-      {"paths", s.tallies.paths},
-      {"sequence", s.settings.sequence},
-      {"walk", termination_name(s.settings.termination)},
-      {"scene_fingerprint", fingerprint},
-      {"photometry", "Y = 0.2126 R + 0.7152 G + 0.0722 B (Rec.709, D65), 179 lm/W"},
-      {"arrays_order", "per glTF triangle: the primitives in order, each one's triangles in order"}};
-  e.extras = nlohmann::json{{"qmcrad", q}}.dump();
+  e.extras = solution_extras(s, scale, clipped);
   return e;
 }
 

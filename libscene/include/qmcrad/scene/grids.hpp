@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "qmcrad/scene/error.hpp"
 #include "qmcrad/scene/geometry.hpp"
 
 namespace qmcrad::scene {
@@ -51,5 +52,11 @@ double en12464_spacing(double d);
 GridPoints grid_cells(const Grid& grid);
 /// The points of a grid (grid_cells' checks, then each cell's centre).
 GridPoints grid_points(const Scene& scene, const Grid& grid);
+/// Grid g over the scene's planar surface of that name (its surface_names: a mesh file's
+/// group or node): g's rectangle becomes the one in the surface's plane that bounds it,
+/// axes along the world's x (or z for a plane across x) projected into it, and g.over its
+/// triangles. Throws SceneError (Invalid, at where) for a surface that does not exist, is
+/// not planar or has no area.
+void grid_over_surface(const Scene& scene, const std::string& surface, Grid& g, const Location& where);
 
 }  // namespace qmcrad::scene

@@ -1,6 +1,6 @@
-// KHR_draco_mesh_compression decoded ahead of tinygltf (gltf_draco.hpp).
+// KHR_draco_mesh_compression decoded ahead of tinygltf (draco.hpp).
 
-#include "gltf_draco.hpp"
+#include "draco.hpp"
 
 #include <draco/compression/decode.h>
 #include <draco/mesh/mesh.h>
@@ -12,7 +12,7 @@
 #include <cstring>
 #include <vector>
 
-#include "../text.hpp"
+#include "../../text.hpp"
 #include "glb.hpp"
 
 namespace qmcrad::scene::detail {
