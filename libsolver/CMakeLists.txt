@@ -4,6 +4,8 @@ find_package(nlohmann_json 3 REQUIRED)
 qmcrad_library(solver
   SOURCES
     src/walk.cpp
+    src/tally.cpp
+    src/power_table.cpp
     src/particle.cpp
     src/particle_paths.cpp
     src/particle_array.cpp

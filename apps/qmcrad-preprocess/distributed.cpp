@@ -24,8 +24,8 @@ bool launched_by_mpi() {
 }
 
 #ifdef QMCRAD_HAVE_MPI
-// u128 as two 64-bit words (low, high): the sum with carry.
-void add_u128(void* in, void* inout, int* len, MPI_Datatype*) {
+// A tally as two 64-bit words (low, high): the sum with carry.
+void add_tallies(void* in, void* inout, int* len, MPI_Datatype*) {
   const auto* a = static_cast<const std::uint64_t*>(in);
   auto* b = static_cast<std::uint64_t*>(inout);
   for (int k = 0; k < *len; ++k) {
@@ -84,29 +84,29 @@ Group::~Group() {
 void Group::sum([[maybe_unused]] solver::Tallies& t) const {
 #ifdef QMCRAD_HAVE_MPI
   if (size_ == 1) return;
-  // Every u128 of the tallies in one buffer of (low, high) words.
+  // Every tally in one buffer of (low, high) words.
   std::vector<std::uint64_t> words;
   words.reserve(2 * (3 * t.incoming.size() + 12));
-  auto put = [&](solver::u128 v) {
-    words.push_back(static_cast<std::uint64_t>(v));
-    words.push_back(static_cast<std::uint64_t>(v >> 64));
+  auto put = [&](const solver::Tally& v) {
+    words.push_back(v.low());
+    words.push_back(v.high());
   };
   for (const auto& s : t.incoming)
     for (const auto v : s) put(v);
   for (const auto* a : {&t.emitted, &t.absorbed, &t.escaped, &t.truncated})
     for (const auto v : *a) put(v);
-  MPI_Datatype u128;
-  check(MPI_Type_contiguous(2, MPI_UINT64_T, &u128), "MPI_Type_contiguous");
-  check(MPI_Type_commit(&u128), "MPI_Type_commit");
+  MPI_Datatype tally;
+  check(MPI_Type_contiguous(2, MPI_UINT64_T, &tally), "MPI_Type_contiguous");
+  check(MPI_Type_commit(&tally), "MPI_Type_commit");
   MPI_Op add;
-  check(MPI_Op_create(&add_u128, 1, &add), "MPI_Op_create");
+  check(MPI_Op_create(&add_tallies, 1, &add), "MPI_Op_create");
   const auto count = static_cast<int>(words.size() / 2);
-  check(MPI_Allreduce(MPI_IN_PLACE, words.data(), count, u128, add, MPI_COMM_WORLD), "MPI_Allreduce (tallies)");
+  check(MPI_Allreduce(MPI_IN_PLACE, words.data(), count, tally, add, MPI_COMM_WORLD), "MPI_Allreduce (tallies)");
   MPI_Op_free(&add);
-  MPI_Type_free(&u128);
+  MPI_Type_free(&tally);
   std::size_t k = 0;
   auto get = [&]() {
-    const solver::u128 v = (static_cast<solver::u128>(words[k + 1]) << 64) | words[k];
+    const solver::Tally v = solver::Tally::from_words(words[k], words[k + 1]);
     k += 2;
     return v;
   };

@@ -11,6 +11,7 @@
 #include "qmcrad/solver/walk.hpp"
 #include "cumulative_table.hpp"
 #include "emitters/emitters.hpp"
+#include "power_table.hpp"
 
 namespace qmcrad::solver {
 
@@ -48,66 +49,13 @@ TallyTotals& TallyTotals::operator+=(const TallyTotals& o) {
   return *this;
 }
 
-double TallyTotals::fraction_of_emitted(const std::array<u128, 3>& part) const {
+double TallyTotals::fraction_of_emitted(const std::array<Tally, 3>& part) const {
   double num = 0, den = 0;
   for (std::size_t c = 0; c < 3; ++c) {
     num += static_cast<double>(part[c]);
     den += static_cast<double>(emitted[c]);
   }
   return den > 0 ? num / den : 0;
-}
-
-PowerTable::PowerTable(const scene::Scene& s) : PowerTable(detail::Emitters(s)) {}
-
-PowerTable::PowerTable(const detail::Emitters& emitters) {
-  if (emitters.empty()) throw std::invalid_argument("the scene has no light: no material emits");
-  for (std::size_t k = 0; k < emitters.size(); ++k) {
-    emitters_.push_back({0, 0, 0, emitters.ref(k), {}});
-    total_ += emitters.power(k);
-  }
-  const double totals[3] = {total_.r, total_.g, total_.b};
-  double sum = 0;
-  for (std::size_t k = 0; k < emitters.size(); ++k) {
-    const scene::Color& p = emitters.power(k);
-    const double v[3] = {p.r, p.g, p.b};
-    double w = 0;
-    for (std::size_t c = 0; c < 3; ++c)
-      if (totals[c] > 0) w += v[c] / totals[c];
-    emitters_[k].weight = w;
-    emitters_[k].lo = sum;
-    emitters_[k].cdf = sum += w;
-  }
-  const std::size_t cells = emitters_.size();
-  std::size_t k = 0;
-  for (std::size_t j = 0; j < cells; ++j) {
-    const double bound = sum * static_cast<double>(j) / static_cast<double>(cells);
-    while (k < cells && emitters_[k].cdf <= bound) ++k;
-    guide_.push_back({bound, static_cast<std::uint32_t>(k)});
-  }
-  cells_per_weight_ = sum > 0 ? static_cast<double>(cells) / sum : 0.0;  // 0: powers that underflowed, cell 0
-  // The start power of a path from emitter k, channel c: (Phi_kc / S_c) (W / w_k), in
-  // 2^-60 units of S_c / N (W = sum of the weights, w_k = emitter k's weight).
-  for (std::size_t l = 0; l < emitters.size(); ++l) {
-    const scene::Color& p = emitters.power(l);
-    const double v[3] = {p.r, p.g, p.b};
-    for (std::size_t c = 0; c < 3; ++c)
-      if (totals[c] > 0 && emitters_[l].weight > 0)
-        emitters_[l].power[c] = static_cast<std::uint64_t>(v[c] / totals[c] * (sum / emitters_[l].weight) * kPowerScale + 0.5);
-  }
-}
-
-PowerTable::Start PowerTable::pick(double u) const {
-  const std::size_t n = emitters_.size();
-  const double x = u * emitters_.back().cdf;
-  // The first emitter whose cdf exceeds x (std::upper_bound's answer), from the guide.
-  std::size_t j = cell(x);
-  while (j > 0 && guide_[j].bound > x) --j;           // rounding may put x below cell j
-  while (j + 1 < n && guide_[j + 1].bound <= x) ++j;  // or above it
-  std::size_t k = guide_[j].first;
-  while (k < n && emitters_[k].cdf <= x) ++k;
-  k = detail::settle_interval(k, n, [&](std::size_t i) { return emitters_[i].cdf; });
-  const Entry& e = emitters_[k];
-  return {static_cast<std::uint32_t>(k), e.ref, detail::rescaled(x, e.lo, e.weight), e.power};
 }
 
 std::uint32_t default_walk_bounces(double rho_max, Termination termination, std::optional<double> tolerance) {
@@ -201,10 +149,13 @@ std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uin
 }
 
 ParticlePass::ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster, const ElementMesh* elements)
-    : scene_(scene), caster_(caster), emitters_(std::make_unique<const detail::Emitters>(scene)), power_(*emitters_),
-      elements_(matching(elements, scene)), map_(elements_ ? SurfaceMap(scene, *elements_) : SurfaceMap(scene)) {}
+    : scene_(scene), caster_(caster), emitters_(std::make_unique<const detail::Emitters>(scene)),
+      power_(std::make_unique<const detail::PowerTable>(*emitters_)), elements_(matching(elements, scene)),
+      map_(elements_ ? SurfaceMap(scene, *elements_) : SurfaceMap(scene)) {}
 
 ParticlePass::~ParticlePass() = default;
+
+const scene::Color& ParticlePass::total_power() const { return power_->total_power(); }
 
 Tallies ParticlePass::new_tallies() const {
   Tallies t;

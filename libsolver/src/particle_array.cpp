@@ -28,6 +28,7 @@
 #include "qmcrad/qmc/hilbert.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "parallel.hpp"
+#include "power_table.hpp"
 #include "emitters/emitters.hpp"
 #include "power.hpp"
 #include "radix_sort.hpp"
@@ -122,7 +123,7 @@ class ArrayRun {
         Walker& w = walkers_[k];
         cursor.seek(begin_ + k);
         cursor.coordinates(0, u);
-        const PowerTable::Start st = pass_.power_table().pick(u[0]);
+        const detail::PowerTable::Start st = pass_.power_table().pick(u[0]);
         const detail::Emission e = emitters_.emit(st.ref, st.r, u[1], u[2], u[3]);
         step_.start(w, e, st.power, out);
         if (e.cosine) w.d = detail::cosine_direction(w.n, u[2], u[3]);

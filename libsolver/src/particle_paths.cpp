@@ -26,6 +26,7 @@
 #include "qmcrad/solver/walk.hpp"
 #include "emitters/emitters.hpp"
 #include "parallel.hpp"
+#include "power_table.hpp"
 #include "power.hpp"
 #include "sampling.hpp"
 #include "walk_step.hpp"
@@ -127,7 +128,7 @@ PathRun::PathRun(const ParticlePass& ps, const scene::RayCaster& rc, const detai
     throw std::invalid_argument("the sequence has " + std::to_string(sequence.dims()) + " dimensions; " +
                                 std::to_string(walk.bounces) + " bounces need " + std::to_string(dims));
   if (tallies && tallies->incoming.empty()) tallies->resize(pass.surfaces());  // (trace() checked a given size)
-  dense = !pilot && pass.surfaces() * sizeof(std::array<u128, 3>) <= kFlush * sizeof(Deposit);
+  dense = !pilot && pass.surfaces() * sizeof(std::array<Tally, 3>) <= kFlush * sizeof(Deposit);
   if (!pilot) return;
   const scene::Color total = pass.total_power();
   const double top = std::max(total.max(), 1e-300);
@@ -212,10 +213,10 @@ class Deposits {
       c.key = key;
       ++c.hits;
       for (std::size_t k = 0; k < 3; ++k) c.power[k] += power[k];
-      c.square += u128{scalar} * scalar;
+      c.square += detail::squared(scalar);
       return;
     }
-    raw_.push_back({key, 1, {power[0], power[1], power[2]}, u128{scalar} * scalar});
+    raw_.push_back({key, 1, {power[0], power[1], power[2]}, detail::squared(scalar)});
     // Folded when as many as the cells: each merge's cost is paid by as many new deposits
     // (n log n in all), and the buffer is at most the cells' size.
     if (raw_.size() >= std::max(kFlush, cells_.size())) fold();
@@ -295,18 +296,18 @@ class PathWalker {
   // emitter's record, what that points to); fetched a stage ahead, the paths' misses
   // overlap instead of following one another.
   void births(std::size_t started) {
-    const PowerTable& table = run_.pass.power_table();
+    const detail::PowerTable& table = run_.pass.power_table();
     const detail::Emitters& emitters = run_.emitters;
     for (std::size_t j = started; j < live_.size(); ++j) table.prefetch_cell(wave_[live_[j]].u[0]);
     for (std::size_t j = started; j < live_.size(); ++j) table.prefetch_emitter(wave_[live_[j]].u[0]);
     for (std::size_t j = started; j < live_.size(); ++j) {
-      const PowerTable::Start& st = picked_[j - started] = table.pick(wave_[live_[j]].u[0]);
+      const detail::PowerTable::Start& st = picked_[j - started] = table.pick(wave_[live_[j]].u[0]);
       emitters.prefetch(st.ref, 0);
     }
     for (std::size_t j = started; j < live_.size(); ++j) emitters.prefetch(picked_[j - started].ref, 1);
     for (std::size_t j = started; j < live_.size(); ++j) {
       Walker& w = wave_[live_[j]];
-      const PowerTable::Start& st = picked_[j - started];
+      const detail::PowerTable::Start& st = picked_[j - started];
       const detail::Emission e = emitters.emit(st.ref, st.r, w.u[1], w.u[2], w.u[3]);  // inset in cast()
       run_.step.start(w, e, st.power, out_);
       w.diffuse = e.cosine;
@@ -401,7 +402,7 @@ class PathWalker {
   std::vector<std::uint32_t> idle_;         // free walkers
   std::vector<scene::Ray> rays_;
   std::vector<scene::Hit> hits_;
-  std::array<PowerTable::Start, kWave> picked_{};  // the emitters of the paths a wave starts
+  std::array<detail::PowerTable::Start, kWave> picked_{};  // the emitters of the paths a wave starts
   std::uint32_t first_window_;
   qmc::SequenceCursor cursor_;
   std::uint64_t at_ = 0, end_ = 0;  // the current block's next path, and its end

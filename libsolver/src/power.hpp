@@ -6,12 +6,13 @@
 #include <array>
 #include <cstdint>
 
+#include "qmcrad/qmc/bits.hpp"
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/particle.hpp"
 
 namespace qmcrad::solver::detail {
 
-inline void add(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& p) {
+inline void add(std::array<Tally, 3>& into, const std::array<std::uint64_t, 3>& p) {
   for (std::size_t c = 0; c < 3; ++c) into[c] += p[c];
 }
 
@@ -34,9 +35,18 @@ inline std::array<std::uint64_t, 3> scaled(const std::array<std::uint64_t, 3>& p
 // into += before - after, exactly in modular 128-bit arithmetic: a hybrid walk's survivor
 // may carry more than it arrived with (its expected power is what arrived), so a term may
 // be negative; the total stays the exact integer it sums to.
-inline void add_diff(std::array<u128, 3>& into, const std::array<std::uint64_t, 3>& before,
+inline void add_diff(std::array<Tally, 3>& into, const std::array<std::uint64_t, 3>& before,
                      const std::array<std::uint64_t, 3>& after) {
-  for (std::size_t c = 0; c < 3; ++c) into[c] = into[c] + before[c] - after[c];
+  for (std::size_t c = 0; c < 3; ++c) {
+    into[c] += before[c];
+    into[c] -= after[c];
+  }
+}
+
+// s^2, exactly.
+inline Tally squared(std::uint64_t s) {
+  const qmc::u128 p = static_cast<qmc::u128>(s) * s;
+  return Tally::from_words(static_cast<std::uint64_t>(p), static_cast<std::uint64_t>(p >> 64));
 }
 
 inline std::uint64_t largest(const std::array<std::uint64_t, 3>& p) { return std::max({p[0], p[1], p[2]}); }

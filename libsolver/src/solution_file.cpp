@@ -106,18 +106,18 @@ class Reader {
   std::string path_;
 };
 
-void put_tally(Writer& w, const std::array<u128, 3>& t) {
-  for (const u128 v : t) {
-    w.put(static_cast<std::uint64_t>(v));
-    w.put(static_cast<std::uint64_t>(v >> 64));
+void put_tally(Writer& w, const std::array<Tally, 3>& t) {
+  for (const Tally v : t) {
+    w.put(v.low());
+    w.put(v.high());
   }
 }
 
-std::array<u128, 3> get_tally(Reader& r) {
-  std::array<u128, 3> t{};
-  for (u128& v : t) {
+std::array<Tally, 3> get_tally(Reader& r) {
+  std::array<Tally, 3> t{};
+  for (Tally& v : t) {
     const auto lo = r.get<std::uint64_t>(), hi = r.get<std::uint64_t>();
-    v = (static_cast<u128>(hi) << 64) | lo;
+    v = Tally::from_words(lo, hi);
   }
   return t;
 }

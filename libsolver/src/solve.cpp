@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "qmcrad/qmc/bits.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/walk.hpp"
@@ -134,9 +135,9 @@ void Solver::compute_radiance(Solution& s) const {
 
 // This process's contiguous share of paths [first, first + n), added into part.
 void Solver::trace_share(const qmc::Sequence& sequence, std::uint64_t first, std::uint64_t n, Tallies& part) {
-  const auto p = static_cast<u128>(distribution_->size());
-  const auto lo = static_cast<std::uint64_t>(n * static_cast<u128>(distribution_->rank()) / p);
-  const auto hi = static_cast<std::uint64_t>(n * static_cast<u128>(distribution_->rank() + 1) / p);
+  const auto p = static_cast<qmc::u128>(distribution_->size());
+  const auto lo = static_cast<std::uint64_t>(n * static_cast<qmc::u128>(distribution_->rank()) / p);
+  const auto hi = static_cast<std::uint64_t>(n * static_cast<qmc::u128>(distribution_->rank() + 1) / p);
   pass_->trace(sequence, walk_, first + lo, hi - lo, options_.threads, part);
   distribution_->traced();
 }

@@ -271,12 +271,12 @@ TEST(Numerics, TalliesOfABillionDepositsStayExact) {
     lo += d;
     hi += lo < before ? 1 : 0;
   }
-  const sv::u128 expected = (static_cast<sv::u128>(hi) << 64) | lo;
+  const sv::Tally expected = sv::Tally::from_words(lo, hi);
   EXPECT_EQ(t.incoming[0][0], expected);
   EXPECT_GT(hi, 0u);  // the sum did pass 2^64
   sv::Tallies twice = t;
   twice += t;
-  EXPECT_EQ(twice.incoming[0][0], 2 * expected);
+  EXPECT_EQ(twice.incoming[0][0], expected + expected);
 }
 
 TEST(Numerics, DegenerateCamerasAreRefusedAndExtremeImageSizesRender) {

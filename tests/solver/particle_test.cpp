@@ -18,6 +18,7 @@
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/solution_file.hpp"
 #include "qmcrad/solver/walk.hpp"
+#include "../../libsolver/src/power_table.hpp"  // internal: the choice among emitters
 #include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
@@ -37,17 +38,18 @@ constexpr double kQuantisation = 1e-11;
 }  // namespace
 
 TEST(Particle, TheLightGuidePicksWhatABinarySearchPicks) {
-  // Lights of powers spread over 10 decades, some dark, a few equal: the guide table's
-  // answer against std::upper_bound on the same cdf, for random u and u at every cdf step.
+  // Lights of powers spread over 10 decades, some dark (the last too), a few equal: the
+  // guide table's answer against std::upper_bound on the same cdf, for random u and u at
+  // every cdf step.
   sc::Scene s = qmcrad::test::data_scene("living-room");
   sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u01(0, 1);
   for (std::size_t k = 0; k < s.light_power.size(); ++k) {
-    const double f = k % 17 == 0 ? 0.0 : k % 5 == 0 ? 1.0 : std::pow(10.0, -10 * u01(rng));
+    const double f = k % 17 == 0 || k + 1 == s.light_power.size() ? 0.0 : k % 5 == 0 ? 1.0 : std::pow(10.0, -10 * u01(rng));
     s.light_power[k] = {f * s.light_power[k].r, f * s.light_power[k].g, f * s.light_power[k].b};
   }
-  const sv::PowerTable lights(s);
+  const sv::detail::PowerTable lights(s);
   const sc::Color total = lights.total_power();
   std::vector<double> cdf;
   double sum = 0;
@@ -59,7 +61,7 @@ TEST(Particle, TheLightGuidePicksWhatABinarySearchPicks) {
     const double x = u * cdf.back();
     auto k = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), x) - cdf.begin());
     k = std::min(k, cdf.size() - 1);
-    while (s.light_power[k].max() == 0 && k + 1 < cdf.size()) ++k;
+    while (k > 0 && !(cdf[k] > cdf[k - 1])) --k;  // the one rule (cumulative_table.hpp): never an empty interval
     ASSERT_EQ(lights.pick(u).emitter, k) << "u = " << u;
     ASSERT_EQ(lights.pick(u).ref.index, s.lights[k]) << "u = " << u;
   }
@@ -232,7 +234,7 @@ TEST(Particle, PlainSobolsFirstPointsDoNotOutliveTheirWalks) {
   sv::Tallies t;
   pass.trace(sv::walk_sequence("sobol", sv::walk_dimensions(m), 0, 4096, native), walk, 0, 4096, 2, t);
   EXPECT_NEAR(static_cast<double>(t.rays) / 4096.0, 2.0, 0.01);  // Sobol's survivals are exact to 1/4096 per bounce
-  EXPECT_EQ(t.truncated, (std::array<sv::u128, 3>{}));
+  EXPECT_EQ(t.truncated, (std::array<sv::Tally, 3>{}));
 }
 
 TEST(Particle, RouletteIsUnbiasedAndMirrorsKeepTheFurnace) {
@@ -429,7 +431,7 @@ TEST(ElementPass, ElementsShareOutTheirTriangleExactly) {
   fine.trace(seq, {bounces}, 0, paths, 2, two);
   EXPECT_EQ(one, two);
   for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
-    std::array<sv::u128, 3> sum{};
+    std::array<sv::Tally, 3> sum{};
     for (std::uint32_t i = mesh.first(t); i < mesh.first(t + 1); ++i)
       for (std::size_t c = 0; c < 3; ++c) sum[c] += one.incoming[i][c];
     EXPECT_TRUE(sum == whole.incoming[t]) << "triangle " << t;
@@ -475,7 +477,7 @@ TEST(ElementPass, TwoSidedElementsHaveBacksOfTheirOwn) {
   std::size_t checked = 0;
   for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
     if (!s.two_sided[t]) continue;
-    std::array<sv::u128, 3> sum{};
+    std::array<sv::Tally, 3> sum{};
     for (std::uint32_t i = mesh.first(t); i < mesh.first(t + 1); ++i)
       for (std::size_t c = 0; c < 3; ++c) sum[c] += parts.incoming[back.back(i)][c];
     EXPECT_TRUE(sum == whole.incoming[plain.surface_map().back(t)]) << "triangle " << t;

@@ -274,7 +274,7 @@ TEST(Refine, TheFurnaceIsExactPerElementInHardRooms) {
     for (const bool automatic : {false, true}) {
       const sv::Solution sol = refined_solution(s, bounces, 1 << 16, 1 << 18, mesh, automatic ? nullptr : &uniform);
       EXPECT_EQ(sol.tallies.back_face_hits, 0u) << name;
-      EXPECT_EQ(sol.tallies.escaped, (std::array<sv::u128, 3>{})) << name;
+      EXPECT_EQ(sol.tallies.escaped, (std::array<sv::Tally, 3>{})) << name;
       if (automatic) {
         EXPECT_LE(mesh.size(), s.triangle_count() + 12) << name;
       }

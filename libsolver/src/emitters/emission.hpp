@@ -9,6 +9,15 @@
 
 namespace qmcrad::solver::detail {
 
+// What a pass keeps of an emitter to reach it without another look-up: its kind, the
+// kind's own index (a Triangle's: its scene triangle; a light source's: its index in
+// Scene::light_sources) and whether it emits on both sides.
+struct EmitterRef {
+  std::uint32_t index = 0;
+  EmitterKind kind = EmitterKind::Triangle;
+  bool two_sided = false;
+};
+
 // A particle's start (the particle pass): where it leaves from, the normal of the side it
 // leaves (the axis of a cosine-distributed direction; the side its ray is spawned on),
 // the scene triangle it lies on (kNoTriangle: none; a start on one is moved off its edges

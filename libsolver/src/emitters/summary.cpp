@@ -9,7 +9,7 @@ std::vector<LightSummary> light_summary(const scene::Scene& scene) {
   std::vector<LightSummary> out;
   LightSummary surfaces{"surfaces", "emissive triangles", 0, {}};
   for (std::size_t k = 0; k < emitters.size(); ++k) {
-    const EmitterRef& e = emitters.ref(k);
+    const detail::EmitterRef& e = emitters.ref(k);
     if (e.kind == EmitterKind::Triangle) {
       ++surfaces.count;
       surfaces.flux += emitters.power(k);

@@ -39,15 +39,6 @@ inline constexpr bool is_delta(EmitterType type) {
   return type == EmitterType::DeltaPosition || type == EmitterType::DeltaDirection;
 }
 
-/// What a pass keeps of an emitter to reach it without another look-up: its kind, the
-/// kind's own index (a Triangle's: its scene triangle; a light source's: its index in
-/// Scene::light_sources) and whether it emits on both sides.
-struct EmitterRef {
-  std::uint32_t index = 0;
-  EmitterKind kind = EmitterKind::Triangle;
-  bool two_sided = false;
-};
-
 /// A scene's light as the tools list it: each light source by itself, the emitting
 /// triangles as one entry (kind "surfaces", count their number).
 struct LightSummary {

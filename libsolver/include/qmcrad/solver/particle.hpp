@@ -27,10 +27,9 @@
 #include "qmcrad/solver/elements.hpp"
 #include "qmcrad/solver/emitters.hpp"
 #include "qmcrad/solver/surfaces.hpp"
+#include "qmcrad/solver/tally.hpp"
 
 namespace qmcrad::solver {
-
-__extension__ typedef unsigned __int128 u128;
 
 /// Power units per unit of S_c / N: 2^60 (a path's power < 3 * 2^60 fits 64 bits).
 inline constexpr double kPowerScale = 0x1p60;
@@ -83,10 +82,10 @@ struct WalkOptions {
 /// these alone).
 struct TallyTotals {
   std::uint64_t paths = 0, rays = 0, back_face_hits = 0;
-  std::array<u128, 3> emitted{}, absorbed{}, escaped{}, truncated{};
+  std::array<Tally, 3> emitted{}, absorbed{}, escaped{}, truncated{};
   /// part (escaped, truncated, absorbed) over the emitted power, summed over the channels
   /// (each channel's unit is its own S_c / N); 0 before any path.
-  double fraction_of_emitted(const std::array<u128, 3>& part) const;
+  double fraction_of_emitted(const std::array<Tally, 3>& part) const;
   TallyTotals& operator+=(const TallyTotals& o);
   friend bool operator==(const TallyTotals&, const TallyTotals&) = default;
 };
@@ -96,7 +95,7 @@ struct TallyTotals {
 /// paths traced. Tallies{} has no surfaces yet: a trace (or the first tallies added to it)
 /// gives it its pass's.
 struct Tallies : TallyTotals {
-  std::vector<std::array<u128, 3>> incoming;
+  std::vector<std::array<Tally, 3>> incoming;
   void resize(std::size_t surfaces) { incoming.assign(surfaces, {}); }
   /// Adds o, of the same surfaces (std::invalid_argument otherwise; an empty Tallies{}
   /// takes o's).
@@ -105,62 +104,9 @@ struct Tallies : TallyTotals {
 };
 
 namespace detail {
-class Emitters;  // libsolver/src/emitters/emitters.hpp
-}
-
-/// The particle pass's choice among a scene's emitters (emitters.hpp): emitter k with
-/// probability w_k / W, w_k its power normalised per channel (the sum over the channels of
-/// its power over the channel's total), W their sum; a path from it starts with power
-/// (Phi_kc / S_c) (W / w_k) in 2^-60 units of S_c / N per channel c.
-class PowerTable {
- public:
-  /// Throws std::invalid_argument when nothing emits.
-  explicit PowerTable(const scene::Scene& scene);
-  /// The same from the scene's emitters, already made (a ParticlePass's).
-  explicit PowerTable(const detail::Emitters& emitters);
-  /// Total emitted power per channel, S_c (both sides of two-sided emitters).
-  const scene::Color& total_power() const { return total_; }
-
-  struct Start {
-    std::uint32_t emitter;               ///< its index among the scene's emitters
-    EmitterRef ref;                      ///< how to reach it
-    double r;                            ///< the selection coordinate's remainder, in [0, 1)
-    std::array<std::uint64_t, 3> power;  ///< in 2^-60 units of S_c / N
-  };
-  Start pick(double u) const;
-  /// For a caller that starts many paths at once: prefetch_cell(u) fetches the guide's
-  /// cell pick(u) reads first, then prefetch_emitter(u) (reading that cell) the record
-  /// it reads next, so that pick(u) finds both in cache. Neither changes pick's answer.
-  void prefetch_cell(double u) const { __builtin_prefetch(&guide_[cell(u * emitters_.back().cdf)]); }
-  void prefetch_emitter(double u) const {  // (a cell's first may be one past the last: powers that all underflowed)
-    __builtin_prefetch(emitters_.data() + guide_[cell(u * emitters_.back().cdf)].first);
-  }
-
- private:
-  // The guide's cell of x in [0, total], before rounding is corrected (pick()).
-  std::size_t cell(double x) const {
-    return static_cast<std::size_t>(
-        static_cast<std::int64_t>(std::clamp(x * cells_per_weight_, 0.0, static_cast<double>(emitters_.size() - 1))));
-  }
-
-  // What pick() reads of emitter k, together (one cache line in a scene of 10^6 emitters).
-  struct Entry {
-    double cdf, lo, weight;  // the cdf after and before it, its weight (their difference)
-    EmitterRef ref;
-    std::array<std::uint64_t, 3> power;
-  };
-  std::vector<Entry> emitters_;
-  // A guide to the cdf (the cutpoint method): cell j of emitters_.size() equal cells of
-  // [0, total) begins at bound, and first is the first emitter whose cdf exceeds it, where
-  // pick()'s search starts: O(1) expected, the binary search's answer exactly.
-  struct Cell {
-    double bound;
-    std::uint32_t first;
-  };
-  std::vector<Cell> guide_;
-  double cells_per_weight_ = 0;
-  scene::Color total_;
-};
+class Emitters;    // libsolver/src/emitters/emitters.hpp
+class PowerTable;  // libsolver/src/power_table.hpp
+}  // namespace detail
 
 /// A walk's default M in a scene of maximum reflectance rho_max: default_bounces (walk.hpp)
 /// of tolerance, by default 10^-3 for truncated walks (the paper's; their cost grows with
@@ -236,9 +182,10 @@ class ParticlePass {
   const scene::Scene& scene() const { return scene_; }
   /// The element mesh hits deposit into (null: the scene's triangles).
   const ElementMesh* elements() const { return elements_; }
-  const PowerTable& power_table() const { return power_; }
+  /// The choice among the emitters (internal: libsolver/src/power_table.hpp).
+  const detail::PowerTable& power_table() const { return *power_; }
   /// Total emitted power per channel, S_c: the unit of the tallies is S_c / N.
-  const scene::Color& total_power() const { return power_.total_power(); }
+  const scene::Color& total_power() const;
   /// Tally surfaces: the triangles' sides, or the element mesh's elements' sides.
   const SurfaceMap& surface_map() const { return map_; }
   std::size_t surfaces() const { return map_.size(); }
@@ -287,7 +234,7 @@ class ParticlePass {
   const scene::Scene& scene_;
   const scene::RayCaster& caster_;
   std::unique_ptr<const detail::Emitters> emitters_;
-  PowerTable power_;
+  std::unique_ptr<const detail::PowerTable> power_;
   const ElementMesh* elements_;
   SurfaceMap map_;
 };

@@ -79,8 +79,8 @@ inline constexpr double kPilotScalarUnit = 0x1p30;  ///< 2^kPilotScalarShift
 struct PilotCell {
   std::uint64_t key = 0;
   std::uint64_t hits = 0;
-  std::array<u128, 3> power{};  ///< in the tallies' units, 2^-60 of S_c / N
-  u128 square = 0;              ///< sum over hits of (scalar >> 30)^2
+  std::array<Tally, 3> power{};  ///< in the tallies' units, 2^-60 of S_c / N
+  Tally square = 0;              ///< sum over hits of (scalar >> 30)^2
   friend bool operator==(const PilotCell&, const PilotCell&) = default;
 };
 
