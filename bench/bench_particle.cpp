@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     const sc::RayCaster caster(s);
     const sv::ParticlePass pass(s, caster);
     double rho = 0;
-    for (const auto& m : s.materials)
+    for (const auto& m : s.materials())
       if (m.diffuse()) rho = std::max(rho, m.reflectance.max());
     rho = std::min(rho, 0.999);
     const sv::Termination kind = sv::parse_termination(termination);

@@ -25,8 +25,8 @@ namespace {
 
 // A closed room with a fine grid on its walls and many small boxes inside: about n triangles.
 sc::Scene synthetic(std::size_t n) {
-  sc::Scene s;
-  s.materials = {sc::default_material()};
+  sc::SceneDescription s_d;
+  s_d.materials = {sc::default_material()};
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0, 1);
   auto box = [&](sc::Vec3 lo, sc::Vec3 hi, bool inward, int cells) {
@@ -39,27 +39,27 @@ sc::Scene synthetic(std::size_t n) {
                         {{lo.x, lo.y, hi.z}, {e.x, 0, 0}, {0, e.y, 0}}, {lo, {0, e.y, 0}, {e.x, 0, 0}}};
     for (const F& f : faces) {
       const sc::Vec3 a = inward ? f.b : f.a, b = inward ? f.a : f.b;
-      const auto base = static_cast<std::uint32_t>(s.vertices.size());
+      const auto base = static_cast<std::uint32_t>(s_d.vertices.size());
       for (int i = 0; i <= cells; ++i)
-        for (int j = 0; j <= cells; ++j) s.vertices.push_back(f.o + (double(i) / cells) * a + (double(j) / cells) * b);
+        for (int j = 0; j <= cells; ++j) s_d.vertices.push_back(f.o + (double(i) / cells) * a + (double(j) / cells) * b);
       for (int i = 0; i < cells; ++i)
         for (int j = 0; j < cells; ++j) {
           const std::uint32_t v00 = base + static_cast<std::uint32_t>(i * (cells + 1) + j),
                               v10 = v00 + static_cast<std::uint32_t>(cells + 1);
-          s.triangles.push_back({v00, v10, v10 + 1});
-          s.triangles.push_back({v00, v10 + 1, v00 + 1});
+          s_d.triangles.push_back({v00, v10, v10 + 1});
+          s_d.triangles.push_back({v00, v10 + 1, v00 + 1});
         }
     }
   };
   const int room_cells = 100;
   box({0, 0, 0}, {20, 10, 20}, true, room_cells);
-  while (s.triangles.size() + 12 <= n) {
+  while (s_d.triangles.size() + 12 <= n) {
     const sc::Vec3 lo{0.5 + 18.5 * u(rng), 0.5 + 8.5 * u(rng), 0.5 + 18.5 * u(rng)};
     box(lo, lo + sc::Vec3{0.05 + 0.2 * u(rng), 0.05 + 0.2 * u(rng), 0.05 + 0.2 * u(rng)}, false, 1);
   }
-  s.triangle_material.assign(s.triangles.size(), 0);
-  s.source = "synthetic";
-  s.finalize();
+  s_d.triangle_material.assign(s_d.triangles.size(), 0);
+  s_d.source = "synthetic";
+  sc::Scene s(std::move(s_d));
   return s;
 }
 
@@ -74,21 +74,21 @@ sc::Vec3 cosine_direction(sc::Vec3 n, double u1, double u2) {
 std::vector<sc::Ray> make_rays(const sc::Scene& s, const sc::RayCaster& caster, std::size_t n) {
   std::vector<double> cdf(s.triangle_count());
   double sum = 0;
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) cdf[t] = sum += s.area[t];
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) cdf[t] = sum += s.area()[t];
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<sc::Ray> rays;
   rays.reserve(n);
   while (rays.size() < n) {
     const auto t = static_cast<std::size_t>(std::lower_bound(cdf.begin(), cdf.end(), u(rng) * sum) - cdf.begin());
-    if (t >= s.triangle_count() || s.area[t] == 0) continue;
+    if (t >= s.triangle_count() || s.area()[t] == 0) continue;
     double a = u(rng), b = u(rng);
     if (a + b > 1) {
       a = 1 - a;
       b = 1 - b;
     }
     const sc::Vec3 p = s.vertex(t, 0) + a * (s.vertex(t, 1) - s.vertex(t, 0)) + b * (s.vertex(t, 2) - s.vertex(t, 0));
-    rays.push_back(caster.spawn(p, s.normal[t], cosine_direction(s.normal[t], u(rng), u(rng))));
+    rays.push_back(caster.spawn(p, s.normal()[t], cosine_direction(s.normal()[t], u(rng), u(rng))));
   }
   return rays;
 }

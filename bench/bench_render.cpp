@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   const double ceiling = qmcrad::bench::ceiling_rays_per_second(caster, qmcrad::bench::ceiling_rays(s, caster, 2000000));
   for (unsigned threads : {1u, 2u}) {
-    const auto img = sv::render(s, caster, sol, s.cameras[0],
+    const auto img = sv::render(s, caster, sol, s.cameras()[0],
                                 {.width = size, .height = size, .spp = spp, .gather = gather, .threads = threads});
     const double rays = static_cast<double>(img.stats.eye_rays + img.stats.shadow_rays + img.stats.gather_rays);
     std::printf("| %s | %ux%u | %u | %u | %u | %.2f | %.3g | %.3g | %.3g | %.2f |\n", scene_name.c_str(), size, size, spp, gather,

@@ -1,6 +1,6 @@
 // A libFuzzer harness for one of libscene's readers (QMCRAD_FUZZ_FORMAT: obj, mtl, ply,
 // off, stl, gltf, scene, and the photometric files ies and ldt). Each input is written to a file of its format and loaded as a
-// user's file would be (load_scene: read, assemble, finalize), then validated (welding,
+// user's file would be (load_scene: read, assemble, make the Scene), then validated (welding,
 // topology; CGAL's self-intersection test left out, as it is slow on large random soups).
 // A SceneError is the documented answer to a bad file; anything else that escapes, and
 // any crash, hang, leak or undefined behaviour the sanitizers see, is a finding.

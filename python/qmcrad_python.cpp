@@ -128,19 +128,19 @@ struct PyScene {
 };
 
 PyScene load_scene(const std::string& path) {
-  sc::LoadedScene loaded;
+  std::optional<sc::LoadedScene> loaded;
   {
     py::gil_scoped_release unlocked;
     loaded = sc::load_scene(path);
   }
-  PyScene s{std::make_shared<const sc::Scene>(std::move(loaded.scene)), {}, {}};
-  for (const auto& w : loaded.warnings) s.warnings.push_back(w.str());
+  PyScene s{std::make_shared<const sc::Scene>(std::move(loaded->scene)), {}, {}};
+  for (const auto& w : loaded->warnings) s.warnings.push_back(w.str());
   return s;
 }
 
 py::list materials(const sc::Scene& s) {
   py::list out;
-  for (const sc::Material& m : s.materials) {
+  for (const sc::Material& m : s.materials()) {
     py::dict d;
     d["name"] = m.name;
     d["reflectance"] = rgb(m.reflectance);
@@ -156,7 +156,7 @@ py::list materials(const sc::Scene& s) {
 
 py::list light_sources(const sc::Scene& s) {
   py::list out;
-  for (const sc::Light& l : s.light_sources) {
+  for (const sc::Light& l : s.light_sources()) {
     py::dict d;
     d["kind"] = std::string(sc::light_kind_name(l.kind));
     d["name"] = l.name;
@@ -172,7 +172,7 @@ py::list light_sources(const sc::Scene& s) {
 
 py::list cameras(const sc::Scene& s) {
   py::list out;
-  for (const sc::Camera& c : s.cameras) {
+  for (const sc::Camera& c : s.cameras()) {
     py::dict d;
     d["name"] = c.name;
     d["eye"] = xyz(c.eye);
@@ -267,21 +267,21 @@ py::dict errors(const PySolution& s, const PySolution* reference) {
 // --- images ----------------------------------------------------------------------------
 
 const sc::Camera& camera_of(const sc::Scene& scene, const py::object& camera) {
-  if (scene.cameras.empty()) throw py::value_error(scene.source + " has no camera");
-  if (camera.is_none()) return scene.cameras.front();
+  if (scene.cameras().empty()) throw py::value_error(scene.source() + " has no camera");
+  if (camera.is_none()) return scene.cameras().front();
   if (py::isinstance<py::int_>(camera)) {
     const auto i = camera.cast<long long>();
-    if (i < 0 || static_cast<std::size_t>(i) >= scene.cameras.size())
-      throw py::index_error("camera " + std::to_string(i) + " of " + std::to_string(scene.cameras.size()));
-    return scene.cameras[static_cast<std::size_t>(i)];
+    if (i < 0 || static_cast<std::size_t>(i) >= scene.cameras().size())
+      throw py::index_error("camera " + std::to_string(i) + " of " + std::to_string(scene.cameras().size()));
+    return scene.cameras()[static_cast<std::size_t>(i)];
   }
   const auto name = camera.cast<std::string>();
   std::string names;
-  for (const auto& c : scene.cameras) {
+  for (const auto& c : scene.cameras()) {
     if (c.name == name) return c;
     names += (names.empty() ? "" : ", ") + c.name;
   }
-  throw py::value_error("no camera '" + name + "' in " + scene.source + " (cameras: " + names + ")");
+  throw py::value_error("no camera '" + name + "' in " + scene.source() + " (cameras: " + names + ")");
 }
 
 py::array_t<float> pixels(const sv::RenderedImage& r) {
@@ -391,38 +391,38 @@ PYBIND11_MODULE(_qmcrad, m) {
   m.def("walk_dimensions", &sv::walk_dimensions, py::arg("bounces"), py::arg("discrete") = false);
 
   py::class_<PyScene>(m, "Scene")
-      .def_property_readonly("source", [](const PyScene& s) { return s.scene->source; })
+      .def_property_readonly("source", [](const PyScene& s) { return s.scene->source(); })
       .def_property_readonly("warnings", [](const PyScene& s) { return s.warnings; })
       .def_property_readonly("fingerprint", [](const PyScene& s) { return s.scene->fingerprint(); })
       .def_property_readonly("triangle_count", [](const PyScene& s) { return s.scene->triangle_count(); })
       .def_property_readonly("vertices",
                              [](const PyScene& s) {
-                               return table(s.scene->vertices, 3,
+                               return table(s.scene->vertices(), 3,
                                             [](const sc::Vec3& v, double* o) { o[0] = v.x, o[1] = v.y, o[2] = v.z; });
                              })
       .def_property_readonly("triangles",
                              [](const PyScene& s) {
                                py::array_t<std::uint32_t> a({s.scene->triangle_count(), std::size_t{3}});
                                for (std::size_t t = 0; t < s.scene->triangle_count(); ++t)
-                                 std::copy_n(s.scene->triangles[t].data(), 3, a.mutable_data() + 3 * t);
+                                 std::copy_n(s.scene->triangles()[t].data(), 3, a.mutable_data() + 3 * t);
                                return a;
                              })
       .def_property_readonly("triangle_material",
-                             [](const PyScene& s) { return py::array(py::cast(s.scene->triangle_material)); })
-      .def_property_readonly("area", [](const PyScene& s) { return py::array(py::cast(s.scene->area)); })
+                             [](const PyScene& s) { return py::array(py::cast(s.scene->triangle_material())); })
+      .def_property_readonly("area", [](const PyScene& s) { return py::array(py::cast(s.scene->area())); })
       .def_property_readonly("normals",
                              [](const PyScene& s) {
-                               return table(s.scene->normal, 3,
+                               return table(s.scene->normal(), 3,
                                             [](const sc::Vec3& v, double* o) { o[0] = v.x, o[1] = v.y, o[2] = v.z; });
                              })
       .def_property_readonly("materials", [](const PyScene& s) { return materials(*s.scene); })
-      .def_property_readonly("emissive_triangles", [](const PyScene& s) { return py::array(py::cast(s.scene->lights)); })
+      .def_property_readonly("emissive_triangles", [](const PyScene& s) { return py::array(py::cast(s.scene->lights())); })
       .def_property_readonly("light_sources", [](const PyScene& s) { return light_sources(*s.scene); })
       .def_property_readonly("lights", [](const PyScene& s) { return from_json(sv::lights_json(*s.scene)); })
       .def_property_readonly("cameras", [](const PyScene& s) { return cameras(*s.scene); })
-      .def_property_readonly("total_power", [](const PyScene& s) { return rgb(s.scene->total_power); })
+      .def_property_readonly("total_power", [](const PyScene& s) { return rgb(s.scene->total_power()); })
       .def("__repr__", [](const PyScene& s) {
-        return "<qmcrad.Scene " + s.scene->source + ": " + std::to_string(s.scene->triangle_count()) + " triangles>";
+        return "<qmcrad.Scene " + s.scene->source() + ": " + std::to_string(s.scene->triangle_count()) + " triangles>";
       });
   m.def("load_scene", &load_scene, py::arg("path"));
 

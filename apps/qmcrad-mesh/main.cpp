@@ -168,10 +168,10 @@ int clean(const std::string& in, const std::string& out, double tolerance, bool 
     j["output"] = out;
     j["before"] = to_json(before);
     j["after"] = to_json(after);
-    j["welded_vertices"] = c.welded_vertices;
-    j["dropped_degenerate"] = c.dropped_degenerate;
-    j["dropped_duplicates"] = c.dropped_duplicates;
-    j["flipped_faces"] = c.flipped_faces;
+    j["welded_vertices"] = c.counts.welded_vertices;
+    j["dropped_degenerate"] = c.counts.dropped_degenerate;
+    j["dropped_duplicates"] = c.counts.dropped_duplicates;
+    j["flipped_faces"] = c.counts.flipped_faces;
     j["warnings"] = warnings_of(loaded.warnings, after);
     std::printf("%s\n", j.dump(2).c_str());
     return code;
@@ -180,7 +180,8 @@ int clean(const std::string& in, const std::string& out, double tolerance, bool 
   print_report(before, "before: " + in);
   print_report(after, "after: " + out);
   std::printf("welded %zu vertices, dropped %zu degenerate and %zu duplicate faces, flipped %zu faces\nwrote %s\n",
-              c.welded_vertices, c.dropped_degenerate, c.dropped_duplicates, c.flipped_faces, out.c_str());
+              c.counts.welded_vertices, c.counts.dropped_degenerate, c.counts.dropped_duplicates, c.counts.flipped_faces,
+              out.c_str());
   return code;
 }
 

@@ -151,7 +151,7 @@ class Preprocess {
  private:
   bool progress() const { return group_.root() && stderr_is_terminal(); }
   const sv::ElementMesh* mesh() const { return solver_->mesh(); }
-  sc::Scene& scene() { return loaded_.scene; }
+  sc::Scene& scene() { return loaded_->scene; }
 
   // The scene, its warnings, and what loading it cost.
   void load() {
@@ -161,7 +161,7 @@ class Preprocess {
     load_seconds_ = seconds_since(t0_);
     scene_mb_ = memory_mb().first - base_mb, load_peak_mb_ = memory_mb().second;
     if (group_.root())
-      for (const auto& w : loaded_.warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
+      for (const auto& w : loaded_->warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
     // A mesh without light is valid (qmcrad-mesh warns), but there is nothing to solve.
     if (!scene().has_light() && !a_.analytic) throw sc::SceneError(sc::SceneError::Kind::Invalid, {a_.scene}, sc::kNoLightHint);
   }
@@ -236,8 +236,8 @@ class Preprocess {
                            " is not, and needs no padding here: the seed would change nothing; e.g. sobol-owen)");
     sv::SolveOptions o;
     o.paths = a_.paths ? a_.paths : (adaptive() || a_.target_error > 0 ? std::uint64_t{1} << 40 : 100000);
-    if (!a_.paths && scene().solver_defaults.count("paths") && !adaptive())
-      o.paths = std::stoull(scene().solver_defaults.at("paths"));
+    if (!a_.paths && scene().solver_defaults().count("paths") && !adaptive())
+      o.paths = std::stoull(scene().solver_defaults().at("paths"));
     // Default: the cores of this machine shared by the processes on it.
     o.threads = a_.threads
                     ? a_.threads
@@ -345,7 +345,7 @@ class Preprocess {
   const Args& a_;
   const qmcrad::apps::Group& group_;
   std::chrono::steady_clock::time_point t0_;
-  sc::LoadedScene loaded_;
+  std::optional<sc::LoadedScene> loaded_;  // (set by load())
   sv::Solution solution_;
   std::unique_ptr<sc::RayCaster> caster_;
   sv::RefineOptions refine_;

@@ -51,7 +51,7 @@ std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::
   std::vector<GridSummary> out;
   std::string md =
       "| grid | points | spacing (m) | Emin (lx) | Emean (lx) | Emax (lx) | U0 |\n|---|---:|---:|---:|---:|---:|---:|\n";
-  for (const scene::Grid& g : scene.grids) {
+  for (const scene::Grid& g : scene.grids()) {
     const scene::GridPoints gp = scene::grid_points(scene, g);
     if (gp.points.empty())
       throw scene::SceneError(scene::SceneError::Kind::Invalid, {g.where, 0}, "grid '" + g.name + "' has no points");

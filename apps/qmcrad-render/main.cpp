@@ -68,11 +68,11 @@ struct Args {
 
 // The camera asked for, or the scene's first.
 const sc::Camera& camera_of(const Args& a, const sc::Scene& scene) {
-  const sc::Camera* camera = &scene.cameras.front();
+  const sc::Camera* camera = &scene.cameras().front();
   if (!a.camera.empty()) {
     camera = nullptr;
     std::string names;
-    for (const auto& c : scene.cameras) {
+    for (const auto& c : scene.cameras()) {
       if (c.name == a.camera) camera = &c;
       names += (names.empty() ? "" : ", ") + c.name;
     }
@@ -287,7 +287,7 @@ int run_points(const Args& a, const sc::Scene& scene, const sv::Solution& soluti
 
 // --grids: every [[grids]] of the scene into the directory.
 int run_grids(const Args& a, const sc::Scene& scene, const sv::Solution& solution) {
-  if (scene.grids.empty()) throw BadCommandLine("--grids: " + a.scene + " has no [[grids]]");
+  if (scene.grids().empty()) throw BadCommandLine("--grids: " + a.scene + " has no [[grids]]");
   const sv::RenderOptions o = render_options(a);
   const sc::RayCaster caster(scene, qmcrad::apps::ray_caster_options());
   const auto t0 = std::chrono::steady_clock::now();

@@ -128,7 +128,7 @@ void run_refine(const Options& o, Output& out) {
                    "included).\n";
   for (const std::string& path : o.scenes) {
     const auto p = prepare(path, Setting::Realistic);
-    const scene::Camera& camera = p->scene.cameras.front();
+    const scene::Camera& camera = p->scene.cameras().front();
     const std::uint32_t width = o.width ? o.width : camera.width;
     const std::uint32_t height =
         o.height ? o.height

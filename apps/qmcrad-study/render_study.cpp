@@ -64,7 +64,7 @@ struct Setup {
 };
 
 Setup setup_of(const Options& o, const Prepared& p, unsigned threads) {
-  const scene::Camera& camera = p.scene.cameras.front();
+  const scene::Camera& camera = p.scene.cameras().front();
   const std::uint32_t width = o.width;
   const std::uint32_t height =
       o.height ? o.height

@@ -31,11 +31,9 @@ std::string scene_label(const std::string& path) {
 }
 
 std::unique_ptr<Prepared> prepare(const std::string& path, Setting setting) {
-  auto p = std::make_unique<Prepared>();
+  auto p = std::make_unique<Prepared>(scene::load_scene(path).scene);
   p->path = path;
   p->label = scene_label(path);
-  scene::LoadedScene loaded = scene::load_scene(path);
-  p->scene = std::move(loaded.scene);
   bool analytic = setting == Setting::Analytic;
   if (setting == Setting::AnalyticIfNoLight) {
     analytic = true;

@@ -48,8 +48,9 @@ struct Options {
 /// "cube" for data/scenes/cube/scene.toml, the file's stem for a mesh file.
 std::string scene_label(const std::string& path);
 
-/// A scene ready to trace: loaded, finalized, with its ray caster and particle pass.
+/// A scene ready to trace: loaded, with its ray caster and particle pass.
 struct Prepared {
+  explicit Prepared(scene::Scene s) : scene(std::move(s)) {}
   std::string path, label;
   scene::Scene scene;
   std::unique_ptr<scene::RayCaster> caster;

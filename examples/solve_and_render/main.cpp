@@ -44,11 +44,11 @@ int main(int argc, char** argv) try {
   const sv::Solution solution = solver.run();
 
   // The gather pass from the scene's first camera.
-  if (scene.cameras.empty()) throw std::runtime_error(std::string(argv[1]) + " has no camera");
+  if (scene.cameras().empty()) throw std::runtime_error(std::string(argv[1]) + " has no camera");
   sv::RenderOptions render;
   render.spp = argc > 4 ? static_cast<std::uint32_t>(std::stoul(argv[4])) : 4;
   render.threads = threads;
-  const sv::RenderedImage r = sv::render(scene, caster, solution, scene.cameras.front(), render);
+  const sv::RenderedImage r = sv::render(scene, caster, solution, scene.cameras().front(), render);
 
   const qmcrad::image::Image image(r.width, r.height, r.rgb);
   qmcrad::image::write_image(image, argv[2]);

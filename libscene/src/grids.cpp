@@ -29,15 +29,15 @@ bool over_triangle(const Scene& s, std::uint32_t t, Vec3 x, Vec3 n) {
 }  // namespace
 
 void grid_over_surface(const Scene& scene, const std::string& surface, Grid& g, const Location& where) {
-  const auto named = std::find(scene.surface_names.begin(), scene.surface_names.end(), surface);
-  if (named == scene.surface_names.end())
+  const auto named = std::find(scene.surface_names().begin(), scene.surface_names().end(), surface);
+  if (named == scene.surface_names().end())
     throw invalid(where, "grid '" + g.name + "': no surface named '" + surface + "' (the mesh files' groups and nodes)");
-  const auto k = static_cast<std::uint32_t>(named - scene.surface_names.begin());
+  const auto k = static_cast<std::uint32_t>(named - scene.surface_names().begin());
   Vec3 n{};
   for (std::uint32_t t = 0; t < scene.triangle_count(); ++t)
-    if (scene.triangle_surface[t] == k && scene.area[t] > 0) {
-      if (g.over.empty()) n = scene.normal[t];
-      if (dot(scene.normal[t], n) < 1 - 1e-6)
+    if (scene.triangle_surface()[t] == k && scene.area()[t] > 0) {
+      if (g.over.empty()) n = scene.normal()[t];
+      if (dot(scene.normal()[t], n) < 1 - 1e-6)
         throw invalid(where, "grid '" + g.name + "': surface '" + surface + "' is not planar (give a rectangle: corner, u, v)");
       g.over.push_back(t);
     }

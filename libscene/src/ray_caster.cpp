@@ -118,38 +118,36 @@ double edge_distance(const Scene& s, std::uint32_t t, Vec3 p) {
 
 RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options) : scene_(scene), embree_(std::make_unique<Embree>()) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (scene.area.size() != scene.triangle_count())
-    throw detail::invalid({scene.source, 0}, "internal: the scene must be finalized before ray casting");
-  centre_ = scene.bounds.centre();
-  epsilon_ = 1e-6 * std::max(scene.bounds.diagonal(), 1e-300);
+  centre_ = scene.bounds().centre();
+  epsilon_ = 1e-6 * std::max(scene.bounds().diagonal(), 1e-300);
   std::string config = options.threads ? "threads=" + std::to_string(options.threads) : "";
   if (!options.isa.empty()) {
     if (options.isa != "sse4.2" && options.isa != "avx" && options.isa != "avx2" && options.isa != "avx512")
-      throw detail::invalid({scene.source, 0},
+      throw detail::invalid({scene.source(), 0},
                             "unknown Embree instruction set '" + options.isa + "' (known: sse4.2, avx, avx2, avx512)");
     config += (config.empty() ? "" : ",") + std::string("max_isa=") + options.isa;
   }
   embree_->device = rtcNewDevice(config.c_str());
-  if (!embree_->device) throw detail::invalid({scene.source, 0}, "Embree: cannot create a device");
+  if (!embree_->device) throw detail::invalid({scene.source(), 0}, "Embree: cannot create a device");
   rtcSetDeviceErrorFunction(embree_->device, on_embree_error, embree_.get());
 
   RTCGeometry geometry = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(
-      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), scene.vertices.size()));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                        scene.vertices().size()));
   auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                   3 * sizeof(std::uint32_t), scene.triangle_count()));
   if (!v || !idx) {
     rtcReleaseGeometry(geometry);
-    throw detail::invalid({scene.source, 0}, "Embree: cannot allocate geometry buffers: " + embree_->error);
+    throw detail::invalid({scene.source(), 0}, "Embree: cannot allocate geometry buffers: " + embree_->error);
   }
-  for (std::size_t k = 0; k < scene.vertices.size(); ++k) {
-    const Vec3 p = scene.vertices[k] - centre_;
+  for (std::size_t k = 0; k < scene.vertices().size(); ++k) {
+    const Vec3 p = scene.vertices()[k] - centre_;
     v[3 * k] = f(p.x);
     v[3 * k + 1] = f(p.y);
     v[3 * k + 2] = f(p.z);
   }
   for (std::size_t t = 0; t < scene.triangle_count(); ++t)
-    for (std::size_t c = 0; c < 3; ++c) idx[3 * t + c] = scene.triangles[t][c];
+    for (std::size_t c = 0; c < 3; ++c) idx[3 * t + c] = scene.triangles()[t][c];
   if (scene.has_cut_outs()) {
     embree_->cut_outs = std::make_unique<CutOuts>();
     CutOuts& c = *embree_->cut_outs;
@@ -167,7 +165,7 @@ RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options) : scen
   rtcAttachGeometry(embree_->scene, geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(embree_->scene);
-  if (!embree_->error.empty()) throw detail::invalid({scene.source, 0}, "Embree: " + embree_->error);
+  if (!embree_->error.empty()) throw detail::invalid({scene.source(), 0}, "Embree: " + embree_->error);
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -202,7 +200,7 @@ Hit RayCaster::closest(const Ray& ray, std::uint32_t skip) const {
 void RayCaster::make_hit(const Ray& ray, std::uint32_t triangle, float t, float u, float v, Hit& hit) const {
   hit.triangle = triangle;
   hit.t = static_cast<double>(t);
-  hit.normal = scene_.normal[hit.triangle];
+  hit.normal = scene_.normal()[hit.triangle];
   // The point from the hit's barycentric coordinates, clamped into the triangle, in
   // double: origin + t direction with Embree's float t can land 1e-7 outside the
   // triangle, beyond a neighbouring wall's plane, where the next ray would start outside
@@ -230,7 +228,7 @@ bool RayCaster::looks_past(const Hit& hit) const {
   // (the face the ray sees at the same distance, or what lies beyond the edge when the
   // ray only grazes it). A face with flipped normals is still hit from behind away from
   // its edges, and counted.
-  return hit.hit() && hit.back_face && !(scene_.two_sided.size() > hit.triangle && scene_.two_sided[hit.triangle]) &&
+  return hit.hit() && hit.back_face && !(scene_.two_sided().size() > hit.triangle && scene_.two_sided()[hit.triangle]) &&
          edge_distance(scene_, hit.triangle, hit.point) <= 8 * epsilon_;
 }
 
@@ -265,13 +263,13 @@ void RayCaster::intersect(std::span<const Ray> rays, std::span<Hit> hits) const 
       rtcIntersect1(embree_->scene, &context, &rh[k]);
       if (rh[k].hit.geomID != RTC_INVALID_GEOMETRY_ID) {
         const std::uint32_t t = rh[k].hit.primID;
-        __builtin_prefetch(&scene_.triangles[t]);
-        __builtin_prefetch(&scene_.normal[t]);
+        __builtin_prefetch(&scene_.triangles()[t]);
+        __builtin_prefetch(&scene_.normal()[t]);
       }
     }
     for (std::size_t k = 0; k < n; ++k)
       if (rh[k].hit.geomID != RTC_INVALID_GEOMETRY_ID)
-        for (const std::uint32_t v : scene_.triangles[rh[k].hit.primID]) __builtin_prefetch(&scene_.vertices[v]);
+        for (const std::uint32_t v : scene_.triangles()[rh[k].hit.primID]) __builtin_prefetch(&scene_.vertices()[v]);
     for (std::size_t k = 0; k < n; ++k) {
       Hit& hit = hits[at + k];
       if (rh[k].hit.geomID == RTC_INVALID_GEOMETRY_ID) {

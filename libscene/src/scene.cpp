@@ -65,30 +65,30 @@ class Hasher {
 
 // Texture maps name textures and coordinate sets that exist, for every triangle.
 void check_texture_maps(const Scene& s) {
-  for (const Material& m : s.materials)
+  for (const Material& m : s.materials())
     for (const std::optional<TextureMap>& map : {m.reflectance_map, m.emission_map, m.opacity_map}) {
       if (!map) continue;
       const std::string who = "material '" + m.name + "'";
-      if (map->texture >= s.textures.size() || !s.textures[map->texture].image)
-        throw invalid(s.source,
-                      who + " uses texture " + std::to_string(map->texture) + " of " + std::to_string(s.textures.size()));
-      if (map->texcoord >= s.texcoords.size() || s.texcoords[map->texcoord].size() != s.triangles.size())
-        throw invalid(s.source,
+      if (map->texture >= s.textures().size() || !s.textures()[map->texture].image)
+        throw invalid(s.source(),
+                      who + " uses texture " + std::to_string(map->texture) + " of " + std::to_string(s.textures().size()));
+      if (map->texcoord >= s.texcoords().size() || s.texcoords()[map->texcoord].size() != s.triangles().size())
+        throw invalid(s.source(),
                       who + " reads texture coordinates set " + std::to_string(map->texcoord) + ", which not every triangle has");
       for (double a : map->transform)
-        if (!std::isfinite(a)) throw invalid(s.source, who + ": a texture transform is not finite");
+        if (!std::isfinite(a)) throw invalid(s.source(), who + ": a texture transform is not finite");
     }
-  for (const auto& set : s.texcoords)
+  for (const auto& set : s.texcoords())
     for (const auto& corners : set)
       for (const TexCoord& c : corners)
-        if (!std::isfinite(c[0]) || !std::isfinite(c[1])) throw invalid(s.source, "a texture coordinate is not finite");
+        if (!std::isfinite(c[0]) || !std::isfinite(c[1])) throw invalid(s.source(), "a texture coordinate is not finite");
 }
 
 // What textures add to the fingerprint: only textured materials' maps, their triangles'
 // coordinates and their images, so that an untextured scene hashes as it always has.
 void hash_textures(const Scene& s, Hasher& h) {
-  std::vector<std::uint8_t> used(s.textures.size(), 0);
-  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+  std::vector<std::uint8_t> used(s.textures().size(), 0);
+  for (std::size_t t = 0; t < s.triangles().size(); ++t) {
     const Material& m = s.material_of(t);
     if (m.mask) {
       h.add(m.opacity);
@@ -100,15 +100,15 @@ void hash_textures(const Scene& s, Hasher& h) {
       used[map->texture] = 1;
       h.add(std::uint64_t{map->texture} + 0x7e4700);
       for (double a : map->transform) h.add(a);
-      for (const TexCoord& c : s.texcoords[map->texcoord][t]) {
+      for (const TexCoord& c : s.texcoords()[map->texcoord][t]) {
         h.add(c[0]);
         h.add(c[1]);
       }
     }
   }
-  for (std::size_t k = 0; k < s.textures.size(); ++k) {
+  for (std::size_t k = 0; k < s.textures().size(); ++k) {
     if (!used[k]) continue;
-    const Texture& x = s.textures[k];
+    const Texture& x = s.textures()[k];
     h.add(std::uint64_t{x.image->width} | (std::uint64_t{x.image->height} << 32));
     h.add(std::uint64_t{x.srgb} | std::uint64_t{static_cast<std::uint8_t>(x.wrap_s)} << 8 |
           std::uint64_t{static_cast<std::uint8_t>(x.wrap_t)} << 16 | std::uint64_t{static_cast<std::uint8_t>(x.filter)} << 24);
@@ -235,82 +235,87 @@ void check_light(Light& l, const std::string& source) {
 
 }  // namespace
 
-void Scene::finalize() {
-  const std::size_t n = triangles.size();
-  if (triangle_material.size() != n) throw invalid(source, "internal: one material index per triangle is needed");
-  if (two_sided.empty()) two_sided.assign(n, 0);
-  if (two_sided.size() != n) throw invalid(source, "internal: one sidedness flag per triangle is needed");
+Scene::Scene(SceneDescription description) : d_(std::move(description)) {
+  const std::size_t n = d_.triangles.size();
+  if (d_.two_sided.empty()) d_.two_sided.assign(n, 0);
   // Surfaces: triangles given none (a scene made in code, triangles appended to a loaded
   // one) are the surface "scene".
-  if (triangle_surface.size() < n) {
-    auto named = std::find(surface_names.begin(), surface_names.end(), "scene");
-    if (named == surface_names.end()) named = surface_names.insert(surface_names.end(), "scene");
-    triangle_surface.resize(n, static_cast<std::uint32_t>(named - surface_names.begin()));
+  if (d_.triangle_surface.size() < n) {
+    auto named = std::find(d_.surface_names.begin(), d_.surface_names.end(), "scene");
+    if (named == d_.surface_names.end()) named = d_.surface_names.insert(d_.surface_names.end(), "scene");
+    d_.triangle_surface.resize(n, static_cast<std::uint32_t>(named - d_.surface_names.begin()));
   }
-  if (triangle_surface.size() != n) throw invalid(source, "internal: one surface index per triangle is needed");
-  for (std::uint32_t k : triangle_surface)
-    if (k >= surface_names.size()) throw invalid(source, "internal: a surface index out of range");
+  for (Light& l : d_.light_sources) check_light(l, d_.source);  // (directions made unit vectors)
+  check();
+  derive();
+}
+
+void Scene::check() const {
+  const std::size_t n = d_.triangles.size();
+  const std::string& source = d_.source;
+  if (d_.triangle_material.size() != n) throw invalid(source, "internal: one material index per triangle is needed");
+  if (d_.two_sided.size() != n) throw invalid(source, "internal: one sidedness flag per triangle is needed");
+  if (d_.triangle_surface.size() != n) throw invalid(source, "internal: one surface index per triangle is needed");
+  for (std::uint32_t k : d_.triangle_surface)
+    if (k >= d_.surface_names.size()) throw invalid(source, "internal: a surface index out of range");
   if (n == 0) throw invalid(source, "the scene has no triangles");
-  for (const Material& m : materials) check_material(m, source);
+  for (const Material& m : d_.materials) check_material(m, source);
   check_texture_maps(*this);
-  texture_max.clear();
-  for (const Texture& x : textures) texture_max.push_back(detail::rgb(x.max()));
-  emission_bound.clear();
-  if (std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.emits() && m.emission_map; })) {
-    emission_bound.resize(n);
+  for (std::size_t v = 0; v < d_.vertices.size(); ++v)
+    if (!is_finite(d_.vertices[v])) throw invalid(source, "vertex " + std::to_string(v + 1) + " is not finite");
+  for (std::size_t t = 0; t < n; ++t) {
+    for (std::uint32_t v : d_.triangles[t])
+      if (v >= d_.vertices.size())
+        throw invalid(source, "triangle " + std::to_string(t) + " uses vertex " + std::to_string(v) + " of " +
+                                  std::to_string(d_.vertices.size()));
+    if (d_.triangle_material[t] >= d_.materials.size())
+      throw invalid(source, "triangle " + std::to_string(t) + " uses material " + std::to_string(d_.triangle_material[t]) +
+                                " of " + std::to_string(d_.materials.size()));
+  }
+}
+
+void Scene::derive() {
+  const std::size_t n = d_.triangles.size();
+  for (const Texture& x : d_.textures) texture_max_.push_back(detail::rgb(x.max()));
+  if (std::any_of(d_.materials.begin(), d_.materials.end(), [](const Material& m) { return m.emits() && m.emission_map; })) {
+    emission_bound_.resize(n);
     for (std::size_t t = 0; t < n; ++t) {
       const Material& m = material_of(t);
-      emission_bound[t] = m.emits() && m.emission_map ? detail::texel_bound(*this, t) : m.emission;
+      emission_bound_[t] = m.emits() && m.emission_map ? detail::texel_bound(*this, t) : m.emission;
     }
   }
-  for (Light& l : light_sources) check_light(l, source);
-  for (std::size_t v = 0; v < vertices.size(); ++v)
-    if (!is_finite(vertices[v])) throw invalid(source, "vertex " + std::to_string(v + 1) + " is not finite");
-
-  bounds.lo = bounds.hi = vertices[triangles[0][0]];
-  for (std::size_t t = 0; t < n; ++t) {
-    for (std::uint32_t v : triangles[t]) {
-      if (v >= vertices.size())
-        throw invalid(source, "triangle " + std::to_string(t) + " uses vertex " + std::to_string(v) + " of " +
-                                  std::to_string(vertices.size()));
-      const Vec3 p = vertices[v];
-      bounds.lo = {std::min(bounds.lo.x, p.x), std::min(bounds.lo.y, p.y), std::min(bounds.lo.z, p.z)};
-      bounds.hi = {std::max(bounds.hi.x, p.x), std::max(bounds.hi.y, p.y), std::max(bounds.hi.z, p.z)};
+  bounds_.lo = bounds_.hi = d_.vertices[d_.triangles[0][0]];
+  for (std::size_t t = 0; t < n; ++t)
+    for (std::uint32_t v : d_.triangles[t]) {
+      const Vec3 p = d_.vertices[v];
+      bounds_.lo = {std::min(bounds_.lo.x, p.x), std::min(bounds_.lo.y, p.y), std::min(bounds_.lo.z, p.z)};
+      bounds_.hi = {std::max(bounds_.hi.x, p.x), std::max(bounds_.hi.y, p.y), std::max(bounds_.hi.z, p.z)};
     }
-    if (triangle_material[t] >= materials.size())
-      throw invalid(source, "triangle " + std::to_string(t) + " uses material " + std::to_string(triangle_material[t]) + " of " +
-                                std::to_string(materials.size()));
-  }
-
   // Frames from coordinates relative to the centre: a scene far from the origin keeps the
   // precision of one at the origin.
-  const Vec3 c = bounds.centre();
-  area.assign(n, 0);
-  normal.assign(n, {});
-  lights.clear();
-  light_power.clear();
-  total_power = {};
-  total_area = 0;
+  const Vec3 c = bounds_.centre();
+  area_.assign(n, 0);
+  normal_.assign(n, {});
   for (std::size_t t = 0; t < n; ++t) {
     const TriangleFrame f = triangle_frame(vertex(t, 0) - c, vertex(t, 1) - c, vertex(t, 2) - c);
-    area[t] = f.area;
-    normal[t] = f.normal;
-    total_area += f.area;
+    area_[t] = f.area;
+    normal_[t] = f.normal;
+    total_area_ += f.area;
     const Material& m = material_of(t);
     if (m.emits() && f.area > 0) {
       const Color p = (std::numbers::pi * f.area) * (m.emission_map ? mean_emission(t, kWholeTriangle) : m.emission);
-      lights.push_back(static_cast<std::uint32_t>(t));
-      light_power.push_back(p);
-      total_power += p;
+      lights_.push_back(static_cast<std::uint32_t>(t));
+      light_power_.push_back(p);
+      total_power_ += p;
     }
   }
 }
 
 double Scene::max_diffuse_reflectance() const {
   double rho = 0;
-  for (const Material& m : materials)
+  for (const Material& m : d_.materials)
     if (m.diffuse()) {
-      const Color most = m.reflectance_map ? m.reflectance * texture_max[m.reflectance_map->texture] : m.reflectance;
+      const Color most = m.reflectance_map ? m.reflectance * texture_max_[m.reflectance_map->texture] : m.reflectance;
       rho = std::max(rho, std::min(most.max(), m.reflectance_map ? kMaxTexturedReflectance : 1.0));
     }
   return rho;
@@ -318,26 +323,26 @@ double Scene::max_diffuse_reflectance() const {
 
 std::uint64_t Scene::fingerprint() const {
   Hasher h;
-  h.add(std::uint64_t{vertices.size()});
-  for (const Vec3& v : vertices) {
+  h.add(std::uint64_t{d_.vertices.size()});
+  for (const Vec3& v : d_.vertices) {
     h.add(v.x);
     h.add(v.y);
     h.add(v.z);
   }
-  h.add(std::uint64_t{triangles.size()});
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    for (std::uint32_t v : triangles[t]) h.add(std::uint64_t{v});
+  h.add(std::uint64_t{d_.triangles.size()});
+  for (std::size_t t = 0; t < d_.triangles.size(); ++t) {
+    for (std::uint32_t v : d_.triangles[t]) h.add(std::uint64_t{v});
     const Material& m = material_of(t);
     h.add(m.reflectance);
     h.add(m.emission);
     // The kind's low bit, the sidedness, then the kind's other bits: a mirror hashes as the
     // flag this word once held (a kind of its own before there were kinds).
     const auto kind = static_cast<std::uint64_t>(m.kind);
-    h.add((kind & 1) | (std::uint64_t{two_sided.empty() ? 0u : two_sided[t]} << 1) | (kind >> 1 << 2));
+    h.add((kind & 1) | (std::uint64_t{d_.two_sided.empty() ? 0u : d_.two_sided[t]} << 1) | (kind >> 1 << 2));
   }
   hash_textures(*this, h);
-  // Light sources after the triangles: a scene without them hashes as it always has.
-  for (const Light& l : light_sources) {
+  // Light sources after the d_.triangles: a scene without them hashes as it always has.
+  for (const Light& l : d_.light_sources) {
     h.add(std::uint64_t{static_cast<std::uint8_t>(l.kind)} + 0x11600);
     h.add(l.position.x);
     h.add(l.position.y);
@@ -371,7 +376,7 @@ namespace {
 std::optional<std::size_t> first_hit(const Scene& s, Vec3 p, Vec3 d) {
   std::optional<std::size_t> best;
   double best_t = std::numeric_limits<double>::infinity();
-  const double eps = 1e-9 * std::max(s.bounds.diagonal(), 1e-300);
+  const double eps = 1e-9 * std::max(s.bounds().diagonal(), 1e-300);
   for (std::size_t t = 0; t < s.triangle_count(); ++t) {
     const Vec3 a = s.vertex(t, 0), e1 = s.vertex(t, 1) - a, e2 = s.vertex(t, 2) - a;
     const Vec3 q = cross(d, e2);
@@ -399,7 +404,7 @@ bool enclosed(const Scene& s, Vec3 p) {
         if (std::abs(x) + std::abs(y) + std::abs(z) == 2 || (x == 0 && y == 0 && z == 0)) continue;
         const Vec3 d{double(x), double(y), double(z)};
         const auto t = first_hit(s, p, d);
-        if (!t || (!s.is_two_sided(*t) && dot(s.normal[*t], d) >= 0)) return false;
+        if (!t || (!s.is_two_sided(*t) && dot(s.normal()[*t], d) >= 0)) return false;
       }
   return true;
 }
@@ -407,8 +412,8 @@ bool enclosed(const Scene& s, Vec3 p) {
 }  // namespace
 
 Camera frame_camera(const Scene& s, Framing framing) {
-  const Vec3 c = s.bounds.centre();
-  const Vec3 extent = s.bounds.hi - s.bounds.lo;
+  const Vec3 c = s.bounds().centre();
+  const Vec3 extent = s.bounds().hi - s.bounds().lo;
   Camera cam;
   cam.name = "auto";
   cam.look_at = c;
@@ -417,7 +422,7 @@ Camera frame_camera(const Scene& s, Framing framing) {
     cam.eye = c - Vec3{0, 0, 0.45 * extent.z};
   } else {
     cam.fov_y = 40;
-    const double radius = std::max(0.5 * s.bounds.diagonal(), 1e-9);
+    const double radius = std::max(0.5 * s.bounds().diagonal(), 1e-9);
     const double side = framing == Framing::GltfFront ? 1.0 : -1.0;
     cam.eye = c + Vec3{0, 0, side * radius / std::sin(cam.fov_y * std::numbers::pi / 360.0)};
   }
@@ -425,8 +430,14 @@ Camera frame_camera(const Scene& s, Framing framing) {
 }
 
 void make_analytic(Scene& scene, const Color& rho, const Color& emission) {
-  scene.light_sources.clear();  // L = L0 / (1 - rho) holds for the surfaces' emission alone
-  for (Material& m : scene.materials) {
+  SceneDescription d = scene.description();
+  make_analytic(d, rho, emission);
+  scene = Scene(std::move(d));
+}
+
+void make_analytic(SceneDescription& d, const Color& rho, const Color& emission) {
+  d.light_sources.clear();  // L = L0 / (1 - rho) holds for the surfaces' emission alone
+  for (Material& m : d.materials) {
     if (m.is_mirror()) {
       m.reflectance = {1, 1, 1};
       m.emission = {};
@@ -435,7 +446,6 @@ void make_analytic(Scene& scene, const Color& rho, const Color& emission) {
       m.emission = emission;
     }
   }
-  scene.finalize();
 }
 
 }  // namespace qmcrad::scene

@@ -112,14 +112,14 @@ namespace {
 // The texture coordinates of the point with barycentric weights (b0, b1, b2) of triangle t
 // for map m.
 TexCoord coordinates(const Scene& s, const TextureMap& m, std::size_t t, double b0, double b1, double b2) {
-  const auto& c = s.texcoords[m.texcoord][t];
+  const auto& c = s.texcoords()[m.texcoord][t];
   return m.apply({b0 * c[0][0] + b1 * c[1][0] + b2 * c[2][0], b0 * c[0][1] + b1 * c[1][1] + b2 * c[2][1]});
 }
 
 // The factor times map's texture at the point (b1, b2) of triangle t.
 Color times_texture(const Scene& s, const Color& factor, const TextureMap& m, std::size_t t, double b1, double b2) {
   const TexCoord st = coordinates(s, m, t, 1 - b1 - b2, b1, b2);
-  return factor * detail::rgb(s.textures[m.texture].lookup(st[0], st[1]));
+  return factor * detail::rgb(s.textures()[m.texture].lookup(st[0], st[1]));
 }
 
 Color held(const Color& c) {
@@ -136,7 +136,7 @@ auto sub_triangle_mean(const Scene& s, const TextureMap& m, std::size_t t, const
   for (std::size_t i = 0; i < 3; ++i) st[i] = coordinates(s, m, t, k[i][0], k[i][1], k[i][2]);
   const double uv_area =
       0.5 * std::abs((st[1][0] - st[0][0]) * (st[2][1] - st[0][1]) - (st[2][0] - st[0][0]) * (st[1][1] - st[0][1]));
-  const TexelImage* img = s.textures[m.texture].image.get();
+  const TexelImage* img = s.textures()[m.texture].image.get();
   const double texels = img ? uv_area * img->width * img->height : 0;
   unsigned level = 1;
   while (level < 6 && std::pow(4.0, level) < 2 * texels) ++level;
@@ -184,7 +184,7 @@ Color Scene::mean_emission(std::size_t t, const Corners& corners) const {
 Color detail::texel_bound(const Scene& s, std::size_t t) {
   const Material& m = s.material_of(t);
   const TextureMap& map = *m.emission_map;
-  const Texture& x = s.textures[map.texture];
+  const Texture& x = s.textures()[map.texture];
   const std::uint32_t w = x.image->width, h = x.image->height;
   // The texels bilinear filtering can reach from the triangle's coordinates: their box,
   // one texel wider on each side, wrapped; the whole image when the box spans it.
@@ -199,7 +199,7 @@ Color detail::texel_bound(const Scene& s, std::size_t t) {
   };
   const auto [i0, i1] = span(lo[0], hi[0], w);
   const auto [j0, j1] = span(lo[1], hi[1], h);
-  if (!(i1 - i0 < w) || !(j1 - j0 < h) || !std::isfinite(i0 + i1 + j0 + j1)) return m.emission * s.texture_max[map.texture];
+  if (!(i1 - i0 < w) || !(j1 - j0 < h) || !std::isfinite(i0 + i1 + j0 + j1)) return m.emission * s.texture_max()[map.texture];
   const auto& table = x.srgb ? decode().srgb : decode().linear;
   std::array<std::uint8_t, 3> most{};
   for (auto j = static_cast<long>(j0); j <= static_cast<long>(j1); ++j)
@@ -217,7 +217,7 @@ bool Scene::clear_at(std::size_t t, double b1, double b2) const {
   double a = m.opacity;
   if (m.opacity_map) {
     const TexCoord st = coordinates(*this, *m.opacity_map, t, 1 - b1 - b2, b1, b2);
-    a *= textures[m.opacity_map->texture].lookup(st[0], st[1])[m.opacity_channel];
+    a *= d_.textures[m.opacity_map->texture].lookup(st[0], st[1])[m.opacity_channel];
   }
   return a < m.alpha_cutoff;
 }
@@ -231,7 +231,7 @@ double Scene::coverage(std::size_t t, const Corners& corners) const {
 }
 
 bool Scene::has_cut_outs() const {
-  for (const Material& m : materials)
+  for (const Material& m : d_.materials)
     if (m.mask) return true;
   return false;
 }

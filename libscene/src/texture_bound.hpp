@@ -1,5 +1,5 @@
 #pragma once
-// What Scene::finalize needs of texture.cpp (internal).
+// What making a Scene needs of texture.cpp (internal).
 
 #include <array>
 #include <cstddef>

@@ -31,7 +31,7 @@ std::string solution_csv(const Solution& s, const scene::Scene& scene) {
   if (s.per_triangle()) {
     std::string out = "triangle,area,emitted_r,emitted_g,emitted_b,reflected_r,reflected_g,reflected_b,illuminance_lux\n";
     for (std::size_t t = 0; t < s.emitted.size(); ++t) {
-      std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s\n", t, scene.area[t], s.emitted[t].r,
+      std::snprintf(buf, sizeof buf, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s\n", t, scene.area()[t], s.emitted[t].r,
                     s.emitted[t].g, s.emitted[t].b, s.reflected[t].r, s.reflected[t].g, s.reflected[t].b, lux(t).c_str());
       out += buf;
     }
@@ -105,13 +105,13 @@ class TexturedExport {
   TexturedExport(const scene::Scene& scene, scene::GltfExport& e) : scene_(scene), e_(e) {
     e_.materials.assign(1, scene::Material{});
     e_.materials[0].name = "radiance";
-    material_.assign(scene.materials.size(), 0);
+    material_.assign(scene.materials().size(), 0);
     std::map<std::uint32_t, std::uint32_t> texture;  // scene texture -> the export's
-    for (std::size_t k = 0; k < scene.materials.size(); ++k) {
-      const scene::Material& m = scene.materials[k];
+    for (std::size_t k = 0; k < scene.materials().size(); ++k) {
+      const scene::Material& m = scene.materials()[k];
       if (!m.diffuse() || !m.reflectance_map) continue;
       const auto [at, fresh] = texture.try_emplace(m.reflectance_map->texture, static_cast<std::uint32_t>(e_.textures.size()));
-      if (fresh) e_.textures.push_back(scene.textures[m.reflectance_map->texture]);
+      if (fresh) e_.textures.push_back(scene.textures()[m.reflectance_map->texture]);
       scene::Material u;
       u.name = m.name;
       u.reflectance_map = scene::TextureMap{at->second, 0, {1, 0, 0, 0, 1, 0}};
@@ -120,10 +120,10 @@ class TexturedExport {
     }
   }
   // The export's material of scene triangle t: 0, or its textured one.
-  std::uint32_t material(std::uint32_t t) const { return material_[scene_.triangle_material[t]]; }
+  std::uint32_t material(std::uint32_t t) const { return material_[scene_.triangle_material()[t]]; }
   scene::TexCoord coordinates(std::uint32_t t, const Barycentric& w) const {
     const scene::TextureMap& map = *scene_.material_of(t).reflectance_map;
-    const auto& c = scene_.texcoords[map.texcoord][t];
+    const auto& c = scene_.texcoords()[map.texcoord][t];
     return map.apply({w[0] * c[0][0] + w[1] * c[1][0] + w[2] * c[2][0], w[0] * c[0][1] + w[1] * c[1][1] + w[2] * c[2][1]});
   }
 
@@ -224,8 +224,8 @@ scene::GltfExport solution_gltf(const Solution& s, const scene::Scene& scene) {
   };
   for (const scene::Color& L : smooth.values) e.vertex_colors.push_back(colour(L));
   std::vector<scene::Color> vertex_radiance = smooth.values, vertex_irradiance = smooth.irradiance;
-  e.cameras = scene.cameras;
-  e.lights = scene.light_sources;
+  e.cameras = scene.cameras();
+  e.lights = scene.light_sources();
   scene::GltfExport::TriangleArray element{"element", 1, true, {}}, triangle{"triangle", 1, true, {}}, area{"area", 1, false, {}},
       radiance{"radiance", 3, false, {}}, irr{"irradiance", 3, false, {}}, lux{"illuminance_lux", 1, false, {}},
       mirror{"mirror", 1, true, {}};

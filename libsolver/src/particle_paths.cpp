@@ -339,8 +339,8 @@ class PathWalker {
     // before the first step needs it.
     for (std::size_t j = 0; j < live_.size(); ++j)
       if (hits_[j].hit()) {
-        __builtin_prefetch(&s.triangle_material[hits_[j].triangle]);
-        __builtin_prefetch(s.two_sided.data() + hits_[j].triangle);
+        __builtin_prefetch(&s.triangle_material()[hits_[j].triangle]);
+        __builtin_prefetch(s.two_sided().data() + hits_[j].triangle);
       }
     next_.clear();
     for (std::size_t j = 0; j < live_.size(); ++j) {

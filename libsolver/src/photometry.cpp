@@ -44,16 +44,16 @@ Photometry photometry(const Solution& sol, const scene::Scene& scene) {
   const std::vector<scene::Color> E = irradiance(sol);
   Accumulator all;
   all.s.name = "all";
-  std::vector<Accumulator> by_material(scene.materials.size()), by_surface(scene.surface_names.size());
-  for (std::size_t m = 0; m < by_material.size(); ++m) by_material[m].s.name = scene.materials[m].name;
-  for (std::size_t k = 0; k < by_surface.size(); ++k) by_surface[k].s.name = scene.surface_names[k];
+  std::vector<Accumulator> by_material(scene.materials().size()), by_surface(scene.surface_names().size());
+  for (std::size_t m = 0; m < by_material.size(); ++m) by_material[m].s.name = scene.materials()[m].name;
+  for (std::size_t k = 0; k < by_surface.size(); ++k) by_surface[k].s.name = scene.surface_names()[k];
   for (std::size_t i = 0; i < elements.size(); ++i) {
     if (sol.mirror[i]) continue;
     const std::uint32_t t = elements[i].triangle;
     const double e = illuminance_lux(E[i]), l = luminance_cd(sol.emitted[i] + sol.reflected[i]), a = sol.area[i];
     all.add(e, l, a);
-    by_material[scene.triangle_material[t]].add(e, l, a);
-    if (t < scene.triangle_surface.size()) by_surface[scene.triangle_surface[t]].add(e, l, a);
+    by_material[scene.triangle_material()[t]].add(e, l, a);
+    if (t < scene.triangle_surface().size()) by_surface[scene.triangle_surface()[t]].add(e, l, a);
   }
   Photometry p;
   p.all = all.finish();

@@ -25,11 +25,11 @@ void add_cell(PilotCell& into, const PilotCell& c) {
 }  // namespace
 
 std::vector<std::uint8_t> pilot_depths(const scene::Scene& scene, unsigned max_level) {
-  const double smallest = scene.total_area * 0x1p-18;
+  const double smallest = scene.total_area() * 0x1p-18;
   std::vector<std::uint8_t> d(scene.triangle_count(), 0);
   for (std::size_t t = 0; t < d.size(); ++t) {
     unsigned level = 0;
-    double a = scene.area[t];
+    double a = scene.area()[t];
     while (level < max_level && a / 4 >= smallest) a /= 4, ++level;
     d[t] = static_cast<std::uint8_t>(level);
   }
@@ -183,7 +183,7 @@ class Pruner {
 
   Node node(std::uint32_t t, unsigned level, std::uint64_t path, Range front, Range back) {
     Node n;
-    const double area = scene_.area[t] * std::ldexp(1.0, -2 * static_cast<int>(level));
+    const double area = scene_.area()[t] * std::ldexp(1.0, -2 * static_cast<int>(level));
     const std::uint64_t back_surface = map_.back(t);
     if (level == pilot_.depth_of(t)) {  // a cell: at most one per side
       if (front.hi > front.lo) n.side[0] = cell_side(t, pilot_.cells[front.lo]);

@@ -34,9 +34,9 @@ ReplicateEstimate estimate_from_replicates(const scene::Scene& s, const std::vec
     }
     var /= static_cast<double>(r - 1);
     e.mean[k] = m;
-    num += s.area[k] * t * std::sqrt(var / static_cast<double>(r));
-    den += s.area[k] * m.norm();
-    area += s.area[k];
+    num += s.area()[k] * t * std::sqrt(var / static_cast<double>(r));
+    den += s.area()[k] * m.norm();
+    area += s.area()[k];
   }
   e.relative_half_width = den > 0 ? num / den : 0;
   e.half_width = area > 0 ? num / area : 0;

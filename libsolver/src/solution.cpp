@@ -72,7 +72,7 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
 void Solution::compute_radiance(const scene::Scene& scene) {
   if (!per_triangle()) throw SolutionError("compute_radiance: the tallies are per triangle, the solution holds an element mesh");
   radiance_of_pieces(
-      *this, scene, SurfaceMap(scene), [](std::uint32_t t) { return t; }, [&](std::uint32_t t) { return scene.area[t]; },
+      *this, scene, SurfaceMap(scene), [](std::uint32_t t) { return t; }, [&](std::uint32_t t) { return scene.area()[t]; },
       [](std::uint32_t) { return scene::Scene::kWholeTriangle; });
 }
 
@@ -81,7 +81,7 @@ void Solution::compute_radiance(const scene::Scene& scene, const ElementMesh& me
   const std::vector<Element>& e = *elements;
   radiance_of_pieces(
       *this, scene, SurfaceMap(scene, mesh), [&](std::uint32_t i) { return e[i].triangle; },
-      [&](std::uint32_t i) { return scene.area[e[i].triangle] * area_fraction(e[i]); },
+      [&](std::uint32_t i) { return scene.area()[e[i].triangle] * area_fraction(e[i]); },
       [&](std::uint32_t i) { return element_corners(e[i]); });
 }
 
@@ -109,9 +109,9 @@ class VertexIndex {
  public:
   using Key = std::array<long long, 7>;
   VertexIndex(const scene::Scene& scene, std::size_t expected) : scene_(scene) {
-    lo_ = scene.vertices.empty() ? scene::Vec3{} : scene.vertices[0];
+    lo_ = scene.vertices().empty() ? scene::Vec3{} : scene.vertices()[0];
     scene::Vec3 hi = lo_;
-    for (const scene::Vec3& v : scene.vertices) {
+    for (const scene::Vec3& v : scene.vertices()) {
       lo_ = {std::min(lo_.x, v.x), std::min(lo_.y, v.y), std::min(lo_.z, v.z)};
       hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
     }
@@ -130,9 +130,9 @@ class VertexIndex {
 
  private:
   Key key(const scene::Vec3& p, std::uint32_t t) const {
-    const scene::Vec3 n = scene_.normal[t];
+    const scene::Vec3 n = scene_.normal()[t];
     return {std::llround((p.x - lo_.x) / q_), std::llround((p.y - lo_.y) / q_),
-            std::llround((p.z - lo_.z) / q_), static_cast<long long>(scene_.triangle_material[t]),
+            std::llround((p.z - lo_.z) / q_), static_cast<long long>(scene_.triangle_material()[t]),
             std::llround(n.x * 1e6),          std::llround(n.y * 1e6),
             std::llround(n.z * 1e6)};
   }

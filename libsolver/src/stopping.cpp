@@ -24,11 +24,11 @@ std::vector<scene::Color> emission_of(const scene::Scene& s) {
 }  // namespace
 
 double delta_e(const scene::Scene& s, const std::vector<scene::Color>& a, const std::vector<scene::Color>& b) {
-  return delta_e(s.area, emission_of(s), a, b);
+  return delta_e(s.area(), emission_of(s), a, b);
 }
 
 bool DeltaEStop::add(const scene::Scene& scene, const std::vector<scene::Color>& reflected) {
-  return add(scene.area, emission_of(scene), reflected);
+  return add(scene.area(), emission_of(scene), reflected);
 }
 
 bool DeltaEStop::add(const std::vector<double>& area, const std::vector<scene::Color>& emitted,

@@ -30,7 +30,7 @@ void expect_near(const sc::Vec3& a, const sc::Vec3& b, const std::string& what) 
 
 double total_area(const sc::Scene& s) {
   double area = 0;
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) area += s.area[t];
+  for (std::size_t t = 0; t < s.triangle_count(); ++t) area += s.area()[t];
   return area;
 }
 
@@ -44,26 +44,26 @@ TEST(ImportGltf, EveryRuleOfTheReader) {
   // The child of a moved parent, turned a quarter about x: z = 0 becomes y = 2, +z -> -y.
   for (std::size_t t = 0; t < 2; ++t) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(s.vertex(t, k).y, 2, kTol);
-    expect_near(s.normal[t], {0, -1, 0}, "turned triangle " + std::to_string(t));
-    ASSERT_FALSE(s.corner_normals.empty());
-    for (int k = 0; k < 3; ++k) expect_near(s.corner_normals[t][static_cast<std::size_t>(k)], {0, -1, 0}, "its NORMAL");
+    expect_near(s.normal()[t], {0, -1, 0}, "turned triangle " + std::to_string(t));
+    ASSERT_FALSE(s.corner_normals().empty());
+    for (int k = 0; k < 3; ++k) expect_near(s.corner_normals()[t][static_cast<std::size_t>(k)], {0, -1, 0}, "its NORMAL");
   }
   EXPECT_EQ(s.material_of(0).reflectance, (sc::Color{0.25, 0.5, 0.75}));
-  EXPECT_NEAR(s.total_area, 2 * 0.5 + 2 * 0.5 + 2 * 2 + 3 * 0.5, 1e-9);
+  EXPECT_NEAR(s.total_area(), 2 * 0.5 + 2 * 0.5 + 2 * 2 + 3 * 0.5, 1e-9);
   // The strip under a mirroring node (scale -1 in x): the winding is turned, so the front
   // stays +z; emission is emissiveFactor x emissiveStrength.
   for (std::size_t t = 2; t < 4; ++t) {
-    expect_near(s.normal[t], {0, 0, 1}, "mirrored strip triangle " + std::to_string(t));
+    expect_near(s.normal()[t], {0, 0, 1}, "mirrored strip triangle " + std::to_string(t));
     for (int k = 0; k < 3; ++k) EXPECT_LE(s.vertex(t, k).x, 0.0);
     EXPECT_EQ(s.material_of(t).emission, (sc::Color{8, 4, 2}));
   }
-  ASSERT_EQ(s.lights.size(), 2u);
+  ASSERT_EQ(s.lights().size(), 2u);
   // The fan under a matrix (x 2, moved 10 in x): a mirror of the base colour, 2 m^2 each.
   for (std::size_t t = 4; t < 6; ++t) {
     EXPECT_TRUE(s.material_of(t).is_mirror());
     EXPECT_EQ(s.material_of(t).reflectance, (sc::Color{0.9, 0.9, 0.8}));
-    EXPECT_NEAR(s.area[t], 2, 1e-12);
-    expect_near(s.normal[t], {0, 0, 1}, "fan");
+    EXPECT_NEAR(s.area()[t], 2, 1e-12);
+    expect_near(s.normal()[t], {0, 0, 1}, "fan");
     for (int k = 0; k < 3; ++k) EXPECT_GE(s.vertex(t, k).x, 10.0);
   }
   // glTF's defaults (base colour 1, metallic 1, roughness 1): diffuse 0.999, two warnings.
@@ -75,21 +75,21 @@ TEST(ImportGltf, EveryRuleOfTheReader) {
   EXPECT_TRUE(has_warning(loaded.warnings, "base colour (1, 1, 1) >= 1 is clamped to 0.999")) << all(loaded.warnings);
   // No material: qmcrad's default grey. doubleSided: two-sided; the others are not.
   EXPECT_EQ(s.material_of(7).reflectance, sc::default_material().reflectance);
-  ASSERT_EQ(s.two_sided.size(), 9u);
-  for (std::size_t t = 0; t < 9; ++t) EXPECT_EQ(s.two_sided[t], t == 8 ? 1 : 0) << t;
+  ASSERT_EQ(s.two_sided().size(), 9u);
+  for (std::size_t t = 0; t < 9; ++t) EXPECT_EQ(s.two_sided()[t], t == 8 ? 1 : 0) << t;
   EXPECT_TRUE(has_warning(loaded.warnings, "KHR_materials_clearcoat is not modelled")) << all(loaded.warnings);
   EXPECT_TRUE(has_warning(loaded.warnings, "1 primitive(s) of points or lines are skipped (first: /meshes/2/primitives/1)"))
       << all(loaded.warnings);
   // The perspective camera, from its node: at (0, 0, 5) looking down -z, 45 degrees,
   // aspect 2 -> 512 x 256; the orthographic one is not read.
-  ASSERT_EQ(s.cameras.size(), 1u);
-  EXPECT_EQ(s.cameras[0].name, "front");
-  expect_near(s.cameras[0].eye, {0, 0, 5}, "eye");
-  expect_near(s.cameras[0].look_at, {0, 0, 4}, "look_at");
-  expect_near(s.cameras[0].up, {0, 1, 0}, "up");
-  EXPECT_NEAR(s.cameras[0].fov_y, 45, 1e-9);
-  EXPECT_EQ(s.cameras[0].width, 512u);
-  EXPECT_EQ(s.cameras[0].height, 256u);
+  ASSERT_EQ(s.cameras().size(), 1u);
+  EXPECT_EQ(s.cameras()[0].name, "front");
+  expect_near(s.cameras()[0].eye, {0, 0, 5}, "eye");
+  expect_near(s.cameras()[0].look_at, {0, 0, 4}, "look_at");
+  expect_near(s.cameras()[0].up, {0, 1, 0}, "up");
+  EXPECT_NEAR(s.cameras()[0].fov_y, 45, 1e-9);
+  EXPECT_EQ(s.cameras()[0].width, 512u);
+  EXPECT_EQ(s.cameras()[0].height, 256u);
   EXPECT_TRUE(has_warning(loaded.warnings, "/cameras/1: an orthographic camera is not read")) << all(loaded.warnings);
 }
 
@@ -112,11 +112,11 @@ TEST(ImportGltf, DracoCompressedMeshesAreDecoded) {
   const sc::Scene& s = loaded.scene;
   ASSERT_EQ(s.triangle_count(), 2u);
   const double step = 2.0 / 2047;
-  for (const sc::Vec3& v : s.vertices) {
+  for (const sc::Vec3& v : s.vertices()) {
     const bool corner = (std::abs(v.x) < step || std::abs(v.x - 2) < step) && (std::abs(v.y) < step || std::abs(v.y - 1) < step);
     EXPECT_TRUE(corner && std::abs(v.z) < step) << v.x << " " << v.y << " " << v.z;
   }
-  EXPECT_NEAR(s.total_area, 2.0, 4 * step);
+  EXPECT_NEAR(s.total_area(), 2.0, 4 * step);
 }
 
 TEST(ImportGltf, BrokenFilesNameTheFault) {
@@ -168,7 +168,7 @@ TEST(ImportGltf, QuantizedMeshesAreDequantisedByTheirNodes) {
   expect_near(s.vertex(0, 2), {2, 2, 0}, "a normalized SHORT corner scaled by 2");
   expect_near(s.vertex(2, 1), {1, 0, 1}, "an UNSIGNED_BYTE corner scaled by 0.1, moved up 1");
   expect_near(s.vertex(2, 2), {0, 1, 1}, "an UNSIGNED_BYTE corner scaled by 0.1, moved up 1");
-  expect_near(s.normal[0], {0, 0, 1}, "the quad's face normal");
+  expect_near(s.normal()[0], {0, 0, 1}, "the quad's face normal");
   EXPECT_NEAR(total_area(s), 4.5, kTol);
 }
 
@@ -191,9 +191,9 @@ TEST(ImportGltf, BrokenSparseAndQuantizedFilesNameTheFault) {
 TEST(ImportGltf, PunctualLightsAsBlenderWritesThem) {
   const auto loaded = sc::load_scene(fixture("gltf/lit_room.gltf"));
   const sc::Scene& s = loaded.scene;
-  EXPECT_TRUE(s.lights.empty());
-  ASSERT_EQ(s.light_sources.size(), 2u);
-  const sc::Light &lamp = s.light_sources[0], &spot = s.light_sources[1];
+  EXPECT_TRUE(s.lights().empty());
+  ASSERT_EQ(s.light_sources().size(), 2u);
+  const sc::Light &lamp = s.light_sources()[0], &spot = s.light_sources()[1];
   EXPECT_EQ(lamp.kind, sc::Light::Kind::Point);
   EXPECT_EQ(lamp.name, "Lamp");
   EXPECT_NEAR(lamp.position.x, 2, 1e-12);
@@ -217,9 +217,9 @@ TEST(ExportGltf, LightSourcesReadBackAsTheSameLights) {
   const std::string path = ::testing::TempDir() + "lights.glb";
   sc::write_glb(sc::gltf_of(s), path);
   const sc::Scene r = sc::load_scene(path).scene;
-  ASSERT_EQ(r.light_sources.size(), s.light_sources.size());
-  for (std::size_t k = 0; k < s.light_sources.size(); ++k) {
-    const sc::Light &a = s.light_sources[k], &b = r.light_sources[k];
+  ASSERT_EQ(r.light_sources().size(), s.light_sources().size());
+  for (std::size_t k = 0; k < s.light_sources().size(); ++k) {
+    const sc::Light &a = s.light_sources()[k], &b = r.light_sources()[k];
     EXPECT_EQ(a.kind, b.kind) << k;
     EXPECT_EQ(a.name, b.name) << k;
     if (a.kind != sc::Light::Kind::Directional) {
@@ -247,7 +247,7 @@ TEST(ExportGltf, AWrittenSceneReadsBackAsTheSameScene) {
     const auto back = sc::load_scene(path);
     const sc::Scene& r = back.scene;
     ASSERT_EQ(r.triangle_count(), s.triangle_count()) << name;
-    EXPECT_EQ(r.lights.size(), s.lights.size()) << name;
+    EXPECT_EQ(r.lights().size(), s.lights().size()) << name;
     for (std::size_t t = 0; t < s.triangle_count(); ++t) {
       const sc::Material &a = s.material_of(t), &b = r.material_of(t);
       ASSERT_EQ(a.reflectance, b.reflectance) << name << " triangle " << t;
@@ -257,22 +257,22 @@ TEST(ExportGltf, AWrittenSceneReadsBackAsTheSameScene) {
       // Positions are floats in glTF: within half a float ulp of the scene's size.
       for (int k = 0; k < 3; ++k) {
         const sc::Vec3 d = s.vertex(t, k) - r.vertex(t, k);
-        ASSERT_LE(sc::length(d), 1e-7 * s.bounds.diagonal()) << name << " triangle " << t;
+        ASSERT_LE(sc::length(d), 1e-7 * s.bounds().diagonal()) << name << " triangle " << t;
       }
     }
-    EXPECT_EQ(r.two_sided, s.two_sided) << name;
-    ASSERT_EQ(r.cameras.size(), s.cameras.size()) << name;
-    for (std::size_t c = 0; c < s.cameras.size(); ++c) {
-      EXPECT_EQ(r.cameras[c].name, s.cameras[c].name);
-      EXPECT_NEAR(r.cameras[c].fov_y, s.cameras[c].fov_y, 1e-9);
-      expect_near(r.cameras[c].eye, s.cameras[c].eye, "eye");
-      const sc::Vec3 f = s.cameras[c].look_at - s.cameras[c].eye, g = r.cameras[c].look_at - r.cameras[c].eye;
+    EXPECT_EQ(r.two_sided(), s.two_sided()) << name;
+    ASSERT_EQ(r.cameras().size(), s.cameras().size()) << name;
+    for (std::size_t c = 0; c < s.cameras().size(); ++c) {
+      EXPECT_EQ(r.cameras()[c].name, s.cameras()[c].name);
+      EXPECT_NEAR(r.cameras()[c].fov_y, s.cameras()[c].fov_y, 1e-9);
+      expect_near(r.cameras()[c].eye, s.cameras()[c].eye, "eye");
+      const sc::Vec3 f = s.cameras()[c].look_at - s.cameras()[c].eye, g = r.cameras()[c].look_at - r.cameras()[c].eye;
       expect_near((1 / sc::length(g)) * g, (1 / sc::length(f)) * f, "view direction");
       // The same image: glTF's up is the scene file's made orthogonal to the view.
-      const sc::Vec3 right = sc::cross(f, s.cameras[c].up), up = sc::cross(right, f);
-      expect_near(r.cameras[c].up, (1 / sc::length(up)) * up, "up");
-      EXPECT_EQ(r.cameras[c].width, s.cameras[c].width);
-      EXPECT_EQ(r.cameras[c].height, s.cameras[c].height);
+      const sc::Vec3 right = sc::cross(f, s.cameras()[c].up), up = sc::cross(right, f);
+      expect_near(r.cameras()[c].up, (1 / sc::length(up)) * up, "up");
+      EXPECT_EQ(r.cameras()[c].width, s.cameras()[c].width);
+      EXPECT_EQ(r.cameras()[c].height, s.cameras()[c].height);
     }
     for (const auto& w : back.warnings)  // a written file is clean: no defaults, no extensions
       ADD_FAILURE() << name << ": " << w.str();
@@ -338,9 +338,9 @@ TEST(ImportGltf, BlendersExportOfTheCornellBox) {
   const sc::Scene& s = loaded.scene;
   const auto obj = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cornell-box/scene.toml");
   ASSERT_EQ(s.triangle_count(), obj.scene.triangle_count());
-  EXPECT_NEAR(s.total_area, obj.scene.total_area, 1e-6);
+  EXPECT_NEAR(s.total_area(), obj.scene.total_area(), 1e-6);
   auto find = [](const sc::Scene& sc_, const std::string& name) -> const sc::Material& {
-    for (const sc::Material& m : sc_.materials)
+    for (const sc::Material& m : sc_.materials())
       if (m.name == name) return m;
     throw std::runtime_error("no material " + name);
   };
@@ -354,21 +354,21 @@ TEST(ImportGltf, BlendersExportOfTheCornellBox) {
     EXPECT_NEAR(a.emission.b, b.emission.b, 1e-5) << name;
     EXPECT_FALSE(a.is_mirror()) << name;
   }
-  ASSERT_EQ(s.lights.size(), 2u);
+  ASSERT_EQ(s.lights().size(), 2u);
   // Blender writes doubleSided for every material; the lamp's warning says what to do.
-  for (std::uint8_t t : s.two_sided) EXPECT_EQ(t, 1);
+  for (std::uint8_t t : s.two_sided()) EXPECT_EQ(t, 1);
   EXPECT_TRUE(has_warning(loaded.warnings, "'light' (/materials/3) emits and is doubleSided")) << all(loaded.warnings);
   EXPECT_FALSE(has_warning(loaded.warnings, "KHR_materials_specular")) << all(loaded.warnings);
   // Its camera is the scene file's, through Blender's Z-up frame and back.
-  ASSERT_EQ(s.cameras.size(), 1u);
-  const sc::Camera &c = s.cameras[0], &want = obj.scene.cameras[0];
+  ASSERT_EQ(s.cameras().size(), 1u);
+  const sc::Camera &c = s.cameras()[0], &want = obj.scene.cameras()[0];
   expect_near(c.eye, want.eye, "eye");
   EXPECT_NEAR(c.fov_y, want.fov_y, 1e-5);
   const sc::Vec3 f = c.look_at - c.eye;
   expect_near((1 / sc::length(f)) * f, {0, 0, 1}, "view direction");
   // two_sided = false in a scene file makes it one-sided, as the OBJ is.
   const auto one = sc::load_scene(fixture("gltf/blender/one-sided.toml"));
-  for (std::uint8_t t : one.scene.two_sided) EXPECT_EQ(t, 0);
+  for (std::uint8_t t : one.scene.two_sided()) EXPECT_EQ(t, 0);
 }
 
 TEST(ImportGltf, ABaseColourTextureMultipliesTheFactorAtEachPoint) {
@@ -378,8 +378,8 @@ TEST(ImportGltf, ABaseColourTextureMultipliesTheFactorAtEachPoint) {
   const auto loaded = sc::load_scene(fixture("gltf/textured.gltf"));
   const sc::Scene& s = loaded.scene;
   ASSERT_TRUE(s.material_of(0).reflectance_map.has_value());
-  ASSERT_EQ(s.textures.size(), 1u);
-  EXPECT_EQ(s.textures[0].filter, sc::Texture::Filter::Nearest);
+  ASSERT_EQ(s.textures().size(), 1u);
+  EXPECT_EQ(s.textures()[0].filter, sc::Texture::Filter::Nearest);
   auto near = [](sc::Color a, sc::Color b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) < 1e-12; };
   // (0.75, 0.25): bottom right, white (held at 0.999 nowhere: the factor is below it).
   EXPECT_TRUE(near(s.reflectance_at(0, 0.5, 0.25), {0.8, 0.6, 0.4}));

@@ -22,21 +22,21 @@ TEST(ImportObj, CubeWithMaterialsQuadsAndNegativeIndices) {
   const auto loaded = sc::load_scene(fixture("cube.obj"));
   const sc::Scene& s = loaded.scene;
   EXPECT_TRUE(loaded.warnings.empty()) << all(loaded.warnings);
-  EXPECT_EQ(s.vertices.size(), 8u);
+  EXPECT_EQ(s.vertices().size(), 8u);
   EXPECT_EQ(s.triangle_count(), 12u);
-  EXPECT_NEAR(s.total_area, 6.0, 1e-12);
-  ASSERT_EQ(s.materials.size(), 2u);
+  EXPECT_NEAR(s.total_area(), 6.0, 1e-12);
+  ASSERT_EQ(s.materials().size(), 2u);
   // The last face uses negative indices -7 -3 -2 -6 = 2 6 7 3 (1-based): the x = 1 wall.
   const std::size_t last = 11;
   EXPECT_EQ(s.material_of(last).name, "red");
   EXPECT_DOUBLE_EQ(s.vertex(last, 0).x, 1.0);
   EXPECT_EQ(s.material_of(0).reflectance, (sc::Color{0.7, 0.7, 0.7}));
   // Inward: the floor (z = 0 face "1 2 3 4") has normal +z.
-  EXPECT_DOUBLE_EQ(s.normal[0].z, 1.0);
-  ASSERT_EQ(s.cameras.size(), 1u);  // framed automatically, inside (the normals face inward)
-  EXPECT_GT(s.cameras[0].eye.z, 0.0);
-  EXPECT_LT(s.cameras[0].eye.z, 1.0);
-  EXPECT_TRUE(s.lights.empty());
+  EXPECT_DOUBLE_EQ(s.normal()[0].z, 1.0);
+  ASSERT_EQ(s.cameras().size(), 1u);  // framed automatically, inside (the normals face inward)
+  EXPECT_GT(s.cameras()[0].eye.z, 0.0);
+  EXPECT_LT(s.cameras()[0].eye.z, 1.0);
+  EXPECT_TRUE(s.lights().empty());
 }
 
 TEST(ImportObj, MtlRulesForLightsAndMirrors) {
@@ -53,19 +53,19 @@ TEST(ImportObj, MtlRulesForLightsAndMirrors) {
   EXPECT_FALSE(s.material_of(4).is_mirror());  // an emitting mirror is an emitter
   EXPECT_TRUE(has_warning(loaded.warnings, "both a mirror and an emitter")) << all(loaded.warnings);
   // Lights: the lamp and both glowing faces, with power pi * L0 * area.
-  ASSERT_EQ(s.lights.size(), 3u);
-  EXPECT_NEAR(s.light_power[0].r, M_PI * 10 * 0.5, 1e-12);
-  EXPECT_NEAR(s.total_power.g, M_PI * (9 * 0.5 + 2 * s.area[4]), 1e-12);
+  ASSERT_EQ(s.lights().size(), 3u);
+  EXPECT_NEAR(s.light_power()[0].r, M_PI * 10 * 0.5, 1e-12);
+  EXPECT_NEAR(s.total_power().g, M_PI * (9 * 0.5 + 2 * s.area()[4]), 1e-12);
 }
 
 TEST(ImportObj, ConcavePolygonIsEarClipped) {
   const auto loaded = sc::load_scene(fixture("concave.obj"));
   const sc::Scene& s = loaded.scene;
   ASSERT_EQ(s.triangle_count(), 4u);
-  EXPECT_NEAR(s.total_area, 3.0, 1e-12);  // a fan from vertex 1 would cover 3.5 or overlap
+  EXPECT_NEAR(s.total_area(), 3.0, 1e-12);  // a fan from vertex 1 would cover 3.5 or overlap
   for (std::size_t t = 0; t < 4; ++t) {
-    EXPECT_GT(s.area[t], 0.0);
-    EXPECT_DOUBLE_EQ(s.normal[t].z, 1.0);  // winding kept
+    EXPECT_GT(s.area()[t], 0.0);
+    EXPECT_DOUBLE_EQ(s.normal()[t].z, 1.0);  // winding kept
   }
   // Its face names normal 1 (f 1//1 ...), which the file does not have: that one warning.
   ASSERT_EQ(loaded.warnings.size(), 1u) << all(loaded.warnings);
@@ -76,7 +76,7 @@ TEST(ImportObj, TextVariantsReadTheSame) {
   for (const char* name : {"forward_ref.obj", "continuation.obj", "crlf.obj", "utf8_bom.obj"}) {
     const auto loaded = sc::load_scene(fixture(name));
     EXPECT_EQ(loaded.scene.triangle_count(), 1u) << name;
-    EXPECT_NEAR(loaded.scene.total_area, 0.5, 1e-15) << name;
+    EXPECT_NEAR(loaded.scene.total_area(), 0.5, 1e-15) << name;
   }
 }
 
@@ -103,13 +103,13 @@ TEST(ImportObj, VertexNormalsPerCorner) {
   const auto loaded = sc::load_scene(fixture("normals.obj"));
   const sc::Scene& s = loaded.scene;
   ASSERT_EQ(s.triangle_count(), 4u);
-  ASSERT_EQ(s.corner_normals.size(), 4u);
+  ASSERT_EQ(s.corner_normals().size(), 4u);
   // The quad's two triangles: each corner the normal its vertex was given (unnormalised,
   // as in the file; negative indices count back from the last normal read).
   const std::array<sc::Vec3, 4> given{{{-0.1, 0, 1}, {0.1, 0, 1}, {0, 0.1, 2}, {0, -0.1, 1}}};
   for (std::size_t t = 0; t < 2; ++t)
     for (std::size_t k = 0; k < 3; ++k) {
-      const sc::Vec3 n = s.corner_normals[t][k], want = given[s.triangles[t][k]];
+      const sc::Vec3 n = s.corner_normals()[t][k], want = given[s.triangles()[t][k]];
       EXPECT_EQ(n.x, want.x);
       EXPECT_EQ(n.y, want.y);
       EXPECT_EQ(n.z, want.z);
@@ -119,10 +119,11 @@ TEST(ImportObj, VertexNormalsPerCorner) {
   ASSERT_EQ(bad.warnings.size(), 1u);
   EXPECT_NE(bad.warnings[0].str().find("normal index 2 out of range (1 normals) at line 5"), std::string::npos)
       << bad.warnings[0].str();
-  EXPECT_EQ(sc::length(bad.scene.corner_normals[0][0]), 0.0);
+  EXPECT_EQ(sc::length(bad.scene.corner_normals()[0][0]), 0.0);
   // A corner without a normal: none for that triangle.
-  EXPECT_EQ(sc::length(s.corner_normals[2][0]) + sc::length(s.corner_normals[2][1]) + sc::length(s.corner_normals[2][2]), 0.0);
-  EXPECT_GT(sc::length(s.corner_normals[3][0]), 0.0);
+  EXPECT_EQ(sc::length(s.corner_normals()[2][0]) + sc::length(s.corner_normals()[2][1]) + sc::length(s.corner_normals()[2][2]),
+            0.0);
+  EXPECT_GT(sc::length(s.corner_normals()[3][0]), 0.0);
 }
 
 TEST(ImportObj, UsableProblemsAreWarnings) {
@@ -165,13 +166,13 @@ TEST(ImportPlyOffStl, PlyAsciiWithFaceColoursAndBinaryWithVertexColours) {
 TEST(ImportPlyOffStl, PlyVertexNormals) {
   const sc::Scene s = sc::load_scene(fixture("normals.ply")).scene;
   ASSERT_EQ(s.triangle_count(), 2u);
-  ASSERT_EQ(s.corner_normals.size(), 2u);
+  ASSERT_EQ(s.corner_normals().size(), 2u);
   const std::array<sc::Vec3, 4> given{{{-0.1, 0, 1}, {0.1, 0, 1}, {0, 0.1, 2}, {0, -0.1, 1}}};
   for (std::size_t t = 0; t < 2; ++t)
     for (std::size_t k = 0; k < 3; ++k) {
       // Stored as the file's floats.
-      EXPECT_NEAR(s.corner_normals[t][k].x, given[s.triangles[t][k]].x, 1e-7);
-      EXPECT_NEAR(s.corner_normals[t][k].z, given[s.triangles[t][k]].z, 1e-7);
+      EXPECT_NEAR(s.corner_normals()[t][k].x, given[s.triangles()[t][k]].x, 1e-7);
+      EXPECT_NEAR(s.corner_normals()[t][k].z, given[s.triangles()[t][k]].z, 1e-7);
     }
 }
 
@@ -179,9 +180,9 @@ TEST(ImportPlyOffStl, OffAndStl) {
   for (const char* name : {"tetra.off", "tetra_ascii.stl", "tetra_binary.stl", "tetra_binary.ply"}) {
     const auto loaded = sc::load_scene(fixture(name));
     EXPECT_EQ(loaded.scene.triangle_count(), 4u) << name;
-    EXPECT_NEAR(loaded.scene.total_area, 1.5 + std::sqrt(3.0) / 2, 1e-6) << name;  // float files: 1e-6
+    EXPECT_NEAR(loaded.scene.total_area(), 1.5 + std::sqrt(3.0) / 2, 1e-6) << name;  // float files: 1e-6
     // Outward tetrahedron: the camera is framed outside.
-    EXPECT_LT(loaded.scene.cameras[0].eye.z, 0.0) << name;
+    EXPECT_LT(loaded.scene.cameras()[0].eye.z, 0.0) << name;
   }
 }
 
@@ -215,23 +216,23 @@ TEST(ImportSceneFile, EveryContractKey) {
   const sc::Scene& s = loaded.scene;
   EXPECT_TRUE(has_warning(loaded.warnings, "material 'chrome' is defined but no face uses it")) << all(loaded.warnings);
   EXPECT_EQ(s.triangle_count(), 16u);
-  EXPECT_NEAR(s.total_area, 6.0 * 4 + 1.5 + std::sqrt(3.0) / 2, 1e-9);  // the cube scaled by 2
+  EXPECT_NEAR(s.total_area(), 6.0 * 4 + 1.5 + std::sqrt(3.0) / 2, 1e-9);  // the cube scaled by 2
   // cube.mtl's "white" is overridden by the scene file; its "red" is kept.
   EXPECT_EQ(s.material_of(0).reflectance, (sc::Color{0.75, 0.75, 0.75}));
   EXPECT_EQ(s.material_of(8).name, "red");
   // tetra.off names no material: the mesh default "lamp" applies, two-sided.
   EXPECT_EQ(s.material_of(12).emission, (sc::Color{5, 5, 5}));
-  EXPECT_EQ(s.two_sided[12], 1);
-  EXPECT_EQ(s.two_sided[0], 0);
-  EXPECT_EQ(s.lights.size(), 4u);
-  ASSERT_EQ(s.cameras.size(), 2u);
-  EXPECT_EQ(s.cameras[0].name, "main");
-  EXPECT_EQ(s.cameras[0].width, 64u);
-  EXPECT_EQ(s.cameras[0].fov_y, 40.0);
-  EXPECT_EQ(s.cameras[1].up, (sc::Vec3{0, 1, 0}));  // default up
-  EXPECT_EQ(s.solver_defaults.at("paths"), "100000");
-  EXPECT_EQ(s.solver_defaults.at("sequence"), "sobol");
-  EXPECT_EQ(s.render_defaults.at("spp"), "4");
+  EXPECT_EQ(s.two_sided()[12], 1);
+  EXPECT_EQ(s.two_sided()[0], 0);
+  EXPECT_EQ(s.lights().size(), 4u);
+  ASSERT_EQ(s.cameras().size(), 2u);
+  EXPECT_EQ(s.cameras()[0].name, "main");
+  EXPECT_EQ(s.cameras()[0].width, 64u);
+  EXPECT_EQ(s.cameras()[0].fov_y, 40.0);
+  EXPECT_EQ(s.cameras()[1].up, (sc::Vec3{0, 1, 0}));  // default up
+  EXPECT_EQ(s.solver_defaults().at("paths"), "100000");
+  EXPECT_EQ(s.solver_defaults().at("sequence"), "sobol");
+  EXPECT_EQ(s.render_defaults().at("spp"), "4");
 }
 
 TEST(ImportSceneFile, BrokenFiles) {
@@ -260,48 +261,48 @@ TEST(Scene, FingerprintIsStableAndSensitive) {
   const auto a = sc::load_scene(fixture("cube.obj")).scene;
   const auto b = sc::load_scene(fixture("cube.obj")).scene;
   EXPECT_EQ(a.fingerprint(), b.fingerprint());
-  auto moved = a;
-  moved.vertices[3].x += 1e-12;
-  EXPECT_NE(moved.fingerprint(), a.fingerprint());
-  auto recoloured = a;
-  recoloured.materials[0].reflectance.r = 0.71;
-  EXPECT_NE(recoloured.fingerprint(), a.fingerprint());
-  auto renamed = a;
-  renamed.materials[0].name = "other";
-  EXPECT_EQ(renamed.fingerprint(), a.fingerprint());  // names do not change a solution
-  auto viewed = a;
-  viewed.cameras[0].fov_y = 10;
-  EXPECT_EQ(viewed.fingerprint(), a.fingerprint());  // nor do cameras
+  // The scene made again of its description, edited.
+  auto edited = [&](const auto& edit) {
+    sc::SceneDescription d = a.description();
+    edit(d);
+    return sc::Scene(std::move(d));
+  };
+  EXPECT_EQ(edited([](sc::SceneDescription&) {}).fingerprint(), a.fingerprint());
+  EXPECT_NE(edited([](sc::SceneDescription& d) { d.vertices[3].x += 1e-12; }).fingerprint(), a.fingerprint());
+  EXPECT_NE(edited([](sc::SceneDescription& d) { d.materials[0].reflectance.r = 0.71; }).fingerprint(), a.fingerprint());
+  // Names do not change a solution, nor do cameras.
+  EXPECT_EQ(edited([](sc::SceneDescription& d) { d.materials[0].name = "other"; }).fingerprint(), a.fingerprint());
+  EXPECT_EQ(edited([](sc::SceneDescription& d) { d.cameras[0].fov_y = 10; }).fingerprint(), a.fingerprint());
 }
 
 TEST(SceneFile, LightsInLumensAndCandelasPerSquareMetre) {
   // 1000 lm over the cube's 1 m^2 light (one-sided): 179 lm/W x pi x Y(L) x 1 m^2 = 1000,
   // the colour (1, 0.9, 0.7) kept as the hue.
   const auto lm = sc::load_scene(fixture("photometric/lumens.toml"));
-  ASSERT_EQ(lm.scene.lights.size(), 2u);
-  const sc::Material& light = lm.scene.material_of(lm.scene.lights[0]);
+  ASSERT_EQ(lm.scene.lights().size(), 2u);
+  const sc::Material& light = lm.scene.material_of(lm.scene.lights()[0]);
   double flux = 0;
-  for (std::uint32_t t : lm.scene.lights)
-    flux += sc::kLuminousEfficacy * M_PI * sc::luma(lm.scene.material_of(t).emission) * lm.scene.area[t];
+  for (std::uint32_t t : lm.scene.lights())
+    flux += sc::kLuminousEfficacy * M_PI * sc::luma(lm.scene.material_of(t).emission) * lm.scene.area()[t];
   EXPECT_NEAR(flux, 1000, 1e-9);
   EXPECT_NEAR(light.emission.g / light.emission.r, 0.9, 1e-12);
   EXPECT_NEAR(light.emission.b / light.emission.r, 0.7, 1e-12);
   // lumens is per light: two lamps of one material (1 and 0.5 m^2, apart) emit 800 lm
   // each, the smaller one at twice the radiance (a copy of the material, the same name).
   const auto two = sc::load_scene(fixture("photometric/two_lamps.toml"));
-  ASSERT_EQ(two.scene.lights.size(), 4u);
+  ASSERT_EQ(two.scene.lights().size(), 4u);
   std::map<std::uint32_t, double> per_material;
-  for (std::uint32_t t : two.scene.lights)
-    per_material[two.scene.triangle_material[t]] +=
-        sc::kLuminousEfficacy * M_PI * sc::luma(two.scene.material_of(t).emission) * two.scene.area[t];
+  for (std::uint32_t t : two.scene.lights())
+    per_material[two.scene.triangle_material()[t]] +=
+        sc::kLuminousEfficacy * M_PI * sc::luma(two.scene.material_of(t).emission) * two.scene.area()[t];
   ASSERT_EQ(per_material.size(), 2u);
   for (const auto& [m, phi] : per_material) {
     EXPECT_NEAR(phi, 800, 1e-9) << m;
-    EXPECT_EQ(two.scene.materials[m].name, "lamp");
+    EXPECT_EQ(two.scene.materials()[m].name, "lamp");
   }
   // 500 cd/m^2, white.
   const auto cd = sc::load_scene(fixture("photometric/luminance.toml"));
-  const sc::Material& lamp = cd.scene.material_of(cd.scene.lights[0]);
+  const sc::Material& lamp = cd.scene.material_of(cd.scene.lights()[0]);
   EXPECT_NEAR(sc::luminance_cd(lamp.emission), 500, 1e-9);
   EXPECT_NEAR(lamp.emission.r, lamp.emission.b, 1e-15);
   // Broken: each named where it is.
@@ -314,18 +315,18 @@ TEST(SceneFile, LightsInLumensAndCandelasPerSquareMetre) {
 TEST(SceneFile, LightSourcesInCandelaLumensAndLux) {
   const auto loaded = sc::load_scene(fixture("lights/lights.toml"));
   const sc::Scene& s = loaded.scene;
-  EXPECT_TRUE(s.lights.empty());  // no material emits
+  EXPECT_TRUE(s.lights().empty());  // no material emits
   EXPECT_TRUE(s.has_light());
-  ASSERT_EQ(s.light_sources.size(), 3u);
+  ASSERT_EQ(s.light_sources().size(), 3u);
   EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings[0].str();
   // 1000 cd: Y = 1000 / 179 W/sr, the colour's hue kept.
-  const sc::Light& bulb = s.light_sources[0];
+  const sc::Light& bulb = s.light_sources()[0];
   EXPECT_EQ(bulb.kind, sc::Light::Kind::Point);
   EXPECT_EQ(bulb.name, "bulb");
   EXPECT_NEAR(sc::luma(bulb.intensity) * sc::kLuminousEfficacy, 1000, 1e-9);
   EXPECT_NEAR(bulb.intensity.g / bulb.intensity.r, 0.9, 1e-12);
   // 800 lm from a spot of cones 20 and 40 degrees: the flux I Omega_f, unnamed: light1.
-  const sc::Light& spot = s.light_sources[1];
+  const sc::Light& spot = s.light_sources()[1];
   EXPECT_EQ(spot.kind, sc::Light::Kind::Spot);
   EXPECT_EQ(spot.name, "light1");
   EXPECT_NEAR(spot.direction.y, -1, 1e-15);  // normalised
@@ -334,14 +335,14 @@ TEST(SceneFile, LightSourcesInCandelaLumensAndLux) {
   EXPECT_NEAR(sc::luma(spot.intensity) * sc::kLuminousEfficacy * sc::intensity_solid_angle(spot), 800, 1e-9);
   EXPECT_NEAR(spot.intensity.r, spot.intensity.b, 1e-15);  // white
   // 50000 lx of parallel light.
-  const sc::Light& sun = s.light_sources[2];
+  const sc::Light& sun = s.light_sources()[2];
   EXPECT_EQ(sun.kind, sc::Light::Kind::Directional);
   EXPECT_NEAR(sc::illuminance_lux(sun.irradiance), 50000, 1e-9);
   EXPECT_NEAR(sc::length(sun.direction), 1, 1e-15);
   // The lights are part of what a solution depends on.
-  sc::Scene moved = s;
+  sc::SceneDescription moved = s.description();
   moved.light_sources[0].position.x += 0.1;
-  EXPECT_NE(moved.fingerprint(), s.fingerprint());
+  EXPECT_NE(sc::Scene(std::move(moved)).fingerprint(), s.fingerprint());
   // Broken: each named where it is.
   expect_error("lights/no_type.toml", Kind::Invalid, {"no_type.toml:4:", "needs a type"});
   expect_error("lights/unknown_type.toml", Kind::Invalid, {"unknown_type.toml:5:", "unknown type 'area'"});
@@ -361,8 +362,8 @@ TEST(SceneFile, LightSourcesInCandelaLumensAndLux) {
 TEST(SceneFile, LuminairesFromPhotometricFiles) {
   const auto loaded = sc::load_scene(fixture("lights/luminaires.toml"));
   const sc::Scene& s = loaded.scene;
-  ASSERT_EQ(s.light_sources.size(), 3u);
-  const sc::Light &a = s.light_sources[0], &b = s.light_sources[1], &e = s.light_sources[2];
+  ASSERT_EQ(s.light_sources().size(), 3u);
+  const sc::Light &a = s.light_sources()[0], &b = s.light_sources()[1], &e = s.light_sources()[2];
   EXPECT_EQ(a.kind, sc::Light::Kind::Goniometric);
   EXPECT_EQ(a.table, b.table);    // one file, read once
   EXPECT_NEAR(a.c0.x, 1, 1e-15);  // made perpendicular to the nadir
@@ -381,8 +382,8 @@ TEST(SceneFile, LuminairesFromPhotometricFiles) {
 
 TEST(SceneFile, ASkyOfItsHorizontalIlluminance) {
   const auto loaded = sc::load_scene(fixture("lights/sky.toml"));
-  ASSERT_EQ(loaded.scene.light_sources.size(), 1u);
-  const sc::Light& sky = loaded.scene.light_sources[0];
+  ASSERT_EQ(loaded.scene.light_sources().size(), 1u);
+  const sc::Light& sky = loaded.scene.light_sources()[0];
   EXPECT_EQ(sky.kind, sc::Light::Kind::Sky);
   EXPECT_EQ(sky.name, "sky");
   EXPECT_EQ(sky.sky_model, sc::Light::SkyModel::Overcast);
@@ -399,12 +400,12 @@ TEST(SceneFile, ASkyOfItsHorizontalIlluminance) {
 
 TEST(SceneFile, WorkPlaneGrids) {
   const sc::Scene s = sc::load_scene(fixture("lights/grids.toml")).scene;
-  ASSERT_EQ(s.grids.size(), 2u);
+  ASSERT_EQ(s.grids().size(), 2u);
   // EN 12464-1's p = 0.2 x 5^log10(d): 0.526 m for d = 4 (the office's floor, 5 x 4 m,
   // less its 0.5 m band), 1 m for d = 10.
   EXPECT_NEAR(sc::en12464_spacing(4), 0.2 * std::pow(5.0, std::log10(4.0)), 1e-15);
   EXPECT_NEAR(sc::en12464_spacing(10), 1, 1e-15);
-  const sc::GridPoints desk = sc::grid_points(s, s.grids[1]);
+  const sc::GridPoints desk = sc::grid_points(s, s.grids()[1]);
   EXPECT_EQ(desk.nu, 5u);
   EXPECT_EQ(desk.nv, 3u);
   EXPECT_EQ(desk.points.size(), 15u);
@@ -413,7 +414,7 @@ TEST(SceneFile, WorkPlaneGrids) {
   EXPECT_NEAR(desk.points[0].n.y, 1, 1e-15);  // cross(u, v) = cross(+x, -z) = +y
   // Over the two surfaces named floor (x 0..5 and the L at x 10..12): no points between
   // them or over the L's missing square, some over each.
-  const sc::GridPoints floor = sc::grid_points(s, s.grids[0]);
+  const sc::GridPoints floor = sc::grid_points(s, s.grids()[0]);
   int office = 0, l_shape = 0;
   for (const sc::GridPoint& p : floor.points) {
     EXPECT_NEAR(p.x.y, 0.75, 1e-12);
@@ -436,8 +437,8 @@ TEST(SceneFile, WorkPlaneGrids) {
 TEST(ImportOff, AJoinedLineKeepsItsValues) {
   const auto loaded = sc::load_scene(fixture("joined_face.off"));
   ASSERT_EQ(loaded.scene.triangle_count(), 2u);
-  EXPECT_EQ(loaded.scene.triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
-  EXPECT_EQ(loaded.scene.triangles[1], (std::array<std::uint32_t, 3>{1, 3, 2}));
+  EXPECT_EQ(loaded.scene.triangles()[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
+  EXPECT_EQ(loaded.scene.triangles()[1], (std::array<std::uint32_t, 3>{1, 3, 2}));
   EXPECT_THROW(sc::load_scene(fixture("fuzz_joined_lines.off")), sc::SceneError);
 }
 
@@ -452,17 +453,17 @@ namespace {
 // An axis-aligned box [0, 2] x [0, 1] x [0, 3] of 12 triangles, normals in (a room) or out,
 // leaving out the faces named in skip ("-x", "+x", "-y", "+y", "-z", "+z").
 sc::Scene box(bool inward, const std::set<std::string>& skip = {}) {
-  sc::Scene s;
-  s.materials = {{"wall", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
+  sc::SceneDescription s_d;
+  s_d.materials = {{"wall", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
   auto quad = [&](sc::Vec3 a, sc::Vec3 b, sc::Vec3 c, sc::Vec3 d) {  // counter-clockwise seen from outside
-    const auto n = static_cast<std::uint32_t>(s.vertices.size());
-    for (const sc::Vec3& v : {a, b, c, d}) s.vertices.push_back(v);
+    const auto n = static_cast<std::uint32_t>(s_d.vertices.size());
+    for (const sc::Vec3& v : {a, b, c, d}) s_d.vertices.push_back(v);
     if (inward) {
-      s.triangles.push_back({n, n + 2, n + 1});
-      s.triangles.push_back({n, n + 3, n + 2});
+      s_d.triangles.push_back({n, n + 2, n + 1});
+      s_d.triangles.push_back({n, n + 3, n + 2});
     } else {
-      s.triangles.push_back({n, n + 1, n + 2});
-      s.triangles.push_back({n, n + 2, n + 3});
+      s_d.triangles.push_back({n, n + 1, n + 2});
+      s_d.triangles.push_back({n, n + 2, n + 3});
     }
   };
   const double X = 2, Y = 1, Z = 3;
@@ -472,14 +473,14 @@ sc::Scene box(bool inward, const std::set<std::string>& skip = {}) {
   if (!skip.count("+x")) quad({X, 0, 0}, {X, Y, 0}, {X, Y, Z}, {X, 0, Z});
   if (!skip.count("-y")) quad({0, 0, 0}, {X, 0, 0}, {X, 0, Z}, {0, 0, Z});
   if (!skip.count("+y")) quad({0, Y, 0}, {0, Y, Z}, {X, Y, Z}, {X, Y, 0});
-  s.triangle_material.assign(s.triangles.size(), 0);
-  s.finalize();
+  s_d.triangle_material.assign(s_d.triangles.size(), 0);
+  sc::Scene s(std::move(s_d));
   return s;
 }
 
 bool inside(const sc::Camera& c, const sc::Scene& s) {
-  return c.eye.x > s.bounds.lo.x && c.eye.x < s.bounds.hi.x && c.eye.y > s.bounds.lo.y && c.eye.y < s.bounds.hi.y &&
-         c.eye.z > s.bounds.lo.z && c.eye.z < s.bounds.hi.z;
+  return c.eye.x > s.bounds().lo.x && c.eye.x < s.bounds().hi.x && c.eye.y > s.bounds().lo.y && c.eye.y < s.bounds().hi.y &&
+         c.eye.z > s.bounds().lo.z && c.eye.z < s.bounds().hi.z;
 }
 
 }  // namespace
@@ -494,10 +495,10 @@ TEST(Scene, AnAutomaticCameraGoesInsideOnlyAClosedRoom) {
   for (const sc::Scene& s : {box(true, {"+z"}), box(false), box(true, {"+z", "-x", "+x", "-y", "+y"})}) {
     const sc::Camera minus = sc::frame_camera(s), front = sc::frame_camera(s, sc::Framing::GltfFront);
     EXPECT_FALSE(inside(minus, s));
-    EXPECT_LT(minus.eye.z, s.bounds.lo.z);
-    EXPECT_GT(front.eye.z, s.bounds.hi.z);
-    const double r = 0.5 * s.bounds.diagonal();
-    EXPECT_NEAR(front.eye.z - s.bounds.centre().z, r / std::sin(20 * M_PI / 180), 1e-9);
-    EXPECT_EQ(front.look_at, s.bounds.centre());
+    EXPECT_LT(minus.eye.z, s.bounds().lo.z);
+    EXPECT_GT(front.eye.z, s.bounds().hi.z);
+    const double r = 0.5 * s.bounds().diagonal();
+    EXPECT_NEAR(front.eye.z - s.bounds().centre().z, r / std::sin(20 * M_PI / 180), 1e-9);
+    EXPECT_EQ(front.look_at, s.bounds().centre());
   }
 }

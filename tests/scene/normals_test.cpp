@@ -18,7 +18,7 @@ namespace {
 // A sphere of radius 1 as a UV grid of stacks x slices quads (two triangles each, outward).
 // With weld false every triangle has its own three vertices.
 sc::Scene sphere(int stacks, int slices, bool weld) {
-  sc::Scene s;
+  sc::SceneDescription s_d;
   auto point = [&](int i, int j) {
     // The seam's and the poles' points exactly equal (sin(pi) is not 0 in doubles).
     if (i == 0 || i == stacks) return sc::Vec3{0, i == 0 ? 1.0 : -1.0, 0};
@@ -27,23 +27,23 @@ sc::Scene sphere(int stacks, int slices, bool weld) {
   };
   auto index = [&](int i, int j) {
     if (!weld) {
-      s.vertices.push_back(point(i, j));
-      return static_cast<std::uint32_t>(s.vertices.size() - 1);
+      s_d.vertices.push_back(point(i, j));
+      return static_cast<std::uint32_t>(s_d.vertices.size() - 1);
     }
     return static_cast<std::uint32_t>(i * (slices + 1) + j);
   };
   if (weld)
     for (int i = 0; i <= stacks; ++i)
-      for (int j = 0; j <= slices; ++j) s.vertices.push_back(point(i, j));
+      for (int j = 0; j <= slices; ++j) s_d.vertices.push_back(point(i, j));
   for (int i = 0; i < stacks; ++i)
     for (int j = 0; j < slices; ++j) {
       // Skip the degenerate triangles at the poles.
-      if (i > 0) s.triangles.push_back({index(i, j), index(i, j + 1), index(i + 1, j)});
-      if (i < stacks - 1) s.triangles.push_back({index(i, j + 1), index(i + 1, j + 1), index(i + 1, j)});
+      if (i > 0) s_d.triangles.push_back({index(i, j), index(i, j + 1), index(i + 1, j)});
+      if (i < stacks - 1) s_d.triangles.push_back({index(i, j + 1), index(i + 1, j + 1), index(i + 1, j)});
     }
-  s.materials = {{"white", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
-  s.triangle_material.assign(s.triangles.size(), 0);
-  s.finalize();
+  s_d.materials = {{"white", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
+  s_d.triangle_material.assign(s_d.triangles.size(), 0);
+  sc::Scene s(std::move(s_d));
   return s;
 }
 
@@ -51,7 +51,7 @@ sc::Scene sphere(int stacks, int slices, bool weld) {
 
 TEST(ShadingNormals, FollowTheSphereAndKeepFlatFacesFlat) {
   const sc::Scene s = sphere(16, 32, true);
-  ASSERT_GT(sc::dot(s.normal[0], s.vertex(0, 0)), 0);  // the grid's winding faces outward
+  ASSERT_GT(sc::dot(s.normal()[0], s.vertex(0, 0)), 0);  // the grid's winding faces outward
   const sc::ShadingNormals n = sc::crease_normals(s, 30);
   double face = 0, smooth = 0;
   for (std::size_t t = 0; t < s.triangle_count(); ++t) {
@@ -59,7 +59,7 @@ TEST(ShadingNormals, FollowTheSphereAndKeepFlatFacesFlat) {
     for (int k = 0; k < 3; ++k) {
       // The true normal at a corner is its position.
       const sc::Vec3 truth = s.vertex(t, k);
-      face = std::max(face, std::acos(std::min(1.0, sc::dot(s.normal[t], truth))));
+      face = std::max(face, std::acos(std::min(1.0, sc::dot(s.normal()[t], truth))));
       smooth = std::max(smooth, std::acos(std::min(1.0, sc::dot(n.corners[t][static_cast<std::size_t>(k)], truth))));
       EXPECT_NEAR(sc::length(n.corners[t][static_cast<std::size_t>(k)]), 1.0, 1e-12);
     }
@@ -79,20 +79,20 @@ TEST(ShadingNormals, FollowTheSphereAndKeepFlatFacesFlat) {
   const sc::ShadingNormals flat = sc::crease_normals(s, 0);
   for (std::size_t t = 0; t < s.triangle_count(); ++t) {
     EXPECT_FALSE(flat.smooth[t]);
-    EXPECT_EQ(sc::shading_normal(s, flat, static_cast<std::uint32_t>(t), 0.2, 0.3, 0.5).x, s.normal[t].x);
+    EXPECT_EQ(sc::shading_normal(s, flat, static_cast<std::uint32_t>(t), 0.2, 0.3, 0.5).x, s.normal()[t].x);
   }
 }
 
 TEST(ShadingNormals, ACubeStaysFlatAtAnyCreaseBelowItsRightAngles) {
   // 12 triangles, faces at 90 degrees: every corner's neighbours within 89 degrees are
   // coplanar, so the faces shade with their own normals exactly; at 91 degrees they bend.
-  sc::Scene s;
-  s.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  s.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-                 {3, 6, 2}, {3, 7, 6}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
-  s.materials = {{"white", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
-  s.triangle_material.assign(12, 0);
-  s.finalize();
+  sc::SceneDescription s_d;
+  s_d.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  s_d.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                   {3, 6, 2}, {3, 7, 6}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
+  s_d.materials = {{"white", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
+  s_d.triangle_material.assign(12, 0);
+  sc::Scene s(std::move(s_d));
   const sc::ShadingNormals n = sc::crease_normals(s, 89);
   for (std::size_t t = 0; t < 12; ++t) EXPECT_FALSE(n.smooth[t]) << t;
   const sc::ShadingNormals bent = sc::crease_normals(s, 91);
@@ -107,12 +107,12 @@ TEST(ShadingNormals, TheFilesNormalsWinWhereItGivesThem) {
   for (std::size_t t = 0; t < 2; ++t) {
     EXPECT_TRUE(n.smooth[t]);
     for (std::size_t k = 0; k < 3; ++k) {
-      const sc::Vec3 want = s.corner_normals[t][k];
+      const sc::Vec3 want = s.corner_normals()[t][k];
       EXPECT_LT(sc::length(n.corners[t][k] - (1 / sc::length(want)) * want), 1e-15);
     }
   }
   EXPECT_FALSE(n.smooth[2]);  // its neighbour (triangle 3) is coplanar but faces the other way
-  for (std::size_t k = 0; k < 3; ++k) EXPECT_GT(sc::dot(n.corners[3][k], s.normal[3]), 0.9);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_GT(sc::dot(n.corners[3][k], s.normal()[3]), 0.9);
   // --flat: every triangle its face normal, file normals or not.
   const sc::ShadingNormals flat = sc::crease_normals(s, 0);
   for (std::size_t t = 0; t < 4; ++t) EXPECT_FALSE(flat.smooth[t]);

@@ -14,9 +14,9 @@ namespace sc = qmcrad::scene;
 namespace {
 
 sc::Scene cube(double scale = 1, sc::Vec3 offset = {}) {
-  sc::Scene s = sc::load_scene(std::string(QMCRAD_FIXTURES) + "cube.obj").scene;
-  for (auto& v : s.vertices) v = offset + scale * v;
-  s.finalize();
+  sc::SceneDescription s_d = sc::load_scene(std::string(QMCRAD_FIXTURES) + "cube.obj").scene.description();
+  for (auto& v : s_d.vertices) v = offset + scale * v;
+  sc::Scene s(std::move(s_d));
   return s;
 }
 
@@ -145,13 +145,13 @@ TEST(RayCaster, ClosedCubeNeitherLeaksNorSelfIntersectsAtAnyScaleOrPlace) {
         b = 1 - b;
       }
       const sc::Vec3 p = s.vertex(t, 0) + a * (s.vertex(t, 1) - s.vertex(t, 0)) + b * (s.vertex(t, 2) - s.vertex(t, 0));
-      const sc::Vec3 d = cosine_direction(s.normal[t], u(rng), u(rng));
-      const sc::Hit h = caster.intersect(caster.spawn(p, s.normal[t], d));
+      const sc::Vec3 d = cosine_direction(s.normal()[t], u(rng), u(rng));
+      const sc::Hit h = caster.intersect(caster.spawn(p, s.normal()[t], d));
       if (!h.hit()) {
         ++leaks;
         continue;
       }
-      if (sc::dot(s.normal[h.triangle], s.normal[t]) > 0.999) ++self;  // the same wall
+      if (sc::dot(s.normal()[h.triangle], s.normal()[t]) > 0.999) ++self;  // the same wall
     }
     EXPECT_EQ(leaks, 0) << "scale " << c.scale << " offset " << c.offset.x;
     EXPECT_EQ(self, 0) << "scale " << c.scale << " offset " << c.offset.x;
@@ -199,21 +199,21 @@ TEST(RayCaster, FloatBvhAgainstADoublePrecisionReference) {
   // near float's rounding of the centred coordinates; at grazing incidence the point
   // slides along the ray by that over the cosine.
   for (const double shift : {0.0, 1e5}) {
-    sc::Scene s = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cornell-box/scene.toml").scene;
-    for (auto& v : s.vertices) v = v + sc::Vec3{shift, shift, -shift};
-    s.finalize();
+    sc::SceneDescription s_d = sc::load_scene(std::string(QMCRAD_DATA) + "scenes/cornell-box/scene.toml").scene.description();
+    for (auto& v : s_d.vertices) v = v + sc::Vec3{shift, shift, -shift};
+    sc::Scene s(std::move(s_d));
     const sc::RayCaster caster(s);
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u01(0, 1);
     std::size_t different = 0;
     double worst_t = 0, worst_point = 0, worst_scaled = 0;
-    const double diag = s.bounds.diagonal();
+    const double diag = s.bounds().diagonal();
     for (int i = 0; i < 20000; ++i) {
       const auto k = static_cast<std::uint32_t>(rng() % s.triangle_count());
       double a = u01(rng), b = u01(rng);
       if (a + b > 1) a = 1 - a, b = 1 - b;
       const sc::Vec3 p = s.vertex(k, 0) + a * (s.vertex(k, 1) - s.vertex(k, 0)) + b * (s.vertex(k, 2) - s.vertex(k, 0));
-      const sc::Ray r = caster.spawn(p, s.normal[k], cosine_direction(s.normal[k], u01(rng), u01(rng)));
+      const sc::Ray r = caster.spawn(p, s.normal()[k], cosine_direction(s.normal()[k], u01(rng), u01(rng)));
       const sc::Hit h = caster.intersect(r);
       const ReferenceHit ref = reference_hit(s, r);
       ASSERT_EQ(h.hit(), ref.triangle != sc::kNoHit);
@@ -246,9 +246,9 @@ TEST(RayCaster, ARayThroughABoxEdgeHitsTheFaceItSees) {
   // front: the bottom face (normal -y) faces them, the back face (normal -z) turns its back,
   // and both are reached at the same distance. The hit must be the face the ray sees, not
   // the back of the other (which would absorb a particle: docs/NUMERICS.md).
-  sc::Scene s = sc::load_scene(std::string(QMCRAD_FIXTURES) + "cube.obj").scene;
-  for (auto& t : s.triangles) std::swap(t[1], t[2]);
-  s.finalize();
+  sc::SceneDescription s_d = sc::load_scene(std::string(QMCRAD_FIXTURES) + "cube.obj").scene.description();
+  for (auto& t : s_d.triangles) std::swap(t[1], t[2]);
+  sc::Scene s(std::move(s_d));
   const sc::RayCaster caster(s);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u01(0, 1);

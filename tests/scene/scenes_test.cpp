@@ -29,8 +29,8 @@ TEST(Scenes, LoadValidateAndCast) {
     EXPECT_TRUE(loaded.warnings.empty()) << e.name;
     EXPECT_GE(s.triangle_count(), e.min_triangles) << e.name;
     EXPECT_LE(s.triangle_count(), e.max_triangles) << e.name;
-    EXPECT_FALSE(s.lights.empty()) << e.name;
-    ASSERT_EQ(s.cameras.size(), 1u) << e.name;
+    EXPECT_FALSE(s.lights().empty()) << e.name;
+    ASSERT_EQ(s.cameras().size(), 1u) << e.name;
     const auto r = sc::validate(s);
     EXPECT_EQ(r.closed, e.closed) << e.name;
     EXPECT_FALSE(r.unusable) << e.name;
@@ -39,7 +39,7 @@ TEST(Scenes, LoadValidateAndCast) {
     EXPECT_EQ(r.inconsistent_edges, 0u) << e.name;
     // The camera sees the scene: its central ray hits a front face.
     const sc::RayCaster caster(s);
-    const sc::Camera& c = s.cameras[0];
+    const sc::Camera& c = s.cameras()[0];
     const sc::Hit h = caster.intersect({c.eye, c.look_at - c.eye});
     ASSERT_TRUE(h.hit()) << e.name;
     EXPECT_FALSE(h.back_face) << e.name;

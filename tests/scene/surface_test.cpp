@@ -17,14 +17,14 @@ namespace {
 
 // Two unit triangles at z = 0 facing +z: 0 diffuse (one-sided), 1 a mirror (two-sided).
 sc::Scene two_kinds() {
-  sc::Scene s;
-  s.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {3, 0, 0}, {2, 1, 0}};
-  s.triangles = {{0, 1, 2}, {3, 4, 5}};
-  s.materials = {{"wall", sc::MaterialKind::Diffuse, {0.6, 0.5, 0.4}, {}},
-                 {"glass", sc::MaterialKind::Mirror, {0.9, 0.8, 0.7}, {}}};
-  s.triangle_material = {0, 1};
-  s.two_sided = {0, 1};
-  s.finalize();
+  sc::SceneDescription s_d;
+  s_d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {3, 0, 0}, {2, 1, 0}};
+  s_d.triangles = {{0, 1, 2}, {3, 4, 5}};
+  s_d.materials = {{"wall", sc::MaterialKind::Diffuse, {0.6, 0.5, 0.4}, {}},
+                   {"glass", sc::MaterialKind::Mirror, {0.9, 0.8, 0.7}, {}}};
+  s_d.triangle_material = {0, 1};
+  s_d.two_sided = {0, 1};
+  sc::Scene s(std::move(s_d));
   return s;
 }
 

@@ -158,13 +158,13 @@ TEST(Texture, ExportedWithoutItsFileBytesAsAStoredPng) {
   // textured.gltf's image is a data URI, whose bytes the reader does not keep: the writer
   // encodes the texels as an uncompressed PNG, which reads back texel for texel.
   const sc::Scene s = sc::load_scene(fixture("gltf/textured.gltf")).scene;
-  ASSERT_TRUE(s.textures.at(0).image->encoded.empty());
+  ASSERT_TRUE(s.textures().at(0).image->encoded.empty());
   sc::GltfExport e;
   e.unlit = true;
   e.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
   e.triangles = {{0, 1, 2}};
   e.texcoords = {{0, 1}, {1, 1}, {1, 0}};
-  e.textures = s.textures;
+  e.textures = s.textures();
   sc::Material m;
   m.reflectance_map = sc::TextureMap{};
   e.materials = {m};
@@ -174,10 +174,10 @@ TEST(Texture, ExportedWithoutItsFileBytesAsAStoredPng) {
   const std::string path = (dir / "stored.glb").string();
   sc::write_glb(e, path);
   const sc::Scene back = sc::load_scene(path).scene;
-  ASSERT_EQ(back.textures.size(), 1u);
-  EXPECT_EQ(back.textures[0].image->rgba, s.textures[0].image->rgba);
-  EXPECT_EQ(back.textures[0].image->mime_type, "image/png");  // kept from the glb's buffer view
-  EXPECT_EQ(back.textures[0].filter, sc::Texture::Filter::Nearest);
+  ASSERT_EQ(back.textures().size(), 1u);
+  EXPECT_EQ(back.textures()[0].image->rgba, s.textures()[0].image->rgba);
+  EXPECT_EQ(back.textures()[0].image->mime_type, "image/png");  // kept from the glb's buffer view
+  EXPECT_EQ(back.textures()[0].filter, sc::Texture::Filter::Nearest);
   std::filesystem::remove_all(dir);
 }
 
@@ -185,7 +185,7 @@ TEST(Texture, EmissionBoundHoldsEverywhere) {
   // The largest emission on each triangle (the particle pass's bound for a textured
   // emitter's starts) is at least the emission at every point of it.
   const sc::Scene s = sc::load_scene(fixture("textures/furnace.gltf")).scene;
-  ASSERT_EQ(s.emission_bound.size(), s.triangle_count());
+  ASSERT_TRUE(s.material_of(0).emission_map);  // a textured emitter: its bound is the texels'
   for (std::size_t t = 0; t < s.triangle_count(); ++t)
     for (int i = 0; i <= 20; ++i)
       for (int j = 0; i + j <= 20; ++j) {

@@ -36,7 +36,7 @@ TEST(UserFiles, MaterialNamesAreExact) {
   const auto loaded = sc::load_scene(fixture(user("names.obj")));
   const sc::Scene& s = loaded.scene;
   EXPECT_EQ(material_names(s), (std::set<std::string>{"mtl", "my white", "e"}));
-  EXPECT_EQ(s.lights.size(), 2u);  // the 'e' quad
+  EXPECT_EQ(s.lights().size(), 2u);  // the 'e' quad
   EXPECT_EQ(s.material_of(0).reflectance, (sc::Color{0.5, 0.5, 0.5}));
   EXPECT_EQ(s.material_of(4).reflectance, (sc::Color{0.7, 0.7, 0.7}));
   // The unnamed newmtl is a warning, not an error.
@@ -119,7 +119,7 @@ TEST(UserFiles, ValidVariantsAreRead) {
     EXPECT_LT(seconds_since(t0), 1.0) << v.file;
     EXPECT_EQ(loaded.scene.triangle_count(), v.triangles) << v.file;
     // Float files hold their coordinates to 1e-7; the area to 1e-6 relative.
-    EXPECT_NEAR(loaded.scene.total_area, v.area, 1e-6 * v.area) << v.file;
+    EXPECT_NEAR(loaded.scene.total_area(), v.area, 1e-6 * v.area) << v.file;
     if (v.warning)
       EXPECT_TRUE(has_warning(loaded.warnings, v.warning)) << v.file << ":\n" << all(loaded.warnings);
     else
@@ -140,10 +140,10 @@ TEST(UserFiles, ColoursAndWindingOfTheVariants) {
   EXPECT_EQ(ply.materials[ply.triangle_material[0]].reflectance, (sc::Color{0.999, 0, 0}));
   // Every triangle of the strip faces +z, as its first (0, 2, 1) does.
   const auto strips = sc::load_scene(fixture(user("tristrips.ply")));
-  for (std::size_t t = 0; t < strips.scene.triangle_count(); ++t) EXPECT_GT(strips.scene.normal[t].z, 0.0) << t;
+  for (std::size_t t = 0; t < strips.scene.triangle_count(); ++t) EXPECT_GT(strips.scene.normal()[t].z, 0.0) << t;
   // The tetrahedra are outward whichever way they were stored.
   for (const char* name : {"big_endian_faces_first.ply", "homogeneous.off", "binary.off", "two_solids.stl"})
-    EXPECT_LT(sc::load_scene(fixture(user(name))).scene.cameras[0].eye.z, 0.0) << name;
+    EXPECT_LT(sc::load_scene(fixture(user(name))).scene.cameras()[0].eye.z, 0.0) << name;
 }
 
 TEST(UserFiles, BrokenVariantsAreRefusedByKind) {

@@ -82,31 +82,31 @@ TEST(Clean, WeldsDropsOrientsAndKeepsMaterials) {
     EXPECT_FALSE(r.has_warnings()) << name;
     EXPECT_EQ(r.triangles, 12u) << name;
     EXPECT_EQ(r.vertices, 8u) << name;
-    EXPECT_NEAR(c.scene.total_area, 6.0, 1e-12) << name;
+    EXPECT_NEAR(c.scene.total_area(), 6.0, 1e-12) << name;
     // The ceiling is still the light, and still faces inward (down).
-    EXPECT_EQ(c.scene.lights.size(), 2u) << name;
-    for (std::uint32_t t : c.scene.lights) EXPECT_DOUBLE_EQ(c.scene.normal[t].z, -1.0) << name;
+    EXPECT_EQ(c.scene.lights().size(), 2u) << name;
+    for (std::uint32_t t : c.scene.lights()) EXPECT_DOUBLE_EQ(c.scene.normal()[t].z, -1.0) << name;
     // Every face faces inward: the normal points to the centre.
     for (std::size_t t = 0; t < c.scene.triangle_count(); ++t) {
       const sc::Vec3 centroid = (1.0 / 3) * (c.scene.vertex(t, 0) + c.scene.vertex(t, 1) + c.scene.vertex(t, 2));
-      EXPECT_GT(sc::dot(c.scene.normal[t], sc::Vec3{0.5, 0.5, 0.5} - centroid), 0) << name << " face " << t;
+      EXPECT_GT(sc::dot(c.scene.normal()[t], sc::Vec3{0.5, 0.5, 0.5} - centroid), 0) << name << " face " << t;
     }
   }
   const auto soup = sc::clean(load("soup_cube.obj"));
-  EXPECT_EQ(soup.welded_vertices, 16u);
+  EXPECT_EQ(soup.counts.welded_vertices, 16u);
   const auto flipped = sc::clean(load("flipped_face.obj"));
-  EXPECT_EQ(flipped.flipped_faces, 2u);  // the floor's two triangles, not the other ten
+  EXPECT_EQ(flipped.counts.flipped_faces, 2u);  // the floor's two triangles, not the other ten
   const auto degenerate = sc::clean(load("degenerate.obj"));
-  EXPECT_EQ(degenerate.dropped_degenerate, 2u);
+  EXPECT_EQ(degenerate.counts.dropped_degenerate, 2u);
   const auto duplicate = sc::clean(load("duplicate_face.obj"));
-  EXPECT_EQ(duplicate.dropped_duplicates, 2u);
+  EXPECT_EQ(duplicate.counts.dropped_duplicates, 2u);
 }
 
 TEST(Clean, OutwardObjectStaysOutward) {
   const sc::Scene tetra = load("tetra.off");
   const sc::CleanResult c = sc::clean(tetra);
-  EXPECT_EQ(c.flipped_faces, 0u);
-  for (std::size_t t = 0; t < 4; ++t) EXPECT_EQ(c.scene.normal[t], tetra.normal[t]);
+  EXPECT_EQ(c.counts.flipped_faces, 0u);
+  for (std::size_t t = 0; t < 4; ++t) EXPECT_EQ(c.scene.normal()[t], tetra.normal()[t]);
 }
 
 TEST(WriteMesh, ObjRoundTripKeepsGeometryAndMaterials) {
@@ -133,14 +133,14 @@ TEST(WriteMesh, ObjRoundTripKeepsGeometryAndMaterials) {
 // tolerance): the cells are clamped and hashed in unsigned arithmetic (a signed product
 // overflowed there, found by fuzzing), and the distance test still decides.
 TEST(Validate, FarCoordinatesWeldByDistance) {
-  sc::Scene s;
+  sc::SceneDescription s_d;
   const double far = 1e20;
   // Two triangles sharing an edge, with the shared corners given twice.
-  s.vertices = {{far, 0, 0}, {far, 1e15, 0}, {far, 0, 1e15}, {far, 1e15, 0}, {far, 0, 1e15}, {far, 1e15, 1e15}};
-  s.triangles = {{0, 1, 2}, {3, 5, 4}};
-  s.materials.push_back({});
-  s.triangle_material = {0, 0};
-  s.finalize();
+  s_d.vertices = {{far, 0, 0}, {far, 1e15, 0}, {far, 0, 1e15}, {far, 1e15, 0}, {far, 0, 1e15}, {far, 1e15, 1e15}};
+  s_d.triangles = {{0, 1, 2}, {3, 5, 4}};
+  s_d.materials.push_back({});
+  s_d.triangle_material = {0, 0};
+  sc::Scene s(std::move(s_d));
   sc::ValidationOptions o;
   o.weld_tolerance = 1e-6;
   const auto r = sc::validate(s, o);

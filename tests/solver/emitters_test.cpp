@@ -23,15 +23,15 @@ namespace {
 
 // One emissive triangle in the plane z = 0 (normal +z), two-sided or not.
 sc::Scene one_light(bool two_sided) {
-  sc::Scene s;
-  s.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  s.triangles = {{0, 1, 2}};
+  sc::SceneDescription s_d;
+  s_d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  s_d.triangles = {{0, 1, 2}};
   sc::Material m;
   m.emission = {1, 2, 3};
-  s.materials = {m};
-  s.triangle_material = {0};
-  s.two_sided = {static_cast<std::uint8_t>(two_sided ? 1 : 0)};
-  s.finalize();
+  s_d.materials = {m};
+  s_d.triangle_material = {0};
+  s_d.two_sided = {static_cast<std::uint8_t>(two_sided ? 1 : 0)};
+  sc::Scene s(std::move(s_d));
   return s;
 }
 
@@ -59,7 +59,7 @@ TEST(Emitters, AParticleStartsOnItsLightOnTheSideChosen) {
     const sv::detail::Emitters e(s);
     ASSERT_EQ(e.size(), 1u);
     EXPECT_EQ(e.ref(0).two_sided, two);
-    EXPECT_EQ(e.power(0).r, (two ? 2 : 1) * s.light_power[0].r);
+    EXPECT_EQ(e.power(0).r, (two ? 2 : 1) * s.light_power()[0].r);
     int back = 0;
     for (int i = 0; i < 1000; ++i) {
       const double u0 = (i + 0.5) / 1000, u1 = std::fmod(0.618034 * i, 1.0);
@@ -106,7 +106,7 @@ TEST(LightRules, EveryRuleIsUnbiasedAndItsPmfIsItsFrequency) {
     const sc::Scene s = data_scene(name);
     const sv::detail::Emitters e(s);
     // A point below the room's lights, facing up (every light is above it).
-    const sc::Vec3 x = s.bounds.centre() + sc::Vec3{0, -0.45 * (s.bounds.hi.y - s.bounds.lo.y), 0}, n{0, 1, 0};
+    const sc::Vec3 x = s.bounds().centre() + sc::Vec3{0, -0.45 * (s.bounds().hi.y - s.bounds().lo.y), 0}, n{0, 1, 0};
     for (const sv::LightChoice choice :
          {sv::LightChoice::All, sv::LightChoice::Stratified, sv::LightChoice::Local, sv::LightChoice::Permutation}) {
       for (const std::uint32_t spp : {1u, 4u, 64u}) {

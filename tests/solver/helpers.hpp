@@ -51,10 +51,10 @@ inline scene::Color mean_radiance(const scene::Scene& s, const solver::Solution&
   scene::Color m{};
   for (std::size_t t = 0; t < s.triangle_count(); ++t) {
     if (!s.material_of(t).diffuse()) continue;
-    a += s.area[t];
-    m.r += s.area[t] * (sol.emitted[t].r + sol.reflected[t].r);
-    m.g += s.area[t] * (sol.emitted[t].g + sol.reflected[t].g);
-    m.b += s.area[t] * (sol.emitted[t].b + sol.reflected[t].b);
+    a += s.area()[t];
+    m.r += s.area()[t] * (sol.emitted[t].r + sol.reflected[t].r);
+    m.g += s.area()[t] * (sol.emitted[t].g + sol.reflected[t].g);
+    m.b += s.area()[t] * (sol.emitted[t].b + sol.reflected[t].b);
   }
   return {m.r / a, m.g / a, m.b / a};
 }

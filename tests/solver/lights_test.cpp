@@ -29,8 +29,8 @@ namespace {
 
 // A square floor [-h, h]^2 at z = 0 facing +z, of n x n cells (two triangles each), of
 // reflectance rho.
-sc::Scene floor_scene(double h, int n, double rho) {
-  sc::Scene s;
+sc::SceneDescription floor_scene(double h, int n, double rho) {
+  sc::SceneDescription s;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) s.vertices.push_back({-h + 2 * h * i / n, -h + 2 * h * j / n, 0});
   auto v = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
@@ -47,8 +47,8 @@ sc::Scene floor_scene(double h, int n, double rho) {
 }
 
 // A closed cube [-1, 1]^3 facing inward, each face n x n cells, of reflectance rho.
-sc::Scene closed_room(int n, double rho) {
-  sc::Scene s;
+sc::SceneDescription closed_room(int n, double rho) {
+  sc::SceneDescription s;
   sc::Material m;
   m.reflectance = {rho, rho, rho};
   s.materials = {m};
@@ -163,10 +163,10 @@ std::vector<sc::Vec3> floor_points(double h, int n) {
 // at every point of a black floor, to rounding. (The floor is 1e-3; a delta light's
 // estimate is one product of doubles, so 1e-12 leaves room only for the rounding of d^3.)
 TEST(Lights, APointLightGivesTheInverseSquareLawAtEveryPoint) {
-  sc::Scene s = floor_scene(5, 4, 0);
+  sc::SceneDescription s_d = floor_scene(5, 4, 0);
   const sc::Vec3 p{0.3, -0.2, 2};
-  s.light_sources = {point(p, {1, 2, 3})};
-  s.finalize();
+  s_d.light_sources = {point(p, {1, 2, 3})};
+  sc::Scene s(std::move(s_d));
   const sv::Solution sol = trace(s, 1 << 12, 4, sv::Termination::Truncated);
   const std::vector<sc::Vec3> xs = floor_points(5, 9);
   const std::vector<sv::PointIrradiance> e = at_floor_points(s, sol, xs);
@@ -181,10 +181,10 @@ TEST(Lights, APointLightGivesTheInverseSquareLawAtEveryPoint) {
 // The particle pass births a point light's particles uniformly over the sphere: each
 // floor triangle receives I times the solid angle it subtends, the flux through it.
 TEST(Lights, APointLightsParticlesBringEachTriangleItsSolidAngle) {
-  sc::Scene s = floor_scene(2, 2, 0);
+  sc::SceneDescription s_d = floor_scene(2, 2, 0);
   const sc::Vec3 p{0.25, 0.1, 1};
-  s.light_sources = {point(p, {2, 2, 2})};
-  s.finalize();
+  s_d.light_sources = {point(p, {2, 2, 2})};
+  sc::Scene s(std::move(s_d));
   const std::uint64_t paths = 1 << 18;
   const sv::Solution sol = trace(s, paths, 4, sv::Termination::Truncated);
   EXPECT_DOUBLE_EQ(sol.total_power.r, 4 * pi * 2);  // Phi = 4 pi I
@@ -201,10 +201,10 @@ TEST(Lights, APointLightsParticlesBringEachTriangleItsSolidAngle) {
 // A spot is full inside its inner cone and zero outside its outer one, the squared ramp
 // in cos between; its flux is I times its falloff's solid angle.
 TEST(Lights, ASpotIsFullInsideItsInnerConeAndDarkOutsideItsOuterOne) {
-  sc::Scene s = floor_scene(5, 4, 0);
+  sc::SceneDescription s_d = floor_scene(5, 4, 0);
   const sc::Vec3 p{0, 0, 2};
-  s.light_sources = {spot(p, {0, 0, -1}, 20, 40, {1, 1, 1})};
-  s.finalize();
+  s_d.light_sources = {spot(p, {0, 0, -1}, 20, 40, {1, 1, 1})};
+  sc::Scene s(std::move(s_d));
   const sv::Solution sol = trace(s, 1 << 12, 4, sv::Termination::Truncated);
   const std::vector<sc::Vec3> xs = floor_points(5, 25);
   const std::vector<sv::PointIrradiance> e = at_floor_points(s, sol, xs);
@@ -235,10 +235,10 @@ TEST(Lights, ASpotIsFullInsideItsInnerConeAndDarkOutsideItsOuterOne) {
 // (the floor is wider than the cone), split by the falloff: each triangle within the
 // inner cone's footprint gets I times its solid angle.
 TEST(Lights, ASpotsParticlesFollowItsFalloff) {
-  sc::Scene s = floor_scene(4, 16, 0);
+  sc::SceneDescription s_d = floor_scene(4, 16, 0);
   const sc::Vec3 p{0, 0, 2};
-  s.light_sources = {spot(p, {0, 0, -1}, 30, 50, {1, 1, 1})};
-  s.finalize();
+  s_d.light_sources = {spot(p, {0, 0, -1}, 30, 50, {1, 1, 1})};
+  sc::Scene s(std::move(s_d));
   const sv::Solution sol = trace(s, 1 << 18, 4, sv::Termination::Truncated);
   double sum = 0;
   for (std::uint32_t t = 0; t < s.triangle_count(); ++t) sum += sv::incoming_power(sol, t, 1);
@@ -260,15 +260,15 @@ TEST(Lights, ASpotsParticlesFollowItsFalloff) {
 
 // A directional light gives E cos(theta) on the floor, in both passes.
 TEST(Lights, ADirectionalLightGivesItsIlluminanceTimesTheCosine) {
-  sc::Scene s = floor_scene(3, 3, 0);
+  sc::SceneDescription s_d = floor_scene(3, 3, 0);
   sc::Light sun;
   sun.kind = sc::Light::Kind::Directional;
   sun.name = "sun";
   const double theta = 35 * pi / 180;
   sun.direction = {std::sin(theta), 0, -std::cos(theta)};
   sun.irradiance = {100, 50, 25};
-  s.light_sources = {sun};
-  s.finalize();
+  s_d.light_sources = {sun};
+  sc::Scene s(std::move(s_d));
   const sv::Solution sol = trace(s, 1 << 18, 4, sv::Termination::Truncated);
   const std::vector<sc::Vec3> xs = floor_points(3, 7);
   const std::vector<sv::PointIrradiance> e = at_floor_points(s, sol, xs);
@@ -276,9 +276,9 @@ TEST(Lights, ADirectionalLightGivesItsIlluminanceTimesTheCosine) {
   // The particles: each triangle's irradiance is E cos(theta), to the births' error on the
   // disc (each triangle takes about 1.6% of them; as for the point light, 1%).
   for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
-    EXPECT_NEAR(sv::incoming_power(sol, t, 2) / s.area[t] / (25 * std::cos(theta)), 1, 0.01) << t;
+    EXPECT_NEAR(sv::incoming_power(sol, t, 2) / s.area()[t] / (25 * std::cos(theta)), 1, 0.01) << t;
   // The light enters over the bounding sphere's disc: power E pi R^2, the rest escapes.
-  const double R = 0.5 * s.bounds.diagonal();
+  const double R = 0.5 * s.bounds().diagonal();
   EXPECT_NEAR(sol.total_power.r / (100 * pi * R * R), 1, 1e-15);
 }
 
@@ -290,10 +290,10 @@ TEST(Lights, ADirectionalLightGivesItsIlluminanceTimesTheCosine) {
 // paths' share of each is the Sobol first coordinate's, within 1 / N (6e-5) of the powers'.
 TEST(Lights, AClosedRoomHoldsTheLightsExactFlux) {
   for (const bool two : {false, true}) {
-    sc::Scene s = closed_room(3, 0.6);
-    s.light_sources = {two ? spot({0.1, 0.2, 0.9}, {0.2, -0.1, -1}, 15, 60, {3, 2, 1}) : point({0.1, 0.2, 0.3}, {3, 2, 1})};
-    if (two) s.light_sources.push_back(luminaire({-0.3, 0.1, 0.5}, "isym3.ldt"));
-    s.finalize();
+    sc::SceneDescription s_d = closed_room(3, 0.6);
+    s_d.light_sources = {two ? spot({0.1, 0.2, 0.9}, {0.2, -0.1, -1}, 15, 60, {3, 2, 1}) : point({0.1, 0.2, 0.3}, {3, 2, 1})};
+    if (two) s_d.light_sources.push_back(luminaire({-0.3, 0.1, 0.5}, "isym3.ldt"));
+    sc::Scene s(std::move(s_d));
     const std::uint32_t M = 80;  // 0.6^81 = 1e-18: the tail is below rounding
     const std::uint64_t paths = 1 << 14;
     const sv::Solution sol = trace(s, paths, M, sv::Termination::Truncated);
@@ -301,13 +301,13 @@ TEST(Lights, AClosedRoomHoldsTheLightsExactFlux) {
     for (std::size_t c = 0; c < 3; ++c) EXPECT_TRUE(T.emitted[c] == T.absorbed[c] + T.escaped[c] + T.truncated[c]) << c;
     EXPECT_TRUE(T.escaped[0] == 0);  // closed: nothing leaves
     double phi = 0;
-    for (const sc::Light& l : s.light_sources) phi += sc::intensity_solid_angle(l) * l.intensity.r;
+    for (const sc::Light& l : s.light_sources()) phi += sc::intensity_solid_angle(l) * l.intensity.r;
     const double emitted = static_cast<double>(T.emitted[0]) / sv::kPowerScale * sol.total_power.r / paths;
     double incoming = 0;
     for (std::uint32_t t = 0; t < s.triangle_count(); ++t) incoming += sv::incoming_power(sol, t, 0);
     EXPECT_NEAR(incoming / (emitted / (1 - 0.6)), 1, 1e-12) << two;
     EXPECT_NEAR(emitted / phi, 1, two ? 1.0 / paths : 1e-12) << two;
-    EXPECT_NEAR(incoming / s.total_area / (phi / (s.total_area * (1 - 0.6))), 1, two ? 1.0 / paths : 1e-12) << two;
+    EXPECT_NEAR(incoming / s.total_area() / (phi / (s.total_area() * (1 - 0.6))), 1, two ? 1.0 / paths : 1e-12) << two;
   }
 }
 
@@ -315,10 +315,10 @@ TEST(Lights, AClosedRoomHoldsTheLightsExactFlux) {
 // point, C and gamma in the documented orientation (C = 90 along cross(-nadir, c0) = +y),
 // to rounding (the solver's angles come from atan2 of other products: 1e-9).
 TEST(Lights, AGoniometricLightGivesItsTablesIntensity) {
-  sc::Scene s = floor_scene(5, 4, 0);
+  sc::SceneDescription s_d = floor_scene(5, 4, 0);
   const sc::Light l = luminaire({0.2, -0.1, 2}, "full.ies");
-  s.light_sources = {l};
-  s.finalize();
+  s_d.light_sources = {l};
+  sc::Scene s(std::move(s_d));
   const sv::Solution sol = trace(s, 1 << 12, 4, sv::Termination::Truncated);
   const std::vector<sc::Vec3> xs = floor_points(5, 11);
   const std::vector<sv::PointIrradiance> e = at_floor_points(s, sol, xs);
@@ -339,10 +339,10 @@ TEST(Lights, AGoniometricLightGivesItsTablesIntensity) {
 // solid angle it subtends (a 48 x 48 subdivision of it, midpoints: below 1e-4), within the
 // births' error (as for the point light: measured at most 0.3% at 2^18 paths).
 TEST(Lights, AGoniometricLightsParticlesFollowItsTable) {
-  sc::Scene s = floor_scene(3, 2, 0);
+  sc::SceneDescription s_d = floor_scene(3, 2, 0);
   const sc::Light l = luminaire({0.4, 0.3, 1.5}, "full.ies");
-  s.light_sources = {l};
-  s.finalize();
+  s_d.light_sources = {l};
+  sc::Scene s(std::move(s_d));
   const sv::Solution sol = trace(s, 1 << 18, 4, sv::Termination::Truncated);
   for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
     const sc::Vec3 A = s.vertex(t, 0), B = s.vertex(t, 1), C = s.vertex(t, 2);
@@ -387,18 +387,18 @@ std::vector<sv::PointIrradiance> sky_points(const sc::Scene& s, const sv::Soluti
 // error falls as the paths grow, no bias), 1.5% allowed.
 TEST(Lights, AnUnobstructedFloorUnderASkyGetsItsHorizontalIlluminance) {
   for (const auto model : {sc::Light::SkyModel::Uniform, sc::Light::SkyModel::Overcast}) {
-    sc::Scene s = floor_scene(3, 2, 0);
-    s.light_sources = {sky(model, 100)};
-    s.finalize();
+    sc::SceneDescription s_d = floor_scene(3, 2, 0);
+    s_d.light_sources = {sky(model, 100)};
+    sc::Scene s(std::move(s_d));
     const sv::Solution sol = trace(s, 1 << 18, 4, sv::Termination::Truncated);
     const std::vector<sc::Vec3> xs = floor_points(3, 4);
     const std::vector<sv::PointIrradiance> e = sky_points(s, sol, xs);
     for (std::size_t i = 0; i < xs.size(); ++i)
       EXPECT_NEAR(e[i].direct.r / 100, 1, model == sc::Light::SkyModel::Uniform ? 1e-12 : 0.01) << i;
     for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
-      EXPECT_NEAR(sv::incoming_power(sol, t, 0) / s.area[t] / 100, 1, 0.015) << t;
+      EXPECT_NEAR(sv::incoming_power(sol, t, 0) / s.area()[t] / 100, 1, 0.015) << t;
     // The sky's power through the bounding sphere's disc: pi R^2 times 2 E_h or 12 E_h / 7.
-    const double R = 0.5 * s.bounds.diagonal();
+    const double R = 0.5 * s.bounds().diagonal();
     EXPECT_NEAR(sol.total_power.r / (pi * R * R * 100 * (model == sc::Light::SkyModel::Uniform ? 2 : 12.0 / 7)), 1, 1e-15);
   }
 }
@@ -407,19 +407,19 @@ TEST(Lights, AnUnobstructedFloorUnderASkyGetsItsHorizontalIlluminance) {
 // gets E_h times the configuration factor of the opening (a differential area below the
 // centre of a parallel square; four corner rectangles, Howell's catalogue C-11).
 TEST(Lights, AUniformSkyThroughASquareOpeningGivesItsFormFactor) {
-  sc::Scene s = closed_room(4, 0);
+  sc::SceneDescription s_d = closed_room(4, 0);
   // Remove the ceiling's (z = +1) four middle cells: a 1 x 1 opening at the centre.
   std::vector<std::array<std::uint32_t, 3>> kept;
-  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+  for (std::size_t t = 0; t < s_d.triangles.size(); ++t) {
     const sc::Vec3 c =
-        (1.0 / 3) * (s.vertices[s.triangles[t][0]] + s.vertices[s.triangles[t][1]] + s.vertices[s.triangles[t][2]]);
+        (1.0 / 3) * (s_d.vertices[s_d.triangles[t][0]] + s_d.vertices[s_d.triangles[t][1]] + s_d.vertices[s_d.triangles[t][2]]);
     if (c.z > 0.99 && std::abs(c.x) < 0.5 && std::abs(c.y) < 0.5) continue;
-    kept.push_back(s.triangles[t]);
+    kept.push_back(s_d.triangles[t]);
   }
-  s.triangles = kept;
-  s.triangle_material.assign(kept.size(), 0);
-  s.light_sources = {sky(sc::Light::SkyModel::Uniform, 100)};
-  s.finalize();
+  s_d.triangles = kept;
+  s_d.triangle_material.assign(kept.size(), 0);
+  s_d.light_sources = {sky(sc::Light::SkyModel::Uniform, 100)};
+  sc::Scene s(std::move(s_d));
   const sv::Solution sol = trace(s, 1 << 12, 4, sv::Termination::Truncated);
   // The floor's centre, 2 below the opening of half-side 0.5: X = Y = 0.5 / 2.
   const double X = 0.25, Y = 0.25;
@@ -436,9 +436,9 @@ TEST(Lights, AUniformSkyThroughASquareOpeningGivesItsFormFactor) {
 // An eye ray that leaves the scene sees the sky: a camera looking up from a floor sees the
 // uniform sky's luminance E_h / pi in every pixel.
 TEST(Lights, EyeRaysThatEscapeSeeTheSky) {
-  sc::Scene s = floor_scene(3, 1, 0.5);
-  s.light_sources = {sky(sc::Light::SkyModel::Uniform, 100)};
-  s.finalize();
+  sc::SceneDescription s_d = floor_scene(3, 1, 0.5);
+  s_d.light_sources = {sky(sc::Light::SkyModel::Uniform, 100)};
+  sc::Scene s(std::move(s_d));
   const sv::Solution sol = trace(s, 1 << 10, 4, sv::Termination::Truncated);
   const sc::RayCaster caster(s);
   sc::Camera cam;
@@ -456,9 +456,9 @@ TEST(Lights, EyeRaysThatEscapeSeeTheSky) {
 // The emitter interface's delta kinds: an incident sample the same for every (u1, u2),
 // equal to the unoccluded contribution; a spot lights only inside its outer cone.
 TEST(Lights, DeltaEmittersAreOneDirectionAndTheirContributionIsExact) {
-  sc::Scene s = floor_scene(1, 1, 0.5);
-  s.light_sources = {point({0, 0, 1}, {1, 1, 1}), spot({0, 0, 1}, {0, 0, -1}, 10, 20, {1, 1, 1})};
-  s.finalize();
+  sc::SceneDescription s_d = floor_scene(1, 1, 0.5);
+  s_d.light_sources = {point({0, 0, 1}, {1, 1, 1}), spot({0, 0, 1}, {0, 0, -1}, 10, 20, {1, 1, 1})};
+  sc::Scene s(std::move(s_d));
   const sv::detail::Emitters e(s);
   ASSERT_EQ(e.size(), 2u);  // the floor does not emit
   EXPECT_TRUE(e.delta(0) && e.delta(1));
@@ -485,16 +485,16 @@ TEST(Lights, DeltaEmittersAreOneDirectionAndTheirContributionIsExact) {
 // Every kind declares its type (pbrt-v4's light types), and the passes ask it: the delta
 // ones are the point-like and the parallel light; escaping rays see the infinite ones only.
 TEST(Lights, EveryKindDeclaresItsTypeAndEscapingRaysSeeTheInfiniteOnes) {
-  sc::Scene s = floor_scene(1, 1, 0.5);
-  s.materials.push_back({"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}});
-  s.triangle_material[1] = 1;
+  sc::SceneDescription s_d = floor_scene(1, 1, 0.5);
+  s_d.materials.push_back({"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}});
+  s_d.triangle_material[1] = 1;
   sc::Light sun;
   sun.kind = sc::Light::Kind::Directional;
   sun.direction = {0, 0, -1};
   sun.irradiance = {10, 10, 10};
-  s.light_sources = {point({0, 0, 1}, {1, 1, 1}), spot({0, 0, 1}, {0, 0, -1}, 10, 20, {1, 1, 1}), sun,
-                     luminaire({0, 0, 1}, "down.ies"), sky(sc::Light::SkyModel::Overcast, 100)};
-  s.finalize();
+  s_d.light_sources = {point({0, 0, 1}, {1, 1, 1}), spot({0, 0, 1}, {0, 0, -1}, 10, 20, {1, 1, 1}), sun,
+                       luminaire({0, 0, 1}, "down.ies"), sky(sc::Light::SkyModel::Overcast, 100)};
+  const sc::Scene s(s_d);
   const sv::detail::Emitters e(s);
   ASSERT_EQ(e.size(), 6u);
   const sv::EmitterType expected[] = {sv::EmitterType::Area,          sv::EmitterType::DeltaPosition,
@@ -507,18 +507,17 @@ TEST(Lights, EveryKindDeclaresItsTypeAndEscapingRaysSeeTheInfiniteOnes) {
   // An escaping ray sees the overcast sky's luminance (any length of direction), nothing
   // below the horizon; the parallel light is a delta: no ray sees it.
   for (const sc::Vec3 d : {sc::Vec3{0, 0, 2}, sc::Vec3{1, 0, 1}, sc::Vec3{0, 1, -0.5}, sc::Vec3{0, 0, -1}})
-    EXPECT_EQ(e.escaped(d), sc::sky_radiance(s.light_sources[4], (1 / sc::length(d)) * d));
-  s.light_sources.pop_back();
-  s.finalize();
-  EXPECT_EQ(sv::detail::Emitters(s).escaped({0, 0, -1}), sc::Color{});
+    EXPECT_EQ(e.escaped(d), sc::sky_radiance(s.light_sources()[4], (1 / sc::length(d)) * d));
+  s_d.light_sources.pop_back();
+  EXPECT_EQ(sv::detail::Emitters(sc::Scene(s_d)).escaped({0, 0, -1}), sc::Color{});
 }
 
 // A downlight's table (gamma 0-90) sends no particle upward, and its births are the same
 // for the same coordinates (sincos_2pi and Newton's iterations: no libm).
 TEST(Lights, AGoniometricLightsBirthsStayInsideItsTable) {
-  sc::Scene s = floor_scene(1, 1, 0.5);
-  s.light_sources = {luminaire({0, 0, 1}, "down.ies")};
-  s.finalize();
+  sc::SceneDescription s_d = floor_scene(1, 1, 0.5);
+  s_d.light_sources = {luminaire({0, 0, 1}, "down.ies")};
+  sc::Scene s(std::move(s_d));
   const sv::detail::Emitters e(s);
   ASSERT_EQ(e.ref(0).kind, sv::EmitterKind::Goniometric);
   for (int i = 0; i < 4096; ++i) {
@@ -531,15 +530,17 @@ TEST(Lights, AGoniometricLightsBirthsStayInsideItsTable) {
   }
 }
 
-// Every rule evaluates each delta light at every eye sample// Every rule evaluates each delta light at every eye sample, once,
+// Every rule evaluates each delta light at every eye sample, once,
 // with the weight of the light samples it stands for; the rule's own choice is among the other emitters.
 TEST(LightRules, DeltaLightsAreEvaluatedAtEverySample) {
-  sc::Scene s = qmcrad::test::data_scene("office");
-  s.light_sources = {point(s.bounds.centre(), {1, 1, 1}), spot(s.bounds.centre(), {0, -1, 0}, 10, 30, {1, 1, 1})};
-  s.finalize();
+  const sc::Scene office = qmcrad::test::data_scene("office");
+  sc::SceneDescription s_d = office.description();
+  const sc::Vec3 centre = office.bounds().centre();
+  s_d.light_sources = {point(centre, {1, 1, 1}), spot(centre, {0, -1, 0}, 10, 30, {1, 1, 1})};
+  sc::Scene s(std::move(s_d));
   const sv::detail::Emitters e(s);
   const std::uint32_t first_delta = static_cast<std::uint32_t>(e.size() - 2);
-  const sc::Vec3 x = s.bounds.centre() + sc::Vec3{0, -0.45 * (s.bounds.hi.y - s.bounds.lo.y), 0}, n{0, 1, 0};
+  const sc::Vec3 x = s.bounds().centre() + sc::Vec3{0, -0.45 * (s.bounds().hi.y - s.bounds().lo.y), 0}, n{0, 1, 0};
   for (const sv::LightChoice choice :
        {sv::LightChoice::All, sv::LightChoice::Stratified, sv::LightChoice::Local, sv::LightChoice::Permutation}) {
     sv::RenderOptions o;

@@ -97,9 +97,9 @@ TEST(Numerics, ReflectanceOneIsRefused) {
   // The series does not converge in a closed scene at rho = 1: default_bounces refuses it
   // (and the MTL reader clamps Kd >= 1 to 0.999 with a warning, tests/scene).
   EXPECT_THROW(sv::default_bounces(1.0), std::invalid_argument);
-  sc::Scene cube = data_scene("cube");
+  sc::SceneDescription cube = data_scene("cube").description();
   cube.materials[0].reflectance = {1, 1, 1};
-  EXPECT_THROW(cube.finalize(), sc::SceneError);
+  EXPECT_THROW((void)sc::Scene(cube), sc::SceneError);
 }
 
 TEST(Numerics, ReflectanceZeroIsEmissionOnly) {
@@ -140,10 +140,10 @@ TEST(Numerics, SameSolutionAtAnyScaleAndPlace) {
     double shift;
   } cases[] = {{1e-3, 0}, {1e4, 0}, {1, 1e5}, {1e-3, 1e5}};
   for (const auto& c : cases) {
-    sc::Scene cube = data_scene("cube");
-    for (auto& v : cube.vertices) v = c.scale * v + sc::Vec3{c.shift, -c.shift, c.shift};
-    sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
-    cube.finalize();
+    sc::SceneDescription cube_d = data_scene("cube").description();
+    for (auto& v : cube_d.vertices) v = c.scale * v + sc::Vec3{c.shift, -c.shift, c.shift};
+    sc::make_analytic(cube_d, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+    sc::Scene cube(std::move(cube_d));
     const auto sol = solve(cube, qmc::SequenceKind::Sobol, 32768, 9);
     ASSERT_TRUE(all_finite(sol));
     double worst = 0;
@@ -162,28 +162,28 @@ TEST(Numerics, TinyAndSliverTrianglesGiveFiniteRadianceAndUnhitOnesAreCounted) {
   // (L = L0) and is counted. A triangle of area fraction a, hit about a / (1 - rho) times
   // per path, needs N >> (1 - rho) / a paths before its estimate means anything: 10^9
   // here for the tiny one.
-  sc::Scene cube = data_scene("cube");
-  const auto base = static_cast<std::uint32_t>(cube.vertices.size());
+  sc::SceneDescription cube_d = data_scene("cube").description();
+  const auto base = static_cast<std::uint32_t>(cube_d.vertices.size());
   const double h = 1e-4, w = std::sqrt(2 * 0.5 * 1e-9);  // legs w: area 1e-9 of a 0.5 m^2 triangle
-  cube.vertices.push_back({0.01, h, 0.01});
-  cube.vertices.push_back({0.01, h, 0.01 + w});
-  cube.vertices.push_back({0.01 + w, h, 0.01});
-  cube.vertices.push_back({0.0001, h, 0.1});
-  cube.vertices.push_back({0.0001, h, 0.9});
-  cube.vertices.push_back({0.0001 + 1e-7, h, 0.5});
+  cube_d.vertices.push_back({0.01, h, 0.01});
+  cube_d.vertices.push_back({0.01, h, 0.01 + w});
+  cube_d.vertices.push_back({0.01 + w, h, 0.01});
+  cube_d.vertices.push_back({0.0001, h, 0.1});
+  cube_d.vertices.push_back({0.0001, h, 0.9});
+  cube_d.vertices.push_back({0.0001 + 1e-7, h, 0.5});
   // Counter-clockwise seen from above (+y): the normal points up.
-  cube.triangles.push_back({base, base + 1, base + 2});
-  cube.triangles.push_back({base + 3, base + 4, base + 5});
-  cube.triangle_material.push_back(cube.triangle_material[0]);
-  cube.triangle_material.push_back(cube.triangle_material[0]);
-  cube.two_sided.push_back(0);
-  cube.two_sided.push_back(0);
-  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
-  cube.finalize();
+  cube_d.triangles.push_back({base, base + 1, base + 2});
+  cube_d.triangles.push_back({base + 3, base + 4, base + 5});
+  cube_d.triangle_material.push_back(cube_d.triangle_material[0]);
+  cube_d.triangle_material.push_back(cube_d.triangle_material[0]);
+  cube_d.two_sided.push_back(0);
+  cube_d.two_sided.push_back(0);
+  sc::make_analytic(cube_d, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::Scene cube(std::move(cube_d));
   const std::size_t tiny = cube.triangle_count() - 2, sliver = cube.triangle_count() - 1;
-  ASSERT_GT(cube.normal[tiny].y, 0.99);
-  ASSERT_GT(cube.normal[sliver].y, 0.99);
-  EXPECT_NEAR(cube.area[tiny] / 0.5, 1e-9, 1e-12);
+  ASSERT_GT(cube.normal()[tiny].y, 0.99);
+  ASSERT_GT(cube.normal()[sliver].y, 0.99);
+  EXPECT_NEAR(cube.area()[tiny] / 0.5, 1e-9, 1e-12);
   for (const std::uint64_t n : {16u, 4096u, 65536u}) {
     const auto sol = solve(cube, qmc::SequenceKind::Sobol, n, 9);
     ASSERT_TRUE(all_finite(sol)) << n;
@@ -280,16 +280,16 @@ TEST(Numerics, TalliesOfABillionDepositsStayExact) {
 }
 
 TEST(Numerics, DegenerateCamerasAreRefusedAndExtremeImageSizesRender) {
-  sc::Scene cube = data_scene("cube");
-  sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
-  cube.finalize();
+  sc::SceneDescription cube_d = data_scene("cube").description();
+  sc::make_analytic(cube_d, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::Scene cube(std::move(cube_d));
   const sc::RayCaster caster(cube);
   const auto sol = solve(cube, qmc::SequenceKind::Sobol, 4096, 9);
   sv::RenderOptions o;
   o.spp = 1;
   o.gather = 1;
   o.threads = 2;
-  sc::Camera cam = cube.cameras.front();
+  sc::Camera cam = cube.cameras().front();
   sc::Camera zero_fov = cam;
   zero_fov.fov_y = 0;
   EXPECT_THROW(sv::render(cube, caster, sol, zero_fov, o), sc::SceneError);

@@ -41,19 +41,28 @@ TEST(Particle, TheLightGuidePicksWhatABinarySearchPicks) {
   // Lights of powers spread over 10 decades, some dark (the last too), a few equal: the
   // guide table's answer against std::upper_bound on the same cdf, for random u and u at
   // every cdf step.
-  sc::Scene s = qmcrad::test::data_scene("living-room");
-  sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  // Each triangle a material of its own, its emission scaled: powers over 10 decades, a
+  // few equal, and some (the last too) at 1e-320, a subnormal whose weight leaves the
+  // cdf's sum where it was: an empty interval, as powers that underflowed give.
+  sc::SceneDescription d = qmcrad::test::data_scene("living-room").description();
+  sc::make_analytic(d, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u01(0, 1);
-  for (std::size_t k = 0; k < s.light_power.size(); ++k) {
-    const double f = k % 17 == 0 || k + 1 == s.light_power.size() ? 0.0 : k % 5 == 0 ? 1.0 : std::pow(10.0, -10 * u01(rng));
-    s.light_power[k] = {f * s.light_power[k].r, f * s.light_power[k].g, f * s.light_power[k].b};
+  for (std::size_t t = 0; t < d.triangles.size(); ++t) {
+    const double f = t % 17 == 0 || t + 1 == d.triangles.size() ? 1e-320 : t % 5 == 0 ? 1.0 : std::pow(10.0, -10 * u01(rng));
+    sc::Material m = d.materials[d.triangle_material[t]];
+    m.name += " " + std::to_string(t);
+    m.emission = f * m.emission;
+    d.triangle_material[t] = static_cast<std::uint32_t>(d.materials.size());
+    d.materials.push_back(m);
   }
+  const sc::Scene s(std::move(d));
+  ASSERT_EQ(s.lights().size(), s.triangle_count());
   const sv::detail::PowerTable lights(s);
   const sc::Color total = lights.total_power();
   std::vector<double> cdf;
   double sum = 0;
-  for (const auto& p : s.light_power) cdf.push_back(sum += p.r / total.r + p.g / total.g + p.b / total.b);
+  for (const auto& p : s.light_power()) cdf.push_back(sum += p.r / total.r + p.g / total.g + p.b / total.b);
   std::vector<double> us{0.0, std::nextafter(1.0, 0.0)};
   for (int k = 0; k < 100000; ++k) us.push_back(u01(rng));
   for (const double c : cdf) us.push_back(std::min(c / sum, std::nextafter(1.0, 0.0)));
@@ -63,7 +72,7 @@ TEST(Particle, TheLightGuidePicksWhatABinarySearchPicks) {
     k = std::min(k, cdf.size() - 1);
     while (k > 0 && !(cdf[k] > cdf[k - 1])) --k;  // the one rule (cumulative_table.hpp): never an empty interval
     ASSERT_EQ(lights.pick(u).emitter, k) << "u = " << u;
-    ASSERT_EQ(lights.pick(u).ref.index, s.lights[k]) << "u = " << u;
+    ASSERT_EQ(lights.pick(u).ref.index, s.lights()[k]) << "u = " << u;
   }
 }
 
@@ -245,13 +254,14 @@ TEST(Particle, RouletteIsUnbiasedAndMirrorsKeepTheFurnace) {
   // relative spread ~3e-3; 1e-2 is over three standard deviations.
   EXPECT_NEAR(mean_radiance(cube, sol).r, 1.0, 1e-2);
   // A perfect mirror wall: the diffuse walls still see L = 1 everywhere.
-  sc::Scene mirrored = data_scene("cube");
-  for (std::size_t t = 0; t < mirrored.triangle_count(); ++t)
-    if (mirrored.normal[t].x > 0.5) {  // the x = 0 wall
-      mirrored.materials.push_back({"mirror", sc::MaterialKind::Mirror, {1, 1, 1}, {}});
-      mirrored.triangle_material[t] = static_cast<std::uint32_t>(mirrored.materials.size() - 1);
+  const sc::Scene plain = data_scene("cube");
+  sc::SceneDescription mirrored_d = plain.description();
+  for (std::size_t t = 0; t < plain.triangle_count(); ++t)
+    if (plain.normal()[t].x > 0.5) {  // the x = 0 wall
+      mirrored_d.materials.push_back({"mirror", sc::MaterialKind::Mirror, {1, 1, 1}, {}});
+      mirrored_d.triangle_material[t] = static_cast<std::uint32_t>(mirrored_d.materials.size() - 1);
     }
-  mirrored.finalize();
+  sc::Scene mirrored(std::move(mirrored_d));
   sc::make_analytic(mirrored, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
   const auto m = solve(mirrored, qmc::SequenceKind::Sobol, 100000, 40);
   EXPECT_NEAR(mean_radiance(mirrored, m).r, 1.0, 1e-3);  // the truncation bias is 0.5^40; 1e-3 allows the noise of mirror paths
@@ -283,13 +293,13 @@ TEST(Particle, ParallelSquaresGiveTheFormFactor) {
   // An emitting unit square (L0 = 1, rho = 0) facing a receiving one (rho = 0.5) at
   // distance 1: the receiver's reflected radiance is rho L0 F with F the form factor of
   // directly opposed squares (X = Y = 1, Howell C-11): open scene, one bounce.
-  sc::Scene s;
-  s.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  s.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
-  s.materials = {{"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}},
-                 {"wall", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
-  s.triangle_material = {0, 0, 1, 1};
-  s.finalize();
+  sc::SceneDescription s_d;
+  s_d.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  s_d.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
+  s_d.materials = {{"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}},
+                   {"wall", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
+  s_d.triangle_material = {0, 0, 1, 1};
+  sc::Scene s(std::move(s_d));
   const double x = 1, y = 1;
   const double f = 2 / (M_PI * x * y) *
                    (std::log(std::sqrt((1 + x * x) * (1 + y * y) / (1 + x * x + y * y))) +
@@ -321,12 +331,12 @@ TEST(Particle, LargeScenesBufferDepositsWithTheSameResult) {
   // (particle.hpp): the cube with every face a 70 x 70 grid (58800 triangles). The result is
   // the same integers for 1 and 3 threads and split runs, and the furnace stays exact on
   // average (every path deposits sum rho^j wherever it goes).
-  sc::Scene s = data_scene("cube");
-  const sc::Scene coarse = s;
-  s.vertices.clear();
-  s.triangles.clear();
-  s.triangle_material.clear();
-  s.two_sided.clear();
+  sc::SceneDescription s_d = data_scene("cube").description();
+  const sc::Scene coarse(s_d);
+  s_d.vertices.clear();
+  s_d.triangles.clear();
+  s_d.triangle_material.clear();
+  s_d.two_sided.clear();
   constexpr std::uint32_t g = 70;
   for (std::size_t t = 0; t < coarse.triangle_count(); t += 2) {  // the cube's faces are triangle pairs
     // The face's quad: the first triangle's corners a, b, c and the fourth corner.
@@ -338,7 +348,7 @@ TEST(Particle, LargeScenesBufferDepositsWithTheSameResult) {
     }
     // a-b-c-d is not necessarily a cycle; order the quad around its centre, keeping the
     // face's winding (its normal).
-    const sc::Vec3 n = coarse.normal[t];
+    const sc::Vec3 n = coarse.normal()[t];
     std::array<sc::Vec3, 4> q{a, b, c, d};
     const sc::Vec3 centre = 0.25 * (a + b + c + d);
     const sc::Vec3 e0 = q[0] - centre, e1 = sc::cross(n, e0);
@@ -346,28 +356,28 @@ TEST(Particle, LargeScenesBufferDepositsWithTheSameResult) {
       return std::atan2(sc::dot(x - centre, e1), sc::dot(x - centre, e0)) <
              std::atan2(sc::dot(y - centre, e1), sc::dot(y - centre, e0));
     });
-    const auto base = static_cast<std::uint32_t>(s.vertices.size());
+    const auto base = static_cast<std::uint32_t>(s_d.vertices.size());
     for (std::uint32_t i = 0; i <= g; ++i)
       for (std::uint32_t j = 0; j <= g; ++j) {
         const double x = double(i) / g, y = double(j) / g;
-        s.vertices.push_back((1 - x) * (1 - y) * q[0] + x * (1 - y) * q[1] + x * y * q[2] + (1 - x) * y * q[3]);
+        s_d.vertices.push_back((1 - x) * (1 - y) * q[0] + x * (1 - y) * q[1] + x * y * q[2] + (1 - x) * y * q[3]);
       }
     for (std::uint32_t i = 0; i < g; ++i)
       for (std::uint32_t j = 0; j < g; ++j) {
         const std::uint32_t v00 = base + i * (g + 1) + j, v10 = v00 + g + 1, v11 = v10 + 1, v01 = v00 + 1;
-        s.triangles.push_back({v00, v10, v11});
-        s.triangles.push_back({v00, v11, v01});
+        s_d.triangles.push_back({v00, v10, v11});
+        s_d.triangles.push_back({v00, v11, v01});
         for (int k = 0; k < 2; ++k) {
-          s.triangle_material.push_back(coarse.triangle_material[t]);
-          s.two_sided.push_back(0);
+          s_d.triangle_material.push_back(coarse.triangle_material()[t]);
+          s_d.two_sided.push_back(0);
         }
       }
   }
-  sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
-  s.finalize();
+  sc::make_analytic(s_d, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  sc::Scene s(std::move(s_d));
   ASSERT_EQ(s.triangle_count(), 6u * 2 * g * g);
   for (std::size_t t = 0; t < s.triangle_count(); ++t)
-    ASSERT_NEAR(sc::dot(s.normal[t], coarse.normal[2 * (t / (2 * g * g))]), 1, 1e-9);
+    ASSERT_NEAR(sc::dot(s.normal()[t], coarse.normal()[2 * (t / (2 * g * g))]), 1, 1e-9);
   const auto one = solve(s, qmc::SequenceKind::Sobol, 20000, 6, 1);
   const auto three = solve(s, qmc::SequenceKind::Sobol, 20000, 6, 3);
   EXPECT_TRUE(one.tallies == three.tallies);
@@ -449,7 +459,7 @@ TEST(ElementPass, ElementsShareOutTheirTriangleExactly) {
     worst = std::max(worst, std::abs((sol.emitted[i] + sol.reflected[i]).max() - 1));
     area += sol.area[i];
   }
-  EXPECT_NEAR(area, s.total_area, 1e-12 * s.total_area);
+  EXPECT_NEAR(area, s.total_area(), 1e-12 * s.total_area());
   // The worst of the 192 elements was 2.9% off at 10^5 paths and 1.5% at 4 x 10^5 (it
   // halves as N quadruples, as noise does): 3% is twice what noise gives here, while a
   // deposit in the wrong element (an element of the neighbouring quarter, a quarter of
@@ -467,7 +477,7 @@ TEST(ElementPass, TwoSidedElementsHaveBacksOfTheirOwn) {
   const sv::ParticlePass plain(s, caster), fine(s, caster, &mesh);
   const sv::SurfaceMap back(s, mesh);
   std::size_t two_sided = 0;
-  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) two_sided += s.two_sided[t] ? 1u : 0u;
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) two_sided += s.two_sided()[t] ? 1u : 0u;
   ASSERT_GT(two_sided, 0u);
   EXPECT_EQ(fine.surfaces(), mesh.size() + 4 * two_sided);
   const qmc::Sequence seq = sv::walk_sequence("sobol", sv::walk_dimensions(6), 0, 20000);
@@ -476,7 +486,7 @@ TEST(ElementPass, TwoSidedElementsHaveBacksOfTheirOwn) {
   fine.trace(seq, {6}, 0, 20000, 2, parts);
   std::size_t checked = 0;
   for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
-    if (!s.two_sided[t]) continue;
+    if (!s.two_sided()[t]) continue;
     std::array<sv::Tally, 3> sum{};
     for (std::uint32_t i = mesh.first(t); i < mesh.first(t + 1); ++i)
       for (std::size_t c = 0; c < 3; ++c) sum[c] += parts.incoming[back.back(i)][c];

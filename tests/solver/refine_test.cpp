@@ -124,7 +124,7 @@ TEST(Refine, AShadowGetsFineAndTheBudgetHolds) {
   // light (uniform: it receives little, and evenly) is not split deeply.
   std::size_t floor = 0;
   for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
-    if (s.normal[t].y > 0.99 && s.vertex(t, 0).y < 1e-6) floor += mesh.first(t + 1) - mesh.first(t);
+    if (s.normal()[t].y > 0.99 && s.vertex(t, 0).y < 1e-6) floor += mesh.first(t + 1) - mesh.first(t);
   EXPECT_GT(floor, 50u);
   EXPECT_GT(mesh.size(), 200u);
   for (const std::uint64_t budget : {std::uint64_t{46}, std::uint64_t{100}, std::uint64_t{300}}) {
@@ -186,7 +186,7 @@ sv::Solution refined_solution(const sc::Scene& s, std::uint32_t bounces, std::ui
 }
 
 // Triangle (a, b, c) wound so that its normal points to the side where inside() holds.
-void add_facing(sc::Scene& s, sc::Vec3 a, sc::Vec3 b, sc::Vec3 c, const std::function<bool(sc::Vec3)>& inside) {
+void add_facing(sc::SceneDescription& s, sc::Vec3 a, sc::Vec3 b, sc::Vec3 c, const std::function<bool(sc::Vec3)>& inside) {
   const sc::Vec3 n = sc::cross(b - a, c - a);
   const sc::Vec3 centre = (1.0 / 3) * (a + b + c);
   const sc::Vec3 probe = centre + (1e-3 / sc::length(n)) * n;
@@ -209,7 +209,7 @@ void add_facing(sc::Scene& s, sc::Vec3 a, sc::Vec3 b, sc::Vec3 c, const std::fun
 // ((0..2, 0..1) and (0..1, 1..2)); every face a unit quad of two triangles (no T-junction),
 // facing in.
 sc::Scene l_shaped_room() {
-  sc::Scene s;
+  sc::SceneDescription s;
   s.materials.push_back({});
   s.materials[0].name = "white";
   const double px[8] = {0, 1, 2, 2, 1, 1, 0, 0}, pz[8] = {0, 0, 0, 1, 1, 2, 2, 1};
@@ -228,8 +228,9 @@ sc::Scene l_shaped_room() {
                               {{0, y, 1}, {1, y, 1}, {1, y, 2}, {0, y, 2}}};
     for (const auto& r : q) add_facing(s, r[0], r[1], r[2], inside), add_facing(s, r[0], r[2], r[3], inside);
   }
-  sc::make_analytic(s, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
-  return s;
+  sc::Scene room(std::move(s));
+  sc::make_analytic(room, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
+  return room;
 }
 
 }  // namespace
@@ -248,20 +249,23 @@ TEST(Refine, TheFurnaceIsExactPerElementInHardRooms) {
   }
   rooms.emplace_back("l-shaped", l_shaped_room());
   {
-    sc::Scene cube = data_scene("cube");
+    const sc::Scene base = data_scene("cube");
     sc::Material mirror;
     mirror.name = "mirror";
     mirror.kind = sc::MaterialKind::Mirror;
     mirror.reflectance = {1, 1, 1};
-    cube.materials.push_back(mirror);
-    for (std::size_t t = 0; t < cube.triangle_count(); ++t)
-      if (cube.normal[t].x > 0.99) cube.triangle_material[t] = static_cast<std::uint32_t>(cube.materials.size() - 1);
+    sc::SceneDescription d = base.description();
+    d.materials.push_back(mirror);
+    for (std::size_t t = 0; t < base.triangle_count(); ++t)
+      if (base.normal()[t].x > 0.99) d.triangle_material[t] = static_cast<std::uint32_t>(d.materials.size() - 1);
+    sc::Scene cube(std::move(d));
     sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     rooms.emplace_back("mirror wall", std::move(cube));
   }
   {
-    sc::Scene cube = data_scene("cube");
-    for (auto& v : cube.vertices) v = v + sc::Vec3{1e5, -1e5, 1e5};
+    sc::SceneDescription d = data_scene("cube").description();
+    for (auto& v : d.vertices) v = v + sc::Vec3{1e5, -1e5, 1e5};
+    sc::Scene cube(std::move(d));
     sc::make_analytic(cube, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5});
     rooms.emplace_back("far cube", std::move(cube));
   }

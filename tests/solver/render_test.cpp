@@ -64,7 +64,7 @@ TEST(Render, FurnaceIsOneInEveryPixel) {
   // solid-angle samples each: L0 = 0.5 exactly; direct = 0.25 to ~1e-3 (a smooth
   // integral over a (0,2)-net of 16); indirect = rho x L_A ~ 0.25 (the solution's
   // per-triangle error at 10^6 paths is ~1e-3; 16 x 4 x 9 gather rays average it).
-  const auto img = sv::render(cube, caster, sol, cube.cameras[0],
+  const auto img = sv::render(cube, caster, sol, cube.cameras()[0],
                               {.width = 32,
                                .height = 32,
                                .spp = 4,
@@ -81,7 +81,7 @@ TEST(Render, FurnaceIsOneInEveryPixel) {
   RecordProperty("worst_pixel_error", std::to_string(worst));
   // The paper's per-pixel light permutation: exact on average (the mean over 1024 pixels
   // to 3e-3) and in the median pixel (to 2%), with a tail where lights change fast.
-  const auto perm = sv::render(cube, caster, sol, cube.cameras[0],
+  const auto perm = sv::render(cube, caster, sol, cube.cameras()[0],
                                {.width = 32,
                                 .height = 32,
                                 .spp = 12,
@@ -105,7 +105,7 @@ TEST(Render, IrradianceInTheFurnaceIsPiInEveryPixel) {
   const sc::Scene& cube = furnace_cube();
   const sv::Solution& sol = furnace_solution();
   const sc::RayCaster caster(cube);
-  const auto img = sv::render(cube, caster, sol, cube.cameras[0],
+  const auto img = sv::render(cube, caster, sol, cube.cameras()[0],
                               {.width = 32,
                                .height = 32,
                                .spp = 4,
@@ -120,10 +120,10 @@ TEST(Render, IrradianceInTheFurnaceIsPiInEveryPixel) {
   EXPECT_NEAR(mean(img.rgb, 0), 1.0, 5e-3);
   // With a reflectance of 0.5 the radiance of a non-emitting view would be half of it:
   // irradiance does not depend on the surface's own reflectance or emission.
-  sc::Scene dark = cube;
-  for (sc::Material& m : dark.materials) m.reflectance = {0.1, 0.1, 0.1};
-  dark.finalize();
-  const auto same = sv::render(dark, caster, sol, cube.cameras[0],
+  sc::SceneDescription dark_d = cube.description();
+  for (sc::Material& m : dark_d.materials) m.reflectance = {0.1, 0.1, 0.1};
+  sc::Scene dark(std::move(dark_d));
+  const auto same = sv::render(dark, caster, sol, cube.cameras()[0],
                                {.width = 8,
                                 .height = 8,
                                 .spp = 4,
@@ -132,7 +132,7 @@ TEST(Render, IrradianceInTheFurnaceIsPiInEveryPixel) {
                                 .light_choice = sv::LightChoice::All,
                                 .irradiance = true,
                                 .threads = 2});
-  const auto ref = sv::render(cube, caster, sol, cube.cameras[0],
+  const auto ref = sv::render(cube, caster, sol, cube.cameras()[0],
                               {.width = 8,
                                .height = 8,
                                .spp = 4,
@@ -149,16 +149,16 @@ TEST(Render, DirectLightMatchesTheFormFactor) {
   // camera between them looks straight down at the point under the light's centre. The
   // floor's radiance there is rho L0 F with F the point-to-square form factor (four
   // corner rectangles of X = Y = 1/2). A 2-degree view keeps F constant to 1e-4.
-  sc::Scene s;
-  s.vertices = {{-50, 0, -50},   {50, 0, -50},   {50, 0, 50},   {-50, 0, 50},
-                {-0.5, 1, -0.5}, {0.5, 1, -0.5}, {0.5, 1, 0.5}, {-0.5, 1, 0.5}};
-  s.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}};
-  s.materials = {{"floor", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}},
-                 {"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}}};
-  s.triangle_material = {0, 0, 1, 1};
-  s.finalize();
-  ASSERT_GT(s.normal[0].y, 0);
-  ASSERT_LT(s.normal[2].y, 0);
+  sc::SceneDescription s_d;
+  s_d.vertices = {{-50, 0, -50},   {50, 0, -50},   {50, 0, 50},   {-50, 0, 50},
+                  {-0.5, 1, -0.5}, {0.5, 1, -0.5}, {0.5, 1, 0.5}, {-0.5, 1, 0.5}};
+  s_d.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}};
+  s_d.materials = {{"floor", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}},
+                   {"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}}};
+  s_d.triangle_material = {0, 0, 1, 1};
+  sc::Scene s(std::move(s_d));
+  ASSERT_GT(s.normal()[0].y, 0);
+  ASSERT_LT(s.normal()[2].y, 0);
   sv::Solution zero;
   zero.emitted.assign(4, {});
   zero.reflected.assign(4, {});
@@ -174,13 +174,14 @@ TEST(Render, DirectLightMatchesTheFormFactor) {
 TEST(Render, MirrorShowsTheWallItFaces) {
   // A closed box: the x = 0 wall a mirror (reflectance 0.9), the x = 1 wall emits red,
   // everything black. Looking at the mirror shows 0.9 x the red wall.
-  sc::Scene s = qmcrad::test::data_scene("cube");
-  s.materials = {{"black", sc::MaterialKind::Diffuse, {0, 0, 0}, {}},
-                 {"red", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 0, 0}},
-                 {"mirror", sc::MaterialKind::Mirror, {0.9, 0.9, 0.9}, {}}};
-  for (std::size_t t = 0; t < s.triangle_count(); ++t)
-    s.triangle_material[t] = s.normal[t].x > 0.5 ? 2u : s.normal[t].x < -0.5 ? 1u : 0u;
-  s.finalize();
+  const sc::Scene cube = qmcrad::test::data_scene("cube");
+  sc::SceneDescription s_d = cube.description();
+  s_d.materials = {{"black", sc::MaterialKind::Diffuse, {0, 0, 0}, {}},
+                   {"red", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 0, 0}},
+                   {"mirror", sc::MaterialKind::Mirror, {0.9, 0.9, 0.9}, {}}};
+  for (std::size_t t = 0; t < cube.triangle_count(); ++t)
+    s_d.triangle_material[t] = cube.normal()[t].x > 0.5 ? 2u : cube.normal()[t].x < -0.5 ? 1u : 0u;
+  sc::Scene s(std::move(s_d));
   const auto sol = solve(s, 10000, 4);
   const sc::RayCaster caster(s);
   const auto img = sv::render(s, caster, sol, camera({0.8, 0.5, 0.5}, {0, 0.5, 0.5}, 20, 16), {.spp = 4, .gather = 4});
@@ -209,14 +210,14 @@ TEST(Render, NeighbourReuseLowersVarianceKeepsMeanAndEdges) {
   // No blur across an edge: a wall of two triangles, rho 0.8 and 0.1. A pixel's indirect
   // light is its own triangle's rho times gathered radiance, so the dark side's pixels
   // never rise towards the bright side's.
-  sc::Scene two = s;
-  two.materials.push_back({"bright", sc::MaterialKind::Diffuse, {0.8, 0.8, 0.8}, {}});
-  two.materials.push_back({"dark", sc::MaterialKind::Diffuse, {0.1, 0.1, 0.1}, {}});
+  sc::SceneDescription two_d = s.description();
+  two_d.materials.push_back({"bright", sc::MaterialKind::Diffuse, {0.8, 0.8, 0.8}, {}});
+  two_d.materials.push_back({"dark", sc::MaterialKind::Diffuse, {0.1, 0.1, 0.1}, {}});
   const auto hit = caster.intersect({cam.eye, cam.look_at - cam.eye});
   ASSERT_TRUE(hit.hit());
-  two.triangle_material[hit.triangle] = static_cast<std::uint32_t>(two.materials.size() - 2);
-  two.triangle_material[hit.triangle ^ 1] = static_cast<std::uint32_t>(two.materials.size() - 1);  // its quad partner
-  two.finalize();
+  two_d.triangle_material[hit.triangle] = static_cast<std::uint32_t>(two_d.materials.size() - 2);
+  two_d.triangle_material[hit.triangle ^ 1] = static_cast<std::uint32_t>(two_d.materials.size() - 1);  // its quad partner
+  sc::Scene two(std::move(two_d));
   const sc::RayCaster caster2(two);
   const auto edge = sv::render(two, caster2, sol, cam, {.spp = 4, .gather = 8, .direct = false, .threads = 2});
   double lo = 1e9, hi = 0;
@@ -234,8 +235,8 @@ TEST(Render, SameImageForAnyThreadCount) {
   const sc::Scene s = qmcrad::test::data_scene("cornell-box-mirror");
   const auto sol = solve(s, 20000, 6);
   const sc::RayCaster caster(s);
-  const auto one = sv::render(s, caster, sol, s.cameras[0], {.width = 24, .height = 24, .spp = 2, .gather = 4, .threads = 1});
-  const auto three = sv::render(s, caster, sol, s.cameras[0], {.width = 24, .height = 24, .spp = 2, .gather = 4, .threads = 3});
+  const auto one = sv::render(s, caster, sol, s.cameras()[0], {.width = 24, .height = 24, .spp = 2, .gather = 4, .threads = 1});
+  const auto three = sv::render(s, caster, sol, s.cameras()[0], {.width = 24, .height = 24, .spp = 2, .gather = 4, .threads = 3});
   EXPECT_EQ(one.rgb, three.rgb);
 }
 
@@ -249,7 +250,7 @@ TEST(Render, EveryLightChoiceIsUnbiasedInTheFurnace) {
   const sc::RayCaster caster(cube);
   for (const sv::LightChoice c : {sv::LightChoice::Auto, sv::LightChoice::All, sv::LightChoice::Local,
                                   sv::LightChoice::Stratified, sv::LightChoice::Permutation}) {
-    const auto img = sv::render(cube, caster, sol, cube.cameras[0],
+    const auto img = sv::render(cube, caster, sol, cube.cameras()[0],
                                 {.width = 32, .height = 32, .spp = 8, .gather = 4, .light_choice = c, .threads = 2});
     EXPECT_EQ(img.stats.light_choice, c == sv::LightChoice::Auto ? sv::LightChoice::All : c);
     double sq = 0;
@@ -277,7 +278,7 @@ TEST(Render, AdaptiveOversamplingSpendsItsSamplesOnEdgesAndConverges) {
   sv::RenderOptions adaptive = fixed;
   adaptive.max_spp = 512;
   adaptive.pixel_error = 0.03;
-  const auto a = sv::render(s, caster, sol, s.cameras[0], adaptive);
+  const auto a = sv::render(s, caster, sol, s.cameras()[0], adaptive);
   EXPECT_GT(a.stats.rounds, 0u);
   EXPECT_EQ(a.stats.max_spp, 512u);  // the light's edges
   const double mean_spp = static_cast<double>(a.stats.samples) / 576.0;
@@ -285,14 +286,14 @@ TEST(Render, AdaptiveOversamplingSpendsItsSamplesOnEdgesAndConverges) {
   EXPECT_EQ(a.stats.eye_rays, a.stats.samples);  // no mirror: one eye ray a sample
   // The same for any thread count.
   adaptive.threads = 3;
-  EXPECT_EQ(sv::render(s, caster, sol, s.cameras[0], adaptive).rgb, a.rgb);
+  EXPECT_EQ(sv::render(s, caster, sol, s.cameras()[0], adaptive).rgb, a.rgb);
   // Closer to a 2048-sample image than a fixed render with as many samples in all.
   sv::RenderOptions converged = fixed;
   converged.spp = 2048;
-  const auto ref = sv::render(s, caster, sol, s.cameras[0], converged);
+  const auto ref = sv::render(s, caster, sol, s.cameras()[0], converged);
   sv::RenderOptions same = fixed;
   same.spp = static_cast<std::uint32_t>(std::ceil(mean_spp));
-  const auto f = sv::render(s, caster, sol, s.cameras[0], same);
+  const auto f = sv::render(s, caster, sol, s.cameras()[0], same);
   const auto err = [&](const std::vector<float>& img) {
     double sq = 0;
     for (std::size_t k = 0; k < img.size(); ++k) {
@@ -308,20 +309,20 @@ TEST(Render, AdaptiveOversamplingSpendsItsSamplesOnEdgesAndConverges) {
   sv::RenderOptions budget = fixed;
   budget.max_spp = 512;
   budget.seconds = 1e-9;
-  const auto b = sv::render(s, caster, sol, s.cameras[0], budget);
+  const auto b = sv::render(s, caster, sol, s.cameras()[0], budget);
   EXPECT_EQ(b.stats.rounds, 0u);
   sv::RenderOptions lax = fixed;
   lax.max_spp = 512;
   lax.pixel_error = 1e9;
-  EXPECT_EQ(b.rgb, sv::render(s, caster, sol, s.cameras[0], lax).rgb);
+  EXPECT_EQ(b.rgb, sv::render(s, caster, sol, s.cameras()[0], lax).rgb);
   // Bad settings.
   budget.seconds = -1;
-  EXPECT_THROW(sv::render(s, caster, sol, s.cameras[0], budget), std::invalid_argument);
+  EXPECT_THROW(sv::render(s, caster, sol, s.cameras()[0], budget), std::invalid_argument);
   adaptive.pixel_error = 0;
-  EXPECT_THROW(sv::render(s, caster, sol, s.cameras[0], adaptive), std::invalid_argument);
+  EXPECT_THROW(sv::render(s, caster, sol, s.cameras()[0], adaptive), std::invalid_argument);
   adaptive.pixel_error = 0.03;
   adaptive.max_spp = 70000;
-  EXPECT_THROW(sv::render(s, caster, sol, s.cameras[0], adaptive), std::invalid_argument);
+  EXPECT_THROW(sv::render(s, caster, sol, s.cameras()[0], adaptive), std::invalid_argument);
 }
 
 TEST(Render, ShadingNormalsSmoothAFacetedSphere) {
@@ -330,32 +331,32 @@ TEST(Render, ShadingNormalsSmoothAFacetedSphere) {
   // staircase, whose second differences between neighbouring pixels are large at every
   // facet edge; with shading normals (the default crease angle) it is a smooth ramp. The
   // mean stays.
-  sc::Scene s;
+  sc::SceneDescription s_d;
   const int stacks = 16, slices = 32;
   for (int i = 0; i <= stacks; ++i)
     for (int j = 0; j <= slices; ++j) {
       const double theta = M_PI * i / stacks, phi = 2 * M_PI * (j % slices) / slices;
-      s.vertices.push_back(i == 0 || i == stacks
-                               ? sc::Vec3{0, i == 0 ? 1.0 : -1.0, 0}
-                               : sc::Vec3{std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)});
+      s_d.vertices.push_back(i == 0 || i == stacks
+                                 ? sc::Vec3{0, i == 0 ? 1.0 : -1.0, 0}
+                                 : sc::Vec3{std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)});
     }
   auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (slices + 1) + j); };
   for (int i = 0; i < stacks; ++i)
     for (int j = 0; j < slices; ++j) {
-      if (i > 0) s.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j)});
-      if (i < stacks - 1) s.triangles.push_back({at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+      if (i > 0) s_d.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j)});
+      if (i < stacks - 1) s_d.triangles.push_back({at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
     }
-  const auto sphere = static_cast<std::uint32_t>(s.triangles.size());
-  const auto base = static_cast<std::uint32_t>(s.vertices.size());
-  s.vertices.insert(s.vertices.end(), {{-2, 4, -6}, {2, 4, -6}, {2, 4, -2}, {-2, 4, -2}});
-  s.triangles.push_back({base, base + 1, base + 2});
-  s.triangles.push_back({base, base + 2, base + 3});
-  s.materials = {{"white", sc::MaterialKind::Diffuse, {0.8, 0.8, 0.8}, {}},
-                 {"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}}};
-  s.triangle_material.assign(s.triangles.size(), 0);
-  s.triangle_material[sphere] = s.triangle_material[sphere + 1] = 1;
-  s.finalize();
-  ASSERT_LT(s.normal[sphere].y, 0);  // the lamp faces down
+  const auto sphere = static_cast<std::uint32_t>(s_d.triangles.size());
+  const auto base = static_cast<std::uint32_t>(s_d.vertices.size());
+  s_d.vertices.insert(s_d.vertices.end(), {{-2, 4, -6}, {2, 4, -6}, {2, 4, -2}, {-2, 4, -2}});
+  s_d.triangles.push_back({base, base + 1, base + 2});
+  s_d.triangles.push_back({base, base + 2, base + 3});
+  s_d.materials = {{"white", sc::MaterialKind::Diffuse, {0.8, 0.8, 0.8}, {}},
+                   {"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}}};
+  s_d.triangle_material.assign(s_d.triangles.size(), 0);
+  s_d.triangle_material[sphere] = s_d.triangle_material[sphere + 1] = 1;
+  sc::Scene s(std::move(s_d));
+  ASSERT_LT(s.normal()[sphere].y, 0);  // the lamp faces down
   sv::Solution zero;
   zero.emitted.assign(s.triangle_count(), {});
   zero.reflected.assign(s.triangle_count(), {});
@@ -388,15 +389,18 @@ namespace {
 // the rows above 0 and the rows below 1. A 90-degree pinhole at the origin looks down -z;
 // at z = -1 the image row y (row 0 at the top) is at height 1 - 2 y / 16.
 struct EdgeScene {
-  sc::Scene s;
+  static sc::SceneDescription lamp() {
+    const double edge = 1 - 2 * 8.3 / 16;
+    sc::SceneDescription d;
+    d.vertices = {{-20, -3, -1}, {20, -3, -1}, {20, edge, -1}, {-20, edge, -1}};
+    d.triangles = {{0, 1, 2}, {0, 2, 3}};
+    d.materials = {{"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}}};
+    d.triangle_material = {0, 0};
+    return d;
+  }
+  sc::Scene s{lamp()};
   sv::Solution none;
   EdgeScene() {
-    const double edge = 1 - 2 * 8.3 / 16;
-    s.vertices = {{-20, -3, -1}, {20, -3, -1}, {20, edge, -1}, {-20, edge, -1}};
-    s.triangles = {{0, 1, 2}, {0, 2, 3}};
-    s.materials = {{"lamp", sc::MaterialKind::Diffuse, {0, 0, 0}, {1, 1, 1}}};
-    s.triangle_material = {0, 0};
-    s.finalize();
     none.emitted.assign(2, {});
     none.reflected.assign(2, {});
     none.reflected_back.assign(2, {});

@@ -19,12 +19,12 @@ TEST(Replicates, IntervalCoversTheTruthAtTheStatedRate) {
   // Two triangles of area 1 and 3 whose replicates are the truth (1, 2) plus Gaussian
   // noise of standard deviation 0.1 per channel. The half-width must come out near
   // t s / sqrt(R) with s = 0.1 sqrt(3) (Euclidean over RGB), and the mean near the truth.
-  sc::Scene s;
-  s.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 2, 0}, {0, 0, 1}, {3, 0, 1}, {0, 2, 1}};
-  s.triangles = {{0, 1, 2}, {3, 4, 5}};
-  s.materials = {{"m", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {1, 1, 1}}};
-  s.triangle_material = {0, 0};
-  s.finalize();
+  sc::SceneDescription s_d;
+  s_d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 2, 0}, {0, 0, 1}, {3, 0, 1}, {0, 2, 1}};
+  s_d.triangles = {{0, 1, 2}, {3, 4, 5}};
+  s_d.materials = {{"m", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {1, 1, 1}}};
+  s_d.triangle_material = {0, 0};
+  sc::Scene s(std::move(s_d));
   std::mt19937_64 rng(9);
   std::normal_distribution<double> noise(0, 0.1);
   const std::size_t r = 400;

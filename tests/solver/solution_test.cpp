@@ -231,7 +231,7 @@ namespace {
 // scene) and plane here, independently of smooth_radiance's own search. count: how many.
 double t_junction_jump(const sv::SmoothRadiance& sm, const std::vector<sv::Element>& elements, const sc::Scene& s,
                        std::size_t* count) {
-  const double q = 1e-9 * s.bounds.diagonal();
+  const double q = 1e-9 * s.bounds().diagonal();
   std::map<std::array<long long, 3>, std::vector<std::uint32_t>> at;
   for (std::uint32_t v = 0; v < sm.positions.size(); ++v)
     at[{std::llround(sm.positions[v].x / q), std::llround(sm.positions[v].y / q), std::llround(sm.positions[v].z / q)}].push_back(
@@ -253,8 +253,9 @@ double t_junction_jump(const sv::SmoothRadiance& sm, const std::vector<sv::Eleme
           bool same_plane = false;
           for (std::size_t j = 0; j < elements.size() && !same_plane; ++j)
             for (unsigned c = 0; c < 3; ++c)
-              if (sm.corners[j][c] == v && sc::dot(s.normal[elements[j].triangle], s.normal[elements[i].triangle]) > 1 - 1e-9 &&
-                  s.triangle_material[elements[j].triangle] == s.triangle_material[elements[i].triangle])
+              if (sm.corners[j][c] == v &&
+                  sc::dot(s.normal()[elements[j].triangle], s.normal()[elements[i].triangle]) > 1 - 1e-9 &&
+                  s.triangle_material()[elements[j].triangle] == s.triangle_material()[elements[i].triangle])
                 same_plane = true;
           if (!same_plane) continue;
           ++*count;
@@ -275,12 +276,12 @@ TEST(SmoothRadiance, TJunctionsTakeWhatTheCoarseEdgeInterpolates) {
   // triangle 1 whole (L_A = 1). The children's corner at the diagonal's midpoint lies on
   // triangle 1's edge: it takes the mean of the diagonal's ends (each (3/8 + 1/2) / (5/8) =
   // 1.4, the area-weighted mean of the elements there), not the children's 3.
-  sc::Scene s;
-  s.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-  s.triangles = {{0, 1, 2}, {0, 2, 3}};
-  s.materials = {{"grey", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
-  s.triangle_material = {0, 0};
-  s.finalize();
+  sc::SceneDescription s_d;
+  s_d.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  s_d.triangles = {{0, 1, 2}, {0, 2, 3}};
+  s_d.materials = {{"grey", sc::MaterialKind::Diffuse, {0.5, 0.5, 0.5}, {}}};
+  s_d.triangle_material = {0, 0};
+  sc::Scene s(std::move(s_d));
   sv::Solution sol;
   sol.elements = std::vector<sv::Element>{{0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 1, 3}, {1, 0, 0}};
   sol.emitted.assign(5, {});

@@ -21,8 +21,8 @@ TEST(DeltaEStop, DeltaEIsTheAreaWeightedDistanceOverTheLightsEmission) {
   std::vector<sc::Color> a(k), b(k);
   double light_area = 0, total_area = 0;
   for (std::size_t t = 0; t < k; ++t) {
-    total_area += s.area[t];
-    if (s.material_of(t).emission.max() > 0) light_area += s.area[t];
+    total_area += s.area()[t];
+    if (s.material_of(t).emission.max() > 0) light_area += s.area()[t];
   }
   ASSERT_GT(light_area, 0);
   EXPECT_EQ(sv::delta_e(s, a, a), 0);

@@ -44,13 +44,13 @@ sc::Color floor_albedo(double x, double y) {
 constexpr double kLampX = 0.4, kLampY = 0.3, kHeight = 1.0;
 
 sc::Scene lit_floor(const std::string& file) {
-  sc::Scene s = sc::load_scene(std::string(QMCRAD_SCENE_FIXTURES) + "textures/" + file).scene;
+  sc::SceneDescription s_d = sc::load_scene(std::string(QMCRAD_SCENE_FIXTURES) + "textures/" + file).scene.description();
   sc::Light lamp;
   lamp.kind = sc::Light::Kind::Point;
   lamp.position = {kLampX, kLampY, kHeight};
   lamp.intensity = {1, 1, 1};
-  s.light_sources.push_back(lamp);
-  s.finalize();
+  s_d.light_sources.push_back(lamp);
+  sc::Scene s(std::move(s_d));
   return s;
 }
 
@@ -215,14 +215,15 @@ TEST_P(CutOut, LightPassesWhereTheSheetIsClearOnly) {
   // sheet cut out over x < 0 (glTF alphaMode MASK; OBJ map_d), under a lamp at (0, 0, 1)
   // of 1 W/sr: the floor is lit as if nothing were there for x < 0 and dark for x > 0 (the
   // cut's shadow falls on x = 0). The black sheet reflects nothing, so direct light is all.
-  sc::Scene s = fixture_scene(GetParam());
-  ASSERT_TRUE(s.has_cut_outs());
+  const sc::Scene sheet = fixture_scene(GetParam());
+  ASSERT_TRUE(sheet.has_cut_outs());
+  sc::SceneDescription s_d = sheet.description();
   sc::Light lamp;
   lamp.kind = sc::Light::Kind::Point;
   lamp.position = {0, 0, 1};
   lamp.intensity = {1, 1, 1};
-  s.light_sources.push_back(lamp);
-  s.finalize();
+  s_d.light_sources.push_back(lamp);
+  sc::Scene s(std::move(s_d));
   const sc::RayCaster caster(s);
   auto e = [](double x, double y) { return 1.0 / std::pow(x * x + y * y + 1, 1.5); };  // I h / r^3
   const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1 << 18, 2);

@@ -43,28 +43,28 @@ ShadingNormals crease_normals(const Scene& s, double crease_degrees) {
   ShadingNormals out;
   out.corners.resize(n);
   out.smooth.assign(n, 0);
-  for (std::size_t t = 0; t < n; ++t) out.corners[t] = {s.normal[t], s.normal[t], s.normal[t]};
+  for (std::size_t t = 0; t < n; ++t) out.corners[t] = {s.normal()[t], s.normal()[t], s.normal()[t]};
   if (!(crease_degrees > 0)) return out;
   // The file's normals where it gives all three of a triangle's (each turned to the
   // triangle's side: a file may wind its faces against its normals).
   std::vector<std::uint8_t> from_file(n, 0);
-  if (s.corner_normals.size() == n)
+  if (s.corner_normals().size() == n)
     for (std::size_t t = 0; t < n; ++t) {
-      std::array<Vec3, 3> c = s.corner_normals[t];
+      std::array<Vec3, 3> c = s.corner_normals()[t];
       bool all = true;
       for (Vec3& v : c) {
         const double l = length(v);
         all = all && l > 0 && std::isfinite(l);
-        if (all) v = (dot(v, s.normal[t]) < 0 ? -1.0 / l : 1.0 / l) * v;
+        if (all) v = (dot(v, s.normal()[t]) < 0 ? -1.0 / l : 1.0 / l) * v;
       }
       if (!all) continue;
       from_file[t] = 1;
       out.corners[t] = c;
-      for (const Vec3& v : c) out.smooth[t] = out.smooth[t] || !same(v, s.normal[t]);
+      for (const Vec3& v : c) out.smooth[t] = out.smooth[t] || !same(v, s.normal()[t]);
     }
   // The corners at each position: (triangle, corner), 3 t + k; and each corner's angle.
   std::unordered_map<Vec3, std::vector<std::uint32_t>, PositionHash, PositionEqual> at;
-  at.reserve(s.vertices.size());
+  at.reserve(s.vertices().size());
   std::vector<double> angle(3 * n);
   for (std::size_t t = 0; t < n; ++t)
     for (int k = 0; k < 3; ++k) {
@@ -82,9 +82,9 @@ ShadingNormals crease_normals(const Scene& s, double crease_degrees) {
       bool other = false;
       for (const std::uint32_t d : corners) {
         const std::size_t u = d / 3;
-        if (dot(s.normal[u], s.normal[t]) < cos_crease) continue;
-        sum = sum + angle[d] * s.normal[u];
-        other = other || !same(s.normal[u], s.normal[t]);
+        if (dot(s.normal()[u], s.normal()[t]) < cos_crease) continue;
+        sum = sum + angle[d] * s.normal()[u];
+        other = other || !same(s.normal()[u], s.normal()[t]);
       }
       const double l = length(sum);
       if (!other || !(l > 0)) continue;  // only coplanar neighbours: the face's own normal, exactly

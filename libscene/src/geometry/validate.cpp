@@ -21,7 +21,7 @@ constexpr double kDegenerate = 1e-12;
 // Below this fraction of the total area a triangle is "tiny": hit by almost no path.
 constexpr double kTiny = 1e-9;
 
-double tolerance_for(const Scene& s, double requested) { return requested > 0 ? requested : 1e-6 * s.bounds.diagonal(); }
+double tolerance_for(const Scene& s, double requested) { return requested > 0 ? requested : 1e-6 * s.bounds().diagonal(); }
 
 // Disjoint sets with path halving; a union keeps the smaller root.
 struct UnionFind {
@@ -144,10 +144,10 @@ Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions pos
   Sifted out;
   std::map<std::array<std::uint32_t, 3>, std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>>> by_set;
   for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    const auto& tri = s.triangles[t];
+    const auto& tri = s.triangles()[t];
     const std::array<std::uint32_t, 3> w{rep[tri[0]], rep[tri[1]], rep[tri[2]]};
     const bool flat = positions == Positions::Input ? degenerate(s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2))
-                                                    : degenerate(s.vertices[w[0]], s.vertices[w[1]], s.vertices[w[2]]);
+                                                    : degenerate(s.vertices()[w[0]], s.vertices()[w[1]], s.vertices()[w[2]]);
     if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0] || flat) {
       ++out.degenerate;
       continue;
@@ -178,19 +178,19 @@ bool ValidationReport::has_warnings() const {
 
 ValidationReport validate(const Scene& s, const ValidationOptions& options) {
   ValidationReport r;
-  r.vertices = s.vertices.size();
+  r.vertices = s.vertices().size();
   r.triangles = s.triangle_count();
-  r.materials = s.materials.size();
-  r.lights = s.lights.size();
-  r.light_sources = s.light_sources.size();
-  r.total_area = s.total_area;
+  r.materials = s.materials().size();
+  r.lights = s.lights().size();
+  r.light_sources = s.light_sources().size();
+  r.total_area = s.total_area();
   r.weld_tolerance = tolerance_for(s, options.weld_tolerance);
 
-  const auto rep = weld_map(s.vertices, r.weld_tolerance);
+  const auto rep = weld_map(s.vertices(), r.weld_tolerance);
   for (std::uint32_t i = 0; i < rep.size(); ++i) r.duplicate_vertices += rep[i] != i;
 
   for (std::size_t t = 0; t < s.triangle_count(); ++t)
-    if (s.area[t] < kTiny * s.total_area) ++r.tiny_triangles;
+    if (s.area()[t] < kTiny * s.total_area()) ++r.tiny_triangles;
   Sifted sifted = sift(s, rep, Positions::Input);
   const detail::Triangles& welded = sifted.faces;
   const std::vector<std::uint32_t>& origin = sifted.origin;
@@ -211,9 +211,9 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
 
   if (options.self_intersections && !welded.empty()) {
     r.self_intersections_checked = true;
-    for (const auto& [a, b] : detail::self_intersecting_pairs(s.vertices, welded)) {
+    for (const auto& [a, b] : detail::self_intersecting_pairs(s.vertices(), welded)) {
       // Coplanar overlapping faces are coincident rather than crossing.
-      const Vec3 na = s.normal[origin[a]], nb = s.normal[origin[b]];
+      const Vec3 na = s.normal()[origin[a]], nb = s.normal()[origin[b]];
       const double offset = std::abs(dot(s.vertex(origin[b], 0) - s.vertex(origin[a], 0), na));
       if (std::abs(std::abs(dot(na, nb)) - 1) < 1e-12 && offset <= r.weld_tolerance) {
         coincident.insert(origin[a]);
@@ -232,9 +232,9 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
 }
 
 CleanResult clean(const Scene& s, const CleanOptions& options) {
-  CleanResult out;
+  CleanCounts out;
   const double tol = tolerance_for(s, options.weld_tolerance);
-  const auto rep = weld_map(s.vertices, tol);
+  const auto rep = weld_map(s.vertices(), tol);
   for (std::uint32_t i = 0; i < rep.size(); ++i) out.welded_vertices += rep[i] != i;
 
   Sifted sifted = sift(s, rep, Positions::Welded);
@@ -242,10 +242,10 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
   const std::vector<std::uint32_t>& origin = sifted.origin;
   out.dropped_degenerate = sifted.degenerate;
   out.dropped_duplicates = sifted.duplicates;
-  if (tris.empty()) throw detail::invalid({s.source, 0}, "nothing left after clean-up: every face is degenerate");
+  if (tris.empty()) throw detail::invalid({s.source(), 0}, "nothing left after clean-up: every face is degenerate");
 
   // Orient each connected part; keep the winding of the larger area of the input.
-  const auto flipped = detail::orient_soup(s.vertices, tris);
+  const auto flipped = detail::orient_soup(s.vertices(), tris);
   std::vector<std::uint32_t> part(tris.size());
   {
     // Parts: faces joined through shared (welded) edges.
@@ -259,7 +259,7 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
     for (std::uint32_t f = 0; f < tris.size(); ++f) part[f] = parts.find(f);
   }
   std::unordered_map<std::uint32_t, double> flipped_area, kept_area;
-  for (std::uint32_t f = 0; f < tris.size(); ++f) (flipped[f] ? flipped_area : kept_area)[part[f]] += s.area[origin[f]];
+  for (std::uint32_t f = 0; f < tris.size(); ++f) (flipped[f] ? flipped_area : kept_area)[part[f]] += s.area()[origin[f]];
   std::vector<std::uint8_t> turned(tris.size(), 0);
   for (std::uint32_t f = 0; f < tris.size(); ++f) {
     const bool reverse_part = flipped_area[part[f]] > kept_area[part[f]];
@@ -272,43 +272,42 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
   }
 
   // Compact the vertices; carry materials, textures, sidedness, cameras and defaults.
-  Scene& c = out.scene;
-  c.source = s.source;
-  c.materials = s.materials;
-  c.textures = s.textures;
+  SceneDescription c;
+  c.source = s.source();
+  c.materials = s.materials();
+  c.textures = s.textures();
   // Texture coordinates follow their corners when a face is turned.
-  c.texcoords.resize(s.texcoords.size());
-  for (std::size_t set = 0; set < s.texcoords.size(); ++set) {
-    if (s.texcoords[set].size() != s.triangle_count()) continue;
+  c.texcoords.resize(s.texcoords().size());
+  for (std::size_t set = 0; set < s.texcoords().size(); ++set) {
+    if (s.texcoords()[set].size() != s.triangle_count()) continue;
     for (std::uint32_t f = 0; f < tris.size(); ++f) {
-      std::array<TexCoord, 3> k = s.texcoords[set][origin[f]];
+      std::array<TexCoord, 3> k = s.texcoords()[set][origin[f]];
       if (turned[f]) std::swap(k[1], k[2]);
       c.texcoords[set].push_back(k);
     }
   }
-  c.surface_names = s.surface_names;
-  c.cameras = s.cameras;
-  c.solver_defaults = s.solver_defaults;
-  c.render_defaults = s.render_defaults;
-  std::vector<std::uint32_t> remap(s.vertices.size(), kNoVertex);
+  c.surface_names = s.surface_names();
+  c.cameras = s.cameras();
+  c.solver_defaults = s.solver_defaults();
+  c.render_defaults = s.render_defaults();
+  std::vector<std::uint32_t> remap(s.vertices().size(), kNoVertex);
   for (std::uint32_t f = 0; f < tris.size(); ++f) {
     std::array<std::uint32_t, 3> t{};
     for (std::size_t k = 0; k < 3; ++k) {
       std::uint32_t& m = remap[tris[f][k]];
       if (m == kNoVertex) {
         m = static_cast<std::uint32_t>(c.vertices.size());
-        c.vertices.push_back(s.vertices[tris[f][k]]);
+        c.vertices.push_back(s.vertices()[tris[f][k]]);
       }
       t[k] = m;
     }
     c.triangles.push_back(t);
-    c.triangle_material.push_back(s.triangle_material[origin[f]]);
+    c.triangle_material.push_back(s.triangle_material()[origin[f]]);
     c.two_sided.push_back(s.is_two_sided(origin[f]) ? 1 : 0);
-    if (!s.triangle_surface.empty()) c.triangle_surface.push_back(s.triangle_surface[origin[f]]);
+    if (!s.triangle_surface().empty()) c.triangle_surface.push_back(s.triangle_surface()[origin[f]]);
   }
-  out.unused_vertices_removed = s.vertices.size() - out.welded_vertices - c.vertices.size();
-  c.finalize();
-  return out;
+  out.unused_vertices_removed = s.vertices().size() - out.welded_vertices - c.vertices.size();
+  return {Scene(std::move(c)), out};
 }
 
 }  // namespace qmcrad::scene

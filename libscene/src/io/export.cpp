@@ -34,7 +34,7 @@ void write_obj(const Scene& s, const std::string& path) {
   const std::string mtl_path = path.substr(0, path.size() - 4) + ".mtl";
   const std::string mtl_name = mtl_path.substr(mtl_path.find_last_of('/') + 1);
   std::string mtl = "# qmcrad materials\n";
-  for (const Material& m : s.materials) {
+  for (const Material& m : s.materials()) {
     mtl += "newmtl " + m.name + "\n";
     if (m.is_mirror()) {
       mtl += "Kd 0 0 0\nKs " + triple(m.reflectance) + "\nillum 3\n";
@@ -43,16 +43,16 @@ void write_obj(const Scene& s, const std::string& path) {
       if (m.emits()) mtl += "Ke " + triple(m.emission) + "\n";
     }
   }
-  std::string obj = "# qmcrad mesh: " + std::to_string(s.vertices.size()) + " vertices, " + std::to_string(s.triangle_count()) +
+  std::string obj = "# qmcrad mesh: " + std::to_string(s.vertices().size()) + " vertices, " + std::to_string(s.triangle_count()) +
                     " triangles\nmtllib " + mtl_name + "\n";
-  for (const Vec3& v : s.vertices) obj += "v " + g17(v.x) + " " + g17(v.y) + " " + g17(v.z) + "\n";
+  for (const Vec3& v : s.vertices()) obj += "v " + g17(v.x) + " " + g17(v.y) + " " + g17(v.z) + "\n";
   std::uint32_t current = kNoVertex;
   for (std::size_t t = 0; t < s.triangle_count(); ++t) {
-    if (s.triangle_material[t] != current) {
-      current = s.triangle_material[t];
-      obj += "usemtl " + s.materials[current].name + "\n";
+    if (s.triangle_material()[t] != current) {
+      current = s.triangle_material()[t];
+      obj += "usemtl " + s.materials()[current].name + "\n";
     }
-    const auto& tri = s.triangles[t];
+    const auto& tri = s.triangles()[t];
     obj += "f " + std::to_string(tri[0] + 1) + " " + std::to_string(tri[1] + 1) + " " + std::to_string(tri[2] + 1) + "\n";
   }
   write(mtl_path, mtl);
@@ -61,7 +61,7 @@ void write_obj(const Scene& s, const std::string& path) {
 
 }  // namespace
 
-std::string ply_text(const Scene& s, const FaceValues& f) { return ply_text(s.vertices, s.triangles, f); }
+std::string ply_text(const Scene& s, const FaceValues& f) { return ply_text(s.vertices(), s.triangles(), f); }
 
 std::string ply_text(const std::vector<Vec3>& vertices, const std::vector<std::array<std::uint32_t, 3>>& triangles,
                      const FaceValues& f, const std::string& vertex_name, const std::vector<Color>& vertex_values,
@@ -117,7 +117,7 @@ void write_mesh(const Scene& s, const std::string& path) {
   if (ext == ".obj") return write_obj(s, path);
   if (ext == ".glb") return write_glb(gltf_of(s), path);
   if (ext != ".ply") throw detail::unreadable({path, 0}, "cannot write '" + ext + "' files (known: .obj, .glb, .ply)");
-  for (const Material& m : s.materials)
+  for (const Material& m : s.materials())
     if (!m.diffuse() || m.emits())
       throw detail::invalid({path, 0}, "material '" + m.name + "' is a " +
                                            (m.emits() ? "light" : std::string(material_kind_name(m.kind))) +

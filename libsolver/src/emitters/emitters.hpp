@@ -24,20 +24,20 @@ class Emitters {
  public:
   // Every emitting triangle, in the order of scene.lights, then the light sources in
   // theirs. The scene must outlive this.
-  explicit Emitters(const scene::Scene& s) : s_(s), goniometric_(s.light_sources.size()) {
-    for (const scene::Material& m : s.materials) varying_ = varying_ || (m.emits() && (m.emission_map || m.mask));
-    for (std::size_t k = 0; k < s.lights.size(); ++k) {
-      const std::uint32_t t = s.lights[k];
+  explicit Emitters(const scene::Scene& s) : s_(s), goniometric_(s.light_sources().size()) {
+    for (const scene::Material& m : s.materials()) varying_ = varying_ || (m.emits() && (m.emission_map || m.mask));
+    for (std::size_t k = 0; k < s.lights().size(); ++k) {
+      const std::uint32_t t = s.lights()[k];
       const bool two = s.is_two_sided(t);
       refs_.push_back({t, EmitterKind::Triangle, two});
       const double sides = two ? 2.0 : 1.0;
       // Untextured: the scene's light_power; an emission texture's: its bound's (TriangleLights::bound).
       const scene::Color p =
-          s.material_of(t).emission_map ? (std::numbers::pi * s.area[t]) * TriangleLights::bound(s, t) : s.light_power[k];
+          s.material_of(t).emission_map ? (std::numbers::pi * s.area()[t]) * TriangleLights::bound(s, t) : s.light_power()[k];
       power_.push_back(sides * p);
     }
-    for (std::uint32_t k = 0; k < s.light_sources.size(); ++k) {
-      const scene::Light& l = s.light_sources[k];
+    for (std::uint32_t k = 0; k < s.light_sources().size(); ++k) {
+      const scene::Light& l = s.light_sources()[k];
       switch (l.kind) {
         case scene::Light::Kind::Point:
         case scene::Light::Kind::Spot:
@@ -102,10 +102,10 @@ class Emitters {
     switch (e.kind) {
       case EmitterKind::Triangle: return TriangleLights::emit(s_, e.index, e.two_sided, varying_, u0, u1);
       case EmitterKind::Point:
-      case EmitterKind::Spot: return PointLights::emit(s_.light_sources[e.index], u2, u3);
-      case EmitterKind::Directional: return DirectionalLights::emit(s_, s_.light_sources[e.index], u0, u1);
+      case EmitterKind::Spot: return PointLights::emit(s_.light_sources()[e.index], u2, u3);
+      case EmitterKind::Directional: return DirectionalLights::emit(s_, s_.light_sources()[e.index], u0, u1);
       case EmitterKind::Goniometric: {
-        const scene::Light& l = s_.light_sources[e.index];
+        const scene::Light& l = s_.light_sources()[e.index];
         Emission em;
         em.p = l.position;
         em.d = goniometric_[e.index].direction(l, u0, u2, u3);
@@ -114,7 +114,7 @@ class Emitters {
         em.cosine = false;
         return em;
       }
-      case EmitterKind::Sky: return SkyLights::emit(s_, s_.light_sources[e.index], u0, u1, u2, u3);
+      case EmitterKind::Sky: return SkyLights::emit(s_, s_.light_sources()[e.index], u0, u1, u2, u3);
     }
     return {};
   }
@@ -138,9 +138,9 @@ class Emitters {
     switch (e.kind) {
       case EmitterKind::Triangle: return TriangleLights::illuminates(s_, e.index, e.two_sided, x);
       case EmitterKind::Point:
-      case EmitterKind::Spot: return PointLights::illuminates(s_.light_sources[e.index], x);
+      case EmitterKind::Spot: return PointLights::illuminates(s_.light_sources()[e.index], x);
       case EmitterKind::Directional: return true;
-      case EmitterKind::Goniometric: return goniometric_[e.index].illuminates(s_.light_sources[e.index], x);
+      case EmitterKind::Goniometric: return goniometric_[e.index].illuminates(s_.light_sources()[e.index], x);
       case EmitterKind::Sky: return true;
     }
     return false;
@@ -170,13 +170,13 @@ class Emitters {
     switch (refs_[v.emitter].kind) {
       case EmitterKind::Triangle: return TriangleLights::incident(s_, refs_[v.emitter].index, varying_, v, x, u1, u2, epsilon);
       case EmitterKind::Point:
-      case EmitterKind::Spot: return PointLights::incident(s_.light_sources[refs_[v.emitter].index], x);
-      case EmitterKind::Directional: return DirectionalLights::incident(s_, s_.light_sources[refs_[v.emitter].index], x);
+      case EmitterKind::Spot: return PointLights::incident(s_.light_sources()[refs_[v.emitter].index], x);
+      case EmitterKind::Directional: return DirectionalLights::incident(s_, s_.light_sources()[refs_[v.emitter].index], x);
       case EmitterKind::Goniometric: {
         const std::uint32_t k = refs_[v.emitter].index;
-        return goniometric_[k].incident(s_.light_sources[k], x);
+        return goniometric_[k].incident(s_.light_sources()[k], x);
       }
-      case EmitterKind::Sky: return SkyLights::incident(s_, s_.light_sources[refs_[v.emitter].index], x, v.n, u1, u2);
+      case EmitterKind::Sky: return SkyLights::incident(s_, s_.light_sources()[refs_[v.emitter].index], x, v.n, u1, u2);
     }
     return {};
   }
@@ -188,13 +188,13 @@ class Emitters {
     switch (refs_[k].kind) {
       case EmitterKind::Triangle: return TriangleLights::unoccluded(s_, refs_[k].index, x, n);
       case EmitterKind::Point:
-      case EmitterKind::Spot: return PointLights::unoccluded(s_.light_sources[refs_[k].index], x, n);
-      case EmitterKind::Directional: return DirectionalLights::unoccluded(s_.light_sources[refs_[k].index], n);
+      case EmitterKind::Spot: return PointLights::unoccluded(s_.light_sources()[refs_[k].index], x, n);
+      case EmitterKind::Directional: return DirectionalLights::unoccluded(s_.light_sources()[refs_[k].index], n);
       case EmitterKind::Goniometric: {
         const std::uint32_t l = refs_[k].index;
-        return goniometric_[l].unoccluded(s_.light_sources[l], x, n);
+        return goniometric_[l].unoccluded(s_.light_sources()[l], x, n);
       }
-      case EmitterKind::Sky: return SkyLights::unoccluded(s_.light_sources[refs_[k].index], n);
+      case EmitterKind::Sky: return SkyLights::unoccluded(s_.light_sources()[refs_[k].index], n);
     }
     return 0;
   }
@@ -203,7 +203,7 @@ class Emitters {
   // What infinite emitter k sends along the unit direction w (escaped()).
   scene::Color radiance_towards(std::uint32_t k, scene::Vec3 w) const {
     switch (refs_[k].kind) {
-      case EmitterKind::Sky: return SkyLights::radiance(s_.light_sources[refs_[k].index], w);
+      case EmitterKind::Sky: return SkyLights::radiance(s_.light_sources()[refs_[k].index], w);
       case EmitterKind::Triangle:
       case EmitterKind::Point:
       case EmitterKind::Spot:

@@ -121,7 +121,7 @@ struct PointLights {
 struct DirectionalLights {
   static constexpr EmitterType kType = EmitterType::DeltaDirection;
 
-  static double radius(const scene::Scene& s) { return 0.5 * s.bounds.diagonal(); }
+  static double radius(const scene::Scene& s) { return 0.5 * s.bounds().diagonal(); }
 
   static scene::Color power(const scene::Scene& s, const scene::Light& l) {
     const double R = radius(s);
@@ -136,7 +136,7 @@ struct DirectionalLights {
     scene::Vec3 t, b;
     frame(l.direction, t, b);
     Emission e;
-    e.p = s.bounds.centre() - (2 * R) * l.direction + (r * cp) * t + (r * sp) * b;
+    e.p = s.bounds().centre() - (2 * R) * l.direction + (r * cp) * t + (r * sp) * b;
     e.n = l.direction;
     e.d = l.direction;
     e.triangle = kNoTriangle;
@@ -150,7 +150,7 @@ struct DirectionalLights {
     in.delta = true;
     in.direction = -1.0 * l.direction;
     // Past the sphere: |x + t w - c| >= t - |x - c| > R for t = 2 R + |x - c|.
-    in.target = x + (2 * radius(s) + scene::length(x - s.bounds.centre())) * in.direction;
+    in.target = x + (2 * radius(s) + scene::length(x - s.bounds().centre())) * in.direction;
     in.radiance = l.irradiance;
     in.inv_pdf = 1;
     return in;

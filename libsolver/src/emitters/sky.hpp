@@ -65,7 +65,7 @@ struct SkyLights {
     Incident in;
     in.valid = true;
     in.direction = w;
-    in.target = x + (2 * DirectionalLights::radius(s) + scene::length(x - s.bounds.centre())) * w;
+    in.target = x + (2 * DirectionalLights::radius(s) + scene::length(x - s.bounds().centre())) * w;
     in.radiance = L;
     in.inv_pdf = std::numbers::pi / c;
     return in;

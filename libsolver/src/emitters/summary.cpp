@@ -15,7 +15,7 @@ std::vector<LightSummary> light_summary(const scene::Scene& scene) {
       surfaces.flux += emitters.power(k);
       continue;
     }
-    const scene::Light& l = scene.light_sources[e.index];
+    const scene::Light& l = scene.light_sources()[e.index];
     out.push_back({scene::light_kind_name(l.kind), l.name, 1, emitters.power(k)});
   }
   if (surfaces.count) out.insert(out.begin(), surfaces);

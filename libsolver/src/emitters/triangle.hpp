@@ -41,7 +41,7 @@ struct TriangleLights {
       u0 = back ? 2 * u0 - 1 : 2 * u0;
     }
     Emission e{uniform_triangle_point(s.vertex(t, 0), s.vertex(t, 2), s.vertex(t, 1), u0, u1),
-               back ? -1.0 * s.normal[t] : s.normal[t], t};
+               back ? -1.0 * s.normal()[t] : s.normal()[t], t};
     if (!varying) return e;
     const scene::Material& m = s.material_of(t);
     if (m.emission_map || m.mask) {
@@ -67,8 +67,8 @@ struct TriangleLights {
 
   // The weights of vertices 1 and 2 of the point y on triangle t's plane.
   static std::array<double, 2> weights(const scene::Scene& s, std::uint32_t t, scene::Vec3 y) {
-    const scene::Vec3 a = s.vertex(t, 0), n = s.normal[t];
-    const double twice = 2 * s.area[t];
+    const scene::Vec3 a = s.vertex(t, 0), n = s.normal()[t];
+    const double twice = 2 * s.area()[t];
     if (!(twice > 0)) return {0, 0};
     return {-scene::dot(scene::cross(s.vertex(t, 2) - a, y - a), n) / twice,
             scene::dot(scene::cross(s.vertex(t, 1) - a, y - a), n) / twice};
@@ -76,16 +76,16 @@ struct TriangleLights {
 
   static void prefetch(const scene::Scene& s, std::uint32_t t, unsigned stage) {
     if (stage == 0) {
-      __builtin_prefetch(&s.triangles[t]);
-      __builtin_prefetch(&s.normal[t]);
+      __builtin_prefetch(&s.triangles()[t]);
+      __builtin_prefetch(&s.normal()[t]);
     } else {
-      for (const std::uint32_t v : s.triangles[t]) __builtin_prefetch(&s.vertices[v]);
+      for (const std::uint32_t v : s.triangles()[t]) __builtin_prefetch(&s.vertices()[v]);
     }
   }
 
   // Whether x is on a lit side of triangle t (not in its plane).
   static bool illuminates(const scene::Scene& s, std::uint32_t t, bool two_sided, scene::Vec3 x) {
-    const double facing = scene::dot(s.normal[t], x - s.vertex(t, 0));
+    const double facing = scene::dot(s.normal()[t], x - s.vertex(t, 0));
     return facing > 0 || (two_sided && facing < 0);
   }
 
@@ -96,7 +96,7 @@ struct TriangleLights {
   // One sample of the light triangle t sends to x; varying as for emit().
   static Incident incident(const scene::Scene& s, std::uint32_t t, bool varying, const EmitterView& v, scene::Vec3 x, double u1,
                            double u2, double epsilon) {
-    const scene::Vec3 A = s.vertex(t, 0), N = s.normal[t];
+    const scene::Vec3 A = s.vertex(t, 0), N = s.normal()[t];
     Incident in;
     const bool textured = varying && (s.material_of(t).emission_map || s.material_of(t).mask);
     in.radiance = s.material_of(t).emission;
@@ -121,7 +121,7 @@ struct TriangleLights {
     if (!(r2 > 0)) return {};
     in.direction = (1 / std::sqrt(r2)) * d;
     in.target = off_light(N, y, x, epsilon);
-    in.inv_pdf = std::abs(scene::dot(N, in.direction)) / r2 * s.area[t];
+    in.inv_pdf = std::abs(scene::dot(N, in.direction)) / r2 * s.area()[t];
     in.valid = true;
     return in;
   }

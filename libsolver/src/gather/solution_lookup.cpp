@@ -11,7 +11,7 @@ using scene::Color;
 
 SolutionLookup::SolutionLookup(const scene::Scene& s, const Solution& sol, bool smooth) : s_(s), triangle_sides_(s) {
   if (sol.triangle_count() != s.triangle_count()) throw std::invalid_argument("the solution is of another scene");
-  textured_ = std::any_of(s.materials.begin(), s.materials.end(),
+  textured_ = std::any_of(s.materials().begin(), s.materials().end(),
                           [](const scene::Material& m) { return m.diffuse() && m.reflectance_map; });
   if (sol.per_triangle() && !smooth) {
     surface_radiance_.assign(triangle_sides_.size(), {});

@@ -92,7 +92,7 @@ struct LoadedScene {
   Diagnostics warnings;
 };
 
-/// A scene file (.toml) or a bare mesh file. The result is finalized. See README.md for
+/// A scene file (.toml) or a bare mesh file, made a Scene. See README.md for
 /// the scene file's keys.
 LoadedScene load_scene(const std::string& path);
 

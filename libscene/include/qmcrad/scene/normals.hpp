@@ -31,11 +31,11 @@ ShadingNormals crease_normals(const Scene& scene, double crease_degrees);
 /// The shading normal of triangle t at barycentric (w0, w1, w2): the corners' normals
 /// interpolated and normalised; the face normal where t is flat.
 inline Vec3 shading_normal(const Scene& scene, const ShadingNormals& sn, std::uint32_t t, double w0, double w1, double w2) {
-  if (!sn.smooth[t]) return scene.normal[t];
+  if (!sn.smooth[t]) return scene.normal()[t];
   const auto& c = sn.corners[t];
   const Vec3 n = w0 * c[0] + w1 * c[1] + w2 * c[2];
   const double l = length(n);
-  return l > 0 ? (1 / l) * n : scene.normal[t];
+  return l > 0 ? (1 / l) * n : scene.normal()[t];
 }
 
 }  // namespace qmcrad::scene

@@ -55,8 +55,8 @@ struct RayCasterOptions {
 
 class RayCaster {
  public:
-  /// Builds the BVH (robust mode, high quality). The scene must be finalized and must
-  /// outlive the caster. Throws SceneError when Embree fails.
+  /// Builds the BVH (robust mode, high quality). The scene must outlive the caster. Throws
+  /// SceneError when Embree fails.
   explicit RayCaster(const Scene& scene, const RayCasterOptions& options = {});
   ~RayCaster();
   RayCaster(const RayCaster&) = delete;

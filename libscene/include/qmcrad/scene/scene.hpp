@@ -1,8 +1,10 @@
 #pragma once
 // The scene model: only what the radiosity setting needs. Triangles in metres, a material
-// per triangle (diffuse reflectance, emitted radiance, or a perfect mirror), lights that
-// are not surfaces (points, spots, parallel light), cameras, and a fingerprint that ties a
-// solution to its scene.
+// per triangle of a kind (diffuse, with a reflectance and an emitted radiance, or a perfect
+// mirror; textured or not), lights that are not surfaces (points, spots, parallel light,
+// photometric luminaires, skies), cameras, work-plane grids, and a fingerprint that ties a
+// solution to its scene. A SceneDescription is what a reader or a program fills; a Scene,
+// made of one, is what the passes take.
 
 #include <array>
 #include <cmath>
@@ -121,10 +123,10 @@ struct Light {
   Kind kind = Kind::Point;
   std::string name;
   Vec3 position{};  ///< point, spot (m)
-  /// Unit (finalize() normalises): a spot's axis; where a directional light travels; a
+  /// Unit (a Scene normalises it): a spot's axis; where a directional light travels; a
   /// photometric table's nadir (gamma = 0); a sky's zenith.
   Vec3 direction{0, 0, -1};
-  /// Goniometric: the table's C = 0 half-plane's direction (finalize() makes it a unit
+  /// Goniometric: the table's C = 0 half-plane's direction (a Scene makes it a unit
   /// vector at right angles to direction); C = 90 lies along cross(-direction, c0).
   Vec3 c0{1, 0, 0};
   /// Point, spot (on the axis): W/sr. Goniometric: W/sr per candela of the table.
@@ -161,13 +163,14 @@ struct Bounds {
   double diagonal() const { return length(hi - lo); }
 };
 
-class Scene {
- public:
+/// What a scene is made of, as a reader or a program describes it: geometry, materials,
+/// lights, cameras and grids. A Scene is made of one: checked, with its derived data.
+struct SceneDescription {
   // Geometry, as imported (after scale). Triangle k has vertices vertices[triangles[k][0..2]].
   std::vector<Vec3> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> triangle_material;  ///< index into materials
-  std::vector<std::uint8_t> two_sided;           ///< 1: reflects and emits on both sides
+  std::vector<std::uint8_t> two_sided;           ///< 1: reflects and emits on both sides (empty: one-sided)
   /// Per triangle, the mesh file's shading normal at each corner (all zero: none for this
   /// triangle); empty when no file gave normals. Rendering only (scene/normals.hpp): not
   /// part of the fingerprint.
@@ -179,8 +182,8 @@ class Scene {
   std::vector<Texture> textures;
   std::vector<std::vector<std::array<TexCoord, 3>>> texcoords;
   /// Named surfaces, for per-surface tables (photometry): the mesh files' groups (OBJ g
-  /// and o, glTF nodes), else each mesh file's name; per triangle an index into them. Not
-  /// part of the fingerprint.
+  /// and o, glTF nodes), else each mesh file's name; per triangle an index into them
+  /// (triangles given none are the surface "scene"). Not part of the fingerprint.
   std::vector<std::string> surface_names;
   std::vector<std::uint32_t> triangle_surface;
   std::vector<Camera> cameras;
@@ -192,36 +195,59 @@ class Scene {
   /// [solver] and [render] tables of a scene file, as key -> value text, for the tools.
   std::map<std::string, std::string> solver_defaults, render_defaults;
   std::string source;  ///< the file it was read from
+};
 
-  // Derived by finalize().
-  std::vector<double> area;           ///< per triangle, m^2
-  std::vector<Vec3> normal;           ///< per triangle, unit, counter-clockwise side
-  std::vector<std::uint32_t> lights;  ///< triangles whose material emits
-  std::vector<Color> light_power;     ///< per light: pi * L0 * area (one side)
-  Color total_power;                  ///< sum of light_power
-  Bounds bounds;
-  double total_area = 0;
-  std::vector<Color> texture_max;  ///< per texture, its largest linear value of each colour channel
-  /// Per triangle, the largest emitted radiance on it (at least emission_at anywhere on
-  /// it): an emission texture's factor times the largest texel its coordinates reach.
-  /// Empty when no emission is textured (then it is the material's emission).
-  std::vector<Color> emission_bound;
+/// A scene as the passes take it: a description whose invariants were checked (indices in
+/// range, finite vertices, material values in range, lights' values finite and in range)
+/// and whose derived data were computed (areas, normals, the emitting triangles and their
+/// power, bounds), once, when it was made. It is made only of a description and is
+/// read-only after, so that no pass can get one whose derived data are missing or stale:
+/// to change a scene, edit a copy of its description and make a scene of that.
+class Scene {
+ public:
+  /// Checks the description, normalises it (sidedness and surfaces for every triangle,
+  /// unit light directions) and derives the rest. Throws SceneError (Invalid, naming the
+  /// description's source).
+  explicit Scene(SceneDescription description);
+
+  /// The description it was made of (normalised).
+  const SceneDescription& description() const { return d_; }
+  const std::vector<Vec3>& vertices() const { return d_.vertices; }
+  const std::vector<std::array<std::uint32_t, 3>>& triangles() const { return d_.triangles; }
+  const std::vector<std::uint32_t>& triangle_material() const { return d_.triangle_material; }
+  const std::vector<std::uint8_t>& two_sided() const { return d_.two_sided; }
+  const std::vector<std::array<Vec3, 3>>& corner_normals() const { return d_.corner_normals; }
+  const std::vector<Material>& materials() const { return d_.materials; }
+  const std::vector<Texture>& textures() const { return d_.textures; }
+  const std::vector<std::vector<std::array<TexCoord, 3>>>& texcoords() const { return d_.texcoords; }
+  const std::vector<std::string>& surface_names() const { return d_.surface_names; }
+  const std::vector<std::uint32_t>& triangle_surface() const { return d_.triangle_surface; }
+  const std::vector<Camera>& cameras() const { return d_.cameras; }
+  const std::vector<Light>& light_sources() const { return d_.light_sources; }
+  const std::vector<Grid>& grids() const { return d_.grids; }
+  const std::map<std::string, std::string>& solver_defaults() const { return d_.solver_defaults; }
+  const std::map<std::string, std::string>& render_defaults() const { return d_.render_defaults; }
+  const std::string& source() const { return d_.source; }
+
+  // Derived.
+  const std::vector<double>& area() const { return area_; }               ///< per triangle, m^2
+  const std::vector<Vec3>& normal() const { return normal_; }             ///< per triangle, unit, counter-clockwise side
+  const std::vector<std::uint32_t>& lights() const { return lights_; }    ///< triangles whose material emits
+  const std::vector<Color>& light_power() const { return light_power_; }  ///< per light: pi * L0 * area (one side)
+  const Color& total_power() const { return total_power_; }               ///< sum of light_power
+  const Bounds& bounds() const { return bounds_; }
+  double total_area() const { return total_area_; }
+  /// Per texture, its largest linear value of each colour channel.
+  const std::vector<Color>& texture_max() const { return texture_max_; }
 
   /// Whether anything emits: an emissive triangle or a light source.
-  bool has_light() const { return !lights.empty() || !light_sources.empty(); }
+  bool has_light() const { return !lights_.empty() || !d_.light_sources.empty(); }
 
-  /// Computes the derived data and checks the invariants (indices in range, finite
-  /// vertices, material values in range, lights' values finite and in range, directions
-  /// normalised). Throws SceneError (Invalid). Call after changing
-  /// the geometry or the materials.
-  void finalize();
-
-  std::size_t triangle_count() const { return triangles.size(); }
-  Vec3 vertex(std::size_t t, int k) const { return vertices[triangles[t][static_cast<std::size_t>(k)]]; }
-  const Material& material_of(std::size_t t) const { return materials[triangle_material[t]]; }
-  /// Whether triangle t reflects and emits on both sides (after finalize(), which sizes
-  /// two_sided; before it, an empty two_sided means one-sided everywhere).
-  bool is_two_sided(std::size_t t) const { return t < two_sided.size() && two_sided[t] != 0; }
+  std::size_t triangle_count() const { return d_.triangles.size(); }
+  Vec3 vertex(std::size_t t, int k) const { return d_.vertices[d_.triangles[t][static_cast<std::size_t>(k)]]; }
+  const Material& material_of(std::size_t t) const { return d_.materials[d_.triangle_material[t]]; }
+  /// Whether triangle t reflects and emits on both sides.
+  bool is_two_sided(std::size_t t) const { return d_.two_sided[t] != 0; }
   /// The largest reflectance channel of the diffuse (non-mirror) materials: the rho_max
   /// that sets the truncation of the radiance series.
   double max_diffuse_reflectance() const;
@@ -247,23 +273,41 @@ class Scene {
   double coverage(std::size_t t, const Corners& corners) const;
   /// Whether some material is a cut-out (the ray caster then tests hits against masks).
   bool has_cut_outs() const;
-  /// emission_bound's value for triangle t.
-  Color max_emission(std::size_t t) const { return emission_bound.empty() ? material_of(t).emission : emission_bound[t]; }
+  /// The largest emitted radiance on triangle t (at least emission_at anywhere on it): an
+  /// emission texture's factor times the largest texel its coordinates reach, else the
+  /// material's emission.
+  Color max_emission(std::size_t t) const { return emission_bound_.empty() ? material_of(t).emission : emission_bound_[t]; }
   /// A white texel times a factor of 1 is reflectance 1, where the radiance series
   /// diverges: textured products are held at this, as an untextured 1 is read (Kd 1).
   static constexpr double kMaxTexturedReflectance = 0.999;
 
   /// A stable 64-bit hash of what a solution depends on: vertex coordinates, triangles,
   /// sidedness, each triangle's material values and the light sources (not names, not
-  /// cameras). The same
-  /// scene gives the same fingerprint on every run and machine.
+  /// cameras). The same scene gives the same fingerprint on every run and machine.
   std::uint64_t fingerprint() const;
+
+ private:
+  void check() const;  // the description's invariants
+  void derive();       // the derived data
+
+  SceneDescription d_;
+  std::vector<double> area_;
+  std::vector<Vec3> normal_;
+  std::vector<std::uint32_t> lights_;
+  std::vector<Color> light_power_;
+  Color total_power_;
+  Bounds bounds_;
+  double total_area_ = 0;
+  std::vector<Color> texture_max_;
+  std::vector<Color> emission_bound_;  // per triangle (empty when no emission is textured)
 };
 
-/// The paper's analytic test: every diffuse material becomes reflectance rho and emission L0
-/// (per channel); mirrors stay mirrors with reflectance 1; light sources are removed. Exact
-/// L = L0 / (1 - rho) when closed. Finalizes the scene again.
+/// The paper's analytic test: the scene made again with every diffuse material of
+/// reflectance rho and emission L0 (per channel), mirrors of reflectance 1, and no light
+/// sources. Exact L = L0 / (1 - rho) when closed.
 void make_analytic(Scene& scene, const Color& rho, const Color& emission);
+/// The same edit of a description.
+void make_analytic(SceneDescription& description, const Color& rho, const Color& emission);
 
 /// Which side an outside camera frames a scene from: -z, or +z looking down -z as glTF
 /// viewers do (glTF's front faces +Z).

@@ -61,10 +61,15 @@ struct CleanOptions {
   double weld_tolerance = 0;  ///< as in ValidationOptions
 };
 
-struct CleanResult {
-  Scene scene;  ///< finalized; cameras and defaults carried over
+/// What a clean-up changed.
+struct CleanCounts {
   std::size_t welded_vertices = 0, dropped_degenerate = 0, dropped_duplicates = 0, flipped_faces = 0;
   std::size_t unused_vertices_removed = 0;
+};
+
+struct CleanResult {
+  Scene scene;  ///< cameras and defaults carried over
+  CleanCounts counts;
 };
 
 /// Welds vertices within the tolerance, drops degenerate and duplicate faces, orients each

@@ -394,14 +394,14 @@ std::vector<unsigned char> glb_bytes(const GltfExport& e) { return GlbBuilder(e)
 
 GltfExport gltf_of(const Scene& s) {
   GltfExport e;
-  e.name = s.source.empty() ? "scene" : s.source.substr(s.source.find_last_of('/') + 1);
-  e.positions = s.vertices;
-  e.triangles = s.triangles;
-  e.triangle_material = s.triangle_material;
-  e.triangle_two_sided = s.two_sided;
-  e.materials = s.materials;
-  e.cameras = s.cameras;
-  e.lights = s.light_sources;
+  e.name = s.source().empty() ? "scene" : s.source().substr(s.source().find_last_of('/') + 1);
+  e.positions = s.vertices();
+  e.triangles = s.triangles();
+  e.triangle_material = s.triangle_material();
+  e.triangle_two_sided = s.two_sided();
+  e.materials = s.materials();
+  e.cameras = s.cameras();
+  e.lights = s.light_sources();
   return e;
 }
 

@@ -15,7 +15,7 @@ namespace {
 
 // A mesh file's own lights (glTF), scaled with it; a name another mesh's light has gets
 // the mesh's index.
-void append_lights(Scene& scene, const MeshSpec& spec, const MeshData& mesh, std::size_t mesh_index) {
+void append_lights(SceneDescription& scene, const MeshSpec& spec, const MeshData& mesh, std::size_t mesh_index) {
   for (Light l : mesh.lights) {
     l.position = spec.scale * l.position;
     for (const Light& other : scene.light_sources)
@@ -50,7 +50,7 @@ Material renumbered(Material m, std::uint32_t first) {
 
 // The mesh's texture coordinates after the scene's triangles so far: every set the scene
 // has covers every triangle (zero where a mesh lacks the set).
-void append_texcoords(Scene& scene, const MeshData& mesh) {
+void append_texcoords(SceneDescription& scene, const MeshData& mesh) {
   const std::size_t before = scene.triangles.size(), n = mesh.triangles.size();
   if (mesh.texcoords.size() > scene.texcoords.size()) scene.texcoords.resize(mesh.texcoords.size());
   for (std::size_t k = 0; k < scene.texcoords.size(); ++k) {
@@ -80,10 +80,7 @@ class Assembly {
     append_lights(scene_, spec, mesh, mesh_index);
   }
 
-  Scene finish() {
-    scene_.finalize();
-    return std::move(scene_);
-  }
+  SceneDescription finish() { return std::move(scene_); }
 
  private:
   // Material m's index in the scene, added when no material of its name and values is there.
@@ -184,7 +181,7 @@ class Assembly {
     }
   }
 
-  Scene scene_;
+  SceneDescription scene_;
   bool any_normals_;
   std::map<std::pair<std::string, std::string>, std::uint32_t> index_;  // (name, values) -> material
   std::map<std::string, std::uint32_t> surface_index_;                  // surface name -> index into scene_.surface_names
@@ -192,8 +189,8 @@ class Assembly {
 
 }  // namespace
 
-Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, MeshData>>& meshes, Diagnostics& warnings,
-               std::map<std::string, Override>& overrides) {
+SceneDescription assemble(const std::string& source, const std::vector<std::pair<MeshSpec, MeshData>>& meshes,
+                          Diagnostics& warnings, std::map<std::string, Override>& overrides) {
   const bool any_normals =
       std::any_of(meshes.begin(), meshes.end(), [](const auto& m) { return !m.second.corner_normals.empty(); });
   Assembly a(source, any_normals);

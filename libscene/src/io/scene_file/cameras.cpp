@@ -7,7 +7,7 @@
 namespace qmcrad::scene::detail {
 
 // [[cameras]], each validated, names distinct.
-void read_cameras(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene) {
+void read_cameras(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& scene) {
   if (const toml::node* cams = root.get("cameras")) {
     const toml::array* list = cams->as_array();
     if (!list) throw invalid(at(path, *cams), "cameras must be an array of tables ([[cameras]])");

@@ -11,7 +11,8 @@ namespace qmcrad::scene::detail {
 // [[grids]]: over a surface (surface, height) or a rectangle (corner, u, v: measured on
 // the side of cross(u, v)); spacing (default EN 12464-1's) and band (default 0.5 m over a
 // surface, 0 for a rectangle).
-void read_grids(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene) {
+void read_grids(const toml::table& root, const std::string& path, Diagnostics& warnings, const Scene& geometry,
+                SceneDescription& scene) {
   const toml::node* grids = root.get("grids");
   if (!grids) return;
   const toml::array* list = grids->as_array();
@@ -34,7 +35,7 @@ void read_grids(const toml::table& root, const std::string& path, Diagnostics& w
     if (t.get("spacing") && !(g.spacing > 0))
       throw invalid(at(path, *t.get("spacing")), "grid '" + g.name + "': spacing must be > 0");
     if (on_surface) {
-      grid_over_surface(scene, text(*t.get("surface"), path, "surface"), g, where);
+      grid_over_surface(geometry, text(*t.get("surface"), path, "surface"), g, where);
       const Vec3 n = (1 / length(cross(g.u, g.v))) * cross(g.u, g.v);
       g.corner = g.corner + height * n;
     } else {

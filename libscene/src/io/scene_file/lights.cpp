@@ -141,19 +141,18 @@ Light read_light(const toml::table& t, std::size_t k, const std::string& path, D
   else
     read_positioned(lt, l, warnings);
   // Check values here, where the line is known (the lumens need a valid cone first).
-  Scene probe;
+  SceneDescription probe;
   probe.source = lt.where.str();
+  probe.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  probe.triangles = {{0, 1, 2}};
+  probe.triangle_material = {0};
+  probe.materials = {Material{}};
+  probe.light_sources = {l};
   try {
-    probe.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-    probe.triangles = {{0, 1, 2}};
-    probe.triangle_material = {0};
-    probe.materials = {Material{}};
-    probe.light_sources = {l};
-    probe.finalize();
+    l = Scene(probe).light_sources()[0];  // (its directions made unit vectors)
   } catch (const SceneError& e) {
     throw invalid(lt.where, std::string(e.what()).substr(probe.source.size() + 2));
   }
-  l = probe.light_sources[0];
   if (const std::optional<double> lm = strength(t, "lumens", path, lt.who); lm && l.kind != Light::Kind::Directional)
     l.intensity = (*lm / (kLuminousEfficacy * intensity_solid_angle(l))) * lt.hue;
   return l;
@@ -162,13 +161,10 @@ Light read_light(const toml::table& t, std::size_t k, const std::string& path, D
 }  // namespace
 
 // [[lights]], names distinct.
-void read_lights(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene) {
+void read_lights(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& scene) {
   read_sky(root, path, warnings, scene);
   const toml::node* lights = root.get("lights");
-  if (!lights) {
-    scene.finalize();
-    return;
-  }
+  if (!lights) return;
   const toml::array* list = lights->as_array();
   if (!list) throw invalid(at(path, *lights), "lights must be an array of tables ([[lights]])");
   std::set<std::string> names;
@@ -179,7 +175,6 @@ void read_lights(const toml::table& root, const std::string& path, Diagnostics& 
     if (!names.insert(l.name).second) throw invalid(at(path, node), "a second light named '" + l.name + "'");
     scene.light_sources.push_back(std::move(l));
   }
-  scene.finalize();
 }
 
 }  // namespace qmcrad::scene::detail

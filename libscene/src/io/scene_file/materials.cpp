@@ -52,14 +52,14 @@ std::map<std::string, Override> read_materials(const toml::table& root, const st
         if (cd) o.material.emission = (v / kLuminousEfficacy) * o.material.emission;
       }
       // Check values here, where the line is known.
-      Scene probe;
+      SceneDescription probe;
       probe.source = o.where.str();
+      probe.materials = {o.material};
+      probe.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+      probe.triangles = {{0, 1, 2}};
+      probe.triangle_material = {0};
       try {
-        probe.materials = {o.material};
-        probe.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-        probe.triangles = {{0, 1, 2}};
-        probe.triangle_material = {0};
-        probe.finalize();
+        (void)Scene(probe);
       } catch (const SceneError& e) {
         throw invalid(o.where, std::string(e.what()).substr(probe.source.size() + 2));
       }
@@ -74,16 +74,15 @@ std::map<std::string, Override> read_materials(const toml::table& root, const st
 // share a vertex position) gets the radiance that gives that flux over its emitting area
 // (both sides of two-sided faces): Phi = 179 lm/W x pi x L_Y x area. Lights of other areas
 // get copies of the material (same name) with their own radiance.
-void set_lumens(Scene& scene, const std::map<std::string, Override>& overrides) {
-  bool changed = false;
+void set_lumens(const Scene& geometry, SceneDescription& scene, const std::map<std::string, Override>& overrides) {
   for (const auto& [name, o] : overrides) {
     if (!o.lumens) continue;
     const std::size_t materials = scene.materials.size();
     for (std::size_t k = 0; k < materials; ++k) {
       if (scene.materials[k].name != name) continue;
       std::vector<std::uint32_t> tris;
-      for (std::uint32_t t = 0; t < scene.triangle_count(); ++t)
-        if (scene.triangle_material[t] == k) tris.push_back(t);
+      for (std::uint32_t t = 0; t < geometry.triangle_count(); ++t)
+        if (geometry.triangle_material()[t] == k) tris.push_back(t);
       if (tris.empty()) continue;  // no face uses it: the caller warns
       // Union-find over the triangles, joined through shared vertex positions.
       std::vector<std::uint32_t> parent(tris.size());
@@ -95,12 +94,13 @@ void set_lumens(Scene& scene, const std::map<std::string, Override>& overrides) 
       std::map<std::array<double, 3>, std::uint32_t> first;
       for (std::uint32_t i = 0; i < tris.size(); ++i)
         for (int c = 0; c < 3; ++c) {
-          const Vec3 p = scene.vertex(tris[i], c);
+          const Vec3 p = geometry.vertex(tris[i], c);
           const auto [it, fresh] = first.emplace(std::array<double, 3>{p.x, p.y, p.z}, i);
           if (!fresh) parent[find(i)] = find(it->second);
         }
       std::map<std::uint32_t, double> area;  // per light (its root): emitting area
-      for (std::uint32_t i = 0; i < tris.size(); ++i) area[find(i)] += scene.area[tris[i]] * (scene.two_sided[tris[i]] ? 2 : 1);
+      for (std::uint32_t i = 0; i < tris.size(); ++i)
+        area[find(i)] += geometry.area()[tris[i]] * (geometry.is_two_sided(tris[i]) ? 2 : 1);
       const Color colour = scene.materials[k].emission;  // Y = 1 (read_materials)
       std::map<double, std::uint32_t> by_area;           // lights of one area share one material
       for (const auto& [root, a] : area) {
@@ -119,10 +119,8 @@ void set_lumens(Scene& scene, const std::map<std::string, Override>& overrides) 
         const auto it = by_area.find(area[find(i)]);
         if (it != by_area.end()) scene.triangle_material[tris[i]] = it->second;
       }
-      changed = true;
     }
   }
-  if (changed) scene.finalize();
 }
 
 }  // namespace qmcrad::scene::detail

@@ -25,33 +25,34 @@ LoadedScene load_scene_file(const std::string& path) {
   } catch (const toml::parse_error& e) {
     throw invalid({path, static_cast<std::size_t>(e.source().begin.line)}, std::string(e.description()));
   }
-  LoadedScene out;
-  Diagnostics& warnings = out.warnings;
+  Diagnostics warnings;
   warn_unknown(root, {"meshes", "materials", "lights", "sky", "grids", "cameras", "solver", "render"}, path, "the scene file",
                warnings);
 
   std::map<std::string, Override> overrides = read_materials(root, path, warnings);
   const std::vector<std::pair<MeshSpec, MeshData>> meshes = read_meshes(root, path, warnings);
-  out.scene = assemble(path, meshes, warnings, overrides);
-  set_lumens(out.scene, overrides);
+  SceneDescription d = assemble(path, meshes, warnings, overrides);
+  // The meshes' geometry, checked: what the lumens' areas, the grids' surfaces and a framed
+  // camera read (the light sources, grids and cameras change none of it).
+  const Scene geometry(d);
+  set_lumens(geometry, d, overrides);
   for (const auto& [name, o] : overrides)
     if (!o.used) warnings.push_back({o.where, "material '" + name + "' is defined but no face uses it"});
-  read_lights(root, path, warnings, out.scene);
-  read_grids(root, path, warnings, out.scene);
-  read_cameras(root, path, warnings, out.scene);
+  read_lights(root, path, warnings, d);
+  read_grids(root, path, warnings, geometry, d);
+  read_cameras(root, path, warnings, d);
   // No [[cameras]]: the mesh files' own (glTF), else one framed.
-  if (out.scene.cameras.empty())
+  if (d.cameras.empty())
     for (const auto& [spec, mesh] : meshes)
       for (Camera c : mesh.cameras) {
         c.eye = spec.scale * c.eye, c.look_at = spec.scale * c.look_at;
-        out.scene.cameras.push_back(c);
+        d.cameras.push_back(c);
       }
   const bool gltf = std::any_of(meshes.begin(), meshes.end(), [](const auto& m) { return is_gltf(m.first.file); });
-  if (out.scene.cameras.empty())
-    out.scene.cameras.push_back(frame_camera(out.scene, gltf ? Framing::GltfFront : Framing::MinusZ));
-  if (const toml::node* n = root.get("solver")) out.scene.solver_defaults = raw_table(*n, path, "[solver]");
-  if (const toml::node* n = root.get("render")) out.scene.render_defaults = raw_table(*n, path, "[render]");
-  return out;
+  if (d.cameras.empty()) d.cameras.push_back(frame_camera(geometry, gltf ? Framing::GltfFront : Framing::MinusZ));
+  if (const toml::node* n = root.get("solver")) d.solver_defaults = raw_table(*n, path, "[solver]");
+  if (const toml::node* n = root.get("render")) d.render_defaults = raw_table(*n, path, "[render]");
+  return {Scene(std::move(d)), std::move(warnings)};
 }
 
 }  // namespace
@@ -62,15 +63,13 @@ LoadedScene load_scene(const std::string& path) {
   spec.file = path;
   spec.where = {path, 0};
   std::map<std::string, Override> none;
-  LoadedScene out;
   std::vector<std::pair<MeshSpec, MeshData>> meshes;
   meshes.emplace_back(spec, read_mesh(path));
-  out.warnings = std::move(meshes.back().second.warnings);
-  out.scene = assemble(path, meshes, out.warnings, none);
-  out.scene.cameras = meshes.back().second.cameras;
-  if (out.scene.cameras.empty())
-    out.scene.cameras.push_back(frame_camera(out.scene, is_gltf(path) ? Framing::GltfFront : Framing::MinusZ));
-  return out;
+  Diagnostics warnings = std::move(meshes.back().second.warnings);
+  SceneDescription d = assemble(path, meshes, warnings, none);
+  d.cameras = meshes.back().second.cameras;
+  if (d.cameras.empty()) d.cameras.push_back(frame_camera(Scene(d), is_gltf(path) ? Framing::GltfFront : Framing::MinusZ));
+  return {Scene(std::move(d)), std::move(warnings)};
 }
 
 }  // namespace qmcrad::scene

@@ -9,7 +9,7 @@ namespace qmcrad::scene::detail {
 
 // [sky]: a light source named "sky" of a type (uniform, overcast), its illuminance on an
 // unobstructed horizontal plane (lx), a colour and the zenith (up, default +y).
-void read_sky(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene) {
+void read_sky(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& scene) {
   const toml::node* node = root.get("sky");
   if (!node) return;
   const toml::table& t = table(*node, path, "[sky]");

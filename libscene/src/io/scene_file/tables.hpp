@@ -46,21 +46,23 @@ struct Override {
 
 std::map<std::string, Override> read_materials(const toml::table& root, const std::string& path, Diagnostics& warnings);
 // The materials given in lumens: the radiance that gives each light (a connected patch of
-// its faces) that flux over its area.
-void set_lumens(Scene& scene, const std::map<std::string, Override>& overrides);
+// its faces, in the scene geometry made of d) that flux over its area, set in d.
+void set_lumens(const Scene& geometry, SceneDescription& d, const std::map<std::string, Override>& overrides);
 
 std::vector<std::pair<MeshSpec, MeshData>> read_meshes(const toml::table& root, const std::string& path, Diagnostics& warnings);
-// Merges the meshes into one finalized scene, resolving each face's material: a scene-file
-// definition of its name, else the mesh file's, else the mesh's default (the overrides
-// used are marked).
-Scene assemble(const std::string& source, const std::vector<std::pair<MeshSpec, MeshData>>& meshes, Diagnostics& warnings,
-               std::map<std::string, Override>& overrides);
+// Merges the meshes into one scene's description, resolving each face's material: a
+// scene-file definition of its name, else the mesh file's, else the mesh's default (the
+// overrides used are marked).
+SceneDescription assemble(const std::string& source, const std::vector<std::pair<MeshSpec, MeshData>>& meshes,
+                          Diagnostics& warnings, std::map<std::string, Override>& overrides);
 bool is_gltf(const std::string& file);
 
-// [sky] and [[lights]] appended to the scene's light sources, which is finalized.
-void read_lights(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene);
-void read_sky(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene);
-void read_grids(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene);
-void read_cameras(const toml::table& root, const std::string& path, Diagnostics& warnings, Scene& scene);
+// [sky] and [[lights]] appended to d's light sources, each checked where its line is known.
+void read_lights(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& d);
+void read_sky(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& d);
+// [[grids]] over the scene geometry made of d (its surfaces), appended to d.
+void read_grids(const toml::table& root, const std::string& path, Diagnostics& warnings, const Scene& geometry,
+                SceneDescription& d);
+void read_cameras(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& d);
 
 }  // namespace qmcrad::scene::detail
