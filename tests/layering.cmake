@@ -1,4 +1,4 @@
-# The layering of README.md (Source tree), checked on the sources: target links already make a
+# The layering of docs/ARCHITECTURE.md (Layers), checked on the sources: target links already make a
 # wrong include fail to compile; this test names the offending file and line instead.
 #   qmc, image, scene -> nothing of ours; solver -> qmc, scene.
 set(rules

@@ -173,16 +173,6 @@ Color sky_radiance(const Light& sky, const Vec3& w) {
   return (9 / (7 * std::numbers::pi) * (1 + 2 * std::min(s, 1.0)) / 3) * sky.irradiance;
 }
 
-namespace {
-
-// A new material kind: an entry here, and its lobes and weights in surface.hpp.
-constexpr MaterialKindInfo kMaterialKinds[] = {
-    {MaterialKind::Diffuse, "diffuse", "Lambertian reflection of reflectance rho (textured or not); may emit"},
-    {MaterialKind::Mirror, "mirror", "perfect specular reflection of reflectance R per channel"},
-};
-
-}  // namespace
-
 std::span<const MaterialKindInfo> material_kind_catalogue() { return kMaterialKinds; }
 
 std::string_view material_kind_name(MaterialKind kind) {

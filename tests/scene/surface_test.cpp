@@ -72,13 +72,13 @@ TEST(Surface, TheKindsAreOneLobedAndOpaque) {
   // What the walks and shadow rays assert: each kind one lobe, none transmitting.
   EXPECT_TRUE(sc::one_lobe_each());
   EXPECT_FALSE(sc::some_kind_transmits());
-  for (const sc::MaterialKind k : sc::kMaterialKinds) EXPECT_FALSE(sc::lobes(k).none()) << sc::material_kind_name(k);
+  for (const sc::MaterialKindInfo& k : sc::kMaterialKinds) EXPECT_FALSE(sc::lobes(k.kind).none()) << k.name;
 }
 
 TEST(Surface, TheCatalogueNamesEveryKindOnce) {
   std::set<std::string> names;
-  for (const sc::MaterialKind k : sc::kMaterialKinds) {
-    const std::string name(sc::material_kind_name(k));
+  for (const sc::MaterialKindInfo& k : sc::kMaterialKinds) {
+    const std::string name(sc::material_kind_name(k.kind));
     EXPECT_NE(name, "?");
     EXPECT_TRUE(names.insert(name).second) << name;
   }

@@ -1,6 +1,7 @@
 #pragma once
-// The Point and Spot emitter kinds (internal; emitters.hpp dispatches to them): a light
-// source of the scene (scene::Light) at a position, with intensity I(w) = I0 f(w), f = 1
+// The Point, Spot and Directional emitter kinds (internal; emitters.hpp dispatches to
+// them). Points and spots (PointLights, below): a light source of the scene (scene::Light)
+// at a position, with intensity I(w) = I0 f(w), f = 1
 // for a point and the spot's falloff (scene::spot_falloff) about its axis. Power
 // I0 times the falloff's integral over the sphere (scene::intensity_solid_angle).
 //  - A particle starts at the position in a direction drawn exactly in proportion to

@@ -1,7 +1,7 @@
 #pragma once
-// Exports of a scene's mesh, with or without values per face: the home of every mesh
-// format the toolkit writes (OBJ + MTL and PLY now; per-element and per-vertex values and
-// glTF next). Writes are atomic (files.hpp).
+// Exports of a scene's mesh, with or without values per face or vertex: the home of every
+// mesh format the toolkit writes (OBJ + MTL, PLY, and glTF binary with its materials,
+// textures, cameras and lights, GltfExport). Writes are atomic (files.hpp).
 
 #include <array>
 #include <string>

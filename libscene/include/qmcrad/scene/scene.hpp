@@ -60,7 +60,12 @@ struct MaterialKindInfo {
   std::string_view name;         ///< "diffuse", "mirror"
   std::string_view description;  ///< one line
 };
-/// Every kind, in a fixed order.
+/// Every kind, in a fixed order: a new kind is an entry here, and its lobes and weights in
+/// surface.hpp's respond().
+inline constexpr MaterialKindInfo kMaterialKinds[] = {
+    {MaterialKind::Diffuse, "diffuse", "Lambertian reflection of reflectance rho (textured or not); may emit"},
+    {MaterialKind::Mirror, "mirror", "perfect specular reflection of reflectance R per channel"},
+};
 std::span<const MaterialKindInfo> material_kind_catalogue();
 std::string_view material_kind_name(MaterialKind kind);
 

@@ -7,8 +7,8 @@
 //    point); such a surface holds a radiosity (the particle pass's tallies);
 //  - specular: reflected as by a mirror, about the face normal;
 //  - transmission: passing straight on (a thin pane), the direction unchanged.
-// Which lobes a material has is its kind's (lobes()); a new kind is a MaterialKind
-// (scene.hpp), its catalogue entry (scene.cpp) and its case here. The unlit back of a
+// Which lobes a material has is its kind's (lobes()); a new kind is a MaterialKind, its
+// catalogue entry (scene.hpp, kMaterialKinds) and its case here. The unlit back of a
 // one-sided face absorbs everything: it has no lobe.
 
 #include <cstdint>
@@ -35,15 +35,12 @@ constexpr Lobes lobes(MaterialKind kind) {
   return {};
 }
 
-/// Every material kind, for the checks below.
-inline constexpr MaterialKind kMaterialKinds[] = {MaterialKind::Diffuse, MaterialKind::Mirror};
-
 /// Whether every kind responds with one lobe at most: then a ray or a walk follows the
 /// lobe a surface has, without a choice among several (a kind with two, such as glass's
 /// reflection and transmission, needs one: a caller that relies on this asserts it).
 constexpr bool one_lobe_each() {
-  for (const MaterialKind k : kMaterialKinds) {
-    const std::uint8_t b = lobes(k).bits;
+  for (const MaterialKindInfo& k : kMaterialKinds) {
+    const std::uint8_t b = lobes(k.kind).bits;
     if (b & (b - 1)) return false;
   }
   return true;
@@ -53,8 +50,8 @@ constexpr bool one_lobe_each() {
 /// surface it meets (the ray caster's occlusion test); with one, it asks the response of
 /// every surface on its way (a caller that relies on its absence asserts it).
 constexpr bool some_kind_transmits() {
-  for (const MaterialKind k : kMaterialKinds)
-    if (lobes(k).has(Lobes::kTransmission)) return true;
+  for (const MaterialKindInfo& k : kMaterialKinds)
+    if (lobes(k.kind).has(Lobes::kTransmission)) return true;
   return false;
 }
 
