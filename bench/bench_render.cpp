@@ -9,12 +9,13 @@
 
 #include <CLI/CLI.hpp>
 
-#include "ceiling.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/walk.hpp"
+
+#include "ceiling.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

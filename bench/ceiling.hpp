@@ -4,8 +4,6 @@
 // cosine-distributed from area-sampled surface points, generated beforehand so that only
 // the casts are timed; on any number of threads, each casting its share.
 
-#include <embree3/rtcore.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +11,8 @@
 #include <span>
 #include <thread>
 #include <vector>
+
+#include <embree3/rtcore.h>
 
 #include "qmcrad/scene/ray_caster.hpp"
 

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <string>
 #include <string_view>
+
 #include <unistd.h>
 
 #include "qmcrad/scene/error.hpp"

@@ -3,10 +3,6 @@
 // it for Python). The same calls as the tools with the same settings give the same numbers:
 // the tests compare them bit for bit (tests/python/test_qmcrad.py).
 
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
-#include <pybind11/stl.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -15,6 +11,10 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include "qmcrad/image/image.hpp"
 #include "qmcrad/image/io.hpp"

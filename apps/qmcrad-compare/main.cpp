@@ -16,9 +16,6 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
-
-#include "common/cli.hpp"
-#include "common/exit.hpp"
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/image/compare.hpp"
@@ -27,6 +24,9 @@
 #include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/solution_file.hpp"
+
+#include "common/cli.hpp"
+#include "common/exit.hpp"
 
 namespace im = qmcrad::image;
 namespace sv = qmcrad::solver;

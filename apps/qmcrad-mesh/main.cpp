@@ -7,26 +7,26 @@
 // no face with an area),
 // 3 bad command line, 4 unreadable (missing, not text, truncated).
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
+#include <unistd.h>
 
-#include "common/cli.hpp"
-#include "common/timing.hpp"
-#include "common/exit.hpp"
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
-#include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/validate.hpp"
+
+#include "common/cli.hpp"
+#include "common/exit.hpp"
 #include "common/ray_casting.hpp"
+#include "common/timing.hpp"
 
 namespace sc = qmcrad::scene;
 using nlohmann::json;

@@ -7,12 +7,10 @@
 // are summed (distributed.hpp): the solution, written by rank 0 alone, is bitwise that of
 // one process. A failure on any rank ends the whole job with its exit code.
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -22,34 +20,36 @@
 #include <utility>
 #include <vector>
 
-#include <CLI/CLI.hpp>
+#include <unistd.h>
 
-#include "common/cli.hpp"
-#include "common/timing.hpp"
-#include "common/exit.hpp"
-#include "common/quality.hpp"
-#include "qmcrad/scene/files.hpp"
-#include "distributed.hpp"
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/qmc/sequence.hpp"
+#include "qmcrad/scene/files.hpp"
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/validate.hpp"
-#include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/solver/emitters.hpp"
-#include "qmcrad/solver/stopping.hpp"
+#include "qmcrad/solver/export.hpp"
 #include "qmcrad/solver/particle.hpp"
+#include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/replicates.hpp"
-#include "qmcrad/solver/photometry.hpp"
-#include "qmcrad/solver/export.hpp"
 #include "qmcrad/solver/solution.hpp"
-#include "qmcrad/solver/solve.hpp"
 #include "qmcrad/solver/solution_file.hpp"
+#include "qmcrad/solver/solve.hpp"
+#include "qmcrad/solver/stopping.hpp"
 #include "qmcrad/solver/walk.hpp"
+
+#include "common/cli.hpp"
+#include "common/exit.hpp"
+#include "common/quality.hpp"
 #include "common/ray_casting.hpp"
+#include "common/timing.hpp"
+#include "distributed.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

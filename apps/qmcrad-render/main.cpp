@@ -3,8 +3,6 @@
 // Exit codes: 0 ok, 1 other failure, 3 bad command line, 4 unreadable or invalid input
 // (scene, solution of another scene, corrupt solution).
 
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -14,16 +12,9 @@
 #include <string>
 #include <thread>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
-
-#include "grids.hpp"
-#include "points.hpp"
-
-#include "common/cli.hpp"
-#include "common/timing.hpp"
-#include "common/exit.hpp"
-#include "common/quality.hpp"
-#include "common/rendered_image.hpp"
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/image/falsecolor.hpp"
@@ -36,7 +27,15 @@
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/solution_file.hpp"
+
+#include "common/cli.hpp"
+#include "common/exit.hpp"
+#include "common/quality.hpp"
 #include "common/ray_casting.hpp"
+#include "common/rendered_image.hpp"
+#include "common/timing.hpp"
+#include "grids.hpp"
+#include "points.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

@@ -11,12 +11,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/cli.hpp"
-#include "common/exit.hpp"
-
 #include "qmcrad/qmc/discrepancy.hpp"
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/qmc/sequence.hpp"
+
+#include "common/cli.hpp"
+#include "common/exit.hpp"
 
 namespace qmc = qmcrad::qmc;
 

@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "qmcrad/solver/walk.hpp"
+
 #include "common/timing.hpp"
 #include "study.hpp"
 

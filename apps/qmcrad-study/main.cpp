@@ -14,10 +14,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/cli.hpp"
-#include "common/exit.hpp"
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/scene/error.hpp"
+
+#include "common/cli.hpp"
+#include "common/exit.hpp"
 #include "study.hpp"
 
 namespace st = qmcrad::study;

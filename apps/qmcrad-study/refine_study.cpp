@@ -18,14 +18,15 @@
 #include <optional>
 #include <thread>
 
-#include "common/rendered_image.hpp"
-#include "common/timing.hpp"
 #include "qmcrad/image/io.hpp"
 #include "qmcrad/scene/validate.hpp"
 #include "qmcrad/solver/refine.hpp"
-#include "qmcrad/solver/solve.hpp"
 #include "qmcrad/solver/render.hpp"
+#include "qmcrad/solver/solve.hpp"
 #include "qmcrad/solver/walk.hpp"
+
+#include "common/rendered_image.hpp"
+#include "common/timing.hpp"
 #include "study.hpp"
 
 namespace qmcrad::study {

@@ -14,18 +14,18 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <thread>
 
 #include "qmcrad/image/compare.hpp"
 #include "qmcrad/image/io.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/walk.hpp"
-#include "common/rendered_image.hpp"
-#include "study.hpp"
 
+#include "common/rendered_image.hpp"
 #include "common/timing.hpp"
+#include "study.hpp"
 
 namespace qmcrad::study {
 namespace {

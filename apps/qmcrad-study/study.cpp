@@ -1,10 +1,5 @@
 #include "study.hpp"
 
-#include "qmcrad/scene/validate.hpp"
-
-#include <sys/utsname.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,10 +8,16 @@
 #include <sstream>
 #include <thread>
 
+#include <unistd.h>
+
+#include <sys/utsname.h>
+
 #include "qmcrad/scene/files.hpp"
+#include "qmcrad/scene/validate.hpp"
 #include "qmcrad/solver/replicates.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/solve.hpp"
+
 #include "common/ray_casting.hpp"
 
 namespace fs = std::filesystem;

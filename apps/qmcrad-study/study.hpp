@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "common/cli.hpp"
 #include "qmcrad/image/image.hpp"
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/import.hpp"
@@ -17,6 +16,8 @@
 #include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/solution.hpp"
+
+#include "common/cli.hpp"
 
 namespace qmcrad::study {
 

@@ -15,6 +15,7 @@
 #include "qmcrad/solver/solve.hpp"
 #include "qmcrad/solver/stopping.hpp"
 #include "qmcrad/solver/walk.hpp"
+
 #include "common/timing.hpp"
 #include "study.hpp"
 

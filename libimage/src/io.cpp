@@ -1,13 +1,13 @@
 #include "qmcrad/image/io.hpp"
 
-#include <OpenColorIO/OpenColorIO.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <utility>
+
+#include <OpenColorIO/OpenColorIO.h>
 
 #include "oiio_backend.hpp"
 

@@ -7,14 +7,15 @@
 //   3. where `cmake --install` puts it for the configured prefix;
 //   4. the build tree's lib/qmcrad/, where the build puts it.
 
-#include <dlfcn.h>
-
 #include <filesystem>
 #include <mutex>
 #include <vector>
 
-#include "oiio_backend.hpp"
+#include <dlfcn.h>
+
 #include "qmcrad/image/image.hpp"
+
+#include "oiio_backend.hpp"
 
 #ifndef QMCRAD_IMAGE_MODULE_NAME
 #error "the build defines QMCRAD_IMAGE_MODULE_NAME, _BUILD_PATH, _INSTALL_PATH and _FROM_BIN"

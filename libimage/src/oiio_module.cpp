@@ -1,10 +1,10 @@
 // The OpenImageIO module (oiio_backend.hpp): a MODULE library that libimage loads with
 // dlopen. Nothing here throws across the boundary: errors come back as strings.
 
-#include <OpenImageIO/imageio.h>
-
 #include <cstddef>
 #include <exception>
+
+#include <OpenImageIO/imageio.h>
 
 #include "oiio_backend.hpp"
 

@@ -12,6 +12,7 @@
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/qmc/radical_inverse.hpp"
 #include "qmcrad/qmc/scramble.hpp"
+
 #include "source.hpp"
 
 namespace qmcrad::qmc::detail {

@@ -11,6 +11,7 @@
 #include "qmcrad/qmc/bits.hpp"
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/qmc/scramble.hpp"
+
 #include "source.hpp"
 
 namespace qmcrad::qmc {

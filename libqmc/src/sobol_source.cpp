@@ -8,6 +8,7 @@
 
 #include "qmcrad/qmc/bits.hpp"
 #include "qmcrad/qmc/scramble.hpp"
+
 #include "source.hpp"
 
 namespace qmcrad::qmc::detail {

@@ -9,6 +9,7 @@
 #include "qmcrad/qmc/bits.hpp"
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/qmc/generators.hpp"
+
 #include "source.hpp"
 
 namespace qmcrad::qmc::detail {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "qmcrad/scene/scene.hpp"
+
 #include "text.hpp"
 
 namespace qmcrad::scene {

@@ -1,7 +1,5 @@
 #include "qmcrad/scene/ray_caster.hpp"
 
-#include <embree3/rtcore.h>
-
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -11,6 +9,8 @@
 #include <mutex>
 #include <string>
 #include <vector>
+
+#include <embree3/rtcore.h>
 
 #include "text.hpp"
 

@@ -1,14 +1,13 @@
 #include "qmcrad/scene/scene.hpp"
 
-#include "texture_bound.hpp"
-
 #include <algorithm>
 #include <bit>
-#include <numbers>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
-#include <limits>
+
+#include "texture_bound.hpp"
 
 namespace qmcrad::scene {
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "qmcrad/scene/scene.hpp"
+
 #include "texture_bound.hpp"
 
 namespace qmcrad::scene {

@@ -2,8 +2,6 @@
 
 #include "qmcrad/solver/export.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,6 +10,8 @@
 #include <numbers>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/solver/photometry.hpp"

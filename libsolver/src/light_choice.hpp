@@ -35,6 +35,7 @@
 #include "qmcrad/qmc/bits.hpp"
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/render.hpp"
+
 #include "cumulative_table.hpp"
 #include "emitters/emitters.hpp"
 #include "sampling.hpp"

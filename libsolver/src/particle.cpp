@@ -9,6 +9,7 @@
 #include "qmcrad/solver/catalogue.hpp"
 #include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/walk.hpp"
+
 #include "cumulative_table.hpp"
 #include "emitters/emitters.hpp"
 #include "power_table.hpp"

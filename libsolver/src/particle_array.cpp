@@ -27,10 +27,11 @@
 #include "qmcrad/qmc/bits.hpp"
 #include "qmcrad/qmc/hilbert.hpp"
 #include "qmcrad/solver/particle.hpp"
-#include "parallel.hpp"
-#include "power_table.hpp"
+
 #include "emitters/emitters.hpp"
+#include "parallel.hpp"
 #include "power.hpp"
+#include "power_table.hpp"
 #include "radix_sort.hpp"
 #include "sampling.hpp"
 #include "walk_step.hpp"

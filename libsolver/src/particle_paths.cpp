@@ -24,10 +24,11 @@
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/refine.hpp"
 #include "qmcrad/solver/walk.hpp"
+
 #include "emitters/emitters.hpp"
 #include "parallel.hpp"
-#include "power_table.hpp"
 #include "power.hpp"
+#include "power_table.hpp"
 #include "sampling.hpp"
 #include "walk_step.hpp"
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "qmcrad/solver/particle.hpp"
+
 #include "cumulative_table.hpp"
 
 namespace qmcrad::solver::detail {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "qmcrad/scene/scene.hpp"
+
 #include "emitters/emitters.hpp"
 
 namespace qmcrad::solver::detail {

@@ -23,6 +23,7 @@
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/scene/surface.hpp"
 #include "qmcrad/solver/particle.hpp"
+
 #include "emitters/emission.hpp"
 #include "power.hpp"
 #include "sampling.hpp"

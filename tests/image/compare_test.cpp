@@ -1,8 +1,8 @@
 #include "qmcrad/image/compare.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace im = qmcrad::image;
 

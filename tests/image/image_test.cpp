@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "qmcrad/image/falsecolor.hpp"
-
 #include <gtest/gtest.h>
+
+#include "qmcrad/image/falsecolor.hpp"
 
 namespace img = qmcrad::image;
 

@@ -1,11 +1,11 @@
 #include "qmcrad/image/io.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+
+#include <gtest/gtest.h>
 
 namespace im = qmcrad::image;
 

@@ -1,9 +1,9 @@
 #include "qmcrad/qmc/discrepancy.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/qmc/sequence.hpp"

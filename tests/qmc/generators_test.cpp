@@ -1,8 +1,8 @@
 #include "qmcrad/qmc/generators.hpp"
 
-#include <gtest/gtest.h>
-
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/qmc/sequence.hpp"

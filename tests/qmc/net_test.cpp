@@ -2,14 +2,13 @@
 // every b-adic elementary box of volume b^-m holds exactly one point of each aligned block
 // of b^m points, [t b^m, (t+1) b^m). Scrambles (nested or per digit) must keep this.
 
-#include <gtest/gtest.h>
-
+#include <cstdlib>
 #include <functional>
 #include <map>
-
-#include <cstdlib>
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "qmcrad/qmc/hilbert.hpp"
 #include "qmcrad/qmc/sequence.hpp"

@@ -1,10 +1,10 @@
 #include "qmcrad/qmc/radical_inverse.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "qmcrad/qmc/error.hpp"
 

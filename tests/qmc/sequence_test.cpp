@@ -1,9 +1,7 @@
 #include "qmcrad/qmc/sequence.hpp"
 
-#include <bit>
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -11,6 +9,7 @@
 
 #include <boost/random/faure.hpp>
 #include <boost/random/sobol.hpp>
+#include <gtest/gtest.h>
 
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/qmc/scramble.hpp"

@@ -1,10 +1,10 @@
 #pragma once
 // What the scene tests share: fixture paths, the expected-error check and warning search.
 
-#include <gtest/gtest.h>
-
 #include <initializer_list>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "qmcrad/scene/import.hpp"
 

@@ -3,11 +3,10 @@
 
 #include "qmcrad/scene/normals.hpp"
 
+#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
-
-#include <cmath>
 
 #include "qmcrad/scene/import.hpp"
 

@@ -6,11 +6,11 @@
 
 #include "qmcrad/scene/photometric.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "helpers.hpp"
 

@@ -1,11 +1,11 @@
 #include "qmcrad/scene/ray_caster.hpp"
 
-#include <gtest/gtest.h>
-
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "qmcrad/scene/import.hpp"
 

@@ -2,13 +2,14 @@
 // (a texture's reflectance where it is textured), the unlit back, and the kind catalogue.
 #include "qmcrad/scene/surface.hpp"
 
-#include <gtest/gtest.h>
-
 #include <set>
 #include <string>
 
-#include "helpers.hpp"
+#include <gtest/gtest.h>
+
 #include "qmcrad/scene/import.hpp"
+
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 using namespace qmcrad::scene::testing;

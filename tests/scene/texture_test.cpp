@@ -1,16 +1,17 @@
 // Textures: lookups, wrap modes, transforms, and the readers' conventions (an OBJ's map_Kd
 // and a glTF's baseColorTexture of the same image on the same quad agree).
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <optional>
 
-#include "helpers.hpp"
+#include <gtest/gtest.h>
+
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/scene.hpp"
+
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 using sc::testing::all;

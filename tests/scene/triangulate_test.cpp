@@ -1,8 +1,8 @@
 #include "qmcrad/scene/triangulate.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace sc = qmcrad::scene;
 

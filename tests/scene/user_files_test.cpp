@@ -1,17 +1,18 @@
 // The files users have: awkward but valid variants of every format are read, broken ones
 // are refused with one exit-code kind per failure, and none hangs (fixtures/users/).
 
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
-#include "helpers.hpp"
-#include "qmcrad/scene/import.hpp"
+#include <gtest/gtest.h>
+
 #include "qmcrad/scene/export.hpp"
+#include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/validate.hpp"
+
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 using namespace qmcrad::scene::testing;

@@ -1,11 +1,11 @@
-#include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/validate.hpp"
-
-#include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 
+#include <gtest/gtest.h>
+
+#include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/import.hpp"
 
 namespace sc = qmcrad::scene;

@@ -3,11 +3,11 @@
 // print say what the code does.
 #include "qmcrad/solver/catalogue.hpp"
 
-#include <gtest/gtest.h>
-
 #include <set>
 #include <stdexcept>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/quality.hpp"

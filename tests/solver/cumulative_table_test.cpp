@@ -3,12 +3,12 @@
 // the uniform rescaled inside it.
 #include "../../libsolver/src/cumulative_table.hpp"  // internal: the table sampler
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace sv = qmcrad::solver;
 

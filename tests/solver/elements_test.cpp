@@ -3,10 +3,10 @@
 
 #include "qmcrad/solver/elements.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 namespace sv = qmcrad::solver;
 

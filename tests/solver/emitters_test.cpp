@@ -3,17 +3,19 @@
 // incident samples average to the exact unoccluded contribution; every rule's weights make
 // its choice unbiased, and pmf() is the frequency of its picks.
 
-#include <gtest/gtest.h>
+#include "../../libsolver/src/emitters/emitters.hpp"  // internal: the emitter interface
 
 #include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
 
-#include "../../libsolver/src/emitters/emitters.hpp"  // internal: the emitter interface
-#include "../../libsolver/src/light_choice.hpp"       // internal: the light rules
-#include "helpers.hpp"
+#include <gtest/gtest.h>
+
 #include "qmcrad/solver/render.hpp"
+
+#include "../../libsolver/src/light_choice.hpp"  // internal: the light rules
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

@@ -3,8 +3,6 @@
 // particle pass's tallies are the light's flux through each triangle, and a closed room
 // holds the light's exact flux, reflected as the series says.
 
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -13,12 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "../../libsolver/src/emitters/emitters.hpp"  // internal: the emitter interface
-#include "../../libsolver/src/light_choice.hpp"       // internal: the light rules
-#include "helpers.hpp"
+#include <gtest/gtest.h>
+
 #include "qmcrad/scene/photometric.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/solver/render.hpp"
+
+#include "../../libsolver/src/emitters/emitters.hpp"  // internal: the emitter interface
+#include "../../libsolver/src/light_choice.hpp"       // internal: the light rules
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

@@ -2,18 +2,19 @@
 // and position, tiny and sliver triangles, emission from 1e-20 to 1e20, path indices past
 // 2^32, tallies of 10^9 deposits, degenerate cameras and image sizes.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 
+#include <gtest/gtest.h>
+
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/particle.hpp"
 #include "qmcrad/solver/render.hpp"
-#include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/walk.hpp"
+
 #include "helpers.hpp"
 
 namespace sc = qmcrad::scene;

@@ -1,6 +1,4 @@
 // The particle pass's element layout (array-RQMC per element, particle.hpp's Layout::Element).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -8,10 +6,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include "../../libsolver/src/radix_sort.hpp"  // internal: the layout's sort
-#include "helpers.hpp"
+#include <gtest/gtest.h>
+
 #include "qmcrad/solver/elements.hpp"
 #include "qmcrad/solver/solution_file.hpp"
+
+#include "../../libsolver/src/radix_sort.hpp"  // internal: the layout's sort
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

@@ -3,13 +3,13 @@
 
 #include "qmcrad/solver/particle.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/scene/import.hpp"
@@ -18,6 +18,7 @@
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/solution_file.hpp"
 #include "qmcrad/solver/walk.hpp"
+
 #include "../../libsolver/src/power_table.hpp"  // internal: the choice among emitters
 #include "helpers.hpp"
 

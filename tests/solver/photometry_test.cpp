@@ -2,12 +2,13 @@
 
 #include "qmcrad/solver/photometry.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 
-#include "helpers.hpp"
+#include <gtest/gtest.h>
+
 #include "qmcrad/qmc/sequence.hpp"
+
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

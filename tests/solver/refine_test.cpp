@@ -2,18 +2,19 @@
 // depend on threads or on how the paths are split; added into a mesh they equal a pass
 // over that mesh; a shadow gets fine and the budget holds; uniform light stays whole and
 // the furnace is exact per element in hard rooms.
-#include <gtest/gtest.h>
+#include "qmcrad/solver/refine.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <utility>
 
+#include <gtest/gtest.h>
+
 #include "qmcrad/scene/validate.hpp"
+#include "qmcrad/solver/metrics.hpp"
 
 #include "helpers.hpp"
-#include "qmcrad/solver/metrics.hpp"
-#include "qmcrad/solver/refine.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

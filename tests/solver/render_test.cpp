@@ -3,14 +3,15 @@
 
 #include "qmcrad/solver/render.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 
-#include "helpers.hpp"
+#include <gtest/gtest.h>
+
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/solver/walk.hpp"
+
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

@@ -1,9 +1,9 @@
 #include "qmcrad/solver/replicates.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

@@ -3,14 +3,14 @@
 
 #include "qmcrad/solver/solution.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "qmcrad/qmc/error.hpp"
 #include "qmcrad/scene/import.hpp"
@@ -20,6 +20,7 @@
 #include "qmcrad/solver/solution_file.hpp"
 #include "qmcrad/solver/solve.hpp"
 #include "qmcrad/solver/walk.hpp"
+
 #include "helpers.hpp"
 
 namespace sc = qmcrad::scene;

@@ -4,10 +4,10 @@
 
 #include "qmcrad/solver/solve.hpp"
 
-#include <gtest/gtest.h>
-
 #include <stdexcept>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "helpers.hpp"
 

@@ -2,11 +2,11 @@
 // order, and the conversion to the nearest double of the 128-bit integer.
 #include "qmcrad/solver/tally.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdint>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 namespace sv = qmcrad::solver;
 

@@ -3,21 +3,22 @@
 // texture-coordinate conventions); a quad emitting a texture, seen face-on; the textured
 // furnace, where albedo and emission textures vary and the radiance does not.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <utility>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "helpers.hpp"
-#include "qmcrad/scene/import.hpp"
+#include <gtest/gtest.h>
+
 #include "qmcrad/scene/export.hpp"
+#include "qmcrad/scene/import.hpp"
 #include "qmcrad/solver/export.hpp"
 #include "qmcrad/solver/render.hpp"
+
+#include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;

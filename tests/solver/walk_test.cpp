@@ -1,7 +1,5 @@
 #include "qmcrad/solver/walk.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -9,6 +7,8 @@
 #include <stdexcept>
 #include <tuple>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "../../libsolver/src/sampling.hpp"  // internal: the walk's samplers
 

@@ -1,14 +1,14 @@
 #include "cgal_soup.hpp"
 
+#include <algorithm>
+#include <map>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
-
-#include <algorithm>
-#include <map>
 
 namespace qmcrad::scene::detail {
 

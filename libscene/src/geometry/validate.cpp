@@ -7,8 +7,8 @@
 #include <set>
 #include <unordered_map>
 
-#include "cgal_soup.hpp"
 #include "../text.hpp"
+#include "cgal_soup.hpp"
 
 namespace qmcrad::scene {
 

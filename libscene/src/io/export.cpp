@@ -7,6 +7,7 @@
 
 #include "qmcrad/scene/files.hpp"
 #include "qmcrad/scene/validate.hpp"
+
 #include "../text.hpp"
 
 namespace qmcrad::scene {

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "qmcrad/scene/triangulate.hpp"
+
 #include "../text.hpp"
 
 namespace qmcrad::scene::detail {

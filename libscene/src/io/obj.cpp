@@ -10,9 +10,10 @@
 
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/triangulate.hpp"
+
+#include "../text.hpp"
 #include "mesh_builder.hpp"
 #include "mtl.hpp"
-#include "../text.hpp"
 #include "texels.hpp"
 
 namespace qmcrad::scene {

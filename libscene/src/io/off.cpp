@@ -7,14 +7,15 @@
 #include <cstring>
 #include <deque>
 #include <functional>
-#include <string>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
-#include "mesh_builder.hpp"
 #include "qmcrad/scene/import.hpp"
+
 #include "../text.hpp"
+#include "mesh_builder.hpp"
 
 namespace qmcrad::scene {
 

@@ -10,13 +10,14 @@
 #include <cstring>
 #include <limits>
 #include <optional>
-#include <utility>
 #include <string_view>
+#include <utility>
 #include <vector>
 
-#include "mesh_builder.hpp"
 #include "qmcrad/scene/import.hpp"
+
 #include "../text.hpp"
+#include "mesh_builder.hpp"
 
 namespace qmcrad::scene {
 

@@ -11,9 +11,10 @@
 #include <unordered_map>
 #include <vector>
 
-#include "mesh_builder.hpp"
 #include "qmcrad/scene/import.hpp"
+
 #include "../text.hpp"
+#include "mesh_builder.hpp"
 
 namespace qmcrad::scene {
 

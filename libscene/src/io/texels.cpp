@@ -2,10 +2,10 @@
 
 #include "texels.hpp"
 
-#include <tiny_gltf.h>
-
 #include <cstring>
 #include <limits>
+
+#include <tiny_gltf.h>
 
 #include "../text.hpp"
 

@@ -5,6 +5,7 @@
 
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/emitters.hpp"
+
 #include "../sampling.hpp"
 
 namespace qmcrad::solver::detail {

@@ -12,6 +12,7 @@
 
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/emitters.hpp"
+
 #include "emission.hpp"
 #include "goniometric.hpp"
 #include "punctual.hpp"

@@ -24,6 +24,7 @@
 
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/emitters.hpp"
+
 #include "../cumulative_table.hpp"
 #include "../sampling.hpp"
 #include "emission.hpp"

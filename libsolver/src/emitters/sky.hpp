@@ -25,6 +25,7 @@
 
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/emitters.hpp"
+
 #include "../sampling.hpp"
 #include "emission.hpp"
 #include "punctual.hpp"

@@ -18,6 +18,7 @@
 
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/emitters.hpp"
+
 #include "../sampling.hpp"
 #include "emission.hpp"
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "qmcrad/scene/photometry.hpp"
+
 #include "../parallel.hpp"
 
 namespace qmcrad::solver::detail {

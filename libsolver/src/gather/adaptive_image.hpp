@@ -12,6 +12,7 @@
 
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/render.hpp"
+
 #include "../sampling.hpp"
 #include "estimator.hpp"
 #include "pinhole.hpp"

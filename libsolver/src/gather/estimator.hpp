@@ -15,6 +15,7 @@
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution.hpp"
+
 #include "../emitters/emitters.hpp"
 #include "../light_choice.hpp"
 #include "../sampling.hpp"

@@ -3,10 +3,10 @@
 // not read that a file requires, and, when tinygltf refuses a file, the reason a user can
 // act on.
 
-#include <tiny_gltf.h>
-
 #include <optional>
 #include <string>
+
+#include <tiny_gltf.h>
 
 #include "qmcrad/scene/error.hpp"
 

@@ -2,15 +2,14 @@
 
 #include "draco.hpp"
 
-#include <draco/compression/decode.h>
-#include <draco/mesh/mesh.h>
-
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <vector>
+
+#include <draco/compression/decode.h>
+#include <draco/mesh/mesh.h>
+#include <nlohmann/json.hpp>
 
 #include "../../text.hpp"
 #include "glb.hpp"

@@ -2,7 +2,7 @@
 // chunk (glTF 4.4), positions as floats with their bounds (the validator requires them),
 // indices as unsigned ints, COLOR_0 as float RGB, cameras as nodes.
 
-#include <nlohmann/json.hpp>
+#include "qmcrad/scene/export.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,9 +12,11 @@
 #include <optional>
 #include <stdexcept>
 
-#include "qmcrad/scene/export.hpp"
+#include <nlohmann/json.hpp>
+
 #include "qmcrad/scene/files.hpp"
 #include "qmcrad/scene/photometry.hpp"
+
 #include "../../text.hpp"
 #include "../png_writer.hpp"
 #include "glb.hpp"

@@ -14,11 +14,12 @@
 // A glTF extension lands in the file of what it extends; one that changes what the buffers
 // hold is decoded before tinygltf reads them, as Draco is.
 
-#include <tiny_gltf.h>
-
 #include <string>
 
+#include <tiny_gltf.h>
+
 #include "qmcrad/scene/import.hpp"
+
 #include "../../text.hpp"
 
 namespace qmcrad::scene::detail {

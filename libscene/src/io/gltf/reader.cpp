@@ -16,9 +16,10 @@
 #include <optional>
 
 #include "qmcrad/scene/import.hpp"
-#include "draco.hpp"
+
 #include "accessors.hpp"
 #include "document.hpp"
+#include "draco.hpp"
 #include "gltf_read.hpp"
 #include "materials.hpp"
 #include "punctual.hpp"

@@ -1,8 +1,9 @@
 // [[grids]] of a scene file (internal; tables.hpp): work planes over a named surface or a
 // rectangle (grids.hpp).
 
-#include <set>
 #include "qmcrad/scene/grids.hpp"
+
+#include <set>
 
 #include "tables.hpp"
 

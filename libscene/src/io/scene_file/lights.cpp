@@ -8,6 +8,7 @@
 #include <memory>
 #include <numbers>
 #include <set>
+
 #include "qmcrad/scene/photometric.hpp"
 #include "qmcrad/scene/photometry.hpp"
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <map>
 #include <numbers>
+
 #include "qmcrad/scene/photometry.hpp"
 
 #include "tables.hpp"

@@ -2,12 +2,13 @@
 // are a contract (README.md, "Scenes"); each table is read in a file of its own
 // (scene_file/tables.hpp lists them), in this order.
 
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <map>
 
+#include <toml++/toml.h>
+
 #include "qmcrad/scene/import.hpp"
+
 #include "tables.hpp"
 
 namespace qmcrad::scene {

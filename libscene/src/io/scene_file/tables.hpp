@@ -11,15 +11,16 @@
 // A new table is a file beside them, a reader declared here, its call in load_scene_file
 // and its name in the file's known keys (values.hpp reads its values).
 
-#include <toml++/toml.h>
-
 #include <map>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include <toml++/toml.h>
+
 #include "qmcrad/scene/import.hpp"
+
 #include "values.hpp"
 
 namespace qmcrad::scene::detail {

@@ -3,8 +3,6 @@
 // that a wrong type or value is an error naming them, and unknown keys are warnings (they
 // catch typos).
 
-#include <toml++/toml.h>
-
 #include <cstdint>
 #include <initializer_list>
 #include <map>
@@ -12,9 +10,12 @@
 #include <string>
 #include <string_view>
 
+#include <toml++/toml.h>
+
 #include "qmcrad/scene/error.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/scene.hpp"
+
 #include "../../text.hpp"
 
 namespace qmcrad::scene::detail {
