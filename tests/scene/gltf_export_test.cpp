@@ -18,19 +18,6 @@ namespace sc = qmcrad::scene;
 using Kind = sc::SceneError::Kind;
 using namespace qmcrad::scene::testing;
 
-namespace {
-
-// Positions and normals go through floats: within 1e-6.
-constexpr double kTol = 1e-6;
-
-void expect_near(const sc::Vec3& a, const sc::Vec3& b, const std::string& what) {
-  EXPECT_NEAR(a.x, b.x, kTol) << what;
-  EXPECT_NEAR(a.y, b.y, kTol) << what;
-  EXPECT_NEAR(a.z, b.z, kTol) << what;
-}
-
-}  // namespace
-
 // The export writes the light sources back: read again, every kind is the same light (to
 // the rounding of the node's quaternion and of the candela's Y).
 TEST(ExportGltf, LightSourcesReadBackAsTheSameLights) {

@@ -19,21 +19,8 @@ using namespace qmcrad::scene::testing;
 
 namespace {
 
-// The quaternion of a quarter turn is written to 7 digits and its products leave ~1e-16:
-// positions within 1e-6 (float storage), normals within 1e-6.
+// Positions go through floats: within 1e-6 (expect_near's tolerance too).
 constexpr double kTol = 1e-6;
-
-void expect_near(const sc::Vec3& a, const sc::Vec3& b, const std::string& what) {
-  EXPECT_NEAR(a.x, b.x, kTol) << what;
-  EXPECT_NEAR(a.y, b.y, kTol) << what;
-  EXPECT_NEAR(a.z, b.z, kTol) << what;
-}
-
-double total_area(const sc::Scene& s) {
-  double area = 0;
-  for (std::size_t t = 0; t < s.triangle_count(); ++t) area += s.area()[t];
-  return area;
-}
 
 }  // namespace
 
@@ -155,7 +142,7 @@ TEST(ImportGltf, SparseAccessorsSubstituteTheirElements) {
   expect_near(s.vertex(2, 0), {0, 0, 1}, "the triangle over zeros");
   expect_near(s.vertex(2, 1), {1, 0, 1}, "the triangle over zeros");
   expect_near(s.vertex(2, 2), {0, 1, 1}, "the triangle over zeros");
-  EXPECT_NEAR(total_area(s), 2.0, kTol);
+  EXPECT_NEAR(s.total_area(), 2.0, kTol);
 }
 
 // KHR_mesh_quantization: normalized SHORT positions (32767 -> 1) scaled by their node, BYTE
@@ -170,7 +157,7 @@ TEST(ImportGltf, QuantizedMeshesAreDequantisedByTheirNodes) {
   expect_near(s.vertex(2, 1), {1, 0, 1}, "an UNSIGNED_BYTE corner scaled by 0.1, moved up 1");
   expect_near(s.vertex(2, 2), {0, 1, 1}, "an UNSIGNED_BYTE corner scaled by 0.1, moved up 1");
   expect_near(s.normal()[0], {0, 0, 1}, "the quad's face normal");
-  EXPECT_NEAR(total_area(s), 4.5, kTol);
+  EXPECT_NEAR(s.total_area(), 4.5, kTol);
 }
 
 TEST(ImportGltf, BrokenSparseAndQuantizedFilesNameTheFault) {

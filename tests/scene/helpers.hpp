@@ -24,6 +24,14 @@ inline void expect_error(const std::string& name, SceneError::Kind kind, std::in
   }
 }
 
+/// Each coordinate of a within tol of b's (a glTF file's floats hold 1e-6 of a unit scene,
+/// and a quarter turn's quaternion, written to 7 digits, leaves ~1e-16 more).
+inline void expect_near(const Vec3& a, const Vec3& b, const std::string& what, double tol = 1e-6) {
+  EXPECT_NEAR(a.x, b.x, tol) << what;
+  EXPECT_NEAR(a.y, b.y, tol) << what;
+  EXPECT_NEAR(a.z, b.z, tol) << what;
+}
+
 inline bool has_warning(const Diagnostics& w, const std::string& part) {
   for (const auto& d : w)
     if (d.str().find(part) != std::string::npos) return true;
