@@ -83,7 +83,8 @@ class Estimator {
                       Counters& c) const;
   Sample shade(const scene::Hit& h, const scene::Color& rho, Sample smp, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
                Counters& c) const;
-  scene::Color gather_ray(scene::Vec3 x, scene::Vec3 n, scene::Vec3 d, Counters& c) const;
+  // Inlined into gather() (its only caller): a call per gather ray cost 2% of the pass.
+  [[gnu::always_inline]] inline scene::Color gather_ray(scene::Vec3 x, scene::Vec3 n, scene::Vec3 d, Counters& c) const;
   scene::Color gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c) const;
   scene::Color escaped(scene::Vec3 d) const;
 
