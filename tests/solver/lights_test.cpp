@@ -469,7 +469,7 @@ TEST(Lights, DeltaEmittersAreOneDirectionAndTheirContributionIsExact) {
   for (std::size_t k = 0; k < 2; ++k) {
     const sv::detail::EmitterView v = e.view(k, x, n);
     const sv::detail::Incident a = e.incident(v, x, 0.1, 0.9, 1e-9), b = e.incident(v, x, 0.7, 0.2, 1e-9);
-    ASSERT_TRUE(a.valid && a.delta);
+    ASSERT_TRUE(a.valid);
     EXPECT_EQ(a.radiance, b.radiance);
     EXPECT_NEAR(sc::dot(n, a.direction) * a.radiance.sum(), e.unoccluded(k, x, n), 1e-15);
   }

@@ -39,11 +39,11 @@ struct Emission {
 // direction is the unit vector from x towards it, and the shadow ray runs from x to target
 // (just off the emitter's surface, on x's side). The reflected radiance's estimate is
 // rho / pi * cos(theta_x) * inv_pdf * radiance; a delta emitter (a point or a direction:
-// no area) gives as radiance the irradiance it brings per unit of cosine, and inv_pdf 1.
+// no area: its type says so) gives as radiance the irradiance it brings per unit of
+// cosine, and inv_pdf 1.
 // valid false: the sample brings nothing, and no shadow ray is cast.
 struct Incident {
   bool valid = false;
-  bool delta = false;
   scene::Vec3 direction{}, target{};
   scene::Color radiance{};
   double inv_pdf = 0;  // 1 / the density of direction in solid angle

@@ -48,7 +48,6 @@ inline Incident from_position(scene::Vec3 p, const scene::Color& I, scene::Vec3 
   if (!(r2 > 0)) return {};
   Incident in;
   in.valid = true;
-  in.delta = true;
   in.direction = (1 / std::sqrt(r2)) * d;
   in.target = p;
   in.radiance = (1 / r2) * I;
@@ -149,7 +148,6 @@ struct DirectionalLights {
   static Incident incident(const scene::Scene& s, const scene::Light& l, scene::Vec3 x) {
     Incident in;
     in.valid = true;
-    in.delta = true;
     in.direction = -1.0 * l.direction;
     // Past the sphere: |x + t w - c| >= t - |x - c| > R for t = 2 R + |x - c|.
     in.target = x + (2 * radius(s) + scene::length(x - s.bounds().centre())) * in.direction;
