@@ -59,7 +59,7 @@ MeshData read_binary(const std::string& path, const std::string& content, std::u
     for (std::size_t k = 0; k < 3; ++k) {
       std::array<float, 3> v{};
       std::memcpy(v.data(), rec + 12 + 12 * k, 12);  // little-endian by the format, as this machine
-      const Vec3 p{v[0], v[1], v[2]};
+      const Vec3 p{static_cast<double>(v[0]), static_cast<double>(v[1]), static_cast<double>(v[2])};
       if (!is_finite(p)) throw invalid(where, "triangle " + std::to_string(f) + " has a non-finite coordinate");
       tri[k] = welder.index(p, where);
     }
