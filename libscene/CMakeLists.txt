@@ -29,6 +29,8 @@ endforeach()
 qmcrad_library(scene
   SOURCES
     src/scene.cpp
+    src/sun.cpp
+    src/sky.cpp
     src/texture.cpp
     src/grids.cpp
     src/text.cpp
@@ -55,6 +57,7 @@ qmcrad_library(scene
     src/io/scene_file/meshes.cpp
     src/io/scene_file/assembly.cpp
     src/io/scene_file/lights.cpp
+    src/io/scene_file/site.cpp
     src/io/scene_file/sky.cpp
     src/io/scene_file/grids.cpp
     src/io/scene_file/cameras.cpp

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <optional>
 
+#include "qmcrad/scene/sky.hpp"
+
 #include "texture_bound.hpp"
 
 namespace qmcrad::scene {
@@ -158,18 +160,26 @@ double intensity_solid_angle(const Light& light) {
     }
     case Light::Kind::Goniometric: return light.table ? light.table->flux : 0.0;
     case Light::Kind::Directional:
-    case Light::Kind::Sky: break;
+    case Light::Kind::Sky:
+    case Light::Kind::Sun: break;
   }
   return 0;
 }
 
 Color sky_radiance(const Light& sky, const Vec3& w) {
   const double s = dot(w, sky.direction);  // the sine of the elevation
+  if (s < 0) return sky.ground;
   if (!(s > 0)) return {};
+  if (sky.sky_model == Light::SkyModel::Cie) return (sky.sky_scale * cie_shape(sky, w)) * sky.irradiance;
   // Uniform: E_h = pi L. Overcast: E_h = integral of Lz (1 + 2 sin t) / 3 sin t over the
   // upper hemisphere = 2 pi Lz / 3 (1/2 + 2/3) = 7 pi Lz / 9.
   if (sky.sky_model == Light::SkyModel::Uniform) return (1 / std::numbers::pi) * sky.irradiance;
   return (9 / (7 * std::numbers::pi) * (1 + 2 * std::min(s, 1.0)) / 3) * sky.irradiance;
+}
+
+Color sun_radiance(const Light& sun) {
+  const double r = std::sin(sun.angular_radius);
+  return (1 / (std::numbers::pi * r * r)) * sun.irradiance;
 }
 
 std::span<const MaterialKindInfo> material_kind_catalogue() { return kMaterialKinds; }
@@ -187,6 +197,7 @@ const char* light_kind_name(Light::Kind kind) {
     case Light::Kind::Directional: return "directional";
     case Light::Kind::Goniometric: return "goniometric";
     case Light::Kind::Sky: return "sky";
+    case Light::Kind::Sun: return "sun";
   }
   return "?";
 }
@@ -216,10 +227,34 @@ void check_light(Light& l, const std::string& source) {
     l.c0 = (1 / length(across)) * across;
   }
   if (!non_negative(l.irradiance)) throw fail("its illuminance must be finite and >= 0 in every channel");
+  if (l.kind == Light::Kind::Sun && !(l.angular_radius > 0 && l.angular_radius <= 0.1))
+    throw fail("its angular radius " + std::to_string(l.angular_radius * 180 / std::numbers::pi) + " degrees is not in (0, 5.7]");
+  if (l.kind == Light::Kind::Sky) {
+    if (!non_negative(l.ground)) throw fail("its ground radiance must be finite and >= 0 in every channel");
+    if (l.sky_model == Light::SkyModel::Cie) {
+      if (l.cie_type < 1 || l.cie_type > 15) throw fail("CIE sky type " + std::to_string(l.cie_type) + " is not one of 1 to 15");
+      if (!is_finite(l.sun) || !(length(l.sun) > 0)) throw fail("the direction of its sun is the zero vector");
+      l.sun = (1 / length(l.sun)) * l.sun;
+      l.sky_scale = 1 / cie_shape_integral(l);  // the sky brings its irradiance to a horizontal plane
+    }
+  }
   if (l.kind == Light::Kind::Spot &&
       !(l.inner_cone >= 0 && l.inner_cone <= l.outer_cone && l.outer_cone > 0 && l.outer_cone <= std::numbers::pi))
     throw fail("its cones (inner " + std::to_string(l.inner_cone * 180 / std::numbers::pi) + ", outer " +
                std::to_string(l.outer_cone * 180 / std::numbers::pi) + " degrees) need 0 <= inner <= outer <= 180, outer > 0");
+}
+
+// A site's invariants; its up made a unit vector and its north one at right angles to it.
+void check_site(Site& site, const std::string& source) {
+  if (!(std::abs(site.latitude) <= 90) || !(std::abs(site.longitude) <= 180) || !(std::abs(site.time_zone) <= 18) ||
+      !std::isfinite(site.elevation))
+    throw invalid(source, "the site's latitude, longitude or time zone is out of range, or its elevation not finite");
+  if (!is_finite(site.up) || !(length(site.up) > 0)) throw invalid(source, "the site's up is the zero vector");
+  site.up = (1 / length(site.up)) * site.up;
+  const Vec3 across = site.north - dot(site.north, site.up) * site.up;
+  if (!is_finite(site.north) || !(length(across) > 1e-6 * length(site.north)))
+    throw invalid(source, "the site's north must not be parallel to its up");
+  site.north = (1 / length(across)) * across;
 }
 
 }  // namespace
@@ -235,6 +270,7 @@ Scene::Scene(SceneDescription description) : d_(std::move(description)) {
     d_.triangle_surface.resize(n, static_cast<std::uint32_t>(named - d_.surface_names.begin()));
   }
   for (Light& l : d_.light_sources) check_light(l, d_.source);  // (directions made unit vectors)
+  if (d_.site) check_site(*d_.site, d_.source);
   check();
   derive();
 }
@@ -344,6 +380,15 @@ std::uint64_t Scene::fingerprint() const {
     h.add(l.inner_cone);
     h.add(l.outer_cone);
     h.add(std::uint64_t{static_cast<std::uint8_t>(l.sky_model)});
+    // What daylight added, only where it is set: the older lights hash as they did.
+    if (l.kind == Light::Kind::Sun) h.add(l.angular_radius);
+    if (l.sky_model == Light::SkyModel::Cie) {
+      h.add(std::uint64_t(l.cie_type));
+      h.add(l.sun.x);
+      h.add(l.sun.y);
+      h.add(l.sun.z);
+    }
+    if (l.ground.sum() > 0) h.add(l.ground);
     if (l.table) {
       h.add(l.c0.x);
       h.add(l.c0.y);

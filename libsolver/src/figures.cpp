@@ -53,12 +53,18 @@ json summary(const PhotometrySummary& x) {
 // The emitters by kind (qmcrad-preprocess --json's "lights").
 json lights(const scene::Scene& scene) {
   json out = json::array();
-  for (const LightSummary& l : light_summary(scene))
-    out.push_back({{"kind", l.kind},
-                   {"name", l.name},
-                   {"count", l.count},
-                   {"flux_w", {l.flux.r, l.flux.g, l.flux.b}},
-                   {"lumens", scene::kLuminousEfficacy * scene::luma(l.flux)}});
+  for (const LightSummary& l : light_summary(scene)) {
+    json entry = {{"kind", l.kind},
+                  {"name", l.name},
+                  {"count", l.count},
+                  {"flux_w", {l.flux.r, l.flux.g, l.flux.b}},
+                  {"lumens", scene::kLuminousEfficacy * scene::luma(l.flux)}};
+    if (l.placed) {
+      entry["altitude_deg"] = l.altitude_deg;
+      entry["azimuth_deg"] = l.azimuth_deg;
+    }
+    out.push_back(entry);
+  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -571,4 +572,123 @@ TEST(LightRules, DeltaLightsAreEvaluatedAtEverySample) {
     }
     EXPECT_EQ(rule->pmf({x, n, 0, 0, scratch}, first_delta), 1.0);
   }
+}
+
+namespace {
+
+// A CIE sky of type t and diffuse horizontal irradiance e_h (z up), its ground of
+// reflectance rho lit by it and a sun of direct normal irradiance e_n at altitude alt
+// (degrees; none where e_n is 0).
+std::vector<sc::Light> daylight_lights(int t, double e_h, double e_n, double alt, double rho) {
+  const double a = alt * pi / 180;
+  const sc::Vec3 to_sun{std::cos(a) * std::cos(0.6), std::cos(a) * std::sin(0.6), std::sin(a)};
+  sc::Light l = sky(sc::Light::SkyModel::Cie, e_h);
+  l.cie_type = t;
+  l.sun = to_sun;
+  l.ground = (rho / pi * (e_h + e_n * std::sin(a))) * sc::Color{1, 1, 1};
+  std::vector<sc::Light> out{l};
+  if (e_n > 0) {
+    sc::Light s;
+    s.kind = sc::Light::Kind::Sun;
+    s.name = "sun";
+    s.direction = -1.0 * to_sun;
+    s.irradiance = {e_n, e_n, e_n};
+    out.push_back(s);
+  }
+  return out;
+}
+
+// The mean of cos L / pdf over n pseudo-random samples of emitter k at x (normal n).
+double mean_incident_of(const sv::detail::Emitters& e, std::size_t k, sc::Vec3 x, sc::Vec3 n, int samples) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u01(0, 1);
+  const sv::detail::EmitterView v = e.view(k, x, n);
+  double sum = 0;
+  for (int i = 0; i < samples; ++i) {
+    const sv::detail::Incident in = e.incident(v, x, u01(rng), u01(rng), 1e-9);
+    if (!in.valid) continue;
+    const double c = sc::dot(n, in.direction);
+    if (c > 0) sum += c * in.radiance.sum() * in.inv_pdf;
+  }
+  return sum / samples;
+}
+
+// The irradiance at points of normal n at the defaults of --points (RenderOptions{}).
+std::vector<sv::PointIrradiance> at_points(const sc::Scene& s, const std::vector<sc::Vec3>& xs, sc::Vec3 n) {
+  const sc::RayCaster caster(s);
+  const sv::Solution sol = trace(s, 1 << 10, 1, sv::Termination::Truncated);
+  std::vector<sv::IrradiancePoint> pts;
+  for (const sc::Vec3& x : xs) pts.push_back({x, n});
+  sv::RenderOptions o;
+  o.threads = 2;
+  return sv::irradiance_at(s, caster, sol, pts, o);
+}
+
+}  // namespace
+
+// Each daylight emitter's gather samples average to its exact unoccluded contribution (the
+// sky's by a 128 x 256 midpoint rule, the sun's in closed form or, where the plane cuts
+// its disc, by its ring integral): facing up, tilted, vertical, facing down, and a plane
+// through the sun's disc. 2^14 pseudo-random samples; the sky's estimates spread by a few
+// per cent about their mean (its table follows L cos), the ground's and the sun's (nearly)
+// not: 1% is far outside the noise, and a wrong density or weight is 10% off or more.
+TEST(Lights, DaylightSamplesAverageToTheirUnoccludedContribution) {
+  sc::SceneDescription s_d = floor_scene(3, 1, 0);
+  s_d.light_sources = daylight_lights(12, 100, 800, 35, 0.2);
+  const sc::Scene s(std::move(s_d));
+  const sv::detail::Emitters e(s);
+  ASSERT_EQ(e.size(), 3u);  // the sky, its ground, the sun (the floor emits nothing)
+  const sc::Vec3 to_sun = -1.0 * s.light_sources()[1].direction;
+  const sc::Vec3 edge = sv::detail::normalized(sc::cross(to_sun, {0, 0, 1}));  // a plane through the sun
+  for (const sc::Vec3 n :
+       {sc::Vec3{0, 0, 1}, sv::detail::normalized({1, 0.5, 1}), sc::Vec3{0, -1, 0}, sc::Vec3{0, 0, -1}, edge}) {
+    for (std::size_t k = 0; k < e.size(); ++k) {
+      const double exact = e.unoccluded(k, {0, 0, 1}, n);
+      if (!(exact > 0)) continue;
+      // Through the sun's disc the estimate is 0 on half of it and L Omega sin t cos p on the
+      // other: its relative spread is 1.2, 0.9% at 2^14 samples; 4% there.
+      const double tolerance = k == 2 && std::abs(sc::dot(n, to_sun)) < 1e-12 ? 0.04 : 0.01;
+      EXPECT_NEAR(mean_incident_of(e, k, {0, 0, 1}, n, 1 << 14) / exact, 1, tolerance)
+          << k << " " << n.x << " " << n.y << " " << n.z;
+    }
+  }
+  // A plane through the sun's centre sees half its disc: the integral of L sin t cos p over
+  // it, L 2 r^3 / 3 with L = E / (pi r^2) to first order: E 2 r / (3 pi), summed over the
+  // three channels (the terms dropped are of order r^2, 2e-5).
+  const double r = s.light_sources()[1].angular_radius;
+  EXPECT_NEAR(e.unoccluded(2, {0, 0, 1}, edge) / (3 * 800 * 2 * r / (3 * pi)), 1, 1e-4);
+}
+
+// An unobstructed horizontal plane under every kind of CIE sky with the sun gets
+// E_dh + E_dn sin(altitude) at the defaults of --points (4 samples a point): the sun's
+// disc exactly (its cosine is the same to 1e-5 over the disc), the sky through its table
+// of 256 x 128 cells, each sample L(w) cos / pdf within a few tenths of a per cent of the
+// mean. 0.5%: the floor; measured at most 0.2%.
+TEST(Lights, AnUnobstructedPlaneGetsItsDaylightAtTheDefaults) {
+  for (const int t : {1, 5, 8, 12, 15}) {
+    sc::SceneDescription s_d = floor_scene(3, 1, 0);
+    s_d.light_sources = daylight_lights(t, 10000, 60000, 40, 0.2);
+    const sc::Scene s(std::move(s_d));
+    const std::vector<sc::Vec3> xs = floor_points(3, 3);
+    const std::vector<sv::PointIrradiance> e = at_points(s, xs, {0, 0, 1});
+    const double exact = 10000 + 60000 * std::sin(40 * pi / 180);
+    for (std::size_t i = 0; i < xs.size(); ++i) EXPECT_NEAR(e[i].direct.r / exact, 1, 0.005) << t << " " << i;
+  }
+}
+
+// A vertical plane sees half the sky and half the ground: the sky's integral over its half
+// (the emitter's unoccluded contribution, checked above) plus pi L_g / 2, at the defaults
+// (4 samples a point), the points off a speck of floor. The plane's horizon cuts the sky
+// table's cells and the cosine varies along them, so that its samples spread more than a
+// horizontal plane's: measured within 0.46% of the exact value over these points; 1%.
+TEST(Lights, AVerticalPlaneGetsItsSkyAndHalfItsGround) {
+  sc::SceneDescription s_d = floor_scene(0.01, 1, 0);  // a speck: the scene needs geometry, the points see past it
+  s_d.light_sources = daylight_lights(3, 10000, 0, 40, 0.2);
+  const sc::Scene s(std::move(s_d));
+  const sv::detail::Emitters em(s);
+  const sc::Vec3 n{0, -1, 0};
+  const double exact = em.unoccluded(0, {0, 0, 1}, n) + pi * s.light_sources()[0].ground.r / 2 * 3;
+  const std::vector<sc::Vec3> xs = {{3, 0.2, 1}, {-3, 1, 1.5}, {2, -4, 0.5}};
+  const std::vector<sv::PointIrradiance> e = at_points(s, xs, n);
+  for (std::size_t i = 0; i < xs.size(); ++i) EXPECT_NEAR(e[i].direct.sum() / exact, 1, 0.01) << i;
 }

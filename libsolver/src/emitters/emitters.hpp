@@ -1,7 +1,7 @@
 #pragma once
 // A scene's emitters, the one way both passes reach its light (internal). Emitter k has a
 // kind (EmitterKind) and the kind's own index; each call below dispatches on the kind to
-// its file (triangle.hpp, punctual.hpp, goniometric.hpp, sky.hpp), where the kind also
+// its file (triangle.hpp, punctual.hpp, goniometric.hpp, sky.hpp, sun.hpp), where the kind also
 // declares its type (kType: EmitterType, what the passes ask of it). A new kind: a file
 // beside them, an EmitterKind, its emitters appended in the constructor, and a case in
 // each switch below (every switch names every kind: the compiler lists one left out).
@@ -17,6 +17,7 @@
 #include "goniometric.hpp"
 #include "punctual.hpp"
 #include "sky.hpp"
+#include "sun.hpp"
 #include "triangle.hpp"
 
 namespace qmcrad::solver::detail {
@@ -25,7 +26,8 @@ class Emitters {
  public:
   // Every emitting triangle, in the order of scene.lights, then the light sources in
   // theirs. The scene must outlive this.
-  explicit Emitters(const scene::Scene& s) : s_(s), goniometric_(s.light_sources().size()) {
+  explicit Emitters(const scene::Scene& s)
+      : s_(s), goniometric_(s.light_sources().size()), sky_(s.light_sources().size()), ground_(s.light_sources().size()) {
     for (const scene::Material& m : s.materials()) varying_ = varying_ || (m.emits() && (m.emission_map || m.mask));
     for (std::size_t k = 0; k < s.lights().size(); ++k) {
       const std::uint32_t t = s.lights()[k];
@@ -55,8 +57,18 @@ class Emitters {
           power_.push_back(goniometric_[k].total() * l.intensity);
           break;
         case scene::Light::Kind::Sky:
+          sky_[k] = SkyLight(s, l);
           refs_.push_back({k, EmitterKind::Sky, false});
-          power_.push_back(SkyLights::power(s, l));
+          power_.push_back(sky_[k].power());
+          if (l.ground.sum() > 0) {
+            ground_[k] = GroundLight(l);
+            refs_.push_back({k, EmitterKind::Ground, false});
+            power_.push_back(ground_[k].power(s));
+          }
+          break;
+        case scene::Light::Kind::Sun:
+          refs_.push_back({k, EmitterKind::Sun, false});
+          power_.push_back(SunLights::power(s, l));
           break;
       }
     }
@@ -78,7 +90,9 @@ class Emitters {
       case EmitterKind::Spot: return PointLights::kType;
       case EmitterKind::Directional: return DirectionalLights::kType;
       case EmitterKind::Goniometric: return GoniometricLight::kType;
-      case EmitterKind::Sky: return SkyLights::kType;
+      case EmitterKind::Sky: return SkyLight::kType;
+      case EmitterKind::Ground: return GroundLight::kType;
+      case EmitterKind::Sun: return SunLights::kType;
     }
     return EmitterType::Area;
   }
@@ -115,7 +129,9 @@ class Emitters {
         em.cosine = false;
         return em;
       }
-      case EmitterKind::Sky: return SkyLights::emit(s_, s_.light_sources()[e.index], u0, u1, u2, u3);
+      case EmitterKind::Sky: return sky_[e.index].emit(s_, u0, u1, u2, u3);
+      case EmitterKind::Ground: return ground_[e.index].emit(s_, u0, u1, u2, u3);
+      case EmitterKind::Sun: return SunLights::emit(s_, s_.light_sources()[e.index], u0, u1, u2, u3);
     }
     return {};
   }
@@ -128,7 +144,9 @@ class Emitters {
       case EmitterKind::Spot:
       case EmitterKind::Directional:
       case EmitterKind::Goniometric:
-      case EmitterKind::Sky: return;  // a light source's record is small, and one of few
+      case EmitterKind::Sky:
+      case EmitterKind::Ground:
+      case EmitterKind::Sun: return;  // a light source's record is small, and one of few
     }
   }
 
@@ -142,7 +160,9 @@ class Emitters {
       case EmitterKind::Spot: return PointLights::illuminates(s_.light_sources()[e.index], x);
       case EmitterKind::Directional: return true;
       case EmitterKind::Goniometric: return goniometric_[e.index].illuminates(s_.light_sources()[e.index], x);
-      case EmitterKind::Sky: return true;
+      case EmitterKind::Sky:
+      case EmitterKind::Ground:
+      case EmitterKind::Sun: return true;
     }
     return false;
   }
@@ -159,7 +179,9 @@ class Emitters {
       case EmitterKind::Spot:
       case EmitterKind::Directional:
       case EmitterKind::Goniometric:
-      case EmitterKind::Sky: break;  // nothing to set up
+      case EmitterKind::Sky:
+      case EmitterKind::Ground:
+      case EmitterKind::Sun: break;  // nothing to set up
     }
     return v;
   }
@@ -177,7 +199,9 @@ class Emitters {
         const std::uint32_t k = refs_[v.emitter].index;
         return goniometric_[k].incident(s_.light_sources()[k], x);
       }
-      case EmitterKind::Sky: return SkyLights::incident(s_, s_.light_sources()[refs_[v.emitter].index], x, v.n, u1, u2);
+      case EmitterKind::Sky: return sky_[refs_[v.emitter].index].incident(s_, x, v.n, u1, u2);
+      case EmitterKind::Ground: return ground_[refs_[v.emitter].index].incident(s_, x, v.n, u1, u2);
+      case EmitterKind::Sun: return SunLights::incident(s_, s_.light_sources()[refs_[v.emitter].index], x, v.n, u1, u2);
     }
     return {};
   }
@@ -195,7 +219,9 @@ class Emitters {
         const std::uint32_t l = refs_[k].index;
         return goniometric_[l].unoccluded(s_.light_sources()[l], x, n);
       }
-      case EmitterKind::Sky: return SkyLights::unoccluded(s_.light_sources()[refs_[k].index], n);
+      case EmitterKind::Sky: return sky_[refs_[k].index].unoccluded(n);
+      case EmitterKind::Ground: return ground_[refs_[k].index].unoccluded(n);
+      case EmitterKind::Sun: return SunLights::unoccluded(s_.light_sources()[refs_[k].index], n);
     }
     return 0;
   }
@@ -204,7 +230,9 @@ class Emitters {
   // What infinite emitter k sends along the unit direction w (escaped()).
   scene::Color radiance_towards(std::uint32_t k, scene::Vec3 w) const {
     switch (refs_[k].kind) {
-      case EmitterKind::Sky: return SkyLights::radiance(s_.light_sources()[refs_[k].index], w);
+      case EmitterKind::Sky: return sky_[refs_[k].index].radiance(w);
+      case EmitterKind::Ground: return ground_[refs_[k].index].radiance(w);
+      case EmitterKind::Sun: return SunLights::radiance(s_.light_sources()[refs_[k].index], w);
       case EmitterKind::Triangle:
       case EmitterKind::Point:
       case EmitterKind::Spot:
@@ -219,6 +247,8 @@ class Emitters {
   std::vector<EmitterRef> refs_;
   std::vector<scene::Color> power_;
   std::vector<GoniometricLight> goniometric_;  // per light source (set for the goniometric ones)
+  std::vector<SkyLight> sky_;                  // per light source (set for the skies)
+  std::vector<GroundLight> ground_;            // per light source (set for skies with a ground)
   std::vector<std::uint32_t> infinite_;        // the emitters of type Infinite, in order
 };
 

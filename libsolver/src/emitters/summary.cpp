@@ -16,7 +16,16 @@ std::vector<LightSummary> light_summary(const scene::Scene& scene) {
       continue;
     }
     const scene::Light& l = scene.light_sources()[e.index];
-    out.push_back({scene::light_kind_name(l.kind), l.name, 1, emitters.power(k)});
+    if (e.kind == EmitterKind::Ground) {
+      out.push_back({"ground", l.name + " ground", 1, emitters.power(k)});
+      continue;
+    }
+    LightSummary entry{scene::light_kind_name(l.kind), l.name, 1, emitters.power(k)};
+    if (l.kind == scene::Light::Kind::Sun && scene.site()) {
+      entry.placed = true;
+      scene::altitude_azimuth(*scene.site(), -1.0 * l.direction, entry.altitude_deg, entry.azimuth_deg);
+    }
+    out.push_back(entry);
   }
   if (surfaces.count) out.insert(out.begin(), surfaces);
   return out;

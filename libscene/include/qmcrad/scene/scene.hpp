@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "qmcrad/scene/daylight.hpp"
 #include "qmcrad/scene/error.hpp"
 #include "qmcrad/scene/geometry.hpp"
 #include "qmcrad/scene/grids.hpp"
@@ -121,10 +122,12 @@ struct Light {
     Directional,  ///< parallel light of an irradiance on a plane facing it, from outside the scene
     Goniometric,  ///< a photometric file's intensity table (type C) about direction (nadir) and c0
     Sky,          ///< light from every direction above the horizon (direction: the zenith), sky_model's luminance
+    Sun,          ///< a uniform disc of angular_radius about -direction, from outside the scene (daylight.hpp)
   };
-  /// A sky's luminance over its directions: uniform, or the CIE standard overcast sky
-  /// L(t) = Lz (1 + 2 sin t) / 3 at elevation t.
-  enum class SkyModel : std::uint8_t { Uniform, Overcast };
+  /// A sky's luminance over its directions: uniform; the CIE standard overcast sky
+  /// L(t) = Lz (1 + 2 sin t) / 3 at elevation t; or one of the 15 CIE general standard
+  /// skies of ISO 15469 (cie_type, about the sun's direction: sky.hpp).
+  enum class SkyModel : std::uint8_t { Uniform, Overcast, Cie };
   Kind kind = Kind::Point;
   std::string name;
   Vec3 position{};  ///< point, spot (m)
@@ -136,8 +139,22 @@ struct Light {
   Vec3 c0{1, 0, 0};
   /// Point, spot (on the axis): W/sr. Goniometric: W/sr per candela of the table.
   Color intensity{};
-  Color irradiance{};  ///< directional: W/m^2 on a plane facing it; sky: on an unobstructed horizontal plane
+  /// Directional, sun: W/m^2 on a plane facing it (a sun's direct normal irradiance); sky:
+  /// on an unobstructed horizontal plane from the sky alone (its diffuse horizontal irradiance).
+  Color irradiance{};
   SkyModel sky_model = SkyModel::Uniform;
+  /// Cie: the ISO 15469 type, 1 to 15, and the unit direction towards the sun (the centre
+  /// of its indicatrix; any, for types whose luminance does not depend on it).
+  int cie_type = 0;
+  Vec3 sun{0, 1, 0};
+  /// Sky: the radiance below the horizon (W/(sr m^2) per channel): a Lambertian ground,
+  /// rho_g (E_h of the sky and the sun) / pi; 0, none.
+  Color ground{};
+  /// Sun: the disc's angular radius (radians, in (0, 0.1]): 0.533 degrees across.
+  double angular_radius = 0.004651;
+  /// Cie (derived by a Scene): the sky's radiance per unit of irradiance and of relative
+  /// luminance, so that it brings the irradiance to a horizontal plane (sky_radiance).
+  double sky_scale = 0;
   /// Spot: half-angles of the cones (radians), 0 <= inner <= outer <= pi. Full intensity
   /// inside the inner one, none outside the outer one, between them
   /// ((cos t - cos outer) / (cos inner - cos outer))^2 (spot_falloff).
@@ -159,7 +176,9 @@ double intensity_solid_angle(const Light& light);
 /// A sky's luminance (W/(sr m^2) per channel) towards direction w (unit), from a point
 /// looking at it: 0 below the horizon.
 Color sky_radiance(const Light& sky, const Vec3& w);
-/// The name of a light's kind: "point", "spot", "directional", "goniometric", "sky".
+/// A sun's radiance (W/(sr m^2) per channel) within its disc: its irradiance over pi sin^2 r.
+Color sun_radiance(const Light& sun);
+/// The name of a light's kind: "point", "spot", "directional", "goniometric", "sky", "sun".
 const char* light_kind_name(Light::Kind kind);
 
 struct Bounds {
@@ -197,6 +216,9 @@ struct SceneDescription {
   /// Work-plane grids where illuminance is read ([[grids]]; grids.hpp). Not part of the
   /// fingerprint.
   std::vector<Grid> grids;
+  /// Where the scene stands ([site]): the sun's and the sky's directions come from it. Not
+  /// part of the fingerprint (the lights it placed are).
+  std::optional<Site> site;
   /// [solver] and [render] tables of a scene file, as key -> value text, for the tools.
   std::map<std::string, std::string> solver_defaults, render_defaults;
   std::string source;  ///< the file it was read from
@@ -230,6 +252,7 @@ class Scene {
   const std::vector<Camera>& cameras() const { return d_.cameras; }
   const std::vector<Light>& light_sources() const { return d_.light_sources; }
   const std::vector<Grid>& grids() const { return d_.grids; }
+  const std::optional<Site>& site() const { return d_.site; }
   const std::map<std::string, std::string>& solver_defaults() const { return d_.solver_defaults; }
   const std::map<std::string, std::string>& render_defaults() const { return d_.render_defaults; }
   const std::string& source() const { return d_.source; }

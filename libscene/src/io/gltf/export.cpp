@@ -351,12 +351,13 @@ class GlbBuilder {
     json list = json::array();
     for (const Light& l : e_.lights) {
       if (l.kind == Light::Kind::Sky) continue;  // glTF has no sky: a viewer's environment is its own
-      const bool directional = l.kind == Light::Kind::Directional;
+      // A sun is glTF's directional light of its direct normal illuminance (the disc's size is lost).
+      const bool directional = l.kind == Light::Kind::Directional || l.kind == Light::Kind::Sun;
       const Color& value = directional ? l.irradiance : l.intensity;
       const double most = value.max();
       const Color colour = most > 0 ? (1 / most) * value : Color{1, 1, 1};
       json g = {{"name", l.name},
-                {"type", light_kind_name(l.kind)},
+                {"type", directional ? "directional" : light_kind_name(l.kind)},
                 {"color", {colour.r, colour.g, colour.b}},
                 {"intensity", kLuminousEfficacy * luma(value)}};
       if (l.kind == Light::Kind::Spot) g["spot"] = {{"innerConeAngle", l.inner_cone}, {"outerConeAngle", l.outer_cone}};

@@ -27,8 +27,8 @@ LoadedScene load_scene_file(const std::string& path) {
     throw invalid({path, static_cast<std::size_t>(e.source().begin.line)}, std::string(e.description()));
   }
   Diagnostics warnings;
-  warn_unknown(root, {"meshes", "materials", "lights", "sky", "grids", "cameras", "solver", "render"}, path, "the scene file",
-               warnings);
+  warn_unknown(root, {"meshes", "materials", "lights", "site", "sky", "grids", "cameras", "solver", "render"}, path,
+               "the scene file", warnings);
 
   std::map<std::string, Override> overrides = read_materials(root, path, warnings);
   const std::vector<std::pair<MeshSpec, MeshData>> meshes = read_meshes(root, path, warnings);
@@ -39,6 +39,7 @@ LoadedScene load_scene_file(const std::string& path) {
   set_lumens(geometry, d, overrides);
   for (const auto& [name, o] : overrides)
     if (!o.used) warnings.push_back({o.where, "material '" + name + "' is defined but no face uses it"});
+  read_site(root, path, warnings, d);
   read_lights(root, path, warnings, d);
   read_grids(root, path, warnings, geometry, d);
   read_cameras(root, path, warnings, d);

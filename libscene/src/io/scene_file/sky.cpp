@@ -1,5 +1,11 @@
-// [sky] of a scene file (internal; tables.hpp): where a sky model, and the site and sun
-// that place it, are read.
+// [sky] of a scene file (internal; tables.hpp): where a sky model, its ground and the sun
+// that [site] and a time place are read (docs/DAYLIGHT.md).
+
+#include "qmcrad/scene/sky.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
 
 #include "qmcrad/scene/photometry.hpp"
 
@@ -7,13 +13,70 @@
 
 namespace qmcrad::scene::detail {
 
-// [sky]: a light source named "sky" of a type (uniform, overcast), its illuminance on an
-// unobstructed horizontal plane (lx), a colour and the zenith (up, default +y).
+namespace {
+
+// A date: TOML's own (2026-03-21) or a string "2026-03-21".
+void read_date(const toml::node& n, const std::string& path, LocalTime& t) {
+  if (const toml::value<toml::date_time>* v = n.as_date_time()) {  // a date-time: its date and time (no offset)
+    const toml::date_time* dt = &v->get();
+    if (dt->offset) throw invalid(at(path, n), "[sky] date: give the local standard time without an offset");
+    t.year = dt->date.year, t.month = dt->date.month, t.day = dt->date.day;
+    t.hours = dt->time.hour + dt->time.minute / 60.0 + (dt->time.second + dt->time.nanosecond * 1e-9) / 3600;
+    return;
+  }
+  int y = 0, m = 0, d = 0;
+  char end = 0;
+  if (const toml::value<toml::date>* v = n.as_date()) {
+    y = v->get().year, m = v->get().month, d = v->get().day;
+  } else if (n.is_string() && std::sscanf(text(n, path, "date").c_str(), "%d-%d-%d%c", &y, &m, &d, &end) == 3) {
+  } else {
+    throw invalid(at(path, n), "[sky] date must be a date (2026-03-21, as TOML writes it or as a string)");
+  }
+  if (!valid_date(y, m, d) || y < -2000 || y > 6000) throw invalid(at(path, n), "[sky] date is not a date of the calendar");
+  t.year = y, t.month = m, t.day = d;
+}
+
+// A time of day: TOML's own (10:30:00) or a string "10:30" or "10:30:15", in [00:00, 24:00].
+double read_time(const toml::node& n, const std::string& path) {
+  int h = 0, m = 0;
+  double s = 0;
+  char end = 0;
+  if (const toml::value<toml::time>* v = n.as_time()) {
+    h = v->get().hour, m = v->get().minute, s = v->get().second + v->get().nanosecond * 1e-9;
+  } else if (!n.is_string() || (std::sscanf(text(n, path, "time").c_str(), "%d:%d:%lf%c", &h, &m, &s, &end) != 3 &&
+                                std::sscanf(text(n, path, "time").c_str(), "%d:%d%c", &h, &m, &end) != 2)) {
+    throw invalid(at(path, n), "[sky] time must be a time of day (10:30 or 10:30:00, local standard time)");
+  }
+  const double hours = h + m / 60.0 + s / 3600;
+  if (h < 0 || m < 0 || m > 59 || s < 0 || s >= 60 || hours > 24)
+    throw invalid(at(path, n), "[sky] time is not a time of day in [00:00, 24:00]");
+  return hours;
+}
+
+// Illuminance (lx) of key, required.
+double lux(const toml::table& t, const char* key, const std::string& path, const Location& where, const char* why) {
+  const std::optional<double> v = strength(t, key, path, "[sky]");
+  if (!v)
+    throw invalid(where,
+                  std::string("[sky] needs ") + (std::string(key) == "illuminance" ? "an illuminance" : key) + " (" + why + ")");
+  return *v;
+}
+
+}  // namespace
+
+// [sky]: a light source named "sky" of a type (uniform, overcast, cie with cie_type), its
+// diffuse illuminance on an unobstructed horizontal plane (lx), a colour and the zenith (up,
+// default +y, or [site]'s); the sun (sun = true, direct_normal_illuminance) and the CIE
+// sky's indicatrix placed by [site], date and time; a Lambertian ground below the horizon
+// of ground_reflectance (0.2 for a CIE sky, else 0), lit by the sky and the sun.
 void read_sky(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& scene) {
   const toml::node* node = root.get("sky");
   if (!node) return;
   const toml::table& t = table(*node, path, "[sky]");
-  warn_unknown(t, {"type", "illuminance", "color", "up"}, path, "[sky]", warnings);
+  warn_unknown(t,
+               {"type", "cie_type", "illuminance", "color", "up", "date", "time", "sun", "direct_normal_illuminance",
+                "sun_diameter", "ground_reflectance"},
+               path, "[sky]", warnings);
   const Location where = at(path, *node);
   Light l;
   l.kind = Light::Kind::Sky;
@@ -23,16 +86,67 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
     l.sky_model = Light::SkyModel::Uniform;
   else if (type == "overcast")
     l.sky_model = Light::SkyModel::Overcast;
+  else if (type == "cie")
+    l.sky_model = Light::SkyModel::Cie;
   else
-    throw invalid(at(path, *t.get("type")), "[sky]: unknown type '" + type + "' (uniform or overcast)");
-  const std::optional<double> lx = strength(t, "illuminance", path, "[sky]");
-  if (!lx) throw invalid(where, "[sky] needs an illuminance (lx on an unobstructed horizontal plane)");
-  l.irradiance = (*lx / kLuminousEfficacy) * light_hue(t, path, "[sky]");
-  l.direction = t.get("up") ? vec3(*t.get("up"), path, "up") : Vec3{0, 1, 0};
+    throw invalid(at(path, *t.get("type")), "[sky]: unknown type '" + type + "' (uniform, overcast or cie)");
+  if (l.sky_model == Light::SkyModel::Cie) {
+    const toml::node* n = t.get("cie_type");
+    if (!n) throw invalid(where, "[sky] type = \"cie\" needs cie_type, 1 to 15 (ISO 15469's general standard skies)");
+    const double v = number(*n, path, "cie_type");
+    if (v != std::floor(v) || v < 1 || v > 15) throw invalid(at(path, *n), "[sky] cie_type must be an integer of 1 to 15");
+    l.cie_type = static_cast<int>(v);
+  } else if (t.get("cie_type")) {
+    warnings.push_back({at(path, *t.get("cie_type")), "[sky] cie_type applies to type = \"cie\" only (ignored)"});
+  }
+  const double lx = lux(t, "illuminance", path, where, "lx of the sky alone on an unobstructed horizontal plane");
+  const Color hue = light_hue(t, path, "[sky]");
+  l.irradiance = (lx / kLuminousEfficacy) * hue;
+  l.direction = scene.site ? scene.site->up : (t.get("up") ? vec3(*t.get("up"), path, "up") : Vec3{0, 1, 0});
   if (!(length(l.direction) > 0)) throw invalid(at(path, *t.get("up")), "[sky]: up is the zero vector");
+  l.direction = (1 / length(l.direction)) * l.direction;
   for (const Light& other : scene.light_sources)
     if (other.name == "sky") throw invalid(where, "[sky]: a light is already named 'sky'");
+
+  // The sun's position, where the sky or a sun needs it.
+  const bool sun = t.get("sun") && boolean(*t.get("sun"), path, "sun");
+  const scene::CieSkyType* cie = l.sky_model == Light::SkyModel::Cie ? &cie_sky_type(l.cie_type) : nullptr;
+  const bool placed = sun || (cie && (cie->c != 0 || cie->e != 0));
+  double altitude = 90;
+  if (placed) {
+    if (!scene.site) throw invalid(where, "[sky]: the sun's position needs a [site] (latitude, longitude, time_zone)");
+    if (!t.get("date") || !t.get("time"))
+      throw invalid(where, "[sky]: the sun's position needs a date and a time (local standard time of [site] time_zone)");
+    LocalTime when;
+    read_date(*t.get("date"), path, when);
+    if (!t.get("date")->as_date_time()) when.hours = read_time(*t.get("time"), path);
+    const SunPosition p = sun_position(*scene.site, when);
+    altitude = p.altitude_deg;
+    l.sun = sky_direction(*scene.site, p.altitude_deg, p.azimuth_deg);
+    if (altitude <= 0)
+      warnings.push_back({where, "[sky]: the sun is below the horizon then (altitude " + std::to_string(altitude) + " degrees)" +
+                                     (sun ? ": no sun" : "")});
+  }
+  Light s;
+  if (sun && altitude > 0) {
+    s.kind = Light::Kind::Sun;
+    s.name = "sun";
+    s.direction = -1.0 * l.sun;
+    s.irradiance = (lux(t, "direct_normal_illuminance", path, where, "lx on a plane facing the sun") / kLuminousEfficacy) * hue;
+    if (const toml::node* n = t.get("sun_diameter")) {
+      const double deg = number(*n, path, "sun_diameter");
+      if (!(deg > 0 && deg <= 10)) throw invalid(at(path, *n), "[sky] sun_diameter must be in (0, 10] degrees");
+      s.angular_radius = deg / 2 * std::numbers::pi / 180;
+    }
+  }
+  // The ground: rho_g (E_h of the sky and of the sun) / pi below the horizon.
+  const double rho =
+      t.get("ground_reflectance") ? number(*t.get("ground_reflectance"), path, "ground_reflectance") : (cie ? 0.2 : 0.0);
+  if (!(rho >= 0 && rho < 1)) throw invalid(at(path, *t.get("ground_reflectance")), "[sky] ground_reflectance must be in [0, 1)");
+  const Color sun_h = s.kind == Light::Kind::Sun ? std::sin(altitude * std::numbers::pi / 180) * s.irradiance : Color{};
+  l.ground = (rho / std::numbers::pi) * (l.irradiance + sun_h);
   scene.light_sources.push_back(l);
+  if (s.kind == Light::Kind::Sun) scene.light_sources.push_back(s);
 }
 
 }  // namespace qmcrad::scene::detail

@@ -5,7 +5,8 @@
 //   meshes.cpp     [[meshes]]: the mesh files, read
 //   assembly.cpp   the meshes merged into one Scene, each face's material resolved
 //   lights.cpp     [[lights]]: point, spot, directional, photometric luminaires
-//   sky.cpp        [sky]
+//   site.cpp       [site]: where the building stands (the sun's position)
+//   sky.cpp        [sky]: the sky, its ground and the sun
 //   grids.cpp      [[grids]]
 //   cameras.cpp    [[cameras]]
 // A new table is a file beside them, a reader declared here, its call in load_scene_file
@@ -60,6 +61,7 @@ bool is_gltf(const std::string& file);
 
 // [sky] and [[lights]] appended to d's light sources, each checked where its line is known.
 void read_lights(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& d);
+void read_site(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& d);
 void read_sky(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& d);
 // [[grids]] over the scene geometry made of d (its surfaces), appended to d.
 void read_grids(const toml::table& root, const std::string& path, Diagnostics& warnings, const Scene& geometry,

@@ -22,6 +22,8 @@ enum class EmitterKind : std::uint8_t {
   Directional,  ///< parallel light from outside the scene (a delta in direction)
   Goniometric,  ///< a point light with a photometric file's intensity table
   Sky,          ///< light from every direction above the horizon
+  Ground,       ///< a sky's ground: light from every direction below the horizon
+  Sun,          ///< a disc of uniform radiance from outside the scene
 };
 
 /// How an emitter's light reaches a point, as pbrt-v4's lights declare it (LightType):
@@ -42,12 +44,16 @@ inline constexpr bool is_delta(EmitterType type) {
 /// A scene's light as the tools list it: each light source by itself, the emitting
 /// triangles as one entry (kind "surfaces", count their number).
 struct LightSummary {
-  std::string kind;  ///< "surfaces", "point", "spot", "directional", "goniometric", "sky"
+  std::string kind;  ///< "surfaces", "point", "spot", "directional", "goniometric", "sky", "ground", "sun"
   std::string name;  ///< the light source's; "emissive triangles" for the surfaces
   std::size_t count = 1;
   /// The power the particle pass emits, W per channel (both sides of two-sided emitters;
   /// a directional light's through the scene's bounding disc).
   scene::Color flux;
+  /// A sun's position at the scene's site (degrees; azimuth clockwise from north), where
+  /// the scene has a site.
+  bool placed = false;
+  double altitude_deg = 0, azimuth_deg = 0;
 };
 std::vector<LightSummary> light_summary(const scene::Scene& scene);
 
