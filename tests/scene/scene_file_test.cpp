@@ -189,6 +189,29 @@ TEST(SceneFile, ASkyOfItsHorizontalIlluminance) {
   expect_error("lights/sky_no_illuminance.toml", Kind::Invalid, {"sky_no_illuminance.toml:4:", "[sky] needs an illuminance"});
 }
 
+// A daylit scene file: [site] and [sky]'s date and time place the sun (Berlin, 21 March
+// 2026, 10:00 CET: PyEphem puts it at altitude 30.809 and azimuth 140.152 degrees); each
+// wrong value is refused naming its line.
+TEST(SceneFile, ASiteAndATimePlaceTheSun) {
+  expect_error("lights/sky_cie_no_site.toml", Kind::Invalid, {"sky_cie_no_site.toml:5:", "needs a [site]"});
+  expect_error("lights/sky_bad_cie_type.toml", Kind::Invalid,
+               {"sky_bad_cie_type.toml:7:", "cie_type must be an integer of 1 to 15"});
+  expect_error("lights/site_bad_date.toml", Kind::Invalid, {"site_bad_date.toml:14:", "not a date"});
+  expect_error("lights/site_no_zone.toml", Kind::Invalid, {"site_no_zone.toml:5:", "[site] needs time_zone"});
+  const sc::Scene s = sc::load_scene(fixture("daylight/clear.toml")).scene;
+  ASSERT_TRUE(s.site());
+  ASSERT_EQ(s.light_sources().size(), 2u);
+  const sc::Light& sun = s.light_sources()[1];
+  EXPECT_EQ(sun.kind, sc::Light::Kind::Sun);
+  double alt = 0, az = 0;
+  sc::altitude_azimuth(*s.site(), -1.0 * sun.direction, alt, az);
+  EXPECT_NEAR(alt, 30.8089, 1e-3);
+  EXPECT_NEAR(az, 140.1517, 1e-3);
+  EXPECT_NEAR(sc::illuminance_lux(sun.irradiance), 70000, 1e-9);
+  // The ground: 0.2 (15000 + 70000 sin 30.809) / pi lx per sr.
+  EXPECT_NEAR(sc::illuminance_lux(s.light_sources()[0].ground) * M_PI / 0.2, 15000 + 70000 * std::sin(30.8089 * M_PI / 180), 2);
+}
+
 TEST(SceneFile, WorkPlaneGrids) {
   const sc::Scene s = sc::load_scene(fixture("lights/grids.toml")).scene;
   ASSERT_EQ(s.grids().size(), 2u);
