@@ -208,6 +208,10 @@ TEST(SceneFile, ASiteAndATimePlaceTheSun) {
   EXPECT_NEAR(alt, 30.8089, 1e-3);
   EXPECT_NEAR(az, 140.1517, 1e-3);
   EXPECT_NEAR(sc::illuminance_lux(sun.irradiance), 70000, 1e-9);
+  // The date and time as one TOML date-time: the same sun.
+  const sc::Scene one = sc::load_scene(fixture("daylight/clear_datetime.toml")).scene;
+  ASSERT_EQ(one.light_sources().size(), 2u);
+  EXPECT_EQ(one.light_sources()[1].direction, sun.direction);
   // The ground: 0.2 (15000 + 70000 sin 30.809) / pi lx per sr.
   EXPECT_NEAR(sc::illuminance_lux(s.light_sources()[0].ground) * M_PI / 0.2, 15000 + 70000 * std::sin(30.8089 * M_PI / 180), 2);
 }

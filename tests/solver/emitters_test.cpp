@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -15,6 +14,7 @@
 #include "qmcrad/solver/render.hpp"
 
 #include "../../libsolver/src/light_choice.hpp"  // internal: the light rules
+#include "emitter_helpers.hpp"
 #include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
@@ -35,22 +35,6 @@ sc::Scene one_light(bool two_sided) {
   s_d.two_sided = {static_cast<std::uint8_t>(two_sided ? 1 : 0)};
   sc::Scene s(std::move(s_d));
   return s;
-}
-
-// The mean over n random samples of cos(theta) x radiance (summed) x inv_pdf at x (normal n):
-// the unoccluded contribution's estimate.
-double mean_incident(const sv::detail::Emitters& e, std::size_t k, sc::Vec3 x, sc::Vec3 n, int samples) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u01(0, 1);
-  const sv::detail::EmitterView v = e.view(k, x, n);
-  double sum = 0;
-  for (int i = 0; i < samples; ++i) {
-    const sv::detail::Incident in = e.incident(v, x, u01(rng), u01(rng), 1e-9);
-    if (!in.valid) continue;
-    const double c = sc::dot(n, in.direction);
-    if (c > 0) sum += c * in.radiance.sum() * in.inv_pdf;
-  }
-  return sum / samples;
 }
 
 }  // namespace
@@ -94,7 +78,7 @@ TEST(Emitters, IncidentSamplesAverageToTheUnoccludedContribution) {
     ASSERT_GT(exact, 0);
     // 2^16 samples: the estimator's relative spread is below 1 here, so the mean is within
     // about 0.4% (1 sigma); 2% is 5 sigma.
-    EXPECT_NEAR(mean_incident(e, 0, c.x, c.n, 1 << 16) / exact, 1, 0.02) << c.x.z;
+    EXPECT_NEAR(qmcrad::test::mean_incident(e, 0, c.x, c.n, 1 << 16) / exact, 1, 0.02) << c.x.z;
   }
   EXPECT_FALSE(e.illuminates(0, {0.3, 0.3, -1}));
   EXPECT_FALSE(e.incident(e.view(0, {0.3, 0.3, -1}, {0, 0, 1}), {0.3, 0.3, -1}, 0.5, 0.5, 1e-9).valid);

@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <memory>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -20,6 +19,7 @@
 
 #include "../../libsolver/src/emitters/emitters.hpp"  // internal: the emitter interface
 #include "../../libsolver/src/light_choice.hpp"       // internal: the light rules
+#include "emitter_helpers.hpp"
 #include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
@@ -598,21 +598,6 @@ std::vector<sc::Light> daylight_lights(int t, double e_h, double e_n, double alt
   return out;
 }
 
-// The mean of cos L / pdf over n pseudo-random samples of emitter k at x (normal n).
-double mean_incident_of(const sv::detail::Emitters& e, std::size_t k, sc::Vec3 x, sc::Vec3 n, int samples) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u01(0, 1);
-  const sv::detail::EmitterView v = e.view(k, x, n);
-  double sum = 0;
-  for (int i = 0; i < samples; ++i) {
-    const sv::detail::Incident in = e.incident(v, x, u01(rng), u01(rng), 1e-9);
-    if (!in.valid) continue;
-    const double c = sc::dot(n, in.direction);
-    if (c > 0) sum += c * in.radiance.sum() * in.inv_pdf;
-  }
-  return sum / samples;
-}
-
 // The irradiance at points of normal n at the defaults of --points (RenderOptions{}).
 std::vector<sv::PointIrradiance> at_points(const sc::Scene& s, const std::vector<sc::Vec3>& xs, sc::Vec3 n) {
   const sc::RayCaster caster(s);
@@ -648,7 +633,7 @@ TEST(Lights, DaylightSamplesAverageToTheirUnoccludedContribution) {
       // Through the sun's disc the estimate is 0 on half of it and L Omega sin t cos p on the
       // other: its relative spread is 1.2, 0.9% at 2^14 samples; 4% there.
       const double tolerance = k == 2 && std::abs(sc::dot(n, to_sun)) < 1e-12 ? 0.04 : 0.01;
-      EXPECT_NEAR(mean_incident_of(e, k, {0, 0, 1}, n, 1 << 14) / exact, 1, tolerance)
+      EXPECT_NEAR(qmcrad::test::mean_incident(e, k, {0, 0, 1}, n, 1 << 14) / exact, 1, tolerance)
           << k << " " << n.x << " " << n.y << " " << n.z;
     }
   }

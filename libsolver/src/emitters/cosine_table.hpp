@@ -61,7 +61,6 @@ class CosineTable {
   }
 
   bool empty() const { return !(mean_ > 0); }
-  scene::Vec3 normal() const { return n_; }
 
   // A direction from (u1, u2) and pi (sum w / K^2) / w_ij: its estimate per unit of L(w)
   // (L(w) cos / pdf = L(w) times it).
@@ -81,24 +80,33 @@ class CosineTable {
   double mean_ = 0;
 };
 
-// A thread's last table of an owner (an emitter's unique id): the points of a grid and of
-// a flat surface share their normal, so that a table is built once for many samples. The
-// table depends on the normal alone, so the answer does not depend on what was cached.
-struct CosineTableCache {
-  std::uint64_t owner = 0;
-  CosineTable table;
-  bool holds(std::uint64_t id, scene::Vec3 n) const {
-    const scene::Vec3 m = table.normal();
-    return owner == id && std::bit_cast<std::uint64_t>(m.x) == std::bit_cast<std::uint64_t>(n.x) &&
-           std::bit_cast<std::uint64_t>(m.y) == std::bit_cast<std::uint64_t>(n.y) &&
-           std::bit_cast<std::uint64_t>(m.z) == std::bit_cast<std::uint64_t>(n.z);
-  }
-};
-
 // A fresh id for an object that owns cached tables (never 0).
 inline std::uint64_t next_table_owner() {
   static std::atomic<std::uint64_t> next{1};
   return next.fetch_add(1, std::memory_order_relaxed);
+}
+
+// This thread's table of an owner (an emitter's id from next_table_owner) about the unit
+// normal n, built by build(table) unless the owner's slot holds the one for n already: the
+// points of a grid and the samples of a flat surface share their normal, so that a table
+// is built once for many samples. A table depends on its owner and the normal alone, so
+// that no answer depends on what was cached. One cache per call site (per Build).
+template <class Table, class Build>
+const Table& table_for_normal(std::uint64_t owner, scene::Vec3 n, Build&& build) {
+  struct Slot {
+    std::uint64_t owner = 0;
+    scene::Vec3 n{};
+    Table table;
+  };
+  static thread_local std::array<Slot, 4> cache;
+  Slot& slot = cache[owner % cache.size()];
+  const auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  if (slot.owner != owner || !same(slot.n.x, n.x) || !same(slot.n.y, n.y) || !same(slot.n.z, n.z)) {
+    slot.owner = owner;
+    slot.n = n;
+    build(slot.table);
+  }
+  return slot.table;
 }
 
 }  // namespace qmcrad::solver::detail

@@ -145,12 +145,17 @@ struct DirectionalLights {
     return e;
   }
 
+  // Where a shadow ray from x along the unit w is past the sphere: |x + t w - c| >=
+  // t - |x - c| > R for t = 2 R + |x - c|.
+  static scene::Vec3 beyond(const scene::Scene& s, scene::Vec3 x, scene::Vec3 w) {
+    return x + (2 * radius(s) + scene::length(x - s.bounds().centre())) * w;
+  }
+
   static Incident incident(const scene::Scene& s, const scene::Light& l, scene::Vec3 x) {
     Incident in;
     in.valid = true;
     in.direction = -1.0 * l.direction;
-    // Past the sphere: |x + t w - c| >= t - |x - c| > R for t = 2 R + |x - c|.
-    in.target = x + (2 * radius(s) + scene::length(x - s.bounds().centre())) * in.direction;
+    in.target = beyond(s, x, in.direction);
     in.radiance = l.irradiance;
     in.inv_pdf = 1;
     return in;

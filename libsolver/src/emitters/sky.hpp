@@ -21,7 +21,8 @@
 //  - Unoccluded contribution at x: uniform and overcast exactly (with cos a = n . zenith,
 //    E_h (1 + cos a) / 2 for the uniform sky; for the overcast one the uniform part Lz / 3
 //    plus the sine part (2 Lz / 3) (2 / 3) ((pi - a) cos a + sin a)); a CIE sky by the
-//    midpoint rule on 128 x 256 cells of the hemisphere; the ground pi L_g (1 - cos a) / 2.
+//    midpoint rule on the gather table's cells, with its weights; the ground
+//    pi L_g (1 - cos a) / 2.
 
 #include <algorithm>
 #include <array>
@@ -43,19 +44,6 @@
 
 namespace qmcrad::solver::detail {
 
-// The table (cosine_table.hpp) of radiance about n, from this thread's cache of the
-// owner's last tables.
-template <class Radiance>
-const CosineTable& cosine_table(std::uint64_t owner, scene::Vec3 n, Radiance&& radiance) {
-  static thread_local std::array<CosineTableCache, 4> cache;
-  CosineTableCache& slot = cache[owner % cache.size()];
-  if (!slot.holds(owner, n)) {
-    slot.owner = owner;
-    slot.table.build(n, radiance);
-  }
-  return slot.table;
-}
-
 // A particle's start from outside the scene towards it along -w: on the bounding disc at
 // right angles to w, from (u0, u1).
 inline Emission from_outside(const scene::Scene& s, scene::Vec3 w, double u0, double u1) {
@@ -64,22 +52,18 @@ inline Emission from_outside(const scene::Scene& s, scene::Vec3 w, double u0, do
   return DirectionalLights::emit(s, beam, u0, u1);
 }
 
-// A gather sample of an infinite emitter of radiance L about n: the shadow ray runs out of
-// the sphere.
-template <class Radiance>
-Incident infinite_incident(const scene::Scene& s, const CosineTable& table, scene::Vec3 x, scene::Vec3 n, double u1, double u2,
-                           Radiance&& radiance) {
-  double weight = 0;
-  const scene::Vec3 w = table.sample(u1, u2, weight);
-  const double c = scene::dot(w, n);
-  const scene::Color L = radiance(w);
-  if (!(c > 0) || !(L.sum() > 0)) return {};
+// A gather sample from outside the scene: radiance L from the unit direction w at x
+// (normal n), of density 1 / inv_pdf; none where w is below n's plane or brings nothing.
+// The shadow ray runs out of the bounding sphere.
+inline Incident from_outside_at(const scene::Scene& s, scene::Vec3 x, scene::Vec3 n, scene::Vec3 w, const scene::Color& L,
+                                double inv_pdf) {
+  if (!(scene::dot(w, n) > 0) || !(L.sum() > 0)) return {};
   Incident in;
   in.valid = true;
   in.direction = w;
-  in.target = x + (2 * DirectionalLights::radius(s) + scene::length(x - s.bounds().centre())) * w;
+  in.target = DirectionalLights::beyond(s, x, w);
   in.radiance = L;
-  in.inv_pdf = weight / c;  // cos inv_pdf = the table's weight
+  in.inv_pdf = inv_pdf;
   return in;
 }
 
@@ -93,14 +77,17 @@ class SkyLight {
     frame(l.direction, t_, b_);
     const double R = DirectionalLights::radius(s), disc = std::numbers::pi * R * R;
     if (l.sky_model != scene::Light::SkyModel::Uniform) {
-      // The gather pass's table: each cell's radiance at its centre; each row's angular radius.
+      // The gather pass's table: each cell's centre and radiance there; each row's angular radius.
       centre_.resize(kRows * kCols);
+      centre_dir_.resize(kRows * kCols);
       radius_.resize(kRows);
       for (int i = 0; i < kRows; ++i) {
         radius_[static_cast<std::size_t>(i)] = cell_radius(i, 0);
-        for (int j = 0; j < kCols; ++j)
-          centre_[static_cast<std::size_t>(i * kCols + j)] =
-              scene::sky_radiance(l, direction((i + 0.5) / kRows, (j + 0.5) / kCols)).sum();
+        for (int j = 0; j < kCols; ++j) {
+          const std::size_t k = static_cast<std::size_t>(i * kCols + j);
+          centre_dir_[k] = direction((i + 0.5) / kRows, (j + 0.5) / kCols);
+          centre_[k] = scene::sky_radiance(l, centre_dir_[k]).sum();
+        }
       }
     }
     if (l.sky_model != scene::Light::SkyModel::Cie) {
@@ -116,16 +103,15 @@ class SkyLight {
     for (int i = 0; i < kRows; ++i)
       for (int j = 0; j < kCols; ++j) {
         const double s0 = static_cast<double>(i) / kRows, s1 = static_cast<double>(i + 1) / kRows;
-        const scene::Vec3 c = direction((i + 0.5) / kRows, (j + 0.5) / kCols);
         const double r = radius_[static_cast<std::size_t>(i)];
-        const double chi = std::acos(std::clamp(scene::dot(c, l.sun), -1.0, 1.0));
+        const double chi =
+            std::acos(std::clamp(scene::dot(centre_dir_[static_cast<std::size_t>(i * kCols + j)], l.sun), -1.0, 1.0));
         const double bound = scene::cie_shape_bound(type, s0, s1, chi - r, chi + r);
         bound_[static_cast<std::size_t>(i * kCols + j)] = bound;
         total += bound;
         cdf_[static_cast<std::size_t>(i * kCols + j)] = total;
       }
-    const double cell = 2 * std::numbers::pi / (kRows * kCols);  // each cell's solid angle
-    power_ = (disc * l.sky_scale * total * cell) * l.irradiance;
+    power_ = (disc * l.sky_scale * total * kCell) * l.irradiance;
   }
 
   const scene::Color& power() const { return power_; }
@@ -150,40 +136,20 @@ class SkyLight {
   }
 
   Incident incident(const scene::Scene& s, scene::Vec3 x, scene::Vec3 n, double u1, double u2) const {
-    const scene::Light& l = *l_;
-    const auto upper = [&](scene::Vec3 w) { return scene::dot(w, l.direction) > 0 ? scene::sky_radiance(l, w) : scene::Color{}; };
-    if (l.sky_model == scene::Light::SkyModel::Uniform) {  // the cosine's density is L's times it
+    if (l_->sky_model == scene::Light::SkyModel::Uniform) {  // the cosine's density is L's times it
       const scene::Vec3 w = cosine_direction(n, u1, u2);
-      const double c = scene::dot(w, n);
-      const scene::Color L = upper(w);
-      if (!(c > 0) || !(L.sum() > 0)) return {};
-      Incident in;
-      in.valid = true;
-      in.direction = w;
-      in.target = x + (2 * DirectionalLights::radius(s) + scene::length(x - s.bounds().centre())) * w;
-      in.radiance = L;
-      in.inv_pdf = std::numbers::pi / c;
-      return in;
+      return from_outside_at(s, x, n, w, radiance(w), std::numbers::pi / scene::dot(w, n));
     }
     // A cell of the sky's table in proportion to its centre's radiance times the cosine
-    // there (cosine_weights), then a direction uniform in it.
-    const Weights& table = cosine_weights(n);
+    // there (Weights), then a direction uniform in it.
+    const Weights& table = weights(n);
     if (!(table.total > 0)) return {};
     const TablePick row = pick_interval(table.cdf, u1);
     const std::span<const double> cells(table.row_cdf.data() + row.index * kCols, kCols);
     const TablePick col = pick_interval(cells, u2);
     const scene::Vec3 w = direction((row.index + row.u) / kRows, (col.index + col.u) / kCols);
-    const double c = scene::dot(w, n);
-    const scene::Color L = upper(w);
-    if (!(c > 0) || !(L.sum() > 0)) return {};
     const double weight = cells[col.index] - (col.index ? cells[col.index - 1] : 0.0);
-    Incident in;
-    in.valid = true;
-    in.direction = w;
-    in.target = x + (2 * DirectionalLights::radius(s) + scene::length(x - s.bounds().centre())) * w;
-    in.radiance = L;
-    in.inv_pdf = table.total * (2 * std::numbers::pi / (kRows * kCols)) / weight;
-    return in;
+    return from_outside_at(s, x, n, w, radiance(w), table.total * kCell / weight);
   }
 
   // What a ray that leaves the scene along w (unit) sees of the sky: L(w) above the horizon.
@@ -201,15 +167,7 @@ class SkyLight {
       const double sine_part = (2 * Lz / 3) * (2.0 / 3) * ((std::numbers::pi - a) * ca + std::sin(a));
       return l.irradiance.sum() * ((Lz / 3) * std::numbers::pi * uniform + sine_part);
     }
-    constexpr int kR = 128, kC = 256;
-    double sum = 0;
-    for (int i = 0; i < kR; ++i)
-      for (int j = 0; j < kC; ++j) {
-        const scene::Vec3 w = direction((i + 0.5) / kR, (j + 0.5) / kC);
-        const double c = scene::dot(w, n);
-        if (c > 0) sum += c * scene::cie_shape(l, w);
-      }
-    return l.irradiance.sum() * l.sky_scale * sum * (2 * std::numbers::pi / (kR * kC));
+    return weights(n).integral;  // the midpoint rule over the table's cells
   }
 
  private:
@@ -237,46 +195,42 @@ class SkyLight {
   // The gather pass's cell weights about normal n: the centre's radiance times its cosine
   // where the cell lies above n's plane; half of cos + r where the plane cuts it (r its
   // angular radius: every point of the cell is within cos +- r), none below: every
-  // direction above the plane has a density. Row-wise cumulative, from this thread's cache
-  // (a grid's points and a flat surface's share the normal).
+  // direction above the plane has a density. Row-wise cumulative; and the midpoint rule's
+  // integral of L cos over the part above the plane. From this thread's cache.
   struct Weights {
-    std::uint64_t owner = 0;
-    scene::Vec3 n{};
-    double total = 0;
+    double total = 0, integral = 0;
     std::vector<double> row_cdf, cdf;
   };
-  const Weights& cosine_weights(scene::Vec3 n) const {
-    static thread_local std::array<Weights, 2> cache;
-    Weights& t = cache[owner_ % cache.size()];
-    if (t.owner == owner_ && std::bit_cast<std::uint64_t>(t.n.x) == std::bit_cast<std::uint64_t>(n.x) &&
-        std::bit_cast<std::uint64_t>(t.n.y) == std::bit_cast<std::uint64_t>(n.y) &&
-        std::bit_cast<std::uint64_t>(t.n.z) == std::bit_cast<std::uint64_t>(n.z))
-      return t;
-    t.owner = owner_;
-    t.n = n;
-    t.row_cdf.resize(kRows * kCols);
-    t.cdf.resize(kRows);
-    double total = 0;
-    for (int i = 0; i < kRows; ++i) {
-      const double r = radius_[static_cast<std::size_t>(i)];
-      double row = 0;
-      for (int j = 0; j < kCols; ++j) {
-        const std::size_t k = static_cast<std::size_t>(i * kCols + j);
-        const double c = scene::dot(direction((i + 0.5) / kRows, (j + 0.5) / kCols), n);
-        const double cosine = c >= r ? c : (c > -r ? 0.5 * (c + r) : 0.0);
-        row += centre_[k] * cosine;
-        t.row_cdf[k] = row;
+  const Weights& weights(scene::Vec3 n) const {
+    return table_for_normal<Weights>(owner_, n, [&](Weights& t) {
+      t.row_cdf.resize(kRows * kCols);
+      t.cdf.resize(kRows);
+      double total = 0, integral = 0;
+      for (int i = 0; i < kRows; ++i) {
+        const double r = radius_[static_cast<std::size_t>(i)];
+        double row = 0;
+        for (int j = 0; j < kCols; ++j) {
+          const std::size_t k = static_cast<std::size_t>(i * kCols + j);
+          const double c = scene::dot(centre_dir_[k], n);
+          row += centre_[k] * (c >= r ? c : (c > -r ? 0.5 * (c + r) : 0.0));
+          integral += centre_[k] * std::max(c, 0.0);
+          t.row_cdf[k] = row;
+        }
+        total += row;
+        t.cdf[static_cast<std::size_t>(i)] = total;
       }
-      total += row;
-      t.cdf[static_cast<std::size_t>(i)] = total;
-    }
-    t.total = total;
-    return t;
+      t.total = total;
+      t.integral = integral * kCell;
+    });
   }
+
+  static constexpr double kCell = 2 * std::numbers::pi / (kRows * kCols);  // each cell's solid angle
 
   const scene::Light* l_ = nullptr;
   std::uint64_t owner_ = 0;
-  std::vector<double> centre_, radius_;  // not uniform: each cell's radiance at its centre, each row's radius
+  // Not uniform: each cell's centre and radiance there, each row's angular radius.
+  std::vector<scene::Vec3> centre_dir_;
+  std::vector<double> centre_, radius_;
   scene::Vec3 t_{}, b_{};
   scene::Color power_{};
   std::vector<double> bound_, cdf_;  // CIE: the particle pass's table
@@ -306,8 +260,11 @@ class GroundLight {
   }
 
   Incident incident(const scene::Scene& s, scene::Vec3 x, scene::Vec3 n, double u1, double u2) const {
-    const CosineTable& table = cosine_table(owner_, n, [&](scene::Vec3 w) { return radiance(w).sum(); });
-    return infinite_incident(s, table, x, n, u1, u2, [&](scene::Vec3 w) { return radiance(w); });
+    const CosineTable& table = table_for_normal<CosineTable>(
+        owner_, n, [&](CosineTable& t) { t.build(n, [&](scene::Vec3 w) { return radiance(w).sum(); }); });
+    double weight = 0;  // cos inv_pdf
+    const scene::Vec3 w = table.sample(u1, u2, weight);
+    return from_outside_at(s, x, n, w, radiance(w), weight / scene::dot(w, n));
   }
 
   scene::Color radiance(scene::Vec3 w) const { return scene::dot(w, l_->direction) < 0 ? l_->ground : scene::Color{}; }

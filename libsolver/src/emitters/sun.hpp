@@ -55,15 +55,7 @@ struct SunLights {
   }
 
   static Incident incident(const scene::Scene& s, const scene::Light& l, scene::Vec3 x, scene::Vec3 n, double u1, double u2) {
-    const scene::Vec3 w = direction(l, u1, u2);
-    if (!(scene::dot(w, n) > 0)) return {};
-    Incident in;
-    in.valid = true;
-    in.direction = w;
-    in.target = x + (2 * DirectionalLights::radius(s) + scene::length(x - s.bounds().centre())) * w;
-    in.radiance = scene::sun_radiance(l);
-    in.inv_pdf = solid_angle(l);
-    return in;
+    return from_outside_at(s, x, n, direction(l, u1, u2), scene::sun_radiance(l), solid_angle(l));
   }
 
   static scene::Color radiance(const scene::Light& l, scene::Vec3 w) {

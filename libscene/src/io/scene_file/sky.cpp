@@ -43,8 +43,9 @@ double read_time(const toml::node& n, const std::string& path) {
   char end = 0;
   if (const toml::value<toml::time>* v = n.as_time()) {
     h = v->get().hour, m = v->get().minute, s = v->get().second + v->get().nanosecond * 1e-9;
-  } else if (!n.is_string() || (std::sscanf(text(n, path, "time").c_str(), "%d:%d:%lf%c", &h, &m, &s, &end) != 3 &&
-                                std::sscanf(text(n, path, "time").c_str(), "%d:%d%c", &h, &m, &end) != 2)) {
+  } else if (const std::string str = n.is_string() ? text(n, path, "time") : std::string();
+             std::sscanf(str.c_str(), "%d:%d:%lf%c", &h, &m, &s, &end) != 3 &&
+             std::sscanf(str.c_str(), "%d:%d%c", &h, &m, &end) != 2) {
     throw invalid(at(path, n), "[sky] time must be a time of day (10:30 or 10:30:00, local standard time)");
   }
   const double hours = h + m / 60.0 + s / 3600;
@@ -115,11 +116,12 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
   double altitude = 90;
   if (placed) {
     if (!scene.site) throw invalid(where, "[sky]: the sun's position needs a [site] (latitude, longitude, time_zone)");
-    if (!t.get("date") || !t.get("time"))
+    const toml::node* date = t.get("date");
+    if (!date || (!date->is_date_time() && !t.get("time")))
       throw invalid(where, "[sky]: the sun's position needs a date and a time (local standard time of [site] time_zone)");
     LocalTime when;
-    read_date(*t.get("date"), path, when);
-    if (!t.get("date")->as_date_time()) when.hours = read_time(*t.get("time"), path);
+    read_date(*date, path, when);  // a date-time holds the time as well
+    if (!date->is_date_time()) when.hours = read_time(*t.get("time"), path);
     const SunPosition p = sun_position(*scene.site, when);
     altitude = p.altitude_deg;
     l.sun = sky_direction(*scene.site, p.altitude_deg, p.azimuth_deg);
