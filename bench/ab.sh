@@ -59,6 +59,8 @@ case_ "particle: living-room, roulette, 4 10^6 paths" "${pre[@]}" "$S/living-roo
 "$new/apps/qmcrad-preprocess/qmcrad-preprocess" "$S/cornell-box/scene.toml" --paths 200000 --threads 2 -o "$tmp/cornell.sol" > /dev/null 2>&1
 "$new/apps/qmcrad-preprocess/qmcrad-preprocess" "$S/office/scene.toml" --paths 200000 --threads 2 -o "$tmp/office.sol" > /dev/null 2>&1
 "$new/apps/qmcrad-preprocess/qmcrad-preprocess" "$S/living-room/scene.toml" --paths 200000 --threads 2 -o "$tmp/living.sol" > /dev/null 2>&1
+"$new/apps/qmcrad-preprocess/qmcrad-preprocess" "$root/bench/scenes/teapot-daylight.toml" --paths 100000 --threads 2 \
+  -o "$tmp/teapot.sol" > /dev/null 2>&1
 ren=(qmcrad-render)
 for choice in all local stratified permutation; do
   case_ "gather: cornell-box 256^2, $choice" "${ren[@]}" "$S/cornell-box/scene.toml" "$tmp/cornell.sol" -o "$tmp/c.exr" \
@@ -70,3 +72,8 @@ case_ "gather: living-room 256x192, auto (local)" "${ren[@]}" "$S/living-room/sc
   --width 256 --height 192 --spp 4 --gather 16 --threads 2
 case_ "gather: living-room 256x192, permutation" "${ren[@]}" "$S/living-room/scene.toml" "$tmp/living.sol" -o "$tmp/l.exr" \
   --width 256 --height 192 --spp 4 --gather 16 --light-choice permutation --threads 2
+# Daylight (builds from 8adea98 on): a sky sampled per normal, each pixel's normal its own.
+for choice in all local; do
+  case_ "gather: teapot, CIE clear sky and sun, smooth, $choice" "${ren[@]}" "$root/bench/scenes/teapot-daylight.toml" \
+    "$tmp/teapot.sol" -o "$tmp/t.exr" --crease-angle 60 --light-choice "$choice" --threads 2
+done
