@@ -132,3 +132,44 @@ TEST(LightRules, EveryRuleIsUnbiasedAndItsPmfIsItsFrequency) {
     }
   }
 }
+
+// The tools' list gives what each emitter sends in expectation: a CIE sky's particles are
+// drawn from a bound of its luminance and weighted down, so its flux is pi R^2 times the
+// integral of L over the sky (here by 2000 x 4000 midpoints in zenith angle and azimuth;
+// the list's, the 256 x 128 cells of the sampling table: measured 1.2e-6 apart, 1e-4
+// allowed), below the power the power table chooses it by (measured 3.4% above).
+TEST(Emitters, TheListGivesACieSkysFluxNotItsBound) {
+  sc::SceneDescription d;
+  d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  d.triangles = {{0, 1, 2}};
+  d.triangle_material = {0};
+  d.materials = {sc::Material{}};
+  sc::Light l;
+  l.kind = sc::Light::Kind::Sky;
+  l.name = "sky";
+  l.sky_model = sc::Light::SkyModel::Cie;
+  l.cie_type = 12;
+  l.direction = {0, 0, 1};
+  l.sun = {std::sin(0.7), 0, std::cos(0.7)};
+  l.irradiance = {100, 90, 80};
+  d.light_sources = {l};
+  const sc::Scene s(std::move(d));
+  const std::vector<sv::LightSummary> list = sv::light_summary(s);
+  ASSERT_EQ(list.size(), 1u);
+  constexpr int nz = 2000, na = 4000;
+  double integral = 0;
+  for (int i = 0; i < nz; ++i) {
+    const double z = (i + 0.5) / nz * M_PI / 2;
+    for (int j = 0; j < na; ++j) {
+      const double a = 2 * M_PI * (j + 0.5) / na;
+      integral += sc::sky_radiance(s.light_sources()[0], {std::sin(z) * std::cos(a), std::sin(z) * std::sin(a), std::cos(z)}).g *
+                  std::sin(z);
+    }
+  }
+  integral *= (M_PI / 2 / nz) * (2 * M_PI / na);
+  const double R = 0.5 * s.bounds().diagonal();
+  EXPECT_NEAR(list[0].flux.g / (M_PI * R * R * integral), 1, 1e-4);
+  EXPECT_NEAR(list[0].flux.b / list[0].flux.r, 0.8, 1e-12);  // the sky's colour
+  const sv::detail::Emitters e(s);
+  EXPECT_GT(e.power(0).g, 1.01 * list[0].flux.g);
+}

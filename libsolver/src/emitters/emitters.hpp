@@ -79,8 +79,26 @@ class Emitters {
   std::size_t size() const { return refs_.size(); }
   bool empty() const { return refs_.empty(); }
   const EmitterRef& ref(std::size_t k) const { return refs_[k]; }
-  // Emitter k's power per channel (both sides of a two-sided one).
+  // Emitter k's power per channel (both sides of a two-sided one): what the power table
+  // chooses by; a start's Emission::weight may scale it down.
   const scene::Color& power(std::size_t k) const { return power_[k]; }
+  // The power it emits in expectation: its power but for those whose starts are weighted
+  // (an emission texture's triangle: the scene's mean over it; a CIE sky: its luminance's
+  // integral, not the bound its particles are drawn from).
+  scene::Color flux(std::size_t k) const {
+    const EmitterRef& e = refs_[k];
+    switch (e.kind) {
+      case EmitterKind::Triangle: return (e.two_sided ? 2.0 : 1.0) * s_.light_power()[k];  // the triangles come first, in order
+      case EmitterKind::Sky: return sky_[e.index].flux();
+      case EmitterKind::Point:
+      case EmitterKind::Spot:
+      case EmitterKind::Directional:
+      case EmitterKind::Goniometric:
+      case EmitterKind::Ground:
+      case EmitterKind::Sun: break;  // every start carries the power
+    }
+    return power_[k];
+  }
 
   // Emitter k's type, as its kind declares it.
   EmitterType type(std::size_t k) const {

@@ -93,8 +93,12 @@ class SkyLight {
     if (l.sky_model != scene::Light::SkyModel::Cie) {
       const double integral = l.sky_model == scene::Light::SkyModel::Uniform ? 2.0 : 12.0 / 7;
       power_ = (disc * integral) * l.irradiance;
+      flux_ = power_;
       return;
     }
+    double luminance = 0;  // the integral of L summed over the channels
+    for (const double L : centre_) luminance += L * kCell;
+    flux_ = l.irradiance.sum() > 0 ? (disc * luminance / l.irradiance.sum()) * l.irradiance : scene::Color{};
     // The bound table: cell (i, j) is s in [i, i + 1) / kRows, azimuth 2 pi [j, j + 1) / kCols.
     const scene::CieSkyType& type = scene::cie_sky_type(l.cie_type);
     bound_.resize(kRows * kCols);
@@ -115,6 +119,9 @@ class SkyLight {
   }
 
   const scene::Color& power() const { return power_; }
+  // The power it emits in expectation: its power, but for a CIE sky pi R^2 times the
+  // integral of its luminance (the gather table's midpoint rule) instead of the bound's.
+  const scene::Color& flux() const { return flux_; }
 
   Emission emit(const scene::Scene& s, double u0, double u1, double u2, double u3) const {
     const scene::Light& l = *l_;
@@ -232,7 +239,7 @@ class SkyLight {
   std::vector<scene::Vec3> centre_dir_;
   std::vector<double> centre_, radius_;
   scene::Vec3 t_{}, b_{};
-  scene::Color power_{};
+  scene::Color power_{}, flux_{};
   std::vector<double> bound_, cdf_;  // CIE: the particle pass's table
 };
 

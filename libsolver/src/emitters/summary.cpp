@@ -12,15 +12,15 @@ std::vector<LightSummary> light_summary(const scene::Scene& scene) {
     const detail::EmitterRef& e = emitters.ref(k);
     if (e.kind == EmitterKind::Triangle) {
       ++surfaces.count;
-      surfaces.flux += emitters.power(k);
+      surfaces.flux += emitters.flux(k);
       continue;
     }
     const scene::Light& l = scene.light_sources()[e.index];
     if (e.kind == EmitterKind::Ground) {
-      out.push_back({"ground", l.name + " ground", 1, emitters.power(k)});
+      out.push_back({"ground", l.name + " ground", 1, emitters.flux(k)});
       continue;
     }
-    LightSummary entry{scene::light_kind_name(l.kind), l.name, 1, emitters.power(k)};
+    LightSummary entry{scene::light_kind_name(l.kind), l.name, 1, emitters.flux(k)};
     if (l.kind == scene::Light::Kind::Sun && scene.site()) {
       entry.placed = true;
       scene::altitude_azimuth(*scene.site(), -1.0 * l.direction, entry.altitude_deg, entry.azimuth_deg);

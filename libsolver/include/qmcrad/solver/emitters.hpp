@@ -47,8 +47,8 @@ struct LightSummary {
   std::string kind;  ///< "surfaces", "point", "spot", "directional", "goniometric", "sky", "ground", "sun"
   std::string name;  ///< the light source's; "emissive triangles" for the surfaces
   std::size_t count = 1;
-  /// The power the particle pass emits, W per channel (both sides of two-sided emitters;
-  /// a directional light's through the scene's bounding disc).
+  /// The power the particle pass emits in expectation, W per channel (both sides of
+  /// two-sided emitters; a directional light's or a sky's through the scene's bounding disc).
   scene::Color flux;
   /// A sun's position at the scene's site (degrees; azimuth clockwise from north), where
   /// the scene has a site.
