@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 #include "qmcrad/image/falsecolor.hpp"
 #include "qmcrad/image/io.hpp"
+#include "qmcrad/scene/daylight.hpp"
 #include "qmcrad/scene/error.hpp"
 #include "qmcrad/scene/files.hpp"
 #include "qmcrad/scene/photometry.hpp"
@@ -42,6 +44,25 @@ void write_plan(const scene::GridPoints& gp, const std::vector<double>& lux, con
   image::write_image(fc.image, path, o);
 }
 
+// The daylight factors' figures of a grid, from its points' lux and the reference (lx).
+void daylight_figures(const std::vector<double>& lux, double reference, GridSummary& s) {
+  std::vector<double> df(lux.size());
+  std::size_t reached = 0;
+  double sum = 0;
+  for (std::size_t p = 0; p < lux.size(); ++p) {
+    df[p] = 100 * lux[p] / reference;
+    sum += df[p];
+    reached += df[p] >= s.df_target ? 1u : 0u;
+  }
+  std::sort(df.begin(), df.end());
+  const std::size_t n = df.size();
+  s.daylight = true;
+  s.df_min = df.front();
+  s.df_mean = sum / static_cast<double>(n);
+  s.df_median = n % 2 ? df[n / 2] : 0.5 * (df[n / 2 - 1] + df[n / 2]);
+  s.df_share = static_cast<double>(reached) / static_cast<double>(n);
+}
+
 }  // namespace
 
 std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::RayCaster& caster,
@@ -49,8 +70,15 @@ std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::
                                         const std::string& dir) {
   std::filesystem::create_directories(dir);
   std::vector<GridSummary> out;
+  const std::optional<double> reference = scene::daylight_factor_reference(scene);
   std::string md =
       "| grid | points | spacing (m) | Emin (lx) | Emean (lx) | Emax (lx) | U0 |\n|---|---:|---:|---:|---:|---:|---:|\n";
+  char ref[32] = "";
+  if (reference) std::snprintf(ref, sizeof ref, "%.6g", *reference);
+  std::string df_md = "\nDaylight factor (E / E_h, E_h = " + std::string(ref) +
+                      " lx: the sky's on an unobstructed horizontal plane)\n\n"
+                      "| grid | DF min (%) | DF mean (%) | DF median (%) | target (%) | area at or above it |\n"
+                      "|---|---:|---:|---:|---:|---:|\n";
   for (const scene::Grid& g : scene.grids()) {
     const scene::GridPoints gp = scene::grid_points(scene, g);
     if (gp.points.empty())
@@ -67,7 +95,8 @@ std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::
                   gp.spacing_u,
                   gp.spacing_v};
     std::vector<double> lux(e.size());
-    std::string csv = "i,j,x,y,z,nx,ny,nz,illuminance_lux,direct_lux,indirect_lux\n";
+    std::string csv =
+        std::string("i,j,x,y,z,nx,ny,nz,illuminance_lux,direct_lux,indirect_lux") + (reference ? ",daylight_factor\n" : "\n");
     char buf[512];
     double sum = 0;
     s.e_min = HUGE_VAL;
@@ -77,10 +106,15 @@ std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::
       s.e_min = std::min(s.e_min, lux[p]);
       s.e_max = std::max(s.e_max, lux[p]);
       const scene::GridPoint& q = gp.points[p];
-      std::snprintf(buf, sizeof buf, "%u,%u,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", q.i, q.j, q.x.x + 0.0, q.x.y + 0.0,
+      std::snprintf(buf, sizeof buf, "%u,%u,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", q.i, q.j, q.x.x + 0.0, q.x.y + 0.0,
                     q.x.z + 0.0, q.n.x + 0.0, q.n.y + 0.0, q.n.z + 0.0, lux[p], scene::illuminance_lux(e[p].direct),
                     scene::illuminance_lux(e[p].indirect));
       csv += buf;
+      if (reference) {
+        std::snprintf(buf, sizeof buf, ",%.9g", 100 * lux[p] / *reference);
+        csv += buf;
+      }
+      csv += '\n';
     }
     s.e_mean = sum / static_cast<double>(e.size());
     s.u0 = s.e_mean > 0 ? s.e_min / s.e_mean : 0.0;
@@ -89,9 +123,16 @@ std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::
     std::snprintf(buf, sizeof buf, "| %s | %zu | %.3g x %.3g | %.4g | %.4g | %.4g | %.3f |\n", g.name.c_str(), s.points,
                   s.spacing_u, s.spacing_v, s.e_min, s.e_mean, s.e_max, s.u0);
     md += buf;
+    if (reference) {
+      s.df_target = g.df_target;
+      daylight_figures(lux, *reference, s);
+      std::snprintf(buf, sizeof buf, "| %s | %.3g | %.3g | %.3g | %.3g | %.1f%% |\n", g.name.c_str(), s.df_min, s.df_mean,
+                    s.df_median, s.df_target, 100 * s.df_share);
+      df_md += buf;
+    }
     out.push_back(std::move(s));
   }
-  scene::write_file_atomic(dir + "/grids.md", md);
+  scene::write_file_atomic(dir + "/grids.md", reference ? md + df_md : md);
   return out;
 }
 

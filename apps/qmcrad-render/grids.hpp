@@ -19,9 +19,15 @@ struct GridSummary {
   std::uint32_t nu = 0, nv = 0;
   double spacing_u = 0, spacing_v = 0;
   double e_min = 0, e_mean = 0, e_max = 0, u0 = 0;  ///< lx; U0 = Emin / Emean
+  /// Where all the light is a sky (scene::daylight_factor_reference): the daylight
+  /// factor's minimum, mean and median (%), and the share of the points (of the grid's
+  /// area: each point a cell of the same size) at or above the grid's df_target.
+  bool daylight = false;
+  double df_min = 0, df_mean = 0, df_median = 0, df_target = 0, df_share = 0;
 };
 
-// Every grid of the scene, into dir (created when missing): dir/NAME.csv, dir/NAME.png,
+// Every grid of the scene, into dir (created when missing): dir/NAME.csv (with a
+// daylight_factor column where the scene's light is a sky alone), dir/NAME.png,
 // dir/grids.md. Throws scene::SceneError for a grid with no points.
 std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::RayCaster& caster,
                                         const solver::Solution& solution, const solver::RenderOptions& options,

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -262,7 +263,8 @@ int run_points(const Args& a, const sc::Scene& scene, const sv::Solution& soluti
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<sv::PointIrradiance> e = sv::irradiance_at(scene, caster, solution, in.points, o);
   const double seconds = qmcrad::apps::seconds_since(t0);
-  qmcrad::apps::write_points(a.outputs.front(), in, e);
+  const std::optional<double> reference = sc::daylight_factor_reference(scene);
+  qmcrad::apps::write_points(a.outputs.front(), in, e, reference);
   double lo = HUGE_VAL, hi = 0, sum = 0;
   for (const sv::PointIrradiance& p : e) {
     const double lx = sc::illuminance_lux(p.total());
@@ -271,10 +273,16 @@ int run_points(const Args& a, const sc::Scene& scene, const sv::Solution& soluti
   const double mean = e.empty() ? 0.0 : sum / static_cast<double>(e.size());
   if (e.empty()) lo = 0;
   if (a.as_json) {
-    const nlohmann::json j = {
+    nlohmann::json j = {
         {"points", e.size()},           {"output", a.outputs.front()}, {"illuminance_min_lux", lo},
         {"illuminance_mean_lux", mean}, {"illuminance_max_lux", hi},   {"uniformity_u0", mean > 0 ? lo / mean : 0.0},
         {"samples_per_point", o.spp},   {"gather", o.gather},          {"seconds", seconds}};
+    if (reference) {
+      j["daylight_reference_lux"] = *reference;
+      j["daylight_factor_min"] = 100 * lo / *reference;
+      j["daylight_factor_mean"] = 100 * mean / *reference;
+      j["daylight_factor_max"] = 100 * hi / *reference;
+    }
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf(
@@ -305,13 +313,26 @@ int run_grids(const Args& a, const sc::Scene& scene, const sv::Solution& solutio
                       {"uniformity_u0", g.u0},
                       {"csv", g.csv},
                       {"plan", g.plan}});
+    for (std::size_t k = 0; k < grids.size(); ++k)
+      if (grids[k].daylight) {
+        const auto& g = grids[k];
+        list[k]["daylight_factor"] = {{"min", g.df_min},
+                                      {"mean", g.df_mean},
+                                      {"median", g.df_median},
+                                      {"target", g.df_target},
+                                      {"share_at_or_above_target", g.df_share}};
+      }
     std::printf("%s\n", nlohmann::json{{"grids", list}, {"table", a.grids + "/grids.md"}, {"seconds", seconds}}.dump(2).c_str());
     return kOk;
   }
-  for (const auto& g : grids)
-    std::printf("grid '%s': %zu points (%.3g x %.3g m): Emin %.4g, Emean %.4g, Emax %.4g lx, U0 %.3f\nwrote %s\nwrote %s\n",
-                g.name.c_str(), g.points, g.spacing_u, g.spacing_v, g.e_min, g.e_mean, g.e_max, g.u0, g.csv.c_str(),
-                g.plan.c_str());
+  for (const auto& g : grids) {
+    std::printf("grid '%s': %zu points (%.3g x %.3g m): Emin %.4g, Emean %.4g, Emax %.4g lx, U0 %.3f\n", g.name.c_str(), g.points,
+                g.spacing_u, g.spacing_v, g.e_min, g.e_mean, g.e_max, g.u0);
+    if (g.daylight)
+      std::printf("  daylight factor: min %.3g%%, mean %.3g%%, median %.3g%%; %.1f%% of the area at or above %.3g%%\n", g.df_min,
+                  g.df_mean, g.df_median, 100 * g.df_share, g.df_target);
+    std::printf("wrote %s\nwrote %s\n", g.csv.c_str(), g.plan.c_str());
+  }
   std::printf("wrote %s/grids.md\n", a.grids.c_str());
   return kOk;
 }

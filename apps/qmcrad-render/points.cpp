@@ -83,15 +83,22 @@ PointsFile read_points(const std::string& path) {
   return out;
 }
 
-void write_points(const std::string& path, const PointsFile& in, const std::vector<solver::PointIrradiance>& e) {
-  std::string text = in.header + ",illuminance_lux,direct_lux,indirect_lux,irradiance_r,irradiance_g,irradiance_b\n";
+void write_points(const std::string& path, const PointsFile& in, const std::vector<solver::PointIrradiance>& e,
+                  std::optional<double> df_reference) {
+  std::string text = in.header + ",illuminance_lux,direct_lux,indirect_lux,irradiance_r,irradiance_g,irradiance_b" +
+                     (df_reference ? ",daylight_factor\n" : "\n");
   char buf[256];
   for (std::size_t i = 0; i < in.rows.size(); ++i) {
     const scene::Color t = e[i].total();
-    std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", scene::illuminance_lux(t),
+    std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", scene::illuminance_lux(t),
                   scene::illuminance_lux(e[i].direct), scene::illuminance_lux(e[i].indirect), t.r, t.g, t.b);
     text += in.rows[i];
     text += buf;
+    if (df_reference) {
+      std::snprintf(buf, sizeof buf, ",%.9g", 100 * scene::illuminance_lux(t) / *df_reference);
+      text += buf;
+    }
+    text += '\n';
   }
   scene::write_file_atomic(path, text);
 }

@@ -2,6 +2,7 @@
 // Illuminance at points (qmcrad-render --points): a CSV of positions and normals in, the
 // same rows out with the irradiance of the gather pass added.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,9 @@ struct PointsFile {
 PointsFile read_points(const std::string& path);
 
 // The rows with illuminance_lux, direct_lux, indirect_lux (photopic, 179 lm/W) and
-// irradiance_r, _g, _b (W/m^2) appended, written atomically.
-void write_points(const std::string& path, const PointsFile& in, const std::vector<solver::PointIrradiance>& e);
+// irradiance_r, _g, _b (W/m^2) appended, and daylight_factor (%: 100 E / df_reference,
+// scene::daylight_factor_reference) where there is a reference; written atomically.
+void write_points(const std::string& path, const PointsFile& in, const std::vector<solver::PointIrradiance>& e,
+                  std::optional<double> df_reference);
 
 }  // namespace qmcrad::apps

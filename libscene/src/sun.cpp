@@ -1,9 +1,10 @@
-// The sun's position (daylight.hpp): the solar position algorithm of I. Reda and
-// A. Andreas, "Solar position algorithm for solar radiation applications", Solar Energy 76
-// (2004) 577-589, with its 2007 corrigendum: the Earth's heliocentric position from the
-// VSOP87 periodic terms below (the report's tables A4.2 and A4.3), the nutation of
-// IAU 1980, the aberration, the apparent sidereal time, the topocentric parallax, and no
-// refraction. The terms are data; the arithmetic is written for this file.
+// The sun's position, and the daylight factor's reference (daylight.hpp). The position is
+// the solar position algorithm of I. Reda and A. Andreas, "Solar position algorithm for
+// solar radiation applications", Solar Energy 76 (2004) 577-589, with its 2007
+// corrigendum: the Earth's heliocentric position from the VSOP87 periodic terms below (the
+// report's tables A4.2 and A4.3), the nutation of IAU 1980, the aberration, the apparent
+// sidereal time, the topocentric parallax, and no refraction. The terms are data; the
+// arithmetic is written for this file.
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,8 @@
 #include <string>
 
 #include "qmcrad/scene/daylight.hpp"
+#include "qmcrad/scene/photometry.hpp"
+#include "qmcrad/scene/scene.hpp"
 
 namespace qmcrad::scene {
 
@@ -385,6 +388,14 @@ SunPosition sun_position(const Site& site, const LocalTime& time, double delta_t
   p.azimuth_deg = wrap360(gamma + 180);
   p.distance_au = R;
   return p;
+}
+
+std::optional<double> daylight_factor_reference(const Scene& scene) {
+  if (!scene.lights().empty() || scene.light_sources().size() != 1) return std::nullopt;
+  const Light& sky = scene.light_sources()[0];
+  if (sky.kind != Light::Kind::Sky) return std::nullopt;
+  const double e_h = illuminance_lux(sky.irradiance);
+  return e_h > 0 ? std::optional<double>(e_h) : std::nullopt;
 }
 
 Vec3 sky_direction(const Site& site, double altitude_deg, double azimuth_deg) {

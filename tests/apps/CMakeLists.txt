@@ -135,6 +135,9 @@ add_test(NAME cli.lights_end_to_end
           -DROOM=${PROJECT_SOURCE_DIR}/tests/scene/fixtures/gltf/lit_room.gltf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/lights
           -DGRID_SCENE=${PROJECT_SOURCE_DIR}/tests/scene/fixtures/lights/room_grid.toml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_lights.cmake)
+add_test(NAME cli.daylight_factor
+  COMMAND ${CMAKE_COMMAND} -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DRENDER=$<TARGET_FILE:qmcrad-render>
+          -DDAY=${F}/daylight -DOUT=${CMAKE_CURRENT_BINARY_DIR}/daylight -P ${CMAKE_CURRENT_SOURCE_DIR}/check_daylight.cmake)
 qmcrad_cli_test(mesh_light_sources_only TOOL qmcrad-mesh EXIT 0 STDOUT "light sources +3" ARGS check ${F}/lights/lights.toml)
 add_test(NAME cli.pre_resume_analytic
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> "-DSCENE=${S}/cube/scene.toml;--analytic" -DOUT=${O}/analytic

@@ -227,6 +227,7 @@ TEST(SceneFile, WorkPlaneGrids) {
   EXPECT_EQ(desk.nu, 5u);
   EXPECT_EQ(desk.nv, 3u);
   EXPECT_EQ(desk.points.size(), 15u);
+  EXPECT_EQ(s.grids()[1].df_target, 2);         // BS 8206-2's average daylight factor, unless given
   EXPECT_NEAR(desk.points[0].x.x, 1.1, 1e-12);  // the first cell's centre
   EXPECT_NEAR(desk.points[0].x.z, 0.9, 1e-12);
   EXPECT_NEAR(desk.points[0].n.y, 1, 1e-15);  // cross(u, v) = cross(+x, -z) = +y
@@ -245,5 +246,6 @@ TEST(SceneFile, WorkPlaneGrids) {
   expect_error("lights/grid_not_planar.toml", Kind::Invalid, {"grid_not_planar.toml:4:", "surface 'room' is not planar"});
   expect_error("lights/grid_no_surface.toml", Kind::Invalid, {"grid_no_surface.toml:4:", "no surface named 'attic'"});
   expect_error("lights/grid_band.toml", Kind::Invalid, {"grid_band.toml:4:", "the band of 0.6", "leaves nothing"});
+  expect_error("lights/grid_df_target.toml", Kind::Invalid, {"grid_df_target.toml:9:", "df_target must be a daylight factor"});
   expect_error("lights/grid_too_fine.toml", Kind::Invalid, {"grid_too_fine.toml:4:", "cells, more than 1048576"});
 }

@@ -3,6 +3,7 @@
 // time, the sun's position, and the directions of the sky in the scene's own coordinates.
 
 #include <limits>
+#include <optional>
 
 #include "qmcrad/scene/geometry.hpp"
 
@@ -45,6 +46,13 @@ SunPosition sun_position(const Site& site, const LocalTime& time, double delta_t
 Vec3 sky_direction(const Site& site, double altitude_deg, double azimuth_deg);
 /// The altitude and azimuth (degrees) of the unit scene direction w at the site.
 void altitude_azimuth(const Site& site, const Vec3& w, double& altitude_deg, double& azimuth_deg);
+
+class Scene;
+/// The daylight factor's reference, E_h (lx): the sky's illuminance on an unobstructed
+/// horizontal plane, where all of the scene's light is one sky (with its ground: no sun,
+/// no other light source, no emitting surface); none otherwise. The daylight factor of a
+/// point is then 100 E / E_h (%).
+std::optional<double> daylight_factor_reference(const Scene& scene);
 
 /// Whether year-month-day is a date of the Gregorian calendar.
 bool valid_date(int year, int month, int day);

@@ -23,6 +23,9 @@ struct Grid {
   /// (after the band), at most 10 m.
   double spacing = 0;
   double band = 0;  ///< left out along the edges (m)
+  /// The daylight factor a point should reach (%): a grid's summary gives the share of
+  /// its area at or above it (EN 17037's form). 2: BS 8206-2's average for daylit rooms.
+  double df_target = 2;
   /// Triangles a point must lie over (along the normal) to be kept; empty: all of them.
   std::vector<std::uint32_t> over;
   /// Where the grid was given, for messages ("scene.toml:12").

@@ -21,7 +21,8 @@ void read_grids(const toml::table& root, const std::string& path, Diagnostics& w
   std::set<std::string> names;
   for (const toml::node& node : *list) {
     const toml::table& t = table(node, path, "[[grids]]");
-    warn_unknown(t, {"name", "surface", "height", "corner", "u", "v", "spacing", "band"}, path, "[[grids]]", warnings);
+    warn_unknown(t, {"name", "surface", "height", "corner", "u", "v", "spacing", "band", "df_target"}, path, "[[grids]]",
+                 warnings);
     const Location where = at(path, node);
     Grid g;
     g.name = t.get("name") ? text(*t.get("name"), path, "name") : "grid" + std::to_string(scene.grids.size());
@@ -33,6 +34,11 @@ void read_grids(const toml::table& root, const std::string& path, Diagnostics& w
     g.band = t.get("band") ? number(*t.get("band"), path, "band") : (on_surface ? 0.5 : 0.0);
     g.spacing = t.get("spacing") ? number(*t.get("spacing"), path, "spacing") : 0.0;
     if (g.band < 0) throw invalid(at(path, *t.get("band")), "grid '" + g.name + "': band must be >= 0");
+    if (const toml::node* n = t.get("df_target")) {
+      g.df_target = number(*n, path, "df_target");
+      if (!(g.df_target > 0 && g.df_target <= 100))
+        throw invalid(at(path, *n), "grid '" + g.name + "': df_target must be a daylight factor in (0, 100] %");
+    }
     if (t.get("spacing") && !(g.spacing > 0))
       throw invalid(at(path, *t.get("spacing")), "grid '" + g.name + "': spacing must be > 0");
     if (on_surface) {
