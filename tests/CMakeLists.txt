@@ -41,7 +41,7 @@ qmcrad_test(scene_tests SOURCES scene/geometry_test.cpp scene/import_test.cpp sc
                                 scene/normals_test.cpp scene/texture_test.cpp scene/surface_test.cpp scene/sun_test.cpp scene/sky_test.cpp LINKS qmcrad::scene)
 target_compile_definitions(scene_tests PRIVATE QMCRAD_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/scene/fixtures/"
                                                QMCRAD_DATA="${PROJECT_SOURCE_DIR}/data/")
-qmcrad_test(solver_tests SOURCES solver/walk_test.cpp solver/stopping_test.cpp solver/elements_test.cpp solver/refine_test.cpp solver/numerics_test.cpp solver/particle_test.cpp solver/emitters_test.cpp solver/lights_test.cpp solver/solution_test.cpp solver/solve_test.cpp solver/particle_array_test.cpp solver/replicates_test.cpp solver/render_test.cpp solver/photometry_test.cpp solver/texture_test.cpp solver/cumulative_table_test.cpp solver/catalogue_test.cpp solver/tally_test.cpp solver/walk_step_test.cpp LINKS qmcrad::solver)
+qmcrad_test(solver_tests SOURCES solver/walk_test.cpp solver/stopping_test.cpp solver/elements_test.cpp solver/refine_test.cpp solver/numerics_test.cpp solver/particle_test.cpp solver/emitters_test.cpp solver/lights_test.cpp solver/solution_test.cpp solver/solve_test.cpp solver/particle_array_test.cpp solver/replicates_test.cpp solver/render_test.cpp solver/photometry_test.cpp solver/texture_test.cpp solver/cumulative_table_test.cpp solver/catalogue_test.cpp solver/tally_test.cpp solver/walk_step_test.cpp solver/glazing_test.cpp LINKS qmcrad::solver)
 target_compile_definitions(solver_tests PRIVATE QMCRAD_DATA="${PROJECT_SOURCE_DIR}/data/")
 target_compile_definitions(solver_tests PRIVATE QMCRAD_SCENE_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/scene/fixtures/")
 

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "qmcrad/scene/sky.hpp"
+#include "qmcrad/scene/surface.hpp"
 
 #include "texture_bound.hpp"
 
@@ -32,6 +33,17 @@ void check_material(const Material& m, const std::string& file) {
     if (m.reflectance.max() > 1) throw invalid(file, who + ": mirror reflectance " + str(m.reflectance) + " exceeds 1");
     if (m.emits()) throw invalid(file, who + ": a mirror cannot emit (emission " + str(m.emission) + ")");
     if (m.reflectance_map) throw invalid(file, who + ": a mirror's reflectance cannot be textured");
+  }
+  if (m.is_glass()) {
+    if (!finite(m.transmittance) || !std::isfinite(m.ior)) throw invalid(file, who + " has a non-finite value");
+    if (!(m.ior >= 1 && m.ior <= 4)) throw invalid(file, who + ": glass index " + std::to_string(m.ior) + " is not in [1, 4]");
+    const double most = pane_limit(m.ior);
+    if (std::min({m.transmittance.r, m.transmittance.g, m.transmittance.b}) < 0 || m.transmittance.max() > most)
+      throw invalid(file, who + ": glass transmittance " + str(m.transmittance) + " is not in [0, " + std::to_string(most) +
+                              "] (a lossless pane of index " + std::to_string(m.ior) + " transmits " + std::to_string(most) +
+                              " at normal incidence; clear glass about 0.88)");
+    if (m.emits()) throw invalid(file, who + ": glass cannot emit (emission " + str(m.emission) + ")");
+    if (m.reflectance_map || m.emission_map) throw invalid(file, who + ": glass cannot be textured");
   }
   if (m.mask && (!std::isfinite(m.opacity) || !std::isfinite(m.alpha_cutoff) || m.opacity_channel > 3))
     throw invalid(file, who + ": a cut-out needs a finite opacity and cutoff and a channel of 0 to 3");
@@ -272,6 +284,10 @@ Scene::Scene(SceneDescription description) : d_(std::move(description)) {
   for (Light& l : d_.light_sources) check_light(l, d_.source);  // (directions made unit vectors)
   if (d_.site) check_site(*d_.site, d_.source);
   check();
+  // A pane is two-sided whatever its file says: light crosses it both ways (the ray
+  // caster's edge rule for one-sided faces, RayCaster::looks_past, must not skip it).
+  for (std::size_t t = 0; t < n; ++t)
+    if (d_.materials[d_.triangle_material[t]].is_glass()) d_.two_sided[t] = 1;
   derive();
 }
 
@@ -364,6 +380,10 @@ std::uint64_t Scene::fingerprint() const {
     // flag this word once held (a kind of its own before there were kinds).
     const auto kind = static_cast<std::uint64_t>(m.kind);
     h.add((kind & 1) | (std::uint64_t{d_.two_sided.empty() ? 0u : d_.two_sided[t]} << 1) | (kind >> 1 << 2));
+    if (m.is_glass()) {  // (the other kinds hash as they did before glass)
+      h.add(m.transmittance);
+      h.add(m.ior);
+    }
   }
   hash_textures(*this, h);
   // Light sources after the d_.triangles: a scene without them hashes as it always has.
@@ -476,6 +496,7 @@ void make_analytic(SceneDescription& d, const Color& rho, const Color& emission)
       m.reflectance = {1, 1, 1};
       m.emission = {};
     } else {
+      m.kind = MaterialKind::Diffuse;  // glass too: the closed form has no pane
       m.reflectance = rho;
       m.emission = emission;
     }

@@ -157,8 +157,14 @@ class ArrayRun {
           for (std::size_t j = 0; j < live.size(); ++j) {
             Walker& w = walkers_[live[j]];
             const scene::Hit& hit = hits[j];
-            const detail::WalkStep::Arrival a = step_.arrive(w, hit, out);
-            if (a == detail::WalkStep::Arrival::Mirror) live[kept++] = live[j];  // cast again in this loop
+            // A pane's choice: this layout's points are the surfaces', so the number is the
+            // path's own, hashed from its index and segment (the same for any thread count).
+            auto choice = [&] {
+              return qmc::fixed_to_double(
+                  qmc::hash_words(qmc::mix64(bounces_.options().seed ^ detail::salt::kPane), begin_ + live[j], w.segment));
+            };
+            const detail::WalkStep::Arrival a = step_.arrive(w, hit, out, choice);
+            if (a == detail::WalkStep::Arrival::Onward) live[kept++] = live[j];  // cast again in this loop
             if (a != detail::WalkStep::Arrival::Diffuse) continue;
             const std::uint32_t surface = pass_.surface_of(hit.triangle, hit.back_face, hit.u, hit.v);
             detail::add(out.incoming[surface], w.power);

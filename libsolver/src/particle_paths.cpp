@@ -360,9 +360,15 @@ class PathWalker {
     // discrete walk: u(4s+4), u(4s+5) for its start on the element, then two).
     const std::uint32_t du = run_.discrete ? 4 * w.segment + 6 : 2 * w.segment + 4;
     scene::Color rho;
-    switch (run_.step.arrive(w, hit, out_, &rho)) {
+    // A pane's choice (arrive) takes the next segment's first direction coordinate, which a
+    // specular segment's fixed direction leaves unused.
+    auto choice = [&] {
+      need(w, du, du + 1);
+      return coordinate(w, du);
+    };
+    switch (run_.step.arrive(w, hit, out_, choice, &rho)) {
       case detail::WalkStep::Arrival::Ended: return false;
-      case detail::WalkStep::Arrival::Mirror: w.diffuse = false; return true;
+      case detail::WalkStep::Arrival::Onward: w.diffuse = false; return true;
       case detail::WalkStep::Arrival::Diffuse: break;
     }
     const std::uint32_t t = hit.triangle;

@@ -252,6 +252,7 @@ inline constexpr std::uint64_t kAllEmitters = 0xa11000000;  // All: plus the emi
 inline constexpr std::uint64_t kPermutation = 0x11647;      // Permutation: an eye sample's emitters
 inline constexpr std::uint64_t kGather = 0x6a7e;            // an eye sample's gather directions
 inline constexpr std::uint64_t kPixel = 0x9178;             // a pixel's eye sample positions
+inline constexpr std::uint64_t kPane = 0x9a4e;              // a pane's choice of lobe (either pass)
 // A key pair's second key from its first: mix64(k0 ^ kSecondKey) (the golden ratio's bits).
 inline constexpr std::uint64_t kSecondKey = 0x9e3779b97f4a7c15ULL;
 }  // namespace salt

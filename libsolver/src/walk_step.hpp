@@ -4,7 +4,8 @@
 // bounce's numbers only after a whole generation has arrived:
 //  - arrive(): the particle's ray found a hit, or escaped. The surface's response
 //    (scene/surface.hpp) says the rest: the back of a one-sided face absorbs it, a
-//    specular lobe reflects it (it goes on, unless its power is zero or it is at the cap),
+//    specular lobe reflects it and a transmission lobe lets it through (it goes on, unless
+//    its power is zero or it is at the cap; a pane chooses between the two by a number),
 //    a diffuse lobe lands it, where the caller deposits its power and asks capped() whether
 //    it ends there;
 //  - bounce(): after a diffuse landing, the termination's rule (WalkOptions::termination)
@@ -61,14 +62,16 @@ class WalkStep {
     ++out.paths;
   }
 
-  enum class Arrival { Ended, Mirror, Diffuse };
+  enum class Arrival { Ended, Onward, Diffuse };
   // The particle's ray found hit (counted), and the surface's response (scene/surface.hpp)
   // says what happens: Ended (escaped, or absorbed: the unlit back of a one-sided face,
-  // counted, or a surface of no lobe), Mirror (reflected: cast it again from p along d)
-  // or Diffuse (p, n, triangle, hu and hv are the landing's and rho, when given, its
-  // diffuse reflectance, for bounce(); the caller deposits).
-  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out, scene::Color* rho = nullptr) const {
-    static_assert(scene::one_lobe_each(), "a walk follows a surface's one lobe: a kind with two needs a choice here");
+  // counted, or a surface of no lobe), Onward (reflected by a mirror or a pane, or
+  // transmitted by a pane: cast it again from p along d) or Diffuse (p, n, triangle, hu and
+  // hv are the landing's and rho, when given, its diffuse reflectance, for bounce(); the
+  // caller deposits). A pane's choice between its lobes takes choice(), a uniform number in
+  // [0, 1) that only this arrival uses, asked for only then.
+  template <class Choice>
+  Arrival arrive(Particle& w, const scene::Hit& hit, Tallies& out, Choice&& choice, scene::Color* rho = nullptr) const {
     ++out.rays;
     if (!hit.hit()) {
       add(out.escaped, w.power);
@@ -77,7 +80,7 @@ class WalkStep {
     const std::uint32_t t = hit.triangle;
     // A walker keeps where it landed in floats (reflectance()): the response is read there.
     const float hu = static_cast<float>(hit.u), hv = static_cast<float>(hit.v);
-    const scene::Response r = scene::respond(s_, t, hit.back_face, hu, hv);
+    const scene::Response r = scene::respond(s_, t, hit.back_face, hu, hv, scene::dot(w.d, hit.normal));
     if (!r.lit) {  // flipped normals, usually: absorbed, counted
       ++out.back_face_hits;
       add(out.absorbed, w.power);
@@ -92,13 +95,40 @@ class WalkStep {
       if (rho) *rho = r.diffuse;
       return Arrival::Diffuse;
     }
-    if (!r.lobes.has(scene::Lobes::kSpecular)) {
+    const bool reflects = r.lobes.has(scene::Lobes::kSpecular), transmits = r.lobes.has(scene::Lobes::kTransmission);
+    if (!reflects && !transmits) {
       add(out.absorbed, w.power);
       return Arrival::Ended;
     }
-    take(w, scaled(w.power, r.specular), out);
-    w.d = reflect(w.d, hit.normal);
-    return next_segment(w, out) ? Arrival::Mirror : Arrival::Ended;
+    if (reflects && transmits) {
+      // A pane: reflected with probability pr = max R, transmitted with pt = max T, absorbed
+      // otherwise. pr + pt <= 1, as R and T peak in the same channel (scene::pane), and the
+      // lobe kept carries its weight over its probability, at most 1 in every channel: the
+      // power stays exact and never grows.
+      double pr = r.specular.max(), pt = r.transmitted.max();
+      if (pr + pt > 1) {  // rounding only
+        pr /= pr + pt;
+        pt = 1 - pr;
+      }
+      const double u = choice();
+      if (u < pr) {
+        take(w, scaled(w.power, at_most_one((1 / pr) * r.specular)), out);
+        w.d = reflect(w.d, hit.normal);
+      } else if (u < pr + pt) {
+        take(w, scaled(w.power, at_most_one((1 / pt) * r.transmitted)), out);  // straight on through the pane
+      } else {
+        add(out.absorbed, w.power);
+        return Arrival::Ended;
+      }
+      return next_segment(w, out) ? Arrival::Onward : Arrival::Ended;
+    }
+    if (transmits) {
+      take(w, scaled(w.power, r.transmitted), out);
+    } else {
+      take(w, scaled(w.power, r.specular), out);
+      w.d = reflect(w.d, hit.normal);
+    }
+    return next_segment(w, out) ? Arrival::Onward : Arrival::Ended;
   }
 
   // After a diffuse landing's deposit: true (counted as truncated) when it was the last
@@ -155,6 +185,7 @@ class WalkStep {
   }
 
  private:
+  static scene::Color at_most_one(const scene::Color& c) { return {std::min(c.r, 1.0), std::min(c.g, 1.0), std::min(c.b, 1.0)}; }
   // The particle's power becomes after; the difference is absorbed.
   static void take(Particle& w, const std::array<std::uint64_t, 3>& after, Tallies& out) {
     add_diff(out.absorbed, w.power, after);

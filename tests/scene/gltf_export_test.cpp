@@ -11,6 +11,7 @@
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
+#include "qmcrad/scene/surface.hpp"
 
 #include "helpers.hpp"
 
@@ -137,4 +138,32 @@ TEST(ExportGltf, TriangleArraysAreAccessorsNamedInTheExtras) {
   const std::string path = ::testing::TempDir() + "arrays.glb";
   sc::write_glb(e, path);
   EXPECT_EQ(sc::load_scene(path).scene.triangle_count(), 2u);
+}
+
+// A pane written to glTF (KHR_materials_transmission and _ior) and to OBJ + MTL (Tf, Ni,
+// illum 4) reads back as the same pane: the writers invert the readers' tint rule, to
+// rounding (the MTL's numbers are printed to 17 digits, the glTF's as JSON doubles).
+TEST(ExportGltf, APaneReadsBackAsTheSamePane) {
+  sc::SceneDescription d;
+  d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  d.triangles = {{0, 1, 2}};
+  sc::Material glass{"pane", sc::MaterialKind::Glass, {}, {}};
+  glass.transmittance = {0.8, 0.85, 0.7};
+  glass.ior = 1.47;
+  d.materials = {glass};
+  d.triangle_material = {0};
+  const sc::Scene s(std::move(d));
+  const std::string glb = ::testing::TempDir() + "pane.glb", obj = ::testing::TempDir() + "pane.obj";
+  sc::write_glb(sc::gltf_of(s), glb);
+  sc::write_mesh(s, obj);
+  for (const std::string& path : {glb, obj}) {
+    const auto back = sc::load_scene(path);
+    const sc::Material& m = back.scene.material_of(0);
+    ASSERT_TRUE(m.is_glass()) << path;
+    EXPECT_NEAR(m.ior, 1.47, 1e-15) << path;
+    EXPECT_NEAR(m.transmittance.r, 0.8, 1e-12) << path;
+    EXPECT_NEAR(m.transmittance.g, 0.85, 1e-12) << path;
+    EXPECT_NEAR(m.transmittance.b, 0.7, 1e-12) << path;
+    EXPECT_TRUE(back.scene.is_two_sided(0)) << path;
+  }
 }

@@ -10,6 +10,7 @@
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
+#include "qmcrad/scene/surface.hpp"
 
 #include "helpers.hpp"
 
@@ -264,4 +265,22 @@ TEST(ImportGltf, ABaseColourTextureMultipliesTheFactorAtEachPoint) {
   EXPECT_NEAR(m0.r, 0.8 * 0.5, 0.02);   // white's 1 of 2
   EXPECT_NEAR(m1.g, 0.6 * 0.25, 0.02);  // half of green
   EXPECT_FALSE(has_warning(loaded.warnings, "baseColorTexture")) << all(loaded.warnings);
+}
+
+// KHR_materials_transmission: a pane of index KHR_materials_ior's, its normal transmittance
+// the factor times the base colour times a lossless pane's; the volume's thickness said.
+TEST(ImportGltf, TransmissionIsAPane) {
+  const auto loaded = sc::load_scene(fixture("gltf/glazed.gltf"));
+  const sc::Scene& s = loaded.scene;
+  ASSERT_EQ(s.triangle_count(), 4u);
+  const sc::Material& w = s.material_of(0);
+  ASSERT_TRUE(w.is_glass());
+  EXPECT_EQ(w.ior, 1.45);
+  const double lim = sc::pane_limit(1.45);
+  EXPECT_NEAR(w.transmittance.r, 0.9 * 0.9 * lim, 1e-15);
+  EXPECT_NEAR(w.transmittance.b, 0.9 * 1.0 * lim, 1e-15);
+  EXPECT_TRUE(s.material_of(2).diffuse());  // a factor of 0
+  EXPECT_TRUE(has_warning(loaded.warnings, "KHR_materials_volume's thickness is not modelled")) << all(loaded.warnings);
+  EXPECT_FALSE(has_warning(loaded.warnings, "KHR_materials_transmission is not modelled")) << all(loaded.warnings);
+  expect_error("gltf/transmission_above_one.gltf", Kind::Invalid, {"transmissionFactor 1.500000 is not in [0, 1]"});
 }

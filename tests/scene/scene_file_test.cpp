@@ -99,7 +99,9 @@ TEST(SceneFile, LightsInLumensAndCandelasPerSquareMetre) {
   // Broken: each named where it is.
   expect_error("photometric/both.toml", Kind::Invalid, {"both.toml:5:", "both lumens and luminance"});
   expect_error("photometric/no_colour.toml", Kind::Invalid, {"no_colour.toml:5:", "no luminance to scale"});
-  expect_error("photometric/mirror_lumens.toml", Kind::Invalid, {"mirror_lumens.toml:5:", "mirrors do not emit"});
+  expect_error("photometric/mirror_lumens.toml", Kind::Invalid,
+               {"mirror_lumens.toml:5:", "is mirror: only diffuse surfaces emit"});
+  expect_error("glass/glass_emits.toml", Kind::Invalid, {"glass_emits.toml:6:", "is glass: only diffuse surfaces emit"});
   expect_error("photometric/zero_lumens.toml", Kind::Invalid, {"zero_lumens.toml:4:", "lumens 0", "must be positive"});
 }
 
@@ -248,4 +250,21 @@ TEST(SceneFile, WorkPlaneGrids) {
   expect_error("lights/grid_band.toml", Kind::Invalid, {"grid_band.toml:4:", "the band of 0.6", "leaves nothing"});
   expect_error("lights/grid_df_target.toml", Kind::Invalid, {"grid_df_target.toml:9:", "df_target must be a daylight factor"});
   expect_error("lights/grid_too_fine.toml", Kind::Invalid, {"grid_too_fine.toml:4:", "cells, more than 1048576"});
+}
+
+// A pane in the scene file: transmittance (a number or per channel) at normal incidence,
+// and ior; a value no pane can have, or glass's fields on another kind, refused where
+// they are written.
+TEST(SceneFile, GlassIsATransmittanceAndAnIndex) {
+  const auto loaded = sc::load_scene(fixture("glass/window.toml"));
+  const sc::Material& m = loaded.scene.material_of(0);
+  EXPECT_TRUE(m.is_glass());
+  EXPECT_EQ(m.transmittance, (sc::Color{0.8, 0.85, 0.9}));
+  EXPECT_EQ(m.ior, 1.5);
+  EXPECT_EQ(m.reflectance, sc::Color{});
+  expect_error(
+      "glass/too_clear.toml", Kind::Invalid,
+      {"too_clear.toml:4:", "glass transmittance [0.950000, 0.950000, 0.950000] is not in [0, 0.918", "clear glass about 0.88"});
+  expect_error("glass/ior_without_glass.toml", Kind::Invalid, {"ior_without_glass.toml:6:", "ior is glass's"});
+  expect_error("glass/glass_reflectance.toml", Kind::Invalid, {"glass_reflectance.toml:6:", "follows from its transmittance"});
 }

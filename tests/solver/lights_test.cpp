@@ -21,68 +21,17 @@
 #include "../../libsolver/src/light_choice.hpp"       // internal: the light rules
 #include "emitter_helpers.hpp"
 #include "helpers.hpp"
+#include "scene_builders.hpp"
 
 namespace sc = qmcrad::scene;
 namespace sv = qmcrad::solver;
 namespace qmc = qmcrad::qmc;
+using qmcrad::test::closed_room;
+using qmcrad::test::floor_scene;
+using qmcrad::test::sky;
 using std::numbers::pi;
 
 namespace {
-
-// A square floor [-h, h]^2 at z = 0 facing +z, of n x n cells (two triangles each), of
-// reflectance rho.
-sc::SceneDescription floor_scene(double h, int n, double rho) {
-  sc::SceneDescription s;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) s.vertices.push_back({-h + 2 * h * i / n, -h + 2 * h * j / n, 0});
-  auto v = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      s.triangles.push_back({v(i, j), v(i + 1, j), v(i + 1, j + 1)});
-      s.triangles.push_back({v(i, j), v(i + 1, j + 1), v(i, j + 1)});
-    }
-  sc::Material m;
-  m.reflectance = {rho, rho, rho};
-  s.materials = {m};
-  s.triangle_material.assign(s.triangles.size(), 0);
-  return s;
-}
-
-// A closed cube [-1, 1]^3 facing inward, each face n x n cells, of reflectance rho.
-sc::SceneDescription closed_room(int n, double rho) {
-  sc::SceneDescription s;
-  sc::Material m;
-  m.reflectance = {rho, rho, rho};
-  s.materials = {m};
-  // Face (axis a, side sign): corners from two in-plane axes, wound to face inward.
-  for (int a = 0; a < 3; ++a)
-    for (const double sign : {-1.0, 1.0}) {
-      const int b = (a + 1) % 3, c = (a + 2) % 3;
-      const auto base = static_cast<std::uint32_t>(s.vertices.size());
-      for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) {
-          double p[3];
-          p[a] = sign;
-          p[b] = -1 + 2.0 * i / n;
-          p[c] = -1 + 2.0 * j / n;
-          s.vertices.push_back({p[0], p[1], p[2]});
-        }
-      auto v = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (n + 1) + i); };
-      for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-          // (b, c) is counter-clockwise seen from +a: the +a face is wound the other way.
-          if (sign > 0) {
-            s.triangles.push_back({v(i, j), v(i + 1, j + 1), v(i + 1, j)});
-            s.triangles.push_back({v(i, j), v(i, j + 1), v(i + 1, j + 1)});
-          } else {
-            s.triangles.push_back({v(i, j), v(i + 1, j), v(i + 1, j + 1)});
-            s.triangles.push_back({v(i, j), v(i + 1, j + 1), v(i, j + 1)});
-          }
-        }
-    }
-  s.triangle_material.assign(s.triangles.size(), 0);
-  return s;
-}
 
 sc::Light point(sc::Vec3 p, sc::Color intensity) {
   sc::Light l;
@@ -362,16 +311,6 @@ TEST(Lights, AGoniometricLightsParticlesFollowItsTable) {
       }
     EXPECT_NEAR(sv::incoming_power(sol, t, 0) / exact, 1, 0.01) << t;
   }
-}
-
-sc::Light sky(sc::Light::SkyModel model, double e_h) {
-  sc::Light l;
-  l.kind = sc::Light::Kind::Sky;
-  l.name = "sky";
-  l.sky_model = model;
-  l.direction = {0, 0, 1};
-  l.irradiance = {e_h, e_h, e_h};
-  return l;
 }
 
 // A sky's samples at points: 64 x 16 a point.

@@ -1,5 +1,5 @@
 // A walk's step (walk_step.hpp), by itself: what arrive() makes of each response (an escape,
-// the unlit back of a one-sided face, a mirror, a diffuse landing), what bounce() does in
+// the unlit back of a one-sided face, a mirror, a pane, a diffuse landing), what bounce() does in
 // each termination, and the exact power balance at every step: emitted = absorbed +
 // escaped + truncated + what is still in flight.
 #include "../../libsolver/src/walk_step.hpp"  // internal: the walk's step
@@ -66,16 +66,22 @@ void expect_balance(const sv::Tallies& t, const std::array<std::uint64_t, 3>& in
 
 constexpr std::array<std::uint64_t, 3> kPower{1000000, 2000000, 3000000};
 
+// The choice a surface of one lobe must not ask for.
+double no_choice() {
+  ADD_FAILURE() << "arrive() asked for a choice on a surface of one lobe";
+  return 0.5;
+}
+
 TEST(WalkStep, AnEscapeAndAnUnlitBackEndTheWalkCounted) {
   const sc::Scene s = floor_and_mirror();
   const sv::WalkOptions o;
   const sv::detail::WalkStep step(s, o);
   sv::Tallies t;
   sv::detail::Particle w = falling(step, {0.2, 0.2, 1}, kPower, t);
-  EXPECT_EQ(step.arrive(w, sc::Hit{}, t), sv::detail::WalkStep::Arrival::Ended);  // no hit
+  EXPECT_EQ(step.arrive(w, sc::Hit{}, t, no_choice), sv::detail::WalkStep::Arrival::Ended);  // no hit
   EXPECT_EQ(t.escaped[0], sv::Tally(kPower[0]));
   w = falling(step, {0.2, 0.2, -1}, kPower, t);
-  EXPECT_EQ(step.arrive(w, hit_on(0, true, {0.2, 0.2, 0}), t), sv::detail::WalkStep::Arrival::Ended);
+  EXPECT_EQ(step.arrive(w, hit_on(0, true, {0.2, 0.2, 0}), t, no_choice), sv::detail::WalkStep::Arrival::Ended);
   EXPECT_EQ(t.back_face_hits, 1u);
   EXPECT_EQ(t.absorbed[2], sv::Tally(kPower[2]));
   EXPECT_EQ(t.rays, 2u);
@@ -89,12 +95,62 @@ TEST(WalkStep, AMirrorReflectsWithItsReflectanceAndAbsorbsTheRest) {
   const sv::detail::WalkStep step(s, o);
   sv::Tallies t;
   sv::detail::Particle w = falling(step, {2.2, 0.2, 1}, kPower, t);
-  ASSERT_EQ(step.arrive(w, hit_on(1, false, {2.2, 0.2, 0}), t), sv::detail::WalkStep::Arrival::Mirror);
+  ASSERT_EQ(step.arrive(w, hit_on(1, false, {2.2, 0.2, 0}), t, no_choice), sv::detail::WalkStep::Arrival::Onward);
   EXPECT_EQ(w.power, (std::array<std::uint64_t, 3>{900000, 1200000, 900000}));
   EXPECT_EQ(w.d, (sc::Vec3{0.6, 0, 0.8}));  // reflected about the face normal
   EXPECT_EQ(w.segment, 1u);
   EXPECT_EQ(w.triangle, 1u);
   expect_balance(t, w.power);
+}
+
+// A pane of transmittance (0.8, 0.6, 0.4) at z = 0 (one-sided: a pane answers on both sides).
+sc::Scene pane() {
+  sc::SceneDescription d;
+  d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  d.triangles = {{0, 1, 2}};
+  sc::Material glass{"glass", sc::MaterialKind::Glass, {}, {}};
+  glass.transmittance = {0.8, 0.6, 0.4};
+  d.materials = {glass};
+  d.triangle_material = {0};
+  return sc::Scene(std::move(d));
+}
+
+TEST(WalkStep, APaneReflectsTransmitsOrAbsorbsByItsWeightsExactly) {
+  const sc::Scene s = pane();
+  const sv::WalkOptions o;
+  const sv::detail::WalkStep step(s, o);
+  // The weights at the particle's cosine 0.8 (the same from either side).
+  const sc::PaneWeights pw = sc::pane(s.materials()[0], 0.8);
+  const double pr = pw.reflected.max(), pt = pw.transmitted.max();
+  ASSERT_LE(pr + pt, 1.0);
+  const double R[3] = {pw.reflected.r, pw.reflected.g, pw.reflected.b};
+  const double T[3] = {pw.transmitted.r, pw.transmitted.g, pw.transmitted.b};
+  // Reflected below pr, transmitted below pr + pt, else absorbed: the lobe kept carries
+  // its weight over its probability (so the expectation is R, resp. T, times the power),
+  // rounded to the unit (the power is an integer: 1 unit of tolerance).
+  for (const bool back : {false, true})
+    for (const double u : {0.0, 0.5 * pr, 0.999 * pr, pr, pr + 0.5 * pt, pr + 0.999 * pt, pr + pt, 0.999}) {
+      sv::Tallies t;
+      sv::detail::Particle w = falling(step, {0.2, 0.2, back ? -1.0 : 1.0}, kPower, t);
+      if (back) w.d = {0.6, 0, 0.8};
+      const sc::Vec3 before = w.d;
+      const auto a = step.arrive(w, hit_on(0, back, {0.2, 0.2, 0}), t, [&] { return u; });
+      if (u >= pr + pt) {
+        EXPECT_EQ(a, sv::detail::WalkStep::Arrival::Ended) << u;
+        expect_balance(t, {0, 0, 0});
+        continue;
+      }
+      ASSERT_EQ(a, sv::detail::WalkStep::Arrival::Onward) << u;
+      const bool reflected = u < pr;
+      const sc::Vec3 expected = reflected ? sc::Vec3{before.x, before.y, -before.z} : before;
+      EXPECT_EQ(w.d, expected) << u;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double p = static_cast<double>(kPower[c]);
+        EXPECT_NEAR(static_cast<double>(w.power[c]), reflected ? p * R[c] / pr : p * T[c] / pt, 1.0) << u << " channel " << c;
+        EXPECT_LE(w.power[c], kPower[c]);  // never grows
+      }
+      expect_balance(t, w.power);
+    }
 }
 
 TEST(WalkStep, ADiffuseLandingGivesItsReflectanceAndBouncesByTheTermination) {
@@ -107,7 +163,7 @@ TEST(WalkStep, ADiffuseLandingGivesItsReflectanceAndBouncesByTheTermination) {
     sv::Tallies t;
     sv::detail::Particle w = falling(step, {0.2, 0.2, 1}, kPower, t);
     sc::Color rho;
-    ASSERT_EQ(step.arrive(w, hit_on(0, false, {0.2, 0.2, 0}), t, &rho), sv::detail::WalkStep::Arrival::Diffuse);
+    ASSERT_EQ(step.arrive(w, hit_on(0, false, {0.2, 0.2, 0}), t, no_choice, &rho), sv::detail::WalkStep::Arrival::Diffuse);
     EXPECT_EQ(rho, rho_floor);
     EXPECT_EQ(step.reflectance(w), rho);  // what a later bounce reads: the same
     EXPECT_EQ(w.n, (sc::Vec3{0, 0, 1}));
@@ -135,7 +191,7 @@ TEST(WalkStep, ADiffuseLandingGivesItsReflectanceAndBouncesByTheTermination) {
     if (kind == sv::Termination::Roulette) {
       double late = 0.9;
       sv::detail::Particle again = falling(step, {0.2, 0.2, 1}, kPower, t);
-      ASSERT_EQ(step.arrive(again, hit_on(0, false, {0.2, 0.2, 0}), t, &rho), sv::detail::WalkStep::Arrival::Diffuse);
+      ASSERT_EQ(step.arrive(again, hit_on(0, false, {0.2, 0.2, 0}), t, no_choice, &rho), sv::detail::WalkStep::Arrival::Diffuse);
       EXPECT_FALSE(step.bounce(again, rho, late, t));
       expect_balance(t, w.power);
     }
@@ -150,13 +206,13 @@ TEST(WalkStep, TheLastSegmentIsTruncated) {
   sv::Tallies t;
   sv::detail::Particle w = falling(step, {0.2, 0.2, 1}, kPower, t);
   sc::Color rho;
-  ASSERT_EQ(step.arrive(w, hit_on(0, false, {0.2, 0.2, 0}), t, &rho), sv::detail::WalkStep::Arrival::Diffuse);
+  ASSERT_EQ(step.arrive(w, hit_on(0, false, {0.2, 0.2, 0}), t, no_choice, &rho), sv::detail::WalkStep::Arrival::Diffuse);
   EXPECT_TRUE(step.capped(w, t));
   EXPECT_EQ(t.truncated[1], sv::Tally(kPower[1]));
   expect_balance(t, {0, 0, 0});
   // A mirror's reflection past the cap is truncated too.
   sv::detail::Particle m = falling(step, {2.2, 0.2, 1}, kPower, t);
-  EXPECT_EQ(step.arrive(m, hit_on(1, false, {2.2, 0.2, 0}), t), sv::detail::WalkStep::Arrival::Ended);
+  EXPECT_EQ(step.arrive(m, hit_on(1, false, {2.2, 0.2, 0}), t, no_choice), sv::detail::WalkStep::Arrival::Ended);
   expect_balance(t, {0, 0, 0});
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "qmcrad/scene/files.hpp"
+#include "qmcrad/scene/surface.hpp"
 #include "qmcrad/scene/validate.hpp"
 
 #include "../text.hpp"
@@ -39,6 +40,8 @@ void write_obj(const Scene& s, const std::string& path) {
     mtl += "newmtl " + m.name + "\n";
     if (m.is_mirror()) {
       mtl += "Kd 0 0 0\nKs " + triple(m.reflectance) + "\nillum 3\n";
+    } else if (m.is_glass()) {  // the reader's rule backwards: Tf is the tint of a lossless pane
+      mtl += "Kd 0 0 0\nTf " + triple((1 / pane_limit(m.ior)) * m.transmittance) + "\nNi " + g17(m.ior) + "\nillum 4\n";
     } else {
       mtl += "Kd " + triple(m.reflectance) + "\n";
       if (m.emits()) mtl += "Ke " + triple(m.emission) + "\n";

@@ -8,6 +8,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "qmcrad/scene/surface.hpp"
+
 #include "../text.hpp"
 
 namespace qmcrad::scene::detail {
@@ -124,6 +126,16 @@ void read_mtl(const std::string& path, std::map<std::string, MtlEntry>& entries,
     } else if (key == "illum") {
       if (tok.size() < 2) throw invalid(where, "illum needs a value");
       current->illum = static_cast<int>(detail::parse_integer(tok[1], where, "illum"));
+    } else if (key == "tf") {
+      current->tf = parse_color(tok, where);
+    } else if (key == "d" || key == "tr") {
+      if (tok.size() < 2) throw invalid(where, std::string(tok[0]) + " needs a value");
+      double v = detail::parse_double(tok[1], where, std::string(tok[0]));
+      if (!(v >= 0 && v <= 1)) throw invalid(where, std::string(tok[0]) + " " + std::string(tok[1]) + " is not in [0, 1]");
+      current->d = key == "d" ? v : 1 - v;
+    } else if (key == "ni") {
+      if (tok.size() < 2) throw invalid(where, "Ni needs a value");
+      current->ni = detail::parse_double(tok[1], where, "Ni");
     } else if (key == "map_kd") {
       current->map_kd = parse_map(line.text, tok, detail::directory_of(path), where);
     } else if (key == "map_ke") {
@@ -131,17 +143,56 @@ void read_mtl(const std::string& path, std::map<std::string, MtlEntry>& entries,
     } else if (key == "map_d") {
       current->map_d = parse_map(line.text, tok, detail::directory_of(path), where);
     }
-    // Ka, d, Tr, Ni, Tf, other maps, bump, refl...: nothing the radiosity setting uses.
+    // Ka, other maps, bump, refl...: nothing the radiosity setting uses.
   }
 }
 
-// The MTL mirror rule and the clamps, documented in import.hpp.
+// The MTL glass rule (import.hpp): illum 4, 6, 7 or 9 (the models MTL gives for
+// transparent surfaces) with a transmission, Tf's colour or else 1 - d, read as a tint of a
+// lossless pane of index Ni (1.52 where Ni is absent or 1, the value exporters write for
+// every material): its normal transmittance is the tint times pane_limit(n). False (with a
+// warning when illum said glass) for a material that transmits nothing.
+bool read_glass(const std::string& name, const MtlEntry& e, Diagnostics& warnings, Material& m) {
+  if (e.illum != 4 && e.illum != 6 && e.illum != 7 && e.illum != 9) return false;
+  Color tint{};
+  if (e.tf)
+    tint = *e.tf;
+  else if (e.d && *e.d < 1)
+    tint = {1 - *e.d, 1 - *e.d, 1 - *e.d};
+  if (std::min({tint.r, tint.g, tint.b}) < 0) throw invalid(e.where, "material '" + name + "': Tf is negative");
+  if (!(tint.max() > 0)) {
+    warnings.push_back({e.where, "material '" + name + "': illum " + std::to_string(e.illum) +
+                                     " is a transparent model, but neither Tf nor d < 1 says what it transmits; read as opaque"});
+    return false;
+  }
+  if (e.ke.max() > 0) {
+    warnings.push_back({e.where, "material '" + name + "' is both glass (illum " + std::to_string(e.illum) +
+                                     ") and an emitter; it is taken as a diffuse emitter"});
+    return false;
+  }
+  m.kind = MaterialKind::Glass;
+  m.ior = e.ni && *e.ni > 1 ? *e.ni : 1.52;
+  if (!(m.ior <= 4)) throw invalid(e.where, "material '" + name + "': Ni " + std::to_string(m.ior) + " is not in [1, 4]");
+  if (tint.max() > 1) {
+    warnings.push_back({e.where, "material '" + name + "': a transmission above 1 is clamped to 1"});
+    tint = {std::min(tint.r, 1.0), std::min(tint.g, 1.0), std::min(tint.b, 1.0)};
+  }
+  m.transmittance = pane_limit(m.ior) * tint;
+  m.reflectance = {};
+  return true;
+}
+
+// The MTL mirror and glass rules and the clamps, documented in import.hpp.
 Material to_material(const std::string& name, const MtlEntry& e, Diagnostics& warnings) {
   Material m;
   m.name = name;
   m.emission = e.ke;
   if (std::min({e.kd.r, e.kd.g, e.kd.b}) < 0) throw invalid(e.where, "material '" + name + "': Kd is negative");
   if (std::min({e.ke.r, e.ke.g, e.ke.b}) < 0) throw invalid(e.where, "material '" + name + "': Ke is negative");
+  if (read_glass(name, e, warnings, m)) {
+    if (e.map_kd) warnings.push_back({e.map_kd->where, "material '" + name + "': glass's map_Kd is not modelled; ignored"});
+    return m;
+  }
   const bool mirror = e.illum == 3 || e.illum == 5 || (e.ns >= 1000 && e.ks.max() > 0);
   if (mirror && m.emits()) {
     warnings.push_back({e.where, "material '" + name + "' is both a mirror and an emitter; it is taken as a diffuse emitter"});

@@ -26,6 +26,8 @@ struct MtlEntry {
   Color kd{0.5, 0.5, 0.5}, ke{}, ks{};
   double ns = 0;
   int illum = -1;
+  std::optional<Color> tf;      // Tf: the transmission filter
+  std::optional<double> d, ni;  // d: dissolve (1 - transparency, as is Tr's complement); Ni: the index
   std::optional<MtlMap> map_kd, map_ke, map_d;
 };
 

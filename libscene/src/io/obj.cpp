@@ -238,7 +238,7 @@ class ObjReader {
       mesh_.material_defined[k] = 1;
       if (mesh_.materials[k].diffuse()) mesh_.materials[k].reflectance_map = texture_map(it->second.map_kd, true);
       if (mesh_.materials[k].emits()) mesh_.materials[k].emission_map = texture_map(it->second.map_ke, true);
-      cut_out(mesh_.materials[k], it->second.map_d);
+      if (!mesh_.materials[k].is_glass()) cut_out(mesh_.materials[k], it->second.map_d);
     }
   }
 

@@ -16,22 +16,63 @@ Estimator::Estimator(const scene::Scene& s, const scene::RayCaster& c, const Sol
     : s_(s), caster_(c), o_(o), lookup_(s, sol, o.smooth), emitters_(s), cap_(std::max(o.spp, o.max_spp)),
       rule_(make_light_rule(emitters_, o, cap_)) {
   if (o.crease_angle > 0) shading_ = scene::crease_normals(s, o.crease_angle);
+  static_assert(scene::some_kind_transmits() && !scene::one_lobe_each(), "panes are why the rays below ask every surface");
+  for (std::size_t t = 0; t < s.triangle_count() && !panes_; ++t)
+    panes_ = scene::lobes(s.material_of(t).kind).has(scene::Lobes::kTransmission);
+  pane_key_ = qmc::mix64(o.seed ^ salt::kPane);
+}
+
+// What reaches x (geometric normal n) from target along the straight line: 1 with nothing
+// between, 0 past a surface that does not transmit, and the product of the transmittances
+// (at each crossing's angle) of the panes it crosses. A scene without panes asks the ray
+// caster's occlusion test; with them, a ray crosses at most kMaxCrossings (a pane is one
+// surface: a glazing of two panes is two crossings; past that many it is taken as blocked).
+Color Estimator::transmitted(Vec3 x, Vec3 n, Vec3 target, Counters& c) const {
+  ++c.shadow;
+  scene::Ray ray = caster_.spawn_to(x, n, target);
+  if (!panes_) return caster_.occluded(ray) ? Color{} : Color{1, 1, 1};
+  constexpr int kMaxCrossings = 16;
+  Color w{1, 1, 1};
+  for (int crossing = 0;; ++crossing) {
+    const scene::Hit h = caster_.intersect(ray);
+    if (!h.hit()) return w;
+    const scene::Response r =
+        scene::respond(s_, h.triangle, h.back_face, h.u, h.v, scene::dot(ray.direction, h.normal) / scene::length(ray.direction));
+    if (!r.lobes.has(scene::Lobes::kTransmission) || crossing == kMaxCrossings) return {};
+    w = w * r.transmitted;
+    if (!(w.max() > 0)) return {};
+    ++c.shadow;
+    ray = caster_.spawn_to(inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, target);
+  }
+}
+
+// At a pane (reflectance R, transmittance T for the arriving ray), the lobe a ray follows,
+// chosen with probability in proportion to the lobes' mean weights by the number u: true
+// for the reflection. weight is multiplied by the chosen lobe's weight over its probability.
+bool Estimator::choose_lobe(const scene::Response& r, double u, Color& weight) {
+  const double sr = r.specular.sum(), st = r.transmitted.sum();
+  if (!(sr + st > 0)) {
+    weight = {};
+    return true;
+  }
+  const double pr = sr / (sr + st);
+  const bool reflect = u < pr;
+  weight = weight * (reflect ? (1 / pr) * r.specular : (1 / (1 - pr)) * r.transmitted);
+  return reflect;
 }
 
 // One sample of the light emitter view v sends to p, reflected by rho: the emitter's
-// incident sample (emitters/), its cosine at p and a shadow ray. A surface on the shadow
-// ray passes light only by a transmission lobe of its response (scene/surface.hpp); as no
-// kind has one, the first surface met stops it: the ray caster's occlusion test.
+// incident sample (emitters/), its cosine at p and a shadow ray, through the panes on its
+// way (transmitted()).
 Color Estimator::light_point(const EmitterView& v, const ShadingPoint& p, const Color& rho, double u1, double u2,
                              Counters& c) const {
   const Incident in = emitters_.incident(v, p.x, u1, u2, caster_.epsilon());
   if (!in.valid) return {};
   const double cos_x = p.cosine(in.direction);
   if (!(cos_x > 0)) return {};
-  static_assert(!scene::some_kind_transmits(), "a shadow ray must multiply the transmitted weights of the surfaces it meets");
-  ++c.shadow;
-  if (caster_.occluded(caster_.spawn_to(p.x, p.n, in.target))) return {};
-  return (cos_x * in.inv_pdf / pi) * (rho * in.radiance);
+  const Color through = transmitted(p.x, p.n, in.target, c);
+  if (!(through.max() > 0)) return {};
+  return (cos_x * in.inv_pdf / pi) * (through * rho * in.radiance);
 }
 
 // Direct light at x (eq. 6) for eye sample j of pixel: the emitters the light rule picks,
@@ -54,28 +95,47 @@ Color Estimator::direct(const ShadingPoint& pt, const Color& rho, std::uint64_t 
 }
 
 // The reflected radiance a gather ray from x in direction d brings back: through up to
-// mirror_depth specular reflections, the solution's at the diffuse surface it reaches.
-Color Estimator::gather_ray(Vec3 x, Vec3 n, Vec3 d, Counters& c) const {
+// mirror_depth specular reflections and pane crossings (a pane's lobe chosen by a number
+// hashed from key and the depth), the solution's at the diffuse surface it reaches.
+Color Estimator::gather_ray(Vec3 x, Vec3 n, Vec3 d, std::uint64_t key, Counters& c) const {
   Color w{1, 1, 1};
   scene::Ray ray = caster_.spawn(x, n, d);
   for (std::uint32_t depth = 0;; ++depth) {
     ++c.gather;
     const scene::Hit h = caster_.intersect(ray);
     if (!h.hit()) return w * o_.background;
-    const scene::Response r = scene::respond(s_, h.triangle, h.back_face, h.u, h.v);
+    const scene::Response r =
+        scene::respond(s_, h.triangle, h.back_face, h.u, h.v, scene::dot(ray.direction, h.normal) / scene::length(ray.direction));
     if (r.lobes.has(scene::Lobes::kDiffuse)) return w * lookup_.reflected_at(h, r.diffuse);
-    if (!r.lobes.has(scene::Lobes::kSpecular) || depth >= o_.mirror_depth) return {};
-    w = w * r.specular;
-    ray = caster_.spawn(inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, reflect(ray.direction, h.normal));
+    if (!onward(r, h, key, depth, w, ray)) return {};
   }
 }
 
-// Eye sample j of pixel: through up to mirror_depth specular reflections (each scaling
-// the sample by its weight), the first diffuse surface's emission, direct light and
-// gather rays; what escapes sees the background and the skies.
+// After a specular surface h (response r) on a ray's way: false when the ray ends there
+// (a surface of no lobe, the depth cap); else the ray goes on, reflected or through the
+// pane (the lobe chosen by a number hashed from key and depth), and w takes its weight.
+bool Estimator::onward(const scene::Response& r, const scene::Hit& h, std::uint64_t key, std::uint32_t depth, Color& w,
+                       scene::Ray& ray) const {
+  const bool reflects = r.lobes.has(scene::Lobes::kSpecular), transmits = r.lobes.has(scene::Lobes::kTransmission);
+  if ((!reflects && !transmits) || depth >= o_.mirror_depth) return false;
+  bool reflect_it = reflects;
+  if (reflects && transmits) {
+    reflect_it = choose_lobe(r, qmc::fixed_to_double(qmc::hash_words(pane_key_, key, depth)), w);
+  } else {
+    w = w * (reflects ? r.specular : r.transmitted);
+  }
+  const Vec3 d = reflect_it ? reflect(ray.direction, h.normal) : ray.direction;
+  ray = caster_.spawn(inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, d);
+  return w.max() > 0;
+}
+
+// Eye sample j of pixel: through up to mirror_depth specular reflections and pane
+// crossings (each scaling the sample by its weight), the first diffuse surface's emission,
+// direct light and gather rays; what escapes sees the background and the skies.
 Sample Estimator::eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::uint32_t j, Scratch& scratch, Counters& c) const {
   Sample smp;
   scene::Ray ray{origin, dir};
+  const std::uint64_t key = qmc::mix64(pixel * cap_ + j);
   for (std::uint32_t depth = 0;; ++depth) {
     ++c.eye;
     const scene::Hit h = caster_.intersect(ray);
@@ -84,13 +144,14 @@ Sample Estimator::eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::ui
       if (!o_.irradiance) smp.escaped = smp.weight * (o_.background + escaped(ray.direction));
       return smp;
     }
-    const scene::Response r = scene::respond(s_, h.triangle, h.back_face, h.u, h.v);
+    const scene::Response r =
+        scene::respond(s_, h.triangle, h.back_face, h.u, h.v, scene::dot(ray.direction, h.normal) / scene::length(ray.direction));
     if (r.lobes.has(scene::Lobes::kDiffuse)) return shade(h, r.diffuse, smp, pixel, j, scratch, c);
-    // The unlit back of a one-sided face, or a surface of no lobe: black.
-    if (!r.lobes.has(scene::Lobes::kSpecular) || depth >= o_.mirror_depth) return smp;
-    // A mirror shows the surface behind it; its irradiance is that surface's own.
-    if (!o_.irradiance) smp.weight = smp.weight * r.specular;
-    ray = caster_.spawn(inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, reflect(ray.direction, h.normal));
+    // The unlit back of a one-sided face, or a surface of no lobe: black. A mirror or a
+    // pane shows the surface it reflects or lets through; its irradiance is that surface's own.
+    Color w = smp.weight;
+    if (!onward(r, h, key, depth, w, ray)) return smp;
+    if (!o_.irradiance) smp.weight = w;
   }
 }
 
@@ -130,7 +191,7 @@ Color Estimator::gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32
     const auto [u1, u2] = pairs_(g, k0, k1);
     const Vec3 d = cosine_direction(pt.ns, u1, u2);
     // A direction below the geometric surface (a shading normal tilted away) is lost.
-    if (!pt.smooth || scene::dot(pt.n, d) > 0) sum = sum + gather_ray(pt.x, pt.n, d, c);
+    if (!pt.smooth || scene::dot(pt.n, d) > 0) sum = sum + gather_ray(pt.x, pt.n, d, k1 ^ g, c);
   }
   return sum;
 }

@@ -13,6 +13,7 @@
 #include "qmcrad/scene/normals.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/scene.hpp"
+#include "qmcrad/scene/surface.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution.hpp"
 
@@ -77,6 +78,10 @@ class Estimator {
   PointIrradiance irradiance(std::uint64_t i, scene::Vec3 x, scene::Vec3 n, Scratch& scratch, Counters& c) const;
 
  private:
+  scene::Color transmitted(scene::Vec3 x, scene::Vec3 n, scene::Vec3 target, Counters& c) const;
+  static bool choose_lobe(const scene::Response& r, double u, scene::Color& weight);
+  bool onward(const scene::Response& r, const scene::Hit& h, std::uint64_t key, std::uint32_t depth, scene::Color& w,
+              scene::Ray& ray) const;
   scene::Color light_point(const EmitterView& v, const ShadingPoint& p, const scene::Color& rho, double u1, double u2,
                            Counters& c) const;
   scene::Color direct(const ShadingPoint& pt, const scene::Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
@@ -84,7 +89,8 @@ class Estimator {
   Sample shade(const scene::Hit& h, const scene::Color& rho, Sample smp, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
                Counters& c) const;
   // Inlined into gather() (its only caller): a call per gather ray cost 2% of the pass.
-  [[gnu::always_inline]] inline scene::Color gather_ray(scene::Vec3 x, scene::Vec3 n, scene::Vec3 d, Counters& c) const;
+  [[gnu::always_inline]] inline scene::Color gather_ray(scene::Vec3 x, scene::Vec3 n, scene::Vec3 d, std::uint64_t key,
+                                                        Counters& c) const;
   scene::Color gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c) const;
   scene::Color escaped(scene::Vec3 d) const;
 
@@ -99,6 +105,8 @@ class Estimator {
   std::uint64_t cap_;
   std::unique_ptr<LightRule> rule_;
   scene::ShadingNormals shading_;  // empty: flat shading
+  bool panes_ = false;             // some triangle transmits: shadow rays cross surfaces
+  std::uint64_t pane_key_ = 0;     // the panes' lobe choices' hash key
 };
 
 }  // namespace qmcrad::solver::detail

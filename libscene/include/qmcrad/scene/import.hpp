@@ -49,7 +49,10 @@ struct MeshData {
 /// OBJ + MTL. Materials: Kd -> reflectance (default 0.5 grey; channels >= 1 are clamped
 /// to 0.999 with a warning), Ke -> emission, and a mirror when illum is 3 or 5 or when
 /// Ns >= 1000 with a non-zero Ks; a mirror's reflectance is Ks (or 1 when Ks is absent or
-/// zero). An emitting mirror is taken as a diffuse emitter, with a warning. Vertex
+/// zero). Glass when illum is 4, 6, 7 or 9 and Tf (or else 1 - d, or Tr) gives a
+/// transmission: a tint of a lossless pane of index Ni (1.52 where Ni is absent or 1), its
+/// normal transmittance tint x pane_limit(n) (surface.hpp; clear glass, Tf 0.96, is 0.88).
+/// An emitting mirror or glass is taken as a diffuse emitter, with a warning. Vertex
 /// normals (vn, named by f v//vn or v/vt/vn) become corner_normals; a face naming a
 /// normal the file does not have gets none, with one warning for the file. map_Kd and
 /// map_Ke (-o, -s, -clamp read) are the maps of reflectance and emission over vt (as

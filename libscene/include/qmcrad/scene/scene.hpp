@@ -53,6 +53,7 @@ struct Color {
 enum class MaterialKind : std::uint8_t {
   Diffuse,  ///< Lambertian reflection of reflectance rho; may emit and be textured
   Mirror,   ///< perfect specular reflection of reflectance R per channel
+  Glass,    ///< a thin pane: specular reflection and straight transmission by Fresnel's laws (surface.hpp, pane())
 };
 
 /// A material kind as the files and tools name it (the catalogue: one entry a kind).
@@ -66,6 +67,7 @@ struct MaterialKindInfo {
 inline constexpr MaterialKindInfo kMaterialKinds[] = {
     {MaterialKind::Diffuse, "diffuse", "Lambertian reflection of reflectance rho (textured or not); may emit"},
     {MaterialKind::Mirror, "mirror", "perfect specular reflection of reflectance R per channel"},
+    {MaterialKind::Glass, "glass", "a thin pane of normal transmittance T and index n: reflects and transmits by angle"},
 };
 std::span<const MaterialKindInfo> material_kind_catalogue();
 std::string_view material_kind_name(MaterialKind kind);
@@ -79,6 +81,11 @@ struct Material {
   Color reflectance{0.5, 0.5, 0.5};
   /// Emitted radiance L0 (W / (sr m^2), or any consistent unit), >= 0, diffuse emitters only.
   Color emission{};
+  /// Glass: its transmittance at normal incidence per channel (what makers publish, and
+  /// Radiance's glass takes; clear float glass 0.88), at most a lossless pane's of its
+  /// index (pane_limit()), and the refractive index n in [1, 4] (1.52: soda-lime glass).
+  Color transmittance{};
+  double ior = 1.52;
   /// Textures whose linear RGB multiplies reflectance (diffuse only) and emission across
   /// the surface (texture.hpp); none: uniform.
   std::optional<TextureMap> reflectance_map = std::nullopt, emission_map = std::nullopt;
@@ -94,6 +101,7 @@ struct Material {
   /// on it, a solution keeps its L_A); the others' light is the view's (a mirror's).
   bool diffuse() const { return kind == MaterialKind::Diffuse; }
   bool is_mirror() const { return kind == MaterialKind::Mirror; }
+  bool is_glass() const { return kind == MaterialKind::Glass; }
   bool textured() const { return reflectance_map || emission_map; }
   friend bool operator==(const Material&, const Material&) = default;
 };

@@ -16,6 +16,7 @@
 
 #include "qmcrad/scene/files.hpp"
 #include "qmcrad/scene/photometry.hpp"
+#include "qmcrad/scene/surface.hpp"
 
 #include "../../text.hpp"
 #include "../png_writer.hpp"
@@ -87,6 +88,12 @@ json material_json(const Material& m, bool two_sided, bool unlit, bool& uses_str
     g["pbrMetallicRoughness"] = {{"baseColorFactor", {m.reflectance.r, m.reflectance.g, m.reflectance.b, 1.0}},
                                  {"metallicFactor", 1.0},
                                  {"roughnessFactor", 0.0}};
+  } else if (m.is_glass()) {  // the reader's rule backwards: the base colour tints a lossless pane
+    const Color tint = (1 / pane_limit(m.ior)) * m.transmittance;
+    g["pbrMetallicRoughness"] = {
+        {"baseColorFactor", {tint.r, tint.g, tint.b, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.0}};
+    g["extensions"]["KHR_materials_transmission"] = {{"transmissionFactor", 1.0}};
+    g["extensions"]["KHR_materials_ior"] = {{"ior", m.ior}};
   } else {
     g["pbrMetallicRoughness"] = {{"baseColorFactor", {m.reflectance.r, m.reflectance.g, m.reflectance.b, 1.0}},
                                  {"metallicFactor", 0.0},
@@ -132,6 +139,12 @@ class GlbBuilder {
     std::vector<std::string> used;
     if (e_.unlit) used.emplace_back("KHR_materials_unlit");
     if (uses_strength_) used.emplace_back("KHR_materials_emissive_strength");
+    if (std::any_of(doc_["materials"].begin(), doc_["materials"].end(), [](const json& m) {
+          return m.contains("extensions") && m["extensions"].contains("KHR_materials_transmission");
+        })) {
+      used.emplace_back("KHR_materials_transmission");
+      used.emplace_back("KHR_materials_ior");
+    }
     if (doc_.contains("extensions")) used.emplace_back("KHR_lights_punctual");
     if (!used.empty()) doc_["extensionsUsed"] = used;
     std::vector<unsigned char>& b = bin_.bytes();

@@ -11,6 +11,8 @@
 #include <memory>
 #include <optional>
 
+#include "qmcrad/scene/surface.hpp"
+
 #include "../texels.hpp"
 
 namespace qmcrad::scene::detail {
@@ -207,7 +209,9 @@ class MaterialReader {
       (void)value;
       // The specular lobe of a dielectric (its strength, colour, index): radiosity keeps
       // the diffuse part, as it does of every glTF material; Blender writes these always.
-      if (name == "KHR_materials_emissive_strength" || name == "KHR_materials_ior" || name == "KHR_materials_specular") continue;
+      if (name == "KHR_materials_emissive_strength" || name == "KHR_materials_ior" || name == "KHR_materials_specular" ||
+          name == "KHR_materials_transmission" || name == "KHR_materials_volume")
+        continue;  // (the last two: read_glass)
       warn_material(label + ": " + name + " is not modelled (radiosity has diffuse surfaces and perfect mirrors); ignored");
     }
   }
@@ -216,6 +220,7 @@ class MaterialReader {
   // colour (held below 1), cut out by its alpha mode.
   void read_surface(const tinygltf::Material& g, const Color& colour, const std::optional<TextureMap>& base_map,
                     const std::string& where, const std::string& label, Material& m) {
+    if (read_glass(g, colour, base_map, where, label, m)) return;
     const double metal = g.pbrMetallicRoughness.metallicFactor, rough = g.pbrMetallicRoughness.roughnessFactor;
     // A mirror: a smooth metal (glTF's specular reflectance of a metal is its base colour).
     // Below these it is rough or a dielectric, whose diffuse part is what radiosity keeps.
@@ -254,6 +259,45 @@ class MaterialReader {
                     ", e.g. baseColorFactor 0.8");
       m.reflectance = {std::min(colour.r, kMax), std::min(colour.g, kMax), std::min(colour.b, kMax)};
     }
+  }
+
+  // KHR_materials_transmission: a transmissionFactor above 0 makes glass, a thin pane (the
+  // radiosity setting has no refracting volume: KHR_materials_volume's thickness is said
+  // and not modelled) of index KHR_materials_ior's ior (glTF's default 1.5). Its light is
+  // tinted by the base colour (glTF's transmission is), and it is a tint of a lossless
+  // pane: the normal transmittance is transmissionFactor x base colour x pane_limit(n).
+  bool read_glass(const tinygltf::Material& g, const Color& colour, const std::optional<TextureMap>& base_map,
+                  const std::string& where, const std::string& label, Material& m) {
+    auto tr = g.extensions.find("KHR_materials_transmission");
+    if (tr == g.extensions.end()) return false;
+    const std::string at = where + "/extensions/KHR_materials_transmission";
+    const tinygltf::Value& f = tr->second.Get("transmissionFactor");
+    const double factor = f.IsNumber() ? f.GetNumberAsDouble() : 0.0;  // glTF's default: 0
+    if (!(factor >= 0 && factor <= 1)) r_.fail(at, "transmissionFactor " + std::to_string(factor) + " is not in [0, 1]");
+    if (!(factor > 0)) return false;
+    if (m.emits()) {
+      warn_material(label + " is both glass (KHR_materials_transmission) and an emitter; it is taken as a diffuse emitter");
+      return false;
+    }
+    double n = 1.5;
+    if (auto i = g.extensions.find("KHR_materials_ior"); i != g.extensions.end() && i->second.Get("ior").IsNumber()) {
+      n = i->second.Get("ior").GetNumberAsDouble();
+      if (!(n >= 1 && n <= 4)) r_.fail(where + "/extensions/KHR_materials_ior", "ior " + std::to_string(n) + " is not in [1, 4]");
+    }
+    if (tr->second.Get("transmissionTexture").IsObject())
+      warn_material(label + ": a transmissionTexture is not modelled; its transmissionFactor is used");
+    if (base_map) warn_material(label + ": glass's baseColorTexture is not modelled; its baseColorFactor tints it");
+    if (auto v = g.extensions.find("KHR_materials_volume"); v != g.extensions.end()) {
+      const tinygltf::Value& th = v->second.Get("thicknessFactor");
+      if (th.IsNumber() && th.GetNumberAsDouble() > 0)
+        warn_material(label + ": KHR_materials_volume's thickness is not modelled; read as a thin pane (no refraction)");
+    }
+    m.kind = MaterialKind::Glass;
+    m.ior = n;
+    m.transmittance = (factor * pane_limit(n)) * Color{std::min(colour.r, 1.0), std::min(colour.g, 1.0), std::min(colour.b, 1.0)};
+    m.reflectance = {};
+    m.emission_map.reset();
+    return true;
   }
 
   const GltfRead& r_;

@@ -18,13 +18,29 @@ std::map<std::string, Override> read_materials(const toml::table& root, const st
     for (auto&& [key, node] : table(*mats, path, "[materials]")) {
       const std::string name(key.str());
       const toml::table& t = table(node, path, "material '" + name + "'");
-      warn_unknown(t, {"reflectance", "emission", "mirror", "lumens", "luminance"}, path, "material '" + name + "'", warnings);
+      warn_unknown(t, {"reflectance", "emission", "mirror", "lumens", "luminance", "transmittance", "ior"}, path,
+                   "material '" + name + "'", warnings);
       Override o;
       o.where = at(path, node);
       o.material.name = name;
       if (const toml::node* n = t.get("mirror"))
         o.material.kind = boolean(*n, path, "mirror") ? MaterialKind::Mirror : MaterialKind::Diffuse;
       if (o.material.is_mirror()) o.material.reflectance = {1, 1, 1};
+      // Glass: a transmittance at normal incidence (a number or per channel), and an index.
+      if (const toml::node* n = t.get("transmittance")) {
+        if (o.material.is_mirror())
+          throw invalid(at(path, *n), "material '" + name + "' is a mirror: give it a transmittance and no mirror for glass");
+        o.material.kind = MaterialKind::Glass;
+        o.material.transmittance = color(*n, path, "transmittance");
+        o.material.reflectance = {};
+        if (const toml::node* r = t.get("reflectance"))
+          throw invalid(at(path, *r),
+                        "material '" + name + "' is glass: its reflectance follows from its transmittance and ior, not given");
+      }
+      if (const toml::node* n = t.get("ior")) {
+        if (!o.material.is_glass()) throw invalid(at(path, *n), "material '" + name + "': ior is glass's (give a transmittance)");
+        o.material.ior = number(*n, path, "ior");
+      }
       if (const toml::node* n = t.get("reflectance")) o.material.reflectance = color(*n, path, "reflectance");
       if (const toml::node* n = t.get("emission")) o.material.emission = color(*n, path, "emission");
       // Photometric lights (docs/PHOTOMETRY.md's convention): lumens over the material's
@@ -39,7 +55,9 @@ std::map<std::string, Override> read_materials(const toml::table& root, const st
         if (lm ? !(v > 0) : !(v >= 0))
           throw invalid(at(path, n), std::string(lm ? "lumens" : "luminance") + " " + std::to_string(v) +
                                          (lm ? " must be positive" : " must be >= 0"));
-        if (o.material.is_mirror()) throw invalid(at(path, n), "material '" + name + "' is a mirror: mirrors do not emit");
+        if (!o.material.diffuse())
+          throw invalid(at(path, n), "material '" + name + "' is " + std::string(material_kind_name(o.material.kind)) +
+                                         ": only diffuse surfaces emit");
         if (!t.get("emission")) o.material.emission = {1, 1, 1};
         if (!(luma(o.material.emission) > 0))
           throw invalid(at(path, n), "material '" + name + "': its emission colour has no luminance to scale to the " +
