@@ -29,20 +29,21 @@ bool over_triangle(const Scene& s, std::uint32_t t, Vec3 x, Vec3 n) {
 
 }  // namespace
 
-void grid_over_surface(const Scene& scene, const std::string& surface, Grid& g, const Location& where) {
+void grid_over_surface(const Scene& scene, const std::string& surface, Grid& g, const Location& where, const std::string& who) {
+  const std::string label = who.empty() ? "grid '" + g.name + "'" : who;
   const auto named = std::find(scene.surface_names().begin(), scene.surface_names().end(), surface);
   if (named == scene.surface_names().end())
-    throw invalid(where, "grid '" + g.name + "': no surface named '" + surface + "' (the mesh files' groups and nodes)");
+    throw invalid(where, label + ": no surface named '" + surface + "' (the mesh files' groups and nodes)");
   const auto k = static_cast<std::uint32_t>(named - scene.surface_names().begin());
   Vec3 n{};
   for (std::uint32_t t = 0; t < scene.triangle_count(); ++t)
     if (scene.triangle_surface()[t] == k && scene.area()[t] > 0) {
       if (g.over.empty()) n = scene.normal()[t];
       if (dot(scene.normal()[t], n) < 1 - 1e-6)
-        throw invalid(where, "grid '" + g.name + "': surface '" + surface + "' is not planar (give a rectangle: corner, u, v)");
+        throw invalid(where, label + ": surface '" + surface + "' is not planar (give a rectangle: corner, u, v)");
       g.over.push_back(t);
     }
-  if (g.over.empty()) throw invalid(where, "grid '" + g.name + "': surface '" + surface + "' has no area");
+  if (g.over.empty()) throw invalid(where, label + ": surface '" + surface + "' has no area");
   const Vec3 axis = std::abs(n.x) > 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
   const Vec3 eu = (1 / length(axis - dot(axis, n) * n)) * (axis - dot(axis, n) * n), ev = cross(n, eu);
   double lo_u = HUGE_VAL, hi_u = -HUGE_VAL, lo_v = HUGE_VAL, hi_v = -HUGE_VAL;

@@ -17,6 +17,7 @@ namespace qmcrad::scene {
 namespace {
 
 bool finite(const Color& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 std::string str(const Color& c) {
   return "[" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + "]";
@@ -301,6 +302,17 @@ void Scene::check() const {
     if (k >= d_.surface_names.size()) throw invalid(source, "internal: a surface index out of range");
   if (n == 0) throw invalid(source, "the scene has no triangles");
   for (const Material& m : d_.materials) check_material(m, source);
+  for (const Portal& p : d_.portals) {
+    const std::string who = "portal '" + p.name + "'";
+    const std::string& at = p.where.empty() ? source : p.where;
+    if (!finite(p.corner) || !finite(p.u) || !finite(p.v)) throw invalid(at, who + " has a non-finite value");
+    const double lu = length(p.u), lv = length(p.v);
+    if (!(lu > 0 && lv > 0)) throw invalid(at, who + ": its edges u and v must not be zero");
+    // At right angles to 1e-6 (the rectangle's sampling assumes it; a window drawn by
+    // hand in a file is exact, one taken from a mesh's bounding rectangle is too).
+    if (std::abs(dot(p.u, p.v)) > 1e-6 * lu * lv)
+      throw invalid(at, who + ": a portal is a rectangle: u and v must be at right angles");
+  }
   check_texture_maps(*this);
   for (std::size_t v = 0; v < d_.vertices.size(); ++v)
     if (!is_finite(d_.vertices[v])) throw invalid(source, "vertex " + std::to_string(v + 1) + " is not finite");

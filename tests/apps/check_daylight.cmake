@@ -3,9 +3,12 @@
 #  - A black open floor under an overcast sky: 100% everywhere. At the defaults (4 samples
 #    a point) its 64 grid points were measured within -0.27% and +0.6% of it; 1% allowed.
 #  - A black room with a 1 x 1 m opening in its 3 m high roof under a uniform sky: below
-#    the opening 100 times the configuration factor of the opening, 3.4129%. A uniform
-#    sky's sample adds pi L or nothing, 100 / 1024 % at --spp 1024: measured 3.418 (one
-#    sample above); 3% of it allows one sample either way.
+#    the opening 100 times the configuration factor of the opening, 3.4129%. The opening
+#    is a portal: at the defaults (4 samples a point, each with 128 directions through the
+#    portal) measured 3.41290% (7e-4% off; without the portal: 0); 1% of it allowed, the
+#    issue's floor. A second point off the opening's axis, 2.2 m below it at (1.3, 0.8,
+#    -0.4): the factor of the opening's rectangle from its four corner rectangles (signed),
+#    3.40894%, measured 3.40891%.
 #  - With the sun (or any other light) there is no daylight factor: no column.
 file(MAKE_DIRECTORY ${OUT})
 function(run)
@@ -47,12 +50,16 @@ if(NOT md MATCHES "DF median")
   message(FATAL_ERROR "grids.md has no daylight factor table:\n${md}")
 endif()
 
-file(WRITE ${OUT}/centre.csv "x,y,z,nx,ny,nz\n0,0.001,0,0,1,0\n")
+file(WRITE ${OUT}/centre.csv "x,y,z,nx,ny,nz\n0,0.001,0,0,1,0\n1.3,0.8,-0.4,0,1,0\n")
 run(${PRE} ${DAY}/roof_room.toml -o ${OUT}/roof.sol --paths 20000)
-run(${RENDER} ${DAY}/roof_room.toml ${OUT}/roof.sol --points ${OUT}/centre.csv -o ${OUT}/roof.csv --spp 1024)
+run(${RENDER} ${DAY}/roof_room.toml ${OUT}/roof.sol --points ${OUT}/centre.csv -o ${OUT}/roof.csv)
 last_column(${OUT}/roof.csv 1 df name)
-if(df LESS 3.3105 OR df GREATER 3.5153)  # 3.4129 +- 3%
-  message(FATAL_ERROR "the daylight factor below the roof opening: ${df}% (3.4129% +- 3%)")
+if(df LESS 3.3788 OR df GREATER 3.4470)  # 3.4129 +- 1%
+  message(FATAL_ERROR "the daylight factor below the roof opening: ${df}% (3.4129% +- 1%)")
+endif()
+last_column(${OUT}/roof.csv 2 df name)
+if(df LESS 3.3748 OR df GREATER 3.4430)  # 3.40894 +- 1%
+  message(FATAL_ERROR "the daylight factor off the roof opening's axis: ${df}% (3.40894% +- 1%)")
 endif()
 
 run(${PRE} ${DAY}/clear.toml -o ${OUT}/clear.sol --paths 20000)

@@ -268,3 +268,22 @@ TEST(SceneFile, GlassIsATransmittanceAndAnIndex) {
   expect_error("glass/ior_without_glass.toml", Kind::Invalid, {"ior_without_glass.toml:6:", "ior is glass's"});
   expect_error("glass/glass_reflectance.toml", Kind::Invalid, {"glass_reflectance.toml:6:", "follows from its transmittance"});
 }
+
+// [[portals]]: rectangles (corner, u and v at right angles), or a named surface's bounding
+// rectangle; not part of the fingerprint (they change how the sky is sampled, not the light).
+TEST(SceneFile, PortalsAreRectanglesOfOpenings) {
+  const auto loaded = sc::load_scene(fixture("daylight/roof_room.toml"));
+  ASSERT_EQ(loaded.scene.portals().size(), 1u);
+  const sc::Portal& p = loaded.scene.portals()[0];
+  EXPECT_EQ(p.name, "roof opening");
+  EXPECT_EQ(p.corner, (sc::Vec3{-0.5, 3, -0.5}));
+  EXPECT_EQ(p.u, (sc::Vec3{1, 0, 0}));
+  EXPECT_EQ(p.v, (sc::Vec3{0, 0, 1}));
+  sc::SceneDescription d = loaded.scene.description();
+  d.portals.clear();
+  EXPECT_EQ(sc::Scene(std::move(d)).fingerprint(), loaded.scene.fingerprint());
+  expect_error("daylight/portal_skewed.toml", Kind::Invalid, {"portal_skewed.toml:4:", "u and v must be at right angles"});
+  expect_error("daylight/portal_both.toml", Kind::Invalid, {"portal_both.toml:4:", "either a surface or a rectangle"});
+  expect_error("daylight/portal_no_surface.toml", Kind::Invalid,
+               {"portal_no_surface.toml:4:", "portal 'window': no surface named 'glazing'"});
+}

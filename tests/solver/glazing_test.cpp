@@ -6,14 +6,18 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <random>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/sky.hpp"
 #include "qmcrad/scene/surface.hpp"
 #include "qmcrad/solver/render.hpp"
 
+#include "../../libsolver/src/emitters/emitters.hpp"  // internal: the emitter interface
 #include "helpers.hpp"
 #include "scene_builders.hpp"
 
@@ -156,4 +160,188 @@ TEST(Glazing, EyeRaysSeeThroughAPaneAttenuated) {
       exact += 100 / pi * sc::pane(s.materials()[1], mu).transmitted.r;
     }
   EXPECT_NEAR(mean / exact, 1, 0.005);
+}
+
+namespace {
+
+// A black room [-2, 2]^2 x [0, 3] (z up, faces inward, 0.25 m cells) with, as asked, a
+// 1 x 1 m opening in the middle of its roof and a 1.5 x 1.25 m window in its wall x = 2
+// (y in [-0.75, 0.75], z in [1, 2.25]); glazed: a pane of kTn in each opening. Each
+// opening is a portal when asked. Under sky (no ground).
+struct Opening {
+  sc::Vec3 corner, u, v;
+};
+const Opening kRoof{{-0.5, -0.5, 3}, {1, 0, 0}, {0, 1, 0}};
+const Opening kWindow{{2, -0.75, 1}, {0, 1.5, 0}, {0, 0, 1.25}};
+
+bool in_opening(const Opening& o, sc::Vec3 c) {
+  const sc::Vec3 d = c - o.corner;
+  const double n = std::abs(sc::dot(d, sc::cross(o.u, o.v)));
+  const double a = sc::dot(d, o.u) / sc::dot(o.u, o.u), b = sc::dot(d, o.v) / sc::dot(o.v, o.v);
+  return n < 1e-9 && a > 0 && a < 1 && b > 0 && b < 1;
+}
+
+sc::SceneDescription black_room(bool roof, bool window, bool glazed, bool portals) {
+  sc::SceneDescription d;
+  sc::Material black;
+  black.reflectance = {0, 0, 0};
+  d.materials = {black};
+  const double lo[3] = {-2, -2, 0}, hi[3] = {2, 2, 3};
+  for (int a = 0; a < 3; ++a)
+    for (const bool top : {false, true}) {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      const int nb = static_cast<int>(std::lround((hi[b] - lo[b]) / 0.25)),
+                nc = static_cast<int>(std::lround((hi[c] - lo[c]) / 0.25));
+      for (int j = 0; j < nc; ++j)
+        for (int i = 0; i < nb; ++i) {
+          double p[4][3];
+          for (int k = 0; k < 4; ++k) {
+            p[k][a] = top ? hi[a] : lo[a];
+            p[k][b] = lo[b] + 0.25 * (i + (k == 1 || k == 2));
+            p[k][c] = lo[c] + 0.25 * (j + (k >= 2));
+          }
+          const sc::Vec3 q[4] = {
+              {p[0][0], p[0][1], p[0][2]}, {p[1][0], p[1][1], p[1][2]}, {p[2][0], p[2][1], p[2][2]}, {p[3][0], p[3][1], p[3][2]}};
+          const sc::Vec3 centre = 0.25 * (q[0] + q[1] + q[2] + q[3]);
+          if ((roof && in_opening(kRoof, centre)) || (window && in_opening(kWindow, centre))) continue;
+          const auto base = static_cast<std::uint32_t>(d.vertices.size());
+          d.vertices.insert(d.vertices.end(), {q[0], q[1], q[2], q[3]});
+          // (b, c) counter-clockwise seen from +a: the top face is wound the other way (inward).
+          if (top) {
+            d.triangles.push_back({base, base + 2, base + 1});
+            d.triangles.push_back({base, base + 3, base + 2});
+          } else {
+            d.triangles.push_back({base, base + 1, base + 2});
+            d.triangles.push_back({base, base + 2, base + 3});
+          }
+          d.triangle_material.push_back(0);
+          d.triangle_material.push_back(0);
+        }
+    }
+  for (const auto& [open, o] : {std::pair{roof, kRoof}, std::pair{window, kWindow}}) {
+    if (!open) continue;
+    if (glazed) {
+      const auto base = static_cast<std::uint32_t>(d.vertices.size());
+      d.vertices.insert(d.vertices.end(), {o.corner, o.corner + o.u, o.corner + o.u + o.v, o.corner + o.v});
+      d.triangles.push_back({base, base + 1, base + 2});
+      d.triangles.push_back({base, base + 2, base + 3});
+      sc::Material glass{"glass", sc::MaterialKind::Glass, {}, {}};
+      glass.transmittance = {kTn, kTn, kTn};
+      if (d.materials.size() == 1) d.materials.push_back(glass);
+      d.triangle_material.push_back(1);
+      d.triangle_material.push_back(1);
+    }
+    if (portals) d.portals.push_back({"opening", o.corner, o.u, o.v, ""});
+  }
+  return d;
+}
+
+// The sky component at x (normal +z) through opening o, in lx: the integral over the
+// opening's area of L(w) cos(x) cos(opening) / r^2, times the pane's T at the opening's
+// cosine when glazed, by a composite Gauss-Legendre rule (50 x 50 panels of 4 x 4 points:
+// for a smooth integrand on a rectangle, error far below 1e-9 of it).
+double sky_component(const sc::Light& sky, const sc::Material* pane, const Opening& o, sc::Vec3 x) {
+  static const double g[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+  static const double gw[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+  const int panels = 50;
+  const sc::Vec3 m = sv::detail::normalized(sc::cross(o.u, o.v));
+  const double area = sc::length(sc::cross(o.u, o.v));
+  double sum = 0;
+  for (int pi_ = 0; pi_ < panels; ++pi_)
+    for (int pj = 0; pj < panels; ++pj)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          const double a = (pi_ + 0.5 + 0.5 * g[i]) / panels, b = (pj + 0.5 + 0.5 * g[j]) / panels;
+          const sc::Vec3 p = o.corner + a * o.u + b * o.v;
+          const sc::Vec3 d = p - x;
+          const double r2 = sc::dot(d, d), r = std::sqrt(r2);
+          const sc::Vec3 w = (1 / r) * d;
+          const double cx = w.z, co = std::abs(sc::dot(w, m));
+          if (!(cx > 0) || !(w.z > 0)) continue;
+          double f = sc::sky_radiance(sky, w).r * cx * co / r2;
+          if (pane) f *= sc::pane(*pane, co).transmitted.r;
+          sum += f * gw[i] * gw[j] / 4;
+        }
+  return sum * area / (panels * panels);
+}
+
+std::vector<sv::PointIrradiance> defaults_at(const sc::Scene& s, const std::vector<sc::Vec3>& xs) {
+  const sc::RayCaster caster(s);
+  const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1 << 10, 1, 2, sv::Termination::Truncated);
+  std::vector<sv::IrradiancePoint> pts;
+  for (const sc::Vec3& x : xs) pts.push_back({x, {0, 0, 1}});
+  sv::RenderOptions o;  // the defaults of --points: 4 samples a point
+  o.threads = 2;
+  return sv::irradiance_at(s, caster, sol, pts, o);
+}
+
+}  // namespace
+
+// The daylight factor of a black room's work plane under its roof opening and behind its
+// window, open and glazed, at the defaults of --points (4 samples a point), against the
+// sky component's integral over the opening. With the openings as portals each point's
+// light samples each take 128 directions over the openings (kPortalSamplesAtPoints), an
+// Owen-scrambled net uniform in solid angle, warped towards the cosine: the estimate
+// varies with L(w) cos over each opening only. Measured within 0.15% (uniform and
+// overcast skies, 8 points, roof and window, open and glazed; 0.7% at 64 directions, 1.7%
+// at 16, 0.035% at 256, 5e-5 at 4096: no bias); 1% is the floor. (Without portals
+// the defaults give 0 below the roof opening: no cosine sample passes it.)
+TEST(Glazing, ADaylightFactorThroughAnOpeningIsItsSkyComponentAtTheDefaults) {
+  const std::vector<sc::Vec3> xs = {{0, 0, 0.75},      {0.4, -0.3, 0.75}, {1.5, 0.2, 0.75},   {-1.2, 1.4, 0.75},
+                                    {1.9, -0.6, 0.85}, {0.5, 0.7, 0.1},   {-1.8, -1.8, 0.75}, {1.0, 0.0, 2.0}};
+  for (const auto model : {sc::Light::SkyModel::Uniform, sc::Light::SkyModel::Overcast})
+    for (const bool glazed : {false, true}) {
+      sc::SceneDescription d = black_room(true, true, glazed, true);
+      d.light_sources = {qmcrad::test::sky(model, 10000)};
+      const sc::Scene s(std::move(d));
+      const sc::Material* pane = glazed ? &s.materials()[1] : nullptr;
+      const std::vector<sv::PointIrradiance> e = defaults_at(s, xs);
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        const double exact =
+            sky_component(s.light_sources()[0], pane, kRoof, xs[i]) + sky_component(s.light_sources()[0], pane, kWindow, xs[i]);
+        ASSERT_GT(exact, 0);
+        EXPECT_NEAR(e[i].direct.r / exact, 1, 0.01)
+            << (model == sc::Light::SkyModel::Uniform ? "uniform" : "overcast") << (glazed ? " glazed" : " open") << " point "
+            << i << ": DF " << 100 * e[i].direct.r / 10000 << "% against " << 100 * exact / 10000 << "%";
+      }
+    }
+}
+
+// The two samples of a sky with portals, its own (leaving out the directions through a
+// portal) and the portals' (leaving out those through an earlier portal), average to its
+// unoccluded contribution, whatever the portals: two overlapping ones, one edge-on, one
+// behind the point, for normals up, tilted and sideways, the ground's too. 2^17
+// pseudo-random samples: measured within 0.33% (0.81% at 2^15: the noise of samples near
+// a large portal close by); 1% (a density off by a portal's share, or a direction counted
+// twice, is 5% off or more).
+TEST(Glazing, PortalsSplitTheSkyWithoutBias) {
+  sc::SceneDescription d = qmcrad::test::floor_scene(3, 1, 0);
+  sc::Light l = qmcrad::test::sky(sc::Light::SkyModel::Overcast, 100);
+  l.ground = {20, 20, 20};
+  d.light_sources = {l};
+  d.portals = {{"a", {-1, -1, 2}, {2, 0, 0}, {0, 1.5, 0}, ""},
+               {"b", {-0.5, -0.5, 3}, {2, 0, 0}, {0, 2, 0}, ""},  // behind a, partly
+               {"c", {2, -1, 0.5}, {0, 2, 0}, {0, 0, 1}, ""},     // a window to the side
+               {"d", {-1, -1, 1}, {2, 0, 0}, {0, 0, 1}, ""},      // edge-on from (0, -1, 1)
+               {"e", {-1, -1, -2}, {2, 0, 0}, {0, 2, 0}, ""}};    // below
+  const sc::Scene s(std::move(d));
+  const sv::detail::Emitters e(s);
+  ASSERT_TRUE(e.samples_portals(0) && e.samples_portals(1));
+  const sc::Vec3 x{0, -1, 1};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (const sc::Vec3 n : {sc::Vec3{0, 0, 1}, sv::detail::normalized({1, 0.3, 1}), sc::Vec3{1, 0, 0}, sc::Vec3{0, 0, -1}})
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double exact = e.unoccluded(k, x, n);
+      if (!(exact > 1e-9)) continue;  // the sky seen facing down: nothing, to rounding
+      const sv::detail::EmitterView v = e.view(k, x, n);
+      const int samples = 1 << 17;
+      double sum = 0;
+      for (int i = 0; i < samples; ++i) {
+        const double u1 = u01(rng), u2 = u01(rng);
+        for (const sv::detail::Incident& in : {e.incident(v, x, u1, u2, 1e-9), e.through_portals(v, x, u1, u2)})
+          if (in.valid && sc::dot(n, in.direction) > 0) sum += sc::dot(n, in.direction) * in.radiance.sum() * in.inv_pdf;
+      }
+      EXPECT_NEAR(sum / samples / exact, 1, 0.01) << k << " " << n.x << " " << n.y << " " << n.z;
+    }
 }

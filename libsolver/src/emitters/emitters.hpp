@@ -15,6 +15,7 @@
 
 #include "emission.hpp"
 #include "goniometric.hpp"
+#include "portals.hpp"
 #include "punctual.hpp"
 #include "sky.hpp"
 #include "sun.hpp"
@@ -27,7 +28,8 @@ class Emitters {
   // Every emitting triangle, in the order of scene.lights, then the light sources in
   // theirs. The scene must outlive this.
   explicit Emitters(const scene::Scene& s)
-      : s_(s), goniometric_(s.light_sources().size()), sky_(s.light_sources().size()), ground_(s.light_sources().size()) {
+      : s_(s), goniometric_(s.light_sources().size()), sky_(s.light_sources().size()), ground_(s.light_sources().size()),
+        portals_(s) {
     for (const scene::Material& m : s.materials()) varying_ = varying_ || (m.emits() && (m.emission_map || m.mask));
     for (std::size_t k = 0; k < s.lights().size(); ++k) {
       const std::uint32_t t = s.lights()[k];
@@ -203,11 +205,29 @@ class Emitters {
     }
     return v;
   }
+  // Whether emitter k's light is also sampled through the scene's portals (portals.hpp):
+  // a sky's or its ground's, when the scene has portals. Then incident() leaves out the
+  // directions that cross a portal, and through_portals() samples those.
+  bool samples_portals(std::size_t k) const {
+    return !portals_.empty() && (refs_[k].kind == EmitterKind::Sky || refs_[k].kind == EmitterKind::Ground);
+  }
+  // One sample of the light of view v at x through the portals (samples_portals(v.emitter)).
+  Incident through_portals(const EmitterView& v, scene::Vec3 x, double u1, double u2) const {
+    if (!v.lit) return {};
+    const Portals::Sample p = portals_.sample(x, v.n, u1, u2);
+    if (!p.valid) return {};
+    return from_outside_at(s_, x, v.n, p.w, radiance_towards(v.emitter, p.w), p.inv_pdf);
+  }
+
   // One sample (u1, u2 uniform in [0, 1)) of the light of view v at x; epsilon is the ray
   // caster's (how far off the emitter's surface the shadow ray ends). A delta emitter's
   // sample is the same for every (u1, u2).
   Incident incident(const EmitterView& v, scene::Vec3 x, double u1, double u2, double epsilon) const {
     if (!v.lit) return {};
+    if (samples_portals(v.emitter)) {  // the directions through a portal are through_portals()'s
+      const Incident in = infinite_incident(v, x, u1, u2);
+      return in.valid && portals_.first_crossed(x, in.direction) != Portals::kNone ? Incident{} : in;
+    }
     switch (refs_[v.emitter].kind) {
       case EmitterKind::Triangle: return TriangleLights::incident(s_, refs_[v.emitter].index, varying_, v, x, u1, u2, epsilon);
       case EmitterKind::Point:
@@ -223,6 +243,13 @@ class Emitters {
     }
     return {};
   }
+  // A sky's or a ground's own sample (incident()).
+  Incident infinite_incident(const EmitterView& v, scene::Vec3 x, double u1, double u2) const {
+    const std::uint32_t k = refs_[v.emitter].index;
+    return refs_[v.emitter].kind == EmitterKind::Sky ? sky_[k].incident(s_, x, v.n, u1, u2)
+                                                     : ground_[k].incident(s_, x, v.n, u1, u2);
+  }
+
   // Emitter k's unoccluded contribution at x (unit normal n; x on a lit side), summed over
   // the channels, before the reflectance: the integral of L cos(theta) over the directions
   // above x's tangent plane, exact (what cos(theta) radiance inv_pdf of incident()'s
@@ -268,6 +295,7 @@ class Emitters {
   std::vector<SkyLight> sky_;                  // per light source (set for the skies)
   std::vector<GroundLight> ground_;            // per light source (set for skies with a ground)
   std::vector<std::uint32_t> infinite_;        // the emitters of type Infinite, in order
+  Portals portals_;                            // the scene's openings (portals.hpp)
 };
 
 }  // namespace qmcrad::solver::detail

@@ -63,10 +63,27 @@ bool Estimator::choose_lobe(const scene::Response& r, double u, Color& weight) {
 
 // One sample of the light emitter view v sends to p, reflected by rho: the emitter's
 // incident sample (emitters/), its cosine at p and a shadow ray, through the panes on its
-// way (transmitted()).
+// way (transmitted()); a sky's or ground's with portals, besides, the mean of
+// portal_samples directions through them (the two cover the directions between them:
+// emitters/portals.hpp), an Owen-scrambled (0,2)-net keyed by the eye sample, the light
+// point and the emitter.
 Color Estimator::light_point(const EmitterView& v, const ShadingPoint& p, const Color& rho, double u1, double u2,
-                             Counters& c) const {
-  const Incident in = emitters_.incident(v, p.x, u1, u2, caster_.epsilon());
+                             std::uint64_t sample, std::uint32_t point, Counters& c) const {
+  Color out = reflected(emitters_.incident(v, p.x, u1, u2, caster_.epsilon()), p, rho, c);
+  if (!emitters_.samples_portals(v.emitter)) return out;
+  const std::uint64_t k0 = qmc::hash_words(qmc::hash_words(o_.seed ^ salt::kPortals, sample, point), v.emitter);
+  const std::uint64_t k1 = qmc::mix64(k0 ^ salt::kSecondKey);
+  Color through{};
+  for (std::uint32_t g = 0; g < o_.portal_samples; ++g) {
+    const auto [a, b] = pairs_(g, k0, k1);
+    through = through + reflected(emitters_.through_portals(v, p.x, a, b), p, rho, c);
+  }
+  return out + (1.0 / o_.portal_samples) * through;
+}
+
+// What the incident sample in brings to p, reflected by rho (none when it is not valid,
+// below p's plane or in shadow).
+Color Estimator::reflected(const Incident& in, const ShadingPoint& p, const Color& rho, Counters& c) const {
   if (!in.valid) return {};
   const double cos_x = p.cosine(in.direction);
   if (!(cos_x > 0)) return {};
@@ -88,7 +105,7 @@ Color Estimator::direct(const ShadingPoint& pt, const Color& rho, std::uint64_t 
     if (!v.lit) continue;
     Color light{};
     for (std::uint32_t k = pick.first; k < pick.first + pick.count; ++k)
-      light = light + light_point(v, pt, rho, scratch.picks.points[k][0], scratch.picks.points[k][1], c);
+      light = light + light_point(v, pt, rho, scratch.picks.points[k][0], scratch.picks.points[k][1], pixel * cap_ + j, k, c);
     sum = sum + pick.weight * light;
   }
   return (1.0 / o_.light_samples) * sum;

@@ -82,8 +82,9 @@ class Estimator {
   static bool choose_lobe(const scene::Response& r, double u, scene::Color& weight);
   bool onward(const scene::Response& r, const scene::Hit& h, std::uint64_t key, std::uint32_t depth, scene::Color& w,
               scene::Ray& ray) const;
+  scene::Color reflected(const Incident& in, const ShadingPoint& p, const scene::Color& rho, Counters& c) const;
   scene::Color light_point(const EmitterView& v, const ShadingPoint& p, const scene::Color& rho, double u1, double u2,
-                           Counters& c) const;
+                           std::uint64_t sample, std::uint32_t point, Counters& c) const;
   scene::Color direct(const ShadingPoint& pt, const scene::Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
                       Counters& c) const;
   Sample shade(const scene::Hit& h, const scene::Color& rho, Sample smp, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,

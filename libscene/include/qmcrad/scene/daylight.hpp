@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <optional>
+#include <string>
 
 #include "qmcrad/scene/geometry.hpp"
 
@@ -18,6 +19,17 @@ struct Site {
   Vec3 up{0, 1, 0};      ///< the zenith, in the scene (unit)
   Vec3 north{0, 0, -1};  ///< the direction of north in the scene (unit, at right angles to up)
   friend bool operator==(const Site&, const Site&) = default;
+};
+
+/// An opening through which a room sees the sky (a scene file's [[portals]]): a rectangle,
+/// corner and its edges u and v at right angles. The gather pass samples the sky and the
+/// ground through it (docs/DAYLIGHT.md, "Openings"), as well as over the whole hemisphere:
+/// give one over each window (the glazing, or the hole) of a room lit by daylight.
+struct Portal {
+  std::string name;
+  Vec3 corner{}, u{}, v{};
+  std::string where;  ///< where it was given, for messages ("scene.toml:12")
+  friend bool operator==(const Portal&, const Portal&) = default;
 };
 
 /// A local standard time (the site's time zone, no daylight saving): a civil date of the

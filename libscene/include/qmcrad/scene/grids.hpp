@@ -58,8 +58,9 @@ GridPoints grid_points(const Scene& scene, const Grid& grid);
 /// Grid g over the scene's planar surface of that name (its surface_names: a mesh file's
 /// group or node): g's rectangle becomes the one in the surface's plane that bounds it,
 /// axes along the world's x (or z for a plane across x) projected into it, and g.over its
-/// triangles. Throws SceneError (Invalid, at where) for a surface that does not exist, is
-/// not planar or has no area.
-void grid_over_surface(const Scene& scene, const std::string& surface, Grid& g, const Location& where);
+/// triangles. Throws SceneError (Invalid, at where, naming who: the grid by default) for a
+/// surface that does not exist, is not planar or has no area.
+void grid_over_surface(const Scene& scene, const std::string& surface, Grid& g, const Location& where,
+                       const std::string& who = "");
 
 }  // namespace qmcrad::scene

@@ -1,5 +1,6 @@
-// [[grids]] of a scene file (internal; tables.hpp): work planes over a named surface or a
-// rectangle (grids.hpp).
+// [[grids]] and [[portals]] of a scene file (internal; tables.hpp): work planes, and the
+// openings the sky is sampled through, over a named surface or a rectangle (grids.hpp,
+// daylight.hpp).
 
 #include "qmcrad/scene/grids.hpp"
 
@@ -57,6 +58,40 @@ void read_grids(const toml::table& root, const std::string& path, Diagnostics& w
     (void)grid_cells(g);  // a band that leaves nothing, or too many cells, fail here with the line
     if (!names.insert(g.name).second) throw invalid(where, "a second grid named '" + g.name + "'");
     scene.grids.push_back(std::move(g));
+  }
+}
+
+// [[portals]]: a named planar surface's bounding rectangle (surface: a window's glazing,
+// say), or a rectangle (corner, u, v at right angles).
+void read_portals(const toml::table& root, const std::string& path, Diagnostics& warnings, const Scene& geometry,
+                  SceneDescription& scene) {
+  const toml::node* portals = root.get("portals");
+  if (!portals) return;
+  const toml::array* list = portals->as_array();
+  if (!list) throw invalid(at(path, *portals), "portals must be an array of tables ([[portals]])");
+  for (const toml::node& node : *list) {
+    const toml::table& t = table(node, path, "[[portals]]");
+    warn_unknown(t, {"name", "surface", "corner", "u", "v"}, path, "[[portals]]", warnings);
+    const Location where = at(path, node);
+    Portal p;
+    p.name = t.get("name") ? text(*t.get("name"), path, "name") : "portal" + std::to_string(scene.portals.size());
+    p.where = where.str();
+    const bool on_surface = t.get("surface") != nullptr;
+    if (on_surface == (t.get("corner") || t.get("u") || t.get("v")))
+      throw invalid(where, "portal '" + p.name + "' needs either a surface or a rectangle (corner, u, v), not both");
+    if (on_surface) {
+      Grid g;
+      grid_over_surface(geometry, text(*t.get("surface"), path, "surface"), g, where, "portal '" + p.name + "'");
+      p.corner = g.corner;
+      p.u = g.u;
+      p.v = g.v;
+    } else {
+      if (!t.get("corner") || !t.get("u") || !t.get("v")) throw invalid(where, "portal '" + p.name + "' needs corner, u and v");
+      p.corner = vec3(*t.get("corner"), path, "corner");
+      p.u = vec3(*t.get("u"), path, "u");
+      p.v = vec3(*t.get("v"), path, "v");
+    }
+    scene.portals.push_back(std::move(p));
   }
 }
 

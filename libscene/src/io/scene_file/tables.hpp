@@ -7,7 +7,7 @@
 //   lights.cpp     [[lights]]: point, spot, directional, photometric luminaires
 //   site.cpp       [site]: where the building stands (the sun's position)
 //   sky.cpp        [sky]: the sky, its ground and the sun
-//   grids.cpp      [[grids]]
+//   grids.cpp      [[grids]], [[portals]]
 //   cameras.cpp    [[cameras]]
 // A new table is a file beside them, a reader declared here, its call in load_scene_file
 // and its name in the file's known keys (values.hpp reads its values).
@@ -63,7 +63,9 @@ bool is_gltf(const std::string& file);
 void read_lights(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& d);
 void read_site(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& d);
 void read_sky(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& d);
-// [[grids]] over the scene geometry made of d (its surfaces), appended to d.
+// [[grids]] and [[portals]] over the scene geometry made of d (its surfaces), appended to d.
+void read_portals(const toml::table& root, const std::string& path, Diagnostics& warnings, const Scene& geometry,
+                  SceneDescription& d);
 void read_grids(const toml::table& root, const std::string& path, Diagnostics& warnings, const Scene& geometry,
                 SceneDescription& d);
 void read_cameras(const toml::table& root, const std::string& path, Diagnostics& warnings, SceneDescription& d);

@@ -99,6 +99,8 @@ struct RenderProgress {
   std::atomic<std::uint32_t> round{0}, rows{0}, pixels{0};
 };
 
+inline constexpr std::uint32_t kPortalSamplesAtPoints = 128, kPortalSamplesInImages = 16;
+
 struct RenderOptions {
   std::uint32_t width = 0, height = 0;  ///< 0: the camera's
   std::uint32_t spp = 4;                ///< OS: eye rays per pixel
@@ -114,6 +116,12 @@ struct RenderOptions {
   /// of the start. The image then depends on the rounds done (RenderStats::rounds).
   double seconds = 0;
   std::uint32_t light_samples = 1;  ///< N of eq. 6: light samples per light evaluated
+  /// A sky's (and its ground's) directions through the scene's portals per light sample
+  /// (docs/DAYLIGHT.md, "Openings"): an Owen-scrambled (0,2)-net of this many over the
+  /// portals, besides the sky's own sample; unused in a scene without portals. 0: the
+  /// defaults, kPortalSamplesAtPoints for irradiance_at (a daylight factor within 1% at 4
+  /// samples a point) and kPortalSamplesInImages for render (a pixel averages its samples').
+  std::uint32_t portal_samples = 0;
   LightChoice light_choice = LightChoice::Auto;
   PixelSamples pixel_samples = PixelSamples::OwenSobol;
   bool neighbours = true;
