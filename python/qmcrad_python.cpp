@@ -520,9 +520,9 @@ PYBIND11_MODULE(_qmcrad, m) {
       [](const PyScene& scene, const PySolution& solution, const py::object& camera, std::uint32_t width, std::uint32_t height,
          std::optional<std::string> quality, std::optional<std::uint32_t> spp, std::optional<std::uint32_t> gather,
          std::optional<std::uint32_t> max_spp, std::optional<double> pixel_error, std::optional<std::uint32_t> light_samples,
-         std::optional<std::uint32_t> portal_samples, const std::string& light_choice, const std::string& pixel_samples,
-         const std::string& quantity, bool neighbours, bool smooth, double crease_angle, std::array<double, 3> background,
-         std::uint64_t seed, unsigned threads) {
+         std::optional<std::uint32_t> portal_samples, std::optional<std::uint32_t> sky_samples, const std::string& light_choice,
+         const std::string& pixel_samples, const std::string& quantity, bool neighbours, bool smooth, double crease_angle,
+         std::array<double, 3> background, std::uint64_t seed, unsigned threads) {
         sv::RenderOptions o;
         o.width = width;
         o.height = height;
@@ -541,6 +541,7 @@ PYBIND11_MODULE(_qmcrad, m) {
         o.pixel_error = pixel_error.value_or(o.pixel_error);
         o.light_samples = light_samples.value_or(o.light_samples);
         o.portal_samples = portal_samples.value_or(0);
+        o.sky_samples = sky_samples.value_or(0);
         parse_render_names(o, light_choice, pixel_samples, quantity);
         o.neighbours = neighbours;
         o.smooth = smooth;
@@ -553,7 +554,8 @@ PYBIND11_MODULE(_qmcrad, m) {
       py::arg("scene"), py::arg("solution"), py::arg("camera") = py::none(), py::kw_only(), py::arg("width") = rd.width,
       py::arg("height") = rd.height, py::arg("quality") = py::none(), py::arg("spp") = py::none(), py::arg("gather") = py::none(),
       py::arg("max_spp") = py::none(), py::arg("pixel_error") = py::none(), py::arg("light_samples") = py::none(),
-      py::arg("portal_samples") = py::none(), py::arg("light_choice") = sv::light_choice_name(rd.light_choice),
+      py::arg("portal_samples") = py::none(), py::arg("sky_samples") = py::none(),
+      py::arg("light_choice") = sv::light_choice_name(rd.light_choice),
       py::arg("pixel_samples") = sv::pixel_samples_name(rd.pixel_samples), py::arg("quantity") = "radiance",
       py::arg("neighbours") = rd.neighbours, py::arg("smooth") = rd.smooth, py::arg("crease_angle") = rd.crease_angle,
       py::arg("background") = std::array<double, 3>{0, 0, 0}, py::arg("seed") = rd.seed, py::arg("threads") = 0u);

@@ -59,7 +59,7 @@ struct Args {
   double falsecolor_max = 0;
   unsigned falsecolor_decades = 0;
   std::uint32_t width = 0, height = 0, spp = kDefaults.spp, gather = kDefaults.gather, light_samples = kDefaults.light_samples,
-                max_spp = 0, portal_samples = 0;
+                max_spp = 0, portal_samples = 0, sky_samples = 0;
   unsigned threads = 0;
   std::uint64_t seed = kDefaults.seed;
   double exposure = 0, pixel_error = kDefaults.pixel_error, seconds = 0, crease_angle = kDefaults.crease_angle;
@@ -102,6 +102,7 @@ sv::RenderOptions render_options(const Args& a) {
   o.smooth = a.smooth;
   o.light_samples = a.light_samples;
   o.portal_samples = a.portal_samples;
+  o.sky_samples = a.sky_samples;
   o.light_choice = a.all_lights ? sv::LightChoice::All : sv::parse_light_choice(a.light_choice);
   o.pixel_samples = sv::parse_pixel_samples(a.pixel_samples);
   o.max_spp = a.max_spp;
@@ -411,6 +412,10 @@ int main(int argc, char** argv) {
                  "A sky's directions through the scene's [[portals]] per light sample (default " +
                      std::to_string(sv::kPortalSamplesAtPoints) + " for --points and --grids, " +
                      std::to_string(sv::kPortalSamplesInImages) + " for images)")
+      ->check(CLI::Range(1u, 4096u));
+  app.add_option("--sky-samples", a.sky_samples,
+                 "A sky's directions from its own table per light sample (default " + std::to_string(sv::kSkySamplesAtPoints) +
+                     " for --points and --grids, " + std::to_string(sv::kSkySamplesInImages) + " for images)")
       ->check(CLI::Range(1u, 4096u));
   qmcrad::apps::add_quality_option(app, a.quality);
   app.add_option("--light-choice", a.light_choice, "Direct light: " + sv::catalogue_help(sv::light_choice_catalogue()))

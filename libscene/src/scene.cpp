@@ -183,7 +183,8 @@ Color sky_radiance(const Light& sky, const Vec3& w) {
   const double s = dot(w, sky.direction);  // the sine of the elevation
   if (s < 0) return sky.ground;
   if (!(s > 0)) return {};
-  if (sky.sky_model == Light::SkyModel::Cie) return (sky.sky_scale * cie_shape(sky, w)) * sky.irradiance;
+  if (sky.sky_model == Light::SkyModel::Cie || sky.sky_model == Light::SkyModel::Perez)
+    return (sky.sky_scale * sky_shape(sky, w)) * sky.irradiance;
   // Uniform: E_h = pi L. Overcast: E_h = integral of Lz (1 + 2 sin t) / 3 sin t over the
   // upper hemisphere = 2 pi Lz / 3 (1/2 + 2/3) = 7 pi Lz / 9.
   if (sky.sky_model == Light::SkyModel::Uniform) return (1 / std::numbers::pi) * sky.irradiance;
@@ -249,6 +250,15 @@ void check_light(Light& l, const std::string& source) {
       if (!is_finite(l.sun) || !(length(l.sun) > 0)) throw fail("the direction of its sun is the zero vector");
       l.sun = (1 / length(l.sun)) * l.sun;
       l.sky_scale = 1 / cie_shape_integral(l);  // the sky brings its irradiance to a horizontal plane
+    }
+    if (l.sky_model == Light::SkyModel::Perez) {
+      for (const double c : l.perez)
+        if (!std::isfinite(c)) throw fail("its Perez coefficients must be finite");
+      if (!is_finite(l.sun) || !(length(l.sun) > 0)) throw fail("the direction of its sun is the zero vector");
+      l.sun = (1 / length(l.sun)) * l.sun;
+      const double integral = sky_shape_integral(l);
+      if (!(integral > 0)) throw fail("its Perez luminance is nowhere positive");
+      l.sky_scale = 1 / integral;
     }
   }
   if (l.kind == Light::Kind::Spot &&
@@ -416,6 +426,12 @@ std::uint64_t Scene::fingerprint() const {
     if (l.kind == Light::Kind::Sun) h.add(l.angular_radius);
     if (l.sky_model == Light::SkyModel::Cie) {
       h.add(std::uint64_t(l.cie_type));
+      h.add(l.sun.x);
+      h.add(l.sun.y);
+      h.add(l.sun.z);
+    }
+    if (l.sky_model == Light::SkyModel::Perez) {
+      for (const double c : l.perez) h.add(c);
       h.add(l.sun.x);
       h.add(l.sun.y);
       h.add(l.sun.z);

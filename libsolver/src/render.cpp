@@ -40,6 +40,8 @@ std::vector<PointIrradiance> irradiance_at(const scene::Scene& s, const scene::R
   if (o.light_samples == 0) throw std::invalid_argument("light_samples must be at least 1");
   if (o.portal_samples == 0) o.portal_samples = kPortalSamplesAtPoints;
   if (o.portal_samples > 4096) throw std::invalid_argument("portal_samples must be at most 4096");
+  if (o.sky_samples == 0) o.sky_samples = kSkySamplesAtPoints;
+  if (o.sky_samples > 4096) throw std::invalid_argument("sky_samples must be at most 4096");
   o.max_spp = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double len = scene::length(points[i].n);

@@ -21,6 +21,8 @@ RenderOptions checked_options(const RenderOptions& options, const scene::Camera&
   if (o.light_samples == 0) throw std::invalid_argument("light_samples must be at least 1");
   if (o.portal_samples == 0) o.portal_samples = kPortalSamplesInImages;
   if (o.portal_samples > 4096) throw std::invalid_argument("portal_samples must be at most 4096");
+  if (o.sky_samples == 0) o.sky_samples = kSkySamplesInImages;
+  if (o.sky_samples > 4096) throw std::invalid_argument("sky_samples must be at most 4096");
   if (!o.width || !o.height || std::uint64_t{o.width} * o.height > (std::uint64_t{1} << 28))
     throw std::invalid_argument("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                                 " must have 1 to 2^28 pixels");

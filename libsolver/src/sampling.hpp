@@ -254,6 +254,7 @@ inline constexpr std::uint64_t kGather = 0x6a7e;            // an eye sample's g
 inline constexpr std::uint64_t kPixel = 0x9178;             // a pixel's eye sample positions
 inline constexpr std::uint64_t kPane = 0x9a4e;              // a pane's choice of lobe (either pass)
 inline constexpr std::uint64_t kPortals = 0x9027a15;        // a light sample's directions through the portals
+inline constexpr std::uint64_t kSkySamples = 0x5c75a;       // a light sample's directions from a sky's table
 // A key pair's second key from its first: mix64(k0 ^ kSecondKey) (the golden ratio's bits).
 inline constexpr std::uint64_t kSecondKey = 0x9e3779b97f4a7c15ULL;
 }  // namespace salt

@@ -45,15 +45,16 @@ solve(scene, *, paths=None, quality=None, sequence="sobol", seed=0, bounces=None
 read_solution(path) -> Solution
     A solution file written by qmcrad-preprocess (its figures are empty).
 render(scene, solution, camera=None, *, width=0, height=0, quality=None, spp=None, gather=None,
-       max_spp=None, pixel_error=None, light_samples=None, portal_samples=None, light_choice="auto",
+       max_spp=None, pixel_error=None, light_samples=None, portal_samples=None, sky_samples=None, light_choice="auto",
        pixel_samples="owen-sobol",
        quantity="radiance", neighbours=True, smooth=False, crease_angle=30,
        background=(0, 0, 0), seed=0, threads=0) -> (image, stats)
     The gather pass with qmcrad-render's settings: image is a (height, width, 3) float32
     array of linear radiance (quantity "illuminance": E/pi); camera a name, an index or None
     (the scene's first). A setting None is the quality level's, else the tool's default
-    (spp 4, gather 16, max_spp 0, pixel_error 0.02, light_samples 1, portal_samples 16: a
-    sky's directions through the scene's portals per light sample).
+    (spp 4, gather 16, max_spp 0, pixel_error 0.02, light_samples 1, portal_samples 16 and
+    sky_samples 1: a sky's directions through the scene's portals and from its own table
+    per light sample).
 CHOICES
     The named choices of solve() and render() ("termination", "layout", "light_choice",
     "pixel_samples", "quality"), each {name: description} as the tools' help lists them.

@@ -12,6 +12,7 @@
 
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
+#include "qmcrad/scene/sky.hpp"
 
 #include "helpers.hpp"
 
@@ -286,4 +287,32 @@ TEST(SceneFile, PortalsAreRectanglesOfOpenings) {
   expect_error("daylight/portal_both.toml", Kind::Invalid, {"portal_both.toml:4:", "either a surface or a rectangle"});
   expect_error("daylight/portal_no_surface.toml", Kind::Invalid,
                {"portal_no_surface.toml:4:", "portal 'window': no surface named 'glazing'"});
+}
+
+// [sky] type = "perez": the model's sky and a sun from the direct normal illuminance (or
+// the irradiances, through the efficacy model), at the sun that [site] and the time give.
+TEST(SceneFile, APerezSkyFromIlluminancesOrIrradiances) {
+  const sc::Scene s = sc::load_scene(fixture("daylight/perez.toml")).scene;
+  ASSERT_EQ(s.light_sources().size(), 2u);
+  const sc::Light& sky = s.light_sources()[0];
+  EXPECT_EQ(sky.sky_model, sc::Light::SkyModel::Perez);
+  EXPECT_NEAR(sc::illuminance_lux(sky.irradiance), 15000, 1e-9);
+  EXPECT_NEAR(sc::illuminance_lux(s.light_sources()[1].irradiance), 70000, 1e-9);
+  sc::PerezInput in;
+  in.sun_zenith_deg = 90 - 30.8089;
+  in.day_of_year = 80;
+  in.direct_normal = 70000;
+  in.diffuse_horizontal = 15000;
+  const sc::PerezSky p = sc::perez_sky(in);
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(sky.perez[k], p.coefficients[k], 1e-4) << k;  // the altitude to 1e-4 degrees
+  const sc::Scene w = sc::load_scene(fixture("daylight/perez_irradiance.toml")).scene;
+  ASSERT_EQ(w.light_sources().size(), 2u);
+  in.illuminance = false;
+  in.direct_normal = 650;
+  in.diffuse_horizontal = 120;
+  const sc::PerezSky q = sc::perez_sky(in);
+  EXPECT_NEAR(sc::illuminance_lux(w.light_sources()[0].irradiance) / q.diffuse_horizontal_illuminance, 1, 1e-5);
+  EXPECT_NEAR(sc::illuminance_lux(w.light_sources()[1].irradiance) / q.direct_normal_illuminance, 1, 1e-5);
+  expect_error("daylight/perez_night.toml", Kind::Invalid, {"perez_night.toml:9:", "needs the sun above the horizon"});
+  expect_error("daylight/perez_both.toml", Kind::Invalid, {"perez_both.toml:9:", "one pair"});
 }

@@ -2,8 +2,12 @@
 
 #include "qmcrad/scene/sky.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -112,4 +116,114 @@ TEST(Sky, BelowTheHorizonTheGroundAndTheSunsDisc) {
   sun.kind = sc::Light::Kind::Sun;
   sun.irradiance = {1000, 1000, 1000};
   EXPECT_NEAR(sc::sun_radiance(sun).r * pi * std::sin(sun.angular_radius) * std::sin(sun.angular_radius), 1000, 1e-9);
+}
+
+namespace {
+
+sc::Light perez(const sc::PerezSky& p, double sun_zenith) {
+  sc::Light l = cie(5, sun_zenith);
+  l.sky_model = sc::Light::SkyModel::Perez;
+  l.perez = p.coefficients;
+  l.irradiance = {100, 100, 100};
+  sc::SceneDescription d;
+  d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  d.triangles = {{0, 1, 2}};
+  d.triangle_material = {0};
+  d.materials = {sc::Material{}};
+  d.light_sources = {l};
+  return sc::Scene(std::move(d)).light_sources()[0];
+}
+
+}  // namespace
+
+// The Perez sky's inputs from irradiances: clearness epsilon = ((Dh + In) / Dh + 1.041 Z^3)
+// / (1 + 1.041 Z^3) and brightness Delta = Dh m / (1367 E0) with Kasten's air mass and
+// Spencer's eccentricity, typed again here; and from illuminances, irradiances whose
+// efficacies give them back (the fixed point, to 1e-9).
+TEST(Sky, ThePerezSkysClearnessAndBrightness) {
+  for (const auto& [zenith, day, dn, dh] : std::initializer_list<std::array<double, 4>>{
+           {30, 172, 800, 100}, {60, 355, 300, 200}, {75, 80, 0, 50}, {10, 1, 900, 60}, {85, 200, 100, 30}}) {
+    sc::PerezInput in;
+    in.sun_zenith_deg = zenith;
+    in.day_of_year = static_cast<int>(day);
+    in.direct_normal = dn;
+    in.diffuse_horizontal = dh;
+    in.illuminance = false;
+    const sc::PerezSky p = sc::perez_sky(in);
+    const double Z = zenith * pi / 180, k = 1.041 * std::pow(Z, 3);
+    const double m = 1 / (std::cos(Z) + 0.15 * std::pow(93.885 - zenith, -1.253));
+    const double g = 2 * pi * (day - 1) / 365;
+    const double e0 =
+        1.00011 + 0.034221 * std::cos(g) + 0.00128 * std::sin(g) + 0.000719 * std::cos(2 * g) + 0.000077 * std::sin(2 * g);
+    EXPECT_NEAR(p.epsilon, std::min(((dh + dn) / dh + k) / (1 + k), 12.01), 1e-12) << zenith;
+    EXPECT_NEAR(p.delta, std::clamp(dh * m / (1367 * e0), 0.01, 0.6), 1e-12) << zenith;
+    EXPECT_NEAR(p.diffuse_horizontal_illuminance, dh * sc::perez_diffuse_efficacy(p.epsilon, p.delta, Z, 2),
+                1e-9 * p.diffuse_horizontal_illuminance);
+    // Back from the illuminances.
+    sc::PerezInput lx = in;
+    lx.illuminance = true;
+    lx.direct_normal = p.direct_normal_illuminance;
+    lx.diffuse_horizontal = p.diffuse_horizontal_illuminance;
+    const sc::PerezSky q = sc::perez_sky(lx);
+    EXPECT_NEAR(q.diffuse_horizontal_irradiance / dh, 1, 1e-9) << zenith;
+    if (dn > 0) {
+      EXPECT_NEAR(q.direct_normal_irradiance / dn, 1, 1e-9) << zenith;
+    }
+    for (std::size_t c = 0; c < 5; ++c) EXPECT_NEAR(q.coefficients[c], p.coefficients[c], 1e-9) << zenith << " " << c;
+  }
+  sc::PerezInput night;
+  night.sun_zenith_deg = 95;
+  EXPECT_THROW(sc::perez_sky(night), std::invalid_argument);
+}
+
+// A Perez sky's luminance is the model's formula, (1 + a exp(b / cos Z)) (1 + c exp(d chi)
+// + e cos^2 chi), up to its scale (ratios of directions to rounding), and brings its
+// diffuse horizontal irradiance to a horizontal plane (the midpoint rule's 2e-5, as for
+// the CIE skies); the particles' bound is above it everywhere (a dense grid of cells).
+TEST(Sky, APerezSkyIsTheModelsLuminanceAndBringsItsIrradiance) {
+  for (const auto& [zenith, dn, dh] :
+       std::initializer_list<std::array<double, 3>>{{30, 800, 100}, {60, 300, 200}, {20, 0, 150}}) {
+    sc::PerezInput in;
+    in.sun_zenith_deg = zenith;
+    in.direct_normal = dn;
+    in.diffuse_horizontal = dh;
+    in.illuminance = false;
+    const sc::PerezSky p = sc::perez_sky(in);
+    const sc::Light l = perez(p, zenith * pi / 180);
+    const auto& c = p.coefficients;
+    auto model = [&](double Z, double chi) {
+      return (1 + c[0] * std::exp(c[1] / std::max(std::cos(Z), 0.05))) *
+             (1 + c[2] * std::exp(c[3] * chi) + c[4] * std::pow(std::cos(chi), 2));
+    };
+    const sc::Vec3 ref = dir(0.4, 2.0);
+    const double chi_ref = std::acos(sc::dot(ref, l.sun));
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 12; ++j) {
+        const sc::Vec3 w = dir((i + 0.5) / 6 * 1.5, 2 * pi * j / 12);
+        const double chi = std::acos(std::clamp(sc::dot(w, l.sun), -1.0, 1.0));
+        EXPECT_NEAR(sc::sky_radiance(l, w).r / sc::sky_radiance(l, ref).r, model(std::acos(w.z), chi) / model(0.4, chi_ref),
+                    1e-12)
+            << zenith << " " << i << " " << j;
+      }
+    constexpr int nz = 1000, na = 2000;
+    double sum = 0;
+    for (int i = 0; i < nz; ++i) {
+      const double Z = (i + 0.5) / nz * pi / 2;
+      double row = 0;
+      for (int j = 0; j < na; ++j) row += sc::sky_radiance(l, dir(Z, 2 * pi * (j + 0.5) / na)).r;
+      sum += row * std::cos(Z) * std::sin(Z);
+    }
+    EXPECT_NEAR(sum * (pi / 2 / nz) * (2 * pi / na) / 100, 1, 2e-5) << zenith;
+    const sc::SkyShape f = sc::sky_shape_of(l);
+    for (int i = 0; i < 40; ++i)
+      for (int j = 0; j < 40; ++j) {
+        const double s0 = i / 40.0, s1 = (i + 1) / 40.0, chi0 = j * pi / 40, chi1 = (j + 1) * pi / 40;
+        const double bound = sc::sky_shape_bound(f, s0, s1, chi0, chi1);
+        for (int k = 0; k <= 4; ++k)
+          for (int m = 0; m <= 4; ++m) {
+            const double s = s0 + (s1 - s0) * k / 4, chi = chi0 + (chi1 - chi0) * m / 4;
+            EXPECT_LE(sc::shape_gradation(f, s) * sc::shape_indicatrix(f, chi), bound * (1 + 1e-12)) << s << " " << chi;
+          }
+      }
+  }
 }

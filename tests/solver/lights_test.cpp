@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "qmcrad/scene/photometric.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/sky.hpp"
 #include "qmcrad/solver/render.hpp"
 
 #include "../../libsolver/src/emitters/emitters.hpp"  // internal: the emitter interface
@@ -584,10 +586,11 @@ TEST(Lights, DaylightSamplesAverageToTheirUnoccludedContribution) {
 }
 
 // An unobstructed horizontal plane under every kind of CIE sky with the sun gets
-// E_dh + E_dn sin(altitude) at the defaults of --points (4 samples a point): the sun's
-// disc exactly (its cosine is the same to 1e-5 over the disc), the sky through its table
-// of 256 x 128 cells, each sample L(w) cos / pdf within a few tenths of a per cent of the
-// mean. 0.5%: the floor; measured at most 0.2%.
+// E_dh + E_dn sin(altitude) at the defaults of --points (4 samples a point, each the mean
+// of 16 of the sky's directions, kSkySamplesAtPoints): the sun's disc exactly (its cosine
+// is the same to 1e-5 over the disc), the sky through its table of 256 x 128 cells, each
+// sample L(w) cos / pdf within a few tenths of a per cent of the mean. 0.5%: the issue's
+// floor; measured at most 0.18%.
 TEST(Lights, AnUnobstructedPlaneGetsItsDaylightAtTheDefaults) {
   for (const int t : {1, 5, 8, 12, 15}) {
     sc::SceneDescription s_d = floor_scene(3, 1, 0);
@@ -600,11 +603,36 @@ TEST(Lights, AnUnobstructedPlaneGetsItsDaylightAtTheDefaults) {
   }
 }
 
+// The same for Perez skies of clear, intermediate and overcast days (irradiances in W/m^2
+// through the efficacy model): E_dh + E_dn sin(altitude) within 0.5% at the defaults. The
+// intermediate sky's circumsolar peak (c = 22, d = -5.8) varies by 7% across a table cell
+// near the sun: one direction a light sample was 0.57% off; with 16, measured 0.23%.
+TEST(Lights, AnUnobstructedPlaneGetsAPerezSkysDaylightAtTheDefaults) {
+  for (const auto& [dn, dh] : std::initializer_list<std::array<double, 2>>{{800, 100}, {300, 200}, {0, 150}}) {
+    sc::PerezInput in;
+    in.sun_zenith_deg = 50;
+    in.direct_normal = dn;
+    in.diffuse_horizontal = dh;
+    in.illuminance = false;
+    const sc::PerezSky p = sc::perez_sky(in);
+    sc::SceneDescription s_d = floor_scene(3, 1, 0);
+    s_d.light_sources = daylight_lights(1, p.diffuse_horizontal_illuminance, p.direct_normal_illuminance, 40, 0.2);
+    s_d.light_sources[0].sky_model = sc::Light::SkyModel::Perez;
+    s_d.light_sources[0].perez = p.coefficients;
+    const sc::Scene s(std::move(s_d));
+    const std::vector<sc::Vec3> xs = floor_points(3, 3);
+    const std::vector<sv::PointIrradiance> e = at_points(s, xs, {0, 0, 1});
+    const double exact = p.diffuse_horizontal_illuminance + p.direct_normal_illuminance * std::sin(40 * pi / 180);
+    for (std::size_t i = 0; i < xs.size(); ++i) EXPECT_NEAR(e[i].direct.r / exact, 1, 0.005) << dn << " " << i;
+  }
+}
+
 // A vertical plane sees half the sky and half the ground: the sky's integral over its half
 // (the emitter's unoccluded contribution, checked above) plus pi L_g / 2, at the defaults
-// (4 samples a point), the points off a speck of floor. The plane's horizon cuts the sky
-// table's cells and the cosine varies along them, so that its samples spread more than a
-// horizontal plane's: measured within 0.46% of the exact value over these points; 1%.
+// (4 samples a point, 16 directions each), the points off a speck of floor. The plane's
+// horizon cuts the sky table's cells and the cosine varies along them, so that its samples
+// spread more than a horizontal plane's: measured within 0.62% of the exact value over
+// these points (0.13% at 64 directions a sample, 1e-4 at 1024: no bias); 1%.
 TEST(Lights, AVerticalPlaneGetsItsSkyAndHalfItsGround) {
   sc::SceneDescription s_d = floor_scene(0.01, 1, 0);  // a speck: the scene needs geometry, the points see past it
   s_d.light_sources = daylight_lights(3, 10000, 0, 40, 0.2);

@@ -205,6 +205,8 @@ class Emitters {
     }
     return v;
   }
+  // Whether emitter k is a sky or its ground (the gather pass may take several of its samples at once).
+  bool sky_or_ground(std::size_t k) const { return refs_[k].kind == EmitterKind::Sky || refs_[k].kind == EmitterKind::Ground; }
   // Whether emitter k's light is also sampled through the scene's portals (portals.hpp):
   // a sky's or its ground's, when the scene has portals. Then incident() leaves out the
   // directions that cross a portal, and through_portals() samples those.

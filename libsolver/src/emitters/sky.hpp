@@ -1,7 +1,7 @@
 #pragma once
 // The Sky and Ground emitter kinds (internal; emitters.hpp dispatches to them): light from
 // every direction above the horizon (a sky light's direction is the zenith), of luminance
-// scene::sky_radiance (uniform, the CIE overcast sky, or a CIE general sky), given by E_h,
+// scene::sky_radiance (uniform, the CIE overcast sky, a CIE general sky or Perez's), given by E_h,
 // the irradiance it brings to an unobstructed horizontal plane; and below the horizon the
 // ground (scene::Light::ground, a uniform radiance), an emitter of its own so that the
 // particle pass chooses between the two by their power in each channel. From outside the
@@ -67,6 +67,12 @@ inline Incident from_outside_at(const scene::Scene& s, scene::Vec3 x, scene::Vec
   return in;
 }
 
+// Whether a sky's luminance is a shape of the sun's position (the CIE general skies and
+// Perez's): it is then drawn and gathered through tables (below).
+inline bool shaped(const scene::Light& l) {
+  return l.sky_model == scene::Light::SkyModel::Cie || l.sky_model == scene::Light::SkyModel::Perez;
+}
+
 class SkyLight {
  public:
   static constexpr EmitterType kType = EmitterType::Infinite;
@@ -90,7 +96,7 @@ class SkyLight {
         }
       }
     }
-    if (l.sky_model != scene::Light::SkyModel::Cie) {
+    if (!shaped(l)) {
       const double integral = l.sky_model == scene::Light::SkyModel::Uniform ? 2.0 : 12.0 / 7;
       power_ = (disc * integral) * l.irradiance;
       flux_ = power_;
@@ -100,7 +106,8 @@ class SkyLight {
     for (const double L : centre_) luminance += L * kCell;
     flux_ = l.irradiance.sum() > 0 ? (disc * luminance / l.irradiance.sum()) * l.irradiance : scene::Color{};
     // The bound table: cell (i, j) is s in [i, i + 1) / kRows, azimuth 2 pi [j, j + 1) / kCols.
-    const scene::CieSkyType& type = scene::cie_sky_type(l.cie_type);
+    const bool cie = l.sky_model == scene::Light::SkyModel::Cie;
+    const scene::SkyShape shape = scene::sky_shape_of(l);
     bound_.resize(kRows * kCols);
     cdf_.resize(kRows * kCols);
     double total = 0;
@@ -110,7 +117,8 @@ class SkyLight {
         const double r = radius_[static_cast<std::size_t>(i)];
         const double chi =
             std::acos(std::clamp(scene::dot(centre_dir_[static_cast<std::size_t>(i * kCols + j)], l.sun), -1.0, 1.0));
-        const double bound = scene::cie_shape_bound(type, s0, s1, chi - r, chi + r);
+        const double bound = cie ? scene::cie_shape_bound(scene::cie_sky_type(l.cie_type), s0, s1, chi - r, chi + r)
+                                 : scene::sky_shape_bound(shape, s0, s1, chi - r, chi + r);
         bound_[static_cast<std::size_t>(i * kCols + j)] = bound;
         total += bound;
         cdf_[static_cast<std::size_t>(i * kCols + j)] = total;
@@ -125,7 +133,7 @@ class SkyLight {
 
   Emission emit(const scene::Scene& s, double u0, double u1, double u2, double u3) const {
     const scene::Light& l = *l_;
-    if (l.sky_model != scene::Light::SkyModel::Cie) {
+    if (!shaped(l)) {
       const double sin_e = l.sky_model == scene::Light::SkyModel::Uniform ? u2 : 0.5 * (std::sqrt(1 + 8 * u2) - 1);
       const double cos_e = std::sqrt(std::max(0.0, 1 - sin_e * sin_e));
       double sp = 0, cp = 0;
@@ -137,7 +145,7 @@ class SkyLight {
     const scene::Vec3 w = direction((i + cell.u) / kRows, (j + u3) / kCols);
     Emission e = from_outside(s, w, u0, u1);
     e.weighted = true;
-    const double f = std::min(1.0, scene::cie_shape(l, w) / bound_[cell.index]);
+    const double f = std::min(1.0, scene::sky_shape(l, w) / bound_[cell.index]);
     e.weight = {f, f, f};
     return e;
   }

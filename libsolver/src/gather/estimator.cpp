@@ -63,13 +63,24 @@ bool Estimator::choose_lobe(const scene::Response& r, double u, Color& weight) {
 
 // One sample of the light emitter view v sends to p, reflected by rho: the emitter's
 // incident sample (emitters/), its cosine at p and a shadow ray, through the panes on its
-// way (transmitted()); a sky's or ground's with portals, besides, the mean of
-// portal_samples directions through them (the two cover the directions between them:
+// way (transmitted()); a sky's or ground's the mean of sky_samples of them when more than
+// one, and with portals, besides, the mean of portal_samples directions through them (the two cover the directions between them:
 // emitters/portals.hpp), an Owen-scrambled (0,2)-net keyed by the eye sample, the light
 // point and the emitter.
 Color Estimator::light_point(const EmitterView& v, const ShadingPoint& p, const Color& rho, double u1, double u2,
                              std::uint64_t sample, std::uint32_t point, Counters& c) const {
-  Color out = reflected(emitters_.incident(v, p.x, u1, u2, caster_.epsilon()), p, rho, c);
+  Color out{};
+  if (o_.sky_samples > 1 && emitters_.sky_or_ground(v.emitter)) {  // a net of the sky's own directions
+    const std::uint64_t k0 = qmc::hash_words(qmc::hash_words(o_.seed ^ salt::kSkySamples, sample, point), v.emitter);
+    const std::uint64_t k1 = qmc::mix64(k0 ^ salt::kSecondKey);
+    for (std::uint32_t g = 0; g < o_.sky_samples; ++g) {
+      const auto [a, b] = pairs_(g, k0, k1);
+      out = out + reflected(emitters_.incident(v, p.x, a, b, caster_.epsilon()), p, rho, c);
+    }
+    out = (1.0 / o_.sky_samples) * out;
+  } else {
+    out = reflected(emitters_.incident(v, p.x, u1, u2, caster_.epsilon()), p, rho, c);
+  }
   if (!emitters_.samples_portals(v.emitter)) return out;
   const std::uint64_t k0 = qmc::hash_words(qmc::hash_words(o_.seed ^ salt::kPortals, sample, point), v.emitter);
   const std::uint64_t k1 = qmc::mix64(k0 ^ salt::kSecondKey);

@@ -135,7 +135,7 @@ struct Light {
   /// A sky's luminance over its directions: uniform; the CIE standard overcast sky
   /// L(t) = Lz (1 + 2 sin t) / 3 at elevation t; or one of the 15 CIE general standard
   /// skies of ISO 15469 (cie_type, about the sun's direction: sky.hpp).
-  enum class SkyModel : std::uint8_t { Uniform, Overcast, Cie };
+  enum class SkyModel : std::uint8_t { Uniform, Overcast, Cie, Perez };
   Kind kind = Kind::Point;
   std::string name;
   Vec3 position{};  ///< point, spot (m)
@@ -155,12 +155,15 @@ struct Light {
   /// of its indicatrix; any, for types whose luminance does not depend on it).
   int cie_type = 0;
   Vec3 sun{0, 1, 0};
+  /// Perez: the all-weather model's five coefficients a to e for its sun and its sky's
+  /// clearness and brightness (sky.hpp, perez_sky), about sun as a CIE sky is.
+  std::array<double, 5> perez{};
   /// Sky: the radiance below the horizon (W/(sr m^2) per channel): a Lambertian ground,
   /// rho_g (E_h of the sky and the sun) / pi; 0, none.
   Color ground{};
   /// Sun: the disc's angular radius (radians, in (0, 0.1]): 0.533 degrees across.
   double angular_radius = 0.004651;
-  /// Cie (derived by a Scene): the sky's radiance per unit of irradiance and of relative
+  /// Cie, Perez (derived by a Scene): the sky's radiance per unit of irradiance and of relative
   /// luminance, so that it brings the irradiance to a horizontal plane (sky_radiance).
   double sky_scale = 0;
   /// Spot: half-angles of the cones (radians), 0 <= inner <= outer <= pi. Full intensity

@@ -63,6 +63,55 @@ double lux(const toml::table& t, const char* key, const std::string& path, const
   return *v;
 }
 
+// The day of the year (1 to 366) of a date.
+int day_of_year(const LocalTime& d) {
+  static constexpr int kBefore[12] = {0, 31, 59, 90, 120, 151, 181, 212, 243, 273, 304, 334};
+  const bool leap = (d.year % 4 == 0 && d.year % 100 != 0) || d.year % 400 == 0;
+  return kBefore[d.month - 1] + d.day + (leap && d.month > 2 ? 1 : 0);
+}
+
+// [sky] type = "perez": its coefficients (l.perez) and its diffuse horizontal illuminance
+// (l.irradiance, white: the caller tints it) from the direct normal and diffuse horizontal
+// illuminances (lx) or irradiances (W/m^2), at the sun's altitude (degrees) of the date;
+// the sun's direct normal illuminance returned, and sun set when the file does not say
+// (a sun where the direct light is above 0).
+double read_perez(const toml::table& t, const std::string& path, const Location& where, const LocalTime& when, double altitude,
+                  Light& l, bool& sun) {
+  const bool lx = t.get("direct_normal_illuminance") || t.get("diffuse_horizontal_illuminance") || t.get("illuminance");
+  const bool wm2 = t.get("direct_normal_irradiance") || t.get("diffuse_horizontal_irradiance");
+  if (lx == wm2)
+    throw invalid(where,
+                  "[sky] type = \"perez\" needs direct_normal_illuminance and diffuse_horizontal_illuminance (lx), or "
+                  "direct_normal_irradiance and diffuse_horizontal_irradiance (W/m^2): one pair");
+  if (t.get("illuminance") && t.get("diffuse_horizontal_illuminance"))
+    throw invalid(at(path, *t.get("illuminance")),
+                  "[sky]: illuminance and diffuse_horizontal_illuminance say the same: give one");
+  const char* diffuse =
+      lx ? (t.get("illuminance") ? "illuminance" : "diffuse_horizontal_illuminance") : "diffuse_horizontal_irradiance";
+  const char* direct = lx ? "direct_normal_illuminance" : "direct_normal_irradiance";
+  PerezInput in;
+  in.illuminance = lx;
+  in.diffuse_horizontal =
+      lux(t, diffuse, path, where, lx ? "lx of the sky on an unobstructed horizontal plane" : "W/m^2 of the sky");
+  in.direct_normal = lux(t, direct, path, where, lx ? "lx on a plane facing the sun" : "W/m^2 on a plane facing the sun");
+  if (!(in.diffuse_horizontal > 0)) throw invalid(at(path, *t.get(diffuse)), std::string("[sky] ") + diffuse + " must be > 0");
+  if (const toml::node* n = t.get("precipitable_water")) in.precipitable_water = number(*n, path, "precipitable_water");
+  if (!(altitude > 0))
+    throw invalid(where, "[sky]: a Perez sky needs the sun above the horizon (altitude " + std::to_string(altitude) + ")");
+  in.sun_zenith_deg = 90 - altitude;
+  in.day_of_year = day_of_year(when);
+  PerezSky p;
+  try {
+    p = perez_sky(in);
+  } catch (const std::invalid_argument& e) {
+    throw invalid(where, std::string("[sky]: ") + e.what());
+  }
+  l.perez = p.coefficients;
+  l.irradiance = (p.diffuse_horizontal_illuminance / kLuminousEfficacy) * Color{1, 1, 1};
+  if (!t.get("sun")) sun = p.direct_normal_illuminance > 0;
+  return p.direct_normal_illuminance;
+}
+
 }  // namespace
 
 // [sky]: a light source named "sky" of a type (uniform, overcast, cie with cie_type), its
@@ -76,7 +125,8 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
   const toml::table& t = table(*node, path, "[sky]");
   warn_unknown(t,
                {"type", "cie_type", "illuminance", "color", "up", "date", "time", "sun", "direct_normal_illuminance",
-                "sun_diameter", "ground_reflectance"},
+                "diffuse_horizontal_illuminance", "direct_normal_irradiance", "diffuse_horizontal_irradiance",
+                "precipitable_water", "sun_diameter", "ground_reflectance"},
                path, "[sky]", warnings);
   const Location where = at(path, *node);
   Light l;
@@ -89,8 +139,11 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
     l.sky_model = Light::SkyModel::Overcast;
   else if (type == "cie")
     l.sky_model = Light::SkyModel::Cie;
+  else if (type == "perez")
+    l.sky_model = Light::SkyModel::Perez;
   else
-    throw invalid(at(path, *t.get("type")), "[sky]: unknown type '" + type + "' (uniform, overcast or cie)");
+    throw invalid(at(path, *t.get("type")), "[sky]: unknown type '" + type + "' (uniform, overcast, cie or perez)");
+  const bool perez = l.sky_model == Light::SkyModel::Perez;
   if (l.sky_model == Light::SkyModel::Cie) {
     const toml::node* n = t.get("cie_type");
     if (!n) throw invalid(where, "[sky] type = \"cie\" needs cie_type, 1 to 15 (ISO 15469's general standard skies)");
@@ -100,7 +153,7 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
   } else if (t.get("cie_type")) {
     warnings.push_back({at(path, *t.get("cie_type")), "[sky] cie_type applies to type = \"cie\" only (ignored)"});
   }
-  const double lx = lux(t, "illuminance", path, where, "lx of the sky alone on an unobstructed horizontal plane");
+  const double lx = perez ? 0.0 : lux(t, "illuminance", path, where, "lx of the sky alone on an unobstructed horizontal plane");
   const Color hue = light_hue(t, path, "[sky]");
   l.irradiance = (lx / kLuminousEfficacy) * hue;
   l.direction = scene.site ? scene.site->up : (t.get("up") ? vec3(*t.get("up"), path, "up") : Vec3{0, 1, 0});
@@ -110,10 +163,10 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
     if (other.name == "sky") throw invalid(where, "[sky]: a light is already named 'sky'");
 
   // The sun's position, where the sky or a sun needs it.
-  const bool sun = t.get("sun") && boolean(*t.get("sun"), path, "sun");
+  bool sun = t.get("sun") && boolean(*t.get("sun"), path, "sun");
   const scene::CieSkyType* cie = l.sky_model == Light::SkyModel::Cie ? &cie_sky_type(l.cie_type) : nullptr;
-  const bool placed = sun || (cie && (cie->c != 0 || cie->e != 0));
-  double altitude = 90;
+  const bool placed = sun || perez || (cie && (cie->c != 0 || cie->e != 0));
+  double altitude = 90, direct_normal = 0;
   if (placed) {
     if (!scene.site) throw invalid(where, "[sky]: the sun's position needs a [site] (latitude, longitude, time_zone)");
     const toml::node* date = t.get("date");
@@ -124,17 +177,20 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
     if (!date->is_date_time()) when.hours = read_time(*t.get("time"), path);
     const SunPosition p = sun_position(*scene.site, when);
     altitude = p.altitude_deg;
+    if (perez) direct_normal = read_perez(t, path, where, when, altitude, l, sun);
     l.sun = sky_direction(*scene.site, p.altitude_deg, p.azimuth_deg);
     if (altitude <= 0)
       warnings.push_back({where, "[sky]: the sun is below the horizon then (altitude " + std::to_string(altitude) + " degrees)" +
                                      (sun ? ": no sun" : "")});
   }
+  if (perez) l.irradiance = l.irradiance * hue;
   Light s;
   if (sun && altitude > 0) {
     s.kind = Light::Kind::Sun;
     s.name = "sun";
     s.direction = -1.0 * l.sun;
-    s.irradiance = (lux(t, "direct_normal_illuminance", path, where, "lx on a plane facing the sun") / kLuminousEfficacy) * hue;
+    s.irradiance = (perez ? direct_normal : lux(t, "direct_normal_illuminance", path, where, "lx on a plane facing the sun")) /
+                   kLuminousEfficacy * hue;
     if (const toml::node* n = t.get("sun_diameter")) {
       const double deg = number(*n, path, "sun_diameter");
       if (!(deg > 0 && deg <= 10)) throw invalid(at(path, *n), "[sky] sun_diameter must be in (0, 10] degrees");
@@ -143,7 +199,7 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
   }
   // The ground: rho_g (E_h of the sky and of the sun) / pi below the horizon.
   const double rho =
-      t.get("ground_reflectance") ? number(*t.get("ground_reflectance"), path, "ground_reflectance") : (cie ? 0.2 : 0.0);
+      t.get("ground_reflectance") ? number(*t.get("ground_reflectance"), path, "ground_reflectance") : (cie || perez ? 0.2 : 0.0);
   if (!(rho >= 0 && rho < 1)) throw invalid(at(path, *t.get("ground_reflectance")), "[sky] ground_reflectance must be in [0, 1)");
   const Color sun_h = s.kind == Light::Kind::Sun ? std::sin(altitude * std::numbers::pi / 180) * s.irradiance : Color{};
   l.ground = (rho / std::numbers::pi) * (l.irradiance + sun_h);

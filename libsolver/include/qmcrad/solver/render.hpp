@@ -100,6 +100,7 @@ struct RenderProgress {
 };
 
 inline constexpr std::uint32_t kPortalSamplesAtPoints = 128, kPortalSamplesInImages = 16;
+inline constexpr std::uint32_t kSkySamplesAtPoints = 16, kSkySamplesInImages = 1;
 
 struct RenderOptions {
   std::uint32_t width = 0, height = 0;  ///< 0: the camera's
@@ -122,6 +123,11 @@ struct RenderOptions {
   /// defaults, kPortalSamplesAtPoints for irradiance_at (a daylight factor within 1% at 4
   /// samples a point) and kPortalSamplesInImages for render (a pixel averages its samples').
   std::uint32_t portal_samples = 0;
+  /// A sky's (and its ground's) directions from its own table per light sample: 1, the
+  /// light sample's own; more, an Owen-scrambled (0,2)-net of this many, whose mean is the
+  /// sample. 0: kSkySamplesAtPoints for irradiance_at (an unobstructed plane within 0.5%
+  /// of its daylight at 4 samples a point under every sky), kSkySamplesInImages for render.
+  std::uint32_t sky_samples = 0;
   LightChoice light_choice = LightChoice::Auto;
   PixelSamples pixel_samples = PixelSamples::OwenSobol;
   bool neighbours = true;
