@@ -14,6 +14,8 @@
 #include "qmcrad/scene/files.hpp"
 #include "qmcrad/scene/photometry.hpp"
 
+#include "points.hpp"
+
 namespace qmcrad::apps {
 
 namespace {
@@ -95,8 +97,8 @@ std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::
                   gp.spacing_u,
                   gp.spacing_v};
     std::vector<double> lux(e.size());
-    std::string csv =
-        std::string("i,j,x,y,z,nx,ny,nz,illuminance_lux,direct_lux,indirect_lux") + (reference ? ",daylight_factor\n" : "\n");
+    std::string csv = std::string("i,j,x,y,z,nx,ny,nz,illuminance_lux,direct_lux,indirect_lux") +
+                      (reference ? ",df_sky,df_ground,df_reflected,daylight_factor\n" : "\n");
     char buf[512];
     double sum = 0;
     s.e_min = HUGE_VAL;
@@ -110,10 +112,7 @@ std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::
                     q.x.z + 0.0, q.n.x + 0.0, q.n.y + 0.0, q.n.z + 0.0, lux[p], scene::illuminance_lux(e[p].direct),
                     scene::illuminance_lux(e[p].indirect));
       csv += buf;
-      if (reference) {
-        std::snprintf(buf, sizeof buf, ",%.9g", 100 * lux[p] / *reference);
-        csv += buf;
-      }
+      if (reference) csv += daylight_factor_columns(e[p], *reference);
       csv += '\n';
     }
     s.e_mean = sum / static_cast<double>(e.size());

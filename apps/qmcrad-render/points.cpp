@@ -83,10 +83,18 @@ PointsFile read_points(const std::string& path) {
   return out;
 }
 
+std::string daylight_factor_columns(const solver::PointIrradiance& e, double reference) {
+  char buf[160];
+  const double f = 100 / reference;
+  std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.9g", f * scene::illuminance_lux(e.sky), f * scene::illuminance_lux(e.ground),
+                f * scene::illuminance_lux(e.indirect), f * scene::illuminance_lux(e.total()));
+  return buf;
+}
+
 void write_points(const std::string& path, const PointsFile& in, const std::vector<solver::PointIrradiance>& e,
                   std::optional<double> df_reference) {
   std::string text = in.header + ",illuminance_lux,direct_lux,indirect_lux,irradiance_r,irradiance_g,irradiance_b" +
-                     (df_reference ? ",daylight_factor\n" : "\n");
+                     (df_reference ? ",df_sky,df_ground,df_reflected,daylight_factor\n" : "\n");
   char buf[256];
   for (std::size_t i = 0; i < in.rows.size(); ++i) {
     const scene::Color t = e[i].total();
@@ -95,8 +103,7 @@ void write_points(const std::string& path, const PointsFile& in, const std::vect
     text += in.rows[i];
     text += buf;
     if (df_reference) {
-      std::snprintf(buf, sizeof buf, ",%.9g", 100 * scene::illuminance_lux(t) / *df_reference);
-      text += buf;
+      text += daylight_factor_columns(e[i], *df_reference);
     }
     text += '\n';
   }

@@ -240,7 +240,7 @@ sc::SceneDescription black_room(bool roof, bool window, bool glazed, bool portal
 // opening's area of L(w) cos(x) cos(opening) / r^2, times the pane's T at the opening's
 // cosine when glazed, by a composite Gauss-Legendre rule (50 x 50 panels of 4 x 4 points:
 // for a smooth integrand on a rectangle, error far below 1e-9 of it).
-double sky_component(const sc::Light& sky, const sc::Material* pane, const Opening& o, sc::Vec3 x) {
+double sky_component(const sc::Light& sky, const sc::Material* pane, const Opening& o, sc::Vec3 x, sc::Vec3 n = {0, 0, 1}) {
   static const double g[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
   static const double gw[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
   const int panels = 50;
@@ -256,8 +256,8 @@ double sky_component(const sc::Light& sky, const sc::Material* pane, const Openi
           const sc::Vec3 d = p - x;
           const double r2 = sc::dot(d, d), r = std::sqrt(r2);
           const sc::Vec3 w = (1 / r) * d;
-          const double cx = w.z, co = std::abs(sc::dot(w, m));
-          if (!(cx > 0) || !(w.z > 0)) continue;
+          const double cx = sc::dot(w, n), co = std::abs(sc::dot(w, m));
+          if (!(cx > 0) || w.z == 0) continue;
           double f = sc::sky_radiance(sky, w).r * cx * co / r2;
           if (pane) f *= sc::pane(*pane, co).transmitted.r;
           sum += f * gw[i] * gw[j] / 4;
@@ -265,11 +265,12 @@ double sky_component(const sc::Light& sky, const sc::Material* pane, const Openi
   return sum * area / (panels * panels);
 }
 
-std::vector<sv::PointIrradiance> defaults_at(const sc::Scene& s, const std::vector<sc::Vec3>& xs) {
+std::vector<sv::PointIrradiance> defaults_at(const sc::Scene& s, const std::vector<sc::Vec3>& xs, sc::Vec3 n = {0, 0, 1},
+                                             std::uint64_t paths = 1 << 10) {
   const sc::RayCaster caster(s);
-  const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1 << 10, 1, 2, sv::Termination::Truncated);
+  const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, paths, 2, 2, sv::Termination::Truncated);
   std::vector<sv::IrradiancePoint> pts;
-  for (const sc::Vec3& x : xs) pts.push_back({x, {0, 0, 1}});
+  for (const sc::Vec3& x : xs) pts.push_back({x, n});
   sv::RenderOptions o;  // the defaults of --points: 4 samples a point
   o.threads = 2;
   return sv::irradiance_at(s, caster, sol, pts, o);
@@ -344,4 +345,32 @@ TEST(Glazing, PortalsSplitTheSkyWithoutBias) {
       }
       EXPECT_NEAR(sum / samples / exact, 1, 0.01) << k << " " << n.x << " " << n.y << " " << n.z;
     }
+}
+
+// The daylight factor's parts at points facing the window of a grey room under an
+// overcast sky with a ground: the sky seen directly and the ground seen directly, each its
+// quadrature over the opening's directions above and below the horizon (sky_radiance gives
+// the ground's radiance below it) within 1% at the defaults, as above; their sum is the
+// direct light to rounding, and the walls' interreflection comes on top (indirect > 0).
+TEST(Glazing, TheDaylightFactorSplitsIntoTheSkysTheGroundsAndTheReflectedLight) {
+  sc::SceneDescription d = black_room(false, true, true, true);
+  d.materials[0].reflectance = {0.5, 0.5, 0.5};
+  sc::Light sky = qmcrad::test::sky(sc::Light::SkyModel::Overcast, 10000);
+  sky.ground = (0.2 * 10000 / pi) * sc::Color{1, 1, 1};
+  d.light_sources = {sky};
+  const sc::Scene s(std::move(d));
+  const std::vector<sc::Vec3> xs = {{1.0, 0.0, 1.6}, {0.2, 0.5, 1.2}, {1.5, -0.3, 2.0}};
+  const sc::Vec3 n{1, 0, 0};  // facing the window
+  const std::vector<sv::PointIrradiance> e = defaults_at(s, xs, n, 1 << 16);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    // The quadrature of sky_radiance over the opening: the sky above the horizon, the ground below.
+    const double both = sky_component(s.light_sources()[0], &s.materials()[1], kWindow, xs[i], n);
+    sc::Light only_sky = s.light_sources()[0];
+    only_sky.ground = {};
+    const double sky_part = sky_component(only_sky, &s.materials()[1], kWindow, xs[i], n);
+    EXPECT_NEAR(e[i].sky.r / sky_part, 1, 0.01) << i;
+    EXPECT_NEAR(e[i].ground.r / (both - sky_part), 1, 0.01) << i;
+    EXPECT_NEAR(e[i].sky.r + e[i].ground.r, e[i].direct.r, 1e-9 * e[i].direct.r) << i;
+    EXPECT_GT(e[i].indirect.r, 0) << i;
+  }
 }

@@ -107,7 +107,7 @@ Color Estimator::reflected(const Incident& in, const ShadingPoint& p, const Colo
 // each the mean over the light samples (eq. 6's N) of its weight times its points'
 // estimates.
 Color Estimator::direct(const ShadingPoint& pt, const Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
-                        Counters& c) const {
+                        Counters& c, Color* sky, Color* ground) const {
   if (emitters_.empty()) return {};
   rule_->sample({pt.x, pt.ns, pixel, j, scratch.light}, scratch.picks);
   Color sum{};
@@ -118,6 +118,9 @@ Color Estimator::direct(const ShadingPoint& pt, const Color& rho, std::uint64_t 
     for (std::uint32_t k = pick.first; k < pick.first + pick.count; ++k)
       light = light + light_point(v, pt, rho, scratch.picks.points[k][0], scratch.picks.points[k][1], pixel * cap_ + j, k, c);
     sum = sum + pick.weight * light;
+    if (sky && emitters_.ref(pick.emitter).kind == EmitterKind::Sky) *sky = *sky + (pick.weight / o_.light_samples) * light;
+    if (ground && emitters_.ref(pick.emitter).kind == EmitterKind::Ground)
+      *ground = *ground + (pick.weight / o_.light_samples) * light;
   }
   return (1.0 / o_.light_samples) * sum;
 }
@@ -229,10 +232,12 @@ PointIrradiance Estimator::irradiance(std::uint64_t i, Vec3 x, Vec3 n, Scratch& 
   rule_->begin_pixel(i, scratch.light);
   PointIrradiance out;
   for (std::uint32_t j = 0; j < o_.spp; ++j) {
-    if (o_.direct) out.direct = out.direct + direct(pt, {1, 1, 1}, i, j, scratch, c);
+    if (o_.direct) out.direct = out.direct + direct(pt, {1, 1, 1}, i, j, scratch, c, &out.sky, &out.ground);
     if (o_.indirect && o_.gather) out.indirect = out.indirect + (1.0 / o_.gather) * gather(pt, i, j, c);
   }
   out.direct = (pi / o_.spp) * out.direct;
+  out.sky = (pi / o_.spp) * out.sky;
+  out.ground = (pi / o_.spp) * out.ground;
   out.indirect = (pi / o_.spp) * out.indirect;
   return out;
 }

@@ -86,7 +86,7 @@ class Estimator {
   scene::Color light_point(const EmitterView& v, const ShadingPoint& p, const scene::Color& rho, double u1, double u2,
                            std::uint64_t sample, std::uint32_t point, Counters& c) const;
   scene::Color direct(const ShadingPoint& pt, const scene::Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
-                      Counters& c) const;
+                      Counters& c, scene::Color* sky = nullptr, scene::Color* ground = nullptr) const;
   Sample shade(const scene::Hit& h, const scene::Color& rho, Sample smp, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
                Counters& c) const;
   // Inlined into gather() (its only caller): a call per gather ray cost 2% of the pass.

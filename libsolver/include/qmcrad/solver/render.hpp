@@ -184,6 +184,9 @@ struct IrradiancePoint {
 /// the surfaces (indirect).
 struct PointIrradiance {
   scene::Color direct, indirect;
+  /// Of direct: what the skies send (seen directly, through panes) and their grounds: the
+  /// daylight factor's sky component and the ground's part of its externally reflected one.
+  scene::Color sky, ground;
   scene::Color total() const { return direct + indirect; }
 };
 
