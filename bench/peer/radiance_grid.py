@@ -175,14 +175,15 @@ def grid_points(build, scene, grid, out, threads):
     return [tuple(float(r[k]) for k in ("x", "y", "z", "nx", "ny", "nz")) for r in rows]
 
 
-def qmcrad_grid(build, scene, points_csv, out, threads, paths, spp, gather, seed):
+def qmcrad_grid(build, scene, points_csv, out, threads, paths, spp, gather, seed, refine=None):
     """Illuminance at the grid's points (--points: numbers only, as rtrace -I gives; --grids
     would add the plan image and the table) and the seconds of both processes."""
     pre = os.path.join(build, "apps/qmcrad-preprocess/qmcrad-preprocess")
     ren = os.path.join(build, "apps/qmcrad-render/qmcrad-render")
     sol = os.path.join(out, "q.sol")
     t0 = time.perf_counter()
-    run([pre, scene, "-o", sol, "--paths", str(paths), "--threads", str(threads), "--sequence", "sobol-owen", "--seed", str(seed)])
+    run([pre, scene, "-o", sol, "--paths", str(paths), "--threads", str(threads), "--sequence", "sobol-owen", "--seed", str(seed)] +
+        (["--refine", refine] if refine else []))
     lux_csv = os.path.join(out, "q.csv")
     run([ren, scene, sol, "--points", points_csv, "-o", lux_csv, "--spp", str(spp), "--gather", str(gather), "--threads",
          str(threads), "--seed", str(seed)])
