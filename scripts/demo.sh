@@ -7,8 +7,10 @@
 # illuminance in lux, a table of lux per surface), and qmcrad-render
 # renders it (the gather pass) to out/cornell-box.png and out/cornell-box.exr. Then the
 # office lit by IES downlights with its work-plane grid (out/office-grids: lux per point,
-# a false-colour plan, the table of Emin, Emean, Emax, U0), the analytic furnace test and
-# qmcrad-seq's discrepancy table. About a minute on 2 cores.
+# a false-colour plan, the table of Emin, Emean, Emax, U0), the same office lit by a clear
+# March day in Berlin through its glazed south window (out/office-daylight.png and its
+# work plane in out/office-daylight-grids), the analytic furnace test and qmcrad-seq's
+# discrepancy table. About a minute and a half on 2 cores.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 qmcrad_install_deps
 qmcrad_build
@@ -39,6 +41,15 @@ echo "The office lit by four IES downlights: illuminance on its work plane (EN 1
 "$render_tool" "$QMCRAD_ROOT/data/scenes/office-downlights/scene.toml" "$out_dir/office-downlights.sol" \
   --grids "$QMCRAD_ROOT/out/office-grids"
 cat "$QMCRAD_ROOT/out/office-grids/grids.md"
+echo
+echo "The office by daylight: Berlin, 21 March 13:00, CIE clear sky and sun through its glazed south window:"
+"$pre_tool" "$QMCRAD_ROOT/data/scenes/office-daylight/scene.toml" -o "$out_dir/office-daylight.sol" --paths 1000000
+# Daylight is bright (the sky alone gives 15 klx): 5.5 stops down shows the room.
+"$render_tool" "$QMCRAD_ROOT/data/scenes/office-daylight/scene.toml" "$out_dir/office-daylight.sol" \
+  -o "$QMCRAD_ROOT/out/office-daylight.png" --exposure -5.5
+"$render_tool" "$QMCRAD_ROOT/data/scenes/office-daylight/scene.toml" "$out_dir/office-daylight.sol" \
+  --grids "$QMCRAD_ROOT/out/office-daylight-grids"
+cat "$QMCRAD_ROOT/out/office-daylight-grids/grids.md"
 echo
 echo "The analytic test (every surface rho = L0 = 1/2, exact L = 1) on the teapot in a box:"
 "$pre_tool" "$QMCRAD_ROOT/data/scenes/teapot-box/scene.toml" -o "$out_dir/teapot-analytic.sol" --analytic \
@@ -71,4 +82,5 @@ echo "  from $out_dir/cornell-box.sol (the solution);"
 echo "  $out_dir/cornell-box-radiance.ply (the element mesh, radiance per face and vertex: MeshLab or Blender),"
 echo "  $out_dir/cornell-box-radiance.csv, $out_dir/cornell-box-lux.csv (lux per surface) and $table;"
 echo "  $out_dir/cornell-box.glb (glTF: open it in Blender, or in the browser with"
-echo "  $QMCRAD_BUILD_DIR/apps/qmcrad-view/qmcrad-view $out_dir/cornell-box.glb, once scripts/test.sh has installed the viewer)"
+echo "  $QMCRAD_BUILD_DIR/apps/qmcrad-view/qmcrad-view $out_dir/cornell-box.glb, once scripts/test.sh has installed the viewer);"
+echo "  and $QMCRAD_ROOT/out/office-daylight.png, the office by daylight (its work plane in $QMCRAD_ROOT/out/office-daylight-grids)"

@@ -289,6 +289,29 @@ def office_downlights(out):
     return 4
 
 
+def office_daylight(out):
+    """The office lit by daylight alone: its window a clear pane (0.88), a portal; in Berlin
+    on 21 March at 13:00 local standard time, under the CIE clear sky (type 12) and its sun,
+    the window facing south; the ceiling panel dark. A work plane at desk height."""
+    folder = os.path.join(out, 'office-daylight')
+    os.makedirs(folder, exist_ok=True)
+    extra = ('\n# The panel does not emit; the window is a clear pane (0.88 at normal incidence).\n'
+             '[materials.ceiling_light]\nreflectance = [0.8, 0.8, 0.8]\n'
+             '[materials.window]\ntransmittance = 0.88\n\n'
+             '# Berlin; the window wall (z = 0) faces south.\n'
+             '[site]\nlatitude = 52.52\nlongitude = 13.405\ntime_zone = 1\nup = [0.0, 1.0, 0.0]\nnorth = [0.0, 0.0, 1.0]\n\n'
+             '[sky]\ntype = "cie"\ncie_type = 12\ndate = 2026-03-21\ntime = "13:00"\nilluminance = 15000\n'
+             'sun = true\ndirect_normal_illuminance = 70000\n\n'
+             '# The window, through which the sky is sampled.\n'
+             '[[portals]]\nname = "window"\ncorner = [1.666666667, 1.5, 0.0]\nu = [1.666666667, 0.0, 0.0]\n'
+             'v = [0.0, 1.5, 0.0]\n\n'
+             '# The work plane: 0.75 m above the floor, EN 12464-1 spacing, a 0.5 m band.\n'
+             '[[grids]]\nname = "work plane"\nsurface = "floor"\nheight = 0.75\n')
+    scene_toml(folder, '../office/office.obj', ((4.6, 1.6, 3.6), (2.2, 1.0, 0.6), 70.0, 480, 360),
+               'The office lit by a clear March day through its south window.', extra)
+    return 1
+
+
 def living_room(out):
     """An 8 x 3 x 6 m living room: sofa, tables, a television, shelves of books; windows and lamps."""
     m = Mesh()
@@ -399,6 +422,7 @@ def main():
     print('cornell-box-mirror', cornell(out, True, True))
     print('office', office(out))
     print('office-downlights', office_downlights(out))
+    print('office-daylight', office_daylight(out))
     print('living-room', living_room(out))
     print('teapot-box', teapot_box(out, teapot_data))
 

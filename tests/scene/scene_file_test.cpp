@@ -316,3 +316,26 @@ TEST(SceneFile, APerezSkyFromIlluminancesOrIrradiances) {
   expect_error("daylight/perez_night.toml", Kind::Invalid, {"perez_night.toml:9:", "needs the sun above the horizon"});
   expect_error("daylight/perez_both.toml", Kind::Invalid, {"perez_both.toml:9:", "one pair"});
 }
+
+// [sky] replaces = "Sun": Blender's sun lamp (a glTF directional light) taken out, the
+// sky's sun in its place, with the lamp's illuminance and colour where none is given.
+TEST(SceneFile, ASkysSunReplacesAFilesSunLamp) {
+  const auto file = sc::load_scene(fixture("gltf/sun_room.gltf")).scene;
+  ASSERT_EQ(file.light_sources().size(), 2u);
+  const sc::Light& lamp = file.light_sources()[0];
+  ASSERT_EQ(lamp.kind, sc::Light::Kind::Directional);
+  const sc::Scene s = sc::load_scene(fixture("daylight/blender_sun.toml")).scene;
+  std::vector<std::string> names;
+  for (const sc::Light& l : s.light_sources()) names.push_back(l.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"Lamp", "sky", "sun"}));
+  const sc::Light& sun = s.light_sources()[2];
+  EXPECT_EQ(sun.kind, sc::Light::Kind::Sun);
+  EXPECT_EQ(sun.irradiance, lamp.irradiance);
+  EXPECT_NEAR(sc::illuminance_lux(sun.irradiance), 2049, 1e-9 * 2049);
+  double alt = 0, az = 0;
+  sc::altitude_azimuth(*s.site(), -1.0 * sun.direction, alt, az);
+  EXPECT_NEAR(alt, 30.8089, 1e-3);  // Berlin, 21 March 2026, 10:00 (ASiteAndATimePlaceTheSun)
+  expect_error("daylight/replaces_unknown.toml", Kind::Invalid,
+               {"replaces_unknown.toml:18:", "replaces 'Moon': no light of that name (the scene's: Sun, Lamp)"});
+  expect_error("daylight/replaces_point.toml", Kind::Invalid, {"replaces_point.toml:18:", "not a point one"});
+}

@@ -3,9 +3,11 @@
 
 #include "qmcrad/scene/sky.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "qmcrad/scene/photometry.hpp"
 
@@ -112,6 +114,39 @@ double read_perez(const toml::table& t, const std::string& path, const Location&
   return p.direct_normal_illuminance;
 }
 
+// [sky] replaces: the lights (by name: a mesh file's, such as Blender's sun lamp, which its
+// glTF exporter writes as a directional light) that the sky's sun stands for, each a
+// directional light or a sun; their indices in the scene's lights.
+std::vector<std::size_t> replaced_lights(const toml::table& t, const std::string& path, const SceneDescription& scene) {
+  std::vector<std::size_t> out;
+  const toml::node* n = t.get("replaces");
+  if (!n) return out;
+  std::vector<const toml::node*> names;
+  if (const toml::array* a = n->as_array())
+    for (const toml::node& e : *a) names.push_back(&e);
+  else
+    names.push_back(n);
+  for (const toml::node* e : names) {
+    const std::string name = text(*e, path, "[sky] replaces");
+    std::size_t k = 0;
+    while (k < scene.light_sources.size() && scene.light_sources[k].name != name) ++k;
+    if (k == scene.light_sources.size()) {
+      std::string known;
+      for (const Light& l : scene.light_sources) known += (known.empty() ? "" : ", ") + l.name;
+      throw invalid(at(path, *e), "[sky] replaces '" + name +
+                                      "': no light of that name (the scene's: " + (known.empty() ? "none" : known) + ")");
+    }
+    const Light::Kind kind = scene.light_sources[k].kind;
+    if (kind != Light::Kind::Directional && kind != Light::Kind::Sun)
+      throw invalid(at(path, *e), "[sky] replaces '" + name + "': a sky's sun replaces a directional light, not a " +
+                                      light_kind_name(kind) + " one");
+    out.push_back(k);
+  }
+  std::sort(out.begin(), out.end());  // (erased from the last)
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 }  // namespace
 
 // [sky]: a light source named "sky" of a type (uniform, overcast, cie with cie_type), its
@@ -126,7 +161,7 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
   warn_unknown(t,
                {"type", "cie_type", "illuminance", "color", "up", "date", "time", "sun", "direct_normal_illuminance",
                 "diffuse_horizontal_illuminance", "direct_normal_irradiance", "diffuse_horizontal_irradiance",
-                "precipitable_water", "sun_diameter", "ground_reflectance"},
+                "precipitable_water", "sun_diameter", "ground_reflectance", "replaces"},
                path, "[sky]", warnings);
   const Location where = at(path, *node);
   Light l;
@@ -184,13 +219,19 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
                                      (sun ? ": no sun" : "")});
   }
   if (perez) l.irradiance = l.irradiance * hue;
+  const std::vector<std::size_t> replaced = replaced_lights(t, path, scene);
+  if (!replaced.empty() && !sun)
+    warnings.push_back({where, "[sky] replaces the scene's sun, but gives none of its own (sun = true): the scene has no sun"});
   Light s;
   if (sun && altitude > 0) {
     s.kind = Light::Kind::Sun;
     s.name = "sun";
     s.direction = -1.0 * l.sun;
-    s.irradiance = (perez ? direct_normal : lux(t, "direct_normal_illuminance", path, where, "lx on a plane facing the sun")) /
-                   kLuminousEfficacy * hue;
+    if (!perez && !t.get("direct_normal_illuminance") && !replaced.empty())
+      s.irradiance = scene.light_sources[replaced.front()].irradiance;  // the file's sun, moved to where the site puts it
+    else
+      s.irradiance = (perez ? direct_normal : lux(t, "direct_normal_illuminance", path, where, "lx on a plane facing the sun")) /
+                     kLuminousEfficacy * hue;
     if (const toml::node* n = t.get("sun_diameter")) {
       const double deg = number(*n, path, "sun_diameter");
       if (!(deg > 0 && deg <= 10)) throw invalid(at(path, *n), "[sky] sun_diameter must be in (0, 10] degrees");
@@ -203,6 +244,8 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
   if (!(rho >= 0 && rho < 1)) throw invalid(at(path, *t.get("ground_reflectance")), "[sky] ground_reflectance must be in [0, 1)");
   const Color sun_h = s.kind == Light::Kind::Sun ? std::sin(altitude * std::numbers::pi / 180) * s.irradiance : Color{};
   l.ground = (rho / std::numbers::pi) * (l.irradiance + sun_h);
+  for (auto k = replaced.rbegin(); k != replaced.rend(); ++k)
+    scene.light_sources.erase(scene.light_sources.begin() + static_cast<std::ptrdiff_t>(*k));
   scene.light_sources.push_back(l);
   if (s.kind == Light::Kind::Sun) scene.light_sources.push_back(s);
 }
