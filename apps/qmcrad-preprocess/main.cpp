@@ -7,6 +7,7 @@
 // are summed (distributed.hpp): the solution, written by rank 0 alone, is bitwise that of
 // one process. A failure on any rank ends the whole job with its exit code.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -335,7 +336,17 @@ class Preprocess {
                    "qmcrad-preprocess: note: %zu of %zu %s received no particle: their reflected radiance is 0 "
                    "(more paths, or they see no light)\n",
                    unhit, mesh() ? mesh()->size() : scene().triangle_count(), mesh() ? "elements" : "triangles");
-    if (T.back_face_hits)
+    // Light from outside the scene (a sky, a sun, a parallel light) meets the outside of a
+    // room's one-sided walls on its way in: expected there, a note; otherwise a warning.
+    const bool outside = std::any_of(scene().light_sources().begin(), scene().light_sources().end(), [](const sc::Light& l) {
+      return l.kind == sc::Light::Kind::Sky || l.kind == sc::Light::Kind::Sun || l.kind == sc::Light::Kind::Directional;
+    });
+    if (T.back_face_hits && outside)
+      std::fprintf(stderr,
+                   "qmcrad-preprocess: note: %llu particles hit the back of one-sided faces: light from outside the scene "
+                   "meets the outside of its rooms, which absorbs it (or normals are flipped)\n",
+                   static_cast<unsigned long long>(T.back_face_hits));
+    else if (T.back_face_hits)
       std::fprintf(stderr,
                    "qmcrad-preprocess: warning: %llu particles hit the back of one-sided faces (flipped normals, or light "
                    "from outside a closed room?)\n",

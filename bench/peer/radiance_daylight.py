@@ -27,9 +27,7 @@ import argparse
 import math
 import os
 import re
-import subprocess
 import sys
-import time
 
 import radiance_grid as rg
 
@@ -103,39 +101,12 @@ def main():
         f.write("label,x,y,z,nx,ny,nz\n" + "".join(f"p{i},%r,%r,%r,%r,%r,%r\n" % p for i, p in enumerate(points)))
     print(f"{len(points)} grid points of '{a.grid}' in {os.path.relpath(a.scene, ROOT)}", file=sys.stderr)
 
-    q_ladder = [tuple(int(v) for v in r.split(":")) for r in a.qmcrad_ladder.split(",")]
-    q_runs = []
-    for paths, spp, gather in q_ladder[:-1]:
-        lux, sec = rg.qmcrad_grid(a.build, a.scene, points_csv, a.out, a.threads, paths, spp, gather, 0, a.qmcrad_refine)
-        q_runs.append((sec, lux))
-        print(f"qmcrad {paths} paths, {spp} x {gather}: {sec:.2f} s, mean {sum(lux) / len(lux):.2f} lx", file=sys.stderr)
-    q_rep = [rg.qmcrad_grid(a.build, a.scene, points_csv, a.out, a.threads, *q_ladder[-1], seed + 1, a.qmcrad_refine)[0]
-             for seed in range(a.replicates)]
-    r_ladder = [int(v) for v in a.radiance_ladder.split(",")]
-    r_runs = []
-    for ad in r_ladder[:-1]:
-        lux, sec = rg.radiance_grid(a.radiance, a.out, points, a.threads, ad)
-        r_runs.append((sec, lux))
-        print(f"radiance -ad {ad}: {sec:.2f} s, mean {sum(lux) / len(lux):.2f} lx", file=sys.stderr)
-    r_rep = []
-    for _ in range(a.replicates):
-        time.sleep(1.1)  # rtrace -u+ seeds from the clock's second
-        r_rep.append(rg.radiance_grid(a.radiance, a.out, points, a.threads, r_ladder[-1])[0])
-
-    g = rg.agreement(q_rep, r_rep)
-    q_curve = [(sec, rg.rms_rel(lux, g["ref_q"])) for sec, lux in q_runs]
-    r_curve = [(sec, rg.rms_rel(lux, g["ref_r"])) for sec, lux in r_runs]
-    levels = [float(v) for v in a.levels.split(",")]
-    times = [(lv, rg.time_to(q_curve, lv), rg.time_to(r_curve, lv)) for lv in levels]
+    q_ladder, q_curve, r_ladder, r_curve, g, times = rg.compare(a, points, points_csv, a.qmcrad_refine)
     a.radiance_luminaire = "sky"
     text = rg.report(a, points, q_ladder, q_curve, r_ladder, r_curve, g, times)
     text = text.replace("; Radiance's luminaires as ies2rad's the IES file's luminous opening.",
                         "; the CIE overcast sky of gensky -c, the pane Radiance's glass.")
-    open(os.path.join(a.out, "radiance-daylight.md"), "w").write(text)
-    with open(os.path.join(a.out, "radiance-daylight.csv"), "w") as f:
-        f.write("x,y,z,qmcrad_lux,radiance_lux,qmcrad_se,radiance_se,t\n")
-        for i, p in enumerate(points):
-            f.write(f"{p[0]},{p[1]},{p[2]},{g['ref_q'][i]},{g['ref_r'][i]},{g['sd_q'][i]},{g['sd_r'][i]},{g['t'][i]}\n")
+    rg.write_outputs(a, "radiance-daylight", text, points, g)
     print(text)
 
 

@@ -292,6 +292,47 @@ def report(a, points, q_ladder, q_curve, r_ladder, r_curve, g, times):
     return "\n".join(md) + "\n"
 
 
+def compare(a, points, points_csv, refine=None):
+    """Both tools' ladders (a.qmcrad_ladder, a.radiance_ladder), each last rung run
+    a.replicates times: the agreement of the converged grids, each rung's error against its
+    own tool's, and the times to a.levels. Returns (q_ladder, q_curve, r_ladder, r_curve,
+    agreement, times)."""
+    q_ladder = [tuple(int(v) for v in r.split(":")) for r in a.qmcrad_ladder.split(",")]
+    q_runs = []
+    for paths, spp, gather in q_ladder[:-1]:
+        lux, sec = qmcrad_grid(a.build, a.scene, points_csv, a.out, a.threads, paths, spp, gather, 0, refine)
+        q_runs.append((sec, lux))
+        print(f"qmcrad {paths} paths, {spp} x {gather}: {sec:.2f} s, mean {sum(lux) / len(lux):.2f} lx", file=sys.stderr)
+    q_rep = [qmcrad_grid(a.build, a.scene, points_csv, a.out, a.threads, *q_ladder[-1], seed + 1, refine)[0]
+             for seed in range(a.replicates)]
+    r_ladder = [int(v) for v in a.radiance_ladder.split(",")]
+    r_runs = []
+    for ad in r_ladder[:-1]:
+        lux, sec = radiance_grid(a.radiance, a.out, points, a.threads, ad)
+        r_runs.append((sec, lux))
+        print(f"radiance -ad {ad}: {sec:.2f} s, mean {sum(lux) / len(lux):.2f} lx", file=sys.stderr)
+    r_rep = []
+    for _ in range(a.replicates):
+        time.sleep(1.1)  # rtrace -u+ seeds from the clock's second
+        r_rep.append(radiance_grid(a.radiance, a.out, points, a.threads, r_ladder[-1])[0])
+    g = agreement(q_rep, r_rep)
+    q_curve = [(sec, rms_rel(lux, g["ref_q"])) for sec, lux in q_runs]
+    r_curve = [(sec, rms_rel(lux, g["ref_r"])) for sec, lux in r_runs]
+    levels = [float(v) for v in a.levels.split(",")]
+    times = [(lv, time_to(q_curve, lv), time_to(r_curve, lv)) for lv in levels]
+    return q_ladder, q_curve, r_ladder, r_curve, g, times
+
+
+def write_outputs(a, stem, text, points, g):
+    """OUT/STEM.md (the report) and OUT/STEM.csv (per point both converged grids, their
+    standard errors and Welch's t)."""
+    open(os.path.join(a.out, stem + ".md"), "w").write(text)
+    with open(os.path.join(a.out, stem + ".csv"), "w") as f:
+        f.write("x,y,z,qmcrad_lux,radiance_lux,qmcrad_se,radiance_se,t\n")
+        for i, p in enumerate(points):
+            f.write(f"{p[0]},{p[1]},{p[2]},{g['ref_q'][i]},{g['ref_r'][i]},{g['sd_q'][i]},{g['sd_r'][i]},{g['t'][i]}\n")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--radiance", required=True, help="Radiance's bin directory (rtrace, oconv, ies2rad)")
@@ -326,36 +367,9 @@ def main():
         f.write("label,x,y,z,nx,ny,nz\n" + "".join(f"p{i},%r,%r,%r,%r,%r,%r\n" % p for i, p in enumerate(points)))
     print(f"{len(points)} grid points of '{a.grid}' in {os.path.relpath(a.scene, ROOT)}", file=sys.stderr)
 
-    q_ladder = [tuple(int(v) for v in r.split(":")) for r in a.qmcrad_ladder.split(",")]
-    q_runs = []
-    for paths, spp, gather in q_ladder[:-1]:
-        lux, sec = qmcrad_grid(a.build, a.scene, points_csv, a.out, a.threads, paths, spp, gather, 0)
-        q_runs.append((sec, lux))
-        print(f"qmcrad {paths} paths, {spp} x {gather}: {sec:.2f} s, mean {sum(lux) / len(lux):.2f} lx", file=sys.stderr)
-    q_rep = [qmcrad_grid(a.build, a.scene, points_csv, a.out, a.threads, *q_ladder[-1], seed + 1)[0]
-             for seed in range(a.replicates)]
-    r_ladder = [int(v) for v in a.radiance_ladder.split(",")]
-    r_runs = []
-    for ad in r_ladder[:-1]:
-        lux, sec = radiance_grid(a.radiance, a.out, points, a.threads, ad)
-        r_runs.append((sec, lux))
-        print(f"radiance -ad {ad}: {sec:.2f} s, mean {sum(lux) / len(lux):.2f} lx", file=sys.stderr)
-    r_rep = []
-    for _ in range(a.replicates):
-        time.sleep(1.1)  # rtrace -u+ seeds from the clock's second
-        r_rep.append(radiance_grid(a.radiance, a.out, points, a.threads, r_ladder[-1])[0])
-
-    g = agreement(q_rep, r_rep)
-    q_curve = [(sec, rms_rel(lux, g["ref_q"])) for sec, lux in q_runs]
-    r_curve = [(sec, rms_rel(lux, g["ref_r"])) for sec, lux in r_runs]
-    levels = [float(v) for v in a.levels.split(",")]
-    times = [(lv, time_to(q_curve, lv), time_to(r_curve, lv)) for lv in levels]
+    q_ladder, q_curve, r_ladder, r_curve, g, times = compare(a, points, points_csv)
     text = report(a, points, q_ladder, q_curve, r_ladder, r_curve, g, times)
-    open(os.path.join(a.out, "radiance-grid.md"), "w").write(text)
-    with open(os.path.join(a.out, "radiance-grid.csv"), "w") as f:
-        f.write("x,y,z,qmcrad_lux,radiance_lux,qmcrad_se,radiance_se,t\n")
-        for i, p in enumerate(points):
-            f.write(f"{p[0]},{p[1]},{p[2]},{g['ref_q'][i]},{g['ref_r'][i]},{g['sd_q'][i]},{g['sd_r'][i]},{g['t'][i]}\n")
+    write_outputs(a, "radiance-grid", text, points, g)
     print(text)
 
 

@@ -45,6 +45,30 @@ sc::Vec3 dir(double zenith, double azimuth) {  // z up
   return {std::sin(zenith) * std::cos(azimuth), std::sin(zenith) * std::sin(azimuth), std::cos(zenith)};
 }
 
+// Sky light l as a Scene makes it (its sky_scale derived), over a triangle.
+sc::Light derived(const sc::Light& l) {
+  sc::SceneDescription d;
+  d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  d.triangles = {{0, 1, 2}};
+  d.triangle_material = {0};
+  d.materials = {sc::Material{}};
+  d.light_sources = {l};
+  return sc::Scene(std::move(d)).light_sources()[0];
+}
+
+// The sky's irradiance on a horizontal plane by nz x na midpoints in zenith angle and
+// azimuth (not in cos Z: another rule than the one that normalised it).
+double horizontal_irradiance(const sc::Light& l, int nz, int na) {
+  double sum = 0;
+  for (int i = 0; i < nz; ++i) {
+    const double Z = (i + 0.5) / nz * pi / 2;
+    double row = 0;
+    for (int j = 0; j < na; ++j) row += sc::sky_radiance(l, dir(Z, 2 * pi * (j + 0.5) / na)).r;
+    sum += row * std::cos(Z) * std::sin(Z);
+  }
+  return sum * (pi / 2 / nz) * (2 * pi / na);
+}
+
 sc::Light cie(int type, double sun_zenith) {
   sc::Light l;
   l.kind = sc::Light::Kind::Sky;
@@ -53,13 +77,7 @@ sc::Light cie(int type, double sun_zenith) {
   l.direction = {0, 0, 1};
   l.sun = dir(sun_zenith, 0.7);
   l.irradiance = {100, 100, 100};
-  sc::SceneDescription d;
-  d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  d.triangles = {{0, 1, 2}};
-  d.triangle_material = {0};
-  d.materials = {sc::Material{}};
-  d.light_sources = {l};
-  return sc::Scene(std::move(d)).light_sources()[0];  // with its sky_scale derived
+  return derived(l);
 }
 
 }  // namespace
@@ -98,16 +116,7 @@ TEST(Sky, EveryCieTypeIsTheStandardsFormula) {
 TEST(Sky, ACieSkyBringsItsHorizontalIrradiance) {
   for (const int t : {1, 7, 12, 15})
     for (const double zs : {0.3, 1.2}) {
-      const sc::Light l = cie(t, zs);
-      constexpr int nz = 2000, na = 4000;
-      double sum = 0;
-      for (int i = 0; i < nz; ++i) {
-        const double Z = (i + 0.5) / nz * pi / 2;
-        double row = 0;
-        for (int j = 0; j < na; ++j) row += sc::sky_radiance(l, dir(Z, 2 * pi * (j + 0.5) / na)).r;
-        sum += row * std::cos(Z) * std::sin(Z);
-      }
-      EXPECT_NEAR(sum * (pi / 2 / nz) * (2 * pi / na) / 100, 1, 2e-5) << t << " " << zs;
+      EXPECT_NEAR(horizontal_irradiance(cie(t, zs), 2000, 4000) / 100, 1, 2e-5) << t << " " << zs;
     }
 }
 
@@ -128,14 +137,7 @@ sc::Light perez(const sc::PerezSky& p, double sun_zenith) {
   sc::Light l = cie(5, sun_zenith);
   l.sky_model = sc::Light::SkyModel::Perez;
   l.perez = p.coefficients;
-  l.irradiance = {100, 100, 100};
-  sc::SceneDescription d;
-  d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  d.triangles = {{0, 1, 2}};
-  d.triangle_material = {0};
-  d.materials = {sc::Material{}};
-  d.light_sources = {l};
-  return sc::Scene(std::move(d)).light_sources()[0];
+  return derived(l);
 }
 
 }  // namespace
@@ -209,15 +211,7 @@ TEST(Sky, APerezSkyIsTheModelsLuminanceAndBringsItsIrradiance) {
                     1e-12)
             << zenith << " " << i << " " << j;
       }
-    constexpr int nz = 1000, na = 2000;
-    double sum = 0;
-    for (int i = 0; i < nz; ++i) {
-      const double Z = (i + 0.5) / nz * pi / 2;
-      double row = 0;
-      for (int j = 0; j < na; ++j) row += sc::sky_radiance(l, dir(Z, 2 * pi * (j + 0.5) / na)).r;
-      sum += row * std::cos(Z) * std::sin(Z);
-    }
-    EXPECT_NEAR(sum * (pi / 2 / nz) * (2 * pi / na) / 100, 1, 2e-5) << zenith;
+    EXPECT_NEAR(horizontal_irradiance(l, 1000, 2000) / 100, 1, 2e-5) << zenith;
     const sc::SkyShape f = sc::sky_shape_of(l);
     for (int i = 0; i < 40; ++i)
       for (int j = 0; j < 40; ++j) {

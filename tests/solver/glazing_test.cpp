@@ -140,12 +140,7 @@ TEST(Glazing, EyeRaysSeeThroughAPaneAttenuated) {
   const sc::Scene s(std::move(d));
   const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 1 << 10, 2, 2, sv::Termination::Truncated);
   const sc::RayCaster caster(s);
-  sc::Camera cam;
-  cam.eye = {0, 0, 0};
-  cam.look_at = {0, 0, 1};
-  cam.up = {0, 1, 0};
-  cam.fov_y = 90;
-  cam.width = cam.height = 64;
+  const sc::Camera cam = qmcrad::test::looking_up({0, 0, 0}, 90, 64);
   sv::RenderOptions o;
   o.spp = 16;
   o.threads = 2;

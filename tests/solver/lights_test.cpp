@@ -384,12 +384,7 @@ TEST(Lights, EyeRaysThatEscapeSeeTheSky) {
   sc::Scene s(std::move(s_d));
   const sv::Solution sol = trace(s, 1 << 10, 4, sv::Termination::Truncated);
   const sc::RayCaster caster(s);
-  sc::Camera cam;
-  cam.eye = {0, 0, 1};
-  cam.look_at = {0, 0, 2};
-  cam.up = {0, 1, 0};
-  cam.fov_y = 60;
-  cam.width = cam.height = 8;
+  const sc::Camera cam = qmcrad::test::looking_up({0, 0, 1}, 60, 8);
   sv::RenderOptions o;
   o.spp = 1;
   const sv::RenderedImage img = sv::render(s, caster, sol, cam, o);

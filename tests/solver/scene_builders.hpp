@@ -62,6 +62,17 @@ inline scene::SceneDescription closed_room(int n, double rho) {
   return s;
 }
 
+// A camera at eye looking up (+z), of field fov (degrees), size x size pixels.
+inline scene::Camera looking_up(scene::Vec3 eye, double fov, std::uint32_t size) {
+  scene::Camera cam;
+  cam.eye = eye;
+  cam.look_at = eye + scene::Vec3{0, 0, 1};
+  cam.up = {0, 1, 0};
+  cam.fov_y = fov;
+  cam.width = cam.height = size;
+  return cam;
+}
+
 // A sky over +z of horizontal illuminance e_h in every channel, of the model's luminance.
 inline scene::Light sky(scene::Light::SkyModel model, double e_h) {
   scene::Light l;
