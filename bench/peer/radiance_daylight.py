@@ -1,18 +1,28 @@
 #!/usr/bin/env python3
 """qmcrad against Radiance on a daylit work plane, in one run.
 
-    bench/peer/radiance_daylight.py --radiance BIN [--build build] [--scene bench/scenes/daylit-room/scene.toml]
-                                    [--out out/radiance-daylight] [--threads 2] [--levels 0.01,0.005]
-                                    [--replicates 4] [--qmcrad-ladder ...] [--radiance-ladder ...]
+    bench/peer/radiance_daylight.py --radiance BIN [--sky overcast|clear|perez] [--build build]
+                                    [--scene bench/scenes/daylit-room/scene.toml] [--out out/radiance-daylight]
+                                    [--threads 2] [--levels 0.01,0.005] [--replicates 4]
+                                    [--qmcrad-ladder ...] [--radiance-ladder ...]
 
 The side-lit room of bench/scenes/daylit-room (a clear pane of 0.88 in its south window,
-walls 0.5, floor 0.3, ceiling 0.7) under the CIE overcast sky of 10 klx with a ground of
-reflectance 0.2. Radiance (bench/peer/build_radiance.sh SRC builds rtrace, oconv and
-gensky; give its bin/ as BIN) gets the same room: each face a polygon of a `plastic` of its
+walls 0.5, floor 0.3, ceiling 0.7) with a ground of reflectance 0.2, under one of three
+skies (--sky), the sun, where there is one, at --sun-altitude and --sun-azimuth (given to
+both tools: Radiance's -ang, the scene file's [sky] altitude and azimuth):
+  - overcast: the CIE overcast sky of 10 klx, `gensky -c -B`;
+  - clear: the CIE clear sky (qmcrad's CIE type 12 is gensky's +s formula) of 15 klx and
+    a sun of 70 klx, `gensky +s -B -R` (gensky's sun is a 0.5 degree disc whose radiance it
+    sets from -R over a solid angle of 6e-5 sr: qmcrad's sun_diameter 0.5 with the direct
+    normal illuminance of that radiance over the disc's own 5.98e-5 sr);
+  - perez: the Perez sky of 600 W/m^2 direct normal and 120 W/m^2 diffuse horizontal,
+    `gendaylit -W` (with -ang gendaylit takes the Earth's distance of 1 January: the
+    scene file gets that date).
+Radiance (bench/peer/build_radiance.sh SRC builds rtrace, oconv, gensky and gendaylit;
+give its bin/ as BIN) gets the same room: each face a polygon of a `plastic` of its
 reflectance, the pane Radiance's `glass` of the transmissivity that gives 0.88 at normal
-incidence (its own formula: the model qmcrad's glass is, docs/DAYLIGHT.md), and
-`gensky -c -B` of the same diffuse horizontal irradiance with its ground glow (gensky's
--g 0.2). Both read the grid's points (qmcrad by --points at its defaults for the sky, the
+incidence (its own formula: the model qmcrad's glass is, docs/DAYLIGHT.md), and the sky's
+glow with its ground glow. Both read the grid's points (qmcrad by --points at its defaults for the sky, the
 window a portal; Radiance by rtrace -I -aa 0 -ab 16: a pure Monte Carlo estimate, as
 radiance_grid.py explains). The sky reaches a point only through the window: Radiance
 finds it by its ambient samples, qmcrad by the portal.
@@ -24,10 +34,14 @@ OUT/radiance-daylight.md and .csv.
 """
 
 import argparse
+import json
 import math
 import os
 import re
 import sys
+
+import subprocess
+import tomllib
 
 import radiance_grid as rg
 
@@ -43,15 +57,53 @@ def transmissivity(tn, n=1.52):
     return 2 * tn / (a + math.sqrt(a * a + 4 * r0 * r0 * tn * tn))
 
 
-def write_radiance(scene_path, out, bin_dir):
+SOLID_5E_5 = 6e-5  # gensky's solid angle of its sun in -R
+
+
+def disc(diameter_deg):
+    """The solid angle of a disc of that angular diameter."""
+    return 2 * math.pi * (1 - math.cos(math.radians(diameter_deg / 2)))
+
+
+def sky_variant(a, out):
+    """The bench's scene file with its [sky] replaced by --sky's (and a [site] for the
+    sun's frame: z up, north +y, as Radiance's); returns its path and the Radiance sky."""
+    base = open(a.scene).read()
+    lines, keep, skip = base.splitlines(), [], False
+    for line in lines:
+        if line.strip().startswith("["):
+            skip = line.strip() == "[sky]"
+        if not skip:
+            keep.append(line)
+    text = "\n".join(keep).replace('file = "room.obj"', 'file = "%s"' % os.path.join(os.path.dirname(os.path.abspath(a.scene)), "room.obj"))
+    alt, az = a.sun_altitude, a.sun_azimuth
+    site = '\n[site]\nlatitude = 52.52\nlongitude = 13.405\ntime_zone = 1\nup = [0, 0, 1]\nnorth = [0, 1, 0]\n'
+    ang = ["-ang", repr(alt), repr(az - 180)]  # Radiance's azimuth: degrees west of south
+    if a.sky == "overcast":
+        sky = '\n[sky]\ntype = "overcast"\nilluminance = 10000\nup = [0, 0, 1]\nground_reflectance = 0.2\n'
+        rad = ["gensky", "3", "21", "12", "-c", "-B", repr(10000 / rg.EFFICACY), "-g", "0.2"]
+        site = ""
+    elif a.sky == "clear":
+        horizontal = 70000 * math.sin(math.radians(alt)) / rg.EFFICACY  # gensky -R, W/m^2
+        e_dn = horizontal / (SOLID_5E_5 * math.sin(math.radians(alt))) * disc(0.5) * rg.EFFICACY
+        sky = ('\n[sky]\ntype = "cie"\ncie_type = 12\naltitude = %r\nazimuth = %r\nilluminance = 15000\nsun = true\n'
+               'direct_normal_illuminance = %r\nsun_diameter = 0.5\nground_reflectance = 0.2\n' % (alt, az, e_dn))
+        rad = ["gensky"] + ang + ["+s", "-B", repr(15000 / rg.EFFICACY), "-R", repr(horizontal), "-g", "0.2"]
+    else:
+        sky = ('\n[sky]\ntype = "perez"\ndate = 2026-01-01\naltitude = %r\nazimuth = %r\ndirect_normal_irradiance = 600\n'
+               'diffuse_horizontal_irradiance = 120\nground_reflectance = 0.2\n' % (alt, az))
+        rad = ["gendaylit"] + ang + ["-W", "600", "120", "-g", "0.2"]
+    path = os.path.join(out, "scene-%s.toml" % a.sky)
+    open(path, "w").write(text + "\n" + site + sky)
+    return path, rad
+
+
+def write_radiance(scene_path, out, bin_dir, generator):
     """scene.rad (radiance_grid's polygons, the glass materials as Radiance's glass) and
-    lights.rad (gensky's overcast sky and its ground); returns the scene file's table."""
+    lights.rad (the generator's sky, its sun and its ground); returns the scene file's table."""
     scene, emits = rg.scene_to_radiance(scene_path, out)
-    if emits:
-        sys.exit("radiance_daylight: the scene has emissive materials; compare the sky alone")
-    sky = scene.get("sky", {})
-    if sky.get("type") != "overcast" or scene.get("lights"):
-        sys.exit("radiance_daylight: the scene's light must be one [sky] of type overcast (gensky -c)")
+    if emits or scene.get("lights"):
+        sys.exit("radiance_daylight: the scene must be lit by its [sky] alone")
     rad = open(os.path.join(out, "scene.rad")).read()
     for name, m in scene.get("materials", {}).items():
         if "transmittance" not in m:
@@ -63,18 +115,45 @@ def write_radiance(scene_path, out, bin_dir):
         rad = re.sub(r"void plastic m_%s\n0\n0\n5 [^\n]*\n" % re.escape(ident),
                      "void glass m_%s\n0\n0\n4 %r %r %r %r\n" % (ident, t[0], t[1], t[2], m.get("ior", 1.52)), rad)
     open(os.path.join(out, "scene.rad"), "w").write(rad)
-    e_h = float(sky["illuminance"])
-    ground = float(sky.get("ground_reflectance", 0))
-    text = rg.run([os.path.join(bin_dir, "gensky"), "3", "21", "12", "-c", "-B", repr(e_h / rg.EFFICACY), "-g", repr(ground)])
+    text = rg.run([os.path.join(bin_dir, generator[0])] + generator[1:])
     text += ("\nskyfunc glow sky_glow\n0\n0\n4 1 1 1 0\n\nsky_glow source sky\n0\n0\n4 0 0 1 180\n\n"
              "skyfunc glow ground_glow\n0\n0\n4 1 1 1 0\n\nground_glow source ground\n0\n0\n4 0 0 -1 180\n")
     open(os.path.join(out, "lights.rad"), "w").write(text)
     return scene
 
 
+def sc_perez_diffuse(a, sky):
+    """The Perez sky's diffuse horizontal illuminance as qmcrad takes it (its --json sky)."""
+    pre = os.path.join(a.build, "apps/qmcrad-preprocess/qmcrad-preprocess")
+    out = rg.run([pre, a.scene, "-o", os.path.join(a.out, "probe-json.sol"), "--paths", "1000", "--json"])
+    for light in json.loads(out)["lights"]:
+        if light.get("name") == "sky":
+            return float(light["illuminance_lux"])
+    sys.exit("radiance_daylight: no sky in qmcrad-preprocess --json")
+
+
+def radiance_sky_horizontal(bin_dir, out):
+    """The illuminance Radiance's sky alone (no sun, no room) brings to an unobstructed
+    horizontal plane (rtrace -I -ab 1 -ad 65536: its sky's own normalisation shows)."""
+    text = open(os.path.join(out, "lights.rad")).read()
+    if "void light solar" in text:
+        text = text[:text.index("void light solar")] + text[text.index("void brightfunc skyfunc"):]
+    open(os.path.join(out, "skyonly.rad"), "w").write(text)
+    env = dict(os.environ, RAYPATH=".:" + os.path.join(os.path.dirname(bin_dir), "lib"))
+    with open(os.path.join(out, "skyonly.oct"), "wb") as f:
+        subprocess.run([os.path.join(bin_dir, "oconv"), "skyonly.rad"], cwd=out, env=env, stdout=f, check=True)
+    res = rg.run([os.path.join(bin_dir, "rtrace"), "-h", "-I", "-ab", "1", "-ad", "65536", "-aa", "0", "-as", "0", "skyonly.oct"],
+                 cwd=out, stdin="0 0 0 0 0 1\n", env=env)
+    r, g, b = (float(v) for v in res.split()[:3])
+    return rg.EFFICACY * (rg.Y[0] * r + rg.Y[1] * g + rg.Y[2] * b)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--radiance", required=True, help="Radiance's bin directory (rtrace, oconv, gensky)")
+    ap.add_argument("--radiance", required=True, help="Radiance's bin directory (rtrace, oconv, gensky, gendaylit)")
+    ap.add_argument("--sky", choices=("overcast", "clear", "perez"), default="overcast")
+    ap.add_argument("--sun-altitude", type=float, default=37.7, help="degrees (default: Berlin, 21 March, noon)")
+    ap.add_argument("--sun-azimuth", type=float, default=180.0, help="degrees clockwise from north")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--scene", default=os.path.join(ROOT, "bench/scenes/daylit-room/scene.toml"))
     ap.add_argument("--grid", default="work plane")
@@ -94,7 +173,8 @@ def main():
     if a.replicates < 3:
         sys.exit("radiance_daylight: --replicates must be at least 3 (the noise per point comes from them)")
     os.makedirs(a.out, exist_ok=True)
-    write_radiance(a.scene, a.out, a.radiance)
+    a.scene, generator = sky_variant(a, a.out)
+    write_radiance(a.scene, a.out, a.radiance, generator)
     points = rg.grid_points(a.build, a.scene, a.grid, a.out, a.threads)
     points_csv = os.path.join(a.out, "points.csv")
     with open(points_csv, "w") as f:
@@ -105,8 +185,15 @@ def main():
     a.radiance_luminaire = "sky"
     text = rg.report(a, points, q_ladder, q_curve, r_ladder, r_curve, g, times)
     text = text.replace("; Radiance's luminaires as ies2rad's the IES file's luminous opening.",
-                        "; the CIE overcast sky of gensky -c, the pane Radiance's glass.")
-    rg.write_outputs(a, "radiance-daylight", text, points, g)
+                        "; the %s sky of %s, the pane Radiance's glass." % (a.sky, " ".join(generator)))
+    asked = {"overcast": 10000.0, "clear": 15000.0}.get(a.sky)
+    if asked is None:  # Perez: the diffuse illuminance of the efficacy model
+        sky = tomllib.load(open(a.scene, "rb"))["sky"]
+        asked = sc_perez_diffuse(a, sky)
+    own = radiance_sky_horizontal(a.radiance, a.out)
+    text += (f"\nThe sky alone on an unobstructed horizontal plane: {asked:.1f} lx in qmcrad (what the scene asks), "
+             f"{own:.1f} lx in Radiance ({100 * (own / asked - 1):+.2f} %: its own normalisation of the sky).\n")
+    rg.write_outputs(a, "radiance-daylight-" + a.sky, text, points, g)
     print(text)
 
 

@@ -59,6 +59,7 @@ json lights(const scene::Scene& scene) {
                   {"count", l.count},
                   {"flux_w", {l.flux.r, l.flux.g, l.flux.b}},
                   {"lumens", scene::kLuminousEfficacy * scene::luma(l.flux)}};
+    if (l.illuminance_lux > 0) entry["illuminance_lux"] = l.illuminance_lux;
     if (l.placed) {
       entry["altitude_deg"] = l.altitude_deg;
       entry["azimuth_deg"] = l.azimuth_deg;

@@ -215,6 +215,12 @@ TEST(SceneFile, ASiteAndATimePlaceTheSun) {
   const sc::Scene one = sc::load_scene(fixture("daylight/clear_datetime.toml")).scene;
   ASSERT_EQ(one.light_sources().size(), 2u);
   EXPECT_EQ(one.light_sources()[1].direction, sun.direction);
+  // The sun's position given instead of the time (as Radiance's -ang): the same sun, to
+  // the angles' 4 decimals (1e-6 rad).
+  const sc::Scene angles = sc::load_scene(fixture("daylight/clear_angles.toml")).scene;
+  ASSERT_EQ(angles.light_sources().size(), 2u);
+  EXPECT_NEAR(sc::length(angles.light_sources()[1].direction - sun.direction), 0, 2e-6);
+  expect_error("daylight/clear_altitude_only.toml", Kind::Invalid, {"clear_altitude_only.toml:8:", "both altitude and azimuth"});
   // The ground: 0.2 (15000 + 70000 sin 30.809) / pi lx per sr.
   EXPECT_NEAR(sc::illuminance_lux(s.light_sources()[0].ground) * M_PI / 0.2, 15000 + 70000 * std::sin(30.8089 * M_PI / 180), 2);
 }

@@ -1,5 +1,7 @@
 // The tools' list of a scene's lights, from the emitters both passes use.
 
+#include "qmcrad/scene/photometry.hpp"
+
 #include "emitters.hpp"
 
 namespace qmcrad::solver {
@@ -21,6 +23,8 @@ std::vector<LightSummary> light_summary(const scene::Scene& scene) {
       continue;
     }
     LightSummary entry{scene::light_kind_name(l.kind), l.name, 1, emitters.flux(k)};
+    if (l.kind == scene::Light::Kind::Sky || l.kind == scene::Light::Kind::Sun || l.kind == scene::Light::Kind::Directional)
+      entry.illuminance_lux = scene::illuminance_lux(l.irradiance);
     if (l.kind == scene::Light::Kind::Sun && scene.site()) {
       entry.placed = true;
       scene::altitude_azimuth(*scene.site(), -1.0 * l.direction, entry.altitude_deg, entry.azimuth_deg);

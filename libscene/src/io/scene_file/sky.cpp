@@ -114,6 +114,34 @@ double read_perez(const toml::table& t, const std::string& path, const Location&
   return p.direct_normal_illuminance;
 }
 
+// [sky]'s sun position: from date and time at the site, or given (altitude and azimuth,
+// degrees, the azimuth clockwise from north), as Radiance's -ang takes it; a Perez sky
+// still needs the date (the Earth's distance from the sun), read into when.
+SunPosition read_sun_position(const toml::table& t, const std::string& path, const Location& where, const Site& site, bool perez,
+                              LocalTime& when) {
+  const bool given = t.get("altitude") || t.get("azimuth");
+  if (given && (!t.get("altitude") || !t.get("azimuth")))
+    throw invalid(where, "[sky]: the sun's position given needs both altitude and azimuth (degrees)");
+  const toml::node* date = t.get("date");
+  if (!given && (!date || (!date->is_date_time() && !t.get("time"))))
+    throw invalid(where,
+                  "[sky]: the sun's position needs a date and a time (local standard time of [site] time_zone), "
+                  "or its altitude and azimuth");
+  if (given && perez && !date) throw invalid(where, "[sky]: a Perez sky needs a date (the Earth's distance from the sun)");
+  if (date) read_date(*date, path, when);  // a date-time holds the time as well
+  if (date && !date->is_date_time() && t.get("time")) when.hours = read_time(*t.get("time"), path);
+  SunPosition p;
+  if (given) {
+    p.altitude_deg = number(*t.get("altitude"), path, "altitude");
+    p.azimuth_deg = number(*t.get("azimuth"), path, "azimuth");
+    if (!(p.altitude_deg >= -90 && p.altitude_deg <= 90))
+      throw invalid(at(path, *t.get("altitude")), "[sky] altitude must be in [-90, 90] degrees");
+  } else {
+    p = sun_position(site, when);
+  }
+  return p;
+}
+
 // [sky] replaces: the lights (by name: a mesh file's, such as Blender's sun lamp, which its
 // glTF exporter writes as a directional light) that the sky's sun stands for, each a
 // directional light or a sun; their indices in the scene's lights.
@@ -161,7 +189,7 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
   warn_unknown(t,
                {"type", "cie_type", "illuminance", "color", "up", "date", "time", "sun", "direct_normal_illuminance",
                 "diffuse_horizontal_illuminance", "direct_normal_irradiance", "diffuse_horizontal_irradiance",
-                "precipitable_water", "sun_diameter", "ground_reflectance", "replaces"},
+                "precipitable_water", "sun_diameter", "ground_reflectance", "replaces", "altitude", "azimuth"},
                path, "[sky]", warnings);
   const Location where = at(path, *node);
   Light l;
@@ -204,13 +232,8 @@ void read_sky(const toml::table& root, const std::string& path, Diagnostics& war
   double altitude = 90, direct_normal = 0;
   if (placed) {
     if (!scene.site) throw invalid(where, "[sky]: the sun's position needs a [site] (latitude, longitude, time_zone)");
-    const toml::node* date = t.get("date");
-    if (!date || (!date->is_date_time() && !t.get("time")))
-      throw invalid(where, "[sky]: the sun's position needs a date and a time (local standard time of [site] time_zone)");
     LocalTime when;
-    read_date(*date, path, when);  // a date-time holds the time as well
-    if (!date->is_date_time()) when.hours = read_time(*t.get("time"), path);
-    const SunPosition p = sun_position(*scene.site, when);
+    const SunPosition p = read_sun_position(t, path, where, *scene.site, perez, when);
     altitude = p.altitude_deg;
     if (perez) direct_normal = read_perez(t, path, where, when, altitude, l, sun);
     l.sun = sky_direction(*scene.site, p.altitude_deg, p.azimuth_deg);

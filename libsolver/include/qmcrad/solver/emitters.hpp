@@ -54,6 +54,9 @@ struct LightSummary {
   /// the scene has a site.
   bool placed = false;
   double altitude_deg = 0, azimuth_deg = 0;
+  /// A sky's illuminance on an unobstructed horizontal plane, a directional light's or a
+  /// sun's on a plane facing it (lx; 0 for the others).
+  double illuminance_lux = 0;
 };
 std::vector<LightSummary> light_summary(const scene::Scene& scene);
 
