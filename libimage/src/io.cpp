@@ -141,6 +141,15 @@ void write_image(const Image& linear, const std::string& path, const WriteOption
   for (const auto& [k, v] : o.metadata) p.attributes.emplace_back("qmcrad:" + k, v);
   if (display) p.attributes.emplace_back("oiio:ColorSpace", "sRGB");
   const detail::OiioBackend& backend = backend_for(path);
+  // A target that is there and not a regular file (/dev/null, a FIFO) is written in place:
+  // a rename would replace the device with a file.
+  std::error_code st;
+  const auto status = std::filesystem::status(path, st);
+  if (!st && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status)) {
+    if (const std::string e = backend.write(path, p); !e.empty()) throw ImageError(path + ": " + e);
+    return;
+  }
   // Atomic: write beside the target, then rename.
   const std::string tmp = path + ".tmp" + ext;
   if (const std::string e = backend.write(tmp, p); !e.empty()) {

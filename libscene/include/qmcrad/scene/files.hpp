@@ -17,7 +17,9 @@ class WriteError : public std::runtime_error {
 };
 
 /// Bytes go to PATH.tmp; commit() renames it over PATH. Destroyed without commit(), the
-/// temporary is removed. Throws WriteError.
+/// temporary is removed. A PATH that is there and not a regular file (/dev/null, a FIFO,
+/// /dev/stdout) is written to directly: a rename would replace the device with a file.
+/// Throws WriteError.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -30,7 +32,7 @@ class AtomicFile {
   const std::string& path() const { return path_; }
 
  private:
-  std::string path_, tmp_;
+  std::string path_, tmp_;  // tmp_ empty: written directly
   std::ofstream out_;
   bool committed_ = false;
 };
