@@ -123,18 +123,16 @@ TEST(Glazing, APaneReflectsTransmitsAndAbsorbsWhatArrives) {
   }
 }
 
-// The gather pass's rays at a pane choose its reflection or its transmission by their
-// mean weights, each carrying its weight over its probability: in the mean the pane's R
-// and T. A camera under a pane looks up at a uniform sky: each pixel is L T(mu) (the
-// reflection looks down, at nothing). Over 64 x 64 pixels of 16 samples each the mean is
-// within its standard error of the exact mean (a sample is L T / p_T with probability p_T
-// = 0.92, else 0: a spread of 0.3 of the mean, 0.12% over 65536 samples; measured 0.12%
-// off): 0.5% is 4 of them, and a choice that forgot its weight is 8% off. The pane is two
-// triangles: rays through their shared edge cross it (a pane is two-sided, which the ray
-// caster's edge rule for one-sided faces must know: it once lost them, 0.5% here).
-TEST(Glazing, EyeRaysSeeThroughAPaneAttenuated) {
-  sc::SceneDescription d = qmcrad::test::floor_scene(0.01, 1, 0);
-  for (sc::Vec3& v : d.vertices) v = v + sc::Vec3{0, 0, -50};
+// The eye at a pane follows its transmission and adds its reflection at once. A camera
+// between an emitting floor (radiance 5, reflectance 0) and a pane looks up at a uniform
+// sky: each sample is L T(mu) + 5 R(mu) exactly, with no choice and so no noise; the
+// image's mean differs from that at the pixels' centres only by T's and R's curvature
+// across a pixel (measured 5e-6): 5e-5. Without the pane's reflection the mean would be
+// 2% low.
+TEST(Glazing, EyeRaysSeeThroughAPaneAndItsReflection) {
+  sc::SceneDescription d = qmcrad::test::floor_scene(400, 1, 0);
+  for (sc::Vec3& v : d.vertices) v = v + sc::Vec3{0, 0, -1};
+  d.materials[0].emission = {5, 5, 5};
   add_pane(d, 400, 1);
   d.light_sources = {qmcrad::test::sky(sc::Light::SkyModel::Uniform, 100)};
   const sc::Scene s(std::move(d));
@@ -149,12 +147,11 @@ TEST(Glazing, EyeRaysSeeThroughAPaneAttenuated) {
   for (std::uint32_t y = 0; y < cam.height; ++y)
     for (std::uint32_t x = 0; x < cam.width; ++x) {
       mean += static_cast<double>(img.rgb[3 * (y * cam.width + x)]);
-      // The pixel's centre ray (the 16 samples spread over it: T varies by 1e-3 across one).
       const double px = (2 * (x + 0.5) / cam.width - 1), py = (1 - 2 * (y + 0.5) / cam.height);
-      const double mu = 1 / std::sqrt(1 + px * px + py * py);
-      exact += 100 / pi * sc::pane(s.materials()[1], mu).transmitted.r;
+      const sc::PaneWeights w = sc::pane(s.materials()[1], 1 / std::sqrt(1 + px * px + py * py));
+      exact += 100 / pi * w.transmitted.r + 5 * w.reflected.r;
     }
-  EXPECT_NEAR(mean / exact, 1, 0.005);
+  EXPECT_NEAR(mean / exact, 1, 5e-5);
 }
 
 namespace {

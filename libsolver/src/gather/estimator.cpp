@@ -172,18 +172,49 @@ Sample Estimator::eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::ui
     const scene::Hit h = caster_.intersect(ray);
     if (!h.hit()) {
       // Irradiance: no surface, no value (the background lights surfaces, through gathers).
-      if (!o_.irradiance) smp.escaped = smp.weight * (o_.background + escaped(ray.direction));
+      if (!o_.irradiance) smp.escaped = smp.escaped + smp.weight * (o_.background + escaped(ray.direction));
       return smp;
     }
     const scene::Response r =
         scene::respond(s_, h.triangle, h.back_face, h.u, h.v, scene::dot(ray.direction, h.normal) / scene::length(ray.direction));
     if (r.lobes.has(scene::Lobes::kDiffuse)) return shade(h, r.diffuse, smp, pixel, j, scratch, c);
+    // A pane the eye sees: its transmission followed (the sample's weight times T) and its
+    // reflection added at once (reflection_seen), not a choice between them, whose rare
+    // reflections would speckle a window. Irradiance: the surface behind it, its own.
+    if (r.lobes.has(scene::Lobes::kSpecular) && r.lobes.has(scene::Lobes::kTransmission) && depth < o_.mirror_depth) {
+      if (!o_.irradiance) {
+        smp.escaped = smp.escaped + reflection_seen(h, ray, smp.weight * r.specular, c);
+        smp.weight = smp.weight * r.transmitted;
+        if (!(smp.weight.max() > 0)) return smp;
+      }
+      ray = caster_.spawn(inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, ray.direction);
+      continue;
+    }
     // The unlit back of a one-sided face, or a surface of no lobe: black. A mirror or a
     // pane shows the surface it reflects or lets through; its irradiance is that surface's own.
     Color w = smp.weight;
     if (!onward(r, h, key, depth, w, ray)) return smp;
     if (!o_.irradiance) smp.weight = w;
   }
+}
+
+// What a pane at h reflects to the eye along ray, times w: the radiance the reflected ray
+// meets, the solution's there (its emission and L_A, as a gather ray reads it), or the
+// background and the skies where it leaves the scene; a mirror or a pane seen in the pane
+// is left out (a reflection of a reflection, below 1% of the view through clear glass).
+Color Estimator::reflection_seen(const scene::Hit& h, const scene::Ray& ray, const Color& w, Counters& c) const {
+  if (!(w.max() > 0)) return {};
+  const scene::Ray rr =
+      caster_.spawn(inset(s_, h.triangle, h.point, caster_.epsilon()), h.normal, reflect(ray.direction, h.normal));
+  ++c.eye;
+  const scene::Hit m = caster_.intersect(rr);
+  if (!m.hit()) return w * (o_.background + escaped(rr.direction));
+  const scene::Response r =
+      scene::respond(s_, m.triangle, m.back_face, m.u, m.v, scene::dot(rr.direction, m.normal) / scene::length(rr.direction));
+  if (!r.lobes.has(scene::Lobes::kDiffuse)) return {};
+  Color L = lookup_.reflected_at(m, r.diffuse);
+  if (o_.emission) L = L + s_.emission_at(m.triangle, m.u, m.v);
+  return w * L;
 }
 
 // The eye sample smp's first diffuse hit h, of reflectance rho: its surface, emission,

@@ -79,6 +79,7 @@ class Estimator {
 
  private:
   scene::Color transmitted(scene::Vec3 x, scene::Vec3 n, scene::Vec3 target, Counters& c) const;
+  scene::Color reflection_seen(const scene::Hit& h, const scene::Ray& ray, const scene::Color& w, Counters& c) const;
   static bool choose_lobe(const scene::Response& r, double u, scene::Color& weight);
   bool onward(const scene::Response& r, const scene::Hit& h, std::uint64_t key, std::uint32_t depth, scene::Color& w,
               scene::Ray& ray) const;
