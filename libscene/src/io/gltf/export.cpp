@@ -139,7 +139,8 @@ class GlbBuilder {
     std::vector<std::string> used;
     if (e_.unlit) used.emplace_back("KHR_materials_unlit");
     if (uses_strength_) used.emplace_back("KHR_materials_emissive_strength");
-    if (std::any_of(doc_["materials"].begin(), doc_["materials"].end(), [](const json& m) {
+    const json& materials = doc_.contains("materials") ? doc_["materials"] : json::array();
+    if (std::any_of(materials.begin(), materials.end(), [](const json& m) {
           return m.contains("extensions") && m["extensions"].contains("KHR_materials_transmission");
         })) {
       used.emplace_back("KHR_materials_transmission");
