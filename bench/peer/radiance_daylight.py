@@ -154,32 +154,23 @@ def main():
     ap.add_argument("--sky", choices=("overcast", "clear", "perez"), default="overcast")
     ap.add_argument("--sun-altitude", type=float, default=37.7, help="degrees (default: Berlin, 21 March, noon)")
     ap.add_argument("--sun-azimuth", type=float, default=180.0, help="degrees clockwise from north")
-    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--scene", default=os.path.join(ROOT, "bench/scenes/daylit-room/scene.toml"))
-    ap.add_argument("--grid", default="work plane")
     ap.add_argument("--out", default=os.path.join(ROOT, "out/radiance-daylight"))
-    ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--levels", default="0.01,0.005", help="RMS relative errors to time, comma-separated")
     ap.add_argument("--qmcrad-ladder", default="20000:4:16,50000:4:32,100000:4:64,200000:8:64,500000:8:128,2000000:16:128",
                     help="paths:spp:gather rungs; the last, run --replicates times, is the converged grid")
     ap.add_argument("--radiance-ladder", default="256,512,1024,2048,4096,16384",
                     help="-ad rungs; the last, run --replicates times, is the converged grid")
-    ap.add_argument("--replicates", type=int, default=4, help="runs of each tool's last rung (other seeds)")
     ap.add_argument("--qmcrad-refine", default="uniform:4",
                     help="qmcrad-preprocess --refine: the room's faces are single quads, whose light varies across "
                          "them far more than the auto refinement resolves at these paths (auto: per point 1.5%% RMS "
                          "from Radiance's grid at 10^6 paths; uniform:4, 0.8%%)")
+    rg.add_common_arguments(ap, 4)
     a = ap.parse_args()
-    if a.replicates < 3:
-        sys.exit("radiance_daylight: --replicates must be at least 3 (the noise per point comes from them)")
     os.makedirs(a.out, exist_ok=True)
     a.scene, generator = sky_variant(a, a.out)
     write_radiance(a.scene, a.out, a.radiance, generator)
-    points = rg.grid_points(a.build, a.scene, a.grid, a.out, a.threads)
-    points_csv = os.path.join(a.out, "points.csv")
-    with open(points_csv, "w") as f:
-        f.write("label,x,y,z,nx,ny,nz\n" + "".join(f"p{i},%r,%r,%r,%r,%r,%r\n" % p for i, p in enumerate(points)))
-    print(f"{len(points)} grid points of '{a.grid}' in {os.path.relpath(a.scene, ROOT)}", file=sys.stderr)
+    points, points_csv = rg.grid_points_file(a)
 
     q_ladder, q_curve, r_ladder, r_curve, g, times = rg.compare(a, points, points_csv, a.qmcrad_refine)
     a.radiance_luminaire = "sky"

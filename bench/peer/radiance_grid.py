@@ -323,6 +323,27 @@ def compare(a, points, points_csv, refine=None):
     return q_ladder, q_curve, r_ladder, r_curve, g, times
 
 
+def add_common_arguments(ap, replicates):
+    """The options both Radiance benches take: the build, the grid, the threads and the
+    replicates of each last rung."""
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--grid", default="work plane")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--replicates", type=int, default=replicates, help="runs of each tool's last rung (other seeds)")
+
+
+def grid_points_file(a):
+    """The grid's points (grid_points) and OUT/points.csv of them, for qmcrad --points."""
+    if a.replicates < 3:
+        sys.exit("radiance bench: --replicates must be at least 3 (the noise per point comes from them)")
+    points = grid_points(a.build, a.scene, a.grid, a.out, a.threads)
+    points_csv = os.path.join(a.out, "points.csv")
+    with open(points_csv, "w") as f:
+        f.write("label,x,y,z,nx,ny,nz\n" + "".join(f"p{i},%r,%r,%r,%r,%r,%r\n" % p for i, p in enumerate(points)))
+    print(f"{len(points)} grid points of '{a.grid}' in {os.path.relpath(a.scene, ROOT)}", file=sys.stderr)
+    return points, points_csv
+
+
 def write_outputs(a, stem, text, points, g):
     """OUT/STEM.md (the report) and OUT/STEM.csv (per point both converged grids, their
     standard errors and Welch's t)."""
@@ -336,36 +357,27 @@ def write_outputs(a, stem, text, points, g):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--radiance", required=True, help="Radiance's bin directory (rtrace, oconv, ies2rad)")
-    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--scene", default=os.path.join(ROOT, "data/scenes/office-downlights/scene.toml"))
-    ap.add_argument("--grid", default="work plane")
     ap.add_argument("--out", default=os.path.join(ROOT, "out/radiance-grid"))
-    ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--levels", default="0.01,0.005,0.002", help="RMS relative errors to time, comma-separated")
     ap.add_argument("--qmcrad-ladder", default="10000:16:64,20000:16:64,40000:16:64,100000:16:64,200000:32:128,"
                     "500000:32:128,1000000:32:256,4000000:32:256",
                     help="paths:spp:gather rungs; the last, run --replicates times, is the converged grid")
     ap.add_argument("--radiance-ladder", default="16,32,64,128,256,512,1024,2048,4096",
                     help="-ad rungs; the last, run --replicates times, is the converged grid")
-    ap.add_argument("--replicates", type=int, default=8, help="runs of each tool's last rung (other seeds)")
     ap.add_argument("--radiance-luminaire", choices=("point", "ies"), default="point",
                     help="point: ies2rad -i, an illum sphere of 5 mm, transparent to indirect rays, as qmcrad's "
                          "light has no body; ies: the file's luminous opening, a light polygon that absorbs and "
                          "shadows what reaches it")
+    add_common_arguments(ap, 8)
     a = ap.parse_args()
-    if a.replicates < 3:
-        sys.exit("radiance_grid: --replicates must be at least 3 (the noise per point comes from them)")
     os.makedirs(a.out, exist_ok=True)
     scene, emits = scene_to_radiance(a.scene, a.out)
     if emits:
         sys.exit("radiance_grid: the scene has emissive materials (%s): Radiance's light material does not reflect, "
                  "qmcrad's emitters do; compare light sources only" % ", ".join(sorted(emits)))
     radiance_lights(scene, a.scene, a.out, a.radiance, a.radiance_luminaire)
-    points = grid_points(a.build, a.scene, a.grid, a.out, a.threads)
-    points_csv = os.path.join(a.out, "points.csv")
-    with open(points_csv, "w") as f:
-        f.write("label,x,y,z,nx,ny,nz\n" + "".join(f"p{i},%r,%r,%r,%r,%r,%r\n" % p for i, p in enumerate(points)))
-    print(f"{len(points)} grid points of '{a.grid}' in {os.path.relpath(a.scene, ROOT)}", file=sys.stderr)
+    points, points_csv = grid_points_file(a)
 
     q_ladder, q_curve, r_ladder, r_curve, g, times = compare(a, points, points_csv)
     text = report(a, points, q_ladder, q_curve, r_ladder, r_curve, g, times)
