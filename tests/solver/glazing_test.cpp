@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <utility>
 #include <vector>
@@ -365,4 +366,43 @@ TEST(Glazing, TheDaylightFactorSplitsIntoTheSkysTheGroundsAndTheReflectedLight) 
     EXPECT_NEAR(e[i].sky.r + e[i].ground.r, e[i].direct.r, 1e-9 * e[i].direct.r) << i;
     EXPECT_GT(e[i].indirect.r, 0) << i;
   }
+}
+
+// The sky's particles aimed at the portals (Emitters::aimed): a grey room lit through its
+// glazed window under a uniform sky and its ground. Without portals a birth over the
+// bounding disc reaches the room through the window only rarely (most meet the outside
+// walls); with them half of the births are lines through the window, weighted by the
+// disc's density over the mixture's. The same light in expectation: the room's total at
+// 2^18 paths with portals within 1.5% of 2^22 paths without (measured 0.27%; the
+// reference's own noise is about 0.5%). And less noise: two seeds of 2^15 paths differ
+// cell by cell (1400 cells) by RMS 79% with portals, 138% without (measured; a ratio of
+// 0.57, the cells' variance about a third): below 0.7.
+TEST(Glazing, SkyParticlesAimedThroughThePortalsKeepTheRoomsLight) {
+  auto room_light = [](bool portals, std::uint64_t paths, std::uint64_t seed) {
+    sc::SceneDescription d = black_room(false, true, true, portals);
+    d.materials[0].reflectance = {0.5, 0.5, 0.5};
+    sc::Light sky = qmcrad::test::sky(sc::Light::SkyModel::Uniform, 10000);
+    sky.ground = (0.2 * 10000 / pi) * sc::Color{1, 1, 1};
+    d.light_sources = {sky};
+    const sc::Scene s(std::move(d));
+    const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::SobolOwen, paths, 8, 2, sv::Termination::Truncated, seed);
+    std::vector<double> cells;
+    for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
+      if (s.material_of(t).diffuse()) cells.push_back(sv::incoming_power(sol, t, 0));
+    return cells;
+  };
+  auto total = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
+  auto rms = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double e = 0, r = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      e += (a[i] - b[i]) * (a[i] - b[i]);
+      r += 0.25 * (a[i] + b[i]) * (a[i] + b[i]);
+    }
+    return std::sqrt(e / r);
+  };
+  const double reference = total(room_light(false, 1 << 22, 1)), aimed = total(room_light(true, 1 << 18, 1));
+  const double noise_aimed = rms(room_light(true, 1 << 15, 2), room_light(true, 1 << 15, 3));
+  const double noise_plain = rms(room_light(false, 1 << 15, 2), room_light(false, 1 << 15, 3));
+  EXPECT_NEAR(aimed / reference, 1, 0.015);
+  EXPECT_LT(noise_aimed, 0.7 * noise_plain);
 }

@@ -74,9 +74,17 @@ class Emitters {
           break;
       }
     }
-    for (std::uint32_t k = 0; k < refs_.size(); ++k)
+    for (std::uint32_t k = 0; k < refs_.size(); ++k) {
       if (type(k) == EmitterType::Infinite) infinite_.push_back(k);
+      // Births aimed at the portals (aimed()) carry at most 1 - kAimed of the table's
+      // power each: the table holds the emitter's power over that.
+      if (sky_or_ground(k) && !portals_.empty()) power_[k] = (1 / (1 - kAimed)) * power_[k];
+    }
   }
+
+  // The share of a sky's and a ground's particles born on lines through the portals, when
+  // the scene has portals (aimed()).
+  static constexpr double kAimed = 0.5;
 
   std::size_t size() const { return refs_.size(); }
   bool empty() const { return refs_.empty(); }
@@ -92,11 +100,13 @@ class Emitters {
     switch (e.kind) {
       case EmitterKind::Triangle: return (e.two_sided ? 2.0 : 1.0) * s_.light_power()[k];  // the triangles come first, in order
       case EmitterKind::Sky: return sky_[e.index].flux();
+      case EmitterKind::Ground:
+        if (!portals_.empty()) return (1 - kAimed) * power_[k];  // (the table's is raised: aimed())
+        break;
       case EmitterKind::Point:
       case EmitterKind::Spot:
       case EmitterKind::Directional:
       case EmitterKind::Goniometric:
-      case EmitterKind::Ground:
       case EmitterKind::Sun: break;  // every start carries the power
     }
     return power_[k];
@@ -149,8 +159,12 @@ class Emitters {
         em.cosine = false;
         return em;
       }
-      case EmitterKind::Sky: return sky_[e.index].emit(s_, u0, u1, u2, u3);
-      case EmitterKind::Ground: return ground_[e.index].emit(s_, u0, u1, u2, u3);
+      case EmitterKind::Sky:
+        if (!portals_.empty()) return aimed(e, u0, u1, u2, u3);
+        return sky_[e.index].emit(s_, u0, u1, u2, u3);
+      case EmitterKind::Ground:
+        if (!portals_.empty()) return aimed(e, u0, u1, u2, u3);
+        return ground_[e.index].emit(s_, u0, u1, u2, u3);
       case EmitterKind::Sun: return SunLights::emit(s_, s_.light_sources()[e.index], u0, u1, u2, u3);
     }
     return {};
@@ -245,6 +259,33 @@ class Emitters {
     }
     return {};
   }
+  // A sky's or a ground's particle where the scene has portals: its direction w as its own
+  // (u2, u3), its line of direction w from a mixture, with probability kAimed a line
+  // through a point uniform on the portals (by area), else one over the bounding disc as
+  // without portals (u0 chooses and is rescaled; u1 the second coordinate). Its weight is
+  // the disc's density over the mixture's, times 1 - kAimed (the table holds the power
+  // over that): at most 1, and the expected power is the emitter's. A room lit through a
+  // window then gets far more of its sky's particles (the disc's births meet its outside
+  // walls) without bias.
+  Emission aimed(const EmitterRef& e, double u0, double u1, double u2, double u3) const {
+    const bool through = u0 < kAimed;
+    const double v0 = through ? u0 / kAimed : (u0 - kAimed) / (1 - kAimed);
+    Emission em = e.kind == EmitterKind::Sky ? sky_[e.index].emit(s_, v0, u1, u2, u3) : ground_[e.index].emit(s_, v0, u1, u2, u3);
+    const scene::Vec3 w = -1.0 * em.d;  // towards the sky
+    if (through) {
+      const scene::Vec3 p = portals_.point(v0, u1);
+      em.p = DirectionalLights::beyond(s_, p, w);
+    }
+    const double R = DirectionalLights::radius(s_), disc = 1 / (std::numbers::pi * R * R);
+    const scene::Vec3 c = s_.bounds().centre(), off = em.p - c;
+    const bool in_disc = scene::length(off - scene::dot(off, w) * w) < R;
+    const double mixture = (1 - kAimed) * (in_disc ? disc : 0.0) + kAimed * portals_.line_density(em.p, w);
+    const double f = mixture > 0 && in_disc ? std::min(1.0, (1 - kAimed) * disc / mixture) : 0.0;
+    em.weight = em.weighted ? f * em.weight : scene::Color{f, f, f};
+    em.weighted = true;
+    return em;
+  }
+
   // A sky's or a ground's own sample (incident()).
   Incident infinite_incident(const EmitterView& v, scene::Vec3 x, double u1, double u2) const {
     const std::uint32_t k = refs_[v.emitter].index;

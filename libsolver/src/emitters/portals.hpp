@@ -45,6 +45,41 @@ class Portals {
   }
   bool empty() const { return rects_.empty(); }
 
+  // The particle pass's births aimed at the portals (Emitters::emit): a portal in
+  // proportion to its area from u (rescaled), a point uniform on it from (u, v).
+  double area() const {
+    double a = 0;
+    for (const Rect& r : rects_) a += r.lu * r.lv;
+    return a;
+  }
+  scene::Vec3 point(double u, double v) const {
+    const double total = area();
+    double pick = u * total;
+    for (std::size_t k = 0; k < rects_.size(); ++k) {
+      const Rect& r = rects_[k];
+      const double a = r.lu * r.lv;
+      if (pick < a || k + 1 == rects_.size()) {
+        const double s = std::clamp(pick / a, 0.0, 1.0);
+        return r.corner + (s * r.lu) * r.eu + (v * r.lv) * r.ev;
+      }
+      pick -= a;
+    }
+    return {};
+  }
+  // The density over lines of direction w of those births, per unit area across w at the
+  // line through x: the sum over the portals the whole line crosses of 1 / (area |w . n|).
+  double line_density(scene::Vec3 x, scene::Vec3 w) const {
+    double sum = 0;
+    for (const Rect& r : rects_) {
+      const double den = scene::dot(w, r.n);
+      if (den == 0) continue;
+      const scene::Vec3 q = x + (scene::dot(r.corner - x, r.n) / den) * w - r.corner;
+      const double a = scene::dot(q, r.eu), b = scene::dot(q, r.ev);
+      if (a >= 0 && a <= r.lu && b >= 0 && b <= r.lv) sum += 1 / std::abs(den);
+    }
+    return sum / area();
+  }
+
   // The first portal (in the scene's order) the ray from x along w crosses, or kNone.
   std::size_t first_crossed(scene::Vec3 x, scene::Vec3 w) const {
     for (std::size_t k = 0; k < rects_.size(); ++k)
