@@ -41,7 +41,6 @@ import re
 import sys
 
 import subprocess
-import tomllib
 
 import radiance_grid as rg
 
@@ -122,8 +121,8 @@ def write_radiance(scene_path, out, bin_dir, generator):
     return scene
 
 
-def sc_perez_diffuse(a, sky):
-    """The Perez sky's diffuse horizontal illuminance as qmcrad takes it (its --json sky)."""
+def sky_illuminance(a):
+    """The sky's diffuse horizontal illuminance as qmcrad takes it (its --json sky)."""
     pre = os.path.join(a.build, "apps/qmcrad-preprocess/qmcrad-preprocess")
     out = rg.run([pre, a.scene, "-o", os.path.join(a.out, "probe-json.sol"), "--paths", "1000", "--json"])
     for light in json.loads(out)["lights"]:
@@ -134,7 +133,8 @@ def sc_perez_diffuse(a, sky):
 
 def radiance_sky_horizontal(bin_dir, out):
     """The illuminance Radiance's sky alone (no sun, no room) brings to an unobstructed
-    horizontal plane (rtrace -I -ab 1 -ad 65536: its sky's own normalisation shows)."""
+    horizontal plane (rtrace -I -ab 1 -ad 2^20: its sky's own normalisation shows, to about
+    0.03%)."""
     text = open(os.path.join(out, "lights.rad")).read()
     if "void light solar" in text:
         text = text[:text.index("void light solar")] + text[text.index("void brightfunc skyfunc"):]
@@ -142,10 +142,27 @@ def radiance_sky_horizontal(bin_dir, out):
     env = dict(os.environ, RAYPATH=".:" + os.path.join(os.path.dirname(bin_dir), "lib"))
     with open(os.path.join(out, "skyonly.oct"), "wb") as f:
         subprocess.run([os.path.join(bin_dir, "oconv"), "skyonly.rad"], cwd=out, env=env, stdout=f, check=True)
-    res = rg.run([os.path.join(bin_dir, "rtrace"), "-h", "-I", "-ab", "1", "-ad", "65536", "-aa", "0", "-as", "0", "skyonly.oct"],
+    res = rg.run([os.path.join(bin_dir, "rtrace"), "-h", "-I", "-ab", "1", "-ad", "1048576", "-aa", "0", "-as", "0", "skyonly.oct"],
                  cwd=out, stdin="0 0 0 0 0 1\n", env=env)
     r, g, b = (float(v) for v in res.split()[:3])
     return rg.EFFICACY * (rg.Y[0] * r + rg.Y[1] * g + rg.Y[2] * b)
+
+
+def same_sky(a):
+    """The variant's sky given Radiance's own normalisation: the clear sky's illuminance,
+    the Perez sky's diffuse and direct normal illuminances (the latter from gendaylit's
+    sun radiance over its 0.533 degree disc), so that both tools see the same sky."""
+    own = radiance_sky_horizontal(a.radiance, a.out)
+    text = open(a.scene).read()
+    if a.sky == "clear":
+        text = text.replace("illuminance = 15000", "illuminance = %r" % own)
+    else:
+        rad = open(os.path.join(a.out, "lights.rad")).read()
+        rs = float(rad.split("void light solar")[1].split("\n")[3].split()[1])
+        text = text.replace("direct_normal_irradiance = 600", "direct_normal_illuminance = %r" % (rs * disc(0.533) * rg.EFFICACY))
+        text = text.replace("diffuse_horizontal_irradiance = 120", "diffuse_horizontal_illuminance = %r" % own)
+    open(a.scene, "w").write(text)
+    print(f"same sky: qmcrad takes Radiance's {own:.1f} lx", file=sys.stderr)
 
 
 def main():
@@ -154,6 +171,9 @@ def main():
     ap.add_argument("--sky", choices=("overcast", "clear", "perez"), default="overcast")
     ap.add_argument("--sun-altitude", type=float, default=37.7, help="degrees (default: Berlin, 21 March, noon)")
     ap.add_argument("--sun-azimuth", type=float, default=180.0, help="degrees clockwise from north")
+    ap.add_argument("--same-sky", action="store_true",
+                    help="give qmcrad Radiance's own sky: its measured horizontal illuminance (gensky's clear sky and "
+                         "gendaylit's Perez sky are normalised coarsely) and, for Perez, its sun's illuminance")
     ap.add_argument("--scene", default=os.path.join(ROOT, "bench/scenes/daylit-room/scene.toml"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out/radiance-daylight"))
     ap.add_argument("--levels", default="0.01,0.005", help="RMS relative errors to time, comma-separated")
@@ -170,6 +190,8 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     a.scene, generator = sky_variant(a, a.out)
     write_radiance(a.scene, a.out, a.radiance, generator)
+    if a.same_sky and a.sky != "overcast":
+        same_sky(a)
     points, points_csv = rg.grid_points_file(a)
 
     q_ladder, q_curve, r_ladder, r_curve, g, times = rg.compare(a, points, points_csv, a.qmcrad_refine)
@@ -177,10 +199,7 @@ def main():
     text = rg.report(a, points, q_ladder, q_curve, r_ladder, r_curve, g, times)
     text = text.replace("; Radiance's luminaires as ies2rad's the IES file's luminous opening.",
                         "; the %s sky of %s, the pane Radiance's glass." % (a.sky, " ".join(generator)))
-    asked = {"overcast": 10000.0, "clear": 15000.0}.get(a.sky)
-    if asked is None:  # Perez: the diffuse illuminance of the efficacy model
-        sky = tomllib.load(open(a.scene, "rb"))["sky"]
-        asked = sc_perez_diffuse(a, sky)
+    asked = sky_illuminance(a)
     own = radiance_sky_horizontal(a.radiance, a.out)
     text += (f"\nThe sky alone on an unobstructed horizontal plane: {asked:.1f} lx in qmcrad (what the scene asks), "
              f"{own:.1f} lx in Radiance ({100 * (own / asked - 1):+.2f} %: its own normalisation of the sky).\n")
