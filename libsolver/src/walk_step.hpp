@@ -80,7 +80,7 @@ class WalkStep {
     const std::uint32_t t = hit.triangle;
     // A walker keeps where it landed in floats (reflectance()): the response is read there.
     const float hu = static_cast<float>(hit.u), hv = static_cast<float>(hit.v);
-    const scene::Response r = scene::respond(s_, t, hit.back_face, hu, hv, scene::dot(w.d, hit.normal));
+    const scene::Response r = scene::respond(s_, t, hit.back_face, hu, hv, w.d);
     if (!r.lit) {  // flipped normals, usually: absorbed, counted
       ++out.back_face_hits;
       add(out.absorbed, w.power);

@@ -162,7 +162,10 @@ TEST(Surface, APaneRespondsOnBothSidesAlike) {
   d.triangle_material = {0};
   d.two_sided = {0};  // one-sided: a pane answers on both sides anyway
   const sc::Scene s(std::move(d));
-  const sc::Response front = sc::respond(s, 0, false, 0.2, 0.3, -0.7), back = sc::respond(s, 0, true, 0.2, 0.3, 0.7);
+  // Arriving at cosine 0.7 to the face (z up), from above and from below.
+  const double side = std::sqrt(1 - 0.7 * 0.7);
+  const sc::Response front = sc::respond(s, 0, false, 0.2, 0.3, {side, 0, -0.7}),
+                     back = sc::respond(s, 0, true, 0.2, 0.3, {side, 0, 0.7});
   EXPECT_TRUE(front.lit && back.lit);
   EXPECT_EQ(front.transmitted, back.transmitted);
   EXPECT_EQ(front.specular, back.specular);

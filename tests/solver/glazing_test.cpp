@@ -258,6 +258,17 @@ double sky_component(const sc::Light& sky, const sc::Material* pane, const Openi
   return sum * area / (panels * panels);
 }
 
+// The room with its glazed window (a portal when asked), walls grey (0.5), under a sky of
+// model and 10 klx with a ground of 0.2.
+sc::Scene grey_room(sc::Light::SkyModel model, bool portals) {
+  sc::SceneDescription d = black_room(false, true, true, portals);
+  d.materials[0].reflectance = {0.5, 0.5, 0.5};
+  sc::Light sky = qmcrad::test::sky(model, 10000);
+  sky.ground = (0.2 * 10000 / pi) * sc::Color{1, 1, 1};
+  d.light_sources = {sky};
+  return sc::Scene(std::move(d));
+}
+
 std::vector<sv::PointIrradiance> defaults_at(const sc::Scene& s, const std::vector<sc::Vec3>& xs, sc::Vec3 n = {0, 0, 1},
                                              std::uint64_t paths = 1 << 10) {
   const sc::RayCaster caster(s);
@@ -346,12 +357,7 @@ TEST(Glazing, PortalsSplitTheSkyWithoutBias) {
 // the ground's radiance below it) within 1% at the defaults, as above; their sum is the
 // direct light to rounding, and the walls' interreflection comes on top (indirect > 0).
 TEST(Glazing, TheDaylightFactorSplitsIntoTheSkysTheGroundsAndTheReflectedLight) {
-  sc::SceneDescription d = black_room(false, true, true, true);
-  d.materials[0].reflectance = {0.5, 0.5, 0.5};
-  sc::Light sky = qmcrad::test::sky(sc::Light::SkyModel::Overcast, 10000);
-  sky.ground = (0.2 * 10000 / pi) * sc::Color{1, 1, 1};
-  d.light_sources = {sky};
-  const sc::Scene s(std::move(d));
+  const sc::Scene s = grey_room(sc::Light::SkyModel::Overcast, true);
   const std::vector<sc::Vec3> xs = {{1.0, 0.0, 1.6}, {0.2, 0.5, 1.2}, {1.5, -0.3, 2.0}};
   const sc::Vec3 n{1, 0, 0};  // facing the window
   const std::vector<sv::PointIrradiance> e = defaults_at(s, xs, n, 1 << 16);
@@ -379,12 +385,7 @@ TEST(Glazing, TheDaylightFactorSplitsIntoTheSkysTheGroundsAndTheReflectedLight) 
 // 0.57, the cells' variance about a third): below 0.7.
 TEST(Glazing, SkyParticlesAimedThroughThePortalsKeepTheRoomsLight) {
   auto room_light = [](bool portals, std::uint64_t paths, std::uint64_t seed) {
-    sc::SceneDescription d = black_room(false, true, true, portals);
-    d.materials[0].reflectance = {0.5, 0.5, 0.5};
-    sc::Light sky = qmcrad::test::sky(sc::Light::SkyModel::Uniform, 10000);
-    sky.ground = (0.2 * 10000 / pi) * sc::Color{1, 1, 1};
-    d.light_sources = {sky};
-    const sc::Scene s(std::move(d));
+    const sc::Scene s = grey_room(sc::Light::SkyModel::Uniform, portals);
     const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::SobolOwen, paths, 8, 2, sv::Termination::Truncated, seed);
     std::vector<double> cells;
     for (std::uint32_t t = 0; t < s.triangle_count(); ++t)

@@ -253,8 +253,8 @@ class Emitters {
         const std::uint32_t k = refs_[v.emitter].index;
         return goniometric_[k].incident(s_.light_sources()[k], x);
       }
-      case EmitterKind::Sky: return sky_[refs_[v.emitter].index].incident(s_, x, v.n, u1, u2);
-      case EmitterKind::Ground: return ground_[refs_[v.emitter].index].incident(s_, x, v.n, u1, u2);
+      case EmitterKind::Sky:
+      case EmitterKind::Ground: return infinite_incident(v, x, u1, u2);
       case EmitterKind::Sun: return SunLights::incident(s_, s_.light_sources()[refs_[v.emitter].index], x, v.n, u1, u2);
     }
     return {};

@@ -41,20 +41,16 @@ class Portals {
       r.ev = (1 / r.lv) * p.v;
       r.n = scene::cross(r.eu, r.ev);
       rects_.push_back(r);
+      area_ += r.lu * r.lv;
     }
   }
   bool empty() const { return rects_.empty(); }
 
   // The particle pass's births aimed at the portals (Emitters::emit): a portal in
   // proportion to its area from u (rescaled), a point uniform on it from (u, v).
-  double area() const {
-    double a = 0;
-    for (const Rect& r : rects_) a += r.lu * r.lv;
-    return a;
-  }
+  double area() const { return area_; }
   scene::Vec3 point(double u, double v) const {
-    const double total = area();
-    double pick = u * total;
+    double pick = u * area_;
     for (std::size_t k = 0; k < rects_.size(); ++k) {
       const Rect& r = rects_[k];
       const double a = r.lu * r.lv;
@@ -77,7 +73,7 @@ class Portals {
       const double a = scene::dot(q, r.eu), b = scene::dot(q, r.ev);
       if (a >= 0 && a <= r.lu && b >= 0 && b <= r.lv) sum += 1 / std::abs(den);
     }
-    return sum / area();
+    return sum / area_;
   }
 
   // The first portal (in the scene's order) the ray from x along w crosses, or kNone.
@@ -240,6 +236,7 @@ class Portals {
   }
 
   std::vector<Rect> rects_;
+  double area_ = 0;  // their total
 };
 
 }  // namespace qmcrad::solver::detail

@@ -16,7 +16,6 @@ Estimator::Estimator(const scene::Scene& s, const scene::RayCaster& c, const Sol
     : s_(s), caster_(c), o_(o), lookup_(s, sol, o.smooth), emitters_(s), cap_(std::max(o.spp, o.max_spp)),
       rule_(make_light_rule(emitters_, o, cap_)) {
   if (o.crease_angle > 0) shading_ = scene::crease_normals(s, o.crease_angle);
-  static_assert(scene::some_kind_transmits() && !scene::one_lobe_each(), "panes are why the rays below ask every surface");
   for (std::size_t t = 0; t < s.triangle_count() && !panes_; ++t)
     panes_ = scene::lobes(s.material_of(t).kind).has(scene::Lobes::kTransmission);
   pane_key_ = qmc::mix64(o.seed ^ salt::kPane);
@@ -36,8 +35,7 @@ Color Estimator::transmitted(Vec3 x, Vec3 n, Vec3 target, Counters& c) const {
   for (int crossing = 0;; ++crossing) {
     const scene::Hit h = caster_.intersect(ray);
     if (!h.hit()) return w;
-    const scene::Response r =
-        scene::respond(s_, h.triangle, h.back_face, h.u, h.v, scene::dot(ray.direction, h.normal) / scene::length(ray.direction));
+    const scene::Response r = scene::respond(s_, h.triangle, h.back_face, h.u, h.v, ray.direction);
     if (!r.lobes.has(scene::Lobes::kTransmission) || crossing == kMaxCrossings) return {};
     w = w * r.transmitted;
     if (!(w.max() > 0)) return {};
@@ -135,8 +133,7 @@ Color Estimator::gather_ray(Vec3 x, Vec3 n, Vec3 d, std::uint64_t key, Counters&
     ++c.gather;
     const scene::Hit h = caster_.intersect(ray);
     if (!h.hit()) return w * o_.background;
-    const scene::Response r =
-        scene::respond(s_, h.triangle, h.back_face, h.u, h.v, scene::dot(ray.direction, h.normal) / scene::length(ray.direction));
+    const scene::Response r = scene::respond(s_, h.triangle, h.back_face, h.u, h.v, ray.direction);
     if (r.lobes.has(scene::Lobes::kDiffuse)) return w * lookup_.reflected_at(h, r.diffuse);
     if (!onward(r, h, key, depth, w, ray)) return {};
   }
@@ -175,8 +172,7 @@ Sample Estimator::eye_sample(Vec3 origin, Vec3 dir, std::uint64_t pixel, std::ui
       if (!o_.irradiance) smp.escaped = smp.escaped + smp.weight * (o_.background + escaped(ray.direction));
       return smp;
     }
-    const scene::Response r =
-        scene::respond(s_, h.triangle, h.back_face, h.u, h.v, scene::dot(ray.direction, h.normal) / scene::length(ray.direction));
+    const scene::Response r = scene::respond(s_, h.triangle, h.back_face, h.u, h.v, ray.direction);
     if (r.lobes.has(scene::Lobes::kDiffuse)) return shade(h, r.diffuse, smp, pixel, j, scratch, c);
     // A pane the eye sees: its transmission followed (the sample's weight times T) and its
     // reflection added at once (reflection_seen), not a choice between them, whose rare
@@ -209,8 +205,7 @@ Color Estimator::reflection_seen(const scene::Hit& h, const scene::Ray& ray, con
   ++c.eye;
   const scene::Hit m = caster_.intersect(rr);
   if (!m.hit()) return w * (o_.background + escaped(rr.direction));
-  const scene::Response r =
-      scene::respond(s_, m.triangle, m.back_face, m.u, m.v, scene::dot(rr.direction, m.normal) / scene::length(rr.direction));
+  const scene::Response r = scene::respond(s_, m.triangle, m.back_face, m.u, m.v, rr.direction);
   if (!r.lobes.has(scene::Lobes::kDiffuse)) return {};
   Color L = lookup_.reflected_at(m, r.diffuse);
   if (o_.emission) L = L + s_.emission_at(m.triangle, m.u, m.v);

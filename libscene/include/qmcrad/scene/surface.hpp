@@ -122,10 +122,11 @@ struct Response {
 };
 
 /// The response of triangle t's side (its back, or its front) at the point of barycentric
-/// weights b1, b2 of its vertices 1 and 2 to the light arriving there at cosine mu to the
-/// face (glass's weights depend on it; the other kinds' do not). A pane's triangles are
-/// always two-sided (the Scene makes them so): light crosses them both ways.
-inline Response respond(const Scene& s, std::size_t t, bool back, double b1, double b2, double mu = 1) {
+/// weights b1, b2 of its vertices 1 and 2 to the light arriving there along the direction
+/// arriving (of any length; zero: along the normal). Only glass's weights depend on it, so
+/// only a pane takes its cosine (a ray's hot loop pays nothing for it elsewhere). A pane's
+/// triangles are always two-sided (the Scene makes them so): light crosses them both ways.
+inline Response respond(const Scene& s, std::size_t t, bool back, double b1, double b2, Vec3 arriving = {}) {
   if (back && !s.is_two_sided(t)) return {{}, false, {}, {}, {}};
   const Material& m = s.material_of(t);
   switch (m.kind) {
@@ -133,7 +134,8 @@ inline Response respond(const Scene& s, std::size_t t, bool back, double b1, dou
       return {lobes(m.kind), true, m.reflectance_map ? s.reflectance_at(t, b1, b2) : m.reflectance, {}, {}};
     case MaterialKind::Mirror: return {lobes(m.kind), true, {}, m.reflectance, {}};
     case MaterialKind::Glass: {
-      const PaneWeights w = pane(m, mu);
+      const double len = length(arriving);
+      const PaneWeights w = pane(m, len > 0 ? dot(arriving, s.normal()[t]) / len : 1.0);
       return {lobes(m.kind), true, {}, w.reflected, w.transmitted};
     }
   }
