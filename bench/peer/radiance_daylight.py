@@ -31,6 +31,12 @@ The ladders, replicates, agreement and times to each level are radiance_grid.py'
 same functions): per point Welch's t of the two converged grids, each tool's time to an
 RMS relative error of its own converged grid, and Radiance's time over qmcrad's. Writes
 OUT/radiance-daylight.md and .csv.
+
+To take the two tools' differences apart: --same-sky gives qmcrad Radiance's own sky
+(its illuminance as Radiance renders it) and ground (its luminance as the generator
+writes it); --no-horizon-blend takes the sky-into-ground blend out of Radiance's sky;
+--sky-alone and --sun-alone compare each part (docs/BENCHMARKS.md, "Against a peer:
+Radiance in a daylit room").
 """
 
 import argparse
@@ -97,7 +103,7 @@ def sky_variant(a, out):
     return path, rad
 
 
-def write_radiance(scene_path, out, bin_dir, generator):
+def write_radiance(scene_path, out, bin_dir, generator, no_blend=False):
     """scene.rad (radiance_grid's polygons, the glass materials as Radiance's glass) and
     lights.rad (the generator's sky, its sun and its ground); returns the scene file's table."""
     scene, emits = rg.scene_to_radiance(scene_path, out)
@@ -118,7 +124,29 @@ def write_radiance(scene_path, out, bin_dir, generator):
     text += ("\nskyfunc glow sky_glow\n0\n0\n4 1 1 1 0\n\nsky_glow source sky\n0\n0\n4 0 0 1 180\n\n"
              "skyfunc glow ground_glow\n0\n0\n4 1 1 1 0\n\nground_glow source ground\n0\n0\n4 0 0 -1 180\n")
     open(os.path.join(out, "lights.rad"), "w").write(text)
+    for cal in ("skybright.cal", "perezlum.cal"):
+        if os.path.exists(os.path.join(out, cal)):
+            os.remove(os.path.join(out, cal))
+    if no_blend:
+        write_unblended(bin_dir, out)
     return scene
+
+
+def write_unblended(bin_dir, out):
+    """Copies of skybright.cal and perezlum.cal in the output directory (first on RAYPATH)
+    without their horizon blend: both mix the sky into the ground's brightness with weights
+    (Dz + 1.01)^10 and (Dz + 1.01)^-10, so that the sky is 45% ground at the horizon and 10%
+    ground 2.9 degrees above it. qmcrad's sky ends at the horizon; a side window sees much
+    of the sky near it."""
+    lib = os.path.join(os.path.dirname(bin_dir), "lib")
+    for cal, blend in (("skybright.cal", r"skybr = wmean\(\(Dz\+1\.01\)\^10,\s*(select\([^)]*\)),\s*\(Dz\+1\.01\)\^-10, A3\);"),
+                       ("perezlum.cal", r"skybright = wmean\(\(Dz\+1\.01\)\^10, intersky, \(Dz\+1\.01\)\^-10, A2 \);")):
+        text = open(os.path.join(lib, cal)).read()
+        unblended = re.sub(blend, lambda m: ("skybr = if(Dz, %s, A3);" % m.group(1)) if cal == "skybright.cal"
+                           else "skybright = if(Dz, intersky, A2);", text)
+        if unblended == text:
+            sys.exit("radiance_daylight: no horizon blend found in %s" % cal)
+        open(os.path.join(out, cal), "w").write(unblended)
 
 
 def sky_illuminance(a):
@@ -133,8 +161,11 @@ def sky_illuminance(a):
 
 def radiance_sky_horizontal(bin_dir, out):
     """The illuminance Radiance's sky alone (no sun, no room) brings to an unobstructed
-    horizontal plane (rtrace -I -ab 1 -ad 2^20: its sky's own normalisation shows, to about
-    0.03%)."""
+    horizontal plane: the mean of 1024 rays of rtrace -I -ab 1 -ad 2^20. One such ray
+    scatters by 0.3% about the sky's integral under a Perez sky (its circumsolar peak is
+    narrow for the ambient sampling); the mean of 1024, by 0.01% (a quadrature of
+    perezlum.cal's formula at 4000 x 8000 cells gives 17663.0 lx for the bench's sky;
+    the mean, 17661.5 at 16 rays)."""
     text = open(os.path.join(out, "lights.rad")).read()
     if "void light solar" in text:
         text = text[:text.index("void light solar")] + text[text.index("void brightfunc skyfunc"):]
@@ -143,26 +174,88 @@ def radiance_sky_horizontal(bin_dir, out):
     with open(os.path.join(out, "skyonly.oct"), "wb") as f:
         subprocess.run([os.path.join(bin_dir, "oconv"), "skyonly.rad"], cwd=out, env=env, stdout=f, check=True)
     res = rg.run([os.path.join(bin_dir, "rtrace"), "-h", "-I", "-ab", "1", "-ad", "1048576", "-aa", "0", "-as", "0", "skyonly.oct"],
-                 cwd=out, stdin="0 0 0 0 0 1\n", env=env)
-    r, g, b = (float(v) for v in res.split()[:3])
-    return rg.EFFICACY * (rg.Y[0] * r + rg.Y[1] * g + rg.Y[2] * b)
+                 cwd=out, stdin="0 0 0 0 0 1\n" * 1024, env=env)
+    rows = [[float(v) for v in line.split()[:3]] for line in res.splitlines() if line.strip()]
+    return sum(rg.EFFICACY * (rg.Y[0] * r + rg.Y[1] * g + rg.Y[2] * b) for r, g, b in rows) / len(rows)
+
+
+def radiance_ground(out, sky):
+    """The ground's luminance (cd/m^2) in the generator's output: perezlum.cal's A2,
+    skybright.cal's A3 (gendaylit's and gensky's ground brightness, W/sr/m^2 visible)."""
+    rad = open(os.path.join(out, "lights.rad")).read()
+    args = rad.split("void brightfunc skyfunc")[1].split("\n")[3].split()[1:]
+    return rg.EFFICACY * float(args[1] if sky == "perez" else args[2])
 
 
 def same_sky(a):
     """The variant's sky given Radiance's own normalisation: the clear sky's illuminance,
     the Perez sky's diffuse and direct normal illuminances (the latter from gendaylit's
-    sun radiance over its 0.533 degree disc), so that both tools see the same sky."""
+    sun radiance over its 0.533 degree disc) beside its irradiances (which give the
+    sky's shape, as gendaylit takes it from them), and the ground's luminance, so that both
+    tools see the same sky and ground. qmcrad's ground is rho (E_sky + E_sun) / pi; gendaylit
+    takes its E_sky from the CIE intermediate sky's formula (its normsc()/F2), not from the
+    Perez sky it writes: for the bench's sky 11.0 klx against 17.7, so that its ground is
+    12% darker than the sky and sun it writes would make it. Its luminance is given to
+    qmcrad as the ground reflectance that yields it."""
     own = radiance_sky_horizontal(a.radiance, a.out)
     text = open(a.scene).read()
+    sin_alt = math.sin(math.radians(a.sun_altitude))
     if a.sky == "clear":
         text = text.replace("illuminance = 15000", "illuminance = %r" % own)
+        e_dn = float(re.search(r"direct_normal_illuminance = (\S+)", text).group(1))
     else:
         rad = open(os.path.join(a.out, "lights.rad")).read()
         rs = float(rad.split("void light solar")[1].split("\n")[3].split()[1])
-        text = text.replace("direct_normal_irradiance = 600", "direct_normal_illuminance = %r" % (rs * disc(0.533) * rg.EFFICACY))
-        text = text.replace("diffuse_horizontal_irradiance = 120", "diffuse_horizontal_illuminance = %r" % own)
+        e_dn = rs * disc(0.533) * rg.EFFICACY
+        # Both pairs: the irradiances give the sky's clearness and brightness (gendaylit's),
+        # the illuminances its light.
+        text = text.replace("diffuse_horizontal_irradiance = 120",
+                            "diffuse_horizontal_irradiance = 120\ndirect_normal_illuminance = %r\n"
+                            "diffuse_horizontal_illuminance = %r" % (e_dn, own))
+    ground = radiance_ground(a.out, a.sky)
+    rho = math.pi * ground / (own + e_dn * sin_alt)
+    text = text.replace("ground_reflectance = 0.2", "ground_reflectance = %r" % rho)
     open(a.scene, "w").write(text)
-    print(f"same sky: qmcrad takes Radiance's {own:.1f} lx", file=sys.stderr)
+    print(f"same sky: qmcrad takes Radiance's {own:.1f} lx and its ground of {ground:.1f} cd/m^2 "
+          f"(ground_reflectance {rho:.4f})", file=sys.stderr)
+
+
+def drop_sun(a):
+    """--sky-alone: the sun taken out of both (its light, not its place: the sky and the
+    ground keep what the sun gave them), so that the sky's part is compared alone."""
+    text = open(a.scene).read()
+    text = text.replace("sun = true\n", "") + "sun = false\n"
+    # qmcrad's ground is lit by the sky alone then: keep its luminance, Radiance's.
+    own = float(re.search(r"(?:\nilluminance|diffuse_horizontal_illuminance) = (\S+)", text).group(1))
+    rho = math.pi * radiance_ground(a.out, a.sky) / own
+    text = re.sub(r"ground_reflectance = \S+", "ground_reflectance = %r" % rho, text)
+    open(a.scene, "w").write(text)
+    path = os.path.join(a.out, "lights.rad")
+    rad = open(path).read()
+    rad = re.sub(r"(void light solar\n0\n0\n3) [^\n]*", r"\1 0 0 0", rad)
+    open(path, "w").write(rad)
+
+
+def drop_sky(a):
+    """--sun-alone: the sky's light taken out of both; the ground keeps the sun's part of
+    its light, 0.2 of the sun's horizontal illuminance over pi in both."""
+    text = open(a.scene).read()
+    e_dn = float(re.search(r"direct_normal_illuminance = (\S+)", text).group(1))
+    text = re.sub(r"(\nilluminance|diffuse_horizontal_illuminance) = \S+", r"\1 = 1e-9", text)
+    text = re.sub(r"ground_reflectance = \S+", "ground_reflectance = 0.2", text)
+    open(a.scene, "w").write(text)
+    ground = 0.2 * e_dn * math.sin(math.radians(a.sun_altitude)) / math.pi / rg.EFFICACY
+    path = os.path.join(a.out, "lights.rad")
+    rad = open(path).read()
+    head, tail = rad.split("void brightfunc skyfunc")
+    lines = tail.split("\n")
+    args = lines[3].split()
+    if a.sky == "perez":
+        args[1], args[2] = "0", repr(ground)  # diffuse normalisation, ground brightness
+    else:
+        args[2], args[3] = "0", repr(ground)  # zenith brightness, ground brightness
+    lines[3] = " ".join(args)
+    open(path, "w").write(head + "void brightfunc skyfunc" + "\n".join(lines))
 
 
 def main():
@@ -174,6 +267,13 @@ def main():
     ap.add_argument("--same-sky", action="store_true",
                     help="give qmcrad Radiance's own sky: its measured horizontal illuminance (gensky's clear sky and "
                          "gendaylit's Perez sky are normalised coarsely) and, for Perez, its sun's illuminance")
+    ap.add_argument("--no-horizon-blend", action="store_true",
+                    help="give Radiance copies of skybright.cal and perezlum.cal without their horizon blend (the sky "
+                         "mixed into the ground's brightness near the horizon), which qmcrad's skies do not have")
+    ap.add_argument("--sky-alone", action="store_true",
+                    help="take the sun's light out of both (the sky and ground keep theirs), to compare the sky's part alone")
+    ap.add_argument("--sun-alone", action="store_true",
+                    help="take the sky's light out of both (the ground keeps the sun's part), to compare the sun's part alone")
     ap.add_argument("--scene", default=os.path.join(ROOT, "bench/scenes/daylit-room/scene.toml"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out/radiance-daylight"))
     ap.add_argument("--levels", default="0.01,0.005", help="RMS relative errors to time, comma-separated")
@@ -189,9 +289,15 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     a.scene, generator = sky_variant(a, a.out)
-    write_radiance(a.scene, a.out, a.radiance, generator)
+    write_radiance(a.scene, a.out, a.radiance, generator, a.no_horizon_blend)
     if a.same_sky and a.sky != "overcast":
         same_sky(a)
+    if a.sun_alone and a.sky != "overcast":
+        drop_sky(a)
+    if a.sky_alone and not a.same_sky:
+        sys.exit("radiance_daylight: --sky-alone needs --same-sky (the ground's luminance is Radiance's)")
+    if a.sky_alone and a.sky != "overcast":
+        drop_sun(a)
     points, points_csv = rg.grid_points_file(a)
 
     q_ladder, q_curve, r_ladder, r_curve, g, times = rg.compare(a, points, points_csv, a.qmcrad_refine)

@@ -296,7 +296,8 @@ TEST(SceneFile, PortalsAreRectanglesOfOpenings) {
 }
 
 // [sky] type = "perez": the model's sky and a sun from the direct normal illuminance (or
-// the irradiances, through the efficacy model), at the sun that [site] and the time give.
+// the irradiances, through the efficacy model, or both pairs: the irradiances' shape with
+// the illuminances' light), at the sun that [site] and the time give.
 TEST(SceneFile, APerezSkyFromIlluminancesOrIrradiances) {
   const sc::Scene s = sc::load_scene(fixture("daylight/perez.toml")).scene;
   ASSERT_EQ(s.light_sources().size(), 2u);
@@ -320,7 +321,12 @@ TEST(SceneFile, APerezSkyFromIlluminancesOrIrradiances) {
   EXPECT_NEAR(sc::illuminance_lux(w.light_sources()[0].irradiance) / q.diffuse_horizontal_illuminance, 1, 1e-5);
   EXPECT_NEAR(sc::illuminance_lux(w.light_sources()[1].irradiance) / q.direct_normal_illuminance, 1, 1e-5);
   expect_error("daylight/perez_night.toml", Kind::Invalid, {"perez_night.toml:9:", "needs the sun above the horizon"});
-  expect_error("daylight/perez_both.toml", Kind::Invalid, {"perez_both.toml:9:", "one pair"});
+  const sc::Scene b = sc::load_scene(fixture("daylight/perez_pairs.toml")).scene;
+  ASSERT_EQ(b.light_sources().size(), 2u);
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(b.light_sources()[0].perez[k], q.coefficients[k], 1e-4) << k;
+  EXPECT_NEAR(sc::illuminance_lux(b.light_sources()[0].irradiance), 15000, 1e-9);
+  EXPECT_NEAR(sc::illuminance_lux(b.light_sources()[1].irradiance), 70000, 1e-9);
+  expect_error("daylight/perez_half_pair.toml", Kind::Invalid, {"perez_half_pair.toml:9:", "whole pairs"});
 }
 
 // [sky] replaces = "Sun": Blender's sun lamp (a glTF directional light) taken out, the

@@ -74,29 +74,36 @@ int day_of_year(const LocalTime& d) {
 
 // [sky] type = "perez": its coefficients (l.perez) and its diffuse horizontal illuminance
 // (l.irradiance, white: the caller tints it) from the direct normal and diffuse horizontal
-// illuminances (lx) or irradiances (W/m^2), at the sun's altitude (degrees) of the date;
-// the sun's direct normal illuminance returned, and sun set when the file does not say
-// (a sun where the direct light is above 0).
+// illuminances (lx) or irradiances (W/m^2), or both pairs (the irradiances give the sky's
+// clearness and brightness, as the model defines them; the illuminances, its light: a
+// weather file measures both), at the sun's altitude (degrees) of the date; the sun's
+// direct normal illuminance returned, and sun set when the file does not say (a sun where
+// the direct light is above 0).
 double read_perez(const toml::table& t, const std::string& path, const Location& where, const LocalTime& when, double altitude,
                   Light& l, bool& sun) {
-  const bool lx = t.get("direct_normal_illuminance") || t.get("diffuse_horizontal_illuminance") || t.get("illuminance");
-  const bool wm2 = t.get("direct_normal_irradiance") || t.get("diffuse_horizontal_irradiance");
-  if (lx == wm2)
-    throw invalid(where,
-                  "[sky] type = \"perez\" needs direct_normal_illuminance and diffuse_horizontal_illuminance (lx), or "
-                  "direct_normal_irradiance and diffuse_horizontal_irradiance (W/m^2): one pair");
   if (t.get("illuminance") && t.get("diffuse_horizontal_illuminance"))
     throw invalid(at(path, *t.get("illuminance")),
                   "[sky]: illuminance and diffuse_horizontal_illuminance say the same: give one");
-  const char* diffuse =
-      lx ? (t.get("illuminance") ? "illuminance" : "diffuse_horizontal_illuminance") : "diffuse_horizontal_irradiance";
-  const char* direct = lx ? "direct_normal_illuminance" : "direct_normal_irradiance";
+  const char* diffuse_lx = t.get("illuminance") ? "illuminance" : "diffuse_horizontal_illuminance";
+  const int lx = (t.get(diffuse_lx) ? 1 : 0) + (t.get("direct_normal_illuminance") ? 1 : 0);
+  const int wm2 = (t.get("diffuse_horizontal_irradiance") ? 1 : 0) + (t.get("direct_normal_irradiance") ? 1 : 0);
+  if (lx + wm2 == 0 || lx == 1 || wm2 == 1)
+    throw invalid(where,
+                  "[sky] type = \"perez\" needs direct_normal_illuminance and diffuse_horizontal_illuminance (lx), or "
+                  "direct_normal_irradiance and diffuse_horizontal_irradiance (W/m^2), or both pairs: whole pairs");
+  const auto pair = [&](bool in_lx, PerezInput& in) {
+    const char* diffuse = in_lx ? diffuse_lx : "diffuse_horizontal_irradiance";
+    const char* direct = in_lx ? "direct_normal_illuminance" : "direct_normal_irradiance";
+    in.illuminance = in_lx;
+    in.diffuse_horizontal =
+        lux(t, diffuse, path, where, in_lx ? "lx of the sky on an unobstructed horizontal plane" : "W/m^2 of the sky");
+    in.direct_normal = lux(t, direct, path, where, in_lx ? "lx on a plane facing the sun" : "W/m^2 on a plane facing the sun");
+    if (!(in.diffuse_horizontal > 0)) throw invalid(at(path, *t.get(diffuse)), std::string("[sky] ") + diffuse + " must be > 0");
+  };
   PerezInput in;
-  in.illuminance = lx;
-  in.diffuse_horizontal =
-      lux(t, diffuse, path, where, lx ? "lx of the sky on an unobstructed horizontal plane" : "W/m^2 of the sky");
-  in.direct_normal = lux(t, direct, path, where, lx ? "lx on a plane facing the sun" : "W/m^2 on a plane facing the sun");
-  if (!(in.diffuse_horizontal > 0)) throw invalid(at(path, *t.get(diffuse)), std::string("[sky] ") + diffuse + " must be > 0");
+  pair(wm2 == 0, in);
+  PerezInput given_lx;
+  if (lx && wm2) pair(true, given_lx);
   if (const toml::node* n = t.get("precipitable_water")) in.precipitable_water = number(*n, path, "precipitable_water");
   if (!(altitude > 0))
     throw invalid(where, "[sky]: a Perez sky needs the sun above the horizon (altitude " + std::to_string(altitude) + ")");
@@ -107,6 +114,10 @@ double read_perez(const toml::table& t, const std::string& path, const Location&
     p = perez_sky(in);
   } catch (const std::invalid_argument& e) {
     throw invalid(where, std::string("[sky]: ") + e.what());
+  }
+  if (lx && wm2) {
+    p.diffuse_horizontal_illuminance = given_lx.diffuse_horizontal;
+    p.direct_normal_illuminance = given_lx.direct_normal;
   }
   l.perez = p.coefficients;
   l.irradiance = (p.diffuse_horizontal_illuminance / kLuminousEfficacy) * Color{1, 1, 1};
