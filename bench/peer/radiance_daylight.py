@@ -282,9 +282,9 @@ def main():
     ap.add_argument("--radiance-ladder", default="256,512,1024,2048,4096,16384",
                     help="-ad rungs; the last, run --replicates times, is the converged grid")
     ap.add_argument("--qmcrad-refine", default="uniform:4",
-                    help="qmcrad-preprocess --refine: the room's faces are single quads, whose light varies across "
-                         "them far more than the auto refinement resolves at these paths (auto: per point 1.5%% RMS "
-                         "from Radiance's grid at 10^6 paths; uniform:4, 0.8%%)")
+                    help="qmcrad-preprocess --refine: the room's faces are single quads; under a sky with a sun "
+                         "the auto refinement keeps them coarser than the sun patch's reflection (its Perez grid's "
+                         "mean 0.10%% below uniform:4's and uniform:6's, which agree to 0.02%%)")
     rg.add_common_arguments(ap, 4)
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
