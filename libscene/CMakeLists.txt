@@ -31,6 +31,7 @@ qmcrad_library(scene
     src/scene.cpp
     src/sun.cpp
     src/sky.cpp
+    src/sky_patches.cpp
     src/texture.cpp
     src/grids.cpp
     src/text.cpp
@@ -62,6 +63,7 @@ qmcrad_library(scene
     src/io/scene_file/grids.cpp
     src/io/scene_file/cameras.cpp
     src/io/photometric.cpp
+    src/io/weather.cpp
     src/io/files.cpp
     src/io/export.cpp
     src/io/gltf/export.cpp

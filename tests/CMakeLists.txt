@@ -38,7 +38,7 @@ qmcrad_test(scene_tests SOURCES scene/geometry_test.cpp scene/files_test.cpp sce
                                 scene/ply_test.cpp scene/off_test.cpp scene/stl_test.cpp scene/scene_file_test.cpp scene/scene_test.cpp
                                 scene/gltf_test.cpp scene/gltf_export_test.cpp scene/photometric_test.cpp scene/user_files_test.cpp
                                 scene/triangulate_test.cpp scene/ray_caster_test.cpp scene/validate_test.cpp scene/scenes_test.cpp
-                                scene/normals_test.cpp scene/texture_test.cpp scene/surface_test.cpp scene/sun_test.cpp scene/sky_test.cpp LINKS qmcrad::scene)
+                                scene/normals_test.cpp scene/texture_test.cpp scene/surface_test.cpp scene/sun_test.cpp scene/sky_test.cpp scene/weather_test.cpp LINKS qmcrad::scene)
 target_compile_definitions(scene_tests PRIVATE QMCRAD_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/scene/fixtures/"
                                                QMCRAD_DATA="${PROJECT_SOURCE_DIR}/data/")
 qmcrad_test(solver_tests SOURCES solver/walk_test.cpp solver/stopping_test.cpp solver/elements_test.cpp solver/refine_test.cpp solver/numerics_test.cpp solver/particle_test.cpp solver/emitters_test.cpp solver/lights_test.cpp solver/solution_test.cpp solver/solve_test.cpp solver/particle_array_test.cpp solver/replicates_test.cpp solver/render_test.cpp solver/photometry_test.cpp solver/texture_test.cpp solver/cumulative_table_test.cpp solver/catalogue_test.cpp solver/tally_test.cpp solver/walk_step_test.cpp solver/glazing_test.cpp LINKS qmcrad::solver)

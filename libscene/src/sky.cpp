@@ -222,8 +222,8 @@ std::array<double, 5> perez_coefficients(double zenith, double epsilon, double d
 
 PerezSky perez_sky(const PerezInput& in) {
   auto bad = [](const std::string& what) { return std::invalid_argument("Perez sky: " + what); };
-  if (!(in.sun_zenith_deg >= 0 && in.sun_zenith_deg < 90))
-    throw bad("the sun's zenith angle " + std::to_string(in.sun_zenith_deg) + " is not in [0, 90) degrees (the sun is down)");
+  if (!(in.sun_zenith_deg >= 0 && in.sun_zenith_deg <= 90))
+    throw bad("the sun's zenith angle " + std::to_string(in.sun_zenith_deg) + " is not in [0, 90] degrees (the sun is down)");
   if (in.day_of_year < 1 || in.day_of_year > 366)
     throw bad("day of the year " + std::to_string(in.day_of_year) + " is not in 1 to 366");
   if (!(in.diffuse_horizontal > 0) || !std::isfinite(in.diffuse_horizontal))

@@ -82,6 +82,13 @@ long long parse_integer(std::string_view token, const Location& where, std::stri
   return v;
 }
 
+std::string format_number(double v) {
+  std::string s = std::to_string(v);
+  while (s.size() > 1 && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
 std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out)

@@ -72,6 +72,9 @@ double parse_double(std::string_view token, const Location& where, std::string_v
 /// Parses a signed integer; throws SceneError(Invalid) naming the token otherwise.
 long long parse_integer(std::string_view token, const Location& where, std::string_view what);
 
+/// A number as a message writes it: std::to_string's without trailing zeros ("12", "0.25").
+std::string format_number(double v);
+
 std::string lower(std::string_view s);
 std::string extension(const std::string& path);     ///< lower case, with the dot: ".obj"
 std::string directory_of(const std::string& path);  ///< with a trailing '/', or ""

@@ -60,12 +60,7 @@ class Numbers {
   Location where() const { return {path_, line_}; }
   std::size_t left() const { return n_.size() - at_; }
   std::size_t next_line() const { return at_ < n_.size() ? n_[at_].line : last_line_; }
-  static std::string format(double v) {
-    std::string s = std::to_string(v);
-    while (s.size() > 1 && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
-  }
+  static std::string format(double v) { return detail::format_number(v); }
 
  private:
   std::vector<Number> n_;

@@ -69,7 +69,7 @@ double sky_shape_bound(const SkyShape& f, double s0, double s1, double chi0, dou
 /// pairs through the Perez et al. 1990 luminous efficacy model (precipitable water W cm).
 /// From illuminances the irradiances are found by iterating the efficacies.
 struct PerezInput {
-  double sun_zenith_deg = 45;     ///< in [0, 90)
+  double sun_zenith_deg = 45;     ///< in [0, 90] (90: a sun at or below the horizon, as gendaymtx holds it)
   int day_of_year = 172;          ///< 1 to 366: the Earth's distance from the sun (eccentricity)
   double direct_normal = 0;       ///< >= 0
   double diffuse_horizontal = 0;  ///< > 0
