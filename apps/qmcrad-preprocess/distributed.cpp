@@ -1,6 +1,7 @@
 #include "distributed.hpp"
 
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -86,13 +87,14 @@ void Group::sum([[maybe_unused]] solver::Tallies& t) const {
   if (size_ == 1) return;
   // Every tally in one buffer of (low, high) words.
   std::vector<std::uint64_t> words;
-  words.reserve(2 * (3 * t.incoming.size() + 12));
+  words.reserve(2 * (3 * (t.incoming.size() + t.basis.size()) + 12));
   auto put = [&](const solver::Tally& v) {
     words.push_back(v.low());
     words.push_back(v.high());
   };
-  for (const auto& s : t.incoming)
-    for (const auto v : s) put(v);
+  for (const auto* tallies : {&t.incoming, &t.basis})  // a sky basis's too (daylight coefficients)
+    for (const auto& s : *tallies)
+      for (const auto v : s) put(v);
   for (const auto* a : {&t.emitted, &t.absorbed, &t.escaped, &t.truncated})
     for (const auto v : *a) put(v);
   MPI_Datatype tally;
@@ -100,6 +102,9 @@ void Group::sum([[maybe_unused]] solver::Tallies& t) const {
   check(MPI_Type_commit(&tally), "MPI_Type_commit");
   MPI_Op add;
   check(MPI_Op_create(&add_tallies, 1, &add), "MPI_Op_create");
+  if (words.size() / 2 > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error(std::to_string(words.size() / 2) +
+                             " tallies to sum: more than one MPI_Allreduce takes (2^31 - 1): fewer elements or sky patches");
   const auto count = static_cast<int>(words.size() / 2);
   check(MPI_Allreduce(MPI_IN_PLACE, words.data(), count, tally, add, MPI_COMM_WORLD), "MPI_Allreduce (tallies)");
   MPI_Op_free(&add);
@@ -110,8 +115,9 @@ void Group::sum([[maybe_unused]] solver::Tallies& t) const {
     k += 2;
     return v;
   };
-  for (auto& s : t.incoming)
-    for (auto& v : s) v = get();
+  for (auto* tallies : {&t.incoming, &t.basis})
+    for (auto& s : *tallies)
+      for (auto& v : s) v = get();
   for (auto* a : {&t.emitted, &t.absorbed, &t.escaped, &t.truncated})
     for (auto& v : *a) v = get();
   std::uint64_t counts[3] = {t.paths, t.rays, t.back_face_hits};

@@ -29,10 +29,16 @@ const ElementMesh* matching(const ElementMesh* mesh, const scene::Scene& scene) 
 }  // namespace
 
 Tallies& Tallies::operator+=(const Tallies& o) {
-  if (incoming.empty() && paths == 0) incoming.assign(o.incoming.size(), {});  // an empty start takes the shape
-  if (incoming.size() != o.incoming.size()) throw std::invalid_argument("tallies of different scenes");
+  if (incoming.empty() && paths == 0) {  // an empty start takes the shape
+    incoming.assign(o.incoming.size(), {});
+    basis.assign(o.basis.size(), {});
+  }
+  if (incoming.size() != o.incoming.size() || basis.size() != o.basis.size())
+    throw std::invalid_argument("tallies of different scenes");
   for (std::size_t s = 0; s < incoming.size(); ++s)
     for (std::size_t c = 0; c < 3; ++c) incoming[s][c] += o.incoming[s][c];
+  for (std::size_t s = 0; s < basis.size(); ++s)
+    for (std::size_t c = 0; c < 3; ++c) basis[s][c] += o.basis[s][c];
   TallyTotals::operator+=(o);
   return *this;
 }
@@ -149,10 +155,29 @@ std::uint64_t replicate_seed(std::string_view name, std::uint64_t seed, std::uin
   return seed + r * stride;
 }
 
-ParticlePass::ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster, const ElementMesh* elements)
+ParticlePass::ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster, const ElementMesh* elements,
+                           const SkyBasis* basis)
     : scene_(scene), caster_(caster), emitters_(std::make_unique<const detail::Emitters>(scene)),
       power_(std::make_unique<const detail::PowerTable>(*emitters_)), elements_(matching(elements, scene)),
-      map_(elements_ ? SurfaceMap(scene, *elements_) : SurfaceMap(scene)) {}
+      map_(elements_ ? SurfaceMap(scene, *elements_) : SurfaceMap(scene)), basis_(basis) {
+  if (!basis_) return;
+  for (std::uint32_t k = 0; k < emitters_->size(); ++k) {
+    const EmitterKind kind = emitters_->ref(k).kind;
+    if (kind != EmitterKind::Sky && kind != EmitterKind::Ground)
+      throw std::invalid_argument(
+          "a sky basis keeps a sky's light apart: the scene's other lights, its sun and its emitting surfaces must be left out");
+  }
+  if (static_cast<double>(map_.size()) * static_cast<double>(basis_->size()) > 4e9)
+    throw std::invalid_argument("a sky basis of " + std::to_string(basis_->size()) + " functions over " +
+                                std::to_string(map_.size()) + " surfaces: more than 2^32 tallies");
+}
+
+std::uint32_t SkyBasis::of(const scene::Vec3& w, bool ground) const {
+  if (ground) return 0;
+  double alt = 0, az = 0;
+  scene::altitude_azimuth(site, w, alt, az);
+  return static_cast<std::uint32_t>(1 + patches.patch_of(std::max(alt, 0.0), az));  // a sky direction's rounding
+}
 
 ParticlePass::~ParticlePass() = default;
 
@@ -160,7 +185,7 @@ const scene::Color& ParticlePass::total_power() const { return power_->total_pow
 
 Tallies ParticlePass::new_tallies() const {
   Tallies t;
-  t.resize(map_.size());
+  t.resize(map_.size(), basis_functions());
   return t;
 }
 
@@ -169,6 +194,10 @@ void ParticlePass::trace(const qmc::Sequence& sequence, const WalkOptions& walk,
   if (!tallies.incoming.empty() && tallies.incoming.size() != surfaces())
     throw std::invalid_argument("tallies of " + std::to_string(tallies.incoming.size()) + " surfaces, the pass has " +
                                 std::to_string(surfaces()));
+  if (!tallies.incoming.empty() && tallies.basis.size() != surfaces() * basis_functions())
+    throw std::invalid_argument("tallies of another sky basis than the pass's");
+  if (walk.layout == Layout::Element && basis_)
+    throw std::invalid_argument("a sky basis is traced in the path layout (Layout::Path)");
   if (walk.layout == Layout::Element)
     trace_arrays(sequence, walk, first, count, threads, tallies);
   else

@@ -56,6 +56,7 @@ constexpr std::size_t kFlush = std::size_t{1} << 16;
 
 struct Deposit {
   std::uint32_t surface;
+  std::uint32_t slot;  // with a sky basis: the basis tally's index (k surfaces + surface)
   std::array<std::uint64_t, 3> power;
 };
 
@@ -128,8 +129,9 @@ PathRun::PathRun(const ParticlePass& ps, const scene::RayCaster& rc, const detai
   if (sequence.dims() < dims)
     throw std::invalid_argument("the sequence has " + std::to_string(sequence.dims()) + " dimensions; " +
                                 std::to_string(walk.bounces) + " bounces need " + std::to_string(dims));
-  if (tallies && tallies->incoming.empty()) tallies->resize(pass.surfaces());  // (trace() checked a given size)
-  dense = !pilot && pass.surfaces() * sizeof(std::array<Tally, 3>) <= kFlush * sizeof(Deposit);
+  if (tallies && tallies->incoming.empty())
+    tallies->resize(pass.surfaces(), pass.basis_functions());  // (trace() checked a given size)
+  dense = !pilot && pass.surfaces() * (1 + pass.basis_functions()) * sizeof(std::array<Tally, 3>) <= kFlush * sizeof(Deposit);
   if (!pilot) return;
   const scene::Color total = pass.total_power();
   const double top = std::max(total.max(), 1e-300);
@@ -151,9 +153,9 @@ PathRun::PathRun(const ParticlePass& ps, const scene::RayCaster& rc, const detai
 // deposits folded into this thread's sorted cells); flush() hands over what is buffered.
 class Deposits {
  public:
-  Deposits(PathRun& run, Tallies& out) : run_(run), out_(out) {
+  Deposits(PathRun& run, Tallies& out) : run_(run), out_(out), basis_(run.pass.basis() != nullptr) {
     if (run.dense)
-      out.resize(run.pass.surfaces());
+      out.resize(run.pass.surfaces(), run.pass.basis_functions());
     else if (run.dense_pilot)
       cells_.resize(run.first_cell.back());
     else if (run.pilot)
@@ -162,12 +164,18 @@ class Deposits {
       buffer_.reserve(kFlush);
   }
 
-  // A hit on element e (element_of) of triangle t, its back side or not, at barycentric (hu, hv).
-  void add(std::uint32_t t, std::uint32_t e, bool back, double hu, double hv, const std::array<std::uint64_t, 3>& power) {
+  // A hit on element e (element_of) of triangle t, its back side or not, at barycentric (hu,
+  // hv), of a particle of the basis function whose tallies start at offset (a sky basis's).
+  void add(std::uint32_t t, std::uint32_t e, bool back, double hu, double hv, const std::array<std::uint64_t, 3>& power,
+           std::uint32_t offset) {
     if (run_.pilot) return add_to_pilot(t, back, hu, hv, power);
     const std::uint32_t surface = run_.pass.surface_of_element(e, back);
-    if (run_.dense) return detail::add(out_.incoming[surface], power);
-    buffer_.push_back({surface, power});
+    if (run_.dense) {
+      detail::add(out_.incoming[surface], power);
+      if (basis_) detail::add(out_.basis[offset + surface], power);
+      return;
+    }
+    buffer_.push_back({surface, offset + surface, power});
     if (buffer_.size() == kFlush) flush();
   }
 
@@ -191,6 +199,8 @@ class Deposits {
     }
     const std::lock_guard<std::mutex> lock(run_.merge);
     for (const Deposit& d : buffer_) detail::add(run_.tallies->incoming[d.surface], d.power);
+    if (basis_)
+      for (const Deposit& d : buffer_) detail::add(run_.tallies->basis[d.slot], d.power);
     buffer_.clear();
   }
 
@@ -232,6 +242,7 @@ class Deposits {
 
   PathRun& run_;
   Tallies& out_;
+  bool basis_;  // the pass keeps a sky basis's tallies too
   std::vector<Deposit> buffer_;
   std::vector<PilotCell> raw_, cells_, scratch_;  // a pilot's: deposits, this thread's sorted cells
 };
@@ -262,6 +273,7 @@ class PathWalker {
   struct Walker : detail::Particle {
     std::uint64_t index;         // the path's sequence point
     std::uint32_t base, filled;  // u holds coordinates base .. base + filled - 1
+    std::uint32_t offset;        // a sky basis's: its function's first tally (k surfaces)
     bool diffuse;                // the next direction is cosine-distributed from (u1, u2)
     double u1, u2;
     std::array<double, kWindow> u;
@@ -311,6 +323,9 @@ class PathWalker {
       const detail::PowerTable::Start& st = picked_[j - started];
       const detail::Emission e = emitters.emit(st.ref, st.r, w.u[1], w.u[2], w.u[3]);  // inset in cast()
       run_.step.start(w, e, st.power, out_);
+      w.offset = 0;
+      if (const SkyBasis* b = run_.pass.basis())  // the direction the particle comes from: -d
+        w.offset = b->of(-1.0 * e.d, st.ref.kind == EmitterKind::Ground) * static_cast<std::uint32_t>(run_.pass.surfaces());
       w.diffuse = e.cosine;
       w.u1 = w.u[2];
       w.u2 = w.u[3];
@@ -373,7 +388,7 @@ class PathWalker {
     }
     const std::uint32_t t = hit.triangle;
     const std::uint32_t e = run_.pass.element_of(t, hit.u, hit.v);
-    deposits_.add(t, e, hit.back_face, hit.u, hit.v, w.power);
+    deposits_.add(t, e, hit.back_face, hit.u, hit.v, w.power, w.offset);
     if (run_.step.capped(w, out_)) return false;
     need(w, run_.discrete ? du - 2 : du, du + 2);
     double u1 = coordinate(w, du);

@@ -20,23 +20,26 @@ double channel(const scene::Color& c, std::size_t k) { return k == 0 ? c.r : k =
 
 }  // namespace
 
-double incoming_power(const Solution& s, std::size_t surface, std::size_t c) {
-  if (s.tallies.paths == 0) return 0;
-  // Exact integer to double (one rounding), then the units: S_c / (N 2^60).
-  return static_cast<double>(s.tallies.incoming[surface][c]) / kPowerScale * channel(s.total_power, c) /
-         static_cast<double>(s.tallies.paths);
-}
-
 namespace {
 
+// A tally's power in channel c in units of S_c (power per path).
+double tally_power(const Solution& s, const std::array<Tally, 3>& t, std::size_t c) {
+  if (s.tallies.paths == 0) return 0;
+  // Exact integer to double (one rounding), then the units: S_c / (N 2^60).
+  return static_cast<double>(t[c]) / kPowerScale * channel(s.total_power, c) / static_cast<double>(s.tallies.paths);
+}
+
 // L_A = rho / (pi |A|) (L, Psi_A) (eq. 8) of a surface of area |A| and its tally.
-scene::Color reflected_radiance(const Solution& s, const scene::Color& rho, double area, std::size_t surface) {
+scene::Color reflected_radiance(const Solution& s, const scene::Color& rho, double area, const std::array<Tally, 3>& t) {
   const double k = 1.0 / (std::numbers::pi * area);
-  return {rho.r * k * incoming_power(s, surface, 0), rho.g * k * incoming_power(s, surface, 1),
-          rho.b * k * incoming_power(s, surface, 2)};
+  return {rho.r * k * tally_power(s, t, 0), rho.g * k * tally_power(s, t, 1), rho.b * k * tally_power(s, t, 2)};
 }
 
 }  // namespace
+
+double incoming_power(const Solution& s, std::size_t surface, std::size_t c) {
+  return tally_power(s, s.tallies.incoming[surface], c);
+}
 
 namespace {
 
@@ -53,6 +56,11 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
   sol.reflected_back.assign(n, {});
   sol.area.assign(n, 0);
   sol.mirror.assign(n, 0);
+  // A sky basis's functions, each over the same pieces (its tallies k surfaces on).
+  const std::size_t surfaces = sol.tallies.incoming.size();
+  const std::size_t functions = surfaces ? sol.tallies.basis.size() / surfaces : 0;
+  sol.basis_reflected.assign(functions * n, {});
+  sol.basis_reflected_back.assign(functions * n, {});
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t t = triangle_of(i);
     const scene::Material& m = scene.material_of(t);
@@ -62,8 +70,14 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
     sol.emitted[i] = m.emission_map ? scene.mean_emission(t, corners_of(i)) : m.emission;
     if (!m.diffuse() || !(sol.area[i] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
     const scene::Color rho = m.reflectance_map ? scene.mean_reflectance(t, corners_of(i)) : m.reflectance;
-    sol.reflected[i] = reflected_radiance(sol, rho, sol.area[i], i);
-    if (map.has_back(i)) sol.reflected_back[i] = reflected_radiance(sol, rho, sol.area[i], map.back(i));
+    sol.reflected[i] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.incoming[i]);
+    if (map.has_back(i)) sol.reflected_back[i] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.incoming[map.back(i)]);
+    for (std::size_t k = 0; k < functions; ++k) {
+      sol.basis_reflected[k * n + i] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.basis[k * surfaces + i]);
+      if (map.has_back(i))
+        sol.basis_reflected_back[k * n + i] =
+            reflected_radiance(sol, rho, sol.area[i], sol.tallies.basis[k * surfaces + map.back(i)]);
+    }
   }
 }
 

@@ -131,7 +131,8 @@ void write_solution(const Solution& s, const std::string& path) {
     Writer w(out);
     w.put_bytes(kMagic, 8);
     w.put(s.per_triangle() ? kVersion : kVersionElements);
-    w.put(std::uint32_t{s.settings.layout == Layout::Element ? 1u : 0u});  // flags (0 before the element layout)
+    // Flags (0 before the element layout): bit 0 the element layout, bit 1 a sky basis.
+    w.put(std::uint32_t{(s.settings.layout == Layout::Element ? 1u : 0u) | (s.basis ? 2u : 0u)});
     w.put(s.fingerprint);
     w.put_string(s.settings.sequence);
     w.put(s.settings.seed);
@@ -165,6 +166,16 @@ void write_solution(const Solution& s, const std::string& path) {
       w.put(t < s.area.size() ? s.area[t] : 0.0);
       w.put(static_cast<std::uint8_t>(t < s.mirror.size() ? s.mirror[t] : 0));
     }
+    if (s.basis) {  // the patches' MF, their frame (up, north), the basis's tallies
+      w.put(static_cast<std::uint32_t>(s.basis->patches.mf()));
+      for (const scene::Vec3& v : {s.basis->site.up, s.basis->site.north}) {
+        w.put(v.x);
+        w.put(v.y);
+        w.put(v.z);
+      }
+      w.put(static_cast<std::uint64_t>(s.tallies.basis.size()));
+      for (const auto& t : s.tallies.basis) put_tally(w, t);
+    }
     const std::uint64_t checksum = w.drain();
     char b[sizeof checksum];
     std::memcpy(b, &checksum, sizeof checksum);
@@ -181,6 +192,32 @@ namespace {
 void check_elements(const std::vector<Element>& elements, std::uint64_t triangles, const std::string& path) {
   if (const std::string why = partition_error(elements, triangles); !why.empty())
     throw SolutionError(path + ": " + why + ": a damaged element table");
+}
+
+}  // namespace
+
+namespace {
+
+// A sky basis's trailer (after the values): MF, up, north, the tallies' count, the tallies.
+void read_basis(Reader& r, Solution& s, const std::string& path) {
+  const auto mf = r.get<std::uint32_t>();
+  scene::Vec3 v[2];
+  for (scene::Vec3& x : v) {
+    x.x = r.get<double>();
+    x.y = r.get<double>();
+    x.z = r.get<double>();
+  }
+  const auto count = r.get<std::uint64_t>();
+  if (mf < 1 || mf > 16) throw SolutionError(path + ": a sky basis of MF " + std::to_string(mf) + " (1 to 16)");
+  SkyBasis b;
+  b.patches = scene::SkyPatches(static_cast<int>(mf));
+  b.site.up = v[0];
+  b.site.north = v[1];
+  if (count != b.size() * s.tallies.incoming.size() || count * kTallyBytes != r.left())
+    throw SolutionError(path + ": inconsistent sizes in the solution file (its sky basis)");
+  s.tallies.basis.resize(count);
+  for (auto& t : s.tallies.basis) t = get_tally(r);
+  s.basis = std::move(b);
 }
 
 }  // namespace
@@ -202,8 +239,9 @@ Solution read_solution(const std::string& path) {
                         std::to_string(kVersion) + " and " + std::to_string(kVersionElements));
   if (fnv1a(b, b.size() - 8) != stored) throw SolutionError(path + ": checksum mismatch: the solution file is corrupt");
   const auto flags = r.get<std::uint32_t>();
-  if (flags > 1)
-    throw SolutionError(path + ": unknown flags " + std::to_string(flags) + " (this build knows bit 0, the element layout)");
+  if (flags > 3)
+    throw SolutionError(path + ": unknown flags " + std::to_string(flags) +
+                        " (this build knows bit 0, the element layout, and bit 1, a sky basis)");
   Solution s;
   s.settings.layout = flags & 1 ? Layout::Element : Layout::Path;
   s.fingerprint = r.get<std::uint64_t>();
@@ -235,9 +273,13 @@ Solution read_solution(const std::string& path) {
     }
     check_elements(*s.elements, triangles, path);
   }
-  // Sizes are checked against what is left before anything is allocated.
+  // Sizes are checked against what is left before anything is allocated (a basis's
+  // trailer: its MF, frame and count, then its tallies).
+  constexpr std::uint64_t kBasisHead = 4 + 6 * 8 + 8;
+  const std::uint64_t trailer = flags & 2 ? kBasisHead : 0;
   if (surfaces > r.left() / kTallyBytes || values > r.left() / kValueBytes ||
-      surfaces * kTallyBytes + values * kValueBytes != r.left())
+      surfaces * kTallyBytes + values * kValueBytes + trailer > r.left() ||
+      (!(flags & 2) && surfaces * kTallyBytes + values * kValueBytes != r.left()))
     throw SolutionError(path + ": inconsistent sizes in the solution file");
   s.tallies.incoming.resize(surfaces);
   for (auto& t : s.tallies.incoming) t = get_tally(r);
@@ -253,6 +295,7 @@ Solution read_solution(const std::string& path) {
     s.area[t] = r.get<double>();
     s.mirror[t] = r.get<std::uint8_t>();
   }
+  if (flags & 2) read_basis(r, s, path);
   return s;
 }
 

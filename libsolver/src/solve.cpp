@@ -37,6 +37,7 @@ Solution solution_of(const ParticlePass& pass, Tallies tallies, const SolverSett
   s.settings = settings;
   s.total_power = pass.total_power();
   s.tallies = std::move(tallies);
+  if (pass.basis()) s.basis = *pass.basis();
   if (pass.elements())
     s.compute_radiance(pass.scene(), *pass.elements());
   else
@@ -88,6 +89,10 @@ void Solver::check(const SolverSettings& settings) const {
     throw SettingError("replicates", "works on the scene's triangles: it needs refine none");
   if (options_.epsilon > 0 && !info.extensible)
     throw SettingError("sequence", name + " is a point set, not extensible: it cannot run adaptively or resume");
+  if (options_.basis && settings.replicates > 1)
+    throw SettingError("replicates", "are not kept per sky patch: a daylight-coefficient run has one");
+  if (options_.basis && settings.layout == Layout::Element)
+    throw SettingError("layout", "element does not keep a sky basis: a daylight-coefficient run walks in the path layout");
   if (options_.refine.max_elements && options_.refine.max_elements < scene_.triangle_count())
     throw SettingError("max_elements", std::to_string(options_.refine.max_elements) + " is fewer than the scene's " +
                                            std::to_string(scene_.triangle_count()) +
@@ -115,7 +120,12 @@ Solution Solver::run(Solution resumed, const SolveCallback& progress) {
       mesh_.emplace(ElementMesh::uniform(scene_.triangle_count(), options_.refine.level));
   }
   s.settings = settings_;
-  pass_ = std::make_unique<ParticlePass>(scene_, caster_, mesh_ ? &*mesh_ : nullptr);
+  if (options_.basis) {
+    if (resuming && (!s.basis || s.basis->patches.mf() != options_.basis->patches.mf()))
+      throw SettingError("basis", "differs from the resumed solution's");
+    s.basis = *options_.basis;
+  }
+  pass_ = std::make_unique<ParticlePass>(scene_, caster_, mesh_ ? &*mesh_ : nullptr, options_.basis);
   s.total_power = pass_->total_power();
   const auto t1 = std::chrono::steady_clock::now();
   if (settings_.replicates > 1) trace_replicates(s, progress);
@@ -193,11 +203,12 @@ void Solver::refine_mesh(Solution& s, const SolveCallback& progress) {
   if (options_.refine.mode != RefineMode::Auto || mesh_) return;
   if (progress) progress({SolveProgress::Stage::Pilot, 0, std::min(options_.refine.pilot_paths, options_.paths), 0, {}, {}});
   Refined r = pilot_and_refine(*pass_, sequences_[0], walk_, options_.paths, options_.threads, options_.refine);
-  s.tallies = std::move(r.tallies);
+  // A basis's tallies are not in the pilot's cells: its paths are traced again.
+  s.tallies = options_.basis ? Tallies{} : std::move(r.tallies);
   report_.refine = std::move(r.report);
   if (!r.mesh) return;  // nothing split: a per-triangle solution
   mesh_ = std::move(r.mesh);
-  pass_ = std::make_unique<ParticlePass>(scene_, caster_, &*mesh_);
+  pass_ = std::make_unique<ParticlePass>(scene_, caster_, &*mesh_, options_.basis);
 }
 
 // Chunks of paths up to the target, or windows of delta_n until the adaptive stop.

@@ -24,6 +24,7 @@
 #include "qmcrad/qmc/sequence.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/scene.hpp"
+#include "qmcrad/scene/sky_patches.hpp"
 #include "qmcrad/solver/elements.hpp"
 #include "qmcrad/solver/emitters.hpp"
 #include "qmcrad/solver/surfaces.hpp"
@@ -96,11 +97,31 @@ struct TallyTotals {
 /// gives it its pass's.
 struct Tallies : TallyTotals {
   std::vector<std::array<Tally, 3>> incoming;
-  void resize(std::size_t surfaces) { incoming.assign(surfaces, {}); }
+  /// A pass with a sky basis (SkyBasis): per basis function k and surface s, at index
+  /// k * surfaces + s, the incoming power of the particles born in k (incoming holds
+  /// their sum); empty without one.
+  std::vector<std::array<Tally, 3>> basis;
+  void resize(std::size_t surfaces, std::size_t basis_functions = 0) {
+    incoming.assign(surfaces, {});
+    basis.assign(surfaces * basis_functions, {});
+  }
   /// Adds o, of the same surfaces (std::invalid_argument otherwise; an empty Tallies{}
   /// takes o's).
   Tallies& operator+=(const Tallies& o);
   friend bool operator==(const Tallies&, const Tallies&) = default;
+};
+
+/// The parts a daylight-coefficient pass keeps a sky's light apart in (docs/DAYLIGHT.md, "A
+/// year"): a particle of the sky belongs to the patch its direction comes from (1 + the
+/// patch), one of the ground to 0, as scene/sky_patches.hpp numbers them. The patches lie
+/// in the site's frame (its up and north).
+struct SkyBasis {
+  scene::SkyPatches patches{1};
+  scene::Site site;
+  std::size_t size() const { return patches.size() + 1; }
+  /// The basis function of a sky particle from direction w (towards the sky: unit), or of
+  /// the ground's (ground true).
+  std::uint32_t of(const scene::Vec3& w, bool ground) const;
 };
 
 namespace detail {
@@ -172,9 +193,11 @@ struct Pilot;  // refine.hpp
 /// deposits into the element that holds it (found from the hit's barycentric coordinates).
 class ParticlePass {
  public:
-  /// scene, caster (and elements) must outlive the pass. Throws std::invalid_argument when
-  /// nothing emits, or when the element mesh is of another triangle count.
-  ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster, const ElementMesh* elements = nullptr);
+  /// scene, caster (and elements, basis) must outlive the pass. Throws std::invalid_argument
+  /// when nothing emits, when the element mesh is of another triangle count, or with a
+  /// basis, when anything but a sky and its ground emits.
+  ParticlePass(const scene::Scene& scene, const scene::RayCaster& caster, const ElementMesh* elements = nullptr,
+               const SkyBasis* basis = nullptr);
   ~ParticlePass();
   ParticlePass(const ParticlePass&) = delete;
   ParticlePass& operator=(const ParticlePass&) = delete;
@@ -200,7 +223,10 @@ class ParticlePass {
   std::uint32_t surface_of(std::uint32_t t, bool back, double u, double v) const {
     return surface_of_element(element_of(t, u, v), back);
   }
-  /// Empty tallies of this scene's surfaces.
+  /// The sky basis the tallies keep apart (null: none).
+  const SkyBasis* basis() const { return basis_; }
+  std::size_t basis_functions() const { return basis_ ? basis_->size() : 0; }
+  /// Empty tallies of this scene's surfaces (and basis).
   Tallies new_tallies() const;
 
   /// Traces paths [first, first + count) into tallies (added to what they hold; empty
@@ -237,6 +263,7 @@ class ParticlePass {
   std::unique_ptr<const detail::PowerTable> power_;
   const ElementMesh* elements_;
   SurfaceMap map_;
+  const SkyBasis* basis_;
 };
 
 }  // namespace qmcrad::solver

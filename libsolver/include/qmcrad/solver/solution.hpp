@@ -53,6 +53,14 @@ struct Solution {
   std::vector<scene::Color> emitted, reflected, reflected_back;
   std::vector<double> area;          ///< per element, so that a solution can be judged alone
   std::vector<std::uint8_t> mirror;  ///< per element: 1 for mirrors (no diffuse radiance)
+  /// A daylight-coefficient solution (traced with a SkyBasis, its tallies in tallies.basis;
+  /// docs/DAYLIGHT.md, "A year"): the basis. emitted and reflected above are then those of
+  /// the sky it was traced with, every function's light together.
+  std::optional<SkyBasis> basis;
+  /// With a basis, compute_radiance's: per basis function k and element i, at k *
+  /// elements + i, the reflected radiance of k's light alone (front; back for two-sided
+  /// triangles, 0 for one-sided ones). Not in the file: computed from the tallies.
+  std::vector<scene::Color> basis_reflected, basis_reflected_back;
 
   bool per_triangle() const { return !elements; }
   /// The scene triangles the solution covers.

@@ -66,6 +66,11 @@ struct SolveOptions {
   /// What the solution records as its scene's fingerprint (the scene as loaded, before an
   /// analytic change of its materials); 0: the scene's own.
   std::uint64_t fingerprint = 0;
+  /// A daylight-coefficient run (docs/DAYLIGHT.md, "A year"): the scene's light a sky and
+  /// its ground alone, their tallies kept apart per function of this basis (which must
+  /// outlive the solver). An auto refinement's pilot then decides the mesh only: the
+  /// paths are all traced again over it, into the basis's tallies.
+  const SkyBasis* basis = nullptr;
 };
 
 /// Where a run is, for a tool's progress line (called after every chunk of paths).

@@ -1,0 +1,187 @@
+// The particle pass with a sky basis (particle.hpp's SkyBasis: daylight coefficients):
+// every particle of a sky belongs to the patch it comes from, of the ground to the ground,
+// and its deposits are kept apart per basis function besides their sum.
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/sky_patches.hpp"
+#include "qmcrad/solver/solution_file.hpp"
+#include "qmcrad/solver/solve.hpp"
+
+#include "scene_builders.hpp"
+
+namespace sc = qmcrad::scene;
+namespace sv = qmcrad::solver;
+using std::numbers::pi;
+
+namespace {
+
+// The patches in the frame the builders' skies use: z up, north +y.
+sv::SkyBasis basis_of(int mf) {
+  sv::SkyBasis b;
+  b.patches = sc::SkyPatches(mf);
+  b.site.up = {0, 0, 1};
+  b.site.north = {0, 1, 0};
+  return b;
+}
+
+// A grey floor with a grey box on it (its walls and top), under a uniform sky of 1000 W/m^2
+// on a horizontal plane and its ground of the same radiance: light from every patch, the
+// ground's onto the box's sides, and interreflection between floor and box.
+sc::Scene floor_and_box() {
+  sc::SceneDescription d = qmcrad::test::floor_scene(3, 6, 0.5);
+  const auto base = static_cast<std::uint32_t>(d.vertices.size());
+  const double h = 0.8;
+  for (const double z : {0.0, 1.0})
+    for (const auto& [x, y] : {std::pair{-h, -h}, {h, -h}, {h, h}, {-h, h}}) d.vertices.push_back({x, y, z});
+  // The box's four sides (facing out) and top (facing up): corners 0-3 below, 4-7 above.
+  const std::uint32_t quads[5][4] = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}, {4, 5, 6, 7}};
+  for (const auto& q : quads) {
+    d.triangles.push_back({base + q[0], base + q[1], base + q[2]});
+    d.triangles.push_back({base + q[0], base + q[2], base + q[3]});
+    d.triangle_material.insert(d.triangle_material.end(), 2, 0);
+  }
+  sc::Light sky = qmcrad::test::sky(sc::Light::SkyModel::Uniform, 1000);
+  sky.ground = (1000 / pi) * sc::Color{1, 1, 1};
+  d.light_sources = {sky};
+  return sc::Scene(std::move(d));
+}
+
+sv::Solution solve(const sc::Scene& s, const sv::SkyBasis* basis, sv::RefineMode mode, std::uint64_t paths) {
+  const sc::RayCaster caster(s);
+  sv::SolverSettings settings;
+  settings.sequence = "sobol-owen";
+  sv::SolveOptions o;
+  o.paths = paths;
+  o.refine.mode = mode;
+  o.refine.level = 1;  // Uniform: every triangle in 4
+  o.refine.pilot_paths = 1 << 16;
+  o.threads = 2;
+  o.basis = basis;
+  sv::Solver solver(s, caster, settings, o);
+  return solver.run();
+}
+
+}  // namespace
+
+// The bookkeeping: the same paths with and without a basis give the same tallies to the
+// bit, and the basis's functions sum to them surface by surface: on the scene's triangles,
+// after an auto refinement's pilot (whose paths a basis traces again: here it splits
+// nothing, and the run equals the plain one), and on elements.
+TEST(SkyBasis, ItsTalliesSumToThePlainPassBitForBit) {
+  const sc::Scene s = floor_and_box();
+  const sv::SkyBasis b = basis_of(1);
+  const sv::Solution plain = solve(s, nullptr, sv::RefineMode::None, 1 << 17);
+  for (const sv::RefineMode mode : {sv::RefineMode::None, sv::RefineMode::Auto, sv::RefineMode::Uniform}) {
+    const sv::Solution kept = solve(s, &b, mode, 1 << 17);
+    ASSERT_TRUE(kept.basis);
+    EXPECT_EQ(kept.tallies.paths, std::uint64_t{1} << 17);
+    const std::size_t surfaces = kept.tallies.incoming.size();
+    ASSERT_EQ(kept.tallies.basis.size(), surfaces * b.size());
+    for (std::size_t i = 0; i < surfaces; ++i)
+      for (std::size_t c = 0; c < 3; ++c) {
+        sv::Tally sum = 0;
+        for (std::size_t k = 0; k < b.size(); ++k) sum += kept.tallies.basis[k * surfaces + i][c];
+        ASSERT_TRUE(sum == kept.tallies.incoming[i][c]) << i;
+      }
+    for (std::size_t c = 0; c < 3; ++c) EXPECT_TRUE(kept.tallies.emitted[c] == plain.tallies.emitted[c]);
+    EXPECT_EQ(kept.per_triangle(), mode != sv::RefineMode::Uniform);
+    if (kept.per_triangle()) {
+      EXPECT_TRUE(kept.tallies.incoming == plain.tallies.incoming);
+      EXPECT_EQ(kept.reflected, plain.reflected);
+    }
+    // The ground's light reaches the box's sides, every patch's something.
+    double ground = 0;
+    for (std::size_t i = 0; i < surfaces; ++i) ground += static_cast<double>(kept.tallies.basis[i][0]);
+    EXPECT_GT(ground, 0);
+    ASSERT_EQ(kept.basis_reflected.size(), kept.reflected.size() * b.size());
+  }
+}
+
+// Each function's own light: on an open black floor a patch of the sky of radiance L
+// brings L times its cosine integral to every unit of area, and the ground nothing (it
+// lights the floor's back). Per row of MF 2's patches (12 to 60 patches; the zenith's cap,
+// 0.3% of the light, with the row below it) the floor's irradiance at 2^18 paths within
+// 1% of that (measured: within 0.51%, the cap and its row).
+TEST(SkyBasis, EachPatchBringsItsOwnLight) {
+  sc::SceneDescription d = qmcrad::test::floor_scene(2, 2, 0);
+  const double e_h = 1000;
+  d.light_sources = {qmcrad::test::sky(sc::Light::SkyModel::Uniform, e_h)};
+  const sc::Scene s(std::move(d));
+  const sv::SkyBasis b = basis_of(2);
+  const sv::Solution sol = solve(s, &b, sv::RefineMode::None, 1 << 18);
+  const std::size_t surfaces = sol.tallies.incoming.size();
+  double area = 0;
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) area += s.area()[t];
+  auto irradiance = [&](std::size_t k) {  // W/m^2 of function k on the floor
+    double p = 0;
+    for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
+      p += static_cast<double>(sol.tallies.basis[k * surfaces + t][0]) / sv::kPowerScale;
+    return p * sol.total_power.r / static_cast<double>(sol.tallies.paths) / area;
+  };
+  EXPECT_EQ(irradiance(0), 0);
+  const double L = e_h / pi;
+  std::size_t k = 0;
+  for (int row = 0; k < b.patches.size(); ++row) {
+    double got = 0, expected = 0;
+    const double alt = b.patches.bounds(static_cast<int>(k)).alt_lo;
+    for (; k < b.patches.size() && (b.patches.bounds(static_cast<int>(k)).alt_lo == alt || k + 1 == b.patches.size()); ++k) {
+      got += irradiance(k + 1);
+      expected += L * b.patches.cosine_integral(static_cast<int>(k));
+    }
+    EXPECT_NEAR(got / expected, 1, 0.01) << "row " << row;
+  }
+}
+
+// The solution file keeps the basis: its MF, its frame and its tallies; a file cut inside
+// them is refused.
+TEST(SkyBasis, SurvivesTheSolutionFile) {
+  const sc::Scene s = floor_and_box();
+  const sv::SkyBasis b = basis_of(1);
+  const sv::Solution sol = solve(s, &b, sv::RefineMode::Uniform, 1 << 12);
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "basis.sol").string();
+  sv::write_solution(sol, path);
+  const sv::Solution back = sv::read_solution(path);
+  ASSERT_TRUE(back.basis);
+  EXPECT_EQ(back.basis->patches.mf(), 1);
+  EXPECT_EQ(back.basis->site.up, b.site.up);
+  EXPECT_EQ(back.basis->site.north, b.site.north);
+  EXPECT_TRUE(back.tallies == sol.tallies);
+  const sv::Solution plain = solve(s, nullptr, sv::RefineMode::None, 1 << 10);
+  sv::write_solution(plain, path);
+  EXPECT_FALSE(sv::read_solution(path).basis);
+}
+
+// What a basis cannot serve: replicates, the element layout, a light that is not a sky's.
+TEST(SkyBasis, RefusesWhatItCannotKeepApart) {
+  const sc::Scene s = floor_and_box();
+  const sc::RayCaster caster(s);
+  const sv::SkyBasis b = basis_of(1);
+  sv::SolveOptions o;
+  o.basis = &b;
+  sv::SolverSettings replicated;
+  replicated.sequence = "sobol-owen";
+  replicated.replicates = 4;
+  o.refine.mode = sv::RefineMode::None;
+  EXPECT_THROW(sv::Solver(s, caster, replicated, o), sv::SettingError);
+  sv::SolverSettings element;
+  element.layout = sv::Layout::Element;
+  EXPECT_THROW(sv::Solver(s, caster, element, o), sv::SettingError);
+  sc::SceneDescription d = qmcrad::test::floor_scene(2, 2, 0.5);
+  sc::Light sun;
+  sun.kind = sc::Light::Kind::Directional;
+  sun.direction = {0, 0, -1};
+  sun.irradiance = {100, 100, 100};
+  d.light_sources = {qmcrad::test::sky(sc::Light::SkyModel::Uniform, 1000), sun};
+  const sc::Scene lit(std::move(d));
+  const sc::RayCaster lit_caster(lit);
+  EXPECT_THROW(sv::ParticlePass(lit, lit_caster, nullptr, &b), std::invalid_argument);
+}
