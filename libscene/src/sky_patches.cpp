@@ -139,6 +139,29 @@ std::optional<Light> hour_sun_light(const HourSky& hour, const Site& site) {
   return s;
 }
 
+Scene unit_sky_scene(const Scene& scene, std::size_t* left_out) {
+  if (!scene.site())
+    throw std::invalid_argument("daylight coefficients need the scene's [site]: its up and north place the sky's patches");
+  SceneDescription d = scene.description();
+  std::size_t dropped = d.light_sources.size();
+  for (Material& m : d.materials) {
+    if (m.emits() || m.emission_map) ++dropped;
+    m.emission = {};
+    m.emission_map = std::nullopt;
+  }
+  Light sky;
+  sky.kind = Light::Kind::Sky;
+  sky.name = "sky";
+  sky.sky_model = Light::SkyModel::Uniform;
+  sky.direction = scene.site()->up;
+  const double radiance = kUnitSkyLuminance / kLuminousEfficacy;  // W/(sr m^2) of white
+  sky.irradiance = (pi * radiance) * Color{1, 1, 1};
+  sky.ground = radiance * Color{1, 1, 1};
+  d.light_sources = {sky};
+  if (left_out) *left_out = dropped;
+  return Scene(std::move(d));
+}
+
 std::vector<double> patch_luminances(const HourSky& hour, const Site& site, double ground_reflectance, const SkyPatches& patches,
                                      int samples) {
   std::vector<double> out(patches.size() + 1, 0.0);

@@ -9,8 +9,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "qmcrad/scene/photometry.hpp"
 
 #include "gather/adaptive_image.hpp"
 #include "gather/estimator.hpp"
@@ -33,8 +36,10 @@ RenderedImage render(const scene::Scene& s, const scene::RayCaster& caster, cons
   return out;
 }
 
-std::vector<PointIrradiance> irradiance_at(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
-                                           std::span<const IrradiancePoint> points, const RenderOptions& options) {
+namespace {
+
+// irradiance_at's options with its defaults, the points checked.
+RenderOptions point_options(const RenderOptions& options, std::span<const IrradiancePoint> points) {
   RenderOptions o = options;
   if (o.spp == 0) throw std::invalid_argument("spp (samples per point) must be at least 1");
   if (o.light_samples == 0) throw std::invalid_argument("light_samples must be at least 1");
@@ -48,19 +53,59 @@ std::vector<PointIrradiance> irradiance_at(const scene::Scene& s, const scene::R
     if (!scene::is_finite(points[i].x) || !(len > 0) || !std::isfinite(len))
       throw std::invalid_argument("point " + std::to_string(i) + ": a finite position and a non-zero normal are needed");
   }
-  const detail::Estimator estimator(s, caster, solution, o);
-  std::vector<PointIrradiance> out(points.size());
-  const unsigned threads = std::max(1u, o.threads);
+  return o;
+}
+
+// f(estimator, i, x, unit n, scratch, counters) for every point, on the options' threads.
+template <class F>
+void for_each_point(const detail::Estimator& estimator, std::span<const IrradiancePoint> points, const RenderOptions& o, F&& f) {
   std::atomic<std::size_t> next{0};
-  detail::run_threads(threads, [&](unsigned) {
+  detail::run_threads(std::max(1u, o.threads), [&](unsigned) {
     detail::Scratch scratch;
     detail::Counters c;
     for (std::size_t i; (i = next.fetch_add(1)) < points.size();) {
       const Vec3 n = (1 / scene::length(points[i].n)) * points[i].n;
-      out[i] = estimator.irradiance(i, points[i].x, n, scratch, c);
+      f(estimator, i, points[i].x, n, scratch, c);
       if (o.progress) o.progress->pixels.fetch_add(1, std::memory_order_relaxed);
     }
   });
+}
+
+}  // namespace
+
+std::vector<PointIrradiance> irradiance_at(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
+                                           std::span<const IrradiancePoint> points, const RenderOptions& options) {
+  const RenderOptions o = point_options(options, points);
+  const detail::Estimator estimator(s, caster, solution, o);
+  std::vector<PointIrradiance> out(points.size());
+  for_each_point(estimator, points, o,
+                 [&](const detail::Estimator& e, std::size_t i, Vec3 x, Vec3 n, detail::Scratch& scratch, detail::Counters& c) {
+                   out[i] = e.irradiance(i, x, n, scratch, c);
+                 });
+  return out;
+}
+
+std::vector<PointCoefficients> coefficients_at(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
+                                               std::span<const IrradiancePoint> points, const RenderOptions& options) {
+  if (!solution.basis) throw std::invalid_argument("daylight coefficients need a solution traced with a sky basis");
+  if (s.light_sources().size() != 1 || s.light_sources()[0].kind != scene::Light::Kind::Sky ||
+      s.light_sources()[0].sky_model != scene::Light::SkyModel::Uniform)
+    throw std::invalid_argument("daylight coefficients are gathered in the unit sky's scene (scene::unit_sky_scene)");
+  const RenderOptions o = point_options(options, points);
+  const detail::Estimator estimator(s, caster, solution, o);
+  // Per cd/m^2: the unit sky's luminance (its ground's is the same).
+  const double unit = scene::luminance_cd((1 / std::numbers::pi) * s.light_sources()[0].irradiance) / scene::kLuminousEfficacy;
+  const std::size_t functions = solution.basis->size();
+  std::vector<PointCoefficients> out(points.size());
+  for_each_point(estimator, points, o,
+                 [&](const detail::Estimator& e, std::size_t i, Vec3 x, Vec3 n, detail::Scratch& scratch, detail::Counters& c) {
+                   PointCoefficients& p = out[i];
+                   p.direct.assign(functions, 0.0);
+                   p.indirect.assign(functions, 0.0);
+                   e.coefficients(i, x, n, p.direct, p.indirect, scratch, c);
+                   for (double& v : p.direct) v /= unit;
+                   for (double& v : p.indirect) v /= unit;
+                 });
   return out;
 }
 

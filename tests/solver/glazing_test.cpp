@@ -157,77 +157,11 @@ TEST(Glazing, EyeRaysSeeThroughAPaneAndItsReflection) {
 
 namespace {
 
-// A black room [-2, 2]^2 x [0, 3] (z up, faces inward, 0.25 m cells) with, as asked, a
-// 1 x 1 m opening in the middle of its roof and a 1.5 x 1.25 m window in its wall x = 2
-// (y in [-0.75, 0.75], z in [1, 2.25]); glazed: a pane of kTn in each opening. Each
-// opening is a portal when asked. Under sky (no ground).
-struct Opening {
-  sc::Vec3 corner, u, v;
-};
-const Opening kRoof{{-0.5, -0.5, 3}, {1, 0, 0}, {0, 1, 0}};
-const Opening kWindow{{2, -0.75, 1}, {0, 1.5, 0}, {0, 0, 1.25}};
-
-bool in_opening(const Opening& o, sc::Vec3 c) {
-  const sc::Vec3 d = c - o.corner;
-  const double n = std::abs(sc::dot(d, sc::cross(o.u, o.v)));
-  const double a = sc::dot(d, o.u) / sc::dot(o.u, o.u), b = sc::dot(d, o.v) / sc::dot(o.v, o.v);
-  return n < 1e-9 && a > 0 && a < 1 && b > 0 && b < 1;
-}
-
-sc::SceneDescription black_room(bool roof, bool window, bool glazed, bool portals) {
-  sc::SceneDescription d;
-  sc::Material black;
-  black.reflectance = {0, 0, 0};
-  d.materials = {black};
-  const double lo[3] = {-2, -2, 0}, hi[3] = {2, 2, 3};
-  for (int a = 0; a < 3; ++a)
-    for (const bool top : {false, true}) {
-      const int b = (a + 1) % 3, c = (a + 2) % 3;
-      const int nb = static_cast<int>(std::lround((hi[b] - lo[b]) / 0.25)),
-                nc = static_cast<int>(std::lround((hi[c] - lo[c]) / 0.25));
-      for (int j = 0; j < nc; ++j)
-        for (int i = 0; i < nb; ++i) {
-          double p[4][3];
-          for (int k = 0; k < 4; ++k) {
-            p[k][a] = top ? hi[a] : lo[a];
-            p[k][b] = lo[b] + 0.25 * (i + (k == 1 || k == 2));
-            p[k][c] = lo[c] + 0.25 * (j + (k >= 2));
-          }
-          const sc::Vec3 q[4] = {
-              {p[0][0], p[0][1], p[0][2]}, {p[1][0], p[1][1], p[1][2]}, {p[2][0], p[2][1], p[2][2]}, {p[3][0], p[3][1], p[3][2]}};
-          const sc::Vec3 centre = 0.25 * (q[0] + q[1] + q[2] + q[3]);
-          if ((roof && in_opening(kRoof, centre)) || (window && in_opening(kWindow, centre))) continue;
-          const auto base = static_cast<std::uint32_t>(d.vertices.size());
-          d.vertices.insert(d.vertices.end(), {q[0], q[1], q[2], q[3]});
-          // (b, c) counter-clockwise seen from +a: the top face is wound the other way (inward).
-          if (top) {
-            d.triangles.push_back({base, base + 2, base + 1});
-            d.triangles.push_back({base, base + 3, base + 2});
-          } else {
-            d.triangles.push_back({base, base + 1, base + 2});
-            d.triangles.push_back({base, base + 2, base + 3});
-          }
-          d.triangle_material.push_back(0);
-          d.triangle_material.push_back(0);
-        }
-    }
-  for (const auto& [open, o] : {std::pair{roof, kRoof}, std::pair{window, kWindow}}) {
-    if (!open) continue;
-    if (glazed) {
-      const auto base = static_cast<std::uint32_t>(d.vertices.size());
-      d.vertices.insert(d.vertices.end(), {o.corner, o.corner + o.u, o.corner + o.u + o.v, o.corner + o.v});
-      d.triangles.push_back({base, base + 1, base + 2});
-      d.triangles.push_back({base, base + 2, base + 3});
-      sc::Material glass{"glass", sc::MaterialKind::Glass, {}, {}};
-      glass.transmittance = {kTn, kTn, kTn};
-      if (d.materials.size() == 1) d.materials.push_back(glass);
-      d.triangle_material.push_back(1);
-      d.triangle_material.push_back(1);
-    }
-    if (portals) d.portals.push_back({"opening", o.corner, o.u, o.v, ""});
-  }
-  return d;
-}
+using qmcrad::test::black_room;
+using qmcrad::test::in_opening;
+using qmcrad::test::kRoof;
+using qmcrad::test::kWindow;
+using qmcrad::test::Opening;
 
 // The sky component at x (normal +z) through opening o, in lx: the integral over the
 // opening's area of L(w) cos(x) cos(opening) / r^2, times the pane's T at the opening's

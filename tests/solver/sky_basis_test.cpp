@@ -11,8 +11,11 @@
 
 #include <gtest/gtest.h>
 
+#include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/sky.hpp"
 #include "qmcrad/scene/sky_patches.hpp"
+#include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution_file.hpp"
 #include "qmcrad/solver/solve.hpp"
 
@@ -184,4 +187,91 @@ TEST(SkyBasis, RefusesWhatItCannotKeepApart) {
   const sc::Scene lit(std::move(d));
   const sc::RayCaster lit_caster(lit);
   EXPECT_THROW(sv::ParticlePass(lit, lit_caster, nullptr, &b), std::invalid_argument);
+}
+
+namespace {
+
+// The black room's glazed east window (x = 2, a portal), its walls grey, at a site in
+// Berlin (z up, north +y): the room lit by light.
+sc::Scene east_room(std::vector<sc::Light> lights) {
+  sc::SceneDescription d = qmcrad::test::black_room(false, true, true, true, 0.8);
+  d.materials[0].reflectance = {0.5, 0.5, 0.5};
+  sc::Site site;
+  site.latitude = 52.52;
+  site.longitude = 13.405;
+  site.time_zone = 1;
+  site.up = {0, 0, 1};
+  site.north = {0, 1, 0};
+  d.site = site;
+  d.light_sources = std::move(lights);
+  return sc::Scene(std::move(d));
+}
+
+// An hour's sky of the Perez model for the sun at altitude and azimuth and the irradiances.
+sc::HourSky hour_of(double altitude, double azimuth, double dn, double dh) {
+  sc::PerezInput in;
+  in.illuminance = false;
+  in.direct_normal = dn;
+  in.diffuse_horizontal = dh;
+  in.sun_zenith_deg = 90 - altitude;
+  in.day_of_year = 100;
+  const sc::PerezSky p = sc::perez_sky(in);
+  sc::HourSky h;
+  h.dark = false;
+  h.altitude_deg = altitude;
+  h.azimuth_deg = azimuth;
+  h.perez = p.coefficients;
+  h.diffuse_horizontal_illuminance = p.diffuse_horizontal_illuminance;
+  h.direct_normal_illuminance = p.direct_normal_illuminance;
+  return h;
+}
+
+}  // namespace
+
+// One hour from the coefficients equals its point-in-time solve: the room's work plane
+// under an hour's Perez sky (its sun left out: the sky and its ground), solved as the
+// scene's [sky] (the reference) and as sum_k L_k (direct_k + indirect_k) of the unit sky's
+// coefficients, L_k the sky's mean over patch k. The two differ by the patches'
+// discretisation (a patch's light is uniform over it) and by the two runs' noise. The
+// direct part (the sky through the pane, sampled through the portal: little noise) shows
+// the discretisation: measured within 3.7% at MF 1 (the clear sky's circumsolar region in
+// the window), 0.22% at MF 4; tested to 5% and 0.5%. The whole, with the indirect light's
+// noise of two runs of 2^19 paths and 16 samples a point: within 2.0% at MF 1 and 1.4% at
+// MF 4 (noise: MF 4 is no closer); tested to 3% and 2%.
+TEST(SkyBasis, AnHourFromTheCoefficientsIsItsPointInTimeSolve) {
+  const std::vector<sc::Vec3> xs = {{1.2, 0.3, 0.85}, {0.0, -0.8, 0.85}, {-1.2, 0.9, 0.85}, {0.6, 1.5, 0.85}};
+  std::vector<sv::IrradiancePoint> pts;
+  for (const sc::Vec3& x : xs) pts.push_back({x, {0, 0, 1}});
+  sv::RenderOptions o;
+  o.spp = 16;
+  o.threads = 2;
+  const sc::Scene unit = sc::unit_sky_scene(east_room({}));
+  const sc::RayCaster unit_caster(unit);
+  for (const int mf : {1, 4}) {
+    sv::SkyBasis b;
+    b.patches = sc::SkyPatches(mf);
+    b.site = *unit.site();
+    const sv::Solution dc = solve(unit, &b, sv::RefineMode::Uniform, 1 << 19);
+    const std::vector<sv::PointCoefficients> coeff = sv::coefficients_at(unit, unit_caster, dc, pts, o);
+    for (const sc::HourSky& h : {hour_of(30, 110, 0, 150), hour_of(30, 110, 300, 150), hour_of(45, 150, 700, 100)}) {
+      const sc::Scene ref = east_room({sc::hour_sky_light(h, *unit.site(), 0.2)});
+      const sc::RayCaster caster(ref);
+      const sv::Solution sol = solve(ref, nullptr, sv::RefineMode::Uniform, 1 << 19);
+      const std::vector<sv::PointIrradiance> e = sv::irradiance_at(ref, caster, sol, pts, o);
+      const std::vector<double> l = sc::patch_luminances(h, *unit.site(), 0.2, b.patches);
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        double got = 0, direct = 0;
+        for (std::size_t k = 0; k < l.size(); ++k) {
+          got += l[k] * (coeff[i].direct[k] + coeff[i].indirect[k]);
+          direct += l[k] * coeff[i].direct[k];
+        }
+        const double want = sc::illuminance_lux(e[i].total());
+        const double tolerance = mf == 1 ? 0.03 : 0.02, direct_tolerance = mf == 1 ? 0.05 : 0.005;
+        EXPECT_NEAR(got / want, 1, tolerance)
+            << "MF " << mf << ", direct normal " << h.direct_normal_illuminance << ", point " << i;
+        EXPECT_NEAR(direct / sc::illuminance_lux(e[i].direct), 1, direct_tolerance)
+            << "direct, MF " << mf << ", direct normal " << h.direct_normal_illuminance << ", point " << i;
+      }
+    }
+  }
 }

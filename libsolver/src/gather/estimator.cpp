@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "qmcrad/qmc/bits.hpp"
+#include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/surface.hpp"
 
 namespace qmcrad::solver::detail {
@@ -14,7 +15,7 @@ using std::numbers::pi;
 
 Estimator::Estimator(const scene::Scene& s, const scene::RayCaster& c, const Solution& sol, const RenderOptions& o)
     : s_(s), caster_(c), o_(o), lookup_(s, sol, o.smooth), emitters_(s), cap_(std::max(o.spp, o.max_spp)),
-      rule_(make_light_rule(emitters_, o, cap_)) {
+      rule_(make_light_rule(emitters_, o, cap_)), sol_(sol) {
   if (o.crease_angle > 0) shading_ = scene::crease_normals(s, o.crease_angle);
   for (std::size_t t = 0; t < s.triangle_count() && !panes_; ++t)
     panes_ = scene::lobes(s.material_of(t).kind).has(scene::Lobes::kTransmission);
@@ -59,34 +60,46 @@ bool Estimator::choose_lobe(const scene::Response& r, double u, Color& weight) {
   return reflect;
 }
 
-// One sample of the light emitter view v sends to p, reflected by rho: the emitter's
-// incident sample (emitters/), its cosine at p and a shadow ray, through the panes on its
-// way (transmitted()); a sky's or ground's the mean of sky_samples of them when more than
-// one, and with portals, besides, the mean of portal_samples directions through them (the two cover the directions between them:
-// emitters/portals.hpp), an Owen-scrambled (0,2)-net keyed by the eye sample, the light
-// point and the emitter.
-Color Estimator::light_point(const EmitterView& v, const ShadingPoint& p, const Color& rho, double u1, double u2,
-                             std::uint64_t sample, std::uint32_t point, Counters& c) const {
-  Color out{};
+// One sample of the light emitter view v sends to p: the emitter's incident sample
+// (emitters/); a sky's or ground's the mean of sky_samples of them when more than one, and
+// with portals, besides, the mean of portal_samples directions through them (the two
+// cover the directions between them: emitters/portals.hpp), an Owen-scrambled (0,2)-net
+// keyed by the eye sample, the light point and the emitter. Each incident sample goes to
+// sink(in, portal, factor): through a portal or not, and its weight in the sample's sum.
+template <class Sink>
+void Estimator::light_samples(const EmitterView& v, const ShadingPoint& p, double u1, double u2, std::uint64_t sample,
+                              std::uint32_t point, Counters& c, Sink&& sink) const {
+  (void)c;
   if (o_.sky_samples > 1 && emitters_.sky_or_ground(v.emitter)) {  // a net of the sky's own directions
     const std::uint64_t k0 = qmc::hash_words(qmc::hash_words(o_.seed ^ salt::kSkySamples, sample, point), v.emitter);
     const std::uint64_t k1 = qmc::mix64(k0 ^ salt::kSecondKey);
     for (std::uint32_t g = 0; g < o_.sky_samples; ++g) {
       const auto [a, b] = pairs_(g, k0, k1);
-      out = out + reflected(emitters_.incident(v, p.x, a, b, caster_.epsilon()), p, rho, c);
+      sink(emitters_.incident(v, p.x, a, b, caster_.epsilon()), false, 1.0 / o_.sky_samples);
     }
-    out = (1.0 / o_.sky_samples) * out;
   } else {
-    out = reflected(emitters_.incident(v, p.x, u1, u2, caster_.epsilon()), p, rho, c);
+    sink(emitters_.incident(v, p.x, u1, u2, caster_.epsilon()), false, 1.0);
   }
-  if (!emitters_.samples_portals(v.emitter)) return out;
+  if (!emitters_.samples_portals(v.emitter)) return;
   const std::uint64_t k0 = qmc::hash_words(qmc::hash_words(o_.seed ^ salt::kPortals, sample, point), v.emitter);
   const std::uint64_t k1 = qmc::mix64(k0 ^ salt::kSecondKey);
-  Color through{};
   for (std::uint32_t g = 0; g < o_.portal_samples; ++g) {
     const auto [a, b] = pairs_(g, k0, k1);
-    through = through + reflected(emitters_.through_portals(v, p.x, a, b), p, rho, c);
+    sink(emitters_.through_portals(v, p.x, a, b), true, 1.0 / o_.portal_samples);
   }
+}
+
+// One sample of the light emitter view v sends to p, reflected by rho: light_samples'
+// means (each sum scaled once, as their weights say).
+Color Estimator::light_point(const EmitterView& v, const ShadingPoint& p, const Color& rho, double u1, double u2,
+                             std::uint64_t sample, std::uint32_t point, Counters& c) const {
+  Color out{}, through{};
+  light_samples(v, p, u1, u2, sample, point, c, [&](const Incident& in, bool portal, double) {
+    Color& sum = portal ? through : out;
+    sum = sum + reflected(in, p, rho, c);
+  });
+  if (o_.sky_samples > 1 && emitters_.sky_or_ground(v.emitter)) out = (1.0 / o_.sky_samples) * out;
+  if (!emitters_.samples_portals(v.emitter)) return out;
   return out + (1.0 / o_.portal_samples) * through;
 }
 
@@ -101,17 +114,26 @@ Color Estimator::reflected(const Incident& in, const ShadingPoint& p, const Colo
   return (cos_x * in.inv_pdf / pi) * (through * rho * in.radiance);
 }
 
+// The light rule's picks at pt for eye sample j of pixel: per_pick(pick, view) for each
+// emitter that lights pt.
+template <class PerPick>
+void Estimator::for_each_pick(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
+                              PerPick&& per_pick) const {
+  if (emitters_.empty()) return;
+  rule_->sample({pt.x, pt.ns, pixel, j, scratch.light}, scratch.picks);
+  for (const LightPicks::Pick& pick : scratch.picks.picks) {
+    const EmitterView v = emitters_.view(pick.emitter, pt.x, pt.ns);
+    if (v.lit) per_pick(pick, v);
+  }
+}
+
 // Direct light at x (eq. 6) for eye sample j of pixel: the emitters the light rule picks,
 // each the mean over the light samples (eq. 6's N) of its weight times its points'
 // estimates.
 Color Estimator::direct(const ShadingPoint& pt, const Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
                         Counters& c, Color* sky, Color* ground) const {
-  if (emitters_.empty()) return {};
-  rule_->sample({pt.x, pt.ns, pixel, j, scratch.light}, scratch.picks);
   Color sum{};
-  for (const LightPicks::Pick& pick : scratch.picks.picks) {
-    const EmitterView v = emitters_.view(pick.emitter, pt.x, pt.ns);
-    if (!v.lit) continue;
+  for_each_pick(pt, pixel, j, scratch, [&](const LightPicks::Pick& pick, const EmitterView& v) {
     Color light{};
     for (std::uint32_t k = pick.first; k < pick.first + pick.count; ++k)
       light = light + light_point(v, pt, rho, scratch.picks.points[k][0], scratch.picks.points[k][1], pixel * cap_ + j, k, c);
@@ -119,14 +141,15 @@ Color Estimator::direct(const ShadingPoint& pt, const Color& rho, std::uint64_t 
     if (sky && emitters_.ref(pick.emitter).kind == EmitterKind::Sky) *sky = *sky + (pick.weight / o_.light_samples) * light;
     if (ground && emitters_.ref(pick.emitter).kind == EmitterKind::Ground)
       *ground = *ground + (pick.weight / o_.light_samples) * light;
-  }
+  });
   return (1.0 / o_.light_samples) * sum;
 }
 
 // The reflected radiance a gather ray from x in direction d brings back: through up to
 // mirror_depth specular reflections and pane crossings (a pane's lobe chosen by a number
 // hashed from key and the depth), the solution's at the diffuse surface it reaches.
-Color Estimator::gather_ray(Vec3 x, Vec3 n, Vec3 d, std::uint64_t key, Counters& c) const {
+template <class Read>
+Color Estimator::gather_ray(Vec3 x, Vec3 n, Vec3 d, std::uint64_t key, Counters& c, Read&& read) const {
   Color w{1, 1, 1};
   scene::Ray ray = caster_.spawn(x, n, d);
   for (std::uint32_t depth = 0;; ++depth) {
@@ -134,7 +157,7 @@ Color Estimator::gather_ray(Vec3 x, Vec3 n, Vec3 d, std::uint64_t key, Counters&
     const scene::Hit h = caster_.intersect(ray);
     if (!h.hit()) return w * o_.background;
     const scene::Response r = scene::respond(s_, h.triangle, h.back_face, h.u, h.v, ray.direction);
-    if (r.lobes.has(scene::Lobes::kDiffuse)) return w * lookup_.reflected_at(h, r.diffuse);
+    if (r.lobes.has(scene::Lobes::kDiffuse)) return read(h, r, w);
     if (!onward(r, h, key, depth, w, ray)) return {};
   }
 }
@@ -240,17 +263,60 @@ Sample Estimator::shade(const scene::Hit& h, const Color& rho, Sample smp, std::
 // What an eye ray that leaves the scene along d sees of the emitters (with emission on).
 Color Estimator::escaped(Vec3 d) const { return o_.emission ? emitters_.escaped(d) : Color{}; }
 
-// The sum of eye sample j's gather rays' radiance at pt (cosine-distributed about ns).
-Color Estimator::gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c) const {
+// The sum of eye sample j's gather rays' radiance at pt (cosine-distributed about ns),
+// each the read of its diffuse hit.
+template <class Read>
+Color Estimator::gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c, Read&& read) const {
   const std::uint64_t k0 = qmc::hash_words(o_.seed, pixel * cap_ + j, salt::kGather), k1 = qmc::mix64(k0 + 1);
   Color sum{};
   for (std::uint32_t g = 0; g < o_.gather; ++g) {
     const auto [u1, u2] = pairs_(g, k0, k1);
     const Vec3 d = cosine_direction(pt.ns, u1, u2);
     // A direction below the geometric surface (a shading normal tilted away) is lost.
-    if (!pt.smooth || scene::dot(pt.n, d) > 0) sum = sum + gather_ray(pt.x, pt.n, d, k1 ^ g, c);
+    if (!pt.smooth || scene::dot(pt.n, d) > 0) sum = sum + gather_ray(pt.x, pt.n, d, k1 ^ g, c, read);
   }
   return sum;
+}
+
+// The solution's reflected radiance at each gather ray's hit.
+Color Estimator::gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c) const {
+  return gather(pt, pixel, j, c, [&](const scene::Hit& h, const scene::Response& r, const Color& w) {
+    return w * lookup_.reflected_at(h, r.diffuse);
+  });
+}
+
+void Estimator::coefficients(std::uint64_t i, Vec3 x, Vec3 n, std::span<double> direct, std::span<double> indirect,
+                             Scratch& scratch, Counters& c) const {
+  const SkyBasis& basis = *sol_.basis;
+  const std::size_t pieces = sol_.reflected.size();
+  const ShadingPoint pt{x, n, n};
+  rule_->begin_pixel(i, scratch.light);
+  for (std::uint32_t j = 0; j < o_.spp; ++j) {
+    // Direct: each incident sample into its function's bin, weighted as irradiance()'s
+    // estimate weighs it (pi / spp, the pick's weight over the light samples, its own).
+    if (o_.direct)
+      for_each_pick(pt, i, j, scratch, [&](const LightPicks::Pick& pick, const EmitterView& v) {
+        const bool ground = emitters_.ref(pick.emitter).kind == EmitterKind::Ground;
+        const double scale = pi / o_.spp * pick.weight / o_.light_samples;
+        for (std::uint32_t k = pick.first; k < pick.first + pick.count; ++k)
+          light_samples(v, pt, scratch.picks.points[k][0], scratch.picks.points[k][1], i * cap_ + j, k, c,
+                        [&](const Incident& in, bool, double factor) {
+                          const Color e = reflected(in, pt, {1, 1, 1}, c);
+                          if (e.max() > 0) direct[basis.of(in.direction, ground)] += scale * factor * scene::luma(e);
+                        });
+      });
+    // Indirect: each gather ray's hit, every function's reflected radiance there.
+    if (o_.indirect && o_.gather) {
+      const double scale = pi / (static_cast<double>(o_.spp) * o_.gather);
+      gather(pt, i, j, c, [&](const scene::Hit& h, const scene::Response&, const Color& w) {
+        const SolutionLookup::Piece piece = lookup_.piece_at(h);
+        const std::vector<Color>& values = piece.back ? sol_.basis_reflected_back : sol_.basis_reflected;
+        for (std::size_t k = 0; k < indirect.size(); ++k)
+          indirect[k] += scale * scene::luma(w * values[k * pieces + piece.index]);
+        return Color{};
+      });
+    }
+  }
 }
 
 PointIrradiance Estimator::irradiance(std::uint64_t i, Vec3 x, Vec3 n, Scratch& scratch, Counters& c) const {

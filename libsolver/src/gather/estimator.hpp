@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 
 #include "qmcrad/scene/normals.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
@@ -77,6 +78,14 @@ class Estimator {
   // direct()'s and gather()'s estimates with reflectance 1 (each estimates E / pi).
   PointIrradiance irradiance(std::uint64_t i, scene::Vec3 x, scene::Vec3 n, Scratch& scratch, Counters& c) const;
 
+  // The same samples kept apart per function of the solution's sky basis (the scene's
+  // light its sky and ground alone): direct[k] the irradiance (W/m^2, luma) the function's
+  // directions bring through the panes, indirect[k] what the surfaces reflect of its
+  // light (each element's constant: no smooth reconstruction, no texture detail). Both
+  // spans hold the basis's size, and are added to.
+  void coefficients(std::uint64_t i, scene::Vec3 x, scene::Vec3 n, std::span<double> direct, std::span<double> indirect,
+                    Scratch& scratch, Counters& c) const;
+
  private:
   scene::Color transmitted(scene::Vec3 x, scene::Vec3 n, scene::Vec3 target, Counters& c) const;
   scene::Color reflection_seen(const scene::Hit& h, const scene::Ray& ray, const scene::Color& w, Counters& c) const;
@@ -84,15 +93,27 @@ class Estimator {
   bool onward(const scene::Response& r, const scene::Hit& h, std::uint64_t key, std::uint32_t depth, scene::Color& w,
               scene::Ray& ray) const;
   scene::Color reflected(const Incident& in, const ShadingPoint& p, const scene::Color& rho, Counters& c) const;
+  // Every incident sample of one light point (light_point's), each to sink(in, factor):
+  // factor is its weight in the point's mean.
+  template <class Sink>
+  void light_samples(const EmitterView& v, const ShadingPoint& p, double u1, double u2, std::uint64_t sample, std::uint32_t point,
+                     Counters& c, Sink&& sink) const;
   scene::Color light_point(const EmitterView& v, const ShadingPoint& p, const scene::Color& rho, double u1, double u2,
                            std::uint64_t sample, std::uint32_t point, Counters& c) const;
+  // The light rule's picks at pt for eye sample j of pixel, each lit one to per_pick(pick, view).
+  template <class PerPick>
+  void for_each_pick(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Scratch& scratch, PerPick&& per_pick) const;
   scene::Color direct(const ShadingPoint& pt, const scene::Color& rho, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
                       Counters& c, scene::Color* sky = nullptr, scene::Color* ground = nullptr) const;
   Sample shade(const scene::Hit& h, const scene::Color& rho, Sample smp, std::uint64_t pixel, std::uint32_t j, Scratch& scratch,
                Counters& c) const;
   // Inlined into gather() (its only caller): a call per gather ray cost 2% of the pass.
+  // read(h, r, w) gives what the diffuse hit h (response r) sends back, times the way's w.
+  template <class Read>
   [[gnu::always_inline]] inline scene::Color gather_ray(scene::Vec3 x, scene::Vec3 n, scene::Vec3 d, std::uint64_t key,
-                                                        Counters& c) const;
+                                                        Counters& c, Read&& read) const;
+  template <class Read>
+  scene::Color gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c, Read&& read) const;
   scene::Color gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32_t j, Counters& c) const;
   scene::Color escaped(scene::Vec3 d) const;
 
@@ -107,8 +128,9 @@ class Estimator {
   std::uint64_t cap_;
   std::unique_ptr<LightRule> rule_;
   scene::ShadingNormals shading_;  // empty: flat shading
-  bool panes_ = false;             // some triangle transmits: shadow rays cross surfaces
-  std::uint64_t pane_key_ = 0;     // the panes' lobe choices' hash key
+  const Solution& sol_;
+  bool panes_ = false;          // some triangle transmits: shadow rays cross surfaces
+  std::uint64_t pane_key_ = 0;  // the panes' lobe choices' hash key
 };
 
 }  // namespace qmcrad::solver::detail

@@ -45,6 +45,18 @@ class SolutionLookup {
   // The surface of hit h's triangle side (its tally: the triangles' sides numbering).
   std::uint32_t side_of(const scene::Hit& h) const { return triangle_sides_.surface(h.triangle, h.back_face); }
 
+  // The piece (triangle, or element) hit h lands on, and whether on the back of a
+  // two-sided one: where a solution's per-piece values (a sky basis's) are read.
+  struct Piece {
+    std::uint32_t index;
+    bool back;
+  };
+  Piece piece_at(const scene::Hit& h) const {
+    if (!elements_) return {h.triangle, h.back_face && triangle_sides_.has_back(h.triangle)};
+    const std::uint32_t e = elements_->locate(h.triangle, {1 - h.u - h.v, h.u, h.v});
+    return {e, h.back_face && element_sides_->has_back(e)};
+  }
+
  private:
   // A per-surface value at a hit (per_vertex: its linear reconstruction on front sides).
   scene::Color value_at(const scene::Hit& h, const std::vector<scene::Color>& per_surface,

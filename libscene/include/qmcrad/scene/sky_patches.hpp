@@ -75,6 +75,15 @@ std::vector<HourSky> year_skies(const Weather& weather, std::size_t* sun_below =
 Light hour_sky_light(const HourSky& hour, const Site& site, double ground_reflectance);
 std::optional<Light> hour_sun_light(const HourSky& hour, const Site& site);
 
+/// A daylight-coefficient solution's scene (docs/DAYLIGHT.md, "A year"): the scene's
+/// geometry, materials and portals lit by a uniform sky of 1 cd/m^2 (white) and a ground
+/// of the same below its horizon, alone: its light sources and its surfaces' emission left
+/// out. *left_out, when given, counts what was. Throws std::invalid_argument for a scene
+/// without a [site] (its up and north place the patches).
+Scene unit_sky_scene(const Scene& scene, std::size_t* left_out = nullptr);
+/// The unit sky's luminance (cd/m^2): the radiance it stands for per basis function.
+inline constexpr double kUnitSkyLuminance = 1;
+
 /// The sky's patch luminances of an hour (cd/m^2): per basis index, the ground's (0) and
 /// each patch's mean over its solid angle (samples x samples cells of equal solid angle a
 /// patch), of the sky light as hour_sky_light makes it. The sun is not in them.

@@ -200,6 +200,20 @@ struct PointIrradiance {
 std::vector<PointIrradiance> irradiance_at(const scene::Scene& scene, const scene::RayCaster& caster, const Solution& solution,
                                            std::span<const IrradiancePoint> points, const RenderOptions& options);
 
+/// Daylight coefficients at points (docs/DAYLIGHT.md, "A year"), from a solution traced
+/// with a sky basis (Solution::basis) of a scene whose light is a uniform sky and its
+/// ground alone (scene::unit_sky_scene): per point and basis function k, the illuminance
+/// (lx) per cd/m^2 of k's luminance that k brings directly (through the panes) and by way
+/// of the surfaces (each element's constant radiance). An hour's illuminance is then
+/// sum_k L_k (direct_k + indirect_k). irradiance_at's options, defaults and checks, and
+/// the same samples; deterministic per point.
+struct PointCoefficients {
+  std::vector<double> direct, indirect;
+};
+std::vector<PointCoefficients> coefficients_at(const scene::Scene& scene, const scene::RayCaster& caster,
+                                               const Solution& solution, std::span<const IrradiancePoint> points,
+                                               const RenderOptions& options);
+
 /// The options a render through camera runs with (its size where none is given). Throws
 /// std::invalid_argument naming the option that cannot be rendered, or scene::SceneError
 /// for a camera that cannot form an image.
