@@ -28,5 +28,6 @@ qmcrad_library(solver
     src/render_options.cpp
     src/quality.cpp
     src/render.cpp
+    src/annual.cpp
   PUBLIC_LINKS qmcrad::qmc qmcrad::scene
   PRIVATE_LINKS nlohmann_json::nlohmann_json)

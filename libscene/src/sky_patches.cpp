@@ -139,7 +139,7 @@ std::optional<Light> hour_sun_light(const HourSky& hour, const Site& site) {
   return s;
 }
 
-Scene unit_sky_scene(const Scene& scene, std::size_t* left_out) {
+Scene unit_sky_scene(const Scene& scene, std::size_t* left_out, const std::vector<Vec3>& suns, double sun_lx) {
   if (!scene.site())
     throw std::invalid_argument("daylight coefficients need the scene's [site]: its up and north place the sky's patches");
   SceneDescription d = scene.description();
@@ -158,8 +158,31 @@ Scene unit_sky_scene(const Scene& scene, std::size_t* left_out) {
   sky.irradiance = (pi * radiance) * Color{1, 1, 1};
   sky.ground = radiance * Color{1, 1, 1};
   d.light_sources = {sky};
+  for (std::size_t j = 0; j < suns.size(); ++j) {
+    Light sun;
+    sun.kind = Light::Kind::Sun;
+    sun.name = "sun " + std::to_string(j);
+    sun.direction = -1.0 * suns[j];
+    sun.irradiance = (sun_lx / kLuminousEfficacy) * Color{1, 1, 1};  // on a plane facing it
+    sun.angular_radius = kSunDiameterDeg / 2 * kDeg;
+    d.light_sources.push_back(sun);
+  }
   if (left_out) *left_out = dropped;
   return Scene(std::move(d));
+}
+
+std::vector<int> sun_patches(const Site& site, const SkyPatches& patches) {
+  std::vector<char> seen(patches.size(), 0);
+  for (int month = 1; month <= 12; ++month)
+    for (int day = 1; day_of_year_no_leap(month, day) > 0; ++day)
+      for (int hour = 0; hour < 24; ++hour) {
+        const SunPosition p = sun_position(site, {2025, month, day, hour + 0.5});
+        if (p.altitude_deg > 0) seen[static_cast<std::size_t>(patches.patch_of(p.altitude_deg, p.azimuth_deg))] = 1;
+      }
+  std::vector<int> out;
+  for (std::size_t p = 0; p < seen.size(); ++p)
+    if (seen[p]) out.push_back(static_cast<int>(p));
+  return out;
 }
 
 std::vector<double> patch_luminances(const HourSky& hour, const Site& site, double ground_reflectance, const SkyPatches& patches,

@@ -163,10 +163,23 @@ ParticlePass::ParticlePass(const scene::Scene& scene, const scene::RayCaster& ca
   if (!basis_) return;
   for (std::uint32_t k = 0; k < emitters_->size(); ++k) {
     const EmitterKind kind = emitters_->ref(k).kind;
-    if (kind != EmitterKind::Sky && kind != EmitterKind::Ground)
+    if (kind != EmitterKind::Sky && kind != EmitterKind::Ground && kind != EmitterKind::Sun)
       throw std::invalid_argument(
-          "a sky basis keeps a sky's light apart: the scene's other lights, its sun and its emitting surfaces must be left out");
+          "a sky basis keeps a sky's and its suns' light apart: the scene's other lights and emitting surfaces must be left out");
   }
+  // The scene's suns, in order, are the basis's (their directions the same to rounding).
+  light_function_.assign(scene.light_sources().size(), 0);
+  std::size_t j = 0;
+  for (std::size_t l = 0; l < scene.light_sources().size(); ++l) {
+    const scene::Light& light = scene.light_sources()[l];
+    if (light.kind != scene::Light::Kind::Sun) continue;
+    if (j >= basis_->suns.size() || !(scene::dot(-1.0 * light.direction, basis_->suns[j]) > 1 - 1e-9))
+      throw std::invalid_argument("the scene's sun " + std::to_string(j) + " is not the sky basis's");
+    light_function_[l] = basis_->sun_function(j++);
+  }
+  if (j != basis_->suns.size())
+    throw std::invalid_argument("the sky basis has " + std::to_string(basis_->suns.size()) + " suns, the scene " +
+                                std::to_string(j));
   if (static_cast<double>(map_.size()) * static_cast<double>(basis_->size()) > 4e9)
     throw std::invalid_argument("a sky basis of " + std::to_string(basis_->size()) + " functions over " +
                                 std::to_string(map_.size()) + " surfaces: more than 2^32 tallies");

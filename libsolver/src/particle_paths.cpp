@@ -324,8 +324,9 @@ class PathWalker {
       const detail::Emission e = emitters.emit(st.ref, st.r, w.u[1], w.u[2], w.u[3]);  // inset in cast()
       run_.step.start(w, e, st.power, out_);
       w.offset = 0;
-      if (const SkyBasis* b = run_.pass.basis())  // the direction the particle comes from: -d
-        w.offset = b->of(-1.0 * e.d, st.ref.kind == EmitterKind::Ground) * static_cast<std::uint32_t>(run_.pass.surfaces());
+      if (run_.pass.basis())  // the direction the particle comes from: -d
+        w.offset =
+            run_.pass.basis_function(st.ref.index, st.ref.kind, -1.0 * e.d) * static_cast<std::uint32_t>(run_.pass.surfaces());
       w.diffuse = e.cosine;
       w.u1 = w.u[2];
       w.u2 = w.u[3];

@@ -109,4 +109,21 @@ std::vector<PointCoefficients> coefficients_at(const scene::Scene& s, const scen
   return out;
 }
 
+std::vector<float> sun_fractions_at(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
+                                    std::span<const IrradiancePoint> points, std::span<const Vec3> suns, double angular_radius,
+                                    std::uint32_t samples, unsigned threads) {
+  if (samples == 0) throw std::invalid_argument("a sun's disc needs at least one sample");
+  RenderOptions o;
+  o.threads = threads;
+  o = point_options(o, points);
+  const detail::Estimator estimator(s, caster, solution, o);
+  std::vector<float> out(points.size() * suns.size());
+  for_each_point(estimator, points, o,
+                 [&](const detail::Estimator& e, std::size_t i, Vec3 x, Vec3 n, detail::Scratch&, detail::Counters& c) {
+                   for (std::size_t j = 0; j < suns.size(); ++j)
+                     out[i * suns.size() + j] = static_cast<float>(e.sun_fraction(x, n, suns[j], angular_radius, samples, c));
+                 });
+  return out;
+}
+
 }  // namespace qmcrad::solver

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "qmcrad/scene/files.hpp"
 
@@ -166,9 +167,13 @@ void write_solution(const Solution& s, const std::string& path) {
       w.put(t < s.area.size() ? s.area[t] : 0.0);
       w.put(static_cast<std::uint8_t>(t < s.mirror.size() ? s.mirror[t] : 0));
     }
-    if (s.basis) {  // the patches' MF, their frame (up, north), the basis's tallies
+    if (s.basis) {  // the patches' MF, their frame (up, north), the suns, the basis's tallies
       w.put(static_cast<std::uint32_t>(s.basis->patches.mf()));
-      for (const scene::Vec3& v : {s.basis->site.up, s.basis->site.north}) {
+      w.put(static_cast<std::uint64_t>(s.basis->suns.size()));
+      w.put(s.basis->sun_illuminance);
+      std::vector<scene::Vec3> vectors = {s.basis->site.up, s.basis->site.north};
+      vectors.insert(vectors.end(), s.basis->suns.begin(), s.basis->suns.end());
+      for (const scene::Vec3& v : vectors) {
         w.put(v.x);
         w.put(v.y);
         w.put(v.z);
@@ -198,21 +203,28 @@ void check_elements(const std::vector<Element>& elements, std::uint64_t triangle
 
 namespace {
 
-// A sky basis's trailer (after the values): MF, up, north, the tallies' count, the tallies.
+// A sky basis's trailer (after the values): MF, the suns' count, up, north, the suns, the
+// tallies' count, the tallies.
 void read_basis(Reader& r, Solution& s, const std::string& path) {
   const auto mf = r.get<std::uint32_t>();
-  scene::Vec3 v[2];
+  const auto suns = r.get<std::uint64_t>();
+  const auto sun_lx = r.get<double>();
+  if (mf < 1 || mf > 16) throw SolutionError(path + ": a sky basis of MF " + std::to_string(mf) + " (1 to 16)");
+  if (suns > r.left() / 24) throw SolutionError(path + ": inconsistent sizes in the solution file (its sky basis)");
+  std::vector<scene::Vec3> v(2 + suns);
   for (scene::Vec3& x : v) {
     x.x = r.get<double>();
     x.y = r.get<double>();
     x.z = r.get<double>();
   }
   const auto count = r.get<std::uint64_t>();
-  if (mf < 1 || mf > 16) throw SolutionError(path + ": a sky basis of MF " + std::to_string(mf) + " (1 to 16)");
   SkyBasis b;
   b.patches = scene::SkyPatches(static_cast<int>(mf));
   b.site.up = v[0];
   b.site.north = v[1];
+  b.suns.assign(v.begin() + 2, v.end());
+  b.sun_illuminance = sun_lx;
+  if (!(sun_lx > 0)) throw SolutionError(path + ": a sky basis's suns of " + std::to_string(sun_lx) + " lx");
   if (count != b.size() * s.tallies.incoming.size() || count * kTallyBytes != r.left())
     throw SolutionError(path + ": inconsistent sizes in the solution file (its sky basis)");
   s.tallies.basis.resize(count);
@@ -275,7 +287,7 @@ Solution read_solution(const std::string& path) {
   }
   // Sizes are checked against what is left before anything is allocated (a basis's
   // trailer: its MF, frame and count, then its tallies).
-  constexpr std::uint64_t kBasisHead = 4 + 6 * 8 + 8;
+  constexpr std::uint64_t kBasisHead = 4 + 8 + 8 + 6 * 8 + 8;  // (and 24 bytes a sun)
   const std::uint64_t trailer = flags & 2 ? kBasisHead : 0;
   if (surfaces > r.left() / kTallyBytes || values > r.left() / kValueBytes ||
       surfaces * kTallyBytes + values * kValueBytes + trailer > r.left() ||

@@ -15,6 +15,8 @@
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/sky.hpp"
 #include "qmcrad/scene/sky_patches.hpp"
+#include "qmcrad/scene/weather.hpp"
+#include "qmcrad/solver/annual.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution_file.hpp"
 #include "qmcrad/solver/solve.hpp"
@@ -273,5 +275,104 @@ TEST(SkyBasis, AnHourFromTheCoefficientsIsItsPointInTimeSolve) {
             << "direct, MF " << mf << ", direct normal " << h.direct_normal_illuminance << ", point " << i;
       }
     }
+  }
+}
+
+namespace {
+
+// A year of Berlin in which every hour is dark but those given (the year's hour k: 0-based,
+// with its direct normal and diffuse horizontal irradiances).
+struct LitHour {
+  std::size_t k;
+  double dn, dh;
+};
+sc::Weather dark_year_but(const std::vector<LitHour>& lit) {
+  sc::Weather w;
+  w.site.latitude = 52.52;
+  w.site.longitude = 13.405;
+  w.site.time_zone = 1;
+  const int days[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  for (int m = 1; m <= 12; ++m)
+    for (int d = 1; d <= days[m - 1]; ++d)
+      for (int h = 1; h <= 24; ++h) {
+        sc::WeatherHour wh;
+        wh.year = 2025;
+        wh.month = m;
+        wh.day = d;
+        wh.hours = h - 0.5;
+        wh.direct_normal_irradiance = 0.0;
+        wh.diffuse_horizontal_irradiance = 0.0;
+        w.hours.push_back(wh);
+      }
+  for (const LitHour& l : lit) {
+    w.hours[l.k].direct_normal_irradiance = l.dn;
+    w.hours[l.k].diffuse_horizontal_irradiance = l.dh;
+  }
+  return w;
+}
+
+}  // namespace
+
+// Hours of a year from the coefficients against their point-in-time solves, with the sun:
+// the room's east window on 21 March 08:00-09:00 (the sun in the window: its patch on the
+// floor), 21 June 12:00-13:00 (the sun high in the south: none through the window) and 10
+// December 10:00-11:00 (low, glancing in), each the year's sky and sun as a scene's light
+// (the reference, 2^19 paths) and from the year (2^21 paths: MF 1 sky patches, suns at
+// the MF 2 patches the year's sun passes through, each hour's sun the 4 nearest's
+// inverse-square-angle mean). The sun's direct light is exact in both (a shadow test
+// over its disc): within 0.2% (measured; the penumbra's samples), tested to 1%. Its
+// reflections come from the nearest suns' functions, noisy (each sun takes 1/S of half of
+// the paths) and a few degrees off: per point within 11% (measured), tested to 12%; the
+// grid's total within 1.3% (measured), tested to 3%.
+TEST(SkyBasis, HoursOfAYearAreTheirPointInTimeSolves) {
+  const std::vector<sc::Vec3> xs = {{1.2, 0.3, 0.85}, {0.0, -0.8, 0.85}, {-1.2, 0.9, 0.85}, {0.6, 1.5, 0.85}};
+  std::vector<sv::IrradiancePoint> pts;
+  for (const sc::Vec3& x : xs) pts.push_back({x, {0, 0, 1}});
+  const std::vector<LitHour> lit = {{79 * 24 + 8, 600, 120}, {171 * 24 + 12, 700, 150}, {343 * 24 + 10, 300, 80}};
+  const sc::Weather weather = dark_year_but(lit);
+  const sc::Scene room = east_room({});
+  const sc::Scene unit = sc::unit_sky_scene(room);
+  const sc::RayCaster unit_caster(unit);
+  sv::SkyBasis b;
+  b.patches = sc::SkyPatches(1);
+  b.site = *unit.site();
+  const sc::SkyPatches sun_grid(2);
+  for (const int p : sc::sun_patches(*room.site(), sun_grid)) {
+    double alt = 0, az = 0;
+    sun_grid.centre(p, alt, az);
+    b.suns.push_back(sc::sky_direction(*room.site(), alt, az));
+  }
+  b.sun_illuminance = sv::balanced_sun_illuminance(b.suns.size());
+  const sc::Scene with_suns = sc::unit_sky_scene(room, nullptr, b.suns, b.sun_illuminance);
+  const sv::Solution dc = solve(with_suns, &b, sv::RefineMode::Uniform, 1 << 21);
+  sv::AnnualOptions o;
+  o.render.spp = 16;
+  o.render.threads = 2;
+  const sv::AnnualIlluminance year = sv::annual_illuminance(unit, unit_caster, dc, pts, weather, o);
+  EXPECT_EQ(year.lit_hours, 3u);
+  EXPECT_EQ(year.sun_hours, 3u);
+  sc::Site site = weather.site;
+  site.up = b.site.up;
+  site.north = b.site.north;
+  const std::vector<sc::HourSky> skies = sc::year_skies(weather);
+  for (const LitHour& l : lit) {
+    std::vector<sc::Light> lights = {sc::hour_sky_light(skies[l.k], site, 0.2)};
+    if (const auto sun = sc::hour_sun_light(skies[l.k], site)) lights.push_back(*sun);
+    const sc::Scene ref = east_room(lights);
+    const sc::RayCaster caster(ref);
+    const sv::Solution sol = solve(ref, nullptr, sv::RefineMode::Uniform, 1 << 19);
+    const std::vector<sv::PointIrradiance> e = sv::irradiance_at(ref, caster, sol, pts, o.render);
+    const std::vector<double> got = sv::hour_illuminance(year, l.k);
+    double total = 0, want_total = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const double want = sc::illuminance_lux(e[i].total());
+      EXPECT_NEAR(got[i] / want, 1, 0.12) << "hour " << l.k + 1 << ", point " << i << ": " << got[i] << " lx";
+      total += got[i];
+      want_total += want;
+      const double sun = sc::illuminance_lux(e[i].direct - e[i].sky - e[i].ground);
+      const double sun_got = static_cast<double>(year.direct_sun[i * sc::kHoursPerYear + l.k]);
+      EXPECT_NEAR(sun_got, sun, 0.01 * sun + 1e-3) << "hour " << l.k + 1 << ", point " << i;
+    }
+    EXPECT_NEAR(total / want_total, 1, 0.03) << "hour " << l.k + 1;
   }
 }

@@ -1,6 +1,7 @@
 #include "estimator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "qmcrad/qmc/bits.hpp"
@@ -296,7 +297,9 @@ void Estimator::coefficients(std::uint64_t i, Vec3 x, Vec3 n, std::span<double> 
     // estimate weighs it (pi / spp, the pick's weight over the light samples, its own).
     if (o_.direct)
       for_each_pick(pt, i, j, scratch, [&](const LightPicks::Pick& pick, const EmitterView& v) {
-        const bool ground = emitters_.ref(pick.emitter).kind == EmitterKind::Ground;
+        const EmitterKind kind = emitters_.ref(pick.emitter).kind;
+        if (kind != EmitterKind::Sky && kind != EmitterKind::Ground) return;  // a sun's direct light is found apart
+        const bool ground = kind == EmitterKind::Ground;
         const double scale = pi / o_.spp * pick.weight / o_.light_samples;
         for (std::uint32_t k = pick.first; k < pick.first + pick.count; ++k)
           light_samples(v, pt, scratch.picks.points[k][0], scratch.picks.points[k][1], i * cap_ + j, k, c,
@@ -317,6 +320,21 @@ void Estimator::coefficients(std::uint64_t i, Vec3 x, Vec3 n, std::span<double> 
       });
     }
   }
+}
+
+double Estimator::sun_fraction(Vec3 x, Vec3 n, Vec3 w, double radius, std::uint32_t samples, Counters& c) const {
+  Vec3 t, b;
+  frame(w, t, b);
+  const double golden = pi * (3 - std::sqrt(5.0)), reach = std::tan(radius);
+  double sum = 0;
+  for (std::uint32_t k = 0; k < samples; ++k) {
+    const double r = reach * std::sqrt((k + 0.5) / samples), phi = golden * k;
+    const Vec3 d = normalized(w + (r * std::cos(phi)) * t + (r * std::sin(phi)) * b);
+    const double cos_x = dot(n, d);
+    if (!(cos_x > 0)) continue;
+    sum += cos_x * scene::luma(transmitted(x, n, DirectionalLights::beyond(s_, x, d), c));
+  }
+  return sum / samples;
 }
 
 PointIrradiance Estimator::irradiance(std::uint64_t i, Vec3 x, Vec3 n, Scratch& scratch, Counters& c) const {

@@ -86,6 +86,12 @@ class Estimator {
   void coefficients(std::uint64_t i, scene::Vec3 x, scene::Vec3 n, std::span<double> direct, std::span<double> indirect,
                     Scratch& scratch, Counters& c) const;
 
+  // What a sun towards w (unit) of angular radius brings to x (unit normal n) per unit of
+  // its direct normal irradiance: the mean over samples directions of its disc (a
+  // Fibonacci spiral, uniform over the disc) of the cosine times the panes' transmittance
+  // on the way (luma; 0 past anything else).
+  double sun_fraction(scene::Vec3 x, scene::Vec3 n, scene::Vec3 w, double radius, std::uint32_t samples, Counters& c) const;
+
  private:
   scene::Color transmitted(scene::Vec3 x, scene::Vec3 n, scene::Vec3 target, Counters& c) const;
   scene::Color reflection_seen(const scene::Hit& h, const scene::Ray& ray, const scene::Color& w, Counters& c) const;

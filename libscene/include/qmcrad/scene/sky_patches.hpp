@@ -78,9 +78,17 @@ std::optional<Light> hour_sun_light(const HourSky& hour, const Site& site);
 /// A daylight-coefficient solution's scene (docs/DAYLIGHT.md, "A year"): the scene's
 /// geometry, materials and portals lit by a uniform sky of 1 cd/m^2 (white) and a ground
 /// of the same below its horizon, alone: its light sources and its surfaces' emission left
-/// out. *left_out, when given, counts what was. Throws std::invalid_argument for a scene
-/// without a [site] (its up and north place the patches).
-Scene unit_sky_scene(const Scene& scene, std::size_t* left_out = nullptr);
+/// out. *left_out, when given, counts what was. suns: besides, a sun (0.533 degrees) of
+/// sun_lx direct normal illuminance towards each (unit directions), named "sun 0", "sun 1",
+/// ... Throws std::invalid_argument for a scene without a [site] (its up and north place
+/// the patches).
+Scene unit_sky_scene(const Scene& scene, std::size_t* left_out = nullptr, const std::vector<Vec3>& suns = {}, double sun_lx = 1);
+
+/// The patches the sun passes through in a year at a site (the middle of every hour of
+/// 2025 with the sun above the horizon), in order: where a daylight-coefficient solution
+/// places its suns (their centres). The sun of any hour of any year then lies within
+/// about a patch of one of them.
+std::vector<int> sun_patches(const Site& site, const SkyPatches& patches);
 /// The unit sky's luminance (cd/m^2): the radiance it stands for per basis function.
 inline constexpr double kUnitSkyLuminance = 1;
 

@@ -113,16 +113,30 @@ struct Tallies : TallyTotals {
 
 /// The parts a daylight-coefficient pass keeps a sky's light apart in (docs/DAYLIGHT.md, "A
 /// year"): a particle of the sky belongs to the patch its direction comes from (1 + the
-/// patch), one of the ground to 0, as scene/sky_patches.hpp numbers them. The patches lie
-/// in the site's frame (its up and north).
+/// patch), one of the ground to 0, as scene/sky_patches.hpp numbers them, and one of sun j
+/// (the scene's suns, in order: scene::unit_sky_scene's) to patches.size() + 1 + j. The
+/// patches lie in the site's frame (its up and north).
 struct SkyBasis {
   scene::SkyPatches patches{1};
   scene::Site site;
-  std::size_t size() const { return patches.size() + 1; }
+  std::vector<scene::Vec3> suns;  ///< unit directions towards the suns' positions, in the scene
+  /// The suns' direct normal illuminance in the scene (lx): their functions are of that
+  /// much light (scene::unit_sky_scene's suns; balanced_sun_illuminance's by default).
+  double sun_illuminance = 1;
+  std::size_t size() const { return patches.size() + 1 + suns.size(); }
+  std::uint32_t sun_function(std::size_t j) const { return static_cast<std::uint32_t>(patches.size() + 1 + j); }
   /// The basis function of a sky particle from direction w (towards the sky: unit), or of
   /// the ground's (ground true).
   std::uint32_t of(const scene::Vec3& w, bool ground) const;
 };
+
+/// The suns' direct normal illuminance (lx) that gives the suns together as much of a
+/// pass's particles as the unit sky and its ground (the particles go by power): 2 pi /
+/// their count (each sun's power over the scene's disc is its illuminance, the sky's and
+/// the ground's pi times their luminance of 1 cd/m^2).
+inline double balanced_sun_illuminance(std::size_t suns) {
+  return suns ? 2 * 3.14159265358979323846 / static_cast<double>(suns) : 1.0;
+}
 
 namespace detail {
 class Emitters;    // libsolver/src/emitters/emitters.hpp
@@ -226,6 +240,11 @@ class ParticlePass {
   /// The sky basis the tallies keep apart (null: none).
   const SkyBasis* basis() const { return basis_; }
   std::size_t basis_functions() const { return basis_ ? basis_->size() : 0; }
+  /// The basis function of a particle of light source l (a sky's, its ground's or a sun's)
+  /// that comes from direction w (unit, towards it).
+  std::uint32_t basis_function(std::uint32_t light, EmitterKind kind, const scene::Vec3& w) const {
+    return kind == EmitterKind::Sun ? light_function_[light] : basis_->of(w, kind == EmitterKind::Ground);
+  }
   /// Empty tallies of this scene's surfaces (and basis).
   Tallies new_tallies() const;
 
@@ -264,6 +283,7 @@ class ParticlePass {
   const ElementMesh* elements_;
   SurfaceMap map_;
   const SkyBasis* basis_;
+  std::vector<std::uint32_t> light_function_;  // with a basis: per light source, a sun's function
 };
 
 }  // namespace qmcrad::solver

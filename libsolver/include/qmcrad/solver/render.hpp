@@ -214,6 +214,15 @@ std::vector<PointCoefficients> coefficients_at(const scene::Scene& scene, const 
                                                const Solution& solution, std::span<const IrradiancePoint> points,
                                                const RenderOptions& options);
 
+/// The sun's direct light at points (docs/DAYLIGHT.md, "A year"): per point i and sun j
+/// (a unit direction towards it), at i * suns + j, the illuminance per lux of its direct
+/// normal illuminance: the mean over samples directions of its disc (angular radius,
+/// radians) of the cosine at the point times the panes' transmittance on the way (0 past
+/// anything else). The scene's light plays no part (the solution only makes the estimator).
+std::vector<float> sun_fractions_at(const scene::Scene& scene, const scene::RayCaster& caster, const Solution& solution,
+                                    std::span<const IrradiancePoint> points, std::span<const scene::Vec3> suns,
+                                    double angular_radius, std::uint32_t samples, unsigned threads);
+
 /// The options a render through camera runs with (its size where none is given). Throws
 /// std::invalid_argument naming the option that cannot be rendered, or scene::SceneError
 /// for a camera that cannot form an image.

@@ -1,0 +1,163 @@
+// A year of daylight at points, and its metrics (annual.hpp).
+
+#include "qmcrad/solver/annual.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace qmcrad::solver {
+
+namespace {
+
+using scene::kHoursPerYear;
+constexpr double kDeg = std::numbers::pi / 180;
+constexpr double kSunRadius = 0.533 / 2 * kDeg;  // the sun's disc (scene::hour_sun_light's)
+
+// The basis's suns that stand for a sun towards w, and their weights (summing to 1): the
+// kNear nearest by angle, each in inverse proportion to its squared angle from w (w's own
+// position, within 1e-6 radians, alone).
+constexpr std::size_t kNear = 4;
+std::vector<std::pair<std::size_t, double>> sun_weights(const std::vector<scene::Vec3>& positions, const scene::Vec3& w) {
+  std::vector<std::pair<double, std::size_t>> by_angle;
+  for (std::size_t j = 0; j < positions.size(); ++j)
+    by_angle.push_back({std::acos(std::clamp(scene::dot(positions[j], w), -1.0, 1.0)), j});
+  const std::size_t n = std::min(kNear, by_angle.size());
+  std::partial_sort(by_angle.begin(), by_angle.begin() + static_cast<std::ptrdiff_t>(n), by_angle.end());
+  if (by_angle[0].first < 1e-6) return {{by_angle[0].second, 1.0}};
+  std::vector<std::pair<std::size_t, double>> out;
+  double sum = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double weight = 1 / (by_angle[k].first * by_angle[k].first);
+    out.push_back({by_angle[k].second, weight});
+    sum += weight;
+  }
+  for (auto& [j, weight] : out) weight /= sum;
+  return out;
+}
+
+}  // namespace
+
+AnnualIlluminance annual_illuminance(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
+                                     std::span<const IrradiancePoint> points, const scene::Weather& weather,
+                                     const AnnualOptions& options) {
+  if (!solution.basis) throw std::invalid_argument("a year of daylight needs a daylight-coefficient solution (a sky basis)");
+  if (weather.hours.size() != kHoursPerYear) throw std::invalid_argument("a weather file of a year of hours");
+  const SkyBasis& basis = *solution.basis;
+  const std::size_t functions = basis.size();
+  // The weather's place and time zone in the scene's frame.
+  scene::Site site = weather.site;
+  site.up = basis.site.up;
+  site.north = basis.site.north;
+  std::size_t below = 0;
+  const std::vector<scene::HourSky> skies = scene::year_skies(weather, &below);
+  const std::vector<PointCoefficients> coeff = coefficients_at(s, caster, solution, points, options.render);
+  std::vector<scene::Vec3> suns;
+  std::vector<std::size_t> sun_of(kHoursPerYear, SIZE_MAX);
+  for (std::size_t h = 0; h < kHoursPerYear; ++h)
+    if (!skies[h].dark && skies[h].altitude_deg > 0 && skies[h].direct_normal_illuminance > 0) {
+      sun_of[h] = suns.size();
+      suns.push_back(scene::sky_direction(site, skies[h].altitude_deg, skies[h].azimuth_deg));
+    }
+  const std::vector<float> fraction =
+      sun_fractions_at(s, caster, solution, points, suns, kSunRadius, options.sun_samples, options.render.threads);
+  const int samples = options.patch_samples > 0 ? options.patch_samples : std::max(2, 8 / basis.patches.mf());
+  AnnualIlluminance out;
+  out.points = points.size();
+  out.total.assign(points.size() * kHoursPerYear, 0.0f);
+  out.direct_sun.assign(points.size() * kHoursPerYear, 0.0f);
+  out.sun_below = below;
+  std::vector<double> lit(functions);
+  for (std::size_t h = 0; h < kHoursPerYear; ++h) {
+    const scene::HourSky& hour = skies[h];
+    if (hour.dark) continue;
+    ++out.lit_hours;
+    std::vector<double> l = scene::patch_luminances(hour, site, options.ground_reflectance, basis.patches, samples);
+    l.resize(functions, 0.0);  // the suns' functions: no light of their own in the sky's part
+    // The surfaces' light: the sky's, and the sun's as the basis's nearest sun (or, with
+    // none, as a uniform light over the patch that holds it).
+    lit = l;
+    double e_dn = 0;
+    if (sun_of[h] != SIZE_MAX) {
+      ++out.sun_hours;
+      e_dn = hour.direct_normal_illuminance;
+      if (!basis.suns.empty()) {
+        for (const auto& [j, weight] : sun_weights(basis.suns, suns[sun_of[h]]))
+          lit[basis.sun_function(j)] += weight * e_dn / basis.sun_illuminance;  // its functions' light
+      } else {
+        const int p = basis.patches.patch_of(hour.altitude_deg, hour.azimuth_deg);
+        lit[static_cast<std::size_t>(p) + 1] += e_dn / basis.patches.solid_angle(p);
+      }
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      double e = 0;
+      for (std::size_t k = 0; k < functions; ++k) e += l[k] * coeff[i].direct[k] + lit[k] * coeff[i].indirect[k];
+      const double sun = sun_of[h] == SIZE_MAX ? 0.0 : e_dn * static_cast<double>(fraction[i * suns.size() + sun_of[h]]);
+      out.total[i * kHoursPerYear + h] = static_cast<float>(e + sun);
+      out.direct_sun[i * kHoursPerYear + h] = static_cast<float>(sun);
+    }
+  }
+  return out;
+}
+
+std::vector<double> hour_illuminance(const AnnualIlluminance& year, std::size_t hour) {
+  if (hour >= kHoursPerYear) throw std::invalid_argument("hour " + std::to_string(hour + 1) + " is not 1 to 8760");
+  std::vector<double> out(year.points);
+  for (std::size_t i = 0; i < year.points; ++i) out[i] = static_cast<double>(year.total[i * kHoursPerYear + hour]);
+  return out;
+}
+
+AnnualMetrics annual_metrics(const AnnualIlluminance& year, const scene::Weather& weather, const Schedule& schedule,
+                             const AnnualThresholds& t) {
+  std::vector<std::size_t> occupied;
+  for (std::size_t h = 0; h < weather.hours.size() && h < kHoursPerYear; ++h)
+    if (weather.hours[h].hours >= schedule.from && weather.hours[h].hours < schedule.to) occupied.push_back(h);
+  if (occupied.empty())
+    throw std::invalid_argument("the schedule " + std::to_string(schedule.from) + " to " + std::to_string(schedule.to) +
+                                " holds no hour of the year");
+  AnnualMetrics m;
+  m.occupied_hours = occupied.size();
+  const double n = static_cast<double>(occupied.size());
+  for (std::size_t i = 0; i < year.points; ++i) {
+    PointMetrics p;
+    std::size_t at_level = 0, sunny = 0, below = 0, above = 0;
+    double sum = 0;
+    for (const std::size_t h : occupied) {
+      const double e = static_cast<double>(year.total[i * kHoursPerYear + h]);
+      at_level += e >= t.da ? 1u : 0u;
+      sunny += static_cast<double>(year.direct_sun[i * kHoursPerYear + h]) > t.ase ? 1u : 0u;
+      below += e < t.udi_low ? 1u : 0u;
+      above += e > t.udi_high ? 1u : 0u;
+      sum += e;
+    }
+    p.da = static_cast<double>(at_level) / n;
+    p.ase_hours = static_cast<double>(sunny);
+    p.udi_below = static_cast<double>(below) / n;
+    p.udi_above = static_cast<double>(above) / n;
+    p.udi_useful = 1 - p.udi_below - p.udi_above;
+    p.mean = sum / n;
+    m.sda += p.da >= t.sda_share ? 1 : 0;
+    m.ase += p.ase_hours > t.ase_hours ? 1 : 0;
+    m.udi_below += p.udi_below;
+    m.udi_useful += p.udi_useful;
+    m.udi_above += p.udi_above;
+    m.mean += p.mean;
+    m.points.push_back(p);
+  }
+  if (year.points) {
+    const double k = 1.0 / static_cast<double>(year.points);
+    m.sda *= k;
+    m.ase *= k;
+    m.udi_below *= k;
+    m.udi_useful *= k;
+    m.udi_above *= k;
+    m.mean *= k;
+  }
+  return m;
+}
+
+}  // namespace qmcrad::solver
