@@ -376,3 +376,45 @@ TEST(SkyBasis, HoursOfAYearAreTheirPointInTimeSolves) {
     EXPECT_NEAR(total / want_total, 1, 0.03) << "hour " << l.k + 1;
   }
 }
+
+// The metrics on a year with known answers: point 0 at 300 lx in the occupied hours of
+// every other day (183 of 365: DA 1830 / 3650, just at sDA's half) and dark otherwise,
+// with 251 occupied hours of direct sun just above 1000 lx (just past ASE's 250); point 1
+// at 299.9 lx throughout (DA 0) with 250 such hours (not past them). LM-83's schedule:
+// 08:00-18:00, 3650 hours.
+TEST(Annual, MetricsOfAKnownYear) {
+  const sc::Weather w = dark_year_but({});
+  sv::AnnualIlluminance y;
+  y.points = 2;
+  y.total.assign(2 * sc::kHoursPerYear, 0.0f);
+  y.direct_sun.assign(2 * sc::kHoursPerYear, 0.0f);
+  std::size_t sunny[2] = {0, 0};
+  for (std::size_t h = 0; h < sc::kHoursPerYear; ++h) {
+    const bool occupied = w.hours[h].hours >= 8 && w.hours[h].hours < 18;
+    y.total[h] = occupied && (h / 24) % 2 == 0 ? 300.0f : 0.0f;
+    y.total[sc::kHoursPerYear + h] = 299.9f;
+    for (std::size_t i = 0; i < 2; ++i)
+      if (occupied && sunny[i] < 251 - i) {
+        y.direct_sun[i * sc::kHoursPerYear + h] = 1000.5f;
+        ++sunny[i];
+      }
+  }
+  const sv::AnnualMetrics m = sv::annual_metrics(y, w);
+  EXPECT_EQ(m.occupied_hours, 3650u);
+  ASSERT_EQ(m.points.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.points[0].da, 1830.0 / 3650);
+  EXPECT_DOUBLE_EQ(m.points[1].da, 0);
+  EXPECT_DOUBLE_EQ(m.sda, 0.5);
+  EXPECT_DOUBLE_EQ(m.points[0].ase_hours, 251);
+  EXPECT_DOUBLE_EQ(m.points[1].ase_hours, 250);
+  EXPECT_DOUBLE_EQ(m.ase, 0.5);
+  EXPECT_DOUBLE_EQ(m.points[0].udi_below, 1820.0 / 3650);
+  EXPECT_DOUBLE_EQ(m.points[0].udi_useful, 1830.0 / 3650);
+  EXPECT_DOUBLE_EQ(m.points[1].udi_useful, 1);
+  EXPECT_NEAR(m.points[0].mean, 300.0 * 1830 / 3650, 1e-9);
+  EXPECT_NEAR(m.points[1].mean, 299.9, 1e-4);  // a float's 299.9
+  sv::AnnualThresholds strict;
+  strict.sda_share = 0.51;
+  EXPECT_DOUBLE_EQ(sv::annual_metrics(y, w, {}, strict).sda, 0);
+  EXPECT_THROW(sv::annual_metrics(y, w, {20.0, 20.0}), std::invalid_argument);
+}
