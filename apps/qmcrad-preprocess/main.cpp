@@ -32,6 +32,7 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/sky_patches.hpp"
 #include "qmcrad/scene/validate.hpp"
 #include "qmcrad/solver/emitters.hpp"
 #include "qmcrad/solver/export.hpp"
@@ -79,6 +80,8 @@ struct Args {
   double refine_tolerance = sv::RefineOptions{}.tolerance;
   std::uint64_t max_elements = 0, refine_paths = sv::RefineOptions{}.pilot_paths;
   unsigned max_level = sv::RefineOptions{}.max_level;
+  bool daylight = false;
+  int sky_mf = 1, sun_mf = 2;
 };
 
 bool stderr_is_terminal() {
@@ -163,8 +166,34 @@ class Preprocess {
     scene_mb_ = memory_mb().first - base_mb, load_peak_mb_ = memory_mb().second;
     if (group_.root())
       for (const auto& w : loaded_->warnings) std::fprintf(stderr, "qmcrad-preprocess: warning: %s\n", w.str().c_str());
+    if (a_.daylight) daylight_scene();
     // A mesh without light is valid (qmcrad-mesh warns), but there is nothing to solve.
     if (!scene().has_light() && !a_.analytic) throw sc::SceneError(sc::SceneError::Kind::Invalid, {a_.scene}, sc::kNoLightHint);
+  }
+
+  // --daylight-coefficients: the scene under the unit sky and the suns of the year at its
+  // [site] (its own lights left out), and the basis that keeps them apart.
+  void daylight_scene() {
+    if (!scene().site())
+      throw sc::SceneError(sc::SceneError::Kind::Invalid, {a_.scene},
+                           "--daylight-coefficients needs the scene's [site] (latitude, longitude, time_zone, up, north): "
+                           "it places the sky's patches and the year's suns");
+    basis_.patches = sc::SkyPatches(a_.sky_mf);
+    basis_.site = *scene().site();
+    const sc::SkyPatches grid(a_.sun_mf);
+    for (const int p : sc::sun_patches(*scene().site(), grid)) {
+      double alt = 0, az = 0;
+      grid.centre(p, alt, az);
+      basis_.suns.push_back(sc::sky_direction(*scene().site(), alt, az));
+    }
+    basis_.sun_illuminance = sv::balanced_sun_illuminance(basis_.suns.size());
+    std::size_t left_out = 0;
+    scene() = sc::unit_sky_scene(scene(), &left_out, basis_.suns, basis_.sun_illuminance);
+    if (left_out && group_.root())
+      std::fprintf(stderr,
+                   "qmcrad-preprocess: note: %zu lights and emitting materials left out: a daylight-coefficient solution "
+                   "holds the sky's and the sun's light alone (qmcrad-render --weather gives it)\n",
+                   left_out);
   }
 
   // The settings from the options; the analytic materials; a resumed solution, which must
@@ -250,6 +279,7 @@ class Preprocess {
     o.window = a_.window;
     o.target_error = a_.target_error;
     o.fingerprint = solution_.fingerprint;
+    if (a_.daylight) o.basis = &basis_;
     options_ = o;
     try {
       solver_ = std::make_unique<sv::Solver>(scene(), *caster_, settings, o, &distribution_);
@@ -360,6 +390,7 @@ class Preprocess {
   sv::Solution solution_;
   std::unique_ptr<sc::RayCaster> caster_;
   sv::RefineOptions refine_;
+  sv::SkyBasis basis_;  // --daylight-coefficients
   sv::SolveOptions options_;
   GroupDistribution distribution_{group_};
   std::unique_ptr<sv::Solver> solver_;
@@ -447,6 +478,17 @@ int main(int argc, char** argv) {
                  "Also write illuminance (lx: minimum, mean, maximum, U0) and mean luminance (cd/m^2) over all elements, per "
                  "material and per named surface (CSV)");
   app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
+  app.add_flag("--daylight-coefficients", a.daylight,
+               "A year's solution (qmcrad-render --weather): the scene's [site] under a unit sky in Reinhart patches "
+               "(--sky-mf) and suns over the year's sun path (--sun-mf), each part's light kept apart (its own lights "
+               "left out)");
+  app.add_option("--sky-mf", a.sky_mf, "--daylight-coefficients: the sky's Reinhart subdivision (1: 145 patches; m: 144 m^2 + 1)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
+  app.add_option("--sun-mf", a.sun_mf,
+                 "--daylight-coefficients: the suns at the centres of this subdivision's patches the year's sun passes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
   app.add_option("--refine", a.refine,
                  "The element mesh: auto (refined from a pilot of the paths), none (one element "
                  "per triangle) or uniform:LEVEL (every triangle split into 4^LEVEL)")
@@ -468,6 +510,8 @@ int main(int argc, char** argv) {
     using qmcrad::apps::given, qmcrad::apps::only_with;
     only_with(app, "--delta-n", given(app, "--epsilon") || a.replicates > 1, "--epsilon or --replicates R (R >= 2)");
     only_with(app, "--target-error", a.replicates > 1, "--replicates R (R >= 2)");
+    for (const char* o : {"--sky-mf", "--sun-mf"}) only_with(app, o, a.daylight, "--daylight-coefficients");
+    if (a.daylight && a.analytic) throw BadCommandLine("--daylight-coefficients and --analytic: one at a time");
     only_with(app, "--weight-window", a.termination == "hybrid", "--termination hybrid");
     if (a.layout == "element") {
       if (a.termination != "roulette" && a.termination != "truncated")

@@ -18,18 +18,16 @@
 
 namespace qmcrad::apps {
 
-namespace {
+namespace {}  // namespace
 
-// A file name of a grid's name: letters, digits, '-' and '_' kept, the rest '-'.
 std::string file_name(const std::string& name) {
   std::string out;
   for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '-';
   return out.empty() ? "grid" : out;
 }
 
-// The plan: one square of k x k pixels a cell, v up (row 0 is the far edge), cells not
-// over the surface black; at least 320 pixels on the longer side.
-void write_plan(const scene::GridPoints& gp, const std::vector<double>& lux, const std::string& path, const std::string& title) {
+void write_plan(const scene::GridPoints& gp, const std::vector<double>& lux, const std::string& path, const std::string& title,
+                const std::string& unit, const std::string& quantity) {
   const std::uint32_t k = std::max<std::uint32_t>(1, (320 + std::max(gp.nu, gp.nv) - 1) / std::max(gp.nu, gp.nv));
   const std::uint32_t w = gp.nu * k, h = gp.nv * k;
   std::vector<double> values(std::size_t{w} * h, std::numeric_limits<double>::quiet_NaN());
@@ -39,12 +37,14 @@ void write_plan(const scene::GridPoints& gp, const std::vector<double>& lux, con
       for (std::uint32_t x = 0; x < k; ++x) values[std::size_t{row * k + y} * w + gp.points[p].i * k + x] = lux[p];
   }
   image::FalseColorOptions f;
-  f.unit = "lx";
+  f.unit = unit;
   const image::FalseColor fc = image::false_color(values, w, h, f);
   image::WriteOptions o;
-  o.metadata["falsecolor"] = "illuminance of grid '" + title + "', lx, linear from 0 to " + std::to_string(fc.max);
+  o.metadata["falsecolor"] = quantity + " of grid '" + title + "', " + unit + ", linear from 0 to " + std::to_string(fc.max);
   image::write_image(fc.image, path, o);
 }
+
+namespace {
 
 // The daylight factors' figures of a grid, from its points' lux and the reference (lx).
 void daylight_figures(const std::vector<double>& lux, double reference, GridSummary& s) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "qmcrad/scene/grids.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/scene.hpp"
 #include "qmcrad/solver/render.hpp"
@@ -29,6 +30,15 @@ struct GridSummary {
 // Every grid of the scene, into dir (created when missing): dir/NAME.csv (with a
 // daylight_factor column where the scene's light is a sky alone), dir/NAME.png,
 // dir/grids.md. Throws scene::SceneError for a grid with no points.
+/// A file name of a grid's name: letters, digits, '-' and '_' kept, the rest '-'.
+std::string file_name(const std::string& name);
+
+/// A grid's plan of values (per point): one square of k x k pixels a cell, v up (row 0 is
+/// the far edge), cells not over the surface black; at least 320 pixels on the longer
+/// side; false colour from 0 to the largest, labelled in unit.
+void write_plan(const scene::GridPoints& gp, const std::vector<double>& values, const std::string& path, const std::string& title,
+                const std::string& unit = "lx", const std::string& quantity = "illuminance");
+
 std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::RayCaster& caster,
                                         const solver::Solution& solution, const solver::RenderOptions& options,
                                         const std::string& dir);

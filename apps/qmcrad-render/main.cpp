@@ -23,12 +23,14 @@
 #include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/sky_patches.hpp"
 #include "qmcrad/solver/catalogue.hpp"
 #include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/render.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/solution_file.hpp"
 
+#include "annual.hpp"
 #include "common/cli.hpp"
 #include "common/exit.hpp"
 #include "common/quality.hpp"
@@ -52,7 +54,8 @@ using qmcrad::apps::BadCommandLine;
 const sv::RenderOptions kDefaults;
 
 struct Args {
-  std::string scene, solution, camera, display, view, background = "0", points, grids;
+  std::string scene, solution, camera, display, view, background = "0", points, grids, weather, schedule = "8-18";
+  unsigned hour = 0;
   std::vector<std::string> outputs;
   std::string light_choice{sv::light_choice_name(kDefaults.light_choice)},
       pixel_samples{sv::pixel_samples_name(kDefaults.pixel_samples)}, quality, quantity = "radiance", falsecolor;
@@ -344,7 +347,25 @@ int run(const Args& a) {
   for (const auto& w : loaded.warnings) std::fprintf(stderr, "qmcrad-render: warning: %s\n", w.str().c_str());
   sc::Scene& scene = loaded.scene;
   const sv::Solution solution = sv::read_solution(a.solution);
-  sv::check_matches(solution, scene, a.solution);
+  // A daylight-coefficient solution is of the scene under its unit sky and suns.
+  if (solution.basis)
+    sv::check_matches(solution, sc::unit_sky_scene(scene, nullptr, solution.basis->suns, solution.basis->sun_illuminance),
+                      a.solution);
+  else
+    sv::check_matches(solution, scene, a.solution);
+  if (!a.weather.empty()) {
+    qmcrad::apps::AnnualRequest r;
+    r.weather = a.weather;
+    r.schedule = qmcrad::apps::parse_schedule(a.schedule);
+    if (a.hour) r.hour = a.hour;
+    r.grids = a.grids;
+    r.points = a.points;
+    if (!a.outputs.empty()) r.output = a.outputs.front();
+    r.json = a.as_json;
+    return qmcrad::apps::run_annual(r, scene, solution, render_options(a));
+  }
+  if (solution.basis)
+    throw BadCommandLine(a.solution + " is a daylight-coefficient solution: give its --weather (a year) and --grids or --points");
   // An analytic solution was computed with the analytic materials: render with them too.
   if (solution.settings.analytic)
     sc::make_analytic(scene, solution.settings.analytic_reflectance, solution.settings.analytic_emission);
@@ -390,6 +411,15 @@ int main(int argc, char** argv) {
   app.add_option("--grids", a.grids,
                  "Illuminance on the scene file's [[grids]] instead of an image: into directory DIR, per grid NAME.csv "
                  "(points with lux) and NAME.png (a false-colour plan), and grids.md (Emin, Emean, Emax, U0 of each)");
+  app.add_option("--weather", a.weather,
+                 "A year of daylight from a weather file (.epw, .wea) and a daylight-coefficient solution "
+                 "(qmcrad-preprocess --daylight-coefficients), at --grids (per grid NAME-hourly.csv: lx of every hour; "
+                 "NAME-annual.csv: DA300, ASE hours, UDI, mean; DA and ASE plans; grids.md) or --points (-o OUT.csv: the "
+                 "metrics per point)");
+  app.add_option("--schedule", a.schedule, "--weather: the occupied hours, FROM-TO local standard time")->capture_default_str();
+  app.add_option("--hour", a.hour,
+                 "--weather: that hour of the year's illuminance alone (1 to 8760: 1 ends at 01:00 on 1 January)")
+      ->check(CLI::Range(1u, 8760u));
   app.add_option("--camera", a.camera, "Camera name (default: the scene's first)");
   app.add_option("--width", a.width, "Width in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
   app.add_option("--height", a.height, "Height in pixels (default: the camera's)")->check(CLI::Range(1u, 65536u));
@@ -479,6 +509,9 @@ int main(int argc, char** argv) {
       for (const char* o : {"--falsecolor", "--camera", "--width", "--height", "--max-spp", "--seconds", "--quantity"})
         only_with(app, o, false, "an image (not with --grids)");
     }
+    for (const char* o : {"--schedule", "--hour"}) only_with(app, o, !a.weather.empty(), "--weather");
+    if (!a.weather.empty() && a.grids.empty() && a.points.empty())
+      throw BadCommandLine("--weather needs --grids DIR or --points POINTS.csv (-o OUT.csv)");
     if (a.outputs.empty() && a.falsecolor.empty() && a.grids.empty())
       throw BadCommandLine("nothing to write: give -o FILE, --falsecolor FILE or --grids DIR");
     if (a.quantity != "radiance")

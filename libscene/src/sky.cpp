@@ -152,27 +152,28 @@ double cie_shape(const Light& sky, const Vec3& w) { return sky_shape(sky, w); }
 
 double cie_shape_integral(const Light& sky) { return sky_shape_integral(sky); }
 
-double sky_shape_integral(const Light& sky) {
-  // Cells of equal solid angle: s = cos Z in 512 rows, the azimuth in 1024 columns, about
-  // the zenith in any frame (the integral does not depend on it).
-  constexpr int kRows = 512, kCols = 1024;
+double sky_shape_integral(const Light& sky) { return sky_shape_integral(sky, 512, 1024); }
+
+double sky_shape_integral(const Light& sky, int rows, int cols) {
+  // Cells of equal solid angle: s = cos Z in rows, the azimuth in columns, about the zenith
+  // in any frame (the integral does not depend on it).
   const Vec3 z = sky.direction;
   const Vec3 t0 = std::abs(z.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
   const Vec3 u = (1 / length(t0 - dot(t0, z) * z)) * (t0 - dot(t0, z) * z), v = cross(z, u);
   const SkyShape type = sky_shape_of(sky);
   double sum = 0;
-  for (int i = 0; i < kRows; ++i) {
-    const double s = (i + 0.5) / kRows, r = std::sqrt(std::max(0.0, 1 - s * s));
+  for (int i = 0; i < rows; ++i) {
+    const double s = (i + 0.5) / rows, r = std::sqrt(std::max(0.0, 1 - s * s));
     const double grad = shape_gradation(type, s);
     double row = 0;
-    for (int j = 0; j < kCols; ++j) {
-      const double ph = 2 * pi * (j + 0.5) / kCols;
+    for (int j = 0; j < cols; ++j) {
+      const double ph = 2 * pi * (j + 0.5) / cols;
       const Vec3 w = (r * std::cos(ph)) * u + (r * std::sin(ph)) * v + s * z;
       row += shape_indicatrix(type, std::acos(std::clamp(dot(w, sky.sun), -1.0, 1.0)));
     }
     sum += grad * s * row;
   }
-  return sum * (2 * pi / (static_cast<double>(kRows) * kCols));
+  return sum * (2 * pi / (static_cast<double>(rows) * cols));
 }
 
 double cie_shape_bound(const CieSkyType& t, double s0, double s1, double chi0, double chi1) {

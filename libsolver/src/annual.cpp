@@ -3,12 +3,15 @@
 #include "qmcrad/solver/annual.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "parallel.hpp"
 
 namespace qmcrad::solver {
 
@@ -71,12 +74,20 @@ AnnualIlluminance annual_illuminance(const scene::Scene& s, const scene::RayCast
   out.total.assign(points.size() * kHoursPerYear, 0.0f);
   out.direct_sun.assign(points.size() * kHoursPerYear, 0.0f);
   out.sun_below = below;
+  // The hours' patch luminances, on the threads (each hour's its own).
+  std::vector<std::vector<double>> luminances(kHoursPerYear);
+  std::atomic<std::size_t> next{0};
+  detail::run_threads(std::max(1u, options.render.threads), [&](unsigned) {
+    for (std::size_t h; (h = next.fetch_add(1)) < kHoursPerYear;)
+      if (!skies[h].dark)
+        luminances[h] = scene::patch_luminances(skies[h], site, options.ground_reflectance, basis.patches, samples);
+  });
   std::vector<double> lit(functions);
   for (std::size_t h = 0; h < kHoursPerYear; ++h) {
     const scene::HourSky& hour = skies[h];
     if (hour.dark) continue;
     ++out.lit_hours;
-    std::vector<double> l = scene::patch_luminances(hour, site, options.ground_reflectance, basis.patches, samples);
+    std::vector<double>& l = luminances[h];
     l.resize(functions, 0.0);  // the suns' functions: no light of their own in the sky's part
     // The surfaces' light: the sky's, and the sun's as the basis's nearest sun (or, with
     // none, as a uniform light over the patch that holds it).

@@ -88,6 +88,10 @@ std::vector<PointIrradiance> irradiance_at(const scene::Scene& s, const scene::R
 std::vector<PointCoefficients> coefficients_at(const scene::Scene& s, const scene::RayCaster& caster, const Solution& solution,
                                                std::span<const IrradiancePoint> points, const RenderOptions& options) {
   if (!solution.basis) throw std::invalid_argument("daylight coefficients need a solution traced with a sky basis");
+  if (solution.basis_reflected.size() != solution.basis->size() * solution.reflected.size())
+    throw std::invalid_argument(
+        "daylight coefficients need the basis's radiance (Solution::compute_radiance: a solution "
+        "read from its file holds its tallies alone)");
   if (s.light_sources().size() != 1 || s.light_sources()[0].kind != scene::Light::Kind::Sky ||
       s.light_sources()[0].sky_model != scene::Light::SkyModel::Uniform)
     throw std::invalid_argument("daylight coefficients are gathered in the unit sky's scene (scene::unit_sky_scene)");

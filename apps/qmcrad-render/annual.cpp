@@ -1,0 +1,278 @@
+#include "annual.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "qmcrad/scene/files.hpp"
+#include "qmcrad/scene/grids.hpp"
+#include "qmcrad/scene/ray_caster.hpp"
+#include "qmcrad/scene/sky_patches.hpp"
+#include "qmcrad/scene/weather.hpp"
+
+#include "common/cli.hpp"
+#include "common/ray_casting.hpp"
+#include "common/timing.hpp"
+#include "grids.hpp"
+#include "points.hpp"
+
+namespace qmcrad::apps {
+
+namespace sc = qmcrad::scene;
+namespace sv = qmcrad::solver;
+
+namespace {
+
+constexpr std::size_t kHours = sc::kHoursPerYear;
+constexpr int kOk = 0;
+
+// The figures of a set of points (a grid's, or all of --points).
+struct Set {
+  std::string name;
+  std::size_t first = 0, count = 0;  // its points in the year's
+  sc::GridPoints gp;                 // a grid's (none for --points)
+};
+
+// A's metrics over the points of one set.
+sv::AnnualMetrics set_metrics(const sv::AnnualIlluminance& year, const Set& set, const sc::Weather& weather,
+                              const sv::Schedule& schedule) {
+  sv::AnnualIlluminance part;
+  part.points = set.count;
+  part.total.assign(year.total.begin() + static_cast<std::ptrdiff_t>(set.first * kHours),
+                    year.total.begin() + static_cast<std::ptrdiff_t>((set.first + set.count) * kHours));
+  part.direct_sun.assign(year.direct_sun.begin() + static_cast<std::ptrdiff_t>(set.first * kHours),
+                         year.direct_sun.begin() + static_cast<std::ptrdiff_t>((set.first + set.count) * kHours));
+  return sv::annual_metrics(part, weather, schedule);
+}
+
+std::string point_columns(const sc::Vec3& x) {
+  char b[96];
+  std::snprintf(b, sizeof b, "%.9g,%.9g,%.9g", x.x + 0.0, x.y + 0.0, x.z + 0.0);
+  return b;
+}
+
+// NAME-hourly.csv: a row a point, x, y, z, then h0001 ... h8760 (lx).
+std::string hourly_csv(const sv::AnnualIlluminance& year, const Set& set, const std::vector<sv::IrradiancePoint>& pts) {
+  std::string out = "x,y,z";
+  char b[32];
+  for (std::size_t h = 1; h <= kHours; ++h) {
+    std::snprintf(b, sizeof b, ",h%04zu", h);
+    out += b;
+  }
+  out += '\n';
+  for (std::size_t i = set.first; i < set.first + set.count; ++i) {
+    out += point_columns(pts[i].x);
+    for (std::size_t h = 0; h < kHours; ++h) {
+      std::snprintf(b, sizeof b, ",%.5g", static_cast<double>(year.total[i * kHours + h]));
+      out += b;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+// NAME-annual.csv: a row a point, its grid cell, position and metrics.
+std::string annual_csv(const sv::AnnualMetrics& m, const Set& set, const std::vector<sv::IrradiancePoint>& pts) {
+  std::string out = "i,j,x,y,z,da_300,ase_1000_hours,udi_below_100,udi_100_3000,udi_above_3000,mean_lux\n";
+  char b[256];
+  for (std::size_t k = 0; k < set.count; ++k) {
+    const sv::PointMetrics& p = m.points[k];
+    const unsigned i = set.gp.points.empty() ? 0u : set.gp.points[k].i, j = set.gp.points.empty() ? 0u : set.gp.points[k].j;
+    std::snprintf(b, sizeof b, "%u,%u,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", i, j, point_columns(pts[set.first + k].x).c_str(),
+                  p.da, p.ase_hours, p.udi_below, p.udi_useful, p.udi_above, p.mean);
+    out += b;
+  }
+  return out;
+}
+
+nlohmann::json metrics_json(const sv::AnnualMetrics& m) {
+  return {{"sda_300_50", m.sda},
+          {"ase_1000_250", m.ase},
+          {"udi", {{"below_100", m.udi_below}, {"100_3000", m.udi_useful}, {"above_3000", m.udi_above}}},
+          {"mean_lux", m.mean}};
+}
+
+// The scene's grids, or the points file's points, in one list.
+std::vector<Set> sets_of(const AnnualRequest& r, const sc::Scene& scene, std::vector<sv::IrradiancePoint>& pts) {
+  std::vector<Set> sets;
+  if (!r.points.empty()) {
+    const PointsFile in = read_points(r.points);
+    pts = in.points;
+    sets.push_back({"points", 0, pts.size(), {}});
+    return sets;
+  }
+  if (scene.grids().empty()) throw BadCommandLine("--grids: the scene has no [[grids]]");
+  for (const sc::Grid& g : scene.grids()) {
+    Set s{g.name, pts.size(), 0, sc::grid_points(scene, g)};
+    if (s.gp.points.empty())
+      throw sc::SceneError(sc::SceneError::Kind::Invalid, {g.where, 0}, "grid '" + g.name + "' has no points");
+    for (const sc::GridPoint& p : s.gp.points) pts.push_back({p.x, p.n});
+    s.count = s.gp.points.size();
+    sets.push_back(std::move(s));
+  }
+  return sets;
+}
+
+// --hour H: that hour's illuminance, per grid NAME-hHHHH.csv and its plan, or the points' CSV.
+void write_hour(const AnnualRequest& r, const sv::AnnualIlluminance& year, const std::vector<Set>& sets,
+                const std::vector<sv::IrradiancePoint>& pts, nlohmann::json& j) {
+  const std::size_t h = *r.hour - 1;
+  char tag[16];
+  std::snprintf(tag, sizeof tag, "h%04zu", h + 1);
+  for (const Set& s : sets) {
+    std::string csv = "x,y,z,illuminance_lux,direct_sun_lux\n";
+    std::vector<double> lux;
+    for (std::size_t i = s.first; i < s.first + s.count; ++i) {
+      char b[64];
+      std::snprintf(b, sizeof b, ",%.6g,%.6g\n", static_cast<double>(year.total[i * kHours + h]),
+                    static_cast<double>(year.direct_sun[i * kHours + h]));
+      csv += point_columns(pts[i].x) + b;
+      lux.push_back(static_cast<double>(year.total[i * kHours + h]));
+    }
+    double sum = 0;
+    for (const double v : lux) sum += v;
+    const std::string path = r.points.empty() ? r.grids + "/" + file_name(s.name) + "-" + tag + ".csv" : r.output;
+    sc::write_file_atomic(path, csv);
+    nlohmann::json g = {
+        {"name", s.name}, {"points", s.count}, {"illuminance_mean_lux", sum / static_cast<double>(s.count)}, {"csv", path}};
+    if (r.points.empty()) {
+      const std::string plan = r.grids + "/" + file_name(s.name) + "-" + tag + ".png";
+      write_plan(s.gp, lux, plan, s.name);
+      g["plan"] = plan;
+    }
+    j["grids"].push_back(g);
+  }
+}
+
+// The year: per grid its hourly and annual CSVs and its DA and ASE plans, and grids.md
+// (or the points' annual CSV).
+void write_year(const AnnualRequest& r, const sv::AnnualIlluminance& year, const std::vector<Set>& sets,
+                const std::vector<sv::IrradiancePoint>& pts, const sc::Weather& weather, nlohmann::json& j) {
+  std::string md =
+      "Annual daylight from " + r.weather + " (" + weather.place + "), occupied hours " + std::to_string(r.schedule.from) +
+      " to " + std::to_string(r.schedule.to) +
+      " local standard time\n\n| grid | points | sDA 300/50% | ASE 1000,250h | UDI < 100 lx | UDI 100-3000 lx | UDI > "
+      "3000 lx | mean (lx) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const Set& s : sets) {
+    const sv::AnnualMetrics m = set_metrics(year, s, weather, r.schedule);
+    j["occupied_hours"] = m.occupied_hours;
+    nlohmann::json g = metrics_json(m);
+    g["name"] = s.name;
+    g["points"] = s.count;
+    if (!r.points.empty()) {
+      sc::write_file_atomic(r.output, annual_csv(m, s, pts));
+      g["csv"] = r.output;
+    } else {
+      const std::string base = r.grids + "/" + file_name(s.name);
+      sc::write_file_atomic(base + "-hourly.csv", hourly_csv(year, s, pts));
+      sc::write_file_atomic(base + "-annual.csv", annual_csv(m, s, pts));
+      std::vector<double> da, ase;
+      for (const sv::PointMetrics& p : m.points) da.push_back(100 * p.da), ase.push_back(p.ase_hours);
+      write_plan(s.gp, da, base + "-da.png", s.name, "%", "daylight autonomy DA300");
+      write_plan(s.gp, ase, base + "-ase.png", s.name, "h", "occupied hours of direct sun above 1000 lx");
+      g["hourly_csv"] = base + "-hourly.csv";
+      g["annual_csv"] = base + "-annual.csv";
+      g["da_plan"] = base + "-da.png";
+      g["ase_plan"] = base + "-ase.png";
+    }
+    char b[256];
+    std::snprintf(b, sizeof b, "| %s | %zu | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.4g |\n", s.name.c_str(), s.count,
+                  100 * m.sda, 100 * m.ase, 100 * m.udi_below, 100 * m.udi_useful, 100 * m.udi_above, m.mean);
+    md += b;
+    j["grids"].push_back(g);
+  }
+  if (r.points.empty()) {
+    sc::write_file_atomic(r.grids + "/grids.md", md);
+    j["table"] = r.grids + "/grids.md";
+  }
+}
+
+void print_summary(const AnnualRequest& r, const nlohmann::json& j) {
+  std::printf("%s: %zu hours of daylight, %zu with the sun; %.2f s\n", r.weather.c_str(), j["lit_hours"].get<std::size_t>(),
+              j["sun_hours"].get<std::size_t>(), j["seconds"].get<double>());
+  for (const auto& g : j["grids"]) {
+    if (r.hour) {
+      std::printf("'%s' at hour %u: mean %.4g lx\nwrote %s\n", g["name"].get<std::string>().c_str(), *r.hour,
+                  g["illuminance_mean_lux"].get<double>(), g["csv"].get<std::string>().c_str());
+      continue;
+    }
+    std::printf("'%s': sDA300/50%% %.1f%%, ASE1000,250h %.1f%%, UDI 100-3000 lx %.1f%% of the occupied hours, mean %.4g lx\n",
+                g["name"].get<std::string>().c_str(), 100 * g["sda_300_50"].get<double>(), 100 * g["ase_1000_250"].get<double>(),
+                100 * g["udi"]["100_3000"].get<double>(), g["mean_lux"].get<double>());
+    for (const char* key : {"csv", "hourly_csv", "annual_csv", "da_plan", "ase_plan"})
+      if (g.contains(key)) std::printf("wrote %s\n", g[key].get<std::string>().c_str());
+  }
+  if (j.contains("table")) std::printf("wrote %s\n", j["table"].get<std::string>().c_str());
+}
+
+}  // namespace
+
+sv::Schedule parse_schedule(const std::string& text) {
+  const std::size_t dash = text.find('-');
+  sv::Schedule s;
+  try {
+    if (dash == std::string::npos) throw std::invalid_argument("no dash");
+    std::size_t used = 0;
+    s.from = std::stod(text.substr(0, dash), &used);
+    if (used != dash) throw std::invalid_argument("junk");
+    const std::string to = text.substr(dash + 1);
+    s.to = std::stod(to, &used);
+    if (used != to.size()) throw std::invalid_argument("junk");
+  } catch (const std::exception&) {
+    throw BadCommandLine("--schedule '" + text + "': give FROM-TO in hours of local standard time, e.g. 8-18");
+  }
+  if (!(s.from >= 0 && s.from < s.to && s.to <= 24))
+    throw BadCommandLine("--schedule '" + text + "': FROM must be before TO, both in 0 to 24 hours");
+  return s;
+}
+
+int run_annual(const AnnualRequest& r, const sc::Scene& scene, const sv::Solution& solution, const sv::RenderOptions& options) {
+  if (!solution.basis)
+    throw BadCommandLine("--weather needs a daylight-coefficient solution (qmcrad-preprocess --daylight-coefficients)");
+  const sc::Weather weather = sc::read_weather(r.weather);
+  if (scene.site() && (std::abs(scene.site()->latitude - weather.site.latitude) > 1 ||
+                       std::abs(scene.site()->longitude - weather.site.longitude) > 1))
+    std::fprintf(stderr,
+                 "qmcrad-render: note: %s is of latitude %.2f, longitude %.2f; the scene's [site] of %.2f, %.2f: the sun "
+                 "follows the weather file's\n",
+                 r.weather.c_str(), weather.site.latitude, weather.site.longitude, scene.site()->latitude,
+                 scene.site()->longitude);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (r.points.empty()) std::filesystem::create_directories(r.grids);
+  std::vector<sv::IrradiancePoint> pts;
+  const std::vector<Set> sets = sets_of(r, scene, pts);
+  const sc::Scene unit = sc::unit_sky_scene(scene);
+  const sc::RayCaster caster(unit, ray_caster_options());
+  // Each function's radiance (not in the file: from its tallies).
+  sv::Solution dc = solution;
+  if (dc.per_triangle())
+    dc.compute_radiance(unit);
+  else
+    dc.compute_radiance(unit, sv::ElementMesh(*dc.elements, unit.triangle_count()));
+  sv::AnnualOptions o;
+  o.render = options;
+  const sv::AnnualIlluminance year = sv::annual_illuminance(unit, caster, dc, pts, weather, o);
+  nlohmann::json j = {{"weather", r.weather},
+                      {"place", weather.place},
+                      {"lit_hours", year.lit_hours},
+                      {"sun_hours", year.sun_hours},
+                      {"sun_below_horizon_with_direct_light", year.sun_below},
+                      {"grids", nlohmann::json::array()}};
+  if (r.hour)
+    write_hour(r, year, sets, pts, j);
+  else
+    write_year(r, year, sets, pts, weather, j);
+  j["seconds"] = seconds_since(t0);
+  if (r.json)
+    std::printf("%s\n", j.dump(2).c_str());
+  else
+    print_summary(r, j);
+  return kOk;
+}
+
+}  // namespace qmcrad::apps

@@ -1,0 +1,31 @@
+#pragma once
+// qmcrad-render --weather: a year of daylight at a scene's grids or points from a
+// daylight-coefficient solution (solver/annual.hpp; docs/DAYLIGHT.md, "A year").
+
+#include <optional>
+#include <string>
+
+#include "qmcrad/scene/scene.hpp"
+#include "qmcrad/solver/annual.hpp"
+#include "qmcrad/solver/render.hpp"
+#include "qmcrad/solver/solution.hpp"
+
+namespace qmcrad::apps {
+
+struct AnnualRequest {
+  std::string weather;                ///< the .epw or .wea file
+  solver::Schedule schedule;          ///< the occupied hours
+  std::optional<unsigned> hour;       ///< 1 to 8760: that hour's illuminance alone
+  std::string grids, points, output;  ///< --grids DIR, or --points IN.csv with -o OUT.csv
+  bool json = false;
+};
+
+/// "FROM-TO" in hours (e.g. "8-18"); throws std::invalid_argument naming the text.
+solver::Schedule parse_schedule(const std::string& text);
+
+/// The year (or the hour) at the scene's grids (NAME-hourly.csv, NAME-annual.csv, the DA
+/// and ASE plans, grids.md) or at the points; prints the summary (or JSON).
+int run_annual(const AnnualRequest& request, const scene::Scene& scene, const solver::Solution& solution,
+               const solver::RenderOptions& options);
+
+}  // namespace qmcrad::apps
