@@ -153,9 +153,10 @@ void write_hour(const AnnualRequest& r, const sv::AnnualIlluminance& year, const
 // (or the points' annual CSV).
 void write_year(const AnnualRequest& r, const sv::AnnualIlluminance& year, const std::vector<Set>& sets,
                 const std::vector<sv::IrradiancePoint>& pts, const sc::Weather& weather, nlohmann::json& j) {
+  char hours[64];
+  std::snprintf(hours, sizeof hours, "%g to %g h", r.schedule.from, r.schedule.to);
   std::string md =
-      "Annual daylight from " + r.weather + " (" + weather.place + "), occupied hours " + std::to_string(r.schedule.from) +
-      " to " + std::to_string(r.schedule.to) +
+      "Annual daylight from " + r.weather + " (" + weather.place + "), occupied hours " + hours +
       " local standard time\n\n| grid | points | sDA 300/50% | ASE 1000,250h | UDI < 100 lx | UDI 100-3000 lx | UDI > "
       "3000 lx | mean (lx) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Set& s : sets) {
