@@ -342,6 +342,22 @@ class Preprocess {
         {"scene", scene_mb_}, {"bvh", bvh_mb_}, {"peak_while_loading", load_peak_mb_}, {"peak_after_bvh", bvh_peak_mb_},
         {"now", rss},         {"peak", peak}};
     j["ranks"] = group_.size();
+    if (solution_.basis) {
+      // The basis's exact tallies' FNV-1a hash: the same for any thread and rank count.
+      std::uint64_t hash = 0xcbf29ce484222325ULL;
+      for (const auto& t : solution_.tallies.basis)
+        for (const sv::Tally& v : t)
+          for (const std::uint64_t w : {v.low(), v.high()}) hash = (hash ^ w) * 0x100000001b3ULL;
+      char hex[20];
+      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+      j["daylight_coefficients"] = {{"sky_mf", solution_.basis->patches.mf()},
+                                    {"sky_patches", solution_.basis->patches.size()},
+                                    {"suns", solution_.basis->suns.size()},
+                                    {"sun_illuminance_lux", solution_.basis->sun_illuminance},
+                                    {"functions", solution_.basis->size()},
+                                    {"tallies_mb", static_cast<double>(solution_.tallies.basis.size()) * 48 / 1048576},
+                                    {"tallies_hash", hex}};
+    }
     return j;
   }
 

@@ -337,7 +337,8 @@ qmcrad_cli_test(study_every_walk TOOL qmcrad-study EXIT 0 STDOUT "analytic.csv"
 if(QMCRAD_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   add_test(NAME cli.pre_mpi_is_one_process
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:qmcrad-preprocess> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
-            -DSCENE=${S}/office/scene.toml -DOUT=${O}/mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.cmake)
+            -DSCENE=${S}/office/scene.toml -DDAYLIGHT=${S}/office-daylight/scene.toml -DOUT=${O}/mpi
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.cmake)
   if(QMCRAD_SANITIZE)  # Open MPI's own allocations outlive MPI_Finalize
     set_tests_properties(cli.pre_mpi_is_one_process PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
