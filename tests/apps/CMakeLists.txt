@@ -333,6 +333,12 @@ qmcrad_cli_test(study_every_walk TOOL qmcrad-study EXIT 0 STDOUT "analytic.csv"
   ARGS analytic --scenes ${S}/cube/scene.toml --sequences sobol --terminations truncated,roulette,hybrid,discrete
        --paths 64,256 --bounces 8 -o ${O}/study_walks)
 
+# A year of daylight from the coefficients, and its refusals (check_annual.cmake).
+add_test(NAME cli.annual_daylight
+  COMMAND ${CMAKE_COMMAND} -DPRE=$<TARGET_FILE:qmcrad-preprocess> -DRENDER=$<TARGET_FILE:qmcrad-render>
+          -DSCENE=${S}/office-daylight/scene.toml -DPLAIN=${S}/office/scene.toml -DOUT=${O}/annual
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_annual.cmake)
+
 # qmcrad-preprocess under mpirun: bitwise the one-process solution (check_mpi.cmake).
 if(QMCRAD_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   add_test(NAME cli.pre_mpi_is_one_process
