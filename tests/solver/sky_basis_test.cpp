@@ -209,6 +209,14 @@ sc::Scene east_room(std::vector<sc::Light> lights) {
   return sc::Scene(std::move(d));
 }
 
+// 4 points of the room's work plane (0.85 m), facing up.
+std::vector<sv::IrradiancePoint> work_plane() {
+  std::vector<sv::IrradiancePoint> pts;
+  for (const sc::Vec3& x : {sc::Vec3{1.2, 0.3, 0.85}, {0.0, -0.8, 0.85}, {-1.2, 0.9, 0.85}, {0.6, 1.5, 0.85}})
+    pts.push_back({x, {0, 0, 1}});
+  return pts;
+}
+
 // An hour's sky of the Perez model for the sun at altitude and azimuth and the irradiances.
 sc::HourSky hour_of(double altitude, double azimuth, double dn, double dh) {
   sc::PerezInput in;
@@ -241,9 +249,7 @@ sc::HourSky hour_of(double altitude, double azimuth, double dn, double dh) {
 // noise of two runs of 2^19 paths and 16 samples a point: within 2.0% at MF 1 and 1.4% at
 // MF 4 (noise: MF 4 is no closer); tested to 3% and 2%.
 TEST(SkyBasis, AnHourFromTheCoefficientsIsItsPointInTimeSolve) {
-  const std::vector<sc::Vec3> xs = {{1.2, 0.3, 0.85}, {0.0, -0.8, 0.85}, {-1.2, 0.9, 0.85}, {0.6, 1.5, 0.85}};
-  std::vector<sv::IrradiancePoint> pts;
-  for (const sc::Vec3& x : xs) pts.push_back({x, {0, 0, 1}});
+  const std::vector<sv::IrradiancePoint> pts = work_plane();
   sv::RenderOptions o;
   o.spp = 16;
   o.threads = 2;
@@ -261,7 +267,7 @@ TEST(SkyBasis, AnHourFromTheCoefficientsIsItsPointInTimeSolve) {
       const sv::Solution sol = solve(ref, nullptr, sv::RefineMode::Uniform, 1 << 19);
       const std::vector<sv::PointIrradiance> e = sv::irradiance_at(ref, caster, sol, pts, o);
       const std::vector<double> l = sc::patch_luminances(h, *unit.site(), 0.2, b.patches);
-      for (std::size_t i = 0; i < xs.size(); ++i) {
+      for (std::size_t i = 0; i < pts.size(); ++i) {
         double got = 0, direct = 0;
         for (std::size_t k = 0; k < l.size(); ++k) {
           got += l[k] * (coeff[i].direct[k] + coeff[i].indirect[k]);
@@ -325,9 +331,7 @@ sc::Weather dark_year_but(const std::vector<LitHour>& lit) {
 // the paths) and a few degrees off: per point within 11% (measured), tested to 12%; the
 // grid's total within 1.3% (measured), tested to 3%.
 TEST(SkyBasis, HoursOfAYearAreTheirPointInTimeSolves) {
-  const std::vector<sc::Vec3> xs = {{1.2, 0.3, 0.85}, {0.0, -0.8, 0.85}, {-1.2, 0.9, 0.85}, {0.6, 1.5, 0.85}};
-  std::vector<sv::IrradiancePoint> pts;
-  for (const sc::Vec3& x : xs) pts.push_back({x, {0, 0, 1}});
+  const std::vector<sv::IrradiancePoint> pts = work_plane();
   const std::vector<LitHour> lit = {{79 * 24 + 8, 600, 120}, {171 * 24 + 12, 700, 150}, {343 * 24 + 10, 300, 80}};
   const sc::Weather weather = dark_year_but(lit);
   const sc::Scene room = east_room({});
@@ -364,7 +368,7 @@ TEST(SkyBasis, HoursOfAYearAreTheirPointInTimeSolves) {
     const std::vector<sv::PointIrradiance> e = sv::irradiance_at(ref, caster, sol, pts, o.render);
     const std::vector<double> got = sv::hour_illuminance(year, l.k);
     double total = 0, want_total = 0;
-    for (std::size_t i = 0; i < xs.size(); ++i) {
+    for (std::size_t i = 0; i < pts.size(); ++i) {
       const double want = sc::illuminance_lux(e[i].total());
       EXPECT_NEAR(got[i] / want, 1, 0.12) << "hour " << l.k + 1 << ", point " << i << ": " << got[i] << " lx";
       total += got[i];
