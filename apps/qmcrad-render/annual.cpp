@@ -76,15 +76,23 @@ std::string hourly_csv(const sv::AnnualIlluminance& year, const Set& set, const 
   return out;
 }
 
-// NAME-annual.csv: a row a point, its grid cell, position and metrics.
-std::string annual_csv(const sv::AnnualMetrics& m, const Set& set, const std::vector<sv::IrradiancePoint>& pts) {
-  std::string out = "i,j,x,y,z,da_300,ase_1000_hours,udi_below_100,udi_100_3000,udi_above_3000,mean_lux\n";
+// NAME-annual.csv: a row a point, its grid cell and position (or the points file's own
+// columns), and its metrics.
+std::string annual_csv(const sv::AnnualMetrics& m, const Set& set, const std::vector<sv::IrradiancePoint>& pts,
+                       const PointsFile* file = nullptr) {
+  const char* metrics = "da_300,ase_1000_hours,udi_below_100,udi_100_3000,udi_above_3000,mean_lux\n";
+  std::string out = (file ? file->header + "," : std::string("i,j,x,y,z,")) + metrics;
   char b[256];
   for (std::size_t k = 0; k < set.count; ++k) {
     const sv::PointMetrics& p = m.points[k];
-    const unsigned i = set.gp.points.empty() ? 0u : set.gp.points[k].i, j = set.gp.points.empty() ? 0u : set.gp.points[k].j;
-    std::snprintf(b, sizeof b, "%u,%u,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", i, j, point_columns(pts[set.first + k].x).c_str(),
-                  p.da, p.ase_hours, p.udi_below, p.udi_useful, p.udi_above, p.mean);
+    if (file) {
+      out += file->rows[k] + ",";
+    } else {
+      std::snprintf(b, sizeof b, "%u,%u,", set.gp.points[k].i, set.gp.points[k].j);
+      out += b + point_columns(pts[set.first + k].x) + ",";
+    }
+    std::snprintf(b, sizeof b, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", p.da, p.ase_hours, p.udi_below, p.udi_useful, p.udi_above,
+                  p.mean);
     out += b;
   }
   return out;
@@ -166,7 +174,8 @@ void write_year(const AnnualRequest& r, const sv::AnnualIlluminance& year, const
     g["name"] = s.name;
     g["points"] = s.count;
     if (!r.points.empty()) {
-      sc::write_file_atomic(r.output, annual_csv(m, s, pts));
+      const PointsFile in = read_points(r.points);
+      sc::write_file_atomic(r.output, annual_csv(m, s, pts, &in));
       g["csv"] = r.output;
     } else {
       const std::string base = r.grids + "/" + file_name(s.name);

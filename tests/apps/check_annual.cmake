@@ -77,6 +77,19 @@ if(NOT EXISTS ${OUT}/hour/work-plane-h2000.csv)
   message(FATAL_ERROR "--hour 2000 wrote no work-plane-h2000.csv")
 endif()
 
+# --points: the metrics per point, in its -o CSV.
+file(WRITE ${OUT}/points.csv "label,x,y,z,nx,ny,nz\nnear,2.5,0.75,1.0,0,1,0\ndeep,2.5,0.75,4.0,0,1,0\n")
+run(0 ${RENDER} ${SCENE} ${OUT}/dc.sol --weather ${OUT}/year.wea --points ${OUT}/points.csv -o ${OUT}/points-annual.csv)
+file(STRINGS ${OUT}/points-annual.csv rows)
+list(LENGTH rows n)
+list(GET rows 0 header)
+if(NOT n EQUAL 3)
+  message(FATAL_ERROR "points-annual.csv: ${n} lines (a header and 2 points)")
+endif()
+expect_in("${header}" "label,x,y,z,nx,ny,nz,da_300,ase_1000_hours")
+list(GET rows 2 deep)
+expect_in("${deep}" "deep,2.5,0.75,4.0,0,1,0,")
+
 # Refusals.
 file(STRINGS ${OUT}/year.wea lines)
 list(SUBLIST lines 0 5000 cut)
