@@ -38,16 +38,41 @@ struct Set {
   sc::GridPoints gp;                 // a grid's (none for --points)
 };
 
+// The metrics' names from their thresholds: LM-83's by default (da_300, sda_300_50,
+// ase_1000_250, udi's below_100, 100_3000, above_3000), the given values otherwise.
+struct Names {
+  std::string da, sda, ase, ase_hours, below, useful, above, sda_title, ase_title, below_title, useful_title, above_title;
+};
+Names names_of(const sv::AnnualThresholds& t) {
+  auto f = [](const char* format, double a, double b = 0) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, format, a, b);
+    return std::string(buf);
+  };
+  return {f("da_%g", t.da),
+          f("sda_%g_%g", t.da, 100 * t.sda_share),
+          f("ase_%g_%g", t.ase, t.ase_hours),
+          f("ase_%g_hours", t.ase),
+          f("below_%g", t.udi_low),
+          f("%g_%g", t.udi_low, t.udi_high),
+          f("above_%g", t.udi_high),
+          f("sDA %g/%g%%", t.da, 100 * t.sda_share),
+          f("ASE %g,%gh", t.ase, t.ase_hours),
+          f("UDI < %g lx", t.udi_low),
+          f("UDI %g-%g lx", t.udi_low, t.udi_high),
+          f("UDI > %g lx", t.udi_high)};
+}
+
 // A's metrics over the points of one set.
 sv::AnnualMetrics set_metrics(const sv::AnnualIlluminance& year, const Set& set, const sc::Weather& weather,
-                              const sv::Schedule& schedule) {
+                              const sv::Schedule& schedule, const sv::AnnualThresholds& thresholds) {
   sv::AnnualIlluminance part;
   part.points = set.count;
   part.total.assign(year.total.begin() + static_cast<std::ptrdiff_t>(set.first * kHours),
                     year.total.begin() + static_cast<std::ptrdiff_t>((set.first + set.count) * kHours));
   part.direct_sun.assign(year.direct_sun.begin() + static_cast<std::ptrdiff_t>(set.first * kHours),
                          year.direct_sun.begin() + static_cast<std::ptrdiff_t>((set.first + set.count) * kHours));
-  return sv::annual_metrics(part, weather, schedule);
+  return sv::annual_metrics(part, weather, schedule, thresholds);
 }
 
 std::string point_columns(const sc::Vec3& x) {
@@ -78,9 +103,10 @@ std::string hourly_csv(const sv::AnnualIlluminance& year, const Set& set, const 
 
 // NAME-annual.csv: a row a point, its grid cell and position (or the points file's own
 // columns), and its metrics.
-std::string annual_csv(const sv::AnnualMetrics& m, const Set& set, const std::vector<sv::IrradiancePoint>& pts,
+std::string annual_csv(const sv::AnnualMetrics& m, const Names& n, const Set& set, const std::vector<sv::IrradiancePoint>& pts,
                        const PointsFile* file = nullptr) {
-  const char* metrics = "da_300,ase_1000_hours,udi_below_100,udi_100_3000,udi_above_3000,mean_lux\n";
+  const std::string metrics =
+      n.da + "," + n.ase_hours + ",udi_" + n.below + ",udi_" + n.useful + ",udi_" + n.above + ",mean_lux\n";
   std::string out = (file ? file->header + "," : std::string("i,j,x,y,z,")) + metrics;
   char b[256];
   for (std::size_t k = 0; k < set.count; ++k) {
@@ -98,10 +124,10 @@ std::string annual_csv(const sv::AnnualMetrics& m, const Set& set, const std::ve
   return out;
 }
 
-nlohmann::json metrics_json(const sv::AnnualMetrics& m) {
-  return {{"sda_300_50", m.sda},
-          {"ase_1000_250", m.ase},
-          {"udi", {{"below_100", m.udi_below}, {"100_3000", m.udi_useful}, {"above_3000", m.udi_above}}},
+nlohmann::json metrics_json(const sv::AnnualMetrics& m, const Names& n) {
+  return {{n.sda, m.sda},
+          {n.ase, m.ase},
+          {"udi", {{n.below, m.udi_below}, {n.useful, m.udi_useful}, {n.above, m.udi_above}}},
           {"mean_lux", m.mean}};
 }
 
@@ -163,28 +189,31 @@ void write_year(const AnnualRequest& r, const sv::AnnualIlluminance& year, const
                 const std::vector<sv::IrradiancePoint>& pts, const sc::Weather& weather, nlohmann::json& j) {
   char hours[64];
   std::snprintf(hours, sizeof hours, "%g to %g h", r.schedule.from, r.schedule.to);
-  std::string md =
-      "Annual daylight from " + r.weather + " (" + weather.place + "), occupied hours " + hours +
-      " local standard time\n\n| grid | points | sDA 300/50% | ASE 1000,250h | UDI < 100 lx | UDI 100-3000 lx | UDI > "
-      "3000 lx | mean (lx) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  const Names n = names_of(r.thresholds);
+  std::string md = "Annual daylight from " + r.weather + " (" + weather.place + "), occupied hours " + hours +
+                   " local standard time\n\n| grid | points | " + n.sda_title + " | " + n.ase_title + " | " + n.below_title +
+                   " | " + n.useful_title + " | " + n.above_title + " | mean (lx) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Set& s : sets) {
-    const sv::AnnualMetrics m = set_metrics(year, s, weather, r.schedule);
+    const sv::AnnualMetrics m = set_metrics(year, s, weather, r.schedule, r.thresholds);
     j["occupied_hours"] = m.occupied_hours;
-    nlohmann::json g = metrics_json(m);
+    nlohmann::json g = metrics_json(m, n);
     g["name"] = s.name;
     g["points"] = s.count;
     if (!r.points.empty()) {
       const PointsFile in = read_points(r.points);
-      sc::write_file_atomic(r.output, annual_csv(m, s, pts, &in));
+      sc::write_file_atomic(r.output, annual_csv(m, n, s, pts, &in));
       g["csv"] = r.output;
     } else {
       const std::string base = r.grids + "/" + file_name(s.name);
       sc::write_file_atomic(base + "-hourly.csv", hourly_csv(year, s, pts));
-      sc::write_file_atomic(base + "-annual.csv", annual_csv(m, s, pts));
+      sc::write_file_atomic(base + "-annual.csv", annual_csv(m, n, s, pts));
       std::vector<double> da, ase;
       for (const sv::PointMetrics& p : m.points) da.push_back(100 * p.da), ase.push_back(p.ase_hours);
-      write_plan(s.gp, da, base + "-da.png", s.name, "%", "daylight autonomy DA300");
-      write_plan(s.gp, ase, base + "-ase.png", s.name, "h", "occupied hours of direct sun above 1000 lx");
+      char what[96];
+      std::snprintf(what, sizeof what, "daylight autonomy DA%g", r.thresholds.da);
+      write_plan(s.gp, da, base + "-da.png", s.name, "%", what);
+      std::snprintf(what, sizeof what, "occupied hours of direct sun above %g lx", r.thresholds.ase);
+      write_plan(s.gp, ase, base + "-ase.png", s.name, "h", what);
       g["hourly_csv"] = base + "-hourly.csv";
       g["annual_csv"] = base + "-annual.csv";
       g["da_plan"] = base + "-da.png";
@@ -211,9 +240,11 @@ void print_summary(const AnnualRequest& r, const nlohmann::json& j) {
                   g["illuminance_mean_lux"].get<double>(), g["csv"].get<std::string>().c_str());
       continue;
     }
-    std::printf("'%s': sDA300/50%% %.1f%%, ASE1000,250h %.1f%%, UDI 100-3000 lx %.1f%% of the occupied hours, mean %.4g lx\n",
-                g["name"].get<std::string>().c_str(), 100 * g["sda_300_50"].get<double>(), 100 * g["ase_1000_250"].get<double>(),
-                100 * g["udi"]["100_3000"].get<double>(), g["mean_lux"].get<double>());
+    const Names n = names_of(r.thresholds);
+    std::printf("'%s': %s %.1f%%, %s %.1f%%, %s %.1f%% of the occupied hours, mean %.4g lx\n",
+                g["name"].get<std::string>().c_str(), n.sda_title.c_str(), 100 * g[n.sda].get<double>(), n.ase_title.c_str(),
+                100 * g[n.ase].get<double>(), n.useful_title.c_str(), 100 * g["udi"][n.useful].get<double>(),
+                g["mean_lux"].get<double>());
     for (const char* key : {"csv", "hourly_csv", "annual_csv", "da_plan", "ase_plan"})
       if (g.contains(key)) std::printf("wrote %s\n", g[key].get<std::string>().c_str());
   }
@@ -239,6 +270,47 @@ sv::Schedule parse_schedule(const std::string& text) {
   if (!(s.from >= 0 && s.from < s.to && s.to <= 24))
     throw BadCommandLine("--schedule '" + text + "': FROM must be before TO, both in 0 to 24 hours");
   return s;
+}
+
+namespace {
+
+// "A" or "A,B" of positive numbers (b stays as it is when one is given).
+void pair_of(const std::string& option, const std::string& text, double& a, double& b, bool two) {
+  std::vector<double> v;
+  std::size_t start = 0;
+  try {
+    for (;;) {
+      const std::size_t comma = text.find(',', start);
+      const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      std::size_t used = 0;
+      v.push_back(std::stod(part, &used));
+      if (used != part.size() || !(v.back() > 0) || !std::isfinite(v.back())) throw std::invalid_argument(part);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  } catch (const std::exception&) {
+    v.clear();
+  }
+  if (v.empty() || v.size() > 2 || (two && v.size() != 2))
+    throw BadCommandLine(option + " '" + text + "': " + (two ? "two positive numbers, A,B" : "a positive number, or two: A,B"));
+  a = v[0];
+  if (v.size() == 2) b = v[1];
+}
+
+}  // namespace
+
+void parse_thresholds(const std::string& da, const std::string& ase, const std::string& udi, sv::AnnualThresholds& t) {
+  if (!da.empty()) {
+    double share = 100 * t.sda_share;
+    pair_of("--da", da, t.da, share, false);
+    if (!(share <= 100)) throw BadCommandLine("--da '" + da + "': the share of the occupied hours is a per cent, at most 100");
+    t.sda_share = share / 100;
+  }
+  if (!ase.empty()) pair_of("--ase", ase, t.ase, t.ase_hours, true);
+  if (!udi.empty()) {
+    pair_of("--udi", udi, t.udi_low, t.udi_high, true);
+    if (!(t.udi_low < t.udi_high)) throw BadCommandLine("--udi '" + udi + "': LOW must be below HIGH");
+  }
 }
 
 int run_annual(const AnnualRequest& r, const sc::Scene& scene, const sv::Solution& solution, const sv::RenderOptions& options) {

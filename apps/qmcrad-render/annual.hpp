@@ -13,15 +13,19 @@
 namespace qmcrad::apps {
 
 struct AnnualRequest {
-  std::string weather;                ///< the .epw or .wea file
-  solver::Schedule schedule;          ///< the occupied hours
-  std::optional<unsigned> hour;       ///< 1 to 8760: that hour's illuminance alone
-  std::string grids, points, output;  ///< --grids DIR, or --points IN.csv with -o OUT.csv
+  std::string weather;                  ///< the .epw or .wea file
+  solver::Schedule schedule;            ///< the occupied hours
+  solver::AnnualThresholds thresholds;  ///< the metrics' levels (LM-83's by default)
+  std::optional<unsigned> hour;         ///< 1 to 8760: that hour's illuminance alone
+  std::string grids, points, output;    ///< --grids DIR, or --points IN.csv with -o OUT.csv
   bool json = false;
 };
 
-/// "FROM-TO" in hours (e.g. "8-18"); throws std::invalid_argument naming the text.
+/// "FROM-TO" in hours (e.g. "8-18"); throws BadCommandLine naming the text.
 solver::Schedule parse_schedule(const std::string& text);
+/// --da LX[,SHARE%], --ase LX,HOURS, --udi LOW,HIGH into thresholds (empty: kept); throws
+/// BadCommandLine naming the option and its text.
+void parse_thresholds(const std::string& da, const std::string& ase, const std::string& udi, solver::AnnualThresholds& t);
 
 /// The year (or the hour) at the scene's grids (NAME-hourly.csv, NAME-annual.csv, the DA
 /// and ASE plans, grids.md) or at the points; prints the summary (or JSON).

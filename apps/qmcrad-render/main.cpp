@@ -54,7 +54,7 @@ using qmcrad::apps::BadCommandLine;
 const sv::RenderOptions kDefaults;
 
 struct Args {
-  std::string scene, solution, camera, display, view, background = "0", points, grids, weather, schedule = "8-18";
+  std::string scene, solution, camera, display, view, background = "0", points, grids, weather, schedule = "8-18", da, ase, udi;
   unsigned hour = 0;
   std::vector<std::string> outputs;
   std::string light_choice{sv::light_choice_name(kDefaults.light_choice)},
@@ -357,6 +357,7 @@ int run(const Args& a) {
     qmcrad::apps::AnnualRequest r;
     r.weather = a.weather;
     r.schedule = qmcrad::apps::parse_schedule(a.schedule);
+    qmcrad::apps::parse_thresholds(a.da, a.ase, a.udi, r.thresholds);
     if (a.hour) r.hour = a.hour;
     r.grids = a.grids;
     r.points = a.points;
@@ -417,6 +418,9 @@ int main(int argc, char** argv) {
                  "NAME-annual.csv: DA300, ASE hours, UDI, mean; DA and ASE plans; grids.md) or --points (-o OUT.csv: the "
                  "metrics per point)");
   app.add_option("--schedule", a.schedule, "--weather: the occupied hours, FROM-TO local standard time")->capture_default_str();
+  app.add_option("--da", a.da, "--weather: daylight autonomy's level (lx) and sDA's share of the hours (%), default 300,50");
+  app.add_option("--ase", a.ase, "--weather: ASE's level (lx) and its hours, default 1000,250");
+  app.add_option("--udi", a.udi, "--weather: useful daylight illuminance's band (lx), default 100,3000");
   app.add_option("--hour", a.hour,
                  "--weather: that hour of the year's illuminance alone (1 to 8760: 1 ends at 01:00 on 1 January)")
       ->check(CLI::Range(1u, 8760u));
@@ -509,7 +513,7 @@ int main(int argc, char** argv) {
       for (const char* o : {"--falsecolor", "--camera", "--width", "--height", "--max-spp", "--seconds", "--quantity"})
         only_with(app, o, false, "an image (not with --grids)");
     }
-    for (const char* o : {"--schedule", "--hour"}) only_with(app, o, !a.weather.empty(), "--weather");
+    for (const char* o : {"--schedule", "--hour", "--da", "--ase", "--udi"}) only_with(app, o, !a.weather.empty(), "--weather");
     if (!a.weather.empty() && a.grids.empty() && a.points.empty())
       throw BadCommandLine("--weather needs --grids DIR or --points POINTS.csv (-o OUT.csv)");
     if (a.outputs.empty() && a.falsecolor.empty() && a.grids.empty())

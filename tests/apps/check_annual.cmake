@@ -90,6 +90,14 @@ expect_in("${header}" "label,x,y,z,nx,ny,nz,da_300,ase_1000_hours")
 list(GET rows 2 deep)
 expect_in("${deep}" "deep,2.5,0.75,4.0,0,1,0,")
 
+# Other thresholds name the metrics by their levels.
+run(0 ${RENDER} ${SCENE} ${OUT}/dc.sol --weather ${OUT}/year.wea --grids ${OUT}/levels --da 500,60 --ase 800,100 --udi 200,2500
+    --json)
+string(JSON sda5 GET "${last_out}" grids 0 sda_500_60)
+string(JSON udi2 GET "${last_out}" grids 0 udi 200_2500)
+file(STRINGS ${OUT}/levels/work-plane-annual.csv header LIMIT_COUNT 1)
+expect_in("${header}" "da_500,ase_800_hours,udi_below_200,udi_200_2500,udi_above_2500")
+
 # Refusals.
 file(STRINGS ${OUT}/year.wea lines)
 list(SUBLIST lines 0 5000 cut)
@@ -104,5 +112,7 @@ run(3 ${RENDER} ${SCENE} ${OUT}/dc.sol --grids ${OUT}/nowea)
 expect_in("${last_err}" "is a daylight-coefficient solution: give its --weather")
 run(4 ${PRE} ${PLAIN} -o ${OUT}/nosite.sol --daylight-coefficients --paths 1000)
 expect_in("${last_err}" "--daylight-coefficients needs the scene's [site]")
+run(3 ${RENDER} ${SCENE} ${OUT}/dc.sol --weather ${OUT}/year.wea --grids ${OUT}/bad --udi 300)
+expect_in("${last_err}" "--udi '300': two positive numbers")
 run(3 ${PRE} ${SCENE} -o ${OUT}/x.sol --sky-mf 2)
 expect_in("${last_err}" "--sky-mf needs --daylight-coefficients")
