@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace qmcrad::scene {
 
@@ -156,21 +157,27 @@ double sky_shape_integral(const Light& sky) { return sky_shape_integral(sky, 512
 
 double sky_shape_integral(const Light& sky, int rows, int cols) {
   // Cells of equal solid angle: s = cos Z in rows, the azimuth in columns, about the zenith
-  // in any frame (the integral does not depend on it).
+  // in any frame (the integral does not depend on it). A cell's cosine to the sun is
+  // r (cos ph (u . sun) + sin ph (v . sun)) + s (z . sun), the columns' cos ph and sin ph
+  // computed once.
   const Vec3 z = sky.direction;
   const Vec3 t0 = std::abs(z.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
   const Vec3 u = (1 / length(t0 - dot(t0, z) * z)) * (t0 - dot(t0, z) * z), v = cross(z, u);
   const SkyShape type = sky_shape_of(sky);
+  const double us = dot(u, sky.sun), vs = dot(v, sky.sun), zs = dot(z, sky.sun);
+  std::vector<double> cs(static_cast<std::size_t>(cols)), sn(static_cast<std::size_t>(cols));
+  for (int j = 0; j < cols; ++j) {
+    const double ph = 2 * pi * (j + 0.5) / cols;
+    cs[static_cast<std::size_t>(j)] = std::cos(ph) * us;
+    sn[static_cast<std::size_t>(j)] = std::sin(ph) * vs;
+  }
   double sum = 0;
   for (int i = 0; i < rows; ++i) {
     const double s = (i + 0.5) / rows, r = std::sqrt(std::max(0.0, 1 - s * s));
     const double grad = shape_gradation(type, s);
     double row = 0;
-    for (int j = 0; j < cols; ++j) {
-      const double ph = 2 * pi * (j + 0.5) / cols;
-      const Vec3 w = (r * std::cos(ph)) * u + (r * std::sin(ph)) * v + s * z;
-      row += shape_indicatrix(type, std::acos(std::clamp(dot(w, sky.sun), -1.0, 1.0)));
-    }
+    for (std::size_t j = 0; j < cs.size(); ++j)
+      row += shape_indicatrix(type, std::acos(std::clamp(r * (cs[j] + sn[j]) + s * zs, -1.0, 1.0)));
     sum += grad * s * row;
   }
   return sum * (2 * pi / (static_cast<double>(rows) * cols));

@@ -185,24 +185,40 @@ std::vector<int> sun_patches(const Site& site, const SkyPatches& patches) {
   return out;
 }
 
+PatchSamples patch_samples(const Site& site, const SkyPatches& patches, int samples) {
+  PatchSamples out;
+  out.samples = samples;
+  out.directions.reserve(patches.size() * static_cast<std::size_t>(samples * samples));
+  for (std::size_t p = 0; p < patches.size(); ++p) {
+    const SkyPatches::Bounds b = patches.bounds(static_cast<int>(p));
+    const double s0 = std::sin(b.alt_lo * kDeg), s1 = std::sin(b.alt_hi * kDeg);
+    for (int i = 0; i < samples; ++i) {
+      const double alt = std::asin(s0 + (s1 - s0) * (i + 0.5) / samples) / kDeg;  // equal solid angle rows
+      for (int j = 0; j < samples; ++j)
+        out.directions.push_back(sky_direction(site, alt, b.az_lo + (b.az_hi - b.az_lo) * (j + 0.5) / samples));
+    }
+  }
+  return out;
+}
+
 std::vector<double> patch_luminances(const HourSky& hour, const Site& site, double ground_reflectance, const SkyPatches& patches,
                                      int samples) {
+  return patch_luminances(hour, site, ground_reflectance, patches, patch_samples(site, patches, samples));
+}
+
+std::vector<double> patch_luminances(const HourSky& hour, const Site& site, double ground_reflectance, const SkyPatches& patches,
+                                     const PatchSamples& directions) {
   std::vector<double> out(patches.size() + 1, 0.0);
   if (hour.dark) return out;
   const Light sky = hour_sky_light(hour, site, ground_reflectance);
   out[0] = illuminance_lux(sky.ground);  // lm / (m^2 sr) of white light: cd/m^2
   // L = E_dh shape / (the shape's integral times cos Z): the sky's own normalisation.
   const double scale = hour.diffuse_horizontal_illuminance / sky_shape_integral(sky, 128, 256);
+  const std::size_t n = static_cast<std::size_t>(directions.samples * directions.samples);
   for (std::size_t p = 0; p < patches.size(); ++p) {
-    const SkyPatches::Bounds b = patches.bounds(static_cast<int>(p));
-    const double s0 = std::sin(b.alt_lo * kDeg), s1 = std::sin(b.alt_hi * kDeg);
     double sum = 0;
-    for (int i = 0; i < samples; ++i) {
-      const double alt = std::asin(s0 + (s1 - s0) * (i + 0.5) / samples) / kDeg;  // equal solid angle rows
-      for (int j = 0; j < samples; ++j)
-        sum += sky_shape(sky, sky_direction(site, alt, b.az_lo + (b.az_hi - b.az_lo) * (j + 0.5) / samples));
-    }
-    out[p + 1] = scale * sum / (static_cast<double>(samples) * samples);
+    for (std::size_t k = 0; k < n; ++k) sum += sky_shape(sky, directions.directions[p * n + k]);
+    out[p + 1] = scale * sum / static_cast<double>(n);
   }
   return out;
 }

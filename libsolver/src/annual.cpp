@@ -76,11 +76,12 @@ AnnualIlluminance annual_illuminance(const scene::Scene& s, const scene::RayCast
   out.sun_below = below;
   // The hours' patch luminances, on the threads (each hour's its own).
   std::vector<std::vector<double>> luminances(kHoursPerYear);
+  const scene::PatchSamples directions = scene::patch_samples(site, basis.patches, samples);
   std::atomic<std::size_t> next{0};
   detail::run_threads(std::max(1u, options.render.threads), [&](unsigned) {
     for (std::size_t h; (h = next.fetch_add(1)) < kHoursPerYear;)
       if (!skies[h].dark)
-        luminances[h] = scene::patch_luminances(skies[h], site, options.ground_reflectance, basis.patches, samples);
+        luminances[h] = scene::patch_luminances(skies[h], site, options.ground_reflectance, basis.patches, directions);
   });
   std::vector<double> lit(functions);
   for (std::size_t h = 0; h < kHoursPerYear; ++h) {

@@ -97,5 +97,15 @@ inline constexpr double kUnitSkyLuminance = 1;
 /// patch), of the sky light as hour_sky_light makes it. The sun is not in them.
 std::vector<double> patch_luminances(const HourSky& hour, const Site& site, double ground_reflectance, const SkyPatches& patches,
                                      int samples = 8);
+/// The directions patch_luminances averages over (samples x samples a patch, patch by
+/// patch, in the site's frame): the same for every hour, made once for a year.
+struct PatchSamples {
+  int samples = 0;
+  std::vector<Vec3> directions;
+};
+PatchSamples patch_samples(const Site& site, const SkyPatches& patches, int samples);
+/// The same as above over directions made for these patches at this site.
+std::vector<double> patch_luminances(const HourSky& hour, const Site& site, double ground_reflectance, const SkyPatches& patches,
+                                     const PatchSamples& directions);
 
 }  // namespace qmcrad::scene
