@@ -213,7 +213,7 @@ std::vector<double> patch_luminances(const HourSky& hour, const Site& site, doub
   const Light sky = hour_sky_light(hour, site, ground_reflectance);
   out[0] = illuminance_lux(sky.ground);  // lm / (m^2 sr) of white light: cd/m^2
   // L = E_dh shape / (the shape's integral times cos Z): the sky's own normalisation.
-  const double scale = hour.diffuse_horizontal_illuminance / sky_shape_integral(sky, 128, 256);
+  const double scale = hour.diffuse_horizontal_illuminance / sky_shape_integral(sky, 64, 128);
   const std::size_t n = static_cast<std::size_t>(directions.samples * directions.samples);
   for (std::size_t p = 0; p < patches.size(); ++p) {
     double sum = 0;

@@ -339,11 +339,11 @@ TEST(SkyPatches, APatchSkySumsToItsSky) {
           0.2 * (h.diffuse_horizontal_illuminance + h.direct_normal_illuminance * std::sin(c.altitude * std::numbers::pi / 180)) /
           std::numbers::pi;
       EXPECT_NEAR(l[0], ground, 1e-9 * ground);
-      // The year's normalisation, on 128 x 256 cells (patch_luminances'), against the full
-      // 512 x 1024: measured within 2.1e-5 (the patches' own error is 1e-3 and more).
-      EXPECT_NEAR(sc::sky_shape_integral(sc::hour_sky_light(h, site, 0.2), 128, 256) /
+      // The year's normalisation, on 64 x 128 cells (patch_luminances'), against the full
+      // 512 x 1024: measured within 9.5e-5 (the patches' own error is 1e-3 and more).
+      EXPECT_NEAR(sc::sky_shape_integral(sc::hour_sky_light(h, site, 0.2), 64, 128) /
                       sc::sky_shape_integral(sc::hour_sky_light(h, site, 0.2)),
-                  1, 1e-4);
+                  1, 2e-4);
     }
   }
 }

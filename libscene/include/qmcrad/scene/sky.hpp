@@ -57,7 +57,7 @@ double shape_indicatrix(const SkyShape& f, double chi);
 double sky_shape(const Light& sky, const Vec3& w);
 /// Its integral times cos Z over the upper hemisphere (cie_shape_integral's rule).
 double sky_shape_integral(const Light& sky);
-/// The same on rows x cols cells (a year's 4000 skies take 128 x 256: within 2.1e-5 of it
+/// The same on rows x cols cells (a year's 4000 skies take 64 x 128: within 9.5e-5 of it
 /// for the Perez skies tested).
 double sky_shape_integral(const Light& sky, int rows, int cols);
 /// An upper bound of the shape where cos Z lies in [s0, s1] and chi in [chi0, chi1]: each
