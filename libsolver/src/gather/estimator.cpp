@@ -69,8 +69,7 @@ bool Estimator::choose_lobe(const scene::Response& r, double u, Color& weight) {
 // sink(in, portal, factor): through a portal or not, and its weight in the sample's sum.
 template <class Sink>
 void Estimator::light_samples(const EmitterView& v, const ShadingPoint& p, double u1, double u2, std::uint64_t sample,
-                              std::uint32_t point, Counters& c, Sink&& sink) const {
-  (void)c;
+                              std::uint32_t point, Sink&& sink) const {
   if (o_.sky_samples > 1 && emitters_.sky_or_ground(v.emitter)) {  // a net of the sky's own directions
     const std::uint64_t k0 = qmc::hash_words(qmc::hash_words(o_.seed ^ salt::kSkySamples, sample, point), v.emitter);
     const std::uint64_t k1 = qmc::mix64(k0 ^ salt::kSecondKey);
@@ -95,7 +94,7 @@ void Estimator::light_samples(const EmitterView& v, const ShadingPoint& p, doubl
 Color Estimator::light_point(const EmitterView& v, const ShadingPoint& p, const Color& rho, double u1, double u2,
                              std::uint64_t sample, std::uint32_t point, Counters& c) const {
   Color out{}, through{};
-  light_samples(v, p, u1, u2, sample, point, c, [&](const Incident& in, bool portal, double) {
+  light_samples(v, p, u1, u2, sample, point, [&](const Incident& in, bool portal, double) {
     Color& sum = portal ? through : out;
     sum = sum + reflected(in, p, rho, c);
   });
@@ -302,7 +301,7 @@ void Estimator::coefficients(std::uint64_t i, Vec3 x, Vec3 n, std::span<double> 
         const bool ground = kind == EmitterKind::Ground;
         const double scale = pi / o_.spp * pick.weight / o_.light_samples;
         for (std::uint32_t k = pick.first; k < pick.first + pick.count; ++k)
-          light_samples(v, pt, scratch.picks.points[k][0], scratch.picks.points[k][1], i * cap_ + j, k, c,
+          light_samples(v, pt, scratch.picks.points[k][0], scratch.picks.points[k][1], i * cap_ + j, k,
                         [&](const Incident& in, bool, double factor) {
                           const Color e = reflected(in, pt, {1, 1, 1}, c);
                           if (e.max() > 0) direct[basis.of(in.direction, ground)] += scale * factor * scene::luma(e);

@@ -103,7 +103,7 @@ class Estimator {
   // factor is its weight in the point's mean.
   template <class Sink>
   void light_samples(const EmitterView& v, const ShadingPoint& p, double u1, double u2, std::uint64_t sample, std::uint32_t point,
-                     Counters& c, Sink&& sink) const;
+                     Sink&& sink) const;
   scene::Color light_point(const EmitterView& v, const ShadingPoint& p, const scene::Color& rho, double u1, double u2,
                            std::uint64_t sample, std::uint32_t point, Counters& c) const;
   // The light rule's picks at pt for eye sample j of pixel, each lit one to per_pick(pick, view).
