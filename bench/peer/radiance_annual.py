@@ -31,6 +31,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # bench/
 
+import annual_consistency as ac  # noqa: E402  (bench/'s: the weather rows, the scene variant)
 import radiance_daylight as rd  # noqa: E402
 import radiance_grid as rg  # noqa: E402
 
@@ -42,23 +43,13 @@ def epw_to_wea(epw, wea):
     """The weather file as Radiance's epw2wea writes it (the hour's middle, W/m^2, longitude
     and the time zone's meridian in degrees west); returns the site and the rows' (month,
     day, hours)."""
-    lines = open(epw, encoding="latin-1").read().splitlines()
-    loc = lines[0].split(",")
-    lat, lon, tz = float(loc[6]), float(loc[7]), float(loc[8])
+    (lat, lon, tz), rows = ac.epw_rows(epw)
+    loc = open(epw, encoding="latin-1").readline().split(",")
     out = ["place %s" % loc[1].replace(" ", "_"), "latitude %s" % lat, "longitude %.2f" % -lon, "time_zone %.0f" % (-15 * tz),
-           "site_elevation %s" % loc[9], "weather_data_file_units 1"]
-    rows, started = [], False
-    for line in lines[1:]:
-        if line.startswith("DATA PERIODS"):
-            started = True
-            continue
-        if started and line.strip():
-            f = line.split(",")
-            month, day, hour = int(f[1]), int(f[2]), int(f[3])
-            out.append("%d %d %.3f %s %s" % (month, day, hour - 0.5, f[14], f[15]))
-            rows.append((month, day, hour - 0.5))
+           "site_elevation %s" % loc[9].strip(), "weather_data_file_units 1"]
+    out += ["%d %d %.3f %s %s" % (month, day, hour - 0.5, dn, dh) for _, month, day, hour, dn, dh in rows]
     open(wea, "w").write("\n".join(out) + "\n")
-    return (lat, lon, tz), rows
+    return (lat, lon, tz), [(month, day, hour - 0.5) for _, month, day, hour, _, _ in rows]
 
 
 def frame(scene_path):
@@ -72,17 +63,7 @@ def radiance_scene(scene_path, out, up):
     """scene.rad (the polygons, the panes as glass) and sky.rad (a glow of 1 for the ground
     and one for the sky, about the scene's up)."""
     scene, _ = rg.scene_to_radiance(scene_path, out)
-    rad = open(os.path.join(out, "scene.rad")).read()
-    for name, m in scene.get("materials", {}).items():
-        if "transmittance" not in m:
-            continue
-        tn = m["transmittance"]
-        tn = tn if isinstance(tn, list) else [tn] * 3
-        t = [rd.transmissivity(v, m.get("ior", 1.52)) for v in tn]
-        ident = re.sub(r"[^A-Za-z0-9_]", "_", name)
-        rad = re.sub(r"void plastic m_%s\n0\n0\n5 [^\n]*\n" % re.escape(ident),
-                     "void glass m_%s\n0\n0\n4 %r %r %r %r\n" % (ident, t[0], t[1], t[2], m.get("ior", 1.52)), rad)
-    open(os.path.join(out, "scene.rad"), "w").write(rad)
+    rd.glass_materials(scene, out)
     u = " ".join(repr(v) for v in up)
     d = " ".join(repr(-v) for v in up)
     open(os.path.join(out, "sky.rad"), "w").write(
@@ -164,7 +145,6 @@ def main():
     (lat, lon, tz), hours = epw_to_wea(a.weather, os.path.join(a.out, "weather.wea"))
     up, north = frame(a.scene)
     site = "\n[site]\nlatitude = %r\nlongitude = %r\ntime_zone = %r\nup = %r\nnorth = %r\n" % (lat, lon, tz, up, north)
-    import annual_consistency as ac  # bench/'s: the same scene variant
     # (a uniform sky for the grid points' probe run; --daylight-coefficients leaves it out)
     scene = ac.variant(a.scene, a.out, "scene", site, '\n[sky]\ntype = "uniform"\nilluminance = 10000\n')
     a.grid_points = rg.grid_points(a.build, scene, a.grid, a.out, a.threads)

@@ -103,12 +103,9 @@ def sky_variant(a, out):
     return path, rad
 
 
-def write_radiance(scene_path, out, bin_dir, generator, no_blend=False):
-    """scene.rad (radiance_grid's polygons, the glass materials as Radiance's glass) and
-    lights.rad (the generator's sky, its sun and its ground); returns the scene file's table."""
-    scene, emits = rg.scene_to_radiance(scene_path, out)
-    if emits or scene.get("lights"):
-        sys.exit("radiance_daylight: the scene must be lit by its [sky] alone")
+def glass_materials(scene, out):
+    """OUT/scene.rad's materials of the scene file's panes (transmittance) as Radiance's
+    glass of the transmissivity that gives the same normal transmittance."""
     rad = open(os.path.join(out, "scene.rad")).read()
     for name, m in scene.get("materials", {}).items():
         if "transmittance" not in m:
@@ -120,6 +117,15 @@ def write_radiance(scene_path, out, bin_dir, generator, no_blend=False):
         rad = re.sub(r"void plastic m_%s\n0\n0\n5 [^\n]*\n" % re.escape(ident),
                      "void glass m_%s\n0\n0\n4 %r %r %r %r\n" % (ident, t[0], t[1], t[2], m.get("ior", 1.52)), rad)
     open(os.path.join(out, "scene.rad"), "w").write(rad)
+
+
+def write_radiance(scene_path, out, bin_dir, generator, no_blend=False):
+    """scene.rad (radiance_grid's polygons, the glass materials as Radiance's glass) and
+    lights.rad (the generator's sky, its sun and its ground); returns the scene file's table."""
+    scene, emits = rg.scene_to_radiance(scene_path, out)
+    if emits or scene.get("lights"):
+        sys.exit("radiance_daylight: the scene must be lit by its [sky] alone")
+    glass_materials(scene, out)
     text = rg.run([os.path.join(bin_dir, generator[0])] + generator[1:])
     text += ("\nskyfunc glow sky_glow\n0\n0\n4 1 1 1 0\n\nsky_glow source sky\n0\n0\n4 0 0 1 180\n\n"
              "skyfunc glow ground_glow\n0\n0\n4 1 1 1 0\n\nground_glow source ground\n0\n0\n4 0 0 -1 180\n")
