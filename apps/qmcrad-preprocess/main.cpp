@@ -178,15 +178,7 @@ class Preprocess {
       throw sc::SceneError(sc::SceneError::Kind::Invalid, {a_.scene},
                            "--daylight-coefficients needs the scene's [site] (latitude, longitude, time_zone, up, north): "
                            "it places the sky's patches and the year's suns");
-    basis_.patches = sc::SkyPatches(a_.sky_mf);
-    basis_.site = *scene().site();
-    const sc::SkyPatches grid(a_.sun_mf);
-    for (const int p : sc::sun_patches(*scene().site(), grid)) {
-      double alt = 0, az = 0;
-      grid.centre(p, alt, az);
-      basis_.suns.push_back(sc::sky_direction(*scene().site(), alt, az));
-    }
-    basis_.sun_illuminance = sv::balanced_sun_illuminance(basis_.suns.size());
+    basis_ = sv::daylight_basis(*scene().site(), a_.sky_mf, a_.sun_mf);
     std::size_t left_out = 0;
     scene() = sc::unit_sky_scene(scene(), &left_out, basis_.suns, basis_.sun_illuminance);
     if (left_out && group_.root())

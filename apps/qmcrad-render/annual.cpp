@@ -36,6 +36,7 @@ struct Set {
   std::string name;
   std::size_t first = 0, count = 0;  // its points in the year's
   sc::GridPoints gp;                 // a grid's (none for --points)
+  PointsFile file;                   // --points': its header and rows
 };
 
 // The metrics' names from their thresholds: LM-83's by default (da_300, sda_300_50,
@@ -135,14 +136,15 @@ nlohmann::json metrics_json(const sv::AnnualMetrics& m, const Names& n) {
 std::vector<Set> sets_of(const AnnualRequest& r, const sc::Scene& scene, std::vector<sv::IrradiancePoint>& pts) {
   std::vector<Set> sets;
   if (!r.points.empty()) {
-    const PointsFile in = read_points(r.points);
-    pts = in.points;
-    sets.push_back({"points", 0, pts.size(), {}});
+    Set s{"points", 0, 0, {}, read_points(r.points)};
+    pts = s.file.points;
+    s.count = pts.size();
+    sets.push_back(std::move(s));
     return sets;
   }
   if (scene.grids().empty()) throw BadCommandLine("--grids: the scene has no [[grids]]");
   for (const sc::Grid& g : scene.grids()) {
-    Set s{g.name, pts.size(), 0, sc::grid_points(scene, g)};
+    Set s{g.name, pts.size(), 0, sc::grid_points(scene, g), {}};
     if (s.gp.points.empty())
       throw sc::SceneError(sc::SceneError::Kind::Invalid, {g.where, 0}, "grid '" + g.name + "' has no points");
     for (const sc::GridPoint& p : s.gp.points) pts.push_back({p.x, p.n});
@@ -200,8 +202,7 @@ void write_year(const AnnualRequest& r, const sv::AnnualIlluminance& year, const
     g["name"] = s.name;
     g["points"] = s.count;
     if (!r.points.empty()) {
-      const PointsFile in = read_points(r.points);
-      sc::write_file_atomic(r.output, annual_csv(m, n, s, pts, &in));
+      sc::write_file_atomic(r.output, annual_csv(m, n, s, pts, &s.file));
       g["csv"] = r.output;
     } else {
       const std::string base = r.grids + "/" + file_name(s.name);

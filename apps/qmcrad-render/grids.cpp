@@ -18,23 +18,21 @@
 
 namespace qmcrad::apps {
 
-namespace {}  // namespace
-
 std::string file_name(const std::string& name) {
   std::string out;
   for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '-';
   return out.empty() ? "grid" : out;
 }
 
-void write_plan(const scene::GridPoints& gp, const std::vector<double>& lux, const std::string& path, const std::string& title,
-                const std::string& unit, const std::string& quantity) {
+void write_plan(const scene::GridPoints& gp, const std::vector<double>& per_point, const std::string& path,
+                const std::string& title, const std::string& unit, const std::string& quantity) {
   const std::uint32_t k = std::max<std::uint32_t>(1, (320 + std::max(gp.nu, gp.nv) - 1) / std::max(gp.nu, gp.nv));
   const std::uint32_t w = gp.nu * k, h = gp.nv * k;
   std::vector<double> values(std::size_t{w} * h, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t p = 0; p < gp.points.size(); ++p) {
     const std::uint32_t row = gp.nv - 1 - gp.points[p].j;
     for (std::uint32_t y = 0; y < k; ++y)
-      for (std::uint32_t x = 0; x < k; ++x) values[std::size_t{row * k + y} * w + gp.points[p].i * k + x] = lux[p];
+      for (std::uint32_t x = 0; x < k; ++x) values[std::size_t{row * k + y} * w + gp.points[p].i * k + x] = per_point[p];
   }
   image::FalseColorOptions f;
   f.unit = unit;

@@ -33,11 +33,11 @@ struct GridSummary {
 /// A file name of a grid's name: letters, digits, '-' and '_' kept, the rest '-'.
 std::string file_name(const std::string& name);
 
-/// A grid's plan of values (per point): one square of k x k pixels a cell, v up (row 0 is
+/// A grid's plan of per-point values: one square of k x k pixels a cell, v up (row 0 is
 /// the far edge), cells not over the surface black; at least 320 pixels on the longer
 /// side; false colour from 0 to the largest, labelled in unit.
-void write_plan(const scene::GridPoints& gp, const std::vector<double>& values, const std::string& path, const std::string& title,
-                const std::string& unit = "lx", const std::string& quantity = "illuminance");
+void write_plan(const scene::GridPoints& gp, const std::vector<double>& per_point, const std::string& path,
+                const std::string& title, const std::string& unit = "lx", const std::string& quantity = "illuminance");
 
 std::vector<GridSummary> evaluate_grids(const scene::Scene& scene, const scene::RayCaster& caster,
                                         const solver::Solution& solution, const solver::RenderOptions& options,

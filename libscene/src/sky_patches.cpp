@@ -18,7 +18,6 @@ namespace {
 using std::numbers::pi;
 constexpr double kDeg = pi / 180;
 constexpr int kTregenzaRows[7] = {30, 30, 24, 24, 18, 12, 6};
-constexpr double kSunDiameterDeg = 0.533;
 
 }  // namespace
 
@@ -135,7 +134,6 @@ std::optional<Light> hour_sun_light(const HourSky& hour, const Site& site) {
   s.name = "sun";
   s.direction = -1.0 * sky_direction(site, hour.altitude_deg, hour.azimuth_deg);
   s.irradiance = (hour.direct_normal_illuminance / kLuminousEfficacy) * Color{1, 1, 1};
-  s.angular_radius = kSunDiameterDeg / 2 * kDeg;
   return s;
 }
 
@@ -164,7 +162,6 @@ Scene unit_sky_scene(const Scene& scene, std::size_t* left_out, const std::vecto
     sun.name = "sun " + std::to_string(j);
     sun.direction = -1.0 * suns[j];
     sun.irradiance = (sun_lx / kLuminousEfficacy) * Color{1, 1, 1};  // on a plane facing it
-    sun.angular_radius = kSunDiameterDeg / 2 * kDeg;
     d.light_sources.push_back(sun);
   }
   if (left_out) *left_out = dropped;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -18,8 +17,6 @@ namespace qmcrad::solver {
 namespace {
 
 using scene::kHoursPerYear;
-constexpr double kDeg = std::numbers::pi / 180;
-constexpr double kSunRadius = 0.533 / 2 * kDeg;  // the sun's disc (scene::hour_sun_light's)
 
 // The basis's suns that stand for a sun towards w, and their weights (summing to 1): the
 // kNear nearest by angle, each in inverse proportion to its squared angle from w (w's own
@@ -51,7 +48,6 @@ AnnualIlluminance annual_illuminance(const scene::Scene& s, const scene::RayCast
   if (!solution.basis) throw std::invalid_argument("a year of daylight needs a daylight-coefficient solution (a sky basis)");
   if (weather.hours.size() != kHoursPerYear) throw std::invalid_argument("a weather file of a year of hours");
   const SkyBasis& basis = *solution.basis;
-  const std::size_t functions = basis.size();
   // The weather's place and time zone in the scene's frame.
   scene::Site site = weather.site;
   site.up = basis.site.up;
@@ -67,52 +63,53 @@ AnnualIlluminance annual_illuminance(const scene::Scene& s, const scene::RayCast
       suns.push_back(scene::sky_direction(site, skies[h].altitude_deg, skies[h].azimuth_deg));
     }
   const std::vector<float> fraction =
-      sun_fractions_at(s, caster, solution, points, suns, kSunRadius, options.sun_samples, options.render.threads);
+      sun_fractions_at(s, caster, solution, points, suns, scene::Light{}.angular_radius, options.sun_samples,
+                       options.render.threads);  // the sun's disc: a Light's own (scene::hour_sun_light's)
   const int samples = options.patch_samples > 0 ? options.patch_samples : std::max(2, 8 / basis.patches.mf());
   AnnualIlluminance out;
   out.points = points.size();
   out.total.assign(points.size() * kHoursPerYear, 0.0f);
   out.direct_sun.assign(points.size() * kHoursPerYear, 0.0f);
   out.sun_below = below;
-  // The hours' patch luminances, on the threads (each hour's its own).
-  std::vector<std::vector<double>> luminances(kHoursPerYear);
+  for (std::size_t h = 0; h < kHoursPerYear; ++h) {
+    out.lit_hours += skies[h].dark ? 0u : 1u;
+    out.sun_hours += sun_of[h] != SIZE_MAX ? 1u : 0u;
+  }
+  // The hours on the threads, each its own (its patch luminances, then every point's
+  // entry of it): the sky's and ground's functions (the first sky_functions) direct and
+  // reflected, the sun's reflections from the few functions that stand for it, and its
+  // direct light.
+  const std::size_t sky_functions = basis.patches.size() + 1;
   const scene::PatchSamples directions = scene::patch_samples(site, basis.patches, samples);
   std::atomic<std::size_t> next{0};
   detail::run_threads(std::max(1u, options.render.threads), [&](unsigned) {
-    for (std::size_t h; (h = next.fetch_add(1)) < kHoursPerYear;)
-      if (!skies[h].dark)
-        luminances[h] = scene::patch_luminances(skies[h], site, options.ground_reflectance, basis.patches, directions);
-  });
-  std::vector<double> lit(functions);
-  for (std::size_t h = 0; h < kHoursPerYear; ++h) {
-    const scene::HourSky& hour = skies[h];
-    if (hour.dark) continue;
-    ++out.lit_hours;
-    std::vector<double>& l = luminances[h];
-    l.resize(functions, 0.0);  // the suns' functions: no light of their own in the sky's part
-    // The surfaces' light: the sky's, and the sun's as the basis's nearest sun (or, with
-    // none, as a uniform light over the patch that holds it).
-    lit = l;
-    double e_dn = 0;
-    if (sun_of[h] != SIZE_MAX) {
-      ++out.sun_hours;
-      e_dn = hour.direct_normal_illuminance;
-      if (!basis.suns.empty()) {
+    std::vector<std::pair<std::size_t, double>> sun_light;  // (function, its light)
+    for (std::size_t h; (h = next.fetch_add(1)) < kHoursPerYear;) {
+      const scene::HourSky& hour = skies[h];
+      if (hour.dark) continue;
+      const std::vector<double> l = scene::patch_luminances(hour, site, options.ground_reflectance, basis.patches, directions);
+      // The sun's reflected light: the basis's nearest suns (or, with none, a uniform
+      // light over the patch that holds it).
+      sun_light.clear();
+      const double e_dn = sun_of[h] != SIZE_MAX ? hour.direct_normal_illuminance : 0.0;
+      if (sun_of[h] != SIZE_MAX && !basis.suns.empty()) {
         for (const auto& [j, weight] : sun_weights(basis.suns, suns[sun_of[h]]))
-          lit[basis.sun_function(j)] += weight * e_dn / basis.sun_illuminance;  // its functions' light
-      } else {
+          sun_light.push_back({basis.sun_function(j), weight * e_dn / basis.sun_illuminance});  // its functions' light
+      } else if (sun_of[h] != SIZE_MAX) {
         const int p = basis.patches.patch_of(hour.altitude_deg, hour.azimuth_deg);
-        lit[static_cast<std::size_t>(p) + 1] += e_dn / basis.patches.solid_angle(p);
+        sun_light.push_back({static_cast<std::size_t>(p) + 1, e_dn / basis.patches.solid_angle(p)});
+      }
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const PointCoefficients& c = coeff[i];
+        double e = 0;
+        for (std::size_t k = 0; k < sky_functions; ++k) e += l[k] * (c.direct[k] + c.indirect[k]);
+        for (const auto& [k, light] : sun_light) e += light * c.indirect[k];
+        const double sun = sun_of[h] == SIZE_MAX ? 0.0 : e_dn * static_cast<double>(fraction[i * suns.size() + sun_of[h]]);
+        out.total[i * kHoursPerYear + h] = static_cast<float>(e + sun);
+        out.direct_sun[i * kHoursPerYear + h] = static_cast<float>(sun);
       }
     }
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      double e = 0;
-      for (std::size_t k = 0; k < functions; ++k) e += l[k] * coeff[i].direct[k] + lit[k] * coeff[i].indirect[k];
-      const double sun = sun_of[h] == SIZE_MAX ? 0.0 : e_dn * static_cast<double>(fraction[i * suns.size() + sun_of[h]]);
-      out.total[i * kHoursPerYear + h] = static_cast<float>(e + sun);
-      out.direct_sun[i * kHoursPerYear + h] = static_cast<float>(sun);
-    }
-  }
+  });
   return out;
 }
 

@@ -185,6 +185,20 @@ ParticlePass::ParticlePass(const scene::Scene& scene, const scene::RayCaster& ca
                                 std::to_string(map_.size()) + " surfaces: more than 2^32 tallies");
 }
 
+SkyBasis daylight_basis(const scene::Site& site, int sky_mf, int sun_mf) {
+  SkyBasis b;
+  b.patches = scene::SkyPatches(sky_mf);
+  b.site = site;
+  const scene::SkyPatches grid(sun_mf);
+  for (const int p : scene::sun_patches(site, grid)) {
+    double alt = 0, az = 0;
+    grid.centre(p, alt, az);
+    b.suns.push_back(scene::sky_direction(site, alt, az));
+  }
+  b.sun_illuminance = balanced_sun_illuminance(b.suns.size());
+  return b;
+}
+
 std::uint32_t SkyBasis::of(const scene::Vec3& w, bool ground) const {
   if (ground) return 0;
   double alt = 0, az = 0;

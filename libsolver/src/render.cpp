@@ -97,8 +97,8 @@ std::vector<PointCoefficients> coefficients_at(const scene::Scene& s, const scen
     throw std::invalid_argument("daylight coefficients are gathered in the unit sky's scene (scene::unit_sky_scene)");
   const RenderOptions o = point_options(options, points);
   const detail::Estimator estimator(s, caster, solution, o);
-  // Per cd/m^2: the unit sky's luminance (its ground's is the same).
-  const double unit = scene::luminance_cd((1 / std::numbers::pi) * s.light_sources()[0].irradiance) / scene::kLuminousEfficacy;
+  // Per cd/m^2: the unit sky's radiance, luma (its ground's is the same): E_h / pi.
+  const double unit = scene::luma(s.light_sources()[0].irradiance) / std::numbers::pi;
   const std::size_t functions = solution.basis->size();
   std::vector<PointCoefficients> out(points.size());
   for_each_point(estimator, points, o,

@@ -73,9 +73,9 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
     sol.reflected[i] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.incoming[i]);
     if (map.has_back(i)) sol.reflected_back[i] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.incoming[map.back(i)]);
     for (std::size_t k = 0; k < functions; ++k) {
-      sol.basis_reflected[k * n + i] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.basis[k * surfaces + i]);
+      sol.basis_reflected[i * functions + k] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.basis[k * surfaces + i]);
       if (map.has_back(i))
-        sol.basis_reflected_back[k * n + i] =
+        sol.basis_reflected_back[i * functions + k] =
             reflected_radiance(sol, rho, sol.area[i], sol.tallies.basis[k * surfaces + map.back(i)]);
     }
   }

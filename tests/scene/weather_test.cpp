@@ -94,6 +94,13 @@ std::string write(const std::string& name, const std::vector<std::string>& lines
   return path;
 }
 
+// The file name written with the lines given, changed.
+using Change = std::function<void(std::vector<std::string>&)>;
+std::string changed(const std::string& name, std::vector<std::string> lines, const Change& change) {
+  change(lines);
+  return write(name, lines);
+}
+
 void expect_error(const std::string& path, Kind kind, const std::vector<std::string>& parts) {
   try {
     (void)sc::read_weather(path);
@@ -158,11 +165,8 @@ TEST(Weather, ReadsAWeaYear) {
 
 // Broken files: each refused naming its file and line, and what is wrong.
 TEST(Weather, RefusesMalformedFiles) {
-  auto epw = [](const std::string& name, const std::function<void(std::vector<std::string>&)>& change) {
-    std::vector<std::string> l = epw_lines();
-    change(l);
-    return write(name, l);
-  };
+  const std::vector<std::string> year = epw_lines();
+  auto epw = [&](const std::string& name, const Change& change) { return changed(name, year, change); };
   expect_error(epw("fields.epw", [](auto& l) { l[20] = "2025,1,1,12,0,?9,5"; }), Kind::Invalid,
                {"fields.epw:21:", "7 fields: an EPW data row has 35"});
   expect_error(epw("nan.epw", [](auto& l) { l[30].replace(l[30].find(",300,0,"), 7, ",300,0,abc"); }), Kind::Invalid,
@@ -204,11 +208,7 @@ TEST(Weather, RefusesMalformedFiles) {
                {"nolocation.epw:1:", "not an EPW file"});
   expect_error(epw("noperiods.epw", [](auto& l) { l.erase(l.begin() + 1, l.begin() + 8); }), Kind::Unreadable,
                {"noperiods.epw:1:", "no DATA PERIODS record"});
-  auto wea = [](const std::string& name, const std::function<void(std::vector<std::string>&)>& change) {
-    std::vector<std::string> l = wea_lines(1);
-    change(l);
-    return write(name, l);
-  };
+  auto wea = [](const std::string& name, const Change& change) { return changed(name, wea_lines(1), change); };
   expect_error(wea("values.wea", [](auto& l) { l[50] = "1 2 19.5 0"; }), Kind::Invalid,
                {"values.wea:51:", "4 values: a WEA row has 5"});
   expect_error(wea("header.wea", [](auto& l) { l[3] = "timezone -15"; }), Kind::Invalid,

@@ -337,16 +337,7 @@ TEST(SkyBasis, HoursOfAYearAreTheirPointInTimeSolves) {
   const sc::Scene room = east_room({});
   const sc::Scene unit = sc::unit_sky_scene(room);
   const sc::RayCaster unit_caster(unit);
-  sv::SkyBasis b;
-  b.patches = sc::SkyPatches(1);
-  b.site = *unit.site();
-  const sc::SkyPatches sun_grid(2);
-  for (const int p : sc::sun_patches(*room.site(), sun_grid)) {
-    double alt = 0, az = 0;
-    sun_grid.centre(p, alt, az);
-    b.suns.push_back(sc::sky_direction(*room.site(), alt, az));
-  }
-  b.sun_illuminance = sv::balanced_sun_illuminance(b.suns.size());
+  const sv::SkyBasis b = sv::daylight_basis(*room.site(), 1, 2);
   const sc::Scene with_suns = sc::unit_sky_scene(room, nullptr, b.suns, b.sun_illuminance);
   const sv::Solution dc = solve(with_suns, &b, sv::RefineMode::Uniform, 1 << 21);
   sv::AnnualOptions o;

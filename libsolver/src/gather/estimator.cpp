@@ -288,7 +288,6 @@ Color Estimator::gather(const ShadingPoint& pt, std::uint64_t pixel, std::uint32
 void Estimator::coefficients(std::uint64_t i, Vec3 x, Vec3 n, std::span<double> direct, std::span<double> indirect,
                              Scratch& scratch, Counters& c) const {
   const SkyBasis& basis = *sol_.basis;
-  const std::size_t pieces = sol_.reflected.size();
   const ShadingPoint pt{x, n, n};
   rule_->begin_pixel(i, scratch.light);
   for (std::uint32_t j = 0; j < o_.spp; ++j) {
@@ -312,9 +311,12 @@ void Estimator::coefficients(std::uint64_t i, Vec3 x, Vec3 n, std::span<double> 
       const double scale = pi / (static_cast<double>(o_.spp) * o_.gather);
       gather(pt, i, j, c, [&](const scene::Hit& h, const scene::Response&, const Color& w) {
         const SolutionLookup::Piece piece = lookup_.piece_at(h);
-        const std::vector<Color>& values = piece.back ? sol_.basis_reflected_back : sol_.basis_reflected;
+        const Color* values =
+            (piece.back ? sol_.basis_reflected_back : sol_.basis_reflected).data() + piece.index * indirect.size();
+        // luma(w * value) with the way's weight and the luma's folded together once a hit.
+        const Color lw{scale * scene::kLumaR * w.r, scale * scene::kLumaG * w.g, scale * scene::kLumaB * w.b};
         for (std::size_t k = 0; k < indirect.size(); ++k)
-          indirect[k] += scale * scene::luma(w * values[k * pieces + piece.index]);
+          indirect[k] += lw.r * values[k].r + lw.g * values[k].g + lw.b * values[k].b;
         return Color{};
       });
     }

@@ -99,8 +99,8 @@ class Estimator {
   bool onward(const scene::Response& r, const scene::Hit& h, std::uint64_t key, std::uint32_t depth, scene::Color& w,
               scene::Ray& ray) const;
   scene::Color reflected(const Incident& in, const ShadingPoint& p, const scene::Color& rho, Counters& c) const;
-  // Every incident sample of one light point (light_point's), each to sink(in, factor):
-  // factor is its weight in the point's mean.
+  // Every incident sample of one light point (light_point's), each to sink(in, portal,
+  // factor): through a portal or not, and its weight in the point's mean.
   template <class Sink>
   void light_samples(const EmitterView& v, const ShadingPoint& p, double u1, double u2, std::uint64_t sample, std::uint32_t point,
                      Sink&& sink) const;

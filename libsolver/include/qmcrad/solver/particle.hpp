@@ -138,6 +138,12 @@ inline double balanced_sun_illuminance(std::size_t suns) {
   return suns ? 2 * 3.14159265358979323846 / static_cast<double>(suns) : 1.0;
 }
 
+/// A year's basis at a site (its up and north the frame, its latitude and longitude the
+/// sun's path): the sky in Reinhart patches of sky_mf, a sun at the centre of every patch
+/// of sun_mf's subdivision the sun passes through in a year (scene::sun_patches), of
+/// balanced_sun_illuminance. Throws std::invalid_argument for an MF out of 1 to 16.
+SkyBasis daylight_basis(const scene::Site& site, int sky_mf, int sun_mf);
+
 namespace detail {
 class Emitters;    // libsolver/src/emitters/emitters.hpp
 class PowerTable;  // libsolver/src/power_table.hpp

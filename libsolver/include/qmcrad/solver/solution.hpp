@@ -57,9 +57,10 @@ struct Solution {
   /// docs/DAYLIGHT.md, "A year"): the basis. emitted and reflected above are then those of
   /// the sky it was traced with, every function's light together.
   std::optional<SkyBasis> basis;
-  /// With a basis, compute_radiance's: per basis function k and element i, at k *
-  /// elements + i, the reflected radiance of k's light alone (front; back for two-sided
-  /// triangles, 0 for one-sided ones). Not in the file: computed from the tallies.
+  /// With a basis, compute_radiance's: per element i and basis function k, at i *
+  /// functions + k (an element's functions together: a gather ray's hit reads them all),
+  /// the reflected radiance of k's light alone (front; back for two-sided triangles, 0 for
+  /// one-sided ones). Not in the file: computed from the tallies.
   std::vector<scene::Color> basis_reflected, basis_reflected_back;
 
   bool per_triangle() const { return !elements; }
