@@ -341,3 +341,44 @@ TEST(Glazing, SkyParticlesAimedThroughThePortalsKeepTheRoomsLight) {
   EXPECT_NEAR(aimed / reference, 1, 0.015);
   EXPECT_LT(noise_aimed, 0.7 * noise_plain);
 }
+
+// The sun's particles aimed at the portals too (Emitters::aimed): the grey room lit by a
+// sun alone, 31 degrees high in front of its window (no sky). Its beam fills the bounding
+// disc and the window takes a small part of it: without portals about 5% of the births
+// enter (the window's 1.6 m^2 across the beam of the disc's 32), with them besides half of
+// the births are lines through the window. The same light in expectation: 2^18 paths with
+// portals within 1.5% of 2^22 without (measured 0.11%); less noise: two seeds of 2^15
+// paths differ cell by cell by RMS 12.9% with portals, 30.1% without (measured: 0.43 of
+// it): below 0.7.
+TEST(Glazing, SunParticlesAimedThroughThePortalsKeepTheRoomsLight) {
+  auto room_light = [](bool portals, std::uint64_t paths, std::uint64_t seed) {
+    sc::SceneDescription d = black_room(false, true, true, portals);
+    d.materials[0].reflectance = {0.5, 0.5, 0.5};
+    sc::Light sun;
+    sun.kind = sc::Light::Kind::Sun;
+    sun.name = "sun";
+    sun.direction = -1.0 * sv::detail::normalized({1, 0.2, 0.6});
+    sun.irradiance = {100, 100, 100};
+    d.light_sources = {sun};
+    const sc::Scene s(std::move(d));
+    const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::SobolOwen, paths, 8, 2, sv::Termination::Truncated, seed);
+    std::vector<double> cells;
+    for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
+      if (s.material_of(t).diffuse()) cells.push_back(sv::incoming_power(sol, t, 0));
+    return cells;
+  };
+  auto total = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
+  auto rms = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double e = 0, r = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      e += (a[i] - b[i]) * (a[i] - b[i]);
+      r += 0.25 * (a[i] + b[i]) * (a[i] + b[i]);
+    }
+    return std::sqrt(e / r);
+  };
+  const double reference = total(room_light(false, 1 << 22, 1)), aimed = total(room_light(true, 1 << 18, 1));
+  const double noise_aimed = rms(room_light(true, 1 << 15, 2), room_light(true, 1 << 15, 3));
+  const double noise_plain = rms(room_light(false, 1 << 15, 2), room_light(false, 1 << 15, 3));
+  EXPECT_NEAR(aimed / reference, 1, 0.015);
+  EXPECT_LT(noise_aimed, 0.7 * noise_plain);
+}

@@ -78,12 +78,12 @@ class Emitters {
       if (type(k) == EmitterType::Infinite) infinite_.push_back(k);
       // Births aimed at the portals (aimed()) carry at most 1 - kAimed of the table's
       // power each: the table holds the emitter's power over that.
-      if (sky_or_ground(k) && !portals_.empty()) power_[k] = (1 / (1 - kAimed)) * power_[k];
+      if (aims(k)) power_[k] = (1 / (1 - kAimed)) * power_[k];
     }
   }
 
-  // The share of a sky's and a ground's particles born on lines through the portals, when
-  // the scene has portals (aimed()).
+  // The share of a sky's, a ground's and a sun's particles born on lines through the
+  // portals, when the scene has portals (aimed()).
   static constexpr double kAimed = 0.5;
 
   std::size_t size() const { return refs_.size(); }
@@ -101,13 +101,13 @@ class Emitters {
       case EmitterKind::Triangle: return (e.two_sided ? 2.0 : 1.0) * s_.light_power()[k];  // the triangles come first, in order
       case EmitterKind::Sky: return sky_[e.index].flux();
       case EmitterKind::Ground:
+      case EmitterKind::Sun:
         if (!portals_.empty()) return (1 - kAimed) * power_[k];  // (the table's is raised: aimed())
         break;
       case EmitterKind::Point:
       case EmitterKind::Spot:
       case EmitterKind::Directional:
-      case EmitterKind::Goniometric:
-      case EmitterKind::Sun: break;  // every start carries the power
+      case EmitterKind::Goniometric: break;  // every start carries the power
     }
     return power_[k];
   }
@@ -165,7 +165,9 @@ class Emitters {
       case EmitterKind::Ground:
         if (!portals_.empty()) return aimed(e, u0, u1, u2, u3);
         return ground_[e.index].emit(s_, u0, u1, u2, u3);
-      case EmitterKind::Sun: return SunLights::emit(s_, s_.light_sources()[e.index], u0, u1, u2, u3);
+      case EmitterKind::Sun:
+        if (!portals_.empty()) return aimed(e, u0, u1, u2, u3);
+        return SunLights::emit(s_, s_.light_sources()[e.index], u0, u1, u2, u3);
     }
     return {};
   }
@@ -221,6 +223,9 @@ class Emitters {
   }
   // Whether emitter k is a sky or its ground (the gather pass may take several of its samples at once).
   bool sky_or_ground(std::size_t k) const { return refs_[k].kind == EmitterKind::Sky || refs_[k].kind == EmitterKind::Ground; }
+  // Whether emitter k's particles are aimed at the scene's portals (aimed()): a sky's, its
+  // ground's or a sun's, when it has portals.
+  bool aims(std::size_t k) const { return !portals_.empty() && (sky_or_ground(k) || refs_[k].kind == EmitterKind::Sun); }
   // Whether emitter k's light is also sampled through the scene's portals (portals.hpp):
   // a sky's or its ground's, when the scene has portals. Then incident() leaves out the
   // directions that cross a portal, and through_portals() samples those.
@@ -259,7 +264,7 @@ class Emitters {
     }
     return {};
   }
-  // A sky's or a ground's particle where the scene has portals: its direction w as its own
+  // A sky's, a ground's or a sun's particle where the scene has portals: its direction w as its own
   // (u2, u3), its line of direction w from a mixture, with probability kAimed a line
   // through a point uniform on the portals (by area), else one over the bounding disc as
   // without portals (u0 chooses and is rescaled; u1 the second coordinate). Its weight is
@@ -270,7 +275,9 @@ class Emitters {
   Emission aimed(const EmitterRef& e, double u0, double u1, double u2, double u3) const {
     const bool through = u0 < kAimed;
     const double v0 = through ? u0 / kAimed : (u0 - kAimed) / (1 - kAimed);
-    Emission em = e.kind == EmitterKind::Sky ? sky_[e.index].emit(s_, v0, u1, u2, u3) : ground_[e.index].emit(s_, v0, u1, u2, u3);
+    Emission em = e.kind == EmitterKind::Sky      ? sky_[e.index].emit(s_, v0, u1, u2, u3)
+                  : e.kind == EmitterKind::Ground ? ground_[e.index].emit(s_, v0, u1, u2, u3)
+                                                  : SunLights::emit(s_, s_.light_sources()[e.index], v0, u1, u2, u3);
     const scene::Vec3 w = -1.0 * em.d;  // towards the sky
     if (through) {
       const scene::Vec3 p = portals_.point(v0, u1);
