@@ -3,7 +3,8 @@
 
     bench/annual_consistency.py --weather CITY.epw [--scene data/scenes/office-daylight/scene.toml]
                                 [--build build] [--out out/annual-consistency] [--paths 2000000] [--dc-paths N]
-                                [--hours 1909,4117,8243] [--sky-mf 1] [--sun-mf 2] [--threads 2]
+                                [--hours 1909,4117,8243] [--sky-mf 1] [--sun-grid 13x25] [--threads 2]
+                                [--spp 64 --gather 256]
 
 The scene's [site] is replaced by the weather file's (its up and north kept), its [sky] by
 each hour's Perez sky (type = "perez", the row's date, the hour's middle, its direct
@@ -87,7 +88,9 @@ def main():
     ap.add_argument("--hours", default="1909,4117,8243", help="hours of the year, 1 to 8760 (default: 21 March 12-13, "
                     "21 June 12-13, 10 December 10-11)")
     ap.add_argument("--sky-mf", type=int, default=1)
-    ap.add_argument("--sun-mf", type=int, default=2)
+    ap.add_argument("--sun-grid", default="13x25", help="qmcrad-preprocess --sun-grid")
+    ap.add_argument("--spp", type=int, default=64, help="qmcrad-render --spp of both (the grids' points)")
+    ap.add_argument("--gather", type=int, default=256, help="qmcrad-render --gather of both")
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -100,18 +103,19 @@ def main():
     site = "\n[site]\nlatitude = %r\nlongitude = %r\ntime_zone = %r\nup = %s\nnorth = %s\n" % (lat, lon, tz, up, north)
     dc_scene = variant(a.scene, a.out, "dc", site, "")
     threads = ["--threads", str(a.threads)]
+    samples = ["--spp", str(a.spp), "--gather", str(a.gather)]
     t0 = time.perf_counter()
     dc_paths = a.dc_paths or 16 * a.paths
     run([pre, dc_scene, "-o", os.path.join(a.out, "dc.sol"), "--daylight-coefficients", "--paths", str(dc_paths),
-         "--sky-mf", str(a.sky_mf), "--sun-mf", str(a.sun_mf)] + threads)
+         "--sky-mf", str(a.sky_mf), "--sun-grid", a.sun_grid] + threads)
     t_dc = time.perf_counter() - t0
     t0 = time.perf_counter()
-    run([ren, dc_scene, os.path.join(a.out, "dc.sol"), "--weather", a.weather, "--grids", os.path.join(a.out, "year")] + threads)
+    run([ren, dc_scene, os.path.join(a.out, "dc.sol"), "--weather", a.weather, "--grids", os.path.join(a.out, "year")] + threads + samples)
     t_year = time.perf_counter() - t0
     lines = ["# Daylight coefficients against point-in-time solves", "",
-             "%s, %s: %d paths a point-in-time hour, %d for the coefficients (sky MF %d, suns at MF %d). The year: %.2f s "
+             "%s, %s: %d paths a point-in-time hour, %d for the coefficients (sky MF %d, a %s sun grid). The year: %.2f s "
              "of particles and %.2f s for its 8760 hours."
-             % (os.path.basename(a.scene), os.path.basename(a.weather), a.paths, dc_paths, a.sky_mf, a.sun_mf, t_dc, t_year),
+             % (os.path.basename(a.scene), os.path.basename(a.weather), a.paths, dc_paths, a.sky_mf, a.sun_grid, t_dc, t_year),
              "",
              "| hour | date, time | DNI, DHI (W/m^2) | coefficients' mean (lx) | point-in-time mean (lx) | ratio | "
              "per point RMS | largest |", "|---:|---|---:|---:|---:|---:|---:|---:|"]
@@ -120,7 +124,7 @@ def main():
         year, month, day, hour, dn, dh = rows[h - 1]
         grid_dir = os.path.join(a.out, "h%04d" % h)
         run([ren, dc_scene, os.path.join(a.out, "dc.sol"), "--weather", a.weather, "--grids", grid_dir, "--hour", str(h)]
-            + threads)
+            + threads + samples)
         got = grid_lux(os.path.join(grid_dir, "work-plane-h%04d.csv" % h))
         minutes = int(round((hour - 0.5) * 60))
         sky = ('\n[sky]\ntype = "perez"\ndate = %04d-%02d-%02d\ntime = "%02d:%02d"\ndirect_normal_irradiance = %r\n'
@@ -128,7 +132,7 @@ def main():
         pit = variant(a.scene, a.out, "pit-%d" % h, site, sky)
         t0 = time.perf_counter()
         run([pre, pit, "-o", os.path.join(a.out, "pit.sol"), "--paths", str(a.paths)] + threads)
-        run([ren, pit, os.path.join(a.out, "pit.sol"), "--grids", os.path.join(a.out, "pit-%d" % h)] + threads)
+        run([ren, pit, os.path.join(a.out, "pit.sol"), "--grids", os.path.join(a.out, "pit-%d" % h)] + threads + samples)
         t_hours.append(time.perf_counter() - t0)
         want = grid_lux(os.path.join(a.out, "pit-%d" % h, "work-plane.csv"))
         rel = [g / w - 1 for g, w in zip(got, want) if w > 0]

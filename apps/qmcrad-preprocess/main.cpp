@@ -81,7 +81,8 @@ struct Args {
   std::uint64_t max_elements = 0, refine_paths = sv::RefineOptions{}.pilot_paths;
   unsigned max_level = sv::RefineOptions{}.max_level;
   bool daylight = false;
-  int sky_mf = 1, sun_mf = 2;
+  int sky_mf = 1, sun_rows = 13, sun_columns = 25;
+  std::string sun_grid = "13x25";
 };
 
 bool stderr_is_terminal() {
@@ -178,7 +179,7 @@ class Preprocess {
       throw sc::SceneError(sc::SceneError::Kind::Invalid, {a_.scene},
                            "--daylight-coefficients needs the scene's [site] (latitude, longitude, time_zone, up, north): "
                            "it places the sky's patches and the year's suns");
-    basis_ = sv::daylight_basis(*scene().site(), a_.sky_mf, a_.sun_mf);
+    basis_ = sv::daylight_basis(*scene().site(), a_.sky_mf, a_.sun_rows, a_.sun_columns);
     std::size_t left_out = 0;
     scene() = sc::unit_sky_scene(scene(), &left_out, basis_.suns, basis_.sun_illuminance);
     if (left_out && group_.root())
@@ -345,6 +346,7 @@ class Preprocess {
       j["daylight_coefficients"] = {{"sky_mf", solution_.basis->patches.mf()},
                                     {"sky_patches", solution_.basis->patches.size()},
                                     {"suns", solution_.basis->suns.size()},
+                                    {"sun_grid", {solution_.basis->sun_grid.rows(), solution_.basis->sun_grid.columns()}},
                                     {"sun_illuminance_lux", solution_.basis->sun_illuminance},
                                     {"functions", solution_.basis->size()},
                                     {"tallies_mb", static_cast<double>(solution_.tallies.basis.size()) * 48 / 1048576},
@@ -488,15 +490,15 @@ int main(int argc, char** argv) {
   app.add_flag("--json", a.as_json, "Print the run's figures as one JSON object");
   app.add_flag("--daylight-coefficients", a.daylight,
                "A year's solution (qmcrad-render --weather): the scene's [site] under a unit sky in Reinhart patches "
-               "(--sky-mf) and suns over the year's sun path (--sun-mf), each part's light kept apart (its own lights "
+               "(--sky-mf) and suns over the year's sun path (--sun-grid), each part's light kept apart (its own lights "
                "left out)");
   app.add_option("--sky-mf", a.sky_mf, "--daylight-coefficients: the sky's Reinhart subdivision (1: 145 patches; m: 144 m^2 + 1)")
       ->capture_default_str()
       ->check(CLI::Range(1, 16));
-  app.add_option("--sun-mf", a.sun_mf,
-                 "--daylight-coefficients: the suns at the centres of this subdivision's patches the year's sun passes")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 16));
+  app.add_option("--sun-grid", a.sun_grid,
+                 "--daylight-coefficients: the suns, ROWSxCOLUMNS over the year's sun path: rows of declination from one "
+                 "solstice to the other, columns of hour angle from sunrise to sunset (2 to 1000 each)")
+      ->capture_default_str();
   app.add_option("--refine", a.refine,
                  "The element mesh: auto (refined from a pilot of the paths), none (one element "
                  "per triangle) or uniform:LEVEL (every triangle split into 4^LEVEL)")
@@ -518,7 +520,16 @@ int main(int argc, char** argv) {
     using qmcrad::apps::given, qmcrad::apps::only_with;
     only_with(app, "--delta-n", given(app, "--epsilon") || a.replicates > 1, "--epsilon or --replicates R (R >= 2)");
     only_with(app, "--target-error", a.replicates > 1, "--replicates R (R >= 2)");
-    for (const char* o : {"--sky-mf", "--sun-mf"}) only_with(app, o, a.daylight, "--daylight-coefficients");
+    for (const char* o : {"--sky-mf", "--sun-grid"}) only_with(app, o, a.daylight, "--daylight-coefficients");
+    {
+      unsigned rows = 0, columns = 0;
+      char x = 0, extra = 0;
+      if (std::sscanf(a.sun_grid.c_str(), "%u%c%u%c", &rows, &x, &columns, &extra) != 3 || x != 'x' || rows < 2 || columns < 2 ||
+          rows > 1000 || columns > 1000)
+        throw BadCommandLine("--sun-grid " + a.sun_grid + ": ROWSxCOLUMNS, 2 to 1000 each (such as 13x25)");
+      a.sun_rows = static_cast<int>(rows);
+      a.sun_columns = static_cast<int>(columns);
+    }
     if (a.daylight && a.analytic) throw BadCommandLine("--daylight-coefficients and --analytic: one at a time");
     only_with(app, "--weight-window", a.termination == "hybrid", "--termination hybrid");
     if (a.layout == "element") {

@@ -11,6 +11,8 @@
 #include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/sky.hpp"
 
+#include "text.hpp"
+
 namespace qmcrad::scene {
 
 namespace {
@@ -168,18 +170,72 @@ Scene unit_sky_scene(const Scene& scene, std::size_t* left_out, const std::vecto
   return Scene(std::move(d));
 }
 
-std::vector<int> sun_patches(const Site& site, const SkyPatches& patches) {
-  std::vector<char> seen(patches.size(), 0);
-  for (int month = 1; month <= 12; ++month)
-    for (int day = 1; day_of_year_no_leap(month, day) > 0; ++day)
-      for (int hour = 0; hour < 24; ++hour) {
-        const SunPosition p = sun_position(site, {2025, month, day, hour + 0.5});
-        if (p.altitude_deg > 0) seen[static_cast<std::size_t>(patches.patch_of(p.altitude_deg, p.azimuth_deg))] = 1;
-      }
-  std::vector<int> out;
-  for (std::size_t p = 0; p < seen.size(); ++p)
-    if (seen[p]) out.push_back(static_cast<int>(p));
-  return out;
+SunPathGrid::SunPathGrid(int r, int c, double lat) : asked_rows_(r), columns_(c), latitude_(lat) {
+  if (r < 2 || c < 2 || r > 1000 || c > 1000)
+    throw std::invalid_argument("a sun-path grid of " + std::to_string(r) + " x " + std::to_string(c) +
+                                " (2 to 1000 rows and columns)");
+  // At a pole the hour angle is undefined (every azimuth is south or north).
+  if (!(std::abs(lat) <= 89.9))
+    throw std::invalid_argument("a sun-path grid at latitude " + detail::format_number(lat) + " (within 89.9)");
+  for (int k = 0; k < r; ++k) declinations_.push_back(-kMaxDeclination + 2 * kMaxDeclination * k / (r - 1));
+  // Polar days begin where the midnight sun stands kLowestAltitude high, |latitude| +
+  // declination - 90 (towards the site's pole), polar nights where the noon sun does,
+  // 90 - |latitude| + declination (away from it).
+  const double pole = lat < 0 ? -1 : 1;
+  for (const double d : {pole * (90 + kLowestAltitude - std::abs(lat)), pole * (std::abs(lat) - 90 + kLowestAltitude)})
+    if (std::abs(d) < kMaxDeclination)
+      if (std::none_of(declinations_.begin(), declinations_.end(), [&](double x) { return std::abs(x - d) < 1e-9; }))
+        declinations_.push_back(d);
+  std::sort(declinations_.begin(), declinations_.end());
+}
+
+namespace {
+
+// The hour angle (radians, in [0, pi]) at which a sun of declination delta stands
+// SunPathGrid::kLowestAltitude above the horizon at latitude phi (radians): 0 where it
+// never does (a polar night), pi where it never sets lower.
+double omega_0(double phi, double delta) {
+  const double c =
+      (std::sin(SunPathGrid::kLowestAltitude * kDeg) - std::sin(phi) * std::sin(delta)) / (std::cos(phi) * std::cos(delta));
+  return std::acos(std::clamp(c, -1.0, 1.0));
+}
+
+}  // namespace
+
+bool SunPathGrid::node(int r, int c, double& altitude_deg, double& azimuth_deg) const {
+  const double phi = latitude_ * kDeg;
+  const double delta = declinations_[static_cast<std::size_t>(r)] * kDeg;
+  const double omega = (-1 + 2.0 * c / (columns_ - 1)) * omega_0(phi, delta);
+  // The sun in east, north and up: east -cos(delta) sin(omega), north sin(delta) cos(phi) -
+  // cos(delta) cos(omega) sin(phi), up sin(delta) sin(phi) + cos(delta) cos(omega) cos(phi).
+  const double e = -std::cos(delta) * std::sin(omega);
+  const double n = std::sin(delta) * std::cos(phi) - std::cos(delta) * std::cos(omega) * std::sin(phi);
+  const double u = std::sin(delta) * std::sin(phi) + std::cos(delta) * std::cos(omega) * std::cos(phi);
+  altitude_deg = std::asin(std::clamp(u, -1.0, 1.0)) / kDeg;
+  azimuth_deg = std::atan2(e, n) / kDeg;
+  if (azimuth_deg < 0) azimuth_deg += 360;
+  return altitude_deg > 0;
+}
+
+std::array<std::pair<std::size_t, double>, 4> SunPathGrid::weights(double altitude_deg, double azimuth_deg) const {
+  const double phi = latitude_ * kDeg, alt = altitude_deg * kDeg, az = azimuth_deg * kDeg;
+  const double e = std::cos(alt) * std::sin(az), n = std::cos(alt) * std::cos(az), u = std::sin(alt);
+  // The inverse of node()'s: sin(delta) = n cos(phi) + u sin(phi), and omega from
+  // cos(delta) sin(omega) = -e, cos(delta) cos(omega) = u cos(phi) - n sin(phi).
+  const double delta = std::asin(std::clamp(n * std::cos(phi) + u * std::sin(phi), -1.0, 1.0));
+  const double omega = std::atan2(-e, u * std::cos(phi) - n * std::sin(phi));
+  const double w0 = omega_0(phi, delta);
+  const double d = std::clamp(delta / kDeg, declinations_.front(), declinations_.back());
+  const std::size_t r = std::min<std::size_t>(
+      static_cast<std::size_t>(std::upper_bound(declinations_.begin(), declinations_.end(), d) - declinations_.begin()) - 1,
+      declinations_.size() - 2);
+  const double fr = (d - declinations_[r]) / (declinations_[r + 1] - declinations_[r]);
+  const double y = std::clamp(w0 > 0 ? (omega / w0 + 1) / 2 : 0.5, 0.0, 1.0) * (columns_ - 1);
+  const int c = std::min(static_cast<int>(y), columns_ - 2);
+  const double fc = y - c;
+  const std::size_t at = r * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c);
+  const std::size_t next = at + static_cast<std::size_t>(columns_);
+  return {{{at, (1 - fr) * (1 - fc)}, {at + 1, (1 - fr) * fc}, {next, fr * (1 - fc)}, {next + 1, fr * fc}}};
 }
 
 PatchSamples patch_samples(const Site& site, const SkyPatches& patches, int samples) {

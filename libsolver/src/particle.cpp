@@ -185,15 +185,26 @@ ParticlePass::ParticlePass(const scene::Scene& scene, const scene::RayCaster& ca
                                 std::to_string(map_.size()) + " surfaces: more than 2^32 tallies");
 }
 
-SkyBasis daylight_basis(const scene::Site& site, int sky_mf, int sun_mf) {
+SkyBasis daylight_basis(const scene::Site& site, int sky_mf, int sun_rows, int sun_columns) {
   SkyBasis b;
   b.patches = scene::SkyPatches(sky_mf);
   b.site = site;
-  const scene::SkyPatches grid(sun_mf);
-  for (const int p : scene::sun_patches(site, grid)) {
-    double alt = 0, az = 0;
-    grid.centre(p, alt, az);
-    b.suns.push_back(scene::sky_direction(site, alt, az));
+  b.sun_grid = scene::SunPathGrid(sun_rows, sun_columns, site.latitude);
+  b.sun_nodes.assign(b.sun_grid.size(), -1);
+  for (int r = 0; r < b.sun_grid.rows(); ++r) {
+    const std::size_t row = b.suns.size();
+    for (int c = 0; c < sun_columns; ++c) {
+      double alt = 0, az = 0;
+      if (!b.sun_grid.node(r, c, alt, az)) continue;
+      const scene::Vec3 w = scene::sky_direction(site, alt, az);
+      // A row's nodes at one place (midnight at both ends of a polar day, a polar night's
+      // noon) are one sun.
+      std::size_t j = row;
+      while (j < b.suns.size() && !(scene::dot(b.suns[j], w) > 1 - 1e-12)) ++j;
+      if (j == b.suns.size()) b.suns.push_back(w);
+      b.sun_nodes[static_cast<std::size_t>(r) * static_cast<std::size_t>(sun_columns) + static_cast<std::size_t>(c)] =
+          static_cast<std::int32_t>(j);
+    }
   }
   b.sun_illuminance = balanced_sun_illuminance(b.suns.size());
   return b;

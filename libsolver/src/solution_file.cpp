@@ -167,7 +167,7 @@ void write_solution(const Solution& s, const std::string& path) {
       w.put(t < s.area.size() ? s.area[t] : 0.0);
       w.put(static_cast<std::uint8_t>(t < s.mirror.size() ? s.mirror[t] : 0));
     }
-    if (s.basis) {  // the patches' MF, their frame (up, north), the suns, the basis's tallies
+    if (s.basis) {  // the patches' MF, their frame (up, north), the suns and their grid, the basis's tallies
       w.put(static_cast<std::uint32_t>(s.basis->patches.mf()));
       w.put(static_cast<std::uint64_t>(s.basis->suns.size()));
       w.put(s.basis->sun_illuminance);
@@ -178,6 +178,11 @@ void write_solution(const Solution& s, const std::string& path) {
         w.put(v.y);
         w.put(v.z);
       }
+      // The suns' grid: rows, columns (0 x 0 without one), latitude, each node's sun.
+      w.put(static_cast<std::uint32_t>(s.basis->sun_grid.asked_rows()));
+      w.put(static_cast<std::uint32_t>(s.basis->sun_grid.columns()));
+      w.put(s.basis->sun_grid.latitude());
+      for (const std::int32_t n : s.basis->sun_nodes) w.put(n);
       w.put(static_cast<std::uint64_t>(s.tallies.basis.size()));
       for (const auto& t : s.tallies.basis) put_tally(w, t);
     }
@@ -203,8 +208,8 @@ void check_elements(const std::vector<Element>& elements, std::uint64_t triangle
 
 namespace {
 
-// A sky basis's trailer (after the values): MF, the suns' count, up, north, the suns, the
-// tallies' count, the tallies.
+// A sky basis's trailer (after the values): MF, the suns' count, up, north, the suns, their
+// grid (rows, columns, latitude, each node's sun or -1), the tallies' count, the tallies.
 void read_basis(Reader& r, Solution& s, const std::string& path) {
   const auto mf = r.get<std::uint32_t>();
   const auto suns = r.get<std::uint64_t>();
@@ -217,8 +222,24 @@ void read_basis(Reader& r, Solution& s, const std::string& path) {
     x.y = r.get<double>();
     x.z = r.get<double>();
   }
-  const auto count = r.get<std::uint64_t>();
+  const auto rows = r.get<std::uint32_t>(), columns = r.get<std::uint32_t>();
+  const auto latitude = r.get<double>();
+  const auto bad = [&] { return SolutionError(path + ": inconsistent sizes in the solution file (its sky basis)"); };
+  if (static_cast<std::uint64_t>(rows) * columns > r.left() / 4) throw bad();
   SkyBasis b;
+  if (rows != 0 || columns != 0) {
+    try {
+      b.sun_grid = scene::SunPathGrid(static_cast<int>(rows), static_cast<int>(columns), latitude);
+    } catch (const std::invalid_argument& e) {
+      throw SolutionError(path + ": its sky basis has " + e.what());
+    }
+    b.sun_nodes.resize(b.sun_grid.size());
+    for (std::int32_t& n : b.sun_nodes) {
+      n = r.get<std::int32_t>();
+      if (n < -1 || n >= static_cast<std::int64_t>(suns)) throw bad();
+    }
+  }
+  const auto count = r.get<std::uint64_t>();
   b.patches = scene::SkyPatches(static_cast<int>(mf));
   b.site.up = v[0];
   b.site.north = v[1];

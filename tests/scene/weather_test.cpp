@@ -347,3 +347,82 @@ TEST(SkyPatches, APatchSkySumsToItsSky) {
     }
   }
 }
+
+// The suns' grid follows the sun's path: every hour of a year with the sun above the
+// columns' lowest altitude lies in a cell whose corners are above the horizon, its weights
+// are a partition of 1, and they put the sun where it is: the weighted mean of the
+// corners' directions is the hour's own to the grid's second order. Measured at 13 x 25:
+// within 0.12 degrees at Berlin, 0.07 at Sydney, 0.04 at Singapore (tested to 0.25). Beyond
+// the polar circles the hour angle of sunrise changes as a square root of the declination
+// near the polar days and nights, and the cells beside them bend: at Tromso 847 of 4345
+// hours off by more than 0.25 degrees, the worst by 4.7 (in May and July, the sun low in
+// the north-east and north-west; 2.3 degrees at 49 rows). A node's own position is made of
+// it alone (or of nodes at the same place: a polar night's first row is one point).
+TEST(SunPathGrid, MakesEveryHoursSunOfItsCell) {
+  constexpr double kDeg = std::numbers::pi / 180;
+  for (const double latitude : {52.52, -33.87, 1.35, 69.65}) {
+    sc::Site site;
+    site.latitude = latitude;
+    site.longitude = 13.4;
+    site.time_zone = 1;
+    const sc::SunPathGrid grid(13, 25, latitude);
+    double worst = 0;
+    std::size_t hours = 0, off = 0;
+    for (int month = 1; month <= 12; ++month)
+      for (int day = 1; day <= kDays[month - 1]; ++day)
+        for (int hour = 0; hour < 24; ++hour) {
+          const sc::SunPosition p = sc::sun_position(site, {2025, month, day, hour + 0.5});
+          if (p.altitude_deg < sc::SunPathGrid::kLowestAltitude + 0.1) continue;  // refraction lifts the lowest suns
+          ++hours;
+          const sc::Vec3 w = sc::sky_direction(site, p.altitude_deg, p.azimuth_deg);
+          sc::Vec3 mean{};
+          double sum = 0;
+          std::vector<sc::Vec3> corners;
+          for (const auto& [node, weight] : grid.weights(p.altitude_deg, p.azimuth_deg)) {
+            ASSERT_GE(weight, 0);
+            sum += weight;
+            if (!(weight > 0)) continue;
+            double alt = 0, az = 0;
+            ASSERT_TRUE(grid.node(static_cast<int>(node) / grid.columns(), static_cast<int>(node) % grid.columns(), alt, az))
+                << latitude << " " << month << "-" << day << " " << hour;
+            corners.push_back(sc::sky_direction(site, alt, az));
+            mean = mean + weight * corners.back();
+          }
+          // The sun is no farther from a corner than the cell is wide.
+          const auto angle = [](const sc::Vec3& a, const sc::Vec3& b) { return std::acos(std::min(1.0, sc::dot(a, b))); };
+          double wide = 0;
+          for (const sc::Vec3& a : corners)
+            for (const sc::Vec3& b : corners) wide = std::max(wide, angle(a, b));
+          for (const sc::Vec3& a : corners) EXPECT_LE(angle(a, w), wide + 1e-9) << latitude << " " << month << "-" << day;
+          EXPECT_NEAR(sum, 1, 1e-12);
+          const double miss = std::acos(std::min(1.0, sc::dot(mean, w) / std::sqrt(sc::dot(mean, mean))));
+          off += miss > 0.25 * kDeg ? 1u : 0u;
+          worst = std::max(worst, miss);
+        }
+    EXPECT_GT(hours, 2000u) << latitude;
+    if (std::abs(latitude) < 66) {
+      EXPECT_LT(worst, 0.25 * kDeg) << latitude;
+      EXPECT_EQ(off, 0u) << latitude;
+    } else {  // measured: 4.66 degrees, 847 of 4345 hours
+      EXPECT_LT(worst, 5 * kDeg) << latitude;
+      EXPECT_LT(off, hours / 5) << latitude;
+    }
+    for (int r = 0; r < grid.rows(); ++r)
+      for (int c = 0; c < grid.columns(); ++c) {
+        double alt = 0, az = 0;
+        if (!grid.node(r, c, alt, az)) continue;
+        sc::Vec3 mean{};
+        for (const auto& [node, weight] : grid.weights(alt, az)) {
+          double a = 0, z = 0;
+          if (weight > 0 && grid.node(static_cast<int>(node) / grid.columns(), static_cast<int>(node) % grid.columns(), a, z))
+            mean = mean + weight * sc::sky_direction(site, a, z);
+        }
+        const sc::Vec3 v = sc::sky_direction(site, alt, az);
+        // 1e-8: within 1.4e-4 radians (the inverse's rounding, amplified by the square root
+        // beside a polar row: 2.2e-9 measured there, 1e-15 elsewhere).
+        EXPECT_NEAR(sc::dot(mean, v), 1, std::abs(latitude) < 66 ? 1e-12 : 1e-8) << latitude << " " << r << " " << c;
+      }
+  }
+  EXPECT_THROW(sc::SunPathGrid(1, 25, 50), std::invalid_argument);
+  EXPECT_THROW(sc::SunPathGrid(13, 25, 90), std::invalid_argument);
+}

@@ -319,17 +319,38 @@ sc::Weather dark_year_but(const std::vector<LitHour>& lit) {
 
 }  // namespace
 
+// A year's basis at Berlin: a sun at every node of its 5 x 9 grid (none below the
+// horizon there), and the file keeps the grid and each node's sun.
+TEST(SkyBasis, KeepsItsSunGridInTheSolutionFile) {
+  const sc::Scene room = east_room({});
+  const sv::SkyBasis b = sv::daylight_basis(*room.site(), 1, 5, 9);
+  ASSERT_EQ(b.sun_grid.rows(), 5);
+  ASSERT_EQ(b.suns.size(), 45u);
+  const sc::Scene with_suns = sc::unit_sky_scene(room, nullptr, b.suns, b.sun_illuminance);
+  const sv::Solution sol = solve(with_suns, &b, sv::RefineMode::None, 1 << 12);
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "grid.sol").string();
+  sv::write_solution(sol, path);
+  const sv::Solution back = sv::read_solution(path);
+  ASSERT_TRUE(back.basis);
+  EXPECT_EQ(back.basis->sun_grid.asked_rows(), 5);
+  EXPECT_EQ(back.basis->sun_grid.columns(), 9);
+  EXPECT_EQ(back.basis->sun_grid.latitude(), room.site()->latitude);
+  EXPECT_EQ(back.basis->sun_nodes, b.sun_nodes);
+  EXPECT_EQ(back.basis->suns, b.suns);
+  EXPECT_TRUE(back.tallies == sol.tallies);
+  EXPECT_THROW(sv::daylight_basis(*room.site(), 1, 1, 9), std::invalid_argument);
+}
+
 // Hours of a year from the coefficients against their point-in-time solves, with the sun:
 // the room's east window on 21 March 08:00-09:00 (the sun in the window: its patch on the
 // floor), 21 June 12:00-13:00 (the sun high in the south: none through the window) and 10
 // December 10:00-11:00 (low, glancing in), each the year's sky and sun as a scene's light
-// (the reference, 2^19 paths) and from the year (2^21 paths: MF 1 sky patches, suns at
-// the MF 2 patches the year's sun passes through, each hour's sun the 4 nearest's
-// inverse-square-angle mean). The sun's direct light is exact in both (a shadow test
-// over its disc): within 0.2% (measured; the penumbra's samples), tested to 1%. Its
-// reflections come from the nearest suns' functions, noisy (each sun takes 1/S of half of
-// the paths) and a few degrees off: per point within 11% (measured), tested to 12%; the
-// grid's total within 1.3% (measured), tested to 3%.
+// (the reference, 2^19 paths) and from the year (2^21 paths: MF 1 sky patches, a 13 x 25
+// sun-path grid, each hour's sun its cell's corners bilinearly). The sun's direct light is
+// exact in both (a shadow test over its disc): within 0.2% (measured; the penumbra's
+// samples), tested to 1%. Its reflections come from the corners' functions, noisy (each
+// sun takes 1/S of half of the paths, half of those aimed at the window): per point within
+// 4.4% (measured), tested to 6%; the grid's total within 1.1% (measured), tested to 2%.
 TEST(SkyBasis, HoursOfAYearAreTheirPointInTimeSolves) {
   const std::vector<sv::IrradiancePoint> pts = work_plane();
   const std::vector<LitHour> lit = {{79 * 24 + 8, 600, 120}, {171 * 24 + 12, 700, 150}, {343 * 24 + 10, 300, 80}};
@@ -337,7 +358,7 @@ TEST(SkyBasis, HoursOfAYearAreTheirPointInTimeSolves) {
   const sc::Scene room = east_room({});
   const sc::Scene unit = sc::unit_sky_scene(room);
   const sc::RayCaster unit_caster(unit);
-  const sv::SkyBasis b = sv::daylight_basis(*room.site(), 1, 2);
+  const sv::SkyBasis b = sv::daylight_basis(*room.site(), 1, 13, 25);
   const sc::Scene with_suns = sc::unit_sky_scene(room, nullptr, b.suns, b.sun_illuminance);
   const sv::Solution dc = solve(with_suns, &b, sv::RefineMode::Uniform, 1 << 21);
   sv::AnnualOptions o;
@@ -361,14 +382,14 @@ TEST(SkyBasis, HoursOfAYearAreTheirPointInTimeSolves) {
     double total = 0, want_total = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const double want = sc::illuminance_lux(e[i].total());
-      EXPECT_NEAR(got[i] / want, 1, 0.12) << "hour " << l.k + 1 << ", point " << i << ": " << got[i] << " lx";
+      EXPECT_NEAR(got[i] / want, 1, 0.06) << "hour " << l.k + 1 << ", point " << i << ": " << got[i] << " lx";
       total += got[i];
       want_total += want;
       const double sun = sc::illuminance_lux(e[i].direct - e[i].sky - e[i].ground);
       const double sun_got = static_cast<double>(year.direct_sun[i * sc::kHoursPerYear + l.k]);
       EXPECT_NEAR(sun_got, sun, 0.01 * sun + 1e-3) << "hour " << l.k + 1 << ", point " << i;
     }
-    EXPECT_NEAR(total / want_total, 1, 0.03) << "hour " << l.k + 1;
+    EXPECT_NEAR(total / want_total, 1, 0.02) << "hour " << l.k + 1;
   }
 }
 

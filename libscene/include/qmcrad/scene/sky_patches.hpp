@@ -84,11 +84,44 @@ std::optional<Light> hour_sun_light(const HourSky& hour, const Site& site);
 /// the patches).
 Scene unit_sky_scene(const Scene& scene, std::size_t* left_out = nullptr, const std::vector<Vec3>& suns = {}, double sun_lx = 1);
 
-/// The patches the sun passes through in a year at a site (the middle of every hour of
-/// 2025 with the sun above the horizon), in order: where a daylight-coefficient solution
-/// places its suns (their centres). The sun of any hour of any year then lies within
-/// about a patch of one of them.
-std::vector<int> sun_patches(const Site& site, const SkyPatches& patches);
+/// Sun positions over the year's sun path at a latitude, on a grid (docs/DAYLIGHT.md, "A
+/// year"): where a daylight-coefficient solution places its suns, and how an hour's sun is
+/// made of them. Rows of the sun's declination delta, `rows` of them equally spaced from
+/// -kMaxDeclination to +kMaxDeclination (the solstices the first and last), and, at a
+/// latitude with polar days and nights, besides, a row at each declination where they
+/// begin (there the hour angle of sunrise stops changing smoothly with the declination);
+/// columns of u = omega / omega_0(delta) equally spaced from -1 to 1: omega the hour angle
+/// (0 at noon, positive after it), omega_0 the hour angle at which a sun of declination
+/// delta stands kLowestAltitude above the horizon. A sun of any hour lies in one cell, and
+/// is made of its corners bilinearly in (delta, u): the grid follows the sun's path, so no
+/// hour falls outside it (the sun of the solstices included), and a weight is linear in
+/// where the sun is. Nodes not above the horizon (polar nights) have no sun.
+class SunPathGrid {
+ public:
+  static constexpr double kMaxDeclination = 23.5;  ///< degrees: the Earth's tilt, 23.44, and a margin for refraction
+  static constexpr double kLowestAltitude = 0.5;   ///< degrees: the columns' ends at sunrise and sunset
+  /// rows and columns 2 to 1000, a latitude (degrees north) within 89.9; throws
+  /// std::invalid_argument otherwise.
+  SunPathGrid(int rows, int columns, double latitude);
+  SunPathGrid() = default;
+  int asked_rows() const { return asked_rows_; }  ///< the equally spaced rows, without the polar ones
+  int rows() const { return static_cast<int>(declinations_.size()); }
+  int columns() const { return columns_; }
+  double latitude() const { return latitude_; }
+  std::size_t size() const { return declinations_.size() * static_cast<std::size_t>(columns_); }
+  /// Node (r, c)'s sun (degrees; azimuth clockwise from north); false where it is not above
+  /// the horizon.
+  bool node(int r, int c, double& altitude_deg, double& azimuth_deg) const;
+  /// The nodes (r * columns + c) and weights (summing to 1) that make a sun at this altitude
+  /// and azimuth: the corners of its cell (declinations and u beyond the grid's taken at its
+  /// edge).
+  std::array<std::pair<std::size_t, double>, 4> weights(double altitude_deg, double azimuth_deg) const;
+
+ private:
+  int asked_rows_ = 0, columns_ = 0;
+  double latitude_ = 0;
+  std::vector<double> declinations_;  // the rows', degrees, ascending
+};
 /// The unit sky's luminance (cd/m^2): the radiance it stands for per basis function.
 inline constexpr double kUnitSkyLuminance = 1;
 

@@ -120,6 +120,11 @@ struct SkyBasis {
   scene::SkyPatches patches{1};
   scene::Site site;
   std::vector<scene::Vec3> suns;  ///< unit directions towards the suns' positions, in the scene
+  /// Where the suns lie on the year's sun path (daylight_basis's): per grid node the sun's
+  /// index in suns, or -1 for a node below the horizon. Without a grid (size 0), an hour's
+  /// sun is made of the 4 suns nearest it by angle.
+  scene::SunPathGrid sun_grid;
+  std::vector<std::int32_t> sun_nodes;
   /// The suns' direct normal illuminance in the scene (lx): their functions are of that
   /// much light (scene::unit_sky_scene's suns; balanced_sun_illuminance's by default).
   double sun_illuminance = 1;
@@ -139,10 +144,11 @@ inline double balanced_sun_illuminance(std::size_t suns) {
 }
 
 /// A year's basis at a site (its up and north the frame, its latitude and longitude the
-/// sun's path): the sky in Reinhart patches of sky_mf, a sun at the centre of every patch
-/// of sun_mf's subdivision the sun passes through in a year (scene::sun_patches), of
-/// balanced_sun_illuminance. Throws std::invalid_argument for an MF out of 1 to 16.
-SkyBasis daylight_basis(const scene::Site& site, int sky_mf, int sun_mf);
+/// sun's path): the sky in Reinhart patches of sky_mf, a sun at every node above the
+/// horizon of a sun-path grid of sun_rows x sun_columns at the site's latitude
+/// (scene::SunPathGrid), of balanced_sun_illuminance. Throws std::invalid_argument for an
+/// MF out of 1 to 16 or a grid SunPathGrid refuses.
+SkyBasis daylight_basis(const scene::Site& site, int sky_mf, int sun_rows, int sun_columns);
 
 namespace detail {
 class Emitters;    // libsolver/src/emitters/emitters.hpp
