@@ -73,6 +73,7 @@ sv::AnnualMetrics set_metrics(const sv::AnnualIlluminance& year, const Set& set,
                     year.total.begin() + static_cast<std::ptrdiff_t>((set.first + set.count) * kHours));
   part.direct_sun.assign(year.direct_sun.begin() + static_cast<std::ptrdiff_t>(set.first * kHours),
                          year.direct_sun.begin() + static_cast<std::ptrdiff_t>((set.first + set.count) * kHours));
+  part.diffuse_horizontal = year.diffuse_horizontal;
   return sv::annual_metrics(part, weather, schedule, thresholds);
 }
 
@@ -125,11 +126,22 @@ std::string annual_csv(const sv::AnnualMetrics& m, const Names& n, const Set& se
   return out;
 }
 
+constexpr const char* kEnLevels[4] = {"none", "minimum", "medium", "high"};
+
 nlohmann::json metrics_json(const sv::AnnualMetrics& m, const Names& n) {
+  const sv::En17037& en = m.en17037;
+  nlohmann::json levels = nlohmann::json::array();
+  for (std::size_t l = 0; l < 3; ++l)
+    levels.push_back({{"level", kEnLevels[l + 1]},
+                      {"target_lux", sv::En17037::kTarget[l]},
+                      {"target_hours_share", en.target_share[l]},
+                      {"minimum_lux", sv::En17037::kMinimum[l]},
+                      {"minimum_hours_share", en.minimum_share[l]}});
   return {{n.sda, m.sda},
           {n.ase, m.ase},
           {"udi", {{n.below, m.udi_below}, {n.useful, m.udi_useful}, {n.above, m.udi_above}}},
-          {"mean_lux", m.mean}};
+          {"mean_lux", m.mean},
+          {"en17037", {{"level", kEnLevels[en.level]}, {"daylight_hours", en.daylight_hours}, {"levels", levels}}}};
 }
 
 // The scene's grids, or the points file's points, in one list.
@@ -194,7 +206,8 @@ void write_year(const AnnualRequest& r, const sv::AnnualIlluminance& year, const
   const Names n = names_of(r.thresholds);
   std::string md = "Annual daylight from " + r.weather + " (" + weather.place + "), occupied hours " + hours +
                    " local standard time\n\n| grid | points | " + n.sda_title + " | " + n.ase_title + " | " + n.below_title +
-                   " | " + n.useful_title + " | " + n.above_title + " | mean (lx) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+                   " | " + n.useful_title + " | " + n.above_title +
+                   " | mean (lx) | EN 17037 |\n|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const Set& s : sets) {
     const sv::AnnualMetrics m = set_metrics(year, s, weather, r.schedule, r.thresholds);
     j["occupied_hours"] = m.occupied_hours;
@@ -221,8 +234,9 @@ void write_year(const AnnualRequest& r, const sv::AnnualIlluminance& year, const
       g["ase_plan"] = base + "-ase.png";
     }
     char b[256];
-    std::snprintf(b, sizeof b, "| %s | %zu | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.4g |\n", s.name.c_str(), s.count,
-                  100 * m.sda, 100 * m.ase, 100 * m.udi_below, 100 * m.udi_useful, 100 * m.udi_above, m.mean);
+    std::snprintf(b, sizeof b, "| %s | %zu | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.4g | %s |\n", s.name.c_str(), s.count,
+                  100 * m.sda, 100 * m.ase, 100 * m.udi_below, 100 * m.udi_useful, 100 * m.udi_above, m.mean,
+                  kEnLevels[m.en17037.level]);
     md += b;
     j["grids"].push_back(g);
   }
@@ -242,10 +256,10 @@ void print_summary(const AnnualRequest& r, const nlohmann::json& j) {
       continue;
     }
     const Names n = names_of(r.thresholds);
-    std::printf("'%s': %s %.1f%%, %s %.1f%%, %s %.1f%% of the occupied hours, mean %.4g lx\n",
+    std::printf("'%s': %s %.1f%%, %s %.1f%%, %s %.1f%% of the occupied hours, mean %.4g lx; EN 17037: %s\n",
                 g["name"].get<std::string>().c_str(), n.sda_title.c_str(), 100 * g[n.sda].get<double>(), n.ase_title.c_str(),
                 100 * g[n.ase].get<double>(), n.useful_title.c_str(), 100 * g["udi"][n.useful].get<double>(),
-                g["mean_lux"].get<double>());
+                g["mean_lux"].get<double>(), g["en17037"]["level"].get<std::string>().c_str());
     for (const char* key : {"csv", "hourly_csv", "annual_csv", "da_plan", "ase_plan"})
       if (g.contains(key)) std::printf("wrote %s\n", g[key].get<std::string>().c_str());
   }
@@ -339,6 +353,7 @@ int run_annual(const AnnualRequest& r, const sc::Scene& scene, const sv::Solutio
     dc.compute_radiance(unit, sv::ElementMesh(*dc.elements, unit.triangle_count()));
   sv::AnnualOptions o;
   o.render = options;
+  o.ground_reflectance = r.ground_reflectance;
   const sv::AnnualIlluminance year = sv::annual_illuminance(unit, caster, dc, pts, weather, o);
   nlohmann::json j = {{"weather", r.weather},
                       {"place", weather.place},

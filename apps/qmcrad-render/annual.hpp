@@ -18,6 +18,7 @@ struct AnnualRequest {
   solver::AnnualThresholds thresholds;  ///< the metrics' levels (LM-83's by default)
   std::optional<unsigned> hour;         ///< 1 to 8760: that hour's illuminance alone
   std::string grids, points, output;    ///< --grids DIR, or --points IN.csv with -o OUT.csv
+  double ground_reflectance = 0.2;      ///< the ground's, lit by each hour's sky and sun
   bool json = false;
 };
 

@@ -56,6 +56,7 @@ const sv::RenderOptions kDefaults;
 struct Args {
   std::string scene, solution, camera, display, view, background = "0", points, grids, weather, schedule = "8-18", da, ase, udi;
   unsigned hour = 0;
+  double ground_reflectance = 0.2;
   std::vector<std::string> outputs;
   std::string light_choice{sv::light_choice_name(kDefaults.light_choice)},
       pixel_samples{sv::pixel_samples_name(kDefaults.pixel_samples)}, quality, quantity = "radiance", falsecolor;
@@ -363,6 +364,7 @@ int run(const Args& a) {
     r.points = a.points;
     if (!a.outputs.empty()) r.output = a.outputs.front();
     r.json = a.as_json;
+    r.ground_reflectance = a.ground_reflectance;
     return qmcrad::apps::run_annual(r, scene, solution, render_options(a));
   }
   if (solution.basis)
@@ -421,6 +423,10 @@ int main(int argc, char** argv) {
   app.add_option("--da", a.da, "--weather: daylight autonomy's level (lx) and sDA's share of the hours (%), default 300,50");
   app.add_option("--ase", a.ase, "--weather: ASE's level (lx) and its hours, default 1000,250");
   app.add_option("--udi", a.udi, "--weather: useful daylight illuminance's band (lx), default 100,3000");
+  app.add_option("--ground-reflectance", a.ground_reflectance,
+                 "--weather: the ground's reflectance, lit by each hour's sky and sun (the scene's [sky] is not the year's)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.999999));
   app.add_option("--hour", a.hour,
                  "--weather: that hour of the year's illuminance alone (1 to 8760: 1 ends at 01:00 on 1 January)")
       ->check(CLI::Range(1u, 8760u));
@@ -513,7 +519,8 @@ int main(int argc, char** argv) {
       for (const char* o : {"--falsecolor", "--camera", "--width", "--height", "--max-spp", "--seconds", "--quantity"})
         only_with(app, o, false, "an image (not with --grids)");
     }
-    for (const char* o : {"--schedule", "--hour", "--da", "--ase", "--udi"}) only_with(app, o, !a.weather.empty(), "--weather");
+    for (const char* o : {"--schedule", "--hour", "--da", "--ase", "--udi", "--ground-reflectance"})
+      only_with(app, o, !a.weather.empty(), "--weather");
     if (!a.weather.empty() && a.grids.empty() && a.points.empty())
       throw BadCommandLine("--weather needs --grids DIR or --points POINTS.csv (-o OUT.csv)");
     if (a.outputs.empty() && a.falsecolor.empty() && a.grids.empty())

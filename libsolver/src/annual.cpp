@@ -82,7 +82,9 @@ AnnualIlluminance annual_illuminance(const scene::Scene& s, const scene::RayCast
   out.total.assign(points.size() * kHoursPerYear, 0.0f);
   out.direct_sun.assign(points.size() * kHoursPerYear, 0.0f);
   out.sun_below = below;
+  out.diffuse_horizontal.assign(kHoursPerYear, 0.0f);
   for (std::size_t h = 0; h < kHoursPerYear; ++h) {
+    out.diffuse_horizontal[h] = skies[h].dark ? 0.0f : static_cast<float>(skies[h].diffuse_horizontal_illuminance);
     out.lit_hours += skies[h].dark ? 0u : 1u;
     out.sun_hours += sun_of[h] != SIZE_MAX ? 1u : 0u;
   }
@@ -131,6 +133,45 @@ std::vector<double> hour_illuminance(const AnnualIlluminance& year, std::size_t 
   return out;
 }
 
+namespace {
+
+// EN 17037's daylight provision (annual.hpp's En17037) of a year's points.
+En17037 en17037(const AnnualIlluminance& year) {
+  En17037 out;
+  if (year.points == 0 || year.diffuse_horizontal.size() != kHoursPerYear) return out;
+  std::vector<std::size_t> hours;
+  for (std::size_t h = 0; h < kHoursPerYear; ++h)
+    if (year.diffuse_horizontal[h] > 0) hours.push_back(h);
+  // The 4380 brightest by their diffuse horizontal light (ties in the hours' order).
+  std::stable_sort(hours.begin(), hours.end(),
+                   [&](std::size_t a, std::size_t b) { return year.diffuse_horizontal[a] > year.diffuse_horizontal[b]; });
+  hours.resize(std::min<std::size_t>(hours.size(), kHoursPerYear / 2));
+  out.daylight_hours = hours.size();
+  if (hours.empty()) return out;
+  const double n = static_cast<double>(year.points);
+  std::array<std::size_t, 3> target{}, minimum{};
+  std::vector<double> e(year.points);
+  for (const std::size_t h : hours) {
+    for (std::size_t i = 0; i < year.points; ++i) e[i] = static_cast<double>(year.total[i * kHoursPerYear + h]);
+    for (std::size_t l = 0; l < 3; ++l) {
+      const auto at = [&](double level) {
+        return static_cast<double>(std::count_if(e.begin(), e.end(), [&](double v) { return v >= level; })) / n;
+      };
+      target[l] += at(En17037::kTarget[l]) >= 0.5 ? 1u : 0u;
+      minimum[l] += at(En17037::kMinimum[l]) >= 0.95 ? 1u : 0u;
+    }
+  }
+  for (std::size_t l = 0; l < 3; ++l) {
+    out.target_share[l] = static_cast<double>(target[l]) / static_cast<double>(hours.size());
+    out.minimum_share[l] = static_cast<double>(minimum[l]) / static_cast<double>(hours.size());
+    if (out.target_share[l] >= 0.5 && out.minimum_share[l] >= 0.5 && out.level == static_cast<int>(l))
+      out.level = static_cast<int>(l) + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
 AnnualMetrics annual_metrics(const AnnualIlluminance& year, const scene::Weather& weather, const Schedule& schedule,
                              const AnnualThresholds& t) {
   std::vector<std::size_t> occupied;
@@ -168,6 +209,7 @@ AnnualMetrics annual_metrics(const AnnualIlluminance& year, const scene::Weather
     m.mean += p.mean;
     m.points.push_back(p);
   }
+  m.en17037 = en17037(year);
   if (year.points) {
     const double k = 1.0 / static_cast<double>(year.points);
     m.sda *= k;

@@ -434,3 +434,30 @@ TEST(Annual, MetricsOfAKnownYear) {
   EXPECT_DOUBLE_EQ(sv::annual_metrics(y, w, {}, strict).sda, 0);
   EXPECT_THROW(sv::annual_metrics(y, w, {20.0, 20.0}), std::invalid_argument);
 }
+
+// EN 17037 on a year with known answers: 5000 lit hours, the 4380 brightest (by their
+// diffuse light: hours 620 to 4999) the daylight hours. In exactly half of them (2190)
+// half of the 20 points reach 300 lx and 95% reach 100 lx: the minimum level, just. The
+// 620 dimmer hours, at 1000 lx everywhere, do not count. One of those hours short of
+// half: no level.
+TEST(Annual, En17037OfAKnownYear) {
+  const sc::Weather w = dark_year_but({});
+  sv::AnnualIlluminance y;
+  y.points = 20;
+  y.total.assign(20 * sc::kHoursPerYear, 50.0f);
+  y.direct_sun.assign(20 * sc::kHoursPerYear, 0.0f);
+  y.diffuse_horizontal.assign(sc::kHoursPerYear, 0.0f);
+  for (std::size_t h = 0; h < 5000; ++h) y.diffuse_horizontal[h] = 1000.0f + static_cast<float>(h);
+  for (std::size_t i = 0; i < 20; ++i)
+    for (std::size_t h = 0; h < 620 + 2190; ++h)
+      y.total[i * sc::kHoursPerYear + h] = h < 620 ? 1000.0f : i < 10 ? 300.0f : i < 19 ? 100.0f : 50.0f;
+  const sv::En17037 en = sv::annual_metrics(y, w).en17037;
+  EXPECT_EQ(en.daylight_hours, 4380u);
+  EXPECT_DOUBLE_EQ(en.target_share[0], 0.5);
+  EXPECT_DOUBLE_EQ(en.minimum_share[0], 0.5);
+  EXPECT_DOUBLE_EQ(en.target_share[1], 0);
+  EXPECT_DOUBLE_EQ(en.minimum_share[1], 0);  // 10 points at 300: half, not 95%
+  EXPECT_EQ(en.level, 1);
+  y.total[9 * sc::kHoursPerYear + 620 + 2189] = 299.0f;
+  EXPECT_EQ(sv::annual_metrics(y, w).en17037.level, 0);
+}

@@ -11,6 +11,7 @@
 // direct normal illuminance times the point's sun fraction toward the hour's sun (a
 // shadow test through the panes over its disc).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -41,6 +42,9 @@ struct AnnualIlluminance {
   std::size_t sun_below = 0;
   std::size_t lit_hours = 0;  ///< hours with a sky (the diffuse value above 0)
   std::size_t sun_hours = 0;  ///< of them, with a sun above the horizon and direct light
+  /// Per hour of the year, the sky's diffuse horizontal illuminance (lx; 0 dark): what
+  /// EN 17037's daylight hours are ranked by.
+  std::vector<float> diffuse_horizontal;
 };
 
 /// The year at points: scene the unit sky's (scene::unit_sky_scene), solution its
@@ -74,8 +78,22 @@ struct PointMetrics {
   double mean = 0;                                      ///< mean illuminance over the occupied hours, lx
 };
 
+/// EN 17037's daylight provision through vertical and inclined openings, by its
+/// illuminance method: at each level a target illuminance over half of the points and a
+/// minimum over 95% of them, each for at least half of the daylight hours (the 4380 hours
+/// of the year with the most diffuse horizontal light; all the lit hours where fewer).
+struct En17037 {
+  static constexpr double kTarget[3] = {300, 500, 750};   ///< lx, the minimum, medium and high levels
+  static constexpr double kMinimum[3] = {100, 300, 500};  ///< lx, over 95% of the points
+  std::size_t daylight_hours = 0;
+  std::array<double, 3> target_share{};   ///< per level, the daylight hours' share with half the points at its target
+  std::array<double, 3> minimum_share{};  ///< and with 95% of them at its minimum
+  int level = 0;                          ///< the highest level met (1 minimum, 2 medium, 3 high), 0 none
+};
+
 struct AnnualMetrics {
   std::vector<PointMetrics> points;
+  En17037 en17037;
   std::size_t occupied_hours = 0;
   double sda = 0;  ///< share of the points whose DA is at least sda_share (sDA 300/50%)
   double ase = 0;  ///< share of the points above the ASE level for more than ase_hours (ASE 1000,250h)
