@@ -11,9 +11,11 @@
 
 #include "qmcrad/scene/files.hpp"
 #include "qmcrad/scene/grids.hpp"
+#include "qmcrad/scene/import.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/sky_patches.hpp"
 #include "qmcrad/scene/weather.hpp"
+#include "qmcrad/solver/solution_file.hpp"
 
 #include "common/cli.hpp"
 #include "common/ray_casting.hpp"
@@ -74,6 +76,9 @@ sv::AnnualMetrics set_metrics(const sv::AnnualIlluminance& year, const Set& set,
   part.direct_sun.assign(year.direct_sun.begin() + static_cast<std::ptrdiff_t>(set.first * kHours),
                          year.direct_sun.begin() + static_cast<std::ptrdiff_t>((set.first + set.count) * kHours));
   part.diffuse_horizontal = year.diffuse_horizontal;
+  if (!year.closed.empty())
+    part.closed.assign(year.closed.begin() + static_cast<std::ptrdiff_t>(set.first * kHours),
+                       year.closed.begin() + static_cast<std::ptrdiff_t>((set.first + set.count) * kHours));
   return sv::annual_metrics(part, weather, schedule, thresholds);
 }
 
@@ -204,6 +209,7 @@ void write_year(const AnnualRequest& r, const sv::AnnualIlluminance& year, const
   char hours[64];
   std::snprintf(hours, sizeof hours, "%g to %g h", r.schedule.from, r.schedule.to);
   const Names n = names_of(r.thresholds);
+  std::string notes;
   std::string md = "Annual daylight from " + r.weather + " (" + weather.place + "), occupied hours " + hours +
                    " local standard time\n\n| grid | points | " + n.sda_title + " | " + n.ase_title + " | " + n.below_title +
                    " | " + n.useful_title + " | " + n.above_title +
@@ -214,6 +220,7 @@ void write_year(const AnnualRequest& r, const sv::AnnualIlluminance& year, const
     nlohmann::json g = metrics_json(m, n);
     g["name"] = s.name;
     g["points"] = s.count;
+    if (!year.closed.empty()) g["blinds_closed_hours"] = m.closed_hours;
     if (!r.points.empty()) {
       sc::write_file_atomic(r.output, annual_csv(m, n, s, pts, &s.file));
       g["csv"] = r.output;
@@ -238,8 +245,16 @@ void write_year(const AnnualRequest& r, const sv::AnnualIlluminance& year, const
                   100 * m.sda, 100 * m.ase, 100 * m.udi_below, 100 * m.udi_useful, 100 * m.udi_above, m.mean,
                   kEnLevels[m.en17037.level]);
     md += b;
+    if (!year.closed.empty()) {
+      std::snprintf(b, sizeof b,
+                    "\n'%s': blinds closed in %.0f of the %zu occupied hours (LM-83: more than %g%% of the "
+                    "points in direct sun above %g lx); ASE without them.\n",
+                    s.name.c_str(), m.closed_hours, m.occupied_hours, 100 * r.blinds_rule.share, r.blinds_rule.level);
+      notes += b;
+    }
     j["grids"].push_back(g);
   }
+  md += notes;
   if (r.points.empty()) {
     sc::write_file_atomic(r.grids + "/grids.md", md);
     j["table"] = r.grids + "/grids.md";
@@ -260,6 +275,9 @@ void print_summary(const AnnualRequest& r, const nlohmann::json& j) {
                 g["name"].get<std::string>().c_str(), n.sda_title.c_str(), 100 * g[n.sda].get<double>(), n.ase_title.c_str(),
                 100 * g[n.ase].get<double>(), n.useful_title.c_str(), 100 * g["udi"][n.useful].get<double>(),
                 g["mean_lux"].get<double>(), g["en17037"]["level"].get<std::string>().c_str());
+    if (g.contains("blinds_closed_hours"))
+      std::printf("'%s': blinds closed in %.0f occupied hours\n", g["name"].get<std::string>().c_str(),
+                  g["blinds_closed_hours"].get<double>());
     for (const char* key : {"csv", "hourly_csv", "annual_csv", "da_plan", "ase_plan"})
       if (g.contains(key)) std::printf("wrote %s\n", g[key].get<std::string>().c_str());
   }
@@ -314,6 +332,13 @@ void pair_of(const std::string& option, const std::string& text, double& a, doub
 
 }  // namespace
 
+void parse_blinds_rule(const std::string& text, sv::BlindsRule& rule) {
+  double percent = 100 * rule.share;
+  pair_of("--blinds-rule", text, rule.level, percent, true);
+  if (!(percent < 100)) throw BadCommandLine("--blinds-rule '" + text + "': the share of the points is a per cent, below 100");
+  rule.share = percent / 100;
+}
+
 void parse_thresholds(const std::string& da, const std::string& ase, const std::string& udi, sv::AnnualThresholds& t) {
   if (!da.empty()) {
     double share = 100 * t.sda_share;
@@ -343,18 +368,33 @@ int run_annual(const AnnualRequest& r, const sc::Scene& scene, const sv::Solutio
   if (r.points.empty()) std::filesystem::create_directories(r.grids);
   std::vector<sv::IrradiancePoint> pts;
   const std::vector<Set> sets = sets_of(r, scene, pts);
-  const sc::Scene unit = sc::unit_sky_scene(scene);
-  const sc::RayCaster caster(unit, ray_caster_options());
-  // Each function's radiance (not in the file: from its tallies).
-  sv::Solution dc = solution;
-  if (dc.per_triangle())
-    dc.compute_radiance(unit);
-  else
-    dc.compute_radiance(unit, sv::ElementMesh(*dc.elements, unit.triangle_count()));
   sv::AnnualOptions o;
   o.render = options;
   o.ground_reflectance = r.ground_reflectance;
-  const sv::AnnualIlluminance year = sv::annual_illuminance(unit, caster, dc, pts, weather, o);
+  const auto year_of = [&](const sc::Scene& s, const sv::Solution& sol) {
+    const sc::Scene unit = sc::unit_sky_scene(s);
+    const sc::RayCaster caster(unit, ray_caster_options());
+    // Each function's radiance (not in the file: from its tallies).
+    sv::Solution dc = sol;
+    if (dc.per_triangle())
+      dc.compute_radiance(unit);
+    else
+      dc.compute_radiance(unit, sv::ElementMesh(*dc.elements, unit.triangle_count()));
+    return sv::annual_illuminance(unit, caster, dc, pts, weather, o);
+  };
+  sv::AnnualIlluminance year = year_of(scene, solution);
+  if (!r.blinds_scene.empty()) {
+    // LM-83's blinds: the scene with them drawn, its own daylight-coefficient solution.
+    const sc::Scene closed = sc::load_scene(r.blinds_scene).scene;
+    const sv::Solution closed_dc = sv::read_solution(r.blinds_solution);
+    if (!closed_dc.basis) throw BadCommandLine("--blinds: " + r.blinds_solution + " is not a daylight-coefficient solution");
+    if (!closed.site()) throw BadCommandLine("--blinds: " + r.blinds_scene + " has no [site]");
+    sv::check_matches(closed_dc, sc::unit_sky_scene(closed, nullptr, closed_dc.basis->suns, closed_dc.basis->sun_illuminance),
+                      r.blinds_solution);
+    std::vector<sv::PointRange> areas;
+    for (const Set& set : sets) areas.push_back({set.first, set.count});
+    year = sv::with_blinds(year, year_of(closed, closed_dc), areas, r.blinds_rule);
+  }
   nlohmann::json j = {{"weather", r.weather},
                       {"place", weather.place},
                       {"lit_hours", year.lit_hours},

@@ -57,6 +57,8 @@ struct Args {
   std::string scene, solution, camera, display, view, background = "0", points, grids, weather, schedule = "8-18", da, ase, udi;
   unsigned hour = 0;
   double ground_reflectance = 0.2;
+  std::vector<std::string> blinds;
+  std::string blinds_rule;
   std::vector<std::string> outputs;
   std::string light_choice{sv::light_choice_name(kDefaults.light_choice)},
       pixel_samples{sv::pixel_samples_name(kDefaults.pixel_samples)}, quality, quantity = "radiance", falsecolor;
@@ -365,6 +367,11 @@ int run(const Args& a) {
     if (!a.outputs.empty()) r.output = a.outputs.front();
     r.json = a.as_json;
     r.ground_reflectance = a.ground_reflectance;
+    if (!a.blinds.empty()) {
+      r.blinds_scene = a.blinds[0];
+      r.blinds_solution = a.blinds[1];
+    }
+    if (!a.blinds_rule.empty()) qmcrad::apps::parse_blinds_rule(a.blinds_rule, r.blinds_rule);
     return qmcrad::apps::run_annual(r, scene, solution, render_options(a));
   }
   if (solution.basis)
@@ -427,6 +434,14 @@ int main(int argc, char** argv) {
                  "--weather: the ground's reflectance, lit by each hour's sky and sun (the scene's [sky] is not the year's)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.999999));
+  app.add_option("--blinds", a.blinds,
+                 "--weather: IES LM-83's operable blinds, CLOSED.toml CLOSED.sol: the scene with them closed and its "
+                 "daylight-coefficient solution, whose light a grid takes in the hours when more than 2% of its points get "
+                 "direct sun above 1000 lx (ASE stays without them)")
+      ->expected(2);
+  app.add_option("--blinds-rule", a.blinds_rule,
+                 "--blinds: the rule's level (lx of direct sun) and share of the points (%), "
+                 "default 1000,2");
   app.add_option("--hour", a.hour,
                  "--weather: that hour of the year's illuminance alone (1 to 8760: 1 ends at 01:00 on 1 January)")
       ->check(CLI::Range(1u, 8760u));
@@ -519,8 +534,9 @@ int main(int argc, char** argv) {
       for (const char* o : {"--falsecolor", "--camera", "--width", "--height", "--max-spp", "--seconds", "--quantity"})
         only_with(app, o, false, "an image (not with --grids)");
     }
-    for (const char* o : {"--schedule", "--hour", "--da", "--ase", "--udi", "--ground-reflectance"})
+    for (const char* o : {"--schedule", "--hour", "--da", "--ase", "--udi", "--ground-reflectance", "--blinds"})
       only_with(app, o, !a.weather.empty(), "--weather");
+    only_with(app, "--blinds-rule", !a.blinds.empty(), "--blinds");
     if (!a.weather.empty() && a.grids.empty() && a.points.empty())
       throw BadCommandLine("--weather needs --grids DIR or --points POINTS.csv (-o OUT.csv)");
     if (a.outputs.empty() && a.falsecolor.empty() && a.grids.empty())

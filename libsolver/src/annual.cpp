@@ -194,6 +194,7 @@ AnnualMetrics annual_metrics(const AnnualIlluminance& year, const scene::Weather
       below += e < t.udi_low ? 1u : 0u;
       above += e > t.udi_high ? 1u : 0u;
       sum += e;
+      p.closed_hours += !year.closed.empty() && year.closed[i * kHoursPerYear + h] ? 1 : 0;
     }
     p.da = static_cast<double>(at_level) / n;
     p.ase_hours = static_cast<double>(sunny);
@@ -207,6 +208,7 @@ AnnualMetrics annual_metrics(const AnnualIlluminance& year, const scene::Weather
     m.udi_useful += p.udi_useful;
     m.udi_above += p.udi_above;
     m.mean += p.mean;
+    m.closed_hours += p.closed_hours;
     m.points.push_back(p);
   }
   m.en17037 = en17037(year);
@@ -218,8 +220,34 @@ AnnualMetrics annual_metrics(const AnnualIlluminance& year, const scene::Weather
     m.udi_useful *= k;
     m.udi_above *= k;
     m.mean *= k;
+    m.closed_hours *= k;
   }
   return m;
+}
+
+AnnualIlluminance with_blinds(const AnnualIlluminance& open, const AnnualIlluminance& closed, std::span<const PointRange> areas,
+                              const BlindsRule& rule) {
+  if (open.points != closed.points || open.total.size() != closed.total.size() || open.direct_sun.size() != open.total.size() ||
+      open.total.size() != open.points * kHoursPerYear)
+    throw std::invalid_argument("blinds: the open and closed years are of other points");
+  AnnualIlluminance out = open;
+  out.closed.assign(open.total.size(), 0);
+  for (const PointRange& a : areas) {
+    if (a.first + a.count > open.points || a.count == 0)
+      throw std::invalid_argument("blinds: an area of points " + std::to_string(a.first) + " to " +
+                                  std::to_string(a.first + a.count) + " of " + std::to_string(open.points));
+    for (std::size_t h = 0; h < kHoursPerYear; ++h) {
+      std::size_t sunny = 0;
+      for (std::size_t i = a.first; i < a.first + a.count; ++i)
+        sunny += static_cast<double>(open.direct_sun[i * kHoursPerYear + h]) > rule.level ? 1u : 0u;
+      if (!(static_cast<double>(sunny) > rule.share * static_cast<double>(a.count))) continue;
+      for (std::size_t i = a.first; i < a.first + a.count; ++i) {
+        out.total[i * kHoursPerYear + h] = closed.total[i * kHoursPerYear + h];
+        out.closed[i * kHoursPerYear + h] = 1;
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace qmcrad::solver

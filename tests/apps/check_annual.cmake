@@ -91,6 +91,31 @@ if(NOT black LESS grey)
   message(FATAL_ERROR "hour 2000: ${black} lx with a black ground, ${grey} lx with 0.2")
 endif()
 
+# LM-83's blinds: the office with its pane at 0.15 stands for them drawn. They close in
+# some occupied hours, the grid's light drops, and ASE (without blinds) stays.
+file(READ ${SCENE} text)
+get_filename_component(dir ${SCENE} DIRECTORY)
+string(REPLACE "transmittance = 0.88" "transmittance = 0.15" closed "${text}")
+string(REPLACE "file = \"../office/office.obj\"" "file = \"${dir}/../office/office.obj\"" closed "${closed}")
+file(WRITE ${OUT}/closed.toml "${closed}")
+run(0 ${PRE} ${OUT}/closed.toml -o ${OUT}/closed.sol --daylight-coefficients --paths 50000)
+run(0 ${RENDER} ${SCENE} ${OUT}/dc.sol --weather ${OUT}/year.wea --grids ${OUT}/blinds --blinds ${OUT}/closed.toml
+    ${OUT}/closed.sol --json)
+string(JSON closed_hours GET "${last_out}" grids 0 blinds_closed_hours)
+string(JSON sda_b GET "${last_out}" grids 0 sda_300_50)
+string(JSON ase_b GET "${last_out}" grids 0 ase_1000_250)
+string(JSON mean_b GET "${last_out}" grids 0 mean_lux)
+if(NOT closed_hours GREATER 0 OR NOT closed_hours LESS 3650 OR sda_b GREATER sda OR NOT ase_b EQUAL ase)
+  message(FATAL_ERROR "blinds: closed ${closed_hours} h, sDA ${sda_b} (open ${sda}), ASE ${ase_b} (open ${ase})")
+endif()
+file(READ ${OUT}/blinds/grids.md md)
+expect_in("${md}" "blinds closed in")
+run(3 ${RENDER} ${SCENE} ${OUT}/dc.sol --weather ${OUT}/year.wea --grids ${OUT}/g --blinds-rule 1000,2)
+expect_in("${last_err}" "--blinds-rule needs --blinds")
+run(3 ${RENDER} ${SCENE} ${OUT}/dc.sol --weather ${OUT}/year.wea --grids ${OUT}/g --blinds ${OUT}/closed.toml
+    ${OUT}/closed.sol --blinds-rule 1000)
+expect_in("${last_err}" "--blinds-rule '1000': two positive numbers")
+
 # --points: the metrics per point, in its -o CSV.
 file(WRITE ${OUT}/points.csv "label,x,y,z,nx,ny,nz\nnear,2.5,0.75,1.0,0,1,0\ndeep,2.5,0.75,4.0,0,1,0\n")
 run(0 ${RENDER} ${SCENE} ${OUT}/dc.sol --weather ${OUT}/year.wea --points ${OUT}/points.csv -o ${OUT}/points-annual.csv)
@@ -136,3 +161,5 @@ run(3 ${PRE} ${SCENE} -o ${OUT}/x.sol --daylight-coefficients --sun-grid 1x25)
 expect_in("${last_err}" "--sun-grid 1x25: ROWSxCOLUMNS, 2 to 1000 each")
 run(3 ${PRE} ${SCENE} -o ${OUT}/x.sol --daylight-coefficients --sun-grid 13x25x2)
 expect_in("${last_err}" "--sun-grid 13x25x2: ROWSxCOLUMNS")
+run(3 ${RENDER} ${SCENE} ${OUT}/dc.sol --weather ${OUT}/year.wea --grids ${OUT}/g --blinds ${SCENE} ${OUT}/plain.sol)
+expect_in("${last_err}" "--blinds: ${OUT}/plain.sol is not a daylight-coefficient solution")

@@ -461,3 +461,38 @@ TEST(Annual, En17037OfAKnownYear) {
   y.total[9 * sc::kHoursPerYear + 620 + 2189] = 299.0f;
   EXPECT_EQ(sv::annual_metrics(y, w).en17037.level, 0);
 }
+
+// LM-83's blinds on a known year: an area of 100 points, 2 of them in direct sun above
+// 1000 lx in hour 10 (2%: not more than LM-83's 2%, open) and 3 in hour 11 (closed), a
+// second area of 1 point sunny in hour 12 (closed there alone). The closed hours take the
+// closed year's light, the others the open one's; the direct sun stays the open one's.
+TEST(Annual, BlindsCloseWhereLm83Says) {
+  auto year = [](float lux) {
+    sv::AnnualIlluminance y;
+    y.points = 101;
+    y.total.assign(101 * sc::kHoursPerYear, lux);
+    y.direct_sun.assign(101 * sc::kHoursPerYear, 0.0f);
+    return y;
+  };
+  sv::AnnualIlluminance open = year(2000.0f);
+  const sv::AnnualIlluminance closed = year(400.0f);
+  for (std::size_t i = 0; i < 2; ++i) open.direct_sun[i * sc::kHoursPerYear + 10] = 1000.5f;
+  for (std::size_t i = 0; i < 3; ++i) open.direct_sun[i * sc::kHoursPerYear + 11] = 1000.5f;
+  open.direct_sun[100 * sc::kHoursPerYear + 12] = 5000.0f;
+  const std::vector<sv::PointRange> areas = {{0, 100}, {100, 1}};
+  const sv::AnnualIlluminance b = sv::with_blinds(open, closed, areas);
+  for (const std::size_t i : {std::size_t{0}, std::size_t{50}, std::size_t{99}}) {
+    EXPECT_EQ(b.total[i * sc::kHoursPerYear + 10], 2000.0f) << i;
+    EXPECT_EQ(b.total[i * sc::kHoursPerYear + 11], 400.0f) << i;
+    EXPECT_EQ(b.closed[i * sc::kHoursPerYear + 11], 1) << i;
+    EXPECT_EQ(b.total[i * sc::kHoursPerYear + 12], 2000.0f) << i;
+  }
+  EXPECT_EQ(b.total[100 * sc::kHoursPerYear + 11], 2000.0f);
+  EXPECT_EQ(b.total[100 * sc::kHoursPerYear + 12], 400.0f);
+  EXPECT_EQ(b.direct_sun, open.direct_sun);
+  sv::BlindsRule strict;
+  strict.share = 0.01;  // 2 of 100 is more than 1%
+  EXPECT_EQ(sv::with_blinds(open, closed, areas, strict).total[10], 400.0f);
+  const std::vector<sv::PointRange> beyond = {{50, 60}};
+  EXPECT_THROW(sv::with_blinds(open, closed, beyond), std::invalid_argument);
+}

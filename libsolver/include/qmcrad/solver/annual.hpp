@@ -45,7 +45,29 @@ struct AnnualIlluminance {
   /// Per hour of the year, the sky's diffuse horizontal illuminance (lx; 0 dark): what
   /// EN 17037's daylight hours are ranked by.
   std::vector<float> diffuse_horizontal;
+  /// With blinds (with_blinds): per point and hour, as total, 1 where the point's area had
+  /// them closed; empty without.
+  std::vector<std::uint8_t> closed;
 };
+
+/// IES LM-83's operable blinds: in an hour when more than share of an area's points get
+/// direct sun above level lx (with the blinds open), the area's blinds close and its points
+/// take the closed state's light.
+struct BlindsRule {
+  double level = 1000;  ///< lx of direct sun alone
+  double share = 0.02;  ///< of the area's points
+};
+/// The points of an area (a grid): [first, first + count).
+struct PointRange {
+  std::size_t first = 0, count = 0;
+};
+/// The year with blinds from the year with them open and with them closed (the same
+/// points; the closed state's scene is the open one's with its blinds drawn): each area's
+/// points take the closed year's total in the hours the rule closes its blinds, the open
+/// one's otherwise; the direct sun stays the open year's (ASE is without blinds, as LM-83
+/// defines it). Throws std::invalid_argument for years of other points or areas beyond them.
+AnnualIlluminance with_blinds(const AnnualIlluminance& open, const AnnualIlluminance& closed, std::span<const PointRange> areas,
+                              const BlindsRule& rule = {});
 
 /// The year at points: scene the unit sky's (scene::unit_sky_scene), solution its
 /// daylight-coefficient solution, weather's hours and site (the scene's up and north
@@ -76,6 +98,7 @@ struct PointMetrics {
   double ase_hours = 0;                                 ///< occupied hours whose direct sun is above the ASE level
   double udi_below = 0, udi_useful = 0, udi_above = 0;  ///< shares of the occupied hours below, in, above the band
   double mean = 0;                                      ///< mean illuminance over the occupied hours, lx
+  double closed_hours = 0;                              ///< occupied hours with the blinds closed (with_blinds)
 };
 
 /// EN 17037's daylight provision through vertical and inclined openings, by its
@@ -98,6 +121,7 @@ struct AnnualMetrics {
   double sda = 0;  ///< share of the points whose DA is at least sda_share (sDA 300/50%)
   double ase = 0;  ///< share of the points above the ASE level for more than ase_hours (ASE 1000,250h)
   double udi_below = 0, udi_useful = 0, udi_above = 0, mean = 0;  ///< the points' means
+  double closed_hours = 0;                                        ///< the points' mean occupied hours with blinds closed
 };
 
 /// The metrics of a year (every point an equal share of the area, as a grid's are).
