@@ -53,6 +53,8 @@ using qmcrad::apps::BadCommandLine;
 // The library's defaults (RenderOptions{}) are the tool's.
 const sv::RenderOptions kDefaults;
 
+constexpr unsigned kWeatherSpp = 16, kWeatherGather = 64;  // --weather's defaults
+
 struct Args {
   std::string scene, solution, camera, display, view, background = "0", points, grids, weather, schedule = "8-18", da, ase, udi;
   unsigned hour = 0;
@@ -425,7 +427,7 @@ int main(int argc, char** argv) {
                  "A year of daylight from a weather file (.epw, .wea) and a daylight-coefficient solution "
                  "(qmcrad-preprocess --daylight-coefficients), at --grids (per grid NAME-hourly.csv: lx of every hour; "
                  "NAME-annual.csv: DA300, ASE hours, UDI, mean; DA and ASE plans; grids.md) or --points (-o OUT.csv: the "
-                 "metrics per point)");
+                 "metrics per point); --spp 16 and --gather 64 unless given");
   app.add_option("--schedule", a.schedule, "--weather: the occupied hours, FROM-TO local standard time")->capture_default_str();
   app.add_option("--da", a.da, "--weather: daylight autonomy's level (lx) and sDA's share of the hours (%), default 300,50");
   app.add_option("--ase", a.ase, "--weather: ASE's level (lx) and its hours, default 1000,250");
@@ -513,6 +515,13 @@ int main(int argc, char** argv) {
       if (!given(app, "--pixel-error")) a.pixel_error = q.pixel_error;
       if (!given(app, "--gather")) a.gather = q.gather;
       if (!given(app, "--light-samples")) a.light_samples = q.light_samples;
+    }
+    // A year's coefficients at points: 16 samples and 64 gather rays a point unless told
+    // (the daylit office's year against point-in-time solves: 3.9% per point RMS at the
+    // image defaults, 1.7% at these, for 3% more time: docs/DAYLIGHT.md).
+    if (!a.weather.empty() && a.quality.empty()) {
+      if (!given(app, "--spp")) a.spp = kWeatherSpp;
+      if (!given(app, "--gather")) a.gather = kWeatherGather;
     }
     bool display_referred = false;
     for (const auto& o : a.outputs) display_referred = display_referred || im::is_display_referred(o);

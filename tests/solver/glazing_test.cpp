@@ -308,6 +308,44 @@ TEST(Glazing, TheDaylightFactorSplitsIntoTheSkysTheGroundsAndTheReflectedLight) 
   }
 }
 
+namespace {
+
+// The grey room (grey_room's walls and window, a portal when asked) lit by lights alone:
+// each diffuse cell's incoming power from a pass of paths (Owen-scrambled, seed).
+std::vector<double> lit_cells(const std::vector<sc::Light>& lights, bool portals, std::uint64_t paths, std::uint64_t seed) {
+  sc::SceneDescription d = black_room(false, true, true, portals);
+  d.materials[0].reflectance = {0.5, 0.5, 0.5};
+  d.light_sources = lights;
+  const sc::Scene s(std::move(d));
+  const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::SobolOwen, paths, 8, 2, sv::Termination::Truncated, seed);
+  std::vector<double> cells;
+  for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
+    if (s.material_of(t).diffuse()) cells.push_back(sv::incoming_power(sol, t, 0));
+  return cells;
+}
+
+// Births aimed at the portals keep the light and lower its noise: the room's total at 2^18
+// paths with portals against 2^22 without (within 1.5%), and two seeds' cell-by-cell RMS
+// difference at 2^15 paths, with portals below 0.7 of it without.
+void expect_aimed_births_help(const std::vector<sc::Light>& lights) {
+  const auto total = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
+  const auto rms = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double e = 0, r = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      e += (a[i] - b[i]) * (a[i] - b[i]);
+      r += 0.25 * (a[i] + b[i]) * (a[i] + b[i]);
+    }
+    return std::sqrt(e / r);
+  };
+  const double reference = total(lit_cells(lights, false, 1 << 22, 1)), aimed = total(lit_cells(lights, true, 1 << 18, 1));
+  const double noise_aimed = rms(lit_cells(lights, true, 1 << 15, 2), lit_cells(lights, true, 1 << 15, 3));
+  const double noise_plain = rms(lit_cells(lights, false, 1 << 15, 2), lit_cells(lights, false, 1 << 15, 3));
+  EXPECT_NEAR(aimed / reference, 1, 0.015);
+  EXPECT_LT(noise_aimed, 0.7 * noise_plain);
+}
+
+}  // namespace
+
 // The sky's particles aimed at the portals (Emitters::aimed): a grey room lit through its
 // glazed window under a uniform sky and its ground. Without portals a birth over the
 // bounding disc reaches the room through the window only rarely (most meet the outside
@@ -318,28 +356,9 @@ TEST(Glazing, TheDaylightFactorSplitsIntoTheSkysTheGroundsAndTheReflectedLight) 
 // cell by cell (1400 cells) by RMS 79% with portals, 138% without (measured; a ratio of
 // 0.57, the cells' variance about a third): below 0.7.
 TEST(Glazing, SkyParticlesAimedThroughThePortalsKeepTheRoomsLight) {
-  auto room_light = [](bool portals, std::uint64_t paths, std::uint64_t seed) {
-    const sc::Scene s = grey_room(sc::Light::SkyModel::Uniform, portals);
-    const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::SobolOwen, paths, 8, 2, sv::Termination::Truncated, seed);
-    std::vector<double> cells;
-    for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
-      if (s.material_of(t).diffuse()) cells.push_back(sv::incoming_power(sol, t, 0));
-    return cells;
-  };
-  auto total = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
-  auto rms = [](const std::vector<double>& a, const std::vector<double>& b) {
-    double e = 0, r = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      e += (a[i] - b[i]) * (a[i] - b[i]);
-      r += 0.25 * (a[i] + b[i]) * (a[i] + b[i]);
-    }
-    return std::sqrt(e / r);
-  };
-  const double reference = total(room_light(false, 1 << 22, 1)), aimed = total(room_light(true, 1 << 18, 1));
-  const double noise_aimed = rms(room_light(true, 1 << 15, 2), room_light(true, 1 << 15, 3));
-  const double noise_plain = rms(room_light(false, 1 << 15, 2), room_light(false, 1 << 15, 3));
-  EXPECT_NEAR(aimed / reference, 1, 0.015);
-  EXPECT_LT(noise_aimed, 0.7 * noise_plain);
+  sc::Light sky = qmcrad::test::sky(sc::Light::SkyModel::Uniform, 10000);
+  sky.ground = (0.2 * 10000 / pi) * sc::Color{1, 1, 1};
+  expect_aimed_births_help({sky});
 }
 
 // The sun's particles aimed at the portals too (Emitters::aimed): the grey room lit by a
@@ -351,34 +370,10 @@ TEST(Glazing, SkyParticlesAimedThroughThePortalsKeepTheRoomsLight) {
 // paths differ cell by cell by RMS 12.9% with portals, 30.1% without (measured: 0.43 of
 // it): below 0.7.
 TEST(Glazing, SunParticlesAimedThroughThePortalsKeepTheRoomsLight) {
-  auto room_light = [](bool portals, std::uint64_t paths, std::uint64_t seed) {
-    sc::SceneDescription d = black_room(false, true, true, portals);
-    d.materials[0].reflectance = {0.5, 0.5, 0.5};
-    sc::Light sun;
-    sun.kind = sc::Light::Kind::Sun;
-    sun.name = "sun";
-    sun.direction = -1.0 * sv::detail::normalized({1, 0.2, 0.6});
-    sun.irradiance = {100, 100, 100};
-    d.light_sources = {sun};
-    const sc::Scene s(std::move(d));
-    const sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::SobolOwen, paths, 8, 2, sv::Termination::Truncated, seed);
-    std::vector<double> cells;
-    for (std::uint32_t t = 0; t < s.triangle_count(); ++t)
-      if (s.material_of(t).diffuse()) cells.push_back(sv::incoming_power(sol, t, 0));
-    return cells;
-  };
-  auto total = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
-  auto rms = [](const std::vector<double>& a, const std::vector<double>& b) {
-    double e = 0, r = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      e += (a[i] - b[i]) * (a[i] - b[i]);
-      r += 0.25 * (a[i] + b[i]) * (a[i] + b[i]);
-    }
-    return std::sqrt(e / r);
-  };
-  const double reference = total(room_light(false, 1 << 22, 1)), aimed = total(room_light(true, 1 << 18, 1));
-  const double noise_aimed = rms(room_light(true, 1 << 15, 2), room_light(true, 1 << 15, 3));
-  const double noise_plain = rms(room_light(false, 1 << 15, 2), room_light(false, 1 << 15, 3));
-  EXPECT_NEAR(aimed / reference, 1, 0.015);
-  EXPECT_LT(noise_aimed, 0.7 * noise_plain);
+  sc::Light sun;
+  sun.kind = sc::Light::Kind::Sun;
+  sun.name = "sun";
+  sun.direction = -1.0 * sv::detail::normalized({1, 0.2, 0.6});
+  sun.irradiance = {100, 100, 100};
+  expect_aimed_births_help({sun});
 }

@@ -5,9 +5,10 @@
 //
 // An hour's light at a point: sum_k L_k direct_k (the sky's patches and the ground seen
 // through the panes, L_k the hour's patch luminances), plus sum_k L'_k indirect_k (what
-// the surfaces reflect: L' is L with the sun's light added, E_dn times the function of the
-// basis's sun nearest the hour's; a basis without suns takes it as a uniform patch of E_dn
-// / its solid angle in the patch that holds it), plus the sun's direct light exactly: its
+// the surfaces reflect: L' is L with the sun's light added, E_dn times the functions of
+// the corners of the hour's cell of the basis's sun-path grid, bilinearly (a basis without
+// a grid: its 4 suns nearest the hour's; without suns, a uniform patch of E_dn / its solid
+// angle in the patch that holds it), plus the sun's direct light exactly: its
 // direct normal illuminance times the point's sun fraction toward the hour's sun (a
 // shadow test through the panes over its disc).
 
