@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -110,6 +111,25 @@ TEST(Photometric, EulumdatEverySymmetry) {
   }
 }
 
+// EULUMDAT's lamp sets as real files write them, each set's six lines together (the
+// colour rendering '1A/>90' a text, as real files have it), and field by field: two
+// alternative sets of 2000 and 2400 lm, the intensities of the first, so that both read
+// as isym1.ldt's one set of 2000 lm. Absolute photometry (the number of lamps -1, the
+// flux the luminaire's): the same table, no rated lamp flux.
+TEST(Photometric, EulumdatLampSetsAreAlternativesOfTheFirstsFlux) {
+  const sc::PhotometricTable one = table("isym1.ldt");
+  for (const char* name : {"two_sets.ldt", "two_sets_by_field.ldt"}) {
+    const sc::PhotometricTable t = table(name);
+    EXPECT_EQ(t.rated_lumens, 2000) << name;
+    EXPECT_EQ(t.lamp_set_lumens, (std::vector<double>{2000, 2400})) << name;
+    EXPECT_LT(largest_difference(t, one), 1e-9) << name;
+    EXPECT_NEAR(t.flux / one.flux, 1, 1e-12) << name;
+  }
+  const sc::PhotometricTable a = table("absolute.ldt");
+  EXPECT_EQ(a.rated_lumens, 0);
+  EXPECT_LT(largest_difference(a, one), 1e-9);
+}
+
 // The flux is the interpolated table's exact integral: 2 pi (2 a - b pi) for the one-plane
 // table a - b gamma (a = 1000 cd, b = 720 / pi cd per radian), linear in gamma and so
 // interpolated exactly; and for the full shape, a fine midpoint sum of the interpolation.
@@ -155,6 +175,7 @@ TEST(Photometric, BrokenFilesAreRefusedWithFileAndLine) {
   refused("isym_contradiction.ldt", Kind::Invalid,
           {"isym_contradiction.ldt:58:", "Isym 2", "contradicts its C-planes", "0 to 170"});
   refused("negative.ldt", Kind::Invalid, {"negative.ldt:", "intensity -1 cd/klm at C 0, gamma 0 is negative"});
+  refused("lamp_sets.ldt", Kind::Invalid, {"lamp_sets.ldt:35:", "lamp set 2's luminous flux", "bright"});
   refused("nowhere.ies", Kind::Unreadable, {"nowhere.ies"});
   EXPECT_THROW(sc::read_photometric(fixture("cube.obj")), sc::SceneError);  // neither .ies nor .ldt
 }

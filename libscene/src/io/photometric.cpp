@@ -261,6 +261,53 @@ std::size_t ldt_count(const std::vector<detail::Line>& lines, std::size_t k, con
   return static_cast<std::size_t>(v);
 }
 
+// The lamp sets (lines 26a-26f, from index 26): each set's number of lamps (negative for
+// absolute photometry), type, total flux (lm; with absolute photometry the luminaire's),
+// colour, colour rendering and wattage. Real files write each set's six lines together,
+// then the next set's; a few writers go field by field (every set's number, then every
+// type, ...). One set reads the same either way; with more, the layout is the one in
+// which each set's number is a whole number, its flux a positive number and its wattage a
+// number, set by set tried first, and a file that fits neither is refused naming what the
+// set-by-set layout found on its line. The sets are alternative equipment of one luminaire
+// (a street light's lamp at its initial and its maintained output, say), not lamps burning
+// together: the intensities (cd/klm) are of the first set's flux, as lighting programs
+// take a file's light by default.
+struct LampSets {
+  std::vector<double> flux;  // each set's, lm
+  bool absolute = false;     // the first set's number of lamps is negative
+};
+
+LampSets ldt_lamp_sets(const std::vector<detail::Line>& lines, std::size_t sets, const std::string& path) {
+  const auto read = [&](bool by_set) {
+    // Field f (0 the number ... 5 the wattage) of set s.
+    const auto at = [&](std::size_t s, std::size_t f) { return 26 + (by_set ? 6 * s + f : f * sets + s); };
+    LampSets out;
+    for (std::size_t s = 0; s < sets; ++s) {
+      const std::string set = "lamp set " + std::to_string(s + 1) + "'s ";
+      const double n = ldt_number(lines, at(s, 0), path, set + "number of lamps");
+      if (n != std::floor(n) || n == 0)
+        throw invalid({path, lines[at(s, 0)].number}, set + "number of lamps " + Numbers::format(n) +
+                                                          " must be a whole number, not 0 (negative: absolute photometry)");
+      const double f = ldt_number(lines, at(s, 2), path, set + "luminous flux");
+      if (!(f > 0)) throw invalid({path, lines[at(s, 2)].number}, set + "flux " + Numbers::format(f) + " lm must be positive");
+      ldt_number(lines, at(s, 5), path, set + "wattage");
+      if (s == 0) out.absolute = n < 0;
+      out.flux.push_back(f);
+    }
+    return out;
+  };
+  try {
+    return read(true);
+  } catch (const SceneError&) {
+    if (sets == 1) throw;
+    try {
+      return read(false);
+    } catch (const SceneError&) {
+    }
+    throw;  // the set-by-set layout's reason: the one real files use
+  }
+}
+
 PhotometricTable parse_ldt(const std::string& path, const std::string& content) {
   const std::string_view text = detail::require_text(content, path, "EULUMDAT");
   const std::vector<detail::Line> lines = detail::split_lines(text);
@@ -273,15 +320,8 @@ PhotometricTable parse_ldt(const std::string& path, const std::string& content) 
   if (!(conversion > 0))
     throw invalid({path, lines[23].number}, "the conversion factor " + Numbers::format(conversion) + " must be positive");
   const std::size_t sets = ldt_count(lines, 25, path, "the number of lamp sets", 1, 20);
-  double flux = 0;
-  for (std::size_t s = 0; s < sets; ++s) {
-    const std::size_t at = 26 + 2 * sets + s;  // after the sets' numbers and types: their fluxes
-    const double f = ldt_number(lines, at, path, "lamp set " + std::to_string(s + 1) + "'s luminous flux");
-    if (!(f > 0))
-      throw invalid({path, lines[at].number},
-                    "lamp set " + std::to_string(s + 1) + "'s flux " + Numbers::format(f) + " lm must be positive");
-    flux += f;
-  }
+  const LampSets lamps = ldt_lamp_sets(lines, sets, path);
+  const double flux = lamps.flux.front();
   std::size_t k = 26 + 6 * sets + 10;  // the C angles
   std::vector<double> c(mc), gamma(ng);
   for (std::size_t i = 0; i < mc; ++i) c[i] = ldt_number(lines, k + i, path, "C angle " + std::to_string(i + 1));
@@ -337,7 +377,8 @@ PhotometricTable parse_ldt(const std::string& path, const std::string& content) 
       return m > 90 ? 180 - m : m;
     };
   PhotometricTable t = unfold(isym == 0 ? close_circle(g) : g, gamma, fold);
-  t.rated_lumens = flux;
+  t.rated_lumens = lamps.absolute ? 0 : flux;
+  t.lamp_set_lumens = lamps.flux;
   finish(t, path, "EULUMDAT");
   return t;
 }

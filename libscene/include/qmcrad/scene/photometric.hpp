@@ -24,6 +24,8 @@ struct PhotometricTable {
   std::vector<double> candela;  ///< c.size() x gamma.size(): candela[i * gamma.size() + j] at (c[i], gamma[j]), >= 0
   /// The lamps' flux the file names (lm; relative photometry), 0 for absolute photometry.
   double rated_lumens = 0;
+  /// EULUMDAT: each lamp set's flux (lm), alternatives of which the first is the table's.
+  std::vector<double> lamp_set_lumens;
   /// The interpolated table's integral over the sphere (lm): table_flux().
   double flux = 0;
 
@@ -44,7 +46,9 @@ double table_flux(const PhotometricTable& table);
 /// or is truncated, Invalid when its values contradict one another.
 PhotometricTable read_ies(const std::string& path);
 /// Reads a EULUMDAT file: every symmetry Isym 0-4, intensities in cd/klm times the first
-/// lamp set's flux (the sets' total) over 1000 and the conversion factor.
+/// lamp set's flux over 1000 and the conversion factor (the sets are alternatives; each
+/// set's six lines together, or field by field: photometric.cpp's ldt_lamp_sets), absolute
+/// photometry (a negative number of lamps: the flux the luminaire's) as relative.
 PhotometricTable read_ldt(const std::string& path);
 /// read_ies or read_ldt by the extension (.ies, .ldt; any case); anything else is refused.
 PhotometricTable read_photometric(const std::string& path);
