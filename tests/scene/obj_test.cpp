@@ -118,6 +118,14 @@ TEST(Obj, UsableProblemsAreWarnings) {
   EXPECT_TRUE(has_warning(missing_mtl.warnings, "missing_mtl.obj:1: material library 'nowhere.mtl' cannot be read"))
       << all(missing_mtl.warnings);
   EXPECT_EQ(missing_mtl.scene.material_of(0).reflectance, sc::default_material().reflectance);
+  // A library named by a path that is not there, its file's name beside the OBJ: read,
+  // with a warning that says so.
+  const auto elsewhere = sc::load_scene(fixture("mtllib_elsewhere.obj"));
+  EXPECT_TRUE(has_warning(elsewhere.warnings,
+                          "mtllib_elsewhere.obj:2: material library 'scenes/check.mtl' is not there; read "
+                          "'check.mtl' beside the OBJ instead"))
+      << all(elsewhere.warnings);
+  EXPECT_GT(elsewhere.scene.material_of(0).emission.r, 0);  // check.mtl's light
   const auto missing_material = sc::load_scene(fixture("missing_material.obj"));
   EXPECT_TRUE(
       has_warning(missing_material.warnings,

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
@@ -180,6 +181,16 @@ class ObjReader {
         detail::read_mtl(file, mtl_, mesh_.warnings);
       } catch (const SceneError& e) {
         if (e.kind() == SceneError::Kind::Invalid) throw;
+        // A path the exporter wrote from elsewhere ("scenes/box.mtl" beside an OBJ that
+        // has box.mtl next to it): the file's own name beside the OBJ, as viewers try.
+        const std::string name = std::filesystem::path(std::string(tok_[k])).filename().string();
+        const std::string beside = detail::join_path(dir, name);
+        if (!name.empty() && beside != file && std::filesystem::is_regular_file(beside)) {
+          detail::read_mtl(beside, mtl_, mesh_.warnings);
+          mesh_.warnings.push_back({where, "material library '" + std::string(tok_[k]) + "' is not there; read '" + name +
+                                               "' beside the OBJ instead"});
+          continue;
+        }
         mesh_.warnings.push_back({where, "material library '" + std::string(tok_[k]) + "' cannot be read (" + e.what() +
                                              "); its materials get the default"});
       }
