@@ -130,6 +130,23 @@ TEST(Photometric, EulumdatLampSetsAreAlternativesOfTheFirstsFlux) {
   EXPECT_LT(largest_difference(a, one), 1e-9);
 }
 
+// IES tilt data, in the file (TILT=INCLUDE) and in a tilt file beside it (TILT=lamp.tlt):
+// the lamp's output 1, 0.9, 0.8 at 0, 45, 90 degrees, linear between, its ends beyond; the
+// table itself the one without tilt data.
+TEST(Photometric, IesTiltDataIsReadFromTheFileOrBesideIt) {
+  const sc::PhotometricTable plain = table("one.ies");
+  EXPECT_EQ(plain.tilt_factor(30), 1);
+  for (const char* name : {"tilt_include.ies", "tilt_file.ies"}) {
+    const sc::PhotometricTable t = table(name);
+    EXPECT_EQ(t.tilt_angles, (std::vector<double>{0, 45, 90})) << name;
+    EXPECT_DOUBLE_EQ(t.tilt_factor(0), 1) << name;
+    EXPECT_DOUBLE_EQ(t.tilt_factor(22.5), 0.95) << name;
+    EXPECT_DOUBLE_EQ(t.tilt_factor(67.5), 0.85) << name;
+    EXPECT_DOUBLE_EQ(t.tilt_factor(120), 0.8) << name;
+    EXPECT_LT(largest_difference(t, plain), 1e-12) << name;
+  }
+}
+
 // The flux is the interpolated table's exact integral: 2 pi (2 a - b pi) for the one-plane
 // table a - b gamma (a = 1000 cd, b = 720 / pi cd per radian), linear in gamma and so
 // interpolated exactly; and for the full shape, a fine midpoint sum of the interpolation.
@@ -166,8 +183,8 @@ TEST(Photometric, BrokenFilesAreRefusedWithFileAndLine) {
           {"truncated.ies:10:", "truncated: the counts promise 9 vertical and 1 horizontal", "the file holds 16"});
   refused("extra_values.ies", Kind::Invalid, {"extra_values.ies:10:", "3 value(s) after the 1 x 9 candela table"});
   refused("negative.ies", Kind::Invalid, {"negative.ies:9:", "candela -5 at horizontal 0, vertical 45 is negative"});
-  refused("tilt_include.ies", Kind::Invalid, {"tilt_include.ies:4:", "TILT=INCLUDE"});
-  refused("tilt_file.ies", Kind::Invalid, {"tilt_file.ies:4:", "TILT=lamp.tlt"});
+  refused("tilt_angles.ies", Kind::Invalid, {"tilt_angles.ies:7:", "tilt angles are not ascending"});
+  refused("tilt_file.ies", Kind::Unreadable, {"tilt_file.ies:4:", "TILT=nowhere.tlt", "does not exist"});
   refused("type_b.ies", Kind::Invalid, {"type_b.ies:5:", "photometric type B"});
   refused("bad_symmetry.ies", Kind::Invalid, {"bad_symmetry.ies:8:", "horizontal angles from 0 to 45"});
   refused("descending.ies", Kind::Invalid, {"descending.ies:7:", "vertical angles are not ascending"});

@@ -174,6 +174,17 @@ TEST(SceneFile, LuminairesFromPhotometricFiles) {
   expect_error("lights/broken_ies.toml", Kind::Invalid, {"negative.ies:9:", "candela -5"});
 }
 
+// IES tilt data applied by each luminaire's tilt from straight down: 1, 0.9 and 0.8 of
+// its candela hung down, at 45 degrees and on its side.
+TEST(SceneFile, ALuminairesTiltScalesItsLampsOutput) {
+  const sc::Scene s = sc::load_scene(fixture("lights/tilted.toml")).scene;
+  ASSERT_EQ(s.light_sources().size(), 3u);
+  const double down = sc::luma(s.light_sources()[0].intensity);
+  EXPECT_NEAR(down * sc::kLuminousEfficacy, 1, 1e-12);
+  EXPECT_NEAR(sc::luma(s.light_sources()[1].intensity) / down, 0.9, 1e-12);
+  EXPECT_NEAR(sc::luma(s.light_sources()[2].intensity) / down, 0.8, 1e-12);
+}
+
 TEST(SceneFile, ASkyOfItsHorizontalIlluminance) {
   const auto loaded = sc::load_scene(fixture("lights/sky.toml"));
   ASSERT_EQ(loaded.scene.light_sources().size(), 1u);

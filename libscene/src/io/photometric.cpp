@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <numbers>
 #include <string_view>
@@ -181,13 +182,37 @@ PhotometricTable parse_ies(const std::string& path, const std::string& content) 
   tilt.erase(0, tilt.find_first_not_of(" \t"));
   while (!tilt.empty() && std::isspace(static_cast<unsigned char>(tilt.back()))) tilt.pop_back();
   const Location tilt_at{path, lines[k].number};
-  if (tilt == "INCLUDE" || detail::lower(tilt) == "include")
-    throw invalid(tilt_at,
-                  "TILT=INCLUDE: a lamp output that changes with the luminaire's tilt is not applied; give the "
-                  "file as measured (TILT=NONE)");
-  if (detail::lower(tilt) != "none")
-    throw invalid(tilt_at, "TILT=" + tilt + ": tilt data in another file is not read; give the file with TILT=NONE");
   Numbers n(numbers_of(lines, k + 1, path), path, lines.back().number);
+  // Tilt data (LM-63's lamp output by the luminaire's tilt): in the file after its TILT
+  // line (INCLUDE), or in a file of its own beside it (TILT=name), else none.
+  std::vector<double> tilt_angles, tilt_factors;
+  const auto read_tilt = [&](Numbers& tn) {
+    (void)tn.count("the lamp-to-luminaire geometry", 1, 3);
+    const std::size_t pairs = tn.count("the number of tilt angles", 1, 1000);
+    if (tn.left() < 2 * pairs)
+      throw unreadable(tn.where(), "truncated: " + std::to_string(pairs) + " tilt angles and their factors promised, " +
+                                       std::to_string(tn.left()) + " values left");
+    for (std::size_t i = 0; i < pairs; ++i) tilt_angles.push_back(tn.next("the tilt angles"));
+    check_angles(tilt_angles, 0, 180, "tilt angles", tn.where());
+    for (std::size_t i = 0; i < pairs; ++i) {
+      tilt_factors.push_back(tn.next("the tilt multiplying factors"));
+      if (!(tilt_factors.back() >= 0))
+        throw invalid(tn.where(), "tilt factor " + Numbers::format(tilt_factors.back()) + " at " +
+                                      Numbers::format(tilt_angles[i]) + " degrees is negative");
+    }
+  };
+  if (detail::lower(tilt) == "include") {
+    read_tilt(n);
+  } else if (detail::lower(tilt) != "none") {
+    const std::string file = tilt[0] == '/' ? tilt : detail::join_path(detail::directory_of(path), tilt);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+      throw unreadable(tilt_at, "TILT=" + tilt + ": the tilt file '" + file + "' does not exist or is not a file");
+    const std::string content_of_tilt = detail::read_file(file);
+    const std::vector<detail::Line> tilt_lines = detail::split_lines(content_of_tilt);
+    Numbers tn(numbers_of(tilt_lines, 0, file), file, tilt_lines.empty() ? 0 : tilt_lines.back().number);
+    read_tilt(tn);
+  }
   // The first two numeric lines.
   const double lamps = n.next("the number of lamps");
   const double lumens = n.next("the lumens per lamp");
@@ -236,6 +261,8 @@ PhotometricTable parse_ies(const std::string& path, const std::string& content) 
   const bool full = c.front() <= kSameAngle && c.back() > 180 + kSameAngle;
   PhotometricTable t = unfold(full ? close_circle(g) : g, gamma, fold);
   t.rated_lumens = lumens > 0 ? lamps * lumens : 0;  // -1: absolute photometry
+  t.tilt_angles = std::move(tilt_angles);
+  t.tilt_factors = std::move(tilt_factors);
   finish(t, path, format);
   return t;
 }
@@ -420,6 +447,16 @@ double table_flux(const PhotometricTable& t) {
     }
   }
   return sum;
+}
+
+double PhotometricTable::tilt_factor(double tilt_deg) const {
+  if (tilt_angles.empty()) return 1;
+  if (tilt_deg <= tilt_angles.front()) return tilt_factors.front();
+  if (tilt_deg >= tilt_angles.back()) return tilt_factors.back();
+  const std::size_t i =
+      static_cast<std::size_t>(std::upper_bound(tilt_angles.begin(), tilt_angles.end(), tilt_deg) - tilt_angles.begin()) - 1;
+  const double f = (tilt_deg - tilt_angles[i]) / (tilt_angles[i + 1] - tilt_angles[i]);
+  return tilt_factors[i] + f * (tilt_factors[i + 1] - tilt_factors[i]);
 }
 
 PhotometricTable read_ies(const std::string& path) { return parse_ies(path, detail::read_file(path)); }

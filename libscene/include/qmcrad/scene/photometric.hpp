@@ -29,6 +29,13 @@ struct PhotometricTable {
   /// The interpolated table's integral over the sphere (lm): table_flux().
   double flux = 0;
 
+  /// IES tilt data (TILT=INCLUDE, or a tilt file): the lamp output's multiplying factor by
+  /// the luminaire's tilt from its measured position (degrees, ascending); empty: none.
+  std::vector<double> tilt_angles, tilt_factors;
+  /// The factor at a tilt (degrees), linear between the file's angles, its ends beyond
+  /// them; 1 without tilt data.
+  double tilt_factor(double tilt_deg) const;
+
   /// Candela towards (C, gamma) in degrees (C in any turn; 0 outside the gamma range).
   double candela_at(double c_deg, double gamma_deg) const;
 };
@@ -38,7 +45,8 @@ struct PhotometricTable {
 /// (p + q gamma) sin(gamma) has a closed form.
 double table_flux(const PhotometricTable& table);
 
-/// Reads an IES LM-63 file: TILT=NONE (TILT=INCLUDE and a TILT file are refused by name),
+/// Reads an IES LM-63 file: TILT=NONE, TILT=INCLUDE or TILT=FILE (its tilt data, a file
+/// beside it: tilt_angles, tilt_factors),
 /// type C photometry (B and A refused by name), every horizontal symmetry (0; 0-90;
 /// 0-180; 90-270; 0-360), vertical angles within 0-180; candela times the multiplier and
 /// the ballast factor (and, before LM-63-2002, the ballast-lamp photometric factor).

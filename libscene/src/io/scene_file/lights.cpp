@@ -2,6 +2,7 @@
 // photometric luminaires, in the file's units (cd, lm, lx) converted to W through the
 // colour's Y at 179 lm/W (docs/PHOTOMETRY.md).
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -102,7 +103,7 @@ void read_goniometric(const LightTable& lt, Light& l, std::map<std::string, std:
 // lx), converted to W through the colour's Y at 179 lm/W (docs/PHOTOMETRY.md). A light
 // with ies is goniometric.
 Light read_light(const toml::table& t, std::size_t k, const std::string& path, Diagnostics& warnings,
-                 std::map<std::string, std::shared_ptr<const PhotometricTable>>& files) {
+                 std::map<std::string, std::shared_ptr<const PhotometricTable>>& files, const Vec3& up) {
   warn_unknown(t,
                {"type", "name", "position", "direction", "intensity", "lumens", "illuminance", "color", "inner_cone",
                 "outer_cone", "ies", "c0"},
@@ -156,6 +157,12 @@ Light read_light(const toml::table& t, std::size_t k, const std::string& path, D
   }
   if (const std::optional<double> lm = strength(t, "lumens", path, lt.who); lm && l.kind != Light::Kind::Directional)
     l.intensity = (*lm / (kLuminousEfficacy * intensity_solid_angle(l))) * lt.hue;
+  // IES tilt data: the lamp's output at the luminaire's tilt, its nadir's angle from
+  // straight down (the [site]'s up, or +y), as measured at tilt 0.
+  if (l.table && !l.table->tilt_angles.empty()) {
+    const double tilt = std::acos(std::clamp(-dot(l.direction, up) / length(up), -1.0, 1.0)) * 180 / std::numbers::pi;
+    l.intensity = l.table->tilt_factor(tilt) * l.intensity;
+  }
   return l;
 }
 
@@ -172,7 +179,8 @@ void read_lights(const toml::table& root, const std::string& path, Diagnostics& 
   for (const Light& l : scene.light_sources) names.insert(l.name);
   std::map<std::string, std::shared_ptr<const PhotometricTable>> files;
   for (const toml::node& node : *list) {
-    Light l = read_light(table(node, path, "[[lights]]"), scene.light_sources.size(), path, warnings, files);
+    Light l = read_light(table(node, path, "[[lights]]"), scene.light_sources.size(), path, warnings, files,
+                         scene.site ? scene.site->up : Site{}.up);
     if (!names.insert(l.name).second) throw invalid(at(path, node), "a second light named '" + l.name + "'");
     scene.light_sources.push_back(std::move(l));
   }
