@@ -158,6 +158,40 @@ std::function<double(double)> ies_fold(double first, double last, const Location
                            ": type C files run 0 (one plane), 0-90, 0-180, 90-270 or 0 to more than 180");
 }
 
+// Tilt data (LM-63's lamp output by the luminaire's tilt) of a TILT= value: in the file
+// after its TILT line (INCLUDE: n reads on from there), or in a file of its own beside it
+// (TILT=name), else none.
+void ies_tilt(const std::string& tilt, Numbers& n, const Location& tilt_at, const std::string& path,
+              std::vector<double>& tilt_angles, std::vector<double>& tilt_factors) {
+  const auto read_tilt = [&](Numbers& tn) {
+    (void)tn.count("the lamp-to-luminaire geometry", 1, 3);
+    const std::size_t pairs = tn.count("the number of tilt angles", 1, 1000);
+    if (tn.left() < 2 * pairs)
+      throw unreadable(tn.where(), "truncated: " + std::to_string(pairs) + " tilt angles and their factors promised, " +
+                                       std::to_string(tn.left()) + " values left");
+    for (std::size_t i = 0; i < pairs; ++i) tilt_angles.push_back(tn.next("the tilt angles"));
+    check_angles(tilt_angles, 0, 180, "tilt angles", tn.where());
+    for (std::size_t i = 0; i < pairs; ++i) {
+      tilt_factors.push_back(tn.next("the tilt multiplying factors"));
+      if (!(tilt_factors.back() >= 0))
+        throw invalid(tn.where(), "tilt factor " + Numbers::format(tilt_factors.back()) + " at " +
+                                      Numbers::format(tilt_angles[i]) + " degrees is negative");
+    }
+  };
+  if (detail::lower(tilt) == "include") {
+    read_tilt(n);
+  } else if (detail::lower(tilt) != "none") {
+    const std::string file = tilt[0] == '/' ? tilt : detail::join_path(detail::directory_of(path), tilt);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+      throw unreadable(tilt_at, "TILT=" + tilt + ": the tilt file '" + file + "' does not exist or is not a file");
+    const std::string content = detail::read_file(file);
+    const std::vector<detail::Line> lines = detail::split_lines(content);
+    Numbers tn(numbers_of(lines, 0, file), file, lines.empty() ? 0 : lines.back().number);
+    read_tilt(tn);
+  }
+}
+
 PhotometricTable parse_ies(const std::string& path, const std::string& content) {
   const std::string_view text = detail::require_text(content, path, "IES");
   const std::vector<detail::Line> lines = detail::split_lines(text);
@@ -183,36 +217,8 @@ PhotometricTable parse_ies(const std::string& path, const std::string& content) 
   while (!tilt.empty() && std::isspace(static_cast<unsigned char>(tilt.back()))) tilt.pop_back();
   const Location tilt_at{path, lines[k].number};
   Numbers n(numbers_of(lines, k + 1, path), path, lines.back().number);
-  // Tilt data (LM-63's lamp output by the luminaire's tilt): in the file after its TILT
-  // line (INCLUDE), or in a file of its own beside it (TILT=name), else none.
   std::vector<double> tilt_angles, tilt_factors;
-  const auto read_tilt = [&](Numbers& tn) {
-    (void)tn.count("the lamp-to-luminaire geometry", 1, 3);
-    const std::size_t pairs = tn.count("the number of tilt angles", 1, 1000);
-    if (tn.left() < 2 * pairs)
-      throw unreadable(tn.where(), "truncated: " + std::to_string(pairs) + " tilt angles and their factors promised, " +
-                                       std::to_string(tn.left()) + " values left");
-    for (std::size_t i = 0; i < pairs; ++i) tilt_angles.push_back(tn.next("the tilt angles"));
-    check_angles(tilt_angles, 0, 180, "tilt angles", tn.where());
-    for (std::size_t i = 0; i < pairs; ++i) {
-      tilt_factors.push_back(tn.next("the tilt multiplying factors"));
-      if (!(tilt_factors.back() >= 0))
-        throw invalid(tn.where(), "tilt factor " + Numbers::format(tilt_factors.back()) + " at " +
-                                      Numbers::format(tilt_angles[i]) + " degrees is negative");
-    }
-  };
-  if (detail::lower(tilt) == "include") {
-    read_tilt(n);
-  } else if (detail::lower(tilt) != "none") {
-    const std::string file = tilt[0] == '/' ? tilt : detail::join_path(detail::directory_of(path), tilt);
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-      throw unreadable(tilt_at, "TILT=" + tilt + ": the tilt file '" + file + "' does not exist or is not a file");
-    const std::string content_of_tilt = detail::read_file(file);
-    const std::vector<detail::Line> tilt_lines = detail::split_lines(content_of_tilt);
-    Numbers tn(numbers_of(tilt_lines, 0, file), file, tilt_lines.empty() ? 0 : tilt_lines.back().number);
-    read_tilt(tn);
-  }
+  ies_tilt(tilt, n, tilt_at, path, tilt_angles, tilt_factors);
   // The first two numeric lines.
   const double lamps = n.next("the number of lamps");
   const double lumens = n.next("the lumens per lamp");
