@@ -18,35 +18,17 @@ namespace {
 
 using scene::kHoursPerYear;
 
-// The basis's suns that stand for an hour's sun (alt, az in degrees; w its direction),
-// and their weights (summing to 1): the corners of its cell of the basis's sun-path grid,
-// bilinearly (those below the horizon left out, the others' weights scaled up to 1); for
-// a basis without a grid, the kNear nearest by angle, each in inverse proportion to its
-// squared angle from w (w's own position, within 1e-6 radians, alone). Empty where none
-// stands for it.
-constexpr std::size_t kNear = 4;
-std::vector<std::pair<std::size_t, double>> sun_weights(const SkyBasis& basis, double alt, double az, const scene::Vec3& w) {
+// The basis's suns that stand for an hour's sun (alt, az in degrees), and their weights
+// (summing to 1): the corners of its cell of the basis's sun-path grid, bilinearly (those
+// below the horizon left out, the others' weights scaled up to 1). Empty where none does.
+std::vector<std::pair<std::size_t, double>> sun_weights(const SkyBasis& basis, double alt, double az) {
   std::vector<std::pair<std::size_t, double>> out;
   double sum = 0;
-  if (basis.sun_grid.size() > 0) {
-    for (const auto& [node, weight] : basis.sun_grid.weights(alt, az))
-      if (weight > 0 && basis.sun_nodes[node] >= 0) {
-        out.push_back({static_cast<std::size_t>(basis.sun_nodes[node]), weight});
-        sum += weight;
-      }
-  } else {
-    std::vector<std::pair<double, std::size_t>> by_angle;
-    for (std::size_t j = 0; j < basis.suns.size(); ++j)
-      by_angle.push_back({std::acos(std::clamp(scene::dot(basis.suns[j], w), -1.0, 1.0)), j});
-    const std::size_t n = std::min(kNear, by_angle.size());
-    std::partial_sort(by_angle.begin(), by_angle.begin() + static_cast<std::ptrdiff_t>(n), by_angle.end());
-    if (n > 0 && by_angle[0].first < 1e-6) return {{by_angle[0].second, 1.0}};
-    for (std::size_t k = 0; k < n; ++k) {
-      const double weight = 1 / (by_angle[k].first * by_angle[k].first);
-      out.push_back({by_angle[k].second, weight});
+  for (const auto& [node, weight] : basis.sun_grid.weights(alt, az))
+    if (weight > 0 && basis.sun_nodes[node] >= 0) {
+      out.push_back({static_cast<std::size_t>(basis.sun_nodes[node]), weight});
       sum += weight;
     }
-  }
   for (auto& [j, weight] : out) weight /= sum;
   return out;
 }
@@ -59,6 +41,8 @@ AnnualIlluminance annual_illuminance(const scene::Scene& s, const scene::RayCast
   if (!solution.basis) throw std::invalid_argument("a year of daylight needs a daylight-coefficient solution (a sky basis)");
   if (weather.hours.size() != kHoursPerYear) throw std::invalid_argument("a weather file of a year of hours");
   const SkyBasis& basis = *solution.basis;
+  if (!basis.suns.empty() && basis.sun_nodes.size() != basis.sun_grid.size())
+    throw std::invalid_argument("a sky basis's suns must lie on its sun-path grid (daylight_basis)");
   // The weather's place and time zone in the scene's frame.
   scene::Site site = weather.site;
   site.up = basis.site.up;
@@ -106,7 +90,7 @@ AnnualIlluminance annual_illuminance(const scene::Scene& s, const scene::RayCast
       sun_light.clear();
       const double e_dn = sun_of[h] != SIZE_MAX ? hour.direct_normal_illuminance : 0.0;
       if (sun_of[h] != SIZE_MAX)
-        for (const auto& [j, weight] : sun_weights(basis, hour.altitude_deg, hour.azimuth_deg, suns[sun_of[h]]))
+        for (const auto& [j, weight] : sun_weights(basis, hour.altitude_deg, hour.azimuth_deg))
           sun_light.push_back({basis.sun_function(j), weight * e_dn / basis.sun_illuminance});  // its functions' light
       if (sun_of[h] != SIZE_MAX && sun_light.empty()) {
         const int p = basis.patches.patch_of(hour.altitude_deg, hour.azimuth_deg);

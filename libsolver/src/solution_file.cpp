@@ -226,8 +226,9 @@ void read_basis(Reader& r, Solution& s, const std::string& path) {
   const auto latitude = r.get<double>();
   const auto bad = [&] { return SolutionError(path + ": inconsistent sizes in the solution file (its sky basis)"); };
   if (static_cast<std::uint64_t>(rows) * columns > r.left() / 4) throw bad();
+  if ((rows == 0) != (columns == 0) || (suns > 0 && rows == 0)) throw bad();  // suns lie on a grid
   SkyBasis b;
-  if (rows != 0 || columns != 0) {
+  if (rows != 0) {
     try {
       b.sun_grid = scene::SunPathGrid(static_cast<int>(rows), static_cast<int>(columns), latitude);
     } catch (const std::invalid_argument& e) {

@@ -7,8 +7,8 @@
 // through the panes, L_k the hour's patch luminances), plus sum_k L'_k indirect_k (what
 // the surfaces reflect: L' is L with the sun's light added, E_dn times the functions of
 // the corners of the hour's cell of the basis's sun-path grid, bilinearly (a basis without
-// a grid: its 4 suns nearest the hour's; without suns, a uniform patch of E_dn / its solid
-// angle in the patch that holds it), plus the sun's direct light exactly: its
+// suns: a uniform patch of E_dn / its solid angle in the patch that holds it), plus the
+// sun's direct light exactly: its
 // direct normal illuminance times the point's sun fraction toward the hour's sun (a
 // shadow test through the panes over its disc).
 
@@ -72,8 +72,8 @@ AnnualIlluminance with_blinds(const AnnualIlluminance& open, const AnnualIllumin
 
 /// The year at points: scene the unit sky's (scene::unit_sky_scene), solution its
 /// daylight-coefficient solution, weather's hours and site (the scene's up and north
-/// placing them). Throws std::invalid_argument for a solution without a basis, or one of
-/// another scene.
+/// placing them). Throws std::invalid_argument for a solution without a basis, one whose
+/// suns are not on a sun-path grid, or one of another scene.
 AnnualIlluminance annual_illuminance(const scene::Scene& scene, const scene::RayCaster& caster, const Solution& solution,
                                      std::span<const IrradiancePoint> points, const scene::Weather& weather,
                                      const AnnualOptions& options);

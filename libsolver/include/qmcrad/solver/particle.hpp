@@ -121,8 +121,7 @@ struct SkyBasis {
   scene::Site site;
   std::vector<scene::Vec3> suns;  ///< unit directions towards the suns' positions, in the scene
   /// Where the suns lie on the year's sun path (daylight_basis's): per grid node the sun's
-  /// index in suns, or -1 for a node below the horizon. Without a grid (size 0), an hour's
-  /// sun is made of the 4 suns nearest it by angle.
+  /// index in suns, or -1 for a node below the horizon (a basis with suns needs them).
   scene::SunPathGrid sun_grid;
   std::vector<std::int32_t> sun_nodes;
   /// The suns' direct normal illuminance in the scene (lx): their functions are of that
