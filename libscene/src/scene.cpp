@@ -162,6 +162,21 @@ double spot_falloff(const Light& spot, double cos_t) {
   return ramp * ramp;
 }
 
+PolarFrame photometric_frame(const Light& l) {
+  const Vec3 d = l.direction, x0 = l.c0, x90 = cross(-1.0 * d, x0);
+  const auto system = l.table ? l.table->system : PhotometricTable::System::C;
+  switch (system) {
+    case PhotometricTable::System::B: return {-1.0 * x90, -1.0 * x0, d};
+    case PhotometricTable::System::A: return {-1.0 * x0, x90, d};
+    case PhotometricTable::System::C: break;
+  }
+  return {d, x0, x90};
+}
+
+Vec3 measured_down(const Light& l) {
+  return l.table && l.table->system != PhotometricTable::System::C ? -1.0 * l.c0 : l.direction;
+}
+
 double intensity_solid_angle(const Light& light) {
   switch (light.kind) {
     case Light::Kind::Point: return 4 * std::numbers::pi;
@@ -441,6 +456,7 @@ std::uint64_t Scene::fingerprint() const {
       h.add(l.c0.x);
       h.add(l.c0.y);
       h.add(l.c0.z);
+      h.add(static_cast<std::uint64_t>(l.table->system));
       for (const double a : l.table->c) h.add(a);
       for (const double a : l.table->gamma) h.add(a);
       for (const double v : l.table->candela) h.add(v);

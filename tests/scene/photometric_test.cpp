@@ -84,6 +84,42 @@ TEST(Photometric, OutsideTheVerticalRangeNothingIsSent) {
   }
 }
 
+// Types B and A: the fixtures hold f(H, V) = 1000 + 4 H + 2 V + 0.03 H V, bilinear in the
+// file's angles and so interpolated exactly anywhere (1e-9: the files print six decimals
+// of whole-ish numbers, exact here), the laterally symmetric ones f(|H|, V) over H 0-90.
+// The flux is the integral of I cos(latitude) over both angles: 2 pi 1000 (the odd terms
+// vanish), and for f(|H|, V) pi (2000 + 8 (180 / pi) (pi / 2 - 1)) (type B, latitude H) or
+// 2000 pi + 4 (180 / pi) (pi^2 / 4) 2 = 2360 pi (type A, latitude V). A table whose vertical
+// angles run 0-90 sends nothing below the aim's horizontal plane (flux: the same integral
+// over V 0-90).
+TEST(Photometric, TypesBAndAAreReadInTheirOwnAngles) {
+  const double pi = std::numbers::pi;
+  const auto f = [](double h, double v) { return 1000 + 4 * h + 2 * v + 0.03 * h * v; };
+  for (const char* name : {"type_b", "type_a"}) {
+    const std::string n = name;
+    const sc::PhotometricTable t = table(n + ".ies"), sym = table(n + "_symmetric.ies");
+    const auto system = n == "type_b" ? sc::PhotometricTable::System::B : sc::PhotometricTable::System::A;
+    EXPECT_EQ(t.system, system);
+    EXPECT_EQ(sym.system, system);
+    for (double h = -90; h <= 90; h += 6.7)
+      for (double v = -90; v <= 90; v += 8.3) {
+        EXPECT_NEAR(t.candela_at_file_angles(h, v), f(h, v), 1e-9) << name << " " << h << " " << v;
+        EXPECT_NEAR(sym.candela_at_file_angles(h, v), f(std::abs(h), v), 1e-9) << name << " " << h << " " << v;
+      }
+    EXPECT_NEAR(t.flux / (2 * pi * 1000), 1, 1e-12) << name;
+    // Type B's latitude is H (the weight cos H), type A's is V (H is its azimuth).
+    const double sym_flux = n == "type_b" ? pi * (2000 + 8 * (180 / pi) * (pi / 2 - 1)) : 2360 * pi;
+    EXPECT_NEAR(sym.flux / sym_flux, 1, 1e-12) << name;
+  }
+  const sc::PhotometricTable upper = table("type_b_upper.ies");
+  for (double h = -90; h <= 90; h += 15) {
+    EXPECT_EQ(upper.candela_at_file_angles(h, -5), 0) << h;
+    EXPECT_NEAR(upper.candela_at_file_angles(h, 40), f(h, 40), 1e-9) << h;
+  }
+  // Over V 0..pi/2: 2 (1000 pi / 2 + 2 (180 / pi) (pi / 2)^2 / 2) = 1090 pi.
+  EXPECT_NEAR(upper.flux / (1090 * pi), 1, 1e-12);
+}
+
 // LM-63-2002: candela x multiplier x ballast factor (the third field is for future use);
 // before 2002, x the ballast-lamp photometric factor too. Absolute photometry has no
 // rated lumens.
@@ -185,7 +221,8 @@ TEST(Photometric, BrokenFilesAreRefusedWithFileAndLine) {
   refused("negative.ies", Kind::Invalid, {"negative.ies:9:", "candela -5 at horizontal 0, vertical 45 is negative"});
   refused("tilt_angles.ies", Kind::Invalid, {"tilt_angles.ies:7:", "tilt angles are not ascending"});
   refused("tilt_file.ies", Kind::Unreadable, {"tilt_file.ies:4:", "TILT=nowhere.tlt", "does not exist"});
-  refused("type_b.ies", Kind::Invalid, {"type_b.ies:5:", "photometric type B"});
+  refused("type_b.ies", Kind::Invalid, {"type_b.ies:8:", "horizontal angles 120 is outside -90..90"});
+  refused("type_a.ies", Kind::Invalid, {"type_a.ies:8:", "type A horizontal angles from -60 to 90"});
   refused("bad_symmetry.ies", Kind::Invalid, {"bad_symmetry.ies:8:", "horizontal angles from 0 to 45"});
   refused("descending.ies", Kind::Invalid, {"descending.ies:7:", "vertical angles are not ascending"});
   refused("isym_planes.ldt", Kind::Invalid, {"isym_planes.ldt:4:", "Isym 4", "multiple of 4, not 18"});

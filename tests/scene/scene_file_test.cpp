@@ -175,14 +175,18 @@ TEST(SceneFile, LuminairesFromPhotometricFiles) {
 }
 
 // IES tilt data applied by each luminaire's tilt from straight down: 1, 0.9 and 0.8 of
-// its candela hung down, at 45 degrees and on its side.
+// its candela hung down, at 45 degrees and on its side; a floodlight's from aimed level.
 TEST(SceneFile, ALuminairesTiltScalesItsLampsOutput) {
   const sc::Scene s = sc::load_scene(fixture("lights/tilted.toml")).scene;
-  ASSERT_EQ(s.light_sources().size(), 3u);
+  ASSERT_EQ(s.light_sources().size(), 5u);
   const double down = sc::luma(s.light_sources()[0].intensity);
   EXPECT_NEAR(down * sc::kLuminousEfficacy, 1, 1e-12);
   EXPECT_NEAR(sc::luma(s.light_sources()[1].intensity) / down, 0.9, 1e-12);
   EXPECT_NEAR(sc::luma(s.light_sources()[2].intensity) / down, 0.8, 1e-12);
+  // A type B floodlight was measured aimed level: its tilt is its measured up's from up.
+  EXPECT_EQ(s.light_sources()[3].table->system, sc::PhotometricTable::System::B);
+  EXPECT_NEAR(sc::luma(s.light_sources()[3].intensity) / down, 1, 1e-12);
+  EXPECT_NEAR(sc::luma(s.light_sources()[4].intensity) / down, 0.8, 1e-12);
 }
 
 TEST(SceneFile, ASkyOfItsHorizontalIlluminance) {

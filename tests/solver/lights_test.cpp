@@ -67,15 +67,31 @@ sc::Light luminaire(sc::Vec3 p, const std::string& file) {
   return l;
 }
 
-// The documented orientation, computed apart from the solver: gamma from the nadir, C
-// anticlockwise from +x seen from above (towards +y), in degrees.
+// The documented orientation, computed apart from the solver, for a luminaire as
+// luminaire() places it (nadir or aim -z, c0 +x, so X90 = +y). Type C: gamma from the
+// nadir, C anticlockwise from +x seen from above (towards +y), in degrees. Types B and A
+// (the fixtures type_b*.ies, type_a*.ies, whose candela make_photometric.py writes as
+// f(H, V) = 1000 + 4 H + 2 V + 0.03 H V, or f(|H|, V)): V towards c0, H towards -X90; B's
+// planes about X90 (V their tilt, H the latitude), A's about c0 (H the azimuth, V the
+// latitude). The value is the formula's, not the table's.
 double candela_from(const sc::Light& l, sc::Vec3 x) {
-  const sc::Vec3 v = x - l.position;
-  const double gamma = std::acos(-v.z / sc::length(v)) * 180 / pi;
-  double c = std::atan2(v.y, v.x) * 180 / pi;
-  if (c < 0) c += 360;
-  return l.table->candela_at(c, gamma);
+  const sc::Vec3 v = x - l.position, e = (1 / sc::length(v)) * v;
+  const auto system = l.table->system;
+  if (system == sc::PhotometricTable::System::C) {
+    const double gamma = std::acos(-e.z) * 180 / pi;
+    double c = std::atan2(e.y, e.x) * 180 / pi;
+    if (c < 0) c += 360;
+    return l.table->candela_at(c, gamma);
+  }
+  const bool b = system == sc::PhotometricTable::System::B;
+  const double V = (b ? std::atan2(e.x, -e.z) : std::asin(e.x)) * 180 / pi;
+  double H = (b ? std::asin(-e.y) : std::atan2(-e.y, -e.z)) * 180 / pi;
+  if (l.table->source.find("symmetric") != std::string::npos) H = std::abs(H);
+  return 1000 + 4 * H + 2 * V + 0.03 * H * V;
 }
+
+// The luminaires the two passes are checked with: types C, B, A, and B laterally symmetric.
+const char* const kLuminaires[] = {"full.ies", "type_b.ies", "type_a.ies", "type_b_symmetric.ies"};
 
 // The solid angle of triangle (A, B, C) seen from x (Van Oosterom and Strackee 1983).
 double solid_angle(sc::Vec3 x, sc::Vec3 A, sc::Vec3 B, sc::Vec3 C) {
@@ -265,53 +281,65 @@ TEST(Lights, AClosedRoomHoldsTheLightsExactFlux) {
 }
 
 // A photometric file's light on a black floor: E = I(C, gamma) cos(gamma) / d^2 at every
-// point, C and gamma in the documented orientation (C = 90 along cross(-nadir, c0) = +y),
-// to rounding (the solver's angles come from atan2 of other products: 1e-9).
+// point, C and gamma in the documented orientation (C = 90 along cross(-nadir, c0) = +y;
+// types B and A in theirs), to rounding (the solver's angles come from atan2 of other
+// products: 1e-9).
 TEST(Lights, AGoniometricLightGivesItsTablesIntensity) {
-  sc::SceneDescription s_d = floor_scene(5, 4, 0);
-  const sc::Light l = luminaire({0.2, -0.1, 2}, "full.ies");
-  s_d.light_sources = {l};
-  sc::Scene s(std::move(s_d));
-  const sv::Solution sol = trace(s, 1 << 12, 4, sv::Termination::Truncated);
-  const std::vector<sc::Vec3> xs = floor_points(5, 11);
-  const std::vector<sv::PointIrradiance> e = at_floor_points(s, sol, xs);
-  double asymmetry = 0;
-  for (std::size_t i = 0; i < xs.size(); ++i) {
-    const double d = sc::length(l.position - xs[i]);
-    const double exact = candela_from(l, xs[i]) * (l.position.z / d) / (d * d);
-    EXPECT_NEAR(e[i].direct.g / exact, 1, 1e-9) << i;
-    // The table is not symmetric about the C0-C180 plane: a mirrored orientation would fail.
-    const sc::Vec3 mirrored{xs[i].x, 2 * l.position.y - xs[i].y, 0};
-    asymmetry = std::max(asymmetry, std::abs(candela_from(l, mirrored) / candela_from(l, xs[i]) - 1));
+  for (const char* file : kLuminaires) {
+    SCOPED_TRACE(file);
+    sc::SceneDescription s_d = floor_scene(5, 4, 0);
+    const sc::Light l = luminaire({0.2, -0.1, 2}, file);
+    s_d.light_sources = {l};
+    sc::Scene s(std::move(s_d));
+    const sv::Solution sol = trace(s, 1 << 12, 4, sv::Termination::Truncated);
+    const std::vector<sc::Vec3> xs = floor_points(5, 11);
+    const std::vector<sv::PointIrradiance> e = at_floor_points(s, sol, xs);
+    double asymmetry_x = 0, asymmetry_y = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const double d = sc::length(l.position - xs[i]);
+      const double exact = candela_from(l, xs[i]) * (l.position.z / d) / (d * d);
+      EXPECT_NEAR(e[i].direct.g / exact, 1, 1e-9) << i;
+      // The tables are not symmetric about the planes x = const and (but the laterally
+      // symmetric one) y = const through the light: a mirrored orientation would fail.
+      const sc::Vec3 mirrored_x{2 * l.position.x - xs[i].x, xs[i].y, 0}, mirrored_y{xs[i].x, 2 * l.position.y - xs[i].y, 0};
+      asymmetry_x = std::max(asymmetry_x, std::abs(candela_from(l, mirrored_x) / candela_from(l, xs[i]) - 1));
+      asymmetry_y = std::max(asymmetry_y, std::abs(candela_from(l, mirrored_y) / candela_from(l, xs[i]) - 1));
+    }
+    EXPECT_GT(asymmetry_x, 0.05);
+    if (std::string(file).find("symmetric") == std::string::npos) {
+      EXPECT_GT(asymmetry_y, 0.05);
+    }
+    EXPECT_NEAR(sol.total_power.r / l.table->flux, 1, 1e-12);  // the portable integral and libm's
   }
-  EXPECT_GT(asymmetry, 0.1);
-  EXPECT_NEAR(sol.total_power.r / l.table->flux, 1, 1e-12);  // the portable integral and libm's
 }
 
 // Its particles follow the table: each floor triangle receives the integral of I over the
 // solid angle it subtends (a 48 x 48 subdivision of it, midpoints: below 1e-4), within the
 // births' error (as for the point light: measured at most 0.3% at 2^18 paths).
 TEST(Lights, AGoniometricLightsParticlesFollowItsTable) {
-  sc::SceneDescription s_d = floor_scene(3, 2, 0);
-  const sc::Light l = luminaire({0.4, 0.3, 1.5}, "full.ies");
-  s_d.light_sources = {l};
-  sc::Scene s(std::move(s_d));
-  const sv::Solution sol = trace(s, 1 << 18, 4, sv::Termination::Truncated);
-  for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
-    const sc::Vec3 A = s.vertex(t, 0), B = s.vertex(t, 1), C = s.vertex(t, 2);
-    const int n = 48;
-    double exact = 0;
-    auto at = [&](int i, int j) { return A + (double(i) / n) * (B - A) + (double(j) / n) * (C - A); };
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; i + j < n; ++j) {
-        const sc::Vec3 p = at(i, j), q = at(i + 1, j), r = at(i, j + 1);
-        exact += candela_from(l, (1.0 / 3) * (p + q + r)) * solid_angle(l.position, p, q, r);
-        if (i + j + 1 < n) {
-          const sc::Vec3 u = at(i + 1, j + 1);
-          exact += candela_from(l, (1.0 / 3) * (q + u + r)) * solid_angle(l.position, q, u, r);
+  for (const char* file : kLuminaires) {
+    SCOPED_TRACE(file);
+    sc::SceneDescription s_d = floor_scene(3, 2, 0);
+    const sc::Light l = luminaire({0.4, 0.3, 1.5}, file);
+    s_d.light_sources = {l};
+    sc::Scene s(std::move(s_d));
+    const sv::Solution sol = trace(s, 1 << 18, 4, sv::Termination::Truncated);
+    for (std::uint32_t t = 0; t < s.triangle_count(); ++t) {
+      const sc::Vec3 A = s.vertex(t, 0), B = s.vertex(t, 1), C = s.vertex(t, 2);
+      const int n = 48;
+      double exact = 0;
+      auto at = [&](int i, int j) { return A + (double(i) / n) * (B - A) + (double(j) / n) * (C - A); };
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; i + j < n; ++j) {
+          const sc::Vec3 p = at(i, j), q = at(i + 1, j), r = at(i, j + 1);
+          exact += candela_from(l, (1.0 / 3) * (p + q + r)) * solid_angle(l.position, p, q, r);
+          if (i + j + 1 < n) {
+            const sc::Vec3 u = at(i + 1, j + 1);
+            exact += candela_from(l, (1.0 / 3) * (q + u + r)) * solid_angle(l.position, q, u, r);
+          }
         }
-      }
-    EXPECT_NEAR(sv::incoming_power(sol, t, 0) / exact, 1, 0.01) << t;
+      EXPECT_NEAR(sv::incoming_power(sol, t, 0) / exact, 1, 0.01) << t;
+    }
   }
 }
 

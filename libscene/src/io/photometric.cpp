@@ -1,4 +1,4 @@
-// Photometric files: IES LM-63 and EULUMDAT, read into one unfolded type C table
+// Photometric files: IES LM-63 and EULUMDAT, read into one unfolded polar table
 // (photometric.hpp). Every number keeps its line for messages.
 
 #include "qmcrad/scene/photometric.hpp"
@@ -192,6 +192,52 @@ void ies_tilt(const std::string& tilt, Numbers& n, const Location& tilt_at, cons
   }
 }
 
+// Types B and A (photometric.hpp, PhotometricTable::System): horizontal angles -90 to 90,
+// or from 0 (lateral symmetry), at least two of each.
+void check_ab_angles(std::size_t type, const std::vector<double>& h, const std::vector<double>& v, const Location& h_at,
+                     const Location& v_at) {
+  const std::string name = std::string("type ") + (type == 2 ? "B" : "A");
+  if (h.size() < 2)
+    throw invalid(h_at, name + " needs two horizontal angles or more (-90 to 90, or 0 to 90 when laterally symmetric), not " +
+                            std::to_string(h.size()));
+  if (v.size() < 2) throw invalid(v_at, name + " needs two vertical angles or more, not " + std::to_string(v.size()));
+  if (h.front() < -kSameAngle && std::abs(h.front() + h.back()) > kSameAngle)
+    throw invalid(h_at, name + " horizontal angles from " + Numbers::format(h.front()) + " to " + Numbers::format(h.back()) +
+                            ": they run -90 to 90, or from 0 for a laterally symmetric luminaire");
+}
+
+// A type B or A table (planes g over the file's horizontal angles H, values over its
+// vertical angles V) as the polar table about its own axis: A's planes are H's (c = H + 90,
+// gamma = V + 90); B's are V's (c = V + 90, gamma = 90 - H, so the file's table is
+// transposed and its H reversed). Horizontal angles from 0 are mirrored to -H first.
+PhotometricTable ab_table(std::size_t type, GivenPlanes g, const std::vector<double>& v) {
+  if (std::abs(g.c.front()) <= kSameAngle) {
+    GivenPlanes m;
+    for (std::size_t i = g.c.size(); i-- > 1;) {
+      m.c.push_back(-g.c[i]);
+      m.values.push_back(g.values[i]);
+    }
+    m.c.insert(m.c.end(), g.c.begin(), g.c.end());
+    m.values.insert(m.values.end(), g.values.begin(), g.values.end());
+    g = std::move(m);
+  }
+  PhotometricTable t;
+  const std::size_t nh = g.c.size(), nv = v.size();
+  if (type == 3) {
+    t.system = PhotometricTable::System::A;
+    for (const double h : g.c) t.c.push_back(h + 90);
+    for (const double a : v) t.gamma.push_back(a + 90);
+    for (std::size_t i = 0; i < nh; ++i) t.candela.insert(t.candela.end(), g.values[i].begin(), g.values[i].end());
+  } else {
+    t.system = PhotometricTable::System::B;
+    for (const double a : v) t.c.push_back(a + 90);
+    for (std::size_t j = nh; j-- > 0;) t.gamma.push_back(90 - g.c[j]);
+    for (std::size_t i = 0; i < nv; ++i)
+      for (std::size_t j = nh; j-- > 0;) t.candela.push_back(g.values[j][i]);
+  }
+  return t;
+}
+
 PhotometricTable parse_ies(const std::string& path, const std::string& content) {
   const std::string_view text = detail::require_text(content, path, "IES");
   const std::vector<detail::Line> lines = detail::split_lines(text);
@@ -227,15 +273,11 @@ PhotometricTable parse_ies(const std::string& path, const std::string& content) 
   const std::size_t nv = n.count("the number of vertical angles", 1, 100000);
   const std::size_t nh = n.count("the number of horizontal angles", 1, 100000);
   const std::size_t type = n.count("the photometric type", 1, 3);
-  const Location type_at = n.where();
   (void)n.count("the units type", 1, 2);
   for (const char* what : {"the width", "the length", "the height"}) (void)n.next(what);
   const double ballast = n.next("the ballast factor");
   const double lamp_factor = n.next("the ballast-lamp photometric factor");
   (void)n.next("the input watts");
-  if (type != 1)
-    throw invalid(type_at, std::string("photometric type ") + (type == 2 ? "B" : "A") +
-                               ": only type C (1) is read, the type of nearly every interior and road luminaire");
   if (!(ballast > 0)) throw invalid(n.where(), "the ballast factor " + Numbers::format(ballast) + " must be positive");
   if (old_factor && !(lamp_factor > 0))
     throw invalid(n.where(), "the ballast-lamp photometric factor " + Numbers::format(lamp_factor) + " must be positive");
@@ -245,12 +287,16 @@ PhotometricTable parse_ies(const std::string& path, const std::string& content) 
                                                       std::to_string(nh) + " horizontal angles and their candela (" +
                                                       std::to_string(nv + nh + nv * nh) + " values), the file holds " +
                                                       std::to_string(n.left()));
+  const bool type_c = type == 1;
   std::vector<double> gamma(nv), c(nh);
   for (double& v : gamma) v = n.next("the vertical angles (" + std::to_string(nv) + ")");
-  check_angles(gamma, 0, 180, "vertical angles", n.where());
+  check_angles(gamma, type_c ? 0 : -90, type_c ? 180 : 90, "vertical angles", n.where());
+  const Location vertical_at = n.where();
   for (double& v : c) v = n.next("the horizontal angles (" + std::to_string(nh) + ")");
-  check_angles(c, 0, 360, "horizontal angles", n.where());
-  const auto fold = ies_fold(c.front(), c.back(), n.where());
+  check_angles(c, type_c ? 0 : -90, type_c ? 360 : 90, "horizontal angles", n.where());
+  const Location horizontal_at = n.where();
+  const auto fold = type_c ? ies_fold(c.front(), c.back(), n.where()) : std::function<double(double)>{};
+  if (!type_c) check_ab_angles(type, c, gamma, horizontal_at, vertical_at);
   const double scale = multiplier * ballast * (old_factor ? lamp_factor : 1.0);
   GivenPlanes g{c, std::vector<std::vector<double>>(nh, std::vector<double>(nv))};
   for (std::size_t i = 0; i < nh; ++i)
@@ -265,7 +311,7 @@ PhotometricTable parse_ies(const std::string& path, const std::string& content) 
     throw invalid({path, n.next_line()}, std::to_string(n.left()) + " value(s) after the " + std::to_string(nh) + " x " +
                                              std::to_string(nv) + " candela table: the counts disagree with the values");
   const bool full = c.front() <= kSameAngle && c.back() > 180 + kSameAngle;
-  PhotometricTable t = unfold(full ? close_circle(g) : g, gamma, fold);
+  PhotometricTable t = type_c ? unfold(full ? close_circle(g) : g, gamma, fold) : ab_table(type, g, gamma);
   t.rated_lumens = lumens > 0 ? lamps * lumens : 0;  // -1: absolute photometry
   t.tilt_angles = std::move(tilt_angles);
   t.tilt_factors = std::move(tilt_factors);
@@ -422,6 +468,7 @@ double PhotometricTable::candela_at(double c_deg, double gamma_deg) const {
   if (c.empty() || gamma.empty() || !(gamma_deg >= gamma.front()) || !(gamma_deg <= gamma.back())) return 0;
   double cc = std::fmod(c_deg, 360.0);
   if (cc < 0) cc += 360;
+  if (cc < c.front() - kSameAngle || cc > c.back() + kSameAngle) return 0;  // types B and A: beyond the planes
   const std::size_t ng = gamma.size();
   auto cell = [](const std::vector<double>& a, double x) {
     if (a.size() < 2) return std::pair<std::size_t, double>{0, 0.0};
@@ -435,6 +482,15 @@ double PhotometricTable::candela_at(double c_deg, double gamma_deg) const {
   const double a = (1 - t) * candela[i * ng + j] + t * candela[i * ng + j1];
   const double b = (1 - t) * candela[i1 * ng + j] + t * candela[i1 * ng + j1];
   return (1 - s) * a + s * b;
+}
+
+double PhotometricTable::candela_at_file_angles(double first_deg, double second_deg) const {
+  switch (system) {
+    case System::B: return candela_at(second_deg + 90, 90 - first_deg);
+    case System::A: return candela_at(first_deg + 90, second_deg + 90);
+    case System::C: break;
+  }
+  return candela_at(first_deg, second_deg);
 }
 
 double table_flux(const PhotometricTable& t) {

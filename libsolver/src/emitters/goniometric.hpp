@@ -1,9 +1,10 @@
 #pragma once
 // The Goniometric emitter kind (internal; emitters.hpp dispatches to it): a light source
-// at a position with a photometric file's table (scene::PhotometricTable, type C): the
-// intensity towards (C, gamma) is the light's intensity (W/sr per cd) times the table's
-// bilinear interpolation, gamma measured from the light's direction (the nadir), C from
-// its c0 half-plane, C = 90 along cross(-direction, c0).
+// at a position with a photometric file's table (scene::PhotometricTable): the intensity
+// towards (C, gamma) is the light's intensity (W/sr per cd) times the table's bilinear
+// interpolation, gamma and C the polar angles about the table's axes
+// (scene::photometric_frame: for type C gamma from the light's direction, the nadir, C
+// from its c0 half-plane, C = 90 along cross(-direction, c0); types B and A about theirs).
 //  - A particle's direction is drawn exactly in proportion to that intensity, so every
 //    particle of the light carries the same power and the tallies stay exact: a table cell
 //    (C and gamma intervals) in proportion to its exact integral, then gamma from the
@@ -44,14 +45,14 @@ class GoniometricLight {
       for (std::size_t j = 0; j + 1 < ng; ++j) {
         cdf_.push_back(sum += (t_->c[i + 1] - t_->c[i]) * kDegree * cumulative(i, j, rad(t_->gamma[j + 1])));
       }
-    c90_ = scene::cross(-1.0 * l.direction, l.c0);
+    frame_ = scene::photometric_frame(l);
   }
 
   // The table's integral over the sphere (cd sr = lm per unit of the light's intensity).
   double total() const { return cdf_.empty() ? 0.0 : cdf_.back(); }
 
   // A particle's direction from u0 (the cell), u2 (gamma) and u3 (C).
-  scene::Vec3 direction(const scene::Light& l, double u0, double u2, double u3) const {
+  scene::Vec3 direction(const scene::Light&, double u0, double u2, double u3) const {
     const std::size_t ng = t_->gamma.size(), cells_per_plane = ng - 1;
     const std::size_t k = pick_interval(cdf_, u0).index;
     const std::size_t i = k / cells_per_plane, j = k % cells_per_plane;
@@ -66,14 +67,14 @@ class GoniometricLight {
     double sg = 0, cg = 0, sc = 0, cc = 0;
     sincos_2pi(gamma / (2 * std::numbers::pi), sg, cg);
     sincos_2pi(c / 360, sc, cc);
-    return normalized(cg * l.direction + (sg * cc) * l.c0 + (sg * sc) * c90_);
+    return normalized(cg * frame_.pole + (sg * cc) * frame_.zero + (sg * sc) * frame_.ninety);
   }
 
   // The table's candela towards x from the light.
   double candela_towards(const scene::Light& l, scene::Vec3 x) const {
     const scene::Vec3 v = x - l.position;
-    const double along = scene::dot(v, l.direction);
-    const double across0 = scene::dot(v, l.c0), across90 = scene::dot(v, c90_);
+    const double along = scene::dot(v, frame_.pole);
+    const double across0 = scene::dot(v, frame_.zero), across90 = scene::dot(v, frame_.ninety);
     const double gamma = std::atan2(std::hypot(across0, across90), along) / kDegree;
     double c = std::atan2(across90, across0) / kDegree;
     if (c < 0) c += 360;
@@ -135,7 +136,7 @@ class GoniometricLight {
 
   const scene::PhotometricTable* t_ = nullptr;
   std::vector<double> cdf_;  // per cell (i C-interval, j gamma-interval; i (ng - 1) + j), cumulative integrals
-  scene::Vec3 c90_{};
+  scene::PolarFrame frame_{};
 };
 
 }  // namespace qmcrad::solver::detail

@@ -1,13 +1,15 @@
 #pragma once
 // Luminaires' photometric files (docs/PHOTOMETRY.md, "Photometric files"): IES LM-63
-// (-1986, -1991, -1995, -2002, -2019) and EULUMDAT (.ldt), type C photometry. A file's
-// table is unfolded once to the full sphere of directions: C-planes over [0, 360] (the
-// last the first again, so that the 0/360 seam interpolates like any other pair) whatever
-// symmetry the file uses, vertical angles gamma as the file gives them (0 the nadir, the
-// luminaire's "down"); outside the file's gamma range the luminaire sends nothing.
-// Between the table's angles intensity is linear in C and in gamma (bilinear in the two
-// angles), as LM-63 and EULUMDAT readers interpolate; flux is that interpolated table's
-// exact integral over the sphere.
+// (-1986, -1991, -1995, -2002, -2019), types C, B and A, and EULUMDAT (.ldt). A file's
+// table is unfolded once over the sphere of directions, as a table in polar angles about
+// one axis: for type C, C-planes over [0, 360] (the last the first again, so that the
+// 0/360 seam interpolates like any other pair) whatever symmetry the file uses, vertical
+// angles gamma as the file gives them (0 the nadir, the luminaire's "down"). Types B and A
+// are the same kind of table about another axis (PhotometricTable::type): their angles
+// are affine in the table's, so nothing is resampled. Outside the file's angles the
+// luminaire sends nothing. Between the table's angles intensity is linear in each angle
+// (bilinear in the two), as LM-63 and EULUMDAT readers interpolate; flux is that
+// interpolated table's exact integral over the sphere.
 
 #include <string>
 #include <vector>
@@ -17,10 +19,22 @@
 namespace qmcrad::scene {
 
 struct PhotometricTable {
-  std::string source;           ///< the file it was read from
-  std::string format;           ///< "IES LM-63-2002", "EULUMDAT", ...
-  std::vector<double> c;        ///< C angles, degrees, ascending, from 0 to 360
-  std::vector<double> gamma;    ///< vertical angles, degrees, ascending, within [0, 180]
+  /// The photometric system (LM-63's photometric type), which says about which axis of the
+  /// luminaire (direction D, c0 X0 and X90 = cross(-D, X0): Light) the table's polar angles
+  /// are, a direction being cos(gamma) pole + sin(gamma) (cos(c) zero + sin(c) ninety):
+  ///  - C (1): pole D, zero X0, ninety X90; c, gamma are C and gamma themselves.
+  ///  - B (2): the planes share the horizontal axis X90: pole -X90, zero -X0, ninety D;
+  ///    c = V + 90, gamma = 90 - H (V the plane's tilt towards X0, H across it, positive
+  ///    towards -X90: clockwise seen from above with X0 up, as LM-63 measures it).
+  ///  - A (3): the planes share the vertical axis X0: pole -X0, zero X90, ninety D;
+  ///    c = H + 90, gamma = V + 90 (H about X0 positive towards -X90, V the elevation).
+  /// For B and A, D is the aim (H = V = 0) and X0 the measurement's up.
+  enum class System { C = 1, B = 2, A = 3 };
+  std::string source;  ///< the file it was read from
+  std::string format;  ///< "IES LM-63-2002", "EULUMDAT", ...
+  System system = System::C;
+  std::vector<double> c;        ///< azimuths, degrees, ascending, within [0, 360] (type C: from 0 to 360)
+  std::vector<double> gamma;    ///< polar angles, degrees, ascending, within [0, 180]
   std::vector<double> candela;  ///< c.size() x gamma.size(): candela[i * gamma.size() + j] at (c[i], gamma[j]), >= 0
   /// The lamps' flux the file names (lm; relative photometry), 0 for absolute photometry.
   double rated_lumens = 0;
@@ -36,8 +50,11 @@ struct PhotometricTable {
   /// them; 1 without tilt data.
   double tilt_factor(double tilt_deg) const;
 
-  /// Candela towards (C, gamma) in degrees (C in any turn; 0 outside the gamma range).
+  /// Candela towards (c, gamma), the table's angles in degrees (c in any turn; 0 outside
+  /// the table's c and gamma ranges).
   double candela_at(double c_deg, double gamma_deg) const;
+  /// Candela towards a file's own angles (degrees): type C (C, gamma), B and A (H, V).
+  double candela_at_file_angles(double first_deg, double second_deg) const;
 };
 
 /// The exact integral of the bilinearly interpolated table over the sphere, in lm: per
@@ -46,10 +63,12 @@ struct PhotometricTable {
 double table_flux(const PhotometricTable& table);
 
 /// Reads an IES LM-63 file: TILT=NONE, TILT=INCLUDE or TILT=FILE (its tilt data, a file
-/// beside it: tilt_angles, tilt_factors),
-/// type C photometry (B and A refused by name), every horizontal symmetry (0; 0-90;
-/// 0-180; 90-270; 0-360), vertical angles within 0-180; candela times the multiplier and
-/// the ballast factor (and, before LM-63-2002, the ballast-lamp photometric factor).
+/// beside it: tilt_angles, tilt_factors). Type C: every horizontal symmetry (0; 0-90;
+/// 0-180; 90-270; 0-360), vertical angles within 0-180. Types B and A: horizontal angles
+/// -90-90, or 0-90 for a luminaire laterally symmetric (H and -H alike), vertical angles
+/// within -90-90 (0-90: nothing below, as a type C 0-90 sends nothing above). Candela times
+/// the multiplier and the ballast factor (and, before LM-63-2002, the ballast-lamp
+/// photometric factor).
 /// Throws SceneError naming the file, line and value: Unreadable when it cannot be read
 /// or is truncated, Invalid when its values contradict one another.
 PhotometricTable read_ies(const std::string& path);

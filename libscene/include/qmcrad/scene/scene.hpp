@@ -128,7 +128,7 @@ struct Light {
     Point,        ///< isotropic intensity from a position
     Spot,         ///< intensity on its axis, KHR_lights_punctual's falloff between the cones
     Directional,  ///< parallel light of an irradiance on a plane facing it, from outside the scene
-    Goniometric,  ///< a photometric file's intensity table (type C) about direction (nadir) and c0
+    Goniometric,  ///< a photometric file's intensity table about direction (nadir or aim) and c0
     Sky,          ///< light from every direction above the horizon (direction: the zenith), sky_model's luminance
     Sun,          ///< a uniform disc of angular_radius about -direction, from outside the scene (daylight.hpp)
   };
@@ -140,10 +140,11 @@ struct Light {
   std::string name;
   Vec3 position{};  ///< point, spot (m)
   /// Unit (a Scene normalises it): a spot's axis; where a directional light travels; a
-  /// photometric table's nadir (gamma = 0); a sky's zenith.
+  /// photometric table's nadir (type C: gamma = 0) or aim (types B, A: H = V = 0); a sky's zenith.
   Vec3 direction{0, 0, -1};
-  /// Goniometric: the table's C = 0 half-plane's direction (a Scene makes it a unit
-  /// vector at right angles to direction); C = 90 lies along cross(-direction, c0).
+  /// Goniometric: the table's C = 0 half-plane's direction (types B, A: the measurement's
+  /// up, V = 90) (a Scene makes it a unit vector at right angles to direction); C = 90
+  /// lies along cross(-direction, c0).
   Vec3 c0{1, 0, 0};
   /// Point, spot (on the axis): W/sr. Goniometric: W/sr per candela of the table.
   Color intensity{};
@@ -174,6 +175,16 @@ struct Light {
   std::shared_ptr<const PhotometricTable> table;
   friend bool operator==(const Light&, const Light&) = default;
 };
+
+/// A goniometric light's table axes (PhotometricTable::System): a direction from it is
+/// cos(gamma) pole + sin(gamma) (cos(c) zero + sin(c) ninety), unit vectors at right angles.
+struct PolarFrame {
+  Vec3 pole, zero, ninety;
+};
+PolarFrame photometric_frame(const Light& goniometric);
+/// Where a goniometric light's luminaire was measured looking down: type C's nadir, the
+/// measurement's down (-c0) for types B and A (for tilt data).
+Vec3 measured_down(const Light& goniometric);
 
 /// A spot's intensity at angle t from its axis over the axis's, from cos t: 1 inside the
 /// inner cone, 0 outside the outer one, the square of the linear ramp in cos t between

@@ -69,11 +69,13 @@ void read_positioned(const LightTable& lt, Light& l, Diagnostics& warnings) {
   l.intensity = ((cd ? *cd : 0.0) / kLuminousEfficacy) * lt.hue;
 }
 
-// A luminaire of a photometric file (relative to the scene file): its nadir (direction)
-// and C = 0 half-plane (c0: +x, or +z when the direction lies along x); the file's candela
+// A luminaire of a photometric file (relative to the scene file): its nadir (direction;
+// types B and A: its aim) and C = 0 half-plane (c0: +x, or +z when the direction lies
+// along x; types B and A: the measurement's up); the file's candela
 // as they are, or scaled to lumens (read_light). Files read once per scene file.
 void read_goniometric(const LightTable& lt, Light& l, std::map<std::string, std::shared_ptr<const PhotometricTable>>& files) {
-  if (!lt.get("direction")) throw invalid(lt.where, lt.who + " needs a direction (its nadir: gamma = 0)");
+  if (!lt.get("direction"))
+    throw invalid(lt.where, lt.who + " needs a direction (its nadir, gamma = 0; for type B or A photometry its aim)");
   if (lt.get("intensity"))
     throw invalid(lt.at_key("intensity"), lt.who + ": a photometric file's candela are its intensity (scale them with lumens)");
   for (const char* key : {"inner_cone", "outer_cone"})
@@ -157,10 +159,11 @@ Light read_light(const toml::table& t, std::size_t k, const std::string& path, D
   }
   if (const std::optional<double> lm = strength(t, "lumens", path, lt.who); lm && l.kind != Light::Kind::Directional)
     l.intensity = (*lm / (kLuminousEfficacy * intensity_solid_angle(l))) * lt.hue;
-  // IES tilt data: the lamp's output at the luminaire's tilt, its nadir's angle from
-  // straight down (the [site]'s up, or +y), as measured at tilt 0.
+  // IES tilt data: the lamp's output at the luminaire's tilt, the angle from straight down
+  // (the [site]'s up, or +y) of what was measured looking down (measured_down), as
+  // measured at tilt 0.
   if (l.table && !l.table->tilt_angles.empty()) {
-    const double tilt = std::acos(std::clamp(-dot(l.direction, up) / length(up), -1.0, 1.0)) * 180 / std::numbers::pi;
+    const double tilt = std::acos(std::clamp(-dot(measured_down(l), up) / length(up), -1.0, 1.0)) * 180 / std::numbers::pi;
     l.intensity = l.table->tilt_factor(tilt) * l.intensity;
   }
   return l;
