@@ -5,6 +5,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(draco REQUIRED)  # KHR_draco_mesh_compression (io/gltf/draco.cpp)
+find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression (io/gltf/meshopt.cpp)
 find_package(nlohmann_json 3 REQUIRED)  # Debian ships it as a shared library (README.Debian)
 include(CGAL_TBB_support)  # CGAL::TBB_support: parallel self-intersection tests
 # The one CGAL translation unit, compiled apart: CGAL's headers are slow, and its flags
@@ -49,6 +50,8 @@ qmcrad_library(scene
     src/io/gltf/materials.cpp
     src/io/gltf/punctual.cpp
     src/io/gltf/draco.cpp
+    src/io/gltf/meshopt.cpp
+    src/io/gltf/rewrite.cpp
     src/io/gltf/glb.cpp
     src/io/texels.cpp
     src/io/import.cpp
@@ -73,7 +76,7 @@ qmcrad_library(scene
     src/geometry/triangulate.cpp
     src/geometry/normals.cpp
     src/geometry/validate.cpp
-  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json embree ${_cgal_links})
+  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json embree ${_cgal_links})
 # The CGAL objects go into libscene itself (not as a linked target: an installed static
 # libscene would otherwise name an object library its users cannot have).
 target_sources(qmcrad_scene PRIVATE $<TARGET_OBJECTS:qmcrad_scene_cgal>)

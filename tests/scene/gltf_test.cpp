@@ -108,6 +108,42 @@ TEST(ImportGltf, DracoCompressedMeshesAreDecoded) {
   EXPECT_NEAR(s.total_area(), 2.0, 4 * step);
 }
 
+// EXT_meshopt_compression as gltfpack 0.18 writes it (make_meshopt.sh): lit_room.gltf
+// compressed, with and without a fallback buffer (whose file is absent: it is never read),
+// reads as the room: its 12 triangles within the 14-bit quantisation of positions (a step
+// of 4 / 16383 m over its 4 m extent), its two lights where they were. features.gltf
+// compressed more (-cc: normals octahedral-filtered) keeps its triangles' area.
+TEST(ImportGltf, MeshoptCompressedFilesAreDecoded) {
+  const sc::Scene room = sc::load_scene(fixture("gltf/lit_room.gltf")).scene;
+  for (const char* name : {"gltf/meshopt_room.glb", "gltf/meshopt_fallback.gltf"}) {
+    SCOPED_TRACE(name);
+    const sc::Scene s = sc::load_scene(fixture(name)).scene;
+    ASSERT_EQ(s.triangle_count(), room.triangle_count());
+    const double step = 4.0 / 16383;
+    EXPECT_NEAR(s.total_area(), room.total_area(), 4 * step * 59);
+    EXPECT_LE(sc::length(s.bounds().lo - room.bounds().lo), 2 * step);
+    EXPECT_LE(sc::length(s.bounds().hi - room.bounds().hi), 2 * step);
+    ASSERT_EQ(s.light_sources().size(), 2u);
+    for (std::size_t l = 0; l < 2; ++l)
+      EXPECT_NEAR(sc::length(s.light_sources()[l].position - room.light_sources()[l].position), 0, 1e-6) << l;
+  }
+  const sc::Scene features = sc::load_scene(fixture("gltf/features.gltf")).scene;
+  const sc::Scene packed = sc::load_scene(fixture("gltf/meshopt_features.glb")).scene;
+  EXPECT_EQ(packed.triangle_count(), features.triangle_count());
+  EXPECT_NEAR(packed.total_area() / features.total_area(), 1, 1e-3);
+}
+
+// A buffer whose file holds 20 bytes more than its byteLength (as three glTF light test
+// scenes' do) reads its first byteLength bytes, and says so; one that holds fewer is refused.
+TEST(ImportGltf, ABufferLongerThanDeclaredIsReadToItsLength) {
+  const auto loaded = sc::load_scene(fixture("gltf/long_buffer.gltf"));
+  EXPECT_EQ(loaded.scene.triangle_count(), sc::load_scene(fixture("gltf/features.gltf")).scene.triangle_count());
+  EXPECT_TRUE(
+      has_warning(loaded.warnings, "/buffers/0: its file 'long_buffer.bin' holds 216 bytes, 20 more than its byteLength 196"));
+  expect_error("gltf/short_buffer.gltf", Kind::Invalid,
+               {"short_buffer.gltf: /buffers/0: its file 'short_buffer.bin' holds 188 bytes, fewer than its byteLength 196"});
+}
+
 TEST(ImportGltf, BrokenFilesNameTheFault) {
   expect_error("gltf/bad_index.gltf", Kind::Invalid,
                {"bad_index.gltf: /accessors/2: index 9 (element 4) is out of range: the primitive has 4 vertices "
@@ -116,12 +152,12 @@ TEST(ImportGltf, BrokenFilesNameTheFault) {
   expect_error("gltf/past_view.gltf", Kind::Invalid,
                {"past_view.gltf: /accessors/0: its 400 elements run past the end of bufferView 0"});
   expect_error("gltf/position_vec2.gltf", Kind::Invalid, {"/accessors/0: type VEC2 where VEC3 is needed", "POSITION"});
-  expect_error("gltf/meshopt_required.gltf", Kind::Invalid,
-               {"/extensionsRequired: the file requires EXT_meshopt_compression", "its meshes are compressed"});
-  // Where tinygltf itself refuses the file ("accessor[0] invalid bufferView"), the required
-  // extension is still what is named.
-  expect_error("gltf/meshopt_accessors.gltf", Kind::Invalid,
-               {"/extensionsRequired: the file requires EXT_meshopt_compression", "its meshes are compressed"});
+  // meshopt data that does not decode (its codec's header byte broken), and a buffer view
+  // in a fallback buffer, which holds no data, that is not compressed.
+  expect_error("gltf/meshopt_corrupt.glb", Kind::Invalid,
+               {"meshopt_corrupt.glb: /bufferViews/0/extensions/EXT_meshopt_compression: meshoptimizer 0.18 cannot decode it"});
+  expect_error("gltf/meshopt_fallback_view.gltf", Kind::Invalid,
+               {"/bufferViews/0: it lies in buffer 1, a meshopt fallback that holds no data"});
   // Draco data that does not decode to what the primitive names.
   expect_error("gltf/draco_corrupt.gltf", Kind::Invalid,
                {"draco_corrupt.gltf: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression"});

@@ -82,8 +82,10 @@ MeshData read_stl(const std::string& path, bool colors);
 /// colour's alpha, doubleSided -> two-sided, and a mirror
 /// when metallic >= 0.99 and roughness <= 0.01 (its reflectance the base colour); other
 /// metals are diffuse with a warning, as is every other material extension. A file that
-/// requires an extension qmcrad does not read (meshopt) is refused; Draco-compressed
-/// primitives are decoded (libdraco).
+/// requires an extension qmcrad does not read is refused; Draco-compressed primitives
+/// (libdraco) and EXT_meshopt_compression's buffer views (libmeshoptimizer) are decoded, and
+/// a buffer whose file holds more bytes than its byteLength is read to that length with a
+/// warning.
 /// Problems are named by JSON pointer (/meshes/0/primitives/1/indices).
 MeshData read_gltf(const std::string& path);
 

@@ -14,9 +14,10 @@ namespace qmcrad::scene::detail {
 
 namespace {
 
-// The geometry compression qmcrad does not decode (Draco it does: draco.cpp), whose
-// accessors mean nothing without its decoder.
-bool is_compression(const std::string& e) { return e == "EXT_meshopt_compression"; }
+// Geometry compression qmcrad does not decode (Draco and EXT_meshopt_compression it does:
+// rewrite.hpp), whose accessors mean nothing without its decoder: KHR_meshopt_compression,
+// the Khronos successor, whose newer codecs Debian's meshoptimizer 0.18 cannot read.
+bool is_compression(const std::string& e) { return e == "KHR_meshopt_compression"; }
 
 // The refusal of a required extension that qmcrad does not read, with a hint true of it.
 std::string required_extension_error(const std::string& e) {
@@ -40,8 +41,8 @@ nlohmann::json document(const std::string& content, bool binary) {
 }  // namespace
 
 // When tinygltf refuses a file, the reason a user can act on, named by its JSON pointer:
-// a required compression (meshopt's accessors have no buffer view, which tinygltf 2.7
-// calls "invalid bufferView"), or a buffer whose file is not there (tinygltf's "File not
+// a required compression (its accessors have no buffer view, which tinygltf 2.7 calls
+// "invalid bufferView"), or a buffer whose file is not there (tinygltf's "File not
 // found" names the file, not which buffer wants it).
 // The refusal: invalid (a file's own fault) or unreadable (a file it names is missing).
 std::optional<SceneError> refusal_reason(const std::string& content, bool binary, const std::string& dir,

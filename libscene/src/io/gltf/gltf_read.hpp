@@ -8,11 +8,14 @@
 //   accessors.cpp  the buffers' numbers: accessors, quantisation, sparse substitutions
 //   materials.cpp  materials and their textures
 //   punctual.cpp   cameras and KHR_lights_punctual lights
-//   draco.cpp      KHR_draco_mesh_compression, decoded before tinygltf reads the file
+//   rewrite.cpp    what tinygltf cannot read as written, rewritten before it reads the
+//                  file: buffers cut to their byteLength, the decoders below
+//   draco.cpp      KHR_draco_mesh_compression's primitives decoded
+//   meshopt.cpp    EXT_meshopt_compression's buffer views decoded
 //   glb.cpp        the GLB container (the reader's and the export's)
 //   export.cpp     the writer: a scene or a solution as a .glb
 // A glTF extension lands in the file of what it extends; one that changes what the buffers
-// hold is decoded before tinygltf reads them, as Draco is.
+// hold is decoded before tinygltf reads them, as Draco and meshopt are.
 
 #include <string>
 

@@ -19,10 +19,10 @@
 
 #include "accessors.hpp"
 #include "document.hpp"
-#include "draco.hpp"
 #include "gltf_read.hpp"
 #include "materials.hpp"
 #include "punctual.hpp"
+#include "rewrite.hpp"
 #include "transform.hpp"
 
 namespace qmcrad::scene {
@@ -318,11 +318,11 @@ MeshData read_gltf(const std::string& path) {
   if (content.size() > 0xffffffffu) throw invalid({path, 0}, "the file is over 4 GiB, more than glTF's 32-bit sizes address");
   const bool binary = content.size() >= 4 && content.compare(0, 4, "glTF") == 0;
   bool ok = false;
-  // Draco-compressed primitives are decoded first (tinygltf 2.7 cannot): the same document
-  // as a GLB whose accessors hold the decoded geometry.
-  const std::optional<std::vector<unsigned char>> decoded = detail::decode_draco(content, binary, dir.empty() ? "." : dir, path);
-  if (decoded) {
-    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, decoded->data(), static_cast<unsigned int>(decoded->size()),
+  // What tinygltf 2.7 cannot read as written is rewritten first (rewrite.hpp): the same
+  // document as a GLB whose buffer holds the decoded geometry, each buffer at its length.
+  const std::optional<detail::Rewritten> rewritten = detail::rewrite_document(content, binary, dir, path);
+  if (rewritten) {
+    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, rewritten->glb.data(), static_cast<unsigned int>(rewritten->glb.size()),
                                      dir.empty() ? "." : dir);
   } else if (binary) {
     ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(content.data()),
@@ -333,11 +333,13 @@ MeshData read_gltf(const std::string& path) {
                                     dir.empty() ? "." : dir);
   }
   if (!ok) {
-    if (auto reason = detail::refusal_reason(content, binary, dir.empty() ? "." : dir, path)) throw *reason;
+    if (auto reason = detail::refusal_reason(content, binary, dir, path)) throw *reason;
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw unreadable({path, 0}, "not a readable glTF 2.0 file: " + (err.empty() ? std::string("tinygltf gave no reason") : err));
   }
   MeshData out = Reader(path, model).read();
+  if (rewritten)
+    for (const std::string& w : rewritten->warnings) out.warnings.push_back({{path, 0}, w});
   // tinygltf's own warnings (a missing image, say), one line each.
   for (std::size_t at = 0; at < warn.size();) {
     std::size_t end = warn.find('\n', at);

@@ -1,0 +1,171 @@
+// The document rewritten ahead of tinygltf (rewrite.hpp): buffers merged and cut to their
+// declared lengths, meshopt and Draco decoded.
+
+#include "rewrite.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "../../text.hpp"
+#include "draco.hpp"
+#include "glb.hpp"
+#include "meshopt.hpp"
+
+namespace qmcrad::scene::detail {
+
+namespace {
+
+using nlohmann::json;
+
+// Base64 (RFC 4648) of a data URI's payload; nothing when it is not valid base64.
+std::optional<std::string> base64(std::string_view s) {
+  std::string out;
+  std::uint32_t acc = 0;
+  int bits = 0;
+  for (const char c : s) {
+    int v;
+    if (c >= 'A' && c <= 'Z')
+      v = c - 'A';
+    else if (c >= 'a' && c <= 'z')
+      v = c - 'a' + 26;
+    else if (c >= '0' && c <= '9')
+      v = c - '0' + 52;
+    else if (c == '+')
+      v = 62;
+    else if (c == '/')
+      v = 63;
+    else if (c == '=')
+      break;
+    else
+      return std::nullopt;
+    acc = (acc << 6) | static_cast<std::uint32_t>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out.push_back(static_cast<char>((acc >> bits) & 0xFF));
+    }
+  }
+  return out;
+}
+
+bool uses(const json& doc, const char* extension) {
+  const json used = doc.value("extensionsUsed", json::array());
+  return used.is_array() && std::find(used.begin(), used.end(), extension) != used.end();
+}
+
+// Whether buffer k's external file holds a number of bytes other than its byteLength
+// (tinygltf's "File size mismatch"); data URIs and GLB chunks tinygltf reads as they come.
+bool external_size_differs(const json& b, const std::string& dir) {
+  if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string() || !b.contains("byteLength") ||
+      !b["byteLength"].is_number_unsigned())
+    return false;
+  const std::string uri = b["uri"].get<std::string>();
+  if (uri.compare(0, 5, "data:") == 0) return false;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(join_path(dir, uri), ec);
+  return !ec && size != b["byteLength"].get<std::uint64_t>();
+}
+
+// Every buffer's bytes one after another (each 4-byte aligned; buffer 0 of a GLB is its
+// BIN chunk; a meshopt fallback holds nothing), each cut to its byteLength, with where
+// each lies.
+std::string merged_buffers(const json& doc, const std::string& bin, const std::string& dir, const std::string& path,
+                           std::vector<BufferSpan>& spans, std::vector<std::string>& warnings) {
+  std::string out;
+  const json buffers = doc.value("buffers", json::array());
+  for (std::size_t k = 0; k < buffers.size(); ++k) {
+    while (out.size() % 4) out.push_back('\0');
+    const std::string where = "/buffers/" + std::to_string(k);
+    const json& b = buffers[k];
+    spans.push_back({out.size(), 0});
+    if (is_meshopt_fallback(b)) continue;
+    std::string data, what = "its data";
+    if (!b.contains("uri")) {
+      if (k != 0) throw invalid({path, 0}, where + ": a buffer without a uri that is not a GLB's first");
+      data = bin;
+      what = "the GLB's BIN chunk";
+    } else {
+      const std::string uri = b["uri"].is_string() ? b["uri"].get<std::string>() : std::string{};
+      if (uri.compare(0, 5, "data:") == 0) {
+        const std::size_t comma = uri.find(',');
+        const auto decoded = comma == std::string::npos ? std::nullopt : base64(std::string_view(uri).substr(comma + 1));
+        if (!decoded) throw invalid({path, 0}, where + ": its data URI is not base64");
+        data = *decoded;
+        what = "its data URI";
+      } else {
+        data = read_file(join_path(dir, uri));
+        what = "its file '" + uri + "'";
+      }
+    }
+    const std::size_t declared = b.value("byteLength", std::size_t{0});
+    if (data.size() < declared)
+      throw invalid({path, 0}, where + ": " + what + " holds " + std::to_string(data.size()) +
+                                   " bytes, fewer than its byteLength " + std::to_string(declared));
+    // A GLB's BIN chunk is padded to 4 bytes; anything else longer is said.
+    if (data.size() > declared && (b.contains("uri") || data.size() - declared > 3))
+      warnings.push_back(where + ": " + what + " holds " + std::to_string(data.size()) + " bytes, " +
+                         std::to_string(data.size() - declared) + " more than its byteLength " + std::to_string(declared) +
+                         "; the first " + std::to_string(declared) + " are read");
+    data.resize(declared);
+    spans.back().size = declared;
+    out += data;
+  }
+  return out;
+}
+
+// The buffer views not decoded from meshopt, renumbered into the merged buffer.
+void renumber_views(json& doc, const std::vector<BufferSpan>& spans, const std::vector<bool>& decoded, const std::string& path) {
+  if (!doc.contains("bufferViews") || !doc["bufferViews"].is_array()) return;
+  const json buffers = doc.value("buffers", json::array());
+  for (std::size_t k = 0; k < doc["bufferViews"].size(); ++k) {
+    json& v = doc["bufferViews"][k];
+    if ((k < decoded.size() && decoded[k]) || !v.is_object()) continue;
+    const auto b = v.value("buffer", std::size_t{0});
+    if (b >= spans.size()) continue;  // tinygltf names the bad index
+    if (is_meshopt_fallback(buffers[b]))
+      throw invalid({path, 0}, "/bufferViews/" + std::to_string(k) + ": it lies in buffer " + std::to_string(b) +
+                                   ", a meshopt fallback that holds no data, and is not compressed");
+    v["byteOffset"] = v.value("byteOffset", std::size_t{0}) + spans[b].offset;
+    v["buffer"] = 0;
+  }
+}
+
+}  // namespace
+
+std::optional<Rewritten> rewrite_document(const std::string& content, bool binary, const std::string& dir,
+                                          const std::string& path) {
+  std::string_view text = content, bin;
+  if (binary) {
+    const auto chunks = glb_chunks(content);
+    if (!chunks) return std::nullopt;
+    text = chunks->json;
+    bin = chunks->bin;
+  }
+  json doc = json::parse(text, nullptr, false);
+  if (!doc.is_object()) return std::nullopt;
+  const bool draco = uses(doc, kDraco), meshopt = uses(doc, kMeshopt);
+  const json buffers = doc.value("buffers", json::array());
+  const bool sizes = buffers.is_array() &&
+                     std::any_of(buffers.begin(), buffers.end(), [&](const json& b) { return external_size_differs(b, dir); });
+  if (!draco && !meshopt && !sizes) return std::nullopt;
+  Rewritten out;
+  std::vector<BufferSpan> spans;
+  std::string merged = merged_buffers(doc, std::string(bin), dir, path, spans, out.warnings);
+  std::vector<bool> decoded;
+  if (meshopt) decode_meshopt_views(doc, merged, spans, decoded, path);
+  renumber_views(doc, spans, decoded, path);
+  if (draco) decode_draco_primitives(doc, merged, path);
+  for (const char* list : {"extensionsUsed", "extensionsRequired"})
+    if (doc.contains(list) && doc[list].is_array()) {
+      json& l = doc[list];
+      l.erase(std::remove_if(l.begin(), l.end(), [](const json& e) { return e == kDraco || e == kMeshopt; }), l.end());
+    }
+  doc["buffers"] = json::array({{{"byteLength", merged.size()}}});
+  out.glb = glb_container(doc.dump(), merged);
+  return out;
+}
+
+}  // namespace qmcrad::scene::detail
