@@ -9,6 +9,7 @@
 
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/photometric.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/surface.hpp"
 
@@ -233,6 +234,39 @@ TEST(ImportGltf, PunctualLightsAsBlenderWritesThem) {
   EXPECT_NEAR(spot.intensity.b / spot.intensity.r, 0.8, 1e-12);
   EXPECT_TRUE(has_warning(loaded.warnings, "light 'Spot': range is ignored"));
   EXPECT_TRUE(has_warning(loaded.warnings, "made by Blender, whose exporter drops area lights"));
+}
+
+// EXT_lights_ies (make_fixtures.py, ies_room): profiles by uri, in a buffer view and in a
+// data URI, each read as the IES file it holds; placed and aimed by their nodes (-z the
+// nadir or aim, +x C = 0 or the measured up), the candela times the multiplier and, per
+// channel, the colour.
+TEST(ImportGltf, IesLightsAreLuminairesOfTheirProfiles) {
+  const auto loaded = sc::load_scene(fixture("gltf/ies_room.gltf"));
+  const sc::Scene& s = loaded.scene;
+  ASSERT_EQ(s.light_sources().size(), 3u);
+  const std::string files = fixture("photometric/files/");
+  const char* tables[] = {"full.ies", "one.ies", "type_b.ies"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const sc::Light& l = s.light_sources()[k];
+    EXPECT_EQ(l.kind, sc::Light::Kind::Goniometric) << k;
+    const sc::PhotometricTable t = sc::read_ies(files + tables[k]);
+    EXPECT_EQ(l.table->candela, t.candela) << k;
+    EXPECT_EQ(l.table->system, t.system) << k;
+    EXPECT_NEAR(l.c0.x, 1, 1e-7) << k;  // the file's quaternion has 7 digits
+  }
+  const sc::Light &down = s.light_sources()[0], &embedded = s.light_sources()[1], &flood = s.light_sources()[2];
+  EXPECT_EQ(down.name, "downlight");
+  EXPECT_NEAR(down.position.y, 2.4, 1e-12);
+  EXPECT_NEAR(down.direction.y, -1, 1e-7);
+  EXPECT_NEAR(sc::kLuminousEfficacy * sc::luma(down.intensity), 1, 1e-12);
+  EXPECT_NEAR(sc::kLuminousEfficacy * embedded.intensity.r, 2, 1e-12);
+  EXPECT_NEAR(embedded.intensity.g / embedded.intensity.r, 0.5, 1e-12);
+  EXPECT_NEAR(embedded.intensity.b / embedded.intensity.r, 0.25, 1e-12);
+  EXPECT_NEAR(flood.direction.z, -1, 1e-12);
+  EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front().message;
+  expect_error("gltf/ies_missing.gltf", Kind::Unreadable,
+               {"ies_missing.gltf: /extensions/EXT_lights_ies/lights/0/uri: the IES file 'nowhere.ies' is not there"});
+  expect_error("gltf/ies_bad_light.gltf", Kind::Invalid, {"/extensions/EXT_lights_ies: light profile 5 does not exist"});
 }
 
 TEST(ImportGltf, BlendersExportOfTheCornellBox) {

@@ -522,6 +522,7 @@ double PhotometricTable::tilt_factor(double tilt_deg) const {
 }
 
 PhotometricTable read_ies(const std::string& path) { return parse_ies(path, detail::read_file(path)); }
+PhotometricTable read_ies_text(const std::string& content, const std::string& source) { return parse_ies(source, content); }
 PhotometricTable read_ldt(const std::string& path) { return parse_ldt(path, detail::read_file(path)); }
 
 PhotometricTable read_photometric(const std::string& path) {

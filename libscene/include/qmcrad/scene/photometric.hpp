@@ -77,6 +77,9 @@ PhotometricTable read_ies(const std::string& path);
 /// set's six lines together, or field by field: photometric.cpp's ldt_lamp_sets), absolute
 /// photometry (a negative number of lamps: the flux the luminaire's) as relative.
 PhotometricTable read_ldt(const std::string& path);
+/// An IES LM-63 file's text read as read_ies reads a file: source names it in messages, and
+/// a TILT=FILE's tilt file lies in source's directory (a glTF's embedded profile).
+PhotometricTable read_ies_text(const std::string& content, const std::string& source);
 /// read_ies or read_ldt by the extension (.ies, .ldt; any case); anything else is refused.
 PhotometricTable read_photometric(const std::string& path);
 

@@ -70,8 +70,9 @@ std::optional<SceneError> refusal_reason(const std::string& content, bool binary
 void check_required_extensions(const tinygltf::Model& model, const std::string& path) {
   // Geometry compression and quantisation change what the accessors hold; refuse them
   // by name rather than read numbers that mean something else.
-  static const std::set<std::string> known{"KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit",
-                                           "KHR_lights_punctual", "KHR_mesh_quantization"};
+  static const std::set<std::string> known{
+      "KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit", "KHR_lights_punctual",
+      "KHR_mesh_quantization",           "EXT_lights_ies"};
   for (const std::string& e : model.extensionsRequired) {
     if (known.count(e)) continue;
     throw invalid({path, 0}, required_extension_error(e));

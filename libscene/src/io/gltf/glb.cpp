@@ -32,6 +32,48 @@ std::optional<GlbChunks> glb_chunks(std::string_view content) {
   return c;
 }
 
+namespace {
+
+// Base64 (RFC 4648) of a data URI's payload; nothing when it is not valid base64.
+std::optional<std::string> base64(std::string_view s) {
+  std::string out;
+  std::uint32_t acc = 0;
+  int bits = 0;
+  for (const char c : s) {
+    int v;
+    if (c >= 'A' && c <= 'Z')
+      v = c - 'A';
+    else if (c >= 'a' && c <= 'z')
+      v = c - 'a' + 26;
+    else if (c >= '0' && c <= '9')
+      v = c - '0' + 52;
+    else if (c == '+')
+      v = 62;
+    else if (c == '/')
+      v = 63;
+    else if (c == '=')
+      break;
+    else
+      return std::nullopt;
+    acc = (acc << 6) | static_cast<std::uint32_t>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out.push_back(static_cast<char>((acc >> bits) & 0xFF));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::string> data_uri_bytes(std::string_view uri) {
+  if (uri.compare(0, 5, "data:") != 0) return std::nullopt;
+  const std::size_t comma = uri.find(',');
+  if (comma == std::string_view::npos || uri.substr(0, comma).find(";base64") == std::string_view::npos) return std::nullopt;
+  return base64(uri.substr(comma + 1));
+}
+
 std::vector<unsigned char> glb_container(std::string json, std::string_view bin) {
   while (json.size() % 4) json.push_back(' ');
   const std::size_t pad = (4 - bin.size() % 4) % 4;

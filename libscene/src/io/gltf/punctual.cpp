@@ -1,13 +1,17 @@
-// glTF cameras and KHR_lights_punctual lights (internal; punctual.hpp). A light
-// extension the reader reads (an IES light, say) lands here.
+// glTF cameras, KHR_lights_punctual and EXT_lights_ies lights (internal; punctual.hpp). A
+// light extension the reader reads lands here.
 
 #include "punctual.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+#include <optional>
 
 #include "qmcrad/scene/photometry.hpp"
+
+#include "glb.hpp"
 
 namespace qmcrad::scene::detail {
 
@@ -88,6 +92,109 @@ void add_light(const GltfRead& r, int index, const Mat4& world, const std::strin
         r.fail(where + "/spot", "its cone angles (inner " + std::to_string(l.inner_cone) + ", outer " +
                                     std::to_string(l.outer_cone) + " radians) need 0 <= inner <= outer <= pi, outer > 0");
     }
+  }
+  for (const Light& other : r.mesh.lights)
+    if (other.name == l.name) l.name += "-" + std::to_string(r.mesh.lights.size());
+  r.mesh.lights.push_back(l);
+}
+
+namespace {
+
+// A number of a tinygltf value (int or real), or fallback when absent.
+std::optional<double> number_of(const tinygltf::Value& v) {
+  if (v.IsInt()) return v.Get<int>();
+  if (v.IsNumber()) return v.Get<double>();
+  return std::nullopt;
+}
+
+// Light profile k of the file's EXT_lights_ies: its IES text from a file beside the glTF,
+// a data URI or a buffer view.
+std::shared_ptr<const PhotometricTable> ies_profile(const GltfRead& r, int k, const std::string& node_where) {
+  const auto root = r.model.extensions.find("EXT_lights_ies");
+  const tinygltf::Value* lights = root == r.model.extensions.end() ? nullptr : &root->second.Get("lights");
+  if (!lights || !lights->IsArray() || k < 0 || k >= static_cast<int>(lights->ArrayLen()))
+    r.fail(node_where + "/extensions/EXT_lights_ies", "light profile " + std::to_string(k) + " does not exist");
+  const tinygltf::Value& p = lights->Get(k);
+  const std::string where = "/extensions/EXT_lights_ies/lights/" + std::to_string(k);
+  // Messages name the glTF and the profile; a tilt file lies beside the glTF.
+  const std::string source = r.path + " (EXT_lights_ies profile " + std::to_string(k) + ")";
+  if (p.Get("uri").IsString()) {
+    const std::string uri = p.Get("uri").Get<std::string>();
+    if (uri.compare(0, 5, "data:") == 0) {
+      const auto bytes = data_uri_bytes(uri);
+      if (!bytes) r.fail(where + "/uri", "its data URI is not base64");
+      return std::make_shared<const PhotometricTable>(read_ies_text(*bytes, source));
+    }
+    const std::string file = join_path(directory_of(r.path), uri);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+      throw unreadable({r.path, 0}, where + "/uri: the IES file '" + uri + "' is not there (" + file + ")");
+    return std::make_shared<const PhotometricTable>(read_ies(file));
+  }
+  const std::optional<double> view = number_of(p.Get("bufferView"));
+  if (!view) r.fail(where, "a light profile needs a uri or a bufferView");
+  if (p.Get("mimeType").IsString() && p.Get("mimeType").Get<std::string>() != "application/x-ies-lm-63")
+    r.fail(where + "/mimeType", "'" + p.Get("mimeType").Get<std::string>() + "' is not application/x-ies-lm-63");
+  const int v = static_cast<int>(*view);
+  if (v < 0 || v >= static_cast<int>(r.model.bufferViews.size()) || *view != v)
+    r.fail(where + "/bufferView", "buffer view " + std::to_string(*view) + " does not exist");
+  const tinygltf::BufferView& bv = r.model.bufferViews[static_cast<std::size_t>(v)];
+  if (bv.buffer < 0 || bv.buffer >= static_cast<int>(r.model.buffers.size()))
+    r.fail(pointer("bufferViews", v), "its buffer does not exist");
+  const std::vector<unsigned char>& data = r.model.buffers[static_cast<std::size_t>(bv.buffer)].data;
+  if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
+    r.fail(pointer("bufferViews", v), "it lies outside its buffer");
+  const std::string text(reinterpret_cast<const char*>(data.data()) + bv.byteOffset, bv.byteLength);
+  return std::make_shared<const PhotometricTable>(read_ies_text(text, source));
+}
+
+}  // namespace
+
+void add_ies_light(const GltfRead& r, const tinygltf::Value& ext, const Mat4& world, const std::string& node_where,
+                   IesProfiles& profiles) {
+  const std::string where = node_where + "/extensions/EXT_lights_ies";
+  const std::optional<double> index = number_of(ext.Get("light"));
+  if (!index || *index != std::floor(*index)) r.fail(where, "its light is not an index");
+  const int k = static_cast<int>(*index);
+  auto [it, fresh] = profiles.try_emplace(k);
+  if (fresh) it->second = ies_profile(r, k, node_where);
+  Light l;
+  l.kind = Light::Kind::Goniometric;
+  l.table = it->second;
+  const tinygltf::Value& profile = r.model.extensions.at("EXT_lights_ies").Get("lights").Get(k);
+  l.name = profile.Get("name").IsString() ? profile.Get("name").Get<std::string>() : std::string{};
+  if (l.name.empty()) l.name = "ies" + std::to_string(k);
+  const double multiplier = number_of(ext.Get("multiplier")).value_or(1.0);
+  if (!(multiplier >= 0) || !std::isfinite(multiplier)) r.fail(where + "/multiplier", "the multiplier must be finite and >= 0");
+  Color colour{1, 1, 1};
+  if (const tinygltf::Value& c = ext.Get("color"); c.IsArray()) {
+    if (c.ArrayLen() != 3) r.fail(where + "/color", "the colour needs three values");
+    double rgb[3];
+    for (int i = 0; i < 3; ++i) {
+      const std::optional<double> v = number_of(c.Get(i));
+      if (!v || !std::isfinite(*v)) r.fail(where + "/color", "the colour must be three finite numbers");
+      rgb[i] = std::clamp(*v, 0.0, 1.0);
+    }
+    colour = {rgb[0], rgb[1], rgb[2]};
+  }
+  if (!(l.table->flux > 0)) r.fail(where, "light '" + l.name + "': its profile '" + l.table->source + "' sends no light");
+  if (multiplier == 0 || !(luma(colour) > 0)) {
+    r.warn(where + ": light '" + l.name + "' gives no light (black or of multiplier 0): skipped");
+    return;
+  }
+  l.position = transform_point(world, {0, 0, 0});
+  l.direction = transform_direction(world, {0, 0, -1});
+  l.c0 = transform_direction(world, {1, 0, 0});
+  if (!(length(l.direction) > 0) || !(length(cross(l.direction, l.c0)) > 0))
+    r.fail(node_where, "light '" + l.name + "' has a degenerate transform");
+  l.direction = (1 / length(l.direction)) * l.direction;
+  l.c0 = l.c0 - dot(l.c0, l.direction) * l.direction;
+  l.c0 = (1 / length(l.c0)) * l.c0;
+  // The candela are the file's, times the multiplier, per channel times the colour.
+  l.intensity = (multiplier / kLuminousEfficacy) * colour;
+  if (!l.table->tilt_angles.empty()) {
+    const double tilt = std::acos(std::clamp(dot(measured_down(l), Vec3{0, -1, 0}), -1.0, 1.0)) * 180 / std::numbers::pi;
+    l.intensity = l.table->tilt_factor(tilt) * l.intensity;
   }
   for (const Light& other : r.mesh.lights)
     if (other.name == l.name) l.name += "-" + std::to_string(r.mesh.lights.size());

@@ -105,6 +105,8 @@ class Reader {
       if (!light.IsInt() && !light.IsNumber()) fail(where + "/extensions/KHR_lights_punctual", "its light is not an index");
       add_light(r_, light.IsInt() ? light.Get<int>() : static_cast<int>(light.Get<double>()), world, where);
     }
+    if (auto e = node.extensions.find("EXT_lights_ies"); e != node.extensions.end())
+      add_ies_light(r_, e->second, world, where, ies_profiles_);
     stack.push_back(index);
     for (int c : node.children) visit(c, world, stack);
     stack.pop_back();
@@ -299,6 +301,7 @@ class Reader {
   detail::GltfRead r_;  // path_, model_ and mesh_ for the reader's parts
   detail::GltfMaterials materials_;
   std::map<std::string, std::uint32_t> group_index_;
+  detail::IesProfiles ies_profiles_;
   std::uint32_t group_ = 0;
   std::vector<std::array<Vec3, 3>> corners_;
   bool any_normals_ = false;

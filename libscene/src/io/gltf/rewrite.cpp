@@ -20,37 +20,6 @@ namespace {
 
 using nlohmann::json;
 
-// Base64 (RFC 4648) of a data URI's payload; nothing when it is not valid base64.
-std::optional<std::string> base64(std::string_view s) {
-  std::string out;
-  std::uint32_t acc = 0;
-  int bits = 0;
-  for (const char c : s) {
-    int v;
-    if (c >= 'A' && c <= 'Z')
-      v = c - 'A';
-    else if (c >= 'a' && c <= 'z')
-      v = c - 'a' + 26;
-    else if (c >= '0' && c <= '9')
-      v = c - '0' + 52;
-    else if (c == '+')
-      v = 62;
-    else if (c == '/')
-      v = 63;
-    else if (c == '=')
-      break;
-    else
-      return std::nullopt;
-    acc = (acc << 6) | static_cast<std::uint32_t>(v);
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      out.push_back(static_cast<char>((acc >> bits) & 0xFF));
-    }
-  }
-  return out;
-}
-
 bool uses(const json& doc, const char* extension) {
   const json used = doc.value("extensionsUsed", json::array());
   return used.is_array() && std::find(used.begin(), used.end(), extension) != used.end();
@@ -90,8 +59,7 @@ std::string merged_buffers(const json& doc, const std::string& bin, const std::s
     } else {
       const std::string uri = b["uri"].is_string() ? b["uri"].get<std::string>() : std::string{};
       if (uri.compare(0, 5, "data:") == 0) {
-        const std::size_t comma = uri.find(',');
-        const auto decoded = comma == std::string::npos ? std::nullopt : base64(std::string_view(uri).substr(comma + 1));
+        const auto decoded = data_uri_bytes(uri);
         if (!decoded) throw invalid({path, 0}, where + ": its data URI is not base64");
         data = *decoded;
         what = "its data URI";
