@@ -42,7 +42,7 @@ install(FILES ${PROJECT_BINARY_DIR}/qmcradConfig.cmake ${PROJECT_BINARY_DIR}/qmc
 if(BUILD_SHARED_LIBS)
   set(QMCRAD_PC_PRIVATE "")
 else()
-  set(QMCRAD_PC_PRIVATE "Requires.private: tomlplusplus tinygltf draco nlohmann_json tbb OpenColorIO gmp mpfr\nLibs.private: -lembree3 -lmeshoptimizer -l${CMAKE_DL_LIBS}")
+  set(QMCRAD_PC_PRIVATE "Requires.private: tomlplusplus tinygltf draco nlohmann_json tbb OpenColorIO libwebp gmp mpfr\nLibs.private: -lembree3 -lmeshoptimizer -l${CMAKE_DL_LIBS}")
 endif()
 # The prefix from where the file is (${pcfiledir}), so that an install moved with
 # `cmake --install --prefix` or DESTDIR still names its own headers and libraries.

@@ -6,6 +6,8 @@ find_package(TBB REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(draco REQUIRED)  # KHR_draco_mesh_compression (io/gltf/draco.cpp)
 find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression (io/gltf/meshopt.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)  # WebP textures (io/texels.cpp)
 find_package(nlohmann_json 3 REQUIRED)  # Debian ships it as a shared library (README.Debian)
 include(CGAL_TBB_support)  # CGAL::TBB_support: parallel self-intersection tests
 # The one CGAL translation unit, compiled apart: CGAL's headers are slow, and its flags
@@ -76,7 +78,7 @@ qmcrad_library(scene
     src/geometry/triangulate.cpp
     src/geometry/normals.cpp
     src/geometry/validate.cpp
-  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json embree ${_cgal_links})
+  PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer PkgConfig::WEBP nlohmann_json::nlohmann_json embree ${_cgal_links})
 # The CGAL objects go into libscene itself (not as a linked target: an installed static
 # libscene would otherwise name an object library its users cannot have).
 target_sources(qmcrad_scene PRIVATE $<TARGET_OBJECTS:qmcrad_scene_cgal>)

@@ -10,7 +10,7 @@ QMCRAD_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libboost-dev libcli11-dev libtomlplusplus-dev
   libembree-dev libtbb-dev libcgal-dev libgmp-dev libmpfr-dev
-  nlohmann-json3-dev libtinygltf-dev libdraco-dev libmeshoptimizer-dev libopenimageio-dev libopencolorio-dev
+  nlohmann-json3-dev libtinygltf-dev libdraco-dev libmeshoptimizer-dev libwebp-dev libopenimageio-dev libopencolorio-dev
   # libopenimageio-dev's CMake config imports iconvert, idiff, ... and fails when they are absent.
   openimageio-tools
   libgtest-dev libbenchmark-dev

@@ -132,6 +132,12 @@ void hash_textures(const Scene& s, Hasher& h) {
       for (std::size_t j = 0; j < 8 && i + j < b.size(); ++j) w |= std::uint64_t{b[i + j]} << (8 * j);
       h.add(w);
     }
+    const std::vector<std::uint16_t>& b16 = x.image->rgba16;  // a 16-bit image's own values
+    for (std::size_t i = 0; i < b16.size(); i += 4) {
+      std::uint64_t w = 0;
+      for (std::size_t j = 0; j < 4 && i + j < b16.size(); ++j) w |= std::uint64_t{b16[i + j]} << (16 * j);
+      h.add(w);
+    }
   }
 }
 

@@ -13,14 +13,20 @@ namespace qmcrad::scene {
 
 namespace {
 
-// 8-bit code -> linear value: the sRGB curve (IEC 61966-2-1), or code / 255.
+// Code -> linear value, for 8-bit codes and (16) 16-bit ones: the sRGB curve (IEC
+// 61966-2-1), or code / 255 (65535).
+double srgb_decode(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 struct Decode {
   std::array<double, 256> srgb{}, linear{};
+  std::vector<double> srgb16 = std::vector<double>(65536), linear16 = std::vector<double>(65536);
   Decode() {
     for (int k = 0; k < 256; ++k) {
-      const double c = k / 255.0;
-      linear[static_cast<std::size_t>(k)] = c;
-      srgb[static_cast<std::size_t>(k)] = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+      linear[static_cast<std::size_t>(k)] = k / 255.0;
+      srgb[static_cast<std::size_t>(k)] = srgb_decode(k / 255.0);
+    }
+    for (std::size_t k = 0; k < 65536; ++k) {
+      linear16[k] = static_cast<double>(k) / 65535.0;
+      srgb16[k] = srgb_decode(linear16[k]);
     }
   }
 };
@@ -28,6 +34,22 @@ const Decode& decode() {
   static const Decode d;
   return d;
 }
+
+}  // namespace
+
+std::array<double, 4> detail::texel(const TexelImage& img, std::size_t index, bool srgb) {
+  const Decode& d = decode();
+  if (!img.rgba16.empty()) {
+    const std::uint16_t* p = img.rgba16.data() + 4 * index;
+    const auto& table = srgb ? d.srgb16 : d.linear16;
+    return {table[p[0]], table[p[1]], table[p[2]], d.linear16[p[3]]};
+  }
+  const std::uint8_t* p = img.rgba.data() + 4 * index;
+  const auto& table = srgb ? d.srgb : d.linear;
+  return {table[p[0]], table[p[1]], table[p[2]], d.linear[p[3]]};
+}
+
+namespace {
 
 // A coordinate brought into one period of its wrap before it becomes an index: huge or
 // non-finite coordinates (a degenerate transform) must not overflow the conversion.
@@ -60,12 +82,7 @@ std::uint32_t wrap_index(long i, std::uint32_t n, Texture::Wrap w) {
 std::array<double, 4> Texture::lookup(double s, double t) const {
   if (!image || image->width == 0 || image->height == 0) return {1, 1, 1, 1};
   const std::uint32_t w = image->width, h = image->height;
-  const auto& table = srgb ? decode().srgb : decode().linear;
-  const auto& lin = decode().linear;
-  auto texel = [&](std::uint32_t i, std::uint32_t j) {
-    const std::uint8_t* p = image->rgba.data() + 4 * (std::size_t{j} * w + i);
-    return std::array<double, 4>{table[p[0]], table[p[1]], table[p[2]], lin[p[3]]};
-  };
+  auto texel = [&](std::uint32_t i, std::uint32_t j) { return detail::texel(*image, std::size_t{j} * w + i, srgb); };
   const double x = reduce(s, wrap_s) * w, y = reduce(t, wrap_t) * h;
   if (filter == Filter::Nearest) {
     const auto i = static_cast<long>(std::floor(x)), j = static_cast<long>(std::floor(y));
@@ -88,10 +105,14 @@ std::array<double, 4> Texture::lookup(double s, double t) const {
 
 std::array<double, 4> Texture::max() const {
   if (!image || image->rgba.empty()) return {1, 1, 1, 1};
-  std::array<std::uint8_t, 4> most{};
-  for (std::size_t k = 0; k < image->rgba.size(); ++k) most[k % 4] = std::max(most[k % 4], image->rgba[k]);
-  const auto& table = srgb ? decode().srgb : decode().linear;
-  return {table[most[0]], table[most[1]], table[most[2]], decode().linear[most[3]]};
+  // The decoding is monotone: the largest code of each channel decodes to its largest value.
+  std::array<double, 4> most{};
+  const std::size_t n = image->rgba.size() / 4;
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::array<double, 4> v = detail::texel(*image, p, srgb);
+    for (std::size_t c = 0; c < 4; ++c) most[c] = std::max(most[c], v[c]);
+  }
+  return most;
 }
 
 std::string image_mime_type(const std::string& b) {
@@ -201,15 +222,14 @@ Color detail::texel_bound(const Scene& s, std::size_t t) {
   const auto [i0, i1] = span(lo[0], hi[0], w);
   const auto [j0, j1] = span(lo[1], hi[1], h);
   if (!(i1 - i0 < w) || !(j1 - j0 < h) || !std::isfinite(i0 + i1 + j0 + j1)) return m.emission * s.texture_max()[map.texture];
-  const auto& table = x.srgb ? decode().srgb : decode().linear;
-  std::array<std::uint8_t, 3> most{};
+  std::array<double, 4> most{};
   for (auto j = static_cast<long>(j0); j <= static_cast<long>(j1); ++j)
     for (auto i = static_cast<long>(i0); i <= static_cast<long>(i1); ++i) {
-      const std::uint8_t* p =
-          x.image->rgba.data() + 4 * (std::size_t{wrap_index(j, h, x.wrap_t)} * w + wrap_index(i, w, x.wrap_s));
-      for (std::size_t c = 0; c < 3; ++c) most[c] = std::max(most[c], p[c]);
+      const std::array<double, 4> v =
+          detail::texel(*x.image, std::size_t{wrap_index(j, h, x.wrap_t)} * w + wrap_index(i, w, x.wrap_s), x.srgb);
+      for (std::size_t c = 0; c < 3; ++c) most[c] = std::max(most[c], v[c]);
     }
-  return m.emission * Color{table[most[0]], table[most[1]], table[most[2]]};
+  return m.emission * Color{most[0], most[1], most[2]};
 }
 
 bool Scene::clear_at(std::size_t t, double b1, double b2) const {

@@ -11,6 +11,7 @@
 #include "qmcrad/scene/export.hpp"
 #include "qmcrad/scene/scene.hpp"
 
+#include "../../libscene/src/io/texels.hpp"  // internal: the readers' image decoding
 #include "helpers.hpp"
 
 namespace sc = qmcrad::scene;
@@ -76,6 +77,27 @@ TEST(Texture, NearestAndBilinearLookups) {
   EXPECT_EQ(linear.lookup(-3.0, 0.25)[0], 1.0);
 }
 
+// A 16-bit PNG keeps its 16 bits: codes 257 k + 1 and 257 k + 100, one 8-bit code apart
+// from nothing, read back as themselves (linear: code / 65535 exactly, the same division);
+// an alpha of 65534 is not opaque; the sRGB curve is applied to the 16-bit value.
+TEST(Texture, SixteenBitImagesKeepTheirBits) {
+  const auto img = sc::detail::read_texel_image(fixture("textures/ramp16.png"), {"test", 0});
+  ASSERT_EQ(img->rgba16.size(), 16u);
+  sc::Texture t;
+  t.image = img;
+  t.srgb = false;
+  t.filter = sc::Texture::Filter::Nearest;
+  const std::uint16_t green[] = {257 * 100 + 1, 257 * 100 + 100, 257 * 100 + 120, 12345};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(t.lookup((i + 0.5) / 4, 0.5)[1], green[i] / 65535.0) << i;
+  EXPECT_EQ(t.lookup(0.125, 0.5)[3], 65534 / 65535.0);
+  EXPECT_EQ(img->rgba[3], 255);  // its 8-bit rounding, which writers use, is opaque
+  EXPECT_EQ(t.lookup(0.375, 0.5)[0], 1 / 65535.0);
+  t.srgb = true;
+  const double c = 32768 / 65535.0;
+  EXPECT_NEAR(t.lookup(0.625, 0.5)[0], std::pow((c + 0.055) / 1.055, 2.4), 1e-15);
+  EXPECT_NEAR(t.max()[1], std::pow(((257 * 100 + 120) / 65535.0 + 0.055) / 1.055, 2.4), 1e-15);  // the largest green
+}
+
 TEST(Texture, WrapModes) {
   const sc::Texture repeat = quadrants(sc::Texture::Filter::Nearest, sc::Texture::Wrap::Repeat);
   const sc::Texture mirror = quadrants(sc::Texture::Filter::Nearest, sc::Texture::Wrap::MirroredRepeat);
@@ -118,6 +140,19 @@ TEST(Texture, ObjMapKdMatchesTheGltfTextureOnTheSameQuad) {
     EXPECT_LT(distance(reflectance_at(gltf.scene, p.x, p.y), p.expected), 1e-12) << p.x << " " << p.y;
   }
   EXPECT_NE(obj.scene.fingerprint(), sc::load_scene(fixture("textures/missing_image.obj")).scene.fingerprint());
+}
+
+// WebP (EXT_texture_webp, and an OBJ's map_Kd): floor.webp, floor.png losslessly, decodes
+// to floor.png's texels; the glTF's fallback image (checker.png) is not the one read.
+TEST(Texture, WebpImagesAreDecoded) {
+  const auto png = sc::load_scene(fixture("textures/floor.gltf"));
+  const auto gltf = sc::load_scene(fixture("textures/floor_webp.gltf"));
+  const auto obj = sc::load_scene(fixture("textures/floor_webp.obj"));
+  ASSERT_EQ(gltf.scene.textures().size(), 1u);
+  ASSERT_EQ(obj.scene.textures().size(), 1u);
+  EXPECT_FALSE(has_warning(gltf.warnings, "EXT_texture_webp")) << all(gltf.warnings);
+  EXPECT_EQ(gltf.scene.textures()[0].image->rgba, png.scene.textures()[0].image->rgba);
+  EXPECT_EQ(obj.scene.textures()[0].image->rgba, png.scene.textures()[0].image->rgba);
 }
 
 TEST(Texture, ObjTextureFaults) {

@@ -261,7 +261,8 @@ class ObjReader {
     m.mask = true;
     const TexelImage& img = *mesh_.textures[m.opacity_map->texture].image;
     bool alpha = false;
-    for (std::size_t k = 3; k < img.rgba.size() && !alpha; k += 4) alpha = img.rgba[k] != 255;
+    for (std::size_t k = 3; k < img.rgba.size() && !alpha; k += 4)
+      alpha = img.rgba16.empty() ? img.rgba[k] != 255 : img.rgba16[k] != 65535;
     m.opacity_channel = alpha ? 3 : 0;
   }
 

@@ -30,6 +30,9 @@ using TexCoord = std::array<double, 2>;
 struct TexelImage {
   std::uint32_t width = 0, height = 0;
   std::vector<std::uint8_t> rgba;
+  /// A 16-bit image's own values (width x height x 4), which lookups read; rgba is then
+  /// their rounding to 8 bits, for writers. Empty for an 8-bit image.
+  std::vector<std::uint16_t> rgba16;
   /// The file's own bytes when they are PNG or JPEG (what a glTF writer embeds as they
   /// are), with their MIME type; empty when the reader kept none.
   std::string encoded, mime_type;

@@ -50,11 +50,15 @@ class MaterialReader {
     if (info.index >= static_cast<int>(r_.model.textures.size()))
       r_.fail(where + "/index", "texture " + std::to_string(info.index) + " does not exist");
     const tinygltf::Texture& g = r_.model.textures[static_cast<std::size_t>(info.index)];
+    // EXT_texture_webp's image, which the author meant (source is then a fallback, or none).
+    int source = g.source;
+    if (const auto webp = g.extensions.find("EXT_texture_webp"); webp != g.extensions.end() && webp->second.Get("source").IsInt())
+      source = webp->second.Get("source").Get<int>();
     std::shared_ptr<const TexelImage> img;
-    if (g.source >= 0 && g.source < static_cast<int>(r_.model.images.size())) {
-      auto [at, fresh] = images_.try_emplace(g.source);
+    if (source >= 0 && source < static_cast<int>(r_.model.images.size())) {
+      auto [at, fresh] = images_.try_emplace(source);
       if (fresh) {
-        const tinygltf::Image& i = r_.model.images[static_cast<std::size_t>(g.source)];
+        const tinygltf::Image& i = r_.model.images[static_cast<std::size_t>(source)];
         at->second = detail::texel_image(i.width, i.height, i.component, i.bits, i.image.data(), i.image.size(), encoded(i));
       }
       img = at->second;

@@ -17,6 +17,7 @@
 
 #include "qmcrad/scene/import.hpp"
 
+#include "../texels.hpp"
 #include "accessors.hpp"
 #include "document.hpp"
 #include "gltf_read.hpp"
@@ -315,6 +316,7 @@ class Reader {
 MeshData read_gltf(const std::string& path) {
   const std::string content = detail::read_file(path);
   tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(detail::load_image_data, nullptr);  // WebP too (EXT_texture_webp)
   tinygltf::Model model;
   std::string err, warn;
   const std::string dir = detail::directory_of(path);
