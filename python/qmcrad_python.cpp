@@ -24,6 +24,7 @@
 #include "qmcrad/scene/error.hpp"
 #include "qmcrad/scene/files.hpp"
 #include "qmcrad/scene/import.hpp"
+#include "qmcrad/scene/photometric.hpp"
 #include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/solver/catalogue.hpp"
@@ -348,6 +349,30 @@ py::array_t<float> read_image(const std::string& path) {
   return a;
 }
 
+// A photometric file as read_photometric reads it: its table (the polar angles about its
+// own axis, photometric.hpp) and its figures.
+py::dict read_photometric(const std::string& path) {
+  const sc::PhotometricTable t = sc::read_photometric(path);
+  py::dict d;
+  d["source"] = t.source;
+  d["format"] = t.format;
+  d["type"] = t.system == sc::PhotometricTable::System::C ? "C" : t.system == sc::PhotometricTable::System::B ? "B" : "A";
+  d["symmetry"] = t.symmetry;
+  d["flux_lm"] = t.flux;
+  d["rated_lumens"] = t.rated_lumens;
+  d["lamp_set_lumens"] = t.lamp_set_lumens;
+  d["lor"] = t.rated_lumens > 0 ? py::cast(t.flux / t.rated_lumens) : py::none();
+  d["peak_cd"] = t.candela.empty() ? 0.0 : *std::max_element(t.candela.begin(), t.candela.end());
+  d["c"] = py::array(py::cast(t.c));
+  d["gamma"] = py::array(py::cast(t.gamma));
+  Array candela({t.c.size(), t.gamma.size()});
+  std::copy(t.candela.begin(), t.candela.end(), candela.mutable_data());
+  d["candela"] = candela;
+  d["tilt_angles"] = t.tilt_angles;
+  d["tilt_factors"] = t.tilt_factors;
+  return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_qmcrad, m) {
@@ -425,6 +450,7 @@ PYBIND11_MODULE(_qmcrad, m) {
         return "<qmcrad.Scene " + s.scene->source() + ": " + std::to_string(s.scene->triangle_count()) + " triangles>";
       });
   m.def("load_scene", &load_scene, py::arg("path"));
+  m.def("read_photometric", &read_photometric, py::arg("path"));
 
   py::class_<PySolution>(m, "Solution")
       .def_property_readonly("figures", [](const PySolution& s) { return s.figures; })

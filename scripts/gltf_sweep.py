@@ -63,7 +63,7 @@ def main():
             line = next((l for l in r.stderr.splitlines() if "error:" in l), r.stderr.strip())
             message = line.split("error:", 1)[-1].strip().replace(path + ": ", "")
             # The reason without its numbers and pointers' indices, to group alike files.
-            reasons[re.sub(r"\d+", "N", message)] += 1
+            reasons[re.sub(r"\d+", "N", re.sub(r"'[^']*'", "'…'", message))] += 1
         rows.append((path, verdict, message))
     if a.json:
         print(json.dumps({"files": len(files), "counts": counts, "reasons": reasons,

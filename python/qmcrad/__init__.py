@@ -58,6 +58,13 @@ render(scene, solution, camera=None, *, width=0, height=0, quality=None, spp=Non
 CHOICES
     The named choices of solve() and render() ("termination", "layout", "light_choice",
     "pixel_samples", "quality"), each {name: description} as the tools' help lists them.
+read_photometric(path) -> dict
+    A luminaire's IES LM-63 or EULUMDAT file as the scene file's `ies =` reads it: source,
+    format, type ("C", "B", "A"), symmetry, flux_lm (the interpolated table's integral),
+    rated_lumens (0 for absolute photometry), lamp_set_lumens, lor (flux over rated, or
+    None), peak_cd, and the table: c and gamma (degrees; for types B and A the polar angles
+    about their own axis, docs/PHOTOMETRY.md), candela (len(c) x len(gamma)), tilt_angles,
+    tilt_factors.
 write_image(image, path, *, exposure=0, half=True), read_image(path)
     Through libimage: EXR/HDR linear, PNG/JPEG/TIFF display-referred, as the tools write.
 
@@ -78,6 +85,7 @@ from ._qmcrad import (  # noqa: F401
     discrepancy,
     load_scene,
     read_image,
+    read_photometric,
     read_solution,
     replicate_seed,
     render,

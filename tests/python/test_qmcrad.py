@@ -94,6 +94,17 @@ class Scenes(unittest.TestCase):
         self.assertTrue(s.light_sources)
         self.assertEqual({l["kind"] for l in s.light_sources}, {"goniometric"})
 
+    def test_read_photometric(self):
+        files = os.path.join(FIXTURES, "photometric", "files")
+        b = qmcrad.read_photometric(os.path.join(files, "type_b_symmetric.ies"))
+        self.assertEqual((b["type"], b["symmetry"], b["format"]), ("B", "lateral", "IES LM-63-2002"))
+        self.assertEqual(b["candela"].shape, (len(b["c"]), len(b["gamma"])))
+        self.assertAlmostEqual(b["lor"], b["flux_lm"] / 1000)
+        sets = qmcrad.read_photometric(os.path.join(files, "two_sets.ldt"))
+        self.assertEqual((sets["type"], sets["symmetry"], sets["lamp_set_lumens"]), ("C", "rotational", [2000.0, 2400.0]))
+        with self.assertRaisesRegex(qmcrad.SceneError, r"type_a\.ies:8: type A horizontal angles from -60 to 90"):
+            qmcrad.read_photometric(os.path.join(files, "broken", "type_a.ies"))
+
     def test_a_broken_file_raises_with_its_line(self):
         with self.assertRaisesRegex(qmcrad.SceneError, r"no_version_bad_index\.ply:13: vertex index 5 out of range"):
             qmcrad.load_scene(os.path.join(FIXTURES, "users", "no_version_bad_index.ply"))

@@ -141,6 +141,9 @@ TEST(ImportGltf, ABufferLongerThanDeclaredIsReadToItsLength) {
   EXPECT_EQ(loaded.scene.triangle_count(), sc::load_scene(fixture("gltf/features.gltf")).scene.triangle_count());
   EXPECT_TRUE(
       has_warning(loaded.warnings, "/buffers/0: its file 'long_buffer.bin' holds 216 bytes, 20 more than its byteLength 196"));
+  // A repository's Git LFS pointers in place of its files are named as such.
+  expect_error("gltf/lfs_buffer.gltf", Kind::Invalid, {"/buffers/0: its file 'lfs_buffer.bin' is a Git LFS pointer"});
+  expect_error("gltf/lfs_pointer.gltf", Kind::Unreadable, {"lfs_pointer.gltf: the file is a Git LFS pointer"});
   expect_error("gltf/short_buffer.gltf", Kind::Invalid,
                {"short_buffer.gltf: /buffers/0: its file 'short_buffer.bin' holds 188 bytes, fewer than its byteLength 196"});
 }

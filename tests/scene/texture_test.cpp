@@ -142,8 +142,9 @@ TEST(Texture, ObjMapKdMatchesTheGltfTextureOnTheSameQuad) {
   EXPECT_NE(obj.scene.fingerprint(), sc::load_scene(fixture("textures/missing_image.obj")).scene.fingerprint());
 }
 
-// WebP (EXT_texture_webp, and an OBJ's map_Kd): floor.webp, floor.png losslessly, decodes
-// to floor.png's texels; the glTF's fallback image (checker.png) is not the one read.
+// WebP (EXT_texture_webp, required, and an OBJ's map_Kd): floor.webp, floor.png
+// losslessly, decodes to floor.png's texels; the glTF's fallback image (checker.png) is not
+// the one read.
 TEST(Texture, WebpImagesAreDecoded) {
   const auto png = sc::load_scene(fixture("textures/floor.gltf"));
   const auto gltf = sc::load_scene(fixture("textures/floor_webp.gltf"));
@@ -153,6 +154,13 @@ TEST(Texture, WebpImagesAreDecoded) {
   EXPECT_FALSE(has_warning(gltf.warnings, "EXT_texture_webp")) << all(gltf.warnings);
   EXPECT_EQ(gltf.scene.textures()[0].image->rgba, png.scene.textures()[0].image->rgba);
   EXPECT_EQ(obj.scene.textures()[0].image->rgba, png.scene.textures()[0].image->rgba);
+  // An image that decodes as nothing leaves the file readable, as a missing one does.
+  const auto garbage = sc::load_scene(fixture("textures/floor_garbage_image.gltf"));
+  EXPECT_EQ(garbage.scene.triangle_count(), png.scene.triangle_count());
+  EXPECT_TRUE(has_warning(garbage.warnings, "/images/0: ")) << all(garbage.warnings);
+  EXPECT_TRUE(has_warning(garbage.warnings, "the factor alone is used")) << all(garbage.warnings);
+  const auto lfs = sc::load_scene(fixture("textures/floor_lfs_image.gltf"));
+  EXPECT_TRUE(has_warning(lfs.warnings, "/images/0: the file is a Git LFS pointer")) << all(lfs.warnings);
 }
 
 TEST(Texture, ObjTextureFaults) {

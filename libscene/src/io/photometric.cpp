@@ -4,6 +4,7 @@
 #include "qmcrad/scene/photometric.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -156,6 +157,17 @@ std::function<double(double)> ies_fold(double first, double last, const Location
   if (same(first, 0) && last > 180 && last <= 360 + kSameAngle) return [](double c) { return c; };
   throw invalid(where, "horizontal angles from " + Numbers::format(first) + " to " + Numbers::format(last) +
                            ": type C files run 0 (one plane), 0-90, 0-180, 90-270 or 0 to more than 180");
+}
+
+// The symmetry an IES file's horizontal angles declare (photometric.hpp).
+std::string ies_symmetry(bool type_c, double first, double last) {
+  auto same = [](double a, double b) { return std::abs(a - b) <= kSameAngle; };
+  if (!type_c) return same(first, 0) ? "lateral" : "none";
+  if (same(first, 0) && same(last, 0)) return "rotational";
+  if (same(first, 0) && same(last, 90)) return "quadrants";
+  if (same(first, 0) && same(last, 180)) return "C0-C180";
+  if (same(first, 90) && same(last, 270)) return "C90-C270";
+  return "none";
 }
 
 // Tilt data (LM-63's lamp output by the luminaire's tilt) of a TILT= value: in the file
@@ -312,6 +324,7 @@ PhotometricTable parse_ies(const std::string& path, const std::string& content) 
                                              std::to_string(nv) + " candela table: the counts disagree with the values");
   const bool full = c.front() <= kSameAngle && c.back() > 180 + kSameAngle;
   PhotometricTable t = type_c ? unfold(full ? close_circle(g) : g, gamma, fold) : ab_table(type, g, gamma);
+  t.symmetry = ies_symmetry(type_c, c.front(), c.back());
   t.rated_lumens = lumens > 0 ? lamps * lumens : 0;  // -1: absolute photometry
   t.tilt_angles = std::move(tilt_angles);
   t.tilt_factors = std::move(tilt_factors);
@@ -458,6 +471,7 @@ PhotometricTable parse_ldt(const std::string& path, const std::string& content) 
   PhotometricTable t = unfold(isym == 0 ? close_circle(g) : g, gamma, fold);
   t.rated_lumens = lamps.absolute ? 0 : flux;
   t.lamp_set_lumens = lamps.flux;
+  t.symmetry = std::array<const char*, 5>{"none", "rotational", "C0-C180", "C90-C270", "quadrants"}[isym];
   finish(t, path, "EULUMDAT");
   return t;
 }

@@ -62,13 +62,26 @@ bool is_webp(const unsigned char* bytes, int size) {
 
 bool load_image_data(tinygltf::Image* image, int index, std::string* err, std::string* warn, int req_width, int req_height,
                      const unsigned char* bytes, int size, void* user) {
-  if (!is_webp(bytes, size)) return tinygltf::LoadImageData(image, index, err, warn, req_width, req_height, bytes, size, user);
+  // An image that does not decode leaves the file readable, as a missing one does: it is
+  // said, and its textures fall back to their factors (materials.cpp).
+  (void)err;
+  const auto undecoded = [&](const std::string& why) {
+    if (warn) *warn += "/images/" + std::to_string(index) + ": " + why + "; its textures fall back to their factors\n";
+    image->width = image->height = image->component = 0;
+    image->image.clear();
+    return true;
+  };
+  if (size >= 40 && std::memcmp(bytes, "version https://git-lfs.github.com/spec/", 40) == 0)
+    return undecoded("the file is a Git LFS pointer, not the image (run git lfs pull where it came from)");
+  if (!is_webp(bytes, size)) {
+    std::string why;
+    if (tinygltf::LoadImageData(image, index, &why, warn, req_width, req_height, bytes, size, user)) return true;
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    return undecoded(why.empty() ? "it cannot be decoded" : why);
+  }
   int w = 0, h = 0;
   uint8_t* rgba = WebPDecodeRGBA(bytes, static_cast<std::size_t>(size), &w, &h);
-  if (!rgba) {
-    if (err) *err += "image " + std::to_string(index) + ": libwebp cannot decode it\n";
-    return false;
-  }
+  if (!rgba) return undecoded("libwebp cannot decode it");
   image->width = w, image->height = h, image->component = 4, image->bits = 8;
   image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
   image->image.assign(rgba, rgba + 4 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h));

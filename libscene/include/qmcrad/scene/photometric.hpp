@@ -33,6 +33,9 @@ struct PhotometricTable {
   std::string source;  ///< the file it was read from
   std::string format;  ///< "IES LM-63-2002", "EULUMDAT", ...
   System system = System::C;
+  /// The symmetry the file declares: "none", "rotational" (one plane), "quadrants" (0-90),
+  /// "C0-C180", "C90-C270" (a mirror plane), or for types B and A "lateral" (H 0-90).
+  std::string symmetry = "none";
   std::vector<double> c;        ///< azimuths, degrees, ascending, within [0, 360] (type C: from 0 to 360)
   std::vector<double> gamma;    ///< polar angles, degrees, ascending, within [0, 180]
   std::vector<double> candela;  ///< c.size() x gamma.size(): candela[i * gamma.size() + j] at (c[i], gamma[j]), >= 0

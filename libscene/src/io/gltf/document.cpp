@@ -72,7 +72,7 @@ void check_required_extensions(const tinygltf::Model& model, const std::string& 
   // by name rather than read numbers that mean something else.
   static const std::set<std::string> known{
       "KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit", "KHR_lights_punctual",
-      "KHR_mesh_quantization",           "EXT_lights_ies"};
+      "KHR_mesh_quantization",           "EXT_lights_ies",        "EXT_texture_webp"};
   for (const std::string& e : model.extensionsRequired) {
     if (known.count(e)) continue;
     throw invalid({path, 0}, required_extension_error(e));

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -20,13 +21,17 @@ namespace {
 
 using nlohmann::json;
 
+// The first line of a Git LFS pointer, what a repository without its LFS content holds.
+constexpr const char* kLfsPointer = "version https://git-lfs.github.com/spec/";
+
 bool uses(const json& doc, const char* extension) {
   const json used = doc.value("extensionsUsed", json::array());
   return used.is_array() && std::find(used.begin(), used.end(), extension) != used.end();
 }
 
 // Whether buffer k's external file holds a number of bytes other than its byteLength
-// (tinygltf's "File size mismatch"); data URIs and GLB chunks tinygltf reads as they come.
+// (tinygltf's "File size mismatch"), or is a Git LFS pointer; data URIs and GLB chunks
+// tinygltf reads as they come.
 bool external_size_differs(const json& b, const std::string& dir) {
   if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string() || !b.contains("byteLength") ||
       !b["byteLength"].is_number_unsigned())
@@ -34,8 +39,16 @@ bool external_size_differs(const json& b, const std::string& dir) {
   const std::string uri = b["uri"].get<std::string>();
   if (uri.compare(0, 5, "data:") == 0) return false;
   std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(join_path(dir, uri), ec);
-  return !ec && size != b["byteLength"].get<std::uint64_t>();
+  const std::string file = join_path(dir, uri);
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) return false;
+  if (size != b["byteLength"].get<std::uint64_t>()) return true;
+  // A Git LFS pointer (about 130 bytes) of a buffer that happens to be as long.
+  if (size > 1024) return false;
+  std::ifstream in(file, std::ios::binary);
+  std::string head(40, '\0');
+  in.read(head.data(), 40);
+  return head.rfind(kLfsPointer, 0) == 0;
 }
 
 // Every buffer's bytes one after another (each 4-byte aligned; buffer 0 of a GLB is its
@@ -68,6 +81,8 @@ std::string merged_buffers(const json& doc, const std::string& bin, const std::s
         what = "its file '" + uri + "'";
       }
     }
+    if (data.rfind(kLfsPointer, 0) == 0)
+      throw invalid({path, 0}, where + ": " + what + " is a Git LFS pointer, not the data (run git lfs pull where it came from)");
     const std::size_t declared = b.value("byteLength", std::size_t{0});
     if (data.size() < declared)
       throw invalid({path, 0}, where + ": " + what + " holds " + std::to_string(data.size()) +
