@@ -94,6 +94,11 @@ set(O ${CMAKE_CURRENT_BINARY_DIR})
 qmcrad_cli_test(pre_json TOOL qmcrad-preprocess EXIT 0
   STDOUT "\"bounces\": 5,.*\"delta_e\": \\[\\],.*\"paths\": 2000,.*\"rays\": [0-9]+,.*\"rays_per_second\".*\"sequence\": \"halton\""
   ARGS ${S}/office/scene.toml -o ${O}/office.sol --paths 2000 --bounces 5 --sequence halton --json --threads 2)
+# A glTF lit by EXT_lights_ies alone solves with its three luminaires; the type B flood's
+# flux is its table's, 2000 pi lm (tests/scene/fixtures/photometric/files/make_photometric.py).
+qmcrad_cli_test(pre_ies_gltf TOOL qmcrad-preprocess EXIT 0
+  STDOUT "\"kind\": \"goniometric\",[^}]*\"lumens\": 6283\\.1853[0-9]*,[^}]*\"name\": \"flood\""
+  ARGS ${F}/gltf/ies_room.gltf -o ${O}/ies_room.sol --paths 2000 --json)
 qmcrad_cli_test(pre_adaptive TOOL qmcrad-preprocess EXIT 0 STDOUT "\"terminated_at\": [0-9]+"
   ARGS ${S}/cube/scene.toml -o ${O}/cube_adaptive.sol --epsilon 0.01 --delta-n 1000 --window 2 --bounces 6 --json)
 qmcrad_cli_test(pre_exports TOOL qmcrad-preprocess EXIT 0 STDOUT "wrote"
