@@ -462,7 +462,8 @@ std::uint64_t Scene::fingerprint() const {
       h.add(l.c0.x);
       h.add(l.c0.y);
       h.add(l.c0.z);
-      h.add(static_cast<std::uint64_t>(l.table->system));
+      // Type C adds nothing, so that earlier solution files of luminaire scenes still match.
+      if (l.table->system != PhotometricTable::System::C) h.add(static_cast<std::uint64_t>(l.table->system));
       for (const double a : l.table->c) h.add(a);
       for (const double a : l.table->gamma) h.add(a);
       for (const double v : l.table->candela) h.add(v);

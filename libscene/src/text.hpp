@@ -78,6 +78,11 @@ std::string format_number(double v);
 std::string lower(std::string_view s);
 std::string extension(const std::string& path);     ///< lower case, with the dot: ".obj"
 std::string directory_of(const std::string& path);  ///< with a trailing '/', or ""
+/// Whether bytes are a Git LFS pointer (what a repository fetched without its LFS content
+/// holds in place of a file): its first line names the LFS spec.
+inline bool is_lfs_pointer(std::string_view bytes) {
+  return bytes.substr(0, 40) == std::string_view("version https://git-lfs.github.com/spec/");
+}
 std::string join_path(const std::string& dir, const std::string& name);
 
 /// What the warnings for a reflectance of 1 (clamped to 0.999) say to do: the MTL

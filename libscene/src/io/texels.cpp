@@ -2,6 +2,7 @@
 
 #include "texels.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 
@@ -71,7 +72,7 @@ bool load_image_data(tinygltf::Image* image, int index, std::string* err, std::s
     image->image.clear();
     return true;
   };
-  if (size >= 40 && std::memcmp(bytes, "version https://git-lfs.github.com/spec/", 40) == 0)
+  if (is_lfs_pointer({reinterpret_cast<const char*>(bytes), static_cast<std::size_t>(std::max(size, 0))}))
     return undecoded("the file is a Git LFS pointer, not the image (run git lfs pull where it came from)");
   if (!is_webp(bytes, size)) {
     std::string why;

@@ -102,6 +102,13 @@ void decode_meshopt_views(json& doc, std::string& bin, const std::vector<BufferS
       throw invalid({path, 0}, "/bufferViews/" + std::to_string(k) + ": byteLength " +
                                    std::to_string(v.value("byteLength", std::size_t{0})) +
                                    " is not count x byteStride = " + std::to_string(count * stride) + " of its compressed data");
+    // meshoptimizer's codecs spend at least 2 bits on 16 bytes of vertex data (a group's
+    // header: 64 to 1), half a byte on a triangle's indices (24 to 1) and a byte on an index
+    // of a sequence: a view that claims over 256 times its compressed bytes is damaged, and
+    // is refused before anything is allocated for it.
+    if (count * stride > 256 * length + 65536)
+      throw invalid({path, 0}, where + ": " + std::to_string(count) + " x " + std::to_string(stride) +
+                                   " bytes cannot come from " + std::to_string(length) + " compressed bytes");
     const std::string bytes =
         decode_view(ext, std::string_view(bin).substr(spans[b].offset + at, length), count, stride, where, path);
     while (bin.size() % 4) bin.push_back('\0');

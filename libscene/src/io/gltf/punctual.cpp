@@ -100,7 +100,7 @@ void add_light(const GltfRead& r, int index, const Mat4& world, const std::strin
 
 namespace {
 
-// A number of a tinygltf value (int or real), or fallback when absent.
+// A number of a tinygltf value (int or real), or nothing when it is neither.
 std::optional<double> number_of(const tinygltf::Value& v) {
   if (v.IsInt()) return v.Get<int>();
   if (v.IsNumber()) return v.Get<double>();

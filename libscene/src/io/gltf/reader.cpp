@@ -321,7 +321,7 @@ MeshData read_gltf(const std::string& path) {
   std::string err, warn;
   const std::string dir = detail::directory_of(path);
   if (content.size() > 0xffffffffu) throw invalid({path, 0}, "the file is over 4 GiB, more than glTF's 32-bit sizes address");
-  if (content.rfind("version https://git-lfs.github.com/spec/", 0) == 0)
+  if (detail::is_lfs_pointer(content))
     throw unreadable({path, 0}, "the file is a Git LFS pointer, not the glTF (run git lfs pull where it came from)");
   const bool binary = content.size() >= 4 && content.compare(0, 4, "glTF") == 0;
   bool ok = false;

@@ -21,9 +21,6 @@ namespace {
 
 using nlohmann::json;
 
-// The first line of a Git LFS pointer, what a repository without its LFS content holds.
-constexpr const char* kLfsPointer = "version https://git-lfs.github.com/spec/";
-
 bool uses(const json& doc, const char* extension) {
   const json used = doc.value("extensionsUsed", json::array());
   return used.is_array() && std::find(used.begin(), used.end(), extension) != used.end();
@@ -48,7 +45,7 @@ bool external_size_differs(const json& b, const std::string& dir) {
   std::ifstream in(file, std::ios::binary);
   std::string head(40, '\0');
   in.read(head.data(), 40);
-  return head.rfind(kLfsPointer, 0) == 0;
+  return is_lfs_pointer(head);
 }
 
 // Every buffer's bytes one after another (each 4-byte aligned; buffer 0 of a GLB is its
@@ -81,7 +78,7 @@ std::string merged_buffers(const json& doc, const std::string& bin, const std::s
         what = "its file '" + uri + "'";
       }
     }
-    if (data.rfind(kLfsPointer, 0) == 0)
+    if (is_lfs_pointer(data))
       throw invalid({path, 0}, where + ": " + what + " is a Git LFS pointer, not the data (run git lfs pull where it came from)");
     const std::size_t declared = b.value("byteLength", std::size_t{0});
     if (data.size() < declared)
