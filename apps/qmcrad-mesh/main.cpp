@@ -1,7 +1,7 @@
 // qmcrad-mesh: what a scene's mesh contains, and its clean-up.
 //
 //   qmcrad-mesh check SCENE [--json] [--weld-tolerance T] [--no-self-intersections] [--verbose]
-//   qmcrad-mesh clean IN OUT [--weld-tolerance T] [--json]
+//   qmcrad-mesh clean IN -o OUT [--weld-tolerance T] [--json]   (or clean IN OUT)
 //
 // Exit codes: 0 clean, 1 warnings (no light among them), 2 unusable (invalid contents, or
 // no face with an area),
@@ -203,12 +203,21 @@ int main(int argc, char** argv) {
   check_cmd->add_flag("--verbose", verbose, "Also build the ray-casting BVH and print the times");
   CLI::App* clean_cmd =
       app.add_subcommand("clean", "Weld, drop degenerate and duplicate faces, orient; write .obj(+.mtl), .glb or .ply");
+  std::string out_option;
   clean_cmd->add_option("IN", in, "Scene file or mesh file")->required();
-  clean_cmd->add_option("OUT", out, "Output mesh (.obj, .glb or .ply)")->required();
+  clean_cmd->add_option("OUT", out, "Output mesh (.obj, .glb or .ply); or give it as -o OUT");
+  clean_cmd->add_option("-o,--output", out_option, "Output mesh (.obj, .glb or .ply), as every tool takes it");
   clean_cmd->add_option("--weld-tolerance", tolerance, "Vertices closer than this are one (metres; default 1e-6 x diagonal)")
       ->check(CLI::NonNegativeNumber);
   clean_cmd->add_flag("--json", as_json, "Print the before/after counts as one JSON object");
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-mesh")) return *exit;
+  if (clean_cmd->parsed()) {
+    if (out.empty() == out_option.empty()) {
+      std::fprintf(stderr, "qmcrad-mesh: error: clean needs its output once: -o OUT (or OUT after IN)\n");
+      return kBadCommandLine;
+    }
+    if (out.empty()) out = out_option;
+  }
   // A scene error is unreadable (4) or invalid contents (2); any other failure is 2 too:
   // exit 1 means warnings here.
   const auto scene_error = [](const std::exception& e) -> std::optional<int> {

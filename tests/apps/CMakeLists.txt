@@ -84,6 +84,11 @@ qmcrad_cli_test(mesh_gltf_missing_bin TOOL qmcrad-mesh EXIT 4 STDERR "features_m
 qmcrad_cli_test(mesh_no_command TOOL qmcrad-mesh EXIT 3 STDERR "qmcrad-mesh: error:" ARGS)
 qmcrad_cli_test(mesh_bad_tolerance TOOL qmcrad-mesh EXIT 3 STDERR "qmcrad-mesh: error:" ARGS check ${F}/lit_cube.obj --weld-tolerance -1)
 qmcrad_cli_test(mesh_clean TOOL qmcrad-mesh EXIT 0 STDOUT "welded 16 vertices.*wrote" ARGS clean ${F}/soup_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/cleaned_cube.obj)
+# -o OUT as every tool takes it (the positional OUT kept); one output, not two or none.
+qmcrad_cli_test(mesh_clean_o TOOL qmcrad-mesh EXIT 0 STDOUT "wrote .*cleaned_o.obj" ARGS clean ${F}/soup_cube.obj -o ${CMAKE_CURRENT_BINARY_DIR}/cleaned_o.obj)
+qmcrad_cli_test(mesh_clean_two_outputs TOOL qmcrad-mesh EXIT 3 STDERR "clean needs its output once"
+  ARGS clean ${F}/soup_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/a.obj -o ${CMAKE_CURRENT_BINARY_DIR}/b.obj)
+qmcrad_cli_test(mesh_clean_no_output TOOL qmcrad-mesh EXIT 3 STDERR "clean needs its output once" ARGS clean ${F}/soup_cube.obj)
 qmcrad_cli_test(mesh_clean_json TOOL qmcrad-mesh EXIT 0 STDOUT "\"flipped_faces\": 2" ARGS clean ${F}/flipped_face.obj ${CMAKE_CURRENT_BINARY_DIR}/cleaned_flip.obj --json)
 qmcrad_cli_test(mesh_clean_ply_light TOOL qmcrad-mesh EXIT 2 STDERR "PLY cannot carry" ARGS clean ${F}/lit_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/lit.ply)
 

@@ -102,6 +102,22 @@ TEST(Clean, WeldsDropsOrientsAndKeepsMaterials) {
   EXPECT_EQ(duplicate.counts.dropped_duplicates, 2u);
 }
 
+// Clean-up changes the geometry alone: a scene file's lights, cameras, grids and site
+// come through (a .glb of the result then holds them).
+TEST(Clean, KeepsLightsCamerasAndGrids) {
+  const sc::Scene in = load("lights/room_grid.toml");
+  ASSERT_FALSE(in.light_sources().empty());
+  const sc::CleanResult c = sc::clean(in);
+  EXPECT_EQ(c.scene.light_sources(), in.light_sources());
+  EXPECT_EQ(c.scene.cameras().size(), in.cameras().size());
+  EXPECT_EQ(c.scene.grids().size(), in.grids().size());
+  EXPECT_EQ(c.scene.site().has_value(), in.site().has_value());
+  const std::string glb = (std::filesystem::temp_directory_path() / "qmcrad_clean_lights.glb").string();
+  sc::write_mesh(c.scene, glb);
+  EXPECT_EQ(sc::load_scene(glb).scene.light_sources().size(), in.light_sources().size());
+  std::remove(glb.c_str());
+}
+
 TEST(Clean, OutwardObjectStaysOutward) {
   const sc::Scene tetra = load("tetra.off");
   const sc::CleanResult c = sc::clean(tetra);

@@ -271,7 +271,8 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
     }
   }
 
-  // Compact the vertices; carry materials, textures, sidedness, cameras and defaults.
+  // Compact the vertices; carry materials, textures, sidedness, the shading normals,
+  // cameras, lights, grids, portals, the site and defaults: everything but the geometry.
   SceneDescription c;
   c.source = s.source();
   c.materials = s.materials();
@@ -286,8 +287,21 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
       c.texcoords[set].push_back(k);
     }
   }
+  // Shading normals follow their corners when a face is turned, as the coordinates do (and
+  // keep their sense: a face turned to agree with its neighbours was wound wrongly, its
+  // normals, shared with theirs, were not).
+  if (s.corner_normals().size() == s.triangle_count())
+    for (std::uint32_t f = 0; f < tris.size(); ++f) {
+      std::array<Vec3, 3> k = s.corner_normals()[origin[f]];
+      if (turned[f]) std::swap(k[1], k[2]);
+      c.corner_normals.push_back(k);
+    }
   c.surface_names = s.surface_names();
   c.cameras = s.cameras();
+  c.light_sources = s.light_sources();
+  c.grids = s.grids();
+  c.portals = s.portals();
+  c.site = s.site();
   c.solver_defaults = s.solver_defaults();
   c.render_defaults = s.render_defaults();
   std::vector<std::uint32_t> remap(s.vertices().size(), kNoVertex);
