@@ -51,7 +51,8 @@ json to_json(const sc::ValidationReport& r) {
   j["non_manifold_edges"] = r.non_manifold_edges;
   j["boundary_edges"] = r.boundary_edges;
   j["inconsistent_edges"] = r.inconsistent_edges;
-  j["self_intersections"] = r.self_intersections_checked ? json(r.self_intersections) : json(nullptr);
+  j["self_intersections"] =
+      r.self_intersections_checked ? json{{"crossing", r.self_crossings}, {"touching", r.self_touchings}} : json(nullptr);
   j["tiny_triangles"] = r.tiny_triangles;
   j["closed"] = r.closed;
   j["unusable"] = r.unusable;
@@ -76,10 +77,12 @@ void print_report(const sc::ValidationReport& r, const std::string& title) {
   row("non-manifold edges", r.non_manifold_edges, "shared by 3+ faces");
   row("boundary edges", r.boundary_edges, "the scene is open: light leaks");
   row("inconsistent edges", r.inconsistent_edges, "mixed orientation: run clean");
-  if (r.self_intersections_checked)
-    row("self-intersections", r.self_intersections, "face pairs crossing or touching");
-  else
+  if (r.self_intersections_checked) {
+    row("crossing faces", r.self_crossings, "face pairs passing through each other");
+    row("touching faces", r.self_touchings, "face pairs in contact only (a column on a floor): harmless");
+  } else {
     std::printf("  %-20s %10s\n", "self-intersections", "unchecked");
+  }
   row("tiny triangles", r.tiny_triangles, "area < 1e-9 of the total: few paths hit them");
   std::printf("  %-20s %10s\n", "closed", r.closed ? "yes" : "no");
 }

@@ -54,7 +54,15 @@ TEST(Validate, EachDefectIsCounted) {
   EXPECT_EQ(nm.non_manifold_edges, 1u);
   EXPECT_EQ(nm.boundary_edges, 2u);
   const auto cross = check("self_intersecting.obj");
-  EXPECT_GE(cross.self_intersections, 2u);  // it pierces floor and ceiling
+  EXPECT_GE(cross.self_crossings, 2u);  // it pierces floor and ceiling
+  EXPECT_EQ(cross.self_intersections, cross.self_crossings + cross.self_touchings);
+  // A column standing on a floor touches it and crosses nothing: harmless, no warning.
+  const auto column = check("touching.obj");
+  EXPECT_EQ(column.self_crossings, 0u);
+  EXPECT_GE(column.self_touchings, 4u);  // each wall's lower edge on a floor triangle
+  EXPECT_EQ(column.self_intersections, column.self_touchings);
+  EXPECT_EQ(column.boundary_edges, 4u);  // its open foot
+  EXPECT_EQ(column.coincident_faces, 0u);
   const auto tiny = check("tiny.obj");
   EXPECT_EQ(tiny.tiny_triangles, 1u);
   EXPECT_EQ(tiny.degenerate_faces, 0u);

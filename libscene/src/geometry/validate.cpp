@@ -169,11 +169,29 @@ Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions pos
   return out;
 }
 
+// Whether faces a and b, which meet other than at shared edges and vertices and not in one
+// plane, cross: each has a corner beyond tol on either side of the other's plane, so the
+// segment where their planes meet runs through both interiors. Otherwise one lies on one
+// side of the other's plane and only touches it, with an edge or a corner.
+bool crossing(const Scene& s, std::uint32_t a, std::uint32_t b, double tol) {
+  const auto straddles = [&](std::uint32_t f, std::uint32_t g) {
+    const Vec3 n = s.normal()[g], p = s.vertex(g, 0);
+    bool above = false, below = false;
+    for (int k = 0; k < 3; ++k) {
+      const double d = dot(s.vertex(f, k) - p, n);
+      above = above || d > tol;
+      below = below || d < -tol;
+    }
+    return above && below;
+  };
+  return straddles(a, b) && straddles(b, a);
+}
+
 }  // namespace
 
 bool ValidationReport::has_warnings() const {
   return degenerate_faces || duplicate_vertices || duplicate_faces || coincident_faces || non_manifold_edges || boundary_edges ||
-         inconsistent_edges || self_intersections || tiny_triangles || lights + light_sources == 0;
+         inconsistent_edges || self_crossings || tiny_triangles || lights + light_sources == 0;
 }
 
 ValidationReport validate(const Scene& s, const ValidationOptions& options) {
@@ -220,6 +238,7 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
         coincident.insert(origin[b]);
       } else {
         ++r.self_intersections;
+        ++(crossing(s, origin[a], origin[b], r.weld_tolerance) ? r.self_crossings : r.self_touchings);
       }
     }
   }

@@ -41,8 +41,17 @@ struct ValidationReport {
   std::size_t non_manifold_edges = 0;  ///< edges shared by more than two faces
   std::size_t boundary_edges = 0;      ///< edges of one face: the scene is open, light leaks
   std::size_t inconsistent_edges = 0;  ///< edges whose two faces run the same way: mixed orientation
-  std::size_t self_intersections = 0;  ///< pairs of faces crossing or touching other than at shared edges/vertices
-  std::size_t tiny_triangles = 0;      ///< area < 1e-9 of the total
+  /// Pairs of faces meeting other than at shared edges and vertices (not in one plane:
+  /// those are coincident): self_crossings + self_touchings.
+  std::size_t self_intersections = 0;
+  /// Of those, pairs whose interiors pass through each other (each has corners beyond the
+  /// weld tolerance on both sides of the other's plane): surfaces that interpenetrate.
+  std::size_t self_crossings = 0;
+  /// And pairs in contact only (one lies on one side of the other's plane, within the weld
+  /// tolerance): a column standing on a floor, an edge resting on a face. Harmless for
+  /// light: not a warning.
+  std::size_t self_touchings = 0;
+  std::size_t tiny_triangles = 0;  ///< area < 1e-9 of the total
   bool self_intersections_checked = false;
   /// No light leaks: the one-sided faces have no boundary and no non-manifold edge (two-
   /// sided sheets, which reflect on both sides, may have open edges inside such an
