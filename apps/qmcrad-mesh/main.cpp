@@ -175,6 +175,8 @@ int clean(const std::string& in, const std::string& out, double tolerance, bool 
     j["dropped_degenerate"] = c.counts.dropped_degenerate;
     j["dropped_duplicates"] = c.counts.dropped_duplicates;
     j["flipped_faces"] = c.counts.flipped_faces;
+    j["dropped_coincident"] = c.counts.dropped_coincident;
+    j["coincident_left"] = c.counts.coincident_left;
     j["warnings"] = warnings_of(loaded.warnings, after);
     std::printf("%s\n", j.dump(2).c_str());
     return code;
@@ -182,9 +184,11 @@ int clean(const std::string& in, const std::string& out, double tolerance, bool 
   print_warnings(warnings_of(loaded.warnings, after));
   print_report(before, "before: " + in);
   print_report(after, "after: " + out);
-  std::printf("welded %zu vertices, dropped %zu degenerate and %zu duplicate faces, flipped %zu faces\nwrote %s\n",
-              c.counts.welded_vertices, c.counts.dropped_degenerate, c.counts.dropped_duplicates, c.counts.flipped_faces,
-              out.c_str());
+  std::printf("welded %zu vertices, dropped %zu degenerate and %zu duplicate faces, flipped %zu faces\n",
+              c.counts.welded_vertices, c.counts.dropped_degenerate, c.counts.dropped_duplicates, c.counts.flipped_faces);
+  std::printf("dropped %zu coincident faces (each within another of its material); left %zu coincident pairs%s\nwrote %s\n",
+              c.counts.dropped_coincident, c.counts.coincident_left,
+              c.counts.coincident_left ? " (different materials, partial overlaps or back to back)" : "", out.c_str());
   return code;
 }
 

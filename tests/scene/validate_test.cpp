@@ -126,6 +126,20 @@ TEST(Clean, KeepsLightsCamerasAndGrids) {
   std::remove(glb.c_str());
 }
 
+// Coincident faces (coincident.obj): a face within another of its material, facing the
+// same way, is dropped; a decal of another material and a face back to back are left,
+// and counted.
+TEST(Clean, DropsACoincidentCopyAndLeavesWhatNeedsSplitting) {
+  const sc::Scene in = load("coincident.obj");
+  EXPECT_EQ(sc::validate(in).coincident_faces, 5u);  // a floor triangle and its copy; the other, the decal, the sheet
+  const sc::CleanResult c = sc::clean(in);
+  EXPECT_EQ(c.counts.dropped_coincident, 1u);
+  EXPECT_EQ(c.counts.coincident_left, 2u);
+  EXPECT_EQ(c.scene.triangle_count(), in.triangle_count() - 1);
+  EXPECT_EQ(sc::validate(c.scene).coincident_faces, 3u);                        // the floor triangle, the decal and the sheet
+  EXPECT_NEAR(c.scene.total_area(), in.total_area() - 0.5 * 0.7 * 0.7, 1e-12);  // the copy's area gone
+}
+
 TEST(Clean, OutwardObjectStaysOutward) {
   const sc::Scene tetra = load("tetra.off");
   const sc::CleanResult c = sc::clean(tetra);

@@ -187,6 +187,48 @@ bool crossing(const Scene& s, std::uint32_t a, std::uint32_t b, double tol) {
   return straddles(a, b) && straddles(b, a);
 }
 
+// Coincident faces that clean resolves (README, "qmcrad-mesh"): of two faces overlapping
+// in one plane and facing the same way (z-fighting copies of one surface), one that lies
+// wholly within the other (its corners within tol of the other's edges, inside) and has
+// the same material is dropped: the surface is then one face thick and nothing of its
+// look is lost. A pair of different materials (a decal on a wall), a partial overlap and a
+// pair back to back (one-sided, the two sides of a sheet) are left, and counted.
+std::vector<std::uint8_t> covered_faces(const Scene& s, const detail::Triangles& tris, const std::vector<std::uint32_t>& origin,
+                                        double tol, CleanCounts& out) {
+  std::vector<std::uint8_t> covered(tris.size(), 0);
+  const auto point = [&](std::uint32_t f, std::size_t k) { return s.vertices()[tris[f][k]]; };
+  const auto normal = [&](std::uint32_t f) {
+    const Vec3 n = cross(point(f, 1) - point(f, 0), point(f, 2) - point(f, 0));
+    return (1 / length(n)) * n;
+  };
+  // Whether every corner of b lies in a, within tol of its edges.
+  const auto within = [&](std::uint32_t b, std::uint32_t a) {
+    const Vec3 n = normal(a);
+    for (std::size_t k = 0; k < 3; ++k)
+      for (std::size_t e = 0; e < 3; ++e) {
+        const Vec3 p = point(a, e), q = point(a, (e + 1) % 3);
+        if (dot(cross(q - p, point(b, k) - p), n) / length(q - p) < -tol) return false;
+      }
+    return true;
+  };
+  for (const auto& [a, b] : detail::self_intersecting_pairs(s.vertices(), tris)) {
+    const Vec3 na = normal(a), nb = normal(b);
+    if (std::abs(dot(point(b, 0) - point(a, 0), na)) > tol || std::abs(std::abs(dot(na, nb)) - 1) >= 1e-12) continue;
+    if (covered[a] || covered[b]) continue;
+    const bool same_material = s.triangle_material()[origin[a]] == s.triangle_material()[origin[b]];
+    if (dot(na, nb) > 0 && same_material && within(b, a)) {
+      covered[b] = 1;
+    } else if (dot(na, nb) > 0 && same_material && within(a, b)) {
+      covered[a] = 1;
+    } else {
+      ++out.coincident_left;
+      continue;
+    }
+    ++out.dropped_coincident;
+  }
+  return covered;
+}
+
 }  // namespace
 
 bool ValidationReport::has_warnings() const {
@@ -288,6 +330,18 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
       turned[f] = 1;
       ++out.flipped_faces;
     }
+  }
+
+  const std::vector<std::uint8_t> covered = covered_faces(s, tris, origin, tol, out);
+  {
+    std::vector<std::uint32_t> kept_origin;
+    detail::Triangles kept;
+    std::vector<std::uint8_t> kept_turned;
+    for (std::uint32_t f = 0; f < tris.size(); ++f)
+      if (!covered[f]) kept.push_back(tris[f]), kept_origin.push_back(origin[f]), kept_turned.push_back(turned[f]);
+    tris = std::move(kept);
+    sifted.origin = std::move(kept_origin);
+    turned = std::move(kept_turned);
   }
 
   // Compact the vertices; carry materials, textures, sidedness, the shading normals,

@@ -74,6 +74,9 @@ struct CleanOptions {
 struct CleanCounts {
   std::size_t welded_vertices = 0, dropped_degenerate = 0, dropped_duplicates = 0, flipped_faces = 0;
   std::size_t unused_vertices_removed = 0;
+  /// Coincident faces dropped (one within another of its material, facing the same way)
+  /// and coincident pairs left (different materials, partial overlaps, back to back).
+  std::size_t dropped_coincident = 0, coincident_left = 0;
 };
 
 struct CleanResult {
@@ -83,8 +86,9 @@ struct CleanResult {
 
 /// Welds vertices within the tolerance, drops degenerate and duplicate faces, orients each
 /// connected part consistently (CGAL's orient_polygon_soup), keeping in each part the
-/// winding of the larger area so a room stays inward and an object outward, and keeps
-/// every face's material and sidedness.
+/// winding of the larger area so a room stays inward and an object outward, drops a face
+/// that lies within a coincident face of its material facing the same way (validate.cpp,
+/// covered_faces), and keeps every face's material and sidedness.
 CleanResult clean(const Scene& scene, const CleanOptions& options = {});
 
 }  // namespace qmcrad::scene
