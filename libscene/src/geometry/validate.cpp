@@ -229,6 +229,27 @@ std::vector<std::uint8_t> covered_faces(const Scene& s, const detail::Triangles&
   return covered;
 }
 
+// The faces (and their origins and turns) that covered_faces does not drop.
+void drop_covered(const std::vector<std::uint8_t>& covered, detail::Triangles& tris, std::vector<std::uint32_t>& origin,
+                  std::vector<std::uint8_t>& turned) {
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < tris.size(); ++f)
+    if (!covered[f]) tris[n] = tris[f], origin[n] = origin[f], turned[n] = turned[f], ++n;
+  tris.resize(n), origin.resize(n), turned.resize(n);
+}
+
+// What a cleaned scene keeps of the input as it is: everything that is not geometry.
+void carry_all_but_geometry(const Scene& s, SceneDescription& c) {
+  c.surface_names = s.surface_names();
+  c.cameras = s.cameras();
+  c.light_sources = s.light_sources();
+  c.grids = s.grids();
+  c.portals = s.portals();
+  c.site = s.site();
+  c.solver_defaults = s.solver_defaults();
+  c.render_defaults = s.render_defaults();
+}
+
 }  // namespace
 
 bool ValidationReport::has_warnings() const {
@@ -332,17 +353,7 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
     }
   }
 
-  const std::vector<std::uint8_t> covered = covered_faces(s, tris, origin, tol, out);
-  {
-    std::vector<std::uint32_t> kept_origin;
-    detail::Triangles kept;
-    std::vector<std::uint8_t> kept_turned;
-    for (std::uint32_t f = 0; f < tris.size(); ++f)
-      if (!covered[f]) kept.push_back(tris[f]), kept_origin.push_back(origin[f]), kept_turned.push_back(turned[f]);
-    tris = std::move(kept);
-    sifted.origin = std::move(kept_origin);
-    turned = std::move(kept_turned);
-  }
+  drop_covered(covered_faces(s, tris, origin, tol, out), tris, sifted.origin, turned);
 
   // Compact the vertices; carry materials, textures, sidedness, the shading normals,
   // cameras, lights, grids, portals, the site and defaults: everything but the geometry.
@@ -369,14 +380,7 @@ CleanResult clean(const Scene& s, const CleanOptions& options) {
       if (turned[f]) std::swap(k[1], k[2]);
       c.corner_normals.push_back(k);
     }
-  c.surface_names = s.surface_names();
-  c.cameras = s.cameras();
-  c.light_sources = s.light_sources();
-  c.grids = s.grids();
-  c.portals = s.portals();
-  c.site = s.site();
-  c.solver_defaults = s.solver_defaults();
-  c.render_defaults = s.render_defaults();
+  carry_all_but_geometry(s, c);
   std::vector<std::uint32_t> remap(s.vertices().size(), kNoVertex);
   for (std::uint32_t f = 0; f < tris.size(); ++f) {
     std::array<std::uint32_t, 3> t{};
