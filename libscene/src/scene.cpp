@@ -179,8 +179,11 @@ PolarFrame photometric_frame(const Light& l) {
   return {d, x0, x90};
 }
 
-Vec3 measured_down(const Light& l) {
-  return l.table && l.table->system != PhotometricTable::System::C ? -1.0 * l.c0 : l.direction;
+double tilt_factor(const Light& l, const Vec3& up) {
+  if (!l.table || l.table->tilt_angles.empty()) return 1;
+  const Vec3 down = l.table->system != PhotometricTable::System::C ? -1.0 * l.c0 : l.direction;
+  const double cos_tilt = std::clamp(-dot(down, up) / (length(down) * length(up)), -1.0, 1.0);
+  return l.table->tilt_factor(std::acos(cos_tilt) * 180 / std::numbers::pi);
 }
 
 double intensity_solid_angle(const Light& light) {

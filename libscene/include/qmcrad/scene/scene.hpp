@@ -182,9 +182,11 @@ struct PolarFrame {
   Vec3 pole, zero, ninety;
 };
 PolarFrame photometric_frame(const Light& goniometric);
-/// Where a goniometric light's luminaire was measured looking down: type C's nadir, the
-/// measurement's down (-c0) for types B and A (for tilt data).
-Vec3 measured_down(const Light& goniometric);
+/// The factor a goniometric light's IES tilt data give its lamp's output at the
+/// luminaire's tilt: the angle from straight down (-up) of what was measured looking down
+/// (type C's nadir, the measurement's down -c0 for types B and A), as measured at tilt 0.
+/// 1 without tilt data.
+double tilt_factor(const Light& goniometric, const Vec3& up);
 
 /// A spot's intensity at angle t from its axis over the axis's, from cos t: 1 inside the
 /// inner cone, 0 outside the outer one, the square of the linear ramp in cos t between

@@ -192,10 +192,7 @@ void add_ies_light(const GltfRead& r, const tinygltf::Value& ext, const Mat4& wo
   l.c0 = (1 / length(l.c0)) * l.c0;
   // The candela are the file's, times the multiplier, per channel times the colour.
   l.intensity = (multiplier / kLuminousEfficacy) * colour;
-  if (!l.table->tilt_angles.empty()) {
-    const double tilt = std::acos(std::clamp(dot(measured_down(l), Vec3{0, -1, 0}), -1.0, 1.0)) * 180 / std::numbers::pi;
-    l.intensity = l.table->tilt_factor(tilt) * l.intensity;
-  }
+  l.intensity = tilt_factor(l, {0, 1, 0}) * l.intensity;  // tilt data, by the tilt from glTF's up
   for (const Light& other : r.mesh.lights)
     if (other.name == l.name) l.name += "-" + std::to_string(r.mesh.lights.size());
   r.mesh.lights.push_back(l);

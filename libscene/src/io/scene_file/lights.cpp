@@ -159,13 +159,8 @@ Light read_light(const toml::table& t, std::size_t k, const std::string& path, D
   }
   if (const std::optional<double> lm = strength(t, "lumens", path, lt.who); lm && l.kind != Light::Kind::Directional)
     l.intensity = (*lm / (kLuminousEfficacy * intensity_solid_angle(l))) * lt.hue;
-  // IES tilt data: the lamp's output at the luminaire's tilt, the angle from straight down
-  // (the [site]'s up, or +y) of what was measured looking down (measured_down), as
-  // measured at tilt 0.
-  if (l.table && !l.table->tilt_angles.empty()) {
-    const double tilt = std::acos(std::clamp(-dot(measured_down(l), up) / length(up), -1.0, 1.0)) * 180 / std::numbers::pi;
-    l.intensity = l.table->tilt_factor(tilt) * l.intensity;
-  }
+  // IES tilt data, by the tilt from the [site]'s up (or +y).
+  l.intensity = tilt_factor(l, up) * l.intensity;
   return l;
 }
 
