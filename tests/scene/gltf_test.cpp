@@ -165,6 +165,10 @@ TEST(ImportGltf, BrokenFilesNameTheFault) {
   // Draco data that does not decode to what the primitive names.
   expect_error("gltf/draco_corrupt.gltf", Kind::Invalid,
                {"draco_corrupt.gltf: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression"});
+  // A field of the wrong JSON type where the decoders read it (the fuzzer found it escaping).
+  expect_error("gltf/draco_string_view.gltf", Kind::Invalid,
+               {"draco_string_view.gltf: a buffer, buffer view or compressed primitive has a field of the wrong type",
+                "type must be number, but is string"});
   expect_error("gltf/missing_bin.gltf", Kind::Unreadable,
                {"missing_bin.gltf: /buffers/0: its file 'features_missing.bin' is not there"});
   expect_error("gltf/not_json.gltf", Kind::Unreadable, {"not_json.gltf: not a readable glTF 2.0 file", "parse error"});
@@ -270,6 +274,10 @@ TEST(ImportGltf, IesLightsAreLuminairesOfTheirProfiles) {
   expect_error("gltf/ies_missing.gltf", Kind::Unreadable,
                {"ies_missing.gltf: /extensions/EXT_lights_ies/lights/0/uri: the IES file 'nowhere.ies' is not there"});
   expect_error("gltf/ies_bad_light.gltf", Kind::Invalid, {"/extensions/EXT_lights_ies: light profile 5 does not exist"});
+  // Indices past any int are refused as such, not cast (the fuzzer found the cast).
+  expect_error("gltf/ies_huge_light.gltf", Kind::Invalid, {"/extensions/EXT_lights_ies: its light 1e+30 is not an index"});
+  expect_error("gltf/ies_huge_view.gltf", Kind::Invalid,
+               {"/extensions/EXT_lights_ies/lights/1/bufferView: buffer view 1e+30 does not exist"});
 }
 
 TEST(ImportGltf, BlendersExportOfTheCornellBox) {

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -107,6 +109,27 @@ std::optional<double> number_of(const tinygltf::Value& v) {
   return std::nullopt;
 }
 
+// A tinygltf value as a message shows it: a number, a quoted string, or its kind.
+std::string value_text(const tinygltf::Value& v) {
+  if (const std::optional<double> x = number_of(v)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", *x);
+    return text;
+  }
+  if (v.IsString()) return "'" + v.Get<std::string>() + "'";
+  if (v.IsArray()) return "(an array)";
+  if (v.IsObject()) return "(an object)";
+  return "(" + std::string(v.IsBool() ? "a boolean" : "none") + ")";
+}
+
+// An index of a tinygltf value: a whole number of 0 to INT_MAX (compared as a double before
+// any cast, so that 1e30 is refused rather than cast), or nothing.
+std::optional<int> index_of(const tinygltf::Value& v) {
+  const std::optional<double> x = number_of(v);
+  if (!x || !(*x >= 0 && *x <= std::numeric_limits<int>::max()) || *x != std::floor(*x)) return std::nullopt;
+  return static_cast<int>(*x);
+}
+
 // Light profile k of the file's EXT_lights_ies: its IES text from a file beside the glTF,
 // a data URI or a buffer view.
 std::shared_ptr<const PhotometricTable> ies_profile(const GltfRead& r, int k, const std::string& node_where) {
@@ -131,13 +154,13 @@ std::shared_ptr<const PhotometricTable> ies_profile(const GltfRead& r, int k, co
       throw unreadable({r.path, 0}, where + "/uri: the IES file '" + uri + "' is not there (" + file + ")");
     return std::make_shared<const PhotometricTable>(read_ies(file));
   }
-  const std::optional<double> view = number_of(p.Get("bufferView"));
-  if (!view) r.fail(where, "a light profile needs a uri or a bufferView");
+  if (!p.Has("bufferView")) r.fail(where, "a light profile needs a uri or a bufferView");
+  const std::optional<int> view = index_of(p.Get("bufferView"));
   if (p.Get("mimeType").IsString() && p.Get("mimeType").Get<std::string>() != "application/x-ies-lm-63")
     r.fail(where + "/mimeType", "'" + p.Get("mimeType").Get<std::string>() + "' is not application/x-ies-lm-63");
-  const int v = static_cast<int>(*view);
-  if (v < 0 || v >= static_cast<int>(r.model.bufferViews.size()) || *view != v)
-    r.fail(where + "/bufferView", "buffer view " + std::to_string(*view) + " does not exist");
+  if (!view || *view >= static_cast<int>(r.model.bufferViews.size()))
+    r.fail(where + "/bufferView", "buffer view " + value_text(p.Get("bufferView")) + " does not exist");
+  const int v = *view;
   const tinygltf::BufferView& bv = r.model.bufferViews[static_cast<std::size_t>(v)];
   if (bv.buffer < 0 || bv.buffer >= static_cast<int>(r.model.buffers.size()))
     r.fail(pointer("bufferViews", v), "its buffer does not exist");
@@ -153,9 +176,9 @@ std::shared_ptr<const PhotometricTable> ies_profile(const GltfRead& r, int k, co
 void add_ies_light(const GltfRead& r, const tinygltf::Value& ext, const Mat4& world, const std::string& node_where,
                    IesProfiles& profiles) {
   const std::string where = node_where + "/extensions/EXT_lights_ies";
-  const std::optional<double> index = number_of(ext.Get("light"));
-  if (!index || *index != std::floor(*index)) r.fail(where, "its light is not an index");
-  const int k = static_cast<int>(*index);
+  const std::optional<int> index = index_of(ext.Get("light"));
+  if (!index) r.fail(where, "its light " + value_text(ext.Get("light")) + " is not an index");
+  const int k = *index;
   auto [it, fresh] = profiles.try_emplace(k);
   if (fresh) it->second = ies_profile(r, k, node_where);
   Light l;

@@ -113,10 +113,7 @@ void renumber_views(json& doc, const std::vector<BufferSpan>& spans, const std::
   }
 }
 
-}  // namespace
-
-std::optional<Rewritten> rewrite_document(const std::string& content, bool binary, const std::string& dir,
-                                          const std::string& path) {
+std::optional<Rewritten> rewrite(const std::string& content, bool binary, const std::string& dir, const std::string& path) {
   std::string_view text = content, bin;
   if (binary) {
     const auto chunks = glb_chunks(content);
@@ -146,6 +143,21 @@ std::optional<Rewritten> rewrite_document(const std::string& content, bool binar
   doc["buffers"] = json::array({{{"byteLength", merged.size()}}});
   out.glb = glb_container(doc.dump(), merged);
   return out;
+}
+
+}  // namespace
+
+std::optional<Rewritten> rewrite_document(const std::string& content, bool binary, const std::string& dir,
+                                          const std::string& path) {
+  try {
+    return rewrite(content, binary, dir, path);
+  } catch (const json::exception& e) {
+    // A field of a buffer, a buffer view or a compressed primitive of the wrong JSON type
+    // ("bufferView": "x"): nlohmann's message without its "[json.exception...] " tag.
+    std::string what = e.what();
+    if (const auto tag = what.find("] "); tag != std::string::npos) what.erase(0, tag + 2);
+    throw invalid({path, 0}, "a buffer, buffer view or compressed primitive has a field of the wrong type (" + what + ")");
+  }
 }
 
 }  // namespace qmcrad::scene::detail
