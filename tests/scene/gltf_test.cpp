@@ -167,8 +167,12 @@ TEST(ImportGltf, BrokenFilesNameTheFault) {
                {"draco_corrupt.gltf: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression"});
   // A field of the wrong JSON type where the decoders read it (the fuzzer found it escaping).
   expect_error("gltf/draco_string_view.gltf", Kind::Invalid,
-               {"draco_string_view.gltf: a buffer, buffer view or compressed primitive has a field of the wrong type",
-                "type must be number, but is string"});
+               {"draco_string_view.gltf: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression/bufferView: '\"0\"' "
+                "is not a whole number"});
+  expect_error("gltf/draco_meshes_object.gltf", Kind::Invalid,
+               {"draco_meshes_object.gltf: a buffer, buffer view or compressed primitive has a field of the wrong type"});
+  expect_error("gltf/draco_float_offset.gltf", Kind::Invalid,
+               {"draco_float_offset.gltf: /bufferViews/0/byteOffset: '1e+30' is not a whole number"});
   expect_error("gltf/missing_bin.gltf", Kind::Unreadable,
                {"missing_bin.gltf: /buffers/0: its file 'features_missing.bin' is not there"});
   expect_error("gltf/not_json.gltf", Kind::Unreadable, {"not_json.gltf: not a readable glTF 2.0 file", "parse error"});

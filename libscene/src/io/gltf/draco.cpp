@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../../text.hpp"
+#include "json_fields.hpp"
 
 namespace qmcrad::scene::detail {
 
@@ -31,11 +32,13 @@ std::size_t add_view(json& doc, std::string& bin, const void* data, std::size_t 
 // accessors pointed at them (floats and unsigned ints), the extension removed.
 void decode_primitive(json& doc, std::string& bin, json& prim, const std::string& where, const std::string& path) {
   const json& ext = prim["extensions"][kDraco];
-  const auto view = ext.value("bufferView", std::size_t{0});
+  const std::string ext_where = where + "/extensions/" + kDraco;
+  const auto view = whole_field(ext, "bufferView", 0, ext_where, path);
   if (!ext.contains("bufferView") || view >= doc["bufferViews"].size())
     throw invalid({path, 0}, where + "/extensions/" + kDraco + ": no bufferView of the compressed data");
   const json& v = doc["bufferViews"][view];
-  const auto at = v.value("byteOffset", std::size_t{0}), length = v.value("byteLength", std::size_t{0});
+  const std::string view_where = "/bufferViews/" + std::to_string(view);
+  const auto at = whole_field(v, "byteOffset", 0, view_where, path), length = whole_field(v, "byteLength", 0, view_where, path);
   if (at > bin.size() || length > bin.size() - at)
     throw invalid({path, 0}, where + "/extensions/" + kDraco + ": its bufferView lies outside the buffer");
   draco::DecoderBuffer buffer;
@@ -63,11 +66,12 @@ void decode_primitive(json& doc, std::string& bin, json& prim, const std::string
     a.erase("sparse");
   };
   if (prim.contains("indices"))
-    point("indices", prim["indices"].get<std::size_t>(), add_view(doc, bin, indices.data(), 4 * indices.size()), indices.size(),
-          5125);
+    point("indices", whole_value(prim["indices"], where + "/indices", path),
+          add_view(doc, bin, indices.data(), 4 * indices.size()), indices.size(), 5125);
   const json attributes = ext.contains("attributes") ? ext["attributes"] : json::object();
   for (const auto& [name, id] : attributes.items()) {
-    const draco::PointAttribute* att = mesh->GetAttributeByUniqueId(id.get<std::uint32_t>());
+    const draco::PointAttribute* att =
+        mesh->GetAttributeByUniqueId(static_cast<std::uint32_t>(whole_value(id, ext_where + "/attributes/" + name, path)));
     if (!att || !prim["attributes"].contains(name))
       throw invalid({path, 0},
                     where + "/extensions/" + kDraco + "/attributes/" + name + ": attribute " + id.dump() + " is not in the data");
@@ -76,8 +80,8 @@ void decode_primitive(json& doc, std::string& bin, json& prim, const std::string
     for (draco::PointIndex p(0); p < mesh->num_points(); ++p)
       att->ConvertValue<float>(att->mapped_index(p), static_cast<std::int8_t>(n),
                                values.data() + static_cast<std::size_t>(n) * p.value());
-    point("attributes/" + name, prim["attributes"][name].get<std::size_t>(), add_view(doc, bin, values.data(), 4 * values.size()),
-          mesh->num_points(), 5126);
+    point("attributes/" + name, whole_value(prim["attributes"][name], where + "/attributes/" + name, path),
+          add_view(doc, bin, values.data(), 4 * values.size()), mesh->num_points(), 5126);
   }
   prim["extensions"].erase(kDraco);
   if (prim["extensions"].empty()) prim.erase("extensions");

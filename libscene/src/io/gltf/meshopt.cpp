@@ -8,6 +8,7 @@
 #include <meshoptimizer.h>
 
 #include "../../text.hpp"
+#include "json_fields.hpp"
 
 namespace qmcrad::scene::detail {
 
@@ -98,9 +99,9 @@ void decode_meshopt_views(json& doc, std::string& bin, const std::vector<BufferS
     if (at > spans[b].size || length > spans[b].size - at)
       throw invalid({path, 0}, where + ": bytes " + std::to_string(at) + " to " + std::to_string(at + length) +
                                    " lie outside buffer " + std::to_string(b));
-    if (v.value("byteLength", std::size_t{0}) != count * stride)
-      throw invalid({path, 0}, "/bufferViews/" + std::to_string(k) + ": byteLength " +
-                                   std::to_string(v.value("byteLength", std::size_t{0})) +
+    const std::uint64_t view_length = whole_field(v, "byteLength", 0, "/bufferViews/" + std::to_string(k), path);
+    if (view_length != count * stride)
+      throw invalid({path, 0}, "/bufferViews/" + std::to_string(k) + ": byteLength " + std::to_string(view_length) +
                                    " is not count x byteStride = " + std::to_string(count * stride) + " of its compressed data");
     // meshoptimizer's codecs spend at least 2 bits on 16 bytes of vertex data (a group's
     // header: 64 to 1), half a byte on a triangle's indices (24 to 1) and a byte on an index

@@ -13,6 +13,7 @@
 #include "../../text.hpp"
 #include "draco.hpp"
 #include "glb.hpp"
+#include "json_fields.hpp"
 #include "meshopt.hpp"
 
 namespace qmcrad::scene::detail {
@@ -80,7 +81,7 @@ std::string merged_buffers(const json& doc, const std::string& bin, const std::s
     }
     if (is_lfs_pointer(data))
       throw invalid({path, 0}, where + ": " + what + " is a Git LFS pointer, not the data (run git lfs pull where it came from)");
-    const std::size_t declared = b.value("byteLength", std::size_t{0});
+    const std::size_t declared = whole_field(b, "byteLength", 0, where, path);
     if (data.size() < declared)
       throw invalid({path, 0}, where + ": " + what + " holds " + std::to_string(data.size()) +
                                    " bytes, fewer than its byteLength " + std::to_string(declared));
@@ -103,12 +104,13 @@ void renumber_views(json& doc, const std::vector<BufferSpan>& spans, const std::
   for (std::size_t k = 0; k < doc["bufferViews"].size(); ++k) {
     json& v = doc["bufferViews"][k];
     if ((k < decoded.size() && decoded[k]) || !v.is_object()) continue;
-    const auto b = v.value("buffer", std::size_t{0});
+    const std::string where = "/bufferViews/" + std::to_string(k);
+    const auto b = whole_field(v, "buffer", 0, where, path);
     if (b >= spans.size()) continue;  // tinygltf names the bad index
     if (is_meshopt_fallback(buffers[b]))
       throw invalid({path, 0}, "/bufferViews/" + std::to_string(k) + ": it lies in buffer " + std::to_string(b) +
                                    ", a meshopt fallback that holds no data, and is not compressed");
-    v["byteOffset"] = v.value("byteOffset", std::size_t{0}) + spans[b].offset;
+    v["byteOffset"] = whole_field(v, "byteOffset", 0, where, path) + spans[b].offset;
     v["buffer"] = 0;
   }
 }
