@@ -11,6 +11,7 @@ qmcrad_library(solver
     src/particle_array.cpp
     src/surfaces.cpp
     src/emitters/summary.cpp
+    src/cluster.cpp
     src/solution.cpp
     src/solution_file.cpp
     src/export.cpp

@@ -28,6 +28,7 @@
 #include "qmcrad/scene/photometry.hpp"
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/solver/catalogue.hpp"
+#include "qmcrad/solver/cluster.hpp"
 #include "qmcrad/solver/metrics.hpp"
 #include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/quality.hpp"
@@ -495,8 +496,11 @@ PYBIND11_MODULE(_qmcrad, m) {
          std::uint64_t refine_paths, unsigned max_level, std::uint32_t replicates, double epsilon, std::uint64_t delta_n,
          std::uint32_t window, double target_error, double weight_window, bool analytic,
          std::optional<std::array<double, 3>> analytic_reflectance, std::optional<std::array<double, 3>> analytic_emission,
-         unsigned threads) {
+         std::optional<unsigned> cluster, unsigned threads) {
         sv::SolverSettings settings;
+        // None: qmcrad-preprocess's default (16 hits, none in the analytic setting); 0: none.
+        if (cluster && *cluster > 255) throw py::value_error("cluster: the hits a cluster holds, 0 (none) to 255");
+        settings.cluster_hits = static_cast<std::uint8_t>(cluster.value_or(analytic ? 0u : sv::kDefaultClusterHits));
         settings.sequence = sequence;
         settings.seed = seed;
         if (bounces) settings.bounces = *bounces;
@@ -538,7 +542,7 @@ PYBIND11_MODULE(_qmcrad, m) {
       py::arg("replicates") = ss.replicates, py::arg("epsilon") = so.epsilon, py::arg("delta_n") = so.delta_n,
       py::arg("window") = so.window, py::arg("target_error") = so.target_error, py::arg("weight_window") = so.weight_window,
       py::arg("analytic") = ss.analytic, py::arg("analytic_reflectance") = py::none(), py::arg("analytic_emission") = py::none(),
-      py::arg("threads") = 0u);
+      py::arg("cluster") = py::none(), py::arg("threads") = 0u);
 
   const sv::RenderOptions rd;
   m.def(

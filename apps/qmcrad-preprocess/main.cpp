@@ -34,6 +34,7 @@
 #include "qmcrad/scene/ray_caster.hpp"
 #include "qmcrad/scene/sky_patches.hpp"
 #include "qmcrad/scene/validate.hpp"
+#include "qmcrad/solver/cluster.hpp"
 #include "qmcrad/solver/emitters.hpp"
 #include "qmcrad/solver/export.hpp"
 #include "qmcrad/solver/particle.hpp"
@@ -77,6 +78,7 @@ struct Args {
   bool analytic = false, as_json = false, seed_given = false;
   std::string analytic_reflectance = "0.5", analytic_emission = "0.5", quality;
   std::string refine = "auto";
+  std::string cluster = "auto";
   double refine_tolerance = sv::RefineOptions{}.tolerance;
   std::uint64_t max_elements = 0, refine_paths = sv::RefineOptions{}.pilot_paths;
   unsigned max_level = sv::RefineOptions{}.max_level;
@@ -218,6 +220,9 @@ class Preprocess {
     settings.bounces = a_.bounces
                            ? *a_.bounces
                            : sv::default_walk_bounces(scene().max_diffuse_reflectance(), settings.termination, a_.tolerance);
+    settings.cluster_hits = cluster_hits();
+    // Clusters change the values, not the tallies: a resumed solution may take others.
+    if (!a_.resume.empty()) solution_.settings.cluster_hits = settings.cluster_hits;
     if (!a_.resume.empty() && !(solution_.settings == settings))
       throw BadCommandLine("--resume: " + a_.resume + " was made with other settings (sequence " + solution_.settings.sequence +
                            ", seed " + std::to_string(solution_.settings.seed) + ", " +
@@ -226,6 +231,18 @@ class Preprocess {
                            std::string(sv::layout_name(solution_.settings.layout)) + " layout)");
     solution_.fingerprint = fingerprint;
     solution_.settings = settings;
+  }
+
+  // --cluster: auto is kDefaultClusterHits, except in the analytic setting (whose
+  // per-triangle estimator is what the study measures), off is 0, else K of 1 to 255.
+  std::uint8_t cluster_hits() const {
+    if (a_.cluster == "auto") return a_.analytic ? 0 : sv::kDefaultClusterHits;
+    if (a_.cluster == "off") return 0;
+    const std::string& t = a_.cluster;
+    if (t.empty() || t.size() > 3 || t.find_first_not_of("0123456789") != std::string::npos || std::stoi(t) < 1 ||
+        std::stoi(t) > 255)
+      throw BadCommandLine("--cluster: '" + t + "' is none of auto, off and a number of hits of 1 to 255");
+    return static_cast<std::uint8_t>(std::stoi(t));
   }
 
   // The BVH.
@@ -371,6 +388,10 @@ class Preprocess {
                                        : "",
           a_.output.c_str());
     }
+    if (const sv::ClusterCounts c = sv::count_clusters(solution_.clusters(scene())); c.clusters && !a_.as_json)
+      std::printf("%zu of %zu %s share %zu clusters of at least %u hits' worth (--cluster)\n", c.pieces,
+                  mesh() ? mesh()->size() : scene().triangle_count(), mesh() ? "elements" : "triangles", c.clusters,
+                  unsigned{solution_.settings.cluster_hits});
     if (unhit)
       std::fprintf(stderr,
                    "qmcrad-preprocess: note: %zu of %zu %s received no particle: their reflected radiance is 0 "
@@ -502,6 +523,10 @@ int main(int argc, char** argv) {
   app.add_option("--refine", a.refine,
                  "The element mesh: auto (refined from a pilot of the paths), none (one element "
                  "per triangle) or uniform:LEVEL (every triangle split into 4^LEVEL)")
+      ->capture_default_str();
+  app.add_option("--cluster", a.cluster,
+                 "Whole triangles of one surface too small for the paths share one estimate: auto (16 hits a "
+                 "cluster; off with --analytic), off, or K, the hits a cluster must hold before it is split")
       ->capture_default_str();
   app.add_option("--refine-tolerance", a.refine_tolerance, "--refine auto: relative variation not worth a split")
       ->capture_default_str()

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "qmcrad/scene/photometry.hpp"
+#include "qmcrad/solver/cluster.hpp"
 #include "qmcrad/solver/emitters.hpp"
 #include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/refine.hpp"
@@ -17,6 +18,12 @@ namespace qmcrad::solver {
 namespace {
 
 using json = nlohmann::json;
+
+// The clusters (cluster.hpp): their min_hits (0: none), how many, and the pieces in them.
+json cluster_figures(const Solution& solution, const scene::Scene& scene) {
+  const ClusterCounts n = count_clusters(solution.clusters(scene));
+  return {{"min_hits", solution.settings.cluster_hits}, {"clusters", n.clusters}, {"pieces", n.pieces}};
+}
 
 // The element mesh: how it was decided (the pilot's report), or that it was resumed.
 json refine_figures(const Solver& solver, const scene::Scene& scene, bool resumed) {
@@ -109,6 +116,7 @@ std::string run_figures_json(const Solver& solver, const Solution& solution, con
   j["truncated_fraction"] = T.fraction_of_emitted(T.truncated);
   j["back_face_hits"] = T.back_face_hits;
   j["unhit_triangles"] = solution.unhit_triangles(scene);
+  j["clusters"] = cluster_figures(solution, scene);
   j["delta_e"] = sr.delta_e;
   j["replicates"] = settings.replicates;
   j["error_estimate"] = sr.error_estimate;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "qmcrad/solver/cluster.hpp"
 #include "qmcrad/solver/surfaces.hpp"
 
 namespace qmcrad::solver {
@@ -47,9 +48,73 @@ namespace {
 // triangle_of(i), of area area_of(i), with barycentric corners corners_of(i), has
 // surfaces numbered by map. A textured piece's reflectance and emission are their means
 // over it (the gather pass puts the texture back at each point: gather/solution_lookup.hpp).
-template <class TriangleOf, class AreaOf, class CornersOf>
+// Rule 3's weight of piece i (cluster.hpp): its tallies, both sides, in one path's power.
+double hits_of(const Solution& sol, const SurfaceMap& map, std::uint32_t i) {
+  double h = 0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    h += static_cast<double>(sol.tallies.incoming[i][c]);
+    if (map.has_back(i)) h += static_cast<double>(sol.tallies.incoming[map.back(i)][c]);
+  }
+  return h / (3 * kPowerScale);
+}
+
+// The clusters of a solution's pieces (cluster.hpp; none when its settings cluster none):
+// whole(i) whether piece i is a whole triangle.
+template <class TriangleOf, class Whole>
+std::vector<std::uint32_t> clusters_of(const Solution& sol, const scene::Scene& scene, const SurfaceMap& map,
+                                       TriangleOf triangle_of, Whole whole) {
+  if (sol.settings.cluster_hits == 0 || sol.tallies.incoming.size() != map.size()) return {};
+  const std::size_t n = map.pieces();
+  ClusterInput in;
+  in.triangle.resize(n), in.hits.resize(n), in.may_join.resize(n);
+  in.area = sol.area;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    in.triangle[i] = triangle_of(i);
+    in.may_join[i] = whole(i) && !sol.mirror[i] && sol.area[i] > 0;
+    in.hits[i] = hits_of(sol, map, i);
+  }
+  ClusterOptions options;
+  options.min_hits = sol.settings.cluster_hits;
+  return cluster_pieces(scene, in, options);
+}
+
+// Each cluster's tallies (exact sums) over its summed area, as every member's reflected
+// radiance with the member's own reflectance rho[i]; a piece alone is unchanged.
+void share_clusters(Solution& sol, const SurfaceMap& map, const std::vector<std::uint32_t>& cluster,
+                    const std::vector<scene::Color>& rho, std::size_t functions) {
+  const std::size_t n = cluster.size(), surfaces = sol.tallies.incoming.size();
+  std::vector<double> area(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i) area[cluster[i]] += sol.area[i];
+  // which 0: the sky's (or the only) tallies; k + 1: basis function k's.
+  for (std::size_t which = 0; which <= functions; ++which) {
+    auto tally = [&](std::uint32_t surface) -> const std::array<Tally, 3>& {
+      return which == 0 ? sol.tallies.incoming[surface] : sol.tallies.basis[(which - 1) * surfaces + surface];
+    };
+    std::vector<std::array<Tally, 3>> front(n), back(n);
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < 3; ++c) {
+        front[cluster[i]][c] += tally(i)[c];
+        if (map.has_back(i)) back[cluster[i]][c] += tally(map.back(i))[c];
+      }
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const std::uint32_t k = cluster[i];
+      if (sol.mirror[i] || !(area[k] > 0)) continue;
+      const scene::Color f = reflected_radiance(sol, rho[i], area[k], front[k]);
+      const scene::Color b = map.has_back(i) ? reflected_radiance(sol, rho[i], area[k], back[k]) : scene::Color{};
+      if (which == 0) {
+        sol.reflected[i] = f;
+        if (map.has_back(i)) sol.reflected_back[i] = b;
+      } else {
+        sol.basis_reflected[i * functions + which - 1] = f;
+        if (map.has_back(i)) sol.basis_reflected_back[i * functions + which - 1] = b;
+      }
+    }
+  }
+}
+
+template <class TriangleOf, class AreaOf, class CornersOf, class Whole>
 void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceMap& map, TriangleOf triangle_of, AreaOf area_of,
-                        CornersOf corners_of) {
+                        CornersOf corners_of, Whole whole) {
   const std::size_t n = map.pieces();
   sol.emitted.assign(n, {});
   sol.reflected.assign(n, {});
@@ -61,6 +126,7 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
   const std::size_t functions = surfaces ? sol.tallies.basis.size() / surfaces : 0;
   sol.basis_reflected.assign(functions * n, {});
   sol.basis_reflected_back.assign(functions * n, {});
+  std::vector<scene::Color> rhos(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t t = triangle_of(i);
     const scene::Material& m = scene.material_of(t);
@@ -69,7 +135,7 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
     sol.mirror[i] = m.diffuse() ? 0 : 1;
     sol.emitted[i] = m.emission_map ? scene.mean_emission(t, corners_of(i)) : m.emission;
     if (!m.diffuse() || !(sol.area[i] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
-    const scene::Color rho = m.reflectance_map ? scene.mean_reflectance(t, corners_of(i)) : m.reflectance;
+    const scene::Color rho = rhos[i] = m.reflectance_map ? scene.mean_reflectance(t, corners_of(i)) : m.reflectance;
     sol.reflected[i] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.incoming[i]);
     if (map.has_back(i)) sol.reflected_back[i] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.incoming[map.back(i)]);
     for (std::size_t k = 0; k < functions; ++k) {
@@ -79,6 +145,8 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
             reflected_radiance(sol, rho, sol.area[i], sol.tallies.basis[k * surfaces + map.back(i)]);
     }
   }
+  const std::vector<std::uint32_t> cluster = clusters_of(sol, scene, map, triangle_of, whole);
+  if (!cluster.empty()) share_clusters(sol, map, cluster, rhos, functions);
 }
 
 }  // namespace
@@ -87,7 +155,7 @@ void Solution::compute_radiance(const scene::Scene& scene) {
   if (!per_triangle()) throw SolutionError("compute_radiance: the tallies are per triangle, the solution holds an element mesh");
   radiance_of_pieces(
       *this, scene, SurfaceMap(scene), [](std::uint32_t t) { return t; }, [&](std::uint32_t t) { return scene.area()[t]; },
-      [](std::uint32_t) { return scene::Scene::kWholeTriangle; });
+      [](std::uint32_t) { return scene::Scene::kWholeTriangle; }, [](std::uint32_t) { return true; });
 }
 
 void Solution::compute_radiance(const scene::Scene& scene, const ElementMesh& mesh) {
@@ -96,7 +164,7 @@ void Solution::compute_radiance(const scene::Scene& scene, const ElementMesh& me
   radiance_of_pieces(
       *this, scene, SurfaceMap(scene, mesh), [&](std::uint32_t i) { return e[i].triangle; },
       [&](std::uint32_t i) { return scene.area()[e[i].triangle] * area_fraction(e[i]); },
-      [&](std::uint32_t i) { return element_corners(e[i]); });
+      [&](std::uint32_t i) { return element_corners(e[i]); }, [&](std::uint32_t i) { return e[i].level == 0; });
 }
 
 void check_matches(const Solution& s, const scene::Scene& scene, const std::string& path) {
@@ -250,6 +318,15 @@ SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, boo
   return out;
 }
 
+std::vector<std::uint32_t> Solution::clusters(const scene::Scene& scene) const {
+  const std::optional<ElementMesh> mesh =
+      per_triangle() ? std::nullopt : std::optional<ElementMesh>(ElementMesh(*elements, triangle_count()));
+  const SurfaceMap map = mesh ? SurfaceMap(scene, *mesh) : SurfaceMap(scene);
+  return clusters_of(
+      *this, scene, map, [&](std::uint32_t i) { return mesh ? (*elements)[i].triangle : i; },
+      [&](std::uint32_t i) { return !mesh || (*elements)[i].level == 0; });
+}
+
 std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
   // The pieces (triangles, or the elements on which nothing landed) neither of whose sides
   // holds a deposit.
@@ -261,9 +338,15 @@ std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
     const auto& in = tallies.incoming[surface];
     return in[0] == 0 && in[1] == 0 && in[2] == 0;
   };
+  auto triangle_of = [&](std::uint32_t i) { return mesh ? (*elements)[i].triangle : i; };
+  // A clustered piece is hit when any of its cluster is: their radiance is the cluster's.
+  const std::vector<std::uint32_t> cluster = clusters(scene);
+  std::vector<std::uint8_t> hit(map.pieces(), 0);
+  for (std::uint32_t i = 0; i < map.pieces(); ++i)
+    if (!empty(i) || !empty(map.back(i))) hit[cluster.empty() ? i : cluster[i]] = 1;
   std::size_t n = 0;
   for (std::uint32_t i = 0; i < map.pieces(); ++i)
-    if (scene.material_of(mesh ? (*elements)[i].triangle : i).diffuse() && empty(i) && empty(map.back(i))) ++n;
+    if (scene.material_of(triangle_of(i)).diffuse() && !hit[cluster.empty() ? i : cluster[i]]) ++n;
   return n;
 }
 

@@ -132,8 +132,10 @@ void write_solution(const Solution& s, const std::string& path) {
     Writer w(out);
     w.put_bytes(kMagic, 8);
     w.put(s.per_triangle() ? kVersion : kVersionElements);
-    // Flags (0 before the element layout): bit 0 the element layout, bit 1 a sky basis.
-    w.put(std::uint32_t{(s.settings.layout == Layout::Element ? 1u : 0u) | (s.basis ? 2u : 0u)});
+    // Flags (0 before the element layout): bit 0 the element layout, bit 1 a sky basis,
+    // bits 8-15 the clusters' min_hits (0: none; files before clusters have none).
+    w.put(std::uint32_t{(s.settings.layout == Layout::Element ? 1u : 0u) | (s.basis ? 2u : 0u) |
+                        std::uint32_t{s.settings.cluster_hits} << 8});
     w.put(s.fingerprint);
     w.put_string(s.settings.sequence);
     w.put(s.settings.seed);
@@ -273,11 +275,12 @@ Solution read_solution(const std::string& path) {
                         std::to_string(kVersion) + " and " + std::to_string(kVersionElements));
   if (fnv1a(b, b.size() - 8) != stored) throw SolutionError(path + ": checksum mismatch: the solution file is corrupt");
   const auto flags = r.get<std::uint32_t>();
-  if (flags > 3)
+  if (flags & ~std::uint32_t{0xFF03})
     throw SolutionError(path + ": unknown flags " + std::to_string(flags) +
-                        " (this build knows bit 0, the element layout, and bit 1, a sky basis)");
+                        " (this build knows bit 0, the element layout, bit 1, a sky basis, and bits 8-15, the clusters)");
   Solution s;
   s.settings.layout = flags & 1 ? Layout::Element : Layout::Path;
+  s.settings.cluster_hits = static_cast<std::uint8_t>(flags >> 8);
   s.fingerprint = r.get<std::uint64_t>();
   s.settings.sequence = r.get_string();
   s.settings.seed = r.get<std::uint64_t>();

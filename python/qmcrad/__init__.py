@@ -33,10 +33,11 @@ solve(scene, *, paths=None, quality=None, sequence="sobol", seed=0, bounces=None
       layout="path", refine=None, refine_tolerance=0.02, max_elements=0, refine_paths=0,
       max_level=6, replicates=1, epsilon=0, delta_n=1000, window=2, target_error=0,
       weight_window=..., analytic=False, analytic_reflectance=None, analytic_emission=None,
-      threads=0) -> Solution
+      cluster=None, threads=0) -> Solution
     The particle pass with qmcrad-preprocess's settings and defaults (paths None: the
     quality level's, else 100000; refine None: "auto", or "none" with replicates; bounces
-    None: the walk's default M; threads 0: every core;
+    None: the walk's default M; cluster None: 16 hits a cluster, none when analytic, 0 none,
+    as --cluster; threads 0: every core;
     the result does not depend on it). Solution has per-element arrays area, triangle,
     emitted, reflected, reflected_back, radiance (emitted + reflected), irradiance (W/m^2
     per channel), illuminance (lux), the run's figures (a dict: qmcrad-preprocess --json's

@@ -446,6 +446,13 @@ add_test(NAME cli.outputs_unchanged
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.cmake)
 qmcrad_cli_test(pre_export_gltf_not_glb TOOL qmcrad-preprocess EXIT 3 STDERR "--export-gltf.*must end in .glb"
   ARGS ${S}/cube/scene.toml -o ${O}/x.sol --export-gltf ${O}/x.gltf)
+qmcrad_cli_test(pre_cluster_bad TOOL qmcrad-preprocess EXIT 3
+  STDERR "--cluster: '300' is none of auto, off and a number of hits of 1 to 255"
+  ARGS ${S}/cube/scene.toml -o ${O}/x.sol --cluster 300)
+# The 8x8 box's 960 triangles at 2000 paths: clusters by default, and say so.
+qmcrad_cli_test(pre_clusters_said TOOL qmcrad-preprocess EXIT 0
+  STDOUT "of 960 triangles share [0-9]+ clusters of at least 16 hits' worth"
+  ARGS ${S}/cornell-box-8x8/scene.toml -o ${O}/x.sol --paths 2000 --refine none)
 
 # qmcrad-view's --version (Python3 is found by now).
 find_package(Python3 COMPONENTS Interpreter)

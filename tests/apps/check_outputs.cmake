@@ -16,12 +16,17 @@ endfunction()
 set(names "")
 # One value per triangle (--refine none), on the hand-split Cornell box: default settings
 # otherwise, then every export.
-run(${PRE} ${S}/cornell-box-8x8/scene.toml -o ${OUT}/cornell.sol --paths 20000 --threads 2 --refine none
+run(${PRE} --cluster off ${S}/cornell-box-8x8/scene.toml -o ${OUT}/cornell.sol --paths 20000 --threads 2 --refine none
     --export-csv ${OUT}/cornell.csv --export-ply ${OUT}/cornell.ply)
 list(APPEND names cornell.csv cornell.ply)
+# The runs here pin each piece's own estimate (--cluster off); this one, the clusters
+# (cluster.hpp) the default makes of the 8x8 box's cells at a few paths.
+run(${PRE} ${S}/cornell-box-8x8/scene.toml -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none
+    --export-csv ${OUT}/cornell-clustered.csv)
+list(APPEND names cornell-clustered.csv)
 # The demo's scene, the published box, refined by default (a pilot of 5000 paths, then
 # the rest on the elements), and its element exports.
-run(${PRE} ${S}/cornell-box/scene.toml -o ${OUT}/cornell-auto.sol --paths 20000 --threads 2 --refine-paths 5000
+run(${PRE} --cluster off ${S}/cornell-box/scene.toml -o ${OUT}/cornell-auto.sol --paths 20000 --threads 2 --refine-paths 5000
     --export-csv ${OUT}/cornell-auto.csv --export-ply ${OUT}/cornell-auto.ply --export-gltf ${OUT}/cornell-auto.glb)
 list(APPEND names cornell-auto.csv cornell-auto.ply cornell-auto.glb)
 # Every sequence family and randomisation, roulette, and padding (sobol past its 3667
@@ -37,7 +42,7 @@ foreach(spec "office;halton-perm;--seed;3;${T}" "office;halton-owen;--seed;3;${T
              "teapot-box;sobol-owen;--seed;4;--layout;element" "cornell-box-8x8;halton;--layout;element;${T}")
   list(POP_FRONT spec scene sequence)
   set(name ${scene}-${sequence}.csv)
-  run(${PRE} ${S}/${scene}/scene.toml -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --sequence ${sequence} ${spec}
+  run(${PRE} --cluster off ${S}/${scene}/scene.toml -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --sequence ${sequence} ${spec}
       --export-csv ${OUT}/${name})
   list(APPEND names ${name})
 endforeach()
@@ -46,9 +51,9 @@ endforeach()
 # samples, LS <= 4 OS; the living room's 44 by power), every light at every sample, the
 # default local choice, the stratified one, and adaptive oversampling (all shaded flat);
 # the teapot with its default shading normals.
-run(${PRE} ${S}/office/scene.toml -o ${OUT}/office.sol --paths 3000 --threads 2 --refine none)
-run(${PRE} ${S}/living-room/scene.toml -o ${OUT}/living.sol --paths 3000 --threads 2 --refine none)
-run(${PRE} ${S}/teapot-box/scene.toml -o ${OUT}/teapot.sol --paths 3000 --threads 2 --refine none)
+run(${PRE} --cluster off ${S}/office/scene.toml -o ${OUT}/office.sol --paths 3000 --threads 2 --refine none)
+run(${PRE} --cluster off ${S}/living-room/scene.toml -o ${OUT}/living.sol --paths 3000 --threads 2 --refine none)
+run(${PRE} --cluster off ${S}/teapot-box/scene.toml -o ${OUT}/teapot.sol --paths 3000 --threads 2 --refine none)
 set(renders "")
 foreach(spec "cornell_48;cornell-box-8x8;cornell;--width;48;--height;48;--spp;4;--gather;8;--light-choice;permutation;--flat"
              "office_strided;office;office;--width;32;--height;24;--spp;2;--gather;4;--light-choice;permutation;--flat"
@@ -70,12 +75,12 @@ endforeach()
 # irradiance, and the work plane's grid (irradiance_at).
 set(L ${G}/scenes/lights.toml)
 set(X ${G}/scenes/textured.toml)
-run(${PRE} ${L} -o ${OUT}/lights.sol --paths 20000 --threads 2 --refine-paths 5000 --export-csv ${OUT}/lights.csv)
-run(${PRE} ${L} -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --layout element --termination truncated
+run(${PRE} --cluster off ${L} -o ${OUT}/lights.sol --paths 20000 --threads 2 --refine-paths 5000 --export-csv ${OUT}/lights.csv)
+run(${PRE} --cluster off ${L} -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --layout element --termination truncated
     --export-csv ${OUT}/lights-element.csv)
-run(${PRE} ${L} -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --termination hybrid --export-csv ${OUT}/lights-hybrid.csv)
-run(${PRE} ${X} -o ${OUT}/textured.sol --paths 20000 --threads 2 --refine-paths 5000 --export-csv ${OUT}/textured.csv)
-run(${PRE} ${X} -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --export-csv ${OUT}/textured-triangles.csv)
+run(${PRE} --cluster off ${L} -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --termination hybrid --export-csv ${OUT}/lights-hybrid.csv)
+run(${PRE} --cluster off ${X} -o ${OUT}/textured.sol --paths 20000 --threads 2 --refine-paths 5000 --export-csv ${OUT}/textured.csv)
+run(${PRE} --cluster off ${X} -o ${OUT}/x.sol --paths 3000 --threads 2 --refine none --export-csv ${OUT}/textured-triangles.csv)
 run(${RENDER} ${L} ${OUT}/lights.sol --grids ${OUT}/grids --threads 2 --spp 8)
 file(COPY_FILE ${OUT}/grids/floor.csv ${OUT}/lights-grid.csv)
 list(APPEND names lights.csv lights-element.csv lights-hybrid.csv textured.csv textured-triangles.csv lights-grid.csv)

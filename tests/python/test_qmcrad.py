@@ -184,6 +184,23 @@ class SolveAndRender(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "quality sets the paths"):
             qmcrad.solve(self.box, quality="low", replicates=2)
 
+    def test_clusters_are_the_tools(self):
+        # At 2000 paths the box's triangles share clusters by default, as the tool's do;
+        # cluster=0 is --cluster off; the power is the same, only regrouped.
+        clustered = qmcrad.solve(self.box, paths=2000, refine="none", threads=2)
+        alone = qmcrad.solve(self.box, paths=2000, refine="none", cluster=0, threads=2)
+        self.assertGreater(clustered.figures["clusters"]["clusters"], 0)
+        self.assertEqual(alone.figures["clusters"]["clusters"], 0)
+        for args, ours in (([], clustered), (["--cluster", "off"], alone)):
+            out = self.path("c.qrs")
+            tool(PRE, BOX, "--paths", "2000", "--refine", "none", "-o", out, *args)
+            self.assertTrue(np.array_equal(qmcrad.read_solution(out).radiance, ours.radiance), args)
+        # A cluster is of one material: sum of area x L_A = sum of rho Psi / pi either way.
+        power = [np.sum(s.area[:, None] * s.reflected) for s in (clustered, alone)]
+        self.assertAlmostEqual(power[0] / power[1], 1, places=9)
+        with self.assertRaisesRegex(ValueError, "cluster: the hits a cluster holds"):
+            qmcrad.solve(self.box, paths=10, cluster=300)
+
     def test_refusals(self):
         with self.assertRaisesRegex(ValueError, "termination"):
             qmcrad.solve(self.box, paths=10, termination="forever")

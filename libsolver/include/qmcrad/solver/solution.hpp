@@ -32,6 +32,9 @@ struct SolverSettings {
   Termination termination = Termination::Roulette;
   Layout layout = Layout::Path;  ///< kept in the file's flags word (bit 0: element); files before it are Path
   std::uint32_t replicates = 1;  ///< > 1: R randomised replicates (seeds seed .. seed+R-1), tallies summed
+  /// > 0: whole triangles too small for the paths share their cluster's estimate (cluster.hpp,
+  /// its min_hits); kept in the file's flags word (bits 8-15). 0: each piece its own.
+  std::uint8_t cluster_hits = 0;
   bool analytic = false;
   scene::Color analytic_reflectance{0.5, 0.5, 0.5}, analytic_emission{0.5, 0.5, 0.5};
   friend bool operator==(const SolverSettings&, const SolverSettings&) = default;
@@ -72,8 +75,12 @@ struct Solution {
   /// The same on an element mesh (tallies of a ParticlePass over it): per element, its
   /// area the triangle's times 4^-level; the solution then holds the mesh's elements.
   void compute_radiance(const scene::Scene& scene, const ElementMesh& mesh);
-  /// Non-mirror triangles on which no particle landed (on either side): their reflected
-  /// radiance is 0, the known weakness of per-triangle estimates (docs/NUMERICS.md).
+  /// Per piece (triangle or element), its cluster's first piece (cluster.hpp), as the
+  /// settings' cluster_hits make them from the tallies; empty when they make none.
+  std::vector<std::uint32_t> clusters(const scene::Scene& scene) const;
+  /// Non-mirror pieces (triangles or elements) on which no particle landed (on either side),
+  /// nor on any piece of their cluster: their reflected radiance is 0, the known weakness
+  /// of per-triangle estimates (docs/NUMERICS.md) that clusters mend.
   std::size_t unhit_triangles(const scene::Scene& scene) const;
 };
 
