@@ -317,6 +317,16 @@ function seams() {
       }
     }
   }
+  // The places to measure, those in view only; then at most kMeasured of each kind, evenly
+  // spaced in model order (each measure casts a ray, which three.js tests against every
+  // triangle: all of a 75 000-triangle model's edges took hours, so the page was closed
+  // before it answered). The medians are of the sample.
+  const kMeasured = 1500;
+  const inView = (p) => {
+    const v = p.clone().project(camera);
+    return Math.abs(v.x) < 1 && Math.abs(v.y) < 1 && Math.abs(v.z) < 1;
+  };
+  const tPlaces = [], oPlaces = [];
   for (const c of tris)
     for (let e = 0; e < 3; ++e) {
       const a = c[e], b = c[(e + 1) % 3];
@@ -327,12 +337,24 @@ function seams() {
           const p = a.clone().lerp(b, k / (1 << m));
           if (!vertices.has(key(p))) continue;
           inside = true;
-          measure(p, along, t);
+          if (inView(p)) tPlaces.push([p, along]);
         }
-      if (!inside && edges.get([key(a), key(b)].sort().join('|')) === 2) measure(a.clone().lerp(b, 0.5), along, o);
+      if (!inside && edges.get([key(a), key(b)].sort().join('|')) === 2) {
+        const p = a.clone().lerp(b, 0.5);
+        if (inView(p)) oPlaces.push([p, along]);
+      }
     }
+  const sample = (places, out) => {
+    const step = Math.max(1, places.length / kMeasured);
+    for (let i = 0; i < places.length && out.length < kMeasured; i += step) measure(places[Math.floor(i)][0], places[Math.floor(i)][1], out);
+  };
+  sample(tPlaces, t);
+  sample(oPlaces, o);
   const median = (v) => (v.length ? v.sort((x, y) => x - y)[v.length >> 1] : null);
-  return { t_junctions: t.length, t_median: median(t), ordinary: o.length, ordinary_median: median(o) };
+  return {
+    t_junctions: t.length, t_median: median(t), ordinary: o.length, ordinary_median: median(o),
+    t_places: tPlaces.length, ordinary_places: oPlaces.length,
+  };
 }
 window.qmcradSeams = seams;
 function probe(e) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """What clusters trade: python3 bench/cluster/measure.py [--build build] [--work DIR]
 
-On the over-tessellated nave (make_nave.py, 75 488 triangles, two point lights), solves
+On the over-tessellated nave (scripts/make_nave.py, 75 488 triangles, two point lights), solves
 with --refine none at each of --paths (default 1e5, 1e6, 1e7) per-triangle (--cluster off)
 and with clusters of K = 4, 8, 16 (the default), 32 and 64 hits, and prints a Markdown
 table: the pieces on which no particle landed (nor on their cluster), the clusters, and
@@ -58,7 +58,7 @@ def main():
     render = os.path.join(a.build, 'apps', 'qmcrad-render', 'qmcrad-render')
     compare = os.path.join(a.build, 'apps', 'qmcrad-compare', 'qmcrad-compare')
     os.makedirs(a.work, exist_ok=True)
-    triangles = int(run([sys.executable, os.path.join(HERE, 'make_nave.py'), a.work]))
+    triangles = int(run([sys.executable, os.path.join(ROOT, 'scripts', 'make_nave.py'), a.work]))
     scene = os.path.join(a.work, 'scene.toml')
 
     def solve(name, paths, cluster, extra=()):

@@ -8,11 +8,23 @@
 namespace qmcrad::solver {
 
 std::vector<scene::Color> irradiance(const Solution& s) {
-  std::vector<scene::Color> out(s.emitted.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
+  const std::size_t n = s.emitted.size();
+  std::vector<scene::Color> out(n);
+  // A cluster's irradiance is its members' power over their area (cluster.hpp); a piece
+  // alone is its own cluster.
+  const bool clustered = s.cluster.size() == n;
+  std::vector<scene::Color> power(n);
+  std::vector<double> area(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i) {
     if (s.mirror[i] || !(s.area[i] > 0) || i >= s.tallies.incoming.size()) continue;
-    const double k = 1 / s.area[i];
-    out[i] = {k * incoming_power(s, i, 0), k * incoming_power(s, i, 1), k * incoming_power(s, i, 2)};
+    const std::uint32_t c = clustered ? s.cluster[i] : i;
+    power[c] = power[c] + scene::Color{incoming_power(s, i, 0), incoming_power(s, i, 1), incoming_power(s, i, 2)};
+    area[c] += s.area[i];
+  }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t c = clustered ? s.cluster[i] : i;
+    if (s.mirror[i] || !(area[c] > 0)) continue;
+    out[i] = (1 / area[c]) * power[c];
   }
   return out;
 }

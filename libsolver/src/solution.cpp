@@ -145,8 +145,8 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
             reflected_radiance(sol, rho, sol.area[i], sol.tallies.basis[k * surfaces + map.back(i)]);
     }
   }
-  const std::vector<std::uint32_t> cluster = clusters_of(sol, scene, map, triangle_of, whole);
-  if (!cluster.empty()) share_clusters(sol, map, cluster, rhos, functions);
+  sol.cluster = clusters_of(sol, scene, map, triangle_of, whole);
+  if (!sol.cluster.empty()) share_clusters(sol, map, sol.cluster, rhos, functions);
 }
 
 }  // namespace
@@ -319,6 +319,8 @@ SmoothRadiance smooth_radiance(const Solution& s, const scene::Scene& scene, boo
 }
 
 std::vector<std::uint32_t> Solution::clusters(const scene::Scene& scene) const {
+  if (settings.cluster_hits == 0) return {};
+  if (cluster.size() == emitted.size()) return cluster;
   const std::optional<ElementMesh> mesh =
       per_triangle() ? std::nullopt : std::optional<ElementMesh>(ElementMesh(*elements, triangle_count()));
   const SurfaceMap map = mesh ? SurfaceMap(scene, *mesh) : SurfaceMap(scene);
@@ -340,13 +342,14 @@ std::size_t Solution::unhit_triangles(const scene::Scene& scene) const {
   };
   auto triangle_of = [&](std::uint32_t i) { return mesh ? (*elements)[i].triangle : i; };
   // A clustered piece is hit when any of its cluster is: their radiance is the cluster's.
-  const std::vector<std::uint32_t> cluster = clusters(scene);
+  const std::vector<std::uint32_t> grouping = clusters(scene);
+  auto group = [&](std::uint32_t i) { return grouping.empty() ? i : grouping[i]; };
   std::vector<std::uint8_t> hit(map.pieces(), 0);
   for (std::uint32_t i = 0; i < map.pieces(); ++i)
-    if (!empty(i) || !empty(map.back(i))) hit[cluster.empty() ? i : cluster[i]] = 1;
+    if (!empty(i) || !empty(map.back(i))) hit[group(i)] = 1;
   std::size_t n = 0;
   for (std::uint32_t i = 0; i < map.pieces(); ++i)
-    if (scene.material_of(triangle_of(i)).diffuse() && !hit[cluster.empty() ? i : cluster[i]]) ++n;
+    if (scene.material_of(triangle_of(i)).diffuse() && !hit[group(i)]) ++n;
   return n;
 }
 

@@ -169,6 +169,10 @@ void write_solution(const Solution& s, const std::string& path) {
       w.put(t < s.area.size() ? s.area[t] : 0.0);
       w.put(static_cast<std::uint8_t>(t < s.mirror.size() ? s.mirror[t] : 0));
     }
+    // With clusters (flags bits 8-15), each piece's cluster (its first piece's index).
+    if (s.settings.cluster_hits > 0)
+      for (std::size_t t = 0; t < s.emitted.size(); ++t)
+        w.put(static_cast<std::uint32_t>(s.cluster.size() == s.emitted.size() ? s.cluster[t] : t));
     if (s.basis) {  // the patches' MF, their frame (up, north), the suns and their grid, the basis's tallies
       w.put(static_cast<std::uint32_t>(s.basis->patches.mf()));
       w.put(static_cast<std::uint64_t>(s.basis->suns.size()));
@@ -314,9 +318,10 @@ Solution read_solution(const std::string& path) {
   // trailer: its MF, frame and count, then its tallies).
   constexpr std::uint64_t kBasisHead = 4 + 8 + 8 + 6 * 8 + 8;  // (and 24 bytes a sun)
   const std::uint64_t trailer = flags & 2 ? kBasisHead : 0;
-  if (surfaces > r.left() / kTallyBytes || values > r.left() / kValueBytes ||
-      surfaces * kTallyBytes + values * kValueBytes + trailer > r.left() ||
-      (!(flags & 2) && surfaces * kTallyBytes + values * kValueBytes != r.left()))
+  const std::uint64_t value_bytes = kValueBytes + (s.settings.cluster_hits ? 4 : 0);  // with a piece's cluster
+  if (surfaces > r.left() / kTallyBytes || values > r.left() / value_bytes ||
+      surfaces * kTallyBytes + values * value_bytes + trailer > r.left() ||
+      (!(flags & 2) && surfaces * kTallyBytes + values * value_bytes != r.left()))
     throw SolutionError(path + ": inconsistent sizes in the solution file");
   s.tallies.incoming.resize(surfaces);
   for (auto& t : s.tallies.incoming) t = get_tally(r);
@@ -331,6 +336,15 @@ Solution read_solution(const std::string& path) {
     s.reflected_back[t] = r.get_color();
     s.area[t] = r.get<double>();
     s.mirror[t] = r.get<std::uint8_t>();
+  }
+  if (s.settings.cluster_hits) {
+    s.cluster.resize(values);
+    for (std::uint32_t& c : s.cluster) c = r.get<std::uint32_t>();
+    // A cluster is named by its first piece, which is its own.
+    for (std::size_t t = 0; t < values; ++t)
+      if (s.cluster[t] > t || s.cluster[s.cluster[t]] != s.cluster[t])
+        throw SolutionError(path + ": piece " + std::to_string(t) + "'s cluster " + std::to_string(s.cluster[t]) +
+                            " is not a cluster's first piece");
   }
   if (flags & 2) read_basis(r, s, path);
   return s;

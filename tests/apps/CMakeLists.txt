@@ -404,6 +404,11 @@ if(QMCRAD_VIEWER_BUILT AND QMCRAD_NODE AND QMCRAD_CHROMIUM AND EXISTS ${QMCRAD_N
             $<TARGET_FILE:qmcrad-compare> ${QMCRAD_NODE} ${QMCRAD_NODE_MODULES} ${PROJECT_BINARY_DIR}/viewer/www ${S}
             ${O}/viewer_textures ${PROJECT_SOURCE_DIR}/tests/scene/fixtures/textures/floor_lit.toml 0.02)
   set_tests_properties(cli.viewer_shows_textures PROPERTIES ENVIRONMENT "CHROMIUM=${QMCRAD_CHROMIUM}" FAIL_REGULAR_EXPRESSION "FAIL")
+  # A large model (75 488 triangles): the screenshot completes, and clusters leave no hole.
+  add_test(NAME cli.viewer_large_model
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer_large.sh $<TARGET_FILE:qmcrad-preprocess> ${QMCRAD_NODE}
+            ${QMCRAD_NODE_MODULES} ${PROJECT_BINARY_DIR}/viewer/www ${O}/viewer_large)
+  set_tests_properties(cli.viewer_large_model PROPERTIES ENVIRONMENT "CHROMIUM=${QMCRAD_CHROMIUM}" FAIL_REGULAR_EXPRESSION "FAIL")
 else()
   qmcrad_skipped_test(cli.viewer_matches_render "needs the viewer built (npm ci in build/viewer), node and chromium: scripts/test.sh installs them")
 endif()

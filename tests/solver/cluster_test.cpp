@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "qmcrad/solver/photometry.hpp"
 #include "qmcrad/solver/solution.hpp"
 #include "qmcrad/solver/solution_file.hpp"
 
@@ -139,7 +140,7 @@ TEST(Cluster, InTheFurnaceClustersFillTheHolesAndLowerTheError) {
 
 TEST(Cluster, TheSettingTravelsInTheSolutionFile) {
   const sc::Scene s = qmcrad::test::data_scene("cube");
-  sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 256, 4);
+  sv::Solution sol = qmcrad::test::solve(s, qmc::SequenceKind::Sobol, 32, 4);
   sol.settings.cluster_hits = 24;
   sol.compute_radiance(s);
   const std::string path = ::testing::TempDir() + "cluster.sol";
@@ -147,4 +148,26 @@ TEST(Cluster, TheSettingTravelsInTheSolutionFile) {
   const sv::Solution back = sv::read_solution(path);
   EXPECT_EQ(back.settings.cluster_hits, 24);
   EXPECT_EQ(back.reflected, sol.reflected);
+  EXPECT_EQ(back.cluster, sol.cluster);
+  ASSERT_EQ(back.cluster.size(), s.triangle_count());
+  // 32 paths of 5 segments on the 12 triangles: each face's two share (fewer than 24 hits).
+  EXPECT_EQ(sv::count_clusters(back.cluster).clusters, 6u);
+  // The file's irradiance is the cluster's: equal on every member.
+  const std::vector<sc::Color> e = sv::irradiance(back);
+  for (std::uint32_t t = 0; t < e.size(); ++t) EXPECT_EQ(e[t], e[back.cluster[t]]);
+  // A table that names a later piece, or a piece that is not its own cluster, is refused.
+  sv::Solution bad = sol;
+  bad.cluster[3] = 5;
+  sv::write_solution(bad, path);
+  EXPECT_THROW(
+      {
+        try {
+          sv::read_solution(path);
+        } catch (const sv::SolutionError& err) {
+          EXPECT_NE(std::string(err.what()).find("piece 3's cluster 5 is not a cluster's first piece"), std::string::npos)
+              << err.what();
+          throw;
+        }
+      },
+      sv::SolutionError);
 }

@@ -54,7 +54,10 @@ struct Solution {
   /// (reflected), front side; for two-sided triangles the back side's reflected radiance
   /// too (0 for one-sided ones).
   std::vector<scene::Color> emitted, reflected, reflected_back;
-  std::vector<double> area;          ///< per element, so that a solution can be judged alone
+  std::vector<double> area;  ///< per element, so that a solution can be judged alone
+  /// With clusters (settings.cluster_hits > 0): per element its cluster's first element
+  /// (cluster.hpp), as compute_radiance made them; empty otherwise.
+  std::vector<std::uint32_t> cluster;
   std::vector<std::uint8_t> mirror;  ///< per element: 1 for mirrors (no diffuse radiance)
   /// A daylight-coefficient solution (traced with a SkyBasis, its tallies in tallies.basis;
   /// docs/DAYLIGHT.md, "A year"): the basis. emitted and reflected above are then those of
@@ -75,8 +78,8 @@ struct Solution {
   /// The same on an element mesh (tallies of a ParticlePass over it): per element, its
   /// area the triangle's times 4^-level; the solution then holds the mesh's elements.
   void compute_radiance(const scene::Scene& scene, const ElementMesh& mesh);
-  /// Per piece (triangle or element), its cluster's first piece (cluster.hpp), as the
-  /// settings' cluster_hits make them from the tallies; empty when they make none.
+  /// Per piece (triangle or element), its cluster's first piece (cluster.hpp): cluster, or
+  /// as the settings' cluster_hits make them from the tallies; empty when they make none.
   std::vector<std::uint32_t> clusters(const scene::Scene& scene) const;
   /// Non-mirror pieces (triangles or elements) on which no particle landed (on either side),
   /// nor on any piece of their cluster: their reflected radiance is 0, the known weakness

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes an over-tessellated nave: python3 bench/cluster/make_nave.py OUT_DIR
+"""Writes an over-tessellated nave: python3 scripts/make_nave.py OUT_DIR
 
 The kind of model issue #40 found holes in (a cathedral as shared publicly: 75 000
 triangles, most of them small details, two point lights): a closed nave of 30 x 12 x 15 m
@@ -84,7 +84,7 @@ def main():
         for name, rho in (('floor', 0.35), ('ceiling', 0.6), ('wall', 0.55), ('column', 0.5)):
             f.write('newmtl %s\nKd %g %g %g\n\n' % (name, rho, rho, rho))
     with open(os.path.join(out, 'scene.toml'), 'w') as f:
-        f.write('# An over-tessellated nave (bench/cluster/make_nave.py): %d triangles.\n\n' % o.triangles)
+        f.write('# An over-tessellated nave (scripts/make_nave.py): %d triangles.\n\n' % o.triangles)
         f.write('[[meshes]]\nfile = "nave.obj"\n\n')
         for name, x in (('east', 10.0), ('west', 20.0)):
             f.write('[[lights]]\ntype = "point"\nname = "%s"\nposition = [%g, 10.0, 6.0]\nintensity = 1500\n\n' % (name, x))
