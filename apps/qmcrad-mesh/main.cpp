@@ -1,7 +1,7 @@
 // qmcrad-mesh: what a scene's mesh contains, and its clean-up.
 //
 //   qmcrad-mesh check SCENE [--json] [--weld-tolerance T] [--no-self-intersections] [--verbose]
-//   qmcrad-mesh clean IN -o OUT [--weld-tolerance T] [--json]   (or clean IN OUT)
+//   qmcrad-mesh clean IN -o OUT [--weld-tolerance T] [--split-crossings] [--json]   (or clean IN OUT)
 //
 // Exit codes: 0 clean, 1 warnings (no light among them), 2 unusable (invalid contents, or
 // no face with an area),
@@ -153,18 +153,19 @@ int check(const std::string& path, const sc::ValidationOptions& options, bool as
   return code;
 }
 
-int clean(const std::string& in, const std::string& out, double tolerance, bool as_json) {
+int clean(const std::string& in, const std::string& out, double tolerance, bool split, bool as_json) {
   progress("reading", in);
   const sc::LoadedScene loaded = sc::load_scene(in);
   progress("validating", in);
   const sc::ValidationReport before = sc::validate(loaded.scene, {tolerance, true});
   progress("cleaning", in);
-  const sc::CleanResult c = sc::clean(loaded.scene, {tolerance});
+  const sc::CleanResult c = sc::clean(loaded.scene, {tolerance, split});
   progress("validating the result of", in);
   const sc::ValidationReport after = sc::validate(c.scene, {tolerance, true});
   progress("writing", out);
   sc::write_mesh(c.scene, out);
-  const int code = verdict(after, false);
+  // Crossings asked to be split and left (CGAL could not) are a warning: exit 1 at least.
+  const int code = split && c.counts.split_left ? std::max(verdict(after, false), 1) : verdict(after, false);
   if (as_json) {
     json j;
     j["input"] = in;
@@ -177,15 +178,26 @@ int clean(const std::string& in, const std::string& out, double tolerance, bool 
     j["flipped_faces"] = c.counts.flipped_faces;
     j["dropped_coincident"] = c.counts.dropped_coincident;
     j["coincident_left"] = c.counts.coincident_left;
+    if (split)
+      j["split_crossings"] = {{"faces", c.counts.split_faces},
+                              {"pieces", c.counts.split_pieces},
+                              {"left", c.counts.split_left},
+                              {"error", c.counts.split_error.empty() ? json(nullptr) : json(c.counts.split_error)}};
     j["warnings"] = warnings_of(loaded.warnings, after);
     std::printf("%s\n", j.dump(2).c_str());
     return code;
   }
   print_warnings(warnings_of(loaded.warnings, after));
+  if (split && c.counts.split_left)
+    std::fprintf(stderr, "qmcrad-mesh: warning: --split-crossings: %zu crossing faces are left as they are: %s\n",
+                 c.counts.split_left, c.counts.split_error.c_str());
   print_report(before, "before: " + in);
   print_report(after, "after: " + out);
   std::printf("welded %zu vertices, dropped %zu degenerate and %zu duplicate faces, flipped %zu faces\n",
               c.counts.welded_vertices, c.counts.dropped_degenerate, c.counts.dropped_duplicates, c.counts.flipped_faces);
+  if (split)
+    std::printf("split %zu crossing faces into %zu along the lines where they meet; left %zu\n", c.counts.split_faces,
+                c.counts.split_pieces, c.counts.split_left);
   std::printf("dropped %zu coincident faces (each within another of its material); left %zu coincident pairs%s\nwrote %s\n",
               c.counts.dropped_coincident, c.counts.coincident_left,
               c.counts.coincident_left ? " (different materials, partial overlaps or back to back)" : "", out.c_str());
@@ -199,7 +211,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string scene, in, out;
   double tolerance = 0;
-  bool as_json = false, no_self = false, verbose = false;
+  bool as_json = false, no_self = false, verbose = false, split = false;
   CLI::App* check_cmd =
       app.add_subcommand("check", "Report what the mesh contains (exit 0 clean, 1 warnings, 2 unusable, 4 unreadable)");
   check_cmd->add_option("SCENE", scene, "Scene file or mesh file")->required();
@@ -217,6 +229,8 @@ int main(int argc, char** argv) {
   clean_cmd->add_option("--weld-tolerance", tolerance, "Vertices closer than this are one (metres; default 1e-6 x diagonal)")
       ->check(CLI::NonNegativeNumber);
   clean_cmd->add_flag("--json", as_json, "Print the before/after counts as one JSON object");
+  clean_cmd->add_flag("--split-crossings", split,
+                      "Cut faces that pass through each other along the lines where they meet (CGAL's autorefine)");
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-mesh")) return *exit;
   if (clean_cmd->parsed()) {
     if (out.empty() == out_option.empty()) {
@@ -234,7 +248,8 @@ int main(int argc, char** argv) {
   return qmcrad::apps::run_guarded(
       "qmcrad-mesh",
       [&] {
-        return check_cmd->parsed() ? check(scene, {tolerance, !no_self}, as_json, verbose) : clean(in, out, tolerance, as_json);
+        return check_cmd->parsed() ? check(scene, {tolerance, !no_self}, as_json, verbose)
+                                   : clean(in, out, tolerance, split, as_json);
       },
       kUnusable, scene_error);
 }

@@ -86,6 +86,14 @@ qmcrad_cli_test(mesh_bad_tolerance TOOL qmcrad-mesh EXIT 3 STDERR "qmcrad-mesh: 
 qmcrad_cli_test(mesh_clean TOOL qmcrad-mesh EXIT 0 STDOUT "welded 16 vertices.*wrote" ARGS clean ${F}/soup_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/cleaned_cube.obj)
 # -o OUT as every tool takes it (the positional OUT kept); one output, not two or none.
 qmcrad_cli_test(mesh_clean_o TOOL qmcrad-mesh EXIT 0 STDOUT "wrote .*cleaned_o.obj" ARGS clean ${F}/soup_cube.obj -o ${CMAKE_CURRENT_BINARY_DIR}/cleaned_o.obj)
+# --split-crossings: the sliver through the box is cut (exit 1: the box has no light of its
+# own, a warning); where CGAL cannot, the faces are left and the reason said.
+qmcrad_cli_test(mesh_clean_split TOOL qmcrad-mesh EXIT 1
+  STDOUT "crossing faces +0 .*split 3 crossing faces into [0-9]+ along the lines where they meet; left 0"
+  ARGS clean ${F}/self_intersecting.obj -o ${CMAKE_CURRENT_BINARY_DIR}/split.obj --split-crossings)
+qmcrad_cli_test(mesh_clean_split_cannot TOOL qmcrad-mesh EXIT 1
+  STDERR "--split-crossings: 3 crossing faces are left as they are: CGAL [0-9.]+'s autorefine failed"
+  ARGS clean ${F}/crossing_coplanar.obj -o ${CMAKE_CURRENT_BINARY_DIR}/split_cannot.obj --split-crossings)
 qmcrad_cli_test(mesh_clean_two_outputs TOOL qmcrad-mesh EXIT 3 STDERR "clean needs its output once"
   ARGS clean ${F}/soup_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/a.obj -o ${CMAKE_CURRENT_BINARY_DIR}/b.obj)
 qmcrad_cli_test(mesh_clean_no_output TOOL qmcrad-mesh EXIT 3 STDERR "clean needs its output once" ARGS clean ${F}/soup_cube.obj)

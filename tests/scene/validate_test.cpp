@@ -140,6 +140,45 @@ TEST(Clean, DropsACoincidentCopyAndLeavesWhatNeedsSplitting) {
   EXPECT_NEAR(c.scene.total_area(), in.total_area() - 0.5 * 0.7 * 0.7, 1e-12);  // the copy's area gone
 }
 
+// --split-crossings (self_intersecting.obj: a sliver through the floor and the ceiling
+// light of a closed box): the three crossing faces are cut along the lines where they meet,
+// with nothing of their area or material lost, and no crossing is left; the pieces touch.
+TEST(Clean, SplitsCrossingsAlongTheirLines) {
+  const sc::Scene in = load("self_intersecting.obj");
+  ASSERT_EQ(sc::validate(in).self_crossings, 2u);
+  const sc::CleanResult c = sc::clean(in, {0, true});
+  EXPECT_EQ(c.counts.split_faces, 3u);
+  EXPECT_GT(c.counts.split_pieces, 6u);
+  EXPECT_EQ(c.counts.split_left, 0u);
+  EXPECT_TRUE(c.counts.split_error.empty()) << c.counts.split_error;
+  const sc::ValidationReport after = sc::validate(c.scene);
+  EXPECT_EQ(after.self_crossings, 0u);
+  EXPECT_EQ(after.coincident_faces, 0u);
+  EXPECT_GT(after.self_touchings, 0u);
+  // Area per material, to the rounding of the cut points (1e-12 of the box's 6 m^2).
+  auto area_of = [](const sc::Scene& s, std::uint32_t m) {
+    double a = 0;
+    for (std::size_t t = 0; t < s.triangle_count(); ++t)
+      if (s.triangle_material()[t] == m) a += s.area()[t];
+    return a;
+  };
+  for (std::uint32_t m = 0; m < in.materials().size(); ++m) EXPECT_NEAR(area_of(c.scene, m), area_of(in, m), 1e-12) << m;
+  // Without the option nothing is cut.
+  EXPECT_EQ(sc::clean(in).counts.split_faces, 0u);
+}
+
+// Where CGAL 5.5's autorefine cannot (crossing_coplanar.obj: a face through two that
+// overlap in one plane), the faces are left as they were, counted, and the reason given.
+TEST(Clean, SaysWhereCgalCannotSplit) {
+  const sc::Scene in = load("crossing_coplanar.obj");
+  const sc::CleanResult c = sc::clean(in, {0, true});
+  EXPECT_EQ(c.counts.split_faces, 0u);
+  EXPECT_EQ(c.counts.split_left, 3u);
+  EXPECT_NE(c.counts.split_error.find("autorefine failed: Non-handled triple intersection"), std::string::npos)
+      << c.counts.split_error;
+  EXPECT_EQ(c.scene.triangle_count(), in.triangle_count());
+}
+
 TEST(Clean, OutwardObjectStaysOutward) {
   const sc::Scene tetra = load("tetra.off");
   const sc::CleanResult c = sc::clean(tetra);

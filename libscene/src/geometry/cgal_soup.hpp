@@ -22,4 +22,15 @@ std::vector<std::uint8_t> orient_soup(const std::vector<Vec3>& points, const Tri
 std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersecting_pairs(const std::vector<Vec3>& points,
                                                                              const Triangles& triangles);
 
+/// A soup cut along the lines where its faces meet: the points (CGAL's, the cuts' among
+/// them), the pieces, and per piece the index of the input face it lies in.
+struct Refinement {
+  std::vector<Vec3> points;
+  Triangles pieces;
+  std::vector<std::uint32_t> origin;
+};
+/// CGAL 5.5's experimental autorefine of the soup (its faces not degenerate); throws
+/// std::runtime_error saying why when CGAL cannot (its assertions on degenerate input).
+Refinement autorefine_soup(const std::vector<Vec3>& points, const Triangles& triangles);
+
 }  // namespace qmcrad::scene::detail

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "../text.hpp"
@@ -169,6 +171,48 @@ Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions pos
   return out;
 }
 
+// The area two triangles in (nearly) one plane of normal n have in common: a clipped by b's
+// edges in the plane that n is most nearly normal to (Sutherland-Hodgman), then its area
+// back in 3-d. Cut pieces of one face meet at its cut's points, whose rounding tilts them
+// by 1e-17: CGAL then finds them intersecting, this finds their common area 0.
+double overlap_area(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const Vec3& n) {
+  const double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
+  const int drop = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
+  using P = std::array<double, 2>;
+  auto flat = [&](const Vec3& v) { return drop == 0 ? P{v.y, v.z} : drop == 1 ? P{v.z, v.x} : P{v.x, v.y}; };
+  auto side = [](const P& p, const P& q, const P& r) { return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]); };
+  std::vector<P> poly{flat(a[0]), flat(a[1]), flat(a[2])};
+  std::array<P, 3> clip{flat(b[0]), flat(b[1]), flat(b[2])};
+  if (side(clip[0], clip[1], clip[2]) < 0) std::swap(clip[1], clip[2]);
+  for (std::size_t e = 0; e < 3 && !poly.empty(); ++e) {
+    const P p = clip[e], q = clip[(e + 1) % 3];
+    std::vector<P> next;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const P u = poly[i], v = poly[(i + 1) % poly.size()];
+      const double su = side(p, q, u), sv = side(p, q, v);
+      if (su >= 0) next.push_back(u);
+      if ((su >= 0) != (sv >= 0)) {
+        const double t = su / (su - sv);
+        next.push_back({u[0] + t * (v[0] - u[0]), u[1] + t * (v[1] - u[1])});
+      }
+    }
+    poly = std::move(next);
+  }
+  double twice = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i)
+    twice += poly[i][0] * poly[(i + 1) % poly.size()][1] - poly[(i + 1) % poly.size()][0] * poly[i][1];
+  const double scale = drop == 0 ? ax : drop == 1 ? ay : az;  // the projection's area factor
+  return 0.5 * std::abs(twice) / scale;
+}
+
+// Whether coplanar faces with corners pa and pb overlap by more than a sliver (10^-9 of the
+// smaller's area): touching at an edge or a corner is not an overlap.
+bool overlaps(const std::array<Vec3, 3>& pa, const std::array<Vec3, 3>& pb) {
+  const Vec3 na = cross(pa[1] - pa[0], pa[2] - pa[0]), nb = cross(pb[1] - pb[0], pb[2] - pb[0]);
+  const double smaller = 0.5 * std::min(length(na), length(nb));
+  return overlap_area(pa, pb, (1 / length(na)) * na) > 1e-9 * smaller;
+}
+
 // Whether faces a and b, which meet other than at shared edges and vertices and not in one
 // plane, cross: each has a corner beyond tol on either side of the other's plane, so the
 // segment where their planes meet runs through both interiors. Otherwise one lies on one
@@ -215,6 +259,7 @@ std::vector<std::uint8_t> covered_faces(const Scene& s, const detail::Triangles&
     const Vec3 na = normal(a), nb = normal(b);
     if (std::abs(dot(point(b, 0) - point(a, 0), na)) > tol || std::abs(std::abs(dot(na, nb)) - 1) >= 1e-12) continue;
     if (covered[a] || covered[b]) continue;
+    if (!overlaps({point(a, 0), point(a, 1), point(a, 2)}, {point(b, 0), point(b, 1), point(b, 2)})) continue;
     const bool same_material = s.triangle_material()[origin[a]] == s.triangle_material()[origin[b]];
     if (dot(na, nb) > 0 && same_material && within(b, a)) {
       covered[b] = 1;
@@ -297,8 +342,14 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
       const Vec3 na = s.normal()[origin[a]], nb = s.normal()[origin[b]];
       const double offset = std::abs(dot(s.vertex(origin[b], 0) - s.vertex(origin[a], 0), na));
       if (std::abs(std::abs(dot(na, nb)) - 1) < 1e-12 && offset <= r.weld_tolerance) {
-        coincident.insert(origin[a]);
-        coincident.insert(origin[b]);
+        const std::uint32_t fa = origin[a], fb = origin[b];
+        if (overlaps({s.vertex(fa, 0), s.vertex(fa, 1), s.vertex(fa, 2)}, {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)})) {
+          coincident.insert(fa);
+          coincident.insert(fb);
+        } else {  // side by side in one plane: in contact only
+          ++r.self_intersections;
+          ++r.self_touchings;
+        }
       } else {
         ++r.self_intersections;
         ++(crossing(s, origin[a], origin[b], r.weld_tolerance) ? r.self_crossings : r.self_touchings);
@@ -313,8 +364,130 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
   return r;
 }
 
-CleanResult clean(const Scene& s, const CleanOptions& options) {
+using Barycentric3 = std::array<double, 3>;
+
+// The corners' values at barycentric coordinates w.
+Vec3 weighted(const Barycentric3& w, const std::array<Vec3, 3>& v) { return w[0] * v[0] + w[1] * v[1] + w[2] * v[2]; }
+TexCoord weighted(const Barycentric3& w, const std::array<TexCoord, 3>& v) {
+  TexCoord out{};
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = w[0] * v[0][i] + w[1] * v[1][i] + w[2] * v[2][i];
+  return out;
+}
+
+// s with the faces cut_faces replaced by their pieces (corners in cut_points, appended to
+// the vertices), each with its face's attributes, interpolated at its corners.
+Scene with_pieces(const Scene& s, const std::set<std::uint32_t>& cut_faces, const std::vector<Vec3>& cut_points,
+                  const std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>>& pieces) {
+  SceneDescription d = s.description();
+  SceneDescription kept = d;
+  kept.triangles.clear(), kept.triangle_material.clear(), kept.two_sided.clear(), kept.corner_normals.clear();
+  kept.triangle_surface.clear();
+  for (auto& set : kept.texcoords) set.clear();
+  const auto base = static_cast<std::uint32_t>(d.vertices.size());
+  kept.vertices.insert(kept.vertices.end(), cut_points.begin(), cut_points.end());
+  // Appends face f of d (or a piece of it with corners p, interpolated from f's).
+  auto add = [&](std::uint32_t f, std::array<std::uint32_t, 3> tri, const std::array<Barycentric3, 3>* w) {
+    kept.triangles.push_back(tri);
+    kept.triangle_material.push_back(d.triangle_material[f]);
+    if (!d.two_sided.empty()) kept.two_sided.push_back(d.two_sided[f]);
+    if (d.triangle_surface.size() == d.triangles.size()) kept.triangle_surface.push_back(d.triangle_surface[f]);
+    auto mix = [&](const auto& corners) {
+      auto c = corners;
+      if (w)
+        for (std::size_t k = 0; k < 3; ++k) c[k] = weighted((*w)[k], corners);
+      return c;
+    };
+    if (d.corner_normals.size() == d.triangles.size()) kept.corner_normals.push_back(mix(d.corner_normals[f]));
+    for (std::size_t set = 0; set < d.texcoords.size(); ++set)
+      if (d.texcoords[set].size() == d.triangles.size()) kept.texcoords[set].push_back(mix(d.texcoords[set][f]));
+  };
+  for (std::uint32_t f = 0; f < d.triangles.size(); ++f)
+    if (!cut_faces.count(f)) add(f, d.triangles[f], nullptr);
+  for (const auto& [f, corners] : pieces) {
+    std::array<std::uint32_t, 3> tri{base + corners[0], base + corners[1], base + corners[2]};
+    const Vec3 a = s.vertex(f, 0), b = s.vertex(f, 1), c = s.vertex(f, 2), n = s.normal()[f];
+    // Wound as the face it lies in (CGAL's orientation may have turned it).
+    const Vec3 p0 = kept.vertices[tri[0]], p1 = kept.vertices[tri[1]], p2 = kept.vertices[tri[2]];
+    if (dot(cross(p1 - p0, p2 - p0), n) < 0) std::swap(tri[1], tri[2]);
+    std::array<Barycentric3, 3> w{};
+    const double whole = dot(cross(b - a, c - a), n);
+    for (std::size_t k2 = 0; k2 < 3; ++k2) {
+      const Vec3 p = kept.vertices[tri[k2]];
+      w[k2] = {dot(cross(b - p, c - p), n) / whole, dot(cross(c - p, a - p), n) / whole, 0};
+      w[k2][2] = 1 - w[k2][0] - w[k2][1];
+    }
+    add(f, tri, &w);
+  }
+  return Scene(std::move(kept));
+}
+
+// clean --split-crossings: the faces that cross another (crossing(): each beyond the
+// other's plane on both sides) are cut along the lines where they meet, by CGAL's
+// autorefine of those faces alone; each piece keeps its face's material, sidedness and
+// surface, and its corners' texture coordinates and shading normals are interpolated.
+// Faces around keep their edges (where a cut ends on one there is a T-junction: the new
+// vertex lies on the edge, no gap). Returns the scene to clean; none when nothing was cut
+// (nothing crosses, or CGAL could cut no group: out.split_left and split_error say so).
+std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& out) {
+  const Sifted sifted = sift(s, weld_map(s.vertices(), tol), Positions::Welded);
+  // The crossing pairs, and their groups: faces joined through crossings, each cut on its
+  // own (CGAL 5.5's autorefine refuses three faces through one point: a group it cannot
+  // cut is left, the others are cut).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // input indices
+  for (const auto& [a, b] : detail::self_intersecting_pairs(s.vertices(), sifted.faces))
+    if (crossing(s, sifted.origin[a], sifted.origin[b], tol)) pairs.emplace_back(sifted.origin[a], sifted.origin[b]);
+  if (pairs.empty()) return std::nullopt;
+  UnionFind groups(s.triangle_count());
+  for (const auto& [a, b] : pairs) groups.unite(a, b);
+  std::map<std::uint32_t, std::vector<std::uint32_t>> members;  // group -> faces, in order
+  {
+    std::set<std::uint32_t> faces;
+    for (const auto& [a, b] : pairs) faces.insert(a), faces.insert(b);
+    for (const std::uint32_t f : faces) members[groups.find(f)].push_back(f);
+  }
+  const std::vector<std::uint32_t> rep = weld_map(s.vertices(), tol);
+  std::set<std::uint32_t> cut_faces;
+  std::vector<Vec3> cut_points;
+  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> pieces;  // (input face, corners in cut_points)
+  for (const auto& [group, faces_of_group] : members) {
+    // The group's faces on their own points (welded: shared where the model shares them).
+    std::vector<Vec3> points;
+    std::unordered_map<std::uint32_t, std::uint32_t> local;
+    detail::Triangles faces;
+    for (const std::uint32_t f : faces_of_group) {
+      std::array<std::uint32_t, 3> t{};
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::uint32_t v = rep[s.triangles()[f][k]];
+        auto [it, fresh] = local.try_emplace(v, static_cast<std::uint32_t>(points.size()));
+        if (fresh) points.push_back(s.vertices()[v]);
+        t[k] = it->second;
+      }
+      faces.push_back(t);
+    }
+    try {
+      const detail::Refinement cut = detail::autorefine_soup(points, faces);
+      const auto base = static_cast<std::uint32_t>(cut_points.size());
+      cut_points.insert(cut_points.end(), cut.points.begin(), cut.points.end());
+      for (std::size_t k = 0; k < cut.pieces.size(); ++k)
+        pieces.push_back(
+            {faces_of_group[cut.origin[k]], {base + cut.pieces[k][0], base + cut.pieces[k][1], base + cut.pieces[k][2]}});
+      cut_faces.insert(faces_of_group.begin(), faces_of_group.end());
+    } catch (const std::runtime_error& e) {
+      out.split_left += faces_of_group.size();
+      if (out.split_error.empty()) out.split_error = e.what();
+    }
+  }
+  if (cut_faces.empty()) return std::nullopt;
+  out.split_faces = cut_faces.size();
+  out.split_pieces = pieces.size();
+  return with_pieces(s, cut_faces, cut_points, pieces);
+}
+
+CleanResult clean(const Scene& input, const CleanOptions& options) {
   CleanCounts out;
+  std::optional<Scene> split;
+  if (options.split_crossings) split = split_crossings(input, tolerance_for(input, options.weld_tolerance), out);
+  const Scene& s = split ? *split : input;
   const double tol = tolerance_for(s, options.weld_tolerance);
   const auto rep = weld_map(s.vertices(), tol);
   for (std::uint32_t i = 0; i < rep.size(); ++i) out.welded_vertices += rep[i] != i;

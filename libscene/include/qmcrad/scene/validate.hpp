@@ -68,6 +68,8 @@ ValidationReport validate(const Scene& scene, const ValidationOptions& options =
 
 struct CleanOptions {
   double weld_tolerance = 0;  ///< as in ValidationOptions
+  /// Cut the faces that cross another along the lines where they meet (CGAL's autorefine).
+  bool split_crossings = false;
 };
 
 /// What a clean-up changed.
@@ -77,6 +79,10 @@ struct CleanCounts {
   /// Coincident faces dropped (one within another of its material, facing the same way)
   /// and coincident pairs left (different materials, partial overlaps, back to back).
   std::size_t dropped_coincident = 0, coincident_left = 0;
+  /// split_crossings: the faces cut and the pieces they became; the crossing faces left
+  /// (in groups CGAL could not cut) and why, for the first such group.
+  std::size_t split_faces = 0, split_pieces = 0, split_left = 0;
+  std::string split_error;
 };
 
 struct CleanResult {
