@@ -167,6 +167,26 @@ TEST(Clean, SplitsCrossingsAlongTheirLines) {
   EXPECT_EQ(sc::clean(in).counts.split_faces, 0u);
 }
 
+// --split-crossings cuts faces overlapping in one plane too: their common part becomes
+// the same pieces twice, and the later face's copy is kept (coincident.obj: the floor's
+// copy goes, the light decal stays, with all its area); only the sheet's two sides, back
+// to back, are left coincident.
+TEST(Clean, SplitsOverlapsAndKeepsTheLaterFace) {
+  const sc::Scene in = load("coincident.obj");
+  const sc::CleanResult c = sc::clean(in, {0, true});
+  EXPECT_EQ(c.counts.split_left, 0u);
+  EXPECT_EQ(sc::validate(c.scene).coincident_faces, 2u);
+  auto area_of = [](const sc::Scene& s, const std::string& name) {
+    double a = 0;
+    for (std::size_t t = 0; t < s.triangle_count(); ++t)
+      if (s.material_of(t).name == name) a += s.area()[t];
+    return a;
+  };
+  EXPECT_NEAR(area_of(c.scene, "light"), area_of(in, "light"), 1e-12);  // the ceiling and the decal
+  // The floor's copy (0.245 m^2) and the part under the decal (0.045 m^2) are gone.
+  EXPECT_NEAR(area_of(c.scene, "white"), area_of(in, "white") - 0.245 - 0.045, 1e-12);
+}
+
 // Where CGAL 5.5's autorefine cannot (crossing_coplanar.obj: a face through two that
 // overlap in one plane), the faces are left as they were, counted, and the reason given.
 TEST(Clean, SaysWhereCgalCannotSplit) {

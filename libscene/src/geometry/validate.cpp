@@ -144,6 +144,7 @@ enum class Positions { Input, Welded };
 
 Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions positions) {
   Sifted out;
+  std::unordered_map<std::uint32_t, std::size_t> kept_at;  // a kept face's place in out.faces
   std::map<std::array<std::uint32_t, 3>, std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>>> by_set;
   for (std::size_t t = 0; t < s.triangle_count(); ++t) {
     const auto& tri = s.triangles()[t];
@@ -156,15 +157,20 @@ Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions pos
     }
     auto& same = by_set[sorted(w)];
     const auto rot = rotated(w);
-    if (std::any_of(same.begin(), same.end(), [&](const auto& e) { return e.first == rot; })) {
+    if (const auto copy = std::find_if(same.begin(), same.end(), [&](const auto& e) { return e.first == rot; });
+        copy != same.end()) {
       ++out.duplicates;
-      continue;  // a copy adds nothing to the topology
+      // A copy adds nothing to the topology; the later of two copies is the one kept (its
+      // material: a decal is written after the surface it lies on).
+      out.origin[kept_at[copy->second]] = static_cast<std::uint32_t>(t);
+      continue;
     }
     for (const auto& e : same) {
       out.back_to_back.insert(e.second);
       out.back_to_back.insert(static_cast<std::uint32_t>(t));
     }
     same.emplace_back(rot, static_cast<std::uint32_t>(t));
+    kept_at[static_cast<std::uint32_t>(t)] = out.faces.size();
     out.faces.push_back(w);
     out.origin.push_back(static_cast<std::uint32_t>(t));
   }
@@ -434,8 +440,17 @@ std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& ou
   // own (CGAL 5.5's autorefine refuses three faces through one point: a group it cannot
   // cut is left, the others are cut).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // input indices
-  for (const auto& [a, b] : detail::self_intersecting_pairs(s.vertices(), sifted.faces))
-    if (crossing(s, sifted.origin[a], sifted.origin[b], tol)) pairs.emplace_back(sifted.origin[a], sifted.origin[b]);
+  for (const auto& [a, b] : detail::self_intersecting_pairs(s.vertices(), sifted.faces)) {
+    const std::uint32_t fa = sifted.origin[a], fb = sifted.origin[b];
+    const Vec3 na = s.normal()[fa], nb = s.normal()[fb];
+    // And faces overlapping in one plane, facing the same way: cut along each other's
+    // edges, their common part becomes the same pieces twice, and the copy is dropped.
+    const bool coplanar = std::abs(dot(s.vertex(fb, 0) - s.vertex(fa, 0), na)) <= tol && dot(na, nb) > 1 - 1e-12;
+    if (coplanar
+            ? overlaps({s.vertex(fa, 0), s.vertex(fa, 1), s.vertex(fa, 2)}, {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)})
+            : crossing(s, fa, fb, tol))
+      pairs.emplace_back(fa, fb);
+  }
   if (pairs.empty()) return std::nullopt;
   UnionFind groups(s.triangle_count());
   for (const auto& [a, b] : pairs) groups.unite(a, b);
@@ -478,6 +493,8 @@ std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& ou
     }
   }
   if (cut_faces.empty()) return std::nullopt;
+  // Pieces in their faces' order, so that of two copies the later face's is kept (sift).
+  std::stable_sort(pieces.begin(), pieces.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   out.split_faces = cut_faces.size();
   out.split_pieces = pieces.size();
   return with_pieces(s, cut_faces, cut_points, pieces);
