@@ -44,10 +44,6 @@ double incoming_power(const Solution& s, std::size_t surface, std::size_t c) {
 
 namespace {
 
-// The radiance of every piece (triangle, or element) from the tallies: piece i of triangle
-// triangle_of(i), of area area_of(i), with barycentric corners corners_of(i), has
-// surfaces numbered by map. A textured piece's reflectance and emission are their means
-// over it (the gather pass puts the texture back at each point: gather/solution_lookup.hpp).
 // Rule 3's weight of piece i (cluster.hpp): its tallies, both sides, in one path's power.
 double hits_of(const Solution& sol, const SurfaceMap& map, std::uint32_t i) {
   double h = 0;
@@ -112,6 +108,11 @@ void share_clusters(Solution& sol, const SurfaceMap& map, const std::vector<std:
   }
 }
 
+// The radiance of every piece (triangle, or element) from the tallies: piece i of triangle
+// triangle_of(i), of area area_of(i), with barycentric corners corners_of(i), has
+// surfaces numbered by map; whole(i) says whether it is a whole triangle (which may join
+// a cluster). A textured piece's reflectance and emission are their means over it (the
+// gather pass puts the texture back at each point: gather/solution_lookup.hpp).
 template <class TriangleOf, class AreaOf, class CornersOf, class Whole>
 void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceMap& map, TriangleOf triangle_of, AreaOf area_of,
                         CornersOf corners_of, Whole whole) {

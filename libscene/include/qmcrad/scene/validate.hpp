@@ -68,7 +68,8 @@ ValidationReport validate(const Scene& scene, const ValidationOptions& options =
 
 struct CleanOptions {
   double weld_tolerance = 0;  ///< as in ValidationOptions
-  /// Cut the faces that cross another along the lines where they meet (CGAL's autorefine).
+  /// Cut the faces that cross another along the lines where they meet, and faces that
+  /// overlap in one plane along each other's edges (CGAL's autorefine; README, qmcrad-mesh).
   bool split_crossings = false;
 };
 
