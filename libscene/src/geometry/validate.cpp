@@ -435,7 +435,8 @@ Scene with_pieces(const Scene& s, const std::set<std::uint32_t>& cut_faces, cons
 // vertex lies on the edge, no gap). Returns the scene to clean; none when nothing was cut
 // (nothing crosses, or CGAL could cut no group: out.split_left and split_error say so).
 std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& out) {
-  const Sifted sifted = sift(s, weld_map(s.vertices(), tol), Positions::Welded);
+  const std::vector<std::uint32_t> rep = weld_map(s.vertices(), tol);
+  const Sifted sifted = sift(s, rep, Positions::Welded);
   // The crossing pairs, and their groups: faces joined through crossings, each cut on its
   // own (CGAL 5.5's autorefine refuses three faces through one point: a group it cannot
   // cut is left, the others are cut).
@@ -460,7 +461,6 @@ std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& ou
     for (const auto& [a, b] : pairs) faces.insert(a), faces.insert(b);
     for (const std::uint32_t f : faces) members[groups.find(f)].push_back(f);
   }
-  const std::vector<std::uint32_t> rep = weld_map(s.vertices(), tol);
   std::set<std::uint32_t> cut_faces;
   std::vector<Vec3> cut_points;
   std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> pieces;  // (input face, corners in cut_points)
