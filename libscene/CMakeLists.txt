@@ -10,9 +10,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)  # WebP textures (io/texels.cpp)
 find_package(nlohmann_json 3 REQUIRED)  # Debian ships it as a shared library (README.Debian)
 include(CGAL_TBB_support)  # CGAL::TBB_support: parallel self-intersection tests
-# The one CGAL translation unit, compiled apart: CGAL's headers are slow, and its flags
+# The two CGAL translation units, compiled apart: CGAL's headers are slow, and its flags
 # (-frounding-math) must not reach the ray caster. libscene takes only its link needs.
-add_library(qmcrad_scene_cgal OBJECT src/geometry/cgal_soup.cpp)
+add_library(qmcrad_scene_cgal OBJECT src/geometry/cgal_soup.cpp src/geometry/cgal_cut.cpp)
 target_include_directories(qmcrad_scene_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(qmcrad_scene_cgal PRIVATE CGAL::CGAL CGAL::TBB_support qmcrad::warnings)
 set_target_properties(qmcrad_scene_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -78,6 +78,7 @@ qmcrad_library(scene
     src/geometry/triangulate.cpp
     src/geometry/normals.cpp
     src/geometry/validate.cpp
+    src/geometry/faces_meet.cpp
   PRIVATE_LINKS tomlplusplus::tomlplusplus TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer PkgConfig::WEBP nlohmann_json::nlohmann_json embree ${_cgal_links})
 # The CGAL objects go into libscene itself (not as a linked target: an installed static
 # libscene would otherwise name an object library its users cannot have).

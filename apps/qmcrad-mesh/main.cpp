@@ -164,7 +164,7 @@ int clean(const std::string& in, const std::string& out, double tolerance, bool 
   const sc::ValidationReport after = sc::validate(c.scene, {tolerance, true});
   progress("writing", out);
   sc::write_mesh(c.scene, out);
-  // Crossings asked to be split and left (CGAL could not) are a warning: exit 1 at least.
+  // Crossings asked to be split and left (CGAL failed on them) are a warning: exit 1 at least.
   const int code = split && c.counts.split_left ? std::max(verdict(after, false), 1) : verdict(after, false);
   if (as_json) {
     json j;
@@ -181,6 +181,7 @@ int clean(const std::string& in, const std::string& out, double tolerance, bool 
     if (split)
       j["split_crossings"] = {{"faces", c.counts.split_faces},
                               {"pieces", c.counts.split_pieces},
+                              {"covered", c.counts.split_covered},
                               {"left", c.counts.split_left},
                               {"error", c.counts.split_error.empty() ? json(nullptr) : json(c.counts.split_error)}};
     j["warnings"] = warnings_of(loaded.warnings, after);
@@ -196,8 +197,10 @@ int clean(const std::string& in, const std::string& out, double tolerance, bool 
   std::printf("welded %zu vertices, dropped %zu degenerate and %zu duplicate faces, flipped %zu faces\n",
               c.counts.welded_vertices, c.counts.dropped_degenerate, c.counts.dropped_duplicates, c.counts.flipped_faces);
   if (split)
-    std::printf("split %zu crossing faces into %zu along the lines where they meet; left %zu\n", c.counts.split_faces,
-                c.counts.split_pieces, c.counts.split_left);
+    std::printf(
+        "split %zu crossing faces into %zu along the lines where they meet, dropping %zu pieces under a later face in "
+        "their plane; left %zu\n",
+        c.counts.split_faces, c.counts.split_pieces, c.counts.split_covered, c.counts.split_left);
   std::printf("dropped %zu coincident faces (each within another of its material); left %zu coincident pairs%s\nwrote %s\n",
               c.counts.dropped_coincident, c.counts.coincident_left,
               c.counts.coincident_left ? " (different materials, partial overlaps or back to back)" : "", out.c_str());
@@ -230,7 +233,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   clean_cmd->add_flag("--json", as_json, "Print the before/after counts as one JSON object");
   clean_cmd->add_flag("--split-crossings", split,
-                      "Cut faces that pass through each other along the lines where they meet (CGAL's autorefine)");
+                      "Cut faces that pass through each other along the lines where they meet, and faces "
+                      "overlapping in one plane along each other's edges, keeping the later of the two there");
   if (const auto exit = qmcrad::apps::parse_command_line(app, argc, argv, "qmcrad-mesh")) return *exit;
   if (clean_cmd->parsed()) {
     if (out.empty() == out_option.empty()) {

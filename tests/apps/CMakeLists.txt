@@ -87,13 +87,20 @@ qmcrad_cli_test(mesh_clean TOOL qmcrad-mesh EXIT 0 STDOUT "welded 16 vertices.*w
 # -o OUT as every tool takes it (the positional OUT kept); one output, not two or none.
 qmcrad_cli_test(mesh_clean_o TOOL qmcrad-mesh EXIT 0 STDOUT "wrote .*cleaned_o.obj" ARGS clean ${F}/soup_cube.obj -o ${CMAKE_CURRENT_BINARY_DIR}/cleaned_o.obj)
 # --split-crossings: the sliver through the box is cut (exit 1: the box has no light of its
-# own, a warning); where CGAL cannot, the faces are left and the reason said.
+# own, a warning); a face through two that overlap in one plane is cut too.
 qmcrad_cli_test(mesh_clean_split TOOL qmcrad-mesh EXIT 1
-  STDOUT "crossing faces +0 .*split 3 crossing faces into [0-9]+ along the lines where they meet; left 0"
+  STDOUT "crossing faces +0 .*split 3 crossing faces into [0-9]+ along the lines where they meet, dropping 0 pieces under a later face in their plane; left 0"
   ARGS clean ${F}/self_intersecting.obj -o ${CMAKE_CURRENT_BINARY_DIR}/split.obj --split-crossings)
-qmcrad_cli_test(mesh_clean_split_cannot TOOL qmcrad-mesh EXIT 1
-  STDERR "--split-crossings: 3 crossing faces are left as they are: CGAL [0-9.]+'s autorefine failed"
-  ARGS clean ${F}/crossing_coplanar.obj -o ${CMAKE_CURRENT_BINARY_DIR}/split_cannot.obj --split-crossings)
+qmcrad_cli_test(mesh_clean_split_triple TOOL qmcrad-mesh EXIT 1
+  STDOUT "coincident faces +0 .*crossing faces +0 .*split 3 crossing faces into [0-9]+ .*dropping [1-9][0-9]* pieces .*left 0"
+  ARGS clean ${F}/crossing_coplanar.obj -o ${CMAKE_CURRENT_BINARY_DIR}/split_triple.obj --split-crossings)
+# A public architectural model, assimp's house (Debian's assimp-testmodels, where it is
+# installed): every crossing is cut (CGAL 5.5's autorefine crashed on it).
+if(EXISTS /usr/share/assimp/models/OBJ/regr01.obj)
+  qmcrad_cli_test(mesh_clean_split_house TOOL qmcrad-mesh EXIT 1
+    STDOUT "after: .*crossing faces +0 .*left 0"
+    ARGS clean /usr/share/assimp/models/OBJ/regr01.obj -o ${CMAKE_CURRENT_BINARY_DIR}/split_house.obj --split-crossings)
+endif()
 qmcrad_cli_test(mesh_clean_two_outputs TOOL qmcrad-mesh EXIT 3 STDERR "clean needs its output once"
   ARGS clean ${F}/soup_cube.obj ${CMAKE_CURRENT_BINARY_DIR}/a.obj -o ${CMAKE_CURRENT_BINARY_DIR}/b.obj)
 qmcrad_cli_test(mesh_clean_no_output TOOL qmcrad-mesh EXIT 3 STDERR "clean needs its output once" ARGS clean ${F}/soup_cube.obj)

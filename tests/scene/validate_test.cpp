@@ -70,6 +70,29 @@ TEST(Validate, EachDefectIsCounted) {
     EXPECT_TRUE(r->has_warnings());
 }
 
+// Faces that each straddle the other's plane but meet at a point only (a corner of one on
+// an edge of the other, as assimp's regr01.obj has its site against the base) touch: the
+// segment where their planes meet leaves one face where it enters the other. Turned a
+// little further, the same pair crosses.
+TEST(Validate, ACornerOnAnEdgeTouchesAndDoesNotCross) {
+  auto pair = [](double y) {
+    sc::SceneDescription d;
+    // A upright in x = 0 over y >= 0; B flat in z = 0, its corner (0, y, 0) on A's edge
+    // (y = 0) or inside A (y > 0).
+    d.vertices = {{0, 0, -1}, {0, 10, -1}, {0, 0, 1}, {5, -5, 0}, {-5, -5, 0}, {0, y, 0}};
+    d.triangles = {{0, 1, 2}, {3, 4, 5}};
+    d.materials.push_back({});
+    d.triangle_material = {0, 0};
+    return sc::validate(sc::Scene(std::move(d)));
+  };
+  const auto touch = pair(0);
+  EXPECT_EQ(touch.self_intersections, 1u);
+  EXPECT_EQ(touch.self_touchings, 1u);
+  EXPECT_EQ(touch.self_crossings, 0u);
+  const auto cross = pair(0.5);
+  EXPECT_EQ(cross.self_crossings, 1u);
+}
+
 // A clean, closed box without an emitter is a valid mesh (a scene file may light it by
 // material): usable, and its only warning is the missing light.
 TEST(Validate, NoLightIsAWarningNotUnusable) {
@@ -187,16 +210,26 @@ TEST(Clean, SplitsOverlapsAndKeepsTheLaterFace) {
   EXPECT_NEAR(area_of(c.scene, "white"), area_of(in, "white") - 0.245 - 0.045, 1e-12);
 }
 
-// Where CGAL 5.5's autorefine cannot (crossing_coplanar.obj: a face through two that
-// overlap in one plane), the faces are left as they were, counted, and the reason given.
-TEST(Clean, SaysWhereCgalCannotSplit) {
+// A face through two that overlap in one plane (crossing_coplanar.obj: CGAL 5.5's
+// autorefine refused it as a "Non-handled triple intersection"): each face is cut along
+// all the others' lines, the earlier plane face's part under the later is dropped, and
+// nothing crosses or coincides after.
+TEST(Clean, CutsAFaceThroughTwoThatOverlap) {
   const sc::Scene in = load("crossing_coplanar.obj");
+  const sc::ValidationReport before = sc::validate(in);
+  ASSERT_EQ(before.self_crossings, 2u);
+  ASSERT_EQ(before.coincident_faces, 2u);
   const sc::CleanResult c = sc::clean(in, {0, true});
-  EXPECT_EQ(c.counts.split_faces, 0u);
-  EXPECT_EQ(c.counts.split_left, 3u);
-  EXPECT_NE(c.counts.split_error.find("autorefine failed: Non-handled triple intersection"), std::string::npos)
-      << c.counts.split_error;
-  EXPECT_EQ(c.scene.triangle_count(), in.triangle_count());
+  EXPECT_EQ(c.counts.split_faces, 3u);
+  EXPECT_EQ(c.counts.split_left, 0u);
+  EXPECT_GT(c.counts.split_covered, 0u);
+  const sc::ValidationReport after = sc::validate(c.scene);
+  EXPECT_EQ(after.self_crossings, 0u);
+  EXPECT_EQ(after.coincident_faces, 0u);
+  // The two plane faces (2 m^2 each) share 0.5 m^2 (the triangle 0.5 < x, y, x + y < 2),
+  // which the earlier loses; the upright face keeps its 6 m^2, cut. To the cut points'
+  // rounding (1e-16 of coordinates of order 1).
+  EXPECT_NEAR(c.scene.total_area(), 2 - 0.5 + 2 + 6, 1e-12);
 }
 
 TEST(Clean, OutwardObjectStaysOutward) {

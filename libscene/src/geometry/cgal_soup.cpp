@@ -6,7 +6,6 @@
 #include <string>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
@@ -78,64 +77,6 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersecting_pairs(con
     out.emplace_back(std::min(i, j), std::max(i, j));
   }
   std::sort(out.begin(), out.end());
-  return out;
-}
-
-namespace {
-
-using Mesh = CGAL::Surface_mesh<Point>;
-
-// Which input face each face autorefine makes lies in: a face split is named first, then
-// each piece made of it (a piece split again goes back to the same input face).
-struct Origins : PMP::Corefinement::Default_visitor<Mesh> {
-  std::map<Mesh::Face_index, Mesh::Face_index>* origin = nullptr;
-  Mesh::Face_index current;
-  void before_subface_creations(Mesh::Face_index f, const Mesh&) {
-    const auto it = origin->find(f);
-    current = it == origin->end() ? f : it->second;
-  }
-  void after_subface_created(Mesh::Face_index f, const Mesh&) { (*origin)[f] = current; }
-};
-
-}  // namespace
-
-Refinement autorefine_soup(const std::vector<Vec3>& points, const Triangles& triangles) {
-  std::vector<Point> pts = to_points(points);
-  auto polygons = to_polygons(triangles);
-  PMP::orient_polygon_soup(pts, polygons);  // a valid polygon mesh; the faces keep their order
-  Mesh mesh;
-  PMP::polygon_soup_to_polygon_mesh(pts, polygons, mesh);
-  if (mesh.number_of_faces() != triangles.size())
-    throw std::runtime_error("CGAL could not make a polygon mesh of the faces to cut");
-  std::map<Mesh::Face_index, Mesh::Face_index> origin;
-  Origins visitor;
-  visitor.origin = &origin;
-  try {
-    PMP::experimental::autorefine(mesh, CGAL::parameters::visitor(visitor));
-  } catch (const std::exception& e) {
-    // CGAL's assertion messages run over lines: their first says what failed.
-    std::string what = e.what();
-    for (char& c : what)
-      if (c == '\n') c = ' ';
-    throw std::runtime_error("CGAL " CGAL_VERSION_STR "'s autorefine failed: " + what);
-  }
-  Refinement out;
-  std::map<Mesh::Vertex_index, std::uint32_t> index;
-  for (const Mesh::Vertex_index v : mesh.vertices()) {
-    const Point& p = mesh.point(v);
-    index[v] = static_cast<std::uint32_t>(out.points.size());
-    out.points.push_back({p.x(), p.y(), p.z()});
-  }
-  for (const Mesh::Face_index f : mesh.faces()) {
-    std::array<std::uint32_t, 3> t{};
-    std::size_t k = 0;
-    for (const Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-      if (k < 3) t[k++] = index.at(v);
-    if (k != 3) throw std::runtime_error("CGAL's autorefine made a face that is not a triangle");
-    const auto it = origin.find(f);
-    out.pieces.push_back(t);
-    out.origin.push_back(static_cast<std::uint32_t>((it == origin.end() ? f : it->second).idx()));
-  }
   return out;
 }
 

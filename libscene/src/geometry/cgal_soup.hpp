@@ -1,9 +1,10 @@
 #pragma once
 // The CGAL parts of validation and clean-up, behind a plain interface: CGAL's headers
-// take a minute to compile, so they stay in cgal_soup.cpp alone.
+// take a minute to compile, so they stay in cgal_soup.cpp and cgal_cut.cpp alone.
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -22,15 +23,30 @@ std::vector<std::uint8_t> orient_soup(const std::vector<Vec3>& points, const Tri
 std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersecting_pairs(const std::vector<Vec3>& points,
                                                                              const Triangles& triangles);
 
-/// A soup cut along the lines where its faces meet: the points (CGAL's, the cuts' among
-/// them), the pieces, and per piece the index of the input face it lies in.
+/// Where two triangles (not degenerate) meet when that is a segment, computed exactly and
+/// rounded; none when they meet at a point, overlap in one plane or do not meet.
+std::optional<std::array<Vec3, 2>> meeting_segment(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b);
+
+/// A soup cut along the lines where its faces meet: the points (the input's, then the
+/// cuts'), the pieces, per piece the index of the input face it lies in, and how many
+/// pieces were dropped as lying under a later face in one plane.
 struct Refinement {
   std::vector<Vec3> points;
   Triangles pieces;
   std::vector<std::uint32_t> origin;
+  std::size_t covered = 0;
 };
-/// CGAL 5.5's experimental autorefine of the soup (its faces not degenerate); throws
-/// std::runtime_error saying why when CGAL cannot (its assertions on degenerate input).
-Refinement autorefine_soup(const std::vector<Vec3>& points, const Triangles& triangles);
+/// Two faces to cut along each other: crossing (along the segment where they meet), or in
+/// one plane facing the same way (along each other's edges; the part of the earlier, by
+/// index, under the later is dropped: a decal is written after the surface it lies on).
+struct CutPair {
+  std::uint32_t a = 0, b = 0;
+  bool coplanar = false;
+};
+/// Each face (not degenerate) cut on its own by an exact constrained triangulation of its
+/// edges and its cuts (cgal_cut.cpp). Pieces are not shared between faces: where a cut
+/// ends on a face's edge, the neighbour keeps that edge (a T-junction, no gap), and the
+/// two faces' copies of a point on their common cut agree to rounding (clean welds them).
+Refinement cut_soup(const std::vector<Vec3>& points, const Triangles& triangles, const std::vector<CutPair>& pairs);
 
 }  // namespace qmcrad::scene::detail

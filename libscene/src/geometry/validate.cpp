@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "../text.hpp"
 #include "cgal_soup.hpp"
+#include "faces_meet.hpp"
 
 namespace qmcrad::scene {
 
@@ -177,66 +179,6 @@ Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions pos
   return out;
 }
 
-// The area two triangles in (nearly) one plane of normal n have in common: a clipped by b's
-// edges in the plane that n is most nearly normal to (Sutherland-Hodgman), then its area
-// back in 3-d. Cut pieces of one face meet at its cut's points, whose rounding tilts them
-// by 1e-17: CGAL then finds them intersecting, this finds their common area 0.
-double overlap_area(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const Vec3& n) {
-  const double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
-  const int drop = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
-  using P = std::array<double, 2>;
-  auto flat = [&](const Vec3& v) { return drop == 0 ? P{v.y, v.z} : drop == 1 ? P{v.z, v.x} : P{v.x, v.y}; };
-  auto side = [](const P& p, const P& q, const P& r) { return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]); };
-  std::vector<P> poly{flat(a[0]), flat(a[1]), flat(a[2])};
-  std::array<P, 3> clip{flat(b[0]), flat(b[1]), flat(b[2])};
-  if (side(clip[0], clip[1], clip[2]) < 0) std::swap(clip[1], clip[2]);
-  for (std::size_t e = 0; e < 3 && !poly.empty(); ++e) {
-    const P p = clip[e], q = clip[(e + 1) % 3];
-    std::vector<P> next;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const P u = poly[i], v = poly[(i + 1) % poly.size()];
-      const double su = side(p, q, u), sv = side(p, q, v);
-      if (su >= 0) next.push_back(u);
-      if ((su >= 0) != (sv >= 0)) {
-        const double t = su / (su - sv);
-        next.push_back({u[0] + t * (v[0] - u[0]), u[1] + t * (v[1] - u[1])});
-      }
-    }
-    poly = std::move(next);
-  }
-  double twice = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i)
-    twice += poly[i][0] * poly[(i + 1) % poly.size()][1] - poly[(i + 1) % poly.size()][0] * poly[i][1];
-  const double scale = drop == 0 ? ax : drop == 1 ? ay : az;  // the projection's area factor
-  return 0.5 * std::abs(twice) / scale;
-}
-
-// Whether coplanar faces with corners pa and pb overlap by more than a sliver (10^-9 of the
-// smaller's area): touching at an edge or a corner is not an overlap.
-bool overlaps(const std::array<Vec3, 3>& pa, const std::array<Vec3, 3>& pb) {
-  const Vec3 na = cross(pa[1] - pa[0], pa[2] - pa[0]), nb = cross(pb[1] - pb[0], pb[2] - pb[0]);
-  const double smaller = 0.5 * std::min(length(na), length(nb));
-  return overlap_area(pa, pb, (1 / length(na)) * na) > 1e-9 * smaller;
-}
-
-// Whether faces a and b, which meet other than at shared edges and vertices and not in one
-// plane, cross: each has a corner beyond tol on either side of the other's plane, so the
-// segment where their planes meet runs through both interiors. Otherwise one lies on one
-// side of the other's plane and only touches it, with an edge or a corner.
-bool crossing(const Scene& s, std::uint32_t a, std::uint32_t b, double tol) {
-  const auto straddles = [&](std::uint32_t f, std::uint32_t g) {
-    const Vec3 n = s.normal()[g], p = s.vertex(g, 0);
-    bool above = false, below = false;
-    for (int k = 0; k < 3; ++k) {
-      const double d = dot(s.vertex(f, k) - p, n);
-      above = above || d > tol;
-      below = below || d < -tol;
-    }
-    return above && below;
-  };
-  return straddles(a, b) && straddles(b, a);
-}
-
 // Coincident faces that clean resolves (README, "qmcrad-mesh"): of two faces overlapping
 // in one plane and facing the same way (z-fighting copies of one surface), one that lies
 // wholly within the other (its corners within tol of the other's edges, inside) and has
@@ -265,7 +207,7 @@ std::vector<std::uint8_t> covered_faces(const Scene& s, const detail::Triangles&
     const Vec3 na = normal(a), nb = normal(b);
     if (std::abs(dot(point(b, 0) - point(a, 0), na)) > tol || std::abs(std::abs(dot(na, nb)) - 1) >= 1e-12) continue;
     if (covered[a] || covered[b]) continue;
-    if (!overlaps({point(a, 0), point(a, 1), point(a, 2)}, {point(b, 0), point(b, 1), point(b, 2)})) continue;
+    if (!detail::overlaps({point(a, 0), point(a, 1), point(a, 2)}, {point(b, 0), point(b, 1), point(b, 2)})) continue;
     const bool same_material = s.triangle_material()[origin[a]] == s.triangle_material()[origin[b]];
     if (dot(na, nb) > 0 && same_material && within(b, a)) {
       covered[b] = 1;
@@ -349,7 +291,8 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
       const double offset = std::abs(dot(s.vertex(origin[b], 0) - s.vertex(origin[a], 0), na));
       if (std::abs(std::abs(dot(na, nb)) - 1) < 1e-12 && offset <= r.weld_tolerance) {
         const std::uint32_t fa = origin[a], fb = origin[b];
-        if (overlaps({s.vertex(fa, 0), s.vertex(fa, 1), s.vertex(fa, 2)}, {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)})) {
+        if (detail::overlaps({s.vertex(fa, 0), s.vertex(fa, 1), s.vertex(fa, 2)},
+                             {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)})) {
           coincident.insert(fa);
           coincident.insert(fb);
         } else {  // side by side in one plane: in contact only
@@ -358,7 +301,7 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
         }
       } else {
         ++r.self_intersections;
-        ++(crossing(s, origin[a], origin[b], r.weld_tolerance) ? r.self_crossings : r.self_touchings);
+        ++(detail::crossing(s, origin[a], origin[b], r.weld_tolerance) ? r.self_crossings : r.self_touchings);
       }
     }
   }
@@ -427,38 +370,40 @@ Scene with_pieces(const Scene& s, const std::set<std::uint32_t>& cut_faces, cons
   return Scene(std::move(kept));
 }
 
-// clean --split-crossings: the faces that cross another (crossing(): each beyond the
-// other's plane on both sides) are cut along the lines where they meet, by CGAL's
-// autorefine of those faces alone; each piece keeps its face's material, sidedness and
-// surface, and its corners' texture coordinates and shading normals are interpolated.
-// Faces around keep their edges (where a cut ends on one there is a T-junction: the new
-// vertex lies on the edge, no gap). Returns the scene to clean; none when nothing was cut
-// (nothing crosses, or CGAL could cut no group: out.split_left and split_error say so).
+// clean --split-crossings: the faces that cross another (detail::crossing(): they pass
+// through each other) are cut along the lines where they meet, and faces that
+// overlap in one plane facing the same way along each other's edges, the earlier's part
+// under the later dropped (cut_soup, one face at a time); each piece keeps its face's
+// material, sidedness and surface, and its corners' texture coordinates and shading normals
+// are interpolated. Faces around keep their edges (where a cut ends on one there is a
+// T-junction: the new vertex lies on the edge, no gap). Returns the scene to clean; none
+// when nothing was cut (nothing crosses, or no group could be: out.split_left says so).
 std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& out) {
   const std::vector<std::uint32_t> rep = weld_map(s.vertices(), tol);
   const Sifted sifted = sift(s, rep, Positions::Welded);
-  // The crossing pairs, and their groups: faces joined through crossings, each cut on its
-  // own (CGAL 5.5's autorefine refuses three faces through one point: a group it cannot
-  // cut is left, the others are cut).
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // input indices
-  for (const auto& [a, b] : detail::self_intersecting_pairs(s.vertices(), sifted.faces)) {
-    const std::uint32_t fa = sifted.origin[a], fb = sifted.origin[b];
+  struct Pair {
+    std::uint32_t a, b;  // input indices, a < b
+    bool coplanar;
+  };
+  std::vector<Pair> pairs;
+  for (const auto& [x, y] : detail::self_intersecting_pairs(s.vertices(), sifted.faces)) {
+    const std::uint32_t fa = std::min(sifted.origin[x], sifted.origin[y]), fb = std::max(sifted.origin[x], sifted.origin[y]);
     const Vec3 na = s.normal()[fa], nb = s.normal()[fb];
-    // And faces overlapping in one plane, facing the same way: cut along each other's
-    // edges, their common part becomes the same pieces twice, and the copy is dropped.
     const bool coplanar = std::abs(dot(s.vertex(fb, 0) - s.vertex(fa, 0), na)) <= tol && dot(na, nb) > 1 - 1e-12;
-    if (coplanar
-            ? overlaps({s.vertex(fa, 0), s.vertex(fa, 1), s.vertex(fa, 2)}, {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)})
-            : crossing(s, fa, fb, tol))
-      pairs.emplace_back(fa, fb);
+    if (coplanar ? detail::overlaps({s.vertex(fa, 0), s.vertex(fa, 1), s.vertex(fa, 2)},
+                                    {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)})
+                 : detail::crossing(s, fa, fb, tol))
+      pairs.push_back({fa, fb, coplanar});
   }
   if (pairs.empty()) return std::nullopt;
+  // Groups of faces joined by pairs, each cut on its own: one that fails is left.
   UnionFind groups(s.triangle_count());
-  for (const auto& [a, b] : pairs) groups.unite(a, b);
+  for (const Pair& p : pairs) groups.unite(p.a, p.b);
   std::map<std::uint32_t, std::vector<std::uint32_t>> members;  // group -> faces, in order
+  std::map<std::uint32_t, std::vector<Pair>> pairs_of;
   {
     std::set<std::uint32_t> faces;
-    for (const auto& [a, b] : pairs) faces.insert(a), faces.insert(b);
+    for (const Pair& p : pairs) faces.insert(p.a), faces.insert(p.b), pairs_of[groups.find(p.a)].push_back(p);
     for (const std::uint32_t f : faces) members[groups.find(f)].push_back(f);
   }
   std::set<std::uint32_t> cut_faces;
@@ -467,40 +412,44 @@ std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& ou
   for (const auto& [group, faces_of_group] : members) {
     // The group's faces on their own points (welded: shared where the model shares them).
     std::vector<Vec3> points;
-    std::unordered_map<std::uint32_t, std::uint32_t> local;
+    std::unordered_map<std::uint32_t, std::uint32_t> local_point, local_face;
     detail::Triangles faces;
     for (const std::uint32_t f : faces_of_group) {
       std::array<std::uint32_t, 3> t{};
       for (std::size_t k = 0; k < 3; ++k) {
         const std::uint32_t v = rep[s.triangles()[f][k]];
-        auto [it, fresh] = local.try_emplace(v, static_cast<std::uint32_t>(points.size()));
+        auto [it, fresh] = local_point.try_emplace(v, static_cast<std::uint32_t>(points.size()));
         if (fresh) points.push_back(s.vertices()[v]);
         t[k] = it->second;
       }
+      local_face[f] = static_cast<std::uint32_t>(faces.size());
       faces.push_back(t);
     }
+    std::vector<detail::CutPair> local_pairs;
+    for (const Pair& p : pairs_of[group]) local_pairs.push_back({local_face.at(p.a), local_face.at(p.b), p.coplanar});
     try {
-      const detail::Refinement cut = detail::autorefine_soup(points, faces);
+      const detail::Refinement cut = detail::cut_soup(points, faces, local_pairs);
       const auto base = static_cast<std::uint32_t>(cut_points.size());
       cut_points.insert(cut_points.end(), cut.points.begin(), cut.points.end());
       for (std::size_t k = 0; k < cut.pieces.size(); ++k)
         pieces.push_back(
             {faces_of_group[cut.origin[k]], {base + cut.pieces[k][0], base + cut.pieces[k][1], base + cut.pieces[k][2]}});
       cut_faces.insert(faces_of_group.begin(), faces_of_group.end());
-    } catch (const std::runtime_error& e) {
+      out.split_covered += cut.covered;
+    } catch (const std::exception& e) {  // CGAL's assertions (CGAL::Failure_exception)
       out.split_left += faces_of_group.size();
       if (out.split_error.empty()) out.split_error = e.what();
     }
   }
   if (cut_faces.empty()) return std::nullopt;
-  // Pieces in their faces' order, so that of two copies the later face's is kept (sift).
-  std::stable_sort(pieces.begin(), pieces.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   out.split_faces = cut_faces.size();
   out.split_pieces = pieces.size();
   return with_pieces(s, cut_faces, cut_points, pieces);
 }
 
-CleanResult clean(const Scene& input, const CleanOptions& options) {
+namespace {
+
+CleanResult clean_pass(const Scene& input, const CleanOptions& options) {
   CleanCounts out;
   std::optional<Scene> split;
   if (options.split_crossings) split = split_crossings(input, tolerance_for(input, options.weld_tolerance), out);
@@ -589,6 +538,30 @@ CleanResult clean(const Scene& input, const CleanOptions& options) {
   }
   out.unused_vertices_removed = s.vertices().size() - out.welded_vertices - c.vertices.size();
   return {Scene(std::move(c)), out};
+}
+
+}  // namespace
+
+// With split_crossings, clean runs again on its own result while a pass still cuts, three
+// passes at most: welding the pieces' corners moves them by up to the tolerance, which can
+// open new slivers of overlap along the cuts (assimp's regr01.obj: 40 faces overlapping
+// one facing the same way after one pass, 1 after three). Counts of what was done add up
+// over the passes; what is left is the last pass's.
+CleanResult clean(const Scene& input, const CleanOptions& options) {
+  CleanResult r = clean_pass(input, options);
+  for (int pass = 1; options.split_crossings && pass < 3 && r.counts.split_faces > 0; ++pass) {
+    CleanResult next = clean_pass(r.scene, options);
+    CleanCounts& a = next.counts;
+    const CleanCounts& b = r.counts;
+    a.welded_vertices += b.welded_vertices, a.dropped_degenerate += b.dropped_degenerate;
+    a.dropped_duplicates += b.dropped_duplicates, a.flipped_faces += b.flipped_faces;
+    a.unused_vertices_removed += b.unused_vertices_removed, a.dropped_coincident += b.dropped_coincident;
+    const bool cut = a.split_faces > 0;
+    a.split_faces += b.split_faces, a.split_pieces += b.split_pieces, a.split_covered += b.split_covered;
+    r = std::move(next);
+    if (!cut) break;
+  }
+  return r;
 }
 
 }  // namespace qmcrad::scene

@@ -69,7 +69,8 @@ ValidationReport validate(const Scene& scene, const ValidationOptions& options =
 struct CleanOptions {
   double weld_tolerance = 0;  ///< as in ValidationOptions
   /// Cut the faces that cross another along the lines where they meet, and faces that
-  /// overlap in one plane along each other's edges (CGAL's autorefine; README, qmcrad-mesh).
+  /// overlap in one plane along each other's edges, the earlier's part under the later
+  /// dropped (an exact constrained triangulation of each face; README, qmcrad-mesh).
   bool split_crossings = false;
 };
 
@@ -80,9 +81,10 @@ struct CleanCounts {
   /// Coincident faces dropped (one within another of its material, facing the same way)
   /// and coincident pairs left (different materials, partial overlaps, back to back).
   std::size_t dropped_coincident = 0, coincident_left = 0;
-  /// split_crossings: the faces cut and the pieces they became; the crossing faces left
-  /// (in groups CGAL could not cut) and why, for the first such group.
-  std::size_t split_faces = 0, split_pieces = 0, split_left = 0;
+  /// split_crossings: the faces cut and the pieces they became, the pieces dropped as under
+  /// a later face in one plane; the faces left (in groups CGAL could not cut) and why, for
+  /// the first such group.
+  std::size_t split_faces = 0, split_pieces = 0, split_covered = 0, split_left = 0;
   std::string split_error;
 };
 

@@ -1,0 +1,24 @@
+#pragma once
+// How two faces of a scene meet: overlapping in one plane, crossing or touching
+// (qmcrad-mesh check and clean, validate.cpp).
+
+#include <array>
+#include <cstdint>
+
+#include "qmcrad/scene/geometry.hpp"
+#include "qmcrad/scene/scene.hpp"
+
+namespace qmcrad::scene::detail {
+
+/// The area two triangles in (nearly) one plane of unit normal n have in common.
+double overlap_area(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const Vec3& n);
+
+/// Whether coplanar faces with corners pa and pb overlap by more than a sliver (10^-9 of
+/// the smaller's area): touching at an edge or a corner is not an overlap.
+bool overlaps(const std::array<Vec3, 3>& pa, const std::array<Vec3, 3>& pb);
+
+/// Whether faces a and b of s, which meet other than at shared edges and vertices and not
+/// in one plane, pass through each other (beyond tol), rather than touch.
+bool crossing(const Scene& s, std::uint32_t a, std::uint32_t b, double tol);
+
+}  // namespace qmcrad::scene::detail
