@@ -9,10 +9,10 @@
 // fixed only by CGAL 6's autorefine_triangle_soup).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <vector>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -381,11 +380,7 @@ Scene with_pieces(const Scene& s, const std::set<std::uint32_t>& cut_faces, cons
 std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& out) {
   const std::vector<std::uint32_t> rep = weld_map(s.vertices(), tol);
   const Sifted sifted = sift(s, rep, Positions::Welded);
-  struct Pair {
-    std::uint32_t a, b;  // input indices, a < b
-    bool coplanar;
-  };
-  std::vector<Pair> pairs;
+  std::vector<detail::CutPair> pairs;  // input indices, a < b
   for (const auto& [x, y] : detail::self_intersecting_pairs(s.vertices(), sifted.faces)) {
     const std::uint32_t fa = std::min(sifted.origin[x], sifted.origin[y]), fb = std::max(sifted.origin[x], sifted.origin[y]);
     const Vec3 na = s.normal()[fa], nb = s.normal()[fb];
@@ -398,12 +393,12 @@ std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& ou
   if (pairs.empty()) return std::nullopt;
   // Groups of faces joined by pairs, each cut on its own: one that fails is left.
   UnionFind groups(s.triangle_count());
-  for (const Pair& p : pairs) groups.unite(p.a, p.b);
+  for (const detail::CutPair& p : pairs) groups.unite(p.a, p.b);
   std::map<std::uint32_t, std::vector<std::uint32_t>> members;  // group -> faces, in order
-  std::map<std::uint32_t, std::vector<Pair>> pairs_of;
+  std::map<std::uint32_t, std::vector<detail::CutPair>> pairs_of;
   {
     std::set<std::uint32_t> faces;
-    for (const Pair& p : pairs) faces.insert(p.a), faces.insert(p.b), pairs_of[groups.find(p.a)].push_back(p);
+    for (const detail::CutPair& p : pairs) faces.insert(p.a), faces.insert(p.b), pairs_of[groups.find(p.a)].push_back(p);
     for (const std::uint32_t f : faces) members[groups.find(f)].push_back(f);
   }
   std::set<std::uint32_t> cut_faces;
@@ -426,7 +421,7 @@ std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& ou
       faces.push_back(t);
     }
     std::vector<detail::CutPair> local_pairs;
-    for (const Pair& p : pairs_of[group]) local_pairs.push_back({local_face.at(p.a), local_face.at(p.b), p.coplanar});
+    for (const detail::CutPair& p : pairs_of[group]) local_pairs.push_back({local_face.at(p.a), local_face.at(p.b), p.coplanar});
     try {
       const detail::Refinement cut = detail::cut_soup(points, faces, local_pairs);
       const auto base = static_cast<std::uint32_t>(cut_points.size());
