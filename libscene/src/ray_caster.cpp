@@ -175,9 +175,7 @@ void* RayCaster::embree_scene() const { return embree_->scene; }
 
 Hit RayCaster::intersect(const Ray& ray) const {
   validate(ray);
-  Hit hit = closest(ray, kNoHit);
-  if (looks_past(hit)) return closest(ray, hit.triangle);
-  return hit;
+  return settle(ray, closest(ray, kNoHit));
 }
 
 Hit RayCaster::closest(const Ray& ray, std::uint32_t skip) const {
@@ -219,17 +217,24 @@ void RayCaster::make_hit(const Ray& ray, std::uint32_t triangle, float t, float 
   hit.back_face = dot(ray.direction, hit.normal) > 0;
 }
 
-bool RayCaster::looks_past(const Hit& hit) const {
+Hit RayCaster::settle(const Ray& ray, const Hit& hit) const {
+  if (!hit.hit() || !hit.back_face || (scene_.two_sided().size() > hit.triangle && scene_.two_sided()[hit.triangle]))
+    return hit;
   // A ray that passes exactly through a box's convex edge touches both faces there at the
   // same distance, and Embree may return the one that turns its back to the ray (then a
   // particle would be absorbed on it: docs/NUMERICS.md). In a scene with consistent
   // normals a one-sided face is only ever reached from behind that way, so a back-face hit
   // within a few offsets of the face's edge is looked past: the answer is the next hit
   // (the face the ray sees at the same distance, or what lies beyond the edge when the
-  // ray only grazes it). A face with flipped normals is still hit from behind away from
-  // its edges, and counted.
-  return hit.hit() && hit.back_face && !(scene_.two_sided().size() > hit.triangle && scene_.two_sided()[hit.triangle]) &&
-         edge_distance(scene_, hit.triangle, hit.point) <= 8 * epsilon_;
+  // ray only grazes it).
+  if (edge_distance(scene_, hit.triangle, hit.point) <= 8 * epsilon_) return closest(ray, hit.triangle);
+  // A sheet drawn as two one-sided faces back to back (a wall's two finishes) puts both at
+  // the same distance everywhere, and Embree returns either: the one facing the ray, found
+  // within a few offsets beyond, is the hit. A face with flipped normals is still hit from
+  // behind, and counted.
+  const Hit next = closest(ray, hit.triangle);
+  if (next.hit() && !next.back_face && std::abs(next.t - hit.t) * length(ray.direction) <= 8 * epsilon_) return next;
+  return hit;
 }
 
 bool RayCaster::occluded(const Ray& ray) const {
@@ -277,7 +282,7 @@ void RayCaster::intersect(std::span<const Ray> rays, std::span<Hit> hits) const 
         continue;
       }
       make_hit(rays[at + k], rh[k].hit.primID, rh[k].ray.tfar, rh[k].hit.u, rh[k].hit.v, hit);
-      if (hit.back_face && looks_past(hit)) hit = closest(rays[at + k], hit.triangle);
+      if (hit.back_face) hit = settle(rays[at + k], hit);
     }
   }
 }

@@ -320,7 +320,7 @@ Scene::Scene(SceneDescription description) : d_(std::move(description)) {
   if (d_.site) check_site(*d_.site, d_.source);
   check();
   // A pane is two-sided whatever its file says: light crosses it both ways (the ray
-  // caster's edge rule for one-sided faces, RayCaster::looks_past, must not skip it).
+  // caster's edge rule for one-sided faces, RayCaster::settle, must not skip it).
   for (std::size_t t = 0; t < n; ++t)
     if (d_.materials[d_.triangle_material[t]].is_glass()) d_.two_sided[t] = 1;
   derive();

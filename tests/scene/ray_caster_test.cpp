@@ -1,9 +1,11 @@
 #include "qmcrad/scene/ray_caster.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -274,6 +276,42 @@ TEST(RayCaster, ARayThroughABoxEdgeHitsTheFaceItSees) {
   const sc::Hit flipped = inward_caster.intersect({{0.5, 0.4, -1}, {0, 0, 1}});
   ASSERT_TRUE(flipped.hit());
   EXPECT_TRUE(flipped.back_face);
+}
+
+// A sheet drawn as two one-sided faces back to back (a wall's two finishes, as assimp's
+// regr01.obj draws its walls): both lie at the same distance from every ray, and Embree
+// returns either. Each side must be hit on its own face, whichever comes first in the
+// file, singly and in batches; without the rule about half the rays hit the back.
+TEST(RayCaster, ASheetOfTwoFacesBackToBackIsHitOnTheSideTheRaySees) {
+  for (const bool up_first : {true, false}) {
+    sc::SceneDescription d;
+    d.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    const std::vector<std::array<std::uint32_t, 3>> up{{0, 1, 2}, {0, 2, 3}}, down{{0, 2, 1}, {0, 3, 2}};
+    for (const auto* half : up_first ? std::array{&up, &down} : std::array{&down, &up})
+      d.triangles.insert(d.triangles.end(), half->begin(), half->end());
+    d.materials.push_back({});
+    d.triangle_material.assign(4, 0);
+    const sc::Scene s(std::move(d));
+    const sc::RayCaster caster(s);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u01(0, 1);
+    std::vector<sc::Ray> rays;
+    for (int i = 0; i < 2000; ++i) {
+      const double side = i % 2 ? 1 : -1;  // from above, then from below
+      const sc::Vec3 at{0.05 + 0.9 * u01(rng), 0.05 + 0.9 * u01(rng), 0};
+      const sc::Vec3 dir{0.4 * (u01(rng) - 0.5), 0.4 * (u01(rng) - 0.5), -side};
+      rays.push_back({at - 1.0 * dir, dir});
+    }
+    std::vector<sc::Hit> batch(rays.size());
+    caster.intersect(rays, batch);
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const sc::Hit h = caster.intersect(rays[i]);
+      ASSERT_TRUE(h.hit()) << i;
+      EXPECT_FALSE(h.back_face) << i << (up_first ? " up first" : " down first");
+      EXPECT_DOUBLE_EQ(h.normal.z, -rays[i].direction.z / std::abs(rays[i].direction.z)) << i;
+      EXPECT_EQ(batch[i].triangle, h.triangle) << i;
+    }
+  }
 }
 
 // A hit's barycentric weights (u, v) of vertices 1 and 2 give back its point: the element

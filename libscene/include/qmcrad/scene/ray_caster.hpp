@@ -96,8 +96,9 @@ class RayCaster {
   /// in 16-byte loads of the 8-byte stores that had just made it, which cannot be
   /// forwarded and stall (the profile's share of the two fell from 8.7% to 7.3%).
   void make_hit(const Ray& ray, std::uint32_t triangle, float t, float u, float v, Hit& hit) const;
-  /// Whether hit is a back face touched at its edge, to be looked past (intersect()).
-  bool looks_past(const Hit& hit) const;
+  /// The hit to take for ray when Embree returned hit: itself, or for the back of a
+  /// one-sided face the face beyond it (at its edge, or behind it in its plane).
+  Hit settle(const Ray& ray, const Hit& hit) const;
   const Scene& scene_;
   std::unique_ptr<Embree> embree_;
   Vec3 centre_;
