@@ -48,6 +48,7 @@ json to_json(const sc::ValidationReport& r) {
   j["duplicate_vertices"] = r.duplicate_vertices;
   j["duplicate_faces"] = r.duplicate_faces;
   j["coincident_faces"] = r.coincident_faces;
+  j["back_to_back_faces"] = r.back_to_back_faces;
   j["non_manifold_edges"] = r.non_manifold_edges;
   j["boundary_edges"] = r.boundary_edges;
   j["inconsistent_edges"] = r.inconsistent_edges;
@@ -74,6 +75,8 @@ void print_report(const sc::ValidationReport& r, const std::string& title) {
   row("duplicate vertices", r.duplicate_vertices, "within the weld tolerance: run clean");
   row("duplicate faces", r.duplicate_faces, "copies: run clean");
   row("coincident faces", r.coincident_faces, "overlap in one plane: light flickers between them");
+  row("back-to-back faces", r.back_to_back_faces,
+      "one-sided, a sheet's two sides: each seen from its side (renderers drawing both sides of a face flicker)");
   row("non-manifold edges", r.non_manifold_edges, "shared by 3+ faces");
   row("boundary edges", r.boundary_edges, "the scene is open: light leaks");
   row("inconsistent edges", r.inconsistent_edges, "mixed orientation: run clean");
@@ -203,7 +206,8 @@ int clean(const std::string& in, const std::string& out, double tolerance, bool 
         c.counts.split_faces, c.counts.split_pieces, c.counts.split_covered, c.counts.split_left);
   std::printf("dropped %zu coincident faces (each within another of its material); left %zu coincident pairs%s\nwrote %s\n",
               c.counts.dropped_coincident, c.counts.coincident_left,
-              c.counts.coincident_left ? " (different materials, partial overlaps or back to back)" : "", out.c_str());
+              c.counts.coincident_left ? " (different materials or partial overlaps: --split-crossings cuts them)" : "",
+              out.c_str());
   return code;
 }
 

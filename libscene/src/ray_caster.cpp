@@ -218,8 +218,7 @@ void RayCaster::make_hit(const Ray& ray, std::uint32_t triangle, float t, float 
 }
 
 Hit RayCaster::settle(const Ray& ray, const Hit& hit) const {
-  if (!hit.hit() || !hit.back_face || (scene_.two_sided().size() > hit.triangle && scene_.two_sided()[hit.triangle]))
-    return hit;
+  if (!hit.hit() || !hit.back_face || (scene_.two_sided().size() > hit.triangle && scene_.two_sided()[hit.triangle])) return hit;
   // A ray that passes exactly through a box's convex edge touches both faces there at the
   // same distance, and Embree may return the one that turns its back to the ray (then a
   // particle would be absorbed on it: docs/NUMERICS.md). In a scene with consistent

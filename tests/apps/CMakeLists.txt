@@ -95,10 +95,10 @@ qmcrad_cli_test(mesh_clean_split_triple TOOL qmcrad-mesh EXIT 1
   STDOUT "coincident faces +0 .*crossing faces +0 .*split 3 crossing faces into [0-9]+ .*dropping [1-9][0-9]* pieces .*left 0"
   ARGS clean ${F}/crossing_coplanar.obj -o ${CMAKE_CURRENT_BINARY_DIR}/split_triple.obj --split-crossings)
 # A public architectural model, assimp's house (Debian's assimp-testmodels, where it is
-# installed): every crossing is cut (CGAL 5.5's autorefine crashed on it).
+# installed): no crossing and no coincident face is left (CGAL 5.5's autorefine crashed on it).
 if(EXISTS /usr/share/assimp/models/OBJ/regr01.obj)
   qmcrad_cli_test(mesh_clean_split_house TOOL qmcrad-mesh EXIT 1
-    STDOUT "after: .*crossing faces +0 .*left 0"
+    STDOUT "after: .*coincident faces +0 .*crossing faces +0 .*left 0 coincident pairs"
     ARGS clean /usr/share/assimp/models/OBJ/regr01.obj -o ${CMAKE_CURRENT_BINARY_DIR}/split_house.obj --split-crossings)
 endif()
 qmcrad_cli_test(mesh_clean_two_outputs TOOL qmcrad-mesh EXIT 3 STDERR "clean needs its output once"

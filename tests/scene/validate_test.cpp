@@ -47,8 +47,9 @@ TEST(Validate, EachDefectIsCounted) {
   EXPECT_EQ(duplicate.duplicate_faces, 2u);
   EXPECT_TRUE(duplicate.closed);
   const auto back = check("back_to_back.obj");
-  EXPECT_EQ(back.coincident_faces, 4u);  // the wall's two triangles and their reversed copies
-  EXPECT_FALSE(back.closed);             // the reversed copy makes its edges shared by 3 faces
+  EXPECT_EQ(back.coincident_faces, 0u);
+  EXPECT_EQ(back.back_to_back_faces, 4u);  // the wall's two triangles and their reversed copies
+  EXPECT_FALSE(back.closed);               // the reversed copy makes its edges shared by 3 faces
   EXPECT_GT(back.non_manifold_edges, 0u);
   const auto nm = check("non_manifold.obj");
   EXPECT_EQ(nm.non_manifold_edges, 1u);
@@ -150,16 +151,18 @@ TEST(Clean, KeepsLightsCamerasAndGrids) {
 }
 
 // Coincident faces (coincident.obj): a face within another of its material, facing the
-// same way, is dropped; a decal of another material and a face back to back are left,
-// and counted.
+// same way, is dropped; a decal of another material is left, and counted; a face back to
+// back with the floor is a sheet's other side, and left.
 TEST(Clean, DropsACoincidentCopyAndLeavesWhatNeedsSplitting) {
   const sc::Scene in = load("coincident.obj");
-  EXPECT_EQ(sc::validate(in).coincident_faces, 5u);  // a floor triangle and its copy; the other, the decal, the sheet
+  EXPECT_EQ(sc::validate(in).coincident_faces, 4u);    // a floor triangle and its copy; the other and the decal
+  EXPECT_EQ(sc::validate(in).back_to_back_faces, 2u);  // the sheet and the floor triangle under it
   const sc::CleanResult c = sc::clean(in);
   EXPECT_EQ(c.counts.dropped_coincident, 1u);
-  EXPECT_EQ(c.counts.coincident_left, 2u);
+  EXPECT_EQ(c.counts.coincident_left, 1u);  // the decal
   EXPECT_EQ(c.scene.triangle_count(), in.triangle_count() - 1);
-  EXPECT_EQ(sc::validate(c.scene).coincident_faces, 3u);                        // the floor triangle, the decal and the sheet
+  EXPECT_EQ(sc::validate(c.scene).coincident_faces, 2u);  // the floor triangle and the decal
+  EXPECT_EQ(sc::validate(c.scene).back_to_back_faces, 2u);
   EXPECT_NEAR(c.scene.total_area(), in.total_area() - 0.5 * 0.7 * 0.7, 1e-12);  // the copy's area gone
 }
 
@@ -192,13 +195,15 @@ TEST(Clean, SplitsCrossingsAlongTheirLines) {
 
 // --split-crossings cuts faces overlapping in one plane too: their common part becomes
 // the same pieces twice, and the later face's copy is kept (coincident.obj: the floor's
-// copy goes, the light decal stays, with all its area); only the sheet's two sides, back
-// to back, are left coincident.
+// copy goes, the light decal stays, with all its area); no face is left coincident, and
+// the sheet's two sides stay back to back.
 TEST(Clean, SplitsOverlapsAndKeepsTheLaterFace) {
   const sc::Scene in = load("coincident.obj");
   const sc::CleanResult c = sc::clean(in, {0, true});
   EXPECT_EQ(c.counts.split_left, 0u);
-  EXPECT_EQ(sc::validate(c.scene).coincident_faces, 2u);
+  EXPECT_EQ(c.counts.coincident_left, 0u);
+  EXPECT_EQ(sc::validate(c.scene).coincident_faces, 0u);
+  EXPECT_EQ(sc::validate(c.scene).back_to_back_faces, 2u);
   auto area_of = [](const sc::Scene& s, const std::string& name) {
     double a = 0;
     for (std::size_t t = 0; t < s.triangle_count(); ++t)

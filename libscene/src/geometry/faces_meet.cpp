@@ -10,11 +10,12 @@
 
 namespace qmcrad::scene::detail {
 
-// The area two triangles in (nearly) one plane of normal n have in common: a clipped by b's
-// edges in the plane that n is most nearly normal to (Sutherland-Hodgman), then its area
-// back in 3-d. Cut pieces of one face meet at its cut's points, whose rounding tilts them
-// by 1e-17: CGAL then finds them intersecting, this finds their common area 0.
-double overlap_area(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const Vec3& n) {
+// The part two triangles in (nearly) one plane of normal n have in common: a clipped by b's
+// edges in the plane that n is most nearly normal to (Sutherland-Hodgman), its area back
+// in 3-d and its diameter in that plane. Cut pieces of one face meet at its cut's points,
+// whose rounding tilts them by 1e-17: CGAL then finds them intersecting, this finds their
+// common area 0.
+Overlap overlap_of(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const Vec3& n) {
   const double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
   const int drop = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
   using P = std::array<double, 2>;
@@ -41,15 +42,22 @@ double overlap_area(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, 
   for (std::size_t i = 0; i < poly.size(); ++i)
     twice += poly[i][0] * poly[(i + 1) % poly.size()][1] - poly[(i + 1) % poly.size()][0] * poly[i][1];
   const double scale = drop == 0 ? ax : drop == 1 ? ay : az;  // the projection's area factor
-  return 0.5 * std::abs(twice) / scale;
+  double diameter = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i)
+    for (std::size_t j = i + 1; j < poly.size(); ++j)
+      diameter = std::max(diameter, std::hypot(poly[i][0] - poly[j][0], poly[i][1] - poly[j][1]));
+  return {0.5 * std::abs(twice) / scale, diameter};
 }
 
-// Whether coplanar faces with corners pa and pb overlap by more than a sliver (10^-9 of the
-// smaller's area): touching at an edge or a corner is not an overlap.
-bool overlaps(const std::array<Vec3, 3>& pa, const std::array<Vec3, 3>& pb) {
+// Whether coplanar faces with corners pa and pb overlap by more than a sliver: more than
+// 10^-9 of the smaller's area, and wider than tol (the area over the diameter: a strip
+// narrower than the weld tolerance is two faces touching along an edge, as welding sees
+// them; cut faces' corners, rounded, leave such strips 10^-9 m wide along their cuts).
+bool overlaps(const std::array<Vec3, 3>& pa, const std::array<Vec3, 3>& pb, double tol) {
   const Vec3 na = cross(pa[1] - pa[0], pa[2] - pa[0]), nb = cross(pb[1] - pb[0], pb[2] - pb[0]);
   const double smaller = 0.5 * std::min(length(na), length(nb));
-  return overlap_area(pa, pb, (1 / length(na)) * na) > 1e-9 * smaller;
+  const Overlap o = overlap_of(pa, pb, (1 / length(na)) * na);
+  return o.area > 1e-9 * smaller && o.area > tol * o.diameter;
 }
 
 // Whether faces a and b, which meet other than at shared edges and vertices and not in one

@@ -10,12 +10,17 @@
 
 namespace qmcrad::scene::detail {
 
-/// The area two triangles in (nearly) one plane of unit normal n have in common.
-double overlap_area(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const Vec3& n);
+/// What two triangles in (nearly) one plane of unit normal n have in common: its area and
+/// its diameter.
+struct Overlap {
+  double area = 0, diameter = 0;
+};
+Overlap overlap_of(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const Vec3& n);
 
 /// Whether coplanar faces with corners pa and pb overlap by more than a sliver (10^-9 of
-/// the smaller's area): touching at an edge or a corner is not an overlap.
-bool overlaps(const std::array<Vec3, 3>& pa, const std::array<Vec3, 3>& pb);
+/// the smaller's area, and wider than tol): touching at an edge or a corner is not an
+/// overlap.
+bool overlaps(const std::array<Vec3, 3>& pa, const std::array<Vec3, 3>& pb, double tol);
 
 /// Whether faces a and b of s, which meet other than at shared edges and vertices and not
 /// in one plane, pass through each other (beyond tol), rather than touch.

@@ -136,7 +136,19 @@ struct Sifted {
   detail::Triangles faces;
   std::vector<std::uint32_t> origin;  // each face's index in the scene
   std::size_t degenerate = 0, duplicates = 0;
-  std::set<std::uint32_t> back_to_back;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> back_to_back;  // scene indices
+};
+
+// Faces overlapping in one plane, told apart (validate): two one-sided faces facing
+// opposite ways are a sheet's two sides (the ray caster hits each from its own side:
+// RayCaster::settle); any other pair flickers.
+struct Overlapping {
+  std::set<std::uint32_t> coincident, back_to_back;
+  void add(const Scene& s, std::uint32_t a, std::uint32_t b, bool opposite) {
+    auto& set = opposite && !s.is_two_sided(a) && !s.is_two_sided(b) ? back_to_back : coincident;
+    set.insert(a);
+    set.insert(b);
+  }
 };
 
 // Degeneracy is judged on the input's own positions (validate: what light sees) or on the
@@ -166,10 +178,7 @@ Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions pos
       out.origin[kept_at[copy->second]] = static_cast<std::uint32_t>(t);
       continue;
     }
-    for (const auto& e : same) {
-      out.back_to_back.insert(e.second);
-      out.back_to_back.insert(static_cast<std::uint32_t>(t));
-    }
+    for (const auto& e : same) out.back_to_back.emplace_back(e.second, static_cast<std::uint32_t>(t));
     same.emplace_back(rot, static_cast<std::uint32_t>(t));
     kept_at[static_cast<std::uint32_t>(t)] = out.faces.size();
     out.faces.push_back(w);
@@ -183,7 +192,8 @@ Sifted sift(const Scene& s, const std::vector<std::uint32_t>& rep, Positions pos
 // wholly within the other (its corners within tol of the other's edges, inside) and has
 // the same material is dropped: the surface is then one face thick and nothing of its
 // look is lost. A pair of different materials (a decal on a wall), a partial overlap and a
-// pair back to back (one-sided, the two sides of a sheet) are left, and counted.
+// pair back to back (one-sided, the two sides of a sheet) are left; all but the last are
+// counted.
 std::vector<std::uint8_t> covered_faces(const Scene& s, const detail::Triangles& tris, const std::vector<std::uint32_t>& origin,
                                         double tol, CleanCounts& out) {
   std::vector<std::uint8_t> covered(tris.size(), 0);
@@ -206,14 +216,16 @@ std::vector<std::uint8_t> covered_faces(const Scene& s, const detail::Triangles&
     const Vec3 na = normal(a), nb = normal(b);
     if (std::abs(dot(point(b, 0) - point(a, 0), na)) > tol || std::abs(std::abs(dot(na, nb)) - 1) >= 1e-12) continue;
     if (covered[a] || covered[b]) continue;
-    if (!detail::overlaps({point(a, 0), point(a, 1), point(a, 2)}, {point(b, 0), point(b, 1), point(b, 2)})) continue;
+    if (!detail::overlaps({point(a, 0), point(a, 1), point(a, 2)}, {point(b, 0), point(b, 1), point(b, 2)}, tol)) continue;
     const bool same_material = s.triangle_material()[origin[a]] == s.triangle_material()[origin[b]];
     if (dot(na, nb) > 0 && same_material && within(b, a)) {
       covered[b] = 1;
     } else if (dot(na, nb) > 0 && same_material && within(a, b)) {
       covered[a] = 1;
     } else {
-      ++out.coincident_left;
+      // A sheet's two one-sided sides, back to back, are as they should be (validate).
+      const bool sheet = dot(na, nb) < 0 && !s.is_two_sided(origin[a]) && !s.is_two_sided(origin[b]);
+      if (!sheet) ++out.coincident_left;
       continue;
     }
     ++out.dropped_coincident;
@@ -269,7 +281,8 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
   const std::vector<std::uint32_t>& origin = sifted.origin;
   r.degenerate_faces = sifted.degenerate;
   r.duplicate_faces = sifted.duplicates;
-  std::set<std::uint32_t>& coincident = sifted.back_to_back;  // and, below, faces overlapping in their plane
+  Overlapping overlapping;  // faces on one vertex set wound both ways, and below, faces overlapping in their plane
+  for (const auto& [a, b] : sifted.back_to_back) overlapping.add(s, a, b, true);
   const EdgeCounts edges = count_edges(welded);
   r.boundary_edges = edges.boundary;
   r.non_manifold_edges = edges.non_manifold;
@@ -291,9 +304,8 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
       if (std::abs(std::abs(dot(na, nb)) - 1) < 1e-12 && offset <= r.weld_tolerance) {
         const std::uint32_t fa = origin[a], fb = origin[b];
         if (detail::overlaps({s.vertex(fa, 0), s.vertex(fa, 1), s.vertex(fa, 2)},
-                             {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)})) {
-          coincident.insert(fa);
-          coincident.insert(fb);
+                             {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)}, r.weld_tolerance)) {
+          overlapping.add(s, fa, fb, dot(na, nb) < 0);
         } else {  // side by side in one plane: in contact only
           ++r.self_intersections;
           ++r.self_touchings;
@@ -304,7 +316,8 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
       }
     }
   }
-  r.coincident_faces = coincident.size();
+  r.coincident_faces = overlapping.coincident.size();
+  r.back_to_back_faces = overlapping.back_to_back.size();
   if (welded.empty()) {
     r.unusable = true;
     r.unusable_reason = "no face has a positive area";
@@ -386,7 +399,7 @@ std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& ou
     const Vec3 na = s.normal()[fa], nb = s.normal()[fb];
     const bool coplanar = std::abs(dot(s.vertex(fb, 0) - s.vertex(fa, 0), na)) <= tol && dot(na, nb) > 1 - 1e-12;
     if (coplanar ? detail::overlaps({s.vertex(fa, 0), s.vertex(fa, 1), s.vertex(fa, 2)},
-                                    {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)})
+                                    {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)}, tol)
                  : detail::crossing(s, fa, fb, tol))
       pairs.push_back({fa, fb, coplanar});
   }

@@ -37,7 +37,13 @@ struct ValidationReport {
   std::size_t degenerate_faces = 0;    ///< zero area, needles and caps: area <= 1e-12 x longest edge^2
   std::size_t duplicate_vertices = 0;  ///< vertices that welding would merge into another
   std::size_t duplicate_faces = 0;     ///< a second face on the same three (welded) vertices, same winding
-  std::size_t coincident_faces = 0;    ///< faces overlapping another in its plane (both of each pair; back to back too)
+  /// Faces overlapping another in its plane (both of each pair), facing the same way or
+  /// either of them two-sided: light flickers between them.
+  std::size_t coincident_faces = 0;
+  /// One-sided faces overlapping another in its plane facing the other way: a sheet's two
+  /// sides (a wall's two finishes), each hit from its own side. Not a warning; renderers
+  /// that draw both sides of every face show either there.
+  std::size_t back_to_back_faces = 0;
   std::size_t non_manifold_edges = 0;  ///< edges shared by more than two faces
   std::size_t boundary_edges = 0;      ///< edges of one face: the scene is open, light leaks
   std::size_t inconsistent_edges = 0;  ///< edges whose two faces run the same way: mixed orientation
