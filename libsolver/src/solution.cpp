@@ -74,45 +74,14 @@ std::vector<std::uint32_t> clusters_of(const Solution& sol, const scene::Scene& 
   return cluster_pieces(scene, in, options);
 }
 
-// Each cluster's tallies (exact sums) over its summed area, as every member's reflected
-// radiance with the member's own reflectance rho[i]; a piece alone is unchanged.
-void share_clusters(Solution& sol, const SurfaceMap& map, const std::vector<std::uint32_t>& cluster,
-                    const std::vector<scene::Color>& rho, std::size_t functions) {
-  const std::size_t n = cluster.size(), surfaces = sol.tallies.incoming.size();
-  std::vector<double> area(n, 0);
-  for (std::uint32_t i = 0; i < n; ++i) area[cluster[i]] += sol.area[i];
-  // which 0: the sky's (or the only) tallies; k + 1: basis function k's.
-  for (std::size_t which = 0; which <= functions; ++which) {
-    auto tally = [&](std::uint32_t surface) -> const std::array<Tally, 3>& {
-      return which == 0 ? sol.tallies.incoming[surface] : sol.tallies.basis[(which - 1) * surfaces + surface];
-    };
-    std::vector<std::array<Tally, 3>> front(n), back(n);
-    for (std::uint32_t i = 0; i < n; ++i)
-      for (std::size_t c = 0; c < 3; ++c) {
-        front[cluster[i]][c] += tally(i)[c];
-        if (map.has_back(i)) back[cluster[i]][c] += tally(map.back(i))[c];
-      }
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const std::uint32_t k = cluster[i];
-      if (sol.mirror[i] || !(area[k] > 0)) continue;
-      const scene::Color f = reflected_radiance(sol, rho[i], area[k], front[k]);
-      const scene::Color b = map.has_back(i) ? reflected_radiance(sol, rho[i], area[k], back[k]) : scene::Color{};
-      if (which == 0) {
-        sol.reflected[i] = f;
-        if (map.has_back(i)) sol.reflected_back[i] = b;
-      } else {
-        sol.basis_reflected[i * functions + which - 1] = f;
-        if (map.has_back(i)) sol.basis_reflected_back[i * functions + which - 1] = b;
-      }
-    }
-  }
-}
-
 // The radiance of every piece (triangle, or element) from the tallies: piece i of triangle
 // triangle_of(i), of area area_of(i), with barycentric corners corners_of(i), has
 // surfaces numbered by map; whole(i) says whether it is a whole triangle (which may join
 // a cluster). A textured piece's reflectance and emission are their means over it (the
-// gather pass puts the texture back at each point: gather/solution_lookup.hpp).
+// gather pass puts the texture back at each point: gather/solution_lookup.hpp). A piece's
+// reflected radiance is its cluster's tallies (exact sums) over the cluster's summed area,
+// with the piece's own reflectance; a piece alone, or every piece when the solution
+// clusters none, has its own tallies over its own area (the same numbers to the bit).
 template <class TriangleOf, class AreaOf, class CornersOf, class Whole>
 void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceMap& map, TriangleOf triangle_of, AreaOf area_of,
                         CornersOf corners_of, Whole whole) {
@@ -127,7 +96,7 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
   const std::size_t functions = surfaces ? sol.tallies.basis.size() / surfaces : 0;
   sol.basis_reflected.assign(functions * n, {});
   sol.basis_reflected_back.assign(functions * n, {});
-  std::vector<scene::Color> rhos(n);
+  std::vector<scene::Color> rho(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t t = triangle_of(i);
     const scene::Material& m = scene.material_of(t);
@@ -135,19 +104,40 @@ void radiance_of_pieces(Solution& sol, const scene::Scene& scene, const SurfaceM
     sol.area[i] = m.mask ? area_of(i) * scene.coverage(t, corners_of(i)) : area_of(i);
     sol.mirror[i] = m.diffuse() ? 0 : 1;
     sol.emitted[i] = m.emission_map ? scene.mean_emission(t, corners_of(i)) : m.emission;
-    if (!m.diffuse() || !(sol.area[i] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
-    const scene::Color rho = rhos[i] = m.reflectance_map ? scene.mean_reflectance(t, corners_of(i)) : m.reflectance;
-    sol.reflected[i] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.incoming[i]);
-    if (map.has_back(i)) sol.reflected_back[i] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.incoming[map.back(i)]);
-    for (std::size_t k = 0; k < functions; ++k) {
-      sol.basis_reflected[i * functions + k] = reflected_radiance(sol, rho, sol.area[i], sol.tallies.basis[k * surfaces + i]);
-      if (map.has_back(i))
-        sol.basis_reflected_back[i * functions + k] =
-            reflected_radiance(sol, rho, sol.area[i], sol.tallies.basis[k * surfaces + map.back(i)]);
-    }
+    if (m.diffuse()) rho[i] = m.reflectance_map ? scene.mean_reflectance(t, corners_of(i)) : m.reflectance;
   }
   sol.cluster = clusters_of(sol, scene, map, triangle_of, whole);
-  if (!sol.cluster.empty()) share_clusters(sol, map, sol.cluster, rhos, functions);
+  if (surfaces != map.size()) return;  // no tallies (yet): nothing reflected
+  const auto cluster_of = [&](std::uint32_t i) { return sol.cluster.empty() ? i : sol.cluster[i]; };
+  std::vector<double> area(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i) area[cluster_of(i)] += sol.area[i];
+  std::vector<std::array<Tally, 3>> front(n), back(n);
+  // which 0: the sky's (or the only) tallies; k + 1: basis function k's.
+  for (std::size_t which = 0; which <= functions; ++which) {
+    auto tally = [&](std::uint32_t surface) -> const std::array<Tally, 3>& {
+      return which == 0 ? sol.tallies.incoming[surface] : sol.tallies.basis[(which - 1) * surfaces + surface];
+    };
+    std::fill(front.begin(), front.end(), std::array<Tally, 3>{});
+    std::fill(back.begin(), back.end(), std::array<Tally, 3>{});
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < 3; ++c) {
+        front[cluster_of(i)][c] += tally(i)[c];
+        if (map.has_back(i)) back[cluster_of(i)][c] += tally(map.back(i))[c];
+      }
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const std::uint32_t k = cluster_of(i);
+      if (sol.mirror[i] || !(area[k] > 0)) continue;  // a mirror's radiance is the view's; no area, no tally
+      const scene::Color f = reflected_radiance(sol, rho[i], area[k], front[k]);
+      const scene::Color b = map.has_back(i) ? reflected_radiance(sol, rho[i], area[k], back[k]) : scene::Color{};
+      if (which == 0) {
+        sol.reflected[i] = f;
+        if (map.has_back(i)) sol.reflected_back[i] = b;
+      } else {
+        sol.basis_reflected[i * functions + which - 1] = f;
+        if (map.has_back(i)) sol.basis_reflected_back[i * functions + which - 1] = b;
+      }
+    }
+  }
 }
 
 }  // namespace
