@@ -332,13 +332,20 @@ py::tuple render(const PyScene& ps, const PySolution& s, const py::object& camer
   return py::make_tuple(pixels(r), stats);
 }
 
-void write_image(const py::array_t<float, py::array::c_style | py::array::forcecast>& rgb, const std::string& path,
-                 double exposure, bool half) {
+using Rgb = py::array_t<float, py::array::c_style | py::array::forcecast>;
+
+im::Image image_of(const Rgb& rgb) {
   if (rgb.ndim() != 3 || rgb.shape(2) != 3) throw py::value_error("the image must be an array of shape (height, width, 3)");
-  const im::Image image(static_cast<std::uint32_t>(rgb.shape(1)), static_cast<std::uint32_t>(rgb.shape(0)),
-                        std::span<const float>(rgb.data(), static_cast<std::size_t>(rgb.size())));
+  return im::Image(static_cast<std::uint32_t>(rgb.shape(1)), static_cast<std::uint32_t>(rgb.shape(0)),
+                   std::span<const float>(rgb.data(), static_cast<std::size_t>(rgb.size())));
+}
+
+// As qmcrad-render writes: a display-referred file metered (exposure relative to the
+// meter) unless absolute; EXR and HDR as they are.
+void write_image(const Rgb& rgb, const std::string& path, double exposure, bool absolute, bool half) {
+  const im::Image image = image_of(rgb);
   im::WriteOptions o;
-  o.exposure = exposure;
+  o.exposure = exposure + (!absolute && im::is_display_referred(path) ? im::metered_exposure(image) : 0.0);
   o.half = half;
   im::write_image(image, path, o);
 }
@@ -591,6 +598,8 @@ PYBIND11_MODULE(_qmcrad, m) {
       py::arg("background") = std::array<double, 3>{0, 0, 0}, py::arg("seed") = rd.seed, py::arg("threads") = 0u);
 
   m.def("write_image", &write_image, py::arg("image"), py::arg("path"), py::kw_only(), py::arg("exposure") = 0.0,
-        py::arg("half") = true);
+        py::arg("absolute") = false, py::arg("half") = true);
+  m.def(
+      "metered_exposure", [](const Rgb& rgb) { return im::metered_exposure(image_of(rgb)); }, py::arg("image"));
   m.def("read_image", &read_image, py::arg("path"));
 }

@@ -3,6 +3,7 @@
 // Exit codes: 0 ok, 1 other failure, 3 bad command line, 4 unreadable or invalid input
 // (scene, solution of another scene, corrupt solution).
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -71,7 +72,7 @@ struct Args {
   unsigned threads = 0;
   std::uint64_t seed = kDefaults.seed;
   double exposure = 0, pixel_error = kDefaults.pixel_error, seconds = 0, crease_angle = kDefaults.crease_angle;
-  bool no_neighbours = false, all_lights = false, as_json = false, smooth = false, flat = false;
+  bool no_neighbours = false, all_lights = false, as_json = false, smooth = false, flat = false, exposure_absolute = false;
 };
 
 // The camera asked for, or the scene's first.
@@ -164,10 +165,38 @@ sv::RenderedImage render_with_progress(const sc::Scene& scene, const sc::RayCast
   return r;
 }
 
-void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& camera, const sv::RenderOptions& o) {
+// The exposure the display-referred outputs were written at (README, "Exposure"): the
+// meter's (the image's log-average luminance to middle grey) plus --exposure, or with
+// --exposure-absolute --exposure alone (radiance 1 is white). None without such an output.
+std::optional<double> display_exposure(const Args& a, const im::Image& shown) {
+  if (std::none_of(a.outputs.begin(), a.outputs.end(), [](const std::string& o) { return im::is_display_referred(o); }))
+    return std::nullopt;
+  return a.exposure_absolute ? a.exposure : im::metered_exposure(shown) + a.exposure;
+}
+
+// What the display-referred outputs show: the exposure, the mean display value (0..1) and
+// the fraction of pixels with a channel at 8-bit white (what --json reports).
+struct Shown {
+  double ev = 0, mean = 0, saturated = 0;
+};
+
+Shown shown_of(const im::Image& image, const im::WriteOptions& w) {
+  const im::Image d = im::to_display(image, w);
+  const std::size_t n = std::size_t{d.width()} * d.height();
+  double sum = 0;
+  std::size_t white = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* p = d.data() + 3 * i;
+    sum += double{p[0]} + double{p[1]} + double{p[2]};
+    if (std::max({p[0], p[1], p[2]}) >= 254.5f / 255.0f) ++white;
+  }
+  return {w.exposure, sum / static_cast<double>(3 * n), static_cast<double>(white) / static_cast<double>(n)};
+}
+
+std::optional<Shown> write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& camera,
+                                  const sv::RenderOptions& o) {
   const im::Image image = qmcrad::apps::to_image(r);
   im::WriteOptions w;
-  w.exposure = a.exposure;
   w.display = a.display;
   w.view = a.view;
   w.metadata = {{"scene", a.scene},
@@ -199,8 +228,9 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
       }
   }
   const char* unit = a.quantity == "illuminance" ? "lx" : "cd/m2";
+  im::Image q;
   if (photometric) {
-    im::Image q(image.width(), image.height());
+    q = im::Image(image.width(), image.height());
     for (std::uint32_t y = 0; y < image.height(); ++y)
       for (std::uint32_t x = 0; x < image.width(); ++x) {
         const auto v = static_cast<float>(value[std::size_t{y} * image.width() + x]);
@@ -208,10 +238,14 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
       }
     w.metadata["quantity"] = std::string(a.quantity == "illuminance" ? "illuminance" : "luminance") + ", " + unit +
                              " in every channel (Rec.709 Y, 179 lm/W)";
-    for (const std::string& output : a.outputs) im::write_image(q, output, w);
-  } else {
-    for (const std::string& output : a.outputs) im::write_image(image, output, w);
   }
+  const im::Image& shown = photometric ? q : image;
+  const std::optional<double> ev = display_exposure(a, shown);
+  w.exposure = ev.value_or(0);
+  if (ev) w.metadata["exposure"] = std::to_string(*ev) + (a.exposure_absolute ? " EV, absolute" : " EV, metered");
+  for (const std::string& output : a.outputs) im::write_image(shown, output, w);
+  std::optional<Shown> out;
+  if (ev) out = shown_of(shown, w);
   if (!a.falsecolor.empty()) {
     im::FalseColorOptions f;
     f.max = a.falsecolor_max;
@@ -227,9 +261,10 @@ void write_images(const Args& a, const sv::RenderedImage& r, const sc::Camera& c
                                    std::to_string(fc.max);
     im::write_image(fc.image, a.falsecolor, plain);
   }
+  return out;
 }
 
-void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& o) {
+void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& o, const std::optional<Shown>& ev) {
   const auto rays = r.stats.eye_rays + r.stats.shadow_rays + r.stats.gather_rays;
   if (a.as_json) {
     nlohmann::json j;
@@ -252,6 +287,12 @@ void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& 
     j["estimated_relative_error"] = r.stats.estimated_error;
     j["seconds"] = r.stats.seconds;
     j["rays_per_second"] = static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12);
+    if (ev)
+      j["exposure"] = {{"ev", ev->ev},
+                       {"metered", !a.exposure_absolute},
+                       {"relative_ev", a.exposure},
+                       {"mean_display_value", ev->mean},
+                       {"saturated_fraction", ev->saturated}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf(
@@ -260,6 +301,11 @@ void report(const Args& a, const sv::RenderedImage& r, const sv::RenderOptions& 
         r.width, r.height, static_cast<double>(r.stats.samples) / static_cast<double>(std::max<std::uint64_t>(r.stats.pixels, 1)),
         o.spp, r.stats.max_spp, o.gather, static_cast<double>(rays), r.stats.seconds,
         static_cast<double>(rays) / std::max(r.stats.seconds, 1e-12), r.stats.estimated_error);
+    if (ev)
+      std::printf(
+          "exposure %+.2f EV (%s, %+.2f EV from it); mean display value %.3f, %.1f%% of pixels saturated\n", ev->ev,
+          a.exposure_absolute ? "absolute: from radiance 1 as white" : "metered: the log-average luminance to middle grey",
+          a.exposure, ev->mean, 100 * ev->saturated);
     for (const std::string& output : a.outputs) std::printf("wrote %s\n", output.c_str());
     if (!a.falsecolor.empty()) std::printf("wrote %s\n", a.falsecolor.c_str());
   }
@@ -388,8 +434,7 @@ int run(const Args& a) {
   const sv::RenderOptions o = render_options(a);
   const sc::RayCaster caster(scene, qmcrad::apps::ray_caster_options());
   const sv::RenderedImage r = render_with_progress(scene, caster, solution, camera, o);
-  write_images(a, r, camera, o);
-  report(a, r, o);
+  report(a, r, o, write_images(a, r, camera, o));
   return kOk;
 }
 
@@ -501,8 +546,12 @@ int main(int argc, char** argv) {
   // The display transform applies to display-referred outputs only.
   app.add_option("--display", a.display, "OpenColorIO display (default: the config's; needs a .png/.jpg/.tif output)");
   app.add_option("--view", a.view, "OpenColorIO view (default: the display's; needs a .png/.jpg/.tif output)");
-  app.add_option("--exposure", a.exposure, "Exposure in EV (needs a .png/.jpg/.tif output: EXR and HDR stay scene-referred)")
+  app.add_option("--exposure", a.exposure,
+                 "Exposure in EV from the metered one (the image's log-average luminance to middle grey; needs a "
+                 ".png/.jpg/.tif output: EXR and HDR stay scene-referred)")
       ->capture_default_str();
+  app.add_flag("--exposure-absolute", a.exposure_absolute,
+               "Take --exposure from radiance 1 = white instead of from the meter (the same exposure for every image)");
   app.add_option("--background", a.background, "Radiance of escaping rays, R or R,G,B")->capture_default_str();
   app.add_flag("--json", a.as_json, "Print the render's figures as one JSON object");
   const auto rules = [&] {
@@ -526,7 +575,7 @@ int main(int argc, char** argv) {
     bool display_referred = false;
     for (const auto& o : a.outputs) display_referred = display_referred || im::is_display_referred(o);
     display_referred = display_referred || !a.falsecolor.empty();
-    for (const char* o : {"--display", "--view", "--exposure"})
+    for (const char* o : {"--display", "--view", "--exposure", "--exposure-absolute"})
       only_with(app, o, display_referred, "a display-referred output (.png, .jpg, .tif): every -o is scene-referred");
     auto is_csv = [](const std::string& f) { return f.size() > 4 && f.compare(f.size() - 4, 4, ".csv") == 0; };
     if (!a.points.empty()) {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <utility>
+#include <vector>
 
 #include <OpenColorIO/OpenColorIO.h>
 
@@ -89,6 +90,27 @@ std::vector<std::string> views(const std::string& display) {
   std::vector<std::string> out;
   for (int k = 0; k < c->getNumViews(display.c_str()); ++k) out.emplace_back(c->getView(display.c_str(), k));
   return out;
+}
+
+double metered_exposure(const Image& linear) {
+  const std::size_t n = std::size_t{linear.width()} * linear.height();
+  const float* p = linear.data();
+  std::vector<double> y;
+  y.reserve(n);
+  double brightest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = 0.2126 * double{p[3 * i]} + 0.7152 * double{p[3 * i + 1]} + 0.0722 * double{p[3 * i + 2]};  // Rec.709 Y
+    if (std::isfinite(v) && v > 0) {
+      y.push_back(v);
+      brightest = std::max(brightest, v);
+    }
+  }
+  // In double, summed in pixel order: the same image meters the same on any machine.
+  double sum = 0;
+  std::size_t counted = 0;
+  for (const double v : y)
+    if (v >= brightest * 0x1p-20) sum += std::log(v), ++counted;
+  return counted ? std::log2(kMiddleGrey) - sum / static_cast<double>(counted) / std::log(2.0) : 0;
 }
 
 Image to_display(const Image& linear, const WriteOptions& o) {

@@ -66,8 +66,11 @@ read_photometric(path) -> dict
     None), peak_cd, and the table: c and gamma (degrees; for types B and A the polar angles
     about their own axis, docs/PHOTOMETRY.md), candela (len(c) x len(gamma)), tilt_angles,
     tilt_factors.
-write_image(image, path, *, exposure=0, half=True), read_image(path)
-    Through libimage: EXR/HDR linear, PNG/JPEG/TIFF display-referred, as the tools write.
+write_image(image, path, *, exposure=0, absolute=False, half=True), read_image(path)
+    Through libimage: EXR/HDR linear, PNG/JPEG/TIFF display-referred, as the tools write:
+    metered (exposure in EV from the meter's) unless absolute (from radiance 1 as white).
+metered_exposure(image) -> float
+    The meter's EV: the image's log-average luminance to middle grey, as qmcrad-render's.
 
 Errors are Python exceptions carrying the tools' messages: SceneError (a file that cannot
 be read, naming it and the line), SolutionError, ImageError, WriteError, and ValueError for
@@ -85,6 +88,7 @@ from ._qmcrad import (  # noqa: F401
     WriteError,
     discrepancy,
     load_scene,
+    metered_exposure,
     read_image,
     read_photometric,
     read_solution,

@@ -245,6 +245,12 @@ qmcrad_cli_test(rule_compare_metric_json TOOL qmcrad-compare EXIT 3 STDERR "--js
   ARGS ${G}/cube_a.exr ${G}/cube_b.exr --metric rmse --json)
 qmcrad_cli_test(rule_render_exposure_exr TOOL qmcrad-render EXIT 3 STDERR "--exposure needs a display-referred output"
   ARGS ${CUBE} ${G}/cube_1000.sol -o ${O}/x.exr --exposure 1)
+qmcrad_cli_test(rule_render_exposure_absolute_exr TOOL qmcrad-render EXIT 3
+  STDERR "--exposure-absolute needs a display-referred output" ARGS ${CUBE} ${G}/cube_1000.sol -o ${O}/x.exr --exposure-absolute)
+# A PNG is metered: the summary says the exposure and what the picture shows.
+qmcrad_cli_test(render_metered TOOL qmcrad-render EXIT 0
+  STDOUT "exposure [+-][0-9.]+ EV \\(metered: the log-average luminance to middle grey, \\+1.00 EV from it\\); mean display value"
+  ARGS ${CUBE} ${G}/cube_1000.sol -o ${O}/metered.png --width 32 --height 32 --exposure 1)
 qmcrad_cli_test(rule_render_view_exr TOOL qmcrad-render EXIT 3 STDERR "--view needs a display-referred output"
   ARGS ${CUBE} ${G}/cube_1000.sol -o ${O}/x.exr --view Standard)
 qmcrad_cli_test(rule_render_neighbours_no_gather TOOL qmcrad-render EXIT 3 STDERR "--no-neighbours needs gather rays"

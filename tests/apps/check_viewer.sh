@@ -16,7 +16,7 @@ pre=$1 render=$2 compare=$3 node=$4 modules=$5 www=$6 scenes=$7 out=$8
 scene=${9:-$scenes/cornell-box/scene.toml} tolerance=${10:-0.035}
 mkdir -p "$out"
 "$pre" "$scene" -o "$out/box.qrs" --paths 1000000 --threads 2 --export-gltf "$out/box.glb" >/dev/null
-"$render" "$scene" "$out/box.qrs" -o "$out/render.png" --quality high --threads 2 >/dev/null
+"$render" "$scene" "$out/box.qrs" -o "$out/render.png" --quality high --threads 2 --exposure-absolute >/dev/null
 shot=$(cd "$modules/.." && "$node" "$(cd "$(dirname "$0")/../../viewer" && pwd)/screenshot.mjs" "$www" "$out/box.glb" "$out/viewer.png" 256 256 main)
 echo "$shot"
 # The values under the cursor: the element read from the binary arrays, with its lux.

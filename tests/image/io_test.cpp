@@ -42,6 +42,29 @@ TEST(ImageIo, BuiltInSrgbDisplayTransform) {
   EXPECT_THROW(im::to_display(grey(0.18f), {.view = "Filmic"}), im::ImageError);
 }
 
+// The meter brings the log-average luminance to middle grey: a uniform grey of any level
+// meters to log2(0.18 / level) (to double rounding, 1e-12); black pixels and pixels 2^-20
+// below the brightest do not count; two halves of 1 and 4 average to 2 (the log mean);
+// scaling the image by 8 lowers the EV by 3; a black image meters to 0.
+TEST(ImageIo, MeteredExposureTakesTheLogAverageToMiddleGrey) {
+  for (const float level : {1e-6f, 0.18f, 5435.0f})
+    EXPECT_NEAR(im::metered_exposure(grey(level)), std::log2(0.18 / double{level}), 1e-12);
+  im::Image mixed = grey(0);
+  for (std::uint32_t x = 0; x < mixed.width(); ++x) mixed.at(x, 0) = {1, 1, 1}, mixed.at(x, 1) = {4, 4, 4};
+  mixed.at(0, 2) = {1e-7f, 1e-7f, 1e-7f};  // far below the brightest: not counted
+  EXPECT_NEAR(im::metered_exposure(mixed), std::log2(0.18 / 2), 1e-12);
+  im::Image scaled = mixed;
+  for (std::uint32_t y = 0; y < 2; ++y)
+    for (std::uint32_t x = 0; x < scaled.width(); ++x) scaled.at(x, y).r *= 8, scaled.at(x, y).g *= 8, scaled.at(x, y).b *= 8;
+  EXPECT_NEAR(im::metered_exposure(scaled), im::metered_exposure(mixed) - 3, 1e-12);
+  // Luminance weights: pure green of 1 is Y = 0.7152.
+  im::Image green = grey(0);
+  for (std::uint32_t y = 0; y < green.height(); ++y)
+    for (std::uint32_t x = 0; x < green.width(); ++x) green.at(x, y) = {0, 1, 0};
+  EXPECT_NEAR(im::metered_exposure(green), std::log2(0.18 / 0.7152), 1e-7);  // the weight's float product
+  EXPECT_EQ(im::metered_exposure(grey(0)), 0.0);
+}
+
 TEST(ImageIo, PngIsDisplayReferredExrKeepsRadianceAndMetadata) {
   const auto dir = temp_dir();
   const std::string png = (dir / "grey.png").string(), exr = (dir / "grey.exr").string();

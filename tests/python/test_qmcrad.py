@@ -160,6 +160,14 @@ class SolveAndRender(unittest.TestCase):
         # Both through the same half-float EXR writer: equal to the bit.
         qmcrad.write_image(image, self.path("ours.exr"))
         self.assertTrue(np.array_equal(qmcrad.read_image(self.path("ours.exr")), qmcrad.read_image(self.path("tool.exr"))))
+        # A PNG is metered as the tool meters it, +1 EV and absolute as the tool's options.
+        for extra, kw in (([], {}), (["--exposure", "1"], {"exposure": 1}), (["--exposure-absolute"], {"absolute": True})):
+            tool(REN, BOX, self.path("box.qrs"), "--spp", "4", "--light-choice", "local", "--smooth",
+                 "-o", self.path("tool.png"), *extra)
+            qmcrad.write_image(image, self.path("ours.png"), **kw)
+            self.assertTrue(np.array_equal(qmcrad.read_image(self.path("ours.png")), qmcrad.read_image(self.path("tool.png"))),
+                            kw)
+        self.assertAlmostEqual(qmcrad.metered_exposure(4 * image), qmcrad.metered_exposure(image) - 2, places=9)
 
     def test_quality_levels_and_choices_are_the_tools(self):
         # quality= sets what qmcrad-preprocess and qmcrad-render --quality set, a setting

@@ -28,6 +28,17 @@ struct WriteOptions {
 /// True for the extensions written display-referred (.png, .jpg, .jpeg, .tif, .tiff).
 bool is_display_referred(const std::string& path);
 
+/// The middle grey a metered exposure brings an image's log-average luminance to.
+inline constexpr double kMiddleGrey = 0.18;
+
+/// The exposure (EV) a camera's averaging meter gives the image, as Reinhard's key does:
+/// log2(kMiddleGrey / L), L = exp(mean ln Y) over the pixels whose Rec.709 luminance Y of
+/// the linear values is positive and finite and at least 2^-20 of the brightest's (black
+/// background and pixels far below any display's reach do not drag the mean). Units do
+/// not matter: scaling the image by k lowers the EV by log2 k. 0 for an image with no lit
+/// pixel.
+double metered_exposure(const Image& linear);
+
 /// The display-encoded image (exposure, then the display/view transform), values in [0, 1].
 Image to_display(const Image& linear, const WriteOptions& options);
 
