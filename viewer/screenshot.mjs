@@ -3,8 +3,9 @@
 // given size and camera, waits for the first frame, writes the canvas as a PNG, and
 // prints the values the page gives for the surface at the image's centre.
 //
-//   node screenshot.mjs WWW SOLUTION.glb OUT.png WIDTH HEIGHT [CAMERA] [MODE]
-//       (run where node_modules holds playwright-core; CHROMIUM overrides /usr/bin/chromium)
+//   node screenshot.mjs WWW SOLUTION.glb OUT.png WIDTH HEIGHT [CAMERA] [MODE] [KEY=VALUE ...]
+//       (run where node_modules holds playwright-core; CHROMIUM overrides /usr/bin/chromium;
+//       KEY=VALUE: more of the page's URL parameters, such as absolute=1)
 //
 // WebGL runs on SwiftShader, Chromium's CPU rasteriser: no GPU is needed.
 
@@ -16,7 +17,7 @@ import { createRequire } from 'node:module';
 const require = createRequire(path.join(process.cwd(), 'package.json'));
 const { chromium } = require('playwright-core');
 
-const [www, solution, out, width, height, camera, mode] = process.argv.slice(2);
+const [www, solution, out, width, height, camera, mode, ...more] = process.argv.slice(2);
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.glb': 'model/gltf-binary' };
 const server = createServer(async (req, res) => {
   const url = new URL(req.url, 'http://localhost');
@@ -46,6 +47,7 @@ try {
   const query = new URLSearchParams({ solution: 'solution.glb', ui: '0', width, height });
   if (camera) query.set('camera', camera);
   if (mode) query.set('mode', mode);
+  for (const kv of more) query.set(kv.slice(0, kv.indexOf('=')), kv.slice(kv.indexOf('=') + 1));
   await page.goto(`http://127.0.0.1:${port}/?${query}`);
   await page.waitForFunction(() => window.qmcradReady || window.qmcradError, null, { timeout: 120000 });
   const err = await page.evaluate(() => window.qmcradError);
@@ -54,6 +56,8 @@ try {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.locator('#view').screenshot({ path: out });
   console.log(`screenshot: ${out} (${width} x ${height})`);
+  // The exposure and what the frame shows (window.qmcradShown).
+  console.log(`shown: ${JSON.stringify(await page.evaluate(() => window.qmcradShown()))}`);
   // What the page says of the surface at the image's centre.
   const probe = await page.evaluate(([x, y]) => window.qmcradProbe(x, y), [Number(width) / 2, Number(height) / 2]);
   console.log(`probe at the centre: ${probe === null ? 'nothing' : probe.replaceAll('\n', '; ')}`);

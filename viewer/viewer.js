@@ -2,15 +2,21 @@
 // its radiance as qmcrad-render's sRGB view does (scene-linear Rec.709, times 2^exposure,
 // clipped to [0, 1] per channel, through the sRGB curve), or a false-colour map of
 // luminance (cd/m²) or illuminance (lx) with its legend, and the values under the cursor.
+// The exposure is metered as qmcrad-render meters (the view's log-average luminance to
+// middle grey, 0.18, over its lit pixels within 20 stops of the brightest) when a camera is
+// chosen or "meter" is pressed; the slider is relative to it, or with "absolute" from
+// radiance 1 as white.
 //
 // The photometric convention is qmcrad's (docs/PHOTOMETRY.md): Y = 0.2126 R + 0.7152 G +
 // 0.0722 B (Rec.709 primaries, D65 white), times 179 lm/W (Radiance's white efficacy).
 //
 // URL parameters: solution (the .glb, default solution.glb), camera (index or name),
-// exposure (EV), mode (radiance | luminance | illuminance), scale (log | linear), max,
+// exposure (EV), absolute=1 (the exposure from radiance 1 as white, not metered),
+// mode (radiance | luminance | illuminance), scale (log | linear), max,
 // nav (orbit | walk),
 // width and height (a fixed canvas size), ui=0 (no panels: screenshots).
-// window.qmcradReady is true once the first frame of the solution is drawn.
+// window.qmcradReady is true once the first frame of the solution is drawn;
+// window.qmcradShown() gives the exposure and what the frame shows (for tests).
 
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
@@ -52,6 +58,7 @@ const material = (side, hasIrradiance, map) => new THREE.ShaderMaterial({
   defines: map && hasIrradiance ? { TEXTURED: 1 } : {},
   uniforms: {
     exposure: { value: 1 },
+    meter: { value: 0 },     // 1: write the linear luminance (the meter's pass)
     mode: { value: 0 },      // 0 radiance, 1 luminance, 2 illuminance
     logScale: { value: 1 },
     maxValue: { value: 1 },
@@ -73,6 +80,7 @@ const material = (side, hasIrradiance, map) => new THREE.ShaderMaterial({
     }`,
   fragmentShader: `
     uniform float exposure;
+    uniform int meter;
     uniform int mode;
     uniform int logScale;
     uniform float maxValue;
@@ -100,6 +108,10 @@ const material = (side, hasIrradiance, map) => new THREE.ShaderMaterial({
       #else
       vec3 radiance = vRadiance;
       #endif
+      if (meter == 1) {
+        gl_FragColor = vec4(dot(radiance, vec3(${Y_WEIGHTS.x}, ${Y_WEIGHTS.y}, ${Y_WEIGHTS.z})), 0.0, 0.0, 1.0);
+        return;
+      }
       if (mode == 0) {
         vec3 c = clamp(radiance * exposure, 0.0, 1.0);
         gl_FragColor = vec4(srgb(c.r), srgb(c.g), srgb(c.b), 1.0);
@@ -161,9 +173,53 @@ function drawLegend() {
   }
 }
 
+// The meter (qmcrad-render's rule, image::metered_exposure): the view drawn once as linear
+// luminance into a float target, read back, and its log-average taken to middle grey.
+let metered = 0;
+function meterView() {
+  if (!meshes.length) return;
+  const size = renderer.getSize(new THREE.Vector2());
+  const target = new THREE.WebGLRenderTarget(size.x, size.y, { type: THREE.FloatType });
+  for (const { mesh } of meshes) mesh.material.uniforms.meter.value = 1;
+  renderer.setRenderTarget(target);
+  renderer.render(scene, camera);
+  const px = new Float32Array(4 * size.x * size.y);
+  renderer.readRenderTargetPixels(target, 0, 0, size.x, size.y, px);
+  renderer.setRenderTarget(null);
+  for (const { mesh } of meshes) mesh.material.uniforms.meter.value = 0;
+  target.dispose();
+  let brightest = 0;
+  for (let i = 0; i < px.length; i += 4) if (Number.isFinite(px[i]) && px[i] > brightest) brightest = px[i];
+  let sum = 0, counted = 0;
+  for (let i = 0; i < px.length; i += 4)
+    if (Number.isFinite(px[i]) && px[i] > 0 && px[i] >= brightest * 2 ** -20) { sum += Math.log(px[i]); ++counted; }
+  metered = counted ? Math.log2(0.18) - sum / counted / Math.LN2 : 0;
+  updateUniforms();
+}
+
+// The exposure applied (EV): the slider's, from the meter's unless absolute.
+function exposureEv() { return Number($('exposure').value) + ($('absolute').checked ? 0 : metered); }
+
+// What the last frame shows: the exposure, the mean display value (0..1) and the fraction
+// of pixels with a channel at 8-bit white, as qmcrad-render's --json reports them.
+window.qmcradShown = () => {
+  renderer.render(scene, camera);
+  const gl = renderer.getContext();
+  const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+  const px = new Uint8Array(4 * w * h);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  let sum = 0, white = 0;
+  for (let i = 0; i < px.length; i += 4) {
+    sum += px[i] + px[i + 1] + px[i + 2];
+    if (Math.max(px[i], px[i + 1], px[i + 2]) === 255) ++white;
+  }
+  return { ev: exposureEv(), metered: !$('absolute').checked, mean_display_value: sum / (3 * 255 * w * h), saturated_fraction: white / (w * h) };
+};
+
 function updateUniforms() {
-  const ev = Number($('exposure').value);
-  $('exposure-value').textContent = `${ev} EV`;
+  const relative = Number($('exposure').value);
+  const ev = exposureEv();
+  $('exposure-value').textContent = $('absolute').checked ? `${relative} EV` : `${relative} EV (metered ${ev.toFixed(2)})`;
   const mode = ['radiance', 'luminance', 'illuminance'].indexOf($('mode').value);
   const max = Number($('max').value) || maxValue[$('mode').value] || 1;
   if (mode > 0) maxValue[$('mode').value] = max;
@@ -185,6 +241,7 @@ function useCamera(k) {
   c.camera.matrixWorld.decompose(camera.position, camera.quaternion, new THREE.Vector3());
   resize();
   setNavigation($('nav').value);
+  meterView();
 }
 
 // Orbit: about the point the camera looks at, at the distance of the scene's centre.
@@ -453,7 +510,8 @@ async function open(url) {
   updateUniforms();
 }
 
-for (const id of ['exposure', 'mode', 'scale', 'max']) $(id).addEventListener('input', updateUniforms);
+for (const id of ['exposure', 'absolute', 'mode', 'scale', 'max']) $(id).addEventListener('input', updateUniforms);
+$('meter').addEventListener('click', meterView);
 $('camera').addEventListener('change', () => useCamera(Number($('camera').value)));
 $('nav').addEventListener('change', () => setNavigation($('nav').value));
 $('file').addEventListener('change', () => {
@@ -463,6 +521,7 @@ $('file').addEventListener('change', () => {
 window.addEventListener('resize', resize);
 
 $('exposure').value = params.get('exposure') ?? '0';
+$('absolute').checked = params.get('absolute') === '1';
 if (params.has('mode')) $('mode').value = params.get('mode');
 if (params.has('nav')) $('nav').value = params.get('nav');
 if (params.has('scale')) $('scale').value = params.get('scale');

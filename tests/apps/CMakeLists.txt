@@ -430,6 +430,12 @@ if(QMCRAD_VIEWER_BUILT AND QMCRAD_NODE AND QMCRAD_CHROMIUM AND EXISTS ${QMCRAD_N
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer_large.sh $<TARGET_FILE:qmcrad-preprocess> ${QMCRAD_NODE}
             ${QMCRAD_NODE_MODULES} ${PROJECT_BINARY_DIR}/viewer/www ${O}/viewer_large)
   set_tests_properties(cli.viewer_large_model PROPERTIES ENVIRONMENT "CHROMIUM=${QMCRAD_CHROMIUM}" FAIL_REGULAR_EXPRESSION "FAIL")
+  # Metered as qmcrad-render meters: Blender's room is neither white nor black.
+  add_test(NAME cli.viewer_meters_exposure
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer_exposure.sh $<TARGET_FILE:qmcrad-preprocess>
+            $<TARGET_FILE:qmcrad-render> ${QMCRAD_NODE} ${QMCRAD_NODE_MODULES} ${PROJECT_BINARY_DIR}/viewer/www
+            ${PROJECT_SOURCE_DIR}/tests/scene/fixtures/gltf/blender/room.glb ${O}/viewer_exposure)
+  set_tests_properties(cli.viewer_meters_exposure PROPERTIES ENVIRONMENT "CHROMIUM=${QMCRAD_CHROMIUM}" FAIL_REGULAR_EXPRESSION "FAIL")
 else()
   qmcrad_skipped_test(cli.viewer_matches_render "needs the viewer built (npm ci in build/viewer), node and chromium: scripts/test.sh installs them")
 endif()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The browser viewer shows what qmcrad-render shows: the Cornell box's solution exported as
 # .glb, opened in headless Chromium from the scene's camera (viewer/screenshot.mjs), against
-# qmcrad-render --quality high of the same solution and camera, both sRGB PNGs.
+# qmcrad-render --quality high of the same solution and camera, both sRGB PNGs, both at
+# the absolute exposure (radiance 1 is white: the transform is compared, not the meters).
 #   check_viewer.sh PRE RENDER COMPARE NODE MODULES WWW SCENES OUT [SCENE [TOLERANCE]]
 # SCENE (default SCENES/cornell-box/scene.toml) is rendered from its camera "main".
 #
@@ -17,7 +18,7 @@ scene=${9:-$scenes/cornell-box/scene.toml} tolerance=${10:-0.035}
 mkdir -p "$out"
 "$pre" "$scene" -o "$out/box.qrs" --paths 1000000 --threads 2 --export-gltf "$out/box.glb" >/dev/null
 "$render" "$scene" "$out/box.qrs" -o "$out/render.png" --quality high --threads 2 --exposure-absolute >/dev/null
-shot=$(cd "$modules/.." && "$node" "$(cd "$(dirname "$0")/../../viewer" && pwd)/screenshot.mjs" "$www" "$out/box.glb" "$out/viewer.png" 256 256 main)
+shot=$(cd "$modules/.." && "$node" "$(cd "$(dirname "$0")/../../viewer" && pwd)/screenshot.mjs" "$www" "$out/box.glb" "$out/viewer.png" 256 256 main radiance absolute=1)
 echo "$shot"
 # The values under the cursor: the element read from the binary arrays, with its lux.
 echo "$shot" | grep -Eq "probe at the centre: element [0-9]+ \(triangle [0-9]+\).*cd/m².*illuminance [0-9.e+-]+ lx" \
@@ -45,7 +46,7 @@ sys.exit(2)'
 seams_ok "$shot" || { echo "FAIL: the viewer shows bands along the element mesh's T-junctions"; exit 1; }
 if [ -z "${9:-}" ]; then
   python3 "$(dirname "$0")/unfix_t_junctions.py" "$out/box.glb" "$out/unfixed.glb" > /dev/null
-  unfixed=$(cd "$modules/.." && "$node" "$(cd "$(dirname "$0")/../../viewer" && pwd)/screenshot.mjs" "$www" "$out/unfixed.glb" "$out/unfixed.png" 256 256 main)
+  unfixed=$(cd "$modules/.." && "$node" "$(cd "$(dirname "$0")/../../viewer" && pwd)/screenshot.mjs" "$www" "$out/unfixed.glb" "$out/unfixed.png" 256 256 main radiance absolute=1)
   ! seams_ok "$unfixed" > /dev/null || { echo "FAIL: the T-junction measure does not see the old export's bands"; exit 1; }
   echo "the old rule's export: $(seams_ok "$unfixed" || true)"
 fi

@@ -21,7 +21,7 @@ shot() {  # shot NAME PRE-OPTIONS...: the median step across ordinary edges
     --export-csv "$out/$name.csv" "$@" >/dev/null 2>&1
   local s
   s=$(cd "$modules/.." && "$node" "$(cd "$(dirname "$0")/../../viewer" && pwd)/screenshot.mjs" "$www" "$out/$name.glb" \
-    "$out/$name.png" 240 160 main)
+    "$out/$name.png" 240 160 main radiance absolute=1)
   echo "$s" >&2
   echo "$s" | grep -q "^screenshot: $out/$name.png" || { echo "FAIL: no screenshot of the $name nave"; exit 1; }
   echo "$s" | sed -n 's/^seams: .*"ordinary_median":\([0-9.e+-]*\).*/\1/p'
