@@ -24,7 +24,41 @@ std::string lower_extension(const std::string& path) {
   return e;
 }
 
-// The built-in config: linear Rec.709 as the reference, the sRGB encoding as a display.
+// The sRGB curve (IEC 61966-2-1) of a linear value in [0, 1].
+double srgb_encoded(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; }
+
+// The "Filmic" view's transform, scene-linear to sRGB-encoded: Narkowicz's fit (2015) of
+// the ACES filmic tone curve, T(x) = x (2.51 x + 0.03) / (x (2.43 x + 0.59) + 0.14) of
+// x = 0.6 times the linear value, per channel, clipped to [0, 1], then the sRGB curve.
+// Middle grey 0.18 shows as 0.41 (0.46 in Standard); highlights roll off and reach 8-bit
+// white 5.9 stops above middle grey instead of 2.5. Built as a 1-D table over the linear value's
+// log2 from -12 to +8 (an allocation shaper, 4096 entries: 0.005 stops apart, where the
+// curve's slope keeps the interpolation error under 1e-4), as OpenColorIO 2.1 has no
+// built-in filmic config.
+OCIO::TransformRcPtr filmic_transform() {
+  constexpr double lo = -12, hi = 8;
+  constexpr unsigned long n = 4096;
+  OCIO::AllocationTransformRcPtr shaper = OCIO::AllocationTransform::Create();
+  shaper->setAllocation(OCIO::ALLOCATION_LG2);
+  const float vars[2] = {static_cast<float>(lo), static_cast<float>(hi)};
+  shaper->setVars(2, vars);
+  OCIO::Lut1DTransformRcPtr lut = OCIO::Lut1DTransform::Create();
+  lut->setLength(n);
+  for (unsigned long k = 0; k < n; ++k) {
+    const double x = 0.6 * std::exp2(lo + (hi - lo) * static_cast<double>(k) / (n - 1));
+    const double t = std::clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+    const auto v = static_cast<float>(srgb_encoded(t));
+    lut->setValue(k, v, v, v);
+  }
+  OCIO::GroupTransformRcPtr g = OCIO::GroupTransform::Create();
+  g->appendTransform(shaper);
+  g->appendTransform(lut);
+  return g;
+}
+
+// The built-in config: linear Rec.709 as the reference, the sRGB encoding as a display
+// with two views: "Standard" (the curve alone: 1 is white) and "Filmic" (highlights
+// compressed first).
 OCIO::ConstConfigRcPtr builtin_config() {
   static const OCIO::ConstConfigRcPtr config = [] {
     OCIO::ConfigRcPtr c = OCIO::Config::Create();
@@ -42,11 +76,17 @@ OCIO::ConstConfigRcPtr builtin_config() {
     curve->setOffset({0.055, 0.055, 0.055, 0.0});
     srgb->setTransform(curve, OCIO::COLORSPACE_DIR_TO_REFERENCE);  // encoded -> linear
     c->addColorSpace(srgb);
+    OCIO::ColorSpaceRcPtr filmic = OCIO::ColorSpace::Create();
+    filmic->setName("Filmic sRGB");
+    filmic->setDescription("sRGB-encoded after a filmic tone curve (Narkowicz's ACES fit) that compresses highlights");
+    filmic->setTransform(filmic_transform(), OCIO::COLORSPACE_DIR_FROM_REFERENCE);  // linear -> encoded
+    c->addColorSpace(filmic);
     c->setRole(OCIO::ROLE_SCENE_LINEAR, "lin_rec709");
     c->setRole(OCIO::ROLE_DEFAULT, "lin_rec709");
     c->addDisplayView("sRGB", "Standard", "sRGB", "");
+    c->addDisplayView("sRGB", "Filmic", "Filmic sRGB", "");
     c->setActiveDisplays("sRGB");
-    c->setActiveViews("Standard");
+    c->setActiveViews("Standard, Filmic");
     c->validate();
     return OCIO::ConstConfigRcPtr(c);
   }();

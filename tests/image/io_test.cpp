@@ -1,5 +1,6 @@
 #include "qmcrad/image/io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -34,12 +35,37 @@ TEST(ImageIo, BuiltInSrgbDisplayTransform) {
   const im::Image d = im::to_display(grey(0.18f), {});
   EXPECT_NEAR(d.at(0, 0).r, 0.461356f, 1e-5f);
   EXPECT_EQ(im::displays(), std::vector<std::string>{"sRGB"});
-  EXPECT_EQ(im::views("sRGB"), std::vector<std::string>{"Standard"});
+  EXPECT_EQ(im::views("sRGB"), (std::vector<std::string>{"Standard", "Filmic"}));
   // +1 EV doubles the linear value first: 0.36 -> 1.055 x 0.36^(1/2.4) - 0.055.
   const float expected = static_cast<float>(1.055 * std::pow(0.36, 1 / 2.4) - 0.055);
   EXPECT_NEAR(im::to_display(grey(0.18f), {.exposure = 1}).at(0, 0).g, expected, 1e-5f);
   EXPECT_THROW(im::to_display(grey(0.18f), {.display = "Cinema"}), im::ImageError);
-  EXPECT_THROW(im::to_display(grey(0.18f), {.view = "Filmic"}), im::ImageError);
+  EXPECT_THROW(im::to_display(grey(0.18f), {.view = "Log"}), im::ImageError);
+}
+
+// The Filmic view: Narkowicz's ACES fit of 0.6 x the linear value, then the sRGB curve,
+// through a 4096-entry table over log2 from -12 to +8: within 2e-4 of the formula (the
+// table's interpolation, and float); increasing; 8-bit white only from 5.9 stops above
+// middle grey, where Standard clips from 2.5.
+TEST(ImageIo, FilmicViewCompressesHighlights) {
+  const auto formula = [](double v) {
+    const double x = 0.6 * v;
+    const double t = std::clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+    return t <= 0.0031308 ? 12.92 * t : 1.055 * std::pow(t, 1 / 2.4) - 0.055;
+  };
+  float previous = 0;
+  for (double stops = -10; stops <= 7; stops += 0.25) {
+    const double v = 0.18 * std::exp2(stops);
+    const float d = im::to_display(grey(static_cast<float>(v)), {.view = "Filmic"}).at(0, 0).r;
+    EXPECT_NEAR(d, formula(v), 2e-4) << stops;
+    EXPECT_GE(d, previous) << stops;
+    previous = d;
+    if (stops <= 5.5) {
+      EXPECT_LT(d, 254.5f / 255) << stops;
+    }
+  }
+  EXPECT_NEAR(im::to_display(grey(0.18f), {.view = "Filmic"}).at(0, 0).g, formula(0.18), 2e-4);  // 0.41
+  EXPECT_GE(im::to_display(grey(0.18f * 8), {}).at(0, 0).g, 1.0f);                               // Standard: white
 }
 
 // The meter brings the log-average luminance to middle grey: a uniform grey of any level
