@@ -47,8 +47,11 @@ class Obj:
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__.splitlines()[0])
+    if len(sys.argv) == 2 and sys.argv[1] in ('-h', '--help'):
+        print(__doc__.strip())
+        return
+    if len(sys.argv) != 2 or sys.argv[1].startswith('-'):
+        sys.exit('usage: ' + __doc__.splitlines()[0].split(': ', 1)[1])
     out = sys.argv[1]
     os.makedirs(out, exist_ok=True)
     with open(os.path.join(out, 'nave.obj'), 'w') as f:
