@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <stdexcept>
-#include <string>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>

@@ -10,6 +10,10 @@
 
 namespace qmcrad::scene::detail {
 
+bool in_one_plane(const Vec3& pa, const Vec3& na, const Vec3& pb, const Vec3& nb, double tol) {
+  return std::abs(std::abs(dot(na, nb)) - 1) < 1e-12 && std::abs(dot(pb - pa, na)) <= tol;
+}
+
 // The part two triangles in (nearly) one plane of normal n have in common: a clipped by b's
 // edges in the plane that n is most nearly normal to (Sutherland-Hodgman), its area back
 // in 3-d and its diameter in that plane. Cut pieces of one face meet at its cut's points,

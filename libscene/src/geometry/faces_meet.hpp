@@ -10,6 +10,11 @@
 
 namespace qmcrad::scene::detail {
 
+/// Whether a face through pa with unit normal na and one through pb with unit normal nb lie
+/// in one plane: parallel (either facing, to 1e-12: rounding of unit normals) and pb within
+/// tol of a's plane.
+bool in_one_plane(const Vec3& pa, const Vec3& na, const Vec3& pb, const Vec3& nb, double tol);
+
 /// What two triangles in (nearly) one plane of unit normal n have in common: its area and
 /// its diameter.
 struct Overlap {

@@ -214,7 +214,7 @@ std::vector<std::uint8_t> covered_faces(const Scene& s, const detail::Triangles&
   };
   for (const auto& [a, b] : detail::self_intersecting_pairs(s.vertices(), tris)) {
     const Vec3 na = normal(a), nb = normal(b);
-    if (std::abs(dot(point(b, 0) - point(a, 0), na)) > tol || std::abs(std::abs(dot(na, nb)) - 1) >= 1e-12) continue;
+    if (!detail::in_one_plane(point(a, 0), na, point(b, 0), nb, tol)) continue;
     if (covered[a] || covered[b]) continue;
     if (!detail::overlaps({point(a, 0), point(a, 1), point(a, 2)}, {point(b, 0), point(b, 1), point(b, 2)}, tol)) continue;
     const bool same_material = s.triangle_material()[origin[a]] == s.triangle_material()[origin[b]];
@@ -300,8 +300,7 @@ ValidationReport validate(const Scene& s, const ValidationOptions& options) {
     for (const auto& [a, b] : detail::self_intersecting_pairs(s.vertices(), welded)) {
       // Coplanar overlapping faces are coincident rather than crossing.
       const Vec3 na = s.normal()[origin[a]], nb = s.normal()[origin[b]];
-      const double offset = std::abs(dot(s.vertex(origin[b], 0) - s.vertex(origin[a], 0), na));
-      if (std::abs(std::abs(dot(na, nb)) - 1) < 1e-12 && offset <= r.weld_tolerance) {
+      if (detail::in_one_plane(s.vertex(origin[a], 0), na, s.vertex(origin[b], 0), nb, r.weld_tolerance)) {
         const std::uint32_t fa = origin[a], fb = origin[b];
         if (detail::overlaps({s.vertex(fa, 0), s.vertex(fa, 1), s.vertex(fa, 2)},
                              {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)}, r.weld_tolerance)) {
@@ -367,7 +366,7 @@ Scene with_pieces(const Scene& s, const std::set<std::uint32_t>& cut_faces, cons
   for (const auto& [f, corners] : pieces) {
     std::array<std::uint32_t, 3> tri{base + corners[0], base + corners[1], base + corners[2]};
     const Vec3 a = s.vertex(f, 0), b = s.vertex(f, 1), c = s.vertex(f, 2), n = s.normal()[f];
-    // Wound as the face it lies in (CGAL's orientation may have turned it).
+    // Wound as the face it lies in (flattened along a negative axis, the cut turns it).
     const Vec3 p0 = kept.vertices[tri[0]], p1 = kept.vertices[tri[1]], p2 = kept.vertices[tri[2]];
     if (dot(cross(p1 - p0, p2 - p0), n) < 0) std::swap(tri[1], tri[2]);
     std::array<Barycentric3, 3> w{};
@@ -397,7 +396,7 @@ std::optional<Scene> split_crossings(const Scene& s, double tol, CleanCounts& ou
   for (const auto& [x, y] : detail::self_intersecting_pairs(s.vertices(), sifted.faces)) {
     const std::uint32_t fa = std::min(sifted.origin[x], sifted.origin[y]), fb = std::max(sifted.origin[x], sifted.origin[y]);
     const Vec3 na = s.normal()[fa], nb = s.normal()[fb];
-    const bool coplanar = std::abs(dot(s.vertex(fb, 0) - s.vertex(fa, 0), na)) <= tol && dot(na, nb) > 1 - 1e-12;
+    const bool coplanar = dot(na, nb) > 0 && detail::in_one_plane(s.vertex(fa, 0), na, s.vertex(fb, 0), nb, tol);
     if (coplanar ? detail::overlaps({s.vertex(fa, 0), s.vertex(fa, 1), s.vertex(fa, 2)},
                                     {s.vertex(fb, 0), s.vertex(fb, 1), s.vertex(fb, 2)}, tol)
                  : detail::crossing(s, fa, fb, tol))
@@ -557,17 +556,17 @@ CleanResult clean_pass(const Scene& input, const CleanOptions& options) {
 // over the passes; what is left is the last pass's.
 CleanResult clean(const Scene& input, const CleanOptions& options) {
   CleanResult r = clean_pass(input, options);
-  for (int pass = 1; options.split_crossings && pass < 3 && r.counts.split_faces > 0; ++pass) {
+  bool cut = r.counts.split_faces > 0;
+  for (int pass = 1; options.split_crossings && cut && pass < 3; ++pass) {
     CleanResult next = clean_pass(r.scene, options);
+    cut = next.counts.split_faces > 0;
     CleanCounts& a = next.counts;
     const CleanCounts& b = r.counts;
     a.welded_vertices += b.welded_vertices, a.dropped_degenerate += b.dropped_degenerate;
     a.dropped_duplicates += b.dropped_duplicates, a.flipped_faces += b.flipped_faces;
     a.unused_vertices_removed += b.unused_vertices_removed, a.dropped_coincident += b.dropped_coincident;
-    const bool cut = a.split_faces > 0;
     a.split_faces += b.split_faces, a.split_pieces += b.split_pieces, a.split_covered += b.split_covered;
     r = std::move(next);
-    if (!cut) break;
   }
   return r;
 }
